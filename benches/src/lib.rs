@@ -1,0 +1,1 @@
+//! Holds the Criterion benchmarks; see the bench targets.

@@ -1,0 +1,165 @@
+//! The closed-form dynamics of the seed's 3-axis SCARA (Schilling, ch. 6),
+//! the third, independent check of the two general algorithms.
+//!
+//! The seed prints it with two typos, corrected here: the q̈₂ term of τ₁ is
+//! linear in q̈₂ (printed squared), and the velocity term of τ₁ has sin q₂
+//! (printed sin q₁).
+
+use nalgebra::{ComplexField, Vector3};
+
+use crate::drivetrain::{add_drivetrain, Drivetrain};
+use crate::error::{Error, Result};
+use crate::model::{Axis, Joint, JointType, Robot};
+use crate::rnea::check_state;
+
+/// The parameters of a 3-axis SCARA of the seed's shape: two thin-rod arms
+/// turning about vertical axes and a vertical prismatic quill.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScaraParameters {
+    /// Mass of arm 1, kg.
+    pub m1: f64,
+    /// Mass of arm 2, kg.
+    pub m2: f64,
+    /// Mass of the quill (link 3), kg.
+    pub m3: f64,
+    /// Length of arm 1, m.
+    pub a1: f64,
+    /// Length of arm 2, m.
+    pub a2: f64,
+    /// Length of the quill, m (sets only its inertia across its axis).
+    pub a3: f64,
+    /// Height of joint 2 above the base, m (the DH d₁).
+    pub d1: f64,
+}
+
+impl ScaraParameters {
+    /// The seed's SCARA: 1 kg, 1 kg and 0.5 kg; every link 1 m long.
+    pub const SEED: ScaraParameters = ScaraParameters { m1: 1.0, m2: 1.0, m3: 0.5, a1: 1.0, a2: 1.0, a3: 1.0, d1: 0.0 };
+
+    /// The standard DH table of the seed, with thin-rod links:
+    ///
+    /// | i | θ  | d  | a  | α    |
+    /// |---|----|----|----|------|
+    /// | 1 | q₁ | d₁ | a₁ | 180° |
+    /// | 2 | q₂ | 0  | a₂ | 0    |
+    /// | 3 | 0  | q₃ | 0  | 0    |
+    pub fn joints(&self) -> [Joint; 3] {
+        use core::f64::consts::PI;
+        let arm = |m: f64, a: f64| crate::Link::rod(m, a, Axis::X, Vector3::new(-a / 2.0, 0.0, 0.0));
+        [
+            Joint::dh(JointType::Revolute, 0.0, self.d1, self.a1, PI).with_link(arm(self.m1, self.a1)),
+            Joint::dh(JointType::Revolute, 0.0, 0.0, self.a2, 0.0).with_link(arm(self.m2, self.a2)),
+            Joint::dh(JointType::Prismatic, 0.0, 0.0, 0.0, 0.0).with_link(crate::Link::rod(
+                self.m3,
+                self.a3,
+                Axis::Z,
+                Vector3::zeros(),
+            )),
+        ]
+    }
+
+    /// Reads the parameters off a robot, if it has the seed's shape: joints
+    /// revolute, revolute, prismatic in a chain, the seed's DH table with any
+    /// lengths and d₁, arms that are thin rods along x centred at −a/2, a
+    /// quill whose centre of mass is on its axis and which has no inertia
+    /// about it, and gravity along frame 0's −z.
+    pub fn from_robot<const N: usize>(robot: &Robot<N>) -> Result<Self> {
+        let joints = robot.joints();
+        let kinds = [JointType::Revolute, JointType::Revolute, JointType::Prismatic];
+        if joints.len() != 3 || joints.iter().zip(kinds).any(|(j, k)| j.kind != k) {
+            return Err(Error::NotScara { reason: "it needs three joints: revolute, revolute, prismatic" });
+        }
+        if joints[0].parent.is_some() || joints[1].parent != Some(0) || joints[2].parent != Some(1) {
+            return Err(Error::NotScara { reason: "its joints must form a chain" });
+        }
+        let g = robot.gravity_base();
+        if !close(g.x, 0.0) || !close(g.y, 0.0) {
+            return Err(Error::NotScara { reason: "gravity must be along frame 0's z axis" });
+        }
+        let found = ScaraParameters {
+            m1: joints[0].link.mass,
+            m2: joints[1].link.mass,
+            m3: joints[2].link.mass,
+            a1: joints[0].link_frame.translation.x,
+            a2: joints[1].link_frame.translation.x,
+            a3: 0.0,
+            d1: joints[0].placement.translation.z,
+        };
+        let expected = found.joints();
+        let same_pose = |a: &nalgebra::Isometry3<f64>, b: &nalgebra::Isometry3<f64>| {
+            let d = a.inverse() * b;
+            d.translation.vector.iter().all(|&x| close(x, 0.0)) && close(d.rotation.angle(), 0.0)
+        };
+        if !joints
+            .iter()
+            .zip(&expected)
+            .all(|(j, e)| same_pose(&j.placement, &e.placement) && same_pose(&j.link_frame, &e.link_frame))
+        {
+            return Err(Error::NotScara {
+                reason: "its DH table is not the seed's (α₁ = 180°, all other angles and offsets 0)",
+            });
+        }
+        for (j, e) in joints.iter().zip(&expected).take(2) {
+            if !j.link.com.iter().zip(e.link.com.iter()).all(|(a, b)| close(*a, *b))
+                || !close(j.link.inertia[(2, 2)], e.link.inertia[(2, 2)])
+            {
+                return Err(Error::NotScara {
+                    reason: "links 1 and 2 must be thin rods along x with their centre of mass at −a/2",
+                });
+            }
+        }
+        let quill = &joints[2].link;
+        if !close(quill.com.x, 0.0) || !close(quill.com.y, 0.0) || !close(quill.inertia[(2, 2)], 0.0) {
+            return Err(Error::NotScara {
+                reason: "link 3 must have its centre of mass on joint 3's axis and no inertia about it",
+            });
+        }
+        Ok(found)
+    }
+
+    /// The closed-form joint torques τ₁, τ₂ (N·m) and force f₃ (N) of the
+    /// rigid SCARA under gravity g₀ (m/s², positive down frame 0's z axis),
+    /// with the seed's two typos corrected.
+    pub fn torques(&self, g0: f64, q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3] {
+        let ScaraParameters { m1, m2, m3, a1, a2, .. } = *self;
+        let (s2, c2) = ComplexField::sin_cos(q[1]);
+        let coupling = ((m2 / 2.0 + m3) * a1 * a2 * c2) + (m2 / 3.0 + m3) * a2 * a2;
+        let tau1 = ((m1 / 3.0 + m2 + m3) * a1 * a1 + (m2 + 2.0 * m3) * a1 * a2 * c2 + (m2 / 3.0 + m3) * a2 * a2)
+            * qdd[0]
+            - coupling * qdd[1]
+            - a1 * a2 * s2 * ((m2 + 2.0 * m3) * qd[0] * qd[1] - (m2 / 2.0 + m3) * qd[1] * qd[1]);
+        let tau2 =
+            -coupling * qdd[0] + (m2 / 3.0 + m3) * a2 * a2 * qdd[1] + (m2 / 2.0 + m3) * a1 * a2 * s2 * qd[0] * qd[0];
+        let tau3 = m3 * qdd[2] - g0 * m3;
+        [tau1, tau2, tau3]
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * (1.0 + a.abs().max(b.abs()))
+}
+
+/// Inverse dynamics of a robot of the seed's SCARA shape by its closed form,
+/// plus the drivetrain as `drivetrain` says (b₁..b₃ of the seed, and
+/// Coulomb friction and armature as in the other methods).
+///
+/// # Errors
+/// [`Error::NotScara`] if the robot does not have the seed's shape (see
+/// [`ScaraParameters::from_robot`]), or a dimension mismatch.
+pub fn closed_form_into<const N: usize>(
+    robot: &Robot<N>,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    drivetrain: Drivetrain,
+    tau: &mut [f64],
+) -> Result<()> {
+    check_state(robot, q, qd, qdd, tau)?;
+    let params = ScaraParameters::from_robot(robot)?;
+    let three = |s: &[f64]| [s[0], s[1], s[2]];
+    // Frame 0's z is up, so gravity down it is −g_z.
+    let g0 = -robot.gravity_base().z;
+    tau.copy_from_slice(&params.torques(g0, &three(q), &three(qd), &three(qdd)));
+    add_drivetrain(robot, drivetrain, qd, qdd, tau);
+    Ok(())
+}

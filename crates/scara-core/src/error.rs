@@ -1,0 +1,256 @@
+//! The one error type of scara-core.
+//!
+//! Every failure names what was wrong in the robot's terms: which joint (by its
+//! index, 0-based, in the order the robot was built) and which quantity. Front
+//! ends map the index to the joint's name and the quantity to a line of the
+//! user's file.
+
+use core::fmt;
+
+/// A quantity of the robot model or of a call, named in errors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Quantity {
+    /// Link mass, kg.
+    Mass,
+    /// Centre of mass in the link frame, m.
+    CenterOfMass,
+    /// Inertia tensor about the centre of mass, kg·m².
+    Inertia,
+    /// Constant placement of a joint in its parent's frame.
+    Placement,
+    /// Constant transform from a joint's frame to its link's frame.
+    LinkFrame,
+    /// Viscous friction coefficient, N·m·s/rad or N·s/m.
+    Viscous,
+    /// Coulomb friction, N·m or N.
+    Coulomb,
+    /// Reflected rotor inertia, kg·m² or kg.
+    Armature,
+    /// Position limits (lower, upper), rad or m.
+    PositionLimits,
+    /// Velocity limit, rad/s or m/s.
+    VelocityLimit,
+    /// Effort limit, N·m or N.
+    EffortLimit,
+    /// A dimension of a shape used to derive an inertia, m.
+    Shape,
+    /// World gravity vector, m/s².
+    Gravity,
+    /// Mounting pose of the base frame in the world.
+    Base,
+    /// Tool frame on the last link.
+    Tool,
+    /// Parent index of a joint.
+    Parent,
+    /// Joint positions q.
+    Position,
+    /// Joint velocities q̇.
+    Velocity,
+    /// Joint accelerations q̈.
+    Acceleration,
+    /// Joint torques and forces τ.
+    Torque,
+    /// An output buffer supplied by the caller.
+    Output,
+    /// A frame index.
+    Frame,
+}
+
+impl Quantity {
+    /// The quantity's name as robot files spell it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Quantity::Mass => "mass",
+            Quantity::CenterOfMass => "com",
+            Quantity::Inertia => "inertia",
+            Quantity::Placement => "placement",
+            Quantity::LinkFrame => "link frame",
+            Quantity::Viscous => "viscous",
+            Quantity::Coulomb => "coulomb",
+            Quantity::Armature => "armature",
+            Quantity::PositionLimits => "limits",
+            Quantity::VelocityLimit => "velocity_limit",
+            Quantity::EffortLimit => "effort_limit",
+            Quantity::Shape => "shape",
+            Quantity::Gravity => "gravity",
+            Quantity::Base => "base",
+            Quantity::Tool => "tool",
+            Quantity::Parent => "parent",
+            Quantity::Position => "q",
+            Quantity::Velocity => "qd",
+            Quantity::Acceleration => "qdd",
+            Quantity::Torque => "tau",
+            Quantity::Output => "output",
+            Quantity::Frame => "frame",
+        }
+    }
+}
+
+impl fmt::Display for Quantity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Why a robot could not be built, or a call could not be made.
+///
+/// `joint` is the 0-based index of the joint in the order the robot was
+/// built; `None` where the quantity belongs to the robot as a whole.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A number is NaN or infinite.
+    #[error("{}{quantity} is not a finite number", JointPrefix(*joint))]
+    NonFinite {
+        /// The joint, if the quantity is a joint's.
+        joint: Option<usize>,
+        /// The quantity at fault.
+        quantity: Quantity,
+    },
+    /// A quantity that must be ≥ 0 (mass, friction, armature, a limit) is negative.
+    #[error("{}{quantity} is {value}, but must be zero or positive", JointPrefix(Some(*joint)))]
+    Negative {
+        /// The joint.
+        joint: usize,
+        /// The quantity at fault.
+        quantity: Quantity,
+        /// Its value.
+        value: f64,
+    },
+    /// The inertia tensor is not symmetric.
+    #[error("{}inertia is not symmetric (I[{row}][{col}] ≠ I[{col}][{row}])", JointPrefix(Some(*joint)))]
+    InertiaNotSymmetric {
+        /// The joint whose link it is.
+        joint: usize,
+        /// Row of the offending entry.
+        row: usize,
+        /// Column of the offending entry.
+        col: usize,
+    },
+    /// The inertia tensor has a negative principal moment.
+    #[error("{}inertia is not positive semi-definite (principal moment {moment} kg·m²)", JointPrefix(Some(*joint)))]
+    InertiaNotPositive {
+        /// The joint whose link it is.
+        joint: usize,
+        /// The most negative principal moment.
+        moment: f64,
+    },
+    /// The principal moments violate the triangle inequality (no rigid body has them).
+    #[error("{}inertia violates the triangle inequality: principal moments {moments:?} kg·m², each must be at most the sum of the other two", JointPrefix(Some(*joint)))]
+    InertiaTriangle {
+        /// The joint whose link it is.
+        joint: usize,
+        /// The principal moments.
+        moments: [f64; 3],
+    },
+    /// A joint's parent does not come before it.
+    #[error("{}parent is joint {parent}, but a parent must come before its children", JointPrefix(Some(*joint)))]
+    ParentOrder {
+        /// The joint.
+        joint: usize,
+        /// Its parent index.
+        parent: usize,
+    },
+    /// Lower position limit above the upper.
+    #[error("{}limits are [{lower}, {upper}]: the lower limit is above the upper", JointPrefix(Some(*joint)))]
+    LimitsReversed {
+        /// The joint.
+        joint: usize,
+        /// Lower limit.
+        lower: f64,
+        /// Upper limit.
+        upper: f64,
+    },
+    /// A rotation is not orthonormal with determinant +1.
+    #[error("{}{quantity} has a rotation that is not a proper rotation", JointPrefix(*joint))]
+    NotARotation {
+        /// The joint, if the quantity is a joint's.
+        joint: Option<usize>,
+        /// The quantity at fault.
+        quantity: Quantity,
+    },
+    /// A vector or buffer has the wrong length.
+    #[error("{quantity} has length {found}, expected {expected}")]
+    DimensionMismatch {
+        /// The quantity at fault.
+        quantity: Quantity,
+        /// The length required.
+        expected: usize,
+        /// The length given.
+        found: usize,
+    },
+    /// More joints than the robot's fixed capacity.
+    #[error("the robot has {found} joints, more than this build's capacity of {capacity}")]
+    TooManyJoints {
+        /// The capacity `N` of `Robot<N>`.
+        capacity: usize,
+        /// The number of joints given.
+        found: usize,
+    },
+    /// The robot has no joints.
+    #[error("the robot has no joints")]
+    NoJoints,
+    /// A frame index past the last frame.
+    #[error("frame {index} does not exist: the robot has frames 0 to {last}")]
+    NoSuchFrame {
+        /// The index asked for.
+        index: usize,
+        /// The last valid index.
+        last: usize,
+    },
+    /// The closed form of the 3-axis SCARA was asked of a robot of another shape.
+    #[error("the SCARA closed form does not apply: {reason}")]
+    NotScara {
+        /// What differs from the seed's SCARA.
+        reason: &'static str,
+    },
+}
+
+/// Formats "joint {i}: " before a message, or nothing.
+struct JointPrefix(Option<usize>);
+
+impl fmt::Display for JointPrefix {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(i) => write!(f, "joint {i}: "),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Error {
+    /// The joint the error is about, if any.
+    pub fn joint(&self) -> Option<usize> {
+        match *self {
+            Error::NonFinite { joint, .. } | Error::NotARotation { joint, .. } => joint,
+            Error::Negative { joint, .. }
+            | Error::InertiaNotSymmetric { joint, .. }
+            | Error::InertiaNotPositive { joint, .. }
+            | Error::InertiaTriangle { joint, .. }
+            | Error::ParentOrder { joint, .. }
+            | Error::LimitsReversed { joint, .. } => Some(joint),
+            _ => None,
+        }
+    }
+
+    /// The quantity the error is about, if any.
+    pub fn quantity(&self) -> Option<Quantity> {
+        match *self {
+            Error::NonFinite { quantity, .. }
+            | Error::Negative { quantity, .. }
+            | Error::NotARotation { quantity, .. }
+            | Error::DimensionMismatch { quantity, .. } => Some(quantity),
+            Error::InertiaNotSymmetric { .. } | Error::InertiaNotPositive { .. } | Error::InertiaTriangle { .. } => {
+                Some(Quantity::Inertia)
+            }
+            Error::ParentOrder { .. } => Some(Quantity::Parent),
+            Error::LimitsReversed { .. } => Some(Quantity::PositionLimits),
+            Error::NoSuchFrame { .. } => Some(Quantity::Frame),
+            _ => None,
+        }
+    }
+}
+
+/// Result with scara-core's [`Error`].
+pub type Result<T, E = Error> = core::result::Result<T, E>;

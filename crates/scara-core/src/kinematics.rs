@@ -1,0 +1,158 @@
+//! Forward kinematics and the geometric Jacobian.
+//!
+//! Poses are 4×4 homogeneous transforms in the world frame (the base's
+//! mounting pose applied), of the frames the user defined: DH frame i, or the
+//! URDF link frame.
+
+use nalgebra::{ComplexField, DMatrixViewMut, Matrix3, Matrix4, Vector3};
+
+use crate::error::{Error, Quantity, Result};
+use crate::model::{check_len, JointType, Robot};
+use crate::workspace::Workspace;
+
+/// A frame of the robot whose pose or Jacobian is wanted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Frame {
+    /// The link frame of joint i (0-based).
+    Link(usize),
+    /// The tool frame on the last link.
+    Tool,
+}
+
+/// The homogeneous transform of rotation `r` and translation `p`.
+pub(crate) fn homogeneous(r: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix4<f64> {
+    let mut t = Matrix4::identity();
+    t.fixed_view_mut::<3, 3>(0, 0).copy_from(r);
+    t.fixed_view_mut::<3, 1>(0, 3).copy_from(p);
+    t
+}
+
+/// Fills ⁱ⁻¹Rᵢ and ⁱ⁻¹Pᵢ, the pose of each joint frame in its parent's, at q.
+pub(crate) fn update_joint_transforms<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
+    for (i, b) in robot.bodies().iter().enumerate() {
+        match b.kind {
+            JointType::Revolute => {
+                let (s, c) = ComplexField::sin_cos(q[i]);
+                let (x, y) = (b.rotation.column(0), b.rotation.column(1));
+                let r = &mut ws.r[i];
+                r.set_column(0, &(x * c + y * s));
+                r.set_column(1, &(y * c - x * s));
+                r.set_column(2, &b.rotation.column(2));
+                ws.p[i] = b.translation;
+            }
+            JointType::Prismatic => {
+                ws.r[i] = b.rotation;
+                ws.p[i] = b.translation + b.rotation.column(2) * q[i];
+            }
+        }
+    }
+}
+
+/// Fills ⁰Tᵢ, the pose of each joint frame in frame 0, at q.
+pub(crate) fn update_poses<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
+    update_joint_transforms(robot, ws, q);
+    for (i, b) in robot.bodies().iter().enumerate() {
+        let local = homogeneous(&ws.r[i], &ws.p[i]);
+        ws.t[i] = match b.parent {
+            Some(p) => ws.t[p] * local,
+            None => local,
+        };
+    }
+}
+
+/// World pose of a frame, once [`update_poses`] has run.
+fn world_pose<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, frame: Frame) -> Result<Matrix4<f64>> {
+    let last = robot.dof() - 1;
+    let (i, extra) = match frame {
+        Frame::Link(i) if i <= last => (i, Matrix4::identity()),
+        Frame::Link(index) => return Err(Error::NoSuchFrame { index, last }),
+        Frame::Tool => (last, robot.tool().to_homogeneous()),
+    };
+    let link_frame = robot.joints()[i].link_frame.to_homogeneous();
+    Ok(robot.base().to_homogeneous() * ws.t[i] * link_frame * extra)
+}
+
+/// Forward kinematics without allocation: writes the world pose of every
+/// link frame into `frames` (length dof) and returns the tool pose.
+pub fn forward_kinematics_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    frames: &mut [Matrix4<f64>],
+) -> Result<Matrix4<f64>> {
+    robot.check_len(Quantity::Position, q.len())?;
+    robot.check_len(Quantity::Output, frames.len())?;
+    update_poses(robot, ws, q);
+    for (i, frame) in frames.iter_mut().enumerate() {
+        *frame = world_pose(robot, ws, Frame::Link(i))?;
+    }
+    world_pose(robot, ws, Frame::Tool)
+}
+
+/// The geometric Jacobian of `frame` at q, without allocation, into `out`
+/// (6 × dof): rows 0–2 map q̇ to the linear velocity of the frame's origin,
+/// rows 3–5 to the frame's angular velocity, both in world coordinates.
+/// Columns of joints that do not move the frame are zero.
+pub fn jacobian_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    frame: Frame,
+    mut out: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
+    robot.check_len(Quantity::Position, q.len())?;
+    check_len(Quantity::Output, 6 * robot.dof(), out.nrows() * out.ncols())?;
+    check_len(Quantity::Output, 6, out.nrows())?;
+    update_poses(robot, ws, q);
+    let target = world_pose(robot, ws, frame)?;
+    let point: Vector3<f64> = target.fixed_view::<3, 1>(0, 3).into();
+    let i = match frame {
+        Frame::Link(i) => i,
+        Frame::Tool => robot.dof() - 1,
+    };
+    let base = robot.base().to_homogeneous();
+    out.fill(0.0);
+    for (j, b) in robot.bodies().iter().enumerate() {
+        if !robot.supports(j, i) {
+            continue;
+        }
+        let joint = base * ws.t[j];
+        let z: Vector3<f64> = joint.fixed_view::<3, 1>(0, 2).into();
+        let origin: Vector3<f64> = joint.fixed_view::<3, 1>(0, 3).into();
+        let mut column = out.column_mut(j);
+        match b.kind {
+            JointType::Revolute => {
+                column.fixed_rows_mut::<3>(0).copy_from(&z.cross(&(point - origin)));
+                column.fixed_rows_mut::<3>(3).copy_from(&z);
+            }
+            JointType::Prismatic => column.fixed_rows_mut::<3>(0).copy_from(&z),
+        }
+    }
+    Ok(())
+}
+
+/// World poses of the link frames and the tool, from [`forward_kinematics`].
+#[cfg(feature = "alloc")]
+#[derive(Clone, Debug, PartialEq)]
+pub struct Poses {
+    /// ⁰Tᵢ of every link frame, world coordinates.
+    pub links: alloc::vec::Vec<Matrix4<f64>>,
+    /// The tool frame, world coordinates.
+    pub tool: Matrix4<f64>,
+}
+
+/// Forward kinematics: the world pose of every link frame and of the tool.
+#[cfg(feature = "alloc")]
+pub fn forward_kinematics<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<Poses> {
+    let mut links = alloc::vec![Matrix4::zeros(); robot.dof()];
+    let tool = forward_kinematics_into(robot, &mut Workspace::new(), q, &mut links)?;
+    Ok(Poses { links, tool })
+}
+
+/// The geometric Jacobian (6 × dof) of `frame`; see [`jacobian_into`].
+#[cfg(feature = "alloc")]
+pub fn jacobian<const N: usize>(robot: &Robot<N>, q: &[f64], frame: Frame) -> Result<nalgebra::DMatrix<f64>> {
+    let mut out = nalgebra::DMatrix::zeros(6, robot.dof());
+    jacobian_into(robot, &mut Workspace::new(), q, frame, out.as_view_mut())?;
+    Ok(out)
+}

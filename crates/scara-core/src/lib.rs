@@ -1,0 +1,78 @@
+//! Robot dynamics for serial manipulators and small trees, `no_std`.
+//!
+//! Given a robot (a Denavit-Hartenberg table in either convention, or joint
+//! placements as URDF gives them) with link masses, centres of mass and
+//! inertias, and a joint state (q, q̇, q̈), scara-core computes the joint
+//! torques and forces by two independent algorithms that agree to rounding:
+//!
+//! - [`rnea_into`]: Recursive Newton-Euler, O(n);
+//! - [`lagrange_into`]: Euler-Lagrange in Uicker's 4×4 form, which also gives
+//!   the mass matrix D(q), the velocity terms h(q, q̇) and the gravity
+//!   torques C(q) one by one.
+//!
+//! For the seed's 3-axis SCARA there is also its closed form,
+//! [`closed_form_into`].
+//!
+//! ```
+//! use scara_core::{rnea_into, robots, Drivetrain, Robot, Workspace};
+//!
+//! let robot: Robot<3> = robots::seed_scara();
+//! let mut ws = Workspace::new();
+//! let s = robots::SEED_STATE;
+//! let mut tau = [0.0; 3];
+//! rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut tau)?;
+//! assert!((tau[0] - 17.0 / 6.0).abs() < 1e-12);
+//! assert!((tau[1] + 1.0).abs() < 1e-12);
+//! assert!((tau[2] - (0.5 - 0.5 * 9.81)).abs() < 1e-12);
+//! # Ok::<(), scara_core::Error>(())
+//! ```
+//!
+//! The robot ([`Robot`]) is immutable and validated when built; per-call
+//! scratch lives in a [`Workspace`]. The `_into` calls allocate nothing and
+//! write into caller-owned outputs; with the `alloc` feature, calls of the
+//! same name without `_into` return fresh vectors and matrices.
+//!
+//! Conventions: SI units; gravity a world-frame vector, (0, 0, −9.81) m/s² by
+//! default; each link's centre of mass and inertia (about the centre of mass)
+//! in its own link frame; τᵢ along joint i's positive axis.
+//!
+//! Features: `std` (default) and `alloc`. Without them the crate builds for
+//! bare-metal targets such as `thumbv7em-none-eabihf`.
+#![no_std]
+#![warn(missing_docs)]
+#![warn(clippy::std_instead_of_core, clippy::alloc_instead_of_core)]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
+
+mod closed_form;
+mod drivetrain;
+mod error;
+mod kinematics;
+mod lagrange;
+mod model;
+mod rnea;
+pub mod robots;
+mod workspace;
+
+pub use closed_form::{closed_form_into, ScaraParameters};
+pub use drivetrain::Drivetrain;
+pub use error::{Error, Quantity, Result};
+pub use kinematics::{forward_kinematics_into, jacobian_into, Frame};
+pub use lagrange::{
+    coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy,
+    velocity_terms_into,
+};
+pub use model::{Axis, Friction, Joint, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
+pub use nalgebra;
+pub use workspace::Workspace;
+
+#[cfg(feature = "alloc")]
+pub use kinematics::{forward_kinematics, jacobian, Poses};
+#[cfg(feature = "alloc")]
+pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, mass_matrix, velocity_terms};
+#[cfg(feature = "alloc")]
+pub use rnea::rnea;
+pub use rnea::rnea_into;

@@ -1,0 +1,52 @@
+//! Per-call scratch, kept apart from the immutable [`Robot`](crate::Robot).
+
+use nalgebra::{Matrix3, Matrix4, Vector3};
+
+/// Scratch for the algorithms of a robot of at most `N` joints.
+///
+/// Make one per thread and reuse it: the calls that take a workspace
+/// allocate nothing. Its contents between calls are unspecified.
+#[derive(Clone, Debug)]
+pub struct Workspace<const N: usize> {
+    /// ⁱ⁻¹Rᵢ: rotation of joint frame i in its parent's joint frame, at q.
+    pub(crate) r: [Matrix3<f64>; N],
+    /// ⁱ⁻¹Pᵢ: origin of joint frame i in its parent's joint frame, at q.
+    pub(crate) p: [Vector3<f64>; N],
+    /// ω: angular velocity of link i, in joint frame i.
+    pub(crate) omega: [Vector3<f64>; N],
+    /// ω̇: angular acceleration of link i, in joint frame i.
+    pub(crate) omega_dot: [Vector3<f64>; N],
+    /// v̇: linear acceleration of joint frame i's origin (gravity included), in frame i.
+    pub(crate) v_dot: [Vector3<f64>; N],
+    /// f: force on link i from its parent, in frame i.
+    pub(crate) f: [Vector3<f64>; N],
+    /// n: moment on link i from its parent, about frame i's origin, in frame i.
+    pub(crate) n: [Vector3<f64>; N],
+    /// ⁰Tᵢ: pose of joint frame i in frame 0.
+    pub(crate) t: [Matrix4<f64>; N],
+    /// Δᵢ = ⁰Tᵢ Qᵢ ⁰Tᵢ⁻¹, so that Uᵢⱼ = Δⱼ ⁰Tᵢ.
+    pub(crate) delta: [Matrix4<f64>; N],
+}
+
+impl<const N: usize> Workspace<N> {
+    /// A fresh workspace.
+    pub fn new() -> Self {
+        Workspace {
+            r: [Matrix3::zeros(); N],
+            p: [Vector3::zeros(); N],
+            omega: [Vector3::zeros(); N],
+            omega_dot: [Vector3::zeros(); N],
+            v_dot: [Vector3::zeros(); N],
+            f: [Vector3::zeros(); N],
+            n: [Vector3::zeros(); N],
+            t: [Matrix4::zeros(); N],
+            delta: [Matrix4::zeros(); N],
+        }
+    }
+}
+
+impl<const N: usize> Default for Workspace<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}

@@ -1,0 +1,1 @@
+//! Python bindings (completed by the Python package issue).

@@ -1,0 +1,1 @@
+//! Holds the integration tests of scara-core; see the test targets.
