@@ -35,10 +35,14 @@ pub fn seed_scara<const N: usize>() -> Robot<N> {
 
 /// The Unimation Puma 560 in standard DH, with the rigid-body parameters of
 /// Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox gives them
-/// (`mdl_puma560`), without motor inertia or friction. Link 1 is massless in
-/// that model with 0.35 kg·m² about its axis (its y); its other two moments,
-/// which no torque depends on, are set to half that so that the tensor obeys
-/// the triangle inequality. `N` must be at least 6.
+/// (`mdl_puma560`), without motor inertia or friction.
+///
+/// Two inertias of that model are not those of a rigid body (they break the
+/// triangle inequality), and are mended here: link 1 is massless with
+/// 0.35 kg·m² about its axis (its y) and nothing else — its other two
+/// moments, which no torque depends on, are set to half that; link 3's Izz
+/// is raised from 0.0125 to 0.020 kg·m², the least that makes it physical.
+/// `N` must be at least 6.
 pub fn puma560<const N: usize>() -> Robot<N> {
     const { assert!(N >= 6, "the Puma 560 needs a capacity of at least 6 joints") };
     let r = JointType::Revolute;
@@ -51,7 +55,7 @@ pub fn puma560<const N: usize>() -> Robot<N> {
         Joint::dh(r, 0.0, 0.15005, 0.0203, -FRAC_PI_2).with_link(link(
             4.8,
             [-0.0203, -0.0141, 0.070],
-            [0.066, 0.086, 0.0125],
+            [0.066, 0.086, 0.020],
         )),
         Joint::dh(r, 0.0, 0.4318, 0.0, FRAC_PI_2).with_link(link(0.82, [0.0, 0.019, 0.0], [1.8e-3, 1.3e-3, 1.8e-3])),
         Joint::dh(r, 0.0, 0.0, 0.0, -FRAC_PI_2).with_link(link(0.34, [0.0, 0.0, 0.0], [0.3e-3, 0.4e-3, 0.3e-3])),
@@ -59,6 +63,6 @@ pub fn puma560<const N: usize>() -> Robot<N> {
     ];
     match Robot::chain(&joints) {
         Ok(robot) => robot,
-        Err(_) => unreachable!("the Puma 560's parameters are valid"),
+        Err(e) => unreachable!("the Puma 560 parameters are valid: {e}"),
     }
 }

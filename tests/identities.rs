@@ -1,0 +1,337 @@
+//! Identities the dynamics must satisfy at random states of random robots:
+//! the methods agree, the mass matrix from RNEA columns is D, D is symmetric
+//! positive definite, Ṁ − 2C is skew, power balances energy, the DH
+//! conventions agree, a tree is the sum of its chains.
+
+mod common;
+
+use common::*;
+use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
+use scara_core::{
+    closed_form_into, coriolis_matrix, forward_kinematics, gravity_torques, jacobian, kinetic_energy, lagrange_into,
+    mass_matrix, potential_energy, rnea_into, velocity_terms, Drivetrain, Frame, Joint, JointType, Link, Robot,
+    ScaraParameters, Workspace,
+};
+
+fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Drivetrain) -> Vec<f64> {
+    let mut tau = vec![0.0; robot.dof()];
+    rnea_into(robot, &mut Workspace::new(), q, qd, qdd, d, &mut tau).unwrap();
+    tau
+}
+
+fn lagrange_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Drivetrain) -> Vec<f64> {
+    let mut tau = vec![0.0; robot.dof()];
+    lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, d, &mut tau).unwrap();
+    tau
+}
+
+#[test]
+fn rnea_lagrange_and_closed_form_agree_on_scaras() {
+    let mut rng = rng(1);
+    for _ in 0..50 {
+        let params = ScaraParameters {
+            m1: uniform(&mut rng, 0.1, 5.0),
+            m2: uniform(&mut rng, 0.1, 5.0),
+            m3: uniform(&mut rng, 0.1, 5.0),
+            a1: uniform(&mut rng, 0.1, 2.0),
+            a2: uniform(&mut rng, 0.1, 2.0),
+            a3: uniform(&mut rng, 0.1, 2.0),
+            d1: uniform(&mut rng, -1.0, 1.0),
+        };
+        let joints: Vec<Joint> = params
+            .joints()
+            .iter()
+            .map(|j| j.with_friction(uniform(&mut rng, 0.0, 1.0), uniform(&mut rng, 0.0, 1.0)))
+            .collect();
+        let robot: Robot<3> = Robot::chain(&joints).unwrap();
+        for _ in 0..20 {
+            let (q, qd, qdd) = state(&mut rng, 3);
+            let by_rnea = rnea_of(&robot, &q, &qd, &qdd, Drivetrain::Included);
+            let by_lagrange = lagrange_of(&robot, &q, &qd, &qdd, Drivetrain::Included);
+            let mut by_closed_form = [0.0; 3];
+            closed_form_into(&robot, &q, &qd, &qdd, Drivetrain::Included, &mut by_closed_form).unwrap();
+            assert_close(&by_rnea, &by_lagrange, 1e-10, "rnea vs lagrange");
+            assert_close(&by_rnea, &by_closed_form, 1e-10, "rnea vs closed form");
+        }
+    }
+}
+
+#[test]
+fn rnea_and_lagrange_agree_on_six_axis_arms() {
+    let mut rng = rng(2);
+    for r in 0..50 {
+        let mut robot = random_arm(&mut rng);
+        if r % 2 == 1 {
+            // Mounted on a wall under a tilted gravity.
+            let base = Isometry3::from_parts(Translation3::from(vector(&mut rng, 1.0)), rotation(&mut rng).into());
+            robot = robot.with_base(base).unwrap().with_gravity(vector(&mut rng, 10.0)).unwrap();
+        }
+        for _ in 0..20 {
+            let (q, qd, qdd) = state(&mut rng, 6);
+            for drivetrain in [Drivetrain::Included, Drivetrain::Excluded] {
+                let by_rnea = rnea_of(&robot, &q, &qd, &qdd, drivetrain);
+                let by_lagrange = lagrange_of(&robot, &q, &qd, &qdd, drivetrain);
+                assert_close(&by_rnea, &by_lagrange, 1e-10, "rnea vs lagrange, 6 axes");
+            }
+        }
+    }
+}
+
+#[test]
+fn mass_matrix_from_rnea_columns_equals_d() {
+    let mut rng = rng(3);
+    for _ in 0..100 {
+        let robot = random_arm(&mut rng);
+        let (q, _, _) = state(&mut rng, 6);
+        let zero = vec![0.0; 6];
+        let g = rnea_of(&robot, &q, &zero, &zero, Drivetrain::Included);
+        let d = mass_matrix(&robot, &q).unwrap();
+        for i in 0..6 {
+            let mut e = zero.clone();
+            e[i] = 1.0;
+            let column: Vec<f64> =
+                rnea_of(&robot, &q, &zero, &e, Drivetrain::Included).iter().zip(&g).map(|(t, g)| t - g).collect();
+            assert_close(&column, d.column(i).as_slice(), 1e-12, "RNEA column of D");
+        }
+    }
+}
+
+#[test]
+fn mass_matrix_is_symmetric_positive_definite() {
+    let mut rng = rng(4);
+    for _ in 0..200 {
+        let robot = random_arm(&mut rng);
+        let (q, _, _) = state(&mut rng, 6);
+        let d = mass_matrix(&robot, &q).unwrap();
+        assert_eq!(d, d.transpose(), "D is symmetric");
+        assert!(d.clone().cholesky().is_some(), "D is positive definite: {d}");
+        assert!(d.symmetric_eigenvalues().min() > 0.0);
+    }
+}
+
+#[test]
+fn velocity_and_gravity_terms_match_rnea() {
+    let mut rng = rng(5);
+    for _ in 0..200 {
+        let robot = random_arm(&mut rng);
+        let (q, qd, _) = state(&mut rng, 6);
+        let zero = vec![0.0; 6];
+        let g = rnea_of(&robot, &q, &zero, &zero, Drivetrain::Excluded);
+        assert_close(&gravity_torques(&robot, &q).unwrap(), &g, 1e-12, "C(q) = τ(q, 0, 0)");
+        let h: Vec<f64> =
+            rnea_of(&robot, &q, &qd, &zero, Drivetrain::Excluded).iter().zip(&g).map(|(t, g)| t - g).collect();
+        assert_close(&velocity_terms(&robot, &q, &qd).unwrap(), &h, 1e-10, "h(q, q̇) = τ(q, q̇, 0) − C(q)");
+        let c = coriolis_matrix(&robot, &q, &qd).unwrap();
+        let c_qd = &c * DMatrix::from_column_slice(6, 1, &qd);
+        assert_close(c_qd.as_slice(), &h, 1e-10, "C(q, q̇) q̇ = h");
+    }
+}
+
+#[test]
+fn m_dot_minus_two_c_is_skew() {
+    let mut rng = rng(6);
+    let step = 1e-6;
+    for _ in 0..100 {
+        let robot = random_arm(&mut rng);
+        let (q, qd, _) = state(&mut rng, 6);
+        let at = |s: f64| q.iter().zip(&qd).map(|(q, v)| q + s * v).collect::<Vec<_>>();
+        let m_dot = (mass_matrix(&robot, &at(step)).unwrap() - mass_matrix(&robot, &at(-step)).unwrap()) / (2.0 * step);
+        let n = m_dot - coriolis_matrix(&robot, &q, &qd).unwrap() * 2.0;
+        let asymmetry = (&n + n.transpose()).abs().max();
+        assert!(asymmetry <= 1e-6 * n.abs().max().max(1.0), "Ṁ − 2C is not skew: {n}");
+    }
+}
+
+#[test]
+fn power_balances_the_rate_of_change_of_energy() {
+    let mut rng = rng(7);
+    for _ in 0..20 {
+        // Frictionless but with armature, which is part of the kinetic energy.
+        let (kinds, rows, links) = arm6(&mut rng);
+        let joints: Vec<Joint> = kinds
+            .iter()
+            .zip(&rows)
+            .zip(&links)
+            .map(|((&k, r), &l)| Joint::dh(k, r[0], r[1], r[2], r[3]).with_link(l).with_armature(0.1))
+            .collect();
+        let robot: Robot<CAP> = Robot::chain(&joints).unwrap();
+        let amplitude: Vec<f64> = (0..6).map(|_| uniform(&mut rng, 0.2, 1.5)).collect();
+        let omega: Vec<f64> = (0..6).map(|_| uniform(&mut rng, 0.5, 3.0)).collect();
+        let phase: Vec<f64> = (0..6).map(|_| uniform(&mut rng, 0.0, 6.0)).collect();
+        let motion = |t: f64| {
+            let q: Vec<f64> = (0..6).map(|i| amplitude[i] * (omega[i] * t + phase[i]).sin()).collect();
+            let qd: Vec<f64> = (0..6).map(|i| amplitude[i] * omega[i] * (omega[i] * t + phase[i]).cos()).collect();
+            let qdd: Vec<f64> = (0..6).map(|i| -omega[i] * omega[i] * q[i]).collect();
+            (q, qd, qdd)
+        };
+        let mut ws = Workspace::new();
+        let mut energy = |t: f64| {
+            let (q, qd, _) = motion(t);
+            kinetic_energy(&robot, &mut ws, &q, &qd).unwrap() + potential_energy(&robot, &mut ws, &q).unwrap()
+        };
+        for k in 0..10 {
+            let t = 0.1 * k as f64;
+            let (q, qd, qdd) = motion(t);
+            let tau = rnea_of(&robot, &q, &qd, &qdd, Drivetrain::Included);
+            let power: f64 = qd.iter().zip(&tau).map(|(v, f)| v * f).sum();
+            // Five-point central difference: error O(h⁴).
+            let h = 1e-3;
+            let de_dt =
+                (energy(t - 2.0 * h) - 8.0 * energy(t - h) + 8.0 * energy(t + h) - energy(t + 2.0 * h)) / (12.0 * h);
+            assert!((power - de_dt).abs() <= 1e-8 * power.abs().max(1.0), "q̇ᵀτ = {power}, dE/dt = {de_dt}");
+        }
+    }
+}
+
+fn tx_rx(a: f64, alpha: f64) -> Isometry3<f64> {
+    Isometry3::from_parts(Translation3::new(a, 0.0, 0.0), UnitQuaternion::from_axis_angle(&Vector3::x_axis(), alpha))
+}
+
+#[test]
+fn standard_and_modified_dh_give_the_same_robot() {
+    let mut rng = rng(8);
+    for _ in 0..50 {
+        let (kinds, rows, links) = arm6(&mut rng);
+        let standard = dh_robot(&mut rng, &kinds, &rows, &links, false);
+        // The same arm in Craig's convention: frame i sits on joint i's axis,
+        // row i takes a and α of the standard row before it, and each link is
+        // re-expressed in the new frame.
+        let joints: Vec<Joint> = (0..6)
+            .map(|i| {
+                let (alpha_prev, a_prev) = if i == 0 { (0.0, 0.0) } else { (rows[i - 1][3], rows[i - 1][2]) };
+                let [theta, d, a, alpha] = rows[i];
+                Joint::mdh(kinds[i], alpha_prev, a_prev, theta, d).with_link(links[i].transformed(&tx_rx(a, alpha)))
+            })
+            .collect();
+        let modified: Robot<CAP> = Robot::chain(&joints).unwrap().with_tool(tx_rx(rows[5][2], rows[5][3])).unwrap();
+        for _ in 0..20 {
+            let (q, qd, qdd) = state(&mut rng, 6);
+            let a = rnea_of(&standard, &q, &qd, &qdd, Drivetrain::Excluded);
+            let b = rnea_of(&modified, &q, &qd, &qdd, Drivetrain::Excluded);
+            assert_close(&a, &b, 1e-10, "standard vs modified DH, RNEA");
+            let b = lagrange_of(&modified, &q, &qd, &qdd, Drivetrain::Excluded);
+            assert_close(&a, &b, 1e-10, "standard vs modified DH, Lagrange");
+            let tool_std = forward_kinematics(&standard, &q).unwrap().tool;
+            let tool_mdh = forward_kinematics(&modified, &q).unwrap().tool;
+            assert_close(tool_std.as_slice(), tool_mdh.as_slice(), 1e-12, "tool pose");
+        }
+    }
+}
+
+#[test]
+fn a_tree_is_the_sum_of_the_chains_it_contains() {
+    let mut rng = rng(9);
+    for _ in 0..50 {
+        let arm: Vec<Joint> = (0..3)
+            .map(|_| {
+                let [theta, d, a, alpha] = dh_row(&mut rng);
+                Joint::dh(JointType::Revolute, theta, d, a, alpha).with_link(link(&mut rng))
+            })
+            .collect();
+        // Two fingers on the hand: prismatic joints at either side of the palm.
+        let finger = |rng: &mut rand::rngs::StdRng, side: f64| {
+            let placement = Isometry3::from_parts(
+                Translation3::new(0.05 * side, 0.0, 0.1),
+                UnitQuaternion::from_axis_angle(&Vector3::y_axis(), side * std::f64::consts::FRAC_PI_2),
+            );
+            Joint::new(JointType::Prismatic, placement).with_link(link(rng)).with_parent(Some(2))
+        };
+        let (left, right) = (finger(&mut rng, 1.0), finger(&mut rng, -1.0));
+        let chain = |extra: &[Joint]| -> Robot<CAP> {
+            let joints: Vec<Joint> = arm.iter().copied().chain(extra.iter().copied()).collect();
+            Robot::chain(&joints).unwrap()
+        };
+        let tree: Robot<CAP> = Robot::tree(&[
+            arm[0].with_parent(None),
+            arm[1].with_parent(Some(0)),
+            arm[2].with_parent(Some(1)),
+            left,
+            right,
+        ])
+        .unwrap();
+        let (with_left, with_right, alone) = (chain(&[left]), chain(&[right]), chain(&[]));
+        for _ in 0..20 {
+            let (q, qd, qdd) = state(&mut rng, 5);
+            let pick = |idx: &[usize], v: &[f64]| idx.iter().map(|&i| v[i]).collect::<Vec<_>>();
+            let (l, r, a) = ([0, 1, 2, 3], [0, 1, 2, 4], [0, 1, 2]);
+            let of = |robot: &Robot<CAP>, idx: &[usize]| {
+                rnea_of(robot, &pick(idx, &q), &pick(idx, &qd), &pick(idx, &qdd), Drivetrain::Excluded)
+            };
+            let (tl, tr, ta) = (of(&with_left, &l), of(&with_right, &r), of(&alone, &a));
+            let mut predicted: Vec<f64> = (0..3).map(|i| tl[i] + tr[i] - ta[i]).collect();
+            predicted.extend([tl[3], tr[3]]);
+            assert_close(&rnea_of(&tree, &q, &qd, &qdd, Drivetrain::Excluded), &predicted, 1e-10, "tree, RNEA");
+            assert_close(&lagrange_of(&tree, &q, &qd, &qdd, Drivetrain::Excluded), &predicted, 1e-10, "tree, Lagrange");
+        }
+    }
+}
+
+#[test]
+fn jacobian_matches_finite_differences_of_forward_kinematics() {
+    let mut rng = rng(10);
+    let h = 1e-6;
+    for _ in 0..50 {
+        let robot = random_arm(&mut rng).with_tool(Isometry3::translation(0.1, 0.2, 0.3)).unwrap();
+        let (q, _, _) = state(&mut rng, 6);
+        for frame in [Frame::Link(3), Frame::Tool] {
+            let pose = |q: &[f64]| {
+                let poses = forward_kinematics(&robot, q).unwrap();
+                match frame {
+                    Frame::Link(i) => poses.links[i],
+                    Frame::Tool => poses.tool,
+                }
+            };
+            let j = jacobian(&robot, &q, frame).unwrap();
+            for c in 0..6 {
+                let shifted = |s: f64| {
+                    let mut q = q.clone();
+                    q[c] += s;
+                    pose(&q)
+                };
+                let (plus, minus): (Matrix4<f64>, Matrix4<f64>) = (shifted(h), shifted(-h));
+                let linear = (plus.fixed_view::<3, 1>(0, 3) - minus.fixed_view::<3, 1>(0, 3)) / (2.0 * h);
+                let r_dot: Matrix3<f64> = (plus.fixed_view::<3, 3>(0, 0) - minus.fixed_view::<3, 3>(0, 0)) / (2.0 * h);
+                let w = r_dot * pose(&q).fixed_view::<3, 3>(0, 0).transpose();
+                let angular = Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
+                let expected: Vec<f64> = linear.iter().chain(angular.iter()).copied().collect();
+                assert_close(j.column(c).as_slice(), &expected, 1e-7, "Jacobian column");
+            }
+        }
+    }
+}
+
+#[test]
+fn mounting_the_base_is_rotating_gravity() {
+    let mut rng = rng(11);
+    for _ in 0..50 {
+        let robot = random_arm(&mut rng);
+        let rotation = rotation(&mut rng);
+        let base = Isometry3::from_parts(Translation3::from(vector(&mut rng, 1.0)), rotation.into());
+        // A robot mounted at R under gravity g feels R⁻¹g in its base frame.
+        let g = vector(&mut rng, 10.0);
+        let mounted = robot.clone().with_base(base).unwrap().with_gravity(g).unwrap();
+        let upright = robot.with_gravity(rotation.inverse() * g).unwrap();
+        let (q, qd, qdd) = state(&mut rng, 6);
+        assert_close(
+            &rnea_of(&mounted, &q, &qd, &qdd, Drivetrain::Included),
+            &rnea_of(&upright, &q, &qd, &qdd, Drivetrain::Included),
+            1e-12,
+            "mounted vs upright",
+        );
+    }
+}
+
+#[test]
+fn a_point_mass_on_a_prismatic_joint_weighs_m_g() {
+    // Independent of both algorithms: a vertical slider holding 2 kg at rest
+    // needs 2·9.81 N up, and 2·(9.81 + a) N to accelerate up at a.
+    let slider =
+        Joint::new(JointType::Prismatic, Isometry3::identity()).with_link(Link::point_mass(2.0, Vector3::zeros()));
+    let robot: Robot<1> = Robot::chain(&[slider]).unwrap();
+    for a in [0.0, 1.5, -3.0] {
+        let tau = rnea_of(&robot, &[0.3], &[0.7], &[a], Drivetrain::Included);
+        assert!((tau[0] - 2.0 * (9.81 + a)).abs() < 1e-12);
+        let tau = lagrange_of(&robot, &[0.3], &[0.7], &[a], Drivetrain::Included);
+        assert!((tau[0] - 2.0 * (9.81 + a)).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,73 @@
+//! The hot paths allocate nothing: a counting global allocator proves it.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use scara_core::nalgebra::{DMatrix, Matrix4};
+use scara_core::{
+    coriolis_matrix_into, forward_kinematics_into, gravity_torques_into, jacobian_into, lagrange_into,
+    mass_matrix_into, rnea_into, robots, Drivetrain, Frame, Robot, Workspace,
+};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    f();
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+// One test function only: the harness's other threads would allocate meanwhile.
+#[test]
+fn dynamics_and_kinematics_allocate_nothing() {
+    let puma: Robot<6> = robots::puma560();
+    let scara: Robot<3> = robots::seed_scara();
+    let mut ws6 = Workspace::new();
+    let mut ws3 = Workspace::new();
+    let s = robots::SEED_STATE;
+    let (q, qd, qdd) = ([0.1, -0.4, 0.3, 1.0, -0.2, 0.5], [0.3; 6], [-1.0; 6]);
+    let mut tau6 = [0.0; 6];
+    let mut tau3 = [0.0; 3];
+    let mut d = DMatrix::zeros(6, 6);
+    let mut c = DMatrix::zeros(6, 6);
+    let mut j = DMatrix::zeros(6, 6);
+    let mut frames = [Matrix4::zeros(); 6];
+
+    // The allocation counter itself must see an allocation.
+    assert_eq!(allocations_during(|| drop(std::hint::black_box(vec![1u8; 16]))), 1);
+
+    let count = allocations_during(|| {
+        for _ in 0..1000 {
+            rnea_into(&scara, &mut ws3, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut tau3).unwrap();
+            rnea_into(&puma, &mut ws6, &q, &qd, &qdd, Drivetrain::Included, &mut tau6).unwrap();
+        }
+    });
+    assert_eq!(count, 0, "RNEA allocated");
+    assert!((tau3[0] - 17.0 / 6.0).abs() < 1e-12);
+
+    let count = allocations_during(|| {
+        lagrange_into(&puma, &mut ws6, &q, &qd, &qdd, Drivetrain::Included, &mut tau6).unwrap();
+        mass_matrix_into(&puma, &mut ws6, &q, d.as_view_mut()).unwrap();
+        coriolis_matrix_into(&puma, &mut ws6, &q, &qd, c.as_view_mut()).unwrap();
+        gravity_torques_into(&puma, &mut ws6, &q, &mut tau6).unwrap();
+        forward_kinematics_into(&puma, &mut ws6, &q, &mut frames).unwrap();
+        jacobian_into(&puma, &mut ws6, &q, Frame::Tool, j.as_view_mut()).unwrap();
+    });
+    assert_eq!(count, 0, "Lagrange terms or kinematics allocated");
+    assert!(d[(0, 0)] > 0.0);
+}

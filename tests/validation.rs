@@ -1,0 +1,180 @@
+//! Every validation error, produced and checked for the joint and quantity it names.
+
+use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Quaternion, Translation3, Unit, Vector3};
+use scara_core::{
+    closed_form_into, forward_kinematics_into, jacobian_into, mass_matrix_into, rnea_into, robots, Drivetrain, Error,
+    Frame, Joint, JointType, Limits, Link, Quantity, Robot, Workspace,
+};
+
+fn good() -> Joint {
+    Joint::dh(JointType::Revolute, 0.0, 0.1, 0.5, 0.0).with_link(Link::rod(
+        1.0,
+        0.5,
+        scara_core::Axis::X,
+        Vector3::zeros(),
+    ))
+}
+
+/// Builds a two-joint chain whose second joint is `bad`, and returns the error.
+fn error_of(bad: Joint) -> Error {
+    Robot::<4>::chain(&[good(), bad]).expect_err("the robot must be refused")
+}
+
+fn assert_names(err: Error, joint: Option<usize>, quantity: Quantity) {
+    assert_eq!(err.joint(), joint, "{err}");
+    assert_eq!(err.quantity(), Some(quantity), "{err}");
+    let text = err.to_string();
+    if let Some(j) = joint {
+        assert!(text.contains(&format!("joint {j}")), "message names the joint: {text}");
+    }
+}
+
+#[test]
+fn non_finite_numbers() {
+    let cases = [
+        (good().with_link(Link::point_mass(f64::NAN, Vector3::zeros())), Quantity::Mass),
+        (good().with_link(Link::point_mass(1.0, Vector3::new(0.0, f64::INFINITY, 0.0))), Quantity::CenterOfMass),
+        (good().with_link(Link::new(1.0, Vector3::zeros(), Matrix3::from_element(f64::NAN))), Quantity::Inertia),
+        (Joint::dh(JointType::Revolute, 0.0, f64::NAN, 0.0, 0.0), Quantity::Placement),
+        (Joint::dh(JointType::Revolute, 0.0, 0.0, f64::INFINITY, 0.0), Quantity::LinkFrame),
+        (good().with_friction(f64::NAN, 0.0), Quantity::Viscous),
+        (good().with_armature(f64::INFINITY), Quantity::Armature),
+        (good().with_limits(Limits { position: Some([f64::NAN, 1.0]), ..Limits::default() }), Quantity::PositionLimits),
+    ];
+    for (joint, quantity) in cases {
+        let err = error_of(joint);
+        assert!(matches!(err, Error::NonFinite { .. }), "{err:?}");
+        assert_names(err, Some(1), quantity);
+    }
+    let err = robots::seed_scara::<3>().with_gravity(Vector3::new(0.0, f64::NAN, 0.0)).unwrap_err();
+    assert_eq!(err, Error::NonFinite { joint: None, quantity: Quantity::Gravity });
+    let err = robots::seed_scara::<3>().with_base(Isometry3::translation(f64::NAN, 0.0, 0.0)).unwrap_err();
+    assert_eq!(err, Error::NonFinite { joint: None, quantity: Quantity::Base });
+    let err = robots::seed_scara::<3>().with_tool(Isometry3::translation(0.0, 0.0, f64::INFINITY)).unwrap_err();
+    assert_eq!(err, Error::NonFinite { joint: None, quantity: Quantity::Tool });
+}
+
+#[test]
+fn negative_quantities() {
+    let cases = [
+        (good().with_link(Link::point_mass(-1.0, Vector3::zeros())), Quantity::Mass),
+        (good().with_friction(-0.1, 0.0), Quantity::Viscous),
+        (good().with_friction(0.0, -0.1), Quantity::Coulomb),
+        (good().with_armature(-0.5), Quantity::Armature),
+        (good().with_limits(Limits { velocity: Some(-1.0), ..Limits::default() }), Quantity::VelocityLimit),
+        (good().with_limits(Limits { effort: Some(-1.0), ..Limits::default() }), Quantity::EffortLimit),
+    ];
+    for (joint, quantity) in cases {
+        let err = error_of(joint);
+        assert!(matches!(err, Error::Negative { joint: 1, value, .. } if value < 0.0), "{err:?}");
+        assert_names(err, Some(1), quantity);
+    }
+}
+
+#[test]
+fn impossible_inertias() {
+    let with_inertia = |i: Matrix3<f64>| good().with_link(Link::new(1.0, Vector3::zeros(), i));
+    let err = error_of(with_inertia(Matrix3::new(1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)));
+    assert_eq!(err, Error::InertiaNotSymmetric { joint: 1, row: 0, col: 1 });
+    assert_names(err, Some(1), Quantity::Inertia);
+
+    let err = error_of(with_inertia(Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -0.5))));
+    assert!(matches!(err, Error::InertiaNotPositive { joint: 1, moment } if (moment + 0.5).abs() < 1e-12), "{err:?}");
+    assert_names(err, Some(1), Quantity::Inertia);
+
+    let err = error_of(with_inertia(Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 3.0))));
+    assert!(matches!(err, Error::InertiaTriangle { joint: 1, .. }), "{err:?}");
+    assert_names(err, Some(1), Quantity::Inertia);
+
+    // The limiting cases are bodies: a thin rod (0, I, I) and a flat plate (a, b, a + b).
+    with_inertia(Matrix3::from_diagonal(&Vector3::new(0.0, 2.0, 2.0)));
+    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(0.0, 2.0, 2.0)))]).unwrap();
+    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0)))]).unwrap();
+}
+
+#[test]
+fn parents_must_come_first() {
+    let err = Robot::<4>::tree(&[good(), good().with_parent(Some(1))]).unwrap_err();
+    assert_eq!(err, Error::ParentOrder { joint: 1, parent: 1 });
+    assert_names(err, Some(1), Quantity::Parent);
+    let err = Robot::<4>::tree(&[good(), good().with_parent(Some(0)), good().with_parent(Some(5))]).unwrap_err();
+    assert_eq!(err, Error::ParentOrder { joint: 2, parent: 5 });
+}
+
+#[test]
+fn reversed_limits() {
+    let err = error_of(good().with_limits(Limits { position: Some([1.0, -1.0]), ..Limits::default() }));
+    assert_eq!(err, Error::LimitsReversed { joint: 1, lower: 1.0, upper: -1.0 });
+    assert_names(err, Some(1), Quantity::PositionLimits);
+    // Infinite bounds mean no limit on that side.
+    Robot::<4>::chain(&[good().with_limits(Limits { position: Some([f64::NEG_INFINITY, 1.0]), ..Limits::default() })])
+        .unwrap();
+}
+
+#[test]
+fn rotations_must_be_proper() {
+    let skewed = Unit::new_unchecked(Quaternion::new(2.0, 0.0, 0.0, 0.0));
+    let mut joint = good();
+    joint.placement = Isometry3::from_parts(Translation3::identity(), skewed);
+    let err = error_of(joint);
+    assert_eq!(err, Error::NotARotation { joint: Some(1), quantity: Quantity::Placement });
+    assert_names(err, Some(1), Quantity::Placement);
+    let err = robots::seed_scara::<3>().with_base(Isometry3::from_parts(Translation3::identity(), skewed)).unwrap_err();
+    assert_eq!(err, Error::NotARotation { joint: None, quantity: Quantity::Base });
+}
+
+#[test]
+fn sizes_of_robots() {
+    assert_eq!(Robot::<4>::chain(&[]).unwrap_err(), Error::NoJoints);
+    assert_eq!(Robot::<2>::chain(&[good(); 3]).unwrap_err(), Error::TooManyJoints { capacity: 2, found: 3 });
+    assert_eq!(Robot::<2>::tree(&[good(); 3]).unwrap_err(), Error::TooManyJoints { capacity: 2, found: 3 });
+}
+
+#[test]
+fn vectors_of_the_wrong_length() {
+    let robot: Robot<3> = robots::seed_scara();
+    let mut ws = Workspace::new();
+    let (ok, short) = ([0.0; 3], [0.0; 2]);
+    let mut tau = [0.0; 3];
+    let mismatch = |quantity, found| Error::DimensionMismatch { quantity, expected: 3, found };
+    type Case<'a> = (&'a [f64], &'a [f64], &'a [f64], Quantity);
+    let cases: [Case; 3] = [
+        (&short, &ok, &ok, Quantity::Position),
+        (&ok, &short, &ok, Quantity::Velocity),
+        (&ok, &ok, &short, Quantity::Acceleration),
+    ];
+    for (q, qd, qdd, quantity) in cases {
+        let err = rnea_into(&robot, &mut ws, q, qd, qdd, Drivetrain::Included, &mut tau).unwrap_err();
+        assert_eq!(err, mismatch(quantity, 2));
+        assert_eq!(err.quantity(), Some(quantity));
+        let err = closed_form_into(&robot, q, qd, qdd, Drivetrain::Included, &mut tau).unwrap_err();
+        assert_eq!(err, mismatch(quantity, 2));
+    }
+    let err = rnea_into(&robot, &mut ws, &ok, &ok, &ok, Drivetrain::Included, &mut [0.0; 4]).unwrap_err();
+    assert_eq!(err, mismatch(Quantity::Torque, 4));
+    let mut d = DMatrix::zeros(3, 2);
+    assert_eq!(mass_matrix_into(&robot, &mut ws, &ok, d.as_view_mut()).unwrap_err(), mismatch(Quantity::Output, 2));
+    let mut frames = [Matrix4::zeros(); 2];
+    assert_eq!(forward_kinematics_into(&robot, &mut ws, &ok, &mut frames).unwrap_err(), mismatch(Quantity::Output, 2));
+    let mut j = DMatrix::zeros(6, 3);
+    let err = jacobian_into(&robot, &mut ws, &ok, Frame::Link(3), j.as_view_mut()).unwrap_err();
+    assert_eq!(err, Error::NoSuchFrame { index: 3, last: 2 });
+    assert_eq!(err.quantity(), Some(Quantity::Frame));
+}
+
+#[test]
+fn closed_form_only_for_the_scara() {
+    let puma: Robot<6> = robots::puma560();
+    let err =
+        closed_form_into(&puma, &[0.0; 6], &[0.0; 6], &[0.0; 6], Drivetrain::Included, &mut [0.0; 6]).unwrap_err();
+    assert!(matches!(err, Error::NotScara { .. }), "{err:?}");
+    // A SCARA whose first arm is off-axis, or that is tilted, is not the seed's shape either.
+    let mut joints = scara_core::ScaraParameters::SEED.joints();
+    joints[0].link.com.y = 0.1;
+    let robot: Robot<3> = Robot::chain(&joints).unwrap();
+    let err = closed_form_into(&robot, &[0.0; 3], &[0.0; 3], &[0.0; 3], Drivetrain::Included, &mut [0.0; 3]);
+    assert!(matches!(err, Err(Error::NotScara { .. })));
+    let tilted = robots::seed_scara::<3>().with_gravity(Vector3::new(1.0, 0.0, -9.81)).unwrap();
+    let err = closed_form_into(&tilted, &[0.0; 3], &[0.0; 3], &[0.0; 3], Drivetrain::Included, &mut [0.0; 3]);
+    assert!(matches!(err, Err(Error::NotScara { .. })));
+}
