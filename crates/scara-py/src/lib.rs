@@ -1,1 +1,585 @@
-//! Python bindings (completed by the Python package issue).
+//! The native module `scara._core` of the Python package `scara`.
+//!
+//! A thin layer over scara-core: convert the arrays, call the core (in Rust,
+//! the GIL released and the states split across cores for a batch), map the
+//! errors to the package's exceptions.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Arc, RwLock};
+
+use numpy::ndarray::{ArrayD, IxDyn};
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use pyo3::types::PyFloat;
+use scara_core::nalgebra::{DMatrixViewMut, Vector3};
+use scara_core::{
+    closed_form_into, coriolis_matrix_into, forward_kinematics_into, gravity_torques_into, jacobian_into,
+    kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_into, robots, velocity_terms_into,
+    Drivetrain, Frame, JointType, Result as CoreResult, ScaraParameters,
+};
+use scara_io::HostRobot;
+
+mod batch;
+mod errors;
+mod states;
+
+use batch::{Inputs, Scratch};
+use errors::{core_error, dimension_error, error, internal_error, Kind};
+use states::{common_batch, state_arg, StateArg};
+
+/// Batches at least this long are split across cores, by the cost of one state.
+const PARALLEL_FROM_FAST: usize = 2048;
+const PARALLEL_FROM_SLOW: usize = 64;
+
+/// A robot with the names its description gave.
+#[derive(Clone)]
+struct Model {
+    robot: HostRobot,
+    name: String,
+    joint_names: Vec<String>,
+}
+
+impl Model {
+    fn new(robot: HostRobot, name: &str) -> Self {
+        let joint_names = (1..=robot.dof()).map(|i| format!("joint{i}")).collect();
+        Model { robot, name: name.to_string(), joint_names }
+    }
+}
+
+/// A robot: immutable joints and links, and a settable gravity vector.
+///
+/// Make one with ``Robot.seed_scara()`` or ``Robot.puma560()``.
+///
+/// Units are SI throughout: q in rad (revolute) or m (prismatic), q̇ in rad/s
+/// or m/s, q̈ in rad/s² or m/s², τ in N·m or N, lengths in m, masses in kg.
+///
+/// Every method takes one state, shape ``(dof,)``, or a batch, shape
+/// ``(N, dof)``: NumPy arrays of any dtype and memory order, or lists. A
+/// single state given beside a batch is used for every state of the batch.
+/// The results are float64 arrays, with the batch dimension first when there
+/// is one. A batch is computed in Rust in one call, with the GIL released, and
+/// split across cores when it is large.
+#[pyclass(name = "Robot", module = "scara", frozen)]
+struct PyRobot {
+    // Replaced whole when gravity is set; a call takes its own reference, so
+    // that a batch running without the GIL sees one robot throughout.
+    model: RwLock<Arc<Model>>,
+}
+
+impl PyRobot {
+    fn from_model(model: Model) -> Self {
+        PyRobot { model: RwLock::new(Arc::new(model)) }
+    }
+
+    fn model(&self) -> Arc<Model> {
+        self.model.read().unwrap_or_else(|poisoned| poisoned.into_inner()).clone()
+    }
+
+    /// Runs `kernel` on the state arguments `args` (each of shape `(dof,)` or
+    /// `(N, dof)`), with `per_state` the shape of one state's result (empty for
+    /// a scalar).
+    fn compute<'py, const K: usize, F>(
+        &self,
+        py: Python<'py>,
+        args: [(&Bound<'py, PyAny>, &str); K],
+        per_state: &[usize],
+        parallel_from: usize,
+        kernel: F,
+    ) -> PyResult<Bound<'py, PyAny>>
+    where
+        F: Fn(&HostRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+    {
+        let model = self.model();
+        let dof = model.robot.dof();
+        let mut parsed: Vec<StateArg<'py>> = Vec::with_capacity(K);
+        for (ob, name) in args {
+            parsed.push(state_arg(ob, name, &[dof])?);
+        }
+        let named: Vec<(&StateArg<'_>, &str)> = parsed.iter().zip(args.iter().map(|(_, name)| *name)).collect();
+        let batch = common_batch(py, &named, dof)?;
+        let n = batch.unwrap_or(1);
+        let stride: usize = per_state.iter().product();
+        let inputs = Inputs {
+            values: std::array::from_fn(|k| parsed[k].values()),
+            batched: std::array::from_fn(|k| parsed[k].batch.is_some()),
+            dof,
+        };
+        let mut out = vec![0.0; n * stride];
+        let robot = &model.robot;
+        let parallel = |out: &mut Vec<f64>| {
+            catch_unwind(AssertUnwindSafe(|| {
+                batch::run(&inputs, n, out, stride, parallel_from, |scratch, state, out| {
+                    kernel(robot, scratch, state, out)
+                })
+            }))
+        };
+        let outcome = if batch.is_some() { py.detach(|| parallel(&mut out)) } else { parallel(&mut out) };
+        match outcome {
+            Ok(Ok(())) => {}
+            Ok(Err(err)) => return Err(core_error(py, &err, &model.joint_names)),
+            Err(payload) => return Err(internal_error(py, payload)),
+        }
+        if batch.is_none() && per_state.is_empty() {
+            return Ok(PyFloat::new(py, out[0]).into_any());
+        }
+        let mut shape = Vec::with_capacity(per_state.len() + 1);
+        shape.extend(batch);
+        shape.extend_from_slice(per_state);
+        let array = ArrayD::from_shape_vec(IxDyn(&shape), out)
+            .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[]))?;
+        Ok(array.into_pyarray(py).into_any())
+    }
+}
+
+fn drivetrain(friction: bool) -> Drivetrain {
+    if friction {
+        Drivetrain::Included
+    } else {
+        Drivetrain::Excluded
+    }
+}
+
+/// Copies a column-major `rows × cols` matrix into row-major `out`.
+fn to_row_major(column_major: &[f64], rows: usize, cols: usize, out: &mut [f64]) {
+    for r in 0..rows {
+        for c in 0..cols {
+            out[r * cols + c] = column_major[c * rows + r];
+        }
+    }
+}
+
+/// Turns a square column-major matrix in place into row-major.
+fn transpose_square(m: &mut [f64], n: usize) {
+    for i in 0..n {
+        for j in i + 1..n {
+            m.swap(i * n + j, j * n + i);
+        }
+    }
+}
+
+#[pymethods]
+impl PyRobot {
+    /// The 3-axis SCARA of the seed: two 1 m thin-rod arms of 1 kg turning
+    /// about vertical axes, and a 0.5 kg vertical quill (prismatic, 1 m rod),
+    /// without friction. Standard DH: (θ, d, a, α) = (q₁, 0, 1 m, 180°),
+    /// (q₂, 0, 1 m, 0), (0, q₃, 0, 0). Gravity (0, 0, −9.81) m/s².
+    ///
+    /// At q = (0, 0, 0.5 m), q̇ = (0.5, 0.25, 0.125), q̈ = (1, 1, 1) its
+    /// inverse dynamics is τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
+    #[staticmethod]
+    fn seed_scara() -> Self {
+        PyRobot::from_model(Model::new(robots::seed_scara(), "seed_scara"))
+    }
+
+    /// The Unimation Puma 560 in standard DH, with the rigid-body parameters
+    /// of Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox gives
+    /// them (``mdl_puma560``), without motor inertia or friction.
+    #[staticmethod]
+    fn puma560() -> Self {
+        PyRobot::from_model(Model::new(robots::puma560(), "puma560"))
+    }
+
+    /// The robot's name (from its file, or of the built-in robot).
+    #[getter]
+    fn name(&self) -> String {
+        self.model().name.clone()
+    }
+
+    /// Degrees of freedom: the number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model().robot.dof()
+    }
+
+    /// The joints' names, in the order of q.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.model().joint_names.clone()
+    }
+
+    /// Each joint's type, in the order of q: ``"revolute"`` (q in rad, τ in
+    /// N·m) or ``"prismatic"`` (q in m, τ in N).
+    #[getter]
+    fn joint_types(&self) -> Vec<&'static str> {
+        self.model()
+            .robot
+            .joints()
+            .iter()
+            .map(|j| match j.kind {
+                JointType::Revolute => "revolute",
+                JointType::Prismatic => "prismatic",
+            })
+            .collect()
+    }
+
+    /// Gravity, a vector in the world frame, m/s², shape (3,); (0, 0, −9.81)
+    /// by default. Settable: ``robot.gravity = (0, 0, -1.62)``.
+    #[getter]
+    fn get_gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        let g = self.model().robot.gravity();
+        vec![g.x, g.y, g.z].into_pyarray(py).into_any()
+    }
+
+    #[setter]
+    fn set_gravity(&self, py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        let arg = state_arg(value, "gravity", &[3])?;
+        if arg.batch.is_some() {
+            return Err(dimension_error(py, "gravity", "(3,)", &[arg.batch.unwrap_or(0), 3]));
+        }
+        let g = arg.values();
+        let mut guard = self.model.write().unwrap_or_else(|poisoned| poisoned.into_inner());
+        let mut model = Model::clone(&guard);
+        model.robot = model
+            .robot
+            .with_gravity(Vector3::new(g[0], g[1], g[2]))
+            .map_err(|e| core_error(py, &e, &model.joint_names))?;
+        *guard = Arc::new(model);
+        Ok(())
+    }
+
+    fn __repr__(&self) -> String {
+        let model = self.model();
+        let letters: String = model
+            .robot
+            .joints()
+            .iter()
+            .map(|j| match j.kind {
+                JointType::Revolute => 'R',
+                JointType::Prismatic => 'P',
+            })
+            .collect();
+        format!("<scara.Robot {:?}: {} joints ({letters})>", model.name, model.robot.dof())
+    }
+
+    /// Inverse dynamics by Recursive Newton-Euler: the joint torques and
+    /// forces τ that give accelerations ``qdd`` at positions ``q`` and
+    /// velocities ``qd``, gravity included.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
+    ///     friction: include the drivetrain (viscous b·q̇ and Coulomb
+    ///         f_c·sign(q̇) friction, armature·q̈); False for the rigid bodies alone.
+    ///
+    /// Returns:
+    ///     τ, N·m (revolute) or N (prismatic), float64, shape (dof,) or (N, dof).
+    ///
+    /// Raises:
+    ///     DimensionError: an argument's shape is not (dof,) or (N, dof), or
+    ///         two batches differ in N.
+    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    fn rnea<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dt = drivetrain(friction);
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q"), (qd, "qd"), (qdd, "qdd")], &[dof], PARALLEL_FROM_FAST, |r, s, [q, qd, qdd], out| {
+            rnea_into(r, &mut s.ws, q, qd, qdd, dt, out)
+        })
+    }
+
+    /// Inverse dynamics by Euler-Lagrange in Uicker's 4×4 form,
+    /// τ = D(q) q̈ + h(q, q̇) + C(q): the same τ as ``rnea`` by an independent
+    /// algorithm (O(dof⁴), slower).
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
+    ///     friction: include the drivetrain (viscous and Coulomb friction,
+    ///         armature); False for the rigid bodies alone.
+    ///
+    /// Returns:
+    ///     τ, N·m or N, float64, shape (dof,) or (N, dof).
+    ///
+    /// Raises:
+    ///     DimensionError: an argument's shape is wrong.
+    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    fn lagrange<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dt = drivetrain(friction);
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q"), (qd, "qd"), (qdd, "qdd")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q, qd, qdd], out| {
+            lagrange_into(r, &mut s.ws, q, qd, qdd, dt, out)
+        })
+    }
+
+    /// Inverse dynamics by the closed form of the seed's 3-axis SCARA
+    /// (Schilling, ch. 6, with the seed's two typos corrected): a third,
+    /// independent check of ``rnea`` and ``lagrange``.
+    ///
+    /// Args:
+    ///     q: (θ₁ rad, θ₂ rad, d₃ m); shape (3,) or (N, 3).
+    ///     qd: joint velocities, rad/s, rad/s, m/s; same shapes.
+    ///     qdd: joint accelerations, rad/s², rad/s², m/s²; same shapes.
+    ///     friction: include the drivetrain (the seed's b₁..b₃, Coulomb
+    ///         friction, armature).
+    ///
+    /// Returns:
+    ///     (τ₁ N·m, τ₂ N·m, f₃ N), float64, shape (3,) or (N, 3).
+    ///
+    /// Raises:
+    ///     NotApplicableError: the robot does not have the seed's SCARA shape
+    ///         (R, R, P chain with the seed's DH table, thin-rod arms, gravity
+    ///         along frame 0's z axis).
+    ///     DimensionError: an argument's shape is wrong.
+    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    fn closed_form<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
+        let dt = drivetrain(friction);
+        let dof = model.robot.dof();
+        self.compute(py, [(q, "q"), (qd, "qd"), (qdd, "qdd")], &[dof], PARALLEL_FROM_FAST, |r, _, [q, qd, qdd], out| {
+            closed_form_into(r, q, qd, qdd, dt, out)
+        })
+    }
+
+    /// The mass matrix D(q) (joint-space inertia), armature included:
+    /// symmetric positive definite, entries in kg·m², kg·m or kg.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (dof, dof) or (N, dof, dof).
+    fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q")], &[dof, dof], PARALLEL_FROM_SLOW, |r, s, [q], out| {
+            // D is symmetric, so its column-major and row-major layouts agree.
+            mass_matrix_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(out, dof, dof))
+        })
+    }
+
+    /// The velocity terms h(q, q̇): Coriolis and centrifugal joint torques
+    /// and forces, N·m or N, so that τ = D(q) q̈ + h(q, q̇) + C(q).
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///
+    /// Returns:
+    ///     float64, shape (dof,) or (N, dof).
+    fn velocity_terms<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q"), (qd, "qd")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+            velocity_terms_into(r, &mut s.ws, q, qd, out)
+        })
+    }
+
+    /// The gravity torques C(q) (the seed's C): the joint torques and forces
+    /// that hold the robot still at q against gravity, N·m or N.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (dof,) or (N, dof).
+    fn gravity_torques<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q], out| {
+            gravity_torques_into(r, &mut s.ws, q, out)
+        })
+    }
+
+    /// The Coriolis matrix C(q, q̇) in Christoffel form: Ṁ − 2C is skew
+    /// symmetric and C(q, q̇)·q̇ = h(q, q̇). Entries in N·m·s/rad, N·s/m or
+    /// mixed units, as D's.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///
+    /// Returns:
+    ///     float64, shape (dof, dof) or (N, dof, dof).
+    fn coriolis_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q"), (qd, "qd")], &[dof, dof], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+            coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
+            transpose_square(out, dof);
+            Ok(())
+        })
+    }
+
+    /// Forward kinematics: the world pose ⁰Tᵢ of every link frame (DH frame
+    /// i, or the URDF link frame), as 4×4 homogeneous transforms with
+    /// translations in m.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (dof, 4, 4) or (N, dof, 4, 4); frame i is the link
+    ///     moved by joint i (0-based).
+    fn forward_kinematics<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q")], &[dof, 4, 4], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            let Scratch { ws, frames, .. } = s;
+            forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
+            for (frame, out) in frames[..dof].iter().zip(out.chunks_exact_mut(16)) {
+                to_row_major(frame.as_slice(), 4, 4, out);
+            }
+            Ok(())
+        })
+    }
+
+    /// The world pose of the tool frame (on the last link), a 4×4
+    /// homogeneous transform with its translation in m.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (4, 4) or (N, 4, 4).
+    fn tool_pose<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q")], &[4, 4], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            let Scratch { ws, frames, .. } = s;
+            let tool = forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
+            to_row_major(tool.as_slice(), 4, 4, out);
+            Ok(())
+        })
+    }
+
+    /// The geometric Jacobian of a frame: rows 0–2 map q̇ to the linear
+    /// velocity of the frame's origin (m/s), rows 3–5 to the frame's angular
+    /// velocity (rad/s), both in world coordinates. Columns of joints that do
+    /// not move the frame are zero.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     frame: None or ``"tool"`` for the tool frame; an int i for link
+    ///         frame i (0-based, negative counts from the last link); or a
+    ///         joint's name for the link it moves.
+    ///
+    /// Returns:
+    ///     float64, shape (6, dof) or (N, 6, dof).
+    ///
+    /// Raises:
+    ///     FrameError: the robot has no such frame.
+    #[pyo3(signature = (q, frame = None))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let frame = parse_frame(py, &model, frame)?;
+        let dof = model.robot.dof();
+        self.compute(py, [(q, "q")], &[6, dof], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            let Scratch { ws, matrix, .. } = s;
+            let matrix = &mut matrix[..6 * dof];
+            jacobian_into(r, ws, q, frame, DMatrixViewMut::from_slice(matrix, 6, dof))?;
+            to_row_major(matrix, 6, dof, out);
+            Ok(())
+        })
+    }
+
+    /// Kinetic energy ½ q̇ᵀ D(q) q̇, J (armature included).
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///
+    /// Returns:
+    ///     a float for one state, or float64 of shape (N,).
+    fn kinetic_energy<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.compute(py, [(q, "q"), (qd, "qd")], &[], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+            out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
+            Ok(())
+        })
+    }
+
+    /// Potential energy of the links in gravity, J, zero with every centre of
+    /// mass at frame 0's origin.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     a float for one state, or float64 of shape (N,).
+    fn potential_energy<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.compute(py, [(q, "q")], &[], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            out[0] = potential_energy(r, &mut s.ws, q)?;
+            Ok(())
+        })
+    }
+}
+
+/// The frame a `jacobian` call names.
+fn parse_frame(py: Python<'_>, model: &Model, frame: Option<&Bound<'_, PyAny>>) -> PyResult<Frame> {
+    let dof = model.robot.dof();
+    let no_such = |what: String| {
+        error(
+            py,
+            Kind::Frame,
+            format!("frame {what} does not exist: the robot has link frames 0 to {}, or 'tool'", dof - 1),
+            &[],
+        )
+    };
+    let Some(frame) = frame else { return Ok(Frame::Tool) };
+    if frame.is_none() {
+        return Ok(Frame::Tool);
+    }
+    if let Ok(name) = frame.extract::<String>() {
+        if name == "tool" {
+            return Ok(Frame::Tool);
+        }
+        return match model.joint_names.iter().position(|n| *n == name) {
+            Some(i) => Ok(Frame::Link(i)),
+            None => Err(no_such(format!("{name:?}"))),
+        };
+    }
+    let index: i64 = frame.extract()?;
+    let resolved = if index < 0 { index + dof as i64 } else { index };
+    if resolved < 0 || resolved >= dof as i64 {
+        return Err(no_such(index.to_string()));
+    }
+    Ok(Frame::Link(resolved as usize))
+}
+
+/// Robot dynamics for serial manipulators: inverse dynamics by Recursive
+/// Newton-Euler and Euler-Lagrange, mass matrix, Coriolis and gravity terms,
+/// kinematics, one state or a batch.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyRobot>()?;
+    errors::register(m)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("CAPACITY", scara_io::CAPACITY)?;
+    Ok(())
+}

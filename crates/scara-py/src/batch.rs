@@ -1,0 +1,91 @@
+//! Running one computation over many states: in Rust, without the GIL, split
+//! across cores when the batch is large, with one workspace per thread.
+
+use std::cell::RefCell;
+
+use rayon::prelude::*;
+use scara_core::nalgebra::Matrix4;
+use scara_core::{Result as CoreResult, Workspace};
+use scara_io::CAPACITY;
+
+/// Per-thread scratch: the core's workspace and the buffers the bindings
+/// convert through (frames for forward kinematics, a column-major Jacobian).
+pub struct Scratch {
+    /// The core's workspace.
+    pub ws: Workspace<CAPACITY>,
+    /// Poses of the link frames, column-major 4×4.
+    pub frames: [Matrix4<f64>; CAPACITY],
+    /// A 6 × dof matrix in column-major order.
+    pub matrix: [f64; 6 * CAPACITY],
+}
+
+thread_local! {
+    // Boxed: a workspace for 64 joints is tens of kilobytes, too much to
+    // rebuild per call and more than a thread's stack should carry around.
+    static SCRATCH: RefCell<Option<Box<Scratch>>> = const { RefCell::new(None) };
+}
+
+fn new_scratch() -> Box<Scratch> {
+    Box::new(Scratch { ws: Workspace::new(), frames: [Matrix4::zeros(); CAPACITY], matrix: [0.0; 6 * CAPACITY] })
+}
+
+/// Runs `f` with this thread's scratch (a fresh one if it is in use).
+pub fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut slot) => f(slot.get_or_insert_with(new_scratch)),
+        Err(_) => f(&mut new_scratch()),
+    })
+}
+
+/// Inputs of a computation: `K` arrays of joint vectors of length `dof`, each
+/// one state (used for every state of the batch) or `n` states.
+pub struct Inputs<'a, const K: usize> {
+    /// The values of each input, in C order.
+    pub values: [&'a [f64]; K],
+    /// Whether each input is a batch (else one state for all).
+    pub batched: [bool; K],
+    /// Length of one state of each input.
+    pub dof: usize,
+}
+
+impl<'a, const K: usize> Inputs<'a, K> {
+    fn state(&self, s: usize) -> [&'a [f64]; K] {
+        let mut out = self.values;
+        for (k, slot) in out.iter_mut().enumerate() {
+            let start = if self.batched[k] { s * self.dof } else { 0 };
+            *slot = &self.values[k][start..start + self.dof];
+        }
+        out
+    }
+}
+
+/// Computes `kernel` for each of the `n` states into `out`, `stride` values
+/// per state. Batches of at least `parallel_from` states are split across
+/// the cores.
+pub fn run<const K: usize, F>(
+    inputs: &Inputs<'_, K>,
+    n: usize,
+    out: &mut [f64],
+    stride: usize,
+    parallel_from: usize,
+    kernel: F,
+) -> CoreResult<()>
+where
+    F: Fn(&mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+{
+    let chunk = |first: usize, out: &mut [f64]| -> CoreResult<()> {
+        with_scratch(|scratch| {
+            for (k, state_out) in out.chunks_exact_mut(stride).enumerate() {
+                kernel(scratch, inputs.state(first + k), state_out)?;
+            }
+            Ok(())
+        })
+    };
+    let threads = rayon::current_num_threads();
+    if n < parallel_from.max(2) || threads < 2 || stride == 0 {
+        return chunk(0, out);
+    }
+    // A few chunks per thread, so that a thread held up elsewhere does not hold up the batch.
+    let states_per_chunk = n.div_ceil(4 * threads).max(parallel_from / 4).max(1);
+    out.par_chunks_mut(states_per_chunk * stride).enumerate().try_for_each(|(c, out)| chunk(c * states_per_chunk, out))
+}

@@ -1,0 +1,206 @@
+//! The exceptions of the `scara` package and the one mapping from
+//! scara-core's errors to them.
+//!
+//! The classes are made at import with `type(name, bases, namespace)`, so that
+//! each can subclass both `scara.ScaraError` and the built-in exception it
+//! refines (`ValueError` where the caller's input was wrong).
+
+use pyo3::exceptions::{PyException, PyIndexError, PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyString, PyTuple, PyType};
+use scara_core::Error as CoreError;
+
+/// The exception classes, in the order of [`Kind`].
+static CLASSES: PyOnceLock<Vec<Py<PyType>>> = PyOnceLock::new();
+
+/// One exception class of the package.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Base class of every error the package raises.
+    Scara,
+    /// An array or list of the wrong shape or length.
+    Dimension,
+    /// A robot model that is not valid (negative mass, bad inertia, …).
+    Robot,
+    /// A robot file that cannot be read or loaded.
+    RobotFile,
+    /// A method that does not apply to this robot (the SCARA closed form).
+    NotApplicable,
+    /// A frame that the robot does not have.
+    Frame,
+    /// A bug in scara: an internal invariant broke.
+    Internal,
+}
+
+struct Spec {
+    name: &'static str,
+    /// Index into the classes made so far (our own bases), or a built-in.
+    bases: &'static [Base],
+    doc: &'static str,
+}
+
+enum Base {
+    Own(Kind),
+    Exception,
+    ValueError,
+    IndexError,
+    RuntimeError,
+}
+
+const SPECS: [Spec; 7] = [
+    Spec { name: "ScaraError", bases: &[Base::Exception], doc: "Base class of every error raised by scara." },
+    Spec {
+        name: "DimensionError",
+        bases: &[Base::Own(Kind::Scara), Base::ValueError],
+        doc: "An argument has the wrong shape: a joint vector must have shape (dof,) or (N, dof), \
+              a gravity vector shape (3,).\n\nAttributes: quantity (str, the argument's name), \
+              expected (tuple), found (tuple).",
+    },
+    Spec {
+        name: "RobotError",
+        bases: &[Base::Own(Kind::Scara), Base::ValueError],
+        doc: "A robot model is not valid: a negative mass, an inertia that no rigid body has, a \
+              non-finite number, a joint whose parent comes after it, ….\n\nAttributes: joint \
+              (int or None, 0-based index), joint_name (str or None), quantity (str or None).",
+    },
+    Spec {
+        name: "RobotFileError",
+        bases: &[Base::Own(Kind::Robot)],
+        doc: "A robot file (TOML or URDF) cannot be read or does not describe a valid robot.\n\n\
+              Attributes: file (str or None), line (int or None, 1-based), joint (str or None).",
+    },
+    Spec {
+        name: "NotApplicableError",
+        bases: &[Base::Own(Kind::Scara), Base::ValueError],
+        doc: "A method does not apply to this robot, e.g. the SCARA closed form asked of a robot of \
+              another shape.",
+    },
+    Spec {
+        name: "FrameError",
+        bases: &[Base::Own(Kind::Scara), Base::ValueError, Base::IndexError],
+        doc: "A frame that the robot does not have: a link index past the last link, or an \
+              unknown joint name.",
+    },
+    Spec {
+        name: "InternalError",
+        bases: &[Base::Own(Kind::Scara), Base::RuntimeError],
+        doc: "A bug in scara (an internal invariant broke). Please report it with the call that raised it.",
+    },
+];
+
+const KINDS: [Kind; 7] =
+    [Kind::Scara, Kind::Dimension, Kind::Robot, Kind::RobotFile, Kind::NotApplicable, Kind::Frame, Kind::Internal];
+
+fn make_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
+    let type_ = py.get_type::<PyType>();
+    let mut made: Vec<Py<PyType>> = Vec::with_capacity(SPECS.len());
+    for spec in &SPECS {
+        let mut bases = Vec::with_capacity(spec.bases.len());
+        for base in spec.bases {
+            let class = match base {
+                Base::Own(kind) => made[*kind as usize].bind(py).clone(),
+                Base::Exception => py.get_type::<PyException>(),
+                Base::ValueError => py.get_type::<PyValueError>(),
+                Base::IndexError => py.get_type::<PyIndexError>(),
+                Base::RuntimeError => py.get_type::<PyRuntimeError>(),
+            };
+            bases.push(class);
+        }
+        let namespace = PyDict::new(py);
+        namespace.set_item("__module__", "scara")?;
+        namespace.set_item("__doc__", spec.doc)?;
+        let class = type_.call1((spec.name, PyTuple::new(py, bases)?, namespace))?;
+        made.push(class.cast_into::<PyType>()?.unbind());
+    }
+    Ok(made)
+}
+
+/// The class of `kind`.
+pub fn class(py: Python<'_>, kind: Kind) -> PyResult<Bound<'_, PyType>> {
+    let classes = CLASSES.get_or_try_init(py, || make_classes(py))?;
+    Ok(classes[kind as usize].bind(py).clone())
+}
+
+/// Adds every exception class to the module.
+pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = module.py();
+    for (spec, kind) in SPECS.iter().zip(KINDS) {
+        module.add(spec.name, class(py, kind)?)?;
+    }
+    Ok(())
+}
+
+/// A new exception of `kind` with `message` and the given attributes.
+pub fn error(py: Python<'_>, kind: Kind, message: String, attributes: &[(&str, Py<PyAny>)]) -> PyErr {
+    let build = || -> PyResult<PyErr> {
+        let err = PyErr::from_type(class(py, kind)?, message.clone());
+        let value = err.value(py);
+        for (name, attribute) in attributes {
+            value.setattr(*name, attribute)?;
+        }
+        Ok(err)
+    };
+    build().unwrap_or_else(|e| e)
+}
+
+/// A `DimensionError` about argument `quantity`.
+pub fn dimension_error(py: Python<'_>, quantity: &str, expected: &str, found: &[usize]) -> PyErr {
+    let found_text = shape_text(found);
+    let message = format!("{quantity} has shape {found_text}, expected {expected}");
+    let mut attributes: Vec<(&str, Py<PyAny>)> = vec![
+        ("quantity", PyString::new(py, quantity).into_any().unbind()),
+        ("expected", PyString::new(py, expected).into_any().unbind()),
+    ];
+    if let Ok(value) = PyTuple::new(py, found) {
+        attributes.push(("found", value.into_any().unbind()));
+    }
+    error(py, Kind::Dimension, message, &attributes)
+}
+
+/// A shape as Python prints it: `(3,)`, `(2, 3)`.
+pub fn shape_text(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => format!("({})", shape.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+/// The exception of a scara-core error; `joint_names` turns the joint index
+/// the core reports into the name the user gave.
+pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> PyErr {
+    let message = err.to_string();
+    let kind = match err {
+        CoreError::DimensionMismatch { .. } => Kind::Dimension,
+        CoreError::NotScara { .. } => Kind::NotApplicable,
+        CoreError::NoSuchFrame { .. } => Kind::Frame,
+        _ => Kind::Robot,
+    };
+    let joint = err.joint();
+    let joint_name = joint.and_then(|i| joint_names.get(i)).cloned();
+    let message = match &joint_name {
+        Some(name) => format!("{message} (joint {} is '{name}')", joint.unwrap_or_default()),
+        None => message,
+    };
+    let quantity = err.quantity().map(|q| q.name());
+    let mut attributes: Vec<(&str, Py<PyAny>)> = Vec::new();
+    if kind == Kind::Robot {
+        let values = [
+            ("joint", joint.into_pyobject(py).map(|o| o.unbind())),
+            ("joint_name", joint_name.into_pyobject(py).map(|o| o.unbind())),
+            ("quantity", quantity.into_pyobject(py).map(|o| o.unbind())),
+        ];
+        attributes.extend(values.into_iter().filter_map(|(name, value)| value.ok().map(|v| (name, v))));
+    }
+    error(py, kind, message, &attributes)
+}
+
+/// The exception for a caught Rust panic, which must never reach Python as one.
+pub fn internal_error(py: Python<'_>, payload: Box<dyn std::any::Any + Send>) -> PyErr {
+    let what = payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string());
+    error(py, Kind::Internal, format!("internal error in scara (please report it): {what}"), &[])
+}

@@ -1,0 +1,94 @@
+//! Joint-state arguments: one state `(dof,)` or a batch `(N, dof)`, from a
+//! NumPy array of any dtype and memory order or anything `numpy.asarray`
+//! takes, seen as contiguous float64 rows.
+
+use numpy::{AllowTypeChange, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+
+use crate::errors::{dimension_error, shape_text};
+
+enum Data<'py> {
+    /// A C-contiguous float64 array, read in place.
+    Borrowed(PyReadonlyArrayDyn<'py, f64>),
+    /// A copy in C order.
+    Owned(Vec<f64>),
+}
+
+/// One argument: its values in C order and how many states it holds.
+pub struct StateArg<'py> {
+    data: Data<'py>,
+    /// `None` for one state of shape `(dof,)`, `Some(n)` for a batch `(n, dof)`.
+    pub batch: Option<usize>,
+}
+
+impl StateArg<'_> {
+    /// The values, row after row.
+    pub fn values(&self) -> &[f64] {
+        match &self.data {
+            // Checked C-contiguous when made, so `as_slice` cannot fail here.
+            Data::Borrowed(array) => array.as_slice().unwrap_or(&[]),
+            Data::Owned(values) => values,
+        }
+    }
+}
+
+/// The argument as float64 values in C order, and its shape.
+fn float_array<'py>(ob: &Bound<'py, PyAny>) -> PyResult<(Vec<usize>, Data<'py>)> {
+    let readonly = match ob.cast::<PyArrayDyn<f64>>() {
+        Ok(array) => match array.try_readonly() {
+            Ok(readonly) => readonly,
+            // Borrowed mutably elsewhere in Rust: read a copy.
+            Err(_) => {
+                let shape = array.shape().to_vec();
+                return Ok((shape, Data::Owned(array.to_owned_array().iter().copied().collect())));
+            }
+        },
+        Err(_) => ob.extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>()?.clone(),
+    };
+    let shape = readonly.shape().to_vec();
+    if readonly.is_c_contiguous() {
+        Ok((shape, Data::Borrowed(readonly)))
+    } else {
+        Ok((shape, Data::Owned(readonly.as_array().iter().copied().collect())))
+    }
+}
+
+/// Reads argument `name`, which must have `per_state` as its trailing shape
+/// (`[dof]` for a joint vector) with at most one batch dimension before it.
+pub fn state_arg<'py>(ob: &Bound<'py, PyAny>, name: &str, per_state: &[usize]) -> PyResult<StateArg<'py>> {
+    let py = ob.py();
+    let (shape, data) = float_array(ob)?;
+    let expected = || {
+        let one = shape_text(per_state);
+        let mut batch = vec!["N".to_string()];
+        batch.extend(per_state.iter().map(|n| n.to_string()));
+        format!("{one} or ({})", batch.join(", "))
+    };
+    let batch = if shape == per_state {
+        None
+    } else if shape.len() == per_state.len() + 1 && shape[1..] == *per_state {
+        Some(shape[0])
+    } else {
+        return Err(dimension_error(py, name, &expected(), &shape));
+    };
+    Ok(StateArg { data, batch })
+}
+
+/// The batch size shared by the arguments: `None` if every argument is one
+/// state; a single state given beside a batch is used for every state of it.
+pub fn common_batch(py: Python<'_>, args: &[(&StateArg<'_>, &str)], dof: usize) -> PyResult<Option<usize>> {
+    let mut batch: Option<(usize, &str)> = None;
+    for (arg, name) in args {
+        if let Some(n) = arg.batch {
+            match batch {
+                None => batch = Some((n, name)),
+                Some((m, first)) if m != n => {
+                    let expected = format!("({m}, {dof}) like {first}, or ({dof},)");
+                    return Err(dimension_error(py, name, &expected, &[n, dof]));
+                }
+                Some(_) => {}
+            }
+        }
+    }
+    Ok(batch.map(|(n, _)| n))
+}
