@@ -35,6 +35,8 @@ pub enum Kind {
 
 struct Spec {
     name: &'static str,
+    /// Attributes every instance has, `None` until the raise sets them.
+    attributes: &'static [&'static str],
     /// Index into the classes made so far (our own bases), or a built-in.
     bases: &'static [Base],
     doc: &'static str,
@@ -49,9 +51,15 @@ enum Base {
 }
 
 const SPECS: [Spec; 7] = [
-    Spec { name: "ScaraError", bases: &[Base::Exception], doc: "Base class of every error raised by scara." },
+    Spec {
+        name: "ScaraError",
+        attributes: &[],
+        bases: &[Base::Exception],
+        doc: "Base class of every error raised by scara.",
+    },
     Spec {
         name: "DimensionError",
+        attributes: &["quantity", "expected", "found"],
         bases: &[Base::Own(Kind::Scara), Base::ValueError],
         doc: "An argument has the wrong shape: a joint vector must have shape (dof,) or (N, dof), \
               a gravity vector shape (3,).\n\nAttributes: quantity (str, the argument's name), \
@@ -59,6 +67,7 @@ const SPECS: [Spec; 7] = [
     },
     Spec {
         name: "RobotError",
+        attributes: &["joint", "joint_name", "quantity"],
         bases: &[Base::Own(Kind::Scara), Base::ValueError],
         doc: "A robot model is not valid: a negative mass, an inertia that no rigid body has, a \
               non-finite number, a joint whose parent comes after it, ….\n\nAttributes: joint \
@@ -66,24 +75,30 @@ const SPECS: [Spec; 7] = [
     },
     Spec {
         name: "RobotFileError",
+        attributes: &["file", "line", "column", "kind", "help"],
         bases: &[Base::Own(Kind::Robot)],
         doc: "A robot file (TOML or URDF) cannot be read or does not describe a valid robot.\n\n\
-              Attributes: file (str or None), line (int or None, 1-based), joint (str or None).",
+              Attributes: file (str or None), line and column (int or None, 1-based), joint_name (str or \
+              None, the joint at fault), quantity (str or None, the key at fault), kind (str: io, \
+              syntax, format, physics or unsupported), help (str or None, what would be accepted).",
     },
     Spec {
         name: "NotApplicableError",
+        attributes: &[],
         bases: &[Base::Own(Kind::Scara), Base::ValueError],
         doc: "A method does not apply to this robot, e.g. the SCARA closed form asked of a robot of \
               another shape.",
     },
     Spec {
         name: "FrameError",
+        attributes: &[],
         bases: &[Base::Own(Kind::Scara), Base::ValueError, Base::IndexError],
         doc: "A frame that the robot does not have: a link index past the last link, or an \
               unknown joint name.",
     },
     Spec {
         name: "InternalError",
+        attributes: &[],
         bases: &[Base::Own(Kind::Scara), Base::RuntimeError],
         doc: "A bug in scara (an internal invariant broke). Please report it with the call that raised it.",
     },
@@ -110,6 +125,9 @@ fn make_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
         let namespace = PyDict::new(py);
         namespace.set_item("__module__", "scara")?;
         namespace.set_item("__doc__", spec.doc)?;
+        for attribute in spec.attributes {
+            namespace.set_item(*attribute, py.None())?;
+        }
         let class = type_.call1((spec.name, PyTuple::new(py, bases)?, namespace))?;
         made.push(class.cast_into::<PyType>()?.unbind());
     }
