@@ -1,0 +1,254 @@
+//! The one error type of scara-io: what is wrong with a robot file, and where.
+
+use std::fmt;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// What kind of fault a [`LoadError`] reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// The file could not be read: missing, a directory, not text.
+    Io,
+    /// The text is not valid TOML or XML.
+    Syntax,
+    /// A key, a type, a length or a value the format does not accept.
+    Format,
+    /// The physics is impossible: a negative mass, an inertia no body has.
+    Physics,
+    /// A URDF feature scara does not model (floating or planar joints, several roots).
+    Unsupported,
+    /// Writing a robot in another format is not possible.
+    Convert,
+}
+
+impl ErrorKind {
+    /// A short name for the kind, as the Python package and JSON output spell it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            ErrorKind::Io => "io",
+            ErrorKind::Syntax => "syntax",
+            ErrorKind::Format => "format",
+            ErrorKind::Physics => "physics",
+            ErrorKind::Unsupported => "unsupported",
+            ErrorKind::Convert => "convert",
+        }
+    }
+}
+
+/// Why a robot file could not be loaded, with every piece a user needs to fix
+/// it: the file, the line and column (1-based) where the text is at fault, the
+/// joint and the quantity where the physics is, and what would be accepted.
+///
+/// `Display` gives one line, `path:line:column: joint "name": message`; the
+/// pieces are also fields, and it is a [`miette::Diagnostic`] with the span in
+/// the file's text.
+#[derive(Clone, Debug)]
+pub struct LoadError {
+    /// The kind of fault.
+    pub kind: ErrorKind,
+    /// What is wrong, without the location.
+    pub message: String,
+    /// What would be accepted, if known.
+    pub help: Option<String>,
+    /// The file, if the robot came from one.
+    pub path: Option<PathBuf>,
+    /// 1-based line of the fault in the file's text.
+    pub line: Option<usize>,
+    /// 1-based column (in characters) of the fault.
+    pub column: Option<usize>,
+    /// Byte range of the fault in the file's text.
+    pub span: Option<Range<usize>>,
+    /// The joint the fault is about, by its name in the file.
+    pub joint: Option<String>,
+    /// The quantity the fault is about, as the robot file spells its key.
+    pub quantity: Option<String>,
+    source_text: Option<Arc<str>>,
+}
+
+impl LoadError {
+    /// An error of `kind` with `message` and no location yet.
+    pub fn new(kind: ErrorKind, message: impl Into<String>) -> Self {
+        LoadError {
+            kind,
+            message: message.into(),
+            help: None,
+            path: None,
+            line: None,
+            column: None,
+            span: None,
+            joint: None,
+            quantity: None,
+            source_text: None,
+        }
+    }
+
+    /// With what would be accepted.
+    pub fn with_help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+
+    /// With the joint the fault is about.
+    pub fn with_joint(mut self, joint: impl Into<String>) -> Self {
+        self.joint = Some(joint.into());
+        self
+    }
+
+    /// With the quantity the fault is about.
+    pub fn with_quantity(mut self, quantity: impl Into<String>) -> Self {
+        self.quantity = Some(quantity.into());
+        self
+    }
+
+    /// With a byte range in the file's text (line and column follow once the text is attached).
+    pub fn with_span(mut self, span: Range<usize>) -> Self {
+        self.span = Some(span);
+        self
+    }
+
+    /// With the file's path.
+    pub fn with_path(mut self, path: &Path) -> Self {
+        self.path = Some(path.to_path_buf());
+        self
+    }
+
+    /// Attaches the file's text, and derives line and column from the span.
+    pub(crate) fn with_source(mut self, text: &Arc<str>) -> Self {
+        if let Some(span) = &self.span {
+            let start = span.start.min(text.len());
+            let before = &text[..floor_char_boundary(text, start)];
+            self.line = Some(before.matches('\n').count() + 1);
+            let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+            self.column = Some(before[line_start..].chars().count() + 1);
+        }
+        self.source_text = Some(Arc::clone(text));
+        self
+    }
+
+    /// The text of the line at fault, if known.
+    pub fn source_line(&self) -> Option<&str> {
+        let text = self.source_text.as_deref()?;
+        let line = self.line?;
+        text.lines().nth(line - 1)
+    }
+
+    /// The message alone, prefixed with the joint where there is one: the
+    /// line [`Display`](fmt::Display) prints after the location.
+    pub fn describe(&self) -> String {
+        match &self.joint {
+            Some(joint) => format!("joint \"{joint}\": {}", self.message),
+            None => self.message.clone(),
+        }
+    }
+
+    /// `path:line:column`, or as much of it as is known.
+    pub fn location(&self) -> Option<String> {
+        let path = self.path.as_ref().map(|p| p.display().to_string());
+        match (path, self.line, self.column) {
+            (Some(p), Some(l), Some(c)) => Some(format!("{p}:{l}:{c}")),
+            (Some(p), Some(l), None) => Some(format!("{p}:{l}")),
+            (Some(p), None, _) => Some(p),
+            (None, Some(l), Some(c)) => Some(format!("line {l}, column {c}")),
+            (None, Some(l), None) => Some(format!("line {l}")),
+            (None, None, _) => None,
+        }
+    }
+}
+
+fn floor_char_boundary(text: &str, mut i: usize) -> usize {
+    while i > 0 && !text.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.location() {
+            Some(loc) => write!(f, "{loc}: {}", self.describe()),
+            None => f.write_str(&self.describe()),
+        }
+    }
+}
+
+impl std::error::Error for LoadError {}
+
+impl miette::Diagnostic for LoadError {
+    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        Some(Box::new(format!("scara::{}", self.kind.name())))
+    }
+
+    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        self.help.as_ref().map(|h| Box::new(h.as_str()) as Box<dyn fmt::Display>)
+    }
+
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        self.source_text.as_ref().map(|t| t as &dyn miette::SourceCode)
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
+        let span = self.span.clone()?;
+        let label = self.quantity.clone().unwrap_or_else(|| "here".to_string());
+        Some(Box::new(std::iter::once(miette::LabeledSpan::new(Some(label), span.start, span.len()))))
+    }
+}
+
+/// Result with scara-io's [`LoadError`].
+pub type Result<T, E = LoadError> = std::result::Result<T, E>;
+
+/// The closest of `candidates` to `word`, if it is close enough to be a likely typo.
+pub(crate) fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let limit = (word.chars().count() / 3).max(1) + usize::from(word.len() > 6);
+    candidates
+        .into_iter()
+        .map(|c| (edit_distance(&word.to_lowercase(), c), c))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+/// Levenshtein distance, with a transposition counted as one edit.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut rows = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in rows.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for (j, cell) in rows[0].iter_mut().enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut d = (rows[i - 1][j] + 1).min(rows[i][j - 1] + 1).min(rows[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                d = d.min(rows[i - 2][j - 2] + 1);
+            }
+            rows[i][j] = d;
+        }
+    }
+    rows[a.len()][b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggests_close_names_only() {
+        assert_eq!(did_you_mean("masss", ["mass", "com", "inertia"]), Some("mass"));
+        assert_eq!(did_you_mean("inertai", ["mass", "com", "inertia"]), Some("inertia"));
+        assert_eq!(did_you_mean("zzzz", ["mass", "com", "inertia"]), None);
+    }
+
+    #[test]
+    fn line_and_column_come_from_the_span() {
+        let text: Arc<str> = Arc::from("a = 1\nbé = 2\n");
+        let e = LoadError::new(ErrorKind::Format, "bad").with_span(10..11).with_source(&text);
+        assert_eq!((e.line, e.column), (Some(2), Some(4)));
+        assert_eq!(e.source_line(), Some("bé = 2"));
+    }
+}

@@ -1,0 +1,278 @@
+//! Writers: any loaded robot as URDF, and as TOML with URDF-style placements.
+//!
+//! Both go through one tree form in which each link frame is the moved joint
+//! frame turned by the rotation of the user's link frame. A URDF link frame
+//! must sit on its joint's axis, so where the user's frame does not (a DH
+//! frame i lies a_i along x from joint i's axis) the offset moves into the
+//! link's centre of mass and the children's origins; the dynamics are the
+//! same, and a URDF loaded and written again keeps its own frames.
+
+use std::fmt::Write as _;
+
+use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
+use scara_core::{JointType, Limits, Link};
+
+use crate::pose::to_xyz_rpy;
+use crate::{joint_type_name, LoadedRobot};
+
+struct TreeJoint {
+    name: String,
+    kind: JointType,
+    parent: Option<usize>,
+    origin: Isometry3<f64>,
+    axis: Vector3<f64>,
+    link: Link,
+    limits: Limits,
+    viscous: f64,
+    coulomb: f64,
+    armature: f64,
+}
+
+fn rotation_part(pose: &Isometry3<f64>) -> Isometry3<f64> {
+    Isometry3::from_parts(Translation3::identity(), pose.rotation)
+}
+
+/// The tree form, with the tool in the last link's frame, and the base folded
+/// into the roots' origins when `fold_base`.
+fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64>) {
+    let robot = &loaded.robot;
+    let joints = robot.joints();
+    let turn: Vec<Isometry3<f64>> = joints.iter().map(|j| rotation_part(&j.link_frame)).collect();
+    let out = joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            let parent_side = match j.parent {
+                Some(p) => turn[p].inverse() * joints[p].link_frame,
+                None if fold_base => robot.base(),
+                None => Isometry3::identity(),
+            };
+            TreeJoint {
+                name: loaded.joint_names[i].clone(),
+                kind: j.kind,
+                parent: j.parent,
+                origin: parent_side * j.placement * turn[i],
+                axis: turn[i].inverse_transform_vector(&Vector3::z()),
+                link: j.link.transformed(&(turn[i].inverse() * j.link_frame)),
+                limits: j.limits,
+                viscous: j.friction.viscous,
+                coulomb: j.friction.coulomb,
+                armature: j.armature,
+            }
+        })
+        .collect();
+    let last = joints.len() - 1;
+    let tool = turn[last].inverse() * joints[last].link_frame * robot.tool();
+    (out, tool)
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn triple(v: [f64; 3]) -> String {
+    format!("{} {} {}", clean(v[0]), clean(v[1]), clean(v[2]))
+}
+
+/// A number as written: no "-0", and exact zeros for rounding dust far below the other entries.
+fn clean(x: f64) -> f64 {
+    if x.abs() < 1e-15 {
+        0.0
+    } else {
+        x
+    }
+}
+
+fn origin_xml(pose: &Isometry3<f64>) -> String {
+    let (xyz, rpy) = to_xyz_rpy(pose);
+    format!("<origin xyz=\"{}\" rpy=\"{}\"/>", triple(xyz), triple(rpy))
+}
+
+fn is_identity(pose: &Isometry3<f64>) -> bool {
+    pose.translation.vector.norm() < 1e-15 && pose.rotation.angle() < 1e-15
+}
+
+fn inertial_xml(out: &mut String, link: &Link) {
+    let i = &link.inertia;
+    let _ = writeln!(out, "    <inertial>");
+    let _ = writeln!(out, "      <origin xyz=\"{}\" rpy=\"0 0 0\"/>", triple(link.com.into()));
+    let _ = writeln!(out, "      <mass value=\"{}\"/>", link.mass);
+    let _ = writeln!(
+        out,
+        "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>",
+        clean(i[(0, 0)]),
+        clean(i[(0, 1)]),
+        clean(i[(0, 2)]),
+        clean(i[(1, 1)]),
+        clean(i[(1, 2)]),
+        clean(i[(2, 2)])
+    );
+    let _ = writeln!(out, "    </inertial>");
+}
+
+/// The robot as URDF, for ROS, MuJoCo and Pinocchio, with the warnings of
+/// what URDF cannot say (gravity other than (0, 0, −9.81), armature).
+///
+/// Links are named `base_link` and `<joint>_link`; a tool frame other than
+/// the identity becomes a fixed joint `tool` to a massless link `tool_link`.
+pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
+    let (joints, tool) = tree(loaded, true);
+    let mut warnings = Vec::new();
+    let g = loaded.robot.gravity();
+    if (g - Vector3::new(0.0, 0.0, -9.81)).norm() > 1e-12 {
+        warnings.push(format!(
+            "URDF has no gravity: this robot's gravity [{}, {}, {}] m/s² is not written (URDF users assume [0, 0, -9.81])",
+            g.x, g.y, g.z
+        ));
+    }
+    let link_name = |i: Option<usize>| match i {
+        Some(i) => format!("{}_link", joints[i].name),
+        None => "base_link".to_string(),
+    };
+    let mut out = String::new();
+    let _ = writeln!(out, "<?xml version=\"1.0\"?>");
+    let _ = writeln!(out, "<!-- written by scara-cli convert: link frames sit on their joints' axes -->");
+    let _ = writeln!(out, "<robot name=\"{}\">", escape(&loaded.name));
+    let _ = writeln!(out, "  <link name=\"base_link\"/>");
+    for (i, j) in joints.iter().enumerate() {
+        if j.armature != 0.0 {
+            warnings.push(format!(
+                "URDF has no armature: joint \"{}\"'s armature {} is written as a comment only",
+                j.name, j.armature
+            ));
+        }
+        let _ = writeln!(out, "  <link name=\"{}\">", escape(&link_name(Some(i))));
+        inertial_xml(&mut out, &j.link);
+        let _ = writeln!(out, "  </link>");
+        let kind = match (j.kind, j.limits.position) {
+            (JointType::Prismatic, _) => "prismatic",
+            (JointType::Revolute, Some(_)) => "revolute",
+            (JointType::Revolute, None) => "continuous",
+        };
+        let _ = writeln!(out, "  <joint name=\"{}\" type=\"{kind}\">", escape(&j.name));
+        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(&link_name(j.parent)));
+        let _ = writeln!(out, "    <child link=\"{}\"/>", escape(&link_name(Some(i))));
+        let _ = writeln!(out, "    {}", origin_xml(&j.origin));
+        let _ = writeln!(out, "    <axis xyz=\"{}\"/>", triple(j.axis.into()));
+        // URDF requires limits on revolute and prismatic joints; a prismatic
+        // joint without them gets a range no robot reaches.
+        let [lower, upper] = j.limits.position.unwrap_or([-1e6, 1e6]);
+        let effort = j.limits.effort.unwrap_or(0.0);
+        let velocity = j.limits.velocity.unwrap_or(0.0);
+        if kind == "continuous" {
+            let _ = writeln!(out, "    <limit effort=\"{effort}\" velocity=\"{velocity}\"/>");
+        } else {
+            let _ = writeln!(
+                out,
+                "    <limit lower=\"{lower}\" upper=\"{upper}\" effort=\"{effort}\" velocity=\"{velocity}\"/>"
+            );
+        }
+        if j.viscous != 0.0 || j.coulomb != 0.0 {
+            let _ = writeln!(out, "    <dynamics damping=\"{}\" friction=\"{}\"/>", j.viscous, j.coulomb);
+        }
+        if j.armature != 0.0 {
+            let _ = writeln!(out, "    <!-- armature {} -->", j.armature);
+        }
+        let _ = writeln!(out, "  </joint>");
+    }
+    if !is_identity(&tool) {
+        let last = joints.len() - 1;
+        let _ = writeln!(out, "  <link name=\"tool_link\"/>");
+        let _ = writeln!(out, "  <joint name=\"tool\" type=\"fixed\">");
+        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(&link_name(Some(last))));
+        let _ = writeln!(out, "    <child link=\"tool_link\"/>");
+        let _ = writeln!(out, "    {}", origin_xml(&tool));
+        let _ = writeln!(out, "  </joint>");
+    }
+    let _ = writeln!(out, "</robot>");
+    (out, warnings)
+}
+
+fn toml_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn toml_list(v: &[f64]) -> String {
+    let items: Vec<String> = v.iter().map(|x| format!("{:?}", clean(*x))).collect();
+    format!("[{}]", items.join(", "))
+}
+
+fn toml_pose(pose: &Isometry3<f64>) -> String {
+    let (xyz, rpy) = to_xyz_rpy(pose);
+    format!("{{ xyz = {}, rpy = {} }}", toml_list(&xyz), toml_list(&rpy))
+}
+
+/// The robot as a TOML robot file with `convention = "urdf"`: each joint's
+/// origin (xyz, rpy) and axis in its parent's link frame, angles in radians.
+/// Every robot can be written so, chains and trees alike.
+pub fn to_toml(loaded: &LoadedRobot) -> String {
+    let (joints, tool) = tree(loaded, false);
+    let robot = &loaded.robot;
+    let mut out = String::new();
+    let _ = writeln!(out, "# written by scara-cli convert");
+    let _ = writeln!(out, "name = {}", toml_string(&loaded.name));
+    let _ = writeln!(out, "convention = \"urdf\"");
+    let _ = writeln!(out, "angles = \"rad\"");
+    let g = robot.gravity();
+    let _ = writeln!(out, "gravity = {}", toml_list(&[g.x, g.y, g.z]));
+    if !is_identity(&robot.base()) {
+        let _ = writeln!(out, "base = {}", toml_pose(&robot.base()));
+    }
+    if !is_identity(&tool) {
+        let _ = writeln!(out, "tool = {}", toml_pose(&tool));
+    }
+    for (i, j) in joints.iter().enumerate() {
+        let _ = writeln!(out, "\n[[joints]]");
+        let _ = writeln!(out, "name = {}", toml_string(&j.name));
+        let _ = writeln!(out, "type = \"{}\"", joint_type_name(j.kind));
+        if j.parent != i.checked_sub(1) {
+            let parent = j.parent.map_or("base".to_string(), |p| joints[p].name.clone());
+            let _ = writeln!(out, "parent = {}", toml_string(&parent));
+        }
+        let (xyz, rpy) = to_xyz_rpy(&j.origin);
+        let _ = writeln!(out, "xyz = {}", toml_list(&xyz));
+        let _ = writeln!(out, "rpy = {}", toml_list(&rpy));
+        let _ = writeln!(out, "axis = {}", toml_list(j.axis.as_slice()));
+        let _ = writeln!(out, "mass = {:?}", j.link.mass);
+        let _ = writeln!(out, "com = {}", toml_list(j.link.com.as_slice()));
+        let m = &j.link.inertia;
+        let _ = writeln!(
+            out,
+            "inertia = {}",
+            toml_list(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]])
+        );
+        for (key, v) in [("viscous", j.viscous), ("coulomb", j.coulomb), ("armature", j.armature)] {
+            if v != 0.0 {
+                let _ = writeln!(out, "{key} = {v:?}");
+            }
+        }
+        if let Some(p) = j.limits.position {
+            let _ = writeln!(out, "limits = {}", toml_list(&p));
+        }
+        if let Some(v) = j.limits.velocity {
+            let _ = writeln!(out, "velocity_limit = {v:?}");
+        }
+        if let Some(e) = j.limits.effort {
+            let _ = writeln!(out, "effort_limit = {e:?}");
+        }
+    }
+    if let Some(s) = &loaded.state {
+        let _ = writeln!(out, "\n[state]");
+        let _ = writeln!(out, "q = {}", toml_list(&s.q));
+        let _ = writeln!(out, "qd = {}", toml_list(&s.qd));
+        let _ = writeln!(out, "qdd = {}", toml_list(&s.qdd));
+    }
+    out
+}
