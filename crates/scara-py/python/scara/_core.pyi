@@ -1,10 +1,23 @@
 """Type stubs of the native module scara._core (re-exported by scara)."""
 
 from os import PathLike
-from typing import Optional, Union
+from typing import Optional, Union, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "CAPACITY",
+    "DimensionError",
+    "FrameError",
+    "InternalError",
+    "NotApplicableError",
+    "Robot",
+    "RobotError",
+    "RobotFileError",
+    "ScaraError",
+    "__version__",
+]
 
 __version__: str
 CAPACITY: int
@@ -35,6 +48,7 @@ class NotApplicableError(ScaraError, ValueError): ...
 class FrameError(ScaraError, ValueError, IndexError): ...
 class InternalError(ScaraError, RuntimeError): ...
 
+@final
 class Robot:
     @staticmethod
     def seed_scara() -> Robot: ...

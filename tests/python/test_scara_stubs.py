@@ -1,0 +1,80 @@
+"""The type stubs (_core.pyi) match the built module: mypy's stubtest where
+mypy is installed, and a check of names and signatures that always runs."""
+
+import ast
+import inspect
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+import scara
+import scara._core as core
+
+STUB = pathlib.Path(scara.__file__).with_name("_core.pyi")
+
+
+def stub_tree():
+    return ast.parse(STUB.read_text(encoding="utf-8"))
+
+
+def public(names):
+    return {n for n in names if not n.startswith("_") or n in ("__version__",)}
+
+
+def test_the_package_ships_stubs_and_py_typed():
+    assert STUB.is_file()
+    assert STUB.with_name("py.typed").is_file()
+
+
+def test_the_stub_names_the_modules_objects():
+    tree = stub_tree()
+    in_stub = set()
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef):
+            in_stub.add(node.name)
+        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            in_stub.add(node.target.id)
+    in_module = public(name for name in dir(core) if not inspect.ismodule(getattr(core, name)))
+    assert public(in_stub) == in_module
+    assert set(scara.__all__) == in_module
+
+
+def test_the_stub_gives_robots_methods_their_signatures():
+    robot_stub = next(n for n in stub_tree().body if isinstance(n, ast.ClassDef) and n.name == "Robot")
+    stub_methods = {}
+    for node in robot_stub.body:
+        if isinstance(node, ast.FunctionDef):
+            args = [a.arg for a in node.args.args]
+            stub_methods[node.name] = args
+    runtime = public(n for n in dir(core.Robot) if not n.startswith("__"))
+    assert set(stub_methods) == runtime
+    for name, args in stub_methods.items():
+        member = inspect.getattr_static(core.Robot, name)
+        if isinstance(member, staticmethod) or not callable(getattr(core.Robot, name)):
+            continue
+        signature = inspect.signature(getattr(core.Robot, name))
+        assert list(signature.parameters) == args, name
+        for node in robot_stub.body:
+            if isinstance(node, ast.FunctionDef) and node.name == name:
+                defaults = [ast.literal_eval(d) for d in node.args.defaults]
+                runtime_defaults = [p.default for p in signature.parameters.values() if p.default is not p.empty]
+                assert defaults == runtime_defaults, name
+
+
+def test_every_public_object_has_a_docstring():
+    for name in public(dir(core.Robot)):
+        if not name.startswith("__"):
+            assert getattr(core.Robot, name).__doc__, name
+    assert core.Robot.__doc__ and core.__doc__
+
+
+@pytest.mark.skipif(shutil.which("stubtest") is None and not __import__("importlib").util.find_spec("mypy"),
+                    reason="mypy is not installed")
+def test_stubtest():
+    result = subprocess.run(
+        [sys.executable, "-m", "mypy.stubtest", "scara._core"], capture_output=True, text=True
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
