@@ -23,28 +23,39 @@ use crate::kinematics::update_joint_transforms;
 use crate::model::{JointType, Robot};
 use crate::workspace::Workspace;
 
+/// v × (s ẑ), written out because ẑ is sparse.
+fn cross_z(v: &Vector3<f64>, s: f64) -> Vector3<f64> {
+    Vector3::new(v.y * s, -v.x * s, 0.0)
+}
+
 /// Outward iterations: ω, ω̇, v̇ of every link from the base out, then each
 /// link's F and N, left in f and n (n about the frame origin) for the inward pass.
 fn outward<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, qd: &[f64], qdd: &[f64], g: &Vector3<f64>) {
-    let z = Vector3::z();
     for (i, b) in robot.bodies().iter().enumerate() {
-        let (omega_p, omega_dot_p, v_dot_p) = match b.parent {
-            Some(p) => (ws.omega[p], ws.omega_dot[p], ws.v_dot[p]),
-            None => (Vector3::zeros(), Vector3::zeros(), -g),
-        };
         let r = &ws.r[i];
-        let p = &ws.p[i];
-        let mut v_dot = r.tr_mul(&(omega_dot_p.cross(p) + omega_p.cross(&omega_p.cross(p)) + v_dot_p));
-        let omega_in_child = r.tr_mul(&omega_p);
-        let (omega, omega_dot) = match b.kind {
+        // The parent's motion seen in frame i: Rᵀω, Rᵀω̇ and Rᵀ(ω̇ × P + ω × (ω × P) + v̇).
+        let (omega_in, omega_dot_in, mut v_dot) = match b.parent {
+            Some(p) => {
+                let (omega, omega_dot, position) = (&ws.omega[p], &ws.omega_dot[p], &ws.p[i]);
+                let v_dot = omega_dot.cross(position) + omega.cross(&omega.cross(position)) + ws.v_dot[p];
+                (r.tr_mul(omega), r.tr_mul(omega_dot), r.tr_mul(&v_dot))
+            }
+            // The base is still, and accelerates up at −g to stand in for gravity.
+            None => (Vector3::zeros(), Vector3::zeros(), r.tr_mul(&-g)),
+        };
+        // Then the joint's own motion, q̇ ẑ and q̈ ẑ.
+        let (mut omega, mut omega_dot) = (omega_in, omega_dot_in);
+        match b.kind {
             JointType::Revolute => {
-                (omega_in_child + z * qd[i], r.tr_mul(&omega_dot_p) + omega_in_child.cross(&(z * qd[i])) + z * qdd[i])
+                omega.z += qd[i];
+                omega_dot += cross_z(&omega_in, qd[i]);
+                omega_dot.z += qdd[i];
             }
             JointType::Prismatic => {
-                v_dot += omega_in_child.cross(&(z * qd[i])) * 2.0 + z * qdd[i];
-                (omega_in_child, r.tr_mul(&omega_dot_p))
+                v_dot += cross_z(&omega_in, 2.0 * qd[i]);
+                v_dot.z += qdd[i];
             }
-        };
+        }
         let pc = &b.com;
         let v_dot_c = omega_dot.cross(pc) + omega.cross(&omega.cross(pc)) + v_dot;
         let force = v_dot_c * b.mass;
