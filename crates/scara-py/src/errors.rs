@@ -222,3 +222,38 @@ pub fn internal_error(py: Python<'_>, payload: Box<dyn std::any::Any + Send>) ->
         .unwrap_or_else(|| "unknown panic".to_string());
     error(py, Kind::Internal, format!("internal error in scara (please report it): {what}"), &[])
 }
+
+/// The `RobotFileError` of a robot file that could not be loaded: the CLI's
+/// one-line message (`file:line:column: joint "name": what`), its help, and
+/// each piece as an attribute.
+pub fn load_error(py: Python<'_>, err: &scara_io::LoadError) -> PyErr {
+    let mut message = err.to_string();
+    if let Some(line) = err.source_line() {
+        message.push_str(&format!("\n    {}", line.trim_end()));
+    }
+    if let Some(help) = &err.help {
+        message.push_str(&format!("\nhelp: {help}"));
+    }
+    let mut attributes: Vec<(&str, Py<PyAny>)> = Vec::new();
+    let mut text = |name: &'static str, value: Option<&str>| {
+        let value = match value {
+            Some(v) => PyString::new(py, v).into_any().unbind(),
+            None => py.None(),
+        };
+        attributes.push((name, value));
+    };
+    let file = err.path.as_ref().map(|p| p.display().to_string());
+    text("file", file.as_deref());
+    text("joint_name", err.joint.as_deref());
+    text("quantity", err.quantity.as_deref());
+    text("kind", Some(err.kind.name()));
+    text("help", err.help.as_deref());
+    for (name, value) in [("line", err.line), ("column", err.column)] {
+        let value = match value {
+            Some(v) => v.into_pyobject(py).map(|o| o.into_any().unbind()).unwrap_or_else(|_| py.None()),
+            None => py.None(),
+        };
+        attributes.push((name, value));
+    }
+    error(py, Kind::RobotFile, message, &attributes)
+}

@@ -4,11 +4,14 @@
 //! the GIL released and the states split across cores for a batch), map the
 //! errors to the package's exceptions.
 
+use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
 
 use numpy::ndarray::{ArrayD, IxDyn};
 use numpy::IntoPyArray;
+use pyo3::exceptions::PyUserWarning;
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 use scara_core::nalgebra::{DMatrixViewMut, Vector3};
@@ -17,7 +20,7 @@ use scara_core::{
     kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_into, robots, velocity_terms_into,
     Drivetrain, Frame, JointType, Result as CoreResult, ScaraParameters,
 };
-use scara_io::HostRobot;
+use scara_io::{HostRobot, SourceFormat};
 
 mod batch;
 mod errors;
@@ -46,9 +49,46 @@ impl Model {
     }
 }
 
+/// Loads a robot file (or its text) of `format` through scara-io, the one
+/// loader the CLI uses too; its warnings become Python `UserWarning`s.
+fn load(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResult<PyRobot> {
+    let loaded = match source {
+        Source::Path(path) => match std::fs::read_to_string(path) {
+            Ok(text) => scara_io::load_str(&text, format, Some(path)),
+            Err(e) => {
+                let reason = match e.kind() {
+                    std::io::ErrorKind::NotFound => "no such file".to_string(),
+                    std::io::ErrorKind::InvalidData => "is not a text file (not UTF-8)".to_string(),
+                    _ if path.is_dir() => "is a directory, not a robot file".to_string(),
+                    _ => e.to_string(),
+                };
+                let message = format!("cannot read the file: {reason}");
+                Err(scara_io::LoadError::new(scara_io::ErrorKind::Io, message).with_path(path))
+            }
+        },
+        Source::Text(text) => scara_io::load_str(text, format, None),
+    }
+    .map_err(|e| errors::load_error(py, &e))?;
+    let category = py.get_type::<PyUserWarning>();
+    for warning in &loaded.warnings {
+        let text = CString::new(warning.replace('\0', " ")).unwrap_or_default();
+        PyErr::warn(py, &category, &text, 2)?;
+    }
+    let scara_io::LoadedRobot { robot, name, joint_names, .. } = loaded;
+    Ok(PyRobot::from_model(Model { robot, name, joint_names }))
+}
+
+enum Source<'a> {
+    Path(&'a Path),
+    Text(&'a str),
+}
+
 /// A robot: immutable joints and links, and a settable gravity vector.
 ///
-/// Make one with ``Robot.seed_scara()`` or ``Robot.puma560()``.
+/// Make one from a robot file with ``Robot.from_toml(path)`` or
+/// ``Robot.from_urdf(path)`` (or from its text, ``from_toml_str`` and
+/// ``from_urdf_str``), or take a built-in one: ``Robot.seed_scara()``,
+/// ``Robot.puma560()``.
 ///
 /// Units are SI throughout: q in rad (revolute) or m (prismatic), q̇ in rad/s
 /// or m/s, q̈ in rad/s² or m/s², τ in N·m or N, lengths in m, masses in kg.
@@ -169,6 +209,58 @@ impl PyRobot {
     #[staticmethod]
     fn seed_scara() -> Self {
         PyRobot::from_model(Model::new(robots::seed_scara(), "seed_scara"))
+    }
+
+    /// Loads a robot from a TOML robot file (the format of scara's CLI: DH,
+    /// modified DH or URDF-style placements, SI units unless the file says
+    /// otherwise).
+    ///
+    /// Args:
+    ///     path: the file, str or os.PathLike.
+    ///
+    /// Raises:
+    ///     RobotFileError: the file cannot be read, is not valid TOML, or does
+    ///         not describe a valid robot; the message and the attributes give
+    ///         the file, line, column, joint and quantity at fault.
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        load(py, Source::Path(&path), SourceFormat::Toml)
+    }
+
+    /// Loads a robot from the text of a TOML robot file; see ``from_toml``.
+    ///
+    /// Raises:
+    ///     RobotFileError: the text is not valid TOML or not a valid robot
+    ///         (with line, column, joint and quantity).
+    #[staticmethod]
+    fn from_toml_str(py: Python<'_>, text: &str) -> PyResult<Self> {
+        load(py, Source::Text(text), SourceFormat::Toml)
+    }
+
+    /// Loads a robot from a URDF file: fixed joints merged into their parent
+    /// link, any joint axis, trees of revolute, continuous and prismatic
+    /// joints; ``<dynamics damping friction>`` as viscous and Coulomb friction.
+    /// Meshes are never read. What scara cannot model is reported as a
+    /// ``UserWarning``.
+    ///
+    /// Args:
+    ///     path: the file, str or os.PathLike.
+    ///
+    /// Raises:
+    ///     RobotFileError: the file cannot be read, is not valid XML, or does
+    ///         not describe a robot scara can model (floating joints, …).
+    #[staticmethod]
+    fn from_urdf(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        load(py, Source::Path(&path), SourceFormat::Urdf)
+    }
+
+    /// Loads a robot from the text of a URDF file; see ``from_urdf``.
+    ///
+    /// Raises:
+    ///     RobotFileError: the text is not a valid URDF robot scara can model.
+    #[staticmethod]
+    fn from_urdf_str(py: Python<'_>, text: &str) -> PyResult<Self> {
+        load(py, Source::Text(text), SourceFormat::Urdf)
     }
 
     /// The Unimation Puma 560 in standard DH, with the rigid-body parameters
