@@ -4,7 +4,7 @@ use std::path::Path;
 
 use serde_json::{json, Value};
 
-use scara_core::nalgebra::{DMatrix, Matrix4, Rotation3};
+use scara_core::nalgebra::{DMatrix, Matrix4};
 use scara_core::{
     closed_form_into, coriolis_matrix, forward_kinematics, gravity_torques, lagrange_into, mass_matrix, rnea_into,
     robots, velocity_terms, Drivetrain, Frame, JointType, ScaraParameters, Workspace,
@@ -319,7 +319,7 @@ pub fn info(path: &Path, format: OutputFormat) -> Outcome {
 
 fn pose_json(name: &str, t: &Matrix4<f64>) -> Value {
     let r = t.fixed_view::<3, 3>(0, 0).into_owned();
-    let (roll, pitch, yaw) = Rotation3::from_matrix_unchecked(r).euler_angles();
+    let [roll, pitch, yaw] = scara_io::rpy(&r);
     json!({
         "name": name,
         "position": [t[(0, 3)], t[(1, 3)], t[(2, 3)]],
@@ -348,7 +348,7 @@ pub fn fk(path: &Path, args: &StateArgs, format: OutputFormat) -> Outcome {
             let number = if format == OutputFormat::Csv { exact } else { fixed };
             for (name, t) in &frames {
                 let r = t.fixed_view::<3, 3>(0, 0).into_owned();
-                let (roll, pitch, yaw) = Rotation3::from_matrix_unchecked(r).euler_angles();
+                let [roll, pitch, yaw] = scara_io::rpy(&r);
                 table.row(vec![
                     name.clone(),
                     number(t[(0, 3)]),

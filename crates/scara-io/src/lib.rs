@@ -26,8 +26,9 @@
 //!   URDF-style placements (`"urdf"`); the format is documented key by key in
 //!   `docs/robot-file.md`. Unknown keys are errors, with "did you mean".
 //! - URDF: fixed joints merged into their parent link, any axis folded into
-//!   the joint's placement, trees ordered depth-first with children in file
-//!   order, continuous joints as revolute without limits, `<dynamics>` as
+//!   the joint's placement, trees ordered as Pinocchio orders them
+//!   (depth-first, sibling joints by name, which is file order wherever the
+//!   file lists siblings in name order), continuous joints as revolute without limits, `<dynamics>` as
 //!   friction, mimic joints as independent joints (with a warning). Meshes
 //!   are never read.
 //!
@@ -52,6 +53,7 @@ mod urdf;
 mod write;
 
 pub use error::{ErrorKind, LoadError, Result};
+pub use pose::rpy;
 pub use write::{to_toml, to_urdf};
 
 /// The joint capacity of robots loaded from files.

@@ -1,7 +1,7 @@
 //! Poses as robot files write them (xyz, rpy) and the folding of a joint axis
 //! into the joint's placement, shared by the TOML and URDF readers and the writers.
 
-use scara_core::nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
+use scara_core::nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 use scara_core::{Joint, JointType};
 
 /// The pose of translation `xyz` and URDF roll-pitch-yaw `rpy` (R = Rz(yaw)·Ry(pitch)·Rx(roll)).
@@ -15,8 +15,23 @@ pub(crate) fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
 /// The translation and URDF roll-pitch-yaw of a pose.
 pub(crate) fn to_xyz_rpy(pose: &Isometry3<f64>) -> ([f64; 3], [f64; 3]) {
     let t = pose.translation.vector;
-    let (r, p, y) = pose.rotation.euler_angles();
-    ([t.x, t.y, t.z], [r, p, y])
+    ([t.x, t.y, t.z], rpy(&pose.rotation.to_rotation_matrix().into_inner()))
+}
+
+/// URDF roll, pitch, yaw of a rotation matrix (R = Rz(yaw)·Ry(pitch)·Rx(roll)).
+///
+/// Yaw comes from the first column; roll and pitch then from M = Rz(−yaw)·R =
+/// Ry(pitch)·Rx(roll), whose second row is (0, cos roll, −sin roll). Every
+/// step is an atan2 of well-scaled entries, so the angles rebuild R to
+/// rounding even at pitch = ±90°, where the arcsine of the textbook formula
+/// loses half the digits (UR arms' URDFs sit exactly there).
+pub fn rpy(r: &Matrix3<f64>) -> [f64; 3] {
+    let yaw = if r[(0, 0)].hypot(r[(1, 0)]) > 1e-300 { r[(1, 0)].atan2(r[(0, 0)]) } else { 0.0 };
+    let (s, c) = yaw.sin_cos();
+    let m = Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0) * r;
+    let roll = (-m[(1, 2)]).atan2(m[(1, 1)]);
+    let pitch = (-m[(2, 0)]).atan2(m[(0, 0)]);
+    [roll, pitch, yaw]
 }
 
 /// The rotation that takes the z axis to `axis` (a unit vector): the
@@ -40,4 +55,40 @@ pub(crate) fn axis_joint(kind: JointType, origin: Isometry3<f64>, axis: Vector3<
     let mut joint = Joint::new(kind, origin * fold);
     joint.link_frame = fold.inverse();
     Some(joint)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rpy_reads_back_the_rotation_even_at_gimbal_lock() {
+        for angles in [
+            [0.3, -1.2, 2.5],
+            [0.0, std::f64::consts::FRAC_PI_2, 0.0],
+            [1.0, -std::f64::consts::FRAC_PI_2, 0.4],
+            [0.1, 1.5707963, -0.2],
+        ] {
+            let r =
+                UnitQuaternion::from_euler_angles(angles[0], angles[1], angles[2]).to_rotation_matrix().into_inner();
+            let back = rpy(&r);
+            let again = UnitQuaternion::from_euler_angles(back[0], back[1], back[2]).to_rotation_matrix().into_inner();
+            assert!((again - r).amax() < 1e-15, "{angles:?} -> {back:?}");
+        }
+    }
+
+    #[test]
+    fn a_folded_axis_turns_about_the_given_direction() {
+        let origin = from_xyz_rpy([0.1, 0.2, 0.3], [0.4, 0.5, 0.6]);
+        for axis in
+            [Vector3::new(0.0, 0.6, 0.8), Vector3::new(0.0, 0.0, -1.0), Vector3::z(), Vector3::new(1.0, 0.0, 0.0)]
+        {
+            let joint = axis_joint(JointType::Revolute, origin, axis).expect("a direction");
+            let q = 0.7;
+            let moved = joint.placement * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), q) * joint.link_frame;
+            let urdf = origin * UnitQuaternion::from_axis_angle(&Unit::new_normalize(axis), q);
+            assert!((moved.to_homogeneous() - urdf.to_homogeneous()).amax() < 1e-14);
+        }
+        assert!(axis_joint(JointType::Revolute, origin, Vector3::zeros()).is_none());
+    }
 }

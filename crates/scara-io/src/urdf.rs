@@ -29,11 +29,50 @@ pub(crate) fn element_span(text: &str, tag: &str, name: &str) -> Option<Range<us
     None
 }
 
+/// The text with every `<visual>`, `<collision>` and `<material>` element
+/// blanked out (newlines kept, so offsets and lines stay those of the file):
+/// scara needs no geometry, so meshes are never read and a malformed
+/// texture cannot stop a robot from loading.
+fn blank_geometry(text: &str) -> String {
+    let mut bytes = text.as_bytes().to_vec();
+    for tag in ["visual", "collision", "material"] {
+        let open = format!("<{tag}");
+        let close = format!("</{tag}>");
+        let mut from = 0;
+        while let Some(at) = text[from..].find(&open) {
+            let start = from + at;
+            let after = start + open.len();
+            if !text[after..].starts_with(|c: char| c.is_whitespace() || c == '>' || c == '/') {
+                from = after;
+                continue;
+            }
+            let head_end = text[after..].find('>').map_or(text.len(), |e| after + e + 1);
+            let end = if text[..head_end].ends_with("/>") {
+                head_end
+            } else {
+                text[head_end..].find(&close).map_or(head_end, |e| head_end + e + close.len())
+            };
+            for b in &mut bytes[start..end] {
+                if *b != b'\n' {
+                    *b = b' ';
+                }
+            }
+            from = end;
+        }
+    }
+    // Only whole elements, which start and end on ASCII '<' and '>', were blanked.
+    String::from_utf8(bytes).unwrap_or_else(|_| text.to_string())
+}
+
 /// A link's mass properties in its own frame, from its `<inertial>`.
 fn inertial(link: &urdf_rs::Link) -> Link {
     let i = &link.inertial;
     let m = &i.inertia;
-    let at_com = Link::from_components(i.mass.value, Vector3::zeros(), [m.ixx, m.iyy, m.izz, m.ixy, m.ixz, m.iyz]);
+    // Exporters write rounding dust such as -5.4e-20 for a point mass's moments;
+    // below 1e-15 kg·m² (a gram at a micrometre) an entry is read as zero.
+    let dust = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
+    let components = [m.ixx, m.iyy, m.izz, m.ixy, m.ixz, m.iyz].map(dust);
+    let at_com = Link::from_components(i.mass.value, Vector3::zeros(), components);
     at_com.transformed(&from_xyz_rpy(i.origin.xyz.0, i.origin.rpy.0))
 }
 
@@ -133,12 +172,17 @@ impl<'a> Walker<'a> {
 
 /// Loads a robot from URDF text.
 pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
-    let robot = urdf_rs::read_from_string(text).map_err(|e| {
+    let robot = urdf_rs::read_from_string(&blank_geometry(text)).map_err(|e| {
         let message = e.to_string();
         let message = message.lines().next().unwrap_or("").trim().to_string();
         LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: {message}"))
             .with_help("a URDF file: <robot name=\"…\"> with <link> and <joint> elements")
     })?;
+    if robot.links.is_empty() {
+        return Err(LoadError::new(ErrorKind::Format, "the file has no <link> elements").with_help(
+            "a URDF robot: <robot name=\"…\"> with <link> and <joint> elements (expand xacro files first)",
+        ));
+    }
     let mut links = HashMap::new();
     for link in &robot.links {
         if links.insert(link.name.as_str(), link).is_some() {
@@ -179,6 +223,12 @@ pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
             return Err(e);
         }
         children.entry(joint.parent.link.as_str()).or_default().push(joint);
+    }
+    // Pinocchio's order: depth-first, and siblings by joint name, as urdfdom
+    // (whose joint map is sorted by name) hands them over. File order would
+    // differ from Pinocchio's wherever siblings are not written in name order.
+    for siblings in children.values_mut() {
+        siblings.sort_by(|a, b| a.name.as_bytes().cmp(b.name.as_bytes()));
     }
     let roots: Vec<&str> =
         robot.links.iter().map(|l| l.name.as_str()).filter(|name| !parent_of.contains_key(name)).collect();
