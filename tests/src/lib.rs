@@ -1,1 +1,6 @@
-//! Holds the integration tests of scara-core; see the test targets.
+//! Holds the integration tests of scara-core (see the test targets), and runs
+//! the README's Rust example as a doctest.
+
+#[doc = include_str!("../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
