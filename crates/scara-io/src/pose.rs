@@ -67,7 +67,7 @@ mod tests {
             [0.3, -1.2, 2.5],
             [0.0, std::f64::consts::FRAC_PI_2, 0.0],
             [1.0, -std::f64::consts::FRAC_PI_2, 0.4],
-            [0.1, 1.5707963, -0.2],
+            [0.1, std::f64::consts::FRAC_PI_2 - 3e-8, -0.2],
         ] {
             let r =
                 UnitQuaternion::from_euler_angles(angles[0], angles[1], angles[2]).to_rotation_matrix().into_inner();
