@@ -675,3 +675,26 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CAPACITY", scara_io::CAPACITY)?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn column_major_to_row_major() {
+        // The 2 × 3 matrix [[1, 2, 3], [4, 5, 6]], column after column.
+        let mut out = [0.0; 6];
+        to_row_major(&[1.0, 4.0, 2.0, 5.0, 3.0, 6.0], 2, 3, &mut out);
+        assert_eq!(out, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        let mut square = [1.0, 4.0, 7.0, 2.0, 5.0, 8.0, 3.0, 6.0, 9.0];
+        transpose_square(&mut square, 3);
+        assert_eq!(square, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    }
+
+    #[test]
+    fn shapes_print_as_python_does() {
+        assert_eq!(errors::shape_text(&[3]), "(3,)");
+        assert_eq!(errors::shape_text(&[2, 3]), "(2, 3)");
+        assert_eq!(errors::shape_text(&[]), "()");
+    }
+}
