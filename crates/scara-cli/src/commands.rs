@@ -96,7 +96,12 @@ fn vector(
         (Some(text), _) => parse_list(flag, text, loaded, deg),
         (None, Some(v)) => Ok(v),
         (None, None) => {
-            warnings.push(format!("no --{flag} given and the robot file has no [state]: using {flag} = 0"));
+            // One warning for all the vectors left at zero.
+            let prefix = "the robot file has no [state] and the command line gives no";
+            match warnings.iter_mut().find(|w| w.starts_with(prefix)) {
+                Some(w) => *w = w.replace(": using zeros", &format!(", --{flag}: using zeros")),
+                None => warnings.push(format!("{prefix} --{flag}: using zeros")),
+            }
             Ok(vec![0.0; loaded.robot.dof()])
         }
     }

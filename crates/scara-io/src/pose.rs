@@ -48,7 +48,7 @@ fn z_to(axis: &Unit<Vector3<f64>>) -> UnitQuaternion<f64> {
 /// `None` if the axis has no direction.
 pub(crate) fn axis_joint(kind: JointType, origin: Isometry3<f64>, axis: Vector3<f64>) -> Option<Joint> {
     let norm = axis.norm();
-    if !(norm > 1e-12 && norm.is_finite()) {
+    if norm <= 1e-12 || !norm.is_finite() {
         return None;
     }
     let fold = Isometry3::from_parts(Translation3::identity(), z_to(&Unit::new_normalize(axis)));

@@ -179,7 +179,7 @@ fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
         && !message.starts_with("invalid length")
         && !message.starts_with("duplicate field");
     let kind = if is_syntax { ErrorKind::Syntax } else { ErrorKind::Format };
-    let mut error = LoadError::new(kind, clean_message(&message));
+    let mut error = LoadError::new(kind, clean_message(&message).replace("expected f64", "expected a number"));
     let joint = span.as_ref().and_then(|s| joint_at(text, s.start));
     if let Some(word) = backticked(&message) {
         if message.starts_with("unknown field") {
