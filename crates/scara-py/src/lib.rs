@@ -9,8 +9,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
 
-use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::IntoPyArray;
+use numpy::ndarray::IxDyn;
+use numpy::{IntoPyArray, PyArrayDyn, PyArrayMethods};
 use pyo3::exceptions::PyUserWarning;
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
@@ -144,30 +144,35 @@ impl PyRobot {
             batched: std::array::from_fn(|k| parsed[k].batch.is_some()),
             dof,
         };
-        let mut out = vec![0.0; n * stride];
+        let scalar = batch.is_none() && per_state.is_empty();
+        let mut shape = Vec::with_capacity(per_state.len() + 1);
+        shape.extend(batch);
+        shape.extend_from_slice(per_state);
+        // The result is written in place into a fresh NumPy array.
+        let array = PyArrayDyn::<f64>::zeros(py, IxDyn(if scalar { &[1] } else { &shape }), false);
+        // SAFETY: the array was made just above and no other reference to it
+        // exists yet, so this is the only view of its (initialised) data.
+        let out = unsafe { array.as_slice_mut() }
+            .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[]))?;
         let robot = &model.robot;
-        let parallel = |out: &mut Vec<f64>| {
+        let mut parallel = || {
             catch_unwind(AssertUnwindSafe(|| {
                 batch::run(&inputs, n, out, stride, parallel_from, |scratch, state, out| {
                     kernel(robot, scratch, state, out)
                 })
             }))
         };
-        let outcome = if batch.is_some() { py.detach(|| parallel(&mut out)) } else { parallel(&mut out) };
+        let outcome = if batch.is_some() { py.detach(parallel) } else { parallel() };
         match outcome {
             Ok(Ok(())) => {}
             Ok(Err(err)) => return Err(core_error(py, &err, &model.joint_names)),
             Err(payload) => return Err(internal_error(py, payload)),
         }
-        if batch.is_none() && per_state.is_empty() {
-            return Ok(PyFloat::new(py, out[0]).into_any());
+        if scalar {
+            let value = out.first().copied().unwrap_or(f64::NAN);
+            return Ok(PyFloat::new(py, value).into_any());
         }
-        let mut shape = Vec::with_capacity(per_state.len() + 1);
-        shape.extend(batch);
-        shape.extend_from_slice(per_state);
-        let array = ArrayD::from_shape_vec(IxDyn(&shape), out)
-            .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[]))?;
-        Ok(array.into_pyarray(py).into_any())
+        Ok(array.into_any())
     }
 }
 
