@@ -8,9 +8,9 @@ mod common;
 use common::*;
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use scara_core::{
-    closed_form_into, coriolis_matrix, forward_kinematics, gravity_torques, jacobian, kinetic_energy, lagrange_into,
-    mass_matrix, potential_energy, rnea_into, velocity_terms, Drivetrain, Frame, Joint, JointType, Link, Robot,
-    ScaraParameters, Workspace,
+    closed_form_into, coriolis_matrix, crba_into, forward_dynamics_into, forward_kinematics, gravity_torques, jacobian,
+    kinetic_energy, lagrange_into, mass_matrix, potential_energy, rnea_into, velocity_terms, Drivetrain, Frame, Joint,
+    JointType, Link, Robot, ScaraParameters, Workspace,
 };
 
 fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Drivetrain) -> Vec<f64> {
@@ -92,6 +92,35 @@ fn mass_matrix_from_rnea_columns_equals_d() {
             let column: Vec<f64> =
                 rnea_of(&robot, &q, &zero, &e, Drivetrain::Included).iter().zip(&g).map(|(t, g)| t - g).collect();
             assert_close(&column, d.column(i).as_slice(), 1e-12, "RNEA column of D");
+        }
+    }
+}
+
+#[test]
+fn composite_rigid_body_mass_matrix_equals_d() {
+    let mut rng = rng(12);
+    for _ in 0..200 {
+        let robot = random_arm(&mut rng);
+        let (q, _, _) = state(&mut rng, 6);
+        let mut by_crba = DMatrix::zeros(6, 6);
+        crba_into(&robot, &mut Workspace::new(), &q, by_crba.as_view_mut()).unwrap();
+        assert_close(by_crba.as_slice(), mass_matrix(&robot, &q).unwrap().as_slice(), 1e-12, "CRBA vs Lagrange D");
+    }
+}
+
+#[test]
+fn forward_dynamics_inverts_inverse_dynamics() {
+    let mut rng = rng(13);
+    for r in 0..100 {
+        let robot = random_arm(&mut rng);
+        for _ in 0..10 {
+            let (q, qd, qdd) = state(&mut rng, 6);
+            // Coulomb friction makes τ(q̇) discontinuous only at q̇ = 0, which random states avoid.
+            let drivetrain = if r % 2 == 0 { Drivetrain::Included } else { Drivetrain::Excluded };
+            let tau = rnea_of(&robot, &q, &qd, &qdd, drivetrain);
+            let mut back = vec![0.0; 6];
+            forward_dynamics_into(&robot, &mut Workspace::new(), &q, &qd, &tau, drivetrain, &mut back).unwrap();
+            assert_close(&back, &qdd, 1e-10, "FD(ID(q̈)) = q̈");
         }
     }
 }

@@ -199,6 +199,12 @@ pub enum Error {
         /// The last valid index.
         last: usize,
     },
+    /// The mass matrix is singular: a chain of massless links with no armature.
+    #[error("the mass matrix is singular at joint {joint}: it and the links it moves have no mass or inertia along its axis, and it has no armature")]
+    SingularMassMatrix {
+        /// The first joint whose pivot vanished.
+        joint: usize,
+    },
     /// The closed form of the 3-axis SCARA was asked of a robot of another shape.
     #[error("the SCARA closed form does not apply: {reason}")]
     NotScara {
@@ -229,7 +235,8 @@ impl Error {
             | Error::InertiaNotPositive { joint, .. }
             | Error::InertiaTriangle { joint, .. }
             | Error::ParentOrder { joint, .. }
-            | Error::LimitsReversed { joint, .. } => Some(joint),
+            | Error::LimitsReversed { joint, .. }
+            | Error::SingularMassMatrix { joint } => Some(joint),
             _ => None,
         }
     }
@@ -247,6 +254,7 @@ impl Error {
             Error::ParentOrder { .. } => Some(Quantity::Parent),
             Error::LimitsReversed { .. } => Some(Quantity::PositionLimits),
             Error::NoSuchFrame { .. } => Some(Quantity::Frame),
+            Error::SingularMassMatrix { .. } => Some(Quantity::Mass),
             _ => None,
         }
     }

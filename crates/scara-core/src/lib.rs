@@ -48,8 +48,10 @@ extern crate alloc;
 extern crate std;
 
 mod closed_form;
+mod crba;
 mod drivetrain;
 mod error;
+mod forward;
 mod kinematics;
 mod lagrange;
 mod model;
@@ -58,8 +60,10 @@ pub mod robots;
 mod workspace;
 
 pub use closed_form::{closed_form_into, ScaraParameters};
+pub use crba::crba_into;
 pub use drivetrain::Drivetrain;
 pub use error::{Error, Quantity, Result};
+pub use forward::forward_dynamics_into;
 pub use kinematics::{forward_kinematics_into, jacobian_into, Frame};
 pub use lagrange::{
     coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy,
@@ -69,6 +73,8 @@ pub use model::{Axis, Friction, Joint, JointType, Limits, Link, Robot, STANDARD_
 pub use nalgebra;
 pub use workspace::Workspace;
 
+#[cfg(feature = "alloc")]
+pub use forward::forward_dynamics;
 #[cfg(feature = "alloc")]
 pub use kinematics::{forward_kinematics, jacobian, Poses};
 #[cfg(feature = "alloc")]

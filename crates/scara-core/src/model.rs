@@ -131,10 +131,7 @@ impl Link {
             return Link::default();
         }
         let com = (self.com * self.mass + other.com * other.mass) / mass;
-        let shifted = |l: &Link| {
-            let d = l.com - com;
-            l.inertia + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * l.mass
-        };
+        let shifted = |l: &Link| l.inertia + shift(l.mass, &(l.com - com));
         Link::new(mass, com, shifted(self) + shifted(other))
     }
 
@@ -151,6 +148,11 @@ impl Link {
         j[(3, 3)] = m;
         j
     }
+}
+
+/// The parallel-axis term: the inertia of a point mass `m` at `d`, about the origin.
+pub(crate) fn shift(m: f64, d: &Vector3<f64>) -> Matrix3<f64> {
+    (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * m
 }
 
 /// Joint friction: viscous b·q̇ and Coulomb f_c·sign(q̇).
@@ -281,6 +283,8 @@ pub(crate) struct Body {
     pub inertia: Matrix3<f64>,
     /// Pseudo-inertia about the joint frame's origin.
     pub pseudo_inertia: Matrix4<f64>,
+    /// The link alone about the joint frame's origin, for the composite-rigid-body algorithm.
+    pub about_origin: crate::workspace::Composite,
 }
 
 /// An immutable, validated robot of at most `N` joints.
@@ -437,6 +441,11 @@ impl<const N: usize> Robot<N> {
             com: link.com,
             inertia: link.inertia,
             pseudo_inertia: link.pseudo_inertia(),
+            about_origin: crate::workspace::Composite {
+                mass: link.mass,
+                first_moment: link.com * link.mass,
+                inertia: link.inertia + shift(link.mass, &link.com),
+            },
         }
     }
 

@@ -26,6 +26,19 @@ pub struct Workspace<const N: usize> {
     pub(crate) t: [Matrix4<f64>; N],
     /// Δᵢ = ⁰Tᵢ Qᵢ ⁰Tᵢ⁻¹, so that Uᵢⱼ = Δⱼ ⁰Tᵢ.
     pub(crate) delta: [Matrix4<f64>; N],
+    /// Composite rigid body of link i and all it carries: mass, first moment
+    /// m·c and inertia about joint frame i's origin, in frame i.
+    pub(crate) composite: [Composite; N],
+    /// The mass matrix, factored in place by forward dynamics.
+    pub(crate) mass: [[f64; N]; N],
+}
+
+/// A rigid body's mass properties about a frame's origin.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Composite {
+    pub mass: f64,
+    pub first_moment: Vector3<f64>,
+    pub inertia: Matrix3<f64>,
 }
 
 impl<const N: usize> Workspace<N> {
@@ -41,6 +54,8 @@ impl<const N: usize> Workspace<N> {
             n: [Vector3::zeros(); N],
             t: [Matrix4::zeros(); N],
             delta: [Matrix4::zeros(); N],
+            composite: [Composite::default(); N],
+            mass: [[0.0; N]; N],
         }
     }
 }

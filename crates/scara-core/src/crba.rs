@@ -1,0 +1,103 @@
+//! The mass matrix by the composite-rigid-body algorithm (Walker and Orin
+//! 1982), O(n²): what forward dynamics uses. It is an independent route to
+//! the D(q) of [`mass_matrix_into`](crate::mass_matrix_into), and the tests
+//! hold the two equal.
+//!
+//! | symbol  | meaning, in joint frame i                                    |
+//! |---------|--------------------------------------------------------------|
+//! | mᶜ, hᶜ, Iᶜ | mass, first moment m·c and inertia about the origin of link i and every link it carries |
+//! | f, n    | force and moment (about the origin) that give the composite body a unit q̈ᵢ |
+//! | R, P    | ⁱ⁻¹Rᵢ and ⁱ⁻¹Pᵢ, frame i in its parent's frame               |
+//!
+//! Dᵢᵢ is the joint's own component of (f, n); carried inward to each
+//! supporting joint j, the same force gives Dⱼᵢ.
+
+use nalgebra::{DMatrixViewMut, Matrix3, Vector3};
+
+use crate::error::{Quantity, Result};
+use crate::kinematics::update_joint_transforms;
+use crate::model::{check_len, shift, JointType, Robot};
+use crate::workspace::{Composite, Workspace};
+
+/// A composite body seen from the parent frame, where this frame sits at
+/// rotation `r` and origin `p`.
+fn to_parent(c: &Composite, r: &Matrix3<f64>, p: &Vector3<f64>) -> Composite {
+    let h = r * c.first_moment;
+    let cross_terms = Matrix3::identity() * (2.0 * p.dot(&h)) - (p * h.transpose() + h * p.transpose());
+    Composite {
+        mass: c.mass,
+        first_moment: h + p * c.mass,
+        inertia: r * c.inertia * r.transpose() + shift(c.mass, p) + cross_terms,
+    }
+}
+
+/// The joint's component of a force and moment: n·z (revolute) or f·z (prismatic).
+fn along_joint(kind: JointType, f: &Vector3<f64>, n: &Vector3<f64>) -> f64 {
+    match kind {
+        JointType::Revolute => n.z,
+        JointType::Prismatic => f.z,
+    }
+}
+
+/// Fills the rigid-body mass matrix at the q of the last joint-transform
+/// update, through `entry(i, k, value)`.
+pub(crate) fn composite_rigid_body<const N: usize>(
+    robot: &Robot<N>,
+    composite: &mut [Composite; N],
+    r: &[Matrix3<f64>; N],
+    p: &[Vector3<f64>; N],
+    mut entry: impl FnMut(usize, usize, f64),
+) {
+    let bodies = robot.bodies();
+    for (c, b) in composite.iter_mut().zip(bodies) {
+        *c = b.about_origin;
+    }
+    for (i, b) in bodies.iter().enumerate().rev() {
+        if let Some(parent) = b.parent {
+            let seen = to_parent(&composite[i], &r[i], &p[i]);
+            let c = &mut composite[parent];
+            c.mass += seen.mass;
+            c.first_moment += seen.first_moment;
+            c.inertia += seen.inertia;
+        }
+    }
+    let z = Vector3::z();
+    for (i, b) in bodies.iter().enumerate() {
+        let c = &composite[i];
+        let (mut f, mut n) = match b.kind {
+            JointType::Revolute => (z.cross(&c.first_moment), c.inertia * z),
+            JointType::Prismatic => (z * c.mass, c.first_moment.cross(&z)),
+        };
+        entry(i, i, along_joint(b.kind, &f, &n));
+        let mut j = i;
+        while let Some(parent) = bodies[j].parent {
+            f = r[j] * f;
+            n = r[j] * n + p[j].cross(&f);
+            j = parent;
+            entry(j, i, along_joint(bodies[j].kind, &f, &n));
+        }
+    }
+}
+
+/// The mass matrix D(q) by the composite-rigid-body algorithm, armature
+/// included, into `out` (dof × dof), without allocation.
+pub fn crba_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    mut out: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
+    robot.check_len(Quantity::Position, q.len())?;
+    check_len(Quantity::Output, robot.dof(), out.nrows())?;
+    check_len(Quantity::Output, robot.dof(), out.ncols())?;
+    update_joint_transforms(robot, ws, q);
+    out.fill(0.0);
+    composite_rigid_body(robot, &mut ws.composite, &ws.r, &ws.p, |i, k, value| {
+        out[(i, k)] = value;
+        out[(k, i)] = value;
+    });
+    for (i, joint) in robot.joints().iter().enumerate() {
+        out[(i, i)] += joint.armature;
+    }
+    Ok(())
+}

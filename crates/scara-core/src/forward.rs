@@ -1,0 +1,86 @@
+//! Forward dynamics: q̈ = D(q)⁻¹ (τ − h(q, q̇) − C(q) − friction), by the
+//! composite-rigid-body mass matrix and a Cholesky solve, without allocation.
+
+use crate::crba::composite_rigid_body;
+use crate::drivetrain::{add_drivetrain, Drivetrain};
+use crate::error::{Error, Result};
+use crate::model::Robot;
+use crate::rnea::{check_state, rigid_rnea};
+use crate::workspace::Workspace;
+
+/// Solves A x = b in place for the symmetric positive definite A held in the
+/// lower triangle of `a[..n][..n]`, by Cholesky (A = L Lᵀ, L overwriting A).
+/// Written out because nalgebra's decompositions of run-time sizes need a heap.
+fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64], n: usize) -> Result<()> {
+    for j in 0..n {
+        let pivot = a[j][j] - (0..j).map(|k| a[j][k] * a[j][k]).sum::<f64>();
+        if pivot.is_nan() || pivot <= 0.0 {
+            return Err(Error::SingularMassMatrix { joint: j });
+        }
+        let l_jj = nalgebra::ComplexField::sqrt(pivot);
+        a[j][j] = l_jj;
+        for i in j + 1..n {
+            a[i][j] = (a[i][j] - (0..j).map(|k| a[i][k] * a[j][k]).sum::<f64>()) / l_jj;
+        }
+    }
+    for i in 0..n {
+        b[i] = (b[i] - (0..i).map(|k| a[i][k] * b[k]).sum::<f64>()) / a[i][i];
+    }
+    for i in (0..n).rev() {
+        b[i] = (b[i] - (i + 1..n).map(|k| a[k][i] * b[k]).sum::<f64>()) / a[i][i];
+    }
+    Ok(())
+}
+
+/// Forward dynamics without allocation: the accelerations q̈ (rad/s² or
+/// m/s², into `qdd`) that torques and forces τ give at positions q and
+/// velocities q̇, gravity included, the drivetrain (friction, armature) as
+/// `drivetrain` says. Inverts [`rnea_into`](crate::rnea_into).
+///
+/// # Errors
+/// A dimension mismatch, or [`Error::SingularMassMatrix`].
+pub fn forward_dynamics_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    drivetrain: Drivetrain,
+    qdd: &mut [f64],
+) -> Result<()> {
+    check_state(robot, q, qd, qdd, tau)?;
+    let n = robot.dof();
+    // The bias h + C + friction is the torque that gives q̈ = 0; it is
+    // computed into qdd, which then becomes τ − bias and, solved, q̈.
+    let zero = [0.0; N];
+    rigid_rnea(robot, ws, q, qd, &zero[..n], &robot.gravity_base(), qdd);
+    add_drivetrain(robot, drivetrain, qd, &zero[..n], qdd);
+    for (b, t) in qdd.iter_mut().zip(tau) {
+        *b = t - *b;
+    }
+    // rigid_rnea left the joint transforms at q for the mass matrix.
+    for row in &mut ws.mass[..n] {
+        row[..n].fill(0.0);
+    }
+    let mass = &mut ws.mass;
+    composite_rigid_body(robot, &mut ws.composite, &ws.r, &ws.p, |i, k, value| mass[i.max(k)][i.min(k)] = value);
+    if drivetrain == Drivetrain::Included {
+        for (i, joint) in robot.joints().iter().enumerate() {
+            mass[i][i] += joint.armature;
+        }
+    }
+    cholesky_solve(mass, qdd, n)
+}
+
+/// Forward dynamics, drivetrain included; see [`forward_dynamics_into`].
+#[cfg(feature = "alloc")]
+pub fn forward_dynamics<const N: usize>(
+    robot: &Robot<N>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+) -> Result<alloc::vec::Vec<f64>> {
+    let mut qdd = alloc::vec![0.0; robot.dof()];
+    forward_dynamics_into(robot, &mut Workspace::new(), q, qd, tau, Drivetrain::Included, &mut qdd)?;
+    Ok(qdd)
+}
