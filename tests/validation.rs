@@ -86,10 +86,14 @@ fn impossible_inertias() {
     assert!(matches!(err, Error::InertiaTriangle { joint: 1, .. }), "{err:?}");
     assert_names(err, Some(1), Quantity::Inertia);
 
-    // The limiting cases are bodies: a thin rod (0, I, I) and a flat plate (a, b, a + b).
-    with_inertia(Matrix3::from_diagonal(&Vector3::new(0.0, 2.0, 2.0)));
+    // The limiting cases are bodies: a thin rod (0, I, I) and a flat plate (a, b, a + b),
+    // also when printed to seven digits or left with rounding dust.
     Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(0.0, 2.0, 2.0)))]).unwrap();
     Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0)))]).unwrap();
+    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(0.1, 0.2, 0.3000001)))]).unwrap();
+    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(-5.4e-20, 0.0, 0.0)))]).unwrap();
+    let err = error_of(with_inertia(Matrix3::from_diagonal(&Vector3::new(0.1, 0.2, 0.3001))));
+    assert!(matches!(err, Error::InertiaTriangle { joint: 1, .. }), "{err:?}");
 }
 
 #[test]

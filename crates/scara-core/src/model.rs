@@ -305,6 +305,10 @@ pub struct Robot<const N: usize> {
 }
 
 const TOLERANCE: f64 = 1e-9;
+/// How far, relative to its largest entry, an inertia may miss positivity or the triangle inequality.
+const INERTIA_RELATIVE_SLACK: f64 = 1e-6;
+/// How far, in kg·m², an inertia may miss positivity or the triangle inequality.
+const INERTIA_ABSOLUTE_SLACK: f64 = 1e-12;
 
 fn check_finite(joint: Option<usize>, quantity: Quantity, values: &[f64]) -> Result<()> {
     if values.iter().all(|v| v.is_finite()) {
@@ -333,7 +337,7 @@ fn check_nonnegative(joint: usize, quantity: Quantity, value: f64) -> Result<()>
 
 fn check_inertia(joint: usize, inertia: &Matrix3<f64>) -> Result<()> {
     check_finite(Some(joint), Quantity::Inertia, inertia.as_slice())?;
-    let scale = inertia.abs().max().max(f64::MIN_POSITIVE);
+    let scale = inertia.abs().max();
     for row in 0..3 {
         for col in row + 1..3 {
             if (inertia[(row, col)] - inertia[(col, row)]).abs() > TOLERANCE * scale {
@@ -341,8 +345,11 @@ fn check_inertia(joint: usize, inertia: &Matrix3<f64>) -> Result<()> {
             }
         }
     }
+    // Robot files print six to eight digits, so a body on the edge (a rod, a
+    // plate) may miss by a few parts in 10⁷; exporters also leave rounding
+    // dust such as −5e−20 kg·m² where a moment is zero.
+    let slack = INERTIA_RELATIVE_SLACK * scale + INERTIA_ABSOLUTE_SLACK;
     let moments = inertia.symmetric_eigenvalues();
-    let slack = TOLERANCE * scale;
     let smallest = moments.min();
     if smallest < -slack {
         return Err(Error::InertiaNotPositive { joint, moment: smallest });

@@ -57,7 +57,7 @@ pub use pose::rpy;
 pub use write::{to_toml, to_urdf};
 
 /// The joint capacity of robots loaded from files.
-pub const CAPACITY: usize = 64;
+pub const CAPACITY: usize = 128;
 
 /// A robot as loaded from a file.
 pub type HostRobot = scara_core::Robot<CAPACITY>;
