@@ -4,9 +4,10 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use scara_core::nalgebra::{DMatrix, Matrix4};
+use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
-    coriolis_matrix_into, forward_kinematics_into, gravity_torques_into, jacobian_into, lagrange_into,
-    mass_matrix_into, rnea_into, robots, Drivetrain, Frame, Robot, Workspace,
+    coriolis_matrix_into, forward_dynamics_into, forward_kinematics_into, gravity_torques_into, jacobian_into,
+    lagrange_into, mass_matrix_into, rnea_into, robots, Drivetrain, Frame, Robot, Workspace,
 };
 
 struct Counting;
@@ -70,4 +71,21 @@ fn dynamics_and_kinematics_allocate_nothing() {
     });
     assert_eq!(count, 0, "Lagrange terms or kinematics allocated");
     assert!(d[(0, 0)] > 0.0);
+
+    // Forward dynamics, and a whole forward simulation (RK4 and Dormand-Prince).
+    let mut qdd6 = [0.0; 6];
+    let mut last = [0.0; 6];
+    let grid = TimeGrid::new(0.05, 0.001).unwrap();
+    let count = allocations_during(|| {
+        forward_dynamics_into(&puma, &mut ws6, &q, &qd, &tau6, Drivetrain::Included, &mut qdd6).unwrap();
+        for integrator in [Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-8, atol: 1e-8 }] {
+            forward(&puma, &mut ws6, &mut ZeroTorque, &q, &qd, grid, integrator, Drivetrain::Included, |s| {
+                last.copy_from_slice(s.q);
+                Ok(())
+            })
+            .unwrap();
+        }
+    });
+    assert_eq!(count, 0, "forward dynamics or simulation allocated");
+    assert!(last.iter().zip(&q).any(|(a, b)| a != b), "the simulation moved the robot");
 }

@@ -55,6 +55,14 @@ pub enum Quantity {
     Output,
     /// A frame index.
     Frame,
+    /// Times of waypoints or samples, s.
+    Time,
+    /// A step size or duration, s.
+    Step,
+    /// Integration tolerances.
+    Tolerance,
+    /// Feedback gains.
+    Gain,
 }
 
 impl Quantity {
@@ -83,6 +91,10 @@ impl Quantity {
             Quantity::Torque => "tau",
             Quantity::Output => "output",
             Quantity::Frame => "frame",
+            Quantity::Time => "t",
+            Quantity::Step => "dt",
+            Quantity::Tolerance => "tolerance",
+            Quantity::Gain => "gain",
         }
     }
 }
@@ -205,6 +217,28 @@ pub enum Error {
         /// The first joint whose pivot vanished.
         joint: usize,
     },
+    /// Waypoint or sample times do not increase.
+    #[error("time {index} is not after the one before it: times must increase strictly")]
+    TimesNotIncreasing {
+        /// Index of the first time that does not increase.
+        index: usize,
+    },
+    /// A step size, duration or tolerance that must be positive is not.
+    #[error("{quantity} is {value}, but must be positive")]
+    NotPositive {
+        /// The quantity at fault.
+        quantity: Quantity,
+        /// Its value.
+        value: f64,
+    },
+    /// An adaptive integration could not meet its tolerance.
+    #[error("the step size fell to {step} s at t = {t} s: the tolerances cannot be met")]
+    StepTooSmall {
+        /// Time reached, s.
+        t: f64,
+        /// The step size, s.
+        step: f64,
+    },
     /// The closed form of the 3-axis SCARA was asked of a robot of another shape.
     #[error("the SCARA closed form does not apply: {reason}")]
     NotScara {
@@ -247,7 +281,10 @@ impl Error {
             Error::NonFinite { quantity, .. }
             | Error::Negative { quantity, .. }
             | Error::NotARotation { quantity, .. }
-            | Error::DimensionMismatch { quantity, .. } => Some(quantity),
+            | Error::DimensionMismatch { quantity, .. }
+            | Error::NotPositive { quantity, .. } => Some(quantity),
+            Error::TimesNotIncreasing { .. } => Some(Quantity::Time),
+            Error::StepTooSmall { .. } => Some(Quantity::Step),
             Error::InertiaNotSymmetric { .. } | Error::InertiaNotPositive { .. } | Error::InertiaTriangle { .. } => {
                 Some(Quantity::Inertia)
             }

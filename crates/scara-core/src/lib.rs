@@ -55,8 +55,10 @@ mod forward;
 mod kinematics;
 mod lagrange;
 mod model;
+pub mod motion;
 mod rnea;
 pub mod robots;
+pub mod simulate;
 mod workspace;
 
 pub use closed_form::{closed_form_into, ScaraParameters};
