@@ -20,7 +20,7 @@ pub struct Scratch {
 }
 
 thread_local! {
-    // Boxed: a workspace for 64 joints is tens of kilobytes, too much to
+    // Boxed: a workspace for CAPACITY joints is tens of kilobytes, too much to
     // rebuild per call and more than a thread's stack should carry around.
     static SCRATCH: RefCell<Option<Box<Scratch>>> = const { RefCell::new(None) };
 }
