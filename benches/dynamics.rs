@@ -7,10 +7,12 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
+use scara_core::motion::ConstantAcceleration;
 use scara_core::nalgebra::DMatrix;
+use scara_core::simulate::{forward, prescribed, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
-    coriolis_matrix_into, gravity_torques_into, lagrange_into, mass_matrix_into, rnea_into, robots,
-    velocity_terms_into, Drivetrain, Robot, Workspace,
+    coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, lagrange_into, mass_matrix_into,
+    rnea_into, robots, velocity_terms_into, Drivetrain, Robot, Workspace,
 };
 
 /// Random states (q, q̇, q̈) of `dof` joints, cycled through by the benchmarks.
@@ -75,5 +77,57 @@ fn lagrange_terms(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, rnea, lagrange_terms);
+fn forward_dynamics(c: &mut Criterion) {
+    let puma: Robot<6> = robots::puma560();
+    let mut ws = Workspace::new();
+    let s6 = states::<6>(1);
+    let [q, qd, tau] = &s6[0];
+    let mut qdd = [0.0; 6];
+    let mut m = DMatrix::zeros(6, 6);
+    c.bench_function("crba/puma560", |b| b.iter(|| crba_into(&puma, &mut ws, q, m.as_view_mut()).unwrap()));
+    c.bench_function("forward_dynamics/puma560", |b| {
+        b.iter(|| forward_dynamics_into(&puma, &mut ws, q, qd, tau, Drivetrain::Included, &mut qdd).unwrap())
+    });
+    let q0 = [0.3, -0.8, 0.5, 0.2, -0.4, 0.9];
+    let grid = TimeGrid::new(1.0, 0.001).unwrap();
+    c.bench_function("simulate/puma560_rk4_1s_1khz", |b| {
+        b.iter(|| {
+            let mut last = 0.0;
+            forward(
+                &puma,
+                &mut ws,
+                &mut ZeroTorque,
+                &q0,
+                &[0.0; 6],
+                grid,
+                Integrator::Rk4,
+                Drivetrain::Included,
+                |s| {
+                    last = s.q[0];
+                    Ok(())
+                },
+            )
+            .unwrap();
+            last
+        })
+    });
+    let scara: Robot<3> = robots::seed_scara();
+    let mut ws3 = Workspace::new();
+    let seed = robots::SEED_STATE;
+    let motion = ConstantAcceleration::new(&seed.q, &seed.qd, &seed.qdd).unwrap();
+    let grid = TimeGrid::new(0.25, 0.001).unwrap();
+    c.bench_function("prescribed/scara_seed_run_0.25s", |b| {
+        b.iter(|| {
+            let mut last = 0.0;
+            prescribed(&scara, &mut ws3, &motion, grid, Drivetrain::Included, |s| {
+                last = s.rnea[0];
+                Ok(())
+            })
+            .unwrap();
+            last
+        })
+    });
+}
+
+criterion_group!(benches, rnea, lagrange_terms, forward_dynamics);
 criterion_main!(benches);
