@@ -16,7 +16,7 @@ use nalgebra::{DMatrixViewMut, Matrix3, Vector3};
 
 use crate::error::{Quantity, Result};
 use crate::kinematics::update_joint_transforms;
-use crate::model::{check_len, shift, JointType, Robot};
+use crate::model::{shift, JointType, Robot};
 use crate::workspace::{Composite, Workspace};
 
 /// A composite body seen from the parent frame, where this frame sits at
@@ -88,8 +88,7 @@ pub fn crba_into<const N: usize>(
     mut out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     robot.check_len(Quantity::Position, q.len())?;
-    check_len(Quantity::Output, robot.dof(), out.nrows())?;
-    check_len(Quantity::Output, robot.dof(), out.ncols())?;
+    robot.check_square(&out)?;
     update_joint_transforms(robot, ws, q);
     out.fill(0.0);
     composite_rigid_body(robot, &mut ws.composite, &ws.r, &ws.p, |i, k, value| {

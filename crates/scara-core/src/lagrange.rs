@@ -27,7 +27,7 @@ use nalgebra::{DMatrixViewMut, Matrix4, Vector4};
 use crate::drivetrain::{add_drivetrain, Drivetrain};
 use crate::error::{Quantity, Result};
 use crate::kinematics::update_poses;
-use crate::model::{check_len, JointType, Robot};
+use crate::model::{JointType, Robot};
 use crate::rnea::check_state;
 use crate::workspace::Workspace;
 
@@ -128,11 +128,6 @@ fn mass_entry<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, k: 
     d(robot, ws, i, k) + armature
 }
 
-fn check_matrix<const N: usize>(robot: &Robot<N>, out: &DMatrixViewMut<'_, f64>) -> Result<()> {
-    check_len(Quantity::Output, robot.dof(), out.nrows())?;
-    check_len(Quantity::Output, robot.dof(), out.ncols())
-}
-
 /// Inverse dynamics by Euler-Lagrange, without allocation:
 /// τ = D(q) q̈ + h(q, q̇) + C(q), plus the drivetrain as `drivetrain` says.
 /// Units and lengths as in [`rnea_into`](crate::rnea_into).
@@ -165,7 +160,7 @@ pub fn mass_matrix_into<const N: usize>(
     mut out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     robot.check_len(Quantity::Position, q.len())?;
-    check_matrix(robot, &out)?;
+    robot.check_square(&out)?;
     prepare(robot, ws, q);
     for i in 0..robot.dof() {
         for k in 0..=i {
@@ -188,7 +183,7 @@ pub fn coriolis_matrix_into<const N: usize>(
 ) -> Result<()> {
     robot.check_len(Quantity::Position, q.len())?;
     robot.check_len(Quantity::Velocity, qd.len())?;
-    check_matrix(robot, &out)?;
+    robot.check_square(&out)?;
     prepare(robot, ws, q);
     for i in 0..robot.dof() {
         for k in 0..robot.dof() {

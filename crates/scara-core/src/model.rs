@@ -527,6 +527,12 @@ impl<const N: usize> Robot<N> {
         false
     }
 
+    /// Checks that an output matrix is dof × dof.
+    pub(crate) fn check_square(&self, out: &nalgebra::DMatrixViewMut<'_, f64>) -> Result<()> {
+        check_len(Quantity::Output, self.dof, out.nrows())?;
+        check_len(Quantity::Output, self.dof, out.ncols())
+    }
+
     /// Checks that a slice given for `quantity` has one entry per joint.
     pub(crate) fn check_len(&self, quantity: Quantity, len: usize) -> Result<()> {
         check_len(quantity, self.dof, len)
