@@ -16,12 +16,12 @@ use crate::{Failure, Method, Output, StateArgs, Target};
 
 type Outcome = Result<Output, Failure>;
 
-fn load(path: &Path) -> Result<LoadedRobot, Failure> {
+pub(crate) fn load(path: &Path) -> Result<LoadedRobot, Failure> {
     Ok(scara_io::load(path)?)
 }
 
 /// The seed's SCARA and state, as `scara-cli torques` with no robot file uses them.
-fn seed() -> LoadedRobot {
+pub(crate) fn seed() -> LoadedRobot {
     let s = robots::SEED_STATE;
     LoadedRobot {
         robot: robots::seed_scara(),
@@ -30,14 +30,15 @@ fn seed() -> LoadedRobot {
         state: Some(State { q: s.q.to_vec(), qd: s.qd.to_vec(), qdd: s.qdd.to_vec() }),
         warnings: Vec::new(),
         format: SourceFormat::Toml,
+        motion: None,
     }
 }
 
-fn kinds(loaded: &LoadedRobot) -> Vec<JointType> {
+pub(crate) fn kinds(loaded: &LoadedRobot) -> Vec<JointType> {
     loaded.robot.joints().iter().map(|j| j.kind).collect()
 }
 
-fn unit(kind: JointType) -> &'static str {
+pub(crate) fn unit(kind: JointType) -> &'static str {
     match kind {
         JointType::Revolute => "N·m",
         JointType::Prismatic => "N",
@@ -45,7 +46,7 @@ fn unit(kind: JointType) -> &'static str {
 }
 
 /// A comma-separated list of one number per joint, revolute entries in degrees when `deg`.
-fn parse_list(flag: &str, text: &str, loaded: &LoadedRobot, deg: bool) -> Result<Vec<f64>, Failure> {
+pub(crate) fn parse_list(flag: &str, text: &str, loaded: &LoadedRobot, deg: bool) -> Result<Vec<f64>, Failure> {
     let items: Vec<&str> = text.split([',', ' ']).map(str::trim).filter(|s| !s.is_empty()).collect();
     let mut values = Vec::with_capacity(items.len());
     for item in &items {
@@ -80,7 +81,7 @@ fn parse_list(flag: &str, text: &str, loaded: &LoadedRobot, deg: bool) -> Result
 }
 
 /// One state vector: from the command line, else the file's `[state]`, else zeros (with a warning).
-fn vector(
+pub(crate) fn vector(
     loaded: &LoadedRobot,
     flag: &str,
     given: &Option<String>,
@@ -108,7 +109,7 @@ fn vector(
 }
 
 /// The state q, q̇, q̈.
-fn state(loaded: &LoadedRobot, args: &StateArgs, warnings: &mut Vec<String>) -> Result<State, Failure> {
+pub(crate) fn state(loaded: &LoadedRobot, args: &StateArgs, warnings: &mut Vec<String>) -> Result<State, Failure> {
     Ok(State {
         q: vector(loaded, "q", &args.q, args.deg, warnings)?,
         qd: vector(loaded, "qd", &args.qd, args.deg, warnings)?,
@@ -116,7 +117,7 @@ fn state(loaded: &LoadedRobot, args: &StateArgs, warnings: &mut Vec<String>) -> 
     })
 }
 
-fn core_failure(e: scara_core::Error) -> Failure {
+pub(crate) fn core_failure(e: scara_core::Error) -> Failure {
     Failure::Usage(e.to_string())
 }
 

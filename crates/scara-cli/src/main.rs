@@ -4,7 +4,9 @@
 //! Exit codes: 0 success, 1 a check that ran and failed, 2 bad input or usage.
 
 mod commands;
+mod plot;
 mod render;
+mod simulate;
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -41,6 +43,9 @@ enum Command {
     Check(CheckArgs),
     /// Writes a robot as URDF or as TOML.
     Convert(ConvertArgs),
+    /// Motion over time: the torques along a prescribed motion (no ROBOT: the
+    /// seed SCARA's 0.25 s run), or with --forward the motion under a torque input.
+    Simulate(SimulateArgs),
 }
 
 #[derive(Args)]
@@ -51,19 +56,19 @@ struct RobotArg {
 
 /// A joint state from the command line; each vector defaults to the file's `[state]`, else zeros.
 #[derive(Args, Clone, Default)]
-struct StateArgs {
+pub struct StateArgs {
     /// Joint positions, comma-separated (rad or m; degrees with --deg).
     #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
-    q: Option<String>,
+    pub q: Option<String>,
     /// Joint velocities, comma-separated (rad/s or m/s).
     #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
-    qd: Option<String>,
+    pub qd: Option<String>,
     /// Joint accelerations, comma-separated (rad/s² or m/s²).
     #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
-    qdd: Option<String>,
+    pub qdd: Option<String>,
     /// Read the revolute joints' entries of --q, --qd, --qdd in degrees.
     #[arg(long)]
-    deg: bool,
+    pub deg: bool,
 }
 
 /// Which inverse-dynamics algorithm.
@@ -144,6 +149,66 @@ struct ConvertArgs {
     output: Option<PathBuf>,
 }
 
+/// How a forward simulation is integrated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum IntegratorName {
+    /// Classical fixed-step Runge-Kutta 4, step --dt.
+    Rk4,
+    /// Fixed-step semi-implicit (symplectic) Euler, step --dt.
+    Euler,
+    /// Adaptive Dormand-Prince 5(4) with --rtol and --atol, landing on every --dt.
+    Dopri,
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Robot file (.toml or .urdf); without it, the built-in seed SCARA and the seed's motion.
+    pub robot: Option<PathBuf>,
+    /// Simulated time, s [default: the motion's `duration`, else its last time, else 0.25].
+    #[arg(long, allow_hyphen_values = true, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Time step, s: the spacing of the samples, and the step of rk4 and euler.
+    #[arg(long, default_value_t = 0.001, allow_hyphen_values = true, value_name = "S")]
+    pub dt: f64,
+    /// A motion file: TOML (the keys of a [motion] table at the top level) or a CSV of samples
+    /// (header row, then t,q1..qn[,qd1..qdn[,qdd1..qddn]]) [default: the robot file's [motion],
+    /// else constant acceleration from its [state]].
+    #[arg(long, value_name = "FILE")]
+    pub motion: Option<PathBuf>,
+    /// Integrate forward dynamics under --torque instead of prescribing the motion.
+    #[arg(long)]
+    pub forward: bool,
+    /// With --forward: zero, computed (computed-torque tracking of the motion), or
+    /// constant:<one number per joint, comma-separated, N·m or N>.
+    #[arg(long, default_value = "zero", allow_hyphen_values = true, value_name = "INPUT")]
+    pub torque: String,
+    /// Position gains of --torque computed, 1/s²: one number for all joints, or one per joint.
+    #[arg(long, default_value = "100", value_name = "GAINS")]
+    pub kp: String,
+    /// Velocity gains of --torque computed, 1/s: one number for all joints, or one per joint.
+    #[arg(long, default_value = "20", value_name = "GAINS")]
+    pub kd: String,
+    /// With --forward: the integrator.
+    #[arg(long, value_enum, default_value_t = IntegratorName::Rk4)]
+    pub integrator: IntegratorName,
+    /// Relative tolerance of --integrator dopri.
+    #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
+    pub rtol: f64,
+    /// Absolute tolerance of --integrator dopri (rad or m, and per s).
+    #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
+    pub atol: f64,
+    /// Prescribed: --q/--qd/--qdd make a constant-acceleration motion. With --forward: the initial
+    /// --q/--qd [default: the file's [state], else the motion at t = 0].
+    #[command(flatten)]
+    pub state: StateArgs,
+    /// Leave out joint friction and armature: the rigid bodies alone.
+    #[arg(long)]
+    pub no_friction: bool,
+    /// Also draw the joint torques against time into this file (.svg or .png).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}
+
 /// Why a command did not succeed.
 pub enum Failure {
     /// Bad input or usage: exit 2.
@@ -176,6 +241,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Terms(a) => commands::terms(&a.robot, &a.state, format),
         Command::Check(a) => return commands::check(&a.robot, a.strict, format),
         Command::Convert(a) => commands::convert(&a.robot, a.to, a.output.as_deref()),
+        Command::Simulate(a) => simulate::simulate(&a, format),
     }
     .map_err(|f| (f, None))
 }

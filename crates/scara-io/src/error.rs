@@ -127,6 +127,11 @@ impl LoadError {
         self
     }
 
+    /// Whether the text the span points into is attached.
+    pub(crate) fn has_source(&self) -> bool {
+        self.source_text.is_some()
+    }
+
     /// The text of the line at fault, if known.
     pub fn source_line(&self) -> Option<&str> {
         let text = self.source_text.as_deref()?;

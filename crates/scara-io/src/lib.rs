@@ -47,12 +47,14 @@ use scara_core::nalgebra::{Isometry3, Vector3};
 use scara_core::{Joint, JointType, Quantity, Robot};
 
 mod error;
+mod motion;
 mod pose;
 mod toml_robot;
 mod urdf;
 mod write;
 
 pub use error::{ErrorKind, LoadError, Result};
+pub use motion::{load_motion, load_motion_str, LoadedMotion, MotionSpec};
 pub use pose::rpy;
 pub use write::{to_toml, to_urdf};
 
@@ -115,6 +117,8 @@ pub struct LoadedRobot {
     pub warnings: Vec<String>,
     /// Which format the robot came from.
     pub format: SourceFormat,
+    /// The prescribed motion of the file's `[motion]` table (TOML only).
+    pub motion: Option<LoadedMotion>,
 }
 
 impl LoadedRobot {
@@ -159,6 +163,10 @@ pub fn load(path: &Path) -> Result<LoadedRobot> {
 pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result<LoadedRobot> {
     let text: Arc<str> = Arc::from(text);
     let located = |e: LoadError| {
+        // An error in another file (a motion's samples) already says where it is.
+        if e.has_source() {
+            return e;
+        }
         let e = e.with_source(&text);
         match path {
             Some(p) => e.with_path(p),
@@ -169,7 +177,7 @@ pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result
         return Err(located(LoadError::new(ErrorKind::Io, "the file is empty: expected a TOML or URDF robot file")));
     }
     match format {
-        SourceFormat::Toml => toml_robot::load(&text),
+        SourceFormat::Toml => toml_robot::load(&text, path.and_then(Path::parent)),
         SourceFormat::Urdf => urdf::load(&text),
     }
     .map_err(located)
@@ -238,7 +246,7 @@ pub(crate) fn build_robot(
         .and_then(|r| r.with_base(build.base))
         .and_then(|r| r.with_tool(build.tool))
         .map_err(fault)?;
-    Ok(LoadedRobot { robot, name, joint_names: build.names, state: None, warnings: Vec::new(), format })
+    Ok(LoadedRobot { robot, name, joint_names: build.names, state: None, warnings: Vec::new(), format, motion: None })
 }
 
 /// `"revolute"` or `"prismatic"`.

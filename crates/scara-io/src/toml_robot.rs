@@ -1,6 +1,7 @@
 //! The TOML robot format (documented key by key in `docs/robot-file.md`).
 
 use std::ops::Range;
+use std::path::Path;
 use std::sync::Arc;
 
 use serde::Deserialize;
@@ -10,11 +11,12 @@ use scara_core::nalgebra::{Isometry3, Vector3};
 use scara_core::{Axis, Joint, JointType, Limits, Link, Quantity};
 
 use crate::error::{did_you_mean, ErrorKind, LoadError, Result};
+use crate::motion::{Context, MotionToml};
 use crate::pose::{axis_joint, from_xyz_rpy};
 use crate::{build_robot, LoadedRobot, RobotBuild, SourceFormat, State};
 
 /// Keys of the file's top level, for "did you mean".
-const TOP_KEYS: &[&str] = &["name", "convention", "angles", "gravity", "base", "tool", "joints", "state"];
+const TOP_KEYS: &[&str] = &["name", "convention", "angles", "gravity", "base", "tool", "joints", "state", "motion"];
 /// Keys of a `[[joints]]` table.
 const JOINT_KEYS: &[&str] = &[
     "name",
@@ -49,6 +51,7 @@ struct FileToml {
     tool: Option<Spanned<PoseToml>>,
     joints: Option<Spanned<Vec<JointToml>>>,
     state: Option<StateToml>,
+    motion: Option<Spanned<MotionToml>>,
 }
 
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq, Default)]
@@ -169,7 +172,7 @@ impl FileSpans {
 
 /// Turns a serde error of the `toml` crate into a [`LoadError`], with "did you
 /// mean" for unknown keys and values, and the joint the span falls in.
-fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
+pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
     let message = err.message().trim().to_string();
     let span = err.span();
     let is_syntax = !message.starts_with("unknown field")
@@ -463,7 +466,7 @@ fn inertia(value: &Spanned<toml::Value>, mass: f64, com: Vector3<f64>, joint: &s
 }
 
 /// Loads a robot from the text of a TOML robot file.
-pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
+pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
     let file: FileToml = toml::from_str(text).map_err(|e| parse_error(&e, text))?;
     let mut spans = FileSpans::default();
     let mut top = Vec::new();
@@ -549,10 +552,19 @@ pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
             Some(State { q: read("q", &s.q)?, qd: read("qd", &s.qd)?, qdd: read("qdd", &s.qdd)? })
         }
     };
+    let motion = match &file.motion {
+        None => None,
+        Some(m) => {
+            let cx =
+                Context { kinds: &kinds, names: &names, angle, state: state.as_ref(), dir: dir.map(Path::to_path_buf) };
+            Some(m.get_ref().read(m.span(), &cx)?)
+        }
+    };
     let name = file.name.as_ref().map_or_else(|| "robot".to_string(), |n| n.get_ref().clone());
     let build = RobotBuild { joints, names, gravity: Vector3::from(gravity), base, tool };
     let mut loaded = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
     loaded.state = state;
+    loaded.motion = motion;
     Ok(loaded)
 }
 

@@ -1,0 +1,581 @@
+//! Prescribed motions in files: the `[motion]` table of a robot file, the
+//! same table at the top level of a motion file, and CSV files of samples
+//! (documented in `docs/robot-file.md`).
+//!
+//! A [`MotionSpec`] owns its numbers in SI units (rad or m, row-major, one
+//! row per time); [`MotionSpec::build`] turns it into a [`scara_core`]
+//! motion.
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};
+use scara_core::JointType;
+
+use crate::error::{ErrorKind, LoadError, Result};
+use crate::LoadedRobot;
+
+/// A prescribed motion of every joint, in SI units.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MotionSpec {
+    /// q = q₀ + q̇₀ t + ½ q̈ t² (the seed's motion).
+    ConstantAcceleration {
+        /// q at t = 0.
+        q0: Vec<f64>,
+        /// q̇ at t = 0.
+        qd0: Vec<f64>,
+        /// The constant q̈.
+        qdd: Vec<f64>,
+    },
+    /// Cubic or quintic polynomials between waypoints.
+    Waypoints {
+        /// Cubic (q, q̇ at each waypoint) or quintic (q, q̇, q̈).
+        interpolation: Interpolation,
+        /// Waypoint times, s, strictly increasing.
+        times: Vec<f64>,
+        /// Positions, one row of dof values per waypoint.
+        q: Vec<f64>,
+        /// Velocities, one row per waypoint.
+        qd: Vec<f64>,
+        /// Accelerations, one row per waypoint (zeros for a cubic).
+        qdd: Vec<f64>,
+    },
+    /// A sampled trajectory; missing derivatives come from a smooth fit.
+    Samples {
+        /// Sample times, s, strictly increasing.
+        times: Vec<f64>,
+        /// Positions, one row of dof values per sample.
+        q: Vec<f64>,
+        /// Velocities, if given.
+        qd: Option<Vec<f64>>,
+        /// Accelerations, if given.
+        qdd: Option<Vec<f64>>,
+    },
+}
+
+/// A motion as read from a file, with the duration the file asks for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadedMotion {
+    /// The motion.
+    pub spec: MotionSpec,
+    /// The `duration` key, s, if the file gives one.
+    pub duration: Option<f64>,
+}
+
+impl MotionSpec {
+    /// `"constant-acceleration"`, `"cubic"`, `"quintic"` or `"samples"`.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            MotionSpec::ConstantAcceleration { .. } => "constant-acceleration",
+            MotionSpec::Waypoints { interpolation: Interpolation::Cubic, .. } => "cubic",
+            MotionSpec::Waypoints { .. } => "quintic",
+            MotionSpec::Samples { .. } => "samples",
+        }
+    }
+
+    /// The last waypoint's or sample's time, s; none for constant acceleration.
+    pub fn end_time(&self) -> Option<f64> {
+        match self {
+            MotionSpec::ConstantAcceleration { .. } => None,
+            MotionSpec::Waypoints { times, .. } | MotionSpec::Samples { times, .. } => times.last().copied(),
+        }
+    }
+
+    /// The number of joints the motion drives.
+    pub fn dof(&self) -> usize {
+        match self {
+            MotionSpec::ConstantAcceleration { q0, .. } => q0.len(),
+            MotionSpec::Waypoints { times, q, .. } | MotionSpec::Samples { times, q, .. } => q.len() / times.len(),
+        }
+    }
+
+    /// The motion as a scara-core [`Motion`], borrowing the numbers.
+    ///
+    /// # Errors
+    /// The core's, should the numbers break its rules (the loaders check them first).
+    pub fn build(&self) -> scara_core::Result<Box<dyn Motion + '_>> {
+        let dof = self.dof();
+        Ok(match self {
+            MotionSpec::ConstantAcceleration { q0, qd0, qdd } => Box::new(ConstantAcceleration::new(q0, qd0, qdd)?),
+            MotionSpec::Waypoints { interpolation, times, q, qd, qdd } => {
+                Box::new(Waypoints::new(*interpolation, dof, times, q, qd, qdd)?)
+            }
+            MotionSpec::Samples { times, q, qd, qdd } => {
+                Box::new(SampledMotion::new(dof, times.clone(), q.clone(), qd.clone(), qdd.clone())?)
+            }
+        })
+    }
+}
+
+#[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+enum KindToml {
+    ConstantAcceleration,
+    Cubic,
+    Quintic,
+    Samples,
+}
+
+#[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+enum AnglesToml {
+    Rad,
+    Deg,
+}
+
+/// A `[motion]` table, or a motion file's top level.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct MotionToml {
+    #[serde(rename = "type")]
+    kind: Option<Spanned<KindToml>>,
+    duration: Option<Spanned<f64>>,
+    angles: Option<Spanned<AnglesToml>>,
+    q0: Option<Spanned<toml::Value>>,
+    qd0: Option<Spanned<toml::Value>>,
+    qdd: Option<Spanned<toml::Value>>,
+    times: Option<Spanned<toml::Value>>,
+    q: Option<Spanned<toml::Value>>,
+    qd: Option<Spanned<toml::Value>>,
+    file: Option<Spanned<String>>,
+}
+
+/// What a motion table needs from the robot it drives.
+pub(crate) struct Context<'a> {
+    /// Joint kinds, base to tip.
+    pub kinds: &'a [JointType],
+    /// Joint names.
+    pub names: &'a [String],
+    /// Radians per unit of the robot file's angles.
+    pub angle: f64,
+    /// The robot file's `[state]` (SI), the default of a constant acceleration.
+    pub state: Option<&'a crate::State>,
+    /// The directory a `file` is relative to.
+    pub dir: Option<PathBuf>,
+}
+
+fn fault(key: &str, span: Range<usize>, message: String, help: impl Into<String>) -> LoadError {
+    LoadError::new(ErrorKind::Format, message).with_span(span).with_quantity(key).with_help(help)
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
+fn number(v: &toml::Value) -> Option<f64> {
+    match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
+impl Context<'_> {
+    fn dof(&self) -> usize {
+        self.kinds.len()
+    }
+
+    /// One vector of dof numbers, revolute entries scaled by `angle`.
+    fn vector(&self, key: &str, value: &Spanned<toml::Value>, angle: f64, row: Option<usize>) -> Result<Vec<f64>> {
+        let where_ = row.map_or_else(|| format!("motion {key}"), |r| format!("motion {key} row {}", r + 1));
+        let help = format!("one number per joint: [{}]", self.names.join(", "));
+        let items = match value.get_ref() {
+            toml::Value::Array(items) => items,
+            other => {
+                return Err(fault(
+                    key,
+                    value.span(),
+                    format!("{where_} is {}, expected a list", other.type_str()),
+                    help,
+                ))
+            }
+        };
+        self.row(key, value.span(), &where_, items, angle, &help)
+    }
+
+    fn row(
+        &self,
+        key: &str,
+        span: Range<usize>,
+        where_: &str,
+        items: &[toml::Value],
+        angle: f64,
+        help: &str,
+    ) -> Result<Vec<f64>> {
+        let dof = self.dof();
+        if items.len() != dof {
+            let message =
+                format!("{where_} has {} number{}, expected {dof} (one per joint)", items.len(), plural(items.len()));
+            return Err(fault(key, span, message, help));
+        }
+        let mut out = Vec::with_capacity(dof);
+        for (item, kind) in items.iter().zip(self.kinds) {
+            let Some(x) = number(item) else {
+                return Err(fault(key, span, format!("{where_} holds {}, not a number", item.type_str()), help));
+            };
+            if !x.is_finite() {
+                return Err(fault(key, span, format!("{where_} holds {x}, not a finite number"), help));
+            }
+            out.push(if *kind == JointType::Revolute { x * angle } else { x });
+        }
+        Ok(out)
+    }
+
+    /// `count` rows of dof numbers, row-major.
+    fn rows(&self, key: &str, value: &Spanned<toml::Value>, count: usize, angle: f64) -> Result<Vec<f64>> {
+        let help = format!("one row per time, each with one number per joint: [[{}], …]", self.names.join(", "));
+        let Some(rows) = value.get_ref().as_array() else {
+            let message = format!("motion {key} is {}, expected a list of rows", value.get_ref().type_str());
+            return Err(fault(key, value.span(), message, help));
+        };
+        if rows.len() != count {
+            let message =
+                format!("motion {key} has {} row{}, expected {count} (one per time)", rows.len(), plural(rows.len()));
+            return Err(fault(key, value.span(), message, help));
+        }
+        let mut out = Vec::with_capacity(count * self.dof());
+        for (r, row) in rows.iter().enumerate() {
+            let where_ = format!("motion {key} row {}", r + 1);
+            let Some(items) = row.as_array() else {
+                let message = format!("{where_} is {}, expected a list of numbers", row.type_str());
+                return Err(fault(key, value.span(), message, help));
+            };
+            out.extend(self.row(key, value.span(), &where_, items, angle, &help)?);
+        }
+        Ok(out)
+    }
+}
+
+/// Strictly increasing, finite times, at least two.
+fn check_times(key: &str, span: Range<usize>, times: &[f64]) -> Result<()> {
+    let help = "times = [t0, t1, …] in s, strictly increasing, at least two";
+    if times.len() < 2 {
+        return Err(fault(
+            key,
+            span,
+            format!("motion {key} has {} time{}, expected at least 2", times.len(), plural(times.len())),
+            help,
+        ));
+    }
+    if let Some(x) = times.iter().find(|x| !x.is_finite()) {
+        return Err(fault(key, span, format!("motion {key} holds {x}, not a finite number"), help));
+    }
+    if let Some(k) = times.windows(2).position(|w| w[1] <= w[0]) {
+        let message = format!("motion {key}: time {} ({} s) does not come after {} s", k + 2, times[k + 1], times[k]);
+        return Err(fault(key, span, message, help));
+    }
+    Ok(())
+}
+
+impl MotionToml {
+    /// Reads the table against the robot, `whole` being the table's span (for what is missing).
+    pub(crate) fn read(&self, whole: Range<usize>, cx: &Context<'_>) -> Result<LoadedMotion> {
+        let kinds_help = "type = \"constant-acceleration\", \"cubic\", \"quintic\" or \"samples\"";
+        let Some(kind) = &self.kind else {
+            return Err(fault("type", whole, "the motion has no `type`".into(), kinds_help));
+        };
+        let angle = match &self.angles {
+            Some(a) if *a.get_ref() == AnglesToml::Deg => std::f64::consts::PI / 180.0,
+            Some(_) => 1.0,
+            None => cx.angle,
+        };
+        let duration = match &self.duration {
+            None => None,
+            Some(d) => {
+                let x = *d.get_ref();
+                if !(x >= 0.0 && x.is_finite()) {
+                    return Err(fault(
+                        "duration",
+                        d.span(),
+                        format!("motion duration is {x}"),
+                        "duration in s, zero or positive",
+                    ));
+                }
+                Some(x)
+            }
+        };
+        let name = match kind.get_ref() {
+            KindToml::ConstantAcceleration => "constant-acceleration",
+            KindToml::Cubic => "cubic",
+            KindToml::Quintic => "quintic",
+            KindToml::Samples => "samples",
+        };
+        let allowed: &[&str] = match kind.get_ref() {
+            KindToml::ConstantAcceleration => &["q0", "qd0", "qdd"],
+            KindToml::Cubic => &["times", "q", "qd"],
+            KindToml::Quintic => &["times", "q", "qd", "qdd"],
+            KindToml::Samples => &["file"],
+        };
+        let present: [(&str, Option<Range<usize>>); 7] = [
+            ("q0", self.q0.as_ref().map(Spanned::span)),
+            ("qd0", self.qd0.as_ref().map(Spanned::span)),
+            ("qdd", self.qdd.as_ref().map(Spanned::span)),
+            ("times", self.times.as_ref().map(Spanned::span)),
+            ("q", self.q.as_ref().map(Spanned::span)),
+            ("qd", self.qd.as_ref().map(Spanned::span)),
+            ("file", self.file.as_ref().map(Spanned::span)),
+        ];
+        for (key, span) in present {
+            if let Some(span) = span {
+                if !allowed.contains(&key) {
+                    return Err(fault(
+                        key,
+                        span,
+                        format!("key `{key}` does not belong to a motion of type = \"{name}\""),
+                        format!("a {name} motion takes {} (with type, duration, angles)", allowed.join(", ")),
+                    ));
+                }
+            }
+        }
+        let dof = cx.dof();
+        let spec = match kind.get_ref() {
+            KindToml::ConstantAcceleration => {
+                let state =
+                    |pick: fn(&crate::State) -> &Vec<f64>| cx.state.map_or_else(|| vec![0.0; dof], |s| pick(s).clone());
+                let read = |key, v: &Option<Spanned<toml::Value>>, default: Vec<f64>| match v {
+                    Some(v) => cx.vector(key, v, angle, None),
+                    None => Ok(default),
+                };
+                MotionSpec::ConstantAcceleration {
+                    q0: read("q0", &self.q0, state(|s| &s.q))?,
+                    qd0: read("qd0", &self.qd0, state(|s| &s.qd))?,
+                    qdd: read("qdd", &self.qdd, state(|s| &s.qdd))?,
+                }
+            }
+            KindToml::Cubic | KindToml::Quintic => {
+                let interpolation =
+                    if *kind.get_ref() == KindToml::Cubic { Interpolation::Cubic } else { Interpolation::Quintic };
+                let Some(times_value) = &self.times else {
+                    return Err(fault(
+                        "times",
+                        whole,
+                        format!("a {name} motion needs `times`"),
+                        "times = [t0, t1, …] in s",
+                    ));
+                };
+                let Some(q_value) = &self.q else {
+                    return Err(fault(
+                        "q",
+                        whole,
+                        format!("a {name} motion needs `q`"),
+                        "q = [[…], …], one row per time",
+                    ));
+                };
+                let times = times_list(times_value)?;
+                check_times("times", times_value.span(), &times)?;
+                let k = times.len();
+                let q = cx.rows("q", q_value, k, angle)?;
+                let qd = match &self.qd {
+                    Some(v) => cx.rows("qd", v, k, angle)?,
+                    None => vec![0.0; k * dof],
+                };
+                let qdd = match &self.qdd {
+                    Some(v) => cx.rows("qdd", v, k, angle)?,
+                    None => vec![0.0; k * dof],
+                };
+                MotionSpec::Waypoints { interpolation, times, q, qd, qdd }
+            }
+            KindToml::Samples => {
+                let Some(file) = &self.file else {
+                    return Err(fault(
+                        "file",
+                        whole,
+                        "a samples motion needs `file`".into(),
+                        "file = \"samples.csv\", relative to this file",
+                    ));
+                };
+                let path = match &cx.dir {
+                    Some(dir) => dir.join(file.get_ref()),
+                    None => PathBuf::from(file.get_ref()),
+                };
+                let text = std::fs::read_to_string(&path).map_err(|e| {
+                    fault(
+                        "file",
+                        file.span(),
+                        format!("cannot read {}: {e}", path.display()),
+                        "a CSV file of samples, relative to this file",
+                    )
+                })?;
+                let text: Arc<str> = Arc::from(text.as_str());
+                csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&path))?
+            }
+        };
+        Ok(LoadedMotion { spec, duration })
+    }
+}
+
+fn times_list(value: &Spanned<toml::Value>) -> Result<Vec<f64>> {
+    let help = "times = [t0, t1, …] in s, strictly increasing";
+    let Some(items) = value.get_ref().as_array() else {
+        return Err(fault(
+            "times",
+            value.span(),
+            format!("motion times is {}, expected a list", value.get_ref().type_str()),
+            help,
+        ));
+    };
+    items
+        .iter()
+        .map(|v| {
+            number(v).ok_or_else(|| {
+                fault("times", value.span(), format!("motion times holds {}, not a number", v.type_str()), help)
+            })
+        })
+        .collect()
+}
+
+/// A CSV of samples: a header row, then `t, q1…qn[, qd1…qdn[, qdd1…qddn]]` in
+/// SI units; blank lines and lines starting with `#` are skipped.
+fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
+    let dof = cx.dof();
+    let names = cx.names.join(",");
+    let help = format!(
+        "columns t,q1..q{dof}[,qd1..qd{dof}[,qdd1..qdd{dof}]] in s, rad or m (and per s, per s²), after a header row; joints {names}"
+    );
+    let mut header: Option<usize> = None;
+    let (mut times, mut q, mut qd, mut qdd) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut offset = 0;
+    let mut last_time: Option<(f64, Range<usize>)> = None;
+    for line in text.split_inclusive('\n') {
+        let start = offset;
+        offset += line.len();
+        let content = line.trim_end_matches(['\n', '\r']);
+        if content.trim().is_empty() || content.trim_start().starts_with('#') {
+            continue;
+        }
+        // Cells and their byte ranges in the text.
+        let mut cells = Vec::new();
+        let mut at = start;
+        for cell in content.split(',') {
+            cells.push((cell.trim(), at..at + cell.len().max(1)));
+            at += cell.len() + 1;
+        }
+        let line_span = start..start + content.len().max(1);
+        let Some(columns) = header else {
+            if cells.iter().all(|(c, _)| c.parse::<f64>().is_ok()) {
+                return Err(LoadError::new(ErrorKind::Format, "the CSV has no header row")
+                    .with_span(line_span)
+                    .with_help(help.clone()));
+            }
+            let n = cells.len();
+            if n != 1 + dof && n != 1 + 2 * dof && n != 1 + 3 * dof {
+                let message = format!(
+                    "the CSV header has {n} column{}, expected {}, {} or {} for a robot of {dof} joints",
+                    plural(n),
+                    1 + dof,
+                    1 + 2 * dof,
+                    1 + 3 * dof
+                );
+                return Err(LoadError::new(ErrorKind::Format, message).with_span(line_span).with_help(help.clone()));
+            }
+            header = Some(n);
+            continue;
+        };
+        if cells.len() != columns {
+            let message =
+                format!("this row has {} column{}, but the header has {columns}", cells.len(), plural(cells.len()));
+            return Err(LoadError::new(ErrorKind::Format, message).with_span(line_span).with_help(help.clone()));
+        }
+        let mut values = Vec::with_capacity(columns);
+        for (k, (cell, span)) in cells.iter().enumerate() {
+            let x = match cell.parse::<f64>() {
+                Ok(x) if x.is_finite() => x,
+                _ => {
+                    let column = if k == 0 { "t".to_string() } else { format!("column {}", k + 1) };
+                    return Err(LoadError::new(
+                        ErrorKind::Format,
+                        format!("{column}: `{cell}` is not a finite number"),
+                    )
+                    .with_span(span.clone())
+                    .with_help(help.clone()));
+                }
+            };
+            values.push(x);
+        }
+        if let Some((before, _)) = last_time {
+            if values[0] <= before {
+                let message = format!("time {} s does not come after {before} s", values[0]);
+                return Err(LoadError::new(ErrorKind::Format, message)
+                    .with_span(cells[0].1.clone())
+                    .with_quantity("t")
+                    .with_help("the times must increase strictly, row by row"));
+            }
+        }
+        last_time = Some((values[0], cells[0].1.clone()));
+        times.push(values[0]);
+        for (block, out) in [&mut q, &mut qd, &mut qdd].into_iter().enumerate() {
+            if columns > 1 + block * dof {
+                out.extend(values[1 + block * dof..1 + (block + 1) * dof].iter().copied());
+            }
+        }
+    }
+    if header.is_none() {
+        return Err(LoadError::new(ErrorKind::Format, "the CSV is empty").with_span(0..0).with_help(help));
+    }
+    if times.len() < 2 {
+        return Err(LoadError::new(
+            ErrorKind::Format,
+            format!("the CSV has {} sample{}, expected at least 2", times.len(), plural(times.len())),
+        )
+        .with_span(0..0)
+        .with_help(help));
+    }
+    let columns = header.unwrap_or(1 + dof);
+    Ok(MotionSpec::Samples {
+        times,
+        q,
+        qd: (columns > 1 + dof).then_some(qd),
+        qdd: (columns > 1 + 2 * dof).then_some(qdd),
+    })
+}
+
+fn context<'a>(robot: &'a LoadedRobot, kinds: &'a [JointType], dir: Option<PathBuf>) -> Context<'a> {
+    Context { kinds, names: &robot.joint_names, angle: 1.0, state: robot.state.as_ref(), dir }
+}
+
+/// Reads a motion file for `robot`: a CSV of samples (`.csv`), or else a TOML
+/// file holding the keys of a `[motion]` table at its top level (angles in
+/// rad unless the file says `angles = "deg"`).
+///
+/// # Errors
+/// A [`LoadError`] with the file, line and column at fault.
+pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        let reason = match e.kind() {
+            std::io::ErrorKind::NotFound => "no such file".to_string(),
+            _ => e.to_string(),
+        };
+        LoadError::new(ErrorKind::Io, format!("cannot read the motion file: {reason}")).with_path(path)
+    })?;
+    let csv = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    let dir = path.parent().map(Path::to_path_buf);
+    load_motion_str(&text, csv, robot, dir).map_err(|e| e.with_path(path))
+}
+
+/// Reads a motion from text: CSV samples when `csv`, else a TOML motion
+/// table at the top level; a samples `file` is relative to `dir`.
+///
+/// # Errors
+/// A [`LoadError`] with the line and column at fault.
+pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<PathBuf>) -> Result<LoadedMotion> {
+    let kinds: Vec<JointType> = robot.robot.joints().iter().map(|j| j.kind).collect();
+    let cx = context(robot, &kinds, dir);
+    let source: Arc<str> = Arc::from(text);
+    let result = if csv {
+        csv_samples(text, &cx).map(|spec| LoadedMotion { spec, duration: None })
+    } else {
+        match toml::from_str::<MotionToml>(text) {
+            Ok(table) => table.read(0..0, &cx),
+            Err(e) => Err(crate::toml_robot::parse_error(&e, text)),
+        }
+    };
+    result.map_err(|e| if e.line.is_some() { e } else { e.with_source(&source) })
+}
