@@ -9,7 +9,7 @@ use pyo3::exceptions::{PyException, PyIndexError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyString, PyTuple, PyType};
-use scara_core::Error as CoreError;
+use scara_core::{Error as CoreError, Quantity};
 
 /// The exception classes, in the order of [`Kind`].
 static CLASSES: PyOnceLock<Vec<Py<PyType>>> = PyOnceLock::new();
@@ -31,6 +31,10 @@ pub enum Kind {
     Frame,
     /// A bug in scara: an internal invariant broke.
     Internal,
+    /// A motion, time grid, torque input or integrator setting that is not valid.
+    Motion,
+    /// An adaptive integration that could not meet its tolerances.
+    Integration,
 }
 
 struct Spec {
@@ -50,7 +54,7 @@ enum Base {
     RuntimeError,
 }
 
-const SPECS: [Spec; 7] = [
+const SPECS: [Spec; 9] = [
     Spec {
         name: "ScaraError",
         attributes: &[],
@@ -102,10 +106,34 @@ const SPECS: [Spec; 7] = [
         bases: &[Base::Own(Kind::Scara), Base::RuntimeError],
         doc: "A bug in scara (an internal invariant broke). Please report it with the call that raised it.",
     },
+    Spec {
+        name: "MotionError",
+        attributes: &["quantity"],
+        bases: &[Base::Own(Kind::Scara), Base::ValueError],
+        doc: "A motion or a run that is not valid: times that do not increase, a step or duration that is \
+              not positive, a non-finite number, an unknown integrator, gains or tolerances out of range.\n\n\
+              Attributes: quantity (str or None, the argument at fault).",
+    },
+    Spec {
+        name: "IntegrationError",
+        attributes: &[],
+        bases: &[Base::Own(Kind::Scara), Base::RuntimeError],
+        doc: "An adaptive integration failed: its step size fell so low that the tolerances cannot be met \
+              (the motion is too violent, or rtol and atol too tight for float64).",
+    },
 ];
 
-const KINDS: [Kind; 7] =
-    [Kind::Scara, Kind::Dimension, Kind::Robot, Kind::RobotFile, Kind::NotApplicable, Kind::Frame, Kind::Internal];
+const KINDS: [Kind; 9] = [
+    Kind::Scara,
+    Kind::Dimension,
+    Kind::Robot,
+    Kind::RobotFile,
+    Kind::NotApplicable,
+    Kind::Frame,
+    Kind::Internal,
+    Kind::Motion,
+    Kind::Integration,
+];
 
 fn make_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
     let type_ = py.get_type::<PyType>();
@@ -192,6 +220,12 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
         CoreError::DimensionMismatch { .. } => Kind::Dimension,
         CoreError::NotScara { .. } => Kind::NotApplicable,
         CoreError::NoSuchFrame { .. } => Kind::Frame,
+        CoreError::TimesNotIncreasing { .. } | CoreError::NotPositive { .. } => Kind::Motion,
+        CoreError::NonFinite {
+            quantity: Quantity::Time | Quantity::Step | Quantity::Tolerance | Quantity::Gain,
+            ..
+        } => Kind::Motion,
+        CoreError::StepTooSmall { .. } => Kind::Integration,
         _ => Kind::Robot,
     };
     let joint = err.joint();
@@ -202,6 +236,10 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
     };
     let quantity = err.quantity().map(|q| q.name());
     let mut attributes: Vec<(&str, Py<PyAny>)> = Vec::new();
+    if kind == Kind::Motion {
+        let value = quantity.into_pyobject(py).map(|o| o.unbind());
+        attributes.extend(value.ok().map(|v| ("quantity", v)));
+    }
     if kind == Kind::Robot {
         let values = [
             ("joint", joint.into_pyobject(py).map(|o| o.unbind())),
@@ -211,6 +249,21 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
         attributes.extend(values.into_iter().filter_map(|(name, value)| value.ok().map(|v| (name, v))));
     }
     error(py, kind, message, &attributes)
+}
+
+/// The error of a motion's or a run's input (the robot itself is valid):
+/// what the core would call a robot error is here a `MotionError`, since the
+/// numbers at fault are the motion's, not the robot's.
+pub fn input_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> PyErr {
+    match err {
+        CoreError::NonFinite { quantity, .. } => motion_error(py, quantity.name(), err.to_string()),
+        _ => core_error(py, err, joint_names),
+    }
+}
+
+/// A `MotionError` about argument `quantity`.
+pub fn motion_error(py: Python<'_>, quantity: &str, message: String) -> PyErr {
+    error(py, Kind::Motion, message, &[("quantity", PyString::new(py, quantity).into_any().unbind())])
 }
 
 /// The exception for a caught Rust panic, which must never reach Python as one.

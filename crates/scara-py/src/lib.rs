@@ -16,14 +16,16 @@ use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 use scara_core::nalgebra::{DMatrixViewMut, Vector3};
 use scara_core::{
-    closed_form_into, coriolis_matrix_into, forward_kinematics_into, gravity_torques_into, jacobian_into,
-    kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_into, robots, velocity_terms_into,
-    Drivetrain, Frame, JointType, Result as CoreResult, ScaraParameters,
+    closed_form_into, coriolis_matrix_into, forward_dynamics_into, forward_kinematics_into, gravity_torques_into,
+    jacobian_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_into, robots,
+    velocity_terms_into, Drivetrain, Frame, JointType, Result as CoreResult, ScaraParameters,
 };
 use scara_io::{HostRobot, SourceFormat};
 
 mod batch;
 mod errors;
+mod motion;
+mod simulation;
 mod states;
 
 use batch::{Inputs, Scratch};
@@ -381,6 +383,125 @@ impl PyRobot {
         })
     }
 
+    /// Forward dynamics: the accelerations q̈ = D(q)⁻¹ (τ − h(q, q̇) − C(q) −
+    /// friction) that torques and forces ``tau`` give at positions ``q`` and
+    /// velocities ``qd``, gravity included; the inverse of ``rnea``. By the
+    /// composite-rigid-body mass matrix and a Cholesky solve.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     tau: joint torques and forces, N·m or N; same shapes.
+    ///     friction: include the drivetrain (viscous and Coulomb friction
+    ///         resisting q̇, armature adding to D); False for the rigid bodies alone.
+    ///
+    /// Returns:
+    ///     q̈, rad/s² or m/s², float64, shape (dof,) or (N, dof).
+    ///
+    /// Raises:
+    ///     DimensionError: an argument's shape is wrong.
+    ///     RobotError: the mass matrix is singular (massless links without armature).
+    #[pyo3(signature = (q, qd, tau, friction = true))]
+    fn forward_dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dt = drivetrain(friction);
+        let dof = self.model().robot.dof();
+        self.compute(py, [(q, "q"), (qd, "qd"), (tau, "tau")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
+            forward_dynamics_into(r, &mut s.ws, q, qd, tau, dt, out)
+        })
+    }
+
+    /// Inverse dynamics along a prescribed motion, as a multibody simulator
+    /// records it: at every time 0, dt, 2·dt, …, duration, the motion's q, q̇,
+    /// q̈ and the torques and forces that drive it, by Recursive Newton-Euler,
+    /// by Euler-Lagrange and (for the seed SCARA's shape) by the closed form.
+    /// Runs in Rust with the GIL released.
+    ///
+    /// Args:
+    ///     motion: a ``ConstantAcceleration``, ``Waypoints`` or ``Samples``
+    ///         of dof joints.
+    ///     duration: s, ≥ 0; rounded to a whole number of steps.
+    ///     dt: the sample spacing, s, > 0.
+    ///     friction: include the drivetrain in τ (viscous and Coulomb
+    ///         friction, armature).
+    ///
+    /// Returns:
+    ///     a ``PrescribedResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd``,
+    ///     ``tau`` (RNEA), ``tau_lagrange`` and ``tau_closed_form`` (None
+    ///     unless the closed form applies), each (K, dof), K = duration/dt + 1.
+    ///
+    /// Raises:
+    ///     DimensionError: the motion drives another number of joints.
+    ///     MotionError: duration or dt not valid.
+    #[pyo3(signature = (motion, duration, dt, friction = true))]
+    fn prescribed(
+        &self,
+        py: Python<'_>,
+        motion: &Bound<'_, PyAny>,
+        duration: f64,
+        dt: f64,
+        friction: bool,
+    ) -> PyResult<simulation::PrescribedResult> {
+        simulation::prescribed(py, self.model(), motion, duration, dt, friction)
+    }
+
+    /// Forward simulation: integrates q̈ = D(q)⁻¹ (τ − h − C − friction) in
+    /// time from (q0, qd0) at t = 0 under a torque input, and returns the state
+    /// at every time 0, dt, …, duration. Runs in Rust with the GIL released.
+    ///
+    /// Args:
+    ///     q0: initial positions, rad or m; shape (dof,).
+    ///     qd0: initial velocities, rad/s or m/s; shape (dof,).
+    ///     duration: s, ≥ 0; rounded to a whole number of steps.
+    ///     dt: the step of the fixed-step integrators and the output spacing
+    ///         of all, s, > 0.
+    ///     torque: the applied torques and forces: None for none (the robot
+    ///         falls and swings under gravity); an array of shape (dof,), N·m or
+    ///         N, held constant; a ``RecordedTorque`` series; or a
+    ///         ``ComputedTorque`` controller tracking a motion.
+    ///     integrator: ``"rk4"`` (classical Runge-Kutta, fixed step dt),
+    ///         ``"euler"`` (semi-implicit Euler, fixed step dt) or ``"dopri"``
+    ///         (adaptive Dormand-Prince 5(4), landing on every output time).
+    ///     rtol: relative tolerance of ``"dopri"``.
+    ///     atol: absolute tolerance of ``"dopri"``, rad or m (rad/s or m/s
+    ///         for velocities).
+    ///     friction: include the drivetrain (viscous and Coulomb friction,
+    ///         armature) in the simulated robot.
+    ///
+    /// Returns:
+    ///     a ``SimulationResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd`` and
+    ///     ``tau`` (the applied torque), each (K, dof), and the integrator's
+    ///     ``steps``, ``rejected`` and ``evaluations``.
+    ///
+    /// Raises:
+    ///     DimensionError: q0, qd0 or the torque input has the wrong size.
+    ///     MotionError: duration, dt, integrator or tolerances not valid.
+    ///     IntegrationError: ``"dopri"`` cannot meet its tolerances.
+    ///     RobotError: the mass matrix became singular.
+    #[pyo3(signature = (q0, qd0, duration, dt, torque = None, integrator = "rk4", rtol = 1e-6, atol = 1e-9, friction = true))]
+    #[allow(clippy::too_many_arguments)]
+    fn simulate(
+        &self,
+        py: Python<'_>,
+        q0: &Bound<'_, PyAny>,
+        qd0: &Bound<'_, PyAny>,
+        duration: f64,
+        dt: f64,
+        torque: Option<&Bound<'_, PyAny>>,
+        integrator: &str,
+        rtol: f64,
+        atol: f64,
+        friction: bool,
+    ) -> PyResult<simulation::SimulationResult> {
+        simulation::simulate(py, self.model(), q0, qd0, duration, dt, torque, integrator, rtol, atol, friction)
+    }
+
     /// Inverse dynamics by Euler-Lagrange in Uicker's 4×4 form,
     /// τ = D(q) q̈ + h(q, q̇) + C(q): the same τ as ``rnea`` by an independent
     /// algorithm (O(dof⁴), slower).
@@ -675,6 +796,13 @@ fn parse_frame(py: Python<'_>, model: &Model, frame: Option<&Bound<'_, PyAny>>) 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyRobot>()?;
+    m.add_class::<motion::ConstantAcceleration>()?;
+    m.add_class::<motion::Waypoints>()?;
+    m.add_class::<motion::Samples>()?;
+    m.add_class::<motion::RecordedTorque>()?;
+    m.add_class::<motion::ComputedTorque>()?;
+    m.add_class::<simulation::PrescribedResult>()?;
+    m.add_class::<simulation::SimulationResult>()?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("CAPACITY", scara_io::CAPACITY)?;

@@ -92,3 +92,24 @@ pub fn common_batch(py: Python<'_>, args: &[(&StateArg<'_>, &str)], dof: usize) 
     }
     Ok(batch.map(|(n, _)| n))
 }
+
+/// An array argument whose shape must fit `shape` (`None` for a length the
+/// caller does not fix), copied into C order; `expected` says the shape in
+/// the error, e.g. `"(K, dof)"`. Returns the values and the shape found.
+pub fn array_arg(
+    ob: &Bound<'_, PyAny>,
+    name: &str,
+    shape: &[Option<usize>],
+    expected: &str,
+) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    let (found, data) = float_array(ob)?;
+    let fits = found.len() == shape.len() && found.iter().zip(shape).all(|(n, want)| want.is_none_or(|w| w == *n));
+    if !fits {
+        return Err(dimension_error(ob.py(), name, expected, &found));
+    }
+    let values = match data {
+        Data::Borrowed(array) => array.as_slice().map(<[f64]>::to_vec).unwrap_or_default(),
+        Data::Owned(values) => values,
+    };
+    Ok((values, found))
+}

@@ -7,30 +7,55 @@ array([ 2.83333333, -1.        , -4.405     ])
 
 Every method of :class:`Robot` takes one state, shape ``(dof,)``, or a batch,
 shape ``(N, dof)``, and returns float64 arrays. SI units throughout.
+
+Motion over time: ``robot.prescribed(motion, duration, dt)`` gives the torques
+along a prescribed motion (:class:`ConstantAcceleration`, :class:`Waypoints`,
+:class:`Samples`); ``robot.simulate(q0, qd0, duration, dt, torque=...)``
+integrates forward dynamics under no torque, a constant one, a
+:class:`RecordedTorque` or a :class:`ComputedTorque` controller. Plots of the
+results are in :mod:`scara.plot` (``pip install scara[plot]`` for matplotlib).
 """
 
 from scara._core import (
     CAPACITY,
+    ComputedTorque,
+    ConstantAcceleration,
     DimensionError,
     FrameError,
+    IntegrationError,
     InternalError,
+    MotionError,
     NotApplicableError,
+    PrescribedResult,
+    RecordedTorque,
     Robot,
     RobotError,
     RobotFileError,
+    Samples,
     ScaraError,
+    SimulationResult,
+    Waypoints,
     __version__,
 )
 
 __all__ = [
     "CAPACITY",
+    "ComputedTorque",
+    "ConstantAcceleration",
     "DimensionError",
     "FrameError",
+    "IntegrationError",
     "InternalError",
+    "MotionError",
     "NotApplicableError",
+    "PrescribedResult",
+    "RecordedTorque",
     "Robot",
     "RobotError",
     "RobotFileError",
+    "Samples",
     "ScaraError",
+    "SimulationResult",
+    "Waypoints",
     "__version__",
 ]

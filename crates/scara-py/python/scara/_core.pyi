@@ -1,21 +1,30 @@
 """Type stubs of the native module scara._core (re-exported by scara)."""
 
 from os import PathLike
-from typing import Optional, Union, final
+from typing import Literal, Optional, Union, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "CAPACITY",
+    "ComputedTorque",
+    "ConstantAcceleration",
     "DimensionError",
     "FrameError",
+    "IntegrationError",
     "InternalError",
+    "MotionError",
     "NotApplicableError",
+    "PrescribedResult",
+    "RecordedTorque",
     "Robot",
     "RobotError",
     "RobotFileError",
+    "Samples",
     "ScaraError",
+    "SimulationResult",
+    "Waypoints",
     "__version__",
 ]
 
@@ -47,6 +56,105 @@ class RobotFileError(RobotError):
 class NotApplicableError(ScaraError, ValueError): ...
 class FrameError(ScaraError, ValueError, IndexError): ...
 class InternalError(ScaraError, RuntimeError): ...
+
+class MotionError(ScaraError, ValueError):
+    quantity: Optional[str]
+
+class IntegrationError(ScaraError, RuntimeError): ...
+
+_Sampled = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]
+
+@final
+class ConstantAcceleration:
+    def __new__(cls, q0: ArrayLike, qd0: ArrayLike, qdd: ArrayLike) -> ConstantAcceleration: ...
+    @property
+    def dof(self) -> int: ...
+    def sample(self, t: ArrayLike) -> _Sampled: ...
+
+@final
+class Waypoints:
+    def __new__(
+        cls,
+        times: ArrayLike,
+        q: ArrayLike,
+        qd: ArrayLike,
+        qdd: Optional[ArrayLike] = None,
+        interpolation: Literal["quintic", "cubic"] = "quintic",
+    ) -> Waypoints: ...
+    @property
+    def dof(self) -> int: ...
+    def sample(self, t: ArrayLike) -> _Sampled: ...
+
+@final
+class Samples:
+    def __new__(
+        cls, t: ArrayLike, q: ArrayLike, qd: Optional[ArrayLike] = None, qdd: Optional[ArrayLike] = None
+    ) -> Samples: ...
+    @property
+    def dof(self) -> int: ...
+    def sample(self, t: ArrayLike) -> _Sampled: ...
+
+_Motion = Union[ConstantAcceleration, Waypoints, Samples]
+
+@final
+class RecordedTorque:
+    def __new__(cls, t: ArrayLike, tau: ArrayLike) -> RecordedTorque: ...
+    @property
+    def dof(self) -> int: ...
+
+@final
+class ComputedTorque:
+    def __new__(
+        cls, motion: _Motion, kp: ArrayLike, kd: ArrayLike, model: Optional[Robot] = None
+    ) -> ComputedTorque: ...
+    @property
+    def dof(self) -> int: ...
+
+_Torque = Union[None, ArrayLike, RecordedTorque, ComputedTorque]
+
+@final
+class PrescribedResult:
+    @property
+    def t(self) -> NDArray[np.float64]: ...
+    @property
+    def q(self) -> NDArray[np.float64]: ...
+    @property
+    def qd(self) -> NDArray[np.float64]: ...
+    @property
+    def qdd(self) -> NDArray[np.float64]: ...
+    @property
+    def tau(self) -> NDArray[np.float64]: ...
+    @property
+    def tau_lagrange(self) -> NDArray[np.float64]: ...
+    @property
+    def tau_closed_form(self) -> Optional[NDArray[np.float64]]: ...
+    @property
+    def joint_names(self) -> list[str]: ...
+    @property
+    def joint_types(self) -> list[str]: ...
+
+@final
+class SimulationResult:
+    @property
+    def t(self) -> NDArray[np.float64]: ...
+    @property
+    def q(self) -> NDArray[np.float64]: ...
+    @property
+    def qd(self) -> NDArray[np.float64]: ...
+    @property
+    def qdd(self) -> NDArray[np.float64]: ...
+    @property
+    def tau(self) -> NDArray[np.float64]: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def rejected(self) -> int: ...
+    @property
+    def evaluations(self) -> int: ...
+    @property
+    def joint_names(self) -> list[str]: ...
+    @property
+    def joint_types(self) -> list[str]: ...
 
 @final
 class Robot:
@@ -88,3 +196,19 @@ class Robot:
     def jacobian(self, q: ArrayLike, frame: _Frame = None) -> NDArray[np.float64]: ...
     def kinetic_energy(self, q: ArrayLike, qd: ArrayLike) -> Union[float, NDArray[np.float64]]: ...
     def potential_energy(self, q: ArrayLike) -> Union[float, NDArray[np.float64]]: ...
+    def forward_dynamics(
+        self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, friction: bool = True
+    ) -> NDArray[np.float64]: ...
+    def prescribed(self, motion: _Motion, duration: float, dt: float, friction: bool = True) -> PrescribedResult: ...
+    def simulate(
+        self,
+        q0: ArrayLike,
+        qd0: ArrayLike,
+        duration: float,
+        dt: float,
+        torque: _Torque = None,
+        integrator: Literal["rk4", "euler", "dopri"] = "rk4",
+        rtol: float = 1e-06,
+        atol: float = 1e-09,
+        friction: bool = True,
+    ) -> SimulationResult: ...
