@@ -13,7 +13,7 @@ use scara_core::motion::{
 };
 use scara_core::Result as CoreResult;
 
-use crate::errors::{input_error, motion_error};
+use crate::errors::{dimension_error, input_error, motion_error};
 use crate::states::array_arg;
 
 /// The numbers of a prescribed motion, in row-major K × dof layout.
@@ -77,8 +77,14 @@ fn rows(ob: &Bound<'_, PyAny>, name: &str, k: usize, dof: Option<usize>) -> PyRe
     Ok((values, shape[1]))
 }
 
+/// Times of a series: shape (K,) with K ≥ 2.
 fn times(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
-    Ok(array_arg(ob, name, &[None], "(K,)")?.0)
+    let expected = "(K,) with K ≥ 2";
+    let times = array_arg(ob, name, &[None], expected)?.0;
+    if times.len() < 2 {
+        return Err(dimension_error(ob.py(), name, expected, &[times.len()]));
+    }
+    Ok(times)
 }
 
 fn check(py: Python<'_>, made: CoreResult<()>) -> PyResult<()> {

@@ -1,0 +1,341 @@
+"""Motion over time from Python: forward dynamics, the seed's prescribed run,
+forward simulation under each torque input, checked against truths that need
+no reference data (the seed's figures, analytic motions, free fall, inverse
+dynamics, energy conservation)."""
+
+import pathlib
+import re
+
+import numpy as np
+import pytest
+
+import scara
+from conftest import assert_close, random_states
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
+
+SEED_Q0 = np.array([0.0, 0.0, 0.5])
+SEED_QD0 = np.array([0.5, 0.25, 0.125])
+SEED_QDD = np.array([1.0, 1.0, 1.0])
+SEED_TAU = np.array([17 / 6, -1.0, 0.5 - 0.5 * 9.81])
+
+
+def seed_motion():
+    return scara.ConstantAcceleration(SEED_Q0, SEED_QD0, SEED_QDD)
+
+
+def seed_with_drivetrain():
+    """The seed's SCARA from its example file, with friction and armature on every joint."""
+    text = (EXAMPLES / "scara.toml").read_text(encoding="utf-8")
+    text = text.replace("viscous = 0.0", "viscous = 0.3\ncoulomb = 0.2\narmature = 0.05")
+    return scara.Robot.from_toml_str(text)
+
+
+# --- forward dynamics ---------------------------------------------------------
+
+
+@pytest.mark.parametrize("friction", [True, False])
+@pytest.mark.parametrize("make", [scara.Robot.seed_scara, scara.Robot.puma560, seed_with_drivetrain])
+def test_forward_dynamics_inverts_inverse_dynamics_at_random_states(make, friction, rng):
+    robot = make()
+    q, qd, qdd = random_states(rng, robot, 200)
+    tau = robot.rnea(q, qd, qdd, friction=friction)
+    batch = robot.forward_dynamics(q, qd, tau, friction=friction)
+    assert batch.shape == (200, robot.dof) and batch.dtype == np.float64
+    assert_close(batch, qdd, rtol=1e-10)
+    for k in range(0, 200, 17):
+        single = robot.forward_dynamics(q[k], qd[k], tau[k], friction=friction)
+        assert single.shape == (robot.dof,)
+        assert_close(single, qdd[k], rtol=1e-10)
+        np.testing.assert_array_equal(single, batch[k])
+
+
+def test_forward_dynamics_sees_the_drivetrain():
+    robot = seed_with_drivetrain()
+    q, qd, tau = SEED_Q0, SEED_QD0, np.zeros(3)
+    with_friction = robot.forward_dynamics(q, qd, tau)
+    rigid = robot.forward_dynamics(q, qd, tau, friction=False)
+    assert not np.allclose(with_friction, rigid)
+    # The quill's free fall: gravity alone along its axis (it does not couple to the arms at rest).
+    at_rest = scara.Robot.seed_scara().forward_dynamics(q, np.zeros(3), np.zeros(3))
+    assert_close(at_rest, [0.0, 0.0, 9.81], rtol=1e-12)
+
+
+def test_forward_dynamics_checks_shapes(seed):
+    with pytest.raises(scara.DimensionError):
+        seed.forward_dynamics([0, 0], [0, 0, 0], [0, 0, 0])
+    with pytest.raises(scara.DimensionError):
+        seed.forward_dynamics(np.zeros((4, 3)), np.zeros((5, 3)), np.zeros(3))
+
+
+# --- the seed's prescribed run -----------------------------------------------
+
+
+def test_the_seed_run_has_the_seed_figures_at_t0_and_every_method_agrees(seed):
+    run = seed.prescribed(seed_motion(), 0.25, 1e-3)
+    assert run.t.shape == (251,)
+    for name in ("q", "qd", "qdd", "tau", "tau_lagrange", "tau_closed_form"):
+        array = getattr(run, name)
+        assert array.shape == (251, 3) and array.dtype == np.float64, name
+    np.testing.assert_allclose(run.t, np.arange(251) * 1e-3, rtol=0, atol=1e-15)
+    for tau in (run.tau[0], run.tau_lagrange[0], run.tau_closed_form[0]):
+        np.testing.assert_allclose(tau, SEED_TAU, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(run.tau, run.tau_lagrange, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(run.tau, run.tau_closed_form, rtol=0, atol=1e-10)
+    # The motion is the constant acceleration it was asked for.
+    t = run.t[:, None]
+    np.testing.assert_allclose(run.q, SEED_Q0 + SEED_QD0 * t + 0.5 * SEED_QDD * t**2, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(run.qd, SEED_QD0 + SEED_QDD * t, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(run.qdd, np.broadcast_to(SEED_QDD, (251, 3)), rtol=0, atol=0)
+    assert run.joint_names == seed.joint_names and run.joint_types == ["revolute", "revolute", "prismatic"]
+
+
+def test_a_prescribed_run_samples_equal_single_calls(puma):
+    motion = quintic_reach(puma)
+    run = puma.prescribed(motion, 1.0, 0.01)
+    assert run.t.shape == (101,)
+    assert run.tau_closed_form is None  # the Puma is not SCARA-shaped
+    assert_close(run.tau, puma.rnea(run.q, run.qd, run.qdd), rtol=1e-12)
+    assert_close(run.tau_lagrange, run.tau, rtol=1e-9)
+    q, qd, qdd = motion.sample(run.t)
+    assert_close(run.q, q, rtol=1e-15)
+    assert_close(run.qdd, qdd, rtol=1e-15)
+
+
+def test_friction_enters_the_prescribed_torques():
+    robot = seed_with_drivetrain()
+    run = robot.prescribed(seed_motion(), 0.25, 0.05)
+    rigid = robot.prescribed(seed_motion(), 0.25, 0.05, friction=False)
+    # viscous 0.3·q̇ + Coulomb 0.2·sign(q̇) + armature 0.05·q̈, q̇ > 0 throughout.
+    expected = rigid.tau + 0.3 * run.qd + 0.2 + 0.05 * run.qdd
+    assert_close(run.tau, expected, rtol=1e-12)
+    assert_close(run.tau_closed_form, run.tau, rtol=1e-10)
+
+
+# --- motions -------------------------------------------------------------------
+
+
+def quintic_reach(robot, duration=1.0, reach=0.6):
+    """Quintic waypoints: at rest at q = 0, a reach at mid-time, at rest at the end."""
+    dof = robot.dof
+    q = np.array([np.zeros(dof), np.full(dof, reach), np.full(dof, reach / 2)])
+    qd = np.array([np.zeros(dof), np.full(dof, 0.4), np.zeros(dof)])
+    qdd = np.array([np.zeros(dof), np.full(dof, -1.0), np.zeros(dof)])
+    return scara.Waypoints([0.0, duration / 2, duration], q, qd, qdd)
+
+
+def test_waypoints_meet_their_boundary_values(puma):
+    motion = quintic_reach(puma)
+    assert motion.dof == 6
+    q, qd, qdd = motion.sample(np.array([0.0, 0.5, 1.0]))
+    assert_close(q[1], np.full(6, 0.6), rtol=1e-13)
+    assert_close(qd[1], np.full(6, 0.4), rtol=1e-13)
+    assert_close(qdd[1], np.full(6, -1.0), rtol=1e-12)
+    assert_close(qdd[2], np.zeros(6), rtol=1e-12)
+    # Held at the last waypoint after it.
+    late = motion.sample(3.0)
+    assert late[0].shape == (6,)
+    assert_close(late[0], np.full(6, 0.3), rtol=1e-13)
+    # A cubic meets positions and velocities; its derivative is its velocity.
+    cubic = scara.Waypoints([0, 1, 3], [[0.0], [1.0], [0.5]], [[0.0], [0.2], [0.0]], interpolation="cubic")
+    q, qd, _ = cubic.sample(np.array([0.0, 1.0, 3.0]))
+    assert_close(q[:, 0], [0.0, 1.0, 0.5], rtol=1e-14)
+    assert_close(qd[:, 0], [0.0, 0.2, 0.0], rtol=1e-13)
+    h = 1e-6
+    (q_plus, _, _), (q_minus, _, _) = cubic.sample(1.7 + h), cubic.sample(1.7 - h)
+    assert_close((q_plus - q_minus) / (2 * h), cubic.sample(1.7)[1], rtol=1e-7)
+
+
+def test_samples_fit_derivatives_of_a_smooth_motion():
+    t = np.linspace(0, 2, 201)
+    q = np.stack([np.sin(t), np.cos(2 * t)], axis=1)
+    qd = np.stack([np.cos(t), -2 * np.sin(2 * t)], axis=1)
+    motion = scara.Samples(t, q)
+    fitted_q, fitted_qd, fitted_qdd = motion.sample(t)
+    np.testing.assert_allclose(fitted_q, q, rtol=0, atol=1e-11)
+    inner = slice(20, -20)  # the natural spline's ends assume q̈ = 0
+    np.testing.assert_allclose(fitted_qd[inner], qd[inner], rtol=0, atol=1e-5)
+    qdd = np.stack([-np.sin(t), -4 * np.cos(2 * t)], axis=1)
+    np.testing.assert_allclose(fitted_qdd[inner], qdd[inner], rtol=0, atol=1e-3)
+    exact = scara.Samples(t, q, qd, qdd)
+    np.testing.assert_allclose(exact.sample(t)[2], qdd, rtol=0, atol=1e-11)
+
+
+def test_motions_reject_bad_input_with_value_errors(seed):
+    with pytest.raises(scara.DimensionError) as e:
+        scara.ConstantAcceleration([0, 0, 0], [0, 0], [0, 0, 0])
+    assert e.value.quantity == "qd0"
+    with pytest.raises(scara.MotionError, match="not a finite number"):
+        scara.ConstantAcceleration([0, np.nan], [0, 0], [0, 0])
+    with pytest.raises(scara.MotionError, match="increase strictly") as e:
+        scara.Waypoints([0, 1, 1], np.zeros((3, 2)), np.zeros((3, 2)))
+    assert e.value.quantity == "t"
+    with pytest.raises(scara.DimensionError, match=r"\(3, 2\)"):
+        scara.Waypoints([0, 1, 2], np.zeros((3, 2)), np.zeros((2, 2)))
+    with pytest.raises(scara.MotionError, match="cubic"):
+        scara.Waypoints([0, 1], np.zeros((2, 2)), np.zeros((2, 2)), np.zeros((2, 2)), interpolation="cubic")
+    with pytest.raises(scara.MotionError, match="interpolation"):
+        scara.Waypoints([0, 1], np.zeros((2, 2)), np.zeros((2, 2)), interpolation="linear")
+    with pytest.raises(scara.DimensionError, match="K ≥ 2"):
+        scara.Samples([0.0], np.zeros((1, 2)))
+    with pytest.raises(scara.DimensionError, match="drives 2 joints, but the robot has 3"):
+        seed.prescribed(scara.ConstantAcceleration([0, 0], [0, 0], [0, 0]), 1.0, 0.1)
+    with pytest.raises(scara.MotionError, match="dt"):
+        seed.prescribed(seed_motion(), 1.0, 0.0)
+    with pytest.raises(scara.MotionError, match="duration"):
+        seed.prescribed(seed_motion(), -1.0, 0.1)
+    with pytest.raises(scara.MotionError, match="samples"):
+        seed.prescribed(seed_motion(), 1e9, 1e-9)
+    with pytest.raises(TypeError, match="ConstantAcceleration"):
+        seed.prescribed([0, 0, 0], 1.0, 0.1)
+    for error in (scara.MotionError, scara.DimensionError):
+        assert issubclass(error, ValueError) and issubclass(error, scara.ScaraError)
+    assert issubclass(scara.IntegrationError, RuntimeError)
+
+
+# --- forward simulation --------------------------------------------------------
+
+
+def test_an_unforced_seed_quill_falls_freely(seed):
+    # From rest the arms feel no gravity (vertical axes) and the quill falls
+    # along its axis, which points down: q₃ = 0.5 + ½·9.81·t².
+    rk4 = seed.simulate(SEED_Q0, np.zeros(3), 0.5, 0.01)
+    assert rk4.t.shape == (51,) and rk4.q.shape == (51, 3)
+    expected = SEED_Q0 + np.outer(0.5 * 9.81 * rk4.t**2, [0, 0, 1])
+    np.testing.assert_allclose(rk4.q, expected, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(rk4.tau, 0.0, rtol=0, atol=0)
+    assert rk4.steps == 50 and rk4.evaluations > 4 * 50
+    # Semi-implicit Euler: v_k = a·h·k, q_k = q₀ + a·h²·k(k+1)/2, exactly.
+    euler = seed.simulate(SEED_Q0, np.zeros(3), 0.5, 0.01, integrator="euler")
+    k = np.arange(51)
+    np.testing.assert_allclose(euler.q[:, 2], 0.5 + 9.81 * 0.01**2 * k * (k + 1) / 2, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(euler.qd[:, 2], 9.81 * 0.01 * k, rtol=0, atol=1e-12)
+
+
+def test_a_constant_torque_that_cancels_gravity_holds_the_robot_still(seed):
+    hold = seed.gravity_torques(SEED_Q0)
+    run = seed.simulate(SEED_Q0, np.zeros(3), 1.0, 0.01, torque=hold, integrator="dopri")
+    np.testing.assert_allclose(run.q, np.broadcast_to(SEED_Q0, run.q.shape), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(run.tau, np.broadcast_to(hold, run.tau.shape), rtol=0, atol=0)
+
+
+def test_the_recorded_prescribed_torques_reproduce_the_motion(seed):
+    run = seed.prescribed(seed_motion(), 0.25, 1e-3)
+    sim = seed.simulate(SEED_Q0, SEED_QD0, 0.25, 1e-3, torque=scara.RecordedTorque(run.t, run.tau))
+    np.testing.assert_allclose(sim.t, run.t, rtol=0, atol=1e-15)
+    position_error = np.max(np.abs(sim.q - run.q))
+    assert position_error <= 1e-8, position_error
+    assert np.max(np.abs(sim.qd - run.qd)) <= 1e-7
+    np.testing.assert_allclose(sim.tau, run.tau, rtol=0, atol=1e-12)  # the series at its own times
+
+
+def relative_energy_drift(robot, run):
+    energy = robot.kinetic_energy(run.q, run.qd) + robot.potential_energy(run.q)
+    # Relative to the kinetic energy exchanged, which a potential's arbitrary zero does not shift.
+    scale = np.max(robot.kinetic_energy(run.q, run.qd))
+    return np.max(np.abs(energy - energy[0])) / scale
+
+
+@pytest.mark.parametrize(
+    "integrator, options, bound",
+    [("rk4", {}, 1e-8), ("dopri", {"rtol": 1e-10, "atol": 1e-12}, 1e-10)],
+)
+def test_an_unforced_frictionless_puma_conserves_energy(puma, integrator, options, bound):
+    q0 = np.array([0.3, -0.8, 0.6, 0.2, -0.4, 0.1])
+    qd0 = np.array([0.5, -0.3, 0.4, 1.0, -0.8, 0.6])
+    run = puma.simulate(q0, qd0, 2.0, 1e-3, integrator=integrator, friction=False, **options)
+    assert run.t.shape == (2001,)
+    assert np.ptp(run.q, axis=0).max() > 0.5  # it really swings
+    drift = relative_energy_drift(puma, run)
+    assert drift < bound, drift
+    if integrator == "dopri":
+        assert run.steps > 0 and run.evaluations >= 6 * run.steps
+
+
+def test_dopri_that_cannot_meet_its_tolerances_raises(puma):
+    with pytest.raises(scara.IntegrationError):
+        puma.simulate(np.zeros(6), np.full(6, 5.0), 1.0, 0.5, integrator="dopri", rtol=1e-300, atol=1e-300)
+
+
+def mismatched_puma(factor):
+    """The Puma 560 of the example file with every link mass scaled by `factor`."""
+    text = (EXAMPLES / "puma560.toml").read_text(encoding="utf-8")
+    scaled = re.sub(r"^mass = ([0-9.]+)", lambda m: f"mass = {float(m.group(1)) * factor!r}", text, flags=re.M)
+    assert scaled != text
+    return scara.Robot.from_toml_str(scaled)
+
+
+def test_computed_torque_tracks_a_quintic_with_a_mismatched_model(puma):
+    plant = scara.Robot.from_toml(EXAMPLES / "puma560.toml")
+    model = mismatched_puma(1.1)
+    motion = quintic_reach(plant, duration=1.0)
+    omega = 20.0
+    q_start = np.full(6, 0.1)  # 0.1 rad off the motion's start
+    errors = {}
+    for name, controller in (("exact", None), ("mismatched", model)):
+        torque = scara.ComputedTorque(motion, kp=omega**2, kd=2 * omega, model=controller)
+        run = plant.simulate(q_start, np.zeros(6), 2.0, 1e-3, torque=torque)
+        q_desired, _, _ = motion.sample(run.t)
+        errors[name] = np.max(np.abs(run.q - q_desired), axis=1)
+    for name, error in errors.items():
+        assert error[0] == pytest.approx(0.1)
+        # The error decays: a tenth of the start by 0.5 s, and stays down.
+        assert np.max(error[500:]) < 0.01, name
+        assert error[-1] < error[250] < error[100] < error[0], name
+    # The exact model leaves (ω t + 1) e^(−ω t) of the start: 1e-7 by 1 s.
+    assert errors["exact"][1000] < 1e-6
+    # The 10 % mass error leaves a small error that the exact model does not.
+    assert errors["mismatched"][1000] > 10 * errors["exact"][1000]
+
+
+def test_simulate_rejects_bad_input(seed, puma):
+    with pytest.raises(scara.DimensionError):
+        seed.simulate([0, 0], [0, 0, 0], 1.0, 0.1)
+    with pytest.raises(scara.DimensionError):
+        seed.simulate(SEED_Q0, SEED_QD0, 1.0, 0.1, torque=[1.0, 2.0])
+    with pytest.raises(scara.MotionError, match="integrator"):
+        seed.simulate(SEED_Q0, SEED_QD0, 1.0, 0.1, integrator="leapfrog")
+    with pytest.raises(scara.MotionError, match="rtol"):
+        seed.simulate(SEED_Q0, SEED_QD0, 1.0, 0.1, integrator="dopri", rtol=0.0)
+    with pytest.raises(scara.DimensionError):
+        seed.simulate(SEED_Q0, SEED_QD0, 1.0, 0.1, torque=scara.RecordedTorque([0, 1], np.zeros((2, 6))))
+    with pytest.raises(scara.DimensionError):
+        seed.simulate(SEED_Q0, SEED_QD0, 1.0, 0.1, torque=scara.ComputedTorque(seed_motion(), 1.0, 1.0, model=puma))
+    with pytest.raises(scara.DimensionError):
+        seed.simulate(SEED_Q0, SEED_QD0, 1.0, 0.1, torque=scara.ComputedTorque(seed_motion(), [1.0, 2.0], 1.0))
+    with pytest.raises(scara.MotionError, match="kp"):
+        scara.ComputedTorque(seed_motion(), -1.0, 1.0)
+    with pytest.raises(TypeError, match="model"):
+        scara.ComputedTorque(seed_motion(), 1.0, 1.0, model="puma")
+    with pytest.raises(scara.MotionError):
+        scara.RecordedTorque([0, 1], [[0, 0, np.inf], [0, 0, 0]])
+
+
+def test_a_simulation_releases_the_gil(puma):
+    import threading
+    import time
+
+    duration = []
+
+    def work():
+        start = time.perf_counter()
+        puma.simulate(np.zeros(6), np.ones(6), 20.0, 1e-3)
+        duration.append(time.perf_counter() - start)
+
+    worker = threading.Thread(target=work)
+    worker.start()
+    stamps = [time.perf_counter()]
+    while worker.is_alive():
+        stamps.append(time.perf_counter())
+    worker.join()
+    longest_pause = max(np.diff(stamps)) if len(stamps) > 1 else float("inf")
+    assert duration[0] > 0.02, "the run is too short to tell"
+    assert longest_pause < 0.5 * duration[0]
+
+
+def test_results_print_what_they_hold(seed):
+    run = seed.prescribed(seed_motion(), 0.25, 1e-3)
+    assert repr(run) == "<scara.PrescribedResult: 251 samples of 3 joints>"
+    sim = seed.simulate(SEED_Q0, SEED_QD0, 0.1, 0.01)
+    assert "11 samples of 3 joints" in repr(sim)
+    assert "ConstantAcceleration" in repr(seed_motion())
