@@ -10,10 +10,10 @@ use serde_json::{json, Map, Value};
 
 use scara_core::motion::Motion;
 use scara_core::simulate::{
-    forward, prescribed, ComputedTorque, ConstantTorque, Integrator, TimeGrid, TorqueInput, ZeroTorque,
+    forward, prescribed, ComputedTorque, ConstantTorque, ForwardStats, Integrator, TimeGrid, TorqueInput, ZeroTorque,
 };
-use scara_core::{Drivetrain, JointType, Workspace};
-use scara_io::{joint_type_name, LoadedMotion, LoadedRobot, MotionSpec, State, CAPACITY};
+use scara_core::{Drivetrain, JointType, Robot, Workspace};
+use scara_io::{joint_type_name, HostRobot, LoadedMotion, LoadedRobot, MotionSpec, State};
 
 use crate::commands::{core_failure, kinds, load, parse_list, seed, state, unit, vector};
 use crate::plot::{plot, PlotRequest};
@@ -134,11 +134,11 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     let dof = loaded.robot.dof();
     let samples = grid.steps + 1;
     let bar = progress(samples);
-    let mut ws: Workspace<CAPACITY> = Workspace::new();
     let mut info = Map::new();
     info.insert("motion".into(), json!(motion.spec.kind_name()));
     info.insert("motion_source".into(), json!(source));
-    let record = if args.forward {
+    let mut plan = Plan { grid, drivetrain, motion: &*built, torque: None };
+    if args.forward {
         let kp = gains("kp", &args.kp, &loaded)?;
         let kd = gains("kd", &args.kd, &loaded)?;
         let integrator = match args.integrator {
@@ -155,64 +155,41 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
         }
         let initial = initial_state(&loaded, args, &*built, &mut warnings)?;
         let torque = args.torque.trim();
-        let mut record = Record::new(&["q", "qd", "qdd", "tau"], samples, dof);
-        let run = |input: &mut dyn TorqueDyn, record: &mut Record, ws: &mut Workspace<CAPACITY>| {
-            let mut adapter = Adapter(input);
-            forward(&loaded.robot, ws, &mut adapter, &initial.q, &initial.qd, grid, integrator, drivetrain, |s| {
-                record.t.push(s.t);
-                for (block, values) in record.blocks.iter_mut().zip([s.q, s.qd, s.qdd, s.tau]) {
-                    block.1.extend_from_slice(values);
-                }
-                bar.inc(1);
-                Ok(())
-            })
-        };
-        let stats = if torque == "zero" {
-            run(&mut ZeroTorque, &mut record, &mut ws)
+        let input = if torque == "zero" {
+            Input::Zero
         } else if torque == "computed" {
             info.insert("kp".into(), json!(kp));
             info.insert("kd".into(), json!(kd));
-            let mut input = ComputedTorque { model: &loaded.robot, motion: &*built, kp: &kp, kd: &kd };
-            run(&mut input, &mut record, &mut ws)
+            Input::Computed { kp, kd }
         } else if let Some(list) = torque.strip_prefix("constant:") {
             let tau = parse_list("torque constant:", list, &loaded, false)?;
             info.insert("constant_torque".into(), json!(tau));
-            run(&mut ConstantTorque(&tau), &mut record, &mut ws)
+            Input::Constant(tau)
         } else {
             return Err(Failure::Usage(format!(
                 "--torque `{torque}`: expected zero, computed, or constant:<one number per joint, comma-separated>"
             )));
-        }
-        .map_err(core_failure)?;
+        };
         info.insert("torque".into(), json!(torque.split(':').next().unwrap_or(torque)));
         info.insert("integrator".into(), json!(integrator_name(args.integrator)));
+        info.insert("q0".into(), json!(initial.q));
+        info.insert("qd0".into(), json!(initial.qd));
+        plan.torque = Some((input, integrator, initial));
+    }
+    // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
+    let (record, stats) = if dof <= SMALL {
+        let small = shrink::<SMALL>(&loaded.robot).map_err(core_failure)?;
+        plan.run(&small, &bar)
+    } else {
+        plan.run(&loaded.robot, &bar)
+    }
+    .map_err(core_failure)?;
+    if let Some(stats) = stats {
         info.insert(
             "stats".into(),
             json!({"steps": stats.steps, "rejected": stats.rejected, "evaluations": stats.evaluations}),
         );
-        info.insert("q0".into(), json!(initial.q));
-        info.insert("qd0".into(), json!(initial.qd));
-        record
-    } else {
-        let scara = scara_core::ScaraParameters::from_robot(&loaded.robot).is_ok();
-        let names: &[&'static str] = if scara {
-            &["q", "qd", "qdd", "rnea", "lagrange", "closed_form"]
-        } else {
-            &["q", "qd", "qdd", "rnea", "lagrange"]
-        };
-        let mut record = Record::new(names, samples, dof);
-        prescribed(&loaded.robot, &mut ws, &&*built, grid, drivetrain, |s| {
-            record.t.push(s.t);
-            let values = [s.q, s.qd, s.qdd, s.rnea, s.lagrange, s.closed_form.unwrap_or(&[])];
-            for (block, values) in record.blocks.iter_mut().zip(values) {
-                block.1.extend_from_slice(values);
-            }
-            bar.inc(1);
-            Ok(())
-        })
-        .map_err(core_failure)?;
-        record
-    };
+    }
     bar.finish_and_clear();
     let mode = if args.forward { "forward" } else { "prescribed" };
     if let Some(path) = &args.plot {
@@ -240,43 +217,89 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     Ok(Output { stdout, warnings })
 }
 
-/// Object-safe torque input over the loader's capacity, so one closure runs every input.
-trait TorqueDyn {
-    fn torque(
-        &mut self,
-        ws: &mut Workspace<CAPACITY>,
-        t: f64,
-        q: &[f64],
-        qd: &[f64],
-        tau: &mut [f64],
-    ) -> scara_core::Result<()>;
+/// The capacity small robots (up to this many joints) are simulated in.
+const SMALL: usize = 8;
+
+/// The same robot in a model of another capacity.
+fn shrink<const N: usize>(robot: &HostRobot) -> scara_core::Result<Robot<N>> {
+    Robot::tree(robot.joints())?.with_gravity(robot.gravity())?.with_base(robot.base())?.with_tool(robot.tool())
 }
 
-impl<T: TorqueInput<CAPACITY>> TorqueDyn for T {
-    fn torque(
-        &mut self,
-        ws: &mut Workspace<CAPACITY>,
-        t: f64,
-        q: &[f64],
-        qd: &[f64],
-        tau: &mut [f64],
-    ) -> scara_core::Result<()> {
-        TorqueInput::torque(self, ws, t, q, qd, tau)
+/// The torque input of a forward run.
+enum Input {
+    Zero,
+    Constant(Vec<f64>),
+    Computed { kp: Vec<f64>, kd: Vec<f64> },
+}
+
+/// What to simulate: the grid, the motion, and for a forward run the torque input, integrator and initial state.
+struct Plan<'m> {
+    grid: TimeGrid,
+    drivetrain: Drivetrain,
+    motion: &'m dyn Motion,
+    torque: Option<(Input, Integrator, State)>,
+}
+
+impl Plan<'_> {
+    fn run<const N: usize>(
+        &self,
+        robot: &Robot<N>,
+        bar: &ProgressBar,
+    ) -> scara_core::Result<(Record, Option<ForwardStats>)> {
+        let (dof, samples) = (robot.dof(), self.grid.steps + 1);
+        let mut ws: Workspace<N> = Workspace::new();
+        let Some((input, integrator, initial)) = &self.torque else {
+            let scara = scara_core::ScaraParameters::from_robot(robot).is_ok();
+            let names: &[&'static str] = if scara {
+                &["q", "qd", "qdd", "rnea", "lagrange", "closed_form"]
+            } else {
+                &["q", "qd", "qdd", "rnea", "lagrange"]
+            };
+            let mut record = Record::new(names, samples, dof);
+            prescribed(robot, &mut ws, &self.motion, self.grid, self.drivetrain, |s| {
+                record.t.push(s.t);
+                let values = [s.q, s.qd, s.qdd, s.rnea, s.lagrange, s.closed_form.unwrap_or(&[])];
+                for (block, values) in record.blocks.iter_mut().zip(values) {
+                    block.1.extend_from_slice(values);
+                }
+                bar.inc(1);
+                Ok(())
+            })?;
+            return Ok((record, None));
+        };
+        let mut record = Record::new(&["q", "qd", "qdd", "tau"], samples, dof);
+        let stats = match input {
+            Input::Zero => self.forward(robot, &mut ws, &mut ZeroTorque, *integrator, initial, &mut record, bar),
+            Input::Constant(tau) => {
+                self.forward(robot, &mut ws, &mut ConstantTorque(tau), *integrator, initial, &mut record, bar)
+            }
+            Input::Computed { kp, kd } => {
+                let mut input = ComputedTorque { model: robot, motion: self.motion, kp, kd };
+                self.forward(robot, &mut ws, &mut input, *integrator, initial, &mut record, bar)
+            }
+        }?;
+        Ok((record, Some(stats)))
     }
-}
 
-struct Adapter<'a>(&'a mut dyn TorqueDyn);
-
-impl TorqueInput<CAPACITY> for Adapter<'_> {
-    fn torque(
-        &mut self,
-        ws: &mut Workspace<CAPACITY>,
-        t: f64,
-        q: &[f64],
-        qd: &[f64],
-        tau: &mut [f64],
-    ) -> scara_core::Result<()> {
-        self.0.torque(ws, t, q, qd, tau)
+    #[allow(clippy::too_many_arguments)]
+    fn forward<const N: usize, I: TorqueInput<N>>(
+        &self,
+        robot: &Robot<N>,
+        ws: &mut Workspace<N>,
+        input: &mut I,
+        integrator: Integrator,
+        initial: &State,
+        record: &mut Record,
+        bar: &ProgressBar,
+    ) -> scara_core::Result<ForwardStats> {
+        forward(robot, ws, input, &initial.q, &initial.qd, self.grid, integrator, self.drivetrain, |s| {
+            record.t.push(s.t);
+            for (block, values) in record.blocks.iter_mut().zip([s.q, s.qd, s.qdd, s.tau]) {
+                block.1.extend_from_slice(values);
+            }
+            bar.inc(1);
+            Ok(())
+        })
     }
 }
 

@@ -434,3 +434,27 @@ fn piped_output_has_no_progress_bar() {
     assert_eq!(o.status.code(), Some(0));
     assert!(o.stderr.is_empty(), "{}", text(&o.stderr));
 }
+
+#[test]
+fn a_long_chain_runs_too() {
+    // Ten joints: past the small capacity, so the robot runs at the loader's.
+    let mut file = String::from("name = \"ten\"\n");
+    for _ in 0..10 {
+        file.push_str(
+            "[[joints]]\na = 0.2\nalpha = 1.2\nmass = 0.5\ncom = [-0.1, 0, 0]\ninertia = [0.01, 0.01, 0.01, 0, 0, 0]\n",
+        );
+    }
+    file.push_str(
+        "[state]\nq = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]\nqd = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n",
+    );
+    file.push_str("qdd = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n");
+    let path = temp_file("ten.toml", &file);
+    let doc = ok_json(&["simulate", s(&path), "--duration", "0.05"]);
+    assert!(doc["max_difference"].as_f64().expect("a number") <= 1e-9);
+    let doc = ok_json(&["simulate", s(&path), "--duration", "0.05", "--forward", "--torque", "computed"]);
+    for sample in doc["samples"].as_array().expect("samples") {
+        let t = sample["t"].as_f64().expect("t");
+        let expected: Vec<f64> = (0..10).map(|i| 0.1 * (i + 1) as f64 + t + 0.5 * t * t).collect();
+        assert!(max_abs_diff(&floats(&sample["q"]), &expected) <= 1e-8);
+    }
+}
