@@ -16,6 +16,7 @@ integrates forward dynamics under no torque, a constant one, a
 results are in :mod:`scara.plot` (``pip install scara[plot]`` for matplotlib).
 """
 
+from scara import plot  # no matplotlib until a plot is drawn
 from scara._core import (
     CAPACITY,
     ComputedTorque,

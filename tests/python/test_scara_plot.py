@@ -1,0 +1,83 @@
+"""scara.plot: figures of runs on matplotlib, an optional dependency that
+importing scara never pulls in."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import scara
+import scara.plot
+
+
+def seed_run():
+    motion = scara.ConstantAcceleration([0, 0, 0.5], [0.5, 0.25, 0.125], [1, 1, 1])
+    return scara.Robot.seed_scara().prescribed(motion, 0.25, 1e-3)
+
+
+def test_importing_scara_does_not_import_matplotlib():
+    code = "import sys, scara, scara.plot; print('matplotlib' in sys.modules)"
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "False"
+
+
+def test_without_matplotlib_a_plot_names_the_extra():
+    # Block matplotlib's import in a fresh interpreter, as if it were not installed.
+    code = (
+        "import sys; sys.modules['matplotlib'] = None; sys.modules['matplotlib.pyplot'] = None\n"
+        "import scara, scara.plot\n"
+        "run = scara.Robot.seed_scara().prescribed("
+        "scara.ConstantAcceleration([0, 0, 0.5], [0.5, 0.25, 0.125], [1, 1, 1]), 0.25, 0.05)\n"
+        "try:\n    scara.plot.plot_torques(run)\nexcept ImportError as e:\n    print(e)\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert "pip install scara[plot]" in result.stdout
+
+
+@pytest.fixture
+def pyplot():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    yield plt
+    plt.close("all")
+
+
+def test_plot_torques_draws_one_labelled_curve_per_joint(pyplot, tmp_path):
+    run = seed_run()
+    ax = scara.plot.plot_torques(run)
+    lines = ax.get_lines()
+    assert len(lines) == 3
+    for i, line in enumerate(lines):
+        np.testing.assert_array_equal(line.get_xdata(), run.t)
+        np.testing.assert_array_equal(line.get_ydata(), run.tau[:, i])
+    assert [line.get_label() for line in lines] == ["joint1 (N·m)", "joint2 (N·m)", "joint3 (N)"]
+    assert ax.get_xlabel() == "time t (s)" and "N·m, N" in ax.get_ylabel()
+    path = tmp_path / "torques.png"
+    ax.figure.savefig(path)
+    assert path.stat().st_size > 1000
+
+
+def test_plot_options(pyplot):
+    run = seed_run()
+    fig, ax = pyplot.subplots()
+    assert scara.plot.plot_torques(run, ax, method="closed_form", joints=["joint3"], linewidth=3) is ax
+    (line,) = ax.get_lines()
+    np.testing.assert_array_equal(line.get_ydata(), run.tau_closed_form[:, 2])
+    assert line.get_linewidth() == 3 and "(N)" in ax.get_ylabel()
+    ax = scara.plot.plot_joints(run, "qd", joints=[0, -1])
+    assert [line.get_label() for line in ax.get_lines()] == ["joint1 (rad/s)", "joint3 (m/s)"]
+    puma = scara.Robot.puma560()
+    sim = puma.simulate(np.zeros(6), np.zeros(6), 0.1, 0.01)
+    assert len(scara.plot.plot_torques(sim).get_lines()) == 6
+    with pytest.raises(ValueError, match="closed form"):
+        scara.plot.plot_torques(puma.prescribed(scara.ConstantAcceleration([0] * 6, [0] * 6, [1] * 6), 0.1, 0.01),
+                                method="closed_form")
+    with pytest.raises(ValueError, match="only its applied torques"):
+        scara.plot.plot_torques(sim, method="lagrange")
+    with pytest.raises(ValueError, match="no joint named"):
+        scara.plot.plot_torques(run, joints=["elbow"])
+    with pytest.raises(ValueError, match="quantity"):
+        scara.plot.plot_joints(run, "tau")
