@@ -5,7 +5,7 @@
 //! linear in q̈₂ (printed squared), and the velocity term of τ₁ has sin q₂
 //! (printed sin q₁).
 
-use nalgebra::{ComplexField, Vector3};
+use nalgebra::Vector3;
 
 use crate::drivetrain::{add_drivetrain, Drivetrain};
 use crate::error::{Error, Result};
@@ -122,7 +122,7 @@ impl ScaraParameters {
     /// with the seed's two typos corrected.
     pub fn torques(&self, g0: f64, q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3] {
         let ScaraParameters { m1, m2, m3, a1, a2, .. } = *self;
-        let (s2, c2) = ComplexField::sin_cos(q[1]);
+        let (s2, c2) = libm::sincos(q[1]);
         let coupling = ((m2 / 2.0 + m3) * a1 * a2 * c2) + (m2 / 3.0 + m3) * a2 * a2;
         let tau1 = ((m1 / 3.0 + m2 + m3) * a1 * a1 + (m2 + 2.0 * m3) * a1 * a2 * c2 + (m2 / 3.0 + m3) * a2 * a2)
             * qdd[0]

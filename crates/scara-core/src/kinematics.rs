@@ -4,7 +4,7 @@
 //! mounting pose applied), of the frames the user defined: DH frame i, or the
 //! URDF link frame.
 
-use nalgebra::{ComplexField, DMatrixViewMut, Matrix3, Matrix4, Vector3};
+use nalgebra::{DMatrixViewMut, Matrix3, Matrix4, Vector3};
 
 use crate::error::{Error, Quantity, Result};
 use crate::model::{check_len, JointType, Robot};
@@ -32,7 +32,7 @@ pub(crate) fn update_joint_transforms<const N: usize>(robot: &Robot<N>, ws: &mut
     for (i, b) in robot.bodies().iter().enumerate() {
         match b.kind {
             JointType::Revolute => {
-                let (s, c) = ComplexField::sin_cos(q[i]);
+                let (s, c) = libm::sincos(q[i]);
                 let (x, y) = (b.rotation.column(0), b.rotation.column(1));
                 let r = &mut ws.r[i];
                 r.set_column(0, &(x * c + y * s));
