@@ -364,3 +364,23 @@ fn a_point_mass_on_a_prismatic_joint_weighs_m_g() {
         assert!((tau[0] - 2.0 * (9.81 + a)).abs() < 1e-12);
     }
 }
+
+#[test]
+fn combined_links_obey_the_parallel_axis_theorem() {
+    // Two 1 kg points 2 m apart: 2 kg at the middle, 2 kg·m² about y and z.
+    let a = Link::point_mass(1.0, Vector3::new(-1.0, 0.0, 0.0));
+    let b = Link::point_mass(1.0, Vector3::new(1.0, 0.0, 0.0));
+    let both = a.combined(&b);
+    assert_eq!(both.mass, 2.0);
+    assert_close(both.com.as_slice(), &[0.0; 3], 1e-15, "centre of mass");
+    assert_close(
+        both.inertia.as_slice(),
+        Matrix3::from_diagonal(&Vector3::new(0.0, 2.0, 2.0)).as_slice(),
+        1e-15,
+        "inertia",
+    );
+    // Massless frames still carry their inertia, such as a rotor's.
+    let rotor = Link::new(0.0, Vector3::zeros(), Matrix3::from_diagonal_element(0.01));
+    let frame = Link::default();
+    assert_eq!(rotor.combined(&frame).inertia, rotor.inertia);
+}

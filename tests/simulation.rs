@@ -171,7 +171,12 @@ fn waypoint_polynomials_meet_their_boundary_conditions() {
     for interpolation in [Interpolation::Cubic, Interpolation::Quintic] {
         let motion = Waypoints::new(interpolation, 2, &times, &q, &qd, &qdd).unwrap();
         for (k, &t) in times.iter().enumerate() {
-            for side in [-1e-12, 1e-12] {
+            let sides: &[f64] = match k {
+                0 => &[1e-12],
+                2 => &[-1e-12],
+                _ => &[-1e-12, 1e-12],
+            };
+            for &side in sides {
                 let (mut a, mut b, mut c) = ([0.0; 2], [0.0; 2], [0.0; 2]);
                 motion.sample(t + side, &mut a, &mut b, &mut c);
                 assert_close(&a, &q[2 * k..2 * k + 2], 1e-9, "position at a waypoint");
@@ -182,7 +187,24 @@ fn waypoint_polynomials_meet_their_boundary_conditions() {
             }
         }
     }
+    // Outside the waypoints' span the robot rests at the nearer end.
+    let motion = Waypoints::new(Interpolation::Quintic, 2, &times, &q, &qd, &qdd).unwrap();
+    for (t, k) in [(-0.5, 0), (2.0, 2)] {
+        let (mut a, mut b, mut c) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        motion.sample(t, &mut a, &mut b, &mut c);
+        assert_close(&a, &q[2 * k..2 * k + 2], 1e-12, "position outside the span");
+        assert_eq!((b, c), ([0.0; 2], [0.0; 2]), "at rest outside the span");
+    }
     assert!(Waypoints::new(Interpolation::Cubic, 2, &[0.0, 0.0, 1.0], &q, &qd, &[]).is_err());
+}
+
+#[test]
+fn time_grids_are_bounded() {
+    assert_eq!(TimeGrid::new(0.25, 0.001).unwrap().samples(), 251);
+    assert!(matches!(TimeGrid::new(1e12, 1e-6), Err(scara_core::Error::TooManySamples { .. })));
+    assert!(matches!(TimeGrid::new(1.0, 1e-300), Err(scara_core::Error::TooManySamples { .. })));
+    assert!(matches!(TimeGrid::new(1.0, 0.0), Err(scara_core::Error::NotPositive { .. })));
+    assert!(matches!(TimeGrid::new(-1.0, 0.1), Err(scara_core::Error::NotPositive { .. })));
 }
 
 #[test]

@@ -231,6 +231,14 @@ pub enum Error {
         /// Its value.
         value: f64,
     },
+    /// A time grid with more samples than a run may make.
+    #[error("{samples} samples (duration / dt + 1) is more than the {limit} a run may make: lengthen dt")]
+    TooManySamples {
+        /// Samples asked for.
+        samples: f64,
+        /// The most allowed.
+        limit: usize,
+    },
     /// An adaptive integration could not meet its tolerance.
     #[error("the step size fell to {step} s at t = {t} s: the tolerances cannot be met")]
     StepTooSmall {
@@ -284,7 +292,7 @@ impl Error {
             | Error::DimensionMismatch { quantity, .. }
             | Error::NotPositive { quantity, .. } => Some(quantity),
             Error::TimesNotIncreasing { .. } => Some(Quantity::Time),
-            Error::StepTooSmall { .. } => Some(Quantity::Step),
+            Error::StepTooSmall { .. } | Error::TooManySamples { .. } => Some(Quantity::Step),
             Error::InertiaNotSymmetric { .. } | Error::InertiaNotPositive { .. } | Error::InertiaTriangle { .. } => {
                 Some(Quantity::Inertia)
             }

@@ -36,8 +36,10 @@
 //! default; each link's centre of mass and inertia (about the centre of mass)
 //! in its own link frame; τᵢ along joint i's positive axis.
 //!
-//! Features: `std` (default) and `alloc`. Without them the crate builds for
-//! bare-metal targets such as `thumbv7em-none-eabihf`.
+//! Features: `alloc` (the calls that return fresh vectors and matrices, and
+//! sampled trajectories) and `std` (with `alloc`), both opt-in. Without them,
+//! the default, the crate builds for bare-metal targets such as
+//! `thumbv7em-none-eabihf`.
 #![no_std]
 #![warn(missing_docs)]
 #![warn(clippy::std_instead_of_core, clippy::alloc_instead_of_core)]

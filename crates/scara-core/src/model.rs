@@ -128,7 +128,8 @@ impl Link {
     pub fn combined(&self, other: &Link) -> Self {
         let mass = self.mass + other.mass;
         if mass == 0.0 {
-            return Link::default();
+            // Massless frames may still carry inertia (a rotor's), which adds.
+            return Link::new(0.0, self.com, self.inertia + other.inertia);
         }
         let com = (self.com * self.mass + other.com * other.mass) / mass;
         let shifted = |l: &Link| l.inertia + shift(l.mass, &(l.com - com));

@@ -111,12 +111,14 @@ pub(crate) fn evaluate(c: &[f64; 6], s: f64) -> [f64; 3] {
     [q, qd, qdd]
 }
 
-/// The segment [times[k], times[k+1]] holding t, with t clamped to the span.
-pub(crate) fn locate(times: &[f64], t: f64) -> (usize, f64) {
+/// The segment [times[k], times[k+1]] holding t, with t clamped to the
+/// span, and whether t was inside it.
+pub(crate) fn locate(times: &[f64], t: f64) -> (usize, f64, bool) {
     let last = times.len() - 1;
+    let inside = times[0] <= t && t <= times[last];
     let t = t.clamp(times[0], times[last]);
     let k = times.partition_point(|&x| x <= t).clamp(1, last) - 1;
-    (k, t)
+    (k, t, inside)
 }
 
 /// Checks a waypoint series: at least two strictly increasing finite times.
@@ -133,8 +135,8 @@ pub(crate) fn check_times(times: &[f64]) -> Result<()> {
 
 /// Polynomials between waypoints. `q`, `qd` and `qdd` hold one row of dof
 /// values per waypoint (row-major); `qdd` may be empty for a cubic. Before
-/// the first and after the last waypoint the motion is evaluated at that
-/// waypoint.
+/// the first and after the last waypoint the robot rests at that waypoint's
+/// position (q̇ = q̈ = 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Waypoints<'a> {
     interpolation: Interpolation,
@@ -180,11 +182,14 @@ impl Motion for Waypoints<'_> {
         self.dof
     }
     fn sample(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
-        let (k, t) = locate(self.times, t);
+        let (k, t, inside) = locate(self.times, t);
         let span = self.times[k + 1] - self.times[k];
         for i in 0..self.dof {
             let c = segment(self.interpolation, span, self.boundary(k, i), self.boundary(k + 1, i));
             [q[i], qd[i], qdd[i]] = evaluate(&c, t - self.times[k]);
+            if !inside {
+                (qd[i], qdd[i]) = (0.0, 0.0);
+            }
         }
     }
 }
@@ -229,7 +234,8 @@ mod sampled {
     /// A sampled trajectory: times and q, with q̇ and q̈ where known. Missing
     /// derivatives come from a natural cubic spline through the samples (q̇
     /// and q̈ from q; or q̈ from q̇). Between samples the motion is the
-    /// quintic through the samples' (q, q̇, q̈).
+    /// quintic through the samples' (q, q̇, q̈); outside them the robot rests
+    /// at the first or last sample's position.
     #[derive(Clone, Debug, PartialEq)]
     pub struct SampledMotion {
         dof: usize,

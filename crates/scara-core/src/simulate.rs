@@ -25,15 +25,31 @@ pub struct TimeGrid {
 }
 
 impl TimeGrid {
+    /// The most samples a grid may have: 10⁸, some gigabytes of output.
+    pub const MAX_SAMPLES: usize = 100_000_000;
+
     /// Samples every `dt` from 0 to `duration` (s), both ends included; the
     /// duration is rounded to a whole number of steps.
+    ///
+    /// # Errors
+    /// [`Error::NotPositive`] for a dt that is not positive and finite or a
+    /// negative or infinite duration; [`Error::TooManySamples`] past
+    /// [`TimeGrid::MAX_SAMPLES`].
     pub fn new(duration: f64, dt: f64) -> Result<Self> {
         positive(Quantity::Step, dt)?;
         if !(duration >= 0.0 && duration.is_finite()) {
             return Err(Error::NotPositive { quantity: Quantity::Time, value: duration });
         }
-        let steps = (duration / dt + 0.5) as usize;
-        Ok(TimeGrid { start: 0.0, dt, steps })
+        let steps = libm::floor(duration / dt + 0.5);
+        if steps + 1.0 > Self::MAX_SAMPLES as f64 {
+            return Err(Error::TooManySamples { samples: steps + 1.0, limit: Self::MAX_SAMPLES });
+        }
+        Ok(TimeGrid { start: 0.0, dt, steps: steps as usize })
+    }
+
+    /// The number of samples, steps + 1.
+    pub fn samples(&self) -> usize {
+        self.steps + 1
     }
 
     /// The k-th time.
@@ -161,7 +177,7 @@ impl<'a> RecordedTorque<'a> {
 impl<const N: usize> TorqueInput<N> for RecordedTorque<'_> {
     fn torque(&mut self, _: &mut Workspace<N>, t: f64, _: &[f64], _: &[f64], tau: &mut [f64]) -> Result<()> {
         let dof = tau.len();
-        let (k, t) = locate(self.times, t);
+        let (k, t, _) = locate(self.times, t);
         let span = self.times[k + 1] - self.times[k];
         for (i, tau_i) in tau.iter_mut().enumerate() {
             let start = [self.tau[k * dof + i], self.slope(k, i, dof), 0.0];
