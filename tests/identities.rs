@@ -351,6 +351,31 @@ fn mounting_the_base_is_rotating_gravity() {
 }
 
 #[test]
+fn a_wall_mounted_pendulum_needs_m_g_l_cos_q() {
+    // One revolute joint with a 2 kg point at L = 0.7 m along its link's x.
+    // Mounted on a wall (base turned 90° about x), its axis is horizontal, the
+    // mass sits at (L cos q, 0, L sin q) in the world, and holding it still
+    // takes τ = m g L cos q; on the floor (axis vertical) it takes nothing.
+    let (m, l) = (2.0, 0.7);
+    let joint = Joint::dh(JointType::Revolute, 0.0, 0.0, l, 0.0).with_link(Link::point_mass(m, Vector3::zeros()));
+    let floor: Robot<1> = Robot::chain(&[joint]).unwrap();
+    let wall = Isometry3::from_parts(
+        Translation3::new(0.0, 0.0, 1.5),
+        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
+    );
+    let mounted = floor.clone().with_base(wall).unwrap();
+    for q in [0.0_f64, 0.4, 1.3, -2.0] {
+        let expected = m * 9.81 * l * q.cos();
+        assert!((rnea_of(&mounted, &[q], &[0.0], &[0.0], Drivetrain::Included)[0] - expected).abs() < 1e-12);
+        assert!((lagrange_of(&mounted, &[q], &[0.0], &[0.0], Drivetrain::Included)[0] - expected).abs() < 1e-12);
+        assert!(rnea_of(&floor, &[q], &[0.0], &[0.0], Drivetrain::Included)[0].abs() < 1e-12);
+        let link = forward_kinematics(&mounted, &[q]).unwrap().links[0];
+        let expected_position = [l * q.cos(), 0.0, 1.5 + l * q.sin()];
+        assert_close(&[link[(0, 3)], link[(1, 3)], link[(2, 3)]], &expected_position, 1e-12, "world position");
+    }
+}
+
+#[test]
 fn a_point_mass_on_a_prismatic_joint_weighs_m_g() {
     // Independent of both algorithms: a vertical slider holding 2 kg at rest
     // needs 2·9.81 N up, and 2·(9.81 + a) N to accelerate up at a.

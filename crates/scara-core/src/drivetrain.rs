@@ -4,8 +4,11 @@
 
 use crate::model::Robot;
 
-/// Whether an inverse-dynamics call includes the joints' drivetrain (viscous
-/// and Coulomb friction, armature) or only the rigid bodies.
+/// Whether an inverse- or forward-dynamics call includes the joints'
+/// drivetrain (viscous and Coulomb friction, armature) or only the rigid
+/// bodies. The mass matrix calls always include the armature, as
+/// Pinocchio's do: with `Excluded`, τ(q, 0, eᵢ) − τ(q, 0, 0) is D(q)'s
+/// column less the armature.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Drivetrain {
     /// τ includes b·q̇ + f_c·sign(q̇) + armature·q̈ for every joint.
