@@ -12,7 +12,7 @@ use scara_core::motion::Motion;
 use scara_core::simulate::{
     forward, prescribed, ComputedTorque, ConstantTorque, ForwardStats, Integrator, TimeGrid, TorqueInput, ZeroTorque,
 };
-use scara_core::{Drivetrain, JointType, Robot, Workspace};
+use scara_core::{Drivetrain, JointType, Quantity, Robot, Workspace};
 use scara_io::{joint_type_name, HostRobot, LoadedMotion, LoadedRobot, MotionSpec, State};
 
 use crate::commands::{core_failure, kinds, load, parse_list, seed, state, unit, vector};
@@ -25,6 +25,10 @@ pub const DEFAULT_DURATION: f64 = 0.25;
 
 /// Runs with this many samples or more show a progress bar (on a terminal only).
 const PROGRESS_FROM: usize = 5000;
+
+/// The most samples a record reserves room for before the run: the grid
+/// bounds a run (`TimeGrid::MAX_SAMPLES`), this bounds the memory taken up front.
+const PREALLOCATE: usize = 1 << 16;
 
 /// The seed's prescribed motion: q̈ = (1, 1, 1) from the seed's state, for 0.25 s.
 pub fn seed_motion() -> LoadedMotion {
@@ -42,7 +46,9 @@ struct Record {
 }
 
 impl Record {
-    fn new(names: &[&'static str], capacity: usize, dof: usize) -> Self {
+    /// Room for `samples` samples, up to [`PREALLOCATE`]; longer runs grow as they go.
+    fn new(names: &[&'static str], samples: usize, dof: usize) -> Self {
+        let capacity = samples.min(PREALLOCATE);
         Record {
             t: Vec::with_capacity(capacity),
             blocks: names.iter().map(|n| (*n, Vec::with_capacity(capacity * dof))).collect(),
@@ -94,14 +100,24 @@ fn choose_motion(
 }
 
 fn grid(args: &SimulateArgs, motion: &LoadedMotion) -> Result<TimeGrid, Failure> {
-    if !(args.dt > 0.0 && args.dt.is_finite()) {
-        return Err(Failure::Usage(format!("--dt is {}: the time step must be a positive number of seconds", args.dt)));
-    }
     let duration = args.duration.or(motion.duration).or(motion.spec.end_time()).unwrap_or(DEFAULT_DURATION);
-    if !(duration >= 0.0 && duration.is_finite()) {
-        return Err(Failure::Usage(format!("--duration is {duration}: expected zero or a positive number of seconds")));
-    }
-    TimeGrid::new(duration, args.dt).map_err(core_failure)
+    // The core's grid is the one check of dt and duration; its errors are put in the flags' terms.
+    TimeGrid::new(duration, args.dt).map_err(|e| {
+        Failure::Usage(match e {
+            scara_core::Error::NotPositive { quantity: Quantity::Step, value } => {
+                format!("--dt is {value}: the time step must be a positive number of seconds")
+            }
+            scara_core::Error::NotPositive { value, .. } => {
+                format!("--duration is {value}: expected zero or a positive number of seconds")
+            }
+            scara_core::Error::TooManySamples { samples, limit } => format!(
+                "--duration {duration} s at --dt {} s makes {samples:.3e} samples, more than the {limit} a run may \
+                 make: lengthen --dt or shorten --duration",
+                args.dt
+            ),
+            e => e.to_string(),
+        })
+    })
 }
 
 /// A gain list: one number for every joint, or one per joint.
@@ -132,7 +148,7 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     let drivetrain = if args.no_friction { Drivetrain::Excluded } else { Drivetrain::Included };
     let built = motion.spec.build().map_err(core_failure)?;
     let dof = loaded.robot.dof();
-    let samples = grid.steps + 1;
+    let samples = grid.samples();
     let bar = progress(samples);
     let mut info = Map::new();
     info.insert("motion".into(), json!(motion.spec.kind_name()));
@@ -246,7 +262,7 @@ impl Plan<'_> {
         robot: &Robot<N>,
         bar: &ProgressBar,
     ) -> scara_core::Result<(Record, Option<ForwardStats>)> {
-        let (dof, samples) = (robot.dof(), self.grid.steps + 1);
+        let (dof, samples) = (robot.dof(), self.grid.samples());
         let mut ws: Workspace<N> = Workspace::new();
         let Some((input, integrator, initial)) = &self.torque else {
             let scara = scara_core::ScaraParameters::from_robot(robot).is_ok();

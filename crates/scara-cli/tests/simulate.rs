@@ -458,3 +458,23 @@ fn a_long_chain_runs_too() {
         assert!(max_abs_diff(&floats(&sample["q"]), &expected) <= 1e-8);
     }
 }
+
+#[test]
+fn huge_grids_are_refused_at_once() {
+    // Beyond the core's sample limit: refused before any memory is taken or any step is run.
+    for args in [
+        ["simulate", "--duration", "1e12", "--dt", "1e-6"],
+        ["simulate", "--duration", "0.25", "--dt", "1e-300"],
+        ["simulate", "--duration", "1", "--dt", "5e-324"],
+    ] {
+        let start = std::time::Instant::now();
+        let err = bad(&args);
+        assert!(start.elapsed() < std::time::Duration::from_secs(10), "{args:?} took {:?}", start.elapsed());
+        assert!(err.contains("--dt") && err.contains("--duration"), "{err}");
+        assert!(err.contains("more than the 100000000"), "{err}");
+    }
+    let err = bad(&["simulate", "--forward", "--duration", "1e12", "--dt", "1e-6"]);
+    assert!(err.contains("lengthen --dt"), "{err}");
+    assert!(bad(&["simulate", "--dt", "nan"]).contains("--dt is NaN"));
+    assert!(bad(&["simulate", "--duration", "inf"]).contains("--duration is inf"));
+}
