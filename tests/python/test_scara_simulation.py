@@ -193,6 +193,41 @@ def test_motions_reject_bad_input_with_value_errors(seed):
     assert issubclass(scara.IntegrationError, RuntimeError)
 
 
+@pytest.mark.parametrize(
+    "duration, dt, quantity, message",
+    [
+        (1.0, 0.0, "dt", "dt is 0.0 s, but must be positive"),
+        (1.0, -0.1, "dt", "must be positive"),
+        (1.0, np.nan, "dt", "must be positive"),
+        (1.0, np.inf, "dt", "must be positive"),
+        (-1.0, 0.1, "duration", "duration is -1.0 s, but must be zero or positive"),
+        (np.inf, 0.1, "duration", "zero or positive"),
+        (np.nan, 0.1, "duration", "zero or positive"),
+        # Past scara-core's TimeGrid.MAX_SAMPLES = 10⁸ samples.
+        (1e9, 1e-9, "dt", "more than the 100000000 a run may make"),
+        (1.0, 1e-8 * 0.999, "dt", "samples, more than the 100000000"),
+    ],
+)
+def test_time_grids_are_checked_by_scara_core_and_named_after_the_argument(seed, duration, dt, quantity, message):
+    for run in (
+        lambda: seed.prescribed(seed_motion(), duration, dt),
+        lambda: seed.simulate(SEED_Q0, SEED_QD0, duration, dt),
+    ):
+        with pytest.raises(scara.MotionError, match=re.escape(message)) as e:
+            run()
+        assert e.value.quantity == quantity
+
+
+def test_a_run_of_many_joints_is_bounded_by_its_joint_values_too(puma):
+    # 2·10⁷ + 1 samples pass TimeGrid, but not 6 joints' worth of them in one array.
+    with pytest.raises(scara.MotionError, match="samples of 6 joints") as e:
+        puma.simulate(np.zeros(6), np.zeros(6), 20.0, 1e-6)
+    assert e.value.quantity == "dt"
+    # A zero duration is one sample, at t = 0.
+    run = puma.simulate(np.zeros(6), np.zeros(6), 0.0, 1e-3)
+    assert run.t.tolist() == [0.0] and run.q.shape == (1, 6)
+
+
 # --- forward simulation --------------------------------------------------------
 
 

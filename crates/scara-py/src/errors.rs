@@ -220,7 +220,9 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
         CoreError::DimensionMismatch { .. } => Kind::Dimension,
         CoreError::NotScara { .. } => Kind::NotApplicable,
         CoreError::NoSuchFrame { .. } => Kind::Frame,
-        CoreError::TimesNotIncreasing { .. } | CoreError::NotPositive { .. } => Kind::Motion,
+        CoreError::TimesNotIncreasing { .. } | CoreError::NotPositive { .. } | CoreError::TooManySamples { .. } => {
+            Kind::Motion
+        }
         CoreError::NonFinite {
             quantity: Quantity::Time | Quantity::Step | Quantity::Tolerance | Quantity::Gain,
             ..

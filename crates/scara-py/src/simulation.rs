@@ -12,7 +12,7 @@ use scara_core::simulate::{
     forward, prescribed as core_prescribed, ComputedTorque as CoreComputed, ConstantTorque, ForwardStats, Integrator,
     RecordedTorque as CoreRecorded, TimeGrid, TorqueInput, ZeroTorque,
 };
-use scara_core::{Drivetrain, Result as CoreResult};
+use scara_core::{Drivetrain, Error as CoreError, Quantity, Result as CoreResult};
 use scara_io::{HostRobot, CAPACITY};
 
 use crate::batch::with_scratch;
@@ -21,9 +21,11 @@ use crate::motion::{motion_arg, ComputedTorque, MotionData, RecordedTorque};
 use crate::states::array_arg;
 use crate::{Model, PyRobot};
 
-/// The most values one array of a run may hold (8 bytes each): a guard
-/// against a duration or dt that asks for more memory than a machine has.
-const MAX_VALUES: usize = 100_000_000;
+/// The most joint values one array of a run may hold (8 bytes each).
+/// `TimeGrid` bounds the samples of a run; this bounds samples × dof, which
+/// it cannot see, so that a many-jointed robot cannot ask for more memory
+/// than a machine has (an allocation that fails aborts the interpreter).
+const MAX_VALUES: usize = TimeGrid::MAX_SAMPLES;
 
 /// Samples of joint vectors, one row per time.
 struct Series {
@@ -52,25 +54,35 @@ fn times_array(py: Python<'_>, t: Vec<f64>) -> Py<PyAny> {
     Array1::from_vec(t).into_pyarray(py).into_any().unbind()
 }
 
-/// The time grid of a run, checked, and its number of samples.
-fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<(TimeGrid, usize)> {
-    if !duration.is_finite() || duration < 0.0 {
-        return Err(motion_error(py, "duration", format!("duration is {duration} s, but must be zero or positive")));
-    }
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(motion_error(py, "dt", format!("dt is {dt} s, but must be positive")));
-    }
-    let grid = TimeGrid::new(duration, dt).map_err(|e| input_error(py, &e, &[]))?;
-    let samples = grid.steps.saturating_add(1);
+/// The time grid of a run, checked by `TimeGrid::new`, its errors worded
+/// after the arguments `duration` and `dt`.
+fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid> {
+    let grid = TimeGrid::new(duration, dt).map_err(|err| match err {
+        CoreError::NotPositive { quantity: Quantity::Step, .. } => {
+            motion_error(py, "dt", format!("dt is {dt} s, but must be positive and finite"))
+        }
+        CoreError::NotPositive { .. } => {
+            motion_error(py, "duration", format!("duration is {duration} s, but must be zero or positive and finite"))
+        }
+        CoreError::TooManySamples { samples, limit } => motion_error(
+            py,
+            "dt",
+            format!(
+                "duration / dt = {duration} / {dt} asks for {samples} samples, more than the {limit} a run may make: \
+                 use a larger dt or a shorter duration"
+            ),
+        ),
+        other => input_error(py, &other, &[]),
+    })?;
+    let samples = grid.samples();
     if samples.saturating_mul(dof) > MAX_VALUES {
         let message = format!(
-            "duration / dt = {duration} / {dt} asks for {samples} samples, more than scara returns in one run \
-             ({} joint values per array): use a larger dt or a shorter duration",
-            MAX_VALUES
+            "duration / dt = {duration} / {dt} asks for {samples} samples of {dof} joints, more than the \
+             {MAX_VALUES} joint values scara returns in one array: use a larger dt or a shorter duration"
         );
         return Err(motion_error(py, "dt", message));
     }
-    Ok((grid, samples))
+    Ok(grid)
 }
 
 fn drivetrain(friction: bool) -> Drivetrain {
@@ -228,7 +240,8 @@ pub fn prescribed(
     let motion = motion_arg(motion, "motion")?;
     let dof = model.robot.dof();
     check_motion_dof(py, &motion, dof, "motion")?;
-    let (grid, samples) = grid(py, duration, dt, dof)?;
+    let grid = grid(py, duration, dt, dof)?;
+    let samples = grid.samples();
     let drivetrain = drivetrain(friction);
     let robot = &model.robot;
     let (t, series, closed_form) = detached(py, &model, || {
@@ -365,7 +378,8 @@ pub fn simulate(
 ) -> PyResult<SimulationResult> {
     let dof = model.robot.dof();
     let (q0, qd0) = (joint_vector(py, q0, "q0", dof)?, joint_vector(py, qd0, "qd0", dof)?);
-    let (grid, samples) = grid(py, duration, dt, dof)?;
+    let grid = grid(py, duration, dt, dof)?;
+    let samples = grid.samples();
     let integrator = integrator_arg(py, integrator, rtol, atol)?;
     let torque = torque_arg(py, torque, dof)?;
     let drivetrain = drivetrain(friction);
