@@ -226,6 +226,7 @@ def test_a_run_of_many_joints_is_bounded_by_its_joint_values_too(puma):
     # A zero duration is one sample, at t = 0.
     run = puma.simulate(np.zeros(6), np.zeros(6), 0.0, 1e-3)
     assert run.t.tolist() == [0.0] and run.q.shape == (1, 6)
+    assert run.joint_types == puma.joint_types == ["revolute"] * 6
 
 
 # --- forward simulation --------------------------------------------------------

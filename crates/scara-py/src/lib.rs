@@ -178,12 +178,18 @@ impl PyRobot {
     }
 }
 
+/// The drivetrain of a call's `friction` argument.
 fn drivetrain(friction: bool) -> Drivetrain {
     if friction {
         Drivetrain::Included
     } else {
         Drivetrain::Excluded
     }
+}
+
+/// Each joint's type, ``"revolute"`` or ``"prismatic"``, in the order of q.
+fn joint_types(robot: &HostRobot) -> Vec<&'static str> {
+    robot.joints().iter().map(|j| scara_io::joint_type_name(j.kind)).collect()
 }
 
 /// Copies a column-major `rows × cols` matrix into row-major `out`.
@@ -300,15 +306,7 @@ impl PyRobot {
     /// N·m) or ``"prismatic"`` (q in m, τ in N).
     #[getter]
     fn joint_types(&self) -> Vec<&'static str> {
-        self.model()
-            .robot
-            .joints()
-            .iter()
-            .map(|j| match j.kind {
-                JointType::Revolute => "revolute",
-                JointType::Prismatic => "prismatic",
-            })
-            .collect()
+        joint_types(&self.model().robot)
     }
 
     /// Gravity, a vector in the world frame, m/s², shape (3,); (0, 0, −9.81)

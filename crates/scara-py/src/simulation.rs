@@ -12,14 +12,14 @@ use scara_core::simulate::{
     forward, prescribed as core_prescribed, ComputedTorque as CoreComputed, ConstantTorque, ForwardStats, Integrator,
     RecordedTorque as CoreRecorded, TimeGrid, TorqueInput, ZeroTorque,
 };
-use scara_core::{Drivetrain, Error as CoreError, Quantity, Result as CoreResult};
-use scara_io::{HostRobot, CAPACITY};
+use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
+use scara_io::CAPACITY;
 
 use crate::batch::with_scratch;
 use crate::errors::{dimension_error, input_error, internal_error, motion_error};
 use crate::motion::{motion_arg, ComputedTorque, MotionData, RecordedTorque};
 use crate::states::array_arg;
-use crate::{Model, PyRobot};
+use crate::{drivetrain, joint_types, Model, PyRobot};
 
 /// The most joint values one array of a run may hold (8 bytes each).
 /// `TimeGrid` bounds the samples of a run; this bounds samples × dof, which
@@ -83,14 +83,6 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
         return Err(motion_error(py, "dt", message));
     }
     Ok(grid)
-}
-
-fn drivetrain(friction: bool) -> Drivetrain {
-    if friction {
-        Drivetrain::Included
-    } else {
-        Drivetrain::Excluded
-    }
 }
 
 /// Runs `run` without the GIL, a panic caught; a core error becomes the
@@ -204,17 +196,6 @@ impl SimulationResult {
         let k = self.t.bind(py).len().unwrap_or(0);
         format!("<scara.SimulationResult: {k} samples of {} joints, {} steps>", self.joint_names.len(), self.steps)
     }
-}
-
-fn joint_types(robot: &HostRobot) -> Vec<&'static str> {
-    robot
-        .joints()
-        .iter()
-        .map(|j| match j.kind {
-            scara_core::JointType::Revolute => "revolute",
-            scara_core::JointType::Prismatic => "prismatic",
-        })
-        .collect()
 }
 
 fn check_motion_dof(py: Python<'_>, motion: &MotionData, dof: usize, what: &str) -> PyResult<()> {
