@@ -478,3 +478,17 @@ fn huge_grids_are_refused_at_once() {
     assert!(bad(&["simulate", "--dt", "nan"]).contains("--dt is NaN"));
     assert!(bad(&["simulate", "--duration", "inf"]).contains("--duration is inf"));
 }
+
+#[test]
+fn csv_errors_through_a_motion_file_name_the_csv() {
+    let robot = temp_file("two_link_for_nested_csv.toml", TWO_LINK);
+    temp_file("nested_bad.csv", "t,q1,q2\n0,0,0\n0.1,abc,0\n");
+    let motion = temp_file("nested_motion.toml", "type = \"samples\"\nfile = \"nested_bad.csv\"\n");
+    let err = bad(&["simulate", s(&robot), "--motion", s(&motion)]);
+    assert!(err.contains("nested_bad.csv:3:5"), "{err}");
+    assert!(!err.contains("nested_motion.toml"), "{err}");
+    // The motion file's own faults still name it.
+    let motion = temp_file("nested_missing.toml", "type = \"samples\"\n");
+    let err = bad(&["simulate", s(&robot), "--motion", s(&motion)]);
+    assert!(err.contains("nested_missing.toml"), "{err}");
+}

@@ -557,7 +557,8 @@ pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
     })?;
     let csv = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv"));
     let dir = path.parent().map(Path::to_path_buf);
-    load_motion_str(&text, csv, robot, dir).map_err(|e| e.with_path(path))
+    // An error in the samples file a motion names already carries that file's path.
+    load_motion_str(&text, csv, robot, dir).map_err(|e| if e.path.is_some() { e } else { e.with_path(path) })
 }
 
 /// Reads a motion from text: CSV samples when `csv`, else a TOML motion
@@ -577,5 +578,5 @@ pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<P
             Err(e) => Err(crate::toml_robot::parse_error(&e, text)),
         }
     };
-    result.map_err(|e| if e.line.is_some() { e } else { e.with_source(&source) })
+    result.map_err(|e| if e.line.is_some() || e.has_source() { e } else { e.with_source(&source) })
 }
