@@ -44,8 +44,14 @@ def test_dimension_error(seed, call, quantity, found):
         call(seed)
     assert info.value.quantity == quantity
     assert info.value.found == found
+    assert isinstance(info.value.expected, str) and "(3,) or (N, 3)" in info.value.expected
     assert f"{quantity} has shape" in str(info.value)
     assert "(3,) or (N, 3)" in str(info.value)
+
+
+def test_the_dimension_error_docstring_gives_the_attributes_types():
+    doc = scara.DimensionError.__doc__
+    assert "expected (str" in doc and "found (tuple of int" in doc
 
 
 def test_batches_of_different_sizes(seed):

@@ -67,7 +67,8 @@ const SPECS: [Spec; 9] = [
         bases: &[Base::Own(Kind::Scara), Base::ValueError],
         doc: "An argument has the wrong shape: a joint vector must have shape (dof,) or (N, dof), \
               a gravity vector shape (3,).\n\nAttributes: quantity (str, the argument's name), \
-              expected (tuple), found (tuple).",
+              expected (str, what would be accepted, e.g. \"(3,) or (N, 3)\"), found (tuple of int, the \
+              shape given).",
     },
     Spec {
         name: "RobotError",
