@@ -117,8 +117,30 @@ pub(crate) fn state(loaded: &LoadedRobot, args: &StateArgs, warnings: &mut Vec<S
     })
 }
 
-pub(crate) fn core_failure(e: scara_core::Error) -> Failure {
-    Failure::Usage(e.to_string())
+/// A core error's message with the joint it is about named as the robot
+/// file names it: the core counts joints from 0, users know them by name.
+pub(crate) fn core_message(loaded: &LoadedRobot, e: &scara_core::Error) -> String {
+    let message = e.to_string();
+    let Some((i, name)) = e.joint().and_then(|i| Some((i, loaded.joint_names.get(i)?))) else {
+        return message;
+    };
+    // The core writes "joint {i}: …" first, or "… at joint {i}: …"; the first
+    // mention (not a longer number) is the joint at fault.
+    let needle = format!("joint {i}");
+    let mut from = 0;
+    while let Some(k) = message[from..].find(&needle) {
+        let (at, end) = (from + k, from + k + needle.len());
+        if !message[end..].starts_with(|c: char| c.is_ascii_digit()) {
+            return format!("{}joint \"{name}\"{}", &message[..at], &message[end..]);
+        }
+        from = end;
+    }
+    message
+}
+
+/// A core error as a failure of bad input, its joint named (see [`core_message`]).
+pub(crate) fn core_failure(loaded: &LoadedRobot) -> impl Fn(scara_core::Error) -> Failure + '_ {
+    move |e| Failure::Usage(core_message(loaded, &e))
 }
 
 pub fn torques(
@@ -147,7 +169,7 @@ pub fn torques(
         }
         Method::ClosedForm => {
             if let Err(e) = scara {
-                return Err(Failure::Usage(format!("--method closed-form: {e}")));
+                return Err(Failure::Usage(format!("--method closed-form: {}", core_message(&loaded, &e))));
             }
             vec![Method::ClosedForm]
         }
@@ -159,15 +181,16 @@ pub fn torques(
         let mut tau = vec![0.0; robot.dof()];
         let name = match m {
             Method::Rnea => {
-                rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau).map_err(core_failure)?;
+                rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau).map_err(core_failure(&loaded))?;
                 "rnea"
             }
             Method::Lagrange => {
-                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau).map_err(core_failure)?;
+                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau)
+                    .map_err(core_failure(&loaded))?;
                 "lagrange"
             }
             _ => {
-                closed_form_into(robot, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau).map_err(core_failure)?;
+                closed_form_into(robot, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau).map_err(core_failure(&loaded))?;
                 "closed_form"
             }
         };
@@ -338,7 +361,7 @@ pub fn fk(path: &Path, args: &StateArgs, format: OutputFormat) -> Outcome {
     let loaded = load(path)?;
     let mut warnings = loaded.warnings.clone();
     let q = vector(&loaded, "q", &args.q, args.deg, &mut warnings)?;
-    let poses = forward_kinematics(&loaded.robot, &q).map_err(core_failure)?;
+    let poses = forward_kinematics(&loaded.robot, &q).map_err(core_failure(&loaded))?;
     let mut frames: Vec<(String, Matrix4<f64>)> = vec![("base".into(), loaded.robot.base().to_homogeneous())];
     frames.extend(loaded.joint_names.iter().cloned().zip(poses.links.iter().copied()));
     frames.push(("tool".into(), poses.tool));
@@ -394,7 +417,7 @@ pub fn jacobian(path: &Path, args: &StateArgs, frame_name: &str, format: OutputF
             loaded.joint_names.join(", ")
         )));
     };
-    let j = scara_core::jacobian(&loaded.robot, &q, frame).map_err(core_failure)?;
+    let j = scara_core::jacobian(&loaded.robot, &q, frame).map_err(core_failure(&loaded))?;
     let rows = ["vx", "vy", "vz", "wx", "wy", "wz"];
     let stdout = match format {
         OutputFormat::Json => json(&json!({
@@ -452,10 +475,10 @@ pub fn terms(path: &Path, args: &StateArgs, format: OutputFormat) -> Outcome {
         qdd: Vec::new(),
     };
     let robot = &loaded.robot;
-    let d = mass_matrix(robot, &s.q).map_err(core_failure)?;
-    let h = velocity_terms(robot, &s.q, &s.qd).map_err(core_failure)?;
-    let c = gravity_torques(robot, &s.q).map_err(core_failure)?;
-    let coriolis = coriolis_matrix(robot, &s.q, &s.qd).map_err(core_failure)?;
+    let d = mass_matrix(robot, &s.q).map_err(core_failure(&loaded))?;
+    let h = velocity_terms(robot, &s.q, &s.qd).map_err(core_failure(&loaded))?;
+    let c = gravity_torques(robot, &s.q).map_err(core_failure(&loaded))?;
+    let coriolis = coriolis_matrix(robot, &s.q, &s.qd).map_err(core_failure(&loaded))?;
     let names = &loaded.joint_names;
     let stdout = match format {
         OutputFormat::Json => json(&json!({
@@ -548,7 +571,7 @@ pub fn check(path: &Path, strict: bool, format: OutputFormat) -> Result<Output, 
         let d = match run {
             Ok(d) => d,
             Err(e) => {
-                failure = Some(e.to_string());
+                failure = Some(core_message(&loaded, &e));
                 break;
             }
         };

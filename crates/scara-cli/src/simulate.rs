@@ -146,7 +146,7 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     let (motion, source) = choose_motion(&loaded, args, &mut warnings)?;
     let grid = grid(args, &motion)?;
     let drivetrain = if args.no_friction { Drivetrain::Excluded } else { Drivetrain::Included };
-    let built = motion.spec.build().map_err(core_failure)?;
+    let built = motion.spec.build().map_err(core_failure(&loaded))?;
     let dof = loaded.robot.dof();
     let samples = grid.samples();
     let bar = progress(samples);
@@ -194,12 +194,12 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     }
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
     let (record, stats) = if dof <= SMALL {
-        let small = shrink::<SMALL>(&loaded.robot).map_err(core_failure)?;
+        let small = shrink::<SMALL>(&loaded.robot).map_err(core_failure(&loaded))?;
         plan.run(&small, &bar)
     } else {
         plan.run(&loaded.robot, &bar)
     }
-    .map_err(core_failure)?;
+    .map_err(core_failure(&loaded))?;
     if let Some(stats) = stats {
         info.insert(
             "stats".into(),

@@ -492,3 +492,14 @@ fn csv_errors_through_a_motion_file_name_the_csv() {
     let err = bad(&["simulate", s(&robot), "--motion", s(&motion)]);
     assert!(err.contains("nested_missing.toml"), "{err}");
 }
+
+#[test]
+fn core_errors_name_the_joint() {
+    // The last link is massless and has no armature: its joint cannot be accelerated.
+    let file = "name = \"massless-tip\"\n[[joints]]\nname = \"shoulder\"\na = 1.0\nmass = 1.0\ncom = [-0.5, 0, 0]\n\
+                inertia = [0.01, 0.01, 0.01, 0, 0, 0]\n[[joints]]\nname = \"wrist\"\na = 1.0\nmass = 0.0\n";
+    let path = temp_file("massless_tip.toml", file);
+    let err = bad(&["simulate", s(&path), "--forward", "--duration", "0.01"]);
+    assert!(err.contains("the mass matrix is singular at joint \"wrist\""), "{err}");
+    assert!(!err.contains("joint 1"), "{err}");
+}
