@@ -196,11 +196,11 @@ def test_motions_reject_bad_input_with_value_errors(seed):
 @pytest.mark.parametrize(
     "duration, dt, quantity, message",
     [
-        (1.0, 0.0, "dt", "dt is 0.0 s, but must be positive"),
+        (1.0, 0.0, "dt", "dt is 0 s, but must be positive"),
         (1.0, -0.1, "dt", "must be positive"),
         (1.0, np.nan, "dt", "must be positive"),
         (1.0, np.inf, "dt", "must be positive"),
-        (-1.0, 0.1, "duration", "duration is -1.0 s, but must be zero or positive"),
+        (-1.0, 0.1, "duration", "duration is -1 s, but must be zero or positive"),
         (np.inf, 0.1, "duration", "zero or positive"),
         (np.nan, 0.1, "duration", "zero or positive"),
         # Past scara-core's TimeGrid.MAX_SAMPLES = 10⁸ samples.
