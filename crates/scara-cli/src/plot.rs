@@ -67,12 +67,9 @@ fn y_label(kinds: &[JointType]) -> &'static str {
 pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
     register();
     let path = request.path;
-    let drawn = match crate::simulate::plot_kind(path) {
-        Some("svg") => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request),
-        Some(_) => draw(BitMapBackend::new(path, SIZE).into_drawing_area(), request),
-        None => {
-            return Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", path.display())));
-        }
+    let drawn = match crate::simulate::plot_format(path)? {
+        "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request),
+        _ => draw(BitMapBackend::new(path, SIZE).into_drawing_area(), request),
     };
     drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot draw the plot: {e}", path.display())))
 }

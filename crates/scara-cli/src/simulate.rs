@@ -23,7 +23,7 @@ use crate::{Failure, IntegratorName, Output, SimulateArgs};
 /// The duration of the seed's run, s, when neither the command line nor the motion gives one.
 pub const DEFAULT_DURATION: f64 = 0.25;
 
-/// Runs with this many samples or more show a progress bar (on a terminal only).
+/// Runs with this many samples or more show a progress bar (stderr and stdout on a terminal only).
 const PROGRESS_FROM: usize = 5000;
 
 /// The most samples a record reserves room for before the run: the grid
@@ -61,7 +61,8 @@ impl Record {
 }
 
 fn progress(samples: usize) -> ProgressBar {
-    if samples < PROGRESS_FROM || !std::io::stderr().is_terminal() {
+    // Only for someone watching: both stderr and stdout on a terminal, never when the output is piped.
+    if samples < PROGRESS_FROM || !std::io::stderr().is_terminal() || !std::io::stdout().is_terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::with_draw_target(Some(samples as u64), ProgressDrawTarget::stderr_with_hz(10));
@@ -142,6 +143,10 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
             s
         }
     };
+    // A plot that cannot be written is refused before the run, not after it.
+    if let Some(path) = &args.plot {
+        plot_format(path)?;
+    }
     let mut warnings = loaded.warnings.clone();
     let (motion, source) = choose_motion(&loaded, args, &mut warnings)?;
     let grid = grid(args, &motion)?;
@@ -481,11 +486,11 @@ fn max_difference(record: &Record, methods: &[&str]) -> f64 {
     worst
 }
 
-/// Whether a path names a file the plot can be written to, by its extension.
-pub fn plot_kind(path: &Path) -> Option<&'static str> {
+/// The format a plot is written in, by the path's extension: `svg` or `png`.
+pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
     match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
-        Some("svg") => Some("svg"),
-        Some("png") => Some("png"),
-        _ => None,
+        Some("svg") => Ok("svg"),
+        Some("png") => Ok("png"),
+        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", path.display()))),
     }
 }

@@ -503,3 +503,14 @@ fn core_errors_name_the_joint() {
     assert!(err.contains("the mass matrix is singular at joint \"wrist\""), "{err}");
     assert!(!err.contains("joint 1"), "{err}");
 }
+
+#[test]
+fn an_unwritable_plot_is_refused_before_the_run() {
+    // A run that would take long: the refusal must come first.
+    let start = std::time::Instant::now();
+    let err = bad(&["simulate", "--duration", "1000", "--dt", "1e-5", "--plot", "out.pdf"]);
+    assert!(start.elapsed() < std::time::Duration::from_secs(10), "took {:?}", start.elapsed());
+    assert!(err.contains("--plot out.pdf: the file must end in .svg or .png"), "{err}");
+    let err = bad(&["simulate", "--forward", "--plot", "no_extension"]);
+    assert!(err.contains(".svg or .png"), "{err}");
+}
