@@ -53,7 +53,7 @@ def test_plot_torques_draws_one_labelled_curve_per_joint(pyplot, tmp_path):
     for i, line in enumerate(lines):
         np.testing.assert_array_equal(line.get_xdata(), run.t)
         np.testing.assert_array_equal(line.get_ydata(), run.tau[:, i])
-    assert [line.get_label() for line in lines] == ["joint1 (N·m)", "joint2 (N·m)", "joint3 (N)"]
+    assert [line.get_label() for line in lines] == ["j1 (N·m)", "j2 (N·m)", "j3 (N)"]
     assert ax.get_xlabel() == "time t (s)" and "N·m, N" in ax.get_ylabel()
     path = tmp_path / "torques.png"
     ax.figure.savefig(path)
@@ -63,12 +63,12 @@ def test_plot_torques_draws_one_labelled_curve_per_joint(pyplot, tmp_path):
 def test_plot_options(pyplot):
     run = seed_run()
     fig, ax = pyplot.subplots()
-    assert scara.plot.plot_torques(run, ax, method="closed_form", joints=["joint3"], linewidth=3) is ax
+    assert scara.plot.plot_torques(run, ax, method="closed_form", joints=["j3"], linewidth=3) is ax
     (line,) = ax.get_lines()
     np.testing.assert_array_equal(line.get_ydata(), run.tau_closed_form[:, 2])
     assert line.get_linewidth() == 3 and "(N)" in ax.get_ylabel()
     ax = scara.plot.plot_joints(run, "qd", joints=[0, -1])
-    assert [line.get_label() for line in ax.get_lines()] == ["joint1 (rad/s)", "joint3 (m/s)"]
+    assert [line.get_label() for line in ax.get_lines()] == ["j1 (rad/s)", "j3 (m/s)"]
     puma = scara.Robot.puma560()
     sim = puma.simulate(np.zeros(6), np.zeros(6), 0.1, 0.01)
     assert len(scara.plot.plot_torques(sim).get_lines()) == 6

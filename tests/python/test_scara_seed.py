@@ -25,11 +25,18 @@ def seed_mass_matrix(q, m1=1.0, m2=1.0, m3=0.5, a1=1.0, a2=1.0):
 
 def test_the_built_in_robot_is_the_seeds(seed):
     assert seed.dof == 3
-    assert seed.name == "seed_scara"
+    assert seed.name == "seed-scara"
     assert seed.joint_types == ["revolute", "revolute", "prismatic"]
-    assert len(seed.joint_names) == 3
+    assert seed.joint_names == ["j1", "j2", "j3"]
     assert_close(seed.gravity, [0.0, 0.0, -9.81])
-    assert "seed_scara" in repr(seed)
+    assert "seed-scara" in repr(seed)
+
+
+def test_the_built_in_robots_have_the_clis_names(puma):
+    # As `scara-cli torques` with no robot file names the seed, and as robot files name joints.
+    assert puma.name == "puma560"
+    assert puma.joint_names == ["j1", "j2", "j3", "j4", "j5", "j6"]
+    assert_close(puma.jacobian(np.zeros(6), frame="j6"), puma.jacobian(np.zeros(6), frame=5), rtol=0)
 
 
 @pytest.mark.parametrize("method", ["rnea", "lagrange", "closed_form"])

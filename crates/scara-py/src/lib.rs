@@ -36,6 +36,12 @@ use states::{common_batch, state_arg, StateArg};
 const PARALLEL_FROM_FAST: usize = 2048;
 const PARALLEL_FROM_SLOW: usize = 64;
 
+/// The name the CLI and scara's robot files give joint `i` (0-based) of a
+/// built-in robot: `j1`, `j2`, ….
+fn builtin_joint_name(i: usize) -> String {
+    format!("j{}", i + 1)
+}
+
 /// A robot with the names its description gave.
 #[derive(Clone)]
 struct Model {
@@ -46,7 +52,7 @@ struct Model {
 
 impl Model {
     fn new(robot: HostRobot, name: &str) -> Self {
-        let joint_names = (1..=robot.dof()).map(|i| format!("joint{i}")).collect();
+        let joint_names = (0..robot.dof()).map(builtin_joint_name).collect();
         Model { robot, name: name.to_string(), joint_names }
     }
 }
@@ -219,9 +225,12 @@ impl PyRobot {
     ///
     /// At q = (0, 0, 0.5 m), q̇ = (0.5, 0.25, 0.125), q̈ = (1, 1, 1) its
     /// inverse dynamics is τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
+    ///
+    /// Named ``seed-scara``, its joints ``j1``, ``j2``, ``j3``, as in scara's
+    /// CLI.
     #[staticmethod]
     fn seed_scara() -> Self {
-        PyRobot::from_model(Model::new(robots::seed_scara(), "seed_scara"))
+        PyRobot::from_model(Model::new(robots::seed_scara(), "seed-scara"))
     }
 
     /// Loads a robot from a TOML robot file (the format of scara's CLI: DH,
@@ -279,6 +288,8 @@ impl PyRobot {
     /// The Unimation Puma 560 in standard DH, with the rigid-body parameters
     /// of Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox gives
     /// them (``mdl_puma560``), without motor inertia or friction.
+    ///
+    /// Named ``puma560``, its joints ``j1`` … ``j6``.
     #[staticmethod]
     fn puma560() -> Self {
         PyRobot::from_model(Model::new(robots::puma560(), "puma560"))
