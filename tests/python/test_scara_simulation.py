@@ -146,6 +146,46 @@ def test_waypoints_meet_their_boundary_values(puma):
     assert_close((q_plus - q_minus) / (2 * h), cubic.sample(1.7)[1], rtol=1e-7)
 
 
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda t, q, qd: scara.Waypoints(t, q, qd),
+        lambda t, q, qd: scara.Waypoints(t, q, qd, interpolation="cubic"),
+        lambda t, q, qd: scara.Samples(t, q, qd),
+        lambda t, q, qd: scara.Samples(t, q),
+    ],
+    ids=["quintic waypoints", "cubic waypoints", "samples with qd", "samples"],
+)
+def test_waypoints_and_samples_rest_at_the_nearer_end_outside_their_span(make):
+    # The ends move (q̇ ≠ 0), yet outside [1, 3] s the robot rests there, exactly (q̇ = q̈ = 0).
+    t = np.array([1.0, 2.0, 3.0])
+    q = np.array([[0.1, -0.2], [0.5, 0.3], [0.9, 0.4]])
+    qd = np.array([[1.0, -0.5], [0.2, 0.2], [0.7, 0.3]])
+    motion = make(t, q, qd)
+    before, after = np.array([-5.0, 0.0, 0.999]), np.array([3.001, 4.0, 100.0])
+    for times, end in ((before, q[0]), (after, q[-1])):
+        sq, sqd, sqdd = motion.sample(times)
+        np.testing.assert_allclose(sq, np.tile(end, (3, 1)), rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(sqd, np.zeros((3, 2)))
+        np.testing.assert_array_equal(sqdd, np.zeros((3, 2)))
+    # At the ends themselves the motion meets its samples.
+    np.testing.assert_allclose(motion.sample(1.0)[0], q[0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(motion.sample(3.0)[0], q[-1], rtol=0, atol=1e-12)
+
+
+def test_a_prescribed_run_past_a_motions_end_holds_the_robot_at_rest(seed):
+    # 0.5 s of waypoints in a 1 s run: from 0.5 s on, q̇ = q̈ = 0 and τ is gravity's alone.
+    t = [0.0, 0.5]
+    q = np.array([[0.0, 0.0, 0.0], [0.4, -0.3, 0.2]])
+    motion = scara.Waypoints(t, q, np.zeros((2, 3)))
+    run = seed.prescribed(motion, 1.0, 0.1)
+    late = run.t > 0.5 + 1e-9
+    np.testing.assert_allclose(run.q[late], np.tile(q[-1], (late.sum(), 1)), rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(run.qd[late], 0.0)
+    np.testing.assert_array_equal(run.qdd[late], 0.0)
+    assert_close(run.tau[late], np.tile(seed.gravity_torques(q[-1]), (late.sum(), 1)))
+
+
 def test_samples_fit_derivatives_of_a_smooth_motion():
     t = np.linspace(0, 2, 201)
     q = np.stack([np.sin(t), np.cos(2 * t)], axis=1)

@@ -173,8 +173,8 @@ impl ConstantAcceleration {
 
 /// Polynomials between waypoints, joint by joint: quintic (position,
 /// velocity and acceleration met at every waypoint) or cubic (position and
-/// velocity). Before the first waypoint and after the last the motion holds
-/// that waypoint's values.
+/// velocity). Before the first waypoint and after the last the robot rests
+/// at the nearer end: q is that waypoint's position, q̇ = q̈ = 0.
 ///
 /// Args:
 ///     times: the waypoints' times, s; shape (K,), K ≥ 2, strictly increasing.
@@ -260,6 +260,8 @@ impl Waypoints {
 /// accelerations where known. Missing derivatives come from a natural cubic
 /// spline through the samples (q̇ and q̈ from q, or q̈ from q̇); between
 /// samples the motion is the quintic through the samples' (q, q̇, q̈).
+/// Before the first sample and after the last the robot rests at the nearer
+/// end: q is that sample's position, q̇ = q̈ = 0.
 ///
 /// Args:
 ///     t: the sample times, s; shape (K,), K ≥ 2, strictly increasing.
