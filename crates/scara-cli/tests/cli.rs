@@ -592,3 +592,19 @@ fn a_closed_pipe_is_not_an_error() {
     assert!(!stderr(&o).contains("panicked"));
     let _ = std::io::stderr().flush();
 }
+
+#[test]
+fn convert_to_urdf_gives_joints_without_limits_a_large_placeholder() {
+    let file = "name = \"bare\"\n[[joints]]\nname = \"free\"\na = 1.0\nmass = 1.0\n\
+                [[joints]]\nname = \"held\"\na = 1.0\nmass = 1.0\neffort_limit = 5.0\nvelocity_limit = 2.0\n";
+    let path = temp_file("no_limits.toml", file.as_bytes());
+    let o = run(&["convert", s(&path), "--to", "urdf"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let urdf = stdout(&o);
+    assert!(!urdf.contains("effort=\"0\"") && !urdf.contains("velocity=\"0\""), "{urdf}");
+    assert!(urdf.contains("<limit effort=\"1000000\" velocity=\"1000000\"/>"), "{urdf}");
+    assert!(urdf.contains("effort=\"5\" velocity=\"2\""), "{urdf}");
+    let err = stderr(&o);
+    assert!(err.contains("joint \"free\" without them gets the placeholder 1e6"), "{err}");
+    assert!(!err.contains("\"held\""), "{err}");
+}

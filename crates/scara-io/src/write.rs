@@ -110,8 +110,13 @@ fn inertial_xml(out: &mut String, link: &Link) {
     let _ = writeln!(out, "    </inertial>");
 }
 
+/// The effort (N·m or N) and velocity (rad/s or m/s) limit written to URDF
+/// for a joint that has none: URDF requires both, and 0 would forbid motion.
+const NO_LIMIT: f64 = 1e6;
+
 /// The robot as URDF, for ROS, MuJoCo and Pinocchio, with the warnings of
-/// what URDF cannot say (gravity other than (0, 0, −9.81), armature).
+/// what URDF cannot say (gravity other than (0, 0, −9.81), armature, a
+/// joint without effort or velocity limits: these get 1e6).
 ///
 /// Links are named `base_link` and `<joint>_link`; a tool frame other than
 /// the identity becomes a fixed joint `tool` to a massless link `tool_link`.
@@ -134,6 +139,7 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
     let _ = writeln!(out, "<!-- written by scara-cli convert: link frames sit on their joints' axes -->");
     let _ = writeln!(out, "<robot name=\"{}\">", escape(&loaded.name));
     let _ = writeln!(out, "  <link name=\"base_link\"/>");
+    let mut unlimited = Vec::new();
     for (i, j) in joints.iter().enumerate() {
         if j.armature != 0.0 {
             warnings.push(format!(
@@ -156,9 +162,14 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
         let _ = writeln!(out, "    <axis xyz=\"{}\"/>", triple(j.axis.into()));
         // URDF requires limits on revolute and prismatic joints; a prismatic
         // joint without them gets a range no robot reaches.
-        let [lower, upper] = j.limits.position.unwrap_or([-1e6, 1e6]);
-        let effort = j.limits.effort.unwrap_or(0.0);
-        let velocity = j.limits.velocity.unwrap_or(0.0);
+        let [lower, upper] = j.limits.position.unwrap_or([-NO_LIMIT, NO_LIMIT]);
+        // URDF requires effort and velocity too, and 0 would mean "cannot move"
+        // to ROS controllers: a joint without them gets a placeholder no robot reaches.
+        let effort = j.limits.effort.unwrap_or(NO_LIMIT);
+        let velocity = j.limits.velocity.unwrap_or(NO_LIMIT);
+        if j.limits.effort.is_none() || j.limits.velocity.is_none() {
+            unlimited.push(format!("\"{}\"", j.name));
+        }
         if kind == "continuous" {
             let _ = writeln!(out, "    <limit effort=\"{effort}\" velocity=\"{velocity}\"/>");
         } else {
@@ -185,6 +196,15 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
         let _ = writeln!(out, "  </joint>");
     }
     let _ = writeln!(out, "</robot>");
+    if !unlimited.is_empty() {
+        warnings.push(format!(
+            "URDF requires effort and velocity limits: joint{} {} without them get{} the placeholder {NO_LIMIT:e} \
+             (N·m or N, rad/s or m/s)",
+            if unlimited.len() == 1 { "" } else { "s" },
+            unlimited.join(", "),
+            if unlimited.len() == 1 { "s" } else { "" },
+        ));
+    }
     (out, warnings)
 }
 
