@@ -143,6 +143,19 @@ pub(crate) fn core_failure(loaded: &LoadedRobot) -> impl Fn(scara_core::Error) -
     move |e| Failure::Usage(core_message(loaded, &e))
 }
 
+/// The largest difference between any two methods' values, entry by entry.
+pub(crate) fn max_difference(methods: &[&[f64]]) -> f64 {
+    let mut worst: f64 = 0.0;
+    for (i, a) in methods.iter().enumerate() {
+        for b in &methods[i + 1..] {
+            for (x, y) in a.iter().zip(b.iter()) {
+                worst = worst.max((x - y).abs());
+            }
+        }
+    }
+    worst
+}
+
 pub fn torques(
     path: Option<&Path>,
     args: &StateArgs,
@@ -196,14 +209,7 @@ pub fn torques(
         };
         results.push((name, tau));
     }
-    let mut max_difference: f64 = 0.0;
-    for (_, a) in &results {
-        for (_, b) in &results {
-            for (x, y) in a.iter().zip(b) {
-                max_difference = max_difference.max((x - y).abs());
-            }
-        }
-    }
+    let max_difference = max_difference(&results.iter().map(|(_, t)| t.as_slice()).collect::<Vec<_>>());
     let kinds = kinds(&loaded);
     let stdout = match format {
         OutputFormat::Json => {
@@ -668,5 +674,17 @@ pub fn convert(path: &Path, to: Target, output: Option<&Path>) -> Outcome {
             Ok(Output { stdout: String::new(), warnings })
         }
         None => Ok(Output { stdout: text, warnings }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::max_difference;
+
+    #[test]
+    fn max_difference_is_the_largest_gap_between_any_two_methods() {
+        assert_eq!(max_difference(&[]), 0.0);
+        assert_eq!(max_difference(&[&[1.0, 2.0]]), 0.0);
+        assert_eq!(max_difference(&[&[1.0, 2.0], &[1.5, 2.0], &[1.0, -1.0]]), 3.0);
     }
 }

@@ -15,7 +15,7 @@ use scara_core::simulate::{
 use scara_core::{Drivetrain, JointType, Quantity, Robot, Workspace};
 use scara_io::{joint_type_name, HostRobot, LoadedMotion, LoadedRobot, MotionSpec, State};
 
-use crate::commands::{core_failure, kinds, load, parse_list, seed, state, unit, vector};
+use crate::commands::{core_failure, kinds, load, max_difference, parse_list, seed, state, unit, vector};
 use crate::plot::{plot, PlotRequest};
 use crate::render::{exact, fixed, json as json_text, OutputFormat, Table};
 use crate::{Failure, IntegratorName, Output, SimulateArgs};
@@ -372,7 +372,7 @@ fn render(
     let row = |block: &[f64], k: usize| -> Vec<f64> { block.get(k * n..(k + 1) * n).unwrap_or(&[]).to_vec() };
     let methods: Vec<&str> =
         record.blocks.iter().map(|(name, _)| *name).filter(|b| !["q", "qd", "qdd", "tau"].contains(b)).collect();
-    let max_difference = max_difference(record, &methods);
+    let max_difference = max_difference(&methods.iter().map(|m| record.block(m)).collect::<Vec<_>>());
     match format {
         OutputFormat::Json => {
             let samples: Vec<Value> = (0..record.t.len())
@@ -471,19 +471,6 @@ fn position_unit(kind: JointType) -> &'static str {
         JointType::Revolute => "rad",
         JointType::Prismatic => "m",
     }
-}
-
-/// The largest difference between any two methods at any sample.
-fn max_difference(record: &Record, methods: &[&str]) -> f64 {
-    let mut worst: f64 = 0.0;
-    for a in methods {
-        for b in methods {
-            for (x, y) in record.block(a).iter().zip(record.block(b)) {
-                worst = worst.max((x - y).abs());
-            }
-        }
-    }
-    worst
 }
 
 /// The format a plot is written in, by the path's extension: `svg` or `png`.
