@@ -608,3 +608,16 @@ fn convert_to_urdf_gives_joints_without_limits_a_large_placeholder() {
     assert!(err.contains("joint \"free\" without them gets the placeholder 1e6"), "{err}");
     assert!(!err.contains("\"held\""), "{err}");
 }
+
+#[test]
+fn urdf_inertia_errors_help_in_urdf_terms() {
+    let urdf = "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"><inertial><mass value=\"1\"/>\
+                <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/></inertial></link>\n\
+                <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>";
+    let path = temp_file("triangle.urdf", urdf.as_bytes());
+    let err = bad(&["info", s(&path)], &["joint \"j\"", "triangle inequality", "<inertia ixx="]);
+    assert!(!err.contains("(or a shape)") && !err.contains("[ixx, iyy"), "TOML help for a URDF: {err}");
+    let toml =
+        temp_file("triangle.toml", b"[[joints]]\nname = \"j\"\nmass = 1.0\ninertia = [1.0, 1.0, 5.0, 0, 0, 0]\n");
+    bad(&["info", s(&toml)], &["[ixx, iyy, izz, ixy, ixz, iyz]", "(or a shape)"]);
+}

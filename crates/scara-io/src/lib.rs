@@ -192,20 +192,36 @@ pub(crate) struct RobotBuild {
     pub tool: Isometry3<f64>,
 }
 
-/// What would be accepted for a quantity the core rejected.
-fn accepted(quantity: Quantity) -> Option<&'static str> {
-    Some(match quantity {
-        Quantity::Mass => "a mass in kg, zero or positive",
-        Quantity::CenterOfMass => "com = [x, y, z] in m, finite",
-        Quantity::Inertia => {
+/// What would be accepted for a quantity the core rejected, in the terms of
+/// the file's format (TOML keys, or URDF elements and attributes).
+fn accepted(quantity: Quantity, format: SourceFormat) -> Option<&'static str> {
+    Some(match (format, quantity) {
+        (SourceFormat::Urdf, Quantity::Mass) => "<mass value=\"…\"/> in kg, zero or positive",
+        (SourceFormat::Urdf, Quantity::CenterOfMass) => "<inertial><origin xyz=\"x y z\"/> in m, finite",
+        (SourceFormat::Urdf, Quantity::Inertia) => {
+            "<inertia ixx=\"…\" ixy=\"…\" ixz=\"…\" iyy=\"…\" iyz=\"…\" izz=\"…\"/> in kg·m² about the centre of \
+             mass: a symmetric, positive semi-definite tensor whose principal moments each are at most the sum of the \
+             other two"
+        }
+        (SourceFormat::Urdf, Quantity::Viscous | Quantity::Coulomb) => {
+            "<dynamics damping=\"…\" friction=\"…\"/>, zero or positive"
+        }
+        (SourceFormat::Urdf, Quantity::PositionLimits) => "<limit lower=\"…\" upper=\"…\"/> with lower ≤ upper",
+        (SourceFormat::Urdf, Quantity::VelocityLimit | Quantity::EffortLimit) => {
+            "<limit velocity=\"…\" effort=\"…\"/>, zero or positive"
+        }
+        (SourceFormat::Urdf, _) => return None,
+        (_, Quantity::Mass) => "a mass in kg, zero or positive",
+        (_, Quantity::CenterOfMass) => "com = [x, y, z] in m, finite",
+        (_, Quantity::Inertia) => {
             "[ixx, iyy, izz, ixy, ixz, iyz] in kg·m² about the centre of mass: a symmetric, positive semi-definite \
              tensor whose principal moments each are at most the sum of the other two (or a shape)"
         }
-        Quantity::Viscous | Quantity::Coulomb | Quantity::Armature => "a coefficient, zero or positive",
-        Quantity::PositionLimits => "limits = [lower, upper] with lower ≤ upper",
-        Quantity::VelocityLimit | Quantity::EffortLimit => "a limit, zero or positive",
-        Quantity::Gravity => "gravity = [x, y, z] in m/s², finite",
-        Quantity::Base | Quantity::Tool => "{ xyz = [x, y, z], rpy = [roll, pitch, yaw] }, finite",
+        (_, Quantity::Viscous | Quantity::Coulomb | Quantity::Armature) => "a coefficient, zero or positive",
+        (_, Quantity::PositionLimits) => "limits = [lower, upper] with lower ≤ upper",
+        (_, Quantity::VelocityLimit | Quantity::EffortLimit) => "a limit, zero or positive",
+        (_, Quantity::Gravity) => "gravity = [x, y, z] in m/s², finite",
+        (_, Quantity::Base | Quantity::Tool) => "{ xyz = [x, y, z], rpy = [roll, pitch, yaw] }, finite",
         _ => return None,
     })
 }
@@ -234,7 +250,7 @@ pub(crate) fn build_robot(
         }
         if let Some(q) = e.quantity() {
             err.quantity = Some(q.name().to_string());
-            err.help = accepted(q).map(str::to_string);
+            err.help = accepted(q, format).map(str::to_string);
         }
         if let Some(span) = locate(e.joint(), e.quantity()) {
             err = err.with_span(span);
