@@ -621,3 +621,27 @@ fn urdf_inertia_errors_help_in_urdf_terms() {
         temp_file("triangle.toml", b"[[joints]]\nname = \"j\"\nmass = 1.0\ninertia = [1.0, 1.0, 5.0, 0, 0, 0]\n");
     bad(&["info", s(&toml)], &["[ixx, iyy, izz, ixy, ixz, iyz]", "(or a shape)"]);
 }
+
+#[test]
+fn urdf_syntax_errors_point_at_the_line_and_column() {
+    // An end tag that does not match: the XML parser's position.
+    let err = bad_file(
+        "mismatch.urdf",
+        "<robot name=\"r\">\n<link name=\"a\">\n</robot>\n",
+        &["not a valid URDF", "malformed XML"],
+    );
+    assert!(err.contains("mismatch.urdf:3:"), "{err}");
+    // A number that is not one: the attribute's value.
+    let file = "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\">\n  <inertial><mass value=\"1,5\"/></inertial>\n</link>\n\
+                <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n";
+    let column = file.lines().nth(3).expect("line 4").find("1,5").expect("the value") + 1;
+    bad_file(
+        "bad_number.urdf",
+        file,
+        &[&format!("bad_number.urdf:4:{column}"), "<mass value=\"1,5\">", "`1,5` is not a number"],
+    );
+    let file = "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"j\" type=\"revolute\">\n  \
+                <parent link=\"a\"/><child link=\"b\"/>\n  <origin xyz=\"0 0 x\"/>\n  \
+                <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n</joint>\n</robot>\n";
+    bad_file("bad_origin.urdf", file, &["bad_origin.urdf:6:16", "`x` is not a number"]);
+}

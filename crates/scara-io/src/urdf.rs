@@ -170,13 +170,76 @@ impl<'a> Walker<'a> {
     }
 }
 
+/// The attributes urdf-rs reads as numbers (outside `<visual>`, `<collision>`
+/// and `<material>`, which are not read), by element.
+const NUMERIC: &[(&str, &[&str])] = &[
+    ("origin", &["xyz", "rpy"]),
+    ("axis", &["xyz"]),
+    ("mass", &["value"]),
+    ("inertia", &["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]),
+    ("limit", &["lower", "upper", "effort", "velocity"]),
+    ("dynamics", &["damping", "friction"]),
+    ("mimic", &["multiplier", "offset"]),
+    ("safety_controller", &["soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity"]),
+    ("calibration", &["rising", "falling"]),
+];
+
+/// Where a file urdf-rs rejected goes wrong, if it can be found: malformed
+/// XML (at the position the XML parser stopped), or an attribute read as
+/// numbers that holds something else. The message and its byte range.
+fn locate_syntax(text: &str) -> Option<(String, Range<usize>)> {
+    let options = roxmltree::ParsingOptions { allow_dtd: true, ..roxmltree::ParsingOptions::default() };
+    let doc = match roxmltree::Document::parse_with_options(text, options) {
+        Ok(doc) => doc,
+        Err(e) => {
+            let pos = e.pos();
+            let message = e.to_string();
+            let message = message.strip_suffix(&format!(" at {pos}")).unwrap_or(&message).to_string();
+            let start = offset_of(text, pos.row as usize, pos.col as usize);
+            let end = text[start..].chars().next().map_or(start, |c| start + c.len_utf8());
+            return Some((format!("malformed XML: {message}"), start..end));
+        }
+    };
+    for node in doc.descendants().filter(roxmltree::Node::is_element) {
+        let skipped = node.ancestors().any(|a| ["visual", "collision", "material"].contains(&a.tag_name().name()));
+        let Some((_, names)) = NUMERIC.iter().find(|(tag, _)| *tag == node.tag_name().name()) else { continue };
+        if skipped {
+            continue;
+        }
+        for attr in node.attributes().filter(|a| names.contains(&a.name())) {
+            let value = attr.value();
+            let problem = match value.split_whitespace().find(|t| t.parse::<f64>().is_err()) {
+                Some(token) => format!("`{token}` is not a number"),
+                None if value.trim().is_empty() => "is empty, but must hold numbers".to_string(),
+                None => continue,
+            };
+            let message = format!("<{} {}=\"{value}\">: {problem}", node.tag_name().name(), attr.name());
+            return Some((message, attr.range_value()));
+        }
+    }
+    None
+}
+
+/// The byte offset of a 1-based line and column (in characters).
+fn offset_of(text: &str, line: usize, column: usize) -> usize {
+    let start = text.split_inclusive('\n').take(line.saturating_sub(1)).map(str::len).sum::<usize>();
+    let rest = &text[start.min(text.len())..];
+    start + rest.char_indices().nth(column.saturating_sub(1)).map_or(rest.len(), |(i, _)| i)
+}
+
 /// Loads a robot from URDF text.
 pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
     let robot = urdf_rs::read_from_string(&blank_geometry(text)).map_err(|e| {
+        let help = "a URDF file: <robot name=\"…\"> with <link> and <joint> elements";
+        // urdf-rs says what but not where: find where in the text itself.
+        if let Some((message, span)) = locate_syntax(text) {
+            return LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: {message}"))
+                .with_help(help)
+                .with_span(span);
+        }
         let message = e.to_string();
         let message = message.lines().next().unwrap_or("").trim().to_string();
-        LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: {message}"))
-            .with_help("a URDF file: <robot name=\"…\"> with <link> and <joint> elements")
+        LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: {message}")).with_help(help)
     })?;
     if robot.links.is_empty() {
         return Err(LoadError::new(ErrorKind::Format, "the file has no <link> elements").with_help(
