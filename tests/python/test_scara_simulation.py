@@ -387,6 +387,54 @@ def test_simulate_rejects_bad_input(seed, puma):
         scara.RecordedTorque([0, 1], [[0, 0, np.inf], [0, 0, 0]])
 
 
+def puma_with_branches(extra):
+    """The Puma 560 of the example file and `extra` one-joint branches off its base."""
+    text = (EXAMPLES / "puma560.toml").read_text(encoding="utf-8").split("# The \"ready\" pose")[0]
+    for k in range(extra):
+        text += f"""
+[[joints]]
+name = "branch{k}"
+type = "revolute"
+parent = "base"
+theta = {10 * k}
+d = 0.1
+a = 0.3
+alpha = 90
+mass = 1.0
+com = [-0.15, 0.0, 0.0]
+inertia = [0.01, 0.02, 0.02, 0.0, 0.0, 0.0]
+"""
+    return scara.Robot.from_toml_str(text)
+
+
+@pytest.mark.parametrize("torque", ["zero", "constant", "computed"])
+def test_branches_off_the_base_leave_the_pumas_motion_as_it_was(torque):
+    # A tree of 9 joints: three one-joint branches off the fixed base are not
+    # coupled to the Puma's six, under any torque input.
+    puma, branched = puma_with_branches(0), puma_with_branches(3)
+    assert (puma.dof, branched.dof) == (6, 9)
+    for robot in (puma, branched):
+        robot.gravity = (1.5, -0.5, -9.81)
+    q0 = np.array([0.1, -0.4, 0.7, 0.2, 0.5, -0.3, 0.4, -0.2, 0.9])
+    qd0 = np.array([0.3, 0.1, -0.2, 0.5, -0.4, 0.2, 0.1, 0.0, -0.3])
+    qdd = np.linspace(-1.0, 1.0, 9)
+    tau = np.linspace(-2.0, 3.0, 9)
+
+    runs = []
+    for robot in (puma, branched):
+        n = robot.dof
+        given = {"zero": None, "constant": tau[:n]}.get(torque)
+        if torque == "computed":
+            motion = scara.ConstantAcceleration(q0[:n], qd0[:n], qdd[:n])
+            model = puma_with_branches(n - 6)  # the controller's own model, standard gravity
+            given = scara.ComputedTorque(motion, kp=100.0, kd=20.0, model=model)
+        runs.append(robot.simulate(q0[:n], qd0[:n], 0.3, 1e-3, torque=given))
+    small, large = runs
+    for name in ("q", "qd", "qdd", "tau"):
+        np.testing.assert_allclose(getattr(large, name)[:, :6], getattr(small, name), rtol=0, atol=1e-10)
+    assert np.ptp(small.q, axis=0).min() > 1e-3, "every joint moves"
+
+
 def test_a_simulation_releases_the_gil(puma):
     import threading
     import time
