@@ -409,3 +409,40 @@ fn combined_links_obey_the_parallel_axis_theorem() {
     let frame = Link::default();
     assert_eq!(rotor.combined(&frame).inertia, rotor.inertia);
 }
+
+#[test]
+fn a_batch_in_simd_lanes_gives_each_states_torques_to_the_last_bit() {
+    let mut rng = rng(14);
+    let mut batch = scara_core::BatchWorkspace::new();
+    let mut ws = Workspace::new();
+    for count in [1, 3, 4, 5, 13] {
+        let robot = random_arm(&mut rng);
+        let (mut q, mut qd, mut qdd) = (vec![], vec![], vec![]);
+        for _ in 0..count {
+            let (a, b, c) = state(&mut rng, 6);
+            q.extend(a);
+            qd.extend(b);
+            qdd.extend(c);
+        }
+        let mut tau = vec![0.0; 6 * count];
+        scara_core::rnea_batch_into(&robot, &mut ws, &mut batch, &q, &qd, &qdd, Drivetrain::Included, &mut tau)
+            .unwrap();
+        for k in 0..count {
+            let at = 6 * k..6 * k + 6;
+            let alone = rnea_of(&robot, &q[at.clone()], &qd[at.clone()], &qdd[at.clone()], Drivetrain::Included);
+            assert_eq!(alone, tau[at], "state {k} of {count}");
+        }
+    }
+    let robot = random_arm(&mut rng);
+    let err = scara_core::rnea_batch_into(
+        &robot,
+        &mut ws,
+        &mut batch,
+        &[0.0; 7],
+        &[0.0; 7],
+        &[0.0; 7],
+        Drivetrain::Included,
+        &mut [0.0; 7],
+    );
+    assert!(matches!(err, Err(scara_core::Error::DimensionMismatch { .. })));
+}

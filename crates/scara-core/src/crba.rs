@@ -89,9 +89,9 @@ pub fn crba_into<const N: usize>(
 ) -> Result<()> {
     robot.check_len(Quantity::Position, q.len())?;
     robot.check_square(&out)?;
-    update_joint_transforms(robot, ws, q);
+    update_joint_transforms(robot, &mut ws.frames, q);
     out.fill(0.0);
-    composite_rigid_body(robot, &mut ws.composite, &ws.r, &ws.p, |i, k, value| {
+    composite_rigid_body(robot, &mut ws.composite, &ws.frames.r, &ws.frames.p, |i, k, value| {
         out[(i, k)] = value;
         out[(k, i)] = value;
     });

@@ -63,7 +63,9 @@ pub fn forward_dynamics_into<const N: usize>(
         row[..n].fill(0.0);
     }
     let mass = &mut ws.mass;
-    composite_rigid_body(robot, &mut ws.composite, &ws.r, &ws.p, |i, k, value| mass[i.max(k)][i.min(k)] = value);
+    composite_rigid_body(robot, &mut ws.composite, &ws.frames.r, &ws.frames.p, |i, k, value| {
+        mass[i.max(k)][i.min(k)] = value
+    });
     if drivetrain == Drivetrain::Included {
         for (i, joint) in robot.joints().iter().enumerate() {
             mass[i][i] += joint.armature;

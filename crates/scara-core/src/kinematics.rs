@@ -4,11 +4,11 @@
 //! mounting pose applied), of the frames the user defined: DH frame i, or the
 //! URDF link frame.
 
-use nalgebra::{DMatrixViewMut, Matrix3, Matrix4, Vector3};
+use nalgebra::{DMatrixViewMut, Matrix3, Matrix4, SimdValue, Vector3};
 
 use crate::error::{Error, Quantity, Result};
 use crate::model::{check_len, JointType, Robot};
-use crate::workspace::Workspace;
+use crate::workspace::{Frames, Lanes, Workspace};
 
 /// A frame of the robot whose pose or Jacobian is wanted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,22 +27,35 @@ pub(crate) fn homogeneous(r: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix4<f64> {
     t
 }
 
+/// sin and cos of every lane, from libm: the same digits in every lane as
+/// for a single state, with and without std.
+fn sin_cos<T: SimdValue<Element = f64> + Copy>(q: T) -> (T, T) {
+    let (mut s, mut c) = (q, q);
+    for lane in 0..T::LANES {
+        let (sl, cl) = libm::sincos(q.extract(lane));
+        s.replace(lane, sl);
+        c.replace(lane, cl);
+    }
+    (s, c)
+}
+
 /// Fills ⁱ⁻¹Rᵢ and ⁱ⁻¹Pᵢ, the pose of each joint frame in its parent's, at q.
-pub(crate) fn update_joint_transforms<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
+pub(crate) fn update_joint_transforms<const N: usize, T: Lanes>(robot: &Robot<N>, frames: &mut Frames<N, T>, q: &[T]) {
     for (i, b) in robot.bodies().iter().enumerate() {
+        let rotation = b.rotation.map(T::splat);
         match b.kind {
             JointType::Revolute => {
-                let (s, c) = libm::sincos(q[i]);
-                let (x, y) = (b.rotation.column(0), b.rotation.column(1));
-                let r = &mut ws.r[i];
+                let (s, c) = sin_cos(q[i]);
+                let (x, y) = (rotation.column(0), rotation.column(1));
+                let r = &mut frames.r[i];
                 r.set_column(0, &(x * c + y * s));
                 r.set_column(1, &(y * c - x * s));
-                r.set_column(2, &b.rotation.column(2));
-                ws.p[i] = b.translation;
+                r.set_column(2, &rotation.column(2));
+                frames.p[i] = b.translation.map(T::splat);
             }
             JointType::Prismatic => {
-                ws.r[i] = b.rotation;
-                ws.p[i] = b.translation + b.rotation.column(2) * q[i];
+                frames.r[i] = rotation;
+                frames.p[i] = b.translation.map(T::splat) + rotation.column(2) * q[i];
             }
         }
     }
@@ -50,9 +63,9 @@ pub(crate) fn update_joint_transforms<const N: usize>(robot: &Robot<N>, ws: &mut
 
 /// Fills ⁰Tᵢ, the pose of each joint frame in frame 0, at q.
 pub(crate) fn update_poses<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
-    update_joint_transforms(robot, ws, q);
+    update_joint_transforms(robot, &mut ws.frames, q);
     for (i, b) in robot.bodies().iter().enumerate() {
-        let local = homogeneous(&ws.r[i], &ws.p[i]);
+        let local = homogeneous(&ws.frames.r[i], &ws.frames.p[i]);
         ws.t[i] = match b.parent {
             Some(p) => ws.t[p] * local,
             None => local,

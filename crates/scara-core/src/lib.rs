@@ -86,3 +86,5 @@ pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, mass_matrix, velo
 #[cfg(feature = "alloc")]
 pub use rnea::rnea;
 pub use rnea::rnea_into;
+#[cfg(feature = "std")]
+pub use rnea::{rnea_batch_into, BatchWorkspace};

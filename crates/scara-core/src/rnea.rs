@@ -21,23 +21,23 @@ use crate::drivetrain::{add_drivetrain, Drivetrain};
 use crate::error::{Quantity, Result};
 use crate::kinematics::update_joint_transforms;
 use crate::model::{JointType, Robot};
-use crate::workspace::Workspace;
+use crate::workspace::{Frames, Lanes, Workspace};
 
 /// v × (s ẑ), written out because ẑ is sparse.
-fn cross_z(v: &Vector3<f64>, s: f64) -> Vector3<f64> {
-    Vector3::new(v.y * s, -v.x * s, 0.0)
+fn cross_z<T: Lanes>(v: &Vector3<T>, s: T) -> Vector3<T> {
+    Vector3::new(v.y * s, -v.x * s, T::zero())
 }
 
 /// Outward iterations: ω, ω̇, v̇ of every link from the base out, then each
 /// link's F and N, left in f and n (n about the frame origin) for the inward pass.
-fn outward<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, qd: &[f64], qdd: &[f64], g: &Vector3<f64>) {
+fn outward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut Frames<N, T>, qd: &[T], qdd: &[T], g: &Vector3<T>) {
     for (i, b) in robot.bodies().iter().enumerate() {
-        let r = &ws.r[i];
+        let r = &s.r[i];
         // The parent's motion seen in frame i: Rᵀω, Rᵀω̇ and Rᵀ(ω̇ × P + ω × (ω × P) + v̇).
         let (omega_in, omega_dot_in, mut v_dot) = match b.parent {
             Some(p) => {
-                let (omega, omega_dot, position) = (&ws.omega[p], &ws.omega_dot[p], &ws.p[i]);
-                let v_dot = omega_dot.cross(position) + omega.cross(&omega.cross(position)) + ws.v_dot[p];
+                let (omega, omega_dot, position) = (&s.omega[p], &s.omega_dot[p], &s.p[i]);
+                let v_dot = omega_dot.cross(position) + omega.cross(&omega.cross(position)) + s.v_dot[p];
                 (r.tr_mul(omega), r.tr_mul(omega_dot), r.tr_mul(&v_dot))
             }
             // The base is still, and accelerates up at −g to stand in for gravity.
@@ -52,37 +52,53 @@ fn outward<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, qd: &[f64], 
                 omega_dot.z += qdd[i];
             }
             JointType::Prismatic => {
-                v_dot += cross_z(&omega_in, 2.0 * qd[i]);
+                v_dot += cross_z(&omega_in, qd[i] + qd[i]);
                 v_dot.z += qdd[i];
             }
         }
-        let pc = &b.com;
-        let v_dot_c = omega_dot.cross(pc) + omega.cross(&omega.cross(pc)) + v_dot;
-        let force = v_dot_c * b.mass;
-        let moment = b.inertia * omega_dot + omega.cross(&(b.inertia * omega));
-        ws.omega[i] = omega;
-        ws.omega_dot[i] = omega_dot;
-        ws.v_dot[i] = v_dot;
-        ws.f[i] = force;
-        ws.n[i] = moment + pc.cross(&force);
+        let (pc, inertia) = (b.com.map(T::splat), b.inertia.map(T::splat));
+        let v_dot_c = omega_dot.cross(&pc) + omega.cross(&omega.cross(&pc)) + v_dot;
+        let force = v_dot_c * T::splat(b.mass);
+        let moment = inertia * omega_dot + omega.cross(&(inertia * omega));
+        s.omega[i] = omega;
+        s.omega_dot[i] = omega_dot;
+        s.v_dot[i] = v_dot;
+        s.f[i] = force;
+        s.n[i] = moment + pc.cross(&force);
     }
 }
 
 /// Inward iterations: from the leaves in, τᵢ is n·z (revolute) or f·z
 /// (prismatic), and each link passes R f and R n + P × R f to its parent.
-fn inward<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, tau: &mut [f64]) {
+fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut Frames<N, T>, tau: &mut [T]) {
     for (i, b) in robot.bodies().iter().enumerate().rev() {
         tau[i] = match b.kind {
-            JointType::Revolute => ws.n[i].z,
-            JointType::Prismatic => ws.f[i].z,
+            JointType::Revolute => s.n[i].z,
+            JointType::Prismatic => s.f[i].z,
         };
         if let Some(parent) = b.parent {
-            let f = ws.r[i] * ws.f[i];
-            let n = ws.r[i] * ws.n[i] + ws.p[i].cross(&f);
-            ws.f[parent] += f;
-            ws.n[parent] += n;
+            let f = s.r[i] * s.f[i];
+            let n = s.r[i] * s.n[i] + s.p[i].cross(&f);
+            s.f[parent] += f;
+            s.n[parent] += n;
         }
     }
+}
+
+/// RNEA of the rigid bodies under gravity `g` (frame 0), no checks, on one
+/// state (`T = f64`) or on the lanes of several.
+fn passes<const N: usize, T: Lanes>(
+    robot: &Robot<N>,
+    s: &mut Frames<N, T>,
+    q: &[T],
+    qd: &[T],
+    qdd: &[T],
+    g: &Vector3<f64>,
+    tau: &mut [T],
+) {
+    update_joint_transforms(robot, s, q);
+    outward(robot, s, qd, qdd, &g.map(T::splat));
+    inward(robot, s, tau);
 }
 
 /// RNEA of the rigid bodies under gravity `g` (frame 0), no checks.
@@ -95,9 +111,7 @@ pub(crate) fn rigid_rnea<const N: usize>(
     g: &Vector3<f64>,
     tau: &mut [f64],
 ) {
-    update_joint_transforms(robot, ws, q);
-    outward(robot, ws, qd, qdd, g);
-    inward(robot, ws, tau);
+    passes(robot, &mut ws.frames, q, qd, qdd, g, tau);
 }
 
 /// Checks the lengths of a state (q, q̇, q̈) and of the output τ.
@@ -143,3 +157,89 @@ pub fn rnea<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]
     rnea_into(robot, &mut Workspace::new(), q, qd, qdd, Drivetrain::Included, &mut tau)?;
     Ok(tau)
 }
+
+#[cfg(feature = "std")]
+mod batch {
+    use alloc::boxed::Box;
+    use nalgebra::SimdValue;
+    use simba::simd::WideF64x4;
+
+    use super::*;
+
+    /// Lanes of four states, computed together by SIMD instructions.
+    type Four = WideF64x4;
+    const LANES: usize = 4;
+
+    /// Scratch for [`rnea_batch_into`]: the Newton-Euler quantities of four
+    /// states at a time. Make one per thread and reuse it.
+    #[derive(Clone, Debug)]
+    pub struct BatchWorkspace<const N: usize> {
+        frames: Box<Frames<N, Four>>,
+    }
+
+    impl<const N: usize> BatchWorkspace<N> {
+        /// A fresh batch workspace (on the heap: it is large).
+        pub fn new() -> Self {
+            BatchWorkspace { frames: Box::new(Frames::new()) }
+        }
+    }
+
+    impl<const N: usize> Default for BatchWorkspace<N> {
+        fn default() -> Self {
+            Self::new()
+        }
+    }
+
+    /// Inverse dynamics by Recursive Newton-Euler of a batch of states, four
+    /// at a time in SIMD lanes: `q`, `qd`, `qdd` and `tau` hold one row of
+    /// dof values per state (row-major). Each τ equals, to the last bit,
+    /// what [`rnea_into`] gives for that state alone.
+    #[allow(clippy::too_many_arguments)]
+    pub fn rnea_batch_into<const N: usize>(
+        robot: &Robot<N>,
+        ws: &mut Workspace<N>,
+        batch: &mut BatchWorkspace<N>,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        drivetrain: Drivetrain,
+        tau: &mut [f64],
+    ) -> Result<()> {
+        let dof = robot.dof();
+        let rows = q.len() / dof;
+        crate::model::check_len(Quantity::Position, rows * dof, q.len())?;
+        crate::model::check_len(Quantity::Velocity, q.len(), qd.len())?;
+        crate::model::check_len(Quantity::Acceleration, q.len(), qdd.len())?;
+        crate::model::check_len(Quantity::Torque, q.len(), tau.len())?;
+        let g = robot.gravity_base();
+        let whole = rows / LANES * LANES;
+        let mut lanes = [[<Four as SimdValue>::splat(0.0); N]; 4];
+        for first in (0..whole).step_by(LANES) {
+            // Joint i of state first + l goes to lane l of lanes[·][i].
+            for (input, values) in [q, qd, qdd].iter().zip(&mut lanes) {
+                for (i, value) in values.iter_mut().enumerate().take(dof) {
+                    *value = Four::from_arr([0, 1, 2, 3].map(|l| input[(first + l) * dof + i]));
+                }
+            }
+            let [lq, lqd, lqdd, ltau] = &mut lanes;
+            passes(robot, &mut batch.frames, &lq[..dof], &lqd[..dof], &lqdd[..dof], &g, &mut ltau[..dof]);
+            for l in 0..LANES {
+                let at = (first + l) * dof;
+                for (i, t) in tau[at..at + dof].iter_mut().enumerate() {
+                    *t = ltau[i].extract(l);
+                }
+                add_drivetrain(robot, drivetrain, &qd[at..at + dof], &qdd[at..at + dof], &mut tau[at..at + dof]);
+            }
+        }
+        for k in whole..rows {
+            let at = k * dof..(k + 1) * dof;
+            let (q, qd, qdd) = (&q[at.clone()], &qd[at.clone()], &qdd[at.clone()]);
+            passes(robot, &mut ws.frames, q, qd, qdd, &g, &mut tau[at.clone()]);
+            add_drivetrain(robot, drivetrain, qd, qdd, &mut tau[at]);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(feature = "std")]
+pub use batch::{rnea_batch_into, BatchWorkspace};

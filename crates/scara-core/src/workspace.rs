@@ -1,6 +1,12 @@
 //! Per-call scratch, kept apart from the immutable [`Robot`](crate::Robot).
 
-use nalgebra::{Matrix3, Matrix4, Vector3};
+use nalgebra::{Matrix3, Matrix4, SimdRealField, Vector3};
+
+/// A scalar type the Newton-Euler passes run on: `f64`, or SIMD lanes of
+/// several states' `f64`s.
+pub(crate) trait Lanes: SimdRealField<Element = f64> + Copy {}
+
+impl<T: SimdRealField<Element = f64> + Copy> Lanes for T {}
 
 /// Scratch for the algorithms of a robot of at most `N` joints.
 ///
@@ -8,20 +14,8 @@ use nalgebra::{Matrix3, Matrix4, Vector3};
 /// allocate nothing. Its contents between calls are unspecified.
 #[derive(Clone, Debug)]
 pub struct Workspace<const N: usize> {
-    /// ⁱ⁻¹Rᵢ: rotation of joint frame i in its parent's joint frame, at q.
-    pub(crate) r: [Matrix3<f64>; N],
-    /// ⁱ⁻¹Pᵢ: origin of joint frame i in its parent's joint frame, at q.
-    pub(crate) p: [Vector3<f64>; N],
-    /// ω: angular velocity of link i, in joint frame i.
-    pub(crate) omega: [Vector3<f64>; N],
-    /// ω̇: angular acceleration of link i, in joint frame i.
-    pub(crate) omega_dot: [Vector3<f64>; N],
-    /// v̇: linear acceleration of joint frame i's origin (gravity included), in frame i.
-    pub(crate) v_dot: [Vector3<f64>; N],
-    /// f: force on link i from its parent, in frame i.
-    pub(crate) f: [Vector3<f64>; N],
-    /// n: moment on link i from its parent, about frame i's origin, in frame i.
-    pub(crate) n: [Vector3<f64>; N],
+    /// The joint frames at q and the Newton-Euler quantities of every link.
+    pub(crate) frames: Frames<N, f64>,
     /// ⁰Tᵢ: pose of joint frame i in frame 0.
     pub(crate) t: [Matrix4<f64>; N],
     /// Δᵢ = ⁰Tᵢ Qᵢ ⁰Tᵢ⁻¹, so that Uᵢⱼ = Δⱼ ⁰Tᵢ.
@@ -31,6 +25,40 @@ pub struct Workspace<const N: usize> {
     pub(crate) composite: [Composite; N],
     /// The mass matrix, factored in place by forward dynamics.
     pub(crate) mass: [[f64; N]; N],
+}
+
+/// The joint frames at q and the Newton-Euler quantities of every link, of
+/// scalar type `T`: `f64`, or SIMD lanes holding several states at once.
+#[derive(Clone, Debug)]
+pub(crate) struct Frames<const N: usize, T: Lanes> {
+    /// ⁱ⁻¹Rᵢ: rotation of joint frame i in its parent's joint frame, at q.
+    pub r: [Matrix3<T>; N],
+    /// ⁱ⁻¹Pᵢ: origin of joint frame i in its parent's joint frame, at q.
+    pub p: [Vector3<T>; N],
+    /// ω: angular velocity of link i, in joint frame i.
+    pub omega: [Vector3<T>; N],
+    /// ω̇: angular acceleration of link i, in joint frame i.
+    pub omega_dot: [Vector3<T>; N],
+    /// v̇: linear acceleration of joint frame i's origin (gravity included), in frame i.
+    pub v_dot: [Vector3<T>; N],
+    /// f: force on link i from its parent, in frame i.
+    pub f: [Vector3<T>; N],
+    /// n: moment on link i from its parent, about frame i's origin, in frame i.
+    pub n: [Vector3<T>; N],
+}
+
+impl<const N: usize, T: Lanes> Frames<N, T> {
+    pub fn new() -> Self {
+        Frames {
+            r: [Matrix3::zeros(); N],
+            p: [Vector3::zeros(); N],
+            omega: [Vector3::zeros(); N],
+            omega_dot: [Vector3::zeros(); N],
+            v_dot: [Vector3::zeros(); N],
+            f: [Vector3::zeros(); N],
+            n: [Vector3::zeros(); N],
+        }
+    }
 }
 
 /// A rigid body's mass properties about a frame's origin.
@@ -45,13 +73,7 @@ impl<const N: usize> Workspace<N> {
     /// A fresh workspace.
     pub fn new() -> Self {
         Workspace {
-            r: [Matrix3::zeros(); N],
-            p: [Vector3::zeros(); N],
-            omega: [Vector3::zeros(); N],
-            omega_dot: [Vector3::zeros(); N],
-            v_dot: [Vector3::zeros(); N],
-            f: [Vector3::zeros(); N],
-            n: [Vector3::zeros(); N],
+            frames: Frames::new(),
             t: [Matrix4::zeros(); N],
             delta: [Matrix4::zeros(); N],
             composite: [Composite::default(); N],
