@@ -5,7 +5,7 @@ use std::cell::RefCell;
 
 use rayon::prelude::*;
 use scara_core::nalgebra::Matrix4;
-use scara_core::{Result as CoreResult, Workspace};
+use scara_core::{BatchWorkspace, Result as CoreResult, Workspace};
 use scara_io::CAPACITY;
 
 /// Per-thread scratch: the core's workspace and the buffers the bindings
@@ -17,6 +17,8 @@ pub struct Scratch {
     pub frames: [Matrix4<f64>; CAPACITY],
     /// A 6 × dof matrix in column-major order.
     pub matrix: [f64; 6 * CAPACITY],
+    /// The core's scratch for RNEA on four states at once.
+    pub batch: BatchWorkspace<CAPACITY>,
 }
 
 thread_local! {
@@ -26,7 +28,12 @@ thread_local! {
 }
 
 fn new_scratch() -> Box<Scratch> {
-    Box::new(Scratch { ws: Workspace::new(), frames: [Matrix4::zeros(); CAPACITY], matrix: [0.0; 6 * CAPACITY] })
+    Box::new(Scratch {
+        ws: Workspace::new(),
+        frames: [Matrix4::zeros(); CAPACITY],
+        matrix: [0.0; 6 * CAPACITY],
+        batch: BatchWorkspace::new(),
+    })
 }
 
 /// Runs `f` with this thread's scratch (a fresh one if it is in use).
@@ -49,7 +56,16 @@ pub struct Inputs<'a, const K: usize> {
 }
 
 impl<'a, const K: usize> Inputs<'a, K> {
-    fn state(&self, s: usize) -> [&'a [f64]; K] {
+    /// The `count` states from `first` of every input, as contiguous rows,
+    /// if every input is a batch.
+    pub fn rows(&self, first: usize, count: usize) -> Option<[&'a [f64]; K]> {
+        if !self.batched.iter().all(|&b| b) {
+            return None;
+        }
+        Some(self.values.map(|v| &v[first * self.dof..(first + count) * self.dof]))
+    }
+
+    pub fn state(&self, s: usize) -> [&'a [f64]; K] {
         let mut out = self.values;
         for (k, slot) in out.iter_mut().enumerate() {
             let start = if self.batched[k] { s * self.dof } else { 0 };
@@ -59,35 +75,24 @@ impl<'a, const K: usize> Inputs<'a, K> {
     }
 }
 
-/// Computes `kernel` for each of the `n` states into `out`, `stride` values
-/// per state. Batches of at least `parallel_from` states are split across
-/// the cores.
-pub fn run<const K: usize, F>(
-    inputs: &Inputs<'_, K>,
-    n: usize,
-    out: &mut [f64],
-    stride: usize,
-    parallel_from: usize,
-    kernel: F,
-) -> CoreResult<()>
+/// Runs `chunk(scratch, first, out)` over consecutive chunks of the `n`
+/// states, `out` holding `stride` values per state of the chunk that starts
+/// at state `first`. Batches of at least `parallel_from` states are split
+/// across the cores.
+pub fn run_chunks<F>(n: usize, out: &mut [f64], stride: usize, parallel_from: usize, chunk: F) -> CoreResult<()>
 where
-    F: Fn(&mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+    F: Fn(&mut Scratch, usize, &mut [f64]) -> CoreResult<()> + Sync,
 {
-    let chunk = |first: usize, out: &mut [f64]| -> CoreResult<()> {
-        with_scratch(|scratch| {
-            for (k, state_out) in out.chunks_exact_mut(stride).enumerate() {
-                kernel(scratch, inputs.state(first + k), state_out)?;
-            }
-            Ok(())
-        })
-    };
+    let in_scratch = |first: usize, out: &mut [f64]| with_scratch(|scratch| chunk(scratch, first, out));
     let threads = rayon::current_num_threads();
     if n < parallel_from.max(2) || threads < 2 || stride == 0 {
-        return chunk(0, out);
+        return in_scratch(0, out);
     }
     // A few chunks per thread, so that a thread held up elsewhere does not hold up the batch.
     let states_per_chunk = n.div_ceil(4 * threads).max(parallel_from / 4).max(1);
-    out.par_chunks_mut(states_per_chunk * stride).enumerate().try_for_each(|(c, out)| chunk(c * states_per_chunk, out))
+    out.par_chunks_mut(states_per_chunk * stride)
+        .enumerate()
+        .try_for_each(|(c, out)| in_scratch(c * states_per_chunk, out))
 }
 
 #[cfg(test)]
@@ -95,6 +100,26 @@ mod tests {
     use super::*;
     use scara_core::{rnea_into, robots, Drivetrain, Error};
     use scara_io::HostRobot;
+
+    /// One state at a time through `run_chunks`, as `Robot::compute` does.
+    fn run<const K: usize, F>(
+        inputs: &Inputs<'_, K>,
+        n: usize,
+        out: &mut [f64],
+        stride: usize,
+        parallel_from: usize,
+        kernel: F,
+    ) -> CoreResult<()>
+    where
+        F: Fn(&mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+    {
+        run_chunks(n, out, stride, parallel_from, |scratch, first, out| {
+            for (k, state_out) in out.chunks_exact_mut(stride).enumerate() {
+                kernel(scratch, inputs.state(first + k), state_out)?;
+            }
+            Ok(())
+        })
+    }
 
     fn states(n: usize, dof: usize) -> Vec<f64> {
         (0..n * dof).map(|k| ((k * 7919) % 1000) as f64 / 500.0 - 1.0).collect()

@@ -17,8 +17,8 @@ use pyo3::types::PyFloat;
 use scara_core::nalgebra::{DMatrixViewMut, Vector3};
 use scara_core::{
     closed_form_into, coriolis_matrix_into, forward_dynamics_into, forward_kinematics_into, gravity_torques_into,
-    jacobian_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_into, robots,
-    velocity_terms_into, Drivetrain, Frame, JointType, Result as CoreResult, ScaraParameters,
+    jacobian_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
+    robots, velocity_terms_into, Drivetrain, Frame, JointType, Result as CoreResult, ScaraParameters,
 };
 use scara_io::{HostRobot, SourceFormat};
 
@@ -137,6 +137,28 @@ impl PyRobot {
     where
         F: Fn(&HostRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
     {
+        let stride: usize = per_state.iter().product();
+        self.compute_chunks(py, args, per_state, parallel_from, |robot, scratch, inputs, first, out| {
+            for (k, state_out) in out.chunks_exact_mut(stride.max(1)).enumerate() {
+                kernel(robot, scratch, inputs.state(first + k), state_out)?;
+            }
+            Ok(())
+        })
+    }
+
+    /// As [`Robot::compute`], with a kernel that computes a whole chunk of
+    /// consecutive states (from state `first`) into its part of the output.
+    fn compute_chunks<'py, const K: usize, F>(
+        &self,
+        py: Python<'py>,
+        args: [(&Bound<'py, PyAny>, &str); K],
+        per_state: &[usize],
+        parallel_from: usize,
+        kernel: F,
+    ) -> PyResult<Bound<'py, PyAny>>
+    where
+        F: Fn(&HostRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
+    {
         let model = self.model();
         let dof = model.robot.dof();
         let mut parsed: Vec<StateArg<'py>> = Vec::with_capacity(K);
@@ -165,8 +187,8 @@ impl PyRobot {
         let robot = &model.robot;
         let mut parallel = || {
             catch_unwind(AssertUnwindSafe(|| {
-                batch::run(&inputs, n, out, stride, parallel_from, |scratch, state, out| {
-                    kernel(robot, scratch, state, out)
+                batch::run_chunks(n, out, stride, parallel_from, |scratch, first, out| {
+                    kernel(robot, scratch, &inputs, first, out)
                 })
             }))
         };
@@ -387,9 +409,22 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let dt = drivetrain(friction);
         let dof = self.model().robot.dof();
-        self.compute(py, [(q, "q"), (qd, "qd"), (qdd, "qdd")], &[dof], PARALLEL_FROM_FAST, |r, s, [q, qd, qdd], out| {
-            rnea_into(r, &mut s.ws, q, qd, qdd, dt, out)
-        })
+        self.compute_chunks(
+            py,
+            [(q, "q"), (qd, "qd"), (qdd, "qdd")],
+            &[dof],
+            PARALLEL_FROM_FAST,
+            |r, s, inputs, first, out| {
+                // Whole batches go four states at a time through SIMD lanes, with the same digits.
+                match inputs.rows(first, out.len() / dof.max(1)) {
+                    Some([q, qd, qdd]) => rnea_batch_into(r, &mut s.ws, &mut s.batch, q, qd, qdd, dt, out),
+                    None => out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
+                        let [q, qd, qdd] = inputs.state(first + k);
+                        rnea_into(r, &mut s.ws, q, qd, qdd, dt, out)
+                    }),
+                }
+            },
+        )
     }
 
     /// Forward dynamics: the accelerations q̈ = D(q)⁻¹ (τ − h(q, q̇) − C(q) −
