@@ -12,7 +12,7 @@ use scara_core::nalgebra::DMatrix;
 use scara_core::simulate::{forward, prescribed, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
     coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, lagrange_into, mass_matrix_into,
-    rnea_into, robots, velocity_terms_into, Drivetrain, Robot, Workspace,
+    rnea_batch_into, rnea_into, robots, velocity_terms_into, BatchWorkspace, Drivetrain, Robot, Workspace,
 };
 
 /// Random states (q, q̇, q̈) of `dof` joints, cycled through by the benchmarks.
@@ -41,6 +41,14 @@ fn rnea(c: &mut Criterion) {
     rnea_on::<3, 3>(c, "rnea/scara", &robots::seed_scara());
     rnea_on::<64, 3>(c, "rnea/scara_capacity64", &robots::seed_scara());
     rnea_on::<6, 6>(c, "rnea/puma560", &robots::puma560());
+    // A batch of 1024 states, four per SIMD step; the time is per batch.
+    let puma: Robot<6> = robots::puma560();
+    let flat = |k: usize| states::<6>(1024).iter().flat_map(|s| s[k]).collect::<Vec<f64>>();
+    let (q, qd, qdd) = (flat(0), flat(1), flat(2));
+    let (mut ws, mut batch, mut tau) = (Workspace::new(), BatchWorkspace::new(), vec![0.0; q.len()]);
+    c.bench_function("rnea_batch/puma560_1024_states", |b| {
+        b.iter(|| rnea_batch_into(&puma, &mut ws, &mut batch, &q, &qd, &qdd, Drivetrain::Included, &mut tau).unwrap())
+    });
 }
 
 fn lagrange_terms(c: &mut Criterion) {
