@@ -11,7 +11,12 @@
 //!   torques C(q) one by one.
 //!
 //! For the seed's 3-axis SCARA there is also its closed form,
-//! [`closed_form_into`].
+//! [`closed_form_into`]. Forward dynamics ([`forward_dynamics_into`], by the
+//! composite-rigid-body mass matrix [`crba_into`] and a Cholesky solve) and
+//! motion over time ([`motion`], [`simulate`]: prescribed motions, inverse
+//! dynamics along them, RK4, semi-implicit Euler and Dormand-Prince) allocate
+//! nothing either. With `std`, [`rnea_batch_into`] runs many states four at a
+//! time in SIMD lanes.
 //!
 //! ```
 //! use scara_core::{rnea_into, robots, Drivetrain, Robot, Workspace};
