@@ -15,7 +15,7 @@
 //! composite-rigid-body mass matrix [`crba_into`] and a Cholesky solve) and
 //! motion over time ([`motion`], [`simulate`]: prescribed motions, inverse
 //! dynamics along them, RK4, semi-implicit Euler and Dormand-Prince) allocate
-//! nothing either. With `std`, [`rnea_batch_into`] runs many states four at a
+//! nothing either. With `std`, `rnea_batch_into` runs many states four at a
 //! time in SIMD lanes.
 //!
 //! ```
