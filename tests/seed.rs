@@ -76,3 +76,33 @@ fn scara_parameters_are_read_back_from_the_robot() {
     assert_eq!((found.m1, found.m2, found.m3), (2.0, 1.5, 0.7));
     assert!((found.a1 - 0.8).abs() < 1e-15 && (found.a2 - 0.6).abs() < 1e-15 && (found.d1 - 0.3).abs() < 1e-15);
 }
+
+#[test]
+fn the_closed_form_applies_to_the_seed_scara_written_in_modified_dh() {
+    use scara_core::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+    use scara_core::{Axis, Joint, JointType, Link};
+    // Craig's frames sit on the joint axes: the arms' centres of mass are at +a/2.
+    let arm = |m: f64| Link::rod(m, 1.0, Axis::X, Vector3::new(0.5, 0.0, 0.0));
+    let joints = [
+        Joint::mdh(JointType::Revolute, 0.0, 0.0, 0.0, 0.0).with_link(arm(1.0)),
+        Joint::mdh(JointType::Revolute, std::f64::consts::PI, 1.0, 0.0, 0.0).with_link(arm(1.0)),
+        Joint::mdh(JointType::Prismatic, 0.0, 1.0, 0.0, 0.0).with_link(Link::rod(0.5, 1.0, Axis::Z, Vector3::zeros())),
+    ];
+    let robot: Robot<3> = Robot::chain(&joints).unwrap();
+    let params = ScaraParameters::from_robot(&robot).unwrap();
+    assert!((params.a1 - 1.0).abs() < 1e-15 && (params.a2 - 1.0).abs() < 1e-15);
+    let s = robots::SEED_STATE;
+    let mut tau = [0.0; 3];
+    closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut tau).unwrap();
+    assert_seed(&tau, "closed form, modified DH");
+    // And as URDF would place it: the elbow a placement Tx(a1)·Rx(π).
+    let elbow = Isometry3::from_parts(
+        Translation3::new(1.0, 0.0, 0.0),
+        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI),
+    );
+    let mut urdf_like = joints;
+    urdf_like[1] = Joint::new(JointType::Revolute, elbow).with_link(arm(1.0));
+    let robot: Robot<3> = Robot::chain(&urdf_like).unwrap();
+    closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut tau).unwrap();
+    assert_seed(&tau, "closed form, URDF placements");
+}

@@ -59,17 +59,20 @@ impl ScaraParameters {
     }
 
     /// Reads the parameters off a robot, if it has the seed's shape: joints
-    /// revolute, revolute, prismatic in a chain, the seed's DH table with any
-    /// lengths and d₁, arms that are thin rods along x centred at −a/2, a
-    /// quill whose centre of mass is on its axis and which has no inertia
-    /// about it, and gravity along frame 0's −z.
+    /// revolute, revolute, prismatic in a chain, the seed's geometry with
+    /// any lengths and d₁ (whether written in standard or modified DH, or as
+    /// URDF), arms that are thin rods centred half-way along them, a quill
+    /// whose centre of mass is on its axis and which has no inertia about
+    /// it, and gravity along frame 0's −z. The comparison is of the joint
+    /// frames the algorithms use, so the convention the robot was written in
+    /// does not matter.
     pub fn from_robot<const N: usize>(robot: &Robot<N>) -> Result<Self> {
-        let joints = robot.joints();
+        let bodies = robot.bodies();
         let kinds = [JointType::Revolute, JointType::Revolute, JointType::Prismatic];
-        if joints.len() != 3 || joints.iter().zip(kinds).any(|(j, k)| j.kind != k) {
+        if bodies.len() != 3 || bodies.iter().zip(kinds).any(|(b, k)| b.kind != k) {
             return Err(Error::NotScara { reason: "it needs three joints: revolute, revolute, prismatic" });
         }
-        if joints[0].parent.is_some() || joints[1].parent != Some(0) || joints[2].parent != Some(1) {
+        if bodies[0].parent.is_some() || bodies[1].parent != Some(0) || bodies[2].parent != Some(1) {
             return Err(Error::NotScara { reason: "its joints must form a chain" });
         }
         let g = robot.gravity_base();
@@ -77,38 +80,36 @@ impl ScaraParameters {
             return Err(Error::NotScara { reason: "gravity must be along frame 0's z axis" });
         }
         let found = ScaraParameters {
-            m1: joints[0].link.mass,
-            m2: joints[1].link.mass,
-            m3: joints[2].link.mass,
-            a1: joints[0].link_frame.translation.x,
-            a2: joints[1].link_frame.translation.x,
+            m1: bodies[0].mass,
+            m2: bodies[1].mass,
+            m3: bodies[2].mass,
+            a1: bodies[1].translation.x,
+            a2: bodies[2].translation.x,
             a3: 0.0,
-            d1: joints[0].placement.translation.z,
+            d1: bodies[0].translation.z,
         };
-        let expected = found.joints();
-        let same_pose = |a: &nalgebra::Isometry3<f64>, b: &nalgebra::Isometry3<f64>| {
-            let d = a.inverse() * b;
-            d.translation.vector.iter().all(|&x| close(x, 0.0)) && close(d.rotation.angle(), 0.0)
-        };
-        if !joints
-            .iter()
-            .zip(&expected)
-            .all(|(j, e)| same_pose(&j.placement, &e.placement) && same_pose(&j.link_frame, &e.link_frame))
-        {
+        let seed: Robot<3> =
+            Robot::chain(&found.joints()).map_err(|_| Error::NotScara { reason: "its links are not rigid bodies" })?;
+        let expected = seed.bodies();
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(a, b)| close(*a, *b));
+        if !bodies.iter().zip(expected).all(|(b, e)| {
+            same(b.rotation.as_slice(), e.rotation.as_slice())
+                && same(b.translation.as_slice(), e.translation.as_slice())
+        }) {
             return Err(Error::NotScara {
-                reason: "its DH table is not the seed's (α₁ = 180°, all other angles and offsets 0)",
+                reason: "its geometry is not the seed's (DH α₁ = 180°, all other angles and offsets 0)",
             });
         }
-        for (j, e) in joints.iter().zip(&expected).take(2) {
-            if !j.link.com.iter().zip(e.link.com.iter()).all(|(a, b)| close(*a, *b))
-                || !close(j.link.inertia[(2, 2)], e.link.inertia[(2, 2)])
-            {
+        // The motion is about parallel vertical axes: only the centres of
+        // mass and the inertias about those axes enter the torques.
+        for (b, e) in bodies.iter().zip(expected).take(2) {
+            if !same(b.com.as_slice(), e.com.as_slice()) || !close(b.inertia[(2, 2)], e.inertia[(2, 2)]) {
                 return Err(Error::NotScara {
-                    reason: "links 1 and 2 must be thin rods along x with their centre of mass at −a/2",
+                    reason: "links 1 and 2 must be thin rods along their arm with the centre of mass half-way",
                 });
             }
         }
-        let quill = &joints[2].link;
+        let quill = &bodies[2];
         if !close(quill.com.x, 0.0) || !close(quill.com.y, 0.0) || !close(quill.inertia[(2, 2)], 0.0) {
             return Err(Error::NotScara {
                 reason: "link 3 must have its centre of mass on joint 3's axis and no inertia about it",
