@@ -311,7 +311,7 @@ const INERTIA_RELATIVE_SLACK: f64 = 1e-6;
 /// How far, in kg·m², an inertia may miss positivity or the triangle inequality.
 const INERTIA_ABSOLUTE_SLACK: f64 = 1e-12;
 
-fn check_finite(joint: Option<usize>, quantity: Quantity, values: &[f64]) -> Result<()> {
+pub(crate) fn check_finite(joint: Option<usize>, quantity: Quantity, values: &[f64]) -> Result<()> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {

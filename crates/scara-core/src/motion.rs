@@ -6,7 +6,7 @@
 //! no heap on a microcontroller.
 
 use crate::error::{Error, Quantity, Result};
-use crate::model::check_len;
+use crate::model::{check_finite, check_len};
 
 /// A prescribed motion of every joint.
 pub trait Motion {
@@ -42,9 +42,9 @@ impl<'a> ConstantAcceleration<'a> {
     pub fn new(q0: &'a [f64], qd0: &'a [f64], qdd: &'a [f64]) -> Result<Self> {
         check_len(Quantity::Velocity, q0.len(), qd0.len())?;
         check_len(Quantity::Acceleration, q0.len(), qdd.len())?;
-        check_finite(Quantity::Position, q0)?;
-        check_finite(Quantity::Velocity, qd0)?;
-        check_finite(Quantity::Acceleration, qdd)?;
+        check_finite(None, Quantity::Position, q0)?;
+        check_finite(None, Quantity::Velocity, qd0)?;
+        check_finite(None, Quantity::Acceleration, qdd)?;
         Ok(ConstantAcceleration { q0, qd0, qdd })
     }
 }
@@ -59,14 +59,6 @@ impl Motion for ConstantAcceleration<'_> {
             qd[i] = self.qd0[i] + self.qdd[i] * t;
             qdd[i] = self.qdd[i];
         }
-    }
-}
-
-fn check_finite(quantity: Quantity, values: &[f64]) -> Result<()> {
-    if values.iter().all(|v| v.is_finite()) {
-        Ok(())
-    } else {
-        Err(Error::NonFinite { joint: None, quantity })
     }
 }
 
@@ -123,7 +115,7 @@ pub(crate) fn locate(times: &[f64], t: f64) -> (usize, f64, bool) {
 
 /// Checks a waypoint series: at least two strictly increasing finite times.
 pub(crate) fn check_times(times: &[f64]) -> Result<()> {
-    check_finite(Quantity::Time, times)?;
+    check_finite(None, Quantity::Time, times)?;
     if times.len() < 2 {
         return Err(Error::DimensionMismatch { quantity: Quantity::Time, expected: 2, found: times.len() });
     }
@@ -165,9 +157,9 @@ impl<'a> Waypoints<'a> {
         if interpolation == Interpolation::Quintic || !qdd.is_empty() {
             check_len(Quantity::Acceleration, rows, qdd.len())?;
         }
-        check_finite(Quantity::Position, q)?;
-        check_finite(Quantity::Velocity, qd)?;
-        check_finite(Quantity::Acceleration, qdd)?;
+        check_finite(None, Quantity::Position, q)?;
+        check_finite(None, Quantity::Velocity, qd)?;
+        check_finite(None, Quantity::Acceleration, qdd)?;
         Ok(Waypoints { interpolation, dof, times, q, qd, qdd })
     }
 
@@ -257,7 +249,7 @@ mod sampled {
             check_times(&times)?;
             let rows = times.len() * dof;
             check_len(Quantity::Position, rows, q.len())?;
-            check_finite(Quantity::Position, &q)?;
+            check_finite(None, Quantity::Position, &q)?;
             let fit = |series: &[f64], derivative: usize| {
                 let mut out = vec![0.0; rows];
                 for i in 0..dof {
@@ -272,7 +264,7 @@ mod sampled {
             let given = |v: Option<Vec<f64>>, quantity| -> Result<Option<Vec<f64>>> {
                 if let Some(v) = &v {
                     check_len(quantity, rows, v.len())?;
-                    check_finite(quantity, v)?;
+                    check_finite(None, quantity, v)?;
                 }
                 Ok(v)
             };
