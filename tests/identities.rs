@@ -9,17 +9,17 @@ use common::*;
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use scara_core::{
     closed_form_into, coriolis_matrix, crba_into, forward_dynamics_into, forward_kinematics, gravity_torques, jacobian,
-    kinetic_energy, lagrange_into, mass_matrix, potential_energy, rnea_into, velocity_terms, Drivetrain, Frame, Joint,
+    kinetic_energy, lagrange_into, mass_matrix, potential_energy, rnea_into, velocity_terms, Frame, Friction, Joint,
     JointType, Link, Robot, ScaraParameters, Workspace,
 };
 
-fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Drivetrain) -> Vec<f64> {
+fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Friction) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
     rnea_into(robot, &mut Workspace::new(), q, qd, qdd, d, &mut tau).unwrap();
     tau
 }
 
-fn lagrange_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Drivetrain) -> Vec<f64> {
+fn lagrange_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Friction) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
     lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, d, &mut tau).unwrap();
     tau
@@ -46,10 +46,10 @@ fn rnea_lagrange_and_closed_form_agree_on_scaras() {
         let robot: Robot<3> = Robot::chain(&joints).unwrap();
         for _ in 0..20 {
             let (q, qd, qdd) = state(&mut rng, 3);
-            let by_rnea = rnea_of(&robot, &q, &qd, &qdd, Drivetrain::Included);
-            let by_lagrange = lagrange_of(&robot, &q, &qd, &qdd, Drivetrain::Included);
+            let by_rnea = rnea_of(&robot, &q, &qd, &qdd, Friction::Included);
+            let by_lagrange = lagrange_of(&robot, &q, &qd, &qdd, Friction::Included);
             let mut by_closed_form = [0.0; 3];
-            closed_form_into(&robot, &q, &qd, &qdd, Drivetrain::Included, &mut by_closed_form).unwrap();
+            closed_form_into(&robot, &q, &qd, &qdd, Friction::Included, &mut by_closed_form).unwrap();
             assert_close(&by_rnea, &by_lagrange, 1e-10, "rnea vs lagrange");
             assert_close(&by_rnea, &by_closed_form, 1e-10, "rnea vs closed form");
         }
@@ -68,9 +68,9 @@ fn rnea_and_lagrange_agree_on_six_axis_arms() {
         }
         for _ in 0..20 {
             let (q, qd, qdd) = state(&mut rng, 6);
-            for drivetrain in [Drivetrain::Included, Drivetrain::Excluded] {
-                let by_rnea = rnea_of(&robot, &q, &qd, &qdd, drivetrain);
-                let by_lagrange = lagrange_of(&robot, &q, &qd, &qdd, drivetrain);
+            for friction in [Friction::Included, Friction::Excluded] {
+                let by_rnea = rnea_of(&robot, &q, &qd, &qdd, friction);
+                let by_lagrange = lagrange_of(&robot, &q, &qd, &qdd, friction);
                 assert_close(&by_rnea, &by_lagrange, 1e-10, "rnea vs lagrange, 6 axes");
             }
         }
@@ -84,15 +84,72 @@ fn mass_matrix_from_rnea_columns_equals_d() {
         let robot = random_arm(&mut rng);
         let (q, _, _) = state(&mut rng, 6);
         let zero = vec![0.0; 6];
-        let g = rnea_of(&robot, &q, &zero, &zero, Drivetrain::Included);
+        let g = rnea_of(&robot, &q, &zero, &zero, Friction::Included);
         let d = mass_matrix(&robot, &q).unwrap();
         for i in 0..6 {
             let mut e = zero.clone();
             e[i] = 1.0;
             let column: Vec<f64> =
-                rnea_of(&robot, &q, &zero, &e, Drivetrain::Included).iter().zip(&g).map(|(t, g)| t - g).collect();
+                rnea_of(&robot, &q, &zero, &e, Friction::Included).iter().zip(&g).map(|(t, g)| t - g).collect();
             assert_close(&column, d.column(i).as_slice(), 1e-12, "RNEA column of D");
         }
+    }
+}
+
+#[test]
+fn mass_matrix_columns_from_rnea_without_friction_include_the_armature() {
+    // Armature is part of the rigid model: leaving friction out keeps it, so
+    // τ(q, 0, eᵢ) − τ(q, 0, 0) = D(q) eᵢ with friction excluded too, and D
+    // is the rigid-body D plus the armature on the diagonal.
+    let mut rng = rng(31);
+    for _ in 0..100 {
+        let robot = random_arm(&mut rng);
+        let armature: Vec<f64> = robot.joints().iter().map(|j| j.armature).collect();
+        assert!(armature.iter().all(|&a| a > 0.0), "every joint of the random arm has armature");
+        let no_rotors: Vec<Joint> = robot.joints().iter().map(|j| j.with_armature(0.0)).collect();
+        let rigid: Robot<CAP> = Robot::tree(&no_rotors).unwrap();
+        let (q, _, _) = state(&mut rng, 6);
+        let zero = vec![0.0; 6];
+        let g = rnea_of(&robot, &q, &zero, &zero, Friction::Excluded);
+        let (d, mut by_crba) = (mass_matrix(&robot, &q).unwrap(), DMatrix::zeros(6, 6));
+        crba_into(&robot, &mut Workspace::new(), &q, by_crba.as_view_mut()).unwrap();
+        let d_rigid = mass_matrix(&rigid, &q).unwrap();
+        for i in 0..6 {
+            let mut e = zero.clone();
+            e[i] = 1.0;
+            let column: Vec<f64> =
+                rnea_of(&robot, &q, &zero, &e, Friction::Excluded).iter().zip(&g).map(|(t, g)| t - g).collect();
+            assert_close(&column, d.column(i).as_slice(), 1e-12, "RNEA column of D, friction excluded");
+            assert_close(&column, by_crba.column(i).as_slice(), 1e-12, "RNEA column of CRBA's D, friction excluded");
+            let mut expected: Vec<f64> = d_rigid.column(i).iter().copied().collect();
+            expected[i] += armature[i];
+            assert_close(&column, &expected, 1e-12, "D = rigid D + diag(armature)");
+        }
+    }
+}
+
+#[test]
+fn rnea_without_friction_is_lagranges_d_qdd_plus_h_plus_g_with_armature() {
+    let mut rng = rng(32);
+    for _ in 0..100 {
+        let robot = random_arm(&mut rng);
+        let (q, qd, qdd) = state(&mut rng, 6);
+        let d = mass_matrix(&robot, &q).unwrap();
+        let d_qdd = &d * DMatrix::from_column_slice(6, 1, &qdd);
+        let (h, g) = (velocity_terms(&robot, &q, &qd).unwrap(), gravity_torques(&robot, &q).unwrap());
+        let expected: Vec<f64> = (0..6).map(|i| d_qdd[i] + h[i] + g[i]).collect();
+        let by_rnea = rnea_of(&robot, &q, &qd, &qdd, Friction::Excluded);
+        assert_close(&by_rnea, &expected, 1e-10, "RNEA without friction = D q̈ + h + g");
+        assert_close(
+            &lagrange_of(&robot, &q, &qd, &qdd, Friction::Excluded),
+            &expected,
+            1e-10,
+            "Lagrange without friction",
+        );
+        // Forward dynamics without friction inverts it, armature and all.
+        let mut back = vec![0.0; 6];
+        forward_dynamics_into(&robot, &mut Workspace::new(), &q, &qd, &by_rnea, Friction::Excluded, &mut back).unwrap();
+        assert_close(&back, &qdd, 1e-9, "FD(τ) = q̈ without friction");
     }
 }
 
@@ -116,10 +173,10 @@ fn forward_dynamics_inverts_inverse_dynamics() {
         for _ in 0..10 {
             let (q, qd, qdd) = state(&mut rng, 6);
             // Coulomb friction makes τ(q̇) discontinuous only at q̇ = 0, which random states avoid.
-            let drivetrain = if r % 2 == 0 { Drivetrain::Included } else { Drivetrain::Excluded };
-            let tau = rnea_of(&robot, &q, &qd, &qdd, drivetrain);
+            let friction = if r % 2 == 0 { Friction::Included } else { Friction::Excluded };
+            let tau = rnea_of(&robot, &q, &qd, &qdd, friction);
             let mut back = vec![0.0; 6];
-            forward_dynamics_into(&robot, &mut Workspace::new(), &q, &qd, &tau, drivetrain, &mut back).unwrap();
+            forward_dynamics_into(&robot, &mut Workspace::new(), &q, &qd, &tau, friction, &mut back).unwrap();
             assert_close(&back, &qdd, 1e-10, "FD(ID(q̈)) = q̈");
         }
     }
@@ -145,11 +202,11 @@ fn velocity_and_gravity_terms_match_rnea() {
         let robot = random_arm(&mut rng);
         let (q, qd, _) = state(&mut rng, 6);
         let zero = vec![0.0; 6];
-        let g = rnea_of(&robot, &q, &zero, &zero, Drivetrain::Excluded);
-        assert_close(&gravity_torques(&robot, &q).unwrap(), &g, 1e-12, "C(q) = τ(q, 0, 0)");
+        let g = rnea_of(&robot, &q, &zero, &zero, Friction::Excluded);
+        assert_close(&gravity_torques(&robot, &q).unwrap(), &g, 1e-12, "g(q) = τ(q, 0, 0)");
         let h: Vec<f64> =
-            rnea_of(&robot, &q, &qd, &zero, Drivetrain::Excluded).iter().zip(&g).map(|(t, g)| t - g).collect();
-        assert_close(&velocity_terms(&robot, &q, &qd).unwrap(), &h, 1e-10, "h(q, q̇) = τ(q, q̇, 0) − C(q)");
+            rnea_of(&robot, &q, &qd, &zero, Friction::Excluded).iter().zip(&g).map(|(t, g)| t - g).collect();
+        assert_close(&velocity_terms(&robot, &q, &qd).unwrap(), &h, 1e-10, "h(q, q̇) = τ(q, q̇, 0) − g(q)");
         let c = coriolis_matrix(&robot, &q, &qd).unwrap();
         let c_qd = &c * DMatrix::from_column_slice(6, 1, &qd);
         assert_close(c_qd.as_slice(), &h, 1e-10, "C(q, q̇) q̇ = h");
@@ -201,7 +258,7 @@ fn power_balances_the_rate_of_change_of_energy() {
         for k in 0..10 {
             let t = 0.1 * k as f64;
             let (q, qd, qdd) = motion(t);
-            let tau = rnea_of(&robot, &q, &qd, &qdd, Drivetrain::Included);
+            let tau = rnea_of(&robot, &q, &qd, &qdd, Friction::Included);
             let power: f64 = qd.iter().zip(&tau).map(|(v, f)| v * f).sum();
             // Five-point central difference: error O(h⁴).
             let h = 1e-3;
@@ -235,10 +292,10 @@ fn standard_and_modified_dh_give_the_same_robot() {
         let modified: Robot<CAP> = Robot::chain(&joints).unwrap().with_tool(tx_rx(rows[5][2], rows[5][3])).unwrap();
         for _ in 0..20 {
             let (q, qd, qdd) = state(&mut rng, 6);
-            let a = rnea_of(&standard, &q, &qd, &qdd, Drivetrain::Excluded);
-            let b = rnea_of(&modified, &q, &qd, &qdd, Drivetrain::Excluded);
+            let a = rnea_of(&standard, &q, &qd, &qdd, Friction::Excluded);
+            let b = rnea_of(&modified, &q, &qd, &qdd, Friction::Excluded);
             assert_close(&a, &b, 1e-10, "standard vs modified DH, RNEA");
-            let b = lagrange_of(&modified, &q, &qd, &qdd, Drivetrain::Excluded);
+            let b = lagrange_of(&modified, &q, &qd, &qdd, Friction::Excluded);
             assert_close(&a, &b, 1e-10, "standard vs modified DH, Lagrange");
             let tool_std = forward_kinematics(&standard, &q).unwrap().tool;
             let tool_mdh = forward_kinematics(&modified, &q).unwrap().tool;
@@ -284,13 +341,13 @@ fn a_tree_is_the_sum_of_the_chains_it_contains() {
             let pick = |idx: &[usize], v: &[f64]| idx.iter().map(|&i| v[i]).collect::<Vec<_>>();
             let (l, r, a) = ([0, 1, 2, 3], [0, 1, 2, 4], [0, 1, 2]);
             let of = |robot: &Robot<CAP>, idx: &[usize]| {
-                rnea_of(robot, &pick(idx, &q), &pick(idx, &qd), &pick(idx, &qdd), Drivetrain::Excluded)
+                rnea_of(robot, &pick(idx, &q), &pick(idx, &qd), &pick(idx, &qdd), Friction::Excluded)
             };
             let (tl, tr, ta) = (of(&with_left, &l), of(&with_right, &r), of(&alone, &a));
             let mut predicted: Vec<f64> = (0..3).map(|i| tl[i] + tr[i] - ta[i]).collect();
             predicted.extend([tl[3], tr[3]]);
-            assert_close(&rnea_of(&tree, &q, &qd, &qdd, Drivetrain::Excluded), &predicted, 1e-10, "tree, RNEA");
-            assert_close(&lagrange_of(&tree, &q, &qd, &qdd, Drivetrain::Excluded), &predicted, 1e-10, "tree, Lagrange");
+            assert_close(&rnea_of(&tree, &q, &qd, &qdd, Friction::Excluded), &predicted, 1e-10, "tree, RNEA");
+            assert_close(&lagrange_of(&tree, &q, &qd, &qdd, Friction::Excluded), &predicted, 1e-10, "tree, Lagrange");
         }
     }
 }
@@ -342,8 +399,8 @@ fn mounting_the_base_is_rotating_gravity() {
         let upright = robot.with_gravity(rotation.inverse() * g).unwrap();
         let (q, qd, qdd) = state(&mut rng, 6);
         assert_close(
-            &rnea_of(&mounted, &q, &qd, &qdd, Drivetrain::Included),
-            &rnea_of(&upright, &q, &qd, &qdd, Drivetrain::Included),
+            &rnea_of(&mounted, &q, &qd, &qdd, Friction::Included),
+            &rnea_of(&upright, &q, &qd, &qdd, Friction::Included),
             1e-12,
             "mounted vs upright",
         );
@@ -366,9 +423,9 @@ fn a_wall_mounted_pendulum_needs_m_g_l_cos_q() {
     let mounted = floor.clone().with_base(wall).unwrap();
     for q in [0.0_f64, 0.4, 1.3, -2.0] {
         let expected = m * 9.81 * l * q.cos();
-        assert!((rnea_of(&mounted, &[q], &[0.0], &[0.0], Drivetrain::Included)[0] - expected).abs() < 1e-12);
-        assert!((lagrange_of(&mounted, &[q], &[0.0], &[0.0], Drivetrain::Included)[0] - expected).abs() < 1e-12);
-        assert!(rnea_of(&floor, &[q], &[0.0], &[0.0], Drivetrain::Included)[0].abs() < 1e-12);
+        assert!((rnea_of(&mounted, &[q], &[0.0], &[0.0], Friction::Included)[0] - expected).abs() < 1e-12);
+        assert!((lagrange_of(&mounted, &[q], &[0.0], &[0.0], Friction::Included)[0] - expected).abs() < 1e-12);
+        assert!(rnea_of(&floor, &[q], &[0.0], &[0.0], Friction::Included)[0].abs() < 1e-12);
         let link = forward_kinematics(&mounted, &[q]).unwrap().links[0];
         let expected_position = [l * q.cos(), 0.0, 1.5 + l * q.sin()];
         assert_close(&[link[(0, 3)], link[(1, 3)], link[(2, 3)]], &expected_position, 1e-12, "world position");
@@ -383,9 +440,9 @@ fn a_point_mass_on_a_prismatic_joint_weighs_m_g() {
         Joint::new(JointType::Prismatic, Isometry3::identity()).with_link(Link::point_mass(2.0, Vector3::zeros()));
     let robot: Robot<1> = Robot::chain(&[slider]).unwrap();
     for a in [0.0, 1.5, -3.0] {
-        let tau = rnea_of(&robot, &[0.3], &[0.7], &[a], Drivetrain::Included);
+        let tau = rnea_of(&robot, &[0.3], &[0.7], &[a], Friction::Included);
         assert!((tau[0] - 2.0 * (9.81 + a)).abs() < 1e-12);
-        let tau = lagrange_of(&robot, &[0.3], &[0.7], &[a], Drivetrain::Included);
+        let tau = lagrange_of(&robot, &[0.3], &[0.7], &[a], Friction::Included);
         assert!((tau[0] - 2.0 * (9.81 + a)).abs() < 1e-12);
     }
 }
@@ -425,11 +482,10 @@ fn a_batch_in_simd_lanes_gives_each_states_torques_to_the_last_bit() {
             qdd.extend(c);
         }
         let mut tau = vec![0.0; 6 * count];
-        scara_core::rnea_batch_into(&robot, &mut ws, &mut batch, &q, &qd, &qdd, Drivetrain::Included, &mut tau)
-            .unwrap();
+        scara_core::rnea_batch_into(&robot, &mut ws, &mut batch, &q, &qd, &qdd, Friction::Included, &mut tau).unwrap();
         for k in 0..count {
             let at = 6 * k..6 * k + 6;
-            let alone = rnea_of(&robot, &q[at.clone()], &qd[at.clone()], &qdd[at.clone()], Drivetrain::Included);
+            let alone = rnea_of(&robot, &q[at.clone()], &qd[at.clone()], &qdd[at.clone()], Friction::Included);
             assert_eq!(alone, tau[at], "state {k} of {count}");
         }
     }
@@ -441,7 +497,7 @@ fn a_batch_in_simd_lanes_gives_each_states_torques_to_the_last_bit() {
         &[0.0; 7],
         &[0.0; 7],
         &[0.0; 7],
-        Drivetrain::Included,
+        Friction::Included,
         &mut [0.0; 7],
     );
     assert!(matches!(err, Err(scara_core::Error::DimensionMismatch { .. })));

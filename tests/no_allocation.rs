@@ -7,7 +7,7 @@ use scara_core::nalgebra::{DMatrix, Matrix4};
 use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
     coriolis_matrix_into, forward_dynamics_into, forward_kinematics_into, gravity_torques_into, jacobian_into,
-    lagrange_into, mass_matrix_into, rnea_into, robots, Drivetrain, Frame, Robot, Workspace,
+    lagrange_into, mass_matrix_into, rnea_into, robots, Frame, Friction, Robot, Workspace,
 };
 
 struct Counting;
@@ -54,15 +54,15 @@ fn dynamics_and_kinematics_allocate_nothing() {
 
     let count = allocations_during(|| {
         for _ in 0..1000 {
-            rnea_into(&scara, &mut ws3, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut tau3).unwrap();
-            rnea_into(&puma, &mut ws6, &q, &qd, &qdd, Drivetrain::Included, &mut tau6).unwrap();
+            rnea_into(&scara, &mut ws3, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau3).unwrap();
+            rnea_into(&puma, &mut ws6, &q, &qd, &qdd, Friction::Included, &mut tau6).unwrap();
         }
     });
     assert_eq!(count, 0, "RNEA allocated");
     assert!((tau3[0] - 17.0 / 6.0).abs() < 1e-12);
 
     let count = allocations_during(|| {
-        lagrange_into(&puma, &mut ws6, &q, &qd, &qdd, Drivetrain::Included, &mut tau6).unwrap();
+        lagrange_into(&puma, &mut ws6, &q, &qd, &qdd, Friction::Included, &mut tau6).unwrap();
         mass_matrix_into(&puma, &mut ws6, &q, d.as_view_mut()).unwrap();
         coriolis_matrix_into(&puma, &mut ws6, &q, &qd, c.as_view_mut()).unwrap();
         gravity_torques_into(&puma, &mut ws6, &q, &mut tau6).unwrap();
@@ -77,9 +77,9 @@ fn dynamics_and_kinematics_allocate_nothing() {
     let mut last = [0.0; 6];
     let grid = TimeGrid::new(0.05, 0.001).unwrap();
     let count = allocations_during(|| {
-        forward_dynamics_into(&puma, &mut ws6, &q, &qd, &tau6, Drivetrain::Included, &mut qdd6).unwrap();
+        forward_dynamics_into(&puma, &mut ws6, &q, &qd, &tau6, Friction::Included, &mut qdd6).unwrap();
         for integrator in [Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-8, atol: 1e-8 }] {
-            forward(&puma, &mut ws6, &mut ZeroTorque, &q, &qd, grid, integrator, Drivetrain::Included, |s| {
+            forward(&puma, &mut ws6, &mut ZeroTorque, &q, &qd, grid, integrator, Friction::Included, |s| {
                 last.copy_from_slice(s.q);
                 Ok(())
             })

@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};
 use scara_core::simulate::{forward, prescribed, ComputedTorque, Integrator, RecordedTorque, TimeGrid, ZeroTorque};
-use scara_core::{kinetic_energy, potential_energy, robots, Drivetrain, Joint, Link, Robot, Workspace};
+use scara_core::{kinetic_energy, potential_energy, robots, Friction, Joint, Link, Robot, Workspace};
 
 /// The seed's prescribed motion: q̈ = (1, 1, 1) from its state.
 fn seed_motion() -> ConstantAcceleration<'static> {
@@ -20,7 +20,7 @@ fn the_seeds_multibody_run() {
     let mut ws = Workspace::new();
     let grid = TimeGrid::new(0.25, 0.001).unwrap();
     let mut samples = 0;
-    prescribed(&robot, &mut ws, &seed_motion(), grid, Drivetrain::Included, |s| {
+    prescribed(&robot, &mut ws, &seed_motion(), grid, Friction::Included, |s| {
         let closed_form = s.closed_form.expect("the closed form applies to the seed SCARA");
         if s.t == 0.0 {
             let seed = [17.0 / 6.0, -1.0, 0.5 - 0.5 * 9.81];
@@ -46,7 +46,7 @@ fn forward_integration_of_recorded_torques_reproduces_the_motion() {
     let mut ws = Workspace::new();
     let grid = TimeGrid::new(0.25, 0.001).unwrap();
     let (mut times, mut taus, mut motion) = (vec![], vec![], vec![]);
-    prescribed(&robot, &mut ws, &seed_motion(), grid, Drivetrain::Included, |s| {
+    prescribed(&robot, &mut ws, &seed_motion(), grid, Friction::Included, |s| {
         times.push(s.t);
         taus.extend_from_slice(s.rnea);
         motion.push(s.q.to_vec());
@@ -57,7 +57,7 @@ fn forward_integration_of_recorded_torques_reproduces_the_motion() {
     let s = robots::SEED_STATE;
     let mut worst: f64 = 0.0;
     let mut k = 0;
-    forward(&robot, &mut ws, &mut input, &s.q, &s.qd, grid, Integrator::Rk4, Drivetrain::Included, |f| {
+    forward(&robot, &mut ws, &mut input, &s.q, &s.qd, grid, Integrator::Rk4, Friction::Included, |f| {
         for (a, b) in f.q.iter().zip(&motion[k]) {
             worst = worst.max((a - b).abs());
         }
@@ -77,7 +77,7 @@ fn energy_drift(integrator: Integrator) -> (f64, usize) {
     let (q0, qd0) = ([0.3, -0.8, 0.5, 0.2, -0.4, 0.9], [0.5, -0.3, 0.2, 1.0, -0.6, 0.4]);
     let mut energies = vec![];
     let grid = TimeGrid::new(2.0, 0.001).unwrap();
-    let stats = forward(&robot, &mut ws, &mut ZeroTorque, &q0, &qd0, grid, integrator, Drivetrain::Excluded, |f| {
+    let stats = forward(&robot, &mut ws, &mut ZeroTorque, &q0, &qd0, grid, integrator, Friction::Excluded, |f| {
         let e = kinetic_energy(&robot, &mut energy_ws, f.q, f.qd)? + potential_energy(&robot, &mut energy_ws, f.q)?;
         energies.push(e);
         Ok(())
@@ -106,7 +106,7 @@ fn semi_implicit_euler_converges_to_rk4() {
     let mut end = |integrator, dt| {
         let mut last = vec![];
         let grid = TimeGrid::new(0.5, dt).unwrap();
-        forward(&robot, &mut ws, &mut ZeroTorque, &q0, &qd0, grid, integrator, Drivetrain::Included, |f| {
+        forward(&robot, &mut ws, &mut ZeroTorque, &q0, &qd0, grid, integrator, Friction::Included, |f| {
             last = f.q.to_vec();
             Ok(())
         })
@@ -145,7 +145,7 @@ fn computed_torque_tracks_a_quintic_with_a_mismatched_model() {
     let mut errors = vec![];
     let (mut ws, mut desired) = (Workspace::new(), [[0.0; 6]; 3]);
     let grid = TimeGrid::new(2.0, 0.001).unwrap();
-    forward(&robot, &mut ws, &mut input, &q0, &qd0, grid, Integrator::Rk4, Drivetrain::Included, |f| {
+    forward(&robot, &mut ws, &mut input, &q0, &qd0, grid, Integrator::Rk4, Friction::Included, |f| {
         let [q_d, qd_d, qdd_d] = &mut desired;
         motion.sample(f.t, q_d, qd_d, qdd_d);
         errors.push(f.q.iter().zip(q_d.iter()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max));

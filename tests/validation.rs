@@ -2,8 +2,8 @@
 
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Quaternion, Translation3, Unit, Vector3};
 use scara_core::{
-    closed_form_into, forward_kinematics_into, jacobian_into, mass_matrix_into, rnea_into, robots, Drivetrain, Error,
-    Frame, Joint, JointType, Limits, Link, Quantity, Robot, Workspace,
+    closed_form_into, forward_kinematics_into, jacobian_into, mass_matrix_into, rnea_into, robots, Error, Frame,
+    Friction, Joint, JointType, Limits, Link, Quantity, Robot, Workspace,
 };
 
 fn good() -> Joint {
@@ -148,13 +148,13 @@ fn vectors_of_the_wrong_length() {
         (&ok, &ok, &short, Quantity::Acceleration),
     ];
     for (q, qd, qdd, quantity) in cases {
-        let err = rnea_into(&robot, &mut ws, q, qd, qdd, Drivetrain::Included, &mut tau).unwrap_err();
+        let err = rnea_into(&robot, &mut ws, q, qd, qdd, Friction::Included, &mut tau).unwrap_err();
         assert_eq!(err, mismatch(quantity, 2));
         assert_eq!(err.quantity(), Some(quantity));
-        let err = closed_form_into(&robot, q, qd, qdd, Drivetrain::Included, &mut tau).unwrap_err();
+        let err = closed_form_into(&robot, q, qd, qdd, Friction::Included, &mut tau).unwrap_err();
         assert_eq!(err, mismatch(quantity, 2));
     }
-    let err = rnea_into(&robot, &mut ws, &ok, &ok, &ok, Drivetrain::Included, &mut [0.0; 4]).unwrap_err();
+    let err = rnea_into(&robot, &mut ws, &ok, &ok, &ok, Friction::Included, &mut [0.0; 4]).unwrap_err();
     assert_eq!(err, mismatch(Quantity::Torque, 4));
     let mut d = DMatrix::zeros(3, 2);
     assert_eq!(mass_matrix_into(&robot, &mut ws, &ok, d.as_view_mut()).unwrap_err(), mismatch(Quantity::Output, 2));
@@ -169,16 +169,15 @@ fn vectors_of_the_wrong_length() {
 #[test]
 fn closed_form_only_for_the_scara() {
     let puma: Robot<6> = robots::puma560();
-    let err =
-        closed_form_into(&puma, &[0.0; 6], &[0.0; 6], &[0.0; 6], Drivetrain::Included, &mut [0.0; 6]).unwrap_err();
+    let err = closed_form_into(&puma, &[0.0; 6], &[0.0; 6], &[0.0; 6], Friction::Included, &mut [0.0; 6]).unwrap_err();
     assert!(matches!(err, Error::NotScara { .. }), "{err:?}");
     // A SCARA whose first arm is off-axis, or that is tilted, is not the seed's shape either.
     let mut joints = scara_core::ScaraParameters::SEED.joints();
     joints[0].link.com.y = 0.1;
     let robot: Robot<3> = Robot::chain(&joints).unwrap();
-    let err = closed_form_into(&robot, &[0.0; 3], &[0.0; 3], &[0.0; 3], Drivetrain::Included, &mut [0.0; 3]);
+    let err = closed_form_into(&robot, &[0.0; 3], &[0.0; 3], &[0.0; 3], Friction::Included, &mut [0.0; 3]);
     assert!(matches!(err, Err(Error::NotScara { .. })));
     let tilted = robots::seed_scara::<3>().with_gravity(Vector3::new(1.0, 0.0, -9.81)).unwrap();
-    let err = closed_form_into(&tilted, &[0.0; 3], &[0.0; 3], &[0.0; 3], Drivetrain::Included, &mut [0.0; 3]);
+    let err = closed_form_into(&tilted, &[0.0; 3], &[0.0; 3], &[0.0; 3], Friction::Included, &mut [0.0; 3]);
     assert!(matches!(err, Err(Error::NotScara { .. })));
 }

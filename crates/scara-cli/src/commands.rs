@@ -7,9 +7,9 @@ use serde_json::{json, Value};
 use scara_core::nalgebra::{DMatrix, Matrix4};
 use scara_core::{
     closed_form_into, coriolis_matrix, forward_kinematics, gravity_torques, lagrange_into, mass_matrix, rnea_into,
-    robots, velocity_terms, Drivetrain, Frame, JointType, ScaraParameters, Workspace,
+    robots, velocity_terms, Frame, Friction, JointType, ScaraParameters, Workspace,
 };
-use scara_io::{joint_type_name, LoadedRobot, SourceFormat, State};
+use scara_io::{joint_type_name, JointState, LoadedRobot, SourceFormat};
 
 use crate::render::{exact, fixed, json, json_matrix, OutputFormat, Table};
 use crate::{Failure, Method, Output, StateArgs, Target};
@@ -27,7 +27,7 @@ pub(crate) fn seed() -> LoadedRobot {
         robot: robots::seed_scara(),
         name: "seed-scara".into(),
         joint_names: vec!["j1".into(), "j2".into(), "j3".into()],
-        state: Some(State { q: s.q.to_vec(), qd: s.qd.to_vec(), qdd: s.qdd.to_vec() }),
+        state: Some(JointState { q: s.q.to_vec(), qd: s.qd.to_vec(), qdd: s.qdd.to_vec() }),
         warnings: Vec::new(),
         format: SourceFormat::Toml,
         motion: None,
@@ -109,8 +109,8 @@ pub(crate) fn vector(
 }
 
 /// The state q, q̇, q̈.
-pub(crate) fn state(loaded: &LoadedRobot, args: &StateArgs, warnings: &mut Vec<String>) -> Result<State, Failure> {
-    Ok(State {
+pub(crate) fn state(loaded: &LoadedRobot, args: &StateArgs, warnings: &mut Vec<String>) -> Result<JointState, Failure> {
+    Ok(JointState {
         q: vector(loaded, "q", &args.q, args.deg, warnings)?,
         qd: vector(loaded, "qd", &args.qd, args.deg, warnings)?,
         qdd: vector(loaded, "qdd", &args.qdd, args.deg, warnings)?,
@@ -170,7 +170,7 @@ pub fn torques(
     let mut warnings = loaded.warnings.clone();
     let s = state(&loaded, args, &mut warnings)?;
     let robot = &loaded.robot;
-    let drivetrain = if no_friction { Drivetrain::Excluded } else { Drivetrain::Included };
+    let friction = if no_friction { Friction::Excluded } else { Friction::Included };
     let scara = ScaraParameters::from_robot(robot);
     let methods: Vec<Method> = match method {
         Method::All => {
@@ -194,16 +194,16 @@ pub fn torques(
         let mut tau = vec![0.0; robot.dof()];
         let name = match m {
             Method::Rnea => {
-                rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau).map_err(core_failure(&loaded))?;
+                rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &mut tau).map_err(core_failure(&loaded))?;
                 "rnea"
             }
             Method::Lagrange => {
-                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau)
+                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &mut tau)
                     .map_err(core_failure(&loaded))?;
                 "lagrange"
             }
             _ => {
-                closed_form_into(robot, &s.q, &s.qd, &s.qdd, drivetrain, &mut tau).map_err(core_failure(&loaded))?;
+                closed_form_into(robot, &s.q, &s.qd, &s.qdd, friction, &mut tau).map_err(core_failure(&loaded))?;
                 "closed_form"
             }
         };
@@ -475,7 +475,7 @@ fn matrix_table(m: &DMatrix<f64>, names: &[String]) -> String {
 pub fn terms(path: &Path, args: &StateArgs, format: OutputFormat) -> Outcome {
     let loaded = load(path)?;
     let mut warnings = loaded.warnings.clone();
-    let s = State {
+    let s = JointState {
         q: vector(&loaded, "q", &args.q, args.deg, &mut warnings)?,
         qd: vector(&loaded, "qd", &args.qd, args.deg, &mut warnings)?,
         qdd: Vec::new(),
@@ -534,7 +534,7 @@ pub fn terms(path: &Path, args: &StateArgs, format: OutputFormat) -> Outcome {
 
 /// A deterministic spread of test states: positions inside the limits where
 /// they are finite, velocities and accelerations in [−1, 1].
-fn test_states(loaded: &LoadedRobot, count: usize) -> Vec<State> {
+fn test_states(loaded: &LoadedRobot, count: usize) -> Vec<JointState> {
     let mut seed: u64 = 0x5ca7a;
     let mut next = move || {
         seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -542,7 +542,7 @@ fn test_states(loaded: &LoadedRobot, count: usize) -> Vec<State> {
     };
     let mut states = Vec::new();
     for _ in 0..count {
-        let mut s = State::default();
+        let mut s = JointState::default();
         for j in loaded.robot.joints() {
             let [lo, hi] = match j.limits.position {
                 Some([lo, hi]) if lo.is_finite() && hi.is_finite() => [lo, hi],
@@ -571,8 +571,8 @@ pub fn check(path: &Path, strict: bool, format: OutputFormat) -> Result<Output, 
     for s in &states {
         let mut a = vec![0.0; robot.dof()];
         let mut b = vec![0.0; robot.dof()];
-        let run = rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut a)
-            .and_then(|()| lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut b))
+        let run = rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut a)
+            .and_then(|()| lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut b))
             .and_then(|()| mass_matrix(robot, &s.q));
         let d = match run {
             Ok(d) => d,

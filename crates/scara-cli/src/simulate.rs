@@ -12,8 +12,8 @@ use scara_core::motion::Motion;
 use scara_core::simulate::{
     forward, prescribed, ComputedTorque, ConstantTorque, ForwardStats, Integrator, TimeGrid, TorqueInput, ZeroTorque,
 };
-use scara_core::{Drivetrain, JointType, Quantity, Robot, Workspace};
-use scara_io::{joint_type_name, HostRobot, LoadedMotion, LoadedRobot, MotionSpec, State};
+use scara_core::{Friction, JointType, Quantity, Robot, Workspace};
+use scara_io::{joint_type_name, AnyRobot, JointState, LoadedMotion, LoadedRobot, MotionSpec};
 
 use crate::commands::{core_failure, kinds, load, max_difference, parse_list, seed, state, unit, vector};
 use crate::plot::{plot, PlotRequest};
@@ -150,7 +150,7 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     let mut warnings = loaded.warnings.clone();
     let (motion, source) = choose_motion(&loaded, args, &mut warnings)?;
     let grid = grid(args, &motion)?;
-    let drivetrain = if args.no_friction { Drivetrain::Excluded } else { Drivetrain::Included };
+    let friction = if args.no_friction { Friction::Excluded } else { Friction::Included };
     let built = motion.spec.build().map_err(core_failure(&loaded))?;
     let dof = loaded.robot.dof();
     let samples = grid.samples();
@@ -158,7 +158,7 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     let mut info = Map::new();
     info.insert("motion".into(), json!(motion.spec.kind_name()));
     info.insert("motion_source".into(), json!(source));
-    let mut plan = Plan { grid, drivetrain, motion: &*built, torque: None };
+    let mut plan = Plan { grid, friction, motion: &*built, torque: None };
     if args.forward {
         let kp = gains("kp", &args.kp, &loaded)?;
         let kd = gains("kd", &args.kd, &loaded)?;
@@ -242,7 +242,7 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
 const SMALL: usize = 8;
 
 /// The same robot in a model of another capacity.
-fn shrink<const N: usize>(robot: &HostRobot) -> scara_core::Result<Robot<N>> {
+fn shrink<const N: usize>(robot: &AnyRobot) -> scara_core::Result<Robot<N>> {
     Robot::tree(robot.joints())?.with_gravity(robot.gravity())?.with_base(robot.base())?.with_tool(robot.tool())
 }
 
@@ -256,9 +256,9 @@ enum Input {
 /// What to simulate: the grid, the motion, and for a forward run the torque input, integrator and initial state.
 struct Plan<'m> {
     grid: TimeGrid,
-    drivetrain: Drivetrain,
+    friction: Friction,
     motion: &'m dyn Motion,
-    torque: Option<(Input, Integrator, State)>,
+    torque: Option<(Input, Integrator, JointState)>,
 }
 
 impl Plan<'_> {
@@ -277,7 +277,7 @@ impl Plan<'_> {
                 &["q", "qd", "qdd", "rnea", "lagrange"]
             };
             let mut record = Record::new(names, samples, dof);
-            prescribed(robot, &mut ws, &self.motion, self.grid, self.drivetrain, |s| {
+            prescribed(robot, &mut ws, &self.motion, self.grid, self.friction, |s| {
                 record.t.push(s.t);
                 let values = [s.q, s.qd, s.qdd, s.rnea, s.lagrange, s.closed_form.unwrap_or(&[])];
                 for (block, values) in record.blocks.iter_mut().zip(values) {
@@ -309,11 +309,11 @@ impl Plan<'_> {
         ws: &mut Workspace<N>,
         input: &mut I,
         integrator: Integrator,
-        initial: &State,
+        initial: &JointState,
         record: &mut Record,
         bar: &ProgressBar,
     ) -> scara_core::Result<ForwardStats> {
-        forward(robot, ws, input, &initial.q, &initial.qd, self.grid, integrator, self.drivetrain, |s| {
+        forward(robot, ws, input, &initial.q, &initial.qd, self.grid, integrator, self.friction, |s| {
             record.t.push(s.t);
             for (block, values) in record.blocks.iter_mut().zip([s.q, s.qd, s.qdd, s.tau]) {
                 block.1.extend_from_slice(values);
@@ -338,7 +338,7 @@ fn initial_state(
     args: &SimulateArgs,
     motion: &dyn Motion,
     warnings: &mut Vec<String>,
-) -> Result<State, Failure> {
+) -> Result<JointState, Failure> {
     let dof = loaded.robot.dof();
     let (mut q, mut qd, mut qdd) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
     motion.sample(0.0, &mut q, &mut qd, &mut qdd);
@@ -349,7 +349,7 @@ fn initial_state(
             Ok(from_motion)
         }
     };
-    Ok(State {
+    Ok(JointState {
         q: pick("q", &args.state.q, q, warnings)?,
         qd: pick("qd", &args.state.qd, qd, warnings)?,
         qdd: Vec::new(),

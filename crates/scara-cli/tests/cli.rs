@@ -189,7 +189,6 @@ fn friction_and_armature_are_the_files_coefficients() {
     let a = floats(&ok_json(&with)["torques"]["rnea"]);
     let b = floats(&ok_json(&without)["torques"]["rnea"]);
     let qd = [0.5, -0.5, 0.0, 2.0];
-    let qdd = [1.0, -2.0, 3.0, 0.5];
     for i in 0..4 {
         let sign = if qd[i] > 0.0 {
             1.0
@@ -198,8 +197,28 @@ fn friction_and_armature_are_the_files_coefficients() {
         } else {
             0.0
         };
-        let drive = viscous[i] * qd[i] + coulomb[i] * sign + armature[i] * qdd[i];
-        assert!((a[i] - b[i] - drive).abs() < 1e-12, "joint {i}: {} vs {drive}", a[i] - b[i]);
+        // --no-friction leaves friction out; the armature is part of the model in both.
+        let friction = viscous[i] * qd[i] + coulomb[i] * sign;
+        assert!((a[i] - b[i] - friction).abs() < 1e-12, "joint {i}: {} vs {friction}", a[i] - b[i]);
+    }
+    // The armature is the file's: at rest, τ(q, 0, eᵢ) − τ(q, 0, 0) loses it with the armature zeroed.
+    let zeroed = temp_file(
+        "arm_mdh_no_armature.toml",
+        std::fs::read_to_string(&path).expect("example").replace("armature", "# armature").as_bytes(),
+    );
+    let column = |p: &Path, qdd: &str| {
+        floats(
+            &ok_json(&["torques", s(p), "--method", "rnea", "--q=0.1,0.2,0.3,0.4", "--qd=0,0,0,0", qdd])["torques"]
+                ["rnea"],
+        )
+    };
+    for (i, armature) in armature.iter().enumerate() {
+        let unit: Vec<&str> = (0..4).map(|k| if k == i { "1" } else { "0" }).collect();
+        let qdd = format!("--qdd={}", unit.join(","));
+        let rest = "--qdd=0,0,0,0";
+        let with_rotor = column(&path, &qdd)[i] - column(&path, rest)[i];
+        let without_rotor = column(&zeroed, &qdd)[i] - column(&zeroed, rest)[i];
+        assert!((with_rotor - without_rotor - armature).abs() < 1e-12, "joint {i}");
     }
 }
 
@@ -392,7 +411,9 @@ fn convert_to_urdf_and_back_keeps_the_torques() {
             args.extend(state.iter().map(String::as_str));
             floats(&ok_json(&args)["torques"]["rnea"])
         };
-        let original = torques(&example(name));
+        // URDF has no armature (the writer warns): arm_mdh.toml's is lost on the way.
+        let armature: &[f64] = if name == "arm_mdh.toml" { &[0.05, 0.05, 0.02, 0.005] } else { &[0.0; 6] };
+        let original: Vec<f64> = torques(&example(name)).iter().zip(armature).map(|(t, a)| t - a * 0.5).collect();
         assert_close(&torques(&path), &original, 1e-10);
         assert_close(&torques(&back), &original, 1e-10);
     }

@@ -7,8 +7,8 @@
 
 use nalgebra::Vector3;
 
-use crate::drivetrain::{add_drivetrain, Drivetrain};
 use crate::error::{Error, Result};
+use crate::friction::{add_friction, Friction};
 use crate::model::{Axis, Joint, JointType, Robot};
 use crate::rnea::check_state;
 
@@ -141,8 +141,8 @@ fn close(a: f64, b: f64) -> bool {
 }
 
 /// Inverse dynamics of a robot of the seed's SCARA shape by its closed form,
-/// plus the drivetrain as `drivetrain` says (b₁..b₃ of the seed, and
-/// Coulomb friction and armature as in the other methods).
+/// armature included, friction as `friction` says (b₁..b₃ of the seed, and
+/// Coulomb friction, as in the other methods).
 ///
 /// # Errors
 /// [`Error::NotScara`] if the robot does not have the seed's shape (see
@@ -152,7 +152,7 @@ pub fn closed_form_into<const N: usize>(
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
-    drivetrain: Drivetrain,
+    friction: Friction,
     tau: &mut [f64],
 ) -> Result<()> {
     check_state(robot, q, qd, qdd, tau)?;
@@ -161,6 +161,9 @@ pub fn closed_form_into<const N: usize>(
     // Frame 0's z is up, so gravity down it is −g_z.
     let g0 = -robot.gravity_base().z;
     tau.copy_from_slice(&params.torques(g0, &three(q), &three(qd), &three(qdd)));
-    add_drivetrain(robot, drivetrain, qd, qdd, tau);
+    for ((tau_i, joint), qdd_i) in tau.iter_mut().zip(robot.joints()).zip(qdd) {
+        *tau_i += joint.armature * qdd_i;
+    }
+    add_friction(robot, friction, qd, tau);
     Ok(())
 }

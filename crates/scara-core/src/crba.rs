@@ -39,8 +39,8 @@ fn along_joint(kind: JointType, f: &Vector3<f64>, n: &Vector3<f64>) -> f64 {
     }
 }
 
-/// Fills the rigid-body mass matrix at the q of the last joint-transform
-/// update, through `entry(i, k, value)`.
+/// Fills the mass matrix, armature on the diagonal, at the q of the last
+/// joint-transform update, through `entry(i, k, value)`.
 pub(crate) fn composite_rigid_body<const N: usize>(
     robot: &Robot<N>,
     composite: &mut [Composite; N],
@@ -68,7 +68,7 @@ pub(crate) fn composite_rigid_body<const N: usize>(
             JointType::Revolute => (z.cross(&c.first_moment), c.inertia * z),
             JointType::Prismatic => (z * c.mass, c.first_moment.cross(&z)),
         };
-        entry(i, i, along_joint(b.kind, &f, &n));
+        entry(i, i, along_joint(b.kind, &f, &n) + b.armature);
         let mut j = i;
         while let Some(parent) = bodies[j].parent {
             f = r[j] * f;
@@ -89,14 +89,11 @@ pub fn crba_into<const N: usize>(
 ) -> Result<()> {
     robot.check_len(Quantity::Position, q.len())?;
     robot.check_square(&out)?;
-    update_joint_transforms(robot, &mut ws.frames, q);
+    update_joint_transforms(robot, &mut ws.links, q);
     out.fill(0.0);
-    composite_rigid_body(robot, &mut ws.composite, &ws.frames.r, &ws.frames.p, |i, k, value| {
+    composite_rigid_body(robot, &mut ws.composite, &ws.links.r, &ws.links.p, |i, k, value| {
         out[(i, k)] = value;
         out[(k, i)] = value;
     });
-    for (i, joint) in robot.joints().iter().enumerate() {
-        out[(i, i)] += joint.armature;
-    }
     Ok(())
 }

@@ -1,11 +1,11 @@
-//! Forward dynamics: q̈ = D(q)⁻¹ (τ − h(q, q̇) − C(q) − friction), by the
+//! Forward dynamics: q̈ = D(q)⁻¹ (τ − h(q, q̇) − g(q) − friction), by the
 //! composite-rigid-body mass matrix and a Cholesky solve, without allocation.
 
 use crate::crba::composite_rigid_body;
-use crate::drivetrain::{add_drivetrain, Drivetrain};
 use crate::error::{Error, Result};
+use crate::friction::{add_friction, Friction};
 use crate::model::Robot;
-use crate::rnea::{check_state, rigid_rnea};
+use crate::rnea::{check_state, rnea_without_friction};
 use crate::workspace::Workspace;
 
 /// Solves A x = b in place for the symmetric positive definite A held in the
@@ -34,8 +34,8 @@ fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64], n: usize
 
 /// Forward dynamics without allocation: the accelerations q̈ (rad/s² or
 /// m/s², into `qdd`) that torques and forces τ give at positions q and
-/// velocities q̇, gravity included, the drivetrain (friction, armature) as
-/// `drivetrain` says. Inverts [`rnea_into`](crate::rnea_into).
+/// velocities q̇, gravity and armature included, friction as `friction`
+/// says. Inverts [`rnea_into`](crate::rnea_into).
 ///
 /// # Errors
 /// A dimension mismatch, or [`Error::SingularMassMatrix`].
@@ -45,36 +45,31 @@ pub fn forward_dynamics_into<const N: usize>(
     q: &[f64],
     qd: &[f64],
     tau: &[f64],
-    drivetrain: Drivetrain,
+    friction: Friction,
     qdd: &mut [f64],
 ) -> Result<()> {
     check_state(robot, q, qd, qdd, tau)?;
     let n = robot.dof();
-    // The bias h + C + friction is the torque that gives q̈ = 0; it is
+    // The bias h + g + friction is the torque that gives q̈ = 0; it is
     // computed into qdd, which then becomes τ − bias and, solved, q̈.
     let zero = [0.0; N];
-    rigid_rnea(robot, ws, q, qd, &zero[..n], &robot.gravity_base(), qdd);
-    add_drivetrain(robot, drivetrain, qd, &zero[..n], qdd);
+    rnea_without_friction(robot, ws, q, qd, &zero[..n], &robot.gravity_base(), qdd);
+    add_friction(robot, friction, qd, qdd);
     for (b, t) in qdd.iter_mut().zip(tau) {
         *b = t - *b;
     }
-    // rigid_rnea left the joint transforms at q for the mass matrix.
+    // rnea_without_friction left the joint transforms at q for the mass matrix.
     for row in &mut ws.mass[..n] {
         row[..n].fill(0.0);
     }
     let mass = &mut ws.mass;
-    composite_rigid_body(robot, &mut ws.composite, &ws.frames.r, &ws.frames.p, |i, k, value| {
+    composite_rigid_body(robot, &mut ws.composite, &ws.links.r, &ws.links.p, |i, k, value| {
         mass[i.max(k)][i.min(k)] = value
     });
-    if drivetrain == Drivetrain::Included {
-        for (i, joint) in robot.joints().iter().enumerate() {
-            mass[i][i] += joint.armature;
-        }
-    }
     cholesky_solve(mass, qdd, n)
 }
 
-/// Forward dynamics, drivetrain included; see [`forward_dynamics_into`].
+/// Forward dynamics, friction included; see [`forward_dynamics_into`].
 #[cfg(feature = "alloc")]
 pub fn forward_dynamics<const N: usize>(
     robot: &Robot<N>,
@@ -83,6 +78,6 @@ pub fn forward_dynamics<const N: usize>(
     tau: &[f64],
 ) -> Result<alloc::vec::Vec<f64>> {
     let mut qdd = alloc::vec![0.0; robot.dof()];
-    forward_dynamics_into(robot, &mut Workspace::new(), q, qd, tau, Drivetrain::Included, &mut qdd)?;
+    forward_dynamics_into(robot, &mut Workspace::new(), q, qd, tau, Friction::Included, &mut qdd)?;
     Ok(qdd)
 }

@@ -8,7 +8,7 @@ use nalgebra::{DMatrixViewMut, Matrix3, Matrix4, SimdValue, Vector3};
 
 use crate::error::{Error, Quantity, Result};
 use crate::model::{check_len, JointType, Robot};
-use crate::workspace::{Frames, Lanes, Workspace};
+use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
 /// A frame of the robot whose pose or Jacobian is wanted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,7 +40,11 @@ fn sin_cos<T: SimdValue<Element = f64> + Copy>(q: T) -> (T, T) {
 }
 
 /// Fills ⁱ⁻¹Rᵢ and ⁱ⁻¹Pᵢ, the pose of each joint frame in its parent's, at q.
-pub(crate) fn update_joint_transforms<const N: usize, T: Lanes>(robot: &Robot<N>, frames: &mut Frames<N, T>, q: &[T]) {
+pub(crate) fn update_joint_transforms<const N: usize, T: Lanes>(
+    robot: &Robot<N>,
+    frames: &mut LinkQuantities<N, T>,
+    q: &[T],
+) {
     for (i, b) in robot.bodies().iter().enumerate() {
         let rotation = b.rotation.map(T::splat);
         match b.kind {
@@ -63,9 +67,9 @@ pub(crate) fn update_joint_transforms<const N: usize, T: Lanes>(robot: &Robot<N>
 
 /// Fills ⁰Tᵢ, the pose of each joint frame in frame 0, at q.
 pub(crate) fn update_poses<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
-    update_joint_transforms(robot, &mut ws.frames, q);
+    update_joint_transforms(robot, &mut ws.links, q);
     for (i, b) in robot.bodies().iter().enumerate() {
-        let local = homogeneous(&ws.frames.r[i], &ws.frames.p[i]);
+        let local = homogeneous(&ws.links.r[i], &ws.links.p[i]);
         ws.t[i] = match b.parent {
             Some(p) => ws.t[p] * local,
             None => local,
@@ -105,7 +109,9 @@ pub fn forward_kinematics_into<const N: usize>(
 /// The geometric Jacobian of `frame` at q, without allocation, into `out`
 /// (6 × dof): rows 0–2 map q̇ to the linear velocity of the frame's origin,
 /// rows 3–5 to the frame's angular velocity, both in world coordinates.
-/// Columns of joints that do not move the frame are zero.
+/// Columns of joints that do not move the frame are zero. This is
+/// Pinocchio's `LOCAL_WORLD_ALIGNED` frame Jacobian and the Robotics
+/// Toolbox's `jacob0`.
 pub fn jacobian_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,

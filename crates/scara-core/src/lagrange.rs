@@ -1,5 +1,5 @@
 //! Inverse dynamics by Euler-Lagrange in Uicker's 4×4-matrix form (Uicker
-//! 1965; Schilling ch. 6): Q = D(q) q̈ + h(q, q̇) + C(q).
+//! 1965; Schilling ch. 6): Q = D(q) q̈ + h(q, q̇) + g(q).
 //!
 //! | symbol | meaning                                                        |
 //! |--------|----------------------------------------------------------------|
@@ -11,21 +11,22 @@
 //! | Jᵢ     | pseudo-inertia of link i about its joint frame's origin        |
 //! | r̄ᵢ     | centre of mass of link i, homogeneous, in its joint frame       |
 //! | ḡ      | gravity in frame 0, homogeneous (gₓ, g_y, g_z, 0)              |
-//! | Dᵢₖ    | Σⱼ Tr(Uⱼₖ Jⱼ Uⱼᵢᵀ): the mass matrix                             |
+//! | Iₐᵢ    | joint i's armature (reflected rotor inertia)                    |
+//! | Dᵢₖ    | Σⱼ Tr(Uⱼₖ Jⱼ Uⱼᵢᵀ), plus Iₐᵢ where i = k: the mass matrix        |
 //! | hᵢₖₘ   | Σⱼ Tr(Uⱼₖₘ Jⱼ Uⱼᵢᵀ), so hᵢ = Σₖ Σₘ hᵢₖₘ q̇ₖ q̇ₘ                 |
-//! | Cᵢ     | −Σⱼ mⱼ ḡᵀ Uⱼᵢ r̄ⱼ: the gravity torques                          |
+//! | gᵢ     | −Σⱼ mⱼ ḡᵀ Uⱼᵢ r̄ⱼ: the gravity torques                          |
 //!
 //! The sums over j run over the links that joints i, k (and m) support. The
 //! hᵢₖₘ are the Christoffel symbols of D (the U's symmetry makes the three
 //! terms of the Christoffel form collapse into one), so the Coriolis matrix
 //! with Ṁ − 2C skew is simply Cᵢₖ = Σₘ hᵢₖₘ q̇ₘ.
 //!
-//! O(n⁴), but it yields D, h and C one by one; [`rnea`](crate::rnea) is the O(n) method.
+//! O(n⁴), but it yields D, h, g and the Coriolis matrix one by one; [`rnea`](crate::rnea) is the O(n) method.
 
 use nalgebra::{DMatrixViewMut, Matrix4, Vector4};
 
-use crate::drivetrain::{add_drivetrain, Drivetrain};
 use crate::error::{Quantity, Result};
+use crate::friction::{add_friction, Friction};
 use crate::kinematics::update_poses;
 use crate::model::{JointType, Robot};
 use crate::rnea::check_state;
@@ -65,7 +66,7 @@ fn prepare<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
 }
 
 /// Uᵢⱼ = ∂⁰Tᵢ/∂qⱼ.
-fn u<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, j: usize) -> Matrix4<f64> {
+fn u_ij<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, j: usize) -> Matrix4<f64> {
     if robot.supports(j, i) {
         ws.delta[j] * ws.t[i]
     } else {
@@ -74,7 +75,7 @@ fn u<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, j: usize) ->
 }
 
 /// Uᵢⱼₖ = ∂²⁰Tᵢ/∂qⱼ∂qₖ.
-fn u2<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, j: usize, k: usize) -> Matrix4<f64> {
+fn u_ijk<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, j: usize, k: usize) -> Matrix4<f64> {
     if robot.supports(j, i) && robot.supports(k, i) {
         // Both lie on the path to i, so the smaller index is the nearer the base.
         let (a, b) = (j.min(k), j.max(k));
@@ -94,10 +95,14 @@ fn common_links<const N: usize>(robot: &Robot<N>, i: usize, k: usize) -> impl It
     (i.max(k)..robot.dof()).filter(move |&j| robot.supports(i, j) && robot.supports(k, j))
 }
 
-/// Dᵢₖ of the rigid bodies (no armature).
+/// Dᵢₖ, with joint i's armature Iₐ on the diagonal.
 fn d<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, k: usize) -> f64 {
     let bodies = robot.bodies();
-    common_links(robot, i, k).map(|j| trace(&u(robot, ws, j, k), &bodies[j].pseudo_inertia, &u(robot, ws, j, i))).sum()
+    let rotor = if i == k { bodies[i].armature } else { 0.0 };
+    rotor
+        + common_links(robot, i, k)
+            .map(|j| trace(&u_ij(robot, ws, j, k), &bodies[j].pseudo_inertia, &u_ij(robot, ws, j, i)))
+            .sum::<f64>()
 }
 
 /// Cᵢₖ of the Coriolis matrix: Σₘ hᵢₖₘ q̇ₘ.
@@ -107,29 +112,23 @@ fn coriolis<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, qd: &[f64], i: 
         .map(|j| {
             let mut u_jk_dot = Matrix4::zeros();
             for (m, qd_m) in qd.iter().enumerate().take(j + 1) {
-                u_jk_dot += u2(robot, ws, j, k, m) * *qd_m;
+                u_jk_dot += u_ijk(robot, ws, j, k, m) * *qd_m;
             }
-            trace(&u_jk_dot, &bodies[j].pseudo_inertia, &u(robot, ws, j, i))
+            trace(&u_jk_dot, &bodies[j].pseudo_inertia, &u_ij(robot, ws, j, i))
         })
         .sum()
 }
 
-/// Cᵢ, the gravity torque of joint i: −Σⱼ ḡᵀ Uⱼᵢ (mⱼ r̄ⱼ), and mⱼ r̄ⱼ is Jⱼ's last column.
+/// gᵢ, the gravity torque of joint i: −Σⱼ ḡᵀ Uⱼᵢ (mⱼ r̄ⱼ), and mⱼ r̄ⱼ is Jⱼ's last column.
 fn gravity<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize) -> f64 {
     let g = robot.gravity_base();
     let g = Vector4::new(g.x, g.y, g.z, 0.0);
     let bodies = robot.bodies();
-    common_links(robot, i, i).map(|j| -g.dot(&(u(robot, ws, j, i) * bodies[j].pseudo_inertia.column(3)))).sum()
-}
-
-/// Dᵢₖ with the armature on the diagonal.
-fn mass_entry<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize, k: usize) -> f64 {
-    let armature = if i == k { robot.joints()[i].armature } else { 0.0 };
-    d(robot, ws, i, k) + armature
+    common_links(robot, i, i).map(|j| -g.dot(&(u_ij(robot, ws, j, i) * bodies[j].pseudo_inertia.column(3)))).sum()
 }
 
 /// Inverse dynamics by Euler-Lagrange, without allocation:
-/// τ = D(q) q̈ + h(q, q̇) + C(q), plus the drivetrain as `drivetrain` says.
+/// τ = D(q) q̈ + h(q, q̇) + g(q), armature in D, friction as `friction` says.
 /// Units and lengths as in [`rnea_into`](crate::rnea_into).
 pub fn lagrange_into<const N: usize>(
     robot: &Robot<N>,
@@ -137,7 +136,7 @@ pub fn lagrange_into<const N: usize>(
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
-    drivetrain: Drivetrain,
+    friction: Friction,
     tau: &mut [f64],
 ) -> Result<()> {
     check_state(robot, q, qd, qdd, tau)?;
@@ -147,7 +146,7 @@ pub fn lagrange_into<const N: usize>(
         let velocity: f64 = (0..robot.dof()).map(|k| coriolis(robot, ws, qd, i, k) * qd[k]).sum();
         *tau_i = inertial + velocity + gravity(robot, ws, i);
     }
-    add_drivetrain(robot, drivetrain, qd, qdd, tau);
+    add_friction(robot, friction, qd, tau);
     Ok(())
 }
 
@@ -164,7 +163,7 @@ pub fn mass_matrix_into<const N: usize>(
     prepare(robot, ws, q);
     for i in 0..robot.dof() {
         for k in 0..=i {
-            let entry = mass_entry(robot, ws, i, k);
+            let entry = d(robot, ws, i, k);
             out[(i, k)] = entry;
             out[(k, i)] = entry;
         }
@@ -194,7 +193,9 @@ pub fn coriolis_matrix_into<const N: usize>(
 }
 
 /// The velocity terms h(q, q̇) = Σₖ Σₘ hᵢₖₘ q̇ₖ q̇ₘ (Coriolis and centrifugal,
-/// N·m or N) into `out` (length dof), without allocation.
+/// N·m or N, gravity not included) into `out` (length dof), without
+/// allocation. Pinocchio's `nonLinearEffects` is h + g: add
+/// [`gravity_torques_into`]'s g(q) to compare.
 pub fn velocity_terms_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
@@ -212,7 +213,7 @@ pub fn velocity_terms_into<const N: usize>(
     Ok(())
 }
 
-/// The gravity torques C(q) (the seed's C, N·m or N) into `out` (length dof),
+/// The gravity torques g(q) (N·m or N; the seed calls them C) into `out` (length dof),
 /// without allocation.
 pub fn gravity_torques_into<const N: usize>(
     robot: &Robot<N>,
@@ -223,8 +224,8 @@ pub fn gravity_torques_into<const N: usize>(
     robot.check_len(Quantity::Position, q.len())?;
     robot.check_len(Quantity::Output, out.len())?;
     prepare(robot, ws, q);
-    for (i, c_i) in out.iter_mut().enumerate() {
-        *c_i = gravity(robot, ws, i);
+    for (i, g_i) in out.iter_mut().enumerate() {
+        *g_i = gravity(robot, ws, i);
     }
     Ok(())
 }
@@ -237,7 +238,7 @@ pub fn kinetic_energy<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q
     let mut energy = 0.0;
     for i in 0..robot.dof() {
         for k in 0..robot.dof() {
-            energy += 0.5 * qd[i] * mass_entry(robot, ws, i, k) * qd[k];
+            energy += 0.5 * qd[i] * d(robot, ws, i, k) * qd[k];
         }
     }
     Ok(energy)
@@ -259,10 +260,10 @@ mod allocating {
 
     use super::*;
 
-    /// Inverse dynamics by Euler-Lagrange, drivetrain included; see [`lagrange_into`].
+    /// Inverse dynamics by Euler-Lagrange, friction included; see [`lagrange_into`].
     pub fn lagrange<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<f64>> {
         let mut tau = alloc::vec![0.0; robot.dof()];
-        lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, Drivetrain::Included, &mut tau)?;
+        lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
         Ok(tau)
     }
 
@@ -287,7 +288,7 @@ mod allocating {
         Ok(out)
     }
 
-    /// The gravity torques C(q); see [`gravity_torques_into`].
+    /// The gravity torques g(q); see [`gravity_torques_into`].
     pub fn gravity_torques<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<Vec<f64>> {
         let mut out = alloc::vec![0.0; robot.dof()];
         gravity_torques_into(robot, &mut Workspace::new(), q, &mut out)?;

@@ -8,7 +8,7 @@
 //! - [`rnea_into`]: Recursive Newton-Euler, O(n);
 //! - [`lagrange_into`]: Euler-Lagrange in Uicker's 4×4 form, which also gives
 //!   the mass matrix D(q), the velocity terms h(q, q̇) and the gravity
-//!   torques C(q) one by one.
+//!   torques g(q) one by one.
 //!
 //! For the seed's 3-axis SCARA there is also its closed form,
 //! [`closed_form_into`]. Forward dynamics ([`forward_dynamics_into`], by the
@@ -19,13 +19,13 @@
 //! time in SIMD lanes.
 //!
 //! ```
-//! use scara_core::{rnea_into, robots, Drivetrain, Robot, Workspace};
+//! use scara_core::{rnea_into, robots, Friction, Robot, Workspace};
 //!
 //! let robot: Robot<3> = robots::seed_scara();
 //! let mut ws = Workspace::new();
 //! let s = robots::SEED_STATE;
 //! let mut tau = [0.0; 3];
-//! rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Drivetrain::Included, &mut tau)?;
+//! rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau)?;
 //! assert!((tau[0] - 17.0 / 6.0).abs() < 1e-12);
 //! assert!((tau[1] + 1.0).abs() < 1e-12);
 //! assert!((tau[2] - (0.5 - 0.5 * 9.81)).abs() < 1e-12);
@@ -56,9 +56,9 @@ extern crate std;
 
 mod closed_form;
 mod crba;
-mod drivetrain;
 mod error;
 mod forward;
+mod friction;
 mod kinematics;
 mod lagrange;
 mod model;
@@ -70,15 +70,15 @@ mod workspace;
 
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
-pub use drivetrain::Drivetrain;
 pub use error::{Error, Quantity, Result};
 pub use forward::forward_dynamics_into;
+pub use friction::Friction;
 pub use kinematics::{forward_kinematics_into, jacobian_into, Frame};
 pub use lagrange::{
     coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy,
     velocity_terms_into,
 };
-pub use model::{Axis, Friction, Joint, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
+pub use model::{Axis, Joint, JointFriction, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
 pub use nalgebra;
 pub use workspace::Workspace;
 

@@ -156,9 +156,9 @@ pub(crate) fn shift(m: f64, d: &Vector3<f64>) -> Matrix3<f64> {
     (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * m
 }
 
-/// Joint friction: viscous b·q̇ and Coulomb f_c·sign(q̇).
+/// A joint's friction coefficients: viscous b·q̇ and Coulomb f_c·sign(q̇).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct Friction {
+pub struct JointFriction {
     /// Viscous coefficient b, N·m·s/rad (revolute) or N·s/m (prismatic).
     pub viscous: f64,
     /// Coulomb friction f_c, N·m or N.
@@ -192,8 +192,9 @@ pub struct Joint {
     /// The link's mass properties, in the link frame.
     pub link: Link,
     /// Joint friction.
-    pub friction: Friction,
-    /// Reflected rotor inertia added to the mass matrix's diagonal, kg·m² or kg.
+    pub friction: JointFriction,
+    /// Reflected rotor inertia (armature), kg·m² or kg: part of the rigid
+    /// model, on the mass matrix's diagonal in every algorithm.
     pub armature: f64,
     /// Position, velocity and effort limits.
     pub limits: Limits,
@@ -253,7 +254,7 @@ impl Joint {
 
     /// With viscous and Coulomb friction.
     pub fn with_friction(self, viscous: f64, coulomb: f64) -> Self {
-        Joint { friction: Friction { viscous, coulomb }, ..self }
+        Joint { friction: JointFriction { viscous, coulomb }, ..self }
     }
 
     /// With reflected rotor inertia.
@@ -286,6 +287,9 @@ pub(crate) struct Body {
     pub pseudo_inertia: Matrix4<f64>,
     /// The link alone about the joint frame's origin, for the composite-rigid-body algorithm.
     pub about_origin: crate::workspace::Composite,
+    /// Reflected rotor inertia Iₐ (kg·m² or kg): part of the rigid model, it
+    /// adds Iₐ q̈ to τ and Iₐ to the mass matrix's diagonal in every algorithm.
+    pub armature: f64,
 }
 
 /// An immutable, validated robot of at most `N` joints.
@@ -454,6 +458,7 @@ impl<const N: usize> Robot<N> {
                 first_moment: link.com * link.mass,
                 inertia: link.inertia + shift(link.mass, &link.com),
             },
+            armature: joint.armature,
         }
     }
 

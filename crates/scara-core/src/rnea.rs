@@ -10,6 +10,7 @@
 //! | f, n   | force and moment exerted on link i by its parent     |
 //! | R, P   | ⁱ⁻¹Rᵢ and ⁱ⁻¹Pᵢ, frame i in its parent's frame        |
 //! | Pc, I  | centre of mass and inertia about it                 |
+//! | Iₐ     | the joint's armature (reflected rotor inertia)      |
 //!
 //! Gravity enters as an upward acceleration of the base, v̇₀ = −g, so every
 //! v̇ includes it. Children are summed into their parent in the inward pass,
@@ -17,11 +18,11 @@
 
 use nalgebra::Vector3;
 
-use crate::drivetrain::{add_drivetrain, Drivetrain};
 use crate::error::{Quantity, Result};
+use crate::friction::{add_friction, Friction};
 use crate::kinematics::update_joint_transforms;
 use crate::model::{JointType, Robot};
-use crate::workspace::{Frames, Lanes, Workspace};
+use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
 /// v × (s ẑ), written out because ẑ is sparse.
 fn cross_z<T: Lanes>(v: &Vector3<T>, s: T) -> Vector3<T> {
@@ -30,7 +31,13 @@ fn cross_z<T: Lanes>(v: &Vector3<T>, s: T) -> Vector3<T> {
 
 /// Outward iterations: ω, ω̇, v̇ of every link from the base out, then each
 /// link's F and N, left in f and n (n about the frame origin) for the inward pass.
-fn outward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut Frames<N, T>, qd: &[T], qdd: &[T], g: &Vector3<T>) {
+fn outward<const N: usize, T: Lanes>(
+    robot: &Robot<N>,
+    s: &mut LinkQuantities<N, T>,
+    qd: &[T],
+    qdd: &[T],
+    g: &Vector3<T>,
+) {
     for (i, b) in robot.bodies().iter().enumerate() {
         let r = &s.r[i];
         // The parent's motion seen in frame i: Rᵀω, Rᵀω̇ and Rᵀ(ω̇ × P + ω × (ω × P) + v̇).
@@ -69,13 +76,16 @@ fn outward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut Frames<N, T>, qd:
 }
 
 /// Inward iterations: from the leaves in, τᵢ is n·z (revolute) or f·z
-/// (prismatic), and each link passes R f and R n + P × R f to its parent.
-fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut Frames<N, T>, tau: &mut [T]) {
+/// (prismatic) plus the rotor's Iₐ q̈ᵢ, and each link passes R f and
+/// R n + P × R f to its parent.
+fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut LinkQuantities<N, T>, qdd: &[T], tau: &mut [T]) {
     for (i, b) in robot.bodies().iter().enumerate().rev() {
-        tau[i] = match b.kind {
-            JointType::Revolute => s.n[i].z,
-            JointType::Prismatic => s.f[i].z,
-        };
+        let rotor = T::splat(b.armature) * qdd[i];
+        tau[i] = rotor
+            + match b.kind {
+                JointType::Revolute => s.n[i].z,
+                JointType::Prismatic => s.f[i].z,
+            };
         if let Some(parent) = b.parent {
             let f = s.r[i] * s.f[i];
             let n = s.r[i] * s.n[i] + s.p[i].cross(&f);
@@ -85,11 +95,11 @@ fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut Frames<N, T>, tau:
     }
 }
 
-/// RNEA of the rigid bodies under gravity `g` (frame 0), no checks, on one
-/// state (`T = f64`) or on the lanes of several.
-fn passes<const N: usize, T: Lanes>(
+/// The Newton-Euler recursion without friction, under gravity `g` (frame
+/// 0) and without checks, on one state (`T = f64`) or on the lanes of several.
+fn newton_euler<const N: usize, T: Lanes>(
     robot: &Robot<N>,
-    s: &mut Frames<N, T>,
+    s: &mut LinkQuantities<N, T>,
     q: &[T],
     qd: &[T],
     qdd: &[T],
@@ -98,11 +108,11 @@ fn passes<const N: usize, T: Lanes>(
 ) {
     update_joint_transforms(robot, s, q);
     outward(robot, s, qd, qdd, &g.map(T::splat));
-    inward(robot, s, tau);
+    inward(robot, s, qdd, tau);
 }
 
-/// RNEA of the rigid bodies under gravity `g` (frame 0), no checks.
-pub(crate) fn rigid_rnea<const N: usize>(
+/// τ without friction (armature included) under gravity `g` (frame 0), no checks.
+pub(crate) fn rnea_without_friction<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
     q: &[f64],
@@ -111,7 +121,7 @@ pub(crate) fn rigid_rnea<const N: usize>(
     g: &Vector3<f64>,
     tau: &mut [f64],
 ) {
-    passes(robot, &mut ws.frames, q, qd, qdd, g, tau);
+    newton_euler(robot, &mut ws.links, q, qd, qdd, g, tau);
 }
 
 /// Checks the lengths of a state (q, q̇, q̈) and of the output τ.
@@ -131,7 +141,7 @@ pub(crate) fn check_state<const N: usize>(
 /// Inverse dynamics by Recursive Newton-Euler, without allocation: the joint
 /// torques and forces τ (N·m or N, length dof) that give accelerations q̈
 /// (rad/s² or m/s²) at positions q (rad or m) and velocities q̇ (rad/s or
-/// m/s), gravity included, the drivetrain as `drivetrain` says.
+/// m/s), gravity and armature included, friction as `friction` says.
 ///
 /// # Errors
 /// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if a slice's length is not dof.
@@ -141,20 +151,20 @@ pub fn rnea_into<const N: usize>(
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
-    drivetrain: Drivetrain,
+    friction: Friction,
     tau: &mut [f64],
 ) -> Result<()> {
     check_state(robot, q, qd, qdd, tau)?;
-    rigid_rnea(robot, ws, q, qd, qdd, &robot.gravity_base(), tau);
-    add_drivetrain(robot, drivetrain, qd, qdd, tau);
+    rnea_without_friction(robot, ws, q, qd, qdd, &robot.gravity_base(), tau);
+    add_friction(robot, friction, qd, tau);
     Ok(())
 }
 
-/// Inverse dynamics by Recursive Newton-Euler, drivetrain included; see [`rnea_into`].
+/// Inverse dynamics by Recursive Newton-Euler, friction included; see [`rnea_into`].
 #[cfg(feature = "alloc")]
 pub fn rnea<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<alloc::vec::Vec<f64>> {
     let mut tau = alloc::vec![0.0; robot.dof()];
-    rnea_into(robot, &mut Workspace::new(), q, qd, qdd, Drivetrain::Included, &mut tau)?;
+    rnea_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
     Ok(tau)
 }
 
@@ -174,13 +184,13 @@ mod batch {
     /// states at a time. Make one per thread and reuse it.
     #[derive(Clone, Debug)]
     pub struct BatchWorkspace<const N: usize> {
-        frames: Box<Frames<N, Four>>,
+        links: Box<LinkQuantities<N, Four>>,
     }
 
     impl<const N: usize> BatchWorkspace<N> {
         /// A fresh batch workspace (on the heap: it is large).
         pub fn new() -> Self {
-            BatchWorkspace { frames: Box::new(Frames::new()) }
+            BatchWorkspace { links: Box::new(LinkQuantities::new()) }
         }
     }
 
@@ -202,7 +212,7 @@ mod batch {
         q: &[f64],
         qd: &[f64],
         qdd: &[f64],
-        drivetrain: Drivetrain,
+        friction: Friction,
         tau: &mut [f64],
     ) -> Result<()> {
         let dof = robot.dof();
@@ -222,20 +232,20 @@ mod batch {
                 }
             }
             let [lq, lqd, lqdd, ltau] = &mut lanes;
-            passes(robot, &mut batch.frames, &lq[..dof], &lqd[..dof], &lqdd[..dof], &g, &mut ltau[..dof]);
+            newton_euler(robot, &mut batch.links, &lq[..dof], &lqd[..dof], &lqdd[..dof], &g, &mut ltau[..dof]);
             for l in 0..LANES {
                 let at = (first + l) * dof;
                 for (i, t) in tau[at..at + dof].iter_mut().enumerate() {
                     *t = ltau[i].extract(l);
                 }
-                add_drivetrain(robot, drivetrain, &qd[at..at + dof], &qdd[at..at + dof], &mut tau[at..at + dof]);
+                add_friction(robot, friction, &qd[at..at + dof], &mut tau[at..at + dof]);
             }
         }
         for k in whole..rows {
             let at = k * dof..(k + 1) * dof;
             let (q, qd, qdd) = (&q[at.clone()], &qd[at.clone()], &qdd[at.clone()]);
-            passes(robot, &mut ws.frames, q, qd, qdd, &g, &mut tau[at.clone()]);
-            add_drivetrain(robot, drivetrain, qd, qdd, &mut tau[at]);
+            newton_euler(robot, &mut ws.links, q, qd, qdd, &g, &mut tau[at.clone()]);
+            add_friction(robot, friction, qd, &mut tau[at]);
         }
         Ok(())
     }

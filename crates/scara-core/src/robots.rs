@@ -9,7 +9,7 @@ use crate::model::{Joint, JointType, Link, Robot};
 
 /// A joint state: positions, velocities and accelerations of every joint.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct State<const D: usize> {
+pub struct JointState<const D: usize> {
     /// q, rad or m.
     pub q: [f64; D],
     /// q̇, rad/s or m/s.
@@ -20,7 +20,7 @@ pub struct State<const D: usize> {
 
 /// The seed's state of its SCARA: q = (0, 0, 0.5 m), q̇ = (0.5, 0.25, 0.125),
 /// q̈ = (1, 1, 1), where τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
-pub const SEED_STATE: State<3> = State { q: [0.0, 0.0, 0.5], qd: [0.5, 0.25, 0.125], qdd: [1.0, 1.0, 1.0] };
+pub const SEED_STATE: JointState<3> = JointState { q: [0.0, 0.0, 0.5], qd: [0.5, 0.25, 0.125], qdd: [1.0, 1.0, 1.0] };
 
 /// The seed's 3-axis SCARA ([`ScaraParameters::SEED`]), no friction.
 /// `N` must be at least 3, which the compiler checks.

@@ -15,7 +15,7 @@ impl<T: SimdRealField<Element = f64> + Copy> Lanes for T {}
 #[derive(Clone, Debug)]
 pub struct Workspace<const N: usize> {
     /// The joint frames at q and the Newton-Euler quantities of every link.
-    pub(crate) frames: Frames<N, f64>,
+    pub(crate) links: LinkQuantities<N, f64>,
     /// ⁰Tᵢ: pose of joint frame i in frame 0.
     pub(crate) t: [Matrix4<f64>; N],
     /// Δᵢ = ⁰Tᵢ Qᵢ ⁰Tᵢ⁻¹, so that Uᵢⱼ = Δⱼ ⁰Tᵢ.
@@ -27,10 +27,11 @@ pub struct Workspace<const N: usize> {
     pub(crate) mass: [[f64; N]; N],
 }
 
-/// The joint frames at q and the Newton-Euler quantities of every link, of
+/// The joint transforms at q and the Newton-Euler quantities (velocities,
+/// accelerations, forces) of every link, of
 /// scalar type `T`: `f64`, or SIMD lanes holding several states at once.
 #[derive(Clone, Debug)]
-pub(crate) struct Frames<const N: usize, T: Lanes> {
+pub(crate) struct LinkQuantities<const N: usize, T: Lanes> {
     /// ⁱ⁻¹Rᵢ: rotation of joint frame i in its parent's joint frame, at q.
     pub r: [Matrix3<T>; N],
     /// ⁱ⁻¹Pᵢ: origin of joint frame i in its parent's joint frame, at q.
@@ -47,9 +48,9 @@ pub(crate) struct Frames<const N: usize, T: Lanes> {
     pub n: [Vector3<T>; N],
 }
 
-impl<const N: usize, T: Lanes> Frames<N, T> {
+impl<const N: usize, T: Lanes> LinkQuantities<N, T> {
     pub fn new() -> Self {
-        Frames {
+        LinkQuantities {
             r: [Matrix3::zeros(); N],
             p: [Vector3::zeros(); N],
             omega: [Vector3::zeros(); N],
@@ -73,7 +74,7 @@ impl<const N: usize> Workspace<N> {
     /// A fresh workspace.
     pub fn new() -> Self {
         Workspace {
-            frames: Frames::new(),
+            links: LinkQuantities::new(),
             t: [Matrix4::zeros(); N],
             delta: [Matrix4::zeros(); N],
             composite: [Composite::default(); N],

@@ -62,7 +62,7 @@ pub use write::{to_toml, to_urdf};
 pub const CAPACITY: usize = 128;
 
 /// A robot as loaded from a file.
-pub type HostRobot = scara_core::Robot<CAPACITY>;
+pub type AnyRobot = scara_core::Robot<CAPACITY>;
 
 /// The kind of robot file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,9 +91,10 @@ impl SourceFormat {
     }
 }
 
-/// A joint state in SI units (rad or m, and their rates), one entry per joint.
+/// A joint state in SI units (rad or m, and their rates), one entry per
+/// joint: the heap form of [`scara_core::robots::JointState`].
 #[derive(Clone, Debug, PartialEq, Default)]
-pub struct State {
+pub struct JointState {
     /// Positions q.
     pub q: Vec<f64>,
     /// Velocities q̇.
@@ -106,13 +107,13 @@ pub struct State {
 #[derive(Clone, Debug)]
 pub struct LoadedRobot {
     /// The validated model.
-    pub robot: HostRobot,
+    pub robot: AnyRobot,
     /// The robot's name (`name` in TOML, `<robot name>` in URDF).
     pub name: String,
     /// The joints' names, in the model's order.
     pub joint_names: Vec<String>,
     /// The example state of the file's `[state]` table, converted to SI.
-    pub state: Option<State>,
+    pub state: Option<JointState>,
     /// Things the loader changed or could not model, one sentence each.
     pub warnings: Vec<String>,
     /// Which format the robot came from.

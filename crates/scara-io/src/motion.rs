@@ -153,7 +153,7 @@ pub(crate) struct Context<'a> {
     /// Radians per unit of the robot file's angles.
     pub angle: f64,
     /// The robot file's `[state]` (SI), the default of a constant acceleration.
-    pub state: Option<&'a crate::State>,
+    pub state: Option<&'a crate::JointState>,
     /// The directory a `file` is relative to.
     pub dir: Option<PathBuf>,
 }
@@ -338,8 +338,9 @@ impl MotionToml {
         let dof = cx.dof();
         let spec = match kind.get_ref() {
             KindToml::ConstantAcceleration => {
-                let state =
-                    |pick: fn(&crate::State) -> &Vec<f64>| cx.state.map_or_else(|| vec![0.0; dof], |s| pick(s).clone());
+                let state = |pick: fn(&crate::JointState) -> &Vec<f64>| {
+                    cx.state.map_or_else(|| vec![0.0; dof], |s| pick(s).clone())
+                };
                 let read = |key, v: &Option<Spanned<toml::Value>>, default: Vec<f64>| match v {
                     Some(v) => cx.vector(key, v, angle, None),
                     None => Ok(default),

@@ -13,7 +13,7 @@ use scara_core::{Axis, Joint, JointType, Limits, Link, Quantity};
 use crate::error::{did_you_mean, ErrorKind, LoadError, Result};
 use crate::motion::{Context, MotionToml};
 use crate::pose::{axis_joint, from_xyz_rpy};
-use crate::{build_robot, LoadedRobot, RobotBuild, SourceFormat, State};
+use crate::{build_robot, JointState, LoadedRobot, RobotBuild, SourceFormat};
 
 /// Keys of the file's top level, for "did you mean".
 const TOP_KEYS: &[&str] = &["name", "convention", "angles", "gravity", "base", "tool", "joints", "state", "motion"];
@@ -549,7 +549,7 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
                     .map(|(x, k)| if *k == JointType::Revolute { x * angle } else { *x })
                     .collect())
             };
-            Some(State { q: read("q", &s.q)?, qd: read("qd", &s.qd)?, qdd: read("qdd", &s.qdd)? })
+            Some(JointState { q: read("q", &s.q)?, qd: read("qd", &s.qd)?, qdd: read("qdd", &s.qdd)? })
         }
     };
     let motion = match &file.motion {

@@ -98,8 +98,8 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use scara_core::{rnea_into, robots, Drivetrain, Error};
-    use scara_io::HostRobot;
+    use scara_core::{rnea_into, robots, Error, Friction};
+    use scara_io::AnyRobot;
 
     /// One state at a time through `run_chunks`, as `Robot::compute` does.
     fn run<const K: usize, F>(
@@ -127,33 +127,33 @@ mod tests {
 
     #[test]
     fn a_batch_split_across_threads_equals_one_state_at_a_time() {
-        let robot: HostRobot = robots::puma560();
+        let robot: AnyRobot = robots::puma560();
         let (n, dof) = (5000, 6);
         let (q, qd, qdd) = (states(n, dof), states(n, dof), states(n, dof));
         let inputs = Inputs { values: [&q[..], &qd[..], &qdd[..]], batched: [true, true, true], dof };
         let mut out = vec![0.0; n * dof];
         run(&inputs, n, &mut out, dof, 64, |s, [q, qd, qdd], out| {
-            rnea_into(&robot, &mut s.ws, q, qd, qdd, Drivetrain::Included, out)
+            rnea_into(&robot, &mut s.ws, q, qd, qdd, Friction::Included, out)
         })
         .unwrap();
         let mut ws = Workspace::new();
         let mut tau = [0.0; 6];
         for k in 0..n {
             let state = |v: &[f64]| v[k * dof..(k + 1) * dof].to_vec();
-            rnea_into(&robot, &mut ws, &state(&q), &state(&qd), &state(&qdd), Drivetrain::Included, &mut tau).unwrap();
+            rnea_into(&robot, &mut ws, &state(&q), &state(&qd), &state(&qdd), Friction::Included, &mut tau).unwrap();
             assert_eq!(tau[..], out[k * dof..(k + 1) * dof]);
         }
     }
 
     #[test]
     fn a_single_state_is_used_for_every_state_of_the_batch() {
-        let robot: HostRobot = robots::seed_scara();
+        let robot: AnyRobot = robots::seed_scara();
         let q = states(10, 3);
         let zero = [0.0; 3];
         let inputs = Inputs { values: [&q[..], &zero[..], &zero[..]], batched: [true, false, false], dof: 3 };
         let mut out = vec![0.0; 30];
         run(&inputs, 10, &mut out, 3, 1, |s, [q, qd, qdd], out| {
-            rnea_into(&robot, &mut s.ws, q, qd, qdd, Drivetrain::Excluded, out)
+            rnea_into(&robot, &mut s.ws, q, qd, qdd, Friction::Excluded, out)
         })
         .unwrap();
         assert!(out.chunks(3).all(|tau| (tau[2] + 0.5 * 9.81).abs() < 1e-12));

@@ -18,9 +18,9 @@ use scara_core::nalgebra::{DMatrixViewMut, Vector3};
 use scara_core::{
     closed_form_into, coriolis_matrix_into, forward_dynamics_into, forward_kinematics_into, gravity_torques_into,
     jacobian_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
-    robots, velocity_terms_into, Drivetrain, Frame, JointType, Result as CoreResult, ScaraParameters,
+    robots, velocity_terms_into, Frame, Friction, JointType, Result as CoreResult, ScaraParameters,
 };
-use scara_io::{HostRobot, SourceFormat};
+use scara_io::{AnyRobot, SourceFormat};
 
 mod batch;
 mod errors;
@@ -45,13 +45,13 @@ fn builtin_joint_name(i: usize) -> String {
 /// A robot with the names its description gave.
 #[derive(Clone)]
 struct Model {
-    robot: HostRobot,
+    robot: AnyRobot,
     name: String,
     joint_names: Vec<String>,
 }
 
 impl Model {
-    fn new(robot: HostRobot, name: &str) -> Self {
+    fn new(robot: AnyRobot, name: &str) -> Self {
         let joint_names = (0..robot.dof()).map(builtin_joint_name).collect();
         Model { robot, name: name.to_string(), joint_names }
     }
@@ -135,7 +135,7 @@ impl PyRobot {
         kernel: F,
     ) -> PyResult<Bound<'py, PyAny>>
     where
-        F: Fn(&HostRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+        F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
     {
         let stride: usize = per_state.iter().product();
         self.compute_chunks(py, args, per_state, parallel_from, |robot, scratch, inputs, first, out| {
@@ -157,7 +157,7 @@ impl PyRobot {
         kernel: F,
     ) -> PyResult<Bound<'py, PyAny>>
     where
-        F: Fn(&HostRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
+        F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
     {
         let model = self.model();
         let dof = model.robot.dof();
@@ -206,17 +206,17 @@ impl PyRobot {
     }
 }
 
-/// The drivetrain of a call's `friction` argument.
-fn drivetrain(friction: bool) -> Drivetrain {
+/// The friction switch of a call's `friction` argument.
+fn friction_switch(friction: bool) -> Friction {
     if friction {
-        Drivetrain::Included
+        Friction::Included
     } else {
-        Drivetrain::Excluded
+        Friction::Excluded
     }
 }
 
 /// Each joint's type, ``"revolute"`` or ``"prismatic"``, in the order of q.
-fn joint_types(robot: &HostRobot) -> Vec<&'static str> {
+fn joint_types(robot: &AnyRobot) -> Vec<&'static str> {
     robot.joints().iter().map(|j| scara_io::joint_type_name(j.kind)).collect()
 }
 
@@ -389,8 +389,9 @@ impl PyRobot {
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
     ///     qd: joint velocities, rad/s or m/s; same shapes.
     ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
-    ///     friction: include the drivetrain (viscous b·q̇ and Coulomb
-    ///         f_c·sign(q̇) friction, armature·q̈); False for the rigid bodies alone.
+    ///     friction: include joint friction (viscous b·q̇ and Coulomb
+    ///         f_c·sign(q̇)); False leaves it out. Armature is part of the
+    ///         model and always included.
     ///
     /// Returns:
     ///     τ, N·m (revolute) or N (prismatic), float64, shape (dof,) or (N, dof).
@@ -407,7 +408,7 @@ impl PyRobot {
         qdd: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let dt = drivetrain(friction);
+        let dt = friction_switch(friction);
         let dof = self.model().robot.dof();
         self.compute_chunks(
             py,
@@ -436,8 +437,8 @@ impl PyRobot {
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
     ///     qd: joint velocities, rad/s or m/s; same shapes.
     ///     tau: joint torques and forces, N·m or N; same shapes.
-    ///     friction: include the drivetrain (viscous and Coulomb friction
-    ///         resisting q̇, armature adding to D); False for the rigid bodies alone.
+    ///     friction: include joint friction (viscous and Coulomb, resisting
+    ///         q̇); False leaves it out. Armature is always in D.
     ///
     /// Returns:
     ///     q̈, rad/s² or m/s², float64, shape (dof,) or (N, dof).
@@ -454,7 +455,7 @@ impl PyRobot {
         tau: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let dt = drivetrain(friction);
+        let dt = friction_switch(friction);
         let dof = self.model().robot.dof();
         self.compute(py, [(q, "q"), (qd, "qd"), (tau, "tau")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
             forward_dynamics_into(r, &mut s.ws, q, qd, tau, dt, out)
@@ -472,8 +473,8 @@ impl PyRobot {
     ///         of dof joints.
     ///     duration: s, ≥ 0; rounded to a whole number of steps.
     ///     dt: the sample spacing, s, > 0.
-    ///     friction: include the drivetrain in τ (viscous and Coulomb
-    ///         friction, armature).
+    ///     friction: include joint friction in τ (viscous and Coulomb);
+    ///         armature is always included.
     ///
     /// Returns:
     ///     a ``PrescribedResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd``,
@@ -515,8 +516,8 @@ impl PyRobot {
     ///     rtol: relative tolerance of ``"dopri"``.
     ///     atol: absolute tolerance of ``"dopri"``, rad or m (rad/s or m/s
     ///         for velocities).
-    ///     friction: include the drivetrain (viscous and Coulomb friction,
-    ///         armature) in the simulated robot.
+    ///     friction: include joint friction (viscous and Coulomb) in the
+    ///         simulated robot; armature is always included.
     ///
     /// Returns:
     ///     a ``SimulationResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd`` and
@@ -554,8 +555,8 @@ impl PyRobot {
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
     ///     qd: joint velocities, rad/s or m/s; same shapes.
     ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
-    ///     friction: include the drivetrain (viscous and Coulomb friction,
-    ///         armature); False for the rigid bodies alone.
+    ///     friction: include joint friction (viscous and Coulomb); False
+    ///         leaves it out. Armature is always included.
     ///
     /// Returns:
     ///     τ, N·m or N, float64, shape (dof,) or (N, dof).
@@ -571,7 +572,7 @@ impl PyRobot {
         qdd: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let dt = drivetrain(friction);
+        let dt = friction_switch(friction);
         let dof = self.model().robot.dof();
         self.compute(py, [(q, "q"), (qd, "qd"), (qdd, "qdd")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q, qd, qdd], out| {
             lagrange_into(r, &mut s.ws, q, qd, qdd, dt, out)
@@ -586,8 +587,8 @@ impl PyRobot {
     ///     q: (θ₁ rad, θ₂ rad, d₃ m); shape (3,) or (N, 3).
     ///     qd: joint velocities, rad/s, rad/s, m/s; same shapes.
     ///     qdd: joint accelerations, rad/s², rad/s², m/s²; same shapes.
-    ///     friction: include the drivetrain (the seed's b₁..b₃, Coulomb
-    ///         friction, armature).
+    ///     friction: include joint friction (the seed's b₁..b₃, Coulomb
+    ///         friction); armature is always included.
     ///
     /// Returns:
     ///     (τ₁ N·m, τ₂ N·m, f₃ N), float64, shape (3,) or (N, 3).
@@ -608,7 +609,7 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
-        let dt = drivetrain(friction);
+        let dt = friction_switch(friction);
         let dof = model.robot.dof();
         self.compute(py, [(q, "q"), (qd, "qd"), (qdd, "qdd")], &[dof], PARALLEL_FROM_FAST, |r, _, [q, qd, qdd], out| {
             closed_form_into(r, q, qd, qdd, dt, out)

@@ -19,7 +19,7 @@ use crate::batch::with_scratch;
 use crate::errors::{dimension_error, input_error, internal_error, motion_error};
 use crate::motion::{motion_arg, ComputedTorque, MotionData, RecordedTorque};
 use crate::states::array_arg;
-use crate::{drivetrain, joint_types, Model, PyRobot};
+use crate::{friction_switch, joint_types, Model, PyRobot};
 
 /// The most joint values one array of a run may hold (8 bytes each).
 /// `TimeGrid` bounds the samples of a run; this bounds samples × dof, which
@@ -223,7 +223,7 @@ pub fn prescribed(
     check_motion_dof(py, &motion, dof, "motion")?;
     let grid = grid(py, duration, dt, dof)?;
     let samples = grid.samples();
-    let drivetrain = drivetrain(friction);
+    let friction = friction_switch(friction);
     let robot = &model.robot;
     let (t, series, closed_form) = detached(py, &model, || {
         let mut t = Vec::with_capacity(samples);
@@ -231,7 +231,7 @@ pub fn prescribed(
         let mut closed_form = true;
         with_scratch(|s| {
             motion.with(|m| {
-                core_prescribed(robot, &mut s.ws, &m, grid, drivetrain, |sample| {
+                core_prescribed(robot, &mut s.ws, &m, grid, friction, |sample| {
                     t.push(sample.t);
                     let [q, qd, qdd, rnea, lagrange, closed] = &mut series;
                     q.push(sample.q);
@@ -363,14 +363,14 @@ pub fn simulate(
     let samples = grid.samples();
     let integrator = integrator_arg(py, integrator, rtol, atol)?;
     let torque = torque_arg(py, torque, dof)?;
-    let drivetrain = drivetrain(friction);
+    let friction = friction_switch(friction);
     let robot = &model.robot;
     let (t, series, stats) = detached(py, &model, || {
         let mut t = Vec::with_capacity(samples);
         let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
         let stats = with_scratch(|s| {
             let mut run = |input: &mut dyn TorqueInput<CAPACITY>| {
-                forward(robot, &mut s.ws, &mut Dyn(input), &q0, &qd0, grid, integrator, drivetrain, |sample| {
+                forward(robot, &mut s.ws, &mut Dyn(input), &q0, &qd0, grid, integrator, friction, |sample| {
                     t.push(sample.t);
                     let [q, qd, qdd, tau] = &mut series;
                     q.push(sample.q);

@@ -1,0 +1,277 @@
+//! Forward simulation: forward dynamics integrated in time, one step
+//! function per integrator.
+
+use super::{positive, TimeGrid, TorqueInput};
+use crate::error::{Error, Quantity, Result};
+use crate::forward::forward_dynamics_into;
+use crate::friction::Friction;
+use crate::model::Robot;
+use crate::workspace::Workspace;
+
+/// How forward dynamics is integrated in time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Integrator {
+    /// Classical fixed-step Runge-Kutta of order 4.
+    Rk4,
+    /// Fixed-step semi-implicit (symplectic) Euler: q̇ first, then q with the new q̇.
+    SemiImplicitEuler,
+    /// Adaptive Dormand-Prince 5(4), steps chosen to meet the tolerances and
+    /// to land on every output time.
+    DormandPrince {
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance, rad or m (and per second for velocities).
+        atol: f64,
+    },
+}
+
+impl Integrator {
+    /// The relative tolerance of Dormand-Prince unless told otherwise (CLI and Python).
+    pub const DEFAULT_RTOL: f64 = 1e-8;
+    /// The absolute tolerance of Dormand-Prince unless told otherwise (CLI and Python).
+    pub const DEFAULT_ATOL: f64 = 1e-10;
+}
+
+/// One sample of a forward simulation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardSample<'a> {
+    /// Time, s.
+    pub t: f64,
+    /// q reached.
+    pub q: &'a [f64],
+    /// q̇ reached.
+    pub qd: &'a [f64],
+    /// q̈ that the applied torque gives at (t, q, q̇).
+    pub qdd: &'a [f64],
+    /// τ applied at (t, q, q̇).
+    pub tau: &'a [f64],
+}
+
+/// What a forward simulation did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ForwardStats {
+    /// Steps taken (accepted, for the adaptive integrator).
+    pub steps: usize,
+    /// Steps rejected by the adaptive integrator.
+    pub rejected: usize,
+    /// Evaluations of forward dynamics.
+    pub evaluations: usize,
+}
+
+/// A point (q, q̇) of the phase space of up to N joints, or its derivative (q̇, q̈).
+#[derive(Clone, Copy, Debug)]
+struct Phase<const N: usize> {
+    q: [f64; N],
+    qd: [f64; N],
+}
+
+impl<const N: usize> Phase<N> {
+    const ZERO: Self = Phase { q: [0.0; N], qd: [0.0; N] };
+
+    /// Entry i of the 2n-vector (q, q̇).
+    fn get(&self, i: usize, n: usize) -> f64 {
+        if i < n {
+            self.q[i]
+        } else {
+            self.qd[i - n]
+        }
+    }
+}
+
+/// y + h Σ bⱼ kⱼ, into out.
+fn combine<const N: usize>(out: &mut Phase<N>, n: usize, y: &Phase<N>, h: f64, terms: &[(f64, &Phase<N>)]) {
+    for i in 0..n {
+        out.q[i] = y.q[i] + h * terms.iter().map(|(b, k)| b * k.q[i]).sum::<f64>();
+        out.qd[i] = y.qd[i] + h * terms.iter().map(|(b, k)| b * k.qd[i]).sum::<f64>();
+    }
+}
+
+/// The state derivative (q̇, q̈) of a robot under a torque input.
+struct Dynamics<'r, 'i, const N: usize, I> {
+    robot: &'r Robot<N>,
+    input: &'i mut I,
+    friction: Friction,
+    evaluations: usize,
+}
+
+impl<const N: usize, I: TorqueInput<N>> Dynamics<'_, '_, N, I> {
+    /// q̈ and τ at (t, q, q̇).
+    fn accelerate(
+        &mut self,
+        ws: &mut Workspace<N>,
+        t: f64,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &mut [f64],
+        tau: &mut [f64],
+    ) -> Result<()> {
+        self.evaluations += 1;
+        self.input.torque(ws, t, q, qd, tau)?;
+        forward_dynamics_into(self.robot, ws, q, qd, tau, self.friction, qdd)
+    }
+
+    /// The derivative of y = (q, q̇) at t.
+    fn derivative(&mut self, ws: &mut Workspace<N>, t: f64, y: &Phase<N>) -> Result<Phase<N>> {
+        let n = self.robot.dof();
+        let (mut dy, mut tau) = (Phase::ZERO, [0.0; N]);
+        dy.q[..n].copy_from_slice(&y.qd[..n]);
+        self.accelerate(ws, t, &y.q[..n], &y.qd[..n], &mut dy.qd[..n], &mut tau[..n])?;
+        Ok(dy)
+    }
+}
+
+/// The Dormand-Prince 5(4) tableau: nodes c and stages a (the last row is
+/// also the 5th-order weights: first same as last), and the error weights
+/// b − b̂.
+const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const DP_A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+const DP_E: [f64; 7] =
+    [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
+
+/// One RK4 step of length h from (t, y).
+fn rk4_step<const N: usize, I: TorqueInput<N>>(
+    f: &mut Dynamics<'_, '_, N, I>,
+    ws: &mut Workspace<N>,
+    t: f64,
+    h: f64,
+    y: &Phase<N>,
+) -> Result<Phase<N>> {
+    let n = f.robot.dof();
+    let mut trial = Phase::ZERO;
+    let k1 = f.derivative(ws, t, y)?;
+    combine(&mut trial, n, y, h / 2.0, &[(1.0, &k1)]);
+    let k2 = f.derivative(ws, t + h / 2.0, &trial)?;
+    combine(&mut trial, n, y, h / 2.0, &[(1.0, &k2)]);
+    let k3 = f.derivative(ws, t + h / 2.0, &trial)?;
+    combine(&mut trial, n, y, h, &[(1.0, &k3)]);
+    let k4 = f.derivative(ws, t + h, &trial)?;
+    combine(&mut trial, n, y, h, &[(1.0 / 6.0, &k1), (1.0 / 3.0, &k2), (1.0 / 3.0, &k3), (1.0 / 6.0, &k4)]);
+    Ok(trial)
+}
+
+/// One semi-implicit Euler step of length h from (t, y): q̇ first, then q with the new q̇.
+fn semi_implicit_euler_step<const N: usize, I: TorqueInput<N>>(
+    f: &mut Dynamics<'_, '_, N, I>,
+    ws: &mut Workspace<N>,
+    t: f64,
+    h: f64,
+    y: &Phase<N>,
+) -> Result<Phase<N>> {
+    let n = f.robot.dof();
+    let mut next = *y;
+    let dy = f.derivative(ws, t, y)?;
+    for i in 0..n {
+        next.qd[i] += h * dy.qd[i];
+        next.q[i] += h * next.qd[i];
+    }
+    Ok(next)
+}
+
+/// One Dormand-Prince 5(4) trial step of length h from (t, y): the 5th-order
+/// state and its error estimate in the RMS norm scaled by the tolerances
+/// (≤ 1 to accept).
+#[allow(clippy::too_many_arguments)]
+fn dormand_prince_step<const N: usize, I: TorqueInput<N>>(
+    f: &mut Dynamics<'_, '_, N, I>,
+    ws: &mut Workspace<N>,
+    t: f64,
+    h: f64,
+    y: &Phase<N>,
+    rtol: f64,
+    atol: f64,
+) -> Result<(Phase<N>, f64)> {
+    let n = f.robot.dof();
+    let mut k = [Phase::ZERO; 7];
+    let mut trial = Phase::ZERO;
+    k[0] = f.derivative(ws, t, y)?;
+    for s in 1..7 {
+        let terms: [(f64, &Phase<N>); 6] = core::array::from_fn(|j| (DP_A[s][j], &k[j]));
+        combine(&mut trial, n, y, h, &terms[..s]);
+        k[s] = f.derivative(ws, t + DP_C[s] * h, &trial)?;
+    }
+    let mut sum = 0.0;
+    for i in 0..2 * n {
+        let e = h * k.iter().zip(DP_E).map(|(k, w)| w * k.get(i, n)).sum::<f64>();
+        let scale = atol + rtol * y.get(i, n).abs().max(trial.get(i, n).abs());
+        sum += (e / scale) * (e / scale);
+    }
+    Ok((trial, nalgebra::ComplexField::sqrt(sum / (2 * n) as f64)))
+}
+
+/// Forward simulation: integrates q̈ = D⁻¹(τ − h − g − friction) from (q0, q̇0)
+/// at the grid's start, under `input`, and hands `sink` the state at every
+/// grid time. The fixed-step integrators step by the grid's dt; the adaptive
+/// one chooses its steps and lands on every grid time.
+#[allow(clippy::too_many_arguments)]
+pub fn forward<const N: usize, I: TorqueInput<N>>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    input: &mut I,
+    q0: &[f64],
+    qd0: &[f64],
+    grid: TimeGrid,
+    integrator: Integrator,
+    friction: Friction,
+    mut sink: impl FnMut(&ForwardSample<'_>) -> Result<()>,
+) -> Result<ForwardStats> {
+    let n = robot.dof();
+    robot.check_len(Quantity::Position, q0.len())?;
+    robot.check_len(Quantity::Velocity, qd0.len())?;
+    if let Integrator::DormandPrince { rtol, atol } = integrator {
+        positive(Quantity::Tolerance, rtol)?;
+        positive(Quantity::Tolerance, atol)?;
+    }
+    let mut f = Dynamics { robot, input, friction, evaluations: 0 };
+    let mut stats = ForwardStats::default();
+    let mut y = Phase::ZERO;
+    y.q[..n].copy_from_slice(q0);
+    y.qd[..n].copy_from_slice(qd0);
+    let (mut qdd, mut tau) = ([0.0; N], [0.0; N]);
+    let (mut t, mut h) = (grid.start, grid.dt);
+    for step in 0..=grid.steps {
+        let t_out = grid.time(step);
+        while t < t_out {
+            match integrator {
+                Integrator::Rk4 => {
+                    y = rk4_step(&mut f, ws, t, t_out - t, &y)?;
+                    t = t_out;
+                    stats.steps += 1;
+                }
+                Integrator::SemiImplicitEuler => {
+                    y = semi_implicit_euler_step(&mut f, ws, t, t_out - t, &y)?;
+                    t = t_out;
+                    stats.steps += 1;
+                }
+                Integrator::DormandPrince { rtol, atol } => {
+                    h = h.min(t_out - t);
+                    let (trial, error) = dormand_prince_step(&mut f, ws, t, h, &y, rtol, atol)?;
+                    if error <= 1.0 {
+                        let reached = t + h;
+                        y = trial;
+                        t = if t_out - reached <= 1e-12 * t_out.abs().max(1.0) { t_out } else { reached };
+                        stats.steps += 1;
+                    } else {
+                        stats.rejected += 1;
+                    }
+                    let factor = if error == 0.0 { 5.0 } else { 0.9 * nalgebra::ComplexField::powf(error, -0.2) };
+                    h *= factor.clamp(0.2, 5.0);
+                    if h <= 1e-12 * t.abs().max(1.0) {
+                        return Err(Error::StepTooSmall { t, step: h });
+                    }
+                }
+            }
+        }
+        f.accelerate(ws, t, &y.q[..n], &y.qd[..n], &mut qdd[..n], &mut tau[..n])?;
+        sink(&ForwardSample { t, q: &y.q[..n], qd: &y.qd[..n], qdd: &qdd[..n], tau: &tau[..n] })?;
+    }
+    stats.evaluations = f.evaluations;
+    Ok(stats)
+}
