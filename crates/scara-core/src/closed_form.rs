@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 
 use crate::error::{Error, Result};
 use crate::friction::{add_friction, Friction};
-use crate::model::{Axis, Joint, JointType, Robot};
+use crate::model::{Axis, Joint, JointType, Link, Robot};
 use crate::rnea::check_state;
 
 /// The parameters of a 3-axis SCARA of the seed's shape: two thin-rod arms
@@ -45,11 +45,11 @@ impl ScaraParameters {
     /// | 3 | 0  | q₃ | 0  | 0    |
     pub fn joints(&self) -> [Joint; 3] {
         use core::f64::consts::PI;
-        let arm = |m: f64, a: f64| crate::Link::rod(m, a, Axis::X, Vector3::new(-a / 2.0, 0.0, 0.0));
+        let arm = |m: f64, a: f64| Link::rod(m, a, Axis::X, Vector3::new(-a / 2.0, 0.0, 0.0));
         [
             Joint::dh(JointType::Revolute, 0.0, self.d1, self.a1, PI).with_link(arm(self.m1, self.a1)),
             Joint::dh(JointType::Revolute, 0.0, 0.0, self.a2, 0.0).with_link(arm(self.m2, self.a2)),
-            Joint::dh(JointType::Prismatic, 0.0, 0.0, 0.0, 0.0).with_link(crate::Link::rod(
+            Joint::dh(JointType::Prismatic, 0.0, 0.0, 0.0, 0.0).with_link(Link::rod(
                 self.m3,
                 self.a3,
                 Axis::Z,
