@@ -1,4 +1,5 @@
-//! The one error type of scara-io: what is wrong with a robot file, and where.
+//! The one error type of scara-io: what is wrong with a robot file, and
+//! where; and the one sentence of a scara-core error in a robot's terms.
 
 use std::fmt;
 use std::ops::Range;
@@ -202,6 +203,38 @@ impl miette::Diagnostic for LoadError {
 
 /// Result with scara-io's [`LoadError`].
 pub type Result<T, E = LoadError> = std::result::Result<T, E>;
+
+/// A scara-core error as one sentence, the joint at fault named by its
+/// name in `joint_names` (`joint "elbow": mass is -1, …`) instead of its
+/// index; the core's own sentence where the joint has no name there.
+///
+/// The CLI and the Python package both print faults through this function,
+/// so the same fault reads the same from either.
+///
+/// ```
+/// let err = scara_core::Error::Negative { joint: 1, quantity: scara_core::Quantity::Mass, value: -1.0 };
+/// let names = ["shoulder".to_string(), "elbow".to_string()];
+/// let sentence = scara_io::core_error_message(&err, &names);
+/// assert_eq!(sentence, "joint \"elbow\": mass is -1, but must be zero or positive");
+/// ```
+pub fn core_error_message(err: &scara_core::Error, joint_names: &[String]) -> String {
+    let message = err.to_string();
+    let Some((i, name)) = err.joint().and_then(|i| Some((i, joint_names.get(i)?))) else {
+        return message;
+    };
+    // The core writes "joint {i}: …" first, or "… at joint {i}: …"; the first
+    // mention (not a longer number) is the joint at fault.
+    let needle = format!("joint {i}");
+    let mut from = 0;
+    while let Some(k) = message[from..].find(&needle) {
+        let (at, end) = (from + k, from + k + needle.len());
+        if !message[end..].starts_with(|c: char| c.is_ascii_digit()) {
+            return format!("{}joint \"{name}\"{}", &message[..at], &message[end..]);
+        }
+        from = end;
+    }
+    message
+}
 
 /// The closest of `candidates` to `word`, if it is close enough to be a likely typo.
 pub(crate) fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {

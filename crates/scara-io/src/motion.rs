@@ -2,114 +2,21 @@
 //! same table at the top level of a motion file, and CSV files of samples
 //! (documented in `docs/robot-file.md`).
 //!
-//! A [`MotionSpec`] owns its numbers in SI units (rad or m, row-major, one
-//! row per time); [`MotionSpec::build`] turns it into a [`scara_core`]
-//! motion.
+//! Each is read into a [`MotionSpec`] in SI units, against the robot it drives.
 
 use std::ops::Range;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use serde::Deserialize;
 use toml::Spanned;
 
-use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};
+use scara_core::motion::Interpolation;
 use scara_core::JointType;
 
 use crate::error::{ErrorKind, LoadError, Result};
-use crate::LoadedRobot;
-
-/// A prescribed motion of every joint, in SI units.
-#[derive(Clone, Debug, PartialEq)]
-pub enum MotionSpec {
-    /// q = q₀ + q̇₀ t + ½ q̈ t² (the seed's motion).
-    ConstantAcceleration {
-        /// q at t = 0.
-        q0: Vec<f64>,
-        /// q̇ at t = 0.
-        qd0: Vec<f64>,
-        /// The constant q̈.
-        qdd: Vec<f64>,
-    },
-    /// Cubic or quintic polynomials between waypoints.
-    Waypoints {
-        /// Cubic (q, q̇ at each waypoint) or quintic (q, q̇, q̈).
-        interpolation: Interpolation,
-        /// Waypoint times, s, strictly increasing.
-        times: Vec<f64>,
-        /// Positions, one row of dof values per waypoint.
-        q: Vec<f64>,
-        /// Velocities, one row per waypoint.
-        qd: Vec<f64>,
-        /// Accelerations, one row per waypoint (zeros for a cubic).
-        qdd: Vec<f64>,
-    },
-    /// A sampled trajectory; missing derivatives come from a smooth fit.
-    Samples {
-        /// Sample times, s, strictly increasing.
-        times: Vec<f64>,
-        /// Positions, one row of dof values per sample.
-        q: Vec<f64>,
-        /// Velocities, if given.
-        qd: Option<Vec<f64>>,
-        /// Accelerations, if given.
-        qdd: Option<Vec<f64>>,
-    },
-}
-
-/// A motion as read from a file, with the duration the file asks for.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LoadedMotion {
-    /// The motion.
-    pub spec: MotionSpec,
-    /// The `duration` key, s, if the file gives one.
-    pub duration: Option<f64>,
-}
-
-impl MotionSpec {
-    /// `"constant-acceleration"`, `"cubic"`, `"quintic"` or `"samples"`.
-    pub fn kind_name(&self) -> &'static str {
-        match self {
-            MotionSpec::ConstantAcceleration { .. } => "constant-acceleration",
-            MotionSpec::Waypoints { interpolation: Interpolation::Cubic, .. } => "cubic",
-            MotionSpec::Waypoints { .. } => "quintic",
-            MotionSpec::Samples { .. } => "samples",
-        }
-    }
-
-    /// The last waypoint's or sample's time, s; none for constant acceleration.
-    pub fn end_time(&self) -> Option<f64> {
-        match self {
-            MotionSpec::ConstantAcceleration { .. } => None,
-            MotionSpec::Waypoints { times, .. } | MotionSpec::Samples { times, .. } => times.last().copied(),
-        }
-    }
-
-    /// The number of joints the motion drives.
-    pub fn dof(&self) -> usize {
-        match self {
-            MotionSpec::ConstantAcceleration { q0, .. } => q0.len(),
-            MotionSpec::Waypoints { times, q, .. } | MotionSpec::Samples { times, q, .. } => q.len() / times.len(),
-        }
-    }
-
-    /// The motion as a scara-core [`Motion`], borrowing the numbers.
-    ///
-    /// # Errors
-    /// The core's, should the numbers break its rules (the loaders check them first).
-    pub fn build(&self) -> scara_core::Result<Box<dyn Motion + '_>> {
-        let dof = self.dof();
-        Ok(match self {
-            MotionSpec::ConstantAcceleration { q0, qd0, qdd } => Box::new(ConstantAcceleration::new(q0, qd0, qdd)?),
-            MotionSpec::Waypoints { interpolation, times, q, qd, qdd } => {
-                Box::new(Waypoints::new(*interpolation, dof, times, q, qd, qdd)?)
-            }
-            MotionSpec::Samples { times, q, qd, qdd } => {
-                Box::new(SampledMotion::new(dof, times.clone(), q.clone(), qd.clone(), qdd.clone())?)
-            }
-        })
-    }
-}
+use crate::motion_spec::{LoadedMotion, MotionSpec};
+use crate::robot::{JointState, LoadedRobot};
 
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
@@ -153,13 +60,18 @@ pub(crate) struct Context<'a> {
     /// Radians per unit of the robot file's angles.
     pub angle: f64,
     /// The robot file's `[state]` (SI), the default of a constant acceleration.
-    pub state: Option<&'a crate::JointState>,
+    pub state: Option<&'a JointState>,
     /// The directory a `file` is relative to.
     pub dir: Option<PathBuf>,
 }
 
 fn fault(key: &str, span: Range<usize>, message: String, help: impl Into<String>) -> LoadError {
     LoadError::new(ErrorKind::Format, message).with_span(span).with_quantity(key).with_help(help)
+}
+
+/// A motion the core refused although the reader checked it (it should not happen).
+fn core_fault(e: &scara_core::Error, span: Range<usize>) -> LoadError {
+    LoadError::new(ErrorKind::Format, format!("motion: {e}")).with_span(span)
 }
 
 fn plural(n: usize) -> &'static str {
@@ -338,18 +250,18 @@ impl MotionToml {
         let dof = cx.dof();
         let spec = match kind.get_ref() {
             KindToml::ConstantAcceleration => {
-                let state = |pick: fn(&crate::JointState) -> &Vec<f64>| {
-                    cx.state.map_or_else(|| vec![0.0; dof], |s| pick(s).clone())
-                };
+                let state =
+                    |pick: fn(&JointState) -> &Vec<f64>| cx.state.map_or_else(|| vec![0.0; dof], |s| pick(s).clone());
                 let read = |key, v: &Option<Spanned<toml::Value>>, default: Vec<f64>| match v {
                     Some(v) => cx.vector(key, v, angle, None),
                     None => Ok(default),
                 };
-                MotionSpec::ConstantAcceleration {
-                    q0: read("q0", &self.q0, state(|s| &s.q))?,
-                    qd0: read("qd0", &self.qd0, state(|s| &s.qd))?,
-                    qdd: read("qdd", &self.qdd, state(|s| &s.qdd))?,
-                }
+                MotionSpec::constant_acceleration(
+                    read("q0", &self.q0, state(|s| &s.q))?,
+                    read("qd0", &self.qd0, state(|s| &s.qd))?,
+                    read("qdd", &self.qdd, state(|s| &s.qdd))?,
+                )
+                .map_err(|e| core_fault(&e, whole.clone()))?
             }
             KindToml::Cubic | KindToml::Quintic => {
                 let interpolation =
@@ -374,15 +286,10 @@ impl MotionToml {
                 check_times("times", times_value.span(), &times)?;
                 let k = times.len();
                 let q = cx.rows("q", q_value, k, angle)?;
-                let qd = match &self.qd {
-                    Some(v) => cx.rows("qd", v, k, angle)?,
-                    None => vec![0.0; k * dof],
-                };
-                let qdd = match &self.qdd {
-                    Some(v) => cx.rows("qdd", v, k, angle)?,
-                    None => vec![0.0; k * dof],
-                };
-                MotionSpec::Waypoints { interpolation, times, q, qd, qdd }
+                let qd = self.qd.as_ref().map(|v| cx.rows("qd", v, k, angle)).transpose()?;
+                let qdd = self.qdd.as_ref().map(|v| cx.rows("qdd", v, k, angle)).transpose()?;
+                MotionSpec::waypoints(interpolation, dof, times, q, qd, qdd)
+                    .map_err(|e| core_fault(&e, whole.clone()))?
             }
             KindToml::Samples => {
                 let Some(file) = &self.file else {
@@ -435,7 +342,7 @@ fn times_list(value: &Spanned<toml::Value>) -> Result<Vec<f64>> {
 
 /// A CSV of samples: a header row, then `t, q1…qn[, qd1…qdn[, qdd1…qddn]]` in
 /// SI units; blank lines and lines starting with `#` are skipped.
-fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
+pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
     let dof = cx.dof();
     let names = cx.names.join(",");
     let help = format!(
@@ -530,54 +437,10 @@ fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
         .with_help(help));
     }
     let columns = header.unwrap_or(1 + dof);
-    Ok(MotionSpec::Samples {
-        times,
-        q,
-        qd: (columns > 1 + dof).then_some(qd),
-        qdd: (columns > 1 + 2 * dof).then_some(qdd),
-    })
+    MotionSpec::samples(dof, times, q, (columns > 1 + dof).then_some(qd), (columns > 1 + 2 * dof).then_some(qdd))
+        .map_err(|e| core_fault(&e, 0..0))
 }
 
-fn context<'a>(robot: &'a LoadedRobot, kinds: &'a [JointType], dir: Option<PathBuf>) -> Context<'a> {
+pub(crate) fn context<'a>(robot: &'a LoadedRobot, kinds: &'a [JointType], dir: Option<PathBuf>) -> Context<'a> {
     Context { kinds, names: &robot.joint_names, angle: 1.0, state: robot.state.as_ref(), dir }
-}
-
-/// Reads a motion file for `robot`: a CSV of samples (`.csv`), or else a TOML
-/// file holding the keys of a `[motion]` table at its top level (angles in
-/// rad unless the file says `angles = "deg"`).
-///
-/// # Errors
-/// A [`LoadError`] with the file, line and column at fault.
-pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        let reason = match e.kind() {
-            std::io::ErrorKind::NotFound => "no such file".to_string(),
-            _ => e.to_string(),
-        };
-        LoadError::new(ErrorKind::Io, format!("cannot read the motion file: {reason}")).with_path(path)
-    })?;
-    let csv = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv"));
-    let dir = path.parent().map(Path::to_path_buf);
-    // An error in the samples file a motion names already carries that file's path.
-    load_motion_str(&text, csv, robot, dir).map_err(|e| if e.path.is_some() { e } else { e.with_path(path) })
-}
-
-/// Reads a motion from text: CSV samples when `csv`, else a TOML motion
-/// table at the top level; a samples `file` is relative to `dir`.
-///
-/// # Errors
-/// A [`LoadError`] with the line and column at fault.
-pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<PathBuf>) -> Result<LoadedMotion> {
-    let kinds: Vec<JointType> = robot.robot.joints().iter().map(|j| j.kind).collect();
-    let cx = context(robot, &kinds, dir);
-    let source: Arc<str> = Arc::from(text);
-    let result = if csv {
-        csv_samples(text, &cx).map(|spec| LoadedMotion { spec, duration: None })
-    } else {
-        match toml::from_str::<MotionToml>(text) {
-            Ok(table) => table.read(0..0, &cx),
-            Err(e) => Err(crate::toml_robot::parse_error(&e, text)),
-        }
-    };
-    result.map_err(|e| if e.line.is_some() || e.has_source() { e } else { e.with_source(&source) })
 }

@@ -7,9 +7,10 @@ use std::sync::Arc;
 use scara_core::nalgebra::{Isometry3, Vector3};
 use scara_core::{Joint, JointType, Limits, Link, Quantity};
 
+use crate::build::{build_robot, RobotBuild};
 use crate::error::{ErrorKind, LoadError, Result};
 use crate::pose::{axis_joint, from_xyz_rpy};
-use crate::{build_robot, LoadedRobot, RobotBuild, SourceFormat};
+use crate::robot::{LoadedRobot, SourceFormat};
 
 /// The byte range of the start tag `<tag … name="name" …>` in the text.
 pub(crate) fn element_span(text: &str, tag: &str, name: &str) -> Option<Range<usize>> {

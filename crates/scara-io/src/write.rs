@@ -13,7 +13,7 @@ use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
 use scara_core::{JointType, Limits, Link};
 
 use crate::pose::to_xyz_rpy;
-use crate::{joint_type_name, LoadedRobot};
+use crate::robot::{joint_type_name, LoadedRobot};
 
 struct TreeJoint {
     name: String,

@@ -1,0 +1,92 @@
+//! From the joints a reader produced to a validated robot: the core checks
+//! the model, and its errors are put in the file's terms.
+
+use std::ops::Range;
+
+use scara_core::nalgebra::{Isometry3, Vector3};
+use scara_core::{Joint, Quantity, Robot};
+
+use crate::error::{ErrorKind, LoadError, Result};
+use crate::robot::{LoadedRobot, SourceFormat};
+
+/// A robot's joints and frames before validation, as the readers produce them.
+pub(crate) struct RobotBuild {
+    pub joints: Vec<Joint>,
+    pub names: Vec<String>,
+    pub gravity: Vector3<f64>,
+    pub base: Isometry3<f64>,
+    pub tool: Isometry3<f64>,
+}
+
+/// What would be accepted for a quantity the core rejected, in the terms of
+/// the file's format (TOML keys, or URDF elements and attributes).
+fn accepted(quantity: Quantity, format: SourceFormat) -> Option<&'static str> {
+    Some(match (format, quantity) {
+        (SourceFormat::Urdf, Quantity::Mass) => "<mass value=\"…\"/> in kg, zero or positive",
+        (SourceFormat::Urdf, Quantity::CenterOfMass) => "<inertial><origin xyz=\"x y z\"/> in m, finite",
+        (SourceFormat::Urdf, Quantity::Inertia) => {
+            "<inertia ixx=\"…\" ixy=\"…\" ixz=\"…\" iyy=\"…\" iyz=\"…\" izz=\"…\"/> in kg·m² about the centre of \
+             mass: a symmetric, positive semi-definite tensor whose principal moments each are at most the sum of the \
+             other two"
+        }
+        (SourceFormat::Urdf, Quantity::Viscous | Quantity::Coulomb) => {
+            "<dynamics damping=\"…\" friction=\"…\"/>, zero or positive"
+        }
+        (SourceFormat::Urdf, Quantity::PositionLimits) => "<limit lower=\"…\" upper=\"…\"/> with lower ≤ upper",
+        (SourceFormat::Urdf, Quantity::VelocityLimit | Quantity::EffortLimit) => {
+            "<limit velocity=\"…\" effort=\"…\"/>, zero or positive"
+        }
+        (SourceFormat::Urdf, _) => return None,
+        (_, Quantity::Mass) => "a mass in kg, zero or positive",
+        (_, Quantity::CenterOfMass) => "com = [x, y, z] in m, finite",
+        (_, Quantity::Inertia) => {
+            "[ixx, iyy, izz, ixy, ixz, iyz] in kg·m² about the centre of mass: a symmetric, positive semi-definite \
+             tensor whose principal moments each are at most the sum of the other two (or a shape)"
+        }
+        (_, Quantity::Viscous | Quantity::Coulomb | Quantity::Armature) => "a coefficient, zero or positive",
+        (_, Quantity::PositionLimits) => "limits = [lower, upper] with lower ≤ upper",
+        (_, Quantity::VelocityLimit | Quantity::EffortLimit) => "a limit, zero or positive",
+        (_, Quantity::Gravity) => "gravity = [x, y, z] in m/s², finite",
+        (_, Quantity::Base | Quantity::Tool) => "{ xyz = [x, y, z], rpy = [roll, pitch, yaw] }, finite",
+        _ => return None,
+    })
+}
+
+/// Validates a robot through the core, mapping its errors to the joint's name
+/// and, through `locate`, to the span of the quantity in the file.
+pub(crate) fn build_robot(
+    build: RobotBuild,
+    name: String,
+    format: SourceFormat,
+    locate: impl Fn(Option<usize>, Option<Quantity>) -> Option<Range<usize>>,
+) -> Result<LoadedRobot> {
+    let fault = |e: scara_core::Error| {
+        let kind = match e {
+            scara_core::Error::NoJoints | scara_core::Error::TooManyJoints { .. } => ErrorKind::Format,
+            _ => ErrorKind::Physics,
+        };
+        let mut message = e.to_string();
+        // The core prefixes "joint {i}: "; the name replaces it.
+        if let Some(i) = e.joint() {
+            message = message.trim_start_matches(&format!("joint {i}: ")).to_string();
+        }
+        let mut err = LoadError::new(kind, message);
+        if let Some(i) = e.joint() {
+            err.joint = build.names.get(i).cloned();
+        }
+        if let Some(q) = e.quantity() {
+            err.quantity = Some(q.name().to_string());
+            err.help = accepted(q, format).map(str::to_string);
+        }
+        if let Some(span) = locate(e.joint(), e.quantity()) {
+            err = err.with_span(span);
+        }
+        err
+    };
+    let robot = Robot::tree(&build.joints)
+        .and_then(|r| r.with_gravity(build.gravity))
+        .and_then(|r| r.with_base(build.base))
+        .and_then(|r| r.with_tool(build.tool))
+        .map_err(fault)?;
+    Ok(LoadedRobot { robot, name, joint_names: build.names, state: None, warnings: Vec::new(), format, motion: None })
+}

@@ -1,0 +1,107 @@
+//! The loading entry points: robot files (TOML or URDF) and motion files.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use scara_core::JointType;
+
+use crate::error::{ErrorKind, LoadError, Result};
+use crate::motion::{context, csv_samples, MotionToml};
+use crate::motion_spec::LoadedMotion;
+use crate::robot::{LoadedRobot, SourceFormat};
+use crate::{toml_robot, urdf};
+
+/// Loads a robot file, TOML or URDF by its extension (`.urdf` or `.xml` is URDF).
+///
+/// # Errors
+/// A [`LoadError`] of kind [`ErrorKind::Io`] when the file cannot be read
+/// (missing, a directory, not UTF-8 text, empty), and of the other kinds when
+/// its content is at fault.
+pub fn load(path: &Path) -> Result<LoadedRobot> {
+    let io = |message: String| LoadError::new(ErrorKind::Io, message).with_path(path);
+    if path.is_dir() {
+        return Err(io("is a directory, not a robot file".into()));
+    }
+    let bytes = std::fs::read(path).map_err(|e| {
+        let reason = match e.kind() {
+            std::io::ErrorKind::NotFound => "no such file".to_string(),
+            std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+            _ => e.to_string(),
+        };
+        io(format!("cannot read the file: {reason}"))
+    })?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| io("is not a text file (not UTF-8): expected a TOML or URDF robot file".into()))?;
+    if text.contains('\0') {
+        return Err(io("is not a text file (it holds NUL bytes): expected a TOML or URDF robot file".into()));
+    }
+    load_str(&text, SourceFormat::from_path(path), Some(path))
+}
+
+/// Loads a robot from the text of a file of `format`; `path`, if given, is
+/// only used in error messages.
+///
+/// # Errors
+/// See [`load`].
+pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result<LoadedRobot> {
+    let text: Arc<str> = Arc::from(text);
+    let located = |e: LoadError| {
+        // An error in another file (a motion's samples) already says where it is.
+        if e.has_source() {
+            return e;
+        }
+        let e = e.with_source(&text);
+        match path {
+            Some(p) => e.with_path(p),
+            None => e,
+        }
+    };
+    if text.trim().is_empty() {
+        return Err(located(LoadError::new(ErrorKind::Io, "the file is empty: expected a TOML or URDF robot file")));
+    }
+    match format {
+        SourceFormat::Toml => toml_robot::load(&text, path.and_then(Path::parent)),
+        SourceFormat::Urdf => urdf::load(&text),
+    }
+    .map_err(located)
+}
+
+/// Reads a motion file for `robot`: a CSV of samples (`.csv`), or else a TOML
+/// file holding the keys of a `[motion]` table at its top level (angles in
+/// rad unless the file says `angles = "deg"`).
+///
+/// # Errors
+/// A [`LoadError`] with the file, line and column at fault.
+pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        let reason = match e.kind() {
+            std::io::ErrorKind::NotFound => "no such file".to_string(),
+            _ => e.to_string(),
+        };
+        LoadError::new(ErrorKind::Io, format!("cannot read the motion file: {reason}")).with_path(path)
+    })?;
+    let csv = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    let dir = path.parent().map(Path::to_path_buf);
+    // An error in the samples file a motion names already carries that file's path.
+    load_motion_str(&text, csv, robot, dir).map_err(|e| if e.path.is_some() { e } else { e.with_path(path) })
+}
+
+/// Reads a motion from text: CSV samples when `csv`, else a TOML motion
+/// table at the top level; a samples `file` is relative to `dir`.
+///
+/// # Errors
+/// A [`LoadError`] with the line and column at fault.
+pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<PathBuf>) -> Result<LoadedMotion> {
+    let kinds: Vec<JointType> = robot.robot.joints().iter().map(|j| j.kind).collect();
+    let cx = context(robot, &kinds, dir);
+    let source: Arc<str> = Arc::from(text);
+    let result = if csv {
+        csv_samples(text, &cx).map(|spec| LoadedMotion { spec, duration: None })
+    } else {
+        match toml::from_str::<MotionToml>(text) {
+            Ok(table) => table.read(0..0, &cx),
+            Err(e) => Err(crate::toml_robot::parse_error(&e, text)),
+        }
+    };
+    result.map_err(|e| if e.line.is_some() || e.has_source() { e } else { e.with_source(&source) })
+}

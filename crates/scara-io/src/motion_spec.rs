@@ -1,0 +1,288 @@
+//! The one description of a prescribed motion that scara's front ends share:
+//! constant acceleration, waypoints, or samples, owning its numbers in SI
+//! units (rad or m, row-major, one row of dof values per time).
+//!
+//! A [`MotionSpec`] is checked when made, by the core's own rules, so every
+//! one in hand is valid; a sampled motion's spline is fitted then, once.
+
+use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};
+use scara_core::{Error, Quantity, Result};
+
+/// A prescribed motion of every joint, in SI units, valid by construction.
+///
+/// ```
+/// use scara_io::MotionSpec;
+/// let m = MotionSpec::constant_acceleration(vec![0.0, 0.0], vec![1.0, 0.0], vec![0.0, 2.0])?;
+/// let (q, qd, qdd) = m.sample_rows(&[1.0])?;
+/// assert_eq!((q, qd, qdd), (vec![1.0, 1.0], vec![1.0, 2.0], vec![0.0, 2.0]));
+/// # Ok::<(), scara_core::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionSpec {
+    kind: Kind,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Kind {
+    ConstantAcceleration {
+        q0: Vec<f64>,
+        qd0: Vec<f64>,
+        qdd: Vec<f64>,
+    },
+    Waypoints {
+        interpolation: Interpolation,
+        dof: usize,
+        times: Vec<f64>,
+        q: Vec<f64>,
+        qd: Vec<f64>,
+        qdd: Vec<f64>,
+    },
+    Samples {
+        times: Vec<f64>,
+        q: Vec<f64>,
+        qd: Option<Vec<f64>>,
+        qdd: Option<Vec<f64>>,
+        /// The fit: the samples with every derivative, made once.
+        fitted: SampledMotion,
+    },
+}
+
+/// The numbers a [`MotionSpec`] was made from, borrowed (row-major, SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MotionNumbers<'a> {
+    /// q = q₀ + q̇₀ t + ½ q̈ t².
+    ConstantAcceleration {
+        /// q at t = 0.
+        q0: &'a [f64],
+        /// q̇ at t = 0.
+        qd0: &'a [f64],
+        /// The constant q̈.
+        qdd: &'a [f64],
+    },
+    /// Cubic or quintic polynomials between waypoints.
+    Waypoints {
+        /// Cubic (q, q̇ met at each waypoint) or quintic (q, q̇, q̈).
+        interpolation: Interpolation,
+        /// Waypoint times, s.
+        times: &'a [f64],
+        /// Positions, one row per waypoint.
+        q: &'a [f64],
+        /// Velocities, one row per waypoint (zeros where none were given).
+        qd: &'a [f64],
+        /// Accelerations, one row per waypoint (zeros where none were given).
+        qdd: &'a [f64],
+    },
+    /// A sampled trajectory.
+    Samples {
+        /// Sample times, s.
+        times: &'a [f64],
+        /// Positions, one row per sample.
+        q: &'a [f64],
+        /// Velocities, if they were given.
+        qd: Option<&'a [f64]>,
+        /// Accelerations, if they were given.
+        qdd: Option<&'a [f64]>,
+    },
+}
+
+/// A motion as read from a file, with the duration the file asks for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadedMotion {
+    /// The motion.
+    pub spec: MotionSpec,
+    /// The `duration` key, s, if the file gives one.
+    pub duration: Option<f64>,
+}
+
+/// The scara-core motion of a [`MotionSpec`], borrowing its numbers.
+#[derive(Clone, Copy, Debug)]
+pub enum MotionView<'a> {
+    /// Constant acceleration.
+    ConstantAcceleration(ConstantAcceleration<'a>),
+    /// Waypoints.
+    Waypoints(Waypoints<'a>),
+    /// Samples, fitted.
+    Samples(&'a SampledMotion),
+}
+
+impl Motion for MotionView<'_> {
+    fn dof(&self) -> usize {
+        match self {
+            MotionView::ConstantAcceleration(m) => m.dof(),
+            MotionView::Waypoints(m) => m.dof(),
+            MotionView::Samples(m) => m.dof(),
+        }
+    }
+
+    fn sample(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
+        match self {
+            MotionView::ConstantAcceleration(m) => m.sample(t, q, qd, qdd),
+            MotionView::Waypoints(m) => m.sample(t, q, qd, qdd),
+            MotionView::Samples(m) => m.sample(t, q, qd, qdd),
+        }
+    }
+}
+
+impl MotionSpec {
+    /// q = q₀ + q̇₀ t + ½ q̈ t², q̇ = q̇₀ + q̈ t (the seed's motion).
+    ///
+    /// # Errors
+    /// [`Error::DimensionMismatch`] when the vectors differ in length,
+    /// [`Error::NonFinite`] when a number is not finite.
+    pub fn constant_acceleration(q0: Vec<f64>, qd0: Vec<f64>, qdd: Vec<f64>) -> Result<Self> {
+        ConstantAcceleration::new(&q0, &qd0, &qdd)?;
+        Ok(MotionSpec { kind: Kind::ConstantAcceleration { q0, qd0, qdd } })
+    }
+
+    /// Polynomials between waypoints: `q`, and `qd` and `qdd` where given,
+    /// hold one row of `dof` values per time (zeros where not given). A cubic
+    /// meets positions and velocities only, so it does not use `qdd`.
+    ///
+    /// # Errors
+    /// [`Error::DimensionMismatch`] for fewer than two times or rows of the
+    /// wrong length, [`Error::TimesNotIncreasing`], [`Error::NonFinite`].
+    pub fn waypoints(
+        interpolation: Interpolation,
+        dof: usize,
+        times: Vec<f64>,
+        q: Vec<f64>,
+        qd: Option<Vec<f64>>,
+        qdd: Option<Vec<f64>>,
+    ) -> Result<Self> {
+        let rows = times.len() * dof;
+        let qd = qd.unwrap_or_else(|| vec![0.0; rows]);
+        let qdd = qdd.unwrap_or_else(|| vec![0.0; rows]);
+        Waypoints::new(interpolation, dof, &times, &q, &qd, &qdd)?;
+        Ok(MotionSpec { kind: Kind::Waypoints { interpolation, dof, times, q, qd, qdd } })
+    }
+
+    /// A sampled trajectory of `dof` joints; the derivatives not given come
+    /// from a natural cubic spline through the samples, fitted here, once
+    /// (see [`SampledMotion`]).
+    ///
+    /// # Errors
+    /// As [`MotionSpec::waypoints`].
+    pub fn samples(
+        dof: usize,
+        times: Vec<f64>,
+        q: Vec<f64>,
+        qd: Option<Vec<f64>>,
+        qdd: Option<Vec<f64>>,
+    ) -> Result<Self> {
+        let fitted = SampledMotion::new(dof, times.clone(), q.clone(), qd.clone(), qdd.clone())?;
+        Ok(MotionSpec { kind: Kind::Samples { times, q, qd, qdd, fitted } })
+    }
+
+    /// `"constant-acceleration"`, `"cubic"`, `"quintic"` or `"samples"`.
+    pub fn kind_name(&self) -> &'static str {
+        match &self.kind {
+            Kind::ConstantAcceleration { .. } => "constant-acceleration",
+            Kind::Waypoints { interpolation: Interpolation::Cubic, .. } => "cubic",
+            Kind::Waypoints { .. } => "quintic",
+            Kind::Samples { .. } => "samples",
+        }
+    }
+
+    /// The number of joints the motion drives.
+    pub fn dof(&self) -> usize {
+        match &self.kind {
+            Kind::ConstantAcceleration { q0, .. } => q0.len(),
+            Kind::Waypoints { dof, .. } => *dof,
+            Kind::Samples { fitted, .. } => fitted.dof(),
+        }
+    }
+
+    /// The waypoints' or samples' times, s; none for constant acceleration.
+    pub fn times(&self) -> Option<&[f64]> {
+        match &self.kind {
+            Kind::ConstantAcceleration { .. } => None,
+            Kind::Waypoints { times, .. } | Kind::Samples { times, .. } => Some(times),
+        }
+    }
+
+    /// The last waypoint's or sample's time, s; none for constant acceleration.
+    pub fn end_time(&self) -> Option<f64> {
+        self.times().and_then(|t| t.last().copied())
+    }
+
+    /// How waypoints are joined; none for the other kinds.
+    pub fn interpolation(&self) -> Option<Interpolation> {
+        match &self.kind {
+            Kind::Waypoints { interpolation, .. } => Some(*interpolation),
+            _ => None,
+        }
+    }
+
+    /// The numbers the motion was made from.
+    pub fn numbers(&self) -> MotionNumbers<'_> {
+        match &self.kind {
+            Kind::ConstantAcceleration { q0, qd0, qdd } => MotionNumbers::ConstantAcceleration { q0, qd0, qdd },
+            Kind::Waypoints { interpolation, times, q, qd, qdd, .. } => {
+                MotionNumbers::Waypoints { interpolation: *interpolation, times, q, qd, qdd }
+            }
+            Kind::Samples { times, q, qd, qdd, .. } => {
+                MotionNumbers::Samples { times, q, qd: qd.as_deref(), qdd: qdd.as_deref() }
+            }
+        }
+    }
+
+    /// The fitted trajectory of a sampled motion (made when the motion was).
+    pub fn fitted(&self) -> Option<&SampledMotion> {
+        match &self.kind {
+            Kind::Samples { fitted, .. } => Some(fitted),
+            _ => None,
+        }
+    }
+
+    /// The motion as a scara-core [`Motion`], borrowing the numbers.
+    ///
+    /// # Errors
+    /// None in practice: the numbers were checked when the motion was made,
+    /// and the core checks them again.
+    pub fn view(&self) -> Result<MotionView<'_>> {
+        Ok(match &self.kind {
+            Kind::ConstantAcceleration { q0, qd0, qdd } => {
+                MotionView::ConstantAcceleration(ConstantAcceleration::new(q0, qd0, qdd)?)
+            }
+            Kind::Waypoints { interpolation, dof, times, q, qd, qdd } => {
+                MotionView::Waypoints(Waypoints::new(*interpolation, *dof, times, q, qd, qdd)?)
+            }
+            Kind::Samples { fitted, .. } => MotionView::Samples(fitted),
+        })
+    }
+
+    /// The motion as a boxed scara-core [`Motion`] (see [`MotionSpec::view`]).
+    ///
+    /// # Errors
+    /// As [`MotionSpec::view`].
+    pub fn build(&self) -> Result<Box<dyn Motion + '_>> {
+        Ok(Box::new(self.view()?))
+    }
+
+    /// Runs `f` with the scara-core motion (see [`MotionSpec::view`]).
+    ///
+    /// # Errors
+    /// As [`MotionSpec::view`], or `f`'s.
+    pub fn with<R>(&self, f: impl FnOnce(&dyn Motion) -> Result<R>) -> Result<R> {
+        f(&self.view()?)
+    }
+
+    /// q, q̇ and q̈ at each of `times` (s), one row of dof values per time.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] (of [`Quantity::Time`]) when a time is not finite.
+    pub fn sample_rows(&self, times: &[f64]) -> Result<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+        if times.iter().any(|t| !t.is_finite()) {
+            return Err(Error::NonFinite { joint: None, quantity: Quantity::Time });
+        }
+        let motion = self.view()?;
+        let n = self.dof();
+        let (mut q, mut qd, mut qdd) =
+            (vec![0.0; times.len() * n], vec![0.0; times.len() * n], vec![0.0; times.len() * n]);
+        for (k, &t) in times.iter().enumerate() {
+            let at = k * n..(k + 1) * n;
+            motion.sample(t, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]);
+        }
+        Ok((q, qd, qdd))
+    }
+}
