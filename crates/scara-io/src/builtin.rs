@@ -44,3 +44,69 @@ pub fn puma560() -> LoadedRobot {
         motion: None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use scara_core::{rnea_into, Friction, Workspace};
+
+    use super::*;
+    use crate::load::load;
+    use crate::robot::{to_capacity, AnyRobot};
+
+    #[test]
+    fn the_seed_is_the_cores_robot_with_its_state_and_motion() {
+        let seed = seed_scara();
+        assert_eq!(seed.robot, robots::seed_scara::<{ crate::robot::CAPACITY }>());
+        assert_eq!(
+            (seed.name.as_str(), seed.joint_names.clone()),
+            ("seed-scara", vec!["j1".into(), "j2".into(), "j3".into()])
+        );
+        let s = robots::SEED_STATE;
+        let state = seed.state.clone().unwrap();
+        assert_eq!((state.q, state.qd, state.qdd), (s.q.to_vec(), s.qd.to_vec(), s.qdd.to_vec()));
+        let motion = seed.motion.clone().unwrap();
+        assert_eq!(motion.duration, Some(0.25));
+        assert_eq!(motion.spec.kind_name(), "constant-acceleration");
+        // The motion starts at the state and keeps its acceleration: q(t) = q₀ + q̇₀ t + ½ q̈ t².
+        let (q, qd, qdd) = motion.spec.sample_rows(&[0.0, 0.25]).unwrap();
+        assert_eq!((&q[..3], &qd[..3], &qdd[..3]), (&s.q[..], &s.qd[..], &s.qdd[..]));
+        for i in 0..3 {
+            let t = 0.25;
+            assert!((q[3 + i] - (s.q[i] + s.qd[i] * t + 0.5 * s.qdd[i] * t * t)).abs() < 1e-15);
+        }
+        assert!(seed.warnings.is_empty());
+        assert_eq!(seed.describe(&scara_core::Error::SingularMassMatrix { joint: 2 }).split('"').nth(1), Some("j3"));
+    }
+
+    #[test]
+    fn the_puma_is_the_cores_robot_named_as_its_example_file() {
+        let puma = puma560();
+        assert_eq!(puma.robot, robots::puma560::<{ crate::robot::CAPACITY }>());
+        assert_eq!(puma.name, "puma560");
+        assert!(puma.state.is_none() && puma.motion.is_none());
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/puma560.toml");
+        // Loading builds robots of the loader's capacity by value: more stack
+        // than a test thread has in a debug build.
+        let file = std::thread::Builder::new()
+            .stack_size(64 << 20)
+            .spawn(move || load(&path).unwrap())
+            .unwrap()
+            .join()
+            .unwrap();
+        assert_eq!((&file.name, &file.joint_names), (&puma.name, &puma.joint_names));
+        // The file is the same robot: the same torques at its ready pose, moving.
+        let state = file.state.unwrap();
+        let tau = |robot: &AnyRobot| {
+            // A small scratch: the loader's capacity would overflow a test thread's stack.
+            let robot: scara_core::Robot<6> = to_capacity(robot).unwrap();
+            let mut tau = vec![0.0; 6];
+            let qd = [0.3, -0.2, 0.5, 1.0, -0.7, 0.4];
+            rnea_into(&robot, &mut Workspace::new(), &state.q, &qd, &qd, Friction::Included, &mut tau).unwrap();
+            tau
+        };
+        let (a, b) = (tau(&puma.robot), tau(&file.robot));
+        assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-9), "{a:?} vs {b:?}");
+    }
+}

@@ -275,6 +275,45 @@ fn edit_distance(a: &str, b: &str) -> usize {
 mod tests {
     use super::*;
 
+    fn names(list: &[&str]) -> Vec<String> {
+        list.iter().map(|n| n.to_string()).collect()
+    }
+
+    #[test]
+    fn core_errors_name_the_joint_at_fault() {
+        use scara_core::{Error, Quantity};
+        let names = names(&["base", "shoulder", "elbow"]);
+        let negative = Error::Negative { joint: 1, quantity: Quantity::Mass, value: -2.0 };
+        assert_eq!(
+            core_error_message(&negative, &names),
+            "joint \"shoulder\": mass is -2, but must be zero or positive"
+        );
+        // The joint at fault is the first mention, not the parent named after it.
+        let parent = Error::ParentOrder { joint: 2, parent: 1 };
+        assert_eq!(
+            core_error_message(&parent, &names),
+            "joint \"elbow\": parent is joint 1, but a parent must come before its children"
+        );
+        // The joint may come in the middle of the sentence.
+        let singular = Error::SingularMassMatrix { joint: 0 };
+        assert!(core_error_message(&singular, &names).starts_with("the mass matrix is singular at joint \"base\": "));
+        let gain = Error::NonFinite { joint: Some(2), quantity: Quantity::Gain };
+        assert_eq!(core_error_message(&gain, &names), "joint \"elbow\": gain is not a finite number");
+    }
+
+    #[test]
+    fn core_errors_without_a_named_joint_read_as_the_core_wrote_them() {
+        use scara_core::{Error, Quantity};
+        let about_a_run = Error::DimensionMismatch { quantity: Quantity::Position, expected: 3, found: 2 };
+        assert_eq!(core_error_message(&about_a_run, &names(&["a", "b", "c"])), about_a_run.to_string());
+        let past_the_names = Error::Negative { joint: 3, quantity: Quantity::Mass, value: -1.0 };
+        assert_eq!(core_error_message(&past_the_names, &names(&["a", "b", "c"])), past_the_names.to_string());
+        // Joint 1 is not the start of "joint 12".
+        let twelve = Error::SingularMassMatrix { joint: 12 };
+        let thirteen = names(&["j0", "j1", "j2", "j3", "j4", "j5", "j6", "j7", "j8", "j9", "j10", "j11", "wrist"]);
+        assert!(core_error_message(&twelve, &thirteen).contains("at joint \"wrist\": "));
+    }
+
     #[test]
     fn suggests_close_names_only() {
         assert_eq!(did_you_mean("masss", ["mass", "com", "inertia"]), Some("mass"));

@@ -286,3 +286,118 @@ impl MotionSpec {
         Ok((q, qd, qdd))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Three waypoints of two joints.
+    fn times() -> Vec<f64> {
+        vec![0.0, 0.5, 1.5]
+    }
+
+    fn q() -> Vec<f64> {
+        vec![0.0, 1.0, 0.5, -1.0, 2.0, 0.0]
+    }
+
+    #[test]
+    fn constant_acceleration_checks_lengths_and_numbers() {
+        let err = MotionSpec::constant_acceleration(vec![0.0, 0.0], vec![0.0], vec![0.0, 0.0]).unwrap_err();
+        assert_eq!(err, Error::DimensionMismatch { quantity: Quantity::Velocity, expected: 2, found: 1 });
+        let err = MotionSpec::constant_acceleration(vec![0.0], vec![0.0], vec![f64::NAN]).unwrap_err();
+        assert_eq!(err, Error::NonFinite { joint: None, quantity: Quantity::Acceleration });
+        let m = MotionSpec::constant_acceleration(vec![1.0], vec![2.0], vec![4.0]).unwrap();
+        assert_eq!((m.kind_name(), m.dof(), m.end_time(), m.times()), ("constant-acceleration", 1, None, None));
+        // q = 1 + 2t + 2t², q̇ = 2 + 4t at t = 0.5.
+        assert_eq!(m.sample_rows(&[0.5]).unwrap(), (vec![2.5], vec![4.0], vec![4.0]));
+    }
+
+    #[test]
+    fn waypoints_check_times_and_rows() {
+        let quintic =
+            |times: Vec<f64>, q: Vec<f64>| MotionSpec::waypoints(Interpolation::Quintic, 2, times, q, None, None);
+        assert_eq!(quintic(vec![0.0, 1.0, 1.0], q()).unwrap_err(), Error::TimesNotIncreasing { index: 2 });
+        assert_eq!(quintic(vec![0.0, 2.0, 1.0], q()).unwrap_err(), Error::TimesNotIncreasing { index: 2 });
+        assert_eq!(
+            quintic(vec![0.0], vec![0.0, 0.0]).unwrap_err(),
+            Error::DimensionMismatch { quantity: Quantity::Time, expected: 2, found: 1 }
+        );
+        assert_eq!(
+            quintic(times(), vec![0.0; 5]).unwrap_err(),
+            Error::DimensionMismatch { quantity: Quantity::Position, expected: 6, found: 5 }
+        );
+        let short_qd = MotionSpec::waypoints(Interpolation::Cubic, 2, times(), q(), Some(vec![0.0; 4]), None);
+        assert_eq!(
+            short_qd.unwrap_err(),
+            Error::DimensionMismatch { quantity: Quantity::Velocity, expected: 6, found: 4 }
+        );
+        let nan_qdd = MotionSpec::waypoints(Interpolation::Quintic, 2, times(), q(), None, Some(vec![f64::NAN; 6]));
+        assert_eq!(nan_qdd.unwrap_err(), Error::NonFinite { joint: None, quantity: Quantity::Acceleration });
+    }
+
+    #[test]
+    fn waypoints_default_to_rest_and_pass_through_their_positions() {
+        let m = MotionSpec::waypoints(Interpolation::Quintic, 2, times(), q(), None, None).unwrap();
+        assert_eq!((m.kind_name(), m.dof(), m.end_time()), ("quintic", 2, Some(1.5)));
+        assert_eq!(m.interpolation(), Some(Interpolation::Quintic));
+        let MotionNumbers::Waypoints { qd, qdd, .. } = m.numbers() else { panic!("not waypoints") };
+        assert_eq!((qd, qdd), (&[0.0; 6][..], &[0.0; 6][..]));
+        let (q, qd, qdd) = m.sample_rows(&times()).unwrap();
+        assert_eq!(q, self::q());
+        assert!(qd.iter().chain(&qdd).all(|x| x.abs() < 1e-12));
+        let cubic = MotionSpec::waypoints(Interpolation::Cubic, 2, times(), self::q(), None, None).unwrap();
+        assert_eq!(cubic.kind_name(), "cubic");
+    }
+
+    #[test]
+    fn samples_are_fitted_once_when_made() {
+        let (t, q) = (vec![0.0, 0.1, 0.3, 0.4], vec![0.0, 1.0, 0.2, 0.5, 0.1, 0.0, 0.3, -0.5]);
+        let qd = Some(vec![1.0, 0.0, 0.5, 0.5, 0.0, 1.0, -1.0, 0.0]);
+        let m = MotionSpec::samples(2, t.clone(), q.clone(), qd.clone(), None).unwrap();
+        let core = SampledMotion::new(2, t.clone(), q.clone(), qd.clone(), None).unwrap();
+        assert_eq!(m.fitted(), Some(&core));
+        // The motion in hand is that fit, not a new one.
+        assert!(matches!(m.view().unwrap(), MotionView::Samples(fit) if std::ptr::eq(fit, m.fitted().unwrap())));
+        let at = [-0.1, 0.0, 0.05, 0.2, 0.37, 0.4, 1.0];
+        let (mut q1, mut qd1, mut qdd1) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        let (rows_q, rows_qd, rows_qdd) = m.sample_rows(&at).unwrap();
+        for (k, &time) in at.iter().enumerate() {
+            core.sample(time, &mut q1, &mut qd1, &mut qdd1);
+            assert_eq!(&rows_q[2 * k..2 * k + 2], &q1);
+            assert_eq!(&rows_qd[2 * k..2 * k + 2], &qd1);
+            assert_eq!(&rows_qdd[2 * k..2 * k + 2], &qdd1);
+        }
+        // The numbers given are kept as given.
+        assert_eq!(m.numbers(), MotionNumbers::Samples { times: &t, q: &q, qd: qd.as_deref(), qdd: None });
+        assert_eq!((m.kind_name(), m.dof(), m.end_time()), ("samples", 2, Some(0.4)));
+        assert_eq!(
+            MotionSpec::samples(2, vec![0.0, 0.0], vec![0.0; 4], None, None).unwrap_err(),
+            Error::TimesNotIncreasing { index: 1 }
+        );
+    }
+
+    #[test]
+    fn sampling_refuses_a_time_that_is_not_finite() {
+        let m = MotionSpec::constant_acceleration(vec![0.0], vec![0.0], vec![0.0]).unwrap();
+        let err = m.sample_rows(&[0.0, f64::INFINITY]).unwrap_err();
+        assert_eq!(err, Error::NonFinite { joint: None, quantity: Quantity::Time });
+        assert_eq!(err.to_string(), "t is not a finite number");
+    }
+
+    #[test]
+    fn every_view_is_the_same_motion() {
+        let m = MotionSpec::waypoints(Interpolation::Cubic, 2, times(), q(), None, None).unwrap();
+        let boxed = m.build().unwrap();
+        let (mut a, mut b) = ([[0.0; 2]; 3], [[0.0; 2]; 3]);
+        let [qa, qda, qdda] = &mut a;
+        boxed.sample(0.7, qa, qda, qdda);
+        m.with(|motion| {
+            let [qb, qdb, qddb] = &mut b;
+            motion.sample(0.7, qb, qdb, qddb);
+            Ok(())
+        })
+        .unwrap();
+        assert_eq!(a, b);
+        assert_eq!(m.sample_rows(&[0.7]).unwrap(), (a[0].to_vec(), a[1].to_vec(), a[2].to_vec()));
+    }
+}

@@ -3,6 +3,7 @@
 //! tracking a motion. A [`TorqueSpec`] owns its numbers, is checked when
 //! made, and lends the core's [`TorqueInput`] to a run.
 
+use std::any::Any;
 use std::sync::Arc;
 
 use scara_core::simulate::{ComputedTorque, ConstantTorque, RecordedTorque, TorqueInput, ZeroTorque};
@@ -230,10 +231,169 @@ impl TorqueSpec {
             Kind::Recorded { dof, times, tau } => run(Input::Recorded(RecordedTorque::new(*dof, times, tau)?)),
             Kind::Computed { motion, kp, kd, model } => {
                 let motion = motion.view()?;
-                let own: Option<Robot<N>> = model.as_deref().map(to_capacity).transpose()?;
-                let model = own.as_ref().unwrap_or(robot);
+                // The controller's own model as it is when the run has the loader's
+                // capacity, else in a model of the run's.
+                let same = model.as_deref().and_then(|m| (m as &dyn Any).downcast_ref::<Robot<N>>());
+                let resized: Option<Robot<N>> = match same {
+                    Some(_) => None,
+                    None => model.as_deref().map(to_capacity).transpose()?,
+                };
+                let model = same.or(resized.as_ref()).unwrap_or(robot);
                 run(Input::Computed(ComputedTorque { model, motion, kp, kd }))
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use scara_core::simulate::{forward, Integrator, TimeGrid};
+    use scara_core::{rnea_into, robots, Friction, Link};
+
+    use super::*;
+
+    /// τ of `spec` on `robot` at (t, q, q̇).
+    fn torque<const N: usize>(spec: &TorqueSpec, robot: &Robot<N>, t: f64, q: &[f64], qd: &[f64]) -> Result<Vec<f64>> {
+        let mut ws = Workspace::new();
+        let mut tau = vec![0.0; robot.dof()];
+        spec.with_input(robot, |input| input.torque(&mut ws, t, q, qd, &mut tau))?;
+        Ok(tau)
+    }
+
+    fn rnea<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
+        let mut tau = vec![0.0; robot.dof()];
+        rnea_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau).unwrap();
+        tau
+    }
+
+    fn seed_motion() -> MotionSpec {
+        let s = robots::SEED_STATE;
+        MotionSpec::constant_acceleration(s.q.to_vec(), s.qd.to_vec(), s.qdd.to_vec()).unwrap()
+    }
+
+    #[test]
+    fn zero_and_constant_torque() {
+        let robot: Robot<3> = robots::seed_scara();
+        let (q, qd) = ([0.1, 0.2, 0.3], [1.0, -1.0, 0.5]);
+        assert_eq!(torque(&TorqueSpec::zero(), &robot, 0.3, &q, &qd).unwrap(), [0.0; 3]);
+        let constant = TorqueSpec::constant(vec![1.0, -2.0, 3.5]).unwrap();
+        assert_eq!(torque(&constant, &robot, 7.0, &q, &qd).unwrap(), [1.0, -2.0, 3.5]);
+        assert_eq!((constant.kind_name(), constant.dof()), ("constant", Some(3)));
+        assert_eq!(
+            TorqueSpec::constant(vec![0.0, f64::NAN]).unwrap_err(),
+            Error::NonFinite { joint: None, quantity: Quantity::Torque }
+        );
+        let two = TorqueSpec::constant(vec![1.0, 2.0]).unwrap();
+        assert_eq!(
+            torque(&two, &robot, 0.0, &q, &qd).unwrap_err(),
+            Error::DimensionMismatch { quantity: Quantity::Torque, expected: 3, found: 2 }
+        );
+    }
+
+    #[test]
+    fn a_recorded_series_meets_its_samples() {
+        let robot: Robot<3> = robots::seed_scara();
+        let times = vec![0.0, 0.2, 0.5, 0.6];
+        let tau: Vec<f64> = (0..12).map(|k| (k as f64 * 0.7).sin()).collect();
+        let spec = TorqueSpec::recorded(3, times.clone(), tau.clone()).unwrap();
+        for (k, &t) in times.iter().enumerate() {
+            let found = torque(&spec, &robot, t, &[0.0; 3], &[0.0; 3]).unwrap();
+            assert!(found.iter().zip(&tau[3 * k..]).all(|(a, b)| (a - b).abs() < 1e-12), "{found:?} at t = {t}");
+        }
+        // Held at the ends outside the recorded span.
+        let held = torque(&spec, &robot, 9.0, &[0.0; 3], &[0.0; 3]).unwrap();
+        assert!(held.iter().zip(&tau[9..]).all(|(a, b)| (a - b).abs() < 1e-12), "{held:?}");
+        assert_eq!(spec.recorded_series(), Some((&times[..], &tau[..])));
+        let bad = TorqueSpec::recorded(3, vec![0.0, 0.2, 0.2, 0.6], tau.clone());
+        assert_eq!(bad.unwrap_err(), Error::TimesNotIncreasing { index: 2 });
+        let short = TorqueSpec::recorded(3, times.clone(), tau[..11].to_vec());
+        assert_eq!(
+            short.unwrap_err(),
+            Error::DimensionMismatch { quantity: Quantity::Torque, expected: 12, found: 11 }
+        );
+        let mut nan = tau;
+        nan[4] = f64::NAN;
+        assert!(matches!(TorqueSpec::recorded(3, times, nan), Err(Error::NonFinite { .. })));
+    }
+
+    #[test]
+    fn computed_torque_is_the_models_inverse_dynamics_of_the_commanded_acceleration() {
+        let robot: Robot<3> = robots::seed_scara();
+        let spec =
+            TorqueSpec::computed(seed_motion(), vec![TorqueSpec::DEFAULT_KP], vec![TorqueSpec::DEFAULT_KD]).unwrap();
+        let t = 0.2;
+        let (q_d, qd_d, qdd_d) = seed_motion().sample_rows(&[t]).unwrap();
+        // On the tracked state, the feedback is zero: τ = RNEA(q_d, q̇_d, q̈_d).
+        assert_eq!(torque(&spec, &robot, t, &q_d, &qd_d).unwrap(), rnea(&robot, &q_d, &qd_d, &qdd_d));
+        // Off it, q̈ = q̈_d + K_d (q̇_d − q̇) + K_p (q_d − q).
+        let q: Vec<f64> = q_d.iter().map(|x| x + 0.01).collect();
+        let qd: Vec<f64> = qd_d.iter().map(|x| x - 0.1).collect();
+        let command: Vec<f64> = qdd_d.iter().map(|a| a + 20.0 * 0.1 - 100.0 * 0.01).collect();
+        let (expected, found) = (rnea(&robot, &q, &qd, &command), torque(&spec, &robot, t, &q, &qd).unwrap());
+        assert!(expected.iter().zip(&found).all(|(a, b)| (a - b).abs() < 1e-12), "{expected:?} vs {found:?}");
+    }
+
+    #[test]
+    fn computed_torque_uses_the_controllers_own_model() {
+        let robot: Robot<3> = robots::seed_scara();
+        let mut joints = robot.joints().to_vec();
+        joints[1] = joints[1].with_link(Link { mass: 2.0 * joints[1].link.mass, ..joints[1].link });
+        let model: AnyRobot = Robot::chain(&joints).unwrap();
+        let spec =
+            TorqueSpec::computed(seed_motion(), vec![5.0], vec![1.0]).unwrap().with_model(model.clone()).unwrap();
+        assert_eq!(spec.model().map(|m| &**m), Some(&model));
+        let (q_d, qd_d, qdd_d) = seed_motion().sample_rows(&[0.1]).unwrap();
+        let found = torque(&spec, &robot, 0.1, &q_d, &qd_d).unwrap();
+        assert_eq!(found, rnea(&model, &q_d, &qd_d, &qdd_d));
+        assert_ne!(found, rnea(&robot, &q_d, &qd_d, &qdd_d));
+        // The same from a run at the loader's capacity, where the model is used as it is.
+        let loaded: AnyRobot = robots::seed_scara();
+        assert_eq!(torque(&spec, &loaded, 0.1, &q_d, &qd_d).unwrap(), found);
+        let puma: AnyRobot = robots::puma560();
+        let mismatch = TorqueSpec::computed(seed_motion(), vec![1.0], vec![1.0]).unwrap().with_model(puma);
+        assert_eq!(
+            mismatch.unwrap_err(),
+            Error::DimensionMismatch { quantity: Quantity::Position, expected: 3, found: 6 }
+        );
+    }
+
+    #[test]
+    fn gains_are_one_for_every_joint_or_one_per_joint() {
+        let spec = TorqueSpec::computed(seed_motion(), vec![4.0], vec![1.0, 2.0, 3.0]).unwrap();
+        assert_eq!(spec.gains(), Some((&[4.0; 3][..], &[1.0, 2.0, 3.0][..])));
+        assert_eq!((spec.kind_name(), spec.dof()), ("computed", Some(3)));
+        assert_eq!(spec.tracked_motion().map(|m| &**m), Some(&seed_motion()));
+        let gains = |kp: Vec<f64>| TorqueSpec::computed(seed_motion(), kp, vec![1.0]).unwrap_err();
+        assert_eq!(gains(vec![1.0, 2.0]), Error::DimensionMismatch { quantity: Quantity::Gain, expected: 3, found: 2 });
+        assert_eq!(gains(vec![1.0, -1.0, 1.0]), Error::Negative { joint: 1, quantity: Quantity::Gain, value: -1.0 });
+        assert_eq!(gains(vec![f64::NAN]), Error::NonFinite { joint: Some(0), quantity: Quantity::Gain });
+        let other = TorqueSpec::computed(seed_motion(), vec![1.0], vec![1.0]).unwrap();
+        let puma: Robot<6> = robots::puma560();
+        assert_eq!(
+            torque(&other, &puma, 0.0, &[0.0; 6], &[0.0; 6]).unwrap_err(),
+            Error::DimensionMismatch { quantity: Quantity::Position, expected: 6, found: 3 }
+        );
+    }
+
+    #[test]
+    fn computed_torque_with_the_exact_model_tracks_its_motion_in_a_forward_run() {
+        // The seed's robot at the loader's capacity, simulated in a small one.
+        let loaded: AnyRobot = robots::seed_scara();
+        let robot: Robot<8> = to_capacity(&loaded).unwrap();
+        let motion = seed_motion();
+        let spec = TorqueSpec::computed(motion.clone(), vec![100.0], vec![20.0]).unwrap().with_model(loaded).unwrap();
+        let grid = TimeGrid::new(0.25, 1e-3).unwrap();
+        let s = robots::SEED_STATE;
+        let mut worst: f64 = 0.0;
+        let mut ws = Workspace::new();
+        spec.with_input(&robot, |input| {
+            forward(&robot, &mut ws, input, &s.q, &s.qd, grid, Integrator::Rk4, Friction::Included, |sample| {
+                let (q_d, _, _) = motion.sample_rows(&[sample.t])?;
+                worst = q_d.iter().zip(sample.q).fold(worst, |w, (a, b)| w.max((a - b).abs()));
+                Ok(())
+            })
+        })
+        .unwrap();
+        assert!(worst < 1e-9, "tracking error {worst}");
     }
 }
