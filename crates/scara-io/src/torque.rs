@@ -13,12 +13,12 @@ use crate::motion_spec::{MotionSpec, MotionView};
 use crate::robot::{to_capacity, AnyRobot};
 
 /// The torques and forces applied in a forward run, valid by construction.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct TorqueSpec {
     kind: Kind,
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 enum Kind {
     Zero,
     Constant(Vec<f64>),
