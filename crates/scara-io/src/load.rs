@@ -105,3 +105,49 @@ pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<P
     };
     result.map_err(|e| if e.line.is_some() || e.has_source() { e } else { e.with_source(&source) })
 }
+
+#[cfg(test)]
+mod tests {
+    use scara_core::motion::Interpolation;
+
+    use super::*;
+    use crate::builtin::seed_scara;
+    use crate::motion_spec::MotionSpec;
+
+    #[test]
+    fn a_csv_of_samples_is_the_motion_of_its_numbers_fitted_once() {
+        let text = "t,q1,q2,q3\n# a comment\n0,0,0,0.5\n0.1,0.1,0.05,0.5\n\n0.3,0.2,0.0,0.45\n";
+        let loaded = load_motion_str(text, true, &seed_scara(), None).unwrap();
+        let q = vec![0.0, 0.0, 0.5, 0.1, 0.05, 0.5, 0.2, 0.0, 0.45];
+        let expected = MotionSpec::samples(3, vec![0.0, 0.1, 0.3], q.clone(), None, None).unwrap();
+        assert_eq!(loaded, LoadedMotion { spec: expected, duration: None });
+        let core = scara_core::motion::SampledMotion::new(3, vec![0.0, 0.1, 0.3], q, None, None).unwrap();
+        assert_eq!(loaded.spec.fitted(), Some(&core));
+    }
+
+    #[test]
+    fn a_toml_motion_file_reads_into_the_same_description() {
+        let text =
+            "type = \"cubic\"\nduration = 2.0\nangles = \"deg\"\ntimes = [0, 1]\nq = [[0, 0, 0.1], [90, 0, 0.2]]\n";
+        let loaded = load_motion_str(text, false, &seed_scara(), None).unwrap();
+        let right = std::f64::consts::FRAC_PI_2;
+        let expected = MotionSpec::waypoints(
+            Interpolation::Cubic,
+            3,
+            vec![0.0, 1.0],
+            vec![0.0, 0.0, 0.1, right, 0.0, 0.2],
+            None,
+            None,
+        )
+        .unwrap();
+        assert_eq!(loaded, LoadedMotion { spec: expected, duration: Some(2.0) });
+        let err = load_motion_str(
+            "type = \"cubic\"\ntimes = [0, 0]\nq = [[0, 0, 0], [0, 0, 0]]\n",
+            false,
+            &seed_scara(),
+            None,
+        )
+        .unwrap_err();
+        assert_eq!((err.kind, err.line, err.quantity.as_deref()), (ErrorKind::Format, Some(2), Some("times")));
+    }
+}
