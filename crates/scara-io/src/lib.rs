@@ -49,6 +49,7 @@ use scara_core::{Joint, JointType, Quantity, Robot};
 mod error;
 mod motion;
 mod pose;
+mod toml_messages;
 mod toml_robot;
 mod urdf;
 mod write;

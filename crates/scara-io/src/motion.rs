@@ -576,7 +576,7 @@ pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<P
     } else {
         match toml::from_str::<MotionToml>(text) {
             Ok(table) => table.read(0..0, &cx),
-            Err(e) => Err(crate::toml_robot::parse_error(&e, text)),
+            Err(e) => Err(crate::toml_messages::parse_error(&e, text)),
         }
     };
     result.map_err(|e| if e.line.is_some() || e.has_source() { e } else { e.with_source(&source) })
