@@ -1,0 +1,137 @@
+//! One `[[joints]]` table read into a core joint.
+
+use std::ops::Range;
+
+use scara_core::nalgebra::Vector3;
+use scara_core::{Joint, JointType, Limits, Link};
+
+use crate::error::{did_you_mean, ErrorKind, LoadError, Result};
+use crate::pose::{axis_joint, from_xyz_rpy};
+
+use super::reader::Reader;
+use super::schema::{Convention, JointToml, KindToml};
+use super::shapes::inertia;
+use super::spans::JointSpans;
+
+#[allow(clippy::too_many_arguments)]
+pub(super) fn read_joint(
+    i: usize,
+    j: &JointToml,
+    name: &str,
+    earlier: &[String],
+    convention: Convention,
+    angle: f64,
+    js: &mut JointSpans,
+) -> Result<Joint> {
+    let kind = match j.kind.as_ref().map(|k| *k.get_ref()) {
+        Some(KindToml::Prismatic) => JointType::Prismatic,
+        _ => JointType::Revolute,
+    };
+    let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
+    let misplaced = |key: &str, span: Range<usize>, allowed: &str| {
+        let c = match convention {
+            Convention::Dh => "dh",
+            Convention::Mdh => "mdh",
+            Convention::Urdf => "urdf",
+        };
+        LoadError::new(ErrorKind::Format, format!("key `{key}` does not belong to convention = \"{c}\""))
+            .with_span(span)
+            .with_joint(name)
+            .with_quantity(key)
+            .with_help(format!("with convention = \"{c}\" a joint's placement is given by {allowed}"))
+    };
+    let mut joint = match convention {
+        Convention::Dh | Convention::Mdh => {
+            for (key, v) in [("xyz", &j.xyz), ("rpy", &j.rpy), ("axis", &j.axis)] {
+                if let Some(v) = v {
+                    return Err(misplaced(key, v.span(), "theta, d, a and alpha"));
+                }
+            }
+            let theta = r.number("theta", &j.theta, 0.0, "theta: an angle, in the file's `angles` unit")? * angle;
+            let d = r.number("d", &j.d, 0.0, "d: a length in m")?;
+            let a = r.number("a", &j.a, 0.0, "a: a length in m")?;
+            let alpha = r.number("alpha", &j.alpha, 0.0, "alpha: an angle, in the file's `angles` unit")? * angle;
+            if convention == Convention::Dh {
+                Joint::dh(kind, theta, d, a, alpha)
+            } else {
+                Joint::mdh(kind, alpha, a, theta, d)
+            }
+        }
+        Convention::Urdf => {
+            for (key, v) in [("theta", &j.theta), ("d", &j.d), ("a", &j.a), ("alpha", &j.alpha)] {
+                if let Some(v) = v {
+                    return Err(misplaced(key, v.span(), "xyz, rpy and axis"));
+                }
+            }
+            let xyz = r.vector("xyz", &j.xyz, [0.0; 3], "xyz = [x, y, z] in m")?;
+            let rpy = r.vector("rpy", &j.rpy, [0.0; 3], "rpy = [roll, pitch, yaw] as in URDF")?;
+            let axis = r.vector("axis", &j.axis, [0.0, 0.0, 1.0], "axis = [x, y, z], a direction")?;
+            let origin = from_xyz_rpy(xyz, rpy.map(|x| x * angle));
+            match axis_joint(kind, origin, Vector3::from(axis)) {
+                Some(joint) => joint,
+                None => {
+                    let span = j.axis.as_ref().map_or(js.whole.clone(), |a| a.span());
+                    return Err(LoadError::new(ErrorKind::Format, "axis is zero: a joint axis needs a direction")
+                        .with_span(span)
+                        .with_joint(name)
+                        .with_quantity("axis")
+                        .with_help("axis = [x, y, z], not all zero, e.g. [0, 0, 1]"));
+                }
+            }
+        }
+    };
+    let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
+    let mass = r.number("mass", &j.mass, 0.0, "mass: kg, zero or positive")?;
+    let com = Vector3::from(r.vector("com", &j.com, [0.0; 3], "com = [x, y, z] in m, in this link's frame")?);
+    joint.link = match &j.inertia {
+        None => Link::point_mass(mass, com),
+        Some(v) => {
+            js.spans.push(("inertia", v.span()));
+            inertia(v, mass, com, name)?
+        }
+    };
+    let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
+    let per = if kind == JointType::Revolute { angle } else { 1.0 };
+    joint.friction.viscous = r.number("viscous", &j.viscous, 0.0, "viscous: N·m·s/rad or N·s/m, zero or positive")?;
+    joint.friction.coulomb = r.number("coulomb", &j.coulomb, 0.0, "coulomb: N·m or N, zero or positive")?;
+    joint.armature = r.number("armature", &j.armature, 0.0, "armature: kg·m² or kg, zero or positive")?;
+    let limits_help = "limits = [lower, upper], in the file's `angles` unit (revolute) or m (prismatic)";
+    let position = match &j.limits {
+        None => None,
+        Some(_) => Some(r.vector("limits", &j.limits, [0.0; 2], limits_help)?.map(|x| x * per)),
+    };
+    let velocity = match &j.velocity_limit {
+        None => None,
+        Some(_) => Some(
+            r.number("velocity_limit", &j.velocity_limit, 0.0, "velocity_limit: rad/s (angles per s) or m/s")? * per,
+        ),
+    };
+    let effort = match &j.effort_limit {
+        None => None,
+        Some(_) => Some(r.number("effort_limit", &j.effort_limit, 0.0, "effort_limit: N·m or N")?),
+    };
+    joint.limits = Limits { position, velocity, effort };
+    joint.parent = match &j.parent {
+        None => i.checked_sub(1),
+        Some(p) => {
+            js.spans.push(("parent", p.span()));
+            let wanted = p.get_ref();
+            if wanted == "base" {
+                None
+            } else if let Some(k) = earlier.iter().position(|n| n == wanted) {
+                Some(k)
+            } else {
+                let mut help = format!("parent = \"base\" or the name of an earlier joint: {}", earlier.join(", "));
+                if let Some(close) = did_you_mean(wanted, earlier.iter().map(String::as_str)) {
+                    help = format!("did you mean \"{close}\"? {help}");
+                }
+                return Err(LoadError::new(ErrorKind::Format, format!("parent \"{wanted}\" is not an earlier joint"))
+                    .with_span(p.span())
+                    .with_joint(name)
+                    .with_quantity("parent")
+                    .with_help(help));
+            }
+        }
+    };
+    Ok(joint)
+}

@@ -1,0 +1,93 @@
+//! The serde structure of a TOML robot file, key by key as `docs/robot-file.md`
+//! documents it; every value keeps its span for errors.
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::motion::MotionToml;
+
+/// The whole file.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct FileToml {
+    pub(super) name: Option<Spanned<String>>,
+    pub(super) convention: Option<Spanned<Convention>>,
+    pub(super) angles: Option<Spanned<AngleUnit>>,
+    pub(super) gravity: Option<Spanned<Vec<f64>>>,
+    pub(super) base: Option<Spanned<PoseToml>>,
+    pub(super) tool: Option<Spanned<PoseToml>>,
+    pub(super) joints: Option<Spanned<Vec<JointToml>>>,
+    pub(super) state: Option<StateToml>,
+    pub(super) motion: Option<Spanned<MotionToml>>,
+}
+
+/// How joints are placed: `convention = "dh"`, `"mdh"` or `"urdf"`.
+#[derive(Deserialize, Clone, Copy, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum Convention {
+    #[default]
+    Dh,
+    Mdh,
+    Urdf,
+}
+
+/// The unit of the file's angles: `angles = "rad"` or `"deg"`.
+#[derive(Deserialize, Clone, Copy, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum AngleUnit {
+    #[default]
+    Rad,
+    Deg,
+}
+
+/// A joint's `type`.
+#[derive(Deserialize, Clone, Copy, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum KindToml {
+    #[default]
+    Revolute,
+    Prismatic,
+}
+
+/// `base` and `tool`: `{ xyz = [x, y, z], rpy = [roll, pitch, yaw] }`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct PoseToml {
+    pub(super) xyz: Option<Spanned<Vec<f64>>>,
+    pub(super) rpy: Option<Spanned<Vec<f64>>>,
+}
+
+/// One `[[joints]]` table.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct JointToml {
+    pub(super) name: Option<Spanned<String>>,
+    #[serde(rename = "type")]
+    pub(super) kind: Option<Spanned<KindToml>>,
+    pub(super) parent: Option<Spanned<String>>,
+    pub(super) theta: Option<Spanned<f64>>,
+    pub(super) d: Option<Spanned<f64>>,
+    pub(super) a: Option<Spanned<f64>>,
+    pub(super) alpha: Option<Spanned<f64>>,
+    pub(super) xyz: Option<Spanned<Vec<f64>>>,
+    pub(super) rpy: Option<Spanned<Vec<f64>>>,
+    pub(super) axis: Option<Spanned<Vec<f64>>>,
+    pub(super) mass: Option<Spanned<f64>>,
+    pub(super) com: Option<Spanned<Vec<f64>>>,
+    pub(super) inertia: Option<Spanned<toml::Value>>,
+    pub(super) viscous: Option<Spanned<f64>>,
+    pub(super) coulomb: Option<Spanned<f64>>,
+    pub(super) armature: Option<Spanned<f64>>,
+    pub(super) limits: Option<Spanned<Vec<f64>>>,
+    pub(super) velocity_limit: Option<Spanned<f64>>,
+    pub(super) effort_limit: Option<Spanned<f64>>,
+}
+
+/// The `[state]` table, in the file's units.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct StateToml {
+    pub(super) q: Option<Spanned<Vec<f64>>>,
+    pub(super) qd: Option<Spanned<Vec<f64>>>,
+    pub(super) qdd: Option<Spanned<Vec<f64>>>,
+}
