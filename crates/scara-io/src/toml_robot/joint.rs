@@ -80,17 +80,15 @@ pub(super) fn read_joint(
             }
         }
     };
-    let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
     let mass = r.number("mass", &j.mass, 0.0, "mass: kg, zero or positive")?;
     let com = Vector3::from(r.vector("com", &j.com, [0.0; 3], "com = [x, y, z] in m, in this link's frame")?);
     joint.link = match &j.inertia {
         None => Link::point_mass(mass, com),
         Some(v) => {
-            js.spans.push(("inertia", v.span()));
+            r.spans.push(("inertia", v.span()));
             inertia(v, mass, com, name)?
         }
     };
-    let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
     let per = if kind == JointType::Revolute { angle } else { 1.0 };
     joint.friction.viscous = r.number("viscous", &j.viscous, 0.0, "viscous: N·m·s/rad or N·s/m, zero or positive")?;
     joint.friction.coulomb = r.number("coulomb", &j.coulomb, 0.0, "coulomb: N·m or N, zero or positive")?;
@@ -114,7 +112,7 @@ pub(super) fn read_joint(
     joint.parent = match &j.parent {
         None => i.checked_sub(1),
         Some(p) => {
-            js.spans.push(("parent", p.span()));
+            r.spans.push(("parent", p.span()));
             let wanted = p.get_ref();
             if wanted == "base" {
                 None

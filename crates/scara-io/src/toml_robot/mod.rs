@@ -37,17 +37,15 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
         reader.vector("gravity", &file.gravity, [0.0, 0.0, -9.81], "gravity = [x, y, z] in m/s², world frame")?;
     let base = reader.pose("base", &file.base, angle)?;
     let tool = reader.pose("tool", &file.tool, angle)?;
-    let Some(joint_tables) = &file.joints else {
-        return Err(LoadError::new(ErrorKind::Format, "the file has no joints")
+    let no_joints = |span| {
+        LoadError::new(ErrorKind::Format, "the file has no joints")
             .with_quantity("joints")
             .with_help("add a [[joints]] table for each joint, base to tip")
-            .with_span(0..0));
+            .with_span(span)
     };
+    let Some(joint_tables) = &file.joints else { return Err(no_joints(0..0)) };
     if joint_tables.get_ref().is_empty() {
-        return Err(LoadError::new(ErrorKind::Format, "the file has no joints")
-            .with_quantity("joints")
-            .with_span(joint_tables.span())
-            .with_help("add a [[joints]] table for each joint, base to tip"));
+        return Err(no_joints(joint_tables.span()));
     }
     let mut joints = Vec::new();
     let mut names: Vec<String> = Vec::new();
@@ -92,10 +90,8 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
 /// The file's `[state]` in SI: one number per joint for each of q, q̇, q̈
 /// (zero where a key is left out), revolute entries scaled by `angle`.
 fn read_state(s: &StateToml, kinds: &[JointType], names: &[String], angle: f64) -> Result<JointState> {
-    let mut state_spans = Vec::new();
-    let mut read = |key: &'static str, v: &Option<Spanned<Vec<f64>>>| -> Result<Vec<f64>> {
+    let read = |key: &'static str, v: &Option<Spanned<Vec<f64>>>| -> Result<Vec<f64>> {
         let Some(v) = v else { return Ok(vec![0.0; kinds.len()]) };
-        state_spans.push((key, v.span()));
         let items = v.get_ref();
         if items.len() != kinds.len() {
             return Err(LoadError::new(
