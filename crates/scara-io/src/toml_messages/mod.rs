@@ -86,6 +86,15 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
     error
 }
 
+/// `"s"` after a count of `n` things, unless `n` is one.
+pub(crate) fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
 /// The name of the joint at 0-based `index` when its table has no `name`.
 pub(crate) fn default_name(index: usize) -> String {
     format!("j{}", index + 1)

@@ -10,7 +10,7 @@ use scara_core::JointType;
 
 use crate::error::{ErrorKind, LoadError, Result};
 use crate::motion::Context;
-use crate::toml_messages::{default_name, parse_error};
+use crate::toml_messages::{default_name, parse_error, plural};
 use crate::{build_robot, JointState, LoadedRobot, RobotBuild, SourceFormat};
 
 mod joint;
@@ -20,7 +20,7 @@ mod shapes;
 mod spans;
 
 use joint::read_joint;
-use reader::{plural, Reader};
+use reader::Reader;
 use schema::{AngleUnit, Convention, FileToml, StateToml};
 use spans::{FileSpans, JointSpans};
 

@@ -7,6 +7,7 @@ use toml::Spanned;
 
 use crate::error::{ErrorKind, LoadError, Result};
 use crate::pose::from_xyz_rpy;
+use crate::toml_messages::plural;
 
 use super::schema::PoseToml;
 
@@ -75,13 +76,5 @@ impl Reader<'_> {
         let xyz = reader.vector("xyz", &p.get_ref().xyz, [0.0; 3], "xyz = [x, y, z] in m")?;
         let rpy = reader.vector("rpy", &p.get_ref().rpy, [0.0; 3], "rpy = [roll, pitch, yaw] as in URDF")?;
         Ok(from_xyz_rpy(xyz, rpy.map(|r| r * angle)))
-    }
-}
-
-pub(super) fn plural(n: usize) -> &'static str {
-    if n == 1 {
-        ""
-    } else {
-        "s"
     }
 }

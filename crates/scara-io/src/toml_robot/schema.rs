@@ -91,3 +91,20 @@ pub(super) struct StateToml {
     pub(super) qd: Option<Spanned<Vec<f64>>>,
     pub(super) qdd: Option<Spanned<Vec<f64>>>,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::toml_messages::{expected_list, JOINT_KEYS, TOP_KEYS};
+
+    /// The keys "did you mean" offers are the keys the schema accepts.
+    #[test]
+    fn suggested_keys_are_the_schema_keys() {
+        let top = toml::from_str::<FileToml>("bogus = 1").err().expect("an unknown top-level key");
+        assert!(top.message().starts_with("unknown field `bogus`"), "{}", top.message());
+        assert_eq!(expected_list(top.message()), TOP_KEYS);
+        let joint = toml::from_str::<FileToml>("[[joints]]\nbogus = 1").err().expect("an unknown joint key");
+        assert!(joint.message().starts_with("unknown field `bogus`"), "{}", joint.message());
+        assert_eq!(expected_list(joint.message()), JOINT_KEYS);
+    }
+}
