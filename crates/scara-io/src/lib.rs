@@ -52,6 +52,7 @@ mod motion;
 mod motion_spec;
 mod pose;
 mod robot;
+mod toml_messages;
 mod toml_robot;
 mod torque;
 mod urdf;
@@ -64,6 +65,3 @@ pub use pose::rpy;
 pub use robot::{joint_type_name, to_capacity, AnyRobot, JointState, LoadedRobot, SourceFormat, CAPACITY};
 pub use torque::{TorqueRun, TorqueSpec};
 pub use write::{to_toml, to_urdf};
-
-// Reached at the root by the TOML reader until it names the modules.
-pub(crate) use build::{build_robot, RobotBuild};

@@ -17,6 +17,7 @@ use scara_core::JointType;
 use crate::error::{ErrorKind, LoadError, Result};
 use crate::motion_spec::{LoadedMotion, MotionSpec};
 use crate::robot::{JointState, LoadedRobot};
+use crate::toml_messages::plural;
 
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
@@ -72,14 +73,6 @@ fn fault(key: &str, span: Range<usize>, message: String, help: impl Into<String>
 /// A motion the core refused although the reader checked it (it should not happen).
 fn core_fault(e: &scara_core::Error, span: Range<usize>) -> LoadError {
     LoadError::new(ErrorKind::Format, format!("motion: {e}")).with_span(span)
-}
-
-fn plural(n: usize) -> &'static str {
-    if n == 1 {
-        ""
-    } else {
-        "s"
-    }
 }
 
 fn number(v: &toml::Value) -> Option<f64> {
