@@ -13,7 +13,8 @@ use plotters::style::{register_font, FontStyle};
 
 use scara_core::JointType;
 
-use crate::Failure;
+use crate::failure::Failure;
+use crate::joints::effort_unit;
 
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 const FAMILY: &str = "sans-serif";
@@ -64,10 +65,19 @@ fn y_label(kinds: &[JointType]) -> &'static str {
     }
 }
 
+/// The format a plot is written in, by the path's extension: `svg` or `png`.
+pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
+    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        Some("svg") => Ok("svg"),
+        Some("png") => Ok("png"),
+        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", path.display()))),
+    }
+}
+
 pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
     register();
     let path = request.path;
-    let drawn = match crate::simulate::plot_format(path)? {
+    let drawn = match plot_format(path)? {
         "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request),
         _ => draw(BitMapBackend::new(path, SIZE).into_drawing_area(), request),
     };
@@ -107,7 +117,7 @@ where
     for (i, name) in r.joints.iter().enumerate() {
         let color = COLORS[i % COLORS.len()].to_rgba();
         let points = r.t.iter().enumerate().map(|(k, &t)| (t, r.values[k * n + i]));
-        let unit = if r.kinds[i] == JointType::Revolute { "N·m" } else { "N" };
+        let unit = effort_unit(r.kinds[i]);
         chart
             .draw_series(LineSeries::new(points, color.stroke_width(2)))
             .map_err(err)?

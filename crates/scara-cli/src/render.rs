@@ -1,6 +1,12 @@
-//! Output formats: aligned tables for people, JSON and CSV for programs.
+//! Output formats: every command's report as aligned tables for people, JSON
+//! or CSV for programs. Commands build a [`Report`]; [`emit`] is the one
+//! place that chooses between the formats.
 
-use serde_json::Value;
+use std::io::Write;
+
+use serde::Serialize;
+
+use crate::failure::Failure;
 
 /// How results are printed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
@@ -12,6 +18,71 @@ pub enum OutputFormat {
     Json,
     /// Comma-separated values with a header row, full precision.
     Csv,
+}
+
+/// What a command found, in the three forms it can be printed in: the JSON
+/// document is the report's `Serialize`, the text and the CSV table are built
+/// by the report, each once, whatever the format asked for.
+pub trait Report: Serialize {
+    /// The report for people: lines and tables in order.
+    fn text(&self) -> Text;
+
+    /// The report for programs as one table; by default the table of [`Report::text`].
+    fn csv(&self) -> Table {
+        self.text().into_table()
+    }
+
+    /// What the user should know but that did not stop the command.
+    fn warnings(&self) -> &[String];
+
+    /// A check the report records as failed (exit 1, after the report is printed).
+    fn verdict(&self) -> Result<(), Failure> {
+        Ok(())
+    }
+}
+
+/// What a command prints: the text for stdout and the warnings for stderr.
+pub struct Output {
+    pub stdout: String,
+    pub warnings: Vec<String>,
+}
+
+impl Output {
+    /// Writes the warnings to `stderr` and the text to stdout. False if stdout
+    /// could not be written; a closed pipe (`| head`) is the reader's choice, not a failure.
+    pub fn print(&self, stderr: &mut impl Write) -> bool {
+        for w in &self.warnings {
+            let _ = writeln!(stderr, "warning: {w}");
+        }
+        let mut out = std::io::stdout().lock();
+        match out.write_all(self.stdout.as_bytes()).and_then(|()| out.flush()) {
+            Ok(()) => true,
+            Err(e) => e.kind() == std::io::ErrorKind::BrokenPipe,
+        }
+    }
+}
+
+/// A report in `format`, or why there is none; a report whose check failed
+/// comes with its output, to print before the failure.
+pub fn emit<R: Report>(report: Result<R, Failure>, format: OutputFormat) -> Result<Output, (Failure, Option<Output>)> {
+    let report = report.map_err(|f| (f, None))?;
+    let stdout = match format {
+        OutputFormat::Table => report.text().render(),
+        OutputFormat::Json => json(&report),
+        OutputFormat::Csv => report.csv().csv(),
+    };
+    let output = Output { stdout, warnings: report.warnings().to_vec() };
+    match report.verdict() {
+        Ok(()) => Ok(output),
+        Err(f) => Err((f, Some(output))),
+    }
+}
+
+/// A JSON document, pretty-printed, ending in a newline.
+fn json(report: &impl Serialize) -> String {
+    let mut s = serde_json::to_string_pretty(report).unwrap_or_else(|_| "null".into());
+    s.push('\n');
+    s
 }
 
 /// A number for a table: six decimals, no "-0.000000".
@@ -29,11 +100,52 @@ pub fn exact(x: f64) -> String {
     format!("{x}")
 }
 
+/// A table cell: text as it is, or a number, [`fixed`] in a table and [`exact`] in CSV.
+pub enum Cell {
+    Text(String),
+    Number(f64),
+}
+
+impl From<&str> for Cell {
+    fn from(s: &str) -> Self {
+        Cell::Text(s.to_string())
+    }
+}
+
+impl From<String> for Cell {
+    fn from(s: String) -> Self {
+        Cell::Text(s)
+    }
+}
+
+impl From<f64> for Cell {
+    fn from(x: f64) -> Self {
+        Cell::Number(x)
+    }
+}
+
+impl Cell {
+    fn fixed(&self) -> String {
+        match self {
+            Cell::Text(s) => s.clone(),
+            Cell::Number(x) => fixed(*x),
+        }
+    }
+
+    fn exact(&self) -> String {
+        match self {
+            Cell::Text(s) => csv_cell(s),
+            Cell::Number(x) => exact(*x),
+        }
+    }
+}
+
 /// A table of rows under a header, columns padded to their widest cell;
 /// the first column left-aligned, the others right-aligned.
+#[derive(Default)]
 pub struct Table {
     header: Vec<String>,
-    rows: Vec<Vec<String>>,
+    rows: Vec<Vec<Cell>>,
 }
 
 impl Table {
@@ -43,21 +155,22 @@ impl Table {
     }
 
     /// Adds a row.
-    pub fn row(&mut self, cells: Vec<String>) {
+    pub fn row(&mut self, cells: Vec<Cell>) {
         self.rows.push(cells);
     }
 
-    /// The table as text, ending in a newline.
+    /// The table as text, numbers to six decimals, ending in a newline.
     pub fn render(&self) -> String {
+        let rows: Vec<Vec<String>> = self.rows.iter().map(|r| r.iter().map(Cell::fixed).collect()).collect();
         let columns = self.header.len();
         let mut widths = vec![0; columns];
-        for row in std::iter::once(&self.header).chain(&self.rows) {
+        for row in std::iter::once(&self.header).chain(&rows) {
             for (w, cell) in widths.iter_mut().zip(row) {
                 *w = (*w).max(cell.chars().count());
             }
         }
         let mut out = String::new();
-        for row in std::iter::once(&self.header).chain(&self.rows) {
+        for row in std::iter::once(&self.header).chain(&rows) {
             let mut line = String::new();
             for (k, (cell, w)) in row.iter().zip(&widths).enumerate() {
                 let pad = w - cell.chars().count();
@@ -76,11 +189,14 @@ impl Table {
         out
     }
 
-    /// The table as CSV (the header, then the rows), ending in a newline.
+    /// The table as CSV (the header, then the rows), numbers in full, ending in a newline.
     pub fn csv(&self) -> String {
         let mut out = String::new();
-        for row in std::iter::once(&self.header).chain(&self.rows) {
-            let cells: Vec<String> = row.iter().map(|c| csv_cell(c)).collect();
+        let header: Vec<String> = self.header.iter().map(|c| csv_cell(c)).collect();
+        out.push_str(&header.join(","));
+        out.push('\n');
+        for row in &self.rows {
+            let cells: Vec<String> = row.iter().map(Cell::exact).collect();
             out.push_str(&cells.join(","));
             out.push('\n');
         }
@@ -96,14 +212,90 @@ fn csv_cell(cell: &str) -> String {
     }
 }
 
-/// A JSON document, pretty-printed, ending in a newline.
-pub fn json(value: &Value) -> String {
-    let mut s = serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".into());
-    s.push('\n');
-    s
+/// The text form of a report: lines and tables, in order.
+#[derive(Default)]
+pub struct Text {
+    blocks: Vec<Block>,
 }
 
-/// A matrix as JSON rows.
-pub fn json_matrix(m: &scara_core::nalgebra::DMatrix<f64>) -> Value {
-    Value::Array((0..m.nrows()).map(|i| Value::from((0..m.ncols()).map(|k| m[(i, k)]).collect::<Vec<f64>>())).collect())
+enum Block {
+    Line(String),
+    Table(Table),
+}
+
+impl Text {
+    /// Adds a line of text (without its newline).
+    pub fn line(&mut self, line: impl Into<String>) {
+        self.blocks.push(Block::Line(line.into()));
+    }
+
+    /// Adds a table.
+    pub fn table(&mut self, table: Table) {
+        self.blocks.push(Block::Table(table));
+    }
+
+    /// The text, ending in a newline.
+    pub fn render(&self) -> String {
+        let mut out = String::new();
+        for block in &self.blocks {
+            match block {
+                Block::Line(line) => {
+                    out.push_str(line);
+                    out.push('\n');
+                }
+                Block::Table(table) => out.push_str(&table.render()),
+            }
+        }
+        out
+    }
+
+    /// The first table, for a report whose CSV form is its one table.
+    fn into_table(self) -> Table {
+        self.blocks
+            .into_iter()
+            .find_map(|b| match b {
+                Block::Table(t) => Some(t),
+                Block::Line(_) => None,
+            })
+            .unwrap_or_default()
+    }
+}
+
+/// A matrix as rows, the shape its JSON takes.
+pub fn rows(m: &scara_core::nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows()).map(|i| (0..m.ncols()).map(|k| m[(i, k)]).collect()).collect()
+}
+
+/// Values by name, in order, serialized as a JSON object.
+pub struct Named<'a, T>(pub Vec<(&'a str, T)>);
+
+impl<T: Serialize> Serialize for Named<'_, T> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (name, value) in &self.0 {
+            map.serialize_entry(name, value)?;
+        }
+        map.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_fixed_in_tables_and_exact_in_csv() {
+        let mut t = Table::new(["name", "x"]);
+        t.row(vec!["a,b".into(), 0.1f64.into()]);
+        t.row(vec!["c".into(), (-1e-9f64).into()]);
+        assert_eq!(t.render(), "name         x\na,b   0.100000\nc     0.000000\n");
+        assert_eq!(t.csv(), "name,x\n\"a,b\",0.1\nc,-0.000000001\n");
+    }
+
+    #[test]
+    fn named_values_keep_their_order() {
+        let named = Named(vec![("z", 1), ("a", 2)]);
+        assert_eq!(serde_json::to_string(&named).expect("json"), r#"{"z":1,"a":2}"#);
+    }
 }

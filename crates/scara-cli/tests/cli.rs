@@ -380,6 +380,39 @@ fn terms_are_the_seeds_closed_form_pieces() {
 }
 
 #[test]
+fn terms_name_the_method_of_each_matrix_and_both_mass_matrices_agree() {
+    let path = example("puma560.toml");
+    let state = ["--q=0.1,-0.4,0.9,0.3,-1.2,2.0", "--qd=0.5,-0.3,0.8,-1.0,0.4,0.2"];
+    let mut args = vec!["terms", s(&path)];
+    args.extend(state);
+    let crba = ok_json(&args);
+    assert_eq!(crba["methods"]["mass_matrix"], "crba", "CRBA by default");
+    assert_eq!(crba["methods"]["gravity_torques"], "lagrange");
+    args.extend(["--method", "lagrange"]);
+    let lagrange = ok_json(&args);
+    assert_eq!(lagrange["methods"]["mass_matrix"], "lagrange");
+    let matrix =
+        |j: &Value| -> Vec<f64> { j["mass_matrix"].as_array().expect("rows").iter().flat_map(floats).collect() };
+    assert_close(&matrix(&crba), &matrix(&lagrange), 1e-12);
+    // D's columns are RNEA's response to unit accelerations at rest, gravity and friction left out.
+    let robot: scara_core::Robot<6> = scara_core::robots::puma560();
+    let q = [0.1, -0.4, 0.9, 0.3, -1.2, 2.0];
+    let zero = [0.0; 6];
+    let rest = scara_core::rnea(&robot, &q, &zero, &zero).expect("rnea");
+    for i in 0..6 {
+        let mut e = [0.0; 6];
+        e[i] = 1.0;
+        let tau = scara_core::rnea(&robot, &q, &zero, &e).expect("rnea");
+        let column: Vec<f64> = tau.iter().zip(&rest).map(|(a, b)| a - b).collect();
+        let row: Vec<f64> = (0..6).map(|k| matrix(&crba)[k * 6 + i]).collect();
+        assert_close(&row, &column, 1e-12);
+    }
+    let table = ok(&["terms", s(&path)]);
+    assert!(table.contains("D(q), by composite rigid body (CRBA)"), "{table}");
+    assert!(table.contains("gravity torques g(q)") && !table.contains("C(q)"), "{table}");
+}
+
+#[test]
 fn check_passes_the_examples_and_fails_strictly_on_warnings() {
     for name in ["scara.toml", "puma560.toml", "arm_mdh.toml", "gripper.urdf"] {
         let out = ok(&["check", s(&example(name))]);

@@ -3,22 +3,24 @@
 //! torques cause, integrated in time.
 
 use std::io::IsTerminal;
-use std::path::Path;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use serde_json::{json, Map, Value};
+use serde::ser::{SerializeMap, SerializeSeq};
+use serde::{Serialize, Serializer};
 
 use scara_core::motion::Motion;
 use scara_core::simulate::{
     forward, prescribed, ComputedTorque, ConstantTorque, ForwardStats, Integrator, TimeGrid, TorqueInput, ZeroTorque,
 };
 use scara_core::{Friction, JointType, Quantity, Robot, Workspace};
-use scara_io::{joint_type_name, AnyRobot, JointState, LoadedMotion, LoadedRobot, MotionSpec};
+use scara_io::{AnyRobot, JointState, LoadedMotion, LoadedRobot, MotionSpec};
 
-use crate::commands::{core_failure, kinds, load, max_difference, parse_list, seed, state, unit, vector};
-use crate::plot::{plot, PlotRequest};
-use crate::render::{exact, fixed, json as json_text, OutputFormat, Table};
-use crate::{Failure, IntegratorName, Output, SimulateArgs};
+use crate::args::{IntegratorName, SimulateArgs};
+use crate::failure::{core_failure, Failure};
+use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
+use crate::plot::{plot, plot_format, PlotRequest};
+use crate::render::{Cell, Named, Report, Table, Text};
+use crate::robot_input::{load, parse_list, seed, state, vector};
 
 /// The duration of the seed's run, s, when neither the command line nor the motion gives one.
 pub const DEFAULT_DURATION: f64 = 0.25;
@@ -41,6 +43,7 @@ pub fn seed_motion() -> LoadedMotion {
 
 /// Samples of a run: times, and blocks of one row of dof values per time.
 struct Record {
+    dof: usize,
     t: Vec<f64>,
     blocks: Vec<(&'static str, Vec<f64>)>,
 }
@@ -50,6 +53,7 @@ impl Record {
     fn new(names: &[&'static str], samples: usize, dof: usize) -> Self {
         let capacity = samples.min(PREALLOCATE);
         Record {
+            dof,
             t: Vec::with_capacity(capacity),
             blocks: names.iter().map(|n| (*n, Vec::with_capacity(capacity * dof))).collect(),
         }
@@ -57,6 +61,68 @@ impl Record {
 
     fn block(&self, name: &str) -> &[f64] {
         self.blocks.iter().find(|(n, _)| *n == name).map_or(&[], |(_, v)| v.as_slice())
+    }
+
+    /// The values of sample `k` in `block`.
+    fn row<'b>(&self, block: &'b [f64], k: usize) -> &'b [f64] {
+        block.get(k * self.dof..(k + 1) * self.dof).unwrap_or(&[])
+    }
+
+    /// Whether the torques were applied (a forward run) rather than computed.
+    fn is_forward(&self) -> bool {
+        self.blocks.iter().any(|(n, _)| *n == "tau")
+    }
+
+    /// The torques a plot and the table show: the applied ones, else RNEA's.
+    fn torque_block(&self) -> &'static str {
+        if self.is_forward() {
+            "tau"
+        } else {
+            "rnea"
+        }
+    }
+
+    /// The inverse-dynamics methods of a prescribed run.
+    fn methods(&self) -> Vec<&'static str> {
+        self.blocks.iter().map(|(name, _)| *name).filter(|b| !STATE_BLOCKS.contains(b) && *b != "tau").collect()
+    }
+}
+
+/// The blocks of the joint state.
+const STATE_BLOCKS: [&str; 3] = ["q", "qd", "qdd"];
+
+/// The samples as JSON: one object per time, with t, q, qd, qdd, and the
+/// applied `tau` of a forward run or the `torques` of every method.
+impl Serialize for Record {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut seq = serializer.serialize_seq(Some(self.t.len()))?;
+        for k in 0..self.t.len() {
+            seq.serialize_element(&Sample { record: self, k })?;
+        }
+        seq.end()
+    }
+}
+
+struct Sample<'r> {
+    record: &'r Record,
+    k: usize,
+}
+
+impl Serialize for Sample<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let (r, k) = (self.record, self.k);
+        let mut map = serializer.serialize_map(None)?;
+        map.serialize_entry("t", &r.t[k])?;
+        for b in STATE_BLOCKS {
+            map.serialize_entry(b, r.row(r.block(b), k))?;
+        }
+        if r.is_forward() {
+            map.serialize_entry("tau", r.row(r.block("tau"), k))?;
+        } else {
+            let torques: Vec<(&str, &[f64])> = r.methods().into_iter().map(|m| (m, r.row(r.block(m), k))).collect();
+            map.serialize_entry("torques", &Named(torques))?;
+        }
+        map.end()
     }
 }
 
@@ -134,7 +200,68 @@ fn gains(flag: &str, text: &str, loaded: &LoadedRobot) -> Result<Vec<f64>, Failu
     Ok(values)
 }
 
-pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Failure> {
+/// A run: the robot, how it was driven, and its samples.
+#[derive(Serialize)]
+pub struct SimulateReport {
+    robot: String,
+    /// `prescribed` or `forward`.
+    mode: &'static str,
+    dof: usize,
+    joints: Vec<String>,
+    types: Vec<&'static str>,
+    units: Vec<&'static str>,
+    friction: bool,
+    duration: f64,
+    dt: f64,
+    motion: &'static str,
+    motion_source: String,
+    #[serde(flatten)]
+    forward: Option<ForwardRun>,
+    #[serde(flatten)]
+    agreement: Option<Agreement>,
+    samples: Record,
+    warnings: Vec<String>,
+    #[serde(skip)]
+    kinds: Vec<JointType>,
+}
+
+/// How a forward run was driven and integrated.
+#[derive(Serialize)]
+struct ForwardRun {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rtol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    atol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    kp: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    kd: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    constant_torque: Option<Vec<f64>>,
+    /// `zero`, `computed` or `constant`.
+    torque: &'static str,
+    integrator: &'static str,
+    q0: Vec<f64>,
+    qd0: Vec<f64>,
+    stats: Stats,
+}
+
+/// The integrator's work.
+#[derive(Serialize)]
+struct Stats {
+    steps: usize,
+    rejected: usize,
+    evaluations: usize,
+}
+
+/// How far apart the inverse-dynamics methods of a prescribed run are, over all samples.
+#[derive(Serialize)]
+struct Agreement {
+    methods: Vec<&'static str>,
+    max_difference: f64,
+}
+
+pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     let loaded = match &args.robot {
         Some(p) => load(p)?,
         None => {
@@ -153,12 +280,9 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
     let friction = if args.no_friction { Friction::Excluded } else { Friction::Included };
     let built = motion.spec.build().map_err(core_failure(&loaded))?;
     let dof = loaded.robot.dof();
-    let samples = grid.samples();
-    let bar = progress(samples);
-    let mut info = Map::new();
-    info.insert("motion".into(), json!(motion.spec.kind_name()));
-    info.insert("motion_source".into(), json!(source));
+    let bar = progress(grid.samples());
     let mut plan = Plan { grid, friction, motion: &*built, torque: None };
+    let mut forward_run = None;
     if args.forward {
         let kp = gains("kp", &args.kp, &loaded)?;
         let kd = gains("kd", &args.kd, &loaded)?;
@@ -167,34 +291,43 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
             IntegratorName::Euler => Integrator::SemiImplicitEuler,
             IntegratorName::Dopri => Integrator::DormandPrince { rtol: args.rtol, atol: args.atol },
         };
+        let mut tolerances = (None, None);
         if let Integrator::DormandPrince { rtol, atol } = integrator {
             if !(rtol > 0.0 && rtol.is_finite() && atol > 0.0 && atol.is_finite()) {
                 return Err(Failure::Usage(format!("--rtol {rtol}, --atol {atol}: tolerances must be positive")));
             }
-            info.insert("rtol".into(), json!(rtol));
-            info.insert("atol".into(), json!(atol));
+            tolerances = (Some(rtol), Some(atol));
         }
         let initial = initial_state(&loaded, args, &*built, &mut warnings)?;
         let torque = args.torque.trim();
-        let input = if torque == "zero" {
-            Input::Zero
+        let (input, name) = if torque == "zero" {
+            (Input::Zero, "zero")
         } else if torque == "computed" {
-            info.insert("kp".into(), json!(kp));
-            info.insert("kd".into(), json!(kd));
-            Input::Computed { kp, kd }
+            (Input::Computed { kp, kd }, "computed")
         } else if let Some(list) = torque.strip_prefix("constant:") {
-            let tau = parse_list("torque constant:", list, &loaded, false)?;
-            info.insert("constant_torque".into(), json!(tau));
-            Input::Constant(tau)
+            (Input::Constant(parse_list("torque constant:", list, &loaded, false)?), "constant")
         } else {
             return Err(Failure::Usage(format!(
                 "--torque `{torque}`: expected zero, computed, or constant:<one number per joint, comma-separated>"
             )));
         };
-        info.insert("torque".into(), json!(torque.split(':').next().unwrap_or(torque)));
-        info.insert("integrator".into(), json!(integrator_name(args.integrator)));
-        info.insert("q0".into(), json!(initial.q));
-        info.insert("qd0".into(), json!(initial.qd));
+        let (kp, kd, constant_torque) = match &input {
+            Input::Zero => (None, None, None),
+            Input::Computed { kp, kd } => (Some(kp.clone()), Some(kd.clone()), None),
+            Input::Constant(tau) => (None, None, Some(tau.clone())),
+        };
+        forward_run = Some(ForwardRun {
+            rtol: tolerances.0,
+            atol: tolerances.1,
+            kp,
+            kd,
+            constant_torque,
+            torque: name,
+            integrator: integrator_name(args.integrator),
+            q0: initial.q.clone(),
+            qd0: initial.qd.clone(),
+            stats: Stats { steps: 0, rejected: 0, evaluations: 0 },
+        });
         plan.torque = Some((input, integrator, initial));
     }
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
@@ -205,25 +338,15 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
         plan.run(&loaded.robot, &bar)
     }
     .map_err(core_failure(&loaded))?;
-    if let Some(stats) = stats {
-        info.insert(
-            "stats".into(),
-            json!({"steps": stats.steps, "rejected": stats.rejected, "evaluations": stats.evaluations}),
-        );
+    if let (Some(run), Some(stats)) = (&mut forward_run, stats) {
+        run.stats = Stats { steps: stats.steps, rejected: stats.rejected, evaluations: stats.evaluations };
     }
     bar.finish_and_clear();
-    let mode = if args.forward { "forward" } else { "prescribed" };
+    let kinds = kinds(&loaded);
     if let Some(path) = &args.plot {
-        let torque_block = if args.forward { "tau" } else { "rnea" };
-        let kinds = kinds(&loaded);
-        let subtitle = if args.forward {
-            format!(
-                "forward, {}, {} torque",
-                integrator_name(args.integrator),
-                args.torque.split(':').next().unwrap_or("")
-            )
-        } else {
-            format!("prescribed {} motion", motion.spec.kind_name())
+        let subtitle = match &forward_run {
+            Some(f) => format!("forward, {}, {} torque", f.integrator, f.torque),
+            None => format!("prescribed {} motion", motion.spec.kind_name()),
         };
         plot(&PlotRequest {
             path,
@@ -231,11 +354,32 @@ pub fn simulate(args: &SimulateArgs, format: OutputFormat) -> Result<Output, Fai
             joints: &loaded.joint_names,
             kinds: &kinds,
             t: &record.t,
-            values: record.block(torque_block),
+            values: record.block(record.torque_block()),
         })?;
     }
-    let stdout = render(&loaded, &record, mode, info, grid, args, &warnings, format);
-    Ok(Output { stdout, warnings })
+    let agreement = forward_run.is_none().then(|| {
+        let methods = record.methods();
+        let max_difference = max_difference(&methods.iter().map(|m| record.block(m)).collect::<Vec<_>>());
+        Agreement { methods, max_difference }
+    });
+    Ok(SimulateReport {
+        robot: loaded.name,
+        mode: if args.forward { "forward" } else { "prescribed" },
+        dof,
+        joints: loaded.joint_names,
+        types: type_names(&kinds),
+        units: effort_units(&kinds),
+        friction: !args.no_friction,
+        duration: grid.time(grid.steps),
+        dt: grid.dt,
+        motion: motion.spec.kind_name(),
+        motion_source: source,
+        forward: forward_run,
+        agreement,
+        samples: record,
+        warnings,
+        kinds,
+    })
 }
 
 /// The capacity small robots (up to this many joints) are simulated in.
@@ -356,128 +500,60 @@ fn initial_state(
     })
 }
 
-#[allow(clippy::too_many_arguments)]
-fn render(
-    loaded: &LoadedRobot,
-    record: &Record,
-    mode: &str,
-    info: Map<String, Value>,
-    grid: TimeGrid,
-    args: &SimulateArgs,
-    warnings: &[String],
-    format: OutputFormat,
-) -> String {
-    let n = loaded.robot.dof();
-    let kinds = kinds(loaded);
-    let row = |block: &[f64], k: usize| -> Vec<f64> { block.get(k * n..(k + 1) * n).unwrap_or(&[]).to_vec() };
-    let methods: Vec<&str> =
-        record.blocks.iter().map(|(name, _)| *name).filter(|b| !["q", "qd", "qdd", "tau"].contains(b)).collect();
-    let max_difference = max_difference(&methods.iter().map(|m| record.block(m)).collect::<Vec<_>>());
-    match format {
-        OutputFormat::Json => {
-            let samples: Vec<Value> = (0..record.t.len())
-                .map(|k| {
-                    let mut s = Map::new();
-                    s.insert("t".into(), json!(record.t[k]));
-                    for b in ["q", "qd", "qdd"] {
-                        s.insert(b.into(), json!(row(record.block(b), k)));
-                    }
-                    if mode == "forward" {
-                        s.insert("tau".into(), json!(row(record.block("tau"), k)));
-                    } else {
-                        let torques: Map<String, Value> =
-                            methods.iter().map(|m| (m.to_string(), json!(row(record.block(m), k)))).collect();
-                        s.insert("torques".into(), Value::Object(torques));
-                    }
-                    Value::Object(s)
-                })
-                .collect();
-            let mut doc = Map::new();
-            doc.insert("robot".into(), json!(loaded.name));
-            doc.insert("mode".into(), json!(mode));
-            doc.insert("dof".into(), json!(n));
-            doc.insert("joints".into(), json!(loaded.joint_names));
-            doc.insert("types".into(), json!(kinds.iter().map(|k| joint_type_name(*k)).collect::<Vec<_>>()));
-            doc.insert("units".into(), json!(kinds.iter().map(|k| unit(*k)).collect::<Vec<_>>()));
-            doc.insert("friction".into(), json!(!args.no_friction));
-            doc.insert("duration".into(), json!(grid.time(grid.steps)));
-            doc.insert("dt".into(), json!(grid.dt));
-            doc.extend(info);
-            if mode == "prescribed" {
-                doc.insert("methods".into(), json!(methods));
-                doc.insert("max_difference".into(), json!(max_difference));
-            }
-            doc.insert("samples".into(), Value::Array(samples));
-            doc.insert("warnings".into(), json!(warnings));
-            json_text(&Value::Object(doc))
+impl Report for SimulateReport {
+    /// The positions and the torques that drive them (RNEA's for a prescribed run) at every sample.
+    fn text(&self) -> Text {
+        let record = &self.samples;
+        let (names, kinds) = (&self.joints, &self.kinds);
+        let mut header = vec!["t (s)".to_string()];
+        header.extend(names.iter().zip(kinds).map(|(j, k)| format!("q {j} ({})", position_unit(*k))));
+        header.extend(names.iter().zip(kinds).map(|(j, k)| format!("tau {j} ({})", effort_unit(*k))));
+        let mut table = Table::new(header);
+        for k in 0..record.t.len() {
+            let mut cells: Vec<Cell> = vec![format!("{:.4}", record.t[k]).into()];
+            cells.extend(record.row(record.block("q"), k).iter().map(|x| (*x).into()));
+            cells.extend(record.row(record.block(record.torque_block()), k).iter().map(|x| (*x).into()));
+            table.row(cells);
         }
-        OutputFormat::Csv => {
-            let mut header = vec!["t".to_string()];
-            for (block, _) in &record.blocks {
-                header.extend(loaded.joint_names.iter().map(|j| format!("{block}_{j}")));
-            }
-            let mut table = Table::new(header);
-            for k in 0..record.t.len() {
-                let mut cells = vec![exact(record.t[k])];
-                for (_, values) in &record.blocks {
-                    cells.extend(row(values, k).into_iter().map(exact));
-                }
-                table.row(cells);
-            }
-            table.csv()
+        let friction = if self.friction { "friction included" } else { "friction left out" };
+        let what = match &self.forward {
+            Some(f) => format!("forward dynamics, {} integrator, {} torque", f.integrator, f.torque),
+            None => "prescribed motion, torques by RNEA".to_string(),
+        };
+        let mut text = Text::default();
+        text.line(format!(
+            "robot: {} ({} joints, {friction}) — {what}, {} samples, dt = {} s",
+            self.robot,
+            self.dof,
+            record.t.len(),
+            self.dt
+        ));
+        text.table(table);
+        if let Some(a) = self.agreement.as_ref().filter(|a| a.methods.len() > 1) {
+            text.line(format!("max difference between methods ({}): {:.3e}", a.methods.join(", "), a.max_difference));
         }
-        OutputFormat::Table => {
-            let torque_block = if mode == "forward" { "tau" } else { "rnea" };
-            let mut header = vec!["t (s)".to_string()];
-            header.extend(loaded.joint_names.iter().zip(&kinds).map(|(j, k)| format!("q {j} ({})", position_unit(*k))));
-            header.extend(loaded.joint_names.iter().zip(&kinds).map(|(j, k)| format!("tau {j} ({})", unit(*k))));
-            let mut table = Table::new(header);
-            for k in 0..record.t.len() {
-                let mut cells = vec![format!("{:.4}", record.t[k])];
-                cells.extend(row(record.block("q"), k).into_iter().map(fixed));
-                cells.extend(row(record.block(torque_block), k).into_iter().map(fixed));
-                table.row(cells);
-            }
-            let friction = if args.no_friction { "friction and armature left out" } else { "friction included" };
-            let what = if mode == "forward" {
-                format!(
-                    "forward dynamics, {} integrator, {} torque",
-                    integrator_name(args.integrator),
-                    args.torque.split(':').next().unwrap_or("")
-                )
-            } else {
-                "prescribed motion, torques by RNEA".to_string()
-            };
-            let mut out = format!(
-                "robot: {} ({n} joints, {friction}) — {what}, {} samples, dt = {} s\n",
-                loaded.name,
-                record.t.len(),
-                grid.dt
-            );
-            out.push_str(&table.render());
-            if mode == "prescribed" && methods.len() > 1 {
-                out.push_str(&format!(
-                    "max difference between methods ({}): {max_difference:.3e}\n",
-                    methods.join(", ")
-                ));
-            }
-            out
-        }
+        text
     }
-}
 
-fn position_unit(kind: JointType) -> &'static str {
-    match kind {
-        JointType::Revolute => "rad",
-        JointType::Prismatic => "m",
+    /// Every block of every sample: t, then one column per block and joint.
+    fn csv(&self) -> Table {
+        let record = &self.samples;
+        let mut header = vec!["t".to_string()];
+        for (block, _) in &record.blocks {
+            header.extend(self.joints.iter().map(|j| format!("{block}_{j}")));
+        }
+        let mut table = Table::new(header);
+        for k in 0..record.t.len() {
+            let mut cells: Vec<Cell> = vec![record.t[k].into()];
+            for (_, values) in &record.blocks {
+                cells.extend(record.row(values, k).iter().map(|x| (*x).into()));
+            }
+            table.row(cells);
+        }
+        table
     }
-}
 
-/// The format a plot is written in, by the path's extension: `svg` or `png`.
-pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
-    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
-        Some("svg") => Ok("svg"),
-        Some("png") => Ok("png"),
-        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", path.display()))),
+    fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 }

@@ -1,0 +1,212 @@
+//! The command line: every command, its arguments and their defaults (clap derive).
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::render::OutputFormat;
+
+#[derive(Parser)]
+#[command(name = "scara-cli", version, about = "Robot dynamics of TOML and URDF robots: torques, kinematics, terms")]
+pub struct Cli {
+    /// Output format.
+    #[arg(long, short = 'f', value_enum, global = true, default_value_t = OutputFormat::Table)]
+    pub format: OutputFormat,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Joint torques and forces by inverse dynamics (no ROBOT: the built-in seed SCARA at its state).
+    Torques(TorquesArgs),
+    /// Degrees of freedom, joints in order, limits, friction and link masses.
+    Info(RobotArg),
+    /// Forward kinematics: the world pose of every link frame and of the tool.
+    Fk(FkArgs),
+    /// The geometric Jacobian (6 × dof, linear rows then angular, world frame).
+    Jacobian(JacobianArgs),
+    /// The Euler-Lagrange terms: mass matrix D(q), velocity terms h(q, q̇),
+    /// gravity torques g(q) and the Coriolis matrix C(q, q̇).
+    Terms(TermsArgs),
+    /// Validates a robot file and checks its dynamics for consistency.
+    Check(CheckArgs),
+    /// Writes a robot as URDF or as TOML.
+    Convert(ConvertArgs),
+    /// Motion over time: the torques along a prescribed motion (no ROBOT: the
+    /// seed SCARA's 0.25 s run), or with --forward the motion under a torque input.
+    Simulate(SimulateArgs),
+}
+
+#[derive(Args)]
+pub struct RobotArg {
+    /// Robot file: .toml, or .urdf / .xml.
+    pub robot: PathBuf,
+}
+
+/// A joint state from the command line; each vector defaults to the file's `[state]`, else zeros.
+#[derive(Args, Clone, Default)]
+pub struct StateArgs {
+    /// Joint positions, comma-separated (rad or m; degrees with --deg).
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
+    pub q: Option<String>,
+    /// Joint velocities, comma-separated (rad/s or m/s).
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
+    pub qd: Option<String>,
+    /// Joint accelerations, comma-separated (rad/s² or m/s²).
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
+    pub qdd: Option<String>,
+    /// Read the revolute joints' entries of --q, --qd, --qdd in degrees.
+    #[arg(long)]
+    pub deg: bool,
+}
+
+/// Which inverse-dynamics algorithm.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Method {
+    /// Recursive Newton-Euler.
+    Rnea,
+    /// Euler-Lagrange (Uicker's 4×4 form).
+    Lagrange,
+    /// The closed form of the seed's 3-axis SCARA.
+    ClosedForm,
+    /// Every method that applies, with the largest difference between them.
+    All,
+}
+
+#[derive(Args)]
+pub struct TorquesArgs {
+    /// Robot file (.toml or .urdf); without it, the built-in seed SCARA.
+    pub robot: Option<PathBuf>,
+    #[command(flatten)]
+    pub state: StateArgs,
+    /// Inverse-dynamics method.
+    #[arg(long, value_enum, default_value_t = Method::All)]
+    pub method: Method,
+    /// Leave out joint friction (viscous and Coulomb); the armature stays, it is part of the rigid model.
+    #[arg(long)]
+    pub no_friction: bool,
+}
+
+#[derive(Args)]
+pub struct FkArgs {
+    pub robot: PathBuf,
+    #[command(flatten)]
+    pub state: StateArgs,
+}
+
+#[derive(Args)]
+pub struct JacobianArgs {
+    pub robot: PathBuf,
+    #[command(flatten)]
+    pub state: StateArgs,
+    /// The frame: a joint's name (its link frame) or "tool".
+    #[arg(long, default_value = "tool")]
+    pub frame: String,
+}
+
+/// Which algorithm makes the mass matrix D(q) of `terms`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum MassMatrixMethod {
+    /// The composite-rigid-body algorithm, O(n²).
+    Crba,
+    /// Euler-Lagrange (Uicker's 4×4 form), O(n⁴).
+    Lagrange,
+}
+
+#[derive(Args)]
+pub struct TermsArgs {
+    pub robot: PathBuf,
+    #[command(flatten)]
+    pub state: StateArgs,
+    /// The algorithm of the mass matrix D(q); h, g and C are Euler-Lagrange's.
+    #[arg(long, value_enum, default_value_t = MassMatrixMethod::Crba)]
+    pub method: MassMatrixMethod,
+}
+
+#[derive(Args)]
+pub struct CheckArgs {
+    pub robot: PathBuf,
+    /// Fail (exit 1) on warnings too.
+    #[arg(long)]
+    pub strict: bool,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Target {
+    /// URDF (XML), for ROS, MuJoCo and Pinocchio.
+    Urdf,
+    /// The TOML robot format (convention = "urdf").
+    Toml,
+}
+
+#[derive(Args)]
+pub struct ConvertArgs {
+    pub robot: PathBuf,
+    /// Format to write.
+    #[arg(long, value_enum)]
+    pub to: Target,
+    /// Write to this file instead of standard output.
+    #[arg(long, short = 'o')]
+    pub output: Option<PathBuf>,
+}
+
+/// How a forward simulation is integrated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum IntegratorName {
+    /// Classical fixed-step Runge-Kutta 4, step --dt.
+    Rk4,
+    /// Fixed-step semi-implicit (symplectic) Euler, step --dt.
+    Euler,
+    /// Adaptive Dormand-Prince 5(4) with --rtol and --atol, landing on every --dt.
+    Dopri,
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Robot file (.toml or .urdf); without it, the built-in seed SCARA and the seed's motion.
+    pub robot: Option<PathBuf>,
+    /// Simulated time, s [default: the motion's `duration`, else its last time, else 0.25].
+    #[arg(long, allow_hyphen_values = true, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Time step, s: the spacing of the samples, and the step of rk4 and euler.
+    #[arg(long, default_value_t = 0.001, allow_hyphen_values = true, value_name = "S")]
+    pub dt: f64,
+    /// A motion file: TOML (the keys of a [motion] table at the top level) or a CSV of samples
+    /// (header row, then t,q1..qn[,qd1..qdn[,qdd1..qddn]]) [default: the robot file's [motion],
+    /// else constant acceleration from its [state]].
+    #[arg(long, value_name = "FILE")]
+    pub motion: Option<PathBuf>,
+    /// Integrate forward dynamics under --torque instead of prescribing the motion.
+    #[arg(long)]
+    pub forward: bool,
+    /// With --forward: zero, computed (computed-torque tracking of the motion), or
+    /// constant:<one number per joint, comma-separated, N·m or N>.
+    #[arg(long, default_value = "zero", allow_hyphen_values = true, value_name = "INPUT")]
+    pub torque: String,
+    /// Position gains of --torque computed, 1/s²: one number for all joints, or one per joint.
+    #[arg(long, default_value = "100", value_name = "GAINS")]
+    pub kp: String,
+    /// Velocity gains of --torque computed, 1/s: one number for all joints, or one per joint.
+    #[arg(long, default_value = "20", value_name = "GAINS")]
+    pub kd: String,
+    /// With --forward: the integrator.
+    #[arg(long, value_enum, default_value_t = IntegratorName::Rk4)]
+    pub integrator: IntegratorName,
+    /// Relative tolerance of --integrator dopri.
+    #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
+    pub rtol: f64,
+    /// Absolute tolerance of --integrator dopri (rad or m, and per s).
+    #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
+    pub atol: f64,
+    /// Prescribed: --q/--qd/--qdd make a constant-acceleration motion. With --forward: the initial
+    /// --q/--qd [default: the file's [state], else the motion at t = 0].
+    #[command(flatten)]
+    pub state: StateArgs,
+    /// Leave out joint friction (viscous and Coulomb); the armature stays, it is part of the rigid model.
+    #[arg(long)]
+    pub no_friction: bool,
+    /// Also draw the joint torques against time into this file (.svg or .png).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}

@@ -1,0 +1,178 @@
+//! `scara-cli check`: validates a robot file and checks its dynamics for
+//! consistency at a spread of states.
+
+use serde::Serialize;
+
+use scara_core::{lagrange_into, mass_matrix, rnea_into, Friction, JointType, Workspace};
+use scara_io::{JointState, LoadedRobot};
+
+use crate::args::CheckArgs;
+use crate::failure::{core_message, Failure};
+use crate::render::{fixed, Report, Table, Text};
+use crate::robot_input::load;
+
+/// How far the dynamics may be from an identity, relative to their scale.
+const TOLERANCE: f64 = 1e-8;
+
+/// The file, the robot, and the identities its dynamics were checked against.
+#[derive(Serialize)]
+pub struct CheckReport {
+    robot: String,
+    file: String,
+    /// Always true: a file that does not load has no report.
+    valid: bool,
+    passed: bool,
+    dof: usize,
+    revolute: usize,
+    prismatic: usize,
+    total_mass: f64,
+    states_checked: usize,
+    checks: Vec<Check>,
+    warnings: Vec<String>,
+    #[serde(skip)]
+    source: &'static str,
+    /// A state where the dynamics could not be computed, said in the robot's terms.
+    #[serde(skip)]
+    failure: Option<String>,
+    #[serde(skip)]
+    strict: bool,
+}
+
+#[derive(Serialize)]
+struct Check {
+    name: &'static str,
+    passed: bool,
+    value: f64,
+}
+
+/// A deterministic spread of test states: positions inside the limits where
+/// they are finite, velocities and accelerations in [−1, 1].
+fn test_states(loaded: &LoadedRobot, count: usize) -> Vec<JointState> {
+    let mut seed: u64 = 0x5ca7a;
+    let mut next = move || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64) / ((1u64 << 53) as f64)
+    };
+    let mut states = Vec::new();
+    for _ in 0..count {
+        let mut s = JointState::default();
+        for j in loaded.robot.joints() {
+            let [lo, hi] = match j.limits.position {
+                Some([lo, hi]) if lo.is_finite() && hi.is_finite() => [lo, hi],
+                _ => [-std::f64::consts::PI, std::f64::consts::PI],
+            };
+            s.q.push(lo + (hi - lo) * next());
+            s.qd.push(2.0 * next() - 1.0);
+            s.qdd.push(2.0 * next() - 1.0);
+        }
+        states.push(s);
+    }
+    states
+}
+
+pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
+    let loaded = load(&args.robot)?;
+    let robot = &loaded.robot;
+    let mut warnings = loaded.warnings.clone();
+    let mut states = test_states(&loaded, 4);
+    if let Some(s) = &loaded.state {
+        states.insert(0, s.clone());
+    }
+    let mut ws = Workspace::new();
+    let (mut rnea_lagrange, mut asymmetry, mut min_eigen) = (0.0f64, 0.0f64, f64::INFINITY);
+    let mut failure = None;
+    for s in &states {
+        let mut a = vec![0.0; robot.dof()];
+        let mut b = vec![0.0; robot.dof()];
+        let run = rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut a)
+            .and_then(|()| lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut b))
+            .and_then(|()| mass_matrix(robot, &s.q));
+        let d = match run {
+            Ok(d) => d,
+            Err(e) => {
+                failure = Some(core_message(&loaded, &e));
+                break;
+            }
+        };
+        let scale = 1.0 + a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        rnea_lagrange = rnea_lagrange.max(a.iter().zip(&b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale);
+        let dscale = 1.0 + d.amax();
+        asymmetry = asymmetry.max((&d - d.transpose()).amax() / dscale);
+        let eig = d.clone().symmetric_eigen();
+        min_eigen = min_eigen.min(eig.eigenvalues.min() / dscale);
+    }
+    let checks = vec![
+        Check { name: "RNEA = Euler-Lagrange", passed: rnea_lagrange <= TOLERANCE, value: rnea_lagrange },
+        Check { name: "mass matrix symmetric", passed: asymmetry <= TOLERANCE, value: asymmetry },
+        Check { name: "mass matrix positive semi-definite", passed: min_eigen >= -TOLERANCE, value: min_eigen },
+    ];
+    if min_eigen.abs() <= TOLERANCE {
+        warnings.push(
+            "the mass matrix is singular at some states (a joint moves no mass and has no armature): \
+             forward dynamics is not defined there"
+                .into(),
+        );
+    }
+    let revolute = robot.joints().iter().filter(|j| j.kind == JointType::Revolute).count();
+    Ok(CheckReport {
+        robot: loaded.name.clone(),
+        file: args.robot.display().to_string(),
+        valid: true,
+        passed: failure.is_none() && checks.iter().all(|c| c.passed),
+        dof: robot.dof(),
+        revolute,
+        prismatic: robot.dof() - revolute,
+        total_mass: robot.joints().iter().map(|j| j.link.mass).sum(),
+        states_checked: states.len(),
+        checks,
+        warnings,
+        source: loaded.format.name(),
+        failure,
+        strict: args.strict,
+    })
+}
+
+impl Report for CheckReport {
+    fn text(&self) -> Text {
+        let mut table = Table::new(["check", "result", "value"]);
+        for c in &self.checks {
+            table.row(vec![
+                c.name.into(),
+                if c.passed { "pass" } else { "FAIL" }.into(),
+                format!("{:.3e}", c.value).into(),
+            ]);
+        }
+        let mut text = Text::default();
+        text.line(format!(
+            "{}: robot \"{}\" ({}), {} joints ({} revolute, {} prismatic), moving mass {} kg",
+            self.file,
+            self.robot,
+            self.source,
+            self.dof,
+            self.revolute,
+            self.prismatic,
+            fixed(self.total_mass)
+        ));
+        text.line(format!("checked at {} states:", self.states_checked));
+        text.table(table);
+        text.line(if self.passed { "ok" } else { "FAILED" });
+        text
+    }
+
+    fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    fn verdict(&self) -> Result<(), Failure> {
+        if let Some(f) = &self.failure {
+            return Err(Failure::CheckFailed(f.clone()));
+        }
+        if !self.passed {
+            return Err(Failure::CheckFailed("the dynamics are not consistent (see the table)".into()));
+        }
+        if self.strict && !self.warnings.is_empty() {
+            return Err(Failure::CheckFailed("warnings with --strict".into()));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,144 @@
+//! `scara-cli fk` and `scara-cli jacobian`: the world poses of the frames,
+//! and the geometric Jacobian of one of them.
+
+use serde::Serialize;
+
+use scara_core::nalgebra::Matrix4;
+use scara_core::{forward_kinematics, Frame};
+
+use crate::args::{FkArgs, JacobianArgs};
+use crate::failure::{core_failure, Failure};
+use crate::render::{rows, Report, Table, Text};
+use crate::robot_input::{load, vector};
+
+/// The world pose of every link frame and of the tool.
+#[derive(Serialize)]
+pub struct FkReport {
+    robot: String,
+    q: Vec<f64>,
+    frames: Vec<Pose>,
+    warnings: Vec<String>,
+}
+
+/// One frame's world pose.
+#[derive(Serialize)]
+struct Pose {
+    name: String,
+    /// m.
+    position: [f64; 3],
+    /// Rows of the rotation matrix.
+    rotation: [[f64; 3]; 3],
+    /// URDF roll-pitch-yaw, rad.
+    rpy: [f64; 3],
+}
+
+impl Pose {
+    fn new(name: String, t: &Matrix4<f64>) -> Self {
+        let r = t.fixed_view::<3, 3>(0, 0).into_owned();
+        Pose {
+            name,
+            position: [t[(0, 3)], t[(1, 3)], t[(2, 3)]],
+            rotation: [0, 1, 2].map(|i| [r[(i, 0)], r[(i, 1)], r[(i, 2)]]),
+            rpy: scara_io::rpy(&r),
+        }
+    }
+}
+
+pub fn fk(args: &FkArgs) -> Result<FkReport, Failure> {
+    let loaded = load(&args.robot)?;
+    let mut warnings = loaded.warnings.clone();
+    let q = vector(&loaded, "q", &args.state.q, args.state.deg, &mut warnings)?;
+    let poses = forward_kinematics(&loaded.robot, &q).map_err(core_failure(&loaded))?;
+    let mut frames = vec![Pose::new("base".into(), &loaded.robot.base().to_homogeneous())];
+    frames.extend(loaded.joint_names.iter().zip(&poses.links).map(|(n, t)| Pose::new(n.clone(), t)));
+    frames.push(Pose::new("tool".into(), &poses.tool));
+    Ok(FkReport { robot: loaded.name, q, frames, warnings })
+}
+
+impl Report for FkReport {
+    fn text(&self) -> Text {
+        let mut table = Table::new(["frame", "x", "y", "z", "roll", "pitch", "yaw"]);
+        for f in &self.frames {
+            let mut row = vec![f.name.as_str().into()];
+            row.extend(f.position.iter().chain(&f.rpy).map(|x| (*x).into()));
+            table.row(row);
+        }
+        let mut text = Text::default();
+        text.line(format!(
+            "robot: {} — world poses, positions in m, rotations as URDF roll-pitch-yaw in rad",
+            self.robot
+        ));
+        text.table(table);
+        text
+    }
+
+    fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+}
+
+/// The rows of a geometric Jacobian: linear velocity, then angular, in the world frame.
+const ROWS: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+
+/// The geometric Jacobian of one frame (6 × dof).
+#[derive(Serialize)]
+pub struct JacobianReport {
+    robot: String,
+    frame: String,
+    joints: Vec<String>,
+    q: Vec<f64>,
+    rows: [&'static str; 6],
+    jacobian: Vec<Vec<f64>>,
+    warnings: Vec<String>,
+}
+
+pub fn jacobian(args: &JacobianArgs) -> Result<JacobianReport, Failure> {
+    let loaded = load(&args.robot)?;
+    let mut warnings = loaded.warnings.clone();
+    let q = vector(&loaded, "q", &args.state.q, args.state.deg, &mut warnings)?;
+    let frame = if args.frame == "tool" {
+        Frame::Tool
+    } else if let Some(i) = loaded.joint_index(&args.frame) {
+        Frame::Link(i)
+    } else {
+        return Err(Failure::Usage(format!(
+            "--frame: no joint named \"{}\"; use \"tool\" or one of: {}",
+            args.frame,
+            loaded.joint_names.join(", ")
+        )));
+    };
+    let j = scara_core::jacobian(&loaded.robot, &q, frame).map_err(core_failure(&loaded))?;
+    Ok(JacobianReport {
+        robot: loaded.name,
+        frame: args.frame.clone(),
+        joints: loaded.joint_names,
+        q,
+        rows: ROWS,
+        jacobian: rows(&j),
+        warnings,
+    })
+}
+
+impl Report for JacobianReport {
+    fn text(&self) -> Text {
+        let mut header = vec!["row"];
+        header.extend(self.joints.iter().map(String::as_str));
+        let mut table = Table::new(header);
+        for (label, values) in self.rows.iter().zip(&self.jacobian) {
+            let mut row = vec![(*label).into()];
+            row.extend(values.iter().map(|x| (*x).into()));
+            table.row(row);
+        }
+        let mut text = Text::default();
+        text.line(format!(
+            "robot: {} — Jacobian of frame \"{}\" in the world frame (m/s and rad/s per unit q̇)",
+            self.robot, self.frame
+        ));
+        text.table(table);
+        text
+    }
+
+    fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+}

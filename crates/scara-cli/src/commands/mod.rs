@@ -1,0 +1,10 @@
+//! The commands: each loads a robot, calls scara-core and returns a report
+//! (see [`crate::render::Report`]); `convert` writes a robot file instead.
+
+pub mod check;
+pub mod convert;
+pub mod info;
+pub mod kinematics;
+pub mod simulate;
+pub mod terms;
+pub mod torques;

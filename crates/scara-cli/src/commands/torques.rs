@@ -1,0 +1,126 @@
+//! `scara-cli torques`: joint torques and forces by inverse dynamics, by one
+//! method or by every method that applies.
+
+use serde::Serialize;
+
+use scara_core::{closed_form_into, lagrange_into, rnea_into, Friction, ScaraParameters, Workspace};
+
+use crate::args::{Method, TorquesArgs};
+use crate::failure::{core_failure, core_message, Failure};
+use crate::joints::{effort_units, kinds, max_difference, type_names};
+use crate::render::{Named, Report, Table, Text};
+use crate::robot_input::{load_or_seed, state};
+
+/// The torques at one state by each method.
+#[derive(Serialize)]
+pub struct TorquesReport {
+    robot: String,
+    dof: usize,
+    joints: Vec<String>,
+    types: Vec<&'static str>,
+    units: Vec<&'static str>,
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    friction: bool,
+    methods: Vec<&'static str>,
+    torques: Named<'static, Vec<f64>>,
+    max_difference: f64,
+    warnings: Vec<String>,
+}
+
+pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
+    let loaded = load_or_seed(args.robot.as_deref())?;
+    let mut warnings = loaded.warnings.clone();
+    let s = state(&loaded, &args.state, &mut warnings)?;
+    let robot = &loaded.robot;
+    let friction = if args.no_friction { Friction::Excluded } else { Friction::Included };
+    let scara = ScaraParameters::from_robot(robot);
+    let methods: Vec<Method> = match args.method {
+        Method::All => {
+            let mut m = vec![Method::Rnea, Method::Lagrange];
+            if scara.is_ok() {
+                m.push(Method::ClosedForm);
+            }
+            m
+        }
+        Method::ClosedForm => {
+            if let Err(e) = scara {
+                return Err(Failure::Usage(format!("--method closed-form: {}", core_message(&loaded, &e))));
+            }
+            vec![Method::ClosedForm]
+        }
+        m => vec![m],
+    };
+    let mut ws = Workspace::new();
+    let mut torques: Vec<(&'static str, Vec<f64>)> = Vec::new();
+    for m in &methods {
+        let mut tau = vec![0.0; robot.dof()];
+        let name = match m {
+            Method::Rnea => {
+                rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &mut tau).map_err(core_failure(&loaded))?;
+                "rnea"
+            }
+            Method::Lagrange => {
+                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &mut tau)
+                    .map_err(core_failure(&loaded))?;
+                "lagrange"
+            }
+            _ => {
+                closed_form_into(robot, &s.q, &s.qd, &s.qdd, friction, &mut tau).map_err(core_failure(&loaded))?;
+                "closed_form"
+            }
+        };
+        torques.push((name, tau));
+    }
+    let max_difference = max_difference(&torques.iter().map(|(_, t)| t.as_slice()).collect::<Vec<_>>());
+    let kinds = kinds(&loaded);
+    Ok(TorquesReport {
+        robot: loaded.name,
+        dof: robot.dof(),
+        joints: loaded.joint_names,
+        types: type_names(&kinds),
+        units: effort_units(&kinds),
+        q: s.q,
+        qd: s.qd,
+        qdd: s.qdd,
+        friction: !args.no_friction,
+        methods: torques.iter().map(|(n, _)| *n).collect(),
+        torques: Named(torques),
+        max_difference,
+        warnings,
+    })
+}
+
+impl Report for TorquesReport {
+    fn text(&self) -> Text {
+        let mut header = vec!["joint", "type", "q", "qd", "qdd"];
+        header.extend(&self.methods);
+        header.push("unit");
+        let mut table = Table::new(header);
+        for i in 0..self.dof {
+            let mut row = vec![
+                self.joints[i].as_str().into(),
+                self.types[i].into(),
+                self.q[i].into(),
+                self.qd[i].into(),
+                self.qdd[i].into(),
+            ];
+            row.extend(self.torques.0.iter().map(|(_, t)| t[i].into()));
+            row.push(self.units[i].into());
+            table.row(row);
+        }
+        let friction = if self.friction { "friction included" } else { "friction left out" };
+        let mut text = Text::default();
+        text.line(format!("robot: {} ({} joints, {friction})", self.robot, self.dof));
+        text.table(table);
+        if self.methods.len() > 1 {
+            text.line(format!("max difference between methods: {:.3e}", self.max_difference));
+        }
+        text
+    }
+
+    fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+}

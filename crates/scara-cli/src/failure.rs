@@ -1,0 +1,89 @@
+//! Why a command did not succeed, and how that is told: the exit code and
+//! the lines on stderr.
+
+use std::io::Write;
+
+use scara_io::{LoadError, LoadedRobot};
+
+/// Why a command did not succeed.
+pub enum Failure {
+    /// Bad input or usage: exit 2.
+    Input(Box<LoadError>),
+    /// Bad input or usage, said in a line: exit 2.
+    Usage(String),
+    /// A check that ran and failed: exit 1, after printing the output.
+    CheckFailed(String),
+}
+
+impl From<LoadError> for Failure {
+    fn from(e: LoadError) -> Self {
+        Failure::Input(Box::new(e))
+    }
+}
+
+impl Failure {
+    /// The process's exit code: 1 for a check that failed, 2 for bad input or usage.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Failure::CheckFailed(_) => 1,
+            Failure::Input(_) | Failure::Usage(_) => 2,
+        }
+    }
+
+    /// Tells the failure on `stderr`.
+    pub fn print(&self, stderr: &mut impl Write) {
+        match self {
+            Failure::Input(e) => print_load_error(stderr, e),
+            Failure::Usage(message) => {
+                let _ = writeln!(stderr, "error: {message}");
+            }
+            Failure::CheckFailed(message) => {
+                let _ = writeln!(stderr, "check failed: {message}");
+            }
+        }
+    }
+}
+
+/// A load error: one line with the location, then the line at fault with the
+/// span underlined, and what would be accepted.
+fn print_load_error(stderr: &mut impl Write, e: &LoadError) {
+    let _ = writeln!(stderr, "error: {e}");
+    if let (Some(line), Some(text)) = (e.line, e.source_line()) {
+        let number = line.to_string();
+        let pad = " ".repeat(number.len());
+        let column = e.column.unwrap_or(1);
+        let width = e.span.as_ref().map_or(1, |s| s.len().min(text.chars().count().saturating_sub(column - 1)).max(1));
+        let _ = writeln!(stderr, "{pad} |");
+        let _ = writeln!(stderr, "{number} | {text}");
+        let _ = writeln!(stderr, "{pad} | {}{}", " ".repeat(column - 1), "^".repeat(width));
+    }
+    if let Some(help) = &e.help {
+        let _ = writeln!(stderr, "help: {help}");
+    }
+}
+
+/// A core error's message with the joint it is about named as the robot
+/// file names it: the core counts joints from 0, users know them by name.
+pub fn core_message(loaded: &LoadedRobot, e: &scara_core::Error) -> String {
+    let message = e.to_string();
+    let Some((i, name)) = e.joint().and_then(|i| Some((i, loaded.joint_names.get(i)?))) else {
+        return message;
+    };
+    // The core writes "joint {i}: …" first, or "… at joint {i}: …"; the first
+    // mention (not a longer number) is the joint at fault.
+    let needle = format!("joint {i}");
+    let mut from = 0;
+    while let Some(k) = message[from..].find(&needle) {
+        let (at, end) = (from + k, from + k + needle.len());
+        if !message[end..].starts_with(|c: char| c.is_ascii_digit()) {
+            return format!("{}joint \"{name}\"{}", &message[..at], &message[end..]);
+        }
+        from = end;
+    }
+    message
+}
+
+/// A core error as a failure of bad input, its joint named (see [`core_message`]).
+pub fn core_failure(loaded: &LoadedRobot) -> impl Fn(scara_core::Error) -> Failure + '_ {
+    move |e| Failure::Usage(core_message(loaded, &e))
+}

@@ -1,0 +1,61 @@
+//! How the output names and measures joints (their types and units), and
+//! how far apart the methods' values for them are.
+
+use scara_core::JointType;
+use scara_io::{joint_type_name, LoadedRobot};
+
+/// The type of every joint, in order.
+pub fn kinds(loaded: &LoadedRobot) -> Vec<JointType> {
+    loaded.robot.joints().iter().map(|j| j.kind).collect()
+}
+
+/// Every joint's type as the robot files spell it.
+pub fn type_names(kinds: &[JointType]) -> Vec<&'static str> {
+    kinds.iter().map(|k| joint_type_name(*k)).collect()
+}
+
+/// The unit of a joint's torque or force.
+pub fn effort_unit(kind: JointType) -> &'static str {
+    match kind {
+        JointType::Revolute => "N·m",
+        JointType::Prismatic => "N",
+    }
+}
+
+/// Every joint's unit of torque or force.
+pub fn effort_units(kinds: &[JointType]) -> Vec<&'static str> {
+    kinds.iter().map(|k| effort_unit(*k)).collect()
+}
+
+/// The unit of a joint's position.
+pub fn position_unit(kind: JointType) -> &'static str {
+    match kind {
+        JointType::Revolute => "rad",
+        JointType::Prismatic => "m",
+    }
+}
+
+/// The largest difference between any two methods' values, entry by entry.
+pub fn max_difference(methods: &[&[f64]]) -> f64 {
+    let mut worst: f64 = 0.0;
+    for (i, a) in methods.iter().enumerate() {
+        for b in &methods[i + 1..] {
+            for (x, y) in a.iter().zip(b.iter()) {
+                worst = worst.max((x - y).abs());
+            }
+        }
+    }
+    worst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::max_difference;
+
+    #[test]
+    fn max_difference_is_the_largest_gap_between_any_two_methods() {
+        assert_eq!(max_difference(&[]), 0.0);
+        assert_eq!(max_difference(&[&[1.0, 2.0]]), 0.0);
+        assert_eq!(max_difference(&[&[1.0, 2.0], &[1.5, 2.0], &[1.0, -1.0]]), 3.0);
+    }
+}
