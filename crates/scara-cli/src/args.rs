@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
+use scara_core::simulate::{Integrator, TimeGrid};
 
 use crate::render::OutputFormat;
 
@@ -170,7 +171,7 @@ pub struct SimulateArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "S")]
     pub duration: Option<f64>,
     /// Time step, s: the spacing of the samples, and the step of rk4 and euler.
-    #[arg(long, default_value_t = 0.001, allow_hyphen_values = true, value_name = "S")]
+    #[arg(long, default_value_t = TimeGrid::DEFAULT_DT, allow_hyphen_values = true, value_name = "S")]
     pub dt: f64,
     /// A motion file: TOML (the keys of a [motion] table at the top level) or a CSV of samples
     /// (header row, then t,q1..qn[,qd1..qdn[,qdd1..qddn]]) [default: the robot file's [motion],
@@ -194,10 +195,10 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value_t = IntegratorName::Rk4)]
     pub integrator: IntegratorName,
     /// Relative tolerance of --integrator dopri.
-    #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = Integrator::DEFAULT_RTOL, allow_hyphen_values = true)]
     pub rtol: f64,
     /// Absolute tolerance of --integrator dopri (rad or m, and per s).
-    #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = Integrator::DEFAULT_ATOL, allow_hyphen_values = true)]
     pub atol: f64,
     /// Prescribed: --q/--qd/--qdd make a constant-acceleration motion. With --forward: the initial
     /// --q/--qd [default: the file's [state], else the motion at t = 0].
