@@ -1,4 +1,5 @@
-//! The one error type of scara-io: what is wrong with a robot file, and where.
+//! The one error type of scara-io: what is wrong with a robot file, and
+//! where; and the one sentence of a scara-core error in a robot's terms.
 
 use std::fmt;
 use std::ops::Range;
@@ -203,6 +204,38 @@ impl miette::Diagnostic for LoadError {
 /// Result with scara-io's [`LoadError`].
 pub type Result<T, E = LoadError> = std::result::Result<T, E>;
 
+/// A scara-core error as one sentence, the joint at fault named by its
+/// name in `joint_names` (`joint "elbow": mass is -1, …`) instead of its
+/// index; the core's own sentence where the joint has no name there.
+///
+/// The CLI and the Python package both print faults through this function,
+/// so the same fault reads the same from either.
+///
+/// ```
+/// let err = scara_core::Error::Negative { joint: 1, quantity: scara_core::Quantity::Mass, value: -1.0 };
+/// let names = ["shoulder".to_string(), "elbow".to_string()];
+/// let sentence = scara_io::core_error_message(&err, &names);
+/// assert_eq!(sentence, "joint \"elbow\": mass is -1, but must be zero or positive");
+/// ```
+pub fn core_error_message(err: &scara_core::Error, joint_names: &[String]) -> String {
+    let message = err.to_string();
+    let Some((i, name)) = err.joint().and_then(|i| Some((i, joint_names.get(i)?))) else {
+        return message;
+    };
+    // The core writes "joint {i}: …" first, or "… at joint {i}: …"; the first
+    // mention (not a longer number) is the joint at fault.
+    let needle = format!("joint {i}");
+    let mut from = 0;
+    while let Some(k) = message[from..].find(&needle) {
+        let (at, end) = (from + k, from + k + needle.len());
+        if !message[end..].starts_with(|c: char| c.is_ascii_digit()) {
+            return format!("{}joint \"{name}\"{}", &message[..at], &message[end..]);
+        }
+        from = end;
+    }
+    message
+}
+
 /// The closest of `candidates` to `word`, if it is close enough to be a likely typo.
 pub(crate) fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     let limit = (word.chars().count() / 3).max(1) + usize::from(word.len() > 6);
@@ -241,6 +274,45 @@ fn edit_distance(a: &str, b: &str) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn names(list: &[&str]) -> Vec<String> {
+        list.iter().map(|n| n.to_string()).collect()
+    }
+
+    #[test]
+    fn core_errors_name_the_joint_at_fault() {
+        use scara_core::{Error, Quantity};
+        let names = names(&["base", "shoulder", "elbow"]);
+        let negative = Error::Negative { joint: 1, quantity: Quantity::Mass, value: -2.0 };
+        assert_eq!(
+            core_error_message(&negative, &names),
+            "joint \"shoulder\": mass is -2, but must be zero or positive"
+        );
+        // The joint at fault is the first mention, not the parent named after it.
+        let parent = Error::ParentOrder { joint: 2, parent: 1 };
+        assert_eq!(
+            core_error_message(&parent, &names),
+            "joint \"elbow\": parent is joint 1, but a parent must come before its children"
+        );
+        // The joint may come in the middle of the sentence.
+        let singular = Error::SingularMassMatrix { joint: 0 };
+        assert!(core_error_message(&singular, &names).starts_with("the mass matrix is singular at joint \"base\": "));
+        let gain = Error::NonFinite { joint: Some(2), quantity: Quantity::Gain };
+        assert_eq!(core_error_message(&gain, &names), "joint \"elbow\": gain is not a finite number");
+    }
+
+    #[test]
+    fn core_errors_without_a_named_joint_read_as_the_core_wrote_them() {
+        use scara_core::{Error, Quantity};
+        let about_a_run = Error::DimensionMismatch { quantity: Quantity::Position, expected: 3, found: 2 };
+        assert_eq!(core_error_message(&about_a_run, &names(&["a", "b", "c"])), about_a_run.to_string());
+        let past_the_names = Error::Negative { joint: 3, quantity: Quantity::Mass, value: -1.0 };
+        assert_eq!(core_error_message(&past_the_names, &names(&["a", "b", "c"])), past_the_names.to_string());
+        // Joint 1 is not the start of "joint 12".
+        let twelve = Error::SingularMassMatrix { joint: 12 };
+        let thirteen = names(&["j0", "j1", "j2", "j3", "j4", "j5", "j6", "j7", "j8", "j9", "j10", "j11", "wrist"]);
+        assert!(core_error_message(&twelve, &thirteen).contains("at joint \"wrist\": "));
+    }
 
     #[test]
     fn suggests_close_names_only() {
