@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
 use scara_core::simulate::{Integrator, TimeGrid};
+use scara_io::TorqueSpec;
 
 use crate::render::OutputFormat;
 
@@ -186,10 +187,10 @@ pub struct SimulateArgs {
     #[arg(long, default_value = "zero", allow_hyphen_values = true, value_name = "INPUT")]
     pub torque: String,
     /// Position gains of --torque computed, 1/s²: one number for all joints, or one per joint.
-    #[arg(long, default_value = "100", value_name = "GAINS")]
+    #[arg(long, default_value_t = TorqueSpec::DEFAULT_KP.to_string(), value_name = "GAINS")]
     pub kp: String,
     /// Velocity gains of --torque computed, 1/s: one number for all joints, or one per joint.
-    #[arg(long, default_value = "20", value_name = "GAINS")]
+    #[arg(long, default_value_t = TorqueSpec::DEFAULT_KD.to_string(), value_name = "GAINS")]
     pub kd: String,
     /// With --forward: the integrator.
     #[arg(long, value_enum, default_value_t = IntegratorName::Rk4)]

@@ -62,28 +62,8 @@ fn print_load_error(stderr: &mut impl Write, e: &LoadError) {
     }
 }
 
-/// A core error's message with the joint it is about named as the robot
-/// file names it: the core counts joints from 0, users know them by name.
-pub fn core_message(loaded: &LoadedRobot, e: &scara_core::Error) -> String {
-    let message = e.to_string();
-    let Some((i, name)) = e.joint().and_then(|i| Some((i, loaded.joint_names.get(i)?))) else {
-        return message;
-    };
-    // The core writes "joint {i}: …" first, or "… at joint {i}: …"; the first
-    // mention (not a longer number) is the joint at fault.
-    let needle = format!("joint {i}");
-    let mut from = 0;
-    while let Some(k) = message[from..].find(&needle) {
-        let (at, end) = (from + k, from + k + needle.len());
-        if !message[end..].starts_with(|c: char| c.is_ascii_digit()) {
-            return format!("{}joint \"{name}\"{}", &message[..at], &message[end..]);
-        }
-        from = end;
-    }
-    message
-}
-
-/// A core error as a failure of bad input, its joint named (see [`core_message`]).
+/// A core error as a failure of bad input, its joint named as the robot
+/// file names it ([`LoadedRobot::describe`]).
 pub fn core_failure(loaded: &LoadedRobot) -> impl Fn(scara_core::Error) -> Failure + '_ {
-    move |e| Failure::Usage(core_message(loaded, &e))
+    move |e| Failure::Usage(loaded.describe(&e))
 }

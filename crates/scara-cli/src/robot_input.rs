@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
-use scara_core::{robots, JointType};
-use scara_io::{JointState, LoadedRobot, SourceFormat};
+use scara_core::JointType;
+use scara_io::{JointState, LoadedRobot};
 
 use crate::args::StateArgs;
 use crate::failure::Failure;
@@ -14,23 +14,9 @@ pub fn load(path: &Path) -> Result<LoadedRobot, Failure> {
     Ok(scara_io::load(path)?)
 }
 
-/// The seed's SCARA and state, as `scara-cli torques` with no robot file uses them.
-pub fn seed() -> LoadedRobot {
-    let s = robots::SEED_STATE;
-    LoadedRobot {
-        robot: robots::seed_scara(),
-        name: "seed-scara".into(),
-        joint_names: vec!["j1".into(), "j2".into(), "j3".into()],
-        state: Some(JointState { q: s.q.to_vec(), qd: s.qd.to_vec(), qdd: s.qdd.to_vec() }),
-        warnings: Vec::new(),
-        format: SourceFormat::Toml,
-        motion: None,
-    }
-}
-
-/// The robot file at `path`, or without one the built-in seed.
+/// The robot file at `path`, or without one the built-in seed SCARA at its state, with its motion.
 pub fn load_or_seed(path: Option<&Path>) -> Result<LoadedRobot, Failure> {
-    path.map_or_else(|| Ok(seed()), load)
+    path.map_or_else(|| Ok(scara_io::builtin::seed_scara()), load)
 }
 
 /// A comma-separated list of one number per joint, revolute entries in degrees when `deg`.

@@ -423,6 +423,9 @@ fn bad_arguments_exit_2() {
     assert!(bad(&["simulate", "--duration", "-1"]).contains("--duration is -1"));
     assert!(bad(&["simulate", "--forward", "--torque", "wild"]).contains("--torque `wild`"));
     assert!(bad(&["simulate", "--forward", "--torque", "constant:1,2"]).contains("has 2 values"));
+    // Gains are checked where the Python package checks them, and said in the same sentence.
+    let err = bad(&["simulate", "--forward", "--torque", "computed", "--kp=1,-1,1"]);
+    assert!(err.contains("joint \"j2\": gain is -1, but must be zero or positive"), "{err}");
     assert!(bad(&["simulate", "--forward", "--integrator", "dopri", "--rtol", "-1"]).contains("tolerances"));
     assert!(bad(&["simulate", "--motion", "/no/such/motion.toml"]).contains("no such file"));
 }

@@ -7,7 +7,7 @@ use scara_core::{lagrange_into, mass_matrix, rnea_into, Friction, JointType, Wor
 use scara_io::{JointState, LoadedRobot};
 
 use crate::args::CheckArgs;
-use crate::failure::{core_message, Failure};
+use crate::failure::Failure;
 use crate::render::{fixed, Report, Table, Text};
 use crate::robot_input::load;
 
@@ -90,7 +90,7 @@ pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
         let d = match run {
             Ok(d) => d,
             Err(e) => {
-                failure = Some(core_message(&loaded, &e));
+                failure = Some(loaded.describe(&e));
                 break;
             }
         };

@@ -9,21 +9,17 @@ use serde::ser::{SerializeMap, SerializeSeq};
 use serde::{Serialize, Serializer};
 
 use scara_core::motion::Motion;
-use scara_core::simulate::{
-    forward, prescribed, ComputedTorque, ConstantTorque, ForwardStats, Integrator, TimeGrid, TorqueInput, ZeroTorque,
-};
+use scara_core::simulate::{forward, prescribed, ForwardStats, Integrator, TimeGrid, TorqueInput};
 use scara_core::{Friction, JointType, Quantity, Robot, Workspace};
-use scara_io::{AnyRobot, JointState, LoadedMotion, LoadedRobot, MotionSpec};
+use scara_io::builtin::SEED_DURATION;
+use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, TorqueSpec, CAPACITY};
 
 use crate::args::{IntegratorName, SimulateArgs};
 use crate::failure::{core_failure, Failure};
 use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
 use crate::plot::{plot, plot_format, PlotRequest};
 use crate::render::{Cell, Named, Report, Table, Text};
-use crate::robot_input::{load, parse_list, seed, state, vector};
-
-/// The duration of the seed's run, s, when neither the command line nor the motion gives one.
-pub const DEFAULT_DURATION: f64 = 0.25;
+use crate::robot_input::{load_or_seed, parse_list, state, vector};
 
 /// Runs with this many samples or more show a progress bar (stderr and stdout on a terminal only).
 const PROGRESS_FROM: usize = 5000;
@@ -31,15 +27,6 @@ const PROGRESS_FROM: usize = 5000;
 /// The most samples a record reserves room for before the run: the grid
 /// bounds a run (`TimeGrid::MAX_SAMPLES`), this bounds the memory taken up front.
 const PREALLOCATE: usize = 1 << 16;
-
-/// The seed's prescribed motion: q̈ = (1, 1, 1) from the seed's state, for 0.25 s.
-pub fn seed_motion() -> LoadedMotion {
-    let s = scara_core::robots::SEED_STATE;
-    LoadedMotion {
-        spec: MotionSpec::ConstantAcceleration { q0: s.q.to_vec(), qd0: s.qd.to_vec(), qdd: s.qdd.to_vec() },
-        duration: Some(DEFAULT_DURATION),
-    }
-}
 
 /// Samples of a run: times, and blocks of one row of dof values per time.
 struct Record {
@@ -156,18 +143,19 @@ fn choose_motion(
         }
         return Ok((scara_io::load_motion(path, loaded)?, path.display().to_string()));
     }
-    if (flags && !args.forward) || loaded.motion.is_none() {
-        let s = state(loaded, &args.state, warnings)?;
-        let spec = MotionSpec::ConstantAcceleration { q0: s.q, qd0: s.qd, qdd: s.qdd };
-        let source = if flags { "the command line" } else { "[state]" };
-        return Ok((LoadedMotion { spec, duration: None }, source.into()));
+    match &loaded.motion {
+        Some(motion) if args.forward || !flags => Ok((motion.clone(), "[motion]".into())),
+        _ => {
+            let s = state(loaded, &args.state, warnings)?;
+            let spec = MotionSpec::constant_acceleration(s.q, s.qd, s.qdd).map_err(core_failure(loaded))?;
+            let source = if flags { "the command line" } else { "[state]" };
+            Ok((LoadedMotion { spec, duration: None }, source.into()))
+        }
     }
-    let motion = loaded.motion.clone().unwrap_or_else(seed_motion);
-    Ok((motion, "[motion]".into()))
 }
 
 fn grid(args: &SimulateArgs, motion: &LoadedMotion) -> Result<TimeGrid, Failure> {
-    let duration = args.duration.or(motion.duration).or(motion.spec.end_time()).unwrap_or(DEFAULT_DURATION);
+    let duration = args.duration.or(motion.duration).or(motion.spec.end_time()).unwrap_or(SEED_DURATION);
     // The core's grid is the one check of dt and duration; its errors are put in the flags' terms.
     TimeGrid::new(duration, args.dt).map_err(|e| {
         Failure::Usage(match e {
@@ -189,15 +177,29 @@ fn grid(args: &SimulateArgs, motion: &LoadedMotion) -> Result<TimeGrid, Failure>
 
 /// A gain list: one number for every joint, or one per joint.
 fn gains(flag: &str, text: &str, loaded: &LoadedRobot) -> Result<Vec<f64>, Failure> {
-    let dof = loaded.robot.dof();
-    let values = match text.trim().parse::<f64>() {
-        Ok(x) => vec![x; dof],
-        Err(_) => parse_list(flag, text, loaded, false)?,
-    };
-    if let Some(x) = values.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
-        return Err(Failure::Usage(format!("--{flag}: {x} is not a gain (zero or positive)")));
+    match text.trim().parse::<f64>() {
+        Ok(x) => Ok(vec![x]),
+        Err(_) => parse_list(flag, text, loaded, false),
     }
-    Ok(values)
+}
+
+/// The torque input of `--torque`, its gains `--kp` and `--kd` for computed-torque control of `motion`.
+fn torque_input(args: &SimulateArgs, loaded: &LoadedRobot, motion: &MotionSpec) -> Result<TorqueSpec, Failure> {
+    let torque = args.torque.trim();
+    if torque == "zero" {
+        Ok(TorqueSpec::zero())
+    } else if torque == "computed" {
+        let (kp, kd) = (gains("kp", &args.kp, loaded)?, gains("kd", &args.kd, loaded)?);
+        TorqueSpec::computed(motion.clone(), kp, kd)
+            .map_err(|e| Failure::Usage(format!("--kp, --kd: {}", loaded.describe(&e))))
+    } else if let Some(list) = torque.strip_prefix("constant:") {
+        let tau = parse_list("torque constant:", list, loaded, false)?;
+        TorqueSpec::constant(tau).map_err(core_failure(loaded))
+    } else {
+        Err(Failure::Usage(format!(
+            "--torque `{torque}`: expected zero, computed, or constant:<one number per joint, comma-separated>"
+        )))
+    }
 }
 
 /// A run: the robot, how it was driven, and its samples.
@@ -262,14 +264,7 @@ struct Agreement {
 }
 
 pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
-    let loaded = match &args.robot {
-        Some(p) => load(p)?,
-        None => {
-            let mut s = seed();
-            s.motion = Some(seed_motion());
-            s
-        }
-    };
+    let loaded = load_or_seed(args.robot.as_deref())?;
     // A plot that cannot be written is refused before the run, not after it.
     if let Some(path) = &args.plot {
         plot_format(path)?;
@@ -278,69 +273,52 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     let (motion, source) = choose_motion(&loaded, args, &mut warnings)?;
     let grid = grid(args, &motion)?;
     let friction = if args.no_friction { Friction::Excluded } else { Friction::Included };
-    let built = motion.spec.build().map_err(core_failure(&loaded))?;
+    let view = motion.spec.view().map_err(core_failure(&loaded))?;
     let dof = loaded.robot.dof();
     let bar = progress(grid.samples());
-    let mut plan = Plan { grid, friction, motion: &*built, torque: None };
-    let mut forward_run = None;
+    let mut setup = None;
     if args.forward {
-        let kp = gains("kp", &args.kp, &loaded)?;
-        let kd = gains("kd", &args.kd, &loaded)?;
         let integrator = match args.integrator {
             IntegratorName::Rk4 => Integrator::Rk4,
             IntegratorName::Euler => Integrator::SemiImplicitEuler,
             IntegratorName::Dopri => Integrator::DormandPrince { rtol: args.rtol, atol: args.atol },
         };
-        let mut tolerances = (None, None);
         if let Integrator::DormandPrince { rtol, atol } = integrator {
             if !(rtol > 0.0 && rtol.is_finite() && atol > 0.0 && atol.is_finite()) {
                 return Err(Failure::Usage(format!("--rtol {rtol}, --atol {atol}: tolerances must be positive")));
             }
-            tolerances = (Some(rtol), Some(atol));
         }
-        let initial = initial_state(&loaded, args, &*built, &mut warnings)?;
-        let torque = args.torque.trim();
-        let (input, name) = if torque == "zero" {
-            (Input::Zero, "zero")
-        } else if torque == "computed" {
-            (Input::Computed { kp, kd }, "computed")
-        } else if let Some(list) = torque.strip_prefix("constant:") {
-            (Input::Constant(parse_list("torque constant:", list, &loaded, false)?), "constant")
-        } else {
-            return Err(Failure::Usage(format!(
-                "--torque `{torque}`: expected zero, computed, or constant:<one number per joint, comma-separated>"
-            )));
-        };
-        let (kp, kd, constant_torque) = match &input {
-            Input::Zero => (None, None, None),
-            Input::Computed { kp, kd } => (Some(kp.clone()), Some(kd.clone()), None),
-            Input::Constant(tau) => (None, None, Some(tau.clone())),
-        };
-        forward_run = Some(ForwardRun {
-            rtol: tolerances.0,
-            atol: tolerances.1,
-            kp,
-            kd,
-            constant_torque,
-            torque: name,
-            integrator: integrator_name(args.integrator),
-            q0: initial.q.clone(),
-            qd0: initial.qd.clone(),
-            stats: Stats { steps: 0, rejected: 0, evaluations: 0 },
-        });
-        plan.torque = Some((input, integrator, initial));
+        let initial = initial_state(&loaded, args, &view, &mut warnings)?;
+        setup = Some((torque_input(args, &loaded, &motion.spec)?, integrator, initial));
     }
+    let plan = Plan { grid, friction, motion: &view, torque: setup.as_ref() };
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
     let (record, stats) = if dof <= SMALL {
-        let small = shrink::<SMALL>(&loaded.robot).map_err(core_failure(&loaded))?;
+        let small = to_capacity::<CAPACITY, SMALL>(&loaded.robot).map_err(core_failure(&loaded))?;
         plan.run(&small, &bar)
     } else {
         plan.run(&loaded.robot, &bar)
     }
     .map_err(core_failure(&loaded))?;
-    if let (Some(run), Some(stats)) = (&mut forward_run, stats) {
-        run.stats = Stats { steps: stats.steps, rejected: stats.rejected, evaluations: stats.evaluations };
-    }
+    let forward_run = setup.zip(stats).map(|((input, integrator, initial), stats)| {
+        let tolerances = match integrator {
+            Integrator::DormandPrince { rtol, atol } => (Some(rtol), Some(atol)),
+            _ => (None, None),
+        };
+        let gains = input.gains();
+        ForwardRun {
+            rtol: tolerances.0,
+            atol: tolerances.1,
+            kp: gains.map(|(kp, _)| kp.to_vec()),
+            kd: gains.map(|(_, kd)| kd.to_vec()),
+            constant_torque: input.constant_torque().map(<[f64]>::to_vec),
+            torque: input.kind_name(),
+            integrator: integrator_name(args.integrator),
+            q0: initial.q,
+            qd0: initial.qd,
+            stats: Stats { steps: stats.steps, rejected: stats.rejected, evaluations: stats.evaluations },
+        }
+    });
     bar.finish_and_clear();
     let kinds = kinds(&loaded);
     if let Some(path) = &args.plot {
@@ -385,24 +363,12 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
 /// The capacity small robots (up to this many joints) are simulated in.
 const SMALL: usize = 8;
 
-/// The same robot in a model of another capacity.
-fn shrink<const N: usize>(robot: &AnyRobot) -> scara_core::Result<Robot<N>> {
-    Robot::tree(robot.joints())?.with_gravity(robot.gravity())?.with_base(robot.base())?.with_tool(robot.tool())
-}
-
-/// The torque input of a forward run.
-enum Input {
-    Zero,
-    Constant(Vec<f64>),
-    Computed { kp: Vec<f64>, kd: Vec<f64> },
-}
-
 /// What to simulate: the grid, the motion, and for a forward run the torque input, integrator and initial state.
 struct Plan<'m> {
     grid: TimeGrid,
     friction: Friction,
     motion: &'m dyn Motion,
-    torque: Option<(Input, Integrator, JointState)>,
+    torque: Option<&'m (TorqueSpec, Integrator, JointState)>,
 }
 
 impl Plan<'_> {
@@ -413,7 +379,7 @@ impl Plan<'_> {
     ) -> scara_core::Result<(Record, Option<ForwardStats>)> {
         let (dof, samples) = (robot.dof(), self.grid.samples());
         let mut ws: Workspace<N> = Workspace::new();
-        let Some((input, integrator, initial)) = &self.torque else {
+        let Some((input, integrator, initial)) = self.torque else {
             let scara = scara_core::ScaraParameters::from_robot(robot).is_ok();
             let names: &[&'static str] = if scara {
                 &["q", "qd", "qdd", "rnea", "lagrange", "closed_form"]
@@ -433,16 +399,8 @@ impl Plan<'_> {
             return Ok((record, None));
         };
         let mut record = Record::new(&["q", "qd", "qdd", "tau"], samples, dof);
-        let stats = match input {
-            Input::Zero => self.forward(robot, &mut ws, &mut ZeroTorque, *integrator, initial, &mut record, bar),
-            Input::Constant(tau) => {
-                self.forward(robot, &mut ws, &mut ConstantTorque(tau), *integrator, initial, &mut record, bar)
-            }
-            Input::Computed { kp, kd } => {
-                let mut input = ComputedTorque { model: robot, motion: self.motion, kp, kd };
-                self.forward(robot, &mut ws, &mut input, *integrator, initial, &mut record, bar)
-            }
-        }?;
+        let stats = input
+            .with_input(robot, |input| self.forward(robot, &mut ws, input, *integrator, initial, &mut record, bar))?;
         Ok((record, Some(stats)))
     }
 

@@ -6,7 +6,7 @@ use serde::Serialize;
 use scara_core::{closed_form_into, lagrange_into, rnea_into, Friction, ScaraParameters, Workspace};
 
 use crate::args::{Method, TorquesArgs};
-use crate::failure::{core_failure, core_message, Failure};
+use crate::failure::{core_failure, Failure};
 use crate::joints::{effort_units, kinds, max_difference, type_names};
 use crate::render::{Named, Report, Table, Text};
 use crate::robot_input::{load_or_seed, state};
@@ -46,7 +46,7 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
         }
         Method::ClosedForm => {
             if let Err(e) = scara {
-                return Err(Failure::Usage(format!("--method closed-form: {}", core_message(&loaded, &e))));
+                return Err(Failure::Usage(format!("--method closed-form: {}", loaded.describe(&e))));
             }
             vec![Method::ClosedForm]
         }
