@@ -3,51 +3,22 @@
 //! test: the seed's figures, closed-form values, scara-core called directly,
 //! identities between commands.
 
+mod common;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_scara-cli"))
-}
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn example(name: &str) -> PathBuf {
-    root().join("examples").join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("the binary runs")
-}
+use common::{bin, example, floats, ok, ok_json, run, s, temp_file, text, SEED_TAU};
 
 fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
+    text(&o.stdout)
 }
 
 fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Runs and expects exit 0, returning stdout.
-fn ok(args: &[&str]) -> String {
-    let o = run(args);
-    assert_eq!(o.status.code(), Some(0), "{args:?}\nstdout: {}\nstderr: {}", stdout(&o), stderr(&o));
-    stdout(&o)
-}
-
-fn ok_json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.extend(["--format", "json"]);
-    serde_json::from_str(&ok(&all)).expect("valid JSON")
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
+    text(&o.stderr)
 }
 
 fn assert_close(a: &[f64], b: &[f64], tol: f64) {
@@ -55,22 +26,6 @@ fn assert_close(a: &[f64], b: &[f64], tol: f64) {
     for (x, y) in a.iter().zip(b) {
         assert!((x - y).abs() <= tol * (1.0 + y.abs()), "{a:?} vs {b:?}");
     }
-}
-
-/// The seed's figures: τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
-const SEED_TAU: [f64; 3] = [17.0 / 6.0, -1.0, 0.5 - 0.5 * 9.81];
-
-/// A file in a fresh temporary directory, removed with it at the end of the process's tests.
-fn temp_file(name: &str, content: &[u8]) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-tests-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
-    std::fs::write(&path, content).expect("write temp file");
-    path
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
 }
 
 #[test]
@@ -595,7 +550,7 @@ fn unreadable_files_are_one_clear_line() {
     let cases: Vec<(PathBuf, &str)> = vec![
         (PathBuf::from("/definitely/not/here.toml"), "no such file"),
         (dir.clone(), "is a directory"),
-        (temp_file("garbage.toml", &[0xff, 0xfe, 0x00, 0x13, 0x88, 0x9c, 0x00, 0x01]), "not a text file"),
+        (temp_file("garbage.toml", [0xff, 0xfe, 0x00, 0x13, 0x88, 0x9c, 0x00, 0x01]), "not a text file"),
         (temp_file("empty.toml", b""), "empty"),
         (temp_file("blank.urdf", b"  \n\n"), "empty"),
     ];

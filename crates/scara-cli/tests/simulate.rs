@@ -3,38 +3,11 @@
 //! constant acceleration, free fall, the `terms` command's mass matrix for
 //! the energy, and hand-written motion files.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_scara-cli"))
-}
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("the binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = run(args);
-    assert_eq!(o.status.code(), Some(0), "{args:?}\nstdout: {}\nstderr: {}", text(&o.stdout), text(&o.stderr));
-    text(&o.stdout)
-}
-
-fn ok_json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.extend(["--format", "json"]);
-    serde_json::from_str(&ok(&all)).expect("valid JSON")
-}
+use common::{example, floats, ok, ok_json, run, s, temp_file, text, SEED_TAU};
 
 /// Runs, expects exit 2, returns stderr.
 fn bad(args: &[&str]) -> String {
@@ -43,31 +16,13 @@ fn bad(args: &[&str]) -> String {
     text(&o.stderr)
 }
 
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
-}
-
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");
     a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
 }
 
-/// The seed's figures: τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
-const SEED_TAU: [f64; 3] = [17.0 / 6.0, -1.0, 0.5 - 0.5 * 9.81];
 const SEED_Q0: [f64; 3] = [0.0, 0.0, 0.5];
 const SEED_QD0: [f64; 3] = [0.5, 0.25, 0.125];
-
-fn temp_file(name: &str, content: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-simulate-tests-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
-    std::fs::write(&path, content).expect("write temp file");
-    path
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
-}
 
 /// q(t) of the seed's constant acceleration q̈ = (1, 1, 1).
 fn seed_q(t: f64) -> Vec<f64> {
@@ -360,7 +315,7 @@ fn motion_file_toml_and_csv() {
 fn samples_file_named_in_the_motion_table() {
     temp_file("near.csv", "t,q1,q2\n0,0,0\n0.1,0.1,0.2\n0.2,0.4,0.8\n");
     let robot =
-        temp_file("with_samples.toml", &format!("{TWO_LINK}\n[motion]\ntype = \"samples\"\nfile = \"near.csv\"\n"));
+        temp_file("with_samples.toml", format!("{TWO_LINK}\n[motion]\ntype = \"samples\"\nfile = \"near.csv\"\n"));
     let doc = ok_json(&["simulate", s(&robot), "--dt", "0.1"]);
     assert_eq!(doc["motion"], "samples");
     assert!(max_abs_diff(&floats(&doc["samples"][2]["q"]), &[0.4, 0.8]) <= 1e-12);

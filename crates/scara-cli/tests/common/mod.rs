@@ -1,0 +1,59 @@
+//! What the tests of the `scara-cli` binary share: running it as a user
+//! does, the example files, temporary files, and the seed's figures.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+/// The seed's figures: τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
+pub const SEED_TAU: [f64; 3] = [17.0 / 6.0, -1.0, 0.5 - 0.5 * 9.81];
+
+pub fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_scara-cli"))
+}
+
+/// A file of the repository's `examples`.
+pub fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
+}
+
+pub fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("the binary runs")
+}
+
+pub fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// Runs and expects exit 0, returning stdout.
+pub fn ok(args: &[&str]) -> String {
+    let o = run(args);
+    assert_eq!(o.status.code(), Some(0), "{args:?}\nstdout: {}\nstderr: {}", text(&o.stdout), text(&o.stderr));
+    text(&o.stdout)
+}
+
+/// Runs with `--format json` and expects exit 0, returning the document.
+pub fn ok_json(args: &[&str]) -> Value {
+    let mut all = args.to_vec();
+    all.extend(["--format", "json"]);
+    serde_json::from_str(&ok(&all)).expect("valid JSON")
+}
+
+pub fn floats(v: &Value) -> Vec<f64> {
+    v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
+}
+
+/// A file in a fresh temporary directory of this test process.
+pub fn temp_file(name: &str, content: impl AsRef<[u8]>) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join(name);
+    std::fs::write(&path, content).expect("write temp file");
+    path
+}
+
+pub fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
