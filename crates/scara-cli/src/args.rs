@@ -112,7 +112,7 @@ pub struct JacobianArgs {
 pub enum MassMatrixMethod {
     /// The composite-rigid-body algorithm, O(n²).
     Crba,
-    /// Euler-Lagrange (Uicker's 4×4 form), O(n⁴).
+    /// Euler-Lagrange (Uicker's 4×4 form), beside the other Lagrange terms.
     Lagrange,
 }
 
