@@ -3,51 +3,22 @@
 //! test: the seed's figures, closed-form values, scara-core called directly,
 //! identities between commands.
 
+mod common;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_scara-cli"))
-}
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn example(name: &str) -> PathBuf {
-    root().join("examples").join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("the binary runs")
-}
+use common::{bin, example, floats, ok, ok_json, run, s, temp_file, text, SEED_TAU};
 
 fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
+    text(&o.stdout)
 }
 
 fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Runs and expects exit 0, returning stdout.
-fn ok(args: &[&str]) -> String {
-    let o = run(args);
-    assert_eq!(o.status.code(), Some(0), "{args:?}\nstdout: {}\nstderr: {}", stdout(&o), stderr(&o));
-    stdout(&o)
-}
-
-fn ok_json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.extend(["--format", "json"]);
-    serde_json::from_str(&ok(&all)).expect("valid JSON")
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
+    text(&o.stderr)
 }
 
 fn assert_close(a: &[f64], b: &[f64], tol: f64) {
@@ -55,22 +26,6 @@ fn assert_close(a: &[f64], b: &[f64], tol: f64) {
     for (x, y) in a.iter().zip(b) {
         assert!((x - y).abs() <= tol * (1.0 + y.abs()), "{a:?} vs {b:?}");
     }
-}
-
-/// The seed's figures: τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
-const SEED_TAU: [f64; 3] = [17.0 / 6.0, -1.0, 0.5 - 0.5 * 9.81];
-
-/// A file in a fresh temporary directory, removed with it at the end of the process's tests.
-fn temp_file(name: &str, content: &[u8]) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-tests-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
-    std::fs::write(&path, content).expect("write temp file");
-    path
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
 }
 
 #[test]
@@ -380,6 +335,39 @@ fn terms_are_the_seeds_closed_form_pieces() {
 }
 
 #[test]
+fn terms_name_the_method_of_each_matrix_and_both_mass_matrices_agree() {
+    let path = example("puma560.toml");
+    let state = ["--q=0.1,-0.4,0.9,0.3,-1.2,2.0", "--qd=0.5,-0.3,0.8,-1.0,0.4,0.2"];
+    let mut args = vec!["terms", s(&path)];
+    args.extend(state);
+    let crba = ok_json(&args);
+    assert_eq!(crba["methods"]["mass_matrix"], "crba", "CRBA by default");
+    assert_eq!(crba["methods"]["gravity_torques"], "lagrange");
+    args.extend(["--method", "lagrange"]);
+    let lagrange = ok_json(&args);
+    assert_eq!(lagrange["methods"]["mass_matrix"], "lagrange");
+    let matrix =
+        |j: &Value| -> Vec<f64> { j["mass_matrix"].as_array().expect("rows").iter().flat_map(floats).collect() };
+    assert_close(&matrix(&crba), &matrix(&lagrange), 1e-12);
+    // D's columns are RNEA's response to unit accelerations at rest, gravity and friction left out.
+    let robot: scara_core::Robot<6> = scara_core::robots::puma560();
+    let q = [0.1, -0.4, 0.9, 0.3, -1.2, 2.0];
+    let zero = [0.0; 6];
+    let rest = scara_core::rnea(&robot, &q, &zero, &zero).expect("rnea");
+    for i in 0..6 {
+        let mut e = [0.0; 6];
+        e[i] = 1.0;
+        let tau = scara_core::rnea(&robot, &q, &zero, &e).expect("rnea");
+        let column: Vec<f64> = tau.iter().zip(&rest).map(|(a, b)| a - b).collect();
+        let row: Vec<f64> = (0..6).map(|k| matrix(&crba)[k * 6 + i]).collect();
+        assert_close(&row, &column, 1e-12);
+    }
+    let table = ok(&["terms", s(&path)]);
+    assert!(table.contains("D(q), by composite rigid body (CRBA)"), "{table}");
+    assert!(table.contains("gravity torques g(q)") && !table.contains("C(q)"), "{table}");
+}
+
+#[test]
 fn check_passes_the_examples_and_fails_strictly_on_warnings() {
     for name in ["scara.toml", "puma560.toml", "arm_mdh.toml", "gripper.urdf"] {
         let out = ok(&["check", s(&example(name))]);
@@ -562,7 +550,7 @@ fn unreadable_files_are_one_clear_line() {
     let cases: Vec<(PathBuf, &str)> = vec![
         (PathBuf::from("/definitely/not/here.toml"), "no such file"),
         (dir.clone(), "is a directory"),
-        (temp_file("garbage.toml", &[0xff, 0xfe, 0x00, 0x13, 0x88, 0x9c, 0x00, 0x01]), "not a text file"),
+        (temp_file("garbage.toml", [0xff, 0xfe, 0x00, 0x13, 0x88, 0x9c, 0x00, 0x01]), "not a text file"),
         (temp_file("empty.toml", b""), "empty"),
         (temp_file("blank.urdf", b"  \n\n"), "empty"),
     ];

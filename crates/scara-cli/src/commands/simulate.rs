@@ -1,0 +1,517 @@
+//! `scara-cli simulate`: a prescribed motion and the torques that drive it
+//! (the seed's multibody simulation), or with `--forward` the motion that
+//! torques cause, integrated in time.
+
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::ser::{SerializeMap, SerializeSeq};
+use serde::{Serialize, Serializer};
+
+use scara_core::motion::Motion;
+use scara_core::simulate::{forward, prescribed, ForwardStats, Integrator, TimeGrid, TorqueInput};
+use scara_core::{Friction, JointType, Quantity, Robot, Workspace};
+use scara_io::builtin::SEED_DURATION;
+use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, TorqueSpec, CAPACITY};
+
+use crate::args::{IntegratorName, SimulateArgs};
+use crate::failure::{core_failure, Failure};
+use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
+use crate::plot::{plot, plot_format, PlotRequest};
+use crate::render::{Cell, Named, Report, Table, Text};
+use crate::robot_input::{load_or_seed, parse_list, state, vector};
+
+/// Runs with this many samples or more show a progress bar (stderr and stdout on a terminal only).
+const PROGRESS_FROM: usize = 5000;
+
+/// The most samples a record reserves room for before the run: the grid
+/// bounds a run (`TimeGrid::MAX_SAMPLES`), this bounds the memory taken up front.
+const PREALLOCATE: usize = 1 << 16;
+
+/// Samples of a run: times, and blocks of one row of dof values per time.
+struct Record {
+    dof: usize,
+    t: Vec<f64>,
+    blocks: Vec<(&'static str, Vec<f64>)>,
+}
+
+impl Record {
+    /// Room for `samples` samples, up to [`PREALLOCATE`]; longer runs grow as they go.
+    fn new(names: &[&'static str], samples: usize, dof: usize) -> Self {
+        let capacity = samples.min(PREALLOCATE);
+        Record {
+            dof,
+            t: Vec::with_capacity(capacity),
+            blocks: names.iter().map(|n| (*n, Vec::with_capacity(capacity * dof))).collect(),
+        }
+    }
+
+    fn block(&self, name: &str) -> &[f64] {
+        self.blocks.iter().find(|(n, _)| *n == name).map_or(&[], |(_, v)| v.as_slice())
+    }
+
+    /// The values of sample `k` in `block`.
+    fn row<'b>(&self, block: &'b [f64], k: usize) -> &'b [f64] {
+        block.get(k * self.dof..(k + 1) * self.dof).unwrap_or(&[])
+    }
+
+    /// Whether the torques were applied (a forward run) rather than computed.
+    fn is_forward(&self) -> bool {
+        self.blocks.iter().any(|(n, _)| *n == "tau")
+    }
+
+    /// The torques a plot and the table show: the applied ones, else RNEA's.
+    fn torque_block(&self) -> &'static str {
+        if self.is_forward() {
+            "tau"
+        } else {
+            "rnea"
+        }
+    }
+
+    /// The inverse-dynamics methods of a prescribed run.
+    fn methods(&self) -> Vec<&'static str> {
+        self.blocks.iter().map(|(name, _)| *name).filter(|b| !STATE_BLOCKS.contains(b) && *b != "tau").collect()
+    }
+}
+
+/// The blocks of the joint state.
+const STATE_BLOCKS: [&str; 3] = ["q", "qd", "qdd"];
+
+/// The samples as JSON: one object per time, with t, q, qd, qdd, and the
+/// applied `tau` of a forward run or the `torques` of every method.
+impl Serialize for Record {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut seq = serializer.serialize_seq(Some(self.t.len()))?;
+        for k in 0..self.t.len() {
+            seq.serialize_element(&Sample { record: self, k })?;
+        }
+        seq.end()
+    }
+}
+
+struct Sample<'r> {
+    record: &'r Record,
+    k: usize,
+}
+
+impl Serialize for Sample<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let (r, k) = (self.record, self.k);
+        let mut map = serializer.serialize_map(None)?;
+        map.serialize_entry("t", &r.t[k])?;
+        for b in STATE_BLOCKS {
+            map.serialize_entry(b, r.row(r.block(b), k))?;
+        }
+        if r.is_forward() {
+            map.serialize_entry("tau", r.row(r.block("tau"), k))?;
+        } else {
+            let torques: Vec<(&str, &[f64])> = r.methods().into_iter().map(|m| (m, r.row(r.block(m), k))).collect();
+            map.serialize_entry("torques", &Named(torques))?;
+        }
+        map.end()
+    }
+}
+
+fn progress(samples: usize) -> ProgressBar {
+    // Only for someone watching: both stderr and stdout on a terminal, never when the output is piped.
+    if samples < PROGRESS_FROM || !std::io::stderr().is_terminal() || !std::io::stdout().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(samples as u64), ProgressDrawTarget::stderr_with_hz(10));
+    if let Ok(style) = ProgressStyle::with_template("{spinner} simulating [{bar:40}] {pos}/{len} samples, {eta} left") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// Where the motion comes from: `--motion`, the file's `[motion]`, or a
+/// constant acceleration from the state (given flags, else `[state]`).
+fn choose_motion(
+    loaded: &LoadedRobot,
+    args: &SimulateArgs,
+    warnings: &mut Vec<String>,
+) -> Result<(LoadedMotion, String), Failure> {
+    let flags = args.state.q.is_some() || args.state.qd.is_some() || args.state.qdd.is_some();
+    if let Some(path) = &args.motion {
+        if flags && !args.forward {
+            return Err(Failure::Usage(
+                "--motion and --q/--qd/--qdd both give the motion: use one (with --forward, --q/--qd are the \
+                 initial state)"
+                    .into(),
+            ));
+        }
+        return Ok((scara_io::load_motion(path, loaded)?, path.display().to_string()));
+    }
+    match &loaded.motion {
+        Some(motion) if args.forward || !flags => Ok((motion.clone(), "[motion]".into())),
+        _ => {
+            let s = state(loaded, &args.state, warnings)?;
+            let spec = MotionSpec::constant_acceleration(s.q, s.qd, s.qdd).map_err(core_failure(loaded))?;
+            let source = if flags { "the command line" } else { "[state]" };
+            Ok((LoadedMotion { spec, duration: None }, source.into()))
+        }
+    }
+}
+
+fn grid(args: &SimulateArgs, motion: &LoadedMotion) -> Result<TimeGrid, Failure> {
+    let duration = args.duration.or(motion.duration).or(motion.spec.end_time()).unwrap_or(SEED_DURATION);
+    // The core's grid is the one check of dt and duration; its errors are put in the flags' terms.
+    TimeGrid::new(duration, args.dt).map_err(|e| {
+        Failure::Usage(match e {
+            scara_core::Error::NotPositive { quantity: Quantity::Step, value } => {
+                format!("--dt is {value}: the time step must be a positive number of seconds")
+            }
+            scara_core::Error::NotPositive { value, .. } => {
+                format!("--duration is {value}: expected zero or a positive number of seconds")
+            }
+            scara_core::Error::TooManySamples { samples, limit } => format!(
+                "--duration {duration} s at --dt {} s makes {samples:.3e} samples, more than the {limit} a run may \
+                 make: lengthen --dt or shorten --duration",
+                args.dt
+            ),
+            e => e.to_string(),
+        })
+    })
+}
+
+/// A gain list: one number for every joint, or one per joint.
+fn gains(flag: &str, text: &str, loaded: &LoadedRobot) -> Result<Vec<f64>, Failure> {
+    match text.trim().parse::<f64>() {
+        Ok(x) => Ok(vec![x]),
+        Err(_) => parse_list(flag, text, loaded, false),
+    }
+}
+
+/// The torque input of `--torque`, its gains `--kp` and `--kd` for computed-torque control of `motion`.
+fn torque_input(args: &SimulateArgs, loaded: &LoadedRobot, motion: &MotionSpec) -> Result<TorqueSpec, Failure> {
+    let torque = args.torque.trim();
+    if torque == "zero" {
+        Ok(TorqueSpec::zero())
+    } else if torque == "computed" {
+        let (kp, kd) = (gains("kp", &args.kp, loaded)?, gains("kd", &args.kd, loaded)?);
+        TorqueSpec::computed(motion.clone(), kp, kd)
+            .map_err(|e| Failure::Usage(format!("--kp, --kd: {}", loaded.describe(&e))))
+    } else if let Some(list) = torque.strip_prefix("constant:") {
+        let tau = parse_list("torque constant:", list, loaded, false)?;
+        TorqueSpec::constant(tau).map_err(core_failure(loaded))
+    } else {
+        Err(Failure::Usage(format!(
+            "--torque `{torque}`: expected zero, computed, or constant:<one number per joint, comma-separated>"
+        )))
+    }
+}
+
+/// A run: the robot, how it was driven, and its samples.
+#[derive(Serialize)]
+pub struct SimulateReport {
+    robot: String,
+    /// `prescribed` or `forward`.
+    mode: &'static str,
+    dof: usize,
+    joints: Vec<String>,
+    types: Vec<&'static str>,
+    units: Vec<&'static str>,
+    friction: bool,
+    duration: f64,
+    dt: f64,
+    motion: &'static str,
+    motion_source: String,
+    #[serde(flatten)]
+    forward: Option<ForwardRun>,
+    #[serde(flatten)]
+    agreement: Option<Agreement>,
+    samples: Record,
+    warnings: Vec<String>,
+    #[serde(skip)]
+    kinds: Vec<JointType>,
+}
+
+/// How a forward run was driven and integrated.
+#[derive(Serialize)]
+struct ForwardRun {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rtol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    atol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    kp: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    kd: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    constant_torque: Option<Vec<f64>>,
+    /// `zero`, `computed` or `constant`.
+    torque: &'static str,
+    integrator: &'static str,
+    q0: Vec<f64>,
+    qd0: Vec<f64>,
+    stats: Stats,
+}
+
+/// The integrator's work.
+#[derive(Serialize)]
+struct Stats {
+    steps: usize,
+    rejected: usize,
+    evaluations: usize,
+}
+
+/// How far apart the inverse-dynamics methods of a prescribed run are, over all samples.
+#[derive(Serialize)]
+struct Agreement {
+    methods: Vec<&'static str>,
+    max_difference: f64,
+}
+
+pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
+    let loaded = load_or_seed(args.robot.as_deref())?;
+    // A plot that cannot be written is refused before the run, not after it.
+    if let Some(path) = &args.plot {
+        plot_format(path)?;
+    }
+    let mut warnings = loaded.warnings.clone();
+    let (motion, source) = choose_motion(&loaded, args, &mut warnings)?;
+    let grid = grid(args, &motion)?;
+    let friction = if args.no_friction { Friction::Excluded } else { Friction::Included };
+    let view = motion.spec.view().map_err(core_failure(&loaded))?;
+    let dof = loaded.robot.dof();
+    let bar = progress(grid.samples());
+    let mut setup = None;
+    if args.forward {
+        let integrator = match args.integrator {
+            IntegratorName::Rk4 => Integrator::Rk4,
+            IntegratorName::Euler => Integrator::SemiImplicitEuler,
+            IntegratorName::Dopri => Integrator::DormandPrince { rtol: args.rtol, atol: args.atol },
+        };
+        if let Integrator::DormandPrince { rtol, atol } = integrator {
+            if !(rtol > 0.0 && rtol.is_finite() && atol > 0.0 && atol.is_finite()) {
+                return Err(Failure::Usage(format!("--rtol {rtol}, --atol {atol}: tolerances must be positive")));
+            }
+        }
+        let initial = initial_state(&loaded, args, &view, &mut warnings)?;
+        setup = Some((torque_input(args, &loaded, &motion.spec)?, integrator, initial));
+    }
+    let plan = Plan { grid, friction, motion: &view, torque: setup.as_ref() };
+    // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
+    let (record, stats) = if dof <= SMALL {
+        let small = to_capacity::<CAPACITY, SMALL>(&loaded.robot).map_err(core_failure(&loaded))?;
+        plan.run(&small, &bar)
+    } else {
+        plan.run(&loaded.robot, &bar)
+    }
+    .map_err(core_failure(&loaded))?;
+    let forward_run = setup.zip(stats).map(|((input, integrator, initial), stats)| {
+        let tolerances = match integrator {
+            Integrator::DormandPrince { rtol, atol } => (Some(rtol), Some(atol)),
+            _ => (None, None),
+        };
+        let gains = input.gains();
+        ForwardRun {
+            rtol: tolerances.0,
+            atol: tolerances.1,
+            kp: gains.map(|(kp, _)| kp.to_vec()),
+            kd: gains.map(|(_, kd)| kd.to_vec()),
+            constant_torque: input.constant_torque().map(<[f64]>::to_vec),
+            torque: input.kind_name(),
+            integrator: integrator_name(args.integrator),
+            q0: initial.q,
+            qd0: initial.qd,
+            stats: Stats { steps: stats.steps, rejected: stats.rejected, evaluations: stats.evaluations },
+        }
+    });
+    bar.finish_and_clear();
+    let kinds = kinds(&loaded);
+    if let Some(path) = &args.plot {
+        let subtitle = match &forward_run {
+            Some(f) => format!("forward, {}, {} torque", f.integrator, f.torque),
+            None => format!("prescribed {} motion", motion.spec.kind_name()),
+        };
+        plot(&PlotRequest {
+            path,
+            title: &format!("MBD Simulation Result: {} ({subtitle})", loaded.name),
+            joints: &loaded.joint_names,
+            kinds: &kinds,
+            t: &record.t,
+            values: record.block(record.torque_block()),
+        })?;
+    }
+    let agreement = forward_run.is_none().then(|| {
+        let methods = record.methods();
+        let max_difference = max_difference(&methods.iter().map(|m| record.block(m)).collect::<Vec<_>>());
+        Agreement { methods, max_difference }
+    });
+    Ok(SimulateReport {
+        robot: loaded.name,
+        mode: if args.forward { "forward" } else { "prescribed" },
+        dof,
+        joints: loaded.joint_names,
+        types: type_names(&kinds),
+        units: effort_units(&kinds),
+        friction: !args.no_friction,
+        duration: grid.time(grid.steps),
+        dt: grid.dt,
+        motion: motion.spec.kind_name(),
+        motion_source: source,
+        forward: forward_run,
+        agreement,
+        samples: record,
+        warnings,
+        kinds,
+    })
+}
+
+/// The capacity small robots (up to this many joints) are simulated in.
+const SMALL: usize = 8;
+
+/// What to simulate: the grid, the motion, and for a forward run the torque input, integrator and initial state.
+struct Plan<'m> {
+    grid: TimeGrid,
+    friction: Friction,
+    motion: &'m dyn Motion,
+    torque: Option<&'m (TorqueSpec, Integrator, JointState)>,
+}
+
+impl Plan<'_> {
+    fn run<const N: usize>(
+        &self,
+        robot: &Robot<N>,
+        bar: &ProgressBar,
+    ) -> scara_core::Result<(Record, Option<ForwardStats>)> {
+        let (dof, samples) = (robot.dof(), self.grid.samples());
+        let mut ws: Workspace<N> = Workspace::new();
+        let Some((input, integrator, initial)) = self.torque else {
+            let scara = scara_core::ScaraParameters::from_robot(robot).is_ok();
+            let names: &[&'static str] = if scara {
+                &["q", "qd", "qdd", "rnea", "lagrange", "closed_form"]
+            } else {
+                &["q", "qd", "qdd", "rnea", "lagrange"]
+            };
+            let mut record = Record::new(names, samples, dof);
+            prescribed(robot, &mut ws, &self.motion, self.grid, self.friction, |s| {
+                record.t.push(s.t);
+                let values = [s.q, s.qd, s.qdd, s.rnea, s.lagrange, s.closed_form.unwrap_or(&[])];
+                for (block, values) in record.blocks.iter_mut().zip(values) {
+                    block.1.extend_from_slice(values);
+                }
+                bar.inc(1);
+                Ok(())
+            })?;
+            return Ok((record, None));
+        };
+        let mut record = Record::new(&["q", "qd", "qdd", "tau"], samples, dof);
+        let stats = input
+            .with_input(robot, |input| self.forward(robot, &mut ws, input, *integrator, initial, &mut record, bar))?;
+        Ok((record, Some(stats)))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn forward<const N: usize, I: TorqueInput<N>>(
+        &self,
+        robot: &Robot<N>,
+        ws: &mut Workspace<N>,
+        input: &mut I,
+        integrator: Integrator,
+        initial: &JointState,
+        record: &mut Record,
+        bar: &ProgressBar,
+    ) -> scara_core::Result<ForwardStats> {
+        forward(robot, ws, input, &initial.q, &initial.qd, self.grid, integrator, self.friction, |s| {
+            record.t.push(s.t);
+            for (block, values) in record.blocks.iter_mut().zip([s.q, s.qd, s.qdd, s.tau]) {
+                block.1.extend_from_slice(values);
+            }
+            bar.inc(1);
+            Ok(())
+        })
+    }
+}
+
+fn integrator_name(i: IntegratorName) -> &'static str {
+    match i {
+        IntegratorName::Rk4 => "rk4",
+        IntegratorName::Euler => "euler",
+        IntegratorName::Dopri => "dopri",
+    }
+}
+
+/// The initial state of a forward run: --q/--qd, else the file's `[state]`, else the motion at t = 0.
+fn initial_state(
+    loaded: &LoadedRobot,
+    args: &SimulateArgs,
+    motion: &dyn Motion,
+    warnings: &mut Vec<String>,
+) -> Result<JointState, Failure> {
+    let dof = loaded.robot.dof();
+    let (mut q, mut qd, mut qdd) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
+    motion.sample(0.0, &mut q, &mut qd, &mut qdd);
+    let pick = |flag: &str, given: &Option<String>, from_motion: Vec<f64>, warnings: &mut Vec<String>| {
+        if given.is_some() || loaded.state.is_some() {
+            vector(loaded, flag, given, args.state.deg, warnings)
+        } else {
+            Ok(from_motion)
+        }
+    };
+    Ok(JointState {
+        q: pick("q", &args.state.q, q, warnings)?,
+        qd: pick("qd", &args.state.qd, qd, warnings)?,
+        qdd: Vec::new(),
+    })
+}
+
+impl Report for SimulateReport {
+    /// The positions and the torques that drive them (RNEA's for a prescribed run) at every sample.
+    fn text(&self) -> Text {
+        let record = &self.samples;
+        let (names, kinds) = (&self.joints, &self.kinds);
+        let mut header = vec!["t (s)".to_string()];
+        header.extend(names.iter().zip(kinds).map(|(j, k)| format!("q {j} ({})", position_unit(*k))));
+        header.extend(names.iter().zip(kinds).map(|(j, k)| format!("tau {j} ({})", effort_unit(*k))));
+        let mut table = Table::new(header);
+        for k in 0..record.t.len() {
+            let mut cells: Vec<Cell> = vec![format!("{:.4}", record.t[k]).into()];
+            cells.extend(record.row(record.block("q"), k).iter().map(|x| (*x).into()));
+            cells.extend(record.row(record.block(record.torque_block()), k).iter().map(|x| (*x).into()));
+            table.row(cells);
+        }
+        let friction = if self.friction { "friction included" } else { "friction left out" };
+        let what = match &self.forward {
+            Some(f) => format!("forward dynamics, {} integrator, {} torque", f.integrator, f.torque),
+            None => "prescribed motion, torques by RNEA".to_string(),
+        };
+        let mut text = Text::default();
+        text.line(format!(
+            "robot: {} ({} joints, {friction}) — {what}, {} samples, dt = {} s",
+            self.robot,
+            self.dof,
+            record.t.len(),
+            self.dt
+        ));
+        text.table(table);
+        if let Some(a) = self.agreement.as_ref().filter(|a| a.methods.len() > 1) {
+            text.line(format!("max difference between methods ({}): {:.3e}", a.methods.join(", "), a.max_difference));
+        }
+        text
+    }
+
+    /// Every block of every sample: t, then one column per block and joint.
+    fn csv(&self) -> Table {
+        let record = &self.samples;
+        let mut header = vec!["t".to_string()];
+        for (block, _) in &record.blocks {
+            header.extend(self.joints.iter().map(|j| format!("{block}_{j}")));
+        }
+        let mut table = Table::new(header);
+        for k in 0..record.t.len() {
+            let mut cells: Vec<Cell> = vec![record.t[k].into()];
+            for (_, values) in &record.blocks {
+                cells.extend(record.row(values, k).iter().map(|x| (*x).into()));
+            }
+            table.row(cells);
+        }
+        table
+    }
+
+    fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+}
