@@ -225,6 +225,12 @@ def test_dh_robots_converted_to_urdf_give_the_same_torques_in_pinocchio(example,
     info = run_json("info", source)
     names = [j["name"] for j in info["joints"]]
     assert list(model.names)[1:] == names
+    # URDF has no armature; scara's rigid model includes the file's, so Pinocchio is given it too.
+    armature = model.armature.copy()
+    for joint in info["joints"]:
+        armature[model.joints[model.getJointId(joint["name"])].idx_v] = joint.get("armature", 0.0)
+    model.armature = armature
+    assert example != "arm_mdh.toml" or armature.max() > 0
     rng = np.random.default_rng(3)
     for _ in range(15):
         q, qd, qdd = random_state(rng, info["dof"])

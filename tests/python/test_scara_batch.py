@@ -20,6 +20,7 @@ def calls(robot, q, qd, qdd):
         "velocity_terms": lambda: robot.velocity_terms(q, qd),
         "gravity_torques": lambda: robot.gravity_torques(q),
         "coriolis_matrix": lambda: robot.coriolis_matrix(q, qd),
+        **{f"lagrange_terms_{name}": (lambda i=i: robot.lagrange_terms(q, qd)[i]) for i, name in enumerate("DhgC")},
         "forward_kinematics": lambda: robot.forward_kinematics(q),
         "tool_pose": lambda: robot.tool_pose(q),
         "jacobian": lambda: robot.jacobian(q),
@@ -33,6 +34,8 @@ def per_state_shape(name, dof):
     return {
         "mass_matrix": (dof, dof),
         "coriolis_matrix": (dof, dof),
+        "lagrange_terms_D": (dof, dof),
+        "lagrange_terms_C": (dof, dof),
         "forward_kinematics": (dof, 4, 4),
         "tool_pose": (4, 4),
         "jacobian": (6, dof),

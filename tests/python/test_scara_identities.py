@@ -1,6 +1,8 @@
 """Identities of the dynamics that need no reference data, at random states,
 through the Python API: each method checked against the others."""
 
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -8,6 +10,7 @@ import scara
 from conftest import assert_close, random_states
 
 ROBOTS = [scara.Robot.seed_scara, scara.Robot.puma560]
+EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
 
 
 @pytest.mark.parametrize("make", ROBOTS)
@@ -31,6 +34,38 @@ def test_the_mass_matrix_from_rnea_columns(make, rng):
         assert_close(d, columns)
         assert_close(d, d.T, rtol=0)
         assert np.all(np.linalg.eigvalsh(d) > 0)
+
+
+def arm_with_armature():
+    """The example arm in modified DH, with friction and armature on every joint."""
+    return scara.Robot.from_toml(EXAMPLES / "arm_mdh.toml")
+
+
+@pytest.mark.parametrize("make", ROBOTS + [arm_with_armature])
+def test_the_lagrange_terms_are_the_methods_terms(make, rng):
+    robot = make()
+    q, qd, qdd = random_states(rng, robot, 100)
+    d, h, g, c = robot.lagrange_terms(q, qd)
+    # Uicker's D and the composite-rigid-body algorithm's: two algorithms, one matrix.
+    assert_close(d, robot.mass_matrix(q), rtol=1e-12)
+    np.testing.assert_array_equal(g, robot.gravity_torques(q))
+    np.testing.assert_array_equal(c, robot.coriolis_matrix(q, qd))
+    assert_close(h, robot.velocity_terms(q, qd), rtol=1e-14)
+    tau = np.einsum("nij,nj->ni", d, qdd) + h + g
+    assert_close(tau, robot.rnea(q, qd, qdd, friction=False))
+    one = robot.lagrange_terms(q[7], qd[7])
+    assert isinstance(one, tuple) and [x.shape for x in one] == [d.shape[1:], h.shape[1:], g.shape[1:], c.shape[1:]]
+
+
+def test_the_mass_matrix_from_rnea_columns_with_friction_excluded_and_armature(rng):
+    robot = arm_with_armature()
+    q, _, _ = random_states(rng, robot, 30)
+    zero = np.zeros(robot.dof)
+    for qi in q:
+        g = robot.rnea(qi, zero, zero, friction=False)
+        columns = np.column_stack([robot.rnea(qi, zero, e, friction=False) - g for e in np.eye(robot.dof)])
+        assert_close(columns, robot.mass_matrix(qi))
+        assert_close(columns, robot.lagrange_terms(qi, zero)[0])
 
 
 @pytest.mark.parametrize("make", ROBOTS)

@@ -106,10 +106,13 @@ def test_friction_enters_the_prescribed_torques():
     robot = seed_with_drivetrain()
     run = robot.prescribed(seed_motion(), 0.25, 0.05)
     rigid = robot.prescribed(seed_motion(), 0.25, 0.05, friction=False)
-    # viscous 0.3·q̇ + Coulomb 0.2·sign(q̇) + armature 0.05·q̈, q̇ > 0 throughout.
-    expected = rigid.tau + 0.3 * run.qd + 0.2 + 0.05 * run.qdd
-    assert_close(run.tau, expected, rtol=1e-12)
+    # friction=False leaves out friction alone: viscous 0.3·q̇ + Coulomb 0.2·sign(q̇), q̇ > 0 throughout.
+    assert_close(run.tau, rigid.tau + 0.3 * run.qd + 0.2, rtol=1e-12)
     assert_close(run.tau_closed_form, run.tau, rtol=1e-10)
+    assert_close(rigid.tau_closed_form, rigid.tau, rtol=1e-10)
+    # The armature is part of the model either way: 0.05·q̈ above the seed without it.
+    bare = scara.Robot.from_toml(EXAMPLES / "scara.toml").prescribed(seed_motion(), 0.25, 0.05, friction=False)
+    assert_close(rigid.tau, bare.tau + 0.05 * run.qdd, rtol=1e-12)
 
 
 # --- motions -------------------------------------------------------------------

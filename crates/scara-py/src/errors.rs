@@ -313,3 +313,15 @@ pub fn load_error(py: Python<'_>, err: &scara_io::LoadError) -> PyErr {
     }
     error(py, Kind::RobotFile, message, &attributes)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shapes_print_as_python_does() {
+        assert_eq!(shape_text(&[3]), "(3,)");
+        assert_eq!(shape_text(&[2, 3]), "(2, 3)");
+        assert_eq!(shape_text(&[]), "()");
+    }
+}

@@ -9,11 +9,13 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::motion::{
-    ConstantAcceleration as CoreConstant, Interpolation, Motion, SampledMotion, Waypoints as CoreWaypoints,
+    ConstantAcceleration as CoreConstant, Interpolation, Motion as CoreMotion, SampledMotion,
+    Waypoints as CoreWaypoints,
 };
 use scara_core::Result as CoreResult;
 
 use crate::errors::{dimension_error, input_error, motion_error};
+use crate::robot::PyRobot;
 use crate::states::array_arg;
 
 /// The numbers of a prescribed motion, in row-major K × dof layout.
@@ -33,7 +35,7 @@ impl MotionData {
     }
 
     /// Runs `f` with the core's motion over these numbers.
-    pub fn with<R>(&self, f: impl FnOnce(&dyn Motion) -> CoreResult<R>) -> CoreResult<R> {
+    pub fn with<R>(&self, f: impl FnOnce(&dyn CoreMotion) -> CoreResult<R>) -> CoreResult<R> {
         match self {
             MotionData::Constant { q0, qd0, qdd } => f(&CoreConstant::new(q0, qd0, qdd)?),
             MotionData::Waypoints { interpolation, dof, times, q, qd, qdd } => {
@@ -46,13 +48,7 @@ impl MotionData {
 
 /// The motion that argument `ob` (a ConstantAcceleration, Waypoints or Samples) holds.
 pub fn motion_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Arc<MotionData>> {
-    if let Ok(m) = ob.cast::<ConstantAcceleration>() {
-        return Ok(m.get().data.clone());
-    }
-    if let Ok(m) = ob.cast::<Waypoints>() {
-        return Ok(m.get().data.clone());
-    }
-    if let Ok(m) = ob.cast::<Samples>() {
+    if let Ok(m) = ob.cast::<Motion>() {
         return Ok(m.get().data.clone());
     }
     let type_name = ob.get_type().name().map(|n| n.to_string()).unwrap_or_default();
@@ -126,34 +122,22 @@ fn sample<'py>(py: Python<'py>, data: &MotionData, t: &Bound<'py, PyAny>) -> PyR
     PyTuple::new(py, [array(q)?, array(qd)?, array(qdd)?])
 }
 
-/// Constant acceleration of every joint from an initial state:
-/// q(t) = q0 + qd0·t + ½·qdd·t², q̇(t) = qd0 + qdd·t, q̈(t) = qdd.
-/// The seed's motion is ``ConstantAcceleration([0, 0, 0.5], [0.5, 0.25, 0.125], [1, 1, 1])``.
-///
-/// Args:
-///     q0: positions at t = 0, rad or m; shape (dof,).
-///     qd0: velocities at t = 0, rad/s or m/s; shape (dof,).
-///     qdd: the constant accelerations, rad/s² or m/s²; shape (dof,).
-///
-/// Raises:
-///     DimensionError: the three vectors differ in length or are not 1-D.
-///     MotionError: a number is not finite.
-#[pyclass(module = "scara", frozen)]
-pub struct ConstantAcceleration {
+/// A prescribed motion of the joints over time: the base class of
+/// ``ConstantAcceleration``, ``Waypoints`` and ``Samples``, which make one.
+#[pyclass(module = "scara", frozen, subclass)]
+pub struct Motion {
     data: Arc<MotionData>,
 }
 
-#[pymethods]
-impl ConstantAcceleration {
-    #[new]
-    fn new(py: Python<'_>, q0: &Bound<'_, PyAny>, qd0: &Bound<'_, PyAny>, qdd: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let q0 = vector(q0, "q0", None)?;
-        let qd0 = vector(qd0, "qd0", Some(q0.len()))?;
-        let qdd = vector(qdd, "qdd", Some(q0.len()))?;
-        check(py, CoreConstant::new(&q0, &qd0, &qdd).map(|_| ()))?;
-        Ok(ConstantAcceleration { data: Arc::new(MotionData::Constant { q0, qd0, qdd }) })
+impl Motion {
+    /// The initializer of subclass `T`'s object that holds `data`.
+    fn init<T: pyo3::PyClass<BaseType = Motion>>(data: MotionData, motion: T) -> PyClassInitializer<T> {
+        PyClassInitializer::from(Motion { data: Arc::new(data) }).add_subclass(motion)
     }
+}
 
+#[pymethods]
+impl Motion {
     /// Number of joints the motion drives.
     #[getter]
     fn dof(&self) -> usize {
@@ -167,7 +151,47 @@ impl ConstantAcceleration {
     }
 
     fn __repr__(&self) -> String {
-        format!("<scara.ConstantAcceleration of {} joints>", self.data.dof())
+        let dof = self.data.dof();
+        match &*self.data {
+            MotionData::Constant { .. } => format!("<scara.ConstantAcceleration of {dof} joints>"),
+            MotionData::Waypoints { interpolation, times, .. } => {
+                let kind = if *interpolation == Interpolation::Cubic { "cubic" } else { "quintic" };
+                format!("<scara.Waypoints: {} {kind} waypoints of {dof} joints>", times.len())
+            }
+            MotionData::Sampled(_) => format!("<scara.Samples of {dof} joints>"),
+        }
+    }
+}
+
+/// Constant acceleration of every joint from an initial state:
+/// q(t) = q0 + qd0·t + ½·qdd·t², q̇(t) = qd0 + qdd·t, q̈(t) = qdd.
+/// The seed's motion is ``ConstantAcceleration([0, 0, 0.5], [0.5, 0.25, 0.125], [1, 1, 1])``.
+///
+/// Args:
+///     q0: positions at t = 0, rad or m; shape (dof,).
+///     qd0: velocities at t = 0, rad/s or m/s; shape (dof,).
+///     qdd: the constant accelerations, rad/s² or m/s²; shape (dof,).
+///
+/// Raises:
+///     DimensionError: the three vectors differ in length or are not 1-D.
+///     MotionError: a number is not finite.
+#[pyclass(module = "scara", frozen, extends = Motion)]
+pub struct ConstantAcceleration;
+
+#[pymethods]
+impl ConstantAcceleration {
+    #[new]
+    fn new(
+        py: Python<'_>,
+        q0: &Bound<'_, PyAny>,
+        qd0: &Bound<'_, PyAny>,
+        qdd: &Bound<'_, PyAny>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let q0 = vector(q0, "q0", None)?;
+        let qd0 = vector(qd0, "qd0", Some(q0.len()))?;
+        let qdd = vector(qdd, "qdd", Some(q0.len()))?;
+        check(py, CoreConstant::new(&q0, &qd0, &qdd).map(|_| ()))?;
+        Ok(Motion::init(MotionData::Constant { q0, qd0, qdd }, ConstantAcceleration))
     }
 }
 
@@ -189,10 +213,8 @@ impl ConstantAcceleration {
 ///     DimensionError: an array's shape is wrong.
 ///     MotionError: the times do not increase, a number is not finite, or an
 ///         unknown interpolation.
-#[pyclass(module = "scara", frozen)]
-pub struct Waypoints {
-    data: Arc<MotionData>,
-}
+#[pyclass(module = "scara", frozen, extends = Motion)]
+pub struct Waypoints;
 
 #[pymethods]
 impl Waypoints {
@@ -205,7 +227,7 @@ impl Waypoints {
         qd: &Bound<'_, PyAny>,
         qdd: Option<&Bound<'_, PyAny>>,
         interpolation: &str,
-    ) -> PyResult<Self> {
+    ) -> PyResult<PyClassInitializer<Self>> {
         let interpolation = match interpolation {
             "quintic" => Interpolation::Quintic,
             "cubic" => Interpolation::Cubic,
@@ -230,29 +252,7 @@ impl Waypoints {
             (None, Interpolation::Cubic) => Vec::new(),
         };
         check(py, CoreWaypoints::new(interpolation, dof, &times, &q, &qd, &qdd).map(|_| ()))?;
-        Ok(Waypoints { data: Arc::new(MotionData::Waypoints { interpolation, dof, times, q, qd, qdd }) })
-    }
-
-    /// Number of joints the motion drives.
-    #[getter]
-    fn dof(&self) -> usize {
-        self.data.dof()
-    }
-
-    /// q, q̇, q̈ at time ``t`` (s, a float or an array of K times): a tuple of
-    /// three float64 arrays of shape (dof,) or (K, dof).
-    fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
-        sample(py, &self.data, t)
-    }
-
-    fn __repr__(&self) -> String {
-        match &*self.data {
-            MotionData::Waypoints { interpolation, dof, times, .. } => {
-                let kind = if *interpolation == Interpolation::Cubic { "cubic" } else { "quintic" };
-                format!("<scara.Waypoints: {} {kind} waypoints of {dof} joints>", times.len())
-            }
-            _ => "<scara.Waypoints>".to_string(),
-        }
+        Ok(Motion::init(MotionData::Waypoints { interpolation, dof, times, q, qd, qdd }, Waypoints))
     }
 }
 
@@ -272,10 +272,8 @@ impl Waypoints {
 /// Raises:
 ///     DimensionError: an array's shape is wrong.
 ///     MotionError: the times do not increase, or a number is not finite.
-#[pyclass(module = "scara", frozen)]
-pub struct Samples {
-    data: Arc<MotionData>,
-}
+#[pyclass(module = "scara", frozen, extends = Motion)]
+pub struct Samples;
 
 #[pymethods]
 impl Samples {
@@ -287,7 +285,7 @@ impl Samples {
         q: &Bound<'_, PyAny>,
         qd: Option<&Bound<'_, PyAny>>,
         qdd: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<Self> {
+    ) -> PyResult<PyClassInitializer<Self>> {
         let t = times(t, "t")?;
         let k = t.len();
         let (q, dof) = rows(q, "q", k, None)?;
@@ -296,23 +294,7 @@ impl Samples {
         };
         let (qd, qdd) = (optional(qd, "qd")?, optional(qdd, "qdd")?);
         let motion = SampledMotion::new(dof, t, q, qd, qdd).map_err(|e| input_error(py, &e, &[]))?;
-        Ok(Samples { data: Arc::new(MotionData::Sampled(motion)) })
-    }
-
-    /// Number of joints the motion drives.
-    #[getter]
-    fn dof(&self) -> usize {
-        self.data.dof()
-    }
-
-    /// q, q̇, q̈ at time ``t`` (s, a float or an array of K times): a tuple of
-    /// three float64 arrays of shape (dof,) or (K, dof).
-    fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
-        sample(py, &self.data, t)
-    }
-
-    fn __repr__(&self) -> String {
-        format!("<scara.Samples of {} joints>", self.data.dof())
+        Ok(Motion::init(MotionData::Sampled(motion), Samples))
     }
 }
 
@@ -362,7 +344,8 @@ impl RecordedTorque {
 
 /// Computed-torque control as the input of ``Robot.simulate``: it tracks a
 /// prescribed motion with τ = ID_model(q, q̇, q̈_d + Kd·(q̇_d − q̇) + Kp·(q_d − q)),
-/// the inverse dynamics (drivetrain included) of the controller's model.
+/// the inverse dynamics (friction and armature included) of the controller's
+/// model.
 ///
 /// Args:
 ///     motion: the motion to track (ConstantAcceleration, Waypoints or Samples).
@@ -409,7 +392,7 @@ impl ComputedTorque {
         let motion = motion_arg(motion, "motion")?;
         let (kp, kd) = (gains(py, kp, "kp")?, gains(py, kd, "kd")?);
         let model = match model.filter(|m| !m.is_none()) {
-            Some(m) if m.cast::<crate::PyRobot>().is_ok() => Some(m.clone().unbind()),
+            Some(m) if m.cast::<PyRobot>().is_ok() => Some(m.clone().unbind()),
             Some(m) => {
                 let type_name = m.get_type().name().map(|n| n.to_string()).unwrap_or_default();
                 let message = format!("model must be a scara.Robot or None, not {type_name}");

@@ -1,15 +1,14 @@
 //! Motion over time from Python: inverse dynamics along a prescribed motion
-//! and forward integration under a torque input, each run in Rust with the
-//! GIL released, its samples returned as NumPy arrays.
+//! (`Robot.prescribed`) and forward integration under a torque input
+//! (`Robot.simulate`), each run in Rust with the GIL released, its samples
+//! returned as NumPy arrays.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
 
-use numpy::ndarray::{Array1, Array2};
-use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use scara_core::simulate::{
-    forward, prescribed as core_prescribed, ComputedTorque as CoreComputed, ConstantTorque, ForwardStats, Integrator,
+    forward, prescribed as core_prescribed, ComputedTorque as CoreComputed, ConstantTorque, Integrator,
     RecordedTorque as CoreRecorded, TimeGrid, TorqueInput, ZeroTorque,
 };
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
@@ -17,9 +16,11 @@ use scara_io::CAPACITY;
 
 use crate::batch::with_scratch;
 use crate::errors::{dimension_error, input_error, internal_error, motion_error};
+use crate::model::{friction_switch, Model};
 use crate::motion::{motion_arg, ComputedTorque, MotionData, RecordedTorque};
+use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
+use crate::robot::PyRobot;
 use crate::states::array_arg;
-use crate::{friction_switch, joint_types, Model, PyRobot};
 
 /// The most joint values one array of a run may hold (8 bytes each).
 /// `TimeGrid` bounds the samples of a run; this bounds samples × dof, which
@@ -27,31 +28,164 @@ use crate::{friction_switch, joint_types, Model, PyRobot};
 /// than a machine has (an allocation that fails aborts the interpreter).
 const MAX_VALUES: usize = TimeGrid::MAX_SAMPLES;
 
-/// Samples of joint vectors, one row per time.
-struct Series {
-    dof: usize,
-    values: Vec<f64>,
-}
-
-impl Series {
-    fn new(dof: usize, samples: usize) -> Self {
-        Series { dof, values: Vec::with_capacity(samples * dof) }
+#[pymethods]
+impl PyRobot {
+    /// Inverse dynamics along a prescribed motion, as a multibody simulator
+    /// records it: at every time 0, dt, 2·dt, …, duration, the motion's q, q̇,
+    /// q̈ and the torques and forces that drive it, by Recursive Newton-Euler,
+    /// by Euler-Lagrange and (for the seed SCARA's shape) by the closed form.
+    /// Runs in Rust with the GIL released.
+    ///
+    /// Args:
+    ///     motion: a ``ConstantAcceleration``, ``Waypoints`` or ``Samples``
+    ///         of dof joints.
+    ///     duration: s, ≥ 0; rounded to a whole number of steps.
+    ///     dt: the sample spacing, s, > 0.
+    ///     friction: include joint friction in τ (viscous and Coulomb);
+    ///         armature is always included.
+    ///
+    /// Returns:
+    ///     a ``PrescribedResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd``,
+    ///     ``tau`` (RNEA), ``tau_lagrange`` and ``tau_closed_form`` (None
+    ///     unless the closed form applies), each (K, dof), K = duration/dt + 1.
+    ///
+    /// Raises:
+    ///     DimensionError: the motion drives another number of joints.
+    ///     MotionError: duration or dt not valid.
+    #[pyo3(signature = (motion, duration, dt, friction = true))]
+    fn prescribed(
+        &self,
+        py: Python<'_>,
+        motion: &Bound<'_, PyAny>,
+        duration: f64,
+        dt: f64,
+        friction: bool,
+    ) -> PyResult<Py<PrescribedResult>> {
+        let model = self.model();
+        let motion = motion_arg(motion, "motion")?;
+        let dof = model.robot.dof();
+        check_motion_dof(py, &motion, dof, "motion")?;
+        let grid = grid(py, duration, dt, dof)?;
+        let samples = grid.samples();
+        let friction = friction_switch(friction);
+        let robot = &model.robot;
+        let (t, series, closed_form) = detached(py, &model, || {
+            let mut t = Vec::with_capacity(samples);
+            let mut series: [Series; 5] = std::array::from_fn(|_| Series::new(dof, samples));
+            let mut closed_form = Some(Series::new(dof, samples));
+            with_scratch(|s| {
+                motion.with(|m| {
+                    core_prescribed(robot, &mut s.ws, &m, grid, friction, |sample| {
+                        t.push(sample.t);
+                        let [q, qd, qdd, rnea, lagrange] = &mut series;
+                        q.push(sample.q);
+                        qd.push(sample.qd);
+                        qdd.push(sample.qdd);
+                        rnea.push(sample.rnea);
+                        lagrange.push(sample.lagrange);
+                        match (sample.closed_form, closed_form.as_mut()) {
+                            (Some(tau), Some(closed)) => closed.push(tau),
+                            (None, _) => closed_form = None,
+                            (Some(_), None) => {}
+                        }
+                        Ok(())
+                    })
+                })
+            })?;
+            Ok((t, series, closed_form))
+        })?;
+        let [q, qd, qdd, rnea, lagrange] = series;
+        let run = Trajectory::new(py, t, [q, qd, qdd, rnea], model.joint_names.clone(), model.joint_types())?;
+        PrescribedResult::new(py, run, lagrange, closed_form)
     }
 
-    fn push(&mut self, row: &[f64]) {
-        self.values.extend_from_slice(row);
+    /// Forward simulation: integrates q̈ = D(q)⁻¹ (τ − h − g − friction) in
+    /// time from (q0, qd0) at t = 0 under a torque input, and returns the state
+    /// at every time 0, dt, …, duration. Runs in Rust with the GIL released.
+    ///
+    /// Args:
+    ///     q0: initial positions, rad or m; shape (dof,).
+    ///     qd0: initial velocities, rad/s or m/s; shape (dof,).
+    ///     duration: s, ≥ 0; rounded to a whole number of steps.
+    ///     dt: the step of the fixed-step integrators and the output spacing
+    ///         of all, s, > 0.
+    ///     torque: the applied torques and forces: None for none (the robot
+    ///         falls and swings under gravity); an array of shape (dof,), N·m or
+    ///         N, held constant; a ``RecordedTorque`` series; or a
+    ///         ``ComputedTorque`` controller tracking a motion.
+    ///     integrator: ``"rk4"`` (classical Runge-Kutta, fixed step dt),
+    ///         ``"euler"`` (semi-implicit Euler, fixed step dt) or ``"dopri"``
+    ///         (adaptive Dormand-Prince 5(4), landing on every output time).
+    ///     rtol: relative tolerance of ``"dopri"``.
+    ///     atol: absolute tolerance of ``"dopri"``, rad or m (rad/s or m/s
+    ///         for velocities).
+    ///     friction: include joint friction (viscous and Coulomb) in the
+    ///         simulated robot; armature is always included.
+    ///
+    /// Returns:
+    ///     a ``SimulationResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd`` and
+    ///     ``tau`` (the applied torque), each (K, dof), and the integrator's
+    ///     ``steps``, ``rejected`` and ``evaluations``.
+    ///
+    /// Raises:
+    ///     DimensionError: q0, qd0 or the torque input has the wrong size.
+    ///     MotionError: duration, dt, integrator or tolerances not valid.
+    ///     IntegrationError: ``"dopri"`` cannot meet its tolerances.
+    ///     RobotError: the mass matrix became singular.
+    #[pyo3(signature = (q0, qd0, duration, dt, torque = None, integrator = "rk4", rtol = 1e-6, atol = 1e-9, friction = true))]
+    #[allow(clippy::too_many_arguments)]
+    fn simulate(
+        &self,
+        py: Python<'_>,
+        q0: &Bound<'_, PyAny>,
+        qd0: &Bound<'_, PyAny>,
+        duration: f64,
+        dt: f64,
+        torque: Option<&Bound<'_, PyAny>>,
+        integrator: &str,
+        rtol: f64,
+        atol: f64,
+        friction: bool,
+    ) -> PyResult<Py<SimulationResult>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        let (q0, qd0) = (joint_vector(py, q0, "q0", dof)?, joint_vector(py, qd0, "qd0", dof)?);
+        let grid = grid(py, duration, dt, dof)?;
+        let samples = grid.samples();
+        let integrator = integrator_arg(py, integrator, rtol, atol)?;
+        let torque = torque_arg(py, torque, dof)?;
+        let friction = friction_switch(friction);
+        let robot = &model.robot;
+        let (t, series, stats) = detached(py, &model, || {
+            let mut t = Vec::with_capacity(samples);
+            let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
+            let stats = with_scratch(|s| {
+                let mut run = |input: &mut dyn TorqueInput<CAPACITY>| {
+                    forward(robot, &mut s.ws, &mut Dyn(input), &q0, &qd0, grid, integrator, friction, |sample| {
+                        t.push(sample.t);
+                        let [q, qd, qdd, tau] = &mut series;
+                        q.push(sample.q);
+                        qd.push(sample.qd);
+                        qdd.push(sample.qdd);
+                        tau.push(sample.tau);
+                        Ok(())
+                    })
+                };
+                match &torque {
+                    Torque::Zero => run(&mut ZeroTorque),
+                    Torque::Constant(tau) => run(&mut ConstantTorque(tau)),
+                    Torque::Recorded { times, tau } => run(&mut CoreRecorded::new(dof, times, tau)?),
+                    Torque::Computed { model: controller, motion, kp, kd } => {
+                        let controller = controller.as_ref().map_or(robot, |m| &m.robot);
+                        motion.with(|m| run(&mut CoreComputed { model: controller, motion: m, kp, kd }))
+                    }
+                }
+            })?;
+            Ok((t, series, stats))
+        })?;
+        let run = Trajectory::new(py, t, series, model.joint_names.clone(), model.joint_types())?;
+        SimulationResult::new(py, run, stats)
     }
-
-    fn into_array(self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let rows = self.values.len() / self.dof.max(1);
-        let array = Array2::from_shape_vec((rows, self.dof), self.values)
-            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("internal error in scara: {e}")))?;
-        Ok(array.into_pyarray(py).into_any().unbind())
-    }
-}
-
-fn times_array(py: Python<'_>, t: Vec<f64>) -> Py<PyAny> {
-    Array1::from_vec(t).into_pyarray(py).into_any().unbind()
 }
 
 /// The time grid of a run, checked by `TimeGrid::new`, its errors worded
@@ -95,109 +229,6 @@ fn detached<T: Send>(py: Python<'_>, model: &Model, run: impl FnOnce() -> CoreRe
     }
 }
 
-/// The samples of ``Robot.prescribed``: a prescribed motion and the joint
-/// torques and forces that drive it, one row per time.
-///
-/// Attributes:
-///     t: times, s; float64 of shape (K,).
-///     q, qd, qdd: the motion, rad (m), rad/s (m/s), rad/s² (m/s²); (K, dof).
-///     tau: τ by Recursive Newton-Euler, N·m or N; (K, dof).
-///     tau_lagrange: τ by Euler-Lagrange (Uicker's form), (K, dof).
-///     tau_closed_form: τ by the SCARA closed form, (K, dof), for robots of
-///         the seed SCARA's shape; None for any other robot.
-///     joint_names, joint_types: of the robot, in the order of the columns.
-#[pyclass(module = "scara", frozen)]
-pub struct PrescribedResult {
-    /// Times, s, shape (K,).
-    #[pyo3(get)]
-    t: Py<PyAny>,
-    /// Positions, rad or m, shape (K, dof).
-    #[pyo3(get)]
-    q: Py<PyAny>,
-    /// Velocities, rad/s or m/s, shape (K, dof).
-    #[pyo3(get)]
-    qd: Py<PyAny>,
-    /// Accelerations, rad/s² or m/s², shape (K, dof).
-    #[pyo3(get)]
-    qdd: Py<PyAny>,
-    /// τ by Recursive Newton-Euler, N·m or N, shape (K, dof).
-    #[pyo3(get)]
-    tau: Py<PyAny>,
-    /// τ by Euler-Lagrange, N·m or N, shape (K, dof).
-    #[pyo3(get)]
-    tau_lagrange: Py<PyAny>,
-    /// τ by the SCARA closed form, shape (K, dof); None where it does not apply.
-    #[pyo3(get)]
-    tau_closed_form: Py<PyAny>,
-    /// The robot's joint names, in the order of the columns.
-    #[pyo3(get)]
-    joint_names: Vec<String>,
-    /// Each joint's type, ``"revolute"`` or ``"prismatic"``.
-    #[pyo3(get)]
-    joint_types: Vec<&'static str>,
-}
-
-#[pymethods]
-impl PrescribedResult {
-    fn __repr__(&self, py: Python<'_>) -> String {
-        let k = self.t.bind(py).len().unwrap_or(0);
-        format!("<scara.PrescribedResult: {k} samples of {} joints>", self.joint_names.len())
-    }
-}
-
-/// The samples of ``Robot.simulate``: the motion that a torque input gives,
-/// one row per output time.
-///
-/// Attributes:
-///     t: output times, s; float64 of shape (K,).
-///     q, qd: the state reached, rad (m) and rad/s (m/s); (K, dof).
-///     qdd: the accelerations the applied torque gives there, rad/s² (m/s²); (K, dof).
-///     tau: the torques and forces applied, N·m or N; (K, dof).
-///     steps, rejected, evaluations: integrator steps taken, steps rejected
-///         (adaptive only) and evaluations of forward dynamics.
-///     joint_names, joint_types: of the robot, in the order of the columns.
-#[pyclass(module = "scara", frozen)]
-pub struct SimulationResult {
-    /// Output times, s, shape (K,).
-    #[pyo3(get)]
-    t: Py<PyAny>,
-    /// Positions, rad or m, shape (K, dof).
-    #[pyo3(get)]
-    q: Py<PyAny>,
-    /// Velocities, rad/s or m/s, shape (K, dof).
-    #[pyo3(get)]
-    qd: Py<PyAny>,
-    /// Accelerations, rad/s² or m/s², shape (K, dof).
-    #[pyo3(get)]
-    qdd: Py<PyAny>,
-    /// Applied torques and forces, N·m or N, shape (K, dof).
-    #[pyo3(get)]
-    tau: Py<PyAny>,
-    /// Integrator steps taken (accepted, for the adaptive one).
-    #[pyo3(get)]
-    steps: usize,
-    /// Steps rejected by the adaptive integrator.
-    #[pyo3(get)]
-    rejected: usize,
-    /// Evaluations of forward dynamics.
-    #[pyo3(get)]
-    evaluations: usize,
-    /// The robot's joint names, in the order of the columns.
-    #[pyo3(get)]
-    joint_names: Vec<String>,
-    /// Each joint's type, ``"revolute"`` or ``"prismatic"``.
-    #[pyo3(get)]
-    joint_types: Vec<&'static str>,
-}
-
-#[pymethods]
-impl SimulationResult {
-    fn __repr__(&self, py: Python<'_>) -> String {
-        let k = self.t.bind(py).len().unwrap_or(0);
-        format!("<scara.SimulationResult: {k} samples of {} joints, {} steps>", self.joint_names.len(), self.steps)
-    }
-}
-
 fn check_motion_dof(py: Python<'_>, motion: &MotionData, dof: usize, what: &str) -> PyResult<()> {
     if motion.dof() != dof {
         let message = format!("{what} drives {} joints, but the robot has {dof}", motion.dof());
@@ -207,60 +238,6 @@ fn check_motion_dof(py: Python<'_>, motion: &MotionData, dof: usize, what: &str)
         return Err(err);
     }
     Ok(())
-}
-
-/// ``Robot.prescribed``: see its docstring in lib.rs.
-pub fn prescribed(
-    py: Python<'_>,
-    model: Arc<Model>,
-    motion: &Bound<'_, PyAny>,
-    duration: f64,
-    dt: f64,
-    friction: bool,
-) -> PyResult<PrescribedResult> {
-    let motion = motion_arg(motion, "motion")?;
-    let dof = model.robot.dof();
-    check_motion_dof(py, &motion, dof, "motion")?;
-    let grid = grid(py, duration, dt, dof)?;
-    let samples = grid.samples();
-    let friction = friction_switch(friction);
-    let robot = &model.robot;
-    let (t, series, closed_form) = detached(py, &model, || {
-        let mut t = Vec::with_capacity(samples);
-        let mut series: [Series; 6] = std::array::from_fn(|_| Series::new(dof, samples));
-        let mut closed_form = true;
-        with_scratch(|s| {
-            motion.with(|m| {
-                core_prescribed(robot, &mut s.ws, &m, grid, friction, |sample| {
-                    t.push(sample.t);
-                    let [q, qd, qdd, rnea, lagrange, closed] = &mut series;
-                    q.push(sample.q);
-                    qd.push(sample.qd);
-                    qdd.push(sample.qdd);
-                    rnea.push(sample.rnea);
-                    lagrange.push(sample.lagrange);
-                    match sample.closed_form {
-                        Some(tau) => closed.push(tau),
-                        None => closed_form = false,
-                    }
-                    Ok(())
-                })
-            })
-        })?;
-        Ok((t, series, closed_form))
-    })?;
-    let [q, qd, qdd, rnea, lagrange, closed] = series;
-    Ok(PrescribedResult {
-        t: times_array(py, t),
-        q: q.into_array(py)?,
-        qd: qd.into_array(py)?,
-        qdd: qdd.into_array(py)?,
-        tau: rnea.into_array(py)?,
-        tau_lagrange: lagrange.into_array(py)?,
-        tau_closed_form: if closed_form { closed.into_array(py)? } else { py.None() },
-        joint_names: model.joint_names.clone(),
-        joint_types: joint_types(robot),
-    })
 }
 
 /// The torque input of a simulation, with the numbers it borrows.
@@ -340,72 +317,6 @@ fn joint_vector(py: Python<'_>, ob: &Bound<'_, PyAny>, name: &str, dof: usize) -
         return Err(motion_error(py, name, format!("{name} is not a finite number")));
     }
     Ok(values)
-}
-
-/// ``Robot.simulate``: see its docstring in lib.rs.
-#[allow(clippy::too_many_arguments)]
-pub fn simulate(
-    py: Python<'_>,
-    model: Arc<Model>,
-    q0: &Bound<'_, PyAny>,
-    qd0: &Bound<'_, PyAny>,
-    duration: f64,
-    dt: f64,
-    torque: Option<&Bound<'_, PyAny>>,
-    integrator: &str,
-    rtol: f64,
-    atol: f64,
-    friction: bool,
-) -> PyResult<SimulationResult> {
-    let dof = model.robot.dof();
-    let (q0, qd0) = (joint_vector(py, q0, "q0", dof)?, joint_vector(py, qd0, "qd0", dof)?);
-    let grid = grid(py, duration, dt, dof)?;
-    let samples = grid.samples();
-    let integrator = integrator_arg(py, integrator, rtol, atol)?;
-    let torque = torque_arg(py, torque, dof)?;
-    let friction = friction_switch(friction);
-    let robot = &model.robot;
-    let (t, series, stats) = detached(py, &model, || {
-        let mut t = Vec::with_capacity(samples);
-        let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
-        let stats = with_scratch(|s| {
-            let mut run = |input: &mut dyn TorqueInput<CAPACITY>| {
-                forward(robot, &mut s.ws, &mut Dyn(input), &q0, &qd0, grid, integrator, friction, |sample| {
-                    t.push(sample.t);
-                    let [q, qd, qdd, tau] = &mut series;
-                    q.push(sample.q);
-                    qd.push(sample.qd);
-                    qdd.push(sample.qdd);
-                    tau.push(sample.tau);
-                    Ok(())
-                })
-            };
-            match &torque {
-                Torque::Zero => run(&mut ZeroTorque),
-                Torque::Constant(tau) => run(&mut ConstantTorque(tau)),
-                Torque::Recorded { times, tau } => run(&mut CoreRecorded::new(dof, times, tau)?),
-                Torque::Computed { model: controller, motion, kp, kd } => {
-                    let controller = controller.as_ref().map_or(robot, |m| &m.robot);
-                    motion.with(|m| run(&mut CoreComputed { model: controller, motion: m, kp, kd }))
-                }
-            }
-        })?;
-        Ok((t, series, stats))
-    })?;
-    let ForwardStats { steps, rejected, evaluations } = stats;
-    let [q, qd, qdd, tau] = series;
-    Ok(SimulationResult {
-        t: times_array(py, t),
-        q: q.into_array(py)?,
-        qd: qd.into_array(py)?,
-        qdd: qdd.into_array(py)?,
-        tau: tau.into_array(py)?,
-        steps,
-        rejected,
-        evaluations,
-        joint_names: model.joint_names.clone(),
-        joint_types: joint_types(robot),
-    })
 }
 
 /// A torque input behind a trait object, so that one monomorphic run of the

@@ -16,47 +16,8 @@ integrates forward dynamics under no torque, a constant one, a
 results are in :mod:`scara.plot` (``pip install scara[plot]`` for matplotlib).
 """
 
+from scara import _core
 from scara import plot  # no matplotlib until a plot is drawn
-from scara._core import (
-    CAPACITY,
-    ComputedTorque,
-    ConstantAcceleration,
-    DimensionError,
-    FrameError,
-    IntegrationError,
-    InternalError,
-    MotionError,
-    NotApplicableError,
-    PrescribedResult,
-    RecordedTorque,
-    Robot,
-    RobotError,
-    RobotFileError,
-    Samples,
-    ScaraError,
-    SimulationResult,
-    Waypoints,
-    __version__,
-)
+from scara._core import *  # noqa: F403 (the names of _core.__all__, listed in _core.pyi)
 
-__all__ = [
-    "CAPACITY",
-    "ComputedTorque",
-    "ConstantAcceleration",
-    "DimensionError",
-    "FrameError",
-    "IntegrationError",
-    "InternalError",
-    "MotionError",
-    "NotApplicableError",
-    "PrescribedResult",
-    "RecordedTorque",
-    "Robot",
-    "RobotError",
-    "RobotFileError",
-    "Samples",
-    "ScaraError",
-    "SimulationResult",
-    "Waypoints",
-    "__version__",
-]
+__all__ = list(_core.__all__)

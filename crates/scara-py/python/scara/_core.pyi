@@ -5,6 +5,7 @@ from typing import Literal, Optional, Union, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from typing_extensions import disjoint_base
 
 __all__ = [
     "CAPACITY",
@@ -14,6 +15,7 @@ __all__ = [
     "FrameError",
     "IntegrationError",
     "InternalError",
+    "Motion",
     "MotionError",
     "NotApplicableError",
     "PrescribedResult",
@@ -24,6 +26,7 @@ __all__ = [
     "Samples",
     "ScaraError",
     "SimulationResult",
+    "Trajectory",
     "Waypoints",
     "__version__",
 ]
@@ -64,15 +67,18 @@ class IntegrationError(ScaraError, RuntimeError): ...
 
 _Sampled = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]
 
-@final
-class ConstantAcceleration:
-    def __new__(cls, q0: ArrayLike, qd0: ArrayLike, qdd: ArrayLike) -> ConstantAcceleration: ...
+@disjoint_base
+class Motion:
     @property
     def dof(self) -> int: ...
     def sample(self, t: ArrayLike) -> _Sampled: ...
 
 @final
-class Waypoints:
+class ConstantAcceleration(Motion):
+    def __new__(cls, q0: ArrayLike, qd0: ArrayLike, qdd: ArrayLike) -> ConstantAcceleration: ...
+
+@final
+class Waypoints(Motion):
     def __new__(
         cls,
         times: ArrayLike,
@@ -81,20 +87,12 @@ class Waypoints:
         qdd: Optional[ArrayLike] = None,
         interpolation: Literal["quintic", "cubic"] = "quintic",
     ) -> Waypoints: ...
-    @property
-    def dof(self) -> int: ...
-    def sample(self, t: ArrayLike) -> _Sampled: ...
 
 @final
-class Samples:
+class Samples(Motion):
     def __new__(
         cls, t: ArrayLike, q: ArrayLike, qd: Optional[ArrayLike] = None, qdd: Optional[ArrayLike] = None
     ) -> Samples: ...
-    @property
-    def dof(self) -> int: ...
-    def sample(self, t: ArrayLike) -> _Sampled: ...
-
-_Motion = Union[ConstantAcceleration, Waypoints, Samples]
 
 @final
 class RecordedTorque:
@@ -105,15 +103,15 @@ class RecordedTorque:
 @final
 class ComputedTorque:
     def __new__(
-        cls, motion: _Motion, kp: ArrayLike, kd: ArrayLike, model: Optional[Robot] = None
+        cls, motion: Motion, kp: ArrayLike, kd: ArrayLike, model: Optional[Robot] = None
     ) -> ComputedTorque: ...
     @property
     def dof(self) -> int: ...
 
 _Torque = Union[None, ArrayLike, RecordedTorque, ComputedTorque]
 
-@final
-class PrescribedResult:
+@disjoint_base
+class Trajectory:
     @property
     def t(self) -> NDArray[np.float64]: ...
     @property
@@ -124,37 +122,26 @@ class PrescribedResult:
     def qdd(self) -> NDArray[np.float64]: ...
     @property
     def tau(self) -> NDArray[np.float64]: ...
-    @property
-    def tau_lagrange(self) -> NDArray[np.float64]: ...
-    @property
-    def tau_closed_form(self) -> Optional[NDArray[np.float64]]: ...
     @property
     def joint_names(self) -> list[str]: ...
     @property
     def joint_types(self) -> list[str]: ...
 
 @final
-class SimulationResult:
+class PrescribedResult(Trajectory):
     @property
-    def t(self) -> NDArray[np.float64]: ...
+    def tau_lagrange(self) -> NDArray[np.float64]: ...
     @property
-    def q(self) -> NDArray[np.float64]: ...
-    @property
-    def qd(self) -> NDArray[np.float64]: ...
-    @property
-    def qdd(self) -> NDArray[np.float64]: ...
-    @property
-    def tau(self) -> NDArray[np.float64]: ...
+    def tau_closed_form(self) -> Optional[NDArray[np.float64]]: ...
+
+@final
+class SimulationResult(Trajectory):
     @property
     def steps(self) -> int: ...
     @property
     def rejected(self) -> int: ...
     @property
     def evaluations(self) -> int: ...
-    @property
-    def joint_names(self) -> list[str]: ...
-    @property
-    def joint_types(self) -> list[str]: ...
 
 @final
 class Robot:
@@ -188,6 +175,9 @@ class Robot:
         self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, friction: bool = True
     ) -> NDArray[np.float64]: ...
     def mass_matrix(self, q: ArrayLike) -> NDArray[np.float64]: ...
+    def lagrange_terms(
+        self, q: ArrayLike, qd: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
     def velocity_terms(self, q: ArrayLike, qd: ArrayLike) -> NDArray[np.float64]: ...
     def gravity_torques(self, q: ArrayLike) -> NDArray[np.float64]: ...
     def coriolis_matrix(self, q: ArrayLike, qd: ArrayLike) -> NDArray[np.float64]: ...
@@ -199,7 +189,7 @@ class Robot:
     def forward_dynamics(
         self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, friction: bool = True
     ) -> NDArray[np.float64]: ...
-    def prescribed(self, motion: _Motion, duration: float, dt: float, friction: bool = True) -> PrescribedResult: ...
+    def prescribed(self, motion: Motion, duration: float, dt: float, friction: bool = True) -> PrescribedResult: ...
     def simulate(
         self,
         q0: ArrayLike,

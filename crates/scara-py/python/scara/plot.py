@@ -17,9 +17,7 @@ from typing import TYPE_CHECKING, Any, Optional, Sequence, Union
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-    from scara._core import PrescribedResult, SimulationResult
-
-    _Result = Union[PrescribedResult, SimulationResult]
+    from scara._core import Trajectory as _Result
 
 __all__ = ["plot_torques", "plot_joints"]
 

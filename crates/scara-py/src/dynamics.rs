@@ -1,0 +1,350 @@
+//! The dynamics methods of `scara.Robot`: inverse dynamics by three
+//! algorithms, forward dynamics, the Lagrange terms and the energies.
+
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+use scara_core::nalgebra::DMatrixViewMut;
+use scara_core::{
+    closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, kinetic_energy,
+    lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into, velocity_terms_into,
+    ScaraParameters,
+};
+
+use crate::compute::{compute, compute_chunks, compute_parts, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW};
+use crate::errors::core_error;
+use crate::layout::transpose_square;
+use crate::model::friction_switch;
+use crate::robot::PyRobot;
+
+#[pymethods]
+impl PyRobot {
+    /// Inverse dynamics by Recursive Newton-Euler: the joint torques and
+    /// forces τ that give accelerations ``qdd`` at positions ``q`` and
+    /// velocities ``qd``, gravity included.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
+    ///     friction: include joint friction (viscous b·q̇ and Coulomb
+    ///         f_c·sign(q̇)); False leaves it out. Armature is part of the
+    ///         model and always included.
+    ///
+    /// Returns:
+    ///     τ, N·m (revolute) or N (prismatic), float64, shape (dof,) or (N, dof).
+    ///
+    /// Raises:
+    ///     DimensionError: an argument's shape is not (dof,) or (N, dof), or
+    ///         two batches differ in N.
+    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    fn rnea<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dt = friction_switch(friction);
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute_chunks(
+            py,
+            &model,
+            [(q, "q"), (qd, "qd"), (qdd, "qdd")],
+            &[dof],
+            PARALLEL_FROM_FAST,
+            |r, s, inputs, first, out| {
+                // Whole batches go four states at a time through SIMD lanes, with the same digits.
+                match inputs.rows(first, out.len() / dof.max(1)) {
+                    Some([q, qd, qdd]) => rnea_batch_into(r, &mut s.ws, &mut s.batch, q, qd, qdd, dt, out),
+                    None => out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
+                        let [q, qd, qdd] = inputs.state(first + k);
+                        rnea_into(r, &mut s.ws, q, qd, qdd, dt, out)
+                    }),
+                }
+            },
+        )
+    }
+
+    /// Forward dynamics: the accelerations q̈ = D(q)⁻¹ (τ − h(q, q̇) − g(q) −
+    /// friction) that torques and forces ``tau`` give at positions ``q`` and
+    /// velocities ``qd``, gravity included; the inverse of ``rnea``. By the
+    /// composite-rigid-body mass matrix and a Cholesky solve.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     tau: joint torques and forces, N·m or N; same shapes.
+    ///     friction: include joint friction (viscous and Coulomb, resisting
+    ///         q̇); False leaves it out. Armature is always in D.
+    ///
+    /// Returns:
+    ///     q̈, rad/s² or m/s², float64, shape (dof,) or (N, dof).
+    ///
+    /// Raises:
+    ///     DimensionError: an argument's shape is wrong.
+    ///     RobotError: the mass matrix is singular (massless links without armature).
+    #[pyo3(signature = (q, qd, tau, friction = true))]
+    fn forward_dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dt = friction_switch(friction);
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(
+            py,
+            &model,
+            [(q, "q"), (qd, "qd"), (tau, "tau")],
+            &[dof],
+            PARALLEL_FROM_SLOW,
+            |r, s, [q, qd, tau], out| forward_dynamics_into(r, &mut s.ws, q, qd, tau, dt, out),
+        )
+    }
+
+    /// Inverse dynamics by Euler-Lagrange in Uicker's 4×4 form,
+    /// τ = D(q) q̈ + h(q, q̇) + g(q): the same τ as ``rnea`` by an independent
+    /// algorithm (O(dof⁴), slower).
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
+    ///     friction: include joint friction (viscous and Coulomb); False
+    ///         leaves it out. Armature is always included.
+    ///
+    /// Returns:
+    ///     τ, N·m or N, float64, shape (dof,) or (N, dof).
+    ///
+    /// Raises:
+    ///     DimensionError: an argument's shape is wrong.
+    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    fn lagrange<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dt = friction_switch(friction);
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(
+            py,
+            &model,
+            [(q, "q"), (qd, "qd"), (qdd, "qdd")],
+            &[dof],
+            PARALLEL_FROM_SLOW,
+            |r, s, [q, qd, qdd], out| lagrange_into(r, &mut s.ws, q, qd, qdd, dt, out),
+        )
+    }
+
+    /// Inverse dynamics by the closed form of the seed's 3-axis SCARA
+    /// (Schilling, ch. 6, with the seed's two typos corrected): a third,
+    /// independent check of ``rnea`` and ``lagrange``.
+    ///
+    /// Args:
+    ///     q: (θ₁ rad, θ₂ rad, d₃ m); shape (3,) or (N, 3).
+    ///     qd: joint velocities, rad/s, rad/s, m/s; same shapes.
+    ///     qdd: joint accelerations, rad/s², rad/s², m/s²; same shapes.
+    ///     friction: include joint friction (the seed's b₁..b₃, Coulomb
+    ///         friction); armature is always included.
+    ///
+    /// Returns:
+    ///     (τ₁ N·m, τ₂ N·m, f₃ N), float64, shape (3,) or (N, 3).
+    ///
+    /// Raises:
+    ///     NotApplicableError: the robot does not have the seed's SCARA shape
+    ///         (R, R, P chain with the seed's DH table, thin-rod arms, gravity
+    ///         along frame 0's z axis).
+    ///     DimensionError: an argument's shape is wrong.
+    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    fn closed_form<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        friction: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
+        let dt = friction_switch(friction);
+        let dof = model.robot.dof();
+        compute(
+            py,
+            &model,
+            [(q, "q"), (qd, "qd"), (qdd, "qdd")],
+            &[dof],
+            PARALLEL_FROM_FAST,
+            |r, _, [q, qd, qdd], out| closed_form_into(r, q, qd, qdd, dt, out),
+        )
+    }
+
+    /// The mass matrix D(q) (joint-space inertia), armature included:
+    /// symmetric positive definite, entries in kg·m², kg·m or kg. By the
+    /// composite-rigid-body algorithm (O(dof²)); ``lagrange_terms`` gives
+    /// Uicker's D, the same matrix by an independent algorithm.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (dof, dof) or (N, dof, dof).
+    fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(py, &model, [(q, "q")], &[dof, dof], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            // D is symmetric, so its column-major and row-major layouts agree.
+            crba_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(out, dof, dof))
+        })
+    }
+
+    /// The terms of Euler-Lagrange's τ = D(q) q̈ + h(q, q̇) + g(q) (friction
+    /// aside) by Uicker's 4×4 form (O(dof⁴)), together at each state: the
+    /// mass matrix D (armature included), the velocity terms h (Coriolis and
+    /// centrifugal, gravity not included), the gravity torques g and the
+    /// Coriolis matrix C in Christoffel form (C q̇ = h, Ṁ − 2C skew).
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///
+    /// Returns:
+    ///     the tuple ``(D, h, g, C)`` of float64 arrays: D and C of shape
+    ///     (dof, dof) or (N, dof, dof), h and g of shape (dof,) or (N, dof).
+    fn lagrange_terms<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        let parts: [&[usize]; 4] = [&[dof, dof], &[dof], &[dof], &[dof, dof]];
+        let terms =
+            compute_parts(py, &model, [(q, "q"), (qd, "qd")], parts, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+                let (d, rest) = out.split_at_mut(dof * dof);
+                let (h, rest) = rest.split_at_mut(dof);
+                let (g, c) = rest.split_at_mut(dof);
+                mass_matrix_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(d, dof, dof))?;
+                gravity_torques_into(r, &mut s.ws, q, g)?;
+                coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(c, dof, dof))?;
+                transpose_square(c, dof);
+                // h = C q̇, the sum velocity_terms makes, from C's rows.
+                for (h_i, row) in h.iter_mut().zip(c.chunks_exact(dof)) {
+                    *h_i = row.iter().zip(qd).map(|(c_ik, qd_k)| c_ik * qd_k).sum();
+                }
+                Ok(())
+            })?;
+        PyTuple::new(py, terms)
+    }
+
+    /// The velocity terms h(q, q̇): Coriolis and centrifugal joint torques
+    /// and forces, N·m or N, gravity not included, so that
+    /// τ = D(q) q̈ + h(q, q̇) + g(q) (friction aside). Pinocchio's
+    /// ``nonLinearEffects`` is h + g: add ``gravity_torques(q)`` to compare.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///
+    /// Returns:
+    ///     float64, shape (dof,) or (N, dof).
+    fn velocity_terms<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(py, &model, [(q, "q"), (qd, "qd")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+            velocity_terms_into(r, &mut s.ws, q, qd, out)
+        })
+    }
+
+    /// The gravity torques g(q): the joint torques and forces
+    /// that hold the robot still at q against gravity, N·m or N.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (dof,) or (N, dof).
+    fn gravity_torques<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(py, &model, [(q, "q")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q], out| {
+            gravity_torques_into(r, &mut s.ws, q, out)
+        })
+    }
+
+    /// The Coriolis matrix C(q, q̇) in Christoffel form: Ṁ − 2C is skew
+    /// symmetric and C(q, q̇)·q̇ = h(q, q̇). Entries in N·m·s/rad, N·s/m or
+    /// mixed units, as D's.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///
+    /// Returns:
+    ///     float64, shape (dof, dof) or (N, dof, dof).
+    fn coriolis_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(py, &model, [(q, "q"), (qd, "qd")], &[dof, dof], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+            coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
+            transpose_square(out, dof);
+            Ok(())
+        })
+    }
+
+    /// Kinetic energy ½ q̇ᵀ D(q) q̇, J (armature included).
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///
+    /// Returns:
+    ///     a float for one state, or float64 of shape (N,).
+    fn kinetic_energy<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        compute(py, &model, [(q, "q"), (qd, "qd")], &[], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+            out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
+            Ok(())
+        })
+    }
+
+    /// Potential energy of the links in gravity, J, zero with every centre of
+    /// mass at frame 0's origin.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     a float for one state, or float64 of shape (N,).
+    fn potential_energy<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        compute(py, &model, [(q, "q")], &[], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            out[0] = potential_energy(r, &mut s.ws, q)?;
+            Ok(())
+        })
+    }
+}

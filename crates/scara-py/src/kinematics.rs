@@ -1,0 +1,94 @@
+//! The kinematics methods of `scara.Robot`: link poses, the tool pose and
+//! frame Jacobians.
+
+use pyo3::prelude::*;
+use scara_core::nalgebra::DMatrixViewMut;
+use scara_core::{forward_kinematics_into, jacobian_into};
+
+use crate::batch::Scratch;
+use crate::compute::{compute, PARALLEL_FROM_FAST};
+use crate::frames::parse_frame;
+use crate::layout::to_row_major;
+use crate::robot::PyRobot;
+
+#[pymethods]
+impl PyRobot {
+    /// Forward kinematics: the world pose ⁰Tᵢ of every link frame (DH frame
+    /// i, or the URDF link frame), as 4×4 homogeneous transforms with
+    /// translations in m.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (dof, 4, 4) or (N, dof, 4, 4); frame i is the link
+    ///     moved by joint i (0-based).
+    fn forward_kinematics<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(py, &model, [(q, "q")], &[dof, 4, 4], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            let Scratch { ws, frames, .. } = s;
+            forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
+            for (frame, out) in frames[..dof].iter().zip(out.chunks_exact_mut(16)) {
+                to_row_major(frame.as_slice(), 4, 4, out);
+            }
+            Ok(())
+        })
+    }
+
+    /// The world pose of the tool frame (on the last link), a 4×4
+    /// homogeneous transform with its translation in m.
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///
+    /// Returns:
+    ///     float64, shape (4, 4) or (N, 4, 4).
+    fn tool_pose<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        compute(py, &model, [(q, "q")], &[4, 4], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            let Scratch { ws, frames, .. } = s;
+            let tool = forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
+            to_row_major(tool.as_slice(), 4, 4, out);
+            Ok(())
+        })
+    }
+
+    /// The geometric Jacobian of a frame: rows 0–2 map q̇ to the linear
+    /// velocity of the frame's origin (m/s), rows 3–5 to the frame's angular
+    /// velocity (rad/s), both in world coordinates. Columns of joints that do
+    /// not move the frame are zero. This is Pinocchio's frame Jacobian in its
+    /// ``LOCAL_WORLD_ALIGNED`` reference frame and the Robotics Toolbox's
+    /// ``jacob0`` (for the tool frame).
+    ///
+    /// Args:
+    ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     frame: None or ``"tool"`` for the tool frame; an int i for link
+    ///         frame i (0-based, negative counts from the last link); or a
+    ///         joint's name for the link it moves.
+    ///
+    /// Returns:
+    ///     float64, shape (6, dof) or (N, 6, dof).
+    ///
+    /// Raises:
+    ///     FrameError: the robot has no such frame.
+    #[pyo3(signature = (q, frame = None))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let frame = parse_frame(py, &model, frame)?;
+        let dof = model.robot.dof();
+        compute(py, &model, [(q, "q")], &[6, dof], PARALLEL_FROM_FAST, |r, s, [q], out| {
+            let Scratch { ws, matrix, .. } = s;
+            let matrix = &mut matrix[..6 * dof];
+            jacobian_into(r, ws, q, frame, DMatrixViewMut::from_slice(matrix, 6, dof))?;
+            to_row_major(matrix, 6, dof, out);
+            Ok(())
+        })
+    }
+}

@@ -1,0 +1,196 @@
+//! The Python class `scara.Robot`: a robot model, made from a robot file or
+//! taken built in, with its names and a settable gravity. Its methods are
+//! grouped by what they compute: this file's (making one, its description),
+//! `dynamics.rs`, `kinematics.rs` and `simulation.rs`.
+
+use std::path::PathBuf;
+use std::sync::{Arc, RwLock};
+
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use scara_core::nalgebra::Vector3;
+use scara_core::{robots, JointType};
+use scara_io::SourceFormat;
+
+use crate::errors::{core_error, dimension_error};
+use crate::load::{load, Source};
+use crate::model::Model;
+use crate::states::state_arg;
+
+/// A robot: immutable joints and links, and a settable gravity vector.
+///
+/// Make one from a robot file with ``Robot.from_toml(path)`` or
+/// ``Robot.from_urdf(path)`` (or from its text, ``from_toml_str`` and
+/// ``from_urdf_str``), or take a built-in one: ``Robot.seed_scara()``,
+/// ``Robot.puma560()``.
+///
+/// Units are SI throughout: q in rad (revolute) or m (prismatic), q̇ in rad/s
+/// or m/s, q̈ in rad/s² or m/s², τ in N·m or N, lengths in m, masses in kg.
+///
+/// Every method takes one state, shape ``(dof,)``, or a batch, shape
+/// ``(N, dof)``: NumPy arrays of any dtype and memory order, or lists. A
+/// single state given beside a batch is used for every state of the batch.
+/// The results are float64 arrays, with the batch dimension first when there
+/// is one. A batch is computed in Rust in one call, with the GIL released, and
+/// split across cores when it is large.
+#[pyclass(name = "Robot", module = "scara", frozen)]
+pub struct PyRobot {
+    // Replaced whole when gravity is set; a call takes its own reference, so
+    // that a batch running without the GIL sees one robot throughout.
+    model: RwLock<Arc<Model>>,
+}
+
+impl PyRobot {
+    pub fn new(model: Model) -> Self {
+        PyRobot { model: RwLock::new(Arc::new(model)) }
+    }
+
+    /// The robot as it is now; later changes (of gravity) do not reach it.
+    pub fn model(&self) -> Arc<Model> {
+        self.model.read().unwrap_or_else(|poisoned| poisoned.into_inner()).clone()
+    }
+}
+
+#[pymethods]
+impl PyRobot {
+    /// The 3-axis SCARA of the seed: two 1 m thin-rod arms of 1 kg turning
+    /// about vertical axes, and a 0.5 kg vertical quill (prismatic, 1 m rod),
+    /// without friction. Standard DH: (θ, d, a, α) = (q₁, 0, 1 m, 180°),
+    /// (q₂, 0, 1 m, 0), (0, q₃, 0, 0). Gravity (0, 0, −9.81) m/s².
+    ///
+    /// At q = (0, 0, 0.5 m), q̇ = (0.5, 0.25, 0.125), q̈ = (1, 1, 1) its
+    /// inverse dynamics is τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
+    ///
+    /// Named ``seed-scara``, its joints ``j1``, ``j2``, ``j3``, as in scara's
+    /// CLI.
+    #[staticmethod]
+    fn seed_scara() -> Self {
+        PyRobot::new(Model::builtin(robots::seed_scara(), "seed-scara"))
+    }
+
+    /// Loads a robot from a TOML robot file (the format of scara's CLI: DH,
+    /// modified DH or URDF-style placements, SI units unless the file says
+    /// otherwise).
+    ///
+    /// Args:
+    ///     path: the file, str or os.PathLike.
+    ///
+    /// Raises:
+    ///     RobotFileError: the file cannot be read, is not valid TOML, or does
+    ///         not describe a valid robot; the message and the attributes give
+    ///         the file, line, column, joint and quantity at fault.
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        load(py, Source::Path(&path), SourceFormat::Toml).map(PyRobot::new)
+    }
+
+    /// Loads a robot from the text of a TOML robot file; see ``from_toml``.
+    ///
+    /// Raises:
+    ///     RobotFileError: the text is not valid TOML or not a valid robot
+    ///         (with line, column, joint and quantity).
+    #[staticmethod]
+    fn from_toml_str(py: Python<'_>, text: &str) -> PyResult<Self> {
+        load(py, Source::Text(text), SourceFormat::Toml).map(PyRobot::new)
+    }
+
+    /// Loads a robot from a URDF file: fixed joints merged into their parent
+    /// link, any joint axis, trees of revolute, continuous and prismatic
+    /// joints; ``<dynamics damping friction>`` as viscous and Coulomb friction.
+    /// Meshes are never read. What scara cannot model is reported as a
+    /// ``UserWarning``.
+    ///
+    /// Args:
+    ///     path: the file, str or os.PathLike.
+    ///
+    /// Raises:
+    ///     RobotFileError: the file cannot be read, is not valid XML, or does
+    ///         not describe a robot scara can model (floating joints, …).
+    #[staticmethod]
+    fn from_urdf(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        load(py, Source::Path(&path), SourceFormat::Urdf).map(PyRobot::new)
+    }
+
+    /// Loads a robot from the text of a URDF file; see ``from_urdf``.
+    ///
+    /// Raises:
+    ///     RobotFileError: the text is not a valid URDF robot scara can model.
+    #[staticmethod]
+    fn from_urdf_str(py: Python<'_>, text: &str) -> PyResult<Self> {
+        load(py, Source::Text(text), SourceFormat::Urdf).map(PyRobot::new)
+    }
+
+    /// The Unimation Puma 560 in standard DH, with the rigid-body parameters
+    /// of Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox gives
+    /// them (``mdl_puma560``), without motor inertia or friction.
+    ///
+    /// Named ``puma560``, its joints ``j1`` … ``j6``.
+    #[staticmethod]
+    fn puma560() -> Self {
+        PyRobot::new(Model::builtin(robots::puma560(), "puma560"))
+    }
+
+    /// The robot's name (from its file, or of the built-in robot).
+    #[getter]
+    fn name(&self) -> String {
+        self.model().name.clone()
+    }
+
+    /// Degrees of freedom: the number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model().robot.dof()
+    }
+
+    /// The joints' names, in the order of q.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.model().joint_names.clone()
+    }
+
+    /// Each joint's type, in the order of q: ``"revolute"`` (q in rad, τ in
+    /// N·m) or ``"prismatic"`` (q in m, τ in N).
+    #[getter]
+    fn joint_types(&self) -> Vec<&'static str> {
+        self.model().joint_types()
+    }
+
+    /// Gravity, a vector in the world frame, m/s², shape (3,); (0, 0, −9.81)
+    /// by default. Settable: ``robot.gravity = (0, 0, -1.62)``.
+    #[getter]
+    fn get_gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        let g = self.model().robot.gravity();
+        vec![g.x, g.y, g.z].into_pyarray(py).into_any()
+    }
+
+    #[setter]
+    fn set_gravity(&self, py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        let arg = state_arg(value, "gravity", &[3])?;
+        if arg.batch.is_some() {
+            return Err(dimension_error(py, "gravity", "(3,)", &[arg.batch.unwrap_or(0), 3]));
+        }
+        let g = arg.values();
+        let mut guard = self.model.write().unwrap_or_else(|poisoned| poisoned.into_inner());
+        let mut model = Model::clone(&guard);
+        model.robot = model
+            .robot
+            .with_gravity(Vector3::new(g[0], g[1], g[2]))
+            .map_err(|e| core_error(py, &e, &model.joint_names))?;
+        *guard = Arc::new(model);
+        Ok(())
+    }
+
+    fn __repr__(&self) -> String {
+        let model = self.model();
+        let letters: String = model
+            .robot
+            .joints()
+            .iter()
+            .map(|j| match j.kind {
+                JointType::Revolute => 'R',
+                JointType::Prismatic => 'P',
+            })
+            .collect();
+        format!("<scara.Robot {:?}: {} joints ({letters})>", model.name, model.robot.dof())
+    }
+}
