@@ -31,6 +31,31 @@ def random_states(rng, robot, n):
     return q, rng.uniform(-2, 2, (n, dof)), rng.uniform(-3, 3, (n, dof))
 
 
+def assert_releases_the_gil(work, shortest):
+    """While work() runs in another thread, this thread keeps running Python:
+    the longest pause it sees is far shorter than the work, which takes at
+    least `shortest` seconds (else it is too short to tell)."""
+    import threading
+    import time
+
+    duration = []
+
+    def timed():
+        start = time.perf_counter()
+        work()
+        duration.append(time.perf_counter() - start)
+
+    worker = threading.Thread(target=timed)
+    worker.start()
+    stamps = [time.perf_counter()]
+    while worker.is_alive():
+        stamps.append(time.perf_counter())
+    worker.join()
+    longest_pause = max(np.diff(stamps)) if len(stamps) > 1 else float("inf")
+    assert duration[0] > shortest, "the work is too short to tell"
+    assert longest_pause < 0.5 * duration[0]
+
+
 def assert_close(actual, expected, rtol=1e-9):
     """Equal to rtol relative to the size of the expected array (entries near zero included)."""
     actual = np.asarray(actual)

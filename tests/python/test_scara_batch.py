@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import scara
-from conftest import assert_close, random_states
+from conftest import assert_close, assert_releases_the_gil, random_states
 
 ROBOTS = [scara.Robot.seed_scara, scara.Robot.puma560]
 
@@ -140,25 +140,5 @@ def test_results_are_fresh_writable_arrays(puma):
 
 
 def test_a_batch_releases_the_gil(puma, rng):
-    # While a long batch runs in another thread, this thread keeps running
-    # Python: the longest pause it sees is far shorter than the batch.
-    import threading
-    import time
-
     q, qd, _ = random_states(rng, puma, 20_000)
-    duration = []
-
-    def work():
-        start = time.perf_counter()
-        puma.coriolis_matrix(q, qd)
-        duration.append(time.perf_counter() - start)
-
-    worker = threading.Thread(target=work)
-    worker.start()
-    stamps = [time.perf_counter()]
-    while worker.is_alive():
-        stamps.append(time.perf_counter())
-    worker.join()
-    longest_pause = max(np.diff(stamps)) if len(stamps) > 1 else float("inf")
-    assert duration[0] > 0.05, "the batch is too short to tell"
-    assert longest_pause < 0.5 * duration[0]
+    assert_releases_the_gil(lambda: puma.coriolis_matrix(q, qd), shortest=0.05)

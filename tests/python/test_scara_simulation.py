@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import scara
-from conftest import assert_close, random_states
+from conftest import assert_close, assert_releases_the_gil, random_states
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
 
@@ -439,25 +439,7 @@ def test_branches_off_the_base_leave_the_pumas_motion_as_it_was(torque):
 
 
 def test_a_simulation_releases_the_gil(puma):
-    import threading
-    import time
-
-    duration = []
-
-    def work():
-        start = time.perf_counter()
-        puma.simulate(np.zeros(6), np.ones(6), 20.0, 1e-3)
-        duration.append(time.perf_counter() - start)
-
-    worker = threading.Thread(target=work)
-    worker.start()
-    stamps = [time.perf_counter()]
-    while worker.is_alive():
-        stamps.append(time.perf_counter())
-    worker.join()
-    longest_pause = max(np.diff(stamps)) if len(stamps) > 1 else float("inf")
-    assert duration[0] > 0.02, "the run is too short to tell"
-    assert longest_pause < 0.5 * duration[0]
+    assert_releases_the_gil(lambda: puma.simulate(np.zeros(6), np.ones(6), 20.0, 1e-3), shortest=0.02)
 
 
 def test_results_print_what_they_hold(seed):

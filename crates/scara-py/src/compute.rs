@@ -83,6 +83,23 @@ impl<'py, const K: usize> Call<'py, K> {
     }
 }
 
+/// The kernel of a chunk of states from a kernel of one state whose result
+/// is `stride` values (one for a scalar).
+fn each_state<const K: usize, F>(
+    stride: usize,
+    kernel: F,
+) -> impl Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync
+where
+    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+{
+    move |robot, scratch, inputs, first, out| {
+        for (k, state_out) in out.chunks_exact_mut(stride.max(1)).enumerate() {
+            kernel(robot, scratch, inputs.state(first + k), state_out)?;
+        }
+        Ok(())
+    }
+}
+
 /// Runs `kernel` on each state of the arguments `args`, with `per_state` the
 /// shape of one state's result (empty for a scalar: a float for one state).
 pub fn compute<'py, const K: usize, F>(
@@ -96,13 +113,22 @@ pub fn compute<'py, const K: usize, F>(
 where
     F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
-    let stride = per_state.iter().product::<usize>().max(1);
-    compute_chunks(py, model, args, per_state, parallel_from, |robot, scratch, inputs, first, out| {
-        for (k, state_out) in out.chunks_exact_mut(stride).enumerate() {
-            kernel(robot, scratch, inputs.state(first + k), state_out)?;
-        }
-        Ok(())
-    })
+    let stride = per_state.iter().product::<usize>();
+    compute_chunks(py, model, args, per_state, parallel_from, each_state(stride, kernel))
+}
+
+/// [`compute`] for a result of one joint vector, shape (dof,), per state.
+pub fn joint_vectors<'py, const K: usize, F>(
+    py: Python<'py>,
+    model: &Model,
+    args: [(&Bound<'py, PyAny>, &str); K],
+    parallel_from: usize,
+    kernel: F,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+{
+    compute(py, model, args, &[model.robot.dof()], parallel_from, kernel)
 }
 
 /// As [`compute`], with a kernel that computes a whole chunk of consecutive
@@ -154,12 +180,7 @@ where
     let stride: usize = sizes.iter().sum();
     let n = call.batch.unwrap_or(1);
     let mut out = vec![0.0; n * stride];
-    call.run(py, model, &mut out, stride, parallel_from, |robot, scratch, inputs, first, out| {
-        for (k, state_out) in out.chunks_exact_mut(stride.max(1)).enumerate() {
-            kernel(robot, scratch, inputs.state(first + k), state_out)?;
-        }
-        Ok(())
-    })?;
+    call.run(py, model, &mut out, stride, parallel_from, each_state(stride, kernel))?;
     let mut offset = 0;
     let mut results = Vec::with_capacity(P);
     for (shape, size) in parts.iter().zip(sizes) {

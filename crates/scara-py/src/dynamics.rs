@@ -10,7 +10,7 @@ use scara_core::{
     ScaraParameters,
 };
 
-use crate::compute::{compute, compute_chunks, compute_parts, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW};
+use crate::compute::{compute, compute_chunks, compute_parts, joint_vectors, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW};
 use crate::errors::core_error;
 use crate::layout::transpose_square;
 use crate::model::friction_switch;
@@ -45,7 +45,7 @@ impl PyRobot {
         qdd: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let dt = friction_switch(friction);
+        let friction = friction_switch(friction);
         let model = self.model();
         let dof = model.robot.dof();
         compute_chunks(
@@ -57,10 +57,10 @@ impl PyRobot {
             |r, s, inputs, first, out| {
                 // Whole batches go four states at a time through SIMD lanes, with the same digits.
                 match inputs.rows(first, out.len() / dof.max(1)) {
-                    Some([q, qd, qdd]) => rnea_batch_into(r, &mut s.ws, &mut s.batch, q, qd, qdd, dt, out),
+                    Some([q, qd, qdd]) => rnea_batch_into(r, &mut s.ws, &mut s.batch, q, qd, qdd, friction, out),
                     None => out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
                         let [q, qd, qdd] = inputs.state(first + k);
-                        rnea_into(r, &mut s.ws, q, qd, qdd, dt, out)
+                        rnea_into(r, &mut s.ws, q, qd, qdd, friction, out)
                     }),
                 }
             },
@@ -94,17 +94,11 @@ impl PyRobot {
         tau: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let dt = friction_switch(friction);
-        let model = self.model();
-        let dof = model.robot.dof();
-        compute(
-            py,
-            &model,
-            [(q, "q"), (qd, "qd"), (tau, "tau")],
-            &[dof],
-            PARALLEL_FROM_SLOW,
-            |r, s, [q, qd, tau], out| forward_dynamics_into(r, &mut s.ws, q, qd, tau, dt, out),
-        )
+        let friction = friction_switch(friction);
+        let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
+        joint_vectors(py, &self.model(), args, PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
+            forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+        })
     }
 
     /// Inverse dynamics by Euler-Lagrange in Uicker's 4×4 form,
@@ -132,17 +126,11 @@ impl PyRobot {
         qdd: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let dt = friction_switch(friction);
-        let model = self.model();
-        let dof = model.robot.dof();
-        compute(
-            py,
-            &model,
-            [(q, "q"), (qd, "qd"), (qdd, "qdd")],
-            &[dof],
-            PARALLEL_FROM_SLOW,
-            |r, s, [q, qd, qdd], out| lagrange_into(r, &mut s.ws, q, qd, qdd, dt, out),
-        )
+        let friction = friction_switch(friction);
+        let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
+        joint_vectors(py, &self.model(), args, PARALLEL_FROM_SLOW, |r, s, [q, qd, qdd], out| {
+            lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
+        })
     }
 
     /// Inverse dynamics by the closed form of the seed's 3-axis SCARA
@@ -175,16 +163,11 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
-        let dt = friction_switch(friction);
-        let dof = model.robot.dof();
-        compute(
-            py,
-            &model,
-            [(q, "q"), (qd, "qd"), (qdd, "qdd")],
-            &[dof],
-            PARALLEL_FROM_FAST,
-            |r, _, [q, qd, qdd], out| closed_form_into(r, q, qd, qdd, dt, out),
-        )
+        let friction = friction_switch(friction);
+        let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
+        joint_vectors(py, &model, args, PARALLEL_FROM_FAST, |r, _, [q, qd, qdd], out| {
+            closed_form_into(r, q, qd, qdd, friction, out)
+        })
     }
 
     /// The mass matrix D(q) (joint-space inertia), armature included:
@@ -263,9 +246,7 @@ impl PyRobot {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let model = self.model();
-        let dof = model.robot.dof();
-        compute(py, &model, [(q, "q"), (qd, "qd")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        joint_vectors(py, &self.model(), [(q, "q"), (qd, "qd")], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
             velocity_terms_into(r, &mut s.ws, q, qd, out)
         })
     }
@@ -279,9 +260,7 @@ impl PyRobot {
     /// Returns:
     ///     float64, shape (dof,) or (N, dof).
     fn gravity_torques<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let model = self.model();
-        let dof = model.robot.dof();
-        compute(py, &model, [(q, "q")], &[dof], PARALLEL_FROM_SLOW, |r, s, [q], out| {
+        joint_vectors(py, &self.model(), [(q, "q")], PARALLEL_FROM_SLOW, |r, s, [q], out| {
             gravity_torques_into(r, &mut s.ws, q, out)
         })
     }
@@ -325,8 +304,7 @@ impl PyRobot {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let model = self.model();
-        compute(py, &model, [(q, "q"), (qd, "qd")], &[], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        compute(py, &self.model(), [(q, "q"), (qd, "qd")], &[], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
             out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
             Ok(())
         })
@@ -341,8 +319,7 @@ impl PyRobot {
     /// Returns:
     ///     a float for one state, or float64 of shape (N,).
     fn potential_energy<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let model = self.model();
-        compute(py, &model, [(q, "q")], &[], PARALLEL_FROM_FAST, |r, s, [q], out| {
+        compute(py, &self.model(), [(q, "q")], &[], PARALLEL_FROM_FAST, |r, s, [q], out| {
             out[0] = potential_energy(r, &mut s.ws, q)?;
             Ok(())
         })
