@@ -35,8 +35,9 @@ def test_the_built_in_robot_is_the_seeds(seed):
 def test_the_built_in_robots_have_the_clis_names(puma):
     # As `scara-cli torques` with no robot file names the seed, and as robot files name joints.
     assert puma.name == "puma560"
-    assert puma.joint_names == ["j1", "j2", "j3", "j4", "j5", "j6"]
-    assert_close(puma.jacobian(np.zeros(6), frame="j6"), puma.jacobian(np.zeros(6), frame=5), rtol=0)
+    # The names of examples/puma560.toml and of the CLI's built-in Puma.
+    assert puma.joint_names == ["waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "flange"]
+    assert_close(puma.jacobian(np.zeros(6), frame="flange"), puma.jacobian(np.zeros(6), frame=5), rtol=0)
 
 
 @pytest.mark.parametrize("method", ["rnea", "lagrange", "closed_form"])

@@ -10,11 +10,10 @@ use numpy::{PyArrayDyn, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 use scara_core::Result as CoreResult;
-use scara_io::AnyRobot;
+use scara_io::{AnyRobot, LoadedRobot};
 
 use crate::batch::{run_chunks, Inputs, Scratch};
 use crate::errors::{core_error, error, internal_error, Kind};
-use crate::model::Model;
 use crate::states::{common_batch, state_arg, StateArg};
 
 /// Batches at least this long are split across cores, by the cost of one
@@ -33,7 +32,7 @@ struct Call<'py, const K: usize> {
 
 impl<'py, const K: usize> Call<'py, K> {
     /// Reads the arguments `args` (each of shape `(dof,)` or `(N, dof)`).
-    fn new(py: Python<'py>, model: &Model, args: [(&Bound<'py, PyAny>, &str); K]) -> PyResult<Self> {
+    fn new(py: Python<'py>, model: &LoadedRobot, args: [(&Bound<'py, PyAny>, &str); K]) -> PyResult<Self> {
         let dof = model.robot.dof();
         let parsed = args.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
         let named: Vec<(&StateArg<'_>, &str)> = parsed.iter().zip(args.iter().map(|(_, name)| *name)).collect();
@@ -51,7 +50,7 @@ impl<'py, const K: usize> Call<'py, K> {
     fn run<F>(
         &self,
         py: Python<'_>,
-        model: &Model,
+        model: &LoadedRobot,
         out: &mut [f64],
         stride: usize,
         parallel_from: usize,
@@ -104,7 +103,7 @@ where
 /// shape of one state's result (empty for a scalar: a float for one state).
 pub fn compute<'py, const K: usize, F>(
     py: Python<'py>,
-    model: &Model,
+    model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
     per_state: &[usize],
     parallel_from: usize,
@@ -120,7 +119,7 @@ where
 /// [`compute`] for a result of one joint vector, shape (dof,), per state.
 pub fn joint_vectors<'py, const K: usize, F>(
     py: Python<'py>,
-    model: &Model,
+    model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
     parallel_from: usize,
     kernel: F,
@@ -135,7 +134,7 @@ where
 /// states (from state `first`) into its part of the output.
 pub fn compute_chunks<'py, const K: usize, F>(
     py: Python<'py>,
-    model: &Model,
+    model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
     per_state: &[usize],
     parallel_from: usize,
@@ -166,7 +165,7 @@ where
 /// results come back as one array per part, the batch dimension first.
 pub fn compute_parts<'py, const K: usize, const P: usize, F>(
     py: Python<'py>,
-    model: &Model,
+    model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
     parts: [&[usize]; P],
     parallel_from: usize,

@@ -213,10 +213,10 @@ pub fn shape_text(shape: &[usize]) -> String {
     }
 }
 
-/// The exception of a scara-core error; `joint_names` turns the joint index
-/// the core reports into the name the user gave.
+/// The exception of a scara-core error, its message the sentence the CLI
+/// prints for it (`scara_io::core_error_message`: the joint at fault named
+/// by `joint_names`).
 pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> PyErr {
-    let message = err.to_string();
     let kind = match err {
         CoreError::DimensionMismatch { .. } => Kind::Dimension,
         CoreError::NotScara { .. } => Kind::NotApplicable,
@@ -233,10 +233,7 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
     };
     let joint = err.joint();
     let joint_name = joint.and_then(|i| joint_names.get(i)).cloned();
-    let message = match &joint_name {
-        Some(name) => format!("{message} (joint {} is '{name}')", joint.unwrap_or_default()),
-        None => message,
-    };
+    let message = scara_io::core_error_message(err, joint_names);
     let quantity = err.quantity().map(|q| q.name());
     let mut attributes: Vec<(&str, Py<PyAny>)> = Vec::new();
     if kind == Kind::Motion {
@@ -259,7 +256,9 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
 /// numbers at fault are the motion's, not the robot's.
 pub fn input_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> PyErr {
     match err {
-        CoreError::NonFinite { quantity, .. } => motion_error(py, quantity.name(), err.to_string()),
+        CoreError::NonFinite { quantity, .. } | CoreError::Negative { quantity, .. } => {
+            motion_error(py, quantity.name(), scara_io::core_error_message(err, joint_names))
+        }
         _ => core_error(py, err, joint_names),
     }
 }

@@ -5,10 +5,10 @@ use pyo3::prelude::*;
 use scara_core::Frame;
 
 use crate::errors::{error, Kind};
-use crate::model::Model;
+use scara_io::LoadedRobot;
 
 /// The frame a `jacobian` call names.
-pub fn parse_frame(py: Python<'_>, model: &Model, frame: Option<&Bound<'_, PyAny>>) -> PyResult<Frame> {
+pub fn parse_frame(py: Python<'_>, model: &LoadedRobot, frame: Option<&Bound<'_, PyAny>>) -> PyResult<Frame> {
     let dof = model.robot.dof();
     let no_such = |what: String| {
         error(

@@ -6,10 +6,9 @@ use std::path::Path;
 
 use pyo3::exceptions::PyUserWarning;
 use pyo3::prelude::*;
-use scara_io::SourceFormat;
+use scara_io::{LoadedRobot, SourceFormat};
 
 use crate::errors::load_error;
-use crate::model::Model;
 
 /// Where a robot description comes from.
 pub enum Source<'a> {
@@ -19,7 +18,7 @@ pub enum Source<'a> {
 
 /// Loads a robot file (or its text) of `format`; the loader's warnings
 /// become Python `UserWarning`s.
-pub fn load(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResult<Model> {
+pub fn load(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResult<LoadedRobot> {
     let loaded = match source {
         Source::Path(path) => match std::fs::read_to_string(path) {
             Ok(text) => scara_io::load_str(&text, format, Some(path)),
@@ -42,6 +41,5 @@ pub fn load(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResul
         let text = CString::new(warning.replace('\0', " ")).unwrap_or_default();
         PyErr::warn(py, &category, &text, 2)?;
     }
-    let scara_io::LoadedRobot { robot, name, joint_names, .. } = loaded;
-    Ok(Model { robot, name, joint_names })
+    Ok(loaded)
 }

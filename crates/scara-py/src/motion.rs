@@ -1,6 +1,6 @@
-//! Prescribed motions and torque inputs as Python objects: each holds its
-//! own numbers (validated by the core when made) and lends the core's
-//! borrowed view of them to a run.
+//! Prescribed motions and torque inputs as Python objects: each is a thin
+//! wrapper over scara-io's one description of it (`MotionSpec`,
+//! `TorqueSpec`, checked when made), which the CLI uses too.
 
 use std::sync::Arc;
 
@@ -8,48 +8,18 @@ use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use scara_core::motion::{
-    ConstantAcceleration as CoreConstant, Interpolation, Motion as CoreMotion, SampledMotion,
-    Waypoints as CoreWaypoints,
-};
+use scara_core::motion::Interpolation;
 use scara_core::Result as CoreResult;
+use scara_io::{MotionSpec, TorqueSpec};
 
 use crate::errors::{dimension_error, input_error, motion_error};
 use crate::robot::PyRobot;
 use crate::states::array_arg;
 
-/// The numbers of a prescribed motion, in row-major K × dof layout.
-pub enum MotionData {
-    Constant { q0: Vec<f64>, qd0: Vec<f64>, qdd: Vec<f64> },
-    Waypoints { interpolation: Interpolation, dof: usize, times: Vec<f64>, q: Vec<f64>, qd: Vec<f64>, qdd: Vec<f64> },
-    Sampled(SampledMotion),
-}
-
-impl MotionData {
-    pub fn dof(&self) -> usize {
-        match self {
-            MotionData::Constant { q0, .. } => q0.len(),
-            MotionData::Waypoints { dof, .. } => *dof,
-            MotionData::Sampled(m) => m.dof(),
-        }
-    }
-
-    /// Runs `f` with the core's motion over these numbers.
-    pub fn with<R>(&self, f: impl FnOnce(&dyn CoreMotion) -> CoreResult<R>) -> CoreResult<R> {
-        match self {
-            MotionData::Constant { q0, qd0, qdd } => f(&CoreConstant::new(q0, qd0, qdd)?),
-            MotionData::Waypoints { interpolation, dof, times, q, qd, qdd } => {
-                f(&CoreWaypoints::new(*interpolation, *dof, times, q, qd, qdd)?)
-            }
-            MotionData::Sampled(m) => f(m),
-        }
-    }
-}
-
 /// The motion that argument `ob` (a ConstantAcceleration, Waypoints or Samples) holds.
-pub fn motion_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Arc<MotionData>> {
+pub fn motion_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Arc<MotionSpec>> {
     if let Ok(m) = ob.cast::<Motion>() {
-        return Ok(m.get().data.clone());
+        return Ok(m.get().spec.clone());
     }
     let type_name = ob.get_type().name().map(|n| n.to_string()).unwrap_or_default();
     Err(pyo3::exceptions::PyTypeError::new_err(format!(
@@ -73,6 +43,11 @@ fn rows(ob: &Bound<'_, PyAny>, name: &str, k: usize, dof: Option<usize>) -> PyRe
     Ok((values, shape[1]))
 }
 
+/// Rows of a series that may be left out (None): shape (K, dof).
+fn optional_rows(ob: Option<&Bound<'_, PyAny>>, name: &str, k: usize, dof: usize) -> PyResult<Option<Vec<f64>>> {
+    ob.filter(|a| !a.is_none()).map(|a| rows(a, name, k, Some(dof)).map(|(values, _)| values)).transpose()
+}
+
 /// Times of a series: shape (K,) with K ≥ 2.
 fn times(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
     let expected = "(K,) with K ≥ 2";
@@ -83,38 +58,25 @@ fn times(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
     Ok(times)
 }
 
-fn check(py: Python<'_>, made: CoreResult<()>) -> PyResult<()> {
+/// A description scara-io made, its error that of the caller's input.
+fn made<T>(py: Python<'_>, made: CoreResult<T>) -> PyResult<T> {
     made.map_err(|e| input_error(py, &e, &[]))
 }
 
-/// q, q̇, q̈ of `data` at the time or times `t`, as a tuple of arrays of
+/// q, q̇, q̈ of `motion` at the time or times `t`, as a tuple of arrays of
 /// shape (dof,) for one time or (K, dof) for K times.
-fn sample<'py>(py: Python<'py>, data: &MotionData, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
-    let dof = data.dof();
+fn sample<'py>(py: Python<'py>, motion: &MotionSpec, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
+    let dof = motion.dof();
     let (ts, one) = match t.extract::<f64>() {
         Ok(t) => (vec![t], true),
         Err(_) => (array_arg(t, "t", &[None], "a float or (K,)")?.0, false),
     };
-    if ts.iter().any(|t| !t.is_finite()) {
-        return Err(motion_error(py, "t", "t is not a finite number".to_string()));
-    }
-    let k = ts.len();
-    let (mut q, mut qd, mut qdd) = (vec![0.0; k * dof], vec![0.0; k * dof], vec![0.0; k * dof]);
-    check(
-        py,
-        data.with(|m| {
-            for (j, &t) in ts.iter().enumerate() {
-                let at = j * dof..(j + 1) * dof;
-                m.sample(t, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]);
-            }
-            Ok(())
-        }),
-    )?;
+    let (q, qd, qdd) = made(py, motion.sample_rows(&ts))?;
     let array = |v: Vec<f64>| -> PyResult<Bound<'py, PyAny>> {
         if one {
             Ok(v.into_pyarray(py).into_any())
         } else {
-            let a = Array2::from_shape_vec((k, dof), v)
+            let a = Array2::from_shape_vec((ts.len(), dof), v)
                 .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
             Ok(a.into_pyarray(py).into_any())
         }
@@ -126,13 +88,24 @@ fn sample<'py>(py: Python<'py>, data: &MotionData, t: &Bound<'py, PyAny>) -> PyR
 /// ``ConstantAcceleration``, ``Waypoints`` and ``Samples``, which make one.
 #[pyclass(module = "scara", frozen, subclass)]
 pub struct Motion {
-    data: Arc<MotionData>,
+    spec: Arc<MotionSpec>,
 }
 
 impl Motion {
-    /// The initializer of subclass `T`'s object that holds `data`.
-    fn init<T: pyo3::PyClass<BaseType = Motion>>(data: MotionData, motion: T) -> PyClassInitializer<T> {
-        PyClassInitializer::from(Motion { data: Arc::new(data) }).add_subclass(motion)
+    /// The Python object of `spec`: a ConstantAcceleration, Waypoints or Samples.
+    pub fn object(py: Python<'_>, spec: MotionSpec) -> PyResult<Py<PyAny>> {
+        Ok(match spec.numbers() {
+            scara_io::MotionNumbers::ConstantAcceleration { .. } => {
+                Py::new(py, Motion::init(spec, ConstantAcceleration))?.into_any()
+            }
+            scara_io::MotionNumbers::Waypoints { .. } => Py::new(py, Motion::init(spec, Waypoints))?.into_any(),
+            scara_io::MotionNumbers::Samples { .. } => Py::new(py, Motion::init(spec, Samples))?.into_any(),
+        })
+    }
+
+    /// The initializer of subclass `T`'s object that holds `spec`.
+    fn init<T: pyo3::PyClass<BaseType = Motion>>(spec: MotionSpec, motion: T) -> PyClassInitializer<T> {
+        PyClassInitializer::from(Motion { spec: Arc::new(spec) }).add_subclass(motion)
     }
 }
 
@@ -141,24 +114,23 @@ impl Motion {
     /// Number of joints the motion drives.
     #[getter]
     fn dof(&self) -> usize {
-        self.data.dof()
+        self.spec.dof()
     }
 
     /// q, q̇, q̈ at time ``t`` (s, a float or an array of K times): a tuple of
     /// three float64 arrays of shape (dof,) or (K, dof).
     fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
-        sample(py, &self.data, t)
+        sample(py, &self.spec, t)
     }
 
     fn __repr__(&self) -> String {
-        let dof = self.data.dof();
-        match &*self.data {
-            MotionData::Constant { .. } => format!("<scara.ConstantAcceleration of {dof} joints>"),
-            MotionData::Waypoints { interpolation, times, .. } => {
-                let kind = if *interpolation == Interpolation::Cubic { "cubic" } else { "quintic" };
-                format!("<scara.Waypoints: {} {kind} waypoints of {dof} joints>", times.len())
+        let dof = self.spec.dof();
+        match (self.spec.interpolation(), self.spec.times()) {
+            (Some(_), Some(times)) => {
+                format!("<scara.Waypoints: {} {} waypoints of {dof} joints>", times.len(), self.spec.kind_name())
             }
-            MotionData::Sampled(_) => format!("<scara.Samples of {dof} joints>"),
+            (None, Some(_)) => format!("<scara.Samples of {dof} joints>"),
+            _ => format!("<scara.ConstantAcceleration of {dof} joints>"),
         }
     }
 }
@@ -190,8 +162,7 @@ impl ConstantAcceleration {
         let q0 = vector(q0, "q0", None)?;
         let qd0 = vector(qd0, "qd0", Some(q0.len()))?;
         let qdd = vector(qdd, "qdd", Some(q0.len()))?;
-        check(py, CoreConstant::new(&q0, &qd0, &qdd).map(|_| ()))?;
-        Ok(Motion::init(MotionData::Constant { q0, qd0, qdd }, ConstantAcceleration))
+        Ok(Motion::init(made(py, MotionSpec::constant_acceleration(q0, qd0, qdd))?, ConstantAcceleration))
     }
 }
 
@@ -203,7 +174,8 @@ impl ConstantAcceleration {
 /// Args:
 ///     times: the waypoints' times, s; shape (K,), K ≥ 2, strictly increasing.
 ///     q: positions, rad or m; shape (K, dof).
-///     qd: velocities, rad/s or m/s; shape (K, dof).
+///     qd: velocities, rad/s or m/s, shape (K, dof); None for zero
+///         velocities at every waypoint.
 ///     qdd: accelerations, rad/s² or m/s², shape (K, dof), for a quintic;
 ///         None for zero accelerations at every waypoint. Not used by a cubic
 ///         (giving it with ``interpolation="cubic"`` is an error).
@@ -219,12 +191,12 @@ pub struct Waypoints;
 #[pymethods]
 impl Waypoints {
     #[new]
-    #[pyo3(signature = (times, q, qd, qdd = None, interpolation = "quintic"))]
+    #[pyo3(signature = (times, q, qd = None, qdd = None, interpolation = "quintic"))]
     fn new(
         py: Python<'_>,
         times: &Bound<'_, PyAny>,
         q: &Bound<'_, PyAny>,
-        qd: &Bound<'_, PyAny>,
+        qd: Option<&Bound<'_, PyAny>>,
         qdd: Option<&Bound<'_, PyAny>>,
         interpolation: &str,
     ) -> PyResult<PyClassInitializer<Self>> {
@@ -237,22 +209,16 @@ impl Waypoints {
             }
         };
         let times = self::times(times, "times")?;
-        let k = times.len();
-        let (q, dof) = rows(q, "q", k, None)?;
-        let (qd, _) = rows(qd, "qd", k, Some(dof))?;
-        let qdd = match (qdd.filter(|a| !a.is_none()), interpolation) {
-            (Some(_), Interpolation::Cubic) => {
-                let message = "qdd is given, but a cubic meets positions and velocities only: \
-                               leave qdd out or use interpolation=\"quintic\""
-                    .to_string();
-                return Err(motion_error(py, "qdd", message));
-            }
-            (Some(a), Interpolation::Quintic) => rows(a, "qdd", k, Some(dof))?.0,
-            (None, Interpolation::Quintic) => vec![0.0; k * dof],
-            (None, Interpolation::Cubic) => Vec::new(),
-        };
-        check(py, CoreWaypoints::new(interpolation, dof, &times, &q, &qd, &qdd).map(|_| ()))?;
-        Ok(Motion::init(MotionData::Waypoints { interpolation, dof, times, q, qd, qdd }, Waypoints))
+        let (q, dof) = rows(q, "q", times.len(), None)?;
+        let (qd, qdd) = (optional_rows(qd, "qd", times.len(), dof)?, optional_rows(qdd, "qdd", times.len(), dof)?);
+        if qdd.is_some() && interpolation == Interpolation::Cubic {
+            let message = "qdd is given, but a cubic meets positions and velocities only: \
+                           leave qdd out or use interpolation=\"quintic\""
+                .to_string();
+            return Err(motion_error(py, "qdd", message));
+        }
+        let spec = made(py, MotionSpec::waypoints(interpolation, dof, times, q, qd, qdd))?;
+        Ok(Motion::init(spec, Waypoints))
     }
 }
 
@@ -287,14 +253,9 @@ impl Samples {
         qdd: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let t = times(t, "t")?;
-        let k = t.len();
-        let (q, dof) = rows(q, "q", k, None)?;
-        let optional = |a: Option<&Bound<'_, PyAny>>, name| -> PyResult<Option<Vec<f64>>> {
-            a.filter(|a| !a.is_none()).map(|a| rows(a, name, k, Some(dof)).map(|r| r.0)).transpose()
-        };
-        let (qd, qdd) = (optional(qd, "qd")?, optional(qdd, "qdd")?);
-        let motion = SampledMotion::new(dof, t, q, qd, qdd).map_err(|e| input_error(py, &e, &[]))?;
-        Ok(Motion::init(MotionData::Sampled(motion), Samples))
+        let (q, dof) = rows(q, "q", t.len(), None)?;
+        let (qd, qdd) = (optional_rows(qd, "qd", t.len(), dof)?, optional_rows(qdd, "qdd", t.len(), dof)?);
+        Ok(Motion::init(made(py, MotionSpec::samples(dof, t, q, qd, qdd))?, Samples))
     }
 }
 
@@ -313,9 +274,7 @@ impl Samples {
 ///     MotionError: the times do not increase, or a number is not finite.
 #[pyclass(module = "scara", frozen)]
 pub struct RecordedTorque {
-    pub times: Vec<f64>,
-    pub tau: Vec<f64>,
-    pub dof: usize,
+    pub spec: TorqueSpec,
 }
 
 #[pymethods]
@@ -324,21 +283,18 @@ impl RecordedTorque {
     fn new(py: Python<'_>, t: &Bound<'_, PyAny>, tau: &Bound<'_, PyAny>) -> PyResult<Self> {
         let times = times(t, "t")?;
         let (tau, dof) = rows(tau, "tau", times.len(), None)?;
-        check(py, scara_core::simulate::RecordedTorque::new(dof, &times, &tau).map(|_| ()))?;
-        if tau.iter().any(|v| !v.is_finite()) {
-            return Err(motion_error(py, "tau", "tau is not a finite number".to_string()));
-        }
-        Ok(RecordedTorque { times, tau, dof })
+        Ok(RecordedTorque { spec: made(py, TorqueSpec::recorded(dof, times, tau))? })
     }
 
     /// Number of joints the series drives.
     #[getter]
     fn dof(&self) -> usize {
-        self.dof
+        self.spec.dof().unwrap_or(0)
     }
 
     fn __repr__(&self) -> String {
-        format!("<scara.RecordedTorque: {} samples of {} joints>", self.times.len(), self.dof)
+        let samples = self.spec.recorded_series().map_or(0, |(times, _)| times.len());
+        format!("<scara.RecordedTorque: {samples} samples of {} joints>", self.dof())
     }
 }
 
@@ -361,21 +317,15 @@ impl RecordedTorque {
 ///     MotionError: a gain is negative or not finite.
 #[pyclass(module = "scara", frozen)]
 pub struct ComputedTorque {
-    pub motion: Arc<MotionData>,
-    pub kp: Vec<f64>,
-    pub kd: Vec<f64>,
-    pub model: Option<Py<PyAny>>,
+    pub spec: TorqueSpec,
 }
 
-fn gains(py: Python<'_>, ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
-    let values = match ob.extract::<f64>() {
-        Ok(v) => vec![v],
-        Err(_) => array_arg(ob, name, &[None], "a float or (dof,)")?.0,
-    };
-    if values.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
-        return Err(motion_error(py, name, format!("{name} must be finite and zero or positive, got {values:?}")));
+/// Gains given as a float or a 1-D array.
+fn gains(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    match ob.extract::<f64>() {
+        Ok(v) => Ok(vec![v]),
+        Err(_) => Ok(array_arg(ob, name, &[None], "a float or (dof,)")?.0),
     }
-    Ok(values)
 }
 
 #[pymethods]
@@ -390,27 +340,42 @@ impl ComputedTorque {
         model: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let motion = motion_arg(motion, "motion")?;
-        let (kp, kd) = (gains(py, kp, "kp")?, gains(py, kd, "kd")?);
-        let model = match model.filter(|m| !m.is_none()) {
-            Some(m) if m.cast::<PyRobot>().is_ok() => Some(m.clone().unbind()),
-            Some(m) => {
+        let (kp, kd) = (gains(kp, "kp")?, gains(kd, "kd")?);
+        // Each set of gains alone first, so that an error names the argument at fault.
+        for (name, alone) in [("kp", (&kp, &vec![0.0])), ("kd", (&vec![0.0], &kd))] {
+            TorqueSpec::computed(motion.clone(), alone.0.clone(), alone.1.clone())
+                .map_err(|e| prefixed(input_error(py, &e, &[]), py, name))?;
+        }
+        let mut spec = made(py, TorqueSpec::computed(motion, kp, kd))?;
+        if let Some(m) = model.filter(|m| !m.is_none()) {
+            let Ok(robot) = m.cast::<PyRobot>() else {
                 let type_name = m.get_type().name().map(|n| n.to_string()).unwrap_or_default();
                 let message = format!("model must be a scara.Robot or None, not {type_name}");
                 return Err(pyo3::exceptions::PyTypeError::new_err(message));
-            }
-            None => None,
-        };
-        Ok(ComputedTorque { motion, kp, kd, model })
+            };
+            spec = made(py, spec.with_model(robot.get().model().robot.clone()))?;
+        }
+        Ok(ComputedTorque { spec })
     }
 
     /// Number of joints the tracked motion drives.
     #[getter]
     fn dof(&self) -> usize {
-        self.motion.dof()
+        self.spec.dof().unwrap_or(0)
     }
 
     fn __repr__(&self) -> String {
-        let model = if self.model.is_some() { "its own model" } else { "the simulated robot as model" };
-        format!("<scara.ComputedTorque tracking {} joints with {model}>", self.motion.dof())
+        let model = if self.spec.model().is_some() { "its own model" } else { "the simulated robot as model" };
+        format!("<scara.ComputedTorque tracking {} joints with {model}>", self.dof())
     }
+}
+
+/// The exception `err` about argument `name`: its message begins with the
+/// name, and its `quantity` is the name.
+fn prefixed(err: PyErr, py: Python<'_>, name: &str) -> PyErr {
+    let value = err.value(py);
+    let message = value.str().map(|s| s.to_string()).unwrap_or_default();
+    let _ = value.setattr("args", (format!("{name}: {message}"),));
+    let _ = value.setattr("quantity", name);
+    err
 }

@@ -8,13 +8,15 @@ use std::sync::{Arc, RwLock};
 
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 use scara_core::nalgebra::Vector3;
-use scara_core::{robots, JointType};
-use scara_io::SourceFormat;
+use scara_core::JointType;
+use scara_io::{LoadedRobot, SourceFormat};
 
 use crate::errors::{core_error, dimension_error};
 use crate::load::{load, Source};
-use crate::model::Model;
+use crate::model::joint_types;
+use crate::motion::Motion;
 use crate::states::state_arg;
 
 /// A robot: immutable joints and links, and a settable gravity vector.
@@ -37,16 +39,16 @@ use crate::states::state_arg;
 pub struct PyRobot {
     // Replaced whole when gravity is set; a call takes its own reference, so
     // that a batch running without the GIL sees one robot throughout.
-    model: RwLock<Arc<Model>>,
+    model: RwLock<Arc<LoadedRobot>>,
 }
 
 impl PyRobot {
-    pub fn new(model: Model) -> Self {
+    pub fn new(model: LoadedRobot) -> Self {
         PyRobot { model: RwLock::new(Arc::new(model)) }
     }
 
     /// The robot as it is now; later changes (of gravity) do not reach it.
-    pub fn model(&self) -> Arc<Model> {
+    pub fn model(&self) -> Arc<LoadedRobot> {
         self.model.read().unwrap_or_else(|poisoned| poisoned.into_inner()).clone()
     }
 }
@@ -62,10 +64,11 @@ impl PyRobot {
     /// inverse dynamics is τ = (17/6 N·m, −1 N·m, 0.5 − 0.5·9.81 N).
     ///
     /// Named ``seed-scara``, its joints ``j1``, ``j2``, ``j3``, as in scara's
-    /// CLI.
+    /// CLI; its ``state`` is the seed's (q, q̇, q̈) above and its ``motion``
+    /// the seed's constant acceleration from it (run for 0.25 s).
     #[staticmethod]
     fn seed_scara() -> Self {
-        PyRobot::new(Model::builtin(robots::seed_scara(), "seed-scara"))
+        PyRobot::new(scara_io::builtin::seed_scara())
     }
 
     /// Loads a robot from a TOML robot file (the format of scara's CLI: DH,
@@ -124,10 +127,12 @@ impl PyRobot {
     /// of Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox gives
     /// them (``mdl_puma560``), without motor inertia or friction.
     ///
-    /// Named ``puma560``, its joints ``j1`` … ``j6``.
+    /// Named ``puma560``, its joints ``waist``, ``shoulder``, ``elbow``,
+    /// ``wrist_roll``, ``wrist_bend``, ``flange``, as in scara's CLI and
+    /// ``examples/puma560.toml``.
     #[staticmethod]
     fn puma560() -> Self {
-        PyRobot::new(Model::builtin(robots::puma560(), "puma560"))
+        PyRobot::new(scara_io::builtin::puma560())
     }
 
     /// The robot's name (from its file, or of the built-in robot).
@@ -152,7 +157,7 @@ impl PyRobot {
     /// N·m) or ``"prismatic"`` (q in m, τ in N).
     #[getter]
     fn joint_types(&self) -> Vec<&'static str> {
-        self.model().joint_types()
+        joint_types(&self.model())
     }
 
     /// Gravity, a vector in the world frame, m/s², shape (3,); (0, 0, −9.81)
@@ -171,13 +176,33 @@ impl PyRobot {
         }
         let g = arg.values();
         let mut guard = self.model.write().unwrap_or_else(|poisoned| poisoned.into_inner());
-        let mut model = Model::clone(&guard);
+        let mut model = LoadedRobot::clone(&guard);
         model.robot = model
             .robot
             .with_gravity(Vector3::new(g[0], g[1], g[2]))
             .map_err(|e| core_error(py, &e, &model.joint_names))?;
         *guard = Arc::new(model);
         Ok(())
+    }
+
+    /// The example state of the robot file's ``[state]`` table, in SI
+    /// units: the tuple ``(q, qd, qdd)`` of float64 arrays of shape (dof,);
+    /// None when the file has none (and for URDF files).
+    #[getter]
+    fn state<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyTuple>> {
+        let model = self.model();
+        let state = model.state.as_ref()?;
+        let arrays = [&state.q, &state.qd, &state.qdd].map(|v| v.clone().into_pyarray(py));
+        PyTuple::new(py, arrays).ok()
+    }
+
+    /// The prescribed motion of the robot file's ``[motion]`` table: a
+    /// ``ConstantAcceleration``, ``Waypoints`` or ``Samples``; None when the
+    /// file has none (and for URDF files).
+    #[getter]
+    fn motion(&self, py: Python<'_>) -> PyResult<Option<Py<PyAny>>> {
+        let model = self.model();
+        model.motion.as_ref().map(|m| Motion::object(py, m.spec.clone())).transpose()
     }
 
     fn __repr__(&self) -> String {

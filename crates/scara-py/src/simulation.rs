@@ -4,20 +4,16 @@
 //! returned as NumPy arrays.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::Arc;
 
 use pyo3::prelude::*;
-use scara_core::simulate::{
-    forward, prescribed as core_prescribed, ComputedTorque as CoreComputed, ConstantTorque, Integrator,
-    RecordedTorque as CoreRecorded, TimeGrid, TorqueInput, ZeroTorque,
-};
+use scara_core::simulate::{forward, prescribed as core_prescribed, Integrator, TimeGrid};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
-use scara_io::CAPACITY;
+use scara_io::{LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{dimension_error, input_error, internal_error, motion_error};
-use crate::model::{friction_switch, Model};
-use crate::motion::{motion_arg, ComputedTorque, MotionData, RecordedTorque};
+use crate::model::{friction_switch, joint_types};
+use crate::motion::{motion_arg, ComputedTorque, RecordedTorque};
 use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
 use crate::robot::PyRobot;
 use crate::states::array_arg;
@@ -95,7 +91,7 @@ impl PyRobot {
             Ok((t, series, closed_form))
         })?;
         let [q, qd, qdd, rnea, lagrange] = series;
-        let run = Trajectory::new(py, t, [q, qd, qdd, rnea], model.joint_names.clone(), model.joint_types())?;
+        let run = Trajectory::new(py, t, [q, qd, qdd, rnea], model.joint_names.clone(), joint_types(&model))?;
         PrescribedResult::new(py, run, lagrange, closed_form)
     }
 
@@ -116,9 +112,10 @@ impl PyRobot {
     ///     integrator: ``"rk4"`` (classical Runge-Kutta, fixed step dt),
     ///         ``"euler"`` (semi-implicit Euler, fixed step dt) or ``"dopri"``
     ///         (adaptive Dormand-Prince 5(4), landing on every output time).
-    ///     rtol: relative tolerance of ``"dopri"``.
+    ///     rtol: relative tolerance of ``"dopri"``; None for scara's default,
+    ///         1e-8 (the CLI's too).
     ///     atol: absolute tolerance of ``"dopri"``, rad or m (rad/s or m/s
-    ///         for velocities).
+    ///         for velocities); None for scara's default, 1e-10.
     ///     friction: include joint friction (viscous and Coulomb) in the
     ///         simulated robot; armature is always included.
     ///
@@ -132,7 +129,7 @@ impl PyRobot {
     ///     MotionError: duration, dt, integrator or tolerances not valid.
     ///     IntegrationError: ``"dopri"`` cannot meet its tolerances.
     ///     RobotError: the mass matrix became singular.
-    #[pyo3(signature = (q0, qd0, duration, dt, torque = None, integrator = "rk4", rtol = 1e-6, atol = 1e-9, friction = true))]
+    #[pyo3(signature = (q0, qd0, duration, dt, torque = None, integrator = "rk4", rtol = None, atol = None, friction = true))]
     #[allow(clippy::too_many_arguments)]
     fn simulate(
         &self,
@@ -143,8 +140,8 @@ impl PyRobot {
         dt: f64,
         torque: Option<&Bound<'_, PyAny>>,
         integrator: &str,
-        rtol: f64,
-        atol: f64,
+        rtol: Option<f64>,
+        atol: Option<f64>,
         friction: bool,
     ) -> PyResult<Py<SimulationResult>> {
         let model = self.model();
@@ -160,8 +157,8 @@ impl PyRobot {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
             let stats = with_scratch(|s| {
-                let mut run = |input: &mut dyn TorqueInput<CAPACITY>| {
-                    forward(robot, &mut s.ws, &mut Dyn(input), &q0, &qd0, grid, integrator, friction, |sample| {
+                torque.with_input(robot, |input| {
+                    forward(robot, &mut s.ws, input, &q0, &qd0, grid, integrator, friction, |sample| {
                         t.push(sample.t);
                         let [q, qd, qdd, tau] = &mut series;
                         q.push(sample.q);
@@ -170,20 +167,11 @@ impl PyRobot {
                         tau.push(sample.tau);
                         Ok(())
                     })
-                };
-                match &torque {
-                    Torque::Zero => run(&mut ZeroTorque),
-                    Torque::Constant(tau) => run(&mut ConstantTorque(tau)),
-                    Torque::Recorded { times, tau } => run(&mut CoreRecorded::new(dof, times, tau)?),
-                    Torque::Computed { model: controller, motion, kp, kd } => {
-                        let controller = controller.as_ref().map_or(robot, |m| &m.robot);
-                        motion.with(|m| run(&mut CoreComputed { model: controller, motion: m, kp, kd }))
-                    }
-                }
+                })
             })?;
             Ok((t, series, stats))
         })?;
-        let run = Trajectory::new(py, t, series, model.joint_names.clone(), model.joint_types())?;
+        let run = Trajectory::new(py, t, series, model.joint_names.clone(), joint_types(&model))?;
         SimulationResult::new(py, run, stats)
     }
 }
@@ -221,7 +209,7 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
 
 /// Runs `run` without the GIL, a panic caught; a core error becomes the
 /// exception of a run's input.
-fn detached<T: Send>(py: Python<'_>, model: &Model, run: impl FnOnce() -> CoreResult<T> + Send) -> PyResult<T> {
+fn detached<T: Send>(py: Python<'_>, model: &LoadedRobot, run: impl FnOnce() -> CoreResult<T> + Send) -> PyResult<T> {
     match py.detach(|| catch_unwind(AssertUnwindSafe(run))) {
         Ok(Ok(value)) => Ok(value),
         Ok(Err(err)) => Err(input_error(py, &err, &model.joint_names)),
@@ -229,7 +217,7 @@ fn detached<T: Send>(py: Python<'_>, model: &Model, run: impl FnOnce() -> CoreRe
     }
 }
 
-fn check_motion_dof(py: Python<'_>, motion: &MotionData, dof: usize, what: &str) -> PyResult<()> {
+fn check_motion_dof(py: Python<'_>, motion: &MotionSpec, dof: usize, what: &str) -> PyResult<()> {
     if motion.dof() != dof {
         let message = format!("{what} drives {} joints, but the robot has {dof}", motion.dof());
         let err = dimension_error(py, what, &format!("{dof} joints"), &[motion.dof()]);
@@ -240,58 +228,38 @@ fn check_motion_dof(py: Python<'_>, motion: &MotionData, dof: usize, what: &str)
     Ok(())
 }
 
-/// The torque input of a simulation, with the numbers it borrows.
-enum Torque {
-    Zero,
-    Constant(Vec<f64>),
-    Recorded { times: Vec<f64>, tau: Vec<f64> },
-    Computed { model: Option<Arc<Model>>, motion: Arc<MotionData>, kp: Vec<f64>, kd: Vec<f64> },
-}
-
-/// Gains given as one float for every joint, or one per joint.
-fn per_joint(py: Python<'_>, gains: &[f64], dof: usize, name: &str) -> PyResult<Vec<f64>> {
-    match gains.len() {
-        1 => Ok(vec![gains[0]; dof]),
-        n if n == dof => Ok(gains.to_vec()),
-        n => Err(dimension_error(py, name, &format!("a float or ({dof},)"), &[n])),
-    }
-}
-
-fn torque_arg(py: Python<'_>, torque: Option<&Bound<'_, PyAny>>, dof: usize) -> PyResult<Torque> {
-    let Some(torque) = torque.filter(|t| !t.is_none()) else { return Ok(Torque::Zero) };
+/// The torque input of a run of a robot of `dof` joints: None (zero), a
+/// (dof,) array (constant), a RecordedTorque or a ComputedTorque.
+fn torque_arg(py: Python<'_>, torque: Option<&Bound<'_, PyAny>>, dof: usize) -> PyResult<TorqueSpec> {
+    let Some(torque) = torque.filter(|t| !t.is_none()) else { return Ok(TorqueSpec::zero()) };
     if let Ok(recorded) = torque.cast::<RecordedTorque>() {
-        let recorded = recorded.get();
-        if recorded.dof != dof {
-            return Err(dimension_error(py, "torque", &format!("(K, {dof})"), &[recorded.times.len(), recorded.dof]));
+        let spec = &recorded.get().spec;
+        if let Some((times, tau)) = spec.recorded_series().filter(|_| spec.dof() != Some(dof)) {
+            let found = [times.len(), tau.len() / times.len().max(1)];
+            return Err(dimension_error(py, "torque", &format!("(K, {dof})"), &found));
         }
-        return Ok(Torque::Recorded { times: recorded.times.clone(), tau: recorded.tau.clone() });
+        return Ok(spec.clone());
     }
     if let Ok(computed) = torque.cast::<ComputedTorque>() {
-        let computed = computed.get();
-        check_motion_dof(py, &computed.motion, dof, "torque.motion")?;
-        let model = match &computed.model {
-            Some(robot) => {
-                let model = robot.bind(py).cast::<PyRobot>()?.get().model();
-                if model.robot.dof() != dof {
-                    let expected = format!("a model of {dof} joints");
-                    return Err(dimension_error(py, "torque.model", &expected, &[model.robot.dof()]));
-                }
-                Some(model)
-            }
-            None => None,
-        };
-        let (kp, kd) = (per_joint(py, &computed.kp, dof, "kp")?, per_joint(py, &computed.kd, dof, "kd")?);
-        return Ok(Torque::Computed { model, motion: computed.motion.clone(), kp, kd });
+        let spec = &computed.get().spec;
+        if let Some(motion) = spec.tracked_motion() {
+            check_motion_dof(py, motion, dof, "torque.motion")?;
+        }
+        if let Some(model) = spec.model().filter(|m| m.dof() != dof) {
+            let expected = format!("a model of {dof} joints");
+            return Err(dimension_error(py, "torque.model", &expected, &[model.dof()]));
+        }
+        return Ok(spec.clone());
     }
     let expected = format!("({dof},), a RecordedTorque, a ComputedTorque or None");
     let (tau, _) = array_arg(torque, "torque", &[Some(dof)], &expected)?;
-    if tau.iter().any(|v| !v.is_finite()) {
-        return Err(motion_error(py, "torque", "torque is not a finite number".to_string()));
-    }
-    Ok(Torque::Constant(tau))
+    TorqueSpec::constant(tau).map_err(|e| input_error(py, &e, &[]))
 }
 
-fn integrator_arg(py: Python<'_>, name: &str, rtol: f64, atol: f64) -> PyResult<Integrator> {
+/// The integrator `name`; rtol and atol (of "dopri") default to the core's.
+fn integrator_arg(py: Python<'_>, name: &str, rtol: Option<f64>, atol: Option<f64>) -> PyResult<Integrator> {
+    let rtol = rtol.unwrap_or(Integrator::DEFAULT_RTOL);
+    let atol = atol.unwrap_or(Integrator::DEFAULT_ATOL);
     match name {
         "rk4" => Ok(Integrator::Rk4),
         "euler" => Ok(Integrator::SemiImplicitEuler),
@@ -317,21 +285,4 @@ fn joint_vector(py: Python<'_>, ob: &Bound<'_, PyAny>, name: &str, dof: usize) -
         return Err(motion_error(py, name, format!("{name} is not a finite number")));
     }
     Ok(values)
-}
-
-/// A torque input behind a trait object, so that one monomorphic run of the
-/// integrator serves every kind of input.
-struct Dyn<'a>(&'a mut dyn TorqueInput<CAPACITY>);
-
-impl TorqueInput<CAPACITY> for Dyn<'_> {
-    fn torque(
-        &mut self,
-        ws: &mut scara_core::Workspace<CAPACITY>,
-        t: f64,
-        q: &[f64],
-        qd: &[f64],
-        tau: &mut [f64],
-    ) -> CoreResult<()> {
-        self.0.torque(ws, t, q, qd, tau)
-    }
 }

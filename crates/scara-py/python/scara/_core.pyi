@@ -83,7 +83,7 @@ class Waypoints(Motion):
         cls,
         times: ArrayLike,
         q: ArrayLike,
-        qd: ArrayLike,
+        qd: Optional[ArrayLike] = None,
         qdd: Optional[ArrayLike] = None,
         interpolation: Literal["quintic", "cubic"] = "quintic",
     ) -> Waypoints: ...
@@ -166,6 +166,10 @@ class Robot:
     @property
     def joint_types(self) -> list[str]: ...
     @property
+    def state(self) -> Optional[tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]]: ...
+    @property
+    def motion(self) -> Optional[Motion]: ...
+    @property
     def gravity(self) -> NDArray[np.float64]: ...
     @gravity.setter
     def gravity(self, value: ArrayLike) -> None: ...
@@ -198,7 +202,7 @@ class Robot:
         dt: float,
         torque: _Torque = None,
         integrator: Literal["rk4", "euler", "dopri"] = "rk4",
-        rtol: float = 1e-06,
-        atol: float = 1e-09,
+        rtol: Optional[float] = None,
+        atol: Optional[float] = None,
         friction: bool = True,
     ) -> SimulationResult: ...
