@@ -11,7 +11,8 @@ import scara
 from conftest import assert_close, random_states
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SCARA_TOML = ROOT / "examples" / "scara.toml"
+EXAMPLES = ROOT / "examples"
+SCARA_TOML = EXAMPLES / "scara.toml"
 SEED_TAU = [17.0 / 6.0, -1.0, 0.5 - 0.5 * 9.81]
 
 TWO_LINK_URDF = """<?xml version="1.0"?>
@@ -133,3 +134,31 @@ def test_loader_warnings_are_python_warnings():
         warnings.simplefilter("always")
         scara.Robot.from_urdf_str(mimic)
     assert any(issubclass(w.category, UserWarning) for w in caught)
+
+
+def test_a_robot_file_keeps_its_state_and_motion():
+    puma = scara.Robot.from_toml(EXAMPLES / "puma560.toml")
+    # [state] in degrees in the file, SI here.
+    q, qd, qdd = puma.state
+    assert_close(q, np.radians([0, 90, -90, 0, 0, 0]), rtol=1e-15)
+    assert_close(qd, np.zeros(6), rtol=0) and qdd.shape == (6,)
+    # [motion]: quintic waypoints, met at each waypoint's time.
+    motion = puma.motion
+    assert isinstance(motion, scara.Waypoints) and motion.dof == 6
+    at, at_qd, _ = motion.sample(0.5)
+    assert_close(at, np.radians([30, 60, -60, 20, 45, 10]), rtol=1e-14)
+    assert_close(at_qd, np.radians([40, -40, 40, 30, 0, 20]), rtol=1e-14)
+    # A file with a [state] and no [motion]; a URDF has neither.
+    arm = scara.Robot.from_toml(EXAMPLES / "arm_mdh.toml")
+    assert arm.state is not None and arm.motion is None
+    urdf = scara.Robot.from_urdf_str(TWO_LINK_URDF)
+    assert urdf.state is None and urdf.motion is None
+
+
+def test_the_built_in_seed_carries_the_seeds_state_and_motion():
+    seed = scara.Robot.seed_scara()
+    q, qd, qdd = seed.state
+    assert_close(np.concatenate([q, qd, qdd]), [0, 0, 0.5, 0.5, 0.25, 0.125, 1, 1, 1], rtol=0)
+    assert isinstance(seed.motion, scara.ConstantAcceleration)
+    assert_close(seed.prescribed(seed.motion, 0.25, 0.05).tau[0], seed.rnea(q, qd, qdd), rtol=1e-14)
+    assert scara.Robot.puma560().state is None
