@@ -85,7 +85,28 @@ def pinocchio_terms(model, data, q, qd, qdd):
     m = np.triu(m) + np.triu(m, 1).T  # crba fills the upper triangle
     g = pin.computeGeneralizedGravity(model, data, q).copy()
     c = pin.computeCoriolisMatrix(model, data, q, qd).copy()
-    return tau, m, g, c
+    nle = pin.nonLinearEffects(model, data, q, qd).copy()
+    return tau, m, g, c, nle
+
+
+def check_dynamics(robot, model, data, q, qd, qdd):
+    """τ by both methods, D by CRBA and by Uicker, g, C and h + g (Pinocchio's
+    nonLinearEffects) against Pinocchio at every state of the batch."""
+    tau = robot.rnea(q, qd, qdd, friction=False)
+    tau_lagrange = robot.lagrange(q, qd, qdd, friction=False)
+    d = robot.mass_matrix(q)
+    d_uicker, h, g, c = robot.lagrange_terms(q, qd)
+    np.testing.assert_array_equal(g, robot.gravity_torques(q))
+    np.testing.assert_array_equal(c, robot.coriolis_matrix(q, qd))
+    for k in range(len(q)):
+        ref_tau, ref_m, ref_g, ref_c, ref_nle = pinocchio_terms(model, data, q[k], qd[k], qdd[k])
+        assert_close(tau[k], ref_tau)
+        assert_close(tau_lagrange[k], ref_tau)
+        assert_close(d[k], ref_m)
+        assert_close(d_uicker[k], ref_m)
+        assert_close(g[k], ref_g)
+        assert_close(c[k], ref_c)
+        assert_close(h[k] + g[k], ref_nle)
 
 
 @pytest.mark.parametrize("make, rows", [(scara.Robot.seed_scara, SEED_DH), (scara.Robot.puma560, PUMA_DH)])
@@ -94,20 +115,10 @@ def test_built_in_robots_against_pinocchio(make, rows, rng):
     model, frames = pinocchio_from_dh(rows)
     data = model.createData()
     q, qd, qdd = random_states(rng, robot, STATES)
-    tau = robot.rnea(q, qd, qdd)
-    tau_lagrange = robot.lagrange(q, qd, qdd)
-    d = robot.mass_matrix(q)
-    g = robot.gravity_torques(q)
-    c = robot.coriolis_matrix(q, qd)
+    check_dynamics(robot, model, data, q, qd, qdd)
     poses = robot.forward_kinematics(q)
     jacobians = robot.jacobian(q)
     for k in range(STATES):
-        ref_tau, ref_m, ref_g, ref_c = pinocchio_terms(model, data, q[k], qd[k], qdd[k])
-        assert_close(tau[k], ref_tau)
-        assert_close(tau_lagrange[k], ref_tau)
-        assert_close(d[k], ref_m)
-        assert_close(g[k], ref_g)
-        assert_close(c[k], ref_c)
         pin.framesForwardKinematics(model, data, q[k])
         for i, frame in enumerate(frames):
             assert_close(poses[k, i], data.oMf[frame].homogeneous)
@@ -142,19 +153,9 @@ def test_ur5_from_its_urdf_against_pinocchio(rng):
     q = rng.uniform(-np.pi, np.pi, (STATES, 6))
     qd = rng.uniform(-2, 2, (STATES, 6))
     qdd = rng.uniform(-3, 3, (STATES, 6))
-    tau = robot.rnea(q, qd, qdd, friction=False)
-    tau_lagrange = robot.lagrange(q, qd, qdd, friction=False)
-    d = robot.mass_matrix(q)
-    g = robot.gravity_torques(q)
-    c = robot.coriolis_matrix(q, qd)
+    check_dynamics(robot, model, data, q, qd, qdd)
     poses = robot.forward_kinematics(q)
     for k in range(STATES):
-        ref_tau, ref_m, ref_g, ref_c = pinocchio_terms(model, data, q[k], qd[k], qdd[k])
-        assert_close(tau[k], ref_tau)
-        assert_close(tau_lagrange[k], ref_tau)
-        assert_close(d[k], ref_m)
-        assert_close(g[k], ref_g)
-        assert_close(c[k], ref_c)
         pin.forwardKinematics(model, data, q[k])
         for i in range(6):
             # Pinocchio's joint frame is the URDF child link's frame, as scara reports it.

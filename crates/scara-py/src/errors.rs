@@ -263,6 +263,11 @@ pub fn input_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> P
     }
 }
 
+/// A description scara-io made, its error that of the caller's input.
+pub fn made<T>(py: Python<'_>, made: scara_core::Result<T>) -> PyResult<T> {
+    made.map_err(|e| input_error(py, &e, &[]))
+}
+
 /// A `MotionError` about argument `quantity`.
 pub fn motion_error(py: Python<'_>, quantity: &str, message: String) -> PyErr {
     error(py, Kind::Motion, message, &[("quantity", PyString::new(py, quantity).into_any().unbind())])

@@ -12,7 +12,8 @@
 //! | `dynamics`      | `Robot`'s dynamics methods                                   |
 //! | `kinematics`    | `Robot`'s kinematics methods                                 |
 //! | `simulation`    | `Robot.prescribed` and `Robot.simulate`                      |
-//! | `motion`        | motions and torque inputs as Python objects                  |
+//! | `motion`        | motions as Python objects                                    |
+//! | `torque`        | torque inputs as Python objects                              |
 //! | `results`       | the results of a run over time                               |
 //! | `compute`       | one method call over one state or a batch                    |
 //! | `batch`         | a batch split across cores, one workspace per thread         |
@@ -37,6 +38,7 @@ mod results;
 mod robot;
 mod simulation;
 mod states;
+mod torque;
 
 /// Robot dynamics for serial manipulators: inverse dynamics by Recursive
 /// Newton-Euler and Euler-Lagrange, mass matrix, Coriolis and gravity terms,
@@ -48,8 +50,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<motion::ConstantAcceleration>()?;
     m.add_class::<motion::Waypoints>()?;
     m.add_class::<motion::Samples>()?;
-    m.add_class::<motion::RecordedTorque>()?;
-    m.add_class::<motion::ComputedTorque>()?;
+    m.add_class::<torque::RecordedTorque>()?;
+    m.add_class::<torque::ComputedTorque>()?;
     m.add_class::<results::Trajectory>()?;
     m.add_class::<results::PrescribedResult>()?;
     m.add_class::<results::SimulationResult>()?;

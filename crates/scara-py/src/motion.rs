@@ -1,6 +1,6 @@
-//! Prescribed motions and torque inputs as Python objects: each is a thin
-//! wrapper over scara-io's one description of it (`MotionSpec`,
-//! `TorqueSpec`, checked when made), which the CLI uses too.
+//! Prescribed motions as Python objects: thin wrappers over scara-io's one
+//! description of a motion, `MotionSpec` (checked when made), which the CLI
+//! uses too.
 
 use std::sync::Arc;
 
@@ -9,12 +9,10 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::motion::Interpolation;
-use scara_core::Result as CoreResult;
-use scara_io::{MotionSpec, TorqueSpec};
+use scara_io::MotionSpec;
 
-use crate::errors::{dimension_error, input_error, motion_error};
-use crate::robot::PyRobot;
-use crate::states::array_arg;
+use crate::errors::{made, motion_error};
+use crate::states::{array_arg, JointSeries};
 
 /// The motion that argument `ob` (a ConstantAcceleration, Waypoints or Samples) holds.
 pub fn motion_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Arc<MotionSpec>> {
@@ -31,36 +29,6 @@ pub fn motion_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Arc<MotionSpec>
 fn vector(ob: &Bound<'_, PyAny>, name: &str, len: Option<usize>) -> PyResult<Vec<f64>> {
     let expected = len.map_or("(dof,)".to_string(), |n| format!("({n},) like q0"));
     Ok(array_arg(ob, name, &[len], &expected)?.0)
-}
-
-/// Rows of a series: shape (K, dof), with K and dof fixed where given.
-fn rows(ob: &Bound<'_, PyAny>, name: &str, k: usize, dof: Option<usize>) -> PyResult<(Vec<f64>, usize)> {
-    let expected = match dof {
-        Some(d) => format!("({k}, {d}): one row per time, one column per joint"),
-        None => format!("({k}, dof): one row per time"),
-    };
-    let (values, shape) = array_arg(ob, name, &[Some(k), dof], &expected)?;
-    Ok((values, shape[1]))
-}
-
-/// Rows of a series that may be left out (None): shape (K, dof).
-fn optional_rows(ob: Option<&Bound<'_, PyAny>>, name: &str, k: usize, dof: usize) -> PyResult<Option<Vec<f64>>> {
-    ob.filter(|a| !a.is_none()).map(|a| rows(a, name, k, Some(dof)).map(|(values, _)| values)).transpose()
-}
-
-/// Times of a series: shape (K,) with K ≥ 2.
-fn times(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
-    let expected = "(K,) with K ≥ 2";
-    let times = array_arg(ob, name, &[None], expected)?.0;
-    if times.len() < 2 {
-        return Err(dimension_error(ob.py(), name, expected, &[times.len()]));
-    }
-    Ok(times)
-}
-
-/// A description scara-io made, its error that of the caller's input.
-fn made<T>(py: Python<'_>, made: CoreResult<T>) -> PyResult<T> {
-    made.map_err(|e| input_error(py, &e, &[]))
 }
 
 /// q, q̇, q̈ of `motion` at the time or times `t`, as a tuple of arrays of
@@ -208,9 +176,7 @@ impl Waypoints {
                 return Err(motion_error(py, "interpolation", message));
             }
         };
-        let times = self::times(times, "times")?;
-        let (q, dof) = rows(q, "q", times.len(), None)?;
-        let (qd, qdd) = (optional_rows(qd, "qd", times.len(), dof)?, optional_rows(qdd, "qdd", times.len(), dof)?);
+        let JointSeries { times, dof, q, qd, qdd } = JointSeries::new(times, "times", q, qd, qdd)?;
         if qdd.is_some() && interpolation == Interpolation::Cubic {
             let message = "qdd is given, but a cubic meets positions and velocities only: \
                            leave qdd out or use interpolation=\"quintic\""
@@ -252,130 +218,7 @@ impl Samples {
         qd: Option<&Bound<'_, PyAny>>,
         qdd: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let t = times(t, "t")?;
-        let (q, dof) = rows(q, "q", t.len(), None)?;
-        let (qd, qdd) = (optional_rows(qd, "qd", t.len(), dof)?, optional_rows(qdd, "qdd", t.len(), dof)?);
-        Ok(Motion::init(made(py, MotionSpec::samples(dof, t, q, qd, qdd))?, Samples))
+        let JointSeries { times, dof, q, qd, qdd } = JointSeries::new(t, "t", q, qd, qdd)?;
+        Ok(Motion::init(made(py, MotionSpec::samples(dof, times, q, qd, qdd))?, Samples))
     }
-}
-
-/// A recorded torque series as the input of ``Robot.simulate``: τ between
-/// the recorded times follows cubic Hermite segments whose slopes are the
-/// series' finite differences; outside the recorded span it holds the first
-/// or last value. ``RecordedTorque(run.t, run.tau)`` replays the torques of a
-/// ``Robot.prescribed`` run.
-///
-/// Args:
-///     t: times, s; shape (K,), K ≥ 2, strictly increasing.
-///     tau: torques and forces, N·m or N; shape (K, dof).
-///
-/// Raises:
-///     DimensionError: an array's shape is wrong.
-///     MotionError: the times do not increase, or a number is not finite.
-#[pyclass(module = "scara", frozen)]
-pub struct RecordedTorque {
-    pub spec: TorqueSpec,
-}
-
-#[pymethods]
-impl RecordedTorque {
-    #[new]
-    fn new(py: Python<'_>, t: &Bound<'_, PyAny>, tau: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let times = times(t, "t")?;
-        let (tau, dof) = rows(tau, "tau", times.len(), None)?;
-        Ok(RecordedTorque { spec: made(py, TorqueSpec::recorded(dof, times, tau))? })
-    }
-
-    /// Number of joints the series drives.
-    #[getter]
-    fn dof(&self) -> usize {
-        self.spec.dof().unwrap_or(0)
-    }
-
-    fn __repr__(&self) -> String {
-        let samples = self.spec.recorded_series().map_or(0, |(times, _)| times.len());
-        format!("<scara.RecordedTorque: {samples} samples of {} joints>", self.dof())
-    }
-}
-
-/// Computed-torque control as the input of ``Robot.simulate``: it tracks a
-/// prescribed motion with τ = ID_model(q, q̇, q̈_d + Kd·(q̇_d − q̇) + Kp·(q_d − q)),
-/// the inverse dynamics (friction and armature included) of the controller's
-/// model.
-///
-/// Args:
-///     motion: the motion to track (ConstantAcceleration, Waypoints or Samples).
-///     kp: position gains, 1/s²; a float for every joint or shape (dof,); ≥ 0.
-///     kd: velocity gains, 1/s; a float or shape (dof,); ≥ 0. Kp = ω², Kd = 2ω
-///         makes each joint's error critically damped at ω rad/s when the
-///         model is exact.
-///     model: the controller's robot model; None for the simulated robot
-///         itself. A model with other masses simulates a model mismatch.
-///
-/// Raises:
-///     DimensionError: kp or kd is neither a float nor 1-D.
-///     MotionError: a gain is negative or not finite.
-#[pyclass(module = "scara", frozen)]
-pub struct ComputedTorque {
-    pub spec: TorqueSpec,
-}
-
-/// Gains given as a float or a 1-D array.
-fn gains(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
-    match ob.extract::<f64>() {
-        Ok(v) => Ok(vec![v]),
-        Err(_) => Ok(array_arg(ob, name, &[None], "a float or (dof,)")?.0),
-    }
-}
-
-#[pymethods]
-impl ComputedTorque {
-    #[new]
-    #[pyo3(signature = (motion, kp, kd, model = None))]
-    fn new(
-        py: Python<'_>,
-        motion: &Bound<'_, PyAny>,
-        kp: &Bound<'_, PyAny>,
-        kd: &Bound<'_, PyAny>,
-        model: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<Self> {
-        let motion = motion_arg(motion, "motion")?;
-        let (kp, kd) = (gains(kp, "kp")?, gains(kd, "kd")?);
-        // Each set of gains alone first, so that an error names the argument at fault.
-        for (name, alone) in [("kp", (&kp, &vec![0.0])), ("kd", (&vec![0.0], &kd))] {
-            TorqueSpec::computed(motion.clone(), alone.0.clone(), alone.1.clone())
-                .map_err(|e| prefixed(input_error(py, &e, &[]), py, name))?;
-        }
-        let mut spec = made(py, TorqueSpec::computed(motion, kp, kd))?;
-        if let Some(m) = model.filter(|m| !m.is_none()) {
-            let Ok(robot) = m.cast::<PyRobot>() else {
-                let type_name = m.get_type().name().map(|n| n.to_string()).unwrap_or_default();
-                let message = format!("model must be a scara.Robot or None, not {type_name}");
-                return Err(pyo3::exceptions::PyTypeError::new_err(message));
-            };
-            spec = made(py, spec.with_model(robot.get().model().robot.clone()))?;
-        }
-        Ok(ComputedTorque { spec })
-    }
-
-    /// Number of joints the tracked motion drives.
-    #[getter]
-    fn dof(&self) -> usize {
-        self.spec.dof().unwrap_or(0)
-    }
-
-    fn __repr__(&self) -> String {
-        let model = if self.spec.model().is_some() { "its own model" } else { "the simulated robot as model" };
-        format!("<scara.ComputedTorque tracking {} joints with {model}>", self.dof())
-    }
-}
-
-/// The exception `err` about argument `name`: its message begins with the
-/// name, and its `quantity` is the name.
-fn prefixed(err: PyErr, py: Python<'_>, name: &str) -> PyErr {
-    let value = err.value(py);
-    let message = value.str().map(|s| s.to_string()).unwrap_or_default();
-    let _ = value.setattr("args", (format!("{name}: {message}"),));
-    let _ = value.setattr("quantity", name);
-    err
 }

@@ -13,10 +13,11 @@ use scara_io::{LoadedRobot, MotionSpec, TorqueSpec};
 use crate::batch::with_scratch;
 use crate::errors::{dimension_error, input_error, internal_error, motion_error};
 use crate::model::{friction_switch, joint_types};
-use crate::motion::{motion_arg, ComputedTorque, RecordedTorque};
+use crate::motion::motion_arg;
 use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
 use crate::robot::PyRobot;
 use crate::states::array_arg;
+use crate::torque::{ComputedTorque, RecordedTorque};
 
 /// The most joint values one array of a run may hold (8 bytes each).
 /// `TimeGrid` bounds the samples of a run; this bounds samples × dof, which

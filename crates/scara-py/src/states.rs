@@ -113,3 +113,55 @@ pub fn array_arg(
     };
     Ok((values, found))
 }
+
+/// Rows of a series: shape (K, dof), with K and dof fixed where given.
+pub fn rows(ob: &Bound<'_, PyAny>, name: &str, k: usize, dof: Option<usize>) -> PyResult<(Vec<f64>, usize)> {
+    let expected = match dof {
+        Some(d) => format!("({k}, {d}): one row per time, one column per joint"),
+        None => format!("({k}, dof): one row per time"),
+    };
+    let (values, shape) = array_arg(ob, name, &[Some(k), dof], &expected)?;
+    Ok((values, shape[1]))
+}
+
+/// Rows of a series that may be left out (None): shape (K, dof).
+pub fn optional_rows(ob: Option<&Bound<'_, PyAny>>, name: &str, k: usize, dof: usize) -> PyResult<Option<Vec<f64>>> {
+    ob.filter(|a| !a.is_none()).map(|a| rows(a, name, k, Some(dof)).map(|(values, _)| values)).transpose()
+}
+
+/// Times of a series: shape (K,) with K ≥ 2.
+pub fn times(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    let expected = "(K,) with K ≥ 2";
+    let times = array_arg(ob, name, &[None], expected)?.0;
+    if times.len() < 2 {
+        return Err(dimension_error(ob.py(), name, expected, &[times.len()]));
+    }
+    Ok(times)
+}
+
+/// The arrays of a series of joint vectors over time: times (K,), positions
+/// (K, dof), and velocities and accelerations (K, dof) where given.
+pub struct JointSeries {
+    pub times: Vec<f64>,
+    pub dof: usize,
+    pub q: Vec<f64>,
+    pub qd: Option<Vec<f64>>,
+    pub qdd: Option<Vec<f64>>,
+}
+
+impl JointSeries {
+    /// Reads the arguments; `times_name` is the name of the times' argument.
+    pub fn new(
+        times: &Bound<'_, PyAny>,
+        times_name: &str,
+        q: &Bound<'_, PyAny>,
+        qd: Option<&Bound<'_, PyAny>>,
+        qdd: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let times = self::times(times, times_name)?;
+        let k = times.len();
+        let (q, dof) = rows(q, "q", k, None)?;
+        let (qd, qdd) = (optional_rows(qd, "qd", k, dof)?, optional_rows(qdd, "qdd", k, dof)?);
+        Ok(JointSeries { times, dof, q, qd, qdd })
+    }
+}
