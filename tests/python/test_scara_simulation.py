@@ -149,6 +149,18 @@ def test_waypoints_meet_their_boundary_values(puma):
     assert_close((q_plus - q_minus) / (2 * h), cubic.sample(1.7)[1], rtol=1e-7)
 
 
+def test_waypoint_velocities_and_accelerations_default_to_zero(puma):
+    times, q = [0.0, 0.4, 1.0], np.array([np.zeros(6), np.full(6, 0.5), np.full(6, 0.2)])
+    zeros = np.zeros((3, 6))
+    t = np.linspace(-0.1, 1.1, 25)
+    for interpolation, given in [("quintic", (zeros, zeros)), ("cubic", (zeros,))]:
+        bare = scara.Waypoints(times, q, interpolation=interpolation)
+        full = scara.Waypoints(times, q, *given, interpolation=interpolation)
+        for a, b in zip(bare.sample(t), full.sample(t)):
+            np.testing.assert_array_equal(a, b)
+        assert_close(bare.sample(0.4)[1], np.zeros(6), rtol=1e-14)
+
+
 @pytest.mark.parametrize(
     "make",
     [
@@ -329,6 +341,17 @@ def test_an_unforced_frictionless_puma_conserves_energy(puma, integrator, option
     assert drift < bound, drift
     if integrator == "dopri":
         assert run.steps > 0 and run.evaluations >= 6 * run.steps
+
+
+def test_dopri_tolerances_default_to_scaras(puma):
+    # The defaults are scara's one pair (the CLI's too): rtol 1e-8, atol 1e-10.
+    q0, qd0 = np.full(6, 0.2), np.full(6, 0.5)
+    default = puma.simulate(q0, qd0, 0.5, 0.01, integrator="dopri")
+    explicit = puma.simulate(q0, qd0, 0.5, 0.01, integrator="dopri", rtol=1e-8, atol=1e-10)
+    np.testing.assert_array_equal(default.q, explicit.q)
+    assert (default.steps, default.evaluations) == (explicit.steps, explicit.evaluations)
+    looser = puma.simulate(q0, qd0, 0.5, 0.01, integrator="dopri", rtol=1e-6, atol=1e-9)
+    assert looser.steps < default.steps
 
 
 def test_dopri_that_cannot_meet_its_tolerances_raises(puma):
