@@ -73,7 +73,8 @@ impl PyRobot {
 
     /// Loads a robot from a TOML robot file (the format of scara's CLI: DH,
     /// modified DH or URDF-style placements, SI units unless the file says
-    /// otherwise).
+    /// otherwise). The file's ``[state]`` and ``[motion]`` tables are kept
+    /// as ``robot.state`` and ``robot.motion``.
     ///
     /// Args:
     ///     path: the file, str or os.PathLike.
