@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import scara
-from conftest import assert_close, random_states
+from conftest import assert_close, assert_releases_the_gil, random_states
 
 ROBOTS = [scara.Robot.seed_scara, scara.Robot.puma560]
 
@@ -20,6 +20,7 @@ def calls(robot, q, qd, qdd):
         "velocity_terms": lambda: robot.velocity_terms(q, qd),
         "gravity_torques": lambda: robot.gravity_torques(q),
         "coriolis_matrix": lambda: robot.coriolis_matrix(q, qd),
+        **{f"lagrange_terms_{name}": (lambda i=i: robot.lagrange_terms(q, qd)[i]) for i, name in enumerate("DhgC")},
         "forward_kinematics": lambda: robot.forward_kinematics(q),
         "tool_pose": lambda: robot.tool_pose(q),
         "jacobian": lambda: robot.jacobian(q),
@@ -33,6 +34,8 @@ def per_state_shape(name, dof):
     return {
         "mass_matrix": (dof, dof),
         "coriolis_matrix": (dof, dof),
+        "lagrange_terms_D": (dof, dof),
+        "lagrange_terms_C": (dof, dof),
         "forward_kinematics": (dof, 4, 4),
         "tool_pose": (4, 4),
         "jacobian": (6, dof),
@@ -137,25 +140,5 @@ def test_results_are_fresh_writable_arrays(puma):
 
 
 def test_a_batch_releases_the_gil(puma, rng):
-    # While a long batch runs in another thread, this thread keeps running
-    # Python: the longest pause it sees is far shorter than the batch.
-    import threading
-    import time
-
     q, qd, _ = random_states(rng, puma, 20_000)
-    duration = []
-
-    def work():
-        start = time.perf_counter()
-        puma.coriolis_matrix(q, qd)
-        duration.append(time.perf_counter() - start)
-
-    worker = threading.Thread(target=work)
-    worker.start()
-    stamps = [time.perf_counter()]
-    while worker.is_alive():
-        stamps.append(time.perf_counter())
-    worker.join()
-    longest_pause = max(np.diff(stamps)) if len(stamps) > 1 else float("inf")
-    assert duration[0] > 0.05, "the batch is too short to tell"
-    assert longest_pause < 0.5 * duration[0]
+    assert_releases_the_gil(lambda: puma.coriolis_matrix(q, qd), shortest=0.05)

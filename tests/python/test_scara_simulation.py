@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import scara
-from conftest import assert_close, random_states
+from conftest import assert_close, assert_releases_the_gil, random_states
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
 
@@ -106,10 +106,13 @@ def test_friction_enters_the_prescribed_torques():
     robot = seed_with_drivetrain()
     run = robot.prescribed(seed_motion(), 0.25, 0.05)
     rigid = robot.prescribed(seed_motion(), 0.25, 0.05, friction=False)
-    # viscous 0.3·q̇ + Coulomb 0.2·sign(q̇) + armature 0.05·q̈, q̇ > 0 throughout.
-    expected = rigid.tau + 0.3 * run.qd + 0.2 + 0.05 * run.qdd
-    assert_close(run.tau, expected, rtol=1e-12)
+    # friction=False leaves out friction alone: viscous 0.3·q̇ + Coulomb 0.2·sign(q̇), q̇ > 0 throughout.
+    assert_close(run.tau, rigid.tau + 0.3 * run.qd + 0.2, rtol=1e-12)
     assert_close(run.tau_closed_form, run.tau, rtol=1e-10)
+    assert_close(rigid.tau_closed_form, rigid.tau, rtol=1e-10)
+    # The armature is part of the model either way: 0.05·q̈ above the seed without it.
+    bare = scara.Robot.from_toml(EXAMPLES / "scara.toml").prescribed(seed_motion(), 0.25, 0.05, friction=False)
+    assert_close(rigid.tau, bare.tau + 0.05 * run.qdd, rtol=1e-12)
 
 
 # --- motions -------------------------------------------------------------------
@@ -144,6 +147,18 @@ def test_waypoints_meet_their_boundary_values(puma):
     h = 1e-6
     (q_plus, _, _), (q_minus, _, _) = cubic.sample(1.7 + h), cubic.sample(1.7 - h)
     assert_close((q_plus - q_minus) / (2 * h), cubic.sample(1.7)[1], rtol=1e-7)
+
+
+def test_waypoint_velocities_and_accelerations_default_to_zero(puma):
+    times, q = [0.0, 0.4, 1.0], np.array([np.zeros(6), np.full(6, 0.5), np.full(6, 0.2)])
+    zeros = np.zeros((3, 6))
+    t = np.linspace(-0.1, 1.1, 25)
+    for interpolation, given in [("quintic", (zeros, zeros)), ("cubic", (zeros,))]:
+        bare = scara.Waypoints(times, q, interpolation=interpolation)
+        full = scara.Waypoints(times, q, *given, interpolation=interpolation)
+        for a, b in zip(bare.sample(t), full.sample(t)):
+            np.testing.assert_array_equal(a, b)
+        assert_close(bare.sample(0.4)[1], np.zeros(6), rtol=1e-14)
 
 
 @pytest.mark.parametrize(
@@ -328,6 +343,17 @@ def test_an_unforced_frictionless_puma_conserves_energy(puma, integrator, option
         assert run.steps > 0 and run.evaluations >= 6 * run.steps
 
 
+def test_dopri_tolerances_default_to_scaras(puma):
+    # The defaults are scara's one pair (the CLI's too): rtol 1e-8, atol 1e-10.
+    q0, qd0 = np.full(6, 0.2), np.full(6, 0.5)
+    default = puma.simulate(q0, qd0, 0.5, 0.01, integrator="dopri")
+    explicit = puma.simulate(q0, qd0, 0.5, 0.01, integrator="dopri", rtol=1e-8, atol=1e-10)
+    np.testing.assert_array_equal(default.q, explicit.q)
+    assert (default.steps, default.evaluations) == (explicit.steps, explicit.evaluations)
+    looser = puma.simulate(q0, qd0, 0.5, 0.01, integrator="dopri", rtol=1e-6, atol=1e-9)
+    assert looser.steps < default.steps
+
+
 def test_dopri_that_cannot_meet_its_tolerances_raises(puma):
     with pytest.raises(scara.IntegrationError):
         puma.simulate(np.zeros(6), np.full(6, 5.0), 1.0, 0.5, integrator="dopri", rtol=1e-300, atol=1e-300)
@@ -436,25 +462,7 @@ def test_branches_off_the_base_leave_the_pumas_motion_as_it_was(torque):
 
 
 def test_a_simulation_releases_the_gil(puma):
-    import threading
-    import time
-
-    duration = []
-
-    def work():
-        start = time.perf_counter()
-        puma.simulate(np.zeros(6), np.ones(6), 20.0, 1e-3)
-        duration.append(time.perf_counter() - start)
-
-    worker = threading.Thread(target=work)
-    worker.start()
-    stamps = [time.perf_counter()]
-    while worker.is_alive():
-        stamps.append(time.perf_counter())
-    worker.join()
-    longest_pause = max(np.diff(stamps)) if len(stamps) > 1 else float("inf")
-    assert duration[0] > 0.02, "the run is too short to tell"
-    assert longest_pause < 0.5 * duration[0]
+    assert_releases_the_gil(lambda: puma.simulate(np.zeros(6), np.ones(6), 20.0, 1e-3), shortest=0.02)
 
 
 def test_results_print_what_they_hold(seed):
