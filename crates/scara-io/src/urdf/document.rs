@@ -1,0 +1,302 @@
+//! The XML of a URDF file, parsed once: the limits a file must keep, the one
+//! `<robot>`, and its attributes read as names and numbers, each fault
+//! located at the attribute or element in the text.
+//!
+//! roxmltree builds the document without recursion and in linear time, so
+//! neither deep nesting nor unclosed tags can exhaust the stack or the
+//! clock; the node limit bounds its memory. Internal DTD entities are
+//! expanded (roxmltree refuses entity loops and billion-laughs growth);
+//! external entities are refused, so no other file is ever read.
+
+use std::ops::Range;
+
+use roxmltree::{Attribute, Document, Node, ParsingOptions};
+
+use crate::error::{ErrorKind, LoadError, Result};
+
+/// The most XML nodes (elements, texts, comments) a URDF file may hold: a
+/// hundred times a humanoid's file with all its meshes named, and a bound on
+/// the memory a hostile file can make the parser take (about 100 bytes a node).
+pub(crate) const MAX_NODES: u32 = 1_000_000;
+
+/// The longest name of a robot, link or joint, in characters.
+pub(crate) const MAX_NAME: usize = 1000;
+
+/// The help of syntax errors.
+pub(crate) const HELP: &str = "a URDF file: <robot name=\"…\"> with <link> and <joint> elements";
+
+/// Messages quote at most this many characters of a value or a name.
+const QUOTED: usize = 64;
+
+fn options<'input>() -> ParsingOptions<'input> {
+    ParsingOptions { allow_dtd: true, nodes_limit: MAX_NODES, ..ParsingOptions::default() }
+}
+
+/// Parses the text as XML, once.
+pub(crate) fn parse(text: &str) -> Result<Document<'_>> {
+    Document::parse_with_options(text, options()).map_err(|e| xml_error(text, &e))
+}
+
+/// A parser's error, at the line and column where it stopped.
+fn xml_error(text: &str, e: &roxmltree::Error) -> LoadError {
+    if matches!(e, roxmltree::Error::NodesLimitReached) {
+        return LoadError::new(
+            ErrorKind::Format,
+            format!("the file holds more than {MAX_NODES} XML elements, texts and comments: too many for a robot"),
+        )
+        .with_help(HELP);
+    }
+    let pos = e.pos();
+    let start = offset_of(text, pos.row as usize, pos.col as usize);
+    let span = start..text[start..].chars().next().map_or(start, |c| start + c.len_utf8());
+    // A token the parser does not expect after a complete document: what
+    // follows the end of the root element.
+    if matches!(e, roxmltree::Error::UnknownToken(_))
+        && start > 0
+        && Document::parse_with_options(&text[..start], options()).is_ok()
+    {
+        let message = if text[start..].starts_with("<robot") {
+            "a second <robot> element: a URDF file holds one robot"
+        } else {
+            "content after the end of the <robot> element"
+        };
+        return LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: {message}"))
+            .with_help("one <robot> element, with nothing but comments after it")
+            .with_span(span);
+    }
+    let message = e.to_string();
+    let message = message.strip_suffix(&format!(" at {pos}")).unwrap_or(&message);
+    let err = LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: malformed XML: {}", cut(message)))
+        .with_help(HELP)
+        .with_span(span);
+    match e {
+        roxmltree::Error::UnknownNamespace(..) => {
+            err.with_help("a URDF file, not a xacro file: expand it first (`xacro robot.urdf.xacro > robot.urdf`)")
+        }
+        _ => err,
+    }
+}
+
+/// The byte offset of a 1-based line and column (in characters).
+fn offset_of(text: &str, line: usize, column: usize) -> usize {
+    let start = text.split_inclusive('\n').take(line.saturating_sub(1)).map(str::len).sum::<usize>();
+    let rest = &text[start.min(text.len())..];
+    start + rest.char_indices().nth(column.saturating_sub(1)).map_or(rest.len(), |(i, _)| i)
+}
+
+/// The 1-based line of a byte offset (for messages that name a second
+/// place; the error's own line comes from its span).
+pub(crate) fn line_at(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+/// A message cut to a readable length.
+fn cut(message: &str) -> String {
+    const MAX: usize = 200;
+    match message.char_indices().nth(MAX) {
+        Some((i, _)) => format!("{}…", &message[..i]),
+        None => message.to_string(),
+    }
+}
+
+/// `s` in double quotes, as a message shows a name or value from the file:
+/// cut to 64 characters, quotes, backslashes, control and invisible
+/// characters escaped, so that no text of the file can act on a terminal.
+pub(crate) fn quoted(s: &str) -> String {
+    let mut out = String::from("\"");
+    for (i, c) in s.chars().enumerate() {
+        if i == QUOTED {
+            out.push('…');
+            break;
+        }
+        out.extend(c.escape_debug());
+    }
+    out.push('"');
+    out
+}
+
+/// `s` in backquotes, cut and escaped as [`quoted`] does.
+fn token(s: &str) -> String {
+    let q = quoted(s);
+    format!("`{}`", &q[1..q.len() - 1])
+}
+
+/// Whether `node` is the element `<name>` of URDF (not `<xacro:name>` nor
+/// another namespace's).
+pub(crate) fn is(node: Node<'_, '_>, name: &str) -> bool {
+    node.is_element()
+        && node.tag_name().name() == name
+        && node.tag_name().namespace() == node.lookup_namespace_uri(None)
+}
+
+/// The span of an element's start: `<` and its name.
+pub(crate) fn head(node: Node<'_, '_>) -> Range<usize> {
+    let start = node.range().start;
+    let name = node.tag_name().name().len();
+    start..(start + 1 + name).min(node.range().end)
+}
+
+/// What an element belongs to, for messages: a link or a joint, by name.
+#[derive(Clone, Copy)]
+pub(crate) enum Site<'a> {
+    /// The `<robot>` element itself.
+    Robot,
+    /// A `<link>` and what it holds.
+    Link(&'a str),
+    /// A `<joint>` and what it holds.
+    Joint(&'a str),
+}
+
+impl Site<'_> {
+    /// An error about something in this site: a joint's name goes in the
+    /// error's joint, a link's into the message.
+    pub(crate) fn error(self, kind: ErrorKind, message: impl std::fmt::Display) -> LoadError {
+        let syntax = if kind == ErrorKind::Syntax { "not a valid URDF: " } else { "" };
+        match self {
+            Site::Robot => LoadError::new(kind, format!("{syntax}{message}")),
+            Site::Link(name) => LoadError::new(kind, format!("{syntax}link {}: {message}", quoted(name))),
+            Site::Joint(name) => LoadError::new(kind, format!("{syntax}{message}")).with_joint(name),
+        }
+    }
+
+    /// `<link name="…">` or `<joint name="…">`, for sentences.
+    pub(crate) fn element(self) -> String {
+        match self {
+            Site::Robot => "<robot>".to_string(),
+            Site::Link(name) => format!("<link name={}>", quoted(name)),
+            Site::Joint(name) => format!("<joint name={}>", quoted(name)),
+        }
+    }
+}
+
+/// An attribute without a namespace.
+fn attribute<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Attribute<'a, 'input>> {
+    node.attributes().find(|a| a.name() == name && a.namespace().is_none())
+}
+
+/// The element's only child `<name>`, if it has one; a second is an error
+/// (URDF readers differ on which they would take).
+pub(crate) fn single<'a, 'input>(
+    node: Node<'a, 'input>,
+    name: &str,
+    site: Site<'_>,
+) -> Result<Option<Node<'a, 'input>>> {
+    let mut found = node.children().filter(|c| is(*c, name));
+    let first = found.next();
+    if let (Some(first), Some(second)) = (first, found.next()) {
+        let line = line_at(node.document().input_text(), first.range().start);
+        return Err(site
+            .error(ErrorKind::Format, format!("a second <{name}> in {} (the first is on line {line})", site.element()))
+            .with_quantity(name)
+            .with_span(head(second)));
+    }
+    Ok(first)
+}
+
+/// A required child `<name>`.
+pub(crate) fn required<'a, 'input>(
+    node: Node<'a, 'input>,
+    name: &str,
+    site: Site<'_>,
+    help: &str,
+) -> Result<Node<'a, 'input>> {
+    single(node, name, site)?.ok_or_else(|| {
+        site.error(ErrorKind::Format, format!("<{}> has no <{name}> element", node.tag_name().name()))
+            .with_quantity(name)
+            .with_help(help)
+            .with_span(head(node))
+    })
+}
+
+/// A name attribute: present, not empty, printable and of a sane length.
+pub(crate) fn name<'a>(node: Node<'a, '_>, attr: &str, site: Site<'_>) -> Result<Option<&'a str>> {
+    let Some(a) = attribute(node, attr) else { return Ok(None) };
+    let value = a.value();
+    let tag = node.tag_name().name();
+    let problem = if value.is_empty() {
+        "is empty"
+    } else if value.chars().any(char::is_control) {
+        "holds a control character"
+    } else if value.chars().nth(MAX_NAME).is_some() {
+        "is longer than 1000 characters"
+    } else {
+        return Ok(Some(value));
+    };
+    Err(site
+        .error(ErrorKind::Format, format!("<{tag} {attr}={}> {problem}", quoted(value)))
+        .with_quantity(attr)
+        .with_help("a name of 1 to 1000 printable characters")
+        .with_span(a.range_value()))
+}
+
+/// A required name attribute.
+pub(crate) fn required_name<'a>(node: Node<'a, '_>, attr: &str, site: Site<'_>) -> Result<&'a str> {
+    name(node, attr, site)?.ok_or_else(|| {
+        site.error(ErrorKind::Format, format!("<{}> has no {attr} attribute", node.tag_name().name()))
+            .with_quantity(attr)
+            .with_span(head(node))
+    })
+}
+
+/// An attribute read as `K` finite numbers, if it is there.
+pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site<'_>) -> Result<Option<[f64; K]>> {
+    let Some(a) = attribute(node, attr) else { return Ok(None) };
+    let value = a.value();
+    let fail = |kind: ErrorKind, problem: String| {
+        site.error(kind, format!("<{} {attr}={}>: {problem}", node.tag_name().name(), quoted(value)))
+            .with_quantity(attr)
+            .with_help(if K == 1 { "a finite decimal number" } else { "finite decimal numbers separated by spaces" })
+            .with_span(a.range_value())
+    };
+    let mut out = [0.0; K];
+    let mut count = 0;
+    for t in value.split_ascii_whitespace() {
+        let Ok(v) = t.parse::<f64>() else {
+            return Err(fail(ErrorKind::Syntax, format!("{} is not a number", token(t))));
+        };
+        if !v.is_finite() {
+            let why = if t.bytes().any(|b| b.is_ascii_digit()) { "is too large" } else { "is not a finite number" };
+            return Err(fail(ErrorKind::Format, format!("{} {why}", token(t))));
+        }
+        if count < K {
+            out[count] = v;
+        }
+        count += 1;
+    }
+    match count {
+        0 => Err(fail(ErrorKind::Syntax, "is empty, but must hold numbers".to_string())),
+        n if n == K => Ok(Some(out)),
+        n => {
+            let expected = if K == 1 { "one number".to_string() } else { format!("{K} numbers") };
+            Err(fail(ErrorKind::Format, format!("holds {n} numbers, but must hold {expected}")))
+        }
+    }
+}
+
+/// A required attribute of `K` numbers.
+pub(crate) fn required_numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site<'_>) -> Result<[f64; K]> {
+    numbers(node, attr, site)?.ok_or_else(|| {
+        site.error(ErrorKind::Format, format!("<{}> has no {attr} attribute", node.tag_name().name()))
+            .with_quantity(attr)
+            .with_span(head(node))
+    })
+}
+
+/// The span of an attribute's value, if it is there.
+pub(crate) fn value_span(node: Node<'_, '_>, attr: &str) -> Option<Range<usize>> {
+    attribute(node, attr).map(|a| a.range_value())
+}
+
+/// The root element, which must be `<robot>`.
+pub(crate) fn robot<'a, 'input>(doc: &'a Document<'input>) -> Result<Node<'a, 'input>> {
+    let root = doc.root_element();
+    if is(root, "robot") {
+        return Ok(root);
+    }
+    Err(LoadError::new(
+        ErrorKind::Format,
+        format!("the root element is <{}>, not <robot>", cut(root.tag_name().name())),
+    )
+    .with_help(HELP)
+    .with_span(head(root)))
+}

@@ -1,0 +1,262 @@
+//! The `<link>` and `<joint>` elements of a URDF robot, read into plain
+//! values with the spans their faults are reported at. Only what scara
+//! models is read: `<visual>`, `<collision>`, `<material>`, `<transmission>`,
+//! `<gazebo>`, `<calibration>` and `<safety_controller>` are skipped unread.
+
+use std::ops::Range;
+
+use roxmltree::Node;
+use scara_core::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use scara_core::Link;
+
+use crate::error::{ErrorKind, Result};
+use crate::pose::from_xyz_rpy;
+use crate::urdf::document::{
+    head, is, name, numbers, quoted, required, required_name, required_numbers, single, value_span, Site,
+};
+
+/// What a `<robot>` holds that scara reads, in file order.
+pub(crate) struct Elements<'a> {
+    pub name: &'a str,
+    pub links: Vec<LinkElement<'a>>,
+    pub joints: Vec<JointElement<'a>>,
+    pub warnings: Vec<String>,
+}
+
+/// A `<link>`.
+pub(crate) struct LinkElement<'a> {
+    pub name: &'a str,
+    /// The start of the element.
+    pub span: Range<usize>,
+    /// Its mass properties in the link frame; `None` without `<inertial>`.
+    pub inertial: Option<Link>,
+}
+
+/// A joint's `type`.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Kind {
+    Revolute,
+    Continuous,
+    Prismatic,
+    Fixed,
+}
+
+/// A `<limit>`: each attribute as given, `None` where it is not.
+pub(crate) struct Limit {
+    pub lower: Option<f64>,
+    pub upper: Option<f64>,
+    pub effort: Option<f64>,
+    pub velocity: Option<f64>,
+    pub span: Range<usize>,
+}
+
+/// A `<joint>`.
+pub(crate) struct JointElement<'a> {
+    pub name: &'a str,
+    pub span: Range<usize>,
+    pub kind: Kind,
+    pub parent: &'a str,
+    pub child: &'a str,
+    /// The child link frame in the parent link frame.
+    pub origin: Isometry3<f64>,
+    pub origin_span: Option<Range<usize>>,
+    /// The axis as written (x by default), for moving joints.
+    pub axis: Vector3<f64>,
+    pub limit: Option<Limit>,
+    /// `<dynamics damping friction>`, and the element's span.
+    pub dynamics: Option<([f64; 2], Range<usize>)>,
+    /// The joint a `<mimic>` names, and the element's span.
+    pub mimic: Option<(&'a str, Range<usize>)>,
+}
+
+/// The URDF version of `<robot version>`: 1.0 unless it says otherwise.
+fn version(robot: Node<'_, '_>) -> (u32, u32) {
+    robot
+        .attribute("version")
+        .and_then(|v| {
+            let (major, minor) = v.trim().split_once('.')?;
+            Some((major.parse().ok()?, minor.parse().ok()?))
+        })
+        .unwrap_or((1, 0))
+}
+
+struct Reader {
+    /// URDF 1.1 adds `<origin quat_xyzw>`.
+    quaternions: bool,
+    warnings: Vec<String>,
+}
+
+/// Reads the links and joints of `<robot>`: its direct children, in file order.
+pub(crate) fn read<'a>(robot: Node<'a, '_>) -> Result<Elements<'a>> {
+    let name = name(robot, "name", Site::Robot)?.unwrap_or("");
+    let mut reader = Reader { quaternions: version(robot) >= (1, 1), warnings: Vec::new() };
+    let mut links = Vec::new();
+    let mut joints = Vec::new();
+    for node in robot.children().filter(Node::is_element) {
+        if is(node, "link") {
+            links.push(reader.link(node)?);
+        } else if is(node, "joint") {
+            joints.push(reader.joint(node)?);
+        }
+    }
+    Ok(Elements { name, links, joints, warnings: reader.warnings })
+}
+
+/// The help for an `<inertial>` that lacks a part.
+const INERTIAL: &str = "<inertial><origin xyz=\"…\" rpy=\"…\"/><mass value=\"…\"/>\
+                        <inertia ixx=\"…\" ixy=\"…\" ixz=\"…\" iyy=\"…\" iyz=\"…\" izz=\"…\"/></inertial>";
+
+impl Reader {
+    fn link<'a>(&mut self, node: Node<'a, '_>) -> Result<LinkElement<'a>> {
+        let name = required_name(node, "name", Site::Link("(unnamed)"))?;
+        let site = Site::Link(name);
+        let inertial = match single(node, "inertial", site)? {
+            Some(inertial) => Some(self.inertial(inertial, site)?),
+            None => None,
+        };
+        Ok(LinkElement { name, span: head(node), inertial })
+    }
+
+    fn inertial(&mut self, node: Node<'_, '_>, site: Site<'_>) -> Result<Link> {
+        let origin = self.origin(node, site)?.0;
+        let mass = required(node, "mass", site, INERTIAL)?;
+        let [mass] = required_numbers::<1>(mass, "value", site)?;
+        let inertia = required(node, "inertia", site, INERTIAL)?;
+        // Exporters write rounding dust such as -5.4e-20 for a point mass's moments;
+        // below 1e-15 kg·m² (a gram at a micrometre) an entry is read as zero.
+        let dust = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
+        let mut components = [0.0; 6];
+        for (c, attr) in components.iter_mut().zip(["ixx", "iyy", "izz", "ixy", "ixz", "iyz"]) {
+            *c = dust(required_numbers::<1>(inertia, attr, site)?[0]);
+        }
+        let at_com = Link::from_components(mass, Vector3::zeros(), components);
+        Ok(at_com.transformed(&origin))
+    }
+
+    /// An element's `<origin>`: the pose and the element's span (identity without one).
+    fn origin(&mut self, node: Node<'_, '_>, site: Site<'_>) -> Result<(Isometry3<f64>, Option<Range<usize>>)> {
+        let Some(origin) = single(node, "origin", site)? else { return Ok((Isometry3::identity(), None)) };
+        let xyz = numbers::<3>(origin, "xyz", site)?.unwrap_or([0.0; 3]);
+        let rpy = numbers::<3>(origin, "rpy", site)?;
+        let quaternion = numbers::<4>(origin, "quat_xyzw", site)?;
+        let pose = match quaternion {
+            Some(_) if !self.quaternions => {
+                self.warnings.push(format!(
+                    "{}: <origin quat_xyzw> is ignored, as URDF 1.0 readers do: it needs <robot version=\"1.1\">",
+                    site.element()
+                ));
+                from_xyz_rpy(xyz, rpy.unwrap_or([0.0; 3]))
+            }
+            Some(_) if rpy.is_some() => {
+                return Err(site
+                    .error(ErrorKind::Format, "<origin> has both rpy and quat_xyzw: give one orientation")
+                    .with_quantity("origin")
+                    .with_span(head(origin)))
+            }
+            Some([x, y, z, w]) => {
+                let q = Quaternion::new(w, x, y, z);
+                // A scale keeps the norm of large entries from overflowing.
+                let scale = q.coords.amax();
+                if scale == 0.0 {
+                    return Err(site
+                        .error(
+                            ErrorKind::Format,
+                            "<origin quat_xyzw=\"0 0 0 0\">: a rotation needs a nonzero quaternion",
+                        )
+                        .with_quantity("quat_xyzw")
+                        .with_span(value_span(origin, "quat_xyzw").unwrap_or_else(|| head(origin))));
+                }
+                let rotation = UnitQuaternion::from_quaternion(q / scale);
+                Isometry3::from_parts(Translation3::new(xyz[0], xyz[1], xyz[2]), rotation)
+            }
+            None => from_xyz_rpy(xyz, rpy.unwrap_or([0.0; 3])),
+        };
+        Ok((pose, Some(head(origin))))
+    }
+
+    fn joint<'a>(&mut self, node: Node<'a, '_>) -> Result<JointElement<'a>> {
+        let name = required_name(node, "name", Site::Joint("(unnamed)"))?;
+        let site = Site::Joint(name);
+        let span = head(node);
+        let Some(kind) = node.attributes().find(|a| a.name() == "type" && a.namespace().is_none()) else {
+            return Err(site
+                .error(ErrorKind::Format, "<joint> has no type attribute")
+                .with_quantity("type")
+                .with_help("type=\"revolute\", \"continuous\", \"prismatic\" or \"fixed\"")
+                .with_span(span));
+        };
+        let kind = match kind.value() {
+            "revolute" => Kind::Revolute,
+            "continuous" => Kind::Continuous,
+            "prismatic" => Kind::Prismatic,
+            "fixed" => Kind::Fixed,
+            other @ ("floating" | "planar" | "spherical") => {
+                return Err(site
+                    .error(ErrorKind::Unsupported, format!("joint type \"{other}\" is not supported"))
+                    .with_quantity("type")
+                    .with_help("scara models revolute, continuous, prismatic and fixed joints")
+                    .with_span(span));
+            }
+            other => {
+                return Err(site
+                    .error(ErrorKind::Format, format!("joint type {} is not a URDF joint type", quoted(other)))
+                    .with_quantity("type")
+                    .with_help("type=\"revolute\", \"continuous\", \"prismatic\" or \"fixed\"")
+                    .with_span(kind.range_value()));
+            }
+        };
+        let link = |role: &str| -> Result<&'a str> {
+            let help = format!("<{role} link=\"…\"/> naming a <link>");
+            let element = required(node, role, site, &help)?;
+            required_name(element, "link", site).map_err(|e| e.with_quantity(role))
+        };
+        let parent = link("parent")?;
+        let child = link("child")?;
+        let (origin, origin_span) = self.origin(node, site)?;
+        let moving = kind != Kind::Fixed;
+        let mut axis = Vector3::x();
+        let mut limit = None;
+        let mut dynamics = None;
+        let mut mimic = None;
+        if moving {
+            if let Some(a) = single(node, "axis", site)? {
+                axis = Vector3::from(required_numbers::<3>(a, "xyz", site)?);
+            }
+            if let Some(l) = single(node, "limit", site)? {
+                limit = Some(read_limit(l, site)?);
+            }
+            if let Some(d) = single(node, "dynamics", site)? {
+                let damping = numbers::<1>(d, "damping", site)?.map_or(0.0, |[v]| v);
+                let friction = numbers::<1>(d, "friction", site)?.map_or(0.0, |[v]| v);
+                dynamics = Some(([damping, friction], head(d)));
+            }
+            if let Some(m) = single(node, "mimic", site)? {
+                mimic = Some((required_name(m, "joint", site)?, head(m)));
+            }
+        }
+        Ok(JointElement { name, span, kind, parent, child, origin, origin_span, axis, limit, dynamics, mimic })
+    }
+}
+
+/// A `<limit>`; effort and velocity, where given, are zero or positive.
+fn read_limit(node: Node<'_, '_>, site: Site<'_>) -> Result<Limit> {
+    let one = |attr: &str| numbers::<1>(node, attr, site).map(|v| v.map(|[x]| x));
+    let mut limit =
+        Limit { lower: one("lower")?, upper: one("upper")?, effort: None, velocity: None, span: head(node) };
+    for (attr, quantity) in [("effort", "effort_limit"), ("velocity", "velocity_limit")] {
+        let value = one(attr)?;
+        if let Some(v) = value.filter(|v| *v < 0.0) {
+            let span = value_span(node, attr).unwrap_or_else(|| head(node));
+            return Err(site
+                .error(ErrorKind::Physics, format!("<limit {attr}=\"{v}\">: the {attr} limit is negative"))
+                .with_quantity(quantity)
+                .with_help("<limit velocity=\"…\" effort=\"…\"/>, zero or positive")
+                .with_span(span));
+        }
+        match attr {
+            "effort" => limit.effort = value,
+            _ => limit.velocity = value,
+        }
+    }
+    Ok(limit)
+}

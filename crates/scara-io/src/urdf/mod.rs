@@ -1,0 +1,51 @@
+//! URDF robots: the file parsed once as XML, its links and joints read with
+//! their positions, fixed joints merged, axes folded, the tree walked
+//! depth-first in Pinocchio's order.
+//!
+//! The model is built from the XML document itself rather than through a
+//! URDF crate, because scara must know what the file says and where: whether
+//! an element is there at all (a `<limit>`, an `<inertial>`, an `<inertia>`),
+//! the line of every value, and every number as written (a vector with a word
+//! in it is an error, not three numbers found among four tokens).
+
+use std::sync::Arc;
+
+use scara_core::Quantity;
+
+use crate::build::build_robot;
+use crate::error::Result;
+use crate::robot::{LoadedRobot, SourceFormat};
+
+mod document;
+mod elements;
+mod tree;
+
+#[cfg(test)]
+mod tests;
+
+/// Loads a robot from URDF text.
+pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
+    let doc = document::parse(text)?;
+    let robot = document::robot(&doc)?;
+    let elements = elements::read(robot)?;
+    let name = elements.name.to_string();
+    let tree::Model { build, spans, warnings } = tree::model(text, elements)?;
+    let locate = |joint: Option<usize>, quantity: Option<Quantity>| {
+        let spans = spans.get(joint?)?;
+        Some(match quantity {
+            // Link properties point at the child link.
+            Some(Quantity::Mass | Quantity::CenterOfMass | Quantity::Inertia) => spans.link.clone(),
+            Some(Quantity::PositionLimits | Quantity::VelocityLimit | Quantity::EffortLimit) => {
+                spans.limit.clone().unwrap_or_else(|| spans.joint.clone())
+            }
+            Some(Quantity::Viscous | Quantity::Coulomb) => {
+                spans.dynamics.clone().unwrap_or_else(|| spans.joint.clone())
+            }
+            Some(Quantity::Placement) => spans.origin.clone().unwrap_or_else(|| spans.joint.clone()),
+            _ => spans.joint.clone(),
+        })
+    };
+    let mut loaded = build_robot(build, name, SourceFormat::Urdf, locate)?;
+    loaded.warnings = warnings;
+    Ok(loaded)
+}
