@@ -43,10 +43,19 @@ fn finite_link(link: &Link) -> bool {
     link.mass.is_finite() && link.com.iter().all(|v| v.is_finite()) && link.inertia.iter().all(|v| v.is_finite())
 }
 
-/// The first of several names, for a message: at most five, and how many more.
-fn listed<'a>(names: impl ExactSizeIterator<Item = &'a str>) -> String {
+/// The first of several names, for a message: at most five, each cut and
+/// escaped as [`quoted`] does (in quotes or not), and how many more.
+fn listed<'a>(names: impl ExactSizeIterator<Item = &'a str>, in_quotes: bool) -> String {
     let total = names.len();
-    let mut shown: Vec<String> = names.take(5).map(str::to_string).collect();
+    let show = |name: &str| {
+        let q = quoted(name);
+        if in_quotes {
+            q
+        } else {
+            q[1..q.len() - 1].to_string()
+        }
+    };
+    let mut shown: Vec<String> = names.take(5).map(show).collect();
     if total > 5 {
         shown.push(format!("and {} more", total - 5));
     }
@@ -264,7 +273,7 @@ impl Topology {
                     format!(
                         "the robot has {} root links: {}",
                         several.len(),
-                        listed(several.iter().map(|&i| links[i].name))
+                        listed(several.iter().map(|&i| links[i].name), false)
                     ),
                 )
                 .with_help("one link, the base, may have no parent joint; connect the others with joints")
@@ -297,7 +306,7 @@ impl Topology {
             ErrorKind::Unsupported,
             format!(
                 "the joints {} form a loop, apart from the root link",
-                listed(path.iter().map(|&j| joints[j].name))
+                listed(path.iter().map(|&j| joints[j].name), true)
             ),
         )
         .with_joint(joints[first].name)
