@@ -8,9 +8,10 @@
 
 use std::time::{Duration, Instant};
 
+use std::sync::Arc;
+
 use crate::error::{ErrorKind, LoadError};
-use crate::load::load_str;
-use crate::robot::{LoadedRobot, SourceFormat};
+use crate::robot::LoadedRobot;
 
 /// `f` on a thread of `kb` kB of stack.
 fn on_stack<T: Send + 'static>(kb: usize, f: impl FnOnce() -> T + Send + 'static) -> T {
@@ -20,7 +21,11 @@ fn on_stack<T: Send + 'static>(kb: usize, f: impl FnOnce() -> T + Send + 'static
 
 fn load(text: &str) -> Result<LoadedRobot, LoadError> {
     let text = text.to_string();
-    on_stack(8 << 10, move || load_str(&text, SourceFormat::Urdf, None))
+    // As `load_str` does: the text attached, for the line and column.
+    on_stack(8 << 10, move || {
+        let text: Arc<str> = Arc::from(text);
+        super::load(&text).map_err(|e| e.with_source(&text))
+    })
 }
 
 /// The reader alone (XML, elements, tree: no core validation) on a small
