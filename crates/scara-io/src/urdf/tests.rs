@@ -188,6 +188,10 @@ fn deep_nesting_and_long_chains_neither_recurse_nor_take_long() {
     }
     let e = refused(&robot(&body));
     assert!(e.message.contains("128") && e.message.contains("10000"), "{e}");
+    // A misspelt link among 100,000: the error without a suggestion, at once.
+    let links: String = (0..100_000).map(|i| format!("<link name=\"link_number_{i}\"/>\n")).collect();
+    let e = refused(&robot(&format!("{links}{}", revolute("j", "link_number_0", "link_numbr_1"))));
+    assert!(e.message.contains("\"link_numbr_1\" is not defined") && e.help.is_none(), "{e}");
     // More nodes than the documented limit.
     let e = refused(&robot(&"<x/>".repeat(super::document::MAX_NODES as usize + 1)));
     assert!(e.message.contains("more than 1000000"), "{e}");

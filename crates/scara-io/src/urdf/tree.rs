@@ -210,8 +210,9 @@ impl Topology {
                             .with_joint(joint.name)
                             .with_quantity(role)
                             .with_span(joint.span.clone());
-                    // Typos are short: a long name is not compared (the distance is quadratic).
-                    if link.len() <= 64 {
+                    // Typos are short, and looked for among a robot's worth of links:
+                    // the distance is quadratic in a name's length.
+                    if link.len() <= 64 && links.len() <= 10_000 {
                         let close = did_you_mean(link, links.iter().map(|l| l.name).filter(|n| n.len() <= 64));
                         if let Some(close) = close {
                             e = e.with_help(format!("did you mean {}?", quoted(close)));
