@@ -63,6 +63,18 @@ pub enum Quantity {
     Tolerance,
     /// Feedback gains.
     Gain,
+    /// The mass matrix D(q), a result.
+    MassMatrix,
+    /// The velocity terms h(q, q̇), a result.
+    VelocityTerms,
+    /// The gravity torques g(q), a result.
+    GravityTorques,
+    /// The Coriolis matrix C(q, q̇), a result.
+    CoriolisMatrix,
+    /// A frame's world pose, a result.
+    Pose,
+    /// A geometric Jacobian, a result.
+    Jacobian,
 }
 
 impl Quantity {
@@ -95,6 +107,12 @@ impl Quantity {
             Quantity::Step => "dt",
             Quantity::Tolerance => "tolerance",
             Quantity::Gain => "gain",
+            Quantity::MassMatrix => "mass matrix",
+            Quantity::VelocityTerms => "velocity terms",
+            Quantity::GravityTorques => "gravity torques",
+            Quantity::CoriolisMatrix => "Coriolis matrix",
+            Quantity::Pose => "pose",
+            Quantity::Jacobian => "Jacobian",
         }
     }
 }
@@ -211,6 +229,17 @@ pub enum Error {
         /// The last valid index.
         last: usize,
     },
+    /// A number of a sample along a motion (a state or a torque) is NaN or
+    /// infinite: the motion or the torques overflowed at that time.
+    #[error("at t = {t} s: {}{quantity} is not a finite number", JointPrefix(*joint))]
+    NonFiniteSample {
+        /// Time of the sample, s.
+        t: f64,
+        /// The joint, if the quantity is a joint's.
+        joint: Option<usize>,
+        /// The quantity at fault.
+        quantity: Quantity,
+    },
     /// The mass matrix is singular: a chain of massless links with no armature.
     #[error("the mass matrix is singular at joint {joint}: it and the links it moves have no mass or inertia along its axis, and it has no armature")]
     SingularMassMatrix {
@@ -247,6 +276,14 @@ pub enum Error {
         /// The step size, s.
         step: f64,
     },
+    /// A forward simulation diverged: its state became NaN or infinite.
+    #[error("the simulation diverged at t = {t} s with a step of {step} s: the state is no longer finite (shorten the step, or use an adaptive integrator)")]
+    Diverged {
+        /// The time of the last finite state, s.
+        t: f64,
+        /// The step that left it, s.
+        step: f64,
+    },
     /// The closed form of the 3-axis SCARA was asked of a robot of another shape.
     #[error("the SCARA closed form does not apply: {reason}")]
     NotScara {
@@ -271,7 +308,9 @@ impl Error {
     /// The joint the error is about, if any.
     pub fn joint(&self) -> Option<usize> {
         match *self {
-            Error::NonFinite { joint, .. } | Error::NotARotation { joint, .. } => joint,
+            Error::NonFinite { joint, .. }
+            | Error::NonFiniteSample { joint, .. }
+            | Error::NotARotation { joint, .. } => joint,
             Error::Negative { joint, .. }
             | Error::InertiaNotSymmetric { joint, .. }
             | Error::InertiaNotPositive { joint, .. }
@@ -287,12 +326,13 @@ impl Error {
     pub fn quantity(&self) -> Option<Quantity> {
         match *self {
             Error::NonFinite { quantity, .. }
+            | Error::NonFiniteSample { quantity, .. }
             | Error::Negative { quantity, .. }
             | Error::NotARotation { quantity, .. }
             | Error::DimensionMismatch { quantity, .. }
             | Error::NotPositive { quantity, .. } => Some(quantity),
             Error::TimesNotIncreasing { .. } => Some(Quantity::Time),
-            Error::StepTooSmall { .. } | Error::TooManySamples { .. } => Some(Quantity::Step),
+            Error::StepTooSmall { .. } | Error::TooManySamples { .. } | Error::Diverged { .. } => Some(Quantity::Step),
             Error::InertiaNotSymmetric { .. } | Error::InertiaNotPositive { .. } | Error::InertiaTriangle { .. } => {
                 Some(Quantity::Inertia)
             }
@@ -302,6 +342,31 @@ impl Error {
             Error::SingularMassMatrix { .. } => Some(Quantity::Mass),
             _ => None,
         }
+    }
+}
+
+/// Checks that every number of a result is finite; the front ends call it
+/// on everything they hand a user (torques, terms, poses, Jacobians,
+/// samples), so that an overflow is an error instead of a NaN in a table.
+///
+/// `values` holds one or more rows of `dof` numbers, one per joint (a τ, a
+/// batch of τ row by row, a matrix whose rows or columns are the joints):
+/// the joint named is that of the first value that is not finite, its index
+/// modulo `dof` (no joint for `dof` 0).
+///
+/// # Errors
+/// [`Error::NonFinite`] with `quantity` and the joint.
+///
+/// ```
+/// use scara_core::{check_finite_output, Error, Quantity};
+/// assert_eq!(check_finite_output(Quantity::Torque, &[1.0, 2.0, 3.0], 3), Ok(()));
+/// let err = check_finite_output(Quantity::Torque, &[1.0, 2.0, 3.0, 4.0, f64::NAN, 6.0], 3);
+/// assert_eq!(err, Err(Error::NonFinite { joint: Some(1), quantity: Quantity::Torque }));
+/// ```
+pub fn check_finite_output(quantity: Quantity, values: &[f64], dof: usize) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(Error::NonFinite { joint: (dof > 0).then(|| k % dof), quantity }),
     }
 }
 

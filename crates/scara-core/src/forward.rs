@@ -2,7 +2,7 @@
 //! composite-rigid-body mass matrix and a Cholesky solve, without allocation.
 
 use crate::crba::composite_rigid_body;
-use crate::error::{Error, Result};
+use crate::error::{check_finite_output, Error, Quantity, Result};
 use crate::friction::{add_friction, Friction};
 use crate::model::Robot;
 use crate::rnea::{check_state, rnea_without_friction};
@@ -11,10 +11,17 @@ use crate::workspace::Workspace;
 /// Solves A x = b in place for the symmetric positive definite A held in the
 /// lower triangle of `a[..n][..n]`, by Cholesky (A = L Lᵀ, L overwriting A).
 /// Written out because nalgebra's decompositions of run-time sizes need a heap.
+///
+/// A pivot that is NaN or infinite is an overflow of the mass matrix
+/// ([`Error::NonFinite`]), not a singularity; only a real pivot ≤ 0 is
+/// [`Error::SingularMassMatrix`].
 fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64], n: usize) -> Result<()> {
     for j in 0..n {
         let pivot = a[j][j] - (0..j).map(|k| a[j][k] * a[j][k]).sum::<f64>();
-        if pivot.is_nan() || pivot <= 0.0 {
+        if !pivot.is_finite() {
+            return Err(Error::NonFinite { joint: Some(j), quantity: Quantity::MassMatrix });
+        }
+        if pivot <= 0.0 {
             return Err(Error::SingularMassMatrix { joint: j });
         }
         let l_jj = nalgebra::ComplexField::sqrt(pivot);
@@ -38,7 +45,9 @@ fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64], n: usize
 /// says. Inverts [`rnea_into`](crate::rnea_into).
 ///
 /// # Errors
-/// A dimension mismatch, or [`Error::SingularMassMatrix`].
+/// A dimension mismatch; [`Error::NonFinite`] for a q, q̇ or τ that is not
+/// finite, or for a mass matrix or q̈ that overflowed;
+/// [`Error::SingularMassMatrix`] where D(q) is singular.
 pub fn forward_dynamics_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
@@ -50,6 +59,9 @@ pub fn forward_dynamics_into<const N: usize>(
 ) -> Result<()> {
     check_state(robot, q, qd, qdd, tau)?;
     let n = robot.dof();
+    check_finite_output(Quantity::Position, q, n)?;
+    check_finite_output(Quantity::Velocity, qd, n)?;
+    check_finite_output(Quantity::Torque, tau, n)?;
     // The bias h + g + friction is the torque that gives q̈ = 0; it is
     // computed into qdd, which then becomes τ − bias and, solved, q̈.
     let zero = [0.0; N];
@@ -66,7 +78,9 @@ pub fn forward_dynamics_into<const N: usize>(
     composite_rigid_body(robot, &mut ws.composite, &ws.links.r, &ws.links.p, |i, k, value| {
         mass[i.max(k)][i.min(k)] = value
     });
-    cholesky_solve(mass, qdd, n)
+    cholesky_solve(mass, qdd, n)?;
+    // Finite D and τ can still give an overflowed bias or q̈.
+    check_finite_output(Quantity::Acceleration, qdd, n)
 }
 
 /// Forward dynamics, friction included; see [`forward_dynamics_into`].

@@ -70,7 +70,7 @@ mod workspace;
 
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
-pub use error::{Error, Quantity, Result};
+pub use error::{check_finite_output, Error, Quantity, Result};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
 pub use kinematics::{forward_kinematics_into, jacobian_into, Frame};

@@ -68,6 +68,11 @@ struct Phase<const N: usize> {
 impl<const N: usize> Phase<N> {
     const ZERO: Self = Phase { q: [0.0; N], qd: [0.0; N] };
 
+    /// Whether the first n entries of q and q̇ are all finite.
+    fn is_finite(&self, n: usize) -> bool {
+        self.q[..n].iter().chain(&self.qd[..n]).all(|v| v.is_finite())
+    }
+
     /// Entry i of the 2n-vector (q, q̇).
     fn get(&self, i: usize, n: usize) -> f64 {
         if i < n {
@@ -206,10 +211,27 @@ fn dormand_prince_step<const N: usize, I: TorqueInput<N>>(
     Ok((trial, nalgebra::ComplexField::sqrt(sum / (2 * n) as f64)))
 }
 
+/// A fixed step's result, or [`Error::Diverged`] where the step from t of
+/// length h left the finite numbers (a stage or the state reached NaN or
+/// infinity).
+fn finite_step<const N: usize>(step: Result<Phase<N>>, n: usize, t: f64, h: f64) -> Result<Phase<N>> {
+    match step {
+        Ok(y) if y.is_finite(n) => Ok(y),
+        Ok(_) | Err(Error::NonFinite { .. }) => Err(Error::Diverged { t, step: h }),
+        Err(e) => Err(e),
+    }
+}
+
 /// Forward simulation: integrates q̈ = D⁻¹(τ − h − g − friction) from (q0, q̇0)
 /// at the grid's start, under `input`, and hands `sink` the state at every
 /// grid time. The fixed-step integrators step by the grid's dt; the adaptive
 /// one chooses its steps and lands on every grid time.
+///
+/// # Errors
+/// [`Error::NonFinite`] for an initial state or torque that is not finite;
+/// [`Error::Diverged`] when the state stops being finite (the time and step
+/// size are in the error); [`Error::StepTooSmall`] when the adaptive
+/// integrator cannot meet its tolerances; the errors of forward dynamics.
 #[allow(clippy::too_many_arguments)]
 pub fn forward<const N: usize, I: TorqueInput<N>>(
     robot: &Robot<N>,
@@ -241,35 +263,61 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
         while t < t_out {
             match integrator {
                 Integrator::Rk4 => {
-                    y = rk4_step(&mut f, ws, t, t_out - t, &y)?;
-                    t = t_out;
+                    y = finite_step(rk4_step(&mut f, ws, t, t_out - t, &y), n, t, t_out - t)?;
+                    (t, h) = (t_out, t_out - t);
                     stats.steps += 1;
                 }
                 Integrator::SemiImplicitEuler => {
-                    y = semi_implicit_euler_step(&mut f, ws, t, t_out - t, &y)?;
-                    t = t_out;
+                    y = finite_step(semi_implicit_euler_step(&mut f, ws, t, t_out - t, &y), n, t, t_out - t)?;
+                    (t, h) = (t_out, t_out - t);
                     stats.steps += 1;
                 }
                 Integrator::DormandPrince { rtol, atol } => {
                     h = h.min(t_out - t);
-                    let (trial, error) = dormand_prince_step(&mut f, ws, t, h, &y, rtol, atol)?;
-                    if error <= 1.0 {
-                        let reached = t + h;
-                        y = trial;
-                        t = if t_out - reached <= 1e-12 * t_out.abs().max(1.0) { t_out } else { reached };
-                        stats.steps += 1;
+                    // A trial that leaves the finite numbers is rejected like one
+                    // too inaccurate, and the step shrinks as far as it may.
+                    let error = match dormand_prince_step(&mut f, ws, t, h, &y, rtol, atol) {
+                        Ok((trial, error)) if error.is_finite() && trial.is_finite(n) => {
+                            if error <= 1.0 {
+                                let reached = t + h;
+                                y = trial;
+                                t = if t_out - reached <= 1e-12 * t_out.abs().max(1.0) { t_out } else { reached };
+                                stats.steps += 1;
+                            } else {
+                                stats.rejected += 1;
+                            }
+                            error
+                        }
+                        Ok(_) | Err(Error::NonFinite { .. }) => {
+                            stats.rejected += 1;
+                            f64::INFINITY
+                        }
+                        Err(e) => return Err(e),
+                    };
+                    let factor = if error == 0.0 {
+                        5.0
+                    } else if error.is_finite() {
+                        0.9 * nalgebra::ComplexField::powf(error, -0.2)
                     } else {
-                        stats.rejected += 1;
-                    }
-                    let factor = if error == 0.0 { 5.0 } else { 0.9 * nalgebra::ComplexField::powf(error, -0.2) };
+                        0.2
+                    };
                     h *= factor.clamp(0.2, 5.0);
                     if h <= 1e-12 * t.abs().max(1.0) {
-                        return Err(Error::StepTooSmall { t, step: h });
+                        return Err(if error.is_finite() {
+                            Error::StepTooSmall { t, step: h }
+                        } else {
+                            Error::Diverged { t, step: h }
+                        });
                     }
                 }
             }
         }
-        f.accelerate(ws, t, &y.q[..n], &y.qd[..n], &mut qdd[..n], &mut tau[..n])?;
+        let at = f.accelerate(ws, t, &y.q[..n], &y.qd[..n], &mut qdd[..n], &mut tau[..n]);
+        match at {
+            // The first sample is the initial state: its faults are the caller's.
+            Err(Error::NonFinite { .. }) if step > 0 => return Err(Error::Diverged { t, step: h }),
+            at => at?,
+        }
         sink(&ForwardSample { t, q: &y.q[..n], qd: &y.qd[..n], qdd: &qdd[..n], tau: &tau[..n] })?;
     }
     stats.evaluations = f.evaluations;

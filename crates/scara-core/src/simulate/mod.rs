@@ -8,7 +8,7 @@ mod integrate;
 pub use integrate::{forward, ForwardSample, ForwardStats, Integrator};
 
 use crate::closed_form::{closed_form_into, ScaraParameters};
-use crate::error::{Error, Quantity, Result};
+use crate::error::{check_finite_output, Error, Quantity, Result};
 use crate::friction::Friction;
 use crate::lagrange::lagrange_into;
 use crate::model::{check_len, Robot};
@@ -85,7 +85,7 @@ pub struct PrescribedSample<'a> {
     pub qdd: &'a [f64],
     /// τ by Recursive Newton-Euler.
     pub rnea: &'a [f64],
-    /// τ by Euler-Lagrange.
+    /// τ by Euler-Lagrange; empty where [`prescribed_with`] was told to leave it out.
     pub lagrange: &'a [f64],
     /// τ by the SCARA closed form, where it applies.
     pub closed_form: Option<&'a [f64]>,
@@ -94,26 +94,61 @@ pub struct PrescribedSample<'a> {
 /// Inverse dynamics along a prescribed motion: at every time of `grid`,
 /// the motion's (q, q̇, q̈) and τ by every method that applies, handed to
 /// `sink`. The closed form is computed for robots of the seed SCARA's shape.
+///
+/// # Errors
+/// [`Error::NonFiniteSample`] (with the time, joint and quantity) where the
+/// motion or a torque is not finite; the errors of `sink`.
 pub fn prescribed<const N: usize, M: Motion>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
     motion: &M,
     grid: TimeGrid,
     friction: Friction,
+    sink: impl FnMut(&PrescribedSample<'_>) -> Result<()>,
+) -> Result<()> {
+    prescribed_with(robot, ws, motion, grid, friction, true, sink)
+}
+
+/// [`prescribed`], with Euler-Lagrange (O(n⁴) per sample) only when
+/// `lagrange` is true; otherwise [`PrescribedSample::lagrange`] is empty.
+/// Front ends leave it out where a run would take too long.
+///
+/// # Errors
+/// As [`prescribed`].
+pub fn prescribed_with<const N: usize, M: Motion>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    motion: &M,
+    grid: TimeGrid,
+    friction: Friction,
+    lagrange: bool,
     mut sink: impl FnMut(&PrescribedSample<'_>) -> Result<()>,
 ) -> Result<()> {
     let n = robot.dof();
     check_len(Quantity::Position, n, motion.dof())?;
     let scara = ScaraParameters::from_robot(robot).is_ok();
     let ([mut q, mut qd, mut qdd], [mut by_rnea, mut by_lagrange, mut by_closed_form]) = ([[0.0; N]; 3], [[0.0; N]; 3]);
+    let lagrange_len = if lagrange { n } else { 0 };
     for k in 0..=grid.steps {
         let t = grid.time(k);
         motion.sample(t, &mut q[..n], &mut qd[..n], &mut qdd[..n]);
         let (q, qd, qdd) = (&q[..n], &qd[..n], &qdd[..n]);
+        let at_t = |e: Error| match e {
+            Error::NonFinite { joint, quantity } => Error::NonFiniteSample { t, joint, quantity },
+            e => e,
+        };
+        for (quantity, values) in [(Quantity::Position, q), (Quantity::Velocity, qd), (Quantity::Acceleration, qdd)] {
+            check_finite_output(quantity, values, n).map_err(at_t)?;
+        }
         rnea_into(robot, ws, q, qd, qdd, friction, &mut by_rnea[..n])?;
-        lagrange_into(robot, ws, q, qd, qdd, friction, &mut by_lagrange[..n])?;
+        check_finite_output(Quantity::Torque, &by_rnea[..n], n).map_err(at_t)?;
+        if lagrange {
+            lagrange_into(robot, ws, q, qd, qdd, friction, &mut by_lagrange[..n])?;
+            check_finite_output(Quantity::Torque, &by_lagrange[..n], n).map_err(at_t)?;
+        }
         if scara {
             closed_form_into(robot, q, qd, qdd, friction, &mut by_closed_form[..n])?;
+            check_finite_output(Quantity::Torque, &by_closed_form[..n], n).map_err(at_t)?;
         }
         sink(&PrescribedSample {
             t,
@@ -121,7 +156,7 @@ pub fn prescribed<const N: usize, M: Motion>(
             qd,
             qdd,
             rnea: &by_rnea[..n],
-            lagrange: &by_lagrange[..n],
+            lagrange: &by_lagrange[..lagrange_len],
             closed_form: scara.then_some(&by_closed_form[..n]),
         })?;
     }
