@@ -1,8 +1,15 @@
 //! The command line: every command, its arguments and their defaults (clap derive).
+//!
+//! Flags that do not apply to a command are refused, not ignored: clap's
+//! `requires` where it can say so (the flags of `--forward`, `--deg` with
+//! no list), else a check where the flags are read (`--kp`/`--kd` without
+//! `--torque computed`, `--rtol`/`--atol` without `--integrator dopri`,
+//! `--format` with `convert`). Defaults of flags that another flag governs
+//! are applied where they are read, so that only a flag given is checked.
 
 use std::path::PathBuf;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{ArgGroup, Args, Parser, Subcommand};
 use scara_core::simulate::{Integrator, TimeGrid};
 use scara_io::TorqueSpec;
 
@@ -11,9 +18,9 @@ use crate::render::OutputFormat;
 #[derive(Parser)]
 #[command(name = "scara-cli", version, about = "Robot dynamics of TOML and URDF robots: torques, kinematics, terms")]
 pub struct Cli {
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, global = true, default_value_t = OutputFormat::Table)]
-    pub format: OutputFormat,
+    /// Output format [default: table].
+    #[arg(long, short = 'f', value_enum, global = true)]
+    pub format: Option<OutputFormat>,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -48,6 +55,7 @@ pub struct RobotArg {
 
 /// A joint state from the command line; each vector defaults to the file's `[state]`, else zeros.
 #[derive(Args, Clone, Default)]
+#[group(skip)]
 pub struct StateArgs {
     /// Joint positions, comma-separated (rad or m; degrees with --deg).
     #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
@@ -59,7 +67,34 @@ pub struct StateArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
     pub qdd: Option<String>,
     /// Read the revolute joints' entries of --q, --qd, --qdd in degrees.
-    #[arg(long)]
+    #[arg(long, requires = "lists")]
+    pub deg: bool,
+}
+
+/// Joint positions from the command line, for the commands that need no velocities.
+#[derive(Args, Clone, Default)]
+#[group(skip)]
+pub struct PositionArgs {
+    /// Joint positions, comma-separated (rad or m; degrees with --deg) [default: the file's [state], else zeros].
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
+    pub q: Option<String>,
+    /// Read the revolute joints' entries of --q in degrees.
+    #[arg(long, requires = "q")]
+    pub deg: bool,
+}
+
+/// Joint positions and velocities from the command line, for the commands that need no accelerations.
+#[derive(Args, Clone, Default)]
+#[group(skip)]
+pub struct PositionVelocityArgs {
+    /// Joint positions, comma-separated (rad or m; degrees with --deg) [default: the file's [state], else zeros].
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
+    pub q: Option<String>,
+    /// Joint velocities, comma-separated (rad/s or m/s) [default: the file's [state], else zeros].
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
+    pub qd: Option<String>,
+    /// Read the revolute joints' entries of --q and --qd in degrees.
+    #[arg(long, requires = "lists")]
     pub deg: bool,
 }
 
@@ -77,6 +112,7 @@ pub enum Method {
 }
 
 #[derive(Args)]
+#[command(group = ArgGroup::new("lists").args(["q", "qd", "qdd"]).multiple(true))]
 pub struct TorquesArgs {
     /// Robot file (.toml or .urdf); without it, the built-in seed SCARA.
     pub robot: Option<PathBuf>,
@@ -94,14 +130,14 @@ pub struct TorquesArgs {
 pub struct FkArgs {
     pub robot: PathBuf,
     #[command(flatten)]
-    pub state: StateArgs,
+    pub state: PositionArgs,
 }
 
 #[derive(Args)]
 pub struct JacobianArgs {
     pub robot: PathBuf,
     #[command(flatten)]
-    pub state: StateArgs,
+    pub state: PositionArgs,
     /// The frame: a joint's name (its link frame) or "tool".
     #[arg(long, default_value = "tool")]
     pub frame: String,
@@ -117,10 +153,11 @@ pub enum MassMatrixMethod {
 }
 
 #[derive(Args)]
+#[command(group = ArgGroup::new("lists").args(["q", "qd"]).multiple(true))]
 pub struct TermsArgs {
     pub robot: PathBuf,
     #[command(flatten)]
-    pub state: StateArgs,
+    pub state: PositionVelocityArgs,
     /// The algorithm of the mass matrix D(q); h, g and C are Euler-Lagrange's.
     #[arg(long, value_enum, default_value_t = MassMatrixMethod::Crba)]
     pub method: MassMatrixMethod,
@@ -165,6 +202,7 @@ pub enum IntegratorName {
 }
 
 #[derive(Args)]
+#[command(group = ArgGroup::new("lists").args(["q", "qd", "qdd"]).multiple(true))]
 pub struct SimulateArgs {
     /// Robot file (.toml or .urdf); without it, the built-in seed SCARA and the seed's motion.
     pub robot: Option<PathBuf>,
@@ -183,24 +221,53 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub forward: bool,
     /// With --forward: zero, computed (computed-torque tracking of the motion), or
-    /// constant:<one number per joint, comma-separated, N·m or N>.
-    #[arg(long, default_value = "zero", allow_hyphen_values = true, value_name = "INPUT")]
-    pub torque: String,
-    /// Position gains of --torque computed, 1/s²: one number for all joints, or one per joint.
-    #[arg(long, default_value_t = TorqueSpec::DEFAULT_KP.to_string(), value_name = "GAINS")]
-    pub kp: String,
-    /// Velocity gains of --torque computed, 1/s: one number for all joints, or one per joint.
-    #[arg(long, default_value_t = TorqueSpec::DEFAULT_KD.to_string(), value_name = "GAINS")]
-    pub kd: String,
-    /// With --forward: the integrator.
-    #[arg(long, value_enum, default_value_t = IntegratorName::Rk4)]
-    pub integrator: IntegratorName,
-    /// Relative tolerance of --integrator dopri.
-    #[arg(long, default_value_t = Integrator::DEFAULT_RTOL, allow_hyphen_values = true)]
-    pub rtol: f64,
-    /// Absolute tolerance of --integrator dopri (rad or m, and per s).
-    #[arg(long, default_value_t = Integrator::DEFAULT_ATOL, allow_hyphen_values = true)]
-    pub atol: f64,
+    /// constant:<one number per joint, comma-separated, N·m or N> [default: zero].
+    #[arg(long, requires = "forward", allow_hyphen_values = true, value_name = "INPUT")]
+    pub torque: Option<String>,
+    #[arg(
+        long,
+        requires = "torque",
+        allow_hyphen_values = true,
+        value_name = "GAINS",
+        help = format!(
+            "Position gains of --torque computed, 1/s²: one number for all joints, or one per joint [default: {}]",
+            TorqueSpec::DEFAULT_KP
+        )
+    )]
+    pub kp: Option<String>,
+    #[arg(
+        long,
+        requires = "torque",
+        allow_hyphen_values = true,
+        value_name = "GAINS",
+        help = format!(
+            "Velocity gains of --torque computed, 1/s: one number for all joints, or one per joint [default: {}]",
+            TorqueSpec::DEFAULT_KD
+        )
+    )]
+    pub kd: Option<String>,
+    /// With --forward: the integrator [default: rk4].
+    #[arg(long, value_enum, requires = "forward")]
+    pub integrator: Option<IntegratorName>,
+    #[arg(
+        long,
+        requires = "integrator",
+        allow_hyphen_values = true,
+        value_name = "RTOL",
+        help = format!("Relative tolerance of --integrator dopri [default: {:e}]", Integrator::DEFAULT_RTOL)
+    )]
+    pub rtol: Option<f64>,
+    #[arg(
+        long,
+        requires = "integrator",
+        allow_hyphen_values = true,
+        value_name = "ATOL",
+        help = format!(
+            "Absolute tolerance of --integrator dopri (rad or m, and per s) [default: {:e}]",
+            Integrator::DEFAULT_ATOL
+        )
+    )]
+    pub atol: Option<f64>,
     /// Prescribed: --q/--qd/--qdd make a constant-acceleration motion. With --forward: the initial
     /// --q/--qd [default: the file's [state], else the motion at t = 0].
     #[command(flatten)]

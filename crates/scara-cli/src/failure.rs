@@ -62,6 +62,22 @@ fn print_load_error(stderr: &mut impl Write, e: &LoadError) {
     }
 }
 
+/// Why a write or read failed, as a sentence without Rust's "(os error N)".
+pub fn io_reason(e: &std::io::Error) -> String {
+    let text = e.to_string();
+    match text.find(" (os error") {
+        Some(at) => text[..at].to_string(),
+        None => text,
+    }
+}
+
+/// Checks a result finite before it is shown ([`scara_core::check_finite_output`]):
+/// `values` holds rows of one number per joint; an overflow is a failure
+/// naming the joint and the quantity.
+pub fn finite(loaded: &LoadedRobot, quantity: scara_core::Quantity, values: &[f64]) -> Result<(), Failure> {
+    scara_core::check_finite_output(quantity, values, loaded.robot.dof()).map_err(core_failure(loaded))
+}
+
 /// A core error as a failure of bad input, its joint named as the robot
 /// file names it ([`LoadedRobot::describe`]).
 pub fn core_failure(loaded: &LoadedRobot) -> impl Fn(scara_core::Error) -> Failure + '_ {

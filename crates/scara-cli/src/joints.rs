@@ -35,13 +35,18 @@ pub fn position_unit(kind: JointType) -> &'static str {
     }
 }
 
-/// The largest difference between any two methods' values, entry by entry.
+/// The largest difference between any two methods' values, entry by entry;
+/// NaN if any difference is NaN (a NaN is never skipped).
 pub fn max_difference(methods: &[&[f64]]) -> f64 {
     let mut worst: f64 = 0.0;
     for (i, a) in methods.iter().enumerate() {
         for b in &methods[i + 1..] {
             for (x, y) in a.iter().zip(b.iter()) {
-                worst = worst.max((x - y).abs());
+                let d = (x - y).abs();
+                if d.is_nan() {
+                    return f64::NAN;
+                }
+                worst = worst.max(d);
             }
         }
     }
@@ -57,5 +62,13 @@ mod tests {
         assert_eq!(max_difference(&[]), 0.0);
         assert_eq!(max_difference(&[&[1.0, 2.0]]), 0.0);
         assert_eq!(max_difference(&[&[1.0, 2.0], &[1.5, 2.0], &[1.0, -1.0]]), 3.0);
+    }
+
+    #[test]
+    fn max_difference_does_not_skip_nan() {
+        assert!(max_difference(&[&[1.0, f64::NAN], &[1.0, 2.0]]).is_nan());
+        assert!(max_difference(&[&[1.0, 2.0], &[f64::NAN, 2.0], &[5.0, 2.0]]).is_nan());
+        assert!(max_difference(&[&[f64::INFINITY], &[f64::INFINITY]]).is_nan());
+        assert_eq!(max_difference(&[&[f64::INFINITY], &[0.0]]), f64::INFINITY);
     }
 }

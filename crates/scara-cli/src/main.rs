@@ -1,17 +1,20 @@
 //! `scara-cli`: joint torques, kinematics and the Euler-Lagrange terms of
 //! robots described in TOML or URDF files.
 //!
-//! Exit codes: 0 success, 1 a check that ran and failed, 2 bad input or usage.
+//! Exit codes: 0 success, 1 a check that ran and failed, 2 bad input or usage
+//! (or output that could not be written), 70 an internal error (a bug of
+//! scara, told in one line, never as a Rust panic message or backtrace).
 
 mod args;
 mod commands;
+mod cost;
 mod failure;
+mod internal;
 mod joints;
 mod plot;
 mod render;
 mod robot_input;
 
-use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
@@ -22,7 +25,11 @@ use render::{emit, Output};
 
 /// Runs the command: its output, or why it failed (with the output of a check that ran).
 fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
-    let format = cli.format;
+    let format = cli.format.unwrap_or_default();
+    if let (Command::Convert(_), Some(_)) = (&cli.command, cli.format) {
+        let message = "--format does not apply to convert: it writes the format of --to".to_string();
+        return Err((Failure::Usage(message), None));
+    }
     match cli.command {
         Command::Torques(a) => emit(commands::torques::run(&a), format),
         Command::Info(a) => emit(commands::info::run(&a.robot), format),
@@ -36,9 +43,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
 }
 
 fn main() -> ExitCode {
-    std::panic::set_hook(Box::new(|info| {
-        let _ = writeln!(std::io::stderr(), "scara-cli: internal error: {info}");
-    }));
+    internal::install_panic_hook();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -35,6 +35,11 @@ pub trait Report: Serialize {
     /// What the user should know but that did not stop the command.
     fn warnings(&self) -> &[String];
 
+    /// What the command left out, and why (not a warning: `check --strict` does not fail on it).
+    fn notes(&self) -> &[String] {
+        &[]
+    }
+
     /// A check the report records as failed (exit 1, after the report is printed).
     fn verdict(&self) -> Result<(), Failure> {
         Ok(())
@@ -45,19 +50,28 @@ pub trait Report: Serialize {
 pub struct Output {
     pub stdout: String,
     pub warnings: Vec<String>,
+    pub notes: Vec<String>,
 }
 
 impl Output {
-    /// Writes the warnings to `stderr` and the text to stdout. False if stdout
-    /// could not be written; a closed pipe (`| head`) is the reader's choice, not a failure.
+    /// Writes the warnings to `stderr` and the text to stdout. False, after a
+    /// line on `stderr` saying why, if stdout could not be written (a full
+    /// disk, a closed file); a closed pipe (`| head`) is the reader's choice, not a failure.
     pub fn print(&self, stderr: &mut impl Write) -> bool {
         for w in &self.warnings {
             let _ = writeln!(stderr, "warning: {w}");
         }
+        for n in &self.notes {
+            let _ = writeln!(stderr, "note: {n}");
+        }
         let mut out = std::io::stdout().lock();
         match out.write_all(self.stdout.as_bytes()).and_then(|()| out.flush()) {
             Ok(()) => true,
-            Err(e) => e.kind() == std::io::ErrorKind::BrokenPipe,
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => true,
+            Err(e) => {
+                let _ = writeln!(stderr, "error: cannot write the output: {}", crate::failure::io_reason(&e));
+                false
+            }
         }
     }
 }
@@ -71,7 +85,7 @@ pub fn emit<R: Report>(report: Result<R, Failure>, format: OutputFormat) -> Resu
         OutputFormat::Json => json(&report),
         OutputFormat::Csv => report.csv().csv(),
     };
-    let output = Output { stdout, warnings: report.warnings().to_vec() };
+    let output = Output { stdout, warnings: report.warnings().to_vec(), notes: report.notes().to_vec() };
     match report.verdict() {
         Ok(()) => Ok(output),
         Err(f) => Err((f, Some(output))),
@@ -85,13 +99,27 @@ fn json(report: &impl Serialize) -> String {
     s
 }
 
-/// A number for a table: six decimals, no "-0.000000".
+/// A number for a table: six decimals, no "-0.000000"; with an exponent
+/// from 10¹⁵ on, where six decimals would be a line of digits.
 pub fn fixed(x: f64) -> String {
+    if x.abs() >= 1e15 {
+        return format!("{x:.6e}");
+    }
     let s = format!("{x:.6}");
     if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
         s.trim_start_matches('-').to_string()
     } else {
         s
+    }
+}
+
+/// A number for a message: plainly from 10⁻³ to 10⁶ (and 0), else with an
+/// exponent, so that 1e-300 is not three hundred zeros.
+pub fn short(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-3..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 
@@ -291,6 +319,13 @@ mod tests {
         t.row(vec!["c".into(), (-1e-9f64).into()]);
         assert_eq!(t.render(), "name         x\na,b   0.100000\nc     0.000000\n");
         assert_eq!(t.csv(), "name,x\n\"a,b\",0.1\nc,-0.000000001\n");
+    }
+
+    #[test]
+    fn huge_numbers_in_tables_have_an_exponent() {
+        assert_eq!(fixed(1e300), "1.000000e300");
+        assert_eq!(fixed(-2.5e20), "-2.500000e20");
+        assert_eq!(fixed(123456.0), "123456.000000");
     }
 
     #[test]

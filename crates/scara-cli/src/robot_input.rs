@@ -3,11 +3,11 @@
 
 use std::path::Path;
 
-use scara_core::JointType;
+use scara_core::{JointType, Quantity};
 use scara_io::{JointState, LoadedRobot};
 
 use crate::args::StateArgs;
-use crate::failure::Failure;
+use crate::failure::{finite, Failure};
 
 /// The robot file at `path`.
 pub fn load(path: &Path) -> Result<LoadedRobot, Failure> {
@@ -26,7 +26,7 @@ pub fn parse_list(flag: &str, text: &str, loaded: &LoadedRobot, deg: bool) -> Re
     for item in &items {
         match item.parse::<f64>() {
             Ok(x) if x.is_finite() => values.push(x),
-            Ok(x) => return Err(Failure::Usage(format!("--{flag}: {x} is not a finite number"))),
+            Ok(_) => return Err(Failure::Usage(format!("--{flag}: `{item}` is not a finite number"))),
             Err(_) => {
                 return Err(Failure::Usage(format!(
                     "--{flag}: `{item}` is not a number (expected a comma-separated list such as 0,0.5,1)"
@@ -69,7 +69,16 @@ pub fn vector(
     });
     match (given, from_file) {
         (Some(text), _) => parse_list(flag, text, loaded, deg),
-        (None, Some(v)) => Ok(v),
+        (None, Some(v)) => {
+            // The file's [state] is checked where it is read; checked here too, at the boundary.
+            let quantity = match flag {
+                "q" => Quantity::Position,
+                "qd" => Quantity::Velocity,
+                _ => Quantity::Acceleration,
+            };
+            finite(loaded, quantity, &v)?;
+            Ok(v)
+        }
         (None, None) => {
             // One warning for all the vectors left at zero.
             let prefix = "the robot file has no [state] and the command line gives no";

@@ -269,7 +269,7 @@ pub enum Error {
         limit: usize,
     },
     /// An adaptive integration could not meet its tolerance.
-    #[error("the step size fell to {step} s at t = {t} s: the tolerances cannot be met")]
+    #[error("the step size fell to {} s at t = {} s: the tolerances cannot be met", Seconds(*step), Seconds(*t))]
     StepTooSmall {
         /// Time reached, s.
         t: f64,
@@ -277,7 +277,7 @@ pub enum Error {
         step: f64,
     },
     /// A forward simulation diverged: its state became NaN or infinite.
-    #[error("the simulation diverged at t = {t} s with a step of {step} s: the state is no longer finite (shorten the step, or use an adaptive integrator)")]
+    #[error("the simulation diverged at t = {} s with a step of {} s: the state is no longer finite (shorten the step, or use an adaptive integrator)", Seconds(*t), Seconds(*step))]
     Diverged {
         /// The time of the last finite state, s.
         t: f64,
@@ -300,6 +300,20 @@ impl fmt::Display for JointPrefix {
         match self.0 {
             Some(i) => write!(f, "joint {i}: "),
             None => Ok(()),
+        }
+    }
+}
+
+/// A time in seconds: plainly from 1 ms to 10⁶ s (and 0), else with an exponent.
+struct Seconds(f64);
+
+impl fmt::Display for Seconds {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
         }
     }
 }

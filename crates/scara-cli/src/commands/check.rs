@@ -3,10 +3,14 @@
 
 use serde::Serialize;
 
-use scara_core::{lagrange_into, mass_matrix, rnea_into, Friction, JointType, Workspace};
+use scara_core::nalgebra::DMatrix;
+use scara_core::{
+    check_finite_output, crba_into, lagrange_into, mass_matrix, rnea_into, Friction, JointType, Quantity, Workspace,
+};
 use scara_io::{JointState, LoadedRobot};
 
 use crate::args::CheckArgs;
+use crate::cost::{lagrange_affordable, lagrange_left_out};
 use crate::failure::Failure;
 use crate::render::{fixed, Report, Table, Text};
 use crate::robot_input::load;
@@ -29,6 +33,7 @@ pub struct CheckReport {
     states_checked: usize,
     checks: Vec<Check>,
     warnings: Vec<String>,
+    notes: Vec<String>,
     #[serde(skip)]
     source: &'static str,
     /// A state where the dynamics could not be computed, said in the robot's terms.
@@ -79,18 +84,39 @@ pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
         states.insert(0, s.clone());
     }
     let mut ws = Workspace::new();
+    let dof = robot.dof();
+    // Euler-Lagrange twice per state (τ and D): within its budget, else RNEA and CRBA alone.
+    let cross_check = lagrange_affordable(dof, 2 * states.len());
+    let mut notes = Vec::new();
+    if !cross_check {
+        notes.push(lagrange_left_out(dof, 2 * states.len()));
+    }
     let (mut rnea_lagrange, mut asymmetry, mut min_eigen) = (0.0f64, 0.0f64, f64::INFINITY);
     let mut failure = None;
     for s in &states {
-        let mut a = vec![0.0; robot.dof()];
-        let mut b = vec![0.0; robot.dof()];
-        let run = rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut a)
-            .and_then(|()| lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut b))
-            .and_then(|()| mass_matrix(robot, &s.q));
+        let mut a = vec![0.0; dof];
+        let mut b = vec![0.0; dof];
+        let run = (|| {
+            rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut a)?;
+            check_finite_output(Quantity::Torque, &a, dof)?;
+            let d = if cross_check {
+                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut b)?;
+                check_finite_output(Quantity::Torque, &b, dof)?;
+                mass_matrix(robot, &s.q)?
+            } else {
+                b.copy_from_slice(&a);
+                let mut d = DMatrix::zeros(dof, dof);
+                crba_into(robot, &mut ws, &s.q, d.as_view_mut())?;
+                d
+            };
+            check_finite_output(Quantity::MassMatrix, d.as_slice(), dof)?;
+            Ok::<_, scara_core::Error>(d)
+        })();
         let d = match run {
             Ok(d) => d,
             Err(e) => {
-                failure = Some(loaded.describe(&e));
+                let q: Vec<String> = s.q.iter().map(|x| fixed(*x)).collect();
+                failure = Some(format!("at the test state q = [{}]: {}", q.join(", "), loaded.describe(&e)));
                 break;
             }
         };
@@ -101,11 +127,18 @@ pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
         let eig = d.clone().symmetric_eigen();
         min_eigen = min_eigen.min(eig.eigenvalues.min() / dscale);
     }
-    let checks = vec![
+    let mut checks = vec![
         Check { name: "RNEA = Euler-Lagrange", passed: rnea_lagrange <= TOLERANCE, value: rnea_lagrange },
         Check { name: "mass matrix symmetric", passed: asymmetry <= TOLERANCE, value: asymmetry },
         Check { name: "mass matrix positive semi-definite", passed: min_eigen >= -TOLERANCE, value: min_eigen },
     ];
+    if !cross_check {
+        checks.remove(0);
+    }
+    if failure.is_some() {
+        // The dynamics could not be computed at every state: no identity was checked.
+        checks.clear();
+    }
     if min_eigen.abs() <= TOLERANCE {
         warnings.push(
             "the mass matrix is singular at some states (a joint moves no mass and has no armature): \
@@ -126,6 +159,7 @@ pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
         states_checked: states.len(),
         checks,
         warnings,
+        notes,
         source: loaded.format.name(),
         failure,
         strict: args.strict,
@@ -153,14 +187,23 @@ impl Report for CheckReport {
             self.prismatic,
             fixed(self.total_mass)
         ));
-        text.line(format!("checked at {} states:", self.states_checked));
-        text.table(table);
+        match &self.failure {
+            Some(f) => text.line(format!("not checked: {f}")),
+            None => {
+                text.line(format!("checked at {} states:", self.states_checked));
+                text.table(table);
+            }
+        }
         text.line(if self.passed { "ok" } else { "FAILED" });
         text
     }
 
     fn warnings(&self) -> &[String] {
         &self.warnings
+    }
+
+    fn notes(&self) -> &[String] {
+        &self.notes
     }
 
     fn verdict(&self) -> Result<(), Failure> {

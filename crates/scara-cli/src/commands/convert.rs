@@ -18,9 +18,15 @@ pub fn run(args: &ConvertArgs) -> Result<Output, Failure> {
     };
     match &args.output {
         Some(out) => {
-            std::fs::write(out, &text).map_err(|e| Failure::Usage(format!("cannot write {}: {e}", out.display())))?;
-            Ok(Output { stdout: String::new(), warnings })
+            std::fs::write(out, &text).map_err(|e| {
+                Failure::Usage(format!(
+                    "cannot write the output to {}: {}",
+                    out.display(),
+                    crate::failure::io_reason(&e)
+                ))
+            })?;
+            Ok(Output { stdout: String::new(), warnings, notes: Vec::new() })
         }
-        None => Ok(Output { stdout: text, warnings }),
+        None => Ok(Output { stdout: text, warnings, notes: Vec::new() }),
     }
 }

@@ -4,10 +4,10 @@
 use serde::Serialize;
 
 use scara_core::nalgebra::Matrix4;
-use scara_core::{forward_kinematics, Frame};
+use scara_core::{forward_kinematics, Frame, Quantity};
 
 use crate::args::{FkArgs, JacobianArgs};
-use crate::failure::{core_failure, Failure};
+use crate::failure::{core_failure, finite, Failure};
 use crate::render::{rows, Report, Table, Text};
 use crate::robot_input::{load, vector};
 
@@ -49,6 +49,12 @@ pub fn fk(args: &FkArgs) -> Result<FkReport, Failure> {
     let mut warnings = loaded.warnings.clone();
     let q = vector(&loaded, "q", &args.state.q, args.state.deg, &mut warnings)?;
     let poses = forward_kinematics(&loaded.robot, &q).map_err(core_failure(&loaded))?;
+    // Entry r of every link's pose, r by r: value k is link k mod dof's.
+    let by_entry: Vec<f64> = (0..16).flat_map(|r| poses.links.iter().map(move |t| t[r])).collect();
+    finite(&loaded, Quantity::Pose, &by_entry)?;
+    if !poses.tool.iter().all(|x| x.is_finite()) {
+        return Err(Failure::Usage("the tool's pose is not a finite number".into()));
+    }
     let mut frames = vec![Pose::new("base".into(), &loaded.robot.base().to_homogeneous())];
     frames.extend(loaded.joint_names.iter().zip(&poses.links).map(|(n, t)| Pose::new(n.clone(), t)));
     frames.push(Pose::new("tool".into(), &poses.tool));
@@ -108,6 +114,8 @@ pub fn jacobian(args: &JacobianArgs) -> Result<JacobianReport, Failure> {
         )));
     };
     let j = scara_core::jacobian(&loaded.robot, &q, frame).map_err(core_failure(&loaded))?;
+    // Column-major 6 × n: the transpose's entry k is column (joint) k mod n.
+    finite(&loaded, Quantity::Jacobian, j.transpose().as_slice())?;
     Ok(JacobianReport {
         robot: loaded.name,
         frame: args.frame.clone(),

@@ -9,24 +9,53 @@ use serde::ser::{SerializeMap, SerializeSeq};
 use serde::{Serialize, Serializer};
 
 use scara_core::motion::Motion;
-use scara_core::simulate::{forward, prescribed, ForwardStats, Integrator, TimeGrid, TorqueInput};
+use scara_core::simulate::{forward, prescribed_with, ForwardStats, Integrator, TimeGrid, TorqueInput};
 use scara_core::{Friction, JointType, Quantity, Robot, Workspace};
 use scara_io::builtin::SEED_DURATION;
 use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, TorqueSpec, CAPACITY};
 
 use crate::args::{IntegratorName, SimulateArgs};
+use crate::cost::{lagrange_affordable, lagrange_left_out};
 use crate::failure::{core_failure, Failure};
 use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
 use crate::plot::{plot, plot_format, PlotRequest};
-use crate::render::{Cell, Named, Report, Table, Text};
+use crate::render::{short, Cell, Named, Report, Table, Text};
 use crate::robot_input::{load_or_seed, parse_list, state, vector};
 
 /// Runs with this many samples or more show a progress bar (stderr and stdout on a terminal only).
 const PROGRESS_FROM: usize = 5000;
 
-/// The most samples a record reserves room for before the run: the grid
-/// bounds a run (`TimeGrid::MAX_SAMPLES`), this bounds the memory taken up front.
-const PREALLOCATE: usize = 1 << 16;
+/// The most memory a run may hold, bytes: its samples and their printed
+/// output are held until the run ends (a plot needs them all), so a run is
+/// refused before it starts if its estimate is larger.
+pub const MEMORY_LIMIT: f64 = 2.0 * (1u64 << 30) as f64;
+
+/// The memory a number of a run takes, held and printed, bytes (an upper
+/// estimate: 8 held, the rest for its text in a table, CSV or JSON).
+const BYTES_PER_NUMBER: f64 = 110.0;
+
+/// The memory a run of `samples` samples of `blocks` blocks of `dof` values takes, bytes.
+fn memory_estimate(samples: usize, blocks: usize, dof: usize) -> f64 {
+    samples as f64 * (1.0 + (blocks * dof) as f64) * BYTES_PER_NUMBER
+}
+
+/// Refuses a run whose samples would not fit in [`MEMORY_LIMIT`].
+fn check_memory(args: &SimulateArgs, grid: &TimeGrid, blocks: usize, dof: usize) -> Result<(), Failure> {
+    let bytes = memory_estimate(grid.samples(), blocks, dof);
+    if bytes <= MEMORY_LIMIT {
+        return Ok(());
+    }
+    Err(Failure::Usage(format!(
+        "--duration {} s at --dt {} s makes {} samples of {} numbers, about {:.1} GB held in memory, more than the \
+         {:.0} GiB a run may hold: lengthen --dt or shorten --duration",
+        short(grid.time(grid.steps)),
+        short(args.dt),
+        grid.samples(),
+        1 + blocks * dof,
+        bytes / 1e9,
+        MEMORY_LIMIT / (1u64 << 30) as f64
+    )))
+}
 
 /// Samples of a run: times, and blocks of one row of dof values per time.
 struct Record {
@@ -36,14 +65,16 @@ struct Record {
 }
 
 impl Record {
-    /// Room for `samples` samples, up to [`PREALLOCATE`]; longer runs grow as they go.
-    fn new(names: &[&'static str], samples: usize, dof: usize) -> Self {
-        let capacity = samples.min(PREALLOCATE);
-        Record {
-            dof,
-            t: Vec::with_capacity(capacity),
-            blocks: names.iter().map(|n| (*n, Vec::with_capacity(capacity * dof))).collect(),
+    /// Room for all `samples` samples, reserved before the run (its size was
+    /// estimated by [`check_memory`]); an allocation that fails is an error, not an abort.
+    fn new(names: &[&'static str], samples: usize, dof: usize) -> Result<Self, Failure> {
+        let mut record = Record { dof, t: Vec::new(), blocks: names.iter().map(|n| (*n, Vec::new())).collect() };
+        let refused = |_| Failure::Usage(format!("cannot allocate the memory for {samples} samples: shorten the run"));
+        record.t.try_reserve_exact(samples).map_err(refused)?;
+        for (_, block) in &mut record.blocks {
+            block.try_reserve_exact(samples.saturating_mul(dof)).map_err(refused)?;
         }
+        Ok(record)
     }
 
     fn block(&self, name: &str) -> &[f64] {
@@ -160,15 +191,16 @@ fn grid(args: &SimulateArgs, motion: &LoadedMotion) -> Result<TimeGrid, Failure>
     TimeGrid::new(duration, args.dt).map_err(|e| {
         Failure::Usage(match e {
             scara_core::Error::NotPositive { quantity: Quantity::Step, value } => {
-                format!("--dt is {value}: the time step must be a positive number of seconds")
+                format!("--dt is {}: the time step must be a positive number of seconds", short(value))
             }
             scara_core::Error::NotPositive { value, .. } => {
-                format!("--duration is {value}: expected zero or a positive number of seconds")
+                format!("--duration is {}: expected zero or a positive number of seconds", short(value))
             }
             scara_core::Error::TooManySamples { samples, limit } => format!(
-                "--duration {duration} s at --dt {} s makes {samples:.3e} samples, more than the {limit} a run may \
+                "--duration {} s at --dt {} s makes {samples:.3e} samples, more than the {limit} a run may \
                  make: lengthen --dt or shorten --duration",
-                args.dt
+                short(duration),
+                short(args.dt)
             ),
             e => e.to_string(),
         })
@@ -185,11 +217,18 @@ fn gains(flag: &str, text: &str, loaded: &LoadedRobot) -> Result<Vec<f64>, Failu
 
 /// The torque input of `--torque`, its gains `--kp` and `--kd` for computed-torque control of `motion`.
 fn torque_input(args: &SimulateArgs, loaded: &LoadedRobot, motion: &MotionSpec) -> Result<TorqueSpec, Failure> {
-    let torque = args.torque.trim();
+    let torque = args.torque.as_deref().unwrap_or("zero").trim();
+    if torque != "computed" && (args.kp.is_some() || args.kd.is_some()) {
+        return Err(Failure::Usage(format!(
+            "--kp and --kd are the gains of --torque computed; they do not apply to --torque {torque}"
+        )));
+    }
     if torque == "zero" {
         Ok(TorqueSpec::zero())
     } else if torque == "computed" {
-        let (kp, kd) = (gains("kp", &args.kp, loaded)?, gains("kd", &args.kd, loaded)?);
+        let (default_kp, default_kd) = (TorqueSpec::DEFAULT_KP.to_string(), TorqueSpec::DEFAULT_KD.to_string());
+        let kp = gains("kp", args.kp.as_deref().unwrap_or(&default_kp), loaded)?;
+        let kd = gains("kd", args.kd.as_deref().unwrap_or(&default_kd), loaded)?;
         TorqueSpec::computed(motion.clone(), kp, kd)
             .map_err(|e| Failure::Usage(format!("--kp, --kd: {}", loaded.describe(&e))))
     } else if let Some(list) = torque.strip_prefix("constant:") {
@@ -223,6 +262,7 @@ pub struct SimulateReport {
     agreement: Option<Agreement>,
     samples: Record,
     warnings: Vec<String>,
+    notes: Vec<String>,
     #[serde(skip)]
     kinds: Vec<JointType>,
 }
@@ -278,26 +318,64 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     let bar = progress(grid.samples());
     let mut setup = None;
     if args.forward {
-        let integrator = match args.integrator {
+        if args.state.qdd.is_some() {
+            return Err(Failure::Usage(
+                "--qdd does not apply with --forward: the initial state is --q and --qd, and forward dynamics gives q̈"
+                    .into(),
+            ));
+        }
+        let name = args.integrator.unwrap_or(IntegratorName::Rk4);
+        if name != IntegratorName::Dopri && (args.rtol.is_some() || args.atol.is_some()) {
+            return Err(Failure::Usage(format!(
+                "--rtol and --atol are the tolerances of --integrator dopri; they do not apply to --integrator {}",
+                integrator_name(name)
+            )));
+        }
+        let integrator = match name {
             IntegratorName::Rk4 => Integrator::Rk4,
             IntegratorName::Euler => Integrator::SemiImplicitEuler,
-            IntegratorName::Dopri => Integrator::DormandPrince { rtol: args.rtol, atol: args.atol },
+            IntegratorName::Dopri => Integrator::DormandPrince {
+                rtol: args.rtol.unwrap_or(Integrator::DEFAULT_RTOL),
+                atol: args.atol.unwrap_or(Integrator::DEFAULT_ATOL),
+            },
         };
         if let Integrator::DormandPrince { rtol, atol } = integrator {
             if !(rtol > 0.0 && rtol.is_finite() && atol > 0.0 && atol.is_finite()) {
-                return Err(Failure::Usage(format!("--rtol {rtol}, --atol {atol}: tolerances must be positive")));
+                return Err(Failure::Usage(format!(
+                    "--rtol {}, --atol {}: tolerances must be positive",
+                    short(rtol),
+                    short(atol)
+                )));
             }
         }
         let initial = initial_state(&loaded, args, &view, &mut warnings)?;
         setup = Some((torque_input(args, &loaded, &motion.spec)?, integrator, initial));
     }
+    // Euler-Lagrange beside RNEA only within its budget; the closed form where it applies.
+    let mut notes = Vec::new();
+    let names: Vec<&'static str> = if setup.is_some() {
+        vec!["q", "qd", "qdd", "tau"]
+    } else {
+        let mut names = vec!["q", "qd", "qdd", "rnea"];
+        if lagrange_affordable(dof, grid.samples()) {
+            names.push("lagrange");
+        } else {
+            notes.push(lagrange_left_out(dof, grid.samples()));
+        }
+        if scara_core::ScaraParameters::from_robot(&loaded.robot).is_ok() {
+            names.push("closed_form");
+        }
+        names
+    };
+    check_memory(args, &grid, names.len(), dof)?;
+    let mut record = Record::new(&names, grid.samples(), dof)?;
     let plan = Plan { grid, friction, motion: &view, torque: setup.as_ref() };
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
-    let (record, stats) = if dof <= SMALL {
+    let stats = if dof <= SMALL {
         let small = to_capacity::<CAPACITY, SMALL>(&loaded.robot).map_err(core_failure(&loaded))?;
-        plan.run(&small, &bar)
+        plan.run(&small, &mut record, &bar)
     } else {
-        plan.run(&loaded.robot, &bar)
+        plan.run(&loaded.robot, &mut record, &bar)
     }
     .map_err(core_failure(&loaded))?;
     let forward_run = setup.zip(stats).map(|((input, integrator, initial), stats)| {
@@ -313,7 +391,7 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
             kd: gains.map(|(_, kd)| kd.to_vec()),
             constant_torque: input.constant_torque().map(<[f64]>::to_vec),
             torque: input.kind_name(),
-            integrator: integrator_name(args.integrator),
+            integrator: integrator_name(args.integrator.unwrap_or(IntegratorName::Rk4)),
             q0: initial.q,
             qd0: initial.qd,
             stats: Stats { steps: stats.steps, rejected: stats.rejected, evaluations: stats.evaluations },
@@ -356,6 +434,7 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
         agreement,
         samples: record,
         warnings,
+        notes,
         kinds,
     })
 }
@@ -372,36 +451,37 @@ struct Plan<'m> {
 }
 
 impl Plan<'_> {
+    /// Runs into `record`, whose blocks say which methods a prescribed run computes.
     fn run<const N: usize>(
         &self,
         robot: &Robot<N>,
+        record: &mut Record,
         bar: &ProgressBar,
-    ) -> scara_core::Result<(Record, Option<ForwardStats>)> {
-        let (dof, samples) = (robot.dof(), self.grid.samples());
+    ) -> scara_core::Result<Option<ForwardStats>> {
         let mut ws: Workspace<N> = Workspace::new();
         let Some((input, integrator, initial)) = self.torque else {
-            let scara = scara_core::ScaraParameters::from_robot(robot).is_ok();
-            let names: &[&'static str] = if scara {
-                &["q", "qd", "qdd", "rnea", "lagrange", "closed_form"]
-            } else {
-                &["q", "qd", "qdd", "rnea", "lagrange"]
-            };
-            let mut record = Record::new(names, samples, dof);
-            prescribed(robot, &mut ws, &self.motion, self.grid, self.friction, |s| {
+            let lagrange = record.blocks.iter().any(|(n, _)| *n == "lagrange");
+            prescribed_with(robot, &mut ws, &self.motion, self.grid, self.friction, lagrange, |s| {
                 record.t.push(s.t);
-                let values = [s.q, s.qd, s.qdd, s.rnea, s.lagrange, s.closed_form.unwrap_or(&[])];
-                for (block, values) in record.blocks.iter_mut().zip(values) {
-                    block.1.extend_from_slice(values);
+                for (name, block) in &mut record.blocks {
+                    let values = match *name {
+                        "q" => s.q,
+                        "qd" => s.qd,
+                        "qdd" => s.qdd,
+                        "rnea" => s.rnea,
+                        "lagrange" => s.lagrange,
+                        _ => s.closed_form.unwrap_or(&[]),
+                    };
+                    block.extend_from_slice(values);
                 }
                 bar.inc(1);
                 Ok(())
             })?;
-            return Ok((record, None));
+            return Ok(None);
         };
-        let mut record = Record::new(&["q", "qd", "qdd", "tau"], samples, dof);
-        let stats = input
-            .with_input(robot, |input| self.forward(robot, &mut ws, input, *integrator, initial, &mut record, bar))?;
-        Ok((record, Some(stats)))
+        let stats =
+            input.with_input(robot, |input| self.forward(robot, &mut ws, input, *integrator, initial, record, bar))?;
+        Ok(Some(stats))
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -513,5 +593,9 @@ impl Report for SimulateReport {
 
     fn warnings(&self) -> &[String] {
         &self.warnings
+    }
+
+    fn notes(&self) -> &[String] {
+        &self.notes
     }
 }

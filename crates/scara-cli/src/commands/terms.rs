@@ -4,10 +4,11 @@
 use serde::Serialize;
 
 use scara_core::nalgebra::DMatrix;
-use scara_core::{coriolis_matrix, crba_into, gravity_torques, mass_matrix, velocity_terms, Workspace};
+use scara_core::{coriolis_matrix, crba_into, gravity_torques, mass_matrix, velocity_terms, Quantity, Workspace};
 
 use crate::args::{MassMatrixMethod, TermsArgs};
-use crate::failure::{core_failure, Failure};
+use crate::cost::{lagrange_affordable, lagrange_refused};
+use crate::failure::{core_failure, finite, Failure};
 use crate::render::{rows, Report, Table, Text};
 use crate::robot_input::{load, vector};
 
@@ -45,6 +46,9 @@ pub fn run(args: &TermsArgs) -> Result<TermsReport, Failure> {
     let q = vector(&loaded, "q", &args.state.q, args.state.deg, &mut warnings)?;
     let qd = vector(&loaded, "qd", &args.state.qd, args.state.deg, &mut warnings)?;
     let robot = &loaded.robot;
+    if !lagrange_affordable(robot.dof(), 1) {
+        return Err(Failure::Usage(lagrange_refused("terms (h, g and C are Euler-Lagrange's)", robot.dof())));
+    }
     let (d, d_method) = match args.method {
         MassMatrixMethod::Crba => {
             let mut d = DMatrix::zeros(robot.dof(), robot.dof());
@@ -56,6 +60,11 @@ pub fn run(args: &TermsArgs) -> Result<TermsReport, Failure> {
     let velocity_terms = velocity_terms(robot, &q, &qd).map_err(core_failure(&loaded))?;
     let gravity_torques = gravity_torques(robot, &q).map_err(core_failure(&loaded))?;
     let coriolis = coriolis_matrix(robot, &q, &qd).map_err(core_failure(&loaded))?;
+    // Column-major n × n: entry k is row k mod n, the joint of the row.
+    finite(&loaded, Quantity::MassMatrix, d.as_slice())?;
+    finite(&loaded, Quantity::VelocityTerms, &velocity_terms)?;
+    finite(&loaded, Quantity::GravityTorques, &gravity_torques)?;
+    finite(&loaded, Quantity::CoriolisMatrix, coriolis.as_slice())?;
     Ok(TermsReport {
         robot: loaded.name,
         joints: loaded.joint_names,

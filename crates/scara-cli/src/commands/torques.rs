@@ -3,10 +3,11 @@
 
 use serde::Serialize;
 
-use scara_core::{closed_form_into, lagrange_into, rnea_into, Friction, ScaraParameters, Workspace};
+use scara_core::{closed_form_into, lagrange_into, rnea_into, Friction, Quantity, ScaraParameters, Workspace};
 
 use crate::args::{Method, TorquesArgs};
-use crate::failure::{core_failure, Failure};
+use crate::cost::{lagrange_affordable, lagrange_left_out, lagrange_refused};
+use crate::failure::{core_failure, finite, Failure};
 use crate::joints::{effort_units, kinds, max_difference, type_names};
 use crate::render::{Named, Report, Table, Text};
 use crate::robot_input::{load_or_seed, state};
@@ -27,6 +28,7 @@ pub struct TorquesReport {
     torques: Named<'static, Vec<f64>>,
     max_difference: f64,
     warnings: Vec<String>,
+    notes: Vec<String>,
 }
 
 pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
@@ -36,9 +38,16 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
     let robot = &loaded.robot;
     let friction = if args.no_friction { Friction::Excluded } else { Friction::Included };
     let scara = ScaraParameters::from_robot(robot);
+    let mut notes = Vec::new();
+    let affordable = lagrange_affordable(robot.dof(), 1);
     let methods: Vec<Method> = match args.method {
         Method::All => {
-            let mut m = vec![Method::Rnea, Method::Lagrange];
+            let mut m = vec![Method::Rnea];
+            if affordable {
+                m.push(Method::Lagrange);
+            } else {
+                notes.push(lagrange_left_out(robot.dof(), 1));
+            }
             if scara.is_ok() {
                 m.push(Method::ClosedForm);
             }
@@ -49,6 +58,9 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
                 return Err(Failure::Usage(format!("--method closed-form: {}", loaded.describe(&e))));
             }
             vec![Method::ClosedForm]
+        }
+        Method::Lagrange if !affordable => {
+            return Err(Failure::Usage(format!("--method lagrange: {}", lagrange_refused("it", robot.dof()))));
         }
         m => vec![m],
     };
@@ -71,6 +83,7 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
                 "closed_form"
             }
         };
+        finite(&loaded, Quantity::Torque, &tau)?;
         torques.push((name, tau));
     }
     let max_difference = max_difference(&torques.iter().map(|(_, t)| t.as_slice()).collect::<Vec<_>>());
@@ -89,6 +102,7 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
         torques: Named(torques),
         max_difference,
         warnings,
+        notes,
     })
 }
 
@@ -122,5 +136,9 @@ impl Report for TorquesReport {
 
     fn warnings(&self) -> &[String] {
         &self.warnings
+    }
+
+    fn notes(&self) -> &[String] {
+        &self.notes
     }
 }
