@@ -81,14 +81,19 @@ pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
         "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request),
         _ => draw(BitMapBackend::new(path, SIZE).into_drawing_area(), request),
     };
-    drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot draw the plot: {e}", path.display())))
+    drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot write the plot: {e}", path.display())))
 }
 
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, r: &PlotRequest<'_>) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    // A file that cannot be written is said as the system says it, without plotters' prefixes.
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+        let text = e.to_string();
+        let text = text.trim_start_matches("backend error: ").trim_start_matches("Drawing backend error: ");
+        text.find(" (os error").map_or(text, |at| &text[..at]).to_string()
+    };
     let n = r.joints.len();
     let (t0, t1) = (r.t.first().copied().unwrap_or(0.0), r.t.last().copied().unwrap_or(0.0));
     let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };

@@ -263,13 +263,14 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
         while t < t_out {
             match integrator {
                 Integrator::Rk4 => {
-                    y = finite_step(rk4_step(&mut f, ws, t, t_out - t, &y), n, t, t_out - t)?;
-                    (t, h) = (t_out, t_out - t);
+                    // The step is told as the grid's, not as its rounding.
+                    y = finite_step(rk4_step(&mut f, ws, t, t_out - t, &y), n, t, grid.dt)?;
+                    t = t_out;
                     stats.steps += 1;
                 }
                 Integrator::SemiImplicitEuler => {
-                    y = finite_step(semi_implicit_euler_step(&mut f, ws, t, t_out - t, &y), n, t, t_out - t)?;
-                    (t, h) = (t_out, t_out - t);
+                    y = finite_step(semi_implicit_euler_step(&mut f, ws, t, t_out - t, &y), n, t, grid.dt)?;
+                    t = t_out;
                     stats.steps += 1;
                 }
                 Integrator::DormandPrince { rtol, atol } => {
