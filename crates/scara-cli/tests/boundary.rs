@@ -28,7 +28,7 @@ fn fails(args: &[&str], code: i32) -> String {
 fn chain(n: usize) -> String {
     let mut s = format!("name = \"chain{n}\"\nconvention = \"dh\"\n");
     for i in 0..n {
-        let alpha = if i % 2 == 1 { 1.5707963267948966 } else { 0.0 };
+        let alpha = if i % 2 == 1 { std::f64::consts::FRAC_PI_2 } else { 0.0 };
         s.push_str(&format!(
             "\n[[joints]]\nname = \"j{i}\"\ntype = \"revolute\"\ntheta = 0\nd = 0.0\na = 0.1\nalpha = {alpha}\n\
              mass = 1.0\ncom = [0.05, 0, 0]\ninertia = [0.01, 0.01, 0.01, 0, 0, 0]\n"
