@@ -272,3 +272,29 @@ fn a_prescribed_run_may_leave_out_euler_lagrange() {
     .unwrap();
     assert_eq!(with, without);
 }
+
+#[test]
+fn a_stiff_adaptive_simulation_stops_within_its_step_budget() {
+    // Viscous friction 1e8 N·m·s/rad needs steps of about 1e-9 s: 2.5e8 of them for 0.25 s.
+    let robot: Robot<4> =
+        Robot::chain(&[Joint::dh(JointType::Revolute, 0.0, 0.0, 0.5, 0.0).with_link(rod()).with_friction(1e8, 0.0)])
+            .expect("a valid robot");
+    let grid = TimeGrid::new(0.25, 1e-3).unwrap();
+    let integrator = Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 };
+    let err = forward(
+        &robot,
+        &mut Workspace::new(),
+        &mut ZeroTorque,
+        &[0.0],
+        &[1.0],
+        grid,
+        integrator,
+        Friction::Included,
+        |_| Ok(()),
+    )
+    .unwrap_err();
+    let Error::TooManySteps { t, steps } = err else { panic!("{err:?}") };
+    assert_eq!(steps, (grid.steps * Integrator::STEPS_PER_SAMPLE).max(Integrator::MIN_STEP_BUDGET));
+    assert!(t < 0.25, "{t}");
+    assert!(err.to_string().contains("the problem is stiff"), "{err}");
+}

@@ -276,6 +276,14 @@ pub enum Error {
         /// The step size, s.
         step: f64,
     },
+    /// The adaptive integrator took more steps than a run may take.
+    #[error("the adaptive integrator took {steps} steps and reached only t = {} s: the problem is stiff or the tolerances too tight (loosen them, or use a fixed step)", Seconds(*t))]
+    TooManySteps {
+        /// Time reached, s.
+        t: f64,
+        /// Steps taken, accepted and rejected.
+        steps: usize,
+    },
     /// A forward simulation diverged: its state became NaN or infinite.
     #[error("the simulation diverged at t = {} s with a step of {} s: the state is no longer finite (shorten the step, or use an adaptive integrator)", Seconds(*t), Seconds(*step))]
     Diverged {
@@ -346,7 +354,10 @@ impl Error {
             | Error::DimensionMismatch { quantity, .. }
             | Error::NotPositive { quantity, .. } => Some(quantity),
             Error::TimesNotIncreasing { .. } => Some(Quantity::Time),
-            Error::StepTooSmall { .. } | Error::TooManySamples { .. } | Error::Diverged { .. } => Some(Quantity::Step),
+            Error::StepTooSmall { .. }
+            | Error::TooManySamples { .. }
+            | Error::Diverged { .. }
+            | Error::TooManySteps { .. } => Some(Quantity::Step),
             Error::InertiaNotSymmetric { .. } | Error::InertiaNotPositive { .. } | Error::InertiaTriangle { .. } => {
                 Some(Quantity::Inertia)
             }

@@ -26,6 +26,14 @@ pub enum Integrator {
 }
 
 impl Integrator {
+    /// The most steps (accepted and rejected) the adaptive integrator takes
+    /// per output interval of a grid, and at least [`Integrator::MIN_STEP_BUDGET`]
+    /// in all: a stiff robot stops with [`Error::TooManySteps`] instead of
+    /// running for hours.
+    pub const STEPS_PER_SAMPLE: usize = 1000;
+    /// The fewest steps a run of the adaptive integrator may take before it stops.
+    pub const MIN_STEP_BUDGET: usize = 100_000;
+
     /// The relative tolerance of Dormand-Prince unless told otherwise (CLI and Python).
     pub const DEFAULT_RTOL: f64 = 1e-8;
     /// The absolute tolerance of Dormand-Prince unless told otherwise (CLI and Python).
@@ -231,7 +239,8 @@ fn finite_step<const N: usize>(step: Result<Phase<N>>, n: usize, t: f64, h: f64)
 /// [`Error::NonFinite`] for an initial state or torque that is not finite;
 /// [`Error::Diverged`] when the state stops being finite (the time and step
 /// size are in the error); [`Error::StepTooSmall`] when the adaptive
-/// integrator cannot meet its tolerances; the errors of forward dynamics.
+/// integrator cannot meet its tolerances, [`Error::TooManySteps`] when it
+/// would take more steps than its budget; the errors of forward dynamics.
 #[allow(clippy::too_many_arguments)]
 pub fn forward<const N: usize, I: TorqueInput<N>>(
     robot: &Robot<N>,
@@ -258,6 +267,7 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
     y.qd[..n].copy_from_slice(qd0);
     let (mut qdd, mut tau) = ([0.0; N], [0.0; N]);
     let (mut t, mut h) = (grid.start, grid.dt);
+    let budget = grid.steps.saturating_mul(Integrator::STEPS_PER_SAMPLE).max(Integrator::MIN_STEP_BUDGET);
     for step in 0..=grid.steps {
         let t_out = grid.time(step);
         while t < t_out {
@@ -274,6 +284,9 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
                     stats.steps += 1;
                 }
                 Integrator::DormandPrince { rtol, atol } => {
+                    if stats.steps + stats.rejected >= budget {
+                        return Err(Error::TooManySteps { t, steps: stats.steps + stats.rejected });
+                    }
                     h = h.min(t_out - t);
                     // A trial that leaves the finite numbers is rejected like one
                     // too inaccurate, and the step shrinks as far as it may.
