@@ -134,15 +134,8 @@ fn a_diverging_forward_simulation_exits_2_with_time_and_step() {
     // The adaptive integrator neither diverges nor runs for hours: it stops, its steps bounded
     // (tests/numbers.rs runs into the step budget).
     let start = Instant::now();
-    for viscous in ["1e10"] {
-        let robot = chain(1).replace(
-            "inertia = [0.01, 0.01, 0.01, 0, 0, 0]",
-            &format!("inertia = [0.01, 0.01, 0.01, 0, 0, 0]\nviscous = {viscous}"),
-        );
-        let path = temp_file(&format!("stiff-{viscous}.toml"), robot);
-        let err = fails(&["simulate", s(&path), "--forward", "--qd", "1", "--integrator", "dopri"], 2);
-        assert!(err.contains("tolerances cannot be met") || err.contains("the problem is stiff"), "{err}");
-    }
+    let err = fails(&["simulate", s(&path), "--forward", "--qd", "1", "--integrator", "dopri"], 2);
+    assert!(err.contains("tolerances cannot be met") || err.contains("the problem is stiff"), "{err}");
     assert!(start.elapsed() < Duration::from_secs(60), "{:?}", start.elapsed());
 }
 
