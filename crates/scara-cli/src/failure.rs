@@ -62,6 +62,17 @@ fn print_load_error(stderr: &mut impl Write, e: &LoadError) {
     }
 }
 
+/// Text from the user (a flag's value, a path) as it may be printed: control
+/// characters escaped (`\u{1b}`), so that no input can clear or retitle a terminal.
+pub fn printable(text: &str) -> String {
+    text.chars().map(|c| if c.is_control() { c.escape_unicode().to_string() } else { c.to_string() }).collect()
+}
+
+/// A path as it may be printed; see [`printable`].
+pub fn printable_path(path: &std::path::Path) -> String {
+    printable(&path.display().to_string())
+}
+
 /// Why a write or read failed, as a sentence without Rust's "(os error N)".
 pub fn io_reason(e: &std::io::Error) -> String {
     let text = e.to_string();

@@ -13,7 +13,7 @@ use plotters::style::{register_font, FontStyle};
 
 use scara_core::JointType;
 
-use crate::failure::Failure;
+use crate::failure::{printable_path, Failure};
 use crate::joints::effort_unit;
 
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
@@ -70,7 +70,7 @@ pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
     match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("svg") => Ok("svg"),
         Some("png") => Ok("png"),
-        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", path.display()))),
+        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", printable_path(path)))),
     }
 }
 
@@ -81,7 +81,7 @@ pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
         "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request),
         _ => draw(BitMapBackend::new(path, SIZE).into_drawing_area(), request),
     };
-    drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot write the plot: {e}", path.display())))
+    drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot write the plot: {e}", printable_path(path))))
 }
 
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, r: &PlotRequest<'_>) -> Result<(), String>

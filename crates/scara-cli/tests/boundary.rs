@@ -171,6 +171,19 @@ fn bad_numbers_on_the_command_line_are_refused() {
             assert!(err.contains(&format!("{flag}: `")), "{flag} {list}: {err}");
         }
     }
+    // Control characters are never echoed raw: they could clear or retitle a terminal.
+    for hostile in ["\u{1b}[2J", "\u{1b}]0;owned\u{7}", "1\r0", "\u{9b}31m"] {
+        for args in [
+            vec!["torques", "--q", hostile],
+            vec!["simulate", "--forward", "--torque", hostile],
+            vec!["jacobian", s(&scara), "--frame", hostile],
+            vec!["simulate", "--plot", hostile],
+        ] {
+            let err = fails(&args, 2);
+            assert!(!err.chars().any(|c| c.is_control() && c != '\n'), "{args:?}: {err:?}");
+            assert!(err.contains("\\u{"), "{args:?}: escaped: {err:?}");
+        }
+    }
     // Too few or too many: empty, a lone comma, 60 000 entries (an argument may hold 128 KiB).
     let many = vec!["0"; 60_000].join(",");
     for list in ["", ",", "0,0", "0,0,0,0", many.as_str()] {

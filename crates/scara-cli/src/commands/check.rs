@@ -149,7 +149,7 @@ pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
     let revolute = robot.joints().iter().filter(|j| j.kind == JointType::Revolute).count();
     Ok(CheckReport {
         robot: loaded.name.clone(),
-        file: args.robot.display().to_string(),
+        file: crate::failure::printable_path(&args.robot),
         valid: true,
         passed: failure.is_none() && checks.iter().all(|c| c.passed),
         dof: robot.dof(),

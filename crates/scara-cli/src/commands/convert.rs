@@ -21,7 +21,7 @@ pub fn run(args: &ConvertArgs) -> Result<Output, Failure> {
             std::fs::write(out, &text).map_err(|e| {
                 Failure::Usage(format!(
                     "cannot write the output to {}: {}",
-                    out.display(),
+                    crate::failure::printable_path(out),
                     crate::failure::io_reason(&e)
                 ))
             })?;

@@ -172,7 +172,7 @@ fn choose_motion(
                     .into(),
             ));
         }
-        return Ok((scara_io::load_motion(path, loaded)?, path.display().to_string()));
+        return Ok((scara_io::load_motion(path, loaded)?, crate::failure::printable_path(path)));
     }
     match &loaded.motion {
         Some(motion) if args.forward || !flags => Ok((motion.clone(), "[motion]".into())),
@@ -218,9 +218,10 @@ fn gains(flag: &str, text: &str, loaded: &LoadedRobot) -> Result<Vec<f64>, Failu
 /// The torque input of `--torque`, its gains `--kp` and `--kd` for computed-torque control of `motion`.
 fn torque_input(args: &SimulateArgs, loaded: &LoadedRobot, motion: &MotionSpec) -> Result<TorqueSpec, Failure> {
     let torque = args.torque.as_deref().unwrap_or("zero").trim();
+    let shown = crate::failure::printable(torque);
     if torque != "computed" && (args.kp.is_some() || args.kd.is_some()) {
         return Err(Failure::Usage(format!(
-            "--kp and --kd are the gains of --torque computed; they do not apply to --torque {torque}"
+            "--kp and --kd are the gains of --torque computed; they do not apply to --torque {shown}"
         )));
     }
     if torque == "zero" {
@@ -236,7 +237,7 @@ fn torque_input(args: &SimulateArgs, loaded: &LoadedRobot, motion: &MotionSpec) 
         TorqueSpec::constant(tau).map_err(core_failure(loaded))
     } else {
         Err(Failure::Usage(format!(
-            "--torque `{torque}`: expected zero, computed, or constant:<one number per joint, comma-separated>"
+            "--torque `{shown}`: expected zero, computed, or constant:<one number per joint, comma-separated>"
         )))
     }
 }
