@@ -215,6 +215,20 @@ fn bad_numbers_on_the_command_line_are_refused() {
     for (flag, value) in [("--rtol", "nan"), ("--atol", "inf"), ("--rtol", "-5"), ("--atol", "0")] {
         fails(&["simulate", "--forward", "--integrator", "dopri", flag, value], 2);
     }
+    // Steps of 1e300 s: every integrator and the prescribed run stop with the time, in short.
+    for args in [
+        vec!["simulate", "--dt", "1e300", "--duration", "1e300"],
+        vec!["simulate", "--forward", "--dt", "1e300", "--duration", "1e300"],
+        vec!["simulate", "--forward", "--integrator", "euler", "--dt", "1e300", "--duration", "1e300"],
+        vec!["simulate", "--forward", "--integrator", "dopri", "--dt", "1e300", "--duration", "1e300"],
+    ] {
+        let err = fails(&args, 2);
+        assert!(err.contains(" s: joint \"j") || err.contains("diverged"), "{args:?}: {err}");
+        assert!(!err.contains("singular") && err.len() < 300, "{args:?}: {err}");
+    }
+    ok(&["simulate", "--duration", "1e-320"]);
+    fails(&["simulate", "--forward", "--torque", "constant:1e308,1e308,1e308"], 2);
+    fails(&["simulate", "--forward", "--torque", "computed", "--kp", "1e308", "--kd", "1e308"], 2);
     fails(&["simulate", "--forward", "--torque", "constant:nan,0,0"], 2);
     fails(&["simulate", "--forward", "--torque", "constant:1e999,0,0"], 2);
 }

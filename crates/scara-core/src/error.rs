@@ -231,7 +231,7 @@ pub enum Error {
     },
     /// A number of a sample along a motion (a state or a torque) is NaN or
     /// infinite: the motion or the torques overflowed at that time.
-    #[error("at t = {t} s: {}{quantity} is not a finite number", JointPrefix(*joint))]
+    #[error("at t = {} s: {}{quantity} is not a finite number", Seconds(*t), JointPrefix(*joint))]
     NonFiniteSample {
         /// Time of the sample, s.
         t: f64,
@@ -285,7 +285,7 @@ pub enum Error {
         steps: usize,
     },
     /// A forward simulation diverged: its state became NaN or infinite.
-    #[error("the simulation diverged at t = {} s with a step of {} s: the state is no longer finite (shorten the step, or use an adaptive integrator)", Seconds(*t), Seconds(*step))]
+    #[error("the simulation diverged at t = {} s with a step of {} s: the state is no longer finite (shorten the step, or check the model, the initial state and the torques)", Seconds(*t), Seconds(*step))]
     Diverged {
         /// The time of the last finite state, s.
         t: f64,

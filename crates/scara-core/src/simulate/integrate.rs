@@ -288,8 +288,10 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
                         return Err(Error::TooManySteps { t, steps: stats.steps + stats.rejected });
                     }
                     h = h.min(t_out - t);
-                    // A trial that leaves the finite numbers is rejected like one
-                    // too inaccurate, and the step shrinks as far as it may.
+                    // A trial that leaves the finite numbers (or whose stages reach
+                    // states where D(q) is numerically singular: a trial is not yet the
+                    // motion) is rejected like one too inaccurate, and the step shrinks
+                    // as far as it may. An accepted state's faults are told at its sample.
                     let error = match dormand_prince_step(&mut f, ws, t, h, &y, rtol, atol) {
                         Ok((trial, error)) if error.is_finite() && trial.is_finite(n) => {
                             if error <= 1.0 {
@@ -302,7 +304,7 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
                             }
                             error
                         }
-                        Ok(_) | Err(Error::NonFinite { .. }) => {
+                        Ok(_) | Err(Error::NonFinite { .. } | Error::SingularMassMatrix { .. }) => {
                             stats.rejected += 1;
                             f64::INFINITY
                         }
