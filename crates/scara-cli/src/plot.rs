@@ -13,7 +13,7 @@ use plotters::style::{register_font, FontStyle};
 
 use scara_core::JointType;
 
-use crate::failure::Failure;
+use crate::failure::{printable_path, Failure};
 use crate::joints::effort_unit;
 
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
@@ -70,7 +70,7 @@ pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
     match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("svg") => Ok("svg"),
         Some("png") => Ok("png"),
-        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", path.display()))),
+        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", printable_path(path)))),
     }
 }
 
@@ -81,14 +81,19 @@ pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
         "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request),
         _ => draw(BitMapBackend::new(path, SIZE).into_drawing_area(), request),
     };
-    drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot draw the plot: {e}", path.display())))
+    drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot write the plot: {e}", printable_path(path))))
 }
 
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, r: &PlotRequest<'_>) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    // A file that cannot be written is said as the system says it, without plotters' prefixes.
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
+        let text = e.to_string();
+        let text = text.trim_start_matches("backend error: ").trim_start_matches("Drawing backend error: ");
+        text.find(" (os error").map_or(text, |at| &text[..at]).to_string()
+    };
     let n = r.joints.len();
     let (t0, t1) = (r.t.first().copied().unwrap_or(0.0), r.t.last().copied().unwrap_or(0.0));
     let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
