@@ -48,17 +48,15 @@ impl Failure {
 /// span underlined, and what would be accepted.
 fn print_load_error(stderr: &mut impl Write, e: &LoadError) {
     let _ = writeln!(stderr, "error: {e}");
-    if let (Some(line), Some(text)) = (e.line, e.source_line()) {
+    if let (Some(line), Some(excerpt)) = (e.line, e.excerpt()) {
         let number = line.to_string();
         let pad = " ".repeat(number.len());
-        let column = e.column.unwrap_or(1);
-        let width = e.span.as_ref().map_or(1, |s| s.len().min(text.chars().count().saturating_sub(column - 1)).max(1));
         let _ = writeln!(stderr, "{pad} |");
-        let _ = writeln!(stderr, "{number} | {text}");
-        let _ = writeln!(stderr, "{pad} | {}{}", " ".repeat(column - 1), "^".repeat(width));
+        let _ = writeln!(stderr, "{number} | {}", excerpt.text);
+        let _ = writeln!(stderr, "{pad} | {}{}", " ".repeat(excerpt.caret), "^".repeat(excerpt.width));
     }
     if let Some(help) = &e.help {
-        let _ = writeln!(stderr, "help: {help}");
+        let _ = writeln!(stderr, "help: {}", scara_io::escape_controls(help));
     }
 }
 

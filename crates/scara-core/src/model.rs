@@ -353,14 +353,20 @@ fn check_inertia(joint: usize, inertia: &Matrix3<f64>) -> Result<()> {
     // Robot files print six to eight digits, so a body on the edge (a rod, a
     // plate) may miss by a few parts in 10⁷; exporters also leave rounding
     // dust such as −5e−20 kg·m² where a moment is zero.
-    let slack = INERTIA_RELATIVE_SLACK * scale + INERTIA_ABSOLUTE_SLACK;
-    let moments = inertia.symmetric_eigenvalues();
+    // The tests run on the tensor divided by its largest entry, so that
+    // entries near f64::MAX cannot overflow the moments to infinity.
+    if scale == 0.0 {
+        return Ok(());
+    }
+    let slack = INERTIA_RELATIVE_SLACK + INERTIA_ABSOLUTE_SLACK / scale;
+    let moments = (inertia / scale).symmetric_eigenvalues();
     let smallest = moments.min();
     if smallest < -slack {
-        return Err(Error::InertiaNotPositive { joint, moment: smallest });
+        return Err(Error::InertiaNotPositive { joint, moment: smallest * scale });
     }
     let sum = moments.sum();
     if moments.iter().any(|&m| m > sum - m + slack) {
+        let moments = moments * scale;
         return Err(Error::InertiaTriangle { joint, moments: [moments[0], moments[1], moments[2]] });
     }
     Ok(())

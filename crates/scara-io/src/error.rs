@@ -133,13 +133,28 @@ impl LoadError {
         self.source_text.is_some()
     }
 
-    /// The text of the line at fault, if known.
-    pub fn source_line(&self) -> Option<&str> {
-        let text = self.source_text.as_deref()?;
-        let line = self.line?;
-        text.lines().nth(line - 1)
+    /// The line at fault as it may be shown: at most [`QUOTE_WIDTH`]
+    /// characters around the column at fault (an ellipsis marks what is cut),
+    /// control characters written as escapes (`\u{1b}`), a tab as a space.
+    /// `None` where the line is not known.
+    pub fn source_line(&self) -> Option<String> {
+        self.excerpt().map(|e| e.text)
     }
 
+    /// The line at fault as it may be shown (see [`source_line`](Self::source_line)),
+    /// with where in it the fault is, for underlining.
+    pub fn excerpt(&self) -> Option<Excerpt> {
+        let text = self.source_text.as_deref()?;
+        let line = self.line?;
+        let raw = text.lines().nth(line - 1)?;
+        let column = self.column.unwrap_or(1).max(1) - 1;
+        let span_chars = self.span.as_ref().map_or(1, |s| {
+            let start = floor_char_boundary(text, s.start.min(text.len()));
+            let end = floor_char_boundary(text, s.end.min(text.len())).max(start);
+            text[start..end].chars().take_while(|c| *c != '\n').count()
+        });
+        Some(Excerpt::of(raw, column, span_chars.max(1)))
+    }
     /// The message alone, prefixed with the joint where there is one: the
     /// line [`Display`](fmt::Display) prints after the location.
     pub fn describe(&self) -> String {
@@ -171,12 +186,116 @@ fn floor_char_boundary(text: &str, mut i: usize) -> usize {
 }
 
 impl fmt::Display for LoadError {
+    /// One line: no control character of the file (nor of its path) is printed raw.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.location() {
-            Some(loc) => write!(f, "{loc}: {}", self.describe()),
-            None => f.write_str(&self.describe()),
+        let line = match self.location() {
+            Some(loc) => format!("{loc}: {}", self.describe()),
+            None => self.describe(),
+        };
+        f.write_str(&escape_controls(&line))
+    }
+}
+
+/// The most characters of a source line an error quotes.
+pub const QUOTE_WIDTH: usize = 120;
+
+/// The most characters of a name, key or cell a message quotes.
+const QUOTED_WORD: usize = 60;
+
+/// A line of a file as an error shows it: cut to at most [`QUOTE_WIDTH`]
+/// characters around the fault, control characters escaped.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Excerpt {
+    /// The text to show.
+    pub text: String,
+    /// 0-based character offset in `text` where the fault starts.
+    pub caret: usize,
+    /// The fault's width in characters of `text`, at least 1.
+    pub width: usize,
+}
+
+impl Excerpt {
+    /// The excerpt of `line` for a fault at 0-based character `column`,
+    /// `width` characters wide.
+    fn of(line: &str, column: usize, width: usize) -> Excerpt {
+        let chars: Vec<char> = line.chars().collect();
+        let column = column.min(chars.len());
+        // A window of the line's characters around the fault: some context
+        // before it, the rest after.
+        let budget = QUOTE_WIDTH - 2;
+        let (from, to) = if chars.len() <= QUOTE_WIDTH {
+            (0, chars.len())
+        } else {
+            let from = column.saturating_sub(budget / 3).min(chars.len().saturating_sub(budget));
+            (from, (from + budget).min(chars.len()))
+        };
+        let mut text = String::new();
+        let (mut caret, mut end) = (0, None);
+        if from > 0 {
+            text.push('…');
+        }
+        let mut shown = usize::from(from > 0);
+        for (k, &c) in chars.iter().enumerate().take(to).skip(from) {
+            if k == column {
+                caret = shown;
+            }
+            if k == column + width {
+                end = Some(shown);
+            }
+            let piece = shown_char(c);
+            shown += piece.chars().count();
+            text.push_str(&piece);
+        }
+        if column >= to {
+            caret = shown;
+        }
+        let end = end.unwrap_or(shown);
+        if to < chars.len() {
+            text.push('…');
+        }
+        Excerpt { text, caret, width: end.saturating_sub(caret).max(1) }
+    }
+}
+
+/// A character as an error prints it: a tab as a space, another control
+/// character as an escape.
+fn shown_char(c: char) -> String {
+    match c {
+        '\t' => " ".to_string(),
+        c if c.is_control() => c.escape_unicode().to_string(),
+        c => c.to_string(),
+    }
+}
+
+/// `text` with every control character written as an escape (`\u{1b}`), so
+/// that printing it cannot move the cursor, clear a terminal or set its title.
+pub fn escape_controls(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text.chars().any(char::is_control) {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    std::borrow::Cow::Owned(
+        text.chars().map(|c| if c.is_control() { c.escape_unicode().to_string() } else { c.to_string() }).collect(),
+    )
+}
+
+/// A word of the file (a name, a key, a cell) as a message quotes it: in
+/// double quotes, control characters escaped, cut to a bounded length.
+pub(crate) fn quote(word: &str) -> String {
+    let mut out = String::from("\"");
+    for (k, c) in word.chars().enumerate() {
+        if k == QUOTED_WORD {
+            out.push('…');
+            break;
+        }
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if c.is_control() => out.push_str(&c.escape_unicode().to_string()),
+            c => out.push(c),
         }
     }
+    out.push('"');
+    out
 }
 
 impl std::error::Error for LoadError {}
@@ -326,6 +445,6 @@ mod tests {
         let text: Arc<str> = Arc::from("a = 1\nbé = 2\n");
         let e = LoadError::new(ErrorKind::Format, "bad").with_span(10..11).with_source(&text);
         assert_eq!((e.line, e.column), (Some(2), Some(4)));
-        assert_eq!(e.source_line(), Some("bé = 2"));
+        assert_eq!(e.source_line().as_deref(), Some("bé = 2"));
     }
 }

@@ -47,6 +47,7 @@
 mod build;
 pub mod builtin;
 mod error;
+mod file;
 mod load;
 mod motion;
 mod motion_spec;
@@ -58,7 +59,8 @@ mod torque;
 mod urdf;
 mod write;
 
-pub use error::{core_error_message, ErrorKind, LoadError, Result};
+pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
+pub use file::MAX_FILE_BYTES;
 pub use load::{load, load_motion, load_motion_str, load_str};
 pub use motion_spec::{LoadedMotion, MotionNumbers, MotionSpec, MotionView};
 pub use pose::rpy;

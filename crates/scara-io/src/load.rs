@@ -6,6 +6,7 @@ use std::sync::Arc;
 use scara_core::JointType;
 
 use crate::error::{ErrorKind, LoadError, Result};
+use crate::file::{check_length, read_text};
 use crate::motion::{context, csv_samples, MotionToml};
 use crate::motion_spec::LoadedMotion;
 use crate::robot::{LoadedRobot, SourceFormat};
@@ -15,26 +16,11 @@ use crate::{toml_robot, urdf};
 ///
 /// # Errors
 /// A [`LoadError`] of kind [`ErrorKind::Io`] when the file cannot be read
-/// (missing, a directory, not UTF-8 text, empty), and of the other kinds when
-/// its content is at fault.
+/// (missing, a directory, a device or a pipe, larger than
+/// [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES), not UTF-8 text, empty), and of
+/// the other kinds when its content is at fault.
 pub fn load(path: &Path) -> Result<LoadedRobot> {
-    let io = |message: String| LoadError::new(ErrorKind::Io, message).with_path(path);
-    if path.is_dir() {
-        return Err(io("is a directory, not a robot file".into()));
-    }
-    let bytes = std::fs::read(path).map_err(|e| {
-        let reason = match e.kind() {
-            std::io::ErrorKind::NotFound => "no such file".to_string(),
-            std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
-            _ => e.to_string(),
-        };
-        io(format!("cannot read the file: {reason}"))
-    })?;
-    let text = String::from_utf8(bytes)
-        .map_err(|_| io("is not a text file (not UTF-8): expected a TOML or URDF robot file".into()))?;
-    if text.contains('\0') {
-        return Err(io("is not a text file (it holds NUL bytes): expected a TOML or URDF robot file".into()));
-    }
+    let text = read_text(path, "robot file")?;
     load_str(&text, SourceFormat::from_path(path), Some(path))
 }
 
@@ -44,6 +30,12 @@ pub fn load(path: &Path) -> Result<LoadedRobot> {
 /// # Errors
 /// See [`load`].
 pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result<LoadedRobot> {
+    let located_path = |e: LoadError| match path {
+        Some(p) => e.with_path(p),
+        None => e,
+    };
+    check_length(text, "robot file").map_err(located_path)?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let text: Arc<str> = Arc::from(text);
     let located = |e: LoadError| {
         // An error in another file (a motion's samples) already says where it is.
@@ -73,13 +65,7 @@ pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result
 /// # Errors
 /// A [`LoadError`] with the file, line and column at fault.
 pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        let reason = match e.kind() {
-            std::io::ErrorKind::NotFound => "no such file".to_string(),
-            _ => e.to_string(),
-        };
-        LoadError::new(ErrorKind::Io, format!("cannot read the motion file: {reason}")).with_path(path)
-    })?;
+    let text = read_text(path, "motion file")?;
     let csv = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv"));
     let dir = path.parent().map(Path::to_path_buf);
     // An error in the samples file a motion names already carries that file's path.
@@ -94,6 +80,8 @@ pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
 pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<PathBuf>) -> Result<LoadedMotion> {
     let kinds: Vec<JointType> = robot.robot.joints().iter().map(|j| j.kind).collect();
     let cx = context(robot, &kinds, dir);
+    check_length(text, "motion file")?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let source: Arc<str> = Arc::from(text);
     let result = if csv {
         csv_samples(text, &cx).map(|spec| LoadedMotion { spec, duration: None })

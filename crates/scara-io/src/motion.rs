@@ -5,7 +5,7 @@
 //! Each is read into a [`MotionSpec`] in SI units, against the robot it drives.
 
 use std::ops::Range;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use serde::Deserialize;
@@ -14,7 +14,8 @@ use toml::Spanned;
 use scara_core::motion::Interpolation;
 use scara_core::JointType;
 
-use crate::error::{ErrorKind, LoadError, Result};
+use crate::error::{quote, ErrorKind, LoadError, Result};
+use crate::file::{confined, read_text, Refused};
 use crate::motion_spec::{LoadedMotion, MotionSpec};
 use crate::robot::{JointState, LoadedRobot};
 use crate::toml_messages::plural;
@@ -293,20 +294,39 @@ impl MotionToml {
                         "file = \"samples.csv\", relative to this file",
                     ));
                 };
-                let path = match &cx.dir {
-                    Some(dir) => dir.join(file.get_ref()),
-                    None => PathBuf::from(file.get_ref()),
+                let help = "a CSV file of samples (.csv), in this file's folder or below";
+                let refuse = |message: String| {
+                    LoadError::new(ErrorKind::Io, message).with_span(file.span()).with_quantity("file").with_help(help)
                 };
-                let text = std::fs::read_to_string(&path).map_err(|e| {
-                    fault(
-                        "file",
-                        file.span(),
-                        format!("cannot read {}: {e}", path.display()),
-                        "a CSV file of samples, relative to this file",
-                    )
+                let is_csv = Path::new(file.get_ref())
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+                if !is_csv {
+                    return Err(refuse(format!(
+                        "motion file {} is not a .csv file: a samples motion reads a CSV of samples",
+                        quote(file.get_ref())
+                    )));
+                }
+                let path = confined(cx.dir.as_deref(), file.get_ref()).map_err(|refused| match refused {
+                    Refused::Outside(p) => refuse(format!(
+                        "motion file {} lies outside this file's folder: files a robot or motion file names are \
+                         read from its folder and below only",
+                        quote(&p.display().to_string())
+                    )),
+                    Refused::Missing(p) => {
+                        refuse(format!("cannot read the motion file {}: no such file", quote(&p.display().to_string())))
+                    }
                 })?;
+                // The error of the samples file itself carries its path, and no
+                // location in this file; say which key named it.
+                let text = read_text(&path, "samples file").map_err(|e| {
+                    let message = format!("motion file {}: {}", quote(file.get_ref()), e.message);
+                    refuse(message)
+                })?;
+                let shown = cx.dir.as_ref().map_or_else(|| PathBuf::from(file.get_ref()), |d| d.join(file.get_ref()));
                 let text: Arc<str> = Arc::from(text.as_str());
-                csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&path))?
+                csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&shown))?
             }
         };
         Ok(LoadedMotion { spec, duration })

@@ -47,11 +47,17 @@ fn z_to(axis: &Unit<Vector3<f64>>) -> UnitQuaternion<f64> {
 /// the joint frame's z is the axis, and out again by the link frame.
 /// `None` if the axis has no direction.
 pub(crate) fn axis_joint(kind: JointType, origin: Isometry3<f64>, axis: Vector3<f64>) -> Option<Joint> {
-    let norm = axis.norm();
-    if norm <= 1e-12 || !norm.is_finite() {
+    // Scaled by its largest entry first, so that the length of an axis such
+    // as [1e308, 1e308, 0] does not overflow.
+    let largest = axis.amax();
+    if !largest.is_finite() || largest == 0.0 {
         return None;
     }
-    let fold = Isometry3::from_parts(Translation3::identity(), z_to(&Unit::new_normalize(axis)));
+    let scaled = axis / largest;
+    if largest * scaled.norm() <= 1e-12 {
+        return None;
+    }
+    let fold = Isometry3::from_parts(Translation3::identity(), z_to(&Unit::new_normalize(scaled)));
     let mut joint = Joint::new(kind, origin * fold);
     joint.link_frame = fold.inverse();
     Some(joint)
@@ -90,5 +96,18 @@ mod tests {
             assert!((moved.to_homogeneous() - urdf.to_homogeneous()).amax() < 1e-14);
         }
         assert!(axis_joint(JointType::Revolute, origin, Vector3::zeros()).is_none());
+    }
+
+    #[test]
+    fn an_axis_too_long_to_measure_directly_still_has_its_direction() {
+        let origin = Isometry3::identity();
+        let huge = axis_joint(JointType::Revolute, origin, Vector3::new(1e308, 1e308, 0.0)).expect("a direction");
+        let unit = axis_joint(JointType::Revolute, origin, Vector3::new(1.0, 1.0, 0.0)).expect("a direction");
+        assert!((huge.placement.to_homogeneous() - unit.placement.to_homogeneous()).amax() < 1e-15);
+        let tiny = axis_joint(JointType::Revolute, origin, Vector3::new(0.0, 3e-12, 4e-12)).expect("a direction");
+        let same = axis_joint(JointType::Revolute, origin, Vector3::new(0.0, 3.0, 4.0)).expect("a direction");
+        assert!((tiny.placement.to_homogeneous() - same.placement.to_homogeneous()).amax() < 1e-15);
+        assert!(axis_joint(JointType::Revolute, origin, Vector3::new(1e-13, 0.0, 0.0)).is_none());
+        assert!(axis_joint(JointType::Revolute, origin, Vector3::new(f64::INFINITY, 0.0, 0.0)).is_none());
     }
 }

@@ -7,11 +7,13 @@
 //! link's centre of mass and the children's origins; the dynamics are the
 //! same, and a URDF loaded and written again keeps its own frames.
 
+use std::collections::HashSet;
 use std::fmt::Write as _;
 
 use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
 use scara_core::{JointType, Limits, Link};
 
+use crate::error::escape_controls;
 use crate::pose::to_xyz_rpy;
 use crate::robot::{joint_type_name, LoadedRobot};
 
@@ -32,9 +34,62 @@ fn rotation_part(pose: &Isometry3<f64>) -> Isometry3<f64> {
     Isometry3::from_parts(Translation3::identity(), pose.rotation)
 }
 
+/// The most characters of a name a robot file may hold.
+const NAME_LENGTH: usize = 256;
+
+/// Joint names both formats load back: the loaded names, except that an
+/// empty one, one holding control characters (each becomes `_`), a longer one
+/// than a robot file allows, `base` or `tool` (the robot's frames, and the
+/// written link `base_link` and joint `tool`), and a repeated one get a name
+/// of their own; with each (old, new) pair renamed.
+fn writable_names(names: &[String]) -> (Vec<String>, Vec<(String, String)>) {
+    let mut used: HashSet<String> = HashSet::new();
+    let mut out = Vec::with_capacity(names.len());
+    let mut renamed = Vec::new();
+    // A name a later joint keeps is not taken by an earlier renamed one.
+    let kept: HashSet<&str> = names.iter().map(String::as_str).collect();
+    for (i, name) in names.iter().enumerate() {
+        let mut base = printable(name);
+        if base.is_empty() {
+            base = format!("j{}", i + 1);
+        }
+        if base == "base" || base == "tool" {
+            base.push_str("_joint");
+        }
+        let fine = base == *name && !used.contains(&base);
+        let mut candidate = base.clone();
+        let mut k = 2;
+        while !fine && (used.contains(&candidate) || (candidate != *name && kept.contains(candidate.as_str()))) {
+            candidate = format!("{}_{k}", base.chars().take(NAME_LENGTH - 8).collect::<String>());
+            k += 1;
+        }
+        if candidate != *name {
+            renamed.push((name.clone(), candidate.clone()));
+        }
+        used.insert(candidate.clone());
+        out.push(candidate);
+    }
+    (out, renamed)
+}
+
+/// A name a robot file holds: control characters as `_`, at most 256 characters.
+fn printable(name: &str) -> String {
+    name.chars().take(NAME_LENGTH).map(|c| if c.is_control() { '_' } else { c }).collect()
+}
+
+/// Why the robot's name is written otherwise.
+const NAME_WHY: &str = "a robot file's names are printable and at most 256 characters";
+
+/// A name quoted for a warning or a comment: control characters escaped.
+fn shown(name: &str) -> String {
+    format!("\"{}\"", escape_controls(name))
+}
+
 /// The tree form, with the tool in the last link's frame, and the base folded
-/// into the roots' origins when `fold_base`.
-fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64>) {
+/// into the roots' origins when `fold_base`; the joints renamed as
+/// [`writable_names`] says.
+fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64>, Vec<(String, String)>) {
+    let (names, renamed) = writable_names(&loaded.joint_names);
     let robot = &loaded.robot;
     let joints = robot.joints();
     let turn: Vec<Isometry3<f64>> = joints.iter().map(|j| rotation_part(&j.link_frame)).collect();
@@ -48,7 +103,7 @@ fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64
                 None => Isometry3::identity(),
             };
             TreeJoint {
-                name: loaded.joint_names[i].clone(),
+                name: names[i].clone(),
                 kind: j.kind,
                 parent: j.parent,
                 origin: parent_side * j.placement * turn[i],
@@ -63,11 +118,33 @@ fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64
         .collect();
     let last = joints.len() - 1;
     let tool = turn[last].inverse() * joints[last].link_frame * robot.tool();
-    (out, tool)
+    (out, tool, renamed)
 }
 
+/// Text as an XML attribute value between double quotes: markup escaped,
+/// whitespace other than spaces as character references (attribute values
+/// turn them into spaces otherwise), and the characters XML 1.0 cannot hold
+/// at all (the other C0 controls, U+FFFE, U+FFFF) as U+FFFD.
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => {
+                let _ = write!(out, "&#{};", c as u32);
+            }
+            '\u{0}'..='\u{1f}' | '\u{fffe}' | '\u{ffff}' => out.push('\u{fffd}'),
+            c if c.is_control() => {
+                let _ = write!(out, "&#x{:x};", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 fn triple(v: [f64; 3]) -> String {
@@ -110,6 +187,10 @@ fn inertial_xml(out: &mut String, link: &Link) {
     let _ = writeln!(out, "    </inertial>");
 }
 
+/// Why a joint is written under another name.
+const RENAMED_WHY: &str = "a robot file's joint names are unique, printable, at most 256 characters, and not \
+\"base\" or \"tool\"";
+
 /// The effort (N·m or N) and velocity (rad/s or m/s) limit written to URDF
 /// for a joint that has none: URDF requires both, and 0 would forbid motion.
 const NO_LIMIT: f64 = 1e6;
@@ -121,8 +202,20 @@ const NO_LIMIT: f64 = 1e6;
 /// Links are named `base_link` and `<joint>_link`; a tool frame other than
 /// the identity becomes a fixed joint `tool` to a massless link `tool_link`.
 pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
-    let (joints, tool) = tree(loaded, true);
-    let mut warnings = Vec::new();
+    let (joints, tool, renamed) = tree(loaded, true);
+    let mut warnings: Vec<String> = renamed
+        .iter()
+        .map(|(old, new)| format!("joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY))
+        .collect();
+    let robot_name = printable(&loaded.name);
+    if robot_name != loaded.name {
+        warnings.push(format!(
+            "the robot's name {} is written as {}: {}",
+            shown(&loaded.name),
+            shown(&robot_name),
+            NAME_WHY
+        ));
+    }
     let g = loaded.robot.gravity();
     if (g - Vector3::new(0.0, 0.0, -9.81)).norm() > 1e-12 {
         warnings.push(format!(
@@ -137,7 +230,7 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
     let mut out = String::new();
     let _ = writeln!(out, "<?xml version=\"1.0\"?>");
     let _ = writeln!(out, "<!-- written by scara-cli convert: link frames sit on their joints' axes -->");
-    let _ = writeln!(out, "<robot name=\"{}\">", escape(&loaded.name));
+    let _ = writeln!(out, "<robot name=\"{}\">", escape(&robot_name));
     let _ = writeln!(out, "  <link name=\"base_link\"/>");
     let mut unlimited = Vec::new();
     for (i, j) in joints.iter().enumerate() {
@@ -238,11 +331,24 @@ fn toml_pose(pose: &Isometry3<f64>) -> String {
 /// origin (xyz, rpy) and axis in its parent's link frame, angles in radians.
 /// Every robot can be written so, chains and trees alike.
 pub fn to_toml(loaded: &LoadedRobot) -> String {
-    let (joints, tool) = tree(loaded, false);
+    let (joints, tool, renamed) = tree(loaded, false);
     let robot = &loaded.robot;
     let mut out = String::new();
     let _ = writeln!(out, "# written by scara-cli convert");
-    let _ = writeln!(out, "name = {}", toml_string(&loaded.name));
+    for (old, new) in &renamed {
+        let _ = writeln!(out, "# joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY);
+    }
+    let robot_name = printable(&loaded.name);
+    if robot_name != loaded.name {
+        let _ = writeln!(
+            out,
+            "# the robot's name {} is written as {}: {}",
+            shown(&loaded.name),
+            shown(&robot_name),
+            NAME_WHY
+        );
+    }
+    let _ = writeln!(out, "name = {}", toml_string(&robot_name));
     let _ = writeln!(out, "convention = \"urdf\"");
     let _ = writeln!(out, "angles = \"rad\"");
     let g = robot.gravity();

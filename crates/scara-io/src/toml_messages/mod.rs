@@ -46,7 +46,7 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
         && !message.starts_with("duplicate field");
     let kind = if is_syntax { ErrorKind::Syntax } else { ErrorKind::Format };
     let mut error = LoadError::new(kind, clean_message(&message).replace("expected f64", "expected a number"));
-    let joint = span.as_ref().and_then(|s| joint_at(text, s.start));
+    let joint = span.as_ref().and_then(|s| joint_at(text, s.start).or_else(|| inline_joint_at(text, s.start)));
     if let Some(word) = backticked(&message) {
         if message.starts_with("unknown field") {
             let candidates = if joint.is_some() { JOINT_KEYS } else { TOP_KEYS };
@@ -84,6 +84,17 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
         }
     }
     error
+}
+
+/// Which joint of an inline `joints = [{ … }, …]` byte `offset` falls in,
+/// and its name if it has one, from the spans of the parsed document.
+fn inline_joint_at(text: &str, offset: usize) -> Option<(usize, Option<String>)> {
+    let document = toml::de::DeTable::parse(text).ok()?;
+    let joints = document.get_ref().get("joints")?;
+    let tables = joints.get_ref().as_array()?;
+    let (index, table) = tables.iter().enumerate().find(|(_, t)| t.span().contains(&offset))?;
+    let name = table.get_ref().as_table()?.get("name").and_then(|n| n.get_ref().as_str()).map(str::to_string);
+    Some((index, name))
 }
 
 /// `"s"` after a count of `n` things, unless `n` is one.

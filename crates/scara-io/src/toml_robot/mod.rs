@@ -1,5 +1,7 @@
 //! The TOML robot format (documented key by key in `docs/robot-file.md`).
 
+use std::collections::HashMap;
+use std::ops::Range;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -9,9 +11,9 @@ use scara_core::nalgebra::Vector3;
 use scara_core::JointType;
 
 use crate::build::{build_robot, RobotBuild};
-use crate::error::{ErrorKind, LoadError, Result};
+use crate::error::{quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
-use crate::robot::{JointState, LoadedRobot, SourceFormat};
+use crate::robot::{JointState, LoadedRobot, SourceFormat, CAPACITY};
 use crate::toml_messages::{default_name, parse_error, plural};
 
 mod joint;
@@ -22,7 +24,7 @@ mod spans;
 
 use joint::read_joint;
 use reader::Reader;
-use schema::{AngleUnit, Convention, FileToml, StateToml};
+use schema::{AngleUnit, Convention, FileToml, Joints, StateToml};
 use spans::{FileSpans, JointSpans};
 
 /// Loads a robot from the text of a TOML robot file.
@@ -33,6 +35,7 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
     let convention = file.convention.as_ref().map_or(Convention::Dh, |c| *c.get_ref());
     let deg = file.angles.as_ref().is_some_and(|a| *a.get_ref() == AngleUnit::Deg);
     let angle = if deg { std::f64::consts::PI / 180.0 } else { 1.0 };
+    let mut warnings = Vec::new();
     let mut reader = Reader { joint: None, spans: &mut top };
     let gravity =
         reader.vector("gravity", &file.gravity, [0.0, 0.0, -9.81], "gravity = [x, y, z] in m/s², world frame")?;
@@ -45,26 +48,48 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
             .with_span(span)
     };
     let Some(joint_tables) = &file.joints else { return Err(no_joints(0..0)) };
-    if joint_tables.get_ref().is_empty() {
+    let listed = joint_tables.get_ref();
+    if listed.count > CAPACITY {
+        let span = listed.first_extra.clone().unwrap_or_else(|| joint_tables.span());
+        return Err(LoadError::new(
+            ErrorKind::Format,
+            format!("the robot has {} joints, more than this build's capacity of {CAPACITY}", listed.count),
+        )
+        .with_span(span)
+        .with_quantity("joints")
+        .with_help(format!("scara models robots of up to {CAPACITY} joints")));
+    }
+    if listed.tables.is_empty() {
         return Err(no_joints(joint_tables.span()));
+    }
+    if let Some(n) = &file.name {
+        check_name(n.get_ref(), n.span(), "the robot's name", None)?;
     }
     let mut joints = Vec::new();
     let mut names: Vec<String> = Vec::new();
-    for (i, j) in joint_tables.get_ref().iter().enumerate() {
+    // Each name so far, with the joint that has it.
+    let mut taken: HashMap<String, usize> = HashMap::new();
+    for (i, table) in listed.tables.iter().enumerate() {
+        let j = table.get_ref();
         let name = j.name.as_ref().map_or_else(|| default_name(i), |n| n.get_ref().clone());
-        let mut js = JointSpans { spans: Vec::new(), whole: joint_tables.span() };
+        let mut js = JointSpans { spans: Vec::new(), whole: table.span() };
         if let Some(n) = &j.name {
             js.spans.push(("name", n.span()));
             js.whole = n.span();
-            if names.contains(n.get_ref()) {
-                return Err(LoadError::new(ErrorKind::Format, format!("a joint named \"{name}\" comes earlier"))
-                    .with_span(n.span())
-                    .with_joint(name.clone())
-                    .with_quantity("name")
-                    .with_help("every joint needs its own name"));
-            }
+            check_name(&name, n.span(), "a joint's name", Some(&name))?;
+        }
+        if let Some(&k) = taken.get(&name) {
+            return Err(duplicate(text, listed, i, k, &name, js.whole.clone()));
         }
         let joint = read_joint(i, j, &name, &names, convention, angle, &mut js)?;
+        if joint.link.mass == 0.0 && joint.link.inertia.amax() > 0.0 {
+            warnings.push(format!(
+                "joint {}: the link's mass is 0 but its inertia is not: it turns with inertia yet has no weight \
+                 (give its mass if it has one; a rotor's inertia is `armature`)",
+                quote(&name)
+            ));
+        }
+        taken.insert(name.clone(), i);
         names.push(name);
         joints.push(joint);
         spans.joints.push(js);
@@ -85,7 +110,84 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
     let mut loaded = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
     loaded.state = state;
     loaded.motion = motion;
+    loaded.warnings = warnings;
     Ok(loaded)
+}
+
+/// The most characters of a name.
+const NAME_LENGTH: usize = 256;
+
+/// The names of the robot's frames, which `parent` and the writers use.
+const FRAME_NAMES: [&str; 2] = ["base", "tool"];
+
+/// Refuses a name that cannot be printed or written safely: empty, longer
+/// than [`NAME_LENGTH`], holding a control character; and, for a joint
+/// (`joint` is its name), the name of one of the robot's frames.
+fn check_name(name: &str, span: Range<usize>, what: &str, joint: Option<&str>) -> Result<()> {
+    let fault = |message: String, help: &str| {
+        let e =
+            LoadError::new(ErrorKind::Format, message).with_span(span.clone()).with_quantity("name").with_help(help);
+        match joint {
+            Some(j) => e.with_joint(j),
+            None => e,
+        }
+    };
+    let printable = "a name of printable characters, e.g. \"elbow\"";
+    if name.is_empty() {
+        return Err(fault(format!("{what} is empty"), printable));
+    }
+    if let Some(c) = name.chars().find(|c| c.is_control()) {
+        return Err(fault(
+            format!(
+                "{what} holds the control character {}: names are printed and written into other files",
+                c.escape_unicode()
+            ),
+            printable,
+        ));
+    }
+    let length = name.chars().count();
+    if length > NAME_LENGTH {
+        return Err(fault(format!("{what} is {length} characters long, more than {NAME_LENGTH}"), printable));
+    }
+    if joint.is_some() && FRAME_NAMES.contains(&name) {
+        return Err(fault(
+            format!("a joint may not be named \"{name}\": \"{name}\" names the robot's {name} frame (parent = \"base\" is the world)"),
+            "give the joint another name, e.g. \"base_joint\"",
+        ));
+    }
+    Ok(())
+}
+
+/// 1-based line of byte `offset` of `text`.
+fn line_of(text: &str, offset: usize) -> usize {
+    let offset = offset.min(text.len());
+    text.as_bytes()[..offset].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+/// The error of joint `i` whose name (its own, or its default) joint `k` already has.
+fn duplicate(text: &str, listed: &Joints, i: usize, k: usize, name: &str, span: Range<usize>) -> LoadError {
+    let earlier = listed.tables[k].get_ref();
+    let (earlier_line, earlier_default) = match &earlier.name {
+        Some(n) => (line_of(text, n.span().start), false),
+        None => (line_of(text, listed.tables[k].span().start), true),
+    };
+    let own_default = listed.tables[i].get_ref().name.is_none();
+    let how = |default: bool| if default { "by default (it has no `name`)" } else { "by its `name`" };
+    let message = format!(
+        "joint {} is named {} {}, as joint {} (line {earlier_line}) is {}",
+        i + 1,
+        quote(name),
+        how(own_default),
+        k + 1,
+        how(earlier_default)
+    );
+    let help = if own_default || earlier_default {
+        "every joint needs its own name: a joint without `name` is called j1, j2, … by its place, so name it, or \
+         rename the joint that has its name"
+    } else {
+        "every joint needs its own name"
+    };
+    LoadError::new(ErrorKind::Format, message).with_span(span).with_joint(name).with_quantity("name").with_help(help)
 }
 
 /// The file's `[state]` in SI: one number per joint for each of q, q̇, q̈

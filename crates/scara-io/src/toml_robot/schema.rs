@@ -1,8 +1,13 @@
 //! The serde structure of a TOML robot file, key by key as `docs/robot-file.md`
 //! documents it; every value keeps its span for errors.
 
+use std::ops::Range;
+
+use serde::de::{Deserializer, IgnoredAny, SeqAccess, Visitor};
 use serde::Deserialize;
 use toml::Spanned;
+
+use crate::robot::CAPACITY;
 
 use crate::motion::MotionToml;
 
@@ -16,9 +21,54 @@ pub(super) struct FileToml {
     pub(super) gravity: Option<Spanned<Vec<f64>>>,
     pub(super) base: Option<Spanned<PoseToml>>,
     pub(super) tool: Option<Spanned<PoseToml>>,
-    pub(super) joints: Option<Spanned<Vec<JointToml>>>,
+    pub(super) joints: Option<Spanned<Joints>>,
     pub(super) state: Option<StateToml>,
     pub(super) motion: Option<Spanned<MotionToml>>,
+}
+
+/// The `[[joints]]` tables (or the inline `joints = [{ … }]`), each with its
+/// span: the first [`CAPACITY`] are read, the others only counted, so that
+/// a file of very many joints is refused before any joint is checked.
+#[derive(Default)]
+pub(super) struct Joints {
+    pub(super) tables: Vec<Spanned<JointToml>>,
+    /// How many joints the file has, the uncounted ones included.
+    pub(super) count: usize,
+    /// The span of the first joint past the capacity.
+    pub(super) first_extra: Option<Range<usize>>,
+}
+
+impl<'de> Deserialize<'de> for Joints {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> Visitor<'de> for Visit {
+            type Value = Joints;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a list of joint tables")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Joints, A::Error> {
+                let mut joints = Joints::default();
+                loop {
+                    if joints.count < CAPACITY {
+                        match seq.next_element::<Spanned<JointToml>>()? {
+                            Some(t) => joints.tables.push(t),
+                            None => break,
+                        }
+                    } else {
+                        match seq.next_element::<Spanned<IgnoredAny>>()? {
+                            Some(t) => {
+                                joints.first_extra.get_or_insert(t.span());
+                            }
+                            None => break,
+                        }
+                    }
+                    joints.count += 1;
+                }
+                Ok(joints)
+            }
+        }
+        deserializer.deserialize_seq(Visit)
+    }
 }
 
 /// How joints are placed: `convention = "dh"`, `"mdh"` or `"urdf"`.
