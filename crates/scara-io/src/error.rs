@@ -159,7 +159,7 @@ impl LoadError {
     /// line [`Display`](fmt::Display) prints after the location.
     pub fn describe(&self) -> String {
         match &self.joint {
-            Some(joint) => format!("joint \"{joint}\": {}", self.message),
+            Some(joint) => format!("joint {}: {}", quote(joint), self.message),
             None => self.message.clone(),
         }
     }
@@ -281,21 +281,31 @@ pub fn escape_controls(text: &str) -> std::borrow::Cow<'_, str> {
 /// A word of the file (a name, a key, a cell) as a message quotes it: in
 /// double quotes, control characters escaped, cut to a bounded length.
 pub(crate) fn quote(word: &str) -> String {
-    let mut out = String::from("\"");
+    format!("\"{}\"", shorten(&word.replace('\\', "\\\\").replace('"', "\\\"")))
+}
+
+/// A word of the file as a message shows it: control characters escaped,
+/// cut to a bounded length with an ellipsis.
+pub(crate) fn shorten(word: &str) -> String {
+    let mut out = String::new();
     for (k, c) in word.chars().enumerate() {
         if k == QUOTED_WORD {
             out.push('…');
             break;
         }
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if c.is_control() => out.push_str(&c.escape_unicode().to_string()),
-            c => out.push(c),
-        }
+        out.push_str(&shown_char(c));
     }
-    out.push('"');
     out
+}
+
+/// A list of names as a help shows it: the first few, and how many more.
+pub(crate) fn name_list(names: &[String]) -> String {
+    const SHOWN: usize = 12;
+    let mut list: Vec<String> = names.iter().take(SHOWN).map(|n| shorten(n)).collect();
+    if names.len() > SHOWN {
+        list.push(format!("and {} more", names.len() - SHOWN));
+    }
+    list.join(", ")
 }
 
 impl std::error::Error for LoadError {}
@@ -357,6 +367,11 @@ pub fn core_error_message(err: &scara_core::Error, joint_names: &[String]) -> St
 
 /// The closest of `candidates` to `word`, if it is close enough to be a likely typo.
 pub(crate) fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    // No key or name is this long: a longer word is no typo of one (and its
+    // distances would cost time and memory in proportion to its length).
+    if word.chars().count() > QUOTED_WORD {
+        return None;
+    }
     let limit = (word.chars().count() / 3).max(1) + usize::from(word.len() > 6);
     candidates
         .into_iter()
@@ -446,5 +461,43 @@ mod tests {
         let e = LoadError::new(ErrorKind::Format, "bad").with_span(10..11).with_source(&text);
         assert_eq!((e.line, e.column), (Some(2), Some(4)));
         assert_eq!(e.source_line().as_deref(), Some("bé = 2"));
+    }
+
+    #[test]
+    fn quoted_lines_are_cut_around_the_fault_and_escaped() {
+        let line = format!("{}X{}", "a".repeat(500), "b".repeat(500));
+        let text: Arc<str> = Arc::from(format!("k = 1\n{line}\n").as_str());
+        let e = LoadError::new(ErrorKind::Format, "bad").with_span(6 + 500..6 + 501).with_source(&text);
+        let x = e.excerpt().expect("an excerpt");
+        assert!(x.text.chars().count() <= QUOTE_WIDTH, "{}", x.text);
+        assert!(x.text.starts_with('…') && x.text.ends_with('…'), "{}", x.text);
+        assert_eq!(x.text.chars().nth(x.caret), Some('X'));
+        assert_eq!(x.width, 1);
+        // At the end of a long line, and at its start.
+        for (at, expect) in [(6 + 1000, 'b'), (6, 'a')] {
+            let e = LoadError::new(ErrorKind::Format, "bad").with_span(at..at + 1).with_source(&text);
+            let x = e.excerpt().expect("an excerpt");
+            assert!(x.text.chars().count() <= QUOTE_WIDTH, "{}", x.text);
+            assert_eq!(x.text.chars().nth(x.caret), Some(expect), "{} {}", x.text, x.caret);
+        }
+        // Control characters are escapes, and the caret follows them.
+        let text: Arc<str> = Arc::from("a\u{1b}[2J\tb = 1\r\n");
+        let e = LoadError::new(ErrorKind::Format, "bad").with_span(6..7).with_source(&text);
+        let x = e.excerpt().expect("an excerpt");
+        assert_eq!(x.text, "a\\u{1b}[2J b = 1");
+        assert_eq!(x.text.chars().nth(x.caret), Some('b'));
+    }
+
+    #[test]
+    fn an_error_never_prints_a_control_character() {
+        let mut e = LoadError::new(ErrorKind::Format, "bell \u{7} and \u{9b}31m").with_joint("\u{1b}]0;title\u{7}");
+        e.path = Some(PathBuf::from("/tmp/\u{1b}[2J.toml"));
+        e.line = Some(1);
+        let shown = e.to_string();
+        assert!(!shown.chars().any(char::is_control), "{shown:?}");
+        assert!(shown.contains("\\u{1b}]0;title") && shown.contains("/tmp/\\u{1b}[2J.toml:1"), "{shown}");
+        assert_eq!(escape_controls("plain"), "plain");
+        assert_eq!(quote(&"n".repeat(100)).chars().count(), QUOTED_WORD + 3);
+        assert_eq!(did_you_mean(&"m".repeat(10_000), ["mass"]), None);
     }
 }

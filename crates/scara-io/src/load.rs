@@ -138,4 +138,24 @@ mod tests {
         .unwrap_err();
         assert_eq!((err.kind, err.line, err.quantity.as_deref()), (ErrorKind::Format, Some(2), Some("times")));
     }
+
+    #[test]
+    fn texts_past_the_size_limit_are_refused_before_they_are_parsed() {
+        let big = "#".repeat(crate::file::MAX_FILE_BYTES as usize + 1);
+        let err = load_str(&big, SourceFormat::Toml, Some(Path::new("big.toml"))).unwrap_err();
+        assert_eq!(err.kind, ErrorKind::Io);
+        assert!(err.to_string().starts_with("big.toml: is too large for a robot file"), "{err}");
+        let err = load_motion_str(&big, true, &seed_scara(), None).unwrap_err();
+        assert!(err.message.contains("too large for a motion file"), "{err}");
+    }
+
+    #[test]
+    fn a_samples_file_without_a_folder_is_confined_to_the_current_one() {
+        for file in ["/etc/passwd.csv", "../x.csv", "/etc/passwd"] {
+            let text = format!("type = \"samples\"\nfile = \"{file}\"\n");
+            let err = load_motion_str(&text, false, &seed_scara(), None).unwrap_err();
+            assert_eq!((err.line, err.quantity.as_deref()), (Some(2), Some("file")), "{err}");
+            assert!(err.message.contains("outside") || err.message.contains("not a .csv"), "{err}");
+        }
+    }
 }

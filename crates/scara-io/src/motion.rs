@@ -14,7 +14,7 @@ use toml::Spanned;
 use scara_core::motion::Interpolation;
 use scara_core::JointType;
 
-use crate::error::{quote, ErrorKind, LoadError, Result};
+use crate::error::{name_list, quote, shorten, ErrorKind, LoadError, Result};
 use crate::file::{confined, read_text, Refused};
 use crate::motion_spec::{LoadedMotion, MotionSpec};
 use crate::robot::{JointState, LoadedRobot};
@@ -92,7 +92,7 @@ impl Context<'_> {
     /// One vector of dof numbers, revolute entries scaled by `angle`.
     fn vector(&self, key: &str, value: &Spanned<toml::Value>, angle: f64, row: Option<usize>) -> Result<Vec<f64>> {
         let where_ = row.map_or_else(|| format!("motion {key}"), |r| format!("motion {key} row {}", r + 1));
-        let help = format!("one number per joint: [{}]", self.names.join(", "));
+        let help = format!("one number per joint: [{}]", name_list(self.names));
         let items = match value.get_ref() {
             toml::Value::Array(items) => items,
             other => {
@@ -137,7 +137,7 @@ impl Context<'_> {
 
     /// `count` rows of dof numbers, row-major.
     fn rows(&self, key: &str, value: &Spanned<toml::Value>, count: usize, angle: f64) -> Result<Vec<f64>> {
-        let help = format!("one row per time, each with one number per joint: [[{}], …]", self.names.join(", "));
+        let help = format!("one row per time, each with one number per joint: [[{}], …]", name_list(self.names));
         let Some(rows) = value.get_ref().as_array() else {
             let message = format!("motion {key} is {}, expected a list of rows", value.get_ref().type_str());
             return Err(fault(key, value.span(), message, help));
@@ -357,7 +357,7 @@ fn times_list(value: &Spanned<toml::Value>) -> Result<Vec<f64>> {
 /// SI units; blank lines and lines starting with `#` are skipped.
 pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
     let dof = cx.dof();
-    let names = cx.names.join(",");
+    let names = name_list(cx.names);
     let help = format!(
         "columns t,q1..q{dof}[,qd1..qd{dof}[,qdd1..qdd{dof}]] in s, rad or m (and per s, per s²), after a header row; joints {names}"
     );
@@ -372,6 +372,23 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
         if content.trim().is_empty() || content.trim_start().starts_with('#') {
             continue;
         }
+        let line_span = start..start + content.len().max(1);
+        // A line of more cells than any robot's samples take is refused
+        // before its cells are listed.
+        let n = content.bytes().filter(|&b| b == b',').count() + 1;
+        let most = header.unwrap_or(1 + 3 * dof);
+        if n > most {
+            let message = match header {
+                Some(columns) => format!("this row has {n} columns, but the header has {columns}"),
+                None => format!(
+                    "the CSV header has {n} columns, expected {}, {} or {} for a robot of {dof} joints",
+                    1 + dof,
+                    1 + 2 * dof,
+                    1 + 3 * dof
+                ),
+            };
+            return Err(LoadError::new(ErrorKind::Format, message).with_span(line_span).with_help(help.clone()));
+        }
         // Cells and their byte ranges in the text.
         let mut cells = Vec::new();
         let mut at = start;
@@ -379,7 +396,6 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
             cells.push((cell.trim(), at..at + cell.len().max(1)));
             at += cell.len() + 1;
         }
-        let line_span = start..start + content.len().max(1);
         let Some(columns) = header else {
             if cells.iter().all(|(c, _)| c.parse::<f64>().is_ok()) {
                 return Err(LoadError::new(ErrorKind::Format, "the CSV has no header row")
@@ -413,7 +429,7 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
                     let column = if k == 0 { "t".to_string() } else { format!("column {}", k + 1) };
                     return Err(LoadError::new(
                         ErrorKind::Format,
-                        format!("{column}: `{cell}` is not a finite number"),
+                        format!("{column}: `{}` is not a finite number", shorten(cell)),
                     )
                     .with_span(span.clone())
                     .with_help(help.clone()));

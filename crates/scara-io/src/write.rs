@@ -402,3 +402,70 @@ pub fn to_toml(loaded: &LoadedRobot) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::builtin::puma560;
+    use crate::load::load_str;
+    use crate::robot::SourceFormat;
+
+    /// Runs `f` on a thread with room for robots of the loader's capacity.
+    fn roomy(f: impl FnOnce() + Send + 'static) {
+        std::thread::Builder::new().stack_size(64 << 20).spawn(f).expect("a thread").join().expect("no panic");
+    }
+
+    fn hostile() -> LoadedRobot {
+        let mut robot = puma560();
+        robot.name = "r\u{7}obot <&> \"x\"\n".into();
+        robot.joint_names =
+            ["a<b&\"c'>", "tab\there", "\u{1b}[2J", "base", "tool", "tab_here"].map(String::from).to_vec();
+        robot
+    }
+
+    #[test]
+    fn written_urdf_is_xml_that_loads_back_whatever_the_names_hold() {
+        roomy(|| {
+            let robot = hostile();
+            let (urdf, warnings) = to_urdf(&robot);
+            roxmltree::Document::parse(&urdf).expect("well-formed XML");
+            assert!(!urdf.chars().any(|c| c.is_control() && c != '\n'), "{urdf}");
+            let back = load_str(&urdf, SourceFormat::Urdf, None).expect("loads back");
+            assert_eq!(back.joint_names, ["a<b&\"c'>", "tab_here_2", "_[2J", "base_joint", "tool_joint", "tab_here"]);
+            assert_eq!(back.name, "r_obot <&> \"x\"_");
+            // Each renaming is said once, escaped.
+            assert_eq!(warnings.iter().filter(|w| w.contains("is written as")).count(), 5, "{warnings:?}");
+            assert!(warnings.iter().all(|w| !w.chars().any(char::is_control)), "{warnings:?}");
+        });
+    }
+
+    #[test]
+    fn written_toml_loads_back_whatever_the_names_hold() {
+        roomy(|| {
+            let robot = hostile();
+            let toml = to_toml(&robot);
+            assert!(!toml.chars().any(|c| c.is_control() && c != '\n'), "{toml}");
+            let back = load_str(&toml, SourceFormat::Toml, None).expect("loads back");
+            let (urdf, _) = to_urdf(&robot);
+            let via_urdf = load_str(&urdf, SourceFormat::Urdf, None).expect("loads back");
+            assert_eq!(back.joint_names, via_urdf.joint_names);
+            assert_eq!(back.name, via_urdf.name);
+            assert_eq!(toml.lines().filter(|l| l.starts_with("# joint")).count(), 4, "{toml}");
+            assert!(toml.contains("# the robot's name \"r\\u{7}obot"), "{toml}");
+        });
+    }
+
+    #[test]
+    fn xml_escaping_keeps_every_character_xml_can_hold() {
+        assert_eq!(escape("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&apos;");
+        assert_eq!(escape("t\tn\nr\r"), "t&#9;n&#10;r&#13;");
+        assert_eq!(escape("\u{1b}\u{0}\u{fffe}"), "\u{fffd}\u{fffd}\u{fffd}");
+        assert_eq!(escape("\u{7f}\u{85}é"), "&#x7f;&#x85;é");
+        let names = ["x".repeat(256), "x".repeat(256), String::new()];
+        let (written, renamed) = writable_names(&names);
+        assert_eq!(written[0], names[0]);
+        assert!(written[1].chars().count() <= 256 && written[1] != written[0], "{written:?}");
+        assert_eq!(written[2], "j3");
+        assert_eq!(renamed.len(), 2);
+    }
+}

@@ -1,7 +1,7 @@
 //! The messages of TOML files: a serde error of the `toml` crate, as a robot
 //! file or a motion file met it, turned into a located [`LoadError`].
 
-use crate::error::{did_you_mean, ErrorKind, LoadError};
+use crate::error::{did_you_mean, shorten, ErrorKind, LoadError};
 
 mod lines;
 
@@ -52,7 +52,7 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
             let candidates = if joint.is_some() { JOINT_KEYS } else { TOP_KEYS };
             let accepted = expected_list(&message);
             let accepted: Vec<&str> = if accepted.is_empty() { candidates.to_vec() } else { accepted };
-            error.message = format!("unknown key `{word}`");
+            error.message = format!("unknown key `{}`", shorten(word));
             error.quantity = Some(word.to_string());
             error.help = Some(match did_you_mean(word, accepted.iter().copied()) {
                 Some(close) => format!("did you mean `{close}`? Accepted keys here: {}", accepted.join(", ")),
@@ -60,13 +60,13 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
             });
         } else if message.starts_with("unknown variant") {
             let accepted = expected_list(&message);
-            error.message = format!("unknown value \"{word}\"");
+            error.message = format!("unknown value \"{}\"", shorten(word));
             error.help = Some(match did_you_mean(word, accepted.iter().copied()) {
                 Some(close) => format!("did you mean \"{close}\"? Accepted: {}", quote_all(&accepted)),
                 None => format!("accepted: {}", quote_all(&accepted)),
             });
         } else if message.starts_with("missing field") {
-            error.message = format!("missing key `{word}`");
+            error.message = format!("missing key `{}`", shorten(word));
             error.quantity = Some(word.to_string());
         }
     }

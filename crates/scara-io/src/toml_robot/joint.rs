@@ -5,7 +5,7 @@ use std::ops::Range;
 use scara_core::nalgebra::Vector3;
 use scara_core::{Joint, JointType, Limits, Link};
 
-use crate::error::{did_you_mean, ErrorKind, LoadError, Result};
+use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::pose::{axis_joint, from_xyz_rpy};
 
 use super::reader::Reader;
@@ -119,15 +119,18 @@ pub(super) fn read_joint(
             } else if let Some(k) = earlier.iter().position(|n| n == wanted) {
                 Some(k)
             } else {
-                let mut help = format!("parent = \"base\" or the name of an earlier joint: {}", earlier.join(", "));
+                let mut help = format!("parent = \"base\" or the name of an earlier joint: {}", name_list(earlier));
                 if let Some(close) = did_you_mean(wanted, earlier.iter().map(String::as_str)) {
                     help = format!("did you mean \"{close}\"? {help}");
                 }
-                return Err(LoadError::new(ErrorKind::Format, format!("parent \"{wanted}\" is not an earlier joint"))
-                    .with_span(p.span())
-                    .with_joint(name)
-                    .with_quantity("parent")
-                    .with_help(help));
+                return Err(LoadError::new(
+                    ErrorKind::Format,
+                    format!("parent {} is not an earlier joint", quote(wanted)),
+                )
+                .with_span(p.span())
+                .with_joint(name)
+                .with_quantity("parent")
+                .with_help(help));
             }
         }
     };

@@ -11,7 +11,7 @@ use scara_core::nalgebra::Vector3;
 use scara_core::JointType;
 
 use crate::build::{build_robot, RobotBuild};
-use crate::error::{quote, ErrorKind, LoadError, Result};
+use crate::error::{name_list, quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
 use crate::robot::{JointState, LoadedRobot, SourceFormat, CAPACITY};
 use crate::toml_messages::{default_name, parse_error, plural};
@@ -208,7 +208,7 @@ fn read_state(s: &StateToml, kinds: &[JointType], names: &[String], angle: f64) 
             )
             .with_span(v.span())
             .with_quantity(key)
-            .with_help(format!("{key} = [{}]", names.join(", "))));
+            .with_help(format!("{key} = [{}]", name_list(names))));
         }
         if let Some(x) = items.iter().find(|x| !x.is_finite()) {
             return Err(LoadError::new(ErrorKind::Format, format!("state {key} holds {x}, not a finite number"))
