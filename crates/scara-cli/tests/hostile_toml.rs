@@ -195,12 +195,15 @@ fn files_larger_than_the_limit_are_refused_before_reading() {
     let file = std::fs::File::create(&path).expect("create");
     // Sparse: no time or disk spent.
     file.set_len(scara_io::MAX_FILE_BYTES + 1).expect("set_len");
-    refused(&path, &["huge.toml", "too large", "16 MiB"]);
+    refused(&path, &["huge.toml", "too large for a robot file", "4 MiB"]);
     let motion = dir.join("huge.csv");
     std::fs::File::create(&motion).expect("create").set_len(64 * 1024 * 1024).expect("set_len");
     let o = run(&["simulate", "--motion", s(&motion)]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("too large"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("too large for a motion file") && stderr(&o).contains("16 MiB"), "{}", stderr(&o));
+    // A samples file a robot file names likewise.
+    let robot = write(&dir, "robot.toml", format!("{JOINT}[motion]\ntype = \"samples\"\nfile = \"huge.csv\"\n"));
+    refused(&robot, &["robot.toml:5:8", "too large for a samples file", "16 MiB"]);
 }
 
 #[test]

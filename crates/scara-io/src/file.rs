@@ -7,27 +7,31 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{ErrorKind, LoadError, Result};
 
-/// The largest robot, motion or samples file scara reads, in bytes (16 MiB).
+/// The largest robot file (TOML or URDF) or TOML motion file scara reads,
+/// in bytes (4 MiB).
 ///
-/// A robot file of the capacity's 128 joints is a few tens of kB, and a CSV
-/// of this size holds hundreds of thousands of samples; a larger file is
-/// refused before it is read, so that reading stays within a few hundred MB
-/// of memory.
-pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
+/// A robot file of the capacity's 128 joints is a few tens of kB; a larger
+/// file is refused before it is read, so that parsing (some 60 bytes of
+/// memory per byte of a TOML array, at worst) stays within a few hundred MB.
+pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
+
+/// The largest CSV file of samples scara reads, in bytes (16 MiB): hundreds
+/// of thousands of samples, read in some 4 bytes of memory per byte.
+pub const MAX_CSV_BYTES: u64 = 16 * 1024 * 1024;
 
 /// A whole number of MiB, as messages state the limit.
 fn mib(bytes: u64) -> String {
     format!("{} MiB", bytes / (1024 * 1024))
 }
 
-/// The text of a file of size at most [`MAX_FILE_BYTES`]: `what` names the
+/// The text of a file of size at most `limit` bytes: `what` names the
 /// file in messages ("robot file", "motion file"). A leading byte order
 /// mark is dropped.
 ///
 /// Only regular files are read: a directory, a device (`/dev/zero`), a FIFO
 /// or a socket is refused before it is opened, so that reading never blocks
 /// nor runs out of memory. Errors carry the path.
-pub(crate) fn read_text(path: &Path, what: &str) -> Result<String> {
+pub(crate) fn read_text(path: &Path, what: &str, limit: u64) -> Result<String> {
     let io = |message: String| LoadError::new(ErrorKind::Io, message).with_path(path);
     let reason = |e: &std::io::Error| match e.kind() {
         std::io::ErrorKind::NotFound => "no such file".to_string(),
@@ -41,18 +45,16 @@ pub(crate) fn read_text(path: &Path, what: &str) -> Result<String> {
     if !meta.is_file() {
         return Err(io(format!("is not a regular file (a device, a pipe or a socket): expected a {what}")));
     }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(too_large(meta.len(), what).with_path(path));
+    if meta.len() > limit {
+        return Err(too_large(meta.len(), what, limit).with_path(path));
     }
     let file = std::fs::File::open(path).map_err(|e| io(format!("cannot read the {what}: {}", reason(&e))))?;
     // The file may grow between the size check and the read: read one byte
     // past the limit at most.
     let mut bytes = Vec::with_capacity(meta.len() as usize);
-    file.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| io(format!("cannot read the {what}: {}", reason(&e))))?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(too_large(bytes.len() as u64, what).with_path(path));
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(|e| io(format!("cannot read the {what}: {}", reason(&e))))?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large(bytes.len() as u64, what, limit).with_path(path));
     }
     let mut text =
         String::from_utf8(bytes).map_err(|_| io(format!("is not a text file (not UTF-8): expected a {what}")))?;
@@ -65,19 +67,19 @@ pub(crate) fn read_text(path: &Path, what: &str) -> Result<String> {
     Ok(text)
 }
 
-/// The error of a text longer than [`MAX_FILE_BYTES`].
-pub(crate) fn too_large(bytes: u64, what: &str) -> LoadError {
+/// The error of a text longer than `limit` bytes.
+fn too_large(bytes: u64, what: &str, limit: u64) -> LoadError {
     LoadError::new(
         ErrorKind::Io,
-        format!("is too large for a {what}: {bytes} bytes, more than the limit of {}", mib(MAX_FILE_BYTES)),
+        format!("is too large for a {what}: {bytes} bytes, more than the limit of {}", mib(limit)),
     )
-    .with_help(format!("scara reads {what}s of up to {} ({MAX_FILE_BYTES} bytes)", mib(MAX_FILE_BYTES)))
+    .with_help(format!("scara reads {what}s of up to {} ({limit} bytes)", mib(limit)))
 }
 
-/// Refuses a text longer than [`MAX_FILE_BYTES`] given as a string.
-pub(crate) fn check_length(text: &str, what: &str) -> Result<()> {
-    if text.len() as u64 > MAX_FILE_BYTES {
-        return Err(too_large(text.len() as u64, what));
+/// Refuses a text longer than `limit` bytes given as a string.
+pub(crate) fn check_length(text: &str, what: &str, limit: u64) -> Result<()> {
+    if text.len() as u64 > limit {
+        return Err(too_large(text.len() as u64, what, limit));
     }
     Ok(())
 }

@@ -60,7 +60,7 @@ mod urdf;
 mod write;
 
 pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
-pub use file::MAX_FILE_BYTES;
+pub use file::{MAX_CSV_BYTES, MAX_FILE_BYTES};
 pub use load::{load, load_motion, load_motion_str, load_str};
 pub use motion_spec::{LoadedMotion, MotionNumbers, MotionSpec, MotionView};
 pub use pose::rpy;

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use scara_core::JointType;
 
 use crate::error::{ErrorKind, LoadError, Result};
-use crate::file::{check_length, read_text};
+use crate::file::{check_length, read_text, MAX_CSV_BYTES, MAX_FILE_BYTES};
 use crate::motion::{context, csv_samples, MotionToml};
 use crate::motion_spec::LoadedMotion;
 use crate::robot::{LoadedRobot, SourceFormat};
@@ -17,10 +17,10 @@ use crate::{toml_robot, urdf};
 /// # Errors
 /// A [`LoadError`] of kind [`ErrorKind::Io`] when the file cannot be read
 /// (missing, a directory, a device or a pipe, larger than
-/// [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES), not UTF-8 text, empty), and of
+/// [`MAX_FILE_BYTES`], not UTF-8 text, empty), and of
 /// the other kinds when its content is at fault.
 pub fn load(path: &Path) -> Result<LoadedRobot> {
-    let text = read_text(path, "robot file")?;
+    let text = read_text(path, "robot file", MAX_FILE_BYTES)?;
     load_str(&text, SourceFormat::from_path(path), Some(path))
 }
 
@@ -34,7 +34,7 @@ pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result
         Some(p) => e.with_path(p),
         None => e,
     };
-    check_length(text, "robot file").map_err(located_path)?;
+    check_length(text, "robot file", MAX_FILE_BYTES).map_err(located_path)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let text: Arc<str> = Arc::from(text);
     let located = |e: LoadError| {
@@ -65,8 +65,8 @@ pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result
 /// # Errors
 /// A [`LoadError`] with the file, line and column at fault.
 pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
-    let text = read_text(path, "motion file")?;
     let csv = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    let text = read_text(path, "motion file", if csv { MAX_CSV_BYTES } else { MAX_FILE_BYTES })?;
     let dir = path.parent().map(Path::to_path_buf);
     // An error in the samples file a motion names already carries that file's path.
     load_motion_str(&text, csv, robot, dir).map_err(|e| if e.path.is_some() { e } else { e.with_path(path) })
@@ -80,7 +80,7 @@ pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
 pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<PathBuf>) -> Result<LoadedMotion> {
     let kinds: Vec<JointType> = robot.robot.joints().iter().map(|j| j.kind).collect();
     let cx = context(robot, &kinds, dir);
-    check_length(text, "motion file")?;
+    check_length(text, "motion file", if csv { MAX_CSV_BYTES } else { MAX_FILE_BYTES })?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let source: Arc<str> = Arc::from(text);
     let result = if csv {
@@ -141,12 +141,18 @@ mod tests {
 
     #[test]
     fn texts_past_the_size_limit_are_refused_before_they_are_parsed() {
-        let big = "#".repeat(crate::file::MAX_FILE_BYTES as usize + 1);
+        let big = "#".repeat(MAX_FILE_BYTES as usize + 1);
         let err = load_str(&big, SourceFormat::Toml, Some(Path::new("big.toml"))).unwrap_err();
         assert_eq!(err.kind, ErrorKind::Io);
         assert!(err.to_string().starts_with("big.toml: is too large for a robot file"), "{err}");
-        let err = load_motion_str(&big, true, &seed_scara(), None).unwrap_err();
+        let err = load_motion_str(&big, false, &seed_scara(), None).unwrap_err();
         assert!(err.message.contains("too large for a motion file"), "{err}");
+        // A CSV of samples may be larger.
+        let err = load_motion_str(&big, true, &seed_scara(), None).unwrap_err();
+        assert!(err.message.contains("the CSV is empty"), "{err}");
+        let bigger = "#".repeat(MAX_CSV_BYTES as usize + 1);
+        let err = load_motion_str(&bigger, true, &seed_scara(), None).unwrap_err();
+        assert!(err.message.contains("too large for a motion file: 16777217 bytes"), "{err}");
     }
 
     #[test]

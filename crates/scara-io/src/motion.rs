@@ -15,7 +15,7 @@ use scara_core::motion::Interpolation;
 use scara_core::JointType;
 
 use crate::error::{name_list, quote, shorten, ErrorKind, LoadError, Result};
-use crate::file::{confined, read_text, Refused};
+use crate::file::{confined, read_text, Refused, MAX_CSV_BYTES};
 use crate::motion_spec::{LoadedMotion, MotionSpec};
 use crate::robot::{JointState, LoadedRobot};
 use crate::toml_messages::plural;
@@ -320,7 +320,7 @@ impl MotionToml {
                 })?;
                 // The error of the samples file itself carries its path, and no
                 // location in this file; say which key named it.
-                let text = read_text(&path, "samples file").map_err(|e| {
+                let text = read_text(&path, "samples file", MAX_CSV_BYTES).map_err(|e| {
                     let message = format!("motion file {}: {}", quote(file.get_ref()), e.message);
                     refuse(message)
                 })?;
