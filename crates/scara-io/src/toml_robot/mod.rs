@@ -30,17 +30,7 @@ use spans::{FileSpans, JointSpans};
 /// Loads a robot from the text of a TOML robot file.
 pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
     let file: FileToml = toml::from_str(text).map_err(|e| parse_error(&e, text))?;
-    let mut spans = FileSpans::default();
-    let mut top = Vec::new();
-    let convention = file.convention.as_ref().map_or(Convention::Dh, |c| *c.get_ref());
-    let deg = file.angles.as_ref().is_some_and(|a| *a.get_ref() == AngleUnit::Deg);
-    let angle = if deg { std::f64::consts::PI / 180.0 } else { 1.0 };
-    let mut warnings = Vec::new();
-    let mut reader = Reader { joint: None, spans: &mut top };
-    let gravity =
-        reader.vector("gravity", &file.gravity, [0.0, 0.0, -9.81], "gravity = [x, y, z] in m/s², world frame")?;
-    let base = reader.pose("base", &file.base, angle)?;
-    let tool = reader.pose("tool", &file.tool, angle)?;
+    // The joints are counted first: a file of very many is refused before any work.
     let no_joints = |span| {
         LoadError::new(ErrorKind::Format, "the file has no joints")
             .with_quantity("joints")
@@ -62,6 +52,17 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
     if listed.tables.is_empty() {
         return Err(no_joints(joint_tables.span()));
     }
+    let mut spans = FileSpans::default();
+    let mut top = Vec::new();
+    let convention = file.convention.as_ref().map_or(Convention::Dh, |c| *c.get_ref());
+    let deg = file.angles.as_ref().is_some_and(|a| *a.get_ref() == AngleUnit::Deg);
+    let angle = if deg { std::f64::consts::PI / 180.0 } else { 1.0 };
+    let mut warnings = Vec::new();
+    let mut reader = Reader { joint: None, spans: &mut top };
+    let gravity =
+        reader.vector("gravity", &file.gravity, [0.0, 0.0, -9.81], "gravity = [x, y, z] in m/s², world frame")?;
+    let base = reader.pose("base", &file.base, angle)?;
+    let tool = reader.pose("tool", &file.tool, angle)?;
     if let Some(n) = &file.name {
         check_name(n.get_ref(), n.span(), "the robot's name", None)?;
     }
