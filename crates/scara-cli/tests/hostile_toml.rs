@@ -203,7 +203,7 @@ fn files_larger_than_the_limit_are_refused_before_reading() {
     assert!(stderr(&o).contains("too large for a motion file") && stderr(&o).contains("16 MiB"), "{}", stderr(&o));
     // A samples file a robot file names likewise.
     let robot = write(&dir, "robot.toml", format!("{JOINT}[motion]\ntype = \"samples\"\nfile = \"huge.csv\"\n"));
-    refused(&robot, &["robot.toml:5:8", "too large for a samples file", "16 MiB"]);
+    refused(&robot, &["robot.toml:6:8", "too large for a samples file", "16 MiB"]);
 }
 
 #[test]
