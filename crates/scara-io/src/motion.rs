@@ -5,7 +5,7 @@
 //! Each is read into a [`MotionSpec`] in SI units, against the robot it drives.
 
 use std::ops::Range;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use serde::Deserialize;
@@ -14,7 +14,8 @@ use toml::Spanned;
 use scara_core::motion::Interpolation;
 use scara_core::JointType;
 
-use crate::error::{ErrorKind, LoadError, Result};
+use crate::error::{name_list, quote, shorten, ErrorKind, LoadError, Result};
+use crate::file::{confined, read_text, Refused, MAX_CSV_BYTES};
 use crate::motion_spec::{LoadedMotion, MotionSpec};
 use crate::robot::{JointState, LoadedRobot};
 use crate::toml_messages::plural;
@@ -91,7 +92,7 @@ impl Context<'_> {
     /// One vector of dof numbers, revolute entries scaled by `angle`.
     fn vector(&self, key: &str, value: &Spanned<toml::Value>, angle: f64, row: Option<usize>) -> Result<Vec<f64>> {
         let where_ = row.map_or_else(|| format!("motion {key}"), |r| format!("motion {key} row {}", r + 1));
-        let help = format!("one number per joint: [{}]", self.names.join(", "));
+        let help = format!("one number per joint: [{}]", name_list(self.names));
         let items = match value.get_ref() {
             toml::Value::Array(items) => items,
             other => {
@@ -136,7 +137,7 @@ impl Context<'_> {
 
     /// `count` rows of dof numbers, row-major.
     fn rows(&self, key: &str, value: &Spanned<toml::Value>, count: usize, angle: f64) -> Result<Vec<f64>> {
-        let help = format!("one row per time, each with one number per joint: [[{}], …]", self.names.join(", "));
+        let help = format!("one row per time, each with one number per joint: [[{}], …]", name_list(self.names));
         let Some(rows) = value.get_ref().as_array() else {
             let message = format!("motion {key} is {}, expected a list of rows", value.get_ref().type_str());
             return Err(fault(key, value.span(), message, help));
@@ -293,20 +294,39 @@ impl MotionToml {
                         "file = \"samples.csv\", relative to this file",
                     ));
                 };
-                let path = match &cx.dir {
-                    Some(dir) => dir.join(file.get_ref()),
-                    None => PathBuf::from(file.get_ref()),
+                let help = "a CSV file of samples (.csv), in this file's folder or below";
+                let refuse = |message: String| {
+                    LoadError::new(ErrorKind::Io, message).with_span(file.span()).with_quantity("file").with_help(help)
                 };
-                let text = std::fs::read_to_string(&path).map_err(|e| {
-                    fault(
-                        "file",
-                        file.span(),
-                        format!("cannot read {}: {e}", path.display()),
-                        "a CSV file of samples, relative to this file",
-                    )
+                let is_csv = Path::new(file.get_ref())
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+                if !is_csv {
+                    return Err(refuse(format!(
+                        "motion file {} is not a .csv file: a samples motion reads a CSV of samples",
+                        quote(file.get_ref())
+                    )));
+                }
+                let path = confined(cx.dir.as_deref(), file.get_ref()).map_err(|refused| match refused {
+                    Refused::Outside(p) => refuse(format!(
+                        "motion file {} lies outside this file's folder: files a robot or motion file names are \
+                         read from its folder and below only",
+                        quote(&p.display().to_string())
+                    )),
+                    Refused::Missing(p) => {
+                        refuse(format!("cannot read the motion file {}: no such file", quote(&p.display().to_string())))
+                    }
                 })?;
+                // The error of the samples file itself carries its path, and no
+                // location in this file; say which key named it.
+                let text = read_text(&path, "samples file", MAX_CSV_BYTES).map_err(|e| {
+                    let message = format!("motion file {}: {}", quote(file.get_ref()), e.message);
+                    refuse(message)
+                })?;
+                let shown = cx.dir.as_ref().map_or_else(|| PathBuf::from(file.get_ref()), |d| d.join(file.get_ref()));
                 let text: Arc<str> = Arc::from(text.as_str());
-                csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&path))?
+                csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&shown))?
             }
         };
         Ok(LoadedMotion { spec, duration })
@@ -337,7 +357,7 @@ fn times_list(value: &Spanned<toml::Value>) -> Result<Vec<f64>> {
 /// SI units; blank lines and lines starting with `#` are skipped.
 pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
     let dof = cx.dof();
-    let names = cx.names.join(",");
+    let names = name_list(cx.names);
     let help = format!(
         "columns t,q1..q{dof}[,qd1..qd{dof}[,qdd1..qdd{dof}]] in s, rad or m (and per s, per s²), after a header row; joints {names}"
     );
@@ -352,6 +372,23 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
         if content.trim().is_empty() || content.trim_start().starts_with('#') {
             continue;
         }
+        let line_span = start..start + content.len().max(1);
+        // A line of more cells than any robot's samples take is refused
+        // before its cells are listed.
+        let n = content.bytes().filter(|&b| b == b',').count() + 1;
+        let most = header.unwrap_or(1 + 3 * dof);
+        if n > most {
+            let message = match header {
+                Some(columns) => format!("this row has {n} columns, but the header has {columns}"),
+                None => format!(
+                    "the CSV header has {n} columns, expected {}, {} or {} for a robot of {dof} joints",
+                    1 + dof,
+                    1 + 2 * dof,
+                    1 + 3 * dof
+                ),
+            };
+            return Err(LoadError::new(ErrorKind::Format, message).with_span(line_span).with_help(help.clone()));
+        }
         // Cells and their byte ranges in the text.
         let mut cells = Vec::new();
         let mut at = start;
@@ -359,7 +396,6 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
             cells.push((cell.trim(), at..at + cell.len().max(1)));
             at += cell.len() + 1;
         }
-        let line_span = start..start + content.len().max(1);
         let Some(columns) = header else {
             if cells.iter().all(|(c, _)| c.parse::<f64>().is_ok()) {
                 return Err(LoadError::new(ErrorKind::Format, "the CSV has no header row")
@@ -393,7 +429,7 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
                     let column = if k == 0 { "t".to_string() } else { format!("column {}", k + 1) };
                     return Err(LoadError::new(
                         ErrorKind::Format,
-                        format!("{column}: `{cell}` is not a finite number"),
+                        format!("{column}: `{}` is not a finite number", shorten(cell)),
                     )
                     .with_span(span.clone())
                     .with_help(help.clone()));

@@ -1,7 +1,7 @@
 //! The messages of TOML files: a serde error of the `toml` crate, as a robot
 //! file or a motion file met it, turned into a located [`LoadError`].
 
-use crate::error::{did_you_mean, ErrorKind, LoadError};
+use crate::error::{did_you_mean, shorten, ErrorKind, LoadError};
 
 mod lines;
 
@@ -46,13 +46,13 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
         && !message.starts_with("duplicate field");
     let kind = if is_syntax { ErrorKind::Syntax } else { ErrorKind::Format };
     let mut error = LoadError::new(kind, clean_message(&message).replace("expected f64", "expected a number"));
-    let joint = span.as_ref().and_then(|s| joint_at(text, s.start));
+    let joint = span.as_ref().and_then(|s| joint_at(text, s.start).or_else(|| inline_joint_at(text, s.start)));
     if let Some(word) = backticked(&message) {
         if message.starts_with("unknown field") {
             let candidates = if joint.is_some() { JOINT_KEYS } else { TOP_KEYS };
             let accepted = expected_list(&message);
             let accepted: Vec<&str> = if accepted.is_empty() { candidates.to_vec() } else { accepted };
-            error.message = format!("unknown key `{word}`");
+            error.message = format!("unknown key `{}`", shorten(word));
             error.quantity = Some(word.to_string());
             error.help = Some(match did_you_mean(word, accepted.iter().copied()) {
                 Some(close) => format!("did you mean `{close}`? Accepted keys here: {}", accepted.join(", ")),
@@ -60,13 +60,13 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
             });
         } else if message.starts_with("unknown variant") {
             let accepted = expected_list(&message);
-            error.message = format!("unknown value \"{word}\"");
+            error.message = format!("unknown value \"{}\"", shorten(word));
             error.help = Some(match did_you_mean(word, accepted.iter().copied()) {
                 Some(close) => format!("did you mean \"{close}\"? Accepted: {}", quote_all(&accepted)),
                 None => format!("accepted: {}", quote_all(&accepted)),
             });
         } else if message.starts_with("missing field") {
-            error.message = format!("missing key `{word}`");
+            error.message = format!("missing key `{}`", shorten(word));
             error.quantity = Some(word.to_string());
         }
     }
@@ -84,6 +84,17 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
         }
     }
     error
+}
+
+/// Which joint of an inline `joints = [{ … }, …]` byte `offset` falls in,
+/// and its name if it has one, from the spans of the parsed document.
+fn inline_joint_at(text: &str, offset: usize) -> Option<(usize, Option<String>)> {
+    let document = toml::de::DeTable::parse(text).ok()?;
+    let joints = document.get_ref().get("joints")?;
+    let tables = joints.get_ref().as_array()?;
+    let (index, table) = tables.iter().enumerate().find(|(_, t)| t.span().contains(&offset))?;
+    let name = table.get_ref().as_table()?.get("name").and_then(|n| n.get_ref().as_str()).map(str::to_string);
+    Some((index, name))
 }
 
 /// `"s"` after a count of `n` things, unless `n` is one.
