@@ -77,7 +77,7 @@ fn deep_nesting_and_long_fixed_chains_do_not_overflow_the_stack() {
     let deep = format!("<link name=\"c\">{}{}{INERTIAL}</link>\n", "<x>".repeat(n), "</x>".repeat(n));
     let path = temp_file("deep.urdf", robot(&two_joints().replace(&link("c"), &deep)));
     assert_eq!(ok_json(&["info", s(&path)])["dof"], 2);
-    // 10,000 fixed joints, a chain ahead of one moving joint and one behind it.
+    // 10,000 fixed joints in a chain ahead of one moving joint, and a chain behind it.
     let mut body = String::from("<link name=\"l0\"/>\n");
     for i in 1..=10_000 {
         body.push_str(&format!(
@@ -86,7 +86,8 @@ fn deep_nesting_and_long_fixed_chains_do_not_overflow_the_stack() {
         ));
     }
     body.push_str(&format!("{}{}", link("m0"), revolute("j", "l10000", "m0")));
-    for i in 1..=10_000 {
+    // Behind it, 5,000 more: the file stays under the 4 MiB robot-file limit.
+    for i in 1..=5_000 {
         body.push_str(&format!(
             "<link name=\"m{i}\">{INERTIAL}</link><joint name=\"g{i}\" type=\"fixed\"><parent link=\"m{}\"/><child link=\"m{i}\"/></joint>\n",
             i - 1
@@ -95,7 +96,7 @@ fn deep_nesting_and_long_fixed_chains_do_not_overflow_the_stack() {
     let path = temp_file("fixed_chain.urdf", robot(&body));
     let j = ok_json(&["info", s(&path)]);
     assert_eq!(j["dof"], 1);
-    assert_eq!(j["joints"][0]["mass"], 10_001.0);
+    assert_eq!(j["joints"][0]["mass"], 5_001.0);
 }
 
 #[test]
