@@ -2,10 +2,12 @@
 //! across cores when the batch is large, with one workspace per thread.
 
 use std::cell::RefCell;
+use std::sync::atomic::{AtomicPtr, Ordering};
+use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 use scara_core::nalgebra::Matrix4;
-use scara_core::{BatchWorkspace, Result as CoreResult, Workspace};
+use scara_core::{BatchWorkspace, Workspace};
 use scara_io::CAPACITY;
 
 /// Per-thread scratch: the core's workspace and the buffers the bindings
@@ -75,30 +77,106 @@ impl<'a, const K: usize> Inputs<'a, K> {
     }
 }
 
+/// scara's thread pool and the process that made it: a child made by
+/// `fork` has a copy of the pool's bookkeeping but none of its threads, so it
+/// makes a pool of its own (the parent's is left alone: its threads are not
+/// the child's to stop). Lock-free, so that a lock held at the fork cannot
+/// deadlock the child.
+struct Pool {
+    pid: u32,
+    pool: rayon::ThreadPool,
+}
+
+static POOL: AtomicPtr<Pool> = AtomicPtr::new(std::ptr::null_mut());
+
+/// This process's thread pool, made on first use; `None` if it cannot be made
+/// (a batch then runs on the calling thread).
+fn pool() -> Option<&'static rayon::ThreadPool> {
+    let pid = std::process::id();
+    let current = POOL.load(Ordering::Acquire);
+    // SAFETY: a pool stored in POOL is leaked (never freed), so the pointer stays valid.
+    if let Some(made) = unsafe { current.as_ref() }.filter(|p| p.pid == pid) {
+        return Some(&made.pool);
+    }
+    let pool = rayon::ThreadPoolBuilder::new().thread_name(|i| format!("scara-{i}")).build().ok()?;
+    let fresh = Box::into_raw(Box::new(Pool { pid, pool }));
+    match POOL.compare_exchange(current, fresh, Ordering::AcqRel, Ordering::Acquire) {
+        // SAFETY: `fresh` was just leaked into POOL.
+        Ok(_) => Some(unsafe { &(*fresh).pool }),
+        Err(other) => {
+            // Another thread of this process made one first: use that one.
+            // SAFETY: `fresh` never left this function; `other` is leaked in POOL.
+            drop(unsafe { Box::from_raw(fresh) });
+            unsafe { other.as_ref() }.filter(|p| p.pid == pid).map(|p| &p.pool)
+        }
+    }
+}
+
+/// How long a block of a batch should take, so that the caller's
+/// `between` runs (and Ctrl-C is seen) several times a second.
+const BLOCK_TIME: Duration = Duration::from_millis(20);
+
 /// Runs `chunk(scratch, first, out)` over consecutive chunks of the `n`
 /// states, `out` holding `stride` values per state of the chunk that starts
 /// at state `first`. Batches of at least `parallel_from` states are split
-/// across the cores.
-pub fn run_chunks<F>(n: usize, out: &mut [f64], stride: usize, parallel_from: usize, chunk: F) -> CoreResult<()>
+/// across the cores. The states go in blocks of a few milliseconds' work,
+/// with `between()` called after each block: its error stops the batch.
+pub fn run_chunks<E, F>(
+    n: usize,
+    out: &mut [f64],
+    stride: usize,
+    parallel_from: usize,
+    mut between: impl FnMut() -> Result<(), E>,
+    chunk: F,
+) -> Result<(), E>
 where
-    F: Fn(&mut Scratch, usize, &mut [f64]) -> CoreResult<()> + Sync,
+    E: Send,
+    F: Fn(&mut Scratch, usize, &mut [f64]) -> Result<(), E> + Sync,
 {
     let in_scratch = |first: usize, out: &mut [f64]| with_scratch(|scratch| chunk(scratch, first, out));
-    let threads = rayon::current_num_threads();
-    if n < parallel_from.max(2) || threads < 2 || stride == 0 {
+    if stride == 0 || n == 0 {
         return in_scratch(0, out);
     }
+    let pool = if n >= parallel_from.max(2) { pool().filter(|p| p.current_num_threads() >= 2) } else { None };
+    let threads = pool.map_or(1, |p| p.current_num_threads());
     // A few chunks per thread, so that a thread held up elsewhere does not hold up the batch.
-    let states_per_chunk = n.div_ceil(4 * threads).max(parallel_from / 4).max(1);
-    out.par_chunks_mut(states_per_chunk * stride)
-        .enumerate()
-        .try_for_each(|(c, out)| in_scratch(c * states_per_chunk, out))
+    let states_per_chunk = match pool {
+        Some(_) => n.div_ceil(4 * threads).max(parallel_from / 4).max(1),
+        None => n,
+    };
+    // The first block is small; later ones are sized by how long the last one took.
+    let mut block = (threads * 16).clamp(1, n);
+    let mut first = 0;
+    while first < n {
+        let count = block.min(n - first);
+        let started = Instant::now();
+        let out = &mut out[first * stride..(first + count) * stride];
+        match pool {
+            Some(pool) => {
+                let per_chunk = states_per_chunk.min(count.div_ceil(threads)).max(1);
+                pool.install(|| {
+                    out.par_chunks_mut(per_chunk * stride)
+                        .enumerate()
+                        .try_for_each(|(c, out)| in_scratch(first + c * per_chunk, out))
+                })?
+            }
+            None => in_scratch(first, out)?,
+        }
+        first += count;
+        if first < n {
+            between()?;
+        }
+        let took = started.elapsed().as_secs_f64().max(1e-6);
+        let scale = (BLOCK_TIME.as_secs_f64() / took).clamp(0.25, 8.0);
+        block = ((count as f64 * scale) as usize).max(1);
+    }
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use scara_core::{rnea_into, robots, Error, Friction};
+    use scara_core::{rnea_into, robots, Error, Friction, Result as CoreResult};
     use scara_io::AnyRobot;
 
     /// One state at a time through `run_chunks`, as `Robot::compute` does.
@@ -113,12 +191,19 @@ mod tests {
     where
         F: Fn(&mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
     {
-        run_chunks(n, out, stride, parallel_from, |scratch, first, out| {
-            for (k, state_out) in out.chunks_exact_mut(stride).enumerate() {
-                kernel(scratch, inputs.state(first + k), state_out)?;
-            }
-            Ok(())
-        })
+        run_chunks(
+            n,
+            out,
+            stride,
+            parallel_from,
+            || Ok(()),
+            |scratch, first, out| {
+                for (k, state_out) in out.chunks_exact_mut(stride).enumerate() {
+                    kernel(scratch, inputs.state(first + k), state_out)?;
+                }
+                Ok(())
+            },
+        )
     }
 
     fn states(n: usize, dof: usize) -> Vec<f64> {

@@ -1,20 +1,151 @@
-//! One call of a `Robot` method: its state arguments read, the kernel run on
-//! one state or on every state of a batch (in Rust, the GIL released, split
-//! across cores when the batch is large), the result returned as a fresh
-//! float64 array with the batch dimension first.
+//! One call of a `Robot` method: its state arguments read and checked
+//! finite, the kernel run on one state or on every state of a batch (in
+//! Rust, the GIL released, split across cores when the batch is large, a
+//! panic caught, Ctrl-C seen between blocks of states), the result checked
+//! finite and returned as a fresh float64 array with the batch dimension
+//! first. This is the one place where a method's numbers are checked.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use numpy::ndarray::IxDyn;
-use numpy::{PyArrayDyn, PyArrayMethods};
+use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::PyFloat;
-use scara_core::Result as CoreResult;
+use pyo3::types::{PyFloat, PyTuple};
+use scara_core::{Error as CoreError, Quantity};
 use scara_io::{AnyRobot, LoadedRobot};
 
 use crate::batch::{run_chunks, Inputs, Scratch};
-use crate::errors::{core_error, error, internal_error, Kind};
+use crate::errors::{core_error, error, internal_error, non_finite_sentence, numerical_error, shape_text, Kind};
+use crate::limits::{self, SignalClock};
 use crate::states::{common_batch, state_arg, StateArg};
+
+type CoreResult<T> = Result<T, CoreError>;
+
+/// What a method returns per state, to name the joint and the quantity of a
+/// value that is not finite.
+#[derive(Clone, Copy, Debug)]
+pub struct Output {
+    /// The core's quantity, if the core names it (its sentence is then the CLI's).
+    pub quantity: Option<Quantity>,
+    /// Its name in messages, e.g. "mass matrix".
+    pub label: &'static str,
+    pub layout: Layout,
+}
+
+/// How the values of one state's result map to joints.
+#[derive(Clone, Copy, Debug)]
+pub enum Layout {
+    /// Value i is joint i's.
+    Vector,
+    /// `per_joint` values a joint, joint after joint (rows of D, link poses).
+    Blocks(usize),
+    /// Columns of a matrix of `dof` columns, joint j's in column j (Jacobian).
+    Columns(usize),
+    /// Of no one joint (an energy, the tool pose).
+    Whole,
+}
+
+impl Output {
+    pub const TORQUE: Output = Output { quantity: Some(Quantity::Torque), label: "tau", layout: Layout::Vector };
+    pub const ACCELERATION: Output =
+        Output { quantity: Some(Quantity::Acceleration), label: "qdd", layout: Layout::Vector };
+
+    pub const fn matrix(label: &'static str, dof: usize) -> Output {
+        Output { quantity: None, label, layout: Layout::Blocks(dof) }
+    }
+
+    pub const fn whole(label: &'static str) -> Output {
+        Output { quantity: None, label, layout: Layout::Whole }
+    }
+
+    /// The joint of value `index` of one state's result.
+    fn joint(&self, index: usize) -> Option<usize> {
+        match self.layout {
+            Layout::Vector => Some(index),
+            Layout::Blocks(n) => Some(index / n.max(1)),
+            Layout::Columns(n) => Some(index % n.max(1)),
+            Layout::Whole => None,
+        }
+    }
+}
+
+/// Why a batch stopped.
+enum Stop {
+    Core(CoreError),
+    /// Value `index` of state `state`'s result is not finite.
+    NonFinite {
+        state: usize,
+        index: usize,
+    },
+    /// A signal's handler raised (Ctrl-C).
+    Signal(PyErr),
+}
+
+impl From<CoreError> for Stop {
+    fn from(err: CoreError) -> Self {
+        Stop::Core(err)
+    }
+}
+
+/// The core's quantity of state argument `name`.
+fn argument_quantity(name: &str) -> Option<Quantity> {
+    match name {
+        "q" => Some(Quantity::Position),
+        "qd" => Some(Quantity::Velocity),
+        "qdd" => Some(Quantity::Acceleration),
+        "tau" => Some(Quantity::Torque),
+        _ => None,
+    }
+}
+
+/// A `NumericalError` if a value of argument `name` (rows of `dof` values)
+/// is NaN or infinite, naming the joint and where it is.
+pub fn check_finite_argument(
+    py: Python<'_>,
+    values: &[f64],
+    name: &str,
+    dof: usize,
+    batched: bool,
+    joint_names: &[String],
+) -> PyResult<()> {
+    let Some(at) = values.iter().position(|v| !v.is_finite()) else { return Ok(()) };
+    let (state, joint) = (at / dof.max(1), at % dof.max(1));
+    let sentence = non_finite_sentence(Some(joint), argument_quantity(name), name, joint_names);
+    let place = if batched { format!("{name}[{state}, {joint}]") } else { format!("{name}[{joint}]") };
+    let message = format!("{sentence} ({place} is {}): every argument must be finite", values[at]);
+    Err(numerical_error(py, Some(joint), name, joint_names, message))
+}
+
+/// The `NumericalError` of a result that is not finite although the
+/// arguments were: value `index` of state `state` of a result of `parts`
+/// (one after the other in a state's output).
+fn result_error(
+    py: Python<'_>,
+    parts: &[(Output, usize)],
+    state: usize,
+    index: usize,
+    batched: bool,
+    joint_names: &[String],
+) -> PyErr {
+    let mut offset = 0;
+    let mut found = (Output::whole("result"), index);
+    for (output, size) in parts {
+        if index < offset + size {
+            found = (*output, index - offset);
+            break;
+        }
+        offset += size;
+    }
+    let (output, index) = found;
+    let joint = output.joint(index);
+    let sentence = non_finite_sentence(joint, output.quantity, output.label, joint_names);
+    let place = if batched { format!(" in state {state} of the batch") } else { String::new() };
+    let message = format!(
+        "{sentence}{place}: the arguments are finite, so the result overflowed float64 \
+         (a state or a robot parameter is too large)"
+    );
+    numerical_error(py, joint, output.label, joint_names, message)
+}
 
 /// Batches at least this long are split across cores, by the cost of one
 /// state: O(dof) methods (RNEA, kinematics) and O(dof²) or more (the
@@ -37,6 +168,9 @@ impl<'py, const K: usize> Call<'py, K> {
         let parsed = args.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
         let named: Vec<(&StateArg<'_>, &str)> = parsed.iter().zip(args.iter().map(|(_, name)| *name)).collect();
         let batch = common_batch(py, &named, dof)?;
+        for (arg, name) in &named {
+            check_finite_argument(py, arg.values(), name, dof, arg.batch.is_some(), &model.joint_names)?;
+        }
         Ok(Call { args: parsed, batch, dof })
     }
 
@@ -45,20 +179,22 @@ impl<'py, const K: usize> Call<'py, K> {
         self.batch.iter().copied().chain(per_state.iter().copied()).collect()
     }
 
-    /// Runs `kernel` over the states into `out` (`stride` values a state);
-    /// a batch runs without the GIL.
+    /// Runs `kernel` over the states into `out` (`stride` values a state,
+    /// the `parts` one after the other) and checks every value finite; a
+    /// batch runs without the GIL.
     fn run<F>(
         &self,
         py: Python<'_>,
         model: &LoadedRobot,
         out: &mut [f64],
-        stride: usize,
+        parts: &[(Output, usize)],
         parallel_from: usize,
         kernel: F,
     ) -> PyResult<()>
     where
         F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
     {
+        let stride: usize = parts.iter().map(|(_, size)| size).sum();
         let inputs = Inputs {
             values: std::array::from_fn(|k| self.args[k].values()),
             batched: std::array::from_fn(|k| self.args[k].batch.is_some()),
@@ -67,16 +203,28 @@ impl<'py, const K: usize> Call<'py, K> {
         let n = self.batch.unwrap_or(1);
         let robot = &model.robot;
         let mut all = || {
+            let mut clock = SignalClock::new();
             catch_unwind(AssertUnwindSafe(|| {
-                run_chunks(n, out, stride, parallel_from, |scratch, first, out| {
-                    kernel(robot, scratch, &inputs, first, out)
+                let between = || clock.check().map_err(Stop::Signal);
+                run_chunks(n, out, stride, parallel_from, between, |scratch, first, out| {
+                    kernel(robot, scratch, &inputs, first, out)?;
+                    match out.iter().position(|v| !v.is_finite()) {
+                        Some(at) => {
+                            Err(Stop::NonFinite { state: first + at / stride.max(1), index: at % stride.max(1) })
+                        }
+                        None => Ok(()),
+                    }
                 })
             }))
         };
         let outcome = if self.batch.is_some() { py.detach(all) } else { all() };
         match outcome {
             Ok(Ok(())) => Ok(()),
-            Ok(Err(err)) => Err(core_error(py, &err, &model.joint_names)),
+            Ok(Err(Stop::Core(err))) => Err(core_error(py, &err, &model.joint_names)),
+            Ok(Err(Stop::NonFinite { state, index })) => {
+                Err(result_error(py, parts, state, index, self.batch.is_some(), &model.joint_names))
+            }
+            Ok(Err(Stop::Signal(err))) => Err(err),
             Err(payload) => Err(internal_error(py, payload)),
         }
     }
@@ -100,12 +248,14 @@ where
 }
 
 /// Runs `kernel` on each state of the arguments `args`, with `per_state` the
-/// shape of one state's result (empty for a scalar: a float for one state).
+/// shape of one state's result (empty for a scalar: a float for one state),
+/// which `output` describes.
 pub fn compute<'py, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
     per_state: &[usize],
+    output: Output,
     parallel_from: usize,
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
@@ -113,7 +263,7 @@ where
     F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
     let stride = per_state.iter().product::<usize>();
-    compute_chunks(py, model, args, per_state, parallel_from, each_state(stride, kernel))
+    compute_chunks(py, model, args, per_state, output, parallel_from, each_state(stride, kernel))
 }
 
 /// [`compute`] for a result of one joint vector, shape (dof,), per state.
@@ -121,13 +271,14 @@ pub fn joint_vectors<'py, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
+    output: Output,
     parallel_from: usize,
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
-    compute(py, model, args, &[model.robot.dof()], parallel_from, kernel)
+    compute(py, model, args, &[model.robot.dof()], output, parallel_from, kernel)
 }
 
 /// As [`compute`], with a kernel that computes a whole chunk of consecutive
@@ -137,27 +288,56 @@ pub fn compute_chunks<'py, const K: usize, F>(
     model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
     per_state: &[usize],
+    output: Output,
     parallel_from: usize,
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
 {
+    check_result_size(py, &args, per_state)?;
     let call = Call::new(py, model, args)?;
     let scalar = call.batch.is_none() && per_state.is_empty();
     let shape = if scalar { vec![1] } else { call.shape(per_state) };
-    // The result is written in place into a fresh NumPy array.
-    let array = PyArrayDyn::<f64>::zeros(py, IxDyn(&shape), false);
+    let array = new_array(py, &shape)?;
     // SAFETY: the array was made just above and no other reference to it
     // exists yet, so this is the only view of its (initialised) data.
     let out = unsafe { array.as_slice_mut() }
         .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[]))?;
-    call.run(py, model, out, per_state.iter().product(), parallel_from, kernel)?;
+    call.run(py, model, out, &[(output, per_state.iter().product())], parallel_from, kernel)?;
     if scalar {
         let value = out.first().copied().unwrap_or(f64::NAN);
         return Ok(PyFloat::new(py, value).into_any());
     }
     Ok(array.into_any())
+}
+
+/// A `MemoryError` if the result of a batch as long as the longest array
+/// argument's first dimension, `per_state` its shape per state, would not fit
+/// in memory: seen before any argument is copied.
+fn check_result_size(py: Python<'_>, args: &[(&Bound<'_, PyAny>, &str)], per_state: &[usize]) -> PyResult<()> {
+    let n = args
+        .iter()
+        .filter_map(|(ob, _)| ob.cast::<numpy::PyUntypedArray>().ok())
+        .filter(|a| a.ndim() == 2)
+        .map(|a| a.shape()[0])
+        .max();
+    match n {
+        Some(n) => {
+            let shape: Vec<usize> = std::iter::once(n).chain(per_state.iter().copied()).collect();
+            limits::values(py, &format!("a result of shape {} (N = {n})", shape_text(&shape)), &shape).map(|_| ())
+        }
+        None => Ok(()),
+    }
+}
+
+/// A fresh float64 array of zeros of `shape`, or a `MemoryError` (before
+/// allocating) if it would not fit in memory.
+fn new_array<'py>(py: Python<'py>, shape: &[usize]) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    limits::values(py, &format!("a result of shape {}", shape_text(shape)), shape)?;
+    // Made by NumPy, so that an allocation that fails is NumPy's MemoryError.
+    let zeros = py.import("numpy")?.getattr("zeros")?.call1((PyTuple::new(py, shape)?,))?;
+    Ok(zeros.cast_into::<PyArrayDyn<f64>>()?)
 }
 
 /// Runs `kernel` on each state, writing several results at once: one state's
@@ -167,23 +347,29 @@ pub fn compute_parts<'py, const K: usize, const P: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
     args: [(&Bound<'py, PyAny>, &str); K],
-    parts: [&[usize]; P],
+    parts: [(&[usize], Output); P],
     parallel_from: usize,
     kernel: F,
 ) -> PyResult<[Bound<'py, PyAny>; P]>
 where
     F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
+    check_result_size(py, &args, &[parts.iter().map(|(shape, _)| shape.iter().product::<usize>()).sum(), 2])?;
     let call = Call::new(py, model, args)?;
-    let sizes = parts.map(|shape| shape.iter().product::<usize>());
+    let sizes = parts.map(|(shape, _)| shape.iter().product::<usize>());
     let stride: usize = sizes.iter().sum();
     let n = call.batch.unwrap_or(1);
-    let mut out = vec![0.0; n * stride];
-    call.run(py, model, &mut out, stride, parallel_from, each_state(stride, kernel))?;
+    // The results and their gathered copies, twice the values.
+    let what = format!("the results of {n} states of {} values", stride);
+    limits::values(py, &what, &[n, stride, 2])?;
+    let mut out = limits::vec_with_capacity(py, &what, n * stride)?;
+    out.resize(n * stride, 0.0);
+    let described: Vec<(Output, usize)> = parts.iter().zip(sizes).map(|((_, output), size)| (*output, size)).collect();
+    call.run(py, model, &mut out, &described, parallel_from, each_state(stride, kernel))?;
     let mut offset = 0;
     let mut results = Vec::with_capacity(P);
-    for (shape, size) in parts.iter().zip(sizes) {
-        let mut values = Vec::with_capacity(n * size);
+    for ((shape, _), size) in parts.iter().zip(sizes) {
+        let mut values = limits::vec_with_capacity(py, &what, n * size)?;
         for state in out.chunks_exact(stride.max(1)) {
             values.extend_from_slice(&state[offset..offset + size]);
         }

@@ -10,7 +10,9 @@ use scara_core::{
     ScaraParameters,
 };
 
-use crate::compute::{compute, compute_chunks, compute_parts, joint_vectors, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW};
+use crate::compute::{
+    compute, compute_chunks, compute_parts, joint_vectors, Output, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW,
+};
 use crate::errors::core_error;
 use crate::layout::transpose_square;
 use crate::model::friction_switch;
@@ -53,6 +55,7 @@ impl PyRobot {
             &model,
             [(q, "q"), (qd, "qd"), (qdd, "qdd")],
             &[dof],
+            Output::TORQUE,
             PARALLEL_FROM_FAST,
             |r, s, inputs, first, out| {
                 // Whole batches go four states at a time through SIMD lanes, with the same digits.
@@ -96,7 +99,7 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
-        joint_vectors(py, &self.model(), args, PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
+        joint_vectors(py, &self.model(), args, Output::ACCELERATION, PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
             forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
         })
     }
@@ -128,7 +131,7 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        joint_vectors(py, &self.model(), args, PARALLEL_FROM_SLOW, |r, s, [q, qd, qdd], out| {
+        joint_vectors(py, &self.model(), args, Output::TORQUE, PARALLEL_FROM_SLOW, |r, s, [q, qd, qdd], out| {
             lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
         })
     }
@@ -165,7 +168,7 @@ impl PyRobot {
         ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        joint_vectors(py, &model, args, PARALLEL_FROM_FAST, |r, _, [q, qd, qdd], out| {
+        joint_vectors(py, &model, args, Output::TORQUE, PARALLEL_FROM_FAST, |r, _, [q, qd, qdd], out| {
             closed_form_into(r, q, qd, qdd, friction, out)
         })
     }
@@ -183,7 +186,8 @@ impl PyRobot {
     fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        compute(py, &model, [(q, "q")], &[dof, dof], PARALLEL_FROM_FAST, |r, s, [q], out| {
+        let output = Output::matrix("mass matrix", dof);
+        compute(py, &model, [(q, "q")], &[dof, dof], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             // D is symmetric, so its column-major and row-major layouts agree.
             crba_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(out, dof, dof))
         })
@@ -210,7 +214,12 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyTuple>> {
         let model = self.model();
         let dof = model.robot.dof();
-        let parts: [&[usize]; 4] = [&[dof, dof], &[dof], &[dof], &[dof, dof]];
+        let parts: [(&[usize], Output); 4] = [
+            (&[dof, dof], Output::matrix("mass matrix", dof)),
+            (&[dof], Output::TORQUE),
+            (&[dof], Output::TORQUE),
+            (&[dof, dof], Output::matrix("Coriolis matrix", dof)),
+        ];
         let terms =
             compute_parts(py, &model, [(q, "q"), (qd, "qd")], parts, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
                 let (d, rest) = out.split_at_mut(dof * dof);
@@ -246,7 +255,8 @@ impl PyRobot {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        joint_vectors(py, &self.model(), [(q, "q"), (qd, "qd")], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        let args = [(q, "q"), (qd, "qd")];
+        joint_vectors(py, &self.model(), args, Output::TORQUE, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
             velocity_terms_into(r, &mut s.ws, q, qd, out)
         })
     }
@@ -260,7 +270,7 @@ impl PyRobot {
     /// Returns:
     ///     float64, shape (dof,) or (N, dof).
     fn gravity_torques<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        joint_vectors(py, &self.model(), [(q, "q")], PARALLEL_FROM_SLOW, |r, s, [q], out| {
+        joint_vectors(py, &self.model(), [(q, "q")], Output::TORQUE, PARALLEL_FROM_SLOW, |r, s, [q], out| {
             gravity_torques_into(r, &mut s.ws, q, out)
         })
     }
@@ -283,7 +293,8 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        compute(py, &model, [(q, "q"), (qd, "qd")], &[dof, dof], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        let output = Output::matrix("Coriolis matrix", dof);
+        compute(py, &model, [(q, "q"), (qd, "qd")], &[dof, dof], output, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
             coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
             transpose_square(out, dof);
             Ok(())
@@ -304,7 +315,8 @@ impl PyRobot {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        compute(py, &self.model(), [(q, "q"), (qd, "qd")], &[], PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        let output = Output::whole("kinetic energy");
+        compute(py, &self.model(), [(q, "q"), (qd, "qd")], &[], output, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
             out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
             Ok(())
         })
@@ -319,7 +331,8 @@ impl PyRobot {
     /// Returns:
     ///     a float for one state, or float64 of shape (N,).
     fn potential_energy<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        compute(py, &self.model(), [(q, "q")], &[], PARALLEL_FROM_FAST, |r, s, [q], out| {
+        let output = Output::whole("potential energy");
+        compute(py, &self.model(), [(q, "q")], &[], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             out[0] = potential_energy(r, &mut s.ws, q)?;
             Ok(())
         })

@@ -35,6 +35,8 @@ pub enum Kind {
     Motion,
     /// An adaptive integration that could not meet its tolerances.
     Integration,
+    /// A number that is not finite: an argument given, or a result that overflowed.
+    Numerical,
 }
 
 struct Spec {
@@ -54,7 +56,7 @@ enum Base {
     RuntimeError,
 }
 
-const SPECS: [Spec; 9] = [
+const SPECS: [Spec; 10] = [
     Spec {
         name: "ScaraError",
         attributes: &[],
@@ -122,9 +124,18 @@ const SPECS: [Spec; 9] = [
         doc: "An adaptive integration failed: its step size fell so low that the tolerances cannot be met \
               (the motion is too violent, or rtol and atol too tight for float64).",
     },
+    Spec {
+        name: "NumericalError",
+        attributes: &["joint", "joint_name", "quantity"],
+        bases: &[Base::Own(Kind::Scara), Base::ValueError],
+        doc: "A number is not finite: an argument holds NaN or an infinity, or a result overflowed float64 \
+              (a state or a robot parameter too large), or a simulation diverged.\n\nAttributes: joint (int \
+              or None, 0-based index of the joint at fault), joint_name (str or None), quantity (str or None: \
+              the argument or the result at fault, e.g. \"q\", \"tau\", \"mass matrix\").",
+    },
 ];
 
-const KINDS: [Kind; 9] = [
+const KINDS: [Kind; 10] = [
     Kind::Scara,
     Kind::Dimension,
     Kind::Robot,
@@ -134,6 +145,7 @@ const KINDS: [Kind; 9] = [
     Kind::Internal,
     Kind::Motion,
     Kind::Integration,
+    Kind::Numerical,
 ];
 
 fn make_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
@@ -271,6 +283,57 @@ pub fn made<T>(py: Python<'_>, made: scara_core::Result<T>) -> PyResult<T> {
 /// A `MotionError` about argument `quantity`.
 pub fn motion_error(py: Python<'_>, quantity: &str, message: String) -> PyErr {
     error(py, Kind::Motion, message, &[("quantity", PyString::new(py, quantity).into_any().unbind())])
+}
+
+/// A `NumericalError`: `quantity` at `joint` (if one is at fault) is not
+/// finite; `message` says so.
+pub fn numerical_error(
+    py: Python<'_>,
+    joint: Option<usize>,
+    quantity: &str,
+    joint_names: &[String],
+    message: String,
+) -> PyErr {
+    let joint_name = joint.and_then(|i| joint_names.get(i)).cloned();
+    let values = [
+        ("joint", joint.into_pyobject(py).map(|o| o.unbind())),
+        ("joint_name", joint_name.into_pyobject(py).map(|o| o.unbind())),
+        ("quantity", PyString::new(py, quantity).into_any().into_pyobject(py).map(|o| o.unbind())),
+    ];
+    let attributes: Vec<(&str, Py<PyAny>)> =
+        values.into_iter().filter_map(|(name, value)| value.ok().map(|v| (name, v))).collect();
+    error(py, Kind::Numerical, message, &attributes)
+}
+
+/// The sentence that `quantity` of `joint` is not finite, as the CLI words
+/// it: the core's sentence (`scara_io::core_error_message`) for a quantity
+/// the core names, else the same sentence about `label`.
+pub fn non_finite_sentence(joint: Option<usize>, quantity: Option<Quantity>, label: &str, names: &[String]) -> String {
+    match quantity {
+        Some(quantity) => scara_io::core_error_message(&CoreError::NonFinite { joint, quantity }, names),
+        None => match joint.and_then(|j| names.get(j)) {
+            Some(name) => format!("joint {name:?}: {label} is not a finite number"),
+            None => format!("{label} is not a finite number"),
+        },
+    }
+}
+
+/// A `MemoryError` for a result or a copy of `count` values of 8 bytes
+/// (saturated), `what` saying which.
+pub fn memory_error(what: &str, count: usize) -> PyErr {
+    let bytes = count.saturating_mul(8);
+    pyo3::exceptions::PyMemoryError::new_err(format!(
+        "{what}: {count} float64 values ({:.3} GB) is more memory than this machine can give: \
+         split the batch or ask for fewer samples",
+        bytes as f64 / 1e9
+    ))
+}
+
+/// Keeps Rust's panic messages and backtraces off the user's terminal: a
+/// panic in scara is caught where a call enters the core and raised as an
+/// `InternalError`, which carries its message.
+pub fn quiet_panics() {
+    std::panic::set_hook(Box::new(|_| {}));
 }
 
 /// The exception for a caught Rust panic, which must never reach Python as one.

@@ -6,7 +6,7 @@ use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{forward_kinematics_into, jacobian_into};
 
 use crate::batch::Scratch;
-use crate::compute::{compute, PARALLEL_FROM_FAST};
+use crate::compute::{compute, Layout, Output, PARALLEL_FROM_FAST};
 use crate::frames::parse_frame;
 use crate::layout::to_row_major;
 use crate::robot::PyRobot;
@@ -26,7 +26,8 @@ impl PyRobot {
     fn forward_kinematics<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        compute(py, &model, [(q, "q")], &[dof, 4, 4], PARALLEL_FROM_FAST, |r, s, [q], out| {
+        let output = Output::matrix("link pose", 16);
+        compute(py, &model, [(q, "q")], &[dof, 4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             let Scratch { ws, frames, .. } = s;
             forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
             for (frame, out) in frames[..dof].iter().zip(out.chunks_exact_mut(16)) {
@@ -47,7 +48,8 @@ impl PyRobot {
     fn tool_pose<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        compute(py, &model, [(q, "q")], &[4, 4], PARALLEL_FROM_FAST, |r, s, [q], out| {
+        let output = Output::whole("tool pose");
+        compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             let Scratch { ws, frames, .. } = s;
             let tool = forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
             to_row_major(tool.as_slice(), 4, 4, out);
@@ -83,7 +85,8 @@ impl PyRobot {
         let model = self.model();
         let frame = parse_frame(py, &model, frame)?;
         let dof = model.robot.dof();
-        compute(py, &model, [(q, "q")], &[6, dof], PARALLEL_FROM_FAST, |r, s, [q], out| {
+        let output = Output { quantity: None, label: "Jacobian", layout: Layout::Columns(dof) };
+        compute(py, &model, [(q, "q")], &[6, dof], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             let Scratch { ws, matrix, .. } = s;
             let matrix = &mut matrix[..6 * dof];
             jacobian_into(r, ws, q, frame, DMatrixViewMut::from_slice(matrix, 6, dof))?;

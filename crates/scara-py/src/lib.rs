@@ -20,6 +20,8 @@
 //! | `states`        | joint-state and array arguments                              |
 //! | `frames`        | the frame argument of `jacobian`                             |
 //! | `layout`        | column-major to row-major                                    |
+//! | `limits`        | memory a call may ask for, how often it looks for Ctrl-C     |
+//! | `pickle`        | the pickled form of a robot                                  |
 //! | `errors`        | the exceptions and the mapping of core errors to them       |
 
 use pyo3::prelude::*;
@@ -31,9 +33,11 @@ mod errors;
 mod frames;
 mod kinematics;
 mod layout;
+mod limits;
 mod load;
 mod model;
 mod motion;
+mod pickle;
 mod results;
 mod robot;
 mod simulation;
@@ -56,6 +60,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::PrescribedResult>()?;
     m.add_class::<results::SimulationResult>()?;
     errors::register(m)?;
+    errors::quiet_panics();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("CAPACITY", scara_io::CAPACITY)?;
     Ok(())

@@ -2,6 +2,7 @@
 //! description of a motion, `MotionSpec` (checked when made), which the CLI
 //! uses too.
 
+use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
 
 use numpy::ndarray::Array2;
@@ -11,7 +12,8 @@ use pyo3::types::PyTuple;
 use scara_core::motion::Interpolation;
 use scara_io::MotionSpec;
 
-use crate::errors::{made, motion_error};
+use crate::errors::{internal_error, made, motion_error};
+use crate::limits;
 use crate::states::{array_arg, JointSeries};
 
 /// The motion that argument `ob` (a ConstantAcceleration, Waypoints or Samples) holds.
@@ -35,11 +37,18 @@ fn vector(ob: &Bound<'_, PyAny>, name: &str, len: Option<usize>) -> PyResult<Vec
 /// shape (dof,) for one time or (K, dof) for K times.
 fn sample<'py>(py: Python<'py>, motion: &MotionSpec, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
     let dof = motion.dof();
+    // The samples' size from the times' shape, before the times are copied.
+    if let Ok(times) = t.cast::<numpy::PyUntypedArray>() {
+        let k = numpy::PyUntypedArrayMethods::len(times);
+        limits::values(py, &format!("the samples of {k} times of {dof} joints"), &[k, dof.max(1), 3])?;
+    }
     let (ts, one) = match t.extract::<f64>() {
         Ok(t) => (vec![t], true),
         Err(_) => (array_arg(t, "t", &[None], "a float or (K,)")?.0, false),
     };
-    let (q, qd, qdd) = made(py, motion.sample_rows(&ts))?;
+    limits::values(py, &format!("the samples of {} times of {dof} joints", ts.len()), &[ts.len(), dof.max(1), 3])?;
+    let rows = py.detach(|| catch_unwind(AssertUnwindSafe(|| motion.sample_rows(&ts))));
+    let (q, qd, qdd) = made(py, rows.map_err(|payload| internal_error(py, payload))?)?;
     let array = |v: Vec<f64>| -> PyResult<Bound<'py, PyAny>> {
         if one {
             Ok(v.into_pyarray(py).into_any())
@@ -89,6 +98,39 @@ impl Motion {
     /// three float64 arrays of shape (dof,) or (K, dof).
     fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
         sample(py, &self.spec, t)
+    }
+
+    /// Pickling (and copying): the class and the numbers the motion was made from.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let spec = &slf.get().spec;
+        let dof = spec.dof();
+        let vector = |v: &[f64]| v.to_vec().into_pyarray(py).into_any();
+        let rows = |v: &[f64]| -> PyResult<Bound<'py, PyAny>> {
+            let a = Array2::from_shape_vec((v.len() / dof.max(1), dof), v.to_vec())
+                .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+            Ok(a.into_pyarray(py).into_any())
+        };
+        let none = || py.None().into_bound(py);
+        let args = match spec.numbers() {
+            scara_io::MotionNumbers::ConstantAcceleration { q0, qd0, qdd } => {
+                PyTuple::new(py, [vector(q0), vector(qd0), vector(qdd)])?
+            }
+            scara_io::MotionNumbers::Waypoints { interpolation, times, q, qd, qdd } => {
+                let (qdd, name) = match interpolation {
+                    Interpolation::Cubic => (none(), "cubic"),
+                    Interpolation::Quintic => (rows(qdd)?, "quintic"),
+                };
+                let name = name.into_pyobject(py)?.into_any();
+                PyTuple::new(py, [vector(times), rows(q)?, rows(qd)?, qdd, name])?
+            }
+            scara_io::MotionNumbers::Samples { times, q, qd, qdd } => {
+                let qd = qd.map(rows).transpose()?.unwrap_or_else(none);
+                let qdd = qdd.map(rows).transpose()?.unwrap_or_else(none);
+                PyTuple::new(py, [vector(times), rows(q)?, qd, qdd])?
+            }
+        };
+        Ok((slf.get_type().into_any(), args))
     }
 
     fn __repr__(&self) -> String {

@@ -126,8 +126,63 @@ impl PrescribedResult {
     }
 }
 
+/// The Python objects of a trajectory's samples, for pickling: t, q, qd,
+/// qdd, tau, joint_names, joint_types.
+type TrajectoryState = (Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Vec<String>, Vec<String>);
+
+impl Trajectory {
+    fn pickled(&self, py: Python<'_>) -> TrajectoryState {
+        (
+            self.t.clone_ref(py),
+            self.q.clone_ref(py),
+            self.qd.clone_ref(py),
+            self.qdd.clone_ref(py),
+            self.tau.clone_ref(py),
+            self.joint_names.clone(),
+            self.joint_types.iter().map(|t| t.to_string()).collect(),
+        )
+    }
+
+    fn unpickled(state: TrajectoryState) -> PyResult<Self> {
+        let (t, q, qd, qdd, tau, joint_names, types) = state;
+        let joint_types = types
+            .iter()
+            .map(|t| match t.as_str() {
+                "revolute" => Ok("revolute"),
+                "prismatic" => Ok("prismatic"),
+                other => Err(pyo3::exceptions::PyValueError::new_err(format!("not a joint type: {other:?}"))),
+            })
+            .collect::<PyResult<_>>()?;
+        Ok(Trajectory { t, q, qd, qdd, tau, joint_names, joint_types })
+    }
+}
+
 #[pymethods]
 impl PrescribedResult {
+    /// Pickling (and copying): every array and name.
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (TrajectoryState, Py<PyAny>, Py<PyAny>))> {
+        let py = slf.py();
+        let this = slf.get();
+        let state = slf.as_super().get().pickled(py);
+        let args = (state, this.tau_lagrange.clone_ref(py), this.tau_closed_form.clone_ref(py));
+        Ok((slf.get_type().getattr("_from_pickle")?, args))
+    }
+
+    /// The result of a pickled form (see ``__reduce__``).
+    #[staticmethod]
+    fn _from_pickle(
+        py: Python<'_>,
+        state: TrajectoryState,
+        tau_lagrange: Py<PyAny>,
+        tau_closed_form: Py<PyAny>,
+    ) -> PyResult<Py<PrescribedResult>> {
+        let result = PrescribedResult { tau_lagrange, tau_closed_form };
+        Py::new(py, PyClassInitializer::from(Trajectory::unpickled(state)?).add_subclass(result))
+    }
+
     fn __repr__(slf: &Bound<'_, Self>) -> String {
         format!("<scara.PrescribedResult: {}>", slf.as_super().get().summary(slf.py()))
     }
@@ -168,6 +223,30 @@ impl SimulationResult {
 
 #[pymethods]
 impl SimulationResult {
+    /// Pickling (and copying): every array, name and count.
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (TrajectoryState, usize, usize, usize))> {
+        let py = slf.py();
+        let this = slf.get();
+        let state = slf.as_super().get().pickled(py);
+        Ok((slf.get_type().getattr("_from_pickle")?, (state, this.steps, this.rejected, this.evaluations)))
+    }
+
+    /// The result of a pickled form (see ``__reduce__``).
+    #[staticmethod]
+    fn _from_pickle(
+        py: Python<'_>,
+        state: TrajectoryState,
+        steps: usize,
+        rejected: usize,
+        evaluations: usize,
+    ) -> PyResult<Py<SimulationResult>> {
+        let result = SimulationResult { steps, rejected, evaluations };
+        Py::new(py, PyClassInitializer::from(Trajectory::unpickled(state)?).add_subclass(result))
+    }
+
     fn __repr__(slf: &Bound<'_, Self>) -> String {
         let steps = slf.get().steps;
         format!("<scara.SimulationResult: {}, {steps} steps>", slf.as_super().get().summary(slf.py()))

@@ -11,12 +11,13 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::Vector3;
 use scara_core::JointType;
-use scara_io::{LoadedRobot, SourceFormat};
+use scara_io::{LoadedRobot, MotionSpec, SourceFormat};
 
 use crate::errors::{core_error, dimension_error};
 use crate::load::{load, Source};
 use crate::model::joint_types;
-use crate::motion::Motion;
+use crate::motion::{motion_arg, Motion};
+use crate::pickle::{loaded_from_state, loaded_state};
 use crate::states::state_arg;
 
 /// A robot: immutable joints and links, and a settable gravity vector.
@@ -204,6 +205,35 @@ impl PyRobot {
     fn motion(&self, py: Python<'_>) -> PyResult<Option<Py<PyAny>>> {
         let model = self.model();
         model.motion.as_ref().map(|m| Motion::object(py, m.spec.clone())).transpose()
+    }
+
+    /// Pickling (and ``copy.copy``, ``copy.deepcopy``): every number of the
+    /// model exactly, its names, gravity, state and motion.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyTuple>,))> {
+        let py = slf.py();
+        let model = slf.get().model();
+        let motion = model.motion.as_ref().map(|m| Motion::object(py, m.spec.clone())).transpose()?;
+        let state = loaded_state(py, &model, motion)?;
+        Ok((slf.get_type().getattr("_from_pickle")?, (state,)))
+    }
+
+    /// The robot of a pickled form (see ``__reduce__``).
+    #[staticmethod]
+    fn _from_pickle(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        loaded_from_state(py, state, |m| motion_arg(m, "motion").map(|spec| MotionSpec::clone(&spec))).map(PyRobot::new)
+    }
+
+    /// Two robots are equal when every number of their models, their names,
+    /// gravity, file format, state and motion are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        let Ok(other) = other.cast::<PyRobot>() else { return false };
+        let (a, b) = (self.model(), other.get().model());
+        a.robot == b.robot
+            && a.name == b.name
+            && a.joint_names == b.joint_names
+            && a.format == b.format
+            && a.state == b.state
+            && a.motion == b.motion
     }
 
     fn __repr__(&self) -> String {

@@ -6,12 +6,15 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use pyo3::prelude::*;
+use scara_core::crba_into;
+use scara_core::nalgebra::DMatrix;
 use scara_core::simulate::{forward, prescribed as core_prescribed, Integrator, TimeGrid};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
-use scara_io::{LoadedRobot, MotionSpec, TorqueSpec};
+use scara_io::{AnyRobot, LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
-use crate::errors::{dimension_error, input_error, internal_error, motion_error};
+use crate::errors::{dimension_error, input_error, internal_error, motion_error, non_finite_sentence, numerical_error};
+use crate::limits::{self, check_signals, SIGNAL_SAMPLES};
 use crate::model::{friction_switch, joint_types};
 use crate::motion::motion_arg;
 use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
@@ -66,13 +69,22 @@ impl PyRobot {
         let samples = grid.samples();
         let friction = friction_switch(friction);
         let robot = &model.robot;
-        let (t, series, closed_form) = detached(py, &model, || {
+        let (t, series, closed_form) = detached(py, &model, dt, None, |stop| {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 5] = std::array::from_fn(|_| Series::new(dof, samples));
             let mut closed_form = Some(Series::new(dof, samples));
             with_scratch(|s| {
                 motion.with(|m| {
                     core_prescribed(robot, &mut s.ws, &m, grid, friction, |sample| {
+                        let rows = [
+                            (sample.q, Quantity::Position),
+                            (sample.qd, Quantity::Velocity),
+                            (sample.qdd, Quantity::Acceleration),
+                            (sample.rnea, Quantity::Torque),
+                            (sample.lagrange, Quantity::Torque),
+                            (sample.closed_form.unwrap_or(&[]), Quantity::Torque),
+                        ];
+                        stop.look(sample.t, t.len(), &rows)?;
                         t.push(sample.t);
                         let [q, qd, qdd, rnea, lagrange] = &mut series;
                         q.push(sample.q);
@@ -154,12 +166,19 @@ impl PyRobot {
         let torque = torque_arg(py, torque, dof)?;
         let friction = friction_switch(friction);
         let robot = &model.robot;
-        let (t, series, stats) = detached(py, &model, || {
+        let (t, series, stats) = detached(py, &model, dt, Some(&q0), |stop| {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
             let stats = with_scratch(|s| {
                 torque.with_input(robot, |input| {
                     forward(robot, &mut s.ws, input, &q0, &qd0, grid, integrator, friction, |sample| {
+                        let rows = [
+                            (sample.q, Quantity::Position),
+                            (sample.qd, Quantity::Velocity),
+                            (sample.qdd, Quantity::Acceleration),
+                            (sample.tau, Quantity::Torque),
+                        ];
+                        stop.look(sample.t, t.len(), &rows)?;
                         t.push(sample.t);
                         let [q, qd, qdd, tau] = &mut series;
                         q.push(sample.q);
@@ -205,17 +224,99 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
         );
         return Err(motion_error(py, "dt", message));
     }
+    // The samples of up to six series (t, q, q̇, q̈ and two or three τ) of `dof` joints.
+    let what = format!("a run of {samples} samples of {dof} joints");
+    limits::values(py, &what, &[samples, dof.max(1), 6])?;
     Ok(grid)
 }
 
-/// Runs `run` without the GIL, a panic caught; a core error becomes the
-/// exception of a run's input.
-fn detached<T: Send>(py: Python<'_>, model: &LoadedRobot, run: impl FnOnce() -> CoreResult<T> + Send) -> PyResult<T> {
-    match py.detach(|| catch_unwind(AssertUnwindSafe(run))) {
-        Ok(Ok(value)) => Ok(value),
-        Ok(Err(err)) => Err(input_error(py, &err, &model.joint_names)),
-        Err(payload) => Err(internal_error(py, payload)),
+/// Why a run stopped before its end, seen in its sink.
+enum Stopped {
+    /// At sample `index`, time `t`, `quantity` of `joint` was not finite.
+    Diverged { t: f64, index: usize, joint: usize, quantity: Quantity },
+    /// A signal's handler raised (Ctrl-C).
+    Signal(PyErr),
+}
+
+/// What a run's sink sees besides the samples: whether the run diverged, and
+/// Ctrl-C (looked for every [`SIGNAL_SAMPLES`] samples).
+struct Watch {
+    stopped: Option<Stopped>,
+    /// Of a forward run: the time, index and q of the last sample (q0 before the first).
+    last: Option<(f64, usize, Vec<f64>)>,
+}
+
+impl Watch {
+    /// Checks the rows of sample `index` at time `t` finite, and looks for
+    /// signals now and then; an error stops the run (the reason kept here).
+    fn look(&mut self, t: f64, index: usize, rows: &[(&[f64], Quantity)]) -> CoreResult<()> {
+        for (row, quantity) in rows {
+            if let Some(joint) = row.iter().position(|v| !v.is_finite()) {
+                self.stopped = Some(Stopped::Diverged { t, index, joint, quantity: *quantity });
+                return Err(CoreError::NonFinite { joint: Some(joint), quantity: *quantity });
+            }
+        }
+        if let (Some((last_t, last_index, last_q)), Some((q, _))) = (self.last.as_mut(), rows.first()) {
+            (*last_t, *last_index) = (t, index);
+            last_q.copy_from_slice(q);
+        }
+        if index % SIGNAL_SAMPLES == SIGNAL_SAMPLES - 1 {
+            if let Err(err) = check_signals() {
+                self.stopped = Some(Stopped::Signal(err));
+                return Err(CoreError::NonFinite { joint: None, quantity: Quantity::Time });
+            }
+        }
+        Ok(())
     }
+}
+
+/// Runs `run` without the GIL, a panic caught; a core error becomes the
+/// exception of a run's input, a sample that is not finite a
+/// `NumericalError` that gives the time and the step `dt`.
+fn detached<T: Send>(
+    py: Python<'_>,
+    model: &LoadedRobot,
+    dt: f64,
+    q0: Option<&[f64]>,
+    run: impl FnOnce(&mut Watch) -> CoreResult<T> + Send,
+) -> PyResult<T> {
+    let mut watch = Watch { stopped: None, last: q0.map(|q| (0.0, 0, q.to_vec())) };
+    let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| run(&mut watch))));
+    let names = &model.joint_names;
+    match (outcome, watch.stopped) {
+        (Ok(Ok(value)), _) => Ok(value),
+        (Ok(Err(_)), Some(Stopped::Signal(err))) => Err(err),
+        (Ok(Err(_)), Some(Stopped::Diverged { t, index, joint, quantity })) => {
+            let sentence = non_finite_sentence(Some(joint), Some(quantity), quantity.name(), names);
+            let message = format!(
+                "the run diverged at t = {t} s (sample {index}, step dt = {dt} s): {sentence}; \
+                 the state overflowed float64 (a smaller dt, or a torque input that keeps the robot bounded)"
+            );
+            Err(numerical_error(py, Some(joint), quantity.name(), names, message))
+        }
+        (Ok(Err(err @ CoreError::SingularMassMatrix { .. })), None) => match watch.last {
+            // The mass matrix is fine where the run was last seen: the state overflowed in the next step.
+            Some((t, index, q)) if mass_matrix_is_regular(&model.robot, &q) => {
+                let message = format!(
+                    "the run diverged after t = {t} s (sample {index}, step dt = {dt} s): the state overflowed \
+                     float64 in the next step, so forward dynamics could not be solved (a smaller dt, or a torque \
+                     input that keeps the robot bounded)"
+                );
+                Err(numerical_error(py, None, "q", names, message))
+            }
+            _ => Err(input_error(py, &err, names)),
+        },
+        (Ok(Err(err)), None) => Err(input_error(py, &err, names)),
+        (Err(payload), _) => Err(internal_error(py, payload)),
+    }
+}
+
+/// Whether D(q) is finite and positive definite.
+fn mass_matrix_is_regular(robot: &AnyRobot, q: &[f64]) -> bool {
+    let dof = robot.dof();
+    let mut d = DMatrix::zeros(dof, dof);
+    let made = with_scratch(|s| crba_into(robot, &mut s.ws, q, d.as_view_mut()));
+    made.is_ok() && d.iter().all(|v| v.is_finite()) && d.cholesky().is_some()
 }
 
 fn check_motion_dof(py: Python<'_>, motion: &MotionSpec, dof: usize, what: &str) -> PyResult<()> {

@@ -2,10 +2,15 @@
 //! NumPy array of any dtype and memory order or anything `numpy.asarray`
 //! takes, seen as contiguous float64 rows.
 
-use numpy::{AllowTypeChange, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::{
+    AllowTypeChange, PyArrayDescrMethods, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArrayDyn,
+    PyUntypedArray, PyUntypedArrayMethods,
+};
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::errors::{dimension_error, shape_text};
+use crate::limits;
 
 enum Data<'py> {
     /// A C-contiguous float64 array, read in place.
@@ -32,24 +37,61 @@ impl StateArg<'_> {
     }
 }
 
+/// A `TypeError` (a `ValueError` for text) unless argument `name` holds real numbers: NumPy's
+/// bool, integer and float dtypes (complex numbers, Python objects, strings,
+/// dates are refused rather than cast with a warning or to NaN).
+fn check_real(array: &Bound<'_, PyUntypedArray>, name: &str) -> PyResult<()> {
+    let dtype = array.dtype();
+    let what = match dtype.kind() {
+        b'b' | b'i' | b'u' | b'f' => return Ok(()),
+        b'c' => "complex numbers",
+        b'O' => "Python objects (dtype object: a list of mixed types, or with None)",
+        // Text is a value error, as NumPy's conversion of it is.
+        b'U' | b'S' => {
+            return Err(PyValueError::new_err(format!("{name} holds text, not numbers: scara takes real numbers")))
+        }
+        _ => "values that are not real numbers",
+    };
+    let dtype = dtype.str().map(|s| s.to_string()).unwrap_or_default();
+    Err(PyTypeError::new_err(format!("{name} holds {what}, of dtype {dtype}: scara takes real numbers (float64)")))
+}
+
+/// The values of `array` in C order, copied, or a `MemoryError` if they
+/// cannot be (a broadcast view can be far larger than its memory).
+fn copied(py: Python<'_>, name: &str, array: &PyReadonlyArrayDyn<'_, f64>) -> PyResult<Vec<f64>> {
+    let mut values = limits::vec_with_capacity(py, &format!("a copy of {name}"), array.len())?;
+    values.extend(array.as_array().iter().copied());
+    Ok(values)
+}
+
 /// The argument as float64 values in C order, and its shape.
-fn float_array<'py>(ob: &Bound<'py, PyAny>) -> PyResult<(Vec<usize>, Data<'py>)> {
-    let readonly = match ob.cast::<PyArrayDyn<f64>>() {
+fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>, Data<'py>)> {
+    let py = ob.py();
+    let array = match ob.cast::<PyUntypedArray>() {
+        Ok(array) => array.clone(),
+        // Lists and other sequences: as NumPy reads them, then checked as an array is.
+        Err(_) => py.import("numpy")?.getattr("asarray")?.call1((ob,))?.cast_into::<PyUntypedArray>()?,
+    };
+    check_real(&array, name)?;
+    let readonly = match array.cast::<PyArrayDyn<f64>>() {
         Ok(array) => match array.try_readonly() {
             Ok(readonly) => readonly,
             // Borrowed mutably elsewhere in Rust: read a copy.
             Err(_) => {
                 let shape = array.shape().to_vec();
-                return Ok((shape, Data::Owned(array.to_owned_array().iter().copied().collect())));
+                let mut values = limits::vec_with_capacity(py, &format!("a copy of {name}"), array.len())?;
+                values.extend(array.to_owned_array().iter().copied());
+                return Ok((shape, Data::Owned(values)));
             }
         },
-        Err(_) => ob.extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>()?.clone(),
+        Err(_) => array.as_any().extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>()?.clone(),
     };
     let shape = readonly.shape().to_vec();
     if readonly.is_c_contiguous() {
         Ok((shape, Data::Borrowed(readonly)))
     } else {
-        Ok((shape, Data::Owned(readonly.as_array().iter().copied().collect())))
+        let values = copied(py, name, &readonly)?;
+        Ok((shape, Data::Owned(values)))
     }
 }
 
@@ -57,7 +99,7 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>) -> PyResult<(Vec<usize>, Data<'py>)>
 /// (`[dof]` for a joint vector) with at most one batch dimension before it.
 pub fn state_arg<'py>(ob: &Bound<'py, PyAny>, name: &str, per_state: &[usize]) -> PyResult<StateArg<'py>> {
     let py = ob.py();
-    let (shape, data) = float_array(ob)?;
+    let (shape, data) = float_array(ob, name)?;
     let expected = || {
         let one = shape_text(per_state);
         let mut batch = vec!["N".to_string()];
@@ -102,7 +144,7 @@ pub fn array_arg(
     shape: &[Option<usize>],
     expected: &str,
 ) -> PyResult<(Vec<f64>, Vec<usize>)> {
-    let (found, data) = float_array(ob)?;
+    let (found, data) = float_array(ob, name)?;
     let fits = found.len() == shape.len() && found.iter().zip(shape).all(|(n, want)| want.is_none_or(|w| w == *n));
     if !fits {
         return Err(dimension_error(ob.py(), name, expected, &found));

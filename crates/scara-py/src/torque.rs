@@ -2,11 +2,14 @@
 //! scara-io's one description of a torque input, `TorqueSpec` (checked when
 //! made), which the CLI uses too.
 
+use numpy::ndarray::Array2;
+use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use scara_io::TorqueSpec;
+use pyo3::types::PyTuple;
+use scara_io::{AnyRobot, LoadedRobot, MotionSpec, SourceFormat, TorqueSpec};
 
 use crate::errors::{input_error, made};
-use crate::motion::motion_arg;
+use crate::motion::{motion_arg, Motion};
 use crate::robot::PyRobot;
 use crate::states::{array_arg, rows, times};
 
@@ -41,6 +44,18 @@ impl RecordedTorque {
     #[getter]
     fn dof(&self) -> usize {
         self.spec.dof().unwrap_or(0)
+    }
+
+    /// Pickling (and copying): the times and torques.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let spec = &slf.get().spec;
+        let (times, tau) = spec.recorded_series().unwrap_or((&[], &[]));
+        let dof = spec.dof().unwrap_or(0).max(1);
+        let tau = Array2::from_shape_vec((tau.len() / dof, dof), tau.to_vec())
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        let args = PyTuple::new(py, [times.to_vec().into_pyarray(py).into_any(), tau.into_pyarray(py).into_any()])?;
+        Ok((slf.get_type().into_any(), args))
     }
 
     fn __repr__(&self) -> String {
@@ -113,6 +128,36 @@ impl ComputedTorque {
     #[getter]
     fn dof(&self) -> usize {
         self.spec.dof().unwrap_or(0)
+    }
+
+    /// Pickling (and copying): the motion, the gains and the model.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let spec = &slf.get().spec;
+        let motion = match spec.tracked_motion() {
+            Some(m) => Motion::object(py, MotionSpec::clone(m))?.into_bound(py),
+            None => py.None().into_bound(py),
+        };
+        let (kp, kd) = spec.gains().unwrap_or((&[], &[]));
+        let model = match spec.model() {
+            Some(robot) => {
+                let names = (1..=robot.dof()).map(|i| format!("j{i}")).collect();
+                let loaded = LoadedRobot {
+                    robot: AnyRobot::clone(robot),
+                    name: "model".to_string(),
+                    joint_names: names,
+                    state: None,
+                    warnings: Vec::new(),
+                    format: SourceFormat::Toml,
+                    motion: None,
+                };
+                Py::new(py, PyRobot::new(loaded))?.into_bound(py).into_any()
+            }
+            None => py.None().into_bound(py),
+        };
+        let gains = |g: &[f64]| g.to_vec().into_pyarray(py).into_any();
+        let args = PyTuple::new(py, [motion, gains(kp), gains(kd), model])?;
+        Ok((slf.get_type().into_any(), args))
     }
 
     fn __repr__(&self) -> String {

@@ -18,6 +18,7 @@ __all__ = [
     "Motion",
     "MotionError",
     "NotApplicableError",
+    "NumericalError",
     "PrescribedResult",
     "RecordedTorque",
     "Robot",
@@ -64,6 +65,11 @@ class MotionError(ScaraError, ValueError):
     quantity: Optional[str]
 
 class IntegrationError(ScaraError, RuntimeError): ...
+
+class NumericalError(ScaraError, ValueError):
+    joint: Optional[int]
+    joint_name: Optional[str]
+    quantity: Optional[str]
 
 _Sampled = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]
 

@@ -1,0 +1,156 @@
+//! The pickled form of a robot: every number of the model as it is (Python
+//! floats are float64, so the round trip is exact), its names, what its file
+//! said beside it (state, motion, warnings), and its gravity.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+use scara_core::nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use scara_core::{Joint, JointFriction, JointType, Limits, Link};
+use scara_io::{AnyRobot, JointState, LoadedMotion, LoadedRobot, SourceFormat};
+
+use crate::errors::core_error;
+
+/// The version of the pickled form, first in it.
+const VERSION: u32 = 1;
+
+/// A pose as (qw, qx, qy, qz, x, y, z): its unit quaternion and translation.
+type Pose = [f64; 7];
+
+/// One joint's numbers: type, parent, placement, link frame, mass, com,
+/// inertia (row-major), viscous, Coulomb, armature, position, velocity and
+/// effort limits.
+type JointNumbers = (
+    String,
+    Option<usize>,
+    Pose,
+    Pose,
+    f64,
+    [f64; 3],
+    [f64; 9],
+    (f64, f64, f64),
+    (Option<[f64; 2]>, Option<f64>, Option<f64>),
+);
+
+/// The core robot's numbers: gravity, base, tool and the joints.
+pub type RobotNumbers = ([f64; 3], Pose, Pose, Vec<JointNumbers>);
+
+fn pose(p: &Isometry3<f64>) -> Pose {
+    let q = p.rotation.quaternion();
+    let t = p.translation.vector;
+    [q.w, q.i, q.j, q.k, t.x, t.y, t.z]
+}
+
+fn from_pose(p: &Pose) -> Isometry3<f64> {
+    let rotation = UnitQuaternion::new_unchecked(Quaternion::new(p[0], p[1], p[2], p[3]));
+    Isometry3::from_parts(Translation3::new(p[4], p[5], p[6]), rotation)
+}
+
+/// The numbers of a core robot.
+pub fn robot_numbers(robot: &AnyRobot) -> RobotNumbers {
+    let g = robot.gravity();
+    let joints = robot
+        .joints()
+        .iter()
+        .map(|j| {
+            let m = j.link.inertia.transpose();
+            let mut inertia = [0.0; 9];
+            inertia.copy_from_slice(m.as_slice());
+            (
+                scara_io::joint_type_name(j.kind).to_string(),
+                j.parent,
+                pose(&j.placement),
+                pose(&j.link_frame),
+                j.link.mass,
+                [j.link.com.x, j.link.com.y, j.link.com.z],
+                inertia,
+                (j.friction.viscous, j.friction.coulomb, j.armature),
+                (j.limits.position, j.limits.velocity, j.limits.effort),
+            )
+        })
+        .collect();
+    ([g.x, g.y, g.z], pose(&robot.base()), pose(&robot.tool()), joints)
+}
+
+/// The core robot of `numbers`, checked as every robot is.
+pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String]) -> PyResult<AnyRobot> {
+    let (gravity, base, tool, joints) = numbers;
+    let mut built = Vec::with_capacity(joints.len());
+    for (kind, parent, placement, link_frame, mass, com, inertia, (viscous, coulomb, armature), limits) in joints {
+        let kind = match kind.as_str() {
+            "revolute" => JointType::Revolute,
+            "prismatic" => JointType::Prismatic,
+            other => return Err(PyValueError::new_err(format!("not a pickled scara.Robot: joint type {other:?}"))),
+        };
+        let mut joint = Joint::new(kind, from_pose(&placement));
+        joint.parent = parent;
+        joint.link_frame = from_pose(&link_frame);
+        joint.link = Link::new(mass, Vector3::from(com), Matrix3::from_row_slice(&inertia));
+        joint.friction = JointFriction { viscous, coulomb };
+        joint.armature = armature;
+        joint.limits = Limits { position: limits.0, velocity: limits.1, effort: limits.2 };
+        built.push(joint);
+    }
+    let made = AnyRobot::tree(&built)
+        .and_then(|r| r.with_base(from_pose(&base)))
+        .and_then(|r| r.with_tool(from_pose(&tool)))
+        .and_then(|r| r.with_gravity(Vector3::from(gravity)));
+    made.map_err(|e| core_error(py, &e, names))
+}
+
+/// A `LoadedRobot`'s pickled form, the motion given as its Python object.
+pub fn loaded_state<'py>(
+    py: Python<'py>,
+    loaded: &LoadedRobot,
+    motion: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let state = loaded.state.as_ref().map(|s| (s.q.clone(), s.qd.clone(), s.qdd.clone()));
+    let duration = loaded.motion.as_ref().and_then(|m| m.duration);
+    (
+        VERSION,
+        loaded.name.clone(),
+        loaded.joint_names.clone(),
+        loaded.format.name(),
+        loaded.warnings.clone(),
+        robot_numbers(&loaded.robot),
+        state,
+        motion,
+        duration,
+    )
+        .into_pyobject(py)
+}
+
+type LoadedNumbers = (
+    u32,
+    String,
+    Vec<String>,
+    String,
+    Vec<String>,
+    RobotNumbers,
+    Option<(Vec<f64>, Vec<f64>, Vec<f64>)>,
+    Option<Py<PyAny>>,
+    Option<f64>,
+);
+
+/// The `LoadedRobot` of a pickled form; `motion_spec` reads the motion's object.
+pub fn loaded_from_state(
+    py: Python<'_>,
+    state: &Bound<'_, PyAny>,
+    motion_spec: impl Fn(&Bound<'_, PyAny>) -> PyResult<scara_io::MotionSpec>,
+) -> PyResult<LoadedRobot> {
+    let (version, name, joint_names, format, warnings, numbers, joint_state, motion, duration): LoadedNumbers =
+        state.extract()?;
+    if version != VERSION {
+        return Err(PyValueError::new_err(format!(
+            "a scara.Robot pickled in form {version}, but this scara reads form {VERSION}"
+        )));
+    }
+    let robot = robot_from_numbers(py, numbers, &joint_names)?;
+    let format = if format == "urdf" { SourceFormat::Urdf } else { SourceFormat::Toml };
+    let motion = match motion {
+        Some(m) => Some(LoadedMotion { spec: motion_spec(m.bind(py))?, duration }),
+        None => None,
+    };
+    let state = joint_state.map(|(q, qd, qdd)| JointState { q, qd, qdd });
+    Ok(LoadedRobot { robot, name, joint_names, state, warnings, format, motion })
+}
