@@ -103,9 +103,9 @@ def test_values_that_are_not_numbers(seed):
         seed.rnea(THREE, THREE)
 
 
-def test_non_finite_states_propagate_like_numpy(seed):
-    tau = seed.rnea([np.nan, 0.0, 0.0], THREE, THREE)
-    assert np.isnan(tau).any()
+def test_non_finite_states_raise_numerical_error(seed):
+    with pytest.raises(scara.NumericalError, match='joint "j1": q is not a finite number'):
+        seed.rnea([np.nan, 0.0, 0.0], THREE, THREE)
 
 
 def test_the_properties_are_read_only_but_gravity(seed):
