@@ -336,6 +336,13 @@ pub fn quiet_panics() {
     std::panic::set_hook(Box::new(|_| {}));
 }
 
+/// Runs `f`, a panic in it caught and raised as an `InternalError`: the
+/// guard of every entry point that is not a computation (those are guarded
+/// where they run, with the GIL released).
+pub fn guarded<T>(py: Python<'_>, f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|payload| Err(internal_error(py, payload)))
+}
+
 /// The exception for a caught Rust panic, which must never reach Python as one.
 pub fn internal_error(py: Python<'_>, payload: Box<dyn std::any::Any + Send>) -> PyErr {
     let what = payload

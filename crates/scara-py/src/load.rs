@@ -8,7 +8,7 @@ use pyo3::exceptions::PyUserWarning;
 use pyo3::prelude::*;
 use scara_io::{LoadedRobot, SourceFormat};
 
-use crate::errors::load_error;
+use crate::errors::{guarded, load_error};
 
 /// Where a robot description comes from.
 pub enum Source<'a> {
@@ -19,7 +19,22 @@ pub enum Source<'a> {
 /// Loads a robot file (or its text) of `format`; the loader's warnings
 /// become Python `UserWarning`s.
 pub fn load(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResult<LoadedRobot> {
+    let loaded = guarded(py, || load_unguarded(py, source, format))?;
+    let category = py.get_type::<PyUserWarning>();
+    for warning in &loaded.warnings {
+        let text = CString::new(warning.replace('\0', " ")).unwrap_or_default();
+        PyErr::warn(py, &category, &text, 2)?;
+    }
+    Ok(loaded)
+}
+
+fn load_unguarded(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResult<LoadedRobot> {
     let loaded = match source {
+        // Regular files only: a device (/dev/zero) or a FIFO would be read forever.
+        Source::Path(path) if std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir()) => {
+            let message = "cannot read the file: it is not a regular file (a device, a FIFO or a socket)".to_string();
+            Err(scara_io::LoadError::new(scara_io::ErrorKind::Io, message).with_path(path))
+        }
         Source::Path(path) => match std::fs::read_to_string(path) {
             Ok(text) => scara_io::load_str(&text, format, Some(path)),
             Err(e) => {
@@ -36,10 +51,5 @@ pub fn load(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResul
         Source::Text(text) => scara_io::load_str(text, format, None),
     }
     .map_err(|e| load_error(py, &e))?;
-    let category = py.get_type::<PyUserWarning>();
-    for warning in &loaded.warnings {
-        let text = CString::new(warning.replace('\0', " ")).unwrap_or_default();
-        PyErr::warn(py, &category, &text, 2)?;
-    }
     Ok(loaded)
 }

@@ -99,20 +99,25 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>,
 /// (`[dof]` for a joint vector) with at most one batch dimension before it.
 pub fn state_arg<'py>(ob: &Bound<'py, PyAny>, name: &str, per_state: &[usize]) -> PyResult<StateArg<'py>> {
     let py = ob.py();
+    let batch_of = |shape: &[usize]| -> PyResult<Option<usize>> {
+        if shape == per_state {
+            Ok(None)
+        } else if shape.len() == per_state.len() + 1 && shape[1..] == *per_state {
+            Ok(Some(shape[0]))
+        } else {
+            let one = shape_text(per_state);
+            let mut batch = vec!["N".to_string()];
+            batch.extend(per_state.iter().map(|n| n.to_string()));
+            let expected = format!("{one} or ({})", batch.join(", "));
+            Err(dimension_error(py, name, &expected, shape))
+        }
+    };
+    // An array's shape is checked before its values are read or copied.
+    if let Ok(array) = ob.cast::<PyUntypedArray>() {
+        batch_of(array.shape())?;
+    }
     let (shape, data) = float_array(ob, name)?;
-    let expected = || {
-        let one = shape_text(per_state);
-        let mut batch = vec!["N".to_string()];
-        batch.extend(per_state.iter().map(|n| n.to_string()));
-        format!("{one} or ({})", batch.join(", "))
-    };
-    let batch = if shape == per_state {
-        None
-    } else if shape.len() == per_state.len() + 1 && shape[1..] == *per_state {
-        Some(shape[0])
-    } else {
-        return Err(dimension_error(py, name, &expected(), &shape));
-    };
+    let batch = batch_of(&shape)?;
     Ok(StateArg { data, batch })
 }
 
@@ -144,13 +149,26 @@ pub fn array_arg(
     shape: &[Option<usize>],
     expected: &str,
 ) -> PyResult<(Vec<f64>, Vec<usize>)> {
-    let (found, data) = float_array(ob, name)?;
-    let fits = found.len() == shape.len() && found.iter().zip(shape).all(|(n, want)| want.is_none_or(|w| w == *n));
-    if !fits {
-        return Err(dimension_error(ob.py(), name, expected, &found));
+    let fits = |found: &[usize]| -> PyResult<()> {
+        let fits = found.len() == shape.len() && found.iter().zip(shape).all(|(n, want)| want.is_none_or(|w| w == *n));
+        if fits {
+            Ok(())
+        } else {
+            Err(dimension_error(ob.py(), name, expected, found))
+        }
+    };
+    // An array's shape is checked before its values are read or copied.
+    if let Ok(array) = ob.cast::<PyUntypedArray>() {
+        fits(array.shape())?;
     }
+    let (found, data) = float_array(ob, name)?;
+    fits(&found)?;
     let values = match data {
-        Data::Borrowed(array) => array.as_slice().map(<[f64]>::to_vec).unwrap_or_default(),
+        Data::Borrowed(array) => {
+            let mut values = limits::vec_with_capacity(ob.py(), &format!("a copy of {name}"), array.len())?;
+            values.extend_from_slice(array.as_slice().unwrap_or_default());
+            values
+        }
         Data::Owned(values) => values,
     };
     Ok((values, found))
