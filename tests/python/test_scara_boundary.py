@@ -129,6 +129,54 @@ def test_odd_shapes_raise_dimension_error(seed, bad):
         seed.rnea(bad, THREE, THREE)
 
 
+def test_a_huge_dof_mismatch_is_refused_before_any_copy(seed):
+    # 2·10⁹ columns, broadcast from one value: a copy would take 16 GB.
+    wide = np.broadcast_to(0.0, (2, 10**9))
+    with pytest.raises(scara.DimensionError):
+        seed.rnea(wide, THREE, THREE)
+    with pytest.raises(scara.DimensionError):
+        seed.simulate(np.broadcast_to(0.0, (10**9,)), THREE, 0.1, 0.01)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, 1j])
+def test_gains_times_and_torques_are_checked_real_and_finite(seed, bad):
+    error = TypeError if isinstance(bad, complex) else ValueError
+    motion = seed.motion
+    with pytest.raises(error):
+        scara.ComputedTorque(motion, [1.0, bad, 1.0], 1.0)
+    with pytest.raises(error):
+        scara.ComputedTorque(motion, 1.0, np.array([1.0, 1.0, bad]))
+    with pytest.raises(error):
+        scara.RecordedTorque(np.array([0.0, bad]), np.zeros((2, 3)))
+    with pytest.raises(error):
+        scara.RecordedTorque([0.0, 1.0], np.array([[0.0, 0, 0], [0, bad, 0]]))
+    with pytest.raises(error):
+        scara.Samples(np.array([0.0, 0.5, bad]), np.zeros((3, 3)))
+    with pytest.raises(error):
+        scara.Waypoints([0.0, 1.0], np.array([[0.0, 0, 0], [bad, 0, 0]]))
+    with pytest.raises(error):
+        scara.ConstantAcceleration([0.0, bad], [0.0, 0.0], [0.0, 0.0])
+    with pytest.raises(error):
+        seed.simulate(np.array([0.0, bad, 0.0]), THREE, 0.1, 0.01)
+    with pytest.raises(error):
+        seed.simulate(THREE, THREE, 0.1, 0.01, torque=np.array([0.0, 0.0, bad]))
+    with pytest.raises(error):
+        motion.sample(np.array([0.0, bad]))
+    with pytest.raises(error):
+        seed.gravity = np.array([0.0, 0.0, bad])
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="FIFOs")
+def test_a_robot_file_that_is_not_a_regular_file_is_refused(tmp_path):
+    fifo = tmp_path / "robot.toml"
+    os.mkfifo(fifo)
+    with pytest.raises(scara.RobotFileError, match="not a regular file"):
+        scara.Robot.from_toml(fifo)
+    if os.path.exists("/dev/zero"):
+        with pytest.raises(scara.RobotFileError, match="not a regular file"):
+            scara.Robot.from_urdf("/dev/zero")
+
+
 # Method, the argument that overflows, and the quantity the error names.
 OVERFLOWS = [
     ("rnea", "tau"),
@@ -330,8 +378,16 @@ def test_a_process_pool_computes_batches_as_one_call_does(puma, rng, method):
     whole = puma.rnea(q, q, q)  # the parent's thread pool is used first
     chunks = np.array_split(q, 4)
     context = multiprocessing.get_context(method)
-    with concurrent.futures.ProcessPoolExecutor(max_workers=2, mp_context=context) as pool:
-        parts = list(pool.map(rnea_chunk, [(puma, c) for c in chunks], timeout=120))
+    pool = concurrent.futures.ProcessPoolExecutor(max_workers=2, mp_context=context)
+    try:
+        parts = list(pool.map(rnea_chunk, [(puma, c) for c in chunks], timeout=60))
+    except BaseException:
+        # A deadlocked child fails the test rather than hang it at shutdown.
+        for process in list(getattr(pool, "_processes", {}).values()):
+            process.kill()
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown()
     assert np.array_equal(np.concatenate(parts), whole)
 
 
