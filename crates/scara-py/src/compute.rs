@@ -325,17 +325,24 @@ fn check_result_size(py: Python<'_>, args: &[(&Bound<'_, PyAny>, &str)], per_sta
     match n {
         Some(n) => {
             let shape: Vec<usize> = std::iter::once(n).chain(per_state.iter().copied()).collect();
-            limits::values(py, &format!("a result of shape {} (N = {n})", shape_text(&shape)), &shape).map(|_| ())
+            limits::values(py, || format!("a result of shape {} (N = {n})", shape_text(&shape)), &shape).map(|_| ())
         }
         None => Ok(()),
     }
 }
 
+/// Results of at most this many values (8 MB) are made directly, without
+/// calling into NumPy's Python API.
+const SMALL_RESULT: usize = 1 << 20;
+
 /// A fresh float64 array of zeros of `shape`, or a `MemoryError` (before
 /// allocating) if it would not fit in memory.
 fn new_array<'py>(py: Python<'py>, shape: &[usize]) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    limits::values(py, &format!("a result of shape {}", shape_text(shape)), shape)?;
-    // Made by NumPy, so that an allocation that fails is NumPy's MemoryError.
+    let count = limits::values(py, || format!("a result of shape {}", shape_text(shape)), shape)?;
+    if count <= SMALL_RESULT {
+        return Ok(PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false));
+    }
+    // A large one is made by NumPy, so that an allocation that fails is NumPy's MemoryError.
     let zeros = py.import("numpy")?.getattr("zeros")?.call1((PyTuple::new(py, shape)?,))?;
     Ok(zeros.cast_into::<PyArrayDyn<f64>>()?)
 }
@@ -360,16 +367,16 @@ where
     let stride: usize = sizes.iter().sum();
     let n = call.batch.unwrap_or(1);
     // The results and their gathered copies, twice the values.
-    let what = format!("the results of {n} states of {} values", stride);
-    limits::values(py, &what, &[n, stride, 2])?;
-    let mut out = limits::vec_with_capacity(py, &what, n * stride)?;
+    let what = || format!("the results of {n} states of {stride} values");
+    limits::values(py, what, &[n, stride, 2])?;
+    let mut out = limits::vec_with_capacity(py, what, n * stride)?;
     out.resize(n * stride, 0.0);
     let described: Vec<(Output, usize)> = parts.iter().zip(sizes).map(|((_, output), size)| (*output, size)).collect();
     call.run(py, model, &mut out, &described, parallel_from, each_state(stride, kernel))?;
     let mut offset = 0;
     let mut results = Vec::with_capacity(P);
     for ((shape, _), size) in parts.iter().zip(sizes) {
-        let mut values = limits::vec_with_capacity(py, &what, n * size)?;
+        let mut values = limits::vec_with_capacity(py, what, n * size)?;
         for state in out.chunks_exact(stride.max(1)) {
             values.extend_from_slice(&state[offset..offset + size]);
         }

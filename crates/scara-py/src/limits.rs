@@ -31,20 +31,20 @@ fn physical_memory(py: Python<'_>) -> usize {
 }
 
 /// The number of float64 values of `counts` multiplied, or a `MemoryError`
-/// naming `what` when they could not fit in this machine's memory.
-pub fn values(py: Python<'_>, what: &str, counts: &[usize]) -> PyResult<usize> {
+/// naming `what()` when they could not fit in this machine's memory.
+pub fn values(py: Python<'_>, what: impl Fn() -> String, counts: &[usize]) -> PyResult<usize> {
     let count = counts.iter().try_fold(1usize, |acc, &n| acc.checked_mul(n));
     match count {
         Some(n) if n.checked_mul(8).is_some_and(|bytes| bytes <= physical_memory(py)) => Ok(n),
-        _ => Err(memory_error(what, counts.iter().fold(1usize, |acc, &n| acc.saturating_mul(n)))),
+        _ => Err(memory_error(&what(), counts.iter().fold(1usize, |acc, &n| acc.saturating_mul(n)))),
     }
 }
 
 /// An empty vector with room for `count` values, or a `MemoryError`.
-pub fn vec_with_capacity(py: Python<'_>, what: &str, count: usize) -> PyResult<Vec<f64>> {
-    values(py, what, &[count])?;
+pub fn vec_with_capacity(py: Python<'_>, what: impl Fn() -> String, count: usize) -> PyResult<Vec<f64>> {
+    values(py, &what, &[count])?;
     let mut out = Vec::new();
-    out.try_reserve_exact(count).map_err(|_| memory_error(what, count))?;
+    out.try_reserve_exact(count).map_err(|_| memory_error(&what(), count))?;
     Ok(out)
 }
 

@@ -40,13 +40,13 @@ fn sample<'py>(py: Python<'py>, motion: &MotionSpec, t: &Bound<'py, PyAny>) -> P
     // The samples' size from the times' shape, before the times are copied.
     if let Ok(times) = t.cast::<numpy::PyUntypedArray>() {
         let k = numpy::PyUntypedArrayMethods::len(times);
-        limits::values(py, &format!("the samples of {k} times of {dof} joints"), &[k, dof.max(1), 3])?;
+        limits::values(py, || format!("the samples of {k} times of {dof} joints"), &[k, dof.max(1), 3])?;
     }
     let (ts, one) = match t.extract::<f64>() {
         Ok(t) => (vec![t], true),
         Err(_) => (array_arg(t, "t", &[None], "a float or (K,)")?.0, false),
     };
-    limits::values(py, &format!("the samples of {} times of {dof} joints", ts.len()), &[ts.len(), dof.max(1), 3])?;
+    limits::values(py, || format!("the samples of {} times of {dof} joints", ts.len()), &[ts.len(), dof.max(1), 3])?;
     let rows = py.detach(|| catch_unwind(AssertUnwindSafe(|| motion.sample_rows(&ts))));
     let (q, qd, qdd) = made(py, rows.map_err(|payload| internal_error(py, payload))?)?;
     let array = |v: Vec<f64>| -> PyResult<Bound<'py, PyAny>> {

@@ -225,8 +225,8 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
         return Err(motion_error(py, "dt", message));
     }
     // The samples of up to six series (t, q, q̇, q̈ and two or three τ) of `dof` joints.
-    let what = format!("a run of {samples} samples of {dof} joints");
-    limits::values(py, &what, &[samples, dof.max(1), 6])?;
+    let what = || format!("a run of {samples} samples of {dof} joints");
+    limits::values(py, what, &[samples, dof.max(1), 6])?;
     Ok(grid)
 }
 

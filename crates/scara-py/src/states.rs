@@ -59,7 +59,7 @@ fn check_real(array: &Bound<'_, PyUntypedArray>, name: &str) -> PyResult<()> {
 /// The values of `array` in C order, copied, or a `MemoryError` if they
 /// cannot be (a broadcast view can be far larger than its memory).
 fn copied(py: Python<'_>, name: &str, array: &PyReadonlyArrayDyn<'_, f64>) -> PyResult<Vec<f64>> {
-    let mut values = limits::vec_with_capacity(py, &format!("a copy of {name}"), array.len())?;
+    let mut values = limits::vec_with_capacity(py, || format!("a copy of {name}"), array.len())?;
     values.extend(array.as_array().iter().copied());
     Ok(values)
 }
@@ -79,7 +79,7 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>,
             // Borrowed mutably elsewhere in Rust: read a copy.
             Err(_) => {
                 let shape = array.shape().to_vec();
-                let mut values = limits::vec_with_capacity(py, &format!("a copy of {name}"), array.len())?;
+                let mut values = limits::vec_with_capacity(py, || format!("a copy of {name}"), array.len())?;
                 values.extend(array.to_owned_array().iter().copied());
                 return Ok((shape, Data::Owned(values)));
             }
@@ -165,7 +165,7 @@ pub fn array_arg(
     fits(&found)?;
     let values = match data {
         Data::Borrowed(array) => {
-            let mut values = limits::vec_with_capacity(ob.py(), &format!("a copy of {name}"), array.len())?;
+            let mut values = limits::vec_with_capacity(ob.py(), || format!("a copy of {name}"), array.len())?;
             values.extend_from_slice(array.as_slice().unwrap_or_default());
             values
         }
