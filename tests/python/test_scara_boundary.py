@@ -50,12 +50,9 @@ def call(robot, method, args):
 NON_FINITE = [np.nan, np.inf, -np.inf]
 
 
-@pytest.mark.parametrize("method", sorted(METHODS))
+@pytest.mark.parametrize("method,argument", [(m, a) for m in sorted(METHODS) for a in range(METHODS[m])])
 @pytest.mark.parametrize("bad", NON_FINITE)
-@pytest.mark.parametrize("argument", [0, 1, 2])
 def test_non_finite_inputs_raise_numerical_error_naming_the_joint(seed, method, bad, argument):
-    if argument >= METHODS[method]:
-        pytest.skip("the method takes fewer arguments")
     args = [THREE.copy(), THREE.copy(), THREE.copy()]
     args[argument][1] = bad
     with pytest.raises(scara.NumericalError) as raised:
@@ -501,3 +498,33 @@ def test_a_pickled_robot_of_another_form_is_refused():
     state = scara.Robot.seed_scara().__reduce__()[1][0]
     with pytest.raises(ValueError, match="form"):
         scara.Robot._from_pickle((99,) + tuple(state[1:]))
+
+
+def far_robot():
+    """Two joints 1.7e308 m apart each: the second link's frame is past float64."""
+    joint = """
+[[joints]]
+name = "{name}"
+type = "revolute"
+xyz = [1.7e308, 0, 0]
+rpy = [0, 0, 0]
+axis = [0, 0, 1]
+mass = 1.0
+com = [0, 0, 0]
+inertia = [0.1, 0.1, 0.1, 0, 0, 0]
+"""
+    text = 'name = "far"\nconvention = "urdf"\n' + joint.format(name="a") + joint.format(name="b")
+    return scara.Robot.from_toml_str(text)
+
+
+@pytest.mark.parametrize("method,quantity", [("forward_kinematics", "link pose"), ("tool_pose", "tool pose"), ("jacobian", "Jacobian")])
+def test_kinematics_past_float64_raise_numerical_error(method, quantity):
+    try:
+        robot = far_robot()
+    except scara.RobotError:
+        pytest.skip("the loader refuses the robot itself")
+    with pytest.raises(scara.NumericalError, match="not a finite number") as raised:
+        getattr(robot, method)([0.0, 0.0])
+    assert raised.value.quantity == quantity
+    if quantity == "link pose":
+        assert raised.value.joint_name == "b"

@@ -242,8 +242,9 @@ enum Stopped {
 /// Ctrl-C (looked for every [`SIGNAL_SAMPLES`] samples).
 struct Watch {
     stopped: Option<Stopped>,
-    /// Of a forward run: the time, index and q of the last sample (q0 before the first).
-    last: Option<(f64, usize, Vec<f64>)>,
+    /// Of a forward run: the time, index and q of the last sample (no
+    /// index, and q0, before the first).
+    last: Option<(f64, Option<usize>, Vec<f64>)>,
 }
 
 impl Watch {
@@ -257,7 +258,7 @@ impl Watch {
             }
         }
         if let (Some((last_t, last_index, last_q)), Some((q, _))) = (self.last.as_mut(), rows.first()) {
-            (*last_t, *last_index) = (t, index);
+            (*last_t, *last_index) = (t, Some(index));
             last_q.copy_from_slice(q);
         }
         if index % SIGNAL_SAMPLES == SIGNAL_SAMPLES - 1 {
@@ -280,7 +281,7 @@ fn detached<T: Send>(
     q0: Option<&[f64]>,
     run: impl FnOnce(&mut Watch) -> CoreResult<T> + Send,
 ) -> PyResult<T> {
-    let mut watch = Watch { stopped: None, last: q0.map(|q| (0.0, 0, q.to_vec())) };
+    let mut watch = Watch { stopped: None, last: q0.map(|q| (0.0, None, q.to_vec())) };
     let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| run(&mut watch))));
     let names = &model.joint_names;
     match (outcome, watch.stopped) {
@@ -297,10 +298,13 @@ fn detached<T: Send>(
         (Ok(Err(err @ CoreError::SingularMassMatrix { .. })), None) => match watch.last {
             // The mass matrix is fine where the run was last seen: the state overflowed in the next step.
             Some((t, index, q)) if mass_matrix_is_regular(&model.robot, &q) => {
+                let when = match index {
+                    Some(index) => format!("after t = {t} s (sample {index}, step dt = {dt} s): the state overflowed"),
+                    None => format!("at its start (t = 0 s, step dt = {dt} s): the initial state overflows"),
+                };
                 let message = format!(
-                    "the run diverged after t = {t} s (sample {index}, step dt = {dt} s): the state overflowed \
-                     float64 in the next step, so forward dynamics could not be solved (a smaller dt, or a torque \
-                     input that keeps the robot bounded)"
+                    "the run diverged {when} float64 in forward dynamics, which could not be solved (a smaller dt, \
+                     or a state and torque input that keep the robot bounded)"
                 );
                 Err(numerical_error(py, None, "q", names, message))
             }
