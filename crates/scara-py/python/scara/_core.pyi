@@ -1,7 +1,7 @@
 """Type stubs of the native module scara._core (re-exported by scara)."""
 
 from os import PathLike
-from typing import Literal, Optional, Union, final
+from typing import ClassVar, Literal, Optional, Union, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -151,6 +151,9 @@ class SimulationResult(Trajectory):
 
 @final
 class Robot:
+    # Equal robots have equal numbers, names, gravity, state and motion; the
+    # gravity can change, so a Robot is not hashable.
+    __hash__: ClassVar[None]  # type: ignore[assignment]
     @staticmethod
     def from_toml(path: _Path) -> Robot: ...
     @staticmethod
