@@ -178,7 +178,7 @@ def test_a_robot_file_that_is_not_a_regular_file_is_refused(tmp_path):
 OVERFLOWS = [
     ("rnea", "tau"),
     ("lagrange", "tau"),
-    ("velocity_terms", "tau"),
+    ("velocity_terms", "velocity terms"),
     ("lagrange_terms", None),
     ("forward_dynamics", "qdd"),
     ("kinetic_energy", "kinetic energy"),
@@ -192,7 +192,10 @@ def test_overflowing_states_raise_numerical_error_not_inf(puma, method, quantity
         call(puma, method, [SIX, huge, SIX])
     if quantity is not None:
         assert raised.value.quantity == quantity
-    assert "overflowed" in str(raised.value)
+    if method != "forward_dynamics":
+        # Forward dynamics finds the overflow in its own solve; the other
+        # results are checked where they leave the core.
+        assert "overflowed" in str(raised.value)
     # A batch names the state.
     q = np.zeros((5, 6))
     qd = np.zeros((5, 6))
@@ -249,15 +252,16 @@ def test_the_sentence_of_a_result_is_the_cli_s_core_sentence(puma):
 
 
 def test_a_diverging_simulation_raises_with_time_and_step(puma):
-    with pytest.raises(scara.NumericalError, match=r"diverged .*t = .* s .*dt = 0.01 s"):
+    with pytest.raises(scara.NumericalError, match=r"diverged at t = .* s with a step of 0.01 s"):
         puma.simulate(np.zeros(6), np.full(6, 1e150), 1.0, 0.01)
-    with pytest.raises(scara.NumericalError, match="diverged"):
+    # A torque this large overflows q̈ at the start already.
+    with pytest.raises(scara.NumericalError, match="qdd is not a finite number"):
         puma.simulate(np.zeros(6), np.zeros(6), 1.0, 0.01, torque=np.full(6, 1e306), integrator="euler")
 
 
 def test_a_prescribed_run_that_overflows_raises(puma):
     motion = scara.ConstantAcceleration(np.zeros(6), np.full(6, 1e160), np.zeros(6))
-    with pytest.raises(scara.NumericalError, match="diverged") as raised:
+    with pytest.raises(scara.NumericalError, match=r"at t = .* s: joint .* is not a finite number") as raised:
         puma.prescribed(motion, 1.0, 0.1)
     assert raised.value.joint_name in puma.joint_names
 
@@ -517,8 +521,10 @@ inertia = [0.1, 0.1, 0.1, 0, 0, 0]
     return scara.Robot.from_toml_str(text)
 
 
-@pytest.mark.parametrize("method,quantity", [("forward_kinematics", "link pose"), ("tool_pose", "tool pose"), ("jacobian", "Jacobian")])
-def test_kinematics_past_float64_raise_numerical_error(method, quantity):
+@pytest.mark.parametrize(
+    "method,quantity,joint_name", [("forward_kinematics", "pose", "b"), ("tool_pose", "pose", None), ("jacobian", "Jacobian", None)]
+)
+def test_kinematics_past_float64_raise_numerical_error(method, quantity, joint_name):
     try:
         robot = far_robot()
     except scara.RobotError:
@@ -526,5 +532,5 @@ def test_kinematics_past_float64_raise_numerical_error(method, quantity):
     with pytest.raises(scara.NumericalError, match="not a finite number") as raised:
         getattr(robot, method)([0.0, 0.0])
     assert raised.value.quantity == quantity
-    if quantity == "link pose":
-        assert raised.value.joint_name == "b"
+    if joint_name is not None:
+        assert raised.value.joint_name == joint_name

@@ -44,20 +44,9 @@ impl Failure {
     }
 }
 
-/// A load error: one line with the location, then the line at fault with the
-/// span underlined, and what would be accepted.
+/// A load error as scara-io reports it (the one rendering, shared with Python).
 fn print_load_error(stderr: &mut impl Write, e: &LoadError) {
-    let _ = writeln!(stderr, "error: {e}");
-    if let (Some(line), Some(excerpt)) = (e.line, e.excerpt()) {
-        let number = line.to_string();
-        let pad = " ".repeat(number.len());
-        let _ = writeln!(stderr, "{pad} |");
-        let _ = writeln!(stderr, "{number} | {}", excerpt.text);
-        let _ = writeln!(stderr, "{pad} | {}{}", " ".repeat(excerpt.caret), "^".repeat(excerpt.width));
-    }
-    if let Some(help) = &e.help {
-        let _ = writeln!(stderr, "help: {}", scara_io::escape_controls(help));
-    }
+    let _ = write!(stderr, "error: {}", e.report());
 }
 
 /// Text from the user (a flag's value, a path) as it may be printed: control

@@ -43,8 +43,8 @@ impl ErrorKind {
 /// joint and the quantity where the physics is, and what would be accepted.
 ///
 /// `Display` gives one line, `path:line:column: joint "name": message`; the
-/// pieces are also fields, and it is a [`miette::Diagnostic`] with the span in
-/// the file's text.
+/// pieces are also fields, and [`LoadError::report`] adds the line at fault
+/// and the help.
 #[derive(Clone, Debug)]
 pub struct LoadError {
     /// The kind of fault.
@@ -155,6 +155,24 @@ impl LoadError {
         });
         Some(Excerpt::of(raw, column, span_chars.max(1)))
     }
+    /// The error as the CLI prints it and Python raises it, ending in a
+    /// newline: the [`Display`](fmt::Display) line, then the line at fault
+    /// (cut to a bounded width) with the fault underlined, then what would be
+    /// accepted.
+    pub fn report(&self) -> String {
+        let mut out = format!("{self}\n");
+        if let (Some(line), Some(excerpt)) = (self.line, self.excerpt()) {
+            let number = line.to_string();
+            let pad = " ".repeat(number.len());
+            out.push_str(&format!("{pad} |\n{number} | {}\n", excerpt.text));
+            out.push_str(&format!("{pad} | {}{}\n", " ".repeat(excerpt.caret), "^".repeat(excerpt.width)));
+        }
+        if let Some(help) = &self.help {
+            out.push_str(&format!("help: {}\n", escape_controls(help)));
+        }
+        out
+    }
+
     /// The message alone, prefixed with the joint where there is one: the
     /// line [`Display`](fmt::Display) prints after the location.
     pub fn describe(&self) -> String {
@@ -309,26 +327,6 @@ pub(crate) fn name_list(names: &[String]) -> String {
 }
 
 impl std::error::Error for LoadError {}
-
-impl miette::Diagnostic for LoadError {
-    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
-        Some(Box::new(format!("scara::{}", self.kind.name())))
-    }
-
-    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
-        self.help.as_ref().map(|h| Box::new(h.as_str()) as Box<dyn fmt::Display>)
-    }
-
-    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
-        self.source_text.as_ref().map(|t| t as &dyn miette::SourceCode)
-    }
-
-    fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
-        let span = self.span.clone()?;
-        let label = self.quantity.clone().unwrap_or_else(|| "here".to_string());
-        Some(Box::new(std::iter::once(miette::LabeledSpan::new(Some(label), span.start, span.len()))))
-    }
-}
 
 /// Result with scara-io's [`LoadError`].
 pub type Result<T, E = LoadError> = std::result::Result<T, E>;

@@ -20,8 +20,16 @@ use crate::{toml_robot, urdf};
 /// [`MAX_FILE_BYTES`], not UTF-8 text, empty), and of
 /// the other kinds when its content is at fault.
 pub fn load(path: &Path) -> Result<LoadedRobot> {
+    load_as(path, SourceFormat::from_path(path))
+}
+
+/// Loads a robot file of `format`, whatever its extension.
+///
+/// # Errors
+/// See [`load`].
+pub fn load_as(path: &Path, format: SourceFormat) -> Result<LoadedRobot> {
     let text = read_text(path, "robot file", MAX_FILE_BYTES)?;
-    load_str(&text, SourceFormat::from_path(path), Some(path))
+    load_str(&text, format, Some(path))
 }
 
 /// Loads a robot from the text of a file of `format`; `path`, if given, is

@@ -50,10 +50,22 @@ impl Output {
     pub const ACCELERATION: Output =
         Output { quantity: Some(Quantity::Acceleration), label: "qdd", layout: Layout::Vector };
 
-    pub const fn matrix(label: &'static str, dof: usize) -> Output {
-        Output { quantity: None, label, layout: Layout::Blocks(dof) }
+    /// A result of one value a joint, named as the core names `quantity`.
+    pub const fn per_joint(quantity: Quantity) -> Output {
+        Output { quantity: Some(quantity), label: quantity.name(), layout: Layout::Vector }
     }
 
+    /// A result of `per_joint` values a joint, named as the core names `quantity`.
+    pub const fn blocks(quantity: Quantity, per_joint: usize) -> Output {
+        Output { quantity: Some(quantity), label: quantity.name(), layout: Layout::Blocks(per_joint) }
+    }
+
+    /// A result of no one joint, named as the core names `quantity`.
+    pub const fn of_robot(quantity: Quantity) -> Output {
+        Output { quantity: Some(quantity), label: quantity.name(), layout: Layout::Whole }
+    }
+
+    /// A result the core has no quantity for (an energy), named `label`.
     pub const fn whole(label: &'static str) -> Output {
         Output { quantity: None, label, layout: Layout::Whole }
     }
@@ -241,7 +253,17 @@ where
 {
     move |robot, scratch, inputs, first, out| {
         for (k, state_out) in out.chunks_exact_mut(stride.max(1)).enumerate() {
-            kernel(robot, scratch, inputs.state(first + k), state_out)?;
+            match kernel(robot, scratch, inputs.state(first + k), state_out) {
+                // The arguments were checked finite before any kernel ran, so a
+                // value the core finds not finite is the result's (forward
+                // dynamics' q̈): marked there, for the result check that names
+                // the state and says it overflowed.
+                Err(CoreError::NonFinite { joint, .. }) => match joint.and_then(|j| state_out.get_mut(j)) {
+                    Some(value) => *value = f64::NAN,
+                    None => state_out.fill(f64::NAN),
+                },
+                other => other?,
+            }
         }
         Ok(())
     }

@@ -6,7 +6,7 @@ use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
     closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, kinetic_energy,
-    lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into, velocity_terms_into,
+    lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into, velocity_terms_into, Quantity,
     ScaraParameters,
 };
 
@@ -186,7 +186,7 @@ impl PyRobot {
     fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        let output = Output::matrix("mass matrix", dof);
+        let output = Output::blocks(Quantity::MassMatrix, dof);
         compute(py, &model, [(q, "q")], &[dof, dof], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             // D is symmetric, so its column-major and row-major layouts agree.
             crba_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(out, dof, dof))
@@ -215,10 +215,10 @@ impl PyRobot {
         let model = self.model();
         let dof = model.robot.dof();
         let parts: [(&[usize], Output); 4] = [
-            (&[dof, dof], Output::matrix("mass matrix", dof)),
-            (&[dof], Output::TORQUE),
-            (&[dof], Output::TORQUE),
-            (&[dof, dof], Output::matrix("Coriolis matrix", dof)),
+            (&[dof, dof], Output::blocks(Quantity::MassMatrix, dof)),
+            (&[dof], Output::per_joint(Quantity::VelocityTerms)),
+            (&[dof], Output::per_joint(Quantity::GravityTorques)),
+            (&[dof, dof], Output::blocks(Quantity::CoriolisMatrix, dof)),
         ];
         let terms =
             compute_parts(py, &model, [(q, "q"), (qd, "qd")], parts, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
@@ -256,7 +256,8 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let args = [(q, "q"), (qd, "qd")];
-        joint_vectors(py, &self.model(), args, Output::TORQUE, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        let output = Output::per_joint(Quantity::VelocityTerms);
+        joint_vectors(py, &self.model(), args, output, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
             velocity_terms_into(r, &mut s.ws, q, qd, out)
         })
     }
@@ -270,7 +271,8 @@ impl PyRobot {
     /// Returns:
     ///     float64, shape (dof,) or (N, dof).
     fn gravity_torques<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        joint_vectors(py, &self.model(), [(q, "q")], Output::TORQUE, PARALLEL_FROM_SLOW, |r, s, [q], out| {
+        let output = Output::per_joint(Quantity::GravityTorques);
+        joint_vectors(py, &self.model(), [(q, "q")], output, PARALLEL_FROM_SLOW, |r, s, [q], out| {
             gravity_torques_into(r, &mut s.ws, q, out)
         })
     }
@@ -293,7 +295,7 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        let output = Output::matrix("Coriolis matrix", dof);
+        let output = Output::blocks(Quantity::CoriolisMatrix, dof);
         compute(py, &model, [(q, "q"), (qd, "qd")], &[dof, dof], output, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
             coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
             transpose_square(out, dof);

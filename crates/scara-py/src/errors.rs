@@ -240,7 +240,22 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
             quantity: Quantity::Time | Quantity::Step | Quantity::Tolerance | Quantity::Gain,
             ..
         } => Kind::Motion,
-        CoreError::StepTooSmall { .. } => Kind::Integration,
+        CoreError::StepTooSmall { .. } | CoreError::TooManySteps { .. } => Kind::Integration,
+        CoreError::Diverged { .. } | CoreError::NonFiniteSample { .. } => Kind::Numerical,
+        CoreError::NonFinite {
+            quantity:
+                Quantity::Position
+                | Quantity::Velocity
+                | Quantity::Acceleration
+                | Quantity::Torque
+                | Quantity::MassMatrix
+                | Quantity::VelocityTerms
+                | Quantity::GravityTorques
+                | Quantity::CoriolisMatrix
+                | Quantity::Pose
+                | Quantity::Jacobian,
+            ..
+        } => Kind::Numerical,
         _ => Kind::Robot,
     };
     let joint = err.joint();
@@ -252,7 +267,7 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
         let value = quantity.into_pyobject(py).map(|o| o.unbind());
         attributes.extend(value.ok().map(|v| ("quantity", v)));
     }
-    if kind == Kind::Robot {
+    if kind == Kind::Robot || kind == Kind::Numerical {
         let values = [
             ("joint", joint.into_pyobject(py).map(|o| o.unbind())),
             ("joint_name", joint_name.into_pyobject(py).map(|o| o.unbind())),
@@ -357,13 +372,8 @@ pub fn internal_error(py: Python<'_>, payload: Box<dyn std::any::Any + Send>) ->
 /// one-line message (`file:line:column: joint "name": what`), its help, and
 /// each piece as an attribute.
 pub fn load_error(py: Python<'_>, err: &scara_io::LoadError) -> PyErr {
-    let mut message = err.to_string();
-    if let Some(line) = err.source_line() {
-        message.push_str(&format!("\n    {}", line.trim_end()));
-    }
-    if let Some(help) = &err.help {
-        message.push_str(&format!("\nhelp: {help}"));
-    }
+    // The CLI's rendering of the same error, so both show the same text.
+    let message = err.report().trim_end().to_string();
     let mut attributes: Vec<(&str, Py<PyAny>)> = Vec::new();
     let mut text = |name: &'static str, value: Option<&str>| {
         let value = match value {

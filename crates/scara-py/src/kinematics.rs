@@ -3,7 +3,7 @@
 
 use pyo3::prelude::*;
 use scara_core::nalgebra::DMatrixViewMut;
-use scara_core::{forward_kinematics_into, jacobian_into};
+use scara_core::{forward_kinematics_into, jacobian_into, Quantity};
 
 use crate::batch::Scratch;
 use crate::compute::{compute, Layout, Output, PARALLEL_FROM_FAST};
@@ -26,7 +26,7 @@ impl PyRobot {
     fn forward_kinematics<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        let output = Output::matrix("link pose", 16);
+        let output = Output::blocks(Quantity::Pose, 16);
         compute(py, &model, [(q, "q")], &[dof, 4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             let Scratch { ws, frames, .. } = s;
             forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
@@ -48,7 +48,7 @@ impl PyRobot {
     fn tool_pose<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
-        let output = Output::whole("tool pose");
+        let output = Output::of_robot(Quantity::Pose);
         compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             let Scratch { ws, frames, .. } = s;
             let tool = forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
@@ -85,7 +85,11 @@ impl PyRobot {
         let model = self.model();
         let frame = parse_frame(py, &model, frame)?;
         let dof = model.robot.dof();
-        let output = Output { quantity: None, label: "Jacobian", layout: Layout::Columns(dof) };
+        let output = Output {
+            quantity: Some(Quantity::Jacobian),
+            label: Quantity::Jacobian.name(),
+            layout: Layout::Columns(dof),
+        };
         compute(py, &model, [(q, "q")], &[6, dof], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
             let Scratch { ws, matrix, .. } = s;
             let matrix = &mut matrix[..6 * dof];

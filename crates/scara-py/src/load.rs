@@ -29,25 +29,9 @@ pub fn load(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResul
 }
 
 fn load_unguarded(py: Python<'_>, source: Source<'_>, format: SourceFormat) -> PyResult<LoadedRobot> {
+    // scara-io reads regular files only, up to its size limit, as the CLI does.
     let loaded = match source {
-        // Regular files only: a device (/dev/zero) or a FIFO would be read forever.
-        Source::Path(path) if std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir()) => {
-            let message = "cannot read the file: it is not a regular file (a device, a FIFO or a socket)".to_string();
-            Err(scara_io::LoadError::new(scara_io::ErrorKind::Io, message).with_path(path))
-        }
-        Source::Path(path) => match std::fs::read_to_string(path) {
-            Ok(text) => scara_io::load_str(&text, format, Some(path)),
-            Err(e) => {
-                let reason = match e.kind() {
-                    std::io::ErrorKind::NotFound => "no such file".to_string(),
-                    std::io::ErrorKind::InvalidData => "is not a text file (not UTF-8)".to_string(),
-                    _ if path.is_dir() => "is a directory, not a robot file".to_string(),
-                    _ => e.to_string(),
-                };
-                let message = format!("cannot read the file: {reason}");
-                Err(scara_io::LoadError::new(scara_io::ErrorKind::Io, message).with_path(path))
-            }
-        },
+        Source::Path(path) => scara_io::load_as(path, format),
         Source::Text(text) => scara_io::load_str(text, format, None),
     }
     .map_err(|e| load_error(py, &e))?;

@@ -13,7 +13,9 @@ use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
 use scara_io::{AnyRobot, LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
-use crate::errors::{dimension_error, input_error, internal_error, motion_error, non_finite_sentence, numerical_error};
+use crate::errors::{
+    core_error, dimension_error, input_error, internal_error, motion_error, non_finite_sentence, numerical_error,
+};
 use crate::limits::{self, check_signals, SIGNAL_SAMPLES};
 use crate::model::{friction_switch, joint_types};
 use crate::motion::motion_arg;
@@ -310,6 +312,18 @@ fn detached<T: Send>(
             }
             _ => Err(input_error(py, &err, names)),
         },
+        // The core saw the state or a sample overflow: a numerical error, not the input's.
+        (
+            Ok(Err(
+                err @ (CoreError::Diverged { .. }
+                | CoreError::NonFiniteSample { .. }
+                | CoreError::NonFinite {
+                    quantity: Quantity::Position | Quantity::Velocity | Quantity::Acceleration | Quantity::Torque,
+                    ..
+                }),
+            )),
+            None,
+        ) => Err(core_error(py, &err, names)),
         (Ok(Err(err)), None) => Err(input_error(py, &err, names)),
         (Err(payload), _) => Err(internal_error(py, payload)),
     }

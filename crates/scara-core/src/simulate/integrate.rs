@@ -293,7 +293,10 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
                     // motion) is rejected like one too inaccurate, and the step shrinks
                     // as far as it may. An accepted state's faults are told at its sample.
                     let error = match dormand_prince_step(&mut f, ws, t, h, &y, rtol, atol) {
-                        Ok((trial, error)) if error.is_finite() && trial.is_finite(n) => {
+                        Ok((trial, error)) if trial.is_finite(n) => {
+                            // A finite trial whose error estimate overflowed (tolerances
+                            // near zero) is only too inaccurate, not diverged.
+                            let error = if error.is_finite() { error } else { f64::MAX };
                             if error <= 1.0 {
                                 let reached = t + h;
                                 y = trial;
