@@ -448,6 +448,21 @@ fn harness(
             what.chars().take(600).collect::<String>(),
             all[shortest].1.chars().take(1500).collect::<String>().escape_debug()
         ));
+        // The distinct messages of the kind, numbers and paths aside: often more than one fault.
+        let mut distinct: Vec<String> = cases
+            .iter()
+            .filter_map(|&i| failures.iter().find(|f| f.0 == i))
+            .map(|(_, what)| {
+                let what = what.rsplit(".toml:").next().unwrap_or(what);
+                let what = what.rsplit(".urdf:").next().unwrap_or(what);
+                what.chars().filter(|c| !c.is_ascii_digit()).take(90).collect()
+            })
+            .collect();
+        distinct.sort();
+        distinct.dedup();
+        for d in distinct.iter().take(12) {
+            report.push_str(&format!("   - {d}\n"));
+        }
     }
     assert!(failures.is_empty(), "{target}: {} of {} cases break an invariant:{report}", failures.len(), all.len());
 }

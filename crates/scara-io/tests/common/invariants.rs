@@ -107,9 +107,9 @@ pub fn loaded_robot(loaded: &LoadedRobot) -> Result<(), String> {
         }
         torques_finite(loaded, &s.q, &s.qd, &s.qdd, "at the file's state")?;
     }
-    for text in loaded.warnings.iter().chain(std::iter::once(&loaded.name)) {
+    for text in &loaded.warnings {
         if text.chars().count() > MAX_MESSAGE_CHARS {
-            return Err(format!("warning-length: a warning or name of {} characters", text.chars().count()));
+            return Err(format!("warning-length: a warning of {} characters", text.chars().count()));
         }
     }
     for w in &loaded.warnings {

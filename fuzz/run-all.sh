@@ -1,0 +1,22 @@
+#!/bin/sh
+# Runs each fuzz target in turn for SECONDS seconds (default 600), one worker,
+# collecting every crash, timeout and OOM instead of stopping at the first.
+# Usage: fuzz/run-all.sh [SECONDS] [TARGET...]   (from the repository root)
+set -u
+secs=${1:-600}
+[ $# -gt 0 ] && shift
+targets=${*:-toml_robot urdf_robot motion_toml motion_csv}
+for t in $targets; do
+    case $t in
+        urdf_robot) dict=fuzz/dict/urdf.dict ;;
+        motion_csv) dict=fuzz/dict/csv.dict ;;
+        *) dict=fuzz/dict/toml.dict ;;
+    esac
+    mkdir -p fuzz/corpus/$t
+    echo "== $t: $(date -u +%H:%M:%S)"
+    cargo +nightly fuzz run -O "$t" "fuzz/corpus/$t" "fuzz/seeds/$t" -- \
+        -dict="$dict" -max_len=16384 -rss_limit_mb=2048 -timeout=5 \
+        -max_total_time="$secs" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+        -print_final_stats=1 2>&1 | tail -n 400 > "fuzz/$t.log"
+    echo "== $t done: $(date -u +%H:%M:%S)"
+done
