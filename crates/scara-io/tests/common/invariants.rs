@@ -38,9 +38,39 @@ pub fn robot(text: &str, format: SourceFormat) -> Result<(), String> {
     };
     let path = fixture_dir().join(format!("robot.{ext}"));
     match scara_io::load_str(text, format, Some(&path)) {
-        Ok(loaded) => loaded_robot(&loaded),
+        Ok(loaded) => {
+            if format == SourceFormat::Urdf {
+                urdf_joints(&loaded, text)?;
+            }
+            loaded_robot(&loaded)
+        }
         Err(e) => error(&e, text, Some(&path)),
     }
+}
+
+/// A robot loaded from URDF is the XML's robot: the text is one well-formed
+/// XML document (nothing after `</robot>`), and the robot's joints are its
+/// `<joint>` elements of a moving type, by name (an independent parse by
+/// roxmltree, comments and all).
+fn urdf_joints(loaded: &LoadedRobot, text: &str) -> Result<(), String> {
+    let doc = match roxmltree::Document::parse(text) {
+        Ok(doc) => doc,
+        Err(e) => return Err(format!("urdf-well-formed: loads, but is not one well-formed XML document: {e}")),
+    };
+    let mut moving: Vec<String> = doc
+        .root_element()
+        .children()
+        .filter(|n| n.has_tag_name("joint"))
+        .filter(|n| matches!(n.attribute("type"), Some("revolute" | "continuous" | "prismatic")))
+        .map(|n| n.attribute("name").unwrap_or("").to_string())
+        .collect();
+    let mut names = loaded.joint_names.clone();
+    moving.sort();
+    names.sort();
+    if moving != names {
+        return Err(format!("urdf-joints: the file's moving joints are {moving:?}, the robot's {names:?}"));
+    }
+    Ok(())
 }
 
 /// Loads `text` as a motion file (CSV samples when `csv`) for `robot`, its
