@@ -17,6 +17,6 @@ for t in $targets; do
     cargo +nightly fuzz run -O "$t" "fuzz/corpus/$t" "fuzz/seeds/$t" -- \
         -dict="$dict" -max_len=16384 -rss_limit_mb=2048 -timeout=5 \
         -max_total_time="$secs" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
-        -print_final_stats=1 2>&1 | tail -n 400 > "fuzz/$t.log"
+        -print_final_stats=1 > "fuzz/$t.log" 2>&1
     echo "== $t done: $(date -u +%H:%M:%S)"
 done
