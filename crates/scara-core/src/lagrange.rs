@@ -260,10 +260,12 @@ mod allocating {
 
     use super::*;
 
-    /// Inverse dynamics by Euler-Lagrange, friction included; see [`lagrange_into`].
+    /// Inverse dynamics by Euler-Lagrange, friction included, the result
+    /// checked finite as [`rnea`](crate::rnea)'s; see [`lagrange_into`].
     pub fn lagrange<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<f64>> {
         let mut tau = alloc::vec![0.0; robot.dof()];
         lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
+        crate::error::check_finite_output(Quantity::Torque, &tau, robot.dof())?;
         Ok(tau)
     }
 

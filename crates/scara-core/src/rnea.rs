@@ -160,11 +160,18 @@ pub fn rnea_into<const N: usize>(
     Ok(())
 }
 
-/// Inverse dynamics by Recursive Newton-Euler, friction included; see [`rnea_into`].
+/// Inverse dynamics by Recursive Newton-Euler, friction included, the
+/// result checked finite; see [`rnea_into`] (which leaves that check to
+/// the caller, to keep its loop lean).
+///
+/// # Errors
+/// As [`rnea_into`], and [`Error::NonFinite`](crate::Error::NonFinite)
+/// naming the joint whose τ overflowed.
 #[cfg(feature = "alloc")]
 pub fn rnea<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<alloc::vec::Vec<f64>> {
     let mut tau = alloc::vec![0.0; robot.dof()];
     rnea_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
+    crate::error::check_finite_output(Quantity::Torque, &tau, robot.dof())?;
     Ok(tau)
 }
 

@@ -153,7 +153,7 @@ impl MotionSpec {
         let qd = qd.unwrap_or_else(|| vec![0.0; rows]);
         let qdd = qdd.unwrap_or_else(|| vec![0.0; rows]);
         Waypoints::new(interpolation, dof, &times, &q, &qd, &qdd)?;
-        Ok(MotionSpec { kind: Kind::Waypoints { interpolation, dof, times, q, qd, qdd } })
+        MotionSpec { kind: Kind::Waypoints { interpolation, dof, times, q, qd, qdd } }.finite_between_knots()
     }
 
     /// A sampled trajectory of `dof` joints; the derivatives not given come
@@ -170,7 +170,28 @@ impl MotionSpec {
         qdd: Option<Vec<f64>>,
     ) -> Result<Self> {
         let fitted = SampledMotion::new(dof, times.clone(), q.clone(), qd.clone(), qdd.clone())?;
-        Ok(MotionSpec { kind: Kind::Samples { times, q, qd, qdd, fitted } })
+        MotionSpec { kind: Kind::Samples { times, q, qd, qdd, fitted } }.finite_between_knots()
+    }
+
+    /// The motion, if its polynomials stay finite: checked at every knot and
+    /// at a quarter, half and three quarters of every span, where numbers
+    /// that are finite but huge, or knots too close together, overflow.
+    fn finite_between_knots(self) -> Result<Self> {
+        let times = self.times().unwrap_or(&[]);
+        let mut at: Vec<f64> = Vec::with_capacity(times.len() * 4);
+        for pair in times.windows(2) {
+            let (t0, span) = (pair[0], pair[1] - pair[0]);
+            at.extend([t0, t0 + 0.25 * span, t0 + 0.5 * span, t0 + 0.75 * span]);
+        }
+        at.extend(times.last());
+        let (q, qd, qdd) = self.sample_rows(&at)?;
+        let dof = self.dof().max(1);
+        for (values, quantity) in [(q, Quantity::Position), (qd, Quantity::Velocity), (qdd, Quantity::Acceleration)] {
+            if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+                return Err(Error::NonFinite { joint: Some(k % dof), quantity });
+            }
+        }
+        Ok(self)
     }
 
     /// `"constant-acceleration"`, `"cubic"`, `"quintic"` or `"samples"`.

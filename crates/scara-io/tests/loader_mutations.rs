@@ -36,9 +36,10 @@ fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// The seeds of one target: `examples/*.<ext>` and `fuzz/seeds/<target>/*`.
+/// The seeds of one target: `examples/*.<ext>`, `fuzz/seeds/<target>/*` and
+/// the inputs the fuzzers found faults with, `fuzz/regressions/<target>/*`.
 fn seeds(target: &str, example_ext: Option<&str>) -> Vec<(String, String)> {
-    let mut dirs = vec![repo().join("fuzz/seeds").join(target)];
+    let mut dirs = vec![repo().join("fuzz/seeds").join(target), repo().join("fuzz/regressions").join(target)];
     if example_ext.is_some() {
         dirs.push(repo().join("examples"));
     }

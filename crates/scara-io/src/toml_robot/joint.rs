@@ -93,10 +93,11 @@ pub(super) fn read_joint(
     joint.friction.viscous = r.number("viscous", &j.viscous, 0.0, "viscous: N·m·s/rad or N·s/m, zero or positive")?;
     joint.friction.coulomb = r.number("coulomb", &j.coulomb, 0.0, "coulomb: N·m or N, zero or positive")?;
     joint.armature = r.number("armature", &j.armature, 0.0, "armature: kg·m² or kg, zero or positive")?;
-    let limits_help = "limits = [lower, upper], in the file's `angles` unit (revolute) or m (prismatic)";
+    let limits_help =
+        "limits = [lower, upper], in the file's `angles` unit (revolute) or m (prismatic); -inf or inf: no limit that side";
     let position = match &j.limits {
         None => None,
-        Some(_) => Some(r.vector("limits", &j.limits, [0.0; 2], limits_help)?.map(|x| x * per)),
+        Some(_) => Some(r.limits(&j.limits, limits_help)?.map(|x| x * per)),
     };
     let velocity = match &j.velocity_limit {
         None => None,

@@ -48,6 +48,22 @@ impl Reader<'_> {
         default: [f64; L],
         what: &str,
     ) -> Result<[f64; L]> {
+        self.numbers(key, value, default, what, |x| x.is_finite())
+    }
+
+    /// Position limits: finite numbers, or ±inf for no limit on that side.
+    pub(super) fn limits(&mut self, value: &Option<Spanned<Vec<f64>>>, what: &str) -> Result<[f64; 2]> {
+        self.numbers("limits", value, [0.0; 2], what, |x| !x.is_nan())
+    }
+
+    fn numbers<const L: usize>(
+        &mut self,
+        key: &'static str,
+        value: &Option<Spanned<Vec<f64>>>,
+        default: [f64; L],
+        what: &str,
+        accepted: fn(&f64) -> bool,
+    ) -> Result<[f64; L]> {
         let Some(v) = value else { return Ok(default) };
         self.spans.push((key, v.span()));
         let items = v.get_ref();
@@ -55,7 +71,7 @@ impl Reader<'_> {
             let message = format!("{key} has {} number{}, expected {L}", items.len(), plural(items.len()));
             return Err(self.fault(key, v.span(), message, what));
         }
-        if let Some(x) = items.iter().find(|x| !x.is_finite()) {
+        if let Some(x) = items.iter().find(|x| !accepted(x)) {
             return Err(self.fault(key, v.span(), format!("{key} holds {x}, not a finite number"), what));
         }
         let mut out = [0.0; L];

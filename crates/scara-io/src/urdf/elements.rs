@@ -18,6 +18,8 @@ use crate::urdf::document::{
 /// What a `<robot>` holds that scara reads, in file order.
 pub(crate) struct Elements<'a> {
     pub name: &'a str,
+    /// The start of `<robot>`, where whole-robot faults are shown.
+    pub span: Range<usize>,
     pub links: Vec<LinkElement<'a>>,
     pub joints: Vec<JointElement<'a>>,
     pub warnings: Vec<String>,
@@ -99,7 +101,7 @@ pub(crate) fn read<'a>(robot: Node<'a, '_>) -> Result<Elements<'a>> {
             joints.push(reader.joint(node)?);
         }
     }
-    Ok(Elements { name, links, joints, warnings: reader.warnings })
+    Ok(Elements { name, span: crate::urdf::document::head(robot), links, joints, warnings: reader.warnings })
 }
 
 /// The help for an `<inertial>` that lacks a part.

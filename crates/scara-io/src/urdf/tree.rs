@@ -64,9 +64,9 @@ fn listed<'a>(names: impl ExactSizeIterator<Item = &'a str>, in_quotes: bool) ->
 
 /// Builds the model of a robot's links and joints.
 pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
-    let Elements { links, joints, mut warnings, .. } = elements;
+    let Elements { links, joints, mut warnings, span, .. } = elements;
     if links.is_empty() {
-        return Err(LoadError::new(ErrorKind::Format, "the file has no <link> elements").with_help(
+        return Err(LoadError::new(ErrorKind::Format, "the file has no <link> elements").with_span(span).with_help(
             "a URDF robot: <robot name=\"…\"> with <link> and <joint> elements (expand xacro files first)",
         ));
     }
@@ -102,7 +102,10 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
     let moving = joints.iter().filter(|j| j.kind != Kind::Fixed).count();
     if moving > CAPACITY {
         let e = scara_core::Error::TooManyJoints { capacity: CAPACITY, found: moving };
-        return Err(LoadError::new(ErrorKind::Format, e.to_string()));
+        // Shown at the first moving joint past the capacity.
+        let past =
+            joints.iter().filter(|j| j.kind != Kind::Fixed).nth(CAPACITY).map_or(span.clone(), |j| j.span.clone());
+        return Err(LoadError::new(ErrorKind::Format, e.to_string()).with_span(past));
     }
     let walk = Walk::run(&links, &joints, &topology, &joint_index)?;
     if let Some(unreached) = (0..joints.len()).find(|&j| !walk.reached[j]) {
@@ -110,6 +113,7 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
     }
     if walk.joints.is_empty() {
         return Err(LoadError::new(ErrorKind::Format, "the robot has no moving joints")
+            .with_span(span.clone())
             .with_help("at least one revolute, continuous or prismatic joint"));
     }
     warnings.extend(walk.warnings);

@@ -53,7 +53,9 @@ pub fn robot(text: &str, format: SourceFormat) -> Result<(), String> {
 /// `<joint>` elements of a moving type, by name (an independent parse by
 /// roxmltree, comments and all).
 fn urdf_joints(loaded: &LoadedRobot, text: &str) -> Result<(), String> {
-    let doc = match roxmltree::Document::parse(text) {
+    // Internal DTD entities are XML, and the loader reads them.
+    let options = roxmltree::ParsingOptions { allow_dtd: true, ..roxmltree::ParsingOptions::default() };
+    let doc = match roxmltree::Document::parse_with_options(text, options) {
         Ok(doc) => doc,
         Err(e) => return Err(format!("urdf-well-formed: loads, but is not one well-formed XML document: {e}")),
     };
