@@ -178,17 +178,20 @@ impl MotionSpec {
     /// that are finite but huge, or knots too close together, overflow.
     fn finite_between_knots(self) -> Result<Self> {
         let times = self.times().unwrap_or(&[]);
-        let mut at: Vec<f64> = Vec::with_capacity(times.len() * 4);
-        for pair in times.windows(2) {
-            let (t0, span) = (pair[0], pair[1] - pair[0]);
-            at.extend([t0, t0 + 0.25 * span, t0 + 0.5 * span, t0 + 0.75 * span]);
-        }
-        at.extend(times.last());
-        let (q, qd, qdd) = self.sample_rows(&at)?;
-        let dof = self.dof().max(1);
-        for (values, quantity) in [(q, Quantity::Position), (qd, Quantity::Velocity), (qdd, Quantity::Acceleration)] {
-            if let Some(k) = values.iter().position(|v| !v.is_finite()) {
-                return Err(Error::NonFinite { joint: Some(k % dof), quantity });
+        let motion = self.view()?;
+        let n = self.dof();
+        let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let ends = times.last().map(|&t| (t, 0.0));
+        let points =
+            times.windows(2).flat_map(|pair| [0.0, 0.25, 0.5, 0.75].map(|f| (pair[0], f * (pair[1] - pair[0]))));
+        for (t0, offset) in points.chain(ends) {
+            motion.sample(t0 + offset, &mut q, &mut qd, &mut qdd);
+            for (values, quantity) in
+                [(&q, Quantity::Position), (&qd, Quantity::Velocity), (&qdd, Quantity::Acceleration)]
+            {
+                if let Some(joint) = values.iter().position(|v| !v.is_finite()) {
+                    return Err(Error::NonFinite { joint: Some(joint), quantity });
+                }
             }
         }
         Ok(self)
