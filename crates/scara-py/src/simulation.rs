@@ -6,16 +6,12 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use pyo3::prelude::*;
-use scara_core::crba_into;
-use scara_core::nalgebra::DMatrix;
 use scara_core::simulate::{forward, prescribed as core_prescribed, Integrator, TimeGrid};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
-use scara_io::{AnyRobot, LoadedRobot, MotionSpec, TorqueSpec};
+use scara_io::{LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
-use crate::errors::{
-    core_error, dimension_error, input_error, internal_error, motion_error, non_finite_sentence, numerical_error,
-};
+use crate::errors::{core_error, dimension_error, input_error, internal_error, motion_error};
 use crate::limits::{self, check_signals, SIGNAL_SAMPLES};
 use crate::model::{friction_switch, joint_types};
 use crate::motion::motion_arg;
@@ -71,22 +67,14 @@ impl PyRobot {
         let samples = grid.samples();
         let friction = friction_switch(friction);
         let robot = &model.robot;
-        let (t, series, closed_form) = detached(py, &model, dt, None, |stop| {
+        let (t, series, closed_form) = detached(py, &model, |stop| {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 5] = std::array::from_fn(|_| Series::new(dof, samples));
             let mut closed_form = Some(Series::new(dof, samples));
             with_scratch(|s| {
                 motion.with(|m| {
                     core_prescribed(robot, &mut s.ws, &m, grid, friction, |sample| {
-                        let rows = [
-                            (sample.q, Quantity::Position),
-                            (sample.qd, Quantity::Velocity),
-                            (sample.qdd, Quantity::Acceleration),
-                            (sample.rnea, Quantity::Torque),
-                            (sample.lagrange, Quantity::Torque),
-                            (sample.closed_form.unwrap_or(&[]), Quantity::Torque),
-                        ];
-                        stop.look(sample.t, t.len(), &rows)?;
+                        stop.look(t.len())?;
                         t.push(sample.t);
                         let [q, qd, qdd, rnea, lagrange] = &mut series;
                         q.push(sample.q);
@@ -168,19 +156,13 @@ impl PyRobot {
         let torque = torque_arg(py, torque, dof)?;
         let friction = friction_switch(friction);
         let robot = &model.robot;
-        let (t, series, stats) = detached(py, &model, dt, Some(&q0), |stop| {
+        let (t, series, stats) = detached(py, &model, |stop| {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
             let stats = with_scratch(|s| {
                 torque.with_input(robot, |input| {
                     forward(robot, &mut s.ws, input, &q0, &qd0, grid, integrator, friction, |sample| {
-                        let rows = [
-                            (sample.q, Quantity::Position),
-                            (sample.qd, Quantity::Velocity),
-                            (sample.qdd, Quantity::Acceleration),
-                            (sample.tau, Quantity::Torque),
-                        ];
-                        stop.look(sample.t, t.len(), &rows)?;
+                        stop.look(t.len())?;
                         t.push(sample.t);
                         let [q, qd, qdd, tau] = &mut series;
                         q.push(sample.q);
@@ -232,40 +214,22 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
     Ok(grid)
 }
 
-/// Why a run stopped before its end, seen in its sink.
-enum Stopped {
-    /// At sample `index`, time `t`, `quantity` of `joint` was not finite.
-    Diverged { t: f64, index: usize, joint: usize, quantity: Quantity },
-    /// A signal's handler raised (Ctrl-C).
-    Signal(PyErr),
-}
-
-/// What a run's sink sees besides the samples: whether the run diverged, and
-/// Ctrl-C (looked for every [`SIGNAL_SAMPLES`] samples).
+/// What a run's sink looks for besides the samples: Ctrl-C, every
+/// [`SIGNAL_SAMPLES`] samples. The samples themselves need no check: the
+/// core hands a sink finite samples only, and stops a run that overflows
+/// with an error giving its time (`Diverged`, `NonFiniteSample`).
 struct Watch {
-    stopped: Option<Stopped>,
-    /// Of a forward run: the time, index and q of the last sample (no
-    /// index, and q0, before the first).
-    last: Option<(f64, Option<usize>, Vec<f64>)>,
+    /// The exception a signal's handler raised, which stopped the run.
+    interrupted: Option<PyErr>,
 }
 
 impl Watch {
-    /// Checks the rows of sample `index` at time `t` finite, and looks for
-    /// signals now and then; an error stops the run (the reason kept here).
-    fn look(&mut self, t: f64, index: usize, rows: &[(&[f64], Quantity)]) -> CoreResult<()> {
-        for (row, quantity) in rows {
-            if let Some(joint) = row.iter().position(|v| !v.is_finite()) {
-                self.stopped = Some(Stopped::Diverged { t, index, joint, quantity: *quantity });
-                return Err(CoreError::NonFinite { joint: Some(joint), quantity: *quantity });
-            }
-        }
-        if let (Some((last_t, last_index, last_q)), Some((q, _))) = (self.last.as_mut(), rows.first()) {
-            (*last_t, *last_index) = (t, Some(index));
-            last_q.copy_from_slice(q);
-        }
+    /// Looks for signals at sample `index` now and then; one whose handler
+    /// raises stops the run (the exception kept here).
+    fn look(&mut self, index: usize) -> CoreResult<()> {
         if index % SIGNAL_SAMPLES == SIGNAL_SAMPLES - 1 {
             if let Err(err) = check_signals() {
-                self.stopped = Some(Stopped::Signal(err));
+                self.interrupted = Some(err);
                 return Err(CoreError::NonFinite { joint: None, quantity: Quantity::Time });
             }
         }
@@ -274,44 +238,18 @@ impl Watch {
 }
 
 /// Runs `run` without the GIL, a panic caught; a core error becomes the
-/// exception of a run's input, a sample that is not finite a
-/// `NumericalError` that gives the time and the step `dt`.
+/// exception of a run's input, an overflow of the run a `NumericalError`.
 fn detached<T: Send>(
     py: Python<'_>,
     model: &LoadedRobot,
-    dt: f64,
-    q0: Option<&[f64]>,
     run: impl FnOnce(&mut Watch) -> CoreResult<T> + Send,
 ) -> PyResult<T> {
-    let mut watch = Watch { stopped: None, last: q0.map(|q| (0.0, None, q.to_vec())) };
+    let mut watch = Watch { interrupted: None };
     let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| run(&mut watch))));
     let names = &model.joint_names;
-    match (outcome, watch.stopped) {
+    match (outcome, watch.interrupted) {
         (Ok(Ok(value)), _) => Ok(value),
-        (Ok(Err(_)), Some(Stopped::Signal(err))) => Err(err),
-        (Ok(Err(_)), Some(Stopped::Diverged { t, index, joint, quantity })) => {
-            let sentence = non_finite_sentence(Some(joint), Some(quantity), quantity.name(), names);
-            let message = format!(
-                "the run diverged at t = {t} s (sample {index}, step dt = {dt} s): {sentence}; \
-                 the state overflowed float64 (a smaller dt, or a torque input that keeps the robot bounded)"
-            );
-            Err(numerical_error(py, Some(joint), quantity.name(), names, message))
-        }
-        (Ok(Err(err @ CoreError::SingularMassMatrix { .. })), None) => match watch.last {
-            // The mass matrix is fine where the run was last seen: the state overflowed in the next step.
-            Some((t, index, q)) if mass_matrix_is_regular(&model.robot, &q) => {
-                let when = match index {
-                    Some(index) => format!("after t = {t} s (sample {index}, step dt = {dt} s): the state overflowed"),
-                    None => format!("at its start (t = 0 s, step dt = {dt} s): the initial state overflows"),
-                };
-                let message = format!(
-                    "the run diverged {when} float64 in forward dynamics, which could not be solved (a smaller dt, \
-                     or a state and torque input that keep the robot bounded)"
-                );
-                Err(numerical_error(py, None, "q", names, message))
-            }
-            _ => Err(input_error(py, &err, names)),
-        },
+        (Ok(Err(_)), Some(err)) => Err(err),
         // The core saw the state or a sample overflow: a numerical error, not the input's.
         (
             Ok(Err(
@@ -327,14 +265,6 @@ fn detached<T: Send>(
         (Ok(Err(err)), None) => Err(input_error(py, &err, names)),
         (Err(payload), _) => Err(internal_error(py, payload)),
     }
-}
-
-/// Whether D(q) is finite and positive definite.
-fn mass_matrix_is_regular(robot: &AnyRobot, q: &[f64]) -> bool {
-    let dof = robot.dof();
-    let mut d = DMatrix::zeros(dof, dof);
-    let made = with_scratch(|s| crba_into(robot, &mut s.ws, q, d.as_view_mut()));
-    made.is_ok() && d.iter().all(|v| v.is_finite()) && d.cholesky().is_some()
 }
 
 fn check_motion_dof(py: Python<'_>, motion: &MotionSpec, dof: usize, what: &str) -> PyResult<()> {
