@@ -49,15 +49,10 @@ fn print_load_error(stderr: &mut impl Write, e: &LoadError) {
     let _ = write!(stderr, "error: {}", e.report());
 }
 
-/// Text from the user (a flag's value, a path) as it may be printed: control
-/// characters escaped (`\u{1b}`), so that no input can clear or retitle a terminal.
-pub fn printable(text: &str) -> String {
-    text.chars().map(|c| if c.is_control() { c.escape_unicode().to_string() } else { c.to_string() }).collect()
-}
-
-/// A path as it may be printed; see [`printable`].
+/// A path as it may be printed: control characters escaped
+/// ([`scara_io::escape_controls`]), so that no input can clear or retitle a terminal.
 pub fn printable_path(path: &std::path::Path) -> String {
-    printable(&path.display().to_string())
+    scara_io::escape_controls(&path.display().to_string()).into_owned()
 }
 
 /// Why a write or read failed, as a sentence without Rust's "(os error N)".

@@ -4,10 +4,10 @@
 use std::path::Path;
 
 use scara_core::{JointType, Quantity};
-use scara_io::{JointState, LoadedRobot};
+use scara_io::{escape_controls, JointState, LoadedRobot};
 
 use crate::args::StateArgs;
-use crate::failure::{finite, printable, Failure};
+use crate::failure::{finite, Failure};
 
 /// The robot file at `path`.
 pub fn load(path: &Path) -> Result<LoadedRobot, Failure> {
@@ -26,11 +26,13 @@ pub fn parse_list(flag: &str, text: &str, loaded: &LoadedRobot, deg: bool) -> Re
     for item in &items {
         match item.parse::<f64>() {
             Ok(x) if x.is_finite() => values.push(x),
-            Ok(_) => return Err(Failure::Usage(format!("--{flag}: `{}` is not a finite number", printable(item)))),
+            Ok(_) => {
+                return Err(Failure::Usage(format!("--{flag}: `{}` is not a finite number", escape_controls(item))))
+            }
             Err(_) => {
                 return Err(Failure::Usage(format!(
                     "--{flag}: `{}` is not a number (expected a comma-separated list such as 0,0.5,1)",
-                    printable(item)
+                    escape_controls(item)
                 )))
             }
         }

@@ -109,7 +109,7 @@ pub fn jacobian(args: &JacobianArgs) -> Result<JacobianReport, Failure> {
     } else {
         return Err(Failure::Usage(format!(
             "--frame: no joint named \"{}\"; use \"tool\" or one of: {}",
-            crate::failure::printable(&args.frame),
+            scara_io::escape_controls(&args.frame),
             loaded.joint_names.join(", ")
         )));
     };

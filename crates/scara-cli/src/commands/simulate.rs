@@ -218,7 +218,7 @@ fn gains(flag: &str, text: &str, loaded: &LoadedRobot) -> Result<Vec<f64>, Failu
 /// The torque input of `--torque`, its gains `--kp` and `--kd` for computed-torque control of `motion`.
 fn torque_input(args: &SimulateArgs, loaded: &LoadedRobot, motion: &MotionSpec) -> Result<TorqueSpec, Failure> {
     let torque = args.torque.as_deref().unwrap_or("zero").trim();
-    let shown = crate::failure::printable(torque);
+    let shown = scara_io::escape_controls(torque);
     if torque != "computed" && (args.kp.is_some() || args.kd.is_some()) {
         return Err(Failure::Usage(format!(
             "--kp and --kd are the gains of --torque computed; they do not apply to --torque {shown}"
