@@ -8,9 +8,9 @@ mod common;
 use common::*;
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use scara_core::{
-    closed_form_into, coriolis_matrix, crba_into, forward_dynamics_into, forward_kinematics, gravity_torques, jacobian,
-    kinetic_energy, lagrange_into, mass_matrix, potential_energy, rnea_into, velocity_terms, Frame, Friction, Joint,
-    JointType, Link, Robot, ScaraParameters, Workspace,
+    closed_form_into, coriolis_matrix, crba_into, forward_dynamics_into, forward_kinematics, frame_pose,
+    gravity_torques, jacobian, kinetic_energy, lagrange_into, mass_matrix, potential_energy, rnea_into, velocity_terms,
+    Frame, Friction, Joint, JointType, Link, Robot, ScaraParameters, Workspace,
 };
 
 fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Friction) -> Vec<f64> {
@@ -359,13 +359,17 @@ fn jacobian_matches_finite_differences_of_forward_kinematics() {
     for _ in 0..50 {
         let robot = random_arm(&mut rng).with_tool(Isometry3::translation(0.1, 0.2, 0.3)).unwrap();
         let (q, _, _) = state(&mut rng, 6);
-        for frame in [Frame::Link(3), Frame::Tool] {
+        let welded = Frame::Fixed { link: Some(2), offset: Isometry3::translation(0.3, -0.1, 0.2) };
+        for frame in [Frame::Link(3), Frame::Tool, welded] {
             let pose = |q: &[f64]| {
                 let poses = forward_kinematics(&robot, q).unwrap();
+                let at = frame_pose(&robot, q, frame).unwrap();
                 match frame {
-                    Frame::Link(i) => poses.links[i],
-                    Frame::Tool => poses.tool,
+                    Frame::Link(i) => assert_eq!(poses.links[i], at),
+                    Frame::Tool => assert_eq!(poses.tool, at),
+                    Frame::Fixed { .. } => {}
                 }
+                at
             };
             let j = jacobian(&robot, &q, frame).unwrap();
             for c in 0..6 {

@@ -82,17 +82,21 @@ fn impossible_inertias() {
     assert!(matches!(err, Error::InertiaNotPositive { joint: 1, moment } if (moment + 0.5).abs() < 1e-12), "{err:?}");
     assert_names(err, Some(1), Quantity::Inertia);
 
-    let err = error_of(with_inertia(Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 3.0))));
+    // No rigid body has moments (1, 1, 3): built as given, listed, refused by the strict check.
+    let strict = |i: Matrix3<f64>| Robot::<4>::chain(&[good(), with_inertia(i)]).unwrap().check_triangle_inequality();
+    let impossible = Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 3.0)))])
+        .expect("computed as given");
+    assert_eq!(impossible.triangle_violations().collect::<Vec<_>>(), [(Some(1), [1.0, 1.0, 3.0])]);
+    let err = impossible.check_triangle_inequality().unwrap_err();
     assert!(matches!(err, Error::InertiaTriangle { joint: 1, .. }), "{err:?}");
     assert_names(err, Some(1), Quantity::Inertia);
 
     // The limiting cases are bodies: a thin rod (0, I, I) and a flat plate (a, b, a + b),
     // also when printed to seven digits or left with rounding dust.
-    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(0.0, 2.0, 2.0)))]).unwrap();
-    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0)))]).unwrap();
-    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(0.1, 0.2, 0.3000001)))]).unwrap();
-    Robot::<4>::chain(&[good(), with_inertia(Matrix3::from_diagonal(&Vector3::new(-5.4e-20, 0.0, 0.0)))]).unwrap();
-    let err = error_of(with_inertia(Matrix3::from_diagonal(&Vector3::new(0.1, 0.2, 0.3001))));
+    for moments in [[0.0, 2.0, 2.0], [1.0, 2.0, 3.0], [0.1, 0.2, 0.3000001], [-5.4e-20, 0.0, 0.0]] {
+        strict(Matrix3::from_diagonal(&Vector3::from(moments))).unwrap();
+    }
+    let err = strict(Matrix3::from_diagonal(&Vector3::new(0.1, 0.2, 0.3001))).unwrap_err();
     assert!(matches!(err, Error::InertiaTriangle { joint: 1, .. }), "{err:?}");
 }
 

@@ -9,9 +9,14 @@ use scara_io::{escape_controls, JointState, LoadedRobot};
 use crate::args::StateArgs;
 use crate::failure::{finite, Failure};
 
-/// The robot file at `path`.
+/// The robot file at `path`; inertias no rigid body has are warned of on
+/// stderr here, once, whatever the command.
 pub fn load(path: &Path) -> Result<LoadedRobot, Failure> {
-    Ok(scara_io::load(path)?)
+    let loaded = scara_io::load(path)?;
+    for w in &loaded.physical_warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(loaded)
 }
 
 /// The robot file at `path`, or without one the built-in seed SCARA at its state, with its motion.

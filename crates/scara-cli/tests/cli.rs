@@ -260,7 +260,7 @@ fn info_of_a_urdf_tree_merges_fixed_joints() {
     assert_eq!(joints[3]["parent"], "elbow");
     assert_eq!(joints[1]["limits"]["position"], Value::Null, "continuous: no limits");
     assert_eq!(joints[0]["friction"]["viscous"], 0.5);
-    assert_eq!(joints[0]["friction"]["coulomb"], 0.2);
+    assert_eq!(joints[0]["friction"]["coulomb"], serde_json::json!([0.2, -0.2]));
     assert!(j["warnings"][0].as_str().expect("warning").contains("mimics"));
 }
 
@@ -446,8 +446,8 @@ fn toml_errors_name_file_line_column_joint_quantity_and_what_is_accepted() {
     );
     bad_file(
         "inertia.toml",
-        "[[joints]]\nname = \"wrist\"\nmass = 1.0\ninertia = [1.0, 1.0, 5.0, 0, 0, 0]\n",
-        &["inertia.toml:4:11", "joint \"wrist\"", "triangle inequality", "help:"],
+        "strict = true\n[[joints]]\nname = \"wrist\"\nmass = 1.0\ninertia = [1.0, 1.0, 5.0, 0, 0, 0]\n",
+        &["inertia.toml:5:11", "joint \"wrist\"", "triangle inequality", "help:", "strict"],
     );
     bad_file(
         "not_psd.toml",
@@ -623,12 +623,35 @@ fn urdf_inertia_errors_help_in_urdf_terms() {
     let urdf = "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"><inertial><mass value=\"1\"/>\
                 <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/></inertial></link>\n\
                 <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>";
-    let path = temp_file("triangle.urdf", urdf.as_bytes());
-    let err = bad(&["info", s(&path)], &["joint \"j\"", "triangle inequality", "<inertia ixx="]);
+    let path = temp_file("not_positive.urdf", urdf.replace("izz=\"5\"", "izz=\"-5\"").as_bytes());
+    let err = bad(&["info", s(&path)], &["joint \"j\"", "positive semi-definite", "<inertia ixx="]);
     assert!(!err.contains("(or a shape)") && !err.contains("[ixx, iyy"), "TOML help for a URDF: {err}");
     let toml =
-        temp_file("triangle.toml", b"[[joints]]\nname = \"j\"\nmass = 1.0\ninertia = [1.0, 1.0, 5.0, 0, 0, 0]\n");
+        temp_file("not_positive.toml", b"[[joints]]\nname = \"j\"\nmass = 1.0\ninertia = [1.0, 1.0, -5.0, 0, 0, 0]\n");
     bad(&["info", s(&toml)], &["[ixx, iyy, izz, ixy, ixz, iyz]", "(or a shape)"]);
+}
+
+#[test]
+fn inertias_that_break_the_triangle_inequality_warn_with_file_line_joint_and_moments() {
+    let urdf = "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"><inertial><mass value=\"1\"/>\
+                <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/></inertial></link>\n\
+                <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\
+                <axis xyz=\"0 0 1\"/></joint>\n</robot>";
+    let path = temp_file("triangle.urdf", urdf.as_bytes());
+    let toml =
+        temp_file("triangle.toml", b"[[joints]]\nname = \"j\"\nmass = 1.0\ninertia = [1.0, 1.0, 5.0, 0, 0, 0]\n");
+    for (file, line) in [(&path, "triangle.urdf:3:"), (&toml, "triangle.toml:4:11")] {
+        let o = run(&["torques", s(file), "--q", "0", "--qd", "0", "--qdd", "1"]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let err = stderr(&o);
+        for fragment in [line, "warning:", "joint \"j\"", "triangle inequality", "[1.0, 1.0, 5.0]", "computed as given"]
+        {
+            assert!(err.contains(fragment), "{fragment:?} not in {err}");
+        }
+        // Computed as given: τ = Izz·q̈ about the joint's z axis, 5 kg·m² × 1 rad/s².
+        let tau = floats(&ok_json(&["torques", s(file), "--q", "0", "--qd", "0", "--qdd", "1"])["torques"]["rnea"]);
+        assert!((tau[0] - 5.0).abs() < 1e-12, "{tau:?}");
+    }
 }
 
 #[test]

@@ -161,8 +161,8 @@ pub fn closed_form_into<const N: usize>(
     // Frame 0's z is up, so gravity down it is −g_z.
     let g0 = -robot.gravity_base().z;
     tau.copy_from_slice(&params.torques(g0, &three(q), &three(qd), &three(qdd)));
-    for ((tau_i, joint), qdd_i) in tau.iter_mut().zip(robot.joints()).zip(qdd) {
-        *tau_i += joint.armature * qdd_i;
+    for ((tau_i, body), qdd_i) in tau.iter_mut().zip(robot.bodies()).zip(qdd) {
+        *tau_i += body.armature * qdd_i;
     }
     add_friction(robot, friction, qd, tau);
     Ok(())

@@ -27,6 +27,18 @@ pub enum Quantity {
     Coulomb,
     /// Reflected rotor inertia, kg·m² or kg.
     Armature,
+    /// Gear ratio of a joint's drive, motor speed over joint speed.
+    GearRatio,
+    /// Motor rotor inertia, kg·m², motor side.
+    MotorInertia,
+    /// Motor viscous friction, N·m·s/rad, motor side.
+    MotorViscous,
+    /// Motor Coulomb friction, N·m, motor side.
+    MotorCoulomb,
+    /// The payload carried at the tool frame.
+    Payload,
+    /// An external wrench on the tool or a link.
+    Wrench,
     /// Position limits (lower, upper), rad or m.
     PositionLimits,
     /// Velocity limit, rad/s or m/s.
@@ -89,6 +101,12 @@ impl Quantity {
             Quantity::Viscous => "viscous",
             Quantity::Coulomb => "coulomb",
             Quantity::Armature => "armature",
+            Quantity::GearRatio => "gear_ratio",
+            Quantity::MotorInertia => "motor_inertia",
+            Quantity::MotorViscous => "motor_viscous",
+            Quantity::MotorCoulomb => "motor_coulomb",
+            Quantity::Payload => "payload",
+            Quantity::Wrench => "wrench",
             Quantity::PositionLimits => "limits",
             Quantity::VelocityLimit => "velocity_limit",
             Quantity::EffortLimit => "effort_limit",
@@ -141,6 +159,17 @@ pub enum Error {
     /// A quantity that must be ≥ 0 (mass, friction, armature, a limit) is negative.
     #[error("{}{quantity} is {value}, but must be zero or positive", JointPrefix(Some(*joint)))]
     Negative {
+        /// The joint.
+        joint: usize,
+        /// The quantity at fault.
+        quantity: Quantity,
+        /// Its value.
+        value: f64,
+    },
+    /// A Coulomb friction for negative speed, which adds to τ, is positive:
+    /// it would push the joint the way it moves.
+    #[error("{}{quantity} at negative speed is {value}, but must be zero or negative (it is signed as it adds to τ: [at q̇ > 0, at q̇ < 0])", JointPrefix(Some(*joint)))]
+    CoulombSign {
         /// The joint.
         joint: usize,
         /// The quantity at fault.
@@ -292,6 +321,12 @@ pub enum Error {
         /// The step that left it, s.
         step: f64,
     },
+    /// The payload's mass properties are not those of a body.
+    #[error("payload: {what}")]
+    InvalidPayload {
+        /// What is wrong with it.
+        what: &'static str,
+    },
     /// The closed form of the 3-axis SCARA was asked of a robot of another shape.
     #[error("the SCARA closed form does not apply: {reason}")]
     NotScara {
@@ -334,6 +369,7 @@ impl Error {
             | Error::NonFiniteSample { joint, .. }
             | Error::NotARotation { joint, .. } => joint,
             Error::Negative { joint, .. }
+            | Error::CoulombSign { joint, .. }
             | Error::InertiaNotSymmetric { joint, .. }
             | Error::InertiaNotPositive { joint, .. }
             | Error::InertiaTriangle { joint, .. }
@@ -350,6 +386,7 @@ impl Error {
             Error::NonFinite { quantity, .. }
             | Error::NonFiniteSample { quantity, .. }
             | Error::Negative { quantity, .. }
+            | Error::CoulombSign { quantity, .. }
             | Error::NotARotation { quantity, .. }
             | Error::DimensionMismatch { quantity, .. }
             | Error::NotPositive { quantity, .. } => Some(quantity),
@@ -365,6 +402,7 @@ impl Error {
             Error::LimitsReversed { .. } => Some(Quantity::PositionLimits),
             Error::NoSuchFrame { .. } => Some(Quantity::Frame),
             Error::SingularMassMatrix { .. } => Some(Quantity::Mass),
+            Error::InvalidPayload { .. } => Some(Quantity::Payload),
             _ => None,
         }
     }

@@ -7,35 +7,39 @@
 use crate::model::Robot;
 
 /// Whether an inverse- or forward-dynamics call includes the joints'
-/// friction (viscous b·q̇ and Coulomb f_c·sign(q̇)) or leaves it out.
+/// friction (viscous b·q̇ and Coulomb, the joint's and its drive's) or
+/// leaves it out.
 /// Armature is part of the rigid model and is always included, so with
 /// either value τ(q, 0, eᵢ) − τ(q, 0, 0) is column i of the mass matrix D(q).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Friction {
-    /// τ includes b·q̇ + f_c·sign(q̇) for every joint.
+    /// τ includes every joint's viscous and Coulomb friction.
     #[default]
     Included,
     /// τ without friction.
     Excluded,
 }
 
-/// The sign of a velocity for Coulomb friction, 0 at rest.
-fn sign(v: f64) -> f64 {
+/// The Coulomb torque at speed `v`: `coulomb[0]` moving forward,
+/// `coulomb[1]` (signed, ≤ 0) moving back, nothing at rest.
+fn coulomb(v: f64, coulomb: [f64; 2]) -> f64 {
     if v > 0.0 {
-        1.0
+        coulomb[0]
     } else if v < 0.0 {
-        -1.0
+        coulomb[1]
     } else {
         0.0
     }
 }
 
-/// Adds each joint's friction torque to `tau` when `friction` says so.
+/// Adds each joint's friction torque, its own and its drive's reflected
+/// (see [`Joint::total_friction`](crate::model::Joint::total_friction)),
+/// to `tau` when `friction` says so.
 pub(crate) fn add_friction<const N: usize>(robot: &Robot<N>, friction: Friction, qd: &[f64], tau: &mut [f64]) {
     if friction == Friction::Excluded {
         return;
     }
-    for (i, joint) in robot.joints().iter().enumerate() {
-        tau[i] += joint.friction.viscous * qd[i] + joint.friction.coulomb * sign(qd[i]);
+    for (i, body) in robot.bodies().iter().enumerate() {
+        tau[i] += body.friction.viscous * qd[i] + coulomb(qd[i], body.friction.coulomb);
     }
 }

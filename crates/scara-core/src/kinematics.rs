@@ -4,19 +4,44 @@
 //! mounting pose applied), of the frames the user defined: DH frame i, or the
 //! URDF link frame.
 
-use nalgebra::{DMatrixViewMut, Matrix3, Matrix4, SimdValue, Vector3};
+use nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Matrix4, SimdValue, Vector3};
 
 use crate::error::{Error, Quantity, Result};
 use crate::model::{check_len, JointType, Robot};
 use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
 /// A frame of the robot whose pose or Jacobian is wanted.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Frame {
     /// The link frame of joint i (0-based).
     Link(usize),
-    /// The tool frame on the last link.
+    /// The tool frame (on the last link, or where [`Robot::with_tool_on`] put it).
     Tool,
+    /// A frame welded to a link at `offset` in its link frame, or to the
+    /// base (frame 0) when `link` is `None`: a URDF's fixed links, a sensor.
+    Fixed {
+        /// The joint whose link carries it, `None` for frame 0.
+        link: Option<usize>,
+        /// Its pose in that link's frame.
+        offset: Isometry3<f64>,
+    },
+}
+
+impl Frame {
+    /// The joint whose link carries the frame (`None`: frame 0) and the
+    /// frame's pose in that link's frame.
+    fn attachment<const N: usize>(self, robot: &Robot<N>) -> Result<(Option<usize>, Isometry3<f64>)> {
+        let last = robot.dof() - 1;
+        let (link, offset) = match self {
+            Frame::Link(i) => (Some(i), Isometry3::identity()),
+            Frame::Tool => (Some(robot.tool_parent()), robot.tool()),
+            Frame::Fixed { link, offset } => (link, offset),
+        };
+        match link {
+            Some(index) if index > last => Err(Error::NoSuchFrame { index, last }),
+            _ => Ok((link, offset)),
+        }
+    }
 }
 
 /// The homogeneous transform of rotation `r` and translation `p`.
@@ -79,14 +104,12 @@ pub(crate) fn update_poses<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<
 
 /// World pose of a frame, once [`update_poses`] has run.
 fn world_pose<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, frame: Frame) -> Result<Matrix4<f64>> {
-    let last = robot.dof() - 1;
-    let (i, extra) = match frame {
-        Frame::Link(i) if i <= last => (i, Matrix4::identity()),
-        Frame::Link(index) => return Err(Error::NoSuchFrame { index, last }),
-        Frame::Tool => (last, robot.tool().to_homogeneous()),
+    let (link, offset) = frame.attachment(robot)?;
+    let on_link = match link {
+        Some(i) => ws.t[i] * robot.joints()[i].link_frame.to_homogeneous(),
+        None => Matrix4::identity(),
     };
-    let link_frame = robot.joints()[i].link_frame.to_homogeneous();
-    Ok(robot.base().to_homogeneous() * ws.t[i] * link_frame * extra)
+    Ok(robot.base().to_homogeneous() * on_link * offset.to_homogeneous())
 }
 
 /// Forward kinematics without allocation: writes the world pose of every
@@ -104,6 +127,22 @@ pub fn forward_kinematics_into<const N: usize>(
         *frame = world_pose(robot, ws, Frame::Link(i))?;
     }
     world_pose(robot, ws, Frame::Tool)
+}
+
+/// The world pose of one frame at q, without allocation.
+///
+/// # Errors
+/// [`Error::DimensionMismatch`] if `q` is not dof long, [`Error::NoSuchFrame`]
+/// if the frame's link is not a joint of the robot.
+pub fn frame_pose_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    frame: Frame,
+) -> Result<Matrix4<f64>> {
+    robot.check_len(Quantity::Position, q.len())?;
+    update_poses(robot, ws, q);
+    world_pose(robot, ws, frame)
 }
 
 /// The geometric Jacobian of `frame` at q, without allocation, into `out`
@@ -125,14 +164,11 @@ pub fn jacobian_into<const N: usize>(
     update_poses(robot, ws, q);
     let target = world_pose(robot, ws, frame)?;
     let point: Vector3<f64> = target.fixed_view::<3, 1>(0, 3).into();
-    let i = match frame {
-        Frame::Link(i) => i,
-        Frame::Tool => robot.dof() - 1,
-    };
+    let (link, _) = frame.attachment(robot)?;
     let base = robot.base().to_homogeneous();
     out.fill(0.0);
     for (j, b) in robot.bodies().iter().enumerate() {
-        if !robot.supports(j, i) {
+        if !link.is_some_and(|i| robot.supports(j, i)) {
             continue;
         }
         let joint = base * ws.t[j];
@@ -166,6 +202,12 @@ pub fn forward_kinematics<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result
     let mut links = alloc::vec![Matrix4::zeros(); robot.dof()];
     let tool = forward_kinematics_into(robot, &mut Workspace::new(), q, &mut links)?;
     Ok(Poses { links, tool })
+}
+
+/// The world pose of one frame; see [`frame_pose_into`].
+#[cfg(feature = "alloc")]
+pub fn frame_pose<const N: usize>(robot: &Robot<N>, q: &[f64], frame: Frame) -> Result<Matrix4<f64>> {
+    frame_pose_into(robot, &mut Workspace::new(), q, frame)
 }
 
 /// The geometric Jacobian (6 × dof) of `frame`; see [`jacobian_into`].

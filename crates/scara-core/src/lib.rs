@@ -73,23 +73,23 @@ pub use crba::crba_into;
 pub use error::{check_finite_output, Error, Quantity, Result};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
-pub use kinematics::{forward_kinematics_into, jacobian_into, Frame};
+pub use kinematics::{forward_kinematics_into, frame_pose_into, jacobian_into, Frame};
 pub use lagrange::{
     coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy,
     velocity_terms_into,
 };
-pub use model::{Axis, Joint, JointFriction, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
+pub use model::{Axis, Drive, Joint, JointFriction, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
 pub use nalgebra;
 pub use workspace::Workspace;
 
 #[cfg(feature = "alloc")]
 pub use forward::forward_dynamics;
 #[cfg(feature = "alloc")]
-pub use kinematics::{forward_kinematics, jacobian, Poses};
+pub use kinematics::{forward_kinematics, frame_pose, jacobian, Poses};
 #[cfg(feature = "alloc")]
 pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, mass_matrix, velocity_terms};
 #[cfg(feature = "alloc")]
 pub use rnea::rnea;
-pub use rnea::rnea_into;
 #[cfg(feature = "std")]
 pub use rnea::{rnea_batch_into, BatchWorkspace};
+pub use rnea::{rnea_into, rnea_with_wrenches_into, Wrenches};

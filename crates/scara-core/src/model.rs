@@ -156,13 +156,58 @@ pub(crate) fn shift(m: f64, d: &Vector3<f64>) -> Matrix3<f64> {
     (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * m
 }
 
-/// A joint's friction coefficients: viscous b·q̇ and Coulomb f_c·sign(q̇).
+/// A joint's friction on the joint side: viscous b·q̇ plus a Coulomb torque
+/// that may differ with the direction of motion.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct JointFriction {
     /// Viscous coefficient b, N·m·s/rad (revolute) or N·s/m (prismatic).
     pub viscous: f64,
-    /// Coulomb friction f_c, N·m or N.
-    pub coulomb: f64,
+    /// Coulomb friction, N·m or N, signed as it adds to τ: `[at q̇ > 0, at
+    /// q̇ < 0]`, so `coulomb[0] ≥ 0 ≥ coulomb[1]` (the Robotics Toolbox's
+    /// `Tc` convention). Zero at rest.
+    pub coulomb: [f64; 2],
+}
+
+impl JointFriction {
+    /// Viscous `b` and the same Coulomb magnitude `f_c` both ways: b·q̇ + f_c·sign(q̇).
+    pub const fn symmetric(viscous: f64, coulomb: f64) -> Self {
+        JointFriction { viscous, coulomb: [coulomb, -coulomb] }
+    }
+}
+
+/// A motor and gearbox driving a joint, as the Robotics Toolbox models them:
+/// the motor turns G times as fast as the joint, so its inertia and viscous
+/// friction reach the joint multiplied by G², its Coulomb friction by |G|.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drive {
+    /// Gear ratio G, motor speed over joint speed (sign allowed; 1 without a gearbox).
+    pub gear_ratio: f64,
+    /// Motor rotor inertia Jm, kg·m², motor side.
+    pub motor_inertia: f64,
+    /// Motor viscous friction B, N·m·s/rad, motor side.
+    pub motor_viscous: f64,
+    /// Motor Coulomb friction Tc, N·m, motor side, signed as
+    /// [`JointFriction::coulomb`]: `[at q̇ > 0, at q̇ < 0]`.
+    pub motor_coulomb: [f64; 2],
+}
+
+impl Default for Drive {
+    fn default() -> Self {
+        Drive { gear_ratio: 1.0, motor_inertia: 0.0, motor_viscous: 0.0, motor_coulomb: [0.0, 0.0] }
+    }
+}
+
+impl Drive {
+    /// The motor's inertia seen at the joint, G²·Jm.
+    pub fn reflected_inertia(&self) -> f64 {
+        self.gear_ratio * self.gear_ratio * self.motor_inertia
+    }
+
+    /// The drive's friction seen at the joint: G²·B and |G|·Tc.
+    pub fn reflected_friction(&self) -> JointFriction {
+        let g = self.gear_ratio.abs();
+        JointFriction { viscous: g * g * self.motor_viscous, coulomb: self.motor_coulomb.map(|c| g * c) }
+    }
 }
 
 /// A joint's limits; `None` where there is none.
@@ -191,11 +236,14 @@ pub struct Joint {
     pub link_frame: Isometry3<f64>,
     /// The link's mass properties, in the link frame.
     pub link: Link,
-    /// Joint friction.
+    /// Joint-side friction.
     pub friction: JointFriction,
-    /// Reflected rotor inertia (armature), kg·m² or kg: part of the rigid
-    /// model, on the mass matrix's diagonal in every algorithm.
+    /// Reflected rotor inertia (armature), kg·m² or kg, joint side: part of
+    /// the rigid model, on the mass matrix's diagonal in every algorithm.
     pub armature: f64,
+    /// The motor and gearbox, reflected to the joint beside `friction` and
+    /// `armature`.
+    pub drive: Drive,
     /// Position, velocity and effort limits.
     pub limits: Limits,
 }
@@ -252,9 +300,34 @@ impl Joint {
         Joint { parent, ..self }
     }
 
-    /// With viscous and Coulomb friction.
+    /// With viscous and symmetric Coulomb friction, b·q̇ + f_c·sign(q̇).
     pub fn with_friction(self, viscous: f64, coulomb: f64) -> Self {
-        Joint { friction: JointFriction { viscous, coulomb }, ..self }
+        Joint { friction: JointFriction::symmetric(viscous, coulomb), ..self }
+    }
+
+    /// With Coulomb friction `[at q̇ > 0, at q̇ < 0]`, signed as it adds to τ.
+    pub fn with_coulomb(self, coulomb: [f64; 2]) -> Self {
+        Joint { friction: JointFriction { coulomb, ..self.friction }, ..self }
+    }
+
+    /// With a motor and gearbox.
+    pub fn with_drive(self, drive: Drive) -> Self {
+        Joint { drive, ..self }
+    }
+
+    /// The armature the algorithms use: the joint's own plus the motor's G²·Jm.
+    pub fn total_armature(&self) -> f64 {
+        self.armature + self.drive.reflected_inertia()
+    }
+
+    /// The friction the algorithms use: the joint's own plus the drive's, reflected.
+    pub fn total_friction(&self) -> JointFriction {
+        let d = self.drive.reflected_friction();
+        let f = self.friction;
+        JointFriction {
+            viscous: f.viscous + d.viscous,
+            coulomb: [f.coulomb[0] + d.coulomb[0], f.coulomb[1] + d.coulomb[1]],
+        }
     }
 
     /// With reflected rotor inertia.
@@ -287,9 +360,20 @@ pub(crate) struct Body {
     pub pseudo_inertia: Matrix4<f64>,
     /// The link alone about the joint frame's origin, for the composite-rigid-body algorithm.
     pub about_origin: crate::workspace::Composite,
-    /// Reflected rotor inertia Iₐ (kg·m² or kg): part of the rigid model, it
-    /// adds Iₐ q̈ to τ and Iₐ to the mass matrix's diagonal in every algorithm.
+    /// Reflected rotor inertia Iₐ (kg·m² or kg), the joint's armature plus
+    /// its motor's G²·Jm: part of the rigid model, it adds Iₐ q̈ to τ and Iₐ
+    /// to the mass matrix's diagonal in every algorithm.
     pub armature: f64,
+    /// The joint's friction plus its drive's, reflected to the joint.
+    pub friction: JointFriction,
+}
+
+impl Body {
+    /// Whether every number the algorithms use is finite.
+    fn is_finite(&self) -> bool {
+        let c = &self.about_origin;
+        self.pseudo_inertia.iter().chain(c.inertia.iter()).chain(c.first_moment.iter()).all(|v| v.is_finite())
+    }
 }
 
 /// An immutable, validated robot of at most `N` joints.
@@ -305,6 +389,10 @@ pub struct Robot<const N: usize> {
     gravity: Vector3<f64>,
     base: Isometry3<f64>,
     tool: Isometry3<f64>,
+    /// The joint whose link frame carries the tool frame.
+    tool_parent: usize,
+    /// The payload rigidly attached to the tool, in the tool frame.
+    payload: Link,
     /// Gravity in frame 0, derived from `gravity` and `base`.
     gravity_base: Vector3<f64>,
 }
@@ -364,12 +452,45 @@ fn check_inertia(joint: usize, inertia: &Matrix3<f64>) -> Result<()> {
     if smallest < -slack {
         return Err(Error::InertiaNotPositive { joint, moment: smallest * scale });
     }
-    let sum = moments.sum();
-    if moments.iter().any(|&m| m > sum - m + slack) {
-        let moments = moments * scale;
-        return Err(Error::InertiaTriangle { joint, moments: [moments[0], moments[1], moments[2]] });
+    Ok(())
+}
+
+impl Link {
+    /// The principal moments of the inertia about the centre of mass, when
+    /// one exceeds the sum of the other two by more than rounding: no rigid
+    /// body has such moments. Tables in the literature (the Puma 560's,
+    /// the Stanford arm's) often do; scara computes them as given and warns.
+    pub fn triangle_violation(&self) -> Option<[f64; 3]> {
+        let scale = self.inertia.abs().max();
+        if !(scale > 0.0 && scale.is_finite()) {
+            return None;
+        }
+        let slack = INERTIA_RELATIVE_SLACK + INERTIA_ABSOLUTE_SLACK / scale;
+        let moments = (self.inertia / scale).symmetric_eigenvalues();
+        let sum = moments.sum();
+        moments.iter().any(|&m| m > sum - m + slack).then(|| {
+            let moments = moments * scale;
+            [moments[0], moments[1], moments[2]]
+        })
+    }
+}
+
+fn check_coulomb(joint: usize, quantity: Quantity, [positive, negative]: [f64; 2]) -> Result<()> {
+    check_nonnegative(joint, quantity, positive)?;
+    check_finite(Some(joint), quantity, &[negative])?;
+    if negative > 0.0 {
+        return Err(Error::CoulombSign { joint, quantity, value: negative });
     }
     Ok(())
+}
+
+fn check_drive(joint: usize, drive: &Drive) -> Result<()> {
+    check_finite(Some(joint), Quantity::GearRatio, &[drive.gear_ratio])?;
+    check_nonnegative(joint, Quantity::MotorInertia, drive.motor_inertia)?;
+    check_nonnegative(joint, Quantity::MotorViscous, drive.motor_viscous)?;
+    check_coulomb(joint, Quantity::MotorCoulomb, drive.motor_coulomb)?;
+    // The reflected values must stay finite too (a huge G squares to infinity).
+    check_finite(Some(joint), Quantity::GearRatio, &[drive.reflected_inertia(), drive.reflected_friction().viscous])
 }
 
 fn validate_joint(i: usize, joint: &Joint) -> Result<()> {
@@ -384,8 +505,10 @@ fn validate_joint(i: usize, joint: &Joint) -> Result<()> {
     check_finite(Some(i), Quantity::CenterOfMass, joint.link.com.as_slice())?;
     check_inertia(i, &joint.link.inertia)?;
     check_nonnegative(i, Quantity::Viscous, joint.friction.viscous)?;
-    check_nonnegative(i, Quantity::Coulomb, joint.friction.coulomb)?;
+    check_coulomb(i, Quantity::Coulomb, joint.friction.coulomb)?;
     check_nonnegative(i, Quantity::Armature, joint.armature)?;
+    check_drive(i, &joint.drive)?;
+    check_finite(Some(i), Quantity::Armature, &[joint.total_armature()])?;
     if let Some([lower, upper]) = joint.limits.position {
         // Infinite limits are allowed: they mean "no limit on this side".
         if lower.is_nan() || upper.is_nan() {
@@ -436,20 +559,35 @@ impl<const N: usize> Robot<N> {
             gravity: Vector3::new(0.0, 0.0, -STANDARD_GRAVITY),
             base: Isometry3::identity(),
             tool: Isometry3::identity(),
+            tool_parent: joints.len() - 1,
+            payload: Link::default(),
             gravity_base: Vector3::new(0.0, 0.0, -STANDARD_GRAVITY),
         };
         for (i, joint) in joints.iter().enumerate() {
             validate_joint(i, joint)?;
             robot.joints[i] = *joint;
-            robot.bodies[i] = robot.body(joint);
         }
+        robot.derive_bodies();
         Ok(robot)
     }
 
-    fn body(&self, joint: &Joint) -> Body {
+    /// Derives the algorithms' bodies from the joints, the tool and the payload.
+    fn derive_bodies(&mut self) {
+        for i in 0..self.dof {
+            self.bodies[i] = self.body(i);
+        }
+    }
+
+    fn body(&self, i: usize) -> Body {
+        let joint = &self.joints[i];
         let parent_link_frame = joint.parent.map_or(Isometry3::identity(), |p| self.joints[p].link_frame);
         let placement = parent_link_frame * joint.placement;
-        let link = joint.link.transformed(&joint.link_frame);
+        let mut link = joint.link;
+        // A payload of zero leaves the link's numbers untouched, to the bit.
+        if i == self.tool_parent && self.payload != Link::default() {
+            link = link.combined(&self.payload.transformed(&self.tool));
+        }
+        let link = link.transformed(&joint.link_frame);
         Body {
             kind: joint.kind,
             parent: joint.parent,
@@ -464,7 +602,8 @@ impl<const N: usize> Robot<N> {
                 first_moment: link.com * link.mass,
                 inertia: link.inertia + shift(link.mass, &link.com),
             },
-            armature: joint.armature,
+            armature: joint.total_armature(),
+            friction: joint.total_friction(),
         }
     }
 
@@ -484,11 +623,86 @@ impl<const N: usize> Robot<N> {
         self.with_gravity(gravity)
     }
 
-    /// The same robot with a tool frame, given in the last joint's link frame.
-    pub fn with_tool(mut self, tool: Isometry3<f64>) -> Result<Self> {
+    /// The same robot with a tool frame, given in the link frame of the
+    /// joint that carries it (the last joint, unless [`Robot::with_tool_on`]
+    /// said otherwise). A payload stays fixed in the tool frame.
+    pub fn with_tool(self, tool: Isometry3<f64>) -> Result<Self> {
+        let parent = self.tool_parent;
+        self.with_tool_on(parent, tool)
+    }
+
+    /// The same robot with its tool frame on joint `joint`'s link, at
+    /// `tool` in that link's frame: for a tree, or a URDF whose tool link
+    /// is not on the last joint.
+    ///
+    /// # Errors
+    /// [`Error::NoSuchFrame`] if `joint` is not a joint of the robot.
+    pub fn with_tool_on(mut self, joint: usize, tool: Isometry3<f64>) -> Result<Self> {
         check_pose(None, Quantity::Tool, &tool)?;
+        if joint >= self.dof {
+            return Err(Error::NoSuchFrame { index: joint, last: self.dof - 1 });
+        }
         self.tool = tool;
+        self.tool_parent = joint;
+        self.derive_bodies();
         Ok(self)
+    }
+
+    /// The same robot carrying `payload`, a rigid body fixed to the tool
+    /// frame and described in it (mass, centre of mass in the tool frame,
+    /// inertia about that centre in tool axes). Every algorithm sees it as
+    /// part of the tool's link; a second call replaces the first payload.
+    ///
+    /// # Errors
+    /// [`Error::InvalidPayload`] if its mass is negative or a number is
+    /// not finite, or its inertia is not symmetric positive semi-definite.
+    pub fn with_payload(mut self, payload: Link) -> Result<Self> {
+        let fault = |what| Err(Error::InvalidPayload { what });
+        if !payload.mass.is_finite() || !payload.com.iter().all(|c| c.is_finite()) {
+            return fault("a number is not finite");
+        }
+        if payload.mass < 0.0 {
+            return fault("the mass is negative");
+        }
+        match check_inertia(0, &payload.inertia) {
+            Err(Error::NonFinite { .. }) => return fault("a number is not finite"),
+            Err(Error::InertiaNotSymmetric { .. }) => return fault("the inertia is not symmetric"),
+            Err(_) => return fault("the inertia is not positive semi-definite"),
+            Ok(()) => {}
+        }
+        if payload == self.payload {
+            return Ok(self);
+        }
+        let alone = self.bodies[self.tool_parent];
+        self.payload = payload;
+        self.derive_bodies();
+        // The union must be finite as well: a payload near f64::MAX overflows it.
+        if alone.is_finite() && !self.bodies[self.tool_parent].is_finite() {
+            return fault("combined with the tool's link it overflows");
+        }
+        Ok(self)
+    }
+
+    /// The links whose inertia breaks the triangle inequality (see
+    /// [`Link::triangle_violation`]): joint index (`None` for the payload)
+    /// and principal moments.
+    pub fn triangle_violations(&self) -> impl Iterator<Item = (Option<usize>, [f64; 3])> + '_ {
+        let links = self.joints().iter().enumerate().map(|(i, j)| (Some(i), j.link));
+        links.chain(core::iter::once((None, self.payload))).filter_map(|(i, l)| l.triangle_violation().map(|m| (i, m)))
+    }
+
+    /// Refuses inertias that no rigid body has: the first triangle-inequality
+    /// violation as an error, for users who want the strict check.
+    ///
+    /// # Errors
+    /// [`Error::InertiaTriangle`] naming the joint, or
+    /// [`Error::InvalidPayload`] for the payload.
+    pub fn check_triangle_inequality(&self) -> Result<()> {
+        match self.triangle_violations().next() {
+            None => Ok(()),
+            Some((Some(joint), moments)) => Err(Error::InertiaTriangle { joint, moments }),
+            Some((None, _)) => Err(Error::InvalidPayload { what: "the inertia violates the triangle inequality" }),
+        }
     }
 
     /// Degrees of freedom: the number of joints.
@@ -511,9 +725,19 @@ impl<const N: usize> Robot<N> {
         self.base
     }
 
-    /// Tool frame in the last joint's link frame.
+    /// Tool frame in the link frame of [`Robot::tool_parent`].
     pub fn tool(&self) -> Isometry3<f64> {
         self.tool
+    }
+
+    /// The joint whose link carries the tool frame (the last, by default).
+    pub fn tool_parent(&self) -> usize {
+        self.tool_parent
+    }
+
+    /// The payload at the tool, in the tool frame (massless by default).
+    pub fn payload(&self) -> Link {
+        self.payload
     }
 
     pub(crate) fn bodies(&self) -> &[Body] {

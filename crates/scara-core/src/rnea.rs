@@ -16,12 +16,12 @@
 //! v̇ includes it. Children are summed into their parent in the inward pass,
 //! so trees cost nothing extra.
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{Quantity, Result};
 use crate::friction::{add_friction, Friction};
-use crate::kinematics::update_joint_transforms;
-use crate::model::{JointType, Robot};
+use crate::kinematics::{update_joint_transforms, update_poses};
+use crate::model::{check_finite, JointType, Robot};
 use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
 /// v × (s ẑ), written out because ẑ is sparse.
@@ -156,6 +156,88 @@ pub fn rnea_into<const N: usize>(
 ) -> Result<()> {
     check_state(robot, q, qd, qdd, tau)?;
     rnea_without_friction(robot, ws, q, qd, qdd, &robot.gravity_base(), tau);
+    add_friction(robot, friction, qd, tau);
+    Ok(())
+}
+
+/// External wrenches on a robot, each `[fx, fy, fz, mx, my, mz]` (N, N·m)
+/// exerted by the environment on a body, in world axes, the moment about
+/// the frame named: so that τ = τ₀ − Jᵀw with [`jacobian_into`]'s rows for
+/// that frame (Pinocchio's `fext`, expressed `LOCAL_WORLD_ALIGNED`).
+///
+/// [`jacobian_into`]: crate::jacobian_into
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Wrenches<'a> {
+    /// On the tool, the moment about the tool frame's origin.
+    pub tool: Option<[f64; 6]>,
+    /// On each link, the moment about that link frame's origin: empty for
+    /// none, else one per joint.
+    pub links: &'a [[f64; 6]],
+}
+
+impl Wrenches<'_> {
+    fn check<const N: usize>(&self, robot: &Robot<N>) -> Result<()> {
+        if !self.links.is_empty() {
+            robot.check_len(Quantity::Wrench, self.links.len())?;
+        }
+        for (i, w) in self.links.iter().enumerate() {
+            check_finite(Some(i), Quantity::Wrench, w)?;
+        }
+        check_finite(None, Quantity::Wrench, &self.tool.unwrap_or_default())
+    }
+}
+
+/// Takes wrench `w` (world axes, moment about the point at `offset` from
+/// joint frame i's origin, in that frame) off link i's F and N.
+fn subtract_wrench<const N: usize>(
+    ws: &mut Workspace<N>,
+    base: &Matrix3<f64>,
+    i: usize,
+    offset: &Vector3<f64>,
+    w: &[f64; 6],
+) {
+    // ⁰Rᵢ of the joint frame, from update_poses, then world axes to joint i's.
+    let r = base * ws.t[i].fixed_view::<3, 3>(0, 0);
+    let force = r.tr_mul(&Vector3::new(w[0], w[1], w[2]));
+    let moment = r.tr_mul(&Vector3::new(w[3], w[4], w[5])) + offset.cross(&force);
+    ws.links.f[i] -= force;
+    ws.links.n[i] -= moment;
+}
+
+/// Inverse dynamics by Recursive Newton-Euler under external wrenches,
+/// without allocation: [`rnea_into`]'s τ less what the environment's
+/// wrenches on the tool and the links carry, τ = τ₀ − Σ Jₖᵀ wₖ.
+///
+/// # Errors
+/// As [`rnea_into`]; [`Error::DimensionMismatch`](crate::Error::DimensionMismatch)
+/// if `wrenches.links` is neither empty nor one per joint, and
+/// [`Error::NonFinite`](crate::Error::NonFinite) for a wrench that is not finite.
+#[allow(clippy::too_many_arguments)]
+pub fn rnea_with_wrenches_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    friction: Friction,
+    wrenches: &Wrenches<'_>,
+    tau: &mut [f64],
+) -> Result<()> {
+    check_state(robot, q, qd, qdd, tau)?;
+    wrenches.check(robot)?;
+    update_poses(robot, ws, q);
+    outward(robot, &mut ws.links, qd, qdd, &robot.gravity_base());
+    let base = robot.base().rotation.to_rotation_matrix().into_inner();
+    let joints = robot.joints();
+    for (i, w) in wrenches.links.iter().enumerate() {
+        subtract_wrench(ws, &base, i, &joints[i].link_frame.translation.vector, w);
+    }
+    if let Some(w) = &wrenches.tool {
+        let i = robot.tool_parent();
+        let offset = (joints[i].link_frame * robot.tool()).translation.vector;
+        subtract_wrench(ws, &base, i, &offset, w);
+    }
+    inward(robot, &mut ws.links, qdd, tau);
     add_friction(robot, friction, qd, tau);
     Ok(())
 }

@@ -34,15 +34,17 @@ pub fn seed_scara<const N: usize>() -> Robot<N> {
 }
 
 /// The Unimation Puma 560 in standard DH, with the rigid-body parameters of
-/// Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox gives them
-/// (`mdl_puma560`), without motor inertia or friction.
+/// Armstrong, Khatib and Burdick (1986) exactly as the Robotics Toolbox
+/// publishes them (`models.DH.Puma560()`, `mdl_puma560`): masses, centres
+/// of mass in DH frame i, principal moments about the centre of mass. No
+/// motor inertia, gearing or friction, and no joint limits.
 ///
-/// Two inertias of that model are not those of a rigid body (they break the
-/// triangle inequality), and are mended here: link 1 is massless with
-/// 0.35 kg·m² about its axis (its y) and nothing else — its other two
-/// moments, which no torque depends on, are set to half that; link 3's Izz
-/// is raised from 0.0125 to 0.020 kg·m², the least that makes it physical.
-/// `N` must be at least 6.
+/// Two of these inertias are not those of a rigid body, and are kept as
+/// published, as every textbook prints them: link 1 is massless with
+/// 0.35 kg·m² about its y axis and nothing about the others, and link 3's
+/// moments (0.066, 0.086, 0.0125) kg·m² break the triangle inequality
+/// (0.086 > 0.066 + 0.0125). Neither changes which torques are computable;
+/// [`Robot::triangle_violations`] lists them. `N` must be at least 6.
 pub fn puma560<const N: usize>() -> Robot<N> {
     const { assert!(N >= 6, "the Puma 560 needs a capacity of at least 6 joints") };
     let r = JointType::Revolute;
@@ -50,12 +52,12 @@ pub fn puma560<const N: usize>() -> Robot<N> {
         Link::from_components(m, Vector3::from(c), [i[0], i[1], i[2], 0.0, 0.0, 0.0])
     };
     let joints = [
-        Joint::dh(r, 0.0, 0.0, 0.0, FRAC_PI_2).with_link(link(0.0, [0.0, 0.0, 0.0], [0.175, 0.35, 0.175])),
+        Joint::dh(r, 0.0, 0.0, 0.0, FRAC_PI_2).with_link(link(0.0, [0.0, 0.0, 0.0], [0.0, 0.35, 0.0])),
         Joint::dh(r, 0.0, 0.0, 0.4318, 0.0).with_link(link(17.4, [-0.3638, 0.006, 0.2275], [0.13, 0.524, 0.539])),
         Joint::dh(r, 0.0, 0.15005, 0.0203, -FRAC_PI_2).with_link(link(
             4.8,
             [-0.0203, -0.0141, 0.070],
-            [0.066, 0.086, 0.020],
+            [0.066, 0.086, 0.0125],
         )),
         Joint::dh(r, 0.0, 0.4318, 0.0, FRAC_PI_2).with_link(link(0.82, [0.0, 0.019, 0.0], [1.8e-3, 1.3e-3, 1.8e-3])),
         Joint::dh(r, 0.0, 0.0, 0.0, -FRAC_PI_2).with_link(link(0.34, [0.0, 0.0, 0.0], [0.3e-3, 0.4e-3, 0.3e-3])),

@@ -4,10 +4,10 @@
 use std::ops::Range;
 
 use scara_core::nalgebra::{Isometry3, Vector3};
-use scara_core::{Joint, Quantity, Robot};
+use scara_core::{Joint, Link, Quantity, Robot};
 
 use crate::error::{ErrorKind, LoadError, Result};
-use crate::robot::{LoadedRobot, SourceFormat};
+use crate::robot::{LoadedRobot, NamedFrame, SourceFormat};
 
 /// A robot's joints and frames before validation, as the readers produce them.
 pub(crate) struct RobotBuild {
@@ -16,6 +16,36 @@ pub(crate) struct RobotBuild {
     pub gravity: Vector3<f64>,
     pub base: Isometry3<f64>,
     pub tool: Isometry3<f64>,
+    /// The joint whose link carries the tool; the last when `None`.
+    pub tool_parent: Option<usize>,
+    pub payload: Link,
+    pub frames: Vec<NamedFrame>,
+}
+
+impl RobotBuild {
+    /// A build of these joints with the defaults: standard gravity, no base,
+    /// tool or payload, no named frames.
+    pub(crate) fn new(joints: Vec<Joint>, names: Vec<String>) -> Self {
+        RobotBuild {
+            joints,
+            names,
+            gravity: Vector3::new(0.0, 0.0, -scara_core::STANDARD_GRAVITY),
+            base: Isometry3::identity(),
+            tool: Isometry3::identity(),
+            tool_parent: None,
+            payload: Link::default(),
+            frames: Vec::new(),
+        }
+    }
+}
+
+/// A validated robot and the inertias in it that no rigid body has, as
+/// located errors: the loader warns of them, or refuses the first when strict.
+pub(crate) struct Built {
+    pub loaded: LoadedRobot,
+    pub inconsistent: Vec<LoadError>,
+    /// The file asked for strict loading (`strict = true`).
+    pub strict: bool,
 }
 
 /// What would be accepted for a quantity the core rejected, in the terms of
@@ -53,13 +83,14 @@ fn accepted(quantity: Quantity, format: SourceFormat) -> Option<&'static str> {
 }
 
 /// Validates a robot through the core, mapping its errors to the joint's name
-/// and, through `locate`, to the span of the quantity in the file.
+/// and, through `locate`, to the span of the quantity in the file; the
+/// triangle inequality is left to the caller ([`Built::inconsistent`]).
 pub(crate) fn build_robot(
     build: RobotBuild,
     name: String,
     format: SourceFormat,
     locate: impl Fn(Option<usize>, Option<Quantity>) -> Option<Range<usize>>,
-) -> Result<LoadedRobot> {
+) -> Result<Built> {
     let fault = |e: scara_core::Error| {
         let kind = match e {
             scara_core::Error::NoJoints | scara_core::Error::TooManyJoints { .. } => ErrorKind::Format,
@@ -83,10 +114,31 @@ pub(crate) fn build_robot(
         }
         err
     };
+    let tool_parent = build.tool_parent.unwrap_or(build.joints.len().saturating_sub(1));
     let robot = Robot::tree(&build.joints)
         .and_then(|r| r.with_gravity(build.gravity))
         .and_then(|r| r.with_base(build.base))
-        .and_then(|r| r.with_tool(build.tool))
+        .and_then(|r| r.with_tool_on(tool_parent, build.tool))
+        .and_then(|r| r.with_payload(build.payload))
         .map_err(fault)?;
-    Ok(LoadedRobot { robot, name, joint_names: build.names, state: None, warnings: Vec::new(), format, motion: None })
+    let inconsistent = robot
+        .triangle_violations()
+        .map(|(joint, moments)| {
+            let e = match joint {
+                Some(joint) => scara_core::Error::InertiaTriangle { joint, moments },
+                None => scara_core::Error::InvalidPayload {
+                    what: "the inertia violates the triangle inequality (each principal moment must be at most the \
+                           sum of the other two)",
+                },
+            };
+            let mut err = fault(e);
+            if joint.is_none() {
+                err.message = format!("{} {moments:?} kg·m²", err.message);
+            }
+            err
+        })
+        .collect();
+    let mut loaded = LoadedRobot::new(robot, name, build.names, format);
+    loaded.frames = build.frames;
+    Ok(Built { loaded, inconsistent, strict: false })
 }

@@ -19,30 +19,29 @@ pub fn seed_scara() -> LoadedRobot {
         Ok(spec) => spec,
         Err(e) => unreachable!("the seed's state is a valid motion: {e}"),
     };
-    LoadedRobot {
-        robot: robots::seed_scara(),
-        name: "seed-scara".into(),
-        joint_names: ["j1", "j2", "j3"].map(String::from).to_vec(),
-        state: Some(state),
-        warnings: Vec::new(),
-        format: SourceFormat::Toml,
-        motion: Some(LoadedMotion { spec, duration: Some(SEED_DURATION) }),
-    }
+    let names = ["j1", "j2", "j3"].map(String::from).to_vec();
+    let mut loaded = LoadedRobot::new(robots::seed_scara(), "seed-scara".into(), names, SourceFormat::Toml);
+    loaded.state = Some(state);
+    loaded.motion = Some(LoadedMotion { spec, duration: Some(SEED_DURATION) });
+    loaded
 }
 
-/// The Puma 560 ([`robots::puma560`]), `puma560`, its joints named as
+/// The Puma 560 ([`robots::puma560`]: the published rigid-body parameters,
+/// two inertias no rigid body has among them, listed in its
+/// `physical_warnings`), `puma560`, its joints named as
 /// `examples/puma560.toml` names them: `waist`, `shoulder`, `elbow`,
 /// `wrist_roll`, `wrist_bend`, `flange`. No state or motion.
 pub fn puma560() -> LoadedRobot {
-    LoadedRobot {
-        robot: robots::puma560(),
-        name: "puma560".into(),
-        joint_names: ["waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "flange"].map(String::from).to_vec(),
-        state: None,
-        warnings: Vec::new(),
-        format: SourceFormat::Toml,
-        motion: None,
-    }
+    let names = ["waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "flange"].map(String::from).to_vec();
+    let mut loaded = LoadedRobot::new(robots::puma560(), "puma560".into(), names, SourceFormat::Toml);
+    // The published inertias, kept as they are: said as a file's would be.
+    loaded.physical_warnings = loaded
+        .robot
+        .triangle_violations()
+        .filter_map(|(joint, moments)| Some(scara_core::Error::InertiaTriangle { joint: joint?, moments }))
+        .map(|e| format!("built-in puma560: {}; computed as given (as published)", loaded.describe(&e)))
+        .collect();
+    loaded
 }
 
 #[cfg(test)]

@@ -168,7 +168,12 @@ impl LoadError {
             out.push_str(&format!("{pad} | {}{}\n", " ".repeat(excerpt.caret), "^".repeat(excerpt.width)));
         }
         if let Some(help) = &self.help {
-            out.push_str(&format!("help: {}\n", escape_controls(help)));
+            let help = escape_controls(help);
+            let mut lines = wrap(&help, HELP_WIDTH).into_iter();
+            out.push_str(&format!("help: {}\n", lines.next().unwrap_or_default()));
+            for more in lines {
+                out.push_str(&format!("      {more}\n"));
+            }
         }
         out
     }
@@ -194,6 +199,24 @@ impl LoadError {
             (None, None, _) => None,
         }
     }
+}
+
+/// The widest line of help a report prints before it wraps.
+const HELP_WIDTH: usize = 150;
+
+/// `text` cut at spaces into lines of at most `width` characters (a longer
+/// word stays whole on its own line).
+fn wrap(text: &str, width: usize) -> Vec<&str> {
+    let mut lines = Vec::new();
+    let mut rest = text;
+    while rest.chars().count() > width {
+        let limit = rest.char_indices().nth(width).map_or(rest.len(), |(i, _)| i);
+        let cut = rest[..limit].rfind(' ').or_else(|| rest.find(' ')).unwrap_or(rest.len());
+        lines.push(&rest[..cut]);
+        rest = rest[cut..].trim_start_matches(' ');
+    }
+    lines.push(rest);
+    lines
 }
 
 fn floor_char_boundary(text: &str, mut i: usize) -> usize {

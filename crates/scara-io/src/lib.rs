@@ -61,9 +61,11 @@ mod write;
 
 pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
 pub use file::{MAX_CSV_BYTES, MAX_FILE_BYTES};
-pub use load::{load, load_as, load_motion, load_motion_str, load_str};
+pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{LoadedMotion, MotionNumbers, MotionSpec, MotionView};
 pub use pose::rpy;
-pub use robot::{joint_type_name, to_capacity, AnyRobot, JointState, LoadedRobot, SourceFormat, CAPACITY};
+pub use robot::{
+    joint_type_name, to_capacity, AnyRobot, JointState, LoadOptions, LoadedRobot, NamedFrame, SourceFormat, CAPACITY,
+};
 pub use torque::{TorqueRun, TorqueSpec};
 pub use write::{to_toml, to_urdf};

@@ -5,11 +5,12 @@ use std::sync::Arc;
 
 use scara_core::JointType;
 
-use crate::error::{ErrorKind, LoadError, Result};
+use crate::build::Built;
+use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::file::{check_length, read_text, MAX_CSV_BYTES, MAX_FILE_BYTES};
 use crate::motion::{context, csv_samples, MotionToml};
 use crate::motion_spec::LoadedMotion;
-use crate::robot::{LoadedRobot, SourceFormat};
+use crate::robot::{LoadOptions, LoadedRobot, SourceFormat};
 use crate::{toml_robot, urdf};
 
 /// Loads a robot file, TOML or URDF by its extension (`.urdf` or `.xml` is URDF).
@@ -28,8 +29,17 @@ pub fn load(path: &Path) -> Result<LoadedRobot> {
 /// # Errors
 /// See [`load`].
 pub fn load_as(path: &Path, format: SourceFormat) -> Result<LoadedRobot> {
+    load_with(path, format, &LoadOptions::default())
+}
+
+/// Loads a robot file of `format` as `options` say (strict, another tool).
+///
+/// # Errors
+/// See [`load`]; with `options.strict`, the first inertia that breaks the
+/// triangle inequality; a `tool` that names no frame of the robot.
+pub fn load_with(path: &Path, format: SourceFormat, options: &LoadOptions) -> Result<LoadedRobot> {
     let text = read_text(path, "robot file", MAX_FILE_BYTES)?;
-    load_str(&text, format, Some(path))
+    load_str_with(&text, format, Some(path), options)
 }
 
 /// Loads a robot from the text of a file of `format`; `path`, if given, is
@@ -38,6 +48,19 @@ pub fn load_as(path: &Path, format: SourceFormat) -> Result<LoadedRobot> {
 /// # Errors
 /// See [`load`].
 pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result<LoadedRobot> {
+    load_str_with(text, format, path, &LoadOptions::default())
+}
+
+/// [`load_str`] as `options` say; see [`load_with`].
+///
+/// # Errors
+/// See [`load_with`].
+pub fn load_str_with(
+    text: &str,
+    format: SourceFormat,
+    path: Option<&Path>,
+    options: &LoadOptions,
+) -> Result<LoadedRobot> {
     let located_path = |e: LoadError| match path {
         Some(p) => e.with_path(p),
         None => e,
@@ -59,11 +82,76 @@ pub fn load_str(text: &str, format: SourceFormat, path: Option<&Path>) -> Result
     if text.trim().is_empty() {
         return Err(located(LoadError::new(ErrorKind::Io, "the file is empty: expected a TOML or URDF robot file")));
     }
-    match format {
+    let Built { mut loaded, inconsistent, strict } = match format {
         SourceFormat::Toml => toml_robot::load(&text, path.and_then(Path::parent)),
         SourceFormat::Urdf => urdf::load(&text),
     }
-    .map_err(located)
+    .map_err(|e| located(wrong_format(e, format, &text)))?;
+    let mut inconsistent = inconsistent.into_iter().map(located);
+    if strict || options.strict {
+        if let Some(mut e) = inconsistent.next() {
+            e.help = Some("strict loading refuses inertias no rigid body has; without it they warn".into());
+            return Err(e);
+        }
+    }
+    loaded.physical_warnings =
+        inconsistent.map(|e| format!("{e}; computed as given (strict loading refuses it)")).collect();
+    if let Some(tool) = &options.tool {
+        choose_tool(&mut loaded, tool).map_err(|e| match path {
+            Some(p) => e.with_path(p),
+            None => e,
+        })?;
+    }
+    Ok(loaded)
+}
+
+/// A parse error of a file read in the other format says which loader it needs.
+fn wrong_format(mut e: LoadError, format: SourceFormat, text: &str) -> LoadError {
+    let looks_xml = text.trim_start().starts_with('<');
+    let hint = match format {
+        SourceFormat::Toml if looks_xml => {
+            "this looks like URDF (XML): load it as URDF (a .urdf file, `Robot.from_urdf`)"
+        }
+        SourceFormat::Urdf if !looks_xml => {
+            "this does not look like URDF (XML): a TOML robot file is loaded as TOML (a .toml file, `Robot.from_toml`)"
+        }
+        _ => return e,
+    };
+    if e.kind == ErrorKind::Syntax || e.kind == ErrorKind::Format {
+        e.help = Some(hint.to_string());
+    }
+    e
+}
+
+/// Puts the robot's tool at the frame called `name`.
+fn choose_tool(loaded: &mut LoadedRobot, name: &str) -> Result<()> {
+    let refuse = |message: String, help: String| {
+        Err(LoadError::new(ErrorKind::Format, message).with_quantity("tool").with_help(help))
+    };
+    let names: Vec<String> = loaded.frame_names().into_iter().map(str::to_string).collect();
+    let (link, offset) = match loaded.frame(name) {
+        Some(scara_core::Frame::Tool) => return Ok(()),
+        Some(scara_core::Frame::Link(i)) => (Some(i), scara_core::nalgebra::Isometry3::identity()),
+        Some(scara_core::Frame::Fixed { link, offset }) => (link, offset),
+        None => {
+            let mut help = format!("a joint, link or frame of the robot: {}", name_list(&names));
+            if let Some(close) = did_you_mean(name, names.iter().map(String::as_str)) {
+                help = format!("did you mean {}? {help}", quote(close));
+            }
+            return refuse(format!("tool {} is not a frame of the robot", quote(name)), help);
+        }
+    };
+    let Some(link) = link else {
+        return refuse(
+            format!("tool {} is fixed to the base: a tool moves with a link", quote(name)),
+            "a link the joints move".into(),
+        );
+    };
+    match loaded.robot.clone().with_tool_on(link, offset) {
+        Ok(robot) => loaded.robot = robot,
+        Err(e) => return refuse(loaded.describe(&e), "a tool of finite pose".into()),
+    }
+    Ok(())
 }
 
 /// Reads a motion file for `robot`: a CSV of samples (`.csv`), or else a TOML

@@ -3,7 +3,8 @@
 
 use std::path::Path;
 
-use scara_core::JointType;
+use scara_core::nalgebra::Isometry3;
+use scara_core::{Frame, JointType};
 
 use crate::error::core_error_message;
 use crate::motion_spec::LoadedMotion;
@@ -66,16 +67,91 @@ pub struct LoadedRobot {
     pub state: Option<JointState>,
     /// Things the loader changed or could not model, one sentence each.
     pub warnings: Vec<String>,
+    /// Inertias no rigid body has (the triangle inequality broken), computed
+    /// as given: one sentence each, naming the file, line, joint and moments.
+    /// `strict` loading refuses them instead.
+    pub physical_warnings: Vec<String>,
+    /// Frames the file names beside the joints' link frames: a URDF's links
+    /// (fixed ones included, merged for their mass) and fixed joints.
+    pub frames: Vec<NamedFrame>,
     /// Which format the robot came from.
     pub format: SourceFormat,
     /// The prescribed motion of the file's `[motion]` table (TOML only).
     pub motion: Option<LoadedMotion>,
 }
 
+/// A named frame welded to a link (or to frame 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedFrame {
+    /// Its name in the file (a URDF link or fixed joint).
+    pub name: String,
+    /// The joint whose link carries it, `None` for frame 0.
+    pub link: Option<usize>,
+    /// Its pose in that link's frame.
+    pub offset: Isometry3<f64>,
+}
+
+impl NamedFrame {
+    /// The frame in the core's terms.
+    pub fn frame(&self) -> Frame {
+        Frame::Fixed { link: self.link, offset: self.offset }
+    }
+}
+
+/// How a robot file is loaded.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Refuse inertias that break the triangle inequality instead of
+    /// warning (a TOML file may also say `strict = true`).
+    pub strict: bool,
+    /// The frame (a joint, URDF link or fixed joint name) to use as the
+    /// tool, instead of the file's.
+    pub tool: Option<String>,
+}
+
 impl LoadedRobot {
+    /// A loaded robot of `robot` and its joint names, nothing else said about it.
+    pub fn new(robot: AnyRobot, name: String, joint_names: Vec<String>, format: SourceFormat) -> Self {
+        LoadedRobot {
+            robot,
+            name,
+            joint_names,
+            state: None,
+            warnings: Vec::new(),
+            physical_warnings: Vec::new(),
+            frames: Vec::new(),
+            format,
+            motion: None,
+        }
+    }
+
     /// The index of the joint named `name`.
     pub fn joint_index(&self, name: &str) -> Option<usize> {
         self.joint_names.iter().position(|n| n == name)
+    }
+
+    /// The frame called `name`: a joint's link frame by the joint's name,
+    /// `"tool"`, `"base"` (frame 0), or a named frame of the file.
+    pub fn frame(&self, name: &str) -> Option<Frame> {
+        if let Some(i) = self.joint_index(name) {
+            return Some(Frame::Link(i));
+        }
+        match name {
+            "tool" => Some(Frame::Tool),
+            "base" => Some(Frame::Fixed { link: None, offset: Isometry3::identity() }),
+            _ => self.frames.iter().find(|f| f.name == name).map(NamedFrame::frame),
+        }
+    }
+
+    /// Every name [`LoadedRobot::frame`] knows, for messages.
+    pub fn frame_names(&self) -> Vec<&str> {
+        let fixed = ["base", "tool"].into_iter();
+        self.joint_names
+            .iter()
+            .map(String::as_str)
+            .chain(fixed)
+            .chain(self.frames.iter().map(|f| f.name.as_str()))
+            .collect()
     }
 
     /// A core error about this robot as one sentence, the joint at fault
@@ -100,7 +176,7 @@ pub fn joint_type_name(kind: JointType) -> &'static str {
 }
 
 /// The same robot in a model of capacity `N` (a small robot runs in a small
-/// scratch): the same joints, gravity, base and tool.
+/// scratch): the same joints, gravity, base, tool and payload.
 ///
 /// # Errors
 /// [`scara_core::Error::TooManyJoints`] when the robot has more than `N` joints.
@@ -110,5 +186,6 @@ pub fn to_capacity<const M: usize, const N: usize>(
     scara_core::Robot::tree(robot.joints())?
         .with_gravity(robot.gravity())?
         .with_base(robot.base())?
-        .with_tool(robot.tool())
+        .with_tool_on(robot.tool_parent(), robot.tool())?
+        .with_payload(robot.payload())
 }

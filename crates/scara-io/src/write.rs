@@ -11,7 +11,7 @@ use std::collections::HashSet;
 use std::fmt::Write as _;
 
 use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
-use scara_core::{JointType, Limits, Link};
+use scara_core::{Drive, JointFriction, JointType, Limits, Link};
 
 use crate::error::escape_controls;
 use crate::pose::to_xyz_rpy;
@@ -25,9 +25,9 @@ struct TreeJoint {
     axis: Vector3<f64>,
     link: Link,
     limits: Limits,
-    viscous: f64,
-    coulomb: f64,
+    friction: JointFriction,
     armature: f64,
+    drive: Drive,
 }
 
 fn rotation_part(pose: &Isometry3<f64>) -> Isometry3<f64> {
@@ -85,7 +85,7 @@ fn shown(name: &str) -> String {
     format!("\"{}\"", escape_controls(name))
 }
 
-/// The tree form, with the tool in the last link's frame, and the base folded
+/// The tree form, with the tool in its link's frame, and the base folded
 /// into the roots' origins when `fold_base`; the joints renamed as
 /// [`writable_names`] says.
 fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64>, Vec<(String, String)>) {
@@ -110,14 +110,14 @@ fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64
                 axis: turn[i].inverse_transform_vector(&Vector3::z()),
                 link: j.link.transformed(&(turn[i].inverse() * j.link_frame)),
                 limits: j.limits,
-                viscous: j.friction.viscous,
-                coulomb: j.friction.coulomb,
+                friction: j.friction,
                 armature: j.armature,
+                drive: j.drive,
             }
         })
         .collect();
-    let last = joints.len() - 1;
-    let tool = turn[last].inverse() * joints[last].link_frame * robot.tool();
+    let on = robot.tool_parent();
+    let tool = turn[on].inverse() * joints[on].link_frame * robot.tool();
     (out, tool, renamed)
 }
 
@@ -240,6 +240,20 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
                 j.name, j.armature
             ));
         }
+        if j.drive != Drive::default() {
+            warnings.push(format!(
+                "URDF has no motors or gears: joint \"{}\"'s drive (gear_ratio, motor_inertia, motor_viscous, \
+                 motor_coulomb) is not written",
+                j.name
+            ));
+        }
+        let [forward, back] = j.friction.coulomb;
+        if forward != -back {
+            warnings.push(format!(
+                "URDF friction is the same both ways: joint \"{}\"'s coulomb [{forward}, {back}] is written as {forward}",
+                j.name
+            ));
+        }
         let _ = writeln!(out, "  <link name=\"{}\">", escape(&link_name(Some(i))));
         inertial_xml(&mut out, &j.link);
         let _ = writeln!(out, "  </link>");
@@ -271,19 +285,28 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
                 "    <limit lower=\"{lower}\" upper=\"{upper}\" effort=\"{effort}\" velocity=\"{velocity}\"/>"
             );
         }
-        if j.viscous != 0.0 || j.coulomb != 0.0 {
-            let _ = writeln!(out, "    <dynamics damping=\"{}\" friction=\"{}\"/>", j.viscous, j.coulomb);
+        if j.friction.viscous != 0.0 || forward != 0.0 {
+            let _ = writeln!(out, "    <dynamics damping=\"{}\" friction=\"{}\"/>", j.friction.viscous, forward);
         }
         if j.armature != 0.0 {
             let _ = writeln!(out, "    <!-- armature {} -->", j.armature);
         }
         let _ = writeln!(out, "  </joint>");
     }
-    if !is_identity(&tool) {
-        let last = joints.len() - 1;
-        let _ = writeln!(out, "  <link name=\"tool_link\"/>");
+    let payload = loaded.robot.payload();
+    let on = loaded.robot.tool_parent();
+    let has_payload = payload != Link::default();
+    if !is_identity(&tool) || on != joints.len() - 1 || has_payload {
+        if has_payload {
+            // A fixed link's mass joins its parent's as the payload joins the tool's link.
+            let _ = writeln!(out, "  <link name=\"tool_link\">");
+            inertial_xml(&mut out, &payload);
+            let _ = writeln!(out, "  </link>");
+        } else {
+            let _ = writeln!(out, "  <link name=\"tool_link\"/>");
+        }
         let _ = writeln!(out, "  <joint name=\"tool\" type=\"fixed\">");
-        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(&link_name(Some(last))));
+        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(&link_name(Some(on))));
         let _ = writeln!(out, "    <child link=\"tool_link\"/>");
         let _ = writeln!(out, "    {}", origin_xml(&tool));
         let _ = writeln!(out, "  </joint>");
@@ -327,6 +350,18 @@ fn toml_pose(pose: &Isometry3<f64>) -> String {
     format!("{{ xyz = {}, rpy = {} }}", toml_list(&xyz), toml_list(&rpy))
 }
 
+/// A pose on the link of the joint named `joint`.
+fn toml_pose_on(pose: &Isometry3<f64>, joint: &str) -> String {
+    let (xyz, rpy) = to_xyz_rpy(pose);
+    format!("{{ xyz = {}, rpy = {}, link = {} }}", toml_list(&xyz), toml_list(&rpy), toml_string(joint))
+}
+
+/// `[ixx, iyy, izz, ixy, ixz, iyz]` about the centre of mass.
+fn toml_inertia(link: &Link) -> String {
+    let m = &link.inertia;
+    toml_list(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]])
+}
+
 /// The robot as a TOML robot file with `convention = "urdf"`: each joint's
 /// origin (xyz, rpy) and axis in its parent's link frame, angles in radians.
 /// Every robot can be written so, chains and trees alike.
@@ -356,8 +391,18 @@ pub fn to_toml(loaded: &LoadedRobot) -> String {
     if !is_identity(&robot.base()) {
         let _ = writeln!(out, "base = {}", toml_pose(&robot.base()));
     }
-    if !is_identity(&tool) {
+    let on = robot.tool_parent();
+    if on != joints.len() - 1 {
+        let _ = writeln!(out, "tool = {}", toml_pose_on(&tool, &joints[on].name));
+    } else if !is_identity(&tool) {
         let _ = writeln!(out, "tool = {}", toml_pose(&tool));
+    }
+    let payload = robot.payload();
+    if payload != Link::default() {
+        let _ = writeln!(out, "\n[payload]");
+        let _ = writeln!(out, "mass = {:?}", payload.mass);
+        let _ = writeln!(out, "com = {}", toml_list(payload.com.as_slice()));
+        let _ = writeln!(out, "inertia = {}", toml_inertia(&payload));
     }
     for (i, j) in joints.iter().enumerate() {
         let _ = writeln!(out, "\n[[joints]]");
@@ -373,15 +418,24 @@ pub fn to_toml(loaded: &LoadedRobot) -> String {
         let _ = writeln!(out, "axis = {}", toml_list(j.axis.as_slice()));
         let _ = writeln!(out, "mass = {:?}", j.link.mass);
         let _ = writeln!(out, "com = {}", toml_list(j.link.com.as_slice()));
-        let m = &j.link.inertia;
-        let _ = writeln!(
-            out,
-            "inertia = {}",
-            toml_list(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]])
-        );
-        for (key, v) in [("viscous", j.viscous), ("coulomb", j.coulomb), ("armature", j.armature)] {
-            if v != 0.0 {
+        let _ = writeln!(out, "inertia = {}", toml_inertia(&j.link));
+        let d = &j.drive;
+        for (key, v, unset) in [
+            ("viscous", j.friction.viscous, 0.0),
+            ("armature", j.armature, 0.0),
+            ("gear_ratio", d.gear_ratio, 1.0),
+            ("motor_inertia", d.motor_inertia, 0.0),
+            ("motor_viscous", d.motor_viscous, 0.0),
+        ] {
+            if v != unset {
                 let _ = writeln!(out, "{key} = {v:?}");
+            }
+        }
+        for (key, [forward, back]) in [("coulomb", j.friction.coulomb), ("motor_coulomb", d.motor_coulomb)] {
+            if forward == -back && forward != 0.0 {
+                let _ = writeln!(out, "{key} = {forward:?}");
+            } else if forward != -back {
+                let _ = writeln!(out, "{key} = {}", toml_list(&[forward, back]));
             }
         }
         if let Some(p) = j.limits.position {

@@ -6,20 +6,20 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
-use scara_core::{Joint, JointFriction, JointType, Limits, Link};
-use scara_io::{AnyRobot, JointState, LoadedMotion, LoadedRobot, SourceFormat};
+use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
+use scara_io::{AnyRobot, JointState, LoadedMotion, LoadedRobot, NamedFrame, SourceFormat};
 
 use crate::errors::core_error;
 
 /// The version of the pickled form, first in it.
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 
 /// A pose as (qw, qx, qy, qz, x, y, z): its unit quaternion and translation.
 type Pose = [f64; 7];
 
 /// One joint's numbers: type, parent, placement, link frame, mass, com,
-/// inertia (row-major), viscous, Coulomb, armature, position, velocity and
-/// effort limits.
+/// inertia (row-major), viscous, Coulomb, armature and drive (gear ratio,
+/// motor inertia, viscous and Coulomb), position, velocity and effort limits.
 type JointNumbers = (
     String,
     Option<usize>,
@@ -28,12 +28,26 @@ type JointNumbers = (
     f64,
     [f64; 3],
     [f64; 9],
-    (f64, f64, f64),
+    (f64, [f64; 2], f64, (f64, f64, f64, [f64; 2])),
     (Option<[f64; 2]>, Option<f64>, Option<f64>),
 );
 
-/// The core robot's numbers: gravity, base, tool and the joints.
-pub type RobotNumbers = ([f64; 3], Pose, Pose, Vec<JointNumbers>);
+/// A link's mass, centre of mass and inertia (row-major).
+type LinkNumbers = (f64, [f64; 3], [f64; 9]);
+
+/// The core robot's numbers: gravity, base, tool, the joints, the joint
+/// carrying the tool and the payload.
+pub type RobotNumbers = ([f64; 3], Pose, Pose, Vec<JointNumbers>, usize, LinkNumbers);
+
+fn link_numbers(link: &Link) -> LinkNumbers {
+    let mut inertia = [0.0; 9];
+    inertia.copy_from_slice(link.inertia.transpose().as_slice());
+    (link.mass, [link.com.x, link.com.y, link.com.z], inertia)
+}
+
+fn from_link_numbers((mass, com, inertia): LinkNumbers) -> Link {
+    Link::new(mass, Vector3::from(com), Matrix3::from_row_slice(&inertia))
+}
 
 fn pose(p: &Isometry3<f64>) -> Pose {
     let q = p.rotation.quaternion();
@@ -53,30 +67,36 @@ pub fn robot_numbers(robot: &AnyRobot) -> RobotNumbers {
         .joints()
         .iter()
         .map(|j| {
-            let m = j.link.inertia.transpose();
-            let mut inertia = [0.0; 9];
-            inertia.copy_from_slice(m.as_slice());
+            let (mass, com, inertia) = link_numbers(&j.link);
+            let d = &j.drive;
             (
                 scara_io::joint_type_name(j.kind).to_string(),
                 j.parent,
                 pose(&j.placement),
                 pose(&j.link_frame),
-                j.link.mass,
-                [j.link.com.x, j.link.com.y, j.link.com.z],
+                mass,
+                com,
                 inertia,
-                (j.friction.viscous, j.friction.coulomb, j.armature),
+                (
+                    j.friction.viscous,
+                    j.friction.coulomb,
+                    j.armature,
+                    (d.gear_ratio, d.motor_inertia, d.motor_viscous, d.motor_coulomb),
+                ),
                 (j.limits.position, j.limits.velocity, j.limits.effort),
             )
         })
         .collect();
-    ([g.x, g.y, g.z], pose(&robot.base()), pose(&robot.tool()), joints)
+    let payload = link_numbers(&robot.payload());
+    ([g.x, g.y, g.z], pose(&robot.base()), pose(&robot.tool()), joints, robot.tool_parent(), payload)
 }
 
 /// The core robot of `numbers`, checked as every robot is.
 pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String]) -> PyResult<AnyRobot> {
-    let (gravity, base, tool, joints) = numbers;
+    let (gravity, base, tool, joints, tool_parent, payload) = numbers;
     let mut built = Vec::with_capacity(joints.len());
-    for (kind, parent, placement, link_frame, mass, com, inertia, (viscous, coulomb, armature), limits) in joints {
+    for (kind, parent, placement, link_frame, mass, com, inertia, (viscous, coulomb, armature, drive), limits) in joints
+    {
         let kind = match kind.as_str() {
             "revolute" => JointType::Revolute,
             "prismatic" => JointType::Prismatic,
@@ -85,15 +105,18 @@ pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String
         let mut joint = Joint::new(kind, from_pose(&placement));
         joint.parent = parent;
         joint.link_frame = from_pose(&link_frame);
-        joint.link = Link::new(mass, Vector3::from(com), Matrix3::from_row_slice(&inertia));
+        joint.link = from_link_numbers((mass, com, inertia));
         joint.friction = JointFriction { viscous, coulomb };
         joint.armature = armature;
+        let (gear_ratio, motor_inertia, motor_viscous, motor_coulomb) = drive;
+        joint.drive = Drive { gear_ratio, motor_inertia, motor_viscous, motor_coulomb };
         joint.limits = Limits { position: limits.0, velocity: limits.1, effort: limits.2 };
         built.push(joint);
     }
     let made = AnyRobot::tree(&built)
         .and_then(|r| r.with_base(from_pose(&base)))
-        .and_then(|r| r.with_tool(from_pose(&tool)))
+        .and_then(|r| r.with_tool_on(tool_parent, from_pose(&tool)))
+        .and_then(|r| r.with_payload(from_link_numbers(payload)))
         .and_then(|r| r.with_gravity(Vector3::from(gravity)));
     made.map_err(|e| core_error(py, &e, names))
 }
@@ -116,6 +139,8 @@ pub fn loaded_state<'py>(
         state,
         motion,
         duration,
+        loaded.physical_warnings.clone(),
+        loaded.frames.iter().map(|f| (f.name.clone(), f.link, pose(&f.offset))).collect::<Vec<_>>(),
     )
         .into_pyobject(py)
 }
@@ -130,6 +155,8 @@ type LoadedNumbers = (
     Option<(Vec<f64>, Vec<f64>, Vec<f64>)>,
     Option<Py<PyAny>>,
     Option<f64>,
+    Vec<String>,
+    Vec<(String, Option<usize>, Pose)>,
 );
 
 /// The `LoadedRobot` of a pickled form; `motion_spec` reads the motion's object.
@@ -138,7 +165,7 @@ pub fn loaded_from_state(
     state: &Bound<'_, PyAny>,
     motion_spec: impl Fn(&Bound<'_, PyAny>) -> PyResult<scara_io::MotionSpec>,
 ) -> PyResult<LoadedRobot> {
-    let (version, name, joint_names, format, warnings, numbers, joint_state, motion, duration): LoadedNumbers =
+    let (version, name, joint_names, format, warnings, numbers, joint_state, motion, duration, physical, frames): LoadedNumbers =
         state.extract()?;
     if version != VERSION {
         return Err(PyValueError::new_err(format!(
@@ -151,6 +178,12 @@ pub fn loaded_from_state(
         Some(m) => Some(LoadedMotion { spec: motion_spec(m.bind(py))?, duration }),
         None => None,
     };
-    let state = joint_state.map(|(q, qd, qdd)| JointState { q, qd, qdd });
-    Ok(LoadedRobot { robot, name, joint_names, state, warnings, format, motion })
+    let mut loaded = LoadedRobot::new(robot, name, joint_names, format);
+    loaded.state = joint_state.map(|(q, qd, qdd)| JointState { q, qd, qdd });
+    loaded.motion = motion;
+    loaded.warnings = warnings;
+    loaded.physical_warnings = physical;
+    loaded.frames =
+        frames.into_iter().map(|(name, link, offset)| NamedFrame { name, link, offset: from_pose(&offset) }).collect();
+    Ok(loaded)
 }

@@ -142,15 +142,7 @@ impl ComputedTorque {
         let model = match spec.model() {
             Some(robot) => {
                 let names = (1..=robot.dof()).map(|i| format!("j{i}")).collect();
-                let loaded = LoadedRobot {
-                    robot: AnyRobot::clone(robot),
-                    name: "model".to_string(),
-                    joint_names: names,
-                    state: None,
-                    warnings: Vec::new(),
-                    format: SourceFormat::Toml,
-                    motion: None,
-                };
+                let loaded = LoadedRobot::new(AnyRobot::clone(robot), "model".to_string(), names, SourceFormat::Toml);
                 Py::new(py, PyRobot::new(loaded))?.into_bound(py).into_any()
             }
             None => py.None().into_bound(py),

@@ -33,6 +33,7 @@ struct JointInfo {
     limits: LimitsInfo,
     friction: FrictionInfo,
     armature: f64,
+    drive: DriveInfo,
     mass: f64,
     com: [f64; 3],
     /// [ixx, iyy, izz, ixy, ixz, iyz] about the centre of mass.
@@ -49,7 +50,25 @@ struct LimitsInfo {
 #[derive(Serialize)]
 struct FrictionInfo {
     viscous: f64,
-    coulomb: f64,
+    /// At q̇ > 0 and at q̇ < 0, signed as it adds to τ.
+    coulomb: [f64; 2],
+}
+
+#[derive(Serialize)]
+struct DriveInfo {
+    gear_ratio: f64,
+    motor_inertia: f64,
+    motor_viscous: f64,
+    motor_coulomb: [f64; 2],
+}
+
+/// A Coulomb friction as the table shows it: one number when it is the same both ways.
+fn coulomb_text([forward, back]: [f64; 2]) -> String {
+    if forward == -back {
+        fixed(forward)
+    } else {
+        format!("{}/{}", fixed(forward), fixed(back))
+    }
 }
 
 pub fn run(path: &Path) -> Result<InfoReport, Failure> {
@@ -73,6 +92,12 @@ pub fn run(path: &Path) -> Result<InfoReport, Failure> {
                 },
                 friction: FrictionInfo { viscous: j.friction.viscous, coulomb: j.friction.coulomb },
                 armature: j.armature,
+                drive: DriveInfo {
+                    gear_ratio: j.drive.gear_ratio,
+                    motor_inertia: j.drive.motor_inertia,
+                    motor_viscous: j.drive.motor_viscous,
+                    motor_coulomb: j.drive.motor_coulomb,
+                },
                 mass: j.link.mass,
                 com: [j.link.com.x, j.link.com.y, j.link.com.z],
                 inertia: [m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]],
@@ -111,7 +136,7 @@ impl Report for InfoReport {
                 j.parent.as_deref().unwrap_or("base").into(),
                 limits_text(j.limits.position).into(),
                 j.friction.viscous.into(),
-                j.friction.coulomb.into(),
+                coulomb_text(j.friction.coulomb).into(),
                 j.armature.into(),
                 j.mass.into(),
             ]);

@@ -9,7 +9,7 @@ use lines::{joint_at, key_at};
 
 /// Keys of the robot file's top level, for "did you mean".
 pub(crate) const TOP_KEYS: &[&str] =
-    &["name", "convention", "angles", "gravity", "base", "tool", "joints", "state", "motion"];
+    &["name", "convention", "angles", "gravity", "base", "tool", "strict", "payload", "joints", "state", "motion"];
 /// Keys of a `[[joints]]` table, for "did you mean".
 pub(crate) const JOINT_KEYS: &[&str] = &[
     "name",
@@ -28,6 +28,10 @@ pub(crate) const JOINT_KEYS: &[&str] = &[
     "viscous",
     "coulomb",
     "armature",
+    "gear_ratio",
+    "motor_inertia",
+    "motor_viscous",
+    "motor_coulomb",
     "limits",
     "velocity_limit",
     "effort_limit",

@@ -3,7 +3,7 @@
 use std::ops::Range;
 
 use scara_core::nalgebra::Vector3;
-use scara_core::{Joint, JointType, Limits, Link};
+use scara_core::{Drive, Joint, JointType, Limits, Link};
 
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::pose::{axis_joint, from_xyz_rpy};
@@ -86,13 +86,19 @@ pub(super) fn read_joint(
         None => Link::point_mass(mass, com),
         Some(v) => {
             r.spans.push(("inertia", v.span()));
-            inertia(v, mass, com, name)?
+            inertia(v, mass, com, Some(name))?
         }
     };
     let per = if kind == JointType::Revolute { angle } else { 1.0 };
     joint.friction.viscous = r.number("viscous", &j.viscous, 0.0, "viscous: N·m·s/rad or N·s/m, zero or positive")?;
-    joint.friction.coulomb = r.number("coulomb", &j.coulomb, 0.0, "coulomb: N·m or N, zero or positive")?;
+    joint.friction.coulomb = r.coulomb("coulomb", &j.coulomb)?;
     joint.armature = r.number("armature", &j.armature, 0.0, "armature: kg·m² or kg, zero or positive")?;
+    joint.drive = Drive {
+        gear_ratio: r.number("gear_ratio", &j.gear_ratio, 1.0, "gear_ratio: motor speed over joint speed")?,
+        motor_inertia: r.number("motor_inertia", &j.motor_inertia, 0.0, "motor_inertia: kg·m², motor side")?,
+        motor_viscous: r.number("motor_viscous", &j.motor_viscous, 0.0, "motor_viscous: N·m·s/rad, motor side")?,
+        motor_coulomb: r.coulomb("motor_coulomb", &j.motor_coulomb)?,
+    };
     let limits_help =
         "limits = [lower, upper], in the file's `angles` unit (revolute) or m (prismatic); -inf or inf: no limit that side";
     let position = match &j.limits {

@@ -8,12 +8,12 @@ use std::sync::Arc;
 use toml::Spanned;
 
 use scara_core::nalgebra::Vector3;
-use scara_core::JointType;
+use scara_core::{JointType, Link};
 
-use crate::build::{build_robot, RobotBuild};
-use crate::error::{name_list, quote, ErrorKind, LoadError, Result};
+use crate::build::{build_robot, Built, RobotBuild};
+use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
-use crate::robot::{JointState, LoadedRobot, SourceFormat, CAPACITY};
+use crate::robot::{JointState, SourceFormat, CAPACITY};
 use crate::toml_messages::{default_name, parse_error, plural};
 
 mod joint;
@@ -24,11 +24,12 @@ mod spans;
 
 use joint::read_joint;
 use reader::Reader;
-use schema::{AngleUnit, Convention, FileToml, Joints, StateToml};
+use schema::{AngleUnit, Convention, FileToml, Joints, PayloadToml, StateToml};
+use shapes::inertia;
 use spans::{FileSpans, JointSpans};
 
 /// Loads a robot from the text of a TOML robot file.
-pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
+pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     let file: FileToml = toml::from_str(text).map_err(|e| parse_error(&e, text))?;
     // The joints are counted first: a file of very many is refused before any work.
     let no_joints = |span| {
@@ -63,6 +64,11 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
         reader.vector("gravity", &file.gravity, [0.0, 0.0, -9.81], "gravity = [x, y, z] in m/s², world frame")?;
     let base = reader.pose("base", &file.base, angle)?;
     let tool = reader.pose("tool", &file.tool, angle)?;
+    let payload = match &file.payload {
+        None => Link::default(),
+        Some(p) => read_payload(p, &mut reader)?,
+    };
+    let strict = file.strict.as_ref().is_some_and(|s| *s.get_ref());
     if let Some(n) = &file.name {
         check_name(n.get_ref(), n.span(), "the robot's name", None)?;
     }
@@ -107,12 +113,60 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<LoadedRobot> {
         }
     };
     let name = file.name.as_ref().map_or_else(|| "robot".to_string(), |n| n.get_ref().clone());
-    let build = RobotBuild { joints, names, gravity: Vector3::from(gravity), base, tool };
-    let mut loaded = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
-    loaded.state = state;
-    loaded.motion = motion;
-    loaded.warnings = warnings;
-    Ok(loaded)
+    let tool_parent = tool_link(&file, &names)?;
+    let build = RobotBuild {
+        gravity: Vector3::from(gravity),
+        base,
+        tool,
+        tool_parent,
+        payload,
+        ..RobotBuild::new(joints, names)
+    };
+    let mut built = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
+    built.loaded.state = state;
+    built.loaded.motion = motion;
+    built.loaded.warnings = warnings;
+    built.strict = strict;
+    Ok(built)
+}
+
+/// The joint whose link carries the tool, when `tool` names one (`link = "…"`).
+fn tool_link(file: &FileToml, names: &[String]) -> Result<Option<usize>> {
+    if let Some(link) = file.base.as_ref().and_then(|b| b.get_ref().link.as_ref()) {
+        return Err(LoadError::new(ErrorKind::Format, "base has no `link`: the base is frame 0 in the world")
+            .with_span(link.span())
+            .with_quantity("base")
+            .with_help("base = { xyz = [x, y, z], rpy = [roll, pitch, yaw] }"));
+    }
+    let Some(link) = file.tool.as_ref().and_then(|t| t.get_ref().link.as_ref()) else { return Ok(None) };
+    match names.iter().position(|n| n == link.get_ref()) {
+        Some(i) => Ok(Some(i)),
+        None => {
+            let mut help = format!("link = the name of the joint whose link carries the tool: {}", name_list(names));
+            if let Some(close) = did_you_mean(link.get_ref(), names.iter().map(String::as_str)) {
+                help = format!("did you mean \"{close}\"? {help}");
+            }
+            Err(LoadError::new(ErrorKind::Format, format!("tool link {} is not a joint", quote(link.get_ref())))
+                .with_span(link.span())
+                .with_quantity("tool")
+                .with_help(help))
+        }
+    }
+}
+
+/// The `[payload]` table: mass, centre of mass in the tool frame, inertia
+/// about it (components or a shape, as a link's).
+fn read_payload(p: &Spanned<PayloadToml>, reader: &mut Reader<'_>) -> Result<Link> {
+    reader.spans.push(("payload", p.span()));
+    let t = p.get_ref();
+    let mut inner = Vec::new();
+    let mut r = Reader { joint: None, spans: &mut inner };
+    let mass = r.number("mass", &t.mass, 0.0, "payload mass: kg, zero or positive")?;
+    let com = Vector3::from(r.vector("com", &t.com, [0.0; 3], "payload com = [x, y, z] in m, in the tool frame")?);
+    match &t.inertia {
+        None => Ok(Link::point_mass(mass, com)),
+        Some(v) => inertia(v, mass, com, None),
+    }
 }
 
 /// The most characters of a name.

@@ -51,6 +51,34 @@ impl Reader<'_> {
         self.numbers(key, value, default, what, |x| x.is_finite())
     }
 
+    /// A Coulomb friction: one magnitude f (the same both ways, [f, −f]), or
+    /// `[at q̇ > 0, at q̇ < 0]` signed as it adds to τ.
+    pub(super) fn coulomb(&mut self, key: &'static str, value: &Option<Spanned<toml::Value>>) -> Result<[f64; 2]> {
+        let Some(v) = value else { return Ok([0.0; 2]) };
+        self.spans.push((key, v.span()));
+        let what = format!(
+            "{key} = f in N·m or N, the same both ways, or {key} = [positive, negative]: the friction at q̇ > 0 \
+             (≥ 0) and at q̇ < 0 (≤ 0), signed as it adds to τ"
+        );
+        let number = |x: &toml::Value| match x {
+            toml::Value::Float(x) => Some(*x),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        };
+        let pair = match v.get_ref() {
+            toml::Value::Array(items) if items.len() == 2 => match (number(&items[0]), number(&items[1])) {
+                (Some(p), Some(n)) => Some([p, n]),
+                _ => None,
+            },
+            x => number(x).map(|f| [f, -f]),
+        };
+        match pair {
+            Some(pair) if pair.iter().all(|x| x.is_finite()) => Ok(pair),
+            Some(_) => Err(self.fault(key, v.span(), format!("{key} is not a finite number"), &what)),
+            None => Err(self.fault(key, v.span(), format!("{key} is neither a number nor two numbers"), &what)),
+        }
+    }
+
     /// Position limits: finite numbers, or ±inf for no limit on that side.
     pub(super) fn limits(&mut self, value: &Option<Spanned<Vec<f64>>>, what: &str) -> Result<[f64; 2]> {
         self.numbers("limits", value, [0.0; 2], what, |x| !x.is_nan())

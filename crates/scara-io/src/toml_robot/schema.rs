@@ -21,6 +21,8 @@ pub(super) struct FileToml {
     pub(super) gravity: Option<Spanned<Vec<f64>>>,
     pub(super) base: Option<Spanned<PoseToml>>,
     pub(super) tool: Option<Spanned<PoseToml>>,
+    pub(super) strict: Option<Spanned<bool>>,
+    pub(super) payload: Option<Spanned<PayloadToml>>,
     pub(super) joints: Option<Spanned<Joints>>,
     pub(super) state: Option<StateToml>,
     pub(super) motion: Option<Spanned<MotionToml>>,
@@ -99,12 +101,24 @@ pub(super) enum KindToml {
     Prismatic,
 }
 
-/// `base` and `tool`: `{ xyz = [x, y, z], rpy = [roll, pitch, yaw] }`.
+/// `base` and `tool`: `{ xyz = [x, y, z], rpy = [roll, pitch, yaw] }`; the
+/// tool may name the joint whose link carries it (`link = "elbow"`; the
+/// last joint's by default).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct PoseToml {
     pub(super) xyz: Option<Spanned<Vec<f64>>>,
     pub(super) rpy: Option<Spanned<Vec<f64>>>,
+    pub(super) link: Option<Spanned<String>>,
+}
+
+/// The `[payload]` table: a body fixed to the tool frame.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct PayloadToml {
+    pub(super) mass: Option<Spanned<f64>>,
+    pub(super) com: Option<Spanned<Vec<f64>>>,
+    pub(super) inertia: Option<Spanned<toml::Value>>,
 }
 
 /// One `[[joints]]` table.
@@ -126,8 +140,12 @@ pub(super) struct JointToml {
     pub(super) com: Option<Spanned<Vec<f64>>>,
     pub(super) inertia: Option<Spanned<toml::Value>>,
     pub(super) viscous: Option<Spanned<f64>>,
-    pub(super) coulomb: Option<Spanned<f64>>,
+    pub(super) coulomb: Option<Spanned<toml::Value>>,
     pub(super) armature: Option<Spanned<f64>>,
+    pub(super) gear_ratio: Option<Spanned<f64>>,
+    pub(super) motor_inertia: Option<Spanned<f64>>,
+    pub(super) motor_viscous: Option<Spanned<f64>>,
+    pub(super) motor_coulomb: Option<Spanned<toml::Value>>,
     pub(super) limits: Option<Spanned<Vec<f64>>>,
     pub(super) velocity_limit: Option<Spanned<f64>>,
     pub(super) effort_limit: Option<Spanned<f64>>,

@@ -12,13 +12,15 @@ const INERTIA_HELP: &str = "inertia = [ixx, iyy, izz, ixy, ixz, iyz] in kg·m² 
 { box = { size = [0.1, 0.1, 0.5] } }, { sphere = { radius = 0.1 } }";
 
 /// The link's inertia about its centre of mass, from components or a shape.
-pub(super) fn inertia(value: &Spanned<toml::Value>, mass: f64, com: Vector3<f64>, joint: &str) -> Result<Link> {
+/// The payload's (`joint` is `None`) or a joint's link's.
+pub(super) fn inertia(value: &Spanned<toml::Value>, mass: f64, com: Vector3<f64>, joint: Option<&str>) -> Result<Link> {
     let fault = |message: String| {
-        LoadError::new(ErrorKind::Format, message)
+        let mut e = LoadError::new(ErrorKind::Format, message)
             .with_span(value.span())
-            .with_joint(joint)
             .with_quantity("inertia")
-            .with_help(INERTIA_HELP)
+            .with_help(INERTIA_HELP);
+        e.joint = joint.map(str::to_string);
+        e
     };
     let number = |v: &toml::Value, what: &str| -> Result<f64> {
         let x = match v {

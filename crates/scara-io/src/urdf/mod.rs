@@ -12,9 +12,9 @@ use std::sync::Arc;
 
 use scara_core::Quantity;
 
-use crate::build::build_robot;
+use crate::build::{build_robot, Built};
 use crate::error::Result;
-use crate::robot::{LoadedRobot, SourceFormat};
+use crate::robot::SourceFormat;
 
 mod document;
 mod elements;
@@ -24,7 +24,7 @@ mod tree;
 mod tests;
 
 /// Loads a robot from URDF text.
-pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
+pub(crate) fn load(text: &Arc<str>) -> Result<Built> {
     let doc = document::parse(text)?;
     let robot = document::robot(&doc)?;
     let elements = elements::read(robot)?;
@@ -45,7 +45,7 @@ pub(crate) fn load(text: &Arc<str>) -> Result<LoadedRobot> {
             _ => spans.joint.clone(),
         })
     };
-    let mut loaded = build_robot(build, name, SourceFormat::Urdf, locate)?;
-    loaded.warnings = warnings;
-    Ok(loaded)
+    let mut built = build_robot(build, name, SourceFormat::Urdf, locate)?;
+    built.loaded.warnings = warnings;
+    Ok(built)
 }

@@ -24,7 +24,7 @@ fn load(text: &str) -> Result<LoadedRobot, LoadError> {
     // As `load_str` does: the text attached, for the line and column.
     on_stack(8 << 10, move || {
         let text: Arc<str> = Arc::from(text);
-        super::load(&text).map_err(|e| e.with_source(&text))
+        super::load(&text).map(|b| b.loaded).map_err(|e| e.with_source(&text))
     })
 }
 

@@ -13,7 +13,7 @@ use scara_core::{Joint, JointType, Limits, Link};
 use crate::build::{build_robot, RobotBuild};
 use crate::error::{did_you_mean, ErrorKind, LoadError, Result};
 use crate::pose::axis_joint;
-use crate::robot::{SourceFormat, CAPACITY};
+use crate::robot::{NamedFrame, SourceFormat, CAPACITY};
 use crate::urdf::document::{line_at, quoted};
 use crate::urdf::elements::{Elements, JointElement, Kind, LinkElement};
 
@@ -107,7 +107,7 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
             joints.iter().filter(|j| j.kind != Kind::Fixed).nth(CAPACITY).map_or(span.clone(), |j| j.span.clone());
         return Err(LoadError::new(ErrorKind::Format, e.to_string()).with_span(past));
     }
-    let walk = Walk::run(&links, &joints, &topology, &joint_index)?;
+    let mut walk = Walk::run(&links, &joints, &topology, &joint_index)?;
     if let Some(unreached) = (0..joints.len()).find(|&j| !walk.reached[j]) {
         return Err(topology.loop_error(&joints, unreached));
     }
@@ -116,7 +116,7 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
             .with_span(span.clone())
             .with_help("at least one revolute, continuous or prismatic joint"));
     }
-    warnings.extend(walk.warnings);
+    warnings.extend(std::mem::take(&mut walk.warnings));
     for (b, source) in walk.sources.iter().enumerate() {
         if !walk.massive[b] {
             let joint = &joints[*source];
@@ -142,13 +142,9 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
         })
         .collect();
     let names = walk.sources.iter().map(|&j| joints[j].name.to_string()).collect();
-    let build = RobotBuild {
-        joints: walk.joints,
-        names,
-        gravity: Vector3::new(0.0, 0.0, -9.81),
-        base: Isometry3::identity(),
-        tool: Isometry3::identity(),
-    };
+    let (tool_parent, tool) = walk.default_tool();
+    let frames = walk.frames.into_iter().map(|(frame, _)| frame).collect();
+    let build = RobotBuild { tool, tool_parent: Some(tool_parent), frames, ..RobotBuild::new(walk.joints, names) };
     Ok(Model { build, spans, warnings })
 }
 
@@ -164,13 +160,7 @@ fn check_link(link: &LinkElement<'_>, parent: Option<&JointElement<'_>>) -> Resu
         return Ok(());
     }
     // The fault in the loader's own words: the same validation, on this link alone.
-    let build = RobotBuild {
-        joints: vec![alone],
-        names: parent.map(|j| j.name.to_string()).into_iter().collect(),
-        gravity: Vector3::new(0.0, 0.0, -9.81),
-        base: Isometry3::identity(),
-        tool: Isometry3::identity(),
-    };
+    let build = RobotBuild::new(vec![alone], parent.map(|j| j.name.to_string()).into_iter().collect());
     match build_robot(build, String::new(), SourceFormat::Urdf, |_, _| Some(link.span.clone())) {
         Ok(_) => Ok(()),
         Err(mut e) => {
@@ -331,6 +321,11 @@ struct Walk {
     massive: Vec<bool>,
     reached: Vec<bool>,
     warnings: Vec<String>,
+    /// Each model joint's count of moving joints from the base to it, itself included.
+    chain_length: Vec<usize>,
+    /// Every link and fixed joint as a named frame, in walk order, with its
+    /// depth: the number of joints, fixed ones included, from the root.
+    frames: Vec<(NamedFrame, usize)>,
 }
 
 /// A joint to visit: it hangs from the body of model joint `owner` (`None`:
@@ -339,6 +334,8 @@ struct Visit {
     joint: usize,
     owner: Option<usize>,
     parent_in_owner: Isometry3<f64>,
+    /// Joints from the root to this one, itself included.
+    depth: usize,
 }
 
 impl Walk {
@@ -354,14 +351,27 @@ impl Walk {
             massive: Vec::new(),
             reached: vec![false; joints.len()],
             warnings: Vec::new(),
+            chain_length: Vec::new(),
+            frames: Vec::new(),
         };
-        let below = |link: usize, owner: Option<usize>, frame: Isometry3<f64>| {
-            topology.children[link].iter().rev().map(move |&joint| Visit { joint, owner, parent_in_owner: frame })
+        let below = |link: usize, owner: Option<usize>, frame: Isometry3<f64>, depth: usize| {
+            topology.children[link].iter().rev().map(move |&joint| Visit {
+                joint,
+                owner,
+                parent_in_owner: frame,
+                depth: depth + 1,
+            })
         };
+        let named = |name: &str, link: Option<usize>, offset: Isometry3<f64>| NamedFrame {
+            name: name.to_string(),
+            link,
+            offset,
+        };
+        walk.frames.push((named(links[topology.root].name, None, Isometry3::identity()), 0));
         // Children go on the stack last first, so that they come off in order:
         // the preorder of the recursive walk, without its recursion.
-        let mut stack: Vec<Visit> = below(topology.root, None, Isometry3::identity()).collect();
-        while let Some(Visit { joint: j, owner, parent_in_owner }) = stack.pop() {
+        let mut stack: Vec<Visit> = below(topology.root, None, Isometry3::identity(), 0).collect();
+        while let Some(Visit { joint: j, owner, parent_in_owner, depth }) = stack.pop() {
             walk.reached[j] = true;
             let joint = &joints[j];
             let child = topology.child[j];
@@ -404,12 +414,33 @@ impl Walk {
                     walk.joints.push(model);
                     walk.sources.push(j);
                     walk.massive.push(body.is_some());
+                    walk.chain_length.push(1 + owner.map_or(0, |o| walk.chain_length[o]));
                     (Some(walk.joints.len() - 1), Isometry3::identity())
                 }
             };
-            stack.extend(below(child, owner, frame));
+            walk.frames.push((named(links[child].name, owner, frame), depth));
+            if joint.kind == Kind::Fixed {
+                walk.frames.push((named(joint.name, owner, frame), depth));
+            }
+            stack.extend(below(child, owner, frame, depth));
         }
         Ok(walk)
+    }
+
+    /// The tool by default: the deepest link (fixed links included) on the
+    /// link of the main chain's last joint, the moving joint with the most
+    /// moving joints above it (the first such in walk order). For UR arms
+    /// that is `tool0`.
+    fn default_tool(&self) -> (usize, Isometry3<f64>) {
+        let longest = self.chain_length.iter().copied().max().unwrap_or(0);
+        let last = self.chain_length.iter().position(|&n| n == longest).unwrap_or(0);
+        let mut tool: Option<(usize, Isometry3<f64>)> = None;
+        for (frame, depth) in &self.frames {
+            if frame.link == Some(last) && tool.is_none_or(|(deepest, _)| *depth > deepest) {
+                tool = Some((*depth, frame.offset));
+            }
+        }
+        (last, tool.map_or(Isometry3::identity(), |(_, offset)| offset))
     }
 
     /// The model joint of a moving URDF joint.
@@ -465,7 +496,7 @@ impl Walk {
         };
         if let Some(([damping, friction], _)) = joint.dynamics {
             model.friction.viscous = damping;
-            model.friction.coulomb = friction;
+            model.friction.coulomb = [friction, -friction];
         }
         if let Some((target, _)) = joint.mimic {
             let missing = if joint_index.contains_key(target) { "" } else { ", which is not a joint of this file" };
