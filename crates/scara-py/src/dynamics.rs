@@ -6,17 +6,19 @@ use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
     closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, kinetic_energy,
-    lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into, velocity_terms_into, Quantity,
-    ScaraParameters,
+    lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into, rnea_with_wrenches_into,
+    velocity_terms_into, Quantity, ScaraParameters,
 };
 
 use crate::compute::{
     compute, compute_chunks, compute_parts, joint_vectors, Output, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW,
 };
 use crate::errors::core_error;
+use crate::external::WrenchArgs;
 use crate::layout::transpose_square;
 use crate::model::friction_switch;
 use crate::robot::PyRobot;
+use crate::states::{common_batch, state_arg};
 
 #[pymethods]
 impl PyRobot {
@@ -28,9 +30,16 @@ impl PyRobot {
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
     ///     qd: joint velocities, rad/s or m/s; same shapes.
     ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
-    ///     friction: include joint friction (viscous b·q̇ and Coulomb
-    ///         f_c·sign(q̇)); False leaves it out. Armature is part of the
-    ///         model and always included.
+    ///     friction: include joint friction (viscous and Coulomb, the
+    ///         joint's and its drive's, reflected); False leaves it out.
+    ///         Armature and motor inertia are part of the model and always
+    ///         included.
+    ///     tool_wrench: ``[fx, fy, fz, mx, my, mz]`` (N, N·m) exerted by the
+    ///         environment on the tool, in world axes, the moment about the
+    ///         tool frame's origin: τ = τ₀ − Jᵀw with ``jacobian``'s rows.
+    ///         Shape (6,), or (N, 6) with a batch of N states.
+    ///     link_wrenches: one such wrench on each link, the moment about that
+    ///         link frame's origin; shape (dof, 6), or (N, dof, 6).
     ///
     /// Returns:
     ///     τ, N·m (revolute) or N (prismatic), float64, shape (dof,) or (N, dof).
@@ -38,7 +47,8 @@ impl PyRobot {
     /// Raises:
     ///     DimensionError: an argument's shape is not (dof,) or (N, dof), or
     ///         two batches differ in N.
-    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    #[pyo3(signature = (q, qd, qdd, friction = true, tool_wrench = None, link_wrenches = None))]
+    #[allow(clippy::too_many_arguments)]
     fn rnea<'py>(
         &self,
         py: Python<'py>,
@@ -46,10 +56,35 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
         friction: bool,
+        tool_wrench: Option<&Bound<'py, PyAny>>,
+        link_wrenches: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let model = self.model();
         let dof = model.robot.dof();
+        if tool_wrench.is_some_and(|w| !w.is_none()) || link_wrenches.is_some_and(|w| !w.is_none()) {
+            let states = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
+            let parsed = states.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
+            let named: Vec<_> = parsed.iter().zip(["q", "qd", "qdd"]).collect();
+            let batch = common_batch(py, &named, dof)?;
+            let args = WrenchArgs::new(py, tool_wrench, link_wrenches, dof, batch, &model.joint_names)?;
+            let wrenches = args.as_ref().map(WrenchArgs::rows);
+            return compute_chunks(
+                py,
+                &model,
+                states,
+                &[dof],
+                Output::TORQUE,
+                PARALLEL_FROM_FAST,
+                |r, s, inputs, first, out| {
+                    out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
+                        let [q, qd, qdd] = inputs.state(first + k);
+                        let w = wrenches.map(|w| w.of_state(first + k, dof)).unwrap_or_default();
+                        rnea_with_wrenches_into(r, &mut s.ws, q, qd, qdd, friction, &w, out)
+                    })
+                },
+            );
+        }
         compute_chunks(
             py,
             &model,

@@ -5,7 +5,7 @@
 //! each can subclass both `scara.ScaraError` and the built-in exception it
 //! refines (`ValueError` where the caller's input was wrong).
 
-use pyo3::exceptions::{PyException, PyIndexError, PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyException, PyIndexError, PyRuntimeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyString, PyTuple, PyType};
@@ -37,6 +37,8 @@ pub enum Kind {
     Integration,
     /// A number that is not finite: an argument given, or a result that overflowed.
     Numerical,
+    /// A warning: an inertia no rigid body has, computed as given.
+    PhysicalConsistency,
 }
 
 struct Spec {
@@ -54,9 +56,10 @@ enum Base {
     ValueError,
     IndexError,
     RuntimeError,
+    UserWarning,
 }
 
-const SPECS: [Spec; 10] = [
+const SPECS: [Spec; 11] = [
     Spec {
         name: "ScaraError",
         attributes: &[],
@@ -133,9 +136,18 @@ const SPECS: [Spec; 10] = [
               or None, 0-based index of the joint at fault), joint_name (str or None), quantity (str or None: \
               the argument or the result at fault, e.g. \"q\", \"tau\", \"mass matrix\").",
     },
+    Spec {
+        name: "PhysicalConsistencyWarning",
+        attributes: &[],
+        bases: &[Base::UserWarning],
+        doc: "A warning, not an error: a link's inertia breaks the triangle inequality (one principal moment \
+              is above the sum of the other two), which no rigid body does; published tables such as the Puma \
+              560's have such links. The robot is computed as given; the message names the file, line, joint and \
+              moments. ``strict=True`` on a constructor refuses such a robot instead.",
+    },
 ];
 
-const KINDS: [Kind; 10] = [
+const KINDS: [Kind; 11] = [
     Kind::Scara,
     Kind::Dimension,
     Kind::Robot,
@@ -146,6 +158,7 @@ const KINDS: [Kind; 10] = [
     Kind::Motion,
     Kind::Integration,
     Kind::Numerical,
+    Kind::PhysicalConsistency,
 ];
 
 fn make_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
@@ -160,6 +173,7 @@ fn make_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
                 Base::ValueError => py.get_type::<PyValueError>(),
                 Base::IndexError => py.get_type::<PyIndexError>(),
                 Base::RuntimeError => py.get_type::<PyRuntimeError>(),
+                Base::UserWarning => py.get_type::<PyUserWarning>(),
             };
             bases.push(class);
         }
@@ -179,6 +193,12 @@ fn make_classes(py: Python<'_>) -> PyResult<Vec<Py<PyType>>> {
 pub fn class(py: Python<'_>, kind: Kind) -> PyResult<Bound<'_, PyType>> {
     let classes = CLASSES.get_or_try_init(py, || make_classes(py))?;
     Ok(classes[kind as usize].bind(py).clone())
+}
+
+/// The class of `PhysicalConsistencyWarning`, for `warnings.warn` (a
+/// `UserWarning` should it not be made).
+pub fn physical_consistency_warning(py: Python<'_>) -> Bound<'_, PyType> {
+    class(py, Kind::PhysicalConsistency).unwrap_or_else(|_| py.get_type::<PyUserWarning>())
 }
 
 /// Adds every exception class to the module.

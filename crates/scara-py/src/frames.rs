@@ -1,5 +1,6 @@
-//! The frame argument of `jacobian`: None or "tool", a link index, or a
-//! joint's name.
+//! The frame argument of `jacobian` and `forward_kinematics`: None or
+//! "tool", a link index, a joint's name, or a named frame of the file (a
+//! URDF link or fixed joint).
 
 use pyo3::prelude::*;
 use scara_core::Frame;
@@ -7,26 +8,32 @@ use scara_core::Frame;
 use crate::errors::{error, Kind};
 use scara_io::LoadedRobot;
 
-/// The frame a `jacobian` call names.
+/// The most frame names a `FrameError` lists.
+const LISTED: usize = 20;
+
+/// The frame a call names.
 pub fn parse_frame(py: Python<'_>, model: &LoadedRobot, frame: Option<&Bound<'_, PyAny>>) -> PyResult<Frame> {
     let dof = model.robot.dof();
     let no_such = |what: String| {
+        let names = model.frame_names();
+        let mut listed: Vec<String> = names.iter().take(LISTED).map(|n| format!("{n:?}")).collect();
+        if names.len() > LISTED {
+            listed.push(format!("and {} more", names.len() - LISTED));
+        }
         error(
             py,
             Kind::Frame,
-            format!("frame {what} does not exist: the robot has link frames 0 to {}, or 'tool'", dof - 1),
+            format!(
+                "frame {what} does not exist: the robot has link frames 0 to {}, and the frames named {}",
+                dof - 1,
+                listed.join(", ")
+            ),
             &[],
         )
     };
     let Some(frame) = frame.filter(|f| !f.is_none()) else { return Ok(Frame::Tool) };
     if let Ok(name) = frame.extract::<String>() {
-        if name == "tool" {
-            return Ok(Frame::Tool);
-        }
-        return match model.joint_names.iter().position(|n| *n == name) {
-            Some(i) => Ok(Frame::Link(i)),
-            None => Err(no_such(format!("{name:?}"))),
-        };
+        return model.frame(&name).ok_or_else(|| no_such(format!("{name:?}")));
     }
     let index: i64 = frame.extract()?;
     let resolved = if index < 0 { index + dof as i64 } else { index };

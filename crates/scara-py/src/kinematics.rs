@@ -3,7 +3,7 @@
 
 use pyo3::prelude::*;
 use scara_core::nalgebra::DMatrixViewMut;
-use scara_core::{forward_kinematics_into, jacobian_into, Quantity};
+use scara_core::{forward_kinematics_into, frame_pose_into, jacobian_into, Quantity};
 
 use crate::batch::Scratch;
 use crate::compute::{compute, Layout, Output, PARALLEL_FROM_FAST};
@@ -19,12 +19,33 @@ impl PyRobot {
     ///
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     frame: None for every link frame; else one frame, as ``jacobian``
+    ///         names it (``"tool"``, an index, a joint's name, or a URDF
+    ///         link or fixed joint such as ``"tool0"``).
     ///
     /// Returns:
-    ///     float64, shape (dof, 4, 4) or (N, dof, 4, 4); frame i is the link
-    ///     moved by joint i (0-based).
-    fn forward_kinematics<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    ///     float64, shape (dof, 4, 4) or (N, dof, 4, 4), frame i the link
+    ///     moved by joint i (0-based); with ``frame``, shape (4, 4) or (N, 4, 4).
+    ///
+    /// Raises:
+    ///     FrameError: the robot has no such frame.
+    #[pyo3(signature = (q, frame = None))]
+    fn forward_kinematics<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
+        if frame.is_some_and(|f| !f.is_none()) {
+            let frame = parse_frame(py, &model, frame)?;
+            let output = Output::of_robot(Quantity::Pose);
+            return compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
+                let pose = frame_pose_into(r, &mut s.ws, q, frame)?;
+                to_row_major(pose.as_slice(), 4, 4, out);
+                Ok(())
+            });
+        }
         let dof = model.robot.dof();
         let output = Output::blocks(Quantity::Pose, 16);
         compute(py, &model, [(q, "q")], &[dof, 4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
@@ -37,7 +58,8 @@ impl PyRobot {
         })
     }
 
-    /// The world pose of the tool frame (on the last link), a 4×4
+    /// The world pose of the tool frame (on the last link unless the robot
+    /// file or ``tool=`` put it elsewhere), a 4×4
     /// homogeneous transform with its translation in m.
     ///
     /// Args:
@@ -67,8 +89,10 @@ impl PyRobot {
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
     ///     frame: None or ``"tool"`` for the tool frame; an int i for link
-    ///         frame i (0-based, negative counts from the last link); or a
-    ///         joint's name for the link it moves.
+    ///         frame i (0-based, negative counts from the last link); a
+    ///         joint's name for the link it moves; ``"base"`` for frame 0;
+    ///         or a named frame of a URDF (any link, fixed ones included,
+    ///         or fixed joint, e.g. ``"tool0"``).
     ///
     /// Returns:
     ///     float64, shape (6, dof) or (N, 6, dof).

@@ -30,6 +30,7 @@ mod batch;
 mod compute;
 mod dynamics;
 mod errors;
+mod external;
 mod frames;
 mod kinematics;
 mod layout;

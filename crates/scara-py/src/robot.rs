@@ -11,10 +11,10 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::Vector3;
 use scara_core::JointType;
-use scara_io::{LoadedRobot, MotionSpec, SourceFormat};
+use scara_io::{LoadOptions, LoadedRobot, MotionSpec, SourceFormat};
 
 use crate::errors::{core_error, dimension_error};
-use crate::load::{load, Source};
+use crate::load::{load, warn, Source};
 use crate::model::joint_types;
 use crate::motion::{motion_arg, Motion};
 use crate::pickle::{loaded_from_state, loaded_state};
@@ -77,16 +77,26 @@ impl PyRobot {
     /// otherwise). The file's ``[state]`` and ``[motion]`` tables are kept
     /// as ``robot.state`` and ``robot.motion``.
     ///
+    /// An inertia that no rigid body has (one principal moment above the
+    /// sum of the other two, as in published Puma 560 tables) is computed as
+    /// given with a ``PhysicalConsistencyWarning`` naming the file, line,
+    /// joint and moments; ``strict=True`` (or ``strict = true`` in the file)
+    /// refuses it instead.
+    ///
     /// Args:
     ///     path: the file, str or os.PathLike.
+    ///     strict: refuse inertias no rigid body has.
+    ///     tool: the joint (or ``"tool"``) whose frame is the tool, instead
+    ///         of the file's.
     ///
     /// Raises:
     ///     RobotFileError: the file cannot be read, is not valid TOML, or does
     ///         not describe a valid robot; the message and the attributes give
     ///         the file, line, column, joint and quantity at fault.
     #[staticmethod]
-    fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        load(py, Source::Path(&path), SourceFormat::Toml).map(PyRobot::new)
+    #[pyo3(signature = (path, *, strict = false, tool = None))]
+    fn from_toml(py: Python<'_>, path: PathBuf, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        load(py, Source::Path(&path), SourceFormat::Toml, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
     /// Loads a robot from the text of a TOML robot file; see ``from_toml``.
@@ -95,25 +105,36 @@ impl PyRobot {
     ///     RobotFileError: the text is not valid TOML or not a valid robot
     ///         (with line, column, joint and quantity).
     #[staticmethod]
-    fn from_toml_str(py: Python<'_>, text: &str) -> PyResult<Self> {
-        load(py, Source::Text(text), SourceFormat::Toml).map(PyRobot::new)
+    #[pyo3(signature = (text, *, strict = false, tool = None))]
+    fn from_toml_str(py: Python<'_>, text: &str, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        load(py, Source::Text(text), SourceFormat::Toml, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
     /// Loads a robot from a URDF file: fixed joints merged into their parent
     /// link, any joint axis, trees of revolute, continuous and prismatic
     /// joints; ``<dynamics damping friction>`` as viscous and Coulomb friction.
     /// Meshes are never read. What scara cannot model is reported as a
-    /// ``UserWarning``.
+    /// ``UserWarning``; an inertia no rigid body has as a
+    /// ``PhysicalConsistencyWarning`` (``strict=True`` refuses it).
+    ///
+    /// Every link, fixed ones included (merged into their parent for their
+    /// mass), and every fixed joint stays a named frame for ``jacobian`` and
+    /// ``frame_pose``. The tool is, by default, the deepest link of the main
+    /// chain (the chain to the moving joint with the most moving joints
+    /// above it), fixed links included: for UR arms, ``tool0``.
     ///
     /// Args:
     ///     path: the file, str or os.PathLike.
+    ///     strict: refuse inertias no rigid body has.
+    ///     tool: the link, joint or fixed joint whose frame is the tool.
     ///
     /// Raises:
     ///     RobotFileError: the file cannot be read, is not valid XML, or does
     ///         not describe a robot scara can model (floating joints, …).
     #[staticmethod]
-    fn from_urdf(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        load(py, Source::Path(&path), SourceFormat::Urdf).map(PyRobot::new)
+    #[pyo3(signature = (path, *, strict = false, tool = None))]
+    fn from_urdf(py: Python<'_>, path: PathBuf, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        load(py, Source::Path(&path), SourceFormat::Urdf, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
     /// Loads a robot from the text of a URDF file; see ``from_urdf``.
@@ -121,20 +142,31 @@ impl PyRobot {
     /// Raises:
     ///     RobotFileError: the text is not a valid URDF robot scara can model.
     #[staticmethod]
-    fn from_urdf_str(py: Python<'_>, text: &str) -> PyResult<Self> {
-        load(py, Source::Text(text), SourceFormat::Urdf).map(PyRobot::new)
+    #[pyo3(signature = (text, *, strict = false, tool = None))]
+    fn from_urdf_str(py: Python<'_>, text: &str, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        load(py, Source::Text(text), SourceFormat::Urdf, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
     /// The Unimation Puma 560 in standard DH, with the rigid-body parameters
-    /// of Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox gives
-    /// them (``mdl_puma560``), without motor inertia or friction.
+    /// of Armstrong, Khatib and Burdick (1986) exactly as the Robotics
+    /// Toolbox publishes them (``models.DH.Puma560()``, ``mdl_puma560``):
+    /// link masses, centres of mass in DH frame i and principal moments
+    /// about them. No motor inertia, gearing, friction or joint limits (RTB's
+    /// model adds its drives; ``Robot.from_rtb`` brings them over).
+    ///
+    /// Two of the published inertias are no rigid body's and are kept as
+    /// published: link 1 is massless with 0.35 kg·m² about its axis only,
+    /// and link 3's moments (0.066, 0.086, 0.0125) kg·m² break the triangle
+    /// inequality. A ``PhysicalConsistencyWarning`` says so at each call.
     ///
     /// Named ``puma560``, its joints ``waist``, ``shoulder``, ``elbow``,
     /// ``wrist_roll``, ``wrist_bend``, ``flange``, as in scara's CLI and
     /// ``examples/puma560.toml``.
     #[staticmethod]
-    fn puma560() -> Self {
-        PyRobot::new(scara_io::builtin::puma560())
+    fn puma560(py: Python<'_>) -> PyResult<Self> {
+        let loaded = scara_io::builtin::puma560();
+        warn(py, &loaded)?;
+        Ok(PyRobot::new(loaded))
     }
 
     /// The robot's name (from its file, or of the built-in robot).
