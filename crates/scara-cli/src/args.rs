@@ -21,6 +21,10 @@ pub struct Cli {
     /// Output format [default: table].
     #[arg(long, short = 'f', value_enum, global = true)]
     pub format: Option<OutputFormat>,
+    /// Write the data to this file instead of standard output; the file is
+    /// written whole or not at all (never half-written on an error).
+    #[arg(long, short = 'o', global = true, value_name = "FILE")]
+    pub output: Option<PathBuf>,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -118,9 +122,14 @@ pub struct TorquesArgs {
     pub robot: Option<PathBuf>,
     #[command(flatten)]
     pub state: StateArgs,
-    /// Inverse-dynamics method.
-    #[arg(long, value_enum, default_value_t = Method::All)]
-    pub method: Method,
+    /// A CSV of joint states, one per row, `-` for standard input: the header names columns
+    /// q_<joint>, qd_<joint> and qdd_<joint> (SI units; other columns are ignored). Writes the
+    /// torques of every state, as they are computed, by RNEA.
+    #[arg(long, value_name = "FILE", conflicts_with = "lists")]
+    pub states: Option<PathBuf>,
+    /// Inverse-dynamics method [default: all; rnea with --states].
+    #[arg(long, value_enum)]
+    pub method: Option<Method>,
     /// Leave out joint friction (viscous and Coulomb); the armature stays, it is part of the rigid model.
     #[arg(long)]
     pub no_friction: bool,
@@ -185,9 +194,6 @@ pub struct ConvertArgs {
     /// Format to write.
     #[arg(long, value_enum)]
     pub to: Target,
-    /// Write to this file instead of standard output.
-    #[arg(long, short = 'o')]
-    pub output: Option<PathBuf>,
 }
 
 /// How a forward simulation is integrated.

@@ -8,6 +8,7 @@
 mod args;
 mod commands;
 mod cost;
+mod destination;
 mod failure;
 mod internal;
 mod joints;
@@ -31,6 +32,9 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         return Err((Failure::Usage(message), None));
     }
     match cli.command {
+        Command::Torques(a) if a.states.is_some() => {
+            commands::states::run(&a, cli.output.as_deref(), format).map_err(|f| (f, None))
+        }
         Command::Torques(a) => emit(commands::torques::run(&a), format),
         Command::Info(a) => emit(commands::info::run(&a.robot), format),
         Command::Fk(a) => emit(commands::kinematics::fk(&a), format),
@@ -53,11 +57,12 @@ fn main() -> ExitCode {
         }
     };
     let mut stderr = std::io::stderr().lock();
+    let to = cli.output.clone();
     match run(cli) {
-        Ok(output) => ExitCode::from(if output.print(&mut stderr) { 0 } else { 2 }),
+        Ok(output) => ExitCode::from(if output.print(&mut stderr, to.as_deref()) { 0 } else { 2 }),
         Err((failure, output)) => {
             if let Some(output) = output {
-                output.print(&mut stderr);
+                output.print(&mut stderr, to.as_deref());
             }
             failure.print(&mut stderr);
             ExitCode::from(failure.exit_code())

@@ -46,30 +46,40 @@ pub trait Report: Serialize {
     }
 }
 
-/// What a command prints: the text for stdout and the warnings for stderr.
+/// What a command prints: the text for stdout (or the file of `-o`) and the
+/// warnings and notes for stderr.
 pub struct Output {
     pub stdout: String,
     pub warnings: Vec<String>,
     pub notes: Vec<String>,
+    /// Whether the data was written already, as it was made (`torques --states`).
+    pub streamed: bool,
 }
 
 impl Output {
-    /// Writes the warnings to `stderr` and the text to stdout. False, after a
-    /// line on `stderr` saying why, if stdout could not be written (a full
-    /// disk, a closed file); a closed pipe (`| head`) is the reader's choice, not a failure.
-    pub fn print(&self, stderr: &mut impl Write) -> bool {
+    /// Output of `stdout`, with the warnings and notes to tell on stderr.
+    pub fn new(stdout: String, warnings: Vec<String>, notes: Vec<String>) -> Self {
+        Output { stdout, warnings, notes, streamed: false }
+    }
+
+    /// Writes the warnings to `stderr` and the text to stdout, or to the
+    /// file `to` (whole or not at all). False, after a line on `stderr`
+    /// saying why, if the text could not be written (a full disk, a closed
+    /// file); a closed pipe (`| head`) is the reader's choice, not a failure.
+    pub fn print(&self, stderr: &mut impl Write, to: Option<&std::path::Path>) -> bool {
         for w in &self.warnings {
             let _ = writeln!(stderr, "warning: {w}");
         }
         for n in &self.notes {
             let _ = writeln!(stderr, "note: {n}");
         }
-        let mut out = std::io::stdout().lock();
-        match out.write_all(self.stdout.as_bytes()).and_then(|()| out.flush()) {
+        if self.streamed {
+            return true;
+        }
+        match crate::destination::write_text(to, &self.stdout) {
             Ok(()) => true,
-            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => true,
-            Err(e) => {
-                let _ = writeln!(stderr, "error: cannot write the output: {}", crate::failure::io_reason(&e));
+            Err(failure) => {
+                failure.print(stderr);
                 false
             }
         }
@@ -85,7 +95,7 @@ pub fn emit<R: Report>(report: Result<R, Failure>, format: OutputFormat) -> Resu
         OutputFormat::Json => json(&report),
         OutputFormat::Csv => report.csv().csv(),
     };
-    let output = Output { stdout, warnings: report.warnings().to_vec(), notes: report.notes().to_vec() };
+    let output = Output::new(stdout, report.warnings().to_vec(), report.notes().to_vec());
     match report.verdict() {
         Ok(()) => Ok(output),
         Err(f) => Err((f, Some(output))),
@@ -232,7 +242,8 @@ impl Table {
     }
 }
 
-fn csv_cell(cell: &str) -> String {
+/// A CSV cell: quoted where it holds a comma, a quote or a line break.
+pub fn csv_cell(cell: &str) -> String {
     if cell.contains([',', '"', '\n']) {
         format!("\"{}\"", cell.replace('"', "\"\""))
     } else {

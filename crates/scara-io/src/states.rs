@@ -86,6 +86,27 @@ pub struct StateReader<R> {
     row: Vec<f64>,
 }
 
+impl StateReader<std::io::BufReader<std::fs::File>> {
+    /// The reader of the states file at `path` (its header read).
+    ///
+    /// # Errors
+    /// As [`StateReader::new`]; and a file that is missing, a directory or unreadable.
+    pub fn open(path: &Path, robot: &LoadedRobot) -> Result<Self> {
+        let refused = |reason: String| LoadError::new(ErrorKind::Io, reason).with_path(path);
+        if path.is_dir() {
+            return Err(refused("is a directory, not a states file".into()));
+        }
+        let file = std::fs::File::open(path).map_err(|e| {
+            refused(match e.kind() {
+                std::io::ErrorKind::NotFound => "cannot read the states file: no such file".into(),
+                std::io::ErrorKind::PermissionDenied => "cannot read the states file: permission denied".into(),
+                _ => format!("cannot read the states file: {e}"),
+            })
+        })?;
+        StateReader::new(std::io::BufReader::with_capacity(1 << 16, file), path, robot)
+    }
+}
+
 impl<R: BufRead> StateReader<R> {
     /// Reads the header of `input` (named `path` in messages) and matches its
     /// columns to the joints of `robot`.
@@ -109,6 +130,11 @@ impl<R: BufRead> StateReader<R> {
         }
         reader.read_header()?;
         Ok(reader)
+    }
+
+    /// The file as messages name it (`<stdin>` for standard input).
+    pub fn path(&self) -> &Path {
+        &self.path
     }
 
     /// The help every error of the file ends with: which columns it needs.

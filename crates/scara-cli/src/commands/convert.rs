@@ -1,4 +1,4 @@
-//! `scara-cli convert`: writes a robot as URDF or as TOML, to a file or to stdout.
+//! `scara-cli convert`: writes a robot as URDF or as TOML, to stdout or the file of `-o`.
 
 use crate::args::{ConvertArgs, Target};
 use crate::failure::Failure;
@@ -16,17 +16,5 @@ pub fn run(args: &ConvertArgs) -> Result<Output, Failure> {
         }
         Target::Toml => scara_io::to_toml(&loaded),
     };
-    match &args.output {
-        Some(out) => {
-            std::fs::write(out, &text).map_err(|e| {
-                Failure::Usage(format!(
-                    "cannot write the output to {}: {}",
-                    crate::failure::printable_path(out),
-                    crate::failure::io_reason(&e)
-                ))
-            })?;
-            Ok(Output { stdout: String::new(), warnings, notes: Vec::new() })
-        }
-        None => Ok(Output { stdout: text, warnings, notes: Vec::new() }),
-    }
+    Ok(Output::new(text, warnings, Vec::new()))
 }

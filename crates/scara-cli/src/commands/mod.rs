@@ -6,5 +6,6 @@ pub mod convert;
 pub mod info;
 pub mod kinematics;
 pub mod simulate;
+pub mod states;
 pub mod terms;
 pub mod torques;

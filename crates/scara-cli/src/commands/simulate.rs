@@ -441,7 +441,7 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
 }
 
 /// The capacity small robots (up to this many joints) are simulated in.
-const SMALL: usize = 8;
+pub const SMALL: usize = 8;
 
 /// What to simulate: the grid, the motion, and for a forward run the torque input, integrator and initial state.
 struct Plan<'m> {

@@ -40,7 +40,7 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
     let scara = ScaraParameters::from_robot(robot);
     let mut notes = Vec::new();
     let affordable = lagrange_affordable(robot.dof(), 1);
-    let methods: Vec<Method> = match args.method {
+    let methods: Vec<Method> = match args.method.unwrap_or(Method::All) {
         Method::All => {
             let mut m = vec![Method::Rnea];
             if affordable {
