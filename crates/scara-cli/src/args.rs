@@ -13,6 +13,7 @@ use clap::{ArgGroup, Args, Parser, Subcommand};
 use scara_core::simulate::{Integrator, TimeGrid};
 use scara_io::TorqueSpec;
 
+use crate::plot::Layout;
 use crate::render::OutputFormat;
 
 #[derive(Parser)]
@@ -281,7 +282,28 @@ pub struct SimulateArgs {
     /// Leave out joint friction (viscous and Coulomb); the armature stays, it is part of the rigid model.
     #[arg(long)]
     pub no_friction: bool,
+    /// A prescribed run's torques: by RNEA alone, or by every method that applies (Euler-Lagrange
+    /// and the seed SCARA's closed form beside RNEA) with the largest difference between them
+    /// [default: all for the seed's own run (no ROBOT), else rnea].
+    #[arg(long, value_enum)]
+    pub method: Option<RunMethods>,
+    /// Print, instead of the samples, per joint the peak |τ|, RMS τ, peak |q̇|, peak power |τ·q̇|
+    /// and the share of the joint's effort and velocity limits, flagged when exceeded.
+    #[arg(long)]
+    pub report: bool,
     /// Also draw the joint torques against time into this file (.svg or .png).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// The plot's layout: every joint on one panel, or one panel per joint [default: together].
+    #[arg(long, value_enum, requires = "plot")]
+    pub layout: Option<Layout>,
+}
+
+/// Which inverse-dynamics methods a prescribed run computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum RunMethods {
+    /// Recursive Newton-Euler alone.
+    Rnea,
+    /// Every method that applies, with the largest difference between them.
+    All,
 }

@@ -41,6 +41,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Jacobian(a) => emit(commands::kinematics::jacobian(&a), format),
         Command::Terms(a) => emit(commands::terms::run(&a), format),
         Command::Check(a) => emit(commands::check::run(&a), format),
+        Command::Simulate(a) if a.report => emit(commands::simulate::run(&a).map(|r| r.sizing()), format),
         Command::Simulate(a) => emit(commands::simulate::run(&a), format),
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
     }

@@ -1,5 +1,10 @@
-//! `--plot`: joint torques and forces against time, one curve per joint,
-//! as SVG or PNG (plotters), the seed's "MBD Simulation Result" picture.
+//! `--plot`: joint torques and forces against time, as SVG or PNG
+//! (plotters): one curve per joint on one panel, the legend beside it, or
+//! one panel per joint (`--layout joints`); titled with the robot and the motion.
+//!
+//! plotters draws bitmaps without antialiasing, so a PNG is drawn at
+//! [`SUPERSAMPLE`] times its size and averaged down, which smooths curves
+//! and text alike (some 0.2 s for a plot, measured; no other dependency).
 //!
 //! Text is drawn with an embedded DejaVu Sans through plotters' `ab_glyph`
 //! feature, so plots need no system fonts (nor fontconfig).
@@ -9,6 +14,7 @@ use std::sync::Once;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{register_font, FontStyle};
 
 use scara_core::JointType;
@@ -19,6 +25,8 @@ use crate::joints::effort_unit;
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 const FAMILY: &str = "sans-serif";
 const SIZE: (u32, u32) = (1200, 750);
+/// How many times larger a PNG is drawn than it is written: 3 × 3 pixels make one.
+const SUPERSAMPLE: u32 = 3;
 /// Curve colours that stay apart on white (Tableau 10).
 const COLORS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
@@ -33,10 +41,21 @@ const COLORS: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
+/// How the joints share the picture.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Layout {
+    /// Every joint's curve on one panel, the legend beside it.
+    #[default]
+    Together,
+    /// One panel per joint, stacked, each with its own axis and unit.
+    Joints,
+}
+
 /// What to draw and where.
 pub struct PlotRequest<'a> {
     /// `.svg` or `.png`.
     pub path: &'a Path,
+    /// The robot and the motion.
     pub title: &'a str,
     pub joints: &'a [String],
     pub kinds: &'a [JointType],
@@ -44,6 +63,7 @@ pub struct PlotRequest<'a> {
     pub t: &'a [f64],
     /// One row of dof torques per time.
     pub values: &'a [f64],
+    pub layout: Layout,
 }
 
 fn register() {
@@ -54,7 +74,7 @@ fn register() {
     });
 }
 
-/// The y axis's title: torque (N·m), force (N), or both.
+/// The y axis's title: torque (N·m), force (N), or both where both occur.
 fn y_label(kinds: &[JointType]) -> &'static str {
     let revolute = kinds.contains(&JointType::Revolute);
     let prismatic = kinds.contains(&JointType::Prismatic);
@@ -78,64 +98,171 @@ pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
     register();
     let path = request.path;
     let drawn = match plot_format(path)? {
-        "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request),
-        _ => draw(BitMapBackend::new(path, SIZE).into_drawing_area(), request),
+        "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request, 1),
+        _ => png(request),
     };
     drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot write the plot: {e}", printable_path(path))))
 }
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, r: &PlotRequest<'_>) -> Result<(), String>
+/// A plotters error as the system says it, without plotters' prefixes.
+fn reason(e: impl std::fmt::Display) -> String {
+    let text = e.to_string();
+    let text = text.trim_start_matches("backend error: ").trim_start_matches("Drawing backend error: ");
+    text.find(" (os error").map_or(text, |at| &text[..at]).to_string()
+}
+
+/// A PNG, drawn large and averaged down to [`SIZE`].
+fn png(request: &PlotRequest<'_>) -> Result<(), String> {
+    let (w, h) = SIZE;
+    let k = SUPERSAMPLE;
+    let mut large = vec![0u8; (w * k * h * k * 3) as usize];
+    draw(BitMapBackend::with_buffer(&mut large, (w * k, h * k)).into_drawing_area(), request, k)?;
+    let small = downsample(&large, w as usize, h as usize, k as usize);
+    let mut file = BitMapBackend::new(request.path, SIZE);
+    file.blit_bitmap((0, 0), SIZE, &small).map_err(reason)?;
+    file.present().map_err(reason)
+}
+
+/// An RGB image of `w` × `h` pixels, each the mean of a `k` × `k` block of `large`.
+fn downsample(large: &[u8], w: usize, h: usize, k: usize) -> Vec<u8> {
+    let mut small = vec![0u8; w * h * 3];
+    let stride = w * k * 3;
+    for y in 0..h {
+        for x in 0..w {
+            for c in 0..3 {
+                let mut sum = 0u32;
+                for dy in 0..k {
+                    let row = (y * k + dy) * stride;
+                    for dx in 0..k {
+                        sum += u32::from(large[row + (x * k + dx) * 3 + c]);
+                    }
+                }
+                small[(y * w + x) * 3 + c] = ((sum + (k * k) as u32 / 2) / (k * k) as u32) as u8;
+            }
+        }
+    }
+    small
+}
+
+/// Draws the plot on `root`, every length `k` times the size of the written picture's.
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, r: &PlotRequest<'_>, k: u32) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    // A file that cannot be written is said as the system says it, without plotters' prefixes.
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| {
-        let text = e.to_string();
-        let text = text.trim_start_matches("backend error: ").trim_start_matches("Drawing backend error: ");
-        text.find(" (os error").map_or(text, |at| &text[..at]).to_string()
-    };
-    let n = r.joints.len();
-    let (t0, t1) = (r.t.first().copied().unwrap_or(0.0), r.t.last().copied().unwrap_or(0.0));
-    let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
-    let (mut lo, mut hi) = r.values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| reason(e);
+    root.fill(&WHITE).map_err(err)?;
+    let px = |n: u32| (n * k) as i32;
+    let body = root.margin(px(12), 0, 0, 0).titled(r.title, (FAMILY, px(24))).map_err(err)?;
+    match r.layout {
+        Layout::Together => together(&body, r, k).map_err(err)?,
+        Layout::Joints => per_joint(&body, r, k).map_err(err)?,
+    }
+    root.present().map_err(err)
+}
+
+/// The span of times, widened where it is a single instant.
+fn time_span(t: &[f64]) -> (f64, f64) {
+    let (t0, t1) = (t.first().copied().unwrap_or(0.0), t.last().copied().unwrap_or(0.0));
+    (t0, if t1 > t0 { t1 } else { t0 + 1.0 })
+}
+
+/// The span of `values`, padded by 8 %, and a unit span where they are all equal.
+fn value_span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     if !(lo.is_finite() && hi.is_finite()) {
         (lo, hi) = (-1.0, 1.0);
     }
     let pad = if hi > lo { 0.08 * (hi - lo) } else { 1.0 };
-    let (lo, hi) = (lo - pad, hi + pad);
-    root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(r.title, (FAMILY, 26))
-        .margin(20)
-        .x_label_area_size(56)
-        .y_label_area_size(90)
-        .build_cartesian_2d(t0..t1, lo..hi)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time t (s)")
-        .y_desc(y_label(r.kinds))
-        .label_style((FAMILY, 16))
-        .axis_desc_style((FAMILY, 20))
-        .draw()
-        .map_err(err)?;
-    for (i, name) in r.joints.iter().enumerate() {
+    (lo - pad, hi + pad)
+}
+
+type Area<'a, DB> = DrawingArea<DB, Shift>;
+type Drawn<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// Every joint on one panel, the legend in a column to its right, clear of the curves.
+fn together<DB: DrawingBackend>(body: &Area<'_, DB>, r: &PlotRequest<'_>, k: u32) -> Drawn<DB> {
+    let px = |n: u32| n * k;
+    let n = r.joints.len();
+    let labels: Vec<String> =
+        r.joints.iter().zip(r.kinds).map(|(name, kind)| format!("{name} ({})", effort_unit(*kind))).collect();
+    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u32;
+    let legend_width = px(60 + 9 * longest.min(40));
+    let (plot, legend) = body.split_horizontally(body.dim_in_pixel().0.saturating_sub(legend_width));
+    let (t0, t1) = time_span(r.t);
+    let (lo, hi) = value_span(r.values.iter().copied());
+    let mut chart = ChartBuilder::on(&plot)
+        .margin(px(16))
+        .x_label_area_size(px(56))
+        .y_label_area_size(px(90))
+        .build_cartesian_2d(t0..t1, lo..hi)?;
+    mesh(&mut chart, y_label(r.kinds), true, k)?;
+    for i in 0..n {
         let color = COLORS[i % COLORS.len()].to_rgba();
-        let points = r.t.iter().enumerate().map(|(k, &t)| (t, r.values[k * n + i]));
-        let unit = effort_unit(r.kinds[i]);
-        chart
-            .draw_series(LineSeries::new(points, color.stroke_width(2)))
-            .map_err(err)?
-            .label(format!("{name} ({unit})"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
+        let points = r.t.iter().enumerate().map(|(s, &t)| (t, r.values[s * n + i]));
+        chart.draw_series(LineSeries::new(points, color.stroke_width(px(2))))?;
     }
-    chart
-        .configure_series_labels()
-        .label_font((FAMILY, 16))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(err)?;
-    root.present().map_err(err)
+    let row = px(26) as i32;
+    for (i, label) in labels.iter().enumerate() {
+        let color = COLORS[i % COLORS.len()].to_rgba();
+        let y = px(40) as i32 + row * i as i32;
+        legend.draw(&PathElement::new(vec![(0, y), (px(28) as i32, y)], color.stroke_width(px(3))))?;
+        let style = TextStyle::from((FAMILY, px(16) as i32).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+        legend.draw(&Text::new(label.clone(), (px(36) as i32, y), style))?;
+    }
+    Ok(())
+}
+
+/// One panel per joint, stacked, the time axis labelled on the lowest.
+fn per_joint<DB: DrawingBackend>(body: &Area<'_, DB>, r: &PlotRequest<'_>, k: u32) -> Drawn<DB> {
+    let px = |n: u32| n * k;
+    let n = r.joints.len();
+    let (t0, t1) = time_span(r.t);
+    for (i, panel) in body.split_evenly((n.max(1), 1)).iter().enumerate().take(n) {
+        let last = i + 1 == n;
+        let (lo, hi) = value_span(r.values.iter().skip(i).step_by(n).copied());
+        let mut chart = ChartBuilder::on(panel)
+            .caption(format!("{} ({})", r.joints[i], effort_unit(r.kinds[i])), (FAMILY, px(16) as i32))
+            .margin_left(px(16))
+            .margin_right(px(24))
+            .x_label_area_size(if last { px(56) } else { px(8) })
+            .y_label_area_size(px(90))
+            .build_cartesian_2d(t0..t1, lo..hi)?;
+        mesh(&mut chart, "", last, k)?;
+        let color = COLORS[i % COLORS.len()].to_rgba();
+        let points = r.t.iter().enumerate().map(|(s, &t)| (t, r.values[s * n + i]));
+        chart.draw_series(LineSeries::new(points, color.stroke_width(px(2))))?;
+    }
+    Ok(())
+}
+
+/// The grid and axes of a panel, its y axis titled `y`; the time axis titled where `time` is true.
+fn mesh<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    y: &str,
+    time: bool,
+    k: u32,
+) -> Drawn<DB> {
+    let px = |n: u32| (n * k) as i32;
+    let mut mesh = chart.configure_mesh();
+    // The time axis's numbers on the lowest panel only; a few numbers on each value axis.
+    let blank = |_: &f64| String::new();
+    if !time {
+        mesh.x_label_formatter(&blank);
+    }
+    mesh.y_labels(if y.is_empty() { 4 } else { 10 })
+        .max_light_lines(if y.is_empty() { 1 } else { 5 })
+        .y_desc(y)
+        .label_style((FAMILY, px(16)))
+        .axis_desc_style((FAMILY, px(18)))
+        .bold_line_style(BLACK.mix(0.15).stroke_width(k))
+        .light_line_style(BLACK.mix(0.05).stroke_width(k))
+        .axis_style(BLACK.stroke_width(k));
+    if time {
+        mesh.x_desc("time t (s)");
+    }
+    mesh.draw()
 }

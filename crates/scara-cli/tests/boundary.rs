@@ -347,7 +347,7 @@ fn euler_lagrange_is_left_out_past_its_budget_with_a_note() {
     let o = run(&["check", path, "--strict"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains(note) && !text(&o.stdout).contains("RNEA = Euler-Lagrange"));
-    let o = run(&["simulate", path, "-f", "json", "--duration", "0.05"]);
+    let o = run(&["simulate", path, "-f", "json", "--duration", "0.05", "--method", "all"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains(note));
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");

@@ -1,6 +1,6 @@
-//! The progress bar of `scara-cli simulate`: drawn on stderr only when both
-//! stderr and stdout are terminals (here, a pseudo-terminal), never when the
-//! output is piped.
+//! The progress bar of `scara-cli simulate`: drawn on stderr whenever stderr
+//! is a terminal (here, a pseudo-terminal), stdout on it or redirected to a
+//! file or a pipe as it usually is then; never when stderr is not a terminal.
 #![cfg(unix)]
 
 use std::fs::File;
@@ -20,18 +20,15 @@ fn pty() -> (File, OwnedFd) {
     unsafe { (File::from_raw_fd(master), OwnedFd::from_raw_fd(slave)) }
 }
 
-/// Runs a long simulation with stderr on a terminal, and stdout on it too
-/// or piped; returns what reached the terminal.
-fn terminal_text(stdout_on_terminal: bool) -> String {
+/// Runs a long simulation with stderr on a terminal or piped, and stdout on
+/// the terminal or piped; returns what reached the terminal.
+fn terminal_text(stderr_on_terminal: bool, stdout_on_terminal: bool) -> String {
     let (mut master, slave) = pty();
     let mut command = Command::new(env!("CARGO_BIN_EXE_scara-cli"));
     command.args(["simulate", "--duration", "6", "--dt", "0.001", "--format", "csv"]);
-    command.stderr(Stdio::from(slave.try_clone().expect("dup")));
-    if stdout_on_terminal {
-        command.stdout(Stdio::from(slave.try_clone().expect("dup")));
-    } else {
-        command.stdout(Stdio::piped());
-    }
+    let on_terminal = |yes: bool| if yes { Stdio::from(slave.try_clone().expect("dup")) } else { Stdio::piped() };
+    command.stderr(on_terminal(stderr_on_terminal));
+    command.stdout(on_terminal(stdout_on_terminal));
     let mut child = command.spawn().expect("the binary runs");
     // The child holds the terminal now: once it exits, reading the master ends.
     drop((command, slave));
@@ -48,11 +45,23 @@ fn terminal_text(stdout_on_terminal: bool) -> String {
         }
         seen
     });
+    // Drain a piped stderr too, beside stdout.
+    let stderr = child.stderr.take().map(|mut err| {
+        std::thread::spawn(move || {
+            let mut text = Vec::new();
+            let _ = err.read_to_end(&mut text);
+            text
+        })
+    });
     let mut piped = Vec::new();
     if let Some(mut out) = child.stdout.take() {
         out.read_to_end(&mut piped).expect("read stdout");
     }
     assert!(child.wait().expect("wait").success());
+    if let Some(stderr) = stderr {
+        let text = stderr.join().expect("stderr reader");
+        assert!(!String::from_utf8_lossy(&text).contains("simulating"), "a bar on a piped stderr");
+    }
     let seen = reader.join().expect("reader");
     if !stdout_on_terminal {
         assert!(String::from_utf8_lossy(&piped).starts_with("t,"), "the samples go to the pipe");
@@ -62,13 +71,19 @@ fn terminal_text(stdout_on_terminal: bool) -> String {
 
 #[test]
 fn the_bar_shows_on_a_terminal() {
-    let seen = terminal_text(true);
+    let seen = terminal_text(true, true);
     assert!(seen.contains("simulating"), "no progress bar on the terminal");
 }
 
 #[test]
-fn no_bar_when_stdout_is_piped() {
-    let seen = terminal_text(false);
+fn the_bar_shows_on_stderr_when_stdout_is_redirected() {
+    let seen = terminal_text(true, false);
+    assert!(seen.contains("simulating"), "no progress bar on the terminal: {seen:?}");
+    assert!(!seen.contains("t,"), "the samples went to the pipe, not the terminal");
+}
+
+#[test]
+fn no_bar_when_stderr_is_not_a_terminal() {
+    let seen = terminal_text(false, true);
     assert!(!seen.contains("simulating"), "{seen}");
-    assert!(seen.is_empty(), "{seen:?}");
 }

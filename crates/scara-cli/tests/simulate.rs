@@ -60,9 +60,21 @@ fn seed_run_has_251_samples_and_the_seed_figures_at_t0() {
 #[test]
 fn seed_file_gives_the_same_run_as_the_built_in_seed() {
     let built_in = ok_json(&["simulate"]);
-    let file = ok_json(&["simulate", s(&example("scara.toml"))]);
+    let file = ok_json(&["simulate", s(&example("scara.toml")), "--method", "all"]);
     assert_eq!(file["motion_source"], "[state]");
     assert_eq!(built_in["samples"], file["samples"]);
+    // The seed's own run cross-checks its three methods; a robot file's run is RNEA's unless asked.
+    assert_eq!(built_in["methods"], serde_json::json!(["rnea", "lagrange", "closed_form"]));
+    let rnea = ok_json(&["simulate", s(&example("scara.toml"))]);
+    assert_eq!(rnea["methods"], serde_json::json!(["rnea"]));
+    for (a, b) in rnea["samples"].as_array().expect("samples").iter().zip(file["samples"].as_array().expect("samples"))
+    {
+        assert_eq!(a["torques"]["rnea"], b["torques"]["rnea"]);
+        assert!(a["torques"].get("lagrange").is_none());
+    }
+    let rnea_only = ok_json(&["simulate", "--method", "rnea"]);
+    assert_eq!(rnea_only["methods"], serde_json::json!(["rnea"]));
+    bad(&["simulate", "--forward", "--method", "all"]);
 }
 
 #[test]
@@ -195,10 +207,28 @@ fn svg_plot_has_the_joints_and_the_axis_labels() {
     ok(&["simulate", "--plot", s(&path)]);
     let svg = std::fs::read_to_string(&path).expect("an SVG file");
     assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"), "{}", &svg[..80.min(svg.len())]);
-    for label in ["MBD Simulation Result", "seed-scara", "time t (s)", "N·m / N", "j1 (N·m)", "j2 (N·m)", "j3 (N)"] {
+    let title = "seed-scara: torques of the prescribed constant-acceleration motion from [motion]";
+    for label in [title, "time t (s)", "joint torque / force (N·m / N)", "j1 (N·m)", "j2 (N·m)", "j3 (N)"] {
         assert!(svg.contains(label), "the SVG lacks {label}");
     }
-    assert!(svg.matches("<polyline").count() >= 3);
+    assert!(!svg.contains("MBD Simulation Result"));
+    // The legend stands clear of the curves, to their right: j1's key starts past its curve's last point.
+    let xs = |width: &str| -> Vec<f64> {
+        let tag = format!("stroke=\"#1F77B4\" stroke-width=\"{width}\" points=\"");
+        let points = svg.split(&tag).nth(1).expect("a polyline").split('"').next().expect("points");
+        points.split_whitespace().map(|p| p.split(',').next().expect("x").parse().expect("a number")).collect()
+    };
+    let (curve, key) = (xs("2"), xs("3"));
+    assert!(curve.len() > 100 && key.len() == 2);
+    assert!(curve.iter().cloned().fold(f64::MIN, f64::max) < key.iter().cloned().fold(f64::MAX, f64::min));
+    // One panel per joint: each titled with its joint and unit, no shared torque axis.
+    ok(&["simulate", "--plot", s(&path), "--layout", "joints"]);
+    let svg = std::fs::read_to_string(&path).expect("an SVG file");
+    for label in [title, "j1 (N·m)", "j2 (N·m)", "j3 (N)"] {
+        assert_eq!(svg.matches(label).count(), 1, "{label}");
+    }
+    assert!(!svg.contains("joint torque / force"));
+    bad(&["simulate", "--layout", "joints"]);
 }
 
 #[test]
@@ -238,7 +268,7 @@ fn motion_table_quintic_in_degrees_meets_its_waypoints() {
          qd = [[0, 0], [90, 0], [0, 0]]\nqdd = [[0, 0], [0, 0], [0, 0]]\n"
     );
     let path = temp_file("two_link.toml", &file);
-    let doc = ok_json(&["simulate", s(&path), "--dt", "0.01"]);
+    let doc = ok_json(&["simulate", s(&path), "--dt", "0.01", "--method", "all"]);
     assert_eq!(doc["motion"], "quintic");
     let samples = doc["samples"].as_array().expect("samples");
     // The duration defaults to the last waypoint.

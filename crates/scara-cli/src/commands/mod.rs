@@ -6,6 +6,7 @@ pub mod convert;
 pub mod info;
 pub mod kinematics;
 pub mod simulate;
+pub mod sizing;
 pub mod states;
 pub mod terms;
 pub mod torques;

@@ -10,11 +10,12 @@ use serde::{Serialize, Serializer};
 
 use scara_core::motion::Motion;
 use scara_core::simulate::{forward, prescribed_with, ForwardStats, Integrator, TimeGrid, TorqueInput};
-use scara_core::{Friction, JointType, Quantity, Robot, Workspace};
+use scara_core::{Friction, JointType, Limits, Quantity, Robot, Workspace};
 use scara_io::builtin::SEED_DURATION;
-use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, TorqueSpec, CAPACITY};
+use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, RunSummary, TorqueSpec, CAPACITY};
 
-use crate::args::{IntegratorName, SimulateArgs};
+use crate::args::{IntegratorName, RunMethods, SimulateArgs};
+use crate::commands::sizing::SizingReport;
 use crate::cost::{lagrange_affordable, lagrange_left_out};
 use crate::failure::{core_failure, Failure};
 use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
@@ -22,7 +23,7 @@ use crate::plot::{plot, plot_format, PlotRequest};
 use crate::render::{short, Cell, Named, Report, Table, Text};
 use crate::robot_input::{load_or_seed, parse_list, state, vector};
 
-/// Runs with this many samples or more show a progress bar (stderr and stdout on a terminal only).
+/// Runs with this many samples or more show a progress bar (on stderr, when it is a terminal).
 const PROGRESS_FROM: usize = 5000;
 
 /// The most memory a run may hold, bytes: its samples and their printed
@@ -145,8 +146,8 @@ impl Serialize for Sample<'_> {
 }
 
 fn progress(samples: usize) -> ProgressBar {
-    // Only for someone watching: both stderr and stdout on a terminal, never when the output is piped.
-    if samples < PROGRESS_FROM || !std::io::stderr().is_terminal() || !std::io::stdout().is_terminal() {
+    // For someone watching stderr; stdout is usually redirected to a file then.
+    if samples < PROGRESS_FROM || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::with_draw_target(Some(samples as u64), ProgressDrawTarget::stderr_with_hz(10));
@@ -266,6 +267,26 @@ pub struct SimulateReport {
     notes: Vec<String>,
     #[serde(skip)]
     kinds: Vec<JointType>,
+    #[serde(skip)]
+    limits: Vec<Limits>,
+}
+
+impl SimulateReport {
+    /// The run's per-joint summary for sizing motors (`--report`), from
+    /// the torques that drive it (the applied ones, else RNEA's) and its velocities.
+    pub fn sizing(self) -> SizingReport {
+        let record = &self.samples;
+        let summary =
+            RunSummary::new(&self.joints, &self.limits, record.block(record.torque_block()), record.block("qd"));
+        let run = format!(
+            "{} run, {} samples, dt = {} s, {}",
+            self.mode,
+            record.t.len(),
+            self.dt,
+            if self.friction { "friction included" } else { "friction left out" }
+        );
+        SizingReport::new(self.robot, run, &self.kinds, summary, self.warnings, self.notes)
+    }
 }
 
 /// How a forward run was driven and integrated.
@@ -354,8 +375,19 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     }
     // Euler-Lagrange beside RNEA only within its budget; the closed form where it applies.
     let mut notes = Vec::new();
+    let all_methods = match args.method {
+        Some(_) if args.forward => {
+            return Err(Failure::Usage(
+                "--method applies to prescribed runs: a forward run's torques are its --torque input".into(),
+            ))
+        }
+        Some(methods) => methods == RunMethods::All,
+        None => args.robot.is_none(),
+    };
     let names: Vec<&'static str> = if setup.is_some() {
         vec!["q", "qd", "qdd", "tau"]
+    } else if !all_methods {
+        vec!["q", "qd", "qdd", "rnea"]
     } else {
         let mut names = vec!["q", "qd", "qdd", "rnea"];
         if lagrange_affordable(dof, grid.samples()) {
@@ -401,13 +433,18 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     bar.finish_and_clear();
     let kinds = kinds(&loaded);
     if let Some(path) = &args.plot {
-        let subtitle = match &forward_run {
-            Some(f) => format!("forward, {}, {} torque", f.integrator, f.torque),
-            None => format!("prescribed {} motion", motion.spec.kind_name()),
+        let motion_name = format!("{} from {source}", motion_title(&motion.spec));
+        let title = match &forward_run {
+            Some(f) if f.torque == "computed" => {
+                format!("{}: computed torque tracking the {motion_name}, by {}", loaded.name, f.integrator)
+            }
+            Some(f) => format!("{}: forward run under {} torque, by {}", loaded.name, f.torque, f.integrator),
+            None => format!("{}: torques of the prescribed {motion_name}", loaded.name),
         };
         plot(&PlotRequest {
             path,
-            title: &format!("MBD Simulation Result: {} ({subtitle})", loaded.name),
+            title: &title,
+            layout: args.layout.unwrap_or_default(),
             joints: &loaded.joint_names,
             kinds: &kinds,
             t: &record.t,
@@ -437,7 +474,18 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
         warnings,
         notes,
         kinds,
+        limits: loaded.robot.joints().iter().map(|j| j.limits).collect(),
     })
+}
+
+/// A motion as a plot's title names it.
+fn motion_title(motion: &MotionSpec) -> &'static str {
+    match motion.kind_name() {
+        "constant-acceleration" => "constant-acceleration motion",
+        "cubic" => "motion through waypoints (cubic)",
+        "quintic" => "motion through waypoints (quintic)",
+        _ => "sampled motion",
+    }
 }
 
 /// The capacity small robots (up to this many joints) are simulated in.
