@@ -13,7 +13,7 @@ import scara.plot
 
 def seed_run():
     motion = scara.ConstantAcceleration([0, 0, 0.5], [0.5, 0.25, 0.125], [1, 1, 1])
-    return scara.Robot.seed_scara().prescribed(motion, 0.25, 1e-3)
+    return scara.Robot.seed_scara().prescribed(motion, 0.25, 1e-3, methods="all")
 
 
 def test_importing_scara_does_not_import_matplotlib():
@@ -54,7 +54,12 @@ def test_plot_torques_draws_one_labelled_curve_per_joint(pyplot, tmp_path):
         np.testing.assert_array_equal(line.get_xdata(), run.t)
         np.testing.assert_array_equal(line.get_ydata(), run.tau[:, i])
     assert [line.get_label() for line in lines] == ["j1 (N·m)", "j2 (N·m)", "j3 (N)"]
-    assert ax.get_xlabel() == "time t (s)" and "N·m, N" in ax.get_ylabel()
+    assert ax.get_xlabel() == "time t (s)" and ax.get_ylabel() == "joint torque / force τ (N·m, N)"
+    assert ax.get_title() == "seed-scara: prescribed constant-acceleration motion"
+    # The legend stands beside the axes, clear of the curves.
+    ax.figure.canvas.draw()
+    legend = ax.get_legend().get_window_extent()
+    assert legend.x0 >= ax.get_window_extent().x1
     path = tmp_path / "torques.png"
     ax.figure.savefig(path)
     assert path.stat().st_size > 1000
@@ -66,18 +71,42 @@ def test_plot_options(pyplot):
     assert scara.plot.plot_torques(run, ax, method="closed_form", joints=["j3"], linewidth=3) is ax
     (line,) = ax.get_lines()
     np.testing.assert_array_equal(line.get_ydata(), run.tau_closed_form[:, 2])
-    assert line.get_linewidth() == 3 and "(N)" in ax.get_ylabel()
+    assert line.get_linewidth() == 3 and ax.get_ylabel() == "joint force f (N)"
+    assert "(closed_form)" in ax.get_title()
     ax = scara.plot.plot_joints(run, "qd", joints=[0, -1])
     assert [line.get_label() for line in ax.get_lines()] == ["j1 (rad/s)", "j3 (m/s)"]
     puma = scara.Robot.puma560()
     sim = puma.simulate(np.zeros(6), np.zeros(6), 0.1, 0.01)
-    assert len(scara.plot.plot_torques(sim).get_lines()) == 6
+    ax = scara.plot.plot_torques(sim)
+    assert len(ax.get_lines()) == 6 and ax.get_ylabel() == "joint torque τ (N·m)"
+    assert ax.get_title().startswith("puma560: forward run under zero torque")
     with pytest.raises(ValueError, match="closed form"):
+        scara.plot.plot_torques(puma.prescribed(scara.ConstantAcceleration([0] * 6, [0] * 6, [1] * 6), 0.1, 0.01,
+                                                methods="all"), method="closed_form")
+    with pytest.raises(ValueError, match="methods='all'"):
         scara.plot.plot_torques(puma.prescribed(scara.ConstantAcceleration([0] * 6, [0] * 6, [1] * 6), 0.1, 0.01),
-                                method="closed_form")
+                                method="lagrange")
     with pytest.raises(ValueError, match="only its applied torques"):
         scara.plot.plot_torques(sim, method="lagrange")
     with pytest.raises(ValueError, match="no joint named"):
         scara.plot.plot_torques(run, joints=["elbow"])
     with pytest.raises(ValueError, match="quantity"):
         scara.plot.plot_joints(run, "tau")
+
+
+def test_one_panel_per_joint(pyplot):
+    run = seed_run()
+    axes = scara.plot.plot_torques(run, layout="joints")
+    assert len(axes) == 3
+    assert [a.get_ylabel() for a in axes] == ["j1 (N·m)", "j2 (N·m)", "j3 (N)"]
+    for i, a in enumerate(axes):
+        (line,) = a.get_lines()
+        np.testing.assert_array_equal(line.get_ydata(), run.tau[:, i])
+    assert axes[0].figure._suptitle.get_text() == "seed-scara: prescribed constant-acceleration motion"
+    assert axes[-1].get_xlabel() == "time t (s)"
+    fig, given = pyplot.subplots(2, 1)
+    assert scara.plot.plot_torques(run, list(given), joints=[0, 2], layout="joints") == list(given)
+    with pytest.raises(ValueError, match="layout"):
+        scara.plot.plot_torques(run, layout="grid")
+    with pytest.raises(ValueError, match="2 joints"):
+        scara.plot.plot_torques(run, [given[0]], joints=[0, 2], layout="joints")

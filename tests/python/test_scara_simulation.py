@@ -72,7 +72,7 @@ def test_forward_dynamics_checks_shapes(seed):
 
 
 def test_the_seed_run_has_the_seed_figures_at_t0_and_every_method_agrees(seed):
-    run = seed.prescribed(seed_motion(), 0.25, 1e-3)
+    run = seed.prescribed(seed_motion(), 0.25, 1e-3, methods="all")
     assert run.t.shape == (251,)
     for name in ("q", "qd", "qdd", "tau", "tau_lagrange", "tau_closed_form"):
         array = getattr(run, name)
@@ -92,7 +92,7 @@ def test_the_seed_run_has_the_seed_figures_at_t0_and_every_method_agrees(seed):
 
 def test_a_prescribed_run_samples_equal_single_calls(puma):
     motion = quintic_reach(puma)
-    run = puma.prescribed(motion, 1.0, 0.01)
+    run = puma.prescribed(motion, 1.0, 0.01, methods="all")
     assert run.t.shape == (101,)
     assert run.tau_closed_form is None  # the Puma is not SCARA-shaped
     assert_close(run.tau, puma.rnea(run.q, run.qd, run.qdd), rtol=1e-12)
@@ -104,8 +104,8 @@ def test_a_prescribed_run_samples_equal_single_calls(puma):
 
 def test_friction_enters_the_prescribed_torques():
     robot = seed_with_drivetrain()
-    run = robot.prescribed(seed_motion(), 0.25, 0.05)
-    rigid = robot.prescribed(seed_motion(), 0.25, 0.05, friction=False)
+    run = robot.prescribed(seed_motion(), 0.25, 0.05, methods="all")
+    rigid = robot.prescribed(seed_motion(), 0.25, 0.05, friction=False, methods="all")
     # friction=False leaves out friction alone: viscous 0.3·q̇ + Coulomb 0.2·sign(q̇), q̇ > 0 throughout.
     assert_close(run.tau, rigid.tau + 0.3 * run.qd + 0.2, rtol=1e-12)
     assert_close(run.tau_closed_form, run.tau, rtol=1e-10)
@@ -467,7 +467,73 @@ def test_a_simulation_releases_the_gil(puma):
 
 def test_results_print_what_they_hold(seed):
     run = seed.prescribed(seed_motion(), 0.25, 1e-3)
-    assert repr(run) == "<scara.PrescribedResult: 251 samples of 3 joints>"
+    assert repr(run) == "<scara.PrescribedResult: seed-scara, prescribed constant-acceleration motion: 251 samples of 3 joints>"
     sim = seed.simulate(SEED_Q0, SEED_QD0, 0.1, 0.01)
     assert "11 samples of 3 joints" in repr(sim)
     assert "ConstantAcceleration" in repr(seed_motion())
+
+
+# --- methods, and the summary for sizing motors ------------------------------
+
+
+def test_a_prescribed_run_is_rnea_alone_unless_asked(seed, puma):
+    alone = seed.prescribed(seed_motion(), 0.25, 1e-2)
+    every = seed.prescribed(seed_motion(), 0.25, 1e-2, methods="all")
+    assert alone.tau_lagrange is None and alone.tau_closed_form is None
+    np.testing.assert_array_equal(alone.tau, every.tau)
+    assert every.tau_lagrange.shape == every.tau_closed_form.shape == (26, 3)
+    with pytest.raises(ValueError, match="methods"):
+        seed.prescribed(seed_motion(), 0.25, 1e-2, methods="lagrange")
+    assert puma.prescribed(quintic_reach(puma), 0.1, 0.01, methods="all").tau_closed_form is None
+
+
+LIMITED = """
+name = "limited"
+[[joints]]
+name = "shoulder"
+a = 1.0
+mass = 1.0
+com = [-0.5, 0, 0]
+effort_limit = 2.0
+velocity_limit = 10.0
+[[joints]]
+name = "slide"
+type = "prismatic"
+mass = 1.0
+velocity_limit = 0.5
+"""
+
+
+@pytest.mark.parametrize("kind", ["prescribed", "simulate"])
+def test_the_summary_equals_numpy_on_the_run_arrays(kind):
+    robot = scara.Robot.from_toml_str(LIMITED)
+    if kind == "prescribed":
+        run = robot.prescribed(scara.ConstantAcceleration([0, 0], [1, -2], [3, 1]), 0.5, 1e-3)
+    else:
+        run = robot.simulate([0.3, 0], [1, 0.2], 0.5, 1e-3, torque=[1.0, 20.0])
+    s = run.summary()
+    assert s.joint_names == ["shoulder", "slide"] and s.joint_types == ["revolute", "prismatic"]
+    np.testing.assert_array_equal(s.peak_effort, np.abs(run.tau).max(axis=0))
+    np.testing.assert_allclose(s.rms_effort, np.sqrt(np.mean(run.tau**2, axis=0)), rtol=1e-14)
+    np.testing.assert_array_equal(s.peak_velocity, np.abs(run.qd).max(axis=0))
+    np.testing.assert_array_equal(s.peak_power, np.abs(run.tau * run.qd).max(axis=0))
+    np.testing.assert_array_equal(s.effort_limit[0], 2.0)
+    assert np.isnan(s.effort_limit[1]) and np.isnan(s.effort_share[1])
+    np.testing.assert_array_equal(s.velocity_limit, [10.0, 0.5])
+    np.testing.assert_allclose(s.effort_share[0], s.peak_effort[0] / 2.0, rtol=1e-15)
+    np.testing.assert_allclose(s.velocity_share, s.peak_velocity / [10.0, 0.5], rtol=1e-15)
+    np.testing.assert_array_equal(s.effort_exceeded, [s.peak_effort[0] > 2.0, False])
+    np.testing.assert_array_equal(s.velocity_exceeded, s.peak_velocity > [10.0, 0.5])
+    assert s.effort_exceeded.dtype == np.bool_
+    text = repr(s)
+    assert text.startswith("<scara.Summary") and "shoulder" in text and "slide" in text
+    assert ("!" in text) == bool(s.effort_exceeded.any() or s.velocity_exceeded.any())
+
+
+def test_a_pickled_run_keeps_its_summary_and_title(seed):
+    import pickle
+
+    run = scara.Robot.from_toml_str(LIMITED).prescribed(scara.ConstantAcceleration([0, 0], [1, -2], [3, 1]), 0.5, 1e-2)
+    again = pickle.loads(pickle.dumps(run))
+    assert (again.robot_name, again.motion) == ("limited", "prescribed constant-acceleration motion")
+    np.testing.assert_array_equal(again.summary().velocity_share, run.summary().velocity_share)

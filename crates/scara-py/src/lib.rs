@@ -59,6 +59,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::Trajectory>()?;
     m.add_class::<results::PrescribedResult>()?;
     m.add_class::<results::SimulationResult>()?;
+    m.add_class::<results::Summary>()?;
     errors::register(m)?;
     errors::quiet_panics();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -2,8 +2,12 @@
 //! samples every run gives (`Trajectory`) and what each kind of run adds.
 
 use numpy::ndarray::{Array1, Array2};
-use numpy::IntoPyArray;
+use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
+use scara_core::Limits;
+use scara_io::{LoadedRobot, RunSummary};
+
+use crate::model::joint_types;
 
 /// Samples of joint vectors, one row per time, gathered during a run.
 pub struct Series {
@@ -38,6 +42,8 @@ impl Series {
 ///     q, qd, qdd: the motion, rad (m), rad/s (m/s), rad/s² (m/s²); (K, dof).
 ///     tau: the joint torques and forces, N·m or N; (K, dof).
 ///     joint_names, joint_types: of the robot, in the order of the columns.
+///     robot_name: the robot's name; motion: what the run was, in words
+///         (the titles of ``scara.plot``).
 #[pyclass(module = "scara", frozen, subclass)]
 pub struct Trajectory {
     /// Times, s, shape (K,).
@@ -61,16 +67,24 @@ pub struct Trajectory {
     /// Each joint's type, ``"revolute"`` or ``"prismatic"``.
     #[pyo3(get)]
     joint_types: Vec<&'static str>,
+    /// The robot's name.
+    #[pyo3(get)]
+    robot_name: String,
+    /// What the run was: the motion and how it was made, in words.
+    #[pyo3(get)]
+    motion: String,
+    /// Each joint's effort and velocity limits, for ``summary()``.
+    limits: Vec<Limits>,
 }
 
 impl Trajectory {
-    /// The samples `t` and `[q, qd, qdd, tau]` of a run of a robot with these joints.
+    /// The samples `t` and `[q, qd, qdd, tau]` of a run of `robot`, the run described by `motion`.
     pub fn new(
         py: Python<'_>,
         t: Vec<f64>,
         [q, qd, qdd, tau]: [Series; 4],
-        joint_names: Vec<String>,
-        joint_types: Vec<&'static str>,
+        robot: &LoadedRobot,
+        motion: String,
     ) -> PyResult<Self> {
         Ok(Trajectory {
             t: Array1::from_vec(t).into_pyarray(py).into_any().unbind(),
@@ -78,15 +92,18 @@ impl Trajectory {
             qd: qd.into_array(py)?,
             qdd: qdd.into_array(py)?,
             tau: tau.into_array(py)?,
-            joint_names,
-            joint_types,
+            joint_names: robot.joint_names.clone(),
+            joint_types: joint_types(robot),
+            robot_name: robot.name.clone(),
+            motion,
+            limits: robot.robot.joints().iter().map(|j| j.limits).collect(),
         })
     }
 
-    /// "K samples of dof joints", for a result's repr.
-    fn summary(&self, py: Python<'_>) -> String {
+    /// "robot, motion: K samples of dof joints", for a result's repr.
+    fn described(&self, py: Python<'_>) -> String {
         let k = self.t.bind(py).len().unwrap_or(0);
-        format!("{k} samples of {} joints", self.joint_names.len())
+        format!("{}, {}: {k} samples of {} joints", self.robot_name, self.motion, self.joint_names.len())
     }
 }
 
@@ -95,12 +112,13 @@ impl Trajectory {
 /// ``Trajectory``, ``tau`` by Recursive Newton-Euler, and):
 ///
 /// Attributes:
-///     tau_lagrange: τ by Euler-Lagrange (Uicker's form), (K, dof).
+///     tau_lagrange: τ by Euler-Lagrange (Uicker's form), (K, dof); None
+///         unless the run was made with ``methods="all"``.
 ///     tau_closed_form: τ by the SCARA closed form, (K, dof), for robots of
-///         the seed SCARA's shape; None for any other robot.
+///         the seed SCARA's shape run with ``methods="all"``; None otherwise.
 #[pyclass(module = "scara", frozen, extends = Trajectory)]
 pub struct PrescribedResult {
-    /// τ by Euler-Lagrange, N·m or N, shape (K, dof).
+    /// τ by Euler-Lagrange, N·m or N, shape (K, dof); None where not computed.
     #[pyo3(get)]
     tau_lagrange: Py<PyAny>,
     /// τ by the SCARA closed form, shape (K, dof); None where it does not apply.
@@ -110,25 +128,37 @@ pub struct PrescribedResult {
 
 impl PrescribedResult {
     /// The result of samples `run`, with τ by Lagrange and by the closed form
-    /// (None where it does not apply).
+    /// (None where not computed or where it does not apply).
     pub fn new(
         py: Python<'_>,
         run: Trajectory,
-        lagrange: Series,
+        lagrange: Option<Series>,
         closed_form: Option<Series>,
     ) -> PyResult<Py<PrescribedResult>> {
-        let tau_closed_form = match closed_form {
-            Some(series) => series.into_array(py)?,
-            None => py.None(),
+        let array = |series: Option<Series>| match series {
+            Some(series) => series.into_array(py),
+            None => Ok(py.None()),
         };
-        let result = PrescribedResult { tau_lagrange: lagrange.into_array(py)?, tau_closed_form };
+        let result = PrescribedResult { tau_lagrange: array(lagrange)?, tau_closed_form: array(closed_form)? };
         Py::new(py, PyClassInitializer::from(run).add_subclass(result))
     }
 }
 
 /// The Python objects of a trajectory's samples, for pickling: t, q, qd,
-/// qdd, tau, joint_names, joint_types.
-type TrajectoryState = (Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Vec<String>, Vec<String>);
+/// qdd, tau, joint_names, joint_types, robot_name, motion, and each joint's
+/// (effort, velocity) limits.
+type TrajectoryState = (
+    Py<PyAny>,
+    Py<PyAny>,
+    Py<PyAny>,
+    Py<PyAny>,
+    Py<PyAny>,
+    Vec<String>,
+    Vec<String>,
+    String,
+    String,
+    Vec<(Option<f64>, Option<f64>)>,
+);
 
 impl Trajectory {
     fn pickled(&self, py: Python<'_>) -> TrajectoryState {
@@ -140,11 +170,14 @@ impl Trajectory {
             self.tau.clone_ref(py),
             self.joint_names.clone(),
             self.joint_types.iter().map(|t| t.to_string()).collect(),
+            self.robot_name.clone(),
+            self.motion.clone(),
+            self.limits.iter().map(|l| (l.effort, l.velocity)).collect(),
         )
     }
 
     fn unpickled(state: TrajectoryState) -> PyResult<Self> {
-        let (t, q, qd, qdd, tau, joint_names, types) = state;
+        let (t, q, qd, qdd, tau, joint_names, types, robot_name, motion, limits) = state;
         let joint_types = types
             .iter()
             .map(|t| match t.as_str() {
@@ -153,7 +186,133 @@ impl Trajectory {
                 other => Err(pyo3::exceptions::PyValueError::new_err(format!("not a joint type: {other:?}"))),
             })
             .collect::<PyResult<_>>()?;
-        Ok(Trajectory { t, q, qd, qdd, tau, joint_names, joint_types })
+        let limits = limits.into_iter().map(|(effort, velocity)| Limits { effort, velocity, position: None }).collect();
+        Ok(Trajectory { t, q, qd, qdd, tau, joint_names, joint_types, robot_name, motion, limits })
+    }
+}
+
+#[pymethods]
+impl Trajectory {
+    /// What each joint's motor must deliver over the run, for sizing it:
+    /// per joint the peak |τ|, the RMS τ, the peak |q̇|, the peak mechanical
+    /// power |τ·q̇| and the share of the joint's effort and velocity limits,
+    /// flagged where exceeded. The torques are ``tau`` (RNEA's for a
+    /// prescribed run, the applied ones for a simulation).
+    ///
+    /// Returns:
+    ///     a ``Summary`` of arrays of shape (dof,); ``print`` it for a table.
+    fn summary(&self, py: Python<'_>) -> PyResult<Summary> {
+        let tau: PyReadonlyArray2<'_, f64> = self.tau.bind(py).extract()?;
+        let qd: PyReadonlyArray2<'_, f64> = self.qd.bind(py).extract()?;
+        let (tau, qd) = (tau.as_array(), qd.as_array());
+        let (tau, qd) = (tau.iter().copied().collect::<Vec<_>>(), qd.iter().copied().collect::<Vec<_>>());
+        let summary = RunSummary::new(&self.joint_names, &self.limits, &tau, &qd);
+        Ok(Summary::new(py, &summary, &self.joint_types))
+    }
+}
+
+/// The per-joint figures of a run for sizing motors (``Trajectory.summary``),
+/// each an array of shape (dof,) in the order of ``joint_names``.
+///
+/// Units are the joint's: N·m, rad/s for revolute joints, N, m/s for
+/// prismatic ones; power in W. Limits and shares are NaN where the joint has
+/// no such limit (a limit of zero, as URDF files write for none, counts as
+/// none); a share is the peak over the limit, 1 for the whole of it.
+///
+/// Attributes:
+///     joint_names, joint_types: of the robot.
+///     peak_effort, rms_effort: the largest |τ| and the RMS τ over the samples.
+///     peak_velocity: the largest |q̇|.
+///     peak_power: the largest |τ·q̇|, W.
+///     effort_limit, velocity_limit: the joint's limits (NaN for none).
+///     effort_share, velocity_share: peak over limit (NaN for no limit).
+///     effort_exceeded, velocity_exceeded: bool arrays, True where the peak
+///         is above the limit.
+#[pyclass(module = "scara", frozen, get_all)]
+pub struct Summary {
+    joint_names: Vec<String>,
+    joint_types: Vec<&'static str>,
+    peak_effort: Py<PyAny>,
+    rms_effort: Py<PyAny>,
+    peak_velocity: Py<PyAny>,
+    peak_power: Py<PyAny>,
+    effort_limit: Py<PyAny>,
+    velocity_limit: Py<PyAny>,
+    effort_share: Py<PyAny>,
+    velocity_share: Py<PyAny>,
+    effort_exceeded: Py<PyAny>,
+    velocity_exceeded: Py<PyAny>,
+}
+
+impl Summary {
+    fn new(py: Python<'_>, s: &RunSummary, joint_types: &[&'static str]) -> Self {
+        let floats = |f: &dyn Fn(&scara_io::JointSummary) -> f64| {
+            Array1::from_iter(s.joints.iter().map(f)).into_pyarray(py).into_any().unbind()
+        };
+        let flags = |f: &dyn Fn(&scara_io::JointSummary) -> bool| {
+            Array1::from_iter(s.joints.iter().map(f)).into_pyarray(py).into_any().unbind()
+        };
+        let nan = |x: Option<f64>| x.unwrap_or(f64::NAN);
+        Summary {
+            joint_names: s.joints.iter().map(|j| j.joint.clone()).collect(),
+            joint_types: joint_types.to_vec(),
+            peak_effort: floats(&|j| j.peak_effort),
+            rms_effort: floats(&|j| j.rms_effort),
+            peak_velocity: floats(&|j| j.peak_velocity),
+            peak_power: floats(&|j| j.peak_power),
+            effort_limit: floats(&|j| nan(j.effort_limit)),
+            velocity_limit: floats(&|j| nan(j.velocity_limit)),
+            effort_share: floats(&|j| nan(j.effort_share)),
+            velocity_share: floats(&|j| nan(j.velocity_share)),
+            effort_exceeded: flags(&|j| j.effort_exceeded),
+            velocity_exceeded: flags(&|j| j.velocity_exceeded),
+        }
+    }
+}
+
+#[pymethods]
+impl Summary {
+    /// A table: one row per joint, shares in percent, exceeded limits flagged.
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let column = |a: &Py<PyAny>| -> PyResult<Vec<f64>> {
+            let a: PyReadonlyArray1<'_, f64> = a.bind(py).extract()?;
+            Ok(a.as_array().to_vec())
+        };
+        let flags = |a: &Py<PyAny>| -> PyResult<Vec<bool>> { a.bind(py).extract() };
+        let (peak, rms, speed, power) = (
+            column(&self.peak_effort)?,
+            column(&self.rms_effort)?,
+            column(&self.peak_velocity)?,
+            column(&self.peak_power)?,
+        );
+        let (effort_share, velocity_share) = (column(&self.effort_share)?, column(&self.velocity_share)?);
+        let (effort_over, velocity_over) = (flags(&self.effort_exceeded)?, flags(&self.velocity_exceeded)?);
+        let width = self.joint_names.iter().map(|n| n.chars().count()).max().unwrap_or(5).max(5);
+        let mut out = format!(
+            "<scara.Summary\n{:<width$} {:>12} {:>12} {:>5} {:>12} {:>12} {:>8} {:>8}\n",
+            "joint", "peak |tau|", "rms tau", "unit", "peak |qd|", "peak W", "effort", "speed"
+        );
+        let share = |s: f64, over: bool| {
+            if s.is_nan() {
+                "-".to_string()
+            } else {
+                format!("{:.0}%{}", 100.0 * s, if over { "!" } else { "" })
+            }
+        };
+        for (i, name) in self.joint_names.iter().enumerate() {
+            let unit = if self.joint_types[i] == "prismatic" { "N" } else { "N·m" };
+            out.push_str(&format!(
+                "{name:<width$} {:>12.6} {:>12.6} {unit:>5} {:>12.6} {:>12.6} {:>8} {:>8}\n",
+                peak[i],
+                rms[i],
+                speed[i],
+                power[i],
+                share(effort_share[i], effort_over[i]),
+                share(velocity_share[i], velocity_over[i]),
+            ));
+        }
+        out.push('>');
+        Ok(out)
     }
 }
 
@@ -184,7 +343,7 @@ impl PrescribedResult {
     }
 
     fn __repr__(slf: &Bound<'_, Self>) -> String {
-        format!("<scara.PrescribedResult: {}>", slf.as_super().get().summary(slf.py()))
+        format!("<scara.PrescribedResult: {}>", slf.as_super().get().described(slf.py()))
     }
 }
 
@@ -249,6 +408,6 @@ impl SimulationResult {
 
     fn __repr__(slf: &Bound<'_, Self>) -> String {
         let steps = slf.get().steps;
-        format!("<scara.SimulationResult: {}, {steps} steps>", slf.as_super().get().summary(slf.py()))
+        format!("<scara.SimulationResult: {}, {steps} steps>", slf.as_super().get().described(slf.py()))
     }
 }

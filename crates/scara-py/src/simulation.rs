@@ -6,14 +6,14 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use pyo3::prelude::*;
-use scara_core::simulate::{forward, prescribed as core_prescribed, Integrator, TimeGrid};
+use scara_core::simulate::{forward, prescribed_with, Integrator, TimeGrid};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
 use scara_io::{LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, motion_error};
 use crate::limits::{self, check_signals, SIGNAL_SAMPLES};
-use crate::model::{friction_switch, joint_types};
+use crate::model::friction_switch;
 use crate::motion::motion_arg;
 use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
 use crate::robot::PyRobot;
@@ -31,7 +31,8 @@ impl PyRobot {
     /// Inverse dynamics along a prescribed motion, as a multibody simulator
     /// records it: at every time 0, dt, 2·dt, …, duration, the motion's q, q̇,
     /// q̈ and the torques and forces that drive it, by Recursive Newton-Euler,
-    /// by Euler-Lagrange and (for the seed SCARA's shape) by the closed form.
+    /// and with ``methods="all"`` also by Euler-Lagrange and (for the seed
+    /// SCARA's shape) by the closed form, as a cross-check.
     /// Runs in Rust with the GIL released.
     ///
     /// Args:
@@ -41,16 +42,21 @@ impl PyRobot {
     ///     dt: the sample spacing, s, > 0.
     ///     friction: include joint friction in τ (viscous and Coulomb);
     ///         armature is always included.
+    ///     methods: ``"rnea"`` (the default: Recursive Newton-Euler alone,
+    ///         the fastest) or ``"all"`` (Euler-Lagrange, O(n⁴) per sample,
+    ///         and the closed form beside it).
     ///
     /// Returns:
     ///     a ``PrescribedResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd``,
     ///     ``tau`` (RNEA), ``tau_lagrange`` and ``tau_closed_form`` (None
-    ///     unless the closed form applies), each (K, dof), K = duration/dt + 1.
+    ///     unless ``methods="all"``, and for the closed form unless it
+    ///     applies), each (K, dof), K = duration/dt + 1.
     ///
     /// Raises:
     ///     DimensionError: the motion drives another number of joints.
     ///     MotionError: duration or dt not valid.
-    #[pyo3(signature = (motion, duration, dt, friction = true))]
+    ///     ValueError: methods is neither ``"rnea"`` nor ``"all"``.
+    #[pyo3(signature = (motion, duration, dt, friction = true, methods = "rnea"))]
     fn prescribed(
         &self,
         py: Python<'_>,
@@ -58,7 +64,17 @@ impl PyRobot {
         duration: f64,
         dt: f64,
         friction: bool,
+        methods: &str,
     ) -> PyResult<Py<PrescribedResult>> {
+        let all = match methods {
+            "rnea" => false,
+            "all" => true,
+            other => {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "methods is {other:?}, expected \"rnea\" (RNEA alone) or \"all\" (Euler-Lagrange and the closed form beside it)"
+                )))
+            }
+        };
         let model = self.model();
         let motion = motion_arg(motion, "motion")?;
         let dof = model.robot.dof();
@@ -70,10 +86,10 @@ impl PyRobot {
         let (t, series, closed_form) = detached(py, &model, |stop| {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 5] = std::array::from_fn(|_| Series::new(dof, samples));
-            let mut closed_form = Some(Series::new(dof, samples));
+            let mut closed_form = all.then(|| Series::new(dof, samples));
             with_scratch(|s| {
                 motion.with(|m| {
-                    core_prescribed(robot, &mut s.ws, &m, grid, friction, |sample| {
+                    prescribed_with(robot, &mut s.ws, &m, grid, friction, all, |sample| {
                         stop.look(t.len())?;
                         t.push(sample.t);
                         let [q, qd, qdd, rnea, lagrange] = &mut series;
@@ -94,8 +110,9 @@ impl PyRobot {
             Ok((t, series, closed_form))
         })?;
         let [q, qd, qdd, rnea, lagrange] = series;
-        let run = Trajectory::new(py, t, [q, qd, qdd, rnea], model.joint_names.clone(), joint_types(&model))?;
-        PrescribedResult::new(py, run, lagrange, closed_form)
+        let what = format!("prescribed {} motion", motion.kind_name());
+        let run = Trajectory::new(py, t, [q, qd, qdd, rnea], &model, what)?;
+        PrescribedResult::new(py, run, all.then_some(lagrange), closed_form)
     }
 
     /// Forward simulation: integrates q̈ = D(q)⁻¹ (τ − h − g − friction) in
@@ -152,6 +169,7 @@ impl PyRobot {
         let (q0, qd0) = (joint_vector(py, q0, "q0", dof)?, joint_vector(py, qd0, "qd0", dof)?);
         let grid = grid(py, duration, dt, dof)?;
         let samples = grid.samples();
+        let integrator_name = integrator.to_string();
         let integrator = integrator_arg(py, integrator, rtol, atol)?;
         let torque = torque_arg(py, torque, dof)?;
         let friction = friction_switch(friction);
@@ -175,7 +193,8 @@ impl PyRobot {
             })?;
             Ok((t, series, stats))
         })?;
-        let run = Trajectory::new(py, t, series, model.joint_names.clone(), joint_types(&model))?;
+        let what = format!("forward run under {} torque ({integrator_name})", torque.kind_name());
+        let run = Trajectory::new(py, t, series, &model, what)?;
         SimulationResult::new(py, run, stats)
     }
 }

@@ -6,13 +6,14 @@ module) never imports it, each function does when called.
 >>> import scara, scara.plot
 >>> robot = scara.Robot.seed_scara()
 >>> run = robot.prescribed(scara.ConstantAcceleration([0, 0, 0.5], [0.5, 0.25, 0.125], [1, 1, 1]), 0.25, 1e-3)
->>> ax = scara.plot.plot_torques(run)        # the seed's "MBD Simulation Result" picture
+>>> ax = scara.plot.plot_torques(run)        # the seed's torque-time picture, titled with robot and motion
 >>> ax.figure.savefig("torques.svg")         # doctest: +SKIP
+>>> axes = scara.plot.plot_torques(run, layout="joints")   # one panel per joint
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Optional, Sequence, Union
+from typing import TYPE_CHECKING, Any, List, Optional, Sequence, Union
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -44,8 +45,24 @@ def _pyplot() -> Any:
 def _axes(ax: Optional[Axes]) -> Axes:
     if ax is not None:
         return ax
-    _, ax = _pyplot().subplots()
+    # Constrained layout keeps a legend placed beside the axes inside the figure.
+    _, ax = _pyplot().subplots(layout="constrained")
     return ax
+
+
+def _effort_label(kinds: Sequence[str]) -> str:
+    """The torque axis's title: torque (N·m) for revolute joints, force (N)
+    for prismatic ones, both only when both occur."""
+    if all(k == "prismatic" for k in kinds):
+        return "joint force f (N)"
+    if all(k == "revolute" for k in kinds):
+        return "joint torque τ (N·m)"
+    return "joint torque / force τ (N·m, N)"
+
+
+def _legend_beside(ax: Axes) -> None:
+    """A legend to the right of the axes, clear of the curves."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
 
 
 def _units(kinds: Sequence[str], table: dict[str, str]) -> str:
@@ -55,57 +72,92 @@ def _units(kinds: Sequence[str], table: dict[str, str]) -> str:
 
 def plot_torques(
     result: _Result,
-    ax: Optional[Axes] = None,
+    ax: Union[None, Axes, Sequence[Axes]] = None,
     *,
     method: str = "rnea",
     joints: Optional[Sequence[Union[int, str]]] = None,
     title: Optional[str] = None,
+    layout: str = "together",
     **line_options: Any,
-) -> Axes:
+) -> Union[Axes, List[Axes]]:
     """Joint torques and forces against time, one curve per joint.
 
     Args:
         result: what ``Robot.prescribed`` or ``Robot.simulate`` returned.
-        ax: the matplotlib Axes to draw on; None for a new figure.
+        ax: the matplotlib Axes to draw on (for ``layout="joints"``, one per
+            joint drawn); None for a new figure.
         method: for a prescribed run, whose torques: ``"rnea"`` (the
-            default), ``"lagrange"`` or ``"closed_form"``. A simulation has
-            only the applied torques.
+            default), ``"lagrange"`` or ``"closed_form"`` (the last two need
+            a run made with ``methods="all"``). A simulation has only the
+            applied torques.
         joints: which joints, by index or name; None for all.
-        title: the Axes' title; None for "Joint torques" (and the method).
+        title: the title; None for the robot and the run (``result.robot_name``
+            and ``result.motion``), and the method where it is not RNEA.
+        layout: ``"together"`` (every joint on one Axes, the legend beside
+            it) or ``"joints"`` (one Axes per joint, stacked, sharing the time axis).
         **line_options: passed to every ``Axes.plot`` call (``linewidth=2``, …).
 
     Returns:
-        the Axes drawn on. The y axis is labelled with the units (N·m for
-        revolute joints, N for prismatic), each curve with its joint's name
-        and unit.
+        the Axes drawn on; for ``layout="joints"`` a list of them, one per
+        joint. The torque axis says "joint torque τ (N·m)" for revolute
+        joints, "joint force f (N)" for prismatic ones, and both only where
+        both occur; each curve is labelled with its joint's name and unit.
 
     Raises:
         ImportError: matplotlib is not installed (``pip install scara[plot]``).
-        ValueError: an unknown method, or one the run does not have.
+        ValueError: an unknown method or layout, or a method the run does not have.
     """
     attribute = {"rnea": "tau", "lagrange": "tau_lagrange", "closed_form": "tau_closed_form"}.get(method)
     if attribute is None:
         raise ValueError(f"method is {method!r}, expected 'rnea', 'lagrange' or 'closed_form'")
+    if layout not in ("together", "joints"):
+        raise ValueError(f"layout is {layout!r}, expected 'together' or 'joints'")
     if method != "rnea" and not hasattr(result, attribute):
         raise ValueError(f"a simulation has only its applied torques, not method={method!r}")
     tau = getattr(result, attribute)
     if tau is None:
-        raise ValueError(f"this run has no {method} torques: the closed form applies to the seed's SCARA only")
-    ax = _axes(ax)
+        why = "the closed form applies to the seed's SCARA only" if method == "closed_form" else ""
+        raise ValueError(f"this run has no {method} torques: run Robot.prescribed with methods='all'; {why}".rstrip("; "))
     chosen = _chosen(result, joints)
+    if title is None:
+        title = f"{result.robot_name}: {result.motion}" + ("" if method == "rnea" else f" ({method})")
+    if layout == "joints":
+        return _per_joint(result, tau, chosen, ax, title, line_options)
+    ax = _axes(ax)  # type: ignore[arg-type]
     for i in chosen:
         kind = result.joint_types[i]
         name = result.joint_names[i]
         ax.plot(result.t, tau[:, i], label=f"{name} ({_TORQUE_UNITS[kind]})", **line_options)
-    kinds = [result.joint_types[i] for i in chosen]
     ax.set_xlabel("time t (s)")
-    ax.set_ylabel(f"joint torque / force τ ({_units(kinds, _TORQUE_UNITS)})")
-    if title is None:
-        title = "Joint torques" if method == "rnea" else f"Joint torques ({method})"
+    ax.set_ylabel(_effort_label([result.joint_types[i] for i in chosen]))
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
-    ax.legend()
+    _legend_beside(ax)
     return ax
+
+
+def _per_joint(
+    result: _Result, tau: Any, chosen: list[int], ax: Any, title: str, line_options: dict[str, Any]
+) -> List[Axes]:
+    """One Axes per chosen joint, stacked, each titled by its joint and unit."""
+    if ax is None:
+        figure, axes = _pyplot().subplots(len(chosen), 1, sharex=True, squeeze=False, layout="constrained",
+                                          figsize=(6.4, 1.6 + 1.4 * len(chosen)))
+        axes = list(axes[:, 0])
+        figure.suptitle(title)
+    else:
+        axes = list(ax)
+        if len(axes) != len(chosen):
+            raise ValueError(f"layout='joints' draws {len(chosen)} joints, but ax holds {len(axes)} Axes")
+        axes[0].set_title(title)
+    for axis, i in zip(axes, chosen):
+        kind = result.joint_types[i]
+        label = f"{result.joint_names[i]} ({_TORQUE_UNITS[kind]})"
+        axis.plot(result.t, tau[:, i], label=label, **line_options)
+        axis.set_ylabel(label)
+        axis.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time t (s)")
+    return axes
 
 
 def plot_joints(
@@ -125,7 +177,7 @@ def plot_joints(
         quantity: ``"q"``, ``"qd"`` or ``"qdd"``.
         ax: the matplotlib Axes to draw on; None for a new figure.
         joints: which joints, by index or name; None for all.
-        title: the Axes' title; None for the quantity's name.
+        title: the Axes' title; None for the robot, the quantity and the run.
         **line_options: passed to every ``Axes.plot`` call.
 
     Returns:
@@ -147,9 +199,9 @@ def plot_joints(
     kinds = [result.joint_types[i] for i in chosen]
     ax.set_xlabel("time t (s)")
     ax.set_ylabel(f"joint {_JOINT_LABELS[quantity]} {quantity} ({_units(kinds, units)})")
-    ax.set_title(title if title is not None else f"Joint {_JOINT_LABELS[quantity]}s")
+    ax.set_title(title if title is not None else f"{result.robot_name}: joint {_JOINT_LABELS[quantity]}s, {result.motion}")
     ax.grid(True, alpha=0.3)
-    ax.legend()
+    _legend_beside(ax)
     return ax
 
 
