@@ -13,6 +13,7 @@ use clap::{ArgGroup, Args, Parser, Subcommand};
 use scara_core::simulate::{Integrator, TimeGrid};
 use scara_io::TorqueSpec;
 
+use crate::plot::Layout;
 use crate::render::OutputFormat;
 
 #[derive(Parser)]
@@ -21,6 +22,10 @@ pub struct Cli {
     /// Output format [default: table].
     #[arg(long, short = 'f', value_enum, global = true)]
     pub format: Option<OutputFormat>,
+    /// Write the data to this file instead of standard output; the file is
+    /// written whole or not at all (never half-written on an error).
+    #[arg(long, short = 'o', global = true, value_name = "FILE")]
+    pub output: Option<PathBuf>,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -118,9 +123,14 @@ pub struct TorquesArgs {
     pub robot: Option<PathBuf>,
     #[command(flatten)]
     pub state: StateArgs,
-    /// Inverse-dynamics method.
-    #[arg(long, value_enum, default_value_t = Method::All)]
-    pub method: Method,
+    /// A CSV of joint states, one per row, `-` for standard input: the header names columns
+    /// q_<joint>, qd_<joint> and qdd_<joint> (SI units; other columns are ignored). Writes the
+    /// torques of every state, as they are computed, by RNEA.
+    #[arg(long, value_name = "FILE", conflicts_with = "lists")]
+    pub states: Option<PathBuf>,
+    /// Inverse-dynamics method [default: all; rnea with --states].
+    #[arg(long, value_enum)]
+    pub method: Option<Method>,
     /// Leave out joint friction (viscous and Coulomb); the armature stays, it is part of the rigid model.
     #[arg(long)]
     pub no_friction: bool,
@@ -185,9 +195,6 @@ pub struct ConvertArgs {
     /// Format to write.
     #[arg(long, value_enum)]
     pub to: Target,
-    /// Write to this file instead of standard output.
-    #[arg(long, short = 'o')]
-    pub output: Option<PathBuf>,
 }
 
 /// How a forward simulation is integrated.
@@ -275,7 +282,28 @@ pub struct SimulateArgs {
     /// Leave out joint friction (viscous and Coulomb); the armature stays, it is part of the rigid model.
     #[arg(long)]
     pub no_friction: bool,
+    /// A prescribed run's torques: by RNEA alone, or by every method that applies (Euler-Lagrange
+    /// and the seed SCARA's closed form beside RNEA) with the largest difference between them
+    /// [default: all for the seed's own run (no ROBOT), else rnea].
+    #[arg(long, value_enum)]
+    pub method: Option<RunMethods>,
+    /// Print, instead of the samples, per joint the peak |τ|, RMS τ, peak |q̇|, peak power |τ·q̇|
+    /// and the share of the joint's effort and velocity limits, flagged when exceeded.
+    #[arg(long)]
+    pub report: bool,
     /// Also draw the joint torques against time into this file (.svg or .png).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// The plot's layout: every joint on one panel, or one panel per joint [default: together].
+    #[arg(long, value_enum, requires = "plot")]
+    pub layout: Option<Layout>,
+}
+
+/// Which inverse-dynamics methods a prescribed run computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum RunMethods {
+    /// Recursive Newton-Euler alone.
+    Rnea,
+    /// Every method that applies, with the largest difference between them.
+    All,
 }

@@ -53,6 +53,8 @@ mod motion;
 mod motion_spec;
 mod pose;
 mod robot;
+mod states;
+mod summary;
 mod toml_messages;
 mod toml_robot;
 mod torque;
@@ -67,5 +69,7 @@ pub use pose::rpy;
 pub use robot::{
     joint_type_name, to_capacity, AnyRobot, JointState, LoadOptions, LoadedRobot, NamedFrame, SourceFormat, CAPACITY,
 };
+pub use states::{StateBatch, StateReader, MAX_STATE_LINE_BYTES};
+pub use summary::{JointSummary, RunSummary};
 pub use torque::{TorqueRun, TorqueSpec};
 pub use write::{to_toml, to_urdf};
