@@ -64,14 +64,26 @@ fn copied(py: Python<'_>, name: &str, array: &PyReadonlyArrayDyn<'_, f64>) -> Py
     Ok(values)
 }
 
+/// Whether the array's data is aligned for its dtype (NumPy's ALIGNED flag).
+fn is_aligned(array: &Bound<'_, PyUntypedArray>) -> bool {
+    // SAFETY: the pointer is that of a live NumPy array object; only its flags are read.
+    let flags = unsafe { (*numpy::npyffi::_PyArray_GET_ITEM_DATA(array.as_array_ptr())).flags };
+    flags & numpy::npyffi::NPY_ARRAY_ALIGNED != 0
+}
+
 /// The argument as float64 values in C order, and its shape.
 fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>, Data<'py>)> {
     let py = ob.py();
-    let array = match ob.cast::<PyUntypedArray>() {
+    let mut array = match ob.cast::<PyUntypedArray>() {
         Ok(array) => array.clone(),
         // Lists and other sequences: as NumPy reads them, then checked as an array is.
         Err(_) => py.import("numpy")?.getattr("asarray")?.call1((ob,))?.cast_into::<PyUntypedArray>()?,
     };
+    // An array on an unaligned buffer (as a pickle or a cluster's messages
+    // can give) cannot be read in place: NumPy copies it to aligned memory.
+    if !is_aligned(&array) {
+        array = array.call_method0("copy")?.cast_into::<PyUntypedArray>()?;
+    }
     check_real(&array, name)?;
     let readonly = match array.cast::<PyArrayDyn<f64>>() {
         Ok(array) => match array.try_readonly() {
