@@ -33,7 +33,7 @@ def test_the_stub_names_the_modules_objects():
     tree = stub_tree()
     in_stub = set()
     for node in tree.body:
-        if isinstance(node, ast.ClassDef):
+        if isinstance(node, (ast.ClassDef, ast.FunctionDef)):
             in_stub.add(node.name)
         elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
             in_stub.add(node.target.id)
@@ -47,7 +47,9 @@ def test_the_stub_gives_robots_methods_their_signatures():
     stub_methods = {}
     for node in robot_stub.body:
         if isinstance(node, ast.FunctionDef):
-            args = [a.arg for a in node.args.args]
+            args = [a.arg for a in node.args.args + node.args.kwonlyargs]
+            if node.args.kwarg is not None:
+                args.append(node.args.kwarg.arg)
             stub_methods[node.name] = args
     runtime = public(n for n in dir(core.Robot) if not n.startswith("__"))
     assert set(stub_methods) == runtime
@@ -59,7 +61,8 @@ def test_the_stub_gives_robots_methods_their_signatures():
         assert list(signature.parameters) == args, name
         for node in robot_stub.body:
             if isinstance(node, ast.FunctionDef) and node.name == name:
-                defaults = [ast.literal_eval(d) for d in node.args.defaults]
+                given = node.args.defaults + [d for d in node.args.kw_defaults if d is not None]
+                defaults = [ast.literal_eval(d) for d in given]
                 runtime_defaults = [p.default for p in signature.parameters.values() if p.default is not p.empty]
                 assert defaults == runtime_defaults, name
 

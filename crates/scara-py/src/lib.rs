@@ -9,6 +9,13 @@
 //! | `model`         | the robot a `Robot` wraps, with its names                    |
 //! | `load`          | robot files through scara-io                                 |
 //! | `robot`         | the `Robot` class: making one, its description and gravity   |
+//! | `builder`       | robots built in Python: DH rows, `Robot.dh`, replacements    |
+//! | `link`          | `scara.Link` and the shapes that make one                    |
+//! | `parameters`    | a joint's parameters given as keywords                       |
+//! | `values`        | parameter values: numbers, vectors, inertias, limits         |
+//! | `views`         | read-only views of joints, links, limits; the DH table       |
+//! | `display`       | the robot as a table (repr, HTML) and as TOML or URDF text   |
+//! | `rtb`           | `Robot.from_rtb`: a Robotics Toolbox `DHRobot`               |
 //! | `dynamics`      | `Robot`'s dynamics methods                                   |
 //! | `kinematics`    | `Robot`'s kinematics methods                                 |
 //! | `simulation`    | `Robot.prescribed` and `Robot.simulate`                      |
@@ -27,22 +34,29 @@
 use pyo3::prelude::*;
 
 mod batch;
+mod builder;
 mod compute;
+mod display;
 mod dynamics;
 mod errors;
 mod frames;
 mod kinematics;
 mod layout;
 mod limits;
+mod link;
 mod load;
 mod model;
 mod motion;
+mod parameters;
 mod pickle;
 mod results;
 mod robot;
+mod rtb;
 mod simulation;
 mod states;
 mod torque;
+mod values;
+mod views;
 
 /// Robot dynamics for serial manipulators: inverse dynamics by Recursive
 /// Newton-Euler and Euler-Lagrange, mass matrix, Coriolis and gravity terms,
@@ -50,6 +64,16 @@ mod torque;
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<robot::PyRobot>()?;
+    m.add_class::<link::PyLink>()?;
+    m.add_class::<builder::PyRow>()?;
+    m.add_class::<builder::Revolute>()?;
+    m.add_class::<builder::Prismatic>()?;
+    m.add_class::<views::JointView>()?;
+    m.add_class::<views::LimitsView>()?;
+    m.add_function(wrap_pyfunction!(link::rod, m)?)?;
+    m.add_function(wrap_pyfunction!(link::cylinder, m)?)?;
+    m.add_function(wrap_pyfunction!(link::cuboid, m)?)?;
+    m.add_function(wrap_pyfunction!(link::sphere, m)?)?;
     m.add_class::<motion::Motion>()?;
     m.add_class::<motion::ConstantAcceleration>()?;
     m.add_class::<motion::Waypoints>()?;

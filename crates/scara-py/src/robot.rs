@@ -3,22 +3,20 @@
 //! grouped by what they compute: this file's (making one, its description),
 //! `dynamics.rs`, `kinematics.rs` and `simulation.rs`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
 
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use scara_core::nalgebra::Vector3;
-use scara_core::JointType;
 use scara_io::{LoadedRobot, MotionSpec, SourceFormat};
 
-use crate::errors::{core_error, dimension_error};
+use crate::errors::{core_error, load_error};
 use crate::load::{load, Source};
 use crate::model::joint_types;
 use crate::motion::{motion_arg, Motion};
 use crate::pickle::{loaded_from_state, loaded_state};
-use crate::states::state_arg;
+use crate::values::vector3;
 
 /// A robot: immutable joints and links, and a settable gravity vector.
 ///
@@ -54,6 +52,38 @@ impl PyRobot {
     }
 }
 
+/// A `RobotFileError` naming the right loader when a file (by its
+/// extension) or a text (by its first character, `<` for XML) is of the
+/// other format than the loader called, rather than that loader's parse error.
+fn wrong_loader(py: Python<'_>, path: Option<&Path>, text: Option<&str>, wanted: SourceFormat) -> PyResult<()> {
+    let extension = path.and_then(|p| p.extension()).and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let xml = text.map(|t| t.trim_start_matches('\u{feff}').trim_start().starts_with('<'));
+    let is = match (wanted, extension.as_deref(), xml) {
+        (SourceFormat::Toml, Some("urdf" | "xml"), _) | (SourceFormat::Toml, _, Some(true)) => SourceFormat::Urdf,
+        (SourceFormat::Urdf, Some("toml"), _) | (SourceFormat::Urdf, _, Some(false)) => SourceFormat::Toml,
+        _ => return Ok(()),
+    };
+    let (what, loader) = match (is, path.is_some()) {
+        (SourceFormat::Urdf, true) => ("a URDF file", "Robot.from_urdf(path)"),
+        (SourceFormat::Urdf, false) => ("URDF (XML) text", "Robot.from_urdf_str(text)"),
+        (SourceFormat::Toml, true) => ("a TOML robot file", "Robot.from_toml(path)"),
+        (SourceFormat::Toml, false) => {
+            ("not URDF: it does not begin with '<'", "Robot.from_toml_str(text) for a TOML robot")
+        }
+    };
+    let called = match wanted {
+        SourceFormat::Toml => "the TOML loader",
+        SourceFormat::Urdf => "the URDF loader",
+    };
+    let message = format!("this is {what}, given to {called}: load it with {loader}");
+    let help = "Robot.from_toml reads scara's TOML robot files, Robot.from_urdf URDF (and the _str forms their text)";
+    let mut err = scara_io::LoadError::new(scara_io::ErrorKind::Format, message).with_help(help);
+    if let Some(path) = path {
+        err = err.with_path(path);
+    }
+    Err(load_error(py, &err))
+}
+
 #[pymethods]
 impl PyRobot {
     /// The 3-axis SCARA of the seed: two 1 m thin-rod arms of 1 kg turning
@@ -86,6 +116,7 @@ impl PyRobot {
     ///         the file, line, column, joint and quantity at fault.
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        wrong_loader(py, Some(&path), None, SourceFormat::Toml)?;
         load(py, Source::Path(&path), SourceFormat::Toml).map(PyRobot::new)
     }
 
@@ -96,6 +127,7 @@ impl PyRobot {
     ///         (with line, column, joint and quantity).
     #[staticmethod]
     fn from_toml_str(py: Python<'_>, text: &str) -> PyResult<Self> {
+        wrong_loader(py, None, Some(text), SourceFormat::Toml)?;
         load(py, Source::Text(text), SourceFormat::Toml).map(PyRobot::new)
     }
 
@@ -113,6 +145,7 @@ impl PyRobot {
     ///         not describe a robot scara can model (floating joints, …).
     #[staticmethod]
     fn from_urdf(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        wrong_loader(py, Some(&path), None, SourceFormat::Urdf)?;
         load(py, Source::Path(&path), SourceFormat::Urdf).map(PyRobot::new)
     }
 
@@ -122,6 +155,7 @@ impl PyRobot {
     ///     RobotFileError: the text is not a valid URDF robot scara can model.
     #[staticmethod]
     fn from_urdf_str(py: Python<'_>, text: &str) -> PyResult<Self> {
+        wrong_loader(py, None, Some(text), SourceFormat::Urdf)?;
         load(py, Source::Text(text), SourceFormat::Urdf).map(PyRobot::new)
     }
 
@@ -172,17 +206,10 @@ impl PyRobot {
 
     #[setter]
     fn set_gravity(&self, py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<()> {
-        let arg = state_arg(value, "gravity", &[3])?;
-        if arg.batch.is_some() {
-            return Err(dimension_error(py, "gravity", "(3,)", &[arg.batch.unwrap_or(0), 3]));
-        }
-        let g = arg.values();
+        let g = vector3(value, "gravity")?;
         let mut guard = self.model.write().unwrap_or_else(|poisoned| poisoned.into_inner());
         let mut model = LoadedRobot::clone(&guard);
-        model.robot = model
-            .robot
-            .with_gravity(Vector3::new(g[0], g[1], g[2]))
-            .map_err(|e| core_error(py, &e, &model.joint_names))?;
+        model.robot = model.robot.with_gravity(g).map_err(|e| core_error(py, &e, &model.joint_names))?;
         *guard = Arc::new(model);
         Ok(())
     }
@@ -234,19 +261,5 @@ impl PyRobot {
             && a.format == b.format
             && a.state == b.state
             && a.motion == b.motion
-    }
-
-    fn __repr__(&self) -> String {
-        let model = self.model();
-        let letters: String = model
-            .robot
-            .joints()
-            .iter()
-            .map(|j| match j.kind {
-                JointType::Revolute => 'R',
-                JointType::Prismatic => 'P',
-            })
-            .collect();
-        format!("<scara.Robot {:?}: {} joints ({letters})>", model.name, model.robot.dof())
     }
 }

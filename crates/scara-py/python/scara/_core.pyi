@@ -1,7 +1,7 @@
 """Type stubs of the native module scara._core (re-exported by scara)."""
 
 from os import PathLike
-from typing import ClassVar, Literal, Optional, Union, final
+from typing import Any, ClassVar, Iterable, Literal, Optional, Union, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -11,16 +11,22 @@ __all__ = [
     "CAPACITY",
     "ComputedTorque",
     "ConstantAcceleration",
+    "DHRow",
     "DimensionError",
     "FrameError",
     "IntegrationError",
     "InternalError",
+    "Joint",
+    "Limits",
+    "Link",
     "Motion",
     "MotionError",
     "NotApplicableError",
     "NumericalError",
     "PrescribedResult",
+    "Prismatic",
     "RecordedTorque",
+    "Revolute",
     "Robot",
     "RobotError",
     "RobotFileError",
@@ -30,6 +36,10 @@ __all__ = [
     "Trajectory",
     "Waypoints",
     "__version__",
+    "cuboid",
+    "cylinder",
+    "rod",
+    "sphere",
 ]
 
 __version__: str
@@ -37,6 +47,9 @@ CAPACITY: int
 
 _Frame = Union[None, int, str]
 _Path = Union[str, PathLike[str]]
+_Pose = Optional[ArrayLike]  # a 4×4 homogeneous matrix, or an object with one as .A (spatialmath's SE3)
+_Axis = Literal["x", "y", "z"]
+_JointIndex = Union[int, str]
 
 class ScaraError(Exception): ...
 
@@ -150,6 +163,158 @@ class SimulationResult(Trajectory):
     def evaluations(self) -> int: ...
 
 @final
+class Link:
+    def __new__(cls, mass: float = 0.0, com: Optional[ArrayLike] = None, inertia: Optional[ArrayLike] = None) -> Link: ...
+    @property
+    def mass(self) -> float: ...
+    @property
+    def com(self) -> NDArray[np.float64]: ...
+    @property
+    def inertia(self) -> NDArray[np.float64]: ...
+
+def rod(mass: float, length: float, axis: _Axis = "z", com: Optional[ArrayLike] = None) -> Link: ...
+def cylinder(
+    mass: float, radius: float, length: float, axis: _Axis = "z", com: Optional[ArrayLike] = None
+) -> Link: ...
+def cuboid(mass: float, size: ArrayLike, com: Optional[ArrayLike] = None) -> Link: ...
+def sphere(mass: float, radius: float, com: Optional[ArrayLike] = None) -> Link: ...
+
+@disjoint_base
+class DHRow:
+    @property
+    def type(self) -> Literal["revolute", "prismatic"]: ...
+    @property
+    def name(self) -> Optional[str]: ...
+    @property
+    def theta(self) -> float: ...
+    @property
+    def d(self) -> float: ...
+    @property
+    def a(self) -> float: ...
+    @property
+    def alpha(self) -> float: ...
+    @property
+    def offset(self) -> float: ...
+    @property
+    def link(self) -> Link: ...
+    @property
+    def viscous(self) -> float: ...
+    @property
+    def coulomb(self) -> tuple[float, float]: ...
+    @property
+    def armature(self) -> float: ...
+    @property
+    def qlim(self) -> Optional[tuple[float, float]]: ...
+    @property
+    def velocity_limit(self) -> Optional[float]: ...
+    @property
+    def effort_limit(self) -> Optional[float]: ...
+
+@final
+class Revolute(DHRow):
+    def __new__(
+        cls,
+        d: float = 0.0,
+        a: float = 0.0,
+        alpha: float = 0.0,
+        offset: float = 0.0,
+        *,
+        name: Optional[str] = None,
+        mass: float = ...,
+        com: ArrayLike = ...,
+        inertia: Union[ArrayLike, Link] = ...,
+        m: float = ...,
+        r: ArrayLike = ...,
+        I: Union[ArrayLike, Link] = ...,
+        viscous: float = ...,
+        coulomb: Union[float, ArrayLike] = ...,
+        armature: float = ...,
+        gear_ratio: float = ...,
+        motor_inertia: float = ...,
+        motor_viscous: float = ...,
+        motor_coulomb: Union[float, ArrayLike] = ...,
+        G: float = ...,
+        Jm: float = ...,
+        B: float = ...,
+        Tc: Union[float, ArrayLike] = ...,
+        qlim: Optional[ArrayLike] = ...,
+        velocity_limit: Optional[float] = ...,
+        effort_limit: Optional[float] = ...,
+    ) -> Revolute: ...
+
+@final
+class Prismatic(DHRow):
+    def __new__(
+        cls,
+        theta: float = 0.0,
+        a: float = 0.0,
+        alpha: float = 0.0,
+        offset: float = 0.0,
+        *,
+        name: Optional[str] = None,
+        mass: float = ...,
+        com: ArrayLike = ...,
+        inertia: Union[ArrayLike, Link] = ...,
+        m: float = ...,
+        r: ArrayLike = ...,
+        I: Union[ArrayLike, Link] = ...,
+        viscous: float = ...,
+        coulomb: Union[float, ArrayLike] = ...,
+        armature: float = ...,
+        gear_ratio: float = ...,
+        motor_inertia: float = ...,
+        motor_viscous: float = ...,
+        motor_coulomb: Union[float, ArrayLike] = ...,
+        G: float = ...,
+        Jm: float = ...,
+        B: float = ...,
+        Tc: Union[float, ArrayLike] = ...,
+        qlim: Optional[ArrayLike] = ...,
+        velocity_limit: Optional[float] = ...,
+        effort_limit: Optional[float] = ...,
+    ) -> Prismatic: ...
+
+@final
+class Joint:
+    @property
+    def index(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def type(self) -> Literal["revolute", "prismatic"]: ...
+    @property
+    def parent(self) -> Optional[int]: ...
+    @property
+    def link(self) -> Link: ...
+    @property
+    def viscous(self) -> float: ...
+    @property
+    def coulomb(self) -> tuple[float, float]: ...
+    @property
+    def armature(self) -> float: ...
+    @property
+    def qlim(self) -> Optional[tuple[float, float]]: ...
+    @property
+    def velocity_limit(self) -> Optional[float]: ...
+    @property
+    def effort_limit(self) -> Optional[float]: ...
+    @property
+    def dh(self) -> Optional[Union[Revolute, Prismatic]]: ...
+    @property
+    def placement(self) -> NDArray[np.float64]: ...
+    @property
+    def link_frame(self) -> NDArray[np.float64]: ...
+
+@final
+class Limits:
+    @property
+    def position(self) -> NDArray[np.float64]: ...
+    @property
+    def velocity(self) -> NDArray[np.float64]: ...
+    @property
+    def effort(self) -> NDArray[np.float64]: ...
+
+@final
 class Robot:
     # Equal robots have equal numbers, names, gravity, state and motion; the
     # gravity can change, so a Robot is not hashable.
@@ -166,6 +331,42 @@ class Robot:
     def seed_scara() -> Robot: ...
     @staticmethod
     def puma560() -> Robot: ...
+    @staticmethod
+    def dh(
+        rows: Iterable[DHRow],
+        *,
+        name: str = "robot",
+        gravity: Optional[ArrayLike] = None,
+        base: _Pose = None,
+        tool: _Pose = None,
+    ) -> Robot: ...
+    @staticmethod
+    def mdh(
+        rows: Iterable[DHRow],
+        *,
+        name: str = "robot",
+        gravity: Optional[ArrayLike] = None,
+        base: _Pose = None,
+        tool: _Pose = None,
+    ) -> Robot: ...
+    @staticmethod
+    def from_rtb(robot: Any) -> Robot: ...
+    @property
+    def joints(self) -> tuple[Joint, ...]: ...
+    @property
+    def links(self) -> tuple[Link, ...]: ...
+    @property
+    def limits(self) -> Limits: ...
+    @property
+    def base(self) -> NDArray[np.float64]: ...
+    @property
+    def tool(self) -> NDArray[np.float64]: ...
+    @property
+    def convention(self) -> Optional[Literal["dh", "mdh"]]: ...
+    def replace_link(self, joint: _JointIndex, **link: Any) -> Robot: ...
+    def replace_joint(self, joint: _JointIndex, **params: Any) -> Robot: ...
+    def to_toml(self) -> str: ...
+    def to_urdf(self) -> str: ...
     @property
     def name(self) -> str: ...
     @property

@@ -1,0 +1,110 @@
+//! `Robot.from_rtb`: a Robotics Toolbox for Python `DHRobot`, read by its
+//! attributes (duck-typed: scara does not import the toolbox), with its
+//! dynamics and drives.
+
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use scara_core::nalgebra::{Matrix3, Vector3};
+use scara_core::{Joint, JointType, Link};
+
+use crate::builder::{pose_arg, robot_of_rows, Convention, Row};
+use crate::parameters::apply_joint;
+use crate::robot::PyRobot;
+use crate::values::{coulomb_pair, fixed, inertia, number, qlim};
+
+/// Attribute `name` of `ob`, None where it is missing.
+fn attr<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<Option<Bound<'py, PyAny>>> {
+    match ob.getattr(name) {
+        Ok(v) if v.is_none() => Ok(None),
+        Ok(v) => Ok(Some(v)),
+        Err(_) => Ok(None),
+    }
+}
+
+/// A number attribute of link `i`, `default` where it is missing or None.
+fn link_number(link: &Bound<'_, PyAny>, i: usize, name: &str, default: f64) -> PyResult<f64> {
+    attr(link, name)?.map(|v| number(&v, &format!("links[{i}].{name}"))).transpose().map(|v| v.unwrap_or(default))
+}
+
+/// The joint of one toolbox link: its dynamics (m, r, I) and drive (B, Tc, G, Jm).
+fn link_row(link: &Bound<'_, PyAny>, i: usize) -> PyResult<Row> {
+    let what = |name: &str| format!("links[{i}].{name}");
+    let prismatic = match (attr(link, "isprismatic")?, attr(link, "isrevolute")?) {
+        (Some(p), _) => p.is_truthy()?,
+        (None, Some(r)) => !r.is_truthy()?,
+        (None, None) => {
+            return Err(PyTypeError::new_err(format!(
+                "links[{i}] has neither isrevolute nor isprismatic: not a Robotics Toolbox DH link"
+            )))
+        }
+    };
+    if let Some(flip) = attr(link, "flip")? {
+        if flip.is_truthy()? {
+            return Err(PyValueError::new_err(format!("links[{i}].flip is set: scara has no flipped joints")));
+        }
+    }
+    let kind = if prismatic { JointType::Prismatic } else { JointType::Revolute };
+    let (d, a, alpha) =
+        (link_number(link, i, "d", 0.0)?, link_number(link, i, "a", 0.0)?, link_number(link, i, "alpha", 0.0)?);
+    let (theta, offset) = (link_number(link, i, "theta", 0.0)?, link_number(link, i, "offset", 0.0)?);
+    // The toolbox adds q and the offset to θ (revolute) or d (prismatic);
+    // the other constant is the row's own.
+    let (theta, d) = if prismatic { (theta, offset) } else { (offset, d) };
+    let mass = link_number(link, i, "m", 0.0)?;
+    let com = attr(link, "r")?.map(|r| fixed::<3>(&r, &what("r"))).transpose()?.unwrap_or_default();
+    let inertia = attr(link, "I")?.map(|v| inertia(&v, &what("I"))).transpose()?.unwrap_or_else(Matrix3::zeros);
+    let mut joint = Joint { kind, link: Link::new(mass, Vector3::from(com), inertia), ..Joint::default() };
+    joint.limits.position = attr(link, "qlim")?.map(|v| qlim(&v)).transpose()?.flatten();
+    // The toolbox's drive: gear ratio G, motor inertia Jm, motor viscous B
+    // and Coulomb Tc = [Tc⁺, Tc⁻], on the motor side.
+    let py = link.py();
+    let g = link_number(link, i, "G", 1.0)?;
+    let jm = link_number(link, i, "Jm", 0.0)?;
+    let b = link_number(link, i, "B", 0.0)?;
+    let tc = attr(link, "Tc")?.map(|v| coulomb_pair(&v, &what("Tc"))).transpose()?.unwrap_or([0.0, 0.0]);
+    let drive = [("gear_ratio", g), ("motor_inertia", jm), ("motor_viscous", b)];
+    let mut given: Vec<(&'static str, Bound<'_, PyAny>)> = Vec::new();
+    for (name, value) in drive {
+        given.push((name, value.into_pyobject(py)?.into_any()));
+    }
+    given.push(("motor_coulomb", tc.to_vec().into_pyobject(py)?));
+    apply_joint(&mut joint, &given)?;
+    let name = attr(link, "name")?.map(|n| n.extract::<String>()).transpose()?.filter(|n| !n.is_empty());
+    Ok(Row { kind, name, theta, d, a, alpha, joint })
+}
+
+#[pymethods]
+impl PyRobot {
+    /// The robot of a Robotics Toolbox for Python ``DHRobot`` (standard or
+    /// modified DH), read by its attributes: the robot's ``links``,
+    /// ``mdh``, ``gravity``, ``base``, ``tool`` and ``name``, and each
+    /// link's ``isrevolute``/``isprismatic``, ``d``, ``a``, ``alpha``,
+    /// ``theta``, ``offset``, ``qlim``, dynamics ``m``, ``r``, ``I`` and
+    /// drive ``G``, ``Jm``, ``B``, ``Tc`` (motor side, reflected to the
+    /// joint as the toolbox's ``rne`` does). scara does not import the
+    /// toolbox. Links with an empty name are called j1, j2, ….
+    ///
+    /// Raises:
+    ///     TypeError: an object that is not a toolbox ``DHRobot``.
+    ///     RobotError: its numbers are not a valid robot.
+    #[staticmethod]
+    fn from_rtb(py: Python<'_>, robot: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let links = robot
+            .getattr("links")
+            .map_err(|_| PyTypeError::new_err("from_rtb takes a Robotics Toolbox DHRobot: this object has no links"))?;
+        let mdh = attr(robot, "mdh")?.map(|m| m.is_truthy()).transpose()?.unwrap_or(false);
+        let mut rows = Vec::new();
+        for (i, link) in links.try_iter()?.enumerate() {
+            rows.push(link_row(&link?, i)?);
+        }
+        let gravity = match attr(robot, "gravity")? {
+            Some(g) => Vector3::from(fixed::<3>(&g, "gravity")?),
+            None => Vector3::new(0.0, 0.0, -9.81),
+        };
+        let base = pose_arg(attr(robot, "base")?.as_ref(), "base")?;
+        let tool = pose_arg(attr(robot, "tool")?.as_ref(), "tool")?;
+        let name = attr(robot, "name")?.map(|n| n.extract::<String>()).transpose()?.unwrap_or_else(|| "robot".into());
+        let convention = if mdh { Convention::Mdh } else { Convention::Dh };
+        robot_of_rows(py, &rows, convention, name, gravity, base, tool).map(PyRobot::new)
+    }
+}

@@ -1,0 +1,306 @@
+//! Read-only views of a robot's parameters: `robot.joints[i]`,
+//! `robot.links[i]`, `robot.limits`, and the DH table a robot's placements
+//! are, where they are one.
+
+use numpy::{IntoPyArray, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+use scara_core::nalgebra::Isometry3;
+use scara_core::{Joint, JointType};
+use scara_io::{AnyRobot, LoadedRobot};
+
+use crate::builder::{homogeneous, Convention, PyRow, Row};
+use crate::link::PyLink;
+use crate::parameters::coulomb_of;
+use crate::robot::PyRobot;
+
+/// How far a placement may be from the DH row read from it (rounding of
+/// the angles taken back from the rotation).
+const DH_TOLERANCE: f64 = 1e-12;
+
+fn close(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
+    let t = (a.translation.vector - b.translation.vector).amax();
+    let scale = 1.0 + a.translation.vector.amax();
+    t <= DH_TOLERANCE * scale && a.rotation.angle_to(&b.rotation) <= DH_TOLERANCE
+}
+
+/// (θ, d, a, α) of `joint` under `convention`, if its placement and link
+/// frame are those of such a row (checked by building the row again).
+fn dh_constants(joint: &Joint, convention: Convention) -> Option<[f64; 4]> {
+    let p = &joint.placement;
+    let r = p.rotation.to_rotation_matrix().into_inner();
+    let t = p.translation.vector;
+    let constants = match convention {
+        Convention::Dh => {
+            let l = joint.link_frame.rotation.to_rotation_matrix().into_inner();
+            let theta = r[(1, 0)].atan2(r[(0, 0)]);
+            let alpha = l[(2, 1)].atan2(l[(1, 1)]);
+            [theta, t.z, joint.link_frame.translation.vector.x, alpha]
+        }
+        Convention::Mdh => {
+            let alpha = (-r[(1, 2)]).atan2(r[(2, 2)]);
+            let theta = (-r[(0, 1)]).atan2(r[(0, 0)]);
+            let d = -t.y * alpha.sin() + t.z * alpha.cos();
+            [theta, d, t.x, alpha]
+        }
+    };
+    let [theta, d, a, alpha] = constants;
+    let again = match convention {
+        Convention::Dh => Joint::dh(joint.kind, theta, d, a, alpha),
+        Convention::Mdh => Joint::mdh(joint.kind, alpha, a, theta, d),
+    };
+    (close(&again.placement, &joint.placement) && close(&again.link_frame, &joint.link_frame)).then_some(constants)
+}
+
+/// The robot's DH table, standard if its joints are all standard DH rows,
+/// else modified if they are all modified ones; `None` for other robots
+/// (trees, URDF placements).
+pub fn dh_table(robot: &AnyRobot) -> Option<(Convention, Vec<[f64; 4]>)> {
+    let joints = robot.joints();
+    if joints.iter().enumerate().any(|(i, j)| j.parent != i.checked_sub(1)) {
+        return None;
+    }
+    [Convention::Dh, Convention::Mdh].into_iter().find_map(|convention| {
+        let table: Option<Vec<[f64; 4]>> = joints.iter().map(|j| dh_constants(j, convention)).collect();
+        table.map(|t| (convention, t))
+    })
+}
+
+/// The rows of the robot's DH table, with its joints' names and dynamics.
+pub fn dh_rows(loaded: &LoadedRobot) -> Option<(Convention, Vec<Row>)> {
+    let (convention, table) = dh_table(&loaded.robot)?;
+    let rows = table
+        .iter()
+        .zip(loaded.robot.joints())
+        .zip(&loaded.joint_names)
+        .map(|((&[theta, d, a, alpha], joint), name)| Row {
+            kind: joint.kind,
+            name: Some(name.clone()),
+            theta,
+            d,
+            a,
+            alpha,
+            joint: *joint,
+        })
+        .collect();
+    Some((convention, rows))
+}
+
+/// One joint of a robot, read-only: ``robot.joints[i]``. Its link is
+/// ``.link`` (also ``robot.links[i]``); its DH row, where the robot is a DH
+/// table, ``.dh``. Limits are None where there is none.
+#[pyclass(name = "Joint", module = "scara", frozen)]
+pub struct JointView {
+    index: usize,
+    name: String,
+    joint: Joint,
+    row: Option<Row>,
+}
+
+#[pymethods]
+impl JointView {
+    /// The joint's place in q, from 0.
+    #[getter]
+    fn index(&self) -> usize {
+        self.index
+    }
+
+    /// The joint's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.name.clone()
+    }
+
+    /// ``"revolute"`` or ``"prismatic"``.
+    #[getter(r#type)]
+    fn kind(&self) -> &'static str {
+        scara_io::joint_type_name(self.joint.kind)
+    }
+
+    /// The index of the parent joint, None for the base.
+    #[getter]
+    fn parent(&self) -> Option<usize> {
+        self.joint.parent
+    }
+
+    /// The link the joint moves, a ``scara.Link`` in the link's frame.
+    #[getter]
+    fn link(&self, py: Python<'_>) -> PyResult<Py<PyLink>> {
+        PyLink::object(py, self.joint.link)
+    }
+
+    /// Viscous friction at the joint, N·m·s/rad or N·s/m.
+    #[getter]
+    fn viscous(&self) -> f64 {
+        self.joint.friction.viscous
+    }
+
+    /// Coulomb friction at the joint, (at q̇ > 0, at q̇ < 0), N·m or N, signed.
+    #[getter]
+    fn coulomb(&self) -> (f64, f64) {
+        let [p, n] = coulomb_of(&self.joint);
+        (p, n)
+    }
+
+    /// Armature (reflected rotor inertia at the joint), kg·m² or kg.
+    #[getter]
+    fn armature(&self) -> f64 {
+        self.joint.armature
+    }
+
+    /// Position limits (lower, upper), rad or m; None for none.
+    #[getter]
+    fn qlim(&self) -> Option<(f64, f64)> {
+        self.joint.limits.position.map(|[l, u]| (l, u))
+    }
+
+    /// Velocity limit, rad/s or m/s; None for none.
+    #[getter]
+    fn velocity_limit(&self) -> Option<f64> {
+        self.joint.limits.velocity
+    }
+
+    /// Effort limit, N·m or N; None for none.
+    #[getter]
+    fn effort_limit(&self) -> Option<f64> {
+        self.joint.limits.effort
+    }
+
+    /// The joint's DH row (a ``Revolute`` or ``Prismatic`` with every
+    /// parameter of the joint), None unless the robot is a DH table
+    /// (``robot.convention``).
+    #[getter]
+    fn dh(&self, py: Python<'_>) -> PyResult<Option<Py<PyAny>>> {
+        self.row.clone().map(|r| PyRow::object(py, r)).transpose()
+    }
+
+    /// From the parent's link frame (or frame 0) to the joint frame at
+    /// q = 0, whose z axis the joint turns about or slides along; 4×4.
+    #[getter]
+    fn placement<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(py, &self.joint.placement)
+    }
+
+    /// From the moved joint frame to the link's frame (DH frame i), 4×4.
+    #[getter]
+    fn link_frame<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(py, &self.joint.link_frame)
+    }
+
+    fn __repr__(&self) -> String {
+        let l = &self.joint.link;
+        format!("<scara.Joint {} {:?}: {}, link of {} kg>", self.index, self.name, self.kind(), l.mass)
+    }
+}
+
+/// Every joint's limits as arrays, ``robot.limits``: ``position`` (dof, 2)
+/// (lower, upper), ``velocity`` (dof,) and ``effort`` (dof,), in SI units;
+/// −inf / inf where a joint has no limit.
+#[pyclass(name = "Limits", module = "scara", frozen)]
+pub struct LimitsView {
+    position: Vec<[f64; 2]>,
+    velocity: Vec<f64>,
+    effort: Vec<f64>,
+}
+
+#[pymethods]
+impl LimitsView {
+    /// (lower, upper) per joint, rad or m, shape (dof, 2); ∓inf where none.
+    #[getter]
+    fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<Vec<f64>> = self.position.iter().map(|p| p.to_vec()).collect();
+        PyArray2::from_vec2(py, &rows).expect("rows of two")
+    }
+
+    /// Largest speed per joint, rad/s or m/s, shape (dof,); inf where none.
+    #[getter]
+    fn velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.velocity.clone().into_pyarray(py).into_any()
+    }
+
+    /// Largest effort per joint, N·m or N, shape (dof,); inf where none.
+    #[getter]
+    fn effort<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.effort.clone().into_pyarray(py).into_any()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("<scara.Limits of {} joints>", self.velocity.len())
+    }
+}
+
+#[pymethods]
+impl PyRobot {
+    /// The joints, read-only: a tuple of ``scara.Joint``, in the order of q.
+    #[getter]
+    fn joints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let model = self.model();
+        let mut rows = dh_rows(&model).map(|(_, rows)| rows.into_iter().map(Some).collect::<Vec<_>>());
+        let views = model.robot.joints().iter().enumerate().map(|(index, joint)| JointView {
+            index,
+            name: model.joint_names[index].clone(),
+            joint: *joint,
+            row: rows.as_mut().and_then(|r| r[index].take()),
+        });
+        let objects = views.map(|v| Py::new(py, v)).collect::<PyResult<Vec<_>>>()?;
+        PyTuple::new(py, objects)
+    }
+
+    /// The links, read-only: a tuple of ``scara.Link``, link i in its frame
+    /// (DH frame i, or the URDF link frame).
+    #[getter]
+    fn links<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let model = self.model();
+        let links = model.robot.joints().iter().map(|j| PyLink::object(py, j.link)).collect::<PyResult<Vec<_>>>()?;
+        PyTuple::new(py, links)
+    }
+
+    /// Every joint's limits: ``.position`` (dof, 2), ``.velocity`` and
+    /// ``.effort`` (dof,), SI units, ∓inf where a joint has no limit.
+    #[getter]
+    fn limits(&self) -> LimitsView {
+        let model = self.model();
+        let joints = model.robot.joints();
+        let inf = f64::INFINITY;
+        LimitsView {
+            position: joints.iter().map(|j| j.limits.position.unwrap_or([-inf, inf])).collect(),
+            velocity: joints.iter().map(|j| j.limits.velocity.unwrap_or(inf)).collect(),
+            effort: joints.iter().map(|j| j.limits.effort.unwrap_or(inf)).collect(),
+        }
+    }
+
+    /// Frame 0 in the world, a 4×4 homogeneous matrix (the ``base`` of
+    /// ``Robot.dh``, the robot file's ``base``).
+    #[getter]
+    fn base<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(py, &self.model().robot.base())
+    }
+
+    /// The tool frame in the last link's frame, a 4×4 homogeneous matrix.
+    #[getter]
+    fn tool<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(py, &self.model().robot.tool())
+    }
+
+    /// ``"dh"`` or ``"mdh"`` when the robot's joints are a chain of standard
+    /// or modified DH rows (whichever front door built it), else None.
+    #[getter]
+    fn convention(&self) -> Option<&'static str> {
+        dh_table(&self.model().robot).map(|(c, _)| match c {
+            Convention::Dh => "dh",
+            Convention::Mdh => "mdh",
+        })
+    }
+}
+
+/// The joints' types as letters, base to tip: R revolute, P prismatic.
+pub fn letters(robot: &AnyRobot) -> String {
+    robot
+        .joints()
+        .iter()
+        .map(|j| match j.kind {
+            JointType::Revolute => 'R',
+            JointType::Prismatic => 'P',
+        })
+        .collect()
+}
