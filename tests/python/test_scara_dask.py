@@ -26,10 +26,8 @@ def test_rnea_mapped_over_a_dask_cluster_equals_one_call():
     ) as cluster, distributed.Client(cluster) as client:
         shared = client.scatter(robot, broadcast=True)  # sent once to each worker
         starts = range(0, STATES, CHUNK)
-        chunks = [
-            client.submit(scara.Robot.rnea, shared, q[s : s + CHUNK], qd[s : s + CHUNK], qdd[s : s + CHUNK])
-            for s in starts
-        ]
+        q_, qd_, qdd_ = (client.scatter([x[s : s + CHUNK] for s in starts]) for x in (q, qd, qdd))
+        chunks = client.map(scara.Robot.rnea, [shared] * len(starts), q_, qd_, qdd_)
         tau = np.concatenate(client.gather(chunks))
         # The workers are other processes: each ran the robot it unpickled.
         pids = client.run(lambda: __import__("os").getpid())
