@@ -241,6 +241,52 @@ def test_the_written_files_load_back_as_the_same_robot(make, rng):
     assert from_toml.joint_names == robot.joint_names and from_toml.name == robot.name
 
 
+def driven_arm():
+    """Two joints with every friction and drive term, gear ratios of both signs."""
+    return scara.Robot.dh([
+        scara.Revolute(a=0.4, mass=2.0, com=(-0.2, 0, 0), inertia=[0.01, 0.03, 0.03], viscous=0.05,
+                       coulomb=(0.1, -0.2), armature=0.01, G=-60.0, Jm=2e-4, B=1.5e-3, Tc=(0.4, -0.3)),
+        scara.Prismatic(mass=1.0, inertia=[0.002, 0.002, 0.001], gear_ratio=20.0, motor_inertia=1e-4,
+                        motor_viscous=1e-3, motor_coulomb=0.2),
+    ], name="driven")
+
+
+def test_a_drive_adds_what_the_toolbox_adds(rng):
+    """τ gains G²·Jm·q̈ + G²·B·q̇ + |G|·Tc± beside the joint's own friction and
+    armature; friction=False keeps only the inertias."""
+    robot = driven_arm()
+    bare = robot.replace_joint(0, viscous=0, coulomb=0, armature=0, G=1, Jm=0, B=0, Tc=0)
+    bare = bare.replace_joint(1, gear_ratio=1, motor_inertia=0, motor_viscous=0, motor_coulomb=0)
+    q, qd, qdd = random_states(rng, robot, 20)
+    extra = robot.rnea(q, qd, qdd) - bare.rnea(q, qd, qdd)
+    on = qd > 0
+    expected = np.empty_like(extra)
+    expected[:, 0] = (0.01 + 3600 * 2e-4) * qdd[:, 0] + (0.05 + 3600 * 1.5e-3) * qd[:, 0] + np.where(
+        on[:, 0], 0.1 + 60 * 0.4, -0.2 - 60 * 0.3)
+    expected[:, 1] = 400 * 1e-4 * qdd[:, 1] + 400 * 1e-3 * qd[:, 1] + np.where(on[:, 1], 20 * 0.2, -20 * 0.2)
+    assert_close(extra, expected, 1e-10)
+    inertia_only = robot.rnea(q, qd, qdd, friction=False) - bare.rnea(q, qd, qdd, friction=False)
+    assert_close(inertia_only, np.column_stack([(0.01 + 3600 * 2e-4) * qdd[:, 0], 400 * 1e-4 * qdd[:, 1]]), 1e-10)
+    first = robot.joints[0]
+    assert (first.gear_ratio, first.motor_inertia, first.motor_viscous) == (-60.0, 2e-4, 1.5e-3)
+    assert first.motor_coulomb == (0.4, -0.3) and first.coulomb == (0.1, -0.2)
+    assert robot.joints[1].motor_coulomb == (0.2, -0.2)
+    # The TOML file holds the drive (URDF cannot, and says so).
+    same_dynamics(robot, scara.Robot.from_toml_str(robot.to_toml()), rng, rtol=1e-10, frames=False)
+    with pytest.warns(UserWarning, match="URDF has no motors or gears"):
+        robot.to_urdf()
+
+
+def test_an_inertia_no_rigid_body_has_warns_unless_strict():
+    row = scara.Revolute(mass=1.0, inertia=[0.0, 0.35, 0.0], name="waist")  # the Puma 560's first link
+    with pytest.warns(Warning, match='joint "waist": inertia violates the triangle inequality'):
+        robot = scara.Robot.dh([row])
+    assert robot.links[0].inertia[1, 1] == 0.35
+    with pytest.raises(scara.RobotError, match="triangle inequality") as info:
+        scara.Robot.dh([row], strict=True)
+    assert info.value.joint_name == "waist" and info.value.quantity == "inertia"
+
+
 def test_urdf_says_what_it_cannot_hold():
     robot = scara.Robot.seed_scara()
     robot.gravity = (0, 0, -1.62)

@@ -60,3 +60,24 @@ def test_a_toolbox_robots_base_and_gravity_are_kept(rng):
 def test_not_a_toolbox_robot_is_a_type_error():
     with pytest.raises(TypeError, match="no links"):
         scara.Robot.from_rtb(object())
+
+
+@pytest.mark.parametrize("model", ["Puma560", "Stanford"])
+def test_the_literature_robots_with_their_drives_equal_the_toolboxs_rne(model, rng):
+    """RTB's rne adds each joint's drive: G²Jm q̈ + G²B q̇ + |G|Tc± (its
+    Coulomb term by the sign of q̇); the literature inertias that break the
+    triangle inequality are computed as given."""
+    theirs = getattr(rtb.models.DH, model)()
+    with pytest.warns(Warning, match="triangle inequality"):
+        ours = scara.Robot.from_rtb(theirs)
+    with pytest.raises(scara.RobotError, match="triangle inequality"):
+        scara.Robot.from_rtb(theirs, strict=True)
+    q, qd, qdd = random_states(rng, ours, STATES)
+    assert_close(ours.rnea(q, qd, qdd), rne(theirs, q, qd, qdd))
+    assert_close(ours.rnea(q, qd, qdd), theirs.rne_python(q, qd, qdd))
+    # Without friction, motor inertia kept: the toolbox's robot with no friction.
+    bare = theirs.nofriction(coulomb=True, viscous=True)
+    assert_close(ours.rnea(q, qd, qdd, friction=False), rne(bare, q, qd, qdd))
+    for joint, link in zip(ours.joints, theirs.links):
+        assert joint.gear_ratio == link.G and joint.motor_inertia == link.Jm
+        assert joint.motor_viscous == link.B and joint.motor_coulomb == tuple(link.Tc)

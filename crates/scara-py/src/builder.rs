@@ -12,8 +12,8 @@ use scara_io::{AnyRobot, LoadedRobot};
 
 use crate::errors::core_error;
 use crate::link::PyLink;
-use crate::model::{built, rebuilt};
-use crate::parameters::{apply_joint, apply_link, coulomb_of, keywords, JOINT_KEYS, LINK_KEYS};
+use crate::model::{built, physical_check, rebuilt};
+use crate::parameters::{apply_joint, apply_link, keywords, JOINT_KEYS, LINK_KEYS};
 use crate::robot::PyRobot;
 use crate::values::vector3;
 
@@ -167,7 +167,7 @@ impl PyRow {
     /// Coulomb friction at the joint, (at q̇ > 0, at q̇ < 0), N·m or N, signed.
     #[getter]
     fn coulomb(&self) -> (f64, f64) {
-        let [p, n] = coulomb_of(&self.row.joint);
+        let [p, n] = self.row.joint.friction.coulomb;
         (p, n)
     }
 
@@ -175,6 +175,31 @@ impl PyRow {
     #[getter]
     fn armature(&self) -> f64 {
         self.row.joint.armature
+    }
+
+    /// The drive's gear ratio G, motor speed over joint speed (1 without a gearbox).
+    #[getter]
+    fn gear_ratio(&self) -> f64 {
+        self.row.joint.drive.gear_ratio
+    }
+
+    /// The motor's rotor inertia Jm, kg·m², motor side (G²·Jm at the joint).
+    #[getter]
+    fn motor_inertia(&self) -> f64 {
+        self.row.joint.drive.motor_inertia
+    }
+
+    /// The motor's viscous friction B, N·m·s/rad, motor side (G²·B at the joint).
+    #[getter]
+    fn motor_viscous(&self) -> f64 {
+        self.row.joint.drive.motor_viscous
+    }
+
+    /// The motor's Coulomb friction Tc, (at q̇ > 0, at q̇ < 0), N·m, motor side, signed (|G|·Tc at the joint).
+    #[getter]
+    fn motor_coulomb(&self) -> (f64, f64) {
+        let [p, n] = self.row.joint.drive.motor_coulomb;
+        (p, n)
     }
 
     /// Position limits (lower, upper), rad or m; None for none.
@@ -234,7 +259,11 @@ impl PyRow {
 /// 3×3, six components [ixx, iyy, izz, ixy, ixz, iyz] or three moments,
 /// about the centre of mass; or a shape such as ``scara.rod(…)``, which
 /// brings its mass and com); at the joint: ``viscous``, ``coulomb`` (c, or
-/// (c₊, c₋) signed), ``armature``; limits: ``qlim`` (lower, upper),
+/// (c₊, c₋) signed), ``armature``; the drive, motor side, reflected to the
+/// joint as the Robotics Toolbox's ``rne`` does (G²·Jm·q̈ + G²·B·q̇ +
+/// |G|·Tc₊ or |G|·Tc₋ by the sign of q̇): ``gear_ratio`` (``G``, default 1),
+/// ``motor_inertia`` (``Jm``), ``motor_viscous`` (``B``), ``motor_coulomb``
+/// (``Tc``, c or (c₊, c₋)); limits: ``qlim`` (lower, upper),
 /// ``velocity_limit``, ``effort_limit``.
 #[pyclass(module = "scara", frozen, extends = PyRow)]
 pub struct Revolute;
@@ -339,6 +368,7 @@ pub fn check_name(name: &str, i: usize) -> PyResult<()> {
 }
 
 /// The robot of `rows` under `convention`, with its name, gravity, base and tool.
+#[allow(clippy::too_many_arguments)]
 pub fn robot_of_rows(
     py: Python<'_>,
     rows: &[Row],
@@ -347,6 +377,7 @@ pub fn robot_of_rows(
     gravity: Vector3<f64>,
     base: Isometry3<f64>,
     tool: Isometry3<f64>,
+    strict: bool,
 ) -> PyResult<LoadedRobot> {
     let names = joint_names(&rows.iter().map(|r| r.name.clone()).collect::<Vec<_>>())?;
     let joints: Vec<Joint> = rows.iter().map(|r| r.joint(convention)).collect();
@@ -355,7 +386,9 @@ pub fn robot_of_rows(
         .and_then(|r| r.with_base(base))
         .and_then(|r| r.with_tool(tool))
         .map_err(|e| core_error(py, &e, &names))?;
-    Ok(built(robot, name, names))
+    let mut loaded = built(robot, name, names);
+    physical_check(py, &mut loaded, strict)?;
+    Ok(loaded)
 }
 
 fn rows_arg(rows: &Bound<'_, PyAny>) -> PyResult<Vec<Row>> {
@@ -411,6 +444,9 @@ impl PyRobot {
     ///         object with one as ``.A``, e.g. spatialmath's SE3); None for
     ///         the identity.
     ///     tool: the tool frame in the last link's frame, the same way.
+    ///     strict: refuse inertias that break the triangle inequality
+    ///         (``RobotError``) instead of computing them as given with a
+    ///         ``PhysicalConsistencyWarning`` (literature tables have them).
     ///
     /// Raises:
     ///     TypeError: a row is not a ``Revolute`` or ``Prismatic``.
@@ -418,7 +454,7 @@ impl PyRobot {
     ///     RobotError: a row's numbers are not a valid robot (negative mass,
     ///         an inertia no rigid body has, …), naming the joint and quantity.
     #[staticmethod]
-    #[pyo3(signature = (rows, *, name = "robot", gravity = None, base = None, tool = None))]
+    #[pyo3(signature = (rows, *, name = "robot", gravity = None, base = None, tool = None, strict = false))]
     fn dh(
         py: Python<'_>,
         rows: &Bound<'_, PyAny>,
@@ -426,8 +462,9 @@ impl PyRobot {
         gravity: Option<&Bound<'_, PyAny>>,
         base: Option<&Bound<'_, PyAny>>,
         tool: Option<&Bound<'_, PyAny>>,
+        strict: bool,
     ) -> PyResult<Self> {
-        from_rows(py, rows, Convention::Dh, name.to_string(), gravity, base, tool)
+        from_rows(py, rows, Convention::Dh, name.to_string(), gravity, base, tool, strict)
     }
 
     /// A robot of modified (proximal, Craig) DH rows, base to tip: for row
@@ -436,7 +473,7 @@ impl PyRobot {
     /// as the Robotics Toolbox's ``DHRobot`` of ``RevoluteMDH`` rows. The
     /// arguments are those of ``Robot.dh``.
     #[staticmethod]
-    #[pyo3(signature = (rows, *, name = "robot", gravity = None, base = None, tool = None))]
+    #[pyo3(signature = (rows, *, name = "robot", gravity = None, base = None, tool = None, strict = false))]
     fn mdh(
         py: Python<'_>,
         rows: &Bound<'_, PyAny>,
@@ -444,8 +481,9 @@ impl PyRobot {
         gravity: Option<&Bound<'_, PyAny>>,
         base: Option<&Bound<'_, PyAny>>,
         tool: Option<&Bound<'_, PyAny>>,
+        strict: bool,
     ) -> PyResult<Self> {
-        from_rows(py, rows, Convention::Mdh, name.to_string(), gravity, base, tool)
+        from_rows(py, rows, Convention::Mdh, name.to_string(), gravity, base, tool, strict)
     }
 
     /// A copy of the robot with link ``joint`` (an index or a joint name)
@@ -468,13 +506,16 @@ impl PyRobot {
         let given = keywords(link, &[&LINK_KEYS], &[], "replace_link")?;
         let mut joints = model.robot.joints().to_vec();
         apply_link(&mut joints[i].link, &given)?;
-        rebuilt(py, &model, &joints).map(PyRobot::new)
+        let mut changed = rebuilt(py, &model, &joints)?;
+        physical_check(py, &mut changed, false)?;
+        Ok(PyRobot::new(changed))
     }
 
     /// A copy of the robot with joint ``joint`` (an index or a joint name)
-    /// changed: any of ``viscous``, ``coulomb``, ``armature``, ``qlim``,
-    /// ``velocity_limit``, ``effort_limit`` and ``name``, as a row takes
-    /// them. The robot itself is unchanged.
+    /// changed: any of ``viscous``, ``coulomb``, ``armature``, the drive's
+    /// ``gear_ratio`` (``G``), ``motor_inertia`` (``Jm``), ``motor_viscous``
+    /// (``B``) and ``motor_coulomb`` (``Tc``), ``qlim``, ``velocity_limit``,
+    /// ``effort_limit`` and ``name``, as a row takes them. The robot itself is unchanged.
     ///
     /// Raises:
     ///     IndexError, ValueError: no such joint, or the name is taken.
@@ -510,9 +551,10 @@ fn from_rows(
     gravity: Option<&Bound<'_, PyAny>>,
     base: Option<&Bound<'_, PyAny>>,
     tool: Option<&Bound<'_, PyAny>>,
+    strict: bool,
 ) -> PyResult<PyRobot> {
     let rows = rows_arg(rows)?;
     let gravity = gravity.map(gravity_arg).transpose()?.unwrap_or_else(|| Vector3::new(0.0, 0.0, -9.81));
     let (base, tool) = (pose_arg(base, "base")?, pose_arg(tool, "tool")?);
-    robot_of_rows(py, &rows, convention, name, gravity, base, tool).map(PyRobot::new)
+    robot_of_rows(py, &rows, convention, name, gravity, base, tool, strict).map(PyRobot::new)
 }

@@ -24,26 +24,55 @@ pub fn friction_switch(friction: bool) -> Friction {
 
 /// A robot made in Python (not read from a file): no state, motion or warnings.
 pub fn built(robot: AnyRobot, name: String, joint_names: Vec<String>) -> LoadedRobot {
-    LoadedRobot {
-        robot,
-        name,
-        joint_names,
-        state: None,
-        warnings: Vec::new(),
-        format: SourceFormat::Toml,
-        motion: None,
-    }
+    LoadedRobot::new(robot, name, joint_names, SourceFormat::Toml)
 }
 
 /// The robot `loaded` with other joints (the same number), its gravity,
-/// base and tool kept, checked as every robot is; its names, state and
+/// base, tool and payload kept, checked as every robot is; its names, state and
 /// motion kept too.
 pub fn rebuilt(py: Python<'_>, loaded: &LoadedRobot, joints: &[Joint]) -> PyResult<LoadedRobot> {
     let old = &loaded.robot;
     let robot = AnyRobot::tree(joints)
         .and_then(|r| r.with_gravity(old.gravity()))
         .and_then(|r| r.with_base(old.base()))
-        .and_then(|r| r.with_tool(old.tool()))
+        .and_then(|r| r.with_tool_on(old.tool_parent(), old.tool()))
+        .and_then(|r| r.with_payload(old.payload()))
         .map_err(|e| core_error(py, &e, &loaded.joint_names))?;
     Ok(LoadedRobot { robot, ..loaded.clone() })
+}
+
+/// Records, and warns of, the inertias of `loaded` that break the triangle
+/// inequality (literature tables have them; they are computed as given), or
+/// refuses the first of them when `strict`. The warning is scara's
+/// `PhysicalConsistencyWarning` where the package has it, else a `UserWarning`.
+pub fn physical_check(py: Python<'_>, loaded: &mut LoadedRobot, strict: bool) -> PyResult<()> {
+    if strict {
+        loaded.robot.check_triangle_inequality().map_err(|e| core_error(py, &e, &loaded.joint_names))?;
+    }
+    let sentences: Vec<String> = loaded
+        .robot
+        .triangle_violations()
+        .map(|(joint, moments)| {
+            let what = match joint {
+                Some(joint) => scara_io::core_error_message(
+                    &scara_core::Error::InertiaTriangle { joint, moments },
+                    &loaded.joint_names,
+                ),
+                None => format!(
+                    "the payload's inertia violates the triangle inequality: principal moments {moments:?} kg·m²"
+                ),
+            };
+            format!("{what}; computed as given (strict=True refuses it)")
+        })
+        .collect();
+    let category = match py.import("scara._core").and_then(|m| m.getattr("PhysicalConsistencyWarning")) {
+        Ok(class) => class,
+        Err(_) => py.get_type::<pyo3::exceptions::PyUserWarning>().into_any(),
+    };
+    for sentence in &sentences {
+        let text = std::ffi::CString::new(sentence.replace('\0', " ")).unwrap_or_default();
+        PyErr::warn(py, &category, &text, 1)?;
+    }
+    loaded.physical_warnings = sentences;
+    Ok(())
 }

@@ -118,40 +118,17 @@ pub fn apply_joint(joint: &mut Joint, given: &[(&'static str, Bound<'_, PyAny>)]
     for (name, value) in given {
         match *name {
             "viscous" => joint.friction.viscous = number(value, name)?,
-            "coulomb" => set_coulomb(joint, coulomb_pair(value, name)?)?,
+            "coulomb" => joint.friction.coulomb = coulomb_pair(value, name)?,
             "armature" => joint.armature = number(value, name)?,
             "qlim" => joint.limits.position = qlim(value)?,
             "velocity_limit" => joint.limits.velocity = optional_number(value, name)?,
             "effort_limit" => joint.limits.effort = optional_number(value, name)?,
-            "gear_ratio" | "motor_inertia" | "motor_viscous" | "motor_coulomb" => {
-                let default = if *name == "gear_ratio" { 1.0 } else { 0.0 };
-                let at_default = match *name {
-                    "motor_coulomb" => {
-                        coulomb_pair(value, name)? == [0.0, -0.0] || coulomb_pair(value, name)? == [0.0, 0.0]
-                    }
-                    _ => number(value, name)? == default,
-                };
-                if !at_default {
-                    return Err(PyValueError::new_err(format!("{name}: drives are not in this build of scara")));
-                }
-            }
+            "gear_ratio" => joint.drive.gear_ratio = number(value, name)?,
+            "motor_inertia" => joint.drive.motor_inertia = number(value, name)?,
+            "motor_viscous" => joint.drive.motor_viscous = number(value, name)?,
+            "motor_coulomb" => joint.drive.motor_coulomb = coulomb_pair(value, name)?,
             _ => {}
         }
     }
     Ok(())
-}
-
-fn set_coulomb(joint: &mut Joint, [positive, negative]: [f64; 2]) -> PyResult<()> {
-    if negative != -positive {
-        return Err(PyValueError::new_err(format!(
-            "coulomb is [{positive}, {negative}]: asymmetric Coulomb friction is not in this build of scara"
-        )));
-    }
-    joint.friction.coulomb = positive;
-    Ok(())
-}
-
-/// Coulomb friction as the pair [at q̇ > 0, at q̇ < 0].
-pub fn coulomb_of(joint: &Joint) -> [f64; 2] {
-    [joint.friction.coulomb, -joint.friction.coulomb]
 }

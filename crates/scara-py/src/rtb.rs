@@ -82,13 +82,17 @@ impl PyRobot {
     /// ``theta``, ``offset``, ``qlim``, dynamics ``m``, ``r``, ``I`` and
     /// drive ``G``, ``Jm``, ``B``, ``Tc`` (motor side, reflected to the
     /// joint as the toolbox's ``rne`` does). scara does not import the
-    /// toolbox. Links with an empty name are called j1, j2, ….
+    /// toolbox. Links with an empty name are called j1, j2, …. The
+    /// literature inertias that break the triangle inequality (the Puma
+    /// 560's, the Stanford arm's) are computed as given with a
+    /// ``PhysicalConsistencyWarning``; ``strict=True`` refuses them.
     ///
     /// Raises:
     ///     TypeError: an object that is not a toolbox ``DHRobot``.
     ///     RobotError: its numbers are not a valid robot.
     #[staticmethod]
-    fn from_rtb(py: Python<'_>, robot: &Bound<'_, PyAny>) -> PyResult<Self> {
+    #[pyo3(signature = (robot, *, strict = false))]
+    fn from_rtb(py: Python<'_>, robot: &Bound<'_, PyAny>, strict: bool) -> PyResult<Self> {
         let links = robot
             .getattr("links")
             .map_err(|_| PyTypeError::new_err("from_rtb takes a Robotics Toolbox DHRobot: this object has no links"))?;
@@ -105,6 +109,6 @@ impl PyRobot {
         let tool = pose_arg(attr(robot, "tool")?.as_ref(), "tool")?;
         let name = attr(robot, "name")?.map(|n| n.extract::<String>()).transpose()?.unwrap_or_else(|| "robot".into());
         let convention = if mdh { Convention::Mdh } else { Convention::Dh };
-        robot_of_rows(py, &rows, convention, name, gravity, base, tool).map(PyRobot::new)
+        robot_of_rows(py, &rows, convention, name, gravity, base, tool, strict).map(PyRobot::new)
     }
 }

@@ -11,7 +11,6 @@ use scara_io::{AnyRobot, LoadedRobot};
 
 use crate::builder::{homogeneous, Convention, PyRow, Row};
 use crate::link::PyLink;
-use crate::parameters::coulomb_of;
 use crate::robot::PyRobot;
 
 /// How far a placement may be from the DH row read from it (rounding of
@@ -138,7 +137,7 @@ impl JointView {
     /// Coulomb friction at the joint, (at q̇ > 0, at q̇ < 0), N·m or N, signed.
     #[getter]
     fn coulomb(&self) -> (f64, f64) {
-        let [p, n] = coulomb_of(&self.joint);
+        let [p, n] = self.joint.friction.coulomb;
         (p, n)
     }
 
@@ -146,6 +145,31 @@ impl JointView {
     #[getter]
     fn armature(&self) -> f64 {
         self.joint.armature
+    }
+
+    /// The drive's gear ratio G, motor speed over joint speed (1 without a gearbox).
+    #[getter]
+    fn gear_ratio(&self) -> f64 {
+        self.joint.drive.gear_ratio
+    }
+
+    /// The motor's rotor inertia Jm, kg·m², motor side (G²·Jm at the joint).
+    #[getter]
+    fn motor_inertia(&self) -> f64 {
+        self.joint.drive.motor_inertia
+    }
+
+    /// The motor's viscous friction B, N·m·s/rad, motor side (G²·B at the joint).
+    #[getter]
+    fn motor_viscous(&self) -> f64 {
+        self.joint.drive.motor_viscous
+    }
+
+    /// The motor's Coulomb friction Tc, (at q̇ > 0, at q̇ < 0), N·m, motor side, signed (|G|·Tc at the joint).
+    #[getter]
+    fn motor_coulomb(&self) -> (f64, f64) {
+        let [p, n] = self.joint.drive.motor_coulomb;
+        (p, n)
     }
 
     /// Position limits (lower, upper), rad or m; None for none.
