@@ -86,7 +86,7 @@ pub fn load_str_with(
         SourceFormat::Toml => toml_robot::load(&text, path.and_then(Path::parent)),
         SourceFormat::Urdf => urdf::load(&text),
     }
-    .map_err(|e| located(wrong_format(e, format, &text)))?;
+    .map_err(located)?;
     let mut inconsistent = inconsistent.into_iter().map(located);
     if strict || options.strict {
         if let Some(mut e) = inconsistent.next() {
@@ -103,24 +103,6 @@ pub fn load_str_with(
         })?;
     }
     Ok(loaded)
-}
-
-/// A parse error of a file read in the other format says which loader it needs.
-fn wrong_format(mut e: LoadError, format: SourceFormat, text: &str) -> LoadError {
-    let looks_xml = text.trim_start().starts_with('<');
-    let hint = match format {
-        SourceFormat::Toml if looks_xml => {
-            "this looks like URDF (XML): load it as URDF (a .urdf file, `Robot.from_urdf`)"
-        }
-        SourceFormat::Urdf if !looks_xml => {
-            "this does not look like URDF (XML): a TOML robot file is loaded as TOML (a .toml file, `Robot.from_toml`)"
-        }
-        _ => return e,
-    };
-    if e.kind == ErrorKind::Syntax || e.kind == ErrorKind::Format {
-        e.help = Some(hint.to_string());
-    }
-    e
 }
 
 /// Puts the robot's tool at the frame called `name`.

@@ -3,22 +3,20 @@
 //! grouped by what they compute: this file's (making one, its description),
 //! `dynamics.rs`, `kinematics.rs` and `simulation.rs`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
 
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use scara_core::nalgebra::Vector3;
-use scara_core::JointType;
 use scara_io::{LoadOptions, LoadedRobot, MotionSpec, SourceFormat};
 
-use crate::errors::{core_error, dimension_error};
+use crate::errors::{core_error, load_error};
 use crate::load::{load, warn, Source};
 use crate::model::joint_types;
 use crate::motion::{motion_arg, Motion};
 use crate::pickle::{loaded_from_state, loaded_state};
-use crate::states::state_arg;
+use crate::values::vector3;
 
 /// A robot: immutable joints and links, and a settable gravity vector.
 ///
@@ -52,6 +50,38 @@ impl PyRobot {
     pub fn model(&self) -> Arc<LoadedRobot> {
         self.model.read().unwrap_or_else(|poisoned| poisoned.into_inner()).clone()
     }
+}
+
+/// A `RobotFileError` naming the right loader when a file (by its
+/// extension) or a text (by its first character, `<` for XML) is of the
+/// other format than the loader called, rather than that loader's parse error.
+fn wrong_loader(py: Python<'_>, path: Option<&Path>, text: Option<&str>, wanted: SourceFormat) -> PyResult<()> {
+    let extension = path.and_then(|p| p.extension()).and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let xml = text.map(|t| t.trim_start_matches('\u{feff}').trim_start().starts_with('<'));
+    let is = match (wanted, extension.as_deref(), xml) {
+        (SourceFormat::Toml, Some("urdf" | "xml"), _) | (SourceFormat::Toml, _, Some(true)) => SourceFormat::Urdf,
+        (SourceFormat::Urdf, Some("toml"), _) | (SourceFormat::Urdf, _, Some(false)) => SourceFormat::Toml,
+        _ => return Ok(()),
+    };
+    let (what, loader) = match (is, path.is_some()) {
+        (SourceFormat::Urdf, true) => ("a URDF file", "Robot.from_urdf(path)"),
+        (SourceFormat::Urdf, false) => ("URDF (XML) text", "Robot.from_urdf_str(text)"),
+        (SourceFormat::Toml, true) => ("a TOML robot file", "Robot.from_toml(path)"),
+        (SourceFormat::Toml, false) => {
+            ("not URDF: it does not begin with '<'", "Robot.from_toml_str(text) for a TOML robot")
+        }
+    };
+    let called = match wanted {
+        SourceFormat::Toml => "the TOML loader",
+        SourceFormat::Urdf => "the URDF loader",
+    };
+    let message = format!("this is {what}, given to {called}: load it with {loader}");
+    let help = "Robot.from_toml reads scara's TOML robot files, Robot.from_urdf URDF (and the _str forms their text)";
+    let mut err = scara_io::LoadError::new(scara_io::ErrorKind::Format, message).with_help(help);
+    if let Some(path) = path {
+        err = err.with_path(path);
+    }
+    Err(load_error(py, &err))
 }
 
 #[pymethods]
@@ -96,6 +126,7 @@ impl PyRobot {
     #[staticmethod]
     #[pyo3(signature = (path, *, strict = false, tool = None))]
     fn from_toml(py: Python<'_>, path: PathBuf, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        wrong_loader(py, Some(&path), None, SourceFormat::Toml)?;
         load(py, Source::Path(&path), SourceFormat::Toml, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
@@ -107,6 +138,7 @@ impl PyRobot {
     #[staticmethod]
     #[pyo3(signature = (text, *, strict = false, tool = None))]
     fn from_toml_str(py: Python<'_>, text: &str, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        wrong_loader(py, None, Some(text), SourceFormat::Toml)?;
         load(py, Source::Text(text), SourceFormat::Toml, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
@@ -134,6 +166,7 @@ impl PyRobot {
     #[staticmethod]
     #[pyo3(signature = (path, *, strict = false, tool = None))]
     fn from_urdf(py: Python<'_>, path: PathBuf, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        wrong_loader(py, Some(&path), None, SourceFormat::Urdf)?;
         load(py, Source::Path(&path), SourceFormat::Urdf, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
@@ -144,6 +177,7 @@ impl PyRobot {
     #[staticmethod]
     #[pyo3(signature = (text, *, strict = false, tool = None))]
     fn from_urdf_str(py: Python<'_>, text: &str, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        wrong_loader(py, None, Some(text), SourceFormat::Urdf)?;
         load(py, Source::Text(text), SourceFormat::Urdf, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
@@ -204,17 +238,10 @@ impl PyRobot {
 
     #[setter]
     fn set_gravity(&self, py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<()> {
-        let arg = state_arg(value, "gravity", &[3])?;
-        if arg.batch.is_some() {
-            return Err(dimension_error(py, "gravity", "(3,)", &[arg.batch.unwrap_or(0), 3]));
-        }
-        let g = arg.values();
+        let g = vector3(value, "gravity")?;
         let mut guard = self.model.write().unwrap_or_else(|poisoned| poisoned.into_inner());
         let mut model = LoadedRobot::clone(&guard);
-        model.robot = model
-            .robot
-            .with_gravity(Vector3::new(g[0], g[1], g[2]))
-            .map_err(|e| core_error(py, &e, &model.joint_names))?;
+        model.robot = model.robot.with_gravity(g).map_err(|e| core_error(py, &e, &model.joint_names))?;
         *guard = Arc::new(model);
         Ok(())
     }
@@ -266,19 +293,5 @@ impl PyRobot {
             && a.format == b.format
             && a.state == b.state
             && a.motion == b.motion
-    }
-
-    fn __repr__(&self) -> String {
-        let model = self.model();
-        let letters: String = model
-            .robot
-            .joints()
-            .iter()
-            .map(|j| match j.kind {
-                JointType::Revolute => 'R',
-                JointType::Prismatic => 'P',
-            })
-            .collect();
-        format!("<scara.Robot {:?}: {} joints ({letters})>", model.name, model.robot.dof())
     }
 }
