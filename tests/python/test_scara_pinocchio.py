@@ -3,9 +3,8 @@ algebra, its own model), at random states, to 1e-9 relative.
 
 - The built-in seed SCARA and Puma 560, rebuilt in Pinocchio by hand from
   their DH tables and mass properties (typed here from the seed and from the
-  Robotics Toolbox's ``mdl_puma560``; link 3's Izz raised from 0.0125 to
-  0.020 kg·m², as scara's built-in has it, since the Toolbox's moments break
-  the triangle inequality that every rigid body obeys).
+  Robotics Toolbox's ``mdl_puma560``, as published: links 1 and 3 break the
+  triangle inequality, which neither Pinocchio nor scara refuses).
 - The UR5 of example-robot-data, loaded from its URDF by both.
 """
 
@@ -36,9 +35,9 @@ SEED_DH = [
     (PRISMATIC, 0.0, 0.0, 0.0, 0.0, 0.5, [0.0, 0.0, 0.0], rod_across(0.5, 1.0, "z")),
 ]
 PUMA_DH = [
-    (REVOLUTE, 0.0, 0.0, 0.0, np.pi / 2, 0.0, [0.0, 0.0, 0.0], np.diag([0.175, 0.35, 0.175])),
+    (REVOLUTE, 0.0, 0.0, 0.0, np.pi / 2, 0.0, [0.0, 0.0, 0.0], np.diag([0.0, 0.35, 0.0])),
     (REVOLUTE, 0.0, 0.0, 0.4318, 0.0, 17.4, [-0.3638, 0.006, 0.2275], np.diag([0.13, 0.524, 0.539])),
-    (REVOLUTE, 0.0, 0.15005, 0.0203, -np.pi / 2, 4.8, [-0.0203, -0.0141, 0.070], np.diag([0.066, 0.086, 0.020])),
+    (REVOLUTE, 0.0, 0.15005, 0.0203, -np.pi / 2, 4.8, [-0.0203, -0.0141, 0.070], np.diag([0.066, 0.086, 0.0125])),
     (REVOLUTE, 0.0, 0.4318, 0.0, np.pi / 2, 0.82, [0.0, 0.019, 0.0], np.diag([1.8e-3, 1.3e-3, 1.8e-3])),
     (REVOLUTE, 0.0, 0.0, 0.0, -np.pi / 2, 0.34, [0.0, 0.0, 0.0], np.diag([0.3e-3, 0.4e-3, 0.3e-3])),
     (REVOLUTE, 0.0, 0.0, 0.0, 0.0, 0.09, [0.0, 0.0, 0.032], np.diag([0.15e-3, 0.15e-3, 0.04e-3])),

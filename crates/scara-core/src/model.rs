@@ -466,10 +466,13 @@ impl Link {
             return None;
         }
         let slack = INERTIA_RELATIVE_SLACK + INERTIA_ABSOLUTE_SLACK / scale;
-        let moments = (self.inertia / scale).symmetric_eigenvalues();
+        let i = &self.inertia;
+        // A diagonal tensor's moments are its diagonal, exactly as written.
+        let diagonal = i[(0, 1)] == 0.0 && i[(0, 2)] == 0.0 && i[(1, 2)] == 0.0;
+        let moments = if diagonal { i.diagonal() / scale } else { (i / scale).symmetric_eigenvalues() };
         let sum = moments.sum();
         moments.iter().any(|&m| m > sum - m + slack).then(|| {
-            let moments = moments * scale;
+            let moments = if diagonal { i.diagonal() } else { moments * scale };
             [moments[0], moments[1], moments[2]]
         })
     }

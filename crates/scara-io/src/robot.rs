@@ -131,27 +131,27 @@ impl LoadedRobot {
     }
 
     /// The frame called `name`: a joint's link frame by the joint's name,
-    /// `"tool"`, `"base"` (frame 0), or a named frame of the file.
+    /// `"tool"` (the robot's tool, whatever the file names so), a named
+    /// frame of the file, or else `"base"` (frame 0; a URDF link named
+    /// `base`, as ROS-Industrial's, is that link).
     pub fn frame(&self, name: &str) -> Option<Frame> {
         if let Some(i) = self.joint_index(name) {
             return Some(Frame::Link(i));
         }
-        match name {
-            "tool" => Some(Frame::Tool),
-            "base" => Some(Frame::Fixed { link: None, offset: Isometry3::identity() }),
-            _ => self.frames.iter().find(|f| f.name == name).map(NamedFrame::frame),
+        if name == "tool" {
+            return Some(Frame::Tool);
+        }
+        match self.frames.iter().find(|f| f.name == name) {
+            Some(f) => Some(f.frame()),
+            None => (name == "base").then(|| Frame::Fixed { link: None, offset: Isometry3::identity() }),
         }
     }
 
-    /// Every name [`LoadedRobot::frame`] knows, for messages.
+    /// Every name [`LoadedRobot::frame`] knows, each once, for messages.
     pub fn frame_names(&self) -> Vec<&str> {
-        let fixed = ["base", "tool"].into_iter();
-        self.joint_names
-            .iter()
-            .map(String::as_str)
-            .chain(fixed)
-            .chain(self.frames.iter().map(|f| f.name.as_str()))
-            .collect()
+        let all = self.joint_names.iter().map(String::as_str).chain(["base", "tool"]);
+        let mut seen = std::collections::HashSet::new();
+        all.chain(self.frames.iter().map(|f| f.name.as_str())).filter(|name| seen.insert(*name)).collect()
     }
 
     /// A core error about this robot as one sentence, the joint at fault

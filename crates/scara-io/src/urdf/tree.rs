@@ -429,18 +429,18 @@ impl Walk {
 
     /// The tool by default: the deepest link (fixed links included) on the
     /// link of the main chain's last joint, the moving joint with the most
-    /// moving joints above it (the first such in walk order). For UR arms
-    /// that is `tool0`.
+    /// moving joints above it (the first such in walk order). Among links
+    /// equally deep, `tool0` (ROS-Industrial's name for the tool flange)
+    /// wins, else the first in walk order: for UR arms, `tool0`.
     fn default_tool(&self) -> (usize, Isometry3<f64>) {
         let longest = self.chain_length.iter().copied().max().unwrap_or(0);
         let last = self.chain_length.iter().position(|&n| n == longest).unwrap_or(0);
-        let mut tool: Option<(usize, Isometry3<f64>)> = None;
-        for (frame, depth) in &self.frames {
-            if frame.link == Some(last) && tool.is_none_or(|(deepest, _)| *depth > deepest) {
-                tool = Some((*depth, frame.offset));
-            }
-        }
-        (last, tool.map_or(Isometry3::identity(), |(_, offset)| offset))
+        let on_last = || self.frames.iter().filter(|(frame, _)| frame.link == Some(last));
+        let deepest = on_last().map(|(_, depth)| *depth).max().unwrap_or(0);
+        let mut candidates = on_last().filter(|(_, depth)| *depth == deepest).map(|(frame, _)| frame);
+        let first = candidates.clone().next();
+        let chosen = candidates.find(|frame| frame.name == "tool0").or(first);
+        (last, chosen.map_or(Isometry3::identity(), |frame| frame.offset))
     }
 
     /// The model joint of a moving URDF joint.
