@@ -26,8 +26,28 @@ pub struct Cli {
     /// written whole or not at all (never half-written on an error).
     #[arg(long, short = 'o', global = true, value_name = "FILE")]
     pub output: Option<PathBuf>,
+    #[command(flatten)]
+    pub robot_options: RobotOptions,
     #[command(subcommand)]
     pub command: Command,
+}
+
+/// How every command loads its robot.
+#[derive(Args, Clone, Debug, Default)]
+pub struct RobotOptions {
+    /// Refuse inertias no rigid body has (one principal moment above the sum
+    /// of the other two) instead of warning and computing them as given; with
+    /// `check`, fail on any warning too.
+    #[arg(long, global = true)]
+    pub strict: bool,
+    /// Use this frame as the tool: a joint, or a URDF link or fixed joint
+    /// (e.g. tool0).
+    #[arg(long, global = true, value_name = "FRAME")]
+    pub tool: Option<String>,
+    /// Carry a payload at the tool: MASS in kg, or MASS@X,Y,Z with its centre
+    /// of mass in the tool frame, m (a point mass).
+    #[arg(long, global = true, allow_hyphen_values = true, value_name = "MASS[@X,Y,Z]")]
+    pub payload: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -134,6 +154,11 @@ pub struct TorquesArgs {
     /// Leave out joint friction (viscous and Coulomb); the armature stays, it is part of the rigid model.
     #[arg(long)]
     pub no_friction: bool,
+    /// A wrench FX,FY,FZ,MX,MY,MZ (N, N·m) exerted by the environment on the
+    /// tool, in world axes, the moment about the tool frame's origin:
+    /// τ = τ₀ − Jᵀw.
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST", conflicts_with = "states")]
+    pub wrench: Option<String>,
 }
 
 #[derive(Args)]
@@ -148,7 +173,7 @@ pub struct JacobianArgs {
     pub robot: PathBuf,
     #[command(flatten)]
     pub state: PositionArgs,
-    /// The frame: a joint's name (its link frame) or "tool".
+    /// The frame: "tool", "base", a joint's name (its link frame), or a URDF link or fixed joint (e.g. tool0).
     #[arg(long, default_value = "tool")]
     pub frame: String,
 }
@@ -176,9 +201,6 @@ pub struct TermsArgs {
 #[derive(Args)]
 pub struct CheckArgs {
     pub robot: PathBuf,
-    /// Fail (exit 1) on warnings too.
-    #[arg(long)]
-    pub strict: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]

@@ -27,6 +27,7 @@ use render::{emit, Output};
 /// Runs the command: its output, or why it failed (with the output of a check that ran).
 fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
     let format = cli.format.unwrap_or_default();
+    robot_input::configure(&cli.robot_options).map_err(|f| (f, None))?;
     if let (Command::Convert(_), Some(_)) = (&cli.command, cli.format) {
         let message = "--format does not apply to convert: it writes the format of --to".to_string();
         return Err((Failure::Usage(message), None));
@@ -40,7 +41,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Fk(a) => emit(commands::kinematics::fk(&a), format),
         Command::Jacobian(a) => emit(commands::kinematics::jacobian(&a), format),
         Command::Terms(a) => emit(commands::terms::run(&a), format),
-        Command::Check(a) => emit(commands::check::run(&a), format),
+        Command::Check(a) => emit(commands::check::run(&a, cli.robot_options.strict), format),
         Command::Simulate(a) if a.report => emit(commands::simulate::run(&a).map(|r| r.sizing()), format),
         Command::Simulate(a) => emit(commands::simulate::run(&a), format),
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),

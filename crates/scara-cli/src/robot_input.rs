@@ -2,26 +2,94 @@
 //! built-in seed, and vectors from the command line or the file's `[state]`.
 
 use std::path::Path;
+use std::sync::OnceLock;
 
-use scara_core::{JointType, Quantity};
-use scara_io::{escape_controls, JointState, LoadedRobot};
+use scara_core::nalgebra::Vector3;
+use scara_core::{JointType, Link, Quantity};
+use scara_io::{escape_controls, JointState, LoadOptions, LoadedRobot, SourceFormat};
 
-use crate::args::StateArgs;
+use crate::args::{RobotOptions, StateArgs};
 use crate::failure::{finite, Failure};
 
-/// The robot file at `path`; inertias no rigid body has are warned of on
-/// stderr here, once, whatever the command.
+/// How robots are loaded in this run: the command line's `--strict`,
+/// `--tool` and `--payload`, set once by `main`.
+static OPTIONS: OnceLock<(LoadOptions, Option<Link>)> = OnceLock::new();
+
+/// Reads `--strict`, `--tool` and `--payload` for every robot this run loads.
+pub fn configure(options: &RobotOptions) -> Result<(), Failure> {
+    let payload = options.payload.as_deref().map(parse_payload).transpose()?;
+    let load = LoadOptions { strict: options.strict, tool: options.tool.clone() };
+    let _ = OPTIONS.set((load, payload));
+    Ok(())
+}
+
+/// `MASS` or `MASS@X,Y,Z`: a point mass (kg) at X, Y, Z (m) in the tool frame.
+fn parse_payload(text: &str) -> Result<Link, Failure> {
+    let usage = |why: String| {
+        Failure::Usage(format!("--payload {}: {why} (expected MASS in kg, or MASS@X,Y,Z in m)", escape_controls(text)))
+    };
+    let (mass, at) = text.split_once('@').unwrap_or((text, "0,0,0"));
+    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|x| x.is_finite());
+    let mass = number(mass).ok_or_else(|| usage(format!("`{}` is not a finite number", escape_controls(mass))))?;
+    let com: Vec<f64> = at
+        .split(',')
+        .map(number)
+        .collect::<Option<_>>()
+        .ok_or_else(|| usage("the centre of mass is not three finite numbers".into()))?;
+    let [x, y, z] = com[..] else { return Err(usage(format!("the centre of mass has {} numbers, not 3", com.len()))) };
+    Ok(Link::point_mass(mass, Vector3::new(x, y, z)))
+}
+
+/// The options of this run, the defaults where `configure` did not run.
+fn options() -> &'static (LoadOptions, Option<Link>) {
+    OPTIONS.get_or_init(|| (LoadOptions::default(), None))
+}
+
+/// The robot file at `path`, loaded as the command line says; inertias no
+/// rigid body has are warned of on stderr here, once, whatever the command
+/// (but `check` and `info`, which report them: see [`load_reported`]).
 pub fn load(path: &Path) -> Result<LoadedRobot, Failure> {
-    let loaded = scara_io::load(path)?;
+    let loaded = load_reported(path)?;
     for w in &loaded.physical_warnings {
         eprintln!("warning: {w}");
     }
     Ok(loaded)
 }
 
+/// [`load`] for a command whose report carries `physical_warnings` itself.
+pub fn load_reported(path: &Path) -> Result<LoadedRobot, Failure> {
+    let (load, payload) = options();
+    let loaded = scara_io::load_with(path, SourceFormat::from_path(path), load)?;
+    with_payload(loaded, payload)
+}
+
+/// The robot with the command line's payload, if it gives one.
+fn with_payload(mut loaded: LoadedRobot, payload: &Option<Link>) -> Result<LoadedRobot, Failure> {
+    if let Some(p) = payload {
+        loaded.robot = loaded
+            .robot
+            .clone()
+            .with_payload(*p)
+            .map_err(|e| Failure::Usage(format!("--payload: {}", loaded.describe(&e))))?;
+    }
+    Ok(loaded)
+}
+
 /// The robot file at `path`, or without one the built-in seed SCARA at its state, with its motion.
 pub fn load_or_seed(path: Option<&Path>) -> Result<LoadedRobot, Failure> {
-    path.map_or_else(|| Ok(scara_io::builtin::seed_scara()), load)
+    match path {
+        Some(path) => load(path),
+        None => {
+            let (load, payload) = options();
+            if let Some(tool) = &load.tool {
+                return Err(Failure::Usage(format!(
+                    "--tool {}: the built-in seed SCARA has no named frames; give a robot file",
+                    escape_controls(tool)
+                )));
+            }
+            with_payload(scara_io::builtin::seed_scara(), payload)
+        }
+    }
 }
 
 /// A comma-separated list of one number per joint, revolute entries in degrees when `deg`.

@@ -116,7 +116,10 @@ impl PyRobot {
     /// Raises:
     ///     RobotError: a negative mass, a number that is not finite, an
     ///         inertia that is not symmetric positive semi-definite.
-    #[pyo3(signature = (mass, com = [0.0; 3], inertia = [0.0; 6]))]
+    #[pyo3(
+        signature = (mass, com = [0.0; 3], inertia = [0.0; 6]),
+        text_signature = "(self, /, mass, com=(0.0, 0.0, 0.0), inertia=(0.0, 0.0, 0.0, 0.0, 0.0, 0.0))"
+    )]
     fn with_payload(&self, py: Python<'_>, mass: f64, com: [f64; 3], inertia: [f64; 6]) -> PyResult<PyRobot> {
         let mut model = scara_io::LoadedRobot::clone(&self.model());
         let payload = Link::from_components(mass, Vector3::from(com), inertia);

@@ -13,7 +13,7 @@ use crate::args::CheckArgs;
 use crate::cost::{lagrange_affordable, lagrange_left_out};
 use crate::failure::Failure;
 use crate::render::{fixed, Report, Table, Text};
-use crate::robot_input::load;
+use crate::robot_input::load_reported;
 
 /// How far the dynamics may be from an identity, relative to their scale.
 const TOLERANCE: f64 = 1e-8;
@@ -75,10 +75,10 @@ fn test_states(loaded: &LoadedRobot, count: usize) -> Vec<JointState> {
     states
 }
 
-pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
-    let loaded = load(&args.robot)?;
+pub fn run(args: &CheckArgs, strict: bool) -> Result<CheckReport, Failure> {
+    let loaded = load_reported(&args.robot)?;
     let robot = &loaded.robot;
-    let mut warnings = loaded.warnings.clone();
+    let mut warnings: Vec<String> = loaded.warnings.iter().chain(&loaded.physical_warnings).cloned().collect();
     let mut states = test_states(&loaded, 4);
     if let Some(s) = &loaded.state {
         states.insert(0, s.clone());
@@ -162,7 +162,7 @@ pub fn run(args: &CheckArgs) -> Result<CheckReport, Failure> {
         notes,
         source: loaded.format.name(),
         failure,
-        strict: args.strict,
+        strict,
     })
 }
 

@@ -8,7 +8,7 @@ use scara_io::joint_type_name;
 
 use crate::failure::Failure;
 use crate::render::{fixed, Report, Table, Text};
-use crate::robot_input::load;
+use crate::robot_input::load_reported;
 
 /// A robot as its file describes it.
 #[derive(Serialize)]
@@ -72,7 +72,7 @@ fn coulomb_text([forward, back]: [f64; 2]) -> String {
 }
 
 pub fn run(path: &Path) -> Result<InfoReport, Failure> {
-    let loaded = load(path)?;
+    let loaded = load_reported(path)?;
     let robot = &loaded.robot;
     let names = &loaded.joint_names;
     let joints = robot
@@ -113,7 +113,7 @@ pub fn run(path: &Path) -> Result<InfoReport, Failure> {
         total_mass: robot.joints().iter().map(|j| j.link.mass).sum(),
         joints,
         has_state: loaded.state.is_some(),
-        warnings: loaded.warnings.clone(),
+        warnings: loaded.warnings.iter().chain(&loaded.physical_warnings).cloned().collect(),
     })
 }
 

@@ -4,7 +4,8 @@
 use serde::Serialize;
 
 use scara_core::nalgebra::Matrix4;
-use scara_core::{forward_kinematics, Frame, Quantity};
+use scara_core::{forward_kinematics, frame_pose, Frame, Quantity};
+use scara_io::LoadedRobot;
 
 use crate::args::{FkArgs, JacobianArgs};
 use crate::failure::{core_failure, finite, Failure};
@@ -58,6 +59,14 @@ pub fn fk(args: &FkArgs) -> Result<FkReport, Failure> {
     let mut frames = vec![Pose::new("base".into(), &loaded.robot.base().to_homogeneous())];
     frames.extend(loaded.joint_names.iter().zip(&poses.links).map(|(n, t)| Pose::new(n.clone(), t)));
     frames.push(Pose::new("tool".into(), &poses.tool));
+    // The file's named frames (a URDF's links and fixed joints) after the joints'.
+    for named in &loaded.frames {
+        let pose = frame_pose(&loaded.robot, &q, named.frame()).map_err(core_failure(&loaded))?;
+        if !pose.iter().all(|x| x.is_finite()) {
+            return Err(Failure::Usage(format!("the pose of frame \"{}\" is not a finite number", named.name)));
+        }
+        frames.push(Pose::new(named.name.clone(), &pose));
+    }
     Ok(FkReport { robot: loaded.name, q, frames, warnings })
 }
 
@@ -98,21 +107,27 @@ pub struct JacobianReport {
     warnings: Vec<String>,
 }
 
+/// The frame `--frame` names: "tool", "base", a joint, or a named frame of the file.
+fn named_frame(loaded: &LoadedRobot, name: &str) -> Result<Frame, Failure> {
+    loaded.frame(name).ok_or_else(|| {
+        let names = loaded.frame_names();
+        let mut listed: Vec<&str> = names.iter().copied().take(24).collect();
+        if names.len() > listed.len() {
+            listed.push("…");
+        }
+        Failure::Usage(format!(
+            "--frame: the robot has no frame named \"{}\"; its frames: {}",
+            scara_io::escape_controls(name),
+            scara_io::escape_controls(&listed.join(", "))
+        ))
+    })
+}
+
 pub fn jacobian(args: &JacobianArgs) -> Result<JacobianReport, Failure> {
     let loaded = load(&args.robot)?;
     let mut warnings = loaded.warnings.clone();
     let q = vector(&loaded, "q", &args.state.q, args.state.deg, &mut warnings)?;
-    let frame = if args.frame == "tool" {
-        Frame::Tool
-    } else if let Some(i) = loaded.joint_index(&args.frame) {
-        Frame::Link(i)
-    } else {
-        return Err(Failure::Usage(format!(
-            "--frame: no joint named \"{}\"; use \"tool\" or one of: {}",
-            scara_io::escape_controls(&args.frame),
-            loaded.joint_names.join(", ")
-        )));
-    };
+    let frame = named_frame(&loaded, &args.frame)?;
     let j = scara_core::jacobian(&loaded.robot, &q, frame).map_err(core_failure(&loaded))?;
     // Column-major 6 × n: the transpose's entry k is column (joint) k mod n.
     finite(&loaded, Quantity::Jacobian, j.transpose().as_slice())?;

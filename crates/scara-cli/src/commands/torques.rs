@@ -3,7 +3,10 @@
 
 use serde::Serialize;
 
-use scara_core::{closed_form_into, lagrange_into, rnea_into, Friction, Quantity, ScaraParameters, Workspace};
+use scara_core::{
+    closed_form_into, jacobian, lagrange_into, rnea_with_wrenches_into, Frame, Friction, Quantity, ScaraParameters,
+    Workspace, Wrenches,
+};
 
 use crate::args::{Method, TorquesArgs};
 use crate::cost::{lagrange_affordable, lagrange_left_out, lagrange_refused};
@@ -29,6 +32,20 @@ pub struct TorquesReport {
     max_difference: f64,
     warnings: Vec<String>,
     notes: Vec<String>,
+}
+
+/// `--wrench FX,FY,FZ,MX,MY,MZ`: six finite numbers.
+fn parse_wrench(text: &str) -> Result<[f64; 6], Failure> {
+    let values: Option<Vec<f64>> =
+        text.split(',').map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite())).collect();
+    match values.as_deref() {
+        Some(&[fx, fy, fz, mx, my, mz]) => Ok([fx, fy, fz, mx, my, mz]),
+        _ => Err(Failure::Usage(format!(
+            "--wrench {}: expected six finite numbers FX,FY,FZ,MX,MY,MZ (N, N·m; world axes, the moment about the \
+             tool frame's origin)",
+            scara_io::escape_controls(text)
+        ))),
+    }
 }
 
 pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
@@ -64,13 +81,16 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
         }
         m => vec![m],
     };
+    let wrench = args.wrench.as_deref().map(|text| parse_wrench(text)).transpose()?;
     let mut ws = Workspace::new();
     let mut torques: Vec<(&'static str, Vec<f64>)> = Vec::new();
     for m in &methods {
         let mut tau = vec![0.0; robot.dof()];
         let name = match m {
             Method::Rnea => {
-                rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &mut tau).map_err(core_failure(&loaded))?;
+                let wrenches = Wrenches { tool: wrench, links: &[] };
+                rnea_with_wrenches_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &wrenches, &mut tau)
+                    .map_err(core_failure(&loaded))?;
                 "rnea"
             }
             Method::Lagrange => {
@@ -83,6 +103,13 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
                 "closed_form"
             }
         };
+        if let (Some(w), false) = (wrench, *m == Method::Rnea) {
+            // The other methods take the wrench as τ − Jᵀw, an independent check of RNEA's.
+            let j = jacobian(robot, &s.q, Frame::Tool).map_err(core_failure(&loaded))?;
+            for (t, column) in tau.iter_mut().zip(j.column_iter()) {
+                *t -= column.iter().zip(&w).map(|(a, b)| a * b).sum::<f64>();
+            }
+        }
         finite(&loaded, Quantity::Torque, &tau)?;
         torques.push((name, tau));
     }

@@ -23,6 +23,7 @@ __all__ = [
     "MotionError",
     "NotApplicableError",
     "NumericalError",
+    "PhysicalConsistencyWarning",
     "PrescribedResult",
     "Prismatic",
     "RecordedTorque",
