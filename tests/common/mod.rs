@@ -97,3 +97,42 @@ pub fn assert_close(a: &[f64], b: &[f64], tol: f64, what: &str) {
     let diff = a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
     assert!(diff <= tol * scale, "{what}: {a:?} vs {b:?} differ by {diff:e} (scale {scale})");
 }
+
+/// A random rigid pose: rotation anywhere, translation within `scale` m.
+pub fn pose(rng: &mut StdRng, scale: f64) -> scara_core::nalgebra::Isometry3<f64> {
+    use scara_core::nalgebra::{Isometry3, Translation3};
+    Isometry3::from_parts(Translation3::from(vector(rng, scale)), rotation(rng).into())
+}
+
+/// A random tree of `dof` joints: each joint's parent is any joint before it
+/// (or the base), its kind random, its placement and link frame arbitrary
+/// poses (as a URDF's are), its link random, with friction and armature.
+pub fn random_tree(rng: &mut StdRng, dof: usize) -> Robot<CAP> {
+    let joints: Vec<Joint> = (0..dof)
+        .map(|i| {
+            let parent = if i == 0 { None } else { Some(rng.random_range(0..i)) };
+            let kind = if rng.random_bool(0.3) { JointType::Prismatic } else { JointType::Revolute };
+            let joint = Joint { link_frame: pose(rng, 0.4), ..Joint::new(kind, pose(rng, 0.4)) };
+            joint
+                .with_parent(parent)
+                .with_link(link(rng))
+                .with_friction(uniform(rng, 0.0, 2.0), uniform(rng, 0.0, 1.0))
+                .with_armature(uniform(rng, 0.0, 0.5))
+        })
+        .collect();
+    Robot::tree(&joints).expect("random tree is valid")
+}
+
+/// Random robots of every shape the algorithms meet: 6-axis DH arms (a
+/// prismatic joint among them) and trees of 2 to 7 joints, `k` choosing,
+/// each mounted at a random base pose under a random gravity.
+pub fn random_robot(rng: &mut StdRng, k: usize) -> Robot<CAP> {
+    let robot = if k.is_multiple_of(2) {
+        random_arm(rng)
+    } else {
+        let dof = rng.random_range(2..=7);
+        random_tree(rng, dof)
+    };
+    let base = pose(rng, 1.0);
+    robot.with_base(base).unwrap().with_gravity(vector(rng, 10.0)).unwrap()
+}
