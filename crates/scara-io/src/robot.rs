@@ -130,27 +130,32 @@ impl LoadedRobot {
         self.joint_names.iter().position(|n| n == name)
     }
 
-    /// The frame called `name`: a joint's link frame by the joint's name,
-    /// `"tool"`, `"base"` (frame 0), or a named frame of the file.
+    /// The frame called `name`: a joint's link frame by the joint's name, a
+    /// named frame of the file, else `"tool"` or `"base"` (frame 0). The
+    /// file's names come first: a URDF link called `base` (ROS-Industrial's
+    /// frame on UR arms, turned by π from `base_link`) is that link.
     pub fn frame(&self, name: &str) -> Option<Frame> {
         if let Some(i) = self.joint_index(name) {
             return Some(Frame::Link(i));
         }
+        if let Some(frame) = self.frames.iter().find(|f| f.name == name) {
+            return Some(frame.frame());
+        }
         match name {
             "tool" => Some(Frame::Tool),
             "base" => Some(Frame::Fixed { link: None, offset: Isometry3::identity() }),
-            _ => self.frames.iter().find(|f| f.name == name).map(NamedFrame::frame),
+            _ => None,
         }
     }
 
-    /// Every name [`LoadedRobot::frame`] knows, for messages.
+    /// Every name [`LoadedRobot::frame`] knows, each once, for messages.
     pub fn frame_names(&self) -> Vec<&str> {
-        let fixed = ["base", "tool"].into_iter();
-        self.joint_names
-            .iter()
-            .map(String::as_str)
-            .chain(fixed)
+        let mut seen = std::collections::HashSet::new();
+        let joints = self.joint_names.iter().map(String::as_str);
+        joints
             .chain(self.frames.iter().map(|f| f.name.as_str()))
+            .chain(["base", "tool"])
+            .filter(|n| seen.insert(*n))
             .collect()
     }
 
