@@ -500,9 +500,15 @@ fn the_puma_560s_published_inertias_break_the_triangle_inequality_at_links_1_and
     let violations: Vec<(Option<usize>, [f64; 3])> = puma.triangle_violations().collect();
     let joints: Vec<Option<usize>> = violations.iter().map(|(j, _)| *j).collect();
     assert_eq!(joints, [Some(0), Some(2)]);
-    let mut moments = violations[1].1;
+    // The tables' own numbers, as a diagonal tensor gives them.
+    assert_eq!(violations[0].1, [0.0, 0.35, 0.0]);
+    assert_eq!(violations[1].1, [0.066, 0.086, 0.0125]);
+    // A turned tensor gives its principal moments.
+    let r = rotation(&mut rng(115));
+    let turned = Link { inertia: r * puma.joints()[2].link.inertia * r.transpose(), ..puma.joints()[2].link };
+    let mut moments = turned.triangle_violation().expect("still not a rigid body");
     moments.sort_by(f64::total_cmp);
-    assert_close(&moments, &[0.0125, 0.066, 0.086], 1e-12, "link 3's principal moments");
+    assert_close(&moments, &[0.0125, 0.066, 0.086], 1e-12, "link 3's principal moments, turned");
     assert!(matches!(puma.check_triangle_inequality(), Err(Error::InertiaTriangle { joint: 0, .. })));
     // A random arm is physical; a payload that is not shows as `None`.
     let arm = random_arm(&mut rng(114));

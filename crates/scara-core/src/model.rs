@@ -469,6 +469,13 @@ impl Link {
         let moments = (self.inertia / scale).symmetric_eigenvalues();
         let sum = moments.sum();
         moments.iter().any(|&m| m > sum - m + slack).then(|| {
+            // A diagonal tensor (as the tables print them) reports its own
+            // numbers, not the eigensolver's rounding of them (0.0125, not
+            // 0.012499999999999999).
+            let i = &self.inertia;
+            if [i[(0, 1)], i[(0, 2)], i[(1, 2)], i[(1, 0)], i[(2, 0)], i[(2, 1)]].iter().all(|&x| x == 0.0) {
+                return [i[(0, 0)], i[(1, 1)], i[(2, 2)]];
+            }
             let moments = moments * scale;
             [moments[0], moments[1], moments[2]]
         })

@@ -212,7 +212,7 @@ fn the_triangle_inequality_warns_unless_strict_body() {
     let loaded = toml(NOT_RIGID).unwrap();
     assert_eq!(loaded.physical_warnings.len(), 1, "{:?}", loaded.physical_warnings);
     let warning = &loaded.physical_warnings[0];
-    for part in [&format!("arm.toml:{line}") as &str, "elbow", "0.086", "0.066", "0.012", "computed as given"] {
+    for part in [&format!("arm.toml:{line}") as &str, "elbow", "[0.066, 0.086, 0.0125] kg·m²", "computed as given"] {
         assert!(warning.contains(part), "{part:?} missing from {warning}");
     }
     assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
