@@ -258,3 +258,13 @@ def test_a_payload_equals_a_body_appended_to_pinocchios_model(rng):
     assert_close(loaded.with_payload(0.0).rnea(q, qd, qdd), robot.rnea(q, qd, qdd), rtol=0)
     with pytest.raises(scara.RobotError, match="payload"):
         robot.with_payload(-1.0)
+
+
+def test_the_readmes_example_of_payloads_wrenches_and_frames_runs():
+    import pathlib
+
+    readme = pathlib.Path(__file__).resolve().parents[2] / "crates" / "scara-py" / "README.md"
+    text = readme.read_text(encoding="utf-8")
+    section = text[text.index("## Payloads, wrenches and named frames") :]
+    code = section[section.index("```python") + len("```python") : section.index("```", section.index("```python") + 9)]
+    exec(compile(code.replace('"ur5_robot.urdf"', repr(ur5_urdf())), "README.md", "exec"), {})
