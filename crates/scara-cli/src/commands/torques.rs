@@ -81,7 +81,7 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
         }
         m => vec![m],
     };
-    let wrench = args.wrench.as_deref().map(|text| parse_wrench(text)).transpose()?;
+    let wrench = args.wrench.as_deref().map(parse_wrench).transpose()?;
     let mut ws = Workspace::new();
     let mut torques: Vec<(&'static str, Vec<f64>)> = Vec::new();
     for m in &methods {
