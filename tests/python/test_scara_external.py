@@ -268,3 +268,19 @@ def test_the_readmes_example_of_payloads_wrenches_and_frames_runs():
     section = text[text.index("## Payloads, wrenches and named frames") :]
     code = section[section.index("```python") + len("```python") : section.index("```", section.index("```python") + 9)]
     exec(compile(code.replace('"ur5_robot.urdf"', repr(ur5_urdf())), "README.md", "exec"), {})
+
+
+def test_payloads_tools_and_named_frames_survive_pickling_and_the_toml_writer(rng):
+    import pickle
+
+    path = ur5_urdf()
+    robot = scara.Robot.from_urdf(path, tool="wrist_3_link").with_payload(1.5, (0.0, 0.02, 0.05), (0.01, 0.02, 0.01, 0, 0, 0))
+    q, qd, qdd = states(rng, 6, 4)
+    back = pickle.loads(pickle.dumps(robot))
+    assert back == robot
+    np.testing.assert_array_equal(back.rnea(q, qd, qdd), robot.rnea(q, qd, qdd))
+    np.testing.assert_array_equal(back.jacobian(q, frame="ee_link"), robot.jacobian(q, frame="ee_link"))
+    np.testing.assert_array_equal(back.tool_pose(q), robot.tool_pose(q))
+    written = scara.Robot.from_toml_str(robot.to_toml())
+    assert_close(written.rnea(q, qd, qdd), robot.rnea(q, qd, qdd), rtol=1e-12)
+    assert_close(written.tool_pose(q), robot.tool_pose(q), rtol=1e-12)
