@@ -1,0 +1,9 @@
+/* QEMU's mps2-an386 (Cortex-M4F): 4 MB of ZBT SSRAM1 at 0x0, where the
+   board boots from and `-kernel` loads the image, and 4 MB of SSRAM2/3 at
+   0x2000_0000. The firmware's figures are read from the ELF's sections, not
+   from these sizes. */
+MEMORY
+{
+  FLASH : ORIGIN = 0x00000000, LENGTH = 4M
+  RAM   : ORIGIN = 0x20000000, LENGTH = 4M
+}
