@@ -6,8 +6,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use scara_core::nalgebra::{DMatrix, Matrix4};
 use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
-    coriolis_matrix_into, forward_dynamics_into, forward_kinematics_into, gravity_torques_into, jacobian_into,
-    lagrange_into, mass_matrix_into, rnea_into, robots, Frame, Friction, Robot, Workspace,
+    aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, forward_kinematics_into,
+    gravity_torques_into, jacobian_dot_into, jacobian_into, lagrange_into, mass_matrix_into, rnea_derivatives_into,
+    rnea_into, robots, Frame, Friction, Robot, Workspace,
 };
 
 struct Counting;
@@ -87,5 +88,38 @@ fn dynamics_and_kinematics_allocate_nothing() {
         }
     });
     assert_eq!(count, 0, "forward dynamics or simulation allocated");
+
+    // The articulated-body algorithm, the derivatives of the dynamics and J̇.
+    let (mut e, mut f) = (DMatrix::zeros(6, 6), DMatrix::zeros(6, 6));
+    let count = allocations_during(|| {
+        aba_into(&puma, &mut ws6, &q, &qd, &tau6, Friction::Included, &mut qdd6).unwrap();
+        rnea_derivatives_into(
+            &puma,
+            &mut ws6,
+            &q,
+            &qd,
+            &qdd,
+            Friction::Included,
+            d.as_view_mut(),
+            c.as_view_mut(),
+            e.as_view_mut(),
+        )
+        .unwrap();
+        forward_dynamics_derivatives_into(
+            &puma,
+            &mut ws6,
+            &q,
+            &qd,
+            &tau6,
+            Friction::Included,
+            d.as_view_mut(),
+            c.as_view_mut(),
+            e.as_view_mut(),
+        )
+        .unwrap();
+        jacobian_dot_into(&puma, &mut ws6, &q, &qd, Frame::Tool, f.as_view_mut()).unwrap();
+    });
+    assert_eq!(count, 0, "ABA, the derivatives or J̇ allocated");
+    assert!(e[(0, 0)] > 0.0);
     assert!(last.iter().zip(&q).any(|(a, b)| a != b), "the simulation moved the robot");
 }

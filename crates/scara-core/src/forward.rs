@@ -8,14 +8,14 @@ use crate::model::Robot;
 use crate::rnea::{check_state, rnea_without_friction};
 use crate::workspace::Workspace;
 
-/// Solves A x = b in place for the symmetric positive definite A held in the
-/// lower triangle of `a[..n][..n]`, by Cholesky (A = L Lᵀ, L overwriting A).
+/// Factors the symmetric positive definite A held in the lower triangle of
+/// `a[..n][..n]` in place by Cholesky (A = L Lᵀ, L overwriting A).
 /// Written out because nalgebra's decompositions of run-time sizes need a heap.
 ///
 /// A pivot that is NaN or infinite is an overflow of the mass matrix
 /// ([`Error::NonFinite`]), not a singularity; only a real pivot ≤ 0 is
 /// [`Error::SingularMassMatrix`].
-fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64], n: usize) -> Result<()> {
+pub(crate) fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> Result<()> {
     for j in 0..n {
         let pivot = a[j][j] - (0..j).map(|k| a[j][k] * a[j][k]).sum::<f64>();
         if !pivot.is_finite() {
@@ -30,13 +30,17 @@ fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64], n: usize
             a[i][j] = (a[i][j] - (0..j).map(|k| a[i][k] * a[j][k]).sum::<f64>()) / l_jj;
         }
     }
+    Ok(())
+}
+
+/// Solves L Lᵀ x = b in place, L from [`cholesky_factor`].
+pub(crate) fn cholesky_substitute<const N: usize>(a: &[[f64; N]; N], b: &mut [f64], n: usize) {
     for i in 0..n {
         b[i] = (b[i] - (0..i).map(|k| a[i][k] * b[k]).sum::<f64>()) / a[i][i];
     }
     for i in (0..n).rev() {
         b[i] = (b[i] - (i + 1..n).map(|k| a[k][i] * b[k]).sum::<f64>()) / a[i][i];
     }
-    Ok(())
 }
 
 /// Forward dynamics without allocation: the accelerations q̈ (rad/s² or
@@ -78,7 +82,8 @@ pub fn forward_dynamics_into<const N: usize>(
     composite_rigid_body(robot, &mut ws.composite, &ws.links.r, &ws.links.p, |i, k, value| {
         mass[i.max(k)][i.min(k)] = value
     });
-    cholesky_solve(mass, qdd, n)?;
+    cholesky_factor(mass, n)?;
+    cholesky_substitute(mass, qdd, n);
     // Finite D and τ can still give an overflowed bias or q̈.
     check_finite_output(Quantity::Acceleration, qdd, n)
 }

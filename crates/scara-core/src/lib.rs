@@ -54,11 +54,14 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+mod aba;
 mod closed_form;
 mod crba;
+mod derivatives;
 mod error;
 mod forward;
 mod friction;
+mod jacobian_dot;
 mod kinematics;
 mod lagrange;
 mod model;
@@ -66,13 +69,18 @@ pub mod motion;
 mod rnea;
 pub mod robots;
 pub mod simulate;
+mod spatial;
+mod spatial_pass;
 mod workspace;
 
+pub use aba::aba_into;
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
+pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
 pub use error::{check_finite_output, Error, Quantity, Result};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
+pub use jacobian_dot::jacobian_dot_into;
 pub use kinematics::{forward_kinematics_into, frame_pose_into, jacobian_into, Frame};
 pub use lagrange::{
     coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy,
@@ -83,7 +91,11 @@ pub use nalgebra;
 pub use workspace::Workspace;
 
 #[cfg(feature = "alloc")]
+pub use aba::aba;
+#[cfg(feature = "alloc")]
 pub use forward::forward_dynamics;
+#[cfg(feature = "alloc")]
+pub use jacobian_dot::jacobian_dot;
 #[cfg(feature = "alloc")]
 pub use kinematics::{forward_kinematics, frame_pose, jacobian, Poses};
 #[cfg(feature = "alloc")]

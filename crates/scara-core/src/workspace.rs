@@ -25,6 +25,9 @@ pub struct Workspace<const N: usize> {
     pub(crate) composite: [Composite; N],
     /// The mass matrix, factored in place by forward dynamics.
     pub(crate) mass: [[f64; N]; N],
+    /// Spatial quantities in frame 0: the articulated-body algorithm, the
+    /// derivatives of the dynamics and J̇.
+    pub(crate) spatial: crate::spatial::SpatialQuantities<N>,
 }
 
 /// The joint transforms at q and the Newton-Euler quantities (velocities,
@@ -79,6 +82,7 @@ impl<const N: usize> Workspace<N> {
             delta: [Matrix4::zeros(); N],
             composite: [Composite::default(); N],
             mass: [[0.0; N]; N],
+            spatial: crate::spatial::SpatialQuantities::new(),
         }
     }
 }

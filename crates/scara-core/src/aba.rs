@@ -1,0 +1,92 @@
+//! Forward dynamics by the articulated-body algorithm (Featherstone 1983;
+//! *Rigid Body Dynamics Algorithms*, table 7.1), O(n), written in frame 0
+//! so that articulated inertias add into the parent without transforms.
+//! Symbols as in [`spatial`](crate::spatial), plus
+//!
+//! | symbol | meaning                                                    |
+//! |--------|------------------------------------------------------------|
+//! | cᵢ     | velocity-product acceleration ψᵢ q̇ᵢ = (v_λ(i) × Sᵢ) q̇ᵢ     |
+//! | Iᴬ, pᴬ | articulated-body inertia and bias force                    |
+//! | U, D, u | Iᴬ S, Sᵀ Iᴬ S + Iₐ (armature), τ − friction − Sᵀ pᴬ        |
+
+use crate::error::{check_finite_output, Error, Quantity, Result};
+use crate::friction::{add_friction, Friction};
+use crate::model::Robot;
+use crate::rnea::check_state;
+use crate::spatial::Motion;
+use crate::spatial_pass::{gravity_acceleration, world_velocities};
+use crate::workspace::Workspace;
+
+/// Forward dynamics by the articulated-body algorithm, without allocation:
+/// the accelerations q̈ (into `qdd`) that τ gives at (q, q̇), gravity and
+/// armature included, friction as `friction` says. The same q̈ as
+/// [`forward_dynamics_into`](crate::forward_dynamics_into) (CRBA and
+/// Cholesky) to rounding, in O(dof) instead of O(dof³).
+///
+/// # Errors
+/// As [`forward_dynamics_into`](crate::forward_dynamics_into):
+/// [`Error::SingularMassMatrix`] names the first joint (from the leaves) whose
+/// articulated inertia about its axis, Dᵢ, is not positive.
+pub fn aba_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    friction: Friction,
+    qdd: &mut [f64],
+) -> Result<()> {
+    check_state(robot, q, qd, qdd, tau)?;
+    let n = robot.dof();
+    check_finite_output(Quantity::Position, q, n)?;
+    check_finite_output(Quantity::Velocity, qd, n)?;
+    check_finite_output(Quantity::Torque, tau, n)?;
+    let s = &mut ws.spatial;
+    world_velocities(robot, &mut ws.links, s, q, qd);
+    let bodies = robot.bodies();
+    for (i, &speed) in qd.iter().enumerate() {
+        let (v, inertia) = (s.v[i], s.inertia[i]);
+        s.c[i] = s.psi[i] * speed;
+        s.articulated[i] = inertia.to_matrix();
+        s.bias[i] = v.cross_force(&inertia.apply(&v)).to_vector();
+    }
+    // The friction torque, into qdd until q̈ replaces it.
+    qdd.fill(0.0);
+    add_friction(robot, friction, qd, qdd);
+    for (i, b) in bodies.iter().enumerate().rev() {
+        let axis = s.s[i].to_vector();
+        let u_vec = s.articulated[i] * axis;
+        let d = axis.dot(&u_vec) + b.armature;
+        if !d.is_finite() {
+            return Err(Error::NonFinite { joint: Some(i), quantity: Quantity::MassMatrix });
+        }
+        if d <= 0.0 {
+            return Err(Error::SingularMassMatrix { joint: i });
+        }
+        let u = tau[i] - qdd[i] - axis.dot(&s.bias[i]);
+        (s.u_vec[i], s.d[i], s.u[i]) = (u_vec, d, u);
+        if let Some(parent) = b.parent {
+            let ia = s.articulated[i] - u_vec * (u_vec.transpose() / d);
+            let pa = s.bias[i] + ia * s.c[i].to_vector() + u_vec * (u / d);
+            s.articulated[parent] += ia;
+            s.bias[parent] += pa;
+        }
+    }
+    let gravity = gravity_acceleration(robot);
+    for (i, b) in bodies.iter().enumerate() {
+        let a_parent = b.parent.map_or(gravity, |p| s.a[p]);
+        let a: Motion = a_parent + s.c[i];
+        qdd[i] = (s.u[i] - s.u_vec[i].dot(&a.to_vector())) / s.d[i];
+        s.a[i] = a + s.s[i] * qdd[i];
+    }
+    check_finite_output(Quantity::Acceleration, qdd, n)
+}
+
+/// Forward dynamics by the articulated-body algorithm, friction included;
+/// see [`aba_into`].
+#[cfg(feature = "alloc")]
+pub fn aba<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], tau: &[f64]) -> Result<alloc::vec::Vec<f64>> {
+    let mut qdd = alloc::vec![0.0; robot.dof()];
+    aba_into(robot, &mut Workspace::new(), q, qd, tau, Friction::Included, &mut qdd)?;
+    Ok(qdd)
+}

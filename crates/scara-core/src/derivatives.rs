@@ -1,0 +1,219 @@
+//! Analytical derivatives of inverse dynamics, ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M,
+//! in O(n²) by differentiating the Newton-Euler passes written in frame 0
+//! (after Carpentier and Mansard, RSS 2018), and from them the derivatives of
+//! forward dynamics. Symbols as in [`spatial`](crate::spatial), plus
+//!
+//! | symbol   | meaning                                                     |
+//! |----------|-------------------------------------------------------------|
+//! | cⱼ       | a_λ(j) × Sⱼ + v_λ(j) × ψⱼ                                   |
+//! | Iᶜ, Bᶜ, Hᶜ, Fᵢ | sums of I, B, h, f over link i and all it carries     |
+//! | Pᵢ, Qᵢ   | Iᶜᵢ Sᵢ, and Bᶜᵢ Sᵢ + Sᵢ ⋆ Hᶜᵢ (so Qᵢ·x = Sᵢ·(Bᶜᵢ x + x ×* Hᶜᵢ)) |
+//!
+//! A joint j moves every link k it carries rigidly: ∂Sₖ/∂qⱼ = Sⱼ × Sₖ,
+//! ∂Iₖ/∂qⱼ = Sⱼ ×* Iₖ − Iₖ Sⱼ×, ∂vₖ/∂qⱼ = Sⱼ × vₖ + ψⱼ and ∂aₖ/∂qⱼ =
+//! Sⱼ × aₖ + ψⱼ × vₖ + cⱼ, so that ∂fₖ/∂qⱼ = Sⱼ ×* fₖ + Iₖ cⱼ + Bₖ ψⱼ +
+//! ψⱼ ×* hₖ; likewise ∂fₖ/∂q̇ⱼ = Bₖ Sⱼ + 2 Iₖ ψⱼ + Sⱼ ×* hₖ. With τᵢ = Sᵢ·Fᵢ:
+//!
+//! - for j at or below i on i's path to the base (j ⪯ i), the Sⱼ ×* terms
+//!   cancel against ∂Sᵢ: ∂τᵢ/∂qⱼ = Pᵢ·cⱼ + Qᵢ·ψⱼ, ∂τᵢ/∂q̇ⱼ = Qᵢ·Sⱼ + 2 Pᵢ·ψⱼ,
+//!   Mᵢⱼ = Pᵢ·Sⱼ;
+//! - for i strictly below j (i ≺ j), only the links j carries move:
+//!   ∂τᵢ/∂qⱼ = Sᵢ·(Sⱼ ×* Fⱼ + Iᶜⱼ cⱼ + Bᶜⱼ ψⱼ + ψⱼ ×* Hᶜⱼ),
+//!   ∂τᵢ/∂q̇ⱼ = Sᵢ·(Bᶜⱼ Sⱼ + 2 Iᶜⱼ ψⱼ + Sⱼ ×* Hᶜⱼ), Mᵢⱼ = Sᵢ·Pⱼ;
+//! - otherwise (branches of a tree) zero.
+//!
+//! Friction: the viscous b adds to ∂τᵢ/∂q̇ᵢ. Coulomb friction is constant on
+//! either side of q̇ = 0 and jumps there: its derivative is taken as zero
+//! everywhere. Armature adds to Mᵢᵢ.
+
+use nalgebra::DMatrixViewMut;
+
+use crate::aba::aba_into;
+use crate::error::{Error, Quantity, Result};
+use crate::forward::{cholesky_factor, cholesky_substitute};
+use crate::friction::Friction;
+use crate::model::Robot;
+use crate::spatial::{Force, Motion, SpatialQuantities};
+use crate::spatial_pass::{gravity_acceleration, world_velocities};
+use crate::workspace::Workspace;
+
+/// s ⋆ h: the force-like vector with x·(s ⋆ h) = s·(x ×* h) for every motion x.
+fn dual_cross(s: &Motion, h: &Force) -> Force {
+    Force { n: h.n.cross(&s.w) + h.f.cross(&s.v), f: h.f.cross(&s.w) }
+}
+
+/// Outward pass: aᵢ, cᵢ, and each link's hᵢ, fᵢ and Bᵢ, which start the
+/// composites of the inward pass.
+fn outward<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, qd: &[f64], qdd: &[f64]) {
+    let gravity = gravity_acceleration(robot);
+    for (i, b) in robot.bodies().iter().enumerate() {
+        let (a_parent, v_parent) = match b.parent {
+            Some(p) => (s.a[p], s.v[p]),
+            None => (gravity, Motion::ZERO),
+        };
+        let (axis, psi, v, inertia) = (s.s[i], s.psi[i], s.v[i], s.inertia[i]);
+        let a = a_parent + axis * qdd[i] + psi * qd[i];
+        s.a[i] = a;
+        s.c[i] = a_parent.cross(&axis) + v_parent.cross(&psi);
+        let h = inertia.apply(&v);
+        s.momentum[i] = h;
+        s.force[i] = inertia.apply(&a) + v.cross_force(&h);
+        s.rate[i] = inertia.rate(&v);
+    }
+}
+
+/// Inward pass: the composites from the leaves in, and the three matrices,
+/// row i's entries at or below i on its path once link i's composite is
+/// whole, column i's entries strictly below it.
+fn inward<const N: usize>(
+    robot: &Robot<N>,
+    s: &mut SpatialQuantities<N>,
+    dtau_dq: &mut DMatrixViewMut<'_, f64>,
+    dtau_dqd: &mut DMatrixViewMut<'_, f64>,
+    m: &mut DMatrixViewMut<'_, f64>,
+) {
+    let bodies = robot.bodies();
+    for (i, b) in bodies.iter().enumerate().rev() {
+        let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
+        let (inertia, rate, momentum, force) = (s.inertia[i], s.rate[i], s.momentum[i], s.force[i]);
+        let p = inertia.apply(&axis);
+        let q = rate.apply(&axis) + dual_cross(&axis, &momentum);
+        let mut j = Some(i);
+        while let Some(k) = j {
+            dtau_dq[(i, k)] = s.c[k].dot(&p) + s.psi[k].dot(&q);
+            dtau_dqd[(i, k)] = s.s[k].dot(&q) + s.psi[k].dot(&p) * 2.0;
+            m[(i, k)] = s.s[k].dot(&p);
+            j = bodies[k].parent;
+        }
+        let by_q = axis.cross_force(&force) + inertia.apply(&c) + rate.apply(&psi) + psi.cross_force(&momentum);
+        let by_qd = rate.apply(&axis) + inertia.apply(&psi) * 2.0 + axis.cross_force(&momentum);
+        let mut j = b.parent;
+        while let Some(k) = j {
+            dtau_dq[(k, i)] = s.s[k].dot(&by_q);
+            dtau_dqd[(k, i)] = s.s[k].dot(&by_qd);
+            m[(k, i)] = s.s[k].dot(&p);
+            j = bodies[k].parent;
+        }
+        if let Some(parent) = b.parent {
+            s.inertia[parent] += inertia;
+            s.rate[parent] += rate;
+            s.momentum[parent] += momentum;
+            s.force[parent] += force;
+        }
+    }
+}
+
+/// The derivatives of inverse dynamics ([`rnea_into`](crate::rnea_into)'s τ)
+/// at (q, q̇, q̈), without allocation, each into a dof × dof matrix:
+/// `dtau_dq` = ∂τ/∂q, `dtau_dqd` = ∂τ/∂q̇ and `m` = ∂τ/∂q̈, the mass matrix
+/// (armature included; [`crba_into`](crate::crba_into)'s to rounding).
+/// O(dof²). With `friction` included, the viscous coefficients add to
+/// ∂τ/∂q̇'s diagonal; Coulomb friction's jump at q̇ = 0 is taken as a zero
+/// derivative everywhere.
+///
+/// # Errors
+/// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if a slice
+/// is not dof long or a matrix not dof × dof.
+#[allow(clippy::too_many_arguments)]
+pub fn rnea_derivatives_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    friction: Friction,
+    mut dtau_dq: DMatrixViewMut<'_, f64>,
+    mut dtau_dqd: DMatrixViewMut<'_, f64>,
+    mut m: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
+    robot.check_len(Quantity::Position, q.len())?;
+    robot.check_len(Quantity::Velocity, qd.len())?;
+    robot.check_len(Quantity::Acceleration, qdd.len())?;
+    for out in [&dtau_dq, &dtau_dqd, &m] {
+        robot.check_square(out)?;
+    }
+    dtau_dq.fill(0.0);
+    dtau_dqd.fill(0.0);
+    m.fill(0.0);
+    let s = &mut ws.spatial;
+    world_velocities(robot, &mut ws.links, s, q, qd);
+    outward(robot, s, qd, qdd);
+    inward(robot, s, &mut dtau_dq, &mut dtau_dqd, &mut m);
+    for (i, b) in robot.bodies().iter().enumerate() {
+        m[(i, i)] += b.armature;
+        if friction == Friction::Included {
+            dtau_dqd[(i, i)] += b.friction.viscous;
+        }
+    }
+    Ok(())
+}
+
+/// The derivatives of forward dynamics at (q, q̇, τ), without allocation,
+/// each into a dof × dof matrix: with q̈ = FD(q, q̇, τ) (by
+/// [`aba_into`](crate::aba_into)), `dqdd_dq` = ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
+/// `dqdd_dqd` = ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (the derivatives of inverse dynamics at
+/// that q̈, see [`rnea_derivatives_into`]), and `minv` = M⁻¹ = ∂q̈/∂τ.
+/// O(dof³) for the solves.
+///
+/// # Errors
+/// As [`forward_dynamics_into`](crate::forward_dynamics_into).
+#[allow(clippy::too_many_arguments)]
+pub fn forward_dynamics_derivatives_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    friction: Friction,
+    mut dqdd_dq: DMatrixViewMut<'_, f64>,
+    mut dqdd_dqd: DMatrixViewMut<'_, f64>,
+    mut minv: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
+    let n = robot.dof();
+    robot.check_len(Quantity::Torque, tau.len())?;
+    let mut qdd = [0.0; N];
+    aba_into(robot, ws, q, qd, tau, friction, &mut qdd[..n])?;
+    rnea_derivatives_into(
+        robot,
+        ws,
+        q,
+        qd,
+        &qdd[..n],
+        friction,
+        dqdd_dq.as_view_mut(),
+        dqdd_dqd.as_view_mut(),
+        minv.as_view_mut(),
+    )?;
+    for (i, row) in ws.mass[..n].iter_mut().enumerate() {
+        for (k, value) in row[..=i].iter_mut().enumerate() {
+            *value = minv[(i, k)];
+        }
+    }
+    cholesky_factor(&mut ws.mass, n)?;
+    negated_solve(&ws.mass, &mut dqdd_dq, n);
+    negated_solve(&ws.mass, &mut dqdd_dqd, n);
+    minv.fill_with_identity();
+    negated_solve(&ws.mass, &mut minv, n);
+    minv.neg_mut();
+    // Finite inputs can still overflow.
+    for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
+        if let Some(at) = matrix.iter().position(|v: &f64| !v.is_finite()) {
+            return Err(Error::NonFinite { joint: Some(at / n), quantity: Quantity::Acceleration });
+        }
+    }
+    Ok(())
+}
+
+/// X ← −M⁻¹ X, column by column, with M's Cholesky factor in `factor`.
+fn negated_solve<const N: usize>(factor: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
+    let mut column = [0.0; N];
+    for j in 0..n {
+        for (i, value) in column[..n].iter_mut().enumerate() {
+            *value = -x[(i, j)];
+        }
+        cholesky_substitute(factor, &mut column[..n], n);
+        for (i, value) in column[..n].iter().enumerate() {
+            x[(i, j)] = *value;
+        }
+    }
+}

@@ -1,0 +1,55 @@
+//! The outward pass that the frame-0 algorithms share: every joint frame's
+//! pose, Sᵢ, vᵢ, ψᵢ and each link's spatial inertia, in frame 0 (symbols as
+//! in [`spatial`](crate::spatial)).
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::kinematics::update_joint_transforms;
+use crate::model::{JointType, Robot};
+use crate::spatial::{Inertia, Motion, SpatialQuantities};
+use crate::workspace::LinkQuantities;
+
+/// Sᵢ of a joint of `kind` whose frame sits at `origin` with z axis `z`.
+fn motion_subspace(kind: JointType, origin: &Vector3<f64>, z: Vector3<f64>) -> Motion {
+    match kind {
+        JointType::Revolute => Motion { w: z, v: origin.cross(&z) },
+        JointType::Prismatic => Motion { w: Vector3::zeros(), v: z },
+    }
+}
+
+/// Outward pass in frame 0 at (q, q̇): every joint frame's pose, Sᵢ, vᵢ, ψᵢ
+/// and link i's spatial inertia Iᵢ.
+pub(crate) fn world_velocities<const N: usize>(
+    robot: &Robot<N>,
+    frames: &mut LinkQuantities<N, f64>,
+    s: &mut SpatialQuantities<N>,
+    q: &[f64],
+    qd: &[f64],
+) {
+    update_joint_transforms(robot, frames, q);
+    for (i, b) in robot.bodies().iter().enumerate() {
+        let (rotation, origin, v_parent) = match b.parent {
+            Some(p) => (s.rotation[p] * frames.r[i], s.origin[p] + s.rotation[p] * frames.p[i], s.v[p]),
+            None => (frames.r[i], frames.p[i], Motion::ZERO),
+        };
+        let axis = motion_subspace(b.kind, &origin, rotation.column(2).into_owned());
+        s.rotation[i] = rotation;
+        s.origin[i] = origin;
+        s.s[i] = axis;
+        s.v[i] = v_parent + axis * qd[i];
+        s.psi[i] = v_parent.cross(&axis);
+        // Link i in frame 0: centre c = R·Pc + o, inertia about it R I Rᵀ.
+        let com = rotation * b.com + origin;
+        let shift = (Matrix3::identity() * com.norm_squared() - com * com.transpose()) * b.mass;
+        s.inertia[i] = Inertia {
+            mass: b.mass,
+            first_moment: com * b.mass,
+            about_origin: rotation * b.inertia * rotation.transpose() + shift,
+        };
+    }
+}
+
+/// The base's spatial acceleration that stands in for gravity, (0, −g), frame 0.
+pub(crate) fn gravity_acceleration<const N: usize>(robot: &Robot<N>) -> Motion {
+    Motion { w: Vector3::zeros(), v: -robot.gravity_base() }
+}

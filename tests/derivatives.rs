@@ -1,0 +1,179 @@
+//! Derivatives of the dynamics and of the Jacobian against central finite
+//! differences of scara's own RNEA, forward dynamics and Jacobian; the
+//! articulated-body algorithm against CRBA + Cholesky; the derivatives' mass
+//! matrix against CRBA. Random chains and trees, prismatic joints among
+//! them, at random base poses, gravities and tools.
+
+mod common;
+
+use common::{assert_close, pose, random_robot, rng, state, CAP};
+use scara_core::nalgebra::DMatrix;
+use scara_core::{
+    aba_into, crba_into, forward_dynamics_derivatives_into, forward_dynamics_into, jacobian_dot_into, jacobian_into,
+    rnea_derivatives_into, rnea_into, Frame, Friction, Robot, Workspace,
+};
+
+const H: f64 = 1e-6;
+
+/// Random robots with a random tool on a random link.
+fn robots() -> Vec<Robot<CAP>> {
+    let mut r = rng(12);
+    (0..16)
+        .map(|k| {
+            let robot = random_robot(&mut r, k);
+            let on = k % robot.dof();
+            robot.with_tool_on(on, pose(&mut r, 0.3)).unwrap()
+        })
+        .collect()
+}
+
+/// The dof × dof matrix of central differences of `f` (a dof-vector function)
+/// in each coordinate of `x`.
+fn central(x: &[f64], mut f: impl FnMut(&[f64], &mut [f64])) -> DMatrix<f64> {
+    let n = x.len();
+    let mut out = DMatrix::zeros(f_len(x, &mut f), n);
+    for j in 0..n {
+        let (mut plus, mut minus) = (x.to_vec(), x.to_vec());
+        plus[j] += H;
+        minus[j] -= H;
+        let (mut fp, mut fm) = (vec![0.0; out.nrows()], vec![0.0; out.nrows()]);
+        f(&plus, &mut fp);
+        f(&minus, &mut fm);
+        for i in 0..out.nrows() {
+            out[(i, j)] = (fp[i] - fm[i]) / (2.0 * H);
+        }
+    }
+    out
+}
+
+fn f_len(x: &[f64], _f: &mut impl FnMut(&[f64], &mut [f64])) -> usize {
+    x.len()
+}
+
+fn close(a: &DMatrix<f64>, b: &DMatrix<f64>, tol: f64, what: &str) {
+    assert_eq!(a.shape(), b.shape(), "{what}");
+    assert_close(a.as_slice(), b.as_slice(), tol, what);
+}
+
+#[test]
+fn rnea_derivatives_equal_finite_differences_and_their_mass_matrix_crba() {
+    let mut r = rng(1);
+    let mut ws = Workspace::new();
+    for (k, robot) in robots().iter().enumerate() {
+        let n = robot.dof();
+        let (q, qd, qdd) = state(&mut r, n);
+        for friction in [Friction::Excluded, Friction::Included] {
+            let (mut dq, mut dqd, mut m) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+            rnea_derivatives_into(
+                robot,
+                &mut ws,
+                &q,
+                &qd,
+                &qdd,
+                friction,
+                dq.as_view_mut(),
+                dqd.as_view_mut(),
+                m.as_view_mut(),
+            )
+            .unwrap();
+            let mut ws2 = Workspace::<CAP>::new();
+            let by_q = central(&q, |x, tau| rnea_into(robot, &mut ws2, x, &qd, &qdd, friction, tau).unwrap());
+            let by_qd = central(&qd, |x, tau| rnea_into(robot, &mut ws2, &q, x, &qdd, friction, tau).unwrap());
+            let by_qdd = central(&qdd, |x, tau| rnea_into(robot, &mut ws2, &q, &qd, x, friction, tau).unwrap());
+            close(&dq, &by_q, 1e-6, &format!("robot {k}: dtau/dq"));
+            close(&dqd, &by_qd, 1e-6, &format!("robot {k}: dtau/dqd"));
+            close(&m, &by_qdd, 1e-6, &format!("robot {k}: dtau/dqdd"));
+            let mut crba = DMatrix::zeros(n, n);
+            crba_into(robot, &mut ws2, &q, crba.as_view_mut()).unwrap();
+            close(&m, &crba, 1e-12, &format!("robot {k}: M vs CRBA"));
+        }
+    }
+}
+
+#[test]
+fn aba_equals_crba_and_cholesky() {
+    let mut r = rng(2);
+    let mut ws = Workspace::new();
+    for (k, robot) in robots().iter().enumerate() {
+        let n = robot.dof();
+        for _ in 0..8 {
+            let (q, qd, tau) = state(&mut r, n);
+            for friction in [Friction::Excluded, Friction::Included] {
+                let (mut by_aba, mut by_crba) = (vec![0.0; n], vec![0.0; n]);
+                aba_into(robot, &mut ws, &q, &qd, &tau, friction, &mut by_aba).unwrap();
+                forward_dynamics_into(robot, &mut ws, &q, &qd, &tau, friction, &mut by_crba).unwrap();
+                assert_close(&by_aba, &by_crba, 1e-10, &format!("robot {k}: ABA vs CRBA"));
+                // And it inverts inverse dynamics.
+                let mut back = vec![0.0; n];
+                rnea_into(robot, &mut ws, &q, &qd, &by_aba, friction, &mut back).unwrap();
+                assert_close(&back, &tau, 1e-10, &format!("robot {k}: RNEA(ABA)"));
+            }
+        }
+    }
+}
+
+#[test]
+fn forward_dynamics_derivatives_equal_finite_differences() {
+    let mut r = rng(3);
+    let mut ws = Workspace::new();
+    for (k, robot) in robots().iter().enumerate() {
+        let n = robot.dof();
+        let (q, qd, tau) = state(&mut r, n);
+        let friction = Friction::Included;
+        let (mut dq, mut dqd, mut minv) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        forward_dynamics_derivatives_into(
+            robot,
+            &mut ws,
+            &q,
+            &qd,
+            &tau,
+            friction,
+            dq.as_view_mut(),
+            dqd.as_view_mut(),
+            minv.as_view_mut(),
+        )
+        .unwrap();
+        let mut ws2 = Workspace::<CAP>::new();
+        let fd = |ws: &mut Workspace<CAP>, q: &[f64], qd: &[f64], tau: &[f64], out: &mut [f64]| {
+            forward_dynamics_into(robot, ws, q, qd, tau, friction, out).unwrap()
+        };
+        let by_q = central(&q, |x, out| fd(&mut ws2, x, &qd, &tau, out));
+        let by_qd = central(&qd, |x, out| fd(&mut ws2, &q, x, &tau, out));
+        let by_tau = central(&tau, |x, out| fd(&mut ws2, &q, &qd, x, out));
+        close(&dq, &by_q, 1e-6, &format!("robot {k}: dqdd/dq"));
+        close(&dqd, &by_qd, 1e-6, &format!("robot {k}: dqdd/dqd"));
+        close(&minv, &by_tau, 1e-6, &format!("robot {k}: Minv"));
+        let mut m = DMatrix::zeros(n, n);
+        crba_into(robot, &mut ws2, &q, m.as_view_mut()).unwrap();
+        close(&(&m * &minv), &DMatrix::identity(n, n), 1e-10, &format!("robot {k}: M Minv"));
+    }
+}
+
+#[test]
+fn jacobian_dot_is_the_time_derivative_of_the_jacobian() {
+    let mut r = rng(4);
+    let mut ws = Workspace::new();
+    for (k, robot) in robots().iter().enumerate() {
+        let n = robot.dof();
+        let (q, qd, _) = state(&mut r, n);
+        let frames = [
+            Frame::Tool,
+            Frame::Link(k % n),
+            Frame::Fixed { link: Some(n - 1), offset: pose(&mut r, 0.5) },
+            Frame::Fixed { link: None, offset: pose(&mut r, 0.5) },
+        ];
+        for frame in frames {
+            let mut dot = DMatrix::zeros(6, n);
+            jacobian_dot_into(robot, &mut ws, &q, &qd, frame, dot.as_view_mut()).unwrap();
+            // d/dt J(q + t q̇) at t = 0.
+            let at = |t: f64, ws: &mut Workspace<CAP>| {
+                let x: Vec<f64> = q.iter().zip(&qd).map(|(q, v)| q + t * v).collect();
+                let mut j = DMatrix::zeros(6, n);
+                jacobian_into(robot, ws, &x, frame, j.as_view_mut()).unwrap();
+                j
+            };
+            let by_differences = (at(H, &mut ws) - at(-H, &mut ws)) / (2.0 * H);
+            close(&dot, &by_differences, 1e-6, &format!("robot {k}: J̇ of {frame:?}"));
+        }
+    }
+}
