@@ -176,6 +176,12 @@ pub struct JacobianArgs {
     /// The frame: "tool", "base", a joint's name (its link frame), or a URDF link or fixed joint (e.g. tool0).
     #[arg(long, default_value = "tool")]
     pub frame: String,
+    /// Print J̇(q, q̇), the Jacobian's time derivative, instead: the frame's acceleration is J q̈ + J̇ q̇.
+    #[arg(long)]
+    pub dot: bool,
+    /// Joint velocities for --dot, comma-separated (rad/s or m/s; degrees with --deg) [default: the file's [state], else zeros].
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST", requires = "dot")]
+    pub qd: Option<String>,
 }
 
 /// Which algorithm makes the mass matrix D(q) of `terms`.

@@ -5,9 +5,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
-    closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, kinetic_energy,
-    lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into, rnea_with_wrenches_into,
-    velocity_terms_into, Quantity, ScaraParameters,
+    aba_into, closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into,
+    kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
+    rnea_with_wrenches_into, velocity_terms_into, Quantity, ScaraParameters,
 };
 
 use crate::compute::{
@@ -107,8 +107,7 @@ impl PyRobot {
 
     /// Forward dynamics: the accelerations q̈ = D(q)⁻¹ (τ − h(q, q̇) − g(q) −
     /// friction) that torques and forces ``tau`` give at positions ``q`` and
-    /// velocities ``qd``, gravity included; the inverse of ``rnea``. By the
-    /// composite-rigid-body mass matrix and a Cholesky solve.
+    /// velocities ``qd``, gravity included; the inverse of ``rnea``.
     ///
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
@@ -116,14 +115,19 @@ impl PyRobot {
     ///     tau: joint torques and forces, N·m or N; same shapes.
     ///     friction: include joint friction (viscous and Coulomb, resisting
     ///         q̇); False leaves it out. Armature is always in D.
+    ///     method: ``"aba"``, the articulated-body algorithm (O(dof), the
+    ///         default: faster from the 3-axis SCARA up), or ``"crba"``, the
+    ///         composite-rigid-body mass matrix and a Cholesky solve (O(dof³));
+    ///         the same q̈ to rounding.
     ///
     /// Returns:
     ///     q̈, rad/s² or m/s², float64, shape (dof,) or (N, dof).
     ///
     /// Raises:
     ///     DimensionError: an argument's shape is wrong.
+    ///     ValueError: ``method`` is neither ``"aba"`` nor ``"crba"``.
     ///     RobotError: the mass matrix is singular (massless links without armature).
-    #[pyo3(signature = (q, qd, tau, friction = true))]
+    #[pyo3(signature = (q, qd, tau, friction = true, method = "aba"))]
     fn forward_dynamics<'py>(
         &self,
         py: Python<'py>,
@@ -131,11 +135,24 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
         friction: bool,
+        method: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
+        let by_aba = match method {
+            "aba" => true,
+            "crba" => false,
+            _ => {
+                let message = format!("method must be \"aba\" or \"crba\", not {method:?}");
+                return Err(pyo3::exceptions::PyValueError::new_err(message));
+            }
+        };
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
         joint_vectors(py, &self.model(), args, Output::ACCELERATION, PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
-            forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+            if by_aba {
+                aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+            } else {
+                forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+            }
         })
     }
 

@@ -36,6 +36,7 @@ use pyo3::prelude::*;
 mod batch;
 mod builder;
 mod compute;
+mod derivatives;
 mod display;
 mod dynamics;
 mod errors;

@@ -102,8 +102,15 @@ pub struct JacobianReport {
     frame: String,
     joints: Vec<String>,
     q: Vec<f64>,
+    /// With --dot.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    qd: Option<Vec<f64>>,
     rows: [&'static str; 6],
-    jacobian: Vec<Vec<f64>>,
+    /// J, or with --dot J̇ (reported as `jacobian_dot`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    jacobian: Option<Vec<Vec<f64>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    jacobian_dot: Option<Vec<Vec<f64>>>,
     warnings: Vec<String>,
 }
 
@@ -128,16 +135,27 @@ pub fn jacobian(args: &JacobianArgs) -> Result<JacobianReport, Failure> {
     let mut warnings = loaded.warnings.clone();
     let q = vector(&loaded, "q", &args.state.q, args.state.deg, &mut warnings)?;
     let frame = named_frame(&loaded, &args.frame)?;
-    let j = scara_core::jacobian(&loaded.robot, &q, frame).map_err(core_failure(&loaded))?;
+    let qd = match args.dot {
+        true => Some(vector(&loaded, "qd", &args.qd, args.state.deg, &mut warnings)?),
+        false => None,
+    };
+    let j = match &qd {
+        Some(qd) => scara_core::jacobian_dot(&loaded.robot, &q, qd, frame),
+        None => scara_core::jacobian(&loaded.robot, &q, frame),
+    }
+    .map_err(core_failure(&loaded))?;
     // Column-major 6 × n: the transpose's entry k is column (joint) k mod n.
     finite(&loaded, Quantity::Jacobian, j.transpose().as_slice())?;
+    let (jacobian, jacobian_dot) = if args.dot { (None, Some(rows(&j))) } else { (Some(rows(&j)), None) };
     Ok(JacobianReport {
         robot: loaded.name,
         frame: args.frame.clone(),
         joints: loaded.joint_names,
         q,
+        qd,
         rows: ROWS,
-        jacobian: rows(&j),
+        jacobian,
+        jacobian_dot,
         warnings,
     })
 }
@@ -147,16 +165,24 @@ impl Report for JacobianReport {
         let mut header = vec!["row"];
         header.extend(self.joints.iter().map(String::as_str));
         let mut table = Table::new(header);
-        for (label, values) in self.rows.iter().zip(&self.jacobian) {
+        let matrix = self.jacobian.as_ref().or(self.jacobian_dot.as_ref()).into_iter().flatten();
+        for (label, values) in self.rows.iter().zip(matrix) {
             let mut row = vec![(*label).into()];
             row.extend(values.iter().map(|x| (*x).into()));
             table.row(row);
         }
         let mut text = Text::default();
-        text.line(format!(
-            "robot: {} — Jacobian of frame \"{}\" in the world frame (m/s and rad/s per unit q̇)",
-            self.robot, self.frame
-        ));
+        text.line(match self.qd {
+            None => format!(
+                "robot: {} — Jacobian of frame \"{}\" in the world frame (m/s and rad/s per unit q̇)",
+                self.robot, self.frame
+            ),
+            Some(_) => format!(
+                "robot: {} — time derivative J̇ of the Jacobian of frame \"{}\" in the world frame \
+                 (m/s² and rad/s² per unit q̇)",
+                self.robot, self.frame
+            ),
+        });
         text.table(table);
         text
     }
