@@ -115,10 +115,10 @@ impl PyRobot {
     ///     tau: joint torques and forces, N·m or N; same shapes.
     ///     friction: include joint friction (viscous and Coulomb, resisting
     ///         q̇); False leaves it out. Armature is always in D.
-    ///     method: ``"aba"``, the articulated-body algorithm (O(dof), the
-    ///         default: faster from the 3-axis SCARA up), or ``"crba"``, the
-    ///         composite-rigid-body mass matrix and a Cholesky solve (O(dof³));
-    ///         the same q̈ to rounding.
+    ///     method: ``"crba"``, the composite-rigid-body mass matrix and a
+    ///         Cholesky solve (O(dof³); the default: measured as fast as or
+    ///         faster than ABA up to 7 axes), or ``"aba"``, the articulated-body
+    ///         algorithm (O(dof)); the same q̈ to rounding.
     ///
     /// Returns:
     ///     q̈, rad/s² or m/s², float64, shape (dof,) or (N, dof).
@@ -127,7 +127,7 @@ impl PyRobot {
     ///     DimensionError: an argument's shape is wrong.
     ///     ValueError: ``method`` is neither ``"aba"`` nor ``"crba"``.
     ///     RobotError: the mass matrix is singular (massless links without armature).
-    #[pyo3(signature = (q, qd, tau, friction = true, method = "aba"))]
+    #[pyo3(signature = (q, qd, tau, friction = true, method = "crba"))]
     fn forward_dynamics<'py>(
         &self,
         py: Python<'py>,
