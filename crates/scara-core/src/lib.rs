@@ -63,6 +63,7 @@ mod kinematics;
 mod lagrange;
 mod model;
 pub mod motion;
+pub mod regressor;
 mod rnea;
 pub mod robots;
 pub mod simulate;
@@ -80,6 +81,7 @@ pub use lagrange::{
 };
 pub use model::{Axis, Drive, Joint, JointFriction, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
 pub use nalgebra;
+pub use regressor::{parameter_count, parameters_into, regressor_into};
 pub use workspace::Workspace;
 
 #[cfg(feature = "alloc")]
@@ -88,6 +90,8 @@ pub use forward::forward_dynamics;
 pub use kinematics::{forward_kinematics, frame_pose, jacobian, Poses};
 #[cfg(feature = "alloc")]
 pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, mass_matrix, velocity_terms};
+#[cfg(feature = "alloc")]
+pub use regressor::{parameters, regressor};
 #[cfg(feature = "alloc")]
 pub use rnea::rnea;
 #[cfg(feature = "std")]

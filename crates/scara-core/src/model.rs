@@ -585,12 +585,7 @@ impl<const N: usize> Robot<N> {
         let joint = &self.joints[i];
         let parent_link_frame = joint.parent.map_or(Isometry3::identity(), |p| self.joints[p].link_frame);
         let placement = parent_link_frame * joint.placement;
-        let mut link = joint.link;
-        // A payload of zero leaves the link's numbers untouched, to the bit.
-        if i == self.tool_parent && self.payload != Link::default() {
-            link = link.combined(&self.payload.transformed(&self.tool));
-        }
-        let link = link.transformed(&joint.link_frame);
+        let link = self.carried_link(i).transformed(&joint.link_frame);
         Body {
             kind: joint.kind,
             parent: joint.parent,
@@ -608,6 +603,20 @@ impl<const N: usize> Robot<N> {
             armature: joint.total_armature(),
             friction: joint.total_friction(),
         }
+    }
+
+    /// Link `i`'s mass properties in its link frame as the algorithms see
+    /// them: the payload included on the link that carries the tool.
+    ///
+    /// # Panics
+    /// If `i` is not a joint of the robot.
+    pub fn carried_link(&self, i: usize) -> Link {
+        let link = self.joints()[i].link;
+        // A payload of zero leaves the link's numbers untouched, to the bit.
+        if i == self.tool_parent && self.payload != Link::default() {
+            return link.combined(&self.payload.transformed(&self.tool));
+        }
+        link
     }
 
     /// The same robot under another gravity vector, in the world frame, m/s².

@@ -31,7 +31,7 @@ fn cross_z<T: Lanes>(v: &Vector3<T>, s: T) -> Vector3<T> {
 
 /// Outward iterations: ω, ω̇, v̇ of every link from the base out, then each
 /// link's F and N, left in f and n (n about the frame origin) for the inward pass.
-fn outward<const N: usize, T: Lanes>(
+pub(crate) fn outward<const N: usize, T: Lanes>(
     robot: &Robot<N>,
     s: &mut LinkQuantities<N, T>,
     qd: &[T],

@@ -25,6 +25,16 @@ pub struct Workspace<const N: usize> {
     pub(crate) composite: [Composite; N],
     /// The mass matrix, factored in place by forward dynamics.
     pub(crate) mass: [[f64; N]; N],
+    /// The joint frames in frame 0, for the regressor.
+    pub(crate) regressor: JointAxes<N>,
+}
+
+/// Each joint frame's rotation, z axis and origin in frame 0.
+#[derive(Clone, Debug)]
+pub(crate) struct JointAxes<const N: usize> {
+    pub rotation: [Matrix3<f64>; N],
+    pub axis: [Vector3<f64>; N],
+    pub origin: [Vector3<f64>; N],
 }
 
 /// The joint transforms at q and the Newton-Euler quantities (velocities,
@@ -79,6 +89,11 @@ impl<const N: usize> Workspace<N> {
             delta: [Matrix4::zeros(); N],
             composite: [Composite::default(); N],
             mass: [[0.0; N]; N],
+            regressor: JointAxes {
+                rotation: [Matrix3::zeros(); N],
+                axis: [Vector3::zeros(); N],
+                origin: [Vector3::zeros(); N],
+            },
         }
     }
 }
