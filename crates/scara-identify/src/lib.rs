@@ -1,0 +1,31 @@
+//! Identification of a robot's dynamic parameters from measured joint
+//! torques, the one implementation that `scara-cli identify`/`excite` and
+//! the Python package's `scara.identify` and `scara.excitation` call.
+//!
+//! | module       | its one job                                                         |
+//! |--------------|---------------------------------------------------------------------|
+//! | `base`       | the parameters' names, the base parameters and their regrouping      |
+//! | `fit`        | OLS and WLS of the base parameters; a physically consistent robot    |
+//! | `filter`     | zero-phase Butterworth filtering and central differences             |
+//! | `excitation` | Fourier-series trajectories that minimise the regressor's condition |
+//!
+//! The regressor itself, τ = Y(q, q̇, q̈) π, is scara-core's
+//! ([`scara_core::regressor_into`]), no_std like the rest of the dynamics.
+#![warn(missing_docs)]
+
+pub mod base;
+pub mod error;
+pub mod excitation;
+pub mod filter;
+pub mod fit;
+
+pub use base::{base_parameters, numerical_rank, parameter_names, stacked_regressor, BaseParameters};
+pub use error::{IdentifyError, Result};
+pub use excitation::{excitation, Excitation, ExcitationLimits};
+pub use filter::{derivatives, filtfilt};
+pub use fit::{
+    consistent_parameters, identify, is_consistent, predict, robot_with_parameters, Data, Identification, Weights,
+};
+
+/// The seed of the random states the base parameters are found from.
+pub const BASE_SEED: u64 = 0x5ca7a;
