@@ -92,7 +92,7 @@ pub fn stacked_regressor<const N: usize>(
 }
 
 /// The numerical rank of `w` by QR with column pivoting, its columns scaled
-/// to unit norm first (zero columns stay zero).
+/// to unit norm first (columns of rounding dust set to zero).
 pub fn numerical_rank(w: &DMatrix<f64>) -> usize {
     let scaled = scaled_columns(w).0;
     let qr = scaled.col_piv_qr();
@@ -102,12 +102,22 @@ pub fn numerical_rank(w: &DMatrix<f64>) -> usize {
     diagonal.iter().filter(|&&d| d > RANK_TOLERANCE * largest).count()
 }
 
+/// Columns of norm below this, relative to the largest, are rounding dust
+/// (sin π = 1.2e−16 in a DH table's α = π) and count as zero.
+const ZERO_COLUMN: f64 = 1e-10;
+
+/// `w` with each column scaled to unit norm, and the norms; columns of
+/// rounding dust (see [`ZERO_COLUMN`]) are set to zero, their norm 0.
 fn scaled_columns(w: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
-    let norms: Vec<f64> = w.column_iter().map(|c| c.norm()).collect();
+    let mut norms: Vec<f64> = w.column_iter().map(|c| c.norm()).collect();
+    let largest = norms.iter().copied().fold(0.0, f64::max);
+    norms.iter_mut().filter(|n| **n <= ZERO_COLUMN * largest).for_each(|n| *n = 0.0);
     let mut scaled = w.clone();
     for (mut c, n) in scaled.column_iter_mut().zip(&norms) {
         if *n > 0.0 {
             c /= *n;
+        } else {
+            c.fill(0.0);
         }
     }
     (scaled, norms)

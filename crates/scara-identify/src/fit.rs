@@ -191,6 +191,14 @@ pub fn identify<const N: usize>(
     if samples * dof <= b {
         return Err(IdentifyError::TooShort { samples, dof, rows: samples * dof, parameters: b });
     }
+    if let Weights::Given(w) = weights {
+        if w.len() != dof {
+            return Err(IdentifyError::Weights { dof, what: format!("{} given", w.len()) });
+        }
+        if let Some(x) = w.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+            return Err(IdentifyError::Weights { dof, what: format!("{x} is not positive and finite") });
+        }
+    }
     let normal = accumulate(robot, base, data, samples)?;
     let ones = vec![1.0; dof];
     let (mut beta, mut inverse, _) = solve(&normal, &ones, &base.names)?;
@@ -206,15 +214,7 @@ pub fn identify<const N: usize>(
             let floor = variances.iter().copied().fold(0.0, f64::max) * 1e-12;
             variances.iter().map(|v| 1.0 / v.max(floor).max(f64::MIN_POSITIVE)).collect()
         }
-        Weights::Given(w) => {
-            if w.len() != dof {
-                return Err(IdentifyError::Weights { dof, what: format!("{} given", w.len()) });
-            }
-            if let Some(x) = w.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
-                return Err(IdentifyError::Weights { dof, what: format!("{x} is not positive and finite") });
-            }
-            w.clone()
-        }
+        Weights::Given(w) => w.clone(),
     };
     if weights.iter().any(|&w| w != 1.0) {
         (beta, inverse, _) = solve(&normal, &weights, &base.names)?;

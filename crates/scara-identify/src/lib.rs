@@ -22,7 +22,7 @@ pub mod fit;
 pub use base::{base_parameters, numerical_rank, parameter_names, stacked_regressor, BaseParameters};
 pub use error::{IdentifyError, Result};
 pub use excitation::{excitation, Excitation, ExcitationLimits};
-pub use filter::{derivatives, filtfilt};
+pub use filter::{derivatives, filtfilt, trim};
 pub use fit::{
     consistent_parameters, identify, is_consistent, predict, robot_with_parameters, Data, Identification, Weights,
 };

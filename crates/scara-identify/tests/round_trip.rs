@@ -1,8 +1,8 @@
 //! Identification end to end on the Puma 560: an exciting motion, torques
-#![allow(clippy::needless_range_loop)]
 //! of the true robot with 1 % noise, identification from a robot whose
 //! masses and inertias are 70 % off, predictions on a fresh motion, a
 //! consistent robot; and the time of 10⁵ samples.
+#![allow(clippy::needless_range_loop)]
 
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
