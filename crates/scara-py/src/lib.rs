@@ -16,6 +16,7 @@
 //! | `views`         | read-only views of joints, links, limits; the DH table       |
 //! | `display`       | the robot as a table (repr, HTML) and as TOML or URDF text   |
 //! | `rtb`           | `Robot.from_rtb`: a Robotics Toolbox `DHRobot`               |
+//! | `identification`| regressor, base parameters, `identify`, `excitation`         |
 //! | `dynamics`      | `Robot`'s dynamics methods                                   |
 //! | `kinematics`    | `Robot`'s kinematics methods                                 |
 //! | `simulation`    | `Robot.prescribed` and `Robot.simulate`                      |
@@ -41,6 +42,7 @@ mod dynamics;
 mod errors;
 mod external;
 mod frames;
+mod identification;
 mod kinematics;
 mod layout;
 mod limits;
@@ -85,6 +87,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::PrescribedResult>()?;
     m.add_class::<results::SimulationResult>()?;
     m.add_class::<results::Summary>()?;
+    m.add_class::<identification::PyBaseParameters>()?;
+    m.add_class::<identification::PyIdentification>()?;
+    m.add_class::<identification::PyExcitation>()?;
+    m.add_function(wrap_pyfunction!(identification::identify, m)?)?;
+    m.add_function(wrap_pyfunction!(identification::identify_from_samples, m)?)?;
+    m.add_function(wrap_pyfunction!(identification::excitation, m)?)?;
     errors::register(m)?;
     errors::quiet_panics();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -8,12 +8,15 @@ from numpy.typing import ArrayLike, NDArray
 from typing_extensions import disjoint_base
 
 __all__ = [
+    "BaseParameters",
     "CAPACITY",
     "ComputedTorque",
     "ConstantAcceleration",
     "DHRow",
     "DimensionError",
+    "Excitation",
     "FrameError",
+    "Identification",
     "IntegrationError",
     "InternalError",
     "Joint",
@@ -40,6 +43,9 @@ __all__ = [
     "__version__",
     "cuboid",
     "cylinder",
+    "excitation",
+    "identify",
+    "identify_from_samples",
     "rod",
     "sphere",
 ]
@@ -493,3 +499,91 @@ class Robot:
         atol: Optional[float] = None,
         friction: bool = True,
     ) -> SimulationResult: ...
+    def regressor(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, friction: bool = True) -> NDArray[np.float64]: ...
+    def parameters(self, friction: bool = True) -> NDArray[np.float64]: ...
+    def parameter_names(self, friction: bool = True) -> list[str]: ...
+    def base_parameters(self, friction: bool = True) -> BaseParameters: ...
+
+@final
+class BaseParameters:
+    def __len__(self) -> int: ...
+    @property
+    def names(self) -> list[str]: ...
+    @property
+    def values(self) -> NDArray[np.float64]: ...
+    @property
+    def independent(self) -> list[int]: ...
+    @property
+    def regrouping(self) -> NDArray[np.float64]: ...
+    def regressor(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> NDArray[np.float64]: ...
+
+@final
+class Identification:
+    @property
+    def estimates(self) -> NDArray[np.float64]: ...
+    @property
+    def std_devs(self) -> NDArray[np.float64]: ...
+    @property
+    def covariance(self) -> NDArray[np.float64]: ...
+    @property
+    def names(self) -> list[str]: ...
+    @property
+    def base(self) -> BaseParameters: ...
+    @property
+    def residual_rms(self) -> NDArray[np.float64]: ...
+    @property
+    def condition_number(self) -> float: ...
+    @property
+    def weights(self) -> NDArray[np.float64]: ...
+    @property
+    def samples(self) -> int: ...
+    @property
+    def robot(self) -> Robot: ...
+    def predict(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> NDArray[np.float64]: ...
+
+@final
+class Excitation:
+    @property
+    def motion(self) -> Waypoints: ...
+    @property
+    def coefficients(self) -> NDArray[np.float64]: ...
+    @property
+    def offsets(self) -> NDArray[np.float64]: ...
+    @property
+    def condition_number(self) -> float: ...
+    @property
+    def period(self) -> float: ...
+    @property
+    def harmonics(self) -> int: ...
+    def sample(
+        self, t: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+
+def identify(
+    robot: Robot,
+    q: ArrayLike,
+    qd: ArrayLike,
+    qdd: ArrayLike,
+    tau: ArrayLike,
+    friction: bool = True,
+    weights: Union[None, Literal["auto"], ArrayLike] = None,
+) -> Identification: ...
+def identify_from_samples(
+    robot: Robot,
+    t: ArrayLike,
+    q: ArrayLike,
+    tau: ArrayLike,
+    cutoff_hz: float,
+    friction: bool = True,
+    weights: Union[None, Literal["auto"], ArrayLike] = None,
+) -> Identification: ...
+def excitation(
+    robot: Robot,
+    period: float = 10.0,
+    harmonics: int = 5,
+    seed: int = 0,
+    friction: bool = True,
+    max_velocity: Union[None, float, ArrayLike] = None,
+    max_acceleration: Union[None, float, ArrayLike] = None,
+    evaluations: int = 400,
+) -> Excitation: ...
