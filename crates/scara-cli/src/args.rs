@@ -70,6 +70,57 @@ pub enum Command {
     /// Motion over time: the torques along a prescribed motion (no ROBOT: the
     /// seed SCARA's 0.25 s run), or with --forward the motion under a torque input.
     Simulate(SimulateArgs),
+    /// An exciting motion for identification, written as a motion file
+    /// (`simulate --motion` reads it): a Fourier series per joint within the
+    /// limits, its base regressor's condition number minimised.
+    Excite(ExciteArgs),
+    /// Identifies the base parameters from a recording (DATA.csv: t,
+    /// q_<joint>, tau_<joint>, optional qd_, qdd_); -o writes the identified robot file.
+    Identify(IdentifyArgs),
+}
+
+#[derive(Args)]
+pub struct ExciteArgs {
+    /// Robot file: .toml, or .urdf / .xml.
+    pub robot: PathBuf,
+    /// Period of the motion, s.
+    #[arg(long, default_value_t = 10.0)]
+    pub period: f64,
+    /// Harmonics of the Fourier series per joint.
+    #[arg(long, default_value_t = 5)]
+    pub harmonics: usize,
+    /// Seed of the random search.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Evaluations of the condition number in the search.
+    #[arg(long, default_value_t = 400)]
+    pub evaluations: usize,
+    /// Spacing of the waypoints written, s.
+    #[arg(long, default_value_t = 0.01)]
+    pub step: f64,
+    /// Largest acceleration of every joint (rad/s² or m/s²) [default: 10 rad/s², 2 m/s²].
+    #[arg(long)]
+    pub max_acceleration: Option<f64>,
+    /// Excite the rigid parameters only (no friction columns).
+    #[arg(long)]
+    pub no_friction: bool,
+}
+
+#[derive(Args)]
+pub struct IdentifyArgs {
+    /// Robot file: .toml, or .urdf / .xml (its kinematics; its masses are the prior).
+    pub robot: PathBuf,
+    /// The recording: CSV with t, q_<joint>, tau_<joint>, optional qd_<joint>, qdd_<joint>.
+    pub data: PathBuf,
+    /// Identify the rigid parameters only (the recording has no friction).
+    #[arg(long)]
+    pub no_friction: bool,
+    /// Ordinary least squares instead of weighting each joint by its residuals.
+    #[arg(long)]
+    pub ols: bool,
+    /// Low-pass cutoff, Hz, for q̇ and q̈ from q when the recording has none.
+    #[arg(long, default_value_t = 10.0)]
+    pub cutoff: f64,
 }
 
 #[derive(Args)]

@@ -45,6 +45,8 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Simulate(a) if a.report => emit(commands::simulate::run(&a).map(|r| r.sizing()), format),
         Command::Simulate(a) => emit(commands::simulate::run(&a), format),
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
+        Command::Excite(a) => commands::excite::run(&a).map_err(|f| (f, None)),
+        Command::Identify(a) => commands::identify::run(&a, cli.output.as_deref(), format),
     }
 }
 

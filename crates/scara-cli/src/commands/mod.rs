@@ -3,6 +3,8 @@
 
 pub mod check;
 pub mod convert;
+pub mod excite;
+pub mod identify;
 pub mod info;
 pub mod kinematics;
 pub mod simulate;

@@ -1,0 +1,97 @@
+//! `scara-cli excite` and `scara-cli identify`: a motion file that
+//! `simulate` runs, a recording of it identified back to the robot's base
+//! parameters, the robot file written, and bad recordings refused (exit 2)
+//! naming the file, line, column and joint.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn cli(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_scara-cli")).args(args).current_dir(dir).output().expect("scara-cli runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("scara-identify-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn seed_file() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/scara.toml").display().to_string()
+}
+
+fn text(o: &Output) -> (String, String) {
+    (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
+}
+
+#[test]
+fn excite_simulate_identify_round_trip() {
+    let dir = scratch("round-trip");
+    let robot = seed_file();
+    let o =
+        cli(&["excite", &robot, "--period", "4", "--harmonics", "3", "--evaluations", "30", "-o", "motion.toml"], &dir);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let o = cli(&["simulate", &robot, "--motion", "motion.toml", "--dt", "0.005", "-f", "csv", "-o", "run.csv"], &dir);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let o = cli(&["identify", &robot, "run.csv", "-f", "json"], &dir);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let (stdout, _) = text(&o);
+    assert!(stdout.contains("\"base_parameters\"") && stdout.contains("m3"), "{stdout}");
+    let o = cli(&["identify", &robot, "run.csv", "-f", "csv"], &dir);
+    let (stdout, _) = text(&o);
+    assert!(stdout.starts_with("base_parameter,estimate,std_dev"), "{stdout}");
+    let o = cli(&["identify", &robot, "run.csv", "-o", "identified.toml"], &dir);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let (stdout, _) = text(&o);
+    assert!(stdout.contains("base parameter"), "{stdout}");
+    let o = cli(&["info", "identified.toml"], &dir);
+    assert!(o.status.success(), "{:?}", text(&o));
+    // Positions alone: q̇ and q̈ by filtering and differences.
+    let csv = std::fs::read_to_string(dir.join("run.csv")).unwrap();
+    let keep = [0, 1, 2, 3, 10, 11, 12];
+    let only_q: String = csv
+        .lines()
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            keep.iter().map(|&k| cells[k]).collect::<Vec<_>>().join(",") + "\n"
+        })
+        .collect();
+    std::fs::write(dir.join("q.csv"), only_q).unwrap();
+    let o = cli(&["identify", &robot, "q.csv", "--cutoff", "20"], &dir);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(text(&o).1.contains("filtered at 20 Hz"));
+}
+
+#[test]
+fn bad_recordings_exit_2_naming_what_is_wrong() {
+    let dir = scratch("bad");
+    let robot = seed_file();
+    let cases: [(&str, &str); 4] = [
+        ("t,q_j1,q_j2,q_j3,tau_j1,tau_j2\n0,0,0,0,0,0\n", "no column `tau_j3` for joint j3"),
+        (
+            "t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0,0\n0.1,0,nan,0,0,0,0\n",
+            "missing.csv:3: column 3 (`q_j2`)",
+        ),
+        (
+            "t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0,0\n0.1,0,0,0,0\n",
+            "missing.csv:3: this row has 5 columns",
+        ),
+        ("t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3,qd_j1\n0,0,0,0,0,0,0,0\n", "none for joint j2"),
+    ];
+    for (csv, message) in cases {
+        std::fs::write(dir.join("missing.csv"), csv).unwrap();
+        let o = cli(&["identify", &robot, "missing.csv"], &dir);
+        assert_eq!(o.status.code(), Some(2), "{:?}", text(&o));
+        assert!(text(&o).1.contains(message), "{:?} lacks {message}", text(&o).1);
+    }
+    // Too short for the base parameters.
+    std::fs::write(dir.join("short.csv"), "t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n")
+        .unwrap();
+    let o = cli(&["identify", &robot, "short.csv"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("Nyquist") || text(&o).1.contains("fewer than"), "{:?}", text(&o));
+    let o = cli(&["excite", &robot, "--period=-1"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("period"), "{:?}", text(&o));
+}
