@@ -28,6 +28,16 @@ pub struct Workspace<const N: usize> {
     /// Spatial quantities in frame 0: the articulated-body algorithm, the
     /// derivatives of the dynamics and J̇.
     pub(crate) spatial: crate::spatial::SpatialQuantities<N>,
+    /// The joint frames in frame 0, for the regressor.
+    pub(crate) regressor: JointAxes<N>,
+}
+
+/// Each joint frame's rotation, z axis and origin in frame 0.
+#[derive(Clone, Debug)]
+pub(crate) struct JointAxes<const N: usize> {
+    pub rotation: [Matrix3<f64>; N],
+    pub axis: [Vector3<f64>; N],
+    pub origin: [Vector3<f64>; N],
 }
 
 /// The joint transforms at q and the Newton-Euler quantities (velocities,
@@ -83,6 +93,11 @@ impl<const N: usize> Workspace<N> {
             composite: [Composite::default(); N],
             mass: [[0.0; N]; N],
             spatial: crate::spatial::SpatialQuantities::new(),
+            regressor: JointAxes {
+                rotation: [Matrix3::zeros(); N],
+                axis: [Vector3::zeros(); N],
+                origin: [Vector3::zeros(); N],
+            },
         }
     }
 }
