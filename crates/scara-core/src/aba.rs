@@ -10,9 +10,9 @@
 //! | U, D, u | Iᴬ S, Sᵀ Iᴬ S + Iₐ (armature), τ − friction − Sᵀ pᴬ        |
 
 use crate::error::{check_finite_output, Error, Quantity, Result};
+use crate::forward::check_forward_state;
 use crate::friction::{add_friction, Friction};
 use crate::model::Robot;
-use crate::rnea::check_state;
 use crate::spatial::Motion;
 use crate::spatial_pass::{gravity_acceleration, world_velocities};
 use crate::workspace::Workspace;
@@ -36,11 +36,8 @@ pub fn aba_into<const N: usize>(
     friction: Friction,
     qdd: &mut [f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
+    check_forward_state(robot, q, qd, tau, qdd)?;
     let n = robot.dof();
-    check_finite_output(Quantity::Position, q, n)?;
-    check_finite_output(Quantity::Velocity, qd, n)?;
-    check_finite_output(Quantity::Torque, tau, n)?;
     let s = &mut ws.spatial;
     world_velocities(robot, &mut ws.links, s, q, qd);
     let bodies = robot.bodies();

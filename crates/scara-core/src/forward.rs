@@ -43,6 +43,21 @@ pub(crate) fn cholesky_substitute<const N: usize>(a: &[[f64; N]; N], b: &mut [f6
     }
 }
 
+/// Checks a forward-dynamics call's lengths, and that q, q̇ and τ are finite.
+pub(crate) fn check_forward_state<const N: usize>(
+    robot: &Robot<N>,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    qdd: &[f64],
+) -> Result<()> {
+    check_state(robot, q, qd, qdd, tau)?;
+    let n = robot.dof();
+    check_finite_output(Quantity::Position, q, n)?;
+    check_finite_output(Quantity::Velocity, qd, n)?;
+    check_finite_output(Quantity::Torque, tau, n)
+}
+
 /// Forward dynamics without allocation: the accelerations q̈ (rad/s² or
 /// m/s², into `qdd`) that torques and forces τ give at positions q and
 /// velocities q̇, gravity and armature included, friction as `friction`
@@ -61,11 +76,8 @@ pub fn forward_dynamics_into<const N: usize>(
     friction: Friction,
     qdd: &mut [f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
+    check_forward_state(robot, q, qd, tau, qdd)?;
     let n = robot.dof();
-    check_finite_output(Quantity::Position, q, n)?;
-    check_finite_output(Quantity::Velocity, qd, n)?;
-    check_finite_output(Quantity::Torque, tau, n)?;
     // The bias h + g + friction is the torque that gives q̈ = 0; it is
     // computed into qdd, which then becomes τ − bias and, solved, q̈.
     let zero = [0.0; N];
