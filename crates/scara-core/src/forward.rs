@@ -4,6 +4,7 @@
 use crate::crba::composite_rigid_body;
 use crate::error::{check_finite_output, Error, Quantity, Result};
 use crate::friction::{add_friction, Friction};
+use crate::kinematics::update_joint_rotations;
 use crate::model::Robot;
 use crate::rnea::{check_state, rnea_without_friction};
 use crate::workspace::Workspace;
@@ -86,7 +87,8 @@ pub fn forward_dynamics_into<const N: usize>(
     for (b, t) in qdd.iter_mut().zip(tau) {
         *b = t - *b;
     }
-    // rnea_without_friction left the joint transforms at q for the mass matrix.
+    // rnea_without_friction left cos qᵢ, sin qᵢ and ⁱ⁻¹Pᵢ for the mass matrix.
+    update_joint_rotations(robot, &mut ws.links);
     for row in &mut ws.mass[..n] {
         row[..n].fill(0.0);
     }

@@ -7,7 +7,7 @@
 use nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Matrix4, SimdValue, Vector3};
 
 use crate::error::{Error, Quantity, Result};
-use crate::model::{check_len, JointType, Robot};
+use crate::model::{check_len, Body, JointType, Robot};
 use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
 /// A frame of the robot whose pose or Jacobian is wanted.
@@ -64,28 +64,64 @@ fn sin_cos<T: SimdValue<Element = f64> + Copy>(q: T) -> (T, T) {
     (s, c)
 }
 
-/// Fills ⁱ⁻¹Rᵢ and ⁱ⁻¹Pᵢ, the pose of each joint frame in its parent's, at q.
+/// ⁱ⁻¹Rᵢᵀ v = Rz(q)ᵀ R₀ᵀ v: a vector of joint frame i's parent in frame i,
+/// `cos_sin` being (cos q, sin q) of a revolute joint, (1, 0) of a prismatic one.
+pub(crate) fn to_joint_frame<T: Lanes>(b: &Body, (c, s): (T, T), v: &Vector3<T>) -> Vector3<T> {
+    let u = b.fixed_rotation.tr_mul(v);
+    Vector3::new(c * u.x + s * u.y, c * u.y - s * u.x, u.z)
+}
+
+/// ⁱ⁻¹Rᵢ v = R₀ Rz(q) v: a vector of joint frame i in its parent's frame.
+pub(crate) fn to_parent_frame<T: Lanes>(b: &Body, (c, s): (T, T), v: &Vector3<T>) -> Vector3<T> {
+    b.fixed_rotation.mul(&Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z))
+}
+
+/// Fills (cos qᵢ, sin qᵢ) and ⁱ⁻¹Pᵢ of each joint at q: ⁱ⁻¹Rᵢ = R₀ Rz(qᵢ)
+/// without forming it.
+pub(crate) fn update_joint_angles<const N: usize, T: Lanes>(
+    robot: &Robot<N>,
+    frames: &mut LinkQuantities<N, T>,
+    q: &[T],
+) {
+    let joints = robot.bodies().iter().zip(q).zip(frames.cos_sin.iter_mut().zip(frames.p.iter_mut()));
+    for ((b, &q), (cos_sin, p)) in joints {
+        match b.kind {
+            JointType::Revolute => {
+                let (s, c) = sin_cos(q);
+                *cos_sin = (c, s);
+                *p = b.translation.map(T::splat);
+            }
+            JointType::Prismatic => {
+                *cos_sin = (T::one(), T::zero());
+                *p = b.translation.map(T::splat) + b.rotation.column(2).map(T::splat) * q;
+            }
+        }
+    }
+}
+
+/// Fills ⁱ⁻¹Rᵢ and ⁱ⁻¹Pᵢ, the pose of each joint frame in its parent's, at q
+/// (and the joint angles' cosines and sines).
 pub(crate) fn update_joint_transforms<const N: usize, T: Lanes>(
     robot: &Robot<N>,
     frames: &mut LinkQuantities<N, T>,
     q: &[T],
 ) {
-    for (i, b) in robot.bodies().iter().enumerate() {
+    update_joint_angles(robot, frames, q);
+    update_joint_rotations(robot, frames);
+}
+
+/// Fills ⁱ⁻¹Rᵢ = R₀ Rz(qᵢ) from the cosines and sines [`update_joint_angles`] left.
+pub(crate) fn update_joint_rotations<const N: usize, T: Lanes>(robot: &Robot<N>, frames: &mut LinkQuantities<N, T>) {
+    for ((b, r), &(c, s)) in robot.bodies().iter().zip(frames.r.iter_mut()).zip(&frames.cos_sin) {
         let rotation = b.rotation.map(T::splat);
         match b.kind {
             JointType::Revolute => {
-                let (s, c) = sin_cos(q[i]);
                 let (x, y) = (rotation.column(0), rotation.column(1));
-                let r = &mut frames.r[i];
                 r.set_column(0, &(x * c + y * s));
                 r.set_column(1, &(y * c - x * s));
                 r.set_column(2, &rotation.column(2));
-                frames.p[i] = b.translation.map(T::splat);
             }
-            JointType::Prismatic => {
-                frames.r[i] = rotation;
-                frames.p[i] = b.translation.map(T::splat) + rotation.column(2) * q[i];
-            }
+            JointType::Prismatic => *r = rotation,
         }
     }
 }

@@ -11,6 +11,7 @@
 use nalgebra::{Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
 
 use crate::error::{Error, Quantity, Result};
+use crate::workspace::Lanes;
 
 /// Standard gravity, m/s², along the world's −z axis by default.
 pub const STANDARD_GRAVITY: f64 = 9.81;
@@ -341,6 +342,65 @@ impl Joint {
     }
 }
 
+/// A joint's constant rotation R₀ (ⁱ⁻¹Rᵢ at q = 0) in the form cheapest to
+/// apply. DH twists α of 0, ±90° and 180° about x (most arms) only swap
+/// and negate components.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub(crate) enum FixedRotation {
+    /// R₀ = 1.
+    #[default]
+    Identity,
+    /// R₀ = Rx(90°).
+    XQuarter,
+    /// R₀ = Rx(−90°).
+    XMinusQuarter,
+    /// R₀ = Rx(180°).
+    XHalf,
+    /// Any other rotation.
+    General(Matrix3<f64>),
+}
+
+impl FixedRotation {
+    /// `r` in its cheapest form, to the rounding of a rotation built from angles.
+    pub(crate) fn of(r: &Matrix3<f64>) -> Self {
+        let near = |m: Matrix3<f64>| (r - m).amax() <= 8.0 * f64::EPSILON;
+        let x = |y: f64, z: f64| Matrix3::new(1.0, 0.0, 0.0, 0.0, y, -z, 0.0, z, y);
+        if near(Matrix3::identity()) {
+            FixedRotation::Identity
+        } else if near(x(0.0, 1.0)) {
+            FixedRotation::XQuarter
+        } else if near(x(0.0, -1.0)) {
+            FixedRotation::XMinusQuarter
+        } else if near(x(-1.0, 0.0)) {
+            FixedRotation::XHalf
+        } else {
+            FixedRotation::General(*r)
+        }
+    }
+
+    /// R₀ᵀ v.
+    pub(crate) fn tr_mul<T: Lanes>(&self, v: &Vector3<T>) -> Vector3<T> {
+        match self {
+            FixedRotation::Identity => *v,
+            FixedRotation::XQuarter => Vector3::new(v.x, v.z, -v.y),
+            FixedRotation::XMinusQuarter => Vector3::new(v.x, -v.z, v.y),
+            FixedRotation::XHalf => Vector3::new(v.x, -v.y, -v.z),
+            FixedRotation::General(r) => r.map(T::splat).tr_mul(v),
+        }
+    }
+
+    /// R₀ v.
+    pub(crate) fn mul<T: Lanes>(&self, v: &Vector3<T>) -> Vector3<T> {
+        match self {
+            FixedRotation::Identity => *v,
+            FixedRotation::XQuarter => Vector3::new(v.x, -v.z, v.y),
+            FixedRotation::XMinusQuarter => Vector3::new(v.x, v.z, -v.y),
+            FixedRotation::XHalf => Vector3::new(v.x, -v.y, -v.z),
+            FixedRotation::General(r) => r.map(T::splat) * v,
+        }
+    }
+}
+
 /// A joint in the form the algorithms use: placements relative to the parent's
 /// joint frame, the link's mass properties in the joint frame.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -349,6 +409,8 @@ pub(crate) struct Body {
     pub parent: Option<usize>,
     /// Rotation of the joint frame at q = 0 in the parent joint frame.
     pub rotation: Matrix3<f64>,
+    /// The same rotation, in the form the Newton-Euler passes apply.
+    pub fixed_rotation: FixedRotation,
     /// Origin of the joint frame in the parent joint frame.
     pub translation: Vector3<f64>,
     pub mass: f64,
@@ -586,10 +648,12 @@ impl<const N: usize> Robot<N> {
         let parent_link_frame = joint.parent.map_or(Isometry3::identity(), |p| self.joints[p].link_frame);
         let placement = parent_link_frame * joint.placement;
         let link = self.carried_link(i).transformed(&joint.link_frame);
+        let rotation = placement.rotation.to_rotation_matrix().into_inner();
         Body {
             kind: joint.kind,
             parent: joint.parent,
-            rotation: placement.rotation.to_rotation_matrix().into_inner(),
+            rotation,
+            fixed_rotation: FixedRotation::of(&rotation),
             translation: placement.translation.vector,
             mass: link.mass,
             com: link.com,

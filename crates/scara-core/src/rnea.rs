@@ -20,7 +20,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{Quantity, Result};
 use crate::friction::{add_friction, Friction};
-use crate::kinematics::{update_joint_transforms, update_poses};
+use crate::kinematics::{to_joint_frame, to_parent_frame, update_joint_angles, update_poses};
 use crate::model::{check_finite, JointType, Robot};
 use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
@@ -39,16 +39,16 @@ pub(crate) fn outward<const N: usize, T: Lanes>(
     g: &Vector3<T>,
 ) {
     for (i, b) in robot.bodies().iter().enumerate() {
-        let r = &s.r[i];
+        let rt = |v: &Vector3<T>| to_joint_frame(b, s.cos_sin[i], v);
         // The parent's motion seen in frame i: Rᵀω, Rᵀω̇ and Rᵀ(ω̇ × P + ω × (ω × P) + v̇).
         let (omega_in, omega_dot_in, mut v_dot) = match b.parent {
             Some(p) => {
                 let (omega, omega_dot, position) = (&s.omega[p], &s.omega_dot[p], &s.p[i]);
                 let v_dot = omega_dot.cross(position) + omega.cross(&omega.cross(position)) + s.v_dot[p];
-                (r.tr_mul(omega), r.tr_mul(omega_dot), r.tr_mul(&v_dot))
+                (rt(omega), rt(omega_dot), rt(&v_dot))
             }
             // The base is still, and accelerates up at −g to stand in for gravity.
-            None => (Vector3::zeros(), Vector3::zeros(), r.tr_mul(&-g)),
+            None => (Vector3::zeros(), Vector3::zeros(), rt(&-g)),
         };
         // Then the joint's own motion, q̇ ẑ and q̈ ẑ.
         let (mut omega, mut omega_dot) = (omega_in, omega_dot_in);
@@ -87,8 +87,8 @@ fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut LinkQuantities<N, 
                 JointType::Prismatic => s.f[i].z,
             };
         if let Some(parent) = b.parent {
-            let f = s.r[i] * s.f[i];
-            let n = s.r[i] * s.n[i] + s.p[i].cross(&f);
+            let f = to_parent_frame(b, s.cos_sin[i], &s.f[i]);
+            let n = to_parent_frame(b, s.cos_sin[i], &s.n[i]) + s.p[i].cross(&f);
             s.f[parent] += f;
             s.n[parent] += n;
         }
@@ -106,7 +106,7 @@ fn newton_euler<const N: usize, T: Lanes>(
     g: &Vector3<f64>,
     tau: &mut [T],
 ) {
-    update_joint_transforms(robot, s, q);
+    update_joint_angles(robot, s, q);
     outward(robot, s, qd, qdd, &g.map(T::splat));
     inward(robot, s, qdd, tau);
 }

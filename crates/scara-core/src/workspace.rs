@@ -45,8 +45,13 @@ pub(crate) struct JointAxes<const N: usize> {
 /// scalar type `T`: `f64`, or SIMD lanes holding several states at once.
 #[derive(Clone, Debug)]
 pub(crate) struct LinkQuantities<const N: usize, T: Lanes> {
-    /// ⁱ⁻¹Rᵢ: rotation of joint frame i in its parent's joint frame, at q.
+    /// ⁱ⁻¹Rᵢ: rotation of joint frame i in its parent's joint frame, at q
+    /// (formed for the frame-0 algorithms; the Newton-Euler passes apply
+    /// R₀ and Rz(qᵢ) in turn instead).
     pub r: [Matrix3<T>; N],
+    /// (cos qᵢ, sin qᵢ) of a revolute joint, (1, 0) of a prismatic one:
+    /// ⁱ⁻¹Rᵢ = R₀ Rz(qᵢ), R₀ the joint's fixed rotation.
+    pub cos_sin: [(T, T); N],
     /// ⁱ⁻¹Pᵢ: origin of joint frame i in its parent's joint frame, at q.
     pub p: [Vector3<T>; N],
     /// ω: angular velocity of link i, in joint frame i.
@@ -65,6 +70,7 @@ impl<const N: usize, T: Lanes> LinkQuantities<N, T> {
     pub fn new() -> Self {
         LinkQuantities {
             r: [Matrix3::zeros(); N],
+            cos_sin: [(T::one(), T::zero()); N],
             p: [Vector3::zeros(); N],
             omega: [Vector3::zeros(); N],
             omega_dot: [Vector3::zeros(); N],
