@@ -82,6 +82,14 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
         m => vec![m],
     };
     let wrench = args.wrench.as_deref().map(parse_wrench).transpose()?;
+    // Jᵀw at the tool, once, for the methods that do not take the wrench in their passes.
+    let jt_w: Option<Vec<f64>> = match wrench {
+        Some(w) => {
+            let j = jacobian(robot, &s.q, Frame::Tool).map_err(core_failure(&loaded))?;
+            Some(j.column_iter().map(|column| column.iter().zip(&w).map(|(a, b)| a * b).sum()).collect())
+        }
+        None => None,
+    };
     let mut ws = Workspace::new();
     let mut torques: Vec<(&'static str, Vec<f64>)> = Vec::new();
     for m in &methods {
@@ -103,11 +111,10 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
                 "closed_form"
             }
         };
-        if let (Some(w), false) = (wrench, *m == Method::Rnea) {
+        if let (Some(jt_w), false) = (&jt_w, *m == Method::Rnea) {
             // The other methods take the wrench as τ − Jᵀw, an independent check of RNEA's.
-            let j = jacobian(robot, &s.q, Frame::Tool).map_err(core_failure(&loaded))?;
-            for (t, column) in tau.iter_mut().zip(j.column_iter()) {
-                *t -= column.iter().zip(&w).map(|(a, b)| a * b).sum::<f64>();
+            for (t, load) in tau.iter_mut().zip(jt_w) {
+                *t -= load;
             }
         }
         finite(&loaded, Quantity::Torque, &tau)?;
