@@ -493,6 +493,16 @@ fn a_batch_in_simd_lanes_gives_each_states_torques_to_the_last_bit() {
             assert_eq!(alone, tau[at], "state {k} of {count}");
         }
     }
+    // Angles far beyond a turn, where sin and cos take libm's reduction, in some lanes only.
+    let puma: Robot<CAP> = scara_core::robots::puma560();
+    let q: Vec<f64> = (0..30).map(|k| if k % 7 == 3 { 1e7 + k as f64 } else { k as f64 * 0.37 - 5.0 }).collect();
+    let (qd, qdd): (Vec<f64>, Vec<f64>) = q.iter().map(|x| (0.3 * x.sin(), x.cos())).unzip();
+    let mut tau = vec![0.0; 30];
+    scara_core::rnea_batch_into(&puma, &mut ws, &mut batch, &q, &qd, &qdd, Friction::Included, &mut tau).unwrap();
+    for k in 0..5 {
+        let at = 6 * k..6 * k + 6;
+        assert_eq!(rnea_of(&puma, &q[at.clone()], &qd[at.clone()], &qdd[at.clone()], Friction::Included), tau[at]);
+    }
     let robot = random_arm(&mut rng);
     let err = scara_core::rnea_batch_into(
         &robot,

@@ -22,6 +22,7 @@ pub enum Friction {
 
 /// The Coulomb torque at speed `v`: `coulomb[0]` moving forward,
 /// `coulomb[1]` (signed, ≤ 0) moving back, nothing at rest.
+#[inline(always)]
 fn coulomb(v: f64, coulomb: [f64; 2]) -> f64 {
     if v > 0.0 {
         coulomb[0]
@@ -35,6 +36,7 @@ fn coulomb(v: f64, coulomb: [f64; 2]) -> f64 {
 /// Adds each joint's friction torque, its own and its drive's reflected
 /// (see [`Joint::total_friction`](crate::model::Joint::total_friction)),
 /// to `tau` when `friction` says so.
+#[inline(always)]
 pub(crate) fn add_friction<const N: usize>(robot: &Robot<N>, friction: Friction, qd: &[f64], tau: &mut [f64]) {
     if friction == Friction::Excluded {
         return;

@@ -4,10 +4,11 @@
 //! mounting pose applied), of the frames the user defined: DH frame i, or the
 //! URDF link frame.
 
-use nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Matrix4, SimdValue, Vector3};
+use nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Matrix4, Vector3};
 
 use crate::error::{Error, Quantity, Result};
 use crate::model::{check_len, Body, JointType, Robot};
+use crate::trig::sin_cos;
 use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
 /// A frame of the robot whose pose or Jacobian is wanted.
@@ -52,32 +53,23 @@ pub(crate) fn homogeneous(r: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix4<f64> {
     t
 }
 
-/// sin and cos of every lane, from libm: the same digits in every lane as
-/// for a single state, with and without std.
-fn sin_cos<T: SimdValue<Element = f64> + Copy>(q: T) -> (T, T) {
-    let (mut s, mut c) = (q, q);
-    for lane in 0..T::LANES {
-        let (sl, cl) = libm::sincos(q.extract(lane));
-        s.replace(lane, sl);
-        c.replace(lane, cl);
-    }
-    (s, c)
-}
-
 /// ⁱ⁻¹Rᵢᵀ v = Rz(q)ᵀ R₀ᵀ v: a vector of joint frame i's parent in frame i,
 /// `cos_sin` being (cos q, sin q) of a revolute joint, (1, 0) of a prismatic one.
+#[inline(always)]
 pub(crate) fn to_joint_frame<T: Lanes>(b: &Body, (c, s): (T, T), v: &Vector3<T>) -> Vector3<T> {
     let u = b.fixed_rotation.tr_mul(v);
     Vector3::new(c * u.x + s * u.y, c * u.y - s * u.x, u.z)
 }
 
 /// ⁱ⁻¹Rᵢ v = R₀ Rz(q) v: a vector of joint frame i in its parent's frame.
+#[inline(always)]
 pub(crate) fn to_parent_frame<T: Lanes>(b: &Body, (c, s): (T, T), v: &Vector3<T>) -> Vector3<T> {
     b.fixed_rotation.mul(&Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z))
 }
 
 /// Fills (cos qᵢ, sin qᵢ) and ⁱ⁻¹Pᵢ of each joint at q: ⁱ⁻¹Rᵢ = R₀ Rz(qᵢ)
 /// without forming it.
+#[inline(always)]
 pub(crate) fn update_joint_angles<const N: usize, T: Lanes>(
     robot: &Robot<N>,
     frames: &mut LinkQuantities<N, T>,

@@ -72,6 +72,7 @@ pub mod robots;
 pub mod simulate;
 mod spatial;
 mod spatial_pass;
+mod trig;
 mod workspace;
 
 pub use aba::aba_into;

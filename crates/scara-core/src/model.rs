@@ -379,6 +379,7 @@ impl FixedRotation {
     }
 
     /// R₀ᵀ v.
+    #[inline(always)]
     pub(crate) fn tr_mul<T: Lanes>(&self, v: &Vector3<T>) -> Vector3<T> {
         match self {
             FixedRotation::Identity => *v,
@@ -390,6 +391,7 @@ impl FixedRotation {
     }
 
     /// R₀ v.
+    #[inline(always)]
     pub(crate) fn mul<T: Lanes>(&self, v: &Vector3<T>) -> Vector3<T> {
         match self {
             FixedRotation::Identity => *v,

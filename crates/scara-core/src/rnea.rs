@@ -31,6 +31,7 @@ fn cross_z<T: Lanes>(v: &Vector3<T>, s: T) -> Vector3<T> {
 
 /// Outward iterations: ω, ω̇, v̇ of every link from the base out, then each
 /// link's F and N, left in f and n (n about the frame origin) for the inward pass.
+#[inline(always)]
 pub(crate) fn outward<const N: usize, T: Lanes>(
     robot: &Robot<N>,
     s: &mut LinkQuantities<N, T>,
@@ -78,6 +79,7 @@ pub(crate) fn outward<const N: usize, T: Lanes>(
 /// Inward iterations: from the leaves in, τᵢ is n·z (revolute) or f·z
 /// (prismatic) plus the rotor's Iₐ q̈ᵢ, and each link passes R f and
 /// R n + P × R f to its parent.
+#[inline(always)]
 fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut LinkQuantities<N, T>, qdd: &[T], tau: &mut [T]) {
     for (i, b) in robot.bodies().iter().enumerate().rev() {
         let rotor = T::splat(b.armature) * qdd[i];
@@ -97,6 +99,7 @@ fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut LinkQuantities<N, 
 
 /// The Newton-Euler recursion without friction, under gravity `g` (frame
 /// 0) and without checks, on one state (`T = f64`) or on the lanes of several.
+#[inline(always)]
 fn newton_euler<const N: usize, T: Lanes>(
     robot: &Robot<N>,
     s: &mut LinkQuantities<N, T>,
@@ -292,7 +295,8 @@ mod batch {
     /// Inverse dynamics by Recursive Newton-Euler of a batch of states, four
     /// at a time in SIMD lanes: `q`, `qd`, `qdd` and `tau` hold one row of
     /// dof values per state (row-major). Each τ equals, to the last bit,
-    /// what [`rnea_into`] gives for that state alone.
+    /// what [`rnea_into`] gives for that state alone. On x86-64 CPUs with
+    /// AVX2 (checked once per call) the lanes run in 256-bit registers.
     #[allow(clippy::too_many_arguments)]
     pub fn rnea_batch_into<const N: usize>(
         robot: &Robot<N>,
@@ -310,6 +314,44 @@ mod batch {
         crate::model::check_len(Quantity::Velocity, q.len(), qd.len())?;
         crate::model::check_len(Quantity::Acceleration, q.len(), qdd.len())?;
         crate::model::check_len(Quantity::Torque, q.len(), tau.len())?;
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, as just checked.
+            unsafe { lanes_avx2(robot, ws, batch, [q, qd, qdd], friction, tau) };
+            return Ok(());
+        }
+        lanes(robot, ws, batch, [q, qd, qdd], friction, tau);
+        Ok(())
+    }
+
+    /// [`lanes`] compiled for AVX2, whose 256-bit registers hold all four
+    /// lanes at once; the same operations in the same order, so the same bits.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn lanes_avx2<const N: usize>(
+        robot: &Robot<N>,
+        ws: &mut Workspace<N>,
+        batch: &mut BatchWorkspace<N>,
+        states: [&[f64]; 3],
+        friction: Friction,
+        tau: &mut [f64],
+    ) {
+        lanes(robot, ws, batch, states, friction, tau)
+    }
+
+    /// The batch, four states at a time, then one at a time for the rest;
+    /// inlined whole into each instruction set's copy.
+    #[inline(always)]
+    fn lanes<const N: usize>(
+        robot: &Robot<N>,
+        ws: &mut Workspace<N>,
+        batch: &mut BatchWorkspace<N>,
+        [q, qd, qdd]: [&[f64]; 3],
+        friction: Friction,
+        tau: &mut [f64],
+    ) {
+        let dof = robot.dof();
+        let rows = q.len() / dof;
         let g = robot.gravity_base();
         let whole = rows / LANES * LANES;
         let mut lanes = [[<Four as SimdValue>::splat(0.0); N]; 4];
@@ -336,7 +378,6 @@ mod batch {
             newton_euler(robot, &mut ws.links, q, qd, qdd, &g, &mut tau[at.clone()]);
             add_friction(robot, friction, qd, &mut tau[at]);
         }
-        Ok(())
     }
 }
 
