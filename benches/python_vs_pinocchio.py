@@ -1,16 +1,26 @@
-"""Times scara's robot.rnea against pinocchio.rnea on the same robot (the UR5
-of example-robot-data, loaded from its URDF by both), in one process.
+"""Times scara's robot.rnea against pinocchio.rnea on the same robots, in one
+process, side by side:
 
-- one state per call, from Python, both sides: µs per call;
-- a batch of 100 000 states: scara's one batched call against a Python loop
-  over pinocchio.rnea.
+- one state per call, from Python, both sides, on the seed SCARA (rebuilt in
+  Pinocchio from its DH table by tests/python/pinocchio_dh.py), the UR10 and
+  the UR5 (example-robot-data's URDFs, loaded by both): µs per call, for the
+  plain call and for scara's call with ``out=``;
+- a batch of 100 000 UR10 states: scara's one batched call against a Python
+  loop over pinocchio.rnea.
 
-Run: python benches/python_vs_pinocchio.py [--states N] [--repeat R]
-It prints the times and the ratios (> 1 means scara is faster).
+Both give the same τ before anything is timed. The timings alternate between
+the two sides and the best of --repeat rounds is kept, so that a machine
+shared with other work slows both alike.
+
+Run: python benches/python_vs_pinocchio.py [--states N] [--calls C] [--repeat R]
+It prints the times and the ratios: "scara / pinocchio" for single calls
+(the goal is ≤ 0.5) and "loop / batch" for the batch (the goal is ≥ 20).
 """
 
 import argparse
 import importlib.metadata
+import pathlib
+import sys
 import time
 
 import numpy as np
@@ -18,80 +28,134 @@ import pinocchio as pin
 
 import scara
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "tests" / "python"))
+from pinocchio_dh import SEED_DH, pinocchio_from_dh  # noqa: E402
 
-def ur5_urdf():
+
+def urdf(name):
+    suffix = f"ur_description/urdf/{name}_robot.urdf"
     for f in importlib.metadata.files("example-robot-data") or []:
-        if str(f).endswith("ur_description/urdf/ur5_robot.urdf"):
+        if str(f).endswith(suffix):
             return str(f.locate())
-    raise SystemExit("example-robot-data with the UR5 URDF is needed")
+    raise SystemExit(f"example-robot-data with {suffix} is needed")
 
 
-def best_of(repeat, f):
-    """The fastest of `repeat` runs of f(), in seconds."""
-    best = float("inf")
+def robots():
+    """(label, scara robot, pinocchio model) of each robot timed."""
+    yield "seed SCARA", scara.Robot.seed_scara(), pinocchio_from_dh(SEED_DH)[0]
+    for name in ("ur10", "ur5"):
+        path = urdf(name)
+        yield name.upper(), scara.Robot.from_urdf(path), pin.buildModelFromUrdf(path)
+
+
+def states(rng, robot, n):
+    q = rng.uniform(-np.pi, np.pi, (n, robot.dof))
+    for i, kind in enumerate(robot.joint_types):
+        if kind == "prismatic":
+            q[:, i] = rng.uniform(-0.5, 0.5, n)
+    return q, rng.uniform(-2, 2, (n, robot.dof)), rng.uniform(-3, 3, (n, robot.dof))
+
+
+def check_same(robot, model, q, qd, qdd):
+    """scara's τ (friction off: Pinocchio has none) is Pinocchio's, state by state and batched."""
+    data = model.createData()
+    batch = robot.rnea(q, qd, qdd, friction=False)
+    for k in range(len(q)):
+        expected = pin.rnea(model, data, q[k], qd[k], qdd[k])
+        np.testing.assert_allclose(robot.rnea(q[k], qd[k], qdd[k], friction=False), expected, rtol=1e-9, atol=1e-9)
+        np.testing.assert_array_equal(batch[k], robot.rnea(q[k], qd[k], qdd[k], friction=False))
+
+
+def best_of(repeat, timed):
+    """The fastest of `repeat` rounds of each function of `timed` (a dict), in
+    seconds; the functions take turns within each round."""
+    best = dict.fromkeys(timed, float("inf"))
     for _ in range(repeat):
-        start = time.perf_counter()
-        f()
-        best = min(best, time.perf_counter() - start)
+        for name, f in timed.items():
+            start = time.perf_counter()
+            f()
+            best[name] = min(best[name], time.perf_counter() - start)
     return best
+
+
+def single_calls(robot, model, calls, repeat, rng):
+    """µs per call of one state: scara plain, scara with out=, pinocchio."""
+    data = model.createData()
+    q, qd, qdd = (np.ascontiguousarray(a[0]) for a in states(rng, robot, 1))
+    out = np.empty(robot.dof)
+    rnea, pin_rnea = robot.rnea, pin.rnea
+
+    def scara_plain():
+        for _ in range(calls):
+            rnea(q, qd, qdd, friction=False)
+
+    def scara_out():
+        for _ in range(calls):
+            rnea(q, qd, qdd, friction=False, out=out)
+
+    def pinocchio():
+        for _ in range(calls):
+            pin_rnea(model, data, q, qd, qdd)
+
+    timed = {"scara": scara_plain, "pinocchio": pinocchio}
+    if supports_out(robot):
+        timed["scara out="] = scara_out
+    return {name: t / calls * 1e6 for name, t in best_of(repeat, timed).items()}
+
+
+def supports_out(robot):
+    try:
+        robot.rnea(np.zeros(robot.dof), np.zeros(robot.dof), np.zeros(robot.dof), out=np.empty(robot.dof))
+        return True
+    except TypeError:
+        return False
+
+
+def batch(robot, model, q, qd, qdd, repeat):
+    """µs per state: scara's batched call and a Python loop over pinocchio.rnea."""
+    data = model.createData()
+    n = len(q)
+    pin_rnea = pin.rnea
+    rows = [(q[k], qd[k], qdd[k]) for k in range(n)]
+
+    def scara_batch():
+        robot.rnea(q, qd, qdd, friction=False)
+
+    def pinocchio_loop():
+        for qk, qdk, qddk in rows:
+            pin_rnea(model, data, qk, qdk, qddk)
+
+    return {name: t / n * 1e6 for name, t in best_of(repeat, {"batch": scara_batch, "loop": pinocchio_loop}).items()}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--states", type=int, default=100_000, help="batch size (default 100000)")
     parser.add_argument("--calls", type=int, default=20_000, help="single calls per timing (default 20000)")
-    parser.add_argument("--repeat", type=int, default=5, help="timings, the best is kept (default 5)")
+    parser.add_argument("--repeat", type=int, default=7, help="rounds, the best is kept (default 7)")
     args = parser.parse_args()
-
-    path = ur5_urdf()
-    robot = scara.Robot.from_urdf(path)
-    model = pin.buildModelFromUrdf(path)
-    data = model.createData()
     rng = np.random.default_rng(1)
+
+    print(f"pinocchio {pin.__version__}, scara {scara.__version__}, NumPy {np.__version__}, Python {sys.version.split()[0]}")
+    print("one state per call, friction off (µs per call; ratio = scara time / pinocchio time, goal ≤ 0.5)")
+    ur10 = None
+    for label, robot, model in robots():
+        check_same(robot, model, *states(rng, robot, 200))
+        t = single_calls(robot, model, args.calls, args.repeat, rng)
+        line = f"  {label:<11} scara {t['scara']:6.3f}  pinocchio {t['pinocchio']:6.3f}  ratio {t['scara'] / t['pinocchio']:5.2f}"
+        if "scara out=" in t:
+            line += f"   | out= {t['scara out=']:6.3f}  ratio {t['scara out='] / t['pinocchio']:5.2f}"
+        print(line, flush=True)
+        if label == "UR10":
+            ur10 = robot, model
+
+    robot, model = ur10
     n = args.states
-    q = rng.uniform(-np.pi, np.pi, (n, 6))
-    qd = rng.uniform(-2, 2, (n, 6))
-    qdd = rng.uniform(-3, 3, (n, 6))
-
-    # Same answer first: the comparison is of equals.
-    for k in range(100):
-        expected = pin.rnea(model, data, q[k], qd[k], qdd[k])
-        np.testing.assert_allclose(robot.rnea(q[k], qd[k], qdd[k], friction=False), expected, rtol=1e-9, atol=1e-9)
-
-    q1, qd1, qdd1 = q[0].copy(), qd[0].copy(), qdd[0].copy()
-    calls = args.calls
-
-    def scara_single():
-        rnea = robot.rnea
-        for _ in range(calls):
-            rnea(q1, qd1, qdd1)
-
-    def pin_single():
-        rnea = pin.rnea
-        for _ in range(calls):
-            rnea(model, data, q1, qd1, qdd1)
-
-    def scara_batch():
-        robot.rnea(q, qd, qdd)
-
-    def pin_loop():
-        rnea = pin.rnea
-        for k in range(n):
-            rnea(model, data, q[k], qd[k], qdd[k])
-
-    t_scara_single = best_of(args.repeat, scara_single) / calls
-    t_pin_single = best_of(args.repeat, pin_single) / calls
-    t_scara_batch = best_of(args.repeat, scara_batch) / n
-    t_pin_loop = best_of(max(1, args.repeat // 2), pin_loop) / n
-
-    us = 1e6
-    print(f"robot: UR5 ({path.split('robots/')[-1]}), {robot.dof} joints; pinocchio {pin.__version__}, scara {scara.__version__}")
-    print(f"one state per call   scara.rnea      {t_scara_single * us:8.3f} µs/call")
-    print(f"                     pinocchio.rnea  {t_pin_single * us:8.3f} µs/call")
-    print(f"                     ratio pinocchio/scara = {t_pin_single / t_scara_single:6.2f}x")
-    print(f"batch of {n} states  scara.rnea(batch)          {t_scara_batch * us:8.3f} µs/state")
-    print(f"                     python loop of pinocchio   {t_pin_loop * us:8.3f} µs/state")
-    print(f"                     ratio pinocchio loop/scara batch = {t_pin_loop / t_scara_batch:6.1f}x")
+    q, qd, qdd = states(rng, robot, n)
+    t = batch(robot, model, q, qd, qdd, max(3, args.repeat // 2))
+    print(f"batch of {n} UR10 states (µs per state; ratio = loop / batch, goal ≥ 20)")
+    print(f"  scara.rnea(Q, QD, QDD) {t['batch']:6.3f}  Python loop of pinocchio.rnea {t['loop']:6.3f}  "
+          f"ratio {t['loop'] / t['batch']:5.1f}")
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ import scara
 from conftest import assert_close, random_states
 
 pin = pytest.importorskip("pinocchio")
-from test_scara_pinocchio import PUMA_DH, SEED_DH, pinocchio_from_dh  # noqa: E402
+from pinocchio_dh import PUMA_DH, SEED_DH, pinocchio_from_dh  # noqa: E402
 
 STATES = 40
 LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
