@@ -3,7 +3,13 @@
 //! Rust, the GIL released, split across cores when the batch is large, a
 //! panic caught, Ctrl-C seen between blocks of states), the result checked
 //! finite and returned as a fresh float64 array with the batch dimension
-//! first. This is the one place where a method's numbers are checked.
+//! first (or written into the caller's `out`). This is the one place where a
+//! method's numbers are checked.
+//!
+//! One state given as plain float64 arrays, the common call in a loop, takes
+//! a short way ([`one_plain_state`]): no conversion, no borrow of the arrays,
+//! no thread pool; whatever it does not handle goes the general way, which
+//! raises the errors.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -14,10 +20,11 @@ use pyo3::types::{PyFloat, PyTuple};
 use scara_core::{Error as CoreError, Quantity};
 use scara_io::{AnyRobot, LoadedRobot};
 
-use crate::batch::{run_chunks, Inputs, Scratch};
+use crate::batch::{run_chunks, with_scratch, Inputs, Scratch};
 use crate::errors::{core_error, error, internal_error, non_finite_sentence, numerical_error, shape_text, Kind};
 use crate::limits::{self, SignalClock};
-use crate::states::{common_batch, state_arg, StateArg};
+use crate::out::OutArg;
+use crate::states::{common_batch, plain_state, state_arg, StateArg, PLAIN_DOF};
 
 type CoreResult<T> = Result<T, CoreError>;
 
@@ -271,7 +278,8 @@ where
 
 /// Runs `kernel` on each state of the arguments `args`, with `per_state` the
 /// shape of one state's result (empty for a scalar: a float for one state),
-/// which `output` describes.
+/// which `output` describes; written into `out` if given (see [`OutArg`]).
+#[allow(clippy::too_many_arguments)]
 pub fn compute<'py, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
@@ -279,13 +287,14 @@ pub fn compute<'py, const K: usize, F>(
     per_state: &[usize],
     output: Output,
     parallel_from: usize,
+    out: Option<&Bound<'py, PyAny>>,
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
     let stride = per_state.iter().product::<usize>();
-    compute_chunks(py, model, args, per_state, output, parallel_from, each_state(stride, kernel))
+    compute_chunks(py, model, args, per_state, output, parallel_from, out, each_state(stride, kernel))
 }
 
 /// [`compute`] for a result of one joint vector, shape (dof,), per state.
@@ -295,16 +304,18 @@ pub fn joint_vectors<'py, const K: usize, F>(
     args: [(&Bound<'py, PyAny>, &str); K],
     output: Output,
     parallel_from: usize,
+    out: Option<&Bound<'py, PyAny>>,
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
-    compute(py, model, args, &[model.robot.dof()], output, parallel_from, kernel)
+    compute(py, model, args, &[model.robot.dof()], output, parallel_from, out, kernel)
 }
 
 /// As [`compute`], with a kernel that computes a whole chunk of consecutive
 /// states (from state `first`) into its part of the output.
+#[allow(clippy::too_many_arguments)]
 pub fn compute_chunks<'py, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
@@ -312,26 +323,130 @@ pub fn compute_chunks<'py, const K: usize, F>(
     per_state: &[usize],
     output: Output,
     parallel_from: usize,
+    out: Option<&Bound<'py, PyAny>>,
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
 {
+    // Borrowed for writing before any argument is read: see `out`.
+    let mut out = OutArg::new(out, per_state)?;
+    if let Some(result) = one_plain_state(py, model, &args, per_state, out.as_mut(), &kernel)? {
+        return Ok(result);
+    }
     check_result_size(py, &args, per_state)?;
     let call = Call::new(py, model, args)?;
-    let scalar = call.batch.is_none() && per_state.is_empty();
-    let shape = if scalar { vec![1] } else { call.shape(per_state) };
-    let array = new_array(py, &shape)?;
-    // SAFETY: the array was made just above and no other reference to it
-    // exists yet, so this is the only view of its (initialised) data.
-    let out = unsafe { array.as_slice_mut() }
-        .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[]))?;
-    call.run(py, model, out, &[(output, per_state.iter().product())], parallel_from, kernel)?;
-    if scalar {
-        let value = out.first().copied().unwrap_or(f64::NAN);
-        return Ok(PyFloat::new(py, value).into_any());
+    let mut result = Destination::new(py, call.batch, per_state, out.as_mut())?;
+    call.run(py, model, result.values(py)?, &[(output, per_state.iter().product())], parallel_from, kernel)?;
+    Ok(result.finish(py))
+}
+
+/// One state's results of at most this many values are computed by
+/// [`one_plain_state`] into `out`.
+const PLAIN_RESULT: usize = 256;
+
+/// The short way of one state, for arguments that are all plain arrays (see
+/// [`plain_state`]) of a robot of at most [`PLAIN_DOF`] joints: the values
+/// copied to the stack and `kernel` run on this thread into a new array (or
+/// into a buffer on the stack, then copied to `out`). `None` if the
+/// arguments are not all plain, or the kernel fails, panics or gives a value
+/// that is not finite: the general path of [`compute_chunks`] then reads
+/// the arguments (`out` untouched) and raises what it finds.
+fn one_plain_state<'py, const K: usize, F>(
+    py: Python<'py>,
+    model: &LoadedRobot,
+    args: &[(&Bound<'py, PyAny>, &str); K],
+    per_state: &[usize],
+    out: Option<&mut OutArg<'py>>,
+    kernel: &F,
+) -> PyResult<Option<Bound<'py, PyAny>>>
+where
+    F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
+{
+    let dof = model.robot.dof();
+    if dof > PLAIN_DOF {
+        return Ok(None);
     }
-    Ok(array.into_any())
+    let mut values = [[0.0; PLAIN_DOF]; K];
+    if !args.iter().zip(&mut values).all(|((ob, _), values)| plain_state(ob, &mut values[..dof])) {
+        return Ok(None);
+    }
+    let inputs = Inputs { values: values.each_ref().map(|v| &v[..dof]), batched: [false; K], dof };
+    let run = |result: &mut [f64]| {
+        let ran = catch_unwind(AssertUnwindSafe(|| {
+            with_scratch(|scratch| kernel(&model.robot, scratch, &inputs, 0, result).is_ok())
+        }));
+        ran.unwrap_or(false) && result.iter().all(|v| v.is_finite())
+    };
+    let mut destination = Destination::new(py, None, per_state, out)?;
+    let computed = match &mut destination {
+        // `out` may be an argument too: it is written only once the result is
+        // known good, so that the general path reads the arguments as given.
+        Destination::Out(out) => {
+            let mut buffer = [0.0; PLAIN_RESULT];
+            let Some(result) = buffer.get_mut(..per_state.iter().product::<usize>()) else { return Ok(None) };
+            let computed = run(result);
+            if computed {
+                out.values()?.copy_from_slice(result);
+            }
+            computed
+        }
+        fresh => run(fresh.values(py)?),
+    };
+    Ok(computed.then(|| destination.finish(py)))
+}
+
+/// Where a call's result goes.
+enum Destination<'a, 'py> {
+    /// The caller's `out`.
+    Out(&'a mut OutArg<'py>),
+    /// A fresh float64 array.
+    Fresh(Bound<'py, PyArrayDyn<f64>>),
+    /// The value of a scalar result of one state, returned as a float.
+    Scalar(f64),
+}
+
+impl<'a, 'py> Destination<'a, 'py> {
+    /// For the result of `batch` states (`None`: one) of shape `per_state`
+    /// each: `out` if given (a `DimensionError` if it is not of that shape),
+    /// else a fresh array, or a float for one state of a scalar.
+    fn new(
+        py: Python<'py>,
+        batch: Option<usize>,
+        per_state: &[usize],
+        out: Option<&'a mut OutArg<'py>>,
+    ) -> PyResult<Self> {
+        let shape: Vec<usize> = batch.iter().copied().chain(per_state.iter().copied()).collect();
+        Ok(match out {
+            Some(out) => {
+                out.check_shape(py, &shape)?;
+                Destination::Out(out)
+            }
+            None if shape.is_empty() => Destination::Scalar(0.0),
+            None => Destination::Fresh(new_array(py, &shape)?),
+        })
+    }
+
+    /// The values to write, in C order.
+    fn values(&mut self, py: Python<'_>) -> PyResult<&mut [f64]> {
+        match self {
+            Destination::Out(out) => out.values(),
+            // SAFETY: the array was made by `new` and no other reference to
+            // it exists yet, so this is the only view of its (initialised) data.
+            Destination::Fresh(array) => unsafe { array.as_slice_mut() }
+                .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[])),
+            Destination::Scalar(value) => Ok(std::slice::from_mut(value)),
+        }
+    }
+
+    /// The result: `out`, the fresh array or the float.
+    fn finish(self, py: Python<'py>) -> Bound<'py, PyAny> {
+        match self {
+            Destination::Out(out) => out.array(),
+            Destination::Fresh(array) => array.into_any(),
+            Destination::Scalar(value) => PyFloat::new(py, value).into_any(),
+        }
+    }
 }
 
 /// A `MemoryError` if the result of a batch as long as the longest array

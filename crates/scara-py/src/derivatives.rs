@@ -161,7 +161,7 @@ impl PyRobot {
             layout: Layout::Columns(dof),
         };
         let args = [(q, "q"), (qd, "qd")];
-        compute(py, &model, args, &[6, dof], output, PARALLEL_FROM_FAST, |r, s, [q, qd], out| {
+        compute(py, &model, args, &[6, dof], output, PARALLEL_FROM_FAST, None, |r, s, [q, qd], out| {
             let Scratch { ws, matrix, .. } = s;
             let matrix = &mut matrix[..6 * dof];
             jacobian_dot_into(r, ws, q, qd, frame, DMatrixViewMut::from_slice(matrix, 6, dof))?;

@@ -40,6 +40,10 @@ impl PyRobot {
     ///         Shape (6,), or (N, 6) with a batch of N states.
     ///     link_wrenches: one such wrench on each link, the moment about that
     ///         link frame's origin; shape (dof, 6), or (N, dof, 6).
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     τ, N·m (revolute) or N (prismatic), float64, shape (dof,) or (N, dof).
@@ -47,7 +51,7 @@ impl PyRobot {
     /// Raises:
     ///     DimensionError: an argument's shape is not (dof,) or (N, dof), or
     ///         two batches differ in N.
-    #[pyo3(signature = (q, qd, qdd, friction = true, tool_wrench = None, link_wrenches = None))]
+    #[pyo3(signature = (q, qd, qdd, friction = true, tool_wrench = None, link_wrenches = None, *, out = None))]
     #[allow(clippy::too_many_arguments)]
     fn rnea<'py>(
         &self,
@@ -58,6 +62,7 @@ impl PyRobot {
         friction: bool,
         tool_wrench: Option<&Bound<'py, PyAny>>,
         link_wrenches: Option<&Bound<'py, PyAny>>,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let model = self.model();
@@ -76,6 +81,7 @@ impl PyRobot {
                 &[dof],
                 Output::TORQUE,
                 PARALLEL_FROM_FAST,
+                out,
                 |r, s, inputs, first, out| {
                     out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
                         let [q, qd, qdd] = inputs.state(first + k);
@@ -92,6 +98,7 @@ impl PyRobot {
             &[dof],
             Output::TORQUE,
             PARALLEL_FROM_FAST,
+            out,
             |r, s, inputs, first, out| {
                 // Whole batches go four states at a time through SIMD lanes, with the same digits.
                 match inputs.rows(first, out.len() / dof.max(1)) {
@@ -119,6 +126,10 @@ impl PyRobot {
     ///         Cholesky solve (O(dof³); the default: measured as fast as or
     ///         faster than ABA up to 7 axes), or ``"aba"``, the articulated-body
     ///         algorithm (O(dof)); the same q̈ to rounding.
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     q̈, rad/s² or m/s², float64, shape (dof,) or (N, dof).
@@ -127,7 +138,8 @@ impl PyRobot {
     ///     DimensionError: an argument's shape is wrong.
     ///     ValueError: ``method`` is neither ``"aba"`` nor ``"crba"``.
     ///     RobotError: the mass matrix is singular (massless links without armature).
-    #[pyo3(signature = (q, qd, tau, friction = true, method = "crba"))]
+    #[pyo3(signature = (q, qd, tau, friction = true, method = "crba", *, out = None))]
+    #[allow(clippy::too_many_arguments)]
     fn forward_dynamics<'py>(
         &self,
         py: Python<'py>,
@@ -136,6 +148,7 @@ impl PyRobot {
         tau: &Bound<'py, PyAny>,
         friction: bool,
         method: &str,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let by_aba = match method {
@@ -147,13 +160,21 @@ impl PyRobot {
             }
         };
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
-        joint_vectors(py, &self.model(), args, Output::ACCELERATION, PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
-            if by_aba {
-                aba_into(r, &mut s.ws, q, qd, tau, friction, out)
-            } else {
-                forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
-            }
-        })
+        joint_vectors(
+            py,
+            &self.model(),
+            args,
+            Output::ACCELERATION,
+            PARALLEL_FROM_SLOW,
+            out,
+            |r, s, [q, qd, tau], out| {
+                if by_aba {
+                    aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+                } else {
+                    forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+                }
+            },
+        )
     }
 
     /// Inverse dynamics by Euler-Lagrange in Uicker's 4×4 form,
@@ -166,13 +187,17 @@ impl PyRobot {
     ///     qdd: joint accelerations, rad/s² or m/s²; same shapes.
     ///     friction: include joint friction (viscous and Coulomb); False
     ///         leaves it out. Armature is always included.
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     τ, N·m or N, float64, shape (dof,) or (N, dof).
     ///
     /// Raises:
     ///     DimensionError: an argument's shape is wrong.
-    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    #[pyo3(signature = (q, qd, qdd, friction = true, *, out = None))]
     fn lagrange<'py>(
         &self,
         py: Python<'py>,
@@ -180,10 +205,11 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
         friction: bool,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        joint_vectors(py, &self.model(), args, Output::TORQUE, PARALLEL_FROM_SLOW, |r, s, [q, qd, qdd], out| {
+        joint_vectors(py, &self.model(), args, Output::TORQUE, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, qdd], out| {
             lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
         })
     }
@@ -198,6 +224,10 @@ impl PyRobot {
     ///     qdd: joint accelerations, rad/s², rad/s², m/s²; same shapes.
     ///     friction: include joint friction (the seed's b₁..b₃, Coulomb
     ///         friction); armature is always included.
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     (τ₁ N·m, τ₂ N·m, f₃ N), float64, shape (3,) or (N, 3).
@@ -207,7 +237,7 @@ impl PyRobot {
     ///         (R, R, P chain with the seed's DH table, thin-rod arms, gravity
     ///         along frame 0's z axis).
     ///     DimensionError: an argument's shape is wrong.
-    #[pyo3(signature = (q, qd, qdd, friction = true))]
+    #[pyo3(signature = (q, qd, qdd, friction = true, *, out = None))]
     fn closed_form<'py>(
         &self,
         py: Python<'py>,
@@ -215,12 +245,13 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
         friction: bool,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        joint_vectors(py, &model, args, Output::TORQUE, PARALLEL_FROM_FAST, |r, _, [q, qd, qdd], out| {
+        joint_vectors(py, &model, args, Output::TORQUE, PARALLEL_FROM_FAST, out, |r, _, [q, qd, qdd], out| {
             closed_form_into(r, q, qd, qdd, friction, out)
         })
     }
@@ -232,14 +263,24 @@ impl PyRobot {
     ///
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     float64, shape (dof, dof) or (N, dof, dof).
-    fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    #[pyo3(signature = (q, *, out = None))]
+    fn mass_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
         let output = Output::blocks(Quantity::MassMatrix, dof);
-        compute(py, &model, [(q, "q")], &[dof, dof], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
+        compute(py, &model, [(q, "q")], &[dof, dof], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
             // D is symmetric, so its column-major and row-major layouts agree.
             crba_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(out, dof, dof))
         })
@@ -298,18 +339,24 @@ impl PyRobot {
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
     ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     float64, shape (dof,) or (N, dof).
+    #[pyo3(signature = (q, qd, *, out = None))]
     fn velocity_terms<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let args = [(q, "q"), (qd, "qd")];
         let output = Output::per_joint(Quantity::VelocityTerms);
-        joint_vectors(py, &self.model(), args, output, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        joint_vectors(py, &self.model(), args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd], out| {
             velocity_terms_into(r, &mut s.ws, q, qd, out)
         })
     }
@@ -319,12 +366,22 @@ impl PyRobot {
     ///
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     float64, shape (dof,) or (N, dof).
-    fn gravity_torques<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    #[pyo3(signature = (q, *, out = None))]
+    fn gravity_torques<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let output = Output::per_joint(Quantity::GravityTorques);
-        joint_vectors(py, &self.model(), [(q, "q")], output, PARALLEL_FROM_SLOW, |r, s, [q], out| {
+        joint_vectors(py, &self.model(), [(q, "q")], output, PARALLEL_FROM_SLOW, out, |r, s, [q], out| {
             gravity_torques_into(r, &mut s.ws, q, out)
         })
     }
@@ -336,23 +393,38 @@ impl PyRobot {
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
     ///     qd: joint velocities, rad/s or m/s; same shapes.
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     float64, shape (dof, dof) or (N, dof, dof).
+    #[pyo3(signature = (q, qd, *, out = None))]
     fn coriolis_matrix<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
         let output = Output::blocks(Quantity::CoriolisMatrix, dof);
-        compute(py, &model, [(q, "q"), (qd, "qd")], &[dof, dof], output, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
-            coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
-            transpose_square(out, dof);
-            Ok(())
-        })
+        compute(
+            py,
+            &model,
+            [(q, "q"), (qd, "qd")],
+            &[dof, dof],
+            output,
+            PARALLEL_FROM_SLOW,
+            out,
+            |r, s, [q, qd], out| {
+                coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
+                transpose_square(out, dof);
+                Ok(())
+            },
+        )
     }
 
     /// Kinetic energy ½ q̇ᵀ D(q) q̇, J (armature included).
@@ -370,10 +442,19 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let output = Output::whole("kinetic energy");
-        compute(py, &self.model(), [(q, "q"), (qd, "qd")], &[], output, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
-            out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
-            Ok(())
-        })
+        compute(
+            py,
+            &self.model(),
+            [(q, "q"), (qd, "qd")],
+            &[],
+            output,
+            PARALLEL_FROM_SLOW,
+            None,
+            |r, s, [q, qd], out| {
+                out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
+                Ok(())
+            },
+        )
     }
 
     /// Potential energy of the links in gravity, J, zero with every centre of
@@ -386,7 +467,7 @@ impl PyRobot {
     ///     a float for one state, or float64 of shape (N,).
     fn potential_energy<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let output = Output::whole("potential energy");
-        compute(py, &self.model(), [(q, "q")], &[], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
+        compute(py, &self.model(), [(q, "q")], &[], output, PARALLEL_FROM_FAST, None, |r, s, [q], out| {
             out[0] = potential_energy(r, &mut s.ws, q)?;
             Ok(())
         })

@@ -70,6 +70,7 @@ impl PyRobot {
             &[dof, p],
             output,
             PARALLEL_FROM_SLOW,
+            None,
             |r, s, [q, qd, qdd], out| {
                 // The core writes column-major: its transpose, p × dof, is row-major (dof, p).
                 let mut y = DMatrix::zeros(dof, p);
@@ -182,6 +183,7 @@ fn base_regressor<'py>(
         &[dof, b],
         output,
         PARALLEL_FROM_SLOW,
+        None,
         |r, s, [q, qd, qdd], out| {
             let mut full = DMatrix::zeros(dof, base.standard);
             base.regressor_into(r, &mut s.ws, q, qd, qdd, &mut full, out).map_err(|e| match e {
@@ -298,6 +300,7 @@ impl PyIdentification {
             &[dof],
             Output::TORQUE,
             PARALLEL_FROM_SLOW,
+            None,
             |r, s, [q, qd, qdd], out| {
                 let mut full = DMatrix::zeros(dof, base.standard);
                 let mut w = vec![0.0; dof * base.len()];

@@ -22,6 +22,10 @@ impl PyRobot {
     ///     frame: None for every link frame; else one frame, as ``jacobian``
     ///         names it (``"tool"``, an index, a joint's name, or a URDF
     ///         link or fixed joint such as ``"tool0"``).
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     float64, shape (dof, 4, 4) or (N, dof, 4, 4), frame i the link
@@ -29,18 +33,19 @@ impl PyRobot {
     ///
     /// Raises:
     ///     FrameError: the robot has no such frame.
-    #[pyo3(signature = (q, frame = None))]
+    #[pyo3(signature = (q, frame = None, *, out = None))]
     fn forward_kinematics<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         frame: Option<&Bound<'py, PyAny>>,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         if frame.is_some_and(|f| !f.is_none()) {
             let frame = parse_frame(py, &model, frame)?;
             let output = Output::of_robot(Quantity::Pose);
-            return compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
+            return compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
                 let pose = frame_pose_into(r, &mut s.ws, q, frame)?;
                 to_row_major(pose.as_slice(), 4, 4, out);
                 Ok(())
@@ -48,7 +53,7 @@ impl PyRobot {
         }
         let dof = model.robot.dof();
         let output = Output::blocks(Quantity::Pose, 16);
-        compute(py, &model, [(q, "q")], &[dof, 4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
+        compute(py, &model, [(q, "q")], &[dof, 4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
             let Scratch { ws, frames, .. } = s;
             forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
             for (frame, out) in frames[..dof].iter().zip(out.chunks_exact_mut(16)) {
@@ -64,14 +69,24 @@ impl PyRobot {
     ///
     /// Args:
     ///     q: joint positions, rad or m; shape (dof,) or (N, dof).
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     float64, shape (4, 4) or (N, 4, 4).
-    fn tool_pose<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    #[pyo3(signature = (q, *, out = None))]
+    fn tool_pose<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let dof = model.robot.dof();
         let output = Output::of_robot(Quantity::Pose);
-        compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
+        compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
             let Scratch { ws, frames, .. } = s;
             let tool = forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
             to_row_major(tool.as_slice(), 4, 4, out);
@@ -93,18 +108,23 @@ impl PyRobot {
     ///         joint's name for the link it moves; ``"base"`` for frame 0;
     ///         or a named frame of a URDF (any link, fixed ones included,
     ///         or fixed joint, e.g. ``"tool0"``).
+    ///     out: keyword only: a float64 array of the result's shape,
+    ///         C-contiguous and writeable, that the result is written into and
+    ///         that is returned, instead of a new array. An argument may share
+    ///         memory with it (it is read before out is written).
     ///
     /// Returns:
     ///     float64, shape (6, dof) or (N, 6, dof).
     ///
     /// Raises:
     ///     FrameError: the robot has no such frame.
-    #[pyo3(signature = (q, frame = None))]
+    #[pyo3(signature = (q, frame = None, *, out = None))]
     fn jacobian<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         frame: Option<&Bound<'py, PyAny>>,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let model = self.model();
         let frame = parse_frame(py, &model, frame)?;
@@ -114,7 +134,7 @@ impl PyRobot {
             label: Quantity::Jacobian.name(),
             layout: Layout::Columns(dof),
         };
-        compute(py, &model, [(q, "q")], &[6, dof], output, PARALLEL_FROM_FAST, |r, s, [q], out| {
+        compute(py, &model, [(q, "q")], &[6, dof], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
             let Scratch { ws, matrix, .. } = s;
             let matrix = &mut matrix[..6 * dof];
             jacobian_into(r, ws, q, frame, DMatrixViewMut::from_slice(matrix, 6, dof))?;

@@ -26,6 +26,7 @@
 //! | `compute`       | one method call over one state or a batch                    |
 //! | `batch`         | a batch split across cores, one workspace per thread         |
 //! | `states`        | joint-state and array arguments                              |
+//! | `out`           | the `out=` argument: a result written in place               |
 //! | `frames`        | the frame argument of `jacobian`                             |
 //! | `layout`        | column-major to row-major                                    |
 //! | `limits`        | memory a call may ask for, how often it looks for Ctrl-C     |
@@ -51,6 +52,7 @@ mod link;
 mod load;
 mod model;
 mod motion;
+mod out;
 mod parameters;
 mod pickle;
 mod results;

@@ -2,6 +2,9 @@
 //! NumPy array of any dtype and memory order or anything `numpy.asarray`
 //! takes, seen as contiguous float64 rows.
 
+use std::ffi::c_int;
+
+use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_TYPES};
 use numpy::{
     AllowTypeChange, PyArrayDescrMethods, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArrayDyn,
     PyUntypedArray, PyUntypedArrayMethods,
@@ -64,11 +67,15 @@ fn copied(py: Python<'_>, name: &str, array: &PyReadonlyArrayDyn<'_, f64>) -> Py
     Ok(values)
 }
 
+/// NumPy's flags of the array (C-contiguous, aligned, writeable, …).
+pub fn array_flags(array: &Bound<'_, PyUntypedArray>) -> c_int {
+    // SAFETY: the pointer is that of a live NumPy array object; only its flags are read.
+    unsafe { (*numpy::npyffi::_PyArray_GET_ITEM_DATA(array.as_array_ptr())).flags }
+}
+
 /// Whether the array's data is aligned for its dtype (NumPy's ALIGNED flag).
 fn is_aligned(array: &Bound<'_, PyUntypedArray>) -> bool {
-    // SAFETY: the pointer is that of a live NumPy array object; only its flags are read.
-    let flags = unsafe { (*numpy::npyffi::_PyArray_GET_ITEM_DATA(array.as_array_ptr())).flags };
-    flags & numpy::npyffi::NPY_ARRAY_ALIGNED != 0
+    array_flags(array) & NPY_ARRAY_ALIGNED != 0
 }
 
 /// The argument as float64 values in C order, and its shape.
@@ -131,6 +138,40 @@ pub fn state_arg<'py>(ob: &Bound<'py, PyAny>, name: &str, per_state: &[usize]) -
     let (shape, data) = float_array(ob, name)?;
     let batch = batch_of(&shape)?;
     Ok(StateArg { data, batch })
+}
+
+/// Robots of at most this many joints have their single states read by
+/// [`plain_state`], into buffers on the stack.
+pub const PLAIN_DOF: usize = 32;
+
+/// Copies argument `ob` into `into` if it is one state in the form NumPy
+/// arrays usually have: a 1-D float64 array of `into.len()` values,
+/// C-contiguous, aligned, in this machine's byte order, every value finite.
+/// Anything else (a list, another dtype, a batch, a strided view, a NaN) is
+/// `false`, left for [`state_arg`] to read and check.
+///
+/// The values are copied out through the array's data pointer, without
+/// NumPy's borrow registry, as [`float_array`] reads an array borrowed for
+/// writing elsewhere: through a copy.
+pub fn plain_state(ob: &Bound<'_, PyAny>, into: &mut [f64]) -> bool {
+    let Ok(array) = ob.cast::<PyUntypedArray>() else { return false };
+    let plain = NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED;
+    if array.ndim() != 1 || array.shape()[0] != into.len() || array_flags(array) & plain != plain {
+        return false;
+    }
+    let dtype = array.dtype();
+    if dtype.num() != NPY_TYPES::NPY_DOUBLE as c_int || dtype.is_native_byteorder() == Some(false) {
+        return false;
+    }
+    if !into.is_empty() {
+        // SAFETY: the array is live and holds `into.len()` aligned float64
+        // values, contiguous from its data pointer.
+        unsafe {
+            let data = (*numpy::npyffi::_PyArray_GET_ITEM_DATA(array.as_array_ptr())).data;
+            std::ptr::copy_nonoverlapping(data.cast::<f64>(), into.as_mut_ptr(), into.len());
+        }
+    }
+    into.iter().all(|v| v.is_finite())
 }
 
 /// The batch size shared by the arguments: `None` if every argument is one
