@@ -106,6 +106,15 @@ impl From<CoreError> for Stop {
     }
 }
 
+/// The index of the first value that is NaN or infinite. The values are
+/// checked in blocks without a branch per value (so in SIMD lanes): a batch's
+/// arguments and results are checked at memory speed.
+fn first_not_finite(values: &[f64]) -> Option<usize> {
+    let block = values.chunks(64).position(|block| !block.iter().fold(true, |finite, v| finite & v.is_finite()))?;
+    let start = block * 64;
+    values[start..].iter().position(|v| !v.is_finite()).map(|at| start + at)
+}
+
 /// The core's quantity of state argument `name`.
 fn argument_quantity(name: &str) -> Option<Quantity> {
     match name {
@@ -127,7 +136,7 @@ pub fn check_finite_argument(
     batched: bool,
     joint_names: &[String],
 ) -> PyResult<()> {
-    let Some(at) = values.iter().position(|v| !v.is_finite()) else { return Ok(()) };
+    let Some(at) = first_not_finite(values) else { return Ok(()) };
     let (state, joint) = (at / dof.max(1), at % dof.max(1));
     let sentence = non_finite_sentence(Some(joint), argument_quantity(name), name, joint_names);
     let place = if batched { format!("{name}[{state}, {joint}]") } else { format!("{name}[{joint}]") };
@@ -227,7 +236,7 @@ impl<'py, const K: usize> Call<'py, K> {
                 let between = || clock.check().map_err(Stop::Signal);
                 run_chunks(n, out, stride, parallel_from, between, |scratch, first, out| {
                     kernel(robot, scratch, &inputs, first, out)?;
-                    match out.iter().position(|v| !v.is_finite()) {
+                    match first_not_finite(out) {
                         Some(at) => {
                             Err(Stop::NonFinite { state: first + at / stride.max(1), index: at % stride.max(1) })
                         }
@@ -523,4 +532,23 @@ where
         results.push(numpy::IntoPyArray::into_pyarray(array, py).into_any());
     }
     results.try_into().map_err(|_| error(py, Kind::Internal, "internal error in scara: parts".to_string(), &[]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::first_not_finite;
+
+    #[test]
+    fn the_first_value_not_finite_is_found_in_any_block() {
+        assert_eq!(first_not_finite(&[]), None);
+        assert_eq!(first_not_finite(&[1.0; 200]), None);
+        for at in [0, 1, 63, 64, 65, 127, 128, 199] {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut values = vec![1.0; 200];
+                values[at] = bad;
+                values[199] = f64::NAN;
+                assert_eq!(first_not_finite(&values), Some(at));
+            }
+        }
+    }
 }
