@@ -425,14 +425,21 @@ impl<'a, 'py> Destination<'a, 'py> {
         per_state: &[usize],
         out: Option<&'a mut OutArg<'py>>,
     ) -> PyResult<Self> {
-        let shape: Vec<usize> = batch.iter().copied().chain(per_state.iter().copied()).collect();
+        let batch_shape: Vec<usize>;
+        let shape = match batch {
+            None => per_state,
+            Some(n) => {
+                batch_shape = std::iter::once(n).chain(per_state.iter().copied()).collect();
+                &batch_shape
+            }
+        };
         Ok(match out {
             Some(out) => {
-                out.check_shape(py, &shape)?;
+                out.check_shape(py, shape)?;
                 Destination::Out(out)
             }
             None if shape.is_empty() => Destination::Scalar(0.0),
-            None => Destination::Fresh(new_array(py, &shape)?),
+            None => Destination::Fresh(new_array(py, shape)?),
         })
     }
 
