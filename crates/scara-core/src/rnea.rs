@@ -264,12 +264,12 @@ pub fn rnea<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]
 mod batch {
     use alloc::boxed::Box;
     use nalgebra::SimdValue;
-    use simba::simd::WideF64x4;
+    use simba::simd::AutoF64x4;
 
     use super::*;
 
     /// Lanes of four states, computed together by SIMD instructions.
-    type Four = WideF64x4;
+    type Four = AutoF64x4;
     const LANES: usize = 4;
 
     /// Scratch for [`rnea_batch_into`]: the Newton-Euler quantities of four
@@ -359,7 +359,7 @@ mod batch {
             // Joint i of state first + l goes to lane l of lanes[·][i].
             for (input, values) in [q, qd, qdd].iter().zip(&mut lanes) {
                 for (i, value) in values.iter_mut().enumerate().take(dof) {
-                    *value = Four::from_arr([0, 1, 2, 3].map(|l| input[(first + l) * dof + i]));
+                    *value = simba::simd::AutoSimd([0, 1, 2, 3].map(|l| input[(first + l) * dof + i]));
                 }
             }
             let [lq, lqd, lqdd, ltau] = &mut lanes;

@@ -87,7 +87,6 @@ pub(crate) fn sin_cos<T: Lanes>(q: T) -> (T, T) {
 #[cfg(all(test, feature = "std"))]
 mod tests {
     use super::*;
-    use nalgebra::SimdValue;
     use simba::simd::WideF64x4;
 
     /// The distance from a to b in units in the last place of b.
@@ -124,18 +123,23 @@ mod tests {
         assert!(worst > 0.0, "the comparison saw no difference at all, so it tested nothing new");
     }
 
-    #[test]
-    fn every_lane_is_a_lone_f64() {
+    /// sin_cos of the lanes of `T` equals, lane by lane, that of a lone f64.
+    fn lanes_are_lone_f64s<T: Lanes>(from: impl Fn([f64; 4]) -> T) {
         let q: alloc::vec::Vec<f64> = angles().chain([f64::INFINITY, f64::NAN, -f64::INFINITY]).collect();
         for four in q.chunks_exact(4) {
-            let lanes = WideF64x4::from_arr([four[0], four[1], four[2], four[3]]);
-            let (s, c) = sin_cos(lanes);
+            let (s, c) = sin_cos(from([four[0], four[1], four[2], four[3]]));
             for (lane, &q) in four.iter().enumerate() {
                 let (ls, lc) = sin_cos(q);
                 assert_eq!(s.extract(lane).to_bits(), ls.to_bits(), "sin of {q:e} in lane {lane}");
                 assert_eq!(c.extract(lane).to_bits(), lc.to_bits(), "cos of {q:e} in lane {lane}");
             }
         }
+    }
+
+    #[test]
+    fn every_lane_is_a_lone_f64() {
+        lanes_are_lone_f64s(simba::simd::AutoSimd::<[f64; 4]>);
+        lanes_are_lone_f64s(WideF64x4::from_arr);
     }
 
     #[test]
