@@ -403,6 +403,44 @@ impl FixedRotation {
     }
 }
 
+/// A link's inertia about its centre of mass in the form the Newton-Euler
+/// passes apply: most links' are diagonal in their joint frame, three
+/// products instead of nine. The same bits as the full product (only
+/// exact zeros are left out).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum InertiaForm {
+    /// I = diag(Ixx, Iyy, Izz).
+    Diagonal(Vector3<f64>),
+    /// Any other.
+    General(Matrix3<f64>),
+}
+
+impl Default for InertiaForm {
+    fn default() -> Self {
+        InertiaForm::Diagonal(Vector3::zeros())
+    }
+}
+
+impl InertiaForm {
+    pub(crate) fn of(i: &Matrix3<f64>) -> Self {
+        let off_diagonal = [i.m12, i.m13, i.m21, i.m23, i.m31, i.m32];
+        if off_diagonal.iter().all(|&v| v == 0.0) {
+            InertiaForm::Diagonal(i.diagonal())
+        } else {
+            InertiaForm::General(*i)
+        }
+    }
+
+    /// I v.
+    #[inline(always)]
+    pub(crate) fn mul<T: Lanes>(&self, v: &Vector3<T>) -> Vector3<T> {
+        match self {
+            InertiaForm::Diagonal(d) => Vector3::new(v.x * T::splat(d.x), v.y * T::splat(d.y), v.z * T::splat(d.z)),
+            InertiaForm::General(i) => i.map(T::splat) * v,
+        }
+    }
+}
+
 /// A joint in the form the algorithms use: placements relative to the parent's
 /// joint frame, the link's mass properties in the joint frame.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -420,6 +458,8 @@ pub(crate) struct Body {
     pub com: Vector3<f64>,
     /// Inertia about the centre of mass, joint-frame axes.
     pub inertia: Matrix3<f64>,
+    /// The same inertia, in the form the Newton-Euler passes apply.
+    pub inertia_form: InertiaForm,
     /// Pseudo-inertia about the joint frame's origin.
     pub pseudo_inertia: Matrix4<f64>,
     /// The link alone about the joint frame's origin, for the composite-rigid-body algorithm.
@@ -660,6 +700,7 @@ impl<const N: usize> Robot<N> {
             mass: link.mass,
             com: link.com,
             inertia: link.inertia,
+            inertia_form: InertiaForm::of(&link.inertia),
             pseudo_inertia: link.pseudo_inertia(),
             about_origin: crate::workspace::Composite {
                 mass: link.mass,

@@ -64,10 +64,10 @@ pub(crate) fn outward<const N: usize, T: Lanes>(
                 v_dot.z += qdd[i];
             }
         }
-        let (pc, inertia) = (b.com.map(T::splat), b.inertia.map(T::splat));
+        let pc = b.com.map(T::splat);
         let v_dot_c = omega_dot.cross(&pc) + omega.cross(&omega.cross(&pc)) + v_dot;
         let force = v_dot_c * T::splat(b.mass);
-        let moment = inertia * omega_dot + omega.cross(&(inertia * omega));
+        let moment = b.inertia_form.mul(&omega_dot) + omega.cross(&b.inertia_form.mul(&omega));
         s.omega[i] = omega;
         s.omega_dot[i] = omega_dot;
         s.v_dot[i] = v_dot;
