@@ -48,8 +48,9 @@ const COS: [f64; 7] = [
 
 /// Σ cₙ zⁿ by Horner's rule.
 #[inline(always)]
-fn polynomial<T: Lanes>(z: T, c: &[f64]) -> T {
-    c.iter().rev().fold(T::zero(), |sum, &c| sum * z + T::splat(c))
+fn polynomial<T: Lanes, const K: usize>(z: T, c: &[f64; K]) -> T {
+    let Some((last, rest)) = c.split_last() else { return T::zero() };
+    rest.iter().rev().fold(T::splat(*last), |sum, &c| sum * z + T::splat(c))
 }
 
 /// The nearest integer to x (|x| < 2⁵¹), ties to even.
