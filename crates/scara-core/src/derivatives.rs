@@ -62,9 +62,10 @@ fn outward<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, qd: &
     }
 }
 
-/// Inward pass: the composites from the leaves in, and the three matrices,
-/// row i's entries at or below i on its path once link i's composite is
-/// whole, column i's entries strictly below it.
+/// Inward pass: the composites from the leaves in, and the three matrices:
+/// once link i's composite is whole, its diagonal entries, then for each k
+/// strictly below i on its path, entry (i, k) (j = k ⪯ i) and entry (k, i)
+/// (k ≺ j = i), M's two being the same Sₖ·Pᵢ.
 fn inward<const N: usize>(
     robot: &Robot<N>,
     s: &mut SpatialQuantities<N>,
@@ -77,21 +78,23 @@ fn inward<const N: usize>(
         let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
         let (inertia, rate, momentum, force) = (s.inertia[i], s.rate[i], s.momentum[i], s.force[i]);
         let p = inertia.apply(&axis);
-        let q = rate.apply(&axis) + dual_cross(&axis, &momentum);
-        let mut j = Some(i);
-        while let Some(k) = j {
-            dtau_dq[(i, k)] = s.c[k].dot(&p) + s.psi[k].dot(&q);
-            dtau_dqd[(i, k)] = s.s[k].dot(&q) + s.psi[k].dot(&p) * 2.0;
-            m[(i, k)] = s.s[k].dot(&p);
-            j = bodies[k].parent;
-        }
+        let rate_axis = rate.apply(&axis);
+        let q = rate_axis + dual_cross(&axis, &momentum);
         let by_q = axis.cross_force(&force) + inertia.apply(&c) + rate.apply(&psi) + psi.cross_force(&momentum);
-        let by_qd = rate.apply(&axis) + inertia.apply(&psi) * 2.0 + axis.cross_force(&momentum);
+        let by_qd = rate_axis + inertia.apply(&psi) * 2.0 + axis.cross_force(&momentum);
+        dtau_dq[(i, i)] = c.dot(&p) + psi.dot(&q);
+        dtau_dqd[(i, i)] = axis.dot(&q) + psi.dot(&p) * 2.0;
+        m[(i, i)] = axis.dot(&p);
         let mut j = b.parent;
         while let Some(k) = j {
-            dtau_dq[(k, i)] = s.s[k].dot(&by_q);
-            dtau_dqd[(k, i)] = s.s[k].dot(&by_qd);
-            m[(k, i)] = s.s[k].dot(&p);
+            let (s_k, psi_k) = (s.s[k], s.psi[k]);
+            dtau_dq[(i, k)] = s.c[k].dot(&p) + psi_k.dot(&q);
+            dtau_dqd[(i, k)] = s_k.dot(&q) + psi_k.dot(&p) * 2.0;
+            dtau_dq[(k, i)] = s_k.dot(&by_q);
+            dtau_dqd[(k, i)] = s_k.dot(&by_qd);
+            let m_ik = s_k.dot(&p);
+            m[(i, k)] = m_ik;
+            m[(k, i)] = m_ik;
             j = bodies[k].parent;
         }
         if let Some(parent) = b.parent {

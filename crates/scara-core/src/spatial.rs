@@ -127,15 +127,18 @@ impl Inertia {
         m
     }
 
-    /// B = v ×* I − I v×, the rate of this inertia as the body moves at v:
-    /// [[ω×A − Aω× − (u×h× + h×u×), W×], [−W×, 0]] with W = m u + ω × h
-    /// (m times the velocity of the centre of mass).
+    /// B = v ×* I − I v×, the rate of this inertia as the body moves at v
+    /// = (ω, u): [[ω×A − Aω× − (u×h× + h×u×), W×], [−W×, 0]] with
+    /// W = m u + ω × h (m times the velocity of the centre of mass). As A is
+    /// symmetric, Aω× = −(ω×A)ᵀ, and u×h× = h uᵀ − (u·h) 1, so the
+    /// rotational block is X + Xᵀ + 2 (u·h) 1 with X = ω×A − h uᵀ.
     pub fn rate(&self, v: &Motion) -> InertiaRate {
-        let (w, u, h) = (v.w.cross_matrix(), v.v.cross_matrix(), self.first_moment.cross_matrix());
-        let a = &self.about_origin;
+        let (a, h) = (&self.about_origin, &self.first_moment);
+        let x = Matrix3::from_columns(&[v.w.cross(&a.column(0)), v.w.cross(&a.column(1)), v.w.cross(&a.column(2))])
+            - h * v.v.transpose();
         InertiaRate {
-            rotational: w * a - a * w - (u * h + h * u),
-            momentum: v.v * self.mass + v.w.cross(&self.first_moment),
+            rotational: x + x.transpose() + Matrix3::from_diagonal_element(2.0 * v.v.dot(h)),
+            momentum: v.v * self.mass + v.w.cross(h),
         }
     }
 }
