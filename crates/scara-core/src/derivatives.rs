@@ -30,7 +30,7 @@ use nalgebra::DMatrixViewMut;
 
 use crate::aba::aba_into;
 use crate::error::{Error, Quantity, Result};
-use crate::forward::{cholesky_factor, cholesky_substitute};
+use crate::forward::cholesky_factor;
 use crate::friction::Friction;
 use crate::model::Robot;
 use crate::spatial::{Force, Motion, SpatialQuantities};
@@ -106,6 +106,32 @@ fn inward<const N: usize>(
     }
 }
 
+/// The three matrices of [`rnea_derivatives_into`] at (q̇, q̈), once
+/// [`world_velocities`] has left the frame-0 pass at (q, q̇) in `s`.
+#[allow(clippy::too_many_arguments)]
+fn derivative_passes<const N: usize>(
+    robot: &Robot<N>,
+    s: &mut SpatialQuantities<N>,
+    qd: &[f64],
+    qdd: &[f64],
+    friction: Friction,
+    dtau_dq: &mut DMatrixViewMut<'_, f64>,
+    dtau_dqd: &mut DMatrixViewMut<'_, f64>,
+    m: &mut DMatrixViewMut<'_, f64>,
+) {
+    dtau_dq.fill(0.0);
+    dtau_dqd.fill(0.0);
+    m.fill(0.0);
+    outward(robot, s, qd, qdd);
+    inward(robot, s, dtau_dq, dtau_dqd, m);
+    for (i, b) in robot.bodies().iter().enumerate() {
+        m[(i, i)] += b.armature;
+        if friction == Friction::Included {
+            dtau_dqd[(i, i)] += b.friction.viscous;
+        }
+    }
+}
+
 /// The derivatives of inverse dynamics ([`rnea_into`](crate::rnea_into)'s τ)
 /// at (q, q̇, q̈), without allocation, each into a dof × dof matrix:
 /// `dtau_dq` = ∂τ/∂q, `dtau_dqd` = ∂τ/∂q̇ and `m` = ∂τ/∂q̈, the mass matrix
@@ -135,19 +161,8 @@ pub fn rnea_derivatives_into<const N: usize>(
     for out in [&dtau_dq, &dtau_dqd, &m] {
         robot.check_square(out)?;
     }
-    dtau_dq.fill(0.0);
-    dtau_dqd.fill(0.0);
-    m.fill(0.0);
-    let s = &mut ws.spatial;
-    world_velocities(robot, &mut ws.links, s, q, qd);
-    outward(robot, s, qd, qdd);
-    inward(robot, s, &mut dtau_dq, &mut dtau_dqd, &mut m);
-    for (i, b) in robot.bodies().iter().enumerate() {
-        m[(i, i)] += b.armature;
-        if friction == Friction::Included {
-            dtau_dqd[(i, i)] += b.friction.viscous;
-        }
-    }
+    world_velocities(robot, &mut ws.links, &mut ws.spatial, q, qd);
+    derivative_passes(robot, &mut ws.spatial, qd, qdd, friction, &mut dtau_dq, &mut dtau_dqd, &mut m);
     Ok(())
 }
 
@@ -156,7 +171,9 @@ pub fn rnea_derivatives_into<const N: usize>(
 /// [`aba_into`](crate::aba_into)), `dqdd_dq` = ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
 /// `dqdd_dqd` = ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (the derivatives of inverse dynamics at
 /// that q̈, see [`rnea_derivatives_into`]), and `minv` = M⁻¹ = ∂q̈/∂τ.
-/// O(dof³) for the solves.
+/// The derivative passes reuse the articulated-body algorithm's frame-0
+/// pass; M⁻¹ = L⁻ᵀ L⁻¹ from M's Cholesky factor L, then multiplies.
+/// O(dof³).
 ///
 /// # Errors
 /// As [`forward_dynamics_into`](crate::forward_dynamics_into).
@@ -175,29 +192,31 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     let n = robot.dof();
     robot.check_len(Quantity::Torque, tau.len())?;
     let mut qdd = [0.0; N];
+    // Leaves world_velocities' pass at (q, q̇) in ws.spatial.
     aba_into(robot, ws, q, qd, tau, friction, &mut qdd[..n])?;
-    rnea_derivatives_into(
-        robot,
-        ws,
-        q,
-        qd,
-        &qdd[..n],
-        friction,
-        dqdd_dq.as_view_mut(),
-        dqdd_dqd.as_view_mut(),
-        minv.as_view_mut(),
-    )?;
+    for out in [&dqdd_dq, &dqdd_dqd, &minv] {
+        robot.check_square(out)?;
+    }
+    let s = &mut ws.spatial;
+    derivative_passes(robot, s, qd, &qdd[..n], friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
     for (i, row) in ws.mass[..n].iter_mut().enumerate() {
         for (k, value) in row[..=i].iter_mut().enumerate() {
             *value = minv[(i, k)];
         }
     }
     cholesky_factor(&mut ws.mass, n)?;
-    negated_solve(&ws.mass, &mut dqdd_dq, n);
-    negated_solve(&ws.mass, &mut dqdd_dqd, n);
-    minv.fill_with_identity();
-    negated_solve(&ws.mass, &mut minv, n);
-    minv.neg_mut();
+    invert_lower(&mut ws.mass, n);
+    // M⁻¹ = L⁻ᵀ L⁻¹, symmetric: row i is also column i.
+    let (y, mut inverse) = (&ws.mass, [[0.0; N]; N]);
+    for i in 0..n {
+        for k in 0..=i {
+            let value = (i..n).map(|l| y[l][i] * y[l][k]).sum::<f64>();
+            (inverse[i][k], inverse[k][i]) = (value, value);
+            (minv[(i, k)], minv[(k, i)]) = (value, value);
+        }
+    }
+    negated_product(&inverse, &mut dqdd_dq, n);
+    negated_product(&inverse, &mut dqdd_dqd, n);
     // Finite inputs can still overflow.
     for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
         if let Some(at) = matrix.iter().position(|v: &f64| !v.is_finite()) {
@@ -207,16 +226,28 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     Ok(())
 }
 
-/// X ← −M⁻¹ X, column by column, with M's Cholesky factor in `factor`.
-fn negated_solve<const N: usize>(factor: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
+/// Overwrites the lower-triangular L in `a[..n][..n]` with L⁻¹, row by row
+/// from the last: from L⁻¹ L = 1, (L⁻¹)ᵢⱼ = −Σₖ₌ⱼ₊₁..ᵢ (L⁻¹)ᵢₖ Lₖⱼ / Lⱼⱼ,
+/// which reads only row i's new entries and earlier rows' old ones.
+fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
+    for i in (0..n).rev() {
+        a[i][i] = 1.0 / a[i][i];
+        for j in (0..i).rev() {
+            let sum = (j + 1..=i).map(|k| a[i][k] * a[k][j]).sum::<f64>();
+            a[i][j] = -sum / a[j][j];
+        }
+    }
+}
+
+/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv`.
+fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
     let mut column = [0.0; N];
     for j in 0..n {
-        for (i, value) in column[..n].iter_mut().enumerate() {
-            *value = -x[(i, j)];
-        }
-        cholesky_substitute(factor, &mut column[..n], n);
-        for (i, value) in column[..n].iter().enumerate() {
-            x[(i, j)] = *value;
+        let (column, mut x_j) = (&mut column[..n], x.column_mut(j));
+        let x_j = x_j.as_mut_slice();
+        column.copy_from_slice(x_j);
+        for (x_ij, row) in x_j.iter_mut().zip(minv) {
+            *x_ij = -row[..n].iter().zip(column.iter()).map(|(a, b)| a * b).sum::<f64>();
         }
     }
 }
