@@ -7,7 +7,9 @@
 //! |----------|-------------------------------------------------------------|
 //! | cⱼ       | a_λ(j) × Sⱼ + v_λ(j) × ψⱼ                                   |
 //! | Iᶜ, Bᶜ, Hᶜ, Fᵢ | sums of I, B, h, f over link i and all it carries     |
-//! | Pᵢ, Qᵢ   | Iᶜᵢ Sᵢ, and Bᶜᵢ Sᵢ + Sᵢ ⋆ Hᶜᵢ (so Qᵢ·x = Sᵢ·(Bᶜᵢ x + x ×* Hᶜᵢ)) |
+//! | Pᵢ, Qᵢ   | Iᶜᵢ Sᵢ, and Bᶜᵢ Sᵢ − Sᵢ ×* Hᶜᵢ                               |
+//!
+//! (so Qᵢ·x = Sᵢ·(Bᶜᵢ x + x ×* Hᶜᵢ), as s·(x ×* h) = −x·(s ×* h)).
 //!
 //! A joint j moves every link k it carries rigidly: ∂Sₖ/∂qⱼ = Sⱼ × Sₖ,
 //! ∂Iₖ/∂qⱼ = Sⱼ ×* Iₖ − Iₖ Sⱼ×, ∂vₖ/∂qⱼ = Sⱼ × vₖ + ψⱼ and ∂aₖ/∂qⱼ =
@@ -33,14 +35,9 @@ use crate::error::{Error, Quantity, Result};
 use crate::forward::cholesky_factor;
 use crate::friction::Friction;
 use crate::model::Robot;
-use crate::spatial::{Force, Motion, SpatialQuantities};
+use crate::spatial::{Motion, SpatialQuantities};
 use crate::spatial_pass::{gravity_acceleration, world_velocities};
 use crate::workspace::Workspace;
-
-/// s ⋆ h: the force-like vector with x·(s ⋆ h) = s·(x ×* h) for every motion x.
-fn dual_cross(s: &Motion, h: &Force) -> Force {
-    Force { n: h.n.cross(&s.w) + h.f.cross(&s.v), f: h.f.cross(&s.w) }
-}
 
 /// Outward pass: aᵢ, cᵢ, and each link's hᵢ, fᵢ and Bᵢ, which start the
 /// composites of the inward pass.
@@ -78,10 +75,10 @@ fn inward<const N: usize>(
         let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
         let (inertia, rate, momentum, force) = (s.inertia[i], s.rate[i], s.momentum[i], s.force[i]);
         let p = inertia.apply(&axis);
-        let rate_axis = rate.apply(&axis);
-        let q = rate_axis + dual_cross(&axis, &momentum);
+        let (rate_axis, axis_momentum) = (rate.apply(&axis), axis.cross_force(&momentum));
+        let q = rate_axis - axis_momentum;
         let by_q = axis.cross_force(&force) + inertia.apply(&c) + rate.apply(&psi) + psi.cross_force(&momentum);
-        let by_qd = rate_axis + inertia.apply(&psi) * 2.0 + axis.cross_force(&momentum);
+        let by_qd = rate_axis + inertia.apply(&psi) * 2.0 + axis_momentum;
         dtau_dq[(i, i)] = c.dot(&p) + psi.dot(&q);
         dtau_dqd[(i, i)] = axis.dot(&q) + psi.dot(&p) * 2.0;
         m[(i, i)] = axis.dot(&p);
