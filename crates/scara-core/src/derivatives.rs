@@ -7,7 +7,9 @@
 //! |----------|-------------------------------------------------------------|
 //! | cⱼ       | a_λ(j) × Sⱼ + v_λ(j) × ψⱼ                                   |
 //! | Iᶜ, Bᶜ, Hᶜ, Fᵢ | sums of I, B, h, f over link i and all it carries     |
-//! | Pᵢ, Qᵢ   | Iᶜᵢ Sᵢ, and Bᶜᵢ Sᵢ + Sᵢ ⋆ Hᶜᵢ (so Qᵢ·x = Sᵢ·(Bᶜᵢ x + x ×* Hᶜᵢ)) |
+//! | Pᵢ, Qᵢ   | Iᶜᵢ Sᵢ, and Bᶜᵢ Sᵢ − Sᵢ ×* Hᶜᵢ                               |
+//!
+//! (so Qᵢ·x = Sᵢ·(Bᶜᵢ x + x ×* Hᶜᵢ), as s·(x ×* h) = −x·(s ×* h)).
 //!
 //! A joint j moves every link k it carries rigidly: ∂Sₖ/∂qⱼ = Sⱼ × Sₖ,
 //! ∂Iₖ/∂qⱼ = Sⱼ ×* Iₖ − Iₖ Sⱼ×, ∂vₖ/∂qⱼ = Sⱼ × vₖ + ψⱼ and ∂aₖ/∂qⱼ =
@@ -30,17 +32,12 @@ use nalgebra::DMatrixViewMut;
 
 use crate::aba::aba_into;
 use crate::error::{Error, Quantity, Result};
-use crate::forward::{cholesky_factor, cholesky_substitute};
+use crate::forward::cholesky_factor;
 use crate::friction::Friction;
 use crate::model::Robot;
-use crate::spatial::{Force, Motion, SpatialQuantities};
+use crate::spatial::{Motion, SpatialQuantities};
 use crate::spatial_pass::{gravity_acceleration, world_velocities};
 use crate::workspace::Workspace;
-
-/// s ⋆ h: the force-like vector with x·(s ⋆ h) = s·(x ×* h) for every motion x.
-fn dual_cross(s: &Motion, h: &Force) -> Force {
-    Force { n: h.n.cross(&s.w) + h.f.cross(&s.v), f: h.f.cross(&s.w) }
-}
 
 /// Outward pass: aᵢ, cᵢ, and each link's hᵢ, fᵢ and Bᵢ, which start the
 /// composites of the inward pass.
@@ -62,9 +59,10 @@ fn outward<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, qd: &
     }
 }
 
-/// Inward pass: the composites from the leaves in, and the three matrices,
-/// row i's entries at or below i on its path once link i's composite is
-/// whole, column i's entries strictly below it.
+/// Inward pass: the composites from the leaves in, and the three matrices:
+/// once link i's composite is whole, its diagonal entries, then for each k
+/// strictly below i on its path, entry (i, k) (j = k ⪯ i) and entry (k, i)
+/// (k ≺ j = i), M's two being the same Sₖ·Pᵢ.
 fn inward<const N: usize>(
     robot: &Robot<N>,
     s: &mut SpatialQuantities<N>,
@@ -77,21 +75,23 @@ fn inward<const N: usize>(
         let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
         let (inertia, rate, momentum, force) = (s.inertia[i], s.rate[i], s.momentum[i], s.force[i]);
         let p = inertia.apply(&axis);
-        let q = rate.apply(&axis) + dual_cross(&axis, &momentum);
-        let mut j = Some(i);
-        while let Some(k) = j {
-            dtau_dq[(i, k)] = s.c[k].dot(&p) + s.psi[k].dot(&q);
-            dtau_dqd[(i, k)] = s.s[k].dot(&q) + s.psi[k].dot(&p) * 2.0;
-            m[(i, k)] = s.s[k].dot(&p);
-            j = bodies[k].parent;
-        }
+        let (rate_axis, axis_momentum) = (rate.apply(&axis), axis.cross_force(&momentum));
+        let q = rate_axis - axis_momentum;
         let by_q = axis.cross_force(&force) + inertia.apply(&c) + rate.apply(&psi) + psi.cross_force(&momentum);
-        let by_qd = rate.apply(&axis) + inertia.apply(&psi) * 2.0 + axis.cross_force(&momentum);
+        let by_qd = rate_axis + inertia.apply(&psi) * 2.0 + axis_momentum;
+        dtau_dq[(i, i)] = c.dot(&p) + psi.dot(&q);
+        dtau_dqd[(i, i)] = axis.dot(&q) + psi.dot(&p) * 2.0;
+        m[(i, i)] = axis.dot(&p);
         let mut j = b.parent;
         while let Some(k) = j {
-            dtau_dq[(k, i)] = s.s[k].dot(&by_q);
-            dtau_dqd[(k, i)] = s.s[k].dot(&by_qd);
-            m[(k, i)] = s.s[k].dot(&p);
+            let (s_k, psi_k) = (s.s[k], s.psi[k]);
+            dtau_dq[(i, k)] = s.c[k].dot(&p) + psi_k.dot(&q);
+            dtau_dqd[(i, k)] = s_k.dot(&q) + psi_k.dot(&p) * 2.0;
+            dtau_dq[(k, i)] = s_k.dot(&by_q);
+            dtau_dqd[(k, i)] = s_k.dot(&by_qd);
+            let m_ik = s_k.dot(&p);
+            m[(i, k)] = m_ik;
+            m[(k, i)] = m_ik;
             j = bodies[k].parent;
         }
         if let Some(parent) = b.parent {
@@ -99,6 +99,32 @@ fn inward<const N: usize>(
             s.rate[parent] += rate;
             s.momentum[parent] += momentum;
             s.force[parent] += force;
+        }
+    }
+}
+
+/// The three matrices of [`rnea_derivatives_into`] at (q̇, q̈), once
+/// [`world_velocities`] has left the frame-0 pass at (q, q̇) in `s`.
+#[allow(clippy::too_many_arguments)]
+fn derivative_passes<const N: usize>(
+    robot: &Robot<N>,
+    s: &mut SpatialQuantities<N>,
+    qd: &[f64],
+    qdd: &[f64],
+    friction: Friction,
+    dtau_dq: &mut DMatrixViewMut<'_, f64>,
+    dtau_dqd: &mut DMatrixViewMut<'_, f64>,
+    m: &mut DMatrixViewMut<'_, f64>,
+) {
+    dtau_dq.fill(0.0);
+    dtau_dqd.fill(0.0);
+    m.fill(0.0);
+    outward(robot, s, qd, qdd);
+    inward(robot, s, dtau_dq, dtau_dqd, m);
+    for (i, b) in robot.bodies().iter().enumerate() {
+        m[(i, i)] += b.armature;
+        if friction == Friction::Included {
+            dtau_dqd[(i, i)] += b.friction.viscous;
         }
     }
 }
@@ -132,19 +158,8 @@ pub fn rnea_derivatives_into<const N: usize>(
     for out in [&dtau_dq, &dtau_dqd, &m] {
         robot.check_square(out)?;
     }
-    dtau_dq.fill(0.0);
-    dtau_dqd.fill(0.0);
-    m.fill(0.0);
-    let s = &mut ws.spatial;
-    world_velocities(robot, &mut ws.links, s, q, qd);
-    outward(robot, s, qd, qdd);
-    inward(robot, s, &mut dtau_dq, &mut dtau_dqd, &mut m);
-    for (i, b) in robot.bodies().iter().enumerate() {
-        m[(i, i)] += b.armature;
-        if friction == Friction::Included {
-            dtau_dqd[(i, i)] += b.friction.viscous;
-        }
-    }
+    world_velocities(robot, &mut ws.links, &mut ws.spatial, q, qd);
+    derivative_passes(robot, &mut ws.spatial, qd, qdd, friction, &mut dtau_dq, &mut dtau_dqd, &mut m);
     Ok(())
 }
 
@@ -153,7 +168,9 @@ pub fn rnea_derivatives_into<const N: usize>(
 /// [`aba_into`](crate::aba_into)), `dqdd_dq` = ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
 /// `dqdd_dqd` = ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (the derivatives of inverse dynamics at
 /// that q̈, see [`rnea_derivatives_into`]), and `minv` = M⁻¹ = ∂q̈/∂τ.
-/// O(dof³) for the solves.
+/// The derivative passes reuse the articulated-body algorithm's frame-0
+/// pass; M⁻¹ = L⁻ᵀ L⁻¹ from M's Cholesky factor L, then multiplies.
+/// O(dof³).
 ///
 /// # Errors
 /// As [`forward_dynamics_into`](crate::forward_dynamics_into).
@@ -172,29 +189,31 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     let n = robot.dof();
     robot.check_len(Quantity::Torque, tau.len())?;
     let mut qdd = [0.0; N];
+    // Leaves world_velocities' pass at (q, q̇) in ws.spatial.
     aba_into(robot, ws, q, qd, tau, friction, &mut qdd[..n])?;
-    rnea_derivatives_into(
-        robot,
-        ws,
-        q,
-        qd,
-        &qdd[..n],
-        friction,
-        dqdd_dq.as_view_mut(),
-        dqdd_dqd.as_view_mut(),
-        minv.as_view_mut(),
-    )?;
+    for out in [&dqdd_dq, &dqdd_dqd, &minv] {
+        robot.check_square(out)?;
+    }
+    let s = &mut ws.spatial;
+    derivative_passes(robot, s, qd, &qdd[..n], friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
     for (i, row) in ws.mass[..n].iter_mut().enumerate() {
         for (k, value) in row[..=i].iter_mut().enumerate() {
             *value = minv[(i, k)];
         }
     }
     cholesky_factor(&mut ws.mass, n)?;
-    negated_solve(&ws.mass, &mut dqdd_dq, n);
-    negated_solve(&ws.mass, &mut dqdd_dqd, n);
-    minv.fill_with_identity();
-    negated_solve(&ws.mass, &mut minv, n);
-    minv.neg_mut();
+    invert_lower(&mut ws.mass, n);
+    // M⁻¹ = L⁻ᵀ L⁻¹, symmetric: row i is also column i.
+    let (y, mut inverse) = (&ws.mass, [[0.0; N]; N]);
+    for i in 0..n {
+        for k in 0..=i {
+            let value = (i..n).map(|l| y[l][i] * y[l][k]).sum::<f64>();
+            (inverse[i][k], inverse[k][i]) = (value, value);
+            (minv[(i, k)], minv[(k, i)]) = (value, value);
+        }
+    }
+    negated_product(&inverse, &mut dqdd_dq, n);
+    negated_product(&inverse, &mut dqdd_dqd, n);
     // Finite inputs can still overflow.
     for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
         if let Some(at) = matrix.iter().position(|v: &f64| !v.is_finite()) {
@@ -204,16 +223,28 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     Ok(())
 }
 
-/// X ← −M⁻¹ X, column by column, with M's Cholesky factor in `factor`.
-fn negated_solve<const N: usize>(factor: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
+/// Overwrites the lower-triangular L in `a[..n][..n]` with L⁻¹, row by row
+/// from the last: from L⁻¹ L = 1, (L⁻¹)ᵢⱼ = −Σₖ₌ⱼ₊₁..ᵢ (L⁻¹)ᵢₖ Lₖⱼ / Lⱼⱼ,
+/// which reads only row i's new entries and earlier rows' old ones.
+fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
+    for i in (0..n).rev() {
+        a[i][i] = 1.0 / a[i][i];
+        for j in (0..i).rev() {
+            let sum = (j + 1..=i).map(|k| a[i][k] * a[k][j]).sum::<f64>();
+            a[i][j] = -sum / a[j][j];
+        }
+    }
+}
+
+/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv`.
+fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
     let mut column = [0.0; N];
     for j in 0..n {
-        for (i, value) in column[..n].iter_mut().enumerate() {
-            *value = -x[(i, j)];
-        }
-        cholesky_substitute(factor, &mut column[..n], n);
-        for (i, value) in column[..n].iter().enumerate() {
-            x[(i, j)] = *value;
+        let (column, mut x_j) = (&mut column[..n], x.column_mut(j));
+        let x_j = x_j.as_mut_slice();
+        column.copy_from_slice(x_j);
+        for (x_ij, row) in x_j.iter_mut().zip(minv) {
+            *x_ij = -row[..n].iter().zip(column.iter()).map(|(a, b)| a * b).sum::<f64>();
         }
     }
 }
