@@ -2,10 +2,10 @@
 //! across cores when the batch is large, with one workspace per thread.
 
 use std::cell::RefCell;
-use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
+use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
-use rayon::prelude::*;
 use scara_core::nalgebra::Matrix4;
 use scara_core::{BatchWorkspace, Workspace};
 use scara_io::CAPACITY;
@@ -89,8 +89,16 @@ struct Pool {
 
 static POOL: AtomicPtr<Pool> = AtomicPtr::new(std::ptr::null_mut());
 
-/// This process's thread pool, made on first use; `None` if it cannot be made
-/// (a batch then runs on the calling thread).
+/// The threads a batch runs on: `RAYON_NUM_THREADS` if set to a positive
+/// number, else one a core.
+fn threads_wanted() -> usize {
+    let from_env = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse::<usize>().ok());
+    from_env.filter(|&n| n > 0).unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+/// This process's thread pool, made on first use, of one thread fewer than
+/// [`threads_wanted`]; `None` if one thread is wanted or the pool cannot be
+/// made (a batch then runs on the calling thread alone).
 fn pool() -> Option<&'static rayon::ThreadPool> {
     let pid = std::process::id();
     let current = POOL.load(Ordering::Acquire);
@@ -98,7 +106,10 @@ fn pool() -> Option<&'static rayon::ThreadPool> {
     if let Some(made) = unsafe { current.as_ref() }.filter(|p| p.pid == pid) {
         return Some(&made.pool);
     }
-    let pool = rayon::ThreadPoolBuilder::new().thread_name(|i| format!("scara-{i}")).build().ok()?;
+    // The calling thread works beside the pool's: one fewer than the threads wanted.
+    let helpers = threads_wanted().checked_sub(1).filter(|&h| h > 0)?;
+    let pool =
+        rayon::ThreadPoolBuilder::new().num_threads(helpers).thread_name(|i| format!("scara-{i}")).build().ok()?;
     let fresh = Box::into_raw(Box::new(Pool { pid, pool }));
     match POOL.compare_exchange(current, fresh, Ordering::AcqRel, Ordering::Acquire) {
         // SAFETY: `fresh` was just leaked into POOL.
@@ -115,6 +126,40 @@ fn pool() -> Option<&'static rayon::ThreadPool> {
 /// How long a block of a batch should take, so that the caller's
 /// `between` runs (and Ctrl-C is seen) several times a second.
 const BLOCK_TIME: Duration = Duration::from_millis(20);
+
+/// Runs `run(c, chunk)` on each chunk c of `chunk_len` values of `out`, on
+/// the calling thread and on `helpers` of the pool's threads, each taking the
+/// next chunk not yet taken: the caller starts at once, however long the
+/// pool's threads take to wake. The first error seen stops the others.
+fn share<E, F>(pool: &rayon::ThreadPool, helpers: usize, out: &mut [f64], chunk_len: usize, run: F) -> Result<(), E>
+where
+    E: Send,
+    F: Fn(usize, &mut [f64]) -> Result<(), E> + Sync,
+{
+    let chunks: Vec<Mutex<Option<&mut [f64]>>> = out.chunks_mut(chunk_len).map(|c| Mutex::new(Some(c))).collect();
+    let next = AtomicUsize::new(0);
+    let failed = Mutex::new(None);
+    let work = || loop {
+        let c = next.fetch_add(1, Ordering::Relaxed);
+        let Some(slot) = chunks.get(c) else { return };
+        let Some(chunk) = slot.lock().unwrap_or_else(PoisonError::into_inner).take() else { return };
+        if let Err(err) = run(c, chunk) {
+            failed.lock().unwrap_or_else(PoisonError::into_inner).get_or_insert(err);
+            next.store(chunks.len(), Ordering::Relaxed);
+            return;
+        }
+    };
+    pool.in_place_scope(|scope| {
+        for _ in 0..helpers {
+            scope.spawn(|_| work());
+        }
+        work();
+    });
+    match failed.into_inner().unwrap_or_else(PoisonError::into_inner) {
+        Some(err) => Err(err),
+        None => Ok(()),
+    }
+}
 
 /// Runs `chunk(scratch, first, out)` over consecutive chunks of the `n`
 /// states, `out` holding `stride` values per state of the chunk that starts
@@ -137,13 +182,9 @@ where
     if stride == 0 || n == 0 {
         return in_scratch(0, out);
     }
-    let pool = if n >= parallel_from.max(2) { pool().filter(|p| p.current_num_threads() >= 2) } else { None };
-    let threads = pool.map_or(1, |p| p.current_num_threads());
-    // A few chunks per thread, so that a thread held up elsewhere does not hold up the batch.
-    let states_per_chunk = match pool {
-        Some(_) => n.div_ceil(4 * threads).max(parallel_from / 4).max(1),
-        None => n,
-    };
+    let pool = if n >= parallel_from.max(2) { pool() } else { None };
+    // The pool's threads and the caller.
+    let threads = pool.map_or(1, |p| p.current_num_threads() + 1);
     // The first block is small; later ones are sized by how long the last one took.
     let mut block = (threads * 16).clamp(1, n);
     let mut first = 0;
@@ -153,12 +194,10 @@ where
         let out = &mut out[first * stride..(first + count) * stride];
         match pool {
             Some(pool) => {
-                let per_chunk = states_per_chunk.min(count.div_ceil(threads)).max(1);
-                pool.install(|| {
-                    out.par_chunks_mut(per_chunk * stride)
-                        .enumerate()
-                        .try_for_each(|(c, out)| in_scratch(first + c * per_chunk, out))
-                })?
+                // Four chunks per thread, so that a thread held up elsewhere does
+                // not hold up the block.
+                let per_chunk = count.div_ceil(4 * threads).max(parallel_from / 4).max(1);
+                share(pool, threads - 1, out, per_chunk * stride, |c, out| in_scratch(first + c * per_chunk, out))?
             }
             None => in_scratch(first, out)?,
         }

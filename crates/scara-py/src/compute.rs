@@ -98,6 +98,8 @@ enum Stop {
     },
     /// A signal's handler raised (Ctrl-C).
     Signal(PyErr),
+    /// A value of a batched argument is not finite.
+    Argument,
 }
 
 impl From<CoreError> for Stop {
@@ -184,6 +186,8 @@ pub const PARALLEL_FROM_SLOW: usize = 64;
 /// The state arguments of a call, read and checked against each other.
 struct Call<'py, const K: usize> {
     args: Vec<StateArg<'py>>,
+    /// The arguments' names, for messages.
+    names: Vec<String>,
     /// `None` if every argument is one state, else the batch's length.
     batch: Option<usize>,
     dof: usize,
@@ -196,10 +200,22 @@ impl<'py, const K: usize> Call<'py, K> {
         let parsed = args.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
         let named: Vec<(&StateArg<'_>, &str)> = parsed.iter().zip(args.iter().map(|(_, name)| *name)).collect();
         let batch = common_batch(py, &named, dof)?;
-        for (arg, name) in &named {
-            check_finite_argument(py, arg.values(), name, dof, arg.batch.is_some(), &model.joint_names)?;
+        // A batch's values are checked chunk by chunk as they are computed,
+        // on every core and while in cache (see `run`).
+        let names = args.iter().map(|(_, name)| name.to_string()).collect();
+        let call = Call { args: parsed, names, batch, dof };
+        call.check_finite(py, model, |arg| arg.batch.is_none())?;
+        Ok(call)
+    }
+
+    /// A `NumericalError` naming the first value that is not finite of the
+    /// first argument `which` picks that has one.
+    fn check_finite(&self, py: Python<'_>, model: &LoadedRobot, which: impl Fn(&StateArg<'_>) -> bool) -> PyResult<()> {
+        let names = self.names.iter();
+        for (arg, name) in self.args.iter().zip(names).filter(|(arg, _)| which(arg)) {
+            check_finite_argument(py, arg.values(), name, self.dof, arg.batch.is_some(), &model.joint_names)?;
         }
-        Ok(Call { args: parsed, batch, dof })
+        Ok(())
     }
 
     /// The shape of a result of `per_state` values per state.
@@ -228,13 +244,18 @@ impl<'py, const K: usize> Call<'py, K> {
             batched: std::array::from_fn(|k| self.args[k].batch.is_some()),
             dof: self.dof,
         };
-        let n = self.batch.unwrap_or(1);
+        let (n, dof) = (self.batch.unwrap_or(1), self.dof);
         let robot = &model.robot;
         let mut all = || {
             let mut clock = SignalClock::new();
             catch_unwind(AssertUnwindSafe(|| {
                 let between = || clock.check().map_err(Stop::Signal);
                 run_chunks(n, out, stride, parallel_from, between, |scratch, first, out| {
+                    let rows = first * dof..(first + out.len() / stride.max(1)) * dof;
+                    let batched = inputs.values.iter().zip(inputs.batched).filter(|(_, batched)| *batched);
+                    if batched.into_iter().any(|(values, _)| first_not_finite(&values[rows.clone()]).is_some()) {
+                        return Err(Stop::Argument);
+                    }
                     kernel(robot, scratch, &inputs, first, out)?;
                     match first_not_finite(out) {
                         Some(at) => {
@@ -245,7 +266,16 @@ impl<'py, const K: usize> Call<'py, K> {
                 })
             }))
         };
+        if stride == 0 {
+            // No chunk holds a state to check.
+            self.check_finite(py, model, |_| true)?;
+        }
         let outcome = if self.batch.is_some() { py.detach(all) } else { all() };
+        if matches!(outcome, Ok(Err(_))) {
+            // A batched argument that is not finite is reported first, as if
+            // it had been checked before anything ran.
+            self.check_finite(py, model, |_| true)?;
+        }
         match outcome {
             Ok(Ok(())) => Ok(()),
             Ok(Err(Stop::Core(err))) => Err(core_error(py, &err, &model.joint_names)),
@@ -253,6 +283,9 @@ impl<'py, const K: usize> Call<'py, K> {
                 Err(result_error(py, parts, state, index, self.batch.is_some(), &model.joint_names))
             }
             Ok(Err(Stop::Signal(err))) => Err(err),
+            Ok(Err(Stop::Argument)) => {
+                Err(error(py, Kind::Internal, "internal error in scara: an argument was not finite".to_string(), &[]))
+            }
             Err(payload) => Err(internal_error(py, payload)),
         }
     }
