@@ -204,16 +204,15 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     cholesky_factor(&mut ws.mass, n)?;
     invert_lower(&mut ws.mass, n);
     // M⁻¹ = L⁻ᵀ L⁻¹, symmetric: row i is also column i.
-    let (y, mut inverse) = (&ws.mass, [[0.0; N]; N]);
+    let y = &ws.mass;
     for i in 0..n {
         for k in 0..=i {
             let value = (i..n).map(|l| y[l][i] * y[l][k]).sum::<f64>();
-            (inverse[i][k], inverse[k][i]) = (value, value);
             (minv[(i, k)], minv[(k, i)]) = (value, value);
         }
     }
-    negated_product(&inverse, &mut dqdd_dq, n);
-    negated_product(&inverse, &mut dqdd_dqd, n);
+    negated_product::<N>(&minv, &mut dqdd_dq, n);
+    negated_product::<N>(&minv, &mut dqdd_dqd, n);
     // Finite inputs can still overflow.
     for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
         if let Some(at) = matrix.iter().position(|v: &f64| !v.is_finite()) {
@@ -236,15 +235,16 @@ fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     }
 }
 
-/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv`.
-fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
+/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv` (so
+/// that its row i is its column i).
+fn negated_product<const N: usize>(minv: &DMatrixViewMut<'_, f64>, x: &mut DMatrixViewMut<'_, f64>, n: usize) {
     let mut column = [0.0; N];
     for j in 0..n {
         let (column, mut x_j) = (&mut column[..n], x.column_mut(j));
         let x_j = x_j.as_mut_slice();
         column.copy_from_slice(x_j);
-        for (x_ij, row) in x_j.iter_mut().zip(minv) {
-            *x_ij = -row[..n].iter().zip(column.iter()).map(|(a, b)| a * b).sum::<f64>();
+        for (i, x_ij) in x_j.iter_mut().enumerate() {
+            *x_ij = -minv.column(i).iter().zip(column.iter()).map(|(a, b)| a * b).sum::<f64>();
         }
     }
 }
