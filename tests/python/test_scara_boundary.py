@@ -72,6 +72,23 @@ def test_a_non_finite_value_in_a_batch_names_its_row_and_column(puma):
         puma.rnea(SIX, [0, 0, 0, 0, 0, np.inf], SIX)
 
 
+def test_a_non_finite_value_in_a_batch_split_across_threads_is_named_as_in_a_short_one(puma):
+    # Long enough to be split across the cores, where each chunk checks its own rows.
+    n = 20_000
+    q, qd = np.zeros((n, 6)), np.zeros((n, 6))
+    q[19_000, 2] = np.inf
+    qd[3, 1] = np.nan
+    # The first argument with a non-finite value is named, whichever chunk saw one first.
+    with pytest.raises(scara.NumericalError, match=r"q\[19000, 2\] is inf") as raised:
+        puma.rnea(q, qd, np.zeros((n, 6)))
+    assert raised.value.quantity == "q" and raised.value.joint == 2
+    q[19_000, 2] = 0.0
+    with pytest.raises(scara.NumericalError, match=r"qd\[3, 1\] is NaN"):
+        puma.forward_dynamics(q, qd, np.zeros((n, 6)))
+    qd[3, 1] = 0.0
+    assert np.isfinite(puma.rnea(q, qd, np.zeros((n, 6)))).all()
+
+
 @pytest.mark.parametrize("bad", [[1j, 0, 0], np.array([1, 2, 3], dtype=complex), np.zeros((4, 3), np.complex64)])
 def test_complex_inputs_raise_type_error_not_a_cast(seed, bad):
     import warnings
