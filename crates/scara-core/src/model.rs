@@ -422,6 +422,7 @@ impl Default for InertiaForm {
 }
 
 impl InertiaForm {
+    /// `i` in its cheapest form: diagonal only if every product of inertia is exactly zero.
     pub(crate) fn of(i: &Matrix3<f64>) -> Self {
         let off_diagonal = [i.m12, i.m13, i.m21, i.m23, i.m31, i.m32];
         if off_diagonal.iter().all(|&v| v == 0.0) {
