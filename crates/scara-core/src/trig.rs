@@ -4,7 +4,7 @@
 //! libm's `sincos` is exact to within an ulp but scalar, with branches per
 //! argument: a batch of states would take it lane by lane. Here the angle is
 //! reduced by Cody and Waite's method, q = k·π/2 + r with |r| ≤ π/4, and sin r
-//! and cos r are their Taylor series, which at |r| ≤ π/4 are within 0.02 ulp
+//! and cos r are their Taylor series, which at |r| ≤ π/4 are within 0.03 ulp
 //! of the function after the terms kept; the quadrant k mod 4 then swaps and
 //! negates them. Only additions, multiplications and selections are used, so
 //! every lane computes what a lone f64 does. Angles beyond ±2¹⁹·π/2 (about
@@ -113,10 +113,9 @@ mod tests {
         for q in angles() {
             let (s, c) = sin_cos(q);
             let (ls, lc) = libm::sincos(q);
-            // Both are within about an ulp of the truth; near a zero of one
-            // of them, compare on the scale of the other (|sin| + |cos| ≥ 1).
+            // Both are within about an ulp of the truth, near the zeros too.
             for (a, b) in [(s, ls), (c, lc)] {
-                let e = if b.abs() < 0.5 { (a - b).abs() / f64::EPSILON } else { ulps(a, b) };
+                let e = ulps(a, b);
                 worst = worst.max(e);
                 assert!(e <= 2.0, "q = {q:e}: {a:e} against libm's {b:e}, {e} ulps apart");
             }
