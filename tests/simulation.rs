@@ -5,7 +5,9 @@ mod common;
 
 use common::*;
 use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};
-use scara_core::simulate::{forward, prescribed, ComputedTorque, Integrator, RecordedTorque, TimeGrid, ZeroTorque};
+use scara_core::simulate::{
+    forward, forward_by, prescribed, ComputedTorque, ForwardDynamics, Integrator, RecordedTorque, TimeGrid, ZeroTorque,
+};
 use scara_core::{kinetic_energy, potential_energy, robots, Friction, Joint, Link, Robot, Workspace};
 
 /// The seed's prescribed motion: q̈ = (1, 1, 1) from its state.
@@ -219,5 +221,46 @@ fn sampled_trajectories_get_smooth_derivatives() {
         assert!((a[0] - (2.0 * t).sin()).abs() < 1e-6, "q at {t}");
         assert!((b[0] - 2.0 * (2.0 * t).cos()).abs() < 1e-3, "q̇ at {t}: {}", b[0]);
         assert!((c[0] + 4.0 * (2.0 * t).sin()).abs() < 1e-2, "q̈ at {t}: {}", c[0]);
+    }
+}
+
+#[test]
+fn a_forward_run_is_the_same_motion_by_crba_and_by_aba() {
+    // Up to six joints the fastest is CRBA, from seven ABA.
+    assert_eq!(ForwardDynamics::Fastest.for_dof(6), ForwardDynamics::Crba);
+    assert_eq!(ForwardDynamics::Fastest.for_dof(7), ForwardDynamics::Aba);
+    assert_eq!(ForwardDynamics::Aba.for_dof(3), ForwardDynamics::Aba);
+    let mut rng = rng(41);
+    for robot in [random_arm(&mut rng), random_tree(&mut rng, 8)] {
+        let n = robot.dof();
+        let (q0, qd0, _) = state(&mut rng, n);
+        let grid = TimeGrid::new(0.2, 0.002).unwrap();
+        let run = |method| {
+            let mut q = vec![];
+            let integrator = Integrator::DormandPrince { rtol: 1e-10, atol: 1e-12 };
+            forward_by(
+                &robot,
+                &mut Workspace::new(),
+                &mut ZeroTorque,
+                &q0,
+                &qd0,
+                grid,
+                integrator,
+                Friction::Included,
+                method,
+                |f| {
+                    q.extend_from_slice(f.q);
+                    Ok(())
+                },
+            )
+            .unwrap();
+            q
+        };
+        let (crba, aba, fastest) =
+            (run(ForwardDynamics::Crba), run(ForwardDynamics::Aba), run(ForwardDynamics::Fastest));
+        assert_close(&crba, &aba, 1e-8, "CRBA against ABA");
+        assert_ne!(crba, aba, "the two algorithms round differently, so both ran");
+        let expected = if n <= ForwardDynamics::CRBA_UP_TO { &crba } else { &aba };
+        assert_eq!(&fastest, expected, "Fastest is the algorithm for {n} joints");
     }
 }

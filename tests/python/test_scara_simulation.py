@@ -454,7 +454,8 @@ def test_branches_off_the_base_leave_the_pumas_motion_as_it_was(torque):
             motion = scara.ConstantAcceleration(q0[:n], qd0[:n], qdd[:n])
             model = puma_with_branches(n - 6)  # the controller's own model, standard gravity
             given = scara.ComputedTorque(motion, kp=100.0, kd=20.0, model=model)
-        runs.append(robot.simulate(q0[:n], qd0[:n], 0.3, 1e-3, torque=given))
+        # One algorithm for both, so that only the model differs, not the rounding.
+        runs.append(robot.simulate(q0[:n], qd0[:n], 0.3, 1e-3, torque=given, method="crba"))
     small, large = runs
     for name in ("q", "qd", "qdd", "tau"):
         np.testing.assert_allclose(getattr(large, name)[:, :6], getattr(small, name), rtol=0, atol=1e-10)
@@ -537,3 +538,22 @@ def test_a_pickled_run_keeps_its_summary_and_title(seed):
     again = pickle.loads(pickle.dumps(run))
     assert (again.robot_name, again.motion) == ("limited", "prescribed constant-acceleration motion")
     np.testing.assert_array_equal(again.summary().velocity_share, run.summary().velocity_share)
+
+
+def test_a_forward_run_by_crba_and_by_aba_is_the_same_motion_and_auto_picks_by_size(puma):
+    # A 9-joint chain of random links: ABA is the faster there, CRBA on the Puma's six.
+    rng = np.random.default_rng(5)
+    rows = [scara.Revolute(a=0.3, alpha=float(a), d=0.1, mass=2.0, com=(-0.1, 0.0, 0.0), inertia=(0.02, 0.03, 0.04))
+            for a in rng.uniform(-1.5, 1.5, 9)]
+    long_arm = scara.Robot.dh(rows, name="nine")
+    for robot in (puma, long_arm):
+        q0, qd0 = rng.uniform(-1, 1, robot.dof), rng.uniform(-1, 1, robot.dof)
+        runs = {m: robot.simulate(q0, qd0, 0.1, 0.002, method=m).q for m in ("crba", "aba", "auto")}
+        assert_close(runs["aba"], runs["crba"], 1e-9)
+        assert not np.array_equal(runs["aba"], runs["crba"])
+        np.testing.assert_array_equal(runs["auto"], runs["crba" if robot.dof <= 6 else "aba"])
+        tau = rng.uniform(-1, 1, robot.dof)
+        auto = robot.forward_dynamics(q0, qd0, tau, method="auto")
+        np.testing.assert_array_equal(auto, robot.forward_dynamics(q0, qd0, tau, method="crba" if robot.dof <= 6 else "aba"))
+    with pytest.raises(ValueError, match='method must be "crba", "aba" or "auto", not "fast"'):
+        puma.simulate(np.zeros(6), np.zeros(6), 0.1, 0.01, method="fast")

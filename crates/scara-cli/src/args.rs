@@ -287,6 +287,17 @@ pub enum IntegratorName {
     Dopri,
 }
 
+/// How a forward simulation computes q̈; the same motion to rounding.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ForwardDynamicsName {
+    /// The faster for the robot's size, as measured: crba up to 6 joints, aba from 7.
+    Auto,
+    /// The composite-rigid-body mass matrix and a Cholesky solve.
+    Crba,
+    /// The articulated-body algorithm.
+    Aba,
+}
+
 #[derive(Args)]
 #[command(group = ArgGroup::new("lists").args(["q", "qd", "qdd"]).multiple(true))]
 pub struct SimulateArgs {
@@ -335,6 +346,9 @@ pub struct SimulateArgs {
     /// With --forward: the integrator [default: rk4].
     #[arg(long, value_enum, requires = "forward")]
     pub integrator: Option<IntegratorName>,
+    /// With --forward: how q̈ is computed [default: auto].
+    #[arg(long, value_enum, requires = "forward", value_name = "METHOD")]
+    pub forward_dynamics: Option<ForwardDynamicsName>,
     #[arg(
         long,
         requires = "integrator",

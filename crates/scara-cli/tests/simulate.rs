@@ -169,6 +169,19 @@ fn integrators_agree_and_report_their_work() {
 }
 
 #[test]
+fn forward_dynamics_by_crba_and_by_aba_give_the_same_motion() {
+    let last = |d: &Value| floats(&d["samples"][250]["q"]);
+    let run = |method: &str| ok_json(&["simulate", "--forward", "--forward-dynamics", method]);
+    let (crba, aba, auto) = (run("crba"), run("aba"), run("auto"));
+    assert!(max_abs_diff(&last(&crba), &last(&aba)) <= 1e-10);
+    assert_ne!(last(&crba), last(&aba), "the two algorithms round differently, so both ran");
+    // The seed's three joints: auto is CRBA, and so is the default.
+    assert_eq!(last(&auto), last(&crba));
+    assert_eq!(last(&ok_json(&["simulate", "--forward"])), last(&crba));
+    assert!(bad(&["simulate", "--forward-dynamics", "aba"]).contains("--forward"));
+}
+
+#[test]
 fn constant_torque_is_applied_and_initial_state_from_the_command_line() {
     let doc = ok_json(&[
         "simulate",

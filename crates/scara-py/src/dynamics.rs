@@ -4,6 +4,7 @@
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
+use scara_core::simulate::ForwardDynamics;
 use scara_core::{
     aba_into, closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into,
     kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
@@ -16,7 +17,7 @@ use crate::compute::{
 use crate::errors::core_error;
 use crate::external::WrenchArgs;
 use crate::layout::transpose_square;
-use crate::model::friction_switch;
+use crate::model::{forward_method, friction_switch};
 use crate::robot::PyRobot;
 use crate::states::{common_batch, state_arg};
 
@@ -123,9 +124,10 @@ impl PyRobot {
     ///     friction: include joint friction (viscous and Coulomb, resisting
     ///         q̇); False leaves it out. Armature is always in D.
     ///     method: ``"crba"``, the composite-rigid-body mass matrix and a
-    ///         Cholesky solve (O(dof³); the default: measured as fast as or
-    ///         faster than ABA up to 7 axes), or ``"aba"``, the articulated-body
-    ///         algorithm (O(dof)); the same q̈ to rounding.
+    ///         Cholesky solve (O(dof³); the default), ``"aba"``, the
+    ///         articulated-body algorithm (O(dof)), or ``"auto"``, the faster
+    ///         for the robot's size as measured (CRBA up to 6 joints, ABA from
+    ///         7); the same q̈ to rounding.
     ///     out: keyword only: a float64 array of the result's shape,
     ///         C-contiguous and writeable, that the result is written into and
     ///         that is returned, instead of a new array. An argument may share
@@ -136,7 +138,7 @@ impl PyRobot {
     ///
     /// Raises:
     ///     DimensionError: an argument's shape is wrong.
-    ///     ValueError: ``method`` is neither ``"aba"`` nor ``"crba"``.
+    ///     ValueError: ``method`` is not ``"crba"``, ``"aba"`` or ``"auto"``.
     ///     RobotError: the mass matrix is singular (massless links without armature).
     #[pyo3(signature = (q, qd, tau, friction = true, method = "crba", *, out = None))]
     #[allow(clippy::too_many_arguments)]
@@ -151,30 +153,16 @@ impl PyRobot {
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
-        let by_aba = match method {
-            "aba" => true,
-            "crba" => false,
-            _ => {
-                let message = format!("method must be \"aba\" or \"crba\", not {method:?}");
-                return Err(pyo3::exceptions::PyValueError::new_err(message));
-            }
-        };
+        let model = self.model();
+        let by_aba = forward_method(method)?.for_dof(model.robot.dof()) == ForwardDynamics::Aba;
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
-        joint_vectors(
-            py,
-            &self.model(),
-            args,
-            Output::ACCELERATION,
-            PARALLEL_FROM_SLOW,
-            out,
-            |r, s, [q, qd, tau], out| {
-                if by_aba {
-                    aba_into(r, &mut s.ws, q, qd, tau, friction, out)
-                } else {
-                    forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
-                }
-            },
-        )
+        joint_vectors(py, &model, args, Output::ACCELERATION, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, tau], out| {
+            if by_aba {
+                aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+            } else {
+                forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+            }
+        })
     }
 
     /// Inverse dynamics by Euler-Lagrange in Uicker's 4×4 form,

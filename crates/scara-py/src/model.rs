@@ -2,7 +2,9 @@
 //! wraps scara-io's `LoadedRobot`: the model, its names, and what its file
 //! said beside it.
 
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use scara_core::simulate::ForwardDynamics;
 use scara_core::{Friction, Joint};
 use scara_io::{AnyRobot, LoadedRobot, SourceFormat};
 
@@ -19,6 +21,17 @@ pub fn friction_switch(friction: bool) -> Friction {
         Friction::Included
     } else {
         Friction::Excluded
+    }
+}
+
+/// The forward-dynamics algorithm a call's `method` names: ``"crba"``,
+/// ``"aba"``, or ``"auto"``, the faster for the robot's size.
+pub fn forward_method(method: &str) -> PyResult<ForwardDynamics> {
+    match method {
+        "crba" => Ok(ForwardDynamics::Crba),
+        "aba" => Ok(ForwardDynamics::Aba),
+        "auto" => Ok(ForwardDynamics::Fastest),
+        _ => Err(PyValueError::new_err(format!("method must be \"crba\", \"aba\" or \"auto\", not {method:?}"))),
     }
 }
 

@@ -6,14 +6,14 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use pyo3::prelude::*;
-use scara_core::simulate::{forward, prescribed_with, Integrator, TimeGrid};
+use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
 use scara_io::{LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, motion_error};
 use crate::limits::{self, check_signals, SIGNAL_SAMPLES};
-use crate::model::friction_switch;
+use crate::model::{forward_method, friction_switch};
 use crate::motion::motion_arg;
 use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
 use crate::robot::PyRobot;
@@ -138,6 +138,10 @@ impl PyRobot {
     ///         for velocities); None for scara's default, 1e-10.
     ///     friction: include joint friction (viscous and Coulomb) in the
     ///         simulated robot; armature is always included.
+    ///     method: how q̈ is computed: ``"auto"`` (the default), the faster
+    ///         for the robot's size as measured (CRBA and Cholesky up to 6
+    ///         joints, the articulated-body algorithm from 7), ``"crba"`` or
+    ///         ``"aba"``; the same motion to rounding.
     ///
     /// Returns:
     ///     a ``SimulationResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd`` and
@@ -147,9 +151,10 @@ impl PyRobot {
     /// Raises:
     ///     DimensionError: q0, qd0 or the torque input has the wrong size.
     ///     MotionError: duration, dt, integrator or tolerances not valid.
+    ///     ValueError: ``method`` is not ``"auto"``, ``"crba"`` or ``"aba"``.
     ///     IntegrationError: ``"dopri"`` cannot meet its tolerances.
     ///     RobotError: the mass matrix became singular.
-    #[pyo3(signature = (q0, qd0, duration, dt, torque = None, integrator = "rk4", rtol = None, atol = None, friction = true))]
+    #[pyo3(signature = (q0, qd0, duration, dt, torque = None, integrator = "rk4", rtol = None, atol = None, friction = true, method = "auto"))]
     #[allow(clippy::too_many_arguments)]
     fn simulate(
         &self,
@@ -163,7 +168,9 @@ impl PyRobot {
         rtol: Option<f64>,
         atol: Option<f64>,
         friction: bool,
+        method: &str,
     ) -> PyResult<Py<SimulationResult>> {
+        let method = forward_method(method)?;
         let model = self.model();
         let dof = model.robot.dof();
         let (q0, qd0) = (joint_vector(py, q0, "q0", dof)?, joint_vector(py, qd0, "qd0", dof)?);
@@ -179,7 +186,7 @@ impl PyRobot {
             let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
             let stats = with_scratch(|s| {
                 torque.with_input(robot, |input| {
-                    forward(robot, &mut s.ws, input, &q0, &qd0, grid, integrator, friction, |sample| {
+                    forward_by(robot, &mut s.ws, input, &q0, &qd0, grid, integrator, friction, method, |sample| {
                         stop.look(t.len())?;
                         t.push(sample.t);
                         let [q, qd, qdd, tau] = &mut series;

@@ -9,12 +9,14 @@ use serde::ser::{SerializeMap, SerializeSeq};
 use serde::{Serialize, Serializer};
 
 use scara_core::motion::Motion;
-use scara_core::simulate::{forward, prescribed_with, ForwardStats, Integrator, TimeGrid, TorqueInput};
+use scara_core::simulate::{
+    forward_by, prescribed_with, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput,
+};
 use scara_core::{Friction, JointType, Limits, Quantity, Robot, Workspace};
 use scara_io::builtin::SEED_DURATION;
 use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, RunSummary, TorqueSpec, CAPACITY};
 
-use crate::args::{IntegratorName, RunMethods, SimulateArgs};
+use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;
 use crate::cost::{lagrange_affordable, lagrange_left_out};
 use crate::failure::{core_failure, Failure};
@@ -402,7 +404,12 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     };
     check_memory(args, &grid, names.len(), dof)?;
     let mut record = Record::new(&names, grid.samples(), dof)?;
-    let plan = Plan { grid, friction, motion: &view, torque: setup.as_ref() };
+    let dynamics = match args.forward_dynamics.unwrap_or(ForwardDynamicsName::Auto) {
+        ForwardDynamicsName::Auto => ForwardDynamics::Fastest,
+        ForwardDynamicsName::Crba => ForwardDynamics::Crba,
+        ForwardDynamicsName::Aba => ForwardDynamics::Aba,
+    };
+    let plan = Plan { grid, friction, dynamics, motion: &view, torque: setup.as_ref() };
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
     let stats = if dof <= SMALL {
         let small = to_capacity::<CAPACITY, SMALL>(&loaded.robot).map_err(core_failure(&loaded))?;
@@ -495,6 +502,8 @@ pub const SMALL: usize = 8;
 struct Plan<'m> {
     grid: TimeGrid,
     friction: Friction,
+    /// How a forward run computes q̈.
+    dynamics: ForwardDynamics,
     motion: &'m dyn Motion,
     torque: Option<&'m (TorqueSpec, Integrator, JointState)>,
 }
@@ -544,7 +553,8 @@ impl Plan<'_> {
         record: &mut Record,
         bar: &ProgressBar,
     ) -> scara_core::Result<ForwardStats> {
-        forward(robot, ws, input, &initial.q, &initial.qd, self.grid, integrator, self.friction, |s| {
+        let (grid, friction, dynamics) = (self.grid, self.friction, self.dynamics);
+        forward_by(robot, ws, input, &initial.q, &initial.qd, grid, integrator, friction, dynamics, |s| {
             record.t.push(s.t);
             for (block, values) in record.blocks.iter_mut().zip([s.q, s.qd, s.qdd, s.tau]) {
                 block.1.extend_from_slice(values);

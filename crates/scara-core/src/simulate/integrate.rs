@@ -2,6 +2,7 @@
 //! function per integrator.
 
 use super::{positive, TimeGrid, TorqueInput};
+use crate::aba::aba_into;
 use crate::error::{Error, Quantity, Result};
 use crate::forward::forward_dynamics_into;
 use crate::friction::Friction;
@@ -99,11 +100,43 @@ fn combine<const N: usize>(out: &mut Phase<N>, n: usize, y: &Phase<N>, h: f64, t
     }
 }
 
+/// The algorithm a forward simulation computes q̈ by; the same q̈ to rounding.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ForwardDynamics {
+    /// The faster of the two for the robot's size, as measured by
+    /// `cargo bench -p scara-benches --bench derivatives` (`aba/…` against
+    /// `forward_dynamics_crba/…`): CRBA and Cholesky up to six joints, the
+    /// articulated-body algorithm from seven.
+    #[default]
+    Fastest,
+    /// The composite-rigid-body mass matrix and a Cholesky solve,
+    /// [`forward_dynamics_into`](crate::forward_dynamics_into), O(dof³).
+    Crba,
+    /// The articulated-body algorithm, [`aba_into`](crate::aba_into), O(dof).
+    Aba,
+}
+
+impl ForwardDynamics {
+    /// The most joints for which [`ForwardDynamics::Fastest`] is CRBA.
+    pub const CRBA_UP_TO: usize = 6;
+
+    /// Crba or Aba: what this choice is for a robot of `dof` joints.
+    pub fn for_dof(self, dof: usize) -> Self {
+        match self {
+            ForwardDynamics::Fastest if dof <= Self::CRBA_UP_TO => ForwardDynamics::Crba,
+            ForwardDynamics::Fastest => ForwardDynamics::Aba,
+            chosen => chosen,
+        }
+    }
+}
+
 /// The state derivative (q̇, q̈) of a robot under a torque input.
 struct Dynamics<'r, 'i, const N: usize, I> {
     robot: &'r Robot<N>,
     input: &'i mut I,
     friction: Friction,
+    /// Crba or Aba.
+    method: ForwardDynamics,
     evaluations: usize,
 }
 
@@ -120,7 +153,10 @@ impl<const N: usize, I: TorqueInput<N>> Dynamics<'_, '_, N, I> {
     ) -> Result<()> {
         self.evaluations += 1;
         self.input.torque(ws, t, q, qd, tau)?;
-        forward_dynamics_into(self.robot, ws, q, qd, tau, self.friction, qdd)
+        match self.method {
+            ForwardDynamics::Aba => aba_into(self.robot, ws, q, qd, tau, self.friction, qdd),
+            _ => forward_dynamics_into(self.robot, ws, q, qd, tau, self.friction, qdd),
+        }
     }
 
     /// The derivative of y = (q, q̇) at t.
@@ -233,7 +269,8 @@ fn finite_step<const N: usize>(step: Result<Phase<N>>, n: usize, t: f64, h: f64)
 /// Forward simulation: integrates q̈ = D⁻¹(τ − h − g − friction) from (q0, q̇0)
 /// at the grid's start, under `input`, and hands `sink` the state at every
 /// grid time. The fixed-step integrators step by the grid's dt; the adaptive
-/// one chooses its steps and lands on every grid time.
+/// one chooses its steps and lands on every grid time. q̈ is computed by
+/// [`ForwardDynamics::Fastest`]; [`forward_by`] takes the algorithm.
 ///
 /// # Errors
 /// [`Error::NonFinite`] for an initial state or torque that is not finite;
@@ -251,6 +288,26 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
     grid: TimeGrid,
     integrator: Integrator,
     friction: Friction,
+    sink: impl FnMut(&ForwardSample<'_>) -> Result<()>,
+) -> Result<ForwardStats> {
+    forward_by(robot, ws, input, q0, qd0, grid, integrator, friction, ForwardDynamics::Fastest, sink)
+}
+
+/// [`forward`], with q̈ computed by `method`.
+///
+/// # Errors
+/// As [`forward`].
+#[allow(clippy::too_many_arguments)]
+pub fn forward_by<const N: usize, I: TorqueInput<N>>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    input: &mut I,
+    q0: &[f64],
+    qd0: &[f64],
+    grid: TimeGrid,
+    integrator: Integrator,
+    friction: Friction,
+    method: ForwardDynamics,
     mut sink: impl FnMut(&ForwardSample<'_>) -> Result<()>,
 ) -> Result<ForwardStats> {
     let n = robot.dof();
@@ -260,7 +317,7 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
         positive(Quantity::Tolerance, rtol)?;
         positive(Quantity::Tolerance, atol)?;
     }
-    let mut f = Dynamics { robot, input, friction, evaluations: 0 };
+    let mut f = Dynamics { robot, input, friction, method: method.for_dof(n), evaluations: 0 };
     let mut stats = ForwardStats::default();
     let mut y = Phase::ZERO;
     y.q[..n].copy_from_slice(q0);

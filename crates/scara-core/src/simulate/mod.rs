@@ -5,7 +5,7 @@
 
 mod integrate;
 
-pub use integrate::{forward, ForwardSample, ForwardStats, Integrator};
+pub use integrate::{forward, forward_by, ForwardDynamics, ForwardSample, ForwardStats, Integrator};
 
 use crate::closed_form::{closed_form_into, ScaraParameters};
 use crate::error::{check_finite_output, Error, Quantity, Result};

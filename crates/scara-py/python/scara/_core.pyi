@@ -485,7 +485,7 @@ class Robot:
         qd: ArrayLike,
         tau: ArrayLike,
         friction: bool = True,
-        method: Literal["aba", "crba"] = "crba",
+        method: Literal["crba", "aba", "auto"] = "crba",
         *, out: Optional[NDArray[np.float64]] = None,
     ) -> NDArray[np.float64]: ...
     def rnea_derivatives(
@@ -514,6 +514,7 @@ class Robot:
         rtol: Optional[float] = None,
         atol: Optional[float] = None,
         friction: bool = True,
+        method: Literal["auto", "crba", "aba"] = "auto",
     ) -> SimulationResult: ...
     def regressor(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, friction: bool = True) -> NDArray[np.float64]: ...
     def parameters(self, friction: bool = True) -> NDArray[np.float64]: ...
