@@ -72,6 +72,11 @@ impl Output {
         Output { quantity: Some(quantity), label: quantity.name(), layout: Layout::Whole }
     }
 
+    /// A 6 × dof Jacobian (or its time derivative), joint j's in column j.
+    pub const fn jacobian(dof: usize) -> Output {
+        Output { quantity: Some(Quantity::Jacobian), label: Quantity::Jacobian.name(), layout: Layout::Columns(dof) }
+    }
+
     /// A result the core has no quantity for (an energy), named `label`.
     pub const fn whole(label: &'static str) -> Output {
         Output { quantity: None, label, layout: Layout::Whole }

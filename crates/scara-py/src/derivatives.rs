@@ -4,32 +4,45 @@
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
-use scara_core::{forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity};
+use scara_core::{
+    forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult,
+};
+use scara_io::{AnyRobot, LoadedRobot};
 
 use crate::batch::Scratch;
-use crate::compute::{compute, compute_parts, Layout, Output, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW};
+use crate::compute::{compute, compute_parts, Output, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW};
 use crate::frames::parse_frame;
-use crate::layout::{to_row_major, transpose_square};
+use crate::kinematics::six_by_dof;
+use crate::layout::transpose_square;
 use crate::model::friction_switch;
 use crate::robot::PyRobot;
 
-/// Splits one state's output into three dof × dof matrices, which the core
-/// fills column-major; `finish` turns the first two (not symmetric) row-major.
-fn three_squares(out: &mut [f64], dof: usize) -> [&mut [f64]; 3] {
-    let (a, rest) = out.split_at_mut(dof * dof);
-    let (b, c) = rest.split_at_mut(dof * dof);
-    [a, b, c]
-}
-
-/// A dof × dof column-major view of `m`.
-fn view(m: &mut [f64], dof: usize) -> DMatrixViewMut<'_, f64> {
-    DMatrixViewMut::from_slice(m, dof, dof)
-}
-
-fn finish(matrices: [&mut [f64]; 3], dof: usize) {
-    for m in matrices {
-        transpose_square(m, dof);
-    }
+/// Runs `kernel` on each state of `args`, into three dof × dof matrices of
+/// `quantities`, and returns them as a tuple of arrays, (dof, dof) or (N,
+/// dof, dof) each, row-major (the core fills them column-major).
+fn three_matrices<'py, F>(
+    py: Python<'py>,
+    model: &LoadedRobot,
+    args: [(&Bound<'py, PyAny>, &str); 3],
+    quantities: [Quantity; 3],
+    kernel: F,
+) -> PyResult<Bound<'py, PyTuple>>
+where
+    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; 3], [DMatrixViewMut<'_, f64>; 3]) -> CoreResult<()> + Sync,
+{
+    let dof = model.robot.dof();
+    let square = [dof, dof];
+    let parts = quantities.map(|quantity| (&square[..], Output::blocks(quantity, dof)));
+    let results = compute_parts(py, model, args, parts, PARALLEL_FROM_SLOW, |r, s, state, out| {
+        let (a, rest) = out.split_at_mut(dof * dof);
+        let (b, c) = rest.split_at_mut(dof * dof);
+        kernel(r, s, state, [&mut *a, &mut *b, &mut *c].map(|m| DMatrixViewMut::from_slice(m, dof, dof)))?;
+        for m in [a, b, c] {
+            transpose_square(m, dof);
+        }
+        Ok(())
+    })?;
+    PyTuple::new(py, results)
 }
 
 #[pymethods]
@@ -57,23 +70,12 @@ impl PyRobot {
         qdd: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let model = self.model();
-        let dof = model.robot.dof();
         let friction = friction_switch(friction);
-        let square = [dof, dof];
-        let parts: [(&[usize], Output); 3] = [
-            (&square, Output::blocks(Quantity::Torque, dof)),
-            (&square, Output::blocks(Quantity::Torque, dof)),
-            (&square, Output::blocks(Quantity::MassMatrix, dof)),
-        ];
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        let results = compute_parts(py, &model, args, parts, PARALLEL_FROM_SLOW, |r, s, [q, qd, qdd], out| {
-            let [a, b, c] = three_squares(out, dof);
-            rnea_derivatives_into(r, &mut s.ws, q, qd, qdd, friction, view(a, dof), view(b, dof), view(c, dof))?;
-            finish([a, b, c], dof);
-            Ok(())
-        })?;
-        PyTuple::new(py, results)
+        let quantities = [Quantity::Torque, Quantity::Torque, Quantity::MassMatrix];
+        three_matrices(py, &self.model(), args, quantities, |r, s, [q, qd, qdd], [a, b, c]| {
+            rnea_derivatives_into(r, &mut s.ws, q, qd, qdd, friction, a, b, c)
+        })
     }
 
     /// The derivatives of forward dynamics at (q, q̇, τ): with q̈ =
@@ -99,33 +101,12 @@ impl PyRobot {
         tau: &Bound<'py, PyAny>,
         friction: bool,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let model = self.model();
-        let dof = model.robot.dof();
         let friction = friction_switch(friction);
-        let square = [dof, dof];
-        let parts: [(&[usize], Output); 3] = [
-            (&square, Output::blocks(Quantity::Acceleration, dof)),
-            (&square, Output::blocks(Quantity::Acceleration, dof)),
-            (&square, Output::blocks(Quantity::MassMatrix, dof)),
-        ];
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
-        let results = compute_parts(py, &model, args, parts, PARALLEL_FROM_SLOW, |r, s, [q, qd, tau], out| {
-            let [a, b, c] = three_squares(out, dof);
-            forward_dynamics_derivatives_into(
-                r,
-                &mut s.ws,
-                q,
-                qd,
-                tau,
-                friction,
-                view(a, dof),
-                view(b, dof),
-                view(c, dof),
-            )?;
-            finish([a, b, c], dof);
-            Ok(())
-        })?;
-        PyTuple::new(py, results)
+        let quantities = [Quantity::Acceleration, Quantity::Acceleration, Quantity::MassMatrix];
+        three_matrices(py, &self.model(), args, quantities, |r, s, [q, qd, tau], [a, b, c]| {
+            forward_dynamics_derivatives_into(r, &mut s.ws, q, qd, tau, friction, a, b, c)
+        })
     }
 
     /// The time derivative J̇(q, q̇) of ``jacobian``'s world-aligned
@@ -155,18 +136,9 @@ impl PyRobot {
         let model = self.model();
         let frame = parse_frame(py, &model, frame)?;
         let dof = model.robot.dof();
-        let output = Output {
-            quantity: Some(Quantity::Jacobian),
-            label: Quantity::Jacobian.name(),
-            layout: Layout::Columns(dof),
-        };
         let args = [(q, "q"), (qd, "qd")];
-        compute(py, &model, args, &[6, dof], output, PARALLEL_FROM_FAST, None, |r, s, [q, qd], out| {
-            let Scratch { ws, matrix, .. } = s;
-            let matrix = &mut matrix[..6 * dof];
-            jacobian_dot_into(r, ws, q, qd, frame, DMatrixViewMut::from_slice(matrix, 6, dof))?;
-            to_row_major(matrix, 6, dof, out);
-            Ok(())
+        compute(py, &model, args, &[6, dof], Output::jacobian(dof), PARALLEL_FROM_FAST, None, |r, s, [q, qd], out| {
+            six_by_dof(s, dof, out, |ws, j| jacobian_dot_into(r, ws, q, qd, frame, j))
         })
     }
 }

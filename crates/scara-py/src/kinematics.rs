@@ -3,10 +3,11 @@
 
 use pyo3::prelude::*;
 use scara_core::nalgebra::DMatrixViewMut;
-use scara_core::{forward_kinematics_into, frame_pose_into, jacobian_into, Quantity};
+use scara_core::{forward_kinematics_into, frame_pose_into, jacobian_into, Quantity, Result as CoreResult, Workspace};
+use scara_io::CAPACITY;
 
 use crate::batch::Scratch;
-use crate::compute::{compute, Layout, Output, PARALLEL_FROM_FAST};
+use crate::compute::{compute, Output, PARALLEL_FROM_FAST};
 use crate::frames::parse_frame;
 use crate::layout::to_row_major;
 use crate::robot::PyRobot;
@@ -129,17 +130,23 @@ impl PyRobot {
         let model = self.model();
         let frame = parse_frame(py, &model, frame)?;
         let dof = model.robot.dof();
-        let output = Output {
-            quantity: Some(Quantity::Jacobian),
-            label: Quantity::Jacobian.name(),
-            layout: Layout::Columns(dof),
-        };
-        compute(py, &model, [(q, "q")], &[6, dof], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
-            let Scratch { ws, matrix, .. } = s;
-            let matrix = &mut matrix[..6 * dof];
-            jacobian_into(r, ws, q, frame, DMatrixViewMut::from_slice(matrix, 6, dof))?;
-            to_row_major(matrix, 6, dof, out);
-            Ok(())
+        compute(py, &model, [(q, "q")], &[6, dof], Output::jacobian(dof), PARALLEL_FROM_FAST, out, |r, s, [q], out| {
+            six_by_dof(s, dof, out, |ws, j| jacobian_into(r, ws, q, frame, j))
         })
     }
+}
+
+/// A 6 × dof matrix (a Jacobian or its time derivative) that `fill` writes
+/// column-major into the scratch, copied row-major into `out`.
+pub fn six_by_dof(
+    scratch: &mut Scratch,
+    dof: usize,
+    out: &mut [f64],
+    fill: impl FnOnce(&mut Workspace<CAPACITY>, DMatrixViewMut<'_, f64>) -> CoreResult<()>,
+) -> CoreResult<()> {
+    let Scratch { ws, matrix, .. } = scratch;
+    let matrix = &mut matrix[..6 * dof];
+    fill(ws, DMatrixViewMut::from_slice(matrix, 6, dof))?;
+    to_row_major(matrix, 6, dof, out);
+    Ok(())
 }
