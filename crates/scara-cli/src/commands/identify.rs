@@ -57,6 +57,23 @@ pub struct IdentifyReport {
     warnings: Vec<String>,
 }
 
+impl IdentifyReport {
+    /// The base parameters, a row each: name, estimate, std dev, std dev %, prior; under `header`.
+    fn parameter_table(&self, header: [&str; 5]) -> Table {
+        let mut table = Table::new(header);
+        for e in &self.base_parameters {
+            table.row(vec![
+                Cell::Text(e.name.clone()),
+                Cell::Number(e.estimate),
+                Cell::Number(e.std_dev),
+                Cell::Number(e.relative_std_dev),
+                Cell::Number(e.prior),
+            ]);
+        }
+        table
+    }
+}
+
 impl Report for IdentifyReport {
     fn text(&self) -> Text {
         let mut text = Text::default();
@@ -69,17 +86,7 @@ impl Report for IdentifyReport {
             if self.friction { "included" } else { "excluded" },
             fixed(self.condition_number)
         ));
-        let mut table = Table::new(["base parameter", "estimate", "std dev", "std dev %", "robot file"]);
-        for e in &self.base_parameters {
-            table.row(vec![
-                Cell::Text(e.name.clone()),
-                Cell::Number(e.estimate),
-                Cell::Number(e.std_dev),
-                Cell::Number(e.relative_std_dev),
-                Cell::Number(e.prior),
-            ]);
-        }
-        text.table(table);
+        text.table(self.parameter_table(["base parameter", "estimate", "std dev", "std dev %", "robot file"]));
         let mut joints = Table::new(["joint", "residual RMS", "weight"]);
         for j in &self.joints {
             joints.row(vec![Cell::Text(j.name.clone()), Cell::Number(j.residual_rms), Cell::Number(j.weight)]);
@@ -89,17 +96,7 @@ impl Report for IdentifyReport {
     }
 
     fn csv(&self) -> Table {
-        let mut table = Table::new(["base_parameter", "estimate", "std_dev", "relative_std_dev_percent", "prior"]);
-        for e in &self.base_parameters {
-            table.row(vec![
-                Cell::Text(e.name.clone()),
-                Cell::Number(e.estimate),
-                Cell::Number(e.std_dev),
-                Cell::Number(e.relative_std_dev),
-                Cell::Number(e.prior),
-            ]);
-        }
-        table
+        self.parameter_table(["base_parameter", "estimate", "std_dev", "relative_std_dev_percent", "prior"])
     }
 
     fn warnings(&self) -> &[String] {
