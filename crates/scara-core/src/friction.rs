@@ -21,16 +21,15 @@ pub enum Friction {
 }
 
 /// The Coulomb torque at speed `v`: `coulomb[0]` moving forward,
-/// `coulomb[1]` (signed, ≤ 0) moving back, nothing at rest.
+/// `coulomb[1]` (signed, ≤ 0) moving back, nothing at rest. Written as two
+/// selections and a sum, so that it compiles without a branch: the sign of
+/// measured or sampled speeds is random, and a branch on it is mispredicted
+/// half the time.
 #[inline(always)]
 fn coulomb(v: f64, coulomb: [f64; 2]) -> f64 {
-    if v > 0.0 {
-        coulomb[0]
-    } else if v < 0.0 {
-        coulomb[1]
-    } else {
-        0.0
-    }
+    let forward = if v > 0.0 { coulomb[0] } else { 0.0 };
+    let back = if v < 0.0 { coulomb[1] } else { 0.0 };
+    forward + back
 }
 
 /// Adds each joint's friction torque, its own and its drive's reflected
