@@ -25,7 +25,8 @@ const LIMIT: f64 = 524288.0 * core::f64::consts::FRAC_PI_2;
 /// the nearest integer.
 const ROUND: f64 = 6755399441055744.0;
 
-/// 1/n! for the odd n from 3 to 17 (sin) and the even n from 4 to 16 (cos).
+/// 1/n! for the odd n from 3 to 17 (sin) and the even n from 4 to 16 (cos,
+/// its last coefficient zero).
 const SIN: [f64; 8] = [
     -1.0 / 6.0,
     1.0 / 120.0,
@@ -36,7 +37,7 @@ const SIN: [f64; 8] = [
     -1.0 / 1307674368000.0,
     1.0 / 355687428096000.0,
 ];
-const COS: [f64; 7] = [
+const COS: [f64; 8] = [
     1.0 / 24.0,
     -1.0 / 720.0,
     1.0 / 40320.0,
@@ -44,13 +45,19 @@ const COS: [f64; 7] = [
     1.0 / 479001600.0,
     -1.0 / 87178291200.0,
     1.0 / 20922789888000.0,
+    0.0,
 ];
 
-/// Σ cₙ zⁿ by Horner's rule.
+/// c₀ + c₁z + … + c₇z⁷ by Estrin's scheme, (c₀ + c₁z) + z²(c₂ + c₃z) +
+/// z⁴((c₄ + c₅z) + z²(c₆ + c₇z)): its chain of dependent operations is
+/// half as long as Horner's rule's, and the sin and cos of the joint angles
+/// are on the critical path of every algorithm.
 #[inline(always)]
-fn polynomial<T: Lanes, const K: usize>(z: T, c: &[f64; K]) -> T {
-    let Some((last, rest)) = c.split_last() else { return T::zero() };
-    rest.iter().rev().fold(T::splat(*last), |sum, &c| sum * z + T::splat(c))
+fn polynomial<T: Lanes>(z: T, c: &[f64; 8]) -> T {
+    let [c0, c1, c2, c3, c4, c5, c6, c7] = c.map(T::splat);
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    ((c0 + c1 * z) + z2 * (c2 + c3 * z)) + z4 * ((c4 + c5 * z) + z2 * (c6 + c7 * z))
 }
 
 /// The nearest integer to x (|x| < 2⁵¹), ties to even.
