@@ -34,10 +34,10 @@ fn coulomb(v: f64, coulomb: [f64; 2]) -> f64 {
 
 /// Adds each joint's friction torque, its own and its drive's reflected
 /// (see [`Joint::total_friction`](crate::model::Joint::total_friction)),
-/// to `tau` when `friction` says so.
+/// to `tau` when `friction` says so and some joint has friction.
 #[inline(always)]
 pub(crate) fn add_friction<const N: usize>(robot: &Robot<N>, friction: Friction, qd: &[f64], tau: &mut [f64]) {
-    if friction == Friction::Excluded {
+    if friction == Friction::Excluded || robot.frictionless() {
         return;
     }
     for (i, body) in robot.bodies().iter().enumerate() {

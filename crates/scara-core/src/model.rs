@@ -500,6 +500,8 @@ pub struct Robot<const N: usize> {
     payload: Link,
     /// Gravity in frame 0, derived from `gravity` and `base`.
     gravity_base: Vector3<f64>,
+    /// Whether no joint has friction, so that a call that includes it may skip it.
+    frictionless: bool,
 }
 
 const TOLERANCE: f64 = 1e-9;
@@ -670,6 +672,7 @@ impl<const N: usize> Robot<N> {
             tool_parent: joints.len() - 1,
             payload: Link::default(),
             gravity_base: Vector3::new(0.0, 0.0, -STANDARD_GRAVITY),
+            frictionless: true,
         };
         for (i, joint) in joints.iter().enumerate() {
             validate_joint(i, joint)?;
@@ -684,6 +687,7 @@ impl<const N: usize> Robot<N> {
         for i in 0..self.dof {
             self.bodies[i] = self.body(i);
         }
+        self.frictionless = self.bodies().iter().all(|b| b.friction == JointFriction::default());
     }
 
     fn body(&self, i: usize) -> Body {
@@ -858,6 +862,11 @@ impl<const N: usize> Robot<N> {
     /// The payload at the tool, in the tool frame (massless by default).
     pub fn payload(&self) -> Link {
         self.payload
+    }
+
+    /// Whether no joint has friction, its own or its drive's.
+    pub(crate) fn frictionless(&self) -> bool {
+        self.frictionless
     }
 
     pub(crate) fn bodies(&self) -> &[Body] {
