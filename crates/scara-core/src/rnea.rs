@@ -105,10 +105,13 @@ fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut LinkQuantities<N, 
                 JointType::Revolute => n.z,
                 JointType::Prismatic => f.z,
             };
-        passed = b.parent.map(|parent| {
-            let f = to_parent_frame(b, s.cos_sin[i], &f);
-            (parent, f, to_parent_frame(b, s.cos_sin[i], &n) + s.p[i].cross(&f))
-        });
+        passed = match b.parent {
+            Some(parent) => {
+                let f = to_parent_frame(b, s.cos_sin[i], &f);
+                Some((parent, f, to_parent_frame(b, s.cos_sin[i], &n) + s.p[i].cross(&f)))
+            }
+            None => None,
+        };
     }
 }
 
@@ -374,7 +377,8 @@ mod batch {
             // Joint i of state first + l goes to lane l of lanes[·][i].
             for (input, values) in [q, qd, qdd].iter().zip(&mut lanes) {
                 for (i, value) in values.iter_mut().enumerate().take(dof) {
-                    *value = simba::simd::AutoSimd([0, 1, 2, 3].map(|l| input[(first + l) * dof + i]));
+                    let at = first * dof + i;
+                    *value = simba::simd::AutoSimd([input[at], input[at + dof], input[at + 2 * dof], input[at + 3 * dof]]);
                 }
             }
             let [lq, lqd, lqdd, ltau] = &mut lanes;

@@ -54,10 +54,10 @@ const COS: [f64; 8] = [
 /// are on the critical path of every algorithm.
 #[inline(always)]
 fn polynomial<T: Lanes>(z: T, c: &[f64; 8]) -> T {
-    let [c0, c1, c2, c3, c4, c5, c6, c7] = c.map(T::splat);
+    let pair = |k: usize| T::splat(c[k]) + T::splat(c[k + 1]) * z;
     let z2 = z * z;
     let z4 = z2 * z2;
-    ((c0 + c1 * z) + z2 * (c2 + c3 * z)) + z4 * ((c4 + c5 * z) + z2 * (c6 + c7 * z))
+    (pair(0) + z2 * pair(2)) + z4 * (pair(4) + z2 * pair(6))
 }
 
 /// The nearest integer to x (|x| < 2⁵¹), ties to even.
