@@ -54,10 +54,17 @@ const COS: [f64; 8] = [
 /// are on the critical path of every algorithm.
 #[inline(always)]
 fn polynomial<T: Lanes>(z: T, c: &[f64; 8]) -> T {
-    let pair = |k: usize| T::splat(c[k]) + T::splat(c[k + 1]) * z;
     let z2 = z * z;
     let z4 = z2 * z2;
-    (pair(0) + z2 * pair(2)) + z4 * (pair(4) + z2 * pair(6))
+    let (low, high) =
+        (linear(c[0], c[1], z) + z2 * linear(c[2], c[3], z), linear(c[4], c[5], z) + z2 * linear(c[6], c[7], z));
+    low + z4 * high
+}
+
+/// a + b z.
+#[inline(always)]
+fn linear<T: Lanes>(a: f64, b: f64, z: T) -> T {
+    T::splat(a) + T::splat(b) * z
 }
 
 /// The nearest integer to x (|x| < 2⁵¹), ties to even.
