@@ -385,6 +385,21 @@ fn coulomb_friction_takes_the_side_of_the_motion() {
 }
 
 #[test]
+fn friction_on_one_drive_alone_is_not_skipped() {
+    // A robot without friction skips the friction loop; one motor's Coulomb
+    // friction on the last of two joints is enough to keep it.
+    let rigid = Joint::dh(JointType::Revolute, 0.0, 0.0, 0.3, 0.0).with_link(Link::point_mass(1.0, Vector3::zeros()));
+    let geared = rigid.with_drive(Drive { gear_ratio: 5.0, motor_coulomb: [0.02, -0.02], ..Drive::default() });
+    let robot: Robot<2> = Robot::chain(&[rigid, geared]).unwrap();
+    let frictionless: Robot<2> = Robot::chain(&[rigid, rigid]).unwrap();
+    let (q, qd, qdd) = ([0.3, -0.2], [0.5, -1.5], [0.1, 0.2]);
+    let with = rnea_of(&robot, &q, &qd, &qdd, Friction::Included);
+    let without = rnea_of(&frictionless, &q, &qd, &qdd, Friction::Included);
+    assert_eq!(with[0], without[0]);
+    assert_eq!(with[1], without[1] - 5.0 * 0.02);
+}
+
+#[test]
 fn drives_that_no_motor_has_are_refused() {
     let base = Joint::dh(JointType::Revolute, 0.0, 0.0, 0.3, 0.0).with_link(Link::point_mass(1.0, Vector3::zeros()));
     let second = |d: Drive| [base, base.with_drive(d)];

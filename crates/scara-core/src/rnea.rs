@@ -378,7 +378,8 @@ mod batch {
             for (input, values) in [q, qd, qdd].iter().zip(&mut lanes) {
                 for (i, value) in values.iter_mut().enumerate().take(dof) {
                     let at = first * dof + i;
-                    *value = simba::simd::AutoSimd([input[at], input[at + dof], input[at + 2 * dof], input[at + 3 * dof]]);
+                    *value =
+                        simba::simd::AutoSimd([input[at], input[at + dof], input[at + 2 * dof], input[at + 3 * dof]]);
                 }
             }
             let [lq, lqd, lqdd, ltau] = &mut lanes;
