@@ -79,39 +79,21 @@ pub(crate) fn outward<const N: usize, T: Lanes>(
 /// Inward iterations: from the leaves in, τᵢ is n·z (revolute) or f·z
 /// (prismatic) plus the rotor's Iₐ q̈ᵢ, and each link passes R f and
 /// R n + P × R f to its parent.
-///
-/// What a link passes to the link just before it (its parent in a chain)
-/// stays in registers; a branch of a tree adds it to its parent's f and n in
-/// memory. The sums are made in the same order either way.
 #[inline(always)]
 fn inward<const N: usize, T: Lanes>(robot: &Robot<N>, s: &mut LinkQuantities<N, T>, qdd: &[T], tau: &mut [T]) {
-    let mut passed: Option<(usize, Vector3<T>, Vector3<T>)> = None;
     for (i, b) in robot.bodies().iter().enumerate().rev() {
-        let (mut f, mut n) = (s.f[i], s.n[i]);
-        match passed {
-            Some((parent, from_child, moment)) if parent == i => {
-                f += from_child;
-                n += moment;
-            }
-            Some((parent, from_child, moment)) => {
-                s.f[parent] += from_child;
-                s.n[parent] += moment;
-            }
-            None => {}
-        }
         let rotor = T::splat(b.armature) * qdd[i];
         tau[i] = rotor
             + match b.kind {
-                JointType::Revolute => n.z,
-                JointType::Prismatic => f.z,
+                JointType::Revolute => s.n[i].z,
+                JointType::Prismatic => s.f[i].z,
             };
-        passed = match b.parent {
-            Some(parent) => {
-                let f = to_parent_frame(b, s.cos_sin[i], &f);
-                Some((parent, f, to_parent_frame(b, s.cos_sin[i], &n) + s.p[i].cross(&f)))
-            }
-            None => None,
-        };
+        if let Some(parent) = b.parent {
+            let f = to_parent_frame(b, s.cos_sin[i], &s.f[i]);
+            let n = to_parent_frame(b, s.cos_sin[i], &s.n[i]) + s.p[i].cross(&f);
+            s.f[parent] += f;
+            s.n[parent] += n;
+        }
     }
 }
 
