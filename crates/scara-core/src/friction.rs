@@ -26,7 +26,7 @@ pub enum Friction {
 /// measured or sampled speeds is random, and a branch on it is mispredicted
 /// half the time.
 #[inline(always)]
-fn coulomb(v: f64, coulomb: [f64; 2]) -> f64 {
+pub(crate) fn coulomb(v: f64, coulomb: [f64; 2]) -> f64 {
     let forward = if v > 0.0 { coulomb[0] } else { 0.0 };
     let back = if v < 0.0 { coulomb[1] } else { 0.0 };
     forward + back

@@ -40,7 +40,7 @@
 use nalgebra::{DMatrixViewMut, Matrix3, Vector3};
 
 use crate::error::{Quantity, Result};
-use crate::friction::Friction;
+use crate::friction::{coulomb, Friction};
 use crate::kinematics::update_joint_transforms;
 use crate::model::{check_len, JointType, Link, Robot};
 use crate::rnea::outward;
@@ -109,17 +109,6 @@ pub fn parameters_into<const N: usize>(robot: &Robot<N>, friction: Friction, out
         }
     }
     Ok(())
-}
-
-/// sign(v), 0 at rest, as the RNEA's Coulomb friction.
-fn sign(v: f64) -> f64 {
-    if v > 0.0 {
-        1.0
-    } else if v < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
 }
 
 /// The joint-torque regressor Y(q, q̇, q̈) without allocation: `out`, dof ×
@@ -209,7 +198,8 @@ pub fn regressor_into<const N: usize>(
             Friction::Included => {
                 let at = drives + 3 * i;
                 out[(i, at)] = qd[i];
-                out[(i, at + 1)] = sign(qd[i]);
+                // sign(q̇), 0 at rest: the RNEA's Coulomb rule with f_c = 1 both ways.
+                out[(i, at + 1)] = coulomb(qd[i], [1.0, -1.0]);
                 out[(i, at + 2)] = qdd[i];
             }
             Friction::Excluded => out[(i, drives + i)] = qdd[i],
