@@ -7,10 +7,10 @@
 mod common;
 
 use common::{assert_close, pose, random_robot, rng, state, CAP};
-use scara_core::nalgebra::DMatrix;
+use scara_core::nalgebra::{DMatrix, Translation3, Vector3};
 use scara_core::{
     aba_into, crba_into, forward_dynamics_derivatives_into, forward_dynamics_into, jacobian_dot_into, jacobian_into,
-    rnea_derivatives_into, rnea_into, Frame, Friction, Robot, Workspace,
+    rnea_derivatives_into, rnea_into, Frame, Friction, Joint, Robot, Workspace,
 };
 
 const H: f64 = 1e-6;
@@ -175,5 +175,47 @@ fn jacobian_dot_is_the_time_derivative_of_the_jacobian() {
             let by_differences = (at(H, &mut ws) - at(-H, &mut ws)) / (2.0 * H);
             close(&dot, &by_differences, 1e-6, &format!("robot {k}: J̇ of {frame:?}"));
         }
+    }
+}
+
+/// The same robot with its root joints moved `offset` from frame 0's origin.
+fn moved(robot: &Robot<CAP>, offset: Vector3<f64>) -> Robot<CAP> {
+    let joints: Vec<Joint> = robot
+        .joints()
+        .iter()
+        .map(|j| match j.parent {
+            None => Joint { placement: Translation3::from(offset) * j.placement, ..*j },
+            Some(_) => *j,
+        })
+        .collect();
+    Robot::tree(&joints).unwrap().with_base(robot.base()).unwrap().with_gravity(robot.gravity()).unwrap()
+}
+
+/// Joint-space dynamics does not depend on where the robot stands in frame 0,
+/// and the frame-0 algorithms must not lose digits to that distance (a
+/// robot a kilometre out put errors of 1e-7 into ABA's q̈ when the spatial
+/// quantities were taken about frame 0's origin).
+#[test]
+fn a_robot_far_from_frame_0_has_the_same_forward_dynamics_and_derivatives() {
+    let mut r = rng(5);
+    let mut ws = Workspace::new();
+    for (k, robot) in robots().iter().enumerate() {
+        let far = moved(robot, Vector3::new(1000.0, -700.0, 400.0));
+        let n = robot.dof();
+        let (q, qd, tau) = state(&mut r, n);
+        let mut dynamics = |robot: &Robot<CAP>| {
+            let mut qdd = vec![0.0; n];
+            aba_into(robot, &mut ws, &q, &qd, &tau, Friction::Included, &mut qdd).unwrap();
+            let (mut dq, mut dqd, mut m) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+            let (dq_view, dqd_view, m_view) = (dq.as_view_mut(), dqd.as_view_mut(), m.as_view_mut());
+            rnea_derivatives_into(robot, &mut ws, &q, &qd, &qdd, Friction::Included, dq_view, dqd_view, m_view)
+                .unwrap();
+            (qdd, dq, dqd)
+        };
+        let (qdd, dq, dqd) = dynamics(robot);
+        let (far_qdd, far_dq, far_dqd) = dynamics(&far);
+        assert_close(&far_qdd, &qdd, 1e-11, &format!("robot {k}: ABA's q̈ far out"));
+        close(&far_dq, &dq, 1e-11, &format!("robot {k}: dtau/dq far out"));
+        close(&far_dqd, &dqd, 1e-11, &format!("robot {k}: dtau/dqd far out"));
     }
 }

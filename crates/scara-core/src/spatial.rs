@@ -1,11 +1,12 @@
-//! Spatial (6-D) vectors and inertias in one fixed frame, frame 0, about its
-//! origin (Featherstone, *Rigid Body Dynamics Algorithms*, ch. 2): the
+//! Spatial (6-D) vectors and inertias in one fixed frame, frame 0's axes
+//! about a fixed reference point, the first joint frame's origin at q = 0
+//! (Featherstone, *Rigid Body Dynamics Algorithms*, ch. 2): the
 //! quantities the articulated-body algorithm and the derivatives of inverse
 //! dynamics are written in. In one fixed frame a joint's motion changes no
 //! other body's coordinates, so composite and articulated bodies add up
 //! without transforms.
 //!
-//! | symbol | meaning, frame 0 coordinates, about its origin              |
+//! | symbol | meaning, frame 0 coordinates, about the reference point     |
 //! |--------|-------------------------------------------------------------|
 //! | Sᵢ     | joint i's motion subspace: (z, o × z) revolute, (0, z) prismatic |
 //! | vᵢ, aᵢ | spatial velocity and acceleration of link i (a₀ = (0, −g))  |
@@ -20,14 +21,14 @@ use core::ops::{Add, AddAssign, Mul, Neg, Sub};
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
-/// A spatial motion vector (ω, v): v the velocity of the point at frame 0's origin.
+/// A spatial motion vector (ω, v): v the velocity of the point at the reference point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Motion {
     pub w: Vector3<f64>,
     pub v: Vector3<f64>,
 }
 
-/// A spatial force vector (n, f): n the moment about frame 0's origin.
+/// A spatial force vector (n, f): n the moment about the reference point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Force {
     pub n: Vector3<f64>,
@@ -100,8 +101,8 @@ macro_rules! linear {
 linear!(Motion, w, v);
 linear!(Force, n, f);
 
-/// A (composite) body's spatial inertia about frame 0's origin: mass m,
-/// first moment h = m·c and rotational inertia A about the origin.
+/// A (composite) body's spatial inertia about the reference point: mass m,
+/// first moment h = m·c (c the centre of mass from that point) and rotational inertia A about it.
 /// I (ω, v) = (A ω + h × v, m v − h × ω).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Inertia {
@@ -176,7 +177,7 @@ impl AddAssign for InertiaRate {
 /// articulated-body algorithm and the derivatives of inverse dynamics.
 #[derive(Clone, Debug)]
 pub(crate) struct SpatialQuantities<const N: usize> {
-    /// ⁰Rᵢ and ⁰oᵢ: joint frame i in frame 0.
+    /// ⁰Rᵢ and ⁰oᵢ: joint frame i in frame 0, oᵢ from the reference point.
     pub rotation: [Matrix3<f64>; N],
     pub origin: [Vector3<f64>; N],
     /// Sᵢ, vᵢ, aᵢ, ψᵢ.

@@ -17,6 +17,14 @@ fn motion_subspace(kind: JointType, origin: &Vector3<f64>, z: Vector3<f64>) -> M
     }
 }
 
+/// The point the frame-0 quantities are taken about: the first joint
+/// frame's origin at q = 0. Moments and inertias about a point far from the
+/// links (a robot mounted metres from frame 0's origin) would carry terms
+/// in the square of that distance and lose as many digits to rounding.
+fn reference_point<const N: usize>(robot: &Robot<N>) -> Vector3<f64> {
+    robot.bodies().first().map_or(Vector3::zeros(), |b| b.translation)
+}
+
 /// Outward pass in frame 0 at (q, q̇): every joint frame's pose, Sᵢ, vᵢ, ψᵢ
 /// and link i's spatial inertia Iᵢ.
 pub(crate) fn world_velocities<const N: usize>(
@@ -27,10 +35,11 @@ pub(crate) fn world_velocities<const N: usize>(
     qd: &[f64],
 ) {
     update_joint_transforms(robot, frames, q);
+    let reference = reference_point(robot);
     for (i, b) in robot.bodies().iter().enumerate() {
         let (rotation, origin, v_parent) = match b.parent {
             Some(p) => (s.rotation[p] * frames.r[i], s.origin[p] + s.rotation[p] * frames.p[i], s.v[p]),
-            None => (frames.r[i], frames.p[i], Motion::ZERO),
+            None => (frames.r[i], frames.p[i] - reference, Motion::ZERO),
         };
         let axis = motion_subspace(b.kind, &origin, rotation.column(2).into_owned());
         s.rotation[i] = rotation;
