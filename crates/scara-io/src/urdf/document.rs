@@ -32,9 +32,54 @@ fn options<'input>() -> ParsingOptions<'input> {
     ParsingOptions { allow_dtd: true, nodes_limit: MAX_NODES, ..ParsingOptions::default() }
 }
 
+/// The most bytes a file's text may grow to when its entities are expanded.
+const MAX_EXPANDED: usize = 64 << 20;
+
 /// Parses the text as XML, once.
 pub(crate) fn parse(text: &str) -> Result<Document<'_>> {
+    check_entities(text)?;
     Document::parse_with_options(text, options()).map_err(|e| xml_error(text, &e))
+}
+
+/// Bounds what the internal entities can expand to before the parser expands
+/// them. roxmltree bounds their nesting, not their size: one long entity
+/// referenced many times would take gigabytes. So an entity's text may not
+/// hold `&` (no entity within an entity, nor a character reference that
+/// becomes one), each reference then expands to at most the longest
+/// entity's text, and the file's references together to at most
+/// [`MAX_EXPANDED`] bytes. Every `<!ENTITY` in the text is looked at, even
+/// one in a comment, so none can hide.
+fn check_entities(text: &str) -> Result<()> {
+    let mut longest = 0;
+    for (start, _) in text.match_indices("<!ENTITY") {
+        let refused = |what: &str| {
+            let end = text[start..].find('>').map_or(text.len(), |e| start + e + 1);
+            Err(LoadError::new(ErrorKind::Format, format!("not a valid URDF: {what}"))
+                .with_help("entities with plain text, or none: a URDF needs no DTD")
+                .with_span(start..end))
+        };
+        // <!ENTITY [%] name "value"> or 'value'; anything else declares no text (SYSTEM, PUBLIC).
+        let rest = text[start + "<!ENTITY".len()..].trim_start().trim_start_matches('%').trim_start();
+        let rest = rest.trim_start_matches(|c: char| !c.is_whitespace() && c != '>').trim_start();
+        let Some(quote) = rest.chars().next().filter(|c| *c == '"' || *c == '\'') else { continue };
+        let Some(length) = rest[1..].find(quote) else { return refused("an entity whose text does not end") };
+        if rest[1..1 + length].contains('&') {
+            return refused("an entity whose text holds `&` (an entity within an entity)");
+        }
+        longest = longest.max(length);
+    }
+    let references = text.bytes().filter(|&b| b == b'&').count();
+    if references.saturating_mul(longest).saturating_add(text.len()) > MAX_EXPANDED {
+        return Err(LoadError::new(
+            ErrorKind::Format,
+            format!(
+                "not a valid URDF: its {references} entity references could expand it past {} MiB",
+                MAX_EXPANDED >> 20
+            ),
+        )
+        .with_help("entities with plain text, or none: a URDF needs no DTD"));
+    }
+    Ok(())
 }
 
 /// A parser's error, at the line and column where it stopped.

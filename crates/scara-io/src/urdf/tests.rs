@@ -491,7 +491,16 @@ fn hostile_values_and_structures_are_located_errors() {
         two_joints()
     );
     let e = refused(&laughs);
-    assert_eq!(e.kind, ErrorKind::Syntax, "{e}");
+    assert!(e.kind == ErrorKind::Format && e.to_string().contains("entity within an entity"), "{e}");
+    // One long entity referenced many times: gigabytes if expanded.
+    let long = format!(
+        "<!DOCTYPE robot [<!ENTITY a \"{}\">]>\n<robot name=\"r\">{}<x y=\"{}\"/></robot>",
+        "x".repeat(100_000),
+        two_joints(),
+        "&a;".repeat(1000)
+    );
+    let e = refused(&long);
+    assert!(e.kind == ErrorKind::Format && e.to_string().contains("1000 entity references"), "{e}");
     let external =
         format!("<!DOCTYPE robot [<!ENTITY x SYSTEM \"/etc/passwd\">]>\n<robot name=\"&x;\">{}</robot>", two_joints());
     let e = refused(&external);
@@ -505,7 +514,7 @@ fn hostile_values_and_structures_are_located_errors() {
     // xacro left unexpanded.
     let e = refused(&format!("<robot name=\"r\">\n<xacro:property name=\"x\" value=\"1\"/>{}</robot>", two_joints()));
     assert!(e.help.as_deref().is_some_and(|h| h.contains("xacro")), "{e}");
-    inputs += 4;
+    inputs += 5;
     // URDF 1.1's quaternions, and URDF 1.0 ignoring them as its readers do.
     let quat = |version: &str| {
         let text = ok.replacen(
@@ -524,5 +533,5 @@ fn hostile_values_and_structures_are_located_errors() {
     assert_eq!(ignored.robot, plain.robot);
     assert!(ignored.warnings[0].contains("quat_xyzw> is ignored"), "{:?}", ignored.warnings);
     inputs += 2;
-    assert_eq!(inputs, 44);
+    assert_eq!(inputs, 45);
 }
