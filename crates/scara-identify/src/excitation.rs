@@ -120,8 +120,22 @@ impl Excitation {
 
     /// The motion sampled every `step` s over one period (both ends), as
     /// quintic waypoints through q, q̇, q̈: a motion `simulate` runs.
+    ///
+    /// # Errors
+    /// [`IdentifyError::Excitation`] for a step that is not positive or that
+    /// makes more than [`MAX_WAYPOINTS`] waypoints.
     pub fn motion(&self, step: f64) -> Result<MotionSpec> {
-        let n = (self.period / step).ceil().max(2.0) as usize;
+        let n = (self.period / step).ceil().max(2.0);
+        if !(step > 0.0 && n < MAX_WAYPOINTS as f64) {
+            return Err(IdentifyError::Excitation {
+                what: format!(
+                    "a period of {} s every {step} s makes {n:.3e} waypoints, more than the {MAX_WAYPOINTS} a motion \
+                     may have: use a longer step",
+                    self.period
+                ),
+            });
+        }
+        let n = n as usize;
         let dof = self.dof();
         let times: Vec<f64> = (0..=n).map(|k| self.period * k as f64 / n as f64).collect();
         let (mut q, mut qd, mut qdd) =
@@ -133,6 +147,14 @@ impl Excitation {
         Ok(MotionSpec::waypoints(Interpolation::Quintic, dof, times, q, Some(qd), Some(qdd))?)
     }
 }
+
+/// The most waypoints [`Excitation::motion`] makes: 100 s at 1 ms.
+pub const MAX_WAYPOINTS: usize = 100_000;
+
+/// The most work [`excitation`] does, in evaluations × grid points × joints
+/// × base parameters² (the stacked regressor's normal matrix): about ten
+/// seconds of one core. The Puma 560's default search is 1.3·10⁹.
+pub const EXCITATION_WORK: f64 = 2e10;
 
 /// Grid points per period at which the limits and the condition number are evaluated.
 fn grid(harmonics: usize) -> usize {
@@ -220,6 +242,18 @@ pub fn excitation<const N: usize>(
         return Err(IdentifyError::Excitation { what: format!("harmonics must be 1 to 50, not {harmonics}") });
     }
     limits.check(dof)?;
+    let work = evaluations as f64 * grid(harmonics) as f64 * dof as f64 * (base.len() as f64).powi(2);
+    if work > EXCITATION_WORK {
+        return Err(IdentifyError::Excitation {
+            what: format!(
+                "{evaluations} evaluations of {dof} joints and {} base parameters would be {work:.1e} units of work \
+                 (evaluations × {} grid points × joints × parameters²), past the {EXCITATION_WORK:.0e} a search may \
+                 take: ask for fewer evaluations or harmonics",
+                base.len(),
+                grid(harmonics)
+            ),
+        });
+    }
     let mut rng = StdRng::seed_from_u64(seed);
     let mut ws = Workspace::new();
     let h = harmonics;

@@ -130,3 +130,19 @@ fn hundred_thousand_samples_in_under_a_second() {
     assert!(fit.residual_rms.iter().all(|r| *r < 1e-5 * largest), "{:?}", fit.residual_rms);
     assert!(elapsed.as_secs_f64() < 1.0 || cfg!(debug_assertions));
 }
+
+/// A search or a motion too large to finish or to hold is refused up front.
+#[test]
+fn excitations_past_their_bounds_are_refused_before_any_work() {
+    let robot: Robot<6> = robots::puma560();
+    let base = base_parameters(&robot, Friction::Excluded, BASE_SEED).unwrap();
+    let limits = ExcitationLimits::of(&robot);
+    let e = excitation(&robot, &base, 10.0, 5, 0, &limits, 100_000_000).unwrap_err();
+    assert!(e.to_string().contains("ask for fewer evaluations"), "{e}");
+    let e = excitation(&robot, &base, 10.0, 5, 0, &limits, 8).unwrap();
+    assert!(e.motion(1e-3).is_ok());
+    for step in [1e-9, 0.0, -1.0, f64::NAN] {
+        let refused = e.motion(step).unwrap_err();
+        assert!(refused.to_string().contains("waypoints"), "{step}: {refused}");
+    }
+}
