@@ -94,4 +94,19 @@ fn bad_recordings_exit_2_naming_what_is_wrong() {
     let o = cli(&["excite", &robot, "--period=-1"], &dir);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o).1.contains("period"), "{:?}", text(&o));
+    // Not a file scara reads whole: a device, a directory, a file with NUL bytes.
+    std::fs::write(dir.join("nul.csv"), "t,q_j1\0\n").unwrap();
+    for (data, message) in
+        [("/dev/zero", "is not a regular file"), (".", "is a directory"), ("nul.csv", "it holds NUL bytes")]
+    {
+        let o = cli(&["identify", &robot, data], &dir);
+        assert_eq!(o.status.code(), Some(2), "{:?}", text(&o));
+        assert!(text(&o).1.contains(message), "{:?} lacks {message}", text(&o).1);
+    }
+    // Searches and motions past their bounds, refused naming the bound.
+    for (flag, message) in [("--evaluations=100000000", "fewer evaluations"), ("--step=1e-9", "waypoints")] {
+        let o = cli(&["excite", &robot, flag], &dir);
+        assert_eq!(o.status.code(), Some(2), "{:?}", text(&o));
+        assert!(text(&o).1.contains(message), "{:?} lacks {message}", text(&o).1);
+    }
 }

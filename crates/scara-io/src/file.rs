@@ -19,6 +19,20 @@ pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
 /// of thousands of samples, read in some 4 bytes of memory per byte.
 pub const MAX_CSV_BYTES: u64 = 16 * 1024 * 1024;
 
+/// The largest recording (CSV of t, q, τ per sample) scara identifies from,
+/// in bytes (256 MiB): some ten million samples of a 6-axis arm.
+pub const MAX_RECORDING_BYTES: u64 = 256 * 1024 * 1024;
+
+/// The text of a recording to identify from: a regular file of at most
+/// [`MAX_RECORDING_BYTES`], as [`read_text`] reads every file.
+///
+/// # Errors
+/// A [`LoadError`] naming the path: not a regular file, too large, not
+/// UTF-8 text, or unreadable.
+pub fn read_recording(path: &Path) -> Result<String> {
+    read_text(path, "recording", MAX_RECORDING_BYTES)
+}
+
 /// A whole number of MiB, as messages state the limit.
 fn mib(bytes: u64) -> String {
     format!("{} MiB", bytes / (1024 * 1024))

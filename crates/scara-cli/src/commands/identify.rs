@@ -19,7 +19,7 @@ use scara_identify::{Data, Weights, BASE_SEED};
 use scara_io::LoadedRobot;
 
 use crate::args::IdentifyArgs;
-use crate::failure::{io_reason, printable_path, Failure};
+use crate::failure::{printable_path, Failure};
 use crate::render::{emit, fixed, Cell, Output, OutputFormat, Report, Table, Text};
 use crate::robot_input::load;
 
@@ -116,7 +116,7 @@ struct Recording {
 /// Reads DATA.csv: errors name the file, line, column and joint.
 fn read_recording(path: &Path, loaded: &LoadedRobot) -> Result<Recording, Failure> {
     let shown = printable_path(path);
-    let text = std::fs::read_to_string(path).map_err(|e| Failure::Usage(format!("{shown}: {}", io_reason(&e))))?;
+    let text = scara_io::read_recording(path)?;
     let dof = loaded.robot.dof();
     let names = &loaded.joint_names;
     let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
