@@ -153,6 +153,19 @@ def test_an_argument_that_is_out_is_read_before_out_is_written(puma, rng, n, whi
     assert same_bits(out, plain)
 
 
+@pytest.mark.parametrize("wrench", ["tool_wrench", "link_wrenches"])
+@pytest.mark.parametrize("n", [None, 9])
+def test_an_argument_that_is_out_is_read_before_out_is_written_under_wrenches(puma, rng, wrench, n):
+    states = random_states(rng, puma, n or 1)
+    if n is None:
+        states = tuple(s[0].copy() for s in states)
+    w = rng.normal(size=6) if wrench == "tool_wrench" else rng.normal(size=(puma.dof, 6))
+    plain = puma.rnea(*states, **{wrench: w})
+    given = [s.copy() for s in states]
+    assert puma.rnea(*given, **{wrench: w}, out=given[2]) is given[2]
+    assert same_bits(given[2], plain)
+
+
 def test_forward_dynamics_into_its_own_tau(puma, rng):
     q, qd, qdd = random_states(rng, puma, 20)
     tau = puma.rnea(q, qd, qdd)

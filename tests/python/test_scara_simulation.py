@@ -216,6 +216,23 @@ def test_samples_fit_derivatives_of_a_smooth_motion():
     np.testing.assert_allclose(exact.sample(t)[2], qdd, rtol=0, atol=1e-11)
 
 
+def test_sampling_a_motion_far_out_in_time_is_an_error_not_infinity(seed):
+    motion = scara.ConstantAcceleration([0, 0, 0], [1, 1, 1], [1, 1, 1])
+    with pytest.raises(scara.MotionError, match="joint 0: q is not a finite number"):
+        motion.sample(1e308)
+    excitation = scara.excitation(seed, evaluations=5)
+    # A float or an array of times, as every motion takes them.
+    q, _, _ = excitation.sample(0.5)
+    assert q.shape == (3,) and np.array_equal(q, excitation.sample([0.5])[0][0])
+    for t in [np.nan, np.inf, 1e308]:
+        with pytest.raises(scara.MotionError, match="not a finite number"):
+            excitation.sample([0.0, t])
+    # Too many times for this machine's memory: refused before anything is made.
+    times = np.broadcast_to(0.0, (1 << 40,))
+    with pytest.raises(MemoryError, match="the samples of"):
+        excitation.sample(times)
+
+
 def test_motions_reject_bad_input_with_value_errors(seed):
     with pytest.raises(scara.DimensionError) as e:
         scara.ConstantAcceleration([0, 0, 0], [0, 0], [0, 0, 0])

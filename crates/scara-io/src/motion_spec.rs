@@ -6,7 +6,7 @@
 //! one in hand is valid; a sampled motion's spline is fitted then, once.
 
 use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};
-use scara_core::{Error, Quantity, Result};
+use scara_core::{check_finite_output, Error, Quantity, Result};
 
 /// A prescribed motion of every joint, in SI units, valid by construction.
 ///
@@ -294,21 +294,38 @@ impl MotionSpec {
     /// q, q̇ and q̈ at each of `times` (s), one row of dof values per time.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] (of [`Quantity::Time`]) when a time is not finite.
+    /// As [`sample_rows`].
     pub fn sample_rows(&self, times: &[f64]) -> Result<(Vec<f64>, Vec<f64>, Vec<f64>)> {
-        if times.iter().any(|t| !t.is_finite()) {
-            return Err(Error::NonFinite { joint: None, quantity: Quantity::Time });
-        }
         let motion = self.view()?;
-        let n = self.dof();
-        let (mut q, mut qd, mut qdd) =
-            (vec![0.0; times.len() * n], vec![0.0; times.len() * n], vec![0.0; times.len() * n]);
-        for (k, &t) in times.iter().enumerate() {
-            let at = k * n..(k + 1) * n;
-            motion.sample(t, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]);
-        }
-        Ok((q, qd, qdd))
+        sample_rows(self.dof(), times, |t, q, qd, qdd| motion.sample(t, q, qd, qdd))
     }
+}
+
+/// q, q̇ and q̈ of `dof` joints at each of `times` (s), one row per time, from
+/// `sample(t, q, q̇, q̈)`, which fills one row.
+///
+/// # Errors
+/// [`Error::NonFinite`] (of [`Quantity::Time`]) when a time is not finite,
+/// and of the joint and quantity that overflowed at a time far out.
+pub fn sample_rows(
+    dof: usize,
+    times: &[f64],
+    mut sample: impl FnMut(f64, &mut [f64], &mut [f64], &mut [f64]),
+) -> Result<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    if times.iter().any(|t| !t.is_finite()) {
+        return Err(Error::NonFinite { joint: None, quantity: Quantity::Time });
+    }
+    let n = dof;
+    let (mut q, mut qd, mut qdd) = (vec![0.0; times.len() * n], vec![0.0; times.len() * n], vec![0.0; times.len() * n]);
+    for (k, &t) in times.iter().enumerate() {
+        let at = k * n..(k + 1) * n;
+        sample(t, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]);
+    }
+    // A finite time far out can still overflow q = q₀ + q̇₀t + q̈t²/2.
+    check_finite_output(Quantity::Position, &q, n)?;
+    check_finite_output(Quantity::Velocity, &qd, n)?;
+    check_finite_output(Quantity::Acceleration, &qdd, n)?;
+    Ok((q, qd, qdd))
 }
 
 #[cfg(test)]

@@ -70,9 +70,13 @@ impl PyRobot {
         let dof = model.robot.dof();
         if tool_wrench.is_some_and(|w| !w.is_none()) || link_wrenches.is_some_and(|w| !w.is_none()) {
             let states = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-            let parsed = states.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
-            let named: Vec<_> = parsed.iter().zip(["q", "qd", "qdd"]).collect();
-            let batch = common_batch(py, &named, dof)?;
+            // The batch size alone: the parsed states are let go here, so that
+            // `out` may be one of them, as in every call.
+            let batch = {
+                let parsed =
+                    states.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
+                common_batch(py, &parsed.iter().zip(["q", "qd", "qdd"]).collect::<Vec<_>>(), dof)?
+            };
             let args = WrenchArgs::new(py, tool_wrench, link_wrenches, dof, batch, &model.joint_names)?;
             let wrenches = args.as_ref().map(WrenchArgs::rows);
             return compute_chunks(

@@ -9,6 +9,7 @@ use numpy::ndarray::{Array2, Array3};
 use numpy::IntoPyArray;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 use scara_core::nalgebra::{DMatrix, DMatrixViewMut};
 use scara_core::{parameter_count, parameters, regressor_into, Friction, Quantity};
 use scara_identify::{BaseParameters, Data, Excitation, ExcitationLimits, IdentifyError, Weights, BASE_SEED};
@@ -17,7 +18,7 @@ use scara_io::LoadedRobot;
 use crate::compute::{compute, Output, PARALLEL_FROM_SLOW};
 use crate::errors::{core_error, error, Kind};
 use crate::model::friction_switch;
-use crate::motion::Motion;
+use crate::motion::{sample_with, Motion};
 use crate::robot::PyRobot;
 use crate::states::array_arg;
 
@@ -481,24 +482,11 @@ impl PyExcitation {
         self.excitation.harmonics
     }
 
-    /// q, q̇, q̈ of the series itself at times ``t`` (K,): three (K, dof) arrays.
-    fn sample<'py>(
-        &self,
-        py: Python<'py>,
-        t: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-        let (t, _) = array_arg(t, "t", &[None], "(K,)")?;
-        let dof = self.excitation.dof();
-        let (mut q, mut qd, mut qdd) =
-            (Array2::zeros((t.len(), dof)), Array2::zeros((t.len(), dof)), Array2::zeros((t.len(), dof)));
-        let (mut a, mut b, mut c) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
-        for (k, &time) in t.iter().enumerate() {
-            self.excitation.sample(time, &mut a, &mut b, &mut c);
-            for j in 0..dof {
-                (q[(k, j)], qd[(k, j)], qdd[(k, j)]) = (a[j], b[j], c[j]);
-            }
-        }
-        Ok((q.into_pyarray(py).into_any(), qd.into_pyarray(py).into_any(), qdd.into_pyarray(py).into_any()))
+    /// q, q̇, q̈ of the series itself at time ``t`` (s, a float or an array
+    /// of K times): a tuple of three float64 arrays of shape (dof,) or (K, dof).
+    fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
+        let e = &self.excitation;
+        sample_with(py, e.dof(), t, |ts| scara_io::sample_rows(e.dof(), ts, |t, q, qd, qdd| e.sample(t, q, qd, qdd)))
     }
 
     fn __repr__(&self) -> String {

@@ -36,7 +36,18 @@ fn vector(ob: &Bound<'_, PyAny>, name: &str, len: Option<usize>) -> PyResult<Vec
 /// q, q̇, q̈ of `motion` at the time or times `t`, as a tuple of arrays of
 /// shape (dof,) for one time or (K, dof) for K times.
 fn sample<'py>(py: Python<'py>, motion: &MotionSpec, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
-    let dof = motion.dof();
+    sample_with(py, motion.dof(), t, |ts| motion.sample_rows(ts))
+}
+
+/// q, q̇, q̈ of `dof` joints at the time or times `t`, as [`sample`] gives
+/// them, from `rows`, which samples every time (without the GIL). The
+/// result's size is checked before the times are copied.
+pub fn sample_with<'py>(
+    py: Python<'py>,
+    dof: usize,
+    t: &Bound<'py, PyAny>,
+    rows: impl FnOnce(&[f64]) -> scara_core::Result<(Vec<f64>, Vec<f64>, Vec<f64>)> + Send,
+) -> PyResult<Bound<'py, PyTuple>> {
     // The samples' size from the times' shape, before the times are copied.
     if let Ok(times) = t.cast::<numpy::PyUntypedArray>() {
         let k = numpy::PyUntypedArrayMethods::len(times);
@@ -47,7 +58,7 @@ fn sample<'py>(py: Python<'py>, motion: &MotionSpec, t: &Bound<'py, PyAny>) -> P
         Err(_) => (array_arg(t, "t", &[None], "a float or (K,)")?.0, false),
     };
     limits::values(py, || format!("the samples of {} times of {dof} joints", ts.len()), &[ts.len(), dof.max(1), 3])?;
-    let rows = py.detach(|| catch_unwind(AssertUnwindSafe(|| motion.sample_rows(&ts))));
+    let rows = py.detach(|| catch_unwind(AssertUnwindSafe(|| rows(&ts))));
     let (q, qd, qdd) = made(py, rows.map_err(|payload| internal_error(py, payload))?)?;
     let array = |v: Vec<f64>| -> PyResult<Bound<'py, PyAny>> {
         if one {
