@@ -521,6 +521,47 @@ def test_a_pickled_robot_of_another_form_is_refused():
         scara.Robot._from_pickle((99,) + tuple(state[1:]))
 
 
+def tampered(state, index, value):
+    """The pickled form `state` with field `index` replaced."""
+    return tuple(value if k == index else v for k, v in enumerate(state))
+
+
+@pytest.mark.parametrize(
+    "change, words",
+    [
+        (lambda s: tampered(s, 2, ["j1"]), "3 joints but 1 names"),
+        (lambda s: tampered(s, 2, ["j1", "j1", "j3"]), "every joint needs its own name"),
+        (lambda s: tampered(s, 2, ["j1", "", "j3"]), "is empty"),
+        (lambda s: tampered(s, 5, tampered(s[5], 1, (2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0))), "unit quaternion"),
+        (lambda s: tampered(s, 5, tampered(s[5], 2, (1.0, 0.0, 0.0, 0.0, np.nan, 0.0, 0.0))), "unit quaternion"),
+        (lambda s: tampered(s, 6, ([0.0, 0.0], [0.0] * 3, [0.0] * 3)), "finite numbers"),
+        (lambda s: tampered(s, 10, [("flange", 7, (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0))]), "on joint 7 of 3"),
+    ],
+)
+def test_a_tampered_robot_pickle_is_refused_not_loaded(change, words):
+    state = scara.Robot.seed_scara().__reduce__()[1][0]
+    scara.Robot._from_pickle(state)
+    with pytest.raises(ValueError, match=words):
+        scara.Robot._from_pickle(change(state))
+
+
+def test_a_tampered_run_pickle_is_refused_not_loaded(seed):
+    simulated = seed.simulate(seed.state[0], seed.state[1], 0.2, 0.01)
+    make, (state, *counts) = simulated.__reduce__()
+    for index, value, words in [
+        (1, np.zeros((3, 3)), r"q has shape \(3, 3\), not \(21, 3\)"),
+        (0, np.full(21, np.nan), "t holds a number that is not finite"),
+        (4, np.zeros(21), "tau is not 2-D"),
+        (6, ["revolute"], "3 joint names, 1 types"),
+    ]:
+        with pytest.raises(ValueError, match=words):
+            make(tampered(state, index, value), *counts)
+    prescribed = seed.prescribed(seed.motion, 0.25, 0.01, methods="all")
+    make, (state, lagrange, closed_form) = prescribed.__reduce__()
+    with pytest.raises(ValueError, match="tau_lagrange has shape"):
+        make(state, lagrange[:3], closed_form)
+
+
 def far_robot():
     """Two joints 1.7e308 m apart each: the second link's frame is past float64."""
     joint = """

@@ -55,9 +55,19 @@ fn pose(p: &Isometry3<f64>) -> Pose {
     [q.w, q.i, q.j, q.k, t.x, t.y, t.z]
 }
 
-fn from_pose(p: &Pose) -> Isometry3<f64> {
-    let rotation = UnitQuaternion::new_unchecked(Quaternion::new(p[0], p[1], p[2], p[3]));
-    Isometry3::from_parts(Translation3::new(p[4], p[5], p[6]), rotation)
+/// A pickled form that is not one this scara wrote: a `ValueError`.
+fn not_pickled(what: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(format!("not a pickled scara.Robot: {what}"))
+}
+
+/// The pose of (qw, qx, qy, qz, x, y, z), its quaternion of unit norm to
+/// rounding as [`pose`] writes it, so that it is a rigid motion.
+fn from_pose(p: &Pose) -> PyResult<Isometry3<f64>> {
+    let q = Quaternion::new(p[0], p[1], p[2], p[3]);
+    if !(p.iter().all(|x| x.is_finite()) && (q.norm_squared() - 1.0).abs() <= 1e-12) {
+        return Err(not_pickled(format!("a pose {p:?} whose rotation is not a unit quaternion")));
+    }
+    Ok(Isometry3::from_parts(Translation3::new(p[4], p[5], p[6]), UnitQuaternion::new_unchecked(q)))
 }
 
 /// The numbers of a core robot.
@@ -100,11 +110,11 @@ pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String
         let kind = match kind.as_str() {
             "revolute" => JointType::Revolute,
             "prismatic" => JointType::Prismatic,
-            other => return Err(PyValueError::new_err(format!("not a pickled scara.Robot: joint type {other:?}"))),
+            other => return Err(not_pickled(format!("joint type {other:?}"))),
         };
-        let mut joint = Joint::new(kind, from_pose(&placement));
+        let mut joint = Joint::new(kind, from_pose(&placement)?);
         joint.parent = parent;
-        joint.link_frame = from_pose(&link_frame);
+        joint.link_frame = from_pose(&link_frame)?;
         joint.link = from_link_numbers((mass, com, inertia));
         joint.friction = JointFriction { viscous, coulomb };
         joint.armature = armature;
@@ -113,9 +123,10 @@ pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String
         joint.limits = Limits { position: limits.0, velocity: limits.1, effort: limits.2 };
         built.push(joint);
     }
+    let (base, tool) = (from_pose(&base)?, from_pose(&tool)?);
     let made = AnyRobot::tree(&built)
-        .and_then(|r| r.with_base(from_pose(&base)))
-        .and_then(|r| r.with_tool_on(tool_parent, from_pose(&tool)))
+        .and_then(|r| r.with_base(base))
+        .and_then(|r| r.with_tool_on(tool_parent, tool))
         .and_then(|r| r.with_payload(from_link_numbers(payload)))
         .and_then(|r| r.with_gravity(Vector3::from(gravity)));
     made.map_err(|e| core_error(py, &e, names))
@@ -172,7 +183,18 @@ pub fn loaded_from_state(
             "a scara.Robot pickled in form {version}, but this scara reads form {VERSION}"
         )));
     }
+    // The names as a robot's own are checked, one per joint.
+    let joint_names = crate::builder::joint_names(&joint_names.into_iter().map(Some).collect::<Vec<_>>())?;
+    let dof = numbers.3.len();
+    if joint_names.len() != dof {
+        return Err(not_pickled(format!("{dof} joints but {} names", joint_names.len())));
+    }
     let robot = robot_from_numbers(py, numbers, &joint_names)?;
+    if let Some((q, qd, qdd)) = &joint_state {
+        if [q, qd, qdd].iter().any(|v| v.len() != dof || !v.iter().all(|x| x.is_finite())) {
+            return Err(not_pickled(format!("a state that is not {dof} finite numbers of each of q, q̇, q̈")));
+        }
+    }
     let format = if format == "urdf" { SourceFormat::Urdf } else { SourceFormat::Toml };
     let motion = match motion {
         Some(m) => Some(LoadedMotion { spec: motion_spec(m.bind(py))?, duration }),
@@ -183,7 +205,12 @@ pub fn loaded_from_state(
     loaded.motion = motion;
     loaded.warnings = warnings;
     loaded.physical_warnings = physical;
-    loaded.frames =
-        frames.into_iter().map(|(name, link, offset)| NamedFrame { name, link, offset: from_pose(&offset) }).collect();
+    loaded.frames = frames
+        .into_iter()
+        .map(|(name, link, offset)| match link {
+            Some(i) if i >= dof => Err(not_pickled(format!("frame {name:?} on joint {i} of {dof}"))),
+            _ => Ok(NamedFrame { name, link, offset: from_pose(&offset)? }),
+        })
+        .collect::<PyResult<_>>()?;
     Ok(loaded)
 }

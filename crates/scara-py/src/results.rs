@@ -176,8 +176,16 @@ impl Trajectory {
         )
     }
 
-    fn unpickled(state: TrajectoryState) -> PyResult<Self> {
+    fn unpickled(py: Python<'_>, state: TrajectoryState) -> PyResult<Self> {
         let (t, q, qd, qdd, tau, joint_names, types, robot_name, motion, limits) = state;
+        let dof = joint_names.len();
+        if types.len() != dof || limits.len() != dof {
+            return Err(not_pickled(format!("{dof} joint names, {} types and {} limits", types.len(), limits.len())));
+        }
+        let samples = finite_samples(py, &t, None, "t")?;
+        for (array, name) in [(&q, "q"), (&qd, "qd"), (&qdd, "qdd"), (&tau, "tau")] {
+            finite_samples(py, array, Some((samples, dof)), name)?;
+        }
         let joint_types = types
             .iter()
             .map(|t| match t.as_str() {
@@ -189,6 +197,39 @@ impl Trajectory {
         let limits = limits.into_iter().map(|(effort, velocity)| Limits { effort, velocity, position: None }).collect();
         Ok(Trajectory { t, q, qd, qdd, tau, joint_names, joint_types, robot_name, motion, limits })
     }
+}
+
+/// A pickled form that is not one this scara wrote: a `ValueError`.
+fn not_pickled(what: impl std::fmt::Display) -> PyErr {
+    pyo3::exceptions::PyValueError::new_err(format!("not a pickled scara run: {what}"))
+}
+
+/// The length of a pickled run's array `name`: float64 and finite, of shape
+/// (K,) for `None`, else `Some((K, dof))`.
+fn finite_samples(py: Python<'_>, array: &Py<PyAny>, shape: Option<(usize, usize)>, name: &str) -> PyResult<usize> {
+    let array = array.bind(py);
+    let (len, finite) = match shape {
+        None => {
+            let a: PyReadonlyArray1<'_, f64> =
+                array.extract().map_err(|_| not_pickled(format!("{name} is not (K,)")))?;
+            let a = a.as_array();
+            (a.len(), a.iter().all(|x| x.is_finite()))
+        }
+        Some((k, dof)) => {
+            let a: PyReadonlyArray2<'_, f64> =
+                array.extract().map_err(|_| not_pickled(format!("{name} is not 2-D")))?;
+            let a = a.as_array();
+            if a.shape() != [k, dof] {
+                let [rows, columns] = [a.nrows(), a.ncols()];
+                return Err(not_pickled(format!("{name} has shape ({rows}, {columns}), not ({k}, {dof})")));
+            }
+            (k, a.iter().all(|x| x.is_finite()))
+        }
+    };
+    if !finite {
+        return Err(not_pickled(format!("{name} holds a number that is not finite")));
+    }
+    Ok(len)
 }
 
 #[pymethods]
@@ -338,8 +379,15 @@ impl PrescribedResult {
         tau_lagrange: Py<PyAny>,
         tau_closed_form: Py<PyAny>,
     ) -> PyResult<Py<PrescribedResult>> {
+        let run = Trajectory::unpickled(py, state)?;
+        let shape = Some((run.t.bind(py).len()?, run.joint_names.len()));
+        for (array, name) in [(&tau_lagrange, "tau_lagrange"), (&tau_closed_form, "tau_closed_form")] {
+            if !array.is_none(py) {
+                finite_samples(py, array, shape, name)?;
+            }
+        }
         let result = PrescribedResult { tau_lagrange, tau_closed_form };
-        Py::new(py, PyClassInitializer::from(Trajectory::unpickled(state)?).add_subclass(result))
+        Py::new(py, PyClassInitializer::from(run).add_subclass(result))
     }
 
     fn __repr__(slf: &Bound<'_, Self>) -> String {
@@ -403,7 +451,7 @@ impl SimulationResult {
         evaluations: usize,
     ) -> PyResult<Py<SimulationResult>> {
         let result = SimulationResult { steps, rejected, evaluations };
-        Py::new(py, PyClassInitializer::from(Trajectory::unpickled(state)?).add_subclass(result))
+        Py::new(py, PyClassInitializer::from(Trajectory::unpickled(py, state)?).add_subclass(result))
     }
 
     fn __repr__(slf: &Bound<'_, Self>) -> String {
