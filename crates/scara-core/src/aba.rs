@@ -12,9 +12,9 @@
 use crate::error::{check_finite_output, Error, Quantity, Result};
 use crate::forward::check_forward_state;
 use crate::friction::{add_friction, Friction};
-use crate::model::Robot;
-use crate::spatial::Motion;
-use crate::spatial_pass::{gravity_acceleration, world_velocities};
+use crate::model::{JointType, Robot};
+use crate::spatial::{add_inertia_back, force_back, Motion};
+use crate::spatial_pass::{gravity_acceleration, world_velocities, About};
 use crate::workspace::Workspace;
 
 /// Forward dynamics by the articulated-body algorithm, without allocation:
@@ -39,7 +39,7 @@ pub fn aba_into<const N: usize>(
     check_forward_state(robot, q, qd, tau, qdd)?;
     let n = robot.dof();
     let s = &mut ws.spatial;
-    world_velocities(robot, &mut ws.links, s, q, qd);
+    world_velocities(robot, &mut ws.links, s, q, qd, About::JointOrigins);
     let bodies = robot.bodies();
     for (i, &speed) in qd.iter().enumerate() {
         let (v, inertia) = (s.v[i], s.inertia[i]);
@@ -52,7 +52,11 @@ pub fn aba_into<const N: usize>(
     add_friction(robot, friction, qd, qdd);
     for (i, b) in bodies.iter().enumerate().rev() {
         let axis = s.s[i].to_vector();
-        let u_vec = s.articulated[i] * axis;
+        // Iᴬ S: about joint i's own origin S is (z, 0) or (0, z), three columns' worth.
+        let u_vec = match b.kind {
+            JointType::Revolute => s.articulated[i].fixed_columns::<3>(0) * s.s[i].w,
+            JointType::Prismatic => s.articulated[i].fixed_columns::<3>(3) * s.s[i].v,
+        };
         let d = axis.dot(&u_vec) + b.armature;
         if !d.is_finite() {
             return Err(Error::NonFinite { joint: Some(i), quantity: Quantity::MassMatrix });
@@ -65,13 +69,15 @@ pub fn aba_into<const N: usize>(
         if let Some(parent) = b.parent {
             let ia = s.articulated[i] - u_vec * (u_vec.transpose() / d);
             let pa = s.bias[i] + ia * s.c[i].to_vector() + u_vec * (u / d);
-            s.articulated[parent] += ia;
-            s.bias[parent] += pa;
+            // From joint i's origin to its parent's.
+            let r = s.origin[i] - s.origin[parent];
+            add_inertia_back(&mut s.articulated[parent], &ia, &r);
+            s.bias[parent] += force_back(&pa, &r);
         }
     }
     let gravity = gravity_acceleration(robot);
     for (i, b) in bodies.iter().enumerate() {
-        let a_parent = b.parent.map_or(gravity, |p| s.a[p]);
+        let a_parent = b.parent.map_or(gravity, |p| s.a[p].shifted(&(s.origin[i] - s.origin[p])));
         let a: Motion = a_parent + s.c[i];
         qdd[i] = (s.u[i] - s.u_vec[i].dot(&a.to_vector())) / s.d[i];
         s.a[i] = a + s.s[i] * qdd[i];

@@ -36,7 +36,7 @@ use crate::forward::cholesky_factor;
 use crate::friction::Friction;
 use crate::model::Robot;
 use crate::spatial::{Motion, SpatialQuantities};
-use crate::spatial_pass::{gravity_acceleration, world_velocities};
+use crate::spatial_pass::{gravity_acceleration, world_velocities, About};
 use crate::workspace::Workspace;
 
 /// Outward pass: aᵢ, cᵢ, and each link's hᵢ, fᵢ and Bᵢ, which start the
@@ -158,7 +158,7 @@ pub fn rnea_derivatives_into<const N: usize>(
     for out in [&dtau_dq, &dtau_dqd, &m] {
         robot.check_square(out)?;
     }
-    world_velocities(robot, &mut ws.links, &mut ws.spatial, q, qd);
+    world_velocities(robot, &mut ws.links, &mut ws.spatial, q, qd, About::Reference);
     derivative_passes(robot, &mut ws.spatial, qd, qdd, friction, &mut dtau_dq, &mut dtau_dqd, &mut m);
     Ok(())
 }
@@ -168,8 +168,7 @@ pub fn rnea_derivatives_into<const N: usize>(
 /// [`aba_into`](crate::aba_into)), `dqdd_dq` = ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
 /// `dqdd_dqd` = ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (the derivatives of inverse dynamics at
 /// that q̈, see [`rnea_derivatives_into`]), and `minv` = M⁻¹ = ∂q̈/∂τ.
-/// The derivative passes reuse the articulated-body algorithm's frame-0
-/// pass; M⁻¹ = L⁻ᵀ L⁻¹ from M's Cholesky factor L, then multiplies.
+/// M⁻¹ = L⁻ᵀ L⁻¹ from M's Cholesky factor L, then multiplies.
 /// O(dof³).
 ///
 /// # Errors
@@ -189,11 +188,12 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     let n = robot.dof();
     robot.check_len(Quantity::Torque, tau.len())?;
     let mut qdd = [0.0; N];
-    // Leaves world_velocities' pass at (q, q̇) in ws.spatial.
     aba_into(robot, ws, q, qd, tau, friction, &mut qdd[..n])?;
     for out in [&dqdd_dq, &dqdd_dqd, &minv] {
         robot.check_square(out)?;
     }
+    // ABA takes each link about its own joint; the derivatives, all about one point.
+    world_velocities(robot, &mut ws.links, &mut ws.spatial, q, qd, About::Reference);
     let s = &mut ws.spatial;
     derivative_passes(robot, s, qd, &qdd[..n], friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
     for (i, row) in ws.mass[..n].iter_mut().enumerate() {

@@ -48,6 +48,11 @@ impl Motion {
         Force { n: self.w.cross(&x.n) + self.v.cross(&x.f), f: self.w.cross(&x.f) }
     }
 
+    /// The same motion about a point `r` further on: (ω, v + ω × r).
+    pub fn shifted(&self, r: &Vector3<f64>) -> Motion {
+        Motion { w: self.w, v: self.v + self.w.cross(r) }
+    }
+
     /// m·f, the power of f on m.
     pub fn dot(&self, x: &Force) -> f64 {
         self.w.dot(&x.n) + self.v.dot(&x.f)
@@ -100,6 +105,30 @@ macro_rules! linear {
 }
 linear!(Motion, w, v);
 linear!(Force, n, f);
+
+/// Force `f` = (n, f) about a point `r` further on, taken about the nearer
+/// point: (n + r × f, f).
+pub fn force_back(f: &Vector6<f64>, r: &Vector3<f64>) -> Vector6<f64> {
+    let (n, force) = (f.fixed_rows::<3>(0) + r.cross(&f.fixed_rows::<3>(3)), f.fixed_rows::<3>(3));
+    Vector6::new(n.x, n.y, n.z, force.x, force.y, force.z)
+}
+
+/// Adds to `total` a 6 × 6 inertia `i` (articulated or not) about a point
+/// `r` further on, taken about the nearer point: Xᵀ I X with X = [[1, 0],
+/// [−r×, 1]] the motion transform between them. For I = [[A, B], [Bᵀ, C]]
+/// (A and C symmetric) that is [[A + (r× Bᵀ)ᵀ + r× Uᵀ, U], [Uᵀ, C]] with U
+/// = B + r× C, each product by r× three cross products.
+pub fn add_inertia_back(total: &mut Matrix6<f64>, i: &Matrix6<f64>, r: &Vector3<f64>) {
+    let crossed =
+        |m: Matrix3<f64>| Matrix3::from_columns(&[r.cross(&m.column(0)), r.cross(&m.column(1)), r.cross(&m.column(2))]);
+    let (a, b, c) = (i.fixed_view::<3, 3>(0, 0), i.fixed_view::<3, 3>(0, 3), i.fixed_view::<3, 3>(3, 3));
+    let u = b + crossed(c.into_owned());
+    let rotational = a + crossed(b.transpose()).transpose() + crossed(u.transpose());
+    for ((row, column), m) in [((0, 0), rotational), ((0, 3), u), ((3, 0), u.transpose()), ((3, 3), c.into_owned())] {
+        let mut block = total.fixed_view_mut::<3, 3>(row, column);
+        block += m;
+    }
+}
 
 /// A (composite) body's spatial inertia about the reference point: mass m,
 /// first moment h = m·c (c the centre of mass from that point) and rotational inertia A about it.

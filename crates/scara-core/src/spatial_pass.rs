@@ -9,7 +9,8 @@ use crate::model::{JointType, Robot};
 use crate::spatial::{Inertia, Motion, SpatialQuantities};
 use crate::workspace::LinkQuantities;
 
-/// Sᵢ of a joint of `kind` whose frame sits at `origin` with z axis `z`.
+/// Sᵢ of a joint of `kind` whose frame sits at `origin` (from the point it
+/// is taken about) with z axis `z`.
 fn motion_subspace(kind: JointType, origin: &Vector3<f64>, z: Vector3<f64>) -> Motion {
     match kind {
         JointType::Revolute => Motion { w: z, v: origin.cross(&z) },
@@ -25,30 +26,55 @@ fn reference_point<const N: usize>(robot: &Robot<N>) -> Vector3<f64> {
     robot.bodies().first().map_or(Vector3::zeros(), |b| b.translation)
 }
 
-/// Outward pass in frame 0 at (q, q̇): every joint frame's pose, Sᵢ, vᵢ, ψᵢ
-/// and link i's spatial inertia Iᵢ.
+/// The point each link's spatial quantities are taken about, their axes
+/// frame 0's in either case.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum About {
+    /// One point for all, the reference point: composites add without
+    /// transforms (the derivatives).
+    Reference,
+    /// Each link's own joint origin: a subtree's inertia about its joint
+    /// carries no terms in its distance from the base, so the
+    /// articulated-body algorithm's subtractions lose no digits to it.
+    JointOrigins,
+}
+
+/// Outward pass in frame 0 at (q, q̇): every joint frame's pose (its origin
+/// from the reference point), and Sᵢ, vᵢ, ψᵢ and link i's spatial inertia
+/// Iᵢ about the point `about` says.
 pub(crate) fn world_velocities<const N: usize>(
     robot: &Robot<N>,
     frames: &mut LinkQuantities<N, f64>,
     s: &mut SpatialQuantities<N>,
     q: &[f64],
     qd: &[f64],
+    about: About,
 ) {
     update_joint_transforms(robot, frames, q);
     let reference = reference_point(robot);
+    let point = |origin: &Vector3<f64>| match about {
+        About::Reference => Vector3::zeros(),
+        About::JointOrigins => *origin,
+    };
     for (i, b) in robot.bodies().iter().enumerate() {
-        let (rotation, origin, v_parent) = match b.parent {
-            Some(p) => (s.rotation[p] * frames.r[i], s.origin[p] + s.rotation[p] * frames.p[i], s.v[p]),
-            None => (frames.r[i], frames.p[i] - reference, Motion::ZERO),
+        let (rotation, origin, v_parent, parent_point) = match b.parent {
+            Some(p) => {
+                let origin = s.origin[p] + s.rotation[p] * frames.p[i];
+                (s.rotation[p] * frames.r[i], origin, s.v[p], point(&s.origin[p]))
+            }
+            None => (frames.r[i], frames.p[i] - reference, Motion::ZERO, Vector3::zeros()),
         };
-        let axis = motion_subspace(b.kind, &origin, rotation.column(2).into_owned());
+        let here = point(&origin);
+        // The parent's velocity about this link's point, and the joint's axis from it.
+        let v_parent = v_parent.shifted(&(here - parent_point));
+        let axis = motion_subspace(b.kind, &(origin - here), rotation.column(2).into_owned());
         s.rotation[i] = rotation;
         s.origin[i] = origin;
         s.s[i] = axis;
         s.v[i] = v_parent + axis * qd[i];
         s.psi[i] = v_parent.cross(&axis);
-        // Link i in frame 0: centre c = R·Pc + o, inertia about it R I Rᵀ.
-        let com = rotation * b.com + origin;
+        // Link i: centre c = R·Pc + o from the point, inertia about the centre R I Rᵀ.
+        let com = rotation * b.com + (origin - here);
         let shift = (Matrix3::identity() * com.norm_squared() - com * com.transpose()) * b.mass;
         s.inertia[i] = Inertia {
             mass: b.mass,
