@@ -124,7 +124,7 @@ fn unclosed_and_hostile_xml_fails_fast_with_a_location() {
             .collect::<String>(),
         two_joints()
     );
-    refused("laughs.urdf", &laughs, &["malformed XML"], fast);
+    refused("laughs.urdf", &laughs, &["an entity within an entity"], fast);
 }
 
 #[test]
