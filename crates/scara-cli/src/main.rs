@@ -32,6 +32,9 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         let message = "--format does not apply to convert: it writes the format of --to".to_string();
         return Err((Failure::Usage(message), None));
     }
+    if let Command::Simulate(a) = &cli.command {
+        destination::distinct(cli.output.as_deref(), a.plot.as_deref()).map_err(|f| (f, None))?;
+    }
     match cli.command {
         Command::Torques(a) if a.states.is_some() => {
             commands::states::run(&a, cli.output.as_deref(), format).map_err(|f| (f, None))

@@ -19,7 +19,8 @@ use plotters::style::{register_font, FontStyle};
 
 use scara_core::JointType;
 
-use crate::failure::{printable_path, Failure};
+use crate::destination::Staged;
+use crate::failure::{io_reason, printable_path, Failure};
 use crate::joints::effort_unit;
 
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
@@ -94,14 +95,22 @@ pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
     }
 }
 
+/// Draws the plot into its file, whole or not at all, as `-o` writes
+/// ([`Staged`]): a plot that cannot be written leaves an earlier one as it was.
 pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
     register();
     let path = request.path;
-    let drawn = match plot_format(path)? {
-        "svg" => draw(SVGBackend::new(path, SIZE).into_drawing_area(), request, 1),
-        _ => png(request),
+    let format = plot_format(path)?;
+    let failed =
+        |reason: String| Failure::Usage(format!("--plot {}: cannot write the plot: {reason}", printable_path(path)));
+    let (staged, file) = Staged::open(path, Some(format)).map_err(|e| failed(io_reason(&e)))?;
+    let to = staged.path();
+    let drawn = match format {
+        "svg" => draw(SVGBackend::new(to, SIZE).into_drawing_area(), request, 1),
+        _ => png(request, to),
     };
-    drawn.map_err(|e| Failure::Usage(format!("--plot {}: cannot write the plot: {e}", printable_path(path))))
+    drawn.map_err(failed)?;
+    staged.commit(&file).map_err(|e| failed(io_reason(&e)))
 }
 
 /// A plotters error as the system says it, without plotters' prefixes.
@@ -111,16 +120,26 @@ fn reason(e: impl std::fmt::Display) -> String {
     text.find(" (os error").map_or(text, |at| &text[..at]).to_string()
 }
 
-/// A PNG, drawn large and averaged down to [`SIZE`].
-fn png(request: &PlotRequest<'_>) -> Result<(), String> {
+/// A bitmap backend's error as the system says it. The backend tells its
+/// errors in Rust's debug text (`ImageError(IoError(Custom { kind: Other,
+/// error: "File too large (os error 27)" }))`), quoting the system's
+/// sentence; that sentence is told, else the whole text.
+fn bitmap_reason(e: impl std::fmt::Display) -> String {
+    let text = e.to_string();
+    let quoted = text.split_once('"').and_then(|(_, rest)| rest.split_once('"')).map(|(sentence, _)| sentence);
+    reason(quoted.unwrap_or(&text))
+}
+
+/// A PNG into the file `to`, drawn large and averaged down to [`SIZE`].
+fn png(request: &PlotRequest<'_>, to: &Path) -> Result<(), String> {
     let (w, h) = SIZE;
     let k = SUPERSAMPLE;
     let mut large = vec![0u8; (w * k * h * k * 3) as usize];
     draw(BitMapBackend::with_buffer(&mut large, (w * k, h * k)).into_drawing_area(), request, k)?;
     let small = downsample(&large, w as usize, h as usize, k as usize);
-    let mut file = BitMapBackend::new(request.path, SIZE);
-    file.blit_bitmap((0, 0), SIZE, &small).map_err(reason)?;
-    file.present().map_err(reason)
+    let mut file = BitMapBackend::new(to, SIZE);
+    file.blit_bitmap((0, 0), SIZE, &small).map_err(bitmap_reason)?;
+    file.present().map_err(bitmap_reason)
 }
 
 /// An RGB image of `w` × `h` pixels, each the mean of a `k` × `k` block of `large`.

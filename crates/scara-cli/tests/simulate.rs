@@ -7,7 +7,7 @@ mod common;
 
 use serde_json::Value;
 
-use common::{example, floats, ok, ok_json, run, s, temp_file, text, SEED_TAU};
+use common::{example, floats, fresh_dir, leftovers, ok, ok_json, run, s, temp_file, text, SEED_TAU};
 
 /// Runs, expects exit 2, returns stderr.
 fn bad(args: &[&str]) -> String {
@@ -514,4 +514,59 @@ fn an_unwritable_plot_is_refused_before_the_run() {
     assert!(err.contains("--plot out.pdf: the file must end in .svg or .png"), "{err}");
     let err = bad(&["simulate", "--forward", "--plot", "no_extension"]);
     assert!(err.contains(".svg or .png"), "{err}");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_plot_that_cannot_be_written_leaves_the_earlier_one() {
+    use std::os::unix::process::CommandExt;
+    let dir = fresh_dir("plot-limit");
+    for ext in ["svg", "png"] {
+        let path = dir.join(format!("p.{ext}"));
+        std::fs::write(&path, "an earlier plot").expect("a file");
+        let mut command = common::bin();
+        command.args(["simulate", "--plot", s(&path), "-f", "json"]);
+        // SAFETY: between fork and exec, only setrlimit and signal, both async-signal-safe.
+        unsafe {
+            command.pre_exec(|| {
+                // Files of at most 8 KiB, a write past that an error (EFBIG), not a signal.
+                let limit = libc::rlimit { rlim_cur: 8192, rlim_max: 8192 };
+                libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+                if libc::setrlimit(libc::RLIMIT_FSIZE, &limit) != 0 {
+                    return Err(std::io::Error::last_os_error());
+                }
+                Ok(())
+            });
+        }
+        let o = command.output().expect("runs");
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{ext}: {err}");
+        let said = format!("error: --plot {}: cannot write the plot: File too large", s(&path));
+        assert_eq!(err.lines().last(), Some(said.as_str()), "{ext}: {err}");
+        assert_eq!(std::fs::read_to_string(&path).expect("kept"), "an earlier plot", "{ext}");
+        let left = leftovers(&dir);
+        assert!(left.is_empty(), "{ext}: {left:?}");
+    }
+}
+
+#[test]
+fn output_and_plot_of_one_file_are_refused() {
+    let dir = fresh_dir("plot-and-output");
+    let plot = dir.join("p.svg");
+    for output in
+        [plot.clone(), dir.join(".").join("p.svg"), dir.join("..").join(dir.file_name().unwrap()).join("p.svg")]
+    {
+        let err = bad(&["simulate", "--plot", s(&plot), "-o", s(&output)]);
+        assert!(err.contains("-o and --plot name the same file"), "{err}");
+        assert!(!plot.exists());
+    }
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink("p.svg", dir.join("link.svg")).expect("a link");
+        let err = bad(&["simulate", "--plot", s(&plot), "-o", s(&dir.join("link.svg"))]);
+        assert!(err.contains("-o and --plot name the same file"), "{err}");
+    }
+    // Two files: both written.
+    ok(&["simulate", "--plot", s(&plot), "-o", s(&dir.join("p.txt"))]);
+    assert!(plot.exists() && dir.join("p.txt").exists());
 }

@@ -7,7 +7,7 @@ mod common;
 use std::io::Write;
 use std::process::Stdio;
 
-use common::{bin, example, floats, ok, ok_json, run, s, temp_file, text};
+use common::{bin, example, floats, fresh_dir, leftovers, ok, ok_json, run, s, temp_file, text};
 
 const PUMA: [&str; 6] = ["waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "flange"];
 
@@ -125,13 +125,8 @@ fn output_files_are_written_whole_or_not_at_all() {
     std::fs::write(&target, "previous contents\n").expect("reset");
     assert_eq!(run(&["torques", s(&robot), "--states", s(&bad), "-o", s(&target)]).status.code(), Some(2));
     assert_eq!(std::fs::read_to_string(&target).expect("kept"), "previous contents\n");
-    let dir = target.parent().expect("a folder");
-    let leftovers: Vec<_> = std::fs::read_dir(dir)
-        .expect("list")
-        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
-        .filter(|n| n.contains("scara-tmp"))
-        .collect();
-    assert!(leftovers.is_empty(), "{leftovers:?}");
+    let left = leftovers(target.parent().expect("a folder"));
+    assert!(left.is_empty(), "{left:?}");
     // Every command that writes data takes -o.
     for args in [
         vec!["info", s(&robot)],
@@ -148,4 +143,73 @@ fn output_files_are_written_whole_or_not_at_all() {
         assert_eq!(ok(&with_file), "", "{args:?}");
         assert_eq!(std::fs::read_to_string(&out).expect("written"), printed, "{args:?}");
     }
+}
+
+#[cfg(unix)]
+#[test]
+fn output_through_a_symbolic_link_replaces_what_it_points_at() {
+    use std::os::unix::fs::{symlink, FileTypeExt, PermissionsExt};
+    let dir = fresh_dir("links");
+    let printed = ok(&["torques"]);
+    let written = |path: &std::path::Path| {
+        assert_eq!(ok(&["torques", "-o", s(path)]), "", "{path:?}");
+    };
+    let is_link = |path: &std::path::Path| std::fs::symlink_metadata(path).expect("there").file_type().is_symlink();
+    // A link to a regular file: the file gets the data, the link stays.
+    std::fs::write(dir.join("real.txt"), "previous\n").expect("a file");
+    symlink("real.txt", dir.join("link.txt")).expect("a link");
+    written(&dir.join("link.txt"));
+    assert!(is_link(&dir.join("link.txt")));
+    assert_eq!(std::fs::read_to_string(dir.join("real.txt")).expect("written"), printed);
+    // A relative link in a subfolder, to a file not there yet.
+    std::fs::create_dir(dir.join("sub")).expect("a folder");
+    symlink("../new.txt", dir.join("sub/link.txt")).expect("a link");
+    written(&dir.join("sub/link.txt"));
+    assert!(is_link(&dir.join("sub/link.txt")));
+    assert_eq!(std::fs::read_to_string(dir.join("new.txt")).expect("created"), printed);
+    // A replaced file keeps its permissions, private or not.
+    for mode in [0o600, 0o640] {
+        let private = dir.join(format!("mode-{mode:o}.txt"));
+        std::fs::write(&private, "previous\n").expect("a file");
+        std::fs::set_permissions(&private, std::fs::Permissions::from_mode(mode)).expect("chmod");
+        written(&private);
+        assert_eq!(std::fs::metadata(&private).expect("there").permissions().mode() & 0o777, mode);
+    }
+    // A link to a device: written directly, the device and the link left as they are.
+    symlink("/dev/null", dir.join("null")).expect("a link");
+    written(&dir.join("null"));
+    assert!(is_link(&dir.join("null")));
+    assert!(std::fs::metadata("/dev/null").expect("/dev/null").file_type().is_char_device());
+    // A link to a FIFO: the reader gets the data, the FIFO stays a FIFO.
+    let fifo = dir.join("fifo");
+    let c_path = std::ffi::CString::new(s(&fifo)).expect("a C string");
+    // SAFETY: mkfifo reads the C string only.
+    if unsafe { libc::mkfifo(c_path.as_ptr(), 0o600) } != 0 {
+        println!("note: no FIFO here ({}); its case is skipped", std::io::Error::last_os_error());
+    } else {
+        symlink("fifo", dir.join("to-fifo")).expect("a link");
+        let reader = std::thread::spawn({
+            let fifo = fifo.clone();
+            move || std::fs::read_to_string(fifo).expect("read the FIFO")
+        });
+        written(&dir.join("to-fifo"));
+        assert_eq!(reader.join().expect("the reader"), printed);
+        assert!(std::fs::metadata(&fifo).expect("there").file_type().is_fifo());
+        assert!(is_link(&dir.join("to-fifo")));
+    }
+    let left = leftovers(&dir);
+    assert!(left.is_empty(), "{left:?}");
+}
+
+#[test]
+fn output_takes_any_name_the_filesystem_takes() {
+    let dir = fresh_dir("long-name");
+    let target = dir.join("a".repeat(250));
+    if let Err(e) = std::fs::write(&target, "") {
+        println!("note: this filesystem takes no 250-byte name ({e}); the test is skipped");
+        return;
+    }
+    std::fs::remove_file(&target).expect("removed");
+    assert_eq!(ok(&["torques", "-o", s(&target)]), "");
+    assert_eq!(std::fs::read_to_string(&target).expect("written"), ok(&["torques"]));
 }
