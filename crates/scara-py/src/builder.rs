@@ -13,6 +13,7 @@ use scara_io::{AnyRobot, LoadedRobot};
 use crate::errors::core_error;
 use crate::link::PyLink;
 use crate::model::{built, physical_check, rebuilt};
+use crate::names::joint_names;
 use crate::parameters::{apply_joint, apply_link, keywords, JOINT_KEYS, LINK_KEYS};
 use crate::robot::PyRobot;
 use crate::values::vector3;
@@ -328,43 +329,6 @@ pub fn pose_arg(value: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Isomet
     }
     let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
     Ok(Isometry3::from_parts(Translation3::from(p), rotation))
-}
-
-/// The joints' names: each row's own, or j1, j2, … by its place; checked as
-/// a robot file's are (a `ValueError` naming the row).
-pub fn joint_names(given: &[Option<String>]) -> PyResult<Vec<String>> {
-    let mut names: Vec<String> = Vec::with_capacity(given.len());
-    for (i, name) in given.iter().enumerate() {
-        let name = name.clone().unwrap_or_else(|| format!("j{}", i + 1));
-        check_name(&name, i)?;
-        if let Some(k) = names.iter().position(|n| *n == name) {
-            return Err(PyValueError::new_err(format!(
-                "row {} is named {name:?}, as row {} is: every joint needs its own name",
-                i + 1,
-                k + 1
-            )));
-        }
-        names.push(name);
-    }
-    Ok(names)
-}
-
-/// A joint's name a robot file can hold (see scara-io's TOML reader).
-pub fn check_name(name: &str, i: usize) -> PyResult<()> {
-    let fault = |why: &str| PyValueError::new_err(format!("row {}: the joint's name {name:?} {why}", i + 1));
-    if name.is_empty() {
-        return Err(fault("is empty"));
-    }
-    if name.chars().any(char::is_control) {
-        return Err(fault("holds a control character"));
-    }
-    if name.chars().count() > 256 {
-        return Err(fault("is longer than 256 characters"));
-    }
-    if name == "base" || name == "tool" {
-        return Err(fault("names one of the robot's frames (base, tool)"));
-    }
-    Ok(())
 }
 
 /// The robot of `rows` under `convention`, with its name, gravity, base and tool.

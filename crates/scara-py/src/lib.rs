@@ -52,6 +52,7 @@ mod link;
 mod load;
 mod model;
 mod motion;
+mod names;
 mod out;
 mod parameters;
 mod pickle;

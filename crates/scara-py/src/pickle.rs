@@ -184,7 +184,7 @@ pub fn loaded_from_state(
         )));
     }
     // The names as a robot's own are checked, one per joint.
-    let joint_names = crate::builder::joint_names(&joint_names.into_iter().map(Some).collect::<Vec<_>>())?;
+    let joint_names = crate::names::joint_names(&joint_names.into_iter().map(Some).collect::<Vec<_>>())?;
     let dof = numbers.3.len();
     if joint_names.len() != dof {
         return Err(not_pickled(format!("{dof} joints but {} names", joint_names.len())));
