@@ -60,7 +60,7 @@ fn check_entities(text: &str) -> Result<()> {
         };
         // <!ENTITY [%] name "value"> or 'value'; anything else declares no text (SYSTEM, PUBLIC).
         let rest = text[start + "<!ENTITY".len()..].trim_start().trim_start_matches('%').trim_start();
-        let rest = rest.trim_start_matches(|c: char| !c.is_whitespace() && c != '>').trim_start();
+        let rest = rest.trim_start_matches(|c: char| !c.is_whitespace() && !matches!(c, '>' | '"' | '\'')).trim_start();
         let Some(quote) = rest.chars().next().filter(|c| *c == '"' || *c == '\'') else { continue };
         let Some(length) = rest[1..].find(quote) else { return refused("an entity whose text does not end") };
         if rest[1..1 + length].contains('&') {
