@@ -24,7 +24,7 @@ pub fn joint_names(given: &[Option<String>]) -> PyResult<Vec<String>> {
 }
 
 /// A joint's name a robot file can hold (see scara-io's TOML reader).
-pub fn check_name(name: &str, i: usize) -> PyResult<()> {
+fn check_name(name: &str, i: usize) -> PyResult<()> {
     let fault = |why: &str| PyValueError::new_err(format!("row {}: the joint's name {name:?} {why}", i + 1));
     if name.is_empty() {
         return Err(fault("is empty"));
