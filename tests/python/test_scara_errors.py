@@ -83,15 +83,20 @@ def test_not_applicable_error(puma, seed):
         seed.closed_form(THREE, THREE, THREE)
 
 
-@pytest.mark.parametrize("frame", [3, -4, 100, "no such joint", "Tool"])
+@pytest.mark.parametrize("frame", [3, -4, 100, 2**63, -(2**70), "no such joint", "Tool"])
 def test_frame_error(seed, frame):
     with pytest.raises(scara.FrameError, match="does not exist"):
         seed.jacobian(THREE, frame=frame)
 
 
-def test_a_frame_of_the_wrong_type(seed):
-    with pytest.raises(TypeError):
-        seed.jacobian(THREE, frame=1.5)
+@pytest.mark.parametrize("frame", [1.5, True, np.True_, [1]])
+def test_a_frame_of_the_wrong_type(seed, frame):
+    with pytest.raises(TypeError, match="frame must be a link's index"):
+        seed.jacobian(THREE, frame=frame)
+
+
+def test_a_numpy_integer_is_a_link_index(seed):
+    assert np.array_equal(seed.jacobian(THREE, frame=np.int64(1)), seed.jacobian(THREE, frame=1))
 
 
 def test_values_that_are_not_numbers(seed):

@@ -94,6 +94,13 @@ pub fn load_or_seed(path: Option<&Path>) -> Result<LoadedRobot, Failure> {
 
 /// A comma-separated list of one number per joint, revolute entries in degrees when `deg`.
 pub fn parse_list(flag: &str, text: &str, loaded: &LoadedRobot, deg: bool) -> Result<Vec<f64>, Failure> {
+    // Commas between the numbers (spaces too); an empty entry, as in `1,,2`, is a slip, not nothing.
+    if text.split(',').any(|part| part.trim().is_empty()) && !text.trim().is_empty() {
+        return Err(Failure::Usage(format!(
+            "--{flag} {}: an empty entry between commas (expected a comma-separated list such as 0,0.5,1)",
+            escape_controls(text)
+        )));
+    }
     let items: Vec<&str> = text.split([',', ' ']).map(str::trim).filter(|s| !s.is_empty()).collect();
     let mut values = Vec::with_capacity(items.len());
     for item in &items {

@@ -103,6 +103,19 @@ fn degrees_on_the_command_line_are_radians_inside() {
 }
 
 #[test]
+fn a_list_with_an_empty_entry_is_refused_not_shortened() {
+    for list in ["--q=1,,2,3", "--q=1,2,3,", "--qd=,1,2,3"] {
+        let o = run(&["torques", list]);
+        assert_eq!(o.status.code(), Some(2), "{list}");
+        assert!(text(&o.stderr).contains("an empty entry between commas"), "{list}: {}", text(&o.stderr));
+    }
+    // Spaces after the commas, or instead of them, are separators.
+    let spaced = ok_json(&["torques", "--q=0.3, -1.1, 0.2"]);
+    assert_eq!(spaced["torques"], ok_json(&["torques", "--q=0.3 -1.1 0.2"])["torques"]);
+    assert_eq!(spaced["torques"], ok_json(&["torques", "--q=0.3,-1.1,0.2"])["torques"]);
+}
+
+#[test]
 fn negative_numbers_need_no_equals_sign() {
     let a = ok_json(&["torques", "--q", "-0.5,0.2,0.1"]);
     let b = ok_json(&["torques", "--q=-0.5,0.2,0.1"]);

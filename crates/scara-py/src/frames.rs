@@ -35,7 +35,16 @@ pub fn parse_frame(py: Python<'_>, model: &LoadedRobot, frame: Option<&Bound<'_,
     if let Ok(name) = frame.extract::<String>() {
         return model.frame(&name).ok_or_else(|| no_such(format!("{name:?}")));
     }
-    let index: i64 = frame.extract()?;
+    // A link's index: an integer (a Python or NumPy one, not a bool); one
+    // too large for i64 is no link either.
+    let integer = !frame.is_instance_of::<pyo3::types::PyBool>() && frame.hasattr("__index__")?;
+    if !integer {
+        let type_name = frame.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "frame must be a link's index (an integer), a frame's name (str) or None for the tool, not {type_name}"
+        )));
+    }
+    let index: i64 = frame.extract().map_err(|_| no_such(frame.to_string()))?;
     let resolved = if index < 0 { index + dof as i64 } else { index };
     if resolved < 0 || resolved >= dof as i64 {
         return Err(no_such(index.to_string()));
