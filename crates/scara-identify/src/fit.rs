@@ -79,6 +79,7 @@ fn accumulate<const N: usize>(
     base: &BaseParameters,
     data: &Data<'_>,
     samples: usize,
+    joint_names: &[String],
 ) -> Result<Normal> {
     let (dof, b) = (robot.dof(), base.len());
     let mut ws = Workspace::new();
@@ -97,6 +98,13 @@ fn accumulate<const N: usize>(
             let at = (first + k) * dof..(first + k + 1) * dof;
             let (q, qd, qdd) = (&data.q[at.clone()], &data.qd[at.clone()], &data.qdd[at.clone()]);
             base.regressor_into(robot, &mut ws, q, qd, qdd, &mut full, &mut one)?;
+            // Finite data whose products overflow (q̇ of 10¹⁶⁰) would make the fit NaN, and be
+            // reported as unexciting data.
+            if let Some(at) = one.iter().position(|v| !v.is_finite()) {
+                let joint = joint_names.get(at / b).cloned().unwrap_or_else(|| format!("{}", at / b + 1));
+                let what = "the regressor (its products of q̇ and q̈ overflow)";
+                return Err(IdentifyError::NonFinite { what, sample: first + k, joint, value: one[at] });
+            }
             for j in 0..dof {
                 blocks[j].column_mut(k).copy_from_slice(&one[j * b..(j + 1) * b]);
                 torques[j][k] = data.tau[at.start + j];
@@ -108,6 +116,11 @@ fn accumulate<const N: usize>(
             normal.a[j].gemm(1.0, &w, &wt, 1.0);
             normal.g[j].gemv(1.0, &w, &t, 1.0);
             normal.tt[j] += t.norm_squared();
+            if let Some(&value) = normal.a[j].iter().find(|v| !v.is_finite()) {
+                let joint = joint_names.get(j).cloned().unwrap_or_else(|| format!("{}", j + 1));
+                let what = "WᵀW, the regressor's squares summed over the block of samples from this one,";
+                return Err(IdentifyError::NonFinite { what, sample: first, joint, value });
+            }
         }
         first += n;
     }
@@ -199,7 +212,7 @@ pub fn identify<const N: usize>(
             return Err(IdentifyError::Weights { dof, what: format!("{x} is not positive and finite") });
         }
     }
-    let normal = accumulate(robot, base, data, samples)?;
+    let normal = accumulate(robot, base, data, samples, joint_names)?;
     let ones = vec![1.0; dof];
     let (mut beta, mut inverse, _) = solve(&normal, &ones, &base.names)?;
     let mut rss = residuals(&normal, &beta);

@@ -146,3 +146,24 @@ fn excitations_past_their_bounds_are_refused_before_any_work() {
         assert!(refused.to_string().contains("waypoints"), "{step}: {refused}");
     }
 }
+
+/// Finite data whose products overflow are a numerical error naming the
+/// sample and the joint, not data that fail to excite the parameters.
+#[test]
+fn data_whose_products_overflow_are_refused_as_such() {
+    let robot: Robot<6> = robots::puma560();
+    let base = base_parameters(&robot, Friction::Excluded, BASE_SEED).unwrap();
+    let names: Vec<String> = (1..=6).map(|j| format!("j{j}")).collect();
+    let n = 200;
+    let q: Vec<f64> = (0..n * 6).map(|k| (k as f64 * 0.37).sin()).collect();
+    let qdd = vec![0.5; n * 6];
+    let tau = vec![1.0; n * 6];
+    for speed in [1e100, 1e160] {
+        let mut qd: Vec<f64> = (0..n * 6).map(|k| (k as f64 * 0.11).cos()).collect();
+        qd[7 * 6 + 2] = speed;
+        let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
+        let e = identify(&robot, &base, &data, &Weights::None, &names).unwrap_err();
+        assert!(matches!(e, scara_identify::IdentifyError::NonFinite { .. }), "{speed:e}: {e}");
+        assert!(e.to_string().contains("at sample"), "{e}");
+    }
+}
