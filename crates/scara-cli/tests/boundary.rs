@@ -184,12 +184,14 @@ fn bad_numbers_on_the_command_line_are_refused() {
             assert!(err.contains("\\u{"), "{args:?}: escaped: {err:?}");
         }
     }
-    // Too few or too many: empty, a lone comma, 60 000 entries (an argument may hold 128 KiB).
+    // Too few or too many: empty, 60 000 entries (an argument may hold 128 KiB); a lone comma is an empty entry.
     let many = vec!["0"; 60_000].join(",");
-    for list in ["", ",", "0,0", "0,0,0,0", many.as_str()] {
+    for list in ["", "0,0", "0,0,0,0", many.as_str()] {
         let err = fails(&["torques", s(&scara), "--q", list], 2);
         assert!(err.contains("but robot \"scara-3axis\" has 3 joints"), "{err}");
     }
+    let err = fails(&["torques", s(&scara), "--q", ","], 2);
+    assert!(err.contains("an empty entry between commas"), "{err}");
     // Odd but good numbers stay good.
     ok(&["torques", s(&scara), "--q=-0,+0,0.0", "--qd", "1e-320,-1e-300,5E-1"]);
     for (flag, value) in [
