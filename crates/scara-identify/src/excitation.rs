@@ -138,12 +138,7 @@ impl Excitation {
         let n = n as usize;
         let dof = self.dof();
         let times: Vec<f64> = (0..=n).map(|k| self.period * k as f64 / n as f64).collect();
-        let (mut q, mut qd, mut qdd) =
-            (vec![0.0; times.len() * dof], vec![0.0; times.len() * dof], vec![0.0; times.len() * dof]);
-        for (k, &t) in times.iter().enumerate() {
-            let at = k * dof..(k + 1) * dof;
-            self.sample(t, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]);
-        }
+        let (q, qd, qdd) = scara_io::sample_rows(dof, &times, |t, q, qd, qdd| self.sample(t, q, qd, qdd))?;
         Ok(MotionSpec::waypoints(Interpolation::Quintic, dof, times, q, Some(qd), Some(qdd))?)
     }
 }

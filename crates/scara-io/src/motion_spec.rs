@@ -315,16 +315,16 @@ pub fn sample_rows(
     if times.iter().any(|t| !t.is_finite()) {
         return Err(Error::NonFinite { joint: None, quantity: Quantity::Time });
     }
-    let n = dof;
-    let (mut q, mut qd, mut qdd) = (vec![0.0; times.len() * n], vec![0.0; times.len() * n], vec![0.0; times.len() * n]);
+    let values = times.len() * dof;
+    let (mut q, mut qd, mut qdd) = (vec![0.0; values], vec![0.0; values], vec![0.0; values]);
     for (k, &t) in times.iter().enumerate() {
-        let at = k * n..(k + 1) * n;
+        let at = k * dof..(k + 1) * dof;
         sample(t, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]);
     }
     // A finite time far out can still overflow q = q₀ + q̇₀t + q̈t²/2.
-    check_finite_output(Quantity::Position, &q, n)?;
-    check_finite_output(Quantity::Velocity, &qd, n)?;
-    check_finite_output(Quantity::Acceleration, &qdd, n)?;
+    check_finite_output(Quantity::Position, &q, dof)?;
+    check_finite_output(Quantity::Velocity, &qd, dof)?;
+    check_finite_output(Quantity::Acceleration, &qdd, dof)?;
     Ok((q, qd, qdd))
 }
 
