@@ -45,12 +45,17 @@ impl Data<'_> {
                 return Err(IdentifyError::Length { what, expected: samples * dof, found: values.len(), samples, dof });
             }
             if let Some(at) = values.iter().position(|v| !v.is_finite()) {
-                let joint = joint_names.get(at % dof).cloned().unwrap_or_else(|| format!("{}", at % dof + 1));
+                let joint = joint_name(joint_names, at % dof);
                 return Err(IdentifyError::NonFinite { what, sample: at / dof, joint, value: values[at] });
             }
         }
         Ok(samples)
     }
+}
+
+/// Joint `j`'s name for messages, or its 1-based number where none is given.
+fn joint_name(joint_names: &[String], j: usize) -> String {
+    joint_names.get(j).cloned().unwrap_or_else(|| format!("{}", j + 1))
 }
 
 /// How the joints' equations are weighted.
@@ -101,7 +106,7 @@ fn accumulate<const N: usize>(
             // Finite data whose products overflow (q̇ of 10¹⁶⁰) would make the fit NaN, and be
             // reported as unexciting data.
             if let Some(at) = one.iter().position(|v| !v.is_finite()) {
-                let joint = joint_names.get(at / b).cloned().unwrap_or_else(|| format!("{}", at / b + 1));
+                let joint = joint_name(joint_names, at / b);
                 let what = "the regressor (its products of q̇ and q̈ overflow)";
                 return Err(IdentifyError::NonFinite { what, sample: first + k, joint, value: one[at] });
             }
@@ -117,7 +122,7 @@ fn accumulate<const N: usize>(
             normal.g[j].gemv(1.0, &w, &t, 1.0);
             normal.tt[j] += t.norm_squared();
             if let Some(&value) = normal.a[j].iter().find(|v| !v.is_finite()) {
-                let joint = joint_names.get(j).cloned().unwrap_or_else(|| format!("{}", j + 1));
+                let joint = joint_name(joint_names, j);
                 let what = "WᵀW, the regressor's squares summed over the block of samples from this one,";
                 return Err(IdentifyError::NonFinite { what, sample: first, joint, value });
             }
