@@ -55,17 +55,20 @@ fn pose(p: &Isometry3<f64>) -> Pose {
     [q.w, q.i, q.j, q.k, t.x, t.y, t.z]
 }
 
-/// A pickled form that is not one this scara wrote: a `ValueError`.
-fn not_pickled(what: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(format!("not a pickled scara.Robot: {what}"))
+/// A pickled form of `class` that is not one this scara wrote: a `ValueError`.
+pub fn not_pickled(class: &str, what: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(format!("not a pickled {class}: {what}"))
 }
+
+/// The class [`loaded_from_state`] reads, as its messages name it.
+const ROBOT: &str = "scara.Robot";
 
 /// The pose of (qw, qx, qy, qz, x, y, z), its quaternion of unit norm to
 /// rounding as [`pose`] writes it, so that it is a rigid motion.
 fn from_pose(p: &Pose) -> PyResult<Isometry3<f64>> {
     let q = Quaternion::new(p[0], p[1], p[2], p[3]);
     if !(p.iter().all(|x| x.is_finite()) && (q.norm_squared() - 1.0).abs() <= 1e-12) {
-        return Err(not_pickled(format!("a pose {p:?} whose rotation is not a unit quaternion")));
+        return Err(not_pickled(ROBOT, format!("a pose {p:?} whose rotation is not a unit quaternion")));
     }
     Ok(Isometry3::from_parts(Translation3::new(p[4], p[5], p[6]), UnitQuaternion::new_unchecked(q)))
 }
@@ -110,7 +113,7 @@ pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String
         let kind = match kind.as_str() {
             "revolute" => JointType::Revolute,
             "prismatic" => JointType::Prismatic,
-            other => return Err(not_pickled(format!("joint type {other:?}"))),
+            other => return Err(not_pickled(ROBOT, format!("joint type {other:?}"))),
         };
         let mut joint = Joint::new(kind, from_pose(&placement)?);
         joint.parent = parent;
@@ -187,12 +190,12 @@ pub fn loaded_from_state(
     let joint_names = crate::names::joint_names(&joint_names.into_iter().map(Some).collect::<Vec<_>>())?;
     let dof = numbers.3.len();
     if joint_names.len() != dof {
-        return Err(not_pickled(format!("{dof} joints but {} names", joint_names.len())));
+        return Err(not_pickled(ROBOT, format!("{dof} joints but {} names", joint_names.len())));
     }
     let robot = robot_from_numbers(py, numbers, &joint_names)?;
     if let Some((q, qd, qdd)) = &joint_state {
         if [q, qd, qdd].iter().any(|v| v.len() != dof || !v.iter().all(|x| x.is_finite())) {
-            return Err(not_pickled(format!("a state that is not {dof} finite numbers of each of q, q̇, q̈")));
+            return Err(not_pickled(ROBOT, format!("a state that is not {dof} finite numbers of each of q, q̇, q̈")));
         }
     }
     let format = if format == "urdf" { SourceFormat::Urdf } else { SourceFormat::Toml };
@@ -208,7 +211,7 @@ pub fn loaded_from_state(
     loaded.frames = frames
         .into_iter()
         .map(|(name, link, offset)| match link {
-            Some(i) if i >= dof => Err(not_pickled(format!("frame {name:?} on joint {i} of {dof}"))),
+            Some(i) if i >= dof => Err(not_pickled(ROBOT, format!("frame {name:?} on joint {i} of {dof}"))),
             _ => Ok(NamedFrame { name, link, offset: from_pose(&offset)? }),
         })
         .collect::<PyResult<_>>()?;

@@ -8,6 +8,7 @@ use scara_core::Limits;
 use scara_io::{LoadedRobot, RunSummary};
 
 use crate::model::joint_types;
+use crate::pickle::not_pickled;
 
 /// Samples of joint vectors, one row per time, gathered during a run.
 pub struct Series {
@@ -180,7 +181,10 @@ impl Trajectory {
         let (t, q, qd, qdd, tau, joint_names, types, robot_name, motion, limits) = state;
         let dof = joint_names.len();
         if types.len() != dof || limits.len() != dof {
-            return Err(not_pickled(format!("{dof} joint names, {} types and {} limits", types.len(), limits.len())));
+            return Err(not_pickled(
+                RUN,
+                format!("{dof} joint names, {} types and {} limits", types.len(), limits.len()),
+            ));
         }
         let samples = finite_samples(py, &t, None, "t")?;
         for (array, name) in [(&q, "q"), (&qd, "qd"), (&qdd, "qdd"), (&tau, "tau")] {
@@ -199,10 +203,8 @@ impl Trajectory {
     }
 }
 
-/// A pickled form that is not one this scara wrote: a `ValueError`.
-fn not_pickled(what: impl std::fmt::Display) -> PyErr {
-    pyo3::exceptions::PyValueError::new_err(format!("not a pickled scara run: {what}"))
-}
+/// The pickled form [`Trajectory::unpickled`] reads, as its messages name it.
+const RUN: &str = "scara run";
 
 /// The length of a pickled run's array `name`: float64 and finite, of shape
 /// (K,) for `None`, else `Some((K, dof))`.
@@ -211,23 +213,23 @@ fn finite_samples(py: Python<'_>, array: &Py<PyAny>, shape: Option<(usize, usize
     let (len, finite) = match shape {
         None => {
             let a: PyReadonlyArray1<'_, f64> =
-                array.extract().map_err(|_| not_pickled(format!("{name} is not (K,)")))?;
+                array.extract().map_err(|_| not_pickled(RUN, format!("{name} is not (K,)")))?;
             let a = a.as_array();
             (a.len(), a.iter().all(|x| x.is_finite()))
         }
         Some((k, dof)) => {
             let a: PyReadonlyArray2<'_, f64> =
-                array.extract().map_err(|_| not_pickled(format!("{name} is not 2-D")))?;
+                array.extract().map_err(|_| not_pickled(RUN, format!("{name} is not 2-D")))?;
             let a = a.as_array();
             if a.shape() != [k, dof] {
                 let [rows, columns] = [a.nrows(), a.ncols()];
-                return Err(not_pickled(format!("{name} has shape ({rows}, {columns}), not ({k}, {dof})")));
+                return Err(not_pickled(RUN, format!("{name} has shape ({rows}, {columns}), not ({k}, {dof})")));
             }
             (k, a.iter().all(|x| x.is_finite()))
         }
     };
     if !finite {
-        return Err(not_pickled(format!("{name} holds a number that is not finite")));
+        return Err(not_pickled(RUN, format!("{name} holds a number that is not finite")));
     }
     Ok(len)
 }
