@@ -10,7 +10,6 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
 use std::path::{Path, PathBuf};
 
-const CRATES: [&str; 4] = ["scara-core", "scara-io", "scara-cli", "scara-py"];
 const ROOT: &str = "(crate root)";
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -153,11 +152,33 @@ fn src(krate: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../crates").join(krate).join("src")
 }
 
+/// Every crate of the workspace's `crates/` folder, read from the folder so
+/// that a crate added later is covered without a list to keep in step.
+fn crates() -> Vec<String> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../crates");
+    let mut names: Vec<String> = fs::read_dir(&dir)
+        .expect("the crates folder")
+        .map(|entry| entry.expect("a folder entry").path())
+        .filter(|path| path.join("Cargo.toml").is_file() && path.join("src").is_dir())
+        .map(|path| path.file_name().expect("a name").to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn every_crate_is_read() {
+    let found = crates();
+    for krate in ["scara-cli", "scara-core", "scara-identify", "scara-io", "scara-py"] {
+        assert!(found.iter().any(|c| c == krate), "{krate} is not among the crates read: {found:?}");
+    }
+}
+
 #[test]
 fn no_module_uses_the_crate_root() {
     let mut faults = Vec::new();
-    for krate in CRATES {
-        for (module, uses) in module_graph(&src(krate)) {
+    for krate in crates() {
+        for (module, uses) in module_graph(&src(&krate)) {
             if uses.contains(ROOT) {
                 faults.push(format!("{krate}: module `{module}` uses an item of the crate root"));
             }
@@ -168,7 +189,7 @@ fn no_module_uses_the_crate_root() {
 
 #[test]
 fn no_module_imports_a_module_that_imports_it_back() {
-    let faults: Vec<String> = CRATES
+    let faults: Vec<String> = crates()
         .iter()
         .filter_map(|krate| {
             Some(format!("{krate}: import cycle {}", find_cycle(&module_graph(&src(krate)))?.join(" -> ")))
