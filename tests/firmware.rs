@@ -4,8 +4,10 @@
 //! here they must equal the host's bit for bit. Its instruction counts, stack
 //! depths and the ELF's flash and RAM are printed (`-- --nocapture`).
 //!
-//! Where qemu-system-arm or the thumbv7em-none-eabihf target is missing, the
-//! test says so loudly and passes, as scripts/test does for the no_std build.
+//! It needs qemu-system-arm and the thumbv7em-none-eabihf target, so it is
+//! ignored by a plain `cargo test` (which reports it as ignored) and run by
+//! scripts/test with `--ignored` once both are installed. Asked to run
+//! without them, it fails naming what is missing: it never passes unchecked.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -20,11 +22,6 @@ const TARGET: &str = "thumbv7em-none-eabihf";
 const QEMU: &str = "qemu-system-arm";
 /// The firmware runs in about a second; a hung board fails the test instead.
 const QEMU_TIMEOUT: Duration = Duration::from_secs(60);
-
-fn skip(why: &str) {
-    eprintln!("!!! WARNING: {why}:");
-    eprintln!("!!! the firmware is NOT run on the emulated Cortex-M4F here; the test passes without checking it.");
-}
 
 fn qemu_is_installed() -> bool {
     Command::new(QEMU).arg("--version").stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok_and(|s| s.success())
@@ -133,13 +130,13 @@ fn flash_and_static_ram(elf: &[u8]) -> (u64, u64) {
 }
 
 #[test]
+#[ignore = "needs qemu-system-arm and the thumbv7em-none-eabihf target; scripts/test runs it"]
 fn the_firmwares_torques_are_the_hosts_bit_for_bit() {
-    if !qemu_is_installed() {
-        return skip("qemu-system-arm is not installed (scripts/test installs it with apt-get)");
-    }
-    if !target_is_installed() {
-        return skip("the thumbv7em-none-eabihf target is not installed (rustup target add thumbv7em-none-eabihf)");
-    }
+    assert!(qemu_is_installed(), "qemu-system-arm is not installed (scripts/test installs it with apt-get)");
+    assert!(
+        target_is_installed(),
+        "the thumbv7em-none-eabihf target is not installed (rustup target add thumbv7em-none-eabihf)"
+    );
     let elf = build_firmware();
     let output = run_on_qemu(&elf);
 
