@@ -84,7 +84,7 @@ pub struct ExciteArgs {
     /// Robot file: .toml, or .urdf / .xml.
     pub robot: PathBuf,
     /// Period of the motion, s.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true, value_name = "S")]
     pub period: f64,
     /// Harmonics of the Fourier series per joint.
     #[arg(long, default_value_t = 5)]
@@ -96,10 +96,10 @@ pub struct ExciteArgs {
     #[arg(long, default_value_t = 400)]
     pub evaluations: usize,
     /// Spacing of the waypoints written, s.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true, value_name = "S")]
     pub step: f64,
     /// Largest acceleration of every joint (rad/s² or m/s²) [default: 10 rad/s², 2 m/s²].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub max_acceleration: Option<f64>,
     /// Excite the rigid parameters only (no friction columns).
     #[arg(long)]
@@ -399,4 +399,29 @@ pub enum RunMethods {
     Rnea,
     /// Every method that applies, with the largest difference between them.
     All,
+}
+
+impl Command {
+    /// The files the command reads, each with what it is, as a message names it
+    /// (the files those name, such as a `[motion] file`, are found as they are read).
+    pub fn inputs(&self) -> Vec<(&'static str, &std::path::Path)> {
+        fn robot(path: &PathBuf) -> (&'static str, &std::path::Path) {
+            ("robot file", path.as_path())
+        }
+        match self {
+            Command::Torques(a) => {
+                a.robot.iter().map(robot).chain(a.states.iter().map(|p| ("--states file", p.as_path()))).collect()
+            }
+            Command::Info(RobotArg { robot: r }) | Command::Check(CheckArgs { robot: r }) => vec![robot(r)],
+            Command::Fk(FkArgs { robot: r, .. }) | Command::Jacobian(JacobianArgs { robot: r, .. }) => vec![robot(r)],
+            Command::Terms(TermsArgs { robot: r, .. }) | Command::Convert(ConvertArgs { robot: r, .. }) => {
+                vec![robot(r)]
+            }
+            Command::Excite(a) => vec![robot(&a.robot)],
+            Command::Simulate(a) => {
+                a.robot.iter().map(robot).chain(a.motion.iter().map(|p| ("--motion file", p.as_path()))).collect()
+            }
+            Command::Identify(a) => vec![robot(&a.robot), ("recording", a.data.as_path())],
+        }
+    }
 }

@@ -1,17 +1,23 @@
-//! Where a command's data goes: standard output, or a file (`-o`, `--plot`).
+//! Where a command's data goes: standard output (no `-o`, or `-o -`), or a
+//! file (`-o`, `--plot`).
 //!
 //! A file is written whole or not at all: the data goes to a temporary file
 //! beside it, renamed over the target once complete, and removed if the
-//! command fails midway, so that no half-written file is ever left behind. A symbolic link is written
+//! command fails midway or is interrupted (Ctrl-C, SIGTERM, SIGHUP: see
+//! [`remove_staged_on_signals`]), so that no half-written file is ever left behind.
+//! The outputs of one command are put in place together, once every one is
+//! written ([`commit_all`]): a command that fails leaves none of them. A symbolic link is written
 //! through: the file it points at is replaced, the link stays. A replaced
-//! file keeps its permissions. A target that is not a regular file
+//! file keeps its permissions; a read-only one (no write permission for
+//! anyone) is refused, not replaced. A target that is not a regular file
 //! (`/dev/null`, a terminal, a FIFO) is written directly, as there is
-//! nothing to rename over it.
+//! nothing to rename over it. No output may be one of the command's inputs ([`not_an_input`]).
 
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 use crate::failure::{io_reason, printable_path, Failure};
 
@@ -29,9 +35,9 @@ enum Sink {
 }
 
 impl Destination {
-    /// Standard output, or the file `path`.
+    /// Standard output, or the file `path` (`-` for standard output too).
     pub fn open(path: Option<&Path>) -> Result<Self, Failure> {
-        let Some(target) = path else {
+        let Some(target) = path.filter(|p| !is_stdout(p)) else {
             return Ok(Destination { sink: Sink::Stdout(BufWriter::with_capacity(1 << 16, std::io::stdout())) });
         };
         if target.is_dir() {
@@ -55,15 +61,23 @@ impl Destination {
     }
 
     /// Flushes the data and, for a file, puts it in place of the target.
-    pub fn commit(mut self) -> Result<(), Failure> {
+    pub fn commit(self) -> Result<(), Failure> {
+        self.commit_with(Vec::new())
+    }
+
+    /// Flushes the data and puts it in place with the command's other
+    /// outputs, `others` (written already): all of them, or none if this one
+    /// cannot be completed.
+    pub fn commit_with(mut self, others: Vec<Ready>) -> Result<(), Failure> {
         match self.flush() {
-            Err(e) if matches!(self.sink, Sink::Stdout(_)) && reader_left(&e) => return Ok(()),
+            Err(e) if matches!(self.sink, Sink::Stdout(_)) && reader_left(&e) => return commit_all(others),
             Err(e) => return Err(self.failure(&e)),
             Ok(()) => {}
         }
-        let Sink::File { file, staged } = self.sink else { return Ok(()) };
+        let Sink::File { file, staged } = self.sink else { return commit_all(others) };
         let target = staged.target().to_path_buf();
-        staged.commit(file.get_ref()).map_err(|e| write_failure(Some(&target), &e))
+        let ready = staged.ready(file.get_ref()).map_err(|e| write_failure(Some(&target), &e))?;
+        commit_all(std::iter::once(ready).chain(others).collect())
     }
 }
 
@@ -90,9 +104,42 @@ impl Write for Destination {
     }
 }
 
+/// Temporary files made and not yet put in place, for the signal handler to
+/// remove: a file is listed, renamed and unlisted under this lock, so that
+/// an interruption finds each either listed or in place.
+static STAGED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn staged_files() -> MutexGuard<'static, Vec<PathBuf>> {
+    STAGED.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// On Ctrl-C (SIGINT), SIGTERM or SIGHUP, removes the temporary files of
+/// the outputs not yet in place and exits with the shell's status for the
+/// signal, 128 + its number (130, 143, 129): an interrupted command leaves
+/// its old outputs as they were and no temporary file beside them.
+#[cfg(unix)]
+pub fn remove_staged_on_signals() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    // Without the handler the signals still end the command, as by default.
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else { return };
+    let _ = std::thread::Builder::new().name("signals".into()).spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            // Held until the process ends: no file is renamed or staged after this.
+            let staged = staged_files();
+            for temporary in staged.iter() {
+                let _ = std::fs::remove_file(temporary);
+            }
+            std::process::exit(128 + signal);
+        }
+    });
+}
+
+#[cfg(not(unix))]
+pub fn remove_staged_on_signals() {}
+
 /// A file being written in place of a target: a temporary file beside the
 /// file the target names, or the target itself where it is a device or a
-/// FIFO. Dropped before [`Staged::commit`], the temporary file is removed.
+/// FIFO. Dropped before it is put in place ([`Ready::commit`]), the temporary file is removed.
 pub struct Staged {
     /// The path as given, for messages.
     target: PathBuf,
@@ -112,10 +159,20 @@ impl Staged {
             return Ok((staged, file));
         }
         let replaced = resolve(target)?;
-        if replaced.is_dir() {
-            return Err(std::io::ErrorKind::IsADirectory.into());
+        match std::fs::metadata(&replaced) {
+            Ok(m) if m.is_dir() => return Err(std::io::ErrorKind::IsADirectory.into()),
+            // By its permission bits, not by whether this user could write it anyway (root can).
+            Ok(m) if m.permissions().readonly() => {
+                return Err(std::io::Error::new(
+                    std::io::ErrorKind::PermissionDenied,
+                    "the file is read-only (no one may write it): make it writable, or choose another file",
+                ))
+            }
+            _ => {}
         }
+        let mut listed = staged_files();
         let (temporary, file) = create_beside(&replaced, extension)?;
+        listed.push(temporary.clone());
         staged.temporary = Some((temporary, replaced));
         Ok((staged, file))
     }
@@ -130,14 +187,12 @@ impl Staged {
         self.temporary.as_ref().map_or(&self.target, |(temporary, _)| temporary)
     }
 
-    /// Puts the written `file` (open on [`Staged::path`]) in place of the target.
-    pub fn commit(mut self, file: &File) -> std::io::Result<()> {
-        if let Some((temporary, replaced)) = &self.temporary {
+    /// The written `file` (open on [`Staged::path`]), on disk and ready to be put in place.
+    pub fn ready(self, file: &File) -> std::io::Result<Ready> {
+        if self.temporary.is_some() {
             file.sync_all()?;
-            std::fs::rename(temporary, replaced)?;
         }
-        self.committed = true;
-        Ok(())
+        Ok(Ready(self))
     }
 }
 
@@ -145,9 +200,48 @@ impl Drop for Staged {
     /// A file not committed is removed: the command failed before it was complete.
     fn drop(&mut self) {
         if let (Some((temporary, _)), false) = (&self.temporary, self.committed) {
+            let mut listed = staged_files();
             let _ = std::fs::remove_file(temporary);
+            listed.retain(|p| p != temporary);
         }
     }
+}
+
+/// An output written whole, to be put in place of its target with the
+/// command's other outputs ([`commit_all`]); dropped, it is removed.
+pub struct Ready(Staged);
+
+impl Ready {
+    /// Renames the file over its target.
+    fn commit(mut self) -> std::io::Result<()> {
+        if let Some((temporary, replaced)) = &self.0.temporary {
+            let mut listed = staged_files();
+            std::fs::rename(temporary, replaced)?;
+            listed.retain(|p| p != temporary);
+        }
+        self.0.committed = true;
+        Ok(())
+    }
+}
+
+/// Puts the outputs in place, in order. A rename can still fail (the folder
+/// changed under the command): the outputs after it are then removed, and
+/// the failure says which ones were already put in place.
+pub fn commit_all(outputs: Vec<Ready>) -> Result<(), Failure> {
+    let mut done: Vec<String> = Vec::new();
+    let mut outputs = outputs.into_iter();
+    for output in outputs.by_ref() {
+        let target = printable_path(output.0.target());
+        if let Err(e) = output.commit() {
+            let mut message = format!("cannot put the output {target} in place: {}", io_reason(&e));
+            if !done.is_empty() {
+                message += &format!("; already written: {}", done.join(", "));
+            }
+            return Err(Failure::Usage(message));
+        }
+        done.push(target);
+    }
+    Ok(())
 }
 
 /// Whether `path` names (through its links) something that exists and is
@@ -187,12 +281,14 @@ fn create_beside(replaced: &Path, extension: Option<&str>) -> std::io::Result<(P
         let temporary = replaced.with_file_name(name);
         match create_new(&temporary, mode) {
             Ok(file) => return Ok((temporary, file)),
+            // A file left by an earlier process of the same id: take the next name.
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && taken < 100 => taken += 1,
+            // The folder refused a new file (read-only, full): the folder is at fault, not the file.
             Err(e) => {
-                // A file left by an earlier process of the same id: take the next name.
-                if e.kind() != std::io::ErrorKind::AlreadyExists || taken == 100 {
-                    return Err(e);
-                }
-                taken += 1;
+                let folder = folder_of(replaced);
+                let message =
+                    format!("cannot create a file in the folder {}: {}", printable_path(folder), io_reason(&e));
+                return Err(std::io::Error::new(e.kind(), message));
             }
         }
     }
@@ -234,14 +330,54 @@ fn create_new(path: &Path, _mode: Option<u32>) -> std::io::Result<File> {
     OpenOptions::new().write(true).create_new(true).open(path)
 }
 
+/// The folder a file is in (`.` for a bare name).
+fn folder_of(path: &Path) -> &Path {
+    path.parent().filter(|f| !f.as_os_str().is_empty()).unwrap_or(Path::new("."))
+}
+
+/// Whether `-o` names standard output: `-`, as for inputs.
+pub fn is_stdout(path: &Path) -> bool {
+    path == Path::new("-")
+}
+
 /// Refuses two outputs of one command that name the same file, `-o` and
 /// `--plot`: the one written last would replace the other.
 pub fn distinct(output: Option<&Path>, plot: Option<&Path>) -> Result<(), Failure> {
     let (Some(output), Some(plot)) = (output, plot) else { return Ok(()) };
-    if identity(output) != identity(plot) {
+    if is_stdout(output) || !same_file(output, plot) {
         return Ok(());
     }
     Err(Failure::Usage(format!("-o and --plot name the same file, {}: give each its own file", printable_path(plot))))
+}
+
+/// Refuses an output (`flag`, `-o` or `--plot`) that names one of the
+/// command's `inputs` (each with the flag or argument that gave it): the
+/// input would be replaced by what was computed from it. Checked before
+/// anything is computed, by the file itself (links followed, one device and
+/// inode), however either path spells it.
+pub fn not_an_input(flag: &str, output: Option<&Path>, inputs: &[(&str, &Path)]) -> Result<(), Failure> {
+    let Some(output) = output.filter(|p| !is_stdout(p)) else { return Ok(()) };
+    match inputs.iter().find(|(_, input)| !is_stdout(input) && same_file(output, input)) {
+        None => Ok(()),
+        Some((what, input)) => Err(Failure::Usage(format!(
+            "{flag} {} is the {what}, {}: writing it would replace an input of the command; choose another file",
+            printable_path(output),
+            printable_path(input)
+        ))),
+    }
+}
+
+/// Whether two paths name one file: the same device and inode where both
+/// exist, else the same absolute path (links followed) of the file either would create.
+fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let (Ok(a), Ok(b)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            return (a.dev(), a.ino()) == (b.dev(), b.ino());
+        }
+    }
+    identity(a) == identity(b)
 }
 
 /// The absolute path of the file `path` names, its links followed, whether
@@ -251,9 +387,8 @@ fn identity(path: &Path) -> PathBuf {
     if let Ok(existing) = std::fs::canonicalize(&resolved) {
         return existing;
     }
-    let (Some(folder), Some(name)) = (resolved.parent(), resolved.file_name()) else { return resolved };
-    let folder = if folder.as_os_str().is_empty() { Path::new(".") } else { folder };
-    std::fs::canonicalize(folder).map_or(resolved.clone(), |folder| folder.join(name))
+    let Some(name) = resolved.file_name() else { return resolved };
+    std::fs::canonicalize(folder_of(&resolved)).map_or(resolved.clone(), |folder| folder.join(name))
 }
 
 /// The failure of writing to `target` (standard output when `None`).
@@ -270,13 +405,14 @@ pub fn reader_left(e: &std::io::Error) -> bool {
     e.kind() == std::io::ErrorKind::BrokenPipe
 }
 
-/// Writes `text` to standard output or the file `path`, whole.
-pub fn write_text(path: Option<&Path>, text: &str) -> Result<(), Failure> {
+/// Writes `text` to standard output or the file `path`, whole, and puts it
+/// in place with the command's other outputs, `others`.
+pub fn write_text(path: Option<&Path>, text: &str, others: Vec<Ready>) -> Result<(), Failure> {
     let mut destination = Destination::open(path)?;
     match destination.write_all(text.as_bytes()) {
-        Err(e) if reader_left(&e) => return Ok(()),
+        Err(e) if reader_left(&e) => return commit_all(others),
         Err(e) => return Err(destination.failure(&e)),
         Ok(()) => {}
     }
-    destination.commit()
+    destination.commit_with(others)
 }

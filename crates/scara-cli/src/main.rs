@@ -32,7 +32,10 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         let message = "--format does not apply to convert: it writes the format of --to".to_string();
         return Err((Failure::Usage(message), None));
     }
+    let inputs = cli.command.inputs();
+    destination::not_an_input("-o", cli.output.as_deref(), &inputs).map_err(|f| (f, None))?;
     if let Command::Simulate(a) = &cli.command {
+        destination::not_an_input("--plot", a.plot.as_deref(), &inputs).map_err(|f| (f, None))?;
         destination::distinct(cli.output.as_deref(), a.plot.as_deref()).map_err(|f| (f, None))?;
     }
     match cli.command {
@@ -45,16 +48,20 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Jacobian(a) => emit(commands::kinematics::jacobian(&a), format),
         Command::Terms(a) => emit(commands::terms::run(&a), format),
         Command::Check(a) => emit(commands::check::run(&a, cli.robot_options.strict), format),
-        Command::Simulate(a) if a.report => emit(commands::simulate::run(&a).map(|r| r.sizing()), format),
-        Command::Simulate(a) => emit(commands::simulate::run(&a), format),
+        Command::Simulate(a) => {
+            let (report, plot) = commands::simulate::run(&a).map_err(|f| (f, None))?;
+            let output = if a.report { emit(Ok(report.sizing()), format) } else { emit(Ok(report), format) }?;
+            Ok(Output { others: plot.into_iter().collect(), ..output })
+        }
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
-        Command::Excite(a) => commands::excite::run(&a).map_err(|f| (f, None)),
+        Command::Excite(a) => commands::excite::run(&a, cli.format).map_err(|f| (f, None)),
         Command::Identify(a) => commands::identify::run(&a, cli.output.as_deref(), format),
     }
 }
 
 fn main() -> ExitCode {
     internal::install_panic_hook();
+    destination::remove_staged_on_signals();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -64,7 +71,8 @@ fn main() -> ExitCode {
         }
     };
     let mut stderr = std::io::stderr().lock();
-    let to = cli.output.clone();
+    // `-o -` is standard output, as `-` is standard input for `--states`.
+    let to = cli.output.clone().filter(|p| !destination::is_stdout(p));
     match run(cli) {
         Ok(output) => ExitCode::from(if output.print(&mut stderr, to.as_deref()) { 0 } else { 2 }),
         Err((failure, output)) => {

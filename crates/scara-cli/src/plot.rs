@@ -19,7 +19,7 @@ use plotters::style::{register_font, FontStyle};
 
 use scara_core::JointType;
 
-use crate::destination::Staged;
+use crate::destination::{Ready, Staged};
 use crate::failure::{io_reason, printable_path, Failure};
 use crate::joints::effort_unit;
 
@@ -95,9 +95,10 @@ pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
     }
 }
 
-/// Draws the plot into its file, whole or not at all, as `-o` writes
-/// ([`Staged`]): a plot that cannot be written leaves an earlier one as it was.
-pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
+/// Draws the plot into a file beside its target, whole or not at all, as
+/// `-o` writes ([`Staged`]), to be put in place with the command's other
+/// outputs: a plot that cannot be written leaves an earlier one as it was.
+pub fn plot(request: &PlotRequest<'_>) -> Result<Ready, Failure> {
     register();
     let path = request.path;
     let format = plot_format(path)?;
@@ -110,7 +111,7 @@ pub fn plot(request: &PlotRequest<'_>) -> Result<(), Failure> {
         _ => png(request, to),
     };
     drawn.map_err(failed)?;
-    staged.commit(&file).map_err(|e| failed(io_reason(&e)))
+    staged.ready(&file).map_err(|e| failed(io_reason(&e)))
 }
 
 /// A plotters error as the system says it, without plotters' prefixes.

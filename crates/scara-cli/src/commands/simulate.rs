@@ -19,6 +19,7 @@ use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, R
 use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;
 use crate::cost::{lagrange_affordable, lagrange_left_out};
+use crate::destination::Ready;
 use crate::failure::{core_failure, Failure};
 use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
 use crate::plot::{plot, plot_format, PlotRequest};
@@ -327,7 +328,9 @@ struct Agreement {
     max_difference: f64,
 }
 
-pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
+/// The run's report, and its plot with `--plot`, written and waiting to be
+/// put in place with the report's output (a run whose output fails leaves no plot).
+pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failure> {
     let loaded = load_or_seed(args.robot.as_deref())?;
     // A plot that cannot be written is refused before the run, not after it.
     if let Some(path) = &args.plot {
@@ -439,6 +442,7 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     });
     bar.finish_and_clear();
     let kinds = kinds(&loaded);
+    let mut plotted = None;
     if let Some(path) = &args.plot {
         let motion_name = format!("{} from {source}", motion_title(&motion.spec));
         let title = match &forward_run {
@@ -448,7 +452,7 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
             Some(f) => format!("{}: forward run under {} torque, by {}", loaded.name, f.torque, f.integrator),
             None => format!("{}: torques of the prescribed {motion_name}", loaded.name),
         };
-        plot(&PlotRequest {
+        plotted = Some(plot(&PlotRequest {
             path,
             title: &title,
             layout: args.layout.unwrap_or_default(),
@@ -456,14 +460,14 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
             kinds: &kinds,
             t: &record.t,
             values: record.block(record.torque_block()),
-        })?;
+        })?);
     }
     let agreement = forward_run.is_none().then(|| {
         let methods = record.methods();
         let max_difference = max_difference(&methods.iter().map(|m| record.block(m)).collect::<Vec<_>>());
         Agreement { methods, max_difference }
     });
-    Ok(SimulateReport {
+    let report = SimulateReport {
         robot: loaded.name,
         mode: if args.forward { "forward" } else { "prescribed" },
         dof,
@@ -482,7 +486,8 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
         notes,
         kinds,
         limits: loaded.robot.joints().iter().map(|j| j.limits).collect(),
-    })
+    };
+    Ok((report, plotted))
 }
 
 /// A motion as a plot's title names it.
