@@ -1,0 +1,208 @@
+//! What a command writes: `-o` (a file, or `-` for standard output),
+//! `--plot`, and what is left of them when the command fails or is
+//! interrupted: a command's outputs are put in place together or not at all,
+//! never over one of its inputs or a read-only file.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use common::{bin, example, fresh_dir, leftovers, s, text};
+
+/// Runs the binary in `dir` and returns its output.
+fn cli(args: &[&str], dir: &Path) -> Output {
+    bin().args(args).current_dir(dir).output().expect("the binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    text(&o.stderr)
+}
+
+/// A copy of the example `name` in `dir`.
+fn copy_example(name: &str, dir: &Path) -> PathBuf {
+    let to = dir.join(name);
+    std::fs::copy(example(name), &to).expect("a copy");
+    to
+}
+
+#[test]
+fn dash_is_standard_output() {
+    let dir = fresh_dir("dash-output");
+    let robot = example("scara.toml");
+    let printed = text(&cli(&["info", s(&robot)], &dir).stdout);
+    let o = cli(&["info", s(&robot), "-o", "-"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(text(&o.stdout), printed);
+    // Streamed torques too.
+    std::fs::write(dir.join("states.csv"), "q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n0,0,0,0,0,0,0,0,0\n0.1,0.2,0.05,0,0,0,1,1,1\n").expect("states");
+    let o = cli(&["torques", s(&robot), "--states", "states.csv", "-f", "csv", "-o", "-"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(text(&o.stdout).lines().count(), 3, "{}", text(&o.stdout));
+    assert!(!dir.join("-").exists(), "a file named - was created");
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+}
+
+#[test]
+fn an_output_that_names_an_input_is_refused_before_anything_is_written() {
+    let dir = fresh_dir("output-is-input");
+    let robot = copy_example("scara.toml", &dir);
+    let original = std::fs::read(&robot).expect("the robot");
+    std::fs::write(dir.join("states.csv"), "q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n0,0,0,0,0,0,0,0,0\n").expect("states");
+    std::fs::write(dir.join("motion.csv"), "t,q_j1,q_j2,q_j3\n0,0,0,0\n0.1,0.1,0.1,0.01\n").expect("motion");
+    std::fs::write(dir.join("data.csv"), "t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0,0\n").expect("data");
+    std::os::unix::fs::symlink("scara.toml", dir.join("link.toml")).expect("a link");
+    std::fs::hard_link(&robot, dir.join("hard.svg")).expect("a hard link");
+    let cases: [(&[&str], &str); 8] = [
+        (&["info", "scara.toml", "-o", "scara.toml"], "the robot file"),
+        (&["convert", "scara.toml", "--to", "toml", "-o", "./sub/../link.toml"], "the robot file"),
+        (&["fk", "link.toml", "-o", "hard.svg"], "the robot file"),
+        (&["check", "scara.toml", "-o", "hard.svg"], "the robot file"),
+        (&["torques", "scara.toml", "--states", "states.csv", "-o", "states.csv"], "the --states file"),
+        (&["simulate", "scara.toml", "--motion", "motion.csv", "-o", "motion.csv"], "the --motion file"),
+        (&["simulate", "scara.toml", "--plot", "hard.svg"], "the robot file"),
+        (&["identify", "scara.toml", "data.csv", "-o", "data.csv"], "the recording"),
+    ];
+    std::fs::create_dir(dir.join("sub")).expect("a folder");
+    for (args, what) in cases {
+        let before: Vec<Vec<u8>> =
+            ["states.csv", "motion.csv", "data.csv"].iter().map(|f| std::fs::read(dir.join(f)).unwrap()).collect();
+        let o = cli(args, &dir);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        let message = stderr(&o);
+        assert!(message.contains(what) && message.contains("replace an input"), "{args:?}: {message}");
+        // Both files named: the output as given, the input as given.
+        let output = args[args.iter().position(|a| *a == "-o" || *a == "--plot").unwrap() + 1];
+        assert!(message.contains(output), "{args:?}: {message}");
+        assert!(o.stdout.is_empty(), "{args:?} computed before refusing");
+        assert_eq!(std::fs::read(&robot).unwrap(), original, "{args:?} replaced the robot");
+        let after: Vec<Vec<u8>> =
+            ["states.csv", "motion.csv", "data.csv"].iter().map(|f| std::fs::read(dir.join(f)).unwrap()).collect();
+        assert_eq!(before, after, "{args:?} replaced an input");
+    }
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    // Another file of the same name elsewhere is not an input.
+    std::fs::create_dir(dir.join("out")).expect("a folder");
+    let o = cli(&["info", "scara.toml", "-o", "out/scara.toml"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+#[test]
+fn a_read_only_file_is_not_replaced_whoever_runs_the_command() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = fresh_dir("read-only-output");
+    let robot = example("scara.toml");
+    let target = dir.join("locked.txt");
+    std::fs::write(&target, "previous\n").expect("a file");
+    std::fs::set_permissions(&target, std::fs::Permissions::from_mode(0o444)).expect("chmod");
+    // Root could write it: the rule is the file's permission bits.
+    let o = cli(&["info", s(&robot), "-o", "locked.txt"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("locked.txt") && stderr(&o).contains("read-only"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "previous\n");
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    // The same through a link, and for a plot.
+    std::os::unix::fs::symlink("locked.txt", dir.join("link.svg")).expect("a link");
+    let o = cli(&["simulate", "--plot", "link.svg"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("read-only"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "previous\n");
+    // Writable again, it is replaced.
+    std::fs::set_permissions(&target, std::fs::Permissions::from_mode(0o644)).expect("chmod");
+    let o = cli(&["info", s(&robot), "-o", "locked.txt"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_ne!(std::fs::read_to_string(&target).unwrap(), "previous\n");
+}
+
+/// The binary as a user who is not root (nobody), where the tests run as root.
+fn as_user() -> Command {
+    use std::os::unix::process::CommandExt;
+    let mut command = bin();
+    if unsafe { libc::geteuid() } == 0 {
+        command.uid(65534).gid(65534);
+    }
+    command
+}
+
+#[test]
+fn a_writable_file_in_a_read_only_folder_is_refused_naming_the_folder() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = fresh_dir("read-only-folder");
+    std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o755)).expect("chmod");
+    let folder = dir.join("shut");
+    std::fs::create_dir(&folder).expect("a folder");
+    let target = folder.join("open.txt");
+    std::fs::write(&target, "previous\n").expect("a file");
+    std::fs::set_permissions(&target, std::fs::Permissions::from_mode(0o666)).expect("chmod");
+    std::fs::set_permissions(&folder, std::fs::Permissions::from_mode(0o555)).expect("chmod");
+    let robot = example("scara.toml");
+    let o = as_user().args(["info", s(&robot), "-o", s(&target)]).output().expect("runs");
+    std::fs::set_permissions(&folder, std::fs::Permissions::from_mode(0o755)).expect("chmod");
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let message = stderr(&o);
+    assert!(message.contains(&format!("in the folder {}:", s(&folder))), "{message}");
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "previous\n");
+}
+
+#[test]
+fn a_failed_output_leaves_no_plot() {
+    let dir = fresh_dir("plot-with-failed-output");
+    std::fs::write(dir.join("old.svg"), "earlier plot\n").expect("a plot");
+    // A device that takes no data, a folder that is not there.
+    for output in ["/dev/full", "missing/out.csv"] {
+        for plot in ["new.svg", "old.svg", "new.png"] {
+            let o = cli(&["simulate", "--plot", plot, "-o", output], &dir);
+            assert_eq!(o.status.code(), Some(2), "{output} {plot}: {}", stderr(&o));
+            assert!(stderr(&o).contains("cannot write the output"), "{}", stderr(&o));
+            assert!(!dir.join("new.svg").exists() && !dir.join("new.png").exists(), "{output}: a plot was left");
+            assert_eq!(std::fs::read_to_string(dir.join("old.svg")).unwrap(), "earlier plot\n");
+            assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+        }
+    }
+    // A command that succeeds writes both.
+    let o = cli(&["simulate", "--plot", "old.svg", "-o", "out.txt"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(dir.join("old.svg")).unwrap().starts_with("<svg"));
+    assert!(dir.join("out.txt").exists());
+}
+
+/// Sends `signal` to a streaming `torques --states - -o` whose input stays
+/// open, once its temporary file exists, and returns its exit code.
+fn interrupted(signal: libc::c_int, dir: &Path) -> Option<i32> {
+    use std::io::Write;
+    let robot = example("scara.toml");
+    let mut child = bin()
+        .args(["torques", s(&robot), "--states", "-", "-f", "csv", "-o", "out.csv"])
+        .current_dir(dir)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawns");
+    let mut input = child.stdin.take().expect("stdin");
+    let mut rows = String::from("q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n");
+    for k in 0..10_000 {
+        rows += &format!("{},0.5,0.01,0,0,0,1,1,1\n", k as f64 * 1e-4);
+    }
+    input.write_all(rows.as_bytes()).expect("states written");
+    let started = std::time::Instant::now();
+    while leftovers(dir).is_empty() {
+        assert!(started.elapsed().as_secs() < 60, "no temporary file appeared");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert_eq!(unsafe { libc::kill(child.id() as libc::pid_t, signal) }, 0);
+    let status = child.wait().expect("ends");
+    drop(input);
+    status.code()
+}
+
+#[test]
+fn an_interrupted_stream_leaves_no_temporary_file_and_the_old_output() {
+    let dir = fresh_dir("interrupted-stream");
+    for (signal, code) in [(libc::SIGINT, 130), (libc::SIGTERM, 143), (libc::SIGHUP, 129)] {
+        std::fs::write(dir.join("out.csv"), "earlier torques\n").expect("an output");
+        assert_eq!(interrupted(signal, &dir), Some(code), "signal {signal}");
+        assert!(leftovers(&dir).is_empty(), "signal {signal} left {:?}", leftovers(&dir));
+        assert_eq!(std::fs::read_to_string(dir.join("out.csv")).unwrap(), "earlier torques\n");
+    }
+}
