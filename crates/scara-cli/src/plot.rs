@@ -12,6 +12,8 @@
 use std::path::Path;
 use std::sync::Once;
 
+use plotters::coord::ranged1d::Ranged;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -28,6 +30,8 @@ const FAMILY: &str = "sans-serif";
 const SIZE: (u32, u32) = (1200, 750);
 /// How many times larger a PNG is drawn than it is written: 3 × 3 pixels make one.
 const SUPERSAMPLE: u32 = 3;
+/// Tick labels of the time axis, about.
+const TIME_LABELS: usize = 10;
 /// Curve colours that stay apart on white (Tableau 10).
 const COLORS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
@@ -186,14 +190,116 @@ fn time_span(t: &[f64]) -> (f64, f64) {
     (t0, if t1 > t0 { t1 } else { t0 + 1.0 })
 }
 
-/// The span of `values`, padded by 8 %, and a unit span where they are all equal.
+/// The span of `values`, padded by 8 %; where they are all equal, a span of
+/// ±10 % about them (±1 about zero), so that a constant is drawn mid-panel
+/// at any scale.
 fn value_span(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     if !(lo.is_finite() && hi.is_finite()) {
         (lo, hi) = (-1.0, 1.0);
     }
-    let pad = if hi > lo { 0.08 * (hi - lo) } else { 1.0 };
+    // At least a span of a million roundings of the values, so that its ticks are distinct numbers.
+    let least = 1e6 * f64::EPSILON * lo.abs().max(hi.abs());
+    let pad = match hi - lo {
+        span if span > least => 0.08 * span,
+        _ if lo == 0.0 && hi == 0.0 => 1.0,
+        _ => 0.1 * lo.abs().max(hi.abs()),
+    };
     (lo - pad, hi + pad)
+}
+
+/// An axis as drawn: each value less `offset`, divided by `scale`, so that
+/// its tick labels are numbers of a few digits at any scale (matplotlib's
+/// offset and multiplier): torques of 10⁻⁹ N·m that differ by 10⁻¹² are
+/// labelled 0.0 … 2.5 "×1e-12 + 1e-9", torques of 10³⁰⁰ "×1e300".
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Axis {
+    offset: f64,
+    scale: f64,
+    /// The drawn span: (lo − offset)/scale to (hi − offset)/scale.
+    lo: f64,
+    hi: f64,
+    /// About how many ticks are labelled.
+    labels: usize,
+    /// Decimals of a tick label: enough for ticks a tenth of `labels` of the span apart.
+    decimals: usize,
+}
+
+impl Axis {
+    /// The axis of values from `lo` to `hi` (lo < hi), labelled at about `labels` ticks.
+    fn new(lo: f64, hi: f64, labels: usize) -> Self {
+        let span = hi - lo;
+        let size = lo.abs().max(hi.abs());
+        // Values that differ in their fourth digit or later are shown as
+        // differences from a round number among them: the middle, to the
+        // digit above the span's (through its text, so that it is the
+        // number its text says).
+        let offset = if span < 1e-3 * size {
+            let mid = (lo + hi) / 2.0;
+            let digits = (exponent(mid) - exponent(span) - 1).max(0) as usize;
+            format!("{mid:.digits$e}").parse().unwrap_or(mid)
+        } else {
+            0.0
+        };
+        let reach = exponent((lo - offset).abs().max((hi - offset).abs())).clamp(-300, 300);
+        let scale = if (-2..4).contains(&reach) { 1.0 } else { format!("1e{reach}").parse().unwrap_or(1.0) };
+        let (lo, hi) = ((lo - offset) / scale, (hi - offset) / scale);
+        // The fewest decimals that write every tick plotters labels as it is.
+        let ticks = RangedCoordf64::from(lo..hi).key_points(labels);
+        let step = (hi - lo) / labels.max(1) as f64;
+        let decimals = (0..12)
+            .find(|&d| {
+                let unit = 10f64.powi(-(d as i32));
+                ticks.iter().all(|t| ((t / unit).round() * unit - t).abs() <= 1e-6 * step)
+            })
+            .unwrap_or(12);
+        Axis { offset, scale, lo, hi, labels, decimals }
+    }
+
+    /// Where the value `v` is drawn.
+    fn at(&self, v: f64) -> f64 {
+        (v - self.offset) / self.scale
+    }
+
+    /// The label of the tick at drawn position `x`, without "-0".
+    fn label(&self, x: f64) -> String {
+        let text = format!("{x:.*}", self.decimals);
+        match text.strip_prefix('-') {
+            Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+            _ => text,
+        }
+    }
+
+    /// What the axis title adds: the scale and offset of the labels, if any.
+    fn note(&self) -> String {
+        let mut note = String::new();
+        if self.scale != 1.0 {
+            note += &format!(" ×1e{}", exponent(self.scale));
+        }
+        if self.offset != 0.0 {
+            note +=
+                &format!(" {} {}", if self.offset < 0.0 { "−" } else { "+" }, crate::render::short(self.offset.abs()));
+        }
+        note
+    }
+
+    /// An axis title: `title` with the note, or the note alone.
+    fn titled(&self, title: &str) -> String {
+        let note = self.note();
+        match (title.is_empty(), note.is_empty()) {
+            (true, _) => note.trim_start().to_string(),
+            (false, true) => title.to_string(),
+            (false, false) => format!("{title},{note}"),
+        }
+    }
+}
+
+/// The power of ten of `x`'s leading digit (0 for zero).
+fn exponent(x: f64) -> i32 {
+    if x == 0.0 {
+        return 0;
+    }
+    format!("{:e}", x.abs()).split_once('e').and_then(|(_, e)| e.parse().ok()).unwrap_or(0)
 }
 
 type Area<'a, DB> = DrawingArea<DB, Shift>;
@@ -209,16 +315,18 @@ fn together<DB: DrawingBackend>(body: &Area<'_, DB>, r: &PlotRequest<'_>, k: u32
     let legend_width = px(60 + 9 * longest.min(40));
     let (plot, legend) = body.split_horizontally(body.dim_in_pixel().0.saturating_sub(legend_width));
     let (t0, t1) = time_span(r.t);
+    let time = Axis::new(t0, t1, TIME_LABELS);
     let (lo, hi) = value_span(r.values.iter().copied());
+    let value = Axis::new(lo, hi, 10);
     let mut chart = ChartBuilder::on(&plot)
         .margin(px(16))
         .x_label_area_size(px(56))
         .y_label_area_size(px(90))
-        .build_cartesian_2d(t0..t1, lo..hi)?;
-    mesh(&mut chart, y_label(r.kinds), true, k)?;
+        .build_cartesian_2d(time.lo..time.hi, value.lo..value.hi)?;
+    mesh(&mut chart, &time, &value, &value.titled(y_label(r.kinds)), true, k)?;
     for i in 0..n {
         let color = COLORS[i % COLORS.len()].to_rgba();
-        let points = r.t.iter().enumerate().map(|(s, &t)| (t, r.values[s * n + i]));
+        let points = r.t.iter().enumerate().map(|(s, &t)| (time.at(t), value.at(r.values[s * n + i])));
         chart.draw_series(LineSeries::new(points, color.stroke_width(px(2))))?;
     }
     let row = px(26) as i32;
@@ -237,52 +345,66 @@ fn per_joint<DB: DrawingBackend>(body: &Area<'_, DB>, r: &PlotRequest<'_>, k: u3
     let px = |n: u32| n * k;
     let n = r.joints.len();
     let (t0, t1) = time_span(r.t);
+    let time = Axis::new(t0, t1, TIME_LABELS);
     for (i, panel) in body.split_evenly((n.max(1), 1)).iter().enumerate().take(n) {
         let last = i + 1 == n;
         let (lo, hi) = value_span(r.values.iter().skip(i).step_by(n).copied());
+        let value = Axis::new(lo, hi, 4);
         let mut chart = ChartBuilder::on(panel)
             .caption(format!("{} ({})", r.joints[i], effort_unit(r.kinds[i])), (FAMILY, px(16) as i32))
             .margin_left(px(16))
             .margin_right(px(24))
             .x_label_area_size(if last { px(56) } else { px(8) })
             .y_label_area_size(px(90))
-            .build_cartesian_2d(t0..t1, lo..hi)?;
-        mesh(&mut chart, "", last, k)?;
+            .build_cartesian_2d(time.lo..time.hi, value.lo..value.hi)?;
+        mesh(&mut chart, &time, &value, &value.titled(""), last, k)?;
         let color = COLORS[i % COLORS.len()].to_rgba();
-        let points = r.t.iter().enumerate().map(|(s, &t)| (t, r.values[s * n + i]));
+        let points = r.t.iter().enumerate().map(|(s, &t)| (time.at(t), value.at(r.values[s * n + i])));
         chart.draw_series(LineSeries::new(points, color.stroke_width(px(2))))?;
     }
     Ok(())
 }
 
-/// The grid and axes of a panel, its y axis titled `y`; the time axis titled where `time` is true.
+/// The grid and axes of a panel, its y axis titled `y`; the time axis
+/// titled and labelled where `time_shown` is true.
 fn mesh<DB: DrawingBackend>(
     chart: &mut ChartContext<
         '_,
         DB,
         Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
     >,
+    time: &Axis,
+    value: &Axis,
     y: &str,
-    time: bool,
+    time_shown: bool,
     k: u32,
 ) -> Drawn<DB> {
     let px = |n: u32| (n * k) as i32;
+    // A panel of many labels has light lines between them; one of few, a light line each.
+    let light = if value.labels > 4 { 5 } else { 1 };
     let mut mesh = chart.configure_mesh();
     // The time axis's numbers on the lowest panel only; a few numbers on each value axis.
     let blank = |_: &f64| String::new();
-    if !time {
+    let time_label = |x: &f64| time.label(*x);
+    let value_label = |x: &f64| value.label(*x);
+    if time_shown {
+        mesh.x_label_formatter(&time_label);
+    } else {
         mesh.x_label_formatter(&blank);
     }
-    mesh.y_labels(if y.is_empty() { 4 } else { 10 })
-        .max_light_lines(if y.is_empty() { 1 } else { 5 })
+    mesh.x_labels(time.labels)
+        .y_labels(value.labels)
+        .y_label_formatter(&value_label)
+        .max_light_lines(light)
         .y_desc(y)
         .label_style((FAMILY, px(16)))
         .axis_desc_style((FAMILY, px(18)))
         .bold_line_style(BLACK.mix(0.15).stroke_width(k))
         .light_line_style(BLACK.mix(0.05).stroke_width(k))
         .axis_style(BLACK.stroke_width(k));
-    if time {
-        mesh.x_desc("time t (s)");
+    let x_title = time.titled("time t (s)");
+    if time_shown {
+        mesh.x_desc(x_title);
     }
     mesh.draw()
 }

@@ -35,7 +35,11 @@ fn dash_is_standard_output() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert_eq!(text(&o.stdout), printed);
     // Streamed torques too.
-    std::fs::write(dir.join("states.csv"), "q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n0,0,0,0,0,0,0,0,0\n0.1,0.2,0.05,0,0,0,1,1,1\n").expect("states");
+    std::fs::write(
+        dir.join("states.csv"),
+        "q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n0,0,0,0,0,0,0,0,0\n0.1,0.2,0.05,0,0,0,1,1,1\n",
+    )
+    .expect("states");
     let o = cli(&["torques", s(&robot), "--states", "states.csv", "-f", "csv", "-o", "-"], &dir);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert_eq!(text(&o.stdout).lines().count(), 3, "{}", text(&o.stdout));
@@ -48,7 +52,11 @@ fn an_output_that_names_an_input_is_refused_before_anything_is_written() {
     let dir = fresh_dir("output-is-input");
     let robot = copy_example("scara.toml", &dir);
     let original = std::fs::read(&robot).expect("the robot");
-    std::fs::write(dir.join("states.csv"), "q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n0,0,0,0,0,0,0,0,0\n").expect("states");
+    std::fs::write(
+        dir.join("states.csv"),
+        "q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n0,0,0,0,0,0,0,0,0\n",
+    )
+    .expect("states");
     std::fs::write(dir.join("motion.csv"), "t,q_j1,q_j2,q_j3\n0,0,0,0\n0.1,0.1,0.1,0.01\n").expect("motion");
     std::fs::write(dir.join("data.csv"), "t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0,0\n").expect("data");
     std::os::unix::fs::symlink("scara.toml", dir.join("link.toml")).expect("a link");
@@ -205,4 +213,48 @@ fn an_interrupted_stream_leaves_no_temporary_file_and_the_old_output() {
         assert!(leftovers(&dir).is_empty(), "signal {signal} left {:?}", leftovers(&dir));
         assert_eq!(std::fs::read_to_string(dir.join("out.csv")).unwrap(), "earlier torques\n");
     }
+}
+
+/// The tick labels of each panel of an SVG plot: the numbers at the left of
+/// its value axis (right-aligned text), after the panel's caption.
+fn value_labels(svg: &str) -> Vec<Vec<String>> {
+    let mut panels: Vec<Vec<String>> = Vec::new();
+    for piece in svg.split("<text").skip(1) {
+        let (attributes, rest) = piece.split_once('>').expect("a text element");
+        let content = rest.split("</text>").next().unwrap_or("").trim().to_string();
+        if attributes.contains("text-anchor=\"end\"") {
+            panels.last_mut().expect("a panel").push(content);
+        } else if content.ends_with("(N·m)") || content.ends_with("(N)") {
+            panels.push(Vec::new());
+        }
+    }
+    panels
+}
+
+#[test]
+fn plot_ticks_are_distinct_and_short_at_any_scale() {
+    let dir = fresh_dir("plot-ticks");
+    // Arm 1 of 1e299 kg (torques of 1e298 N·m and more), a quill of 1e-9 kg
+    // whose force of about 1e-8 N varies by 1e-13 N through a viscous friction of 1e-12.
+    let seed = std::fs::read_to_string(example("scara.toml")).expect("the example");
+    let mut joints: Vec<String> = seed.split("[[joints]]").map(str::to_string).collect();
+    joints[1] = joints[1].replace("mass = 1.0", "mass = 1e299");
+    joints[3] = joints[3].replace("mass = 0.5", "mass = 1e-9").replace("viscous = 0.0", "viscous = 1e-12");
+    std::fs::write(dir.join("scales.toml"), joints.join("[[joints]]")).expect("a robot");
+    let o = cli(&["simulate", "scales.toml", "--plot", "scales.svg", "--layout", "joints", "-o", "run.txt"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(dir.join("scales.svg")).expect("the plot");
+    let panels = value_labels(&svg);
+    assert_eq!(panels.len(), 3, "{panels:?}");
+    for (joint, labels) in panels.iter().enumerate() {
+        assert!(labels.len() >= 2, "joint {joint}: {labels:?}");
+        let mut distinct = labels.clone();
+        distinct.sort();
+        distinct.dedup();
+        assert_eq!(distinct.len(), labels.len(), "joint {joint}: {labels:?}");
+        assert!(labels.iter().all(|l| l.chars().count() <= 8), "joint {joint}: {labels:?}");
+    }
+    // The scale and the offset are said once, on the axis.
+    assert!(svg.contains("×1e298"), "no scale on the axis of arm 1");
+    assert!(svg.contains("8.81e-9"), "no offset on the axis of the quill");
 }
