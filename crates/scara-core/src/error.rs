@@ -347,8 +347,10 @@ impl fmt::Display for JointPrefix {
     }
 }
 
-/// A time in seconds: plainly from 1 ms to 10⁶ s (and 0), else with an exponent.
-struct Seconds(f64);
+/// A number as messages write it, a time in seconds above all: plainly
+/// from 10⁻³ to 10⁶ (and 0), else with an exponent, so that 1e-300 is not
+/// three hundred zeros.
+pub struct Seconds(pub f64);
 
 impl fmt::Display for Seconds {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

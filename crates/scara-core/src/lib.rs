@@ -79,7 +79,7 @@ pub use aba::aba_into;
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
 pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
-pub use error::{check_finite_output, Error, Quantity, Result};
+pub use error::{check_finite_output, Error, Quantity, Result, Seconds};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
 pub use jacobian_dot::jacobian_dot_into;

@@ -64,7 +64,7 @@ mod write;
 pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
 pub use file::{read_recording, MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
-pub use motion_spec::{sample_rows, LoadedMotion, MotionNumbers, MotionSpec, MotionView};
+pub use motion_spec::{sample_rows, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow};
 pub use pose::rpy;
 pub use robot::{
     joint_type_name, to_capacity, AnyRobot, JointState, LoadOptions, LoadedRobot, NamedFrame, SourceFormat, CAPACITY,

@@ -12,11 +12,11 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use scara_core::motion::Interpolation;
-use scara_core::JointType;
+use scara_core::{JointType, Seconds};
 
 use crate::error::{name_list, quote, shorten, ErrorKind, LoadError, Result};
 use crate::file::{confined, read_text, Refused, MAX_CSV_BYTES};
-use crate::motion_spec::{LoadedMotion, MotionSpec};
+use crate::motion_spec::{LoadedMotion, MotionFault, MotionSpec, Overflow};
 use crate::robot::{JointState, LoadedRobot};
 use crate::toml_messages::plural;
 
@@ -74,6 +74,31 @@ fn fault(key: &str, span: Range<usize>, message: String, help: impl Into<String>
 /// A motion the core refused although the reader checked it (it should not happen).
 fn core_fault(e: &scara_core::Error, span: Range<usize>) -> LoadError {
     LoadError::new(ErrorKind::Format, format!("motion: {e}")).with_span(span)
+}
+
+/// A motion's fault at `span`: an overflow names the joint and the two
+/// `knots` ("samples", "waypoints") it lies between, and their times.
+fn motion_fault(fault: MotionFault, span: Range<usize>, times: &[f64], names: &[String], knots: &str) -> LoadError {
+    let Overflow { span: (a, b), joint, quantity } = match fault {
+        MotionFault::Numbers(e) => return core_fault(&e, span),
+        MotionFault::Overflow(o) => o,
+    };
+    let name = names.get(joint).map_or_else(|| format!("{}", joint + 1), |n| quote(n));
+    let time = |k: usize| Seconds(times.get(k).copied().unwrap_or(0.0));
+    let (ta, tb) = (time(a), time(b));
+    let message = if a == b {
+        format!("motion: joint {name}'s {quantity} overflows at the last of the {knots}, t = {ta} s: its numbers are too large")
+    } else {
+        format!(
+            "motion: joint {name}'s {quantity} overflows between the {knots} at t = {ta} s and t = {tb} s: {} s apart, \
+             they are too close together for their numbers",
+            Seconds(tb.0 - ta.0)
+        )
+    };
+    LoadError::new(ErrorKind::Format, message)
+        .with_span(span)
+        .with_quantity("t")
+        .with_help(format!("{knots} farther apart in time, or smaller numbers"))
 }
 
 fn number(v: &toml::Value) -> Option<f64> {
@@ -282,8 +307,10 @@ impl MotionToml {
                 let q = cx.rows("q", q_value, k, angle)?;
                 let qd = self.qd.as_ref().map(|v| cx.rows("qd", v, k, angle)).transpose()?;
                 let qdd = self.qdd.as_ref().map(|v| cx.rows("qdd", v, k, angle)).transpose()?;
-                MotionSpec::waypoints(interpolation, dof, times, q, qd, qdd)
-                    .map_err(|e| core_fault(&e, whole.clone()))?
+                MotionSpec::waypoints_located(interpolation, dof, times.clone(), q, qd, qdd).map_err(|e| {
+                    let span = if matches!(e, MotionFault::Overflow(_)) { times_value.span() } else { whole.clone() };
+                    motion_fault(e, span, &times, cx.names, "waypoints")
+                })?
             }
             KindToml::Samples => {
                 let Some(file) = &self.file else {
@@ -365,6 +392,8 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
     let (mut times, mut q, mut qd, mut qdd) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut offset = 0;
     let mut last_time: Option<(f64, Range<usize>)> = None;
+    // Where each sample's time is, for an error between two samples.
+    let mut time_cells: Vec<Range<usize>> = Vec::new();
     for line in text.split_inclusive('\n') {
         let start = offset;
         offset += line.len();
@@ -447,6 +476,7 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
             }
         }
         last_time = Some((values[0], cells[0].1.clone()));
+        time_cells.push(cells[0].1.clone());
         times.push(values[0]);
         for (block, out) in [&mut q, &mut qd, &mut qdd].into_iter().enumerate() {
             if columns > 1 + block * dof {
@@ -466,8 +496,15 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
         .with_help(help));
     }
     let columns = header.unwrap_or(1 + dof);
-    MotionSpec::samples(dof, times, q, (columns > 1 + dof).then_some(qd), (columns > 1 + 2 * dof).then_some(qdd))
-        .map_err(|e| core_fault(&e, 0..0))
+    let (qd, qdd) = ((columns > 1 + dof).then_some(qd), (columns > 1 + 2 * dof).then_some(qdd));
+    MotionSpec::samples_located(dof, times.clone(), q, qd, qdd).map_err(|e| {
+        // An overflow at the later of its two samples' rows.
+        let span = match e {
+            MotionFault::Overflow(o) => time_cells.get(o.span.1).cloned().unwrap_or(0..0),
+            MotionFault::Numbers(_) => 0..0,
+        };
+        motion_fault(e, span, &times, cx.names, "samples")
+    })
 }
 
 pub(crate) fn context<'a>(robot: &'a LoadedRobot, kinds: &'a [JointType], dir: Option<PathBuf>) -> Context<'a> {

@@ -47,6 +47,44 @@ enum Kind {
     },
 }
 
+/// Why numbers make no [`MotionSpec`]: the core's refusal of the numbers,
+/// or finite numbers whose polynomials overflow between two knots (knots
+/// too close together for their numbers, or numbers too large).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MotionFault {
+    /// The numbers themselves: lengths, times, a number not finite.
+    Numbers(Error),
+    /// The polynomials between two knots.
+    Overflow(Overflow),
+}
+
+/// Where a motion's polynomials overflow.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Overflow {
+    /// The knots (times, 0-based) the overflow lies between; one knot twice at the last.
+    pub span: (usize, usize),
+    /// The joint, 0-based.
+    pub joint: usize,
+    /// What overflows: q, q̇ or q̈.
+    pub quantity: Quantity,
+}
+
+impl From<Error> for MotionFault {
+    fn from(e: Error) -> Self {
+        MotionFault::Numbers(e)
+    }
+}
+
+impl MotionFault {
+    /// The fault as the core's error: an overflow is a number not finite.
+    pub fn into_error(self) -> Error {
+        match self {
+            MotionFault::Numbers(e) => e,
+            MotionFault::Overflow(o) => Error::NonFinite { joint: Some(o.joint), quantity: o.quantity },
+        }
+    }
+}
+
 /// The numbers a [`MotionSpec`] was made from, borrowed (row-major, SI).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MotionNumbers<'a> {
@@ -149,6 +187,21 @@ impl MotionSpec {
         qd: Option<Vec<f64>>,
         qdd: Option<Vec<f64>>,
     ) -> Result<Self> {
+        Self::waypoints_located(interpolation, dof, times, q, qd, qdd).map_err(MotionFault::into_error)
+    }
+
+    /// [`MotionSpec::waypoints`], its overflow located between two waypoints.
+    ///
+    /// # Errors
+    /// As [`MotionSpec::waypoints`], an overflow as [`MotionFault::Overflow`].
+    pub fn waypoints_located(
+        interpolation: Interpolation,
+        dof: usize,
+        times: Vec<f64>,
+        q: Vec<f64>,
+        qd: Option<Vec<f64>>,
+        qdd: Option<Vec<f64>>,
+    ) -> Result<Self, MotionFault> {
         let rows = times.len() * dof;
         let qd = qd.unwrap_or_else(|| vec![0.0; rows]);
         let qdd = qdd.unwrap_or_else(|| vec![0.0; rows]);
@@ -169,6 +222,20 @@ impl MotionSpec {
         qd: Option<Vec<f64>>,
         qdd: Option<Vec<f64>>,
     ) -> Result<Self> {
+        Self::samples_located(dof, times, q, qd, qdd).map_err(MotionFault::into_error)
+    }
+
+    /// [`MotionSpec::samples`], its overflow located between two samples.
+    ///
+    /// # Errors
+    /// As [`MotionSpec::samples`], an overflow as [`MotionFault::Overflow`].
+    pub fn samples_located(
+        dof: usize,
+        times: Vec<f64>,
+        q: Vec<f64>,
+        qd: Option<Vec<f64>>,
+        qdd: Option<Vec<f64>>,
+    ) -> Result<Self, MotionFault> {
         let fitted = SampledMotion::new(dof, times.clone(), q.clone(), qd.clone(), qdd.clone())?;
         MotionSpec { kind: Kind::Samples { times, q, qd, qdd, fitted } }.finite_between_knots()
     }
@@ -176,21 +243,25 @@ impl MotionSpec {
     /// The motion, if its polynomials stay finite: checked at every knot and
     /// at a quarter, half and three quarters of every span, where numbers
     /// that are finite but huge, or knots too close together, overflow.
-    fn finite_between_knots(self) -> Result<Self> {
+    fn finite_between_knots(self) -> Result<Self, MotionFault> {
         let times = self.times().unwrap_or(&[]);
         let motion = self.view()?;
         let n = self.dof();
         let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        let ends = times.last().map(|&t| (t, 0.0));
-        let points =
-            times.windows(2).flat_map(|pair| [0.0, 0.25, 0.5, 0.75].map(|f| (pair[0], f * (pair[1] - pair[0]))));
-        for (t0, offset) in points.chain(ends) {
+        let last = times.len().saturating_sub(1);
+        let ends = times.last().map(|&t| (last, t, 0.0));
+        let points = times
+            .windows(2)
+            .enumerate()
+            .flat_map(|(k, pair)| [0.0, 0.25, 0.5, 0.75].map(|f| (k, pair[0], f * (pair[1] - pair[0]))));
+        for (knot, t0, offset) in points.chain(ends) {
             motion.sample(t0 + offset, &mut q, &mut qd, &mut qdd);
             for (values, quantity) in
                 [(&q, Quantity::Position), (&qd, Quantity::Velocity), (&qdd, Quantity::Acceleration)]
             {
                 if let Some(joint) = values.iter().position(|v| !v.is_finite()) {
-                    return Err(Error::NonFinite { joint: Some(joint), quantity });
+                    let span = if knot < last { (knot, knot + 1) } else { (knot, knot) };
+                    return Err(MotionFault::Overflow(Overflow { span, joint, quantity }));
                 }
             }
         }
