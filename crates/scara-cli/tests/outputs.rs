@@ -258,3 +258,83 @@ fn plot_ticks_are_distinct_and_short_at_any_scale() {
     assert!(svg.contains("×1e298"), "no scale on the axis of arm 1");
     assert!(svg.contains("8.81e-9"), "no offset on the axis of the quill");
 }
+
+#[test]
+fn excite_writes_the_format_asked_for() {
+    let dir = fresh_dir("excite-formats");
+    let robot = example("scara.toml");
+    let search = ["--period", "2", "--harmonics", "2", "--evaluations", "5", "--step", "0.1"];
+    let excite = |format: &[&str]| {
+        let mut args = vec!["excite", s(&robot)];
+        args.extend(search);
+        args.extend(format);
+        cli(&args, &dir)
+    };
+    let toml = excite(&[]);
+    assert_eq!(toml.status.code(), Some(0), "{}", stderr(&toml));
+    assert!(text(&toml.stdout).contains("type = \"quintic\""));
+    // JSON: the series per joint, and the waypoints the TOML file holds.
+    let json = excite(&["-f", "json"]);
+    assert_eq!(json.status.code(), Some(0), "{}", stderr(&json));
+    let doc: serde_json::Value = serde_json::from_slice(&json.stdout).expect("a JSON document");
+    let names: Vec<&str> = doc["joints"].as_array().unwrap().iter().map(|j| j["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["j1", "j2", "j3"]);
+    assert_eq!(doc["joints"][0]["a"].as_array().unwrap().len(), 2);
+    let times = doc["motion"]["times"].as_array().unwrap();
+    assert_eq!(times.len(), 21);
+    assert_eq!(doc["motion"]["q"].as_array().unwrap().len(), 21);
+    assert_eq!(doc["motion"]["qdd"][20].as_array().unwrap().len(), 3);
+    // CSV: a samples file simulate reads, of the same numbers.
+    let csv = excite(&["-f", "csv", "-o", "motion.csv"]);
+    assert_eq!(csv.status.code(), Some(0), "{}", stderr(&csv));
+    let written = std::fs::read_to_string(dir.join("motion.csv")).expect("written");
+    let rows: Vec<&str> = written.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(rows[0], "t,q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3");
+    assert_eq!(rows.len(), 22);
+    let last: Vec<f64> = rows[21].split(',').map(|c| c.parse().unwrap()).collect();
+    // serde_json reads numbers to within a rounding, not exactly.
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-15 * a.abs().max(1.0);
+    assert!(close(last[0], times[20].as_f64().unwrap()), "{last:?}");
+    assert!(close(last[1], doc["motion"]["q"][20][0].as_f64().unwrap()), "{last:?}");
+    let run = cli(&["simulate", s(&robot), "--motion", "motion.csv", "--dt", "0.5", "-f", "json"], &dir);
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    // A table is no motion file.
+    let table = excite(&["-f", "table"]);
+    assert_eq!(table.status.code(), Some(2), "{}", stderr(&table));
+    assert!(stderr(&table).contains("-f csv") && stderr(&table).contains("-f json"), "{}", stderr(&table));
+}
+
+#[test]
+fn excite_numbers_out_of_range_say_which_and_why() {
+    let dir = fresh_dir("excite-numbers");
+    let robot = example("scara.toml");
+    for (flag, value) in [("--period", "-1"), ("--step", "-1"), ("--max-acceleration", "-2"), ("--period", "0")] {
+        let o = cli(&["excite", s(&robot), flag, value, "--evaluations", "2"], &dir);
+        assert_eq!(o.status.code(), Some(2), "{flag} {value}: {}", stderr(&o));
+        let message = stderr(&o);
+        assert!(message.contains(&format!("{flag} is {value}")) && !message.contains("tip"), "{message}");
+    }
+    // Too short a period for any motion: the joint that cannot move, by name.
+    let o = cli(&["excite", s(&robot), "--period", "1e-300", "--evaluations", "2"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let message = stderr(&o);
+    assert!(message.contains("--period 1e-300 s is too short") && message.contains("joint \"j1\""), "{message}");
+    assert!(!message.contains("joint 0"), "{message}");
+}
+
+#[test]
+fn samples_too_close_name_the_joint_the_times_and_the_row() {
+    let dir = fresh_dir("samples-too-close");
+    let robot = example("scara.toml");
+    std::fs::write(dir.join("close.csv"), "t,q1,q2,q3\n0,0,0,0\n1e-300,0,0,0\n").expect("samples");
+    std::fs::write(dir.join("close.toml"), "type = \"quintic\"\ntimes = [0, 1e-300, 1]\nq = [[0,0,0],[1,1,0],[0,0,0]]\n")
+        .expect("waypoints");
+    for (file, at) in [("close.csv", "close.csv:3:1:"), ("close.toml", "close.toml:2:9:")] {
+        let o = cli(&["simulate", s(&robot), "--motion", file], &dir);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        let message = stderr(&o);
+        assert!(message.contains(at), "{message}");
+        assert!(message.contains("joint \"j1\"") && message.contains("t = 0 s and t = 1e-300 s"), "{message}");
+        assert!(message.contains("too close") && !message.contains("joint 0"), "{message}");
+    }
+}
