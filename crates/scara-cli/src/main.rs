@@ -27,17 +27,22 @@ use render::{emit, Output};
 /// Runs the command: its output, or why it failed (with the output of a check that ran).
 fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
     let format = cli.format.unwrap_or_default();
-    robot_input::configure(&cli.robot_options).map_err(|f| (f, None))?;
+    let plot = match &cli.command {
+        Command::Simulate(a) => a.plot.clone(),
+        _ => None,
+    };
+    let outputs = [("-o", cli.output.clone()), ("--plot", plot)];
+    let written = outputs.iter().filter_map(|(flag, path)| Some((*flag, path.clone()?))).collect();
+    robot_input::configure(&cli.robot_options, written).map_err(|f| (f, None))?;
     if let (Command::Convert(_), Some(_)) = (&cli.command, cli.format) {
         let message = "--format does not apply to convert: it writes the format of --to".to_string();
         return Err((Failure::Usage(message), None));
     }
     let inputs = cli.command.inputs();
-    destination::not_an_input("-o", cli.output.as_deref(), &inputs).map_err(|f| (f, None))?;
-    if let Command::Simulate(a) = &cli.command {
-        destination::not_an_input("--plot", a.plot.as_deref(), &inputs).map_err(|f| (f, None))?;
-        destination::distinct(cli.output.as_deref(), a.plot.as_deref()).map_err(|f| (f, None))?;
+    for (flag, path) in &outputs {
+        destination::not_an_input(flag, path.as_deref(), &inputs).map_err(|f| (f, None))?;
     }
+    destination::distinct(outputs[0].1.as_deref(), outputs[1].1.as_deref()).map_err(|f| (f, None))?;
     match cli.command {
         Command::Torques(a) if a.states.is_some() => {
             commands::states::run(&a, cli.output.as_deref(), format).map_err(|f| (f, None))

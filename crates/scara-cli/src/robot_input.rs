@@ -1,12 +1,12 @@
 //! The robot and the joint state a command works on: the file or the
 //! built-in seed, and vectors from the command line or the file's `[state]`.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use scara_core::nalgebra::Vector3;
 use scara_core::{JointType, Link, Quantity};
-use scara_io::{escape_controls, JointState, LoadOptions, LoadedRobot, SourceFormat};
+use scara_io::{escape_controls, JointState, LoadOptions, LoadedMotion, LoadedRobot, SourceFormat};
 
 use crate::args::{RobotOptions, StateArgs};
 use crate::failure::{finite, Failure};
@@ -15,11 +15,27 @@ use crate::failure::{finite, Failure};
 /// `--tool` and `--payload`, set once by `main`.
 static OPTIONS: OnceLock<(LoadOptions, Option<Link>)> = OnceLock::new();
 
-/// Reads `--strict`, `--tool` and `--payload` for every robot this run loads.
-pub fn configure(options: &RobotOptions) -> Result<(), Failure> {
+/// The files this run writes (`-o`, `--plot`), each with its flag: no file
+/// a robot or motion file names may be one of them.
+static OUTPUTS: OnceLock<Vec<(&'static str, PathBuf)>> = OnceLock::new();
+
+/// Reads `--strict`, `--tool` and `--payload` for every robot this run
+/// loads, and the files it writes, `outputs`.
+pub fn configure(options: &RobotOptions, outputs: Vec<(&'static str, PathBuf)>) -> Result<(), Failure> {
     let payload = options.payload.as_deref().map(parse_payload).transpose()?;
     let load = LoadOptions { strict: options.strict, tool: options.tool.clone() };
     let _ = OPTIONS.set((load, payload));
+    let _ = OUTPUTS.set(outputs);
+    Ok(())
+}
+
+/// Refuses a motion whose samples file is one of this run's outputs, before
+/// anything is computed from it ([`crate::destination::not_an_input`]).
+pub fn not_an_output(motion: Option<&LoadedMotion>) -> Result<(), Failure> {
+    let Some(file) = motion.and_then(|m| m.samples_file.as_deref()) else { return Ok(()) };
+    for (flag, output) in OUTPUTS.get().map_or(&[][..], Vec::as_slice) {
+        crate::destination::not_an_input(flag, Some(output), &[("samples file of the motion", file)])?;
+    }
     Ok(())
 }
 
@@ -60,6 +76,7 @@ pub fn load(path: &Path) -> Result<LoadedRobot, Failure> {
 pub fn load_reported(path: &Path) -> Result<LoadedRobot, Failure> {
     let (load, payload) = options();
     let loaded = scara_io::load_with(path, SourceFormat::from_path(path), load)?;
+    not_an_output(loaded.motion.as_ref())?;
     with_payload(loaded, payload)
 }
 

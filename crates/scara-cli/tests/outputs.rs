@@ -327,8 +327,11 @@ fn samples_too_close_name_the_joint_the_times_and_the_row() {
     let dir = fresh_dir("samples-too-close");
     let robot = example("scara.toml");
     std::fs::write(dir.join("close.csv"), "t,q1,q2,q3\n0,0,0,0\n1e-300,0,0,0\n").expect("samples");
-    std::fs::write(dir.join("close.toml"), "type = \"quintic\"\ntimes = [0, 1e-300, 1]\nq = [[0,0,0],[1,1,0],[0,0,0]]\n")
-        .expect("waypoints");
+    std::fs::write(
+        dir.join("close.toml"),
+        "type = \"quintic\"\ntimes = [0, 1e-300, 1]\nq = [[0,0,0],[1,1,0],[0,0,0]]\n",
+    )
+    .expect("waypoints");
     for (file, at) in [("close.csv", "close.csv:3:1:"), ("close.toml", "close.toml:2:9:")] {
         let o = cli(&["simulate", s(&robot), "--motion", file], &dir);
         assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
@@ -336,5 +339,30 @@ fn samples_too_close_name_the_joint_the_times_and_the_row() {
         assert!(message.contains(at), "{message}");
         assert!(message.contains("joint \"j1\"") && message.contains("t = 0 s and t = 1e-300 s"), "{message}");
         assert!(message.contains("too close") && !message.contains("joint 0"), "{message}");
+    }
+}
+
+#[test]
+fn an_output_that_names_the_samples_file_a_motion_names_is_refused() {
+    let dir = fresh_dir("output-is-samples-file");
+    let robot = copy_example("scara.toml", &dir);
+    let mut text = std::fs::read_to_string(&robot).expect("the robot");
+    text += "\n[motion]\ntype = \"samples\"\nfile = \"samples.csv\"\n";
+    std::fs::write(dir.join("with-motion.toml"), text).expect("a robot with a motion");
+    std::fs::write(dir.join("motion.toml"), "type = \"samples\"\nfile = \"samples.csv\"\n").expect("a motion file");
+    let samples = "t,q1,q2,q3\n0,0,0,0\n0.1,0.1,0.1,0.01\n";
+    std::fs::write(dir.join("samples.csv"), samples).expect("samples");
+    let cases: [&[&str]; 4] = [
+        &["info", "with-motion.toml", "-o", "samples.csv"],
+        &["check", "with-motion.toml", "-o", "./samples.csv"],
+        &["simulate", "with-motion.toml", "-o", "samples.csv"],
+        &["simulate", "scara.toml", "--motion", "motion.toml", "-o", "samples.csv"],
+    ];
+    for args in cases {
+        let o = cli(args, &dir);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains("is the samples file of the motion"), "{args:?}: {}", stderr(&o));
+        assert!(o.stdout.is_empty(), "{args:?} computed before refusing");
+        assert_eq!(std::fs::read_to_string(dir.join("samples.csv")).unwrap(), samples, "{args:?}");
     }
 }

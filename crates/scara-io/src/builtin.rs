@@ -22,7 +22,7 @@ pub fn seed_scara() -> LoadedRobot {
     let names = ["j1", "j2", "j3"].map(String::from).to_vec();
     let mut loaded = LoadedRobot::new(robots::seed_scara(), "seed-scara".into(), names, SourceFormat::Toml);
     loaded.state = Some(state);
-    loaded.motion = Some(LoadedMotion { spec, duration: Some(SEED_DURATION) });
+    loaded.motion = Some(LoadedMotion { spec, duration: Some(SEED_DURATION), samples_file: None });
     loaded
 }
 

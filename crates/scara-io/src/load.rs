@@ -162,7 +162,7 @@ pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<P
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let source: Arc<str> = Arc::from(text);
     let result = if csv {
-        csv_samples(text, &cx).map(|spec| LoadedMotion { spec, duration: None })
+        csv_samples(text, &cx).map(|spec| LoadedMotion { spec, duration: None, samples_file: None })
     } else {
         match toml::from_str::<MotionToml>(text) {
             Ok(table) => table.read(0..0, &cx),
@@ -186,7 +186,7 @@ mod tests {
         let loaded = load_motion_str(text, true, &seed_scara(), None).unwrap();
         let q = vec![0.0, 0.0, 0.5, 0.1, 0.05, 0.5, 0.2, 0.0, 0.45];
         let expected = MotionSpec::samples(3, vec![0.0, 0.1, 0.3], q.clone(), None, None).unwrap();
-        assert_eq!(loaded, LoadedMotion { spec: expected, duration: None });
+        assert_eq!(loaded, LoadedMotion { spec: expected, duration: None, samples_file: None });
         let core = scara_core::motion::SampledMotion::new(3, vec![0.0, 0.1, 0.3], q, None, None).unwrap();
         assert_eq!(loaded.spec.fitted(), Some(&core));
     }
@@ -206,7 +206,7 @@ mod tests {
             None,
         )
         .unwrap();
-        assert_eq!(loaded, LoadedMotion { spec: expected, duration: Some(2.0) });
+        assert_eq!(loaded, LoadedMotion { spec: expected, duration: Some(2.0), samples_file: None });
         let err = load_motion_str(
             "type = \"cubic\"\ntimes = [0, 0]\nq = [[0, 0, 0], [0, 0, 0]]\n",
             false,

@@ -267,6 +267,7 @@ impl MotionToml {
             }
         }
         let dof = cx.dof();
+        let mut samples_file = None;
         let spec = match kind.get_ref() {
             KindToml::ConstantAcceleration => {
                 let state =
@@ -353,10 +354,12 @@ impl MotionToml {
                 })?;
                 let shown = cx.dir.as_ref().map_or_else(|| PathBuf::from(file.get_ref()), |d| d.join(file.get_ref()));
                 let text: Arc<str> = Arc::from(text.as_str());
-                csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&shown))?
+                let spec = csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&shown))?;
+                samples_file = Some(path);
+                spec
             }
         };
-        Ok(LoadedMotion { spec, duration })
+        Ok(LoadedMotion { spec, duration, samples_file })
     }
 }
 

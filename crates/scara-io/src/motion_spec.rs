@@ -130,6 +130,9 @@ pub struct LoadedMotion {
     pub spec: MotionSpec,
     /// The `duration` key, s, if the file gives one.
     pub duration: Option<f64>,
+    /// The CSV file a samples motion's `file` names, read with it (an input
+    /// of any command that loads the motion, never to be written over).
+    pub samples_file: Option<std::path::PathBuf>,
 }
 
 /// The scara-core motion of a [`MotionSpec`], borrowing its numbers.

@@ -200,7 +200,7 @@ pub fn loaded_from_state(
     }
     let format = if format == "urdf" { SourceFormat::Urdf } else { SourceFormat::Toml };
     let motion = match motion {
-        Some(m) => Some(LoadedMotion { spec: motion_spec(m.bind(py))?, duration }),
+        Some(m) => Some(LoadedMotion { spec: motion_spec(m.bind(py))?, duration, samples_file: None }),
         None => None,
     };
     let mut loaded = LoadedRobot::new(robot, name, joint_names, format);

@@ -176,7 +176,9 @@ fn choose_motion(
                     .into(),
             ));
         }
-        return Ok((scara_io::load_motion(path, loaded)?, crate::failure::printable_path(path)));
+        let motion = scara_io::load_motion(path, loaded)?;
+        crate::robot_input::not_an_output(Some(&motion))?;
+        return Ok((motion, crate::failure::printable_path(path)));
     }
     match &loaded.motion {
         Some(motion) if args.forward || !flags => Ok((motion.clone(), "[motion]".into())),
@@ -184,7 +186,7 @@ fn choose_motion(
             let s = state(loaded, &args.state, warnings)?;
             let spec = MotionSpec::constant_acceleration(s.q, s.qd, s.qdd).map_err(core_failure(loaded))?;
             let source = if flags { "the command line" } else { "[state]" };
-            Ok((LoadedMotion { spec, duration: None }, source.into()))
+            Ok((LoadedMotion { spec, duration: None, samples_file: None }, source.into()))
         }
     }
 }
