@@ -366,3 +366,43 @@ fn an_output_that_names_the_samples_file_a_motion_names_is_refused() {
         assert_eq!(std::fs::read_to_string(dir.join("samples.csv")).unwrap(), samples, "{args:?}");
     }
 }
+
+/// The example SCARA with `from` replaced by `to` wherever it occurs, as `name` in `dir`.
+fn variant(dir: &Path, name: &str, from: &str, to: &str) -> PathBuf {
+    let text = std::fs::read_to_string(example("scara.toml")).expect("the example").replace(from, to);
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("a robot");
+    path
+}
+
+#[test]
+fn numbers_past_their_range_are_told_as_bad_input_in_their_own_terms() {
+    let dir = fresh_dir("numbers-past-range");
+    // A mass whose torques overflow: bad input (2) for check as for torques, not a failed check (1).
+    let huge = variant(&dir, "huge.toml", "mass = 1.0", "mass = 1e308");
+    for command in ["check", "torques"] {
+        let o = cli(&[command, s(&huge)], &dir);
+        assert_eq!(o.status.code(), Some(2), "{command}: {}", stderr(&o));
+        assert!(stderr(&o).contains("joint \"j1\": tau is not a finite number"), "{command}: {}", stderr(&o));
+    }
+    // A subnormal effort limit: a share past any number, not "inf %".
+    let tiny = variant(&dir, "tiny.toml", "viscous = 0.0", "viscous = 0.0\neffort_limit = 5e-324");
+    let o = cli(&["simulate", s(&tiny), "--report"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let (out, err) = (text(&o.stdout), stderr(&o));
+    assert!(!out.contains("inf") && !err.contains("inf %"), "{out}\n{err}");
+    assert!(out.contains("more than 1e308 %") && err.contains("more than 1e308 % of its effort limit 5e-324"), "{err}");
+    // Samples at negative times, no --duration given: the motion's end is at fault, not a flag never given.
+    std::fs::write(dir.join("before.csv"), "t,q1,q2,q3\n-5,0,0,0\n-4,0.1,0,0\n").expect("samples");
+    let o = cli(&["simulate", example("scara.toml").to_str().unwrap(), "--motion", "before.csv"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("the motion ends at t = -4 s") && !stderr(&o).contains("--duration is"),
+        "{}",
+        stderr(&o)
+    );
+    // Given, --duration is the flag at fault.
+    let o = cli(&["simulate", "--duration", "-4"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--duration is -4"), "{}", stderr(&o));
+}

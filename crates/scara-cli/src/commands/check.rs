@@ -207,8 +207,9 @@ impl Report for CheckReport {
     }
 
     fn verdict(&self) -> Result<(), Failure> {
+        // Numbers that overflow at a test state are the file's, bad input as for `torques`, not a check that failed.
         if let Some(f) = &self.failure {
-            return Err(Failure::CheckFailed(f.clone()));
+            return Err(Failure::Usage(f.clone()));
         }
         if !self.passed {
             return Err(Failure::CheckFailed("the dynamics are not consistent (see the table)".into()));

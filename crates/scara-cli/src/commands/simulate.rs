@@ -199,9 +199,14 @@ fn grid(args: &SimulateArgs, motion: &LoadedMotion) -> Result<TimeGrid, Failure>
             scara_core::Error::NotPositive { quantity: Quantity::Step, value } => {
                 format!("--dt is {}: the time step must be a positive number of seconds", short(value))
             }
-            scara_core::Error::NotPositive { value, .. } => {
+            scara_core::Error::NotPositive { value, .. } if args.duration.is_some() => {
                 format!("--duration is {}: expected zero or a positive number of seconds", short(value))
             }
+            // No --duration given: the run would end where the motion does, before it starts at t = 0.
+            scara_core::Error::NotPositive { value, .. } => format!(
+                "the motion ends at t = {} s, before a run's start at t = 0: give its times from 0 on, or --duration",
+                short(value)
+            ),
             scara_core::Error::TooManySamples { samples, limit } => format!(
                 "--duration {} s at --dt {} s makes {samples:.3e} samples, more than the {limit} a run may \
                  make: lengthen --dt or shorten --duration",

@@ -60,7 +60,7 @@ impl SizingReport {
         ]);
         let share = |s: Option<f64>| -> Cell {
             match s {
-                Some(s) if percent => format!("{:.1} %", 100.0 * s).into(),
+                Some(s) if percent => percent_of(s, 1).into(),
                 Some(s) => s.into(),
                 None => "".into(),
             }
@@ -99,23 +99,39 @@ fn velocity_unit(kind: JointType) -> &'static str {
     }
 }
 
+/// A share as a percentage, to `decimals` decimals; with an exponent from
+/// 10⁶ % on, and past the largest number (a limit so small, such as a
+/// subnormal, that the share overflows) as what it is, not "inf %".
+fn percent_of(share: f64, decimals: usize) -> String {
+    let p = 100.0 * share;
+    if p.is_nan() {
+        "NaN %".to_string()
+    } else if !p.is_finite() {
+        "more than 1e308 %".to_string()
+    } else if p.abs() >= 1e6 {
+        format!("{p:.3e} %")
+    } else {
+        format!("{p:.decimals$} %")
+    }
+}
+
 /// A sentence for each limit a joint's peak goes beyond.
 fn exceeded_warnings(j: &JointSummary, unit: &str) -> Vec<String> {
     let name = scara_io::escape_controls(&j.joint).into_owned();
     let mut out = Vec::new();
     if let (true, Some(limit)) = (j.effort_exceeded, j.effort_limit) {
         out.push(format!(
-            "joint \"{name}\": peak |τ| {} {unit} is {:.0} % of its effort limit {} {unit}",
+            "joint \"{name}\": peak |τ| {} {unit} is {} of its effort limit {} {unit}",
             short(j.peak_effort),
-            100.0 * j.peak_effort / limit,
+            percent_of(j.peak_effort / limit, 0),
             short(limit)
         ));
     }
     if let (true, Some(limit)) = (j.velocity_exceeded, j.velocity_limit) {
         out.push(format!(
-            "joint \"{name}\": peak |q̇| {} is {:.0} % of its velocity limit {}",
+            "joint \"{name}\": peak |q̇| {} is {} of its velocity limit {}",
             short(j.peak_velocity),
-            100.0 * j.peak_velocity / limit,
+            percent_of(j.peak_velocity / limit, 0),
             short(limit)
         ));
     }
