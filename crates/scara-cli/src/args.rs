@@ -22,8 +22,9 @@ pub struct Cli {
     /// Output format [default: table].
     #[arg(long, short = 'f', value_enum, global = true)]
     pub format: Option<OutputFormat>,
-    /// Write the data to this file instead of standard output; the file is
-    /// written whole or not at all (never half-written on an error).
+    /// Write the data to this file instead of standard output (`-`: standard
+    /// output); the file is written whole or not at all (never half-written
+    /// on an error), and never over a read-only file or an input of the command.
     #[arg(long, short = 'o', global = true, value_name = "FILE")]
     pub output: Option<PathBuf>,
     #[command(flatten)]
@@ -71,8 +72,8 @@ pub enum Command {
     /// seed SCARA's 0.25 s run), or with --forward the motion under a torque input.
     Simulate(SimulateArgs),
     /// An exciting motion for identification, written as a motion file
-    /// (`simulate --motion` reads it): a Fourier series per joint within the
-    /// limits, its base regressor's condition number minimised.
+    /// (`simulate --motion` reads it; TOML, or -f csv samples, or -f json): a
+    /// Fourier series per joint within the limits, its base regressor's condition number minimised.
     Excite(ExciteArgs),
     /// Identifies the base parameters from a recording (DATA.csv: t,
     /// q_<joint>, tau_<joint>, optional qd_, qdd_); -o writes the identified robot file.
