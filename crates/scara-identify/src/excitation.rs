@@ -139,7 +139,8 @@ impl Excitation {
         let dof = self.dof();
         let times: Vec<f64> = (0..=n).map(|k| self.period * k as f64 / n as f64).collect();
         let (q, qd, qdd) = scara_io::sample_rows(dof, &times, |t, q, qd, qdd| self.sample(t, q, qd, qdd))?;
-        Ok(MotionSpec::waypoints(Interpolation::Quintic, dof, times, q, Some(qd), Some(qdd))?)
+        Ok(MotionSpec::waypoints(Interpolation::Quintic, dof, times, q, Some(qd), Some(qdd))
+            .map_err(scara_core::Error::from)?)
     }
 }
 

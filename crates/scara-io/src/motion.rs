@@ -308,7 +308,7 @@ impl MotionToml {
                 let q = cx.rows("q", q_value, k, angle)?;
                 let qd = self.qd.as_ref().map(|v| cx.rows("qd", v, k, angle)).transpose()?;
                 let qdd = self.qdd.as_ref().map(|v| cx.rows("qdd", v, k, angle)).transpose()?;
-                MotionSpec::waypoints_located(interpolation, dof, times.clone(), q, qd, qdd).map_err(|e| {
+                MotionSpec::waypoints(interpolation, dof, times.clone(), q, qd, qdd).map_err(|e| {
                     let span = if matches!(e, MotionFault::Overflow(_)) { times_value.span() } else { whole.clone() };
                     motion_fault(e, span, &times, cx.names, "waypoints")
                 })?
@@ -500,7 +500,7 @@ pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
     }
     let columns = header.unwrap_or(1 + dof);
     let (qd, qdd) = ((columns > 1 + dof).then_some(qd), (columns > 1 + 2 * dof).then_some(qdd));
-    MotionSpec::samples_located(dof, times.clone(), q, qd, qdd).map_err(|e| {
+    MotionSpec::samples(dof, times.clone(), q, qd, qdd).map_err(|e| {
         // An overflow at the later of its two samples' rows.
         let span = match e {
             MotionFault::Overflow(o) => time_cells.get(o.span.1).cloned().unwrap_or(0..0),

@@ -75,10 +75,10 @@ impl From<Error> for MotionFault {
     }
 }
 
-impl MotionFault {
+impl From<MotionFault> for Error {
     /// The fault as the core's error: an overflow is a number not finite.
-    pub fn into_error(self) -> Error {
-        match self {
+    fn from(fault: MotionFault) -> Self {
+        match fault {
             MotionFault::Numbers(e) => e,
             MotionFault::Overflow(o) => Error::NonFinite { joint: Some(o.joint), quantity: o.quantity },
         }
@@ -181,23 +181,10 @@ impl MotionSpec {
     ///
     /// # Errors
     /// [`Error::DimensionMismatch`] for fewer than two times or rows of the
-    /// wrong length, [`Error::TimesNotIncreasing`], [`Error::NonFinite`].
+    /// wrong length, [`Error::TimesNotIncreasing`], [`Error::NonFinite`]
+    /// (as [`MotionFault::Numbers`]); polynomials that overflow between two
+    /// waypoints as [`MotionFault::Overflow`] (`Error::NonFinite` through `From`).
     pub fn waypoints(
-        interpolation: Interpolation,
-        dof: usize,
-        times: Vec<f64>,
-        q: Vec<f64>,
-        qd: Option<Vec<f64>>,
-        qdd: Option<Vec<f64>>,
-    ) -> Result<Self> {
-        Self::waypoints_located(interpolation, dof, times, q, qd, qdd).map_err(MotionFault::into_error)
-    }
-
-    /// [`MotionSpec::waypoints`], its overflow located between two waypoints.
-    ///
-    /// # Errors
-    /// As [`MotionSpec::waypoints`], an overflow as [`MotionFault::Overflow`].
-    pub fn waypoints_located(
         interpolation: Interpolation,
         dof: usize,
         times: Vec<f64>,
@@ -219,20 +206,6 @@ impl MotionSpec {
     /// # Errors
     /// As [`MotionSpec::waypoints`].
     pub fn samples(
-        dof: usize,
-        times: Vec<f64>,
-        q: Vec<f64>,
-        qd: Option<Vec<f64>>,
-        qdd: Option<Vec<f64>>,
-    ) -> Result<Self> {
-        Self::samples_located(dof, times, q, qd, qdd).map_err(MotionFault::into_error)
-    }
-
-    /// [`MotionSpec::samples`], its overflow located between two samples.
-    ///
-    /// # Errors
-    /// As [`MotionSpec::samples`], an overflow as [`MotionFault::Overflow`].
-    pub fn samples_located(
         dof: usize,
         times: Vec<f64>,
         q: Vec<f64>,
@@ -429,8 +402,9 @@ mod tests {
 
     #[test]
     fn waypoints_check_times_and_rows() {
-        let quintic =
-            |times: Vec<f64>, q: Vec<f64>| MotionSpec::waypoints(Interpolation::Quintic, 2, times, q, None, None);
+        let quintic = |times: Vec<f64>, q: Vec<f64>| {
+            MotionSpec::waypoints(Interpolation::Quintic, 2, times, q, None, None).map_err(Error::from)
+        };
         assert_eq!(quintic(vec![0.0, 1.0, 1.0], q()).unwrap_err(), Error::TimesNotIncreasing { index: 2 });
         assert_eq!(quintic(vec![0.0, 2.0, 1.0], q()).unwrap_err(), Error::TimesNotIncreasing { index: 2 });
         assert_eq!(
@@ -443,11 +417,26 @@ mod tests {
         );
         let short_qd = MotionSpec::waypoints(Interpolation::Cubic, 2, times(), q(), Some(vec![0.0; 4]), None);
         assert_eq!(
-            short_qd.unwrap_err(),
+            Error::from(short_qd.unwrap_err()),
             Error::DimensionMismatch { quantity: Quantity::Velocity, expected: 6, found: 4 }
         );
         let nan_qdd = MotionSpec::waypoints(Interpolation::Quintic, 2, times(), q(), None, Some(vec![f64::NAN; 6]));
-        assert_eq!(nan_qdd.unwrap_err(), Error::NonFinite { joint: None, quantity: Quantity::Acceleration });
+        assert_eq!(
+            Error::from(nan_qdd.unwrap_err()),
+            Error::NonFinite { joint: None, quantity: Quantity::Acceleration }
+        );
+    }
+
+    #[test]
+    fn an_overflow_between_knots_is_located() {
+        // Finite numbers, knots 1e-300 s apart: the polynomial between the first two overflows.
+        let close = MotionSpec::waypoints(Interpolation::Quintic, 2, vec![0.0, 1e-300, 1.0], q(), None, None);
+        let Err(MotionFault::Overflow(o)) = close else { panic!("not an overflow: {close:?}") };
+        assert_eq!((o.span, o.joint), ((0, 1), 0));
+        let err = Error::from(MotionFault::Overflow(o));
+        assert_eq!(err, Error::NonFinite { joint: Some(0), quantity: o.quantity });
+        // Far enough apart, the same numbers make a motion.
+        assert!(MotionSpec::waypoints(Interpolation::Quintic, 2, times(), q(), None, None).is_ok());
     }
 
     #[test]
@@ -486,7 +475,7 @@ mod tests {
         assert_eq!(m.numbers(), MotionNumbers::Samples { times: &t, q: &q, qd: qd.as_deref(), qdd: None });
         assert_eq!((m.kind_name(), m.dof(), m.end_time()), ("samples", 2, Some(0.4)));
         assert_eq!(
-            MotionSpec::samples(2, vec![0.0, 0.0], vec![0.0; 4], None, None).unwrap_err(),
+            Error::from(MotionSpec::samples(2, vec![0.0, 0.0], vec![0.0; 4], None, None).unwrap_err()),
             Error::TimesNotIncreasing { index: 1 }
         );
     }

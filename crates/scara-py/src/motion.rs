@@ -236,7 +236,7 @@ impl Waypoints {
                 .to_string();
             return Err(motion_error(py, "qdd", message));
         }
-        let spec = made(py, MotionSpec::waypoints(interpolation, dof, times, q, qd, qdd))?;
+        let spec = made(py, MotionSpec::waypoints(interpolation, dof, times, q, qd, qdd).map_err(Into::into))?;
         Ok(Motion::init(spec, Waypoints))
     }
 }
@@ -272,6 +272,6 @@ impl Samples {
         qdd: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let JointSeries { times, dof, q, qd, qdd } = JointSeries::new(t, "t", q, qd, qdd)?;
-        Ok(Motion::init(made(py, MotionSpec::samples(dof, times, q, qd, qdd))?, Samples))
+        Ok(Motion::init(made(py, MotionSpec::samples(dof, times, q, qd, qdd).map_err(Into::into))?, Samples))
     }
 }
