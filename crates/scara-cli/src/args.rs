@@ -88,13 +88,13 @@ pub struct ExciteArgs {
     #[arg(long, default_value_t = 10.0, allow_negative_numbers = true, value_name = "S")]
     pub period: f64,
     /// Harmonics of the Fourier series per joint.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, allow_negative_numbers = true)]
     pub harmonics: usize,
     /// Seed of the random search.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
     pub seed: u64,
     /// Evaluations of the condition number in the search.
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = 400, allow_negative_numbers = true)]
     pub evaluations: usize,
     /// Spacing of the waypoints written, s.
     #[arg(long, default_value_t = 0.01, allow_negative_numbers = true, value_name = "S")]

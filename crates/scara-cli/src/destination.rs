@@ -158,6 +158,10 @@ impl Staged {
             let file = OpenOptions::new().write(true).open(target)?;
             return Ok((staged, file));
         }
+        // `out/` names a folder, there or not: no file can be put in its place.
+        if target.as_os_str().to_string_lossy().ends_with(std::path::MAIN_SEPARATOR) {
+            return Err(std::io::Error::new(std::io::ErrorKind::IsADirectory, "the name ends in a folder separator"));
+        }
         let replaced = resolve(target)?;
         match std::fs::metadata(&replaced) {
             Ok(m) if m.is_dir() => return Err(std::io::ErrorKind::IsADirectory.into()),

@@ -105,10 +105,11 @@ fn overflowing_parameters_are_an_error_not_nan_torques() {
 #[test]
 fn check_fails_on_a_robot_whose_torques_are_not_finite() {
     let heavy = heavy();
+    // Torques that overflow are bad input, exit 2 as for torques, after the report.
     let o = run(&["check", s(&heavy)]);
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(text(&o.stdout).contains("FAILED") && !text(&o.stdout).contains("pass"), "{}", text(&o.stdout));
-    assert!(stderr(&o).contains("check failed: at the test state q = ["), "{}", stderr(&o));
+    assert!(stderr(&o).contains("error: at the test state q = ["), "{}", stderr(&o));
     assert!(stderr(&o).contains("joint \"base_yaw\": tau is not a finite number"), "{}", stderr(&o));
     let j = run(&["check", s(&heavy), "-f", "json"]);
     let doc: serde_json::Value = serde_json::from_slice(&j.stdout).expect("JSON");

@@ -157,7 +157,7 @@ fn a_failed_output_leaves_no_plot() {
     let dir = fresh_dir("plot-with-failed-output");
     std::fs::write(dir.join("old.svg"), "earlier plot\n").expect("a plot");
     // A device that takes no data, a folder that is not there.
-    for output in ["/dev/full", "missing/out.csv"] {
+    for output in ["/dev/full", "missing/out.csv", "folder/"] {
         for plot in ["new.svg", "old.svg", "new.png"] {
             let o = cli(&["simulate", "--plot", plot, "-o", output], &dir);
             assert_eq!(o.status.code(), Some(2), "{output} {plot}: {}", stderr(&o));
@@ -314,6 +314,14 @@ fn excite_numbers_out_of_range_say_which_and_why() {
         let message = stderr(&o);
         assert!(message.contains(&format!("{flag} is {value}")) && !message.contains("tip"), "{message}");
     }
+    // Counts are read as numbers too, and refused as no count.
+    let o = cli(&["excite", s(&robot), "--harmonics", "-1"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("invalid value '-1' for '--harmonics") && !stderr(&o).contains("tip"),
+        "{}",
+        stderr(&o)
+    );
     // Too short a period for any motion: the joint that cannot move, by name.
     let o = cli(&["excite", s(&robot), "--period", "1e-300", "--evaluations", "2"], &dir);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));

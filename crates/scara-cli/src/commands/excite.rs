@@ -172,7 +172,8 @@ fn period_long_enough(loaded: &LoadedRobot, limits: &ExcitationLimits, period: f
             let unit = crate::joints::position_unit(loaded.robot.joints()[j].kind);
             return Err(Failure::Usage(format!(
                 "--period {} s is too short: within its velocity limit {} {unit}/s and acceleration limit {} {unit}/s², \
-                 joint \"{}\" moves at most {} {unit} in a period, too little to excite anything; lengthen --period",
+                 joint \"{}\" moves at most {} {unit} in a period, too little to excite anything; lengthen --period (or raise \
+                 --max-acceleration)",
                 short(period),
                 short(limits.velocity[j]),
                 short(limits.acceleration[j]),
