@@ -308,10 +308,10 @@ fn inertia_near_the_largest_float_is_checked_without_overflow() {
     refused_text("big_inertia.toml", content, &["big_inertia.toml:4", "joint \"big\"", "positive semi-definite"]);
     // Finite and positive, but no rigid body's: a warning with finite moments
     // (the check is scaled); the torques are finite about z with Izz = 1e300,
-    // and overflow, failing the check, where every entry is 1e308.
+    // and overflow, bad input (exit 2) as for torques, where every entry is 1e308.
     let cases = [
         ("[1.7e308, 1e300, 1e300, 0, 0, 0]", "1.7e308", 0),
-        ("[1e308, 1e308, 1e308, 1e308, 1e308, 1e308]", "principal moments [", 1),
+        ("[1e308, 1e308, 1e308, 1e308, 1e308, 1e308]", "principal moments [", 2),
     ];
     for (inertia, moment, code) in cases {
         let content = format!("[[joints]]\nname = \"big\"\nmass = 1\ninertia = {inertia}\n");
@@ -322,7 +322,7 @@ fn inertia_near_the_largest_float_is_checked_without_overflow() {
         for fragment in ["big_triangle.toml:4", "joint \"big\"", "triangle inequality", moment] {
             assert!(err.contains(fragment), "{fragment:?} not in {err}");
         }
-        assert_eq!(err.contains("tau is not a finite number"), code == 1, "{err}");
+        assert_eq!(err.contains("tau is not a finite number"), code == 2, "{err}");
         let strict = format!("strict = true\n{content}");
         refused_text("big_inertia.toml", &strict, &["big_inertia.toml:5", "triangle inequality"]);
     }
