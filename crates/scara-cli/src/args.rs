@@ -406,22 +406,30 @@ impl Command {
     /// The files the command reads, each with what it is, as a message names it
     /// (the files those name, such as a `[motion] file`, are found as they are read).
     pub fn inputs(&self) -> Vec<(&'static str, &std::path::Path)> {
-        fn robot(path: &PathBuf) -> (&'static str, &std::path::Path) {
-            ("robot file", path.as_path())
+        fn robot(path: &std::path::Path) -> (&'static str, &std::path::Path) {
+            ("robot file", path)
         }
         match self {
-            Command::Torques(a) => {
-                a.robot.iter().map(robot).chain(a.states.iter().map(|p| ("--states file", p.as_path()))).collect()
-            }
+            Command::Torques(a) => a
+                .robot
+                .as_deref()
+                .into_iter()
+                .map(robot)
+                .chain(a.states.iter().map(|p| ("--states file", p.as_path())))
+                .collect(),
             Command::Info(RobotArg { robot: r }) | Command::Check(CheckArgs { robot: r }) => vec![robot(r)],
             Command::Fk(FkArgs { robot: r, .. }) | Command::Jacobian(JacobianArgs { robot: r, .. }) => vec![robot(r)],
             Command::Terms(TermsArgs { robot: r, .. }) | Command::Convert(ConvertArgs { robot: r, .. }) => {
                 vec![robot(r)]
             }
             Command::Excite(a) => vec![robot(&a.robot)],
-            Command::Simulate(a) => {
-                a.robot.iter().map(robot).chain(a.motion.iter().map(|p| ("--motion file", p.as_path()))).collect()
-            }
+            Command::Simulate(a) => a
+                .robot
+                .as_deref()
+                .into_iter()
+                .map(robot)
+                .chain(a.motion.iter().map(|p| ("--motion file", p.as_path())))
+                .collect(),
             Command::Identify(a) => vec![robot(&a.robot), ("recording", a.data.as_path())],
         }
     }

@@ -56,7 +56,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Simulate(a) => {
             let (report, plot) = commands::simulate::run(&a).map_err(|f| (f, None))?;
             let output = if a.report { emit(Ok(report.sizing()), format) } else { emit(Ok(report), format) }?;
-            Ok(Output { others: plot.into_iter().collect(), ..output })
+            Ok(Output { plot: plot.map(Box::new), ..output })
         }
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
         Command::Excite(a) => commands::excite::run(&a, cli.format).map_err(|f| (f, None)),

@@ -54,21 +54,22 @@ pub struct Output {
     pub notes: Vec<String>,
     /// Whether the data was written already, as it was made (`torques --states`).
     pub streamed: bool,
-    /// The command's other outputs (`--plot`), written and put in place with this one.
-    pub others: Vec<crate::destination::Ready>,
+    /// The plot of `--plot`, written, and put in place once this output is
+    /// (boxed: an output travels in every command's error, kept small).
+    pub plot: Option<Box<crate::destination::Ready>>,
 }
 
 impl Output {
     /// Output of `stdout`, with the warnings and notes to tell on stderr.
     pub fn new(stdout: String, warnings: Vec<String>, notes: Vec<String>) -> Self {
-        Output { stdout, warnings, notes, streamed: false, others: Vec::new() }
+        Output { stdout, warnings, notes, streamed: false, plot: None }
     }
 
     /// Writes the warnings to `stderr` and the text to stdout, or to the
     /// file `to` (whole or not at all). False, after a line on `stderr`
     /// saying why, if the text could not be written (a full disk, a closed
     /// file); a closed pipe (`| head`) is the reader's choice, not a failure.
-    /// The other outputs are put in place only once the text is written.
+    /// The plot is put in place only once the text is written.
     pub fn print(self, stderr: &mut impl Write, to: Option<&std::path::Path>) -> bool {
         for w in &self.warnings {
             let _ = writeln!(stderr, "warning: {w}");
@@ -79,7 +80,7 @@ impl Output {
         if self.streamed {
             return true;
         }
-        match crate::destination::write_text(to, &self.stdout, self.others) {
+        match crate::destination::write_text(to, &self.stdout, self.plot.map(|p| *p).into_iter().collect()) {
             Ok(()) => true,
             Err(failure) => {
                 failure.print(stderr);

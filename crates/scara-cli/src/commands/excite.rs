@@ -168,7 +168,8 @@ fn period_long_enough(loaded: &LoadedRobot, limits: &ExcitationLimits, period: f
     let w = 2.0 * std::f64::consts::PI / period;
     for (j, name) in loaded.joint_names.iter().enumerate() {
         let reach = (limits.velocity[j] / w).min(limits.acceleration[j] / (w * w));
-        if !(reach >= LEAST_EXCURSION) {
+        // NaN (no limit at all) fails too.
+        if reach.partial_cmp(&LEAST_EXCURSION).is_none_or(|o| o.is_lt()) {
             let unit = crate::joints::position_unit(loaded.robot.joints()[j].kind);
             return Err(Failure::Usage(format!(
                 "--period {} s is too short: within its velocity limit {} {unit}/s and acceleration limit {} {unit}/s², \
