@@ -22,8 +22,9 @@ pub struct Cli {
     /// Output format [default: table].
     #[arg(long, short = 'f', value_enum, global = true)]
     pub format: Option<OutputFormat>,
-    /// Write the data to this file instead of standard output; the file is
-    /// written whole or not at all (never half-written on an error).
+    /// Write the data to this file instead of standard output (`-`: standard
+    /// output); the file is written whole or not at all (never half-written
+    /// on an error), and never over a read-only file or an input of the command.
     #[arg(long, short = 'o', global = true, value_name = "FILE")]
     pub output: Option<PathBuf>,
     #[command(flatten)]
@@ -71,8 +72,8 @@ pub enum Command {
     /// seed SCARA's 0.25 s run), or with --forward the motion under a torque input.
     Simulate(SimulateArgs),
     /// An exciting motion for identification, written as a motion file
-    /// (`simulate --motion` reads it): a Fourier series per joint within the
-    /// limits, its base regressor's condition number minimised.
+    /// (`simulate --motion` reads it; TOML, or -f csv samples, or -f json): a
+    /// Fourier series per joint within the limits, its base regressor's condition number minimised.
     Excite(ExciteArgs),
     /// Identifies the base parameters from a recording (DATA.csv: t,
     /// q_<joint>, tau_<joint>, optional qd_, qdd_); -o writes the identified robot file.
@@ -84,22 +85,22 @@ pub struct ExciteArgs {
     /// Robot file: .toml, or .urdf / .xml.
     pub robot: PathBuf,
     /// Period of the motion, s.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true, value_name = "S")]
     pub period: f64,
     /// Harmonics of the Fourier series per joint.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, allow_negative_numbers = true)]
     pub harmonics: usize,
     /// Seed of the random search.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
     pub seed: u64,
     /// Evaluations of the condition number in the search.
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = 400, allow_negative_numbers = true)]
     pub evaluations: usize,
     /// Spacing of the waypoints written, s.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true, value_name = "S")]
     pub step: f64,
     /// Largest acceleration of every joint (rad/s² or m/s²) [default: 10 rad/s², 2 m/s²].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub max_acceleration: Option<f64>,
     /// Excite the rigid parameters only (no friction columns).
     #[arg(long)]
@@ -399,4 +400,37 @@ pub enum RunMethods {
     Rnea,
     /// Every method that applies, with the largest difference between them.
     All,
+}
+
+impl Command {
+    /// The files the command reads, each with what it is, as a message names it
+    /// (the files those name, such as a `[motion] file`, are found as they are read).
+    pub fn inputs(&self) -> Vec<(&'static str, &std::path::Path)> {
+        fn robot(path: &std::path::Path) -> (&'static str, &std::path::Path) {
+            ("robot file", path)
+        }
+        match self {
+            Command::Torques(a) => a
+                .robot
+                .as_deref()
+                .into_iter()
+                .map(robot)
+                .chain(a.states.iter().map(|p| ("--states file", p.as_path())))
+                .collect(),
+            Command::Info(RobotArg { robot: r }) | Command::Check(CheckArgs { robot: r }) => vec![robot(r)],
+            Command::Fk(FkArgs { robot: r, .. }) | Command::Jacobian(JacobianArgs { robot: r, .. }) => vec![robot(r)],
+            Command::Terms(TermsArgs { robot: r, .. }) | Command::Convert(ConvertArgs { robot: r, .. }) => {
+                vec![robot(r)]
+            }
+            Command::Excite(a) => vec![robot(&a.robot)],
+            Command::Simulate(a) => a
+                .robot
+                .as_deref()
+                .into_iter()
+                .map(robot)
+                .chain(a.motion.iter().map(|p| ("--motion file", p.as_path())))
+                .collect(),
+            Command::Identify(a) => vec![robot(&a.robot), ("recording", a.data.as_path())],
+        }
+    }
 }

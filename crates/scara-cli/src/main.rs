@@ -27,14 +27,22 @@ use render::{emit, Output};
 /// Runs the command: its output, or why it failed (with the output of a check that ran).
 fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
     let format = cli.format.unwrap_or_default();
-    robot_input::configure(&cli.robot_options).map_err(|f| (f, None))?;
+    let plot = match &cli.command {
+        Command::Simulate(a) => a.plot.clone(),
+        _ => None,
+    };
+    let outputs = [("-o", cli.output.clone()), ("--plot", plot)];
+    let written = outputs.iter().filter_map(|(flag, path)| Some((*flag, path.clone()?))).collect();
+    robot_input::configure(&cli.robot_options, written).map_err(|f| (f, None))?;
     if let (Command::Convert(_), Some(_)) = (&cli.command, cli.format) {
         let message = "--format does not apply to convert: it writes the format of --to".to_string();
         return Err((Failure::Usage(message), None));
     }
-    if let Command::Simulate(a) = &cli.command {
-        destination::distinct(cli.output.as_deref(), a.plot.as_deref()).map_err(|f| (f, None))?;
+    let inputs = cli.command.inputs();
+    for (flag, path) in &outputs {
+        destination::not_an_input(flag, path.as_deref(), &inputs).map_err(|f| (f, None))?;
     }
+    destination::distinct(outputs[0].1.as_deref(), outputs[1].1.as_deref()).map_err(|f| (f, None))?;
     match cli.command {
         Command::Torques(a) if a.states.is_some() => {
             commands::states::run(&a, cli.output.as_deref(), format).map_err(|f| (f, None))
@@ -45,16 +53,20 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Jacobian(a) => emit(commands::kinematics::jacobian(&a), format),
         Command::Terms(a) => emit(commands::terms::run(&a), format),
         Command::Check(a) => emit(commands::check::run(&a, cli.robot_options.strict), format),
-        Command::Simulate(a) if a.report => emit(commands::simulate::run(&a).map(|r| r.sizing()), format),
-        Command::Simulate(a) => emit(commands::simulate::run(&a), format),
+        Command::Simulate(a) => {
+            let (report, plot) = commands::simulate::run(&a).map_err(|f| (f, None))?;
+            let output = if a.report { emit(Ok(report.sizing()), format) } else { emit(Ok(report), format) }?;
+            Ok(Output { plot: plot.map(Box::new), ..output })
+        }
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
-        Command::Excite(a) => commands::excite::run(&a).map_err(|f| (f, None)),
+        Command::Excite(a) => commands::excite::run(&a, cli.format).map_err(|f| (f, None)),
         Command::Identify(a) => commands::identify::run(&a, cli.output.as_deref(), format),
     }
 }
 
 fn main() -> ExitCode {
     internal::install_panic_hook();
+    destination::remove_staged_on_signals();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -64,7 +76,8 @@ fn main() -> ExitCode {
         }
     };
     let mut stderr = std::io::stderr().lock();
-    let to = cli.output.clone();
+    // `-o -` is standard output, as `-` is standard input for `--states`.
+    let to = cli.output.clone().filter(|p| !destination::is_stdout(p));
     match run(cli) {
         Ok(output) => ExitCode::from(if output.print(&mut stderr, to.as_deref()) { 0 } else { 2 }),
         Err((failure, output)) => {

@@ -54,19 +54,23 @@ pub struct Output {
     pub notes: Vec<String>,
     /// Whether the data was written already, as it was made (`torques --states`).
     pub streamed: bool,
+    /// The plot of `--plot`, written, and put in place once this output is
+    /// (boxed: an output travels in every command's error, kept small).
+    pub plot: Option<Box<crate::destination::Ready>>,
 }
 
 impl Output {
     /// Output of `stdout`, with the warnings and notes to tell on stderr.
     pub fn new(stdout: String, warnings: Vec<String>, notes: Vec<String>) -> Self {
-        Output { stdout, warnings, notes, streamed: false }
+        Output { stdout, warnings, notes, streamed: false, plot: None }
     }
 
     /// Writes the warnings to `stderr` and the text to stdout, or to the
     /// file `to` (whole or not at all). False, after a line on `stderr`
     /// saying why, if the text could not be written (a full disk, a closed
     /// file); a closed pipe (`| head`) is the reader's choice, not a failure.
-    pub fn print(&self, stderr: &mut impl Write, to: Option<&std::path::Path>) -> bool {
+    /// The plot is put in place only once the text is written.
+    pub fn print(self, stderr: &mut impl Write, to: Option<&std::path::Path>) -> bool {
         for w in &self.warnings {
             let _ = writeln!(stderr, "warning: {w}");
         }
@@ -76,7 +80,7 @@ impl Output {
         if self.streamed {
             return true;
         }
-        match crate::destination::write_text(to, &self.stdout) {
+        match crate::destination::write_text(to, &self.stdout, self.plot.map(|p| *p).into_iter().collect()) {
             Ok(()) => true,
             Err(failure) => {
                 failure.print(stderr);
@@ -124,13 +128,9 @@ pub fn fixed(x: f64) -> String {
 }
 
 /// A number for a message: plainly from 10⁻³ to 10⁶ (and 0), else with an
-/// exponent, so that 1e-300 is not three hundred zeros.
+/// exponent, so that 1e-300 is not three hundred zeros ([`scara_core::Seconds`]).
 pub fn short(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() || (1e-3..1e6).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
+    scara_core::Seconds(x).to_string()
 }
 
 /// A number for CSV: the shortest text that reads back to the same f64.

@@ -47,6 +47,44 @@ enum Kind {
     },
 }
 
+/// Why numbers make no [`MotionSpec`]: the core's refusal of the numbers,
+/// or finite numbers whose polynomials overflow between two knots (knots
+/// too close together for their numbers, or numbers too large).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MotionFault {
+    /// The numbers themselves: lengths, times, a number not finite.
+    Numbers(Error),
+    /// The polynomials between two knots.
+    Overflow(Overflow),
+}
+
+/// Where a motion's polynomials overflow.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Overflow {
+    /// The knots (times, 0-based) the overflow lies between; one knot twice at the last.
+    pub span: (usize, usize),
+    /// The joint, 0-based.
+    pub joint: usize,
+    /// What overflows: q, q̇ or q̈.
+    pub quantity: Quantity,
+}
+
+impl From<Error> for MotionFault {
+    fn from(e: Error) -> Self {
+        MotionFault::Numbers(e)
+    }
+}
+
+impl From<MotionFault> for Error {
+    /// The fault as the core's error: an overflow is a number not finite.
+    fn from(fault: MotionFault) -> Self {
+        match fault {
+            MotionFault::Numbers(e) => e,
+            MotionFault::Overflow(o) => Error::NonFinite { joint: Some(o.joint), quantity: o.quantity },
+        }
+    }
+}
+
 /// The numbers a [`MotionSpec`] was made from, borrowed (row-major, SI).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MotionNumbers<'a> {
@@ -92,6 +130,9 @@ pub struct LoadedMotion {
     pub spec: MotionSpec,
     /// The `duration` key, s, if the file gives one.
     pub duration: Option<f64>,
+    /// The CSV file a samples motion's `file` names, read with it (an input
+    /// of any command that loads the motion, never to be written over).
+    pub samples_file: Option<std::path::PathBuf>,
 }
 
 /// The scara-core motion of a [`MotionSpec`], borrowing its numbers.
@@ -140,7 +181,9 @@ impl MotionSpec {
     ///
     /// # Errors
     /// [`Error::DimensionMismatch`] for fewer than two times or rows of the
-    /// wrong length, [`Error::TimesNotIncreasing`], [`Error::NonFinite`].
+    /// wrong length, [`Error::TimesNotIncreasing`], [`Error::NonFinite`]
+    /// (as [`MotionFault::Numbers`]); polynomials that overflow between two
+    /// waypoints as [`MotionFault::Overflow`] (`Error::NonFinite` through `From`).
     pub fn waypoints(
         interpolation: Interpolation,
         dof: usize,
@@ -148,7 +191,7 @@ impl MotionSpec {
         q: Vec<f64>,
         qd: Option<Vec<f64>>,
         qdd: Option<Vec<f64>>,
-    ) -> Result<Self> {
+    ) -> Result<Self, MotionFault> {
         let rows = times.len() * dof;
         let qd = qd.unwrap_or_else(|| vec![0.0; rows]);
         let qdd = qdd.unwrap_or_else(|| vec![0.0; rows]);
@@ -168,7 +211,7 @@ impl MotionSpec {
         q: Vec<f64>,
         qd: Option<Vec<f64>>,
         qdd: Option<Vec<f64>>,
-    ) -> Result<Self> {
+    ) -> Result<Self, MotionFault> {
         let fitted = SampledMotion::new(dof, times.clone(), q.clone(), qd.clone(), qdd.clone())?;
         MotionSpec { kind: Kind::Samples { times, q, qd, qdd, fitted } }.finite_between_knots()
     }
@@ -176,21 +219,25 @@ impl MotionSpec {
     /// The motion, if its polynomials stay finite: checked at every knot and
     /// at a quarter, half and three quarters of every span, where numbers
     /// that are finite but huge, or knots too close together, overflow.
-    fn finite_between_knots(self) -> Result<Self> {
+    fn finite_between_knots(self) -> Result<Self, MotionFault> {
         let times = self.times().unwrap_or(&[]);
         let motion = self.view()?;
         let n = self.dof();
         let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        let ends = times.last().map(|&t| (t, 0.0));
-        let points =
-            times.windows(2).flat_map(|pair| [0.0, 0.25, 0.5, 0.75].map(|f| (pair[0], f * (pair[1] - pair[0]))));
-        for (t0, offset) in points.chain(ends) {
+        let last = times.len().saturating_sub(1);
+        let ends = times.last().map(|&t| (last, t, 0.0));
+        let points = times
+            .windows(2)
+            .enumerate()
+            .flat_map(|(k, pair)| [0.0, 0.25, 0.5, 0.75].map(|f| (k, pair[0], f * (pair[1] - pair[0]))));
+        for (knot, t0, offset) in points.chain(ends) {
             motion.sample(t0 + offset, &mut q, &mut qd, &mut qdd);
             for (values, quantity) in
                 [(&q, Quantity::Position), (&qd, Quantity::Velocity), (&qdd, Quantity::Acceleration)]
             {
                 if let Some(joint) = values.iter().position(|v| !v.is_finite()) {
-                    return Err(Error::NonFinite { joint: Some(joint), quantity });
+                    let span = if knot < last { (knot, knot + 1) } else { (knot, knot) };
+                    return Err(MotionFault::Overflow(Overflow { span, joint, quantity }));
                 }
             }
         }
@@ -355,8 +402,9 @@ mod tests {
 
     #[test]
     fn waypoints_check_times_and_rows() {
-        let quintic =
-            |times: Vec<f64>, q: Vec<f64>| MotionSpec::waypoints(Interpolation::Quintic, 2, times, q, None, None);
+        let quintic = |times: Vec<f64>, q: Vec<f64>| {
+            MotionSpec::waypoints(Interpolation::Quintic, 2, times, q, None, None).map_err(Error::from)
+        };
         assert_eq!(quintic(vec![0.0, 1.0, 1.0], q()).unwrap_err(), Error::TimesNotIncreasing { index: 2 });
         assert_eq!(quintic(vec![0.0, 2.0, 1.0], q()).unwrap_err(), Error::TimesNotIncreasing { index: 2 });
         assert_eq!(
@@ -369,11 +417,26 @@ mod tests {
         );
         let short_qd = MotionSpec::waypoints(Interpolation::Cubic, 2, times(), q(), Some(vec![0.0; 4]), None);
         assert_eq!(
-            short_qd.unwrap_err(),
+            Error::from(short_qd.unwrap_err()),
             Error::DimensionMismatch { quantity: Quantity::Velocity, expected: 6, found: 4 }
         );
         let nan_qdd = MotionSpec::waypoints(Interpolation::Quintic, 2, times(), q(), None, Some(vec![f64::NAN; 6]));
-        assert_eq!(nan_qdd.unwrap_err(), Error::NonFinite { joint: None, quantity: Quantity::Acceleration });
+        assert_eq!(
+            Error::from(nan_qdd.unwrap_err()),
+            Error::NonFinite { joint: None, quantity: Quantity::Acceleration }
+        );
+    }
+
+    #[test]
+    fn an_overflow_between_knots_is_located() {
+        // Finite numbers, knots 1e-300 s apart: the polynomial between the first two overflows.
+        let close = MotionSpec::waypoints(Interpolation::Quintic, 2, vec![0.0, 1e-300, 1.0], q(), None, None);
+        let Err(MotionFault::Overflow(o)) = close else { panic!("not an overflow: {close:?}") };
+        assert_eq!((o.span, o.joint), ((0, 1), 0));
+        let err = Error::from(MotionFault::Overflow(o));
+        assert_eq!(err, Error::NonFinite { joint: Some(0), quantity: o.quantity });
+        // Far enough apart, the same numbers make a motion.
+        assert!(MotionSpec::waypoints(Interpolation::Quintic, 2, times(), q(), None, None).is_ok());
     }
 
     #[test]
@@ -412,7 +475,7 @@ mod tests {
         assert_eq!(m.numbers(), MotionNumbers::Samples { times: &t, q: &q, qd: qd.as_deref(), qdd: None });
         assert_eq!((m.kind_name(), m.dof(), m.end_time()), ("samples", 2, Some(0.4)));
         assert_eq!(
-            MotionSpec::samples(2, vec![0.0, 0.0], vec![0.0; 4], None, None).unwrap_err(),
+            Error::from(MotionSpec::samples(2, vec![0.0, 0.0], vec![0.0; 4], None, None).unwrap_err()),
             Error::TimesNotIncreasing { index: 1 }
         );
     }
