@@ -31,7 +31,7 @@ pub enum Frame {
 impl Frame {
     /// The joint whose link carries the frame (`None`: frame 0) and the
     /// frame's pose in that link's frame.
-    pub(crate) fn attachment<const N: usize>(self, robot: &Robot<N>) -> Result<(Option<usize>, Isometry3<f64>)> {
+    pub fn attachment<const N: usize>(self, robot: &Robot<N>) -> Result<(Option<usize>, Isometry3<f64>)> {
         let last = robot.dof() - 1;
         let (link, offset) = match self {
             Frame::Link(i) => (Some(i), Isometry3::identity()),

@@ -6,6 +6,8 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use crate::names::printable;
+
 /// What kind of fault a [`LoadError`] reports.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -298,24 +300,26 @@ impl Excerpt {
     }
 }
 
-/// A character as an error prints it: a tab as a space, another control
-/// character as an escape.
+/// A character as an error prints it: a tab as a space, another that does
+/// not print as itself (control and format characters, bidi controls among
+/// them, and line separators; see [`crate::names`]) as an escape.
 fn shown_char(c: char) -> String {
     match c {
         '\t' => " ".to_string(),
-        c if c.is_control() => c.escape_unicode().to_string(),
+        c if !printable(c) => c.escape_unicode().to_string(),
         c => c.to_string(),
     }
 }
 
-/// `text` with every control character written as an escape (`\u{1b}`), so
-/// that printing it cannot move the cursor, clear a terminal or set its title.
+/// `text` with every character that does not print as itself written as an
+/// escape (`\u{1b}`, `\u{202e}`), so that printing it cannot move the
+/// cursor, clear a terminal, set its title or reorder a line.
 pub fn escape_controls(text: &str) -> std::borrow::Cow<'_, str> {
-    if !text.chars().any(char::is_control) {
+    if text.chars().all(printable) {
         return std::borrow::Cow::Borrowed(text);
     }
     std::borrow::Cow::Owned(
-        text.chars().map(|c| if c.is_control() { c.escape_unicode().to_string() } else { c.to_string() }).collect(),
+        text.chars().map(|c| if printable(c) { c.to_string() } else { c.escape_unicode().to_string() }).collect(),
     )
 }
 

@@ -46,11 +46,13 @@
 
 mod build;
 pub mod builtin;
+mod dh;
 mod error;
 mod file;
 mod load;
 mod motion;
 mod motion_spec;
+mod names;
 mod pose;
 mod robot;
 mod states;
@@ -61,13 +63,16 @@ mod torque;
 mod urdf;
 mod write;
 
+pub use dh::{dh_row, dh_table, DhConvention, DhRow};
 pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
 pub use file::{read_recording, MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{sample_rows, LoadedMotion, MotionNumbers, MotionSpec, MotionView};
+pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAMES, NAME_LENGTH};
 pub use pose::rpy;
 pub use robot::{
-    joint_type_name, to_capacity, AnyRobot, JointState, LoadOptions, LoadedRobot, NamedFrame, SourceFormat, CAPACITY,
+    joint_type_name, to_capacity, AnyRobot, FrameEntry, FrameError, FrameSource, JointState, LoadOptions, LoadedRobot,
+    NamedFrame, SourceFormat, CAPACITY,
 };
 pub use states::{StateBatch, StateReader, MAX_STATE_LINE_BYTES};
 pub use summary::{JointSummary, RunSummary};

@@ -10,7 +10,7 @@ use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result}
 use crate::file::{check_length, read_text, MAX_CSV_BYTES, MAX_FILE_BYTES};
 use crate::motion::{context, csv_samples, MotionToml};
 use crate::motion_spec::LoadedMotion;
-use crate::robot::{LoadOptions, LoadedRobot, SourceFormat};
+use crate::robot::{FrameError, LoadOptions, LoadedRobot, SourceFormat};
 use crate::{toml_robot, urdf};
 
 /// Loads a robot file, TOML or URDF by its extension (`.urdf` or `.xml` is URDF).
@@ -112,10 +112,13 @@ fn choose_tool(loaded: &mut LoadedRobot, name: &str) -> Result<()> {
     };
     let names: Vec<String> = loaded.frame_names().into_iter().map(str::to_string).collect();
     let (link, offset) = match loaded.frame(name) {
-        Some(scara_core::Frame::Tool) => return Ok(()),
-        Some(scara_core::Frame::Link(i)) => (Some(i), scara_core::nalgebra::Isometry3::identity()),
-        Some(scara_core::Frame::Fixed { link, offset }) => (link, offset),
-        None => {
+        Ok(scara_core::Frame::Tool) => return Ok(()),
+        Ok(scara_core::Frame::Link(i)) => (Some(i), scara_core::nalgebra::Isometry3::identity()),
+        Ok(scara_core::Frame::Fixed { link, offset }) => (link, offset),
+        Err(e @ FrameError::Ambiguous { .. }) => {
+            return refuse(e.to_string(), "name the tool by a name no other frame has".into());
+        }
+        Err(FrameError::Unknown(_)) => {
             let mut help = format!("a joint, link or frame of the robot: {}", name_list(&names));
             if let Some(close) = did_you_mean(name, names.iter().map(String::as_str)) {
                 help = format!("did you mean {}? {help}", quote(close));

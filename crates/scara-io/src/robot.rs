@@ -6,7 +6,7 @@ use std::path::Path;
 use scara_core::nalgebra::Isometry3;
 use scara_core::{Frame, JointType};
 
-use crate::error::core_error_message;
+use crate::error::{core_error_message, escape_controls};
 use crate::motion_spec::LoadedMotion;
 
 /// The joint capacity of robots loaded from files.
@@ -98,6 +98,96 @@ impl NamedFrame {
     }
 }
 
+/// What gives a frame its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrameSource {
+    /// Frame 0, `base`.
+    Base,
+    /// The link frame of this joint, by the joint's name.
+    Joint(usize),
+    /// The robot's tool, `tool`.
+    Tool,
+    /// A frame the file names: a URDF link or fixed joint.
+    File,
+}
+
+/// One named frame of a robot (see [`LoadedRobot::frame_entries`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameEntry<'a> {
+    /// The name that calls it.
+    pub name: &'a str,
+    /// What gives it the name.
+    pub source: FrameSource,
+    /// The frame.
+    pub frame: Frame,
+    /// Whether another, different frame has the same name.
+    pub ambiguous: bool,
+}
+
+impl FrameEntry<'_> {
+    /// The frame as a message names it, e.g. `joint "b_link"'s link frame`.
+    pub fn describe(&self) -> String {
+        let name = escape_controls(self.name);
+        match self.source {
+            FrameSource::Base => "frame 0 (the base)".to_string(),
+            FrameSource::Joint(_) => format!("joint \"{name}\"'s link frame"),
+            FrameSource::Tool => "the robot's tool".to_string(),
+            FrameSource::File => format!("the file's link or fixed joint \"{name}\""),
+        }
+    }
+
+    /// Its name, told apart from another frame's of the same name by what it
+    /// is (`b_link (joint)`, `b_link (file)`), for listings of every frame.
+    pub fn label(&self) -> String {
+        if !self.ambiguous {
+            return self.name.to_string();
+        }
+        let what = match self.source {
+            FrameSource::Base => "frame 0",
+            FrameSource::Joint(_) => "joint",
+            FrameSource::Tool => "tool",
+            FrameSource::File => "file",
+        };
+        format!("{} ({what})", self.name)
+    }
+}
+
+/// Why a name calls no frame.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum FrameError {
+    /// No frame has the name.
+    #[error("the robot has no frame named \"{}\"", escape_controls(.0))]
+    Unknown(String),
+    /// Two different frames have it.
+    #[error(
+        "frame \"{}\" is ambiguous: it names {first} and {second}, two different frames{}",
+        escape_controls(name),
+        alias_text(aliases)
+    )]
+    Ambiguous {
+        /// The name asked for.
+        name: String,
+        /// The first frame of that name, described.
+        first: String,
+        /// The second.
+        second: String,
+        /// A name that calls each of the two alone, where one does.
+        aliases: [Option<String>; 2],
+    },
+}
+
+fn alias_text(aliases: &[Option<String>; 2]) -> String {
+    match aliases {
+        [None, None] => String::new(),
+        [a, b] => {
+            let say = |n: &Option<String>| {
+                n.as_ref().map_or("no other name".to_string(), |n| format!("\"{}\"", escape_controls(n)))
+            };
+            format!(" (also called {} and {})", say(a), say(b))
+        }
+    }
+}
+
 /// How a robot file is loaded.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct LoadOptions {
@@ -130,28 +220,85 @@ impl LoadedRobot {
         self.joint_names.iter().position(|n| n == name)
     }
 
-    /// The frame called `name`: a joint's link frame by the joint's name,
-    /// `"tool"` (the robot's tool, whatever the file names so), a named
-    /// frame of the file, or else `"base"` (frame 0; a URDF link named
-    /// `base`, as ROS-Industrial's, is that link).
-    pub fn frame(&self, name: &str) -> Option<Frame> {
-        if let Some(i) = self.joint_index(name) {
-            return Some(Frame::Link(i));
+    /// Every frame a name calls, in order: frame 0 as `base` (unless the
+    /// file names a frame so: a URDF link `base`, as ROS-Industrial's, is
+    /// that link), each joint's link frame by the joint's name, the robot's
+    /// tool as `tool`, and the frames the file names (a URDF's links and
+    /// fixed joints). Names given twice to one frame (a URDF's `tool`
+    /// link that is the tool) are listed once; a name given to two
+    /// different frames is listed for each, marked `ambiguous`.
+    pub fn frame_entries(&self) -> Vec<FrameEntry<'_>> {
+        let mut all: Vec<FrameEntry<'_>> = Vec::new();
+        fn entry(name: &str, source: FrameSource, frame: Frame) -> FrameEntry<'_> {
+            FrameEntry { name, source, frame, ambiguous: false }
         }
-        if name == "tool" {
-            return Some(Frame::Tool);
+        if !self.frames.iter().any(|f| f.name == "base") {
+            all.push(entry("base", FrameSource::Base, Frame::Fixed { link: None, offset: Isometry3::identity() }));
         }
-        match self.frames.iter().find(|f| f.name == name) {
-            Some(f) => Some(f.frame()),
-            None => (name == "base").then(|| Frame::Fixed { link: None, offset: Isometry3::identity() }),
+        all.extend(self.joint_names.iter().enumerate().map(|(i, n)| entry(n, FrameSource::Joint(i), Frame::Link(i))));
+        all.push(entry("tool", FrameSource::Tool, Frame::Tool));
+        all.extend(self.frames.iter().map(|f| entry(&f.name, FrameSource::File, f.frame())));
+        let mut kept: Vec<FrameEntry<'_>> = Vec::with_capacity(all.len());
+        for e in all {
+            let same_name: Vec<usize> = (0..kept.len()).filter(|&k| kept[k].name == e.name).collect();
+            if same_name.iter().any(|&k| self.same_frame(kept[k].frame, e.frame)) {
+                continue;
+            }
+            let ambiguous = !same_name.is_empty();
+            for k in same_name {
+                kept[k].ambiguous = true;
+            }
+            kept.push(FrameEntry { ambiguous, ..e });
+        }
+        kept
+    }
+
+    /// Whether two frames are one: on one link at one pose, to rounding.
+    fn same_frame(&self, a: Frame, b: Frame) -> bool {
+        match (a.attachment(&self.robot), b.attachment(&self.robot)) {
+            (Ok((la, oa)), Ok((lb, ob))) => {
+                let apart = (oa.translation.vector - ob.translation.vector).amax();
+                la == lb
+                    && apart <= 1e-12 * (1.0 + oa.translation.vector.amax())
+                    && oa.rotation.angle_to(&ob.rotation) <= 1e-12
+            }
+            _ => false,
         }
     }
 
-    /// Every name [`LoadedRobot::frame`] knows, each once, for messages.
+    /// The frame called `name` (see [`LoadedRobot::frame_entries`]).
+    ///
+    /// # Errors
+    /// [`FrameError::Unknown`] when no frame has the name,
+    /// [`FrameError::Ambiguous`] when two different frames have it, naming both.
+    pub fn frame(&self, name: &str) -> std::result::Result<Frame, FrameError> {
+        let entries = self.frame_entries();
+        let mut called = entries.iter().filter(|e| e.name == name);
+        let Some(first) = called.next() else { return Err(FrameError::Unknown(name.to_string())) };
+        match called.next() {
+            None => Ok(first.frame),
+            Some(second) => {
+                // What else reaches each of the two, so that the message can offer it.
+                let other_name = |e: &FrameEntry<'_>| {
+                    entries
+                        .iter()
+                        .find(|o| !o.ambiguous && self.same_frame(o.frame, e.frame))
+                        .map(|o| o.name.to_string())
+                };
+                Err(FrameError::Ambiguous {
+                    name: name.to_string(),
+                    first: first.describe(),
+                    second: second.describe(),
+                    aliases: [first, second].map(other_name),
+                })
+            }
+        }
+    }
+
+    /// Every name [`LoadedRobot::frame`] takes, each once, in order, for
+    /// listings and messages (a name two frames share is left out).
     pub fn frame_names(&self) -> Vec<&str> {
-        let all = self.joint_names.iter().map(String::as_str).chain(["base", "tool"]);
-        let mut seen = std::collections::HashSet::new();
-        all.chain(self.frames.iter().map(|f| f.name.as_str())).filter(|name| seen.insert(*name)).collect()
+        self.frame_entries().into_iter().filter(|e| !e.ambiguous).map(|e| e.name).collect()
     }
 
     /// A core error about this robot as one sentence, the joint at fault

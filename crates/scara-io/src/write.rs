@@ -1,4 +1,5 @@
-//! Writers: any loaded robot as URDF, and as TOML with URDF-style placements.
+//! Writers: any loaded robot as URDF, and as TOML (its DH table where it
+//! is one, else URDF-style placements).
 //!
 //! Both go through one tree form in which each link frame is the moved joint
 //! frame turned by the rotation of the user's link frame. A URDF link frame
@@ -13,9 +14,11 @@ use std::fmt::Write as _;
 use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
 use scara_core::{Drive, JointFriction, JointType, Limits, Link};
 
+use crate::dh::{dh_table, DhConvention, DhRow};
 use crate::error::escape_controls;
+use crate::names::{printable, writable, FRAME_NAMES, NAME_LENGTH};
 use crate::pose::to_xyz_rpy;
-use crate::robot::{joint_type_name, LoadedRobot};
+use crate::robot::{joint_type_name, LoadedRobot, SourceFormat};
 
 struct TreeJoint {
     name: String,
@@ -34,14 +37,11 @@ fn rotation_part(pose: &Isometry3<f64>) -> Isometry3<f64> {
     Isometry3::from_parts(Translation3::identity(), pose.rotation)
 }
 
-/// The most characters of a name a robot file may hold.
-const NAME_LENGTH: usize = 256;
-
 /// Joint names both formats load back: the loaded names, except that an
-/// empty one, one holding control characters (each becomes `_`), a longer one
-/// than a robot file allows, `base` or `tool` (the robot's frames, and the
-/// written link `base_link` and joint `tool`), and a repeated one get a name
-/// of their own; with each (old, new) pair renamed.
+/// empty one, one holding characters that do not print as themselves (each
+/// becomes `_`), a longer one than a robot file allows, `base` or `tool`
+/// (the robot's frames, and the written link `base_link` and joint `tool`),
+/// and a repeated one get a name of their own; with each (old, new) pair renamed.
 fn writable_names(names: &[String]) -> (Vec<String>, Vec<(String, String)>) {
     let mut used: HashSet<String> = HashSet::new();
     let mut out = Vec::with_capacity(names.len());
@@ -49,20 +49,18 @@ fn writable_names(names: &[String]) -> (Vec<String>, Vec<(String, String)>) {
     // A name a later joint keeps is not taken by an earlier renamed one.
     let kept: HashSet<&str> = names.iter().map(String::as_str).collect();
     for (i, name) in names.iter().enumerate() {
-        let mut base = printable(name);
+        let mut base = writable(name);
         if base.is_empty() {
             base = format!("j{}", i + 1);
         }
-        if base == "base" || base == "tool" {
+        if FRAME_NAMES.contains(&base.as_str()) {
             base.push_str("_joint");
         }
-        let fine = base == *name && !used.contains(&base);
-        let mut candidate = base.clone();
-        let mut k = 2;
-        while !fine && (used.contains(&candidate) || (candidate != *name && kept.contains(candidate.as_str()))) {
-            candidate = format!("{}_{k}", base.chars().take(NAME_LENGTH - 8).collect::<String>());
-            k += 1;
-        }
+        let candidate = if base == *name && !used.contains(&base) {
+            base
+        } else {
+            fresh(&base, |c| used.contains(c) || (c != name && kept.contains(c)))
+        };
         if candidate != *name {
             renamed.push((name.clone(), candidate.clone()));
         }
@@ -72,13 +70,26 @@ fn writable_names(names: &[String]) -> (Vec<String>, Vec<(String, String)>) {
     (out, renamed)
 }
 
-/// A name a robot file holds: control characters as `_`, at most 256 characters.
-fn printable(name: &str) -> String {
-    name.chars().take(NAME_LENGTH).map(|c| if c.is_control() { '_' } else { c }).collect()
+/// `base`, or else `base_2`, `base_3`, … (cut to stay within a name's
+/// length): the first that is not `taken`.
+fn fresh(base: &str, taken: impl Fn(&str) -> bool) -> String {
+    if !taken(base) {
+        return base.to_string();
+    }
+    let stem: String = base.chars().take(NAME_LENGTH - 8).collect();
+    (2..).map(|k| format!("{stem}_{k}")).find(|c| !taken(c)).expect("a free name")
+}
+
+/// The robot's name as written: [`writable`], and `robot` for an empty one.
+fn robot_name(name: &str) -> String {
+    match writable(name) {
+        n if n.is_empty() => "robot".to_string(),
+        n => n,
+    }
 }
 
 /// Why the robot's name is written otherwise.
-const NAME_WHY: &str = "a robot file's names are printable and at most 256 characters";
+const NAME_WHY: &str = "a robot file's names are 1 to 256 characters, each printing as itself";
 
 /// A name quoted for a warning or a comment: control characters escaped.
 fn shown(name: &str) -> String {
@@ -188,8 +199,8 @@ fn inertial_xml(out: &mut String, link: &Link) {
 }
 
 /// Why a joint is written under another name.
-const RENAMED_WHY: &str = "a robot file's joint names are unique, printable, at most 256 characters, and not \
-\"base\" or \"tool\"";
+const RENAMED_WHY: &str = "a robot file's joint names are unique, 1 to 256 characters each printing as itself, \
+and not \"base\" or \"tool\"";
 
 /// The effort (N·m or N) and velocity (rad/s or m/s) limit written to URDF
 /// for a joint that has none: URDF requires both, and 0 would forbid motion.
@@ -199,20 +210,25 @@ const NO_LIMIT: f64 = 1e6;
 /// what URDF cannot say (gravity other than (0, 0, −9.81), armature, a
 /// joint without effort or velocity limits: these get 1e6).
 ///
-/// Links are named `base_link` and `<joint>_link`; a tool frame other than
-/// the identity becomes a fixed joint `tool` to a massless link `tool_link`.
-pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
+/// Links are named `base_link` and `<joint>_link`, or `<joint>_link_2`, …
+/// where a joint has that name, so that every frame the file names has a
+/// name of its own; a tool frame other than the identity, on a link other
+/// than the last or holding a payload becomes a fixed joint `tool` to a
+/// link `tool_link` (which the URDF reader takes as the tool). The header
+/// says who wrote the file (`writer`, e.g. `"scara-cli convert"`).
+pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let (joints, tool, renamed) = tree(loaded, true);
+    let (base_link, links, tool_link) = link_names(&joints);
     let mut warnings: Vec<String> = renamed
         .iter()
         .map(|(old, new)| format!("joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY))
         .collect();
-    let robot_name = printable(&loaded.name);
-    if robot_name != loaded.name {
+    let written_name = robot_name(&loaded.name);
+    if written_name != loaded.name {
         warnings.push(format!(
             "the robot's name {} is written as {}: {}",
             shown(&loaded.name),
-            shown(&robot_name),
+            shown(&written_name),
             NAME_WHY
         ));
     }
@@ -224,15 +240,16 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
         ));
     }
     let link_name = |i: Option<usize>| match i {
-        Some(i) => format!("{}_link", joints[i].name),
-        None => "base_link".to_string(),
+        Some(i) => links[i].as_str(),
+        None => base_link.as_str(),
     };
     let mut out = String::new();
     let _ = writeln!(out, "<?xml version=\"1.0\"?>");
-    let _ = writeln!(out, "<!-- written by scara-cli convert: link frames sit on their joints' axes -->");
-    let _ = writeln!(out, "<robot name=\"{}\">", escape(&robot_name));
-    let _ = writeln!(out, "  <link name=\"base_link\"/>");
+    let _ = writeln!(out, "<!-- written by {}: link frames sit on their joints' axes -->", comment_text(writer));
+    let _ = writeln!(out, "<robot name=\"{}\">", escape(&written_name));
+    let _ = writeln!(out, "  <link name=\"{}\"/>", escape(&base_link));
     let mut unlimited = Vec::new();
+    let mut forbidden = Vec::new();
     for (i, j) in joints.iter().enumerate() {
         if j.armature != 0.0 {
             warnings.push(format!(
@@ -254,7 +271,7 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
                 j.name
             ));
         }
-        let _ = writeln!(out, "  <link name=\"{}\">", escape(&link_name(Some(i))));
+        let _ = writeln!(out, "  <link name=\"{}\">", escape(link_name(Some(i))));
         inertial_xml(&mut out, &j.link);
         let _ = writeln!(out, "  </link>");
         let kind = match (j.kind, j.limits.position) {
@@ -263,8 +280,8 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
             (JointType::Revolute, None) => "continuous",
         };
         let _ = writeln!(out, "  <joint name=\"{}\" type=\"{kind}\">", escape(&j.name));
-        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(&link_name(j.parent)));
-        let _ = writeln!(out, "    <child link=\"{}\"/>", escape(&link_name(Some(i))));
+        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(link_name(j.parent)));
+        let _ = writeln!(out, "    <child link=\"{}\"/>", escape(link_name(Some(i))));
         let _ = writeln!(out, "    {}", origin_xml(&j.origin));
         let _ = writeln!(out, "    <axis xyz=\"{}\"/>", triple(j.axis.into()));
         // URDF requires limits on revolute and prismatic joints; a prismatic
@@ -273,6 +290,9 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
         // URDF requires effort and velocity too, and 0 would mean "cannot move"
         // to ROS controllers: a joint without them gets a placeholder no robot reaches.
         let effort = j.limits.effort.unwrap_or(NO_LIMIT);
+        if j.limits.effort == Some(0.0) {
+            forbidden.push(format!("\"{}\"", j.name));
+        }
         let velocity = j.limits.velocity.unwrap_or(NO_LIMIT);
         if j.limits.effort.is_none() || j.limits.velocity.is_none() {
             unlimited.push(format!("\"{}\"", j.name));
@@ -299,15 +319,15 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
     if !is_identity(&tool) || on != joints.len() - 1 || has_payload {
         if has_payload {
             // A fixed link's mass joins its parent's as the payload joins the tool's link.
-            let _ = writeln!(out, "  <link name=\"tool_link\">");
+            let _ = writeln!(out, "  <link name=\"{}\">", escape(&tool_link));
             inertial_xml(&mut out, &payload);
             let _ = writeln!(out, "  </link>");
         } else {
-            let _ = writeln!(out, "  <link name=\"tool_link\"/>");
+            let _ = writeln!(out, "  <link name=\"{}\"/>", escape(&tool_link));
         }
         let _ = writeln!(out, "  <joint name=\"tool\" type=\"fixed\">");
-        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(&link_name(Some(on))));
-        let _ = writeln!(out, "    <child link=\"tool_link\"/>");
+        let _ = writeln!(out, "    <parent link=\"{}\"/>", escape(link_name(Some(on))));
+        let _ = writeln!(out, "    <child link=\"{}\"/>", escape(&tool_link));
         let _ = writeln!(out, "    {}", origin_xml(&tool));
         let _ = writeln!(out, "  </joint>");
     }
@@ -321,7 +341,38 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
             if unlimited.len() == 1 { "s" } else { "" },
         ));
     }
+    if !forbidden.is_empty() {
+        warnings.push(format!(
+            "URDF readers take effort=\"0\" as no limit: joint{} {} with effort_limit 0 read{} back without one",
+            if forbidden.len() == 1 { "" } else { "s" },
+            forbidden.join(", "),
+            if forbidden.len() == 1 { "s" } else { "" },
+        ));
+    }
     (out, warnings)
+}
+
+/// The written links' names: the base's, each joint's child link and the
+/// tool's, `base_link`, `<joint>_link` and `tool_link` where no joint (nor
+/// the written fixed joint `tool`, nor an earlier link) has that name, so
+/// that no two frames of the file share one.
+fn link_names(joints: &[TreeJoint]) -> (String, Vec<String>, String) {
+    let mut taken: HashSet<String> = joints.iter().map(|j| j.name.clone()).collect();
+    taken.insert("tool".to_string());
+    let mut claim = |base: &str| {
+        let name = fresh(base, |c| taken.contains(c));
+        taken.insert(name.clone());
+        name
+    };
+    let base = claim("base_link");
+    let links = joints.iter().map(|j| claim(&format!("{}_link", j.name))).collect();
+    let tool = claim("tool_link");
+    (base, links, tool)
+}
+
+/// Text for an XML comment: `--` (which ends one) and control characters left out.
+fn comment_text(s: &str) -> String {
+    s.replace("--", "-").chars().filter(|&c| printable(c)).collect()
 }
 
 fn toml_string(s: &str) -> String {
@@ -362,29 +413,57 @@ fn toml_inertia(link: &Link) -> String {
     toml_list(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]])
 }
 
-/// The robot as a TOML robot file with `convention = "urdf"`: each joint's
-/// origin (xyz, rpy) and axis in its parent's link frame, angles in radians.
-/// Every robot can be written so, chains and trees alike.
-pub fn to_toml(loaded: &LoadedRobot) -> String {
-    let (joints, tool, renamed) = tree(loaded, false);
+/// How a TOML file places the joints: as the robot's DH table, or each
+/// joint's origin and axis in its parent's link frame (URDF-style).
+enum Placements {
+    Dh(DhConvention, Vec<DhRow>),
+    Urdf,
+}
+
+/// The robot as a TOML robot file, angles in radians, its header saying who
+/// wrote it (`writer`, e.g. `"scara-cli convert"`).
+///
+/// A chain of DH rows that did not come from URDF is written as its DH
+/// table (`convention = "dh"` or `"mdh"`), rows read back to rebuild each
+/// joint bit for bit, so that the file loads as the same robot with the
+/// same link frames. Every other robot, trees among them, is written with
+/// `convention = "urdf"`: each joint's origin (xyz, rpy) and axis in its
+/// parent's link frame, link frames on the joints' axes.
+pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
     let robot = &loaded.robot;
+    let placements = match dh_table(robot) {
+        Some((convention, rows)) if loaded.format != SourceFormat::Urdf => Placements::Dh(convention, rows),
+        _ => Placements::Urdf,
+    };
+    let (mut joints, mut tool, renamed) = tree(loaded, false);
+    if let Placements::Dh(..) = placements {
+        // DH rows keep the link frames the user gave: links and tool as they are.
+        for (written, joint) in joints.iter_mut().zip(robot.joints()) {
+            written.link = joint.link;
+        }
+        tool = robot.tool();
+    }
     let mut out = String::new();
-    let _ = writeln!(out, "# written by scara-cli convert");
+    let _ = writeln!(out, "# written by {}", writable(writer));
     for (old, new) in &renamed {
         let _ = writeln!(out, "# joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY);
     }
-    let robot_name = printable(&loaded.name);
-    if robot_name != loaded.name {
+    let written_name = robot_name(&loaded.name);
+    if written_name != loaded.name {
         let _ = writeln!(
             out,
             "# the robot's name {} is written as {}: {}",
             shown(&loaded.name),
-            shown(&robot_name),
+            shown(&written_name),
             NAME_WHY
         );
     }
-    let _ = writeln!(out, "name = {}", toml_string(&robot_name));
-    let _ = writeln!(out, "convention = \"urdf\"");
+    let _ = writeln!(out, "name = {}", toml_string(&written_name));
+    let convention = match &placements {
+        Placements::Dh(convention, _) => convention.key(),
+        Placements::Urdf => "urdf",
+    };
+    let _ = writeln!(out, "convention = \"{convention}\"");
     let _ = writeln!(out, "angles = \"rad\"");
     let g = robot.gravity();
     let _ = writeln!(out, "gravity = {}", toml_list(&[g.x, g.y, g.z]));
@@ -412,41 +491,20 @@ pub fn to_toml(loaded: &LoadedRobot) -> String {
             let parent = j.parent.map_or("base".to_string(), |p| joints[p].name.clone());
             let _ = writeln!(out, "parent = {}", toml_string(&parent));
         }
-        let (xyz, rpy) = to_xyz_rpy(&j.origin);
-        let _ = writeln!(out, "xyz = {}", toml_list(&xyz));
-        let _ = writeln!(out, "rpy = {}", toml_list(&rpy));
-        let _ = writeln!(out, "axis = {}", toml_list(j.axis.as_slice()));
-        let _ = writeln!(out, "mass = {:?}", j.link.mass);
-        let _ = writeln!(out, "com = {}", toml_list(j.link.com.as_slice()));
-        let _ = writeln!(out, "inertia = {}", toml_inertia(&j.link));
-        let d = &j.drive;
-        for (key, v, unset) in [
-            ("viscous", j.friction.viscous, 0.0),
-            ("armature", j.armature, 0.0),
-            ("gear_ratio", d.gear_ratio, 1.0),
-            ("motor_inertia", d.motor_inertia, 0.0),
-            ("motor_viscous", d.motor_viscous, 0.0),
-        ] {
-            if v != unset {
-                let _ = writeln!(out, "{key} = {v:?}");
+        match &placements {
+            Placements::Dh(_, rows) => {
+                // Exactly as read back: the numbers that rebuild the joint.
+                let DhRow { theta, d, a, alpha } = rows[i];
+                let _ = writeln!(out, "theta = {theta:?}\nd = {d:?}\na = {a:?}\nalpha = {alpha:?}");
+            }
+            Placements::Urdf => {
+                let (xyz, rpy) = to_xyz_rpy(&j.origin);
+                let _ = writeln!(out, "xyz = {}", toml_list(&xyz));
+                let _ = writeln!(out, "rpy = {}", toml_list(&rpy));
+                let _ = writeln!(out, "axis = {}", toml_list(j.axis.as_slice()));
             }
         }
-        for (key, [forward, back]) in [("coulomb", j.friction.coulomb), ("motor_coulomb", d.motor_coulomb)] {
-            if forward == -back && forward != 0.0 {
-                let _ = writeln!(out, "{key} = {forward:?}");
-            } else if forward != -back {
-                let _ = writeln!(out, "{key} = {}", toml_list(&[forward, back]));
-            }
-        }
-        if let Some(p) = j.limits.position {
-            let _ = writeln!(out, "limits = {}", toml_list(&p));
-        }
-        if let Some(v) = j.limits.velocity {
-            let _ = writeln!(out, "velocity_limit = {v:?}");
-        }
-        if let Some(e) = j.limits.effort {
-            let _ = writeln!(out, "effort_limit = {e:?}");
-        }
+        joint_parameters(&mut out, j);
     }
     if let Some(s) = &loaded.state {
         let _ = writeln!(out, "\n[state]");
@@ -457,12 +515,46 @@ pub fn to_toml(loaded: &LoadedRobot) -> String {
     out
 }
 
+/// A joint's link, friction, drive and limits as TOML keys, whichever way it is placed.
+fn joint_parameters(out: &mut String, j: &TreeJoint) {
+    let _ = writeln!(out, "mass = {:?}", j.link.mass);
+    let _ = writeln!(out, "com = {}", toml_list(j.link.com.as_slice()));
+    let _ = writeln!(out, "inertia = {}", toml_inertia(&j.link));
+    let d = &j.drive;
+    for (key, v, unset) in [
+        ("viscous", j.friction.viscous, 0.0),
+        ("armature", j.armature, 0.0),
+        ("gear_ratio", d.gear_ratio, 1.0),
+        ("motor_inertia", d.motor_inertia, 0.0),
+        ("motor_viscous", d.motor_viscous, 0.0),
+    ] {
+        if v != unset {
+            let _ = writeln!(out, "{key} = {v:?}");
+        }
+    }
+    for (key, [forward, back]) in [("coulomb", j.friction.coulomb), ("motor_coulomb", d.motor_coulomb)] {
+        if forward == -back && forward != 0.0 {
+            let _ = writeln!(out, "{key} = {forward:?}");
+        } else if forward != -back {
+            let _ = writeln!(out, "{key} = {}", toml_list(&[forward, back]));
+        }
+    }
+    if let Some(p) = j.limits.position {
+        let _ = writeln!(out, "limits = {}", toml_list(&p));
+    }
+    if let Some(v) = j.limits.velocity {
+        let _ = writeln!(out, "velocity_limit = {v:?}");
+    }
+    if let Some(e) = j.limits.effort {
+        let _ = writeln!(out, "effort_limit = {e:?}");
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::builtin::puma560;
     use crate::load::load_str;
-    use crate::robot::SourceFormat;
 
     /// Runs `f` on a thread with room for robots of the loader's capacity.
     fn roomy(f: impl FnOnce() + Send + 'static) {
@@ -481,7 +573,7 @@ mod tests {
     fn written_urdf_is_xml_that_loads_back_whatever_the_names_hold() {
         roomy(|| {
             let robot = hostile();
-            let (urdf, warnings) = to_urdf(&robot);
+            let (urdf, warnings) = to_urdf(&robot, "scara-io tests");
             roxmltree::Document::parse(&urdf).expect("well-formed XML");
             assert!(!urdf.chars().any(|c| c.is_control() && c != '\n'), "{urdf}");
             let back = load_str(&urdf, SourceFormat::Urdf, None).expect("loads back");
@@ -497,10 +589,10 @@ mod tests {
     fn written_toml_loads_back_whatever_the_names_hold() {
         roomy(|| {
             let robot = hostile();
-            let toml = to_toml(&robot);
+            let toml = to_toml(&robot, "scara-io tests");
             assert!(!toml.chars().any(|c| c.is_control() && c != '\n'), "{toml}");
             let back = load_str(&toml, SourceFormat::Toml, None).expect("loads back");
-            let (urdf, _) = to_urdf(&robot);
+            let (urdf, _) = to_urdf(&robot, "scara-io tests");
             let via_urdf = load_str(&urdf, SourceFormat::Urdf, None).expect("loads back");
             assert_eq!(back.joint_names, via_urdf.joint_names);
             assert_eq!(back.name, via_urdf.name);

@@ -350,7 +350,7 @@ fn a_urdfs_links_and_fixed_joints_are_named_frames_and_tool0_is_the_tool_body() 
         "tool",
     ] {
         assert!(names.contains(&name), "{name} is not among {names:?}");
-        assert!(loaded.frame(name).is_some(), "{name}");
+        assert!(loaded.frame(name).is_ok(), "{name}");
     }
     assert_eq!(loaded.robot.dof(), 3);
     assert_eq!(loaded.robot.tool_parent(), 2);
@@ -390,7 +390,7 @@ fn written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link_body() {
          2.0\ncom = [0, 0.01, 0.1]\ninertia = [0.01, 0.02, 0.025, 0.001, 0, 0]\n"
     );
     let loaded = toml(&text).unwrap();
-    let written = to_toml(&loaded);
+    let written = to_toml(&loaded, "scara-io tests");
     let again = toml(&written).unwrap_or_else(|e| panic!("{e}\n{written}"));
     let (a, b) = (&loaded.robot, &again.robot);
     assert_eq!(b.tool_parent(), 1, "{written}");
@@ -409,7 +409,7 @@ fn written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link_body() {
     }
     // The URDF's tool0, written and read again.
     let ur = urdf(UR_LIKE);
-    let again = toml(&to_toml(&ur)).unwrap();
+    let again = toml(&to_toml(&ur, "scara-io tests")).unwrap();
     let q = [0.3, -1.1, 2.0];
     close_poses(&pose_of(&again.robot, &q, Frame::Tool), &by_hand(&q)[2], "tool0 written as TOML");
 }

@@ -8,12 +8,12 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use scara_core::nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scara_core::{Joint, JointType};
-use scara_io::{AnyRobot, LoadedRobot};
+use scara_io::{AnyRobot, DhRow, LoadedRobot};
 
 use crate::errors::core_error;
 use crate::link::PyLink;
 use crate::model::{built, physical_check, rebuilt};
-use crate::names::joint_names;
+use crate::names::{joint_names, robot_name};
 use crate::parameters::{apply_joint, apply_link, keywords, JOINT_KEYS, LINK_KEYS};
 use crate::robot::PyRobot;
 use crate::values::vector3;
@@ -39,30 +39,14 @@ pub struct Row {
     pub joint: Joint,
 }
 
-/// Standard or modified DH.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Convention {
-    Dh,
-    Mdh,
-}
-
-impl Convention {
-    pub fn describe(self) -> &'static str {
-        match self {
-            Convention::Dh => "standard DH",
-            Convention::Mdh => "modified DH",
-        }
-    }
-}
+/// Standard or modified DH, scara-io's.
+pub use scara_io::DhConvention as Convention;
 
 impl Row {
     /// The core joint of this row under `convention`: the row's dynamics
     /// with the placement its θ, d, a, α give.
     pub fn joint(&self, convention: Convention) -> Joint {
-        let placed = match convention {
-            Convention::Dh => Joint::dh(self.kind, self.theta, self.d, self.a, self.alpha),
-            Convention::Mdh => Joint::mdh(self.kind, self.alpha, self.a, self.theta, self.d),
-        };
+        let placed = convention.joint(self.kind, DhRow { theta: self.theta, d: self.d, a: self.a, alpha: self.alpha });
         Joint { kind: self.kind, placement: placed.placement, link_frame: placed.link_frame, ..self.joint }
     }
 
@@ -343,6 +327,7 @@ pub fn robot_of_rows(
     tool: Isometry3<f64>,
     strict: bool,
 ) -> PyResult<LoadedRobot> {
+    let name = robot_name(name)?;
     let names = joint_names(&rows.iter().map(|r| r.name.clone()).collect::<Vec<_>>())?;
     let joints: Vec<Joint> = rows.iter().map(|r| r.joint(convention)).collect();
     let robot = AnyRobot::chain(&joints)

@@ -199,18 +199,21 @@ impl PyRobot {
         html(&self.model())
     }
 
-    /// The robot as the text of a TOML robot file (``convention = "urdf"``,
-    /// angles in rad), as ``scara-cli convert`` writes it:
-    /// ``Robot.from_toml_str(robot.to_toml())`` is the same robot.
+    /// The robot as the text of a TOML robot file, angles in rad, as
+    /// ``scara-cli convert`` writes it: a robot of DH rows (``Robot.dh``,
+    /// ``Robot.mdh``, a DH robot file) as its DH table (``convention = "dh"``
+    /// or ``"mdh"``), every other one with ``convention = "urdf"``
+    /// placements. ``Robot.from_toml_str(robot.to_toml()) == robot`` for a
+    /// robot built from DH rows; any robot reads back with the same dynamics.
     fn to_toml(&self) -> String {
-        scara_io::to_toml(&self.model())
+        scara_io::to_toml(&self.model(), "scara Python to_toml")
     }
 
     /// The robot as the text of a URDF file, as ``scara-cli convert`` writes
     /// it. What URDF cannot say (gravity other than (0, 0, −9.81), armature,
     /// missing effort or velocity limits) is reported as a ``UserWarning``.
     fn to_urdf(&self, py: Python<'_>) -> PyResult<String> {
-        let (text, warnings) = scara_io::to_urdf(&self.model());
+        let (text, warnings) = scara_io::to_urdf(&self.model(), "scara Python to_urdf");
         let category = py.get_type::<PyUserWarning>();
         for warning in warnings {
             let message = CString::new(warning.replace('\0', " ")).unwrap_or_default();

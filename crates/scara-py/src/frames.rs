@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use scara_core::Frame;
 
 use crate::errors::{error, Kind};
-use scara_io::LoadedRobot;
+use scara_io::{FrameError, LoadedRobot};
 
 /// The most frame names a `FrameError` lists.
 const LISTED: usize = 20;
@@ -33,7 +33,10 @@ pub fn parse_frame(py: Python<'_>, model: &LoadedRobot, frame: Option<&Bound<'_,
     };
     let Some(frame) = frame.filter(|f| !f.is_none()) else { return Ok(Frame::Tool) };
     if let Ok(name) = frame.extract::<String>() {
-        return model.frame(&name).ok_or_else(|| no_such(format!("{name:?}")));
+        return model.frame(&name).map_err(|e| match e {
+            FrameError::Unknown(_) => no_such(format!("{name:?}")),
+            FrameError::Ambiguous { .. } => error(py, Kind::Frame, e.to_string(), &[]),
+        });
     }
     // A link's index: an integer (a Python or NumPy one, not a bool); one
     // too large for i64 is no link either.

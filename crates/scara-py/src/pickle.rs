@@ -187,6 +187,7 @@ pub fn loaded_from_state(
         )));
     }
     // The names as a robot's own are checked, one per joint.
+    let name = crate::names::robot_name(name)?;
     let joint_names = crate::names::joint_names(&joint_names.into_iter().map(Some).collect::<Vec<_>>())?;
     let dof = numbers.3.len();
     if joint_names.len() != dof {

@@ -228,6 +228,17 @@ impl PyRobot {
         joint_types(&self.model())
     }
 
+    /// The names of the robot's frames, in order, as ``forward_kinematics``,
+    /// ``frame_pose`` and ``jacobian(frame=…)`` take them: ``"base"``
+    /// (frame 0, unless the file names a frame so), each joint's link frame by
+    /// its name, ``"tool"``, then the file's named frames (a URDF's links and
+    /// fixed joints). A name that two different frames of a URDF share is
+    /// left out, since it calls neither (a ``FrameError`` names both).
+    #[getter]
+    fn frames(&self) -> Vec<String> {
+        self.model().frame_names().into_iter().map(str::to_string).collect()
+    }
+
     /// Gravity, a vector in the world frame, m/s², shape (3,); (0, 0, −9.81)
     /// by default. Settable: ``robot.gravity = (0, 0, -1.62)``.
     #[getter]

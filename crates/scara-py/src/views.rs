@@ -5,74 +5,21 @@
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use scara_core::nalgebra::Isometry3;
 use scara_core::{Joint, JointType};
-use scara_io::{AnyRobot, LoadedRobot};
+use scara_io::{dh_table, AnyRobot, DhConvention, DhRow, LoadedRobot};
 
-use crate::builder::{homogeneous, Convention, PyRow, Row};
+use crate::builder::{homogeneous, PyRow, Row};
 use crate::link::PyLink;
 use crate::robot::PyRobot;
 
-/// How far a placement may be from the DH row read from it (rounding of
-/// the angles taken back from the rotation).
-const DH_TOLERANCE: f64 = 1e-12;
-
-fn close(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
-    let t = (a.translation.vector - b.translation.vector).amax();
-    let scale = 1.0 + a.translation.vector.amax();
-    t <= DH_TOLERANCE * scale && a.rotation.angle_to(&b.rotation) <= DH_TOLERANCE
-}
-
-/// (θ, d, a, α) of `joint` under `convention`, if its placement and link
-/// frame are those of such a row (checked by building the row again).
-fn dh_constants(joint: &Joint, convention: Convention) -> Option<[f64; 4]> {
-    let p = &joint.placement;
-    let r = p.rotation.to_rotation_matrix().into_inner();
-    let t = p.translation.vector;
-    let constants = match convention {
-        Convention::Dh => {
-            let l = joint.link_frame.rotation.to_rotation_matrix().into_inner();
-            let theta = r[(1, 0)].atan2(r[(0, 0)]);
-            let alpha = l[(2, 1)].atan2(l[(1, 1)]);
-            [theta, t.z, joint.link_frame.translation.vector.x, alpha]
-        }
-        Convention::Mdh => {
-            let alpha = (-r[(1, 2)]).atan2(r[(2, 2)]);
-            let theta = (-r[(0, 1)]).atan2(r[(0, 0)]);
-            let d = -t.y * alpha.sin() + t.z * alpha.cos();
-            [theta, d, t.x, alpha]
-        }
-    };
-    let [theta, d, a, alpha] = constants;
-    let again = match convention {
-        Convention::Dh => Joint::dh(joint.kind, theta, d, a, alpha),
-        Convention::Mdh => Joint::mdh(joint.kind, alpha, a, theta, d),
-    };
-    (close(&again.placement, &joint.placement) && close(&again.link_frame, &joint.link_frame)).then_some(constants)
-}
-
-/// The robot's DH table, standard if its joints are all standard DH rows,
-/// else modified if they are all modified ones; `None` for other robots
-/// (trees, URDF placements).
-pub fn dh_table(robot: &AnyRobot) -> Option<(Convention, Vec<[f64; 4]>)> {
-    let joints = robot.joints();
-    if joints.iter().enumerate().any(|(i, j)| j.parent != i.checked_sub(1)) {
-        return None;
-    }
-    [Convention::Dh, Convention::Mdh].into_iter().find_map(|convention| {
-        let table: Option<Vec<[f64; 4]>> = joints.iter().map(|j| dh_constants(j, convention)).collect();
-        table.map(|t| (convention, t))
-    })
-}
-
 /// The rows of the robot's DH table, with its joints' names and dynamics.
-pub fn dh_rows(loaded: &LoadedRobot) -> Option<(Convention, Vec<Row>)> {
+pub fn dh_rows(loaded: &LoadedRobot) -> Option<(DhConvention, Vec<Row>)> {
     let (convention, table) = dh_table(&loaded.robot)?;
     let rows = table
         .iter()
         .zip(loaded.robot.joints())
         .zip(&loaded.joint_names)
-        .map(|((&[theta, d, a, alpha], joint), name)| Row {
+        .map(|((&DhRow { theta, d, a, alpha }, joint), name)| Row {
             kind: joint.kind,
             name: Some(name.clone()),
             theta,
@@ -310,10 +257,7 @@ impl PyRobot {
     /// or modified DH rows (whichever front door built it), else None.
     #[getter]
     fn convention(&self) -> Option<&'static str> {
-        dh_table(&self.model().robot).map(|(c, _)| match c {
-            Convention::Dh => "dh",
-            Convention::Mdh => "mdh",
-        })
+        dh_table(&self.model().robot).map(|(c, _)| c.key())
     }
 }
 

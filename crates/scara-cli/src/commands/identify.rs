@@ -271,7 +271,7 @@ fn identify(args: &IdentifyArgs, write_robot: bool) -> Result<(IdentifyReport, S
             scara_identify::consistent_parameters(&loaded.robot, &base, &fit.estimates, &fit.std_devs).map_err(fail)?;
         let robot = scara_identify::robot_with_parameters(&loaded.robot, friction, &pi).map_err(fail)?;
         let identified = LoadedRobot { robot, name: format!("{} (identified)", loaded.name), ..loaded.clone() };
-        scara_io::to_toml(&identified)
+        scara_io::to_toml(&identified, "scara-cli identify")
     } else {
         String::new()
     };

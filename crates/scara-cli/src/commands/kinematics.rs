@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use scara_core::nalgebra::Matrix4;
 use scara_core::{forward_kinematics, frame_pose, Frame, Quantity};
-use scara_io::LoadedRobot;
+use scara_io::{FrameError, LoadedRobot};
 
 use crate::args::{FkArgs, JacobianArgs};
 use crate::failure::{core_failure, finite, Failure};
@@ -56,16 +56,20 @@ pub fn fk(args: &FkArgs) -> Result<FkReport, Failure> {
     if !poses.tool.iter().all(|x| x.is_finite()) {
         return Err(Failure::Usage("the tool's pose is not a finite number".into()));
     }
-    let mut frames = vec![Pose::new("base".into(), &loaded.robot.base().to_homogeneous())];
-    frames.extend(loaded.joint_names.iter().zip(&poses.links).map(|(n, t)| Pose::new(n.clone(), t)));
-    frames.push(Pose::new("tool".into(), &poses.tool));
-    // The file's named frames (a URDF's links and fixed joints) after the joints'.
-    for named in &loaded.frames {
-        let pose = frame_pose(&loaded.robot, &q, named.frame()).map_err(core_failure(&loaded))?;
+    // Every named frame once: frame 0 unless the file names a frame `base`,
+    // the joints' link frames, the tool, the file's links and fixed joints;
+    // two different frames of one name each labelled by what it is.
+    let mut frames = Vec::new();
+    for entry in loaded.frame_entries() {
+        let pose = match entry.frame {
+            Frame::Link(i) => poses.links[i],
+            Frame::Tool => poses.tool,
+            frame => frame_pose(&loaded.robot, &q, frame).map_err(core_failure(&loaded))?,
+        };
         if !pose.iter().all(|x| x.is_finite()) {
-            return Err(Failure::Usage(format!("the pose of frame \"{}\" is not a finite number", named.name)));
+            return Err(Failure::Usage(format!("the pose of {} is not a finite number", entry.describe())));
         }
-        frames.push(Pose::new(named.name.clone(), &pose));
+        frames.push(Pose::new(entry.label(), &pose));
     }
     Ok(FkReport { robot: loaded.name, q, frames, warnings })
 }
@@ -114,19 +118,19 @@ pub struct JacobianReport {
     warnings: Vec<String>,
 }
 
-/// The frame `--frame` names: "tool", "base", a joint, or a named frame of the file.
+/// The frame `--frame` names: "tool", "base", a joint, or a named frame of
+/// the file; a name two different frames share is refused, naming both.
 fn named_frame(loaded: &LoadedRobot, name: &str) -> Result<Frame, Failure> {
-    loaded.frame(name).ok_or_else(|| {
-        let names = loaded.frame_names();
-        let mut listed: Vec<&str> = names.iter().copied().take(24).collect();
-        if names.len() > listed.len() {
-            listed.push("…");
+    loaded.frame(name).map_err(|e| match e {
+        FrameError::Unknown(_) => {
+            let names = loaded.frame_names();
+            let mut listed: Vec<&str> = names.iter().copied().take(24).collect();
+            if names.len() > listed.len() {
+                listed.push("…");
+            }
+            Failure::Usage(format!("--frame: {e}; its frames: {}", scara_io::escape_controls(&listed.join(", "))))
         }
-        Failure::Usage(format!(
-            "--frame: the robot has no frame named \"{}\"; its frames: {}",
-            scara_io::escape_controls(name),
-            scara_io::escape_controls(&listed.join(", "))
-        ))
+        FrameError::Ambiguous { .. } => Failure::Usage(format!("--frame: {e}")),
     })
 }
 

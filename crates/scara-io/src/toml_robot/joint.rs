@@ -5,6 +5,8 @@ use std::ops::Range;
 use scara_core::nalgebra::Vector3;
 use scara_core::{Drive, Joint, JointType, Limits, Link};
 
+use crate::dh::{DhConvention, DhRow};
+
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::pose::{axis_joint, from_xyz_rpy};
 
@@ -51,11 +53,8 @@ pub(super) fn read_joint(
             let d = r.number("d", &j.d, 0.0, "d: a length in m")?;
             let a = r.number("a", &j.a, 0.0, "a: a length in m")?;
             let alpha = r.number("alpha", &j.alpha, 0.0, "alpha: an angle, in the file's `angles` unit")? * angle;
-            if convention == Convention::Dh {
-                Joint::dh(kind, theta, d, a, alpha)
-            } else {
-                Joint::mdh(kind, alpha, a, theta, d)
-            }
+            let rows = if convention == Convention::Dh { DhConvention::Dh } else { DhConvention::Mdh };
+            rows.joint(kind, DhRow { theta, d, a, alpha })
         }
         Convention::Urdf => {
             for (key, v) in [("theta", &j.theta), ("d", &j.d), ("a", &j.a), ("alpha", &j.alpha)] {

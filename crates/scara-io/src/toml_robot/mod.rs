@@ -13,6 +13,7 @@ use scara_core::{JointType, Link};
 use crate::build::{build_robot, Built, RobotBuild};
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
+use crate::names::{name_fault, NameFault, NameRole};
 use crate::robot::{JointState, SourceFormat, CAPACITY};
 use crate::toml_messages::{default_name, parse_error, plural};
 
@@ -169,48 +170,23 @@ fn read_payload(p: &Spanned<PayloadToml>, reader: &mut Reader<'_>) -> Result<Lin
     }
 }
 
-/// The most characters of a name.
-const NAME_LENGTH: usize = 256;
-
-/// The names of the robot's frames, which `parent` and the writers use.
-const FRAME_NAMES: [&str; 2] = ["base", "tool"];
-
-/// Refuses a name that cannot be printed or written safely: empty, longer
-/// than [`NAME_LENGTH`], holding a control character; and, for a joint
-/// (`joint` is its name), the name of one of the robot's frames.
+/// Refuses a name that the one rule of names refuses (see
+/// [`crate::names`]), at its span; `joint` is the joint's name, `None` for
+/// the robot's.
 fn check_name(name: &str, span: Range<usize>, what: &str, joint: Option<&str>) -> Result<()> {
-    let fault = |message: String, help: &str| {
-        let e =
-            LoadError::new(ErrorKind::Format, message).with_span(span.clone()).with_quantity("name").with_help(help);
-        match joint {
-            Some(j) => e.with_joint(j),
-            None => e,
-        }
+    let role = if joint.is_some() { NameRole::Joint } else { NameRole::Robot };
+    let Some(fault) = name_fault(name, role) else { return Ok(()) };
+    let message = match fault {
+        NameFault::Reserved => format!(
+            "a joint may not be named \"{name}\": \"{name}\" names the robot's {name} frame (parent = \"base\" is the world)"
+        ),
+        _ => format!("{what} {fault}"),
     };
-    let printable = "a name of printable characters, e.g. \"elbow\"";
-    if name.is_empty() {
-        return Err(fault(format!("{what} is empty"), printable));
-    }
-    if let Some(c) = name.chars().find(|c| c.is_control()) {
-        return Err(fault(
-            format!(
-                "{what} holds the control character {}: names are printed and written into other files",
-                c.escape_unicode()
-            ),
-            printable,
-        ));
-    }
-    let length = name.chars().count();
-    if length > NAME_LENGTH {
-        return Err(fault(format!("{what} is {length} characters long, more than {NAME_LENGTH}"), printable));
-    }
-    if joint.is_some() && FRAME_NAMES.contains(&name) {
-        return Err(fault(
-            format!("a joint may not be named \"{name}\": \"{name}\" names the robot's {name} frame (parent = \"base\" is the world)"),
-            "give the joint another name, e.g. \"base_joint\"",
-        ));
-    }
-    Ok(())
+    let e = LoadError::new(ErrorKind::Format, message).with_span(span).with_quantity("name").with_help(fault.help());
+    Err(match joint {
+        Some(j) => e.with_joint(j),
+        None => e,
+    })
 }
 
 /// 1-based line of byte `offset` of `text`.

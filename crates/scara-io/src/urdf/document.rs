@@ -13,14 +13,12 @@ use std::ops::Range;
 use roxmltree::{Attribute, Document, Node, ParsingOptions};
 
 use crate::error::{ErrorKind, LoadError, Result};
+use crate::names::{name_fault, NameRole};
 
 /// The most XML nodes (elements, texts, comments) a URDF file may hold: a
 /// hundred times a humanoid's file with all its meshes named, and a bound on
 /// the memory a hostile file can make the parser take (about 100 bytes a node).
 pub(crate) const MAX_NODES: u32 = 1_000_000;
-
-/// The longest name of a robot, link or joint, in characters.
-pub(crate) const MAX_NAME: usize = 1000;
 
 /// The help of syntax errors.
 pub(crate) const HELP: &str = "a URDF file: <robot name=\"…\"> with <link> and <joint> elements";
@@ -253,24 +251,16 @@ pub(crate) fn required<'a, 'input>(
     })
 }
 
-/// A name attribute: present, not empty, printable and of a sane length.
+/// A name attribute, if present, as the one rule of names allows it (see [`crate::names`]).
 pub(crate) fn name<'a>(node: Node<'a, '_>, attr: &str, site: Site<'_>) -> Result<Option<&'a str>> {
     let Some(a) = attribute(node, attr) else { return Ok(None) };
     let value = a.value();
+    let Some(fault) = name_fault(value, NameRole::Urdf) else { return Ok(Some(value)) };
     let tag = node.tag_name().name();
-    let problem = if value.is_empty() {
-        "is empty"
-    } else if value.chars().any(char::is_control) {
-        "holds a control character"
-    } else if value.chars().nth(MAX_NAME).is_some() {
-        "is longer than 1000 characters"
-    } else {
-        return Ok(Some(value));
-    };
     Err(site
-        .error(ErrorKind::Format, format!("<{tag} {attr}={}> {problem}", quoted(value)))
+        .error(ErrorKind::Format, format!("<{tag} {attr}={}> {fault}", quoted(value)))
         .with_quantity(attr)
-        .with_help("a name of 1 to 1000 printable characters")
+        .with_help(fault.help())
         .with_span(a.range_value()))
 }
 

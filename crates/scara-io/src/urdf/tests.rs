@@ -417,13 +417,19 @@ fn hostile_values_and_structures_are_located_errors() {
     assert!(e.message.contains('…'), "{e}");
     inputs += 1;
     // Names: empty, with control characters, too long, missing.
-    for (name, says) in [("", "is empty"), ("j&#9;1", "control character"), ("a&#x85;b", "control character")] {
+    for (name, says) in [
+        ("", "is empty"),
+        ("j&#9;1", "control character"),
+        ("a&#x85;b", "control character"),
+        ("a&#x200B;b", "format character \\u{200b}"),
+        ("a&#x202E;b", "format character"),
+    ] {
         let e = refused(&ok.replacen("<joint name=\"j1\"", &format!("<joint name=\"{name}\""), 1));
         assert!(e.message.contains(says), "{e}");
         inputs += 1;
     }
     let e = refused(&ok.replacen("<link name=\"b\"", &format!("<link name=\"{}\"", "b".repeat(5000)), 1));
-    assert!(e.message.contains("longer than 1000"), "{e}");
+    assert!(e.message.contains("5000 characters long, more than 256"), "{e}");
     let e = refused(&ok.replacen("<joint name=\"j1\"", "<joint", 1));
     assert!(e.message.contains("<joint> has no name"), "{e}");
     inputs += 2;
@@ -533,5 +539,5 @@ fn hostile_values_and_structures_are_located_errors() {
     assert_eq!(ignored.robot, plain.robot);
     assert!(ignored.warnings[0].contains("quat_xyzw> is ignored"), "{:?}", ignored.warnings);
     inputs += 2;
-    assert_eq!(inputs, 45);
+    assert_eq!(inputs, 47);
 }

@@ -431,8 +431,14 @@ impl Walk {
     /// link of the main chain's last joint, the moving joint with the most
     /// moving joints above it (the first such in walk order). Among links
     /// equally deep, `tool0` (ROS-Industrial's name for the tool flange)
-    /// wins, else the first in walk order: for UR arms, `tool0`.
+    /// wins, else the first in walk order: for UR arms, `tool0`. A link or
+    /// fixed joint named `tool` on a moving link comes before all these:
+    /// it is the tool frame scara writes, which may sit on an inner link.
     fn default_tool(&self) -> (usize, Isometry3<f64>) {
+        let named_tool = self.frames.iter().find(|(frame, _)| frame.name == "tool" && frame.link.is_some());
+        if let Some((NamedFrame { link: Some(link), offset, .. }, _)) = named_tool {
+            return (*link, *offset);
+        }
         let longest = self.chain_length.iter().copied().max().unwrap_or(0);
         let last = self.chain_length.iter().position(|&n| n == longest).unwrap_or(0);
         let on_last = || self.frames.iter().filter(|(frame, _)| frame.link == Some(last));

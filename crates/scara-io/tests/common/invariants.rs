@@ -174,7 +174,7 @@ fn torques_finite(loaded: &LoadedRobot, q: &[f64], qd: &[f64], qdd: &[f64], at: 
 
 /// The robot written as TOML loads again, with the same joints and names.
 fn round_trip(loaded: &LoadedRobot) -> Result<(), String> {
-    let toml = scara_io::to_toml(loaded);
+    let toml = scara_io::to_toml(loaded, "scara-io tests");
     match scara_io::load_str(&toml, SourceFormat::Toml, None) {
         Ok(again) => {
             if again.robot.dof() != loaded.robot.dof() || again.joint_names != loaded.joint_names {
