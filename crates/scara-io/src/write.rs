@@ -555,6 +555,7 @@ mod tests {
     use super::*;
     use crate::builtin::puma560;
     use crate::load::load_str;
+    use crate::robot::AnyRobot;
 
     /// Runs `f` on a thread with room for robots of the loader's capacity.
     fn roomy(f: impl FnOnce() + Send + 'static) {
@@ -598,6 +599,134 @@ mod tests {
             assert_eq!(back.name, via_urdf.name);
             assert_eq!(toml.lines().filter(|l| l.starts_with("# joint")).count(), 4, "{toml}");
             assert!(toml.contains("# the robot's name \"r\\u{7}obot"), "{toml}");
+        });
+    }
+
+    fn toml(text: &str) -> LoadedRobot {
+        load_str(text, SourceFormat::Toml, None).unwrap_or_else(|e| panic!("{e}\n{text}"))
+    }
+
+    fn urdf(text: &str) -> LoadedRobot {
+        load_str(text, SourceFormat::Urdf, None).unwrap_or_else(|e| panic!("{e}\n{text}"))
+    }
+
+    #[test]
+    fn a_dh_robot_is_written_as_its_table_and_loads_back_as_the_same_robot() {
+        roomy(|| {
+            let tilted = "name = \"tilted\"\nangles = \"deg\"\nbase = { xyz = [0.1, 0.2, 0.3], rpy = [10, 20, 30] }\n\
+                          tool = { xyz = [0, 0, 0.1], rpy = [0, 90, 0], link = \"b\" }\n\
+                          [[joints]]\nname = \"a\"\ntheta = 12.5\nd = 0.3\na = 0.7\nalpha = -90\nmass = 1.5\n\
+                          com = [-0.35, 0, 0.01]\n[[joints]]\nname = \"b\"\ntype = \"prismatic\"\ntheta = 33.3\n\
+                          d = 0.2\nalpha = 45\nmass = 0.5\ncom = [0, 0.1, 0]\n[[joints]]\nname = \"c\"\nalpha = 180\n\
+                          a = 0.25\nmass = 0.25\n";
+            for (text, convention) in [
+                (include_str!("../../../examples/puma560.toml"), "dh"),
+                (include_str!("../../../examples/arm_mdh.toml"), "mdh"),
+                (include_str!("../../../examples/scara.toml"), "dh"),
+                (tilted, "dh"),
+                (&tilted.replacen("angles", "convention = \"mdh\"\nangles", 1), "mdh"),
+            ] {
+                let loaded = toml(text);
+                let written = to_toml(&loaded, "scara-cli convert");
+                assert!(written.starts_with("# written by scara-cli convert\n"), "{written}");
+                assert!(written.contains(&format!("convention = \"{convention}\"")), "{written}");
+                let back = toml(&written);
+                // Bit for bit: the rows, link frames, links, base, tool and names.
+                assert_eq!(back.robot.joints(), loaded.robot.joints(), "{written}");
+                assert_eq!(back.robot.tool_parent(), loaded.robot.tool_parent(), "{written}");
+                assert_eq!(back.joint_names, loaded.joint_names);
+                assert_eq!(back.state, loaded.state);
+                let (a, b) = (&loaded.robot, &back.robot);
+                for (x, y) in [(a.base(), b.base()), (a.tool(), b.tool())] {
+                    assert!((x.to_homogeneous() - y.to_homogeneous()).amax() < 1e-15, "{written}");
+                }
+            }
+        });
+    }
+
+    #[test]
+    fn a_tree_or_a_urdf_robot_is_written_with_urdf_placements() {
+        roomy(|| {
+            let gripper = urdf(include_str!("../../../examples/gripper.urdf"));
+            assert!(to_toml(&gripper, "x").contains("convention = \"urdf\""));
+            let tree = toml("[[joints]]\nname = \"a\"\n[[joints]]\nname = \"b\"\nparent = \"base\"\n");
+            let written = to_toml(&tree, "x");
+            assert!(written.contains("convention = \"urdf\""), "{written}");
+            assert_eq!(toml(&written).robot.joints()[1].parent, None);
+        });
+    }
+
+    /// A robot whose tool sits on the link of joint `b`, the middle one of three.
+    const INNER_TOOL: &str = "tool = { xyz = [0.1, 0.0, 0.2], rpy = [0.3, 0.0, 0.0], link = \"b\" }\n\
+        [[joints]]\nname = \"a\"\na = 0.5\nmass = 1.0\ncom = [-0.25, 0, 0]\n\
+        [[joints]]\nname = \"b\"\na = 0.4\nalpha = 1.2\nmass = 1.0\ncom = [-0.2, 0, 0]\n\
+        [[joints]]\nname = \"c\"\na = 0.3\nmass = 1.0\ncom = [-0.15, 0, 0]\n";
+
+    #[test]
+    fn a_tool_on_an_inner_link_stays_there_through_urdf() {
+        roomy(|| {
+            for payload in ["", "\n[payload]\nmass = 2.0\ncom = [0, 0, 0.05]\n"] {
+                let loaded = toml(&format!("{INNER_TOOL}{payload}"));
+                let (text, _) = to_urdf(&loaded, "scara-cli convert");
+                let back = urdf(&text);
+                assert_eq!(back.robot.tool_parent(), 1, "{text}");
+                let q = [0.4, -0.7, 1.1];
+                let pose = |r: &AnyRobot| scara_core::frame_pose(r, &q, scara_core::Frame::Tool).expect("a pose");
+                assert!((pose(&back.robot) - pose(&loaded.robot)).amax() < 1e-12, "{text}");
+                let jacobian = |r: &AnyRobot| scara_core::jacobian(r, &q, scara_core::Frame::Tool).expect("J");
+                assert!((jacobian(&back.robot) - jacobian(&loaded.robot)).amax() < 1e-12, "{text}");
+                // And on through TOML again.
+                let again = toml(&to_toml(&back, "x"));
+                assert_eq!(again.robot.tool_parent(), 1);
+                assert!((pose(&again.robot) - pose(&loaded.robot)).amax() < 1e-12);
+            }
+        });
+    }
+
+    #[test]
+    fn written_urdf_gives_every_frame_a_name_of_its_own() {
+        roomy(|| {
+            // Joint `b`'s link would be `b_link`, the name of another joint;
+            // `base_link` and `tool_link` are joints' names too.
+            let text = "tool = { xyz = [0, 0, 0.1], link = \"b\" }\n[[joints]]\nname = \"b\"\na = 1.0\n\
+                        [[joints]]\nname = \"b_link\"\na = 0.5\n[[joints]]\nname = \"base_link\"\n\
+                        [[joints]]\nname = \"tool_link\"\na = 0.2\n";
+            let loaded = toml(text);
+            let (written, _) = to_urdf(&loaded, "scara-cli convert");
+            let back = urdf(&written);
+            let entries = back.frame_entries();
+            assert!(entries.iter().all(|e| !e.ambiguous), "{entries:?}\n{written}");
+            let names: HashSet<&str> = entries.iter().map(|e| e.name).collect();
+            assert_eq!(names.len(), entries.len(), "{written}");
+            let q = [0.3, 0.5, -0.2, 0.9];
+            for (i, name) in loaded.joint_names.iter().enumerate() {
+                let frame = back.frame(name).expect("a frame");
+                let at = |r: &AnyRobot, f| scara_core::frame_pose(r, &q, f).expect("a pose");
+                let original = at(&loaded.robot, scara_core::Frame::Link(i));
+                // URDF link frames sit on the joints' axes: the same origin as
+                // joint i's own, for these rows of zero d.
+                let axis_origin = at(&back.robot, frame);
+                let own = at(&loaded.robot, scara_core::Frame::Link(i))
+                    * scara_core::nalgebra::Translation3::new(
+                        -loaded.robot.joints()[i].link_frame.translation.x,
+                        0.0,
+                        0.0,
+                    )
+                    .to_homogeneous();
+                assert!((axis_origin - own).amax() < 1e-12, "{name}: {original} {axis_origin}");
+            }
+        });
+    }
+
+    #[test]
+    fn an_effort_limit_of_zero_is_said_to_read_back_as_none() {
+        roomy(|| {
+            let loaded = toml("[[joints]]\nname = \"held\"\neffort_limit = 0\nvelocity_limit = 1\n");
+            let (_, warnings) = to_urdf(&loaded, "x");
+            assert!(
+                warnings.iter().any(|w| w.contains("effort=\"0\" as no limit") && w.contains("\"held\"")),
+                "{warnings:?}"
+            );
         });
     }
 
