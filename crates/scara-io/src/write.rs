@@ -365,7 +365,8 @@ fn link_names(joints: &[TreeJoint]) -> (String, Vec<String>, String) {
         name
     };
     let base = claim("base_link");
-    let links = joints.iter().map(|j| claim(&format!("{}_link", j.name))).collect();
+    let suffixed = |name: &str| format!("{}_link", name.chars().take(NAME_LENGTH - 5).collect::<String>());
+    let links = joints.iter().map(|j| claim(&suffixed(&j.name))).collect();
     let tool = claim("tool_link");
     (base, links, tool)
 }
@@ -715,6 +716,13 @@ mod tests {
                     .to_homogeneous();
                 assert!((axis_origin - own).amax() < 1e-12, "{name}: {original} {axis_origin}");
             }
+            // Joints of names as long as a name may be: their links' names stay within it.
+            let long = ["x".repeat(256), format!("{}y", "x".repeat(255))];
+            let text = format!("[[joints]]\nname = \"{}\"\n[[joints]]\nname = \"{}\"\n", long[0], long[1]);
+            let (written, _) = to_urdf(&toml(&text), "x");
+            let back = urdf(&written);
+            assert_eq!(back.joint_names, long);
+            assert!(back.frame_entries().iter().all(|e| !e.ambiguous));
         });
     }
 
