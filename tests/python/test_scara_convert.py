@@ -130,20 +130,14 @@ def test_frames_are_the_names_the_kinematics_take(rng):
         assert gripper.forward_kinematics(q[0], frame=name).shape == (4, 4)
 
 
-SHARED_NAME = """<robot name="shared">
-  <link name="base"/>
-  <link name="x"/>
-  <link name="arm"/>
-  <joint name="fix" type="fixed"><parent link="base"/><child link="x"/><origin xyz="0 0 1"/></joint>
-  <joint name="x" type="continuous"><parent link="x"/><child link="arm"/><origin xyz="1 0 0"/></joint>
-</robot>
-"""
+# Joint x moves link arm; a link elsewhere is also called x.
+SHARED_NAME = ROOT / "crates" / "scara-cli" / "tests" / "robots" / "shared_frame_name.urdf"
 
 
 def test_a_name_two_frames_share_is_no_frame_and_the_error_names_both():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        robot = scara.Robot.from_urdf_str(SHARED_NAME)
+        robot = scara.Robot.from_urdf(SHARED_NAME)
     assert "x" not in robot.frames
     assert robot.frames.count("base") == 1
     with pytest.raises(scara.FrameError, match='ambiguous: it names joint "x".s link frame and the file.s link'):

@@ -41,29 +41,10 @@ fn fk_frames(robot: &Path, q: &str) -> Vec<(String, Vec<f64>)> {
     frames.iter().map(|f| (f["name"].as_str().expect("a name").to_string(), floats(&f["position"]))).collect()
 }
 
-/// The tool sits on the link of joint `b`, the middle one.
-const INNER_TOOL: &str = "tool = { xyz = [0.1, 0.0, 0.2], rpy = [0.3, 0.0, 0.0], link = \"b\" }
-[[joints]]
-name = \"a\"
-a = 0.5
-mass = 1.0
-com = [-0.25, 0, 0]
-[[joints]]
-name = \"b\"
-a = 0.4
-alpha = 1.2
-mass = 1.0
-com = [-0.2, 0, 0]
-[[joints]]
-name = \"c\"
-a = 0.3
-mass = 1.0
-com = [-0.15, 0, 0]
-";
 
 #[test]
 fn a_tool_on_an_inner_link_keeps_its_jacobian_wrench_and_payload_torques_through_urdf() {
-    let original = temp_file("inner_tool.toml", INNER_TOOL);
+    let original = robot("inner_tool.toml");
     let urdf = converted(&original, "urdf", "inner_tool.urdf");
     let back = converted(&urdf, "toml", "inner_tool.back.toml");
     let q = "--q=0.4,-0.7,1.1";
@@ -105,19 +86,14 @@ fn converted_urdf_gives_each_frame_a_name_of_its_own() {
     assert_eq!(before.len(), 5, "base, three joints, tool: {before:?}");
 }
 
-/// Joint `x` moves link `arm`; a link is also called `x`, elsewhere.
-const SHARED_NAME: &str = r#"<robot name="shared">
-  <link name="base"/>
-  <link name="x"/>
-  <link name="arm"/>
-  <joint name="fix" type="fixed"><parent link="base"/><child link="x"/><origin xyz="0 0 1"/></joint>
-  <joint name="x" type="continuous"><parent link="x"/><child link="arm"/><origin xyz="1 0 0"/></joint>
-</robot>
-"#;
+/// A robot file of these tests.
+fn robot(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/robots").join(name)
+}
 
 #[test]
 fn a_name_two_frames_share_is_refused_as_ambiguous_and_listed_apart() {
-    let urdf = temp_file("shared.urdf", SHARED_NAME);
+    let urdf = robot("shared_frame_name.urdf");
     let frames = fk_frames(&urdf, "0.2");
     let names: Vec<&str> = frames.iter().map(|(n, _)| n.as_str()).collect();
     assert!(names.contains(&"x (joint)") && names.contains(&"x (file)"), "{names:?}");
@@ -136,8 +112,9 @@ fn names_that_do_not_print_as_themselves_are_refused_at_their_line() {
     {
         let toml = temp_file("bidi.toml", format!("name = \"arm\"\n[[joints]]\nname = \"el{c}bow\"\n"));
         refused(&["info", s(&toml)], &["bidi.toml:3", what]);
-        let urdf = temp_file("bidi.urdf", SHARED_NAME.replace("\"arm\"", &format!("\"ar{c}m\"")));
-        refused(&["info", s(&urdf)], &["bidi.urdf:4", what]);
+        let shared = std::fs::read_to_string(robot("shared_frame_name.urdf")).expect("the file");
+        let urdf = temp_file("bidi.urdf", shared.replace("\"arm\"", &format!("\"ar{c}m\"")));
+        refused(&["info", s(&urdf)], &["bidi.urdf:5", what]);
     }
 }
 
