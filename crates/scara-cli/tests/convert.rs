@@ -41,7 +41,6 @@ fn fk_frames(robot: &Path, q: &str) -> Vec<(String, Vec<f64>)> {
     frames.iter().map(|f| (f["name"].as_str().expect("a name").to_string(), floats(&f["position"]))).collect()
 }
 
-
 #[test]
 fn a_tool_on_an_inner_link_keeps_its_jacobian_wrench_and_payload_torques_through_urdf() {
     let original = robot("inner_tool.toml");

@@ -10,6 +10,8 @@
 use scara_core::nalgebra::Isometry3;
 use scara_core::{Joint, JointType, Robot};
 
+use crate::pose::nudged;
+
 /// Standard (distal) or modified (proximal, Craig) DH.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DhConvention {
@@ -80,19 +82,6 @@ fn same_frames(a: &Joint, b: &Joint) -> bool {
     a.placement == b.placement && a.link_frame == b.link_frame
 }
 
-/// `x` and its neighbours up to [`NUDGE`] units in the last place each way, `x` first.
-fn nudged(x: f64) -> impl Iterator<Item = f64> + Clone {
-    let (mut up, mut down) = (x, x);
-    let mut around = Vec::with_capacity(2 * NUDGE + 1);
-    around.push(x);
-    for _ in 0..NUDGE {
-        up = up.next_up();
-        down = down.next_down();
-        around.extend([up, down]);
-    }
-    around.into_iter()
-}
-
 /// The row read from the rotation and translation, before any nudging.
 fn estimate(joint: &Joint, convention: DhConvention) -> DhRow {
     let p = &joint.placement;
@@ -129,11 +118,11 @@ pub fn dh_row(joint: &Joint, convention: DhConvention) -> Option<DhRow> {
         return Some(row);
     }
     // θ and α are the rounded ones; of modified DH d too (a is read exactly).
-    let exact = nudged(row.theta).find_map(|theta| {
-        nudged(row.alpha).find_map(|alpha| {
+    let exact = nudged(row.theta, NUDGE).into_iter().find_map(|theta| {
+        nudged(row.alpha, NUDGE).into_iter().find_map(|alpha| {
             let ds: Vec<f64> = match convention {
                 DhConvention::Dh => vec![row.d],
-                DhConvention::Mdh => nudged(row.d).collect(),
+                DhConvention::Mdh => nudged(row.d, NUDGE),
             };
             ds.into_iter().map(|d| DhRow { theta, d, alpha, ..row }).find(|&r| same_frames(&rebuilt(r), joint))
         })

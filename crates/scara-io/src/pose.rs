@@ -12,10 +12,35 @@ pub(crate) fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
     )
 }
 
-/// The translation and URDF roll-pitch-yaw of a pose.
+/// The translation and URDF roll-pitch-yaw of a pose: angles that
+/// [`from_xyz_rpy`] turns back into this very rotation where angles a few
+/// units in the last place from the computed ones do (so that a pose read
+/// from a file, written and read again is the same pose, bit for bit),
+/// else the computed angles, which rebuild it to rounding.
 pub(crate) fn to_xyz_rpy(pose: &Isometry3<f64>) -> ([f64; 3], [f64; 3]) {
     let t = pose.translation.vector;
-    ([t.x, t.y, t.z], rpy(&pose.rotation.to_rotation_matrix().into_inner()))
+    let estimate = rpy(&pose.rotation.to_rotation_matrix().into_inner());
+    let rebuilds = |[r, p, y]: [f64; 3]| UnitQuaternion::from_euler_angles(r, p, y) == pose.rotation;
+    let exact = if rebuilds(estimate) {
+        Some(estimate)
+    } else {
+        let [r, p, y] = estimate.map(|x| nudged(x, 3));
+        r.iter().find_map(|&r| p.iter().find_map(|&p| y.iter().map(|&y| [r, p, y]).find(|&a| rebuilds(a))))
+    };
+    ([t.x, t.y, t.z], exact.unwrap_or(estimate))
+}
+
+/// `x` and its neighbours up to `ulps` units in the last place each way, `x` first.
+pub(crate) fn nudged(x: f64, ulps: usize) -> Vec<f64> {
+    let (mut up, mut down) = (x, x);
+    let mut around = Vec::with_capacity(2 * ulps + 1);
+    around.push(x);
+    for _ in 0..ulps {
+        up = up.next_up();
+        down = down.next_down();
+        around.extend([up, down]);
+    }
+    around
 }
 
 /// URDF roll, pitch, yaw of a rotation matrix (R = Rz(yaw)·Ry(pitch)·Rx(roll)).
@@ -81,6 +106,23 @@ mod tests {
             let again = UnitQuaternion::from_euler_angles(back[0], back[1], back[2]).to_rotation_matrix().into_inner();
             assert!((again - r).amax() < 1e-15, "{angles:?} -> {back:?}");
         }
+    }
+
+    #[test]
+    fn a_pose_of_rpy_angles_reads_back_as_angles_that_rebuild_it_exactly() {
+        let mut exact = 0;
+        let total = 400_u32;
+        for k in 0..total {
+            let x = f64::from(k);
+            let angles = [(x * 0.37).sin() * 3.0, (x * 0.71).cos() * 1.5, (x * 1.13).sin() * 3.1];
+            let pose = from_xyz_rpy([0.1, -0.2, x], angles);
+            let (xyz, back) = to_xyz_rpy(&pose);
+            let again = from_xyz_rpy(xyz, back);
+            assert!(again.rotation.angle_to(&pose.rotation) < 1e-15);
+            exact += u32::from(again == pose);
+        }
+        // A few rotations have no angles of floats that rebuild them exactly.
+        assert!(exact * 10 >= total * 8, "{exact} of {total} exact");
     }
 
     #[test]

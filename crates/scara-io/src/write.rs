@@ -637,10 +637,7 @@ mod tests {
                 assert_eq!(back.robot.tool_parent(), loaded.robot.tool_parent(), "{written}");
                 assert_eq!(back.joint_names, loaded.joint_names);
                 assert_eq!(back.state, loaded.state);
-                let (a, b) = (&loaded.robot, &back.robot);
-                for (x, y) in [(a.base(), b.base()), (a.tool(), b.tool())] {
-                    assert!((x.to_homogeneous() - y.to_homogeneous()).amax() < 1e-15, "{written}");
-                }
+                assert_eq!(back.robot, loaded.robot, "{written}");
             }
         });
     }
