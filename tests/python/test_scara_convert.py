@@ -47,13 +47,20 @@ def rows(rng):
 
 @pytest.mark.parametrize("build", [scara.Robot.dh, scara.Robot.mdh])
 def test_a_robot_of_dh_rows_reads_back_from_its_toml_as_the_same_robot(build, rng):
-    for trial in range(5):
+    for trial in range(6):
+        # A rotation given as a matrix may have no rpy angles of floats that
+        # rebuild it exactly: turned bases and tools are the same to rounding.
+        turn = trial >= 3
         robot = build(rows(rng), name=f"arm {trial}", gravity=(0.1, -0.2, -9.7),
-                      base=turned(rng.uniform(-1, 1, 3), rng.uniform(-1, 1, 3)),
-                      tool=turned([0, 0, 0], rng.uniform(-0.1, 0.1, 3)))
+                      base=turned(rng.uniform(-1, 1, 3) * turn, rng.uniform(-1, 1, 3)),
+                      tool=turned(rng.uniform(-1, 1, 3) * turn, rng.uniform(-0.1, 0.1, 3)))
         text = robot.to_toml()
         again = scara.Robot.from_toml_str(text)
-        assert again == robot, text
+        if turn:
+            assert_close(again.base, robot.base, 1e-15)
+            assert_close(again.tool, robot.tool, 1e-15)
+        else:
+            assert again == robot, text
         assert again.convention == robot.convention == build.__name__
         assert [j.dh for j in again.joints] == [j.dh for j in robot.joints]
         q, _, _ = random_states(rng, robot, 4)
@@ -63,12 +70,17 @@ def test_a_robot_of_dh_rows_reads_back_from_its_toml_as_the_same_robot(build, rn
             assert_close(link_a.com, link_b.com, 0)
 
 
-@pytest.mark.parametrize("make", [scara.Robot.puma560, scara.Robot.seed_scara])
-def test_the_built_in_robots_read_back_equal(make):
+def test_the_built_in_robots_read_back_equal():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        robot = make()
-        assert scara.Robot.from_toml_str(robot.to_toml()) == robot
+        puma = scara.Robot.puma560()
+        assert scara.Robot.from_toml_str(puma.to_toml()) == puma
+    # The seed's robot carries a motion, which robot files written by scara leave out.
+    seed = scara.Robot.seed_scara()
+    again = scara.Robot.from_toml_str(seed.to_toml())
+    assert [j.dh for j in again.joints] == [j.dh for j in seed.joints] and again.convention == "dh"
+    assert all((a == b).all() for a, b in zip(again.state, seed.state))
+    assert again.motion is None
 
 
 def test_the_written_files_say_python_wrote_them():
