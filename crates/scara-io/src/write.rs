@@ -645,6 +645,9 @@ mod tests {
     #[test]
     fn a_tree_or_a_urdf_robot_is_written_with_urdf_placements() {
         roomy(|| {
+            // A URDF robot without a name is called as a TOML one without one is.
+            let unnamed = include_str!("../../../examples/gripper.urdf").replacen("<robot name=\"", "<robot x=\"", 1);
+            assert_eq!(urdf(&unnamed).name, "robot");
             let gripper = urdf(include_str!("../../../examples/gripper.urdf"));
             assert!(to_toml(&gripper, "x").contains("convention = \"urdf\""));
             let tree = toml("[[joints]]\nname = \"a\"\n[[joints]]\nname = \"b\"\nparent = \"base\"\n");

@@ -90,7 +90,8 @@ struct Reader {
 
 /// Reads the links and joints of `<robot>`: its direct children, in file order.
 pub(crate) fn read<'a>(robot: Node<'a, '_>) -> Result<Elements<'a>> {
-    let name = name(robot, "name", Site::Robot)?.unwrap_or("");
+    // A robot without a name is called as a TOML robot file without one is.
+    let name = name(robot, "name", Site::Robot)?.unwrap_or("robot");
     let mut reader = Reader { quaternions: version(robot) >= (1, 1), warnings: Vec::new() };
     let mut links = Vec::new();
     let mut joints = Vec::new();
