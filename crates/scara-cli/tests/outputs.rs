@@ -314,6 +314,10 @@ fn excite_numbers_out_of_range_say_which_and_why() {
         let message = stderr(&o);
         assert!(message.contains(&format!("{flag} is {value}")) && !message.contains("tip"), "{message}");
     }
+    // A step too short for the period: told with the step as a number of a few characters.
+    let o = cli(&["excite", s(&robot), "--period", "1", "--step", "1e-300", "--evaluations", "2"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("every 1e-300 s makes") && stderr(&o).len() < 300, "{}", stderr(&o));
     // Counts are read as numbers too, and refused as no count.
     let o = cli(&["excite", s(&robot), "--harmonics", "-1"], &dir);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));

@@ -129,9 +129,10 @@ impl Excitation {
         if !(step > 0.0 && n < MAX_WAYPOINTS as f64) {
             return Err(IdentifyError::Excitation {
                 what: format!(
-                    "a period of {} s every {step} s makes {n:.3e} waypoints, more than the {MAX_WAYPOINTS} a motion \
+                    "a period of {} s every {} s makes {n:.3e} waypoints, more than the {MAX_WAYPOINTS} a motion \
                      may have: use a longer step",
-                    self.period
+                    scara_core::Seconds(self.period),
+                    scara_core::Seconds(step)
                 ),
             });
         }
