@@ -3,6 +3,8 @@
 //! interrupted: a command's outputs are put in place together or not at all,
 //! never over one of its inputs or a read-only file.
 
+#![cfg(unix)]
+
 mod common;
 
 use std::path::{Path, PathBuf};
