@@ -47,6 +47,10 @@ fn excite_simulate_identify_round_trip() {
     assert!(stdout.contains("base parameter"), "{stdout}");
     let o = cli(&["info", "identified.toml"], &dir);
     assert!(o.status.success(), "{:?}", text(&o));
+    // Headed by who wrote it, and a DH robot stays a DH table.
+    let written = std::fs::read_to_string(dir.join("identified.toml")).unwrap();
+    assert!(written.starts_with("# written by scara-cli identify\n"), "{written}");
+    assert!(written.contains("convention = \"dh\""), "{written}");
     // Positions alone: q̇ and q̈ by filtering and differences.
     let csv = std::fs::read_to_string(dir.join("run.csv")).unwrap();
     let keep = [0, 1, 2, 3, 10, 11, 12];
