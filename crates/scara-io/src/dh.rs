@@ -10,7 +10,7 @@
 use scara_core::nalgebra::Isometry3;
 use scara_core::{Joint, JointType, Robot};
 
-use crate::pose::nudged;
+use crate::pose::{nearly_equal, nudged};
 
 /// Standard (distal) or modified (proximal, Craig) DH.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,9 +73,7 @@ const TOLERANCE: f64 = 1e-12;
 const NUDGE: usize = 3;
 
 fn close(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
-    let t = (a.translation.vector - b.translation.vector).amax();
-    let scale = 1.0 + a.translation.vector.amax();
-    t <= TOLERANCE * scale && a.rotation.angle_to(&b.rotation) <= TOLERANCE
+    nearly_equal(a, b, TOLERANCE)
 }
 
 fn same_frames(a: &Joint, b: &Joint) -> bool {

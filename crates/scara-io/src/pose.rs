@@ -30,6 +30,14 @@ pub(crate) fn to_xyz_rpy(pose: &Isometry3<f64>) -> ([f64; 3], [f64; 3]) {
     ([t.x, t.y, t.z], exact.unwrap_or(estimate))
 }
 
+/// Whether two poses are one to rounding: translations within `tolerance`
+/// relative to the first's size (plus one metre), rotations within
+/// `tolerance` radians of each other.
+pub(crate) fn nearly_equal(a: &Isometry3<f64>, b: &Isometry3<f64>, tolerance: f64) -> bool {
+    let apart = (a.translation.vector - b.translation.vector).amax();
+    apart <= tolerance * (1.0 + a.translation.vector.amax()) && a.rotation.angle_to(&b.rotation) <= tolerance
+}
+
 /// `x` and its neighbours up to `ulps` units in the last place each way, `x` first.
 pub(crate) fn nudged(x: f64, ulps: usize) -> Vec<f64> {
     let (mut up, mut down) = (x, x);

@@ -8,6 +8,7 @@ use scara_core::{Frame, JointType};
 
 use crate::error::{core_error_message, escape_controls};
 use crate::motion_spec::LoadedMotion;
+use crate::pose::nearly_equal;
 
 /// The joint capacity of robots loaded from files.
 pub const CAPACITY: usize = 128;
@@ -256,12 +257,7 @@ impl LoadedRobot {
     /// Whether two frames are one: on one link at one pose, to rounding.
     fn same_frame(&self, a: Frame, b: Frame) -> bool {
         match (a.attachment(&self.robot), b.attachment(&self.robot)) {
-            (Ok((la, oa)), Ok((lb, ob))) => {
-                let apart = (oa.translation.vector - ob.translation.vector).amax();
-                la == lb
-                    && apart <= 1e-12 * (1.0 + oa.translation.vector.amax())
-                    && oa.rotation.angle_to(&ob.rotation) <= 1e-12
-            }
+            (Ok((la, oa)), Ok((lb, ob))) => la == lb && nearly_equal(&oa, &ob, 1e-12),
             _ => false,
         }
     }

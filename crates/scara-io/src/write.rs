@@ -371,9 +371,16 @@ fn link_names(joints: &[TreeJoint]) -> (String, Vec<String>, String) {
     (base, links, tool)
 }
 
-/// Text for an XML comment: `--` (which ends one) and control characters left out.
+/// Text for an XML comment, which may not hold `--`: runs of `-` as one,
+/// and characters that do not print as themselves left out.
 fn comment_text(s: &str) -> String {
-    s.replace("--", "-").chars().filter(|&c| printable(c)).collect()
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars().filter(|&c| printable(c)) {
+        if !(c == '-' && out.ends_with('-')) {
+            out.push(c);
+        }
+    }
+    out
 }
 
 fn toml_string(s: &str) -> String {
