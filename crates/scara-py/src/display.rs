@@ -204,7 +204,9 @@ impl PyRobot {
     /// ``Robot.mdh``, a DH robot file) as its DH table (``convention = "dh"``
     /// or ``"mdh"``), every other one with ``convention = "urdf"``
     /// placements. ``Robot.from_toml_str(robot.to_toml()) == robot`` for a
-    /// robot built from DH rows; any robot reads back with the same dynamics.
+    /// robot built from DH rows (a base or tool turned by a rotation matrix
+    /// that no roll-pitch-yaw angles of floats rebuild exactly comes back to
+    /// rounding); any robot reads back with the same dynamics.
     fn to_toml(&self) -> String {
         scara_io::to_toml(&self.model(), "scara Python to_toml")
     }
