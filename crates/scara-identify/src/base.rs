@@ -18,8 +18,14 @@ use scara_core::nalgebra::{DMatrix, DVector};
 use scara_core::{parameter_count, parameters, regressor_into, Friction, JointType, Robot, Workspace};
 
 use crate::error::Result;
+use crate::interrupt::check;
 
-/// Relative tolerance of the numerical rank.
+/// The one rank rule of identification: a direction of the regressor, its
+/// columns scaled to unit norm, counts when its singular value is above
+/// this fraction of the largest. The base parameters are chosen by it (the
+/// diagonal of R), and a fit refuses data only by it (see
+/// [`crate::fit::identify`]), so data that excite every base parameter are
+/// never refused for a direction the base parameters kept.
 pub const RANK_TOLERANCE: f64 = 1e-8;
 /// Coefficients of regrouping below this (relative to the columns' scales) are zero.
 const COEFFICIENT_TOLERANCE: f64 = 1e-9;
@@ -85,6 +91,7 @@ pub fn stacked_regressor<const N: usize>(
     let mut stacked = DMatrix::zeros(states * dof, p);
     let (mut q, mut qd, mut qdd) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
     for k in 0..states {
+        check()?;
         random_state(robot, &mut rng, &mut q, &mut qd, &mut qdd);
         regressor_into(robot, &mut ws, &q, &qd, &qdd, friction, stacked.rows_mut(k * dof, dof))?;
     }
@@ -149,6 +156,7 @@ pub fn base_parameters<const N: usize>(robot: &Robot<N>, friction: Friction, see
         if norm == 0.0 || basis.len() == rank {
             continue;
         }
+        check()?;
         let mut v = scaled.column(c).into_owned();
         for _ in 0..2 {
             for b in &basis {
@@ -174,6 +182,7 @@ pub fn base_parameters<const N: usize>(robot: &Robot<N>, friction: Friction, see
         if norms[c] == 0.0 {
             continue;
         }
+        check()?;
         let rhs = q.tr_mul(&scaled.column(c));
         let x = r.solve_upper_triangular(&rhs).unwrap_or_else(|| DVector::zeros(independent.len()));
         for (k, &i) in independent.iter().enumerate() {
@@ -245,6 +254,19 @@ impl BaseParameters {
             }
         }
         Ok(())
+    }
+
+    /// The standard parameters (indices into π) that no combination of the
+    /// base parameters isolates: the torques determine them only together
+    /// with others (or not at all), so an identified robot's values of them
+    /// are the prior's, moved only as the combinations require.
+    pub fn undetermined(&self) -> Vec<usize> {
+        // πc is determined when e_c lies in K's row space: its projection
+        // there, Kᵀ (K Kᵀ)⁺ K e_c, is e_c itself.
+        let k = &self.regroup;
+        let Ok(pinv) = k.clone().pseudo_inverse(1e-12) else { return (0..self.standard).collect() };
+        let projector = pinv * k;
+        (0..self.standard).filter(|&c| (projector[(c, c)] - 1.0).abs() > 1e-6).collect()
     }
 
     /// The base parameters β = K π of standard parameters `pi`.

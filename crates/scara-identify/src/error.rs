@@ -42,13 +42,18 @@ pub enum IdentifyError {
         /// Base parameters.
         parameters: usize,
     },
-    /// The motion does not excite a combination of base parameters.
-    #[error("the data do not excite every base parameter: the regressor is rank deficient (condition number {condition:.3e}), mostly in `{parameter}`; use an exciting motion (scara.excitation, scara-cli excite)")]
+    /// The motion does not excite a combination of base parameters: its
+    /// singular value, relative to the largest of the column-scaled
+    /// regressor, is below [`crate::base::RANK_TOLERANCE`], the rule that
+    /// chose the base parameters.
+    #[error("the data do not excite every base parameter: the regressor is rank deficient (condition number {condition:.3e} in its columns scaled to unit norm, past 1/{tolerance:e}, the rank tolerance of the base parameters), mostly in `{parameter}`; use an exciting motion (scara.excitation, scara-cli excite)")]
     RankDeficient {
         /// The base parameter weighing most in the least excited direction.
         parameter: String,
         /// Condition number of the column-scaled regressor.
         condition: f64,
+        /// The rank tolerance it is past.
+        tolerance: f64,
     },
     /// Weights that are not one positive finite number per joint.
     #[error("weights must be one positive finite number per joint ({dof}), or \"auto\": {what}")]
@@ -88,6 +93,9 @@ pub enum IdentifyError {
         /// What is wrong.
         what: String,
     },
+    /// The work was stopped by the hook of [`crate::interruptible`].
+    #[error("interrupted")]
+    Interrupted,
     /// An error of the dynamics core.
     #[error("{0}")]
     Core(#[from] scara_core::Error),

@@ -27,6 +27,7 @@ use scara_io::MotionSpec;
 
 use crate::base::BaseParameters;
 use crate::error::{IdentifyError, Result};
+use crate::interrupt::check;
 
 /// The limits an exciting motion keeps to, per joint.
 #[derive(Clone, Debug, PartialEq)]
@@ -186,16 +187,22 @@ fn fit_to_limits(e: &mut Excitation, limits: &ExcitationLimits) {
 }
 
 /// The condition number of the base regressor stacked over one period's grid.
-fn condition<const N: usize>(robot: &Robot<N>, base: &BaseParameters, e: &Excitation, ws: &mut Workspace<N>) -> f64 {
+fn condition<const N: usize>(
+    robot: &Robot<N>,
+    base: &BaseParameters,
+    e: &Excitation,
+    ws: &mut Workspace<N>,
+) -> Result<f64> {
     let (dof, b, m) = (robot.dof(), base.len(), grid(e.harmonics));
     let mut full = DMatrix::zeros(dof, base.standard);
     let mut one = vec![0.0; dof * b];
     let mut w = DMatrix::zeros(m * dof, b);
     let (mut q, mut qd, mut qdd) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
     for k in 0..m {
+        check()?;
         e.sample(e.period * k as f64 / m as f64, &mut q, &mut qd, &mut qdd);
         if base.regressor_into(robot, ws, &q, &qd, &qdd, &mut full, &mut one).is_err() {
-            return f64::INFINITY;
+            return Ok(f64::INFINITY);
         }
         for j in 0..dof {
             for c in 0..b {
@@ -205,11 +212,7 @@ fn condition<const N: usize>(robot: &Robot<N>, base: &BaseParameters, e: &Excita
     }
     let e = w.tr_mul(&w).symmetric_eigenvalues();
     let c = (e.max() / e.min()).sqrt();
-    if c.is_finite() && e.min() > 0.0 {
-        c
-    } else {
-        f64::INFINITY
-    }
+    Ok(if c.is_finite() && e.min() > 0.0 { c } else { f64::INFINITY })
 }
 
 fn normal(rng: &mut StdRng) -> f64 {
@@ -254,8 +257,8 @@ pub fn excitation<const N: usize>(
     let h = harmonics;
     let evaluate = |e: &mut Excitation, ws: &mut Workspace<N>| {
         fit_to_limits(e, limits);
-        e.condition_number = condition(robot, base, e, ws);
-        e.condition_number
+        e.condition_number = condition(robot, base, e, ws)?;
+        Ok::<f64, IdentifyError>(e.condition_number)
     };
     let random = |rng: &mut StdRng| {
         let coefficient = |rng: &mut StdRng, k: usize| rng.random_range(-1.0..1.0) / (k % h + 1) as f64;
@@ -270,10 +273,10 @@ pub fn excitation<const N: usize>(
     };
     let searched = (evaluations / 4).max(1);
     let mut best = random(&mut rng);
-    evaluate(&mut best, &mut ws);
+    evaluate(&mut best, &mut ws)?;
     for _ in 1..searched {
         let mut candidate = random(&mut rng);
-        if evaluate(&mut candidate, &mut ws) < best.condition_number {
+        if evaluate(&mut candidate, &mut ws)? < best.condition_number {
             best = candidate;
         }
     }
@@ -283,7 +286,7 @@ pub fn excitation<const N: usize>(
         for x in candidate.sine.iter_mut().chain(candidate.cosine.iter_mut()) {
             *x += sigma * x.abs().max(0.05) * normal(&mut rng);
         }
-        if evaluate(&mut candidate, &mut ws) < best.condition_number {
+        if evaluate(&mut candidate, &mut ws)? < best.condition_number {
             best = candidate;
             sigma *= 1.5;
         } else {

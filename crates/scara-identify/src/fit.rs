@@ -18,8 +18,9 @@ use scara_core::nalgebra::{DMatrix, DVector, Matrix4, SymmetricEigen};
 use scara_core::regressor::{link_from_parameters, link_parameters, LINK_PARAMETERS};
 use scara_core::{parameter_count, parameters, Drive, Friction, JointFriction, Robot, Workspace};
 
-use crate::base::BaseParameters;
+use crate::base::{BaseParameters, RANK_TOLERANCE};
 use crate::error::{IdentifyError, Result};
+use crate::interrupt::check;
 
 /// Samples of a motion and the torques measured along it, row-major: one
 /// row of dof values per sample.
@@ -100,6 +101,7 @@ fn accumulate<const N: usize>(
     while first < samples {
         let n = BLOCK.min(samples - first);
         for k in 0..n {
+            check()?;
             let at = (first + k) * dof..(first + k + 1) * dof;
             let (q, qd, qdd) = (&data.q[at.clone()], &data.qd[at.clone()], &data.qdd[at.clone()]);
             base.regressor_into(robot, &mut ws, q, qd, qdd, &mut full, &mut one)?;
@@ -149,10 +151,65 @@ pub struct Identification {
     pub weights: Vec<f64>,
     /// The samples used.
     pub samples: usize,
+    /// The base parameters (indices) weighing most in the directions the
+    /// data excite weakly (see [`WEAKLY_IDENTIFIED`]).
+    pub weakly_identified: Vec<usize>,
+}
+
+impl Identification {
+    /// What a user should know of this fit of `base`: the weakly identified
+    /// combinations with their standard deviations, and the standard
+    /// parameters the torques cannot determine alone.
+    pub fn warnings(&self, base: &BaseParameters, standard_names: &[String]) -> Vec<String> {
+        let mut warnings: Vec<String> = self
+            .weakly_identified
+            .iter()
+            .map(|&k| {
+                format!(
+                    "`{}` is weakly identified (the data excite it below {WEAKLY_IDENTIFIED:e} of the best-excited \
+                     direction): {:.6e} ± {:.3e}; a more exciting motion determines it better",
+                    base.names[k], self.estimates[k], self.std_devs[k]
+                )
+            })
+            .collect();
+        let undetermined = base.undetermined();
+        if !undetermined.is_empty() {
+            let list: Vec<&str> = undetermined.iter().map(|&c| standard_names[c].as_str()).collect();
+            warnings.push(format!(
+                "{} of the {} standard parameters are not determined by joint torques, only their combinations \
+                 in the base parameters are: {}; an identified robot keeps the prior's values of them, moved only as \
+                 the combinations require",
+                undetermined.len(),
+                base.standard,
+                list.join(", ")
+            ));
+        }
+        warnings
+    }
+}
+
+/// A combination of base parameters whose relative singular value (of the
+/// column-scaled regressor) is below this is weakly identified: kept, with
+/// its standard deviation, and named in [`Identification::warnings`].
+pub const WEAKLY_IDENTIFIED: f64 = 1e-4;
+
+/// The largest ratio of two joints' weights. The normal equations sum the
+/// joints' equations times their weights: past 10¹² the lighter joint's
+/// share falls below the rounding of the heavier's in f64 (16 digits, and
+/// the normal equations square the regressor's condition), and its torques
+/// would silently stop counting.
+pub const MAX_WEIGHT_RATIO: f64 = 1e12;
+
+/// A solution of the weighted normal equations.
+struct Solution {
+    beta: DVector<f64>,
+    inverse: DMatrix<f64>,
+    /// Base parameters weighing most in each weakly identified direction.
+    weak: Vec<usize>,
 }
 
 /// Solves the weighted normal equations; the rank check names a base parameter.
-fn solve(normal: &Normal, weights: &[f64], names: &[String]) -> Result<(DVector<f64>, DMatrix<f64>, f64)> {
+fn solve(normal: &Normal, weights: &[f64], names: &[String]) -> Result<Solution> {
     let b = names.len();
     let mut a = DMatrix::zeros(b, b);
     let mut g = DVector::zeros(b);
@@ -165,18 +222,83 @@ fn solve(normal: &Normal, weights: &[f64], names: &[String]) -> Result<(DVector<
     let eigen = SymmetricEigen::new(scaled);
     let (largest, smallest) = (eigen.eigenvalues.max(), eigen.eigenvalues.min());
     let condition = (largest / smallest.max(0.0)).sqrt();
-    if smallest.is_nan() || smallest <= 1e-12 * largest || d.contains(&0.0) {
+    // The eigenvalues of the normal equations are the squared singular values.
+    let relative = |l: f64| (l.max(0.0) / largest).sqrt();
+    if smallest.is_nan() || relative(smallest) <= RANK_TOLERANCE || d.contains(&0.0) {
         let weakest = eigen.eigenvalues.imin();
         let v = eigen.eigenvectors.column(weakest);
         let parameter = names[v.iamax()].clone();
-        return Err(IdentifyError::RankDeficient { parameter, condition });
+        return Err(IdentifyError::RankDeficient { parameter, condition, tolerance: RANK_TOLERANCE });
     }
+    let mut weak: Vec<usize> = (0..b)
+        .filter(|&k| relative(eigen.eigenvalues[k]) < WEAKLY_IDENTIFIED)
+        .map(|k| eigen.eigenvectors.column(k).iamax())
+        .collect();
+    weak.sort_unstable();
+    weak.dedup();
     let inverse_scaled = &eigen.eigenvectors
         * DMatrix::from_diagonal(&eigen.eigenvalues.map(|l| 1.0 / l))
         * eigen.eigenvectors.transpose();
     let inverse = DMatrix::from_fn(b, b, |r, c| inverse_scaled[(r, c)] * d[r] * d[c]);
     let beta = &inverse * g;
-    Ok((beta, inverse, condition))
+    Ok(Solution { beta, inverse, weak })
+}
+
+/// Given weights checked (one positive finite number per joint, within
+/// [`MAX_WEIGHT_RATIO`] of each other) and scaled so that the largest is 1:
+/// the estimates and covariance do not depend on their scale.
+fn given_weights(w: &[f64], dof: usize, joint_names: &[String]) -> Result<Vec<f64>> {
+    if w.len() != dof {
+        return Err(IdentifyError::Weights { dof, what: format!("{} given", w.len()) });
+    }
+    if let Some(j) = w.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
+        let joint = joint_name(joint_names, j);
+        return Err(IdentifyError::Weights { dof, what: format!("joint {joint}'s {} is not positive and finite", w[j]) });
+    }
+    let (heaviest, lightest) = (argmax(w), argmax(&w.iter().map(|x| -x).collect::<Vec<_>>()));
+    if w[heaviest] / w[lightest] > MAX_WEIGHT_RATIO {
+        return Err(IdentifyError::Weights {
+            dof,
+            what: format!(
+                "joint {}'s weight {:e} is {:.3e} times lighter than joint {}'s {:e}, past the ratio of \
+                 {MAX_WEIGHT_RATIO:e} that f64 carries (its equations would be lost to rounding)",
+                joint_name(joint_names, lightest),
+                w[lightest],
+                w[heaviest] / w[lightest],
+                joint_name(joint_names, heaviest),
+                w[heaviest]
+            ),
+        });
+    }
+    Ok(w.iter().map(|x| x / w[heaviest]).collect())
+}
+
+/// The index of the largest value.
+fn argmax(values: &[f64]) -> usize {
+    (0..values.len()).fold(0, |best, k| if values[k] > values[best] { k } else { best })
+}
+
+/// Each joint's torque below this fraction of the largest joint's RMS torque
+/// is rounding of the data, not noise: the floor of σⱼ in automatic weights,
+/// so that noise-free data (residuals of 10⁻¹⁵) are weighted equally, as by
+/// ordinary least squares, rather than by the inverse of rounding.
+pub const NOISE_FLOOR: f64 = 1e-9;
+
+/// 1/σⱼ² of each joint from its residual sum of squares `rss` and its share
+/// `per_joint` of the degrees of freedom, σⱼ floored at [`NOISE_FLOOR`] of the
+/// largest RMS torque and σⱼ² at 1/[`MAX_WEIGHT_RATIO`] of the largest σ²;
+/// scaled so that the largest weight is 1. All ones (ordinary least
+/// squares) when every torque is zero.
+fn auto_weights(rss: &[f64], per_joint: f64, torque_squares: &[f64], samples: usize) -> Vec<f64> {
+    let variances: Vec<f64> = rss.iter().map(|r| r / per_joint).collect();
+    let largest_torque = torque_squares.iter().map(|t| t / samples.max(1) as f64).fold(0.0, f64::max);
+    let largest = variances.iter().copied().fold(0.0, f64::max);
+    let floor = (largest / MAX_WEIGHT_RATIO).max(NOISE_FLOOR * NOISE_FLOOR * largest_torque);
+    if !(floor > 0.0 && floor.is_finite()) {
+        return vec![1.0; rss.len()];
+    }
+    let least = variances.iter().map(|v| v.max(floor)).fold(f64::INFINITY, f64::min);
+    variances.iter().map(|v| least / v.max(floor)).collect()
 }
 
 /// Each joint's residual sum of squares at β: τⱼᵀτⱼ − 2βᵀgⱼ + βᵀAⱼβ.
@@ -209,35 +331,25 @@ pub fn identify<const N: usize>(
     if samples * dof <= b {
         return Err(IdentifyError::TooShort { samples, dof, rows: samples * dof, parameters: b });
     }
-    if let Weights::Given(w) = weights {
-        if w.len() != dof {
-            return Err(IdentifyError::Weights { dof, what: format!("{} given", w.len()) });
-        }
-        if let Some(x) = w.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
-            return Err(IdentifyError::Weights { dof, what: format!("{x} is not positive and finite") });
-        }
-    }
+    let given = match weights {
+        Weights::Given(w) => Some(given_weights(w, dof, joint_names)?),
+        _ => None,
+    };
     let normal = accumulate(robot, base, data, samples, joint_names)?;
     let ones = vec![1.0; dof];
-    let (mut beta, mut inverse, _) = solve(&normal, &ones, &base.names)?;
-    let mut rss = residuals(&normal, &beta);
+    let mut solution = solve(&normal, &ones, &base.names)?;
+    let mut rss = residuals(&normal, &solution.beta);
     let free = (samples * dof - b) as f64;
-    let weights = match weights {
-        Weights::None => ones,
-        Weights::Auto => {
-            // σⱼ² with each joint's share of the degrees of freedom; a joint
-            // fitted exactly keeps the largest weight the others give.
-            let per_joint = free / dof as f64;
-            let variances: Vec<f64> = rss.iter().map(|r| r / per_joint).collect();
-            let floor = variances.iter().copied().fold(0.0, f64::max) * 1e-12;
-            variances.iter().map(|v| 1.0 / v.max(floor).max(f64::MIN_POSITIVE)).collect()
-        }
-        Weights::Given(w) => w.clone(),
+    let weights = match (weights, given) {
+        (_, Some(w)) => w,
+        (Weights::Auto, _) => auto_weights(&rss, free / dof as f64, &normal.tt, samples),
+        _ => ones,
     };
     if weights.iter().any(|&w| w != 1.0) {
-        (beta, inverse, _) = solve(&normal, &weights, &base.names)?;
-        rss = residuals(&normal, &beta);
+        solution = solve(&normal, &weights, &base.names)?;
+        rss = residuals(&normal, &solution.beta);
     }
+    let Solution { beta, inverse, weak } = solution;
     let weighted: f64 = rss.iter().zip(&weights).map(|(r, w)| r * w).sum();
     let sigma2 = weighted / free;
     let covariance = inverse * sigma2;
@@ -250,7 +362,28 @@ pub fn identify<const N: usize>(
         condition_number: raw_condition(&normal),
         weights,
         samples,
+        weakly_identified: weak,
     })
+}
+
+/// The RMS error of each joint (N·m or N) of the torques that base
+/// parameters `estimates` predict along a second recording `data`, its
+/// own validation of an identification.
+pub fn validate<const N: usize>(
+    robot: &Robot<N>,
+    base: &BaseParameters,
+    estimates: &[f64],
+    data: &Data<'_>,
+    joint_names: &[String],
+) -> Result<Vec<f64>> {
+    let dof = robot.dof();
+    let samples = data.check(dof, joint_names)?;
+    let predicted = predict(robot, base, estimates, data.q, data.qd, data.qdd)?;
+    let mut squares = vec![0.0; dof];
+    for (k, (p, t)) in predicted.iter().zip(data.tau).enumerate() {
+        squares[k % dof] += (p - t).powi(2);
+    }
+    Ok(squares.iter().map(|s| (s / samples.max(1) as f64).sqrt()).collect())
 }
 
 /// Predicted torques (row-major, samples × dof) of identified base
@@ -269,6 +402,7 @@ pub fn predict<const N: usize>(
     let mut one = vec![0.0; dof * b];
     let mut tau = vec![0.0; q.len()];
     for (k, out) in tau.chunks_exact_mut(dof).enumerate() {
+        check()?;
         let at = k * dof..(k + 1) * dof;
         base.regressor_into(robot, &mut ws, &q[at.clone()], &qd[at.clone()], &qdd[at], &mut full, &mut one)?;
         for (j, t) in out.iter_mut().enumerate() {
@@ -393,6 +527,7 @@ pub fn consistent_parameters<const N: usize>(
     let mut y = DVector::from_vec(to_z(&prior));
     let (mut pa, mut pc) = (DVector::zeros(p), DVector::zeros(p));
     for _ in 0..20_000 {
+        check()?;
         let a = project_affine(&(&y + &pa));
         pa = &y + &pa - &a;
         let mut next = &a + &pc;
