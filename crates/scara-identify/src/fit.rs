@@ -208,8 +208,49 @@ struct Solution {
     weak: Vec<usize>,
 }
 
-/// Solves the weighted normal equations; the rank check names a base parameter.
-fn solve(normal: &Normal, weights: &[f64], names: &[String]) -> Result<Solution> {
+/// Below this relative singular value, the normal equations' eigenvalues
+/// (accurate to about b·ε of the largest) no longer resolve a direction: it
+/// is measured again on the data themselves, ‖W d‖² summed sample by sample.
+const RESOLVED: f64 = 1e-6;
+
+/// ‖W d‖² of each direction `d` (in the base parameters), each joint's
+/// equations weighted by `weights`: one more pass over the samples.
+fn squares_along<const N: usize>(
+    robot: &Robot<N>,
+    base: &BaseParameters,
+    data: &Data<'_>,
+    weights: &[f64],
+    directions: &[DVector<f64>],
+) -> Result<Vec<f64>> {
+    let (dof, b) = (robot.dof(), base.len());
+    let mut ws = Workspace::new();
+    let mut full = DMatrix::zeros(dof, base.standard);
+    let mut one = vec![0.0; dof * b];
+    let mut sums = vec![0.0; directions.len()];
+    for k in 0..data.q.len() / dof.max(1) {
+        check()?;
+        let at = k * dof..(k + 1) * dof;
+        base.regressor_into(robot, &mut ws, &data.q[at.clone()], &data.qd[at.clone()], &data.qdd[at], &mut full, &mut one)?;
+        for (j, w) in weights.iter().enumerate() {
+            let row = &one[j * b..(j + 1) * b];
+            for (sum, d) in sums.iter_mut().zip(directions) {
+                let along: f64 = row.iter().zip(d.iter()).map(|(r, x)| r * x).sum();
+                *sum += w * along * along;
+            }
+        }
+    }
+    Ok(sums)
+}
+
+/// Solves the weighted normal equations; the rank check names a base
+/// parameter. `measure` gives ‖W d‖² of directions the normal equations
+/// cannot resolve (see [`RESOLVED`]).
+fn solve(
+    normal: &Normal,
+    weights: &[f64],
+    names: &[String],
+    measure: &mut dyn FnMut(&[DVector<f64>]) -> Result<Vec<f64>>,
+) -> Result<Solution> {
     let b = names.len();
     let mut a = DMatrix::zeros(b, b);
     let mut g = DVector::zeros(b);
@@ -219,8 +260,21 @@ fn solve(normal: &Normal, weights: &[f64], names: &[String]) -> Result<Solution>
     }
     let d: Vec<f64> = (0..b).map(|k| if a[(k, k)] > 0.0 { 1.0 / a[(k, k)].sqrt() } else { 0.0 }).collect();
     let scaled = DMatrix::from_fn(b, b, |r, c| a[(r, c)] * d[r] * d[c]);
-    let eigen = SymmetricEigen::new(scaled);
-    let (largest, smallest) = (eigen.eigenvalues.max(), eigen.eigenvalues.min());
+    let mut eigen = SymmetricEigen::new(scaled);
+    let largest = eigen.eigenvalues.max();
+    if largest.is_finite() && !d.contains(&0.0) {
+        let unresolved: Vec<usize> = (0..b).filter(|&k| !(eigen.eigenvalues[k] > RESOLVED * RESOLVED * largest)).collect();
+        if !unresolved.is_empty() {
+            let directions: Vec<DVector<f64>> = unresolved
+                .iter()
+                .map(|&k| DVector::from_fn(b, |r, _| eigen.eigenvectors[(r, k)] * d[r]))
+                .collect();
+            for (&k, measured) in unresolved.iter().zip(measure(&directions)?) {
+                eigen.eigenvalues[k] = measured;
+            }
+        }
+    }
+    let smallest = eigen.eigenvalues.min();
     let condition = (largest / smallest.max(0.0)).sqrt();
     // The eigenvalues of the normal equations are the squared singular values.
     let relative = |l: f64| (l.max(0.0) / largest).sqrt();
@@ -337,7 +391,8 @@ pub fn identify<const N: usize>(
     };
     let normal = accumulate(robot, base, data, samples, joint_names)?;
     let ones = vec![1.0; dof];
-    let mut solution = solve(&normal, &ones, &base.names)?;
+    let mut measure = |w: &[f64], directions: &[DVector<f64>]| squares_along(robot, base, data, w, directions);
+    let mut solution = solve(&normal, &ones, &base.names, &mut |d| measure(&ones, d))?;
     let mut rss = residuals(&normal, &solution.beta);
     let free = (samples * dof - b) as f64;
     let weights = match (weights, given) {
@@ -346,7 +401,7 @@ pub fn identify<const N: usize>(
         _ => ones,
     };
     if weights.iter().any(|&w| w != 1.0) {
-        solution = solve(&normal, &weights, &base.names)?;
+        solution = solve(&normal, &weights, &base.names, &mut |d| measure(&weights, d))?;
         rss = residuals(&normal, &solution.beta);
     }
     let Solution { beta, inverse, weak } = solution;
