@@ -121,6 +121,10 @@ pub struct IdentifyArgs {
     /// Low-pass cutoff, Hz, for q̇ and q̈ from q when the recording has none.
     #[arg(long, default_value_t = 10.0)]
     pub cutoff: f64,
+    /// A second recording (same columns) to validate on: the RMS error per
+    /// joint of the torques the identified parameters predict along it.
+    #[arg(long, value_name = "OTHER.csv")]
+    pub validate: Option<PathBuf>,
 }
 
 #[derive(Args)]

@@ -230,7 +230,15 @@ fn squares_along<const N: usize>(
     for k in 0..data.q.len() / dof.max(1) {
         check()?;
         let at = k * dof..(k + 1) * dof;
-        base.regressor_into(robot, &mut ws, &data.q[at.clone()], &data.qd[at.clone()], &data.qdd[at], &mut full, &mut one)?;
+        base.regressor_into(
+            robot,
+            &mut ws,
+            &data.q[at.clone()],
+            &data.qd[at.clone()],
+            &data.qdd[at],
+            &mut full,
+            &mut one,
+        )?;
         for (j, w) in weights.iter().enumerate() {
             let row = &one[j * b..(j + 1) * b];
             for (sum, d) in sums.iter_mut().zip(directions) {
@@ -263,12 +271,11 @@ fn solve(
     let mut eigen = SymmetricEigen::new(scaled);
     let largest = eigen.eigenvalues.max();
     if largest.is_finite() && !d.contains(&0.0) {
-        let unresolved: Vec<usize> = (0..b).filter(|&k| !(eigen.eigenvalues[k] > RESOLVED * RESOLVED * largest)).collect();
+        let unresolved: Vec<usize> =
+            (0..b).filter(|&k| !(eigen.eigenvalues[k] > RESOLVED * RESOLVED * largest)).collect();
         if !unresolved.is_empty() {
-            let directions: Vec<DVector<f64>> = unresolved
-                .iter()
-                .map(|&k| DVector::from_fn(b, |r, _| eigen.eigenvectors[(r, k)] * d[r]))
-                .collect();
+            let directions: Vec<DVector<f64>> =
+                unresolved.iter().map(|&k| DVector::from_fn(b, |r, _| eigen.eigenvectors[(r, k)] * d[r])).collect();
             for (&k, measured) in unresolved.iter().zip(measure(&directions)?) {
                 eigen.eigenvalues[k] = measured;
             }
@@ -307,7 +314,10 @@ fn given_weights(w: &[f64], dof: usize, joint_names: &[String]) -> Result<Vec<f6
     }
     if let Some(j) = w.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
         let joint = joint_name(joint_names, j);
-        return Err(IdentifyError::Weights { dof, what: format!("joint {joint}'s {} is not positive and finite", w[j]) });
+        return Err(IdentifyError::Weights {
+            dof,
+            what: format!("joint {joint}'s {} is not positive and finite", w[j]),
+        });
     }
     let (heaviest, lightest) = (argmax(w), argmax(&w.iter().map(|x| -x).collect::<Vec<_>>()));
     if w[heaviest] / w[lightest] > MAX_WEIGHT_RATIO {
@@ -391,7 +401,7 @@ pub fn identify<const N: usize>(
     };
     let normal = accumulate(robot, base, data, samples, joint_names)?;
     let ones = vec![1.0; dof];
-    let mut measure = |w: &[f64], directions: &[DVector<f64>]| squares_along(robot, base, data, w, directions);
+    let measure = |w: &[f64], directions: &[DVector<f64>]| squares_along(robot, base, data, w, directions);
     let mut solution = solve(&normal, &ones, &base.names, &mut |d| measure(&ones, d))?;
     let mut rss = residuals(&normal, &solution.beta);
     let free = (samples * dof - b) as f64;

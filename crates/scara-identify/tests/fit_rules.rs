@@ -52,7 +52,8 @@ fn names(dof: usize) -> Vec<String> {
 fn random_data<const N: usize>(robot: &Robot<N>, states: usize, noise: f64, seed: u64) -> [Vec<f64>; 4] {
     let dof = robot.dof();
     let mut rng = StdRng::seed_from_u64(seed);
-    let mut draw = |scale: f64| -> Vec<f64> { (0..states * dof).map(|_| scale * rng.random_range(-1.0..1.0)).collect() };
+    let mut draw =
+        |scale: f64| -> Vec<f64> { (0..states * dof).map(|_| scale * rng.random_range(-1.0..1.0)).collect() };
     let (q, qd, qdd) = (draw(3.0), draw(2.0), draw(5.0));
     let mut tau = vec![0.0; states * dof];
     let mut ws = Workspace::new();
@@ -185,7 +186,12 @@ fn well_excited_seven_axis_data_are_identified_not_refused() {
         let fit = identify(&truth, &base, &data, &weights, &names(7)).unwrap();
         let rms = validate(&truth, &base, &fit.estimates, &second, &names(7)).unwrap();
         for j in 0..7 {
-            assert!(rms[j] <= 2.0 * fit.residual_rms[j], "{weights:?} joint {j}: {} vs {}", rms[j], fit.residual_rms[j]);
+            assert!(
+                rms[j] <= 2.0 * fit.residual_rms[j],
+                "{weights:?} joint {j}: {} vs {}",
+                rms[j],
+                fit.residual_rms[j]
+            );
         }
         let warnings = fit.warnings(&base, &parameter_names(7, Friction::Included));
         for &k in &fit.weakly_identified {
@@ -207,8 +213,8 @@ fn standard_parameters_the_torques_cannot_determine_are_named() {
     assert!(undetermined.contains(&"m7") && undetermined.contains(&"m1"), "{undetermined:?}");
     assert!(!undetermined.contains(&"fv1") && !undetermined.contains(&"fc7"), "{undetermined:?}");
     let [q, qd, qdd, tau] = random_data(&truth, 500, 0.0, 5);
-    let fit = identify(&truth, &base, &Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau }, &Weights::Auto, &names(7))
-        .unwrap();
+    let fit =
+        identify(&truth, &base, &Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau }, &Weights::Auto, &names(7)).unwrap();
     let warnings = fit.warnings(&base, &standard);
     assert!(warnings.iter().any(|w| w.contains("not determined") && w.contains("m7")), "{warnings:?}");
 }

@@ -72,4 +72,4 @@ pub use robot::{
 pub use states::{StateBatch, StateReader, MAX_STATE_LINE_BYTES};
 pub use summary::{JointSummary, RunSummary};
 pub use torque::{TorqueRun, TorqueSpec};
-pub use write::{to_toml, to_urdf};
+pub use write::{to_toml, to_toml_by, to_urdf, to_urdf_by};

@@ -202,6 +202,15 @@ const NO_LIMIT: f64 = 1e6;
 /// Links are named `base_link` and `<joint>_link`; a tool frame other than
 /// the identity becomes a fixed joint `tool` to a massless link `tool_link`.
 pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
+    to_urdf_by(loaded, CONVERT)
+}
+
+/// The program that writes a robot file unless its caller says otherwise.
+const CONVERT: &str = "scara-cli convert";
+
+/// [`to_urdf`], headed as written by `producer` (e.g. `scara-cli identify
+/// from run.csv`), which is printed within an XML comment.
+pub fn to_urdf_by(loaded: &LoadedRobot, producer: &str) -> (String, Vec<String>) {
     let (joints, tool, renamed) = tree(loaded, true);
     let mut warnings: Vec<String> = renamed
         .iter()
@@ -229,7 +238,9 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
     };
     let mut out = String::new();
     let _ = writeln!(out, "<?xml version=\"1.0\"?>");
-    let _ = writeln!(out, "<!-- written by scara-cli convert: link frames sit on their joints' axes -->");
+    // `--` may not appear inside an XML comment.
+    let producer = printable(producer).replace("--", "- -");
+    let _ = writeln!(out, "<!-- written by {producer}: link frames sit on their joints' axes -->");
     let _ = writeln!(out, "<robot name=\"{}\">", escape(&robot_name));
     let _ = writeln!(out, "  <link name=\"base_link\"/>");
     let mut unlimited = Vec::new();
@@ -366,10 +377,16 @@ fn toml_inertia(link: &Link) -> String {
 /// origin (xyz, rpy) and axis in its parent's link frame, angles in radians.
 /// Every robot can be written so, chains and trees alike.
 pub fn to_toml(loaded: &LoadedRobot) -> String {
+    to_toml_by(loaded, CONVERT)
+}
+
+/// [`to_toml`], headed as written by `producer` (e.g. `scara-cli identify
+/// from run.csv`), which is printed on one comment line.
+pub fn to_toml_by(loaded: &LoadedRobot, producer: &str) -> String {
     let (joints, tool, renamed) = tree(loaded, false);
     let robot = &loaded.robot;
     let mut out = String::new();
-    let _ = writeln!(out, "# written by scara-cli convert");
+    let _ = writeln!(out, "# written by {}", printable(producer));
     for (old, new) in &renamed {
         let _ = writeln!(out, "# joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY);
     }
