@@ -2,11 +2,14 @@
 parameters against Pinocchio's regressor and a hand derivation, a round
 trip from simulated noisy data, identify_from_samples, bad input."""
 
+import os
+
 import numpy as np
 import pytest
 
 import scara
 from conftest import random_states
+from test_scara_boundary import interrupted_after
 from test_scara_pinocchio import ur5_urdf
 
 
@@ -141,7 +144,8 @@ def test_round_trip(truth):
     assert np.all(q >= lo) and np.all(q <= hi)
     t, q, qd, qdd, tau, noise = noisy_recording(truth, e, 5000, 0.002, rng)
     prior = scaled(truth, 1.7)
-    fit = scara.identify(prior, q, qd, qdd, tau, weights="auto")
+    with pytest.warns(UserWarning, match="not determined by joint torques"):
+        fit = scara.identify(prior, q, qd, qdd, tau, weights="auto")
     true_base = truth.base_parameters()
     assert fit.names == true_base.names
     off = np.abs(fit.estimates - true_base.values)
@@ -194,6 +198,8 @@ def test_bad_input(truth, seed):
         scara.identify(truth, q, q, q, q)
     with pytest.raises(ValueError, match="weights"):
         scara.identify(truth, q, q, q, q, weights=[1, 2])
+    with pytest.raises(ValueError, match='"ols"'):
+        scara.identify(truth, q, q, q, q, weights="wls")
     with pytest.raises(ValueError, match="Nyquist"):
         scara.identify_from_samples(truth, np.arange(100) * 0.01, q, q, cutoff_hz=80.0)
     t = np.arange(100) * 0.01
@@ -204,3 +210,73 @@ def test_bad_input(truth, seed):
         scara.excitation(seed, max_acceleration=0.0, evaluations=2)
     with pytest.raises(scara.MotionError, match="period"):
         scara.excitation(seed, period=-1.0, evaluations=2)
+
+
+def noise_free(robot, n, seed):
+    rng = np.random.default_rng(seed)
+    q, qd, qdd = (rng.uniform(-a, a, (n, robot.dof)) for a in (3.0, 2.0, 5.0))
+    return q, qd, qdd, robot.rnea(q, qd, qdd)
+
+
+def test_weights_beyond_what_f64_carries_are_a_value_error_naming_the_joint(truth):
+    q, qd, qdd, tau = noise_free(truth, 400, 1)
+    for weights, lightest in (((1e-50, 1, 1, 1, 1, 1), truth.joints[0].name), ((1e20, 1, 1, 1, 1, 1), truth.joints[1].name)):
+        with pytest.raises(ValueError, match=f"joint {lightest}'s weight .* past the ratio of 1e12"):
+            scara.identify(truth, q, qd, qdd, tau, weights=weights)
+    # Within the ratio, noise-free data give the exact parameters.
+    fit = scara.identify(truth, q, qd, qdd, tau, weights=(1e-9, 1, 1, 1, 1, 1))
+    np.testing.assert_allclose(fit.estimates, truth.base_parameters().values, rtol=1e-6, atol=1e-6)
+    assert fit.weights[0] == pytest.approx(1e-9)
+
+
+def test_one_default_weighting_as_the_command_line(truth):
+    rng = np.random.default_rng(2)
+    q, qd, qdd, tau = noise_free(truth, 400, 2)
+    tau = tau + rng.normal(0, 1, tau.shape) * np.array([1.0, 0.1, 0.1, 0.01, 0.01, 0.01])
+    default = scara.identify(truth, q, qd, qdd, tau)
+    auto = scara.identify(truth, q, qd, qdd, tau, weights="auto")
+    np.testing.assert_array_equal(default.weights, auto.weights)
+    assert default.weights.min() < 1e-3 and default.weights.max() == 1.0
+    assert np.all(scara.identify(truth, q, qd, qdd, tau, weights="ols").weights == 1.0)
+    # Noise-free data (residuals of rounding, often exactly 0) fit exactly under the default.
+    q, qd, qdd, tau = noise_free(truth, 400, 3)
+    for torques in (tau, np.zeros_like(tau)):
+        fit = scara.identify(truth, q, qd, qdd, torques)
+        assert np.all(np.isfinite(fit.weights)), fit.weights
+    np.testing.assert_allclose(fit.estimates, 0.0, atol=1e-12)
+
+
+def test_validate_on_a_second_recording(truth):
+    q, qd, qdd, tau = noise_free(truth, 400, 4)
+    rng = np.random.default_rng(4)
+    noise = 0.01 * (tau.max(axis=0) - tau.min(axis=0))
+    fit = scara.identify(truth, q, qd, qdd, tau + rng.normal(0, 1, tau.shape) * noise)
+    q2, qd2, qdd2, tau2 = noise_free(truth, 300, 5)
+    rms = fit.validate(q2, qd2, qdd2, tau2)
+    assert rms.shape == (6,)
+    assert np.all(rms < noise), (rms, noise)
+    np.testing.assert_allclose(rms, np.sqrt(np.mean((fit.predict(q2, qd2, qdd2) - tau2) ** 2, axis=0)), rtol=1e-9)
+    with pytest.raises(scara.DimensionError, match="tau"):
+        fit.validate(q2, qd2, qdd2, tau2[:-1])
+
+
+def test_undetermined_standard_parameters_are_named(truth):
+    base = truth.base_parameters()
+    assert "m1" in base.undetermined and "fv1" not in base.undetermined
+    assert set(base.undetermined) <= set(truth.parameter_names())
+    q, qd, qdd, tau = noise_free(truth, 300, 6)
+    with pytest.warns(UserWarning, match="m1"):
+        fit = scara.identify(truth, q, qd, qdd, tau)
+    assert any("not determined" in w and "m1" in w for w in fit.warnings)
+    assert fit.weakly_identified == []
+
+
+@pytest.mark.skipif(os.name != "posix", reason="SIGINT to oneself")
+def test_ctrl_c_interrupts_identification_within_a_second(truth):
+    rng = np.random.default_rng(7)
+    q = rng.uniform(-1, 1, (1_000_000, 6))
+    assert interrupted_after(0.5, lambda: scara.identify(truth, q, q, q, q)) < 1.0
+    assert interrupted_after(0.5, lambda: scara.identify_from_samples(truth, np.arange(len(q)) * 1e-3, q, q, 10.0)) < 1.0
+    assert interrupted_after(0.5, lambda: scara.excitation(truth, evaluations=5000)) < 1.0
+    e = scara.excitation(truth, period=2.0, harmonics=2, evaluations=2)
+    assert interrupted_after(0.5, lambda: e.sample(np.linspace(0, 2, 3_000_000))) < 1.0

@@ -18,6 +18,7 @@
 //! stays white, so the standard deviations of least squares hold.
 
 use crate::error::{IdentifyError, Result};
+use crate::interrupt::check;
 
 /// One second-order section, direct form II transposed.
 #[derive(Clone, Copy, Debug)]
@@ -135,6 +136,7 @@ pub fn derivatives(t: &[f64], q: &[f64], dof: usize, cutoff: f64) -> Result<(Vec
     let n = t.len();
     let (mut qf, mut qd, mut qdd) = (vec![0.0; n * dof], vec![0.0; n * dof], vec![0.0; n * dof]);
     for j in 0..dof {
+        check()?;
         let column: Vec<f64> = (0..n).map(|k| q[k * dof + j]).collect();
         let filtered = filtfilt(&column, cutoff, 1.0 / h)?;
         let (d, dd) = differences(&filtered, h);

@@ -7,7 +7,14 @@
 //!   over r equations, cov β̂ = σ² (WᵀW)⁻¹;
 //! - weighted least squares (WLS): each joint's equations weighted by wⱼ,
 //!   by default 1/σⱼ² from the OLS residuals of joint j (Gautier and
-//!   Poignet 2001); the covariance is that of OLS on the weighted equations.
+//!   Poignet 2001), σⱼ floored at the data's rounding ([`NOISE_FLOOR`]) so
+//!   that noise-free data are weighted equally; given weights within
+//!   [`MAX_WEIGHT_RATIO`] of each other; the covariance is that of OLS on
+//!   the weighted equations.
+//!
+//! Data are refused only by the rank rule that chose the base parameters
+//! ([`RANK_TOLERANCE`]); a combination excited below [`WEAKLY_IDENTIFIED`]
+//! is kept and warned of.
 //!
 //! The normal equations are accumulated joint by joint over blocks of
 //! samples (one pass, no r × b matrix in memory), then solved in the

@@ -3,11 +3,12 @@
 //! `scara.identify`, `scara.identify_from_samples` and `scara.excitation`,
 //! thin wrappers over scara-core's regressor and scara-identify.
 
-use std::sync::Arc;
+use std::cell::RefCell;
+use std::sync::{Arc, Mutex};
 
 use numpy::ndarray::{Array2, Array3};
 use numpy::IntoPyArray;
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyKeyboardInterrupt, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::{DMatrix, DMatrixViewMut};
@@ -17,6 +18,7 @@ use scara_io::LoadedRobot;
 
 use crate::compute::{compute, Output, PARALLEL_FROM_SLOW};
 use crate::errors::{core_error, error, Kind};
+use crate::limits::SignalClock;
 use crate::model::friction_switch;
 use crate::motion::{sample_with, Motion};
 use crate::robot::PyRobot;
@@ -33,9 +35,40 @@ fn identify_error(py: Python<'_>, err: &IdentifyError, joint_names: &[String]) -
     }
 }
 
+/// Runs identification `work` with the GIL released, its loops polling the
+/// signal handlers every `SIGNAL_INTERVAL`: Ctrl-C stops it with the
+/// handler's exception (KeyboardInterrupt), other errors as their classes.
+fn detached<T: Send>(
+    py: Python<'_>,
+    joint_names: &[String],
+    work: impl FnOnce() -> scara_identify::Result<T> + Send,
+) -> PyResult<T> {
+    let raised: Arc<Mutex<Option<PyErr>>> = Arc::default();
+    let seen = raised.clone();
+    let done = py.detach(move || {
+        let clock = RefCell::new(SignalClock::new());
+        let stop = move || match clock.borrow_mut().check() {
+            Ok(()) => false,
+            Err(err) => {
+                *seen.lock().unwrap_or_else(|p| p.into_inner()) = Some(err);
+                true
+            }
+        };
+        scara_identify::interruptible(stop, work)
+    });
+    match done {
+        Ok(value) => Ok(value),
+        Err(IdentifyError::Interrupted) => Err(raised
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .take()
+            .unwrap_or_else(|| PyKeyboardInterrupt::new_err("interrupted"))),
+        Err(e) => Err(identify_error(py, &e, joint_names)),
+    }
+}
+
 fn base_of(py: Python<'_>, model: &LoadedRobot, friction: Friction) -> PyResult<BaseParameters> {
-    py.detach(|| scara_identify::base_parameters(&model.robot, friction, BASE_SEED))
-        .map_err(|e| identify_error(py, &e, &model.joint_names))
+    detached(py, &model.joint_names, || scara_identify::base_parameters(&model.robot, friction, BASE_SEED))
 }
 
 #[pymethods]
@@ -141,6 +174,16 @@ impl PyBaseParameters {
         self.base.independent.clone()
     }
 
+    /// The names of the standard parameters (``parameter_names``) that no
+    /// base parameter isolates: joint torques determine them only in
+    /// combination with others (or not at all), so an identified robot's
+    /// values of them are the prior's, moved only as the combinations require.
+    #[getter]
+    fn undetermined(&self) -> Vec<String> {
+        let names = scara_identify::parameter_names(self.model.robot.dof(), self.base.friction);
+        self.base.undetermined().into_iter().map(|c| names[c].clone()).collect()
+    }
+
     /// The regrouping matrix K (b × p): base = K @ parameters.
     #[getter]
     fn regrouping<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
@@ -205,13 +248,16 @@ fn series(ob: &Bound<'_, PyAny>, name: &str, dof: usize, n: Option<usize>) -> Py
     Ok((values, shape[0]))
 }
 
+/// The weighting: ``"auto"`` (the default, also None), as the command line's
+/// default; ``"ols"`` for ordinary least squares; or one weight per joint.
 fn weights_arg(ob: Option<&Bound<'_, PyAny>>) -> PyResult<Weights> {
-    let Some(ob) = ob.filter(|o| !o.is_none()) else { return Ok(Weights::None) };
+    let Some(ob) = ob.filter(|o| !o.is_none()) else { return Ok(Weights::Auto) };
     if let Ok(text) = ob.extract::<String>() {
         return match text.as_str() {
             "auto" => Ok(Weights::Auto),
+            "ols" => Ok(Weights::None),
             other => Err(PyValueError::new_err(format!(
-                "weights must be None, \"auto\" or one number per joint, not {other:?}"
+                "weights must be \"auto\", \"ols\" or one number per joint, not {other:?}"
             ))),
         };
     }
@@ -284,6 +330,48 @@ impl PyIdentification {
         self.fit.samples
     }
 
+    /// The base parameters the data excite weakly (kept, with their
+    /// standard deviations; see ``warnings``).
+    #[getter]
+    fn weakly_identified(&self) -> Vec<String> {
+        self.fit.weakly_identified.iter().map(|&k| self.base.names[k].clone()).collect()
+    }
+
+    /// What to know of this fit, also issued as UserWarning by ``identify``:
+    /// the weakly identified combinations with their standard deviations,
+    /// and the standard parameters the torques cannot determine alone
+    /// (``base.undetermined``).
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.fit.warnings(&self.base, &scara_identify::parameter_names(self.model.robot.dof(), self.base.friction))
+    }
+
+    /// Validates the fit on a second recording: the RMS error (N·m or N) of
+    /// each joint's torques that the estimates predict along it, shape (dof,).
+    ///
+    /// Args:
+    ///     q, qd, qdd: the second motion, each (N, dof).
+    ///     tau: the torques measured along it, (N, dof).
+    fn validate<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.model.robot.dof();
+        let (q, n) = series(q, "q", dof, None)?;
+        let (qd, _) = series(qd, "qd", dof, Some(n))?;
+        let (qdd, _) = series(qdd, "qdd", dof, Some(n))?;
+        let (tau, _) = series(tau, "tau", dof, Some(n))?;
+        let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
+        let rms = detached(py, &self.model.joint_names, || {
+            scara_identify::validate(&self.model.robot, &self.base, &self.fit.estimates, &data, &self.model.joint_names)
+        })?;
+        Ok(rms.into_pyarray(py).into_any())
+    }
+
     /// The torques the identified parameters predict, shape (dof,) or (N, dof).
     fn predict<'py>(
         &self,
@@ -323,11 +411,10 @@ impl PyIdentification {
     #[getter]
     fn robot(&self, py: Python<'_>) -> PyResult<PyRobot> {
         let prior = &self.model.robot;
-        let made = py.detach(|| {
+        let robot = detached(py, &self.model.joint_names, || {
             let pi = scara_identify::consistent_parameters(prior, &self.base, &self.fit.estimates, &self.fit.std_devs)?;
             scara_identify::robot_with_parameters(prior, self.base.friction, &pi)
-        });
-        let robot = made.map_err(|e| identify_error(py, &e, &self.model.joint_names))?;
+        })?;
         let mut loaded = LoadedRobot { robot, ..(*self.model).clone() };
         loaded.name = format!("{} (identified)", self.model.name);
         loaded.warnings.clear();
@@ -353,25 +440,36 @@ fn run_identify(
     weights: Weights,
 ) -> PyResult<PyIdentification> {
     let base = base_of(py, &model, friction)?;
-    let fit = py
-        .detach(|| scara_identify::identify(&model.robot, &base, &data, &weights, &model.joint_names))
-        .map_err(|e| identify_error(py, &e, &model.joint_names))?;
+    let fit = detached(py, &model.joint_names, || {
+        scara_identify::identify(&model.robot, &base, &data, &weights, &model.joint_names)
+    })?;
+    let standard = scara_identify::parameter_names(model.robot.dof(), friction);
+    let category = py.get_type::<PyUserWarning>();
+    for warning in fit.warnings(&base, &standard) {
+        let message = std::ffi::CString::new(warning.replace('\0', " ")).unwrap_or_default();
+        PyErr::warn(py, &category, &message, 2)?;
+    }
     Ok(PyIdentification { model, base: Arc::new(base), fit })
 }
 
 /// Identifies the base parameters of ``robot`` from measured torques.
 ///
 /// The robot supplies the kinematics (and the prior for ``.robot``); its
-/// masses and inertias may be wrong. Ordinary least squares, or weighted
-/// (``weights="auto"``: 1/σⱼ² of each joint from a first pass's residuals,
-/// or one weight per joint).
+/// masses and inertias may be wrong. Weighted least squares by default
+/// (``weights="auto"``, as ``scara-cli identify``: 1/σⱼ² of each joint from
+/// a first, ordinary pass's residuals, σⱼ floored at 10⁻⁹ of the largest RMS
+/// torque, so noise-free data are weighted equally), ``weights="ols"``
+/// ordinary, or one weight per joint (within a ratio of 10¹² of each other).
+/// Weakly identified combinations and the standard parameters the torques
+/// cannot determine are issued as UserWarning (``.warnings``);
+/// ``.validate(...)`` predicts a second recording.
 ///
 /// Args:
 ///     robot: a ``scara.Robot``.
 ///     q, qd, qdd: the motion, each (N, dof).
 ///     tau: the measured torques and forces, (N, dof).
 ///     friction: identify viscous and Coulomb friction too.
-///     weights: None, ``"auto"`` or an array (dof,).
+///     weights: ``"auto"`` (default; None is the same), ``"ols"`` or an array (dof,).
 ///
 /// Returns:
 ///     an ``Identification``.
@@ -422,8 +520,7 @@ pub fn identify_from_samples(
     let (q, _) = series(q, "q", dof, Some(t.len()))?;
     let (tau, _) = series(tau, "tau", dof, Some(t.len()))?;
     let weights = weights_arg(weights)?;
-    let (qf, qd, qdd) =
-        scara_identify::derivatives(&t, &q, dof, cutoff_hz).map_err(|e| identify_error(py, &e, &model.joint_names))?;
+    let (qf, qd, qdd) = detached(py, &model.joint_names, || scara_identify::derivatives(&t, &q, dof, cutoff_hz))?;
     let h = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
     let cut = scara_identify::filter::trim(t.len(), cutoff_hz, 1.0 / h);
     let keep = cut * dof..(t.len() - cut) * dof;
@@ -486,7 +583,25 @@ impl PyExcitation {
     /// of K times): a tuple of three float64 arrays of shape (dof,) or (K, dof).
     fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
         let e = &self.excitation;
-        sample_with(py, e.dof(), t, |ts| scara_io::sample_rows(e.dof(), ts, |t, q, qd, qdd| e.sample(t, q, qd, qdd)))
+        // A signal stops the sampling; the rows left are not returned.
+        let raised: Mutex<Option<PyErr>> = Mutex::new(None);
+        let sampled = sample_with(py, e.dof(), t, |ts| {
+            let mut clock = SignalClock::new();
+            scara_io::sample_rows(e.dof(), ts, |t, q, qd, qdd| {
+                let mut raised = raised.lock().unwrap_or_else(|p| p.into_inner());
+                if raised.is_some() {
+                    return;
+                }
+                match clock.check() {
+                    Ok(()) => e.sample(t, q, qd, qdd),
+                    Err(err) => *raised = Some(err),
+                }
+            })
+        });
+        match raised.into_inner().unwrap_or_else(|p| p.into_inner()) {
+            Some(err) => Err(err),
+            None => sampled,
+        }
     }
 
     fn __repr__(&self) -> String {
@@ -536,11 +651,10 @@ pub fn excitation(
     }
     let friction = friction_switch(friction);
     let base = base_of(py, &model, friction)?;
-    let made = py.detach(|| {
+    let (excitation, motion) = detached(py, &model.joint_names, || {
         let e = scara_identify::excitation(&model.robot, &base, period, harmonics, seed, &limits, evaluations.max(1))?;
         let motion = e.motion(0.01)?;
-        Ok::<_, IdentifyError>((e, motion))
-    });
-    let (excitation, motion) = made.map_err(|e| identify_error(py, &e, &model.joint_names))?;
+        Ok((e, motion))
+    })?;
     Ok(PyExcitation { excitation, motion: Motion::object(py, motion)? })
 }

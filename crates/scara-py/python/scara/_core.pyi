@@ -532,6 +532,8 @@ class BaseParameters:
     def independent(self) -> list[int]: ...
     @property
     def regrouping(self) -> NDArray[np.float64]: ...
+    @property
+    def undetermined(self) -> list[str]: ...
     def regressor(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> NDArray[np.float64]: ...
 
 @final
@@ -555,8 +557,13 @@ class Identification:
     @property
     def samples(self) -> int: ...
     @property
+    def weakly_identified(self) -> list[str]: ...
+    @property
+    def warnings(self) -> list[str]: ...
+    @property
     def robot(self) -> Robot: ...
     def predict(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> NDArray[np.float64]: ...
+    def validate(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, tau: ArrayLike) -> NDArray[np.float64]: ...
 
 @final
 class Excitation:
@@ -581,7 +588,7 @@ def identify(
     qdd: ArrayLike,
     tau: ArrayLike,
     friction: bool = True,
-    weights: Union[None, Literal["auto"], ArrayLike] = None,
+    weights: Union[None, Literal["auto", "ols"], ArrayLike] = "auto",
 ) -> Identification: ...
 def identify_from_samples(
     robot: Robot,
@@ -590,7 +597,7 @@ def identify_from_samples(
     tau: ArrayLike,
     cutoff_hz: float,
     friction: bool = True,
-    weights: Union[None, Literal["auto"], ArrayLike] = None,
+    weights: Union[None, Literal["auto", "ols"], ArrayLike] = "auto",
 ) -> Identification: ...
 def excitation(
     robot: Robot,
