@@ -229,32 +229,41 @@ fn squares_along<const N: usize>(
     weights: &[f64],
     directions: &[DVector<f64>],
 ) -> Result<Vec<f64>> {
+    let b = base.len();
+    let mut sums = vec![0.0; directions.len()];
+    each_sample(robot, base, data.q, data.qd, data.qdd, |_, w| {
+        for (j, weight) in weights.iter().enumerate() {
+            let row = &w[j * b..(j + 1) * b];
+            for (sum, d) in sums.iter_mut().zip(directions) {
+                let along: f64 = row.iter().zip(d.iter()).map(|(r, x)| r * x).sum();
+                *sum += weight * along * along;
+            }
+        }
+    })?;
+    Ok(sums)
+}
+
+/// Calls `f(k, W)` with the base regressor W (dof × b, row-major) of each
+/// sample k of a motion (row-major q, q̇, q̈), polling the interrupt hook.
+fn each_sample<const N: usize>(
+    robot: &Robot<N>,
+    base: &BaseParameters,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    mut f: impl FnMut(usize, &[f64]),
+) -> Result<()> {
     let (dof, b) = (robot.dof(), base.len());
     let mut ws = Workspace::new();
     let mut full = DMatrix::zeros(dof, base.standard);
     let mut one = vec![0.0; dof * b];
-    let mut sums = vec![0.0; directions.len()];
-    for k in 0..data.q.len() / dof.max(1) {
+    for k in 0..q.len() / dof.max(1) {
         check()?;
         let at = k * dof..(k + 1) * dof;
-        base.regressor_into(
-            robot,
-            &mut ws,
-            &data.q[at.clone()],
-            &data.qd[at.clone()],
-            &data.qdd[at],
-            &mut full,
-            &mut one,
-        )?;
-        for (j, w) in weights.iter().enumerate() {
-            let row = &one[j * b..(j + 1) * b];
-            for (sum, d) in sums.iter_mut().zip(directions) {
-                let along: f64 = row.iter().zip(d.iter()).map(|(r, x)| r * x).sum();
-                *sum += w * along * along;
-            }
-        }
+        base.regressor_into(robot, &mut ws, &q[at.clone()], &qd[at.clone()], &qdd[at], &mut full, &mut one)?;
+        f(k, &one);
     }
-    Ok(sums)
+    Ok(())
 }
 
 /// Solves the weighted normal equations; the rank check names a base
@@ -469,18 +478,12 @@ pub fn predict<const N: usize>(
     qdd: &[f64],
 ) -> Result<Vec<f64>> {
     let (dof, b) = (robot.dof(), base.len());
-    let mut ws = Workspace::new();
-    let mut full = DMatrix::zeros(dof, base.standard);
-    let mut one = vec![0.0; dof * b];
     let mut tau = vec![0.0; q.len()];
-    for (k, out) in tau.chunks_exact_mut(dof).enumerate() {
-        check()?;
-        let at = k * dof..(k + 1) * dof;
-        base.regressor_into(robot, &mut ws, &q[at.clone()], &qd[at.clone()], &qdd[at], &mut full, &mut one)?;
-        for (j, t) in out.iter_mut().enumerate() {
-            *t = (0..b).map(|c| one[j * b + c] * estimates[c]).sum();
+    each_sample(robot, base, q, qd, qdd, |k, w| {
+        for (j, t) in tau[k * dof..(k + 1) * dof].iter_mut().enumerate() {
+            *t = (0..b).map(|c| w[j * b + c] * estimates[c]).sum();
         }
-    }
+    })?;
     Ok(tau)
 }
 
