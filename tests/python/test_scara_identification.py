@@ -174,10 +174,11 @@ def test_identify_from_samples(truth):
     e = scara.excitation(truth, period=10.0, harmonics=5, seed=0, evaluations=150)
     t, q, qd, qdd, tau, noise = noisy_recording(truth, e, 10000, 0.001, rng)
     # The same samples as identify_from_samples keeps (one cutoff period, 100
-    # samples, dropped at each end), with the exact q̇ and q̈.
+    # samples, dropped at each end), with the exact q̇ and q̈; one weighting
+    # for both (automatic weights would follow each fit's own residuals).
     keep = slice(100, -100)
-    exact = scara.identify(truth, q[keep], qd[keep], qdd[keep], tau[keep])
-    sampled = scara.identify_from_samples(truth, t, q, tau, cutoff_hz=10.0)
+    exact = scara.identify(truth, q[keep], qd[keep], qdd[keep], tau[keep], weights="ols")
+    sampled = scara.identify_from_samples(truth, t, q, tau, cutoff_hz=10.0, weights="ols")
     assert sampled.samples == exact.samples
     true_base = truth.base_parameters().values
     assert np.all(np.abs(sampled.estimates - exact.estimates) <= 0.1 * exact.std_devs + 1e-9)
