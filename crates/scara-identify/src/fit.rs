@@ -266,15 +266,13 @@ fn each_sample<const N: usize>(
     Ok(())
 }
 
+/// ‖W d‖² of directions d, measured on the data (see [`squares_along`]).
+type Measure<'a> = dyn FnMut(&[DVector<f64>]) -> Result<Vec<f64>> + 'a;
+
 /// Solves the weighted normal equations; the rank check names a base
 /// parameter. `measure` gives ‖W d‖² of directions the normal equations
 /// cannot resolve (see [`RESOLVED`]).
-fn solve(
-    normal: &Normal,
-    weights: &[f64],
-    names: &[String],
-    measure: &mut dyn FnMut(&[DVector<f64>]) -> Result<Vec<f64>>,
-) -> Result<Solution> {
+fn solve(normal: &Normal, weights: &[f64], names: &[String], measure: &mut Measure<'_>) -> Result<Solution> {
     let b = names.len();
     let mut a = DMatrix::zeros(b, b);
     let mut g = DVector::zeros(b);
@@ -287,8 +285,9 @@ fn solve(
     let mut eigen = SymmetricEigen::new(scaled);
     let largest = eigen.eigenvalues.max();
     if largest.is_finite() && !d.contains(&0.0) {
-        let unresolved: Vec<usize> =
-            (0..b).filter(|&k| !(eigen.eigenvalues[k] > RESOLVED * RESOLVED * largest)).collect();
+        let unresolved: Vec<usize> = (0..b)
+            .filter(|&k| eigen.eigenvalues[k].is_nan() || eigen.eigenvalues[k] <= RESOLVED * RESOLVED * largest)
+            .collect();
         if !unresolved.is_empty() {
             let directions: Vec<DVector<f64>> =
                 unresolved.iter().map(|&k| DVector::from_fn(b, |r, _| eigen.eigenvectors[(r, k)] * d[r])).collect();
