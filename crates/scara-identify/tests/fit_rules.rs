@@ -73,13 +73,20 @@ fn random_data<const N: usize>(robot: &Robot<N>, states: usize, noise: f64, seed
     [q, qd, qdd, tau]
 }
 
+/// The Puma 560, its base parameters, and 400 random states with its
+/// noise-free torques.
+fn noise_free_puma(seed: u64) -> (Robot<6>, scara_identify::BaseParameters, [Vec<f64>; 4]) {
+    let truth: Robot<6> = robots::puma560();
+    let base = base_parameters(&truth, Friction::Included, BASE_SEED).unwrap();
+    let data = random_data(&truth, 400, 0.0, seed);
+    (truth, base, data)
+}
+
 /// Noise-free torques leave residuals of rounding (often exactly 0): their
 /// automatic weights must not be 1/0, and the fit is exact.
 #[test]
 fn noise_free_data_fit_exactly_with_automatic_weights() {
-    let truth: Robot<6> = robots::puma560();
-    let base = base_parameters(&truth, Friction::Included, BASE_SEED).unwrap();
-    let [q, qd, qdd, tau] = random_data(&truth, 400, 0.0, 1);
+    let (truth, base, [q, qd, qdd, tau]) = noise_free_puma(1);
     let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
     for weights in [Weights::Auto, Weights::None] {
         let fit = identify(&truth, &base, &data, &weights, &names(6)).unwrap();
@@ -149,9 +156,7 @@ fn a_weakly_excited_combination_is_warned_of_and_an_unexcited_one_refused() {
 /// whichever end is extreme; weights within it scale out of the estimates.
 #[test]
 fn given_weights_past_what_f64_carries_are_refused_naming_the_joint() {
-    let truth: Robot<6> = robots::puma560();
-    let base = base_parameters(&truth, Friction::Included, BASE_SEED).unwrap();
-    let [q, qd, qdd, tau] = random_data(&truth, 400, 0.0, 2);
+    let (truth, base, [q, qd, qdd, tau]) = noise_free_puma(2);
     let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
     for (w1, lightest) in [(1e-50, "j1"), (1e20, "j2"), (1e-13, "j1")] {
         let weights = Weights::Given(vec![w1, 1.0, 1.0, 1.0, 1.0, 1.0]);
