@@ -30,6 +30,12 @@ pub enum IdentifyError {
         /// The value.
         value: f64,
     },
+    /// No samples at all, where at least one is needed.
+    #[error("the {what} has no samples: give at least one row")]
+    NoSamples {
+        /// What has none.
+        what: &'static str,
+    },
     /// Fewer samples than the parameters need.
     #[error("{samples} samples of {dof} joints give {rows} equations, fewer than the {parameters} base parameters: record a longer motion")]
     TooShort {
@@ -56,7 +62,7 @@ pub enum IdentifyError {
         tolerance: f64,
     },
     /// Weights that are not one positive finite number per joint.
-    #[error("weights must be one positive finite number per joint ({dof}), or \"auto\": {what}")]
+    #[error("weights must be one positive finite number per joint ({dof}): {what}")]
     Weights {
         /// Joints.
         dof: usize,

@@ -84,6 +84,9 @@ struct Normal {
     tt: Vec<f64>,
 }
 
+/// What overflowed when finite data give a regressor that is not.
+const OVERFLOW: &str = "the regressor (its products of q̇ and q̈ overflow)";
+
 /// Samples per block of the accumulation.
 const BLOCK: usize = 512;
 
@@ -116,8 +119,7 @@ fn accumulate<const N: usize>(
             // reported as unexciting data.
             if let Some(at) = one.iter().position(|v| !v.is_finite()) {
                 let joint = joint_name(joint_names, at / b);
-                let what = "the regressor (its products of q̇ and q̈ overflow)";
-                return Err(IdentifyError::NonFinite { what, sample: first + k, joint, value: one[at] });
+                return Err(IdentifyError::NonFinite { what: OVERFLOW, sample: first + k, joint, value: one[at] });
             }
             for j in 0..dof {
                 blocks[j].column_mut(k).copy_from_slice(&one[j * b..(j + 1) * b]);
@@ -231,7 +233,7 @@ fn squares_along<const N: usize>(
 ) -> Result<Vec<f64>> {
     let b = base.len();
     let mut sums = vec![0.0; directions.len()];
-    each_sample(robot, base, data.q, data.qd, data.qdd, |_, w| {
+    each_sample(robot, base, [data.q, data.qd, data.qdd], &[], |_, w| {
         for (j, weight) in weights.iter().enumerate() {
             let row = &w[j * b..(j + 1) * b];
             for (sum, d) in sums.iter_mut().zip(directions) {
@@ -244,13 +246,13 @@ fn squares_along<const N: usize>(
 }
 
 /// Calls `f(k, W)` with the base regressor W (dof × b, row-major) of each
-/// sample k of a motion (row-major q, q̇, q̈), polling the interrupt hook.
+/// sample k of a motion (row-major q, q̇, q̈), polling the interrupt hook;
+/// a regressor that overflows is an error naming the sample and joint.
 fn each_sample<const N: usize>(
     robot: &Robot<N>,
     base: &BaseParameters,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+    [q, qd, qdd]: [&[f64]; 3],
+    joint_names: &[String],
     mut f: impl FnMut(usize, &[f64]),
 ) -> Result<()> {
     let (dof, b) = (robot.dof(), base.len());
@@ -261,6 +263,10 @@ fn each_sample<const N: usize>(
         check()?;
         let at = k * dof..(k + 1) * dof;
         base.regressor_into(robot, &mut ws, &q[at.clone()], &qd[at.clone()], &qdd[at], &mut full, &mut one)?;
+        if let Some(at) = one.iter().position(|v| !v.is_finite()) {
+            let joint = joint_name(joint_names, at / b.max(1));
+            return Err(IdentifyError::NonFinite { what: OVERFLOW, sample: k, joint, value: one[at] });
+        }
         f(k, &one);
     }
     Ok(())
@@ -458,7 +464,10 @@ pub fn validate<const N: usize>(
 ) -> Result<Vec<f64>> {
     let dof = robot.dof();
     let samples = data.check(dof, joint_names)?;
-    let predicted = predict(robot, base, estimates, data.q, data.qd, data.qdd)?;
+    if samples == 0 {
+        return Err(IdentifyError::NoSamples { what: "recording to validate on" });
+    }
+    let predicted = predicted(robot, base, estimates, [data.q, data.qd, data.qdd], joint_names)?;
     let mut squares = vec![0.0; dof];
     for (k, (p, t)) in predicted.iter().zip(data.tau).enumerate() {
         squares[k % dof] += (p - t).powi(2);
@@ -476,9 +485,20 @@ pub fn predict<const N: usize>(
     qd: &[f64],
     qdd: &[f64],
 ) -> Result<Vec<f64>> {
+    predicted(robot, base, estimates, [q, qd, qdd], &[])
+}
+
+/// [`predict`], `joint_names` naming the joint of an overflow.
+fn predicted<const N: usize>(
+    robot: &Robot<N>,
+    base: &BaseParameters,
+    estimates: &[f64],
+    [q, qd, qdd]: [&[f64]; 3],
+    joint_names: &[String],
+) -> Result<Vec<f64>> {
     let (dof, b) = (robot.dof(), base.len());
     let mut tau = vec![0.0; q.len()];
-    each_sample(robot, base, q, qd, qdd, |k, w| {
+    each_sample(robot, base, [q, qd, qdd], joint_names, |k, w| {
         for (j, t) in tau[k * dof..(k + 1) * dof].iter_mut().enumerate() {
             *t = (0..b).map(|c| w[j * b + c] * estimates[c]).sum();
         }

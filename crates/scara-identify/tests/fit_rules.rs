@@ -259,3 +259,19 @@ fn the_loops_poll_the_interrupt_hook() {
     );
     assert!(fit.is_ok() && calls.get() >= 100, "{}", calls.get());
 }
+
+/// Validation needs a sample, and finite data whose regressor overflows are
+/// an error naming the sample and joint, not an RMS of infinity.
+#[test]
+fn validation_refuses_an_empty_or_overflowing_recording() {
+    let (truth, base, [q, qd, qdd, tau]) = noise_free_puma(8);
+    let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
+    let fit = identify(&truth, &base, &data, &Weights::Auto, &names(6)).unwrap();
+    let empty = Data { q: &[], qd: &[], qdd: &[], tau: &[] };
+    let e = validate(&truth, &base, &fit.estimates, &empty, &names(6)).unwrap_err();
+    assert!(matches!(e, IdentifyError::NoSamples { .. }), "{e}");
+    let fast: Vec<f64> = qd.iter().map(|v| v * 1e200).collect();
+    let data = Data { q: &q, qd: &fast, qdd: &qdd, tau: &tau };
+    let e = validate(&truth, &base, &fit.estimates, &data, &names(6)).unwrap_err();
+    assert!(e.to_string().contains("overflow") && e.to_string().contains("of joint j"), "{e}");
+}

@@ -27,7 +27,9 @@ use crate::states::array_arg;
 /// The Python exception of an identification error.
 fn identify_error(py: Python<'_>, err: &IdentifyError, joint_names: &[String]) -> PyErr {
     match err {
-        IdentifyError::Length { .. } => error(py, Kind::Dimension, err.to_string(), &[]),
+        IdentifyError::Length { .. } | IdentifyError::NoSamples { .. } => {
+            error(py, Kind::Dimension, err.to_string(), &[])
+        }
         IdentifyError::NonFinite { .. } => error(py, Kind::Numerical, err.to_string(), &[]),
         IdentifyError::Excitation { .. } => error(py, Kind::Motion, err.to_string(), &[]),
         IdentifyError::Core(e) => core_error(py, e, joint_names),
