@@ -259,6 +259,10 @@ def test_validate_on_a_second_recording(truth):
     np.testing.assert_allclose(rms, np.sqrt(np.mean((fit.predict(q2, qd2, qdd2) - tau2) ** 2, axis=0)), rtol=1e-9)
     with pytest.raises(scara.DimensionError, match="tau"):
         fit.validate(q2, qd2, qdd2, tau2[:-1])
+    with pytest.raises(scara.DimensionError, match="no samples"):
+        fit.validate(q2[:0], qd2[:0], qdd2[:0], tau2[:0])
+    with pytest.raises(scara.NumericalError, match="overflow"):
+        fit.validate(q2, qd2 * 1e200, qdd2, tau2)
 
 
 def test_undetermined_standard_parameters_are_named(truth):
