@@ -123,15 +123,8 @@ pub fn fixed(x: f64) -> String {
     }
 }
 
-/// A number for a message: plainly from 10⁻³ to 10⁶ (and 0), else with an
-/// exponent, so that 1e-300 is not three hundred zeros.
-pub fn short(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() || (1e-3..1e6).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
+/// A number for a message: scara-io's one rule, which Python's messages follow too.
+pub use scara_io::short_number as short;
 
 /// A number for CSV: the shortest text that reads back to the same f64.
 pub fn exact(x: f64) -> String {

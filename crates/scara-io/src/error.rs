@@ -339,6 +339,17 @@ pub(crate) fn shorten(word: &str) -> String {
     out
 }
 
+/// A number for a message: plainly from 10⁻³ to 10⁶ (and 0), else with an
+/// exponent, so that 1e300 is not three hundred digits and 1e-300 not three
+/// hundred zeros.
+pub fn short_number(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-3..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// A list of names as a help shows it: the first few, and how many more.
 pub(crate) fn name_list(names: &[String]) -> String {
     const SHOWN: usize = 12;

@@ -61,10 +61,12 @@ mod torque;
 mod urdf;
 mod write;
 
-pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
+pub use error::{
+    core_error_message, escape_controls, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,
+};
 pub use file::{read_recording, MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
-pub use motion_spec::{sample_rows, LoadedMotion, MotionNumbers, MotionSpec, MotionView};
+pub use motion_spec::{sample_rows, sample_rows_into, LoadedMotion, MotionNumbers, MotionSpec, MotionView};
 pub use pose::rpy;
 pub use robot::{
     joint_type_name, to_capacity, AnyRobot, JointState, LoadOptions, LoadedRobot, NamedFrame, SourceFormat, CAPACITY,

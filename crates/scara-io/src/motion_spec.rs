@@ -299,6 +299,15 @@ impl MotionSpec {
         let motion = self.view()?;
         sample_rows(self.dof(), times, |t, q, qd, qdd| motion.sample(t, q, qd, qdd))
     }
+
+    /// [`MotionSpec::sample_rows`] into rows the caller allocated.
+    ///
+    /// # Errors
+    /// As [`sample_rows_into`].
+    pub fn sample_rows_into(&self, times: &[f64], q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) -> Result<()> {
+        let motion = self.view()?;
+        sample_rows_into(self.dof(), times, q, qd, qdd, |t, q, qd, qdd| motion.sample(t, q, qd, qdd))
+    }
 }
 
 /// q, q̇ and q̈ of `dof` joints at each of `times` (s), one row per time, from
@@ -310,22 +319,46 @@ impl MotionSpec {
 pub fn sample_rows(
     dof: usize,
     times: &[f64],
-    mut sample: impl FnMut(f64, &mut [f64], &mut [f64], &mut [f64]),
+    sample: impl FnMut(f64, &mut [f64], &mut [f64], &mut [f64]),
 ) -> Result<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    let values = times.len() * dof;
+    let (mut q, mut qd, mut qdd) = (vec![0.0; values], vec![0.0; values], vec![0.0; values]);
+    sample_rows_into(dof, times, &mut q, &mut qd, &mut qdd, sample)?;
+    Ok((q, qd, qdd))
+}
+
+/// [`sample_rows`] into rows the caller allocated, each `times.len() · dof`
+/// values (so that a caller may allocate them fallibly, or sample a long
+/// series in blocks).
+///
+/// # Errors
+/// As [`sample_rows`]; [`Error::DimensionMismatch`] for rows of another length.
+pub fn sample_rows_into(
+    dof: usize,
+    times: &[f64],
+    q: &mut [f64],
+    qd: &mut [f64],
+    qdd: &mut [f64],
+    mut sample: impl FnMut(f64, &mut [f64], &mut [f64], &mut [f64]),
+) -> Result<()> {
     if times.iter().any(|t| !t.is_finite()) {
         return Err(Error::NonFinite { joint: None, quantity: Quantity::Time });
     }
     let values = times.len() * dof;
-    let (mut q, mut qd, mut qdd) = (vec![0.0; values], vec![0.0; values], vec![0.0; values]);
+    for (quantity, rows) in [(Quantity::Position, &*q), (Quantity::Velocity, &*qd), (Quantity::Acceleration, &*qdd)] {
+        if rows.len() != values {
+            return Err(Error::DimensionMismatch { quantity, expected: values, found: rows.len() });
+        }
+    }
     for (k, &t) in times.iter().enumerate() {
         let at = k * dof..(k + 1) * dof;
         sample(t, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]);
     }
     // A finite time far out can still overflow q = q₀ + q̇₀t + q̈t²/2.
-    check_finite_output(Quantity::Position, &q, dof)?;
-    check_finite_output(Quantity::Velocity, &qd, dof)?;
-    check_finite_output(Quantity::Acceleration, &qdd, dof)?;
-    Ok((q, qd, qdd))
+    check_finite_output(Quantity::Position, q, dof)?;
+    check_finite_output(Quantity::Velocity, qd, dof)?;
+    check_finite_output(Quantity::Acceleration, qdd, dof)?;
+    Ok(())
 }
 
 #[cfg(test)]

@@ -195,13 +195,13 @@ fn base_regressor<'py>(
     )
 }
 
-/// Rows (N, dof) of argument `name`.
-fn series(ob: &Bound<'_, PyAny>, name: &str, dof: usize, n: Option<usize>) -> PyResult<(Vec<f64>, usize)> {
-    let expected = match n {
-        Some(n) => format!("({n}, {dof}): one row per sample, like q"),
+/// Rows (N, dof) of argument `name`, N that of argument `like` where given.
+fn series(ob: &Bound<'_, PyAny>, name: &str, dof: usize, like: Option<(usize, &str)>) -> PyResult<(Vec<f64>, usize)> {
+    let expected = match like {
+        Some((n, like)) => format!("({n}, {dof}): one row per sample, like {like}"),
         None => format!("(N, {dof}): one row per sample, one column per joint"),
     };
-    let (values, shape) = array_arg(ob, name, &[n, Some(dof)], &expected)?;
+    let (values, shape) = array_arg(ob, name, &[like.map(|(n, _)| n), Some(dof)], &expected)?;
     Ok((values, shape[0]))
 }
 
@@ -391,9 +391,9 @@ pub fn identify(
     let model = robot.model();
     let dof = model.robot.dof();
     let (q, n) = series(q, "q", dof, None)?;
-    let (qd, _) = series(qd, "qd", dof, Some(n))?;
-    let (qdd, _) = series(qdd, "qdd", dof, Some(n))?;
-    let (tau, _) = series(tau, "tau", dof, Some(n))?;
+    let (qd, _) = series(qd, "qd", dof, Some((n, "q")))?;
+    let (qdd, _) = series(qdd, "qdd", dof, Some((n, "q")))?;
+    let (tau, _) = series(tau, "tau", dof, Some((n, "q")))?;
     let weights = weights_arg(weights)?;
     run_identify(py, model, Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau }, friction_switch(friction), weights)
 }
@@ -419,8 +419,8 @@ pub fn identify_from_samples(
     let model = robot.model();
     let dof = model.robot.dof();
     let (t, _) = array_arg(t, "t", &[None], "(N,)")?;
-    let (q, _) = series(q, "q", dof, Some(t.len()))?;
-    let (tau, _) = series(tau, "tau", dof, Some(t.len()))?;
+    let (q, _) = series(q, "q", dof, Some((t.len(), "t")))?;
+    let (tau, _) = series(tau, "tau", dof, Some((t.len(), "t")))?;
     let weights = weights_arg(weights)?;
     let (qf, qd, qdd) =
         scara_identify::derivatives(&t, &q, dof, cutoff_hz).map_err(|e| identify_error(py, &e, &model.joint_names))?;
@@ -486,7 +486,9 @@ impl PyExcitation {
     /// of K times): a tuple of three float64 arrays of shape (dof,) or (K, dof).
     fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
         let e = &self.excitation;
-        sample_with(py, e.dof(), t, |ts| scara_io::sample_rows(e.dof(), ts, |t, q, qd, qdd| e.sample(t, q, qd, qdd)))
+        sample_with(py, e.dof(), t, |ts, q, qd, qdd| {
+            scara_io::sample_rows_into(e.dof(), ts, q, qd, qdd, |t, q, qd, qdd| e.sample(t, q, qd, qdd))
+        })
     }
 
     fn __repr__(&self) -> String {

@@ -13,17 +13,18 @@ use scara_core::motion::Interpolation;
 use scara_io::MotionSpec;
 
 use crate::errors::{internal_error, made, motion_error};
-use crate::limits;
+use crate::limits::{self, SignalClock};
 use crate::states::{array_arg, JointSeries};
+use crate::values::a_type;
 
 /// The motion that argument `ob` (a ConstantAcceleration, Waypoints or Samples) holds.
 pub fn motion_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Arc<MotionSpec>> {
     if let Ok(m) = ob.cast::<Motion>() {
         return Ok(m.get().spec.clone());
     }
-    let type_name = ob.get_type().name().map(|n| n.to_string()).unwrap_or_default();
     Err(pyo3::exceptions::PyTypeError::new_err(format!(
-        "{name} must be a scara.ConstantAcceleration, scara.Waypoints or scara.Samples, not {type_name}"
+        "{name} must be a scara.ConstantAcceleration, scara.Waypoints or scara.Samples, not {}",
+        a_type(ob)
     )))
 }
 
@@ -36,35 +37,67 @@ fn vector(ob: &Bound<'_, PyAny>, name: &str, len: Option<usize>) -> PyResult<Vec
 /// q, q̇, q̈ of `motion` at the time or times `t`, as a tuple of arrays of
 /// shape (dof,) for one time or (K, dof) for K times.
 fn sample<'py>(py: Python<'py>, motion: &MotionSpec, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
-    sample_with(py, motion.dof(), t, |ts| motion.sample_rows(ts))
+    sample_with(py, motion.dof(), t, |ts, q, qd, qdd| motion.sample_rows_into(ts, q, qd, qdd))
 }
 
+/// Times sampled between two looks for Ctrl-C.
+const SAMPLE_BLOCK: usize = 1 << 14;
+
 /// q, q̇, q̈ of `dof` joints at the time or times `t`, as [`sample`] gives
-/// them, from `rows`, which samples every time (without the GIL). The
-/// result's size is checked before the times are copied.
+/// them, from `rows`, which samples a block of times into its rows (without
+/// the GIL, looking for Ctrl-C between blocks). The result's size is checked
+/// before the times are copied, and its memory asked for fallibly: a
+/// `MemoryError` where it cannot be had (a process memory limit).
 pub fn sample_with<'py>(
     py: Python<'py>,
     dof: usize,
     t: &Bound<'py, PyAny>,
-    rows: impl FnOnce(&[f64]) -> scara_core::Result<(Vec<f64>, Vec<f64>, Vec<f64>)> + Send,
+    rows: impl Fn(&[f64], &mut [f64], &mut [f64], &mut [f64]) -> scara_core::Result<()> + Send + Sync,
 ) -> PyResult<Bound<'py, PyTuple>> {
+    let what = |k: usize| move || format!("the samples of {k} times of {dof} joints");
     // The samples' size from the times' shape, before the times are copied.
     if let Ok(times) = t.cast::<numpy::PyUntypedArray>() {
         let k = numpy::PyUntypedArrayMethods::len(times);
-        limits::values(py, || format!("the samples of {k} times of {dof} joints"), &[k, dof.max(1), 3])?;
+        limits::values(py, what(k), &[k, dof.max(1), 3])?;
     }
     let (ts, one) = match t.extract::<f64>() {
         Ok(t) => (vec![t], true),
         Err(_) => (array_arg(t, "t", &[None], "a float or (K,)")?.0, false),
     };
-    limits::values(py, || format!("the samples of {} times of {dof} joints", ts.len()), &[ts.len(), dof.max(1), 3])?;
-    let rows = py.detach(|| catch_unwind(AssertUnwindSafe(|| rows(&ts))));
-    let (q, qd, qdd) = made(py, rows.map_err(|payload| internal_error(py, payload))?)?;
+    let k = ts.len();
+    limits::values(py, what(k), &[k, dof.max(1), 3])?;
+    let zeros = || -> PyResult<Vec<f64>> {
+        let mut values = limits::vec_with_capacity(py, what(k), k * dof)?;
+        values.resize(k * dof, 0.0);
+        Ok(values)
+    };
+    let (mut q, mut qd, mut qdd) = (zeros()?, zeros()?, zeros()?);
+    let sampled = py.detach(|| {
+        catch_unwind(AssertUnwindSafe(|| {
+            let mut clock = SignalClock::new();
+            let block = SAMPLE_BLOCK * dof.max(1);
+            let blocks = ts.chunks(SAMPLE_BLOCK).zip(q.chunks_mut(block).zip(qd.chunks_mut(block).zip(qdd.chunks_mut(block))));
+            for (times, (q, (qd, qdd))) in blocks {
+                clock.check().map_err(Err)?;
+                rows(times, q, qd, qdd).map_err(Ok)?;
+            }
+            // No times: the rows' own checks, of nothing.
+            if ts.is_empty() {
+                rows(&ts, &mut q, &mut qd, &mut qdd).map_err(Ok)?;
+            }
+            Ok::<(), Result<scara_core::Error, PyErr>>(())
+        }))
+    });
+    match sampled.map_err(|payload| internal_error(py, payload))? {
+        Ok(()) => {}
+        Err(Ok(err)) => made(py, Err::<(), _>(err))?,
+        Err(Err(interrupted)) => return Err(interrupted),
+    }
     let array = |v: Vec<f64>| -> PyResult<Bound<'py, PyAny>> {
         if one {
             Ok(v.into_pyarray(py).into_any())
         } else {
-            let a = Array2::from_shape_vec((ts.len(), dof), v)
+            let a = Array2::from_shape_vec((k, dof), v)
                 .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
             Ok(a.into_pyarray(py).into_any())
         }
