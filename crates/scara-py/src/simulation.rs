@@ -4,15 +4,16 @@
 //! returned as NumPy arrays.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Mutex, PoisonError};
 
 use pyo3::prelude::*;
-use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid};
-use scara_core::{Error as CoreError, Quantity, Result as CoreResult};
-use scara_io::{LoadedRobot, MotionSpec, TorqueSpec};
+use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid, TorqueInput};
+use scara_core::{Error as CoreError, Quantity, Result as CoreResult, Workspace};
+use scara_io::{short_number, LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, motion_error};
-use crate::limits::{self, check_signals, SIGNAL_SAMPLES};
+use crate::limits::{self, SignalClock};
 use crate::model::{forward_method, friction_switch};
 use crate::motion::motion_arg;
 use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
@@ -38,7 +39,7 @@ impl PyRobot {
     /// Args:
     ///     motion: a ``ConstantAcceleration``, ``Waypoints`` or ``Samples``
     ///         of dof joints.
-    ///     duration: s, ≥ 0; rounded to a whole number of steps.
+    ///     duration: s, ≥ 0; the last sample is the last at or before it.
     ///     dt: the sample spacing, s, > 0.
     ///     friction: include joint friction in τ (viscous and Coulomb);
     ///         armature is always included.
@@ -50,7 +51,7 @@ impl PyRobot {
     ///     a ``PrescribedResult`` with ``t`` (K,), ``q``, ``qd``, ``qdd``,
     ///     ``tau`` (RNEA), ``tau_lagrange`` and ``tau_closed_form`` (None
     ///     unless ``methods="all"``, and for the closed form unless it
-    ///     applies), each (K, dof), K = duration/dt + 1.
+    ///     applies), each (K, dof), K = ⌊duration/dt⌋ + 1.
     ///
     /// Raises:
     ///     DimensionError: the motion drives another number of joints.
@@ -90,7 +91,7 @@ impl PyRobot {
             with_scratch(|s| {
                 motion.with(|m| {
                     prescribed_with(robot, &mut s.ws, &m, grid, friction, all, |sample| {
-                        stop.look(t.len())?;
+                        stop.look()?;
                         t.push(sample.t);
                         let [q, qd, qdd, rnea, lagrange] = &mut series;
                         q.push(sample.q);
@@ -122,7 +123,7 @@ impl PyRobot {
     /// Args:
     ///     q0: initial positions, rad or m; shape (dof,).
     ///     qd0: initial velocities, rad/s or m/s; shape (dof,).
-    ///     duration: s, ≥ 0; rounded to a whole number of steps.
+    ///     duration: s, ≥ 0; the last sample is the last at or before it.
     ///     dt: the step of the fixed-step integrators and the output spacing
     ///         of all, s, > 0.
     ///     torque: the applied torques and forces: None for none (the robot
@@ -186,8 +187,10 @@ impl PyRobot {
             let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
             let stats = with_scratch(|s| {
                 torque.with_input(robot, |input| {
+                    let mut input = Watched { input, watch: stop };
+                    let input = &mut input;
                     forward_by(robot, &mut s.ws, input, &q0, &qd0, grid, integrator, friction, method, |sample| {
-                        stop.look(t.len())?;
+                        stop.look()?;
                         t.push(sample.t);
                         let [q, qd, qdd, tau] = &mut series;
                         q.push(sample.q);
@@ -211,17 +214,20 @@ impl PyRobot {
 fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid> {
     let grid = TimeGrid::new(duration, dt).map_err(|err| match err {
         CoreError::NotPositive { quantity: Quantity::Step, .. } => {
-            motion_error(py, "dt", format!("dt is {dt} s, but must be positive and finite"))
+            motion_error(py, "dt", format!("dt is {} s, but must be positive and finite", short_number(dt)))
         }
         CoreError::NotPositive { .. } => {
-            motion_error(py, "duration", format!("duration is {duration} s, but must be zero or positive and finite"))
+            motion_error(py, "duration", format!("duration is {} s, but must be zero or positive and finite", short_number(duration)))
         }
         CoreError::TooManySamples { samples, limit } => motion_error(
             py,
             "dt",
             format!(
-                "duration / dt = {duration} / {dt} asks for {samples} samples, more than the {limit} a run may make: \
-                 use a larger dt or a shorter duration"
+                "duration / dt = {} / {} asks for {} samples, more than the {limit} a run may make: \
+                 use a larger dt or a shorter duration",
+                short_number(duration),
+                short_number(dt),
+                short_number(samples)
             ),
         ),
         other => input_error(py, &other, &[]),
@@ -229,8 +235,10 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
     let samples = grid.samples();
     if samples.saturating_mul(dof) > MAX_VALUES {
         let message = format!(
-            "duration / dt = {duration} / {dt} asks for {samples} samples of {dof} joints, more than the \
-             {MAX_VALUES} joint values scara returns in one array: use a larger dt or a shorter duration"
+            "duration / dt = {} / {} asks for {samples} samples of {dof} joints, more than the \
+             {MAX_VALUES} joint values scara returns in one array: use a larger dt or a shorter duration",
+            short_number(duration),
+            short_number(dt)
         );
         return Err(motion_error(py, "dt", message));
     }
@@ -240,26 +248,43 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
     Ok(grid)
 }
 
-/// What a run's sink looks for besides the samples: Ctrl-C, every
-/// [`SIGNAL_SAMPLES`] samples. The samples themselves need no check: the
-/// core hands a sink finite samples only, and stops a run that overflows
-/// with an error giving its time (`Diverged`, `NonFiniteSample`).
+/// What a run looks for besides its samples: Ctrl-C, at least every
+/// [`SIGNAL_INTERVAL`](limits::SIGNAL_INTERVAL) of work, seen at each sample
+/// and at each evaluation of the dynamics (an adaptive integrator may take
+/// thousands of steps between two samples). The samples themselves need no
+/// check: the core hands a sink finite samples only, and stops a run that
+/// overflows with an error giving its time (`Diverged`, `NonFiniteSample`).
 struct Watch {
+    clock: Mutex<SignalClock>,
     /// The exception a signal's handler raised, which stopped the run.
-    interrupted: Option<PyErr>,
+    interrupted: Mutex<Option<PyErr>>,
 }
 
 impl Watch {
-    /// Looks for signals at sample `index` now and then; one whose handler
-    /// raises stops the run (the exception kept here).
-    fn look(&mut self, index: usize) -> CoreResult<()> {
-        if index % SIGNAL_SAMPLES == SIGNAL_SAMPLES - 1 {
-            if let Err(err) = check_signals() {
-                self.interrupted = Some(err);
-                return Err(CoreError::NonFinite { joint: None, quantity: Quantity::Time });
+    /// Looks for signals if it is time to; one whose handler raises stops
+    /// the run (the exception kept here) with an error the integrators pass
+    /// on unchanged: a step that fails with it is not retried.
+    fn look(&self) -> CoreResult<()> {
+        match self.clock.lock().unwrap_or_else(PoisonError::into_inner).check() {
+            Ok(()) => Ok(()),
+            Err(err) => {
+                *self.interrupted.lock().unwrap_or_else(PoisonError::into_inner) = Some(err);
+                Err(CoreError::TooManySteps { t: f64::NAN, steps: 0 })
             }
         }
-        Ok(())
+    }
+}
+
+/// A torque input that looks for signals at each evaluation of the dynamics.
+struct Watched<'a, I> {
+    input: &'a mut I,
+    watch: &'a Watch,
+}
+
+impl<const N: usize, I: TorqueInput<N>> TorqueInput<N> for Watched<'_, I> {
+    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, q: &[f64], qd: &[f64], tau: &mut [f64]) -> CoreResult<()> {
+        self.watch.look()?;
+        self.input.torque(ws, t, q, qd, tau)
     }
 }
 
@@ -268,12 +293,12 @@ impl Watch {
 fn detached<T: Send>(
     py: Python<'_>,
     model: &LoadedRobot,
-    run: impl FnOnce(&mut Watch) -> CoreResult<T> + Send,
+    run: impl FnOnce(&Watch) -> CoreResult<T> + Send,
 ) -> PyResult<T> {
-    let mut watch = Watch { interrupted: None };
-    let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| run(&mut watch))));
+    let watch = Watch { clock: Mutex::new(SignalClock::new()), interrupted: Mutex::new(None) };
+    let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| run(&watch))));
     let names = &model.joint_names;
-    match (outcome, watch.interrupted) {
+    match (outcome, watch.interrupted.into_inner().unwrap_or_else(PoisonError::into_inner)) {
         (Ok(Ok(value)), _) => Ok(value),
         (Ok(Err(_)), Some(err)) => Err(err),
         // The core saw the state or a sample overflow: a numerical error, not the input's.
@@ -342,7 +367,7 @@ fn integrator_arg(py: Python<'_>, name: &str, rtol: Option<f64>, atol: Option<f6
         "dopri" => {
             for (value, what) in [(rtol, "rtol"), (atol, "atol")] {
                 if !(value.is_finite() && value > 0.0) {
-                    return Err(motion_error(py, what, format!("{what} is {value}, but must be positive")));
+                    return Err(motion_error(py, what, format!("{what} is {}, but must be positive", short_number(value))));
                 }
             }
             Ok(Integrator::DormandPrince { rtol, atol })

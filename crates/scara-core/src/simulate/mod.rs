@@ -34,8 +34,11 @@ impl TimeGrid {
     /// The sample spacing the CLI and Python use unless told otherwise: 1 ms.
     pub const DEFAULT_DT: f64 = 1e-3;
 
-    /// Samples every `dt` from 0 to `duration` (s), both ends included; the
-    /// duration is rounded to a whole number of steps.
+    /// Samples every `dt` from 0 to `duration` (s), both ends included when
+    /// the duration is a whole number of steps; else the last sample is the
+    /// last one before the duration, never past it. A duration that is a
+    /// whole number of steps but for rounding (1 s at dt = 0.1 s, whose
+    /// quotient is 9.999…) keeps its last step.
     ///
     /// # Errors
     /// [`Error::NotPositive`] for a dt that is not positive and finite or a
@@ -46,7 +49,11 @@ impl TimeGrid {
         if !(duration >= 0.0 && duration.is_finite()) {
             return Err(Error::NotPositive { quantity: Quantity::Time, value: duration });
         }
-        let steps = libm::floor(duration / dt + 0.5);
+        // The quotient's rounding is a few ulps: a relative 1e-10 tells it from
+        // a step that does not fit.
+        let ratio = duration / dt;
+        let below = libm::floor(ratio);
+        let steps = if below + 1.0 - ratio <= 1e-10 * ratio.max(1.0) { below + 1.0 } else { below };
         if steps + 1.0 > Self::MAX_SAMPLES as f64 {
             return Err(Error::TooManySamples { samples: steps + 1.0, limit: Self::MAX_SAMPLES });
         }
@@ -255,5 +262,25 @@ impl<const N: usize, M: Motion> TorqueInput<N> for ComputedTorque<'_, N, M> {
             command[i] = qdd_d[i] + self.kd[i] * (qd_d[i] - qd[i]) + self.kp[i] * (q_d[i] - q[i]);
         }
         rnea_into(self.model, ws, q, qd, &command[..n], Friction::Included, tau)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::TimeGrid;
+
+    #[test]
+    fn a_grid_never_passes_its_duration_but_keeps_a_last_step_lost_to_rounding() {
+        // (duration, dt, steps): 1 / 0.6 is 1.67 steps, one of which fits;
+        // 1 / 0.1 and 0.7 / 0.1 are whole numbers but for the quotient's rounding.
+        for (duration, dt, steps) in
+            [(1.0, 0.6, 1), (1.0, 0.3, 3), (1.0, 0.1, 10), (0.7, 0.1, 7), (0.3, 0.1, 3), (1.0, 1.5, 0), (0.0, 0.1, 0)]
+        {
+            let grid = TimeGrid::new(duration, dt).unwrap();
+            assert_eq!(grid.steps, steps, "{duration} / {dt}");
+            assert!(grid.time(grid.steps) <= duration * (1.0 + 1e-12), "{duration} / {dt}");
+        }
+        let huge = TimeGrid::new(1e300, 1.0).unwrap_err();
+        assert_eq!(huge, crate::Error::TooManySamples { samples: 1e300, limit: TimeGrid::MAX_SAMPLES });
     }
 }
