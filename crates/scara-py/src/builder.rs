@@ -3,12 +3,12 @@
 //! a changed copy of a robot for parameter sweeps.
 
 use numpy::PyArray2;
-use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyAttributeError, PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use scara_core::nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scara_core::{Joint, JointType};
-use scara_io::{AnyRobot, LoadedRobot};
+use scara_io::{AnyRobot, LoadedRobot, CAPACITY};
 
 use crate::errors::core_error;
 use crate::link::PyLink;
@@ -16,7 +16,7 @@ use crate::model::{built, physical_check, rebuilt};
 use crate::names::joint_names;
 use crate::parameters::{apply_joint, apply_link, keywords, JOINT_KEYS, LINK_KEYS};
 use crate::robot::PyRobot;
-use crate::values::vector3;
+use crate::values::{a_type, vector3};
 
 /// A pose as a 4×4 homogeneous matrix.
 pub fn homogeneous<'py>(py: Python<'py>, pose: &Isometry3<f64>) -> Bound<'py, PyArray2<f64>> {
@@ -312,9 +312,12 @@ impl Prismatic {
 /// object with one as ``.A`` (spatialmath's ``SE3``).
 pub fn pose_arg(value: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Isometry3<f64>> {
     let Some(value) = value.filter(|v| !v.is_none()) else { return Ok(Isometry3::identity()) };
+    // Only a missing `.A` is no SE3: an error its property raises is the caller's to see.
     let value = match value.getattr("A") {
         Ok(a) if !value.hasattr("shape")? => a,
-        _ => value.clone(),
+        Ok(_) => value.clone(),
+        Err(err) if err.is_instance_of::<PyAttributeError>(value.py()) => value.clone(),
+        Err(err) => return Err(err),
     };
     let expected = "(4, 4): a homogeneous transform [[R, p], [0, 0, 0, 1]]";
     let (m, _) = crate::states::array_arg(&value, name, &[Some(4), Some(4)], expected)?;
@@ -355,21 +358,40 @@ pub fn robot_of_rows(
     Ok(loaded)
 }
 
+/// Calls `each(i, item)` on the items of iterable `rows` (`what` in
+/// messages: "rows", "links"), a `ValueError` once there are more than a
+/// robot may have joints ([`CAPACITY`]): an endless iterable stops there.
+pub fn each_row<'py>(
+    rows: &Bound<'py, PyAny>,
+    what: &str,
+    mut each: impl FnMut(usize, Bound<'py, PyAny>) -> PyResult<()>,
+) -> PyResult<()> {
+    for (i, item) in rows.try_iter()?.enumerate() {
+        if i == CAPACITY {
+            return Err(PyValueError::new_err(format!(
+                "{what} holds more than {CAPACITY} joints, the most a robot may have (scara.CAPACITY)"
+            )));
+        }
+        each(i, item?)?;
+    }
+    Ok(())
+}
+
 fn rows_arg(rows: &Bound<'_, PyAny>) -> PyResult<Vec<Row>> {
     let mut out = Vec::new();
-    for (i, item) in rows.try_iter()?.enumerate() {
-        let item = item?;
-        match item.cast::<PyRow>() {
-            Ok(row) => out.push(row.get().row.clone()),
-            Err(_) => {
-                let type_name = item.get_type().name().map(|n| n.to_string()).unwrap_or_default();
-                return Err(PyTypeError::new_err(format!(
-                    "row {} is a {type_name}, expected a scara.Revolute or scara.Prismatic",
-                    i + 1
-                )));
-            }
+    each_row(rows, "rows", |i, item| match item.cast::<PyRow>() {
+        Ok(row) => {
+            out.push(row.get().row.clone());
+            Ok(())
         }
-    }
+        Err(_) => {
+            Err(PyTypeError::new_err(format!(
+                "row {} is {}, expected a scara.Revolute or scara.Prismatic",
+                i + 1,
+                a_type(&item)
+            )))
+        }
+    })?;
     Ok(out)
 }
 

@@ -2,22 +2,26 @@
 //! attributes (duck-typed: scara does not import the toolbox), with its
 //! dynamics and drives.
 
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use scara_core::nalgebra::{Matrix3, Vector3};
 use scara_core::{Joint, JointType, Link};
 
-use crate::builder::{pose_arg, robot_of_rows, Convention, Row};
+use crate::builder::{each_row, pose_arg, robot_of_rows, Convention, Row};
 use crate::parameters::apply_joint;
 use crate::robot::PyRobot;
 use crate::values::{coulomb_pair, fixed, inertia, number, qlim};
 
-/// Attribute `name` of `ob`, None where it is missing.
+/// Attribute `name` of `ob`, None where it is missing (an `AttributeError`)
+/// or None. Any other exception its property raises (a `KeyboardInterrupt`,
+/// a `MemoryError`, a bug in the object) is raised: it says nothing about the
+/// robot, so no default stands in for the value.
 fn attr<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<Option<Bound<'py, PyAny>>> {
     match ob.getattr(name) {
         Ok(v) if v.is_none() => Ok(None),
         Ok(v) => Ok(Some(v)),
-        Err(_) => Ok(None),
+        Err(err) if err.is_instance_of::<PyAttributeError>(ob.py()) => Ok(None),
+        Err(err) => Err(err),
     }
 }
 
@@ -93,14 +97,14 @@ impl PyRobot {
     #[staticmethod]
     #[pyo3(signature = (robot, *, strict = false))]
     fn from_rtb(py: Python<'_>, robot: &Bound<'_, PyAny>, strict: bool) -> PyResult<Self> {
-        let links = robot
-            .getattr("links")
-            .map_err(|_| PyTypeError::new_err("from_rtb takes a Robotics Toolbox DHRobot: this object has no links"))?;
+        let links = attr(robot, "links")?
+            .ok_or_else(|| PyTypeError::new_err("from_rtb takes a Robotics Toolbox DHRobot: this object has no links"))?;
         let mdh = attr(robot, "mdh")?.map(|m| m.is_truthy()).transpose()?.unwrap_or(false);
         let mut rows = Vec::new();
-        for (i, link) in links.try_iter()?.enumerate() {
-            rows.push(link_row(&link?, i)?);
-        }
+        each_row(&links, "links", |i, link| {
+            rows.push(link_row(&link, i)?);
+            Ok(())
+        })?;
         let gravity = match attr(robot, "gravity")? {
             Some(g) => Vector3::from(fixed::<3>(&g, "gravity")?),
             None => Vector3::new(0.0, 0.0, -9.81),
