@@ -89,11 +89,41 @@ struct Pool {
 
 static POOL: AtomicPtr<Pool> = AtomicPtr::new(std::ptr::null_mut());
 
+/// The most threads a batch runs on: a batch gains nothing from more
+/// threads than cores, and making tens of thousands of them takes the
+/// process minutes (and memory) before the first state is computed.
+pub const MAX_THREADS: usize = 256;
+
 /// The threads a batch runs on: `RAYON_NUM_THREADS` if set to a positive
-/// number, else one a core.
-fn threads_wanted() -> usize {
+/// number, else one a core; at most four a core and at most [`MAX_THREADS`].
+/// With the number asked for, if it was more.
+fn threads_wanted() -> (usize, Option<usize>) {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let from_env = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse::<usize>().ok());
-    from_env.filter(|&n| n > 0).unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+    let wanted = from_env.filter(|&n| n > 0).unwrap_or(cores);
+    let most = cores.saturating_mul(4).min(MAX_THREADS);
+    if wanted > most {
+        (most, Some(wanted))
+    } else {
+        (wanted, None)
+    }
+}
+
+/// A `RuntimeWarning`, once a process, if `RAYON_NUM_THREADS` asks for more
+/// threads than a batch runs on (see [`threads_wanted`]); the error of a
+/// warning filter that makes it one.
+pub fn warn_thread_cap(py: pyo3::Python<'_>) -> pyo3::PyResult<()> {
+    static WARNED: AtomicUsize = AtomicUsize::new(0);
+    let (threads, Some(asked)) = threads_wanted() else { return Ok(()) };
+    if WARNED.swap(1, Ordering::Relaxed) != 0 {
+        return Ok(());
+    }
+    let message = format!(
+        "RAYON_NUM_THREADS is {asked}: scara's batches run on {threads} threads at most \
+         (four a core, at most {MAX_THREADS})"
+    );
+    let category = py.get_type::<pyo3::exceptions::PyRuntimeWarning>();
+    pyo3::PyErr::warn(py, category.as_any(), &std::ffi::CString::new(message).unwrap_or_default(), 1)
 }
 
 /// This process's thread pool, made on first use, of one thread fewer than
@@ -107,7 +137,7 @@ fn pool() -> Option<&'static rayon::ThreadPool> {
         return Some(&made.pool);
     }
     // The calling thread works beside the pool's: one fewer than the threads wanted.
-    let helpers = threads_wanted().checked_sub(1).filter(|&h| h > 0)?;
+    let helpers = threads_wanted().0.checked_sub(1).filter(|&h| h > 0)?;
     let pool =
         rayon::ThreadPoolBuilder::new().num_threads(helpers).thread_name(|i| format!("scara-{i}")).build().ok()?;
     let fresh = Box::into_raw(Box::new(Pool { pid, pool }));
@@ -185,8 +215,10 @@ where
     let pool = if n >= parallel_from.max(2) { pool() } else { None };
     // The pool's threads and the caller.
     let threads = pool.map_or(1, |p| p.current_num_threads() + 1);
-    // The first block is small; later ones are sized by how long the last one took.
-    let mut block = (threads * 16).clamp(1, n);
+    // The first block is one state a thread, whatever a state costs (a
+    // 64-joint Euler-Lagrange state takes milliseconds, an RNEA state a
+    // microsecond); later ones are sized by how long the last one took.
+    let mut block = threads.clamp(1, n);
     let mut first = 0;
     while first < n {
         let count = block.min(n - first);

@@ -11,6 +11,7 @@
 //! no thread pool; whatever it does not handle goes the general way, which
 //! raises the errors.
 
+use std::ops::Range;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use numpy::ndarray::IxDyn;
@@ -20,7 +21,7 @@ use pyo3::types::{PyFloat, PyTuple};
 use scara_core::{Error as CoreError, Quantity};
 use scara_io::{AnyRobot, LoadedRobot};
 
-use crate::batch::{run_chunks, with_scratch, Inputs, Scratch};
+use crate::batch::{run_chunks, warn_thread_cap, with_scratch, Inputs, Scratch};
 use crate::errors::{core_error, error, internal_error, non_finite_sentence, numerical_error, shape_text, Kind};
 use crate::limits::{self, SignalClock};
 use crate::out::OutArg;
@@ -199,10 +200,19 @@ struct Call<'py, const K: usize> {
 }
 
 impl<'py, const K: usize> Call<'py, K> {
-    /// Reads the arguments `args` (each of shape `(dof,)` or `(N, dof)`).
-    fn new(py: Python<'py>, model: &LoadedRobot, args: [(&Bound<'py, PyAny>, &str); K]) -> PyResult<Self> {
+    /// Reads the arguments `args` (each of shape `(dof,)` or `(N, dof)`),
+    /// through a copy where one overlaps `out`'s memory `out_bounds`.
+    fn new(
+        py: Python<'py>,
+        model: &LoadedRobot,
+        args: [(&Bound<'py, PyAny>, &str); K],
+        out_bounds: Option<&Range<usize>>,
+    ) -> PyResult<Self> {
         let dof = model.robot.dof();
-        let parsed = args.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
+        let parsed = args
+            .iter()
+            .map(|(ob, name)| state_arg(ob, name, &[dof])?.apart_from(py, name, out_bounds))
+            .collect::<PyResult<Vec<_>>>()?;
         let named: Vec<(&StateArg<'_>, &str)> = parsed.iter().zip(args.iter().map(|(_, name)| *name)).collect();
         let batch = common_batch(py, &named, dof)?;
         // A batch's values are checked chunk by chunk as they are computed,
@@ -274,6 +284,9 @@ impl<'py, const K: usize> Call<'py, K> {
         if stride == 0 {
             // No chunk holds a state to check.
             self.check_finite(py, model, |_| true)?;
+        }
+        if self.batch.is_some_and(|n| n >= parallel_from) {
+            warn_thread_cap(py)?;
         }
         let outcome = if self.batch.is_some() { py.detach(all) } else { all() };
         if matches!(outcome, Ok(Err(_))) {
@@ -382,7 +395,7 @@ where
         return Ok(result);
     }
     check_result_size(py, &args, per_state)?;
-    let call = Call::new(py, model, args)?;
+    let call = Call::new(py, model, args, out.as_ref().and_then(OutArg::bounds).as_ref())?;
     let mut result = Destination::new(py, call.batch, per_state, out.as_mut())?;
     call.run(py, model, result.values(py)?, &[(output, per_state.iter().product())], parallel_from, kernel)?;
     Ok(result.finish(py))
@@ -553,7 +566,7 @@ where
     F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
     check_result_size(py, &args, &[parts.iter().map(|(shape, _)| shape.iter().product::<usize>()).sum(), 2])?;
-    let call = Call::new(py, model, args)?;
+    let call = Call::new(py, model, args, None)?;
     let sizes = parts.map(|(shape, _)| shape.iter().product::<usize>());
     let stride: usize = sizes.iter().sum();
     let n = call.batch.unwrap_or(1);

@@ -2,11 +2,13 @@
 //! (`with_payload`) and the wrenches of `rnea`'s `tool_wrench` and
 //! `link_wrenches` arguments.
 
+use std::ops::Range;
+
 use pyo3::prelude::*;
 use scara_core::nalgebra::Vector3;
 use scara_core::{Link, Wrenches};
 
-use crate::errors::{dimension_error, numerical_error};
+use crate::errors::{dimension_error, numerical_error, shape_text};
 use crate::robot::PyRobot;
 use crate::states::{state_arg, StateArg};
 
@@ -19,7 +21,8 @@ pub struct WrenchArgs<'py> {
 
 impl<'py> WrenchArgs<'py> {
     /// Reads `tool_wrench` ((6,) or (N, 6)) and `link_wrenches` ((dof, 6) or
-    /// (N, dof, 6)); `states` is the batch of the state arguments.
+    /// (N, dof, 6)); `states` is the batch of the state arguments. One that
+    /// shares memory with `out` (its bytes `out_bounds`) is read through a copy.
     pub fn new(
         py: Python<'py>,
         tool: Option<&Bound<'py, PyAny>>,
@@ -27,17 +30,20 @@ impl<'py> WrenchArgs<'py> {
         dof: usize,
         states: Option<usize>,
         joint_names: &[String],
+        out_bounds: Option<&Range<usize>>,
     ) -> PyResult<Option<Self>> {
         let read = |ob: Option<&Bound<'py, PyAny>>, name: &str, per: &[usize]| -> PyResult<Option<StateArg<'py>>> {
             let Some(ob) = ob.filter(|o| !o.is_none()) else { return Ok(None) };
-            let arg = state_arg(ob, name, per)?;
+            let arg = state_arg(ob, name, per)?.apart_from(py, name, out_bounds)?;
             if arg.batch.is_some() && arg.batch != states {
                 let mut shape: Vec<usize> = arg.batch.into_iter().collect();
                 shape.extend(per);
-                let per_text: Vec<String> = per.iter().map(|n| n.to_string()).collect();
                 let expected = match states {
-                    Some(n) => format!("({}) or ({n}, {}) like the states", per_text.join(", "), per_text.join(", ")),
-                    None => format!("({}) for one state", per_text.join(", ")),
+                    Some(n) => {
+                        let batch: Vec<usize> = std::iter::once(n).chain(per.iter().copied()).collect();
+                        format!("{} or {} like the states", shape_text(per), shape_text(&batch))
+                    }
+                    None => format!("{} for one state", shape_text(per)),
                 };
                 return Err(dimension_error(py, name, &expected, &shape));
             }

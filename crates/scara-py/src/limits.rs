@@ -12,8 +12,8 @@ use crate::errors::memory_error;
 /// A long call looks for signals (Ctrl-C) at least this often.
 pub const SIGNAL_INTERVAL: Duration = Duration::from_millis(50);
 
-/// Runs over time look for signals every this many samples.
-pub const SIGNAL_SAMPLES: usize = 2048;
+/// A copy of values looks for signals every this many values (a few ms).
+pub const SIGNAL_VALUES: usize = 1 << 20;
 
 /// The machine's physical memory, bytes (as the OS reports it to Python's
 /// `os.sysconf`), or `isize::MAX` where it cannot say.

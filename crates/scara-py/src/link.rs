@@ -109,7 +109,7 @@ fn size_arg(value: f64, name: &str, shape: &str) -> PyResult<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(PyValueError::new_err(format!("{shape}: {name} is {value}, expected a length in m, zero or positive")))
+        Err(PyValueError::new_err(format!("{shape}: {name} is {}, expected a length in m, zero or positive", scara_io::short_number(value))))
     }
 }
 

@@ -5,7 +5,10 @@
 //! It is borrowed for writing before the state arguments are read, so that
 //! an argument that is `out` itself, or shares memory with it, is read
 //! through a copy (as any array borrowed for writing is, see
-//! `states::float_array`): the result is the same as without `out`.
+//! `states::float_array`, and any whose bytes overlap `out`'s, see
+//! `StateArg::apart_from`): the result is the same as without `out`.
+
+use std::ops::Range;
 
 use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_ARRAY_WRITEABLE};
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadwriteArrayDyn, PyUntypedArray, PyUntypedArrayMethods};
@@ -13,7 +16,14 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::errors::{dimension_error, shape_text};
-use crate::states::array_flags;
+use crate::states::{array_flags, memory_bounds};
+use crate::values::a_type;
+
+/// The bytes argument `out` spans, if it is an array: what an argument read
+/// before `out` is borrowed must not share.
+pub fn bounds_of(out: Option<&Bound<'_, PyAny>>) -> Option<Range<usize>> {
+    out.and_then(|ob| ob.cast::<PyUntypedArray>().ok()).and_then(memory_bounds)
+}
 
 /// A caller's `out` array, borrowed for writing.
 pub struct OutArg<'py> {
@@ -40,8 +50,7 @@ impl<'py> OutArg<'py> {
             )
         };
         let Ok(untyped) = ob.cast::<PyUntypedArray>() else {
-            let type_name = ob.get_type().name().map(|n| n.to_string()).unwrap_or_default();
-            return Err(PyTypeError::new_err(format!("{}; it is a {type_name}", must())));
+            return Err(PyTypeError::new_err(format!("{}; it is {}", must(), a_type(ob))));
         };
         let Ok(array) = untyped.cast::<PyArrayDyn<f64>>() else {
             let dtype = untyped.dtype().str().map(|s| s.to_string()).unwrap_or_default();
@@ -73,6 +82,11 @@ impl<'py> OutArg<'py> {
         }
         let expected = format!("{}, the result's shape", shape_text(shape));
         Err(dimension_error(py, "out", &expected, self.array.shape()))
+    }
+
+    /// The bytes its values span, to tell an argument that shares them.
+    pub fn bounds(&self) -> Option<Range<usize>> {
+        memory_bounds(self.array.as_untyped())
     }
 
     /// Its values, to be written, in C order.

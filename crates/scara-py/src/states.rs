@@ -3,8 +3,10 @@
 //! takes, seen as contiguous float64 rows.
 
 use std::ffi::c_int;
+use std::ops::Range;
 
 use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_TYPES};
+use numpy::ndarray::ArrayViewD;
 use numpy::{
     AllowTypeChange, PyArrayDescrMethods, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArrayDyn,
     PyUntypedArray, PyUntypedArrayMethods,
@@ -22,6 +24,27 @@ enum Data<'py> {
     Owned(Vec<f64>),
 }
 
+/// The bytes `[start, end)` an array's values lie in, from its data pointer,
+/// shape and strides (the bounds NumPy's `may_share_memory` compares); `None`
+/// for an array of no values.
+pub fn memory_bounds(array: &Bound<'_, PyUntypedArray>) -> Option<Range<usize>> {
+    if array.is_empty() {
+        return None;
+    }
+    // SAFETY: the pointer is that of a live NumPy array object; only its data pointer is read.
+    let data = unsafe { (*numpy::npyffi::_PyArray_GET_ITEM_DATA(array.as_array_ptr())).data } as usize;
+    let (mut start, mut end) = (data, data.saturating_add(array.dtype().itemsize()));
+    for (&n, &stride) in array.shape().iter().zip(array.strides()) {
+        let reach = stride.unsigned_abs().saturating_mul(n - 1);
+        if stride < 0 {
+            start = start.saturating_sub(reach);
+        } else {
+            end = end.saturating_add(reach);
+        }
+    }
+    Some(start..end)
+}
+
 /// One argument: its values in C order and how many states it holds.
 pub struct StateArg<'py> {
     data: Data<'py>,
@@ -37,6 +60,23 @@ impl StateArg<'_> {
             Data::Borrowed(array) => array.as_slice().unwrap_or(&[]),
             Data::Owned(values) => values,
         }
+    }
+
+    /// The argument read through a copy if its memory overlaps `bounds`
+    /// (those of an `out` array about to be written while it is read). NumPy's
+    /// borrow registry sees an overlap only between views of one base
+    /// object; two arrays over one buffer (`numpy.frombuffer`, a view of a
+    /// view's base) are compared here by the bytes they span.
+    pub fn apart_from(self, py: Python<'_>, name: &str, bounds: Option<&Range<usize>>) -> PyResult<Self> {
+        let Data::Borrowed(array) = &self.data else { return Ok(self) };
+        let overlaps = |b: &Range<usize>| {
+            memory_bounds(array.as_untyped()).is_some_and(|mine| mine.start < b.end && b.start < mine.end)
+        };
+        if !bounds.is_some_and(overlaps) {
+            return Ok(self);
+        }
+        let values = copied(py, name, array.as_array())?;
+        Ok(StateArg { data: Data::Owned(values), batch: self.batch })
     }
 }
 
@@ -60,10 +100,16 @@ fn check_real(array: &Bound<'_, PyUntypedArray>, name: &str) -> PyResult<()> {
 }
 
 /// The values of `array` in C order, copied, or a `MemoryError` if they
-/// cannot be (a broadcast view can be far larger than its memory).
-fn copied(py: Python<'_>, name: &str, array: &PyReadonlyArrayDyn<'_, f64>) -> PyResult<Vec<f64>> {
-    let mut values = limits::vec_with_capacity(py, || format!("a copy of {name}"), array.len())?;
-    values.extend(array.as_array().iter().copied());
+/// cannot be (a broadcast view can be far larger than its memory). A large
+/// copy looks for Ctrl-C as it goes: a broadcast view of 10⁸ states takes
+/// seconds.
+fn copied(py: Python<'_>, name: &str, view: ArrayViewD<'_, f64>) -> PyResult<Vec<f64>> {
+    let mut values = limits::vec_with_capacity(py, || format!("a copy of {name}"), view.len())?;
+    let mut rest = view.iter().copied();
+    while values.len() < view.len() {
+        values.extend(rest.by_ref().take(limits::SIGNAL_VALUES));
+        py.check_signals()?;
+    }
     Ok(values)
 }
 
@@ -88,8 +134,10 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>,
     };
     // An array on an unaligned buffer (as a pickle or a cluster's messages
     // can give) cannot be read in place: NumPy copies it to aligned memory.
+    // NumPy's own copy (`numpy.array`, a base-class array): a subclass's `copy`
+    // may return anything, itself included.
     if !is_aligned(&array) {
-        array = array.call_method0("copy")?.cast_into::<PyUntypedArray>()?;
+        array = py.import("numpy")?.getattr("array")?.call1((&array,))?.cast_into::<PyUntypedArray>()?;
     }
     check_real(&array, name)?;
     let readonly = match array.cast::<PyArrayDyn<f64>>() {
@@ -97,10 +145,11 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>,
             Ok(readonly) => readonly,
             // Borrowed mutably elsewhere in Rust: read a copy.
             Err(_) => {
-                let shape = array.shape().to_vec();
-                let mut values = limits::vec_with_capacity(py, || format!("a copy of {name}"), array.len())?;
-                values.extend(array.to_owned_array().iter().copied());
-                return Ok((shape, Data::Owned(values)));
+                // SAFETY: the memory is a live array's; a writer elsewhere (this
+                // call's `out`, or another thread's call without the GIL) makes
+                // the values those of the moment, as NumPy's own copy would.
+                let values = copied(py, name, unsafe { array.as_array() })?;
+                return Ok((array.shape().to_vec(), Data::Owned(values)));
             }
         },
         Err(_) => array.as_any().extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>()?.clone(),
@@ -109,7 +158,7 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>,
     if readonly.is_c_contiguous() {
         Ok((shape, Data::Borrowed(readonly)))
     } else {
-        let values = copied(py, name, &readonly)?;
+        let values = copied(py, name, readonly.as_array())?;
         Ok((shape, Data::Owned(values)))
     }
 }

@@ -115,8 +115,7 @@ impl ComputedTorque {
         let mut spec = made(py, TorqueSpec::computed(motion, kp, kd))?;
         if let Some(m) = model.filter(|m| !m.is_none()) {
             let Ok(robot) = m.cast::<PyRobot>() else {
-                let type_name = m.get_type().name().map(|n| n.to_string()).unwrap_or_default();
-                let message = format!("model must be a scara.Robot or None, not {type_name}");
+                let message = format!("model must be a scara.Robot or None, not {}", crate::values::a_type(&m));
                 return Err(pyo3::exceptions::PyTypeError::new_err(message));
             };
             spec = made(py, spec.with_model(robot.get().model().robot.clone()))?;

@@ -2,7 +2,7 @@
 //! of its three forms, Coulomb pairs and position limits, each read with an
 //! error that names it.
 
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use scara_core::nalgebra::{Matrix3, Vector3};
 use scara_core::Link;
@@ -10,11 +10,22 @@ use scara_core::Link;
 use crate::errors::dimension_error;
 use crate::states::array_arg;
 
-/// A float argument.
+/// The type of `ob` as a message names it, with its article: "an int", "a str".
+pub fn a_type(ob: &Bound<'_, PyAny>) -> String {
+    let name = ob.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+    let article = if name.starts_with(['a', 'e', 'i', 'o', 'u', 'A', 'E', 'I', 'O', 'U']) { "an" } else { "a" };
+    format!("{article} {name}")
+}
+
+/// A float argument: a `ValueError` for an int too large for a float (10**400), a
+/// `TypeError` for what is no number.
 pub fn number(value: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
-    value.extract::<f64>().map_err(|_| {
-        let type_name = value.get_type().name().map(|n| n.to_string()).unwrap_or_default();
-        PyTypeError::new_err(format!("{name} is a {type_name}, expected a number"))
+    value.extract::<f64>().map_err(|err| {
+        if err.is_instance_of::<PyOverflowError>(value.py()) {
+            PyValueError::new_err(format!("{name} is an int too large for a float (at most about 1.8e308)"))
+        } else {
+            PyTypeError::new_err(format!("{name} is {}, expected a number", a_type(value)))
+        }
     })
 }
 
