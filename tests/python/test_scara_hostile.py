@@ -421,3 +421,39 @@ def test_huge_numbers_in_messages_are_short(seed, call, text):
         call(seed)
     message = str(raised.value)
     assert text in message and len(message) < 300
+
+
+@pytest.mark.parametrize("make", [lambda v: scara.Revolute(coulomb=v), lambda v: scara.Revolute(qlim=v),
+                                  lambda v: scara.Revolute(inertia=v), lambda v: scara.Robot.seed_scara().rnea(v, v, v)],
+                         ids=["coulomb", "qlim", "inertia", "q"])
+def test_a_list_with_an_int_too_large_for_a_float_is_called_so(make):
+    with pytest.raises(ValueError, match="holds an int too large for a float"):
+        make([0.0, 10**400, 0.0])
+
+
+def test_a_joint_index_past_any_int_is_out_of_range_not_of_the_wrong_type(seed):
+    with pytest.raises(IndexError, match="joint 1000000000000000000000000000000 is out of range"):
+        seed.replace_link(10**30, mass=1.0)
+    with pytest.raises(IndexError, match="joint -4 is out of range"):
+        seed.replace_link(-4, mass=1.0)
+    assert seed.replace_link(np.int64(1), mass=2.0).joints[1].link.mass == 2.0
+    with pytest.raises(TypeError, match="a joint is an int index or a joint name"):
+        seed.replace_link(1.5, mass=1.0)
+
+
+def test_a_controller_model_of_other_joints_is_named_as_the_model(seed, puma):
+    with pytest.raises(scara.DimensionError, match="model has 6 joints, but the motion drives 3") as raised:
+        scara.ComputedTorque(seed.motion, kp=1.0, kd=1.0, model=puma)
+    assert raised.value.quantity == "model" and raised.value.found == (6,)
+
+
+@pytest.mark.parametrize("call", [
+    lambda r: r.simulate([0] * 3, [0] * 3, 1.0, 0.1, integrator="x" * 10_000),
+    lambda r: r.prescribed(r.motion, 1.0, 0.1, methods="x" * 10_000),
+    lambda r: scara.Waypoints([0, 1], np.zeros((2, 3)), interpolation="x" * 10_000),
+    lambda r: scara.rod(1.0, 1.0, axis="x" * 10_000),
+], ids=["integrator", "methods", "interpolation", "axis"])
+def test_a_long_wrong_word_is_quoted_short(seed, call):
+    with pytest.raises(ValueError) as raised:
+        call(seed)
+    assert len(str(raised.value)) < 400 and "xxx…" in str(raised.value)

@@ -319,9 +319,9 @@ pub fn escape_controls(text: &str) -> std::borrow::Cow<'_, str> {
     )
 }
 
-/// A word of the file (a name, a key, a cell) as a message quotes it: in
-/// double quotes, control characters escaped, cut to a bounded length.
-pub(crate) fn quote(word: &str) -> String {
+/// A word of the file (a name, a key, a cell) or of an argument as a message
+/// quotes it: in double quotes, control characters escaped, cut to a bounded length.
+pub fn quote(word: &str) -> String {
     format!("\"{}\"", shorten(&word.replace('\\', "\\\\").replace('"', "\\\"")))
 }
 

@@ -62,7 +62,7 @@ mod urdf;
 mod write;
 
 pub use error::{
-    core_error_message, escape_controls, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,
+    core_error_message, escape_controls, quote, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,
 };
 pub use file::{read_recording, MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};

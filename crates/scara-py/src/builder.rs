@@ -5,7 +5,7 @@
 use numpy::PyArray2;
 use pyo3::exceptions::{PyAttributeError, PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyInt};
 use scara_core::nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scara_core::{Joint, JointType};
 use scara_io::{AnyRobot, LoadedRobot, CAPACITY};
@@ -384,13 +384,11 @@ fn rows_arg(rows: &Bound<'_, PyAny>) -> PyResult<Vec<Row>> {
             out.push(row.get().row.clone());
             Ok(())
         }
-        Err(_) => {
-            Err(PyTypeError::new_err(format!(
-                "row {} is {}, expected a scara.Revolute or scara.Prismatic",
-                i + 1,
-                a_type(&item)
-            )))
-        }
+        Err(_) => Err(PyTypeError::new_err(format!(
+            "row {} is {}, expected a scara.Revolute or scara.Prismatic",
+            i + 1,
+            a_type(&item)
+        ))),
     })?;
     Ok(out)
 }
@@ -403,10 +401,17 @@ pub fn joint_arg(loaded: &LoadedRobot, joint: &Bound<'_, PyAny>) -> PyResult<usi
             PyValueError::new_err(format!("no joint is named {name:?}; the joints: {}", loaded.joint_names.join(", ")))
         });
     }
-    let i: isize = joint.extract().map_err(|_| PyTypeError::new_err("a joint is an int index or a joint name"))?;
+    let out_of_range = |i: &dyn std::fmt::Display| {
+        PyIndexError::new_err(format!("joint {i} is out of range for a robot of {dof} joints"))
+    };
+    if !joint.is_instance_of::<PyInt>() && joint.call_method0("__index__").is_err() {
+        return Err(PyTypeError::new_err("a joint is an int index or a joint name"));
+    }
+    // An int past isize (10**30) is out of range, not of the wrong type.
+    let Ok(i) = joint.extract::<isize>() else { return Err(out_of_range(joint)) };
     let k = if i < 0 { i + dof as isize } else { i };
     if k < 0 || k >= dof as isize {
-        return Err(PyIndexError::new_err(format!("joint {i} is out of range for a robot of {dof} joints")));
+        return Err(out_of_range(&i));
     }
     Ok(k as usize)
 }

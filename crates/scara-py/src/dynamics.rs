@@ -16,9 +16,9 @@ use crate::compute::{
 };
 use crate::errors::core_error;
 use crate::external::WrenchArgs;
-use crate::out::bounds_of;
 use crate::layout::transpose_square;
 use crate::model::{forward_method, friction_switch};
+use crate::out::bounds_of;
 use crate::robot::PyRobot;
 use crate::states::{common_batch, state_arg};
 
@@ -78,7 +78,15 @@ impl PyRobot {
                     states.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
                 common_batch(py, &parsed.iter().zip(["q", "qd", "qdd"]).collect::<Vec<_>>(), dof)?
             };
-            let args = WrenchArgs::new(py, tool_wrench, link_wrenches, dof, batch, &model.joint_names, bounds_of(out).as_ref())?;
+            let args = WrenchArgs::new(
+                py,
+                tool_wrench,
+                link_wrenches,
+                dof,
+                batch,
+                &model.joint_names,
+                bounds_of(out).as_ref(),
+            )?;
             let wrenches = args.as_ref().map(WrenchArgs::rows);
             return compute_chunks(
                 py,

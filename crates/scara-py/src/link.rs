@@ -101,7 +101,9 @@ fn axis_arg(axis: &str) -> PyResult<Axis> {
         "x" => Ok(Axis::X),
         "y" => Ok(Axis::Y),
         "z" => Ok(Axis::Z),
-        other => Err(PyValueError::new_err(format!("axis is {other:?}, expected \"x\", \"y\" or \"z\""))),
+        other => {
+            Err(PyValueError::new_err(format!("axis is {}, expected \"x\", \"y\" or \"z\"", scara_io::quote(other))))
+        }
     }
 }
 
@@ -109,7 +111,10 @@ fn size_arg(value: f64, name: &str, shape: &str) -> PyResult<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(PyValueError::new_err(format!("{shape}: {name} is {}, expected a length in m, zero or positive", scara_io::short_number(value))))
+        Err(PyValueError::new_err(format!(
+            "{shape}: {name} is {}, expected a length in m, zero or positive",
+            scara_io::short_number(value)
+        )))
     }
 }
 

@@ -76,7 +76,8 @@ pub fn sample_with<'py>(
         catch_unwind(AssertUnwindSafe(|| {
             let mut clock = SignalClock::new();
             let block = SAMPLE_BLOCK * dof.max(1);
-            let blocks = ts.chunks(SAMPLE_BLOCK).zip(q.chunks_mut(block).zip(qd.chunks_mut(block).zip(qdd.chunks_mut(block))));
+            let blocks =
+                ts.chunks(SAMPLE_BLOCK).zip(q.chunks_mut(block).zip(qd.chunks_mut(block).zip(qdd.chunks_mut(block))));
             for (times, (q, (qd, qdd))) in blocks {
                 clock.check().map_err(Err)?;
                 rows(times, q, qd, qdd).map_err(Ok)?;
@@ -258,7 +259,7 @@ impl Waypoints {
             "quintic" => Interpolation::Quintic,
             "cubic" => Interpolation::Cubic,
             other => {
-                let message = format!("interpolation is {other:?}, expected \"quintic\" or \"cubic\"");
+                let message = format!("interpolation is {}, expected \"quintic\" or \"cubic\"", scara_io::quote(other));
                 return Err(motion_error(py, "interpolation", message));
             }
         };

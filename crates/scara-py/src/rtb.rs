@@ -97,8 +97,9 @@ impl PyRobot {
     #[staticmethod]
     #[pyo3(signature = (robot, *, strict = false))]
     fn from_rtb(py: Python<'_>, robot: &Bound<'_, PyAny>, strict: bool) -> PyResult<Self> {
-        let links = attr(robot, "links")?
-            .ok_or_else(|| PyTypeError::new_err("from_rtb takes a Robotics Toolbox DHRobot: this object has no links"))?;
+        let links = attr(robot, "links")?.ok_or_else(|| {
+            PyTypeError::new_err("from_rtb takes a Robotics Toolbox DHRobot: this object has no links")
+        })?;
         let mdh = attr(robot, "mdh")?.map(|m| m.is_truthy()).transpose()?.unwrap_or(false);
         let mut rows = Vec::new();
         each_row(&links, "links", |i, link| {

@@ -9,7 +9,7 @@ use std::sync::{Mutex, PoisonError};
 use pyo3::prelude::*;
 use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid, TorqueInput};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult, Workspace};
-use scara_io::{short_number, LoadedRobot, MotionSpec, TorqueSpec};
+use scara_io::{quote, short_number, LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, motion_error};
@@ -72,7 +72,8 @@ impl PyRobot {
             "all" => true,
             other => {
                 return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                    "methods is {other:?}, expected \"rnea\" (RNEA alone) or \"all\" (Euler-Lagrange and the closed form beside it)"
+                    "methods is {}, expected \"rnea\" (RNEA alone) or \"all\" (Euler-Lagrange and the closed form beside it)",
+                    quote(other)
                 )))
             }
         };
@@ -216,9 +217,11 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
         CoreError::NotPositive { quantity: Quantity::Step, .. } => {
             motion_error(py, "dt", format!("dt is {} s, but must be positive and finite", short_number(dt)))
         }
-        CoreError::NotPositive { .. } => {
-            motion_error(py, "duration", format!("duration is {} s, but must be zero or positive and finite", short_number(duration)))
-        }
+        CoreError::NotPositive { .. } => motion_error(
+            py,
+            "duration",
+            format!("duration is {} s, but must be zero or positive and finite", short_number(duration)),
+        ),
         CoreError::TooManySamples { samples, limit } => motion_error(
             py,
             "dt",
@@ -321,12 +324,17 @@ fn detached<T: Send>(
 fn check_motion_dof(py: Python<'_>, motion: &MotionSpec, dof: usize, what: &str) -> PyResult<()> {
     if motion.dof() != dof {
         let message = format!("{what} drives {} joints, but the robot has {dof}", motion.dof());
-        let err = dimension_error(py, what, &format!("{dof} joints"), &[motion.dof()]);
-        let value = err.value(py);
-        let _ = value.setattr("args", (message,));
-        return Err(err);
+        return Err(joint_count_error(py, what, message, dof, motion.dof()));
     }
     Ok(())
+}
+
+/// The `DimensionError` of argument `what` that has `found` joints where
+/// `dof` are wanted, worded by `message`.
+pub fn joint_count_error(py: Python<'_>, what: &str, message: String, dof: usize, found: usize) -> PyErr {
+    let err = dimension_error(py, what, &format!("{dof} joints"), &[found]);
+    let _ = err.value(py).setattr("args", (message,));
+    err
 }
 
 /// The torque input of a run of a robot of `dof` joints: None (zero), a
@@ -367,7 +375,11 @@ fn integrator_arg(py: Python<'_>, name: &str, rtol: Option<f64>, atol: Option<f6
         "dopri" => {
             for (value, what) in [(rtol, "rtol"), (atol, "atol")] {
                 if !(value.is_finite() && value > 0.0) {
-                    return Err(motion_error(py, what, format!("{what} is {}, but must be positive", short_number(value))));
+                    return Err(motion_error(
+                        py,
+                        what,
+                        format!("{what} is {}, but must be positive", short_number(value)),
+                    ));
                 }
             }
             Ok(Integrator::DormandPrince { rtol, atol })
@@ -375,7 +387,10 @@ fn integrator_arg(py: Python<'_>, name: &str, rtol: Option<f64>, atol: Option<f6
         other => Err(motion_error(
             py,
             "integrator",
-            format!("integrator is {other:?}, expected \"rk4\", \"euler\" (semi-implicit) or \"dopri\" (Dormand-Prince 5(4))"),
+            format!(
+                "integrator is {}, expected \"rk4\", \"euler\" (semi-implicit) or \"dopri\" (Dormand-Prince 5(4))",
+                quote(other)
+            ),
         )),
     }
 }

@@ -5,13 +5,13 @@
 use std::ffi::c_int;
 use std::ops::Range;
 
-use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_TYPES};
 use numpy::ndarray::ArrayViewD;
+use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_TYPES};
 use numpy::{
     AllowTypeChange, PyArrayDescrMethods, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArrayDyn,
     PyUntypedArray, PyUntypedArrayMethods,
 };
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::errors::{dimension_error, shape_text};
@@ -88,6 +88,15 @@ fn check_real(array: &Bound<'_, PyUntypedArray>, name: &str) -> PyResult<()> {
     let what = match dtype.kind() {
         b'b' | b'i' | b'u' | b'f' => return Ok(()),
         b'c' => "complex numbers",
+        // NumPy keeps an int too large for a float as a Python object.
+        b'O' if array
+            .call_method1("astype", ("float64",))
+            .is_err_and(|e| e.is_instance_of::<PyOverflowError>(array.py())) =>
+        {
+            return Err(PyValueError::new_err(format!(
+                "{name} holds an int too large for a float (at most about 1.8e308)"
+            )));
+        }
         b'O' => "Python objects (dtype object: a list of mixed types, or with None)",
         // Text is a value error, as NumPy's conversion of it is.
         b'U' | b'S' => {

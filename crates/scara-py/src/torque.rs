@@ -11,6 +11,7 @@ use scara_io::{AnyRobot, LoadedRobot, MotionSpec, SourceFormat, TorqueSpec};
 use crate::errors::{input_error, made};
 use crate::motion::{motion_arg, Motion};
 use crate::robot::PyRobot;
+use crate::simulation::joint_count_error;
 use crate::states::{array_arg, rows, times};
 
 /// A recorded torque series as the input of ``Robot.simulate``: τ between
@@ -115,10 +116,16 @@ impl ComputedTorque {
         let mut spec = made(py, TorqueSpec::computed(motion, kp, kd))?;
         if let Some(m) = model.filter(|m| !m.is_none()) {
             let Ok(robot) = m.cast::<PyRobot>() else {
-                let message = format!("model must be a scara.Robot or None, not {}", crate::values::a_type(&m));
+                let message = format!("model must be a scara.Robot or None, not {}", crate::values::a_type(m));
                 return Err(pyo3::exceptions::PyTypeError::new_err(message));
             };
-            spec = made(py, spec.with_model(robot.get().model().robot.clone()))?;
+            let model = robot.get().model();
+            let (found, dof) = (model.robot.dof(), spec.dof().unwrap_or(0));
+            if found != dof {
+                let message = format!("model has {found} joints, but the motion drives {dof}");
+                return Err(joint_count_error(py, "model", message, dof, found));
+            }
+            spec = made(py, spec.with_model(model.robot.clone()))?;
         }
         Ok(ComputedTorque { spec })
     }
