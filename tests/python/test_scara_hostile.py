@@ -457,3 +457,18 @@ def test_a_long_wrong_word_is_quoted_short(seed, call):
     with pytest.raises(ValueError) as raised:
         call(seed)
     assert len(str(raised.value)) < 400 and "xxx…" in str(raised.value)
+
+
+def test_a_motion_of_no_joints_still_refuses_a_time_that_is_not_finite():
+    motion = scara.ConstantAcceleration([], [], [])
+    assert motion.sample([0.0, 1.0])[0].shape == (2, 0)
+    with pytest.raises(scara.MotionError, match="t is not a finite number"):
+        motion.sample([0.0, float("nan")])
+
+
+@posix
+def test_ctrl_c_interrupts_the_samples_of_a_long_series():
+    # An excitation's Fourier series at 10⁶ times: seconds of sampling.
+    excitation = scara.excitation(scara.Robot.seed_scara(), period=2.0, harmonics=10, seed=1, evaluations=50)
+    t = np.linspace(0.0, 10.0, 1_000_000)
+    assert interrupted_after(0.3, lambda: excitation.sample(t)) < 1.0

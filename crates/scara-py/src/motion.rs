@@ -75,16 +75,11 @@ pub fn sample_with<'py>(
     let sampled = py.detach(|| {
         catch_unwind(AssertUnwindSafe(|| {
             let mut clock = SignalClock::new();
-            let block = SAMPLE_BLOCK * dof.max(1);
-            let blocks =
-                ts.chunks(SAMPLE_BLOCK).zip(q.chunks_mut(block).zip(qd.chunks_mut(block).zip(qdd.chunks_mut(block))));
-            for (times, (q, (qd, qdd))) in blocks {
+            for (b, times) in ts.chunks(SAMPLE_BLOCK).enumerate() {
                 clock.check().map_err(Err)?;
-                rows(times, q, qd, qdd).map_err(Ok)?;
-            }
-            // No times: the rows' own checks, of nothing.
-            if ts.is_empty() {
-                rows(&ts, &mut q, &mut qd, &mut qdd).map_err(Ok)?;
+                let first = b * SAMPLE_BLOCK;
+                let at = first * dof..(first + times.len()) * dof;
+                rows(times, &mut q[at.clone()], &mut qd[at.clone()], &mut qdd[at]).map_err(Ok)?;
             }
             Ok::<(), Result<scara_core::Error, PyErr>>(())
         }))
