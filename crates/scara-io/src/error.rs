@@ -323,9 +323,9 @@ pub fn escape_controls(text: &str) -> std::borrow::Cow<'_, str> {
     )
 }
 
-/// A word of the file (a name, a key, a cell) as a message quotes it: in
-/// double quotes, control characters escaped, cut to a bounded length.
-pub(crate) fn quote(word: &str) -> String {
+/// A word of the file (a name, a key, a cell) or of an argument as a message
+/// quotes it: in double quotes, control characters escaped, cut to a bounded length.
+pub fn quote(word: &str) -> String {
     format!("\"{}\"", shorten(&word.replace('\\', "\\\\").replace('"', "\\\"")))
 }
 
@@ -341,6 +341,13 @@ pub(crate) fn shorten(word: &str) -> String {
         out.push_str(&shown_char(c));
     }
     out
+}
+
+/// A number for a message, by the core's one rule ([`scara_core::Seconds`]):
+/// plainly from 10⁻³ to 10⁶ (and 0), else with an exponent, so that 1e300
+/// is not three hundred digits and 1e-300 not three hundred zeros.
+pub fn short_number(x: f64) -> String {
+    scara_core::Seconds(x).to_string()
 }
 
 /// A list of names as a help shows it: the first few, and how many more.

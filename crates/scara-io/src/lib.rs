@@ -64,10 +64,14 @@ mod urdf;
 mod write;
 
 pub use dh::{dh_row, dh_table, DhConvention, DhRow};
-pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
+pub use error::{
+    core_error_message, escape_controls, quote, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,
+};
 pub use file::{read_recording, MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
-pub use motion_spec::{sample_rows, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow};
+pub use motion_spec::{
+    sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
+};
 pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAMES, NAME_LENGTH};
 pub use pose::rpy;
 pub use robot::{

@@ -240,13 +240,13 @@ fn base_regressor<'py>(
     )
 }
 
-/// Rows (N, dof) of argument `name`.
-fn series(ob: &Bound<'_, PyAny>, name: &str, dof: usize, n: Option<usize>) -> PyResult<(Vec<f64>, usize)> {
-    let expected = match n {
-        Some(n) => format!("({n}, {dof}): one row per sample, like q"),
+/// Rows (N, dof) of argument `name`, N that of argument `like` where given.
+fn series(ob: &Bound<'_, PyAny>, name: &str, dof: usize, like: Option<(usize, &str)>) -> PyResult<(Vec<f64>, usize)> {
+    let expected = match like {
+        Some((n, like)) => format!("({n}, {dof}): one row per sample, like {like}"),
         None => format!("(N, {dof}): one row per sample, one column per joint"),
     };
-    let (values, shape) = array_arg(ob, name, &[n, Some(dof)], &expected)?;
+    let (values, shape) = array_arg(ob, name, &[like.map(|(n, _)| n), Some(dof)], &expected)?;
     Ok((values, shape[0]))
 }
 
@@ -364,9 +364,9 @@ impl PyIdentification {
     ) -> PyResult<Bound<'py, PyAny>> {
         let dof = self.model.robot.dof();
         let (q, n) = series(q, "q", dof, None)?;
-        let (qd, _) = series(qd, "qd", dof, Some(n))?;
-        let (qdd, _) = series(qdd, "qdd", dof, Some(n))?;
-        let (tau, _) = series(tau, "tau", dof, Some(n))?;
+        let (qd, _) = series(qd, "qd", dof, Some((n, "q")))?;
+        let (qdd, _) = series(qdd, "qdd", dof, Some((n, "q")))?;
+        let (tau, _) = series(tau, "tau", dof, Some((n, "q")))?;
         let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
         let rms = detached(py, &self.model.joint_names, || {
             scara_identify::validate(&self.model.robot, &self.base, &self.fit.estimates, &data, &self.model.joint_names)
@@ -491,9 +491,9 @@ pub fn identify(
     let model = robot.model();
     let dof = model.robot.dof();
     let (q, n) = series(q, "q", dof, None)?;
-    let (qd, _) = series(qd, "qd", dof, Some(n))?;
-    let (qdd, _) = series(qdd, "qdd", dof, Some(n))?;
-    let (tau, _) = series(tau, "tau", dof, Some(n))?;
+    let (qd, _) = series(qd, "qd", dof, Some((n, "q")))?;
+    let (qdd, _) = series(qdd, "qdd", dof, Some((n, "q")))?;
+    let (tau, _) = series(tau, "tau", dof, Some((n, "q")))?;
     let weights = weights_arg(weights)?;
     run_identify(py, model, Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau }, friction_switch(friction), weights)
 }
@@ -519,8 +519,8 @@ pub fn identify_from_samples(
     let model = robot.model();
     let dof = model.robot.dof();
     let (t, _) = array_arg(t, "t", &[None], "(N,)")?;
-    let (q, _) = series(q, "q", dof, Some(t.len()))?;
-    let (tau, _) = series(tau, "tau", dof, Some(t.len()))?;
+    let (q, _) = series(q, "q", dof, Some((t.len(), "t")))?;
+    let (tau, _) = series(tau, "tau", dof, Some((t.len(), "t")))?;
     let weights = weights_arg(weights)?;
     let (qf, qd, qdd) = detached(py, &model.joint_names, || scara_identify::derivatives(&t, &q, dof, cutoff_hz))?;
     let h = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
@@ -585,25 +585,9 @@ impl PyExcitation {
     /// of K times): a tuple of three float64 arrays of shape (dof,) or (K, dof).
     fn sample<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
         let e = &self.excitation;
-        // A signal stops the sampling; the rows left are not returned.
-        let raised: Mutex<Option<PyErr>> = Mutex::new(None);
-        let sampled = sample_with(py, e.dof(), t, |ts| {
-            let mut clock = SignalClock::new();
-            scara_io::sample_rows(e.dof(), ts, |t, q, qd, qdd| {
-                let mut raised = raised.lock().unwrap_or_else(|p| p.into_inner());
-                if raised.is_some() {
-                    return;
-                }
-                match clock.check() {
-                    Ok(()) => e.sample(t, q, qd, qdd),
-                    Err(err) => *raised = Some(err),
-                }
-            })
-        });
-        match raised.into_inner().unwrap_or_else(|p| p.into_inner()) {
-            Some(err) => Err(err),
-            None => sampled,
-        }
+        sample_with(py, e.dof(), t, |ts, q, qd, qdd| {
+            scara_io::sample_rows_into(e.dof(), ts, q, qd, qdd, |t, q, qd, qdd| e.sample(t, q, qd, qdd))
+        })
     }
 
     fn __repr__(&self) -> String {
