@@ -51,6 +51,7 @@ mod file;
 mod load;
 mod motion;
 mod motion_spec;
+pub mod parameters;
 mod pose;
 mod robot;
 mod states;

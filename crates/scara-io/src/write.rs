@@ -11,9 +11,10 @@ use std::collections::HashSet;
 use std::fmt::Write as _;
 
 use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
-use scara_core::{Drive, JointFriction, JointType, Limits, Link};
+use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 
 use crate::error::escape_controls;
+use crate::parameters::{Parameter, Value, PARAMETERS};
 use crate::pose::to_xyz_rpy;
 use crate::robot::{joint_type_name, LoadedRobot};
 
@@ -362,6 +363,19 @@ fn toml_inertia(link: &Link) -> String {
     toml_list(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]])
 }
 
+/// Parameter `p` of `joint` as a TOML value, `None` where it is the default.
+fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
+    if !p.is_set(joint) {
+        return None;
+    }
+    Some(match p.get(joint) {
+        Value::Number(x) | Value::OptionalNumber(Some(x)) => format!("{x:?}"),
+        Value::Coulomb([forward, back]) if forward == -back => format!("{forward:?}"),
+        Value::Coulomb(pair) | Value::Limits(Some(pair)) => toml_list(&pair),
+        Value::Limits(None) | Value::OptionalNumber(None) => return None,
+    })
+}
+
 /// The robot as a TOML robot file with `convention = "urdf"`: each joint's
 /// origin (xyz, rpy) and axis in its parent's link frame, angles in radians.
 /// Every robot can be written so, chains and trees alike.
@@ -419,33 +433,10 @@ pub fn to_toml(loaded: &LoadedRobot) -> String {
         let _ = writeln!(out, "mass = {:?}", j.link.mass);
         let _ = writeln!(out, "com = {}", toml_list(j.link.com.as_slice()));
         let _ = writeln!(out, "inertia = {}", toml_inertia(&j.link));
-        let d = &j.drive;
-        for (key, v, unset) in [
-            ("viscous", j.friction.viscous, 0.0),
-            ("armature", j.armature, 0.0),
-            ("gear_ratio", d.gear_ratio, 1.0),
-            ("motor_inertia", d.motor_inertia, 0.0),
-            ("motor_viscous", d.motor_viscous, 0.0),
-        ] {
-            if v != unset {
-                let _ = writeln!(out, "{key} = {v:?}");
+        for p in &PARAMETERS {
+            if let Some(value) = toml_parameter(p, &robot.joints()[i]) {
+                let _ = writeln!(out, "{} = {value}", p.key);
             }
-        }
-        for (key, [forward, back]) in [("coulomb", j.friction.coulomb), ("motor_coulomb", d.motor_coulomb)] {
-            if forward == -back && forward != 0.0 {
-                let _ = writeln!(out, "{key} = {forward:?}");
-            } else if forward != -back {
-                let _ = writeln!(out, "{key} = {}", toml_list(&[forward, back]));
-            }
-        }
-        if let Some(p) = j.limits.position {
-            let _ = writeln!(out, "limits = {}", toml_list(&p));
-        }
-        if let Some(v) = j.limits.velocity {
-            let _ = writeln!(out, "velocity_limit = {v:?}");
-        }
-        if let Some(e) = j.limits.effort {
-            let _ = writeln!(out, "effort_limit = {e:?}");
         }
     }
     if let Some(s) = &loaded.state {

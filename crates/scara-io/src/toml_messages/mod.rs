@@ -2,6 +2,7 @@
 //! file or a motion file met it, turned into a located [`LoadError`].
 
 use crate::error::{did_you_mean, shorten, ErrorKind, LoadError};
+use crate::toml_robot::JOINT_KEYS;
 
 mod lines;
 
@@ -10,32 +11,6 @@ use lines::{joint_at, key_at};
 /// Keys of the robot file's top level, for "did you mean".
 pub(crate) const TOP_KEYS: &[&str] =
     &["name", "convention", "angles", "gravity", "base", "tool", "strict", "payload", "joints", "state", "motion"];
-/// Keys of a `[[joints]]` table, for "did you mean".
-pub(crate) const JOINT_KEYS: &[&str] = &[
-    "name",
-    "type",
-    "parent",
-    "theta",
-    "d",
-    "a",
-    "alpha",
-    "xyz",
-    "rpy",
-    "axis",
-    "mass",
-    "com",
-    "inertia",
-    "viscous",
-    "coulomb",
-    "armature",
-    "gear_ratio",
-    "motor_inertia",
-    "motor_viscous",
-    "motor_coulomb",
-    "limits",
-    "velocity_limit",
-    "effort_limit",
-];
 
 /// Turns a serde error of the `toml` crate into a [`LoadError`], with "did you
 /// mean" for unknown keys and values, and the joint the span falls in.
@@ -53,7 +28,7 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
     let joint = span.as_ref().and_then(|s| joint_at(text, s.start).or_else(|| inline_joint_at(text, s.start)));
     if let Some(word) = backticked(&message) {
         if message.starts_with("unknown field") {
-            let candidates = if joint.is_some() { JOINT_KEYS } else { TOP_KEYS };
+            let candidates = if joint.is_some() { &JOINT_KEYS[..] } else { TOP_KEYS };
             let accepted = expected_list(&message);
             let accepted: Vec<&str> = if accepted.is_empty() { candidates.to_vec() } else { accepted };
             error.message = format!("unknown key `{}`", shorten(word));

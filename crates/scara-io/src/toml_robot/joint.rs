@@ -3,7 +3,7 @@
 use std::ops::Range;
 
 use scara_core::nalgebra::Vector3;
-use scara_core::{Drive, Joint, JointType, Limits, Link};
+use scara_core::{Joint, JointType, Link};
 
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::pose::{axis_joint, from_xyz_rpy};
@@ -89,33 +89,9 @@ pub(super) fn read_joint(
             inertia(v, mass, com, Some(name))?
         }
     };
-    let per = if kind == JointType::Revolute { angle } else { 1.0 };
-    joint.friction.viscous = r.number("viscous", &j.viscous, 0.0, "viscous: N·m·s/rad or N·s/m, zero or positive")?;
-    joint.friction.coulomb = r.coulomb("coulomb", &j.coulomb)?;
-    joint.armature = r.number("armature", &j.armature, 0.0, "armature: kg·m² or kg, zero or positive")?;
-    joint.drive = Drive {
-        gear_ratio: r.number("gear_ratio", &j.gear_ratio, 1.0, "gear_ratio: motor speed over joint speed")?,
-        motor_inertia: r.number("motor_inertia", &j.motor_inertia, 0.0, "motor_inertia: kg·m², motor side")?,
-        motor_viscous: r.number("motor_viscous", &j.motor_viscous, 0.0, "motor_viscous: N·m·s/rad, motor side")?,
-        motor_coulomb: r.coulomb("motor_coulomb", &j.motor_coulomb)?,
-    };
-    let limits_help =
-        "limits = [lower, upper], in the file's `angles` unit (revolute) or m (prismatic); -inf or inf: no limit that side";
-    let position = match &j.limits {
-        None => None,
-        Some(_) => Some(r.limits(&j.limits, limits_help)?.map(|x| x * per)),
-    };
-    let velocity = match &j.velocity_limit {
-        None => None,
-        Some(_) => Some(
-            r.number("velocity_limit", &j.velocity_limit, 0.0, "velocity_limit: rad/s (angles per s) or m/s")? * per,
-        ),
-    };
-    let effort = match &j.effort_limit {
-        None => None,
-        Some(_) => Some(r.number("effort_limit", &j.effort_limit, 0.0, "effort_limit: N·m or N")?),
-    };
-    joint.limits = Limits { position, velocity, effort };
+    for (p, value) in &j.parameters {
+        r.parameter(p, value, kind, angle, &mut joint)?;
+    }
     joint.parent = match &j.parent {
         None => i.checked_sub(1),
         Some(p) => {

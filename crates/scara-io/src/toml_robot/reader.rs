@@ -3,9 +3,11 @@
 use std::ops::Range;
 
 use scara_core::nalgebra::Isometry3;
+use scara_core::{Joint, JointType};
 use toml::Spanned;
 
 use crate::error::{ErrorKind, LoadError, Result};
+use crate::parameters::{Access, Parameter};
 use crate::pose::from_xyz_rpy;
 use crate::toml_messages::plural;
 
@@ -51,37 +53,67 @@ impl Reader<'_> {
         self.numbers(key, value, default, what, |x| x.is_finite())
     }
 
-    /// A Coulomb friction: one magnitude f (the same both ways, [f, −f]), or
-    /// `[at q̇ > 0, at q̇ < 0]` signed as it adds to τ.
-    pub(super) fn coulomb(&mut self, key: &'static str, value: &Option<Spanned<toml::Value>>) -> Result<[f64; 2]> {
-        let Some(v) = value else { return Ok([0.0; 2]) };
-        self.spans.push((key, v.span()));
-        let what = format!(
-            "{key} = f in N·m or N, the same both ways, or {key} = [positive, negative]: the friction at q̇ > 0 \
-             (≥ 0) and at q̇ < 0 (≤ 0), signed as it adds to τ"
-        );
-        let number = |x: &toml::Value| match x {
-            toml::Value::Float(x) => Some(*x),
-            toml::Value::Integer(i) => Some(*i as f64),
-            _ => None,
+    /// Parameter `p` of a joint of `kind`, as written at `value`, set on
+    /// `joint`; `angle` is the file's angle unit in radians. Only the form
+    /// and finiteness are checked here: the core checks signs and ranges,
+    /// and its errors point back at the key.
+    pub(super) fn parameter(
+        &mut self,
+        p: &'static Parameter,
+        value: &Spanned<toml::Value>,
+        kind: JointType,
+        angle: f64,
+        joint: &mut Joint,
+    ) -> Result<()> {
+        let key = p.key;
+        self.spans.push((key, value.span()));
+        let per = if p.angular && kind == JointType::Revolute { angle } else { 1.0 };
+        let units = if p.angular {
+            format!("{} (revolute, in the file's `angles` unit) or {} (prismatic)", p.units[0], p.units[1])
+        } else {
+            p.units_text()
         };
-        let pair = match v.get_ref() {
-            toml::Value::Array(items) if items.len() == 2 => match (number(&items[0]), number(&items[1])) {
-                (Some(p), Some(n)) => Some([p, n]),
-                _ => None,
-            },
-            x => number(x).map(|f| [f, -f]),
+        let v = value.get_ref();
+        let fault = |message: String, help: String| self.fault(key, value.span(), message, &help);
+        let finite = |help: String| match number(v) {
+            Some(x) if x.is_finite() => Ok(x * per),
+            Some(x) => Err(fault(format!("{key} is {x}, not a finite number"), help)),
+            None => Err(fault(format!("{key} is {}, not a number", type_name(v)), help)),
         };
-        match pair {
-            Some(pair) if pair.iter().all(|x| x.is_finite()) => Ok(pair),
-            Some(_) => Err(self.fault(key, v.span(), format!("{key} is not a finite number"), &what)),
-            None => Err(self.fault(key, v.span(), format!("{key} is neither a number nor two numbers"), &what)),
+        match p.access {
+            Access::Number { set, .. } => set(joint, finite(format!("{key}: {}, {units}", p.description))?),
+            Access::OptionalNumber { set, .. } => {
+                set(joint, Some(finite(format!("{key}: {}, {units}", p.description))?))
+            }
+            Access::Coulomb { set, .. } => {
+                let help = format!(
+                    "{key} = f in {units}, the same both ways, or {key} = [positive, negative]: the friction at q̇ > 0 \
+                     (≥ 0) and at q̇ < 0 (≤ 0), signed as it adds to τ"
+                );
+                match pair(v).or_else(|| number(v).map(|f| [f, -f])) {
+                    Some(c) if c.iter().all(|x| x.is_finite()) => set(joint, c),
+                    Some(_) => return Err(fault(format!("{key} is not a finite number"), help)),
+                    None => return Err(fault(format!("{key} is neither a number nor two numbers"), help)),
+                }
+            }
+            Access::Limits { set, .. } => {
+                let help = format!("{key} = [lower, upper], in {units}; -inf or inf: no limit that side");
+                let Some(limits) = pair(v) else {
+                    let message = match v {
+                        toml::Value::Array(items) => {
+                            format!("{key} has {} number{}, expected 2", items.len(), plural(items.len()))
+                        }
+                        _ => format!("{key} is {}, not two numbers", type_name(v)),
+                    };
+                    return Err(fault(message, help));
+                };
+                if let Some(x) = limits.iter().find(|x| x.is_nan()) {
+                    return Err(fault(format!("{key} holds {x}, not a finite number"), help));
+                }
+                set(joint, Some(limits.map(|x| x * per)));
+            }
         }
-    }
-
-    /// Position limits: finite numbers, or ±inf for no limit on that side.
-    pub(super) fn limits(&mut self, value: &Option<Spanned<Vec<f64>>>, what: &str) -> Result<[f64; 2]> {
-        self.numbers("limits", value, [0.0; 2], what, |x| !x.is_nan())
+        Ok(())
     }
 
     fn numbers<const L: usize>(
@@ -120,5 +152,34 @@ impl Reader<'_> {
         let xyz = reader.vector("xyz", &p.get_ref().xyz, [0.0; 3], "xyz = [x, y, z] in m")?;
         let rpy = reader.vector("rpy", &p.get_ref().rpy, [0.0; 3], "rpy = [roll, pitch, yaw] as in URDF")?;
         Ok(from_xyz_rpy(xyz, rpy.map(|r| r * angle)))
+    }
+}
+
+/// A TOML number as a float.
+fn number(v: &toml::Value) -> Option<f64> {
+    match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
+/// Two TOML numbers.
+fn pair(v: &toml::Value) -> Option<[f64; 2]> {
+    match v {
+        toml::Value::Array(items) if items.len() == 2 => Some([number(&items[0])?, number(&items[1])?]),
+        _ => None,
+    }
+}
+
+/// What kind of TOML value `v` is, for a message.
+fn type_name(v: &toml::Value) -> &'static str {
+    match v {
+        toml::Value::String(_) => "a string",
+        toml::Value::Integer(_) | toml::Value::Float(_) => "a number",
+        toml::Value::Boolean(_) => "a boolean",
+        toml::Value::Datetime(_) => "a date",
+        toml::Value::Array(_) => "a list",
+        toml::Value::Table(_) => "a table",
     }
 }

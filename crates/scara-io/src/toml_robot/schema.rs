@@ -3,10 +3,11 @@
 
 use std::ops::Range;
 
-use serde::de::{Deserializer, IgnoredAny, SeqAccess, Visitor};
+use serde::de::{Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 use toml::Spanned;
 
+use crate::parameters::{parameter, Parameter, PARAMETERS};
 use crate::robot::CAPACITY;
 
 use crate::motion::MotionToml;
@@ -121,12 +122,12 @@ pub(super) struct PayloadToml {
     pub(super) inertia: Option<Spanned<toml::Value>>,
 }
 
-/// One `[[joints]]` table.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+/// One `[[joints]]` table: its name, type, parent, placement and link by
+/// key, and the parameters of [`PARAMETERS`] as written, each read by its
+/// own [`Access`](crate::parameters::Access).
+#[derive(Default)]
 pub(super) struct JointToml {
     pub(super) name: Option<Spanned<String>>,
-    #[serde(rename = "type")]
     pub(super) kind: Option<Spanned<KindToml>>,
     pub(super) parent: Option<Spanned<String>>,
     pub(super) theta: Option<Spanned<f64>>,
@@ -139,16 +140,90 @@ pub(super) struct JointToml {
     pub(super) mass: Option<Spanned<f64>>,
     pub(super) com: Option<Spanned<Vec<f64>>>,
     pub(super) inertia: Option<Spanned<toml::Value>>,
-    pub(super) viscous: Option<Spanned<f64>>,
-    pub(super) coulomb: Option<Spanned<toml::Value>>,
-    pub(super) armature: Option<Spanned<f64>>,
-    pub(super) gear_ratio: Option<Spanned<f64>>,
-    pub(super) motor_inertia: Option<Spanned<f64>>,
-    pub(super) motor_viscous: Option<Spanned<f64>>,
-    pub(super) motor_coulomb: Option<Spanned<toml::Value>>,
-    pub(super) limits: Option<Spanned<Vec<f64>>>,
-    pub(super) velocity_limit: Option<Spanned<f64>>,
-    pub(super) effort_limit: Option<Spanned<f64>>,
+    pub(super) parameters: Vec<(&'static Parameter, Spanned<toml::Value>)>,
+}
+
+/// The keys of a joint table other than its [`PARAMETERS`].
+pub(crate) const PLACEMENT_KEYS: [&str; 13] =
+    ["name", "type", "parent", "theta", "d", "a", "alpha", "xyz", "rpy", "axis", "mass", "com", "inertia"];
+
+/// Every key of a joint table: [`PLACEMENT_KEYS`], then the parameters'.
+pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len()] = {
+    let mut keys = [""; PLACEMENT_KEYS.len() + PARAMETERS.len()];
+    let mut i = 0;
+    while i < PLACEMENT_KEYS.len() {
+        keys[i] = PLACEMENT_KEYS[i];
+        i += 1;
+    }
+    let mut k = 0;
+    while k < PARAMETERS.len() {
+        keys[i + k] = PARAMETERS[k].key;
+        k += 1;
+    }
+    keys
+};
+
+/// A key of a joint table: the index of a placement key, or a parameter.
+enum JointKey {
+    Placement(usize),
+    Parameter(&'static Parameter),
+}
+
+impl<'de> Deserialize<'de> for JointKey {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl Visitor<'_> for Visit {
+            type Value = JointKey;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a joint key")
+            }
+            fn visit_str<E: serde::de::Error>(self, key: &str) -> Result<JointKey, E> {
+                if let Some(i) = PLACEMENT_KEYS.iter().position(|k| *k == key) {
+                    return Ok(JointKey::Placement(i));
+                }
+                parameter(key).map(JointKey::Parameter).ok_or_else(|| E::unknown_field(key, &JOINT_KEYS))
+            }
+        }
+        // Refused here, while the key is read, an unknown key's error points at the key.
+        deserializer.deserialize_identifier(Visit)
+    }
+}
+
+impl<'de> Deserialize<'de> for JointToml {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> Visitor<'de> for Visit {
+            type Value = JointToml;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a joint table")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<JointToml, A::Error> {
+                let mut j = JointToml::default();
+                while let Some(key) = map.next_key::<JointKey>()? {
+                    match key {
+                        JointKey::Parameter(p) => j.parameters.push((p, map.next_value()?)),
+                        JointKey::Placement(i) => match PLACEMENT_KEYS[i] {
+                            "name" => j.name = Some(map.next_value()?),
+                            "type" => j.kind = Some(map.next_value()?),
+                            "parent" => j.parent = Some(map.next_value()?),
+                            "theta" => j.theta = Some(map.next_value()?),
+                            "d" => j.d = Some(map.next_value()?),
+                            "a" => j.a = Some(map.next_value()?),
+                            "alpha" => j.alpha = Some(map.next_value()?),
+                            "xyz" => j.xyz = Some(map.next_value()?),
+                            "rpy" => j.rpy = Some(map.next_value()?),
+                            "axis" => j.axis = Some(map.next_value()?),
+                            "mass" => j.mass = Some(map.next_value()?),
+                            "com" => j.com = Some(map.next_value()?),
+                            _ => j.inertia = Some(map.next_value()?),
+                        },
+                    }
+                }
+                Ok(j)
+            }
+        }
+        deserializer.deserialize_map(Visit)
+    }
 }
 
 /// The `[state]` table, in the file's units.
@@ -163,7 +238,7 @@ pub(super) struct StateToml {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::toml_messages::{expected_list, JOINT_KEYS, TOP_KEYS};
+    use crate::toml_messages::{expected_list, TOP_KEYS};
 
     /// The keys "did you mean" offers are the keys the schema accepts.
     #[test]

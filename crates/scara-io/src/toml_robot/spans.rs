@@ -5,6 +5,8 @@ use std::ops::Range;
 
 use scara_core::Quantity;
 
+use crate::parameters::parameter_of;
+
 /// Where each quantity of one joint was written, to point errors at it.
 #[derive(Default, Clone)]
 pub(super) struct JointSpans {
@@ -28,28 +30,28 @@ pub(super) struct FileSpans {
 impl FileSpans {
     /// The key and span in the file where a core error about `quantity` of `joint` points.
     pub(super) fn locate(&self, joint: Option<usize>, quantity: Option<Quantity>) -> Option<Range<usize>> {
-        let keys: &[&str] = match quantity? {
+        let quantity = quantity?;
+        let own;
+        let keys: &[&str] = match quantity {
             Quantity::Mass => &["mass"],
             Quantity::CenterOfMass => &["com"],
             Quantity::Inertia | Quantity::Shape => &["inertia"],
             Quantity::Placement => &["theta", "d", "xyz", "rpy", "axis", "a", "alpha"],
             Quantity::LinkFrame => &["a", "alpha", "axis"],
-            Quantity::Viscous => &["viscous"],
-            Quantity::Coulomb => &["coulomb"],
-            Quantity::Armature => &["armature", "motor_inertia", "gear_ratio"],
-            Quantity::GearRatio => &["gear_ratio"],
-            Quantity::MotorInertia => &["motor_inertia"],
-            Quantity::MotorViscous => &["motor_viscous"],
-            Quantity::MotorCoulomb => &["motor_coulomb"],
             Quantity::Payload => &["payload"],
-            Quantity::PositionLimits => &["limits"],
-            Quantity::VelocityLimit => &["velocity_limit"],
-            Quantity::EffortLimit => &["effort_limit"],
             Quantity::Parent => &["parent"],
             Quantity::Gravity => &["gravity"],
             Quantity::Base => &["base"],
             Quantity::Tool => &["tool"],
-            _ => &[],
+            // The total armature, armature + G²·Jm, is the armature's.
+            Quantity::Armature => &["armature", "motor_inertia", "gear_ratio"],
+            q => match parameter_of(q) {
+                Some(p) => {
+                    own = [p.key];
+                    &own
+                }
+                None => &[],
+            },
         };
         match joint {
             Some(i) => {
