@@ -35,6 +35,10 @@ pub enum Quantity {
     MotorViscous,
     /// Motor Coulomb friction, N·m, motor side.
     MotorCoulomb,
+    /// The motor's inertia reflected to the joint, G²·Jm.
+    ReflectedInertia,
+    /// The motor's friction reflected to the joint, G²·B and |G|·Tc.
+    ReflectedFriction,
     /// The payload carried at the tool frame.
     Payload,
     /// An external wrench on the tool or a link.
@@ -105,6 +109,8 @@ impl Quantity {
             Quantity::MotorInertia => "motor_inertia",
             Quantity::MotorViscous => "motor_viscous",
             Quantity::MotorCoulomb => "motor_coulomb",
+            Quantity::ReflectedInertia => "gear_ratio²·motor_inertia",
+            Quantity::ReflectedFriction => "gear_ratio²·motor_viscous or |gear_ratio|·motor_coulomb",
             Quantity::Payload => "payload",
             Quantity::Wrench => "wrench",
             Quantity::PositionLimits => "limits",
@@ -176,6 +182,12 @@ pub enum Error {
         quantity: Quantity,
         /// Its value.
         value: f64,
+    },
+    /// A drive whose gear ratio is 0 has a motor: a motor that never turns.
+    #[error("{}gear_ratio is 0, but the joint has a motor (motor_inertia, motor_viscous or motor_coulomb): a motor that never turns drives nothing", JointPrefix(Some(*joint)))]
+    MotorNeverTurns {
+        /// The joint.
+        joint: usize,
     },
     /// The inertia tensor is not symmetric.
     #[error("{}inertia is not symmetric (I[{row}][{col}] ≠ I[{col}][{row}])", JointPrefix(Some(*joint)))]
@@ -375,7 +387,8 @@ impl Error {
             | Error::InertiaTriangle { joint, .. }
             | Error::ParentOrder { joint, .. }
             | Error::LimitsReversed { joint, .. }
-            | Error::SingularMassMatrix { joint } => Some(joint),
+            | Error::SingularMassMatrix { joint }
+            | Error::MotorNeverTurns { joint } => Some(joint),
             _ => None,
         }
     }
@@ -391,6 +404,7 @@ impl Error {
             | Error::DimensionMismatch { quantity, .. }
             | Error::NotPositive { quantity, .. } => Some(quantity),
             Error::TimesNotIncreasing { .. } => Some(Quantity::Time),
+            Error::MotorNeverTurns { .. } => Some(Quantity::GearRatio),
             Error::StepTooSmall { .. }
             | Error::TooManySamples { .. }
             | Error::Diverged { .. }

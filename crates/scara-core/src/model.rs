@@ -201,13 +201,26 @@ impl Default for Drive {
 impl Drive {
     /// The motor's inertia seen at the joint, G²·Jm.
     pub fn reflected_inertia(&self) -> f64 {
-        self.gear_ratio * self.gear_ratio * self.motor_inertia
+        reflect(self.gear_ratio * self.gear_ratio, self.motor_inertia)
     }
 
     /// The drive's friction seen at the joint: G²·B and |G|·Tc.
     pub fn reflected_friction(&self) -> JointFriction {
         let g = self.gear_ratio.abs();
-        JointFriction { viscous: g * g * self.motor_viscous, coulomb: self.motor_coulomb.map(|c| g * c) }
+        JointFriction {
+            viscous: reflect(g * g, self.motor_viscous),
+            coulomb: self.motor_coulomb.map(|c| reflect(g, c)),
+        }
+    }
+}
+
+/// A motor-side `value` seen at the joint through `factor` (G² or |G|):
+/// no motor parameter is none at the joint, however large G is.
+fn reflect(factor: f64, value: f64) -> f64 {
+    if value == 0.0 {
+        0.0
+    } else {
+        factor * value
     }
 }
 
@@ -599,8 +612,18 @@ fn check_drive(joint: usize, drive: &Drive) -> Result<()> {
     check_nonnegative(joint, Quantity::MotorInertia, drive.motor_inertia)?;
     check_nonnegative(joint, Quantity::MotorViscous, drive.motor_viscous)?;
     check_coulomb(joint, Quantity::MotorCoulomb, drive.motor_coulomb)?;
+    let has_motor = drive.motor_inertia != 0.0 || drive.motor_viscous != 0.0 || drive.motor_coulomb != [0.0; 2];
+    if drive.gear_ratio == 0.0 && has_motor {
+        return Err(Error::MotorNeverTurns { joint });
+    }
     // The reflected values must stay finite too (a huge G squares to infinity).
-    check_finite(Some(joint), Quantity::GearRatio, &[drive.reflected_inertia(), drive.reflected_friction().viscous])
+    check_finite(Some(joint), Quantity::ReflectedInertia, &[drive.reflected_inertia()])?;
+    let reflected = drive.reflected_friction();
+    check_finite(
+        Some(joint),
+        Quantity::ReflectedFriction,
+        &[reflected.viscous, reflected.coulomb[0], reflected.coulomb[1]],
+    )
 }
 
 fn validate_joint(i: usize, joint: &Joint) -> Result<()> {

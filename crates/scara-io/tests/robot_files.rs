@@ -9,7 +9,7 @@
 use std::path::Path;
 
 use scara_core::nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
-use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Robot, Workspace};
+use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Quantity, Robot, Workspace};
 use scara_io::{load_str, load_str_with, to_capacity, to_toml, AnyRobot, LoadOptions, LoadedRobot, SourceFormat};
 
 /// Runs a test on a large stack: the loader's robots of 128 joints are
@@ -134,7 +134,9 @@ fn bad_drive_keys_are_located_at_their_line_with_the_joint_body() {
         ("coulomb = [0.3", "coulomb = -0.3", "coulomb", "must be zero or positive"),
         ("motor_inertia", "motor_inertia = -2e-4", "motor_inertia", "must be zero or positive"),
         ("motor_viscous", "motor_viscous = -1", "motor_viscous", "must be zero or positive"),
-        ("gear_ratio", "gear_ratio = 1e200", "gear_ratio", "finite"),
+        ("gear_ratio", "gear_ratio = 1e200", "gear_ratio²·motor_inertia", "gear_ratio²·motor_inertia is not a finite"),
+        ("gear_ratio", "gear_ratio = 0", "gear_ratio", "a motor that never turns"),
+        ("gear_ratio", "gear_ratio = -0.0", "gear_ratio", "a motor that never turns"),
     ];
     for (key, with, quantity, says) in cases {
         let (text, line) = driven_with(key, with);
@@ -144,6 +146,21 @@ fn bad_drive_keys_are_located_at_their_line_with_the_joint_body() {
         assert_eq!(e.quantity.as_deref(), Some(quantity), "{with}: {e}");
         assert!(e.to_string().contains(says), "{with}: {e}");
         assert!(e.to_string().contains(&format!("arm.toml:{line}")), "{with}: {e}");
+    }
+    // Without the motor's inertia, its friction is what overflows.
+    let text = DRIVEN.replace("motor_inertia = 2e-4", "motor_inertia = 0").replace("-62.6", "1e160");
+    let e = toml(&text).unwrap_err();
+    assert_eq!(
+        (e.line, e.quantity.as_deref()),
+        (Some(line_of(DRIVEN, "gear_ratio")), Some(Quantity::ReflectedFriction.name())),
+        "{e}"
+    );
+    assert!(e.to_string().contains("gear_ratio²·motor_viscous or |gear_ratio|·motor_coulomb is not a finite"), "{e}");
+    // A gear ratio without a motor reflects nothing, however large.
+    for g in ["1e200", "1e300", "0"] {
+        let text = DRIVEN.replace("viscous = 0.1\n", &format!("viscous = 0.1\ngear_ratio = {g}\n"));
+        let loaded = toml(&text).unwrap_or_else(|e| panic!("gear_ratio = {g}: {e}"));
+        assert_eq!(loaded.robot.joints()[0].total_armature(), 0.0);
     }
 }
 

@@ -45,6 +45,7 @@ impl FileSpans {
             Quantity::Tool => &["tool"],
             // The total armature, armature + G²·Jm, is the armature's.
             Quantity::Armature => &["armature", "motor_inertia", "gear_ratio"],
+            Quantity::ReflectedInertia | Quantity::ReflectedFriction => &["gear_ratio", "motor_inertia"],
             q => match parameter_of(q) {
                 Some(p) => {
                     own = [p.key];
