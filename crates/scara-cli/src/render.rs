@@ -138,10 +138,12 @@ pub fn exact(x: f64) -> String {
     format!("{x}")
 }
 
-/// A table cell: text as it is, or a number, [`fixed`] in a table and [`exact`] in CSV.
+/// A table cell: text as it is, or a number or list of numbers, [`fixed`]
+/// in a table and [`exact`] in CSV.
 pub enum Cell {
     Text(String),
     Number(f64),
+    List(Vec<f64>),
 }
 
 impl From<&str> for Cell {
@@ -167,6 +169,7 @@ impl Cell {
         match self {
             Cell::Text(s) => s.clone(),
             Cell::Number(x) => fixed(*x),
+            Cell::List(v) => format!("[{}]", v.iter().map(|x| fixed(*x)).collect::<Vec<_>>().join(", ")),
         }
     }
 
@@ -174,6 +177,7 @@ impl Cell {
         match self {
             Cell::Text(s) => csv_cell(s),
             Cell::Number(x) => exact(*x),
+            Cell::List(v) => csv_cell(&format!("[{}]", v.iter().map(|x| exact(*x)).collect::<Vec<_>>().join(", "))),
         }
     }
 }

@@ -271,9 +271,9 @@ fn info_of_a_urdf_tree_merges_fixed_joints() {
     assert!((joints[1]["mass"].as_f64().expect("mass") - 1.8).abs() < 1e-12);
     assert_eq!(joints[2]["parent"], "elbow");
     assert_eq!(joints[3]["parent"], "elbow");
-    assert_eq!(joints[1]["limits"]["position"], Value::Null, "continuous: no limits");
-    assert_eq!(joints[0]["friction"]["viscous"], 0.5);
-    assert_eq!(joints[0]["friction"]["coulomb"], serde_json::json!([0.2, -0.2]));
+    assert_eq!(joints[1]["limits"], Value::Null, "continuous: no limits");
+    assert_eq!(joints[0]["viscous"], 0.5);
+    assert_eq!(joints[0]["coulomb"], serde_json::json!([0.2, -0.2]));
     assert!(j["warnings"][0].as_str().expect("warning").contains("mimics"));
 }
 

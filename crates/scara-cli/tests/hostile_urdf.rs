@@ -172,8 +172,8 @@ fn a_revolute_joint_without_limit_has_none_and_says_so() {
         temp_file("no_limit.urdf", ok.replace("<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"2\"/>", ""));
     let j = ok_json(&["info", s(&path)]);
     for joint in j["joints"].as_array().expect("joints") {
-        assert_eq!(joint["limits"]["position"], serde_json::Value::Null, "{joint}");
-        assert_eq!(joint["limits"]["effort"], serde_json::Value::Null, "{joint}");
+        assert_eq!(joint["limits"], serde_json::Value::Null, "{joint}");
+        assert_eq!(joint["effort_limit"], serde_json::Value::Null, "{joint}");
     }
     let warnings: Vec<&str> = j["warnings"].as_array().expect("warnings").iter().filter_map(|w| w.as_str()).collect();
     assert!(warnings.iter().any(|w| w.contains("joint \"j1\" is revolute but has no <limit>")), "{warnings:?}");

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{example, floats, ok_json, run, s, temp_file, text};
+use common::{example, floats, ok, ok_json, run, s, temp_file, text};
 
 const STATE: [&str; 6] = ["--q", "0.3,-0.5,0.2,0.1", "--qd", "0.5,1,-1,0.2", "--qdd", "1,2,-1,0.5"];
 const PUMA_STATE: [&str; 6] =
@@ -114,4 +114,50 @@ fn named_urdf_frames_serve_as_jacobian_frames_and_as_the_tool() {
     let o = run(&["jacobian", s(&gripper), "--q", q, "--tool", "plam"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("did you mean \"palm\""), "{}", text(&o.stderr));
+}
+
+#[test]
+fn info_counts_the_payload_and_shows_the_tool_and_every_drive_in_full() {
+    let base = std::fs::read_to_string(example("arm_mdh.toml")).expect("example");
+    let plain = temp_file("info_plain.toml", &base);
+    let links = ok_json(&["info", s(&plain)])["total_mass"].as_f64().expect("total mass");
+    // A [payload] table, --payload and --tool all reach info.
+    let table = temp_file("info_payload.toml", format!("{base}\n[payload]\nmass = 2.5\ncom = [0.01, -0.02, 0.1]\n"));
+    let doc = ok_json(&["info", s(&table)]);
+    assert_eq!(doc["total_mass"].as_f64(), Some(links + 2.5), "{doc}");
+    assert_eq!(doc["payload"]["mass"], 2.5, "{doc}");
+    assert_eq!(floats(&doc["payload"]["com"]), [0.01, -0.02, 0.1]);
+    let flag = ok_json(&["info", s(&plain), "--payload", "1.25@0,0,0.2"]);
+    assert_eq!(flag["total_mass"].as_f64(), Some(links + 1.25), "{flag}");
+    assert!(ok(&["info", s(&plain), "--payload", "1.25"]).contains("payload: 1.25"));
+    let names: Vec<String> = ok_json(&["info", s(&plain)])["joints"]
+        .as_array()
+        .expect("joints")
+        .iter()
+        .map(|j| j["name"].as_str().expect("name").to_string())
+        .collect();
+    let tooled = ok_json(&["info", s(&plain), "--tool", &names[1]]);
+    assert_eq!(tooled["tool"]["link"], names[1].as_str(), "{tooled}");
+    assert_eq!(ok_json(&["info", s(&plain)])["tool"]["link"], names[names.len() - 1].as_str());
+
+    // A drive's reflected armature and friction show, and CSV keeps every digit.
+    let driven = base.replacen(
+        "coulomb = 0.3\n",
+        "coulomb = [0.1234567891, -0.2]\ngear_ratio = 10\nmotor_inertia = 1e-4\nmotor_viscous = 1e-3\nmotor_coulomb = 0.01\n",
+        1,
+    );
+    let path = temp_file("info_driven.toml", driven);
+    let doc = ok_json(&["info", s(&path)]);
+    let first = &doc["joints"][0];
+    assert_eq!(first["gear_ratio"], 10.0);
+    assert_eq!(first["motor_coulomb"], serde_json::json!([0.01, -0.01]));
+    let armature = first["armature"].as_f64().expect("armature");
+    assert!((first["at_joint"]["armature"].as_f64().expect("at joint") - (armature + 1e-2)).abs() < 1e-15, "{first}");
+    assert!((first["at_joint"]["viscous"].as_f64().expect("at joint") - 0.9).abs() < 1e-15, "{first}");
+    assert_eq!(first["at_joint"]["coulomb"], serde_json::json!([0.1234567891 + 0.1, -0.2 - 0.1]), "{first}");
+    let csv = ok(&["info", s(&path), "-f", "csv"]);
+    assert!(csv.contains("0.1234567891"), "{csv}");
+    assert!(csv.lines().next().expect("header").contains("armature at joint"), "{csv}");
+    let table = ok(&["info", s(&path)]);
+    assert!(table.contains("gear_ratio") && table.contains("coulomb at joint"), "{table}");
 }
