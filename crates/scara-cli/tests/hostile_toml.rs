@@ -299,6 +299,15 @@ fn a_massless_link_with_inertia_is_warned_about() {
     let path = write(&dir, "fine.toml", "[[joints]]\nmass = 1\ninertia = [0.1, 0.1, 0.2, 0, 0, 0]\n");
     let o = run(&["check", "--strict", s(&path)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // A payload is a body as a link is: the same word, the same --strict.
+    let payload = "[[joints]]\nmass = 1\n[payload]\nmass = 0\ninertia = [0.1, 0.1, 0.2, 0, 0, 0]\n";
+    let path = write(&dir, "payload.toml", payload);
+    let o = run(&["check", s(&path)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("the payload's mass is 0 but its inertia is not"), "{}", stderr(&o));
+    assert_eq!(run(&["check", "--strict", s(&path)]).status.code(), Some(1));
+    let path = write(&dir, "payload_fine.toml", &payload.replace("mass = 0", "mass = 2"));
+    assert_eq!(run(&["check", "--strict", s(&path)]).status.code(), Some(0));
 }
 
 #[test]

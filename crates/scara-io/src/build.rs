@@ -29,7 +29,7 @@ impl RobotBuild {
         RobotBuild {
             joints,
             names,
-            gravity: Vector3::new(0.0, 0.0, -scara_core::STANDARD_GRAVITY),
+            gravity: Vector3::from(crate::robot::DEFAULT_GRAVITY),
             base: Isometry3::identity(),
             tool: Isometry3::identity(),
             tool_parent: None,

@@ -61,7 +61,8 @@ pub struct Parameter {
     pub key: &'static str,
     /// Its name in Python where that differs from the key.
     pub python: Option<&'static str>,
-    /// The Robotics Toolbox's name for it, accepted beside scara's in Python.
+    /// The Robotics Toolbox's attribute of a link holding it, if the toolbox
+    /// has one; Python accepts it as a keyword beside scara's name.
     pub rtb: Option<&'static str>,
     /// The quantity core errors name it by.
     pub quantity: Quantity,
@@ -211,7 +212,7 @@ pub const PARAMETERS: [Parameter; 10] = [
     Parameter {
         key: "limits",
         python: Some("qlim"),
-        rtb: None,
+        rtb: Some("qlim"),
         quantity: Quantity::PositionLimits,
         description: "position limits (lower, upper), -inf or inf for no limit on a side; none if absent",
         units: ["rad", "m"],

@@ -12,6 +12,10 @@ use crate::motion_spec::LoadedMotion;
 /// The joint capacity of robots loaded from files.
 pub const CAPACITY: usize = 128;
 
+/// The gravity of a robot that does not give its own: standard gravity
+/// along −z of the world frame, m/s², as URDF users and the Robotics Toolbox assume.
+pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -scara_core::STANDARD_GRAVITY];
+
 /// A robot as loaded from a file.
 pub type AnyRobot = scara_core::Robot<CAPACITY>;
 
@@ -172,6 +176,33 @@ pub fn joint_type_name(kind: JointType) -> &'static str {
     match kind {
         JointType::Revolute => "revolute",
         JointType::Prismatic => "prismatic",
+    }
+}
+
+/// The capacity robots of up to this many joints are computed in: their
+/// scratch is a sixteenth of the loader's.
+pub const SMALL_CAPACITY: usize = 8;
+
+/// A computation that runs on a robot of any capacity, for
+/// [`on_fitting_capacity`].
+pub trait OnRobot {
+    /// What it returns.
+    type Output;
+    /// Runs it on `robot`.
+    fn run<const N: usize>(self, robot: &scara_core::Robot<N>) -> Self::Output;
+}
+
+/// Runs `job` on the robot in the smallest model that holds it: a model of
+/// [`SMALL_CAPACITY`] for a small robot, the loaded model otherwise. Every
+/// front end picks the capacity here, so that each runs a robot alike.
+///
+/// # Errors
+/// What [`to_capacity`] returns (never, for a valid robot).
+pub fn on_fitting_capacity<J: OnRobot>(robot: &AnyRobot, job: J) -> scara_core::Result<J::Output> {
+    if robot.dof() <= SMALL_CAPACITY {
+        Ok(job.run(&to_capacity::<CAPACITY, SMALL_CAPACITY>(robot)?))
+    } else {
+        Ok(job.run(robot))
     }
 }
 

@@ -16,7 +16,7 @@ use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 use crate::error::escape_controls;
 use crate::parameters::{Parameter, Value, PARAMETERS};
 use crate::pose::to_xyz_rpy;
-use crate::robot::{joint_type_name, LoadedRobot};
+use crate::robot::{joint_type_name, LoadedRobot, DEFAULT_GRAVITY};
 
 struct TreeJoint {
     name: String,
@@ -218,9 +218,10 @@ pub fn to_urdf(loaded: &LoadedRobot) -> (String, Vec<String>) {
         ));
     }
     let g = loaded.robot.gravity();
-    if (g - Vector3::new(0.0, 0.0, -9.81)).norm() > 1e-12 {
+    if (g - Vector3::from(DEFAULT_GRAVITY)).norm() > 1e-12 {
+        let [x, y, z] = DEFAULT_GRAVITY;
         warnings.push(format!(
-            "URDF has no gravity: this robot's gravity [{}, {}, {}] m/s² is not written (URDF users assume [0, 0, -9.81])",
+            "URDF has no gravity: this robot's gravity [{}, {}, {}] m/s² is not written (URDF users assume [{x}, {y}, {z}])",
             g.x, g.y, g.z
         ));
     }

@@ -14,7 +14,7 @@ use scara_core::simulate::{
 };
 use scara_core::{Friction, JointType, Limits, Quantity, Robot, Workspace};
 use scara_io::builtin::SEED_DURATION;
-use scara_io::{to_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, RunSummary, TorqueSpec, CAPACITY};
+use scara_io::{on_fitting_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, OnRobot, RunSummary, TorqueSpec};
 
 use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;
@@ -411,13 +411,9 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
     };
     let plan = Plan { grid, friction, dynamics, motion: &view, torque: setup.as_ref() };
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
-    let stats = if dof <= SMALL {
-        let small = to_capacity::<CAPACITY, SMALL>(&loaded.robot).map_err(core_failure(&loaded))?;
-        plan.run(&small, &mut record, &bar)
-    } else {
-        plan.run(&loaded.robot, &mut record, &bar)
-    }
-    .map_err(core_failure(&loaded))?;
+    let stats = on_fitting_capacity(&loaded.robot, Planned { plan: &plan, record: &mut record, bar: &bar })
+        .and_then(|stats| stats)
+        .map_err(core_failure(&loaded))?;
     let forward_run = setup.zip(stats).map(|((input, integrator, initial), stats)| {
         let tolerances = match integrator {
             Integrator::DormandPrince { rtol, atol } => (Some(rtol), Some(atol)),
@@ -495,8 +491,19 @@ fn motion_title(motion: &MotionSpec) -> &'static str {
     }
 }
 
-/// The capacity small robots (up to this many joints) are simulated in.
-pub const SMALL: usize = 8;
+/// A plan with where it records, to run at the robot's capacity.
+struct Planned<'a, 'm> {
+    plan: &'a Plan<'m>,
+    record: &'a mut Record,
+    bar: &'a ProgressBar,
+}
+
+impl OnRobot for Planned<'_, '_> {
+    type Output = scara_core::Result<Option<ForwardStats>>;
+    fn run<const N: usize>(self, robot: &Robot<N>) -> Self::Output {
+        self.plan.run(robot, self.record, self.bar)
+    }
+}
 
 /// What to simulate: the grid, the motion, and for a forward run the torque input, integrator and initial state.
 struct Plan<'m> {

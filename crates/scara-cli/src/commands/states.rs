@@ -8,10 +8,9 @@ use std::io::{BufRead, Write};
 use std::path::Path;
 
 use scara_core::{rnea_batch_into, BatchWorkspace, Friction, Robot, Workspace};
-use scara_io::{to_capacity, LoadedRobot, StateBatch, StateReader, CAPACITY};
+use scara_io::{on_fitting_capacity, LoadedRobot, OnRobot, StateBatch, StateReader};
 
 use crate::args::{Method, TorquesArgs};
-use crate::commands::simulate::SMALL;
 use crate::destination::{reader_left, Destination};
 use crate::failure::{core_failure, printable_path, Failure};
 use crate::render::{fixed, Output, OutputFormat};
@@ -42,6 +41,19 @@ pub fn run(args: &TorquesArgs, to: Option<&Path>, format: OutputFormat) -> Resul
     Ok(Output { streamed: true, ..Output::new(String::new(), loaded.warnings.clone(), Vec::new()) })
 }
 
+/// A job with the states it reads, to run at the robot's capacity.
+struct Streamed<'a, R> {
+    job: &'a Job<'a>,
+    reader: StateReader<R>,
+}
+
+impl<R: BufRead> OnRobot for Streamed<'_, R> {
+    type Output = Result<(), Failure>;
+    fn run<const N: usize>(self, robot: &Robot<N>) -> Self::Output {
+        self.job.stream(robot, self.reader)
+    }
+}
+
 /// A run of `--states`: the robot, and how its torques are written.
 struct Job<'a> {
     loaded: &'a LoadedRobot,
@@ -53,12 +65,7 @@ struct Job<'a> {
 impl Job<'_> {
     /// Computes the states of `reader` in a model of a capacity fit for the robot.
     fn read<R: BufRead>(&self, reader: StateReader<R>) -> Result<(), Failure> {
-        if self.loaded.robot.dof() <= SMALL {
-            let small = to_capacity::<CAPACITY, SMALL>(&self.loaded.robot).map_err(core_failure(self.loaded))?;
-            self.stream(&small, reader)
-        } else {
-            self.stream(&self.loaded.robot, reader)
-        }
+        on_fitting_capacity(&self.loaded.robot, Streamed { job: self, reader }).map_err(core_failure(self.loaded))?
     }
 
     /// Reads, computes and writes a chunk at a time; the destination is

@@ -13,7 +13,7 @@ use scara_core::{JointType, Link};
 use crate::build::{build_robot, Built, RobotBuild};
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
-use crate::robot::{JointState, SourceFormat, CAPACITY};
+use crate::robot::{JointState, SourceFormat, CAPACITY, DEFAULT_GRAVITY};
 use crate::toml_messages::{default_name, parse_error, plural};
 
 mod joint;
@@ -59,16 +59,17 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     let convention = file.convention.as_ref().map_or(Convention::Dh, |c| *c.get_ref());
     let deg = file.angles.as_ref().is_some_and(|a| *a.get_ref() == AngleUnit::Deg);
     let angle = if deg { std::f64::consts::PI / 180.0 } else { 1.0 };
-    let mut warnings = Vec::new();
+    let mut warnings: Vec<String> = Vec::new();
     let mut reader = Reader { joint: None, spans: &mut top };
     let gravity =
-        reader.vector("gravity", &file.gravity, [0.0, 0.0, -9.81], "gravity = [x, y, z] in m/s², world frame")?;
+        reader.vector("gravity", &file.gravity, DEFAULT_GRAVITY, "gravity = [x, y, z] in m/s², world frame")?;
     let base = reader.pose("base", &file.base, angle)?;
     let tool = reader.pose("tool", &file.tool, angle)?;
     let payload = match &file.payload {
         None => Link::default(),
         Some(p) => read_payload(p, &mut reader)?,
     };
+    warnings.extend(weightless(&payload, "the payload"));
     let strict = file.strict.as_ref().is_some_and(|s| *s.get_ref());
     if let Some(n) = &file.name {
         check_name(n.get_ref(), n.span(), "the robot's name", None)?;
@@ -90,13 +91,7 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
             return Err(duplicate(text, listed, i, k, &name, js.whole.clone()));
         }
         let joint = read_joint(i, j, &name, &names, convention, angle, &mut js)?;
-        if joint.link.mass == 0.0 && joint.link.inertia.amax() > 0.0 {
-            warnings.push(format!(
-                "joint {}: the link's mass is 0 but its inertia is not: it turns with inertia yet has no weight \
-                 (give its mass if it has one; a rotor's inertia is `armature`)",
-                quote(&name)
-            ));
-        }
+        warnings.extend(weightless(&joint.link, &format!("joint {}: the link", quote(&name))));
         taken.insert(name.clone(), i);
         names.push(name);
         joints.push(joint);
@@ -129,6 +124,17 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     built.loaded.warnings = warnings;
     built.strict = strict;
     Ok(built)
+}
+
+/// The warning for a `body` (a link, the payload) of mass 0 but an
+/// inertia: it turns with inertia yet has no weight, which is seldom meant.
+fn weightless(link: &Link, body: &str) -> Option<String> {
+    (link.mass == 0.0 && link.inertia.amax() > 0.0).then(|| {
+        format!(
+            "{body}'s mass is 0 but its inertia is not: it turns with inertia yet has no weight \
+             (give its mass if it has one; a rotor's inertia is `armature`)"
+        )
+    })
 }
 
 /// The joint whose link carries the tool, when `tool` names one (`link = "…"`).
