@@ -1,7 +1,7 @@
 //! How the output names and measures joints (their types and units), and
 //! how far apart the methods' values for them are.
 
-use scara_core::JointType;
+use scara_core::{JointType, Quantity};
 use scara_io::{joint_type_name, LoadedRobot};
 
 /// The type of every joint, in order.
@@ -14,12 +14,14 @@ pub fn type_names(kinds: &[JointType]) -> Vec<&'static str> {
     kinds.iter().map(|k| joint_type_name(*k)).collect()
 }
 
+/// The unit of a joint's `quantity` (its state or torque).
+pub fn unit(quantity: Quantity, kind: JointType) -> &'static str {
+    scara_io::parameters::unit(quantity, kind).unwrap_or_default()
+}
+
 /// The unit of a joint's torque or force.
 pub fn effort_unit(kind: JointType) -> &'static str {
-    match kind {
-        JointType::Revolute => "N·m",
-        JointType::Prismatic => "N",
-    }
+    unit(Quantity::Torque, kind)
 }
 
 /// Every joint's unit of torque or force.
@@ -29,10 +31,7 @@ pub fn effort_units(kinds: &[JointType]) -> Vec<&'static str> {
 
 /// The unit of a joint's position.
 pub fn position_unit(kind: JointType) -> &'static str {
-    match kind {
-        JointType::Revolute => "rad",
-        JointType::Prismatic => "m",
-    }
+    unit(Quantity::Position, kind)
 }
 
 /// The largest difference between any two methods' values, entry by entry;

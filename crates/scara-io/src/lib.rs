@@ -48,6 +48,7 @@ mod build;
 pub mod builtin;
 mod error;
 mod file;
+mod integrator;
 mod load;
 mod motion;
 mod motion_spec;
@@ -64,6 +65,7 @@ mod write;
 
 pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
 pub use file::{read_recording, MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
+pub use integrator::{integrator, integrator_name, IntegratorError, INTEGRATOR_NAMES};
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{sample_rows, LoadedMotion, MotionNumbers, MotionSpec, MotionView};
 pub use pose::rpy;

@@ -241,6 +241,22 @@ pub const PARAMETERS: [Parameter; 10] = [
     },
 ];
 
+/// The SI unit of `quantity` at a joint of `kind`: of its state (q, q̇, q̈),
+/// its torque or force, or one of its [`PARAMETERS`]; `None` for other quantities.
+pub fn unit(quantity: Quantity, kind: JointType) -> Option<&'static str> {
+    let [revolute, prismatic] = match quantity {
+        Quantity::Position => ["rad", "m"],
+        Quantity::Velocity => ["rad/s", "m/s"],
+        Quantity::Acceleration => ["rad/s²", "m/s²"],
+        Quantity::Torque => ["N·m", "N"],
+        q => return parameter_of(q).map(|p| p.unit(kind)),
+    };
+    Some(match kind {
+        JointType::Revolute => revolute,
+        JointType::Prismatic => prismatic,
+    })
+}
+
 /// The parameter of robot-file key `key`.
 pub fn parameter(key: &str) -> Option<&'static Parameter> {
     PARAMETERS.iter().find(|p| p.key == key)

@@ -348,30 +348,9 @@ pub fn run(args: &SimulateArgs) -> Result<SimulateReport, Failure> {
                     .into(),
             ));
         }
-        let name = args.integrator.unwrap_or(IntegratorName::Rk4);
-        if name != IntegratorName::Dopri && (args.rtol.is_some() || args.atol.is_some()) {
-            return Err(Failure::Usage(format!(
-                "--rtol and --atol are the tolerances of --integrator dopri; they do not apply to --integrator {}",
-                integrator_name(name)
-            )));
-        }
-        let integrator = match name {
-            IntegratorName::Rk4 => Integrator::Rk4,
-            IntegratorName::Euler => Integrator::SemiImplicitEuler,
-            IntegratorName::Dopri => Integrator::DormandPrince {
-                rtol: args.rtol.unwrap_or(Integrator::DEFAULT_RTOL),
-                atol: args.atol.unwrap_or(Integrator::DEFAULT_ATOL),
-            },
-        };
-        if let Integrator::DormandPrince { rtol, atol } = integrator {
-            if !(rtol > 0.0 && rtol.is_finite() && atol > 0.0 && atol.is_finite()) {
-                return Err(Failure::Usage(format!(
-                    "--rtol {}, --atol {}: tolerances must be positive",
-                    short(rtol),
-                    short(atol)
-                )));
-            }
-        }
+        let name = integrator_name(args.integrator.unwrap_or(IntegratorName::Rk4));
+        let integrator = scara_io::integrator(name, args.rtol, args.atol)
+            .map_err(|e| Failure::Usage(format!("--{}: {e}", e.quantity())))?;
         let initial = initial_state(&loaded, args, &view, &mut warnings)?;
         setup = Some((torque_input(args, &loaded, &motion.spec)?, integrator, initial));
     }

@@ -93,10 +93,7 @@ impl SizingReport {
 }
 
 fn velocity_unit(kind: JointType) -> &'static str {
-    match kind {
-        JointType::Revolute => "rad/s",
-        JointType::Prismatic => "m/s",
-    }
+    crate::joints::unit(scara_core::Quantity::Velocity, kind)
 }
 
 /// A sentence for each limit a joint's peak goes beyond.
