@@ -545,6 +545,36 @@ def test_a_tampered_robot_pickle_is_refused_not_loaded(change, words):
         scara.Robot._from_pickle(change(state))
 
 
+def test_a_robot_pickle_whose_motion_drives_other_joints_is_refused():
+    robot = scara.Robot.seed_scara()
+    assert robot.motion is not None and robot.motion.dof == 3
+    state = robot.__reduce__()[1][0]
+    for motion in (
+        scara.ConstantAcceleration([0.0, 0.0], [0.0, 0.0], [1.0, 1.0]),
+        scara.Samples([0.0, 1.0], np.zeros((2, 0))),
+        scara.Waypoints([0.0, 1.0], np.zeros((2, 4))),
+    ):
+        with pytest.raises(ValueError, match=f"not a pickled scara.Robot: a motion of {motion.dof} joints for a robot of 3"):
+            scara.Robot._from_pickle(tampered(state, 7, motion))
+
+
+@pytest.mark.parametrize(
+    "motion",
+    [
+        scara.ConstantAcceleration([], [], []),
+        scara.Samples(np.linspace(0, 1, 5), np.zeros((5, 0))),
+        scara.Waypoints([0.0, 0.5, 1.0], np.zeros((3, 0))),
+        scara.Waypoints([0.0, 0.5, 1.0], np.zeros((3, 0)), qd=np.zeros((3, 0)), qdd=np.zeros((3, 0))),
+    ],
+    ids=repr,
+)
+def test_motions_of_no_joints_round_trip_through_pickle(motion):
+    again = pickle.loads(pickle.dumps(motion))
+    assert type(again) is type(motion) and again.dof == 0 and repr(again) == repr(motion)
+    t = np.linspace(0, 1, 4)
+    assert all(np.array_equal(a, b) for a, b in zip(again.sample(t), motion.sample(t)))
+
+
 def test_a_tampered_run_pickle_is_refused_not_loaded(seed):
     simulated = seed.simulate(seed.state[0], seed.state[1], 0.2, 0.01)
     make, (state, *counts) = simulated.__reduce__()

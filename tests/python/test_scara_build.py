@@ -348,3 +348,43 @@ def test_waypoints_default_velocities_and_accelerations_alike_to_zero():
     for a, b, c in zip(plain, given, only_qdd):
         np.testing.assert_array_equal(a, b)
         np.testing.assert_array_equal(a, c)
+
+
+def test_a_drive_names_the_product_that_overflows_and_refuses_a_motor_that_never_turns():
+    # A huge gear ratio without a motor reflects nothing.
+    robot = scara.Robot.dh([scara.Revolute(a=1.0, mass=1.0, G=1e200)])
+    assert robot.joints[0].gear_ratio == 1e200
+    assert np.isfinite(robot.mass_matrix([0.0])).all()
+    with pytest.raises(scara.RobotError, match=r"gear_ratio²·motor_inertia is not a finite number") as info:
+        scara.Robot.dh([scara.Revolute(a=1.0, mass=1.0, G=1e200, Jm=1e-4)])
+    assert info.value.quantity == "gear_ratio²·motor_inertia"
+    with pytest.raises(scara.RobotError, match="a motor that never turns") as info:
+        scara.Robot.dh([scara.Revolute(a=1.0, mass=1.0, gear_ratio=0.0, motor_inertia=1e-4)])
+    assert (info.value.quantity, info.value.joint) == ("gear_ratio", 0)
+    with pytest.raises(scara.RobotError, match="a motor that never turns"):
+        scara.Robot.dh([scara.Revolute(a=1.0, mass=1.0, Jm=1e-4)]).replace_joint(0, G=0)
+
+
+def test_every_joint_parameter_reads_back_from_keywords_rows_and_views():
+    values = {
+        "viscous": 0.5,
+        "coulomb": (0.25, -0.125),
+        "armature": 0.01,
+        "gear_ratio": -12.5,
+        "motor_inertia": 1e-4,
+        "motor_viscous": 2e-3,
+        "motor_coulomb": (0.03, -0.04),
+        "qlim": (-1.5, 2.0),
+        "velocity_limit": 3.0,
+        "effort_limit": 40.0,
+    }
+    assert set(values) == set(scara.JOINT_PARAMETERS)
+    row = scara.Revolute(a=1.0, mass=1.0, **values)
+    robot = scara.Robot.dh([row])
+    changed = scara.Robot.dh([scara.Revolute(a=1.0, mass=1.0)]).replace_joint(0, **values)
+    for name, value in values.items():
+        assert getattr(row, name) == value, name
+        assert getattr(robot.joints[0], name) == value, name
+        assert getattr(changed.joints[0], name) == value, name
+        assert getattr(robot.joints[0].dh, name) == value, name
+    assert changed == robot

@@ -574,3 +574,13 @@ def test_a_forward_run_by_crba_and_by_aba_is_the_same_motion_and_auto_picks_by_s
         np.testing.assert_array_equal(auto, robot.forward_dynamics(q0, qd0, tau, method="crba" if robot.dof <= 6 else "aba"))
     with pytest.raises(ValueError, match='method must be "crba", "aba" or "auto", not "fast"'):
         puma.simulate(np.zeros(6), np.zeros(6), 0.1, 0.01, method="fast")
+
+
+def test_the_integrator_rule_is_the_one_the_cli_keeps(seed):
+    # Tolerances belong to "dopri": given to a fixed-step integrator, they are a slip, as on the command line.
+    with pytest.raises(scara.MotionError, match='they do not apply to "rk4"') as info:
+        seed.simulate(SEED_Q0, SEED_QD0, 0.1, 0.05, integrator="rk4", rtol=1e-6)
+    assert info.value.quantity == "integrator"
+    with pytest.raises(scara.MotionError, match="atol is -1, but a tolerance must be a positive number") as info:
+        seed.simulate(SEED_Q0, SEED_QD0, 0.1, 0.05, integrator="dopri", atol=-1.0)
+    assert info.value.quantity == "atol"

@@ -67,6 +67,37 @@ def test_the_stub_gives_robots_methods_their_signatures():
                 assert defaults == runtime_defaults, name
 
 
+def stub_class(name):
+    return next(n for n in stub_tree().body if isinstance(n, ast.ClassDef) and n.name == name)
+
+
+def stub_properties(name):
+    return {n.name for n in stub_class(name).body if isinstance(n, ast.FunctionDef) and any(
+        isinstance(d, ast.Name) and d.id == "property" for d in n.decorator_list)}
+
+
+def stub_keywords(name):
+    new = next(n for n in stub_class(name).body if isinstance(n, ast.FunctionDef) and n.name == "__new__")
+    return {a.arg for a in new.args.kwonlyargs}
+
+
+def test_the_stub_lists_every_joint_parameter_where_the_module_has_it():
+    # The module's own list of parameters, from the one table every front end reads.
+    parameters = set(core.JOINT_PARAMETERS)
+    assert {"viscous", "coulomb", "gear_ratio", "motor_coulomb", "qlim", "effort_limit"} <= parameters
+    for view in ("Joint", "DHRow"):
+        assert parameters <= stub_properties(view), view
+        runtime = getattr(core, view)
+        for name in parameters:
+            assert isinstance(inspect.getattr_static(runtime, name), property), (view, name)
+            assert getattr(runtime, name).__doc__, (view, name)
+    for row in ("Revolute", "Prismatic"):
+        assert parameters <= stub_keywords(row), row
+    joint = scara.Robot.puma560().joints[1]
+    for name in parameters:
+        getattr(joint, name)
+
+
 def test_every_public_object_has_a_docstring():
     for name in public(dir(core.Robot)):
         if not name.startswith("__"):

@@ -424,7 +424,8 @@ fn bad_arguments_exit_2() {
     // Gains are checked where the Python package checks them, and said in the same sentence.
     let err = bad(&["simulate", "--forward", "--torque", "computed", "--kp=1,-1,1"]);
     assert!(err.contains("joint \"j2\": gain is -1, but must be zero or positive"), "{err}");
-    assert!(bad(&["simulate", "--forward", "--integrator", "dopri", "--rtol", "-1"]).contains("--rtol: rtol is -1, but a tolerance must be a positive number"));
+    assert!(bad(&["simulate", "--forward", "--integrator", "dopri", "--rtol", "-1"])
+        .contains("--rtol: rtol is -1, but a tolerance must be a positive number"));
     assert!(bad(&["simulate", "--motion", "/no/such/motion.toml"]).contains("no such file"));
 }
 

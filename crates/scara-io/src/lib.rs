@@ -70,7 +70,8 @@ pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_w
 pub use motion_spec::{sample_rows, LoadedMotion, MotionNumbers, MotionSpec, MotionView};
 pub use pose::rpy;
 pub use robot::{
-    joint_type_name, on_fitting_capacity, to_capacity, AnyRobot, OnRobot, DEFAULT_GRAVITY, SMALL_CAPACITY, JointState, LoadOptions, LoadedRobot, NamedFrame, SourceFormat, CAPACITY,
+    joint_type_name, on_fitting_capacity, to_capacity, AnyRobot, JointState, LoadOptions, LoadedRobot, NamedFrame,
+    OnRobot, SourceFormat, CAPACITY, DEFAULT_GRAVITY, SMALL_CAPACITY,
 };
 pub use states::{StateBatch, StateReader, MAX_STATE_LINE_BYTES};
 pub use summary::{JointSummary, RunSummary};

@@ -136,6 +136,8 @@ fn bad_drive_keys_are_located_at_their_line_with_the_joint_body() {
         ("motor_viscous", "motor_viscous = -1", "motor_viscous", "must be zero or positive"),
         ("gear_ratio", "gear_ratio = 1e200", "gear_ratio²·motor_inertia", "gear_ratio²·motor_inertia is not a finite"),
         ("gear_ratio", "gear_ratio = 0", "gear_ratio", "a motor that never turns"),
+        ("armature", "armature = \"x\"", "armature", "armature is string, not a number"),
+        ("gear_ratio", "gear_ratio = [1, 2]", "gear_ratio", "gear_ratio is array, not a number"),
         ("gear_ratio", "gear_ratio = -0.0", "gear_ratio", "a motor that never turns"),
     ];
     for (key, with, quantity, says) in cases {
@@ -429,4 +431,33 @@ fn written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link_body() {
     let again = toml(&to_toml(&ur)).unwrap();
     let q = [0.3, -1.1, 2.0];
     close_poses(&pose_of(&again.robot, &q, Frame::Tool), &by_hand(&q)[2], "tool0 written as TOML");
+}
+
+#[test]
+fn every_joint_parameter_is_written_and_read_back() {
+    on_a_large_stack(every_joint_parameter_is_written_and_read_back_body);
+}
+
+fn every_joint_parameter_is_written_and_read_back_body() {
+    use scara_io::parameters::{Access, PARAMETERS};
+    let mut loaded = toml(DRIVEN).unwrap();
+    let mut joints = loaded.robot.joints().to_vec();
+    for (k, p) in PARAMETERS.iter().enumerate() {
+        let x = 0.1 + k as f64 / 7.0;
+        match p.access {
+            Access::Number { set, .. } => set(&mut joints[0], x),
+            Access::Coulomb { set, .. } => set(&mut joints[0], [x, -x / 3.0]),
+            Access::Limits { set, .. } => set(&mut joints[0], Some([-x, f64::INFINITY])),
+            Access::OptionalNumber { set, .. } => set(&mut joints[0], Some(x)),
+        }
+    }
+    loaded.robot = AnyRobot::tree(&joints).unwrap();
+    let text = to_toml(&loaded);
+    let back = toml(&text).unwrap();
+    for p in &PARAMETERS {
+        assert!(text.contains(&format!("\n{} = ", p.key)), "{} is not written: {text}", p.key);
+        for (i, joint) in joints.iter().enumerate() {
+            assert_eq!(p.get(&back.robot.joints()[i]), p.get(joint), "{} of joint {i}", p.key);
+        }
+    }
 }

@@ -5,7 +5,7 @@
 use numpy::PyArray2;
 use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyType};
 use scara_core::nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scara_core::{Joint, JointType};
 use scara_io::{AnyRobot, LoadedRobot};
@@ -14,7 +14,7 @@ use crate::errors::core_error;
 use crate::link::PyLink;
 use crate::model::{built, physical_check, rebuilt};
 use crate::names::joint_names;
-use crate::parameters::{apply_joint, apply_link, keywords, JOINT_KEYS, LINK_KEYS};
+use crate::parameters::{add_parameter_properties, apply_joint, apply_link, keywords, JOINT_KEYS, LINK_KEYS};
 use crate::robot::PyRobot;
 use crate::values::vector3;
 
@@ -84,6 +84,11 @@ pub struct PyRow {
 }
 
 impl PyRow {
+    /// Adds a property per joint parameter (friction, drive, limits) to the class.
+    pub fn add_parameters(class: &Bound<'_, PyType>) -> PyResult<()> {
+        add_parameter_properties(class, |row| Ok(row.cast::<PyRow>()?.get().row.joint))
+    }
+
     /// The Python object of `row`: a Revolute or a Prismatic.
     pub fn object(py: Python<'_>, row: Row) -> PyResult<Py<PyAny>> {
         let kind = row.kind;
@@ -102,7 +107,7 @@ fn make_row(
     kwargs: Option<&Bound<'_, PyDict>>,
     what: &str,
 ) -> PyResult<PyClassInitializer<PyRow>> {
-    let given = keywords(kwargs, &[&LINK_KEYS, &JOINT_KEYS], &[], what)?;
+    let given = keywords(kwargs, &[&LINK_KEYS, &JOINT_KEYS[..]], &[], what)?;
     let mut joint = Joint { kind, ..Joint::default() };
     apply_link(&mut joint.link, &given)?;
     apply_joint(&mut joint, &given)?;
@@ -157,68 +162,6 @@ impl PyRow {
     #[getter]
     fn link(&self, py: Python<'_>) -> PyResult<Py<PyLink>> {
         PyLink::object(py, self.row.joint.link)
-    }
-
-    /// Viscous friction at the joint, N·m·s/rad or N·s/m.
-    #[getter]
-    fn viscous(&self) -> f64 {
-        self.row.joint.friction.viscous
-    }
-
-    /// Coulomb friction at the joint, (at q̇ > 0, at q̇ < 0), N·m or N, signed.
-    #[getter]
-    fn coulomb(&self) -> (f64, f64) {
-        let [p, n] = self.row.joint.friction.coulomb;
-        (p, n)
-    }
-
-    /// Armature (reflected rotor inertia at the joint), kg·m² or kg.
-    #[getter]
-    fn armature(&self) -> f64 {
-        self.row.joint.armature
-    }
-
-    /// The drive's gear ratio G, motor speed over joint speed (1 without a gearbox).
-    #[getter]
-    fn gear_ratio(&self) -> f64 {
-        self.row.joint.drive.gear_ratio
-    }
-
-    /// The motor's rotor inertia Jm, kg·m², motor side (G²·Jm at the joint).
-    #[getter]
-    fn motor_inertia(&self) -> f64 {
-        self.row.joint.drive.motor_inertia
-    }
-
-    /// The motor's viscous friction B, N·m·s/rad, motor side (G²·B at the joint).
-    #[getter]
-    fn motor_viscous(&self) -> f64 {
-        self.row.joint.drive.motor_viscous
-    }
-
-    /// The motor's Coulomb friction Tc, (at q̇ > 0, at q̇ < 0), N·m, motor side, signed (|G|·Tc at the joint).
-    #[getter]
-    fn motor_coulomb(&self) -> (f64, f64) {
-        let [p, n] = self.row.joint.drive.motor_coulomb;
-        (p, n)
-    }
-
-    /// Position limits (lower, upper), rad or m; None for none.
-    #[getter]
-    fn qlim(&self) -> Option<(f64, f64)> {
-        self.row.joint.limits.position.map(|[l, u]| (l, u))
-    }
-
-    /// Velocity limit, rad/s or m/s; None for none.
-    #[getter]
-    fn velocity_limit(&self) -> Option<f64> {
-        self.row.joint.limits.velocity
-    }
-
-    /// Effort limit, N·m or N; None for none.
-    #[getter]
-    fn effort_limit(&self) -> Option<f64> {
-        self.row.joint.limits.effort
     }
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
@@ -493,7 +436,7 @@ impl PyRobot {
     ) -> PyResult<Self> {
         let model = self.model();
         let i = joint_arg(&model, joint)?;
-        let given = keywords(params, &[&JOINT_KEYS], &["name"], "replace_joint")?;
+        let given = keywords(params, &[&JOINT_KEYS[..]], &["name"], "replace_joint")?;
         let mut joints = model.robot.joints().to_vec();
         apply_joint(&mut joints[i], &given)?;
         let mut renamed = LoadedRobot::clone(&model);
@@ -518,7 +461,7 @@ fn from_rows(
     strict: bool,
 ) -> PyResult<PyRobot> {
     let rows = rows_arg(rows)?;
-    let gravity = gravity.map(gravity_arg).transpose()?.unwrap_or_else(|| Vector3::new(0.0, 0.0, -9.81));
+    let gravity = gravity.map(gravity_arg).transpose()?.unwrap_or(Vector3::from(scara_io::DEFAULT_GRAVITY));
     let (base, tool) = (pose_arg(base, "base")?, pose_arg(tool, "tool")?);
     robot_of_rows(py, &rows, convention, name, gravity, base, tool, strict).map(PyRobot::new)
 }

@@ -34,6 +34,7 @@
 //! | `errors`        | the exceptions and the mapping of core errors to them       |
 
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 
 mod batch;
 mod builder;
@@ -76,6 +77,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<builder::Revolute>()?;
     m.add_class::<builder::Prismatic>()?;
     m.add_class::<views::JointView>()?;
+    builder::PyRow::add_parameters(&m.py().get_type::<builder::PyRow>())?;
+    views::JointView::add_parameters(&m.py().get_type::<views::JointView>())?;
+    let parameters: Vec<&str> = scara_io::parameters::PARAMETERS.iter().map(|p| p.python_name()).collect();
+    m.add("JOINT_PARAMETERS", PyTuple::new(m.py(), parameters)?)?;
+    m.add("UNITS", units(m.py())?)?;
     m.add_class::<views::LimitsView>()?;
     m.add_function(wrap_pyfunction!(link::rod, m)?)?;
     m.add_function(wrap_pyfunction!(link::cylinder, m)?)?;
@@ -102,4 +108,26 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("CAPACITY", scara_io::CAPACITY)?;
     Ok(())
+}
+
+/// `UNITS[quantity][joint type]`: the SI unit of a joint's q, qd, qdd and
+/// tau, and of each joint parameter, as scara-io gives them to every front end.
+fn units(py: Python<'_>) -> PyResult<Bound<'_, pyo3::types::PyDict>> {
+    use scara_core::{JointType, Quantity};
+    let units = pyo3::types::PyDict::new(py);
+    let state = [
+        ("q", Quantity::Position),
+        ("qd", Quantity::Velocity),
+        ("qdd", Quantity::Acceleration),
+        ("tau", Quantity::Torque),
+    ];
+    let parameters = scara_io::parameters::PARAMETERS.iter().map(|p| (p.python_name(), p.quantity));
+    for (name, quantity) in state.into_iter().chain(parameters) {
+        let by_type = pyo3::types::PyDict::new(py);
+        for kind in [JointType::Revolute, JointType::Prismatic] {
+            by_type.set_item(scara_io::joint_type_name(kind), scara_io::parameters::unit(quantity, kind))?;
+        }
+        units.set_item(name, by_type)?;
+    }
+    Ok(units)
 }

@@ -117,8 +117,10 @@ impl Motion {
         let spec = &slf.get().spec;
         let dof = spec.dof();
         let vector = |v: &[f64]| v.to_vec().into_pyarray(py).into_any();
+        // One row per time, so that a motion of no joints keeps its times' count.
+        let count = spec.times().map_or(0, <[f64]>::len);
         let rows = |v: &[f64]| -> PyResult<Bound<'py, PyAny>> {
-            let a = Array2::from_shape_vec((v.len() / dof.max(1), dof), v.to_vec())
+            let a = Array2::from_shape_vec((count, dof), v.to_vec())
                 .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
             Ok(a.into_pyarray(py).into_any())
         };

@@ -5,8 +5,11 @@
 
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyCFunction, PyDict, PyType};
+use pyo3::IntoPyObjectExt;
 use scara_core::{Joint, Link};
+use scara_io::parameters::{python_parameter, Access, Parameter, Value, PARAMETERS};
+use std::sync::LazyLock;
 
 use crate::link::PyLink;
 use crate::values::{coulomb_pair, inertia, number, optional_number, qlim, vector3};
@@ -24,19 +27,11 @@ const fn key(name: &'static str, rtb: Option<&'static str>) -> Key {
 /// The link's keywords.
 pub const LINK_KEYS: [Key; 3] = [key("mass", Some("m")), key("com", Some("r")), key("inertia", Some("I"))];
 
-/// The joint's own keywords: friction, drive and limits.
-pub const JOINT_KEYS: [Key; 10] = [
-    key("viscous", None),
-    key("coulomb", None),
-    key("armature", None),
-    key("gear_ratio", Some("G")),
-    key("motor_inertia", Some("Jm")),
-    key("motor_viscous", Some("B")),
-    key("motor_coulomb", Some("Tc")),
-    key("qlim", None),
-    key("velocity_limit", None),
-    key("effort_limit", None),
-];
+/// The joint's own keywords: friction, drive and limits, one per parameter
+/// of [`scara_io::parameters::PARAMETERS`], with the toolbox's name beside.
+pub static JOINT_KEYS: LazyLock<Vec<Key>> = LazyLock::new(|| {
+    PARAMETERS.iter().map(|p| Key { name: p.python_name(), rtb: p.rtb.filter(|r| *r != p.python_name()) }).collect()
+});
 
 /// The keywords given, each under scara's name; `TypeError` for an unknown
 /// keyword (with the accepted ones) or one given under both its names.
@@ -113,22 +108,61 @@ pub fn apply_link(link: &mut Link, given: &[(&'static str, Bound<'_, PyAny>)]) -
     Ok(())
 }
 
-/// Sets the joint's own keywords (friction, drive, limits) on `joint`.
+/// Sets the joint's own keywords (friction, drive, limits) on `joint`,
+/// each read as its parameter's [`Access`] says.
 pub fn apply_joint(joint: &mut Joint, given: &[(&'static str, Bound<'_, PyAny>)]) -> PyResult<()> {
     for (name, value) in given {
-        match *name {
-            "viscous" => joint.friction.viscous = number(value, name)?,
-            "coulomb" => joint.friction.coulomb = coulomb_pair(value, name)?,
-            "armature" => joint.armature = number(value, name)?,
-            "qlim" => joint.limits.position = qlim(value)?,
-            "velocity_limit" => joint.limits.velocity = optional_number(value, name)?,
-            "effort_limit" => joint.limits.effort = optional_number(value, name)?,
-            "gear_ratio" => joint.drive.gear_ratio = number(value, name)?,
-            "motor_inertia" => joint.drive.motor_inertia = number(value, name)?,
-            "motor_viscous" => joint.drive.motor_viscous = number(value, name)?,
-            "motor_coulomb" => joint.drive.motor_coulomb = coulomb_pair(value, name)?,
-            _ => {}
+        if let Some(p) = python_parameter(name) {
+            apply_parameter(joint, p, value, name)?;
         }
     }
     Ok(())
+}
+
+/// Sets parameter `p` on `joint` from `value`, called `label` in messages.
+pub fn apply_parameter(joint: &mut Joint, p: &Parameter, value: &Bound<'_, PyAny>, label: &str) -> PyResult<()> {
+    match p.access {
+        Access::Number { set, .. } => set(joint, number(value, label)?),
+        Access::Coulomb { set, .. } => set(joint, coulomb_pair(value, label)?),
+        Access::Limits { set, .. } => set(joint, qlim(value)?),
+        Access::OptionalNumber { set, .. } => set(joint, optional_number(value, label)?),
+    }
+    Ok(())
+}
+
+/// A parameter's value as Python sees it: a float, a pair, or None.
+pub fn value_object<'py>(py: Python<'py>, value: Value) -> PyResult<Bound<'py, PyAny>> {
+    match value {
+        Value::Number(x) => x.into_bound_py_any(py),
+        Value::Coulomb([p, n]) => (p, n).into_bound_py_any(py),
+        Value::Limits(limits) => limits.map(|[l, u]| (l, u)).into_bound_py_any(py),
+        Value::OptionalNumber(x) => x.into_bound_py_any(py),
+    }
+}
+
+/// Adds to `class` a read-only property per parameter, reading the joint
+/// `joint_of` finds in an instance: the views of a joint (`robot.joints[i]`,
+/// a DH row) show every parameter of the table, documented by it.
+pub fn add_parameter_properties(
+    class: &Bound<'_, PyType>,
+    joint_of: fn(&Bound<'_, PyAny>) -> PyResult<Joint>,
+) -> PyResult<()> {
+    let py = class.py();
+    let property = py.import("builtins")?.getattr("property")?;
+    for p in &PARAMETERS {
+        let get = PyCFunction::new_closure(py, None, None, move |args, _| -> PyResult<Py<PyAny>> {
+            let py = args.py();
+            let joint = joint_of(&args.get_item(0)?)?;
+            Ok(value_object(py, p.get(&joint))?.unbind())
+        })?;
+        let doc = format!("{}, {}.", capitalised(p.description), p.units_text());
+        class.setattr(p.python_name(), property.call1((get, py.None(), py.None(), doc))?)?;
+    }
+    Ok(())
+}
+
+/// `text` with its first letter a capital.
+fn capitalised(text: &str) -> String {
+    let mut chars = text.chars();
+    chars.next().map(|c| c.to_uppercase().chain(chars).collect()).unwrap_or_default()
 }

@@ -203,6 +203,9 @@ pub fn loaded_from_state(
         Some(m) => Some(LoadedMotion { spec: motion_spec(m.bind(py))?, duration }),
         None => None,
     };
+    if let Some(m) = motion.as_ref().filter(|m| m.spec.dof() != dof) {
+        return Err(not_pickled(ROBOT, format!("a motion of {} joints for a robot of {dof}", m.spec.dof())));
+    }
     let mut loaded = LoadedRobot::new(robot, name, joint_names, format);
     loaded.state = joint_state.map(|(q, qd, qdd)| JointState { q, qd, qdd });
     loaded.motion = motion;

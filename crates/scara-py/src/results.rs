@@ -4,7 +4,7 @@
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
-use scara_core::Limits;
+use scara_core::{JointType, Limits, Quantity};
 use scara_io::{LoadedRobot, RunSummary};
 
 use crate::model::joint_types;
@@ -343,7 +343,8 @@ impl Summary {
             }
         };
         for (i, name) in self.joint_names.iter().enumerate() {
-            let unit = if self.joint_types[i] == "prismatic" { "N" } else { "N·m" };
+            let kind = if self.joint_types[i] == "prismatic" { JointType::Prismatic } else { JointType::Revolute };
+            let unit = scara_io::parameters::unit(Quantity::Torque, kind).unwrap_or_default();
             out.push_str(&format!(
                 "{name:<width$} {:>12.6} {:>12.6} {unit:>5} {:>12.6} {:>12.6} {:>8} {:>8}\n",
                 peak[i],

@@ -8,9 +8,10 @@ use scara_core::nalgebra::{Matrix3, Vector3};
 use scara_core::{Joint, JointType, Link};
 
 use crate::builder::{pose_arg, robot_of_rows, Convention, Row};
-use crate::parameters::apply_joint;
+use crate::parameters::apply_parameter;
 use crate::robot::PyRobot;
-use crate::values::{coulomb_pair, fixed, inertia, number, qlim};
+use crate::values::{fixed, inertia, number};
+use scara_io::parameters::PARAMETERS;
 
 /// Attribute `name` of `ob`, None where it is missing.
 fn attr<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<Option<Bound<'py, PyAny>>> {
@@ -54,21 +55,13 @@ fn link_row(link: &Bound<'_, PyAny>, i: usize) -> PyResult<Row> {
     let com = attr(link, "r")?.map(|r| fixed::<3>(&r, &what("r"))).transpose()?.unwrap_or_default();
     let inertia = attr(link, "I")?.map(|v| inertia(&v, &what("I"))).transpose()?.unwrap_or_else(Matrix3::zeros);
     let mut joint = Joint { kind, link: Link::new(mass, Vector3::from(com), inertia), ..Joint::default() };
-    joint.limits.position = attr(link, "qlim")?.map(|v| qlim(&v)).transpose()?.flatten();
-    // The toolbox's drive: gear ratio G, motor inertia Jm, motor viscous B
-    // and Coulomb Tc = [Tc⁺, Tc⁻], on the motor side.
-    let py = link.py();
-    let g = link_number(link, i, "G", 1.0)?;
-    let jm = link_number(link, i, "Jm", 0.0)?;
-    let b = link_number(link, i, "B", 0.0)?;
-    let tc = attr(link, "Tc")?.map(|v| coulomb_pair(&v, &what("Tc"))).transpose()?.unwrap_or([0.0, 0.0]);
-    let drive = [("gear_ratio", g), ("motor_inertia", jm), ("motor_viscous", b)];
-    let mut given: Vec<(&'static str, Bound<'_, PyAny>)> = Vec::new();
-    for (name, value) in drive {
-        given.push((name, value.into_pyobject(py)?.into_any()));
+    // The parameters the toolbox has: qlim and the drive, gear ratio G,
+    // motor inertia Jm, motor viscous B and Coulomb Tc = [Tc⁺, Tc⁻], on the motor side.
+    for p in PARAMETERS.iter() {
+        if let Some(value) = p.rtb.map(|name| attr(link, name)).transpose()?.flatten() {
+            apply_parameter(&mut joint, p, &value, &what(p.rtb.unwrap_or(p.key)))?;
+        }
     }
-    given.push(("motor_coulomb", tc.to_vec().into_pyobject(py)?));
-    apply_joint(&mut joint, &given)?;
     let name = attr(link, "name")?.map(|n| n.extract::<String>()).transpose()?.filter(|n| !n.is_empty());
     Ok(Row { kind, name, theta, d, a, alpha, joint })
 }
@@ -103,7 +96,7 @@ impl PyRobot {
         }
         let gravity = match attr(robot, "gravity")? {
             Some(g) => Vector3::from(fixed::<3>(&g, "gravity")?),
-            None => Vector3::new(0.0, 0.0, -9.81),
+            None => Vector3::from(scara_io::DEFAULT_GRAVITY),
         };
         let base = pose_arg(attr(robot, "base")?.as_ref(), "base")?;
         let tool = pose_arg(attr(robot, "tool")?.as_ref(), "tool")?;

@@ -332,27 +332,9 @@ fn torque_arg(py: Python<'_>, torque: Option<&Bound<'_, PyAny>>, dof: usize) -> 
     TorqueSpec::constant(tau).map_err(|e| input_error(py, &e, &[]))
 }
 
-/// The integrator `name`; rtol and atol (of "dopri") default to the core's.
+/// The integrator `name`; rtol and atol (of "dopri" only) default to the core's.
 fn integrator_arg(py: Python<'_>, name: &str, rtol: Option<f64>, atol: Option<f64>) -> PyResult<Integrator> {
-    let rtol = rtol.unwrap_or(Integrator::DEFAULT_RTOL);
-    let atol = atol.unwrap_or(Integrator::DEFAULT_ATOL);
-    match name {
-        "rk4" => Ok(Integrator::Rk4),
-        "euler" => Ok(Integrator::SemiImplicitEuler),
-        "dopri" => {
-            for (value, what) in [(rtol, "rtol"), (atol, "atol")] {
-                if !(value.is_finite() && value > 0.0) {
-                    return Err(motion_error(py, what, format!("{what} is {value}, but must be positive")));
-                }
-            }
-            Ok(Integrator::DormandPrince { rtol, atol })
-        }
-        other => Err(motion_error(
-            py,
-            "integrator",
-            format!("integrator is {other:?}, expected \"rk4\", \"euler\" (semi-implicit) or \"dopri\" (Dormand-Prince 5(4))"),
-        )),
-    }
+    scara_io::integrator(name, rtol, atol).map_err(|e| motion_error(py, e.quantity(), e.to_string()))
 }
 
 fn joint_vector(py: Python<'_>, ob: &Bound<'_, PyAny>, name: &str, dof: usize) -> PyResult<Vec<f64>> {

@@ -4,13 +4,14 @@
 
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyTuple, PyType};
 use scara_core::nalgebra::Isometry3;
 use scara_core::{Joint, JointType};
 use scara_io::{AnyRobot, LoadedRobot};
 
 use crate::builder::{homogeneous, Convention, PyRow, Row};
 use crate::link::PyLink;
+use crate::parameters::add_parameter_properties;
 use crate::robot::PyRobot;
 
 /// How far a placement may be from the DH row read from it (rounding of
@@ -88,12 +89,21 @@ pub fn dh_rows(loaded: &LoadedRobot) -> Option<(Convention, Vec<Row>)> {
 /// One joint of a robot, read-only: ``robot.joints[i]``. Its link is
 /// ``.link`` (also ``robot.links[i]``); its DH row, where the robot is a DH
 /// table, ``.dh``. Limits are None where there is none.
+/// Its friction, drive and limits are properties of
+/// [`scara_io::parameters::PARAMETERS`], added by [`JointView::add_parameters`].
 #[pyclass(name = "Joint", module = "scara", frozen)]
 pub struct JointView {
     index: usize,
     name: String,
     joint: Joint,
     row: Option<Row>,
+}
+
+impl JointView {
+    /// Adds a property per joint parameter to the class.
+    pub fn add_parameters(class: &Bound<'_, PyType>) -> PyResult<()> {
+        add_parameter_properties(class, |view| Ok(view.cast::<JointView>()?.get().joint))
+    }
 }
 
 #[pymethods]
@@ -126,68 +136,6 @@ impl JointView {
     #[getter]
     fn link(&self, py: Python<'_>) -> PyResult<Py<PyLink>> {
         PyLink::object(py, self.joint.link)
-    }
-
-    /// Viscous friction at the joint, N·m·s/rad or N·s/m.
-    #[getter]
-    fn viscous(&self) -> f64 {
-        self.joint.friction.viscous
-    }
-
-    /// Coulomb friction at the joint, (at q̇ > 0, at q̇ < 0), N·m or N, signed.
-    #[getter]
-    fn coulomb(&self) -> (f64, f64) {
-        let [p, n] = self.joint.friction.coulomb;
-        (p, n)
-    }
-
-    /// Armature (reflected rotor inertia at the joint), kg·m² or kg.
-    #[getter]
-    fn armature(&self) -> f64 {
-        self.joint.armature
-    }
-
-    /// The drive's gear ratio G, motor speed over joint speed (1 without a gearbox).
-    #[getter]
-    fn gear_ratio(&self) -> f64 {
-        self.joint.drive.gear_ratio
-    }
-
-    /// The motor's rotor inertia Jm, kg·m², motor side (G²·Jm at the joint).
-    #[getter]
-    fn motor_inertia(&self) -> f64 {
-        self.joint.drive.motor_inertia
-    }
-
-    /// The motor's viscous friction B, N·m·s/rad, motor side (G²·B at the joint).
-    #[getter]
-    fn motor_viscous(&self) -> f64 {
-        self.joint.drive.motor_viscous
-    }
-
-    /// The motor's Coulomb friction Tc, (at q̇ > 0, at q̇ < 0), N·m, motor side, signed (|G|·Tc at the joint).
-    #[getter]
-    fn motor_coulomb(&self) -> (f64, f64) {
-        let [p, n] = self.joint.drive.motor_coulomb;
-        (p, n)
-    }
-
-    /// Position limits (lower, upper), rad or m; None for none.
-    #[getter]
-    fn qlim(&self) -> Option<(f64, f64)> {
-        self.joint.limits.position.map(|[l, u]| (l, u))
-    }
-
-    /// Velocity limit, rad/s or m/s; None for none.
-    #[getter]
-    fn velocity_limit(&self) -> Option<f64> {
-        self.joint.limits.velocity
-    }
-
-    /// Effort limit, N·m or N; None for none.
-    #[getter]
-    fn effort_limit(&self) -> Option<f64> {
-        self.joint.limits.effort
     }
 
     /// The joint's DH row (a ``Revolute`` or ``Prismatic`` with every

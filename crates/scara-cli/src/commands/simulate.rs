@@ -14,7 +14,9 @@ use scara_core::simulate::{
 };
 use scara_core::{Friction, JointType, Limits, Quantity, Robot, Workspace};
 use scara_io::builtin::SEED_DURATION;
-use scara_io::{on_fitting_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, OnRobot, RunSummary, TorqueSpec};
+use scara_io::{
+    on_fitting_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, OnRobot, RunSummary, TorqueSpec,
+};
 
 use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;

@@ -78,7 +78,7 @@ impl Reader<'_> {
         let finite = |help: String| match number(v) {
             Some(x) if x.is_finite() => Ok(x * per),
             Some(x) => Err(fault(format!("{key} is {x}, not a finite number"), help)),
-            None => Err(fault(format!("{key} is {}, not a number", type_name(v)), help)),
+            None => Err(fault(format!("{key} is {}, not a number", v.type_str()), help)),
         };
         match p.access {
             Access::Number { set, .. } => set(joint, finite(format!("{key}: {}, {units}", p.description))?),
@@ -103,7 +103,7 @@ impl Reader<'_> {
                         toml::Value::Array(items) => {
                             format!("{key} has {} number{}, expected 2", items.len(), plural(items.len()))
                         }
-                        _ => format!("{key} is {}, not two numbers", type_name(v)),
+                        _ => format!("{key} is {}, not two numbers", v.type_str()),
                     };
                     return Err(fault(message, help));
                 };
@@ -169,17 +169,5 @@ fn pair(v: &toml::Value) -> Option<[f64; 2]> {
     match v {
         toml::Value::Array(items) if items.len() == 2 => Some([number(&items[0])?, number(&items[1])?]),
         _ => None,
-    }
-}
-
-/// What kind of TOML value `v` is, for a message.
-fn type_name(v: &toml::Value) -> &'static str {
-    match v {
-        toml::Value::String(_) => "a string",
-        toml::Value::Integer(_) | toml::Value::Float(_) => "a number",
-        toml::Value::Boolean(_) => "a boolean",
-        toml::Value::Datetime(_) => "a date",
-        toml::Value::Array(_) => "a list",
-        toml::Value::Table(_) => "a table",
     }
 }

@@ -18,6 +18,7 @@ __all__ = [
     "FrameError",
     "Identification",
     "IntegrationError",
+    "JOINT_PARAMETERS",
     "InternalError",
     "Joint",
     "Limits",
@@ -39,6 +40,7 @@ __all__ = [
     "SimulationResult",
     "Summary",
     "Trajectory",
+    "UNITS",
     "Waypoints",
     "__version__",
     "cuboid",
@@ -52,6 +54,11 @@ __all__ = [
 
 __version__: str
 CAPACITY: int
+# The joint parameters, each a property of Joint and DHRow and a keyword of
+# Revolute, Prismatic and Robot.replace_joint.
+JOINT_PARAMETERS: tuple[str, ...]
+# UNITS[quantity][joint type]: the SI unit of q, qd, qdd, tau and each joint parameter.
+UNITS: dict[str, dict[Literal["revolute", "prismatic"], str]]
 
 _Frame = Union[None, int, str]
 _Path = Union[str, PathLike[str]]

@@ -15,6 +15,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any, List, Optional, Sequence, Union
 
+from scara import _core
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
@@ -22,12 +24,9 @@ if TYPE_CHECKING:
 
 __all__ = ["plot_torques", "plot_joints"]
 
-_TORQUE_UNITS = {"revolute": "N·m", "prismatic": "N"}
-_JOINT_UNITS = {
-    "q": {"revolute": "rad", "prismatic": "m"},
-    "qd": {"revolute": "rad/s", "prismatic": "m/s"},
-    "qdd": {"revolute": "rad/s²", "prismatic": "m/s²"},
-}
+# The units the native module gives every front end, by joint type.
+_TORQUE_UNITS = _core.UNITS["tau"]
+_JOINT_UNITS = {quantity: _core.UNITS[quantity] for quantity in ("q", "qd", "qdd")}
 _JOINT_LABELS = {"q": "position", "qd": "velocity", "qdd": "acceleration"}
 
 
