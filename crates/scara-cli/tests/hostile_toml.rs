@@ -306,7 +306,7 @@ fn a_massless_link_with_inertia_is_warned_about() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains("the payload's mass is 0 but its inertia is not"), "{}", stderr(&o));
     assert_eq!(run(&["check", "--strict", s(&path)]).status.code(), Some(1));
-    let path = write(&dir, "payload_fine.toml", &payload.replace("mass = 0", "mass = 2"));
+    let path = write(&dir, "payload_fine.toml", payload.replace("mass = 0", "mass = 2"));
     assert_eq!(run(&["check", "--strict", s(&path)]).status.code(), Some(0));
 }
 

@@ -125,15 +125,22 @@ macro_rules! field {
     };
 }
 
-const fn number((get, set): (fn(&Joint) -> f64, fn(&mut Joint, f64))) -> Access {
+/// A getter and a setter of one field of a joint.
+type Accessors<T> = (fn(&Joint) -> T, fn(&mut Joint, T));
+
+const fn number((get, set): Accessors<f64>) -> Access {
     Access::Number { get, set }
 }
 
-const fn coulomb((get, set): (fn(&Joint) -> [f64; 2], fn(&mut Joint, [f64; 2]))) -> Access {
+const fn coulomb((get, set): Accessors<[f64; 2]>) -> Access {
     Access::Coulomb { get, set }
 }
 
-const fn optional((get, set): (fn(&Joint) -> Option<f64>, fn(&mut Joint, Option<f64>))) -> Access {
+const fn limits((get, set): Accessors<Option<[f64; 2]>>) -> Access {
+    Access::Limits { get, set }
+}
+
+const fn optional((get, set): Accessors<Option<f64>>) -> Access {
     Access::OptionalNumber { get, set }
 }
 
@@ -217,7 +224,7 @@ pub const PARAMETERS: [Parameter; 10] = [
         description: "position limits (lower, upper), -inf or inf for no limit on a side; none if absent",
         units: ["rad", "m"],
         angular: true,
-        access: Access::Limits { get: field!(limits.position).0, set: field!(limits.position).1 },
+        access: limits(field!(limits.position)),
     },
     Parameter {
         key: "velocity_limit",
