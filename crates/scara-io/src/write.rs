@@ -10,10 +10,12 @@
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
+use scara_core::motion::Interpolation;
 use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
 use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 
 use crate::error::escape_controls;
+use crate::motion_spec::{LoadedMotion, MotionNumbers};
 use crate::parameters::{Parameter, Value, PARAMETERS};
 use crate::pose::to_xyz_rpy;
 use crate::robot::{joint_type_name, LoadedRobot, DEFAULT_GRAVITY};
@@ -446,7 +448,59 @@ pub fn to_toml(loaded: &LoadedRobot) -> String {
         let _ = writeln!(out, "qd = {}", toml_list(&s.qd));
         let _ = writeln!(out, "qdd = {}", toml_list(&s.qdd));
     }
+    if let Some(motion) = &loaded.motion {
+        toml_motion(&mut out, motion);
+    }
     out
+}
+
+/// Numbers as a TOML list, every digit kept.
+fn exact_list(v: &[f64]) -> String {
+    format!("[{}]", v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))
+}
+
+/// Rows of `dof` numbers as a TOML list of lists.
+fn exact_rows(v: &[f64], dof: usize) -> String {
+    let rows: Vec<String> = v.chunks(dof.max(1)).map(exact_list).collect();
+    format!("[{}]", rows.join(", "))
+}
+
+/// The `[motion]` table of `motion`, in radians and every digit: a robot
+/// file keeps its motion when written again. Samples live in a CSV file the
+/// table names, so a sampled motion is said to be left out instead.
+fn toml_motion(out: &mut String, motion: &LoadedMotion) {
+    let spec = &motion.spec;
+    let dof = spec.dof();
+    let mut table = String::new();
+    match spec.numbers() {
+        MotionNumbers::ConstantAcceleration { q0, qd0, qdd } => {
+            let _ = writeln!(table, "type = \"constant-acceleration\"");
+            let _ = writeln!(table, "q0 = {}\nqd0 = {}\nqdd = {}", exact_list(q0), exact_list(qd0), exact_list(qdd));
+        }
+        MotionNumbers::Waypoints { interpolation, times, q, qd, qdd } => {
+            let quintic = interpolation == Interpolation::Quintic;
+            let _ = writeln!(table, "type = \"{}\"", if quintic { "quintic" } else { "cubic" });
+            let _ = writeln!(table, "times = {}", exact_list(times));
+            let _ = writeln!(table, "q = {}\nqd = {}", exact_rows(q, dof), exact_rows(qd, dof));
+            if quintic {
+                let _ = writeln!(table, "qdd = {}", exact_rows(qdd, dof));
+            }
+        }
+        MotionNumbers::Samples { .. } => {
+            let _ = writeln!(
+                out,
+                "\n# the robot's sampled motion is not written: a robot file reads samples from a CSV file its \
+                 [motion] table names (type = \"samples\", file = \"…\")"
+            );
+            return;
+        }
+    }
+    let _ = writeln!(out, "\n[motion]");
+    let _ = writeln!(out, "angles = \"rad\"");
+    if let Some(d) = motion.duration {
+        let _ = writeln!(out, "duration = {d:?}");
+    }
+    out.push_str(&table);
 }
 
 #[cfg(test)]

@@ -461,3 +461,24 @@ fn every_joint_parameter_is_written_and_read_back_body() {
         }
     }
 }
+
+#[test]
+fn a_written_robot_file_keeps_its_motion() {
+    on_a_large_stack(a_written_robot_file_keeps_its_motion_body);
+}
+
+fn a_written_robot_file_keeps_its_motion_body() {
+    let motions = [
+        "[motion]\ntype = \"constant-acceleration\"\nduration = 0.75\nq0 = [0.1, -0.2, 0.03]\nqdd = [1, 2, 0.3]\n",
+        "[motion]\ntype = \"cubic\"\nangles = \"deg\"\ntimes = [0, 0.4, 1]\nq = [[0, 10, 0.1], [20, -10, 0.2], [0, 0, 0]]\n",
+        "[motion]\ntype = \"quintic\"\ntimes = [0, 1]\nq = [[0, 0, 0], [1, 1, 0.1]]\nqd = [[0, 0.5, 0], [0, 0, 0]]\nqdd = [[0, 0, 1e-300], [0, 0, 0]]\n",
+    ];
+    for motion in motions {
+        let text = format!("{DRIVEN}\n{motion}");
+        let loaded = toml(&text).unwrap_or_else(|e| panic!("{motion}: {e}"));
+        let written = to_toml(&loaded);
+        let back = toml(&written).unwrap_or_else(|e| panic!("{written}: {e}"));
+        assert!(loaded.motion.is_some(), "{motion}");
+        assert_eq!(back.motion, loaded.motion, "{written}");
+    }
+}
