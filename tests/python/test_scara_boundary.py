@@ -526,6 +526,20 @@ def tampered(state, index, value):
     return tuple(value if k == index else v for k, v in enumerate(state))
 
 
+def with_parameters(state, parameters):
+    """The pickled form `state` with its first joint's parameters `parameters`."""
+    joints = state[5][3]
+    first = tampered(joints[0], 7, parameters)
+    return tampered(state, 5, tampered(state[5], 3, [first] + list(joints[1:])))
+
+
+def test_a_pickled_robot_holds_every_joint_parameter_by_name():
+    state = scara.Robot.seed_scara().__reduce__()[1][0]
+    assert [key for key, _ in state[5][3][0][7]] == ["viscous", "coulomb", "armature", "gear_ratio", "motor_inertia",
+                                                      "motor_viscous", "motor_coulomb", "limits", "velocity_limit",
+                                                      "effort_limit"]
+
+
 @pytest.mark.parametrize(
     "change, words",
     [
@@ -536,6 +550,9 @@ def tampered(state, index, value):
         (lambda s: tampered(s, 5, tampered(s[5], 2, (1.0, 0.0, 0.0, 0.0, np.nan, 0.0, 0.0))), "unit quaternion"),
         (lambda s: tampered(s, 6, ([0.0, 0.0], [0.0] * 3, [0.0] * 3)), "finite numbers"),
         (lambda s: tampered(s, 10, [("flange", 7, (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0))]), "on joint 7 of 3"),
+        (lambda s: with_parameters(s, [("gear_ratio", [1.0, 2.0])]), r'joint parameter "gear_ratio" of \[1.0, 2.0\]'),
+        (lambda s: with_parameters(s, [("bogus", [1.0])]), 'joint parameter "bogus"'),
+        (lambda s: with_parameters(s, [("motor_inertia", [-1.0])]), "motor_inertia is -1, but must be zero or positive"),
     ],
 )
 def test_a_tampered_robot_pickle_is_refused_not_loaded(change, words):
@@ -556,6 +573,15 @@ def test_a_robot_pickle_whose_motion_drives_other_joints_is_refused():
     ):
         with pytest.raises(ValueError, match=f"not a pickled scara.Robot: a motion of {motion.dof} joints for a robot of 3"):
             scara.Robot._from_pickle(tampered(state, 7, motion))
+
+
+def test_to_toml_keeps_the_robots_motion():
+    for robot in (scara.Robot.seed_scara(), scara.Robot.from_toml(EXAMPLES / "puma560.toml")):
+        assert robot.motion is not None
+        again = scara.Robot.from_toml_str(robot.to_toml())
+        assert again.motion is not None and again.motion.dof == robot.dof
+        t = np.linspace(0, 1, 9)
+        assert all(np.array_equal(a, b) for a, b in zip(again.motion.sample(t), robot.motion.sample(t)))
 
 
 @pytest.mark.parametrize(

@@ -117,6 +117,31 @@ impl Parameter {
     pub fn is_set(&self, joint: &Joint) -> bool {
         self.get(joint) != self.default_value()
     }
+
+    /// Its value at `joint` as plain numbers, every digit kept: one for a
+    /// number, two for a pair, none for an absent limit.
+    pub fn numbers(&self, joint: &Joint) -> Vec<f64> {
+        match self.get(joint) {
+            Value::Number(x) | Value::OptionalNumber(Some(x)) => vec![x],
+            Value::Coulomb(pair) | Value::Limits(Some(pair)) => pair.to_vec(),
+            Value::Limits(None) | Value::OptionalNumber(None) => Vec::new(),
+        }
+    }
+
+    /// Sets it on `joint` from [`Parameter::numbers`]; `false` (and `joint`
+    /// unchanged) when they are not of its form.
+    pub fn set_numbers(&self, joint: &mut Joint, numbers: &[f64]) -> bool {
+        match (self.access, numbers) {
+            (Access::Number { set, .. }, &[x]) => set(joint, x),
+            (Access::Coulomb { set, .. }, &[p, n]) => set(joint, [p, n]),
+            (Access::Limits { set, .. }, &[l, u]) => set(joint, Some([l, u])),
+            (Access::Limits { set, .. }, &[]) => set(joint, None),
+            (Access::OptionalNumber { set, .. }, &[x]) => set(joint, Some(x)),
+            (Access::OptionalNumber { set, .. }, &[]) => set(joint, None),
+            _ => return false,
+        }
+        true
+    }
 }
 
 macro_rules! field {
@@ -298,6 +323,10 @@ mod tests {
             for (k, other) in PARAMETERS.iter().enumerate() {
                 assert_eq!(other.is_set(&joint), i == k, "setting {} changed {}", p.key, other.key);
             }
+            let mut again = Joint::default();
+            assert!(p.set_numbers(&mut again, &p.numbers(&joint)), "{}", p.key);
+            assert_eq!(again, joint, "{}", p.key);
+            assert!(!p.set_numbers(&mut again, &[1.0, 2.0, 3.0]), "{}", p.key);
             assert!(parameter(p.key).is_some_and(|q| q.key == p.key));
             assert!(parameter_of(p.quantity).is_some_and(|q| q.key == p.key));
         }

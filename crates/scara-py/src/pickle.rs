@@ -6,31 +6,22 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
-use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
+use scara_core::{Joint, JointType, Link};
+use scara_io::parameters::{parameter, PARAMETERS};
 use scara_io::{AnyRobot, JointState, LoadedMotion, LoadedRobot, NamedFrame, SourceFormat};
 
 use crate::errors::core_error;
 
 /// The version of the pickled form, first in it.
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 
 /// A pose as (qw, qx, qy, qz, x, y, z): its unit quaternion and translation.
 type Pose = [f64; 7];
 
 /// One joint's numbers: type, parent, placement, link frame, mass, com,
-/// inertia (row-major), viscous, Coulomb, armature and drive (gear ratio,
-/// motor inertia, viscous and Coulomb), position, velocity and effort limits.
-type JointNumbers = (
-    String,
-    Option<usize>,
-    Pose,
-    Pose,
-    f64,
-    [f64; 3],
-    [f64; 9],
-    (f64, [f64; 2], f64, (f64, f64, f64, [f64; 2])),
-    (Option<[f64; 2]>, Option<f64>, Option<f64>),
-);
+/// inertia (row-major), and each parameter of
+/// [`scara_io::parameters::PARAMETERS`] by its key, as its numbers.
+type JointNumbers = (String, Option<usize>, Pose, Pose, f64, [f64; 3], [f64; 9], Vec<(String, Vec<f64>)>);
 
 /// A link's mass, centre of mass and inertia (row-major).
 type LinkNumbers = (f64, [f64; 3], [f64; 9]);
@@ -81,7 +72,7 @@ pub fn robot_numbers(robot: &AnyRobot) -> RobotNumbers {
         .iter()
         .map(|j| {
             let (mass, com, inertia) = link_numbers(&j.link);
-            let d = &j.drive;
+            let parameters = PARAMETERS.iter().map(|p| (p.key.to_string(), p.numbers(j))).collect();
             (
                 scara_io::joint_type_name(j.kind).to_string(),
                 j.parent,
@@ -90,13 +81,7 @@ pub fn robot_numbers(robot: &AnyRobot) -> RobotNumbers {
                 mass,
                 com,
                 inertia,
-                (
-                    j.friction.viscous,
-                    j.friction.coulomb,
-                    j.armature,
-                    (d.gear_ratio, d.motor_inertia, d.motor_viscous, d.motor_coulomb),
-                ),
-                (j.limits.position, j.limits.velocity, j.limits.effort),
+                parameters,
             )
         })
         .collect();
@@ -108,8 +93,7 @@ pub fn robot_numbers(robot: &AnyRobot) -> RobotNumbers {
 pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String]) -> PyResult<AnyRobot> {
     let (gravity, base, tool, joints, tool_parent, payload) = numbers;
     let mut built = Vec::with_capacity(joints.len());
-    for (kind, parent, placement, link_frame, mass, com, inertia, (viscous, coulomb, armature, drive), limits) in joints
-    {
+    for (kind, parent, placement, link_frame, mass, com, inertia, parameters) in joints {
         let kind = match kind.as_str() {
             "revolute" => JointType::Revolute,
             "prismatic" => JointType::Prismatic,
@@ -119,11 +103,12 @@ pub fn robot_from_numbers(py: Python<'_>, numbers: RobotNumbers, names: &[String
         joint.parent = parent;
         joint.link_frame = from_pose(&link_frame)?;
         joint.link = from_link_numbers((mass, com, inertia));
-        joint.friction = JointFriction { viscous, coulomb };
-        joint.armature = armature;
-        let (gear_ratio, motor_inertia, motor_viscous, motor_coulomb) = drive;
-        joint.drive = Drive { gear_ratio, motor_inertia, motor_viscous, motor_coulomb };
-        joint.limits = Limits { position: limits.0, velocity: limits.1, effort: limits.2 };
+        for (key, numbers) in &parameters {
+            let fits = parameter(key).is_some_and(|p| p.set_numbers(&mut joint, numbers));
+            if !fits {
+                return Err(not_pickled(ROBOT, format!("joint parameter {key:?} of {numbers:?}")));
+            }
+        }
         built.push(joint);
     }
     let (base, tool) = (from_pose(&base)?, from_pose(&tool)?);
