@@ -415,8 +415,9 @@ fn drives_that_no_motor_has_are_refused() {
         (with_drive(Drive { gear_ratio: f64::INFINITY, ..d }), Quantity::GearRatio),
         (with_drive(Drive { motor_inertia: f64::NAN, ..d }), Quantity::MotorInertia),
         (with_drive(Drive { motor_coulomb: [0.1, f64::NEG_INFINITY], ..d }), Quantity::MotorCoulomb),
-        // A ratio whose square overflows: G²·Jm is not finite.
-        (with_drive(Drive { gear_ratio: 1e200, motor_inertia: 1.0, ..d }), Quantity::GearRatio),
+        // A ratio whose square overflows: G²·Jm is not finite, and is named so.
+        (with_drive(Drive { gear_ratio: 1e200, motor_inertia: 1.0, ..d }), Quantity::ReflectedInertia),
+        (with_drive(Drive { gear_ratio: 1e200, motor_viscous: 1.0, ..d }), Quantity::ReflectedFriction),
         (with_coulomb([0.1, 0.2]), Quantity::Coulomb),
         (with_coulomb([-0.1, -0.2]), Quantity::Coulomb),
     ];
@@ -436,6 +437,19 @@ fn drives_that_no_motor_has_are_refused() {
     assert!(matches!(with_coulomb([0.1, 0.2]), Error::CoulombSign { value: 0.2, .. }));
     // A negative ratio is a motor turning the other way: allowed.
     assert!(Robot::<2>::chain(&second(Drive { gear_ratio: -50.0, motor_inertia: 1e-4, ..d })).is_ok());
+    // A ratio of 0 is a motor that never turns; without a motor, any ratio reflects nothing.
+    for motor in [
+        Drive { motor_inertia: 1e-4, ..d },
+        Drive { motor_viscous: 1e-3, ..d },
+        Drive { motor_coulomb: [0.1, 0.0], ..d },
+    ] {
+        let e = with_drive(Drive { gear_ratio: 0.0, ..motor });
+        assert_eq!(e, Error::MotorNeverTurns { joint: 1 });
+        assert_eq!(e.quantity(), Some(Quantity::GearRatio));
+    }
+    for gear_ratio in [0.0, 1e200, -1e300] {
+        assert!(Robot::<2>::chain(&second(Drive { gear_ratio, ..d })).is_ok(), "{gear_ratio}");
+    }
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //! file or a motion file met it, turned into a located [`LoadError`].
 
 use crate::error::{did_you_mean, shorten, ErrorKind, LoadError};
-use crate::toml_robot::JOINT_KEYS;
+use crate::parameters::PARAMETERS;
 
 mod lines;
 
@@ -11,6 +11,26 @@ use lines::{joint_at, key_at};
 /// Keys of the robot file's top level, for "did you mean".
 pub(crate) const TOP_KEYS: &[&str] =
     &["name", "convention", "angles", "gravity", "base", "tool", "strict", "payload", "joints", "state", "motion"];
+
+/// The keys of a `[[joints]]` table other than its [`PARAMETERS`].
+pub(crate) const PLACEMENT_KEYS: [&str; 13] =
+    ["name", "type", "parent", "theta", "d", "a", "alpha", "xyz", "rpy", "axis", "mass", "com", "inertia"];
+
+/// Every key of a joint table: [`PLACEMENT_KEYS`], then the parameters'.
+pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len()] = {
+    let mut keys = [""; PLACEMENT_KEYS.len() + PARAMETERS.len()];
+    let mut i = 0;
+    while i < PLACEMENT_KEYS.len() {
+        keys[i] = PLACEMENT_KEYS[i];
+        i += 1;
+    }
+    let mut k = 0;
+    while k < PARAMETERS.len() {
+        keys[i + k] = PARAMETERS[k].key;
+        k += 1;
+    }
+    keys
+};
 
 /// Turns a serde error of the `toml` crate into a [`LoadError`], with "did you
 /// mean" for unknown keys and values, and the joint the span falls in.

@@ -24,7 +24,6 @@ mod spans;
 
 use joint::read_joint;
 use reader::Reader;
-pub(crate) use schema::JOINT_KEYS;
 use schema::{AngleUnit, Convention, FileToml, Joints, PayloadToml, StateToml};
 use shapes::inertia;
 use spans::{FileSpans, JointSpans};

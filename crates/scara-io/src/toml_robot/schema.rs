@@ -7,8 +7,9 @@ use serde::de::{Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 use toml::Spanned;
 
-use crate::parameters::{parameter, Parameter, PARAMETERS};
+use crate::parameters::{parameter, Parameter};
 use crate::robot::CAPACITY;
+use crate::toml_messages::{JOINT_KEYS, PLACEMENT_KEYS};
 
 use crate::motion::MotionToml;
 
@@ -123,7 +124,7 @@ pub(super) struct PayloadToml {
 }
 
 /// One `[[joints]]` table: its name, type, parent, placement and link by
-/// key, and the parameters of [`PARAMETERS`] as written, each read by its
+/// key, and the parameters of [`PARAMETERS`](crate::parameters::PARAMETERS) as written, each read by its
 /// own [`Access`](crate::parameters::Access).
 #[derive(Default)]
 pub(super) struct JointToml {
@@ -142,26 +143,6 @@ pub(super) struct JointToml {
     pub(super) inertia: Option<Spanned<toml::Value>>,
     pub(super) parameters: Vec<(&'static Parameter, Spanned<toml::Value>)>,
 }
-
-/// The keys of a joint table other than its [`PARAMETERS`].
-pub(crate) const PLACEMENT_KEYS: [&str; 13] =
-    ["name", "type", "parent", "theta", "d", "a", "alpha", "xyz", "rpy", "axis", "mass", "com", "inertia"];
-
-/// Every key of a joint table: [`PLACEMENT_KEYS`], then the parameters'.
-pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len()] = {
-    let mut keys = [""; PLACEMENT_KEYS.len() + PARAMETERS.len()];
-    let mut i = 0;
-    while i < PLACEMENT_KEYS.len() {
-        keys[i] = PLACEMENT_KEYS[i];
-        i += 1;
-    }
-    let mut k = 0;
-    while k < PARAMETERS.len() {
-        keys[i + k] = PARAMETERS[k].key;
-        k += 1;
-    }
-    keys
-};
 
 /// A key of a joint table: the index of a placement key, or a parameter.
 enum JointKey {
