@@ -89,7 +89,7 @@ mod tests {
         // Loading builds robots of the loader's capacity by value: more stack
         // than a test thread has in a debug build.
         let file = std::thread::Builder::new()
-            .stack_size(64 << 20)
+            .stack_size(8 << 20)
             .spawn(move || load(&path).unwrap())
             .unwrap()
             .join()

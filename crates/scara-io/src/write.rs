@@ -512,7 +512,7 @@ mod tests {
 
     /// Runs `f` on a thread with room for robots of the loader's capacity.
     fn roomy(f: impl FnOnce() + Send + 'static) {
-        std::thread::Builder::new().stack_size(64 << 20).spawn(f).expect("a thread").join().expect("no panic");
+        std::thread::Builder::new().stack_size(8 << 20).spawn(f).expect("a thread").join().expect("no panic");
     }
 
     fn hostile() -> LoadedRobot {

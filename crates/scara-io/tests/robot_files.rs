@@ -15,7 +15,7 @@ use scara_io::{load_str, load_str_with, to_capacity, to_toml, AnyRobot, LoadOpti
 /// Runs a test on a large stack: the loader's robots of 128 joints are
 /// large values, and unoptimised builds keep several copies on the stack.
 fn on_a_large_stack(f: impl FnOnce() + Send + 'static) {
-    std::thread::Builder::new().stack_size(64 << 20).spawn(f).expect("a thread").join().expect("no panic");
+    std::thread::Builder::new().stack_size(8 << 20).spawn(f).expect("a thread").join().expect("no panic");
 }
 
 fn toml(text: &str) -> scara_io::Result<LoadedRobot> {
