@@ -49,10 +49,12 @@ pub mod builtin;
 mod dh;
 mod error;
 mod file;
+mod integrator;
 mod load;
 mod motion;
 mod motion_spec;
 mod names;
+pub mod parameters;
 mod pose;
 mod robot;
 mod states;
@@ -68,6 +70,7 @@ pub use error::{
     core_error_message, escape_controls, quote, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,
 };
 pub use file::{read_recording, MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
+pub use integrator::{integrator, integrator_name, IntegratorError, INTEGRATOR_NAMES};
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{
     sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
@@ -75,8 +78,8 @@ pub use motion_spec::{
 pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAMES, NAME_LENGTH};
 pub use pose::rpy;
 pub use robot::{
-    joint_type_name, to_capacity, AnyRobot, FrameEntry, FrameError, FrameSource, JointState, LoadOptions, LoadedRobot,
-    NamedFrame, SourceFormat, CAPACITY,
+    joint_type_name, on_fitting_capacity, to_capacity, AnyRobot, FrameEntry, FrameError, FrameSource, JointState,
+    LoadOptions, LoadedRobot, NamedFrame, OnRobot, SourceFormat, CAPACITY, DEFAULT_GRAVITY, SMALL_CAPACITY,
 };
 pub use states::{StateBatch, StateReader, MAX_STATE_LINE_BYTES};
 pub use summary::{JointSummary, RunSummary};

@@ -11,14 +11,17 @@
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
+use scara_core::motion::Interpolation;
 use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
-use scara_core::{Drive, JointFriction, JointType, Limits, Link};
+use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 
 use crate::dh::{dh_table, DhConvention, DhRow};
 use crate::error::escape_controls;
+use crate::motion_spec::{LoadedMotion, MotionNumbers};
 use crate::names::{printable, writable, FRAME_NAMES, NAME_LENGTH};
+use crate::parameters::{Parameter, Value, PARAMETERS};
 use crate::pose::to_xyz_rpy;
-use crate::robot::{joint_type_name, LoadedRobot, SourceFormat};
+use crate::robot::{joint_type_name, LoadedRobot, SourceFormat, DEFAULT_GRAVITY};
 
 struct TreeJoint {
     name: String,
@@ -233,9 +236,10 @@ pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
         ));
     }
     let g = loaded.robot.gravity();
-    if (g - Vector3::new(0.0, 0.0, -9.81)).norm() > 1e-12 {
+    if (g - Vector3::from(DEFAULT_GRAVITY)).norm() > 1e-12 {
+        let [x, y, z] = DEFAULT_GRAVITY;
         warnings.push(format!(
-            "URDF has no gravity: this robot's gravity [{}, {}, {}] m/s² is not written (URDF users assume [0, 0, -9.81])",
+            "URDF has no gravity: this robot's gravity [{}, {}, {}] m/s² is not written (URDF users assume [{x}, {y}, {z}])",
             g.x, g.y, g.z
         ));
     }
@@ -421,6 +425,19 @@ fn toml_inertia(link: &Link) -> String {
     toml_list(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]])
 }
 
+/// Parameter `p` of `joint` as a TOML value, `None` where it is the default.
+fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
+    if !p.is_set(joint) {
+        return None;
+    }
+    Some(match p.get(joint) {
+        Value::Number(x) | Value::OptionalNumber(Some(x)) => format!("{x:?}"),
+        Value::Coulomb([forward, back]) if forward == -back => format!("{forward:?}"),
+        Value::Coulomb(pair) | Value::Limits(Some(pair)) => toml_list(&pair),
+        Value::Limits(None) | Value::OptionalNumber(None) => return None,
+    })
+}
+
 /// How a TOML file places the joints: as the robot's DH table, or each
 /// joint's origin and axis in its parent's link frame (URDF-style).
 enum Placements {
@@ -512,7 +529,7 @@ pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
                 let _ = writeln!(out, "axis = {}", toml_list(j.axis.as_slice()));
             }
         }
-        joint_parameters(&mut out, j);
+        joint_parameters(&mut out, j, &robot.joints()[i]);
     }
     if let Some(s) = &loaded.state {
         let _ = writeln!(out, "\n[state]");
@@ -520,42 +537,72 @@ pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
         let _ = writeln!(out, "qd = {}", toml_list(&s.qd));
         let _ = writeln!(out, "qdd = {}", toml_list(&s.qdd));
     }
+    if let Some(motion) = &loaded.motion {
+        toml_motion(&mut out, motion);
+    }
     out
 }
 
-/// A joint's link, friction, drive and limits as TOML keys, whichever way it is placed.
-fn joint_parameters(out: &mut String, j: &TreeJoint) {
+/// A joint's link, friction, drive and limits as TOML keys, whichever way it
+/// is placed: the link as written, the rest from the one parameter table.
+fn joint_parameters(out: &mut String, j: &TreeJoint, joint: &Joint) {
     let _ = writeln!(out, "mass = {:?}", j.link.mass);
     let _ = writeln!(out, "com = {}", toml_list(j.link.com.as_slice()));
     let _ = writeln!(out, "inertia = {}", toml_inertia(&j.link));
-    let d = &j.drive;
-    for (key, v, unset) in [
-        ("viscous", j.friction.viscous, 0.0),
-        ("armature", j.armature, 0.0),
-        ("gear_ratio", d.gear_ratio, 1.0),
-        ("motor_inertia", d.motor_inertia, 0.0),
-        ("motor_viscous", d.motor_viscous, 0.0),
-    ] {
-        if v != unset {
-            let _ = writeln!(out, "{key} = {v:?}");
+    for p in &PARAMETERS {
+        if let Some(value) = toml_parameter(p, joint) {
+            let _ = writeln!(out, "{} = {value}", p.key);
         }
     }
-    for (key, [forward, back]) in [("coulomb", j.friction.coulomb), ("motor_coulomb", d.motor_coulomb)] {
-        if forward == -back && forward != 0.0 {
-            let _ = writeln!(out, "{key} = {forward:?}");
-        } else if forward != -back {
-            let _ = writeln!(out, "{key} = {}", toml_list(&[forward, back]));
+}
+
+/// Numbers as a TOML list, every digit kept.
+fn exact_list(v: &[f64]) -> String {
+    format!("[{}]", v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))
+}
+
+/// Rows of `dof` numbers as a TOML list of lists.
+fn exact_rows(v: &[f64], dof: usize) -> String {
+    let rows: Vec<String> = v.chunks(dof.max(1)).map(exact_list).collect();
+    format!("[{}]", rows.join(", "))
+}
+
+/// The `[motion]` table of `motion`, in radians and every digit: a robot
+/// file keeps its motion when written again. Samples live in a CSV file the
+/// table names, so a sampled motion is said to be left out instead.
+fn toml_motion(out: &mut String, motion: &LoadedMotion) {
+    let spec = &motion.spec;
+    let dof = spec.dof();
+    let mut table = String::new();
+    match spec.numbers() {
+        MotionNumbers::ConstantAcceleration { q0, qd0, qdd } => {
+            let _ = writeln!(table, "type = \"constant-acceleration\"");
+            let _ = writeln!(table, "q0 = {}\nqd0 = {}\nqdd = {}", exact_list(q0), exact_list(qd0), exact_list(qdd));
+        }
+        MotionNumbers::Waypoints { interpolation, times, q, qd, qdd } => {
+            let quintic = interpolation == Interpolation::Quintic;
+            let _ = writeln!(table, "type = \"{}\"", if quintic { "quintic" } else { "cubic" });
+            let _ = writeln!(table, "times = {}", exact_list(times));
+            let _ = writeln!(table, "q = {}\nqd = {}", exact_rows(q, dof), exact_rows(qd, dof));
+            if quintic {
+                let _ = writeln!(table, "qdd = {}", exact_rows(qdd, dof));
+            }
+        }
+        MotionNumbers::Samples { .. } => {
+            let _ = writeln!(
+                out,
+                "\n# the robot's sampled motion is not written: a robot file reads samples from a CSV file its \
+                 [motion] table names (type = \"samples\", file = \"…\")"
+            );
+            return;
         }
     }
-    if let Some(p) = j.limits.position {
-        let _ = writeln!(out, "limits = {}", toml_list(&p));
+    let _ = writeln!(out, "\n[motion]");
+    let _ = writeln!(out, "angles = \"rad\"");
+    if let Some(d) = motion.duration {
+        let _ = writeln!(out, "duration = {d:?}");
     }
-    if let Some(v) = j.limits.velocity {
-        let _ = writeln!(out, "velocity_limit = {v:?}");
-    }
-    if let Some(e) = j.limits.effort {
-        let _ = writeln!(out, "effort_limit = {e:?}");
-    }
+    out.push_str(&table);
 }
 
 #[cfg(test)]
@@ -567,7 +614,7 @@ mod tests {
 
     /// Runs `f` on a thread with room for robots of the loader's capacity.
     fn roomy(f: impl FnOnce() + Send + 'static) {
-        std::thread::Builder::new().stack_size(64 << 20).spawn(f).expect("a thread").join().expect("no panic");
+        std::thread::Builder::new().stack_size(8 << 20).spawn(f).expect("a thread").join().expect("no panic");
     }
 
     fn hostile() -> LoadedRobot {

@@ -9,13 +9,13 @@
 use std::path::Path;
 
 use scara_core::nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
-use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Robot, Workspace};
+use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Quantity, Robot, Workspace};
 use scara_io::{load_str, load_str_with, to_capacity, to_toml, AnyRobot, LoadOptions, LoadedRobot, SourceFormat};
 
 /// Runs a test on a large stack: the loader's robots of 128 joints are
 /// large values, and unoptimised builds keep several copies on the stack.
 fn on_a_large_stack(f: impl FnOnce() + Send + 'static) {
-    std::thread::Builder::new().stack_size(64 << 20).spawn(f).expect("a thread").join().expect("no panic");
+    std::thread::Builder::new().stack_size(8 << 20).spawn(f).expect("a thread").join().expect("no panic");
 }
 
 fn toml(text: &str) -> scara_io::Result<LoadedRobot> {
@@ -134,7 +134,11 @@ fn bad_drive_keys_are_located_at_their_line_with_the_joint_body() {
         ("coulomb = [0.3", "coulomb = -0.3", "coulomb", "must be zero or positive"),
         ("motor_inertia", "motor_inertia = -2e-4", "motor_inertia", "must be zero or positive"),
         ("motor_viscous", "motor_viscous = -1", "motor_viscous", "must be zero or positive"),
-        ("gear_ratio", "gear_ratio = 1e200", "gear_ratio", "finite"),
+        ("gear_ratio", "gear_ratio = 1e200", "gear_ratio²·motor_inertia", "gear_ratio²·motor_inertia is not a finite"),
+        ("gear_ratio", "gear_ratio = 0", "gear_ratio", "a motor that never turns"),
+        ("armature", "armature = \"x\"", "armature", "armature is string, not a number"),
+        ("gear_ratio", "gear_ratio = [1, 2]", "gear_ratio", "gear_ratio is array, not a number"),
+        ("gear_ratio", "gear_ratio = -0.0", "gear_ratio", "a motor that never turns"),
     ];
     for (key, with, quantity, says) in cases {
         let (text, line) = driven_with(key, with);
@@ -144,6 +148,21 @@ fn bad_drive_keys_are_located_at_their_line_with_the_joint_body() {
         assert_eq!(e.quantity.as_deref(), Some(quantity), "{with}: {e}");
         assert!(e.to_string().contains(says), "{with}: {e}");
         assert!(e.to_string().contains(&format!("arm.toml:{line}")), "{with}: {e}");
+    }
+    // Without the motor's inertia, its friction is what overflows.
+    let text = DRIVEN.replace("motor_inertia = 2e-4", "motor_inertia = 0").replace("-62.6", "1e160");
+    let e = toml(&text).unwrap_err();
+    assert_eq!(
+        (e.line, e.quantity.as_deref()),
+        (Some(line_of(DRIVEN, "gear_ratio")), Some(Quantity::ReflectedFriction.name())),
+        "{e}"
+    );
+    assert!(e.to_string().contains("gear_ratio²·motor_viscous or |gear_ratio|·motor_coulomb is not a finite"), "{e}");
+    // A gear ratio without a motor reflects nothing, however large.
+    for g in ["1e200", "1e300", "0"] {
+        let text = DRIVEN.replace("viscous = 0.1\n", &format!("viscous = 0.1\ngear_ratio = {g}\n"));
+        let loaded = toml(&text).unwrap_or_else(|e| panic!("gear_ratio = {g}: {e}"));
+        assert_eq!(loaded.robot.joints()[0].total_armature(), 0.0);
     }
 }
 
@@ -412,4 +431,54 @@ fn written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link_body() {
     let again = toml(&to_toml(&ur, "scara-io tests")).unwrap();
     let q = [0.3, -1.1, 2.0];
     close_poses(&pose_of(&again.robot, &q, Frame::Tool), &by_hand(&q)[2], "tool0 written as TOML");
+}
+
+#[test]
+fn every_joint_parameter_is_written_and_read_back() {
+    on_a_large_stack(every_joint_parameter_is_written_and_read_back_body);
+}
+
+fn every_joint_parameter_is_written_and_read_back_body() {
+    use scara_io::parameters::{Access, PARAMETERS};
+    let mut loaded = toml(DRIVEN).unwrap();
+    let mut joints = loaded.robot.joints().to_vec();
+    for (k, p) in PARAMETERS.iter().enumerate() {
+        let x = 0.1 + k as f64 / 7.0;
+        match p.access {
+            Access::Number { set, .. } => set(&mut joints[0], x),
+            Access::Coulomb { set, .. } => set(&mut joints[0], [x, -x / 3.0]),
+            Access::Limits { set, .. } => set(&mut joints[0], Some([-x, f64::INFINITY])),
+            Access::OptionalNumber { set, .. } => set(&mut joints[0], Some(x)),
+        }
+    }
+    loaded.robot = AnyRobot::tree(&joints).unwrap();
+    let text = to_toml(&loaded, "scara-cli convert");
+    let back = toml(&text).unwrap();
+    for p in &PARAMETERS {
+        assert!(text.contains(&format!("\n{} = ", p.key)), "{} is not written: {text}", p.key);
+        for (i, joint) in joints.iter().enumerate() {
+            assert_eq!(p.get(&back.robot.joints()[i]), p.get(joint), "{} of joint {i}", p.key);
+        }
+    }
+}
+
+#[test]
+fn a_written_robot_file_keeps_its_motion() {
+    on_a_large_stack(a_written_robot_file_keeps_its_motion_body);
+}
+
+fn a_written_robot_file_keeps_its_motion_body() {
+    let motions = [
+        "[motion]\ntype = \"constant-acceleration\"\nduration = 0.75\nq0 = [0.1, -0.2, 0.03]\nqdd = [1, 2, 0.3]\n",
+        "[motion]\ntype = \"cubic\"\nangles = \"deg\"\ntimes = [0, 0.4, 1]\nq = [[0, 10, 0.1], [20, -10, 0.2], [0, 0, 0]]\n",
+        "[motion]\ntype = \"quintic\"\ntimes = [0, 1]\nq = [[0, 0, 0], [1, 1, 0.1]]\nqd = [[0, 0.5, 0], [0, 0, 0]]\nqdd = [[0, 0, 1e-300], [0, 0, 0]]\n",
+    ];
+    for motion in motions {
+        let text = format!("{DRIVEN}\n{motion}");
+        let loaded = toml(&text).unwrap_or_else(|e| panic!("{motion}: {e}"));
+        let written = to_toml(&loaded, "scara-cli convert");
+        let back = toml(&written).unwrap_or_else(|e| panic!("{written}: {e}"));
+        assert!(loaded.motion.is_some(), "{motion}");
+        assert_eq!(back.motion, loaded.motion, "{written}");
+    }
 }

@@ -2,6 +2,7 @@
 //! file or a motion file met it, turned into a located [`LoadError`].
 
 use crate::error::{did_you_mean, shorten, ErrorKind, LoadError};
+use crate::parameters::PARAMETERS;
 
 mod lines;
 
@@ -10,32 +11,26 @@ use lines::{joint_at, key_at};
 /// Keys of the robot file's top level, for "did you mean".
 pub(crate) const TOP_KEYS: &[&str] =
     &["name", "convention", "angles", "gravity", "base", "tool", "strict", "payload", "joints", "state", "motion"];
-/// Keys of a `[[joints]]` table, for "did you mean".
-pub(crate) const JOINT_KEYS: &[&str] = &[
-    "name",
-    "type",
-    "parent",
-    "theta",
-    "d",
-    "a",
-    "alpha",
-    "xyz",
-    "rpy",
-    "axis",
-    "mass",
-    "com",
-    "inertia",
-    "viscous",
-    "coulomb",
-    "armature",
-    "gear_ratio",
-    "motor_inertia",
-    "motor_viscous",
-    "motor_coulomb",
-    "limits",
-    "velocity_limit",
-    "effort_limit",
-];
+
+/// The keys of a `[[joints]]` table other than its [`PARAMETERS`].
+pub(crate) const PLACEMENT_KEYS: [&str; 13] =
+    ["name", "type", "parent", "theta", "d", "a", "alpha", "xyz", "rpy", "axis", "mass", "com", "inertia"];
+
+/// Every key of a joint table: [`PLACEMENT_KEYS`], then the parameters'.
+pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len()] = {
+    let mut keys = [""; PLACEMENT_KEYS.len() + PARAMETERS.len()];
+    let mut i = 0;
+    while i < PLACEMENT_KEYS.len() {
+        keys[i] = PLACEMENT_KEYS[i];
+        i += 1;
+    }
+    let mut k = 0;
+    while k < PARAMETERS.len() {
+        keys[i + k] = PARAMETERS[k].key;
+        k += 1;
+    }
+    keys
+};
 
 /// Turns a serde error of the `toml` crate into a [`LoadError`], with "did you
 /// mean" for unknown keys and values, and the joint the span falls in.
@@ -53,7 +48,7 @@ pub(crate) fn parse_error(err: &toml::de::Error, text: &str) -> LoadError {
     let joint = span.as_ref().and_then(|s| joint_at(text, s.start).or_else(|| inline_joint_at(text, s.start)));
     if let Some(word) = backticked(&message) {
         if message.starts_with("unknown field") {
-            let candidates = if joint.is_some() { JOINT_KEYS } else { TOP_KEYS };
+            let candidates = if joint.is_some() { &JOINT_KEYS[..] } else { TOP_KEYS };
             let accepted = expected_list(&message);
             let accepted: Vec<&str> = if accepted.is_empty() { candidates.to_vec() } else { accepted };
             error.message = format!("unknown key `{}`", shorten(word));
