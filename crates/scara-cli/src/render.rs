@@ -172,11 +172,14 @@ impl Cell {
 
     fn exact(&self) -> String {
         match self {
-            Cell::Text(s) => csv_cell(s),
+            Cell::Text(s) => s.clone(),
             Cell::Number(x) => exact(*x),
         }
     }
 }
+
+/// The space between two columns of a table.
+pub const COLUMN_GAP: &str = "  ";
 
 /// A table of rows under a header, columns padded to their widest cell;
 /// the first column left-aligned, the others right-aligned.
@@ -216,7 +219,7 @@ impl Table {
                     line.push_str(cell);
                     line.push_str(&" ".repeat(pad));
                 } else {
-                    line.push_str("  ");
+                    line.push_str(COLUMN_GAP);
                     line.push_str(&" ".repeat(pad));
                     line.push_str(cell);
                 }
@@ -229,26 +232,22 @@ impl Table {
 
     /// The table as CSV (the header, then the rows), numbers in full, ending in a newline.
     pub fn csv(&self) -> String {
-        let mut out = String::new();
-        let header: Vec<String> = self.header.iter().map(|c| csv_cell(c)).collect();
-        out.push_str(&header.join(","));
-        out.push('\n');
-        for row in &self.rows {
-            let cells: Vec<String> = row.iter().map(Cell::exact).collect();
-            out.push_str(&cells.join(","));
-            out.push('\n');
-        }
-        out
+        let rows = self.rows.iter().map(|row| row.iter().map(Cell::exact).collect::<Vec<_>>());
+        csv_records(std::iter::once(self.header.clone()).chain(rows))
     }
 }
 
-/// A CSV cell: quoted where it holds a comma, a quote or a line break.
-pub fn csv_cell(cell: &str) -> String {
-    if cell.contains([',', '"', '\n']) {
-        format!("\"{}\"", cell.replace('"', "\"\""))
-    } else {
-        cell.to_string()
+/// Records as CSV lines, each ending in a newline, fields quoted as RFC 4180
+/// has it where they hold a comma, a quote or a line break (a joint named
+/// `a,b` is written `"a,b"`), so that scara's readers and others read them back.
+pub fn csv_records<R: IntoIterator<Item = S>, S: AsRef<[u8]>>(records: impl IntoIterator<Item = R>) -> String {
+    let mut writer = csv::WriterBuilder::new().flexible(true).from_writer(Vec::new());
+    for record in records {
+        // Writing to memory cannot fail, and records of any length are allowed.
+        let _ = writer.write_record(record);
     }
+    let bytes = writer.into_inner().unwrap_or_default();
+    String::from_utf8(bytes).unwrap_or_default()
 }
 
 /// The text form of a report: lines and tables, in order.

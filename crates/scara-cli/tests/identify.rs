@@ -68,16 +68,16 @@ fn bad_recordings_exit_2_naming_what_is_wrong() {
     let dir = scratch("bad");
     let robot = seed_file();
     let cases: [(&str, &str); 4] = [
-        ("t,q_j1,q_j2,q_j3,tau_j1,tau_j2\n0,0,0,0,0,0\n", "no column `tau_j3` for joint j3"),
+        ("t,q_j1,q_j2,q_j3,tau_j1,tau_j2\n0,0,0,0,0,0\n", "no column tau_j3 for joint \"j3\""),
         (
             "t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0,0\n0.1,0,nan,0,0,0,0\n",
-            "missing.csv:3: column 3 (`q_j2`)",
+            "missing.csv:3:7: joint \"j2\": column q_j2 (joint \"j2\"): `nan` is not a finite number",
         ),
         (
             "t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0,0\n0.1,0,0,0,0\n",
-            "missing.csv:3: this row has 5 columns",
+            "missing.csv:3:1: this row has 5 columns",
         ),
-        ("t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3,qd_j1\n0,0,0,0,0,0,0,0\n", "none for joint j2"),
+        ("t,q_j1,q_j2,q_j3,tau_j1,tau_j2,tau_j3,qd_j1\n0,0,0,0,0,0,0,0\n", "none for joint \"j2\""),
     ];
     for (csv, message) in cases {
         std::fs::write(dir.join("missing.csv"), csv).unwrap();

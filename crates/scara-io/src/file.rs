@@ -23,16 +23,6 @@ pub const MAX_CSV_BYTES: u64 = 16 * 1024 * 1024;
 /// in bytes (256 MiB): some ten million samples of a 6-axis arm.
 pub const MAX_RECORDING_BYTES: u64 = 256 * 1024 * 1024;
 
-/// The text of a recording to identify from: a regular file of at most
-/// [`MAX_RECORDING_BYTES`], as [`read_text`] reads every file.
-///
-/// # Errors
-/// A [`LoadError`] naming the path: not a regular file, too large, not
-/// UTF-8 text, or unreadable.
-pub fn read_recording(path: &Path) -> Result<String> {
-    read_text(path, "recording", MAX_RECORDING_BYTES)
-}
-
 /// A whole number of MiB, as messages state the limit.
 fn mib(bytes: u64) -> String {
     format!("{} MiB", bytes / (1024 * 1024))
@@ -40,7 +30,9 @@ fn mib(bytes: u64) -> String {
 
 /// The text of a file of size at most `limit` bytes: `what` names the
 /// file in messages ("robot file", "motion file"). A leading byte order
-/// mark is dropped.
+/// mark is dropped, and a lone carriage return (the line ending of old Mac
+/// files) reads as a line feed: one byte for one, so that every offset into
+/// the text stays that of the file.
 ///
 /// Only regular files are read: a directory, a device (`/dev/zero`), a FIFO
 /// or a socket is refused before it is opened, so that reading never blocks
@@ -70,6 +62,7 @@ pub(crate) fn read_text(path: &Path, what: &str, limit: u64) -> Result<String> {
     if bytes.len() as u64 > limit {
         return Err(too_large(bytes.len() as u64, what, limit).with_path(path));
     }
+    lone_returns_to_line_feeds(&mut bytes);
     let mut text =
         String::from_utf8(bytes).map_err(|_| io(format!("is not a text file (not UTF-8): expected a {what}")))?;
     if text.contains('\0') {
@@ -79,6 +72,16 @@ pub(crate) fn read_text(path: &Path, what: &str, limit: u64) -> Result<String> {
         text.drain(..'\u{feff}'.len_utf8());
     }
     Ok(text)
+}
+
+/// Turns each CR not followed by LF into LF, leaving CRLF as it is: TOML
+/// and XML parsers count lines by LF, and TOML refuses a lone CR.
+fn lone_returns_to_line_feeds(bytes: &mut [u8]) {
+    for k in 0..bytes.len() {
+        if bytes[k] == b'\r' && bytes.get(k + 1) != Some(&b'\n') {
+            bytes[k] = b'\n';
+        }
+    }
 }
 
 /// The error of a text longer than `limit` bytes.

@@ -14,8 +14,9 @@ use toml::Spanned;
 use scara_core::motion::Interpolation;
 use scara_core::JointType;
 
-use crate::error::{name_list, quote, shorten, ErrorKind, LoadError, Result};
+use crate::error::{name_list, quote, ErrorKind, LoadError, Result};
 use crate::file::{confined, read_text, Refused, MAX_CSV_BYTES};
+use crate::joint_csv::{JointCsv, Layout, Need, Quantity};
 use crate::motion_spec::{LoadedMotion, MotionSpec};
 use crate::robot::{JointState, LoadedRobot};
 use crate::toml_messages::plural;
@@ -326,7 +327,8 @@ impl MotionToml {
                 })?;
                 let shown = cx.dir.as_ref().map_or_else(|| PathBuf::from(file.get_ref()), |d| d.join(file.get_ref()));
                 let text: Arc<str> = Arc::from(text.as_str());
-                csv_samples(&text, cx).map_err(|e| e.with_source(&text).with_path(&shown))?
+                csv_samples(&text, cx)
+                    .map_err(|e| if e.has_source() { e } else { e.with_source(&text) }.with_path(&shown))?
             }
         };
         Ok(LoadedMotion { spec, duration })
@@ -353,121 +355,49 @@ fn times_list(value: &Spanned<toml::Value>) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// A CSV of samples: a header row, then `t, q1…qn[, qd1…qdn[, qdd1…qddn]]` in
-/// SI units; blank lines and lines starting with `#` are skipped.
+/// The columns of a CSV of samples: `t`, every joint's q, and optionally
+/// every joint's q̇ and q̈; or, under a header naming none of them, the same
+/// by position.
+const SAMPLES: Layout = Layout {
+    what: "CSV",
+    time: Need::Required,
+    quantities: &[
+        Quantity { prefix: "q", also: None, need: Need::Required },
+        Quantity { prefix: "qd", also: None, need: Need::Optional },
+        Quantity { prefix: "qdd", also: None, need: Need::Optional },
+    ],
+    positional: true,
+    units: "s, rad or m, per s, per s²",
+};
+
+/// A CSV of samples, read as every CSV of joint columns is; the times
+/// increase strictly, and there are at least two.
 pub(crate) fn csv_samples(text: &str, cx: &Context<'_>) -> Result<MotionSpec> {
     let dof = cx.dof();
-    let names = name_list(cx.names);
-    let help = format!(
-        "columns t,q1..q{dof}[,qd1..qd{dof}[,qdd1..qdd{dof}]] in s, rad or m (and per s, per s²), after a header row; joints {names}"
-    );
-    let mut header: Option<usize> = None;
+    let mut csv = JointCsv::new(text.as_bytes(), None, cx.names, SAMPLES)?;
     let (mut times, mut q, mut qd, mut qdd) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut offset = 0;
-    let mut last_time: Option<(f64, Range<usize>)> = None;
-    for line in text.split_inclusive('\n') {
-        let start = offset;
-        offset += line.len();
-        let content = line.trim_end_matches(['\n', '\r']);
-        if content.trim().is_empty() || content.trim_start().starts_with('#') {
-            continue;
-        }
-        let line_span = start..start + content.len().max(1);
-        // A line of more cells than any robot's samples take is refused
-        // before its cells are listed.
-        let n = content.bytes().filter(|&b| b == b',').count() + 1;
-        let most = header.unwrap_or(1 + 3 * dof);
-        if n > most {
-            let message = match header {
-                Some(columns) => format!("this row has {n} columns, but the header has {columns}"),
-                None => format!(
-                    "the CSV header has {n} columns, expected {}, {} or {} for a robot of {dof} joints",
-                    1 + dof,
-                    1 + 2 * dof,
-                    1 + 3 * dof
-                ),
-            };
-            return Err(LoadError::new(ErrorKind::Format, message).with_span(line_span).with_help(help.clone()));
-        }
-        // Cells and their byte ranges in the text.
-        let mut cells = Vec::new();
-        let mut at = start;
-        for cell in content.split(',') {
-            cells.push((cell.trim(), at..at + cell.len().max(1)));
-            at += cell.len() + 1;
-        }
-        let Some(columns) = header else {
-            if cells.iter().all(|(c, _)| c.parse::<f64>().is_ok()) {
-                return Err(LoadError::new(ErrorKind::Format, "the CSV has no header row")
-                    .with_span(line_span)
-                    .with_help(help.clone()));
-            }
-            let n = cells.len();
-            if n != 1 + dof && n != 1 + 2 * dof && n != 1 + 3 * dof {
-                let message = format!(
-                    "the CSV header has {n} column{}, expected {}, {} or {} for a robot of {dof} joints",
-                    plural(n),
-                    1 + dof,
-                    1 + 2 * dof,
-                    1 + 3 * dof
-                );
-                return Err(LoadError::new(ErrorKind::Format, message).with_span(line_span).with_help(help.clone()));
-            }
-            header = Some(n);
-            continue;
-        };
-        if cells.len() != columns {
-            let message =
-                format!("this row has {} column{}, but the header has {columns}", cells.len(), plural(cells.len()));
-            return Err(LoadError::new(ErrorKind::Format, message).with_span(line_span).with_help(help.clone()));
-        }
-        let mut values = Vec::with_capacity(columns);
-        for (k, (cell, span)) in cells.iter().enumerate() {
-            let x = match cell.parse::<f64>() {
-                Ok(x) if x.is_finite() => x,
-                _ => {
-                    let column = if k == 0 { "t".to_string() } else { format!("column {}", k + 1) };
-                    return Err(LoadError::new(
-                        ErrorKind::Format,
-                        format!("{column}: `{}` is not a finite number", shorten(cell)),
-                    )
-                    .with_span(span.clone())
-                    .with_help(help.clone()));
-                }
-            };
-            values.push(x);
-        }
-        if let Some((before, _)) = last_time {
-            if values[0] <= before {
-                let message = format!("time {} s does not come after {before} s", values[0]);
-                return Err(LoadError::new(ErrorKind::Format, message)
-                    .with_span(cells[0].1.clone())
-                    .with_quantity("t")
-                    .with_help("the times must increase strictly, row by row"));
+    while csv.next_row()? {
+        let t = csv.time();
+        if let Some(&before) = times.last() {
+            if t <= before {
+                let message = format!("time {t} s does not come after {before} s");
+                return Err(csv.time_fault(message, "the times must increase strictly, row by row"));
             }
         }
-        last_time = Some((values[0], cells[0].1.clone()));
-        times.push(values[0]);
-        for (block, out) in [&mut q, &mut qd, &mut qdd].into_iter().enumerate() {
-            if columns > 1 + block * dof {
-                out.extend(values[1 + block * dof..1 + (block + 1) * dof].iter().copied());
-            }
+        times.push(t);
+        for (i, out) in [&mut q, &mut qd, &mut qdd].into_iter().enumerate() {
+            out.extend_from_slice(csv.values(i).unwrap_or(&[]));
         }
-    }
-    if header.is_none() {
-        return Err(LoadError::new(ErrorKind::Format, "the CSV is empty").with_span(0..0).with_help(help));
     }
     if times.len() < 2 {
         return Err(LoadError::new(
             ErrorKind::Format,
             format!("the CSV has {} sample{}, expected at least 2", times.len(), plural(times.len())),
         )
-        .with_span(0..0)
-        .with_help(help));
+        .with_span(0..0));
     }
-    let columns = header.unwrap_or(1 + dof);
-    MotionSpec::samples(dof, times, q, (columns > 1 + dof).then_some(qd), (columns > 1 + 2 * dof).then_some(qdd))
-        .map_err(|e| core_fault(&e, 0..0))
+    let has = |i: usize| csv.values(i).is_some();
+    MotionSpec::samples(dof, times, q, has(1).then_some(qd), has(2).then_some(qdd)).map_err(|e| core_fault(&e, 0..0))
 }
 
 pub(crate) fn context<'a>(robot: &'a LoadedRobot, kinds: &'a [JointType], dir: Option<PathBuf>) -> Context<'a> {

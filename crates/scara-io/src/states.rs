@@ -4,8 +4,9 @@
 //! The header names every column after a quantity and a joint of the robot:
 //! `q_<joint>`, `qd_<joint>` and `qdd_<joint>` (rad or m, and per s, per s²),
 //! in any order; columns of other names (a time `t`, a torque of a previous
-//! run) are ignored, so that the CSV of `scara-cli simulate` reads back.
-//! Blank lines and lines starting with `#` are skipped.
+//! run) are ignored, so that the CSV of `scara-cli simulate` reads back. The
+//! file is read as every CSV of joint columns is (quoted names, blank lines
+//! and `#` comments skipped; see the crate's CSV reader).
 //!
 //! ```
 //! let seed = scara_io::builtin::seed_scara();
@@ -18,19 +19,25 @@
 //! # Ok::<(), scara_io::LoadError>(())
 //! ```
 
-use std::io::{BufRead, Read};
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
+use std::io::BufRead;
+use std::path::Path;
 
-use crate::error::{name_list, quote, shorten, ErrorKind, LoadError, Result};
+use crate::error::{ErrorKind, LoadError, Result};
+use crate::joint_csv::{JointCsv, Layout, Need, Quantity};
 use crate::robot::LoadedRobot;
 
-/// The longest line of a states CSV, in bytes (1 MiB): thousands of joints'
-/// numbers; a longer line is refused before it is held.
-pub const MAX_STATE_LINE_BYTES: u64 = 1024 * 1024;
-
-/// The quantities of a state, as the header's prefixes spell them.
-const QUANTITIES: [&str; 3] = ["q", "qd", "qdd"];
+/// The columns of a states file: every joint's q, q̇ and q̈; `t` is ignored.
+const STATES: Layout = Layout {
+    what: "states CSV",
+    time: Need::Ignored,
+    quantities: &[
+        Quantity { prefix: "q", also: None, need: Need::Required },
+        Quantity { prefix: "qd", also: None, need: Need::Required },
+        Quantity { prefix: "qdd", also: None, need: Need::Required },
+    ],
+    positional: false,
+    units: "rad or m, per s, per s²",
+};
 
 /// Rows of joint states: `q`, `qd` and `qdd` hold one row of dof values per
 /// state (row-major), `lines` the 1-based line of the file each came from.
@@ -53,37 +60,11 @@ impl StateBatch {
         self.qdd.clear();
         self.lines.clear();
     }
-
-    fn block(&mut self, quantity: usize) -> &mut Vec<f64> {
-        match quantity {
-            0 => &mut self.q,
-            1 => &mut self.qd,
-            _ => &mut self.qdd,
-        }
-    }
-}
-
-/// Where a column's numbers go: quantity (0 q, 1 q̇, 2 q̈) and joint.
-#[derive(Clone, Copy, Debug)]
-struct Slot {
-    quantity: usize,
-    joint: usize,
 }
 
 /// A reader of joint states from CSV text, header first, then rows on demand.
 pub struct StateReader<R> {
-    input: R,
-    /// The file as messages name it (`<stdin>` for standard input).
-    path: PathBuf,
-    joint_names: Vec<String>,
-    /// One entry per column of the header: where its numbers go, if anywhere.
-    slots: Vec<Option<Slot>>,
-    /// The header's column names, for messages.
-    header: Vec<String>,
-    /// The 1-based number of the last line read.
-    line: usize,
-    text: String,
-    row: Vec<f64>,
+    csv: JointCsv<R>,
 }
 
 impl StateReader<std::io::BufReader<std::fs::File>> {
@@ -115,111 +96,12 @@ impl<R: BufRead> StateReader<R> {
     /// A [`LoadError`] with the path and line: no header, a column given
     /// twice, a joint's q, q̇ or q̈ missing, text that cannot be read.
     pub fn new(input: R, path: impl AsRef<Path>, robot: &LoadedRobot) -> Result<Self> {
-        let mut reader = StateReader {
-            input,
-            path: path.as_ref().to_path_buf(),
-            joint_names: robot.joint_names.clone(),
-            slots: Vec::new(),
-            header: Vec::new(),
-            line: 0,
-            text: String::new(),
-            row: vec![0.0; 3 * robot.joint_names.len()],
-        };
-        if !reader.next_line()? {
-            return Err(reader.fault(0..0, "the states CSV is empty".into()));
-        }
-        reader.read_header()?;
-        Ok(reader)
+        Ok(StateReader { csv: JointCsv::new(input, Some(path.as_ref()), &robot.joint_names, STATES)? })
     }
 
     /// The file as messages name it (`<stdin>` for standard input).
     pub fn path(&self) -> &Path {
-        &self.path
-    }
-
-    /// The help every error of the file ends with: which columns it needs.
-    fn help(&self) -> String {
-        format!(
-            "a header row naming q_<joint>, qd_<joint> and qdd_<joint> for every joint ({}), in SI units (rad or m, \
-             per s, per s²); other columns are ignored",
-            name_list(&self.joint_names)
-        )
-    }
-
-    /// An error at byte range `span` of the current line.
-    fn fault(&self, span: std::ops::Range<usize>, message: String) -> LoadError {
-        let error = LoadError::new(ErrorKind::Format, message).with_help(self.help()).with_path(&self.path);
-        at_line(error, self.line, self.text.trim_end_matches(['\n', '\r']), span)
-    }
-
-    /// Reads the next line that is neither blank nor a comment into `text`;
-    /// false at the end of the input.
-    fn next_line(&mut self) -> Result<bool> {
-        loop {
-            self.text.clear();
-            let read = (&mut self.input).take(MAX_STATE_LINE_BYTES + 1).read_line(&mut self.text);
-            let n = read.map_err(|e| {
-                let reason = match e.kind() {
-                    std::io::ErrorKind::InvalidData => "is not a text file (not UTF-8)".to_string(),
-                    _ => format!("cannot be read: {e}"),
-                };
-                LoadError::new(ErrorKind::Io, format!("line {}: {reason}", self.line + 1)).with_path(&self.path)
-            })?;
-            if n == 0 {
-                return Ok(false);
-            }
-            self.line += 1;
-            if n as u64 > MAX_STATE_LINE_BYTES {
-                let message = format!("line {} is longer than {MAX_STATE_LINE_BYTES} bytes", self.line);
-                return Err(LoadError::new(ErrorKind::Format, message).with_path(&self.path));
-            }
-            let content = self.text.trim();
-            if !(content.is_empty() || content.starts_with('#')) {
-                return Ok(true);
-            }
-        }
-    }
-
-    /// Matches the header's columns to joints and quantities.
-    fn read_header(&mut self) -> Result<()> {
-        let content = self.text.trim_end_matches(['\n', '\r']).trim_start_matches('\u{feff}').to_string();
-        let offset = self.text.len() - self.text.trim_start_matches('\u{feff}').len();
-        let mut seen: Vec<Option<usize>> = vec![None; self.row.len()];
-        for (k, (name, span)) in cells(&content).enumerate() {
-            let span = span.start + offset..span.end + offset;
-            if name.parse::<f64>().is_ok() {
-                return Err(self.fault(span, "the states CSV has no header row: its first row is numbers".into()));
-            }
-            let slot = self.slot(name);
-            if let Some(s) = slot {
-                let index = s.quantity * self.joint_names.len() + s.joint;
-                if let Some(first) = seen[index] {
-                    let message =
-                        format!("column {} is given twice (columns {} and {})", quote(name), first + 1, k + 1);
-                    return Err(self.fault(span, message));
-                }
-                seen[index] = Some(k);
-            }
-            self.slots.push(slot);
-            self.header.push(name.to_string());
-        }
-        if let Some(index) = seen.iter().position(Option::is_none) {
-            let dof = self.joint_names.len();
-            let (quantity, joint) = (QUANTITIES[index / dof], &self.joint_names[index % dof]);
-            let message = format!("the header has no column {quantity}_{joint} for joint {}", quote(joint));
-            return Err(self.fault(0..content.len().max(1), message).with_joint(joint.clone()).with_quantity(quantity));
-        }
-        Ok(())
-    }
-
-    /// Where a column named `name` goes, if it names a quantity of a joint.
-    fn slot(&self, name: &str) -> Option<Slot> {
-        // Longest prefix first: "qdd_" before "qd_" before "q_".
-        (0..QUANTITIES.len()).rev().find_map(|quantity| {
-            let joint = name.strip_prefix(QUANTITIES[quantity])?.strip_prefix('_')?;
-            let joint = self.joint_names.iter().position(|j| j == joint)?;
-            Some(Slot { quantity, joint })
-        })
+        self.csv.path().unwrap_or(Path::new("<stdin>"))
     }
 
     /// Reads up to `rows` states into `batch` (cleared first); the number
@@ -230,83 +112,14 @@ impl<R: BufRead> StateReader<R> {
     /// cell that is not a finite number, or of a row of the wrong length.
     pub fn read_chunk(&mut self, rows: usize, batch: &mut StateBatch) -> Result<usize> {
         batch.clear();
-        while batch.lines.len() < rows && self.next_line()? {
-            self.read_row()?;
-            let dof = self.joint_names.len();
-            for quantity in 0..QUANTITIES.len() {
-                batch.block(quantity).extend_from_slice(&self.row[quantity * dof..(quantity + 1) * dof]);
+        while batch.lines.len() < rows && self.csv.next_row()? {
+            for (i, block) in [&mut batch.q, &mut batch.qd, &mut batch.qdd].into_iter().enumerate() {
+                block.extend_from_slice(self.csv.values(i).unwrap_or(&[]));
             }
-            batch.lines.push(self.line);
+            batch.lines.push(self.csv.line());
         }
         Ok(batch.lines.len())
     }
-
-    /// Parses the current line into `row` (q, then q̇, then q̈ of every joint).
-    fn read_row(&mut self) -> Result<()> {
-        let content = self.text.trim_end_matches(['\n', '\r']);
-        let mut count = 0;
-        for (k, (cell, span)) in cells(content).enumerate() {
-            count += 1;
-            let Some(slot) = self.slots.get(k) else { continue };
-            let Some(slot) = *slot else { continue };
-            match cell.parse::<f64>() {
-                Ok(x) if x.is_finite() => self.row[slot.quantity * self.joint_names.len() + slot.joint] = x,
-                _ => {
-                    let joint = self.joint_names[slot.joint].clone();
-                    let quantity = QUANTITIES[slot.quantity];
-                    let message = format!(
-                        "column {}_{} (joint {}): `{}` is not a finite number",
-                        quantity,
-                        shorten(&joint),
-                        quote(&joint),
-                        shorten(cell)
-                    );
-                    return Err(self.fault(span, message).with_joint(joint).with_quantity(quantity));
-                }
-            }
-        }
-        if count != self.slots.len() {
-            let message = format!("this row has {count} columns, but the header has {}", self.slots.len());
-            return Err(self.fault(0..content.len().max(1), message));
-        }
-        Ok(())
-    }
-}
-
-/// The cells of a CSV line, trimmed, with their byte ranges in the line.
-fn cells(line: &str) -> impl Iterator<Item = (&str, std::ops::Range<usize>)> {
-    let mut at = 0;
-    line.split(',').map(move |cell| {
-        let start = at;
-        at += cell.len() + 1;
-        let lead = cell.len() - cell.trim_start().len();
-        let trimmed = cell.trim();
-        (trimmed, start + lead..start + lead + trimmed.len().max(1))
-    })
-}
-
-/// The most lines an error pads its quoted line with, so that a fault deep
-/// in a long file keeps its line number without holding that many lines.
-const QUOTED_LINE_MAX: usize = 1 << 20;
-
-/// `error` located at byte range `span` of `text`, line `line` of the file:
-/// line and column set, and the line quoted where that is cheap.
-fn at_line(error: LoadError, line: usize, text: &str, span: std::ops::Range<usize>) -> LoadError {
-    if line == 0 {
-        return error;
-    }
-    let column = text.get(..span.start.min(text.len())).map_or(1, |s| s.chars().count() + 1);
-    let mut error = if line <= QUOTED_LINE_MAX {
-        // The error quotes its line from a text of `line` lines: the ones before are empty.
-        let padding = line - 1;
-        let source: Arc<str> = Arc::from(format!("{}{text}", "\n".repeat(padding)));
-        error.with_span(span.start + padding..span.end + padding).with_source(&source)
-    } else {
-        error
-    };
-    error.line = Some(line);
-    error.column = Some(column);
-    error
 }
 
 #[cfg(test)]

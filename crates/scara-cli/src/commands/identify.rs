@@ -104,122 +104,6 @@ impl Report for IdentifyReport {
     }
 }
 
-/// The columns of a recording, per joint.
-struct Recording {
-    t: Vec<f64>,
-    q: Vec<f64>,
-    qd: Option<Vec<f64>>,
-    qdd: Option<Vec<f64>>,
-    tau: Vec<f64>,
-}
-
-/// Reads DATA.csv: errors name the file, line, column and joint.
-fn read_recording(path: &Path, loaded: &LoadedRobot) -> Result<Recording, Failure> {
-    let shown = printable_path(path);
-    let text = scara_io::read_recording(path)?;
-    let dof = loaded.robot.dof();
-    let names = &loaded.joint_names;
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let Some((header_line, header)) = lines.next() else {
-        return Err(Failure::Usage(format!(
-            "{shown}: the file is empty; expected a header row t,q_<joint>,...,tau_<joint>,..."
-        )));
-    };
-    let columns: Vec<&str> = header.split(',').map(str::trim).collect();
-    let find = |name: &str| columns.iter().position(|c| *c == name);
-    let joint_list = names.join(", ");
-    let Some(t_col) = find("t") else {
-        return Err(Failure::Usage(format!(
-            "{shown}:{}: the header has no column `t` (the sample times, s)",
-            header_line + 1
-        )));
-    };
-    let required = |prefix: &str| -> Result<Vec<usize>, Failure> {
-        names
-            .iter()
-            .map(|n| {
-                find(&format!("{prefix}_{n}")).ok_or_else(|| {
-                    Failure::Usage(format!(
-                        "{shown}:{}: the header has no column `{prefix}_{n}` for joint {n} (joints: {joint_list})",
-                        header_line + 1
-                    ))
-                })
-            })
-            .collect()
-    };
-    let optional = |prefix: &str| -> Result<Option<Vec<usize>>, Failure> {
-        let found: Vec<Option<usize>> = names.iter().map(|n| find(&format!("{prefix}_{n}"))).collect();
-        if found.iter().all(Option::is_none) {
-            return Ok(None);
-        }
-        if let Some(k) = found.iter().position(Option::is_none) {
-            return Err(Failure::Usage(format!(
-                "{shown}:{}: the header has `{prefix}_` columns but none for joint {} (give one for every joint, or none)",
-                header_line + 1,
-                names[k]
-            )));
-        }
-        Ok(Some(found.into_iter().flatten().collect()))
-    };
-    // `simulate -f csv` names its torques rnea_<joint>: a recording as it is.
-    let tau_cols = match required("tau") {
-        Ok(cols) => cols,
-        Err(missing) => required("rnea").map_err(|_| missing)?,
-    };
-    let q_cols = required("q")?;
-    let (qd_cols, qdd_cols) = (optional("qd")?, optional("qdd")?);
-    let mut r = Recording {
-        t: Vec::new(),
-        q: Vec::new(),
-        qd: qd_cols.as_ref().map(|_| Vec::new()),
-        qdd: qdd_cols.as_ref().map(|_| Vec::new()),
-        tau: Vec::new(),
-    };
-    for (number, line) in lines {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        if cells.len() != columns.len() {
-            return Err(Failure::Usage(format!(
-                "{shown}:{}: this row has {} columns, the header {}",
-                number + 1,
-                cells.len(),
-                columns.len()
-            )));
-        }
-        let cell = |c: usize| -> Result<f64, Failure> {
-            match cells[c].parse::<f64>() {
-                Ok(x) if x.is_finite() => Ok(x),
-                _ => Err(Failure::Usage(format!(
-                    "{shown}:{}: column {} (`{}`): `{}` is not a finite number",
-                    number + 1,
-                    c + 1,
-                    columns[c],
-                    cells[c]
-                ))),
-            }
-        };
-        r.t.push(cell(t_col)?);
-        for (cols, out) in [(&q_cols, &mut r.q), (&tau_cols, &mut r.tau)] {
-            for &c in cols {
-                out.push(cell(c)?);
-            }
-        }
-        for (cols, out) in [(&qd_cols, &mut r.qd), (&qdd_cols, &mut r.qdd)] {
-            if let (Some(cols), Some(out)) = (cols, out.as_mut()) {
-                for &c in cols {
-                    out.push(cell(c)?);
-                }
-            }
-        }
-    }
-    if r.t.len() < 2 {
-        return Err(Failure::Usage(format!(
-            "{shown}: {} samples, expected many (at least the base parameters / {dof})",
-            r.t.len()
-        )));
-    }
-    Ok(r)
-}
-
 pub fn run(args: &IdentifyArgs, to: Option<&Path>, format: OutputFormat) -> Result<Output, (Failure, Option<Output>)> {
     let (report, robot_toml) = identify(args, to.is_some()).map_err(|f| (f, None))?;
     match to {
@@ -238,7 +122,7 @@ pub fn run(args: &IdentifyArgs, to: Option<&Path>, format: OutputFormat) -> Resu
 fn identify(args: &IdentifyArgs, write_robot: bool) -> Result<(IdentifyReport, String), Failure> {
     let loaded = load(&args.robot)?;
     let dof = loaded.robot.dof();
-    let recording = read_recording(&args.data, &loaded)?;
+    let recording = scara_io::read_recording(&args.data, &loaded)?;
     let friction = if args.no_friction { Friction::Excluded } else { Friction::Included };
     let fail = |e: scara_identify::IdentifyError| Failure::Usage(format!("{}: {e}", printable_path(&args.data)));
     let base = scara_identify::base_parameters(&loaded.robot, friction, BASE_SEED).map_err(fail)?;

@@ -14,13 +14,13 @@ use crate::args::{Method, TorquesArgs};
 use crate::commands::simulate::SMALL;
 use crate::destination::{reader_left, Destination};
 use crate::failure::{core_failure, printable_path, Failure};
-use crate::render::{fixed, Output, OutputFormat};
+use crate::render::{csv_records, fixed, Output, OutputFormat, COLUMN_GAP};
 use crate::robot_input::load_or_seed;
 
 /// States read and computed at a time.
 pub const CHUNK: usize = 4096;
 
-/// The width of a column of the table format: a torque to six decimals.
+/// The narrowest column of the table format: a torque to six decimals.
 const TABLE_WIDTH: usize = 16;
 
 pub fn run(args: &TorquesArgs, to: Option<&Path>, format: OutputFormat) -> Result<Output, Failure> {
@@ -67,7 +67,7 @@ impl Job<'_> {
         let mut out = Destination::open(self.to)?;
         let (mut ws, mut lanes) = (Workspace::<N>::new(), BatchWorkspace::<N>::new());
         let (mut batch, mut tau, mut text) = (StateBatch::default(), Vec::new(), String::new());
-        let printer = Printer { format: self.format, names: &self.loaded.joint_names };
+        let printer = Printer::new(self.format, &self.loaded.joint_names);
         printer.begin(&mut text);
         let mut first = true;
         while reader.read_chunk(CHUNK, &mut batch)? > 0 {
@@ -115,24 +115,31 @@ impl Job<'_> {
 }
 
 /// How rows of torques are written in each format.
-struct Printer<'a> {
+struct Printer {
     format: OutputFormat,
-    names: &'a [String],
+    /// The `tau_<joint>` column titles.
+    header: Vec<String>,
+    /// The width of each column of the table format: its title's, at least [`TABLE_WIDTH`].
+    widths: Vec<usize>,
 }
 
-impl Printer<'_> {
+impl Printer {
+    fn new(format: OutputFormat, names: &[String]) -> Self {
+        let header: Vec<String> = names.iter().map(|n| format!("tau_{n}")).collect();
+        let widths = header.iter().map(|h| h.chars().count().max(TABLE_WIDTH)).collect();
+        Printer { format, header, widths }
+    }
+
     /// The header: `tau_<joint>` columns, or the opening of a JSON array.
     fn begin(&self, text: &mut String) {
-        let header = self.names.iter().map(|n| format!("tau_{n}"));
         match self.format {
-            OutputFormat::Csv => {
-                text.push_str(&header.map(|h| crate::render::csv_cell(&h)).collect::<Vec<_>>().join(","))
+            OutputFormat::Csv => text.push_str(&csv_records([&self.header])),
+            OutputFormat::Table => {
+                let titles = self.header.iter().zip(&self.widths).map(|(h, w)| format!("{h:>w$}"));
+                text.push_str(&titles.collect::<Vec<_>>().join(COLUMN_GAP));
+                text.push('\n');
             }
-            OutputFormat::Table => text.push_str(&header.map(|h| format!("{h:>TABLE_WIDTH$}")).collect::<String>()),
             OutputFormat::Json => text.push('['),
-        }
-        if self.format != OutputFormat::Json {
-            text.push('\n');
         }
     }
 
@@ -148,8 +155,8 @@ impl Printer<'_> {
                 text.push('\n');
             }
             OutputFormat::Table => {
-                for t in tau {
-                    let _ = write!(text, "{:>TABLE_WIDTH$}", fixed(*t));
+                for (i, (t, w)) in tau.iter().zip(&self.widths).enumerate() {
+                    let _ = write!(text, "{}{:>w$}", if i == 0 { "" } else { COLUMN_GAP }, fixed(*t));
                 }
                 text.push('\n');
             }
