@@ -310,8 +310,9 @@ pub struct SimulateArgs {
     #[arg(long, default_value_t = TimeGrid::DEFAULT_DT, allow_hyphen_values = true, value_name = "S")]
     pub dt: f64,
     /// A motion file: TOML (the keys of a [motion] table at the top level) or a CSV of samples
-    /// (header row, then t,q1..qn[,qd1..qdn[,qdd1..qddn]]) [default: the robot file's [motion],
-    /// else constant acceleration from its [state]].
+    /// (a header naming t, q_<joint>[, qd_<joint>[, qdd_<joint>]], as simulate -f csv writes it; or
+    /// any names over t,q1..qn[,qd1..qdn[,qdd1..qddn]] by position) [default: the robot file's
+    /// [motion], else constant acceleration from its [state]].
     #[arg(long, value_name = "FILE")]
     pub motion: Option<PathBuf>,
     /// Integrate forward dynamics under --torque instead of prescribing the motion.

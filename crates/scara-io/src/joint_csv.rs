@@ -32,6 +32,7 @@ use std::sync::Arc;
 use csv_core::ReadFieldResult;
 
 use crate::error::{name_list, quote, shorten, ErrorKind, LoadError, Result};
+use crate::toml_messages::plural;
 
 /// The longest line (record) of a CSV of joint columns, in bytes (1 MiB):
 /// thousands of joints' numbers; a longer line is refused before it is held.
@@ -372,7 +373,7 @@ impl<R: BufRead> JointCsv<R> {
                         continue;
                     }
                     // A quoted field holds a line break: the record goes on.
-                    let opened = self.line;
+                    let opened = self.record_line + self.text[..field_start].iter().filter(|&&b| b == b'\n').count();
                     let before = self.text.len();
                     if (before as u64) > MAX_CSV_LINE_BYTES || !self.read_line()? {
                         if self.fields.len() < keep {
@@ -595,7 +596,8 @@ impl<R: BufRead> JointCsv<R> {
             return Ok(false);
         }
         if self.count != self.slots.len() {
-            let message = format!("this row has {} columns, but the header has {}", self.count, self.slots.len());
+            let message =
+                format!("this row has {} column{}, but the header has {}", self.count, plural(self.count), self.slots.len());
             return Err(self.record_fault(message));
         }
         let dof = self.joint_names.len();
@@ -743,7 +745,7 @@ mod tests {
         assert_eq!(got.len(), 2);
         let e = rows("t,note,q_j1,tau_j1\n0,\"two\nlines\",1,y\n", &["j1"], ALL).expect_err("y");
         assert_eq!((e.line, e.column), (Some(3), Some(10)), "{e}");
-        let e = rows("t,q_j1,tau_j1\n0,\"1,2\n", &["j1"], ALL).expect_err("open");
+        let e = rows("t,q_j1,tau_j1\n0,\"1,2\n\n\n", &["j1"], ALL).expect_err("open");
         assert!(e.message.contains("quoted field opened on line 2 is not closed"), "{e}");
     }
 

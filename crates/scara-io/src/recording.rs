@@ -9,6 +9,7 @@ use crate::error::{ErrorKind, LoadError, Result};
 use crate::file::{read_text, MAX_RECORDING_BYTES};
 use crate::joint_csv::{JointCsv, Layout, Need, Quantity};
 use crate::robot::LoadedRobot;
+use crate::toml_messages::plural;
 
 /// The columns of a recording.
 const RECORDING: Layout = Layout {
@@ -61,7 +62,7 @@ pub fn read_recording(path: &Path, robot: &LoadedRobot) -> Result<Recording> {
     r.qd = csv.values(2).is_some().then_some(qd);
     r.qdd = csv.values(3).is_some().then_some(qdd);
     if r.t.len() < 2 {
-        let message = format!("the recording has {} sample{}, expected at least 2", r.t.len(), if r.t.len() == 1 { "" } else { "s" });
+        let message = format!("the recording has {} sample{}, expected at least 2", r.t.len(), plural(r.t.len()));
         return Err(LoadError::new(ErrorKind::Format, message).with_path(path));
     }
     Ok(r)
