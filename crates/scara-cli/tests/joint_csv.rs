@@ -18,7 +18,11 @@ fn odd_robot(names: [&str; 3]) -> String {
     for (k, name) in names.iter().enumerate() {
         let a = 0.5 - 0.1 * k as f64;
         let escaped = name.replace('"', "\\\"");
-        toml.push_str(&format!("[[joints]]\nname = \"{escaped}\"\na = {a}\nmass = {}\ncom = [{}, 0, 0]\n", 1.0, -a / 2.0));
+        toml.push_str(&format!(
+            "[[joints]]\nname = \"{escaped}\"\na = {a}\nmass = {}\ncom = [{}, 0, 0]\n",
+            1.0,
+            -a / 2.0
+        ));
     }
     toml.push_str(
         "[motion]\ntype = \"quintic\"\ntimes = [0, 0.4, 0.8, 1.2, 1.6, 2.0, 2.4, 2.8, 3.2, 3.6, 4.0]\n\

@@ -60,6 +60,18 @@ pub(crate) struct Quantity {
     pub need: Need,
 }
 
+impl Quantity {
+    /// A quantity the file must have, for every joint.
+    pub(crate) const fn required(prefix: &'static str) -> Self {
+        Quantity { prefix, also: None, need: Need::Required }
+    }
+
+    /// A quantity taken where the file has it, for every joint or for none.
+    pub(crate) const fn optional(prefix: &'static str) -> Self {
+        Quantity { prefix, also: None, need: Need::Optional }
+    }
+}
+
 /// The columns a caller reads.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Layout {
@@ -106,7 +118,7 @@ pub(crate) struct JointCsv<R> {
     /// The quantities of the layout the file has.
     present: Vec<bool>,
     /// The 1-based number of the last physical line read.
-    line: usize,
+    last_line: usize,
     /// The 1-based line the current record starts on.
     record_line: usize,
     /// The raw text of the current record, with its line ending.
@@ -138,7 +150,7 @@ impl<R: BufRead> JointCsv<R> {
             layout,
             slots: Vec::new(),
             present: vec![false; layout.quantities.len()],
-            line: 0,
+            last_line: 0,
             record_line: 0,
             text: Vec::new(),
             out: Vec::new(),
@@ -256,7 +268,7 @@ impl<R: BufRead> JointCsv<R> {
             std::io::ErrorKind::InvalidData => "is not a text file (not UTF-8)".to_string(),
             _ => format!("cannot be read: {e}"),
         };
-        let error = LoadError::new(ErrorKind::Io, format!("line {}: {reason}", self.line + 1));
+        let error = LoadError::new(ErrorKind::Io, format!("line {}: {reason}", self.last_line + 1));
         match &self.path {
             Some(path) => error.with_path(path),
             None => error,
@@ -287,7 +299,7 @@ impl<R: BufRead> JointCsv<R> {
                 self.text.clear();
                 self.text.push(b'#');
             } else if long {
-                let message = format!("line {} is longer than {MAX_CSV_LINE_BYTES} bytes", self.line + 1);
+                let message = format!("line {} is longer than {MAX_CSV_LINE_BYTES} bytes", self.last_line + 1);
                 let error = LoadError::new(ErrorKind::Format, message);
                 return Err(match &self.path {
                     Some(path) => error.with_path(path),
@@ -325,9 +337,10 @@ impl<R: BufRead> JointCsv<R> {
             // The last line of a file without a final line ending.
             self.text.push(b'\n');
         }
-        self.line += 1;
+        self.last_line += 1;
         if std::str::from_utf8(&self.text[start..]).is_err() {
-            let error = LoadError::new(ErrorKind::Io, format!("line {}: is not a text file (not UTF-8)", self.line));
+            let error =
+                LoadError::new(ErrorKind::Io, format!("line {}: is not a text file (not UTF-8)", self.last_line));
             return Err(match &self.path {
                 Some(path) => error.with_path(path),
                 None => error,
@@ -345,7 +358,7 @@ impl<R: BufRead> JointCsv<R> {
             if !self.read_line()? {
                 return Ok(false);
             }
-            if self.line == 1 && self.text.starts_with("\u{feff}".as_bytes()) {
+            if self.last_line == 1 && self.text.starts_with("\u{feff}".as_bytes()) {
                 self.text.drain(..3);
             }
             let content = self.record_text().trim();
@@ -353,7 +366,7 @@ impl<R: BufRead> JointCsv<R> {
                 break;
             }
         }
-        self.record_line = self.line;
+        self.record_line = self.last_line;
         self.fields.clear();
         self.count = 0;
         self.parser.reset();
@@ -489,7 +502,12 @@ impl<R: BufRead> JointCsv<R> {
                     spellings[s].1,
                     quote(&joint)
                 ),
-                (Some(s), _) => format!("the header has no column {}_{} for joint {}", spellings[s].1, shorten(&joint), quote(&joint)),
+                (Some(s), _) => format!(
+                    "the header has no column {}_{} for joint {}",
+                    spellings[s].1,
+                    shorten(&joint),
+                    quote(&joint)
+                ),
                 (None, Some(also)) => format!(
                     "the header has no column {}_{} (nor {also}_{}) for joint {}",
                     q.prefix,
@@ -497,7 +515,9 @@ impl<R: BufRead> JointCsv<R> {
                     shorten(&joint),
                     quote(&joint)
                 ),
-                (None, None) => format!("the header has no column {}_{} for joint {}", q.prefix, shorten(&joint), quote(&joint)),
+                (None, None) => {
+                    format!("the header has no column {}_{} for joint {}", q.prefix, shorten(&joint), quote(&joint))
+                }
             };
             return Err(self.record_fault(message).with_joint(joint).with_quantity(q.prefix));
         }
@@ -596,8 +616,12 @@ impl<R: BufRead> JointCsv<R> {
             return Ok(false);
         }
         if self.count != self.slots.len() {
-            let message =
-                format!("this row has {} column{}, but the header has {}", self.count, plural(self.count), self.slots.len());
+            let message = format!(
+                "this row has {} column{}, but the header has {}",
+                self.count,
+                plural(self.count),
+                self.slots.len()
+            );
             return Err(self.record_fault(message));
         }
         let dof = self.joint_names.len();
@@ -609,9 +633,9 @@ impl<R: BufRead> JointCsv<R> {
                 _ => {
                     let cell = shorten(cell);
                     return Err(match slot {
-                        Slot::Time => self
-                            .field_fault(k, format!("column t: `{cell}` is not a finite number"))
-                            .with_quantity("t"),
+                        Slot::Time => {
+                            self.field_fault(k, format!("column t: `{cell}` is not a finite number")).with_quantity("t")
+                        }
                         Slot::Value(i, j) => {
                             let (joint, prefix) = (self.joint_names[j].clone(), self.layout.quantities[i].prefix);
                             let message = format!(
@@ -680,9 +704,9 @@ mod tests {
         what: "test CSV",
         time: Need::Required,
         quantities: &[
-            Quantity { prefix: "q", also: None, need: Need::Required },
+            Quantity::required("q"),
             Quantity { prefix: "tau", also: Some("rnea"), need: Need::Required },
-            Quantity { prefix: "qd", also: None, need: Need::Optional },
+            Quantity::optional("qd"),
         ],
         positional: false,
         units: "s",
@@ -693,7 +717,10 @@ mod tests {
     }
 
     /// Every row of `csv` as (t, q, tau, qd), or the first error.
-    fn rows(csv: &str, joints: &[&str], layout: Layout) -> Result<Vec<(f64, Vec<f64>, Vec<f64>, Option<Vec<f64>>)>> {
+    /// A row as the tests see it: t, q, τ and q̇ if given.
+    type Row = (f64, Vec<f64>, Vec<f64>, Option<Vec<f64>>);
+
+    fn rows(csv: &str, joints: &[&str], layout: Layout) -> Result<Vec<Row>> {
         let mut reader = JointCsv::new(csv.as_bytes(), Some(Path::new("x.csv")), &names(joints), layout)?;
         let mut out = Vec::new();
         while reader.next_row()? {
@@ -710,7 +737,8 @@ mod tests {
         let got = rows(csv, &joints, ALL).expect("reads");
         assert_eq!(got, [(0.5, vec![1.0, 2.0, 3.0], vec![4.0, 5.0, 6.0], None)]);
         // The same names quoted, spaces and all.
-        let csv = "\"t\",\"q_a,b\",\"q_a\"\"b\",\"q_ sp in \",\"tau_a,b\",\"tau_a\"\"b\",\"tau_ sp in \"\n1,1,2,3,4,5,6\n";
+        let csv =
+            "\"t\",\"q_a,b\",\"q_a\"\"b\",\"q_ sp in \",\"tau_a,b\",\"tau_a\"\"b\",\"tau_ sp in \"\n1,1,2,3,4,5,6\n";
         assert_eq!(rows(csv, &joints, ALL).expect("reads")[0].2, [4.0, 5.0, 6.0]);
     }
 

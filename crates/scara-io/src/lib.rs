@@ -65,14 +65,14 @@ mod write;
 
 pub use error::{core_error_message, escape_controls, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH};
 pub use file::{MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
+pub use joint_csv::MAX_CSV_LINE_BYTES;
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{sample_rows, LoadedMotion, MotionNumbers, MotionSpec, MotionView};
 pub use pose::rpy;
+pub use recording::{read_recording, Recording};
 pub use robot::{
     joint_type_name, to_capacity, AnyRobot, JointState, LoadOptions, LoadedRobot, NamedFrame, SourceFormat, CAPACITY,
 };
-pub use joint_csv::MAX_CSV_LINE_BYTES;
-pub use recording::{read_recording, Recording};
 pub use states::{StateBatch, StateReader};
 pub use summary::{JointSummary, RunSummary};
 pub use torque::{TorqueRun, TorqueSpec};

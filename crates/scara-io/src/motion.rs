@@ -361,11 +361,7 @@ fn times_list(value: &Spanned<toml::Value>) -> Result<Vec<f64>> {
 const SAMPLES: Layout = Layout {
     what: "CSV",
     time: Need::Required,
-    quantities: &[
-        Quantity { prefix: "q", also: None, need: Need::Required },
-        Quantity { prefix: "qd", also: None, need: Need::Optional },
-        Quantity { prefix: "qdd", also: None, need: Need::Optional },
-    ],
+    quantities: &[Quantity::required("q"), Quantity::optional("qd"), Quantity::optional("qdd")],
     positional: true,
     units: "s, rad or m, per s, per s²",
 };

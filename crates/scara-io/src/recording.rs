@@ -16,10 +16,10 @@ const RECORDING: Layout = Layout {
     what: "recording",
     time: Need::Required,
     quantities: &[
-        Quantity { prefix: "q", also: None, need: Need::Required },
+        Quantity::required("q"),
         Quantity { prefix: "tau", also: Some("rnea"), need: Need::Required },
-        Quantity { prefix: "qd", also: None, need: Need::Optional },
-        Quantity { prefix: "qdd", also: None, need: Need::Optional },
+        Quantity::optional("qd"),
+        Quantity::optional("qdd"),
     ],
     positional: false,
     units: "s, rad or m, per s, per s², N·m or N",

@@ -30,11 +30,7 @@ use crate::robot::LoadedRobot;
 const STATES: Layout = Layout {
     what: "states CSV",
     time: Need::Ignored,
-    quantities: &[
-        Quantity { prefix: "q", also: None, need: Need::Required },
-        Quantity { prefix: "qd", also: None, need: Need::Required },
-        Quantity { prefix: "qdd", also: None, need: Need::Required },
-    ],
+    quantities: &[Quantity::required("q"), Quantity::required("qd"), Quantity::required("qdd")],
     positional: false,
     units: "rad or m, per s, per s²",
 };
