@@ -576,7 +576,7 @@ impl<R: BufRead> JointCsv<R> {
 
     /// The header's columns, for a message.
     fn header_list(&self) -> String {
-        let names: Vec<String> = (0..self.fields.len()).map(|k| self.value(k).to_string()).collect();
+        let names: Vec<String> = (0..self.fields.len()).map(|k| quote(self.value(k))).collect();
         format!("columns {}", name_list(&names))
     }
 
