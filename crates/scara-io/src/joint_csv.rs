@@ -369,6 +369,22 @@ impl<R: BufRead> JointCsv<R> {
         self.record_line = self.last_line;
         self.fields.clear();
         self.count = 0;
+        if memchr::memchr(b'"', &self.text).is_none() {
+            // Without a quote, a record's fields are its text between commas,
+            // as the parser would find them: split there, at a fraction of the cost.
+            let content = self.record_text().len();
+            self.out.clear();
+            self.out.extend_from_slice(&self.text[..content]);
+            let mut start = 0;
+            for end in memchr::memchr_iter(b',', &self.text[..content]).chain(std::iter::once(content)) {
+                if self.fields.len() < keep {
+                    self.fields.push(Field { raw: start..end, value: start..end });
+                }
+                self.count += 1;
+                start = end + 1;
+            }
+            return Ok(true);
+        }
         self.parser.reset();
         let (mut at, mut written) = (0, 0);
         let (mut field_start, mut value_start) = (0, 0);
