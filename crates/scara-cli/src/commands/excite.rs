@@ -16,7 +16,7 @@ use scara_io::{LoadedRobot, MotionNumbers};
 
 use crate::args::ExciteArgs;
 use crate::failure::Failure;
-use crate::render::{csv_cell, exact, short, Output, OutputFormat};
+use crate::render::{csv_records, exact, short, Output, OutputFormat};
 use crate::robot_input::load;
 
 /// The smallest excursion, rad or m, a joint's excitation must be able to
@@ -78,16 +78,13 @@ fn motion_toml(heading: &str, e: &Excitation, w: &Waypoints<'_>, dof: usize) -> 
 
 /// The CSV motion file: a header row `t, q_<joint>…, qd_<joint>…, qdd_<joint>…`, a sample per waypoint.
 fn motion_csv(heading: &str, joints: &[String], w: &Waypoints<'_>, dof: usize) -> String {
-    let mut text = heading.to_string();
-    let header = std::iter::once("t".to_string()).chain(
-        ["q", "qd", "qdd"].iter().flat_map(|block| joints.iter().map(move |j| csv_cell(&format!("{block}_{j}")))),
-    );
-    let _ = writeln!(text, "{}", header.collect::<Vec<_>>().join(","));
-    for (k, t) in w.times.iter().enumerate() {
-        let rows = [w.q, w.qd, w.qdd].map(|block| list(&block[k * dof..(k + 1) * dof]).replace(' ', ""));
-        let _ = writeln!(text, "{},{}", exact(*t), rows.join(","));
-    }
-    text
+    let header = std::iter::once("t".to_string())
+        .chain(["q", "qd", "qdd"].iter().flat_map(|block| joints.iter().map(move |j| format!("{block}_{j}"))));
+    let rows = w.times.iter().enumerate().map(|(k, t)| {
+        let values = [w.q, w.qd, w.qdd].into_iter().flat_map(|block| &block[k * dof..(k + 1) * dof]);
+        std::iter::once(exact(*t)).chain(values.map(|x| exact(*x))).collect::<Vec<_>>()
+    });
+    heading.to_string() + &csv_records(std::iter::once(header.collect::<Vec<_>>()).chain(rows))
 }
 
 /// The JSON document of `-f json`: the series and the waypoints it passes through.
