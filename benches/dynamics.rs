@@ -11,8 +11,9 @@ use scara_core::motion::ConstantAcceleration;
 use scara_core::nalgebra::DMatrix;
 use scara_core::simulate::{forward, prescribed, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
-    coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, lagrange_into, mass_matrix_into,
-    rnea_batch_into, rnea_into, robots, velocity_terms_into, BatchWorkspace, Friction, Robot, Workspace,
+    coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, lagrange_into,
+    lagrange_mass_matrix_into, rnea_batch_into, rnea_into, robots, velocity_terms_into, BatchWorkspace, Friction,
+    Robot, Workspace,
 };
 
 /// Random states (q, q̇, q̈) of `dof` joints, cycled through by the benchmarks.
@@ -71,7 +72,7 @@ fn lagrange_terms(c: &mut Criterion) {
         b.iter(|| lagrange_into(&puma, &mut ws6, q, qd, qdd, Friction::Included, &mut tau).unwrap())
     });
     group.bench_function(BenchmarkId::new("mass_matrix", "puma560"), |b| {
-        b.iter(|| mass_matrix_into(&puma, &mut ws6, q, m.as_view_mut()).unwrap())
+        b.iter(|| lagrange_mass_matrix_into(&puma, &mut ws6, q, m.as_view_mut()).unwrap())
     });
     group.bench_function(BenchmarkId::new("velocity_terms", "puma560"), |b| {
         b.iter(|| velocity_terms_into(&puma, &mut ws6, q, qd, &mut tau).unwrap())

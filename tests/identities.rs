@@ -9,8 +9,8 @@ use common::*;
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use scara_core::{
     closed_form_into, coriolis_matrix, crba_into, forward_dynamics_into, forward_kinematics, frame_pose,
-    gravity_torques, jacobian, kinetic_energy, lagrange_into, mass_matrix, potential_energy, rnea_into, velocity_terms,
-    Frame, Friction, Joint, JointType, Link, Robot, ScaraParameters, Workspace,
+    gravity_torques, jacobian, kinetic_energy, lagrange_into, lagrange_mass_matrix, potential_energy, rnea_into,
+    velocity_terms, Frame, Friction, Joint, JointType, Link, Robot, ScaraParameters, Workspace,
 };
 
 fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Friction) -> Vec<f64> {
@@ -85,7 +85,7 @@ fn mass_matrix_from_rnea_columns_equals_d() {
         let (q, _, _) = state(&mut rng, 6);
         let zero = vec![0.0; 6];
         let g = rnea_of(&robot, &q, &zero, &zero, Friction::Included);
-        let d = mass_matrix(&robot, &q).unwrap();
+        let d = lagrange_mass_matrix(&robot, &q).unwrap();
         for i in 0..6 {
             let mut e = zero.clone();
             e[i] = 1.0;
@@ -111,9 +111,9 @@ fn mass_matrix_columns_from_rnea_without_friction_include_the_armature() {
         let (q, _, _) = state(&mut rng, 6);
         let zero = vec![0.0; 6];
         let g = rnea_of(&robot, &q, &zero, &zero, Friction::Excluded);
-        let (d, mut by_crba) = (mass_matrix(&robot, &q).unwrap(), DMatrix::zeros(6, 6));
+        let (d, mut by_crba) = (lagrange_mass_matrix(&robot, &q).unwrap(), DMatrix::zeros(6, 6));
         crba_into(&robot, &mut Workspace::new(), &q, by_crba.as_view_mut()).unwrap();
-        let d_rigid = mass_matrix(&rigid, &q).unwrap();
+        let d_rigid = lagrange_mass_matrix(&rigid, &q).unwrap();
         for i in 0..6 {
             let mut e = zero.clone();
             e[i] = 1.0;
@@ -134,7 +134,7 @@ fn rnea_without_friction_is_lagranges_d_qdd_plus_h_plus_g_with_armature() {
     for _ in 0..100 {
         let robot = random_arm(&mut rng);
         let (q, qd, qdd) = state(&mut rng, 6);
-        let d = mass_matrix(&robot, &q).unwrap();
+        let d = lagrange_mass_matrix(&robot, &q).unwrap();
         let d_qdd = &d * DMatrix::from_column_slice(6, 1, &qdd);
         let (h, g) = (velocity_terms(&robot, &q, &qd).unwrap(), gravity_torques(&robot, &q).unwrap());
         let expected: Vec<f64> = (0..6).map(|i| d_qdd[i] + h[i] + g[i]).collect();
@@ -161,7 +161,34 @@ fn composite_rigid_body_mass_matrix_equals_d() {
         let (q, _, _) = state(&mut rng, 6);
         let mut by_crba = DMatrix::zeros(6, 6);
         crba_into(&robot, &mut Workspace::new(), &q, by_crba.as_view_mut()).unwrap();
-        assert_close(by_crba.as_slice(), mass_matrix(&robot, &q).unwrap().as_slice(), 1e-12, "CRBA vs Lagrange D");
+        assert_close(
+            by_crba.as_slice(),
+            lagrange_mass_matrix(&robot, &q).unwrap().as_slice(),
+            1e-12,
+            "CRBA vs Lagrange D",
+        );
+    }
+}
+
+#[test]
+fn the_mass_matrix_is_crbas_and_keeps_its_digits_with_a_quill_far_out() {
+    let robot: Robot<3> = scara_core::robots::seed_scara();
+    let mut by_crba = DMatrix::zeros(3, 3);
+    for quill in [0.5, 1e4, 1e8, 1e12] {
+        let q = [0.3, -0.7, quill];
+        crba_into(&robot, &mut Workspace::new(), &q, by_crba.as_view_mut()).unwrap();
+        // The allocating mass matrix is CRBA's, to the bit.
+        assert_eq!(scara_core::mass_matrix(&robot, &q).unwrap(), by_crba, "q3 = {quill}");
+        // About the elbow: the rod about its end (1/3) and the quill, 0.5 kg at 1 m (0.5);
+        // the quill's height is along the axis and must not round the 1 m away.
+        assert!((by_crba[(1, 1)] - (1.0 / 3.0 + 0.5)).abs() < 1e-12, "q3 = {quill}: {by_crba}");
+        // Euler-Lagrange, the independent route, agrees as far as its own digits go.
+        let by_lagrange = lagrange_mass_matrix(&robot, &q).unwrap();
+        if quill <= 1e8 {
+            for (a, b) in by_crba.iter().zip(by_lagrange.iter()) {
+                assert!((a - b).abs() < 1e-6 * (1.0 + b.abs()), "q3 = {quill}: {by_crba} vs {by_lagrange}");
+            }
+        }
     }
 }
 
@@ -188,7 +215,7 @@ fn mass_matrix_is_symmetric_positive_definite() {
     for _ in 0..200 {
         let robot = random_arm(&mut rng);
         let (q, _, _) = state(&mut rng, 6);
-        let d = mass_matrix(&robot, &q).unwrap();
+        let d = lagrange_mass_matrix(&robot, &q).unwrap();
         assert_eq!(d, d.transpose(), "D is symmetric");
         assert!(d.clone().cholesky().is_some(), "D is positive definite: {d}");
         assert!(d.symmetric_eigenvalues().min() > 0.0);
@@ -221,7 +248,9 @@ fn m_dot_minus_two_c_is_skew() {
         let robot = random_arm(&mut rng);
         let (q, qd, _) = state(&mut rng, 6);
         let at = |s: f64| q.iter().zip(&qd).map(|(q, v)| q + s * v).collect::<Vec<_>>();
-        let m_dot = (mass_matrix(&robot, &at(step)).unwrap() - mass_matrix(&robot, &at(-step)).unwrap()) / (2.0 * step);
+        let m_dot = (lagrange_mass_matrix(&robot, &at(step)).unwrap()
+            - lagrange_mass_matrix(&robot, &at(-step)).unwrap())
+            / (2.0 * step);
         let n = m_dot - coriolis_matrix(&robot, &q, &qd).unwrap() * 2.0;
         let asymmetry = (&n + n.transpose()).abs().max();
         assert!(asymmetry <= 1e-6 * n.abs().max().max(1.0), "Ṁ − 2C is not skew: {n}");

@@ -7,8 +7,8 @@ use scara_core::nalgebra::{DMatrix, Matrix4};
 use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
     aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, forward_kinematics_into,
-    gravity_torques_into, jacobian_dot_into, jacobian_into, lagrange_into, mass_matrix_into, rnea_derivatives_into,
-    rnea_into, robots, Frame, Friction, Robot, Workspace,
+    gravity_torques_into, jacobian_dot_into, jacobian_into, lagrange_into, lagrange_mass_matrix_into,
+    rnea_derivatives_into, rnea_into, robots, Frame, Friction, Robot, Workspace,
 };
 
 struct Counting;
@@ -64,7 +64,7 @@ fn dynamics_and_kinematics_allocate_nothing() {
 
     let count = allocations_during(|| {
         lagrange_into(&puma, &mut ws6, &q, &qd, &qdd, Friction::Included, &mut tau6).unwrap();
-        mass_matrix_into(&puma, &mut ws6, &q, d.as_view_mut()).unwrap();
+        lagrange_mass_matrix_into(&puma, &mut ws6, &q, d.as_view_mut()).unwrap();
         coriolis_matrix_into(&puma, &mut ws6, &q, &qd, c.as_view_mut()).unwrap();
         gravity_torques_into(&puma, &mut ws6, &q, &mut tau6).unwrap();
         forward_kinematics_into(&puma, &mut ws6, &q, &mut frames).unwrap();

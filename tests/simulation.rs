@@ -264,3 +264,66 @@ fn a_forward_run_is_the_same_motion_by_crba_and_by_aba() {
         assert_eq!(&fastest, expected, "Fastest is the algorithm for {n} joints");
     }
 }
+
+#[test]
+fn a_run_that_blows_up_is_diverged_not_a_fault_of_the_model() {
+    // Computed torque with K_p = 1e12 at a 1 ms step: h²K_p = 10⁶, far past
+    // RK4's stability, so the state grows by orders of magnitude each step.
+    // Either forward dynamics, at states of 10⁹ and more, may find the mass
+    // matrix numerically singular: the run's fault, not the model's.
+    let robot: Robot<3> = robots::seed_scara();
+    let s = &robots::SEED_STATE;
+    for kp in [1e10, 1e12, 1e14] {
+        for method in [ForwardDynamics::Aba, ForwardDynamics::Crba] {
+            for integrator in [Integrator::Rk4, Integrator::SemiImplicitEuler] {
+                let (kp, kd) = ([kp; 3], [0.0; 3]);
+                let mut input = ComputedTorque { model: &robot, motion: seed_motion(), kp: &kp, kd: &kd };
+                let grid = TimeGrid::new(1.0, 0.001).unwrap();
+                let (q0, qd0) = (&s.q, &s.qd);
+                let run = forward_by(
+                    &robot,
+                    &mut Workspace::new(),
+                    &mut input,
+                    q0,
+                    qd0,
+                    grid,
+                    integrator,
+                    Friction::Included,
+                    method,
+                    |_| Ok(()),
+                );
+                let err = run.unwrap_err();
+                let what = format!("K_p {kp:?}, {method:?}, {integrator:?}: {err}");
+                assert!(matches!(err, scara_core::Error::Diverged { t, step } if t < 1.0 && step == 0.001), "{what}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_controller_whose_model_has_other_joints_says_so() {
+    let robot: Robot<6> = robots::seed_scara();
+    let puma: Robot<6> = robots::puma560();
+    let (kp, kd) = ([1.0; 6], [1.0; 6]);
+    let zeros = [0.0; 6];
+    let motion = ConstantAcceleration::new(&zeros, &zeros, &zeros).unwrap();
+    let mut input = ComputedTorque { model: &puma, motion, kp: &kp, kd: &kd };
+    let grid = TimeGrid::new(0.01, 0.001).unwrap();
+    let s = &robots::SEED_STATE;
+    let err = forward(
+        &robot,
+        &mut Workspace::new(),
+        &mut input,
+        &s.q,
+        &s.qd,
+        grid,
+        Integrator::Rk4,
+        Friction::Included,
+        |_| Ok(()),
+    )
+    .unwrap_err();
+    assert_eq!(err, scara_core::Error::ModelJoints { model: 6, joints: 3 });
+    assert_eq!(err.category(), scara_core::Category::Dimension);
+    let text = err.to_string();
+    assert!(text.contains("the controller's model has 6 joints") && text.contains("has 3"), "{text}");
+}

@@ -2,8 +2,8 @@
 
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Quaternion, Translation3, Unit, Vector3};
 use scara_core::{
-    closed_form_into, forward_kinematics_into, jacobian_into, mass_matrix_into, rnea_into, robots, Error, Frame,
-    Friction, Joint, JointType, Limits, Link, Quantity, Robot, Workspace,
+    closed_form_into, forward_kinematics_into, jacobian_into, lagrange_mass_matrix_into, rnea_into, robots, Error,
+    Frame, Friction, Joint, JointType, Limits, Link, Quantity, Robot, Workspace,
 };
 
 fn good() -> Joint {
@@ -161,7 +161,10 @@ fn vectors_of_the_wrong_length() {
     let err = rnea_into(&robot, &mut ws, &ok, &ok, &ok, Friction::Included, &mut [0.0; 4]).unwrap_err();
     assert_eq!(err, mismatch(Quantity::Torque, 4));
     let mut d = DMatrix::zeros(3, 2);
-    assert_eq!(mass_matrix_into(&robot, &mut ws, &ok, d.as_view_mut()).unwrap_err(), mismatch(Quantity::Output, 2));
+    assert_eq!(
+        lagrange_mass_matrix_into(&robot, &mut ws, &ok, d.as_view_mut()).unwrap_err(),
+        mismatch(Quantity::Output, 2)
+    );
     let mut frames = [Matrix4::zeros(); 2];
     assert_eq!(forward_kinematics_into(&robot, &mut ws, &ok, &mut frames).unwrap_err(), mismatch(Quantity::Output, 2));
     let mut j = DMatrix::zeros(6, 3);
@@ -184,4 +187,104 @@ fn closed_form_only_for_the_scara() {
     let tilted = robots::seed_scara::<3>().with_gravity(Vector3::new(1.0, 0.0, -9.81)).unwrap();
     let err = closed_form_into(&tilted, &[0.0; 3], &[0.0; 3], &[0.0; 3], Friction::Included, &mut [0.0; 3]);
     assert!(matches!(err, Err(Error::NotScara { .. })));
+}
+
+#[test]
+fn inertias_near_the_float64_limit_are_refused_or_reported_without_negative_moments() {
+    let with_inertia = |i: Matrix3<f64>| good().with_link(Link::new(1.0, Vector3::zeros(), i));
+    // Every entry 1e308: finite, but its principal moment 3e308 is not.
+    let err = error_of(with_inertia(Matrix3::repeat(1e308)));
+    assert_eq!(err, Error::InertiaOverflow { joint: 1, largest: 1e308 });
+    assert_names(err, Some(1), Quantity::Inertia);
+    assert!(err.to_string().contains("1e308 kg·m²"), "{err}");
+    // Off-diagonal 1e308 on a unit diagonal: moments of −1e308, no body at all.
+    let off = Matrix3::new(1.0, 1e308, 1e308, 1e308, 1.0, 1e308, 1e308, 1e308, 1.0);
+    let err = error_of(with_inertia(off));
+    assert!(matches!(err, Error::InertiaNotPositive { joint: 1, moment } if moment < -1e307), "{err:?}");
+    // The message prints such a number with its exponent, not three hundred digits.
+    assert!(err.to_string().len() < 120, "{err}");
+    // A large rank-one tensor is a body's as given (a rod), with a warning
+    // whose moments are the rod's: none negative, none infinite.
+    let rod = Robot::<4>::chain(&[good(), with_inertia(Matrix3::repeat(1e300))]).expect("computed as given");
+    let (joint, moments) = rod.triangle_violations().next().expect("a rod breaks the triangle inequality");
+    assert_eq!(joint, Some(1));
+    assert!(moments.iter().all(|m| m.is_finite() && *m >= 0.0), "{moments:?}");
+    assert!((moments.iter().sum::<f64>() - 3e300).abs() < 1e286, "{moments:?}");
+    // The payload is held to the same rules.
+    let arm = Robot::<4>::chain(&[good(), good()]).unwrap();
+    let heavy = Link::new(1.0, Vector3::zeros(), Matrix3::repeat(1e308));
+    assert_eq!(
+        arm.with_payload(heavy).unwrap_err(),
+        Error::InvalidPayload { fault: scara_core::PayloadFault::InertiaOverflow }
+    );
+}
+
+#[test]
+fn every_joint_an_error_names_is_named_through_display_with() {
+    use scara_core::{Category, PayloadFault, ScaraMismatch};
+    let names = ["\"shoulder\"", "\"elbow\"", "\"quill\""];
+    let parent = Error::ParentOrder { joint: 2, parent: 1 };
+    let shown = parent.display_with(&names).to_string();
+    assert_eq!(shown, "joint \"quill\": parent is joint \"elbow\", but a parent must come before its children");
+    assert_eq!(
+        parent.display_with(&names).without_leading_joint().to_string(),
+        "parent is joint \"elbow\", but a parent must come before its children"
+    );
+    // Past the names, the index stays; with none, Display is the indexed sentence.
+    assert_eq!(
+        Error::SingularMassMatrix { joint: 7 }.display_with(&names).to_string(),
+        Error::SingularMassMatrix { joint: 7 }.to_string()
+    );
+    assert!(Error::SingularMassMatrix { joint: 1 }
+        .display_with(&names)
+        .to_string()
+        .contains("singular at joint \"elbow\":"));
+    // The closed form's refusal names the joint whose link differs, and says which.
+    let mut quill = robots::seed_scara::<3>().joints().to_vec();
+    quill[2].link.com.x = 0.1;
+    let err = scara_core::ScaraParameters::from_robot(&Robot::<3>::chain(&quill).unwrap()).unwrap_err();
+    assert_eq!(err, Error::NotScara { mismatch: ScaraMismatch::QuillOffAxis { joint: 2 } });
+    assert_eq!(err.joint(), Some(2));
+    assert!(err.display_with(&names).to_string().contains("the link of joint \"quill\""), "{err}");
+    let mut arm = robots::seed_scara::<3>().joints().to_vec();
+    arm[1].link.com.x = -0.2;
+    let err = scara_core::ScaraParameters::from_robot(&Robot::<3>::chain(&arm).unwrap()).unwrap_err();
+    assert_eq!(err, Error::NotScara { mismatch: ScaraMismatch::ArmNotRod { joint: 1 } });
+    // A payload's faults are structured: the moments are numbers, not text.
+    let err = Robot::<4>::chain(&[good()]).unwrap().with_payload(Link::point_mass(-2.0, Vector3::zeros())).unwrap_err();
+    assert_eq!(err, Error::InvalidPayload { fault: PayloadFault::NegativeMass(-2.0) });
+    assert_eq!(err.to_string(), "payload: mass is -2, but must be zero or positive");
+    // One category per error, whatever the variant.
+    let cases = [
+        (Error::Negative { joint: 0, quantity: Quantity::Mass, value: -1.0 }, Category::Model),
+        (err, Category::Model),
+        (Error::NoJoints, Category::Size),
+        (Error::DimensionMismatch { quantity: Quantity::Position, expected: 3, found: 2 }, Category::Dimension),
+        (Error::ModelJoints { model: 6, joints: 3 }, Category::Dimension),
+        (Error::NonFinite { joint: Some(1), quantity: Quantity::Position }, Category::Numerical),
+        (Error::NonFinite { joint: None, quantity: Quantity::Step }, Category::Motion),
+        (Error::NonFinite { joint: Some(1), quantity: Quantity::Mass }, Category::Model),
+        (Error::Diverged { t: 1.0, step: 1e-3 }, Category::Numerical),
+        (Error::StepTooSmall { t: 1.0, step: 1e-15 }, Category::Integration),
+        (Error::NotScara { mismatch: ScaraMismatch::Gravity }, Category::NotApplicable),
+        (Error::NoSuchFrame { index: 9, last: 3 }, Category::Frame),
+        (Error::TimesNotIncreasing { index: 2 }, Category::Motion),
+    ];
+    for (err, category) in cases {
+        assert_eq!(err.category(), category, "{err}");
+    }
+}
+
+#[test]
+fn with_payload_leaves_the_robot_it_is_called_on_as_it_was() {
+    let arm = Robot::<4>::chain(&[good(), good()]).unwrap();
+    let load = Link::point_mass(2.0, Vector3::new(0.0, 0.0, 0.1));
+    let carrying = arm.with_payload(load).unwrap();
+    assert_eq!(arm.payload(), Link::default());
+    assert_eq!(carrying.payload(), load);
+    let (q, qd, qdd) = ([0.3, -0.2], [0.0; 2], [1.0; 2]);
+    let (mut bare, mut loaded) = ([0.0; 2], [0.0; 2]);
+    rnea_into(&arm, &mut Workspace::new(), &q, &qd, &qdd, Friction::Included, &mut bare).unwrap();
+    rnea_into(&carrying, &mut Workspace::new(), &q, &qd, &qdd, Friction::Included, &mut loaded).unwrap();
+    assert!(bare.iter().zip(&loaded).any(|(a, b)| (a - b).abs() > 1e-3), "{bare:?} {loaded:?}");
 }

@@ -333,27 +333,34 @@ fn a_simulation_too_large_to_hold_is_refused_before_it_allocates() {
 
 #[test]
 fn euler_lagrange_is_left_out_past_its_budget_with_a_note() {
-    let big = temp_file("chain25.toml", chain(25));
-    let path = s(&big);
+    // One state of a 30-joint robot (the PR2's count) is 8·10⁵ of work: run, whatever the joint count.
+    let thirty = temp_file("chain30.toml", chain(30));
+    let path = s(&thirty);
     let note = "note: Euler-Lagrange left out, RNEA alone";
     let o = run(&["torques", path, "-f", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!stderr(&o).contains(note), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(doc["methods"], serde_json::json!(["rnea", "lagrange"]));
+    ok(&["torques", path, "--method", "lagrange"]);
+    ok(&["terms", path]);
+    // 1,001 samples of it are past the budget: left out of a run with a note.
+    let o = run(&["simulate", path, "-f", "json", "--duration", "1", "--method", "all"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains(note), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
     assert_eq!(doc["methods"], serde_json::json!(["rnea"]));
+    // At 128 joints one state is past it: refused by name, left out of check with a note.
+    let big = temp_file("chain128_lagrange.toml", chain(128));
+    let path = s(&big);
     let err = fails(&["torques", path, "--method", "lagrange"], 2);
-    assert!(err.contains("at most 24 joints; this robot has 25"), "{err}");
+    assert!(err.contains("at 128 joints that is 2.7e8 of work, past scara's limit"), "{err}");
     let err = fails(&["terms", path], 2);
-    assert!(err.contains("at most 24 joints"), "{err}");
+    assert!(err.contains("past scara's limit"), "{err}");
     // check: RNEA and CRBA alone, the note not a warning (--strict passes).
     let o = run(&["check", path, "--strict"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains(note) && !text(&o.stdout).contains("RNEA = Euler-Lagrange"));
-    let o = run(&["simulate", path, "-f", "json", "--duration", "0.05", "--method", "all"]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(stderr(&o).contains(note));
-    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
-    assert_eq!(doc["methods"], serde_json::json!(["rnea"]));
     // At the capacity, every command's cost is bounded: seconds, not minutes.
     let huge = temp_file("chain128.toml", chain(128));
     let start = Instant::now();

@@ -306,13 +306,14 @@ fn inertia_near_the_largest_float_is_checked_without_overflow() {
     // Each of these overflows to infinity when its moments are computed unscaled.
     let content = "[[joints]]\nname = \"big\"\nmass = 1\ninertia = [1e308, 1e308, 1e308, 1.7e308, 0, 0]\n";
     refused_text("big_inertia.toml", content, &["big_inertia.toml:4", "joint \"big\"", "positive semi-definite"]);
+    // Every entry 1e308: finite, but its principal moment (3e308) is past
+    // float64, and its two others are zero to rounding: refused, not warned of
+    // with moments [inf, -2e292, 0].
+    let content = "[[joints]]\nname = \"big\"\nmass = 1\ninertia = [1e308, 1e308, 1e308, 1e308, 1e308, 1e308]\n";
+    refused_text("all_big.toml", content, &["all_big.toml:4", "joint \"big\"", "past the range of float64"]);
     // Finite and positive, but no rigid body's: a warning with finite moments
-    // (the check is scaled); the torques are finite about z with Izz = 1e300,
-    // and overflow, failing the check, where every entry is 1e308.
-    let cases = [
-        ("[1.7e308, 1e300, 1e300, 0, 0, 0]", "1.7e308", 0),
-        ("[1e308, 1e308, 1e308, 1e308, 1e308, 1e308]", "principal moments [", 1),
-    ];
+    // (the check is scaled); the torques are finite about z with Izz = 1e300.
+    let cases = [("[1.7e308, 1e300, 1e300, 0, 0, 0]", "1.7e308", 0)];
     for (inertia, moment, code) in cases {
         let content = format!("[[joints]]\nname = \"big\"\nmass = 1\ninertia = {inertia}\n");
         let path = write(&folder("big"), "big_triangle.toml", &content);

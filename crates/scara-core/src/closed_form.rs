@@ -7,7 +7,7 @@
 
 use nalgebra::Vector3;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, ScaraMismatch};
 use crate::friction::{add_friction, Friction};
 use crate::model::{Axis, Joint, JointType, Link, Robot};
 use crate::rnea::check_state;
@@ -70,14 +70,14 @@ impl ScaraParameters {
         let bodies = robot.bodies();
         let kinds = [JointType::Revolute, JointType::Revolute, JointType::Prismatic];
         if bodies.len() != 3 || bodies.iter().zip(kinds).any(|(b, k)| b.kind != k) {
-            return Err(Error::NotScara { reason: "it needs three joints: revolute, revolute, prismatic" });
+            return Err(Error::NotScara { mismatch: ScaraMismatch::JointTypes });
         }
         if bodies[0].parent.is_some() || bodies[1].parent != Some(0) || bodies[2].parent != Some(1) {
-            return Err(Error::NotScara { reason: "its joints must form a chain" });
+            return Err(Error::NotScara { mismatch: ScaraMismatch::NotAChain });
         }
         let g = robot.gravity_base();
         if !close(g.x, 0.0) || !close(g.y, 0.0) {
-            return Err(Error::NotScara { reason: "gravity must be along frame 0's z axis" });
+            return Err(Error::NotScara { mismatch: ScaraMismatch::Gravity });
         }
         let found = ScaraParameters {
             m1: bodies[0].mass,
@@ -89,31 +89,25 @@ impl ScaraParameters {
             d1: bodies[0].translation.z,
         };
         let seed: Robot<3> =
-            Robot::chain(&found.joints()).map_err(|_| Error::NotScara { reason: "its links are not rigid bodies" })?;
+            Robot::chain(&found.joints()).map_err(|_| Error::NotScara { mismatch: ScaraMismatch::NotRigid })?;
         let expected = seed.bodies();
         let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(a, b)| close(*a, *b));
-        if !bodies.iter().zip(expected).all(|(b, e)| {
-            same(b.rotation.as_slice(), e.rotation.as_slice())
-                && same(b.translation.as_slice(), e.translation.as_slice())
+        if let Some(joint) = bodies.iter().zip(expected).position(|(b, e)| {
+            !same(b.rotation.as_slice(), e.rotation.as_slice())
+                || !same(b.translation.as_slice(), e.translation.as_slice())
         }) {
-            return Err(Error::NotScara {
-                reason: "its geometry is not the seed's (DH α₁ = 180°, all other angles and offsets 0)",
-            });
+            return Err(Error::NotScara { mismatch: ScaraMismatch::Geometry { joint } });
         }
         // The motion is about parallel vertical axes: only the centres of
         // mass and the inertias about those axes enter the torques.
-        for (b, e) in bodies.iter().zip(expected).take(2) {
+        for (joint, (b, e)) in bodies.iter().zip(expected).enumerate().take(2) {
             if !same(b.com.as_slice(), e.com.as_slice()) || !close(b.inertia[(2, 2)], e.inertia[(2, 2)]) {
-                return Err(Error::NotScara {
-                    reason: "links 1 and 2 must be thin rods along their arm with the centre of mass half-way",
-                });
+                return Err(Error::NotScara { mismatch: ScaraMismatch::ArmNotRod { joint } });
             }
         }
         let quill = &bodies[2];
         if !close(quill.com.x, 0.0) || !close(quill.com.y, 0.0) || !close(quill.inertia[(2, 2)], 0.0) {
-            return Err(Error::NotScara {
-                reason: "link 3 must have its centre of mass on joint 3's axis and no inertia about it",
-            });
+            return Err(Error::NotScara { mismatch: ScaraMismatch::QuillOffAxis { joint: 2 } });
         }
         Ok(found)
     }

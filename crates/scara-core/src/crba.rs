@@ -1,7 +1,9 @@
 //! The mass matrix by the composite-rigid-body algorithm (Walker and Orin
-//! 1982), O(n²): what forward dynamics uses. It is an independent route to
-//! the D(q) of [`mass_matrix_into`](crate::mass_matrix_into), and the tests
-//! hold the two equal.
+//! 1982), O(n²): the mass matrix of scara, what forward dynamics and
+//! [`mass_matrix`](crate::mass_matrix) (with `alloc`) use. It is an
+//! independent route to Euler-Lagrange's D(q),
+//! [`lagrange_mass_matrix_into`](crate::lagrange_mass_matrix_into), and the
+//! tests hold the two equal.
 //!
 //! | symbol  | meaning, in joint frame i                                    |
 //! |---------|--------------------------------------------------------------|
@@ -16,18 +18,17 @@ use nalgebra::{DMatrixViewMut, Matrix3, Vector3};
 
 use crate::error::{Quantity, Result};
 use crate::kinematics::update_joint_transforms;
-use crate::model::{shift, JointType, Robot};
+use crate::model::{parallel, shift, JointType, Robot};
 use crate::workspace::{Composite, Workspace};
 
 /// A composite body seen from the parent frame, where this frame sits at
 /// rotation `r` and origin `p`.
 fn to_parent(c: &Composite, r: &Matrix3<f64>, p: &Vector3<f64>) -> Composite {
     let h = r * c.first_moment;
-    let cross_terms = Matrix3::identity() * (2.0 * p.dot(&h)) - (p * h.transpose() + h * p.transpose());
     Composite {
         mass: c.mass,
         first_moment: h + p * c.mass,
-        inertia: r * c.inertia * r.transpose() + shift(c.mass, p) + cross_terms,
+        inertia: r * c.inertia * r.transpose() + shift(c.mass, p) + parallel(p, &h) * 2.0,
     }
 }
 
@@ -96,4 +97,14 @@ pub fn crba_into<const N: usize>(
         out[(k, i)] = value;
     });
     Ok(())
+}
+
+/// The mass matrix D(q) by the composite-rigid-body algorithm; see
+/// [`crba_into`]. The mass matrix of every front end (Euler-Lagrange's is
+/// [`lagrange_mass_matrix`](crate::lagrange_mass_matrix)).
+#[cfg(feature = "alloc")]
+pub fn mass_matrix<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<nalgebra::DMatrix<f64>> {
+    let mut out = nalgebra::DMatrix::zeros(robot.dof(), robot.dof());
+    crba_into(robot, &mut Workspace::new(), q, out.as_view_mut())?;
+    Ok(out)
 }

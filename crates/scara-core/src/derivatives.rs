@@ -1,7 +1,8 @@
 //! Analytical derivatives of inverse dynamics, ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M,
 //! in O(n²) by differentiating the Newton-Euler passes written in frame 0
 //! (after Carpentier and Mansard, RSS 2018), and from them the derivatives of
-//! forward dynamics. Symbols as in [`spatial`](crate::spatial), plus
+//! forward dynamics, in O(n³) (M⁻¹, and its products with the two n × n
+//! derivatives). Symbols as in [`spatial`](crate::spatial), plus
 //!
 //! | symbol   | meaning                                                     |
 //! |----------|-------------------------------------------------------------|

@@ -145,11 +145,15 @@ impl fmt::Display for Quantity {
 ///
 /// `joint` is the 0-based index of the joint in the order the robot was
 /// built; `None` where the quantity belongs to the robot as a whole.
-#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+///
+/// `Display` names a joint by its index (`joint 2: mass is -1, …`); a front
+/// end that knows the joints' names prints the same sentence with them
+/// through [`Error::display_with`], and picks how to report the error (an
+/// exception class, an exit code) from [`Error::category`].
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
     /// A number is NaN or infinite.
-    #[error("{}{quantity} is not a finite number", JointPrefix(*joint))]
     NonFinite {
         /// The joint, if the quantity is a joint's.
         joint: Option<usize>,
@@ -157,7 +161,6 @@ pub enum Error {
         quantity: Quantity,
     },
     /// A quantity that must be ≥ 0 (mass, friction, armature, a limit) is negative.
-    #[error("{}{quantity} is {value}, but must be zero or positive", JointPrefix(Some(*joint)))]
     Negative {
         /// The joint.
         joint: usize,
@@ -168,7 +171,6 @@ pub enum Error {
     },
     /// A Coulomb friction for negative speed, which adds to τ, is positive:
     /// it would push the joint the way it moves.
-    #[error("{}{quantity} at negative speed is {value}, but must be zero or negative (it is signed as it adds to τ: [at q̇ > 0, at q̇ < 0])", JointPrefix(Some(*joint)))]
     CoulombSign {
         /// The joint.
         joint: usize,
@@ -178,7 +180,6 @@ pub enum Error {
         value: f64,
     },
     /// The inertia tensor is not symmetric.
-    #[error("{}inertia is not symmetric (I[{row}][{col}] ≠ I[{col}][{row}])", JointPrefix(Some(*joint)))]
     InertiaNotSymmetric {
         /// The joint whose link it is.
         joint: usize,
@@ -188,15 +189,21 @@ pub enum Error {
         col: usize,
     },
     /// The inertia tensor has a negative principal moment.
-    #[error("{}inertia is not positive semi-definite (principal moment {moment} kg·m²)", JointPrefix(Some(*joint)))]
     InertiaNotPositive {
         /// The joint whose link it is.
         joint: usize,
         /// The most negative principal moment.
         moment: f64,
     },
+    /// The inertia tensor's entries are finite but a principal moment is
+    /// not: it overflows a float64.
+    InertiaOverflow {
+        /// The joint whose link it is.
+        joint: usize,
+        /// The largest entry of the tensor, by magnitude, kg·m².
+        largest: f64,
+    },
     /// The principal moments violate the triangle inequality (no rigid body has them).
-    #[error("{}inertia violates the triangle inequality: principal moments {moments:?} kg·m², each must be at most the sum of the other two", JointPrefix(Some(*joint)))]
     InertiaTriangle {
         /// The joint whose link it is.
         joint: usize,
@@ -204,7 +211,6 @@ pub enum Error {
         moments: [f64; 3],
     },
     /// A joint's parent does not come before it.
-    #[error("{}parent is joint {parent}, but a parent must come before its children", JointPrefix(Some(*joint)))]
     ParentOrder {
         /// The joint.
         joint: usize,
@@ -212,7 +218,6 @@ pub enum Error {
         parent: usize,
     },
     /// Lower position limit above the upper.
-    #[error("{}limits are [{lower}, {upper}]: the lower limit is above the upper", JointPrefix(Some(*joint)))]
     LimitsReversed {
         /// The joint.
         joint: usize,
@@ -222,7 +227,6 @@ pub enum Error {
         upper: f64,
     },
     /// A rotation is not orthonormal with determinant +1.
-    #[error("{}{quantity} has a rotation that is not a proper rotation", JointPrefix(*joint))]
     NotARotation {
         /// The joint, if the quantity is a joint's.
         joint: Option<usize>,
@@ -230,7 +234,6 @@ pub enum Error {
         quantity: Quantity,
     },
     /// A vector or buffer has the wrong length.
-    #[error("{quantity} has length {found}, expected {expected}")]
     DimensionMismatch {
         /// The quantity at fault.
         quantity: Quantity,
@@ -239,8 +242,15 @@ pub enum Error {
         /// The length given.
         found: usize,
     },
+    /// A controller's model of the robot has another number of joints than
+    /// the robot it drives (and the motion it tracks).
+    ModelJoints {
+        /// The joints of the controller's model.
+        model: usize,
+        /// The joints of the robot driven, or of the motion tracked.
+        joints: usize,
+    },
     /// More joints than the robot's fixed capacity.
-    #[error("the robot has {found} joints, more than this build's capacity of {capacity}")]
     TooManyJoints {
         /// The capacity `N` of `Robot<N>`.
         capacity: usize,
@@ -248,10 +258,8 @@ pub enum Error {
         found: usize,
     },
     /// The robot has no joints.
-    #[error("the robot has no joints")]
     NoJoints,
     /// A frame index past the last frame.
-    #[error("frame {index} does not exist: the robot has frames 0 to {last}")]
     NoSuchFrame {
         /// The index asked for.
         index: usize,
@@ -260,7 +268,6 @@ pub enum Error {
     },
     /// A number of a sample along a motion (a state or a torque) is NaN or
     /// infinite: the motion or the torques overflowed at that time.
-    #[error("at t = {} s: {}{quantity} is not a finite number", Seconds(*t), JointPrefix(*joint))]
     NonFiniteSample {
         /// Time of the sample, s.
         t: f64,
@@ -270,19 +277,16 @@ pub enum Error {
         quantity: Quantity,
     },
     /// The mass matrix is singular: a chain of massless links with no armature.
-    #[error("the mass matrix is singular at joint {joint}: it and the links it moves have no mass or inertia along its axis, and it has no armature")]
     SingularMassMatrix {
         /// The first joint whose pivot vanished.
         joint: usize,
     },
     /// Waypoint or sample times do not increase.
-    #[error("time {index} is not after the one before it: times must increase strictly")]
     TimesNotIncreasing {
         /// Index of the first time that does not increase.
         index: usize,
     },
     /// A step size, duration or tolerance that must be positive is not.
-    #[error("{quantity} is {value}, but must be positive")]
     NotPositive {
         /// The quantity at fault.
         quantity: Quantity,
@@ -290,7 +294,6 @@ pub enum Error {
         value: f64,
     },
     /// A time grid with more samples than a run may make.
-    #[error("{samples} samples (duration / dt + 1) is more than the {limit} a run may make: lengthen dt")]
     TooManySamples {
         /// Samples asked for.
         samples: f64,
@@ -298,7 +301,6 @@ pub enum Error {
         limit: usize,
     },
     /// An adaptive integration could not meet its tolerance.
-    #[error("the step size fell to {} s at t = {} s: the tolerances cannot be met", Seconds(*step), Seconds(*t))]
     StepTooSmall {
         /// Time reached, s.
         t: f64,
@@ -306,44 +308,401 @@ pub enum Error {
         step: f64,
     },
     /// The adaptive integrator took more steps than a run may take.
-    #[error("the adaptive integrator took {steps} steps and reached only t = {} s: the problem is stiff or the tolerances too tight (loosen them, or use a fixed step)", Seconds(*t))]
     TooManySteps {
         /// Time reached, s.
         t: f64,
         /// Steps taken, accepted and rejected.
         steps: usize,
     },
-    /// A forward simulation diverged: its state became NaN or infinite.
-    #[error("the simulation diverged at t = {} s with a step of {} s: the state is no longer finite (shorten the step, or check the model, the initial state and the torques)", Seconds(*t), Seconds(*step))]
+    /// A forward simulation diverged: its state left the range of float64,
+    /// or grew by orders of magnitude in one step.
     Diverged {
-        /// The time of the last finite state, s.
+        /// The time of the last state that was still sound, s.
         t: f64,
         /// The step that left it, s.
         step: f64,
     },
     /// The payload's mass properties are not those of a body.
-    #[error("payload: {what}")]
     InvalidPayload {
         /// What is wrong with it.
-        what: &'static str,
+        fault: PayloadFault,
     },
     /// The closed form of the 3-axis SCARA was asked of a robot of another shape.
-    #[error("the SCARA closed form does not apply: {reason}")]
     NotScara {
         /// What differs from the seed's SCARA.
-        reason: &'static str,
+        mismatch: ScaraMismatch,
     },
 }
 
-/// Formats "joint {i}: " before a message, or nothing.
-struct JointPrefix(Option<usize>);
+/// What is wrong with a payload's mass properties.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum PayloadFault {
+    /// Its mass or centre of mass is not finite.
+    NonFinite,
+    /// Its mass is negative.
+    NegativeMass(f64),
+    /// Its inertia is not a finite number.
+    InertiaNonFinite,
+    /// Its inertia is not symmetric.
+    InertiaNotSymmetric,
+    /// Its inertia has a negative principal moment (the most negative).
+    InertiaNotPositive(f64),
+    /// A principal moment of its inertia overflows a float64.
+    InertiaOverflow,
+    /// Its principal moments violate the triangle inequality.
+    InertiaTriangle([f64; 3]),
+    /// Combined with the tool's link, its mass properties overflow.
+    Overflow,
+}
 
-impl fmt::Display for JointPrefix {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.0 {
-            Some(i) => write!(f, "joint {i}: "),
-            None => Ok(()),
+/// How a robot differs from the seed's SCARA, where the closed form does not apply.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ScaraMismatch {
+    /// It does not have three joints, revolute, revolute, prismatic.
+    JointTypes,
+    /// Its joints do not form a chain.
+    NotAChain,
+    /// Gravity is not along frame 0's z axis.
+    Gravity,
+    /// The seed's links with this robot's masses and lengths are no rigid bodies.
+    NotRigid,
+    /// A joint's geometry is not the seed's.
+    Geometry {
+        /// The first joint whose frame differs.
+        joint: usize,
+    },
+    /// An arm (joint 0 or 1) is not a thin rod with its centre of mass half-way.
+    ArmNotRod {
+        /// The joint whose link it is.
+        joint: usize,
+    },
+    /// The quill (joint 2) has its centre of mass off its axis, or inertia about it.
+    QuillOffAxis {
+        /// The joint whose link it is.
+        joint: usize,
+    },
+}
+
+/// How an error is reported: the kind of fault, whatever its variant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Category {
+    /// The robot model is not a valid one: a negative mass, an inertia no
+    /// body has, a parent after its child, a payload that is no body.
+    Model,
+    /// The robot has no joints, or more than the build's capacity.
+    Size,
+    /// An argument has the wrong length.
+    Dimension,
+    /// A motion's or a run's setting is not valid: times, a step, a
+    /// duration, tolerances or gains.
+    Motion,
+    /// A number is not finite: a state or torque given, a result that
+    /// overflowed, or a simulation that diverged.
+    Numerical,
+    /// An adaptive integration could not meet its tolerances or its step budget.
+    Integration,
+    /// A method that does not apply to this robot (the SCARA closed form).
+    NotApplicable,
+    /// A frame the robot does not have.
+    Frame,
+}
+
+impl Error {
+    /// The error's sentence with each joint named by `names[i]` (as its
+    /// `Display` prints it, so a front end passes names quoted as it shows
+    /// them) in place of "joint {i}"; a joint past the end of `names` keeps
+    /// its index.
+    ///
+    /// ```
+    /// use scara_core::{Error, Quantity};
+    /// let err = Error::ParentOrder { joint: 1, parent: 1 };
+    /// assert_eq!(err.to_string(), "joint 1: parent is joint 1, but a parent must come before its children");
+    /// let names = ["\"shoulder\"", "\"elbow\""];
+    /// assert_eq!(
+    ///     err.display_with(&names).to_string(),
+    ///     "joint \"elbow\": parent is joint \"elbow\", but a parent must come before its children"
+    /// );
+    /// ```
+    pub fn display_with<'a, S: fmt::Display>(&'a self, names: &'a [S]) -> Named<'a, S> {
+        Named { error: self, names, leading_joint: true }
+    }
+
+    /// The kind of fault, by which front ends pick an exception class or an
+    /// exit code (one mapping, instead of one list of variants per front end).
+    pub fn category(&self) -> Category {
+        use Quantity as Q;
+        match *self {
+            Error::DimensionMismatch { .. } | Error::ModelJoints { .. } => Category::Dimension,
+            Error::NotScara { .. } => Category::NotApplicable,
+            Error::NoSuchFrame { .. } => Category::Frame,
+            Error::NoJoints | Error::TooManyJoints { .. } => Category::Size,
+            Error::TimesNotIncreasing { .. } | Error::NotPositive { .. } | Error::TooManySamples { .. } => {
+                Category::Motion
+            }
+            Error::NonFinite { quantity: Q::Time | Q::Step | Q::Tolerance | Q::Gain, .. } => Category::Motion,
+            Error::StepTooSmall { .. } | Error::TooManySteps { .. } => Category::Integration,
+            Error::Diverged { .. } | Error::NonFiniteSample { .. } => Category::Numerical,
+            Error::NonFinite { quantity, .. } if quantity.is_state_or_result() => Category::Numerical,
+            _ => Category::Model,
         }
+    }
+}
+
+impl Quantity {
+    /// Whether the quantity is a joint state, a torque or a computed result,
+    /// rather than a parameter of the model or of a run.
+    pub const fn is_state_or_result(self) -> bool {
+        matches!(
+            self,
+            Quantity::Position
+                | Quantity::Velocity
+                | Quantity::Acceleration
+                | Quantity::Torque
+                | Quantity::MassMatrix
+                | Quantity::VelocityTerms
+                | Quantity::GravityTorques
+                | Quantity::CoriolisMatrix
+                | Quantity::Pose
+                | Quantity::Jacobian
+        )
+    }
+}
+
+/// An [`Error`]'s sentence with its joints named ([`Error::display_with`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Named<'a, S> {
+    error: &'a Error,
+    names: &'a [S],
+    leading_joint: bool,
+}
+
+impl<S> Named<'_, S> {
+    /// The sentence without the joint it starts with ("joint 2: "), for a
+    /// front end that shows the joint apart (a file's location line); a
+    /// joint inside the sentence stays.
+    pub fn without_leading_joint(mut self) -> Self {
+        self.leading_joint = false;
+        self
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.display_with::<&str>(&[]).fmt(f)
+    }
+}
+
+impl core::error::Error for Error {}
+
+impl<S: fmt::Display> fmt::Display for Named<'_, S> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let joint = |i: usize| JointName { index: i, names: self.names };
+        let lead = |f: &mut fmt::Formatter<'_>, i: Option<usize>| match i {
+            Some(i) if self.leading_joint => write!(f, "{}: ", joint(i)),
+            _ => Ok(()),
+        };
+        match *self.error {
+            Error::NonFinite { joint, quantity } => {
+                lead(f, joint)?;
+                write!(f, "{quantity} is not a finite number")
+            }
+            Error::Negative { joint, quantity, value } => {
+                lead(f, Some(joint))?;
+                write!(f, "{quantity} is {}, but must be zero or positive", Number(value))
+            }
+            Error::CoulombSign { joint, quantity, value } => {
+                lead(f, Some(joint))?;
+                write!(
+                    f,
+                    "{quantity} at negative speed is {}, but must be zero or negative (it is signed as it adds to τ: \
+                     [at q̇ > 0, at q̇ < 0])",
+                    Number(value)
+                )
+            }
+            Error::InertiaNotSymmetric { joint, row, col } => {
+                lead(f, Some(joint))?;
+                write!(f, "inertia is not symmetric (I[{row}][{col}] ≠ I[{col}][{row}])")
+            }
+            Error::InertiaNotPositive { joint, moment } => {
+                lead(f, Some(joint))?;
+                write!(f, "inertia is not positive semi-definite (principal moment {} kg·m²)", Number(moment))
+            }
+            Error::InertiaOverflow { joint, largest } => {
+                lead(f, Some(joint))?;
+                write!(
+                    f,
+                    "inertia has a principal moment past the range of float64 (entries of {} kg·m²)",
+                    Number(largest)
+                )
+            }
+            Error::InertiaTriangle { joint, moments } => {
+                lead(f, Some(joint))?;
+                write!(
+                    f,
+                    "inertia violates the triangle inequality: principal moments {} kg·m², each must be at most the \
+                     sum of the other two",
+                    Moments(moments)
+                )
+            }
+            Error::ParentOrder { joint: i, parent } => {
+                lead(f, Some(i))?;
+                write!(f, "parent is {}, but a parent must come before its children", joint(parent))
+            }
+            Error::LimitsReversed { joint, lower, upper } => {
+                lead(f, Some(joint))?;
+                write!(f, "limits are [{}, {}]: the lower limit is above the upper", Number(lower), Number(upper))
+            }
+            Error::NotARotation { joint, quantity } => {
+                lead(f, joint)?;
+                write!(f, "{quantity} has a rotation that is not a proper rotation")
+            }
+            Error::DimensionMismatch { quantity, expected, found } => {
+                write!(f, "{quantity} has length {found}, expected {expected}")
+            }
+            Error::ModelJoints { model, joints } => write!(
+                f,
+                "the controller's model has {model} joints, but the robot it drives (and the motion it tracks) has \
+                 {joints}: give it a model of the same robot"
+            ),
+            Error::TooManyJoints { capacity, found } => {
+                write!(f, "the robot has {found} joints, more than this build's capacity of {capacity}")
+            }
+            Error::NoJoints => f.write_str("the robot has no joints"),
+            Error::NoSuchFrame { index, last } => {
+                write!(f, "frame {index} does not exist: the robot has frames 0 to {last}")
+            }
+            Error::NonFiniteSample { t, joint, quantity } => {
+                write!(f, "at t = {} s: ", Seconds(t))?;
+                lead(f, joint)?;
+                write!(f, "{quantity} is not a finite number")
+            }
+            Error::SingularMassMatrix { joint: i } => write!(
+                f,
+                "the mass matrix is singular at {}: it and the links it moves have no mass or inertia along its axis, \
+                 and it has no armature",
+                joint(i)
+            ),
+            Error::TimesNotIncreasing { index } => {
+                write!(f, "time {index} is not after the one before it: times must increase strictly")
+            }
+            Error::NotPositive { quantity, value } => {
+                write!(f, "{quantity} is {}, but must be positive", Number(value))
+            }
+            Error::TooManySamples { samples, limit } => write!(
+                f,
+                "{} samples (duration / dt + 1) is more than the {limit} a run may make: lengthen dt",
+                Number(samples)
+            ),
+            Error::StepTooSmall { t, step } => write!(
+                f,
+                "the step size fell to {} s at t = {} s: the tolerances cannot be met",
+                Seconds(step),
+                Seconds(t)
+            ),
+            Error::TooManySteps { t, steps } => write!(
+                f,
+                "the adaptive integrator took {steps} steps and reached only t = {} s: the problem is stiff or the \
+                 tolerances too tight (loosen them, or use a fixed step)",
+                Seconds(t)
+            ),
+            Error::Diverged { t, step } => write!(
+                f,
+                "the simulation diverged at t = {} s with a step of {} s: the state left the range of float64 or \
+                 grew by orders of magnitude in one step (shorten the step, or check the gains, the initial state \
+                 and the torques)",
+                Seconds(t),
+                Seconds(step)
+            ),
+            Error::InvalidPayload { fault } => {
+                f.write_str("payload: ")?;
+                match fault {
+                    PayloadFault::NonFinite => f.write_str("a number is not finite"),
+                    PayloadFault::NegativeMass(m) => write!(f, "mass is {}, but must be zero or positive", Number(m)),
+                    PayloadFault::InertiaNonFinite => f.write_str("inertia is not a finite number"),
+                    PayloadFault::InertiaNotSymmetric => f.write_str("inertia is not symmetric"),
+                    PayloadFault::InertiaNotPositive(m) => {
+                        write!(f, "inertia is not positive semi-definite (principal moment {} kg·m²)", Number(m))
+                    }
+                    PayloadFault::InertiaOverflow => {
+                        f.write_str("inertia has a principal moment past the range of float64")
+                    }
+                    PayloadFault::InertiaTriangle(moments) => write!(
+                        f,
+                        "inertia violates the triangle inequality: principal moments {} kg·m², each must be at most \
+                         the sum of the other two",
+                        Moments(moments)
+                    ),
+                    PayloadFault::Overflow => f.write_str("combined with the tool's link it overflows"),
+                }
+            }
+            Error::NotScara { mismatch } => {
+                f.write_str("the SCARA closed form does not apply: ")?;
+                match mismatch {
+                    ScaraMismatch::JointTypes => f.write_str("it needs three joints: revolute, revolute, prismatic"),
+                    ScaraMismatch::NotAChain => f.write_str("its joints must form a chain"),
+                    ScaraMismatch::Gravity => f.write_str("gravity must be along frame 0's z axis"),
+                    ScaraMismatch::NotRigid => f.write_str("its links are not rigid bodies"),
+                    ScaraMismatch::Geometry { joint: i } => write!(
+                        f,
+                        "the geometry of {} is not the seed's (DH α₁ = 180°, all other angles and offsets 0)",
+                        joint(i)
+                    ),
+                    ScaraMismatch::ArmNotRod { joint: i } => write!(
+                        f,
+                        "the link of {} must be a thin rod along its arm with the centre of mass half-way",
+                        joint(i)
+                    ),
+                    ScaraMismatch::QuillOffAxis { joint: i } => write!(
+                        f,
+                        "the link of {} must have its centre of mass on the joint's axis and no inertia about it",
+                        joint(i)
+                    ),
+                }
+            }
+        }
+    }
+}
+
+/// "joint {name}", or "joint {i}" where the joint has no name.
+struct JointName<'a, S> {
+    index: usize,
+    names: &'a [S],
+}
+
+impl<S: fmt::Display> fmt::Display for JointName<'_, S> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.names.get(self.index) {
+            Some(name) => write!(f, "joint {name}"),
+            None => write!(f, "joint {}", self.index),
+        }
+    }
+}
+
+/// A number as a sentence shows it: plainly from 10⁻⁴ to 10¹⁵ (and 0),
+/// else with an exponent, so that 1e308 is not three hundred digits.
+struct Number(f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
+/// Principal moments as `[a, b, c]`, each a [`Number`].
+struct Moments([f64; 3]);
+
+impl fmt::Display for Moments {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [a, b, c] = self.0;
+        write!(f, "[{}, {}, {}]", Number(a), Number(b), Number(c))
     }
 }
 
@@ -372,10 +731,17 @@ impl Error {
             | Error::CoulombSign { joint, .. }
             | Error::InertiaNotSymmetric { joint, .. }
             | Error::InertiaNotPositive { joint, .. }
+            | Error::InertiaOverflow { joint, .. }
             | Error::InertiaTriangle { joint, .. }
             | Error::ParentOrder { joint, .. }
             | Error::LimitsReversed { joint, .. }
             | Error::SingularMassMatrix { joint } => Some(joint),
+            Error::NotScara {
+                mismatch:
+                    ScaraMismatch::Geometry { joint }
+                    | ScaraMismatch::ArmNotRod { joint }
+                    | ScaraMismatch::QuillOffAxis { joint },
+            } => Some(joint),
             _ => None,
         }
     }
@@ -395,9 +761,10 @@ impl Error {
             | Error::TooManySamples { .. }
             | Error::Diverged { .. }
             | Error::TooManySteps { .. } => Some(Quantity::Step),
-            Error::InertiaNotSymmetric { .. } | Error::InertiaNotPositive { .. } | Error::InertiaTriangle { .. } => {
-                Some(Quantity::Inertia)
-            }
+            Error::InertiaNotSymmetric { .. }
+            | Error::InertiaNotPositive { .. }
+            | Error::InertiaOverflow { .. }
+            | Error::InertiaTriangle { .. } => Some(Quantity::Inertia),
             Error::ParentOrder { .. } => Some(Quantity::Parent),
             Error::LimitsReversed { .. } => Some(Quantity::PositionLimits),
             Error::NoSuchFrame { .. } => Some(Quantity::Frame),

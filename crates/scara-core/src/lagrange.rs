@@ -151,8 +151,10 @@ pub fn lagrange_into<const N: usize>(
 }
 
 /// The mass matrix D(q) (dof × dof, kg·m², kg·m or kg), armature included,
-/// into `out`, without allocation.
-pub fn mass_matrix_into<const N: usize>(
+/// by Euler-Lagrange (Uicker's Dᵢₖ, O(n⁴)), into `out`, without allocation:
+/// the independent check of [`crba_into`](crate::crba_into), which is the
+/// mass matrix the rest of scara uses.
+pub fn lagrange_mass_matrix_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
     q: &[f64],
@@ -269,10 +271,10 @@ mod allocating {
         Ok(tau)
     }
 
-    /// The mass matrix D(q); see [`mass_matrix_into`].
-    pub fn mass_matrix<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<DMatrix<f64>> {
+    /// The mass matrix D(q) by Euler-Lagrange; see [`lagrange_mass_matrix_into`].
+    pub fn lagrange_mass_matrix<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<DMatrix<f64>> {
         let mut out = DMatrix::zeros(robot.dof(), robot.dof());
-        mass_matrix_into(robot, &mut Workspace::new(), q, out.as_view_mut())?;
+        lagrange_mass_matrix_into(robot, &mut Workspace::new(), q, out.as_view_mut())?;
         Ok(out)
     }
 

@@ -79,14 +79,14 @@ pub use aba::aba_into;
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
 pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
-pub use error::{check_finite_output, Error, Quantity, Result};
+pub use error::{check_finite_output, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
 pub use jacobian_dot::jacobian_dot_into;
 pub use kinematics::{forward_kinematics_into, frame_pose_into, jacobian_into, Frame};
 pub use lagrange::{
-    coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy,
-    velocity_terms_into,
+    coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, lagrange_mass_matrix_into,
+    potential_energy, velocity_terms_into,
 };
 pub use model::{Axis, Drive, Joint, JointFriction, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
 pub use nalgebra;
@@ -96,13 +96,15 @@ pub use workspace::Workspace;
 #[cfg(feature = "alloc")]
 pub use aba::aba;
 #[cfg(feature = "alloc")]
+pub use crba::mass_matrix;
+#[cfg(feature = "alloc")]
 pub use forward::forward_dynamics;
 #[cfg(feature = "alloc")]
 pub use jacobian_dot::jacobian_dot;
 #[cfg(feature = "alloc")]
 pub use kinematics::{forward_kinematics, frame_pose, jacobian, Poses};
 #[cfg(feature = "alloc")]
-pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, mass_matrix, velocity_terms};
+pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, lagrange_mass_matrix, velocity_terms};
 #[cfg(feature = "alloc")]
 pub use regressor::{parameters, regressor};
 #[cfg(feature = "alloc")]

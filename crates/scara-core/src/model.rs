@@ -10,7 +10,7 @@
 
 use nalgebra::{Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
 
-use crate::error::{Error, Quantity, Result};
+use crate::error::{Error, PayloadFault, Quantity, Result};
 use crate::workspace::Lanes;
 
 /// Standard gravity, m/s², along the world's −z axis by default.
@@ -154,7 +154,23 @@ impl Link {
 
 /// The parallel-axis term: the inertia of a point mass `m` at `d`, about the origin.
 pub(crate) fn shift(m: f64, d: &Vector3<f64>) -> Matrix3<f64> {
-    (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * m
+    parallel(d, d) * m
+}
+
+/// (a·b) 1 − ½(a bᵀ + b aᵀ), the symmetric part of −[a]×[b]×: the
+/// parallel-axis term of a point mass (a = b = its offset) and the cross
+/// terms of moving a composite body (a its offset, b its first moment).
+///
+/// Each diagonal entry is the sum over the two other axes (Ixx from y and
+/// z), never |a|² less the own axis's share: an offset of 10⁸ m along z
+/// would otherwise round the 1 m of x out of Izz, and every mass matrix
+/// built on it with it.
+pub(crate) fn parallel(a: &Vector3<f64>, b: &Vector3<f64>) -> Matrix3<f64> {
+    let (xx, yy, zz) = (a.x * b.x, a.y * b.y, a.z * b.z);
+    let xy = -0.5 * (a.x * b.y + a.y * b.x);
+    let xz = -0.5 * (a.x * b.z + a.z * b.x);
+    let yz = -0.5 * (a.y * b.z + a.z * b.y);
+    Matrix3::new(yy + zz, xy, xz, xy, xx + zz, yz, xz, yz, xx + yy)
 }
 
 /// A joint's friction on the joint side: viscous b·q̇ plus a Coulomb torque
@@ -559,6 +575,12 @@ fn check_inertia(joint: usize, inertia: &Matrix3<f64>) -> Result<()> {
     if smallest < -slack {
         return Err(Error::InertiaNotPositive { joint, moment: smallest * scale });
     }
+    // Finite entries near f64::MAX may still have a principal moment (up to
+    // three times the largest entry) that no float64 holds: no algorithm
+    // could use such a body, and its moments could not even be reported.
+    if !(moments.max() * scale).is_finite() {
+        return Err(Error::InertiaOverflow { joint, largest: scale });
+    }
     Ok(())
 }
 
@@ -579,7 +601,11 @@ impl Link {
         let moments = if diagonal { i.diagonal() / scale } else { (i / scale).symmetric_eigenvalues() };
         let sum = moments.sum();
         moments.iter().any(|&m| m > sum - m + slack).then(|| {
-            let moments = if diagonal { i.diagonal() } else { moments * scale };
+            // Rounding leaves a zero moment of a decomposed tensor at a few
+            // parts in 10¹⁶ of the largest, of either sign: shown as the 0 it is,
+            // since a negative moment would be no body at all.
+            let moments =
+                if diagonal { i.diagonal() } else { moments.map(|m| if m.abs() <= slack { 0.0 } else { m }) * scale };
             [moments[0], moments[1], moments[2]]
         })
     }
@@ -772,39 +798,42 @@ impl<const N: usize> Robot<N> {
         Ok(self)
     }
 
-    /// The same robot carrying `payload`, a rigid body fixed to the tool
-    /// frame and described in it (mass, centre of mass in the tool frame,
-    /// inertia about that centre in tool axes). Every algorithm sees it as
-    /// part of the tool's link; a second call replaces the first payload.
+    /// A new robot, this one carrying `payload`, a rigid body fixed to the
+    /// tool frame and described in it (mass, centre of mass in the tool
+    /// frame, inertia about that centre in tool axes). Every algorithm sees
+    /// it as part of the tool's link; a second call replaces the first
+    /// payload. `self` is left as it was, so one loaded robot can be run
+    /// with and without a load (as Python's `Robot.with_payload` does).
     ///
     /// # Errors
     /// [`Error::InvalidPayload`] if its mass is negative or a number is
     /// not finite, or its inertia is not symmetric positive semi-definite.
-    pub fn with_payload(mut self, payload: Link) -> Result<Self> {
-        let fault = |what| Err(Error::InvalidPayload { what });
+    pub fn with_payload(&self, payload: Link) -> Result<Self> {
+        let fault = |fault| Err(Error::InvalidPayload { fault });
         if !payload.mass.is_finite() || !payload.com.iter().all(|c| c.is_finite()) {
-            return fault("a number is not finite");
+            return fault(PayloadFault::NonFinite);
         }
         if payload.mass < 0.0 {
-            return fault("the mass is negative");
+            return fault(PayloadFault::NegativeMass(payload.mass));
         }
         match check_inertia(0, &payload.inertia) {
-            Err(Error::NonFinite { .. }) => return fault("a number is not finite"),
-            Err(Error::InertiaNotSymmetric { .. }) => return fault("the inertia is not symmetric"),
-            Err(_) => return fault("the inertia is not positive semi-definite"),
+            Err(Error::InertiaNotSymmetric { .. }) => return fault(PayloadFault::InertiaNotSymmetric),
+            Err(Error::InertiaNotPositive { moment, .. }) => return fault(PayloadFault::InertiaNotPositive(moment)),
+            Err(Error::InertiaOverflow { .. }) => return fault(PayloadFault::InertiaOverflow),
+            Err(_) => return fault(PayloadFault::InertiaNonFinite),
             Ok(()) => {}
         }
+        let mut robot = self.clone();
         if payload == self.payload {
-            return Ok(self);
+            return Ok(robot);
         }
-        let alone = self.bodies[self.tool_parent];
-        self.payload = payload;
-        self.derive_bodies();
+        robot.payload = payload;
+        robot.derive_bodies();
         // The union must be finite as well: a payload near f64::MAX overflows it.
-        if alone.is_finite() && !self.bodies[self.tool_parent].is_finite() {
-            return fault("combined with the tool's link it overflows");
+        if self.bodies[self.tool_parent].is_finite() && !robot.bodies[robot.tool_parent].is_finite() {
+            return fault(PayloadFault::Overflow);
         }
-        Ok(self)
+        Ok(robot)
     }
 
     /// The links whose inertia breaks the triangle inequality (see
@@ -815,18 +844,24 @@ impl<const N: usize> Robot<N> {
         links.chain(core::iter::once((None, self.payload))).filter_map(|(i, l)| l.triangle_violation().map(|m| (i, m)))
     }
 
+    /// The [`triangle_violations`](Self::triangle_violations) as errors,
+    /// [`Error::InertiaTriangle`] naming the joint or
+    /// [`Error::InvalidPayload`] for the payload: what a front end warns of,
+    /// or refuses in its strict mode.
+    pub fn triangle_errors(&self) -> impl Iterator<Item = Error> + '_ {
+        self.triangle_violations().map(|(joint, moments)| match joint {
+            Some(joint) => Error::InertiaTriangle { joint, moments },
+            None => Error::InvalidPayload { fault: PayloadFault::InertiaTriangle(moments) },
+        })
+    }
+
     /// Refuses inertias that no rigid body has: the first triangle-inequality
     /// violation as an error, for users who want the strict check.
     ///
     /// # Errors
-    /// [`Error::InertiaTriangle`] naming the joint, or
-    /// [`Error::InvalidPayload`] for the payload.
+    /// The first of [`Robot::triangle_errors`].
     pub fn check_triangle_inequality(&self) -> Result<()> {
-        match self.triangle_violations().next() {
-            None => Ok(()),
-            Some((Some(joint), moments)) => Err(Error::InertiaTriangle { joint, moments }),
-            Some((None, _)) => Err(Error::InvalidPayload { what: "the inertia violates the triangle inequality" }),
-        }
+        self.triangle_errors().next().map_or(Ok(()), Err)
     }
 
     /// Degrees of freedom: the number of joints.

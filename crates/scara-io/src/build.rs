@@ -92,16 +92,11 @@ pub(crate) fn build_robot(
     locate: impl Fn(Option<usize>, Option<Quantity>) -> Option<Range<usize>>,
 ) -> Result<Built> {
     let fault = |e: scara_core::Error| {
-        let kind = match e {
-            scara_core::Error::NoJoints | scara_core::Error::TooManyJoints { .. } => ErrorKind::Format,
+        let kind = match e.category() {
+            scara_core::Category::Size => ErrorKind::Format,
             _ => ErrorKind::Physics,
         };
-        let mut message = e.to_string();
-        // The core prefixes "joint {i}: "; the name replaces it.
-        if let Some(i) = e.joint() {
-            message = message.trim_start_matches(&format!("joint {i}: ")).to_string();
-        }
-        let mut err = LoadError::new(kind, message);
+        let mut err = LoadError::new(kind, crate::error::core_error_detail(&e, &build.names));
         if let Some(i) = e.joint() {
             err.joint = build.names.get(i).cloned();
         }
@@ -121,23 +116,7 @@ pub(crate) fn build_robot(
         .and_then(|r| r.with_tool_on(tool_parent, build.tool))
         .and_then(|r| r.with_payload(build.payload))
         .map_err(fault)?;
-    let inconsistent = robot
-        .triangle_violations()
-        .map(|(joint, moments)| {
-            let e = match joint {
-                Some(joint) => scara_core::Error::InertiaTriangle { joint, moments },
-                None => scara_core::Error::InvalidPayload {
-                    what: "the inertia violates the triangle inequality (each principal moment must be at most the \
-                           sum of the other two)",
-                },
-            };
-            let mut err = fault(e);
-            if joint.is_none() {
-                err.message = format!("{} {moments:?} kg·m²", err.message);
-            }
-            err
-        })
-        .collect();
+    let inconsistent = robot.triangle_errors().map(fault).collect();
     let mut loaded = LoadedRobot::new(robot, name, build.names, format);
     loaded.frames = build.frames;
     Ok(Built { loaded, inconsistent, strict: false })

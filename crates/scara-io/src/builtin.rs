@@ -37,8 +37,7 @@ pub fn puma560() -> LoadedRobot {
     // The published inertias, kept as they are: said as a file's would be.
     loaded.physical_warnings = loaded
         .robot
-        .triangle_violations()
-        .filter_map(|(joint, moments)| Some(scara_core::Error::InertiaTriangle { joint: joint?, moments }))
+        .triangle_errors()
         .map(|e| format!("built-in puma560: {}; computed as given (as published)", loaded.describe(&e)))
         .collect();
     loaded

@@ -354,9 +354,10 @@ impl std::error::Error for LoadError {}
 /// Result with scara-io's [`LoadError`].
 pub type Result<T, E = LoadError> = std::result::Result<T, E>;
 
-/// A scara-core error as one sentence, the joint at fault named by its
-/// name in `joint_names` (`joint "elbow": mass is -1, …`) instead of its
-/// index; the core's own sentence where the joint has no name there.
+/// A scara-core error as one sentence, the joints it names by their names
+/// in `joint_names`, quoted as every message quotes a name (`joint "elbow":
+/// mass is -1, …`); a joint past the names keeps its index. The core writes
+/// the sentence ([`scara_core::Error::display_with`]): nothing here edits it.
 ///
 /// The CLI and the Python package both print faults through this function,
 /// so the same fault reads the same from either.
@@ -368,22 +369,17 @@ pub type Result<T, E = LoadError> = std::result::Result<T, E>;
 /// assert_eq!(sentence, "joint \"elbow\": mass is -1, but must be zero or positive");
 /// ```
 pub fn core_error_message(err: &scara_core::Error, joint_names: &[String]) -> String {
-    let message = err.to_string();
-    let Some((i, name)) = err.joint().and_then(|i| Some((i, joint_names.get(i)?))) else {
-        return message;
-    };
-    // The core writes "joint {i}: …" first, or "… at joint {i}: …"; the first
-    // mention (not a longer number) is the joint at fault.
-    let needle = format!("joint {i}");
-    let mut from = 0;
-    while let Some(k) = message[from..].find(&needle) {
-        let (at, end) = (from + k, from + k + needle.len());
-        if !message[end..].starts_with(|c: char| c.is_ascii_digit()) {
-            return format!("{}joint \"{name}\"{}", &message[..at], &message[end..]);
-        }
-        from = end;
-    }
-    message
+    err.display_with(&quoted_names(joint_names)).to_string()
+}
+
+/// The sentence of a scara-core error without the joint it starts with,
+/// for a [`LoadError`] that names the joint in its own field.
+pub(crate) fn core_error_detail(err: &scara_core::Error, joint_names: &[String]) -> String {
+    err.display_with(&quoted_names(joint_names)).without_leading_joint().to_string()
+}
+
+fn quoted_names(joint_names: &[String]) -> Vec<String> {
+    joint_names.iter().map(|n| quote(n)).collect()
 }
 
 /// The closest of `candidates` to `word`, if it is close enough to be a likely typo.
@@ -467,6 +463,31 @@ mod tests {
         let twelve = Error::SingularMassMatrix { joint: 12 };
         let thirteen = names(&["j0", "j1", "j2", "j3", "j4", "j5", "j6", "j7", "j8", "j9", "j10", "j11", "wrist"]);
         assert!(core_error_message(&twelve, &thirteen).contains("at joint \"wrist\": "));
+    }
+
+    #[test]
+    fn every_joint_of_a_core_error_is_named_and_names_are_quoted() {
+        use scara_core::{Error, ScaraMismatch};
+        // The parent is a joint too: named, not left as an index.
+        let parent = Error::ParentOrder { joint: 2, parent: 1 };
+        assert_eq!(
+            core_error_message(&parent, &names(&["a", "b", "c"])),
+            "joint \"c\": parent is joint \"b\", but a parent must come before its children"
+        );
+        // A name that looks like the core's own words is no trap, and a
+        // quote or a control character in it is escaped.
+        let singular = Error::SingularMassMatrix { joint: 1 };
+        let tricky = names(&["joint 1", "say \"hi\"\u{1b}[2J"]);
+        assert_eq!(
+            core_error_message(&singular, &tricky),
+            "the mass matrix is singular at joint \"say \\\"hi\\\"\\u{1b}[2J\": it and the links it moves have no \
+             mass or inertia along its axis, and it has no armature"
+        );
+        let quill = Error::NotScara { mismatch: ScaraMismatch::QuillOffAxis { joint: 2 } };
+        assert!(core_error_message(&quill, &names(&["j1", "j2", "z"])).contains("the link of joint \"z\" must"));
+        // Without its leading joint, for a file error that names it apart.
+        let negative = Error::Negative { joint: 0, quantity: scara_core::Quantity::Mass, value: -1e300 };
+        assert_eq!(core_error_detail(&negative, &names(&["a"])), "mass is -1e300, but must be zero or positive");
     }
 
     #[test]

@@ -129,15 +129,13 @@ impl TorqueSpec {
     /// other inputs are returned unchanged.
     ///
     /// # Errors
-    /// [`Error::DimensionMismatch`] (of [`Quantity::Position`]) when the
-    /// model's joints are not the tracked motion's.
+    /// [`Error::ModelJoints`] when the model's joints are not the tracked motion's.
     pub fn with_model(self, robot: impl Into<Arc<AnyRobot>>) -> Result<Self> {
         match self.kind {
             Kind::Computed { motion, kp, kd, .. } => {
                 let robot = robot.into();
                 if robot.dof() != motion.dof() {
-                    let (expected, found) = (motion.dof(), robot.dof());
-                    return Err(Error::DimensionMismatch { quantity: Quantity::Position, expected, found });
+                    return Err(Error::ModelJoints { model: robot.dof(), joints: motion.dof() });
                 }
                 Ok(TorqueSpec { kind: Kind::Computed { motion, kp, kd, model: Some(robot) } })
             }

@@ -177,7 +177,7 @@ fn a_payload_is_read_in_components_or_as_a_shape_body() {
     );
     let negative = text.replace("mass = 2.0", "mass = -2.0");
     let e = toml(&negative).unwrap_err();
-    assert!(e.to_string().contains("payload: the mass is negative"), "{e}");
+    assert!(e.to_string().contains("payload: mass is -2, but must be zero or positive"), "{e}");
     assert_eq!(e.line, Some(line_of(&negative, "[payload]")), "{e}");
     let indefinite = text.replace("[0.01, 0.02, 0.025, 0.001, 0, 0]", "[-0.01, 0.02, 0.025, 0, 0, 0]");
     let e = toml(&indefinite).unwrap_err();

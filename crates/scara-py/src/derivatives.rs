@@ -80,7 +80,8 @@ impl PyRobot {
 
     /// The derivatives of forward dynamics at (q, q̇, τ): with q̈ =
     /// ``forward_dynamics(q, qd, tau)``, ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
-    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (``rnea_derivatives`` at that q̈), and M⁻¹ = ∂q̈/∂τ.
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (``rnea_derivatives`` at that q̈), and M⁻¹ = ∂q̈/∂τ;
+    /// O(dof³), for M⁻¹ and its two products.
     ///
     /// Args:
     ///     q, qd, tau: the state and the applied τ, shape (dof,) or (N, dof) each.

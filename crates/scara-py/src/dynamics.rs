@@ -7,7 +7,7 @@ use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::simulate::ForwardDynamics;
 use scara_core::{
     aba_into, closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into,
-    kinetic_energy, lagrange_into, mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
+    kinetic_energy, lagrange_into, lagrange_mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
     rnea_with_wrenches_into, velocity_terms_into, Quantity, ScaraParameters,
 };
 
@@ -310,7 +310,7 @@ impl PyRobot {
                 let (d, rest) = out.split_at_mut(dof * dof);
                 let (h, rest) = rest.split_at_mut(dof);
                 let (g, c) = rest.split_at_mut(dof);
-                mass_matrix_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(d, dof, dof))?;
+                lagrange_mass_matrix_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(d, dof, dof))?;
                 gravity_torques_into(r, &mut s.ws, q, g)?;
                 coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(c, dof, dof))?;
                 transpose_square(c, dof);

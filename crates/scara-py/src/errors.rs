@@ -9,7 +9,7 @@ use pyo3::exceptions::{PyException, PyIndexError, PyRuntimeError, PyUserWarning,
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyString, PyTuple, PyType};
-use scara_core::{Error as CoreError, Quantity};
+use scara_core::{Category, Error as CoreError, Quantity};
 
 /// The exception classes, in the order of [`Kind`].
 static CLASSES: PyOnceLock<Vec<Py<PyType>>> = PyOnceLock::new();
@@ -249,33 +249,13 @@ pub fn shape_text(shape: &[usize]) -> String {
 /// prints for it (`scara_io::core_error_message`: the joint at fault named
 /// by `joint_names`).
 pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> PyErr {
-    let kind = match err {
-        CoreError::DimensionMismatch { .. } => Kind::Dimension,
-        CoreError::NotScara { .. } => Kind::NotApplicable,
-        CoreError::NoSuchFrame { .. } => Kind::Frame,
-        CoreError::TimesNotIncreasing { .. } | CoreError::NotPositive { .. } | CoreError::TooManySamples { .. } => {
-            Kind::Motion
-        }
-        CoreError::NonFinite {
-            quantity: Quantity::Time | Quantity::Step | Quantity::Tolerance | Quantity::Gain,
-            ..
-        } => Kind::Motion,
-        CoreError::StepTooSmall { .. } | CoreError::TooManySteps { .. } => Kind::Integration,
-        CoreError::Diverged { .. } | CoreError::NonFiniteSample { .. } => Kind::Numerical,
-        CoreError::NonFinite {
-            quantity:
-                Quantity::Position
-                | Quantity::Velocity
-                | Quantity::Acceleration
-                | Quantity::Torque
-                | Quantity::MassMatrix
-                | Quantity::VelocityTerms
-                | Quantity::GravityTorques
-                | Quantity::CoriolisMatrix
-                | Quantity::Pose
-                | Quantity::Jacobian,
-            ..
-        } => Kind::Numerical,
+    let kind = match err.category() {
+        Category::Dimension => Kind::Dimension,
+        Category::NotApplicable => Kind::NotApplicable,
+        Category::Frame => Kind::Frame,
+        Category::Motion => Kind::Motion,
+        Category::Integration => Kind::Integration,
+        Category::Numerical => Kind::Numerical,
         _ => Kind::Robot,
     };
     let joint = err.joint();
@@ -299,13 +279,14 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
 }
 
 /// The error of a motion's or a run's input (the robot itself is valid):
-/// what the core would call a robot error is here a `MotionError`, since the
-/// numbers at fault are the motion's, not the robot's.
+/// what the core would call a fault of the model is here a `MotionError`,
+/// since the numbers at fault are the motion's, not the robot's.
 pub fn input_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> PyErr {
-    match err {
-        CoreError::NonFinite { quantity, .. } | CoreError::Negative { quantity, .. } => {
-            motion_error(py, quantity.name(), scara_io::core_error_message(err, joint_names))
-        }
+    // A number the caller gave that is not finite is the caller's too,
+    // wherever the core would file it.
+    let given = err.category() == Category::Model || matches!(err, CoreError::NonFinite { .. });
+    match err.quantity() {
+        Some(quantity) if given => motion_error(py, quantity.name(), scara_io::core_error_message(err, joint_names)),
         _ => core_error(py, err, joint_names),
     }
 }

@@ -64,19 +64,8 @@ pub fn physical_check(py: Python<'_>, loaded: &mut LoadedRobot, strict: bool) ->
     }
     let sentences: Vec<String> = loaded
         .robot
-        .triangle_violations()
-        .map(|(joint, moments)| {
-            let what = match joint {
-                Some(joint) => scara_io::core_error_message(
-                    &scara_core::Error::InertiaTriangle { joint, moments },
-                    &loaded.joint_names,
-                ),
-                None => format!(
-                    "the payload's inertia violates the triangle inequality: principal moments {moments:?} kg·m²"
-                ),
-            };
-            format!("{what}; computed as given (strict=True refuses it)")
-        })
+        .triangle_errors()
+        .map(|e| format!("{}; computed as given (strict=True refuses it)", loaded.describe(&e)))
         .collect();
     let category = match py.import("scara._core").and_then(|m| m.getattr("PhysicalConsistencyWarning")) {
         Ok(class) => class,

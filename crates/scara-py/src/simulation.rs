@@ -322,8 +322,7 @@ fn torque_arg(py: Python<'_>, torque: Option<&Bound<'_, PyAny>>, dof: usize) -> 
             check_motion_dof(py, motion, dof, "torque.motion")?;
         }
         if let Some(model) = spec.model().filter(|m| m.dof() != dof) {
-            let expected = format!("a model of {dof} joints");
-            return Err(dimension_error(py, "torque.model", &expected, &[model.dof()]));
+            return Err(core_error(py, &scara_core::Error::ModelJoints { model: model.dof(), joints: dof }, &[]));
         }
         return Ok(spec.clone());
     }

@@ -5,7 +5,8 @@ use serde::Serialize;
 
 use scara_core::nalgebra::DMatrix;
 use scara_core::{
-    check_finite_output, crba_into, lagrange_into, mass_matrix, rnea_into, Friction, JointType, Quantity, Workspace,
+    check_finite_output, crba_into, lagrange_into, lagrange_mass_matrix, rnea_into, Friction, JointType, Quantity,
+    Workspace,
 };
 use scara_io::{JointState, LoadedRobot};
 
@@ -102,7 +103,7 @@ pub fn run(args: &CheckArgs, strict: bool) -> Result<CheckReport, Failure> {
             let d = if cross_check {
                 lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut b)?;
                 check_finite_output(Quantity::Torque, &b, dof)?;
-                mass_matrix(robot, &s.q)?
+                lagrange_mass_matrix(robot, &s.q)?
             } else {
                 b.copy_from_slice(&a);
                 let mut d = DMatrix::zeros(dof, dof);

@@ -4,7 +4,9 @@
 use serde::Serialize;
 
 use scara_core::nalgebra::DMatrix;
-use scara_core::{coriolis_matrix, crba_into, gravity_torques, mass_matrix, velocity_terms, Quantity, Workspace};
+use scara_core::{
+    coriolis_matrix, crba_into, gravity_torques, lagrange_mass_matrix, velocity_terms, Quantity, Workspace,
+};
 
 use crate::args::{MassMatrixMethod, TermsArgs};
 use crate::cost::{lagrange_affordable, lagrange_refused};
@@ -55,7 +57,7 @@ pub fn run(args: &TermsArgs) -> Result<TermsReport, Failure> {
             crba_into(robot, &mut Workspace::new(), &q, d.as_view_mut()).map_err(core_failure(&loaded))?;
             (d, "crba")
         }
-        MassMatrixMethod::Lagrange => (mass_matrix(robot, &q).map_err(core_failure(&loaded))?, "lagrange"),
+        MassMatrixMethod::Lagrange => (lagrange_mass_matrix(robot, &q).map_err(core_failure(&loaded))?, "lagrange"),
     };
     let velocity_terms = velocity_terms(robot, &q, &qd).map_err(core_failure(&loaded))?;
     let gravity_torques = gravity_torques(robot, &q).map_err(core_failure(&loaded))?;

@@ -138,7 +138,13 @@ struct Dynamics<'r, 'i, const N: usize, I> {
     /// Crba or Aba.
     method: ForwardDynamics,
     evaluations: usize,
+    /// The largest |q| or |q̇| of any state evaluated so far.
+    reach: f64,
 }
+
+/// How many times its start (at least 1) a state may grow before a fault of
+/// the model at it is taken for the integration's divergence.
+const DIVERGED_GROWTH: f64 = 1e6;
 
 impl<const N: usize, I: TorqueInput<N>> Dynamics<'_, '_, N, I> {
     /// q̈ and τ at (t, q, q̇).
@@ -152,6 +158,7 @@ impl<const N: usize, I: TorqueInput<N>> Dynamics<'_, '_, N, I> {
         tau: &mut [f64],
     ) -> Result<()> {
         self.evaluations += 1;
+        self.reach = q.iter().chain(qd).fold(self.reach, |m, v| m.max(v.abs()));
         self.input.torque(ws, t, q, qd, tau)?;
         match self.method {
             ForwardDynamics::Aba => aba_into(self.robot, ws, q, qd, tau, self.friction, qdd),
@@ -257,11 +264,14 @@ fn dormand_prince_step<const N: usize, I: TorqueInput<N>>(
 
 /// A fixed step's result, or [`Error::Diverged`] where the step from t of
 /// length h left the finite numbers (a stage or the state reached NaN or
-/// infinity).
-fn finite_step<const N: usize>(step: Result<Phase<N>>, n: usize, t: f64, h: f64) -> Result<Phase<N>> {
+/// infinity), or where the mass matrix turned singular at a state that had
+/// `grown` by orders of magnitude: the model was sound where the run began,
+/// and rounding at 10⁹ m or rad is the integration's doing, not the model's.
+fn finite_step<const N: usize>(step: Result<Phase<N>>, n: usize, t: f64, h: f64, grown: bool) -> Result<Phase<N>> {
     match step {
         Ok(y) if y.is_finite(n) => Ok(y),
         Ok(_) | Err(Error::NonFinite { .. }) => Err(Error::Diverged { t, step: h }),
+        Err(Error::SingularMassMatrix { .. }) if grown => Err(Error::Diverged { t, step: h }),
         Err(e) => Err(e),
     }
 }
@@ -317,7 +327,9 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
         positive(Quantity::Tolerance, rtol)?;
         positive(Quantity::Tolerance, atol)?;
     }
-    let mut f = Dynamics { robot, input, friction, method: method.for_dof(n), evaluations: 0 };
+    let mut f = Dynamics { robot, input, friction, method: method.for_dof(n), evaluations: 0, reach: 0.0 };
+    let start = q0.iter().chain(qd0).fold(1.0_f64, |m, v| m.max(v.abs()));
+    let grown = |f: &Dynamics<'_, '_, N, I>| f.reach > DIVERGED_GROWTH * start;
     let mut stats = ForwardStats::default();
     let mut y = Phase::ZERO;
     y.q[..n].copy_from_slice(q0);
@@ -331,12 +343,14 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
             match integrator {
                 Integrator::Rk4 => {
                     // The step is told as the grid's, not as its rounding.
-                    y = finite_step(rk4_step(&mut f, ws, t, t_out - t, &y), n, t, grid.dt)?;
+                    let stepped = rk4_step(&mut f, ws, t, t_out - t, &y);
+                    y = finite_step(stepped, n, t, grid.dt, grown(&f))?;
                     t = t_out;
                     stats.steps += 1;
                 }
                 Integrator::SemiImplicitEuler => {
-                    y = finite_step(semi_implicit_euler_step(&mut f, ws, t, t_out - t, &y), n, t, grid.dt)?;
+                    let stepped = semi_implicit_euler_step(&mut f, ws, t, t_out - t, &y);
+                    y = finite_step(stepped, n, t, grid.dt, grown(&f))?;
                     t = t_out;
                     stats.steps += 1;
                 }
@@ -392,6 +406,9 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
         match at {
             // The first sample is the initial state: its faults are the caller's.
             Err(Error::NonFinite { .. }) if step > 0 => return Err(Error::Diverged { t, step: h }),
+            Err(Error::SingularMassMatrix { .. }) if step > 0 && grown(&f) => {
+                return Err(Error::Diverged { t, step: h })
+            }
             at => at?,
         }
         sink(&ForwardSample { t, q: &y.q[..n], qd: &y.qd[..n], qdd: &qdd[..n], tau: &tau[..n] })?;

@@ -247,6 +247,9 @@ pub struct ComputedTorque<'a, const N: usize, M: Motion> {
 impl<const N: usize, M: Motion> TorqueInput<N> for ComputedTorque<'_, N, M> {
     fn torque(&mut self, ws: &mut Workspace<N>, t: f64, q: &[f64], qd: &[f64], tau: &mut [f64]) -> Result<()> {
         let n = self.model.dof();
+        if n != q.len() {
+            return Err(Error::ModelJoints { model: n, joints: q.len() });
+        }
         check_len(Quantity::Gain, n, self.kp.len())?;
         check_len(Quantity::Gain, n, self.kd.len())?;
         let ([mut q_d, mut qd_d, mut qdd_d], mut command) = ([[0.0; N]; 3], [0.0; N]);
