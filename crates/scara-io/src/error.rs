@@ -439,11 +439,11 @@ mod tests {
             core_error_message(&negative, &names),
             "joint \"shoulder\": mass is -2, but must be zero or positive"
         );
-        // The joint at fault is the first mention, not the parent named after it.
+        // The joint at fault first, then its parent, each by its name.
         let parent = Error::ParentOrder { joint: 2, parent: 1 };
         assert_eq!(
             core_error_message(&parent, &names),
-            "joint \"elbow\": parent is joint 1, but a parent must come before its children"
+            "joint \"elbow\": parent is joint \"shoulder\", but a parent must come before its children"
         );
         // The joint may come in the middle of the sentence.
         let singular = Error::SingularMassMatrix { joint: 0 };

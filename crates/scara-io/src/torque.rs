@@ -349,10 +349,7 @@ mod tests {
         assert_eq!(torque(&spec, &loaded, 0.1, &q_d, &qd_d).unwrap(), found);
         let puma: AnyRobot = robots::puma560();
         let mismatch = TorqueSpec::computed(seed_motion(), vec![1.0], vec![1.0]).unwrap().with_model(puma);
-        assert_eq!(
-            mismatch.unwrap_err(),
-            Error::DimensionMismatch { quantity: Quantity::Position, expected: 3, found: 6 }
-        );
+        assert_eq!(mismatch.unwrap_err(), Error::ModelJoints { model: 6, joints: 3 });
     }
 
     #[test]
