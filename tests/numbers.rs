@@ -298,3 +298,26 @@ fn a_stiff_adaptive_simulation_stops_within_its_step_budget() {
     assert!(t < 0.25, "{t}");
     assert!(err.to_string().contains("the problem is stiff"), "{err}");
 }
+
+#[test]
+fn every_allocating_call_checks_its_result_finite() {
+    // m |c|² = 1e300 · 1e20 overflows every matrix of the first joint.
+    let robot = two_link(Link::point_mass(1e300, Vector3::new(1e10, 0.0, 0.0)), rod());
+    let q = [0.0; 2];
+    let overflowed = |quantity| Err::<(), _>(Error::NonFinite { joint: Some(0), quantity });
+    assert_eq!(scara_core::mass_matrix(&robot, &q).map(drop), overflowed(Quantity::MassMatrix));
+    assert_eq!(scara_core::lagrange_mass_matrix(&robot, &q).map(drop), overflowed(Quantity::MassMatrix));
+    let qd = [1e160, 0.0];
+    assert_eq!(
+        scara_core::velocity_terms(&robot, &q, &qd).map(drop).unwrap_err().quantity(),
+        Some(Quantity::VelocityTerms)
+    );
+    assert_eq!(
+        scara_core::coriolis_matrix(&robot, &q, &qd).map(drop).unwrap_err().quantity(),
+        Some(Quantity::CoriolisMatrix)
+    );
+    // The _into form leaves its outputs to the caller, as the crate documents.
+    let mut d = scara_core::nalgebra::DMatrix::zeros(2, 2);
+    scara_core::crba_into(&robot, &mut Workspace::new(), &q, d.as_view_mut()).unwrap();
+    assert!(!d[(0, 0)].is_finite());
+}

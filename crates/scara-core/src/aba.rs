@@ -39,7 +39,8 @@ pub fn aba_into<const N: usize>(
     check_forward_state(robot, q, qd, tau, qdd)?;
     let n = robot.dof();
     let s = &mut ws.spatial;
-    world_velocities(robot, &mut ws.links, s, q, qd, About::JointOrigins);
+    world_velocities(robot, &mut ws.links, &mut ws.poses, s, q, qd, About::JointOrigins);
+    let origin = &ws.poses.origin;
     let bodies = robot.bodies();
     for (i, &speed) in qd.iter().enumerate() {
         let (v, inertia) = (s.v[i], s.inertia[i]);
@@ -70,14 +71,14 @@ pub fn aba_into<const N: usize>(
             let ia = s.articulated[i] - u_vec * (u_vec.transpose() / d);
             let pa = s.bias[i] + ia * s.c[i].to_vector() + u_vec * (u / d);
             // From joint i's origin to its parent's.
-            let r = s.origin[i] - s.origin[parent];
+            let r = origin[i] - origin[parent];
             add_inertia_back(&mut s.articulated[parent], &ia, &r);
             s.bias[parent] += force_back(&pa, &r);
         }
     }
     let gravity = gravity_acceleration(robot);
     for (i, b) in bodies.iter().enumerate() {
-        let a_parent = b.parent.map_or(gravity, |p| s.a[p].shifted(&(s.origin[i] - s.origin[p])));
+        let a_parent = b.parent.map_or(gravity, |p| s.a[p].shifted(&(origin[i] - origin[p])));
         let a: Motion = a_parent + s.c[i];
         qdd[i] = (s.u[i] - s.u_vec[i].dot(&a.to_vector())) / s.d[i];
         s.a[i] = a + s.s[i] * qdd[i];

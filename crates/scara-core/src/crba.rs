@@ -106,5 +106,6 @@ pub fn crba_into<const N: usize>(
 pub fn mass_matrix<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<nalgebra::DMatrix<f64>> {
     let mut out = nalgebra::DMatrix::zeros(robot.dof(), robot.dof());
     crba_into(robot, &mut Workspace::new(), q, out.as_view_mut())?;
+    crate::error::check_finite_output(Quantity::MassMatrix, out.as_slice(), robot.dof())?;
     Ok(out)
 }

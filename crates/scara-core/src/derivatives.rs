@@ -159,7 +159,7 @@ pub fn rnea_derivatives_into<const N: usize>(
     for out in [&dtau_dq, &dtau_dqd, &m] {
         robot.check_square(out)?;
     }
-    world_velocities(robot, &mut ws.links, &mut ws.spatial, q, qd, About::Reference);
+    world_velocities(robot, &mut ws.links, &mut ws.poses, &mut ws.spatial, q, qd, About::Reference);
     derivative_passes(robot, &mut ws.spatial, qd, qdd, friction, &mut dtau_dq, &mut dtau_dqd, &mut m);
     Ok(())
 }
@@ -194,7 +194,7 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
         robot.check_square(out)?;
     }
     // ABA takes each link about its own joint; the derivatives, all about one point.
-    world_velocities(robot, &mut ws.links, &mut ws.spatial, q, qd, About::Reference);
+    world_velocities(robot, &mut ws.links, &mut ws.poses, &mut ws.spatial, q, qd, About::Reference);
     let s = &mut ws.spatial;
     derivative_passes(robot, s, qd, &qdd[..n], friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
     for (i, row) in ws.mass[..n].iter_mut().enumerate() {

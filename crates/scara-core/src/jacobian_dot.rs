@@ -46,15 +46,16 @@ pub fn jacobian_dot_into<const N: usize>(
     // A frame on the base does not move.
     let Some(link) = link else { return Ok(()) };
     update_poses(robot, ws, q);
-    // Everything in frame 0, turned to world axes at the end (the base is still).
-    let axis = |t: &nalgebra::Matrix4<f64>| -> Vector3<f64> { t.fixed_view::<3, 1>(0, 2).into() };
-    let origin = |t: &nalgebra::Matrix4<f64>| -> Vector3<f64> { t.fixed_view::<3, 1>(0, 3).into() };
+    // Everything in frame 0 (origins from its reference point: only their
+    // differences enter), turned to world axes at the end (the base is still).
+    let poses = &ws.poses;
+    let axis = |i: usize| -> Vector3<f64> { poses.rotation[i].column(2).into_owned() };
     // Link i's (ωᵢ, ȯᵢ): its angular velocity and its frame origin's velocity.
     let velocity = &mut ws.spatial.v;
     for (i, b) in robot.bodies().iter().enumerate() {
-        let (o, z) = (origin(&ws.t[i]), axis(&ws.t[i]));
+        let (o, z) = (poses.origin[i], axis(i));
         let parent = match b.parent {
-            Some(p) => Motion { w: velocity[p].w, v: velocity[p].v + velocity[p].w.cross(&(o - origin(&ws.t[p]))) },
+            Some(p) => Motion { w: velocity[p].w, v: velocity[p].v + velocity[p].w.cross(&(o - poses.origin[p])) },
             None => Motion::ZERO,
         };
         velocity[i] = match b.kind {
@@ -62,15 +63,15 @@ pub fn jacobian_dot_into<const N: usize>(
             JointType::Prismatic => Motion { w: parent.w, v: parent.v + z * qd[i] },
         };
     }
-    let on_link = ws.t[link] * (robot.joints()[link].link_frame * offset).to_homogeneous();
-    let point = origin(&on_link);
-    let point_dot = velocity[link].v + velocity[link].w.cross(&(point - origin(&ws.t[link])));
+    let on_link = (robot.joints()[link].link_frame * offset).translation.vector;
+    let point = poses.origin[link] + poses.rotation[link] * on_link;
+    let point_dot = velocity[link].v + velocity[link].w.cross(&(point - poses.origin[link]));
     let base = robot.base().rotation.to_rotation_matrix().into_inner();
     for (j, b) in robot.bodies().iter().enumerate() {
         if !robot.supports(j, link) {
             continue;
         }
-        let (o, z) = (origin(&ws.t[j]), axis(&ws.t[j]));
+        let (o, z) = (poses.origin[j], axis(j));
         let z_dot = velocity[j].w.cross(&z);
         let mut column = out.column_mut(j);
         match b.kind {
@@ -95,5 +96,6 @@ pub fn jacobian_dot<const N: usize>(
 ) -> Result<nalgebra::DMatrix<f64>> {
     let mut out = nalgebra::DMatrix::zeros(6, robot.dof());
     jacobian_dot_into(robot, &mut Workspace::new(), q, qd, frame, out.as_view_mut())?;
+    crate::error::check_finite_output(Quantity::Jacobian, out.transpose().as_slice(), robot.dof())?;
     Ok(out)
 }

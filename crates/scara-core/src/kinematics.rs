@@ -7,9 +7,11 @@
 use nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Matrix4, Vector3};
 
 use crate::error::{Error, Quantity, Result};
+#[cfg(feature = "alloc")]
+use crate::model::check_finite;
 use crate::model::{check_len, Body, JointType, Robot};
 use crate::trig::sin_cos;
-use crate::workspace::{Lanes, LinkQuantities, Workspace};
+use crate::workspace::{JointPoses, Lanes, LinkQuantities, Workspace};
 
 /// A frame of the robot whose pose or Jacobian is wanted.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -118,23 +120,40 @@ pub(crate) fn update_joint_rotations<const N: usize, T: Lanes>(robot: &Robot<N>,
     }
 }
 
-/// Fills ⁰Tᵢ, the pose of each joint frame in frame 0, at q.
-pub(crate) fn update_poses<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
-    update_joint_transforms(robot, &mut ws.links, q);
+/// The outward pass of frame-0 poses, the one every frame-0 algorithm
+/// takes: the joint transforms at q into `links`, then each joint frame's
+/// rotation and origin (from the reference point) in frame 0 into `poses`.
+pub(crate) fn update_world_poses<const N: usize>(
+    robot: &Robot<N>,
+    links: &mut LinkQuantities<N, f64>,
+    poses: &mut JointPoses<N>,
+    q: &[f64],
+) {
+    update_joint_transforms(robot, links, q);
+    poses.reference = robot.bodies().first().map_or(Vector3::zeros(), |b| b.translation);
     for (i, b) in robot.bodies().iter().enumerate() {
-        let local = homogeneous(&ws.links.r[i], &ws.links.p[i]);
-        ws.t[i] = match b.parent {
-            Some(p) => ws.t[p] * local,
-            None => local,
+        (poses.rotation[i], poses.origin[i]) = match b.parent {
+            Some(p) => (poses.rotation[p] * links.r[i], poses.origin[p] + poses.rotation[p] * links.p[i]),
+            None => (links.r[i], links.p[i] - poses.reference),
         };
     }
+}
+
+/// ⁰Tᵢ of joint frame i from `poses`, its origin measured from frame 0's own.
+pub(crate) fn joint_transform<const N: usize>(poses: &JointPoses<N>, i: usize) -> Matrix4<f64> {
+    homogeneous(&poses.rotation[i], &(poses.origin[i] + poses.reference))
+}
+
+/// [`update_world_poses`] into the workspace's poses.
+pub(crate) fn update_poses<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
+    update_world_poses(robot, &mut ws.links, &mut ws.poses, q);
 }
 
 /// World pose of a frame, once [`update_poses`] has run.
 fn world_pose<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, frame: Frame) -> Result<Matrix4<f64>> {
     let (link, offset) = frame.attachment(robot)?;
     let on_link = match link {
-        Some(i) => ws.t[i] * robot.joints()[i].link_frame.to_homogeneous(),
+        Some(i) => joint_transform(&ws.poses, i) * robot.joints()[i].link_frame.to_homogeneous(),
         None => Matrix4::identity(),
     };
     Ok(robot.base().to_homogeneous() * on_link * offset.to_homogeneous())
@@ -199,7 +218,7 @@ pub fn jacobian_into<const N: usize>(
         if !link.is_some_and(|i| robot.supports(j, i)) {
             continue;
         }
-        let joint = base * ws.t[j];
+        let joint = base * joint_transform(&ws.poses, j);
         let z: Vector3<f64> = joint.fixed_view::<3, 1>(0, 2).into();
         let origin: Vector3<f64> = joint.fixed_view::<3, 1>(0, 3).into();
         let mut column = out.column_mut(j);
@@ -229,13 +248,19 @@ pub struct Poses {
 pub fn forward_kinematics<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<Poses> {
     let mut links = alloc::vec![Matrix4::zeros(); robot.dof()];
     let tool = forward_kinematics_into(robot, &mut Workspace::new(), q, &mut links)?;
+    for (i, pose) in links.iter().enumerate() {
+        check_finite(Some(i), Quantity::Pose, pose.as_slice())?;
+    }
+    check_finite(None, Quantity::Pose, tool.as_slice())?;
     Ok(Poses { links, tool })
 }
 
 /// The world pose of one frame; see [`frame_pose_into`].
 #[cfg(feature = "alloc")]
 pub fn frame_pose<const N: usize>(robot: &Robot<N>, q: &[f64], frame: Frame) -> Result<Matrix4<f64>> {
-    frame_pose_into(robot, &mut Workspace::new(), q, frame)
+    let pose = frame_pose_into(robot, &mut Workspace::new(), q, frame)?;
+    check_finite(None, Quantity::Pose, pose.as_slice())?;
+    Ok(pose)
 }
 
 /// The geometric Jacobian (6 × dof) of `frame`; see [`jacobian_into`].
@@ -243,5 +268,7 @@ pub fn frame_pose<const N: usize>(robot: &Robot<N>, q: &[f64], frame: Frame) -> 
 pub fn jacobian<const N: usize>(robot: &Robot<N>, q: &[f64], frame: Frame) -> Result<nalgebra::DMatrix<f64>> {
     let mut out = nalgebra::DMatrix::zeros(6, robot.dof());
     jacobian_into(robot, &mut Workspace::new(), q, frame, out.as_view_mut())?;
+    // Transposed, each joint's column is a row: the joint named is the column's.
+    crate::error::check_finite_output(Quantity::Jacobian, out.transpose().as_slice(), robot.dof())?;
     Ok(out)
 }

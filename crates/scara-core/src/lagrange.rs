@@ -27,7 +27,7 @@ use nalgebra::{DMatrixViewMut, Matrix4, Vector4};
 
 use crate::error::{Quantity, Result};
 use crate::friction::{add_friction, Friction};
-use crate::kinematics::update_poses;
+use crate::kinematics::{joint_transform, update_poses};
 use crate::model::{JointType, Robot};
 use crate::rnea::check_state;
 use crate::workspace::Workspace;
@@ -52,6 +52,7 @@ const Q_PRISMATIC: Matrix4<f64> = Matrix4::new(
 fn prepare<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64]) {
     update_poses(robot, ws, q);
     for (j, b) in robot.bodies().iter().enumerate() {
+        ws.t[j] = joint_transform(&ws.poses, j);
         let q_j = match b.kind {
             JointType::Revolute => &Q_REVOLUTE,
             JointType::Prismatic => &Q_PRISMATIC,
@@ -252,13 +253,20 @@ pub fn potential_energy<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>,
     update_poses(robot, ws, q);
     let g = robot.gravity_base();
     let g = Vector4::new(g.x, g.y, g.z, 0.0);
-    Ok(robot.bodies().iter().enumerate().map(|(j, b)| -g.dot(&(ws.t[j] * b.pseudo_inertia.column(3)))).sum())
+    Ok(robot
+        .bodies()
+        .iter()
+        .enumerate()
+        .map(|(j, b)| -g.dot(&(joint_transform(&ws.poses, j) * b.pseudo_inertia.column(3))))
+        .sum())
 }
 
 #[cfg(feature = "alloc")]
 mod allocating {
     use alloc::vec::Vec;
     use nalgebra::DMatrix;
+
+    use crate::error::check_finite_output;
 
     use super::*;
 
@@ -267,7 +275,7 @@ mod allocating {
     pub fn lagrange<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<f64>> {
         let mut tau = alloc::vec![0.0; robot.dof()];
         lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
-        crate::error::check_finite_output(Quantity::Torque, &tau, robot.dof())?;
+        check_finite_output(Quantity::Torque, &tau, robot.dof())?;
         Ok(tau)
     }
 
@@ -275,6 +283,7 @@ mod allocating {
     pub fn lagrange_mass_matrix<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<DMatrix<f64>> {
         let mut out = DMatrix::zeros(robot.dof(), robot.dof());
         lagrange_mass_matrix_into(robot, &mut Workspace::new(), q, out.as_view_mut())?;
+        check_finite_output(Quantity::MassMatrix, out.as_slice(), robot.dof())?;
         Ok(out)
     }
 
@@ -282,6 +291,7 @@ mod allocating {
     pub fn coriolis_matrix<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64]) -> Result<DMatrix<f64>> {
         let mut out = DMatrix::zeros(robot.dof(), robot.dof());
         coriolis_matrix_into(robot, &mut Workspace::new(), q, qd, out.as_view_mut())?;
+        check_finite_output(Quantity::CoriolisMatrix, out.as_slice(), robot.dof())?;
         Ok(out)
     }
 
@@ -289,6 +299,7 @@ mod allocating {
     pub fn velocity_terms<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64]) -> Result<Vec<f64>> {
         let mut out = alloc::vec![0.0; robot.dof()];
         velocity_terms_into(robot, &mut Workspace::new(), q, qd, &mut out)?;
+        check_finite_output(Quantity::VelocityTerms, &out, robot.dof())?;
         Ok(out)
     }
 
@@ -296,6 +307,7 @@ mod allocating {
     pub fn gravity_torques<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<Vec<f64>> {
         let mut out = alloc::vec![0.0; robot.dof()];
         gravity_torques_into(robot, &mut Workspace::new(), q, &mut out)?;
+        check_finite_output(Quantity::GravityTorques, &out, robot.dof())?;
         Ok(out)
     }
 }

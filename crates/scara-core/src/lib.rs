@@ -37,6 +37,16 @@
 //! write into caller-owned outputs; with the `alloc` feature, calls of the
 //! same name without `_into` return fresh vectors and matrices.
 //!
+//! Which calls check their results finite, one rule: every allocating call
+//! does (an overflow is [`Error::NonFinite`] naming the joint and the
+//! quantity, never a NaN handed on); an `_into` call checks the lengths of
+//! its arguments and leaves its outputs' values to the caller
+//! ([`check_finite_output`], as the front ends do), so that a loop over
+//! many states pays for one check where it wants it, with one exception:
+//! forward dynamics ([`forward_dynamics_into`], [`aba_into`] and the
+//! derivatives built on them) checks q̈, since the integrators step on it
+//! and a NaN there would be reported as a divergence of the run.
+//!
 //! Conventions: SI units; gravity a world-frame vector, (0, 0, −9.81) m/s² by
 //! default; each link's centre of mass and inertia (about the centre of mass)
 //! in its own link frame; τᵢ along joint i's positive axis.

@@ -41,7 +41,7 @@ use nalgebra::{DMatrixViewMut, Matrix3, Vector3};
 
 use crate::error::{Quantity, Result};
 use crate::friction::{coulomb, Friction};
-use crate::kinematics::update_joint_transforms;
+use crate::kinematics::update_world_poses;
 use crate::model::{check_len, JointType, Link, Robot};
 use crate::rnea::outward;
 use crate::workspace::Workspace;
@@ -135,19 +135,12 @@ pub fn regressor_into<const N: usize>(
     check_len(Quantity::Output, dof, out.nrows())?;
     check_len(Quantity::Output, parameter_count(dof, friction), out.ncols())?;
     out.fill(0.0);
-    update_joint_transforms(robot, &mut ws.links, q);
+    // Joint frame i in frame 0: its rotation and origin (only differences
+    // of origins enter).
+    update_world_poses(robot, &mut ws.links, &mut ws.poses, q);
     outward(robot, &mut ws.links, qd, qdd, &robot.gravity_base());
     let joints = robot.joints();
-    // Joint frame i in frame 0: its rotation and z axis, its origin.
-    let (rotations, axes, origins) = (&mut ws.regressor.rotation, &mut ws.regressor.axis, &mut ws.regressor.origin);
-    for (i, joint) in joints.iter().enumerate() {
-        let (r, p) = (&ws.links.r[i], &ws.links.p[i]);
-        (rotations[i], origins[i]) = match joint.parent {
-            Some(parent) => (rotations[parent] * r, origins[parent] + rotations[parent] * p),
-            None => (*r, *p),
-        };
-        axes[i] = rotations[i].column(2).into_owned();
-    }
+    let (rotations, origins) = (&ws.poses.rotation, &ws.poses.origin);
     for (i, joint) in joints.iter().enumerate() {
         let (rl, pl) =
             (joint.link_frame.rotation.to_rotation_matrix().into_inner(), joint.link_frame.translation.vector);
@@ -163,7 +156,7 @@ pub fn regressor_into<const N: usize>(
         let col = LINK_PARAMETERS * i;
         let mut j = Some(i);
         while let Some(jj) = j {
-            let z = &axes[jj];
+            let z = &rotations[jj].column(2).into_owned();
             let (s_omega, s_v) = match joints[jj].kind {
                 JointType::Revolute => {
                     let d = origin - origins[jj];
@@ -222,6 +215,7 @@ pub fn regressor<const N: usize>(
 ) -> Result<nalgebra::DMatrix<f64>> {
     let mut y = nalgebra::DMatrix::zeros(robot.dof(), parameter_count(robot.dof(), friction));
     regressor_into(robot, &mut Workspace::new(), q, qd, qdd, friction, y.as_view_mut())?;
+    crate::error::check_finite_output(Quantity::Output, y.as_slice(), robot.dof())?;
     Ok(y)
 }
 

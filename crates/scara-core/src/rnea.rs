@@ -200,7 +200,7 @@ fn subtract_wrench<const N: usize>(
     w: &[f64; 6],
 ) {
     // ⁰Rᵢ of the joint frame, from update_poses, then world axes to joint i's.
-    let r = base * ws.t[i].fixed_view::<3, 3>(0, 0);
+    let r = base * ws.poses.rotation[i];
     let force = r.tr_mul(&Vector3::new(w[0], w[1], w[2]));
     let moment = r.tr_mul(&Vector3::new(w[3], w[4], w[5])) + offset.cross(&force);
     ws.links.f[i] -= force;

@@ -206,9 +206,6 @@ impl AddAssign for InertiaRate {
 /// articulated-body algorithm and the derivatives of inverse dynamics.
 #[derive(Clone, Debug)]
 pub(crate) struct SpatialQuantities<const N: usize> {
-    /// ⁰Rᵢ and ⁰oᵢ: joint frame i in frame 0, oᵢ from the reference point.
-    pub rotation: [Matrix3<f64>; N],
-    pub origin: [Vector3<f64>; N],
     /// Sᵢ, vᵢ, aᵢ, ψᵢ.
     pub s: [Motion; N],
     pub v: [Motion; N],
@@ -237,8 +234,6 @@ pub(crate) struct SpatialQuantities<const N: usize> {
 impl<const N: usize> SpatialQuantities<N> {
     pub fn new() -> Self {
         SpatialQuantities {
-            rotation: [Matrix3::zeros(); N],
-            origin: [Vector3::zeros(); N],
             s: [Motion::ZERO; N],
             v: [Motion::ZERO; N],
             a: [Motion::ZERO; N],

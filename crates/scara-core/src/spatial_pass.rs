@@ -2,12 +2,12 @@
 //! pose, Sᵢ, vᵢ, ψᵢ and each link's spatial inertia, in frame 0 (symbols as
 //! in [`spatial`](crate::spatial)).
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
-use crate::kinematics::update_joint_transforms;
-use crate::model::{JointType, Robot};
+use crate::kinematics::update_world_poses;
+use crate::model::{shift, JointType, Robot};
 use crate::spatial::{Inertia, Motion, SpatialQuantities};
-use crate::workspace::LinkQuantities;
+use crate::workspace::{JointPoses, LinkQuantities};
 
 /// Sᵢ of a joint of `kind` whose frame sits at `origin` (from the point it
 /// is taken about) with z axis `z`.
@@ -16,14 +16,6 @@ fn motion_subspace(kind: JointType, origin: &Vector3<f64>, z: Vector3<f64>) -> M
         JointType::Revolute => Motion { w: z, v: origin.cross(&z) },
         JointType::Prismatic => Motion { w: Vector3::zeros(), v: z },
     }
-}
-
-/// The point the frame-0 quantities are taken about: the first joint
-/// frame's origin at q = 0. Moments and inertias about a point far from the
-/// links (a robot mounted metres from frame 0's origin) would carry terms
-/// in the square of that distance and lose as many digits to rounding.
-fn reference_point<const N: usize>(robot: &Robot<N>) -> Vector3<f64> {
-    robot.bodies().first().map_or(Vector3::zeros(), |b| b.translation)
 }
 
 /// The point each link's spatial quantities are taken about, their axes
@@ -39,47 +31,42 @@ pub(crate) enum About {
     JointOrigins,
 }
 
-/// Outward pass in frame 0 at (q, q̇): every joint frame's pose (its origin
-/// from the reference point), and Sᵢ, vᵢ, ψᵢ and link i's spatial inertia
-/// Iᵢ about the point `about` says.
+/// Outward pass in frame 0 at (q, q̇): every joint frame's pose
+/// ([`update_world_poses`], origins from the reference point), and Sᵢ, vᵢ,
+/// ψᵢ and link i's spatial inertia Iᵢ about the point `about` says.
 pub(crate) fn world_velocities<const N: usize>(
     robot: &Robot<N>,
     frames: &mut LinkQuantities<N, f64>,
+    poses: &mut JointPoses<N>,
     s: &mut SpatialQuantities<N>,
     q: &[f64],
     qd: &[f64],
     about: About,
 ) {
-    update_joint_transforms(robot, frames, q);
-    let reference = reference_point(robot);
+    update_world_poses(robot, frames, poses, q);
     let point = |origin: &Vector3<f64>| match about {
         About::Reference => Vector3::zeros(),
         About::JointOrigins => *origin,
     };
     for (i, b) in robot.bodies().iter().enumerate() {
-        let (rotation, origin, v_parent, parent_point) = match b.parent {
-            Some(p) => {
-                let origin = s.origin[p] + s.rotation[p] * frames.p[i];
-                (s.rotation[p] * frames.r[i], origin, s.v[p], point(&s.origin[p]))
-            }
-            None => (frames.r[i], frames.p[i] - reference, Motion::ZERO, Vector3::zeros()),
+        let (rotation, origin) = (poses.rotation[i], poses.origin[i]);
+        let (v_parent, parent_point) = match b.parent {
+            Some(p) => (s.v[p], point(&poses.origin[p])),
+            None => (Motion::ZERO, Vector3::zeros()),
         };
         let here = point(&origin);
         // The parent's velocity about this link's point, and the joint's axis from it.
         let v_parent = v_parent.shifted(&(here - parent_point));
         let axis = motion_subspace(b.kind, &(origin - here), rotation.column(2).into_owned());
-        s.rotation[i] = rotation;
-        s.origin[i] = origin;
         s.s[i] = axis;
         s.v[i] = v_parent + axis * qd[i];
         s.psi[i] = v_parent.cross(&axis);
         // Link i: centre c = R·Pc + o from the point, inertia about the centre R I Rᵀ.
         let com = rotation * b.com + (origin - here);
-        let shift = (Matrix3::identity() * com.norm_squared() - com * com.transpose()) * b.mass;
         s.inertia[i] = Inertia {
             mass: b.mass,
             first_moment: com * b.mass,
-            about_origin: rotation * b.inertia * rotation.transpose() + shift,
+            about_origin: rotation * b.inertia * rotation.transpose() + shift(b.mass, &com),
         };
     }
 }

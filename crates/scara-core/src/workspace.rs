@@ -16,7 +16,10 @@ impl<T: SimdRealField<Element = f64> + Copy> Lanes for T {}
 pub struct Workspace<const N: usize> {
     /// The joint frames at q and the Newton-Euler quantities of every link.
     pub(crate) links: LinkQuantities<N, f64>,
-    /// ⁰Tᵢ: pose of joint frame i in frame 0.
+    /// Every joint frame's pose in frame 0, from the one outward pass all
+    /// frame-0 algorithms share.
+    pub(crate) poses: JointPoses<N>,
+    /// ⁰Tᵢ: the same poses as 4×4 transforms, Euler-Lagrange's form of them.
     pub(crate) t: [Matrix4<f64>; N],
     /// Δᵢ = ⁰Tᵢ Qᵢ ⁰Tᵢ⁻¹, so that Uᵢⱼ = Δⱼ ⁰Tᵢ.
     pub(crate) delta: [Matrix4<f64>; N],
@@ -28,16 +31,24 @@ pub struct Workspace<const N: usize> {
     /// Spatial quantities in frame 0: the articulated-body algorithm, the
     /// derivatives of the dynamics and J̇.
     pub(crate) spatial: crate::spatial::SpatialQuantities<N>,
-    /// The joint frames in frame 0, for the regressor.
-    pub(crate) regressor: JointAxes<N>,
 }
 
-/// Each joint frame's rotation, z axis and origin in frame 0.
+/// Each joint frame's pose in frame 0 at q (⁰Tᵢ as a 4×4:
+/// [`joint_transform`](crate::kinematics::joint_transform)), filled by
+/// [`update_world_poses`](crate::kinematics::update_world_poses): kinematics,
+/// the Jacobians, the spatial algorithms, the regressor and Euler-Lagrange
+/// all read this one layout.
 #[derive(Clone, Debug)]
-pub(crate) struct JointAxes<const N: usize> {
+pub(crate) struct JointPoses<const N: usize> {
+    /// ⁰Rᵢ: rotation of joint frame i in frame 0.
     pub rotation: [Matrix3<f64>; N],
-    pub axis: [Vector3<f64>; N],
+    /// ⁰oᵢ: origin of joint frame i, from `reference`.
     pub origin: [Vector3<f64>; N],
+    /// The point of frame 0 the origins are measured from: the first joint
+    /// frame's origin at q = 0. Moments and inertias about a point far from
+    /// the links (a robot mounted metres from frame 0's origin) would carry
+    /// terms in the square of that distance and lose as many digits.
+    pub reference: Vector3<f64>,
 }
 
 /// The joint transforms at q and the Newton-Euler quantities (velocities,
@@ -94,16 +105,16 @@ impl<const N: usize> Workspace<N> {
     pub fn new() -> Self {
         Workspace {
             links: LinkQuantities::new(),
+            poses: JointPoses {
+                rotation: [Matrix3::zeros(); N],
+                origin: [Vector3::zeros(); N],
+                reference: Vector3::zeros(),
+            },
             t: [Matrix4::zeros(); N],
             delta: [Matrix4::zeros(); N],
             composite: [Composite::default(); N],
             mass: [[0.0; N]; N],
             spatial: crate::spatial::SpatialQuantities::new(),
-            regressor: JointAxes {
-                rotation: [Matrix3::zeros(); N],
-                axis: [Vector3::zeros(); N],
-                origin: [Vector3::zeros(); N],
-            },
         }
     }
 }
