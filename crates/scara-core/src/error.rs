@@ -696,13 +696,13 @@ impl fmt::Display for Number {
     }
 }
 
-/// Principal moments as `[a, b, c]`, each a [`Number`].
+/// Principal moments as `[a, b, c]`, as Rust's `{:?}` writes them (`1.0`,
+/// `1e308`): a moment is never three hundred digits long.
 struct Moments([f64; 3]);
 
 impl fmt::Display for Moments {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let [a, b, c] = self.0;
-        write!(f, "[{}, {}, {}]", Number(a), Number(b), Number(c))
+        write!(f, "{:?}", self.0)
     }
 }
 
