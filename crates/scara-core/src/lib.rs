@@ -37,6 +37,16 @@
 //! write into caller-owned outputs; with the `alloc` feature, calls of the
 //! same name without `_into` return fresh vectors and matrices.
 //!
+//! Which calls check their results finite, one rule: every allocating call
+//! does (an overflow is [`Error::NonFinite`] naming the joint and the
+//! quantity, never a NaN handed on); an `_into` call checks the lengths of
+//! its arguments and leaves its outputs' values to the caller
+//! ([`check_finite_output`], as the front ends do), so that a loop over
+//! many states pays for one check where it wants it, with one exception:
+//! forward dynamics ([`forward_dynamics_into`], [`aba_into`] and the
+//! derivatives built on them) checks q̈, since the integrators step on it
+//! and a NaN there would be reported as a divergence of the run.
+//!
 //! Conventions: SI units; gravity a world-frame vector, (0, 0, −9.81) m/s² by
 //! default; each link's centre of mass and inertia (about the centre of mass)
 //! in its own link frame; τᵢ along joint i's positive axis.
@@ -79,14 +89,14 @@ pub use aba::aba_into;
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
 pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
-pub use error::{check_finite_output, Error, Quantity, Result, Seconds};
+pub use error::{check_finite_output, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch, Seconds};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
 pub use jacobian_dot::jacobian_dot_into;
 pub use kinematics::{forward_kinematics_into, frame_pose_into, jacobian_into, Frame};
 pub use lagrange::{
-    coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, mass_matrix_into, potential_energy,
-    velocity_terms_into,
+    coriolis_matrix_into, gravity_torques_into, kinetic_energy, lagrange_into, lagrange_mass_matrix_into,
+    potential_energy, velocity_terms_into,
 };
 pub use model::{Axis, Drive, Joint, JointFriction, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
 pub use nalgebra;
@@ -96,13 +106,15 @@ pub use workspace::Workspace;
 #[cfg(feature = "alloc")]
 pub use aba::aba;
 #[cfg(feature = "alloc")]
+pub use crba::mass_matrix;
+#[cfg(feature = "alloc")]
 pub use forward::forward_dynamics;
 #[cfg(feature = "alloc")]
 pub use jacobian_dot::jacobian_dot;
 #[cfg(feature = "alloc")]
 pub use kinematics::{forward_kinematics, frame_pose, jacobian, Poses};
 #[cfg(feature = "alloc")]
-pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, mass_matrix, velocity_terms};
+pub use lagrange::{coriolis_matrix, gravity_torques, lagrange, lagrange_mass_matrix, velocity_terms};
 #[cfg(feature = "alloc")]
 pub use regressor::{parameters, regressor};
 #[cfg(feature = "alloc")]

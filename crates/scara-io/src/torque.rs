@@ -129,15 +129,13 @@ impl TorqueSpec {
     /// other inputs are returned unchanged.
     ///
     /// # Errors
-    /// [`Error::DimensionMismatch`] (of [`Quantity::Position`]) when the
-    /// model's joints are not the tracked motion's.
+    /// [`Error::ModelJoints`] when the model's joints are not the tracked motion's.
     pub fn with_model(self, robot: impl Into<Arc<AnyRobot>>) -> Result<Self> {
         match self.kind {
             Kind::Computed { motion, kp, kd, .. } => {
                 let robot = robot.into();
                 if robot.dof() != motion.dof() {
-                    let (expected, found) = (motion.dof(), robot.dof());
-                    return Err(Error::DimensionMismatch { quantity: Quantity::Position, expected, found });
+                    return Err(Error::ModelJoints { model: robot.dof(), joints: motion.dof() });
                 }
                 Ok(TorqueSpec { kind: Kind::Computed { motion, kp, kd, model: Some(robot) } })
             }
@@ -351,10 +349,7 @@ mod tests {
         assert_eq!(torque(&spec, &loaded, 0.1, &q_d, &qd_d).unwrap(), found);
         let puma: AnyRobot = robots::puma560();
         let mismatch = TorqueSpec::computed(seed_motion(), vec![1.0], vec![1.0]).unwrap().with_model(puma);
-        assert_eq!(
-            mismatch.unwrap_err(),
-            Error::DimensionMismatch { quantity: Quantity::Position, expected: 3, found: 6 }
-        );
+        assert_eq!(mismatch.unwrap_err(), Error::ModelJoints { model: 6, joints: 3 });
     }
 
     #[test]
