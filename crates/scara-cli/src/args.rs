@@ -91,7 +91,7 @@ pub struct ExciteArgs {
     #[arg(long, default_value_t = 5, allow_negative_numbers = true)]
     pub harmonics: usize,
     /// Seed of the random search.
-    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = scara_identify::EXCITATION_SEED, allow_negative_numbers = true)]
     pub seed: u64,
     /// Evaluations of the condition number in the search.
     #[arg(long, default_value_t = 400, allow_negative_numbers = true)]

@@ -326,7 +326,7 @@ pub enum Error {
         steps: usize,
     },
     /// A forward simulation diverged: its state left the range of float64,
-    /// or grew by orders of magnitude in one step.
+    /// or grew by orders of magnitude and could not go on.
     Diverged {
         /// The time of the last state that was still sound, s.
         t: f64,
@@ -629,7 +629,7 @@ impl<S: fmt::Display> fmt::Display for Named<'_, S> {
             Error::Diverged { t, step } => write!(
                 f,
                 "the simulation diverged at t = {} s with a step of {} s: the state left the range of float64 or \
-                 grew by orders of magnitude in one step (shorten the step, or check the gains, the initial state \
+                 grew by orders of magnitude and could not go on (shorten the step, or check the gains, the initial state \
                  and the torques)",
                 Seconds(t),
                 Seconds(step)

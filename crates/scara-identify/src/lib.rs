@@ -31,5 +31,10 @@ pub use fit::{
 };
 pub use interrupt::interruptible;
 
-/// The seed of the random states the base parameters are found from.
+/// The seed of the random states scara draws where a user gives none: the
+/// states the base parameters are found from, and `scara-cli check`'s.
 pub const BASE_SEED: u64 = 0x5ca7a;
+
+/// The default seed of an excitation's random search (`scara-cli excite
+/// --seed`, Python's `scara.excitation(seed=…)`), so both give one motion.
+pub const EXCITATION_SEED: u64 = 0;

@@ -607,7 +607,7 @@ impl PyExcitation {
 /// seeded random search, then a (1+1) evolution strategy, ``evaluations``
 /// evaluations in all).
 #[pyfunction]
-#[pyo3(signature = (robot, period = 10.0, harmonics = 5, seed = 0, friction = true, max_velocity = None, max_acceleration = None, evaluations = 400))]
+#[pyo3(signature = (robot, period = 10.0, harmonics = 5, seed = scara_identify::EXCITATION_SEED, friction = true, max_velocity = None, max_acceleration = None, evaluations = 400))]
 #[allow(clippy::too_many_arguments)]
 pub fn excitation(
     py: Python<'_>,

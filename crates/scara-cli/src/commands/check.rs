@@ -54,7 +54,7 @@ struct Check {
 /// A deterministic spread of test states: positions inside the limits where
 /// they are finite, velocities and accelerations in [−1, 1].
 fn test_states(loaded: &LoadedRobot, count: usize) -> Vec<JointState> {
-    let mut seed: u64 = 0x5ca7a;
+    let mut seed = scara_identify::BASE_SEED;
     let mut next = move || {
         seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         ((seed >> 11) as f64) / ((1u64 << 53) as f64)
