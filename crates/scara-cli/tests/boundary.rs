@@ -226,7 +226,8 @@ fn bad_numbers_on_the_command_line_are_refused() {
         vec!["simulate", "--forward", "--integrator", "dopri", "--dt", "1e300", "--duration", "1e300"],
     ] {
         let err = fails(&args, 2);
-        assert!(err.contains(" s: joint \"j") || err.contains("diverged"), "{args:?}: {err}");
+        let stopped = ["diverged", "reached only t = "].iter().any(|said| err.contains(said));
+        assert!(err.contains(" s: joint \"j") || stopped, "{args:?}: {err}");
         assert!(!err.contains("singular") && err.len() < 300, "{args:?}: {err}");
     }
     ok(&["simulate", "--duration", "1e-320"]);

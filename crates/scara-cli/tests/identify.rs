@@ -49,7 +49,7 @@ fn excite_simulate_identify_round_trip() {
     assert!(o.status.success(), "{:?}", text(&o));
     // Headed by who wrote it, and a DH robot stays a DH table.
     let written = std::fs::read_to_string(dir.join("identified.toml")).unwrap();
-    assert!(written.starts_with("# written by scara-cli identify\n"), "{written}");
+    assert!(written.starts_with("# written by scara-cli identify from run.csv\n"), "{written}");
     assert!(written.contains("convention = \"dh\""), "{written}");
     // Positions alone: q̇ and q̈ by filtering and differences.
     let csv = std::fs::read_to_string(dir.join("run.csv")).unwrap();

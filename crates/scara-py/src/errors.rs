@@ -237,6 +237,14 @@ pub fn dimension_error(py: Python<'_>, quantity: &str, expected: &str, found: &[
     error(py, Kind::Dimension, message, &attributes)
 }
 
+/// The `DimensionError` of argument `what` that has `found` joints where
+/// `dof` are wanted, worded by `message`.
+pub fn joint_count_error(py: Python<'_>, what: &str, message: String, dof: usize, found: usize) -> PyErr {
+    let err = dimension_error(py, what, &format!("{dof} joints"), &[found]);
+    let _ = err.value(py).setattr("args", (message,));
+    err
+}
+
 /// A shape as Python prints it: `(3,)`, `(2, 3)`.
 pub fn shape_text(shape: &[usize]) -> String {
     match shape {

@@ -12,7 +12,7 @@ use scara_core::{Error as CoreError, Quantity, Result as CoreResult, Workspace};
 use scara_io::{quote, short_number, LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
-use crate::errors::{core_error, dimension_error, input_error, internal_error, motion_error};
+use crate::errors::{core_error, dimension_error, input_error, internal_error, joint_count_error, motion_error};
 use crate::limits::{self, SignalClock};
 use crate::model::{forward_method, friction_switch};
 use crate::motion::motion_arg;
@@ -327,14 +327,6 @@ fn check_motion_dof(py: Python<'_>, motion: &MotionSpec, dof: usize, what: &str)
         return Err(joint_count_error(py, what, message, dof, motion.dof()));
     }
     Ok(())
-}
-
-/// The `DimensionError` of argument `what` that has `found` joints where
-/// `dof` are wanted, worded by `message`.
-pub fn joint_count_error(py: Python<'_>, what: &str, message: String, dof: usize, found: usize) -> PyErr {
-    let err = dimension_error(py, what, &format!("{dof} joints"), &[found]);
-    let _ = err.value(py).setattr("args", (message,));
-    err
 }
 
 /// The torque input of a run of a robot of `dof` joints: None (zero), a

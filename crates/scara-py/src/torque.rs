@@ -8,10 +8,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_io::{AnyRobot, LoadedRobot, MotionSpec, SourceFormat, TorqueSpec};
 
-use crate::errors::{input_error, made};
+use crate::errors::{input_error, joint_count_error, made};
 use crate::motion::{motion_arg, Motion};
 use crate::robot::PyRobot;
-use crate::simulation::joint_count_error;
 use crate::states::{array_arg, rows, times};
 
 /// A recorded torque series as the input of ``Robot.simulate``: τ between

@@ -356,12 +356,7 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
                 }
                 Integrator::DormandPrince { rtol, atol } => {
                     if stats.steps + stats.rejected >= budget {
-                        // A state grown by orders of magnitude that cannot advance has diverged.
-                        return Err(if grown(&f) {
-                            Error::Diverged { t, step: h }
-                        } else {
-                            Error::TooManySteps { t, steps: stats.steps + stats.rejected }
-                        });
+                        return Err(Error::TooManySteps { t, steps: stats.steps + stats.rejected });
                     }
                     h = h.min(t_out - t);
                     // A trial that leaves the finite numbers (or whose stages reach
@@ -398,7 +393,7 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
                     };
                     h *= factor.clamp(0.2, 5.0);
                     if h <= 1e-12 * t.abs().max(1.0) {
-                        return Err(if error.is_finite() && !grown(&f) {
+                        return Err(if error.is_finite() {
                             Error::StepTooSmall { t, step: h }
                         } else {
                             Error::Diverged { t, step: h }
