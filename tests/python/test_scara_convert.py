@@ -75,12 +75,13 @@ def test_the_built_in_robots_read_back_equal():
         warnings.simplefilter("ignore")
         puma = scara.Robot.puma560()
         assert scara.Robot.from_toml_str(puma.to_toml()) == puma
-    # The seed's robot carries a motion, which robot files written by scara leave out.
+    # The seed's robot carries its state and motion, which the file keeps.
     seed = scara.Robot.seed_scara()
     again = scara.Robot.from_toml_str(seed.to_toml())
     assert [j.dh for j in again.joints] == [j.dh for j in seed.joints] and again.convention == "dh"
     assert all((a == b).all() for a, b in zip(again.state, seed.state))
-    assert again.motion is None
+    assert again.motion is not None and again.motion.dof == seed.motion.dof
+    assert again == seed
 
 
 def test_the_written_files_say_python_wrote_them():

@@ -442,7 +442,7 @@ def test_a_joint_index_past_any_int_is_out_of_range_not_of_the_wrong_type(seed):
 
 
 def test_a_controller_model_of_other_joints_is_named_as_the_model(seed, puma):
-    with pytest.raises(scara.DimensionError, match="model has 6 joints, but the motion drives 3") as raised:
+    with pytest.raises(scara.DimensionError, match=r"model has 6 joints, but the robot it drives \(and the motion it tracks\) has 3") as raised:
         scara.ComputedTorque(seed.motion, kp=1.0, kd=1.0, model=puma)
     assert raised.value.quantity == "model" and raised.value.found == (6,)
 

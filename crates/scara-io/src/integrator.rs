@@ -4,6 +4,8 @@
 
 use scara_core::simulate::Integrator;
 
+use crate::error::{quote, short_number};
+
 /// The integrators' names: classical Runge-Kutta, semi-implicit Euler and
 /// adaptive Dormand-Prince 5(4).
 pub const INTEGRATOR_NAMES: [&str; 3] = ["rk4", "euler", "dopri"];
@@ -22,13 +24,13 @@ pub fn integrator_name(integrator: &Integrator) -> &'static str {
 #[non_exhaustive]
 pub enum IntegratorError {
     /// The name is none of [`INTEGRATOR_NAMES`].
-    #[error("integrator is {0:?}, expected \"rk4\", \"euler\" (semi-implicit) or \"dopri\" (Dormand-Prince 5(4))")]
+    #[error("integrator is {}, expected \"rk4\", \"euler\" (semi-implicit) or \"dopri\" (Dormand-Prince 5(4))", quote(.0))]
     Unknown(String),
     /// Tolerances given to a fixed-step integrator, which has none.
     #[error("rtol and atol are the tolerances of the \"dopri\" integrator; they do not apply to \"{0}\"")]
     NotAdaptive(&'static str),
     /// A tolerance that is not a positive number.
-    #[error("{name} is {value}, but a tolerance must be a positive number")]
+    #[error("{name} is {}, but a tolerance must be a positive number", short_number(*.value))]
     NotPositive {
         /// `"rtol"` or `"atol"`.
         name: &'static str,

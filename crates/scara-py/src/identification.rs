@@ -605,16 +605,17 @@ impl PyExcitation {
 /// has none) and ``max_acceleration`` (10 rad/s² or 2 m/s² by default),
 /// optimised to minimise the condition number of the base regressor (a
 /// seeded random search, then a (1+1) evolution strategy, ``evaluations``
-/// evaluations in all).
+/// evaluations in all). ``seed`` None is the command line's default seed,
+/// so ``scara-cli excite`` and this give one motion.
 #[pyfunction]
-#[pyo3(signature = (robot, period = 10.0, harmonics = 5, seed = scara_identify::EXCITATION_SEED, friction = true, max_velocity = None, max_acceleration = None, evaluations = 400))]
+#[pyo3(signature = (robot, period = 10.0, harmonics = 5, seed = None, friction = true, max_velocity = None, max_acceleration = None, evaluations = 400))]
 #[allow(clippy::too_many_arguments)]
 pub fn excitation(
     py: Python<'_>,
     robot: &PyRobot,
     period: f64,
     harmonics: usize,
-    seed: u64,
+    seed: Option<u64>,
     friction: bool,
     max_velocity: Option<&Bound<'_, PyAny>>,
     max_acceleration: Option<&Bound<'_, PyAny>>,
@@ -638,7 +639,15 @@ pub fn excitation(
     let friction = friction_switch(friction);
     let base = base_of(py, &model, friction)?;
     let (excitation, motion) = detached(py, &model.joint_names, || {
-        let e = scara_identify::excitation(&model.robot, &base, period, harmonics, seed, &limits, evaluations.max(1))?;
+        let e = scara_identify::excitation(
+            &model.robot,
+            &base,
+            period,
+            harmonics,
+            seed.unwrap_or(scara_identify::EXCITATION_SEED),
+            &limits,
+            evaluations.max(1),
+        )?;
         let motion = e.motion(0.01)?;
         Ok((e, motion))
     })?;

@@ -79,10 +79,11 @@ impl PyRobot {
     /// ``theta``, ``offset``, ``qlim``, dynamics ``m``, ``r``, ``I`` and
     /// drive ``G``, ``Jm``, ``B``, ``Tc`` (motor side, reflected to the
     /// joint as the toolbox's ``rne`` does). scara does not import the
-    /// toolbox. Links with an empty name are called j1, j2, …. The
-    /// literature inertias that break the triangle inequality (the Puma
-    /// 560's, the Stanford arm's) are computed as given with a
-    /// ``PhysicalConsistencyWarning``; ``strict=True`` refuses them.
+    /// toolbox. Links with an empty name are called j1, j2, …, and a robot
+    /// with none (or an empty one) ``robot``. The literature inertias that
+    /// break the triangle inequality (the Puma 560's, the Stanford arm's)
+    /// are computed as given with a ``PhysicalConsistencyWarning``;
+    /// ``strict=True`` refuses them.
     ///
     /// Raises:
     ///     TypeError: an object that is not a toolbox ``DHRobot``.
@@ -105,7 +106,9 @@ impl PyRobot {
         };
         let base = pose_arg(attr(robot, "base")?.as_ref(), "base")?;
         let tool = pose_arg(attr(robot, "tool")?.as_ref(), "tool")?;
-        let name = attr(robot, "name")?.map(|n| n.extract::<String>()).transpose()?.unwrap_or_else(|| "robot".into());
+        // The toolbox names a robot "" unless told otherwise: that is no name, as a missing one.
+        let name = attr(robot, "name")?.map(|n| n.extract::<String>()).transpose()?.filter(|n| !n.is_empty());
+        let name = name.unwrap_or_else(|| "robot".into());
         let convention = if mdh { Convention::Mdh } else { Convention::Dh };
         robot_of_rows(py, &rows, convention, name, gravity, base, tool, strict).map(PyRobot::new)
     }

@@ -121,7 +121,8 @@ impl ComputedTorque {
             let model = robot.get().model();
             let (found, dof) = (model.robot.dof(), spec.dof().unwrap_or(0));
             if found != dof {
-                let message = format!("model has {found} joints, but the motion drives {dof}");
+                // The core's sentence, with the DimensionError's quantity and sizes.
+                let message = scara_core::Error::ModelJoints { model: found, joints: dof }.to_string();
                 return Err(joint_count_error(py, "model", message, dof, found));
             }
             spec = made(py, spec.with_model(model.robot.clone()))?;

@@ -597,7 +597,7 @@ def identify(
     qdd: ArrayLike,
     tau: ArrayLike,
     friction: bool = True,
-    weights: Union[None, Literal["auto", "ols"], ArrayLike] = "auto",
+    weights: Union[None, Literal["auto", "ols"], ArrayLike] = None,
 ) -> Identification: ...
 def identify_from_samples(
     robot: Robot,
@@ -606,13 +606,13 @@ def identify_from_samples(
     tau: ArrayLike,
     cutoff_hz: float,
     friction: bool = True,
-    weights: Union[None, Literal["auto", "ols"], ArrayLike] = "auto",
+    weights: Union[None, Literal["auto", "ols"], ArrayLike] = None,
 ) -> Identification: ...
 def excitation(
     robot: Robot,
     period: float = 10.0,
     harmonics: int = 5,
-    seed: int = 0,
+    seed: Optional[int] = None,
     friction: bool = True,
     max_velocity: Union[None, float, ArrayLike] = None,
     max_acceleration: Union[None, float, ArrayLike] = None,
