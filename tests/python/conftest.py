@@ -1,5 +1,7 @@
 """Shared fixtures of the Python tests of scara."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -63,3 +65,27 @@ def assert_close(actual, expected, rtol=1e-9):
     assert actual.shape == expected.shape
     scale = max(1.0, float(np.max(np.abs(expected)))) if expected.size else 1.0
     np.testing.assert_allclose(actual, expected, rtol=rtol, atol=rtol * scale)
+
+
+# Under CI (scripts/test sets SCARA_CI=yes when CI=true) nothing may be
+# skipped: a peer that is missing or does not import, or a fixture the loader
+# refuses, fails the run instead of passing it unchecked.
+UNDER_CI = os.environ.get("SCARA_CI") == "yes"
+
+
+def _fail_a_skip(report):
+    if UNDER_CI and report.skipped and not hasattr(report, "wasxfail"):
+        report.outcome = "failed"
+        report.longrepr = f"skipped under CI, where every test must run: {report.longrepr}"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    _fail_a_skip(outcome.get_result())
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_make_collect_report(collector):
+    outcome = yield
+    _fail_a_skip(outcome.get_result())

@@ -463,8 +463,9 @@ impl Error {
 }
 
 impl Quantity {
-    /// Whether the quantity is a joint state, a torque or a computed result,
-    /// rather than a parameter of the model or of a run.
+    /// Whether the quantity is a joint state, a torque or a computed result
+    /// (an output, such as a regressor), rather than a parameter of the model
+    /// or of a run.
     pub const fn is_state_or_result(self) -> bool {
         matches!(
             self,
@@ -478,6 +479,7 @@ impl Quantity {
                 | Quantity::CoriolisMatrix
                 | Quantity::Pose
                 | Quantity::Jacobian
+                | Quantity::Output
         )
     }
 }

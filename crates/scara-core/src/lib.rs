@@ -56,6 +56,7 @@
 //! the default, the crate builds for bare-metal targets such as
 //! `thumbv7em-none-eabihf`.
 #![no_std]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![warn(missing_docs)]
 #![warn(clippy::std_instead_of_core, clippy::alloc_instead_of_core)]
 
@@ -122,3 +123,8 @@ pub use rnea::rnea;
 #[cfg(feature = "std")]
 pub use rnea::{rnea_batch_into, BatchWorkspace};
 pub use rnea::{rnea_into, rnea_with_wrenches_into, Wrenches};
+
+/// The README's examples, run as doctests so that they cannot rot.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

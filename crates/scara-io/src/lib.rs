@@ -89,3 +89,8 @@ pub use states::{StateBatch, StateReader};
 pub use summary::{JointSummary, RunSummary};
 pub use torque::{TorqueRun, TorqueSpec};
 pub use write::{to_toml, to_urdf};
+
+/// The README's examples, run as doctests so that they cannot rot.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

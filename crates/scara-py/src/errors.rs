@@ -292,7 +292,10 @@ pub fn core_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> Py
 pub fn input_error(py: Python<'_>, err: &CoreError, joint_names: &[String]) -> PyErr {
     // A number the caller gave that is not finite is the caller's too,
     // wherever the core would file it.
-    let given = err.category() == Category::Model || matches!(err, CoreError::NonFinite { .. });
+    // A model that fails along the run (a mass matrix gone singular) stays
+    // the robot's fault.
+    let given = matches!(err, CoreError::NonFinite { .. } | CoreError::Negative { .. })
+        || (err.category() == Category::Model && !matches!(err, CoreError::SingularMassMatrix { .. }));
     match err.quantity() {
         Some(quantity) if given => motion_error(py, quantity.name(), scara_io::core_error_message(err, joint_names)),
         _ => core_error(py, err, joint_names),

@@ -449,7 +449,7 @@ fn run_identify(
     let category = py.get_type::<PyUserWarning>();
     for warning in fit.warnings(&base, &standard) {
         let message = std::ffi::CString::new(warning.replace('\0', " ")).unwrap_or_default();
-        PyErr::warn(py, &category, &message, 2)?;
+        PyErr::warn(py, &category, &message, 1)?;
     }
     Ok(PyIdentification { model, base: Arc::new(base), fit })
 }

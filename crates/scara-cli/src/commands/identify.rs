@@ -157,11 +157,15 @@ pub fn run(args: &IdentifyArgs, to: Option<&Path>, format: OutputFormat) -> Resu
     let (report, robot_toml) = identify(args, written).map_err(|f| (f, None))?;
     match to {
         None => emit(Ok(report), format),
-        Some(_) => {
-            // The robot file is the data output; the report goes to stdout beside it.
+        Some(to) => {
+            // The robot file is the data output; the report goes beside it, to
+            // standard error where the robot file takes standard output.
             let shown = emit(Ok(report), format)?;
-            let mut stdout = std::io::stdout().lock();
-            let _ = stdout.write_all(shown.stdout.as_bytes());
+            if to == Path::new("-") {
+                let _ = std::io::stderr().lock().write_all(shown.stdout.as_bytes());
+            } else {
+                let _ = std::io::stdout().lock().write_all(shown.stdout.as_bytes());
+            }
             Ok(Output::new(robot_toml, shown.warnings, shown.notes))
         }
     }

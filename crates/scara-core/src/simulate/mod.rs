@@ -49,11 +49,11 @@ impl TimeGrid {
         if !(duration >= 0.0 && duration.is_finite()) {
             return Err(Error::NotPositive { quantity: Quantity::Time, value: duration });
         }
-        // The quotient's rounding is a few ulps: a relative 1e-10 tells it from
-        // a step that does not fit.
+        // The quotient's rounding is a few ulps of it: within them the last
+        // step fits; beyond them it would pass the duration.
         let ratio = duration / dt;
         let below = libm::floor(ratio);
-        let steps = if below + 1.0 - ratio <= 1e-10 * ratio.max(1.0) { below + 1.0 } else { below };
+        let steps = if below + 1.0 - ratio <= 8.0 * f64::EPSILON * ratio.max(1.0) { below + 1.0 } else { below };
         if steps + 1.0 > Self::MAX_SAMPLES as f64 {
             return Err(Error::TooManySamples { samples: steps + 1.0, limit: Self::MAX_SAMPLES });
         }
