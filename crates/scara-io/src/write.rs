@@ -165,7 +165,8 @@ fn triple(v: [f64; 3]) -> String {
     format!("{} {} {}", clean(v[0]), clean(v[1]), clean(v[2]))
 }
 
-/// A number as written: no "-0", and exact zeros for rounding dust far below the other entries.
+/// A number as URDF is written: no "-0", and exact zeros for rounding dust
+/// far below the other entries.
 fn clean(x: f64) -> f64 {
     if x.abs() < 1e-15 {
         0.0
@@ -403,8 +404,10 @@ fn toml_string(s: &str) -> String {
     out
 }
 
+/// Numbers as a TOML list, every digit kept (`-0` written as `0`), so that
+/// the file loads back as the very numbers written.
 fn toml_list(v: &[f64]) -> String {
-    let items: Vec<String> = v.iter().map(|x| format!("{:?}", clean(*x))).collect();
+    let items: Vec<String> = v.iter().map(|x| format!("{:?}", x + 0.0)).collect();
     format!("[{}]", items.join(", "))
 }
 
@@ -556,14 +559,9 @@ fn joint_parameters(out: &mut String, j: &TreeJoint, joint: &Joint) {
     }
 }
 
-/// Numbers as a TOML list, every digit kept.
-fn exact_list(v: &[f64]) -> String {
-    format!("[{}]", v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))
-}
-
 /// Rows of `dof` numbers as a TOML list of lists.
 fn exact_rows(v: &[f64], dof: usize) -> String {
-    let rows: Vec<String> = v.chunks(dof.max(1)).map(exact_list).collect();
+    let rows: Vec<String> = v.chunks(dof.max(1)).map(toml_list).collect();
     format!("[{}]", rows.join(", "))
 }
 
@@ -577,12 +575,12 @@ fn toml_motion(out: &mut String, motion: &LoadedMotion) {
     match spec.numbers() {
         MotionNumbers::ConstantAcceleration { q0, qd0, qdd } => {
             let _ = writeln!(table, "type = \"constant-acceleration\"");
-            let _ = writeln!(table, "q0 = {}\nqd0 = {}\nqdd = {}", exact_list(q0), exact_list(qd0), exact_list(qdd));
+            let _ = writeln!(table, "q0 = {}\nqd0 = {}\nqdd = {}", toml_list(q0), toml_list(qd0), toml_list(qdd));
         }
         MotionNumbers::Waypoints { interpolation, times, q, qd, qdd } => {
             let quintic = interpolation == Interpolation::Quintic;
             let _ = writeln!(table, "type = \"{}\"", if quintic { "quintic" } else { "cubic" });
-            let _ = writeln!(table, "times = {}", exact_list(times));
+            let _ = writeln!(table, "times = {}", toml_list(times));
             let _ = writeln!(table, "q = {}\nqd = {}", exact_rows(q, dof), exact_rows(qd, dof));
             if quintic {
                 let _ = writeln!(table, "qdd = {}", exact_rows(qdd, dof));
@@ -674,7 +672,11 @@ mod tests {
                           com = [-0.35, 0, 0.01]\n[[joints]]\nname = \"b\"\ntype = \"prismatic\"\ntheta = 33.3\n\
                           d = 0.2\nalpha = 45\nmass = 0.5\ncom = [0, 0.1, 0]\n[[joints]]\nname = \"c\"\nalpha = 180\n\
                           a = 0.25\nmass = 0.25\n";
+            // Numbers far below 1e-15 are numbers still, not rounding dust to drop.
+            let tiny = "name = \"tiny\"\n[[joints]]\na = 1\nmass = 1\ncom = [1e-16, 0, 3e-300]\n\
+                        inertia = [1e-3, 1e-3, 1e-3, 1e-17, 0, 0]\nlimits = [-1e-16, 1]\ncoulomb = [1e-16, -0.5]\n";
             for (text, convention) in [
+                (tiny, "dh"),
                 (include_str!("../../../examples/puma560.toml"), "dh"),
                 (include_str!("../../../examples/arm_mdh.toml"), "mdh"),
                 (include_str!("../../../examples/scara.toml"), "dh"),
