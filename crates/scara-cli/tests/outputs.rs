@@ -124,20 +124,28 @@ fn a_read_only_file_is_not_replaced_whoever_runs_the_command() {
     assert_ne!(std::fs::read_to_string(&target).unwrap(), "previous\n");
 }
 
-/// The binary as a user who is not root (nobody), where the tests run as root.
-fn as_user() -> Command {
+/// The binary as a user who is not root (nobody), where the tests run as
+/// root: a copy of it in `dir`, a folder of the system's temporary folder,
+/// so that nobody reaches it wherever the checkout lies (a home folder of
+/// mode 0700, say).
+fn as_user(dir: &Path) -> Command {
     use std::os::unix::process::CommandExt;
-    let mut command = bin();
-    if unsafe { libc::geteuid() } == 0 {
-        command.uid(65534).gid(65534);
+    if unsafe { libc::geteuid() } != 0 {
+        return bin();
     }
+    let copy = dir.join("scara-cli");
+    std::fs::copy(env!("CARGO_BIN_EXE_scara-cli"), &copy).expect("a copy of the binary");
+    let mut command = Command::new(copy);
+    command.uid(65534).gid(65534);
     command
 }
 
 #[test]
 fn a_writable_file_in_a_read_only_folder_is_refused_naming_the_folder() {
     use std::os::unix::fs::PermissionsExt;
-    let dir = fresh_dir("read-only-folder");
+    let dir = std::env::temp_dir().join(format!("scara-cli-read-only-folder-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a fresh folder");
     std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o755)).expect("chmod");
     let folder = dir.join("shut");
     std::fs::create_dir(&folder).expect("a folder");
@@ -145,13 +153,16 @@ fn a_writable_file_in_a_read_only_folder_is_refused_naming_the_folder() {
     std::fs::write(&target, "previous\n").expect("a file");
     std::fs::set_permissions(&target, std::fs::Permissions::from_mode(0o666)).expect("chmod");
     std::fs::set_permissions(&folder, std::fs::Permissions::from_mode(0o555)).expect("chmod");
-    let robot = example("scara.toml");
-    let o = as_user().args(["info", s(&robot), "-o", s(&target)]).output().expect("runs");
+    let robot = dir.join("scara.toml");
+    std::fs::copy(example("scara.toml"), &robot).expect("the robot");
+    std::fs::set_permissions(&robot, std::fs::Permissions::from_mode(0o644)).expect("chmod");
+    let o = as_user(&dir).args(["info", s(&robot), "-o", s(&target)]).output().expect("runs");
     std::fs::set_permissions(&folder, std::fs::Permissions::from_mode(0o755)).expect("chmod");
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     let message = stderr(&o);
     assert!(message.contains(&format!("in the folder {}:", s(&folder))), "{message}");
     assert_eq!(std::fs::read_to_string(&target).unwrap(), "previous\n");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
