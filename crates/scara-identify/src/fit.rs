@@ -94,38 +94,17 @@ fn accumulate<const N: usize>(
     robot: &Robot<N>,
     base: &BaseParameters,
     data: &Data<'_>,
-    samples: usize,
     joint_names: &[String],
 ) -> Result<Normal> {
     let (dof, b) = (robot.dof(), base.len());
-    let mut ws = Workspace::new();
-    let mut full = DMatrix::zeros(dof, base.standard);
-    let mut one = vec![0.0; dof * b];
     let mut normal = Normal { a: vec![DMatrix::zeros(b, b); dof], g: vec![DVector::zeros(b); dof], tt: vec![0.0; dof] };
     // Per joint, a block of b × samples (the regressor's rows as columns,
     // contiguous) and its torques; Aⱼ += Wⱼ Wⱼᵀ by a matrix product.
     let mut blocks = vec![DMatrix::zeros(b, BLOCK); dof];
     let mut torques = vec![DVector::zeros(BLOCK); dof];
-    let mut first = 0;
-    #[allow(clippy::needless_range_loop)]
-    while first < samples {
-        let n = BLOCK.min(samples - first);
-        for k in 0..n {
-            check()?;
-            let at = (first + k) * dof..(first + k + 1) * dof;
-            let (q, qd, qdd) = (&data.q[at.clone()], &data.qd[at.clone()], &data.qdd[at.clone()]);
-            base.regressor_into(robot, &mut ws, q, qd, qdd, &mut full, &mut one)?;
-            // Finite data whose products overflow (q̇ of 10¹⁶⁰) would make the fit NaN, and be
-            // reported as unexciting data.
-            if let Some(at) = one.iter().position(|v| !v.is_finite()) {
-                let joint = joint_name(joint_names, at / b);
-                return Err(IdentifyError::NonFinite { what: OVERFLOW, sample: first + k, joint, value: one[at] });
-            }
-            for j in 0..dof {
-                blocks[j].column_mut(k).copy_from_slice(&one[j * b..(j + 1) * b]);
-                torques[j][k] = data.tau[at.start + j];
-            }
-        }
+    // The block's first sample and how many it holds.
+    let (mut first, mut n) = (0, 0);
+    let add_block = |normal: &mut Normal, blocks: &[DMatrix<f64>], torques: &[DVector<f64>], first, n| {
         for j in 0..dof {
             let (w, t) = (blocks[j].columns(0, n), torques[j].rows(0, n));
             let wt = w.transpose();
@@ -138,7 +117,22 @@ fn accumulate<const N: usize>(
                 return Err(IdentifyError::NonFinite { what, sample: first, joint, value });
             }
         }
-        first += n;
+        Ok(())
+    };
+    each_sample(robot, base, [data.q, data.qd, data.qdd], joint_names, |k, w| {
+        for j in 0..dof {
+            blocks[j].column_mut(n).copy_from_slice(&w[j * b..(j + 1) * b]);
+            torques[j][n] = data.tau[k * dof + j];
+        }
+        n += 1;
+        if n == BLOCK {
+            add_block(&mut normal, &blocks, &torques, first, n)?;
+            (first, n) = (k + 1, 0);
+        }
+        Ok(())
+    })?;
+    if n > 0 {
+        add_block(&mut normal, &blocks, &torques, first, n)?;
     }
     Ok(normal)
 }
@@ -230,10 +224,11 @@ fn squares_along<const N: usize>(
     data: &Data<'_>,
     weights: &[f64],
     directions: &[DVector<f64>],
+    joint_names: &[String],
 ) -> Result<Vec<f64>> {
     let b = base.len();
     let mut sums = vec![0.0; directions.len()];
-    each_sample(robot, base, [data.q, data.qd, data.qdd], &[], |_, w| {
+    each_sample(robot, base, [data.q, data.qd, data.qdd], joint_names, |_, w| {
         for (j, weight) in weights.iter().enumerate() {
             let row = &w[j * b..(j + 1) * b];
             for (sum, d) in sums.iter_mut().zip(directions) {
@@ -241,19 +236,21 @@ fn squares_along<const N: usize>(
                 *sum += weight * along * along;
             }
         }
+        Ok(())
     })?;
     Ok(sums)
 }
 
 /// Calls `f(k, W)` with the base regressor W (dof × b, row-major) of each
 /// sample k of a motion (row-major q, q̇, q̈), polling the interrupt hook;
-/// a regressor that overflows is an error naming the sample and joint.
+/// a regressor that overflows is an error naming the sample and joint, and
+/// an error of `f` stops the pass.
 fn each_sample<const N: usize>(
     robot: &Robot<N>,
     base: &BaseParameters,
     [q, qd, qdd]: [&[f64]; 3],
     joint_names: &[String],
-    mut f: impl FnMut(usize, &[f64]),
+    mut f: impl FnMut(usize, &[f64]) -> Result<()>,
 ) -> Result<()> {
     let (dof, b) = (robot.dof(), base.len());
     let mut ws = Workspace::new();
@@ -267,7 +264,7 @@ fn each_sample<const N: usize>(
             let joint = joint_name(joint_names, at / b.max(1));
             return Err(IdentifyError::NonFinite { what: OVERFLOW, sample: k, joint, value: one[at] });
         }
-        f(k, &one);
+        f(k, &one)?;
     }
     Ok(())
 }
@@ -420,9 +417,9 @@ pub fn identify<const N: usize>(
         Weights::Given(w) => Some(given_weights(w, dof, joint_names)?),
         _ => None,
     };
-    let normal = accumulate(robot, base, data, samples, joint_names)?;
+    let normal = accumulate(robot, base, data, joint_names)?;
     let ones = vec![1.0; dof];
-    let measure = |w: &[f64], directions: &[DVector<f64>]| squares_along(robot, base, data, w, directions);
+    let measure = |w: &[f64], directions: &[DVector<f64>]| squares_along(robot, base, data, w, directions, joint_names);
     let mut solution = solve(&normal, &ones, &base.names, &mut |d| measure(&ones, d))?;
     let mut rss = residuals(&normal, &solution.beta);
     let free = (samples * dof - b) as f64;
@@ -502,6 +499,7 @@ fn predicted<const N: usize>(
         for (j, t) in tau[k * dof..(k + 1) * dof].iter_mut().enumerate() {
             *t = (0..b).map(|c| w[j * b + c] * estimates[c]).sum();
         }
+        Ok(())
     })?;
     Ok(tau)
 }
