@@ -7,9 +7,9 @@
 //! ```
 //!
 //! Nothing here needs a heap: run as above, scara-core is built with its
-//! default features, which have no allocator API at all, and the `_into` calls write
-//! into the caller's arrays (`tests/no_allocation.rs` counts their
-//! allocations: none). The same code runs on a microcontroller; the
+//! default features, which have no allocator API at all, and the `_into`
+//! calls write into the caller's arrays (`tests/no_allocation.rs` counts
+//! their allocations: none). The same code runs on a microcontroller; the
 //! firmware in `tests/firmware` does it on an emulated Cortex-M4F.
 use core::f64::consts::FRAC_PI_2;
 
