@@ -17,6 +17,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # draw to a file, with or without a display
 
+import matplotlib.pyplot as plt
 import numpy as np
 
 import scara
@@ -89,9 +90,10 @@ def main():
     np.testing.assert_allclose(added, -arm.jacobian(q0).T @ wrench, atol=1e-9 * max(1.0, abs(added).max()))
     print(f"payload's holding torques at the start: {np.array2string(added, precision=3)} (= −Jᵀw, N·m or N)")
 
-    ax = scara.plot.plot_torques(run)
+    figure, ax = plt.subplots(figsize=(8, 4.5))
+    scara.plot.plot_torques(run, ax, title=f"{held.name} carrying {args.payload} kg: pick and place")
     try:
-        ax.figure.savefig(args.plot, dpi=120, bbox_inches="tight")
+        figure.savefig(args.plot, dpi=120, bbox_inches="tight")
     except (OSError, ValueError) as err:  # a missing folder, an unknown extension
         parser.error(f"cannot write the plot: {err}")
     print(f"torques plotted to {args.plot}")
