@@ -86,7 +86,8 @@ def main():
     weight = args.payload * arm.gravity
     lever = pose[:3, :3] @ np.array(com)
     wrench = np.concatenate([weight, np.cross(lever, weight)])
-    added = held.rnea(q0, np.zeros(arm.dof), np.zeros(arm.dof)) - arm.rnea(q0, np.zeros(arm.dof), np.zeros(arm.dof))
+    rest = np.zeros(arm.dof)
+    added = held.rnea(q0, rest, rest) - arm.rnea(q0, rest, rest)
     np.testing.assert_allclose(added, -arm.jacobian(q0).T @ wrench, atol=1e-9 * max(1.0, abs(added).max()))
     print(f"payload's holding torques at the start: {np.array2string(added, precision=3)} (= −Jᵀw, N·m or N)")
 
