@@ -4,4 +4,4 @@
 use libfuzzer_sys::fuzz_target;
 use scara_fuzz::{invariants, run};
 
-fuzz_target!(|data: &[u8]| run(data, |text| invariants::motion(text, true, &scara_io::builtin::seed_scara())));
+fuzz_target!(|data: &[u8]| run(data, |text| invariants::motion(text, true, &scara_run::builtin::seed_scara())));

@@ -5,6 +5,6 @@ use libfuzzer_sys::fuzz_target;
 use scara_fuzz::{invariants, run};
 
 fuzz_target!(|data: &[u8]| run(data, |text| {
-    invariants::motion(text, false, &scara_io::builtin::seed_scara())?;
-    invariants::motion(text, false, &scara_io::builtin::puma560())
+    invariants::motion(text, false, &scara_run::builtin::seed_scara())?;
+    invariants::motion(text, false, &scara_run::builtin::puma560())
 }));

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 
 use clap::{ArgGroup, Args, Parser, Subcommand};
 use scara_core::simulate::{Integrator, TimeGrid};
-use scara_io::TorqueSpec;
+use scara_run::TorqueSpec;
 
 use crate::plot::Layout;
 use crate::render::OutputFormat;

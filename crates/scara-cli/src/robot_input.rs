@@ -104,7 +104,7 @@ pub fn load_or_seed(path: Option<&Path>) -> Result<LoadedRobot, Failure> {
                     escape_controls(tool)
                 )));
             }
-            with_payload(scara_io::builtin::seed_scara(), payload)
+            with_payload(scara_run::builtin::seed_scara(), payload)
         }
     }
 }

@@ -180,8 +180,8 @@ mod tests {
     use scara_core::motion::Interpolation;
 
     use super::*;
-    use crate::builtin::seed_scara;
     use crate::motion_spec::MotionSpec;
+    use crate::robot::tests::seed as seed_scara;
 
     #[test]
     fn a_csv_of_samples_is_the_motion_of_its_numbers_fitted_once() {

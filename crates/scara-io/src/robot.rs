@@ -322,35 +322,10 @@ pub fn joint_type_name(kind: JointType) -> &'static str {
     }
 }
 
-/// The capacity robots of up to this many joints are computed in: their
-/// scratch is a sixteenth of the loader's.
-pub const SMALL_CAPACITY: usize = 8;
-
-/// A computation that runs on a robot of any capacity, for
-/// [`on_fitting_capacity`].
-pub trait OnRobot {
-    /// What it returns.
-    type Output;
-    /// Runs it on `robot`.
-    fn run<const N: usize>(self, robot: &scara_core::Robot<N>) -> Self::Output;
-}
-
-/// Runs `job` on the robot in the smallest model that holds it: a model of
-/// [`SMALL_CAPACITY`] for a small robot, the loaded model otherwise. Every
-/// front end picks the capacity here, so that each runs a robot alike.
-///
-/// # Errors
-/// What [`to_capacity`] returns (never, for a valid robot).
-pub fn on_fitting_capacity<J: OnRobot>(robot: &AnyRobot, job: J) -> scara_core::Result<J::Output> {
-    if robot.dof() <= SMALL_CAPACITY {
-        Ok(job.run(&to_capacity::<CAPACITY, SMALL_CAPACITY>(robot)?))
-    } else {
-        Ok(job.run(robot))
-    }
-}
-
-/// The same robot in a model of capacity `N` (a small robot runs in a small
-/// scratch): the same joints, gravity, base, tool and payload.
+/// The same robot in a model of capacity `N`: the same joints, gravity,
+/// base, tool and payload. A loaded robot has the loader's [`CAPACITY`];
+/// a program that holds robots of its own size (firmware, a small scratch)
+/// takes it in its own.
 ///
 /// # Errors
 /// [`scara_core::Error::TooManyJoints`] when the robot has more than `N` joints.
@@ -362,4 +337,16 @@ pub fn to_capacity<const M: usize, const N: usize>(
         .with_base(robot.base())?
         .with_tool_on(robot.tool_parent(), robot.tool())?
         .with_payload(robot.payload())
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// The seed's 3-axis SCARA, joints `j1`, `j2`, `j3`, as the modules'
+    /// tests read files for it.
+    pub(crate) fn seed() -> LoadedRobot {
+        let names = ["j1", "j2", "j3"].map(String::from).to_vec();
+        LoadedRobot::new(scara_core::robots::seed_scara(), "seed-scara".into(), names, SourceFormat::Toml)
+    }
 }

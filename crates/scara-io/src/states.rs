@@ -9,7 +9,9 @@
 //! and `#` comments skipped; see the crate's CSV reader).
 //!
 //! ```
-//! let seed = scara_io::builtin::seed_scara();
+//! use std::path::Path;
+//! // The seed's SCARA, joints j1, j2 and j3.
+//! let seed = scara_io::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scara.toml")))?;
 //! let csv = "t,q_j1,q_j2,q_j3,qd_j1,qd_j2,qd_j3,qdd_j1,qdd_j2,qdd_j3\n0,0,0,0,0,0,0,1,1,1\n";
 //! let mut reader = scara_io::StateReader::new(csv.as_bytes(), "states.csv", &seed)?;
 //! let mut batch = scara_io::StateBatch::default();
@@ -123,7 +125,7 @@ mod tests {
     use super::*;
 
     fn read(csv: &str) -> Result<Vec<StateBatch>> {
-        let seed = crate::builtin::seed_scara();
+        let seed = crate::robot::tests::seed();
         let mut reader = StateReader::new(csv.as_bytes(), "s.csv", &seed)?;
         let mut chunks = Vec::new();
         loop {

@@ -606,7 +606,6 @@ fn toml_motion(out: &mut String, motion: &LoadedMotion) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::builtin::puma560;
     use crate::load::load_str;
     use crate::robot::AnyRobot;
 
@@ -616,7 +615,7 @@ mod tests {
     }
 
     fn hostile() -> LoadedRobot {
-        let mut robot = puma560();
+        let mut robot = LoadedRobot::new(scara_core::robots::puma560(), String::new(), Vec::new(), SourceFormat::Toml);
         robot.name = "r\u{7}obot <&> \"x\"\n".into();
         robot.joint_names =
             ["a<b&\"c'>", "tab\there", "\u{1b}[2J", "base", "tool", "tab_here"].map(String::from).to_vec();

@@ -14,12 +14,12 @@ mod common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::mpsc;
+use std::sync::{mpsc, OnceLock};
 use std::time::{Duration, Instant};
 
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use scara_io::{builtin, SourceFormat};
+use scara_io::{LoadedRobot, SourceFormat};
 
 use common::invariants;
 
@@ -476,13 +476,25 @@ fn check_urdf(text: &str) -> Result<(), String> {
     invariants::robot(text, SourceFormat::Urdf)
 }
 
+/// The robots motion files are read for, loaded once: the examples' 3-axis
+/// SCARA (a prismatic joint among revolute ones) and Puma 560 (six joints).
+fn scara() -> &'static LoadedRobot {
+    static ROBOT: OnceLock<LoadedRobot> = OnceLock::new();
+    ROBOT.get_or_init(|| scara_io::load(&repo().join("examples/scara.toml")).expect("the example loads"))
+}
+
+fn puma() -> &'static LoadedRobot {
+    static ROBOT: OnceLock<LoadedRobot> = OnceLock::new();
+    ROBOT.get_or_init(|| scara_io::load(&repo().join("examples/puma560.toml")).expect("the example loads"))
+}
+
 fn check_motion_toml(text: &str) -> Result<(), String> {
-    invariants::motion(text, false, &builtin::seed_scara())?;
-    invariants::motion(text, false, &builtin::puma560())
+    invariants::motion(text, false, scara())?;
+    invariants::motion(text, false, puma())
 }
 
 fn check_motion_csv(text: &str) -> Result<(), String> {
-    invariants::motion(text, true, &builtin::seed_scara())
+    invariants::motion(text, true, scara())
 }
 
 #[test]

@@ -5,7 +5,8 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use scara_core::{JointType, Limits, Quantity};
-use scara_io::{LoadedRobot, RunSummary};
+use scara_io::LoadedRobot;
+use scara_run::{JointSummary, RunSummary};
 
 use crate::model::joint_types;
 use crate::pickle::not_pickled;
@@ -289,10 +290,10 @@ pub struct Summary {
 
 impl Summary {
     fn new(py: Python<'_>, s: &RunSummary, joint_types: &[&'static str]) -> Self {
-        let floats = |f: &dyn Fn(&scara_io::JointSummary) -> f64| {
+        let floats = |f: &dyn Fn(&JointSummary) -> f64| {
             Array1::from_iter(s.joints.iter().map(f)).into_pyarray(py).into_any().unbind()
         };
-        let flags = |f: &dyn Fn(&scara_io::JointSummary) -> bool| {
+        let flags = |f: &dyn Fn(&JointSummary) -> bool| {
             Array1::from_iter(s.joints.iter().map(f)).into_pyarray(py).into_any().unbind()
         };
         let nan = |x: Option<f64>| x.unwrap_or(f64::NAN);

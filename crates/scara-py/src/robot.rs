@@ -99,7 +99,7 @@ impl PyRobot {
     /// the seed's constant acceleration from it (run for 0.25 s).
     #[staticmethod]
     fn seed_scara() -> Self {
-        PyRobot::new(scara_io::builtin::seed_scara())
+        PyRobot::new(scara_run::builtin::seed_scara())
     }
 
     /// Loads a robot from a TOML robot file (the format of scara's CLI: DH,
@@ -198,7 +198,7 @@ impl PyRobot {
     /// ``examples/puma560.toml``.
     #[staticmethod]
     fn puma560(py: Python<'_>) -> PyResult<Self> {
-        let loaded = scara_io::builtin::puma560();
+        let loaded = scara_run::builtin::puma560();
         warn(py, &loaded)?;
         Ok(PyRobot::new(loaded))
     }

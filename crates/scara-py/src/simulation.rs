@@ -9,7 +9,8 @@ use std::sync::{Mutex, PoisonError};
 use pyo3::prelude::*;
 use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid, TorqueInput};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult, Workspace};
-use scara_io::{quote, short_number, LoadedRobot, MotionSpec, TorqueSpec};
+use scara_io::{quote, short_number, LoadedRobot, MotionSpec};
+use scara_run::TorqueSpec;
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, joint_count_error, motion_error};
@@ -358,7 +359,7 @@ fn torque_arg(py: Python<'_>, torque: Option<&Bound<'_, PyAny>>, dof: usize) -> 
 
 /// The integrator `name`; rtol and atol (of "dopri" only) default to the core's.
 fn integrator_arg(py: Python<'_>, name: &str, rtol: Option<f64>, atol: Option<f64>) -> PyResult<Integrator> {
-    scara_io::integrator(name, rtol, atol).map_err(|e| motion_error(py, e.quantity(), e.to_string()))
+    scara_run::integrator(name, rtol, atol).map_err(|e| motion_error(py, e.quantity(), e.to_string()))
 }
 
 fn joint_vector(py: Python<'_>, ob: &Bound<'_, PyAny>, name: &str, dof: usize) -> PyResult<Vec<f64>> {

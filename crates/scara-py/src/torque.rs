@@ -1,12 +1,13 @@
 //! Torque inputs of `Robot.simulate` as Python objects: thin wrappers over
-//! scara-io's one description of a torque input, `TorqueSpec` (checked when
+//! scara-run's one description of a torque input, `TorqueSpec` (checked when
 //! made), which the CLI uses too.
 
 use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use scara_io::{AnyRobot, LoadedRobot, MotionSpec, SourceFormat, TorqueSpec};
+use scara_io::{AnyRobot, LoadedRobot, MotionSpec, SourceFormat};
+use scara_run::TorqueSpec;
 
 use crate::errors::{input_error, joint_count_error, made};
 use crate::motion::{motion_arg, Motion};

@@ -13,10 +13,9 @@ use scara_core::simulate::{
     forward_by, prescribed_with, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput,
 };
 use scara_core::{Friction, JointType, Limits, Quantity, Robot, Workspace};
-use scara_io::builtin::SEED_DURATION;
-use scara_io::{
-    on_fitting_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, OnRobot, RunSummary, TorqueSpec,
-};
+use scara_io::{JointState, LoadedMotion, LoadedRobot, MotionSpec};
+use scara_run::builtin::SEED_DURATION;
+use scara_run::{on_fitting_capacity, OnRobot, RunSummary, TorqueSpec};
 
 use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;
@@ -361,7 +360,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
             ));
         }
         let name = integrator_name(args.integrator.unwrap_or(IntegratorName::Rk4));
-        let integrator = scara_io::integrator(name, args.rtol, args.atol)
+        let integrator = scara_run::integrator(name, args.rtol, args.atol)
             .map_err(|e| Failure::Usage(format!("--{}: {e}", e.quantity())))?;
         let initial = initial_state(&loaded, args, &view, &mut warnings)?;
         setup = Some((torque_input(args, &loaded, &motion.spec)?, integrator, initial));

@@ -1,11 +1,11 @@
 //! `scara-cli simulate --report`: what each joint's motor must deliver over
 //! a run (peak and RMS torque, peak speed and power) against the joint's
-//! limits, computed by [`scara_io::RunSummary`] and presented here.
+//! limits, computed by [`scara_run::RunSummary`] and presented here.
 
 use serde::Serialize;
 
 use scara_core::JointType;
-use scara_io::{JointSummary, RunSummary};
+use scara_run::{JointSummary, RunSummary};
 
 use crate::joints::effort_unit;
 use crate::render::{short, Cell, Report, Table, Text};

@@ -8,7 +8,8 @@ use std::io::{BufRead, Write};
 use std::path::Path;
 
 use scara_core::{rnea_batch_into, BatchWorkspace, Friction, Robot, Workspace};
-use scara_io::{on_fitting_capacity, LoadedRobot, OnRobot, StateBatch, StateReader};
+use scara_io::{LoadedRobot, StateBatch, StateReader};
+use scara_run::{on_fitting_capacity, OnRobot};
 
 use crate::args::{Method, TorquesArgs};
 use crate::destination::{reader_left, Destination};

@@ -4,7 +4,7 @@
 
 use scara_core::simulate::Integrator;
 
-use crate::error::{quote, short_number};
+use scara_io::{quote, short_number};
 
 /// The integrators' names: classical Runge-Kutta, semi-implicit Euler and
 /// adaptive Dormand-Prince 5(4).

@@ -9,8 +9,7 @@ use std::sync::Arc;
 use scara_core::simulate::{ComputedTorque, ConstantTorque, RecordedTorque, TorqueInput, ZeroTorque};
 use scara_core::{Error, Quantity, Result, Robot, Workspace};
 
-use crate::motion_spec::{MotionSpec, MotionView};
-use crate::robot::{to_capacity, AnyRobot};
+use scara_io::{to_capacity, AnyRobot, MotionSpec, MotionView};
 
 /// The torques and forces applied in a forward run, valid by construction.
 #[derive(Clone, Debug, PartialEq)]

@@ -7,7 +7,7 @@
 //! use scara_core::Limits;
 //! // Two samples of one joint: τ = 3 then −4 N·m at q̇ = 1 then 0.5 rad/s.
 //! let limits = [Limits { effort: Some(5.0), velocity: Some(0.8), position: None }];
-//! let s = scara_io::RunSummary::new(&["j1".to_string()], &limits, &[3.0, -4.0], &[1.0, 0.5]);
+//! let s = scara_run::RunSummary::new(&["j1".to_string()], &limits, &[3.0, -4.0], &[1.0, 0.5]);
 //! let j = &s.joints[0];
 //! assert_eq!((j.peak_effort, j.peak_velocity, j.peak_power), (4.0, 1.0, 3.0));
 //! assert_eq!(j.rms_effort, 12.5f64.sqrt());

@@ -4,8 +4,7 @@
 
 use scara_core::robots;
 
-use crate::motion_spec::{LoadedMotion, MotionSpec};
-use crate::robot::{JointState, LoadedRobot, SourceFormat};
+use scara_io::{JointState, LoadedMotion, LoadedRobot, MotionSpec, SourceFormat};
 
 /// The duration of the seed's prescribed motion, s.
 pub const SEED_DURATION: f64 = 0.25;
@@ -50,13 +49,12 @@ mod tests {
     use scara_core::{rnea_into, Friction, Workspace};
 
     use super::*;
-    use crate::load::load;
-    use crate::robot::{to_capacity, AnyRobot};
+    use scara_io::{load, to_capacity, AnyRobot, CAPACITY};
 
     #[test]
     fn the_seed_is_the_cores_robot_with_its_state_and_motion() {
         let seed = seed_scara();
-        assert_eq!(seed.robot, robots::seed_scara::<{ crate::robot::CAPACITY }>());
+        assert_eq!(seed.robot, robots::seed_scara::<{ CAPACITY }>());
         assert_eq!(
             (seed.name.as_str(), seed.joint_names.clone()),
             ("seed-scara", vec!["j1".into(), "j2".into(), "j3".into()])
@@ -81,7 +79,7 @@ mod tests {
     #[test]
     fn the_puma_is_the_cores_robot_named_as_its_example_file() {
         let puma = puma560();
-        assert_eq!(puma.robot, robots::puma560::<{ crate::robot::CAPACITY }>());
+        assert_eq!(puma.robot, robots::puma560::<{ CAPACITY }>());
         assert_eq!(puma.name, "puma560");
         assert!(puma.state.is_none() && puma.motion.is_none());
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/puma560.toml");
