@@ -20,6 +20,21 @@ use crate::{toml_robot, urdf};
 /// (missing, a directory, a device or a pipe, larger than
 /// [`MAX_FILE_BYTES`], not UTF-8 text, empty), and of
 /// the other kinds when its content is at fault.
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// // The seed's 3-axis SCARA: a DH table and a state, j3 the prismatic quill.
+/// let loaded = scara_io::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scara.toml")))?;
+/// assert_eq!((loaded.name.as_str(), loaded.robot.dof()), ("scara-3axis", 3));
+/// assert_eq!(loaded.joint_names, ["j1", "j2", "j3"]);
+/// assert_eq!(loaded.state.expect("the file's [state]").q, [0.0, 0.0, 0.5]);
+/// // A file that is not there is an error of kind Io, naming the path.
+/// let err = scara_io::load(Path::new("no/such/robot.urdf")).unwrap_err();
+/// assert_eq!(err.kind, scara_io::ErrorKind::Io);
+/// assert!(err.to_string().starts_with("no/such/robot.urdf"), "{err}");
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn load(path: &Path) -> Result<LoadedRobot> {
     load_as(path, SourceFormat::from_path(path))
 }
@@ -37,6 +52,22 @@ pub fn load_as(path: &Path, format: SourceFormat) -> Result<LoadedRobot> {
 /// # Errors
 /// See [`load`]; with `options.strict`, the first inertia that breaks the
 /// triangle inequality; a `tool` that names no frame of the robot.
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// use scara_io::{load_with, LoadOptions, SourceFormat};
+/// let gripper = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/gripper.urdf"));
+/// // The tool at the palm, a link welded to the forearm by a fixed joint.
+/// let palm = LoadOptions { tool: Some("palm".into()), ..LoadOptions::default() };
+/// let loaded = load_with(gripper, SourceFormat::Urdf, &palm)?;
+/// assert_eq!(loaded.robot.tool_parent(), loaded.joint_index("elbow").expect("a joint elbow"));
+/// // A tool that is no frame of the robot is refused, with the names that are.
+/// let wrist = LoadOptions { tool: Some("wrist".into()), ..LoadOptions::default() };
+/// let err = load_with(gripper, SourceFormat::Urdf, &wrist).unwrap_err();
+/// assert_eq!(err.quantity.as_deref(), Some("tool"));
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn load_with(path: &Path, format: SourceFormat, options: &LoadOptions) -> Result<LoadedRobot> {
     let text = read_text(path, "robot file", MAX_FILE_BYTES)?;
     load_str_with(&text, format, Some(path), options)
@@ -145,6 +176,24 @@ fn choose_tool(loaded: &mut LoadedRobot, name: &str) -> Result<()> {
 ///
 /// # Errors
 /// A [`LoadError`] with the file, line and column at fault.
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// let puma = scara_io::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/puma560.toml")))?;
+/// // A motion file holds the keys of a robot file's [motion] table.
+/// let dir = std::env::temp_dir().join(format!("scara-io-doc-motion-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).expect("a folder");
+/// let path = dir.join("wave.toml");
+/// let text = "type = \"quintic\"\nangles = \"deg\"\ntimes = [0, 2]\nq = [[0, 0, 0, 0, 0, 0], [90, 0, 0, 0, 0, 0]]\n";
+/// std::fs::write(&path, text).expect("written");
+/// let motion = scara_io::load_motion(&path, &puma)?;
+/// assert_eq!((motion.spec.kind_name(), motion.spec.end_time()), ("quintic", Some(2.0)));
+/// let (q, _, _) = motion.spec.sample_rows(&[2.0])?;
+/// assert!((q[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// # std::fs::remove_dir_all(&dir).ok();
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
     let csv = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv"));
     let text = read_text(path, "motion file", if csv { MAX_CSV_BYTES } else { MAX_FILE_BYTES })?;
@@ -158,6 +207,20 @@ pub fn load_motion(path: &Path, robot: &LoadedRobot) -> Result<LoadedMotion> {
 ///
 /// # Errors
 /// A [`LoadError`] with the line and column at fault.
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// let seed = scara_io::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scara.toml")))?;
+/// // Samples of the three joints, columns in the robot's order after t.
+/// let csv = "t,q1,q2,q3\n0,0,0,0.5\n0.1,0.1,0.05,0.5\n0.3,0.2,0.0,0.45\n";
+/// let motion = scara_io::load_motion_str(csv, true, &seed, None)?;
+/// assert_eq!((motion.spec.kind_name(), motion.spec.dof()), ("samples", 3));
+/// // Times that do not increase are refused at their line.
+/// let err = scara_io::load_motion_str("t,q1,q2,q3\n0,0,0,0\n0,1,1,1\n", true, &seed, None).unwrap_err();
+/// assert_eq!(err.line, Some(3), "{err}");
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn load_motion_str(text: &str, csv: bool, robot: &LoadedRobot, dir: Option<PathBuf>) -> Result<LoadedMotion> {
     let kinds: Vec<JointType> = robot.robot.joints().iter().map(|j| j.kind).collect();
     let cx = context(robot, &kinds, dir);

@@ -47,6 +47,28 @@ pub struct Recording {
 /// # Errors
 /// A [`LoadError`] naming the path, and where the content is at fault the
 /// line, column, joint and quantity.
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// let seed = scara_io::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scara.toml")))?;
+/// let dir = std::env::temp_dir().join(format!("scara-io-doc-recording-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).expect("a folder");
+/// let path = dir.join("run.csv");
+/// // Columns by name, in any order; q̇ and q̈ are optional.
+/// let csv = "t,tau_j1,tau_j2,tau_j3,q_j1,q_j2,q_j3\n0,1,2,3,0,0,0.5\n0.01,1.5,2.5,3.5,0.01,0,0.5\n";
+/// std::fs::write(&path, csv).expect("written");
+/// let recording = scara_io::read_recording(&path, &seed)?;
+/// assert_eq!(recording.t, [0.0, 0.01]);
+/// assert_eq!(recording.tau, [1.0, 2.0, 3.0, 1.5, 2.5, 3.5]);
+/// assert!(recording.qd.is_none());
+/// // A missing joint is named.
+/// std::fs::write(&path, "t,q_j1,q_j2,tau_j1,tau_j2,tau_j3\n0,0,0,0,0,0\n").expect("written");
+/// let err = scara_io::read_recording(&path, &seed).unwrap_err();
+/// assert_eq!(err.joint.as_deref(), Some("j3"), "{err}");
+/// # std::fs::remove_dir_all(&dir).ok();
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn read_recording(path: &Path, robot: &LoadedRobot) -> Result<Recording> {
     let text = read_text(path, "recording", MAX_RECORDING_BYTES)?;
     let mut csv = JointCsv::new(text.as_bytes(), Some(path), &robot.joint_names, RECORDING)?;

@@ -194,6 +194,20 @@ fn alias_text(aliases: &[Option<String>; 2]) -> String {
 }
 
 /// How a robot file is loaded.
+///
+/// ```
+/// use std::path::Path;
+/// use scara_io::{load_with, LoadOptions, SourceFormat};
+/// // The Puma 560's published inertias: two break the triangle inequality.
+/// let puma = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/puma560.toml"));
+/// let loaded = load_with(puma, SourceFormat::Toml, &LoadOptions::default())?;
+/// assert_eq!(loaded.physical_warnings.len(), 2, "{:?}", loaded.physical_warnings);
+/// // Strict loading refuses the first of them, at its line.
+/// let strict = LoadOptions { strict: true, ..LoadOptions::default() };
+/// let err = load_with(puma, SourceFormat::Toml, &strict).unwrap_err();
+/// assert!(err.line.is_some() && err.joint.is_some(), "{err}");
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct LoadOptions {
     /// Refuse inertias that break the triangle inequality instead of

@@ -220,6 +220,20 @@ const NO_LIMIT: f64 = 1e6;
 /// than the last or holding a payload becomes a fixed joint `tool` to a
 /// link `tool_link` (which the URDF reader takes as the tool). The header
 /// says who wrote the file (`writer`, e.g. `"scara-cli convert"`).
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// use scara_io::{load, load_str, to_urdf, SourceFormat};
+/// let seed = load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scara.toml")))?;
+/// let (urdf, warnings) = to_urdf(&seed, "my program");
+/// assert!(urdf.contains("<joint name=\"j3\" type=\"prismatic\">"), "{urdf}");
+/// // The file's joints have no limits: URDF needs them, and is told so.
+/// assert!(warnings.iter().any(|w| w.contains("1e6")), "{warnings:?}");
+/// let back = load_str(&urdf, SourceFormat::Urdf, None)?;
+/// assert_eq!((back.name, back.joint_names), (seed.name, seed.joint_names));
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let (joints, tool, renamed) = tree(loaded, true);
     let (base_link, links, tool_link) = link_names(&joints);
@@ -457,6 +471,19 @@ enum Placements {
 /// same link frames. Every other robot, trees among them, is written with
 /// `convention = "urdf"`: each joint's origin (xyz, rpy) and axis in its
 /// parent's link frame, link frames on the joints' axes.
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// use scara_io::{load, load_str, to_toml, SourceFormat};
+/// let arm = load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/arm_mdh.toml")))?;
+/// let text = to_toml(&arm, "my program");
+/// // A modified-DH robot is written as its DH table, and loads as the same robot.
+/// assert!(text.contains("convention = \"mdh\""), "{text}");
+/// let back = load_str(&text, SourceFormat::Toml, None)?;
+/// assert_eq!((&back.robot, &back.joint_names), (&arm.robot, &arm.joint_names));
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
     let robot = &loaded.robot;
     let placements = match dh_table(robot) {

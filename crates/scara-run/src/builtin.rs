@@ -12,6 +12,18 @@ pub const SEED_DURATION: f64 = 0.25;
 /// The seed's 3-axis SCARA, `seed-scara`, joints `j1`, `j2`, `j3`: its state
 /// is the seed's ([`robots::SEED_STATE`]), and its motion the constant
 /// acceleration from that state for [`SEED_DURATION`].
+///
+/// ```
+/// let seed = scara_run::builtin::seed_scara();
+/// assert_eq!((seed.name.as_str(), seed.robot.dof()), ("seed-scara", 3));
+/// let motion = seed.motion.expect("the seed's motion");
+/// assert_eq!(motion.duration, Some(scara_run::builtin::SEED_DURATION));
+/// // The motion starts at the seed's state.
+/// let (q, qd, _) = motion.spec.sample_rows(&[0.0])?;
+/// let state = seed.state.expect("the seed's state");
+/// assert_eq!((q, qd), (state.q, state.qd));
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn seed_scara() -> LoadedRobot {
     let state = JointState::from(robots::SEED_STATE);
     let spec = match MotionSpec::constant_acceleration(state.q.clone(), state.qd.clone(), state.qdd.clone()) {
@@ -30,6 +42,13 @@ pub fn seed_scara() -> LoadedRobot {
 /// `physical_warnings`), `puma560`, its joints named as
 /// `examples/puma560.toml` names them: `waist`, `shoulder`, `elbow`,
 /// `wrist_roll`, `wrist_bend`, `flange`. No state or motion.
+///
+/// ```
+/// let puma = scara_run::builtin::puma560();
+/// assert_eq!(puma.joint_names[1], "shoulder");
+/// assert_eq!(puma.physical_warnings.len(), 2, "{:?}", puma.physical_warnings);
+/// assert!(puma.physical_warnings[0].starts_with("built-in puma560: "));
+/// ```
 pub fn puma560() -> LoadedRobot {
     let names = ["waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "flange"].map(String::from).to_vec();
     let mut loaded = LoadedRobot::new(robots::puma560(), "puma560".into(), names, SourceFormat::Toml);

@@ -56,6 +56,17 @@ impl IntegratorError {
 /// # Errors
 /// An unknown name, tolerances given to a fixed-step integrator, or a
 /// tolerance that is not positive and finite.
+///
+/// ```
+/// use scara_core::simulate::Integrator;
+/// assert_eq!(scara_run::integrator("rk4", None, None), Ok(Integrator::Rk4));
+/// let adaptive = scara_run::integrator("dopri", Some(1e-9), None).unwrap();
+/// assert_eq!(adaptive, Integrator::DormandPrince { rtol: 1e-9, atol: Integrator::DEFAULT_ATOL });
+/// // One wording for every front end, naming the argument at fault.
+/// let err = scara_run::integrator("euler", Some(1e-9), None).unwrap_err();
+/// assert_eq!(err.quantity(), "integrator");
+/// assert!(err.to_string().contains("do not apply to \"euler\""), "{err}");
+/// ```
 pub fn integrator(name: &str, rtol: Option<f64>, atol: Option<f64>) -> Result<Integrator, IntegratorError> {
     let fixed = match name {
         "rk4" => Some(Integrator::Rk4),

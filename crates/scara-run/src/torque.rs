@@ -12,6 +12,19 @@ use scara_core::{Error, Quantity, Result, Robot, Workspace};
 use scara_io::{to_capacity, AnyRobot, MotionSpec, MotionView};
 
 /// The torques and forces applied in a forward run, valid by construction.
+///
+/// ```
+/// use scara_run::TorqueSpec;
+/// let held = TorqueSpec::constant(vec![1.0, -2.0, 0.5])?;
+/// assert_eq!((held.kind_name(), held.constant_torque()), ("constant", Some(&[1.0, -2.0, 0.5][..])));
+/// // A recorded series: two times of three joints, row by row.
+/// let recorded = TorqueSpec::recorded(3, vec![0.0, 0.1], vec![0.0; 6])?;
+/// assert_eq!(recorded.dof(), Some(3));
+/// // Times that do not increase make no input.
+/// let err = TorqueSpec::recorded(3, vec![0.1, 0.1], vec![0.0; 6]).unwrap_err();
+/// assert_eq!(err, scara_core::Error::TimesNotIncreasing { index: 1 });
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct TorqueSpec {
     kind: Kind,
