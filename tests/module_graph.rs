@@ -1,9 +1,11 @@
-//! The crates' modules form no import cycles: within each crate, no module
-//! uses an item of the crate root (lib.rs or main.rs, which declares every
-//! module), and no module uses, directly or through others, a module that
-//! uses it back. Read from the sources: every `crate::…` path outside
-//! comments and unit-test modules is an edge from the file's top-level module
-//! to the module it names, or to the root when it names an item defined or
+//! The crates and their modules form no import cycles. Between crates, each
+//! depends (dev-dependencies included) only on the crates below it in
+//! [`LAYERS`], read from the manifests. Within each crate, no module uses an
+//! item of the crate root (lib.rs or main.rs, which declares every module),
+//! and no module uses, directly or through others, a module that uses it
+//! back. Read from the sources: every `crate::…` path outside comments and
+//! unit-test modules is an edge from the file's top-level module to the
+//! module it names, or to the root when it names an item defined or
 //! re-exported there.
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -166,12 +168,56 @@ fn crates() -> Vec<String> {
     names
 }
 
+/// The workspace's crates, each above the ones it may depend on: the core;
+/// files and formats; what the front ends run, and identification; the
+/// front ends.
+const LAYERS: [&str; 6] = ["scara-core", "scara-io", "scara-run", "scara-identify", "scara-cli", "scara-py"];
+
+/// The workspace crates a manifest names in any of its dependency tables.
+fn workspace_dependencies(manifest: &str) -> BTreeSet<String> {
+    let mut found = BTreeSet::new();
+    let mut in_dependencies = false;
+    for line in manifest.lines().map(str::trim) {
+        if line.starts_with('[') {
+            in_dependencies = line.trim_matches(|c| c == '[' || c == ']').ends_with("dependencies");
+        } else if in_dependencies && line.starts_with("scara-") {
+            found.insert(identifier_with_dashes(line).to_string());
+        }
+    }
+    found
+}
+
+fn identifier_with_dashes(s: &str) -> &str {
+    let end = s.find(|c: char| !(c.is_alphanumeric() || c == '_' || c == '-')).unwrap_or(s.len());
+    &s[..end]
+}
+
 #[test]
 fn every_crate_is_read() {
     let found = crates();
-    for krate in ["scara-cli", "scara-core", "scara-identify", "scara-io", "scara-py"] {
+    for krate in LAYERS {
         assert!(found.iter().any(|c| c == krate), "{krate} is not among the crates read: {found:?}");
     }
+}
+
+#[test]
+fn each_crate_depends_only_on_crates_below_it() {
+    let mut faults = Vec::new();
+    for krate in crates() {
+        let Some(layer) = LAYERS.iter().position(|&l| l == krate) else {
+            faults.push(format!("{krate} has no place in LAYERS: say which crates it may depend on"));
+            continue;
+        };
+        let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("../crates").join(&krate).join("Cargo.toml");
+        let text = fs::read_to_string(&manifest).expect("a manifest");
+        for dependency in workspace_dependencies(&text) {
+            match LAYERS.iter().position(|&l| l == dependency) {
+                Some(below) if below < layer => {}
+                _ => faults.push(format!("{krate} depends on {dependency}, which is not below it")),
+            }
+        }
+    }
+    assert!(faults.is_empty(), "{}", faults.join("\n"));
 }
 
 #[test]
@@ -213,4 +259,8 @@ fn the_reader_sees_every_kind_of_crate_path() {
     let acyclic =
         BTreeMap::from([("a".to_string(), BTreeSet::from(["b".to_string()])), ("b".to_string(), BTreeSet::new())]);
     assert_eq!(find_cycle(&acyclic), None);
+    // And the manifest reader, on the forms the manifests use.
+    let manifest = "[package]\nname = \"scara-x\"\n[dependencies]\nscara-core = { workspace = true }\nscara-io.workspace = true\nserde = \"1\"\n[dev-dependencies]\nscara-run = { path = \"../scara-run\" }\n[lints]\nscara-not = 1\n";
+    let names: Vec<String> = workspace_dependencies(manifest).into_iter().collect();
+    assert_eq!(names, ["scara-core", "scara-io", "scara-run"]);
 }
