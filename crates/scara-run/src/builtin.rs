@@ -4,8 +4,7 @@
 
 use scara_core::robots;
 
-use crate::motion_spec::{LoadedMotion, MotionSpec};
-use crate::robot::{JointState, LoadedRobot, SourceFormat};
+use scara_io::{JointState, LoadedMotion, LoadedRobot, MotionSpec, SourceFormat};
 
 /// The duration of the seed's prescribed motion, s.
 pub const SEED_DURATION: f64 = 0.25;
@@ -13,6 +12,18 @@ pub const SEED_DURATION: f64 = 0.25;
 /// The seed's 3-axis SCARA, `seed-scara`, joints `j1`, `j2`, `j3`: its state
 /// is the seed's ([`robots::SEED_STATE`]), and its motion the constant
 /// acceleration from that state for [`SEED_DURATION`].
+///
+/// ```
+/// let seed = scara_run::builtin::seed_scara();
+/// assert_eq!((seed.name.as_str(), seed.robot.dof()), ("seed-scara", 3));
+/// let motion = seed.motion.expect("the seed's motion");
+/// assert_eq!(motion.duration, Some(scara_run::builtin::SEED_DURATION));
+/// // The motion starts at the seed's state.
+/// let (q, qd, _) = motion.spec.sample_rows(&[0.0])?;
+/// let state = seed.state.expect("the seed's state");
+/// assert_eq!((q, qd), (state.q, state.qd));
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn seed_scara() -> LoadedRobot {
     let state = JointState::from(robots::SEED_STATE);
     let spec = match MotionSpec::constant_acceleration(state.q.clone(), state.qd.clone(), state.qdd.clone()) {
@@ -31,6 +42,13 @@ pub fn seed_scara() -> LoadedRobot {
 /// `physical_warnings`), `puma560`, its joints named as
 /// `examples/puma560.toml` names them: `waist`, `shoulder`, `elbow`,
 /// `wrist_roll`, `wrist_bend`, `flange`. No state or motion.
+///
+/// ```
+/// let puma = scara_run::builtin::puma560();
+/// assert_eq!(puma.joint_names[1], "shoulder");
+/// assert_eq!(puma.physical_warnings.len(), 2, "{:?}", puma.physical_warnings);
+/// assert!(puma.physical_warnings[0].starts_with("built-in puma560: "));
+/// ```
 pub fn puma560() -> LoadedRobot {
     let names = ["waist", "shoulder", "elbow", "wrist_roll", "wrist_bend", "flange"].map(String::from).to_vec();
     let mut loaded = LoadedRobot::new(robots::puma560(), "puma560".into(), names, SourceFormat::Toml);
@@ -50,13 +68,12 @@ mod tests {
     use scara_core::{rnea_into, Friction, Workspace};
 
     use super::*;
-    use crate::load::load;
-    use crate::robot::{to_capacity, AnyRobot};
+    use scara_io::{load, to_capacity, AnyRobot, CAPACITY};
 
     #[test]
     fn the_seed_is_the_cores_robot_with_its_state_and_motion() {
         let seed = seed_scara();
-        assert_eq!(seed.robot, robots::seed_scara::<{ crate::robot::CAPACITY }>());
+        assert_eq!(seed.robot, robots::seed_scara::<{ CAPACITY }>());
         assert_eq!(
             (seed.name.as_str(), seed.joint_names.clone()),
             ("seed-scara", vec!["j1".into(), "j2".into(), "j3".into()])
@@ -81,7 +98,7 @@ mod tests {
     #[test]
     fn the_puma_is_the_cores_robot_named_as_its_example_file() {
         let puma = puma560();
-        assert_eq!(puma.robot, robots::puma560::<{ crate::robot::CAPACITY }>());
+        assert_eq!(puma.robot, robots::puma560::<{ CAPACITY }>());
         assert_eq!(puma.name, "puma560");
         assert!(puma.state.is_none() && puma.motion.is_none());
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/puma560.toml");
