@@ -39,6 +39,7 @@
 //! Beside the loader, this crate holds the vocabulary the front ends share:
 //! [`MotionSpec`] (a prescribed motion), [`TorqueSpec`] (a forward run's
 //! torque input) and the built-in robots ([`builtin`]).
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![warn(missing_docs)]
 // A LoadError is a few hundred bytes of public, structured fields that the
 // Python package reads; errors are the cold path, so they are not boxed.
@@ -88,6 +89,8 @@ pub use robot::{
 pub use states::{StateBatch, StateReader};
 pub use summary::{JointSummary, RunSummary};
 pub use torque::{TorqueRun, TorqueSpec};
+#[cfg(feature = "urdf-rs")]
+pub use urdf::from_urdf_rs;
 pub use write::{to_toml, to_urdf};
 
 /// The README's examples, run as doctests so that they cannot rot.

@@ -82,11 +82,24 @@ pub fn load_str_with(
     if text.trim().is_empty() {
         return Err(located(LoadError::new(ErrorKind::Io, "the file is empty: expected a TOML or URDF robot file")));
     }
-    let Built { mut loaded, inconsistent, strict } = match format {
+    let built = match format {
         SourceFormat::Toml => toml_robot::load(&text, path.and_then(Path::parent)),
         SourceFormat::Urdf => urdf::load(&text),
     }
-    .map_err(located)?;
+    .map_err(&located)?;
+    finish(built, options, located, path)
+}
+
+/// A built robot as `options` say: its inertias that no rigid body has
+/// refused (strict) or kept as warnings, each error `located`; the tool
+/// chosen, its error naming the `path`.
+pub(crate) fn finish(
+    built: Built,
+    options: &LoadOptions,
+    located: impl Fn(LoadError) -> LoadError,
+    path: Option<&Path>,
+) -> Result<LoadedRobot> {
+    let Built { mut loaded, inconsistent, strict } = built;
     let mut inconsistent = inconsistent.into_iter().map(located);
     if strict || options.strict {
         if let Some(mut e) = inconsistent.next() {

@@ -255,13 +255,17 @@ pub(crate) fn required<'a, 'input>(
 pub(crate) fn name<'a>(node: Node<'a, '_>, attr: &str, site: Site<'_>) -> Result<Option<&'a str>> {
     let Some(a) = attribute(node, attr) else { return Ok(None) };
     let value = a.value();
-    let Some(fault) = name_fault(value, NameRole::Urdf) else { return Ok(Some(value)) };
-    let tag = node.tag_name().name();
+    checked_name(node.tag_name().name(), attr, value, site).map(Some).map_err(|e| e.with_span(a.range_value()))
+}
+
+/// `<tag attr="value">` as a name, if the one rule of names allows it: the
+/// check of every URDF name, whether read from the text or given as a value.
+pub(crate) fn checked_name<'a>(tag: &str, attr: &str, value: &'a str, site: Site<'_>) -> Result<&'a str> {
+    let Some(fault) = name_fault(value, NameRole::Urdf) else { return Ok(value) };
     Err(site
         .error(ErrorKind::Format, format!("<{tag} {attr}={}> {fault}", quoted(value)))
         .with_quantity(attr)
-        .with_help(fault.help())
-        .with_span(a.range_value()))
+        .with_help(fault.help()))
 }
 
 /// A required name attribute.
@@ -277,11 +281,9 @@ pub(crate) fn required_name<'a>(node: Node<'a, '_>, attr: &str, site: Site<'_>) 
 pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site<'_>) -> Result<Option<[f64; K]>> {
     let Some(a) = attribute(node, attr) else { return Ok(None) };
     let value = a.value();
+    let tag = node.tag_name().name();
     let fail = |kind: ErrorKind, problem: String| {
-        site.error(kind, format!("<{} {attr}={}>: {problem}", node.tag_name().name(), quoted(value)))
-            .with_quantity(attr)
-            .with_help(if K == 1 { "a finite decimal number" } else { "finite decimal numbers separated by spaces" })
-            .with_span(a.range_value())
+        number_error::<K>(tag, attr, value, site, kind, problem).with_span(a.range_value())
     };
     let mut out = [0.0; K];
     let mut count = 0;
@@ -290,8 +292,7 @@ pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site
             return Err(fail(ErrorKind::Syntax, format!("{} is not a number", token(t))));
         };
         if !v.is_finite() {
-            let why = if t.bytes().any(|b| b.is_ascii_digit()) { "is too large" } else { "is not a finite number" };
-            return Err(fail(ErrorKind::Format, format!("{} {why}", token(t))));
+            return Err(fail(ErrorKind::Format, not_finite(t)));
         }
         if count < K {
             out[count] = v;
@@ -306,6 +307,38 @@ pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site
             Err(fail(ErrorKind::Format, format!("holds {n} numbers, but must hold {expected}")))
         }
     }
+}
+
+/// The fault of `<tag attr="value">`, an attribute of `K` numbers.
+fn number_error<const K: usize>(
+    tag: &str,
+    attr: &str,
+    value: &str,
+    site: Site<'_>,
+    kind: ErrorKind,
+    problem: String,
+) -> LoadError {
+    site.error(kind, format!("<{tag} {attr}={}>: {problem}", quoted(value))).with_quantity(attr).with_help(if K == 1 {
+        "a finite decimal number"
+    } else {
+        "finite decimal numbers separated by spaces"
+    })
+}
+
+/// Why the number written `t` is refused, `t` being infinite or NaN.
+fn not_finite(t: &str) -> String {
+    let why = if t.bytes().any(|b| b.is_ascii_digit()) { "is too large" } else { "is not a finite number" };
+    format!("{} {why}", token(t))
+}
+
+/// `<tag attr="…">` given as `K` numbers rather than read from text: each
+/// must be finite, as [`numbers`] requires of the same numbers written out
+/// (as Rust writes them: `NaN`, `inf`), with the same error.
+#[cfg(feature = "urdf-rs")]
+pub(crate) fn finite<const K: usize>(tag: &str, attr: &str, values: [f64; K], site: Site<'_>) -> Result<[f64; K]> {
+    let Some(bad) = values.iter().find(|v| !v.is_finite()) else { return Ok(values) };
+    let written: Vec<String> = values.iter().map(f64::to_string).collect();
+    Err(number_error::<K>(tag, attr, &written.join(" "), site, ErrorKind::Format, not_finite(&bad.to_string())))
 }
 
 /// A required attribute of `K` numbers.

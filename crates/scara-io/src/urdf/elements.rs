@@ -71,10 +71,9 @@ pub(crate) struct JointElement<'a> {
     pub mimic: Option<(&'a str, Range<usize>)>,
 }
 
-/// The URDF version of `<robot version>`: 1.0 unless it says otherwise.
-fn version(robot: Node<'_, '_>) -> (u32, u32) {
-    robot
-        .attribute("version")
+/// The URDF version `<robot version>` says: 1.0 without one (or a malformed one).
+pub(crate) fn version(version: Option<&str>) -> (u32, u32) {
+    version
         .and_then(|v| {
             let (major, minor) = v.trim().split_once('.')?;
             Some((major.parse().ok()?, minor.parse().ok()?))
@@ -92,7 +91,7 @@ struct Reader {
 pub(crate) fn read<'a>(robot: Node<'a, '_>) -> Result<Elements<'a>> {
     // A robot without a name is called as a TOML robot file without one is.
     let name = name(robot, "name", Site::Robot)?.unwrap_or("robot");
-    let mut reader = Reader { quaternions: version(robot) >= (1, 1), warnings: Vec::new() };
+    let mut reader = Reader { quaternions: version(robot.attribute("version")) >= (1, 1), warnings: Vec::new() };
     let mut links = Vec::new();
     let mut joints = Vec::new();
     for node in robot.children().filter(Node::is_element) {
@@ -108,6 +107,40 @@ pub(crate) fn read<'a>(robot: Node<'a, '_>) -> Result<Elements<'a>> {
 /// The help for an `<inertial>` that lacks a part.
 const INERTIAL: &str = "<inertial><origin xyz=\"…\" rpy=\"…\"/><mass value=\"…\"/>\
                         <inertia ixx=\"…\" ixy=\"…\" ixz=\"…\" iyy=\"…\" iyz=\"…\" izz=\"…\"/></inertial>";
+
+/// The attributes of `<inertia>`, in the order of [`Link::from_components`].
+pub(crate) const INERTIA: [&str; 6] = ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"];
+
+/// The link of an `<inertial>`: its mass, its inertia's components in the
+/// order of [`INERTIA`] about the centre of mass, and its `<origin>`.
+pub(crate) fn inertial_link(mass: f64, components: [f64; 6], origin: &Isometry3<f64>) -> Link {
+    // Exporters write rounding dust such as -5.4e-20 for a point mass's moments;
+    // below 1e-15 kg·m² (a gram at a micrometre) an entry is read as zero.
+    let dust = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
+    Link::from_components(mass, Vector3::zeros(), components.map(dust)).transformed(origin)
+}
+
+/// The help of a joint type that is not URDF's.
+const JOINT_TYPES: &str = "type=\"revolute\", \"continuous\", \"prismatic\" or \"fixed\"";
+
+/// A joint's `type`, by its URDF name; the error says whether scara does not
+/// model it or URDF has no such type (and the caller adds where it is).
+pub(crate) fn kind_of(name: &str, site: Site<'_>) -> Result<Kind> {
+    match name {
+        "revolute" => Ok(Kind::Revolute),
+        "continuous" => Ok(Kind::Continuous),
+        "prismatic" => Ok(Kind::Prismatic),
+        "fixed" => Ok(Kind::Fixed),
+        other @ ("floating" | "planar" | "spherical") => Err(site
+            .error(ErrorKind::Unsupported, format!("joint type \"{other}\" is not supported"))
+            .with_quantity("type")
+            .with_help("scara models revolute, continuous, prismatic and fixed joints")),
+        other => Err(site
+            .error(ErrorKind::Format, format!("joint type {} is not a URDF joint type", quoted(other)))
+            .with_quantity("type")
+            .with_help(JOINT_TYPES)),
+    }
+}
 
 impl Reader {
     fn link<'a>(&mut self, node: Node<'a, '_>) -> Result<LinkElement<'a>> {
@@ -125,15 +158,11 @@ impl Reader {
         let mass = required(node, "mass", site, INERTIAL)?;
         let [mass] = required_numbers::<1>(mass, "value", site)?;
         let inertia = required(node, "inertia", site, INERTIAL)?;
-        // Exporters write rounding dust such as -5.4e-20 for a point mass's moments;
-        // below 1e-15 kg·m² (a gram at a micrometre) an entry is read as zero.
-        let dust = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
         let mut components = [0.0; 6];
-        for (c, attr) in components.iter_mut().zip(["ixx", "iyy", "izz", "ixy", "ixz", "iyz"]) {
-            *c = dust(required_numbers::<1>(inertia, attr, site)?[0]);
+        for (c, attr) in components.iter_mut().zip(INERTIA) {
+            *c = required_numbers::<1>(inertia, attr, site)?[0];
         }
-        let at_com = Link::from_components(mass, Vector3::zeros(), components);
-        Ok(at_com.transformed(&origin))
+        Ok(inertial_link(mass, components, &origin))
     }
 
     /// An element's `<origin>`: the pose and the element's span (identity without one).
@@ -185,29 +214,14 @@ impl Reader {
             return Err(site
                 .error(ErrorKind::Format, "<joint> has no type attribute")
                 .with_quantity("type")
-                .with_help("type=\"revolute\", \"continuous\", \"prismatic\" or \"fixed\"")
+                .with_help(JOINT_TYPES)
                 .with_span(span));
         };
-        let kind = match kind.value() {
-            "revolute" => Kind::Revolute,
-            "continuous" => Kind::Continuous,
-            "prismatic" => Kind::Prismatic,
-            "fixed" => Kind::Fixed,
-            other @ ("floating" | "planar" | "spherical") => {
-                return Err(site
-                    .error(ErrorKind::Unsupported, format!("joint type \"{other}\" is not supported"))
-                    .with_quantity("type")
-                    .with_help("scara models revolute, continuous, prismatic and fixed joints")
-                    .with_span(span));
-            }
-            other => {
-                return Err(site
-                    .error(ErrorKind::Format, format!("joint type {} is not a URDF joint type", quoted(other)))
-                    .with_quantity("type")
-                    .with_help("type=\"revolute\", \"continuous\", \"prismatic\" or \"fixed\"")
-                    .with_span(kind.range_value()));
-            }
-        };
+        // A type scara does not model is shown at the joint, one URDF lacks at the word.
+        let kind = kind_of(kind.value(), site).map_err(|e| {
+            let at = if e.kind == ErrorKind::Unsupported { span.clone() } else { kind.range_value() };
+            e.with_span(at)
+        })?;
         let link = |role: &str| -> Result<&'a str> {
             let help = format!("<{role} link=\"…\"/> naming a <link>");
             let element = required(node, role, site, &help)?;
@@ -241,20 +255,30 @@ impl Reader {
     }
 }
 
+/// The attributes of `<limit>` that are zero or positive, and the quantity each is.
+pub(crate) const RATE_LIMITS: [(&str, &str); 2] = [("effort", "effort_limit"), ("velocity", "velocity_limit")];
+
+/// `<limit attr="v">` (effort or velocity) as a limit: zero or positive.
+pub(crate) fn not_negative(attr: &str, quantity: &str, v: f64, site: Site<'_>) -> Result<()> {
+    if v >= 0.0 {
+        return Ok(());
+    }
+    Err(site
+        .error(ErrorKind::Physics, format!("<limit {attr}=\"{v}\">: the {attr} limit is negative"))
+        .with_quantity(quantity)
+        .with_help("<limit velocity=\"…\" effort=\"…\"/>, zero or positive"))
+}
+
 /// A `<limit>`; effort and velocity, where given, are zero or positive.
 fn read_limit(node: Node<'_, '_>, site: Site<'_>) -> Result<Limit> {
     let one = |attr: &str| numbers::<1>(node, attr, site).map(|v| v.map(|[x]| x));
     let mut limit =
         Limit { lower: one("lower")?, upper: one("upper")?, effort: None, velocity: None, span: head(node) };
-    for (attr, quantity) in [("effort", "effort_limit"), ("velocity", "velocity_limit")] {
+    for (attr, quantity) in RATE_LIMITS {
         let value = one(attr)?;
-        if let Some(v) = value.filter(|v| *v < 0.0) {
-            let span = value_span(node, attr).unwrap_or_else(|| head(node));
-            return Err(site
-                .error(ErrorKind::Physics, format!("<limit {attr}=\"{v}\">: the {attr} limit is negative"))
-                .with_quantity(quantity)
-                .with_help("<limit velocity=\"…\" effort=\"…\"/>, zero or positive")
-                .with_span(span));
+        if let Some(v) = value {
+            not_negative(attr, quantity, v, site)
+                .map_err(|e| e.with_span(value_span(node, attr).unwrap_or_else(|| head(node))))?;
         }
         match attr {
             "effort" => limit.effort = value,

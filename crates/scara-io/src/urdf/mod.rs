@@ -19,6 +19,11 @@ use crate::robot::SourceFormat;
 mod document;
 mod elements;
 mod tree;
+#[cfg(feature = "urdf-rs")]
+mod values;
+
+#[cfg(feature = "urdf-rs")]
+pub use values::from_urdf_rs;
 
 #[cfg(test)]
 mod tests;
@@ -27,10 +32,17 @@ mod tests;
 pub(crate) fn load(text: &Arc<str>) -> Result<Built> {
     let doc = document::parse(text)?;
     let robot = document::robot(&doc)?;
-    let elements = elements::read(robot)?;
+    build(elements::read(robot)?, Some(text))
+}
+
+/// The robot of a URDF's links and joints, read from `text` (which their
+/// spans point into) or, without it, given as values: the one path of
+/// tree, validation and warnings every URDF robot takes.
+fn build(elements: elements::Elements<'_>, text: Option<&str>) -> Result<Built> {
     let name = elements.name.to_string();
     let tree::Model { build, spans, warnings } = tree::model(text, elements)?;
     let locate = |joint: Option<usize>, quantity: Option<Quantity>| {
+        text?;
         let spans = spans.get(joint?)?;
         Some(match quantity {
             // Link properties point at the child link.

@@ -35,7 +35,7 @@ fn read_on_small_stack(text: String) -> Result<usize, String> {
         let doc = super::document::parse(&text).map_err(|e| e.to_string())?;
         let robot = super::document::robot(&doc).map_err(|e| e.to_string())?;
         let elements = super::elements::read(robot).map_err(|e| e.to_string())?;
-        let model = super::tree::model(&text, elements).map_err(|e| e.to_string())?;
+        let model = super::tree::model(Some(&text), elements).map_err(|e| e.to_string())?;
         Ok(model.build.joints.len())
     })
 }
@@ -348,7 +348,9 @@ fn a_missing_inertial_warns_and_a_missing_inertia_is_located() {
     let r = loads(&text);
     assert_eq!(r.robot.joints()[1].link.mass, 0.0);
     assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
-    assert!(r.warnings[0].contains("link \"c\" has no <inertial>") && r.warnings[0].contains("\"j2\""));
+    assert!(
+        r.warnings[0].contains("link \"c\" has no mass or inertia (no <inertial>") && r.warnings[0].contains("\"j2\"")
+    );
     // A frame link welded to a massive one, and the base, need no word.
     let r = loads(&robot(&format!(
         "{}<link name=\"tool\"/><joint name=\"t\" type=\"fixed\"><parent link=\"c\"/><child link=\"tool\"/></joint>\n",

@@ -39,6 +39,12 @@ fn finite_pose(pose: &Isometry3<f64>) -> bool {
     pose.translation.vector.iter().chain(pose.rotation.coords.iter()).all(|v| v.is_finite())
 }
 
+/// Whether a link has mass or inertia: one of neither is a frame, however
+/// the file says so (no `<inertial>`, or one of zeros).
+fn weighs(link: &Link) -> bool {
+    link.mass != 0.0 || link.inertia.iter().any(|v| *v != 0.0)
+}
+
 fn finite_link(link: &Link) -> bool {
     link.mass.is_finite() && link.com.iter().all(|v| v.is_finite()) && link.inertia.iter().all(|v| v.is_finite())
 }
@@ -62,8 +68,16 @@ fn listed<'a>(names: impl ExactSizeIterator<Item = &'a str>, in_quotes: bool) ->
     shown.join(", ")
 }
 
-/// Builds the model of a robot's links and joints.
-pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
+/// Where a second element of a name is, beside the first at `first` in the
+/// file's text: `": on line 3 and here"`; nothing where the elements came
+/// as values, with no text.
+fn and_here(text: Option<&str>, first: &Range<usize>) -> String {
+    text.map_or(String::new(), |text| format!(": on line {} and here", line_at(text, first.start)))
+}
+
+/// Builds the model of a robot's links and joints, read from `text` (which
+/// their spans point into) or, without it, given as values.
+pub(crate) fn model(text: Option<&str>, elements: Elements<'_>) -> Result<Model> {
     let Elements { links, joints, mut warnings, span, .. } = elements;
     if links.is_empty() {
         return Err(LoadError::new(ErrorKind::Format, "the file has no <link> elements").with_span(span).with_help(
@@ -73,10 +87,9 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
     let mut link_index: HashMap<&str, usize> = HashMap::with_capacity(links.len());
     for (i, link) in links.iter().enumerate() {
         if let Some(first) = link_index.insert(link.name, i) {
-            let line = line_at(text, links[first].span.start);
             return Err(LoadError::new(
                 ErrorKind::Format,
-                format!("two links are named {}: on line {line} and here", quoted(link.name)),
+                format!("two links are named {}{}", quoted(link.name), and_here(text, &links[first].span)),
             )
             .with_help("every link has a name of its own")
             .with_span(link.span.clone()));
@@ -85,10 +98,9 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
     let mut joint_index: HashMap<&str, usize> = HashMap::with_capacity(joints.len());
     for (i, joint) in joints.iter().enumerate() {
         if let Some(first) = joint_index.insert(joint.name, i) {
-            let line = line_at(text, joints[first].span.start);
             return Err(LoadError::new(
                 ErrorKind::Format,
-                format!("two joints are named {}: on line {line} and here", quoted(joint.name)),
+                format!("two joints are named {}{}", quoted(joint.name), and_here(text, &joints[first].span)),
             )
             .with_joint(joint.name)
             .with_help("every joint has a name of its own")
@@ -121,7 +133,8 @@ pub(crate) fn model(text: &str, elements: Elements<'_>) -> Result<Model> {
         if !walk.massive[b] {
             let joint = &joints[*source];
             warnings.push(format!(
-                "link {} has no <inertial>: it is loaded as massless (moved by joint {})",
+                "link {} has no mass or inertia (no <inertial>, or one of zeros): it is loaded as massless \
+                 (moved by joint {})",
                 quoted(joint.child),
                 quoted(joint.name)
             ));
@@ -186,7 +199,7 @@ struct Topology {
 
 impl Topology {
     fn of(
-        text: &str,
+        text: Option<&str>,
         links: &[LinkElement<'_>],
         joints: &[JointElement<'_>],
         link_index: &HashMap<&str, usize>,
@@ -228,13 +241,13 @@ impl Topology {
             }
             if let Some(first) = parent_of[c].replace(j) {
                 let first: &JointElement<'_> = &joints[first];
+                let line = text.map_or(String::new(), |text| format!(" (line {})", line_at(text, first.span.start)));
                 return Err(LoadError::new(
                     ErrorKind::Unsupported,
                     format!(
-                        "link {} is the child of both {} (line {}) and {}: the joints form a loop",
+                        "link {} is the child of both {}{line} and {}: the joints form a loop",
                         quoted(joint.child),
                         quoted(first.name),
-                        line_at(text, first.span.start),
                         quoted(joint.name)
                     ),
                 )
@@ -317,7 +330,7 @@ struct Walk {
     joints: Vec<Joint>,
     /// The URDF joint of each model joint.
     sources: Vec<usize>,
-    /// Whether each model joint's body has an `<inertial>` anywhere.
+    /// Whether each model joint's body has mass or inertia anywhere.
     massive: Vec<bool>,
     reached: Vec<bool>,
     warnings: Vec<String>,
@@ -389,7 +402,9 @@ impl Walk {
             let body = links[child].inertial;
             let (owner, frame) = match joint.kind {
                 Kind::Fixed => {
-                    if let (Some(b), Some(body)) = (owner, body) {
+                    // A link of no mass and no inertia (a sensor's or a tool's frame) adds
+                    // nothing: welding it would only round the body's centre of mass.
+                    if let (Some(b), Some(body)) = (owner, body.filter(weighs)) {
                         let merged = walk.joints[b].link.combined(&body.transformed(&origin));
                         if !finite_link(&merged) {
                             return Err(LoadError::new(
@@ -413,7 +428,7 @@ impl Walk {
                     let model = walk.moving(joint, kind, origin, body, owner, joint_index)?;
                     walk.joints.push(model);
                     walk.sources.push(j);
-                    walk.massive.push(body.is_some());
+                    walk.massive.push(body.is_some_and(|b| weighs(&b)));
                     walk.chain_length.push(1 + owner.map_or(0, |o| walk.chain_length[o]));
                     (Some(walk.joints.len() - 1), Isometry3::identity())
                 }
