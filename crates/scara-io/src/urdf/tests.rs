@@ -342,6 +342,43 @@ fn welded_links_are_checked_and_faults_found_where_they_are() {
     assert_eq!((e.joint.as_deref(), e.line), (Some("w"), Some(line_of(&text, "<link name=\"c\""))), "{e}");
 }
 
+/// An `<inertial>` of zeros, as exporters write for sensor and tool frames.
+const ZEROS: &str = "<inertial><mass value=\"0\"/><origin xyz=\"0 0 0\"/>\
+                     <inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial>";
+
+#[test]
+fn a_weightless_link_welded_on_leaves_its_body_bit_for_bit() {
+    // A body whose centre of mass times its mass, divided again, is not itself.
+    let torso = "<link name=\"b\"><inertial><mass value=\"17.574\"/><origin xyz=\"0.003673 0.000059 0.160289\"/>\
+                 <inertia ixx=\"0.25\" ixy=\"0\" ixz=\"0\" iyy=\"0.16\" iyz=\"0\" izz=\"0.15\"/></inertial></link>\n";
+    let alone = robot(&format!("<link name=\"a\"/>\n{torso}{}", revolute("j", "a", "b")));
+    let with_imu = robot(&format!(
+        "<link name=\"a\"/>\n{torso}<link name=\"imu\">{ZEROS}</link>\n{}\
+         <joint name=\"imu_joint\" type=\"fixed\"><parent link=\"b\"/><child link=\"imu\"/><origin xyz=\"0.1 0 0.2\"/></joint>\n",
+        revolute("j", "a", "b")
+    ));
+    let (alone, with_imu) = (loads(&alone), loads(&with_imu));
+    let bits = |r: &LoadedRobot| {
+        let link = r.robot.joints()[0].link;
+        (link.mass.to_bits(), link.com.map(f64::to_bits), link.inertia.map(f64::to_bits))
+    };
+    assert_eq!(bits(&with_imu), bits(&alone));
+    assert_eq!(with_imu.robot.joints()[0].link.com.x, 0.003673);
+    assert!(with_imu.warnings.is_empty(), "{:?}", with_imu.warnings);
+}
+
+#[test]
+fn a_moving_link_of_zeros_is_warned_of_as_one_without_an_inertial() {
+    let without = loads(&robot(&two_joints().replace(&link("c"), "<link name=\"c\"/>\n")));
+    let zeros = loads(&robot(&two_joints().replace(&link("c"), &format!("<link name=\"c\">{ZEROS}</link>\n"))));
+    assert_eq!(zeros.warnings, without.warnings);
+    assert_eq!(zeros.warnings.len(), 1, "{:?}", zeros.warnings);
+    // Inertia alone (a rotor's) is something to move.
+    let rotor = ZEROS.replace("izz=\"0\"", "izz=\"0.001\"");
+    let rotor = loads(&robot(&two_joints().replace(&link("c"), &format!("<link name=\"c\">{rotor}</link>\n"))));
+    assert!(rotor.warnings.is_empty(), "{:?}", rotor.warnings);
+}
+
 #[test]
 fn a_missing_inertial_warns_and_a_missing_inertia_is_located() {
     let text = robot(&two_joints().replace(&link("c"), "<link name=\"c\"/>\n"));
