@@ -262,65 +262,104 @@ fn a_chain_given_as_values_is_the_chain_urdf_rs_writes() {
         let from_value = value(&robot).unwrap();
         assert_eq!(from_value.joint_names, ["j1", "j2", "j3"]);
         same_robot(&file(&text_of(&robot)).unwrap(), &from_value, "chain");
+        // Bounds left out: 0 and 0 before URDF 1.2 (`<limit effort velocity/>`), infinite from it.
+        let mut unbounded = chain(3);
+        unbounded.joints[0].limit.lower = 0.0;
+        unbounded.joints[0].limit.upper = 0.0;
+        let text = text_of(&unbounded).replacen(" lower=\"0\" upper=\"0\"", "", 1);
+        assert!(!text.contains("lower=\"0\""), "{text}");
+        let from_value = value(&unbounded).unwrap();
+        assert_eq!(from_value.robot.joints()[0].limits.position, None);
+        same_robot(&file(&text).unwrap(), &from_value, "URDF 1.0 bounds left out");
+        let mut unbounded = chain(3);
+        unbounded.version = Some("1.2".into());
+        unbounded.joints[1].limit = JointLimit { upper: 0.5, ..JointLimit::default() };
+        unbounded.joints[1].limit.lower = f64::NEG_INFINITY;
+        unbounded.joints[1].limit.effort = f64::INFINITY;
+        unbounded.joints[1].limit.velocity = f64::INFINITY;
+        let from_value = value(&unbounded).unwrap();
+        assert_eq!(from_value.robot.joints()[1].limits.position, Some([f64::NEG_INFINITY, 0.5]));
+        same_robot(&file(&text_of(&unbounded)).unwrap(), &from_value, "URDF 1.2 bounds left out");
     });
 }
 
 #[test]
 fn hostile_values_fail_with_the_error_of_their_text() {
     on_a_large_stack(|| {
-        let mut cases: Vec<(&str, Robot, &str)> = Vec::new();
+        // Each case, and the quantity its error names (`None`: its message names the links or joints).
+        let mut cases: Vec<(&str, Robot, Option<&str>)> = Vec::new();
         let with = |f: &dyn Fn(&mut Robot)| {
             let mut r = chain(3);
             f(&mut r);
             r
         };
-        cases.push(("NaN mass", with(&|r| r.links[2].inertial.mass.value = f64::NAN), "value"));
-        cases.push(("infinite mass", with(&|r| r.links[1].inertial.mass.value = f64::INFINITY), "value"));
-        cases.push(("negative mass", with(&|r| r.links[2].inertial.mass.value = -1.0), "mass"));
-        cases.push(("negative inertia", with(&|r| r.links[3].inertial.inertia.ixx = -0.5), "inertia"));
-        cases.push(("NaN inertia", with(&|r| r.links[3].inertial.inertia.iyz = f64::NAN), "iyz"));
-        cases.push(("NaN origin", with(&|r| r.joints[0].origin.xyz = vec3([0.0, f64::NAN, 0.0])), "xyz"));
-        cases.push(("NaN axis", with(&|r| r.joints[1].axis.xyz = vec3([f64::NAN, 0.0, 1.0])), "xyz"));
-        cases.push(("zero axis", with(&|r| r.joints[1].axis.xyz = vec3([0.0; 3])), "axis"));
-        cases.push(("negative effort", with(&|r| r.joints[2].limit.effort = -3.0), "effort_limit"));
-        cases.push(("lower above upper", with(&|r| r.joints[2].limit.lower = 2.0), "limits"));
+        cases.push(("NaN mass", with(&|r| r.links[2].inertial.mass.value = f64::NAN), Some("value")));
+        cases.push(("infinite mass", with(&|r| r.links[1].inertial.mass.value = f64::INFINITY), Some("value")));
+        cases.push(("negative mass", with(&|r| r.links[2].inertial.mass.value = -1.0), Some("mass")));
+        cases.push(("negative inertia", with(&|r| r.links[3].inertial.inertia.ixx = -0.5), Some("inertia")));
+        cases.push(("NaN inertia", with(&|r| r.links[3].inertial.inertia.iyz = f64::NAN), Some("iyz")));
+        cases.push(("NaN origin", with(&|r| r.joints[0].origin.xyz = vec3([0.0, f64::NAN, 0.0])), Some("xyz")));
+        cases.push(("NaN axis", with(&|r| r.joints[1].axis.xyz = vec3([f64::NAN, 0.0, 1.0])), Some("xyz")));
+        cases.push(("zero axis", with(&|r| r.joints[1].axis.xyz = vec3([0.0; 3])), Some("axis")));
+        cases.push(("negative effort", with(&|r| r.joints[2].limit.effort = -3.0), Some("effort_limit")));
+        cases.push(("lower above upper", with(&|r| r.joints[2].limit.lower = 2.0), Some("limits")));
         cases.push((
             "negative damping",
             with(&|r| r.joints[0].dynamics = Some(urdf_rs::Dynamics { damping: -1.0, friction: 0.0 })),
-            "viscous",
+            Some("viscous"),
         ));
-        cases.push(("missing parent", with(&|r| r.joints[1].parent.link = "l_1".into()), "parent"));
-        cases.push(("missing child", with(&|r| r.joints[2].child.link = "nowhere".into()), "child"));
-        cases.push(("cycle", with(&|r| r.joints[0].parent.link = "l3".into()), "type"));
-        cases.push(("self loop", with(&|r| r.joints[0].child.link = "base".into()), "type"));
-        cases.push(("two parents", with(&|r| r.joints[2].child.link = "l2".into()), "type"));
-        cases.push(("two roots", with(&|r| r.links.push(link("loose"))), "type"));
-        cases.push(("empty link name", with(&|r| r.links[1].name = String::new()), "name"));
-        cases.push(("empty joint name", with(&|r| r.joints[1].name = String::new()), "name"));
-        cases.push(("empty parent name", with(&|r| r.joints[1].parent.link = String::new()), "parent"));
-        cases.push(("unprintable name", with(&|r| r.joints[0].name = "elbow\u{202e}".into()), "name"));
-        cases.push(("long name", with(&|r| r.links[0].name = "b".repeat(300)), "name"));
-        cases.push(("duplicate link", with(&|r| r.links[2].name = "l1".into()), "type"));
-        cases.push(("duplicate joint", with(&|r| r.joints[2].name = "j1".into()), "type"));
-        cases.push(("floating joint", with(&|r| r.joints[1].joint_type = JointType::Floating), "type"));
+        cases.push(("missing parent", with(&|r| r.joints[1].parent.link = "l_1".into()), Some("parent")));
+        cases.push(("missing child", with(&|r| r.joints[2].child.link = "nowhere".into()), Some("child")));
+        cases.push(("cycle", with(&|r| r.joints[0].parent.link = "l3".into()), None));
+        cases.push(("self loop", with(&|r| r.joints[0].child.link = "base".into()), None));
+        cases.push(("two parents", with(&|r| r.joints[2].child.link = "l1".into()), None));
+        cases.push(("two roots", with(&|r| r.links.push(link("loose"))), None));
+        cases.push(("empty link name", with(&|r| r.links[1].name = String::new()), Some("name")));
+        cases.push(("empty joint name", with(&|r| r.joints[1].name = String::new()), Some("name")));
+        cases.push(("empty parent name", with(&|r| r.joints[1].parent.link = String::new()), Some("parent")));
+        cases.push(("unprintable name", with(&|r| r.joints[0].name = "elbow\u{202e}".into()), Some("name")));
+        cases.push(("long name", with(&|r| r.links[0].name = "b".repeat(300)), Some("name")));
+        cases.push(("duplicate link", with(&|r| r.links[2].name = "l1".into()), None));
+        cases.push(("duplicate joint", with(&|r| r.joints[2].name = "j1".into()), None));
+        cases.push(("floating joint", with(&|r| r.joints[1].joint_type = JointType::Floating), Some("type")));
+        cases.push(("negative velocity", with(&|r| r.joints[0].limit.velocity = -2.0), Some("velocity_limit")));
+        cases.push((
+            "NaN inertial rpy",
+            with(&|r| r.links[1].inertial.origin.rpy = vec3([0.0, 0.0, f64::NAN])),
+            Some("rpy"),
+        ));
+        cases.push((
+            "NaN friction",
+            with(&|r| r.joints[1].dynamics = Some(urdf_rs::Dynamics { damping: 0.0, friction: f64::NAN })),
+            Some("friction"),
+        ));
+        cases.push((
+            "empty mimic",
+            with(&|r| r.joints[1].mimic = Some(urdf_rs::Mimic { joint: String::new(), ..urdf_rs::Mimic::default() })),
+            Some("joint"),
+        ));
         cases.push((
             "no moving joints",
             with(&|r| r.joints.iter_mut().for_each(|j| j.joint_type = JointType::Fixed)),
-            "type",
+            None,
         ));
         cases.push((
             "no links",
             Robot { name: "empty".into(), version: None, links: Vec::new(), joints: Vec::new(), materials: Vec::new() },
-            "type",
+            None,
         ));
         for (case, robot, quantity) in &cases {
             let e = fails_alike(robot, case);
-            // Each error says what is wrong where: a quantity, or a message naming it.
-            let said = e.quantity.as_deref() == Some(*quantity) || *quantity == "type";
-            assert!(said, "{case}: {e} is about {:?}", e.quantity);
+            assert_eq!(e.quantity.as_deref(), *quantity, "{case}: {e}");
             assert!(!e.to_string().contains("line"), "{case}: {e}");
         }
-        assert_eq!(cases.len(), 27);
+        assert_eq!(cases.len(), 31);
+        // urdf-rs writes no bound that is not finite: the text says NaN by hand.
+        let nan_lower = with(&|r| r.joints[2].limit.lower = f64::NAN);
+        let text = text_of(&chain(3));
+        let at = text.rfind("lower=\"-1\"").expect("j3's lower bound");
+        let text = format!("{}lower=\"NaN\"{}", &text[..at], &text[at + "lower=\"-1\"".len()..]);
+        assert_eq!(fails_as(&nan_lower, &text, "NaN lower").quantity.as_deref(), Some("lower"));
         let (robot, text) = massless_chain(10_000);
         let e = fails_as(&robot, &text, "10⁴ joints");
         assert!(e.message.contains("10000 joints, more than"), "{e}");

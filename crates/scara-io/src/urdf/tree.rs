@@ -80,7 +80,7 @@ fn and_here(text: Option<&str>, first: &Range<usize>) -> String {
 pub(crate) fn model(text: Option<&str>, elements: Elements<'_>) -> Result<Model> {
     let Elements { links, joints, mut warnings, span, .. } = elements;
     if links.is_empty() {
-        return Err(LoadError::new(ErrorKind::Format, "the file has no <link> elements").with_span(span).with_help(
+        return Err(LoadError::new(ErrorKind::Format, "the robot has no <link> elements").with_span(span).with_help(
             "a URDF robot: <robot name=\"…\"> with <link> and <joint> elements (expand xacro files first)",
         ));
     }
