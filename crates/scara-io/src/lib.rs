@@ -31,6 +31,9 @@
 //!   file lists siblings in name order), continuous joints as revolute without limits, `<dynamics>` as
 //!   friction, mimic joints as independent joints (with a warning). Meshes
 //!   are never read.
+//! - `urdf_rs::Robot` values, with the cargo feature `urdf-rs`:
+//!   `from_urdf_rs` takes them through the URDF reader's tree, validation
+//!   and warnings.
 //!
 //! Every failure is a [`LoadError`] carrying the file, line, column, joint
 //! and quantity, and what would be accepted; a scara-core error about a
