@@ -318,11 +318,8 @@ fn number_error<const K: usize>(
     kind: ErrorKind,
     problem: String,
 ) -> LoadError {
-    site.error(kind, format!("<{tag} {attr}={}>: {problem}", quoted(value))).with_quantity(attr).with_help(if K == 1 {
-        "a finite decimal number"
-    } else {
-        "finite decimal numbers separated by spaces"
-    })
+    let help = if K == 1 { "a finite decimal number" } else { "finite decimal numbers separated by spaces" };
+    site.error(kind, format!("<{tag} {attr}={}>: {problem}", quoted(value))).with_quantity(attr).with_help(help)
 }
 
 /// Why the number written `t` is refused, `t` being infinite or NaN.

@@ -8,8 +8,6 @@
 //! quantity. What urdf-rs cannot tell apart is read as the file would most
 //! often mean it:
 //!
-//! - an `Inertial` of zeros (urdf-rs's value for a link without one) is no
-//!   `<inertial>`;
 //! - before URDF 1.2, bounds of 0 and 0 are none (urdf-rs's value for both
 //!   left out, as in `<limit effort="…" velocity="…"/>`), and a `JointLimit`
 //!   of zeros is the `<limit>` of zeros exporters write (urdf-rs's value for
@@ -113,9 +111,9 @@ fn link(link: &urdf_rs::Link) -> Result<LinkElement<'_>> {
     for ((c, attr), v) in components.iter_mut().zip(INERTIA).zip(given) {
         [*c] = finite("inertia", attr, [v], site)?;
     }
-    let zeros = mass == 0.0 && components == [0.0; 6] && origin.xyz.0 == [0.0; 3] && origin.rpy.0 == [0.0; 3];
-    let inertial = (!zeros).then(|| inertial_link(mass, components, &at));
-    Ok(LinkElement { name, span: 0..0, inertial })
+    // urdf-rs gives a link without <inertial> one of zeros, which the tree
+    // takes as it takes no <inertial>: a massless frame.
+    Ok(LinkElement { name, span: 0..0, inertial: Some(inertial_link(mass, components, &at)) })
 }
 
 fn joint(joint: &urdf_rs::Joint, unbounded_zeros: bool) -> Result<JointElement<'_>> {
