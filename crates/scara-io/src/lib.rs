@@ -1,4 +1,5 @@
 #![doc = include_str!("../README.md")]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![warn(missing_docs)]
 // A LoadError is a few hundred bytes of public, structured fields that the
 // Python package reads; errors are the cold path, so they are not boxed.
@@ -41,4 +42,6 @@ pub use robot::{
     NamedFrame, SourceFormat, CAPACITY, DEFAULT_GRAVITY,
 };
 pub use states::{StateBatch, StateReader};
+#[cfg(feature = "urdf-rs")]
+pub use urdf::from_urdf_rs;
 pub use write::{to_toml, to_urdf};
