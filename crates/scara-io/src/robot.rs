@@ -335,18 +335,74 @@ pub trait OnRobot {
     fn run<const N: usize>(self, robot: &scara_core::Robot<N>) -> Self::Output;
 }
 
+/// A robot in the smallest model that holds it, as [`Fitted::new`] picks it:
+/// what a front end computes on. [`on_fitted!`](crate::on_fitted) runs code on either.
+#[derive(Clone, Copy, Debug)]
+pub enum Fitted<'a> {
+    /// A robot of at most [`SMALL_CAPACITY`] joints, in a model of that capacity.
+    Small(&'a scara_core::Robot<SMALL_CAPACITY>),
+    /// A larger robot, in the loaded model.
+    Loaded(&'a AnyRobot),
+}
+
+impl<'a> Fitted<'a> {
+    /// `robot` in the smallest model that holds it, given `small`, its
+    /// [`small_model`] (kept by a front end that computes on one robot many
+    /// times, so that a call does not rebuild it).
+    pub fn new(robot: &'a AnyRobot, small: Option<&'a scara_core::Robot<SMALL_CAPACITY>>) -> Self {
+        match small {
+            Some(small) => Fitted::Small(small),
+            None => Fitted::Loaded(robot),
+        }
+    }
+}
+
+/// The robot in a model of [`SMALL_CAPACITY`] if it fits one (its scratch is
+/// then a sixteenth of the loader's), `None` if it is larger: what
+/// [`Fitted::new`] takes.
+///
+/// # Errors
+/// What [`to_capacity`] returns (never, for a valid robot).
+pub fn small_model(robot: &AnyRobot) -> scara_core::Result<Option<scara_core::Robot<SMALL_CAPACITY>>> {
+    if robot.dof() <= SMALL_CAPACITY {
+        to_capacity::<CAPACITY, SMALL_CAPACITY>(robot).map(Some)
+    } else {
+        Ok(None)
+    }
+}
+
+/// Runs `$body` with `$robot` bound to the model a [`Fitted`] holds, of
+/// either capacity: the body is compiled once for each, so that it may call
+/// generic code (closures included) as if it were generic over the capacity.
+///
+/// ```
+/// use scara_io::{on_fitted, small_model, AnyRobot, Fitted};
+/// let robot: AnyRobot = scara_core::robots::seed_scara();
+/// let small = small_model(&robot).unwrap();
+/// // The seed's three joints run in a model of eight, a sixteenth of the loader's.
+/// let size = on_fitted!(Fitted::new(&robot, small.as_ref()), |r| std::mem::size_of_val(r));
+/// assert!(size < std::mem::size_of::<AnyRobot>() / 8);
+/// ```
+#[macro_export]
+macro_rules! on_fitted {
+    ($fitted:expr, |$robot:ident| $body:expr) => {
+        match $fitted {
+            $crate::Fitted::Small($robot) => $body,
+            $crate::Fitted::Loaded($robot) => $body,
+        }
+    };
+}
+
 /// Runs `job` on the robot in the smallest model that holds it: a model of
 /// [`SMALL_CAPACITY`] for a small robot, the loaded model otherwise. Every
-/// front end picks the capacity here, so that each runs a robot alike.
+/// front end picks the capacity here (or through [`Fitted`] and
+/// [`on_fitted!`](crate::on_fitted)), so that each runs a robot alike.
 ///
 /// # Errors
 /// What [`to_capacity`] returns (never, for a valid robot).
 pub fn on_fitting_capacity<J: OnRobot>(robot: &AnyRobot, job: J) -> scara_core::Result<J::Output> {
-    if robot.dof() <= SMALL_CAPACITY {
-        Ok(job.run(&to_capacity::<CAPACITY, SMALL_CAPACITY>(robot)?))
-    } else {
-        Ok(job.run(robot))
-    }
+    let small = small_model(robot)?;
+    Ok(on_fitted!(Fitted::new(robot, small.as_ref()), |r| job.run(r)))
 }
 
 /// The same robot in a model of capacity `N` (a small robot runs in a small

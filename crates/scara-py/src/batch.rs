@@ -1,6 +1,7 @@
 //! Running one computation over many states: in Rust, without the GIL, split
 //! across cores when the batch is large, with one workspace per thread.
 
+use std::any::Any;
 use std::cell::RefCell;
 use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
@@ -8,40 +9,49 @@ use std::time::{Duration, Instant};
 
 use scara_core::nalgebra::Matrix4;
 use scara_core::{BatchWorkspace, Workspace};
-use scara_io::CAPACITY;
 
-/// Per-thread scratch: the core's workspace and the buffers the bindings
-/// convert through (frames for forward kinematics, a column-major Jacobian).
-pub struct Scratch {
+/// Per-thread scratch for robots of up to `N` joints: the core's workspace
+/// and the buffers the bindings convert through (frames for forward
+/// kinematics, a column-major Jacobian).
+pub struct Scratch<const N: usize> {
     /// The core's workspace.
-    pub ws: Workspace<CAPACITY>,
+    pub ws: Workspace<N>,
     /// Poses of the link frames, column-major 4×4.
-    pub frames: [Matrix4<f64>; CAPACITY],
-    /// A 6 × dof matrix in column-major order.
-    pub matrix: [f64; 6 * CAPACITY],
+    pub frames: [Matrix4<f64>; N],
+    /// A 6 × dof matrix in column-major order, a column a joint.
+    pub matrix: [[f64; 6]; N],
     /// The core's scratch for RNEA on four states at once.
-    pub batch: BatchWorkspace<CAPACITY>,
+    pub batch: BatchWorkspace<N>,
 }
 
 thread_local! {
-    // Boxed: a workspace for CAPACITY joints is tens of kilobytes, too much to
+    // One scratch of each capacity a thread has computed in. Boxed: a
+    // workspace for the loader's capacity is tens of kilobytes, too much to
     // rebuild per call and more than a thread's stack should carry around.
-    static SCRATCH: RefCell<Option<Box<Scratch>>> = const { RefCell::new(None) };
+    static SCRATCH: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
 }
 
-fn new_scratch() -> Box<Scratch> {
+fn new_scratch<const N: usize>() -> Box<Scratch<N>> {
     Box::new(Scratch {
         ws: Workspace::new(),
-        frames: [Matrix4::zeros(); CAPACITY],
-        matrix: [0.0; 6 * CAPACITY],
+        frames: [Matrix4::zeros(); N],
+        matrix: [[0.0; 6]; N],
         batch: BatchWorkspace::new(),
     })
 }
 
-/// Runs `f` with this thread's scratch (a fresh one if it is in use).
-pub fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
+/// Runs `f` with this thread's scratch of capacity `N` (a fresh one if it is in use).
+pub fn with_scratch<const N: usize, R>(f: impl FnOnce(&mut Scratch<N>) -> R) -> R {
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
-        Ok(mut slot) => f(slot.get_or_insert_with(new_scratch)),
+        Ok(mut kept) => {
+            if !kept.iter().any(|s| s.is::<Scratch<N>>()) {
+                kept.push(new_scratch::<N>());
+            }
+            match kept.iter_mut().find_map(|s| (**s).downcast_mut::<Scratch<N>>()) {
+                Some(scratch) => f(scratch),
+                None => f(&mut new_scratch()),
+            }
+        }
         Err(_) => f(&mut new_scratch()),
     })
 }
@@ -196,7 +206,7 @@ where
 /// at state `first`. Batches of at least `parallel_from` states are split
 /// across the cores. The states go in blocks of a few milliseconds' work,
 /// with `between()` called after each block: its error stops the batch.
-pub fn run_chunks<E, F>(
+pub fn run_chunks<const N: usize, E, F>(
     n: usize,
     out: &mut [f64],
     stride: usize,
@@ -206,7 +216,7 @@ pub fn run_chunks<E, F>(
 ) -> Result<(), E>
 where
     E: Send,
-    F: Fn(&mut Scratch, usize, &mut [f64]) -> Result<(), E> + Sync,
+    F: Fn(&mut Scratch<N>, usize, &mut [f64]) -> Result<(), E> + Sync,
 {
     let in_scratch = |first: usize, out: &mut [f64]| with_scratch(|scratch| chunk(scratch, first, out));
     if stride == 0 || n == 0 {
@@ -251,7 +261,7 @@ mod tests {
     use scara_io::AnyRobot;
 
     /// One state at a time through `run_chunks`, as `Robot::compute` does.
-    fn run<const K: usize, F>(
+    fn run<const N: usize, const K: usize, F>(
         inputs: &Inputs<'_, K>,
         n: usize,
         out: &mut [f64],
@@ -260,7 +270,7 @@ mod tests {
         kernel: F,
     ) -> CoreResult<()>
     where
-        F: Fn(&mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+        F: Fn(&mut Scratch<N>, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
     {
         run_chunks(
             n,
@@ -321,7 +331,7 @@ mod tests {
         let inputs = Inputs { values: [&q[..]], batched: [true], dof: 2 };
         let mut out = vec![0.0; 8000];
         let result =
-            run(&inputs, 4000, &mut out, 2, 16, |_, [q], _| if q[0] > 0.99 { Err(Error::NoJoints) } else { Ok(()) });
+            run::<{ scara_io::SMALL_CAPACITY }, 1, _>(&inputs, 4000, &mut out, 2, 16, |_, [q], _| if q[0] > 0.99 { Err(Error::NoJoints) } else { Ok(()) });
         assert_eq!(result, Err(Error::NoJoints));
     }
 }

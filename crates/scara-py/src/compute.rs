@@ -18,8 +18,8 @@ use numpy::ndarray::IxDyn;
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple};
-use scara_core::{Error as CoreError, Quantity};
-use scara_io::{AnyRobot, LoadedRobot};
+use scara_core::{Error as CoreError, Quantity, Robot};
+use scara_io::LoadedRobot;
 
 use crate::batch::{run_chunks, warn_thread_cap, with_scratch, Inputs, Scratch};
 use crate::errors::{core_error, error, internal_error, non_finite_sentence, numerical_error, shape_text, Kind};
@@ -241,17 +241,19 @@ impl<'py, const K: usize> Call<'py, K> {
     /// Runs `kernel` over the states into `out` (`stride` values a state,
     /// the `parts` one after the other) and checks every value finite; a
     /// batch runs without the GIL.
-    fn run<F>(
+    #[allow(clippy::too_many_arguments)]
+    fn run<const N: usize, F>(
         &self,
         py: Python<'_>,
         model: &LoadedRobot,
+        robot: &Robot<N>,
         out: &mut [f64],
         parts: &[(Output, usize)],
         parallel_from: usize,
         kernel: F,
     ) -> PyResult<()>
     where
-        F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
+        F: Fn(&Robot<N>, &mut Scratch<N>, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
     {
         let stride: usize = parts.iter().map(|(_, size)| size).sum();
         let inputs = Inputs {
@@ -260,7 +262,6 @@ impl<'py, const K: usize> Call<'py, K> {
             dof: self.dof,
         };
         let (n, dof) = (self.batch.unwrap_or(1), self.dof);
-        let robot = &model.robot;
         let mut all = || {
             let mut clock = SignalClock::new();
             catch_unwind(AssertUnwindSafe(|| {
@@ -311,12 +312,12 @@ impl<'py, const K: usize> Call<'py, K> {
 
 /// The kernel of a chunk of states from a kernel of one state whose result
 /// is `stride` values (one for a scalar).
-fn each_state<const K: usize, F>(
+fn each_state<const N: usize, const K: usize, F>(
     stride: usize,
     kernel: F,
-) -> impl Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync
+) -> impl Fn(&Robot<N>, &mut Scratch<N>, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync
 where
-    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
     move |robot, scratch, inputs, first, out| {
         for (k, state_out) in out.chunks_exact_mut(stride.max(1)).enumerate() {
@@ -340,9 +341,10 @@ where
 /// shape of one state's result (empty for a scalar: a float for one state),
 /// which `output` describes; written into `out` if given (see [`OutArg`]).
 #[allow(clippy::too_many_arguments)]
-pub fn compute<'py, const K: usize, F>(
+pub fn compute<'py, const N: usize, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
+    robot: &Robot<N>,
     args: [(&Bound<'py, PyAny>, &str); K],
     per_state: &[usize],
     output: Output,
@@ -351,16 +353,18 @@ pub fn compute<'py, const K: usize, F>(
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
-    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
     let stride = per_state.iter().product::<usize>();
-    compute_chunks(py, model, args, per_state, output, parallel_from, out, each_state(stride, kernel))
+    compute_chunks(py, model, robot, args, per_state, output, parallel_from, out, each_state(stride, kernel))
 }
 
 /// [`compute`] for a result of one joint vector, shape (dof,), per state.
-pub fn joint_vectors<'py, const K: usize, F>(
+#[allow(clippy::too_many_arguments)]
+pub fn joint_vectors<'py, const N: usize, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
+    robot: &Robot<N>,
     args: [(&Bound<'py, PyAny>, &str); K],
     output: Output,
     parallel_from: usize,
@@ -368,17 +372,18 @@ pub fn joint_vectors<'py, const K: usize, F>(
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
-    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
-    compute(py, model, args, &[model.robot.dof()], output, parallel_from, out, kernel)
+    compute(py, model, robot, args, &[model.robot.dof()], output, parallel_from, out, kernel)
 }
 
 /// As [`compute`], with a kernel that computes a whole chunk of consecutive
 /// states (from state `first`) into its part of the output.
 #[allow(clippy::too_many_arguments)]
-pub fn compute_chunks<'py, const K: usize, F>(
+pub fn compute_chunks<'py, const N: usize, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
+    robot: &Robot<N>,
     args: [(&Bound<'py, PyAny>, &str); K],
     per_state: &[usize],
     output: Output,
@@ -387,17 +392,17 @@ pub fn compute_chunks<'py, const K: usize, F>(
     kernel: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
-    F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
 {
     // Borrowed for writing before any argument is read: see `out`.
     let mut out = OutArg::new(out, per_state)?;
-    if let Some(result) = one_plain_state(py, model, &args, per_state, out.as_mut(), &kernel)? {
+    if let Some(result) = one_plain_state(py, model, robot, &args, per_state, out.as_mut(), &kernel)? {
         return Ok(result);
     }
     check_result_size(py, &args, per_state)?;
     let call = Call::new(py, model, args, out.as_ref().and_then(OutArg::bounds).as_ref())?;
     let mut result = Destination::new(py, call.batch, per_state, out.as_mut())?;
-    call.run(py, model, result.values(py)?, &[(output, per_state.iter().product())], parallel_from, kernel)?;
+    call.run(py, model, robot, result.values(py)?, &[(output, per_state.iter().product())], parallel_from, kernel)?;
     Ok(result.finish(py))
 }
 
@@ -412,16 +417,18 @@ const PLAIN_RESULT: usize = 256;
 /// arguments are not all plain, or the kernel fails, panics or gives a value
 /// that is not finite: the general path of [`compute_chunks`] then reads
 /// the arguments (`out` untouched) and raises what it finds.
-fn one_plain_state<'py, const K: usize, F>(
+#[allow(clippy::too_many_arguments)]
+fn one_plain_state<'py, const N: usize, const K: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
+    robot: &Robot<N>,
     args: &[(&Bound<'py, PyAny>, &str); K],
     per_state: &[usize],
     out: Option<&mut OutArg<'py>>,
     kernel: &F,
 ) -> PyResult<Option<Bound<'py, PyAny>>>
 where
-    F: Fn(&AnyRobot, &mut Scratch, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
 {
     let dof = model.robot.dof();
     if dof > PLAIN_DOF {
@@ -434,7 +441,7 @@ where
     let inputs = Inputs { values: values.each_ref().map(|v| &v[..dof]), batched: [false; K], dof };
     let run = |result: &mut [f64]| {
         let ran = catch_unwind(AssertUnwindSafe(|| {
-            with_scratch(|scratch| kernel(&model.robot, scratch, &inputs, 0, result).is_ok())
+            with_scratch(|scratch| kernel(robot, scratch, &inputs, 0, result).is_ok())
         }));
         ran.unwrap_or(false) && result.iter().all(|v| v.is_finite())
     };
@@ -554,16 +561,18 @@ fn new_array<'py>(py: Python<'py>, shape: &[usize]) -> PyResult<Bound<'py, PyArr
 /// Runs `kernel` on each state, writing several results at once: one state's
 /// output holds the parts one after the other, each of shape `parts[i]`; the
 /// results come back as one array per part, the batch dimension first.
-pub fn compute_parts<'py, const K: usize, const P: usize, F>(
+#[allow(clippy::too_many_arguments)]
+pub fn compute_parts<'py, const N: usize, const K: usize, const P: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
+    robot: &Robot<N>,
     args: [(&Bound<'py, PyAny>, &str); K],
     parts: [(&[usize], Output); P],
     parallel_from: usize,
     kernel: F,
 ) -> PyResult<[Bound<'py, PyAny>; P]>
 where
-    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
     check_result_size(py, &args, &[parts.iter().map(|(shape, _)| shape.iter().product::<usize>()).sum(), 2])?;
     let call = Call::new(py, model, args, None)?;
@@ -576,7 +585,7 @@ where
     let mut out = limits::vec_with_capacity(py, what, n * stride)?;
     out.resize(n * stride, 0.0);
     let described: Vec<(Output, usize)> = parts.iter().zip(sizes).map(|((_, output), size)| (*output, size)).collect();
-    call.run(py, model, &mut out, &described, parallel_from, each_state(stride, kernel))?;
+    call.run(py, model, robot, &mut out, &described, parallel_from, each_state(stride, kernel))?;
     let mut offset = 0;
     let mut results = Vec::with_capacity(P);
     for ((shape, _), size) in parts.iter().zip(sizes) {

@@ -5,9 +5,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
-    forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult,
+    forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult, Robot,
 };
-use scara_io::{AnyRobot, LoadedRobot};
+use scara_io::{on_fitted, LoadedRobot};
 
 use crate::batch::Scratch;
 use crate::compute::{compute, compute_parts, Output, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW};
@@ -20,20 +20,21 @@ use crate::robot::PyRobot;
 /// Runs `kernel` on each state of `args`, into three dof × dof matrices of
 /// `quantities`, and returns them as a tuple of arrays, (dof, dof) or (N,
 /// dof, dof) each, row-major (the core fills them column-major).
-fn three_matrices<'py, F>(
+fn three_matrices<'py, const N: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
+    robot: &Robot<N>,
     args: [(&Bound<'py, PyAny>, &str); 3],
     quantities: [Quantity; 3],
     kernel: F,
 ) -> PyResult<Bound<'py, PyTuple>>
 where
-    F: Fn(&AnyRobot, &mut Scratch, [&[f64]; 3], [DMatrixViewMut<'_, f64>; 3]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; 3], [DMatrixViewMut<'_, f64>; 3]) -> CoreResult<()> + Sync,
 {
     let dof = model.robot.dof();
     let square = [dof, dof];
     let parts = quantities.map(|quantity| (&square[..], Output::blocks(quantity, dof)));
-    let results = compute_parts(py, model, args, parts, PARALLEL_FROM_SLOW, |r, s, state, out| {
+    let results = compute_parts(py, model, robot, args, parts, PARALLEL_FROM_SLOW, |r, s, state, out| {
         let (a, rest) = out.split_at_mut(dof * dof);
         let (b, c) = rest.split_at_mut(dof * dof);
         kernel(r, s, state, [&mut *a, &mut *b, &mut *c].map(|m| DMatrixViewMut::from_slice(m, dof, dof)))?;
@@ -73,8 +74,11 @@ impl PyRobot {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         let quantities = [Quantity::Torque, Quantity::Torque, Quantity::MassMatrix];
-        three_matrices(py, &self.model(), args, quantities, |r, s, [q, qd, qdd], [a, b, c]| {
-            rnea_derivatives_into(r, &mut s.ws, q, qd, qdd, friction, a, b, c)
+        let model = self.model();
+        on_fitted!(model.fitted(), |robot| {
+            three_matrices(py, &model, robot, args, quantities, |r, s, [q, qd, qdd], [a, b, c]| {
+                rnea_derivatives_into(r, &mut s.ws, q, qd, qdd, friction, a, b, c)
+            })
         })
     }
 
@@ -105,8 +109,11 @@ impl PyRobot {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
         let quantities = [Quantity::Acceleration, Quantity::Acceleration, Quantity::MassMatrix];
-        three_matrices(py, &self.model(), args, quantities, |r, s, [q, qd, tau], [a, b, c]| {
-            forward_dynamics_derivatives_into(r, &mut s.ws, q, qd, tau, friction, a, b, c)
+        let model = self.model();
+        on_fitted!(model.fitted(), |robot| {
+            three_matrices(py, &model, robot, args, quantities, |r, s, [q, qd, tau], [a, b, c]| {
+                forward_dynamics_derivatives_into(r, &mut s.ws, q, qd, tau, friction, a, b, c)
+            })
         })
     }
 
@@ -138,8 +145,11 @@ impl PyRobot {
         let frame = parse_frame(py, &model, frame)?;
         let dof = model.robot.dof();
         let args = [(q, "q"), (qd, "qd")];
-        compute(py, &model, args, &[6, dof], Output::jacobian(dof), PARALLEL_FROM_FAST, None, |r, s, [q, qd], out| {
-            six_by_dof(s, dof, out, |ws, j| jacobian_dot_into(r, ws, q, qd, frame, j))
+        let output = Output::jacobian(dof);
+        on_fitted!(model.fitted(), |robot| {
+            compute(py, &model, robot, args, &[6, dof], output, PARALLEL_FROM_FAST, None, |r, s, [q, qd], out| {
+                six_by_dof(s, dof, out, |ws, j| jacobian_dot_into(r, ws, q, qd, frame, j))
+            })
         })
     }
 }

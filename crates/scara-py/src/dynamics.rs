@@ -21,6 +21,7 @@ use crate::model::{forward_method, friction_switch};
 use crate::out::bounds_of;
 use crate::robot::PyRobot;
 use crate::states::{common_batch, state_arg};
+use scara_io::on_fitted;
 
 #[pymethods]
 impl PyRobot {
@@ -88,9 +89,10 @@ impl PyRobot {
                 bounds_of(out).as_ref(),
             )?;
             let wrenches = args.as_ref().map(WrenchArgs::rows);
-            return compute_chunks(
+            return on_fitted!(model.fitted(), |robot| compute_chunks(
                 py,
                 &model,
+                robot,
                 states,
                 &[dof],
                 Output::TORQUE,
@@ -103,11 +105,12 @@ impl PyRobot {
                         rnea_with_wrenches_into(r, &mut s.ws, q, qd, qdd, friction, &w, out)
                     })
                 },
-            );
+            ));
         }
-        compute_chunks(
+        on_fitted!(model.fitted(), |robot| compute_chunks(
             py,
             &model,
+            robot,
             [(q, "q"), (qd, "qd"), (qdd, "qdd")],
             &[dof],
             Output::TORQUE,
@@ -123,7 +126,7 @@ impl PyRobot {
                     }),
                 }
             },
-        )
+        ))
     }
 
     /// Forward dynamics: the accelerations q̈ = D(q)⁻¹ (τ − h(q, q̇) − g(q) −
@@ -169,12 +172,14 @@ impl PyRobot {
         let model = self.model();
         let by_aba = forward_method(method)?.for_dof(model.robot.dof()) == ForwardDynamics::Aba;
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
-        joint_vectors(py, &model, args, Output::ACCELERATION, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, tau], out| {
-            if by_aba {
-                aba_into(r, &mut s.ws, q, qd, tau, friction, out)
-            } else {
-                forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
-            }
+        on_fitted!(model.fitted(), |robot| {
+            joint_vectors(py, &model, robot, args, Output::ACCELERATION, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, tau], out| {
+                if by_aba {
+                    aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+                } else {
+                    forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+                }
+            })
         })
     }
 
@@ -210,8 +215,11 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        joint_vectors(py, &self.model(), args, Output::TORQUE, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, qdd], out| {
-            lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
+        let model = self.model();
+        on_fitted!(model.fitted(), |robot| {
+            joint_vectors(py, &model, robot, args, Output::TORQUE, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, qdd], out| {
+                lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
+            })
         })
     }
 
@@ -252,8 +260,10 @@ impl PyRobot {
         ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        joint_vectors(py, &model, args, Output::TORQUE, PARALLEL_FROM_FAST, out, |r, _, [q, qd, qdd], out| {
-            closed_form_into(r, q, qd, qdd, friction, out)
+        on_fitted!(model.fitted(), |robot| {
+            joint_vectors(py, &model, robot, args, Output::TORQUE, PARALLEL_FROM_FAST, out, |r, _, [q, qd, qdd], out| {
+                closed_form_into(r, q, qd, qdd, friction, out)
+            })
         })
     }
 
@@ -281,9 +291,11 @@ impl PyRobot {
         let model = self.model();
         let dof = model.robot.dof();
         let output = Output::blocks(Quantity::MassMatrix, dof);
-        compute(py, &model, [(q, "q")], &[dof, dof], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
-            // D is symmetric, so its column-major and row-major layouts agree.
-            crba_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(out, dof, dof))
+        on_fitted!(model.fitted(), |robot| {
+            compute(py, &model, robot, [(q, "q")], &[dof, dof], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
+                // D is symmetric, so its column-major and row-major layouts agree.
+                crba_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(out, dof, dof))
+            })
         })
     }
 
@@ -314,8 +326,8 @@ impl PyRobot {
             (&[dof], Output::per_joint(Quantity::GravityTorques)),
             (&[dof, dof], Output::blocks(Quantity::CoriolisMatrix, dof)),
         ];
-        let terms =
-            compute_parts(py, &model, [(q, "q"), (qd, "qd")], parts, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
+        let terms = on_fitted!(model.fitted(), |robot| {
+            compute_parts(py, &model, robot, [(q, "q"), (qd, "qd")], parts, PARALLEL_FROM_SLOW, |r, s, [q, qd], out| {
                 let (d, rest) = out.split_at_mut(dof * dof);
                 let (h, rest) = rest.split_at_mut(dof);
                 let (g, c) = rest.split_at_mut(dof);
@@ -328,7 +340,8 @@ impl PyRobot {
                     *h_i = row.iter().zip(qd).map(|(c_ik, qd_k)| c_ik * qd_k).sum();
                 }
                 Ok(())
-            })?;
+            })
+        })?;
         PyTuple::new(py, terms)
     }
 
@@ -357,8 +370,11 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let args = [(q, "q"), (qd, "qd")];
         let output = Output::per_joint(Quantity::VelocityTerms);
-        joint_vectors(py, &self.model(), args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd], out| {
-            velocity_terms_into(r, &mut s.ws, q, qd, out)
+        let model = self.model();
+        on_fitted!(model.fitted(), |robot| {
+            joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd], out| {
+                velocity_terms_into(r, &mut s.ws, q, qd, out)
+            })
         })
     }
 
@@ -382,8 +398,11 @@ impl PyRobot {
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let output = Output::per_joint(Quantity::GravityTorques);
-        joint_vectors(py, &self.model(), [(q, "q")], output, PARALLEL_FROM_SLOW, out, |r, s, [q], out| {
-            gravity_torques_into(r, &mut s.ws, q, out)
+        let model = self.model();
+        on_fitted!(model.fitted(), |robot| {
+            joint_vectors(py, &model, robot, [(q, "q")], output, PARALLEL_FROM_SLOW, out, |r, s, [q], out| {
+                gravity_torques_into(r, &mut s.ws, q, out)
+            })
         })
     }
 
@@ -412,9 +431,10 @@ impl PyRobot {
         let model = self.model();
         let dof = model.robot.dof();
         let output = Output::blocks(Quantity::CoriolisMatrix, dof);
-        compute(
+        on_fitted!(model.fitted(), |robot| compute(
             py,
             &model,
+            robot,
             [(q, "q"), (qd, "qd")],
             &[dof, dof],
             output,
@@ -425,7 +445,7 @@ impl PyRobot {
                 transpose_square(out, dof);
                 Ok(())
             },
-        )
+        ))
     }
 
     /// Kinetic energy ½ q̇ᵀ D(q) q̇, J (armature included).
@@ -443,9 +463,11 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let output = Output::whole("kinetic energy");
-        compute(
+        let model = self.model();
+        on_fitted!(model.fitted(), |robot| compute(
             py,
-            &self.model(),
+            &model,
+            robot,
             [(q, "q"), (qd, "qd")],
             &[],
             output,
@@ -455,7 +477,7 @@ impl PyRobot {
                 out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
                 Ok(())
             },
-        )
+        ))
     }
 
     /// Potential energy of the links in gravity, J, zero with every centre of
@@ -468,9 +490,12 @@ impl PyRobot {
     ///     a float for one state, or float64 of shape (N,).
     fn potential_energy<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let output = Output::whole("potential energy");
-        compute(py, &self.model(), [(q, "q")], &[], output, PARALLEL_FROM_FAST, None, |r, s, [q], out| {
-            out[0] = potential_energy(r, &mut s.ws, q)?;
-            Ok(())
+        let model = self.model();
+        on_fitted!(model.fitted(), |robot| {
+            compute(py, &model, robot, [(q, "q")], &[], output, PARALLEL_FROM_FAST, None, |r, s, [q], out| {
+                out[0] = potential_energy(r, &mut s.ws, q)?;
+                Ok(())
+            })
         })
     }
 }

@@ -14,12 +14,12 @@ use pyo3::types::PyTuple;
 use scara_core::nalgebra::{DMatrix, DMatrixViewMut};
 use scara_core::{parameter_count, parameters, regressor_into, Friction, Quantity};
 use scara_identify::{BaseParameters, Data, Excitation, ExcitationLimits, IdentifyError, Weights, BASE_SEED};
-use scara_io::LoadedRobot;
+use scara_io::{on_fitted, LoadedRobot};
 
 use crate::compute::{compute, Output, PARALLEL_FROM_SLOW};
 use crate::errors::{core_error, error, Kind};
 use crate::limits::SignalClock;
-use crate::model::friction_switch;
+use crate::model::{friction_switch, Model};
 use crate::motion::{sample_with, Motion};
 use crate::robot::PyRobot;
 use crate::states::array_arg;
@@ -69,8 +69,9 @@ fn detached<T: Send>(
     }
 }
 
-fn base_of(py: Python<'_>, model: &LoadedRobot, friction: Friction) -> PyResult<BaseParameters> {
-    detached(py, &model.joint_names, || scara_identify::base_parameters(&model.robot, friction, BASE_SEED))
+fn base_of(py: Python<'_>, model: &Model, friction: Friction) -> PyResult<BaseParameters> {
+    let fitted = model.fitted();
+    detached(py, &model.joint_names, || on_fitted!(fitted, |r| scara_identify::base_parameters(r, friction, BASE_SEED)))
 }
 
 #[pymethods]
@@ -99,9 +100,10 @@ impl PyRobot {
         let model = self.model();
         let (dof, p) = (model.robot.dof(), parameter_count(model.robot.dof(), friction));
         let output = Output::blocks(Quantity::Torque, p);
-        compute(
+        on_fitted!(model.fitted(), |robot| compute(
             py,
             &model,
+            robot,
             [(q, "q"), (qd, "qd"), (qdd, "qdd")],
             &[dof, p],
             output,
@@ -114,7 +116,7 @@ impl PyRobot {
                 DMatrixViewMut::from_slice(out, p, dof).tr_copy_from(&y);
                 Ok(())
             },
-        )
+        ))
     }
 
     /// The robot's parameters π (see ``regressor``), float64 of shape (p,):
@@ -148,7 +150,7 @@ impl PyRobot {
 /// kept) and ``regrouping`` (K, b × p: β = K π).
 #[pyclass(name = "BaseParameters", module = "scara", frozen)]
 pub struct PyBaseParameters {
-    model: Arc<LoadedRobot>,
+    model: Arc<Model>,
     base: Arc<BaseParameters>,
 }
 
@@ -214,7 +216,7 @@ fn matrix<'py>(py: Python<'py>, m: &DMatrix<f64>) -> Bound<'py, PyAny> {
 
 fn base_regressor<'py>(
     py: Python<'py>,
-    model: &LoadedRobot,
+    model: &Model,
     base: &BaseParameters,
     q: &Bound<'py, PyAny>,
     qd: &Bound<'py, PyAny>,
@@ -222,9 +224,10 @@ fn base_regressor<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let (dof, b) = (model.robot.dof(), base.len());
     let output = Output::blocks(Quantity::Torque, b);
-    compute(
+    on_fitted!(model.fitted(), |robot| compute(
         py,
         model,
+        robot,
         [(q, "q"), (qd, "qd"), (qdd, "qdd")],
         &[dof, b],
         output,
@@ -237,7 +240,7 @@ fn base_regressor<'py>(
                 _ => scara_core::Error::NonFinite { joint: None, quantity: Quantity::Output },
             })
         },
-    )
+    ))
 }
 
 /// Rows (N, dof) of argument `name`, N that of argument `like` where given.
@@ -271,7 +274,7 @@ fn weights_arg(ob: Option<&Bound<'_, PyAny>>) -> PyResult<Weights> {
 /// physically consistent robot.
 #[pyclass(name = "Identification", module = "scara", frozen)]
 pub struct PyIdentification {
-    model: Arc<LoadedRobot>,
+    model: Arc<Model>,
     base: Arc<BaseParameters>,
     fit: scara_identify::Identification,
 }
@@ -368,8 +371,9 @@ impl PyIdentification {
         let (qdd, _) = series(qdd, "qdd", dof, Some((n, "q")))?;
         let (tau, _) = series(tau, "tau", dof, Some((n, "q")))?;
         let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
-        let rms = detached(py, &self.model.joint_names, || {
-            scara_identify::validate(&self.model.robot, &self.base, &self.fit.estimates, &data, &self.model.joint_names)
+        let (fitted, names) = (self.model.fitted(), &self.model.joint_names);
+        let rms = detached(py, names, || {
+            on_fitted!(fitted, |r| scara_identify::validate(r, &self.base, &self.fit.estimates, &data, names))
         })?;
         Ok(rms.into_pyarray(py).into_any())
     }
@@ -384,9 +388,10 @@ impl PyIdentification {
     ) -> PyResult<Bound<'py, PyAny>> {
         let (base, beta) = (&self.base, &self.fit.estimates);
         let dof = self.model.robot.dof();
-        compute(
+        on_fitted!(self.model.fitted(), |robot| compute(
             py,
             &self.model,
+            robot,
             [(q, "q"), (qd, "qd"), (qdd, "qdd")],
             &[dof],
             Output::TORQUE,
@@ -402,7 +407,7 @@ impl PyIdentification {
                 }
                 Ok(())
             },
-        )
+        ))
     }
 
     /// A full robot, physically consistent (every link's mass ≥ 0 and its
@@ -412,12 +417,13 @@ impl PyIdentification {
     /// Raises ValueError when no consistent robot reproduces the estimates.
     #[getter]
     fn robot(&self, py: Python<'_>) -> PyResult<PyRobot> {
-        let prior = &self.model.robot;
+        let (prior, fitted) = (&self.model.robot, self.model.fitted());
+        let (estimates, std_devs) = (&self.fit.estimates, &self.fit.std_devs);
         let robot = detached(py, &self.model.joint_names, || {
-            let pi = scara_identify::consistent_parameters(prior, &self.base, &self.fit.estimates, &self.fit.std_devs)?;
+            let pi = on_fitted!(fitted, |r| scara_identify::consistent_parameters(r, &self.base, estimates, std_devs))?;
             scara_identify::robot_with_parameters(prior, self.base.friction, &pi)
         })?;
-        let mut loaded = LoadedRobot { robot, ..(*self.model).clone() };
+        let mut loaded = LoadedRobot { robot, ..LoadedRobot::clone(&self.model) };
         loaded.name = format!("{} (identified)", self.model.name);
         loaded.warnings.clear();
         loaded.physical_warnings.clear();
@@ -436,15 +442,14 @@ impl PyIdentification {
 
 fn run_identify(
     py: Python<'_>,
-    model: Arc<LoadedRobot>,
+    model: Arc<Model>,
     data: Data<'_>,
     friction: Friction,
     weights: Weights,
 ) -> PyResult<PyIdentification> {
     let base = base_of(py, &model, friction)?;
-    let fit = detached(py, &model.joint_names, || {
-        scara_identify::identify(&model.robot, &base, &data, &weights, &model.joint_names)
-    })?;
+    let (fitted, names) = (model.fitted(), &model.joint_names);
+    let fit = detached(py, names, || on_fitted!(fitted, |r| scara_identify::identify(r, &base, &data, &weights, names)))?;
     let standard = scara_identify::parameter_names(model.robot.dof(), friction);
     let category = py.get_type::<PyUserWarning>();
     for warning in fit.warnings(&base, &standard) {
@@ -638,16 +643,17 @@ pub fn excitation(
     }
     let friction = friction_switch(friction);
     let base = base_of(py, &model, friction)?;
+    let fitted = model.fitted();
     let (excitation, motion) = detached(py, &model.joint_names, || {
-        let e = scara_identify::excitation(
-            &model.robot,
+        let e = on_fitted!(fitted, |r| scara_identify::excitation(
+            r,
             &base,
             period,
             harmonics,
             seed.unwrap_or(scara_identify::EXCITATION_SEED),
             &limits,
             evaluations.max(1),
-        )?;
+        ))?;
         let motion = e.motion(0.01)?;
         Ok((e, motion))
     })?;

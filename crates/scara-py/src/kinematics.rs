@@ -4,7 +4,7 @@
 use pyo3::prelude::*;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{forward_kinematics_into, frame_pose_into, jacobian_into, Quantity, Result as CoreResult, Workspace};
-use scara_io::CAPACITY;
+use scara_io::on_fitted;
 
 use crate::batch::Scratch;
 use crate::compute::{compute, Output, PARALLEL_FROM_FAST};
@@ -46,21 +46,25 @@ impl PyRobot {
         if frame.is_some_and(|f| !f.is_none()) {
             let frame = parse_frame(py, &model, frame)?;
             let output = Output::of_robot(Quantity::Pose);
-            return compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
-                let pose = frame_pose_into(r, &mut s.ws, q, frame)?;
-                to_row_major(pose.as_slice(), 4, 4, out);
-                Ok(())
+            return on_fitted!(model.fitted(), |robot| {
+                compute(py, &model, robot, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
+                    let pose = frame_pose_into(r, &mut s.ws, q, frame)?;
+                    to_row_major(pose.as_slice(), 4, 4, out);
+                    Ok(())
+                })
             });
         }
         let dof = model.robot.dof();
         let output = Output::blocks(Quantity::Pose, 16);
-        compute(py, &model, [(q, "q")], &[dof, 4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
-            let Scratch { ws, frames, .. } = s;
-            forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
-            for (frame, out) in frames[..dof].iter().zip(out.chunks_exact_mut(16)) {
-                to_row_major(frame.as_slice(), 4, 4, out);
-            }
-            Ok(())
+        on_fitted!(model.fitted(), |robot| {
+            compute(py, &model, robot, [(q, "q")], &[dof, 4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
+                let Scratch { ws, frames, .. } = s;
+                forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
+                for (frame, out) in frames[..dof].iter().zip(out.chunks_exact_mut(16)) {
+                    to_row_major(frame.as_slice(), 4, 4, out);
+                }
+                Ok(())
+            })
         })
     }
 
@@ -87,11 +91,13 @@ impl PyRobot {
         let model = self.model();
         let dof = model.robot.dof();
         let output = Output::of_robot(Quantity::Pose);
-        compute(py, &model, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
-            let Scratch { ws, frames, .. } = s;
-            let tool = forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
-            to_row_major(tool.as_slice(), 4, 4, out);
-            Ok(())
+        on_fitted!(model.fitted(), |robot| {
+            compute(py, &model, robot, [(q, "q")], &[4, 4], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
+                let Scratch { ws, frames, .. } = s;
+                let tool = forward_kinematics_into(r, ws, q, &mut frames[..dof])?;
+                to_row_major(tool.as_slice(), 4, 4, out);
+                Ok(())
+            })
         })
     }
 
@@ -130,22 +136,25 @@ impl PyRobot {
         let model = self.model();
         let frame = parse_frame(py, &model, frame)?;
         let dof = model.robot.dof();
-        compute(py, &model, [(q, "q")], &[6, dof], Output::jacobian(dof), PARALLEL_FROM_FAST, out, |r, s, [q], out| {
-            six_by_dof(s, dof, out, |ws, j| jacobian_into(r, ws, q, frame, j))
+        let output = Output::jacobian(dof);
+        on_fitted!(model.fitted(), |robot| {
+            compute(py, &model, robot, [(q, "q")], &[6, dof], output, PARALLEL_FROM_FAST, out, |r, s, [q], out| {
+                six_by_dof(s, dof, out, |ws, j| jacobian_into(r, ws, q, frame, j))
+            })
         })
     }
 }
 
 /// A 6 × dof matrix (a Jacobian or its time derivative) that `fill` writes
 /// column-major into the scratch, copied row-major into `out`.
-pub fn six_by_dof(
-    scratch: &mut Scratch,
+pub fn six_by_dof<const N: usize>(
+    scratch: &mut Scratch<N>,
     dof: usize,
     out: &mut [f64],
-    fill: impl FnOnce(&mut Workspace<CAPACITY>, DMatrixViewMut<'_, f64>) -> CoreResult<()>,
+    fill: impl FnOnce(&mut Workspace<N>, DMatrixViewMut<'_, f64>) -> CoreResult<()>,
 ) -> CoreResult<()> {
     let Scratch { ws, matrix, .. } = scratch;
-    let matrix = &mut matrix[..6 * dof];
+    let matrix = &mut matrix.as_flattened_mut()[..6 * dof];
     fill(ws, DMatrixViewMut::from_slice(matrix, 6, dof))?;
     to_row_major(matrix, 6, dof, out);
     Ok(())

@@ -1,14 +1,47 @@
 //! The small translations about the robot every method shares. A `Robot`
-//! wraps scara-io's `LoadedRobot`: the model, its names, and what its file
-//! said beside it.
+//! wraps a [`Model`]: scara-io's `LoadedRobot` (the model, its names, and
+//! what its file said beside it) and the model its computations run in.
+
+use std::ops::Deref;
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use scara_core::simulate::ForwardDynamics;
-use scara_core::{Friction, Joint};
-use scara_io::{AnyRobot, LoadedRobot, SourceFormat};
+use scara_core::{Friction, Joint, Robot};
+use scara_io::{AnyRobot, Fitted, LoadedRobot, SourceFormat, SMALL_CAPACITY};
 
 use crate::errors::core_error;
+
+/// A robot as a `Robot` holds it: the loaded robot, and for a small one its
+/// copy in a small model, made once, that every computation runs on (a
+/// 3-joint robot's scratch is then a sixteenth of the loader's, and a call
+/// does not rebuild it).
+#[derive(Clone, Debug)]
+pub struct Model {
+    loaded: LoadedRobot,
+    small: Option<Robot<SMALL_CAPACITY>>,
+}
+
+impl Model {
+    pub fn new(loaded: LoadedRobot) -> Self {
+        // A valid robot always fits the small model when it has few enough
+        // joints; were it refused, the loaded model computes the same numbers.
+        let small = scara_io::small_model(&loaded.robot).ok().flatten();
+        Model { loaded, small }
+    }
+
+    /// The model computations run on: run code on it with `scara_io::on_fitted!`.
+    pub fn fitted(&self) -> Fitted<'_> {
+        Fitted::new(&self.loaded.robot, self.small.as_ref())
+    }
+}
+
+impl Deref for Model {
+    type Target = LoadedRobot;
+    fn deref(&self) -> &LoadedRobot {
+        &self.loaded
+    }
+}
 
 /// Each joint's type, ``"revolute"`` or ``"prismatic"``, in the order of q.
 pub fn joint_types(loaded: &LoadedRobot) -> Vec<&'static str> {

@@ -13,7 +13,7 @@ use scara_io::{LoadOptions, LoadedRobot, MotionSpec, SourceFormat};
 
 use crate::errors::{core_error, load_error};
 use crate::load::{load, warn, Source};
-use crate::model::joint_types;
+use crate::model::{joint_types, Model};
 use crate::motion::{motion_arg, Motion};
 use crate::pickle::{loaded_from_state, loaded_state};
 use crate::values::vector3;
@@ -38,16 +38,16 @@ use crate::values::vector3;
 pub struct PyRobot {
     // Replaced whole when gravity is set; a call takes its own reference, so
     // that a batch running without the GIL sees one robot throughout.
-    model: RwLock<Arc<LoadedRobot>>,
+    model: RwLock<Arc<Model>>,
 }
 
 impl PyRobot {
     pub fn new(model: LoadedRobot) -> Self {
-        PyRobot { model: RwLock::new(Arc::new(model)) }
+        PyRobot { model: RwLock::new(Arc::new(Model::new(model))) }
     }
 
     /// The robot as it is now; later changes (of gravity) do not reach it.
-    pub fn model(&self) -> Arc<LoadedRobot> {
+    pub fn model(&self) -> Arc<Model> {
         self.model.read().unwrap_or_else(|poisoned| poisoned.into_inner()).clone()
     }
 }
@@ -253,7 +253,7 @@ impl PyRobot {
         let mut guard = self.model.write().unwrap_or_else(|poisoned| poisoned.into_inner());
         let mut model = LoadedRobot::clone(&guard);
         model.robot = model.robot.with_gravity(g).map_err(|e| core_error(py, &e, &model.joint_names))?;
-        *guard = Arc::new(model);
+        *guard = Arc::new(Model::new(model));
         Ok(())
     }
 

@@ -9,7 +9,7 @@ use std::sync::{Mutex, PoisonError};
 use pyo3::prelude::*;
 use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid, TorqueInput};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult, Workspace};
-use scara_io::{quote, short_number, LoadedRobot, MotionSpec, TorqueSpec};
+use scara_io::{on_fitted, quote, short_number, LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, joint_count_error, motion_error};
@@ -84,12 +84,12 @@ impl PyRobot {
         let grid = grid(py, duration, dt, dof)?;
         let samples = grid.samples();
         let friction = friction_switch(friction);
-        let robot = &model.robot;
+        let fitted = model.fitted();
         let (t, series, closed_form) = detached(py, &model, |stop| {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 5] = std::array::from_fn(|_| Series::new(dof, samples));
             let mut closed_form = all.then(|| Series::new(dof, samples));
-            with_scratch(|s| {
+            on_fitted!(fitted, |robot| with_scratch(|s| {
                 motion.with(|m| {
                     prescribed_with(robot, &mut s.ws, &m, grid, friction, all, |sample| {
                         stop.look()?;
@@ -108,7 +108,7 @@ impl PyRobot {
                         Ok(())
                     })
                 })
-            })?;
+            }))?;
             Ok((t, series, closed_form))
         })?;
         let [q, qd, qdd, rnea, lagrange] = series;
@@ -182,11 +182,11 @@ impl PyRobot {
         let integrator = integrator_arg(py, integrator, rtol, atol)?;
         let torque = torque_arg(py, torque, dof)?;
         let friction = friction_switch(friction);
-        let robot = &model.robot;
+        let fitted = model.fitted();
         let (t, series, stats) = detached(py, &model, |stop| {
             let mut t = Vec::with_capacity(samples);
             let mut series: [Series; 4] = std::array::from_fn(|_| Series::new(dof, samples));
-            let stats = with_scratch(|s| {
+            let stats = on_fitted!(fitted, |robot| with_scratch(|s| {
                 torque.with_input(robot, |input| {
                     let mut input = Watched { input, watch: stop };
                     let input = &mut input;
@@ -201,7 +201,7 @@ impl PyRobot {
                         Ok(())
                     })
                 })
-            })?;
+            }))?;
             Ok((t, series, stats))
         })?;
         let what = format!("forward run under {} torque ({integrator_name})", torque.kind_name());
