@@ -1,13 +1,14 @@
 //! From the joints a reader produced to a validated robot: the core checks
 //! the model, and its errors are put in the file's terms.
 
+use std::convert::Infallible;
 use std::ops::Range;
 
 use scara_core::nalgebra::{Isometry3, Vector3};
 use scara_core::{Joint, Link, Quantity, Robot};
 
 use crate::error::{ErrorKind, LoadError, Result};
-use crate::robot::{LoadedRobot, NamedFrame, SourceFormat};
+use crate::robot::{AnyRobot, LoadedRobot, NamedFrame, SourceFormat};
 
 /// A robot's joints and frames before validation, as the readers produce them.
 pub(crate) struct RobotBuild {
@@ -41,8 +42,11 @@ impl RobotBuild {
 
 /// A validated robot and the inertias in it that no rigid body has, as
 /// located errors: the loader warns of them, or refuses the first when strict.
+/// The robot is boxed: a model of the loader's capacity is over 100 kB, and
+/// an unoptimised build would keep copies of it in every frame it passes
+/// through, more than a thread's stack.
 pub(crate) struct Built {
-    pub loaded: LoadedRobot,
+    pub loaded: Box<LoadedRobot>,
     pub inconsistent: Vec<LoadError>,
     /// The file asked for strict loading (`strict = true`).
     pub strict: bool,
@@ -109,15 +113,27 @@ pub(crate) fn build_robot(
         }
         err
     };
-    let tool_parent = build.tool_parent.unwrap_or(build.joints.len().saturating_sub(1));
-    let robot = Robot::tree(&build.joints)
-        .and_then(|r| r.with_gravity(build.gravity))
-        .and_then(|r| r.with_base(build.base))
-        .and_then(|r| r.with_tool_on(tool_parent, build.tool))
-        .and_then(|r| r.with_payload(build.payload))
-        .map_err(fault)?;
+    let robot = model(&build).map_err(fault)?;
     let inconsistent = robot.triangle_errors().map(fault).collect();
-    let mut loaded = LoadedRobot::new(robot, name, build.names, format);
+    let Ok(mut loaded) = on_heap(|| Ok::<_, Infallible>(LoadedRobot::new(*robot, name, build.names, format)));
     loaded.frames = build.frames;
     Ok(Built { loaded, inconsistent, strict: false })
+}
+
+/// The core's model of `build`, boxed: each step made in a frame of its own,
+/// the robot kept on the heap between them (see [`Built`]).
+fn model(build: &RobotBuild) -> scara_core::Result<Box<AnyRobot>> {
+    let tool_parent = build.tool_parent.unwrap_or(build.joints.len().saturating_sub(1));
+    let robot = on_heap(|| Robot::tree(&build.joints))?;
+    let robot = on_heap(|| (*robot).with_gravity(build.gravity))?;
+    let robot = on_heap(|| (*robot).with_base(build.base))?;
+    let robot = on_heap(|| (*robot).with_tool_on(tool_parent, build.tool))?;
+    on_heap(|| robot.with_payload(build.payload))
+}
+
+/// What `make` makes, moved to the heap within this call's frame, so that
+/// the caller's frame holds no copy of it.
+#[inline(never)]
+fn on_heap<T, E>(make: impl FnOnce() -> std::result::Result<T, E>) -> std::result::Result<Box<T>, E> {
+    make().map(Box::new)
 }

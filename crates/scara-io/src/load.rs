@@ -102,7 +102,7 @@ pub fn load_str_with(
             None => e,
         })?;
     }
-    Ok(loaded)
+    Ok(*loaded)
 }
 
 /// Puts the robot's tool at the frame called `name`.

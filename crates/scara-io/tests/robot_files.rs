@@ -12,18 +12,26 @@ use scara_core::nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vec
 use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Quantity, Robot, Workspace};
 use scara_io::{load_str, load_str_with, to_capacity, to_toml, AnyRobot, LoadOptions, LoadedRobot, SourceFormat};
 
-/// Runs a test on a large stack: the loader's robots of 128 joints are
-/// large values, and unoptimised builds keep several copies on the stack.
-fn on_a_large_stack(f: impl FnOnce() + Send + 'static) {
-    std::thread::Builder::new().stack_size(8 << 20).spawn(f).expect("a thread").join().expect("no panic");
+// The loaded robots are boxed: a robot of the loader's capacity is over
+// 100 kB, and an unoptimised build keeps each value a test holds (and each
+// `Result` it unwraps) in the test's frame, more than a test thread's stack.
+
+fn toml(text: &str) -> scara_io::Result<Box<LoadedRobot>> {
+    load_str(text, SourceFormat::Toml, Some(Path::new("arm.toml"))).map(Box::new)
 }
 
-fn toml(text: &str) -> scara_io::Result<LoadedRobot> {
-    load_str(text, SourceFormat::Toml, Some(Path::new("arm.toml")))
+fn urdf(text: &str) -> Box<LoadedRobot> {
+    load_str(text, SourceFormat::Urdf, Some(Path::new("arm.urdf"))).map(Box::new).unwrap()
 }
 
-fn urdf(text: &str) -> LoadedRobot {
-    load_str(text, SourceFormat::Urdf, Some(Path::new("arm.urdf"))).unwrap()
+/// [`load_str_with`], boxed.
+fn load_with(
+    text: &str,
+    format: SourceFormat,
+    path: Option<&Path>,
+    options: &LoadOptions,
+) -> scara_io::Result<Box<LoadedRobot>> {
+    load_str_with(text, format, path, options).map(Box::new)
 }
 
 /// The 1-based line of the first line of `text` that starts with `start`.
@@ -89,10 +97,6 @@ motor_coulomb = 0.05
 
 #[test]
 fn drive_keys_read_as_the_toolbox_writes_them() {
-    on_a_large_stack(drive_keys_read_as_the_toolbox_writes_them_body);
-}
-
-fn drive_keys_read_as_the_toolbox_writes_them_body() {
     let loaded = toml(DRIVEN).unwrap();
     let joints = loaded.robot.joints();
     assert_eq!(joints[0].friction.coulomb, [0.4, -0.4], "one Coulomb value is the same both ways");
@@ -121,10 +125,6 @@ fn driven_with(key: &str, with: &str) -> (String, usize) {
 
 #[test]
 fn bad_drive_keys_are_located_at_their_line_with_the_joint() {
-    on_a_large_stack(bad_drive_keys_are_located_at_their_line_with_the_joint_body);
-}
-
-fn bad_drive_keys_are_located_at_their_line_with_the_joint_body() {
     let cases = [
         ("coulomb = [0.3", "coulomb = [0.3, 0.1]", "coulomb", "negative speed"),
         ("motor_coulomb = [0.395", "motor_coulomb = [0.395, 0.2]", "motor_coulomb", "negative speed"),
@@ -168,10 +168,6 @@ fn bad_drive_keys_are_located_at_their_line_with_the_joint_body() {
 
 #[test]
 fn a_payload_is_read_in_components_or_as_a_shape() {
-    on_a_large_stack(a_payload_is_read_in_components_or_as_a_shape_body);
-}
-
-fn a_payload_is_read_in_components_or_as_a_shape_body() {
     let text = format!(
         "{}\n[payload]\nmass = 2.0\ncom = [0, 0.01, 0.1]\ninertia = [0.01, 0.02, 0.025, 0.001, 0, 0]\n",
         DRIVEN.replace("name = \"driven\"\n", "name = \"driven\"\ntool = { xyz = [0, 0, 0.1] }\n")
@@ -223,10 +219,6 @@ inertia = [0.066, 0.086, 0.0125, 0, 0, 0]
 
 #[test]
 fn the_triangle_inequality_warns_unless_strict() {
-    on_a_large_stack(the_triangle_inequality_warns_unless_strict_body);
-}
-
-fn the_triangle_inequality_warns_unless_strict_body() {
     let line = line_of(NOT_RIGID, "inertia");
     let loaded = toml(NOT_RIGID).unwrap();
     assert_eq!(loaded.physical_warnings.len(), 1, "{:?}", loaded.physical_warnings);
@@ -237,7 +229,7 @@ fn the_triangle_inequality_warns_unless_strict_body() {
     assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
     for strict in [
         toml(&format!("strict = true\n{NOT_RIGID}")).unwrap_err(),
-        load_str_with(NOT_RIGID, SourceFormat::Toml, None, &LoadOptions { strict: true, tool: None }).unwrap_err(),
+        load_with(NOT_RIGID, SourceFormat::Toml, None, &LoadOptions { strict: true, tool: None }).unwrap_err(),
     ] {
         assert_eq!(strict.joint.as_deref(), Some("elbow"), "{strict}");
         assert_eq!(strict.quantity.as_deref(), Some("inertia"), "{strict}");
@@ -252,10 +244,6 @@ fn the_triangle_inequality_warns_unless_strict_body() {
 
 #[test]
 fn the_tool_may_sit_on_a_named_joints_link() {
-    on_a_large_stack(the_tool_may_sit_on_a_named_joints_link_body);
-}
-
-fn the_tool_may_sit_on_a_named_joints_link_body() {
     let text = format!("tool = {{ xyz = [0, 0, 0.1], link = \"elbow\" }}\n{DRIVEN}");
     let loaded = toml(&text).unwrap();
     assert_eq!(loaded.robot.tool_parent(), 1);
@@ -269,10 +257,10 @@ fn the_tool_may_sit_on_a_named_joints_link_body() {
     assert_eq!((e.line, e.quantity.as_deref()), (Some(1), Some("base")), "{e}");
     // The loader's option picks a joint's link frame as the tool.
     let options = LoadOptions { strict: false, tool: Some("shoulder".into()) };
-    let chosen = load_str_with(DRIVEN, SourceFormat::Toml, None, &options).unwrap();
+    let chosen = load_with(DRIVEN, SourceFormat::Toml, None, &options).unwrap();
     assert_eq!((chosen.robot.tool_parent(), chosen.robot.tool()), (0, Isometry3::identity()));
     let options = LoadOptions { strict: false, tool: Some("sholder".into()) };
-    let e = load_str_with(DRIVEN, SourceFormat::Toml, Some(Path::new("arm.toml")), &options).unwrap_err();
+    let e = load_with(DRIVEN, SourceFormat::Toml, Some(Path::new("arm.toml")), &options).unwrap_err();
     assert!(e.to_string().contains("tool \"sholder\" is not a frame of the robot"), "{e}");
     assert!(e.help.as_deref().unwrap_or_default().contains("did you mean \"shoulder\""), "{e:?}");
 }
@@ -346,10 +334,6 @@ fn close_poses(a: &Matrix4<f64>, b: &Isometry3<f64>, what: &str) {
 
 #[test]
 fn a_urdfs_links_and_fixed_joints_are_named_frames_and_tool0_is_the_tool() {
-    on_a_large_stack(a_urdfs_links_and_fixed_joints_are_named_frames_and_tool0_is_the_tool_body);
-}
-
-fn a_urdfs_links_and_fixed_joints_are_named_frames_and_tool0_is_the_tool_body() {
     let loaded = urdf(UR_LIKE);
     let names = loaded.frame_names();
     for name in [
@@ -388,22 +372,18 @@ fn a_urdfs_links_and_fixed_joints_are_named_frames_and_tool0_is_the_tool_body() 
     }
     // The loader's option moves the tool to another frame.
     let options = LoadOptions { strict: false, tool: Some("flange".into()) };
-    let on_flange = load_str_with(UR_LIKE, SourceFormat::Urdf, None, &options).unwrap();
+    let on_flange = load_with(UR_LIKE, SourceFormat::Urdf, None, &options).unwrap();
     let q = [0.3, -1.1, 2.0];
     close_poses(&pose_of(&on_flange.robot, &q, Frame::Tool), &by_hand(&q)[1], "tool on flange");
     for fixed in ["base_link", "base"] {
         let options = LoadOptions { strict: false, tool: Some(fixed.into()) };
-        let e = load_str_with(UR_LIKE, SourceFormat::Urdf, None, &options).unwrap_err();
+        let e = load_with(UR_LIKE, SourceFormat::Urdf, None, &options).unwrap_err();
         assert!(e.to_string().contains("fixed to the base"), "{e}");
     }
 }
 
 #[test]
 fn written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link() {
-    on_a_large_stack(written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link_body);
-}
-
-fn written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link_body() {
     let text = format!(
         "tool = {{ xyz = [0.01, 0, 0.1], rpy = [0.1, 0.2, 0.3], link = \"elbow\" }}\n{DRIVEN}\n[payload]\nmass = \
          2.0\ncom = [0, 0.01, 0.1]\ninertia = [0.01, 0.02, 0.025, 0.001, 0, 0]\n"
@@ -435,10 +415,6 @@ fn written_as_toml_a_robot_keeps_its_drives_payload_and_tool_link_body() {
 
 #[test]
 fn every_joint_parameter_is_written_and_read_back() {
-    on_a_large_stack(every_joint_parameter_is_written_and_read_back_body);
-}
-
-fn every_joint_parameter_is_written_and_read_back_body() {
     use scara_io::parameters::{Access, PARAMETERS};
     let mut loaded = toml(DRIVEN).unwrap();
     let mut joints = loaded.robot.joints().to_vec();
@@ -464,10 +440,6 @@ fn every_joint_parameter_is_written_and_read_back_body() {
 
 #[test]
 fn a_written_robot_file_keeps_its_motion() {
-    on_a_large_stack(a_written_robot_file_keeps_its_motion_body);
-}
-
-fn a_written_robot_file_keeps_its_motion_body() {
     let motions = [
         "[motion]\ntype = \"constant-acceleration\"\nduration = 0.75\nq0 = [0.1, -0.2, 0.03]\nqdd = [1, 2, 0.3]\n",
         "[motion]\ntype = \"cubic\"\nangles = \"deg\"\ntimes = [0, 0.4, 1]\nq = [[0, 10, 0.1], [20, -10, 0.2], [0, 0, 0]]\n",
