@@ -85,14 +85,7 @@ mod tests {
         assert_eq!(puma.name, "puma560");
         assert!(puma.state.is_none() && puma.motion.is_none());
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/puma560.toml");
-        // Loading builds robots of the loader's capacity by value: more stack
-        // than a test thread has in a debug build.
-        let file = std::thread::Builder::new()
-            .stack_size(8 << 20)
-            .spawn(move || load(&path).unwrap())
-            .unwrap()
-            .join()
-            .unwrap();
+        let file = load(&path).unwrap();
         assert_eq!((&file.name, &file.joint_names), (&puma.name, &puma.joint_names));
         // The file is the same robot: the same torques at its ready pose, moving.
         let state = file.state.unwrap();

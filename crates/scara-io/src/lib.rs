@@ -82,8 +82,9 @@ pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAME
 pub use pose::rpy;
 pub use recording::{read_recording, Recording};
 pub use robot::{
-    joint_type_name, on_fitting_capacity, small_model, to_capacity, AnyRobot, Fitted, FrameEntry, FrameError, FrameSource,
-    JointState, LoadOptions, LoadedRobot, NamedFrame, OnRobot, SourceFormat, CAPACITY, DEFAULT_GRAVITY, SMALL_CAPACITY,
+    joint_type_name, on_fitting_capacity, small_model, to_capacity, AnyRobot, Fitted, FrameEntry, FrameError,
+    FrameSource, JointState, LoadOptions, LoadedRobot, NamedFrame, OnRobot, SourceFormat, CAPACITY, DEFAULT_GRAVITY,
+    SMALL_CAPACITY,
 };
 pub use states::{StateBatch, StateReader};
 pub use summary::{JointSummary, RunSummary};

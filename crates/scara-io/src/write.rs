@@ -610,13 +610,15 @@ mod tests {
     use crate::load::load_str;
     use crate::robot::AnyRobot;
 
-    /// Runs `f` on a thread with room for robots of the loader's capacity.
-    fn roomy(f: impl FnOnce() + Send + 'static) {
-        std::thread::Builder::new().stack_size(8 << 20).spawn(f).expect("a thread").join().expect("no panic");
+    /// The robot of `text`, boxed: a robot of the loader's capacity is over
+    /// 100 kB, and an unoptimised build keeps each value a test holds in the
+    /// test's frame, more than a test thread's stack.
+    fn loaded(text: &str, format: SourceFormat) -> crate::Result<Box<LoadedRobot>> {
+        load_str(text, format, None).map(Box::new)
     }
 
-    fn hostile() -> LoadedRobot {
-        let mut robot = puma560();
+    fn hostile() -> Box<LoadedRobot> {
+        let mut robot = Box::new(puma560());
         robot.name = "r\u{7}obot <&> \"x\"\n".into();
         robot.joint_names =
             ["a<b&\"c'>", "tab\there", "\u{1b}[2J", "base", "tool", "tab_here"].map(String::from).to_vec();
@@ -625,92 +627,84 @@ mod tests {
 
     #[test]
     fn written_urdf_is_xml_that_loads_back_whatever_the_names_hold() {
-        roomy(|| {
-            let robot = hostile();
-            let (urdf, warnings) = to_urdf(&robot, "scara-io tests");
-            roxmltree::Document::parse(&urdf).expect("well-formed XML");
-            assert!(!urdf.chars().any(|c| c.is_control() && c != '\n'), "{urdf}");
-            let back = load_str(&urdf, SourceFormat::Urdf, None).expect("loads back");
-            assert_eq!(back.joint_names, ["a<b&\"c'>", "tab_here_2", "_[2J", "base_joint", "tool_joint", "tab_here"]);
-            assert_eq!(back.name, "r_obot <&> \"x\"_");
-            // Each renaming is said once, escaped.
-            assert_eq!(warnings.iter().filter(|w| w.contains("is written as")).count(), 5, "{warnings:?}");
-            assert!(warnings.iter().all(|w| !w.chars().any(char::is_control)), "{warnings:?}");
-        });
+        let robot = hostile();
+        let (urdf, warnings) = to_urdf(&robot, "scara-io tests");
+        roxmltree::Document::parse(&urdf).expect("well-formed XML");
+        assert!(!urdf.chars().any(|c| c.is_control() && c != '\n'), "{urdf}");
+        let back = loaded(&urdf, SourceFormat::Urdf).expect("loads back");
+        assert_eq!(back.joint_names, ["a<b&\"c'>", "tab_here_2", "_[2J", "base_joint", "tool_joint", "tab_here"]);
+        assert_eq!(back.name, "r_obot <&> \"x\"_");
+        // Each renaming is said once, escaped.
+        assert_eq!(warnings.iter().filter(|w| w.contains("is written as")).count(), 5, "{warnings:?}");
+        assert!(warnings.iter().all(|w| !w.chars().any(char::is_control)), "{warnings:?}");
     }
 
     #[test]
     fn written_toml_loads_back_whatever_the_names_hold() {
-        roomy(|| {
-            let robot = hostile();
-            let toml = to_toml(&robot, "scara-io tests");
-            assert!(!toml.chars().any(|c| c.is_control() && c != '\n'), "{toml}");
-            let back = load_str(&toml, SourceFormat::Toml, None).expect("loads back");
-            let (urdf, _) = to_urdf(&robot, "scara-io tests");
-            let via_urdf = load_str(&urdf, SourceFormat::Urdf, None).expect("loads back");
-            assert_eq!(back.joint_names, via_urdf.joint_names);
-            assert_eq!(back.name, via_urdf.name);
-            assert_eq!(toml.lines().filter(|l| l.starts_with("# joint")).count(), 4, "{toml}");
-            assert!(toml.contains("# the robot's name \"r\\u{7}obot"), "{toml}");
-        });
+        let robot = hostile();
+        let toml = to_toml(&robot, "scara-io tests");
+        assert!(!toml.chars().any(|c| c.is_control() && c != '\n'), "{toml}");
+        let back = loaded(&toml, SourceFormat::Toml).expect("loads back");
+        let (urdf, _) = to_urdf(&robot, "scara-io tests");
+        let via_urdf = loaded(&urdf, SourceFormat::Urdf).expect("loads back");
+        assert_eq!(back.joint_names, via_urdf.joint_names);
+        assert_eq!(back.name, via_urdf.name);
+        assert_eq!(toml.lines().filter(|l| l.starts_with("# joint")).count(), 4, "{toml}");
+        assert!(toml.contains("# the robot's name \"r\\u{7}obot"), "{toml}");
     }
 
-    fn toml(text: &str) -> LoadedRobot {
-        load_str(text, SourceFormat::Toml, None).unwrap_or_else(|e| panic!("{e}\n{text}"))
+    fn toml(text: &str) -> Box<LoadedRobot> {
+        loaded(text, SourceFormat::Toml).unwrap_or_else(|e| panic!("{e}\n{text}"))
     }
 
-    fn urdf(text: &str) -> LoadedRobot {
-        load_str(text, SourceFormat::Urdf, None).unwrap_or_else(|e| panic!("{e}\n{text}"))
+    fn urdf(text: &str) -> Box<LoadedRobot> {
+        loaded(text, SourceFormat::Urdf).unwrap_or_else(|e| panic!("{e}\n{text}"))
     }
 
     #[test]
     fn a_dh_robot_is_written_as_its_table_and_loads_back_as_the_same_robot() {
-        roomy(|| {
-            let tilted = "name = \"tilted\"\nangles = \"deg\"\nbase = { xyz = [0.1, 0.2, 0.3], rpy = [10, 20, 30] }\n\
-                          tool = { xyz = [0, 0, 0.1], rpy = [0, 90, 0], link = \"b\" }\n\
-                          [[joints]]\nname = \"a\"\ntheta = 12.5\nd = 0.3\na = 0.7\nalpha = -90\nmass = 1.5\n\
-                          com = [-0.35, 0, 0.01]\n[[joints]]\nname = \"b\"\ntype = \"prismatic\"\ntheta = 33.3\n\
-                          d = 0.2\nalpha = 45\nmass = 0.5\ncom = [0, 0.1, 0]\n[[joints]]\nname = \"c\"\nalpha = 180\n\
-                          a = 0.25\nmass = 0.25\n";
-            // Numbers far below 1e-15 are numbers still, not rounding dust to drop.
-            let tiny = "name = \"tiny\"\n[[joints]]\na = 1\nmass = 1\ncom = [1e-16, 0, 3e-300]\n\
-                        inertia = [1e-3, 1e-3, 1e-3, 1e-17, 0, 0]\nlimits = [-1e-16, 1]\ncoulomb = [1e-16, -0.5]\n";
-            for (text, convention) in [
-                (tiny, "dh"),
-                (include_str!("../../../examples/puma560.toml"), "dh"),
-                (include_str!("../../../examples/arm_mdh.toml"), "mdh"),
-                (include_str!("../../../examples/scara.toml"), "dh"),
-                (tilted, "dh"),
-                (&tilted.replacen("angles", "convention = \"mdh\"\nangles", 1), "mdh"),
-            ] {
-                let loaded = toml(text);
-                let written = to_toml(&loaded, "scara-cli convert");
-                assert!(written.starts_with("# written by scara-cli convert\n"), "{written}");
-                assert!(written.contains(&format!("convention = \"{convention}\"")), "{written}");
-                let back = toml(&written);
-                // Bit for bit: the rows, link frames, links, base, tool and names.
-                assert_eq!(back.robot.joints(), loaded.robot.joints(), "{written}");
-                assert_eq!(back.robot.tool_parent(), loaded.robot.tool_parent(), "{written}");
-                assert_eq!(back.joint_names, loaded.joint_names);
-                assert_eq!(back.state, loaded.state);
-                assert_eq!(back.robot, loaded.robot, "{written}");
-            }
-        });
+        let tilted = "name = \"tilted\"\nangles = \"deg\"\nbase = { xyz = [0.1, 0.2, 0.3], rpy = [10, 20, 30] }\n\
+                      tool = { xyz = [0, 0, 0.1], rpy = [0, 90, 0], link = \"b\" }\n\
+                      [[joints]]\nname = \"a\"\ntheta = 12.5\nd = 0.3\na = 0.7\nalpha = -90\nmass = 1.5\n\
+                      com = [-0.35, 0, 0.01]\n[[joints]]\nname = \"b\"\ntype = \"prismatic\"\ntheta = 33.3\n\
+                      d = 0.2\nalpha = 45\nmass = 0.5\ncom = [0, 0.1, 0]\n[[joints]]\nname = \"c\"\nalpha = 180\n\
+                      a = 0.25\nmass = 0.25\n";
+        // Numbers far below 1e-15 are numbers still, not rounding dust to drop.
+        let tiny = "name = \"tiny\"\n[[joints]]\na = 1\nmass = 1\ncom = [1e-16, 0, 3e-300]\n\
+                    inertia = [1e-3, 1e-3, 1e-3, 1e-17, 0, 0]\nlimits = [-1e-16, 1]\ncoulomb = [1e-16, -0.5]\n";
+        for (text, convention) in [
+            (tiny, "dh"),
+            (include_str!("../../../examples/puma560.toml"), "dh"),
+            (include_str!("../../../examples/arm_mdh.toml"), "mdh"),
+            (include_str!("../../../examples/scara.toml"), "dh"),
+            (tilted, "dh"),
+            (&tilted.replacen("angles", "convention = \"mdh\"\nangles", 1), "mdh"),
+        ] {
+            let loaded = toml(text);
+            let written = to_toml(&loaded, "scara-cli convert");
+            assert!(written.starts_with("# written by scara-cli convert\n"), "{written}");
+            assert!(written.contains(&format!("convention = \"{convention}\"")), "{written}");
+            let back = toml(&written);
+            // Bit for bit: the rows, link frames, links, base, tool and names.
+            assert_eq!(back.robot.joints(), loaded.robot.joints(), "{written}");
+            assert_eq!(back.robot.tool_parent(), loaded.robot.tool_parent(), "{written}");
+            assert_eq!(back.joint_names, loaded.joint_names);
+            assert_eq!(back.state, loaded.state);
+            assert_eq!(back.robot, loaded.robot, "{written}");
+        }
     }
 
     #[test]
     fn a_tree_or_a_urdf_robot_is_written_with_urdf_placements() {
-        roomy(|| {
-            // A URDF robot without a name is called as a TOML one without one is.
-            let unnamed = include_str!("../../../examples/gripper.urdf").replacen("<robot name=\"", "<robot x=\"", 1);
-            assert_eq!(urdf(&unnamed).name, "robot");
-            let gripper = urdf(include_str!("../../../examples/gripper.urdf"));
-            assert!(to_toml(&gripper, "x").contains("convention = \"urdf\""));
-            let tree = toml("[[joints]]\nname = \"a\"\n[[joints]]\nname = \"b\"\nparent = \"base\"\n");
-            let written = to_toml(&tree, "x");
-            assert!(written.contains("convention = \"urdf\""), "{written}");
-            assert_eq!(toml(&written).robot.joints()[1].parent, None);
-        });
+        // A URDF robot without a name is called as a TOML one without one is.
+        let unnamed = include_str!("../../../examples/gripper.urdf").replacen("<robot name=\"", "<robot x=\"", 1);
+        assert_eq!(urdf(&unnamed).name, "robot");
+        let gripper = urdf(include_str!("../../../examples/gripper.urdf"));
+        assert!(to_toml(&gripper, "x").contains("convention = \"urdf\""));
+        let tree = toml("[[joints]]\nname = \"a\"\n[[joints]]\nname = \"b\"\nparent = \"base\"\n");
+        let written = to_toml(&tree, "x");
+        assert!(written.contains("convention = \"urdf\""), "{written}");
+        assert_eq!(toml(&written).robot.joints()[1].parent, None);
     }
 
     /// A robot whose tool sits on the link of joint `b`, the middle one of three.
@@ -721,77 +715,67 @@ mod tests {
 
     #[test]
     fn a_tool_on_an_inner_link_stays_there_through_urdf() {
-        roomy(|| {
-            for payload in ["", "\n[payload]\nmass = 2.0\ncom = [0, 0, 0.05]\n"] {
-                let loaded = toml(&format!("{INNER_TOOL}{payload}"));
-                let (text, _) = to_urdf(&loaded, "scara-cli convert");
-                let back = urdf(&text);
-                assert_eq!(back.robot.tool_parent(), 1, "{text}");
-                let q = [0.4, -0.7, 1.1];
-                let pose = |r: &AnyRobot| scara_core::frame_pose(r, &q, scara_core::Frame::Tool).expect("a pose");
-                assert!((pose(&back.robot) - pose(&loaded.robot)).amax() < 1e-12, "{text}");
-                let jacobian = |r: &AnyRobot| scara_core::jacobian(r, &q, scara_core::Frame::Tool).expect("J");
-                assert!((jacobian(&back.robot) - jacobian(&loaded.robot)).amax() < 1e-12, "{text}");
-                // And on through TOML again.
-                let again = toml(&to_toml(&back, "x"));
-                assert_eq!(again.robot.tool_parent(), 1);
-                assert!((pose(&again.robot) - pose(&loaded.robot)).amax() < 1e-12);
-            }
-        });
+        for payload in ["", "\n[payload]\nmass = 2.0\ncom = [0, 0, 0.05]\n"] {
+            let loaded = toml(&format!("{INNER_TOOL}{payload}"));
+            let (text, _) = to_urdf(&loaded, "scara-cli convert");
+            let back = urdf(&text);
+            assert_eq!(back.robot.tool_parent(), 1, "{text}");
+            let q = [0.4, -0.7, 1.1];
+            let pose = |r: &AnyRobot| scara_core::frame_pose(r, &q, scara_core::Frame::Tool).expect("a pose");
+            assert!((pose(&back.robot) - pose(&loaded.robot)).amax() < 1e-12, "{text}");
+            let jacobian = |r: &AnyRobot| scara_core::jacobian(r, &q, scara_core::Frame::Tool).expect("J");
+            assert!((jacobian(&back.robot) - jacobian(&loaded.robot)).amax() < 1e-12, "{text}");
+            // And on through TOML again.
+            let again = toml(&to_toml(&back, "x"));
+            assert_eq!(again.robot.tool_parent(), 1);
+            assert!((pose(&again.robot) - pose(&loaded.robot)).amax() < 1e-12);
+        }
     }
 
     #[test]
     fn written_urdf_gives_every_frame_a_name_of_its_own() {
-        roomy(|| {
-            // Joint `b`'s link would be `b_link`, the name of another joint;
-            // `base_link` and `tool_link` are joints' names too.
-            let text = "tool = { xyz = [0, 0, 0.1], link = \"b\" }\n[[joints]]\nname = \"b\"\na = 1.0\n\
-                        [[joints]]\nname = \"b_link\"\na = 0.5\n[[joints]]\nname = \"base_link\"\n\
-                        [[joints]]\nname = \"tool_link\"\na = 0.2\n";
-            let loaded = toml(text);
-            let (written, _) = to_urdf(&loaded, "scara-cli convert");
-            let back = urdf(&written);
-            let entries = back.frame_entries();
-            assert!(entries.iter().all(|e| !e.ambiguous), "{entries:?}\n{written}");
-            let names: HashSet<&str> = entries.iter().map(|e| e.name).collect();
-            assert_eq!(names.len(), entries.len(), "{written}");
-            let q = [0.3, 0.5, -0.2, 0.9];
-            for (i, name) in loaded.joint_names.iter().enumerate() {
-                let frame = back.frame(name).expect("a frame");
-                let at = |r: &AnyRobot, f| scara_core::frame_pose(r, &q, f).expect("a pose");
-                let original = at(&loaded.robot, scara_core::Frame::Link(i));
-                // URDF link frames sit on the joints' axes: the same origin as
-                // joint i's own, for these rows of zero d.
-                let axis_origin = at(&back.robot, frame);
-                let own = at(&loaded.robot, scara_core::Frame::Link(i))
-                    * scara_core::nalgebra::Translation3::new(
-                        -loaded.robot.joints()[i].link_frame.translation.x,
-                        0.0,
-                        0.0,
-                    )
+        // Joint `b`'s link would be `b_link`, the name of another joint;
+        // `base_link` and `tool_link` are joints' names too.
+        let text = "tool = { xyz = [0, 0, 0.1], link = \"b\" }\n[[joints]]\nname = \"b\"\na = 1.0\n\
+                    [[joints]]\nname = \"b_link\"\na = 0.5\n[[joints]]\nname = \"base_link\"\n\
+                    [[joints]]\nname = \"tool_link\"\na = 0.2\n";
+        let loaded = toml(text);
+        let (written, _) = to_urdf(&loaded, "scara-cli convert");
+        let back = urdf(&written);
+        let entries = back.frame_entries();
+        assert!(entries.iter().all(|e| !e.ambiguous), "{entries:?}\n{written}");
+        let names: HashSet<&str> = entries.iter().map(|e| e.name).collect();
+        assert_eq!(names.len(), entries.len(), "{written}");
+        let q = [0.3, 0.5, -0.2, 0.9];
+        for (i, name) in loaded.joint_names.iter().enumerate() {
+            let frame = back.frame(name).expect("a frame");
+            let at = |r: &AnyRobot, f| scara_core::frame_pose(r, &q, f).expect("a pose");
+            let original = at(&loaded.robot, scara_core::Frame::Link(i));
+            // URDF link frames sit on the joints' axes: the same origin as
+            // joint i's own, for these rows of zero d.
+            let axis_origin = at(&back.robot, frame);
+            let own = at(&loaded.robot, scara_core::Frame::Link(i))
+                * scara_core::nalgebra::Translation3::new(-loaded.robot.joints()[i].link_frame.translation.x, 0.0, 0.0)
                     .to_homogeneous();
-                assert!((axis_origin - own).amax() < 1e-12, "{name}: {original} {axis_origin}");
-            }
-            // Joints of names as long as a name may be: their links' names stay within it.
-            let long = ["x".repeat(256), format!("{}y", "x".repeat(255))];
-            let text = format!("[[joints]]\nname = \"{}\"\n[[joints]]\nname = \"{}\"\n", long[0], long[1]);
-            let (written, _) = to_urdf(&toml(&text), "x");
-            let back = urdf(&written);
-            assert_eq!(back.joint_names, long);
-            assert!(back.frame_entries().iter().all(|e| !e.ambiguous));
-        });
+            assert!((axis_origin - own).amax() < 1e-12, "{name}: {original} {axis_origin}");
+        }
+        // Joints of names as long as a name may be: their links' names stay within it.
+        let long = ["x".repeat(256), format!("{}y", "x".repeat(255))];
+        let text = format!("[[joints]]\nname = \"{}\"\n[[joints]]\nname = \"{}\"\n", long[0], long[1]);
+        let (written, _) = to_urdf(&toml(&text), "x");
+        let back = urdf(&written);
+        assert_eq!(back.joint_names, long);
+        assert!(back.frame_entries().iter().all(|e| !e.ambiguous));
     }
 
     #[test]
     fn an_effort_limit_of_zero_is_said_to_read_back_as_none() {
-        roomy(|| {
-            let loaded = toml("[[joints]]\nname = \"held\"\neffort_limit = 0\nvelocity_limit = 1\n");
-            let (_, warnings) = to_urdf(&loaded, "x");
-            assert!(
-                warnings.iter().any(|w| w.contains("effort=\"0\" as no limit") && w.contains("\"held\"")),
-                "{warnings:?}"
-            );
-        });
+        let loaded = toml("[[joints]]\nname = \"held\"\neffort_limit = 0\nvelocity_limit = 1\n");
+        let (_, warnings) = to_urdf(&loaded, "x");
+        assert!(
+            warnings.iter().any(|w| w.contains("effort=\"0\" as no limit") && w.contains("\"held\"")),
+            "{warnings:?}"
+        );
     }
 
     #[test]

@@ -25,8 +25,6 @@ use common::invariants;
 
 /// The longest a single load may take (the harness's "no hang").
 const BUDGET: Duration = Duration::from_secs(2);
-/// The stack a case runs on: a process's main thread's usual 8 MB.
-const STACK: usize = 8 << 20;
 /// The name of the threads that run the cases (their panics are collected, not printed).
 const CASE_THREAD: &str = "loader-case";
 /// Seeds larger than this are loaded as they are, but not mutated.
@@ -317,7 +315,6 @@ fn run_case(input: String, check: fn(&str) -> Result<(), String>) -> Result<(), 
     let start = Instant::now();
     std::thread::Builder::new()
         .name(CASE_THREAD.into())
-        .stack_size(STACK)
         .spawn(move || {
             let result = std::panic::catch_unwind(|| check(&input)).unwrap_or_else(|payload| {
                 let msg = payload

@@ -330,8 +330,13 @@ mod tests {
         let q = states(4000, 2);
         let inputs = Inputs { values: [&q[..]], batched: [true], dof: 2 };
         let mut out = vec![0.0; 8000];
-        let result =
-            run::<{ scara_io::SMALL_CAPACITY }, 1, _>(&inputs, 4000, &mut out, 2, 16, |_, [q], _| if q[0] > 0.99 { Err(Error::NoJoints) } else { Ok(()) });
+        let result = run::<{ scara_io::SMALL_CAPACITY }, 1, _>(&inputs, 4000, &mut out, 2, 16, |_, [q], _| {
+            if q[0] > 0.99 {
+                Err(Error::NoJoints)
+            } else {
+                Ok(())
+            }
+        });
         assert_eq!(result, Err(Error::NoJoints));
     }
 }

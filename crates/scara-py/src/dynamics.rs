@@ -173,13 +173,22 @@ impl PyRobot {
         let by_aba = forward_method(method)?.for_dof(model.robot.dof()) == ForwardDynamics::Aba;
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
         on_fitted!(model.fitted(), |robot| {
-            joint_vectors(py, &model, robot, args, Output::ACCELERATION, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, tau], out| {
-                if by_aba {
-                    aba_into(r, &mut s.ws, q, qd, tau, friction, out)
-                } else {
-                    forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
-                }
-            })
+            joint_vectors(
+                py,
+                &model,
+                robot,
+                args,
+                Output::ACCELERATION,
+                PARALLEL_FROM_SLOW,
+                out,
+                |r, s, [q, qd, tau], out| {
+                    if by_aba {
+                        aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+                    } else {
+                        forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+                    }
+                },
+            )
         })
     }
 
@@ -217,9 +226,16 @@ impl PyRobot {
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         let model = self.model();
         on_fitted!(model.fitted(), |robot| {
-            joint_vectors(py, &model, robot, args, Output::TORQUE, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, qdd], out| {
-                lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
-            })
+            joint_vectors(
+                py,
+                &model,
+                robot,
+                args,
+                Output::TORQUE,
+                PARALLEL_FROM_SLOW,
+                out,
+                |r, s, [q, qd, qdd], out| lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out),
+            )
         })
     }
 
@@ -261,9 +277,16 @@ impl PyRobot {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         on_fitted!(model.fitted(), |robot| {
-            joint_vectors(py, &model, robot, args, Output::TORQUE, PARALLEL_FROM_FAST, out, |r, _, [q, qd, qdd], out| {
-                closed_form_into(r, q, qd, qdd, friction, out)
-            })
+            joint_vectors(
+                py,
+                &model,
+                robot,
+                args,
+                Output::TORQUE,
+                PARALLEL_FROM_FAST,
+                out,
+                |r, _, [q, qd, qdd], out| closed_form_into(r, q, qd, qdd, friction, out),
+            )
         })
     }
 

@@ -449,7 +449,8 @@ fn run_identify(
 ) -> PyResult<PyIdentification> {
     let base = base_of(py, &model, friction)?;
     let (fitted, names) = (model.fitted(), &model.joint_names);
-    let fit = detached(py, names, || on_fitted!(fitted, |r| scara_identify::identify(r, &base, &data, &weights, names)))?;
+    let fit =
+        detached(py, names, || on_fitted!(fitted, |r| scara_identify::identify(r, &base, &data, &weights, names)))?;
     let standard = scara_identify::parameter_names(model.robot.dof(), friction);
     let category = py.get_type::<PyUserWarning>();
     for warning in fit.warnings(&base, &standard) {

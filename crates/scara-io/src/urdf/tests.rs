@@ -2,9 +2,8 @@
 //! panic, a hang or a silently different robot.
 //!
 //! The reader itself runs on a 256 kB stack here, so that a recursion over
-//! the input's depth would fail; whole loads run on 8 MB, a main thread's
-//! stack, because an unoptimised build moves the ~100 kB fixed-capacity
-//! model through several frames.
+//! the input's depth would fail; whole loads run on the test's thread, the
+//! loaded robot boxed (a model of the loader's capacity is over 100 kB).
 
 use std::time::{Duration, Instant};
 
@@ -19,13 +18,10 @@ fn on_stack<T: Send + 'static>(kb: usize, f: impl FnOnce() -> T + Send + 'static
     thread.join().unwrap_or_else(|e| std::panic::resume_unwind(e))
 }
 
-fn load(text: &str) -> Result<LoadedRobot, LoadError> {
-    let text = text.to_string();
+fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
     // As `load_str` does: the text attached, for the line and column.
-    on_stack(8 << 10, move || {
-        let text: Arc<str> = Arc::from(text);
-        super::load(&text).map(|b| b.loaded).map_err(|e| e.with_source(&text))
-    })
+    let text: Arc<str> = Arc::from(text);
+    super::load(&text).map(|b| b.loaded).map_err(|e| e.with_source(&text))
 }
 
 /// The reader alone (XML, elements, tree: no core validation) on a small
@@ -40,7 +36,7 @@ fn read_on_small_stack(text: String) -> Result<usize, String> {
     })
 }
 
-fn loads(text: &str) -> LoadedRobot {
+fn loads(text: &str) -> Box<LoadedRobot> {
     load(text).unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]))
 }
 

@@ -37,7 +37,9 @@ pub fn robot(text: &str, format: SourceFormat) -> Result<(), String> {
         SourceFormat::Urdf => "urdf",
     };
     let path = fixture_dir().join(format!("robot.{ext}"));
-    match scara_io::load_str(text, format, Some(&path)) {
+    // Boxed: a robot of the loader's capacity is over 100 kB, too much to keep
+    // copies of in the frames of an unoptimised build on a test thread.
+    match scara_io::load_str(text, format, Some(&path)).map(Box::new) {
         Ok(loaded) => {
             if format == SourceFormat::Urdf {
                 urdf_joints(&loaded, text)?;
@@ -175,7 +177,7 @@ fn torques_finite(loaded: &LoadedRobot, q: &[f64], qd: &[f64], qdd: &[f64], at: 
 /// The robot written as TOML loads again, with the same joints and names.
 fn round_trip(loaded: &LoadedRobot) -> Result<(), String> {
     let toml = scara_io::to_toml(loaded, "scara-io tests");
-    match scara_io::load_str(&toml, SourceFormat::Toml, None) {
+    match scara_io::load_str(&toml, SourceFormat::Toml, None).map(Box::new) {
         Ok(again) => {
             if again.robot.dof() != loaded.robot.dof() || again.joint_names != loaded.joint_names {
                 return Err(format!(
