@@ -419,3 +419,36 @@ pub fn to_capacity<const M: usize, const N: usize>(
         .with_tool_on(robot.tool_parent(), robot.tool())?
         .with_payload(robot.payload())
 }
+
+#[cfg(test)]
+mod tests {
+    use scara_core::{rnea_into, robots, Friction, Workspace};
+
+    use super::*;
+
+    /// τ of `fitted` at a moving state, in a scratch of the model's own capacity.
+    fn torques(fitted: Fitted<'_>, q: &[f64]) -> Vec<f64> {
+        let mut tau = vec![0.0; q.len()];
+        on_fitted!(fitted, |r| {
+            let mut ws = Box::new(Workspace::new());
+            rnea_into(r, &mut ws, q, q, q, Friction::Included, &mut tau).unwrap();
+        });
+        tau
+    }
+
+    #[test]
+    fn a_small_robot_runs_in_the_small_model_and_a_large_one_in_the_loaded() {
+        let puma: Box<AnyRobot> = Box::new(robots::puma560());
+        let small = small_model(&puma).unwrap();
+        let fitted = Fitted::new(&puma, small.as_ref());
+        assert!(matches!(fitted, Fitted::Small(r) if r.joints() == puma.joints() && r.tool() == puma.tool()));
+        // The same numbers, to the bit, as the loaded model computes.
+        let q = [0.3, -0.2, 0.5, 1.0, -0.7, 0.4];
+        assert_eq!(torques(fitted, &q), torques(Fitted::Loaded(&puma), &q));
+        // Nine joints do not fit: the loaded model is used.
+        let joints = [puma.joints(), &puma.joints()[..3]].concat();
+        let nine: Box<AnyRobot> = Box::new(scara_core::Robot::chain(&joints).unwrap());
+        assert_eq!(small_model(&nine).unwrap(), None);
+        assert!(matches!(Fitted::new(&nine, None), Fitted::Loaded(r) if std::ptr::eq(r, &*nine)));
+    }
+}

@@ -454,3 +454,20 @@ fn a_written_robot_file_keeps_its_motion() {
         assert_eq!(back.motion, loaded.motion, "{written}");
     }
 }
+
+#[test]
+fn every_example_robot_loads_on_a_test_threads_stack() {
+    // An unoptimised loader once kept a dozen copies of the 130 kB model in
+    // its frames: a load took more stack than a thread is given by default.
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let mut loaded = 0;
+    for entry in std::fs::read_dir(&examples).unwrap() {
+        let path = entry.unwrap().path();
+        if matches!(path.extension().and_then(|e| e.to_str()), Some("toml" | "urdf")) {
+            let robot = scara_io::load(&path).map(Box::new).unwrap_or_else(|e| panic!("{e}"));
+            assert!(robot.robot.dof() > 0, "{}", path.display());
+            loaded += 1;
+        }
+    }
+    assert!(loaded >= 4, "{loaded} example robots");
+}

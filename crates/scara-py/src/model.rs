@@ -111,3 +111,32 @@ pub fn physical_check(py: Python<'_>, loaded: &mut LoadedRobot, strict: bool) ->
     loaded.physical_warnings = sentences;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use std::mem::size_of_val;
+
+    use scara_io::{on_fitted, CAPACITY};
+
+    use super::*;
+    use crate::batch::{with_scratch, Scratch};
+
+    #[test]
+    fn a_small_robot_computes_in_a_small_model_and_scratch() {
+        // What a method's kernel is handed: the model and this thread's scratch.
+        fn sizes<const N: usize>(robot: &Robot<N>) -> (usize, usize) {
+            with_scratch(|scratch: &mut Scratch<N>| (size_of_val(robot), size_of_val(scratch)))
+        }
+        let handed = |model: &Model| on_fitted!(model.fitted(), |r| sizes(r));
+        let seed = Model::new(scara_io::builtin::seed_scara());
+        let (robot, scratch) = handed(&seed);
+        assert!(robot * 8 < std::mem::size_of::<AnyRobot>(), "{robot} bytes");
+        assert!(scratch * 8 < std::mem::size_of::<Scratch<CAPACITY>>(), "{scratch} bytes");
+        // A robot of more joints than the small model holds keeps the loaded one.
+        let puma = Box::new(scara_io::builtin::puma560());
+        let joints = [puma.robot.joints(), &puma.robot.joints()[..3]].concat();
+        let names = (1..=9).map(|i| format!("j{i}")).collect();
+        let nine = Box::new(Model::new(built(Robot::chain(&joints).unwrap(), "nine".into(), names)));
+        assert!(matches!(nine.fitted(), Fitted::Loaded(r) if std::ptr::eq(r, &nine.robot)));
+    }
+}
