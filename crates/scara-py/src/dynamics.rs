@@ -10,6 +10,7 @@ use scara_core::{
     kinetic_energy, lagrange_into, lagrange_mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
     rnea_with_wrenches_into, velocity_terms_into, Quantity, ScaraParameters,
 };
+use scara_io::on_fitted;
 
 use crate::compute::{
     compute, compute_chunks, compute_parts, joint_vectors, Output, PARALLEL_FROM_FAST, PARALLEL_FROM_SLOW,
@@ -21,7 +22,6 @@ use crate::model::{forward_method, friction_switch};
 use crate::out::bounds_of;
 use crate::robot::PyRobot;
 use crate::states::{common_batch, state_arg};
-use scara_io::on_fitted;
 
 #[pymethods]
 impl PyRobot {
@@ -172,23 +172,15 @@ impl PyRobot {
         let model = self.model();
         let by_aba = forward_method(method)?.for_dof(model.robot.dof()) == ForwardDynamics::Aba;
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
+        let output = Output::ACCELERATION;
         on_fitted!(model.fitted(), |robot| {
-            joint_vectors(
-                py,
-                &model,
-                robot,
-                args,
-                Output::ACCELERATION,
-                PARALLEL_FROM_SLOW,
-                out,
-                |r, s, [q, qd, tau], out| {
-                    if by_aba {
-                        aba_into(r, &mut s.ws, q, qd, tau, friction, out)
-                    } else {
-                        forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
-                    }
-                },
-            )
+            joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, tau], out| {
+                if by_aba {
+                    aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+                } else {
+                    forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+                }
+            })
         })
     }
 
@@ -224,18 +216,11 @@ impl PyRobot {
     ) -> PyResult<Bound<'py, PyAny>> {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        let model = self.model();
+        let (model, output) = (self.model(), Output::TORQUE);
         on_fitted!(model.fitted(), |robot| {
-            joint_vectors(
-                py,
-                &model,
-                robot,
-                args,
-                Output::TORQUE,
-                PARALLEL_FROM_SLOW,
-                out,
-                |r, s, [q, qd, qdd], out| lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out),
-            )
+            joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, qdd], out| {
+                lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
+            })
         })
     }
 
@@ -276,17 +261,11 @@ impl PyRobot {
         ScaraParameters::from_robot(&model.robot).map_err(|e| core_error(py, &e, &model.joint_names))?;
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
+        let output = Output::TORQUE;
         on_fitted!(model.fitted(), |robot| {
-            joint_vectors(
-                py,
-                &model,
-                robot,
-                args,
-                Output::TORQUE,
-                PARALLEL_FROM_FAST,
-                out,
-                |r, _, [q, qd, qdd], out| closed_form_into(r, q, qd, qdd, friction, out),
-            )
+            joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_FAST, out, |r, _, [q, qd, qdd], out| {
+                closed_form_into(r, q, qd, qdd, friction, out)
+            })
         })
     }
 
