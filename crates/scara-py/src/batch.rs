@@ -44,7 +44,7 @@ fn new_scratch<const N: usize>() -> Box<Scratch<N>> {
 pub fn with_scratch<const N: usize, R>(f: impl FnOnce(&mut Scratch<N>) -> R) -> R {
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut kept) => {
-            if !kept.iter().any(|s| s.is::<Scratch<N>>()) {
+            if !kept.iter().any(|s| (**s).is::<Scratch<N>>()) {
                 kept.push(new_scratch::<N>());
             }
             match kept.iter_mut().find_map(|s| (**s).downcast_mut::<Scratch<N>>()) {

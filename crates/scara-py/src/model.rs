@@ -132,6 +132,9 @@ mod tests {
         let (robot, scratch) = handed(&seed);
         assert!(robot * 8 < std::mem::size_of::<AnyRobot>(), "{robot} bytes");
         assert!(scratch * 8 < std::mem::size_of::<Scratch<CAPACITY>>(), "{scratch} bytes");
+        // The thread keeps it: the next call is handed the same one.
+        let kept = || with_scratch(|s: &mut Scratch<SMALL_CAPACITY>| std::ptr::from_mut(s) as usize);
+        assert_eq!(kept(), kept());
         // A robot of more joints than the small model holds keeps the loaded one.
         let puma = Box::new(scara_io::builtin::puma560());
         let joints = [puma.robot.joints(), &puma.robot.joints()[..3]].concat();
