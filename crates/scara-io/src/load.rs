@@ -146,7 +146,7 @@ pub(crate) fn finish(
             None => e,
         })?;
     }
-    Ok(loaded)
+    Ok(*loaded)
 }
 
 /// Puts the robot's tool at the frame called `name`.

@@ -1,14 +1,48 @@
 //! The small translations about the robot every method shares. A `Robot`
-//! wraps scara-io's `LoadedRobot`: the model, its names, and what its file
-//! said beside it.
+//! wraps a [`Model`]: scara-io's `LoadedRobot` (the model, its names, and
+//! what its file said beside it) and the model its computations run in.
+
+use std::ops::Deref;
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use scara_core::simulate::ForwardDynamics;
-use scara_core::{Friction, Joint};
+use scara_core::{Friction, Joint, Robot};
 use scara_io::{AnyRobot, LoadedRobot, SourceFormat};
+use scara_run::{Fitted, SMALL_CAPACITY};
 
 use crate::errors::core_error;
+
+/// A robot as a `Robot` holds it: the loaded robot, and for a small one its
+/// copy in a small model, made once, that every computation runs on (a
+/// 3-joint robot's scratch is then a sixteenth of the loader's, and a call
+/// does not rebuild it).
+#[derive(Clone, Debug)]
+pub struct Model {
+    loaded: LoadedRobot,
+    small: Option<Robot<SMALL_CAPACITY>>,
+}
+
+impl Model {
+    pub fn new(loaded: LoadedRobot) -> Self {
+        // A valid robot always fits the small model when it has few enough
+        // joints; were it refused, the loaded model computes the same numbers.
+        let small = scara_run::small_model(&loaded.robot).ok().flatten();
+        Model { loaded, small }
+    }
+
+    /// The model computations run on: run code on it with `scara_run::on_fitted!`.
+    pub fn fitted(&self) -> Fitted<'_> {
+        Fitted::new(&self.loaded.robot, self.small.as_ref())
+    }
+}
+
+impl Deref for Model {
+    type Target = LoadedRobot;
+    fn deref(&self) -> &LoadedRobot {
+        &self.loaded
+    }
+}
 
 /// Each joint's type, ``"revolute"`` or ``"prismatic"``, in the order of q.
 pub fn joint_types(loaded: &LoadedRobot) -> Vec<&'static str> {
@@ -77,4 +111,37 @@ pub fn physical_check(py: Python<'_>, loaded: &mut LoadedRobot, strict: bool) ->
     }
     loaded.physical_warnings = sentences;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use std::mem::size_of_val;
+
+    use scara_io::CAPACITY;
+    use scara_run::on_fitted;
+
+    use super::*;
+    use crate::batch::{with_scratch, Scratch};
+
+    #[test]
+    fn a_small_robot_computes_in_a_small_model_and_scratch() {
+        // What a method's kernel is handed: the model and this thread's scratch.
+        fn sizes<const N: usize>(robot: &Robot<N>) -> (usize, usize) {
+            with_scratch(|scratch: &mut Scratch<N>| (size_of_val(robot), size_of_val(scratch)))
+        }
+        let handed = |model: &Model| on_fitted!(model.fitted(), |r| sizes(r));
+        let seed = Model::new(scara_run::builtin::seed_scara());
+        let (robot, scratch) = handed(&seed);
+        assert!(robot * 8 < std::mem::size_of::<AnyRobot>(), "{robot} bytes");
+        assert!(scratch * 8 < std::mem::size_of::<Scratch<CAPACITY>>(), "{scratch} bytes");
+        // The thread keeps it: the next call is handed the same one.
+        let kept = || with_scratch(|s: &mut Scratch<SMALL_CAPACITY>| std::ptr::from_mut(s) as usize);
+        assert_eq!(kept(), kept());
+        // A robot of more joints than the small model holds keeps the loaded one.
+        let puma = Box::new(scara_run::builtin::puma560());
+        let joints = [puma.robot.joints(), &puma.robot.joints()[..3]].concat();
+        let names = (1..=9).map(|i| format!("j{i}")).collect();
+        let nine = Box::new(Model::new(built(Robot::chain(&joints).unwrap(), "nine".into(), names)));
+        assert!(matches!(nine.fitted(), Fitted::Loaded(r) if std::ptr::eq(r, &nine.robot)));
+    }
 }
