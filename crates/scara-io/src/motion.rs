@@ -244,7 +244,7 @@ impl MotionToml {
             KindToml::ConstantAcceleration => &["q0", "qd0", "qdd"],
             KindToml::Cubic => &["times", "q", "qd"],
             KindToml::Quintic => &["times", "q", "qd", "qdd"],
-            KindToml::Samples => &["file"],
+            KindToml::Samples => &["file", "times", "q", "qd", "qdd"],
         };
         let present: [(&str, Option<Range<usize>>); 7] = [
             ("q0", self.q0.as_ref().map(Spanned::span)),
@@ -287,31 +287,18 @@ impl MotionToml {
             KindToml::Cubic | KindToml::Quintic => {
                 let interpolation =
                     if *kind.get_ref() == KindToml::Cubic { Interpolation::Cubic } else { Interpolation::Quintic };
-                let Some(times_value) = &self.times else {
-                    return Err(fault(
-                        "times",
-                        whole,
-                        format!("a {name} motion needs `times`"),
-                        "times = [t0, t1, …] in s",
-                    ));
-                };
-                let Some(q_value) = &self.q else {
-                    return Err(fault(
-                        "q",
-                        whole,
-                        format!("a {name} motion needs `q`"),
-                        "q = [[…], …], one row per time",
-                    ));
-                };
-                let times = times_list(times_value)?;
-                check_times("times", times_value.span(), &times)?;
-                let k = times.len();
-                let q = cx.rows("q", q_value, k, angle)?;
-                let qd = self.qd.as_ref().map(|v| cx.rows("qd", v, k, angle)).transpose()?;
-                let qdd = self.qdd.as_ref().map(|v| cx.rows("qdd", v, k, angle)).transpose()?;
+                let (times, times_span, q, qd, qdd) = self.rows_in_time(&whole, name, cx, angle)?;
                 MotionSpec::waypoints(interpolation, dof, times.clone(), q, qd, qdd).map_err(|e| {
-                    let span = if matches!(e, MotionFault::Overflow(_)) { times_value.span() } else { whole.clone() };
+                    let span = if matches!(e, MotionFault::Overflow(_)) { times_span } else { whole.clone() };
                     motion_fault(e, span, &times, cx.names, "waypoints")
+                })?
+            }
+            KindToml::Samples if self.file.is_none() && (self.times.is_some() || self.q.is_some()) => {
+                // Samples in the table itself, as a written robot keeps them.
+                let (times, times_span, q, qd, qdd) = self.rows_in_time(&whole, name, cx, angle)?;
+                MotionSpec::samples(dof, times.clone(), q, qd, qdd).map_err(|e| {
+                    let span = if matches!(e, MotionFault::Overflow(_)) { times_span } else { whole.clone() };
+                    motion_fault(e, span, &times, cx.names, "samples")
                 })?
             }
             KindToml::Samples => {
@@ -319,10 +306,21 @@ impl MotionToml {
                     return Err(fault(
                         "file",
                         whole,
-                        "a samples motion needs `file`".into(),
-                        "file = \"samples.csv\", relative to this file",
+                        "a samples motion needs `file`, or `times` and `q`".into(),
+                        "file = \"samples.csv\", relative to this file, or times = [t0, t1, …] and q = [[…], …]",
                     ));
                 };
+                if let Some((key, v)) = [("times", &self.times), ("q", &self.q), ("qd", &self.qd), ("qdd", &self.qdd)]
+                    .into_iter()
+                    .find_map(|(key, v)| Some((key, v.as_ref()?)))
+                {
+                    return Err(fault(
+                        key,
+                        v.span(),
+                        format!("key `{key}` beside `file`: a samples motion reads its samples from one place"),
+                        "file = \"samples.csv\", or times = [t0, t1, …] and q = [[…], …] in this table",
+                    ));
+                }
                 let help = "a CSV file of samples (.csv), in this file's folder or below";
                 let refuse = |message: String| {
                     LoadError::new(ErrorKind::Io, message).with_span(file.span()).with_quantity("file").with_help(help)
@@ -362,6 +360,34 @@ impl MotionToml {
             }
         };
         Ok(LoadedMotion { spec, duration, samples_file })
+    }
+}
+
+impl MotionToml {
+    /// `times` and the rows of q (and of q̇, q̈ where given), one per time,
+    /// of a motion of type `name` (cubic, quintic, samples in the table);
+    /// with the span of `times`.
+    #[allow(clippy::type_complexity)]
+    fn rows_in_time(
+        &self,
+        whole: &Range<usize>,
+        name: &str,
+        cx: &Context<'_>,
+        angle: f64,
+    ) -> Result<(Vec<f64>, Range<usize>, Vec<f64>, Option<Vec<f64>>, Option<Vec<f64>>)> {
+        let Some(times_value) = &self.times else {
+            return Err(fault("times", whole.clone(), format!("a {name} motion needs `times`"), "times = [t0, t1, …] in s"));
+        };
+        let Some(q_value) = &self.q else {
+            return Err(fault("q", whole.clone(), format!("a {name} motion needs `q`"), "q = [[…], …], one row per time"));
+        };
+        let times = times_list(times_value)?;
+        check_times("times", times_value.span(), &times)?;
+        let k = times.len();
+        let q = cx.rows("q", q_value, k, angle)?;
+        let qd = self.qd.as_ref().map(|v| cx.rows("qd", v, k, angle)).transpose()?;
+        let qdd = self.qdd.as_ref().map(|v| cx.rows("qdd", v, k, angle)).transpose()?;
+        Ok((times, times_value.span(), q, qd, qdd))
     }
 }
 

@@ -1,7 +1,7 @@
 //! Poses as robot files write them (xyz, rpy) and the folding of a joint axis
 //! into the joint's placement, shared by the TOML and URDF readers and the writers.
 
-use scara_core::nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
+use scara_core::nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, Unit, UnitQuaternion, Vector3};
 use scara_core::{Joint, JointType};
 
 /// The pose of translation `xyz` and URDF roll-pitch-yaw `rpy` (R = Rz(yaw)·Ry(pitch)·Rx(roll)).
@@ -12,22 +12,65 @@ pub(crate) fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
     )
 }
 
-/// The translation and URDF roll-pitch-yaw of a pose: angles that
-/// [`from_xyz_rpy`] turns back into this very rotation where angles a few
-/// units in the last place from the computed ones do (so that a pose read
-/// from a file, written and read again is the same pose, bit for bit),
-/// else the computed angles, which rebuild it to rounding.
+/// The translation and URDF roll-pitch-yaw of a pose: the angles of
+/// [`exact_rpy`] where there are such, else the computed angles, which
+/// rebuild it to rounding.
 pub(crate) fn to_xyz_rpy(pose: &Isometry3<f64>) -> ([f64; 3], [f64; 3]) {
     let t = pose.translation.vector;
-    let estimate = rpy(&pose.rotation.to_rotation_matrix().into_inner());
-    let rebuilds = |[r, p, y]: [f64; 3]| UnitQuaternion::from_euler_angles(r, p, y) == pose.rotation;
-    let exact = if rebuilds(estimate) {
-        Some(estimate)
+    let exact = exact_rpy(&pose.rotation);
+    ([t.x, t.y, t.z], exact.unwrap_or_else(|| rpy(&pose.rotation.to_rotation_matrix().into_inner())))
+}
+
+/// URDF roll-pitch-yaw angles that [`from_xyz_rpy`] turns back into this
+/// very rotation, bit for bit, where angles a few units in the last place
+/// from the computed ones do (so that a pose read from a file, written and
+/// read again is the same pose); `None` for the rotations (about one in ten
+/// at random) that no three floats rebuild exactly.
+pub(crate) fn exact_rpy(rotation: &UnitQuaternion<f64>) -> Option<[f64; 3]> {
+    let estimate = rpy(&rotation.to_rotation_matrix().into_inner());
+    // As the file holds them: a written −0 reads back as 0.
+    let rebuilds = |[r, p, y]: [f64; 3]| UnitQuaternion::from_euler_angles(r + 0.0, p + 0.0, y + 0.0) == *rotation;
+    if rebuilds(estimate) {
+        return Some(estimate);
+    }
+    let [r, p, y] = estimate.map(|x| nudged(x, 3));
+    r.iter().find_map(|&r| p.iter().find_map(|&p| y.iter().map(|&y| [r, p, y]).find(|&a| rebuilds(a))))
+}
+
+/// How far from 1 the squared norm of a quaternion a file gives may lie and
+/// the quaternion still be taken as it is: unit to rounding, as every
+/// rotation the model holds is. Normalising such a quaternion again could
+/// change its last bits, and a file written from a robot must load back as
+/// that very robot.
+const UNIT_TO_ROUNDING: f64 = 1e-12;
+
+/// How far from 1 the norm of a quaternion a file gives may lie at all: a
+/// quaternion written to a few digits is normalised, one further off is no
+/// rotation the file meant.
+pub(crate) const UNIT_TOLERANCE: f64 = 1e-6;
+
+/// The rotation of the quaternion `[w, x, y, z]`: kept bit for bit when it is
+/// of unit norm to rounding, normalised when its norm is within
+/// [`UNIT_TOLERANCE`] of 1; `None` otherwise (or when a number is not finite).
+pub(crate) fn unit_quaternion([w, x, y, z]: [f64; 4]) -> Option<UnitQuaternion<f64>> {
+    let q = Quaternion::new(w, x, y, z);
+    let squared = q.norm_squared();
+    if !squared.is_finite() {
+        return None;
+    }
+    if (squared - 1.0).abs() <= UNIT_TO_ROUNDING {
+        Some(UnitQuaternion::new_unchecked(q))
+    } else if (squared.sqrt() - 1.0).abs() <= UNIT_TOLERANCE {
+        Some(UnitQuaternion::new_normalize(q))
     } else {
-        let [r, p, y] = estimate.map(|x| nudged(x, 3));
-        r.iter().find_map(|&r| p.iter().find_map(|&p| y.iter().map(|&y| [r, p, y]).find(|&a| rebuilds(a))))
-    };
-    ([t.x, t.y, t.z], exact.unwrap_or(estimate))
+        None
+    }
+}
+
+/// A rotation as `[w, x, y, z]`, the numbers [`unit_quaternion`] reads back.
+pub(crate) fn quaternion_numbers(rotation: &UnitQuaternion<f64>) -> [f64; 4] {
+    let q = rotation.quaternion();
+    [q.w, q.i, q.j, q.k]
 }
 
 /// Whether two poses are one to rounding: translations within `tolerance`

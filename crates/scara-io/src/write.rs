@@ -1,26 +1,27 @@
 //! Writers: any loaded robot as URDF, and as TOML (its DH table where it
-//! is one, else URDF-style placements).
+//! is one, else URDF-style placements), the TOML exact for every robot.
 //!
-//! Both go through one tree form in which each link frame is the moved joint
+//! URDF goes through a tree form in which each link frame is the moved joint
 //! frame turned by the rotation of the user's link frame. A URDF link frame
 //! must sit on its joint's axis, so where the user's frame does not (a DH
 //! frame i lies a_i along x from joint i's axis) the offset moves into the
 //! link's centre of mass and the children's origins; the dynamics are the
-//! same, and a URDF loaded and written again keeps its own frames.
+//! same, and a URDF loaded and written again keeps its own frames. A TOML
+//! file can state the model's own frames, so it keeps every link frame.
 
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
 use scara_core::motion::Interpolation;
-use scara_core::nalgebra::{Isometry3, Translation3, Vector3};
+use scara_core::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 
-use crate::dh::{dh_table, DhConvention, DhRow};
+use crate::dh::{dh_table, DhRow};
 use crate::error::escape_controls;
 use crate::motion_spec::{LoadedMotion, MotionNumbers};
 use crate::names::{printable, writable, FRAME_NAMES, NAME_LENGTH};
 use crate::parameters::{Parameter, Value, PARAMETERS};
-use crate::pose::to_xyz_rpy;
+use crate::pose::{axis_joint, exact_rpy, quaternion_numbers, to_xyz_rpy, unit_quaternion};
 use crate::robot::{joint_type_name, LoadedRobot, SourceFormat, DEFAULT_GRAVITY};
 
 struct TreeJoint {
@@ -100,9 +101,8 @@ fn shown(name: &str) -> String {
 }
 
 /// The tree form, with the tool in its link's frame, and the base folded
-/// into the roots' origins when `fold_base`; the joints renamed as
-/// [`writable_names`] says.
-fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64>, Vec<(String, String)>) {
+/// into the roots' origins; the joints renamed as [`writable_names`] says.
+fn tree(loaded: &LoadedRobot) -> (Vec<TreeJoint>, Isometry3<f64>, Vec<(String, String)>) {
     let (names, renamed) = writable_names(&loaded.joint_names);
     let robot = &loaded.robot;
     let joints = robot.joints();
@@ -113,8 +113,7 @@ fn tree(loaded: &LoadedRobot, fold_base: bool) -> (Vec<TreeJoint>, Isometry3<f64
         .map(|(i, j)| {
             let parent_side = match j.parent {
                 Some(p) => turn[p].inverse() * joints[p].link_frame,
-                None if fold_base => robot.base(),
-                None => Isometry3::identity(),
+                None => robot.base(),
             };
             TreeJoint {
                 name: names[i].clone(),
@@ -221,7 +220,7 @@ const NO_LIMIT: f64 = 1e6;
 /// link `tool_link` (which the URDF reader takes as the tool). The header
 /// says who wrote the file (`writer`, e.g. `"scara-cli convert"`).
 pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
-    let (joints, tool, renamed) = tree(loaded, true);
+    let (joints, tool, renamed) = tree(loaded);
     let (base_link, links, tool_link) = link_names(&joints);
     let mut warnings: Vec<String> = renamed
         .iter()
@@ -411,15 +410,69 @@ fn toml_list(v: &[f64]) -> String {
     format!("[{}]", items.join(", "))
 }
 
-fn toml_pose(pose: &Isometry3<f64>) -> String {
-    let (xyz, rpy) = to_xyz_rpy(pose);
-    format!("{{ xyz = {}, rpy = {} }}", toml_list(&xyz), toml_list(&rpy))
+/// A rotation as a robot file states it: URDF roll-pitch-yaw angles where
+/// they rebuild it bit for bit, else its unit quaternion, which always does.
+enum WrittenRotation {
+    Rpy([f64; 3]),
+    Quat([f64; 4]),
 }
 
-/// A pose on the link of the joint named `joint`.
-fn toml_pose_on(pose: &Isometry3<f64>, joint: &str) -> String {
-    let (xyz, rpy) = to_xyz_rpy(pose);
-    format!("{{ xyz = {}, rpy = {}, link = {} }}", toml_list(&xyz), toml_list(&rpy), toml_string(joint))
+impl WrittenRotation {
+    fn of(rotation: &UnitQuaternion<f64>) -> Self {
+        match exact_rpy(rotation) {
+            Some(rpy) => WrittenRotation::Rpy(rpy),
+            None => WrittenRotation::Quat(quaternion_numbers(rotation)),
+        }
+    }
+
+    /// The rotation the loader reads back from the written numbers.
+    fn read_back(&self) -> Option<UnitQuaternion<f64>> {
+        match *self {
+            WrittenRotation::Rpy(r) => Some(UnitQuaternion::from_euler_angles(r[0] + 0.0, r[1] + 0.0, r[2] + 0.0)),
+            WrittenRotation::Quat(q) => unit_quaternion(q.map(|x| x + 0.0)),
+        }
+    }
+
+    /// As the key of a pose: `rpy = […]` or `quat = […]`.
+    fn key(&self) -> String {
+        match self {
+            WrittenRotation::Rpy(r) => format!("rpy = {}", toml_list(r)),
+            WrittenRotation::Quat(q) => format!("quat = {}", toml_list(q)),
+        }
+    }
+}
+
+/// The keys of a pose, `xyz = […]` and its rotation, joined by `separator`.
+fn pose_keys(pose: &Isometry3<f64>, separator: &str) -> String {
+    let t = pose.translation.vector;
+    format!("xyz = {}{separator}{}", toml_list(&[t.x, t.y, t.z]), WrittenRotation::of(&pose.rotation).key())
+}
+
+/// A pose as an inline table, with `more` keys after its own.
+fn toml_pose(pose: &Isometry3<f64>, more: &str) -> String {
+    format!("{{ {}{more} }}", pose_keys(pose, ", "))
+}
+
+/// The placement keys of a joint of `convention = "urdf"`: its origin
+/// (xyz, rpy or quat) and axis where the loader rebuilds this very joint
+/// from them, as it does a joint read from URDF; else the joint's frames in
+/// the model's own terms, `placement` and `link_frame`, which state any
+/// joint exactly.
+fn urdf_placement(joint: &Joint) -> String {
+    // A joint read from an axis: placement = origin · fold, link_frame = fold⁻¹.
+    let origin = joint.placement * joint.link_frame;
+    let rotation = WrittenRotation::of(&origin.rotation);
+    let axis = joint.link_frame.inverse_transform_vector(&Vector3::z()).map(|x| x + 0.0);
+    let t = origin.translation.vector.map(|x| x + 0.0);
+    let rebuilt = rotation
+        .read_back()
+        .and_then(|r| axis_joint(joint.kind, Isometry3::from_parts(Translation3::from(t), r), axis));
+    match rebuilt {
+        Some(again) if again.placement == joint.placement && again.link_frame == joint.link_frame => {
+            format!("xyz = {}\n{}\naxis = {}", toml_list(t.as_slice()), rotation.key(), toml_list(axis.as_slice()))
+        }
+        _ => format!("placement = {}\nlink_frame = {}", toml_pose(&joint.placement, ""), toml_pose(&joint.link_frame, "")),
+    }
 }
 
 /// `[ixx, iyy, izz, ixy, ixz, iyz]` about the centre of mass.
@@ -441,36 +494,27 @@ fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
     })
 }
 
-/// How a TOML file places the joints: as the robot's DH table, or each
-/// joint's origin and axis in its parent's link frame (URDF-style).
-enum Placements {
-    Dh(DhConvention, Vec<DhRow>),
-    Urdf,
-}
-
 /// The robot as a TOML robot file, angles in radians, its header saying who
-/// wrote it (`writer`, e.g. `"scara-cli convert"`).
+/// wrote it (`writer`, e.g. `"scara-cli convert"`): the one serialisation
+/// of a robot, which loads back as this very robot, bit for bit (names a
+/// robot file cannot hold aside, which are renamed and said so in a comment).
 ///
 /// A chain of DH rows that did not come from URDF is written as its DH
 /// table (`convention = "dh"` or `"mdh"`), rows read back to rebuild each
-/// joint bit for bit, so that the file loads as the same robot with the
-/// same link frames. Every other robot, trees among them, is written with
+/// joint bit for bit. Every other robot, trees among them, is written with
 /// `convention = "urdf"`: each joint's origin (xyz, rpy) and axis in its
-/// parent's link frame, link frames on the joints' axes.
+/// parent's link frame where they rebuild the joint exactly, else its
+/// `placement` and `link_frame`. A rotation is written as roll-pitch-yaw
+/// angles where they rebuild it exactly, else as a unit quaternion (`quat`).
+/// The named frames, the state and the motion (a sampled one with its
+/// samples) are written too.
 pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
     let robot = &loaded.robot;
-    let placements = match dh_table(robot) {
-        Some((convention, rows)) if loaded.format != SourceFormat::Urdf => Placements::Dh(convention, rows),
-        _ => Placements::Urdf,
+    let dh = match dh_table(robot) {
+        Some(table) if loaded.format != SourceFormat::Urdf => Some(table),
+        _ => None,
     };
-    let (mut joints, mut tool, renamed) = tree(loaded, false);
-    if let Placements::Dh(..) = placements {
-        // DH rows keep the link frames the user gave: links and tool as they are.
-        for (written, joint) in joints.iter_mut().zip(robot.joints()) {
-            written.link = joint.link;
-        }
-        tool = robot.tool();
-    }
+    let (names, renamed) = writable_names(&loaded.joint_names);
     let mut out = String::new();
     let _ = writeln!(out, "# written by {}", writable(writer));
     for (old, new) in &renamed {
@@ -487,22 +531,19 @@ pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
         );
     }
     let _ = writeln!(out, "name = {}", toml_string(&written_name));
-    let convention = match &placements {
-        Placements::Dh(convention, _) => convention.key(),
-        Placements::Urdf => "urdf",
-    };
+    let convention = dh.as_ref().map_or("urdf", |(convention, _)| convention.key());
     let _ = writeln!(out, "convention = \"{convention}\"");
     let _ = writeln!(out, "angles = \"rad\"");
     let g = robot.gravity();
     let _ = writeln!(out, "gravity = {}", toml_list(&[g.x, g.y, g.z]));
-    if !is_identity(&robot.base()) {
-        let _ = writeln!(out, "base = {}", toml_pose(&robot.base()));
+    if robot.base() != Isometry3::identity() {
+        let _ = writeln!(out, "base = {}", toml_pose(&robot.base(), ""));
     }
     let on = robot.tool_parent();
-    if on != joints.len() - 1 {
-        let _ = writeln!(out, "tool = {}", toml_pose_on(&tool, &joints[on].name));
-    } else if !is_identity(&tool) {
-        let _ = writeln!(out, "tool = {}", toml_pose(&tool));
+    if on != names.len() - 1 {
+        let _ = writeln!(out, "tool = {}", toml_pose(&robot.tool(), &format!(", link = {}", toml_string(&names[on]))));
+    } else if robot.tool() != Isometry3::identity() {
+        let _ = writeln!(out, "tool = {}", toml_pose(&robot.tool(), ""));
     }
     let payload = robot.payload();
     if payload != Link::default() {
@@ -511,28 +552,31 @@ pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
         let _ = writeln!(out, "com = {}", toml_list(payload.com.as_slice()));
         let _ = writeln!(out, "inertia = {}", toml_inertia(&payload));
     }
-    for (i, j) in joints.iter().enumerate() {
+    for (i, joint) in robot.joints().iter().enumerate() {
         let _ = writeln!(out, "\n[[joints]]");
-        let _ = writeln!(out, "name = {}", toml_string(&j.name));
-        let _ = writeln!(out, "type = \"{}\"", joint_type_name(j.kind));
-        if j.parent != i.checked_sub(1) {
-            let parent = j.parent.map_or("base".to_string(), |p| joints[p].name.clone());
-            let _ = writeln!(out, "parent = {}", toml_string(&parent));
+        let _ = writeln!(out, "name = {}", toml_string(&names[i]));
+        let _ = writeln!(out, "type = \"{}\"", joint_type_name(joint.kind));
+        if joint.parent != i.checked_sub(1) {
+            let parent = joint.parent.map_or("base", |p| names[p].as_str());
+            let _ = writeln!(out, "parent = {}", toml_string(parent));
         }
-        match &placements {
-            Placements::Dh(_, rows) => {
+        match &dh {
+            Some((_, rows)) => {
                 // Exactly as read back: the numbers that rebuild the joint.
                 let DhRow { theta, d, a, alpha } = rows[i];
                 let _ = writeln!(out, "theta = {theta:?}\nd = {d:?}\na = {a:?}\nalpha = {alpha:?}");
             }
-            Placements::Urdf => {
-                let (xyz, rpy) = to_xyz_rpy(&j.origin);
-                let _ = writeln!(out, "xyz = {}", toml_list(&xyz));
-                let _ = writeln!(out, "rpy = {}", toml_list(&rpy));
-                let _ = writeln!(out, "axis = {}", toml_list(j.axis.as_slice()));
+            None => {
+                let _ = writeln!(out, "{}", urdf_placement(joint));
             }
         }
-        joint_parameters(&mut out, j, &robot.joints()[i]);
+        joint_parameters(&mut out, joint);
+    }
+    for frame in &loaded.frames {
+        let _ = writeln!(out, "\n[[frames]]");
+        let _ = writeln!(out, "name = {}", toml_string(&frame.name));
+        let _ = writeln!(out, "link = {}", toml_string(frame.link.map_or("base", |i| names[i].as_str())));
+        let _ = writeln!(out, "{}", pose_keys(&frame.offset, "\n"));
     }
     if let Some(s) = &loaded.state {
         let _ = writeln!(out, "\n[state]");
@@ -547,11 +591,11 @@ pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
 }
 
 /// A joint's link, friction, drive and limits as TOML keys, whichever way it
-/// is placed: the link as written, the rest from the one parameter table.
-fn joint_parameters(out: &mut String, j: &TreeJoint, joint: &Joint) {
-    let _ = writeln!(out, "mass = {:?}", j.link.mass);
-    let _ = writeln!(out, "com = {}", toml_list(j.link.com.as_slice()));
-    let _ = writeln!(out, "inertia = {}", toml_inertia(&j.link));
+/// is placed: the link in its own frame, the rest from the one parameter table.
+fn joint_parameters(out: &mut String, joint: &Joint) {
+    let _ = writeln!(out, "mass = {:?}", joint.link.mass);
+    let _ = writeln!(out, "com = {}", toml_list(joint.link.com.as_slice()));
+    let _ = writeln!(out, "inertia = {}", toml_inertia(&joint.link));
     for p in &PARAMETERS {
         if let Some(value) = toml_parameter(p, joint) {
             let _ = writeln!(out, "{} = {value}", p.key);
@@ -566,41 +610,41 @@ fn exact_rows(v: &[f64], dof: usize) -> String {
 }
 
 /// The `[motion]` table of `motion`, in radians and every digit: a robot
-/// file keeps its motion when written again. Samples live in a CSV file the
-/// table names, so a sampled motion is said to be left out instead.
+/// file keeps its motion when written again, a sampled one with its samples
+/// in the table.
 fn toml_motion(out: &mut String, motion: &LoadedMotion) {
     let spec = &motion.spec;
     let dof = spec.dof();
-    let mut table = String::new();
-    match spec.numbers() {
-        MotionNumbers::ConstantAcceleration { q0, qd0, qdd } => {
-            let _ = writeln!(table, "type = \"constant-acceleration\"");
-            let _ = writeln!(table, "q0 = {}\nqd0 = {}\nqdd = {}", toml_list(q0), toml_list(qd0), toml_list(qdd));
-        }
-        MotionNumbers::Waypoints { interpolation, times, q, qd, qdd } => {
-            let quintic = interpolation == Interpolation::Quintic;
-            let _ = writeln!(table, "type = \"{}\"", if quintic { "quintic" } else { "cubic" });
-            let _ = writeln!(table, "times = {}", toml_list(times));
-            let _ = writeln!(table, "q = {}\nqd = {}", exact_rows(q, dof), exact_rows(qd, dof));
-            if quintic {
-                let _ = writeln!(table, "qdd = {}", exact_rows(qdd, dof));
-            }
-        }
-        MotionNumbers::Samples { .. } => {
-            let _ = writeln!(
-                out,
-                "\n# the robot's sampled motion is not written: a robot file reads samples from a CSV file its \
-                 [motion] table names (type = \"samples\", file = \"…\")"
-            );
-            return;
-        }
-    }
     let _ = writeln!(out, "\n[motion]");
     let _ = writeln!(out, "angles = \"rad\"");
     if let Some(d) = motion.duration {
         let _ = writeln!(out, "duration = {d:?}");
     }
-    out.push_str(&table);
+    match spec.numbers() {
+        MotionNumbers::ConstantAcceleration { q0, qd0, qdd } => {
+            let _ = writeln!(out, "type = \"constant-acceleration\"");
+            let _ = writeln!(out, "q0 = {}\nqd0 = {}\nqdd = {}", toml_list(q0), toml_list(qd0), toml_list(qdd));
+        }
+        MotionNumbers::Waypoints { interpolation, times, q, qd, qdd } => {
+            let quintic = interpolation == Interpolation::Quintic;
+            let _ = writeln!(out, "type = \"{}\"", if quintic { "quintic" } else { "cubic" });
+            let _ = writeln!(out, "times = {}", toml_list(times));
+            let _ = writeln!(out, "q = {}\nqd = {}", exact_rows(q, dof), exact_rows(qd, dof));
+            if quintic {
+                let _ = writeln!(out, "qdd = {}", exact_rows(qdd, dof));
+            }
+        }
+        MotionNumbers::Samples { times, q, qd, qdd } => {
+            let _ = writeln!(out, "type = \"samples\"");
+            let _ = writeln!(out, "times = {}", toml_list(times));
+            let _ = writeln!(out, "q = {}", exact_rows(q, dof));
+            for (key, rows) in [("qd", qd), ("qdd", qdd)] {
+                if let Some(rows) = rows {
+                    let _ = writeln!(out, "{key} = {}", exact_rows(rows, dof));
+                }
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -10,11 +10,27 @@ use lines::{joint_at, key_at};
 
 /// Keys of the robot file's top level, for "did you mean".
 pub(crate) const TOP_KEYS: &[&str] =
-    &["name", "convention", "angles", "gravity", "base", "tool", "strict", "payload", "joints", "state", "motion"];
+    &["name", "convention", "angles", "gravity", "base", "tool", "strict", "payload", "joints", "state", "motion", "frames"];
 
 /// The keys of a `[[joints]]` table other than its [`PARAMETERS`].
-pub(crate) const PLACEMENT_KEYS: [&str; 13] =
-    ["name", "type", "parent", "theta", "d", "a", "alpha", "xyz", "rpy", "axis", "mass", "com", "inertia"];
+pub(crate) const PLACEMENT_KEYS: [&str; 16] = [
+    "name",
+    "type",
+    "parent",
+    "theta",
+    "d",
+    "a",
+    "alpha",
+    "xyz",
+    "rpy",
+    "quat",
+    "axis",
+    "placement",
+    "link_frame",
+    "mass",
+    "com",
+    "inertia",
+];
 
 /// Every key of a joint table: [`PLACEMENT_KEYS`], then the parameters'.
 pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len()] = {

@@ -4,11 +4,12 @@ use std::ops::Range;
 
 use scara_core::nalgebra::Vector3;
 use scara_core::{Joint, JointType, Link};
+use toml::Spanned;
 
 use crate::dh::{DhConvention, DhRow};
 
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
-use crate::pose::{axis_joint, from_xyz_rpy};
+use crate::pose::axis_joint;
 
 use super::reader::Reader;
 use super::schema::{Convention, JointToml, KindToml};
@@ -44,10 +45,16 @@ pub(super) fn read_joint(
     };
     let mut joint = match convention {
         Convention::Dh | Convention::Mdh => {
-            for (key, v) in [("xyz", &j.xyz), ("rpy", &j.rpy), ("axis", &j.axis)] {
-                if let Some(v) = v {
-                    return Err(misplaced(key, v.span(), "theta, d, a and alpha"));
-                }
+            let urdf_form = [
+                ("xyz", j.xyz.as_ref().map(Spanned::span)),
+                ("rpy", j.rpy.as_ref().map(Spanned::span)),
+                ("quat", j.quat.as_ref().map(Spanned::span)),
+                ("axis", j.axis.as_ref().map(Spanned::span)),
+                ("placement", j.placement.as_ref().map(Spanned::span)),
+                ("link_frame", j.link_frame.as_ref().map(Spanned::span)),
+            ];
+            if let Some((key, Some(span))) = urdf_form.into_iter().find(|(_, s)| s.is_some()) {
+                return Err(misplaced(key, span, "theta, d, a and alpha"));
             }
             let theta = r.number("theta", &j.theta, 0.0, "theta: an angle, in the file's `angles` unit")? * angle;
             let d = r.number("d", &j.d, 0.0, "d: a length in m")?;
@@ -59,22 +66,50 @@ pub(super) fn read_joint(
         Convention::Urdf => {
             for (key, v) in [("theta", &j.theta), ("d", &j.d), ("a", &j.a), ("alpha", &j.alpha)] {
                 if let Some(v) = v {
-                    return Err(misplaced(key, v.span(), "xyz, rpy and axis"));
+                    return Err(misplaced(key, v.span(), "xyz, rpy (or quat) and axis, or placement and link_frame"));
                 }
             }
-            let xyz = r.vector("xyz", &j.xyz, [0.0; 3], "xyz = [x, y, z] in m")?;
-            let rpy = r.vector("rpy", &j.rpy, [0.0; 3], "rpy = [roll, pitch, yaw] as in URDF")?;
-            let axis = r.vector("axis", &j.axis, [0.0, 0.0, 1.0], "axis = [x, y, z], a direction")?;
-            let origin = from_xyz_rpy(xyz, rpy.map(|x| x * angle));
-            match axis_joint(kind, origin, Vector3::from(axis)) {
-                Some(joint) => joint,
-                None => {
-                    let span = j.axis.as_ref().map_or(js.whole.clone(), |a| a.span());
-                    return Err(LoadError::new(ErrorKind::Format, "axis is zero: a joint axis needs a direction")
-                        .with_span(span)
+            if j.placement.is_some() || j.link_frame.is_some() {
+                // The model's own terms, which state every joint exactly.
+                let axis_form = [("xyz", &j.xyz), ("rpy", &j.rpy), ("quat", &j.quat), ("axis", &j.axis)];
+                if let Some((key, v)) = axis_form.into_iter().find_map(|(key, v)| Some((key, v.as_ref()?))) {
+                    let message =
+                        format!("key `{key}` beside `placement` or `link_frame`: a joint gives one form of placement");
+                    return Err(LoadError::new(ErrorKind::Format, message)
+                        .with_span(v.span())
                         .with_joint(name)
-                        .with_quantity("axis")
-                        .with_help("axis = [x, y, z], not all zero, e.g. [0, 0, 1]"));
+                        .with_quantity(key)
+                        .with_help(
+                            "xyz, rpy (or quat) and axis as URDF gives a joint, or placement = { xyz, rpy } (the \
+                             joint frame, its z the axis, in the parent's link frame) and link_frame = { xyz, rpy } \
+                             (the link's frame in the moved joint frame)",
+                        ));
+                }
+                for pose in [&j.placement, &j.link_frame] {
+                    if let Some(link) = pose.as_ref().and_then(|p| p.get_ref().link.as_ref()) {
+                        return Err(LoadError::new(ErrorKind::Format, "a joint's frames have no `link`")
+                            .with_span(link.span())
+                            .with_joint(name)
+                            .with_quantity("link")
+                            .with_help("placement = { xyz = [x, y, z], rpy = [roll, pitch, yaw] }"));
+                    }
+                }
+                let mut joint = Joint::new(kind, r.pose("placement", &j.placement, angle)?);
+                joint.link_frame = r.pose("link_frame", &j.link_frame, angle)?;
+                joint
+            } else {
+                let origin = r.placed(&j.xyz, &j.rpy, &j.quat, angle)?;
+                let axis = r.vector("axis", &j.axis, [0.0, 0.0, 1.0], "axis = [x, y, z], a direction")?;
+                match axis_joint(kind, origin, Vector3::from(axis)) {
+                    Some(joint) => joint,
+                    None => {
+                        let span = j.axis.as_ref().map_or(js.whole.clone(), |a| a.span());
+                        return Err(LoadError::new(ErrorKind::Format, "axis is zero: a joint axis needs a direction")
+                            .with_span(span)
+                            .with_joint(name)
+                            .with_quantity("axis")
+                            .with_help("axis = [x, y, z], not all zero, e.g. [0, 0, 1]"));
+                    }
                 }
             }
         }

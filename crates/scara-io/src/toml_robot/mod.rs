@@ -14,7 +14,7 @@ use crate::build::{build_robot, Built, RobotBuild};
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
 use crate::names::{name_fault, NameFault, NameRole};
-use crate::robot::{JointState, SourceFormat, CAPACITY, DEFAULT_GRAVITY};
+use crate::robot::{JointState, NamedFrame, SourceFormat, CAPACITY, DEFAULT_GRAVITY};
 use crate::toml_messages::{default_name, parse_error, plural};
 
 mod joint;
@@ -25,7 +25,7 @@ mod spans;
 
 use joint::read_joint;
 use reader::Reader;
-use schema::{AngleUnit, Convention, FileToml, Joints, PayloadToml, StateToml};
+use schema::{AngleUnit, Convention, FileToml, FrameToml, Joints, PayloadToml, StateToml};
 use shapes::inertia;
 use spans::{FileSpans, JointSpans};
 
@@ -110,12 +110,15 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     };
     let name = file.name.as_ref().map_or_else(|| "robot".to_string(), |n| n.get_ref().clone());
     let tool_parent = tool_link(&file, &names)?;
+    let frames = file.frames.as_deref().unwrap_or_default();
+    let frames = frames.iter().map(|f| read_frame(f, &names, angle)).collect::<Result<Vec<_>>>()?;
     let build = RobotBuild {
         gravity: Vector3::from(gravity),
         base,
         tool,
         tool_parent,
         payload,
+        frames,
         ..RobotBuild::new(joints, names)
     };
     let mut built = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
@@ -159,6 +162,39 @@ fn tool_link(file: &FileToml, names: &[String]) -> Result<Option<usize>> {
                 .with_help(help))
         }
     }
+}
+
+/// A `[[frames]]` table: its name (as a URDF's link names go: `base` and
+/// `tool` allowed, a name shared with another frame ambiguous where it is
+/// used), the link that carries it and its pose there.
+fn read_frame(f: &Spanned<FrameToml>, names: &[String], angle: f64) -> Result<NamedFrame> {
+    let t = f.get_ref();
+    let name = t.name.get_ref();
+    if let Some(fault) = name_fault(name, NameRole::Urdf) {
+        return Err(LoadError::new(ErrorKind::Format, format!("a frame's name {fault}"))
+            .with_span(t.name.span())
+            .with_quantity("frames")
+            .with_help(fault.help()));
+    }
+    let wanted = t.link.get_ref();
+    let link = if wanted == "base" {
+        None
+    } else if let Some(i) = names.iter().position(|n| n == wanted) {
+        Some(i)
+    } else {
+        let mut help = format!("link = \"base\" or the name of the joint whose link carries it: {}", name_list(names));
+        if let Some(close) = did_you_mean(wanted, names.iter().map(String::as_str)) {
+            help = format!("did you mean \"{close}\"? {help}");
+        }
+        return Err(LoadError::new(ErrorKind::Format, format!("frame {}: link {} is not a joint", quote(name), quote(wanted)))
+            .with_span(t.link.span())
+            .with_quantity("frames")
+            .with_help(help));
+    };
+    let mut spans = Vec::new();
+    let mut reader = Reader { joint: None, spans: &mut spans };
+    let offset = reader.placed(&t.xyz, &t.rpy, &t.quat, angle)?;
+    Ok(NamedFrame { name: name.clone(), link, offset })
 }
 
 /// The `[payload]` table: mass, centre of mass in the tool frame, inertia

@@ -2,13 +2,13 @@
 
 use std::ops::Range;
 
-use scara_core::nalgebra::Isometry3;
+use scara_core::nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use scara_core::{Joint, JointType};
 use toml::Spanned;
 
 use crate::error::{ErrorKind, LoadError, Result};
 use crate::parameters::{Access, Parameter};
-use crate::pose::from_xyz_rpy;
+use crate::pose::{unit_quaternion, UNIT_TOLERANCE};
 use crate::toml_messages::plural;
 
 use super::schema::PoseToml;
@@ -139,6 +139,8 @@ impl Reader<'_> {
         Ok(out)
     }
 
+    /// The pose table `key` (`base`, `tool`, a joint's `placement` or
+    /// `link_frame`, a frame): identity where the file gives none.
     pub(super) fn pose(
         &mut self,
         key: &'static str,
@@ -149,9 +151,49 @@ impl Reader<'_> {
         self.spans.push((key, p.span()));
         let mut inner = Vec::new();
         let mut reader = Reader { joint: self.joint.clone(), spans: &mut inner };
-        let xyz = reader.vector("xyz", &p.get_ref().xyz, [0.0; 3], "xyz = [x, y, z] in m")?;
-        let rpy = reader.vector("rpy", &p.get_ref().rpy, [0.0; 3], "rpy = [roll, pitch, yaw] as in URDF")?;
-        Ok(from_xyz_rpy(xyz, rpy.map(|r| r * angle)))
+        let t = p.get_ref();
+        reader.placed(&t.xyz, &t.rpy, &t.quat, angle)
+    }
+
+    /// The pose of `xyz` and a rotation given by `rpy` or `quat` (at most one).
+    pub(super) fn placed(
+        &mut self,
+        xyz: &Option<Spanned<Vec<f64>>>,
+        rpy: &Option<Spanned<Vec<f64>>>,
+        quat: &Option<Spanned<Vec<f64>>>,
+        angle: f64,
+    ) -> Result<Isometry3<f64>> {
+        let [x, y, z] = self.vector("xyz", xyz, [0.0; 3], "xyz = [x, y, z] in m")?;
+        let rotation = self.rotation(rpy, quat, angle)?;
+        Ok(Isometry3::from_parts(Translation3::new(x, y, z), rotation))
+    }
+
+    /// A rotation as URDF roll-pitch-yaw angles (R = Rz(yaw)·Ry(pitch)·Rx(roll),
+    /// in the file's `angles` unit) or as a unit quaternion `[w, x, y, z]`,
+    /// which states any rotation exactly; the identity where neither is given.
+    fn rotation(
+        &mut self,
+        rpy: &Option<Spanned<Vec<f64>>>,
+        quat: &Option<Spanned<Vec<f64>>>,
+        angle: f64,
+    ) -> Result<UnitQuaternion<f64>> {
+        const HELP: &str = "the rotation as rpy = [roll, pitch, yaw] as in URDF, or as quat = [w, x, y, z], a unit \
+                            quaternion";
+        if let (Some(_), Some(q)) = (rpy, quat) {
+            let message = "both rpy and quat give the rotation: give one of them".to_string();
+            return Err(self.fault("quat", q.span(), message, HELP));
+        }
+        let Some(q) = quat else {
+            let [r, p, y] = self.vector("rpy", rpy, [0.0; 3], "rpy = [roll, pitch, yaw] as in URDF")?;
+            return Ok(UnitQuaternion::from_euler_angles(r * angle, p * angle, y * angle));
+        };
+        let numbers = self.vector("quat", quat, [1.0, 0.0, 0.0, 0.0], HELP)?;
+        unit_quaternion(numbers).ok_or_else(|| {
+            let norm = numbers.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let message = format!("quat {numbers:?} is not a unit quaternion: its norm is {norm}");
+            let help = format!("quat = [w, x, y, z] of norm 1 (within {UNIT_TOLERANCE}), w the cosine of half the angle");
+            self.fault("quat", q.span(), message, &help)
+        })
     }
 }
 

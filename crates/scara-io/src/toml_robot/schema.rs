@@ -28,6 +28,7 @@ pub(super) struct FileToml {
     pub(super) joints: Option<Spanned<Joints>>,
     pub(super) state: Option<StateToml>,
     pub(super) motion: Option<Spanned<MotionToml>>,
+    pub(super) frames: Option<Vec<Spanned<FrameToml>>>,
 }
 
 /// The `[[joints]]` tables (or the inline `joints = [{ … }]`), each with its
@@ -103,15 +104,29 @@ pub(super) enum KindToml {
     Prismatic,
 }
 
-/// `base` and `tool`: `{ xyz = [x, y, z], rpy = [roll, pitch, yaw] }`; the
-/// tool may name the joint whose link carries it (`link = "elbow"`; the
+/// `base`, `tool`, and a joint's `placement` and `link_frame`: `{ xyz = [x,
+/// y, z], rpy = [roll, pitch, yaw] }` or `{ xyz = …, quat = [w, x, y, z] }`;
+/// the tool may name the joint whose link carries it (`link = "elbow"`; the
 /// last joint's by default).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct PoseToml {
     pub(super) xyz: Option<Spanned<Vec<f64>>>,
     pub(super) rpy: Option<Spanned<Vec<f64>>>,
+    pub(super) quat: Option<Spanned<Vec<f64>>>,
     pub(super) link: Option<Spanned<String>>,
+}
+
+/// A `[[frames]]` table: a named frame welded to a joint's link (or to
+/// frame 0, `link = "base"`), at a pose in that link's frame.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct FrameToml {
+    pub(super) name: Spanned<String>,
+    pub(super) link: Spanned<String>,
+    pub(super) xyz: Option<Spanned<Vec<f64>>>,
+    pub(super) rpy: Option<Spanned<Vec<f64>>>,
+    pub(super) quat: Option<Spanned<Vec<f64>>>,
 }
 
 /// The `[payload]` table: a body fixed to the tool frame.
@@ -137,7 +152,10 @@ pub(super) struct JointToml {
     pub(super) alpha: Option<Spanned<f64>>,
     pub(super) xyz: Option<Spanned<Vec<f64>>>,
     pub(super) rpy: Option<Spanned<Vec<f64>>>,
+    pub(super) quat: Option<Spanned<Vec<f64>>>,
     pub(super) axis: Option<Spanned<Vec<f64>>>,
+    pub(super) placement: Option<Spanned<PoseToml>>,
+    pub(super) link_frame: Option<Spanned<PoseToml>>,
     pub(super) mass: Option<Spanned<f64>>,
     pub(super) com: Option<Spanned<Vec<f64>>>,
     pub(super) inertia: Option<Spanned<toml::Value>>,
@@ -193,7 +211,10 @@ impl<'de> Deserialize<'de> for JointToml {
                             "alpha" => j.alpha = Some(map.next_value()?),
                             "xyz" => j.xyz = Some(map.next_value()?),
                             "rpy" => j.rpy = Some(map.next_value()?),
+                            "quat" => j.quat = Some(map.next_value()?),
                             "axis" => j.axis = Some(map.next_value()?),
+                            "placement" => j.placement = Some(map.next_value()?),
+                            "link_frame" => j.link_frame = Some(map.next_value()?),
                             "mass" => j.mass = Some(map.next_value()?),
                             "com" => j.com = Some(map.next_value()?),
                             _ => j.inertia = Some(map.next_value()?),
