@@ -116,8 +116,14 @@ pub fn dh_row(joint: &Joint, convention: DhConvention) -> Option<DhRow> {
         return Some(row);
     }
     // θ and α are the rounded ones; of modified DH d too (a is read exactly).
-    let exact = nudged(row.theta, NUDGE).into_iter().find_map(|theta| {
-        nudged(row.alpha, NUDGE).into_iter().find_map(|alpha| {
+    // An angle read back lies in (−π, π]; the file's may have been a turn
+    // beyond, which rebuilds the rotation with other rounding.
+    let turns = |angle: f64| {
+        let tau = std::f64::consts::TAU;
+        [angle, angle - tau, angle + tau].into_iter().flat_map(|a| nudged(a, NUDGE))
+    };
+    let exact = turns(row.theta).find_map(|theta| {
+        turns(row.alpha).find_map(|alpha| {
             let ds: Vec<f64> = match convention {
                 DhConvention::Dh => vec![row.d],
                 DhConvention::Mdh => nudged(row.d, NUDGE),
@@ -126,6 +132,14 @@ pub fn dh_row(joint: &Joint, convention: DhConvention) -> Option<DhRow> {
         })
     });
     Some(exact.unwrap_or(row))
+}
+
+/// The robot's DH table where its rows rebuild every joint bit for bit
+/// (see [`dh_table`]): the table a robot file can state the robot by.
+pub(crate) fn exact_dh_table<const N: usize>(robot: &Robot<N>) -> Option<(DhConvention, Vec<DhRow>)> {
+    dh_table(robot).filter(|(convention, rows)| {
+        rows.iter().zip(robot.joints()).all(|(row, joint)| same_frames(&convention.joint(joint.kind, *row), joint))
+    })
 }
 
 /// The robot's DH table: standard if its joints are a chain of standard DH

@@ -376,10 +376,20 @@ impl MotionToml {
         angle: f64,
     ) -> Result<(Vec<f64>, Range<usize>, Vec<f64>, Option<Vec<f64>>, Option<Vec<f64>>)> {
         let Some(times_value) = &self.times else {
-            return Err(fault("times", whole.clone(), format!("a {name} motion needs `times`"), "times = [t0, t1, …] in s"));
+            return Err(fault(
+                "times",
+                whole.clone(),
+                format!("a {name} motion needs `times`"),
+                "times = [t0, t1, …] in s",
+            ));
         };
         let Some(q_value) = &self.q else {
-            return Err(fault("q", whole.clone(), format!("a {name} motion needs `q`"), "q = [[…], …], one row per time"));
+            return Err(fault(
+                "q",
+                whole.clone(),
+                format!("a {name} motion needs `q`"),
+                "q = [[…], …], one row per time",
+            ));
         };
         let times = times_list(times_value)?;
         check_times("times", times_value.span(), &times)?;

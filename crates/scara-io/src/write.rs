@@ -16,7 +16,7 @@ use scara_core::motion::Interpolation;
 use scara_core::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 
-use crate::dh::{dh_table, DhRow};
+use crate::dh::{exact_dh_table, DhRow};
 use crate::error::escape_controls;
 use crate::motion_spec::{LoadedMotion, MotionNumbers};
 use crate::names::{printable, writable, FRAME_NAMES, NAME_LENGTH};
@@ -471,7 +471,11 @@ fn urdf_placement(joint: &Joint) -> String {
         Some(again) if again.placement == joint.placement && again.link_frame == joint.link_frame => {
             format!("xyz = {}\n{}\naxis = {}", toml_list(t.as_slice()), rotation.key(), toml_list(axis.as_slice()))
         }
-        _ => format!("placement = {}\nlink_frame = {}", toml_pose(&joint.placement, ""), toml_pose(&joint.link_frame, "")),
+        _ => format!(
+            "placement = {}\nlink_frame = {}",
+            toml_pose(&joint.placement, ""),
+            toml_pose(&joint.link_frame, "")
+        ),
     }
 }
 
@@ -500,7 +504,7 @@ fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
 /// robot file cannot hold aside, which are renamed and said so in a comment).
 ///
 /// A chain of DH rows that did not come from URDF is written as its DH
-/// table (`convention = "dh"` or `"mdh"`), rows read back to rebuild each
+/// table (`convention = "dh"` or `"mdh"`) where rows read back rebuild each
 /// joint bit for bit. Every other robot, trees among them, is written with
 /// `convention = "urdf"`: each joint's origin (xyz, rpy) and axis in its
 /// parent's link frame where they rebuild the joint exactly, else its
@@ -510,7 +514,7 @@ fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
 /// samples) are written too.
 pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
     let robot = &loaded.robot;
-    let dh = match dh_table(robot) {
+    let dh = match exact_dh_table(robot) {
         Some(table) if loaded.format != SourceFormat::Urdf => Some(table),
         _ => None,
     };

@@ -9,8 +9,20 @@ mod lines;
 use lines::{joint_at, key_at};
 
 /// Keys of the robot file's top level, for "did you mean".
-pub(crate) const TOP_KEYS: &[&str] =
-    &["name", "convention", "angles", "gravity", "base", "tool", "strict", "payload", "joints", "state", "motion", "frames"];
+pub(crate) const TOP_KEYS: &[&str] = &[
+    "name",
+    "convention",
+    "angles",
+    "gravity",
+    "base",
+    "tool",
+    "strict",
+    "payload",
+    "joints",
+    "state",
+    "motion",
+    "frames",
+];
 
 /// The keys of a `[[joints]]` table other than its [`PARAMETERS`].
 pub(crate) const PLACEMENT_KEYS: [&str; 16] = [

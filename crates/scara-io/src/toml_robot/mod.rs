@@ -186,10 +186,13 @@ fn read_frame(f: &Spanned<FrameToml>, names: &[String], angle: f64) -> Result<Na
         if let Some(close) = did_you_mean(wanted, names.iter().map(String::as_str)) {
             help = format!("did you mean \"{close}\"? {help}");
         }
-        return Err(LoadError::new(ErrorKind::Format, format!("frame {}: link {} is not a joint", quote(name), quote(wanted)))
-            .with_span(t.link.span())
-            .with_quantity("frames")
-            .with_help(help));
+        return Err(LoadError::new(
+            ErrorKind::Format,
+            format!("frame {}: link {} is not a joint", quote(name), quote(wanted)),
+        )
+        .with_span(t.link.span())
+        .with_quantity("frames")
+        .with_help(help));
     };
     let mut spans = Vec::new();
     let mut reader = Reader { joint: None, spans: &mut spans };

@@ -191,7 +191,8 @@ impl Reader<'_> {
         unit_quaternion(numbers).ok_or_else(|| {
             let norm = numbers.iter().map(|x| x * x).sum::<f64>().sqrt();
             let message = format!("quat {numbers:?} is not a unit quaternion: its norm is {norm}");
-            let help = format!("quat = [w, x, y, z] of norm 1 (within {UNIT_TOLERANCE}), w the cosine of half the angle");
+            let help =
+                format!("quat = [w, x, y, z] of norm 1 (within {UNIT_TOLERANCE}), w the cosine of half the angle");
             self.fault("quat", q.span(), message, &help)
         })
     }
