@@ -47,7 +47,7 @@ const UNIT_TO_ROUNDING: f64 = 1e-12;
 /// How far from 1 the norm of a quaternion a file gives may lie at all: a
 /// quaternion written to a few digits is normalised, one further off is no
 /// rotation the file meant.
-pub(crate) const UNIT_TOLERANCE: f64 = 1e-6;
+pub(crate) const UNIT_TOLERANCE: f64 = 1e-3;
 
 /// The rotation of the quaternion `[w, x, y, z]`: kept bit for bit when it is
 /// of unit norm to rounding, normalised when its norm is within

@@ -347,3 +347,119 @@ fn urdf_file() -> impl Strategy<Value = String> {
 fn every_urdf_robot_survives_to_toml_and_load_bit_for_bit() {
     run(urdf_file, SourceFormat::Urdf);
 }
+
+fn toml(text: &str) -> scara_io::Result<LoadedRobot> {
+    load_str(text, SourceFormat::Toml, None)
+}
+
+/// A quaternion of unit norm to rounding is taken as written: normalising
+/// it again would move its last bits, and the robot file would not load
+/// back as the robot it was written from.
+#[test]
+fn a_unit_quaternion_keeps_its_bits() {
+    on_a_large_stack(|| {
+        use scara_core::nalgebra::{Quaternion, UnitQuaternion};
+        // Quaternions whose normalising changes a bit, as most do.
+        let moved: Vec<[f64; 4]> = (1..200)
+            .map(|k| {
+                let x = f64::from(k);
+                let q = Quaternion::new((x * 0.37).sin(), (x * 0.71).cos(), (x * 1.13).sin(), (x * 0.29).cos());
+                let q = q / q.norm();
+                [q.w, q.i, q.j, q.k]
+            })
+            .filter(|&[w, x, y, z]| {
+                let again = UnitQuaternion::new_normalize(Quaternion::new(w, x, y, z));
+                again.coords.as_slice() != [x, y, z, w]
+            })
+            .collect();
+        assert!(moved.len() > 20, "{}", moved.len());
+        for q in moved {
+            let text = format!("base = {{ quat = {} }}\n[[joints]]\nname = \"a\"\n", list(&q));
+            let loaded = toml(&text).unwrap_or_else(|e| panic!("{e}"));
+            let r = loaded.robot.base().rotation;
+            assert_eq!([r.w, r.i, r.j, r.k], q, "{text}");
+        }
+        // A quaternion written to a few digits is normalised.
+        let loaded = toml("tool = { quat = [0.7071, 0.7071, 0, 0] }\n[[joints]]\nname = \"a\"\n").unwrap();
+        let r = loaded.robot.tool().rotation;
+        assert!((r.angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((r.quaternion().norm() - 1.0).abs() < 1e-15);
+    });
+}
+
+/// Each new key is checked as every other: a located error naming the key
+/// (and the joint), never a panic or a silently other robot.
+#[test]
+fn hostile_rotations_frames_and_samples_are_located_errors() {
+    on_a_large_stack(|| {
+        let joint = "[[joints]]\nname = \"a\"\n";
+        let urdf = "convention = \"urdf\"\n[[joints]]\nname = \"a\"\n";
+        let cases: Vec<(String, &str, &str, Option<&str>)> = vec![
+            (format!("base = {{ rpy = [0, 0, 1], quat = [1, 0, 0, 0] }}\n{joint}"), "quat", "both rpy and quat", None),
+            (format!("base = {{ quat = [1, 1, 0, 0] }}\n{joint}"), "quat", "not a unit quaternion", None),
+            (format!("tool = {{ quat = [0, 0, 0, 0] }}\n{joint}"), "quat", "not a unit quaternion", None),
+            (format!("tool = {{ quat = [1, 0, 0] }}\n{joint}"), "quat", "has 3 numbers, expected 4", None),
+            (format!("tool = {{ quat = [1e308, 1e308, 0, 0] }}\n{joint}"), "quat", "not a unit quaternion", None),
+            (format!("tool = {{ quat = [nan, 0, 0, 0] }}\n{joint}"), "quat", "not a finite number", None),
+            (format!("{urdf}quat = [2, 0, 0, 0]\n"), "quat", "not a unit quaternion", Some("a")),
+            (format!("{urdf}rpy = [0, 0, 1]\nquat = [1, 0, 0, 0]\n"), "quat", "both rpy and quat", Some("a")),
+            (format!("{joint}quat = [1, 0, 0, 0]\n"), "quat", "does not belong to convention = \"dh\"", Some("a")),
+            (format!("{joint}placement = {{ xyz = [1, 0, 0] }}\n"), "placement", "does not belong", Some("a")),
+            (
+                format!("{urdf}placement = {{ xyz = [1, 0, 0] }}\naxis = [1, 0, 0]\n"),
+                "axis",
+                "beside `placement`",
+                Some("a"),
+            ),
+            (format!("{urdf}link_frame = {{ xyz = [1, 0, 0], link = \"a\" }}\n"), "link", "have no `link`", Some("a")),
+            (format!("{urdf}link_frame = {{ quat = [0.5, 0.5, 0.5] }}\n"), "quat", "has 3 numbers", Some("a")),
+            (format!("{urdf}placement = {{ xyz = [1, 0, 0], bogus = 1 }}\n"), "bogus", "unknown", None),
+            (format!("{joint}[[frames]]\nname = \"f\"\nlink = \"b\"\n"), "frames", "link \"b\" is not a joint", None),
+            (format!("{joint}[[frames]]\nname = \"\"\nlink = \"a\"\n"), "frames", "is empty", None),
+            (
+                format!("{joint}[[frames]]\nname = \"f\"\nlink = \"a\"\nquat = [3, 0, 0, 0]\n"),
+                "quat",
+                "not a unit",
+                None,
+            ),
+            (format!("{joint}[[frames]]\nlink = \"a\"\n"), "name", "missing", None),
+            (
+                format!("{joint}[motion]\ntype = \"samples\"\nfile = \"s.csv\"\ntimes = [0, 1]\nq = [[0], [1]]\n"),
+                "times",
+                "beside `file`",
+                None,
+            ),
+            (format!("{joint}[motion]\ntype = \"samples\"\ntimes = [0, 1]\n"), "q", "needs `q`", None),
+            (
+                format!("{joint}[motion]\ntype = \"samples\"\ntimes = [1, 0]\nq = [[0], [1]]\n"),
+                "times",
+                "does not come after",
+                None,
+            ),
+            (
+                format!("{joint}[motion]\ntype = \"samples\"\ntimes = [0, 1]\nq = [[0, 1], [1, 2]]\n"),
+                "q",
+                "expected 1",
+                None,
+            ),
+            (
+                format!("{joint}[motion]\ntype = \"samples\"\ntimes = [0, 1e-300]\nq = [[0], [1]]\n"),
+                "t",
+                "overflows",
+                None,
+            ),
+        ];
+        for (text, quantity, message, joint) in &cases {
+            let e = match toml(text) {
+                Ok(_) => panic!("accepted:\n{text}"),
+                Err(e) => e,
+            };
+            assert!(e.message.contains(message), "{}\n{text}", e.message);
+            assert_eq!(e.quantity.as_deref(), Some(*quantity), "{}\n{text}", e.message);
+            assert!(e.line.is_some(), "{}\n{text}", e.message);
+            if let Some(j) = joint {
+                assert_eq!(e.joint.as_deref(), Some(*j), "{}\n{text}", e.message);
+            }
+        }
+    });
+}
