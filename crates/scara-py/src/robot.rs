@@ -9,13 +9,13 @@ use std::sync::{Arc, RwLock};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use scara_io::{LoadOptions, LoadedRobot, MotionSpec, SourceFormat};
+use scara_io::{LoadOptions, LoadedRobot, SourceFormat};
 
 use crate::errors::{core_error, load_error};
 use crate::load::{load, warn, Source};
 use crate::model::joint_types;
-use crate::motion::{motion_arg, Motion};
-use crate::pickle::{loaded_from_state, loaded_state};
+use crate::motion::Motion;
+use crate::pickle::{loaded_from_state, loaded_state, RobotState};
 use crate::values::vector3;
 
 /// A robot: immutable joints and links, and a settable gravity vector.
@@ -277,24 +277,23 @@ impl PyRobot {
         model.motion.as_ref().map(|m| Motion::object(py, m.spec.clone())).transpose()
     }
 
-    /// Pickling (and ``copy.copy``, ``copy.deepcopy``): every number of the
-    /// model exactly, its names, gravity, state and motion.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyTuple>,))> {
-        let py = slf.py();
-        let model = slf.get().model();
-        let motion = model.motion.as_ref().map(|m| Motion::object(py, m.spec.clone())).transpose()?;
-        let state = loaded_state(py, &model, motion)?;
+    /// Pickling (and ``copy.copy``, ``copy.deepcopy``): the robot's robot
+    /// file as ``to_toml`` writes it, which loads back as this very robot
+    /// (every number, name, frame, state and motion), with the format it
+    /// came from and its warnings.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (RobotState,))> {
+        let state = loaded_state(&slf.get().model());
         Ok((slf.get_type().getattr("_from_pickle")?, (state,)))
     }
 
     /// The robot of a pickled form (see ``__reduce__``).
     #[staticmethod]
     fn _from_pickle(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
-        loaded_from_state(py, state, |m| motion_arg(m, "motion").map(|spec| MotionSpec::clone(&spec))).map(PyRobot::new)
+        loaded_from_state(py, state).map(PyRobot::new)
     }
 
     /// Two robots are equal when every number of their models, their names,
-    /// gravity, file format, state and motion are.
+    /// gravity, named frames, file format, state and motion are.
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         let Ok(other) = other.cast::<PyRobot>() else { return false };
         let (a, b) = (self.model(), other.get().model());
@@ -302,7 +301,8 @@ impl PyRobot {
             && a.name == b.name
             && a.joint_names == b.joint_names
             && a.format == b.format
+            && a.frames == b.frames
             && a.state == b.state
-            && a.motion == b.motion
+            && a.motion.as_ref().map(|m| (&m.spec, m.duration)) == b.motion.as_ref().map(|m| (&m.spec, m.duration))
     }
 }
