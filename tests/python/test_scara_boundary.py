@@ -515,50 +515,97 @@ def test_results_round_trip_through_pickle(seed, puma):
     )
 
 
-def test_a_pickled_robot_of_another_form_is_refused():
-    state = scara.Robot.seed_scara().__reduce__()[1][0]
-    with pytest.raises(ValueError, match="form"):
-        scara.Robot._from_pickle((99,) + tuple(state[1:]))
+def random_pose(rng):
+    """A 4×4 pose of a random rotation matrix: no roll-pitch-yaw angles of
+    floats rebuild some of them exactly, so a robot file states them by quaternion."""
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    pose = np.eye(4)
+    pose[:3, :3] = q * np.sign(np.linalg.det(q))
+    pose[:3, 3] = rng.uniform(-1, 1, 3)
+    return pose
 
 
-def tampered(state, index, value):
-    """The pickled form `state` with field `index` replaced."""
-    return tuple(value if k == index else v for k, v in enumerate(state))
+def random_robots(rng, count):
+    """Random robots built in Python: DH rows of both conventions, drives,
+    friction, limits, links, bases and tools turned by rotation matrices,
+    payloads and gravity."""
+    for k in range(count):
+        rows = []
+        for i in range(int(rng.integers(1, 6))):
+            kind = scara.Revolute if rng.random() < 0.7 else scara.Prismatic
+            theta, d, a, alpha = rng.uniform(-3, 3, 4)
+            rows.append(kind(
+                theta=theta, d=d, a=a, alpha=alpha, name=f"joint {i} of {k}", mass=rng.uniform(0, 3),
+                com=rng.uniform(-0.5, 0.5, 3), inertia=tuple(rng.uniform(0.1, 0.2, 3)) + (0.0, 0.0, 0.0),
+                viscous=rng.uniform(0, 1), coulomb=(rng.uniform(0, 1), -rng.uniform(0, 1)),
+                armature=rng.uniform(0, 0.1), gear_ratio=rng.uniform(-100, 100), motor_inertia=rng.uniform(0, 1e-3),
+                limits=(-rng.uniform(0, 3), rng.uniform(0, 3)), velocity_limit=rng.uniform(0, 5),
+            ))
+        build = scara.Robot.dh if k % 2 == 0 else scara.Robot.mdh
+        robot = build(rows, name=f"random {k}", gravity=rng.uniform(-10, 10, 3), base=random_pose(rng),
+                      tool=random_pose(rng))
+        if k % 3 == 0:
+            robot = robot.with_payload(rng.uniform(0, 2), tuple(rng.uniform(-0.1, 0.1, 3)), (0.01, 0.01, 0.01, 0, 0, 0))
+        yield robot
 
 
-def with_parameters(state, parameters):
-    """The pickled form `state` with its first joint's parameters `parameters`."""
-    joints = state[5][3]
-    first = tampered(joints[0], 7, parameters)
-    return tampered(state, 5, tampered(state[5], 3, [first] + list(joints[1:])))
+def test_random_robots_round_trip_through_pickle_and_their_robot_file_bit_for_bit(rng):
+    for robot in random_robots(rng, 60):
+        for again in (pickle.loads(pickle.dumps(robot)), scara.Robot.from_toml_str(robot.to_toml())):
+            assert again == robot, robot.to_toml()
+            assert np.array_equal(again.base, robot.base) and np.array_equal(again.tool, robot.tool)
+            assert again.convention == robot.convention
+            assert [j.dh for j in again.joints] == [j.dh for j in robot.joints]
 
 
-def test_a_pickled_robot_holds_every_joint_parameter_by_name():
-    state = scara.Robot.seed_scara().__reduce__()[1][0]
-    assert [key for key, _ in state[5][3][0][7]] == ["viscous", "coulomb", "armature", "gear_ratio", "motor_inertia",
-                                                      "motor_viscous", "motor_coulomb", "limits", "velocity_limit",
-                                                      "effort_limit"]
+def test_a_robot_pickles_as_its_robot_file():
+    robot = scara.Robot.from_urdf(EXAMPLES / "gripper.urdf")
+    make, (state,) = robot.__reduce__()
+    text, form, warnings_, physical = state
+    assert form == "urdf" and text == robot.to_toml().replace("scara Python to_toml", "scara pickle")
+    assert isinstance(warnings_, list) and isinstance(physical, list)
+    again = make(state)
+    assert again == robot and again.frames == robot.frames
+    # The format it came from is the pickle's: a robot of another format is another robot.
+    assert make((text, "toml", warnings_, physical)) != robot
+
+
+def test_a_robot_pickled_by_scara_0_1_is_refused():
+    old = (3, "seed", ["j1"], "toml", [], ([0.0, 0.0, -9.81],), None, None, None, [], [])
+    with pytest.raises(ValueError, match="not a pickled scara.Robot: expected .*scara 0.1 does not load"):
+        scara.Robot._from_pickle(old)
+    with pytest.raises(ValueError, match="not a pickled scara.Robot"):
+        scara.Robot._from_pickle("name = 'x'")
+
+
+def tampered_text(state, old, new):
+    """The pickled form `state` with `old` replaced by `new` in its robot file."""
+    assert old in state[0], state[0]
+    return (state[0].replace(old, new, 1),) + tuple(state[1:])
 
 
 @pytest.mark.parametrize(
     "change, words",
     [
-        (lambda s: tampered(s, 2, ["j1"]), "3 joints but 1 names"),
-        (lambda s: tampered(s, 2, ["j1", "j1", "j3"]), "every joint needs its own name"),
-        (lambda s: tampered(s, 2, ["j1", "", "j3"]), "is empty"),
-        (lambda s: tampered(s, 5, tampered(s[5], 1, (2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0))), "unit quaternion"),
-        (lambda s: tampered(s, 5, tampered(s[5], 2, (1.0, 0.0, 0.0, 0.0, np.nan, 0.0, 0.0))), "unit quaternion"),
-        (lambda s: tampered(s, 6, ([0.0, 0.0], [0.0] * 3, [0.0] * 3)), "finite numbers"),
-        (lambda s: tampered(s, 10, [("flange", 7, (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0))]), "on joint 7 of 3"),
-        (lambda s: with_parameters(s, [("gear_ratio", [1.0, 2.0])]), r'joint parameter "gear_ratio" of \[1.0, 2.0\]'),
-        (lambda s: with_parameters(s, [("bogus", [1.0])]), 'joint parameter "bogus"'),
-        (lambda s: with_parameters(s, [("motor_inertia", [-1.0])]), "motor_inertia is -1, but must be zero or positive"),
+        (lambda s: tampered_text(s, 'name = "j2"', 'name = "j1"'), r'joint 2 is named "j1" .* as joint 1'),
+        (lambda s: tampered_text(s, 'name = "j2"', 'name = ""'), "is empty"),
+        (lambda s: tampered_text(s, 'name = "seed_scara"', 'name = "a\\u202eb"'), "the robot's name"),
+        (lambda s: tampered_text(s, "motor_inertia", "motor_inertia = -1.0\nx"), "unknown key `x"),
+        (lambda s: tampered_text(s, "mass = ", "mass = -"), "mass is -"),
+        (lambda s: tampered_text(s, "gravity = [", "gravity = [nan, "), "gravity has 4 numbers"),
+        (lambda s: tampered_text(s, "[[joints]]", "tool = { quat = [2.0, 0.0, 0.0, 0.0] }\n[[joints]]"), "unit quaternion"),
+        (lambda s: tampered_text(s, "[state]\nq = [", "[state]\nq = [0.0, "), "state q has 4 numbers, expected 3"),
+        (lambda s: tampered_text(s, "[[joints]]", "[[frames]]\nname = \"f\"\nlink = \"j7\"\n\n[[joints]]"),
+         'link "j7" is not a joint'),
+        (lambda s: tampered_text(s, "[[joints]]", "[[joints"), "line"),
+        (lambda s: (s[0], "sdf") + tuple(s[2:]), 'format "sdf"'),
+        (lambda s: (s[0], "toml", "not a list", s[3]), "expected"),
     ],
 )
 def test_a_tampered_robot_pickle_is_refused_not_loaded(change, words):
     state = scara.Robot.seed_scara().__reduce__()[1][0]
-    scara.Robot._from_pickle(state)
-    with pytest.raises(ValueError, match=words):
+    assert scara.Robot._from_pickle(state) == scara.Robot.seed_scara()
+    with pytest.raises(ValueError, match=f"not a pickled scara.Robot: .*{words}"):
         scara.Robot._from_pickle(change(state))
 
 
@@ -566,13 +613,29 @@ def test_a_robot_pickle_whose_motion_drives_other_joints_is_refused():
     robot = scara.Robot.seed_scara()
     assert robot.motion is not None and robot.motion.dof == 3
     state = robot.__reduce__()[1][0]
-    for motion in (
-        scara.ConstantAcceleration([0.0, 0.0], [0.0, 0.0], [1.0, 1.0]),
-        scara.Samples([0.0, 1.0], np.zeros((2, 0))),
-        scara.Waypoints([0.0, 1.0], np.zeros((2, 4))),
+    text = state[0]
+    motion = text[text.index("[motion]"):]
+    for wrong in (
+        'type = "constant-acceleration"\nq0 = [0.0, 0.0]\n',
+        'type = "samples"\ntimes = [0.0, 1.0]\nq = [[], []]\n',
+        'type = "cubic"\ntimes = [0.0, 1.0]\nq = [[0.0, 0.0, 0.0, 0.0], [1.0, 1.0, 1.0, 1.0]]\n',
     ):
-        with pytest.raises(ValueError, match=f"not a pickled scara.Robot: a motion of {motion.dof} joints for a robot of 3"):
-            scara.Robot._from_pickle(tampered(state, 7, motion))
+        bad = (text.replace(motion, "[motion]\n" + wrong),) + tuple(state[1:])
+        with pytest.raises(ValueError, match=r"not a pickled scara.Robot: .*motion q0? ?(row 1 )?has \d numbers?, expected 3"):
+            scara.Robot._from_pickle(bad)
+
+
+def test_a_robot_with_a_sampled_motion_pickles_with_its_samples(tmp_path):
+    samples = tmp_path / "samples.csv"
+    samples.write_text("t,q_a\n0,0\n0.5,0.25\n1,1\n")
+    robot_file = tmp_path / "arm.toml"
+    robot_file.write_text('[[joints]]\nname = "a"\na = 1.0\nmass = 1.0\n[motion]\ntype = "samples"\nfile = "samples.csv"\n')
+    robot = scara.Robot.from_toml(robot_file)
+    samples.unlink()
+    again = pickle.loads(pickle.dumps(robot))
+    assert again == robot
+    t = np.linspace(0, 1, 9)
+    assert all(np.array_equal(a, b) for a, b in zip(again.motion.sample(t), robot.motion.sample(t)))
 
 
 def test_to_toml_keeps_the_robots_motion():

@@ -122,8 +122,8 @@ def test_an_unpickled_robot_keeps_the_rule_of_names():
     robot = scara.Robot.dh([scara.Revolute(a=1.0)], name="arm")
     make, (state,) = robot.__reduce__()
     assert make(state) == robot
-    for name in ["", "a\u202eb", "x" * 300]:
-        tampered = (state[0], name) + tuple(state[2:])
+    for name in ["", "a\\u202eb", "x" * 300]:
+        tampered = (state[0].replace('name = "arm"', f'name = "{name}"'),) + tuple(state[1:])
         with pytest.raises(ValueError, match="the robot's name"):
             make(tampered)
     assert pickle.loads(pickle.dumps(robot)) == robot

@@ -115,13 +115,17 @@ impl Link {
 
     /// The same body described in another frame: `pose` maps this link's
     /// frame into the new one.
+    ///
+    /// R·I·Rᵀ is symmetric only to rounding in floating point; the lower
+    /// triangle is mirrored from the upper one, so that the tensor stays
+    /// one a file's six components state exactly.
     pub fn transformed(&self, pose: &Isometry3<f64>) -> Self {
         let r = pose.rotation.to_rotation_matrix().into_inner();
-        Link {
-            mass: self.mass,
-            com: pose.transform_point(&self.com.into()).coords,
-            inertia: r * self.inertia * r.transpose(),
+        let mut inertia = r * self.inertia * r.transpose();
+        for (row, column) in [(1, 0), (2, 0), (2, 1)] {
+            inertia[(row, column)] = inertia[(column, row)];
         }
+        Link { mass: self.mass, com: pose.transform_point(&self.com.into()).coords, inertia }
     }
 
     /// The rigid union of two links given in the same frame (parallel-axis

@@ -300,8 +300,9 @@ fn every_robot_file_survives_to_toml_and_load_bit_for_bit() {
     run(robot_file, SourceFormat::Toml);
 }
 
-/// A random URDF chain: origins of any rpy, axes of any direction, and a
-/// link welded to each by a fixed joint, a named frame.
+/// A random URDF chain: origins of any rpy, axes of any direction,
+/// inertias turned by their origins, and a link welded to each by a fixed
+/// joint, a named frame whose mass merges into its parent's.
 fn urdf_file() -> impl Strategy<Value = String> {
     (1..5usize).prop_flat_map(|dof| {
         let joints: Vec<_> = (0..dof)
@@ -322,18 +323,23 @@ fn urdf_file() -> impl Strategy<Value = String> {
                 let (parent, child) = (format!("l{i}"), format!("l{}", i + 1));
                 let _ = write!(
                     text,
-                    "<link name=\"{child}\"><inertial><origin xyz=\"{}\" rpy=\"0 0 0\"/><mass value=\"1.5\"/>\
-                     <inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n\
+                    "<link name=\"{child}\"><inertial><origin xyz=\"{}\" rpy=\"{}\"/><mass value=\"1.5\"/>\
+                     <inertia ixx=\"0.1\" iyy=\"0.12\" izz=\"0.15\" ixy=\"0.01\" ixz=\"0.002\" iyz=\"0\"/></inertial></link>\n\
                      <joint name=\"j{}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"{child}\"/>\
                      <origin xyz=\"{}\" rpy=\"{}\"/><axis xyz=\"{}\"/>\
                      <limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"2\"/></joint>\n\
-                     <link name=\"frame{i}\"/><joint name=\"weld{i}\" type=\"fixed\"><parent link=\"{child}\"/>\
+                     <link name=\"frame{i}\"><inertial><origin xyz=\"{}\" rpy=\"{}\"/><mass value=\"0.5\"/>\
+                     <inertia ixx=\"0.01\" iyy=\"0.02\" izz=\"0.025\" ixy=\"0.001\" ixz=\"0\" iyz=\"0\"/></inertial></link>\
+                     <joint name=\"weld{i}\" type=\"fixed\"><parent link=\"{child}\"/>\
                      <child link=\"frame{i}\"/><origin xyz=\"{}\" rpy=\"{}\"/></joint>\n",
                     three(com),
+                    three(frame),
                     i + 1,
                     three(xyz),
                     three(rpy),
                     three(axis),
+                    three(com),
+                    three(xyz),
                     three(frame),
                     three(rpy),
                 );

@@ -33,12 +33,7 @@ pub type RobotState = (String, &'static str, Vec<String>, Vec<String>);
 
 /// The pickled form of `loaded` (see [`RobotState`]).
 pub fn loaded_state(loaded: &LoadedRobot) -> RobotState {
-    (
-        scara_io::to_toml(loaded, WRITER),
-        loaded.format.name(),
-        loaded.warnings.clone(),
-        loaded.physical_warnings.clone(),
-    )
+    (scara_io::to_toml(loaded, WRITER), loaded.format.name(), loaded.warnings.clone(), loaded.physical_warnings.clone())
 }
 
 /// The robot of a pickled form: its robot file loaded as every robot file
