@@ -532,14 +532,17 @@ def random_robots(rng, count):
     for k in range(count):
         rows = []
         for i in range(int(rng.integers(1, 6))):
-            kind = scara.Revolute if rng.random() < 0.7 else scara.Prismatic
-            theta, d, a, alpha = rng.uniform(-3, 3, 4)
+            theta, d, a, alpha, offset = rng.uniform(-3, 3, 5)
+            if rng.random() < 0.7:
+                kind, placement = scara.Revolute, dict(d=d, a=a, alpha=alpha, offset=offset)
+            else:
+                kind, placement = scara.Prismatic, dict(theta=theta, a=a, alpha=alpha, offset=offset)
             rows.append(kind(
-                theta=theta, d=d, a=a, alpha=alpha, name=f"joint {i} of {k}", mass=rng.uniform(0, 3),
+                **placement, name=f"joint {i} of {k}", mass=rng.uniform(0, 3),
                 com=rng.uniform(-0.5, 0.5, 3), inertia=tuple(rng.uniform(0.1, 0.2, 3)) + (0.0, 0.0, 0.0),
                 viscous=rng.uniform(0, 1), coulomb=(rng.uniform(0, 1), -rng.uniform(0, 1)),
                 armature=rng.uniform(0, 0.1), gear_ratio=rng.uniform(-100, 100), motor_inertia=rng.uniform(0, 1e-3),
-                limits=(-rng.uniform(0, 3), rng.uniform(0, 3)), velocity_limit=rng.uniform(0, 5),
+                qlim=(-rng.uniform(0, 3), rng.uniform(0, 3)), velocity_limit=rng.uniform(0, 5),
             ))
         build = scara.Robot.dh if k % 2 == 0 else scara.Robot.mdh
         robot = build(rows, name=f"random {k}", gravity=rng.uniform(-10, 10, 3), base=random_pose(rng),
@@ -578,6 +581,11 @@ def test_a_robot_pickled_by_scara_0_1_is_refused():
         scara.Robot._from_pickle("name = 'x'")
 
 
+def tampered(state, index, value):
+    """The pickled form `state` with field `index` replaced."""
+    return tuple(value if k == index else v for k, v in enumerate(state))
+
+
 def tampered_text(state, old, new):
     """The pickled form `state` with `old` replaced by `new` in its robot file."""
     assert old in state[0], state[0]
@@ -589,8 +597,9 @@ def tampered_text(state, old, new):
     [
         (lambda s: tampered_text(s, 'name = "j2"', 'name = "j1"'), r'joint 2 is named "j1" .* as joint 1'),
         (lambda s: tampered_text(s, 'name = "j2"', 'name = ""'), "is empty"),
-        (lambda s: tampered_text(s, 'name = "seed_scara"', 'name = "a\\u202eb"'), "the robot's name"),
-        (lambda s: tampered_text(s, "motor_inertia", "motor_inertia = -1.0\nx"), "unknown key `x"),
+        (lambda s: tampered_text(s, 'name = "seed-scara"', 'name = "a\\u202eb"'), "the robot's name"),
+        (lambda s: tampered_text(s, "mass = 1.0\n", "mass = 1.0\nmotor_inertia = -1.0\n"), "motor_inertia is -1"),
+        (lambda s: tampered_text(s, "mass = 1.0\n", "mass = 1.0\nbogus = 1\n"), "unknown key `bogus`"),
         (lambda s: tampered_text(s, "mass = ", "mass = -"), "mass is -"),
         (lambda s: tampered_text(s, "gravity = [", "gravity = [nan, "), "gravity has 4 numbers"),
         (lambda s: tampered_text(s, "[[joints]]", "tool = { quat = [2.0, 0.0, 0.0, 0.0] }\n[[joints]]"), "unit quaternion"),
