@@ -203,10 +203,11 @@ impl PyRobot {
     /// ``scara-cli convert`` writes it: a robot of DH rows (``Robot.dh``,
     /// ``Robot.mdh``, a DH robot file) as its DH table (``convention = "dh"``
     /// or ``"mdh"``), every other one with ``convention = "urdf"``
-    /// placements. ``Robot.from_toml_str(robot.to_toml()) == robot`` for a
-    /// robot built from DH rows (a base or tool turned by a rotation matrix
-    /// that no roll-pitch-yaw angles of floats rebuild exactly comes back to
-    /// rounding); any robot reads back with the same dynamics.
+    /// placements (a rotation no roll-pitch-yaw angles rebuild exactly as a
+    /// quaternion, ``quat``). ``Robot.from_toml_str(robot.to_toml()) ==
+    /// robot`` for every robot loaded from TOML or built in Python, every
+    /// number to the last bit (one from URDF reads back equal but for its
+    /// ``format``): this text is what a pickled robot holds.
     fn to_toml(&self) -> String {
         scara_io::to_toml(&self.model(), "scara Python to_toml")
     }
