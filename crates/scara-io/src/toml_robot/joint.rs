@@ -8,9 +8,10 @@ use toml::Spanned;
 
 use crate::dh::{DhConvention, DhRow};
 
-use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
+use crate::error::{quote, ErrorKind, LoadError, Result};
 use crate::pose::axis_joint;
 
+use super::joint_named;
 use super::reader::Reader;
 use super::schema::{Convention, JointToml, KindToml};
 use super::shapes::inertia;
@@ -131,24 +132,13 @@ pub(super) fn read_joint(
         Some(p) => {
             r.spans.push(("parent", p.span()));
             let wanted = p.get_ref();
-            if wanted == "base" {
-                None
-            } else if let Some(k) = earlier.iter().position(|n| n == wanted) {
-                Some(k)
-            } else {
-                let mut help = format!("parent = \"base\" or the name of an earlier joint: {}", name_list(earlier));
-                if let Some(close) = did_you_mean(wanted, earlier.iter().map(String::as_str)) {
-                    help = format!("did you mean \"{close}\"? {help}");
-                }
-                return Err(LoadError::new(
-                    ErrorKind::Format,
-                    format!("parent {} is not an earlier joint", quote(wanted)),
-                )
-                .with_span(p.span())
-                .with_joint(name)
-                .with_quantity("parent")
-                .with_help(help));
-            }
+            joint_named(wanted, earlier, "parent = \"base\" or the name of an earlier joint").map_err(|help| {
+                LoadError::new(ErrorKind::Format, format!("parent {} is not an earlier joint", quote(wanted)))
+                    .with_span(p.span())
+                    .with_joint(name)
+                    .with_quantity("parent")
+                    .with_help(help)
+            })?
         }
     };
     Ok(joint)

@@ -177,27 +177,33 @@ fn read_frame(f: &Spanned<FrameToml>, names: &[String], angle: f64) -> Result<Na
             .with_help(fault.help()));
     }
     let wanted = t.link.get_ref();
-    let link = if wanted == "base" {
-        None
-    } else if let Some(i) = names.iter().position(|n| n == wanted) {
-        Some(i)
-    } else {
-        let mut help = format!("link = \"base\" or the name of the joint whose link carries it: {}", name_list(names));
-        if let Some(close) = did_you_mean(wanted, names.iter().map(String::as_str)) {
-            help = format!("did you mean \"{close}\"? {help}");
-        }
-        return Err(LoadError::new(
-            ErrorKind::Format,
-            format!("frame {}: link {} is not a joint", quote(name), quote(wanted)),
-        )
-        .with_span(t.link.span())
-        .with_quantity("frames")
-        .with_help(help));
-    };
+    let link = joint_named(wanted, names, "link = \"base\" or the name of the joint whose link carries it").map_err(
+        |help| {
+            LoadError::new(ErrorKind::Format, format!("frame {}: link {} is not a joint", quote(name), quote(wanted)))
+                .with_span(t.link.span())
+                .with_quantity("frames")
+                .with_help(help)
+        },
+    )?;
     let mut spans = Vec::new();
     let mut reader = Reader { joint: None, spans: &mut spans };
     let offset = reader.placed(&t.xyz, &t.rpy, &t.quat, angle)?;
     Ok(NamedFrame { name: name.clone(), link, offset })
+}
+
+/// The joint of `names` that `wanted` names, `None` for `base` (frame 0);
+/// for a name that is neither, the help: `what`, the names and a "did you mean".
+pub(super) fn joint_named(wanted: &str, names: &[String], what: &str) -> std::result::Result<Option<usize>, String> {
+    if wanted == "base" {
+        return Ok(None);
+    }
+    names.iter().position(|n| n == wanted).map(Some).ok_or_else(|| {
+        let help = format!("{what}: {}", name_list(names));
+        match did_you_mean(wanted, names.iter().map(String::as_str)) {
+            Some(close) => format!("did you mean \"{close}\"? {help}"),
+            None => help,
+        }
+    })
 }
 
 /// The `[payload]` table: mass, centre of mass in the tool frame, inertia
