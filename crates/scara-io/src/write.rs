@@ -219,6 +219,20 @@ const NO_LIMIT: f64 = 1e6;
 /// than the last or holding a payload becomes a fixed joint `tool` to a
 /// link `tool_link` (which the URDF reader takes as the tool). The header
 /// says who wrote the file (`writer`, e.g. `"scara-cli convert"`).
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// use scara_io::{load, load_str, to_urdf, SourceFormat};
+/// let seed = load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scara.toml")))?;
+/// let (urdf, warnings) = to_urdf(&seed, "my program");
+/// assert!(urdf.contains("<joint name=\"j3\" type=\"prismatic\">"), "{urdf}");
+/// // The file's joints have no limits: URDF needs them, and is told so.
+/// assert!(warnings.iter().any(|w| w.contains("1e6")), "{warnings:?}");
+/// let back = load_str(&urdf, SourceFormat::Urdf, None)?;
+/// assert_eq!((back.name, back.joint_names), (seed.name, seed.joint_names));
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let (joints, tool, renamed) = tree(loaded);
     let (base_link, links, tool_link) = link_names(&joints);
@@ -512,6 +526,19 @@ fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
 /// angles where they rebuild it exactly, else as a unit quaternion (`quat`).
 /// The named frames, the state and the motion (a sampled one with its
 /// samples) are written too.
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// use scara_io::{load, load_str, to_toml, SourceFormat};
+/// let arm = load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/arm_mdh.toml")))?;
+/// let text = to_toml(&arm, "my program");
+/// // A modified-DH robot is written as its DH table, and loads as the same robot.
+/// assert!(text.contains("convention = \"mdh\""), "{text}");
+/// let back = load_str(&text, SourceFormat::Toml, None)?;
+/// assert_eq!((&back.robot, &back.joint_names), (&arm.robot, &arm.joint_names));
+/// # Ok::<(), scara_io::LoadError>(())
+/// ```
 pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
     let robot = &loaded.robot;
     let dh = match exact_dh_table(robot) {
@@ -654,7 +681,6 @@ fn toml_motion(out: &mut String, motion: &LoadedMotion) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::builtin::puma560;
     use crate::load::load_str;
     use crate::robot::AnyRobot;
 
@@ -664,7 +690,7 @@ mod tests {
     }
 
     fn hostile() -> LoadedRobot {
-        let mut robot = puma560();
+        let mut robot = LoadedRobot::new(scara_core::robots::puma560(), String::new(), Vec::new(), SourceFormat::Toml);
         robot.name = "r\u{7}obot <&> \"x\"\n".into();
         robot.joint_names =
             ["a<b&\"c'>", "tab\there", "\u{1b}[2J", "base", "tool", "tab_here"].map(String::from).to_vec();
