@@ -12,7 +12,7 @@ use rand::{Rng, SeedableRng};
 use scara_core::nalgebra::{DMatrix, Matrix3, Vector3};
 use scara_core::{
     aba_into, forward_dynamics_derivatives_into, forward_dynamics_into, rnea_derivatives_into, robots, Friction, Joint,
-    JointType, Link, Robot, Workspace,
+    JointType, Link, Robot, State, Workspace,
 };
 
 /// A 7-axis arm with the Franka Panda's modified DH table and round-number
@@ -64,14 +64,14 @@ fn on<const D: usize>(c: &mut Criterion, name: &str, robot: &Robot<D>) {
     c.bench_function(&format!("aba/{name}"), |bench| {
         bench.iter(|| {
             let [q, qd, tau] = next();
-            aba_into(robot, &mut ws, q, qd, tau, friction, &mut qdd).unwrap();
+            aba_into(robot, &mut ws, &State::new(q, qd), tau, friction, &mut qdd).unwrap();
             qdd[0]
         })
     });
     c.bench_function(&format!("forward_dynamics_crba/{name}"), |bench| {
         bench.iter(|| {
             let [q, qd, tau] = next();
-            forward_dynamics_into(robot, &mut ws, q, qd, tau, friction, &mut qdd).unwrap();
+            forward_dynamics_into(robot, &mut ws, &State::new(q, qd), tau, friction, &mut qdd).unwrap();
             qdd[0]
         })
     });
@@ -79,14 +79,25 @@ fn on<const D: usize>(c: &mut Criterion, name: &str, robot: &Robot<D>) {
         bench.iter(|| {
             let [q, qd, qdd] = next();
             let views = (a.as_view_mut(), b.as_view_mut(), m.as_view_mut());
-            rnea_derivatives_into(robot, &mut ws, q, qd, qdd, friction, views.0, views.1, views.2).unwrap();
+            rnea_derivatives_into(robot, &mut ws, &State::new(q, qd), qdd, friction, views.0, views.1, views.2)
+                .unwrap();
         })
     });
     c.bench_function(&format!("forward_dynamics_derivatives/{name}"), |bench| {
         bench.iter(|| {
             let [q, qd, tau] = next();
             let views = (a.as_view_mut(), b.as_view_mut(), m.as_view_mut());
-            forward_dynamics_derivatives_into(robot, &mut ws, q, qd, tau, friction, views.0, views.1, views.2).unwrap();
+            forward_dynamics_derivatives_into(
+                robot,
+                &mut ws,
+                &State::new(q, qd),
+                tau,
+                friction,
+                views.0,
+                views.1,
+                views.2,
+            )
+            .unwrap();
         })
     });
 }

@@ -13,7 +13,7 @@ use scara_core::simulate::{forward, prescribed, Integrator, TimeGrid, ZeroTorque
 use scara_core::{
     coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into, lagrange_into,
     lagrange_mass_matrix_into, rnea_batch_into, rnea_into, robots, velocity_terms_into, BatchWorkspace, Friction,
-    Robot, Workspace,
+    Robot, State, Workspace,
 };
 
 /// Random states (q, q̇, q̈) of `dof` joints, cycled through by the benchmarks.
@@ -32,7 +32,7 @@ fn rnea_on<const N: usize, const D: usize>(c: &mut Criterion, id: &str, robot: &
         b.iter(|| {
             let [q, qd, qdd] = &states[k % states.len()];
             k += 1;
-            rnea_into(robot, &mut ws, q, qd, qdd, Friction::Included, &mut tau).unwrap();
+            rnea_into(robot, &mut ws, &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap();
             tau[0]
         })
     });
@@ -48,7 +48,10 @@ fn rnea(c: &mut Criterion) {
     let (q, qd, qdd) = (flat(0), flat(1), flat(2));
     let (mut ws, mut batch, mut tau) = (Workspace::new(), BatchWorkspace::new(), vec![0.0; q.len()]);
     c.bench_function("rnea_batch/puma560_1024_states", |b| {
-        b.iter(|| rnea_batch_into(&puma, &mut ws, &mut batch, &q, &qd, &qdd, Friction::Included, &mut tau).unwrap())
+        b.iter(|| {
+            rnea_batch_into(&puma, &mut ws, &mut batch, &State::new(&q, &qd), &qdd, Friction::Included, &mut tau)
+                .unwrap()
+        })
     });
 }
 
@@ -66,22 +69,22 @@ fn lagrange_terms(c: &mut Criterion) {
     let mut m = DMatrix::zeros(6, 6);
     let mut group = c.benchmark_group("lagrange");
     group.bench_function("scara", |b| {
-        b.iter(|| lagrange_into(&scara, &mut ws3, q3, qd3, qdd3, Friction::Included, &mut tau3).unwrap())
+        b.iter(|| lagrange_into(&scara, &mut ws3, &State::new(q3, qd3), qdd3, Friction::Included, &mut tau3).unwrap())
     });
     group.bench_function("puma560", |b| {
-        b.iter(|| lagrange_into(&puma, &mut ws6, q, qd, qdd, Friction::Included, &mut tau).unwrap())
+        b.iter(|| lagrange_into(&puma, &mut ws6, &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap())
     });
     group.bench_function(BenchmarkId::new("mass_matrix", "puma560"), |b| {
         b.iter(|| lagrange_mass_matrix_into(&puma, &mut ws6, q, m.as_view_mut()).unwrap())
     });
     group.bench_function(BenchmarkId::new("velocity_terms", "puma560"), |b| {
-        b.iter(|| velocity_terms_into(&puma, &mut ws6, q, qd, &mut tau).unwrap())
+        b.iter(|| velocity_terms_into(&puma, &mut ws6, &State::new(q, qd), &mut tau).unwrap())
     });
     group.bench_function(BenchmarkId::new("gravity_torques", "puma560"), |b| {
         b.iter(|| gravity_torques_into(&puma, &mut ws6, q, &mut tau).unwrap())
     });
     group.bench_function(BenchmarkId::new("coriolis_matrix", "puma560"), |b| {
-        b.iter(|| coriolis_matrix_into(&puma, &mut ws6, q, qd, m.as_view_mut()).unwrap())
+        b.iter(|| coriolis_matrix_into(&puma, &mut ws6, &State::new(q, qd), m.as_view_mut()).unwrap())
     });
     group.finish();
 }
@@ -95,17 +98,26 @@ fn forward_dynamics(c: &mut Criterion) {
     let mut m = DMatrix::zeros(6, 6);
     c.bench_function("crba/puma560", |b| b.iter(|| crba_into(&puma, &mut ws, q, m.as_view_mut()).unwrap()));
     c.bench_function("forward_dynamics/puma560", |b| {
-        b.iter(|| forward_dynamics_into(&puma, &mut ws, q, qd, tau, Friction::Included, &mut qdd).unwrap())
+        b.iter(|| forward_dynamics_into(&puma, &mut ws, &State::new(q, qd), tau, Friction::Included, &mut qdd).unwrap())
     });
     let q0 = [0.3, -0.8, 0.5, 0.2, -0.4, 0.9];
     let grid = TimeGrid::new(1.0, 0.001).unwrap();
     c.bench_function("simulate/puma560_rk4_1s_1khz", |b| {
         b.iter(|| {
             let mut last = 0.0;
-            forward(&puma, &mut ws, &mut ZeroTorque, &q0, &[0.0; 6], grid, Integrator::Rk4, Friction::Included, |s| {
-                last = s.q[0];
-                Ok(())
-            })
+            forward(
+                &puma,
+                &mut ws,
+                &mut ZeroTorque,
+                &State::new(&q0, &[0.0; 6]),
+                grid,
+                Integrator::Rk4,
+                Friction::Included,
+                |s| {
+                    last = s.q[0];
+                    Ok(())
+                },
+            )
             .unwrap();
             last
         })

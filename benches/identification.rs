@@ -6,7 +6,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use scara_core::nalgebra::DMatrix;
-use scara_core::{parameter_count, regressor_into, rnea_into, robots, Friction, Robot, Workspace};
+use scara_core::{parameter_count, regressor_into, rnea_into, robots, Friction, Robot, State, Workspace};
 
 fn states(count: usize) -> Vec<[[f64; 6]; 3]> {
     let mut rng = StdRng::seed_from_u64(42);
@@ -24,7 +24,7 @@ fn regressor_vs_rnea(c: &mut Criterion) {
         b.iter(|| {
             let [q, qd, qdd] = &states[k % states.len()];
             k += 1;
-            rnea_into(&puma, &mut ws, q, qd, qdd, Friction::Included, &mut tau).unwrap();
+            rnea_into(&puma, &mut ws, &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap();
             tau[0]
         })
     });
@@ -33,7 +33,7 @@ fn regressor_vs_rnea(c: &mut Criterion) {
         b.iter(|| {
             let [q, qd, qdd] = &states[k % states.len()];
             k += 1;
-            regressor_into(&puma, &mut ws, q, qd, qdd, Friction::Included, y.as_view_mut()).unwrap();
+            regressor_into(&puma, &mut ws, &State::new(q, qd), qdd, Friction::Included, y.as_view_mut()).unwrap();
             y[(0, 0)]
         })
     });

@@ -10,7 +10,7 @@ use common::{assert_close, pose, random_robot, rng, state, CAP};
 use scara_core::nalgebra::{DMatrix, Translation3, Vector3};
 use scara_core::{
     aba_into, crba_into, forward_dynamics_derivatives_into, forward_dynamics_into, jacobian_dot_into, jacobian_into,
-    rnea_derivatives_into, rnea_into, Frame, Friction, Joint, Robot, Workspace,
+    rnea_derivatives_into, rnea_into, Frame, Friction, Joint, Robot, State, Workspace,
 };
 
 const H: f64 = 1e-6;
@@ -67,8 +67,7 @@ fn rnea_derivatives_equal_finite_differences_and_their_mass_matrix_crba() {
             rnea_derivatives_into(
                 robot,
                 &mut ws,
-                &q,
-                &qd,
+                &State::new(&q, &qd),
                 &qdd,
                 friction,
                 dq.as_view_mut(),
@@ -77,9 +76,12 @@ fn rnea_derivatives_equal_finite_differences_and_their_mass_matrix_crba() {
             )
             .unwrap();
             let mut ws2 = Workspace::<CAP>::new();
-            let by_q = central(&q, |x, tau| rnea_into(robot, &mut ws2, x, &qd, &qdd, friction, tau).unwrap());
-            let by_qd = central(&qd, |x, tau| rnea_into(robot, &mut ws2, &q, x, &qdd, friction, tau).unwrap());
-            let by_qdd = central(&qdd, |x, tau| rnea_into(robot, &mut ws2, &q, &qd, x, friction, tau).unwrap());
+            let by_q =
+                central(&q, |x, tau| rnea_into(robot, &mut ws2, &State::new(x, &qd), &qdd, friction, tau).unwrap());
+            let by_qd =
+                central(&qd, |x, tau| rnea_into(robot, &mut ws2, &State::new(&q, x), &qdd, friction, tau).unwrap());
+            let by_qdd =
+                central(&qdd, |x, tau| rnea_into(robot, &mut ws2, &State::new(&q, &qd), x, friction, tau).unwrap());
             close(&dq, &by_q, 1e-6, &format!("robot {k}: dtau/dq"));
             close(&dqd, &by_qd, 1e-6, &format!("robot {k}: dtau/dqd"));
             close(&m, &by_qdd, 1e-6, &format!("robot {k}: dtau/dqdd"));
@@ -100,12 +102,12 @@ fn aba_equals_crba_and_cholesky() {
             let (q, qd, tau) = state(&mut r, n);
             for friction in [Friction::Excluded, Friction::Included] {
                 let (mut by_aba, mut by_crba) = (vec![0.0; n], vec![0.0; n]);
-                aba_into(robot, &mut ws, &q, &qd, &tau, friction, &mut by_aba).unwrap();
-                forward_dynamics_into(robot, &mut ws, &q, &qd, &tau, friction, &mut by_crba).unwrap();
+                aba_into(robot, &mut ws, &State::new(&q, &qd), &tau, friction, &mut by_aba).unwrap();
+                forward_dynamics_into(robot, &mut ws, &State::new(&q, &qd), &tau, friction, &mut by_crba).unwrap();
                 assert_close(&by_aba, &by_crba, 1e-10, &format!("robot {k}: ABA vs CRBA"));
                 // And it inverts inverse dynamics.
                 let mut back = vec![0.0; n];
-                rnea_into(robot, &mut ws, &q, &qd, &by_aba, friction, &mut back).unwrap();
+                rnea_into(robot, &mut ws, &State::new(&q, &qd), &by_aba, friction, &mut back).unwrap();
                 assert_close(&back, &tau, 1e-10, &format!("robot {k}: RNEA(ABA)"));
             }
         }
@@ -124,8 +126,7 @@ fn forward_dynamics_derivatives_equal_finite_differences() {
         forward_dynamics_derivatives_into(
             robot,
             &mut ws,
-            &q,
-            &qd,
+            &State::new(&q, &qd),
             &tau,
             friction,
             dq.as_view_mut(),
@@ -135,7 +136,7 @@ fn forward_dynamics_derivatives_equal_finite_differences() {
         .unwrap();
         let mut ws2 = Workspace::<CAP>::new();
         let fd = |ws: &mut Workspace<CAP>, q: &[f64], qd: &[f64], tau: &[f64], out: &mut [f64]| {
-            forward_dynamics_into(robot, ws, q, qd, tau, friction, out).unwrap()
+            forward_dynamics_into(robot, ws, &State::new(q, qd), tau, friction, out).unwrap()
         };
         let by_q = central(&q, |x, out| fd(&mut ws2, x, &qd, &tau, out));
         let by_qd = central(&qd, |x, out| fd(&mut ws2, &q, x, &tau, out));
@@ -164,7 +165,7 @@ fn jacobian_dot_is_the_time_derivative_of_the_jacobian() {
         ];
         for frame in frames {
             let mut dot = DMatrix::zeros(6, n);
-            jacobian_dot_into(robot, &mut ws, &q, &qd, frame, dot.as_view_mut()).unwrap();
+            jacobian_dot_into(robot, &mut ws, &State::new(&q, &qd), frame, dot.as_view_mut()).unwrap();
             // d/dt J(q + t q̇) at t = 0.
             let at = |t: f64, ws: &mut Workspace<CAP>| {
                 let x: Vec<f64> = q.iter().zip(&qd).map(|(q, v)| q + t * v).collect();
@@ -205,11 +206,20 @@ fn a_robot_far_from_frame_0_has_the_same_forward_dynamics_and_derivatives() {
         let (q, qd, tau) = state(&mut r, n);
         let mut dynamics = |robot: &Robot<CAP>| {
             let mut qdd = vec![0.0; n];
-            aba_into(robot, &mut ws, &q, &qd, &tau, Friction::Included, &mut qdd).unwrap();
+            aba_into(robot, &mut ws, &State::new(&q, &qd), &tau, Friction::Included, &mut qdd).unwrap();
             let (mut dq, mut dqd, mut m) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
             let (dq_view, dqd_view, m_view) = (dq.as_view_mut(), dqd.as_view_mut(), m.as_view_mut());
-            rnea_derivatives_into(robot, &mut ws, &q, &qd, &qdd, Friction::Included, dq_view, dqd_view, m_view)
-                .unwrap();
+            rnea_derivatives_into(
+                robot,
+                &mut ws,
+                &State::new(&q, &qd),
+                &qdd,
+                Friction::Included,
+                dq_view,
+                dqd_view,
+                m_view,
+            )
+            .unwrap();
             (qdd, dq, dqd)
         };
         let (qdd, dq, dqd) = dynamics(robot);

@@ -93,8 +93,8 @@ fn host_torques(algorithm: &str, s: &JointState<3>) -> [f64; 3] {
     let mut ws = Workspace::new();
     let mut tau = [0.0; 3];
     match algorithm {
-        "rnea" => rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau),
-        "lagrange" => lagrange_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau),
+        "rnea" => rnea_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau),
+        "lagrange" => lagrange_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau),
         other => panic!("the firmware printed an unknown algorithm {other:?}"),
     }
     .expect("the states are valid");

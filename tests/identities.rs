@@ -10,18 +10,18 @@ use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Translation3, U
 use scara_core::{
     closed_form_into, coriolis_matrix, crba_into, forward_dynamics_into, forward_kinematics, frame_pose,
     gravity_torques, jacobian, kinetic_energy, lagrange_into, lagrange_mass_matrix, potential_energy, rnea_into,
-    velocity_terms, Frame, Friction, Joint, JointType, Link, Robot, ScaraParameters, Workspace,
+    velocity_terms, Frame, Friction, Joint, JointType, Link, Robot, ScaraParameters, State, Workspace,
 };
 
 fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Friction) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
-    rnea_into(robot, &mut Workspace::new(), q, qd, qdd, d, &mut tau).unwrap();
+    rnea_into(robot, &mut Workspace::new(), &State::new(q, qd), qdd, d, &mut tau).unwrap();
     tau
 }
 
 fn lagrange_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], d: Friction) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
-    lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, d, &mut tau).unwrap();
+    lagrange_into(robot, &mut Workspace::new(), &State::new(q, qd), qdd, d, &mut tau).unwrap();
     tau
 }
 
@@ -49,7 +49,7 @@ fn rnea_lagrange_and_closed_form_agree_on_scaras() {
             let by_rnea = rnea_of(&robot, &q, &qd, &qdd, Friction::Included);
             let by_lagrange = lagrange_of(&robot, &q, &qd, &qdd, Friction::Included);
             let mut by_closed_form = [0.0; 3];
-            closed_form_into(&robot, &q, &qd, &qdd, Friction::Included, &mut by_closed_form).unwrap();
+            closed_form_into(&robot, &State::new(&q, &qd), &qdd, Friction::Included, &mut by_closed_form).unwrap();
             assert_close(&by_rnea, &by_lagrange, 1e-10, "rnea vs lagrange");
             assert_close(&by_rnea, &by_closed_form, 1e-10, "rnea vs closed form");
         }
@@ -136,7 +136,7 @@ fn rnea_without_friction_is_lagranges_d_qdd_plus_h_plus_g_with_armature() {
         let (q, qd, qdd) = state(&mut rng, 6);
         let d = lagrange_mass_matrix(&robot, &q).unwrap();
         let d_qdd = &d * DMatrix::from_column_slice(6, 1, &qdd);
-        let (h, g) = (velocity_terms(&robot, &q, &qd).unwrap(), gravity_torques(&robot, &q).unwrap());
+        let (h, g) = (velocity_terms(&robot, &State::new(&q, &qd)).unwrap(), gravity_torques(&robot, &q).unwrap());
         let expected: Vec<f64> = (0..6).map(|i| d_qdd[i] + h[i] + g[i]).collect();
         let by_rnea = rnea_of(&robot, &q, &qd, &qdd, Friction::Excluded);
         assert_close(&by_rnea, &expected, 1e-10, "RNEA without friction = D q̈ + h + g");
@@ -148,7 +148,15 @@ fn rnea_without_friction_is_lagranges_d_qdd_plus_h_plus_g_with_armature() {
         );
         // Forward dynamics without friction inverts it, armature and all.
         let mut back = vec![0.0; 6];
-        forward_dynamics_into(&robot, &mut Workspace::new(), &q, &qd, &by_rnea, Friction::Excluded, &mut back).unwrap();
+        forward_dynamics_into(
+            &robot,
+            &mut Workspace::new(),
+            &State::new(&q, &qd),
+            &by_rnea,
+            Friction::Excluded,
+            &mut back,
+        )
+        .unwrap();
         assert_close(&back, &qdd, 1e-9, "FD(τ) = q̈ without friction");
     }
 }
@@ -203,7 +211,8 @@ fn forward_dynamics_inverts_inverse_dynamics() {
             let friction = if r % 2 == 0 { Friction::Included } else { Friction::Excluded };
             let tau = rnea_of(&robot, &q, &qd, &qdd, friction);
             let mut back = vec![0.0; 6];
-            forward_dynamics_into(&robot, &mut Workspace::new(), &q, &qd, &tau, friction, &mut back).unwrap();
+            forward_dynamics_into(&robot, &mut Workspace::new(), &State::new(&q, &qd), &tau, friction, &mut back)
+                .unwrap();
             assert_close(&back, &qdd, 1e-10, "FD(ID(q̈)) = q̈");
         }
     }
@@ -233,8 +242,8 @@ fn velocity_and_gravity_terms_match_rnea() {
         assert_close(&gravity_torques(&robot, &q).unwrap(), &g, 1e-12, "g(q) = τ(q, 0, 0)");
         let h: Vec<f64> =
             rnea_of(&robot, &q, &qd, &zero, Friction::Excluded).iter().zip(&g).map(|(t, g)| t - g).collect();
-        assert_close(&velocity_terms(&robot, &q, &qd).unwrap(), &h, 1e-10, "h(q, q̇) = τ(q, q̇, 0) − g(q)");
-        let c = coriolis_matrix(&robot, &q, &qd).unwrap();
+        assert_close(&velocity_terms(&robot, &State::new(&q, &qd)).unwrap(), &h, 1e-10, "h(q, q̇) = τ(q, q̇, 0) − g(q)");
+        let c = coriolis_matrix(&robot, &State::new(&q, &qd)).unwrap();
         let c_qd = &c * DMatrix::from_column_slice(6, 1, &qd);
         assert_close(c_qd.as_slice(), &h, 1e-10, "C(q, q̇) q̇ = h");
     }
@@ -251,7 +260,7 @@ fn m_dot_minus_two_c_is_skew() {
         let m_dot = (lagrange_mass_matrix(&robot, &at(step)).unwrap()
             - lagrange_mass_matrix(&robot, &at(-step)).unwrap())
             / (2.0 * step);
-        let n = m_dot - coriolis_matrix(&robot, &q, &qd).unwrap() * 2.0;
+        let n = m_dot - coriolis_matrix(&robot, &State::new(&q, &qd)).unwrap() * 2.0;
         let asymmetry = (&n + n.transpose()).abs().max();
         assert!(asymmetry <= 1e-6 * n.abs().max().max(1.0), "Ṁ − 2C is not skew: {n}");
     }
@@ -282,7 +291,8 @@ fn power_balances_the_rate_of_change_of_energy() {
         let mut ws = Workspace::new();
         let mut energy = |t: f64| {
             let (q, qd, _) = motion(t);
-            kinetic_energy(&robot, &mut ws, &q, &qd).unwrap() + potential_energy(&robot, &mut ws, &q).unwrap()
+            kinetic_energy(&robot, &mut ws, &State::new(&q, &qd)).unwrap()
+                + potential_energy(&robot, &mut ws, &q).unwrap()
         };
         for k in 0..10 {
             let t = 0.1 * k as f64;
@@ -515,7 +525,16 @@ fn a_batch_in_simd_lanes_gives_each_states_torques_to_the_last_bit() {
             qdd.extend(c);
         }
         let mut tau = vec![0.0; 6 * count];
-        scara_core::rnea_batch_into(&robot, &mut ws, &mut batch, &q, &qd, &qdd, Friction::Included, &mut tau).unwrap();
+        scara_core::rnea_batch_into(
+            &robot,
+            &mut ws,
+            &mut batch,
+            &State::new(&q, &qd),
+            &qdd,
+            Friction::Included,
+            &mut tau,
+        )
+        .unwrap();
         for k in 0..count {
             let at = 6 * k..6 * k + 6;
             let alone = rnea_of(&robot, &q[at.clone()], &qd[at.clone()], &qdd[at.clone()], Friction::Included);
@@ -527,7 +546,8 @@ fn a_batch_in_simd_lanes_gives_each_states_torques_to_the_last_bit() {
     let q: Vec<f64> = (0..30).map(|k| if k % 7 == 3 { 1e7 + k as f64 } else { k as f64 * 0.37 - 5.0 }).collect();
     let (qd, qdd): (Vec<f64>, Vec<f64>) = q.iter().map(|x| (0.3 * x.sin(), x.cos())).unzip();
     let mut tau = vec![0.0; 30];
-    scara_core::rnea_batch_into(&puma, &mut ws, &mut batch, &q, &qd, &qdd, Friction::Included, &mut tau).unwrap();
+    scara_core::rnea_batch_into(&puma, &mut ws, &mut batch, &State::new(&q, &qd), &qdd, Friction::Included, &mut tau)
+        .unwrap();
     for k in 0..5 {
         let at = 6 * k..6 * k + 6;
         assert_eq!(rnea_of(&puma, &q[at.clone()], &qd[at.clone()], &qdd[at.clone()], Friction::Included), tau[at]);
@@ -537,8 +557,7 @@ fn a_batch_in_simd_lanes_gives_each_states_torques_to_the_last_bit() {
         &robot,
         &mut ws,
         &mut batch,
-        &[0.0; 7],
-        &[0.0; 7],
+        &State::new(&[0.0; 7], &[0.0; 7]),
         &[0.0; 7],
         Friction::Included,
         &mut [0.0; 7],

@@ -8,7 +8,7 @@ use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
     aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, forward_kinematics_into,
     gravity_torques_into, jacobian_dot_into, jacobian_into, lagrange_into, lagrange_mass_matrix_into,
-    rnea_derivatives_into, rnea_into, robots, Frame, Friction, Robot, Workspace,
+    rnea_derivatives_into, rnea_into, robots, Frame, Friction, Robot, State, Workspace,
 };
 
 struct Counting;
@@ -55,17 +55,17 @@ fn dynamics_and_kinematics_allocate_nothing() {
 
     let count = allocations_during(|| {
         for _ in 0..1000 {
-            rnea_into(&scara, &mut ws3, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau3).unwrap();
-            rnea_into(&puma, &mut ws6, &q, &qd, &qdd, Friction::Included, &mut tau6).unwrap();
+            rnea_into(&scara, &mut ws3, &s.state(), &s.qdd, Friction::Included, &mut tau3).unwrap();
+            rnea_into(&puma, &mut ws6, &State::new(&q, &qd), &qdd, Friction::Included, &mut tau6).unwrap();
         }
     });
     assert_eq!(count, 0, "RNEA allocated");
     assert!((tau3[0] - 17.0 / 6.0).abs() < 1e-12);
 
     let count = allocations_during(|| {
-        lagrange_into(&puma, &mut ws6, &q, &qd, &qdd, Friction::Included, &mut tau6).unwrap();
+        lagrange_into(&puma, &mut ws6, &State::new(&q, &qd), &qdd, Friction::Included, &mut tau6).unwrap();
         lagrange_mass_matrix_into(&puma, &mut ws6, &q, d.as_view_mut()).unwrap();
-        coriolis_matrix_into(&puma, &mut ws6, &q, &qd, c.as_view_mut()).unwrap();
+        coriolis_matrix_into(&puma, &mut ws6, &State::new(&q, &qd), c.as_view_mut()).unwrap();
         gravity_torques_into(&puma, &mut ws6, &q, &mut tau6).unwrap();
         forward_kinematics_into(&puma, &mut ws6, &q, &mut frames).unwrap();
         jacobian_into(&puma, &mut ws6, &q, Frame::Tool, j.as_view_mut()).unwrap();
@@ -78,12 +78,21 @@ fn dynamics_and_kinematics_allocate_nothing() {
     let mut last = [0.0; 6];
     let grid = TimeGrid::new(0.05, 0.001).unwrap();
     let count = allocations_during(|| {
-        forward_dynamics_into(&puma, &mut ws6, &q, &qd, &tau6, Friction::Included, &mut qdd6).unwrap();
+        forward_dynamics_into(&puma, &mut ws6, &State::new(&q, &qd), &tau6, Friction::Included, &mut qdd6).unwrap();
         for integrator in [Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-8, atol: 1e-8 }] {
-            forward(&puma, &mut ws6, &mut ZeroTorque, &q, &qd, grid, integrator, Friction::Included, |s| {
-                last.copy_from_slice(s.q);
-                Ok(())
-            })
+            forward(
+                &puma,
+                &mut ws6,
+                &mut ZeroTorque,
+                &State::new(&q, &qd),
+                grid,
+                integrator,
+                Friction::Included,
+                |s| {
+                    last.copy_from_slice(s.q);
+                    Ok(())
+                },
+            )
             .unwrap();
         }
     });
@@ -92,12 +101,11 @@ fn dynamics_and_kinematics_allocate_nothing() {
     // The articulated-body algorithm, the derivatives of the dynamics and J̇.
     let (mut e, mut f) = (DMatrix::zeros(6, 6), DMatrix::zeros(6, 6));
     let count = allocations_during(|| {
-        aba_into(&puma, &mut ws6, &q, &qd, &tau6, Friction::Included, &mut qdd6).unwrap();
+        aba_into(&puma, &mut ws6, &State::new(&q, &qd), &tau6, Friction::Included, &mut qdd6).unwrap();
         rnea_derivatives_into(
             &puma,
             &mut ws6,
-            &q,
-            &qd,
+            &State::new(&q, &qd),
             &qdd,
             Friction::Included,
             d.as_view_mut(),
@@ -108,8 +116,7 @@ fn dynamics_and_kinematics_allocate_nothing() {
         forward_dynamics_derivatives_into(
             &puma,
             &mut ws6,
-            &q,
-            &qd,
+            &State::new(&q, &qd),
             &tau6,
             Friction::Included,
             d.as_view_mut(),
@@ -117,7 +124,7 @@ fn dynamics_and_kinematics_allocate_nothing() {
             e.as_view_mut(),
         )
         .unwrap();
-        jacobian_dot_into(&puma, &mut ws6, &q, &qd, Frame::Tool, f.as_view_mut()).unwrap();
+        jacobian_dot_into(&puma, &mut ws6, &State::new(&q, &qd), Frame::Tool, f.as_view_mut()).unwrap();
     });
     assert_eq!(count, 0, "ABA, the derivatives or J̇ allocated");
     assert!(e[(0, 0)] > 0.0);

@@ -7,7 +7,7 @@ use scara_core::nalgebra::Vector3;
 use scara_core::simulate::{forward, prescribed, prescribed_with, ConstantTorque, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
     check_finite_output, forward_dynamics_into, robots, Error, Friction, Joint, JointType, Link, Quantity, Robot,
-    Workspace,
+    State, Workspace,
 };
 
 /// A planar two-link arm (revolute z axes, links along x) with these links.
@@ -52,8 +52,7 @@ fn forward_dynamics_reports_an_overflowed_mass_matrix_as_non_finite_not_singular
     let err = forward_dynamics_into(
         &robot,
         &mut Workspace::new(),
-        &[0.0; 2],
-        &[0.0; 2],
+        &State::new(&[0.0; 2], &[0.0; 2]),
         &[0.0; 2],
         Friction::Included,
         &mut qdd,
@@ -71,8 +70,7 @@ fn forward_dynamics_still_reports_a_singular_mass_matrix_as_singular() {
     let err = forward_dynamics_into(
         &robot,
         &mut Workspace::new(),
-        &[0.0; 2],
-        &[0.0; 2],
+        &State::new(&[0.0; 2], &[0.0; 2]),
         &[0.0; 2],
         Friction::Included,
         &mut qdd,
@@ -95,7 +93,8 @@ fn forward_dynamics_refuses_a_state_or_torque_that_is_not_finite() {
             (finite, finite, broken, Quantity::Torque),
         ];
         for (q, qd, tau, quantity) in cases {
-            let err = forward_dynamics_into(&robot, &mut ws, &q, &qd, &tau, Friction::Included, &mut qdd).unwrap_err();
+            let err = forward_dynamics_into(&robot, &mut ws, &State::new(&q, &qd), &tau, Friction::Included, &mut qdd)
+                .unwrap_err();
             assert_eq!(err, Error::NonFinite { joint: Some(1), quantity });
         }
     }
@@ -109,8 +108,7 @@ fn forward_dynamics_reports_an_overflowed_acceleration() {
     let err = forward_dynamics_into(
         &robot,
         &mut Workspace::new(),
-        &[0.0, 0.5],
-        &[1e155, 1e155],
+        &State::new(&[0.0, 0.5], &[1e155, 1e155]),
         &[0.0; 2],
         Friction::Included,
         &mut qdd,
@@ -136,8 +134,7 @@ fn a_diverging_forward_simulation_stops_with_its_time_and_step() {
             &robot,
             &mut Workspace::new(),
             &mut ZeroTorque,
-            &[0.0],
-            &[1.0],
+            &State::new(&[0.0], &[1.0]),
             grid,
             integrator,
             Friction::Included,
@@ -175,8 +172,7 @@ fn an_adaptive_simulation_of_an_overflowing_state_ends_with_an_error() {
         &robot,
         &mut Workspace::new(),
         &mut ZeroTorque,
-        &[0.0, 0.5],
-        &[1e150, 1e150],
+        &State::new(&[0.0, 0.5], &[1e150, 1e150]),
         grid,
         integrator,
         Friction::Included,
@@ -197,8 +193,7 @@ fn a_forward_simulation_refuses_an_initial_state_or_torque_that_is_not_finite() 
             &robot,
             &mut Workspace::new(),
             &mut ConstantTorque(&tau),
-            &q,
-            &qd,
+            &State::new(&q, &qd),
             grid,
             Integrator::Rk4,
             Friction::Included,
@@ -285,8 +280,7 @@ fn a_stiff_adaptive_simulation_stops_within_its_step_budget() {
         &robot,
         &mut Workspace::new(),
         &mut ZeroTorque,
-        &[0.0],
-        &[1.0],
+        &State::new(&[0.0], &[1.0]),
         grid,
         integrator,
         Friction::Included,
@@ -309,11 +303,11 @@ fn every_allocating_call_checks_its_result_finite() {
     assert_eq!(scara_core::lagrange_mass_matrix(&robot, &q).map(drop), overflowed(Quantity::MassMatrix));
     let qd = [1e160, 0.0];
     assert_eq!(
-        scara_core::velocity_terms(&robot, &q, &qd).map(drop).unwrap_err().quantity(),
+        scara_core::velocity_terms(&robot, &State::new(&q, &qd)).map(drop).unwrap_err().quantity(),
         Some(Quantity::VelocityTerms)
     );
     assert_eq!(
-        scara_core::coriolis_matrix(&robot, &q, &qd).map(drop).unwrap_err().quantity(),
+        scara_core::coriolis_matrix(&robot, &State::new(&q, &qd)).map(drop).unwrap_err().quantity(),
         Some(Quantity::CoriolisMatrix)
     );
     // The _into form leaves its outputs to the caller, as the crate documents.

@@ -9,17 +9,17 @@ use common::*;
 use scara_core::nalgebra::{DMatrix, Vector3};
 use scara_core::regressor::{link_from_parameters, link_parameters, LINK_PARAMETERS};
 use scara_core::{
-    parameter_count, parameters, regressor, rnea_into, Drive, Friction, Joint, JointType, Link, Robot, Workspace,
+    parameter_count, parameters, regressor, rnea_into, Drive, Friction, Joint, JointType, Link, Robot, State, Workspace,
 };
 
 fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], f: Friction) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
-    rnea_into(robot, &mut Workspace::new(), q, qd, qdd, f, &mut tau).unwrap();
+    rnea_into(robot, &mut Workspace::new(), &State::new(q, qd), qdd, f, &mut tau).unwrap();
     tau
 }
 
 fn y_pi<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], f: Friction) -> Vec<f64> {
-    let y = regressor(robot, q, qd, qdd, f).unwrap();
+    let y = regressor(robot, &State::new(q, qd), qdd, f).unwrap();
     assert_eq!(y.ncols(), parameter_count(robot.dof(), f));
     let p = DMatrix::from_column_slice(y.ncols(), 1, &parameters(robot, f));
     (y * p).as_slice().to_vec()
@@ -67,7 +67,7 @@ fn link_columns_are_derivatives_of_tau() {
     for k in 0..6 {
         let robot = random_robot(&mut rng, k);
         let (q, qd, qdd) = state(&mut rng, robot.dof());
-        let y = regressor(&robot, &q, &qd, &qdd, Friction::Included).unwrap();
+        let y = regressor(&robot, &State::new(&q, &qd), &qdd, Friction::Included).unwrap();
         let pi = parameters(&robot, Friction::Excluded);
         // τ is linear in the link parameters, so a central difference is exact
         // to rounding; the link is rebuilt from the parameters each time.
@@ -116,8 +116,7 @@ fn regressor_rejects_wrong_lengths() {
     let bad = scara_core::regressor_into(
         &robot,
         &mut ws,
-        &[0.0; 5],
-        &[0.0; 6],
+        &State::new(&[0.0; 5], &[0.0; 6]),
         &[0.0; 6],
         Friction::Included,
         y.as_view_mut(),
@@ -127,8 +126,7 @@ fn regressor_rejects_wrong_lengths() {
     let bad = scara_core::regressor_into(
         &robot,
         &mut ws,
-        &[0.0; 6],
-        &[0.0; 6],
+        &State::new(&[0.0; 6], &[0.0; 6]),
         &[0.0; 6],
         Friction::Included,
         small.as_view_mut(),

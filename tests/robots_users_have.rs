@@ -12,18 +12,19 @@ use rand::Rng;
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Vector3};
 use scara_core::{
     crba_into, forward_dynamics_into, frame_pose, jacobian, lagrange_into, rnea_into, rnea_with_wrenches_into,
-    robots::puma560, Drive, Error, Frame, Friction, Joint, JointType, Link, Quantity, Robot, Workspace, Wrenches,
+    robots::puma560, Drive, Error, Frame, Friction, Joint, JointType, Link, Quantity, Robot, State, Workspace,
+    Wrenches,
 };
 
 fn rnea_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], f: Friction) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
-    rnea_into(robot, &mut Workspace::new(), q, qd, qdd, f, &mut tau).unwrap();
+    rnea_into(robot, &mut Workspace::new(), &State::new(q, qd), qdd, f, &mut tau).unwrap();
     tau
 }
 
 fn lagrange_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64], f: Friction) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
-    lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, f, &mut tau).unwrap();
+    lagrange_into(robot, &mut Workspace::new(), &State::new(q, qd), qdd, f, &mut tau).unwrap();
     tau
 }
 
@@ -33,7 +34,15 @@ fn wrenched<const N: usize>(
     wrenches: &Wrenches<'_>,
 ) -> scara_core::Result<Vec<f64>> {
     let mut tau = vec![0.0; robot.dof()];
-    rnea_with_wrenches_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, wrenches, &mut tau)?;
+    rnea_with_wrenches_into(
+        robot,
+        &mut Workspace::new(),
+        &State::new(q, qd),
+        qdd,
+        Friction::Included,
+        wrenches,
+        &mut tau,
+    )?;
     Ok(tau)
 }
 
@@ -45,7 +54,7 @@ fn crba_of<const N: usize>(robot: &Robot<N>, q: &[f64]) -> DMatrix<f64> {
 
 fn forward_of<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], tau: &[f64]) -> Vec<f64> {
     let mut qdd = vec![0.0; robot.dof()];
-    forward_dynamics_into(robot, &mut Workspace::new(), q, qd, tau, Friction::Included, &mut qdd).unwrap();
+    forward_dynamics_into(robot, &mut Workspace::new(), &State::new(q, qd), tau, Friction::Included, &mut qdd).unwrap();
     qdd
 }
 

@@ -19,11 +19,11 @@ fn every_method_gives_the_seeds_torques() {
     let s = robots::SEED_STATE;
     let mut ws = Workspace::new();
     let mut tau = [0.0; 3];
-    rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau).unwrap();
+    rnea_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau).unwrap();
     assert_seed(&tau, "rnea");
-    lagrange_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau).unwrap();
+    lagrange_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau).unwrap();
     assert_seed(&tau, "lagrange");
-    closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau).unwrap();
+    closed_form_into(&robot, &s.state(), &s.qdd, Friction::Included, &mut tau).unwrap();
     assert_seed(&tau, "closed form");
     assert_seed(&ScaraParameters::SEED.torques(9.81, &s.q, &s.qd, &s.qdd), "closed form, parameters");
 }
@@ -32,8 +32,8 @@ fn every_method_gives_the_seeds_torques() {
 fn allocating_calls_give_the_seeds_torques() {
     let robot: Robot<16> = robots::seed_scara();
     let s = robots::SEED_STATE;
-    assert_seed(&rnea(&robot, &s.q, &s.qd, &s.qdd).unwrap(), "rnea");
-    assert_seed(&lagrange(&robot, &s.q, &s.qd, &s.qdd).unwrap(), "lagrange");
+    assert_seed(&rnea(&robot, &s.state(), &s.qdd).unwrap(), "rnea");
+    assert_seed(&lagrange(&robot, &s.state(), &s.qdd).unwrap(), "lagrange");
 }
 
 #[test]
@@ -49,9 +49,9 @@ fn seed_friction_enters_as_b_qd() {
     let mut tau = [0.0; 3];
     for method in ["rnea", "lagrange", "closed form"] {
         match method {
-            "rnea" => rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau),
-            "lagrange" => lagrange_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau),
-            _ => closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau),
+            "rnea" => rnea_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau),
+            "lagrange" => lagrange_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau),
+            _ => closed_form_into(&robot, &s.state(), &s.qdd, Friction::Included, &mut tau),
         }
         .unwrap();
         for (t, e) in tau.iter().zip(&expected) {
@@ -59,9 +59,9 @@ fn seed_friction_enters_as_b_qd() {
         }
         // Switched off, the rigid bodies alone give the seed's figures again.
         match method {
-            "rnea" => rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Excluded, &mut tau),
-            "lagrange" => lagrange_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Excluded, &mut tau),
-            _ => closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Friction::Excluded, &mut tau),
+            "rnea" => rnea_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Excluded, &mut tau),
+            "lagrange" => lagrange_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Excluded, &mut tau),
+            _ => closed_form_into(&robot, &s.state(), &s.qdd, Friction::Excluded, &mut tau),
         }
         .unwrap();
         assert_seed(&tau, method);
@@ -93,7 +93,7 @@ fn the_closed_form_applies_to_the_seed_scara_written_in_modified_dh() {
     assert!((params.a1 - 1.0).abs() < 1e-15 && (params.a2 - 1.0).abs() < 1e-15);
     let s = robots::SEED_STATE;
     let mut tau = [0.0; 3];
-    closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau).unwrap();
+    closed_form_into(&robot, &s.state(), &s.qdd, Friction::Included, &mut tau).unwrap();
     assert_seed(&tau, "closed form, modified DH");
     // And as URDF would place it: the elbow a placement Tx(a1)·Rx(π).
     let elbow = Isometry3::from_parts(
@@ -103,6 +103,6 @@ fn the_closed_form_applies_to_the_seed_scara_written_in_modified_dh() {
     let mut urdf_like = joints;
     urdf_like[1] = Joint::new(JointType::Revolute, elbow).with_link(arm(1.0));
     let robot: Robot<3> = Robot::chain(&urdf_like).unwrap();
-    closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau).unwrap();
+    closed_form_into(&robot, &s.state(), &s.qdd, Friction::Included, &mut tau).unwrap();
     assert_seed(&tau, "closed form, URDF placements");
 }

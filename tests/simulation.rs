@@ -8,7 +8,7 @@ use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMot
 use scara_core::simulate::{
     forward, forward_by, prescribed, ComputedTorque, ForwardDynamics, Integrator, RecordedTorque, TimeGrid, ZeroTorque,
 };
-use scara_core::{kinetic_energy, potential_energy, robots, Friction, Joint, Link, Robot, Workspace};
+use scara_core::{kinetic_energy, potential_energy, robots, Friction, Joint, Link, Robot, State, Workspace};
 
 /// The seed's prescribed motion: q̈ = (1, 1, 1) from its state.
 fn seed_motion() -> ConstantAcceleration<'static> {
@@ -59,7 +59,7 @@ fn forward_integration_of_recorded_torques_reproduces_the_motion() {
     let s = robots::SEED_STATE;
     let mut worst: f64 = 0.0;
     let mut k = 0;
-    forward(&robot, &mut ws, &mut input, &s.q, &s.qd, grid, Integrator::Rk4, Friction::Included, |f| {
+    forward(&robot, &mut ws, &mut input, &s.state(), grid, Integrator::Rk4, Friction::Included, |f| {
         for (a, b) in f.q.iter().zip(&motion[k]) {
             worst = worst.max((a - b).abs());
         }
@@ -79,14 +79,16 @@ fn energy_drift(integrator: Integrator) -> (f64, usize) {
     let (q0, qd0) = ([0.3, -0.8, 0.5, 0.2, -0.4, 0.9], [0.5, -0.3, 0.2, 1.0, -0.6, 0.4]);
     let mut energies = vec![];
     let grid = TimeGrid::new(2.0, 0.001).unwrap();
-    let stats = forward(&robot, &mut ws, &mut ZeroTorque, &q0, &qd0, grid, integrator, Friction::Excluded, |f| {
-        let e = kinetic_energy(&robot, &mut energy_ws, f.q, f.qd)? + potential_energy(&robot, &mut energy_ws, f.q)?;
-        energies.push(e);
-        Ok(())
-    })
-    .unwrap();
+    let stats =
+        forward(&robot, &mut ws, &mut ZeroTorque, &State::new(&q0, &qd0), grid, integrator, Friction::Excluded, |f| {
+            let e = kinetic_energy(&robot, &mut energy_ws, &State::new(f.q, f.qd))?
+                + potential_energy(&robot, &mut energy_ws, f.q)?;
+            energies.push(e);
+            Ok(())
+        })
+        .unwrap();
     let e0 = energies[0];
-    let kinetic0 = kinetic_energy(&robot, &mut energy_ws, &q0, &qd0).unwrap();
+    let kinetic0 = kinetic_energy(&robot, &mut energy_ws, &State::new(&q0, &qd0)).unwrap();
     let drift = energies.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max) / kinetic0.max(e0.abs());
     (drift, stats.evaluations)
 }
@@ -108,7 +110,7 @@ fn semi_implicit_euler_converges_to_rk4() {
     let mut end = |integrator, dt| {
         let mut last = vec![];
         let grid = TimeGrid::new(0.5, dt).unwrap();
-        forward(&robot, &mut ws, &mut ZeroTorque, &q0, &qd0, grid, integrator, Friction::Included, |f| {
+        forward(&robot, &mut ws, &mut ZeroTorque, &State::new(&q0, &qd0), grid, integrator, Friction::Included, |f| {
             last = f.q.to_vec();
             Ok(())
         })
@@ -147,7 +149,7 @@ fn computed_torque_tracks_a_quintic_with_a_mismatched_model() {
     let mut errors = vec![];
     let (mut ws, mut desired) = (Workspace::new(), [[0.0; 6]; 3]);
     let grid = TimeGrid::new(2.0, 0.001).unwrap();
-    forward(&robot, &mut ws, &mut input, &q0, &qd0, grid, Integrator::Rk4, Friction::Included, |f| {
+    forward(&robot, &mut ws, &mut input, &State::new(&q0, &qd0), grid, Integrator::Rk4, Friction::Included, |f| {
         let [q_d, qd_d, qdd_d] = &mut desired;
         motion.sample(f.t, q_d, qd_d, qdd_d);
         errors.push(f.q.iter().zip(q_d.iter()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max));
@@ -242,8 +244,7 @@ fn a_forward_run_is_the_same_motion_by_crba_and_by_aba() {
                 &robot,
                 &mut Workspace::new(),
                 &mut ZeroTorque,
-                &q0,
-                &qd0,
+                &State::new(&q0, &qd0),
                 grid,
                 integrator,
                 Friction::Included,
@@ -284,8 +285,7 @@ fn a_run_that_blows_up_is_diverged_not_a_fault_of_the_model() {
                     &robot,
                     &mut Workspace::new(),
                     &mut input,
-                    q0,
-                    qd0,
+                    &State::new(q0, qd0),
                     grid,
                     integrator,
                     Friction::Included,
@@ -314,8 +314,7 @@ fn a_controller_whose_model_has_other_joints_says_so() {
         &robot,
         &mut Workspace::new(),
         &mut input,
-        &s.q,
-        &s.qd,
+        &s.state(),
         grid,
         Integrator::Rk4,
         Friction::Included,

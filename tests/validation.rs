@@ -3,7 +3,7 @@
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Quaternion, Translation3, Unit, Vector3};
 use scara_core::{
     closed_form_into, forward_kinematics_into, jacobian_into, lagrange_mass_matrix_into, rnea_into, robots, Error,
-    Frame, Friction, Joint, JointType, Limits, Link, Quantity, Robot, Workspace,
+    Frame, Friction, Joint, JointType, Limits, Link, Quantity, Robot, State, Workspace,
 };
 
 fn good() -> Joint {
@@ -152,13 +152,13 @@ fn vectors_of_the_wrong_length() {
         (&ok, &ok, &short, Quantity::Acceleration),
     ];
     for (q, qd, qdd, quantity) in cases {
-        let err = rnea_into(&robot, &mut ws, q, qd, qdd, Friction::Included, &mut tau).unwrap_err();
+        let err = rnea_into(&robot, &mut ws, &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap_err();
         assert_eq!(err, mismatch(quantity, 2));
         assert_eq!(err.quantity(), Some(quantity));
-        let err = closed_form_into(&robot, q, qd, qdd, Friction::Included, &mut tau).unwrap_err();
+        let err = closed_form_into(&robot, &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap_err();
         assert_eq!(err, mismatch(quantity, 2));
     }
-    let err = rnea_into(&robot, &mut ws, &ok, &ok, &ok, Friction::Included, &mut [0.0; 4]).unwrap_err();
+    let err = rnea_into(&robot, &mut ws, &State::new(&ok, &ok), &ok, Friction::Included, &mut [0.0; 4]).unwrap_err();
     assert_eq!(err, mismatch(Quantity::Torque, 4));
     let mut d = DMatrix::zeros(3, 2);
     assert_eq!(
@@ -176,16 +176,18 @@ fn vectors_of_the_wrong_length() {
 #[test]
 fn closed_form_only_for_the_scara() {
     let puma: Robot<6> = robots::puma560();
-    let err = closed_form_into(&puma, &[0.0; 6], &[0.0; 6], &[0.0; 6], Friction::Included, &mut [0.0; 6]).unwrap_err();
+    let err = closed_form_into(&puma, &State::new(&[0.0; 6], &[0.0; 6]), &[0.0; 6], Friction::Included, &mut [0.0; 6])
+        .unwrap_err();
     assert!(matches!(err, Error::NotScara { .. }), "{err:?}");
     // A SCARA whose first arm is off-axis, or that is tilted, is not the seed's shape either.
     let mut joints = scara_core::ScaraParameters::SEED.joints();
     joints[0].link.com.y = 0.1;
     let robot: Robot<3> = Robot::chain(&joints).unwrap();
-    let err = closed_form_into(&robot, &[0.0; 3], &[0.0; 3], &[0.0; 3], Friction::Included, &mut [0.0; 3]);
+    let err = closed_form_into(&robot, &State::new(&[0.0; 3], &[0.0; 3]), &[0.0; 3], Friction::Included, &mut [0.0; 3]);
     assert!(matches!(err, Err(Error::NotScara { .. })));
     let tilted = robots::seed_scara::<3>().with_gravity(Vector3::new(1.0, 0.0, -9.81)).unwrap();
-    let err = closed_form_into(&tilted, &[0.0; 3], &[0.0; 3], &[0.0; 3], Friction::Included, &mut [0.0; 3]);
+    let err =
+        closed_form_into(&tilted, &State::new(&[0.0; 3], &[0.0; 3]), &[0.0; 3], Friction::Included, &mut [0.0; 3]);
     assert!(matches!(err, Err(Error::NotScara { .. })));
 }
 
@@ -284,7 +286,7 @@ fn with_payload_leaves_the_robot_it_is_called_on_as_it_was() {
     assert_eq!(carrying.payload(), load);
     let (q, qd, qdd) = ([0.3, -0.2], [0.0; 2], [1.0; 2]);
     let (mut bare, mut loaded) = ([0.0; 2], [0.0; 2]);
-    rnea_into(&arm, &mut Workspace::new(), &q, &qd, &qdd, Friction::Included, &mut bare).unwrap();
-    rnea_into(&carrying, &mut Workspace::new(), &q, &qd, &qdd, Friction::Included, &mut loaded).unwrap();
+    rnea_into(&arm, &mut Workspace::new(), &State::new(&q, &qd), &qdd, Friction::Included, &mut bare).unwrap();
+    rnea_into(&carrying, &mut Workspace::new(), &State::new(&q, &qd), &qdd, Friction::Included, &mut loaded).unwrap();
     assert!(bare.iter().zip(&loaded).any(|(a, b)| (a - b).abs() > 1e-3), "{bare:?} {loaded:?}");
 }

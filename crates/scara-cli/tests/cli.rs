@@ -128,7 +128,7 @@ fn puma560_file_matches_the_core_built_in() {
     let q = [0.1, -0.4, 0.9, 0.3, -1.2, 2.0];
     let qd = [0.5, -0.3, 0.8, -1.0, 0.4, 0.2];
     let qdd = [1.0, 0.5, -0.5, 2.0, -1.0, 0.3];
-    let expected = scara_core::rnea(&robot, &q, &qd, &qdd).expect("rnea");
+    let expected = scara_core::rnea(&robot, &scara_core::State::new(&q, &qd), &qdd).expect("rnea");
     let list = |v: &[f64]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
     let j = ok_json(&[
         "torques",
@@ -366,11 +366,11 @@ fn terms_name_the_method_of_each_matrix_and_both_mass_matrices_agree() {
     let robot: scara_core::Robot<6> = scara_core::robots::puma560();
     let q = [0.1, -0.4, 0.9, 0.3, -1.2, 2.0];
     let zero = [0.0; 6];
-    let rest = scara_core::rnea(&robot, &q, &zero, &zero).expect("rnea");
+    let rest = scara_core::rnea(&robot, &scara_core::State::new(&q, &zero), &zero).expect("rnea");
     for i in 0..6 {
         let mut e = [0.0; 6];
         e[i] = 1.0;
-        let tau = scara_core::rnea(&robot, &q, &zero, &e).expect("rnea");
+        let tau = scara_core::rnea(&robot, &scara_core::State::new(&q, &zero), &e).expect("rnea");
         let column: Vec<f64> = tau.iter().zip(&rest).map(|(a, b)| a - b).collect();
         let row: Vec<f64> = (0..6).map(|k| matrix(&crba)[k * 6 + i]).collect();
         assert_close(&row, &column, 1e-12);

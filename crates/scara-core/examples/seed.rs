@@ -6,11 +6,11 @@ fn main() -> Result<(), scara_core::Error> {
     let mut ws = Workspace::new();
     let s = robots::SEED_STATE;
     let mut tau = [0.0; 3];
-    rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau)?;
+    rnea_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau)?;
     println!("rnea        {tau:?}");
-    lagrange_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau)?;
+    lagrange_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, &mut tau)?;
     println!("lagrange    {tau:?}");
-    closed_form_into(&robot, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau)?;
+    closed_form_into(&robot, &s.state(), &s.qdd, Friction::Included, &mut tau)?;
     println!("closed form {tau:?}");
     Ok(())
 }

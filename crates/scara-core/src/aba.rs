@@ -15,6 +15,7 @@ use crate::friction::{add_friction, Friction};
 use crate::model::{JointType, Robot};
 use crate::spatial::{add_inertia_back, force_back, Motion};
 use crate::spatial_pass::{gravity_acceleration, world_velocities, About};
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Forward dynamics by the articulated-body algorithm, without allocation:
@@ -30,13 +31,13 @@ use crate::workspace::Workspace;
 pub fn aba_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     tau: &[f64],
     friction: Friction,
     qdd: &mut [f64],
 ) -> Result<()> {
-    check_forward_state(robot, q, qd, tau, qdd)?;
+    check_forward_state(robot, state, tau, qdd)?;
+    let State { q, qd } = *state;
     let n = robot.dof();
     let s = &mut ws.spatial;
     world_velocities(robot, &mut ws.links, &mut ws.poses, s, q, qd, About::JointOrigins);
@@ -89,8 +90,8 @@ pub fn aba_into<const N: usize>(
 /// Forward dynamics by the articulated-body algorithm, friction included;
 /// see [`aba_into`].
 #[cfg(feature = "alloc")]
-pub fn aba<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], tau: &[f64]) -> Result<alloc::vec::Vec<f64>> {
+pub fn aba<const N: usize>(robot: &Robot<N>, state: &State<'_>, tau: &[f64]) -> Result<alloc::vec::Vec<f64>> {
     let mut qdd = alloc::vec![0.0; robot.dof()];
-    aba_into(robot, &mut Workspace::new(), q, qd, tau, Friction::Included, &mut qdd)?;
+    aba_into(robot, &mut Workspace::new(), state, tau, Friction::Included, &mut qdd)?;
     Ok(qdd)
 }

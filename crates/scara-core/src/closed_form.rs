@@ -11,6 +11,7 @@ use crate::error::{Error, Result, ScaraMismatch};
 use crate::friction::{add_friction, Friction};
 use crate::model::{Axis, Joint, JointType, Link, Robot};
 use crate::rnea::check_state;
+use crate::state::State;
 
 /// The parameters of a 3-axis SCARA of the seed's shape: two thin-rod arms
 /// turning about vertical axes and a vertical prismatic quill.
@@ -143,13 +144,13 @@ fn close(a: f64, b: f64) -> bool {
 /// [`ScaraParameters::from_robot`]), or a dimension mismatch.
 pub fn closed_form_into<const N: usize>(
     robot: &Robot<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     tau: &mut [f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
+    check_state(robot, state, qdd, tau)?;
+    let State { q, qd } = *state;
     let params = ScaraParameters::from_robot(robot)?;
     let three = |s: &[f64]| [s[0], s[1], s[2]];
     // Frame 0's z is up, so gravity down it is −g_z.

@@ -38,6 +38,7 @@ use crate::friction::Friction;
 use crate::model::Robot;
 use crate::spatial::{Motion, SpatialQuantities};
 use crate::spatial_pass::{gravity_acceleration, world_velocities, About};
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Outward pass: aᵢ, cᵢ, and each link's hᵢ, fᵢ and Bᵢ, which start the
@@ -145,17 +146,16 @@ fn derivative_passes<const N: usize>(
 pub fn rnea_derivatives_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     mut dtau_dq: DMatrixViewMut<'_, f64>,
     mut dtau_dqd: DMatrixViewMut<'_, f64>,
     mut m: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
     robot.check_len(Quantity::Acceleration, qdd.len())?;
+    let State { q, qd } = *state;
     for out in [&dtau_dq, &dtau_dqd, &m] {
         robot.check_square(out)?;
     }
@@ -178,8 +178,7 @@ pub fn rnea_derivatives_into<const N: usize>(
 pub fn forward_dynamics_derivatives_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     tau: &[f64],
     friction: Friction,
     mut dqdd_dq: DMatrixViewMut<'_, f64>,
@@ -189,7 +188,8 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     let n = robot.dof();
     robot.check_len(Quantity::Torque, tau.len())?;
     let mut qdd = [0.0; N];
-    aba_into(robot, ws, q, qd, tau, friction, &mut qdd[..n])?;
+    aba_into(robot, ws, state, tau, friction, &mut qdd[..n])?;
+    let State { q, qd } = *state;
     for out in [&dqdd_dq, &dqdd_dqd, &minv] {
         robot.check_square(out)?;
     }

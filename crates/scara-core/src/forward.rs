@@ -7,6 +7,7 @@ use crate::friction::{add_friction, Friction};
 use crate::kinematics::update_joint_rotations;
 use crate::model::Robot;
 use crate::rnea::{check_state, rnea_without_friction};
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Factors the symmetric positive definite A held in the lower triangle of
@@ -47,21 +48,20 @@ pub(crate) fn cholesky_substitute<const N: usize>(a: &[[f64; N]; N], b: &mut [f6
 /// Checks a forward-dynamics call's lengths, and that q, q̇ and τ are finite.
 pub(crate) fn check_forward_state<const N: usize>(
     robot: &Robot<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     tau: &[f64],
     qdd: &[f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
+    check_state(robot, state, qdd, tau)?;
     let n = robot.dof();
-    check_finite_output(Quantity::Position, q, n)?;
-    check_finite_output(Quantity::Velocity, qd, n)?;
+    check_finite_output(Quantity::Position, state.q, n)?;
+    check_finite_output(Quantity::Velocity, state.qd, n)?;
     check_finite_output(Quantity::Torque, tau, n)
 }
 
 /// Forward dynamics without allocation: the accelerations q̈ (rad/s² or
-/// m/s², into `qdd`) that torques and forces τ give at positions q and
-/// velocities q̇, gravity and armature included, friction as `friction`
+/// m/s², into `qdd`) that torques and forces τ give at the state (q, q̇),
+/// gravity and armature included, friction as `friction`
 /// says. Inverts [`rnea_into`](crate::rnea_into).
 ///
 /// # Errors
@@ -71,13 +71,13 @@ pub(crate) fn check_forward_state<const N: usize>(
 pub fn forward_dynamics_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     tau: &[f64],
     friction: Friction,
     qdd: &mut [f64],
 ) -> Result<()> {
-    check_forward_state(robot, q, qd, tau, qdd)?;
+    check_forward_state(robot, state, tau, qdd)?;
+    let State { q, qd } = *state;
     let n = robot.dof();
     // The bias h + g + friction is the torque that gives q̈ = 0; it is
     // computed into qdd, which then becomes τ − bias and, solved, q̈.
@@ -106,11 +106,10 @@ pub fn forward_dynamics_into<const N: usize>(
 #[cfg(feature = "alloc")]
 pub fn forward_dynamics<const N: usize>(
     robot: &Robot<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     tau: &[f64],
 ) -> Result<alloc::vec::Vec<f64>> {
     let mut qdd = alloc::vec![0.0; robot.dof()];
-    forward_dynamics_into(robot, &mut Workspace::new(), q, qd, tau, Friction::Included, &mut qdd)?;
+    forward_dynamics_into(robot, &mut Workspace::new(), state, tau, Friction::Included, &mut qdd)?;
     Ok(qdd)
 }

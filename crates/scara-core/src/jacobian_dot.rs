@@ -18,6 +18,7 @@ use crate::error::{Quantity, Result};
 use crate::kinematics::{update_poses, Frame};
 use crate::model::{check_len, JointType, Robot};
 use crate::spatial::Motion;
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// J̇ of `frame` at (q, q̇), without allocation, into `out` (6 × dof): rows
@@ -32,13 +33,12 @@ use crate::workspace::Workspace;
 pub fn jacobian_dot_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     frame: Frame,
     mut out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
+    let State { q, qd } = *state;
     check_len(Quantity::Output, 6 * robot.dof(), out.nrows() * out.ncols())?;
     check_len(Quantity::Output, 6, out.nrows())?;
     let (link, offset) = frame.attachment(robot)?;
@@ -90,12 +90,11 @@ pub fn jacobian_dot_into<const N: usize>(
 #[cfg(feature = "alloc")]
 pub fn jacobian_dot<const N: usize>(
     robot: &Robot<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     frame: Frame,
 ) -> Result<nalgebra::DMatrix<f64>> {
     let mut out = nalgebra::DMatrix::zeros(6, robot.dof());
-    jacobian_dot_into(robot, &mut Workspace::new(), q, qd, frame, out.as_view_mut())?;
+    jacobian_dot_into(robot, &mut Workspace::new(), state, frame, out.as_view_mut())?;
     crate::error::check_finite_output(Quantity::Jacobian, out.transpose().as_slice(), robot.dof())?;
     Ok(out)
 }

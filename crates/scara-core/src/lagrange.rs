@@ -30,6 +30,7 @@ use crate::friction::{add_friction, Friction};
 use crate::kinematics::{joint_transform, update_poses};
 use crate::model::{JointType, Robot};
 use crate::rnea::check_state;
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Qⱼ of a revolute joint: rotation about z.
@@ -134,13 +135,13 @@ fn gravity<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize) -> f64
 pub fn lagrange_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     tau: &mut [f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
+    check_state(robot, state, qdd, tau)?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     for (i, tau_i) in tau.iter_mut().enumerate() {
         let inertial: f64 = (0..robot.dof()).map(|k| d(robot, ws, i, k) * qdd[k]).sum();
@@ -179,13 +180,12 @@ pub fn lagrange_mass_matrix_into<const N: usize>(
 pub fn coriolis_matrix_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     mut out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
     robot.check_square(&out)?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     for i in 0..robot.dof() {
         for k in 0..robot.dof() {
@@ -202,13 +202,12 @@ pub fn coriolis_matrix_into<const N: usize>(
 pub fn velocity_terms_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     out: &mut [f64],
 ) -> Result<()> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
     robot.check_len(Quantity::Output, out.len())?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     for (i, h_i) in out.iter_mut().enumerate() {
         *h_i = (0..robot.dof()).map(|k| coriolis(robot, ws, qd, i, k) * qd[k]).sum();
@@ -234,9 +233,9 @@ pub fn gravity_torques_into<const N: usize>(
 }
 
 /// Kinetic energy ½ q̇ᵀ D(q) q̇ (J), armature included.
-pub fn kinetic_energy<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64], qd: &[f64]) -> Result<f64> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+pub fn kinetic_energy<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, state: &State<'_>) -> Result<f64> {
+    state.check(robot)?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     let mut energy = 0.0;
     for i in 0..robot.dof() {
@@ -272,9 +271,9 @@ mod allocating {
 
     /// Inverse dynamics by Euler-Lagrange, friction included, the result
     /// checked finite as [`rnea`](crate::rnea)'s; see [`lagrange_into`].
-    pub fn lagrange<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<f64>> {
+    pub fn lagrange<const N: usize>(robot: &Robot<N>, state: &State<'_>, qdd: &[f64]) -> Result<Vec<f64>> {
         let mut tau = alloc::vec![0.0; robot.dof()];
-        lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
+        lagrange_into(robot, &mut Workspace::new(), state, qdd, Friction::Included, &mut tau)?;
         check_finite_output(Quantity::Torque, &tau, robot.dof())?;
         Ok(tau)
     }
@@ -288,17 +287,17 @@ mod allocating {
     }
 
     /// The Coriolis matrix C(q, q̇); see [`coriolis_matrix_into`].
-    pub fn coriolis_matrix<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64]) -> Result<DMatrix<f64>> {
+    pub fn coriolis_matrix<const N: usize>(robot: &Robot<N>, state: &State<'_>) -> Result<DMatrix<f64>> {
         let mut out = DMatrix::zeros(robot.dof(), robot.dof());
-        coriolis_matrix_into(robot, &mut Workspace::new(), q, qd, out.as_view_mut())?;
+        coriolis_matrix_into(robot, &mut Workspace::new(), state, out.as_view_mut())?;
         check_finite_output(Quantity::CoriolisMatrix, out.as_slice(), robot.dof())?;
         Ok(out)
     }
 
     /// The velocity terms h(q, q̇); see [`velocity_terms_into`].
-    pub fn velocity_terms<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64]) -> Result<Vec<f64>> {
+    pub fn velocity_terms<const N: usize>(robot: &Robot<N>, state: &State<'_>) -> Result<Vec<f64>> {
         let mut out = alloc::vec![0.0; robot.dof()];
-        velocity_terms_into(robot, &mut Workspace::new(), q, qd, &mut out)?;
+        velocity_terms_into(robot, &mut Workspace::new(), state, &mut out)?;
         check_finite_output(Quantity::VelocityTerms, &out, robot.dof())?;
         Ok(out)
     }

@@ -25,7 +25,7 @@
 //! let mut ws = Workspace::new();
 //! let s = robots::SEED_STATE;
 //! let mut tau = [0.0; 3];
-//! rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau)?;
+//! rnea_into(&robot, &mut ws, &State::new(&s.q, &s.qd), &s.qdd, Friction::Included, &mut tau)?;
 //! assert!((tau[0] - 17.0 / 6.0).abs() < 1e-12);
 //! assert!((tau[1] + 1.0).abs() < 1e-12);
 //! assert!((tau[2] - (0.5 - 0.5 * 9.81)).abs() < 1e-12);
@@ -83,6 +83,7 @@ pub mod robots;
 pub mod simulate;
 mod spatial;
 mod spatial_pass;
+mod state;
 mod trig;
 mod workspace;
 
@@ -102,6 +103,7 @@ pub use lagrange::{
 pub use model::{Axis, Drive, Joint, JointFriction, JointType, Limits, Link, Robot, STANDARD_GRAVITY};
 pub use nalgebra;
 pub use regressor::{parameter_count, parameters_into, regressor_into};
+pub use state::State;
 pub use workspace::Workspace;
 
 #[cfg(feature = "alloc")]

@@ -44,6 +44,7 @@ use crate::friction::{coulomb, Friction};
 use crate::kinematics::update_world_poses;
 use crate::model::{check_len, JointType, Link, Robot};
 use crate::rnea::outward;
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Inertial parameters per link.
@@ -122,16 +123,15 @@ pub fn parameters_into<const N: usize>(robot: &Robot<N>, friction: Friction, out
 pub fn regressor_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     mut out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     let dof = robot.dof();
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
     robot.check_len(Quantity::Acceleration, qdd.len())?;
+    let State { q, qd } = *state;
     check_len(Quantity::Output, dof, out.nrows())?;
     check_len(Quantity::Output, parameter_count(dof, friction), out.ncols())?;
     out.fill(0.0);
@@ -208,13 +208,12 @@ pub fn regressor_into<const N: usize>(
 #[cfg(feature = "alloc")]
 pub fn regressor<const N: usize>(
     robot: &Robot<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
 ) -> Result<nalgebra::DMatrix<f64>> {
     let mut y = nalgebra::DMatrix::zeros(robot.dof(), parameter_count(robot.dof(), friction));
-    regressor_into(robot, &mut Workspace::new(), q, qd, qdd, friction, y.as_view_mut())?;
+    regressor_into(robot, &mut Workspace::new(), state, qdd, friction, y.as_view_mut())?;
     crate::error::check_finite_output(Quantity::Output, y.as_slice(), robot.dof())?;
     Ok(y)
 }

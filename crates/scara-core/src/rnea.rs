@@ -22,6 +22,7 @@ use crate::error::{Quantity, Result};
 use crate::friction::{add_friction, Friction};
 use crate::kinematics::{to_joint_frame, to_parent_frame, update_joint_angles, update_poses};
 use crate::model::{check_finite, JointType, Robot};
+use crate::state::State;
 use crate::workspace::{Lanes, LinkQuantities, Workspace};
 
 /// v × (s ẑ), written out because ẑ is sparse.
@@ -127,39 +128,31 @@ pub(crate) fn rnea_without_friction<const N: usize>(
     newton_euler(robot, &mut ws.links, q, qd, qdd, g, tau);
 }
 
-/// Checks the lengths of a state (q, q̇, q̈) and of the output τ.
-pub(crate) fn check_state<const N: usize>(
-    robot: &Robot<N>,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    tau: &[f64],
-) -> Result<()> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+/// Checks the lengths of a state (q, q̇), of q̈ and of τ.
+pub(crate) fn check_state<const N: usize>(robot: &Robot<N>, state: &State<'_>, qdd: &[f64], tau: &[f64]) -> Result<()> {
+    state.check(robot)?;
     robot.check_len(Quantity::Acceleration, qdd.len())?;
     robot.check_len(Quantity::Torque, tau.len())
 }
 
 /// Inverse dynamics by Recursive Newton-Euler, without allocation: the joint
 /// torques and forces τ (N·m or N, length dof) that give accelerations q̈
-/// (rad/s² or m/s²) at positions q (rad or m) and velocities q̇ (rad/s or
-/// m/s), gravity and armature included, friction as `friction` says.
+/// (rad/s² or m/s²) at the state (q, q̇), gravity and armature included,
+/// friction as `friction` says.
 ///
 /// # Errors
 /// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if a slice's length is not dof.
 pub fn rnea_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     tau: &mut [f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
-    rnea_without_friction(robot, ws, q, qd, qdd, &robot.gravity_base(), tau);
-    add_friction(robot, friction, qd, tau);
+    check_state(robot, state, qdd, tau)?;
+    rnea_without_friction(robot, ws, state.q, state.qd, qdd, &robot.gravity_base(), tau);
+    add_friction(robot, friction, state.qd, tau);
     Ok(())
 }
 
@@ -215,21 +208,19 @@ fn subtract_wrench<const N: usize>(
 /// As [`rnea_into`]; [`Error::DimensionMismatch`](crate::Error::DimensionMismatch)
 /// if `wrenches.links` is neither empty nor one per joint, and
 /// [`Error::NonFinite`](crate::Error::NonFinite) for a wrench that is not finite.
-#[allow(clippy::too_many_arguments)]
 pub fn rnea_with_wrenches_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     wrenches: &Wrenches<'_>,
     tau: &mut [f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
+    check_state(robot, state, qdd, tau)?;
     wrenches.check(robot)?;
-    update_poses(robot, ws, q);
-    outward(robot, &mut ws.links, qd, qdd, &robot.gravity_base());
+    update_poses(robot, ws, state.q);
+    outward(robot, &mut ws.links, state.qd, qdd, &robot.gravity_base());
     let base = robot.base().rotation.to_rotation_matrix().into_inner();
     let joints = robot.joints();
     for (i, w) in wrenches.links.iter().enumerate() {
@@ -241,7 +232,7 @@ pub fn rnea_with_wrenches_into<const N: usize>(
         subtract_wrench(ws, &base, i, &offset, w);
     }
     inward(robot, &mut ws.links, qdd, tau);
-    add_friction(robot, friction, qd, tau);
+    add_friction(robot, friction, state.qd, tau);
     Ok(())
 }
 
@@ -253,9 +244,9 @@ pub fn rnea_with_wrenches_into<const N: usize>(
 /// As [`rnea_into`], and [`Error::NonFinite`](crate::Error::NonFinite)
 /// naming the joint whose τ overflowed.
 #[cfg(feature = "alloc")]
-pub fn rnea<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<alloc::vec::Vec<f64>> {
+pub fn rnea<const N: usize>(robot: &Robot<N>, state: &State<'_>, qdd: &[f64]) -> Result<alloc::vec::Vec<f64>> {
     let mut tau = alloc::vec![0.0; robot.dof()];
-    rnea_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
+    rnea_into(robot, &mut Workspace::new(), state, qdd, Friction::Included, &mut tau)?;
     crate::error::check_finite_output(Quantity::Torque, &tau, robot.dof())?;
     Ok(tau)
 }
@@ -293,21 +284,20 @@ mod batch {
     }
 
     /// Inverse dynamics by Recursive Newton-Euler of a batch of states, four
-    /// at a time in SIMD lanes: `q`, `qd`, `qdd` and `tau` hold one row of
-    /// dof values per state (row-major). Each τ equals, to the last bit,
-    /// what [`rnea_into`] gives for that state alone. On x86-64 CPUs with
-    /// AVX2 (checked once per call) the lanes run in 256-bit registers.
-    #[allow(clippy::too_many_arguments)]
+    /// at a time in SIMD lanes: the states' q and q̇, `qdd` and `tau` hold
+    /// one row of dof values per state (row-major). Each τ equals, to the
+    /// last bit, what [`rnea_into`] gives for that state alone. On x86-64
+    /// CPUs with AVX2 (checked once per call) the lanes run in 256-bit registers.
     pub fn rnea_batch_into<const N: usize>(
         robot: &Robot<N>,
         ws: &mut Workspace<N>,
         batch: &mut BatchWorkspace<N>,
-        q: &[f64],
-        qd: &[f64],
+        states: &State<'_>,
         qdd: &[f64],
         friction: Friction,
         tau: &mut [f64],
     ) -> Result<()> {
+        let State { q, qd } = *states;
         let dof = robot.dof();
         let rows = q.len() / dof;
         crate::model::check_len(Quantity::Position, rows * dof, q.len())?;

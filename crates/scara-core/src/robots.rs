@@ -6,6 +6,7 @@ use nalgebra::Vector3;
 
 use crate::closed_form::ScaraParameters;
 use crate::model::{Joint, JointType, Link, Robot};
+use crate::state::State;
 
 /// A joint state: positions, velocities and accelerations of every joint.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,6 +17,13 @@ pub struct JointState<const D: usize> {
     pub qd: [f64; D],
     /// q̈, rad/s² or m/s².
     pub qdd: [f64; D],
+}
+
+impl<const D: usize> JointState<D> {
+    /// Its mechanical state (q, q̇), as the dynamics calls take it.
+    pub fn state(&self) -> State<'_> {
+        State::new(&self.q, &self.qd)
+    }
 }
 
 /// The seed's state of its SCARA: q = (0, 0, 0.5 m), q̇ = (0.5, 0.25, 0.125),

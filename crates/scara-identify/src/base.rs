@@ -15,7 +15,7 @@
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use scara_core::nalgebra::{DMatrix, DVector};
-use scara_core::{parameter_count, parameters, regressor_into, Friction, JointType, Robot, Workspace};
+use scara_core::{parameter_count, parameters, regressor_into, Friction, JointType, Robot, State, Workspace};
 
 use crate::error::Result;
 use crate::interrupt::check;
@@ -93,7 +93,7 @@ pub fn stacked_regressor<const N: usize>(
     for k in 0..states {
         check()?;
         random_state(robot, &mut rng, &mut q, &mut qd, &mut qdd);
-        regressor_into(robot, &mut ws, &q, &qd, &qdd, friction, stacked.rows_mut(k * dof, dof))?;
+        regressor_into(robot, &mut ws, &State::new(&q, &qd), &qdd, friction, stacked.rows_mut(k * dof, dof))?;
     }
     Ok(stacked)
 }
@@ -235,18 +235,16 @@ impl BaseParameters {
 
     /// The base regressor (dof × b) of one state into `out`, with `full` a
     /// dof × p scratch for the full regressor.
-    #[allow(clippy::too_many_arguments)]
     pub fn regressor_into<const N: usize>(
         &self,
         robot: &Robot<N>,
         ws: &mut Workspace<N>,
-        q: &[f64],
-        qd: &[f64],
+        state: &State<'_>,
         qdd: &[f64],
         full: &mut DMatrix<f64>,
         out: &mut [f64],
     ) -> Result<()> {
-        regressor_into(robot, ws, q, qd, qdd, self.friction, full.as_view_mut())?;
+        regressor_into(robot, ws, state, qdd, self.friction, full.as_view_mut())?;
         let (dof, b) = (robot.dof(), self.len());
         for j in 0..dof {
             for (k, &c) in self.independent.iter().enumerate() {

@@ -22,7 +22,7 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use scara_core::motion::Interpolation;
 use scara_core::nalgebra::DMatrix;
-use scara_core::{JointType, Robot, Workspace};
+use scara_core::{JointType, Robot, State, Workspace};
 use scara_io::MotionSpec;
 
 use crate::base::BaseParameters;
@@ -203,7 +203,7 @@ fn condition<const N: usize>(
     for k in 0..m {
         check()?;
         e.sample(e.period * k as f64 / m as f64, &mut q, &mut qd, &mut qdd);
-        if base.regressor_into(robot, ws, &q, &qd, &qdd, &mut full, &mut one).is_err() {
+        if base.regressor_into(robot, ws, &State::new(&q, &qd), &qdd, &mut full, &mut one).is_err() {
             return Ok(f64::INFINITY);
         }
         for j in 0..dof {

@@ -23,7 +23,7 @@
 
 use scara_core::nalgebra::{DMatrix, DVector, Matrix4, SymmetricEigen};
 use scara_core::regressor::{link_from_parameters, link_parameters, LINK_PARAMETERS};
-use scara_core::{parameter_count, parameters, Drive, Friction, JointFriction, Robot, Workspace};
+use scara_core::{parameter_count, parameters, Drive, Friction, JointFriction, Robot, State, Workspace};
 
 use crate::base::{BaseParameters, RANK_TOLERANCE};
 use crate::error::{IdentifyError, Result};
@@ -259,7 +259,14 @@ fn each_sample<const N: usize>(
     for k in 0..q.len() / dof.max(1) {
         check()?;
         let at = k * dof..(k + 1) * dof;
-        base.regressor_into(robot, &mut ws, &q[at.clone()], &qd[at.clone()], &qdd[at], &mut full, &mut one)?;
+        base.regressor_into(
+            robot,
+            &mut ws,
+            &State::new(&q[at.clone()], &qd[at.clone()]),
+            &qdd[at],
+            &mut full,
+            &mut one,
+        )?;
         if let Some(at) = one.iter().position(|v| !v.is_finite()) {
             let joint = joint_name(joint_names, at / b.max(1));
             return Err(IdentifyError::NonFinite { what: OVERFLOW, sample: k, joint, value: one[at] });

@@ -11,7 +11,7 @@ use std::f64::consts::FRAC_PI_2;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use scara_core::nalgebra::Vector3;
-use scara_core::{rnea_into, robots, Friction, Joint, JointType, Link, Robot, Workspace};
+use scara_core::{rnea_into, robots, Friction, Joint, JointType, Link, Robot, State, Workspace};
 use scara_identify::{
     base_parameters, identify, interruptible, parameter_names, validate, Data, IdentifyError, Weights, BASE_SEED,
 };
@@ -59,7 +59,8 @@ fn random_data<const N: usize>(robot: &Robot<N>, states: usize, noise: f64, seed
     let mut ws = Workspace::new();
     for (k, out) in tau.chunks_exact_mut(dof).enumerate() {
         let at = k * dof..(k + 1) * dof;
-        rnea_into(robot, &mut ws, &q[at.clone()], &qd[at.clone()], &qdd[at], Friction::Included, out).unwrap();
+        rnea_into(robot, &mut ws, &State::new(&q[at.clone()], &qd[at.clone()]), &qdd[at], Friction::Included, out)
+            .unwrap();
     }
     let range: Vec<f64> = (0..dof)
         .map(|j| {
@@ -127,8 +128,15 @@ fn turning_at_nearly_one_speed(wobble: f64) -> (Robot<1>, [Vec<f64>; 4]) {
     let mut tau = vec![0.0; n];
     let mut ws = Workspace::new();
     for k in 0..n {
-        rnea_into(&robot, &mut ws, &q[k..k + 1], &qd[k..k + 1], &qdd[k..k + 1], Friction::Included, &mut tau[k..k + 1])
-            .unwrap();
+        rnea_into(
+            &robot,
+            &mut ws,
+            &State::new(&q[k..k + 1], &qd[k..k + 1]),
+            &qdd[k..k + 1],
+            Friction::Included,
+            &mut tau[k..k + 1],
+        )
+        .unwrap();
     }
     (robot, [q, qd, qdd, tau])
 }

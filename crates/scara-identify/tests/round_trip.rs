@@ -6,7 +6,7 @@
 
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use scara_core::{rnea_into, robots, Friction, Link, Robot, Workspace};
+use scara_core::{rnea_into, robots, Friction, Link, Robot, State, Workspace};
 use scara_identify::{
     base_parameters, consistent_parameters, excitation, identify, is_consistent, predict, robot_with_parameters, Data,
     Excitation, ExcitationLimits, Weights, BASE_SEED,
@@ -28,7 +28,8 @@ fn torques<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64])
     let mut tau = vec![0.0; q.len()];
     for (k, out) in tau.chunks_exact_mut(dof).enumerate() {
         let at = k * dof..(k + 1) * dof;
-        rnea_into(robot, &mut ws, &q[at.clone()], &qd[at.clone()], &qdd[at], Friction::Included, out).unwrap();
+        rnea_into(robot, &mut ws, &State::new(&q[at.clone()], &qd[at.clone()]), &qdd[at], Friction::Included, out)
+            .unwrap();
     }
     tau
 }

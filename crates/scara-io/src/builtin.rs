@@ -47,7 +47,7 @@ pub fn puma560() -> LoadedRobot {
 mod tests {
     use std::path::Path;
 
-    use scara_core::{rnea_into, Friction, Workspace};
+    use scara_core::{rnea_into, Friction, State, Workspace};
 
     use super::*;
     use crate::load::load;
@@ -101,7 +101,8 @@ mod tests {
             let robot: scara_core::Robot<6> = to_capacity(robot).unwrap();
             let mut tau = vec![0.0; 6];
             let qd = [0.3, -0.2, 0.5, 1.0, -0.7, 0.4];
-            rnea_into(&robot, &mut Workspace::new(), &state.q, &qd, &qd, Friction::Included, &mut tau).unwrap();
+            rnea_into(&robot, &mut Workspace::new(), &State::new(&state.q, &qd), &qd, Friction::Included, &mut tau)
+                .unwrap();
             tau
         };
         let (a, b) = (tau(&puma.robot), tau(&file.robot));

@@ -7,7 +7,7 @@ use std::any::Any;
 use std::sync::Arc;
 
 use scara_core::simulate::{ComputedTorque, ConstantTorque, RecordedTorque, TorqueInput, ZeroTorque};
-use scara_core::{Error, Quantity, Result, Robot, Workspace};
+use scara_core::{Error, Quantity, Result, Robot, State, Workspace};
 
 use crate::motion_spec::{MotionSpec, MotionView};
 use crate::robot::{to_capacity, AnyRobot};
@@ -39,12 +39,12 @@ enum Input<'a, const N: usize> {
 }
 
 impl<const N: usize> TorqueInput<N> for TorqueRun<'_, N> {
-    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, q: &[f64], qd: &[f64], tau: &mut [f64]) -> Result<()> {
+    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, state: &State<'_>, tau: &mut [f64]) -> Result<()> {
         match &mut self.input {
-            Input::Zero(input) => TorqueInput::<N>::torque(input, ws, t, q, qd, tau),
-            Input::Constant(input) => TorqueInput::<N>::torque(input, ws, t, q, qd, tau),
-            Input::Recorded(input) => TorqueInput::<N>::torque(input, ws, t, q, qd, tau),
-            Input::Computed(input) => input.torque(ws, t, q, qd, tau),
+            Input::Zero(input) => TorqueInput::<N>::torque(input, ws, t, state, tau),
+            Input::Constant(input) => TorqueInput::<N>::torque(input, ws, t, state, tau),
+            Input::Recorded(input) => TorqueInput::<N>::torque(input, ws, t, state, tau),
+            Input::Computed(input) => input.torque(ws, t, state, tau),
         }
     }
 }
@@ -254,13 +254,13 @@ mod tests {
     fn torque<const N: usize>(spec: &TorqueSpec, robot: &Robot<N>, t: f64, q: &[f64], qd: &[f64]) -> Result<Vec<f64>> {
         let mut ws = Workspace::new();
         let mut tau = vec![0.0; robot.dof()];
-        spec.with_input(robot, |input| input.torque(&mut ws, t, q, qd, &mut tau))?;
+        spec.with_input(robot, |input| input.torque(&mut ws, t, &State::new(q, qd), &mut tau))?;
         Ok(tau)
     }
 
-    fn rnea<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
+    fn rnea<const N: usize>(robot: &Robot<N>, state: &State<'_>, qdd: &[f64]) -> Vec<f64> {
         let mut tau = vec![0.0; robot.dof()];
-        rnea_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau).unwrap();
+        rnea_into(robot, &mut Workspace::new(), state, qdd, Friction::Included, &mut tau).unwrap();
         tau
     }
 
@@ -322,12 +322,13 @@ mod tests {
         let t = 0.2;
         let (q_d, qd_d, qdd_d) = seed_motion().sample_rows(&[t]).unwrap();
         // On the tracked state, the feedback is zero: τ = RNEA(q_d, q̇_d, q̈_d).
-        assert_eq!(torque(&spec, &robot, t, &q_d, &qd_d).unwrap(), rnea(&robot, &q_d, &qd_d, &qdd_d));
+        assert_eq!(torque(&spec, &robot, t, &q_d, &qd_d).unwrap(), rnea(&robot, &State::new(&q_d, &qd_d), &qdd_d));
         // Off it, q̈ = q̈_d + K_d (q̇_d − q̇) + K_p (q_d − q).
         let q: Vec<f64> = q_d.iter().map(|x| x + 0.01).collect();
         let qd: Vec<f64> = qd_d.iter().map(|x| x - 0.1).collect();
         let command: Vec<f64> = qdd_d.iter().map(|a| a + 20.0 * 0.1 - 100.0 * 0.01).collect();
-        let (expected, found) = (rnea(&robot, &q, &qd, &command), torque(&spec, &robot, t, &q, &qd).unwrap());
+        let (expected, found) =
+            (rnea(&robot, &State::new(&q, &qd), &command), torque(&spec, &robot, t, &q, &qd).unwrap());
         assert!(expected.iter().zip(&found).all(|(a, b)| (a - b).abs() < 1e-12), "{expected:?} vs {found:?}");
     }
 
@@ -342,8 +343,8 @@ mod tests {
         assert_eq!(spec.model().map(|m| &**m), Some(&model));
         let (q_d, qd_d, qdd_d) = seed_motion().sample_rows(&[0.1]).unwrap();
         let found = torque(&spec, &robot, 0.1, &q_d, &qd_d).unwrap();
-        assert_eq!(found, rnea(&model, &q_d, &qd_d, &qdd_d));
-        assert_ne!(found, rnea(&robot, &q_d, &qd_d, &qdd_d));
+        assert_eq!(found, rnea(&model, &State::new(&q_d, &qd_d), &qdd_d));
+        assert_ne!(found, rnea(&robot, &State::new(&q_d, &qd_d), &qdd_d));
         // The same from a run at the loader's capacity, where the model is used as it is.
         let loaded: AnyRobot = robots::seed_scara();
         assert_eq!(torque(&spec, &loaded, 0.1, &q_d, &qd_d).unwrap(), found);
@@ -382,7 +383,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         let mut ws = Workspace::new();
         spec.with_input(&robot, |input| {
-            forward(&robot, &mut ws, input, &s.q, &s.qd, grid, Integrator::Rk4, Friction::Included, |sample| {
+            forward(&robot, &mut ws, input, &s.state(), grid, Integrator::Rk4, Friction::Included, |sample| {
                 let (q_d, _, _) = motion.sample_rows(&[sample.t])?;
                 worst = q_d.iter().zip(sample.q).fold(worst, |w, (a, b)| w.max((a - b).abs()));
                 Ok(())

@@ -9,7 +9,7 @@
 use std::path::Path;
 
 use scara_core::nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
-use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Quantity, Robot, Workspace};
+use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Quantity, Robot, State, Workspace};
 use scara_io::{load_str, load_str_with, to_capacity, to_toml, AnyRobot, LoadOptions, LoadedRobot, SourceFormat};
 
 /// Runs a test on a large stack: the loader's robots of 128 joints are
@@ -41,7 +41,7 @@ fn small(robot: &AnyRobot) -> Small {
 
 fn rnea_of(robot: &AnyRobot, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
     let mut tau = vec![0.0; robot.dof()];
-    rnea_into(&small(robot), &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau).unwrap();
+    rnea_into(&small(robot), &mut Workspace::new(), &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap();
     tau
 }
 

@@ -247,7 +247,7 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use scara_core::{rnea_into, robots, Error, Friction, Result as CoreResult};
+    use scara_core::{rnea_into, robots, Error, Friction, Result as CoreResult, State};
     use scara_io::AnyRobot;
 
     /// One state at a time through `run_chunks`, as `Robot::compute` does.
@@ -289,14 +289,22 @@ mod tests {
         let inputs = Inputs { values: [&q[..], &qd[..], &qdd[..]], batched: [true, true, true], dof };
         let mut out = vec![0.0; n * dof];
         run(&inputs, n, &mut out, dof, 64, |s, [q, qd, qdd], out| {
-            rnea_into(&robot, &mut s.ws, q, qd, qdd, Friction::Included, out)
+            rnea_into(&robot, &mut s.ws, &State::new(q, qd), qdd, Friction::Included, out)
         })
         .unwrap();
         let mut ws = Workspace::new();
         let mut tau = [0.0; 6];
         for k in 0..n {
             let state = |v: &[f64]| v[k * dof..(k + 1) * dof].to_vec();
-            rnea_into(&robot, &mut ws, &state(&q), &state(&qd), &state(&qdd), Friction::Included, &mut tau).unwrap();
+            rnea_into(
+                &robot,
+                &mut ws,
+                &State::new(&state(&q), &state(&qd)),
+                &state(&qdd),
+                Friction::Included,
+                &mut tau,
+            )
+            .unwrap();
             assert_eq!(tau[..], out[k * dof..(k + 1) * dof]);
         }
     }
@@ -309,7 +317,7 @@ mod tests {
         let inputs = Inputs { values: [&q[..], &zero[..], &zero[..]], batched: [true, false, false], dof: 3 };
         let mut out = vec![0.0; 30];
         run(&inputs, 10, &mut out, 3, 1, |s, [q, qd, qdd], out| {
-            rnea_into(&robot, &mut s.ws, q, qd, qdd, Friction::Excluded, out)
+            rnea_into(&robot, &mut s.ws, &State::new(q, qd), qdd, Friction::Excluded, out)
         })
         .unwrap();
         assert!(out.chunks(3).all(|tau| (tau[2] + 0.5 * 9.81).abs() < 1e-12));

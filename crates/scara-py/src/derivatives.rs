@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
-    forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult,
+    forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult, State,
 };
 use scara_io::{AnyRobot, LoadedRobot};
 
@@ -74,7 +74,7 @@ impl PyRobot {
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         let quantities = [Quantity::Torque, Quantity::Torque, Quantity::MassMatrix];
         three_matrices(py, &self.model(), args, quantities, |r, s, [q, qd, qdd], [a, b, c]| {
-            rnea_derivatives_into(r, &mut s.ws, q, qd, qdd, friction, a, b, c)
+            rnea_derivatives_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, a, b, c)
         })
     }
 
@@ -106,7 +106,7 @@ impl PyRobot {
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
         let quantities = [Quantity::Acceleration, Quantity::Acceleration, Quantity::MassMatrix];
         three_matrices(py, &self.model(), args, quantities, |r, s, [q, qd, tau], [a, b, c]| {
-            forward_dynamics_derivatives_into(r, &mut s.ws, q, qd, tau, friction, a, b, c)
+            forward_dynamics_derivatives_into(r, &mut s.ws, &State::new(q, qd), tau, friction, a, b, c)
         })
     }
 
@@ -139,7 +139,7 @@ impl PyRobot {
         let dof = model.robot.dof();
         let args = [(q, "q"), (qd, "qd")];
         compute(py, &model, args, &[6, dof], Output::jacobian(dof), PARALLEL_FROM_FAST, None, |r, s, [q, qd], out| {
-            six_by_dof(s, dof, out, |ws, j| jacobian_dot_into(r, ws, q, qd, frame, j))
+            six_by_dof(s, dof, out, |ws, j| jacobian_dot_into(r, ws, &State::new(q, qd), frame, j))
         })
     }
 }

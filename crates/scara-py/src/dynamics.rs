@@ -8,7 +8,7 @@ use scara_core::simulate::ForwardDynamics;
 use scara_core::{
     aba_into, closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into,
     kinetic_energy, lagrange_into, lagrange_mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
-    rnea_with_wrenches_into, velocity_terms_into, Quantity, ScaraParameters,
+    rnea_with_wrenches_into, velocity_terms_into, Quantity, ScaraParameters, State,
 };
 
 use crate::compute::{
@@ -100,7 +100,7 @@ impl PyRobot {
                     out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
                         let [q, qd, qdd] = inputs.state(first + k);
                         let w = wrenches.map(|w| w.of_state(first + k, dof)).unwrap_or_default();
-                        rnea_with_wrenches_into(r, &mut s.ws, q, qd, qdd, friction, &w, out)
+                        rnea_with_wrenches_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, &w, out)
                     })
                 },
             );
@@ -116,10 +116,12 @@ impl PyRobot {
             |r, s, inputs, first, out| {
                 // Whole batches go four states at a time through SIMD lanes, with the same digits.
                 match inputs.rows(first, out.len() / dof.max(1)) {
-                    Some([q, qd, qdd]) => rnea_batch_into(r, &mut s.ws, &mut s.batch, q, qd, qdd, friction, out),
+                    Some([q, qd, qdd]) => {
+                        rnea_batch_into(r, &mut s.ws, &mut s.batch, &State::new(q, qd), qdd, friction, out)
+                    }
                     None => out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
                         let [q, qd, qdd] = inputs.state(first + k);
-                        rnea_into(r, &mut s.ws, q, qd, qdd, friction, out)
+                        rnea_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, out)
                     }),
                 }
             },
@@ -171,9 +173,9 @@ impl PyRobot {
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
         joint_vectors(py, &model, args, Output::ACCELERATION, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, tau], out| {
             if by_aba {
-                aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+                aba_into(r, &mut s.ws, &State::new(q, qd), tau, friction, out)
             } else {
-                forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+                forward_dynamics_into(r, &mut s.ws, &State::new(q, qd), tau, friction, out)
             }
         })
     }
@@ -211,7 +213,7 @@ impl PyRobot {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         joint_vectors(py, &self.model(), args, Output::TORQUE, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, qdd], out| {
-            lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
+            lagrange_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, out)
         })
     }
 
@@ -253,7 +255,7 @@ impl PyRobot {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         joint_vectors(py, &model, args, Output::TORQUE, PARALLEL_FROM_FAST, out, |r, _, [q, qd, qdd], out| {
-            closed_form_into(r, q, qd, qdd, friction, out)
+            closed_form_into(r, &State::new(q, qd), qdd, friction, out)
         })
     }
 
@@ -321,7 +323,7 @@ impl PyRobot {
                 let (g, c) = rest.split_at_mut(dof);
                 lagrange_mass_matrix_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(d, dof, dof))?;
                 gravity_torques_into(r, &mut s.ws, q, g)?;
-                coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(c, dof, dof))?;
+                coriolis_matrix_into(r, &mut s.ws, &State::new(q, qd), DMatrixViewMut::from_slice(c, dof, dof))?;
                 transpose_square(c, dof);
                 // h = C q̇, the sum velocity_terms makes, from C's rows.
                 for (h_i, row) in h.iter_mut().zip(c.chunks_exact(dof)) {
@@ -358,7 +360,7 @@ impl PyRobot {
         let args = [(q, "q"), (qd, "qd")];
         let output = Output::per_joint(Quantity::VelocityTerms);
         joint_vectors(py, &self.model(), args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd], out| {
-            velocity_terms_into(r, &mut s.ws, q, qd, out)
+            velocity_terms_into(r, &mut s.ws, &State::new(q, qd), out)
         })
     }
 
@@ -421,7 +423,7 @@ impl PyRobot {
             PARALLEL_FROM_SLOW,
             out,
             |r, s, [q, qd], out| {
-                coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
+                coriolis_matrix_into(r, &mut s.ws, &State::new(q, qd), DMatrixViewMut::from_slice(out, dof, dof))?;
                 transpose_square(out, dof);
                 Ok(())
             },
@@ -452,7 +454,7 @@ impl PyRobot {
             PARALLEL_FROM_SLOW,
             None,
             |r, s, [q, qd], out| {
-                out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
+                out[0] = kinetic_energy(r, &mut s.ws, &State::new(q, qd))?;
                 Ok(())
             },
         )

@@ -12,7 +12,7 @@ use pyo3::exceptions::{PyKeyboardInterrupt, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::{DMatrix, DMatrixViewMut};
-use scara_core::{parameter_count, parameters, regressor_into, Friction, Quantity};
+use scara_core::{parameter_count, parameters, regressor_into, Friction, Quantity, State};
 use scara_identify::{BaseParameters, Data, Excitation, ExcitationLimits, IdentifyError, Weights, BASE_SEED};
 use scara_io::LoadedRobot;
 
@@ -110,7 +110,7 @@ impl PyRobot {
             |r, s, [q, qd, qdd], out| {
                 // The core writes column-major: its transpose, p × dof, is row-major (dof, p).
                 let mut y = DMatrix::zeros(dof, p);
-                regressor_into(r, &mut s.ws, q, qd, qdd, friction, y.as_view_mut())?;
+                regressor_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, y.as_view_mut())?;
                 DMatrixViewMut::from_slice(out, p, dof).tr_copy_from(&y);
                 Ok(())
             },
@@ -232,7 +232,7 @@ fn base_regressor<'py>(
         None,
         |r, s, [q, qd, qdd], out| {
             let mut full = DMatrix::zeros(dof, base.standard);
-            base.regressor_into(r, &mut s.ws, q, qd, qdd, &mut full, out).map_err(|e| match e {
+            base.regressor_into(r, &mut s.ws, &State::new(q, qd), qdd, &mut full, out).map_err(|e| match e {
                 IdentifyError::Core(e) => e,
                 _ => scara_core::Error::NonFinite { joint: None, quantity: Quantity::Output },
             })
@@ -395,7 +395,7 @@ impl PyIdentification {
             |r, s, [q, qd, qdd], out| {
                 let mut full = DMatrix::zeros(dof, base.standard);
                 let mut w = vec![0.0; dof * base.len()];
-                base.regressor_into(r, &mut s.ws, q, qd, qdd, &mut full, &mut w)
+                base.regressor_into(r, &mut s.ws, &State::new(q, qd), qdd, &mut full, &mut w)
                     .map_err(|_| scara_core::Error::NonFinite { joint: None, quantity: Quantity::Output })?;
                 for (j, t) in out.iter_mut().enumerate() {
                     *t = w[j * beta.len()..(j + 1) * beta.len()].iter().zip(beta).map(|(a, b)| a * b).sum();

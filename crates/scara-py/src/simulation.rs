@@ -8,7 +8,7 @@ use std::sync::{Mutex, PoisonError};
 
 use pyo3::prelude::*;
 use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid, TorqueInput};
-use scara_core::{Error as CoreError, Quantity, Result as CoreResult, Workspace};
+use scara_core::{Error as CoreError, Quantity, Result as CoreResult, State, Workspace};
 use scara_io::{quote, short_number, LoadedRobot, MotionSpec, TorqueSpec};
 
 use crate::batch::with_scratch;
@@ -190,16 +190,26 @@ impl PyRobot {
                 torque.with_input(robot, |input| {
                     let mut input = Watched { input, watch: stop };
                     let input = &mut input;
-                    forward_by(robot, &mut s.ws, input, &q0, &qd0, grid, integrator, friction, method, |sample| {
-                        stop.look()?;
-                        t.push(sample.t);
-                        let [q, qd, qdd, tau] = &mut series;
-                        q.push(sample.q);
-                        qd.push(sample.qd);
-                        qdd.push(sample.qdd);
-                        tau.push(sample.tau);
-                        Ok(())
-                    })
+                    forward_by(
+                        robot,
+                        &mut s.ws,
+                        input,
+                        &State::new(&q0, &qd0),
+                        grid,
+                        integrator,
+                        friction,
+                        method,
+                        |sample| {
+                            stop.look()?;
+                            t.push(sample.t);
+                            let [q, qd, qdd, tau] = &mut series;
+                            q.push(sample.q);
+                            qd.push(sample.qd);
+                            qdd.push(sample.qdd);
+                            tau.push(sample.tau);
+                            Ok(())
+                        },
+                    )
                 })
             })?;
             Ok((t, series, stats))
@@ -285,9 +295,9 @@ struct Watched<'a, I> {
 }
 
 impl<const N: usize, I: TorqueInput<N>> TorqueInput<N> for Watched<'_, I> {
-    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, q: &[f64], qd: &[f64], tau: &mut [f64]) -> CoreResult<()> {
+    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, state: &State<'_>, tau: &mut [f64]) -> CoreResult<()> {
         self.watch.look()?;
-        self.input.torque(ws, t, q, qd, tau)
+        self.input.torque(ws, t, state, tau)
     }
 }
 

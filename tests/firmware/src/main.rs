@@ -48,14 +48,14 @@ const ALGORITHMS: [(&str, Dynamics, u32); 2] = [("rnea", rnea_at, 2_000), ("lagr
 #[inline(never)]
 fn rnea_at(robot: &Robot<3>, ws: &mut Workspace<3>, s: &JointState<3>) -> [f64; 3] {
     let mut tau = [0.0; 3];
-    rnea_into(robot, ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau).expect("a valid state");
+    rnea_into(robot, ws, &s.state(), &s.qdd, Friction::Included, &mut tau).expect("a valid state");
     tau
 }
 
 #[inline(never)]
 fn lagrange_at(robot: &Robot<3>, ws: &mut Workspace<3>, s: &JointState<3>) -> [f64; 3] {
     let mut tau = [0.0; 3];
-    lagrange_into(robot, ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut tau).expect("a valid state");
+    lagrange_into(robot, ws, &s.state(), &s.qdd, Friction::Included, &mut tau).expect("a valid state");
     tau
 }
 

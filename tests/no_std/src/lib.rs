@@ -11,6 +11,6 @@ pub extern "C" fn scara_seed_torques(tau: &mut [f64; 6]) -> bool {
     let mut ws = Workspace::new();
     let s = robots::SEED_STATE;
     let (by_rnea, by_lagrange) = tau.split_at_mut(3);
-    rnea_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, by_rnea).is_ok()
-        && lagrange_into(&robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, by_lagrange).is_ok()
+    rnea_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, by_rnea).is_ok()
+        && lagrange_into(&robot, &mut ws, &s.state(), &s.qdd, Friction::Included, by_lagrange).is_ok()
 }

@@ -6,7 +6,7 @@ use serde::Serialize;
 use scara_core::nalgebra::DMatrix;
 use scara_core::{
     check_finite_output, crba_into, lagrange_into, lagrange_mass_matrix, rnea_into, Friction, JointType, Quantity,
-    Workspace,
+    State, Workspace,
 };
 use scara_io::{JointState, LoadedRobot};
 
@@ -98,10 +98,10 @@ pub fn run(args: &CheckArgs, strict: bool) -> Result<CheckReport, Failure> {
         let mut a = vec![0.0; dof];
         let mut b = vec![0.0; dof];
         let run = (|| {
-            rnea_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut a)?;
+            rnea_into(robot, &mut ws, &State::new(&s.q, &s.qd), &s.qdd, Friction::Included, &mut a)?;
             check_finite_output(Quantity::Torque, &a, dof)?;
             let d = if cross_check {
-                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, Friction::Included, &mut b)?;
+                lagrange_into(robot, &mut ws, &State::new(&s.q, &s.qd), &s.qdd, Friction::Included, &mut b)?;
                 check_finite_output(Quantity::Torque, &b, dof)?;
                 lagrange_mass_matrix(robot, &s.q)?
             } else {

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use scara_core::nalgebra::Matrix4;
-use scara_core::{forward_kinematics, frame_pose, Frame, Quantity};
+use scara_core::{forward_kinematics, frame_pose, Frame, Quantity, State};
 use scara_io::{FrameError, LoadedRobot};
 
 use crate::args::{FkArgs, JacobianArgs};
@@ -144,7 +144,7 @@ pub fn jacobian(args: &JacobianArgs) -> Result<JacobianReport, Failure> {
         false => None,
     };
     let j = match &qd {
-        Some(qd) => scara_core::jacobian_dot(&loaded.robot, &q, qd, frame),
+        Some(qd) => scara_core::jacobian_dot(&loaded.robot, &State::new(&q, qd), frame),
         None => scara_core::jacobian(&loaded.robot, &q, frame),
     }
     .map_err(core_failure(&loaded))?;

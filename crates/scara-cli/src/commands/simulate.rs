@@ -12,7 +12,7 @@ use scara_core::motion::Motion;
 use scara_core::simulate::{
     forward_by, prescribed_with, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput,
 };
-use scara_core::{Friction, JointType, Limits, Quantity, Robot, Workspace};
+use scara_core::{Friction, JointType, Limits, Quantity, Robot, State, Workspace};
 use scara_io::builtin::SEED_DURATION;
 use scara_io::{
     on_fitting_capacity, JointState, LoadedMotion, LoadedRobot, MotionSpec, OnRobot, RunSummary, TorqueSpec,
@@ -554,7 +554,7 @@ impl Plan<'_> {
         bar: &ProgressBar,
     ) -> scara_core::Result<ForwardStats> {
         let (grid, friction, dynamics) = (self.grid, self.friction, self.dynamics);
-        forward_by(robot, ws, input, &initial.q, &initial.qd, grid, integrator, friction, dynamics, |s| {
+        forward_by(robot, ws, input, &State::new(&initial.q, &initial.qd), grid, integrator, friction, dynamics, |s| {
             record.t.push(s.t);
             for (block, values) in record.blocks.iter_mut().zip([s.q, s.qd, s.qdd, s.tau]) {
                 block.1.extend_from_slice(values);

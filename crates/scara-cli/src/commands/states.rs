@@ -7,7 +7,7 @@
 use std::io::{BufRead, Write};
 use std::path::Path;
 
-use scara_core::{rnea_batch_into, BatchWorkspace, Friction, Robot, Workspace};
+use scara_core::{rnea_batch_into, BatchWorkspace, Friction, Robot, State, Workspace};
 use scara_io::{on_fitting_capacity, LoadedRobot, OnRobot, StateBatch, StateReader};
 
 use crate::args::{Method, TorquesArgs};
@@ -79,8 +79,16 @@ impl Job<'_> {
         let mut first = true;
         while reader.read_chunk(CHUNK, &mut batch)? > 0 {
             tau.resize(batch.q.len(), 0.0);
-            rnea_batch_into(robot, &mut ws, &mut lanes, &batch.q, &batch.qd, &batch.qdd, self.friction, &mut tau)
-                .map_err(core_failure(self.loaded))?;
+            rnea_batch_into(
+                robot,
+                &mut ws,
+                &mut lanes,
+                &State::new(&batch.q, &batch.qd),
+                &batch.qdd,
+                self.friction,
+                &mut tau,
+            )
+            .map_err(core_failure(self.loaded))?;
             self.check_finite(&tau, &batch, reader.path())?;
             for row in tau.chunks_exact(robot.dof().max(1)) {
                 printer.row(&mut text, row, first);

@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use scara_core::nalgebra::DMatrix;
 use scara_core::{
-    coriolis_matrix, crba_into, gravity_torques, lagrange_mass_matrix, velocity_terms, Quantity, Workspace,
+    coriolis_matrix, crba_into, gravity_torques, lagrange_mass_matrix, velocity_terms, Quantity, State, Workspace,
 };
 
 use crate::args::{MassMatrixMethod, TermsArgs};
@@ -59,9 +59,9 @@ pub fn run(args: &TermsArgs) -> Result<TermsReport, Failure> {
         }
         MassMatrixMethod::Lagrange => (lagrange_mass_matrix(robot, &q).map_err(core_failure(&loaded))?, "lagrange"),
     };
-    let velocity_terms = velocity_terms(robot, &q, &qd).map_err(core_failure(&loaded))?;
+    let velocity_terms = velocity_terms(robot, &State::new(&q, &qd)).map_err(core_failure(&loaded))?;
     let gravity_torques = gravity_torques(robot, &q).map_err(core_failure(&loaded))?;
-    let coriolis = coriolis_matrix(robot, &q, &qd).map_err(core_failure(&loaded))?;
+    let coriolis = coriolis_matrix(robot, &State::new(&q, &qd)).map_err(core_failure(&loaded))?;
     // Column-major n × n: entry k is row k mod n, the joint of the row.
     finite(&loaded, Quantity::MassMatrix, d.as_slice())?;
     finite(&loaded, Quantity::VelocityTerms, &velocity_terms)?;

@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use scara_core::{
     closed_form_into, jacobian, lagrange_into, rnea_with_wrenches_into, Frame, Friction, Quantity, ScaraParameters,
-    Workspace, Wrenches,
+    State, Workspace, Wrenches,
 };
 
 use crate::args::{Method, TorquesArgs};
@@ -97,17 +97,26 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
         let name = match m {
             Method::Rnea => {
                 let wrenches = Wrenches { tool: wrench, links: &[] };
-                rnea_with_wrenches_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &wrenches, &mut tau)
-                    .map_err(core_failure(&loaded))?;
+                rnea_with_wrenches_into(
+                    robot,
+                    &mut ws,
+                    &State::new(&s.q, &s.qd),
+                    &s.qdd,
+                    friction,
+                    &wrenches,
+                    &mut tau,
+                )
+                .map_err(core_failure(&loaded))?;
                 "rnea"
             }
             Method::Lagrange => {
-                lagrange_into(robot, &mut ws, &s.q, &s.qd, &s.qdd, friction, &mut tau)
+                lagrange_into(robot, &mut ws, &State::new(&s.q, &s.qd), &s.qdd, friction, &mut tau)
                     .map_err(core_failure(&loaded))?;
                 "lagrange"
             }
             _ => {
-                closed_form_into(robot, &s.q, &s.qd, &s.qdd, friction, &mut tau).map_err(core_failure(&loaded))?;
+                closed_form_into(robot, &State::new(&s.q, &s.qd), &s.qdd, friction, &mut tau)
+                    .map_err(core_failure(&loaded))?;
                 "closed_form"
             }
         };

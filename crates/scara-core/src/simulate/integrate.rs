@@ -7,6 +7,7 @@ use crate::error::{Error, Quantity, Result};
 use crate::forward::forward_dynamics_into;
 use crate::friction::Friction;
 use crate::model::Robot;
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// How forward dynamics is integrated in time.
@@ -152,17 +153,16 @@ impl<const N: usize, I: TorqueInput<N>> Dynamics<'_, '_, N, I> {
         &mut self,
         ws: &mut Workspace<N>,
         t: f64,
-        q: &[f64],
-        qd: &[f64],
+        state: &State<'_>,
         qdd: &mut [f64],
         tau: &mut [f64],
     ) -> Result<()> {
         self.evaluations += 1;
-        self.reach = q.iter().chain(qd).fold(self.reach, |m, v| m.max(v.abs()));
-        self.input.torque(ws, t, q, qd, tau)?;
+        self.reach = state.q.iter().chain(state.qd).fold(self.reach, |m, v| m.max(v.abs()));
+        self.input.torque(ws, t, state, tau)?;
         match self.method {
-            ForwardDynamics::Aba => aba_into(self.robot, ws, q, qd, tau, self.friction, qdd),
-            _ => forward_dynamics_into(self.robot, ws, q, qd, tau, self.friction, qdd),
+            ForwardDynamics::Aba => aba_into(self.robot, ws, state, tau, self.friction, qdd),
+            _ => forward_dynamics_into(self.robot, ws, state, tau, self.friction, qdd),
         }
     }
 
@@ -171,7 +171,7 @@ impl<const N: usize, I: TorqueInput<N>> Dynamics<'_, '_, N, I> {
         let n = self.robot.dof();
         let (mut dy, mut tau) = (Phase::ZERO, [0.0; N]);
         dy.q[..n].copy_from_slice(&y.qd[..n]);
-        self.accelerate(ws, t, &y.q[..n], &y.qd[..n], &mut dy.qd[..n], &mut tau[..n])?;
+        self.accelerate(ws, t, &State::new(&y.q[..n], &y.qd[..n]), &mut dy.qd[..n], &mut tau[..n])?;
         Ok(dy)
     }
 }
@@ -276,8 +276,8 @@ fn finite_step<const N: usize>(step: Result<Phase<N>>, n: usize, t: f64, h: f64,
     }
 }
 
-/// Forward simulation: integrates q̈ = D⁻¹(τ − h − g − friction) from (q0, q̇0)
-/// at the grid's start, under `input`, and hands `sink` the state at every
+/// Forward simulation: integrates q̈ = D⁻¹(τ − h − g − friction) from the
+/// state `initial` (q₀, q̇₀) at the grid's start, under `input`, and hands `sink` the state at every
 /// grid time. The fixed-step integrators step by the grid's dt; the adaptive
 /// one chooses its steps and lands on every grid time. q̈ is computed by
 /// [`ForwardDynamics::Fastest`]; [`forward_by`] takes the algorithm.
@@ -293,14 +293,13 @@ pub fn forward<const N: usize, I: TorqueInput<N>>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
     input: &mut I,
-    q0: &[f64],
-    qd0: &[f64],
+    initial: &State<'_>,
     grid: TimeGrid,
     integrator: Integrator,
     friction: Friction,
     sink: impl FnMut(&ForwardSample<'_>) -> Result<()>,
 ) -> Result<ForwardStats> {
-    forward_by(robot, ws, input, q0, qd0, grid, integrator, friction, ForwardDynamics::Fastest, sink)
+    forward_by(robot, ws, input, initial, grid, integrator, friction, ForwardDynamics::Fastest, sink)
 }
 
 /// [`forward`], with q̈ computed by `method`.
@@ -312,8 +311,7 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
     input: &mut I,
-    q0: &[f64],
-    qd0: &[f64],
+    initial: &State<'_>,
     grid: TimeGrid,
     integrator: Integrator,
     friction: Friction,
@@ -321,8 +319,8 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
     mut sink: impl FnMut(&ForwardSample<'_>) -> Result<()>,
 ) -> Result<ForwardStats> {
     let n = robot.dof();
-    robot.check_len(Quantity::Position, q0.len())?;
-    robot.check_len(Quantity::Velocity, qd0.len())?;
+    initial.check(robot)?;
+    let State { q: q0, qd: qd0 } = *initial;
     if let Integrator::DormandPrince { rtol, atol } = integrator {
         positive(Quantity::Tolerance, rtol)?;
         positive(Quantity::Tolerance, atol)?;
@@ -402,7 +400,7 @@ pub fn forward_by<const N: usize, I: TorqueInput<N>>(
                 }
             }
         }
-        let at = f.accelerate(ws, t, &y.q[..n], &y.qd[..n], &mut qdd[..n], &mut tau[..n]);
+        let at = f.accelerate(ws, t, &State::new(&y.q[..n], &y.qd[..n]), &mut qdd[..n], &mut tau[..n]);
         match at {
             // The first sample is the initial state: its faults are the caller's.
             Err(Error::NonFinite { .. }) if step > 0 => return Err(Error::Diverged { t, step: h }),

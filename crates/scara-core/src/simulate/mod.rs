@@ -14,6 +14,7 @@ use crate::lagrange::lagrange_into;
 use crate::model::{check_len, Robot};
 use crate::motion::{check_times, evaluate, locate, segment, Interpolation, Motion};
 use crate::rnea::rnea_into;
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Evenly spaced sample times t₀ + k·dt, k = 0…steps, covering a duration.
@@ -147,14 +148,15 @@ pub fn prescribed_with<const N: usize, M: Motion>(
         for (quantity, values) in [(Quantity::Position, q), (Quantity::Velocity, qd), (Quantity::Acceleration, qdd)] {
             check_finite_output(quantity, values, n).map_err(at_t)?;
         }
-        rnea_into(robot, ws, q, qd, qdd, friction, &mut by_rnea[..n])?;
+        let state = State::new(q, qd);
+        rnea_into(robot, ws, &state, qdd, friction, &mut by_rnea[..n])?;
         check_finite_output(Quantity::Torque, &by_rnea[..n], n).map_err(at_t)?;
         if lagrange {
-            lagrange_into(robot, ws, q, qd, qdd, friction, &mut by_lagrange[..n])?;
+            lagrange_into(robot, ws, &state, qdd, friction, &mut by_lagrange[..n])?;
             check_finite_output(Quantity::Torque, &by_lagrange[..n], n).map_err(at_t)?;
         }
         if scara {
-            closed_form_into(robot, q, qd, qdd, friction, &mut by_closed_form[..n])?;
+            closed_form_into(robot, &state, qdd, friction, &mut by_closed_form[..n])?;
             check_finite_output(Quantity::Torque, &by_closed_form[..n], n).map_err(at_t)?;
         }
         sink(&PrescribedSample {
@@ -173,7 +175,7 @@ pub fn prescribed_with<const N: usize, M: Motion>(
 /// The torques and forces applied to a robot, as a function of (t, q, q̇).
 pub trait TorqueInput<const N: usize> {
     /// Writes τ (N·m or N, length dof) at time `t` (s) and state (q, q̇).
-    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, q: &[f64], qd: &[f64], tau: &mut [f64]) -> Result<()>;
+    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, state: &State<'_>, tau: &mut [f64]) -> Result<()>;
 }
 
 /// No torque: the robot falls and swings under gravity.
@@ -181,7 +183,7 @@ pub trait TorqueInput<const N: usize> {
 pub struct ZeroTorque;
 
 impl<const N: usize> TorqueInput<N> for ZeroTorque {
-    fn torque(&mut self, _: &mut Workspace<N>, _: f64, _: &[f64], _: &[f64], tau: &mut [f64]) -> Result<()> {
+    fn torque(&mut self, _: &mut Workspace<N>, _: f64, _: &State<'_>, tau: &mut [f64]) -> Result<()> {
         tau.fill(0.0);
         Ok(())
     }
@@ -192,7 +194,7 @@ impl<const N: usize> TorqueInput<N> for ZeroTorque {
 pub struct ConstantTorque<'a>(pub &'a [f64]);
 
 impl<const N: usize> TorqueInput<N> for ConstantTorque<'_> {
-    fn torque(&mut self, _: &mut Workspace<N>, _: f64, _: &[f64], _: &[f64], tau: &mut [f64]) -> Result<()> {
+    fn torque(&mut self, _: &mut Workspace<N>, _: f64, _: &State<'_>, tau: &mut [f64]) -> Result<()> {
         check_len(Quantity::Torque, tau.len(), self.0.len())?;
         tau.copy_from_slice(self.0);
         Ok(())
@@ -223,7 +225,7 @@ impl<'a> RecordedTorque<'a> {
 }
 
 impl<const N: usize> TorqueInput<N> for RecordedTorque<'_> {
-    fn torque(&mut self, _: &mut Workspace<N>, t: f64, _: &[f64], _: &[f64], tau: &mut [f64]) -> Result<()> {
+    fn torque(&mut self, _: &mut Workspace<N>, t: f64, _: &State<'_>, tau: &mut [f64]) -> Result<()> {
         let dof = tau.len();
         let (k, t, _) = locate(self.times, t);
         let span = self.times[k + 1] - self.times[k];
@@ -252,7 +254,8 @@ pub struct ComputedTorque<'a, const N: usize, M: Motion> {
 }
 
 impl<const N: usize, M: Motion> TorqueInput<N> for ComputedTorque<'_, N, M> {
-    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, q: &[f64], qd: &[f64], tau: &mut [f64]) -> Result<()> {
+    fn torque(&mut self, ws: &mut Workspace<N>, t: f64, state: &State<'_>, tau: &mut [f64]) -> Result<()> {
+        let State { q, qd } = *state;
         let n = self.model.dof();
         if n != q.len() {
             return Err(Error::ModelJoints { model: n, joints: q.len() });
@@ -264,7 +267,7 @@ impl<const N: usize, M: Motion> TorqueInput<N> for ComputedTorque<'_, N, M> {
         for i in 0..n {
             command[i] = qdd_d[i] + self.kd[i] * (qd_d[i] - qd[i]) + self.kp[i] * (q_d[i] - q[i]);
         }
-        rnea_into(self.model, ws, q, qd, &command[..n], Friction::Included, tau)
+        rnea_into(self.model, ws, state, &command[..n], Friction::Included, tau)
     }
 }
 

@@ -153,7 +153,7 @@ pub fn loaded_robot(loaded: &LoadedRobot) -> Result<(), String> {
 }
 
 fn torques_finite(loaded: &LoadedRobot, q: &[f64], qd: &[f64], qdd: &[f64], at: &str) -> Result<(), String> {
-    match scara_core::rnea(&loaded.robot, q, qd, qdd) {
+    match scara_core::rnea(&loaded.robot, &scara_core::State::new(q, qd), qdd) {
         Ok(tau) => match tau.iter().position(|t| !t.is_finite()) {
             Some(i) => Err(format!(
                 "torque-finite: joint {:?} gets torque {} {at}, with no error",
