@@ -173,6 +173,65 @@ fn vectors_of_the_wrong_length() {
     assert_eq!(err.quantity(), Some(Quantity::Frame));
 }
 
+/// Every call that takes a state checks both of its lengths against the
+/// robot, and its error names the one that is wrong.
+#[test]
+fn every_state_is_checked_by_its_call() {
+    use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
+    use scara_core::{
+        aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, jacobian_dot_into,
+        kinetic_energy, lagrange_into, parameter_count, regressor_into, rnea_batch_into, rnea_derivatives_into,
+        rnea_with_wrenches_into, velocity_terms_into, BatchWorkspace, Wrenches,
+    };
+    type Call = fn(&Robot<3>, &mut Workspace<3>, &State<'_>) -> Result<(), Error>;
+    const F: Friction = Friction::Included;
+    let calls: [(&str, Call); 15] = [
+        ("rnea", |r, ws, s| rnea_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("wrenches", |r, ws, s| rnea_with_wrenches_into(r, ws, s, &[0.0; 3], F, &Wrenches::default(), &mut [0.0; 3])),
+        ("lagrange", |r, ws, s| lagrange_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("closed form", |r, _, s| closed_form_into(r, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("forward", |r, ws, s| forward_dynamics_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("aba", |r, ws, s| aba_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("regressor", |r, ws, s| {
+            regressor_into(r, ws, s, &[0.0; 3], F, DMatrix::zeros(3, parameter_count(3, F)).as_view_mut())
+        }),
+        ("rnea derivatives", |r, ws, s| {
+            let [mut a, mut b, mut c] = [(); 3].map(|_| DMatrix::zeros(3, 3));
+            rnea_derivatives_into(r, ws, s, &[0.0; 3], F, a.as_view_mut(), b.as_view_mut(), c.as_view_mut())
+        }),
+        ("forward derivatives", |r, ws, s| {
+            let [mut a, mut b, mut c] = [(); 3].map(|_| DMatrix::zeros(3, 3));
+            forward_dynamics_derivatives_into(r, ws, s, &[0.0; 3], F, a.as_view_mut(), b.as_view_mut(), c.as_view_mut())
+        }),
+        ("jacobian dot", |r, ws, s| jacobian_dot_into(r, ws, s, Frame::Tool, DMatrix::zeros(6, 3).as_view_mut())),
+        ("coriolis", |r, ws, s| coriolis_matrix_into(r, ws, s, DMatrix::zeros(3, 3).as_view_mut())),
+        ("velocity terms", |r, ws, s| velocity_terms_into(r, ws, s, &mut [0.0; 3])),
+        ("kinetic energy", |r, ws, s| kinetic_energy(r, ws, s).map(drop)),
+        ("batch", |r, ws, s| {
+            let mut batch = BatchWorkspace::new();
+            rnea_batch_into(r, ws, &mut batch, s, &[0.0; 3], F, &mut [0.0; 3])
+        }),
+        ("simulation", |r, ws, s| {
+            let grid = TimeGrid::new(0.01, 0.01)?;
+            forward(r, ws, &mut ZeroTorque, s, grid, Integrator::Rk4, F, |_| Ok(())).map(drop)
+        }),
+    ];
+    let robot: Robot<3> = robots::seed_scara();
+    let mut ws = Workspace::new();
+    let (ok, short, long) = ([0.0; 3], [0.0; 2], [0.0; 4]);
+    for (name, call) in calls {
+        assert_eq!(call(&robot, &mut ws, &State::new(&ok, &ok)), Ok(()), "{name}");
+        for (state, quantity, found) in [
+            (State::new(&short, &ok), Quantity::Position, 2),
+            (State::new(&ok, &short), Quantity::Velocity, 2),
+            (State::new(&ok, &long), Quantity::Velocity, 4),
+        ] {
+            let err = call(&robot, &mut ws, &state).expect_err(name);
+            assert_eq!(err, Error::DimensionMismatch { quantity, expected: 3, found }, "{name}");
+        }
+    }
+}
+
 #[test]
 fn closed_form_only_for_the_scara() {
     let puma: Robot<6> = robots::puma560();

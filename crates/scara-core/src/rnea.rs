@@ -299,8 +299,8 @@ mod batch {
     ) -> Result<()> {
         let State { q, qd } = *states;
         let dof = robot.dof();
-        let rows = q.len() / dof;
-        crate::model::check_len(Quantity::Position, rows * dof, q.len())?;
+        // A partial row is short of the next whole one.
+        crate::model::check_len(Quantity::Position, q.len().div_ceil(dof) * dof, q.len())?;
         crate::model::check_len(Quantity::Velocity, q.len(), qd.len())?;
         crate::model::check_len(Quantity::Acceleration, q.len(), qdd.len())?;
         crate::model::check_len(Quantity::Torque, q.len(), tau.len())?;
