@@ -28,6 +28,27 @@ use crate::workspace::Workspace;
 /// As [`forward_dynamics_into`](crate::forward_dynamics_into):
 /// [`Error::SingularMassMatrix`] names the first joint (from the leaves) whose
 /// articulated inertia about its axis, Dᵢ, is not positive.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::{aba_into, forward_dynamics_into, rnea_into, robots, Friction, Robot, State, Workspace};
+///
+/// // Forward dynamics inverts inverse dynamics: aba(rnea(q̈)) = q̈, by either algorithm.
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let (q, qd, qdd) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6], [1.0, -1.0, 0.5, 2.0, 0.0, 1.0]);
+/// let state = State::new(&q, &qd);
+/// let (mut tau, mut by_aba, mut by_crba) = ([0.0; 6], [0.0; 6], [0.0; 6]);
+/// rnea_into(&robot, &mut ws, &state, &qdd, Friction::Included, &mut tau)?;
+/// aba_into(&robot, &mut ws, &state, &tau, Friction::Included, &mut by_aba)?;
+/// forward_dynamics_into(&robot, &mut ws, &state, &tau, Friction::Included, &mut by_crba)?;
+/// for k in 0..6 {
+///     assert!((by_aba[k] - qdd[k]).abs() < 1e-9);
+///     assert!((by_crba[k] - qdd[k]).abs() < 1e-9);
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn aba_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,

@@ -82,6 +82,28 @@ pub(crate) fn composite_rigid_body<const N: usize>(
 
 /// The mass matrix D(q) by the composite-rigid-body algorithm, armature
 /// included, into `out` (dof × dof), without allocation.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{crba_into, lagrange_mass_matrix_into, robots, Robot, Workspace};
+///
+/// // The composite-rigid-body D(q) is symmetric and equals Euler-Lagrange's.
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let q = [0.1, -0.7, 0.4, 1.2, -0.3, 0.8];
+/// let (mut by_crba, mut by_lagrange) = ([0.0; 36], [0.0; 36]);
+/// crba_into(&robot, &mut ws, &q, DMatrixViewMut::from_slice(&mut by_crba, 6, 6))?;
+/// lagrange_mass_matrix_into(&robot, &mut ws, &q, DMatrixViewMut::from_slice(&mut by_lagrange, 6, 6))?;
+/// for i in 0..6 {
+///     for k in 0..6 {
+///         assert_eq!(by_crba[i + 6 * k], by_crba[k + 6 * i]);
+///         assert!((by_crba[i + 6 * k] - by_lagrange[i + 6 * k]).abs() < 1e-12);
+///     }
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn crba_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
@@ -102,6 +124,21 @@ pub fn crba_into<const N: usize>(
 /// The mass matrix D(q) by the composite-rigid-body algorithm; see
 /// [`crba_into`]. The mass matrix of every front end (Euler-Lagrange's is
 /// [`lagrange_mass_matrix`](crate::lagrange_mass_matrix)).
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::{kinetic_energy, mass_matrix, robots, Robot, State, Workspace};
+///
+/// // ½ q̇ᵀ M(q) q̇ is the kinetic energy.
+/// let robot: Robot<6> = robots::puma560();
+/// let (q, qd) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6]);
+/// let m = mass_matrix(&robot, &q)?;
+/// let v = scara_core::nalgebra::DVector::from_column_slice(&qd);
+/// let energy = kinetic_energy(&robot, &mut Workspace::new(), &State::new(&q, &qd))?;
+/// assert!((0.5 * v.dot(&(&m * &v)) - energy).abs() < 1e-12);
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 #[cfg(feature = "alloc")]
 pub fn mass_matrix<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Result<nalgebra::DMatrix<f64>> {
     let mut out = nalgebra::DMatrix::zeros(robot.dof(), robot.dof());

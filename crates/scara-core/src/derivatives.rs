@@ -142,6 +142,41 @@ fn derivative_passes<const N: usize>(
 /// # Errors
 /// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if a slice
 /// is not dof long or a matrix not dof × dof.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{rnea_derivatives_into, rnea_into, robots, Friction, Robot, State, Workspace};
+///
+/// // ∂τ/∂q against central differences of RNEA.
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let (q, qd, qdd) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6], [1.0, -1.0, 0.5, 2.0, 0.0, 1.0]);
+/// let (mut dq, mut dqd, mut m) = ([0.0; 36], [0.0; 36], [0.0; 36]);
+/// rnea_derivatives_into(
+///     &robot,
+///     &mut ws,
+///     &State::new(&q, &qd),
+///     &qdd,
+///     Friction::Included,
+///     DMatrixViewMut::from_slice(&mut dq, 6, 6),
+///     DMatrixViewMut::from_slice(&mut dqd, 6, 6),
+///     DMatrixViewMut::from_slice(&mut m, 6, 6),
+/// )?;
+/// let h = 1e-6;
+/// for k in 0..6 {
+///     let (mut ahead, mut behind, mut tau_ahead, mut tau_behind) = (q, q, [0.0; 6], [0.0; 6]);
+///     ahead[k] += h;
+///     behind[k] -= h;
+///     rnea_into(&robot, &mut ws, &State::new(&ahead, &qd), &qdd, Friction::Included, &mut tau_ahead)?;
+///     rnea_into(&robot, &mut ws, &State::new(&behind, &qd), &qdd, Friction::Included, &mut tau_behind)?;
+///     for i in 0..6 {
+///         assert!(((tau_ahead[i] - tau_behind[i]) / (2.0 * h) - dq[i + 6 * k]).abs() < 1e-6);
+///     }
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 #[allow(clippy::too_many_arguments)]
 pub fn rnea_derivatives_into<const N: usize>(
     robot: &Robot<N>,
@@ -174,6 +209,37 @@ pub fn rnea_derivatives_into<const N: usize>(
 ///
 /// # Errors
 /// As [`forward_dynamics_into`](crate::forward_dynamics_into).
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{crba_into, forward_dynamics_derivatives_into, robots, Friction, Robot, State, Workspace};
+///
+/// // ∂q̈/∂τ is the inverse of the mass matrix: M⁻¹ M = 1.
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let (q, qd, tau) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6], [1.0; 6]);
+/// let (mut dq, mut dqd, mut minv, mut m) = ([0.0; 36], [0.0; 36], [0.0; 36], [0.0; 36]);
+/// forward_dynamics_derivatives_into(
+///     &robot,
+///     &mut ws,
+///     &State::new(&q, &qd),
+///     &tau,
+///     Friction::Included,
+///     DMatrixViewMut::from_slice(&mut dq, 6, 6),
+///     DMatrixViewMut::from_slice(&mut dqd, 6, 6),
+///     DMatrixViewMut::from_slice(&mut minv, 6, 6),
+/// )?;
+/// crba_into(&robot, &mut ws, &q, DMatrixViewMut::from_slice(&mut m, 6, 6))?;
+/// for i in 0..6 {
+///     for k in 0..6 {
+///         let entry: f64 = (0..6).map(|l| minv[i + 6 * l] * m[l + 6 * k]).sum();
+///         assert!((entry - if i == k { 1.0 } else { 0.0 }).abs() < 1e-9);
+///     }
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 #[allow(clippy::too_many_arguments)]
 pub fn forward_dynamics_derivatives_into<const N: usize>(
     robot: &Robot<N>,

@@ -198,6 +198,32 @@ pub fn frame_pose_into<const N: usize>(
 /// Columns of joints that do not move the frame are zero. This is
 /// Pinocchio's `LOCAL_WORLD_ALIGNED` frame Jacobian and the Robotics
 /// Toolbox's `jacob0`.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{frame_pose_into, jacobian_into, robots, Frame, Robot, Workspace};
+///
+/// // Each column is the tool origin's velocity per unit q̇ₖ: compare with central differences.
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let q = [0.1, -0.7, 0.4, 1.2, -0.3, 0.8];
+/// let mut j = [0.0; 36];
+/// jacobian_into(&robot, &mut ws, &q, Frame::Tool, DMatrixViewMut::from_slice(&mut j, 6, 6))?;
+/// let h = 1e-6;
+/// for k in 0..6 {
+///     let (mut ahead, mut behind) = (q, q);
+///     ahead[k] += h;
+///     behind[k] -= h;
+///     let difference = frame_pose_into(&robot, &mut ws, &ahead, Frame::Tool)?
+///         - frame_pose_into(&robot, &mut ws, &behind, Frame::Tool)?;
+///     for row in 0..3 {
+///         assert!((difference[(row, 3)] / (2.0 * h) - j[row + 6 * k]).abs() < 1e-8);
+///     }
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn jacobian_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,

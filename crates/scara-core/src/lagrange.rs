@@ -132,6 +132,32 @@ fn gravity<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize) -> f64
 /// Inverse dynamics by Euler-Lagrange, without allocation:
 /// τ = D(q) q̈ + h(q, q̇) + g(q), armature in D, friction as `friction` says.
 /// Units and lengths as in [`rnea_into`](crate::rnea_into).
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{
+///     gravity_torques_into, lagrange_into, lagrange_mass_matrix_into, robots, velocity_terms_into, Friction, Robot,
+///     State, Workspace,
+/// };
+///
+/// // τ = D(q) q̈ + h(q, q̇) + g(q), each term on its own (the Puma has no friction).
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let (q, qd, qdd) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6], [1.0, -1.0, 0.5, 2.0, 0.0, 1.0]);
+/// let state = State::new(&q, &qd);
+/// let (mut tau, mut h, mut g, mut d) = ([0.0; 6], [0.0; 6], [0.0; 6], [0.0; 36]);
+/// lagrange_into(&robot, &mut ws, &state, &qdd, Friction::Included, &mut tau)?;
+/// velocity_terms_into(&robot, &mut ws, &state, &mut h)?;
+/// gravity_torques_into(&robot, &mut ws, &q, &mut g)?;
+/// lagrange_mass_matrix_into(&robot, &mut ws, &q, DMatrixViewMut::from_slice(&mut d, 6, 6))?;
+/// for i in 0..6 {
+///     let d_qdd: f64 = (0..6).map(|k| d[i + 6 * k] * qdd[k]).sum();
+///     assert!((tau[i] - (d_qdd + h[i] + g[i])).abs() < 1e-12);
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn lagrange_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,

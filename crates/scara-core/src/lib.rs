@@ -1,60 +1,54 @@
-//! Robot dynamics for serial manipulators and small trees, `no_std`.
+#![doc = include_str!("../README.md")]
 //!
-//! Given a robot (a Denavit-Hartenberg table in either convention, or joint
-//! placements as URDF gives them) with link masses, centres of mass and
-//! inertias, and a joint state (q, q̇, q̈), scara-core computes the joint
-//! torques and forces by two independent algorithms that agree to rounding:
+//! ## Where to start
 //!
-//! - [`rnea_into`]: Recursive Newton-Euler, O(n);
-//! - [`lagrange_into`]: Euler-Lagrange in Uicker's 4×4 form, which also gives
-//!   the mass matrix D(q), the velocity terms h(q, q̇) and the gravity
-//!   torques g(q) one by one.
-//!
-//! For the seed's 3-axis SCARA there is also its closed form,
-//! [`closed_form_into`]. Forward dynamics ([`forward_dynamics_into`], by the
-//! composite-rigid-body mass matrix [`crba_into`] and a Cholesky solve) and
-//! motion over time ([`motion`], [`simulate`]: prescribed motions, inverse
-//! dynamics along them, RK4, semi-implicit Euler and Dormand-Prince) allocate
-//! nothing either. With `std`, `rnea_batch_into` runs many states four at a
-//! time in SIMD lanes.
-//!
-//! ```
-//! use scara_core::{rnea_into, robots, Friction, Robot, Workspace};
-//!
-//! let robot: Robot<3> = robots::seed_scara();
-//! let mut ws = Workspace::new();
-//! let s = robots::SEED_STATE;
-//! let mut tau = [0.0; 3];
-//! rnea_into(&robot, &mut ws, &State::new(&s.q, &s.qd), &s.qdd, Friction::Included, &mut tau)?;
-//! assert!((tau[0] - 17.0 / 6.0).abs() < 1e-12);
-//! assert!((tau[1] + 1.0).abs() < 1e-12);
-//! assert!((tau[2] - (0.5 - 0.5 * 9.81)).abs() < 1e-12);
-//! # Ok::<(), scara_core::Error>(())
-//! ```
+//! - A robot: [`Robot::chain`] or [`Robot::tree`] of [`Joint`]s (DH rows,
+//!   modified DH rows or URDF-style placements) each carrying a [`Link`];
+//!   or a built-in one, [`robots::seed_scara`], [`robots::puma560`].
+//! - Inverse dynamics: [`rnea_into`] (Recursive Newton-Euler, O(n)) and
+//!   [`lagrange_into`] (Euler-Lagrange in Uicker's 4×4 form, which also gives
+//!   D(q), h(q, q̇) and g(q) one by one); [`closed_form_into`] for the seed's
+//!   SCARA; [`rnea_with_wrenches_into`] under external wrenches.
+//! - The mass matrix: [`crba_into`] (composite rigid bodies).
+//! - Forward dynamics: [`aba_into`] (articulated bodies, O(n)) and
+//!   [`forward_dynamics_into`] (CRBA and Cholesky).
+//! - Kinematics: [`forward_kinematics_into`], [`jacobian_into`],
+//!   [`jacobian_dot_into`].
+//! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`].
+//! - Identification: [`regressor_into`], τ = Y(q, q̇, q̈) π.
+//! - Motion over time: [`motion`] and [`simulate`] (prescribed motions,
+//!   inverse dynamics along them, RK4, semi-implicit Euler and Dormand-Prince).
+//!   With `std`, `rnea_batch_into` runs many states four at a time in SIMD lanes.
 //!
 //! The robot ([`Robot`]) is immutable and validated when built; per-call
-//! scratch lives in a [`Workspace`]. The `_into` calls allocate nothing and
-//! write into caller-owned outputs; with the `alloc` feature, calls of the
-//! same name without `_into` return fresh vectors and matrices.
+//! scratch lives in a [`Workspace`]; the mechanical state (q, q̇) is a
+//! [`State`]. The `_into` calls allocate nothing and write into
+//! caller-owned outputs; with the `alloc` feature, calls of the same name
+//! without `_into` return fresh vectors and matrices.
 //!
-//! Which calls check their results finite, one rule: every allocating call
-//! does (an overflow is [`Error::NonFinite`] naming the joint and the
-//! quantity, never a NaN handed on); an `_into` call checks the lengths of
-//! its arguments and leaves its outputs' values to the caller
-//! ([`check_finite_output`], as the front ends do), so that a loop over
-//! many states pays for one check where it wants it, with one exception:
-//! forward dynamics ([`forward_dynamics_into`], [`aba_into`] and the
-//! derivatives built on them) checks q̈, since the integrators step on it
+//! ## Which calls check their results finite
+//!
+//! One rule: every allocating call does (an overflow is [`Error::NonFinite`]
+//! naming the joint and the quantity, never a NaN handed on); an `_into` call
+//! checks the lengths of its arguments and leaves its outputs' values to the
+//! caller ([`check_finite_output`], as the front ends do), so that a loop
+//! over many states pays for one check where it wants it, with one
+//! exception: forward dynamics ([`forward_dynamics_into`], [`aba_into`] and
+//! the derivatives built on them) checks q̈, since the integrators step on it
 //! and a NaN there would be reported as a divergence of the run.
 //!
-//! Conventions: SI units; gravity a world-frame vector, (0, 0, −9.81) m/s² by
-//! default; each link's centre of mass and inertia (about the centre of mass)
-//! in its own link frame; τᵢ along joint i's positive axis.
+//! ## Conventions
 //!
-//! Features: `alloc` (the calls that return fresh vectors and matrices, and
-//! sampled trajectories) and `std` (with `alloc`), both opt-in. Without them,
-//! the default, the crate builds for bare-metal targets such as
-//! `thumbv7em-none-eabihf`.
+//! SI units; gravity a world-frame vector, (0, 0, −9.81) m/s² by default;
+//! each link's centre of mass and inertia (about the centre of mass) in its
+//! own link frame; τᵢ along joint i's positive axis.
+//!
+//! ## Features
+//!
+//! `alloc` (the calls that return fresh vectors and matrices, and sampled
+//! trajectories) and `std` (with `alloc`: the batch calls), both opt-in.
+//! Without them, the default, the crate builds for bare-metal targets such
+//! as `thumbv7em-none-eabihf`.
 #![no_std]
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![warn(missing_docs)]
@@ -125,8 +119,3 @@ pub use rnea::rnea;
 #[cfg(feature = "std")]
 pub use rnea::{rnea_batch_into, BatchWorkspace};
 pub use rnea::{rnea_into, rnea_with_wrenches_into, Wrenches};
-
-/// The README's examples, run as doctests so that they cannot rot.
-#[doc = include_str!("../README.md")]
-#[cfg(doctest)]
-pub struct ReadmeDoctests;

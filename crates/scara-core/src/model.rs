@@ -689,6 +689,27 @@ fn validate_joint(i: usize, joint: &Joint) -> Result<()> {
 impl<const N: usize> Robot<N> {
     /// A robot whose joints form a chain: each joint's parent is the joint
     /// before it (the first is on the base), whatever their `parent` says.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use scara_core::nalgebra::{DMatrixViewMut, Vector3};
+    /// use scara_core::{crba_into, rnea_into, Friction, Joint, JointType, Link, Robot, State, Workspace};
+    ///
+    /// // One revolute joint, the standard DH row (θ, d, a, α) = (0, 0, 1 m, 0), with
+    /// // 2 kg at the arm's tip (its link frame's origin) and gravity across its axis.
+    /// let arm = Joint::dh(JointType::Revolute, 0.0, 0.0, 1.0, 0.0).with_link(Link::point_mass(2.0, Vector3::zeros()));
+    /// let robot: Robot<1> = Robot::chain(&[arm])?.with_gravity(Vector3::new(0.0, -9.81, 0.0))?;
+    /// let mut ws = Workspace::new();
+    /// // Held still along x, it needs m g a against gravity; its inertia about the axis is m a².
+    /// let mut tau = [0.0];
+    /// rnea_into(&robot, &mut ws, &State::new(&[0.0], &[0.0]), &[0.0], Friction::Included, &mut tau)?;
+    /// assert!((tau[0] - 2.0 * 9.81).abs() < 1e-12);
+    /// let mut m = [0.0];
+    /// crba_into(&robot, &mut ws, &[0.0], DMatrixViewMut::from_slice(&mut m, 1, 1))?;
+    /// assert!((m[0] - 2.0).abs() < 1e-12);
+    /// # Ok::<(), scara_core::Error>(())
+    /// ```
     pub fn chain(joints: &[Joint]) -> Result<Self> {
         let mut chained = [Joint::default(); N];
         if joints.len() > N {

@@ -120,6 +120,30 @@ pub fn parameters_into<const N: usize>(robot: &Robot<N>, friction: Friction, out
 /// # Errors
 /// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if a slice
 /// is not dof long, or `out` is not dof × [`parameter_count`].
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{parameter_count, parameters_into, regressor_into, rnea_into, robots, Friction, Robot, State, Workspace};
+///
+/// // Y(q, q̇, q̈) π = τ: the dynamics are linear in the parameters.
+/// let robot: Robot<3> = robots::seed_scara();
+/// let mut ws = Workspace::new();
+/// let (q, qd, qdd) = ([0.7, -0.3, 0.4], [1.0, -0.5, 0.2], [0.3, 2.0, -1.0]);
+/// let state = State::new(&q, &qd);
+/// const P: usize = 3 * 10 + 3 * 3; // ten per link, three per drive
+/// assert_eq!(parameter_count(3, Friction::Included), P);
+/// let (mut y, mut pi, mut tau) = ([0.0; 3 * P], [0.0; P], [0.0; 3]);
+/// regressor_into(&robot, &mut ws, &state, &qdd, Friction::Included, DMatrixViewMut::from_slice(&mut y, 3, P))?;
+/// parameters_into(&robot, Friction::Included, &mut pi)?;
+/// rnea_into(&robot, &mut ws, &state, &qdd, Friction::Included, &mut tau)?;
+/// for i in 0..3 {
+///     let y_pi: f64 = (0..P).map(|c| y[i + 3 * c] * pi[c]).sum();
+///     assert!((y_pi - tau[i]).abs() < 1e-12);
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn regressor_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,

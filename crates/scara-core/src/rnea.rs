@@ -142,6 +142,33 @@ pub(crate) fn check_state<const N: usize>(robot: &Robot<N>, state: &State<'_>, q
 ///
 /// # Errors
 /// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if a slice's length is not dof.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{crba_into, rnea_into, robots, Friction, Robot, State, Workspace};
+///
+/// // τ is linear in q̈ with the mass matrix as its slope: τ(q̈ = e_k) − τ(0) is
+/// // column k of M(q), here built from RNEA and compared with CRBA's.
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let (q, qd) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6]);
+/// let state = State::new(&q, &qd);
+/// let (mut bias, mut tau) = ([0.0; 6], [0.0; 6]);
+/// rnea_into(&robot, &mut ws, &state, &[0.0; 6], Friction::Included, &mut bias)?;
+/// let mut m = [0.0; 36];
+/// crba_into(&robot, &mut ws, &q, DMatrixViewMut::from_slice(&mut m, 6, 6))?;
+/// for k in 0..6 {
+///     let mut qdd = [0.0; 6];
+///     qdd[k] = 1.0;
+///     rnea_into(&robot, &mut ws, &state, &qdd, Friction::Included, &mut tau)?;
+///     for i in 0..6 {
+///         assert!((tau[i] - bias[i] - m[i + 6 * k]).abs() < 1e-12);
+///     }
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn rnea_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
@@ -243,6 +270,21 @@ pub fn rnea_with_wrenches_into<const N: usize>(
 /// # Errors
 /// As [`rnea_into`], and [`Error::NonFinite`](crate::Error::NonFinite)
 /// naming the joint whose τ overflowed.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::{lagrange, rnea, robots, Robot, State};
+///
+/// let robot: Robot<6> = robots::puma560();
+/// let (q, qd, qdd) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6], [1.0; 6]);
+/// let state = State::new(&q, &qd);
+/// // Recursive Newton-Euler and Euler-Lagrange, two algorithms, one τ.
+/// for (a, b) in rnea(&robot, &state, &qdd)?.iter().zip(lagrange(&robot, &state, &qdd)?) {
+///     assert!((a - b).abs() < 1e-10);
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 #[cfg(feature = "alloc")]
 pub fn rnea<const N: usize>(robot: &Robot<N>, state: &State<'_>, qdd: &[f64]) -> Result<alloc::vec::Vec<f64>> {
     let mut tau = alloc::vec![0.0; robot.dof()];

@@ -32,6 +32,24 @@ pub const SEED_STATE: JointState<3> = JointState { q: [0.0, 0.0, 0.5], qd: [0.5,
 
 /// The seed's 3-axis SCARA ([`ScaraParameters::SEED`]), no friction.
 /// `N` must be at least 3, which the compiler checks.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::{closed_form_into, rnea_into, robots, Friction, Robot, State, Workspace};
+///
+/// let robot: Robot<3> = robots::seed_scara();
+/// let (q, qd, qdd) = ([0.7, -0.3, 0.4], [1.0, -0.5, 0.2], [0.3, 2.0, -1.0]);
+/// let state = State::new(&q, &qd);
+/// // Its closed form and Recursive Newton-Euler agree at any state.
+/// let (mut by_rnea, mut by_closed_form) = ([0.0; 3], [0.0; 3]);
+/// rnea_into(&robot, &mut Workspace::new(), &state, &qdd, Friction::Included, &mut by_rnea)?;
+/// closed_form_into(&robot, &state, &qdd, Friction::Included, &mut by_closed_form)?;
+/// for (a, b) in by_rnea.iter().zip(&by_closed_form) {
+///     assert!((a - b).abs() < 1e-12);
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn seed_scara<const N: usize>() -> Robot<N> {
     const { assert!(N >= 3, "the SCARA needs a capacity of at least 3 joints") };
     match Robot::chain(&ScaraParameters::SEED.joints()) {
@@ -53,6 +71,27 @@ pub fn seed_scara<const N: usize>() -> Robot<N> {
 /// moments (0.066, 0.086, 0.0125) kg·m² break the triangle inequality
 /// (0.086 > 0.066 + 0.0125). Neither changes which torques are computable;
 /// [`Robot::triangle_violations`] lists them. `N` must be at least 6.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{crba_into, robots, Robot, Workspace};
+///
+/// let puma: Robot<6> = robots::puma560();
+/// // The two published inertias that are no rigid body's, links 1 and 3 (0-based 0 and 2).
+/// let faulty: Vec<_> = puma.triangle_violations().map(|(joint, _)| joint).collect();
+/// assert_eq!(faulty, [Some(0), Some(2)]);
+/// // Its mass matrix is symmetric at any q.
+/// let mut m = [0.0; 36];
+/// crba_into(&puma, &mut Workspace::new(), &[0.1, -0.7, 0.4, 1.2, -0.3, 0.8], DMatrixViewMut::from_slice(&mut m, 6, 6))?;
+/// for i in 0..6 {
+///     for k in 0..6 {
+///         assert_eq!(m[i + 6 * k], m[k + 6 * i]);
+///     }
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn puma560<const N: usize>() -> Robot<N> {
     const { assert!(N >= 6, "the Puma 560 needs a capacity of at least 6 joints") };
     let r = JointType::Revolute;

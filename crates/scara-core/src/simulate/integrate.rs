@@ -288,6 +288,27 @@ fn finite_step<const N: usize>(step: Result<Phase<N>>, n: usize, t: f64, h: f64,
 /// size are in the error); [`Error::StepTooSmall`] when the adaptive
 /// integrator cannot meet its tolerances, [`Error::TooManySteps`] when it
 /// would take more steps than its budget; the errors of forward dynamics.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
+/// use scara_core::{robots, Friction, Robot, State, Workspace};
+///
+/// // The seed's SCARA let go at rest: the arms stay, the quill falls freely,
+/// // q₃ = 0.5 m + ½ g t² (its axis points down), which RK4 follows exactly.
+/// let robot: Robot<3> = robots::seed_scara();
+/// let grid = TimeGrid::new(1.0, 0.01)?;
+/// let start = State::new(&[0.0, 0.0, 0.5], &[0.0; 3]);
+/// let mut last = [0.0; 3];
+/// forward(&robot, &mut Workspace::new(), &mut ZeroTorque, &start, grid, Integrator::Rk4, Friction::Included, |s| {
+///     last.copy_from_slice(s.q);
+///     Ok(())
+/// })?;
+/// assert!(last[0].abs() < 1e-12 && last[1].abs() < 1e-12);
+/// assert!((last[2] - (0.5 + 0.5 * 9.81)).abs() < 1e-9);
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 #[allow(clippy::too_many_arguments)]
 pub fn forward<const N: usize, I: TorqueInput<N>>(
     robot: &Robot<N>,
