@@ -3,7 +3,7 @@
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Quaternion, Translation3, Unit, Vector3};
 use scara_core::{
     closed_form_into, forward_kinematics_into, jacobian_into, lagrange_mass_matrix_into, rnea_into, robots, Error,
-    Frame, Friction, Joint, JointType, Limits, Link, Quantity, Robot, Workspace,
+    Frame, Friction, Joint, JointType, Limits, Link, Quantity, Robot, State, Workspace,
 };
 
 fn good() -> Joint {
@@ -152,13 +152,13 @@ fn vectors_of_the_wrong_length() {
         (&ok, &ok, &short, Quantity::Acceleration),
     ];
     for (q, qd, qdd, quantity) in cases {
-        let err = rnea_into(&robot, &mut ws, q, qd, qdd, Friction::Included, &mut tau).unwrap_err();
+        let err = rnea_into(&robot, &mut ws, &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap_err();
         assert_eq!(err, mismatch(quantity, 2));
         assert_eq!(err.quantity(), Some(quantity));
-        let err = closed_form_into(&robot, q, qd, qdd, Friction::Included, &mut tau).unwrap_err();
+        let err = closed_form_into(&robot, &State::new(q, qd), qdd, Friction::Included, &mut tau).unwrap_err();
         assert_eq!(err, mismatch(quantity, 2));
     }
-    let err = rnea_into(&robot, &mut ws, &ok, &ok, &ok, Friction::Included, &mut [0.0; 4]).unwrap_err();
+    let err = rnea_into(&robot, &mut ws, &State::new(&ok, &ok), &ok, Friction::Included, &mut [0.0; 4]).unwrap_err();
     assert_eq!(err, mismatch(Quantity::Torque, 4));
     let mut d = DMatrix::zeros(3, 2);
     assert_eq!(
@@ -173,19 +173,80 @@ fn vectors_of_the_wrong_length() {
     assert_eq!(err.quantity(), Some(Quantity::Frame));
 }
 
+/// Every call that takes a state checks both of its lengths against the
+/// robot, and its error names the one that is wrong.
+#[test]
+fn every_state_is_checked_by_its_call() {
+    use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
+    use scara_core::{
+        aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, jacobian_dot_into,
+        kinetic_energy, lagrange_into, parameter_count, regressor_into, rnea_batch_into, rnea_derivatives_into,
+        rnea_with_wrenches_into, velocity_terms_into, BatchWorkspace, Wrenches,
+    };
+    type Call = fn(&Robot<3>, &mut Workspace<3>, &State<'_>) -> Result<(), Error>;
+    const F: Friction = Friction::Included;
+    let calls: [(&str, Call); 15] = [
+        ("rnea", |r, ws, s| rnea_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("wrenches", |r, ws, s| rnea_with_wrenches_into(r, ws, s, &[0.0; 3], F, &Wrenches::default(), &mut [0.0; 3])),
+        ("lagrange", |r, ws, s| lagrange_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("closed form", |r, _, s| closed_form_into(r, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("forward", |r, ws, s| forward_dynamics_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("aba", |r, ws, s| aba_into(r, ws, s, &[0.0; 3], F, &mut [0.0; 3])),
+        ("regressor", |r, ws, s| {
+            regressor_into(r, ws, s, &[0.0; 3], F, DMatrix::zeros(3, parameter_count(3, F)).as_view_mut())
+        }),
+        ("rnea derivatives", |r, ws, s| {
+            let [mut a, mut b, mut c] = [(); 3].map(|_| DMatrix::zeros(3, 3));
+            rnea_derivatives_into(r, ws, s, &[0.0; 3], F, a.as_view_mut(), b.as_view_mut(), c.as_view_mut())
+        }),
+        ("forward derivatives", |r, ws, s| {
+            let [mut a, mut b, mut c] = [(); 3].map(|_| DMatrix::zeros(3, 3));
+            forward_dynamics_derivatives_into(r, ws, s, &[0.0; 3], F, a.as_view_mut(), b.as_view_mut(), c.as_view_mut())
+        }),
+        ("jacobian dot", |r, ws, s| jacobian_dot_into(r, ws, s, Frame::Tool, DMatrix::zeros(6, 3).as_view_mut())),
+        ("coriolis", |r, ws, s| coriolis_matrix_into(r, ws, s, DMatrix::zeros(3, 3).as_view_mut())),
+        ("velocity terms", |r, ws, s| velocity_terms_into(r, ws, s, &mut [0.0; 3])),
+        ("kinetic energy", |r, ws, s| kinetic_energy(r, ws, s).map(drop)),
+        ("batch", |r, ws, s| {
+            let mut batch = BatchWorkspace::new();
+            rnea_batch_into(r, ws, &mut batch, s, &[0.0; 3], F, &mut [0.0; 3])
+        }),
+        ("simulation", |r, ws, s| {
+            let grid = TimeGrid::new(0.01, 0.01)?;
+            forward(r, ws, &mut ZeroTorque, s, grid, Integrator::Rk4, F, |_| Ok(())).map(drop)
+        }),
+    ];
+    let robot: Robot<3> = robots::seed_scara();
+    let mut ws = Workspace::new();
+    let (ok, short, long) = ([0.0; 3], [0.0; 2], [0.0; 4]);
+    for (name, call) in calls {
+        assert_eq!(call(&robot, &mut ws, &State::new(&ok, &ok)), Ok(()), "{name}");
+        for (state, quantity, found) in [
+            (State::new(&short, &ok), Quantity::Position, 2),
+            (State::new(&ok, &short), Quantity::Velocity, 2),
+            (State::new(&ok, &long), Quantity::Velocity, 4),
+        ] {
+            let err = call(&robot, &mut ws, &state).expect_err(name);
+            assert_eq!(err, Error::DimensionMismatch { quantity, expected: 3, found }, "{name}");
+        }
+    }
+}
+
 #[test]
 fn closed_form_only_for_the_scara() {
     let puma: Robot<6> = robots::puma560();
-    let err = closed_form_into(&puma, &[0.0; 6], &[0.0; 6], &[0.0; 6], Friction::Included, &mut [0.0; 6]).unwrap_err();
+    let err = closed_form_into(&puma, &State::new(&[0.0; 6], &[0.0; 6]), &[0.0; 6], Friction::Included, &mut [0.0; 6])
+        .unwrap_err();
     assert!(matches!(err, Error::NotScara { .. }), "{err:?}");
     // A SCARA whose first arm is off-axis, or that is tilted, is not the seed's shape either.
     let mut joints = scara_core::ScaraParameters::SEED.joints();
     joints[0].link.com.y = 0.1;
     let robot: Robot<3> = Robot::chain(&joints).unwrap();
-    let err = closed_form_into(&robot, &[0.0; 3], &[0.0; 3], &[0.0; 3], Friction::Included, &mut [0.0; 3]);
+    let err = closed_form_into(&robot, &State::new(&[0.0; 3], &[0.0; 3]), &[0.0; 3], Friction::Included, &mut [0.0; 3]);
     assert!(matches!(err, Err(Error::NotScara { .. })));
     let tilted = robots::seed_scara::<3>().with_gravity(Vector3::new(1.0, 0.0, -9.81)).unwrap();
-    let err = closed_form_into(&tilted, &[0.0; 3], &[0.0; 3], &[0.0; 3], Friction::Included, &mut [0.0; 3]);
+    let err =
+        closed_form_into(&tilted, &State::new(&[0.0; 3], &[0.0; 3]), &[0.0; 3], Friction::Included, &mut [0.0; 3]);
     assert!(matches!(err, Err(Error::NotScara { .. })));
 }
 
@@ -284,7 +345,7 @@ fn with_payload_leaves_the_robot_it_is_called_on_as_it_was() {
     assert_eq!(carrying.payload(), load);
     let (q, qd, qdd) = ([0.3, -0.2], [0.0; 2], [1.0; 2]);
     let (mut bare, mut loaded) = ([0.0; 2], [0.0; 2]);
-    rnea_into(&arm, &mut Workspace::new(), &q, &qd, &qdd, Friction::Included, &mut bare).unwrap();
-    rnea_into(&carrying, &mut Workspace::new(), &q, &qd, &qdd, Friction::Included, &mut loaded).unwrap();
+    rnea_into(&arm, &mut Workspace::new(), &State::new(&q, &qd), &qdd, Friction::Included, &mut bare).unwrap();
+    rnea_into(&carrying, &mut Workspace::new(), &State::new(&q, &qd), &qdd, Friction::Included, &mut loaded).unwrap();
     assert!(bare.iter().zip(&loaded).any(|(a, b)| (a - b).abs() > 1e-3), "{bare:?} {loaded:?}");
 }

@@ -14,7 +14,7 @@
 use core::f64::consts::FRAC_PI_2;
 
 use scara_core::nalgebra::Vector3;
-use scara_core::{lagrange_into, rnea_into, Friction, Joint, JointType, Link, Robot, Workspace};
+use scara_core::{lagrange_into, rnea_into, Friction, Joint, JointType, Link, Robot, State, Workspace};
 
 /// One row of the table: standard DH parameters and the link's inertial
 /// parameters in DH frame i (SI units).
@@ -60,8 +60,8 @@ fn torques(robot: &Robot<3>, ws: &mut Workspace<3>, tau: &mut [[f64; 3]; 2]) -> 
     let qd = [0.5, -0.2, 0.8];
     let qdd = [1.0, 2.0, -1.5];
     let [by_rnea, by_lagrange] = tau;
-    rnea_into(robot, ws, &q, &qd, &qdd, Friction::Included, by_rnea)?;
-    lagrange_into(robot, ws, &q, &qd, &qdd, Friction::Included, by_lagrange)
+    rnea_into(robot, ws, &State::new(&q, &qd), &qdd, Friction::Included, by_rnea)?;
+    lagrange_into(robot, ws, &State::new(&q, &qd), &qdd, Friction::Included, by_lagrange)
 }
 
 fn main() -> Result<(), scara_core::Error> {

@@ -30,6 +30,7 @@ use crate::friction::{add_friction, Friction};
 use crate::kinematics::{joint_transform, update_poses};
 use crate::model::{JointType, Robot};
 use crate::rnea::check_state;
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Qⱼ of a revolute joint: rotation about z.
@@ -131,16 +132,42 @@ fn gravity<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, i: usize) -> f64
 /// Inverse dynamics by Euler-Lagrange, without allocation:
 /// τ = D(q) q̈ + h(q, q̇) + g(q), armature in D, friction as `friction` says.
 /// Units and lengths as in [`rnea_into`](crate::rnea_into).
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{
+///     gravity_torques_into, lagrange_into, lagrange_mass_matrix_into, robots, velocity_terms_into, Friction, Robot,
+///     State, Workspace,
+/// };
+///
+/// // τ = D(q) q̈ + h(q, q̇) + g(q), each term on its own (the Puma has no friction).
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let (q, qd, qdd) = ([0.1, -0.7, 0.4, 1.2, -0.3, 0.8], [0.5, 0.2, -0.4, 1.0, 0.3, -0.6], [1.0, -1.0, 0.5, 2.0, 0.0, 1.0]);
+/// let state = State::new(&q, &qd);
+/// let (mut tau, mut h, mut g, mut d) = ([0.0; 6], [0.0; 6], [0.0; 6], [0.0; 36]);
+/// lagrange_into(&robot, &mut ws, &state, &qdd, Friction::Included, &mut tau)?;
+/// velocity_terms_into(&robot, &mut ws, &state, &mut h)?;
+/// gravity_torques_into(&robot, &mut ws, &q, &mut g)?;
+/// lagrange_mass_matrix_into(&robot, &mut ws, &q, DMatrixViewMut::from_slice(&mut d, 6, 6))?;
+/// for i in 0..6 {
+///     let d_qdd: f64 = (0..6).map(|k| d[i + 6 * k] * qdd[k]).sum();
+///     assert!((tau[i] - (d_qdd + h[i] + g[i])).abs() < 1e-12);
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn lagrange_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     tau: &mut [f64],
 ) -> Result<()> {
-    check_state(robot, q, qd, qdd, tau)?;
+    check_state(robot, state, qdd, tau)?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     for (i, tau_i) in tau.iter_mut().enumerate() {
         let inertial: f64 = (0..robot.dof()).map(|k| d(robot, ws, i, k) * qdd[k]).sum();
@@ -179,13 +206,12 @@ pub fn lagrange_mass_matrix_into<const N: usize>(
 pub fn coriolis_matrix_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     mut out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
     robot.check_square(&out)?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     for i in 0..robot.dof() {
         for k in 0..robot.dof() {
@@ -202,13 +228,12 @@ pub fn coriolis_matrix_into<const N: usize>(
 pub fn velocity_terms_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     out: &mut [f64],
 ) -> Result<()> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
     robot.check_len(Quantity::Output, out.len())?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     for (i, h_i) in out.iter_mut().enumerate() {
         *h_i = (0..robot.dof()).map(|k| coriolis(robot, ws, qd, i, k) * qd[k]).sum();
@@ -234,9 +259,9 @@ pub fn gravity_torques_into<const N: usize>(
 }
 
 /// Kinetic energy ½ q̇ᵀ D(q) q̇ (J), armature included.
-pub fn kinetic_energy<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, q: &[f64], qd: &[f64]) -> Result<f64> {
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+pub fn kinetic_energy<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, state: &State<'_>) -> Result<f64> {
+    state.check(robot)?;
+    let State { q, qd } = *state;
     prepare(robot, ws, q);
     let mut energy = 0.0;
     for i in 0..robot.dof() {
@@ -272,9 +297,9 @@ mod allocating {
 
     /// Inverse dynamics by Euler-Lagrange, friction included, the result
     /// checked finite as [`rnea`](crate::rnea)'s; see [`lagrange_into`].
-    pub fn lagrange<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<f64>> {
+    pub fn lagrange<const N: usize>(robot: &Robot<N>, state: &State<'_>, qdd: &[f64]) -> Result<Vec<f64>> {
         let mut tau = alloc::vec![0.0; robot.dof()];
-        lagrange_into(robot, &mut Workspace::new(), q, qd, qdd, Friction::Included, &mut tau)?;
+        lagrange_into(robot, &mut Workspace::new(), state, qdd, Friction::Included, &mut tau)?;
         check_finite_output(Quantity::Torque, &tau, robot.dof())?;
         Ok(tau)
     }
@@ -288,17 +313,17 @@ mod allocating {
     }
 
     /// The Coriolis matrix C(q, q̇); see [`coriolis_matrix_into`].
-    pub fn coriolis_matrix<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64]) -> Result<DMatrix<f64>> {
+    pub fn coriolis_matrix<const N: usize>(robot: &Robot<N>, state: &State<'_>) -> Result<DMatrix<f64>> {
         let mut out = DMatrix::zeros(robot.dof(), robot.dof());
-        coriolis_matrix_into(robot, &mut Workspace::new(), q, qd, out.as_view_mut())?;
+        coriolis_matrix_into(robot, &mut Workspace::new(), state, out.as_view_mut())?;
         check_finite_output(Quantity::CoriolisMatrix, out.as_slice(), robot.dof())?;
         Ok(out)
     }
 
     /// The velocity terms h(q, q̇); see [`velocity_terms_into`].
-    pub fn velocity_terms<const N: usize>(robot: &Robot<N>, q: &[f64], qd: &[f64]) -> Result<Vec<f64>> {
+    pub fn velocity_terms<const N: usize>(robot: &Robot<N>, state: &State<'_>) -> Result<Vec<f64>> {
         let mut out = alloc::vec![0.0; robot.dof()];
-        velocity_terms_into(robot, &mut Workspace::new(), q, qd, &mut out)?;
+        velocity_terms_into(robot, &mut Workspace::new(), state, &mut out)?;
         check_finite_output(Quantity::VelocityTerms, &out, robot.dof())?;
         Ok(out)
     }

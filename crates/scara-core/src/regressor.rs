@@ -44,6 +44,7 @@ use crate::friction::{coulomb, Friction};
 use crate::kinematics::update_world_poses;
 use crate::model::{check_len, JointType, Link, Robot};
 use crate::rnea::outward;
+use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Inertial parameters per link.
@@ -119,19 +120,42 @@ pub fn parameters_into<const N: usize>(robot: &Robot<N>, friction: Friction, out
 /// # Errors
 /// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if a slice
 /// is not dof long, or `out` is not dof × [`parameter_count`].
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::DMatrixViewMut;
+/// use scara_core::{parameter_count, parameters_into, regressor_into, rnea_into, robots, Friction, Robot, State, Workspace};
+///
+/// // Y(q, q̇, q̈) π = τ: the dynamics are linear in the parameters.
+/// let robot: Robot<3> = robots::seed_scara();
+/// let mut ws = Workspace::new();
+/// let (q, qd, qdd) = ([0.7, -0.3, 0.4], [1.0, -0.5, 0.2], [0.3, 2.0, -1.0]);
+/// let state = State::new(&q, &qd);
+/// const P: usize = 3 * 10 + 3 * 3; // ten per link, three per drive
+/// assert_eq!(parameter_count(3, Friction::Included), P);
+/// let (mut y, mut pi, mut tau) = ([0.0; 3 * P], [0.0; P], [0.0; 3]);
+/// regressor_into(&robot, &mut ws, &state, &qdd, Friction::Included, DMatrixViewMut::from_slice(&mut y, 3, P))?;
+/// parameters_into(&robot, Friction::Included, &mut pi)?;
+/// rnea_into(&robot, &mut ws, &state, &qdd, Friction::Included, &mut tau)?;
+/// for i in 0..3 {
+///     let y_pi: f64 = (0..P).map(|c| y[i + 3 * c] * pi[c]).sum();
+///     assert!((y_pi - tau[i]).abs() < 1e-12);
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
 pub fn regressor_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
     mut out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     let dof = robot.dof();
-    robot.check_len(Quantity::Position, q.len())?;
-    robot.check_len(Quantity::Velocity, qd.len())?;
+    state.check(robot)?;
     robot.check_len(Quantity::Acceleration, qdd.len())?;
+    let State { q, qd } = *state;
     check_len(Quantity::Output, dof, out.nrows())?;
     check_len(Quantity::Output, parameter_count(dof, friction), out.ncols())?;
     out.fill(0.0);
@@ -208,13 +232,12 @@ pub fn regressor_into<const N: usize>(
 #[cfg(feature = "alloc")]
 pub fn regressor<const N: usize>(
     robot: &Robot<N>,
-    q: &[f64],
-    qd: &[f64],
+    state: &State<'_>,
     qdd: &[f64],
     friction: Friction,
 ) -> Result<nalgebra::DMatrix<f64>> {
     let mut y = nalgebra::DMatrix::zeros(robot.dof(), parameter_count(robot.dof(), friction));
-    regressor_into(robot, &mut Workspace::new(), q, qd, qdd, friction, y.as_view_mut())?;
+    regressor_into(robot, &mut Workspace::new(), state, qdd, friction, y.as_view_mut())?;
     crate::error::check_finite_output(Quantity::Output, y.as_slice(), robot.dof())?;
     Ok(y)
 }

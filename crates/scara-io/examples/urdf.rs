@@ -14,7 +14,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use scara_core::{gravity_torques, rnea, Quantity};
+use scara_core::{gravity_torques, rnea, Quantity, State};
 use scara_io::{joint_type_name, parameters::unit, LoadedRobot};
 
 fn main() -> ExitCode {
@@ -49,8 +49,8 @@ fn print_torques(loaded: &LoadedRobot) -> Result<bool, scara_core::Error> {
     let dof = robot.dof();
     let zero = vec![0.0; dof];
     let one = vec![1.0; dof];
-    let holding = rnea(robot, &zero, &zero, &zero)?;
-    let moving = rnea(robot, &zero, &one, &one)?;
+    let holding = rnea(robot, &State::new(&zero, &zero), &zero)?;
+    let moving = rnea(robot, &State::new(&zero, &one), &one)?;
 
     let width = loaded.joint_names.iter().map(|name| name.chars().count()).max().unwrap_or(0).max(5);
     println!("{}: {dof} joints, {} named frames", loaded.name, loaded.frames.len());

@@ -73,7 +73,8 @@ fn same_torques(a: &LoadedRobot, b: &LoadedRobot, case: &str) {
     let mut rng = StdRng::seed_from_u64(20);
     for _ in 0..4 {
         let [q, qd, qdd] = random_state(&mut rng, a.robot.dof());
-        let tau = |r: &LoadedRobot| scara_core::rnea(&r.robot, &q, &qd, &qdd).expect("torques");
+        let tau =
+            |r: &LoadedRobot| scara_core::rnea(&r.robot, &scara_core::State::new(&q, &qd), &qdd).expect("torques");
         let bits = |t: Vec<f64>| t.into_iter().map(f64::to_bits).collect::<Vec<_>>();
         assert_eq!(bits(tau(b)), bits(tau(a)), "{case}: torques at q = {q:?}");
     }

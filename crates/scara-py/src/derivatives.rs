@@ -6,6 +6,7 @@ use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
     forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult, Robot,
+    State,
 };
 use scara_io::LoadedRobot;
 use scara_run::on_fitted;
@@ -78,7 +79,7 @@ impl PyRobot {
         let model = self.model();
         on_fitted!(model.fitted(), |robot| {
             three_matrices(py, &model, robot, args, quantities, |r, s, [q, qd, qdd], [a, b, c]| {
-                rnea_derivatives_into(r, &mut s.ws, q, qd, qdd, friction, a, b, c)
+                rnea_derivatives_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, a, b, c)
             })
         })
     }
@@ -113,7 +114,7 @@ impl PyRobot {
         let model = self.model();
         on_fitted!(model.fitted(), |robot| {
             three_matrices(py, &model, robot, args, quantities, |r, s, [q, qd, tau], [a, b, c]| {
-                forward_dynamics_derivatives_into(r, &mut s.ws, q, qd, tau, friction, a, b, c)
+                forward_dynamics_derivatives_into(r, &mut s.ws, &State::new(q, qd), tau, friction, a, b, c)
             })
         })
     }
@@ -149,7 +150,7 @@ impl PyRobot {
         let output = Output::jacobian(dof);
         on_fitted!(model.fitted(), |robot| {
             compute(py, &model, robot, args, &[6, dof], output, PARALLEL_FROM_FAST, None, |r, s, [q, qd], out| {
-                six_by_dof(s, dof, out, |ws, j| jacobian_dot_into(r, ws, q, qd, frame, j))
+                six_by_dof(s, dof, out, |ws, j| jacobian_dot_into(r, ws, &State::new(q, qd), frame, j))
             })
         })
     }

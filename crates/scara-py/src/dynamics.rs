@@ -8,7 +8,7 @@ use scara_core::simulate::ForwardDynamics;
 use scara_core::{
     aba_into, closed_form_into, coriolis_matrix_into, crba_into, forward_dynamics_into, gravity_torques_into,
     kinetic_energy, lagrange_into, lagrange_mass_matrix_into, potential_energy, rnea_batch_into, rnea_into,
-    rnea_with_wrenches_into, velocity_terms_into, Quantity, ScaraParameters,
+    rnea_with_wrenches_into, velocity_terms_into, Quantity, ScaraParameters, State,
 };
 use scara_run::on_fitted;
 
@@ -102,7 +102,7 @@ impl PyRobot {
                     out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
                         let [q, qd, qdd] = inputs.state(first + k);
                         let w = wrenches.map(|w| w.of_state(first + k, dof)).unwrap_or_default();
-                        rnea_with_wrenches_into(r, &mut s.ws, q, qd, qdd, friction, &w, out)
+                        rnea_with_wrenches_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, &w, out)
                     })
                 },
             ));
@@ -119,10 +119,12 @@ impl PyRobot {
             |r, s, inputs, first, out| {
                 // Whole batches go four states at a time through SIMD lanes, with the same digits.
                 match inputs.rows(first, out.len() / dof.max(1)) {
-                    Some([q, qd, qdd]) => rnea_batch_into(r, &mut s.ws, &mut s.batch, q, qd, qdd, friction, out),
+                    Some([q, qd, qdd]) => {
+                        rnea_batch_into(r, &mut s.ws, &mut s.batch, &State::new(q, qd), qdd, friction, out)
+                    }
                     None => out.chunks_exact_mut(dof).enumerate().try_for_each(|(k, out)| {
                         let [q, qd, qdd] = inputs.state(first + k);
-                        rnea_into(r, &mut s.ws, q, qd, qdd, friction, out)
+                        rnea_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, out)
                     }),
                 }
             },
@@ -176,9 +178,9 @@ impl PyRobot {
         on_fitted!(model.fitted(), |robot| {
             joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, tau], out| {
                 if by_aba {
-                    aba_into(r, &mut s.ws, q, qd, tau, friction, out)
+                    aba_into(r, &mut s.ws, &State::new(q, qd), tau, friction, out)
                 } else {
-                    forward_dynamics_into(r, &mut s.ws, q, qd, tau, friction, out)
+                    forward_dynamics_into(r, &mut s.ws, &State::new(q, qd), tau, friction, out)
                 }
             })
         })
@@ -219,7 +221,7 @@ impl PyRobot {
         let (model, output) = (self.model(), Output::TORQUE);
         on_fitted!(model.fitted(), |robot| {
             joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd, qdd], out| {
-                lagrange_into(r, &mut s.ws, q, qd, qdd, friction, out)
+                lagrange_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, out)
             })
         })
     }
@@ -264,7 +266,7 @@ impl PyRobot {
         let output = Output::TORQUE;
         on_fitted!(model.fitted(), |robot| {
             joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_FAST, out, |r, _, [q, qd, qdd], out| {
-                closed_form_into(r, q, qd, qdd, friction, out)
+                closed_form_into(r, &State::new(q, qd), qdd, friction, out)
             })
         })
     }
@@ -335,7 +337,7 @@ impl PyRobot {
                 let (g, c) = rest.split_at_mut(dof);
                 lagrange_mass_matrix_into(r, &mut s.ws, q, DMatrixViewMut::from_slice(d, dof, dof))?;
                 gravity_torques_into(r, &mut s.ws, q, g)?;
-                coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(c, dof, dof))?;
+                coriolis_matrix_into(r, &mut s.ws, &State::new(q, qd), DMatrixViewMut::from_slice(c, dof, dof))?;
                 transpose_square(c, dof);
                 // h = C q̇, the sum velocity_terms makes, from C's rows.
                 for (h_i, row) in h.iter_mut().zip(c.chunks_exact(dof)) {
@@ -375,7 +377,7 @@ impl PyRobot {
         let model = self.model();
         on_fitted!(model.fitted(), |robot| {
             joint_vectors(py, &model, robot, args, output, PARALLEL_FROM_SLOW, out, |r, s, [q, qd], out| {
-                velocity_terms_into(r, &mut s.ws, q, qd, out)
+                velocity_terms_into(r, &mut s.ws, &State::new(q, qd), out)
             })
         })
     }
@@ -443,7 +445,7 @@ impl PyRobot {
             PARALLEL_FROM_SLOW,
             out,
             |r, s, [q, qd], out| {
-                coriolis_matrix_into(r, &mut s.ws, q, qd, DMatrixViewMut::from_slice(out, dof, dof))?;
+                coriolis_matrix_into(r, &mut s.ws, &State::new(q, qd), DMatrixViewMut::from_slice(out, dof, dof))?;
                 transpose_square(out, dof);
                 Ok(())
             },
@@ -476,7 +478,7 @@ impl PyRobot {
             PARALLEL_FROM_SLOW,
             None,
             |r, s, [q, qd], out| {
-                out[0] = kinetic_energy(r, &mut s.ws, q, qd)?;
+                out[0] = kinetic_energy(r, &mut s.ws, &State::new(q, qd))?;
                 Ok(())
             },
         ))

@@ -91,7 +91,7 @@ pub fn on_fitting_capacity<J: OnRobot>(robot: &AnyRobot, job: J) -> scara_core::
 
 #[cfg(test)]
 mod tests {
-    use scara_core::{rnea_into, robots, Friction, Workspace};
+    use scara_core::{rnea_into, robots, Friction, State, Workspace};
 
     use super::*;
 
@@ -100,7 +100,7 @@ mod tests {
         let mut tau = vec![0.0; q.len()];
         on_fitted!(fitted, |r| {
             let mut ws = Box::new(Workspace::new());
-            rnea_into(r, &mut ws, q, q, q, Friction::Included, &mut tau).unwrap();
+            rnea_into(r, &mut ws, &State::new(q, q), q, Friction::Included, &mut tau).unwrap();
         });
         tau
     }
