@@ -30,6 +30,8 @@ pub use error::{
 };
 pub use file::{MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
 pub use joint_csv::MAX_CSV_LINE_BYTES;
+#[cfg(feature = "urdf-rs")]
+pub use load::from_urdf_rs;
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{
     sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
@@ -42,6 +44,4 @@ pub use robot::{
     NamedFrame, SourceFormat, CAPACITY, DEFAULT_GRAVITY,
 };
 pub use states::{StateBatch, StateReader};
-#[cfg(feature = "urdf-rs")]
-pub use urdf::from_urdf_rs;
 pub use write::{to_toml, to_urdf};

@@ -19,7 +19,7 @@ pub trait OnRobot {
 }
 
 /// A robot in the smallest model that holds it, as [`Fitted::new`] picks it:
-/// what a front end computes on. [`on_fitted!`](crate::on_fitted) runs code on either.
+/// what a front end computes on. `on_fitted!` runs code on either.
 #[derive(Clone, Copy, Debug)]
 pub enum Fitted<'a> {
     /// A robot of at most [`SMALL_CAPACITY`] joints, in a model of that capacity.
@@ -54,33 +54,10 @@ pub fn small_model(robot: &AnyRobot) -> scara_core::Result<Option<scara_core::Ro
     }
 }
 
-/// Runs `$body` with `$robot` bound to the model a [`Fitted`] holds, of
-/// either capacity: the body is compiled once for each, so that it may call
-/// generic code (closures included) as if it were generic over the capacity.
-///
-/// ```
-/// use scara_io::AnyRobot;
-/// use scara_run::{on_fitted, small_model, Fitted};
-/// let robot: AnyRobot = scara_core::robots::seed_scara();
-/// let small = small_model(&robot).unwrap();
-/// // The seed's three joints run in a model of eight, a sixteenth of the loader's.
-/// let size = on_fitted!(Fitted::new(&robot, small.as_ref()), |r| std::mem::size_of_val(r));
-/// assert!(size < std::mem::size_of::<AnyRobot>() / 8);
-/// ```
-#[macro_export]
-macro_rules! on_fitted {
-    ($fitted:expr, |$robot:ident| $body:expr) => {
-        match $fitted {
-            $crate::Fitted::Small($robot) => $body,
-            $crate::Fitted::Loaded($robot) => $body,
-        }
-    };
-}
-
 /// Runs `job` on the robot in the smallest model that holds it: a model of
 /// [`SMALL_CAPACITY`] for a small robot, the loaded model otherwise. Every
 /// front end picks the capacity here (or through [`Fitted`] and
-/// [`on_fitted!`](crate::on_fitted)), so that each runs a robot alike.
+/// `on_fitted!`), so that each runs a robot alike.
 ///
 /// # Errors
 /// What [`to_capacity`] returns (never, for a valid robot).

@@ -22,9 +22,6 @@ mod tree;
 #[cfg(feature = "urdf-rs")]
 mod values;
 
-#[cfg(feature = "urdf-rs")]
-pub use values::from_urdf_rs;
-
 #[cfg(test)]
 mod tests;
 
@@ -33,6 +30,12 @@ pub(crate) fn load(text: &Arc<str>) -> Result<Built> {
     let doc = document::parse(text)?;
     let robot = document::robot(&doc)?;
     build(elements::read(robot)?, Some(text))
+}
+
+/// The robot of `robot`'s values, built as [`load`] builds a file's.
+#[cfg(feature = "urdf-rs")]
+pub(crate) fn from_values(robot: &urdf_rs::Robot) -> Result<Built> {
+    build(values::elements(robot)?, None)
 }
 
 /// The robot of a URDF's links and joints, read from `text` (which their

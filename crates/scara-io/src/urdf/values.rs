@@ -23,65 +23,16 @@
 use scara_core::nalgebra::{Isometry3, Vector3};
 use urdf_rs::{JointLimit, JointType};
 
-use crate::error::{LoadError, Result};
+use crate::error::Result;
 use crate::pose::from_xyz_rpy;
-use crate::robot::{LoadOptions, LoadedRobot};
 use crate::urdf::document::{checked_name, finite, Site};
 use crate::urdf::elements::{
     inertial_link, kind_of, not_negative, version, Elements, JointElement, Kind, Limit, LinkElement, INERTIA,
     RATE_LIMITS,
 };
 
-/// A robot from the [`urdf_rs::Robot`] a program already holds, as
-/// [`load_str_with`](crate::load_str_with) loads the URDF file it was read
-/// from: fixed joints merged, the tree in Pinocchio's order, the same
-/// validation, warnings and `options`.
-///
-/// ```
-/// let urdf = urdf_rs::read_from_string(
-///     r#"<robot name="pendulum">
-///          <link name="base"/>
-///          <link name="arm">
-///            <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.01"/></inertial>
-///          </link>
-///          <joint name="shoulder" type="continuous">
-///            <parent link="base"/><child link="arm"/><axis xyz="0 1 0"/>
-///          </joint>
-///        </robot>"#,
-/// )
-/// .expect("a URDF urdf-rs reads");
-/// let loaded = scara_io::from_urdf_rs(&urdf, &scara_io::LoadOptions::default())?;
-/// assert_eq!(loaded.joint_names, ["shoulder"]);
-///
-/// // A value has no line to point at: the error names the joint and the quantity.
-/// let mut broken = urdf.clone();
-/// broken.joints[0].parent.link = "bsae".into();
-/// let err = scara_io::from_urdf_rs(&broken, &scara_io::LoadOptions::default()).unwrap_err();
-/// assert_eq!((err.joint.as_deref(), err.quantity.as_deref(), err.line), (Some("shoulder"), Some("parent"), None));
-/// assert_eq!(err.help.as_deref(), Some("did you mean \"base\"?"));
-/// # Ok::<(), scara_io::LoadError>(())
-/// ```
-///
-/// # Errors
-/// The [`LoadError`] loading the equivalent URDF text gives (a name that is
-/// empty or unprintable, a number that is not finite, a negative mass or
-/// limit, an inertia no body has, an undefined link, a loop, a joint type
-/// scara does not model, more joints than [`CAPACITY`](crate::CAPACITY)),
-/// without a line, column or span: the message and the `joint` and
-/// `quantity` fields say where.
-#[cfg_attr(docsrs, doc(cfg(feature = "urdf-rs")))]
-pub fn from_urdf_rs(robot: &urdf_rs::Robot, options: &LoadOptions) -> Result<LoadedRobot> {
-    // The reader's spans stand for places in a text this robot does not have.
-    let unplaced = |mut e: LoadError| {
-        e.span = None;
-        e
-    };
-    let built = elements(robot).and_then(|elements| super::build(elements, None)).map_err(unplaced)?;
-    crate::load::finish(built, options, unplaced, None)
-}
-
 /// The links and joints of `robot`, checked as the reader checks a file's.
-fn elements(robot: &urdf_rs::Robot) -> Result<Elements<'_>> {
+pub(super) fn elements(robot: &urdf_rs::Robot) -> Result<Elements<'_>> {
     let name = match robot.name.as_str() {
         "" => "robot",
         name => checked_name("robot", "name", name, Site::Robot)?,
