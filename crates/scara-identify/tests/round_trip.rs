@@ -1,7 +1,8 @@
 //! Identification end to end on the Puma 560: an exciting motion, torques
 //! of the true robot with 1 % noise, identification from a robot whose
 //! masses and inertias are 70 % off, predictions on a fresh motion, a
-//! consistent robot; and the time of 10⁵ samples.
+//! consistent robot; and an exact fit on 10⁵ noiseless samples (its time is
+//! a benchmark: `cargo bench -p scara-benches --bench identification`).
 #![allow(clippy::needless_range_loop)]
 
 use rand::rngs::StdRng;
@@ -115,20 +116,16 @@ fn puma_round_trip() {
 }
 
 #[test]
-fn hundred_thousand_samples_in_under_a_second() {
+fn hundred_thousand_noiseless_samples_fit_exactly() {
     let truth = with_friction(robots::puma560());
     let base = base_parameters(&truth, Friction::Included, BASE_SEED).unwrap();
     let e = excitation(&truth, &base, 10.0, 5, 0, &ExcitationLimits::of(&truth), 8).unwrap();
     let (q, qd, qdd) = samples(&e, 100_000, 1e-4);
     let tau = torques(&truth, &q, &qd, &qdd);
     let names: Vec<String> = (1..=6).map(|j| format!("j{j}")).collect();
-    let start = std::time::Instant::now();
     let fit = identify(&truth, &base, &Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau }, &Weights::None, &names).unwrap();
-    let elapsed = start.elapsed();
-    eprintln!("identify on 1e5 samples of the Puma 560: {elapsed:?}, {} base parameters", base.len());
     let largest = tau.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
     assert!(fit.residual_rms.iter().all(|r| *r < 1e-5 * largest), "{:?}", fit.residual_rms);
-    assert!(elapsed.as_secs_f64() < 1.0 || cfg!(debug_assertions));
 }
 
 /// A search or a motion too large to finish or to hold is refused up front.
