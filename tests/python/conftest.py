@@ -1,5 +1,11 @@
-"""Shared fixtures of the Python tests of scara."""
+"""Shared fixtures of the Python tests of scara.
 
+A peer (Pinocchio, the Robotics Toolbox, example-robot-data) is asked for by
+the test that needs it, through a fixture or ``example_robot_data_urdf``:
+without it that test alone is skipped (failed under CI), never the tests
+beside it that need nothing."""
+
+import importlib.metadata
 import os
 
 import numpy as np
@@ -21,6 +27,33 @@ def seed():
 @pytest.fixture
 def puma():
     return scara.Robot.puma560()
+
+
+@pytest.fixture
+def pin():
+    """Pinocchio, the independent peer of the dynamics."""
+    return pytest.importorskip("pinocchio")
+
+
+@pytest.fixture
+def rtb():
+    """The Robotics Toolbox for Python, the peer of the DH robots."""
+    return pytest.importorskip("roboticstoolbox")
+
+
+def example_robot_data_urdf(suffix):
+    """The path of example-robot-data's URDF whose path ends with suffix."""
+    try:
+        files = importlib.metadata.files("example-robot-data") or []
+    except importlib.metadata.PackageNotFoundError:
+        pytest.skip("example-robot-data is not installed")
+    for f in files:
+        if str(f).endswith(suffix):
+            return str(f.locate())
+    pytest.skip(f"example-robot-data has no {suffix}")
+
+
+UR5_URDF = "ur_description/urdf/ur5_robot.urdf"
 
 
 def random_states(rng, robot, n):

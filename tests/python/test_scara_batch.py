@@ -142,3 +142,16 @@ def test_results_are_fresh_writable_arrays(puma):
 def test_a_batch_releases_the_gil(puma, rng):
     q, qd, _ = random_states(rng, puma, 20_000)
     assert_releases_the_gil(lambda: puma.coriolis_matrix(q, qd), shortest=0.05)
+
+
+def test_derivatives_batch_and_friction(puma, rng):
+    q, qd, qdd = random_states(rng, puma, 5)
+    batched = puma.rnea_derivatives(q, qd, qdd)
+    for k in range(5):
+        one = puma.rnea_derivatives(q[k], qd[k], qdd[k])
+        for a, b in zip(batched, one):
+            assert b.shape == (6, 6)
+            np.testing.assert_array_equal(a[k], b)
+    with pytest.raises(ValueError, match="method"):
+        puma.forward_dynamics(q[0], qd[0], qdd[0], method="euler")
+    assert puma.jacobian_dot(q, qd).shape == (5, 6, 6)

@@ -250,10 +250,7 @@ inertia = [{inertia}, {inertia}, {inertia}, 0, 0, 0]
 
 @pytest.mark.parametrize("method", ["mass_matrix", "rnea", "lagrange", "gravity_torques", "lagrange_terms"])
 def test_robots_with_overflowing_parameters_raise_numerical_error(method):
-    try:
-        robot = huge_robot()
-    except scara.RobotError:
-        pytest.skip("the loader refuses the robot itself")
+    robot = huge_robot()
     two = np.array([0.3, 0.4])
     with pytest.raises(scara.NumericalError) as raised:
         call(robot, method, [two, two, two])
@@ -639,10 +636,7 @@ inertia = [0.1, 0.1, 0.1, 0, 0, 0]
     "method,quantity,joint_name", [("forward_kinematics", "pose", "b"), ("tool_pose", "pose", None), ("jacobian", "Jacobian", None)]
 )
 def test_kinematics_past_float64_raise_numerical_error(method, quantity, joint_name):
-    try:
-        robot = far_robot()
-    except scara.RobotError:
-        pytest.skip("the loader refuses the robot itself")
+    robot = far_robot()
     with pytest.raises(scara.NumericalError, match="not a finite number") as raised:
         getattr(robot, method)([0.0, 0.0])
     assert raised.value.quantity == quantity

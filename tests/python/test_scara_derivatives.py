@@ -6,13 +6,11 @@ Puma 560 rebuilt in Pinocchio from their DH tables, and example-robot-data's
 UR5 and Panda (7 arm joints and two prismatic fingers on the hand: a tree)
 loaded from their URDFs by both."""
 
-import importlib.metadata
-
 import numpy as np
 import pytest
 
 import scara
-from conftest import assert_close, random_states
+from conftest import assert_close, example_robot_data_urdf, random_states
 
 pin = pytest.importorskip("pinocchio")
 from pinocchio_dh import PUMA_DH, SEED_DH, pinocchio_from_dh  # noqa: E402
@@ -24,17 +22,6 @@ LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 def symmetric(upper):
     """Pinocchio fills only the upper triangle of M and M⁻¹."""
     return np.triu(upper) + np.triu(upper, 1).T
-
-
-def urdf(suffix):
-    try:
-        files = importlib.metadata.files("example-robot-data") or []
-    except importlib.metadata.PackageNotFoundError:
-        pytest.skip("example-robot-data is not installed")
-    for f in files:
-        if str(f).endswith(suffix):
-            return str(f.locate())
-    pytest.skip(f"example-robot-data has no {suffix}")
 
 
 def check(robot, model, frames, q, qd, qdd):
@@ -83,7 +70,7 @@ def test_dh_robots_against_pinocchio(make, rows, rng):
     [("ur_description/urdf/ur5_robot.urdf", "tool0"), ("panda_description/urdf/panda.urdf", "panda_hand")],
 )
 def test_urdf_robots_against_pinocchio(suffix, frame, rng):
-    path = urdf(suffix)
+    path = example_robot_data_urdf(suffix)
     robot = scara.Robot.from_urdf(path)
     model = pin.buildModelFromUrdf(path)
     assert robot.dof == model.nv
@@ -91,16 +78,3 @@ def test_urdf_robots_against_pinocchio(suffix, frame, rng):
     q, qd, qdd = random_states(rng, robot, STATES)
     frames = {frame: model.getFrameId(frame), 2: model.getFrameId(model.names[3])}
     check(robot, model, frames, q, qd, qdd)
-
-
-def test_derivatives_batch_and_friction(puma, rng):
-    q, qd, qdd = random_states(rng, puma, 5)
-    batched = puma.rnea_derivatives(q, qd, qdd)
-    for k in range(5):
-        one = puma.rnea_derivatives(q[k], qd[k], qdd[k])
-        for a, b in zip(batched, one):
-            assert b.shape == (6, 6)
-            np.testing.assert_array_equal(a[k], b)
-    with pytest.raises(ValueError, match="method"):
-        puma.forward_dynamics(q[0], qd[0], qdd[0], method="euler")
-    assert puma.jacobian_dot(q, qd).shape == (5, 6, 6)

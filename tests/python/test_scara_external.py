@@ -8,27 +8,19 @@ wrenches, named frames), against independent peers:
 - and the identity τ = τ₀ − Jᵀw.
 """
 
-import importlib.metadata
 import warnings
 
 import numpy as np
 import pytest
 
 import scara
-from conftest import assert_close
+from conftest import UR5_URDF, assert_close, example_robot_data_urdf
 
 STATES = 20
 
 
 def ur5_urdf():
-    try:
-        files = importlib.metadata.files("example-robot-data") or []
-    except importlib.metadata.PackageNotFoundError:
-        pytest.skip("example-robot-data is not installed")
-    for f in files:
-        if str(f).endswith("ur_description/urdf/ur5_robot.urdf"):
-            return str(f.locate())
-    pytest.skip("example-robot-data has no UR5 URDF")
+    return example_robot_data_urdf(UR5_URDF)
 
 
 def states(rng, dof, n=STATES):
@@ -87,9 +79,6 @@ def test_the_built_in_puma_is_the_published_table_and_says_so():
 
 # --- 2. drives, against the Robotics Toolbox ------------------------------------------------
 
-rtb = pytest.importorskip("roboticstoolbox")
-
-
 def toml_of_rtb(dh):
     """A TOML robot file of an RTB DHRobot's table, dynamics and drives, typed
     from its link attributes (a path independent of ``Robot.from_rtb``)."""
@@ -117,7 +106,7 @@ def toml_of_rtb(dh):
     return "\n".join(lines) + "\n"
 
 
-def test_the_puma_with_motors_and_friction_equals_the_toolboxs_rne(rng):
+def test_the_puma_with_motors_and_friction_equals_the_toolboxs_rne(rtb, rng):
     dh = rtb.models.DH.Puma560()
     with pytest.warns(scara.PhysicalConsistencyWarning):
         robot = scara.Robot.from_toml_str(toml_of_rtb(dh))
@@ -152,16 +141,14 @@ def test_asymmetric_coulomb_and_the_drive_add_as_the_toolbox_writes_them():
 
 # --- 3. payloads and wrenches, against Pinocchio -------------------------------------------
 
-pin = pytest.importorskip("pinocchio")
 
-
-def ur5_pair():
+def ur5_pair(pin):
     path = ur5_urdf()
     return scara.Robot.from_urdf(path), pin.buildModelFromUrdf(path), path
 
 
-def test_the_default_tool_of_a_ur_arm_is_tool0_and_named_frames_are_pinocchios(rng):
-    robot, model, path = ur5_pair()
+def test_the_default_tool_of_a_ur_arm_is_tool0_and_named_frames_are_pinocchios(pin, rng):
+    robot, model, path = ur5_pair(pin)
     data = model.createData()
     q, _, _ = states(rng, 6, 8)
     tool0 = model.getFrameId("tool0")
@@ -186,7 +173,7 @@ def test_the_default_tool_of_a_ur_arm_is_tool0_and_named_frames_are_pinocchios(r
         scara.Robot.from_urdf(path, tool="tool1")
 
 
-def pin_force(model, data, joint, world_wrench, point):
+def pin_force(pin, model, data, joint, world_wrench, point):
     """The wrench [f, m] (world axes, moment about `point`) as Pinocchio's
     fext of `joint`: in the joint's local frame, about its origin."""
     o = data.oMi[joint]
@@ -195,8 +182,8 @@ def pin_force(model, data, joint, world_wrench, point):
     return pin.Force(o.rotation.T @ f, o.rotation.T @ m)
 
 
-def test_tool_and_link_wrenches_equal_pinocchios_rnea_with_fext(rng):
-    robot, model, _ = ur5_pair()
+def test_tool_and_link_wrenches_equal_pinocchios_rnea_with_fext(pin, rng):
+    robot, model, _ = ur5_pair(pin)
     data = model.createData()
     q, qd, qdd = states(rng, 6)
     tool_w = rng.uniform(-20, 20, (STATES, 6))
@@ -208,11 +195,11 @@ def test_tool_and_link_wrenches_equal_pinocchios_rnea_with_fext(rng):
         pin.framesForwardKinematics(model, data, q[k])
         parent = model.frames[tool0].parentJoint
         fext = [pin.Force.Zero() for _ in range(model.njoints)]
-        fext[parent] = pin_force(model, data, parent, tool_w[k], data.oMf[tool0].translation)
+        fext[parent] = pin_force(pin, model, data, parent, tool_w[k], data.oMf[tool0].translation)
         assert_close(tau_tool[k], pin.rnea(model, data, q[k], qd[k], qdd[k], fext), rtol=1e-9)
         pin.framesForwardKinematics(model, data, q[k])
         fext = [pin.Force.Zero()] + [
-            pin_force(model, data, i + 1, link_w[k, i], data.oMi[i + 1].translation) for i in range(6)
+            pin_force(pin, model, data, i + 1, link_w[k, i], data.oMi[i + 1].translation) for i in range(6)
         ]
         assert_close(tau_links[k], pin.rnea(model, data, q[k], qd[k], qdd[k], fext), rtol=1e-9)
     # τ = τ₀ − Jᵀw, one state, one wrench for all.
@@ -235,8 +222,8 @@ def test_wrench_arguments_are_checked():
         robot.rnea(*s, tool_wrench=[0, 0, np.nan, 0, 0, 0])
 
 
-def test_a_payload_equals_a_body_appended_to_pinocchios_model(rng):
-    robot, model, _ = ur5_pair()
+def test_a_payload_equals_a_body_appended_to_pinocchios_model(pin, rng):
+    robot, model, _ = ur5_pair(pin)
     mass, com, inertia = 3.5, np.array([0.01, -0.02, 0.08]), np.array([0.02, 0.03, 0.015, 0.001, -0.002, 0.0005])
     loaded = robot.with_payload(mass, tuple(com), tuple(inertia))
     assert loaded.payload[0] == mass and robot.payload[0] == 0.0

@@ -45,7 +45,6 @@ TWO_LINK_URDF = """<?xml version="1.0"?>
 """
 
 
-@pytest.mark.skipif(not SCARA_TOML.is_file(), reason="examples/scara.toml is not there")
 def test_the_example_scara_file_is_the_seed(rng):
     robot = scara.Robot.from_toml(SCARA_TOML)
     assert robot.name == "scara-3axis"

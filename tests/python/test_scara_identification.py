@@ -8,9 +8,8 @@ import numpy as np
 import pytest
 
 import scara
-from conftest import random_states
+from conftest import UR5_URDF, example_robot_data_urdf, random_states
 from test_scara_boundary import interrupted_after
-from test_scara_pinocchio import ur5_urdf
 
 
 def numerical_rank(w, tol=1e-8):
@@ -24,7 +23,7 @@ def numerical_rank(w, tol=1e-8):
 
 
 def test_regressor_times_parameters_is_rnea(rng, puma, seed):
-    ur5 = scara.Robot.from_urdf(ur5_urdf())
+    ur5 = scara.Robot.from_urdf(example_robot_data_urdf(UR5_URDF))
     for robot in (puma, seed, ur5, puma.with_payload(2.0, (0.0, 0.01, 0.05))):
         q, qd, qdd = random_states(rng, robot, 20)
         for friction in (True, False):
@@ -44,8 +43,7 @@ def test_parameter_names(seed):
     assert seed.parameter_names(friction=False)[-1] == "Ia3"
 
 
-def pinocchio_stack(model, rng, n):
-    pin = pytest.importorskip("pinocchio")
+def pinocchio_stack(pin, model, rng, n):
     data = model.createData()
     rows = []
     for _ in range(n):
@@ -57,12 +55,11 @@ def pinocchio_stack(model, rng, n):
     return np.vstack(rows)
 
 
-def test_base_parameter_count_is_pinocchios_rank(rng, seed):
-    pin = pytest.importorskip("pinocchio")
-    for robot in (scara.Robot.from_urdf(ur5_urdf()), seed):
+def test_base_parameter_count_is_pinocchios_rank(pin, rng, seed):
+    for robot in (scara.Robot.from_urdf(example_robot_data_urdf(UR5_URDF)), seed):
         model = pin.buildModelFromXML(robot.to_urdf())
         assert model.nv == robot.dof
-        stacked = pinocchio_stack(model, rng, 150)
+        stacked = pinocchio_stack(pin, model, rng, 150)
         base = robot.base_parameters(friction=False)
         assert len(base) == numerical_rank(stacked)
         # With friction, two more independent columns a joint (b·q̇, f_c·sign q̇).

@@ -8,13 +8,11 @@ algebra, its own model), at random states, to 1e-9 relative.
 - The UR5 of example-robot-data, loaded from its URDF by both.
 """
 
-import importlib.metadata
-
 import numpy as np
 import pytest
 
 import scara
-from conftest import assert_close, random_states
+from conftest import UR5_URDF, assert_close, example_robot_data_urdf, random_states
 
 pin = pytest.importorskip("pinocchio")
 from pinocchio_dh import PUMA_DH, SEED_DH, pinocchio_from_dh  # noqa: E402
@@ -72,21 +70,8 @@ def test_built_in_robots_against_pinocchio(make, rows, rng):
         assert_close(robot.potential_energy(q[k]), pin.computePotentialEnergy(model, data, q[k]))
 
 
-def ur5_urdf():
-    try:
-        files = importlib.metadata.files("example-robot-data") or []
-    except importlib.metadata.PackageNotFoundError:
-        pytest.skip("example-robot-data is not installed")
-    for f in files:
-        if str(f).endswith("ur_description/urdf/ur5_robot.urdf"):
-            return str(f.locate())
-    pytest.skip("example-robot-data has no UR5 URDF")
-
-
 def test_ur5_from_its_urdf_against_pinocchio(rng):
-    if not hasattr(scara.Robot, "from_urdf"):
-        pytest.skip("this build of scara has no URDF loader")
-    path = ur5_urdf()
+    path = example_robot_data_urdf(UR5_URDF)
     robot = scara.Robot.from_urdf(path)
     model = pin.buildModelFromUrdf(path)
     data = model.createData()

@@ -9,8 +9,6 @@ import pytest
 import scara
 from conftest import assert_close, random_states
 
-rtb = pytest.importorskip("roboticstoolbox")
-
 STATES = 25
 
 
@@ -29,7 +27,7 @@ def three_links(revolute, prismatic):
 
 
 @pytest.mark.parametrize("mdh", [False, True], ids=["dh", "mdh"])
-def test_a_toolbox_arm_has_the_toolboxs_inverse_dynamics(mdh, rng):
+def test_a_toolbox_arm_has_the_toolboxs_inverse_dynamics(rtb, mdh, rng):
     if mdh:
         links = three_links(rtb.RevoluteMDH, rtb.PrismaticMDH)
     else:
@@ -47,7 +45,7 @@ def test_a_toolbox_arm_has_the_toolboxs_inverse_dynamics(mdh, rng):
     assert (row.theta, row.offset, row.a) == pytest.approx((0.4, 0.2, 0.1), abs=1e-15)
 
 
-def test_a_toolbox_robots_base_and_gravity_are_kept(rng):
+def test_a_toolbox_robots_base_and_gravity_are_kept(rtb, rng):
     sm = pytest.importorskip("spatialmath")
     theirs = rtb.DHRobot(three_links(rtb.RevoluteDH, rtb.PrismaticDH), base=sm.SE3.Rx(0.3) * sm.SE3(0.1, 0, 0.2),
                          gravity=[0.5, 0, -9.0])
@@ -63,7 +61,7 @@ def test_not_a_toolbox_robot_is_a_type_error():
 
 
 @pytest.mark.parametrize("model", ["Puma560", "Stanford"])
-def test_the_literature_robots_with_their_drives_equal_the_toolboxs_rne(model, rng):
+def test_the_literature_robots_with_their_drives_equal_the_toolboxs_rne(rtb, model, rng):
     """RTB's rne adds each joint's drive: G²Jm q̈ + G²B q̇ + |G|Tc± (its
     Coulomb term by the sign of q̇); the literature inertias that break the
     triangle inequality are computed as given."""
