@@ -205,10 +205,9 @@ fn output_through_a_symbolic_link_replaces_what_it_points_at() {
 fn output_takes_any_name_the_filesystem_takes() {
     let dir = fresh_dir("long-name");
     let target = dir.join("a".repeat(250));
-    if let Err(e) = std::fs::write(&target, "") {
-        println!("note: this filesystem takes no 250-byte name ({e}); the test is skipped");
-        return;
-    }
+    // Every filesystem scara's tests run on takes names of 255 bytes: one
+    // that does not is a failure to look into, never a pass.
+    std::fs::write(&target, "").expect("this filesystem takes a 250-byte name");
     std::fs::remove_file(&target).expect("removed");
     assert_eq!(ok(&["torques", "-o", s(&target)]), "");
     assert_eq!(std::fs::read_to_string(&target).expect("written"), ok(&["torques"]));
