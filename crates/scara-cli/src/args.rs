@@ -6,6 +6,11 @@
 //! `--torque computed`, `--rtol`/`--atol` without `--integrator dopri`,
 //! `--format` with `convert`). Defaults of flags that another flag governs
 //! are applied where they are read, so that only a flag given is checked.
+//!
+//! The doc comments below are the commands' `--help`, written for a
+//! terminal: `q_<joint>` and `[state]` there are placeholders, not HTML tags
+//! or links to items.
+#![allow(rustdoc::invalid_html_tags, rustdoc::broken_intra_doc_links)]
 
 use std::path::PathBuf;
 
