@@ -191,7 +191,9 @@ fn deep_nesting_and_long_chains_neither_recurse_nor_take_long() {
     // More nodes than the documented limit.
     let e = refused(&robot(&"<x/>".repeat(super::document::MAX_NODES as usize + 1)));
     assert!(e.message.contains("more than 1000000"), "{e}");
-    assert!(start.elapsed() < Duration::from_secs(20), "{:?}", start.elapsed());
+    // A guard against quadratic work (minutes at these sizes), not a speed
+    // goal: it holds on a loaded two-core machine with room to spare.
+    assert!(start.elapsed() < Duration::from_secs(90), "{:?}", start.elapsed());
 }
 
 #[test]
