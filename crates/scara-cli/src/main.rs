@@ -1,3 +1,5 @@
+#![doc = include_str!("../README.md")]
+//!
 //! `scara-cli`: joint torques, kinematics and the Euler-Lagrange terms of
 //! robots described in TOML or URDF files.
 //!

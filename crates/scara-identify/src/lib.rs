@@ -1,6 +1,4 @@
-//! Identification of a robot's dynamic parameters from measured joint
-//! torques, the one implementation that `scara-cli identify`/`excite` and
-//! the Python package's `scara.identify` and `scara.excitation` call.
+#![doc = include_str!("../README.md")]
 //!
 //! | module       | its one job                                                         |
 //! |--------------|---------------------------------------------------------------------|

@@ -1,3 +1,5 @@
+#![doc = include_str!("../README.md")]
+//!
 //! The native module `scara._core` of the Python package `scara`.
 //!
 //! A thin layer over scara-core: convert the arrays, call the core (in Rust,
