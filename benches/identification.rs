@@ -54,7 +54,7 @@ fn identify_puma560(c: &mut Criterion) {
     let mut tau = vec![0.0; q.len()];
     for (k, out) in tau.chunks_exact_mut(6).enumerate() {
         let [q, qd, qdd] = &states[k];
-        rnea_into(&puma, &mut ws, q, qd, qdd, Friction::Included, out).unwrap();
+        rnea_into(&puma, &mut ws, &State::new(q, qd), qdd, Friction::Included, out).unwrap();
     }
     let data = Data { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
     let names: Vec<String> = (1..=6).map(|j| format!("j{j}")).collect();
