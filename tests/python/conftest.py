@@ -7,6 +7,8 @@ beside it that need nothing."""
 
 import importlib.metadata
 import os
+import subprocess
+import time
 
 import numpy as np
 import pytest
@@ -122,3 +124,18 @@ def pytest_runtest_makereport(item, call):
 def pytest_make_collect_report(collector):
     outcome = yield
     _fail_a_skip(outcome.get_result())
+
+
+def interrupted_after(seconds, work):
+    """Runs work() with SIGINT sent to this process after `seconds` by another
+    process (as a terminal's Ctrl-C comes: a thread of this one would wait for
+    the GIL that the work may hold): the time from the signal to
+    KeyboardInterrupt."""
+    killer = subprocess.Popen(["sh", "-c", f"sleep {seconds}; kill -INT {os.getpid()}"])
+    started = time.monotonic()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            work()
+        return time.monotonic() - started - seconds
+    finally:
+        killer.wait()

@@ -8,14 +8,13 @@ import multiprocessing
 import os
 import pathlib
 import pickle
-import signal
 import threading
-import time
 
 import numpy as np
 import pytest
 
 import scara
+from conftest import interrupted_after
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
 THREE = np.array([0.1, 0.2, 0.3])
@@ -326,25 +325,6 @@ def test_no_panic_exception_escapes(puma):
             puma.mass_matrix(*args)
         except Exception:
             pass
-
-
-def interrupted_after(seconds, work):
-    """Runs work() with SIGINT sent to this process after `seconds`: the time
-    from the signal to KeyboardInterrupt."""
-    sent = []
-
-    def send():
-        sent.append(time.monotonic())
-        os.kill(os.getpid(), signal.SIGINT)
-
-    timer = threading.Timer(seconds, send)
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            work()
-        return time.monotonic() - sent[0]
-    finally:
-        timer.cancel()
 
 
 @pytest.mark.skipif(os.name != "posix", reason="SIGINT to oneself")

@@ -7,7 +7,6 @@ fails on a tree without the fix."""
 
 import itertools
 import os
-import signal
 import subprocess
 import sys
 import textwrap
@@ -18,7 +17,7 @@ import numpy as np
 import pytest
 
 import scara
-from conftest import random_states
+from conftest import interrupted_after, random_states
 
 posix = pytest.mark.skipif(os.name != "posix", reason="signals and resource limits")
 
@@ -27,21 +26,6 @@ def quiet_puma():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", scara.PhysicalConsistencyWarning)
         return scara.Robot.puma560()
-
-
-def interrupted_after(seconds, work):
-    """Runs work() with SIGINT sent to this process after `seconds` by another
-    process (as a terminal's Ctrl-C comes: a thread of this one would wait for
-    the GIL that the work may hold): the time from the signal to
-    KeyboardInterrupt."""
-    killer = subprocess.Popen(["sh", "-c", f"sleep {seconds}; kill -INT {os.getpid()}"])
-    started = time.monotonic()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            work()
-        return time.monotonic() - started - seconds
-    finally:
-        killer.wait()
 
 
 def run_python(code, *, memory=None, env=None, timeout=120):
