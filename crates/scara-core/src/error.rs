@@ -91,6 +91,8 @@ pub enum Quantity {
     Pose,
     /// A geometric Jacobian, a result.
     Jacobian,
+    /// The world pose inverse kinematics is to reach.
+    Target,
 }
 
 impl Quantity {
@@ -137,6 +139,7 @@ impl Quantity {
             Quantity::CoriolisMatrix => "Coriolis matrix",
             Quantity::Pose => "pose",
             Quantity::Jacobian => "Jacobian",
+            Quantity::Target => "target pose",
         }
     }
 }

@@ -13,7 +13,7 @@
 //! - Forward dynamics: [`aba_into`] (articulated bodies, O(n)) and
 //!   [`forward_dynamics_into`] (CRBA and Cholesky).
 //! - Kinematics: [`forward_kinematics_into`], [`jacobian_into`],
-//!   [`jacobian_dot_into`].
+//!   [`jacobian_dot_into`]; inverse kinematics, [`inverse_kinematics_into`].
 //! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`].
 //! - Identification: [`regressor_into`], τ = Y(q, q̇, q̈) π.
 //! - Motion over time: [`motion`] and [`simulate`] (prescribed motions,
@@ -66,6 +66,7 @@ mod derivatives;
 mod error;
 mod forward;
 mod friction;
+mod ik;
 mod jacobian_dot;
 mod kinematics;
 mod lagrange;
@@ -88,6 +89,7 @@ pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
 pub use error::{check_finite_output, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch, Seconds};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
+pub use ik::{inverse_kinematics_into, IkOptions, IkReport};
 pub use jacobian_dot::jacobian_dot_into;
 pub use kinematics::{forward_kinematics_into, frame_pose_into, jacobian_into, Frame};
 pub use lagrange::{

@@ -1,0 +1,86 @@
+//! Inverse kinematics, as TRAC-IK's published figures measure it: full
+//! poses of random configurations within the joint limits, seeded at the
+//! middle of the limits, to 1e-6 m and rad (TRAC-IK's are to 1e-5). Its
+//! figures on 6- and 7-axis arms are 0.26–0.43 ms a solve; the goal is to be
+//! faster. Each iteration below is one solve, cycling through 256 targets.
+//! Run with `cargo bench -p scara-benches --bench kinematics`.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use scara_core::nalgebra::{try_convert, Isometry3, Matrix3, Vector3};
+use scara_core::{
+    frame_pose_into, inverse_kinematics_into, robots, Frame, IkOptions, Joint, JointType, Limits, Link, Robot,
+    Workspace,
+};
+
+/// `robot` with joint i's position limits `limits[i]`.
+fn limited<const N: usize>(robot: &Robot<N>, limits: &[[f64; 2]]) -> Robot<N> {
+    let joints: Vec<_> = robot
+        .joints()
+        .iter()
+        .zip(limits)
+        .map(|(j, &position)| j.with_limits(Limits { position: Some(position), ..j.limits }))
+        .collect();
+    Robot::chain(&joints).unwrap().with_tool(robot.tool()).unwrap()
+}
+
+/// The Puma 560 within the Robotics Toolbox's limits.
+fn puma560() -> Robot<6> {
+    let deg = [[-160.0, 160.0], [-110.0, 110.0], [-135.0, 135.0], [-266.0, 266.0], [-100.0, 100.0], [-266.0, 266.0]];
+    limited(&robots::puma560(), &deg.map(|l: [f64; 2]| l.map(f64::to_radians)))
+}
+
+/// A UR5 by its standard DH table (Universal Robots' figures), within the
+/// limits of example-robot-data's ur5_robot.urdf (±2π, the elbow ±π).
+fn ur5() -> Robot<6> {
+    use core::f64::consts::{FRAC_PI_2, PI, TAU};
+    let rows = [
+        (0.089159, 0.0, FRAC_PI_2, 3.7),
+        (0.0, -0.425, 0.0, 8.393),
+        (0.0, -0.39225, 0.0, 2.275),
+        (0.10915, 0.0, FRAC_PI_2, 1.219),
+        (0.09465, 0.0, -FRAC_PI_2, 1.219),
+        (0.0823, 0.0, 0.0, 0.1879),
+    ];
+    let joints: Vec<_> = rows
+        .iter()
+        .map(|&(d, a, alpha, mass)| {
+            let link = Link::new(mass, Vector3::zeros(), Matrix3::from_diagonal_element(0.01 * mass));
+            Joint::dh(JointType::Revolute, 0.0, d, a, alpha).with_link(link)
+        })
+        .collect();
+    let limits = [[-TAU, TAU], [-TAU, TAU], [-PI, PI], [-TAU, TAU], [-TAU, TAU], [-TAU, TAU]];
+    limited(&Robot::chain(&joints).unwrap(), &limits)
+}
+
+fn ik_on(c: &mut Criterion, name: &str, robot: &Robot<6>) {
+    let mut rng = StdRng::seed_from_u64(21);
+    let mut ws = Workspace::new();
+    let limits: Vec<[f64; 2]> = robot.joints().iter().map(|j| j.limits.position.unwrap()).collect();
+    let targets: Vec<Isometry3<f64>> = (0..256)
+        .map(|_| {
+            let q: Vec<f64> = limits.iter().map(|&[lo, hi]| rng.random_range(lo..hi)).collect();
+            try_convert(frame_pose_into(robot, &mut ws, &q, Frame::Tool).unwrap()).unwrap()
+        })
+        .collect();
+    let seed: Vec<f64> = limits.iter().map(|[lo, hi]| 0.5 * (lo + hi)).collect();
+    let options = IkOptions::default();
+    let mut q = [0.0; 6];
+    let mut k = 0;
+    c.bench_function(&format!("ik/{name}_full_pose"), |b| {
+        b.iter(|| {
+            k = (k + 1) % targets.len();
+            inverse_kinematics_into(robot, &mut ws, Frame::Tool, &targets[k], &seed, &options, || false, &mut q)
+                .unwrap()
+        })
+    });
+}
+
+fn ik(c: &mut Criterion) {
+    ik_on(c, "puma560", &puma560());
+    ik_on(c, "ur5", &ur5());
+}
+
+criterion_group!(benches, ik);
+criterion_main!(benches);
