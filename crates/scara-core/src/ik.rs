@@ -28,7 +28,7 @@ use nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Matrix4, Rotation3, UnitQuate
 
 use crate::error::{check_finite_output, Error, Quantity, Result};
 use crate::forward::{cholesky_factor, cholesky_substitute};
-use crate::kinematics::{frame_pose_into, jacobian_into, Frame};
+use crate::kinematics::{frame_pose_into, jacobian_at_poses, Frame};
 use crate::model::{JointType, Robot};
 use crate::workspace::Workspace;
 
@@ -242,8 +242,9 @@ pub fn inverse_kinematics_into<const N: usize>(
                 break;
             }
             report.iterations += 1;
+            // The poses in `ws` are current's: its first pose or its last accepted trial's.
             let view = DMatrixViewMut::from_slice(&mut jacobian.as_flattened_mut()[..6 * n], 6, n);
-            jacobian_into(robot, ws, &current[..n], frame, view)?;
+            jacobian_at_poses(robot, ws, frame, view)?;
             for column in &mut jacobian[..n] {
                 for (value, &counts) in column.iter_mut().zip(&options.mask) {
                     if !counts {

@@ -229,12 +229,22 @@ pub fn jacobian_into<const N: usize>(
     ws: &mut Workspace<N>,
     q: &[f64],
     frame: Frame,
-    mut out: DMatrixViewMut<'_, f64>,
+    out: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     robot.check_len(Quantity::Position, q.len())?;
     check_len(Quantity::Output, 6 * robot.dof(), out.nrows() * out.ncols())?;
     check_len(Quantity::Output, 6, out.nrows())?;
     update_poses(robot, ws, q);
+    jacobian_at_poses(robot, ws, frame, out)
+}
+
+/// [`jacobian_into`] at the q whose poses [`update_poses`] left in `ws`.
+pub(crate) fn jacobian_at_poses<const N: usize>(
+    robot: &Robot<N>,
+    ws: &Workspace<N>,
+    frame: Frame,
+    mut out: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
     let target = world_pose(robot, ws, frame)?;
     let point: Vector3<f64> = target.fixed_view::<3, 1>(0, 3).into();
     let (link, _) = frame.attachment(robot)?;
