@@ -91,8 +91,10 @@ pub enum Quantity {
     Pose,
     /// A geometric Jacobian, a result.
     Jacobian,
-    /// The world pose inverse kinematics is to reach.
+    /// The world pose inverse kinematics is to reach, or a Cartesian path's waypoint.
     Target,
+    /// A Cartesian path's speed or acceleration limit.
+    CartesianLimit,
 }
 
 impl Quantity {
@@ -140,6 +142,7 @@ impl Quantity {
             Quantity::Pose => "pose",
             Quantity::Jacobian => "Jacobian",
             Quantity::Target => "target pose",
+            Quantity::CartesianLimit => "Cartesian limit",
         }
     }
 }
@@ -307,6 +310,43 @@ pub enum Error {
         /// Its value.
         value: f64,
     },
+    /// An arc of a Cartesian path whose start, via point and end are on one line.
+    DegenerateArc {
+        /// The segment (0-based), from waypoint `segment` to `segment + 1`.
+        segment: usize,
+    },
+    /// A pose of a Cartesian path that inverse kinematics cannot reach.
+    PathUnreachable {
+        /// The segment (0-based), from waypoint `segment` to `segment + 1`.
+        segment: usize,
+        /// The time on the path, s.
+        time: f64,
+        /// How far from the pose the nearest q found puts the frame's origin, m.
+        distance: f64,
+        /// And its rotation, rad.
+        angle: f64,
+    },
+    /// A pose of a Cartesian path reached only past a joint's limit, or by a
+    /// jump of the joint from the sample before.
+    PathJointLimit {
+        /// The joint.
+        joint: usize,
+        /// The segment (0-based), from waypoint `segment` to `segment + 1`.
+        segment: usize,
+        /// The time on the path, s.
+        time: f64,
+    },
+    /// A pose of a Cartesian path too near a singularity.
+    PathSingular {
+        /// The segment (0-based), from waypoint `segment` to `segment + 1`.
+        segment: usize,
+        /// The time on the path, s.
+        time: f64,
+        /// Yoshikawa's manipulability there.
+        manipulability: f64,
+        /// The least allowed.
+        threshold: f64,
+    },
     /// A time grid with more samples than a run may make.
     TooManySamples {
         /// Samples asked for.
@@ -453,9 +493,13 @@ impl Error {
             Error::NotScara { .. } => Category::NotApplicable,
             Error::NoSuchFrame { .. } => Category::Frame,
             Error::NoJoints | Error::TooManyJoints { .. } => Category::Size,
-            Error::TimesNotIncreasing { .. } | Error::NotPositive { .. } | Error::TooManySamples { .. } => {
-                Category::Motion
-            }
+            Error::TimesNotIncreasing { .. }
+            | Error::NotPositive { .. }
+            | Error::TooManySamples { .. }
+            | Error::DegenerateArc { .. }
+            | Error::PathUnreachable { .. }
+            | Error::PathJointLimit { .. }
+            | Error::PathSingular { .. } => Category::Motion,
             Error::NonFinite { quantity: Q::Time | Q::Step | Q::Tolerance | Q::Gain, .. } => Category::Motion,
             Error::StepTooSmall { .. } | Error::TooManySteps { .. } => Category::Integration,
             Error::Diverged { .. } | Error::NonFiniteSample { .. } => Category::Numerical,
@@ -614,6 +658,37 @@ impl<S: fmt::Display> fmt::Display for Named<'_, S> {
             Error::NotPositive { quantity, value } => {
                 write!(f, "{quantity} is {}, but must be positive", Number(value))
             }
+            Error::DegenerateArc { segment } => write!(
+                f,
+                "the arc from waypoint {segment} to {} has its via point on the line through its ends: no circle passes \
+                 through them",
+                segment + 1
+            ),
+            Error::PathUnreachable { segment, time, distance, angle } => write!(
+                f,
+                "at t = {} s, between waypoints {segment} and {}, the pose is out of reach: the nearest the frame gets \
+                 is {} m and {} rad from it",
+                Seconds(time),
+                segment + 1,
+                Number(distance),
+                Number(angle)
+            ),
+            Error::PathJointLimit { joint: i, segment, time } => write!(
+                f,
+                "at t = {} s, between waypoints {segment} and {}, the path needs {} past its limit or a jump of it",
+                Seconds(time),
+                segment + 1,
+                joint(i)
+            ),
+            Error::PathSingular { segment, time, manipulability, threshold } => write!(
+                f,
+                "at t = {} s, between waypoints {segment} and {}, the pose is too near a singularity: manipulability \
+                 {}, below {}",
+                Seconds(time),
+                segment + 1,
+                Number(manipulability),
+                Number(threshold)
+            ),
             Error::TooManySamples { samples, limit } => write!(
                 f,
                 "{} samples (duration / dt + 1) is more than the {limit} a run may make: lengthen dt",
@@ -761,7 +836,8 @@ impl Error {
             | Error::ParentOrder { joint, .. }
             | Error::LimitsReversed { joint, .. }
             | Error::SingularMassMatrix { joint }
-            | Error::MotorNeverTurns { joint } => Some(joint),
+            | Error::MotorNeverTurns { joint }
+            | Error::PathJointLimit { joint, .. } => Some(joint),
             Error::NotScara {
                 mismatch:
                     ScaraMismatch::Geometry { joint }

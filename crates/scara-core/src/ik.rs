@@ -108,7 +108,7 @@ pub struct IkReport {
 }
 
 /// The rotation vector ω of `r` (exp([ω]ₓ) = r), accurate at every angle.
-fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
+pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
     let quaternion = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r));
     let (w, v) =
         if quaternion.w < 0.0 { (-quaternion.w, -quaternion.imag()) } else { (quaternion.w, quaternion.imag()) };

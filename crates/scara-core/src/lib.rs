@@ -16,6 +16,9 @@
 //!   [`jacobian_dot_into`]; inverse kinematics, [`inverse_kinematics_into`].
 //! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`].
 //! - Identification: [`regressor_into`], τ = Y(q, q̇, q̈) π.
+//! - Cartesian motion: [`cartesian`] (lines and arcs through waypoints,
+//!   time-scaled to speed and acceleration limits; with `alloc`, the joint
+//!   motion that carries them out).
 //! - Motion over time: [`motion`] and [`simulate`] (prescribed motions,
 //!   inverse dynamics along them, RK4, semi-implicit Euler and Dormand-Prince).
 //!   With `std`, `rnea_batch_into` runs many states four at a time in SIMD lanes.
@@ -60,6 +63,7 @@ extern crate alloc;
 extern crate std;
 
 mod aba;
+pub mod cartesian;
 mod closed_form;
 mod crba;
 mod derivatives;
