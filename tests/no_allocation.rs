@@ -1,23 +1,34 @@
 //! The hot paths allocate nothing: a counting global allocator proves it.
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use scara_core::nalgebra::{DMatrix, Matrix4};
+use scara_core::cartesian::{CartesianLimits, CartesianPath, Profile, Segment};
+use scara_core::nalgebra::{try_convert, DMatrix, Isometry3, Matrix4, Translation3, Vector3};
 use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
     aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, forward_kinematics_into,
-    gravity_torques_into, jacobian_dot_into, jacobian_into, lagrange_into, lagrange_mass_matrix_into,
-    rnea_derivatives_into, rnea_into, robots, Frame, Friction, Robot, State, Workspace,
+    gravity_torques_into, inverse_kinematics_into, jacobian_dot_into, jacobian_into, lagrange_into,
+    lagrange_mass_matrix_into, rnea_derivatives_into, rnea_into, robots, Frame, Friction, IkOptions, Robot, State,
+    Workspace,
 };
 
 struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Whether this thread's allocations count: only the code measured's,
+    /// never the test harness's on its other threads.
+    static COUNTED: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        if COUNTED.with(Cell::get) {
+            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        }
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -30,11 +41,13 @@ static GLOBAL: Counting = Counting;
 
 fn allocations_during(f: impl FnOnce()) -> usize {
     let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNTED.with(|c| c.set(true));
     f();
+    COUNTED.with(|c| c.set(false));
     ALLOCATIONS.load(Ordering::SeqCst) - before
 }
 
-// One test function only: the harness's other threads would allocate meanwhile.
+// One test function only: a second would count its allocations in the same total.
 #[test]
 fn dynamics_and_kinematics_allocate_nothing() {
     let puma: Robot<6> = robots::puma560();
@@ -129,4 +142,34 @@ fn dynamics_and_kinematics_allocate_nothing() {
     assert_eq!(count, 0, "ABA, the derivatives or J̇ allocated");
     assert!(e[(0, 0)] > 0.0);
     assert!(last.iter().zip(&q).any(|(a, b)| a != b), "the simulation moved the robot");
+
+    // Inverse kinematics with restarts, and a Cartesian path's samples.
+    let target: Isometry3<f64> = try_convert(frames[5]).unwrap();
+    let mut solution = [0.0; 6];
+    let reached = Translation3::new(0.1, 0.0, 0.0) * target;
+    let segments = [Segment::Line(reached), Segment::Arc { via: Vector3::new(0.3, 0.3, 0.3), to: target }];
+    let limits = CartesianLimits { speed: 0.5, acceleration: 2.0, angular_speed: 1.0, angular_acceleration: 4.0 };
+    let mut report = None;
+    let count = allocations_during(|| {
+        let options = IkOptions { restarts: 3, ..IkOptions::default() };
+        report = Some(
+            inverse_kinematics_into(
+                &puma,
+                &mut ws6,
+                Frame::Tool,
+                &target,
+                &[0.0; 6],
+                &options,
+                || false,
+                &mut solution,
+            )
+            .unwrap(),
+        );
+        let path = CartesianPath::new(target, &segments, limits, Profile::Quintic).unwrap();
+        for k in 0..100 {
+            std::hint::black_box(path.sample(path.duration() * k as f64 / 100.0));
+        }
+    });
+    assert_eq!(count, 0, "inverse kinematics or a Cartesian path allocated");
+    assert!(report.is_some_and(|r| r.success), "{report:?}");
 }
