@@ -76,7 +76,13 @@ impl IkOptions {
         IkOptions { mask: [true, true, true, false, false, false], ..IkOptions::default() }
     }
 
-    fn check(&self) -> Result<()> {
+    /// Whether the options are valid, as a solve checks them first: for a
+    /// caller that reads them once for many solves.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] or [`Error::NotPositive`] for a tolerance that is
+    /// not finite or not > 0.
+    pub fn check(&self) -> Result<()> {
         for value in [self.position_tolerance, self.rotation_tolerance] {
             if !value.is_finite() {
                 return Err(Error::NonFinite { joint: None, quantity: Quantity::Tolerance });

@@ -239,23 +239,50 @@ impl Prismatic {
 /// object with one as ``.A`` (spatialmath's ``SE3``).
 pub fn pose_arg(value: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Isometry3<f64>> {
     let Some(value) = value.filter(|v| !v.is_none()) else { return Ok(Isometry3::identity()) };
-    // Only a missing `.A` is no SE3: an error its property raises is the caller's to see.
-    let value = match value.getattr("A") {
-        Ok(a) if !value.hasattr("shape")? => a,
-        Ok(_) => value.clone(),
-        Err(err) if err.is_instance_of::<PyAttributeError>(value.py()) => value.clone(),
-        Err(err) => return Err(err),
-    };
+    let value = homogeneous_matrix(value)?;
     let expected = "(4, 4): a homogeneous transform [[R, p], [0, 0, 0, 1]]";
     let (m, _) = crate::states::array_arg(&value, name, &[Some(4), Some(4)], expected)?;
+    rigid_transform(&m, name)
+}
+
+/// The matrix of a pose argument: the argument itself, or its ``.A`` if it
+/// has one and is no array (spatialmath's ``SE3``).
+pub fn homogeneous_matrix<'py>(value: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    // Only a missing `.A` is no SE3: an error its property raises is the caller's to see.
+    match value.getattr("A") {
+        Ok(a) if !value.hasattr("shape")? => Ok(a),
+        Ok(_) => Ok(value.clone()),
+        Err(err) if err.is_instance_of::<PyAttributeError>(value.py()) => Ok(value.clone()),
+        Err(err) => Err(err),
+    }
+}
+
+/// The rigid transform of the 4×4 homogeneous matrix `m` (row-major), or a
+/// `ValueError` naming `name` and what [`rigid_fault`] finds wrong.
+pub fn rigid_transform(m: &[f64], name: &str) -> PyResult<Isometry3<f64>> {
+    rigid_fault(m).map_err(|fault| {
+        PyValueError::new_err(format!(
+            "{name} is not a rigid transform ({fault}): expected a 4×4 [[R, p], [0, 0, 0, 1]] with R a rotation"
+        ))
+    })
+}
+
+/// The rigid transform of the 4×4 homogeneous matrix `m` (row-major), or
+/// what is wrong with it: a value that is not finite, a last row other than
+/// 0 0 0 1, or a rotation block that is no rotation (orthonormal to 1e-9
+/// with determinant +1: not scaled, sheared or mirrored).
+pub fn rigid_fault(m: &[f64]) -> Result<Isometry3<f64>, &'static str> {
     let r = Matrix3::new(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]);
     let p = Vector3::new(m[3], m[7], m[11]);
     let bottom = [m[12], m[13], m[14], m[15]];
-    let orthonormal = (r.transpose() * r - Matrix3::identity()).amax() < 1e-9 && r.determinant() > 0.0;
-    if bottom != [0.0, 0.0, 0.0, 1.0] || !orthonormal || !m.iter().all(|x| x.is_finite()) {
-        return Err(PyValueError::new_err(format!(
-            "{name} is not a rigid transform: expected a 4×4 [[R, p], [0, 0, 0, 1]] with R a rotation"
-        )));
+    if !m.iter().all(|x| x.is_finite()) {
+        return Err("a value is not finite");
+    }
+    if bottom != [0.0, 0.0, 0.0, 1.0] {
+        return Err("its last row is not 0, 0, 0, 1");
+    }
+    if (r.transpose() * r - Matrix3::identity()).amax() >= 1e-9 || r.determinant() <= 0.0 {
+        return Err("its rotation block R is not a rotation: RᵀR = I to 1e-9 and det R = +1");
     }
     let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
     Ok(Isometry3::from_parts(Translation3::from(p), rotation))

@@ -21,6 +21,7 @@
 //! | `identification`| regressor, base parameters, `identify`, `excitation`         |
 //! | `dynamics`      | `Robot`'s dynamics methods                                   |
 //! | `kinematics`    | `Robot`'s kinematics methods                                 |
+//! | `ik`            | `Robot.ik` and `IkResult`: poses to joint positions          |
 //! | `simulation`    | `Robot.prescribed` and `Robot.simulate`                      |
 //! | `motion`        | motions as Python objects                                    |
 //! | `torque`        | torque inputs as Python objects                              |
@@ -48,6 +49,7 @@ mod errors;
 mod external;
 mod frames;
 mod identification;
+mod ik;
 mod kinematics;
 mod layout;
 mod limits;
@@ -95,6 +97,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<motion::Samples>()?;
     m.add_class::<torque::RecordedTorque>()?;
     m.add_class::<torque::ComputedTorque>()?;
+    m.add_class::<ik::IkResult>()?;
     m.add_class::<results::Trajectory>()?;
     m.add_class::<results::PrescribedResult>()?;
     m.add_class::<results::SimulationResult>()?;

@@ -17,6 +17,7 @@ __all__ = [
     "Excitation",
     "FrameError",
     "Identification",
+    "IkResult",
     "IntegrationError",
     "JOINT_PARAMETERS",
     "InternalError",
@@ -167,6 +168,23 @@ class Trajectory:
     @property
     def motion(self) -> str: ...
     def summary(self) -> Summary: ...
+
+@final
+class IkResult:
+    # For one pose: q of shape (dof,), a bool, floats and ints; for a batch
+    # of N poses: q of shape (N, dof), the others arrays of shape (N,).
+    @property
+    def q(self) -> NDArray[np.float64]: ...
+    @property
+    def success(self) -> Union[bool, NDArray[np.bool_]]: ...
+    @property
+    def position_error(self) -> Union[float, NDArray[np.float64]]: ...
+    @property
+    def rotation_error(self) -> Union[float, NDArray[np.float64]]: ...
+    @property
+    def iterations(self) -> Union[int, NDArray[np.int64]]: ...
+    @property
+    def restarts(self) -> Union[int, NDArray[np.int64]]: ...
 
 @final
 class Summary:
@@ -486,6 +504,22 @@ class Robot:
     def forward_kinematics(self, q: ArrayLike, frame: _Frame = None, *, out: Optional[NDArray[np.float64]] = None) -> NDArray[np.float64]: ...
     def tool_pose(self, q: ArrayLike, *, out: Optional[NDArray[np.float64]] = None) -> NDArray[np.float64]: ...
     def jacobian(self, q: ArrayLike, frame: _Frame = None, *, out: Optional[NDArray[np.float64]] = None) -> NDArray[np.float64]: ...
+    def ik(
+        self,
+        pose: Any,
+        frame: _Frame = None,
+        *,
+        seed: Optional[ArrayLike] = None,
+        position_only: bool = False,
+        mask: Optional[Iterable[bool]] = None,
+        position_tolerance: float = 1e-6,
+        rotation_tolerance: float = 1e-6,
+        max_iterations: int = 100,
+        restarts: int = 100,
+        timeout: Optional[float] = None,
+        random_seed: int = 0,
+        path: bool = False,
+    ) -> IkResult: ...
     def kinetic_energy(self, q: ArrayLike, qd: ArrayLike) -> Union[float, NDArray[np.float64]]: ...
     def potential_energy(self, q: ArrayLike) -> Union[float, NDArray[np.float64]]: ...
     def forward_dynamics(
