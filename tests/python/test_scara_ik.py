@@ -106,13 +106,16 @@ def test_every_q_returned_is_checked_by_pinocchio(pin, rng, name):
     assert repr(one).startswith("<scara.IkResult: solved")
 
 
-def tracik_solver(name, robot, tolerance):
-    """TRAC-IK on the same URDF, its 5 ms budget, and its chain's joints' indices in scara's q."""
+def tracik_solver(name, tolerance, lower, upper):
+    """TRAC-IK on the same URDF with its 5 ms budget, its chain's limits `lower`, `upper`."""
     pytracik = pytest.importorskip("pytracik")
     path, base, tip = ARMS[name]
     with open(example_robot_data_urdf(path), encoding="utf-8") as f:
         urdf = f.read()
     solver = pytracik.TRAC_IK(base, tip, urdf, 0.005, tolerance, pytracik.SolveType.Speed)
+    # pytracik reads panda.urdf's limits as zeros (its solutions then break
+    # them): both solvers are given the limits scara reads from the file.
+    pytracik.set_joint_limits(solver, list(lower), list(upper))
     return pytracik, solver
 
 
@@ -134,9 +137,9 @@ def test_the_solve_rate_is_at_least_tracik_s_on_the_same_poses(pin, name, tolera
         assert_honest(robot, peer, target, result, tolerance, tolerance)
         scara_solved += result.success
 
-    pytracik, solver = tracik_solver(name, robot, tolerance)
     # TRAC-IK's chain from its base to its tip: the arm's joints, in order.
     chain = [i for i, _ in enumerate(robot.joint_names) if not np.allclose(robot.jacobian(middle, tip)[:, i], 0.0)]
+    pytracik, solver = tracik_solver(name, tolerance, lim[chain, 0], lim[chain, 1])
     seed = middle[chain]
     tracik_claimed = tracik_verified = 0
     started = time.perf_counter()
@@ -247,6 +250,7 @@ def test_masks_and_a_time_budget(puma):
     np.testing.assert_allclose(puma.tool_pose(position.q)[:3, 3], moved[:3, 3], atol=1e-6)
     z_only = puma.ik(moved, mask=[False, False, True, False, False, False])
     assert z_only.success and abs(puma.tool_pose(z_only.q)[2, 3] - moved[2, 3]) <= 1e-6
+    assert np.array_equal(puma.ik(moved, mask=np.array([0, 0, 1, 0, 0, 0])).q, z_only.q)
     far = target.copy()
     far[0, 3] = 5.0
     started = time.perf_counter()
@@ -300,6 +304,7 @@ def test_a_bad_pose_in_a_batch_is_named_by_its_index(puma):
         ({"mask": [True] * 5}, scara.DimensionError, "mask"),
         ({"mask": [False] * 6}, ValueError, "no component"),
         ({"mask": "xyz"}, TypeError, "mask"),
+        ({"mask": [0, 1, 2, 0, 0, 0]}, TypeError, "mask"),
         ({"mask": [True] * 6, "position_only": True}, ValueError, "not both"),
         ({"path": True}, ValueError, "batch"),
     ],

@@ -134,9 +134,14 @@ fn mask_arg(position_only: bool, mask: Option<&Bound<'_, PyAny>>) -> PyResult<[b
     if position_only {
         return Err(PyValueError::new_err("give position_only=True or a mask, not both"));
     }
-    let values: Vec<bool> = mask.extract().map_err(|_| {
-        PyTypeError::new_err("mask must be 6 bools: position x, y, z, then rotation about x, y, z (world axes)")
-    })?;
+    // Bools, or the 0s and 1s of an integer array.
+    let bits = || mask.extract::<Vec<i64>>().ok().filter(|v| v.iter().all(|&b| b == 0 || b == 1));
+    let values: Vec<bool> = match mask.extract::<Vec<bool>>() {
+        Ok(values) => values,
+        Err(_) => bits().map(|v| v.iter().map(|&b| b == 1).collect()).ok_or_else(|| {
+            PyTypeError::new_err("mask must be 6 bools: position x, y, z, then rotation about x, y, z (world axes)")
+        })?,
+    };
     let mask: [bool; 6] = values.as_slice().try_into().map_err(|_| {
         dimension_error(mask.py(), "mask", "(6,): position x, y, z, then rotation about x, y, z", &[values.len()])
     })?;
@@ -185,7 +190,8 @@ impl Solve<'_> {
         let mut seed = [0.0; N];
         for (k, solved) in out.chunks_exact_mut(dof + REPORT).enumerate() {
             let s = first + k;
-            let from_previous = if self.path { previous.lock().unwrap_or_else(PoisonError::into_inner).clone() } else { None };
+            let from_previous =
+                if self.path { previous.lock().unwrap_or_else(PoisonError::into_inner).clone() } else { None };
             match from_previous {
                 Some(q) => seed[..dof].copy_from_slice(&q),
                 None => {
@@ -193,14 +199,21 @@ impl Solve<'_> {
                     seed[..dof].copy_from_slice(&self.seeds[from..from + dof]);
                 }
             }
-            let target = pose_at(self.poses, s).map_err(|_| CoreError::NonFinite {
-                joint: None,
-                quantity: scara_core::Quantity::Target,
-            })?;
+            let target = pose_at(self.poses, s)
+                .map_err(|_| CoreError::NonFinite { joint: None, quantity: scara_core::Quantity::Target })?;
             let deadline = self.timeout.and_then(|t| Instant::now().checked_add(t));
             let stop = || deadline.is_some_and(|d| Instant::now() >= d);
             let (q, report) = solved.split_at_mut(dof);
-            let r = inverse_kinematics_into(robot, &mut scratch.ws, self.frame, &target, &seed[..dof], &self.options, stop, q)?;
+            let r = inverse_kinematics_into(
+                robot,
+                &mut scratch.ws,
+                self.frame,
+                &target,
+                &seed[..dof],
+                &self.options,
+                stop,
+                q,
+            )?;
             if self.path {
                 *previous.lock().unwrap_or_else(PoisonError::into_inner) = Some(q.to_vec());
             }
@@ -348,15 +361,7 @@ impl PyRobot {
         let what = || format!("the results of {n} poses");
         let mut out = limits::vec_with_capacity(py, what, n * stride)?;
         out.resize(n * stride, 0.0);
-        let solve = Solve {
-            frame,
-            options,
-            timeout,
-            poses: poses.values(),
-            seeds: seeds_values,
-            seeds_batched,
-            path,
-        };
+        let solve = Solve { frame, options, timeout, poses: poses.values(), seeds: seeds_values, seeds_batched, path };
         let parallel_from = if path { usize::MAX } else { PARALLEL_FROM_IK };
         if batch.is_some_and(|n| n >= parallel_from) {
             warn_thread_cap(py)?;
