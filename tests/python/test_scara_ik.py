@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import scara
-from conftest import UR5_URDF, assert_releases_the_gil, example_robot_data_urdf
+from conftest import UR5_URDF, assert_releases_the_gil, example_robot_data_urdf, interrupted_after
 
 PANDA_URDF = "panda_description/urdf/panda.urdf"
 
@@ -214,6 +214,15 @@ def test_a_batch_releases_the_gil(pin):
     far = np.tile(np.eye(4), (16, 1, 1))
     far[:, 0, 3] = 3.0
     assert_releases_the_gil(lambda: robot.ik(far, tip, restarts=200), shortest=0.05)
+
+
+@pytest.mark.parametrize("poses", [1, 64])
+def test_ctrl_c_stops_a_long_solve(puma, poses):
+    far = np.tile(np.eye(4), (poses, 1, 1))
+    far[:, 0, 3] = 5.0
+    # Minutes of restarts for one pose out of reach, a few ms each.
+    delay = interrupted_after(0.5, lambda: puma.ik(far[0] if poses == 1 else far, restarts=10**7))
+    assert delay < 1.0
 
 
 def test_a_path_is_solved_pose_after_pose_without_branch_flips(pin):

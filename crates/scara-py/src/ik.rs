@@ -17,9 +17,9 @@ use scara_run::on_fitted;
 use crate::batch::{run_chunks, warn_thread_cap, Scratch};
 use crate::builder::{homogeneous_matrix, rigid_fault, rigid_transform};
 use crate::compute::check_finite_argument;
-use crate::errors::{core_error, dimension_error, internal_error};
+use crate::errors::{core_error, dimension_error, error, internal_error, Kind};
 use crate::frames::parse_frame;
-use crate::limits::{self, SignalClock};
+use crate::limits::{self, Watch};
 use crate::robot::PyRobot;
 use crate::states::state_arg;
 
@@ -177,7 +177,8 @@ struct Solve<'a> {
 
 impl Solve<'_> {
     /// Solves poses `first..` into `out` (dof + [`REPORT`] values a pose).
-    /// `previous` holds the q of the pose before, on a path.
+    /// `previous` holds the q of the pose before, on a path. `Err(None)`:
+    /// stopped by a signal, whose exception `watch` keeps.
     fn chunk<const N: usize>(
         &self,
         robot: &Robot<N>,
@@ -185,7 +186,8 @@ impl Solve<'_> {
         first: usize,
         out: &mut [f64],
         previous: &Mutex<Option<Vec<f64>>>,
-    ) -> Result<(), CoreError> {
+        watch: &Watch,
+    ) -> Result<(), Option<CoreError>> {
         let dof = robot.dof();
         let mut seed = [0.0; N];
         for (k, solved) in out.chunks_exact_mut(dof + REPORT).enumerate() {
@@ -202,7 +204,8 @@ impl Solve<'_> {
             let target = pose_at(self.poses, s)
                 .map_err(|_| CoreError::NonFinite { joint: None, quantity: scara_core::Quantity::Target })?;
             let deadline = self.timeout.and_then(|t| Instant::now().checked_add(t));
-            let stop = || deadline.is_some_and(|d| Instant::now() >= d);
+            // A long solve (a pose out of reach, many restarts) still sees Ctrl-C.
+            let stop = || watch.interrupted() || deadline.is_some_and(|d| Instant::now() >= d);
             let (q, report) = solved.split_at_mut(dof);
             let r = inverse_kinematics_into(
                 robot,
@@ -367,21 +370,26 @@ impl PyRobot {
             warn_thread_cap(py)?;
         }
         let previous = Mutex::new(None);
+        let watch = Watch::new();
         let outcome = py.detach(|| {
             catch_unwind(AssertUnwindSafe(|| {
-                let mut clock = SignalClock::new();
-                let between = || clock.check().map_err(Err);
+                let between = || if watch.interrupted() { Err(None) } else { Ok(()) };
                 on_fitted!(model.fitted(), |robot| {
                     run_chunks(n, &mut out, stride, parallel_from, between, |scratch, first, out| {
-                        solve.chunk(robot, scratch, first, out, &previous).map_err(Ok)
+                        solve.chunk(robot, scratch, first, out, &previous, &watch)
                     })
                 })
             }))
         });
+        if let Some(interrupted) = watch.into_error() {
+            return Err(interrupted);
+        }
         match outcome {
             Ok(Ok(())) => ik_result(py, &out, dof, batch),
-            Ok(Err(Ok(err))) => Err(core_error(py, &err, &model.joint_names)),
-            Ok(Err(Err(interrupted))) => Err(interrupted),
+            Ok(Err(Some(err))) => Err(core_error(py, &err, &model.joint_names)),
+            Ok(Err(None)) => {
+                Err(error(py, Kind::Internal, "internal error in scara: a solve stopped".to_string(), &[]))
+            }
             Err(payload) => Err(internal_error(py, payload)),
         }
     }

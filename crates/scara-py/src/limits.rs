@@ -2,7 +2,9 @@
 //! before they are allocated (an allocation that fails would abort the
 //! interpreter), and how often a long call looks for Ctrl-C.
 
-use std::sync::OnceLock;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Mutex, OnceLock, PoisonError};
+use std::thread::ThreadId;
 use std::time::{Duration, Instant};
 
 use pyo3::prelude::*;
@@ -68,6 +70,51 @@ impl SignalClock {
         }
         self.last = Instant::now();
         check_signals()
+    }
+}
+
+/// A watch for signals over a computation without the GIL, asked as often
+/// as the computation likes (on any of its threads): it looks, on the thread
+/// that made it (where Python runs signal handlers), at most every
+/// [`SIGNAL_INTERVAL`], and keeps the exception of a handler that raised.
+pub struct Watch {
+    clock: Mutex<SignalClock>,
+    owner: ThreadId,
+    raised: AtomicBool,
+    interrupted: Mutex<Option<PyErr>>,
+}
+
+impl Watch {
+    pub fn new() -> Self {
+        Watch {
+            clock: Mutex::new(SignalClock::new()),
+            owner: std::thread::current().id(),
+            raised: AtomicBool::new(false),
+            interrupted: Mutex::new(None),
+        }
+    }
+
+    /// Whether a signal's handler has raised (Ctrl-C): the computation should stop.
+    pub fn interrupted(&self) -> bool {
+        if self.raised.load(Ordering::Relaxed) {
+            return true;
+        }
+        if std::thread::current().id() != self.owner {
+            return false;
+        }
+        match self.clock.lock().unwrap_or_else(PoisonError::into_inner).check() {
+            Ok(()) => false,
+            Err(err) => {
+                *self.interrupted.lock().unwrap_or_else(PoisonError::into_inner) = Some(err);
+                self.raised.store(true, Ordering::Relaxed);
+                true
+            }
+        }
+    }
+
+    /// The exception of the handler that raised, if one did.
+    pub fn into_error(self) -> Option<PyErr> {
+        self.interrupted.into_inner().unwrap_or_else(PoisonError::into_inner)
     }
 }
 

@@ -4,7 +4,6 @@
 //! returned as NumPy arrays.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::{Mutex, PoisonError};
 
 use pyo3::prelude::*;
 use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid, TorqueInput};
@@ -14,7 +13,7 @@ use scara_run::{on_fitted, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, joint_count_error, motion_error};
-use crate::limits::{self, SignalClock};
+use crate::limits;
 use crate::model::{forward_method, friction_switch};
 use crate::motion::motion_arg;
 use crate::results::{PrescribedResult, Series, SimulationResult, Trajectory};
@@ -268,24 +267,17 @@ fn grid(py: Python<'_>, duration: f64, dt: f64, dof: usize) -> PyResult<TimeGrid
 /// thousands of steps between two samples). The samples themselves need no
 /// check: the core hands a sink finite samples only, and stops a run that
 /// overflows with an error giving its time (`Diverged`, `NonFiniteSample`).
-struct Watch {
-    clock: Mutex<SignalClock>,
-    /// The exception a signal's handler raised, which stopped the run.
-    interrupted: Mutex<Option<PyErr>>,
-}
+struct Watch(limits::Watch);
 
 impl Watch {
     /// Looks for signals if it is time to; one whose handler raises stops
-    /// the run (the exception kept here) with an error the integrators pass
+    /// the run (the exception kept) with an error the integrators pass
     /// on unchanged: a step that fails with it is not retried.
     fn look(&self) -> CoreResult<()> {
-        match self.clock.lock().unwrap_or_else(PoisonError::into_inner).check() {
-            Ok(()) => Ok(()),
-            Err(err) => {
-                *self.interrupted.lock().unwrap_or_else(PoisonError::into_inner) = Some(err);
-                Err(CoreError::TooManySteps { t: f64::NAN, steps: 0 })
-            }
+        if self.0.interrupted() {
+            return Err(CoreError::TooManySteps { t: f64::NAN, steps: 0 });
         }
+        Ok(())
     }
 }
 
@@ -309,10 +301,10 @@ fn detached<T: Send>(
     model: &LoadedRobot,
     run: impl FnOnce(&Watch) -> CoreResult<T> + Send,
 ) -> PyResult<T> {
-    let watch = Watch { clock: Mutex::new(SignalClock::new()), interrupted: Mutex::new(None) };
+    let watch = Watch(limits::Watch::new());
     let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| run(&watch))));
     let names = &model.joint_names;
-    match (outcome, watch.interrupted.into_inner().unwrap_or_else(PoisonError::into_inner)) {
+    match (outcome, watch.0.into_error()) {
         (Ok(Ok(value)), _) => Ok(value),
         (Ok(Err(_)), Some(err)) => Err(err),
         // The core saw the state or a sample overflow: a numerical error, not the input's.
