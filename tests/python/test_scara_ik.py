@@ -335,6 +335,20 @@ def test_a_huge_batch_is_refused_before_it_is_allocated(puma):
         puma.ik(huge)
 
 
+def test_a_result_pickles_and_copies(puma):
+    import copy
+    import pickle
+
+    target = puma.tool_pose([0.3, -0.5, 0.8, 0.2, 0.6, -0.4])
+    for result in (puma.ik(target), puma.ik(np.stack([target, target]))):
+        for again in (pickle.loads(pickle.dumps(result)), copy.deepcopy(result)):
+            assert repr(again) == repr(result)
+            assert np.array_equal(again.q, result.q) and np.array_equal(again.success, result.success)
+            assert np.array_equal(again.iterations, result.iterations)
+    with pytest.raises(ValueError, match="not a pickled scara.IkResult"):
+        scara.IkResult._from_pickle("q", True, 0.0, 0.0, 1, 0, "")
+
+
 def test_an_empty_batch_is_an_empty_result(puma):
     result = puma.ik(np.zeros((0, 4, 4)))
     assert result.q.shape == (0, 6) and result.success.shape == (0,)

@@ -20,6 +20,7 @@ use crate::compute::check_finite_argument;
 use crate::errors::{core_error, dimension_error, error, internal_error, Kind};
 use crate::frames::parse_frame;
 use crate::limits::{self, Watch};
+use crate::pickle::not_pickled;
 use crate::robot::PyRobot;
 use crate::states::state_arg;
 
@@ -64,10 +65,47 @@ pub struct IkResult {
     described: String,
 }
 
+/// The pickled form of an `IkResult`: its arrays (or scalars) and its description.
+type IkState = (Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, String);
+
 #[pymethods]
 impl IkResult {
     fn __repr__(&self) -> String {
         format!("<scara.IkResult: {}>", self.described)
+    }
+
+    /// Pickling (and copying): every value and the description.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, IkState)> {
+        let (py, this) = (slf.py(), slf.get());
+        let state = (
+            this.q.clone_ref(py),
+            this.success.clone_ref(py),
+            this.position_error.clone_ref(py),
+            this.rotation_error.clone_ref(py),
+            this.iterations.clone_ref(py),
+            this.restarts.clone_ref(py),
+            this.described.clone(),
+        );
+        Ok((slf.get_type().getattr("_from_pickle")?, state))
+    }
+
+    /// The result of a pickled form (see ``__reduce__``): q a float64 array.
+    #[staticmethod]
+    #[allow(clippy::too_many_arguments)]
+    fn _from_pickle(
+        py: Python<'_>,
+        q: Py<PyAny>,
+        success: Py<PyAny>,
+        position_error: Py<PyAny>,
+        rotation_error: Py<PyAny>,
+        iterations: Py<PyAny>,
+        restarts: Py<PyAny>,
+        described: String,
+    ) -> PyResult<Self> {
+        if q.bind(py).cast::<numpy::PyArrayDyn<f64>>().is_err() {
+            return Err(not_pickled("scara.IkResult", "q is not a float64 array"));
+        }
+        Ok(IkResult { q, success, position_error, rotation_error, iterations, restarts, described })
     }
 }
 
