@@ -220,8 +220,10 @@ def test_a_batch_releases_the_gil(pin):
 def test_ctrl_c_stops_a_long_solve(puma, poses):
     far = np.tile(np.eye(4), (poses, 1, 1))
     far[:, 0, 3] = 5.0
-    # Minutes of restarts for one pose out of reach, a few ms each.
-    delay = interrupted_after(0.5, lambda: puma.ik(far[0] if poses == 1 else far, restarts=10**7))
+    # Some 10 s of restarts for poses out of reach, tens of µs each: the
+    # signal comes within the first solve.
+    restarts = 300_000 // poses * 16 if poses > 1 else 300_000
+    delay = interrupted_after(0.5, lambda: puma.ik(far[0] if poses == 1 else far, restarts=restarts))
     assert delay < 1.0
 
 
