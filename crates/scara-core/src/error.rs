@@ -346,6 +346,11 @@ pub enum Error {
         /// What differs from the seed's SCARA.
         mismatch: ScaraMismatch,
     },
+    /// Analytic inverse kinematics was asked of a robot no closed form fits.
+    NoAnalyticIk {
+        /// What the robot has that the closed forms do not allow.
+        mismatch: AnalyticMismatch,
+    },
 }
 
 /// What is wrong with a payload's mass properties.
@@ -399,6 +404,43 @@ pub enum ScaraMismatch {
     },
 }
 
+/// Why no closed form of inverse kinematics fits a robot (0-based joints;
+/// angles between axes in rad, distances between them in m, at q = 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum AnalyticMismatch {
+    /// Its joints do not form one chain with the tool on the last.
+    NotAChain,
+    /// Its joints are neither revolute, revolute, prismatic (and revolute),
+    /// a SCARA's, nor six revolute ones.
+    JointTypes,
+    /// A SCARA's joint is not parallel to joint 0.
+    NotParallel {
+        /// The joint.
+        joint: usize,
+        /// The angle between its axis and joint 0's, rad.
+        angle: f64,
+    },
+    /// A SCARA's joints 0 and 1 turn about one line: it has no arm between them.
+    CoincidentAxes,
+    /// A 6R arm's joint 0 is parallel to joint 1 (or, with joints 1–3
+    /// parallel, joint 4 is too): it cannot turn out of their plane.
+    FirstAxisParallel,
+    /// A 6R arm that has neither a spherical wrist with joints 1 and 2
+    /// parallel, nor joints 1, 2, 3 parallel with joints 4 and 5 meeting.
+    SixAxis {
+        /// How far joints 3, 4 and 5 are from meeting in one point, m
+        /// (infinite where joints 3 and 4 are parallel).
+        wrist: f64,
+        /// The angle between joints 1 and 2, rad.
+        shoulder: f64,
+        /// The largest angle between joint 1 and joints 2 and 3, rad.
+        parallel: f64,
+        /// The distance between joints 4 and 5, m (infinite where they are parallel).
+        forearm: f64,
+    },
+}
+
 /// How an error is reported: the kind of fault, whatever its variant.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -418,7 +460,8 @@ pub enum Category {
     Numerical,
     /// An adaptive integration could not meet its tolerances or its step budget.
     Integration,
-    /// A method that does not apply to this robot (the SCARA closed form).
+    /// A method that does not apply to this robot (the SCARA closed form,
+    /// analytic inverse kinematics).
     NotApplicable,
     /// A frame the robot does not have.
     Frame,
@@ -450,7 +493,7 @@ impl Error {
         use Quantity as Q;
         match *self {
             Error::DimensionMismatch { .. } | Error::ModelJoints { .. } => Category::Dimension,
-            Error::NotScara { .. } => Category::NotApplicable,
+            Error::NotScara { .. } | Error::NoAnalyticIk { .. } => Category::NotApplicable,
             Error::NoSuchFrame { .. } => Category::Frame,
             Error::NoJoints | Error::TooManyJoints { .. } => Category::Size,
             Error::TimesNotIncreasing { .. } | Error::NotPositive { .. } | Error::TooManySamples { .. } => {
@@ -685,7 +728,54 @@ impl<S: fmt::Display> fmt::Display for Named<'_, S> {
                     ),
                 }
             }
+            Error::NoAnalyticIk { mismatch } => analytic_mismatch(f, mismatch, joint),
         }
+    }
+}
+
+/// The sentence of an [`AnalyticMismatch`], each joint named by `joint`.
+fn analytic_mismatch<J: fmt::Display>(
+    f: &mut fmt::Formatter<'_>,
+    mismatch: AnalyticMismatch,
+    joint: impl Fn(usize) -> J,
+) -> fmt::Result {
+    f.write_str("no analytic inverse kinematics fits the robot: ")?;
+    match mismatch {
+        AnalyticMismatch::NotAChain => f.write_str("its joints must form one chain with the tool on the last"),
+        AnalyticMismatch::JointTypes => {
+            f.write_str("it needs joints revolute, revolute, prismatic (and revolute), a SCARA, or six revolute joints")
+        }
+        AnalyticMismatch::NotParallel { joint: i, angle } => write!(
+            f,
+            "a SCARA needs every axis parallel to that of {}, but {} is {} rad from parallel",
+            joint(0),
+            joint(i),
+            Number(angle)
+        ),
+        AnalyticMismatch::CoincidentAxes => {
+            write!(f, "a SCARA needs an arm between {} and {}, but their axes are one line", joint(0), joint(1))
+        }
+        AnalyticMismatch::FirstAxisParallel => write!(
+            f,
+            "{} is parallel to {}: the arm cannot turn out of the plane of its parallel joints",
+            joint(0),
+            joint(1)
+        ),
+        AnalyticMismatch::SixAxis { wrist, shoulder, parallel, forearm } => write!(
+            f,
+            "a 6R arm needs {j3}, {j4} and {j5} to meet in one point with {j1} and {j2} parallel, or {j1}, {j2} and \
+             {j3} parallel with {j4} and {j5} meeting; {j3}–{j5} are {} m from one point, {j1} and {j2} {} rad from \
+             parallel, {j1}–{j3} {} rad from parallel, {j4} and {j5} {} m apart",
+            Number(wrist),
+            Number(shoulder),
+            Number(parallel),
+            Number(forearm),
+            j1 = joint(1),
+            j2 = joint(2),
+            j3 = joint(3),
+            j4 = joint(4),
+            j5 = joint(5),
+        ),
     }
 }
 
@@ -768,6 +858,7 @@ impl Error {
                     | ScaraMismatch::ArmNotRod { joint }
                     | ScaraMismatch::QuillOffAxis { joint },
             } => Some(joint),
+            Error::NoAnalyticIk { mismatch: AnalyticMismatch::NotParallel { joint, .. } } => Some(joint),
             _ => None,
         }
     }

@@ -120,7 +120,7 @@ fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
 }
 
 /// The masked pose error e of `pose` against `target`: ᵗp − p, then the rotation vector of ᵗR Rᵀ.
-fn pose_error(target: &Matrix4<f64>, pose: &Matrix4<f64>, mask: &[bool; 6]) -> Vector6<f64> {
+pub(crate) fn pose_error(target: &Matrix4<f64>, pose: &Matrix4<f64>, mask: &[bool; 6]) -> Vector6<f64> {
     let position = target.fixed_view::<3, 1>(0, 3) - pose.fixed_view::<3, 1>(0, 3);
     let rotation = rotation_vector(&(target.fixed_view::<3, 3>(0, 0) * pose.fixed_view::<3, 3>(0, 0).transpose()));
     let mut e = Vector6::new(position.x, position.y, position.z, rotation.x, rotation.y, rotation.z);
@@ -133,7 +133,7 @@ fn pose_error(target: &Matrix4<f64>, pose: &Matrix4<f64>, mask: &[bool; 6]) -> V
 }
 
 /// The position and rotation error norms of e.
-fn error_norms(e: &Vector6<f64>) -> (f64, f64) {
+pub(crate) fn error_norms(e: &Vector6<f64>) -> (f64, f64) {
     (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm())
 }
 
@@ -151,7 +151,7 @@ impl Random {
 }
 
 /// Joint i's position limits, if it has them.
-fn limits<const N: usize>(robot: &Robot<N>, i: usize) -> Option<[f64; 2]> {
+pub(crate) fn limits<const N: usize>(robot: &Robot<N>, i: usize) -> Option<[f64; 2]> {
     robot.joints()[i].limits.position
 }
 

@@ -13,7 +13,9 @@
 //! - Forward dynamics: [`aba_into`] (articulated bodies, O(n)) and
 //!   [`forward_dynamics_into`] (CRBA and Cholesky).
 //! - Kinematics: [`forward_kinematics_into`], [`jacobian_into`],
-//!   [`jacobian_dot_into`]; inverse kinematics, [`inverse_kinematics_into`].
+//!   [`jacobian_dot_into`]; inverse kinematics, [`inverse_kinematics_into`]
+//!   (numerical, any robot) and [`analytic_ik_into`] (every solution in
+//!   closed form: SCARA, spherical-wrist and UR-type 6R arms).
 //! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`].
 //! - Identification: [`regressor_into`], τ = Y(q, q̇, q̈) π.
 //! - Motion over time: [`motion`] and [`simulate`] (prescribed motions,
@@ -60,6 +62,7 @@ extern crate alloc;
 extern crate std;
 
 mod aba;
+mod analytic_ik;
 mod closed_form;
 mod crba;
 mod derivatives;
@@ -83,10 +86,14 @@ mod trig;
 mod workspace;
 
 pub use aba::aba_into;
+pub use analytic_ik::{analytic_ik_into, MAX_ANALYTIC_SOLUTIONS};
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
 pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
-pub use error::{check_finite_output, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch, Seconds};
+pub use error::{
+    check_finite_output, AnalyticMismatch, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch,
+    Seconds,
+};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
 pub use ik::{inverse_kinematics_into, IkOptions, IkReport};
