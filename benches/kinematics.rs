@@ -3,6 +3,8 @@
 //! middle of the limits, to 1e-6 m and rad (TRAC-IK's are to 1e-5). Its
 //! figures on 6- and 7-axis arms are 0.26–0.43 ms a solve; the goal is to be
 //! faster. Each iteration below is one solve, cycling through 256 targets.
+//! Beside them, analytic inverse kinematics: all solutions of one pose per
+//! iteration (IK-Geo's goal for the UR10 and the Puma 560 is 5 µs).
 //! Run with `cargo bench -p scara-benches --bench kinematics`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -10,8 +12,8 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use scara_core::nalgebra::{try_convert, Isometry3, Matrix3, Vector3};
 use scara_core::{
-    frame_pose_into, inverse_kinematics_into, robots, Frame, IkOptions, Joint, JointType, Limits, Link, Robot,
-    Workspace,
+    analytic_ik_into, frame_pose_into, inverse_kinematics_into, robots, Frame, IkOptions, Joint, JointType, Limits,
+    Link, Robot, Workspace, MAX_ANALYTIC_SOLUTIONS,
 };
 
 /// `robot` with joint i's position limits `limits[i]`.
@@ -54,17 +56,23 @@ fn ur5() -> Robot<6> {
     limited(&Robot::chain(&joints).unwrap(), &limits)
 }
 
-fn ik_on(c: &mut Criterion, name: &str, robot: &Robot<6>) {
+/// 256 tool poses at random q within the limits, and the middle of the limits.
+fn targets(robot: &Robot<6>) -> (Vec<Isometry3<f64>>, Vec<f64>) {
     let mut rng = StdRng::seed_from_u64(21);
     let mut ws = Workspace::new();
     let limits: Vec<[f64; 2]> = robot.joints().iter().map(|j| j.limits.position.unwrap()).collect();
-    let targets: Vec<Isometry3<f64>> = (0..256)
+    let targets = (0..256)
         .map(|_| {
             let q: Vec<f64> = limits.iter().map(|&[lo, hi]| rng.random_range(lo..hi)).collect();
             try_convert(frame_pose_into(robot, &mut ws, &q, Frame::Tool).unwrap()).unwrap()
         })
         .collect();
-    let seed: Vec<f64> = limits.iter().map(|[lo, hi]| 0.5 * (lo + hi)).collect();
+    (targets, limits.iter().map(|[lo, hi]| 0.5 * (lo + hi)).collect())
+}
+
+fn ik_on(c: &mut Criterion, name: &str, robot: &Robot<6>) {
+    let mut ws = Workspace::new();
+    let (targets, seed) = targets(robot);
     let options = IkOptions::default();
     let mut q = [0.0; 6];
     let mut k = 0;
@@ -77,9 +85,24 @@ fn ik_on(c: &mut Criterion, name: &str, robot: &Robot<6>) {
     });
 }
 
+fn analytic_ik_on(c: &mut Criterion, name: &str, robot: &Robot<6>) {
+    let mut ws = Workspace::new();
+    let (targets, reference) = targets(robot);
+    let mut solutions = [[0.0; 6]; MAX_ANALYTIC_SOLUTIONS];
+    let mut k = 0;
+    c.bench_function(&format!("analytic_ik/{name}"), |b| {
+        b.iter(|| {
+            k = (k + 1) % targets.len();
+            analytic_ik_into(robot, &mut ws, &targets[k], &reference, &mut solutions).unwrap()
+        })
+    });
+}
+
 fn ik(c: &mut Criterion) {
     ik_on(c, "puma560", &puma560());
     ik_on(c, "ur5", &ur5());
+    analytic_ik_on(c, "puma560", &puma560());
+    analytic_ik_on(c, "ur5", &ur5());
 }
 
 criterion_group!(benches, ik);
