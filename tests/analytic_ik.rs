@@ -327,7 +327,7 @@ fn puma560_has_eight_solutions() {
 }
 
 #[test]
-fn ur5_has_eight_solutions() {
+fn ur5_has_up_to_eight_solutions_and_no_other() {
     round_trips(&ur5(), &mut rng(4), 100, Count::Branches);
 }
 
@@ -537,4 +537,39 @@ fn bad_arguments_are_errors() {
     let mut nan = target;
     nan.translation.x = f64::INFINITY;
     assert!(matches!(analytic_ik_into(&robot, &mut ws, &nan, &[0.0; 6], &mut out), Err(Error::NonFinite { .. })));
+}
+
+#[test]
+fn singular_poses_give_only_solutions_that_reach() {
+    // The seed's arm stretched out: the two elbows are one.
+    let robot: Robot<CAP> = robots::seed_scara();
+    let q = [0.3, 0.0, 0.2];
+    let target = tool_pose(&robot, &q);
+    let solutions = solve(&robot, &target, &q).unwrap();
+    check(&robot, &target, &q, &solutions, Some(&q));
+    assert_eq!(solutions.len(), 1, "{solutions:?}");
+    // The Puma's wrist straight (joint 4 at 0): joints 3 and 5 share one
+    // axis and only their sum is fixed; every solution given reaches the pose.
+    let robot = puma();
+    for q in [[0.3, -0.5, 0.8, 0.2, 0.0, -0.4], [0.0; 6], [0.3, -0.5, 0.8, 0.2, 1e-9, -0.4]] {
+        let target = tool_pose(&robot, &q);
+        let solutions = solve(&robot, &target, &q).unwrap();
+        check(&robot, &target, &q, &solutions, None);
+        assert!(!solutions.is_empty(), "none at {q:?}");
+    }
+    // A UR5 with its wrist's joint 4 at 0 (joints 3 and 5 parallel).
+    let robot = ur5();
+    let q = [0.3, -0.5, 0.8, 0.2, 0.0, -0.4];
+    let target = tool_pose(&robot, &q);
+    check(&robot, &target, &q, &solve(&robot, &target, &q).unwrap(), None);
+}
+
+#[test]
+fn a_quill_outside_its_limits_leaves_no_solution() {
+    let seed: Robot<CAP> = robots::seed_scara();
+    let robot = with_limits(&seed, &[[-PI, PI], [-PI, PI], [0.0, 0.3]]);
+    let inside = tool_pose(&robot, &[0.3, 0.4, 0.2]);
+    assert_eq!(solve(&robot, &inside, &[0.0; 3]).unwrap().len(), 2);
+    let outside = tool_pose(&robot, &[0.3, 0.4, 0.35]);
+    assert!(solve(&robot, &outside, &[0.0; 3]).unwrap().is_empty());
 }

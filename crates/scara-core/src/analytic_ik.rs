@@ -42,14 +42,15 @@
 //! than returned; where a joint is free (a wrist at θ = 0), the solutions
 //! are those the subproblems give, and fewer than the largest count.
 
-use core::f64::consts::TAU;
+use core::f64::consts::{PI, TAU};
 
-use nalgebra::{Isometry3, Matrix3, Matrix4, Rotation3, Unit, Vector3};
+use nalgebra::{Isometry3, Matrix3, Matrix4, Vector3};
 
 use crate::error::{AnalyticMismatch, Error, Quantity, Result};
 use crate::ik::{error_norms, limits, pose_error};
-use crate::kinematics::{frame_pose_into, joint_transform, update_poses, Frame};
+use crate::kinematics::{frame_pose_into, joint_transform, Frame};
 use crate::model::{JointType, Robot};
+use crate::trig::sin_cos;
 use crate::workspace::Workspace;
 
 /// The most solutions a pose has in any family the solver handles (a 6R
@@ -59,6 +60,9 @@ pub const MAX_ANALYTIC_SOLUTIONS: usize = 8;
 /// How close, in m and in rad, axes must be to parallel or to meeting for
 /// a family to be recognised, and a solution to the target.
 const GEOMETRY: f64 = 1e-9;
+
+/// How near ±1 a cosine is taken for a double root.
+const DOUBLE_ROOT: f64 = 1e-12;
 
 /// Solutions whose joints all differ by less than this (rad or m) are one.
 const SAME: f64 = 1e-9;
@@ -90,9 +94,10 @@ struct Geometry<const N: usize> {
     centre: Vector3<f64>,
 }
 
-/// R(k, θ), k a unit vector.
+/// R(k, θ) = cos θ 1 + sin θ [k]ₓ + (1 − cos θ) k kᵀ (Rodrigues), k a unit vector.
 fn rotation(k: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
-    Rotation3::from_axis_angle(&Unit::new_unchecked(*k), theta).into_inner()
+    let (s, c) = sin_cos(theta);
+    Matrix3::from_diagonal_element(c) + k.cross_matrix() * s + k * k.transpose() * (1.0 - c)
 }
 
 /// A unit vector perpendicular to the unit vector k.
@@ -139,12 +144,22 @@ fn subproblem1(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
     libm::atan2(k.dot(&p.cross(&q)), p.dot(&q))
 }
 
-/// acos(c) ± and its sign, for |c| ≤ 1 up to rounding; `None` past it.
+/// ±acos(c), for |c| ≤ 1 up to rounding; `None` past it. Within 1e-12 of
+/// ±1 the two are one double root: acos would split it into two angles
+/// 1e-6 apart from the rounding of c alone, both reaching the target.
 fn two_angles(c: f64) -> Option<[f64; 2]> {
     if !(c.abs() <= 1.0 + GEOMETRY) {
         return None;
     }
-    let a = libm::acos(c.clamp(-1.0, 1.0));
+    let a = if 1.0 - c.abs() <= DOUBLE_ROOT {
+        if c > 0.0 {
+            0.0
+        } else {
+            PI
+        }
+    } else {
+        libm::acos(c)
+    };
     Some([a, -a])
 }
 
@@ -202,8 +217,8 @@ fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>) -> Result<G
         return Err(Error::NoAnalyticIk { mismatch: AnalyticMismatch::NotAChain });
     }
     let zero = [0.0; N];
+    // It leaves the joint frames at q = 0 in the workspace.
     let tool = frame_pose_into(robot, ws, &zero[..n], Frame::Tool)?;
-    update_poses(robot, ws, &zero[..n]);
     let base = robot.base().to_homogeneous();
     let (mut axis, mut point) = ([Vector3::zeros(); N], [Vector3::zeros(); N]);
     for i in 0..n {
