@@ -148,7 +148,8 @@ fn subproblem1(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
 /// ±1 the two are one double root: acos would split it into two angles
 /// 1e-6 apart from the rounding of c alone, both reaching the target.
 fn two_angles(c: f64) -> Option<[f64; 2]> {
-    if !(c.abs() <= 1.0 + GEOMETRY) {
+    // NaN, from a degenerate subproblem, is past it too.
+    if c.is_nan() || c.abs() > 1.0 + GEOMETRY {
         return None;
     }
     let a = if 1.0 - c.abs() <= DOUBLE_ROOT {
