@@ -16,7 +16,7 @@ use rand::Rng;
 use scara_core::nalgebra::{try_convert, Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use scara_core::{
     analytic_ik_into, forward_kinematics, inverse_kinematics_into, robots, AnalyticMismatch, Category, Error, Frame,
-    IkOptions, Joint, JointType, Limits, Link, Robot, Workspace, MAX_ANALYTIC_SOLUTIONS,
+    IkOptions, Joint, JointType, Link, Robot, Workspace, MAX_ANALYTIC_SOLUTIONS,
 };
 
 const R: JointType = JointType::Revolute;
@@ -179,14 +179,9 @@ fn round_trips<const N: usize>(robot: &Robot<N>, rng: &mut StdRng, trials: usize
     }
 }
 
+/// `robot` with joint i's position limits `limits[i]`.
 fn with_limits<const N: usize>(robot: &Robot<N>, limits: &[[f64; 2]]) -> Robot<N> {
-    let joints: Vec<_> = robot
-        .joints()
-        .iter()
-        .zip(limits)
-        .map(|(j, &position)| j.with_limits(Limits { position: Some(position), ..j.limits }))
-        .collect();
-    Robot::chain(&joints).unwrap().with_base(robot.base()).unwrap().with_tool(robot.tool()).unwrap()
+    limited(robot, |i, _| Some(limits[i]))
 }
 
 fn puma() -> Robot<CAP> {

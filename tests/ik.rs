@@ -9,20 +9,9 @@ use common::*;
 use rand::Rng;
 use scara_core::nalgebra::{try_convert, Isometry3, Matrix4, Translation3};
 use scara_core::{
-    forward_kinematics, inverse_kinematics_into, robots, Error, Frame, IkOptions, IkReport, JointType, Limits,
-    Quantity, Robot, Workspace,
+    forward_kinematics, inverse_kinematics_into, robots, Error, Frame, IkOptions, IkReport, JointType, Quantity, Robot,
+    Workspace,
 };
-
-/// `robot` rebuilt with joint i's position limits `limits(i, kind)`.
-fn limited<const N: usize>(robot: &Robot<N>, limits: impl Fn(usize, JointType) -> Option<[f64; 2]>) -> Robot<N> {
-    let joints: Vec<_> = robot
-        .joints()
-        .iter()
-        .enumerate()
-        .map(|(i, j)| j.with_limits(Limits { position: limits(i, j.kind), ..j.limits }))
-        .collect();
-    Robot::tree(&joints).unwrap().with_base(robot.base()).unwrap().with_tool(robot.tool()).unwrap()
-}
 
 /// The Puma 560's limits as the Robotics Toolbox gives them (deg).
 fn puma() -> Robot<8> {

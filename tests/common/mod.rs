@@ -4,7 +4,7 @@
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use scara_core::nalgebra::{Matrix3, Rotation3, Vector3};
-use scara_core::{Joint, JointType, Link, Robot};
+use scara_core::{Joint, JointType, Limits, Link, Robot};
 
 /// Capacity used for the test robots.
 pub const CAP: usize = 8;
@@ -135,4 +135,15 @@ pub fn random_robot(rng: &mut StdRng, k: usize) -> Robot<CAP> {
     };
     let base = pose(rng, 1.0);
     robot.with_base(base).unwrap().with_gravity(vector(rng, 10.0)).unwrap()
+}
+
+/// `robot` rebuilt with joint i's position limits `limits(i, kind)`.
+pub fn limited<const N: usize>(robot: &Robot<N>, limits: impl Fn(usize, JointType) -> Option<[f64; 2]>) -> Robot<N> {
+    let joints: Vec<_> = robot
+        .joints()
+        .iter()
+        .enumerate()
+        .map(|(i, j)| j.with_limits(Limits { position: limits(i, j.kind), ..j.limits }))
+        .collect();
+    Robot::tree(&joints).unwrap().with_base(robot.base()).unwrap().with_tool(robot.tool()).unwrap()
 }
