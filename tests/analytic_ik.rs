@@ -276,6 +276,13 @@ fn random_spherical(rng: &mut StdRng) -> Robot<CAP> {
     urdf_chain(rng, &[R; 6], &placements)
 }
 
+/// A random 6R arm with joints 0 and 1 meeting and a spherical wrist.
+fn random_spherical_shoulder(rng: &mut StdRng) -> Robot<CAP> {
+    let placements =
+        [pose(rng, 0.5), meeting(rng, 0.3), pose(rng, 0.6), pose(rng, 0.5), meeting(rng, 0.4), meeting(rng, 0.0)];
+    urdf_chain(rng, &[R; 6], &placements)
+}
+
 /// A random 6R arm with joints 1, 2, 3 parallel and joints 4 and 5 meeting.
 fn random_three_parallel(rng: &mut StdRng) -> Robot<CAP> {
     let placements =
@@ -335,6 +342,8 @@ fn random_robots_of_each_family() {
         let robot = random_scara(&mut rng, &[R, R, P, R]);
         round_trips(&robot, &mut rng, 5, Count::Exactly(2));
         let robot = random_spherical(&mut rng);
+        round_trips(&robot, &mut rng, 5, Count::Branches);
+        let robot = random_spherical_shoulder(&mut rng);
         round_trips(&robot, &mut rng, 5, Count::Branches);
         let robot = random_three_parallel(&mut rng);
         round_trips(&robot, &mut rng, 5, Count::Branches);

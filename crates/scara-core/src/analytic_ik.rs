@@ -32,8 +32,9 @@
 //!   looked at). An RRPR arm reaches the full pose where the target's z
 //!   axis is the tool's at q = 0 turned about the joints' axes.
 //! - Six revolute joints with a spherical wrist (joints 3, 4, 5 meeting in
-//!   one point, 0-based) and joints 1 and 2 parallel (Pieper's case; the
-//!   Puma 560 and most industrial arms): 8.
+//!   one point, 0-based) and joints 1 and 2 parallel (the Puma 560 and most
+//!   industrial arms) or joints 0 and 1 meeting: 8. These are the cases of
+//!   Pieper's that need no polynomial of degree four.
 //! - Six revolute joints with joints 1, 2, 3 parallel and joints 4 and 5
 //!   meeting (the Universal Robots UR3/5/10 and their kin): 8.
 //!
@@ -72,8 +73,10 @@ const SAME: f64 = 1e-9;
 enum Family {
     /// RRP or RRPR, all axes parallel.
     Scara,
-    /// Spherical wrist, joints 1 and 2 parallel; `wrist` the point.
+    /// Spherical wrist, joints 1 and 2 parallel.
     Spherical,
+    /// Spherical wrist, joints 0 and 1 meeting at `shoulder`.
+    SphericalShoulder,
     /// Joints 1, 2, 3 parallel, joints 4 and 5 meeting.
     ThreeParallel,
 }
@@ -92,6 +95,8 @@ struct Geometry<const N: usize> {
     /// The point the family reduces the position to: the wrist centre, the
     /// meeting of joints 4 and 5, or a point on the SCARA's last revolute axis.
     centre: Vector3<f64>,
+    /// Where joints 0 and 1 meet, for [`Family::SphericalShoulder`].
+    shoulder: Vector3<f64>,
 }
 
 /// R(k, θ) = cos θ 1 + sin θ [k]ₓ + (1 − cos θ) k kᵀ (Rodrigues), k a unit vector.
@@ -227,7 +232,15 @@ fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>) -> Result<G
         axis[i] = frame.fixed_view::<3, 1>(0, 2).into();
         point[i] = frame.fixed_view::<3, 1>(0, 3).into();
     }
-    let mut geometry = Geometry { family: Family::Scara, dof: n, axis, point, tool, centre: Vector3::zeros() };
+    let mut geometry = Geometry {
+        family: Family::Scara,
+        dof: n,
+        axis,
+        point,
+        tool,
+        centre: Vector3::zeros(),
+        shoulder: Vector3::zeros(),
+    };
     let (r, p) = (JointType::Revolute, JointType::Prismatic);
     let kinds = |expected: &[JointType]| n == expected.len() && joints.iter().zip(expected).all(|(j, &k)| j.kind == k);
     if kinds(&[r, r, p]) || kinds(&[r, r, p, r]) {
@@ -251,12 +264,20 @@ fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>) -> Result<G
     let parallel = shoulder.max(angle(&axis[1], &axis[3]));
     let forearm = gap(4, 5);
     let first = angle(&axis[0], &axis[1]);
-    if let Some((_, w)) = wrist.filter(|&(d, _)| d <= GEOMETRY && shoulder <= GEOMETRY) {
-        if first <= GEOMETRY {
+    let base = gap(0, 1);
+    if let Some((_, w)) = wrist.filter(|&(d, _)| d <= GEOMETRY) {
+        geometry.centre = w;
+        if shoulder <= GEOMETRY && first > GEOMETRY {
+            geometry.family = Family::Spherical;
+            return Ok(geometry);
+        }
+        if let Some((_, o)) = base.filter(|&(d, _)| d <= GEOMETRY) {
+            (geometry.family, geometry.shoulder) = (Family::SphericalShoulder, o);
+            return Ok(geometry);
+        }
+        if shoulder <= GEOMETRY {
             return Err(Error::NoAnalyticIk { mismatch: AnalyticMismatch::FirstAxisParallel });
         }
-        (geometry.family, geometry.centre) = (Family::Spherical, w);
-        return Ok(geometry);
     }
     if let Some((_, c)) = forearm.filter(|&(d, _)| d <= GEOMETRY && parallel <= GEOMETRY) {
         if first <= GEOMETRY || angle(&axis[4], &axis[1]) <= GEOMETRY {
@@ -268,6 +289,7 @@ fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>) -> Result<G
     Err(Error::NoAnalyticIk {
         mismatch: AnalyticMismatch::SixAxis {
             wrist: wrist.map_or(f64::INFINITY, |(d, _)| d),
+            base: base.map_or(f64::INFINITY, |(d, _)| d),
             shoulder: libm::asin(shoulder.min(1.0)),
             parallel: libm::asin(parallel.min(1.0)),
             forearm: forearm.map_or(f64::INFINITY, |(d, _)| d),
@@ -313,6 +335,20 @@ fn candidates<const N: usize>(g: &Geometry<N>, target: &Matrix4<f64>, mut found:
                     let r2 = rotation(&h[2], theta2);
                     let theta1 = subproblem1(&h[1], &(p[2] + r2 * (g.centre - p[2]) - p[1]), &(y - p[1]));
                     let wrist = (r0 * rotation(&h[1], theta1) * r2).transpose() * rotation_g;
+                    solve_wrist(h, &wrist, [theta0, theta1, theta2], &mut found);
+                }
+            }
+        }
+        Family::SphericalShoulder => {
+            // Joints 0 and 1 leave their meeting point o where it is: the
+            // elbow alone sets the wrist's distance from it.
+            let o = g.shoulder;
+            let reach = (x - o).norm();
+            for theta2 in subproblem3(&h[2], &(g.centre - p[2]), &(o - p[2]), reach).into_iter().flatten() {
+                let r2 = rotation(&h[2], theta2);
+                let arm = p[2] + r2 * (g.centre - p[2]) - o;
+                for [theta0, theta1] in subproblem2(&h[0], &h[1], &arm, &(x - o)).into_iter().flatten() {
+                    let wrist = (rotation(&h[0], theta0) * rotation(&h[1], theta1) * r2).transpose() * rotation_g;
                     solve_wrist(h, &wrist, [theta0, theta1, theta2], &mut found);
                 }
             }
@@ -399,7 +435,8 @@ fn within_limits<const N: usize>(robot: &Robot<N>, q: &mut [f64], reference: &[f
 /// (the Euclidean norm of q − reference), nearest first. Returns how many
 /// it wrote.
 ///
-/// The family (SCARA, a 6R arm with a spherical wrist, a 6R arm with three
+/// The family (SCARA, a 6R arm with a spherical wrist and two parallel or
+/// meeting joints before it, a 6R arm with three
 /// parallel joints; see the [module](self)) is read off the robot at every
 /// call. Each solution reaches the target to 1e-9 m and rad by forward
 /// kinematics (an RRP SCARA its position alone) and is within the joint limits: a revolute joint without
