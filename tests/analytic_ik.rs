@@ -15,8 +15,8 @@ use rand::rngs::StdRng;
 use rand::Rng;
 use scara_core::nalgebra::{try_convert, Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use scara_core::{
-    analytic_ik_into, forward_kinematics, inverse_kinematics_into, robots, AnalyticMismatch, Category, Error, Frame,
-    IkOptions, Joint, JointType, Link, Robot, Workspace, MAX_ANALYTIC_SOLUTIONS,
+    analytic_ik, analytic_ik_into, forward_kinematics, inverse_kinematics_into, robots, AnalyticMismatch, Category,
+    Error, Frame, IkOptions, Joint, JointType, Link, Robot, Workspace, MAX_ANALYTIC_SOLUTIONS,
 };
 
 const R: JointType = JointType::Revolute;
@@ -396,6 +396,8 @@ fn a_short_slice_gets_the_nearest() {
     }
     let count = analytic_ik_into(&robot, &mut Workspace::new(), &rigid(target), &[0.0; 6], &mut []).unwrap();
     assert_eq!(count, 0);
+    // The allocating call gives them all.
+    assert_eq!(analytic_ik(&robot, &rigid(target), &[0.0; 6]).unwrap(), all);
 }
 
 #[test]

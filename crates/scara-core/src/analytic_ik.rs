@@ -529,3 +529,16 @@ pub fn analytic_ik_into<const N: usize>(
     }
     Ok(written)
 }
+
+/// Every analytic solution of `target`, each dof long, nearest `reference`
+/// first; see [`analytic_ik_into`].
+#[cfg(feature = "alloc")]
+pub fn analytic_ik<const N: usize>(
+    robot: &Robot<N>,
+    target: &Isometry3<f64>,
+    reference: &[f64],
+) -> Result<alloc::vec::Vec<alloc::vec::Vec<f64>>> {
+    let mut solutions = [[0.0; N]; MAX_ANALYTIC_SOLUTIONS];
+    let count = analytic_ik_into(robot, &mut Workspace::new(), target, reference, &mut solutions)?;
+    Ok(solutions[..count].iter().map(|q| q[..robot.dof()].to_vec()).collect())
+}

@@ -112,6 +112,8 @@ pub use workspace::Workspace;
 #[cfg(feature = "alloc")]
 pub use aba::aba;
 #[cfg(feature = "alloc")]
+pub use analytic_ik::analytic_ik;
+#[cfg(feature = "alloc")]
 pub use crba::mass_matrix;
 #[cfg(feature = "alloc")]
 pub use forward::forward_dynamics;
