@@ -6,9 +6,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use scara_core::nalgebra::{DMatrix, Matrix4};
 use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
-    aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, forward_kinematics_into,
-    gravity_torques_into, jacobian_dot_into, jacobian_into, lagrange_into, lagrange_mass_matrix_into,
-    rnea_derivatives_into, rnea_into, robots, Frame, Friction, Robot, State, Workspace,
+    aba_into, analytic_ik_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into,
+    forward_kinematics_into, gravity_torques_into, jacobian_dot_into, jacobian_into, lagrange_into,
+    lagrange_mass_matrix_into, rnea_derivatives_into, rnea_into, robots, Frame, Friction, Robot, State, Workspace,
+    MAX_ANALYTIC_SOLUTIONS,
 };
 
 struct Counting;
@@ -129,4 +130,14 @@ fn dynamics_and_kinematics_allocate_nothing() {
     assert_eq!(count, 0, "ABA, the derivatives or J̇ allocated");
     assert!(e[(0, 0)] > 0.0);
     assert!(last.iter().zip(&q).any(|(a, b)| a != b), "the simulation moved the robot");
+
+    // Analytic inverse kinematics, every solution of a pose.
+    let target = scara_core::nalgebra::try_convert(frames[5]).unwrap();
+    let mut solutions = [[0.0; 6]; MAX_ANALYTIC_SOLUTIONS];
+    let mut found = 0;
+    let count = allocations_during(|| {
+        found = analytic_ik_into(&puma, &mut ws6, &target, &q, &mut solutions).unwrap();
+    });
+    assert_eq!(count, 0, "analytic inverse kinematics allocated");
+    assert_eq!(found, 8);
 }
