@@ -380,6 +380,14 @@ fn limits_are_respected_and_turns_taken_nearest_the_reference() {
     let solutions = solve(&robot, &tool_pose(&robot, &q), &[0.0; 6]).unwrap();
     assert_eq!(solutions.len(), 4, "the shoulder's other side is outside the limits: {solutions:?}");
     assert!(solutions.iter().all(|s| (s[0] - 0.4).abs() < 1e-9));
+    // A pose whose q has joints at their limits: the q is found, on them.
+    let robot = limited_puma();
+    for side in [0, 1] {
+        let q: Vec<f64> = robot.joints().iter().map(|j| j.limits.position.unwrap()[side]).collect();
+        let target = tool_pose(&robot, &q);
+        let solutions = solve(&robot, &target, &q).unwrap();
+        check(&robot, &target, &q, &solutions, Some(&q));
+    }
 }
 
 #[test]

@@ -65,6 +65,9 @@ const GEOMETRY: f64 = 1e-9;
 /// How near ±1 a cosine is taken for a double root.
 const DOUBLE_ROOT: f64 = 1e-12;
 
+/// How far past a limit (rad or m) a solution is taken to be at it, by rounding.
+const LIMIT_SLACK: f64 = 1e-12;
+
 /// Solutions whose joints all differ by less than this (rad or m) are one.
 const SAME: f64 = 1e-9;
 
@@ -410,20 +413,24 @@ fn within_limits<const N: usize>(robot: &Robot<N>, q: &mut [f64], reference: &[f
             *x -= libm::round((*x - r) / TAU) * TAU;
         }
         if let Some([lower, upper]) = limits(robot, i) {
-            if revolute && !(lower..=upper).contains(x) {
+            // A solution at a limit may come out past it by rounding: the
+            // slack takes it in, and the clamp puts it on the limit.
+            let inside = (lower - LIMIT_SLACK)..=(upper + LIMIT_SLACK);
+            if revolute && !inside.contains(x) {
                 // The nearest turn inside, if the limits hold one.
-                let up = *x + TAU * libm::ceil((lower - *x) / TAU);
-                let down = *x - TAU * libm::ceil((*x - upper) / TAU);
-                *x = match ((lower..=upper).contains(&up), (lower..=upper).contains(&down)) {
+                let up = *x + TAU * libm::ceil((inside.start() - *x) / TAU);
+                let down = *x - TAU * libm::ceil((*x - inside.end()) / TAU);
+                *x = match (inside.contains(&up), inside.contains(&down)) {
                     (true, true) if (down - r).abs() < (up - r).abs() => down,
                     (true, _) => up,
                     (_, true) => down,
                     _ => return false,
                 };
             }
-            if !(lower..=upper).contains(x) {
+            if !inside.contains(x) {
                 return false;
             }
+            *x = x.clamp(lower, upper);
         }
     }
     true
