@@ -501,6 +501,13 @@ fn robots_that_fit_no_family_are_refused() {
     // A tool on another link than the last.
     let robot = puma().with_tool_on(4, Isometry3::identity()).unwrap();
     assert_eq!(refusal(&robot), AnalyticMismatch::NotAChain);
+    // A SCARA whose first arm has no length: joints 0 and 1 on one line.
+    let joints = [Joint::dh(R, 0.0, 0.3, 0.0, 0.0), Joint::dh(R, 0.0, 0.0, 0.4, 0.0), Joint::dh(P, 0.0, 0.0, 0.0, 0.0)];
+    assert_eq!(refusal(&Robot::<CAP>::chain(&joints).unwrap()), AnalyticMismatch::CoincidentAxes);
+    // A Puma whose waist turns about the shoulder's direction (joints 0, 1, 2 parallel).
+    let mut joints: Vec<_> = puma().joints().to_vec();
+    joints[0] = Joint::dh(R, 0.0, 0.0, 0.2, 0.0);
+    assert_eq!(refusal(&Robot::<CAP>::chain(&joints).unwrap()), AnalyticMismatch::FirstAxisParallel);
 }
 
 #[test]
