@@ -542,6 +542,24 @@ fn a_geometry_off_by_a_micrometre_or_microradian_is_refused() {
 }
 
 #[test]
+fn refusals_name_the_joints_as_the_front_ends_do() {
+    let tilted = Error::NoAnalyticIk { mismatch: AnalyticMismatch::NotParallel { joint: 2, angle: 1e-6 } };
+    assert_eq!(tilted.joint(), Some(2));
+    assert_eq!(
+        tilted.display_with(&["\"shoulder\"", "\"elbow\"", "\"quill\""]).to_string(),
+        "no analytic inverse kinematics fits the robot: a SCARA needs every axis parallel to that of joint \
+         \"shoulder\", but joint \"quill\" is 1e-6 rad from parallel"
+    );
+    let six = Error::NoAnalyticIk {
+        mismatch: AnalyticMismatch::SixAxis { wrist: 1.2e-3, base: 0.1, shoulder: 0.5, parallel: 0.5, forearm: 0.02 },
+    };
+    let names = ["a", "b", "c", "d", "e", "f"];
+    let message = six.display_with(&names).to_string();
+    assert!(message.contains("joint d, joint e and joint f are 0.0012 m from one point"), "{message}");
+    assert!(message.contains("joint e and joint f 0.02 m apart"), "{message}");
+}
+
+#[test]
 fn bad_arguments_are_errors() {
     let robot = puma();
     let target = rigid(tool_pose(&robot, &[0.0; 6]));

@@ -767,9 +767,9 @@ fn analytic_mismatch<J: fmt::Display>(
         AnalyticMismatch::SixAxis { wrist, base, shoulder, parallel, forearm } => write!(
             f,
             "a 6R arm needs {j3}, {j4} and {j5} to meet in one point with {j1} and {j2} parallel or {j0} and {j1} \
-             meeting, or {j1}, {j2} and {j3} parallel with {j4} and {j5} meeting; {j3}–{j5} are {} m from one point, \
-             {j0} and {j1} {} m apart, {j1} and {j2} {} rad from parallel, {j1}–{j3} {} rad from parallel, {j4} and \
-             {j5} {} m apart",
+             meeting, or {j1}, {j2} and {j3} parallel with {j4} and {j5} meeting; {j3}, {j4} and {j5} are {} m \
+             from one point, {j0} and {j1} {} m apart, {j1} and {j2} {} rad from parallel, {j1}, {j2} and {j3} {} \
+             rad from parallel, {j4} and {j5} {} m apart",
             Number(wrist),
             Number(base),
             Number(shoulder),
