@@ -444,7 +444,7 @@ fn within_limits<const N: usize>(robot: &Robot<N>, q: &mut [f64], reference: &[f
 ///
 /// The family (SCARA, a 6R arm with a spherical wrist and two parallel or
 /// meeting joints before it, a 6R arm with three
-/// parallel joints; see the [module](self)) is read off the robot at every
+/// parallel joints; see [the module](mod@crate::analytic_ik)) is read off the robot at every
 /// call. Each solution reaches the target to 1e-9 m and rad by forward
 /// kinematics (an RRP SCARA its position alone) and is within the joint limits: a revolute joint without
 /// limits is taken within π of the reference, one with limits at the turn

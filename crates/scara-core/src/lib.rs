@@ -15,7 +15,8 @@
 //! - Kinematics: [`forward_kinematics_into`], [`jacobian_into`],
 //!   [`jacobian_dot_into`]; inverse kinematics, [`inverse_kinematics_into`]
 //!   (numerical, any robot) and [`analytic_ik_into`] (every solution in
-//!   closed form: SCARA, spherical-wrist and UR-type 6R arms).
+//!   closed form for SCARA, spherical-wrist and UR-type 6R arms; the
+//!   method in [`mod@analytic_ik`]).
 //! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`].
 //! - Identification: [`regressor_into`], τ = Y(q, q̇, q̈) π.
 //! - Motion over time: [`motion`] and [`simulate`] (prescribed motions,
@@ -62,7 +63,7 @@ extern crate alloc;
 extern crate std;
 
 mod aba;
-mod analytic_ik;
+pub mod analytic_ik;
 mod closed_form;
 mod crba;
 mod derivatives;
