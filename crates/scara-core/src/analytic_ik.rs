@@ -443,17 +443,19 @@ fn within_limits<const N: usize>(robot: &Robot<N>, q: &mut [f64], reference: &[f
 /// it wrote.
 ///
 /// The family (SCARA, a 6R arm with a spherical wrist and two parallel or
-/// meeting joints before it, a 6R arm with three
-/// parallel joints; see [the module](mod@crate::analytic_ik)) is read off the robot at every
+/// meeting joints before it, a 6R arm with three parallel joints; see
+/// [the module](mod@crate::analytic_ik)) is read off the robot at every
 /// call. Each solution reaches the target to 1e-9 m and rad by forward
-/// kinematics (an RRP SCARA its position alone) and is within the joint limits: a revolute joint without
-/// limits is taken within π of the reference, one with limits at the turn
-/// (θ + 2πk) within them nearest the reference, and a solution that no turn
-/// brings within them is dropped, as is a prismatic joint outside them.
-/// Solutions that agree to 1e-9 are merged. There are at most
-/// [`MAX_ANALYTIC_SOLUTIONS`] (8 for a 6R arm, 2 for a SCARA; fewer where
-/// some branches are out of reach, as half a UR's often are); a shorter
-/// slice receives the nearest that fit. An unreachable target has none: 0.
+/// kinematics (an RRP SCARA its position alone) and is within the joint
+/// limits: a revolute joint without limits is taken within π of the
+/// reference, one with limits at the turn (θ + 2πk) within them nearest the
+/// reference, and a solution that no turn brings within them is dropped, as
+/// is a prismatic joint outside them. Solutions that agree to 1e-9 are
+/// merged. There are at most [`MAX_ANALYTIC_SOLUTIONS`] (8 for a 6R arm, 2
+/// for a SCARA; fewer where some branches are out of reach, as half a UR's
+/// often are); a shorter slice receives the nearest that fit, and rows past
+/// the count returned are left as they were. An unreachable target has
+/// none: 0.
 ///
 /// # Examples
 ///
