@@ -8,10 +8,10 @@ use scara_core::cartesian::{CartesianLimits, CartesianPath, Profile, Segment};
 use scara_core::nalgebra::{try_convert, DMatrix, Isometry3, Matrix4, Translation3, Vector3};
 use scara_core::simulate::{forward, Integrator, TimeGrid, ZeroTorque};
 use scara_core::{
-    aba_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into, forward_kinematics_into,
-    gravity_torques_into, inverse_kinematics_into, jacobian_dot_into, jacobian_into, lagrange_into,
-    lagrange_mass_matrix_into, rnea_derivatives_into, rnea_into, robots, Frame, Friction, IkOptions, Robot, State,
-    Workspace,
+    aba_into, analytic_ik_into, coriolis_matrix_into, forward_dynamics_derivatives_into, forward_dynamics_into,
+    forward_kinematics_into, gravity_torques_into, inverse_kinematics_into, jacobian_dot_into, jacobian_into,
+    lagrange_into, lagrange_mass_matrix_into, rnea_derivatives_into, rnea_into, robots, Frame, Friction, IkOptions,
+    Robot, State, Workspace, MAX_ANALYTIC_SOLUTIONS,
 };
 
 struct Counting;
@@ -172,4 +172,13 @@ fn dynamics_and_kinematics_allocate_nothing() {
     });
     assert_eq!(count, 0, "inverse kinematics or a Cartesian path allocated");
     assert!(report.is_some_and(|r| r.success), "{report:?}");
+
+    // Analytic inverse kinematics, every solution of a pose.
+    let mut solutions = [[0.0; 6]; MAX_ANALYTIC_SOLUTIONS];
+    let mut found = 0;
+    let count = allocations_during(|| {
+        found = analytic_ik_into(&puma, &mut ws6, &target, &q, &mut solutions).unwrap();
+    });
+    assert_eq!(count, 0, "analytic inverse kinematics allocated");
+    assert_eq!(found, 8);
 }

@@ -13,7 +13,10 @@
 //! - Forward dynamics: [`aba_into`] (articulated bodies, O(n)) and
 //!   [`forward_dynamics_into`] (CRBA and Cholesky).
 //! - Kinematics: [`forward_kinematics_into`], [`jacobian_into`],
-//!   [`jacobian_dot_into`]; inverse kinematics, [`inverse_kinematics_into`].
+//!   [`jacobian_dot_into`]; inverse kinematics, [`inverse_kinematics_into`]
+//!   (numerical, any robot) and [`analytic_ik_into`] (every solution in
+//!   closed form for SCARA, spherical-wrist and UR-type 6R arms; the
+//!   method in [`mod@analytic_ik`]).
 //! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`].
 //! - Identification: [`regressor_into`], τ = Y(q, q̇, q̈) π.
 //! - Cartesian motion: [`cartesian`] (lines and arcs through waypoints,
@@ -63,6 +66,7 @@ extern crate alloc;
 extern crate std;
 
 mod aba;
+pub mod analytic_ik;
 pub mod cartesian;
 mod closed_form;
 mod crba;
@@ -87,10 +91,14 @@ mod trig;
 mod workspace;
 
 pub use aba::aba_into;
+pub use analytic_ik::{analytic_ik_into, MAX_ANALYTIC_SOLUTIONS};
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
 pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
-pub use error::{check_finite_output, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch, Seconds};
+pub use error::{
+    check_finite_output, AnalyticMismatch, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch,
+    Seconds,
+};
 pub use forward::forward_dynamics_into;
 pub use friction::Friction;
 pub use ik::{inverse_kinematics_into, IkOptions, IkReport};
@@ -108,6 +116,8 @@ pub use workspace::Workspace;
 
 #[cfg(feature = "alloc")]
 pub use aba::aba;
+#[cfg(feature = "alloc")]
+pub use analytic_ik::analytic_ik;
 #[cfg(feature = "alloc")]
 pub use crba::mass_matrix;
 #[cfg(feature = "alloc")]
