@@ -252,3 +252,28 @@ fn a_random_restart_sequence_repeats_with_its_seed() {
     let options = IkOptions { iterations: 3, restarts: 20, random_seed: 7, ..IkOptions::default() };
     assert_eq!(solve(&robot, &target, &seed, &options), solve(&robot, &target, &seed, &options));
 }
+
+#[test]
+fn a_seed_whose_pose_overflows_is_a_failure_within_the_limits_not_an_error() {
+    // A prismatic joint without limits seeded at 1e300 m: no pose is finite from there.
+    let robot = limited(&robots::seed_scara::<8>(), |_, kind| match kind {
+        JointType::Revolute => Some([-2.5, 2.5]),
+        JointType::Prismatic => None,
+    });
+    let target = rigid(tool_pose(&robot, &[0.1, 0.2, 0.1]));
+    let seed = [3.0, 0.2, 1e300];
+    let mut q = [7.0; 3];
+    let report = inverse_kinematics_into(
+        &robot,
+        &mut Workspace::new(),
+        Frame::Tool,
+        &target,
+        &seed,
+        &IkOptions { restarts: 3, ..IkOptions::default() },
+        || false,
+        &mut q,
+    )
+    .unwrap();
+    assert!(!report.success, "{report:?}");
+    assert_eq!(q, [2.5, 0.2, 1e300], "the seed within the limits");
+}

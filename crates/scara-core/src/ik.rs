@@ -228,6 +228,10 @@ pub fn inverse_kinematics_into<const N: usize>(
         let (position, rotation) = error_norms(e);
         position <= options.position_tolerance && rotation <= options.rotation_tolerance
     };
+    // Until an attempt comes nearer, the answer is the seed within the limits.
+    for i in 0..n {
+        q[i] = clamp(robot, i, seed[i]);
+    }
     let mut stopped = false;
     for attempt in 0..=options.restarts {
         for i in 0..n {
@@ -241,6 +245,10 @@ pub fn inverse_kinematics_into<const N: usize>(
         report.restarts = attempt;
         let mut e = pose_error(&target, &frame_pose_into(robot, ws, &current[..n], frame)?, &options.mask);
         let mut energy = 0.5 * e.norm_squared();
+        if !energy.is_finite() {
+            // A start whose pose overflows (a joint without limits seeded near f64's range): no step from it.
+            continue;
+        }
         let (mut bias, mut slow) = (1e-3, 0);
         for _ in 0..options.iterations {
             stopped = stop();
