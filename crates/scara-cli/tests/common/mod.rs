@@ -47,7 +47,10 @@ pub fn floats(v: &Value) -> Vec<f64> {
 
 /// A file in a fresh temporary directory of this test process.
 pub fn temp_file(name: &str, content: impl AsRef<[u8]>) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-tests-{}", std::process::id()));
+    // One folder per test file (each holds its own copy of this module), as
+    // when each file was a binary of its own: a file's checks for leftovers see only its own.
+    let file = module_path!().replace("::", "-");
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-tests-{}-{file}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join(name);
     std::fs::write(&path, content).expect("write temp file");

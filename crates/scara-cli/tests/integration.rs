@@ -1,0 +1,32 @@
+//! The command line's tests, one module per file, in one binary: each runs
+//! the built `scara-cli` as a user would and checks what it prints, writes
+//! and exits with.
+
+#[path = "boundary.rs"]
+mod boundary;
+#[path = "cli.rs"]
+mod cli;
+#[path = "convert.rs"]
+mod convert;
+#[path = "hostile_toml.rs"]
+mod hostile_toml;
+#[path = "hostile_urdf.rs"]
+mod hostile_urdf;
+#[path = "identify.rs"]
+mod identify;
+#[path = "jacobian_dot.rs"]
+mod jacobian_dot;
+#[path = "joint_csv.rs"]
+mod joint_csv;
+#[path = "outputs.rs"]
+mod outputs;
+#[path = "progress.rs"]
+mod progress;
+#[path = "robot_options.rs"]
+mod robot_options;
+#[path = "simulate.rs"]
+mod simulate;
+#[path = "sizing.rs"]
+mod sizing;
+#[path = "states.rs"]
+mod states;
