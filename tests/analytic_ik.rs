@@ -6,7 +6,7 @@
 //! from must be among them, and the count must be the geometry's.
 //! Robots that fit no family, by as little as 1e-6, must be refused.
 
-mod common;
+use crate::common;
 
 use core::f64::consts::{FRAC_PI_2, PI, TAU};
 

@@ -4,7 +4,7 @@
 //! matrix against CRBA. Random chains and trees, prismatic joints among
 //! them, at random base poses, gravities and tools.
 
-mod common;
+use crate::common;
 
 use common::{assert_close, pose, random_robot, rng, state, CAP};
 use scara_core::nalgebra::{DMatrix, Translation3, Vector3};

@@ -3,7 +3,7 @@
 //! positive definite, Ṁ − 2C is skew, power balances energy, the DH
 //! conventions agree, a tree is the sum of its chains.
 
-mod common;
+use crate::common;
 
 use common::*;
 use scara_core::nalgebra::{DMatrix, Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};

@@ -3,7 +3,7 @@
 //! against the joint limits, reachable or not; the success a report claims
 //! must be the success that check finds.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rand::Rng;

@@ -3,6 +3,8 @@
 //! users have, kinematics and inverse kinematics, Cartesian paths, the
 //! regressor, derivatives, numbers at the edges of f64, and the module graph.
 
+mod common;
+
 #[path = "analytic_ik.rs"]
 mod analytic_ik;
 #[path = "cartesian.rs"]

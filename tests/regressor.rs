@@ -3,7 +3,7 @@
 //! link frames, payloads, friction, drives and armature), and each link column
 //! is the derivative of τ with respect to that parameter.
 
-mod common;
+use crate::common;
 
 use common::*;
 use scara_core::nalgebra::{DMatrix, Vector3};

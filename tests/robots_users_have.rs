@@ -5,7 +5,7 @@
 //! payload carried by one more joint held still, the drive's formula written
 //! out, finite differences.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rand::Rng;

@@ -1,7 +1,7 @@
 //! Motion over time: the seed's multibody run, forward integration that
 //! round-trips inverse dynamics, energy conservation, computed-torque tracking.
 
-mod common;
+use crate::common;
 
 use common::*;
 use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};

@@ -2,7 +2,7 @@
 //! clear error and exit 2 (or a failed check, exit 1), never NaN torques
 //! with exit 0, a hang, an abort or a backtrace.
 
-mod common;
+use crate::common;
 
 use std::process::Output;
 use std::time::{Duration, Instant};

@@ -3,7 +3,7 @@
 //! test: the seed's figures, closed-form values, scara-core called directly,
 //! identities between commands.
 
-mod common;
+use crate::common;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};

@@ -3,7 +3,7 @@
 //! was and every frame under a name of its own; names that do not print as
 //! themselves never get in.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

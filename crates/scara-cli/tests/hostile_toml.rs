@@ -3,7 +3,7 @@
 //! message, quickly, in bounded memory, and nothing the file holds reaches
 //! the terminal raw.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Output;

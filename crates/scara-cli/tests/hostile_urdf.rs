@@ -3,7 +3,7 @@
 //! an exit code), hang it, or load as a different robot. Each must exit 0
 //! with the right robot, or exit 2 with one located line, in bounded time.
 
-mod common;
+use crate::common;
 
 use std::time::{Duration, Instant};
 

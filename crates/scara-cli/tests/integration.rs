@@ -2,6 +2,8 @@
 //! the built `scara-cli` as a user would and checks what it prints, writes
 //! and exits with.
 
+mod common;
+
 #[path = "boundary.rs"]
 mod boundary;
 #[path = "cli.rs"]

@@ -2,7 +2,7 @@
 //! that `jacobian` prints, checked against central differences of it along
 //! q + t q̇.
 
-mod common;
+use crate::common;
 
 use common::{example, ok, ok_json, run, s};
 use serde_json::Value;

@@ -4,7 +4,7 @@
 //! of `torques --states` keeps its columns apart; files with old Mac line
 //! endings read as the same file with LF.
 
-mod common;
+use crate::common;
 
 use common::{fresh_dir, ok, ok_json, run, s, text};
 

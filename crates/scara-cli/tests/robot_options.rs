@@ -2,7 +2,7 @@
 //! and `torques --wrench`, checked against what the robot file would say and
 //! against τ = τ₀ − Jᵀw.
 
-mod common;
+use crate::common;
 
 use common::{example, floats, ok, ok_json, run, s, temp_file, text};
 

@@ -3,7 +3,7 @@
 //! constant acceleration, free fall, the `terms` command's mass matrix for
 //! the energy, and hand-written motion files.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 

@@ -2,7 +2,7 @@
 //! power, and the share of the joint's limits, equal to those figures
 //! computed here from the run's own samples (`simulate -f csv`).
 
-mod common;
+use crate::common;
 
 use common::{ok, ok_json, run, s, temp_file, text};
 

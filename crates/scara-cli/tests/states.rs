@@ -2,7 +2,7 @@
 //! out, equal to `torques` of each state alone; and `-o`, which writes a
 //! file whole or not at all.
 
-mod common;
+use crate::common;
 
 use std::io::Write;
 use std::process::Stdio;

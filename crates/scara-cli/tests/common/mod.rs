@@ -45,11 +45,18 @@ pub fn floats(v: &Value) -> Vec<f64> {
     v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
 }
 
-/// A file in a fresh temporary directory of this test process.
+/// The test file that called: each keeps its temporary files in folders of
+/// its own, so that its checks for leftovers see only its own.
+#[track_caller]
+fn calling_file() -> String {
+    let file = Path::new(std::panic::Location::caller().file());
+    file.file_stem().map_or_else(String::new, |stem| stem.to_string_lossy().into_owned())
+}
+
+/// A file in a temporary directory of this test process and the calling test file.
+#[track_caller]
 pub fn temp_file(name: &str, content: impl AsRef<[u8]>) -> PathBuf {
-    // One folder per test file (each holds its own copy of this module), as
-    // when each file was a binary of its own: a file's checks for leftovers see only its own.
-    let file = module_path!().replace("::", "-");
+    let file = calling_file();
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-tests-{}-{file}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join(name);
@@ -61,9 +68,11 @@ pub fn s(p: &Path) -> &str {
     p.to_str().expect("utf-8 path")
 }
 
-/// A fresh, empty folder `name` of this test process.
+/// A fresh, empty folder `name` of this test process and the calling test file.
+#[track_caller]
 pub fn fresh_dir(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-{name}-{}", std::process::id()));
+    let file = calling_file();
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("scara-cli-{file}-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("a fresh folder");
     dir
