@@ -33,7 +33,8 @@ fn tool_pose<const N: usize>(robot: &Robot<N>, q: &[f64]) -> Matrix4<f64> {
 /// Every analytic solution of `target`, sorted from `reference`.
 fn solve<const N: usize>(robot: &Robot<N>, target: &Matrix4<f64>, reference: &[f64]) -> Result<Vec<Vec<f64>>, Error> {
     let mut solutions = [[f64::NAN; N]; MAX_ANALYTIC_SOLUTIONS];
-    let count = analytic_ik_into(robot, &mut Workspace::new(), &rigid(*target), reference, &mut solutions)?;
+    let count =
+        analytic_ik_into(robot, &mut Workspace::new(), Frame::Tool, &rigid(*target), reference, &mut solutions)?;
     Ok(solutions[..count].iter().map(|q| q[..robot.dof()].to_vec()).collect())
 }
 
@@ -397,15 +398,17 @@ fn a_short_slice_gets_the_nearest() {
     let target = tool_pose(&robot, &q);
     let all = solve(&robot, &target, &[0.0; 6]).unwrap();
     let mut three = [[0.0; CAP]; 3];
-    let count = analytic_ik_into(&robot, &mut Workspace::new(), &rigid(target), &[0.0; 6], &mut three).unwrap();
+    let count =
+        analytic_ik_into(&robot, &mut Workspace::new(), Frame::Tool, &rigid(target), &[0.0; 6], &mut three).unwrap();
     assert_eq!(count, 3);
     for (short, full) in three.iter().zip(&all) {
         assert_eq!(&short[..6], &full[..]);
     }
-    let count = analytic_ik_into(&robot, &mut Workspace::new(), &rigid(target), &[0.0; 6], &mut []).unwrap();
+    let count =
+        analytic_ik_into(&robot, &mut Workspace::new(), Frame::Tool, &rigid(target), &[0.0; 6], &mut []).unwrap();
     assert_eq!(count, 0);
     // The allocating call gives them all.
-    assert_eq!(analytic_ik(&robot, &rigid(target), &[0.0; 6]).unwrap(), all);
+    assert_eq!(analytic_ik(&robot, Frame::Tool, &rigid(target), &[0.0; 6]).unwrap(), all);
 }
 
 #[test]
@@ -566,16 +569,19 @@ fn bad_arguments_are_errors() {
     let mut out = [[0.0; CAP]; 8];
     let mut ws = Workspace::new();
     assert!(matches!(
-        analytic_ik_into(&robot, &mut ws, &target, &[0.0; 5], &mut out),
+        analytic_ik_into(&robot, &mut ws, Frame::Tool, &target, &[0.0; 5], &mut out),
         Err(Error::DimensionMismatch { .. })
     ));
     assert!(matches!(
-        analytic_ik_into(&robot, &mut ws, &target, &[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0], &mut out),
+        analytic_ik_into(&robot, &mut ws, Frame::Tool, &target, &[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0], &mut out),
         Err(Error::NonFinite { joint: Some(2), .. })
     ));
     let mut nan = target;
     nan.translation.x = f64::INFINITY;
-    assert!(matches!(analytic_ik_into(&robot, &mut ws, &nan, &[0.0; 6], &mut out), Err(Error::NonFinite { .. })));
+    assert!(matches!(
+        analytic_ik_into(&robot, &mut ws, Frame::Tool, &nan, &[0.0; 6], &mut out),
+        Err(Error::NonFinite { .. })
+    ));
 }
 
 #[test]

@@ -177,7 +177,7 @@ fn dynamics_and_kinematics_allocate_nothing() {
     let mut solutions = [[0.0; 6]; MAX_ANALYTIC_SOLUTIONS];
     let mut found = 0;
     let count = allocations_during(|| {
-        found = analytic_ik_into(&puma, &mut ws6, &target, &q, &mut solutions).unwrap();
+        found = analytic_ik_into(&puma, &mut ws6, Frame::Tool, &target, &q, &mut solutions).unwrap();
     });
     assert_eq!(count, 0, "analytic inverse kinematics allocated");
     assert_eq!(found, 8);

@@ -48,8 +48,8 @@ use core::f64::consts::{PI, TAU};
 use nalgebra::{Isometry3, Matrix3, Matrix4, Vector3};
 
 use crate::error::{AnalyticMismatch, Error, Quantity, Result};
-use crate::ik::{error_norms, limits, pose_error};
-use crate::kinematics::{frame_pose_into, joint_transform, Frame};
+use crate::ik::limits;
+use crate::kinematics::{frame_pose_into, joint_transform, update_poses, Frame, Placement};
 use crate::model::{JointType, Robot};
 use crate::trig::sin_cos;
 use crate::workspace::Workspace;
@@ -217,17 +217,18 @@ fn subproblem2(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Vecto
     }))
 }
 
-/// Reads the family off the robot's axes at q = 0, or says why none fits.
-fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>) -> Result<Geometry<N>> {
+/// Reads the family off the robot's axes at q = 0, `frame` its tool, or
+/// says why none fits.
+fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, frame: Frame) -> Result<Geometry<N>> {
     let n = robot.dof();
     let joints = robot.joints();
     let chain = joints.iter().enumerate().all(|(i, j)| j.parent == i.checked_sub(1));
-    if !chain || robot.tool_parent() != n - 1 {
+    if !chain || frame.attachment(robot)?.0 != Some(n - 1) {
         return Err(Error::NoAnalyticIk { mismatch: AnalyticMismatch::NotAChain });
     }
     let zero = [0.0; N];
     // It leaves the joint frames at q = 0 in the workspace.
-    let tool = frame_pose_into(robot, ws, &zero[..n], Frame::Tool)?;
+    let tool = frame_pose_into(robot, ws, &zero[..n], frame)?;
     let base = robot.base().to_homogeneous();
     let (mut axis, mut point) = ([Vector3::zeros(); N], [Vector3::zeros(); N]);
     for i in 0..n {
@@ -403,6 +404,16 @@ fn solve_wrist<const N: usize>(
     }
 }
 
+/// Whether `pose` is `target` to [`GEOMETRY`]: the origins that near (m)
+/// and, with `orientation`, the rotations (rad). Rotations θ apart differ
+/// by ‖ᵗR − R‖_F = 2√2 sin(θ/2), below √2·GEOMETRY just where θ is below
+/// GEOMETRY: no logarithm of the rotation is needed.
+fn reaches(target: &Matrix4<f64>, pose: &Matrix4<f64>, orientation: bool) -> bool {
+    let position = (target.fixed_view::<3, 1>(0, 3) - pose.fixed_view::<3, 1>(0, 3)).norm();
+    let rotation = (target.fixed_view::<3, 3>(0, 0) - pose.fixed_view::<3, 3>(0, 0)).norm();
+    position <= GEOMETRY && (!orientation || rotation <= core::f64::consts::SQRT_2 * GEOMETRY)
+}
+
 /// q's revolute joints moved by whole turns: a joint without limits to
 /// within π of the reference, one with limits to the turn within them
 /// nearest the reference. `false` if a joint cannot be brought within its limits.
@@ -436,26 +447,130 @@ fn within_limits<const N: usize>(robot: &Robot<N>, q: &mut [f64], reference: &[f
     true
 }
 
+/// The analytic solver of one robot's frame: the family read off the
+/// robot once, for the many poses a path or a batch asks of it.
+/// [`analytic_ik_into`] makes one for a single pose.
+///
+/// # Examples
+///
+/// ```
+/// use scara_core::nalgebra::try_convert;
+/// use scara_core::{frame_pose_into, robots, AnalyticIk, Frame, Robot, Workspace, MAX_ANALYTIC_SOLUTIONS};
+///
+/// let robot: Robot<6> = robots::puma560();
+/// let mut ws = Workspace::new();
+/// let solver = AnalyticIk::new(&robot, &mut ws, Frame::Tool)?;
+/// let mut solutions = [[0.0; 6]; MAX_ANALYTIC_SOLUTIONS];
+/// for q in [[0.1, -1.2, 1.4, -0.3, 0.9, 0.2], [-2.0, -0.6, -1.9, 1.1, -0.7, 2.5]] {
+///     let target = try_convert(frame_pose_into(&robot, &mut ws, &q, Frame::Tool)?).expect("a rigid transform");
+///     let count = solver.solve_into(&mut ws, &target, &q, &mut solutions)?;
+///     // Eight at most: shoulder, elbow and wrist each one way or the other.
+///     assert!((1..=8).contains(&count));
+///     assert!(solutions[0].iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+/// }
+/// # Ok::<(), scara_core::Error>(())
+/// ```
+pub struct AnalyticIk<'a, const N: usize> {
+    robot: &'a Robot<N>,
+    geometry: Geometry<N>,
+    placement: Placement,
+    /// Whether a solution must meet the target's orientation: an RRP
+    /// SCARA's three joints reach positions only.
+    orientation: bool,
+}
+
+impl<'a, const N: usize> AnalyticIk<'a, N> {
+    /// The solver of `frame` of `robot` (a frame on the last link: the
+    /// tool, the last link frame, or a named frame fixed to it).
+    ///
+    /// # Errors
+    /// [`Error::NoAnalyticIk`] naming what the robot lacks where no family
+    /// fits; [`Error::NoSuchFrame`] for a link frame the robot does not have.
+    pub fn new(robot: &'a Robot<N>, ws: &mut Workspace<N>, frame: Frame) -> Result<Self> {
+        let geometry = geometry(robot, ws, frame)?;
+        // Three joints reach positions: an RRP SCARA's tool turns with its elbow.
+        let orientation = robot.dof() > 3;
+        Ok(AnalyticIk { robot, geometry, placement: Placement::new(robot, frame)?, orientation })
+    }
+
+    /// Every joint solution at which the frame reaches `target`, a world
+    /// pose, into `solutions` (each row's first dof entries), sorted by
+    /// their distance to `reference`, nearest first; see
+    /// [`analytic_ik_into`]. Returns how many it wrote.
+    ///
+    /// # Errors
+    /// [`Error::DimensionMismatch`] if `reference` is not dof long;
+    /// [`Error::NonFinite`] for a reference or target that is not finite.
+    pub fn solve_into(
+        &self,
+        ws: &mut Workspace<N>,
+        target: &Isometry3<f64>,
+        reference: &[f64],
+        solutions: &mut [[f64; N]],
+    ) -> Result<usize> {
+        let robot = self.robot;
+        let n = robot.dof();
+        robot.check_len(Quantity::Position, reference.len())?;
+        if reference.iter().any(|x| !x.is_finite()) {
+            return Err(Error::NonFinite {
+                joint: reference.iter().position(|x| !x.is_finite()),
+                quantity: Quantity::Position,
+            });
+        }
+        let target = target.to_homogeneous();
+        if target.iter().any(|x| !x.is_finite()) {
+            return Err(Error::NonFinite { joint: None, quantity: Quantity::Target });
+        }
+        let mut kept = [([0.0; N], 0.0); MAX_ANALYTIC_SOLUTIONS];
+        let mut count = 0;
+        candidates(&self.geometry, &target, |candidate| {
+            let mut q = [0.0; N];
+            q[..n].copy_from_slice(&candidate[..n]);
+            if !within_limits(robot, &mut q[..n], reference) {
+                return;
+            }
+            update_poses(robot, ws, &q[..n]);
+            if !reaches(&target, &self.placement.pose(&ws.poses), self.orientation) {
+                return;
+            }
+            let same = |other: &[f64; N]| other[..n].iter().zip(&q[..n]).all(|(a, b)| (a - b).abs() < SAME);
+            if count == MAX_ANALYTIC_SOLUTIONS || kept[..count].iter().any(|(other, _)| same(other)) {
+                return;
+            }
+            let distance = q[..n].iter().zip(reference).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+            kept[count] = (q, libm::sqrt(distance));
+            count += 1;
+        });
+        let kept = &mut kept[..count];
+        kept.sort_unstable_by(|a, b| a.1.total_cmp(&b.1));
+        let written = count.min(solutions.len());
+        for (row, (q, _)) in solutions.iter_mut().zip(kept.iter()) {
+            *row = *q;
+        }
+        Ok(written)
+    }
+}
+
 /// Analytic inverse kinematics without allocation: every joint solution at
-/// which the tool frame reaches `target`, a world pose, into `solutions`
-/// (each row's first dof entries), sorted by their distance to `reference`
-/// (the Euclidean norm of q − reference), nearest first. Returns how many
-/// it wrote.
+/// which `frame` (the tool, or another frame on the last link) reaches
+/// `target`, a world pose, into `solutions` (each row's first dof entries),
+/// sorted by their distance to `reference` (the Euclidean norm of
+/// q − reference), nearest first. Returns how many it wrote.
 ///
 /// The family (SCARA, a 6R arm with a spherical wrist and two parallel or
 /// meeting joints before it, a 6R arm with three parallel joints; see
 /// [the module](mod@crate::analytic_ik)) is read off the robot at every
-/// call. Each solution reaches the target to 1e-9 m and rad by forward
-/// kinematics (an RRP SCARA its position alone) and is within the joint
-/// limits: a revolute joint without limits is taken within π of the
-/// reference, one with limits at the turn (θ + 2πk) within them nearest the
-/// reference, and a solution that no turn brings within them is dropped, as
-/// is a prismatic joint outside them. Solutions that agree to 1e-9 are
-/// merged. There are at most [`MAX_ANALYTIC_SOLUTIONS`] (8 for a 6R arm, 2
-/// for a SCARA; fewer where some branches are out of reach, as half a UR's
-/// often are); a shorter slice receives the nearest that fit, and rows past
-/// the count returned are left as they were. An unreachable target has
-/// none: 0.
+/// call; [`AnalyticIk`] reads it once for many poses. Each solution reaches
+/// the target to 1e-9 m and rad by forward kinematics (an RRP SCARA its
+/// position alone) and is within the joint limits: a revolute joint
+/// without limits is taken within π of the reference, one with limits at
+/// the turn (θ + 2πk) within them nearest the reference, and a solution
+/// that no turn brings within them is dropped, as is a prismatic joint
+/// outside them. Solutions that agree to 1e-9 are merged. There are at
+/// most [`MAX_ANALYTIC_SOLUTIONS`] (8 for a 6R arm, 2 for a SCARA; fewer
+/// where some branches are out of reach, as half a UR's often are); a
+/// shorter slice receives the nearest that fit, and rows past the count
+/// returned are left as they were. An unreachable target has none: 0.
 ///
 /// # Examples
 ///
@@ -468,7 +583,7 @@ fn within_limits<const N: usize>(robot: &Robot<N>, q: &mut [f64], reference: &[f
 /// let q = [0.3, -0.5, 0.8, 0.2, 0.6, -0.4];
 /// let target = try_convert(frame_pose_into(&robot, &mut ws, &q, Frame::Tool)?).expect("a rigid transform");
 /// let mut solutions = [[0.0; 6]; MAX_ANALYTIC_SOLUTIONS];
-/// let count = analytic_ik_into(&robot, &mut ws, &target, &q, &mut solutions)?;
+/// let count = analytic_ik_into(&robot, &mut ws, Frame::Tool, &target, &q, &mut solutions)?;
 /// // The arm's eight: shoulder left and right, elbow up and down, wrist flipped or not.
 /// assert_eq!(count, 8);
 /// // The nearest to the reference is the q the pose came from.
@@ -478,76 +593,30 @@ fn within_limits<const N: usize>(robot: &Robot<N>, q: &mut [f64], reference: &[f
 ///
 /// # Errors
 /// [`Error::NoAnalyticIk`] naming what the robot lacks where no family
-/// fits; [`Error::DimensionMismatch`] if `reference` is not dof long;
+/// fits (or that the frame is not on the last link);
+/// [`Error::DimensionMismatch`] if `reference` is not dof long;
 /// [`Error::NonFinite`] for a reference or target that is not finite.
 pub fn analytic_ik_into<const N: usize>(
     robot: &Robot<N>,
     ws: &mut Workspace<N>,
+    frame: Frame,
     target: &Isometry3<f64>,
     reference: &[f64],
     solutions: &mut [[f64; N]],
 ) -> Result<usize> {
-    let n = robot.dof();
-    robot.check_len(Quantity::Position, reference.len())?;
-    if reference.iter().any(|x| !x.is_finite()) {
-        return Err(Error::NonFinite {
-            joint: reference.iter().position(|x| !x.is_finite()),
-            quantity: Quantity::Position,
-        });
-    }
-    let target = target.to_homogeneous();
-    if target.iter().any(|x| !x.is_finite()) {
-        return Err(Error::NonFinite { joint: None, quantity: Quantity::Target });
-    }
-    let geometry = geometry(robot, ws)?;
-    // Three joints reach positions: an RRP SCARA's tool turns with its elbow.
-    let mask = if n == 3 { [true, true, true, false, false, false] } else { [true; 6] };
-    let mut kept = [([0.0; N], 0.0); MAX_ANALYTIC_SOLUTIONS];
-    let mut count = 0;
-    let mut failure = None;
-    candidates(&geometry, &target, |candidate| {
-        let mut q = [0.0; N];
-        q[..n].copy_from_slice(&candidate[..n]);
-        if failure.is_some() || !within_limits(robot, &mut q[..n], reference) {
-            return;
-        }
-        let pose = match frame_pose_into(robot, ws, &q[..n], Frame::Tool) {
-            Ok(pose) => pose,
-            Err(e) => return failure = Some(e),
-        };
-        let (position, rotation) = error_norms(&pose_error(&target, &pose, &mask));
-        if !(position <= GEOMETRY && rotation <= GEOMETRY) {
-            return;
-        }
-        let same = |other: &[f64; N]| other[..n].iter().zip(&q[..n]).all(|(a, b)| (a - b).abs() < SAME);
-        if count == MAX_ANALYTIC_SOLUTIONS || kept[..count].iter().any(|(other, _)| same(other)) {
-            return;
-        }
-        let distance = q[..n].iter().zip(reference).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
-        kept[count] = (q, libm::sqrt(distance));
-        count += 1;
-    });
-    if let Some(e) = failure {
-        return Err(e);
-    }
-    let kept = &mut kept[..count];
-    kept.sort_unstable_by(|a, b| a.1.total_cmp(&b.1));
-    let written = count.min(solutions.len());
-    for (row, (q, _)) in solutions.iter_mut().zip(kept.iter()) {
-        *row = *q;
-    }
-    Ok(written)
+    AnalyticIk::new(robot, ws, frame)?.solve_into(ws, target, reference, solutions)
 }
 
-/// Every analytic solution of `target`, each dof long, nearest `reference`
+/// Every analytic solution at which `frame` reaches `target`, each dof long, nearest `reference`
 /// first; see [`analytic_ik_into`].
 #[cfg(feature = "alloc")]
 pub fn analytic_ik<const N: usize>(
     robot: &Robot<N>,
+    frame: Frame,
     target: &Isometry3<f64>,
     reference: &[f64],
 ) -> Result<alloc::vec::Vec<alloc::vec::Vec<f64>>> {
     let mut solutions = [[0.0; N]; MAX_ANALYTIC_SOLUTIONS];
-    let count = analytic_ik_into(robot, &mut Workspace::new(), target, reference, &mut solutions)?;
+    let count = analytic_ik_into(robot, &mut Workspace::new(), frame, target, reference, &mut solutions)?;
     Ok(solutions[..count].iter().map(|q| q[..robot.dof()].to_vec()).collect())
 }

@@ -449,7 +449,7 @@ pub enum ScaraMismatch {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum AnalyticMismatch {
-    /// Its joints do not form one chain with the tool on the last.
+    /// Its joints do not form one chain with the frame on the last link.
     NotAChain,
     /// Its joints are neither revolute, revolute, prismatic (and revolute),
     /// a SCARA's, nor six revolute ones.
@@ -819,7 +819,7 @@ fn analytic_mismatch<J: fmt::Display>(
 ) -> fmt::Result {
     f.write_str("no analytic inverse kinematics fits the robot: ")?;
     match mismatch {
-        AnalyticMismatch::NotAChain => f.write_str("its joints must form one chain with the tool on the last"),
+        AnalyticMismatch::NotAChain => f.write_str("its joints must form one chain with the frame on the last link"),
         AnalyticMismatch::JointTypes => {
             f.write_str("it needs joints revolute, revolute, prismatic (and revolute), a SCARA, or six revolute joints")
         }

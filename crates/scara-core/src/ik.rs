@@ -28,7 +28,7 @@ use nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Matrix4, Rotation3, UnitQuate
 
 use crate::error::{check_finite_output, Error, Quantity, Result};
 use crate::forward::{cholesky_factor, cholesky_substitute};
-use crate::kinematics::{frame_pose_into, jacobian_at_poses, Frame};
+use crate::kinematics::{jacobian_at_poses, update_poses, Frame, Placement};
 use crate::model::{JointType, Robot};
 use crate::workspace::Workspace;
 
@@ -217,7 +217,11 @@ pub fn inverse_kinematics_into<const N: usize>(
         return Err(Error::NonFinite { joint: None, quantity: Quantity::Target });
     }
     options.check()?;
-    frame.attachment(robot)?;
+    let placement = Placement::new(robot, frame)?;
+    let error_at = |ws: &mut Workspace<N>, q: &[f64]| {
+        update_poses(robot, ws, q);
+        pose_error(&target, &placement.pose(&ws.poses), &options.mask)
+    };
 
     let mut random = Random(options.random_seed);
     let (mut current, mut trial, mut step) = ([0.0; N], [0.0; N], [0.0; N]);
@@ -243,7 +247,7 @@ pub fn inverse_kinematics_into<const N: usize>(
             };
         }
         report.restarts = attempt;
-        let mut e = pose_error(&target, &frame_pose_into(robot, ws, &current[..n], frame)?, &options.mask);
+        let mut e = error_at(ws, &current[..n]);
         let mut energy = 0.5 * e.norm_squared();
         if !energy.is_finite() {
             // A start whose pose overflows (a joint without limits seeded near f64's range): no step from it.
@@ -258,7 +262,7 @@ pub fn inverse_kinematics_into<const N: usize>(
             report.iterations += 1;
             // The poses in `ws` are current's: its first pose or its last accepted trial's.
             let view = DMatrixViewMut::from_slice(&mut jacobian.as_flattened_mut()[..6 * n], 6, n);
-            jacobian_at_poses(robot, ws, frame, view)?;
+            jacobian_at_poses(robot, ws, &placement, view);
             for column in &mut jacobian[..n] {
                 for (value, &counts) in column.iter_mut().zip(&options.mask) {
                     if !counts {
@@ -280,7 +284,7 @@ pub fn inverse_kinematics_into<const N: usize>(
                 for i in 0..n {
                     trial[i] = clamp(robot, i, current[i] + step[i]);
                 }
-                let e_trial = pose_error(&target, &frame_pose_into(robot, ws, &trial[..n], frame)?, &options.mask);
+                let e_trial = error_at(ws, &trial[..n]);
                 let energy_trial = 0.5 * e_trial.norm_squared();
                 if energy_trial < energy {
                     slow = if energy_trial > SLOW * energy { slow + 1 } else { 0 };
@@ -311,7 +315,7 @@ pub fn inverse_kinematics_into<const N: usize>(
             q[i] -= turns * core::f64::consts::TAU;
         }
     }
-    let e = pose_error(&target, &frame_pose_into(robot, ws, q, frame)?, &options.mask);
+    let e = error_at(ws, q);
     (report.position_error, report.rotation_error) = error_norms(&e);
     report.success = met(&e) && (0..n).all(|i| clamp(robot, i, q[i]) == q[i]);
     Ok(report)

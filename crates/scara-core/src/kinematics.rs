@@ -149,14 +149,38 @@ pub(crate) fn update_poses<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<
     update_world_poses(robot, &mut ws.links, &mut ws.poses, q);
 }
 
+/// Where a frame sits on the robot, its constant parts multiplied out
+/// once: its world pose is `before` ⁰Tᵢ `after` for the joint i whose link
+/// carries it (`before` `after` on frame 0). Solvers that pose one frame at
+/// many q keep one.
+pub(crate) struct Placement {
+    /// The joint whose link carries the frame; `None` for frame 0.
+    pub link: Option<usize>,
+    /// The base's pose in the world.
+    pub before: Matrix4<f64>,
+    /// The frame in joint frame i: the link frame, then the frame's offset on it.
+    after: Matrix4<f64>,
+}
+
+impl Placement {
+    pub(crate) fn new<const N: usize>(robot: &Robot<N>, frame: Frame) -> Result<Self> {
+        let (link, offset) = frame.attachment(robot)?;
+        let on_link = link.map_or(Isometry3::identity(), |i| robot.joints()[i].link_frame);
+        Ok(Placement { link, before: robot.base().to_homogeneous(), after: (on_link * offset).to_homogeneous() })
+    }
+
+    /// The frame's world pose, once [`update_poses`] has run.
+    pub(crate) fn pose<const N: usize>(&self, poses: &JointPoses<N>) -> Matrix4<f64> {
+        match self.link {
+            Some(i) => self.before * (joint_transform(poses, i) * self.after),
+            None => self.before * self.after,
+        }
+    }
+}
+
 /// World pose of a frame, once [`update_poses`] has run.
 fn world_pose<const N: usize>(robot: &Robot<N>, ws: &Workspace<N>, frame: Frame) -> Result<Matrix4<f64>> {
-    let (link, offset) = frame.attachment(robot)?;
-    let on_link = match link {
-        Some(i) => joint_transform(&ws.poses, i) * robot.joints()[i].link_frame.to_homogeneous(),
-        None => Matrix4::identity(),
-    };
-    Ok(robot.base().to_homogeneous() * on_link * offset.to_homogeneous())
+    Ok(Placement::new(robot, frame)?.pose(&ws.poses))
 }
 
 /// Forward kinematics without allocation: writes the world pose of every
@@ -235,20 +259,21 @@ pub fn jacobian_into<const N: usize>(
     check_len(Quantity::Output, 6 * robot.dof(), out.nrows() * out.ncols())?;
     check_len(Quantity::Output, 6, out.nrows())?;
     update_poses(robot, ws, q);
-    jacobian_at_poses(robot, ws, frame, out)
+    jacobian_at_poses(robot, ws, &Placement::new(robot, frame)?, out);
+    Ok(())
 }
 
-/// [`jacobian_into`] at the q whose poses [`update_poses`] left in `ws`.
+/// [`jacobian_into`] of the frame at `placement`, at the q whose poses
+/// [`update_poses`] left in `ws`.
 pub(crate) fn jacobian_at_poses<const N: usize>(
     robot: &Robot<N>,
     ws: &Workspace<N>,
-    frame: Frame,
+    placement: &Placement,
     mut out: DMatrixViewMut<'_, f64>,
-) -> Result<()> {
-    let target = world_pose(robot, ws, frame)?;
+) {
+    let target = placement.pose(&ws.poses);
     let point: Vector3<f64> = target.fixed_view::<3, 1>(0, 3).into();
-    let (link, _) = frame.attachment(robot)?;
-    let base = robot.base().to_homogeneous();
+    let (link, base) = (placement.link, placement.before);
     out.fill(0.0);
     for (j, b) in robot.bodies().iter().enumerate() {
         if !link.is_some_and(|i| robot.supports(j, i)) {
@@ -266,7 +291,6 @@ pub(crate) fn jacobian_at_poses<const N: usize>(
             JointType::Prismatic => column.fixed_rows_mut::<3>(0).copy_from(&z),
         }
     }
-    Ok(())
 }
 
 /// World poses of the link frames and the tool, from [`forward_kinematics`].

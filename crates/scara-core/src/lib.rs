@@ -91,7 +91,7 @@ mod trig;
 mod workspace;
 
 pub use aba::aba_into;
-pub use analytic_ik::{analytic_ik_into, MAX_ANALYTIC_SOLUTIONS};
+pub use analytic_ik::{analytic_ik_into, AnalyticIk, MAX_ANALYTIC_SOLUTIONS};
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
 pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};

@@ -11,7 +11,10 @@ use numpy::IntoPyArray;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use scara_core::nalgebra::Isometry3;
-use scara_core::{inverse_kinematics_into, Error as CoreError, Frame, IkOptions, Robot};
+use scara_core::{
+    analytic_ik_into, inverse_kinematics_into, Error as CoreError, Frame, IkOptions, Robot, Workspace,
+    MAX_ANALYTIC_SOLUTIONS,
+};
 use scara_run::on_fitted;
 
 use crate::batch::{run_chunks, warn_thread_cap, Scratch};
@@ -23,6 +26,7 @@ use crate::limits::{self, Watch};
 use crate::pickle::not_pickled;
 use crate::robot::PyRobot;
 use crate::states::state_arg;
+use scara_io::LoadedRobot;
 
 /// Batches of at least this many poses are split across cores: a solve
 /// takes tens of microseconds (milliseconds when the pose is out of reach).
@@ -270,6 +274,13 @@ impl Solve<'_> {
     }
 }
 
+/// Where a solve starts and solutions are sorted from when the caller does
+/// not say: the middle of each joint's limits, 0 for a joint without them.
+fn middle_of_limits(model: &LoadedRobot) -> Vec<f64> {
+    let joints = model.robot.joints();
+    joints.iter().map(|j| j.limits.position.map_or(0.0, |[lo, hi]| 0.5 * (lo + hi))).collect()
+}
+
 /// Pose `s` of `poses` (16 values each, row-major) as a rigid transform.
 fn pose_at(poses: &[f64], s: usize) -> Result<Isometry3<f64>, &'static str> {
     rigid_fault(&poses[16 * s..16 * (s + 1)])
@@ -376,8 +387,7 @@ impl PyRobot {
         let middle: Vec<f64>;
         let (seeds, seeds_batched) = match seed.filter(|s| !s.is_none()) {
             None => {
-                let joints = model.robot.joints();
-                middle = joints.iter().map(|j| j.limits.position.map_or(0.0, |[lo, hi]| 0.5 * (lo + hi))).collect();
+                middle = middle_of_limits(&model);
                 (None, false)
             }
             Some(seed) => {
@@ -430,5 +440,79 @@ impl PyRobot {
             }
             Err(payload) => Err(internal_error(py, payload)),
         }
+    }
+
+    /// Every analytic solution: all joint positions at which ``frame``
+    /// reaches ``pose``, in closed form, for the arms that have one: SCARA
+    /// arms (RRP and RRPR, both elbows), six revolute joints with a
+    /// spherical wrist and joints 1 and 2 parallel or joints 0 and 1 meeting
+    /// (the Puma 560), and six revolute joints with joints 1, 2, 3 parallel
+    /// (Universal Robots' arms). The family is read off the robot's axes to
+    /// 1e-9. Each solution reaches the pose to 1e-9 m and rad by forward
+    /// kinematics (an RRP SCARA its position alone) and is within the joint
+    /// limits (a joint without limits within π of ``reference``).
+    ///
+    /// Args:
+    ///     pose: the frame's world pose, a 4×4 homogeneous transform (or an
+    ///         object with one as ``.A``, spatialmath's ``SE3``).
+    ///     frame: as for ``ik``: None or ``"tool"``, or another frame on the
+    ///         last link.
+    ///     reference: keyword only: the solutions are sorted by their
+    ///         distance to it, nearest first; shape (dof,). None: the middle
+    ///         of each joint's limits (0 for a joint without them).
+    ///
+    /// Returns:
+    ///     numpy.ndarray: shape (k, dof), k between 0 (out of reach) and 8.
+    ///
+    /// Raises:
+    ///     NotApplicableError: no closed form fits the robot (the message
+    ///         says what its geometry lacks), or the frame is not on the
+    ///         last link.
+    ///     DimensionError: pose not of shape (4, 4), or reference not (dof,).
+    ///     ValueError: a pose that is not a rigid transform.
+    ///     NumericalError: a reference that is not finite.
+    ///     FrameError: the robot has no such frame.
+    #[pyo3(signature = (pose, frame = None, *, reference = None))]
+    fn ik_all<'py>(
+        &self,
+        py: Python<'py>,
+        pose: &Bound<'py, PyAny>,
+        frame: Option<&Bound<'py, PyAny>>,
+        reference: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let model = self.model();
+        let dof = model.robot.dof();
+        let frame = parse_frame(py, &model, frame)?;
+        let pose = state_arg(&homogeneous_matrix(pose)?, "pose", &[4, 4])?;
+        if let Some(n) = pose.batch {
+            return Err(dimension_error(
+                py,
+                "pose",
+                "(4, 4): one pose (its solutions are a (k, dof) array)",
+                &[n, 4, 4],
+            ));
+        }
+        let target = rigid_transform(pose.values(), "pose")?;
+        let reference = match reference.filter(|r| !r.is_none()) {
+            None => middle_of_limits(&model),
+            Some(r) => {
+                let r = state_arg(r, "reference", &[dof])?;
+                if let Some(n) = r.batch {
+                    return Err(dimension_error(py, "reference", &format!("({dof},)"), &[n, dof]));
+                }
+                check_finite_argument(py, r.values(), "reference", dof, false, &model.joint_names)?;
+                r.values().to_vec()
+            }
+        };
+        let solutions = on_fitted!(model.fitted(), |robot| {
+            let mut rows = [[0.0; _]; MAX_ANALYTIC_SOLUTIONS];
+            analytic_ik_into(robot, &mut Workspace::new(), frame, &target, &reference, &mut rows)
+                .map(|k| rows[..k].iter().flat_map(|q| q[..dof].iter().copied()).collect::<Vec<f64>>())
+        })
+        .map_err(|e| core_error(py, &e, &model.joint_names))?;
+        let k = solutions.len() / dof;
+        let array = Array2::from_shape_vec((k, dof), solutions)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("internal error in scara: {e}")))?;
+        Ok(array.into_pyarray(py).into_any())
     }
 }
