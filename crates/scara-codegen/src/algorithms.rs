@@ -1,0 +1,530 @@
+//! The book's recursions unrolled link by link into a [`Graph`]: the same
+//! frames, the same order of passes and the same friction and drive terms
+//! as the core's `rnea_into`, `crba_into`, `frame_pose_into` and
+//! `jacobian_into`, each quantity a vector of nodes instead of numbers.
+//!
+//! | symbol | meaning (link i, in joint frame i)                        |
+//! |--------|-----------------------------------------------------------|
+//! | ω, ω̇   | angular velocity and acceleration                         |
+//! | v̇      | linear acceleration of the frame origin, with −g           |
+//! | F, N   | net force and moment about the centre of mass              |
+//! | f, n   | force and moment on link i from its parent (n about the origin) |
+//! | R, P   | ⁱ⁻¹Rᵢ = R₀ Rz(qᵢ) and ⁱ⁻¹Pᵢ, frame i in its parent's frame   |
+//! | mᶜ, hᶜ, Iᶜ | the composite body's mass, first moment and inertia about the origin |
+
+use scara_core::nalgebra::{Matrix3, Vector3};
+use scara_core::JointType;
+
+use crate::graph::{Graph, Id, Input};
+use crate::structure::{Body, Structure};
+
+pub(crate) type V3 = [Id; 3];
+/// A 3 × 3 matrix of nodes, row by row.
+pub(crate) type M3 = [[Id; 3]; 3];
+
+impl Graph {
+    pub(crate) fn vector(&mut self, v: &Vector3<f64>) -> V3 {
+        [self.constant(v.x), self.constant(v.y), self.constant(v.z)]
+    }
+
+    fn matrix(&mut self, m: &Matrix3<f64>) -> M3 {
+        [0, 1, 2].map(|r| [0, 1, 2].map(|c| self.constant(m[(r, c)])))
+    }
+
+    pub(crate) fn zeros(&mut self) -> V3 {
+        let z = self.zero();
+        [z; 3]
+    }
+
+    pub(crate) fn vadd(&mut self, a: V3, b: V3) -> V3 {
+        [0, 1, 2].map(|k| self.add(a[k], b[k]))
+    }
+
+    pub(crate) fn vsub(&mut self, a: V3, b: V3) -> V3 {
+        [0, 1, 2].map(|k| self.sub(a[k], b[k]))
+    }
+
+    pub(crate) fn scale(&mut self, s: Id, v: V3) -> V3 {
+        v.map(|x| self.mul(s, x))
+    }
+
+    pub(crate) fn cross(&mut self, a: V3, b: V3) -> V3 {
+        let mut component = |i: usize, j: usize| {
+            let (x, y) = (self.mul(a[i], b[j]), self.mul(a[j], b[i]));
+            self.sub(x, y)
+        };
+        [component(1, 2), component(2, 0), component(0, 1)]
+    }
+
+    /// M v.
+    pub(crate) fn mat_vec(&mut self, m: &M3, v: V3) -> V3 {
+        [0, 1, 2].map(|r| self.dot(&m[r], &v))
+    }
+
+    /// Mᵀ v.
+    fn mat_tr_vec(&mut self, m: &M3, v: V3) -> V3 {
+        [0, 1, 2].map(|c| {
+            let column = [m[0][c], m[1][c], m[2][c]];
+            self.dot(&column, &v)
+        })
+    }
+
+    pub(crate) fn mat_mul(&mut self, a: &M3, b: &M3) -> M3 {
+        [0, 1, 2].map(|r| {
+            [0, 1, 2].map(|c| {
+                let column = [b[0][c], b[1][c], b[2][c]];
+                self.dot(&a[r], &column)
+            })
+        })
+    }
+
+    /// R S Rᵀ of a symmetric S, its upper triangle computed and mirrored.
+    fn conjugate(&mut self, r: &M3, s: &M3) -> M3 {
+        let rs = self.mat_mul(r, s);
+        let mut out = [[self.zero(); 3]; 3];
+        for i in 0..3 {
+            for j in i..3 {
+                out[i][j] = self.dot(&rs[i], &r[j]);
+                out[j][i] = out[i][j];
+            }
+        }
+        out
+    }
+
+    fn madd(&mut self, a: &M3, b: &M3) -> M3 {
+        [0, 1, 2].map(|r| [0, 1, 2].map(|c| self.add(a[r][c], b[r][c])))
+    }
+
+    /// (a·b) 1 − ½(a bᵀ + b aᵀ), as the core's parallel-axis term, each
+    /// diagonal entry the sum over the two other axes.
+    fn parallel(&mut self, a: V3, b: V3) -> M3 {
+        let products: [[Id; 3]; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|j| self.mul(a[i], b[j])));
+        let half = self.constant(0.5);
+        let mut out = [[self.zero(); 3]; 3];
+        for i in 0..3 {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            out[i][i] = self.add(products[j][j], products[k][k]);
+            for j in i + 1..3 {
+                let sum = self.add(products[i][j], products[j][i]);
+                let half_sum = self.mul(half, sum);
+                out[i][j] = self.neg(half_sum);
+                out[j][i] = out[i][j];
+            }
+        }
+        out
+    }
+}
+
+/// ⁱ⁻¹Rᵢ = R₀ Rz(qᵢ) of one joint: its constant part and, for a revolute
+/// joint, the nodes of cos qᵢ and sin qᵢ.
+#[derive(Clone, Copy)]
+pub(crate) struct JointRotation {
+    fixed: Matrix3<f64>,
+    cos_sin: Option<(Id, Id)>,
+}
+
+impl JointRotation {
+    /// R v = R₀ Rz v.
+    pub(crate) fn apply(&self, g: &mut Graph, v: V3) -> V3 {
+        let turned = match self.cos_sin {
+            Some((c, s)) => {
+                let (cx, sy, sx, cy) = (g.mul(c, v[0]), g.mul(s, v[1]), g.mul(s, v[0]), g.mul(c, v[1]));
+                [g.sub(cx, sy), g.add(sx, cy), v[2]]
+            }
+            None => v,
+        };
+        let fixed = g.matrix(&self.fixed);
+        g.mat_vec(&fixed, turned)
+    }
+
+    /// Rᵀ v = Rzᵀ R₀ᵀ v.
+    pub(crate) fn apply_transposed(&self, g: &mut Graph, v: V3) -> V3 {
+        let fixed = g.matrix(&self.fixed);
+        let u = g.mat_tr_vec(&fixed, v);
+        match self.cos_sin {
+            Some((c, s)) => {
+                let (cx, sy, cy, sx) = (g.mul(c, u[0]), g.mul(s, u[1]), g.mul(c, u[1]), g.mul(s, u[0]));
+                [g.add(cx, sy), g.sub(cy, sx), u[2]]
+            }
+            None => u,
+        }
+    }
+
+    /// Rz(qᵢ) alone, as a matrix of nodes.
+    fn turn(&self, g: &mut Graph) -> M3 {
+        let (zero, one) = (g.zero(), g.constant(1.0));
+        match self.cos_sin {
+            Some((c, s)) => {
+                let minus_s = g.neg(s);
+                [[c, minus_s, zero], [s, c, zero], [zero, zero, one]]
+            }
+            None => [[one, zero, zero], [zero, one, zero], [zero, zero, one]],
+        }
+    }
+
+    /// `a` R = (`a` R₀) Rz, the constant product folded first.
+    pub(crate) fn after(&self, g: &mut Graph, a: &M3) -> M3 {
+        let fixed = g.matrix(&self.fixed);
+        let a_fixed = g.mat_mul(a, &fixed);
+        let turn = self.turn(g);
+        g.mat_mul(&a_fixed, &turn)
+    }
+
+    /// R S Rᵀ of a symmetric S, as R₀ (Rz S Rzᵀ) R₀ᵀ.
+    fn conjugate(&self, g: &mut Graph, s: &M3) -> M3 {
+        let turn = self.turn(g);
+        let turned = g.conjugate(&turn, s);
+        let fixed = g.matrix(&self.fixed);
+        g.conjugate(&fixed, &turned)
+    }
+}
+
+/// The joint frames of every link at q: R and P of each, in its parent's frame.
+pub(crate) struct JointFrames {
+    pub rotation: Vec<JointRotation>,
+    pub origin: Vec<V3>,
+}
+
+fn link_title(i: usize, b: &Body, quantity: &str) -> String {
+    format!("link {i} \"{}\": {quantity}", b.name)
+}
+
+/// sin and cos of each revolute joint's q, each made once, and each joint's
+/// origin (moved along z by a prismatic joint's q).
+pub(crate) fn joint_frames(g: &mut Graph, s: &Structure, q: &[Id]) -> JointFrames {
+    let mut rotation = Vec::with_capacity(s.dof());
+    let mut origin = Vec::with_capacity(s.dof());
+    for (i, b) in s.bodies.iter().enumerate() {
+        match b.kind {
+            JointType::Revolute => {
+                g.section(link_title(i, b, "sin and cos of q"));
+                let cos_sin = Some((g.cos(i), g.sin(i)));
+                rotation.push(JointRotation { fixed: b.rotation, cos_sin });
+                origin.push(g.vector(&b.translation));
+            }
+            JointType::Prismatic => {
+                g.section(link_title(i, b, "joint origin, moved along z by q"));
+                rotation.push(JointRotation { fixed: b.rotation, cos_sin: None });
+                let axis = g.vector(&b.rotation.column(2).into_owned());
+                let along = g.scale(q[i], axis);
+                let translation = g.vector(&b.translation);
+                origin.push(g.vadd(translation, along));
+            }
+        }
+    }
+    JointFrames { rotation, origin }
+}
+
+/// The input nodes of one array.
+pub(crate) fn inputs(g: &mut Graph, input: Input, dof: usize) -> Vec<Id> {
+    (0..dof).map(|i| g.input(input, i)).collect()
+}
+
+/// v × (s ẑ).
+fn cross_z(g: &mut Graph, v: V3, s: Id) -> V3 {
+    let (x, y) = (g.mul(v[1], s), g.mul(v[0], s));
+    [x, g.neg(y), g.zero()]
+}
+
+/// I v of a constant inertia.
+fn inertia_times(g: &mut Graph, inertia: &Matrix3<f64>, v: V3) -> V3 {
+    let i = g.matrix(inertia);
+    g.mat_vec(&i, v)
+}
+
+/// τ of the Newton-Euler recursion at (q, q̇, q̈), armature and friction as
+/// the structure gives them, under the structure's gravity.
+pub(crate) fn rnea(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    let frames = joint_frames(g, s, q);
+    let n = s.dof();
+    let (mut omega, mut omega_dot, mut v_dot) = (vec![g.zeros(); n], vec![g.zeros(); n], vec![g.zeros(); n]);
+    let (mut f, mut moment) = (vec![g.zeros(); n], vec![g.zeros(); n]);
+    // Outward: ω, ω̇, v̇ of every link from the base out, then its F and N.
+    for (i, b) in s.bodies.iter().enumerate() {
+        let rotation = frames.rotation[i];
+        g.section(link_title(i, b, "angular velocity omega and acceleration omega_dot"));
+        let (omega_in, omega_dot_in, parent_v_dot) = match b.parent {
+            Some(p) => {
+                let position = frames.origin[i];
+                let (w, wd) = (omega[p], omega_dot[p]);
+                let (wd_x_p, w_x_p) = (g.cross(wd, position), g.cross(w, position));
+                let w_x_w_x_p = g.cross(w, w_x_p);
+                let sum = g.vadd(wd_x_p, w_x_w_x_p);
+                let at_origin = g.vadd(sum, v_dot[p]);
+                (rotation.apply_transposed(g, w), rotation.apply_transposed(g, wd), at_origin)
+            }
+            // The base is still, and accelerates up at −g to stand in for gravity.
+            None => {
+                let zeros = g.zeros();
+                let gravity = g.vector(&-s.gravity);
+                (zeros, zeros, gravity)
+            }
+        };
+        let (mut w, mut wd) = (omega_in, omega_dot_in);
+        let vd = match b.kind {
+            JointType::Revolute => {
+                w[2] = g.add(w[2], qd[i]);
+                let coriolis = cross_z(g, omega_in, qd[i]);
+                wd = g.vadd(wd, coriolis);
+                wd[2] = g.add(wd[2], qdd[i]);
+                g.section(link_title(i, b, "linear acceleration v_dot of the origin"));
+                rotation.apply_transposed(g, parent_v_dot)
+            }
+            JointType::Prismatic => {
+                g.section(link_title(i, b, "linear acceleration v_dot of the origin"));
+                let mut vd = rotation.apply_transposed(g, parent_v_dot);
+                let twice = g.add(qd[i], qd[i]);
+                let coriolis = cross_z(g, omega_in, twice);
+                vd = g.vadd(vd, coriolis);
+                vd[2] = g.add(vd[2], qdd[i]);
+                vd
+            }
+        };
+        g.section(link_title(i, b, "force F and moment N of the link"));
+        let pc = g.vector(&b.com);
+        let (wd_x_pc, w_x_pc) = (g.cross(wd, pc), g.cross(w, pc));
+        let w_x_w_x_pc = g.cross(w, w_x_pc);
+        let sum = g.vadd(wd_x_pc, w_x_w_x_pc);
+        let vd_c = g.vadd(sum, vd);
+        let mass = g.constant(b.mass);
+        let force = g.scale(mass, vd_c);
+        let (i_wd, i_w) = (inertia_times(g, &b.inertia, wd), inertia_times(g, &b.inertia, w));
+        let w_x_i_w = g.cross(w, i_w);
+        let net = g.vadd(i_wd, w_x_i_w);
+        let pc_x_f = g.cross(pc, force);
+        (omega[i], omega_dot[i], v_dot[i]) = (w, wd, vd);
+        f[i] = force;
+        moment[i] = g.vadd(net, pc_x_f);
+    }
+    // Inward: τ from the leaves in, each link passing R f and R n + P × R f to its parent.
+    let mut tau = vec![g.zero(); n];
+    for (i, b) in s.bodies.iter().enumerate().rev() {
+        g.section(link_title(i, b, "joint torque tau"));
+        let armature = g.constant(b.armature);
+        let rotor = g.mul(armature, qdd[i]);
+        let along = match b.kind {
+            JointType::Revolute => moment[i][2],
+            JointType::Prismatic => f[i][2],
+        };
+        let rigid = g.add(rotor, along);
+        let viscous = g.constant(b.friction.viscous);
+        let viscous = g.mul(viscous, qd[i]);
+        let coulomb = g.coulomb(qd[i], b.friction.coulomb);
+        let friction = g.add(viscous, coulomb);
+        tau[i] = g.add(rigid, friction);
+        if let Some(p) = b.parent {
+            g.section(link_title(i, b, "force f and moment n passed to the parent"));
+            let rotation = frames.rotation[i];
+            let to_parent_f = rotation.apply(g, f[i]);
+            let turned_n = rotation.apply(g, moment[i]);
+            let p_x_f = g.cross(frames.origin[i], to_parent_f);
+            let to_parent_n = g.vadd(turned_n, p_x_f);
+            f[p] = g.vadd(f[p], to_parent_f);
+            moment[p] = g.vadd(moment[p], to_parent_n);
+        }
+    }
+    tau
+}
+
+/// The mass matrix by the composite-rigid-body algorithm, armature on the
+/// diagonal, row-major (dof × dof).
+pub(crate) fn mass_matrix(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
+    let frames = joint_frames(g, s, q);
+    let n = s.dof();
+    // Each link alone, about its origin: m, h = m c, I + m parallel(c, c).
+    let mut mass: Vec<f64> = s.bodies.iter().map(|b| b.mass).collect();
+    let mut first_moment: Vec<V3> = Vec::with_capacity(n);
+    let mut inertia: Vec<M3> = Vec::with_capacity(n);
+    for (i, b) in s.bodies.iter().enumerate() {
+        g.section(link_title(i, b, "mass properties about the joint origin"));
+        let about_com = g.matrix(&b.inertia);
+        let m = g.constant(b.mass);
+        let c = g.vector(&b.com);
+        let offset = g.parallel(c, c);
+        let shift = offset.map(|row| row.map(|x| g.mul(m, x)));
+        first_moment.push(g.scale(m, c));
+        inertia.push(g.madd(&about_com, &shift));
+    }
+    for (i, b) in s.bodies.iter().enumerate().rev() {
+        let Some(p) = b.parent else { continue };
+        g.section(link_title(i, b, "composite body seen from the parent"));
+        let rotation = frames.rotation[i];
+        let origin = frames.origin[i];
+        let m = g.constant(mass[i]);
+        let h = rotation.apply(g, first_moment[i]);
+        let moved = g.scale(m, origin);
+        let h_parent = g.vadd(h, moved);
+        let turned = rotation.conjugate(g, &inertia[i]);
+        let own = g.parallel(origin, origin);
+        let shift = own.map(|row| row.map(|x| g.mul(m, x)));
+        let cross_terms = g.parallel(origin, h);
+        let two = g.constant(2.0);
+        let cross_terms = cross_terms.map(|row| row.map(|x| g.mul(two, x)));
+        let sum = g.madd(&turned, &shift);
+        let seen = g.madd(&sum, &cross_terms);
+        mass[p] += mass[i];
+        first_moment[p] = g.vadd(first_moment[p], h_parent);
+        inertia[p] = g.madd(&inertia[p], &seen);
+    }
+    let zero = g.zero();
+    let mut out = vec![zero; n * n];
+    let along = |kind: JointType, f: &V3, n: &V3| match kind {
+        JointType::Revolute => n[2],
+        JointType::Prismatic => f[2],
+    };
+    for (i, b) in s.bodies.iter().enumerate() {
+        g.section(link_title(i, b, "mass matrix column"));
+        let h = first_moment[i];
+        let (mut f, mut moment) = match b.kind {
+            JointType::Revolute => {
+                let minus_hy = g.neg(h[1]);
+                ([minus_hy, h[0], zero], [inertia[i][0][2], inertia[i][1][2], inertia[i][2][2]])
+            }
+            JointType::Prismatic => {
+                let minus_hx = g.neg(h[0]);
+                ([zero, zero, g.constant(mass[i])], [h[1], minus_hx, zero])
+            }
+        };
+        let armature = g.constant(b.armature);
+        let diagonal = along(b.kind, &f, &moment);
+        out[i * n + i] = g.add(diagonal, armature);
+        let mut j = i;
+        while let Some(parent) = s.bodies[j].parent {
+            let rotation = frames.rotation[j];
+            f = rotation.apply(g, f);
+            let turned = rotation.apply(g, moment);
+            let p_x_f = g.cross(frames.origin[j], f);
+            moment = g.vadd(turned, p_x_f);
+            j = parent;
+            let entry = along(s.bodies[j].kind, &f, &moment);
+            out[j * n + i] = entry;
+            out[i * n + j] = entry;
+        }
+    }
+    out
+}
+
+/// The world pose (rotation and origin) of each joint frame on the path to
+/// joint `last`, the base's pose applied.
+fn world_poses(g: &mut Graph, s: &Structure, frames: &JointFrames, last: usize) -> Vec<Option<(M3, V3)>> {
+    let base_rotation = g.matrix(&s.base.fixed_view::<3, 3>(0, 0).into_owned());
+    let base_origin = g.vector(&s.base.fixed_view::<3, 1>(0, 3).into_owned());
+    let mut poses: Vec<Option<(M3, V3)>> = vec![None; s.dof()];
+    for i in s.path_to(last) {
+        let b = &s.bodies[i];
+        g.section(link_title(i, b, "world pose of the joint frame"));
+        let (r, p) = match b.parent {
+            Some(parent) => poses[parent].expect("the parent's pose comes first"),
+            None => (base_rotation, base_origin),
+        };
+        let moved = g.mat_vec(&r, frames.origin[i]);
+        let origin = g.vadd(p, moved);
+        poses[i] = Some((frames.rotation[i].after(g, &r), origin));
+    }
+    poses
+}
+
+/// The tool's world pose: rotation and origin.
+fn tool_pose(g: &mut Graph, s: &Structure, poses: &[Option<(M3, V3)>]) -> (M3, V3) {
+    let (r, p) = poses[s.tool_parent].expect("the tool's link is posed");
+    g.section("tool: world pose");
+    let tool_rotation = g.matrix(&s.tool.fixed_view::<3, 3>(0, 0).into_owned());
+    let tool_origin = g.vector(&s.tool.fixed_view::<3, 1>(0, 3).into_owned());
+    let moved = g.mat_vec(&r, tool_origin);
+    (g.mat_mul(&r, &tool_rotation), g.vadd(p, moved))
+}
+
+/// The tool's world pose, 4 × 4 row-major.
+pub(crate) fn forward_kinematics(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
+    let frames = joint_frames(g, s, q);
+    let poses = world_poses(g, s, &frames, s.tool_parent);
+    let (r, p) = tool_pose(g, s, &poses);
+    let (zero, one) = (g.zero(), g.constant(1.0));
+    let mut out = Vec::with_capacity(16);
+    for row in 0..3 {
+        out.extend_from_slice(&r[row]);
+        out.push(p[row]);
+    }
+    out.extend_from_slice(&[zero, zero, zero, one]);
+    out
+}
+
+/// The tool's geometric Jacobian, world-aligned, 6 × dof row-major: rows
+/// 0–2 the linear velocity of its origin, 3–5 its angular velocity.
+pub(crate) fn jacobian(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
+    let frames = joint_frames(g, s, q);
+    let poses = world_poses(g, s, &frames, s.tool_parent);
+    let (_, point) = tool_pose(g, s, &poses);
+    let n = s.dof();
+    let mut out = vec![g.zero(); 6 * n];
+    for j in s.path_to(s.tool_parent) {
+        let b = &s.bodies[j];
+        g.section(link_title(j, b, "Jacobian column"));
+        let (r, origin) = poses[j].expect("posed on the path");
+        let z = [r[0][2], r[1][2], r[2][2]];
+        let (linear, angular) = match b.kind {
+            JointType::Revolute => {
+                let arm = g.vsub(point, origin);
+                (g.cross(z, arm), z)
+            }
+            JointType::Prismatic => (z, g.zeros()),
+        };
+        for k in 0..3 {
+            out[k * n + j] = linear[k];
+            out[(k + 3) * n + j] = angular[k];
+        }
+    }
+    out
+}
+
+/// Forward dynamics: M q̈ = τ − RNEA(q, q̇, 0), M factored as L D Lᵀ
+/// (unit lower-triangular L, no square roots), unrolled. Returns q̈ and
+/// the pivots of D, all positive when M is positive definite.
+pub(crate) fn forward_dynamics(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], tau: &[Id]) -> (Vec<Id>, Vec<Id>) {
+    let n = s.dof();
+    let zeros = vec![g.zero(); n];
+    let bias = rnea(g, s, q, qd, &zeros);
+    let m = mass_matrix(g, s, q);
+    g.section("L D L^T factors of the mass matrix");
+    let mut l = vec![g.zero(); n * n];
+    let mut d = vec![g.zero(); n];
+    let mut inverse = vec![g.zero(); n];
+    for j in 0..n {
+        let mut pivot = m[j * n + j];
+        for k in 0..j {
+            let ljk_dk = g.mul(l[j * n + k], d[k]);
+            let term = g.mul(ljk_dk, l[j * n + k]);
+            pivot = g.sub(pivot, term);
+        }
+        d[j] = pivot;
+        let one = g.constant(1.0);
+        inverse[j] = g.div(one, pivot);
+        for i in j + 1..n {
+            let mut sum = m[i * n + j];
+            for k in 0..j {
+                let ljk_dk = g.mul(l[j * n + k], d[k]);
+                let term = g.mul(l[i * n + k], ljk_dk);
+                sum = g.sub(sum, term);
+            }
+            l[i * n + j] = g.mul(sum, inverse[j]);
+        }
+    }
+    g.section("accelerations qdd");
+    let mut y: Vec<Id> = (0..n).map(|i| g.sub(tau[i], bias[i])).collect();
+    for i in 0..n {
+        for k in 0..i {
+            let term = g.mul(l[i * n + k], y[k]);
+            y[i] = g.sub(y[i], term);
+        }
+    }
+    for i in 0..n {
+        y[i] = g.mul(y[i], inverse[i]);
+    }
+    for i in (0..n).rev() {
+        for k in i + 1..n {
+            let term = g.mul(l[k * n + i], y[k]);
+            y[i] = g.sub(y[i], term);
+        }
+    }
+    (y, d)
+}

@@ -1,0 +1,143 @@
+//! The C99 writer: `NAME.h` with the `NAME_DOF` macro and the prototypes,
+//! `NAME.c` with the functions. No heap, no globals: every value lives in
+//! the call, so the functions are reentrant; only `<math.h>` is included.
+
+use std::fmt::Write;
+
+use crate::emit::{decimal, input_name, Statement};
+use crate::{Function, GeneratedFile, Scalar, Source};
+
+pub(crate) struct Syntax(pub Scalar);
+
+impl crate::emit::Syntax for Syntax {
+    fn literal(&self, value: f64) -> String {
+        let text = decimal(value, self.0);
+        match self.0 {
+            Scalar::F64 => text,
+            Scalar::F32 => format!("{text}f"),
+        }
+    }
+
+    fn coulomb(&self, x: &str, forward: &str, back: &str) -> String {
+        let zero = self.literal(0.0);
+        format!("{x} > {zero} ? {forward} : ({x} < {zero} ? {back} : {zero})")
+    }
+}
+
+fn scalar_type(scalar: Scalar) -> &'static str {
+    match scalar {
+        Scalar::F64 => "double",
+        Scalar::F32 => "float",
+    }
+}
+
+/// `/* … */` of some lines, each indented by `indent`.
+fn block_comment(out: &mut String, indent: &str, lines: &[String]) {
+    let _ = writeln!(out, "{indent}/*");
+    for line in lines {
+        let line = line.replace("*/", "* /");
+        if line.is_empty() {
+            let _ = writeln!(out, "{indent} *");
+        } else {
+            let _ = writeln!(out, "{indent} * {line}");
+        }
+    }
+    let _ = writeln!(out, "{indent} */");
+}
+
+/// The prototype of `function`, without its `;` or body.
+fn prototype(source: &Source<'_>, function: Function) -> String {
+    let name = &source.options.name;
+    let real = scalar_type(source.options.scalar);
+    let dof = format!("{}_DOF", name.to_ascii_uppercase());
+    let mut parameters: Vec<String> =
+        function.inputs().iter().map(|&i| format!("const {real} {}[{dof}]", input_name(i))).collect();
+    let (output, length) = function.output(&dof);
+    parameters.push(format!("{real} {output}[{length}]"));
+    let returns = if function == Function::ForwardDynamics { "int" } else { "void" };
+    format!("{returns} {name}_{}({})", function.name(), parameters.join(", "))
+}
+
+fn header(source: &Source<'_>) -> String {
+    let name = &source.options.name;
+    let upper = name.to_ascii_uppercase();
+    let mut out = String::new();
+    block_comment(&mut out, "", &source.preamble());
+    let _ = writeln!(out, "#ifndef {upper}_H\n#define {upper}_H\n");
+    let _ = writeln!(out, "#ifdef __cplusplus\nextern \"C\" {{\n#endif\n");
+    let _ = writeln!(out, "/* Degrees of freedom: the length of q, qd, qdd and tau. */");
+    let _ = writeln!(out, "#define {upper}_DOF {}\n", source.joints.len());
+    for (function, _) in &source.functions {
+        let mut lines: Vec<String> = function.description().lines().map(str::to_string).collect();
+        if *function == Function::ForwardDynamics {
+            lines.push("Returns 0, or 1 when M(q) is not positive definite.".into());
+        }
+        block_comment(&mut out, "", &lines);
+        let _ = writeln!(out, "{};\n", prototype(source, *function));
+    }
+    let _ = writeln!(out, "#ifdef __cplusplus\n}}\n#endif\n\n#endif /* {upper}_H */");
+    out
+}
+
+fn body(source: &Source<'_>) -> String {
+    let name = &source.options.name;
+    let scalar = source.options.scalar;
+    let real = scalar_type(scalar);
+    let (sin, cos) = match scalar {
+        Scalar::F64 => ("sin", "cos"),
+        Scalar::F32 => ("sinf", "cosf"),
+    };
+    let mut out = String::new();
+    block_comment(&mut out, "", &source.preamble());
+    let _ = writeln!(out, "#include <math.h>\n\n#include \"{name}.h\"");
+    for (function, lowered) in &source.functions {
+        let _ = writeln!(out, "\n{}\n{{", prototype(source, *function));
+        for input in function.inputs() {
+            if !lowered.reads.contains(input) {
+                let _ = writeln!(out, "    (void){};", input_name(*input));
+            }
+        }
+        for statement in &lowered.statements {
+            match statement {
+                Statement::Section(title) => {
+                    let _ = writeln!(out, "    /* {} */", title.replace("*/", "* /"));
+                }
+                Statement::Value { name, expression } => {
+                    let _ = writeln!(out, "    const {real} {name} = {expression};");
+                }
+                Statement::SinCos { joint, sin: s, cos: c } => {
+                    if let Some(s) = s {
+                        let _ = writeln!(out, "    const {real} {s} = {sin}(q[{joint}]);");
+                    }
+                    if let Some(c) = c {
+                        let _ = writeln!(out, "    const {real} {c} = {cos}(q[{joint}]);");
+                    }
+                }
+            }
+        }
+        if !lowered.positive.is_empty() {
+            let zero = crate::emit::Syntax::literal(&Syntax(scalar), 0.0);
+            let failed: Vec<String> = lowered.positive.iter().map(|p| format!("!({p} > {zero})")).collect();
+            let _ = writeln!(out, "    /* not positive definite (or not a number) */");
+            let _ = writeln!(out, "    if ({}) {{\n        return 1;\n    }}", failed.join(" || "));
+        }
+        let (output, _) = function.output("");
+        for (i, expression) in lowered.outputs.iter().enumerate() {
+            let _ = writeln!(out, "    {output}[{i}] = {expression};");
+        }
+        if *function == Function::ForwardDynamics {
+            let _ = writeln!(out, "    return 0;");
+        }
+        let _ = writeln!(out, "}}");
+    }
+    out
+}
+
+/// `NAME.h` and `NAME.c`.
+pub(crate) fn files(source: &Source<'_>) -> Vec<GeneratedFile> {
+    let name = &source.options.name;
+    vec![
+        GeneratedFile { name: format!("{name}.h"), text: header(source) },
+        GeneratedFile { name: format!("{name}.c"), text: body(source) },
+    ]
+}

@@ -1,0 +1,93 @@
+//! Generated C and Rust, compiled and run, against the generic algorithms
+//! at random states of several robots, for every function.
+
+mod common;
+
+use common::{compiled_outputs, example, generic, puma560, random_robot, relative_error, states, with_stack};
+use scara_codegen::{Language, Scalar};
+use scara_io::LoadedRobot;
+
+/// The robots every function is checked on.
+fn robots() -> Vec<(&'static str, LoadedRobot)> {
+    vec![
+        ("seed", example("scara.toml")),
+        ("puma", puma560()),
+        ("mdh", example("arm_mdh.toml")),
+        ("urdf", example("gripper.urdf")),
+        ("chain", random_robot(7, 7, false, false)),
+        ("everything", random_robot(11, 6, false, true)),
+        ("tree", random_robot(23, 8, true, true)),
+    ]
+}
+
+const STATES: usize = 1000;
+
+/// Each function of the generated code equals the generic algorithm's to
+/// `tolerance` relative, at every state; the worst error is returned.
+fn check(label: &str, robot: &LoadedRobot, language: Language, scalar: Scalar, tolerance: f64) -> f64 {
+    let states = states(robot, STATES, 5);
+    let got = compiled_outputs(label, robot, language, scalar, true, &states);
+    let mut worst = 0.0f64;
+    for (k, (state, got)) in states.iter().zip(&got).enumerate() {
+        let want = generic(robot, state, true);
+        assert_eq!(got.status, want.status, "{label} {language:?}: forward dynamics' status at state {k}");
+        for ((function, got), (_, want)) in got.named().into_iter().zip(want.named()) {
+            let error = relative_error(got, want);
+            worst = worst.max(error);
+            assert!(
+                error <= tolerance,
+                "{label} {language:?} {scalar:?} {function} at state {k} {state:?}: {got:?} against {want:?}, {error:e} apart"
+            );
+        }
+    }
+    worst
+}
+
+#[test]
+fn c_equals_the_generic_algorithms() {
+    with_stack(|| {
+        for (label, robot) in robots() {
+            let worst = check(&format!("c-{label}"), &robot, Language::C, Scalar::F64, 1e-12);
+            eprintln!("{label}: worst {worst:e}");
+        }
+    });
+}
+
+#[test]
+fn rust_equals_the_generic_algorithms() {
+    with_stack(|| {
+        for (label, robot) in robots() {
+            check(&format!("rust-{label}"), &robot, Language::Rust, Scalar::F64, 1e-12);
+        }
+    });
+}
+
+/// f32 code against the generic f64 algorithms: the bound docs/codegen.md states.
+#[test]
+fn f32_within_its_documented_bound() {
+    with_stack(|| {
+        for (label, robot) in [("seed", example("scara.toml")), ("puma", puma560()), ("mdh", example("arm_mdh.toml"))] {
+            for language in [Language::C, Language::Rust] {
+                let worst = check(&format!("f32-{label}-{language:?}"), &robot, language, Scalar::F32, 1e-4);
+                eprintln!("{label} {language:?} f32: worst relative error {worst:e}");
+            }
+        }
+    });
+}
+
+/// Without friction, τ is the generic algorithm's with `Friction::Excluded`.
+#[test]
+fn without_friction() {
+    with_stack(|| {
+        let robot = example("arm_mdh.toml");
+        let states = states(&robot, 200, 9);
+        let got = compiled_outputs("no-friction", &robot, Language::C, Scalar::F64, false, &states);
+        let mut differs = false;
+        for (state, got) in states.iter().zip(&got) {
+            let want = generic(&robot, state, false);
+            assert!(relative_error(&got.tau, &want.tau) <= 1e-12);
+            differs |= relative_error(&got.tau, &generic(&robot, state, true).tau) > 1e-6;
+        }
+        assert!(differs, "the robot's friction never showed: the test tells nothing");
+    });
+}
