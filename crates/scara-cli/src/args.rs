@@ -83,6 +83,52 @@ pub enum Command {
     /// Identifies the base parameters from a recording (DATA.csv: t,
     /// q_<joint>, tau_<joint>, optional qd_, qdd_); -o writes the identified robot file.
     Identify(IdentifyArgs),
+    /// Code specialised to the robot, for controllers and firmware: -o DIR
+    /// gets NAME.h and NAME.c (C99, only <math.h>) or NAME.rs (no_std Rust).
+    Codegen(CodegenArgs),
+}
+
+/// The language `codegen` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum CodegenLanguage {
+    /// C99: NAME.h and NAME.c.
+    C,
+    /// Rust: NAME.rs, a module for no_std code.
+    Rust,
+}
+
+/// The floating-point type `codegen` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum CodegenScalar {
+    /// double / f64.
+    F64,
+    /// float / f32, for single-precision FPUs.
+    F32,
+}
+
+#[derive(Args)]
+pub struct CodegenArgs {
+    /// Robot file: .toml, or .urdf / .xml.
+    pub robot: PathBuf,
+    /// Language of the code.
+    #[arg(long, value_enum)]
+    pub lang: CodegenLanguage,
+    /// Name of the files and prefix of the C names: a C identifier [default: the robot's name, as one].
+    #[arg(long)]
+    pub name: Option<String>,
+    /// Floating-point type.
+    #[arg(long, value_enum, default_value = "f64")]
+    pub scalar: CodegenScalar,
+    /// The functions, comma-separated: rnea, gravity, mass_matrix,
+    /// forward_dynamics, fk, jacobian [default: all].
+    #[arg(long, value_name = "LIST")]
+    pub functions: Option<String>,
+    /// Leave the joints' and drives' friction out of the torques.
+    #[arg(long)]
+    pub no_friction: bool,
+    /// Also report the operations of each function (additions, multiplications, sin and cos).
+    #[arg(long)]
+    pub stats: bool,
 }
 
 #[derive(Args)]
@@ -441,6 +487,7 @@ impl Command {
                 .chain(a.motion.iter().map(|p| ("--motion file", p.as_path())))
                 .collect(),
             Command::Identify(a) => vec![robot(&a.robot), ("recording", a.data.as_path())],
+            Command::Codegen(a) => vec![robot(&a.robot)],
         }
     }
 }

@@ -63,6 +63,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
         Command::Excite(a) => commands::excite::run(&a, cli.format).map_err(|f| (f, None)),
         Command::Identify(a) => commands::identify::run(&a, cli.output.as_deref(), format),
+        Command::Codegen(a) => commands::codegen::run(&a, cli.output.as_deref(), format),
     }
 }
 

@@ -8,6 +8,8 @@ mod common;
 mod boundary;
 #[path = "cli.rs"]
 mod cli;
+#[path = "codegen.rs"]
+mod codegen;
 #[path = "convert.rs"]
 mod convert;
 #[path = "hostile_toml.rs"]

@@ -2,6 +2,7 @@
 //! (see [`crate::render::Report`]); `convert` writes a robot file instead.
 
 pub mod check;
+pub mod codegen;
 pub mod convert;
 pub mod excite;
 pub mod identify;

@@ -1,0 +1,153 @@
+//! `scara-cli codegen`, run as a user runs it: the code it writes compiles
+//! and gives the torques `torques` prints, the same robot gives the same
+//! bytes, and bad input leaves the folder as it was.
+
+use crate::common;
+
+use std::path::Path;
+use std::process::Command;
+
+use common::{example, floats, fresh_dir, leftovers, ok, ok_json, run, s, text};
+
+/// Runs and expects exit 2 with every fragment on stderr.
+fn refused(args: &[&str], fragments: &[&str]) {
+    let o = run(args);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}\nstderr: {err}");
+    for f in fragments {
+        assert!(err.contains(f), "{f:?} not in:\n{err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+fn files(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("list")
+        .map(|e| e.expect("an entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn c_gives_the_torques_the_cli_prints() {
+    let dir = fresh_dir("seed");
+    let out = ok(&["codegen", s(&example("scara.toml")), "--lang", "c", "-o", s(&dir)]);
+    // The name is the robot's, "scara-3axis", made an identifier.
+    assert_eq!(files(&dir), ["scara_3axis.c", "scara_3axis.h"]);
+    assert!(out.contains("scara_3axis.h") && out.contains("scara_3axis.c"), "{out}");
+    let header = std::fs::read_to_string(dir.join("scara_3axis.h")).expect("the header");
+    assert!(header.contains("#define SCARA_3AXIS_DOF 3"), "{header}");
+    let (q, qd, qdd) = ("0.3,-1.1,0.2", "0.5,-0.25,0.125", "1,-2,0.5");
+    let main = format!(
+        "#include <stdio.h>\n#include \"scara_3axis.h\"\nint main(void) {{\n\
+         const double q[] = {{{q}}}, qd[] = {{{qd}}}, qdd[] = {{{qdd}}};\n\
+         double tau[SCARA_3AXIS_DOF];\n scara_3axis_rnea(q, qd, qdd, tau);\n\
+         for (int i = 0; i < SCARA_3AXIS_DOF; i++) printf(\"%.17g\\n\", tau[i]);\n return 0;\n}}\n"
+    );
+    std::fs::write(dir.join("main.c"), main).expect("main.c");
+    let program = dir.join("seed");
+    let cc = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-o"])
+        .arg(&program)
+        .arg(dir.join("main.c"))
+        .arg(dir.join("scara_3axis.c"))
+        .arg("-lm")
+        .output()
+        .expect("cc runs");
+    assert!(cc.status.success(), "{}", text(&cc.stderr));
+    let printed = Command::new(&program).output().expect("the program runs");
+    let generated: Vec<f64> = text(&printed.stdout).lines().map(|l| l.parse().expect("a number")).collect();
+    let report = ok_json(&["torques", s(&example("scara.toml")), "--q", q, "--qd", qd, "--qdd", qdd]);
+    let want = floats(&report["torques"]["rnea"]);
+    assert_eq!(generated.len(), want.len());
+    for (g, w) in generated.iter().zip(&want) {
+        assert!((g - w).abs() <= 1e-12 * (1.0 + w.abs()), "{generated:?} against {want:?}");
+    }
+}
+
+#[test]
+fn the_same_robot_gives_the_same_bytes() {
+    let (first, second) = (fresh_dir("first"), fresh_dir("second"));
+    for dir in [&first, &second] {
+        ok(&["codegen", s(&example("gripper.urdf")), "--lang", "rust", "--name", "gripper", "-o", s(dir)]);
+    }
+    let read = |dir: &Path| std::fs::read(dir.join("gripper.rs")).expect("the module");
+    assert_eq!(read(&first), read(&second));
+}
+
+#[test]
+fn functions_friction_and_stats_as_asked() {
+    let dir = fresh_dir("options");
+    let robot = example("arm_mdh.toml");
+    let stats = ok(&[
+        "codegen",
+        s(&robot),
+        "--lang",
+        "c",
+        "--name",
+        "arm",
+        "--scalar",
+        "f32",
+        "--functions",
+        "gravity, rnea",
+        "--stats",
+        "-o",
+        s(&dir),
+    ]);
+    let rows: Vec<&str> = stats.lines().filter(|l| l.starts_with("rnea") || l.starts_with("gravity")).collect();
+    assert_eq!(rows.len(), 2, "{stats}");
+    let c = std::fs::read_to_string(dir.join("arm.c")).expect("arm.c");
+    assert!(c.contains("void arm_rnea(const float q[ARM_DOF]") && c.contains("sinf(") && !c.contains("arm_fk"), "{c}");
+    // The arm's joints have Coulomb friction: a selection on each speed, gone without friction.
+    assert!(c.contains("qd[0] > 0.0f"), "{c}");
+    ok(&["codegen", s(&robot), "--lang", "c", "--name", "arm", "--no-friction", "-o", s(&dir)]);
+    let frictionless = std::fs::read_to_string(dir.join("arm.c")).expect("arm.c");
+    assert!(!frictionless.contains("> 0.0 ?") && frictionless.contains("arm_fk"), "{frictionless}");
+    let json = ok_json(&["codegen", s(&robot), "--lang", "rust", "--stats", "-o", s(&dir)]);
+    let operations = json["operations"].as_array().expect("operations");
+    assert_eq!(operations.len(), 6);
+    assert!(operations.iter().all(|o| o["total"].as_u64().is_some_and(|t| t > 0)), "{json}");
+}
+
+#[test]
+fn bad_input_leaves_the_folder_as_it_was() {
+    let dir = fresh_dir("hostile");
+    let robot = example("scara.toml");
+    let r = s(&robot);
+    std::fs::write(dir.join("robot.h"), "old").expect("a file");
+    let d = s(&dir);
+    refused(
+        &["codegen", r, "--lang", "c", "--name", "robot", "--functions", "rnea,inverse", "-o", d],
+        &["unknown function `inverse`", "rnea, gravity, mass_matrix, forward_dynamics, fk, jacobian"],
+    );
+    refused(&["codegen", r, "--lang", "c", "--functions", ",", "-o", d], &["no function to generate"]);
+    refused(&["codegen", r, "--lang", "c", "--name", "my-robot", "-o", d], &["`my-robot`", "C identifier"]);
+    refused(&["codegen", r, "--lang", "c", "--name", "2dof", "-o", d], &["`2dof`", "not a digit"]);
+    refused(&["codegen", r, "--lang", "c", "--name", "", "-o", d], &["empty"]);
+    refused(&["codegen", r, "--lang", "rust", "--name", "match", "-o", d], &["Rust keyword"]);
+    refused(&["codegen", r, "--lang", "c", "--name", "robot\u{1b}[2J", "-o", d], &["\\u{1b}"]);
+    refused(&["codegen", r, "--lang", "c"], &["-o DIR"]);
+    refused(&["codegen", r, "--lang", "c", "-o", "-"], &["-o DIR"]);
+    refused(&["codegen", r, "--lang", "c", "-o", s(&dir.join("robot.h"))], &["is a file, not a folder"]);
+    refused(&["codegen", s(&dir.join("missing.toml")), "--lang", "c", "-o", d], &["missing.toml"]);
+    refused(&["codegen", r, "--lang", "fortran", "-o", d], &["fortran"]);
+    // One file that cannot be replaced: neither is written.
+    let read_only = dir.join("robot.c");
+    std::fs::write(&read_only, "kept").expect("a file");
+    let mut permissions = std::fs::metadata(&read_only).expect("metadata").permissions();
+    permissions.set_readonly(true);
+    std::fs::set_permissions(&read_only, permissions).expect("read-only");
+    refused(&["codegen", r, "--lang", "c", "--name", "robot", "-o", d], &["robot.c", "read-only"]);
+    assert_eq!(std::fs::read_to_string(dir.join("robot.h")).expect("robot.h"), "old");
+    assert_eq!(std::fs::read_to_string(&read_only).expect("robot.c"), "kept");
+    assert_eq!(files(&dir), ["robot.c", "robot.h"]);
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+}
+
+#[test]
+fn a_missing_folder_is_made() {
+    let dir = fresh_dir("made").join("firmware").join("generated");
+    ok(&["codegen", s(&example("puma560.toml")), "--lang", "rust", "-o", s(&dir)]);
+    assert_eq!(files(&dir), ["puma560.rs"]);
+}
