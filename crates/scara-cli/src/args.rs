@@ -120,7 +120,7 @@ pub struct CodegenArgs {
     #[arg(long, value_enum, default_value = "f64")]
     pub scalar: CodegenScalar,
     /// The functions, comma-separated: rnea, gravity, mass_matrix,
-    /// forward_dynamics, fk, jacobian [default: all].
+    /// forward_dynamics, rnea_derivatives, fk, jacobian [default: all].
     #[arg(long, value_name = "LIST")]
     pub functions: Option<String>,
     /// Leave the joints' and drives' friction out of the torques.

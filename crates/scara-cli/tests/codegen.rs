@@ -106,7 +106,7 @@ fn functions_friction_and_stats_as_asked() {
     assert!(!frictionless.contains("> 0.0 ?") && frictionless.contains("arm_fk"), "{frictionless}");
     let json = ok_json(&["codegen", s(&robot), "--lang", "rust", "--stats", "-o", s(&dir)]);
     let operations = json["operations"].as_array().expect("operations");
-    assert_eq!(operations.len(), 6);
+    assert_eq!(operations.len(), 7);
     assert!(operations.iter().all(|o| o["total"].as_u64().is_some_and(|t| t > 0)), "{json}");
 }
 
@@ -119,7 +119,7 @@ fn bad_input_leaves_the_folder_as_it_was() {
     let d = s(&dir);
     refused(
         &["codegen", r, "--lang", "c", "--name", "robot", "--functions", "rnea,inverse", "-o", d],
-        &["unknown function `inverse`", "rnea, gravity, mass_matrix, forward_dynamics, fk, jacobian"],
+        &["unknown function `inverse`", "rnea, gravity, mass_matrix, forward_dynamics, rnea_derivatives, fk, jacobian"],
     );
     refused(&["codegen", r, "--lang", "c", "--functions", ",", "-o", d], &["no function to generate"]);
     refused(&["codegen", r, "--lang", "c", "--name", "my-robot", "-o", d], &["`my-robot`", "C identifier"]);
@@ -150,4 +150,43 @@ fn a_missing_folder_is_made() {
     let dir = fresh_dir("made").join("firmware").join("generated");
     ok(&["codegen", s(&example("puma560.toml")), "--lang", "rust", "-o", s(&dir)]);
     assert_eq!(files(&dir), ["puma560.rs"]);
+}
+
+/// Names that would end a comment or start one, in both languages: the
+/// code still compiles, as strictly as ever, and says what it was given.
+#[test]
+fn names_cannot_break_out_of_comments() {
+    let dir = fresh_dir("names");
+    let robot = common::temp_file(
+        "comments.toml",
+        r#"name = "a */ int oops; /* ??/"
+[[joints]]
+name = "x */ #error broken /*"
+a = 1.0
+mass = 1.0
+[[joints]]
+name = "y // }\\"
+type = "prismatic"
+mass = 0.5
+"#,
+    );
+    ok(&["codegen", s(&robot), "--lang", "c", "--name", "robot", "-o", s(&dir)]);
+    ok(&["codegen", s(&robot), "--lang", "rust", "--name", "robot", "-o", s(&dir)]);
+    let cc = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-c", "-o"])
+        .arg(dir.join("robot.o"))
+        .arg(dir.join("robot.c"))
+        .output()
+        .expect("cc runs");
+    assert!(cc.status.success(), "{}", text(&cc.stderr));
+    std::fs::write(dir.join("lib.rs"), "#![no_std]\n#[path = \"robot.rs\"]\npub mod robot;\n").expect("lib.rs");
+    let rustc = Command::new("rustc")
+        .args(["--edition=2021", "--crate-type=lib", "-D", "warnings", "--emit=metadata", "--out-dir"])
+        .arg(&dir)
+        .arg(dir.join("lib.rs"))
+        .output()
+        .expect("rustc runs");
+    assert!(rustc.status.success(), "{}", text(&rustc.stderr));
+    let c = std::fs::read_to_string(dir.join("robot.c")).expect("robot.c");
+    assert!(c.contains("\"x * / #error broken / *\"") && !c.contains("oops; /*"), "{c}");
 }

@@ -186,7 +186,7 @@ pub(crate) struct JointFrames {
 }
 
 fn link_title(i: usize, b: &Body, quantity: &str) -> String {
-    format!("link {i} \"{}\": {quantity}", b.name)
+    format!("link {i} \"{}\": {quantity}", scara_io::escape_controls(&b.name))
 }
 
 /// sin and cos of each revolute joint's q, each made once, and each joint's

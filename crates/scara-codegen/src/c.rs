@@ -31,11 +31,17 @@ fn scalar_type(scalar: Scalar) -> &'static str {
     }
 }
 
+/// Text that cannot end the comment it is in nor open one inside it (which
+/// `-Wall` warns of), nor form a trigraph: names are the user's.
+fn in_comment(text: &str) -> String {
+    text.replace("*/", "* /").replace("/*", "/ *").replace("??", "? ?")
+}
+
 /// `/* … */` of some lines, each indented by `indent`.
 fn block_comment(out: &mut String, indent: &str, lines: &[String]) {
     let _ = writeln!(out, "{indent}/*");
     for line in lines {
-        let line = line.replace("*/", "* /");
+        let line = in_comment(line);
         if line.is_empty() {
             let _ = writeln!(out, "{indent} *");
         } else {
@@ -52,8 +58,9 @@ fn prototype(source: &Source<'_>, function: Function) -> String {
     let dof = format!("{}_DOF", name.to_ascii_uppercase());
     let mut parameters: Vec<String> =
         function.inputs().iter().map(|&i| format!("const {real} {}[{dof}]", input_name(i))).collect();
-    let (output, length) = function.output(&dof);
-    parameters.push(format!("{real} {output}[{length}]"));
+    for (output, shape) in function.outputs() {
+        parameters.push(format!("{real} {output}[{}]", shape.written(&dof)));
+    }
     let returns = if function == Function::ForwardDynamics { "int" } else { "void" };
     format!("{returns} {name}_{}({})", function.name(), parameters.join(", "))
 }
@@ -100,7 +107,7 @@ fn body(source: &Source<'_>) -> String {
         for statement in &lowered.statements {
             match statement {
                 Statement::Section(title) => {
-                    let _ = writeln!(out, "    /* {} */", title.replace("*/", "* /"));
+                    let _ = writeln!(out, "    /* {} */", in_comment(title));
                 }
                 Statement::Value { name, expression } => {
                     let _ = writeln!(out, "    const {real} {name} = {expression};");
@@ -121,8 +128,7 @@ fn body(source: &Source<'_>) -> String {
             let _ = writeln!(out, "    /* not positive definite (or not a number) */");
             let _ = writeln!(out, "    if ({}) {{\n        return 1;\n    }}", failed.join(" || "));
         }
-        let (output, _) = function.output("");
-        for (i, expression) in lowered.outputs.iter().enumerate() {
+        for (output, i, expression) in crate::output_entries(*function, source.joints.len(), &lowered.outputs) {
             let _ = writeln!(out, "    {output}[{i}] = {expression};");
         }
         if *function == Function::ForwardDynamics {

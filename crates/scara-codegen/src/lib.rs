@@ -48,6 +48,8 @@ pub enum Function {
     MassMatrix,
     /// `forward_dynamics(q, qd, tau, qdd)`: q̈ from τ, with a status.
     ForwardDynamics,
+    /// `rnea_derivatives(q, qd, qdd, dtau_dq, dtau_dqd)`: ∂τ/∂q and ∂τ/∂q̇, row-major.
+    RneaDerivatives,
     /// `fk(q, T)`: the tool's world pose, 4 × 4 row-major.
     Fk,
     /// `jacobian(q, J)`: the tool's world-aligned Jacobian, 6 × dof row-major.
@@ -56,11 +58,12 @@ pub enum Function {
 
 impl Function {
     /// Every function, in the order the files list them.
-    pub const ALL: [Function; 6] = [
+    pub const ALL: [Function; 7] = [
         Function::Rnea,
         Function::Gravity,
         Function::MassMatrix,
         Function::ForwardDynamics,
+        Function::RneaDerivatives,
         Function::Fk,
         Function::Jacobian,
     ];
@@ -73,6 +76,7 @@ impl Function {
             Function::Gravity => "gravity",
             Function::MassMatrix => "mass_matrix",
             Function::ForwardDynamics => "forward_dynamics",
+            Function::RneaDerivatives => "rnea_derivatives",
             Function::Fk => "fk",
             Function::Jacobian => "jacobian",
         }
@@ -111,21 +115,22 @@ impl Function {
     /// The input arrays it reads, in the order of its parameters.
     fn inputs(self) -> &'static [Input] {
         match self {
-            Function::Rnea => &[Input::Position, Input::Velocity, Input::Acceleration],
+            Function::Rnea | Function::RneaDerivatives => &[Input::Position, Input::Velocity, Input::Acceleration],
             Function::ForwardDynamics => &[Input::Position, Input::Velocity, Input::Torque],
             Function::Gravity | Function::MassMatrix | Function::Fk | Function::Jacobian => &[Input::Position],
         }
     }
 
-    /// Its output array's name and length, in terms of the C macro or Rust const `dof`.
-    fn output(self, dof: &str) -> (&'static str, String) {
+    /// Its output arrays, in the order of its parameters.
+    fn outputs(self) -> &'static [(&'static str, Shape)] {
         match self {
-            Function::Rnea => ("tau", dof.to_string()),
-            Function::Gravity => ("g", dof.to_string()),
-            Function::MassMatrix => ("M", format!("{dof} * {dof}")),
-            Function::ForwardDynamics => ("qdd", dof.to_string()),
-            Function::Fk => ("T", "16".to_string()),
-            Function::Jacobian => ("J", format!("6 * {dof}")),
+            Function::Rnea => &[("tau", Shape::Dof)],
+            Function::Gravity => &[("g", Shape::Dof)],
+            Function::MassMatrix => &[("M", Shape::Square)],
+            Function::ForwardDynamics => &[("qdd", Shape::Dof)],
+            Function::RneaDerivatives => &[("dtau_dq", Shape::Square), ("dtau_dqd", Shape::Square)],
+            Function::Fk => &[("T", Shape::Pose)],
+            Function::Jacobian => &[("J", Shape::Jacobian)],
         }
     }
 
@@ -147,6 +152,11 @@ impl Function {
                  M(q) qdd = tau - rnea(q, qd, 0) by an unrolled L D L^T factorisation.\n\
                  Fails, qdd untouched, when M(q) is not positive definite."
             }
+            Function::RneaDerivatives => {
+                "The derivatives of rnea at (q, qd, qdd), row-major: dtau_dq[DOF * i + j] is\n\
+                 d tau_i / d q_j, dtau_dqd[DOF * i + j] is d tau_i / d qd_j (Coulomb\n\
+                 friction, a step at qd = 0, counts as constant on either side)."
+            }
             Function::Fk => {
                 "The tool's pose in the world frame at q: a 4 x 4 homogeneous transform,\n\
                  row-major, T[4 * row + column], translation in m."
@@ -156,6 +166,41 @@ impl Function {
                  J[DOF * row + joint]: rows 0-2 map qd to the linear velocity of the tool's\n\
                  origin, rows 3-5 to its angular velocity, both in world axes."
             }
+        }
+    }
+}
+
+/// The length of an output array.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Shape {
+    /// One entry per joint.
+    Dof,
+    /// dof × dof.
+    Square,
+    /// 4 × 4.
+    Pose,
+    /// 6 × dof.
+    Jacobian,
+}
+
+impl Shape {
+    /// The length for `dof` joints.
+    fn len(self, dof: usize) -> usize {
+        match self {
+            Shape::Dof => dof,
+            Shape::Square => dof * dof,
+            Shape::Pose => 16,
+            Shape::Jacobian => 6 * dof,
+        }
+    }
+
+    /// The length in terms of the name `dof` of the joint count (the C macro, the Rust const).
+    fn written(self, dof: &str) -> String {
+        match self {
+            Shape::Dof => dof.to_string(),
+            Shape::Square => format!("{dof} * {dof}"),
+            Shape::Pose => "16".to_string(),
+            Shape::Jacobian => format!("6 * {dof}"),
         }
     }
 }
@@ -318,6 +363,24 @@ fn build(function: Function, s: &Structure) -> Built {
             positive = pivots;
             qdd
         }
+        Function::RneaDerivatives => {
+            let qd = algorithms::inputs(&mut g, Input::Velocity, dof);
+            let qdd = algorithms::inputs(&mut g, Input::Acceleration, dof);
+            let tau = algorithms::rnea(&mut g, s, &q, &qd, &qdd);
+            let mut by_q = vec![g.zero(); dof * dof];
+            let mut by_qd = vec![g.zero(); dof * dof];
+            for (variables, out, what) in [(&q, &mut by_q, "q"), (&qd, &mut by_qd, "qd")] {
+                for (j, &x) in variables.iter().enumerate() {
+                    g.section(format!("derivatives with respect to {what}[{j}]"));
+                    let column = g.derivative(&tau, x);
+                    for (i, d) in column.into_iter().enumerate() {
+                        out[i * dof + j] = d;
+                    }
+                }
+            }
+            by_q.extend(by_qd);
+            by_q
+        }
         Function::Fk => algorithms::forward_kinematics(&mut g, s, &q),
         Function::Jacobian => algorithms::jacobian(&mut g, s, &q),
     };
@@ -328,6 +391,21 @@ impl Built {
     fn counts(&self) -> Counts {
         self.graph.counts(&self.graph.live(self.outputs.iter().chain(&self.positive).copied()))
     }
+}
+
+/// Each entry of a function's outputs, laid end to end in `expressions`:
+/// the array's name, the index in it and the expression.
+pub(crate) fn output_entries<'a>(
+    function: Function,
+    dof: usize,
+    expressions: &'a [String],
+) -> impl Iterator<Item = (&'static str, usize, &'a str)> {
+    function
+        .outputs()
+        .iter()
+        .flat_map(move |(name, shape)| (0..shape.len(dof)).map(move |i| (*name, i)))
+        .zip(expressions)
+        .map(|((name, i), e)| (name, i, e.as_str()))
 }
 
 /// What a language's writer is given: the robot's names and each function lowered.

@@ -123,8 +123,9 @@ pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
         doc_lines(&mut out, "///", &lines);
         let mut parameters: Vec<String> =
             function.inputs().iter().map(|&i| format!("{}: &[{real}; DOF]", input_name(i))).collect();
-        let (output, length) = function.output("DOF");
-        parameters.push(format!("{output}: &mut [{real}; {length}]"));
+        for (output, shape) in function.outputs() {
+            parameters.push(format!("{output}: &mut [{real}; {}]", shape.written("DOF")));
+        }
         let returns = if *function == Function::ForwardDynamics { " -> Result<(), NotPositiveDefinite>" } else { "" };
         let _ = writeln!(
             out,
@@ -157,7 +158,7 @@ pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
             let _ =
                 writeln!(out, "    if {} {{\n        return Err(NotPositiveDefinite);\n    }}", failed.join(" || "));
         }
-        for (i, expression) in lowered.outputs.iter().enumerate() {
+        for (output, i, expression) in crate::output_entries(*function, source.joints.len(), &lowered.outputs) {
             let _ = writeln!(out, "    {output}[{i}] = {expression};");
         }
         if *function == Function::ForwardDynamics {

@@ -23,17 +23,26 @@ fn robots() -> Vec<(&'static str, LoadedRobot)> {
 const STATES: usize = 1000;
 
 /// Each function of the generated code equals the generic algorithm's to
-/// `tolerance` relative, at every state; the worst error is returned.
-fn check(label: &str, robot: &LoadedRobot, language: Language, scalar: Scalar, tolerance: f64) -> f64 {
+/// `tolerance` relative, at every state; the worst error of each is returned.
+fn check(
+    label: &str,
+    robot: &LoadedRobot,
+    language: Language,
+    scalar: Scalar,
+    tolerance: f64,
+) -> Vec<(&'static str, f64)> {
     let states = states(robot, STATES, 5);
     let got = compiled_outputs(label, robot, language, scalar, true, &states);
-    let mut worst = 0.0f64;
+    let mut worst: Vec<(&'static str, f64)> = Vec::new();
     for (k, (state, got)) in states.iter().zip(&got).enumerate() {
         let want = generic(robot, state, true);
         assert_eq!(got.status, want.status, "{label} {language:?}: forward dynamics' status at state {k}");
-        for ((function, got), (_, want)) in got.named().into_iter().zip(want.named()) {
+        for (at, ((function, got), (_, want))) in got.named().into_iter().zip(want.named()).enumerate() {
             let error = relative_error(got, want);
-            worst = worst.max(error);
+            if worst.len() <= at {
+                worst.push((function, 0.0));
+            }
+            worst[at].1 = worst[at].1.max(error);
             assert!(
                 error <= tolerance,
                 "{label} {language:?} {scalar:?} {function} at state {k} {state:?}: {got:?} against {want:?}, {error:e} apart"
@@ -43,12 +52,17 @@ fn check(label: &str, robot: &LoadedRobot, language: Language, scalar: Scalar, t
     worst
 }
 
+/// The worst of all functions.
+fn overall(worst: &[(&str, f64)]) -> f64 {
+    worst.iter().map(|w| w.1).fold(0.0, f64::max)
+}
+
 #[test]
 fn c_equals_the_generic_algorithms() {
     with_stack(|| {
         for (label, robot) in robots() {
             let worst = check(&format!("c-{label}"), &robot, Language::C, Scalar::F64, 1e-12);
-            eprintln!("{label}: worst {worst:e}");
+            eprintln!("{label}: worst {:e}", overall(&worst));
         }
     });
 }
@@ -69,7 +83,7 @@ fn f32_within_its_documented_bound() {
         for (label, robot) in [("seed", example("scara.toml")), ("puma", puma560()), ("mdh", example("arm_mdh.toml"))] {
             for language in [Language::C, Language::Rust] {
                 let worst = check(&format!("f32-{label}-{language:?}"), &robot, language, Scalar::F32, 1e-4);
-                eprintln!("{label} {language:?} f32: worst relative error {worst:e}");
+                eprintln!("{label} {language:?} f32, worst relative errors: {worst:?}");
             }
         }
     });

@@ -11,8 +11,8 @@ use rand::{Rng, SeedableRng};
 use scara_codegen::{generate, Language, Options, Scalar};
 use scara_core::nalgebra::{DMatrixViewMut, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 use scara_core::{
-    crba_into, forward_dynamics_into, frame_pose_into, jacobian_into, rnea_into, Drive, Frame, Friction, Joint,
-    JointType, Link, Robot, State, Workspace,
+    crba_into, forward_dynamics_into, frame_pose_into, jacobian_into, rnea_derivatives_into, rnea_into, Drive, Frame,
+    Friction, Joint, JointType, Link, Robot, State, Workspace,
 };
 use scara_io::{AnyRobot, LoadedRobot, SourceFormat};
 
@@ -140,17 +140,21 @@ pub struct Outputs {
     pub mass_matrix: Vec<f64>,
     pub status: f64,
     pub qdd: Vec<f64>,
+    pub dtau_dq: Vec<f64>,
+    pub dtau_dqd: Vec<f64>,
     pub fk: Vec<f64>,
     pub jacobian: Vec<f64>,
 }
 
 impl Outputs {
-    pub fn named(&self) -> [(&'static str, &[f64]); 6] {
+    pub fn named(&self) -> [(&'static str, &[f64]); 8] {
         [
             ("rnea", &self.tau),
             ("gravity", &self.gravity),
             ("mass_matrix", &self.mass_matrix),
             ("forward_dynamics", &self.qdd),
+            ("rnea_derivatives dtau_dq", &self.dtau_dq),
+            ("rnea_derivatives dtau_dqd", &self.dtau_dqd),
             ("fk", &self.fk),
             ("jacobian", &self.jacobian),
         ]
@@ -163,9 +167,11 @@ impl Outputs {
         let mass_matrix = take(dof * dof);
         let status = take(1)[0];
         let qdd = take(dof);
+        let dtau_dq = take(dof * dof);
+        let dtau_dqd = take(dof * dof);
         let fk = take(16);
         let jacobian = take(6 * dof);
-        Outputs { tau, gravity, mass_matrix, status, qdd, fk, jacobian }
+        Outputs { tau, gravity, mass_matrix, status, qdd, dtau_dq, dtau_dqd, fk, jacobian }
     }
 }
 
@@ -189,13 +195,27 @@ pub fn generic(robot: &LoadedRobot, state: &[Vec<f64>; 4], friction: bool) -> Ou
         Ok(()) => 0.0,
         Err(_) => 1.0,
     };
+    let (mut by_q, mut by_qd, mut m) = (vec![0.0; n * n], vec![0.0; n * n], vec![0.0; n * n]);
+    rnea_derivatives_into(
+        r,
+        &mut ws,
+        &s,
+        qdd,
+        friction,
+        DMatrixViewMut::from_slice(&mut by_q, n, n),
+        DMatrixViewMut::from_slice(&mut by_qd, n, n),
+        DMatrixViewMut::from_slice(&mut m, n, n),
+    )
+    .unwrap();
+    let row_major = |by_column: &[f64]| (0..n * n).map(|k| by_column[k / n + n * (k % n)]).collect();
+    let (dtau_dq, dtau_dqd) = (row_major(&by_q), row_major(&by_qd));
     let pose = frame_pose_into(r, &mut ws, q, Frame::Tool).unwrap();
     let fk = (0..16).map(|k| pose[(k / 4, k % 4)]).collect();
     let mut by_column = vec![0.0; 6 * n];
     jacobian_into(r, &mut ws, q, Frame::Tool, DMatrixViewMut::from_slice(&mut by_column, 6, n)).unwrap();
     let jacobian = (0..6 * n).map(|k| by_column[k / n + 6 * (k % n)]).collect();
     // The mass matrix is symmetric: row-major is column-major.
-    Outputs { tau, gravity, mass_matrix, status, qdd: accel, fk, jacobian }
+    Outputs { tau, gravity, mass_matrix, status, qdd: accel, dtau_dq, dtau_dqd, fk, jacobian }
 }
 
 /// A fresh folder for one build.
@@ -249,16 +269,17 @@ int main(void) {{
     int count;
     if (scanf("%d", &count) != 1) return 2;
     for (int k = 0; k < count; k++) {{
-        real q[N], qd[N], qdd[N], tau[N], out[N], g[N], M[N * N], a[N], T[16], J[6 * N];
+        real q[N], qd[N], qdd[N], tau[N], out[N], g[N], M[N * N], a[N], T[16], J[6 * N], Dq[N * N], Dqd[N * N];
         if (!read(q, N) || !read(qd, N) || !read(qdd, N) || !read(tau, N)) return 2;
         {name}_rnea(q, qd, qdd, out);
         {name}_gravity(q, g);
         {name}_mass_matrix(q, M);
         for (int i = 0; i < N; i++) a[i] = 0;
         int status = {name}_forward_dynamics(q, qd, tau, a);
+        {name}_rnea_derivatives(q, qd, qdd, Dq, Dqd);
         {name}_fk(q, T);
         {name}_jacobian(q, J);
-        show(out, N); show(g, N); show(M, N * N); printf("%d ", status); show(a, N); show(T, 16); show(J, 6 * N);
+        show(out, N); show(g, N); show(M, N * N); printf("%d ", status); show(a, N); show(Dq, N * N); show(Dqd, N * N); show(T, 16); show(J, 6 * N);
         printf("\n");
     }}
     return 0;
@@ -300,6 +321,8 @@ fn main() {{
         robot::mass_matrix(&q, &mut m);
         let mut a = [0.0; DOF];
         let status = robot::forward_dynamics(&q, &qd, &tau, &mut a).map_or(1, |()| 0);
+        let (mut dq, mut dqd) = ([0.0; DOF * DOF], [0.0; DOF * DOF]);
+        robot::rnea_derivatives(&q, &qd, &qdd, &mut dq, &mut dqd);
         let mut pose = [0.0; 16];
         robot::fk(&q, &mut pose);
         let mut j = [0.0; 6 * DOF];
@@ -309,6 +332,8 @@ fn main() {{
         show(&mut out, &m);
         out.push_str(&format!("{{status}} "));
         show(&mut out, &a);
+        show(&mut out, &dq);
+        show(&mut out, &dqd);
         show(&mut out, &pose);
         show(&mut out, &j);
         out.push('\n');

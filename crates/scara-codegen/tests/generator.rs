@@ -1,0 +1,172 @@
+//! What the generator promises beside the numbers: the same bytes for the
+//! same robot, what a robot's structure makes known folded away, every
+//! sin and cos made once, and clear errors for what it refuses.
+
+mod common;
+
+use common::{example, puma560, random_robot, with_stack};
+use scara_codegen::{
+    check_name, default_name, generate, operation_counts, Error, Function, Language, Options, Scalar, MAX_DOF,
+};
+use scara_core::{Joint, JointType, Link};
+use scara_io::{AnyRobot, LoadedRobot, SourceFormat};
+
+fn all_options() -> Vec<Options> {
+    let mut all = Vec::new();
+    for language in [Language::C, Language::Rust] {
+        for scalar in [Scalar::F64, Scalar::F32] {
+            for friction in [true, false] {
+                all.push(Options { scalar, friction, ..Options::new(language, "robot") });
+            }
+        }
+    }
+    all
+}
+
+#[test]
+fn the_same_robot_gives_the_same_bytes() {
+    with_stack(|| {
+        for robot in [example("gripper.urdf"), random_robot(3, 6, true, true)] {
+            for options in all_options() {
+                // Two generations, two loads of the file where there is one:
+                // nothing in the text may depend on a hash map's order or an address.
+                let first = generate(&robot, &options).expect("code");
+                let again = generate(&robot.clone(), &options).expect("code");
+                assert_eq!(first, again, "{options:?}");
+            }
+        }
+        let loaded = || example("arm_mdh.toml");
+        let options = Options::new(Language::C, "arm");
+        assert_eq!(generate(&loaded(), &options), generate(&loaded(), &options));
+    });
+}
+
+/// The seed SCARA's axes are vertical: gravity does no work on its
+/// revolute joints and a constant one on its quill, so the folded gravity
+/// function computes nothing and reads no angle.
+#[test]
+fn what_the_structure_makes_known_is_folded() {
+    let seed = example("scara.toml");
+    let counts = operation_counts(&seed, &[Function::Gravity], true).expect("counts");
+    assert_eq!(counts[0].1.total(), 0, "{counts:?}");
+    let c = &generate(&seed, &Options { functions: vec![Function::Gravity], ..Options::new(Language::C, "s") })
+        .expect("code")[1]
+        .text;
+    assert!(c.contains("(void)q;") && !c.contains("sin(") && !c.contains("cos("), "{c}");
+    // A frictionless robot has no friction term; the same with friction has one per joint.
+    let frictionless = operation_counts(&puma560(), &[Function::Rnea], true).expect("counts")[0].1;
+    assert_eq!(frictionless.selections, 0);
+    let arm = example("arm_mdh.toml");
+    let with = operation_counts(&arm, &[Function::Rnea], true).expect("counts")[0].1;
+    let without = operation_counts(&arm, &[Function::Rnea], false).expect("counts")[0].1;
+    assert_eq!(with.selections, arm.robot.dof());
+    assert!(without.selections == 0 && without.multiplications < with.multiplications, "{with:?} {without:?}");
+}
+
+#[test]
+fn each_sin_and_cos_is_made_once() {
+    with_stack(|| {
+        for robot in [example("scara.toml"), puma560(), example("gripper.urdf"), random_robot(5, 7, true, true)] {
+            let revolute = robot.robot.joints().iter().filter(|j| j.kind == JointType::Revolute).count();
+            for (function, counts) in operation_counts(&robot, &Function::ALL, true).expect("counts") {
+                assert!(
+                    counts.sines <= revolute && counts.cosines <= revolute,
+                    "{} {function:?}: {counts:?}",
+                    robot.name
+                );
+            }
+            let text = &generate(&robot, &Options::new(Language::C, "r")).expect("code")[1].text;
+            for function in text.split("\n}\n") {
+                for i in 0..robot.robot.dof() {
+                    assert!(function.matches(&format!(" = sin(q[{i}]);")).count() <= 1, "{function}");
+                }
+            }
+        }
+    });
+}
+
+#[test]
+fn comments_name_each_link_and_quantity() {
+    let files = generate(&example("arm_mdh.toml"), &Options::new(Language::C, "arm")).expect("code");
+    let (header, c) = (&files[0].text, &files[1].text);
+    assert!(header.contains("#define ARM_DOF 4") && header.contains("1  \"shoulder_pitch\" revolute"), "{header}");
+    assert!(header.contains("q in rad, qd in rad/s, qdd in rad/s^2, tau in N*m"), "{header}");
+    assert!(c.contains("/* link 1 \"shoulder_pitch\": angular velocity omega"), "{c}");
+    assert!(c.contains("/* link 3 \"wrist_roll\": joint torque tau */"), "{c}");
+    assert!(!c.contains("malloc") && !c.contains("static ") && c.contains("#include <math.h>"), "{c}");
+    let rust = &generate(&example("arm_mdh.toml"), &Options::new(Language::Rust, "arm")).expect("code")[0].text;
+    assert!(rust.contains("pub const DOF: usize = 4;") && rust.contains("// link 1 \"shoulder_pitch\""), "{rust}");
+    assert!(!rust.contains("std::") && !rust.contains("extern crate"), "{rust}");
+}
+
+#[test]
+fn unknown_functions_and_names_are_refused() {
+    let known = "rnea, gravity, mass_matrix, forward_dynamics, rnea_derivatives, fk, jacobian";
+    let e = Function::parse_list("rnea, aba").unwrap_err();
+    assert_eq!(e, Error::UnknownFunction { name: "aba".into(), known: known.into() });
+    assert!(e.to_string().contains(known), "{e}");
+    assert_eq!(Function::parse_list(" , "), Err(Error::NoFunctions));
+    assert_eq!(
+        Function::parse_list("jacobian,rnea,rnea"),
+        Ok(vec![Function::Rnea, Function::Jacobian]),
+        "each once, in the files' order"
+    );
+    let seed = example("scara.toml");
+    let none = Options { functions: Vec::new(), ..Options::new(Language::C, "s") };
+    assert_eq!(generate(&seed, &none), Err(Error::NoFunctions));
+    for (name, language, why) in [
+        ("", Language::C, "empty"),
+        ("9axis", Language::C, "digit"),
+        ("two words", Language::C, "C identifier"),
+        ("é", Language::C, "C identifier"),
+        ("a-b", Language::Rust, "C identifier"),
+        ("fn", Language::Rust, "keyword"),
+        ("self", Language::Rust, "keyword"),
+        ("x\u{7}", Language::C, "C identifier"),
+    ] {
+        let e = check_name(name, language).unwrap_err();
+        assert!(matches!(&e, Error::InvalidName { .. }) && e.to_string().contains(why), "{name:?}: {e}");
+        assert!(generate(&seed, &Options::new(language, name)).is_err());
+        assert!(!e.to_string().contains('\u{7}'), "control characters are escaped: {e}");
+    }
+    assert!(check_name(&"a".repeat(41), Language::C).is_err());
+    // A C keyword only prefixes C names (fn_rnea), but cannot name a Rust module.
+    assert!(check_name("fn", Language::C).is_ok() && check_name("_arm2", Language::Rust).is_ok());
+}
+
+#[test]
+fn default_names_are_identifiers() {
+    for (robot, name) in [
+        ("scara-3axis", "scara_3axis"),
+        ("Puma 560", "puma_560"),
+        ("--arm--", "arm"),
+        ("6dof", "robot_6dof"),
+        ("", "robot"),
+        ("ロボット", "robot"),
+        ("type", "robot_type"),
+    ] {
+        assert_eq!(default_name(robot), name);
+        check_name(&default_name(robot), Language::Rust).expect("an identifier");
+    }
+    assert!(default_name(&"x".repeat(100)).len() <= 40);
+}
+
+/// Trees are generated as chains are (the recursions follow each joint's
+/// parent); a robot past the generator's size is refused, not unrolled.
+#[test]
+fn trees_are_taken_and_too_many_joints_refused() {
+    with_stack(|| {
+        let tree = random_robot(13, 6, true, false);
+        assert!(tree.robot.joints().iter().enumerate().any(|(i, j)| j.parent != i.checked_sub(1)), "a tree");
+        let header = &generate(&tree, &Options::new(Language::C, "tree")).expect("code")[0].text;
+        assert!(header.contains("a tree of 6 joints"), "{header}");
+        let joints = vec![Joint::dh(JointType::Revolute, 0.0, 0.0, 0.1, 0.0).with_link(Link::default()); MAX_DOF + 1];
+        let big: AnyRobot = scara_core::Robot::chain(&joints).expect("a long chain");
+        let names = (0..=MAX_DOF).map(|i| format!("j{i}")).collect();
+        let big = LoadedRobot::new(big, "snake".into(), names, SourceFormat::Toml);
+        let e = generate(&big, &Options::new(Language::C, "snake")).unwrap_err();
+        assert_eq!(e, Error::TooManyJoints { dof: MAX_DOF + 1 });
+        assert!(e.to_string().contains("65 joints") && e.to_string().contains("at most 64"), "{e}");
+        assert_eq!(operation_counts(&big, &[Function::Rnea], true), Err(Error::TooManyJoints { dof: MAX_DOF + 1 }));
+    });
+}
