@@ -169,9 +169,10 @@ fn crates() -> Vec<String> {
 }
 
 /// The workspace's crates, each above the ones it may depend on: the core;
-/// files and formats; what the front ends run, and identification; the
-/// front ends.
-const LAYERS: [&str; 6] = ["scara-core", "scara-io", "scara-run", "scara-identify", "scara-cli", "scara-py"];
+/// files and formats; what the front ends run, identification, and code
+/// generated per robot; the front ends.
+const LAYERS: [&str; 7] =
+    ["scara-core", "scara-io", "scara-run", "scara-identify", "scara-codegen", "scara-cli", "scara-py"];
 
 /// The workspace crates a manifest names in any of its dependency tables.
 fn workspace_dependencies(manifest: &str) -> BTreeSet<String> {

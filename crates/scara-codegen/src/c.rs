@@ -5,7 +5,8 @@
 use std::fmt::Write;
 
 use crate::emit::{decimal, input_name, Statement};
-use crate::{Function, GeneratedFile, Scalar, Source};
+use crate::options::{Function, GeneratedFile, Scalar};
+use crate::source::{output_entries, Source};
 
 pub(crate) struct Syntax(pub Scalar);
 
@@ -128,7 +129,7 @@ fn body(source: &Source<'_>) -> String {
             let _ = writeln!(out, "    /* not positive definite (or not a number) */");
             let _ = writeln!(out, "    if ({}) {{\n        return 1;\n    }}", failed.join(" || "));
         }
-        for (output, i, expression) in crate::output_entries(*function, source.joints.len(), &lowered.outputs) {
+        for (output, i, expression) in output_entries(*function, source.joints.len(), &lowered.outputs) {
             let _ = writeln!(out, "    {output}[{i}] = {expression};");
         }
         if *function == Function::ForwardDynamics {

@@ -4,7 +4,7 @@
 //! the text reads as arithmetic rather than as a list of temporaries.
 
 use crate::graph::{Graph, Id, Input, Node};
-use crate::Scalar;
+use crate::options::Scalar;
 
 /// What differs between the languages inside an expression.
 pub(crate) trait Syntax {
@@ -59,11 +59,9 @@ pub(crate) fn input_name(input: Input) -> &'static str {
 pub(crate) fn lower(g: &Graph, outputs: &[Id], positive: &[Id], syntax: &dyn Syntax) -> Lowered {
     let live = g.live(outputs.iter().chain(positive).copied());
     let mut uses = vec![0usize; g.len()];
-    for at in 0..g.len() {
-        if live[at] {
-            for operand in g.node(Id(at as u32)).operands() {
-                uses[operand.0 as usize] += 1;
-            }
+    for (at, _) in live.iter().enumerate().filter(|(_, &l)| l) {
+        for operand in g.node(Id(at as u32)).operands() {
+            uses[operand.0 as usize] += 1;
         }
     }
     for id in outputs.iter().chain(positive).chain(positive) {
@@ -155,7 +153,7 @@ pub(crate) fn lower(g: &Graph, outputs: &[Id], positive: &[Id], syntax: &dyn Syn
         text[at] = name;
     }
     let outputs = outputs.iter().map(|o| text[o.0 as usize].clone()).collect();
-    let positive = positive.iter().filter(|p| g.constant_value(**p).is_none_or(|v| !(v > 0.0)));
+    let positive = positive.iter().filter(|p| g.constant_value(**p).is_none_or(|v| v.is_nan() || v <= 0.0));
     let positive = positive.map(|p| text[p.0 as usize].clone()).collect();
     Lowered { statements, outputs, positive, reads }
 }

@@ -180,8 +180,8 @@ impl Graph {
     pub(crate) fn add(&mut self, a: Id, b: Id) -> Id {
         match (self.constant_value(a), self.constant_value(b)) {
             (Some(x), Some(y)) => return self.constant(x + y),
-            (Some(x), None) if x == 0.0 => return b,
-            (None, Some(y)) if y == 0.0 => return a,
+            (Some(0.0), None) => return b,
+            (None, Some(0.0)) => return a,
             // x + (−c) is x − c, read as it is meant.
             (None, Some(y)) if y < 0.0 => {
                 let c = self.constant(-y);
@@ -220,8 +220,8 @@ impl Graph {
         }
         match (self.constant_value(a), self.constant_value(b)) {
             (Some(x), Some(y)) => return self.constant(x - y),
-            (Some(x), None) if x == 0.0 => return self.neg(b),
-            (None, Some(y)) if y == 0.0 => return a,
+            (Some(0.0), None) => return self.neg(b),
+            (None, Some(0.0)) => return a,
             (None, Some(y)) if y < 0.0 => {
                 let c = self.constant(-y);
                 return self.add(a, c);
@@ -291,7 +291,7 @@ impl Graph {
         }
         match (self.constant_value(a), self.constant_value(b)) {
             (Some(x), Some(y)) => return self.constant(x / y),
-            (Some(x), None) if x == 0.0 => return self.zero(),
+            (Some(0.0), None) => return self.zero(),
             (None, Some(y)) => {
                 let inverse = self.constant(1.0 / y);
                 return self.mul(inverse, a);
@@ -465,7 +465,8 @@ mod tests {
         assert_eq!(g.add(two, three), g.constant(5.0));
         let two_x = g.mul(two, x);
         let six_x = g.mul(three, two_x);
-        assert_eq!(six_x, g.mul(x, g.constant(6.0)));
+        let six = g.constant(6.0);
+        assert_eq!(six_x, g.mul(x, six));
         // −2·x is the negation of 2·x, one product.
         let minus_two = g.constant(-2.0);
         assert_eq!(g.mul(minus_two, x), g.neg(two_x));

@@ -5,7 +5,8 @@
 use std::fmt::Write;
 
 use crate::emit::{decimal, input_name, Statement};
-use crate::{Function, GeneratedFile, Scalar, Source};
+use crate::options::{Function, GeneratedFile, Scalar};
+use crate::source::{output_entries, Source};
 
 pub(crate) struct Syntax(pub Scalar);
 
@@ -158,7 +159,7 @@ pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
             let _ =
                 writeln!(out, "    if {} {{\n        return Err(NotPositiveDefinite);\n    }}", failed.join(" || "));
         }
-        for (output, i, expression) in crate::output_entries(*function, source.joints.len(), &lowered.outputs) {
+        for (output, i, expression) in output_entries(*function, source.joints.len(), &lowered.outputs) {
             let _ = writeln!(out, "    {output}[{i}] = {expression};");
         }
         if *function == Function::ForwardDynamics {

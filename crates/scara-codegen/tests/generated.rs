@@ -82,7 +82,7 @@ fn f32_within_its_documented_bound() {
     with_stack(|| {
         for (label, robot) in [("seed", example("scara.toml")), ("puma", puma560()), ("mdh", example("arm_mdh.toml"))] {
             for language in [Language::C, Language::Rust] {
-                let worst = check(&format!("f32-{label}-{language:?}"), &robot, language, Scalar::F32, 1e-4);
+                let worst = check(&format!("f32-{label}-{language:?}"), &robot, language, Scalar::F32, 5e-5);
                 eprintln!("{label} {language:?} f32, worst relative errors: {worst:?}");
             }
         }

@@ -45,8 +45,8 @@ fn pose(rng: &mut StdRng) -> Isometry3<f64> {
 
 /// A rigid body: principal moments that keep the triangle inequality, turned.
 fn link(rng: &mut StdRng) -> Link {
-    let (a, b) = (rng.random_range(0.01..0.1), rng.random_range(0.01..0.1));
-    let c = rng.random_range((a - b as f64).abs() + 0.001..a + b);
+    let (a, b): (f64, f64) = (rng.random_range(0.01..0.1), rng.random_range(0.01..0.1));
+    let c = rng.random_range((a - b).abs() + 0.001..a + b);
     let r = rotation(rng).to_rotation_matrix().into_inner();
     let inertia: Matrix3<f64> = r * Matrix3::from_diagonal(&Vector3::new(a, b, c)) * r.transpose();
     let inertia = (inertia + inertia.transpose()) * 0.5;
