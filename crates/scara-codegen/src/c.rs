@@ -4,9 +4,9 @@
 
 use std::fmt::Write;
 
-use crate::emit::{decimal, input_name, Statement};
+use crate::emit::{decimal, input_name};
 use crate::options::{Function, GeneratedFile, Scalar};
-use crate::source::{output_entries, Source};
+use crate::source::{body, Source};
 
 pub(crate) struct Syntax(pub Scalar);
 
@@ -22,6 +22,38 @@ impl crate::emit::Syntax for Syntax {
     fn coulomb(&self, x: &str, forward: &str, back: &str) -> String {
         let zero = self.literal(0.0);
         format!("{x} > {zero} ? {forward} : ({x} < {zero} ? {back} : {zero})")
+    }
+
+    fn unused(&self, input: &str) -> String {
+        format!("(void){input};")
+    }
+
+    fn comment(&self, text: &str) -> String {
+        format!("/* {} */", in_comment(text))
+    }
+
+    fn value(&self, name: &str, expression: &str) -> String {
+        format!("const {} {name} = {expression};", scalar_type(self.0))
+    }
+
+    fn sin_cos(&self, joint: usize, sin: Option<&str>, cos: Option<&str>) -> String {
+        let (real, suffix) = (scalar_type(self.0), if self.0 == Scalar::F32 { "f" } else { "" });
+        let mut lines = Vec::new();
+        if let Some(s) = sin {
+            lines.push(format!("const {real} {s} = sin{suffix}(q[{joint}]);"));
+        }
+        if let Some(c) = cos {
+            lines.push(format!("const {real} {c} = cos{suffix}(q[{joint}]);"));
+        }
+        lines.join("\n")
+    }
+
+    fn fail_if(&self, condition: &str) -> String {
+        format!("if ({condition}) {{\n    return 1;\n}}")
+    }
+
+    fn succeed(&self) -> &'static str {
+        "return 0;"
     }
 }
 
@@ -87,54 +119,15 @@ fn header(source: &Source<'_>) -> String {
     out
 }
 
-fn body(source: &Source<'_>) -> String {
+fn source_file(source: &Source<'_>) -> String {
     let name = &source.options.name;
     let scalar = source.options.scalar;
-    let real = scalar_type(scalar);
-    let (sin, cos) = match scalar {
-        Scalar::F64 => ("sin", "cos"),
-        Scalar::F32 => ("sinf", "cosf"),
-    };
     let mut out = String::new();
     block_comment(&mut out, "", &source.preamble());
     let _ = writeln!(out, "#include <math.h>\n\n#include \"{name}.h\"");
     for (function, lowered) in &source.functions {
         let _ = writeln!(out, "\n{}\n{{", prototype(source, *function));
-        for input in function.inputs() {
-            if !lowered.reads.contains(input) {
-                let _ = writeln!(out, "    (void){};", input_name(*input));
-            }
-        }
-        for statement in &lowered.statements {
-            match statement {
-                Statement::Section(title) => {
-                    let _ = writeln!(out, "    /* {} */", in_comment(title));
-                }
-                Statement::Value { name, expression } => {
-                    let _ = writeln!(out, "    const {real} {name} = {expression};");
-                }
-                Statement::SinCos { joint, sin: s, cos: c } => {
-                    if let Some(s) = s {
-                        let _ = writeln!(out, "    const {real} {s} = {sin}(q[{joint}]);");
-                    }
-                    if let Some(c) = c {
-                        let _ = writeln!(out, "    const {real} {c} = {cos}(q[{joint}]);");
-                    }
-                }
-            }
-        }
-        if !lowered.positive.is_empty() {
-            let zero = crate::emit::Syntax::literal(&Syntax(scalar), 0.0);
-            let failed: Vec<String> = lowered.positive.iter().map(|p| format!("!({p} > {zero})")).collect();
-            let _ = writeln!(out, "    /* not positive definite (or not a number) */");
-            let _ = writeln!(out, "    if ({}) {{\n        return 1;\n    }}", failed.join(" || "));
-        }
-        for (output, i, expression) in output_entries(*function, source.joints.len(), &lowered.outputs) {
-            let _ = writeln!(out, "    {output}[{i}] = {expression};");
-        }
-        if *function == Function::ForwardDynamics {
-            let _ = writeln!(out, "    return 0;");
-        }
+        out.push_str(&body(*function, source.joints.len(), lowered, &Syntax(scalar)));
         let _ = writeln!(out, "}}");
     }
     out
@@ -145,6 +138,6 @@ pub(crate) fn files(source: &Source<'_>) -> Vec<GeneratedFile> {
     let name = &source.options.name;
     vec![
         GeneratedFile { name: format!("{name}.h"), text: header(source) },
-        GeneratedFile { name: format!("{name}.c"), text: body(source) },
+        GeneratedFile { name: format!("{name}.c"), text: source_file(source) },
     ]
 }

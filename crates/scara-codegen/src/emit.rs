@@ -12,6 +12,18 @@ pub(crate) trait Syntax {
     fn literal(&self, value: f64) -> String;
     /// The Coulomb selection on speed `x`.
     fn coulomb(&self, x: &str, forward: &str, back: &str) -> String;
+    /// The statement that marks parameter `input` as read (it is not).
+    fn unused(&self, input: &str) -> String;
+    /// A comment line.
+    fn comment(&self, text: &str) -> String;
+    /// The statement that names `expression`.
+    fn value(&self, name: &str, expression: &str) -> String;
+    /// The statements that name sin and cos of `q[joint]`, each if wanted.
+    fn sin_cos(&self, joint: usize, sin: Option<&str>, cos: Option<&str>) -> String;
+    /// The statement that returns failure when `condition` holds.
+    fn fail_if(&self, condition: &str) -> String;
+    /// The statement that returns success, for a function that can fail.
+    fn succeed(&self) -> &'static str;
 }
 
 /// The operands of an expression are printed with the fewest parentheses

@@ -4,9 +4,9 @@
 
 use std::fmt::Write;
 
-use crate::emit::{decimal, input_name, Statement};
+use crate::emit::{decimal, input_name};
 use crate::options::{Function, GeneratedFile, Scalar};
-use crate::source::{output_entries, Source};
+use crate::source::{body, uses_trigonometry, Source};
 
 pub(crate) struct Syntax(pub Scalar);
 
@@ -18,65 +18,98 @@ impl crate::emit::Syntax for Syntax {
     fn coulomb(&self, x: &str, forward: &str, back: &str) -> String {
         format!("if {x} > 0.0 {{ {forward} }} else if {x} < 0.0 {{ {back} }} else {{ 0.0 }}")
     }
+
+    fn unused(&self, input: &str) -> String {
+        format!("let _ = {input};")
+    }
+
+    fn comment(&self, text: &str) -> String {
+        format!("// {text}")
+    }
+
+    fn value(&self, name: &str, expression: &str) -> String {
+        format!("let {name} = {expression};")
+    }
+
+    fn sin_cos(&self, joint: usize, sin: Option<&str>, cos: Option<&str>) -> String {
+        format!("let ({}, {}) = sin_cos(q[{joint}]);", sin.unwrap_or("_"), cos.unwrap_or("_"))
+    }
+
+    fn fail_if(&self, condition: &str) -> String {
+        format!("if {condition} {{\n    return Err(NotPositiveDefinite);\n}}")
+    }
+
+    fn succeed(&self) -> &'static str {
+        "Ok(())"
+    }
 }
 
-/// sin and cos in f64 for the module: the angle less the nearest multiple
-/// k of π/2 (π/2 in three parts, the first two short enough that k times
-/// them is exact for |k| < 2¹⁹), then the Taylor series of the remainder
-/// |r| ≤ π/4 to r¹⁷ and r¹⁶, whose next terms are below half an ulp, and
-/// the quadrant k mod 4. Within about an ulp of libm for |x| < 8·10⁵ rad.
-const SIN_COS_F64: &str = "
-/// (sin x, cos x), within about an ulp for |x| < 8e5 rad, with nothing but `core`.
+/// (c₀ + r2 (c₁ + r2 (…))), the coefficients as written.
+fn horner(coefficients: &[String]) -> String {
+    match coefficients {
+        [] => String::new(),
+        [last] => last.clone(),
+        [first, rest @ ..] => format!("{first} + r2 * ({})", horner(rest)),
+    }
+}
+
+/// ±1/n! for n from `first` in steps of 2, `count` of them, the sign alternating from −.
+fn inverse_factorials(first: u32, count: u32) -> Vec<String> {
+    (0..count)
+        .map(|k| {
+            let n = first + 2 * k;
+            let factorial: u64 = (1..=u64::from(n)).product();
+            format!("{}1.0 / {factorial}.0", if k % 2 == 0 { "-" } else { "" })
+        })
+        .collect()
+}
+
+/// sin and cos for the module, as `core` has none: the angle less the
+/// nearest multiple k of π/2 (π/2 in three parts, the first two short
+/// enough that k times them is exact while |k| < 2¹⁹ in f64, 2¹³ in f32),
+/// then the Taylor series of the remainder |r| ≤ π/4 to the term whose
+/// successor is below half an ulp (r¹⁷ and r¹⁶ in f64, r⁹ and r¹⁰ in f32),
+/// and the quadrant k mod 4.
+fn sin_cos_source(scalar: Scalar) -> String {
+    let (real, int, range, [head, middle, tail], terms) = match scalar {
+        Scalar::F64 => {
+            ("f64", "i64", "8e5", ["1.5707963267341256", "6.077100506303966e-11", "2.0222662487959506e-21"], 8)
+        }
+        Scalar::F32 => ("f32", "i32", "1e4", ["1.5703125", "4.837512969970703125e-4", "7.54978995489188216e-8"], 4),
+    };
+    let odd = horner(&inverse_factorials(3, terms));
+    // cos: 1 − r²/2 + r⁴ (1/4! − r²/6! + …), the bracket of one term fewer in f64.
+    let even: Vec<String> = inverse_factorials(4, if scalar == Scalar::F64 { terms - 1 } else { terms })
+        .into_iter()
+        .map(|c| c.strip_prefix('-').map_or_else(|| format!("-{c}"), str::to_string))
+        .collect();
+    let even = horner(&even);
+    format!(
+        "
+/// (sin x, cos x), within about an ulp for |x| < {range} rad, with nothing but `core`.
 #[inline]
-fn sin_cos(x: f64) -> (f64, f64) {
-    const HEAD: f64 = 1.5707963267341256;
-    const MIDDLE: f64 = 6.077100506303966e-11;
-    const TAIL: f64 = 2.0222662487959506e-21;
-    let quarter = (x * core::f64::consts::FRAC_2_PI + if x < 0.0 { -0.5 } else { 0.5 }) as i64;
-    let k = quarter as f64;
+fn sin_cos(x: {real}) -> ({real}, {real}) {{
+    const HEAD: {real} = {head};
+    const MIDDLE: {real} = {middle};
+    const TAIL: {real} = {tail};
+    let quarter = (x * core::{real}::consts::FRAC_2_PI + if x < 0.0 {{ -0.5 }} else {{ 0.5 }}) as {int};
+    let k = quarter as {real};
     let r = ((x - k * HEAD) - k * MIDDLE) - k * TAIL;
     let r2 = r * r;
-    let odd = -1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0 + r2 * (1.0 / 362880.0
-        + r2 * (-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0
-        + r2 * (1.0 / 355687428096000.0)))))));
-    let even = 1.0 / 24.0 + r2 * (-1.0 / 720.0 + r2 * (1.0 / 40320.0 + r2 * (-1.0 / 3628800.0
-        + r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0))))));
+    let odd = {odd};
+    let even = {even};
     let s = r + r * r2 * odd;
     let c = 1.0 - (0.5 * r2 - r2 * r2 * even);
-    match quarter & 3 {
+    match quarter & 3 {{
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
         _ => (-c, s),
-    }
+    }}
+}}
+"
+    )
 }
-";
-
-/// The same in f32: π/2 in three parts of 11, 24 and 24 bits, the series to
-/// r⁹ and r¹⁰. Within about an ulp of f32 for |x| < 10⁴ rad.
-const SIN_COS_F32: &str = "
-/// (sin x, cos x), within about an ulp of f32 for |x| < 1e4 rad, with nothing but `core`.
-#[inline]
-fn sin_cos(x: f32) -> (f32, f32) {
-    const HEAD: f32 = 1.5703125;
-    const MIDDLE: f32 = 4.837512969970703125e-4;
-    const TAIL: f32 = 7.54978995489188216e-8;
-    let quarter = (x * core::f32::consts::FRAC_2_PI + if x < 0.0 { -0.5 } else { 0.5 }) as i32;
-    let k = quarter as f32;
-    let r = ((x - k * HEAD) - k * MIDDLE) - k * TAIL;
-    let r2 = r * r;
-    let odd = -1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0 + r2 * (1.0 / 362880.0)));
-    let even = 1.0 / 24.0 + r2 * (-1.0 / 720.0 + r2 * (1.0 / 40320.0 + r2 * (-1.0 / 3628800.0)));
-    let s = r + r * r2 * odd;
-    let c = 1.0 - (0.5 * r2 - r2 * r2 * even);
-    match quarter & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
-}
-";
 
 fn doc_lines(out: &mut String, prefix: &str, lines: &[String]) {
     for line in lines {
@@ -112,7 +145,6 @@ pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
              #[derive(Clone, Copy, Debug, PartialEq, Eq)]\npub struct NotPositiveDefinite;"
         );
     }
-    let mut trigonometry = false;
     for (function, lowered) in &source.functions {
         let _ = writeln!(out);
         let mut lines: Vec<String> = function.description().lines().map(str::to_string).collect();
@@ -134,44 +166,11 @@ pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
             function.name(),
             parameters.join(", ")
         );
-        for input in function.inputs() {
-            if !lowered.reads.contains(input) {
-                let _ = writeln!(out, "    let _ = {};", input_name(*input));
-            }
-        }
-        for statement in &lowered.statements {
-            match statement {
-                Statement::Section(title) => {
-                    let _ = writeln!(out, "    // {title}");
-                }
-                Statement::Value { name, expression } => {
-                    let _ = writeln!(out, "    let {name} = {expression};");
-                }
-                Statement::SinCos { joint, sin, cos } => {
-                    trigonometry = true;
-                    let (s, c) = (sin.as_deref().unwrap_or("_"), cos.as_deref().unwrap_or("_"));
-                    let _ = writeln!(out, "    let ({s}, {c}) = sin_cos(q[{joint}]);");
-                }
-            }
-        }
-        if !lowered.positive.is_empty() {
-            let failed: Vec<String> = lowered.positive.iter().map(|p| format!("!({p} > 0.0)")).collect();
-            let _ =
-                writeln!(out, "    if {} {{\n        return Err(NotPositiveDefinite);\n    }}", failed.join(" || "));
-        }
-        for (output, i, expression) in output_entries(*function, source.joints.len(), &lowered.outputs) {
-            let _ = writeln!(out, "    {output}[{i}] = {expression};");
-        }
-        if *function == Function::ForwardDynamics {
-            let _ = writeln!(out, "    Ok(())");
-        }
+        out.push_str(&body(*function, source.joints.len(), lowered, &Syntax(source.options.scalar)));
         let _ = writeln!(out, "}}");
     }
-    if trigonometry {
-        out.push_str(match source.options.scalar {
-            Scalar::F64 => SIN_COS_F64,
-            Scalar::F32 => SIN_COS_F32,
-        });
+    if uses_trigonometry(source) {
+        out.push_str(&sin_cos_source(source.options.scalar));
     }
     GeneratedFile { name: format!("{}.rs", source.options.name), text: out }
 }

@@ -2,7 +2,7 @@
 
 use scara_core::JointType;
 
-use crate::emit::Lowered;
+use crate::emit::{input_name, Lowered, Statement, Syntax};
 use crate::options::{Function, Options, Scalar};
 
 /// Each entry of a function's outputs, laid end to end in `expressions`:
@@ -61,4 +61,49 @@ impl Source<'_> {
         }
         lines
     }
+}
+
+/// The body of `function` in a language: its statements, then (forward
+/// dynamics) the check that the mass matrix was positive definite, then the
+/// outputs, each line indented by four spaces and ending in a newline.
+pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &dyn Syntax) -> String {
+    let mut lines = Vec::new();
+    for input in function.inputs() {
+        if !lowered.reads.contains(input) {
+            lines.push(syntax.unused(input_name(*input)));
+        }
+    }
+    for statement in &lowered.statements {
+        lines.push(match statement {
+            Statement::Section(title) => syntax.comment(title),
+            Statement::Value { name, expression } => syntax.value(name, expression),
+            Statement::SinCos { joint, sin, cos } => syntax.sin_cos(*joint, sin.as_deref(), cos.as_deref()),
+        });
+    }
+    if !lowered.positive.is_empty() {
+        let zero = syntax.literal(0.0);
+        let failed: Vec<String> = lowered.positive.iter().map(|p| format!("!({p} > {zero})")).collect();
+        lines.push(syntax.comment("not positive definite (or not a number)"));
+        lines.push(syntax.fail_if(&failed.join(" || ")));
+    }
+    for (output, i, expression) in output_entries(function, dof, &lowered.outputs) {
+        lines.push(format!("{output}[{i}] = {expression};"));
+    }
+    if function == Function::ForwardDynamics {
+        lines.push(syntax.succeed().to_string());
+    }
+    let mut out = String::new();
+    for line in lines {
+        for l in line.lines() {
+            out.push_str("    ");
+            out.push_str(l);
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// Whether any function calls sin or cos.
+pub(crate) fn uses_trigonometry(source: &Source<'_>) -> bool {
+    source.functions.iter().any(|(_, l)| l.statements.iter().any(|s| matches!(s, Statement::SinCos { .. })))
 }
