@@ -12,10 +12,12 @@ pub(crate) struct Syntax(pub Scalar);
 
 impl crate::emit::Syntax for Syntax {
     fn literal(&self, value: f64) -> String {
-        let text = decimal(value, self.0);
-        match self.0 {
-            Scalar::F64 => text,
-            Scalar::F32 => format!("{text}f"),
+        let suffix = if self.0 == Scalar::F32 { "f" } else { "" };
+        match decimal(value, self.0) {
+            Some(text) => format!("{text}{suffix}"),
+            // <math.h>'s names (C99): an overflow the robot's numbers carry.
+            None if value.is_nan() => "NAN".into(),
+            None => format!("{}HUGE_VAL{}", if value < 0.0 { "-" } else { "" }, suffix.to_uppercase()),
         }
     }
 

@@ -182,15 +182,15 @@ fn mark_section(g: &Graph, id: Id, section: &mut u32, statements: &mut Vec<State
 }
 
 /// A literal of `scalar` that reads back as `value` rounded to it: the
-/// shortest decimal that does, with a point or an exponent.
-pub(crate) fn decimal(value: f64, scalar: Scalar) -> String {
-    let text = match scalar {
-        Scalar::F64 => format!("{value:?}"),
-        Scalar::F32 => format!("{:?}", value as f32),
+/// shortest decimal that does, with a point or an exponent; `None` for an
+/// infinity or NaN, which each language names in its own way.
+pub(crate) fn decimal(value: f64, scalar: Scalar) -> Option<String> {
+    let (text, finite) = match scalar {
+        Scalar::F64 => (format!("{value:?}"), value.is_finite()),
+        Scalar::F32 => (format!("{:?}", value as f32), (value as f32).is_finite()),
     };
-    if text.contains(['.', 'e', 'E']) || text.contains("inf") || text.contains("NaN") {
-        text
-    } else {
-        format!("{text}.0")
+    if !finite {
+        return None;
     }
+    Some(if text.contains(['.', 'e', 'E']) { text } else { format!("{text}.0") })
 }

@@ -394,6 +394,20 @@ impl Graph {
     }
 }
 
+impl Graph {
+    /// The constants the nodes marked `live` write, those of Coulomb terms included.
+    pub(crate) fn constants<'a>(&'a self, live: &'a [bool]) -> impl Iterator<Item = f64> + 'a {
+        self.nodes.iter().zip(live).filter(|(_, &l)| l).flat_map(|(node, _)| {
+            let bits = match *node {
+                Node::Constant(bits) => [Some(bits), None],
+                Node::Coulomb(_, forward, back) => [Some(forward), Some(back)],
+                _ => [None, None],
+            };
+            bits.into_iter().flatten().map(f64::from_bits)
+        })
+    }
+}
+
 /// The operations of one generated function, as counted on its graph after
 /// folding, sharing and dead-code removal.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -87,7 +87,8 @@ impl Built {
 ///
 /// # Errors
 /// [`Error::InvalidName`] for a name that is not a C identifier,
-/// [`Error::NoFunctions`] for no functions, [`Error::TooManyJoints`] past [`MAX_DOF`].
+/// [`Error::NoFunctions`] for no functions, [`Error::TooManyJoints`] past
+/// [`MAX_DOF`], [`Error::BeyondF32`] for f32 code of numbers f32 cannot hold.
 ///
 /// # Example
 ///
@@ -125,9 +126,16 @@ pub fn generate(robot: &LoadedRobot, options: &Options) -> Result<Vec<GeneratedF
         .into_iter()
         .map(|f| {
             let built = build(f, &s);
-            (f, emit::lower(&built.graph, &built.outputs, &built.positive, syntax))
+            if options.scalar == Scalar::F32 {
+                let live = built.graph.live(built.outputs.iter().chain(&built.positive).copied());
+                let beyond = built.graph.constants(&live).find(|v| v.is_finite() && v.abs() > f64::from(f32::MAX));
+                if let Some(value) = beyond {
+                    return Err(Error::BeyondF32 { value });
+                }
+            }
+            Ok((f, emit::lower(&built.graph, &built.outputs, &built.positive, syntax)))
         })
-        .collect();
+        .collect::<Result<_, Error>>()?;
     let joints = s.bodies.iter().map(|b| (b.name.clone(), b.kind)).collect();
     let source = Source { options, robot_name: &robot.name, joints, is_chain: s.is_chain(), functions };
     Ok(match options.language {

@@ -225,7 +225,7 @@ pub struct GeneratedFile {
 }
 
 /// What the generator refuses.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
     /// A function name that is none of [`Function::ALL`].
@@ -246,6 +246,13 @@ pub enum Error {
         name: String,
         /// Why not.
         why: &'static str,
+    },
+    /// A number of the robot, or one the generator multiplied out, that
+    /// f32 cannot hold.
+    #[error("the robot's numbers exceed f32: {value:e} is beyond its largest, 3.4e38 (generate f64 code)")]
+    BeyondF32 {
+        /// The number.
+        value: f64,
     },
     /// A robot past what the generator unrolls.
     #[error("the robot has {dof} joints: code is generated for robots of at most {MAX_DOF}")]

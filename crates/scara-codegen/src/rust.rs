@@ -12,7 +12,12 @@ pub(crate) struct Syntax(pub Scalar);
 
 impl crate::emit::Syntax for Syntax {
     fn literal(&self, value: f64) -> String {
-        decimal(value, self.0)
+        let real = if self.0 == Scalar::F32 { "f32" } else { "f64" };
+        match decimal(value, self.0) {
+            Some(text) => text,
+            None if value.is_nan() => format!("{real}::NAN"),
+            None => format!("{}{real}::INFINITY", if value < 0.0 { "-" } else { "" }),
+        }
     }
 
     fn coulomb(&self, x: &str, forward: &str, back: &str) -> String {

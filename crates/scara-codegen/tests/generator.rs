@@ -4,10 +4,11 @@
 
 mod common;
 
-use common::{example, puma560, random_robot, with_stack};
+use common::{compiled, example, named, puma560, random_robot, scratch, with_stack};
 use scara_codegen::{
     check_name, default_name, generate, operation_counts, Error, Function, Language, Options, Scalar, MAX_DOF,
 };
+use scara_core::nalgebra::Vector3;
 use scara_core::{Joint, JointType, Link};
 use scara_io::{AnyRobot, LoadedRobot, SourceFormat};
 
@@ -168,5 +169,39 @@ fn trees_are_taken_and_too_many_joints_refused() {
         assert_eq!(e, Error::TooManyJoints { dof: MAX_DOF + 1 });
         assert!(e.to_string().contains("65 joints") && e.to_string().contains("at most 64"), "{e}");
         assert_eq!(operation_counts(&big, &[Function::Rnea], true), Err(Error::TooManyJoints { dof: MAX_DOF + 1 }));
+    });
+}
+
+/// One revolute link of `mass` at `offset` along x.
+fn heavy(mass: f64, offset: f64) -> LoadedRobot {
+    let joints = [Joint::dh(JointType::Revolute, 0.0, 0.0, 1.0, 0.5)
+        .with_link(Link::point_mass(mass, Vector3::new(offset, 0.0, 0.0)))];
+    named(scara_core::Robot::chain(&joints).expect("a valid robot"), "heavy")
+}
+
+/// Numbers whose products overflow: f64 code still compiles (the
+/// infinities written as the language names them, as the library computes
+/// them), f32 code of numbers f32 cannot hold is refused.
+#[test]
+fn numbers_past_the_scalar() {
+    with_stack(|| {
+        let huge = heavy(1e200, 1e200);
+        for language in [Language::C, Language::Rust] {
+            let files = generate(&huge, &Options::new(language, "robot")).expect("code");
+            let text: String = files.iter().map(|f| f.text.as_str()).collect();
+            assert!(text.contains("HUGE_VAL") || text.contains("f64::INFINITY"), "{text}");
+            assert!(!text.contains("inf ") && !text.contains("inf;"), "{text}");
+            let dir = scratch(&format!("huge-{language:?}"));
+            assert!(compiled(&dir, &huge, language, Scalar::F64, true).exists());
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+        let beyond = heavy(1e30, 1e10);
+        for language in [Language::C, Language::Rust] {
+            let f32 = Options { scalar: Scalar::F32, ..Options::new(language, "robot") };
+            let e = generate(&beyond, &f32).unwrap_err();
+            assert!(matches!(e, Error::BeyondF32 { value } if value > 3.4e38), "{e}");
+            assert!(e.to_string().contains("exceed f32"), "{e}");
+            assert!(generate(&beyond, &Options::new(language, "robot")).is_ok(), "f64 holds them");
+        }
     });
 }

@@ -21,7 +21,7 @@ pub fn example(file: &str) -> LoadedRobot {
     scara_io::load(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn named(robot: AnyRobot, name: &str) -> LoadedRobot {
+pub fn named(robot: AnyRobot, name: &str) -> LoadedRobot {
     let names = (0..robot.dof()).map(|i| format!("joint_{i}")).collect();
     LoadedRobot::new(robot, name.into(), names, SourceFormat::Toml)
 }
@@ -344,21 +344,13 @@ fn main() {{
     )
 }
 
-/// Generates every function for `robot`, compiles it with a harness (C with
-/// the system's `cc`, as strictly as the generated code promises; Rust with
-/// `rustc`, and alone as a `no_std` library), and runs it on `states`.
-pub fn compiled_outputs(
-    label: &str,
-    robot: &LoadedRobot,
-    language: Language,
-    scalar: Scalar,
-    friction: bool,
-    states: &[[Vec<f64>; 4]],
-) -> Vec<Outputs> {
-    let dir = scratch(label);
+/// Generates every function for `robot` into `dir` and compiles it with a
+/// harness (C with the system's `cc`, as strictly as the generated code
+/// promises; Rust with `rustc`, and alone as a `no_std` library): the program.
+pub fn compiled(dir: &Path, robot: &LoadedRobot, language: Language, scalar: Scalar, friction: bool) -> PathBuf {
     let name = "robot";
     let options = Options { scalar, friction, ..Options::new(language, name) };
-    write_generated(&dir, robot, &options);
+    write_generated(dir, robot, &options);
     let program = dir.join("harness");
     match language {
         Language::C => {
@@ -392,6 +384,20 @@ pub fn compiled_outputs(
             );
         }
     }
+    program
+}
+
+/// [`compiled`], run on `states`.
+pub fn compiled_outputs(
+    label: &str,
+    robot: &LoadedRobot,
+    language: Language,
+    scalar: Scalar,
+    friction: bool,
+    states: &[[Vec<f64>; 4]],
+) -> Vec<Outputs> {
+    let dir = scratch(label);
+    let program = compiled(&dir, robot, language, scalar, friction);
     let mut input = format!("{}\n", states.len());
     for state in states {
         for v in state {
