@@ -29,6 +29,47 @@ fn files(dir: &Path) -> Vec<String> {
     names
 }
 
+/// The torques the generated C's rnea gives at (q, q̇, q̈) for the robot as
+/// `options` load it, beside those `torques` prints with the same options.
+fn generated_and_printed(label: &str, robot: &Path, options: &[&str], state: [&str; 3]) -> (Vec<f64>, Vec<f64>) {
+    let dir = fresh_dir(label);
+    let mut args = vec!["codegen", s(robot), "--lang", "c", "--name", "robot", "-o", s(&dir)];
+    args.extend(options);
+    ok(&args);
+    let [q, qd, qdd] = state;
+    let main = format!(
+        "#include <stdio.h>\n#include \"robot.h\"\nint main(void) {{\n\
+         const double q[] = {{{q}}}, qd[] = {{{qd}}}, qdd[] = {{{qdd}}};\n\
+         double tau[ROBOT_DOF];\n robot_rnea(q, qd, qdd, tau);\n\
+         for (int i = 0; i < ROBOT_DOF; i++) printf(\"%.17g\\n\", tau[i]);\n return 0;\n}}\n"
+    );
+    std::fs::write(dir.join("main.c"), main).expect("main.c");
+    let program = dir.join("torques");
+    let cc = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-o"])
+        .arg(&program)
+        .arg(dir.join("main.c"))
+        .arg(dir.join("robot.c"))
+        .arg("-lm")
+        .output()
+        .expect("cc runs");
+    assert!(cc.status.success(), "{}", text(&cc.stderr));
+    let printed = Command::new(&program).output().expect("the program runs");
+    let generated = text(&printed.stdout).lines().map(|l| l.parse().expect("a number")).collect();
+    let mut args = vec!["torques", s(robot), "--q", q, "--qd", qd, "--qdd", qdd, "--method", "rnea"];
+    args.extend(options);
+    let report = ok_json(&args);
+    (generated, floats(&report["torques"]["rnea"]))
+}
+
+fn assert_close(generated: &[f64], want: &[f64]) {
+    assert_eq!(generated.len(), want.len());
+    let scale = want.iter().fold(1.0f64, |m, w| m.max(w.abs()));
+    for (g, w) in generated.iter().zip(want) {
+        assert!((g - w).abs() <= 1e-12 * scale, "{generated:?} against {want:?}");
+    }
+}
+
 #[test]
 fn c_gives_the_torques_the_cli_prints() {
     let dir = fresh_dir("seed");
@@ -38,32 +79,25 @@ fn c_gives_the_torques_the_cli_prints() {
     assert!(out.contains("scara_3axis.h") && out.contains("scara_3axis.c"), "{out}");
     let header = std::fs::read_to_string(dir.join("scara_3axis.h")).expect("the header");
     assert!(header.contains("#define SCARA_3AXIS_DOF 3"), "{header}");
-    let (q, qd, qdd) = ("0.3,-1.1,0.2", "0.5,-0.25,0.125", "1,-2,0.5");
-    let main = format!(
-        "#include <stdio.h>\n#include \"scara_3axis.h\"\nint main(void) {{\n\
-         const double q[] = {{{q}}}, qd[] = {{{qd}}}, qdd[] = {{{qdd}}};\n\
-         double tau[SCARA_3AXIS_DOF];\n scara_3axis_rnea(q, qd, qdd, tau);\n\
-         for (int i = 0; i < SCARA_3AXIS_DOF; i++) printf(\"%.17g\\n\", tau[i]);\n return 0;\n}}\n"
+    let (generated, want) = generated_and_printed(
+        "seed-torques",
+        &example("scara.toml"),
+        &[],
+        ["0.3,-1.1,0.2", "0.5,-0.25,0.125", "1,-2,0.5"],
     );
-    std::fs::write(dir.join("main.c"), main).expect("main.c");
-    let program = dir.join("seed");
-    let cc = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-o"])
-        .arg(&program)
-        .arg(dir.join("main.c"))
-        .arg(dir.join("scara_3axis.c"))
-        .arg("-lm")
-        .output()
-        .expect("cc runs");
-    assert!(cc.status.success(), "{}", text(&cc.stderr));
-    let printed = Command::new(&program).output().expect("the program runs");
-    let generated: Vec<f64> = text(&printed.stdout).lines().map(|l| l.parse().expect("a number")).collect();
-    let report = ok_json(&["torques", s(&example("scara.toml")), "--q", q, "--qd", qd, "--qdd", qdd]);
-    let want = floats(&report["torques"]["rnea"]);
-    assert_eq!(generated.len(), want.len());
-    for (g, w) in generated.iter().zip(&want) {
-        assert!((g - w).abs() <= 1e-12 * (1.0 + w.abs()), "{generated:?} against {want:?}");
-    }
+    assert_close(&generated, &want);
+}
+
+/// `--tool` and `--payload` load the robot for codegen as for every command.
+#[test]
+fn the_tool_and_payload_of_the_command_line() {
+    let robot = example("gripper.urdf");
+    let state = ["0.3,-1.1,0.02,0.01", "0.5,-0.25,0.1,0.2", "1,-2,0.5,0.3"];
+    let loaded = generated_and_printed("plain", &robot, &[], state);
+    let options = ["--tool", "palm", "--payload", "1.5@0.01,0,0.05"];
+    let (generated, want) = generated_and_printed("payload", &robot, &options, state);
+    assert_close(&generated, &want);
+    assert!(loaded.0.iter().zip(&generated).any(|(a, b)| (a - b).abs() > 1e-3), "the payload changed nothing");
 }
 
 #[test]
@@ -189,4 +223,15 @@ mass = 0.5
     assert!(rustc.status.success(), "{}", text(&rustc.stderr));
     let c = std::fs::read_to_string(dir.join("robot.c")).expect("robot.c");
     assert!(c.contains("\"x * / #error broken / *\"") && !c.contains("oops; /*"), "{c}");
+}
+
+/// f32 code of numbers f32 cannot hold is refused, and nothing is written.
+#[test]
+fn f32_beyond_its_range_is_refused() {
+    let dir = fresh_dir("beyond");
+    let robot =
+        common::temp_file("heavy.toml", "name = \"heavy\"\n[[joints]]\na = 1.0\nmass = 1e30\ncom = [1e10, 0, 0]\n");
+    refused(&["codegen", s(&robot), "--lang", "c", "--scalar", "f32", "-o", s(&dir)], &["exceed f32", "generate f64"]);
+    assert!(files(&dir).is_empty());
+    ok(&["codegen", s(&robot), "--lang", "c", "-o", s(&dir)]);
 }

@@ -105,3 +105,33 @@ fn without_friction() {
         assert!(differs, "the robot's friction never showed: the test tells nothing");
     });
 }
+
+/// A link with neither mass nor inertia leaves the mass matrix singular at
+/// every q: forward dynamics fails at every state, as the library's does,
+/// and the rest is still the library's.
+#[test]
+fn a_singular_mass_matrix_fails_forward_dynamics() {
+    with_stack(|| {
+        use scara_core::nalgebra::Vector3;
+        use scara_core::{Joint, JointType, Link};
+        let joints = [
+            Joint::dh(JointType::Revolute, 0.0, 0.3, 0.5, 1.2)
+                .with_link(Link::point_mass(2.0, Vector3::new(0.1, 0.2, 0.0))),
+            Joint::dh(JointType::Revolute, 0.0, 0.0, 0.4, 0.0),
+        ];
+        let robot = common::named(scara_core::Robot::chain(&joints).expect("a valid robot"), "singular");
+        let states = states(&robot, 50, 3);
+        for language in [Language::C, Language::Rust] {
+            let got = compiled_outputs(&format!("singular-{language:?}"), &robot, language, Scalar::F64, true, &states);
+            for (state, got) in states.iter().zip(&got) {
+                let want = generic(&robot, state, true);
+                assert_eq!((got.status, want.status), (1.0, 1.0), "{language:?}");
+                assert_eq!(got.qdd, [0.0, 0.0], "qdd untouched");
+                assert!(
+                    relative_error(&got.tau, &want.tau) <= 1e-12
+                        && relative_error(&got.mass_matrix, &want.mass_matrix) <= 1e-12
+                );
+            }
+        }
+    });
+}
