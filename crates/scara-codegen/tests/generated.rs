@@ -135,3 +135,25 @@ fn a_singular_mass_matrix_fails_forward_dynamics() {
         }
     });
 }
+
+/// More random robots, of 1 to 8 joints, chains and trees, with and
+/// without friction, drives, payload, tool and base: C, 100 states each.
+#[test]
+fn many_random_robots() {
+    with_stack(|| {
+        for seed in 100..112u64 {
+            let dof = 1 + (seed as usize * 5) % 8;
+            let robot = random_robot(seed, dof, seed % 3 == 0, seed % 2 == 0);
+            let states = states(&robot, 100, seed);
+            let got = compiled_outputs(&format!("many-{seed}"), &robot, Language::C, Scalar::F64, true, &states);
+            for (k, (state, got)) in states.iter().zip(&got).enumerate() {
+                let want = generic(&robot, state, true);
+                assert_eq!(got.status, want.status, "seed {seed}, state {k}");
+                for ((function, got), (_, want)) in got.named().into_iter().zip(want.named()) {
+                    let error = relative_error(got, want);
+                    assert!(error <= 1e-12, "seed {seed} ({dof} joints) {function} at state {k}: {error:e}");
+                }
+            }
+        }
+    });
+}
