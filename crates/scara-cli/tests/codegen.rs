@@ -141,7 +141,8 @@ fn functions_friction_and_stats_as_asked() {
     let json = ok_json(&["codegen", s(&robot), "--lang", "rust", "--stats", "-o", s(&dir)]);
     let operations = json["operations"].as_array().expect("operations");
     assert_eq!(operations.len(), 7);
-    assert!(operations.iter().all(|o| o["total"].as_u64().is_some_and(|t| t > 0)), "{json}");
+    let totals = |o: &serde_json::Value| (o["total"].as_u64().unwrap_or(0), o["unfolded_total"].as_u64().unwrap_or(0));
+    assert!(operations.iter().map(totals).all(|(total, unfolded)| 0 < total && total < unfolded), "{json}");
 }
 
 #[test]

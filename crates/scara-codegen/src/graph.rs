@@ -68,11 +68,20 @@ pub(crate) struct Graph {
     section_of: Vec<u32>,
     sections: Vec<String>,
     index: HashMap<Node, Id>,
+    /// Whether every operation is made as asked, nothing folded or shared:
+    /// the recursion as a loop over links runs it.
+    verbatim: bool,
 }
 
 impl Graph {
     pub(crate) fn new() -> Self {
         Graph::default()
+    }
+
+    /// A graph that folds and shares nothing, for counting what the
+    /// recursion costs unspecialised.
+    pub(crate) fn verbatim() -> Self {
+        Graph { verbatim: true, ..Graph::default() }
     }
 
     /// Nodes made from now on belong to `title`, until the next section.
@@ -104,10 +113,15 @@ impl Graph {
         if let Some(&id) = self.index.get(&node) {
             return id;
         }
+        self.push(node)
+    }
+
+    /// A new node, whether or not the same was made before.
+    fn push(&mut self, node: Node) -> Id {
         let id = Id(u32::try_from(self.nodes.len()).expect("fewer than 2³² nodes"));
         self.nodes.push(node);
         self.section_of.push(u32::try_from(self.sections.len()).expect("fewer than 2³² sections"));
-        self.index.insert(node, id);
+        self.index.entry(node).or_insert(id);
         id
     }
 
@@ -167,6 +181,9 @@ impl Graph {
     }
 
     pub(crate) fn neg(&mut self, a: Id) -> Id {
+        if self.verbatim {
+            return self.push(Node::Neg(a));
+        }
         if let Some(v) = self.constant_value(a) {
             return self.constant(-v);
         }
@@ -178,6 +195,9 @@ impl Graph {
     }
 
     pub(crate) fn add(&mut self, a: Id, b: Id) -> Id {
+        if self.verbatim {
+            return self.push(Node::Add(a, b));
+        }
         match (self.constant_value(a), self.constant_value(b)) {
             (Some(x), Some(y)) => return self.constant(x + y),
             (Some(0.0), None) => return b,
@@ -215,6 +235,9 @@ impl Graph {
     }
 
     pub(crate) fn sub(&mut self, a: Id, b: Id) -> Id {
+        if self.verbatim {
+            return self.push(Node::Sub(a, b));
+        }
         if a == b {
             return self.zero();
         }
@@ -241,6 +264,9 @@ impl Graph {
     /// a·b, with constants multiplied out and signs drawn out into a
     /// negation, so that m·x and −m·x are one product.
     pub(crate) fn mul(&mut self, a: Id, b: Id) -> Id {
+        if self.verbatim {
+            return self.push(Node::Mul(a, b));
+        }
         let (a, b) = match (self.constant_value(a), self.constant_value(b)) {
             (Some(x), Some(y)) => return self.constant(x * y),
             (None, Some(_)) => (b, a),
@@ -286,6 +312,9 @@ impl Graph {
 
     /// a / b (b never a constant zero in the algorithms that divide).
     pub(crate) fn div(&mut self, a: Id, b: Id) -> Id {
+        if self.verbatim {
+            return self.push(Node::Div(a, b));
+        }
         if self.is(b, 1.0) {
             return a;
         }
@@ -321,12 +350,15 @@ impl Graph {
 
     /// Σ aᵢ·bᵢ.
     pub(crate) fn dot(&mut self, a: &[Id], b: &[Id]) -> Id {
-        let mut sum = self.zero();
+        let mut sum = None;
         for (&x, &y) in a.iter().zip(b) {
             let product = self.mul(x, y);
-            sum = self.add(sum, product);
+            sum = Some(match sum {
+                Some(s) => self.add(s, product),
+                None => product,
+            });
         }
-        sum
+        sum.unwrap_or_else(|| self.zero())
     }
 
     /// ∂y/∂x of each of `ys` by forward differentiation through the graph:
@@ -337,7 +369,9 @@ impl Graph {
         let made = self.nodes.len();
         let zero = self.zero();
         let mut tangent = vec![zero; made];
-        for at in 0..made {
+        // Only what the ys read: not the nodes of other derivatives made before.
+        let needed = self.live(ys.iter().copied());
+        for at in (0..made).filter(|&at| needed[at]) {
             let id = Id(at as u32);
             let node = self.nodes[at];
             let d = |t: &[Id], o: Id| t[o.0 as usize];

@@ -29,8 +29,9 @@ struct Built {
     positive: Vec<Id>,
 }
 
-fn build(function: Function, s: &Structure) -> Built {
-    let mut g = Graph::new();
+/// `function` built for the robot, folded and shared unless `verbatim`.
+fn build(function: Function, s: &Structure, verbatim: bool) -> Built {
+    let mut g = if verbatim { Graph::verbatim() } else { Graph::new() };
     let dof = s.dof();
     let q = algorithms::inputs(&mut g, Input::Position, dof);
     let mut positive = Vec::new();
@@ -125,7 +126,7 @@ pub fn generate(robot: &LoadedRobot, options: &Options) -> Result<Vec<GeneratedF
     let functions = functions
         .into_iter()
         .map(|f| {
-            let built = build(f, &s);
+            let built = build(f, &s, false);
             if options.scalar == Scalar::F32 {
                 let live = built.graph.live(built.outputs.iter().chain(&built.positive).copied());
                 let beyond = built.graph.constants(&live).find(|v| v.is_finite() && v.abs() > f64::from(f32::MAX));
@@ -144,21 +145,41 @@ pub fn generate(robot: &LoadedRobot, options: &Options) -> Result<Vec<GeneratedF
     })
 }
 
+/// The operations of one generated function, and of the same recursion
+/// unrolled with nothing folded or shared.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Operations {
+    /// The function.
+    pub function: Function,
+    /// What the generated code computes.
+    pub generated: Counts,
+    /// What the same unrolled recursion computes with no constant folded
+    /// and no value shared (sin and cos still once per joint): about what
+    /// a loop over links does, which the library's generic code improves
+    /// on only where it special-cases a form (twists of 0, ±90° and 180°,
+    /// diagonal inertias).
+    pub unfolded: Counts,
+}
+
 /// The operations each of `functions` takes, generated for the robot
-/// (`friction` as [`Options::friction`]): the figures behind the claim
-/// that generated code does less than a loop over links.
+/// (`friction` as [`Options::friction`]), beside the unfolded recursion's:
+/// the figures behind the claim that generated code does less than a loop
+/// over links.
 ///
 /// # Errors
 /// [`Error::TooManyJoints`] past [`MAX_DOF`].
-pub fn operation_counts(
-    robot: &LoadedRobot,
-    functions: &[Function],
-    friction: bool,
-) -> Result<Vec<(Function, Counts)>, Error> {
+pub fn operation_counts(robot: &LoadedRobot, functions: &[Function], friction: bool) -> Result<Vec<Operations>, Error> {
     let dof = robot.robot.dof();
     if dof > MAX_DOF {
         return Err(Error::TooManyJoints { dof });
     }
     let s = Structure::of(robot, friction);
-    Ok(functions.iter().map(|&f| (f, build(f, &s).counts())).collect())
+    Ok(functions
+        .iter()
+        .map(|&function| Operations {
+            function,
+            generated: build(function, &s, false).counts(),
+            unfolded: build(function, &s, true).counts(),
+        })
+        .collect())
 }

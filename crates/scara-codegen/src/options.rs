@@ -263,8 +263,8 @@ pub enum Error {
 }
 
 /// The most joints a robot may have for its code to be generated: forward
-/// dynamics unrolls an O(dof³) factorisation, and at 64 joints a function
-/// is already some 10⁵ lines.
+/// dynamics unrolls an O(dof³) factorisation and the derivatives O(dof²)
+/// passes, and at 64 joints their C is already 3 MB and 17 MB.
 pub const MAX_DOF: usize = 64;
 
 /// Rust's keywords, which cannot name a module (`mod type;`).

@@ -49,17 +49,19 @@ fn the_same_robot_gives_the_same_bytes() {
 fn what_the_structure_makes_known_is_folded() {
     let seed = example("scara.toml");
     let counts = operation_counts(&seed, &[Function::Gravity], true).expect("counts");
-    assert_eq!(counts[0].1.total(), 0, "{counts:?}");
+    assert_eq!(counts[0].generated.total(), 0, "{counts:?}");
+    // Unfolded, the same recursion multiplies out every zero.
+    assert!(counts[0].unfolded.multiplications > 50, "{counts:?}");
     let c = &generate(&seed, &Options { functions: vec![Function::Gravity], ..Options::new(Language::C, "s") })
         .expect("code")[1]
         .text;
     assert!(c.contains("(void)q;") && !c.contains("sin(") && !c.contains("cos("), "{c}");
     // A frictionless robot has no friction term; the same with friction has one per joint.
-    let frictionless = operation_counts(&puma560(), &[Function::Rnea], true).expect("counts")[0].1;
+    let frictionless = operation_counts(&puma560(), &[Function::Rnea], true).expect("counts")[0].generated;
     assert_eq!(frictionless.selections, 0);
     let arm = example("arm_mdh.toml");
-    let with = operation_counts(&arm, &[Function::Rnea], true).expect("counts")[0].1;
-    let without = operation_counts(&arm, &[Function::Rnea], false).expect("counts")[0].1;
+    let with = operation_counts(&arm, &[Function::Rnea], true).expect("counts")[0].generated;
+    let without = operation_counts(&arm, &[Function::Rnea], false).expect("counts")[0].generated;
     assert_eq!(with.selections, arm.robot.dof());
     assert!(without.selections == 0 && without.multiplications < with.multiplications, "{with:?} {without:?}");
 }
@@ -69,12 +71,10 @@ fn each_sin_and_cos_is_made_once() {
     with_stack(|| {
         for robot in [example("scara.toml"), puma560(), example("gripper.urdf"), random_robot(5, 7, true, true)] {
             let revolute = robot.robot.joints().iter().filter(|j| j.kind == JointType::Revolute).count();
-            for (function, counts) in operation_counts(&robot, &Function::ALL, true).expect("counts") {
-                assert!(
-                    counts.sines <= revolute && counts.cosines <= revolute,
-                    "{} {function:?}: {counts:?}",
-                    robot.name
-                );
+            for counts in operation_counts(&robot, &Function::ALL, true).expect("counts") {
+                let (function, generated, unfolded) = (counts.function, counts.generated, counts.unfolded);
+                assert!(generated.sines <= revolute && generated.cosines <= revolute, "{function:?}: {generated:?}");
+                assert!(generated.total() < unfolded.total(), "{} {function:?}: {counts:?}", robot.name);
             }
             let text = &generate(&robot, &Options::new(Language::C, "r")).expect("code")[1].text;
             for function in text.split("\n}\n") {

@@ -13,7 +13,7 @@ use crate::failure::{io_reason, printable_path, Failure};
 use crate::render::{emit, Cell, Output, OutputFormat, Report, Table, Text};
 use crate::robot_input::load;
 
-/// The operations of one generated function.
+/// The operations of one generated function, and of the same recursion unfolded.
 #[derive(Serialize)]
 struct FunctionCounts {
     function: &'static str,
@@ -25,6 +25,8 @@ struct FunctionCounts {
     cosines: usize,
     selections: usize,
     total: usize,
+    /// Every operation of the recursion unrolled with nothing folded or shared.
+    unfolded_total: usize,
 }
 
 #[derive(Serialize)]
@@ -58,6 +60,7 @@ impl Report for CodegenReport {
                 "cos",
                 "coulomb selections",
                 "total",
+                "unfolded",
             ]);
             for c in operations {
                 let counts = [
@@ -69,6 +72,7 @@ impl Report for CodegenReport {
                     c.cosines,
                     c.selections,
                     c.total,
+                    c.unfolded_total,
                 ];
                 let mut row = vec![Cell::from(c.function)];
                 row.extend(counts.map(|n| Cell::Text(n.to_string())));
@@ -134,16 +138,17 @@ fn write(args: &CodegenArgs, to: Option<&Path>) -> Result<CodegenReport, Failure
             operation_counts(&loaded, &functions, options.friction)
                 .map_err(|e| Failure::Usage(e.to_string()))?
                 .into_iter()
-                .map(|(f, c)| FunctionCounts {
-                    function: f.name(),
-                    additions: c.additions,
-                    multiplications: c.multiplications,
-                    divisions: c.divisions,
-                    negations: c.negations,
-                    sines: c.sines,
-                    cosines: c.cosines,
-                    selections: c.selections,
-                    total: c.total(),
+                .map(|o| FunctionCounts {
+                    function: o.function.name(),
+                    additions: o.generated.additions,
+                    multiplications: o.generated.multiplications,
+                    divisions: o.generated.divisions,
+                    negations: o.generated.negations,
+                    sines: o.generated.sines,
+                    cosines: o.generated.cosines,
+                    selections: o.generated.selections,
+                    total: o.generated.total(),
+                    unfolded_total: o.unfolded.total(),
                 })
                 .collect(),
         ),
