@@ -164,6 +164,19 @@ impl Graph {
         self.constant_value(id) == Some(value)
     }
 
+    /// (d, y) of a sum d + y or a difference y − d of a constant d (as −d).
+    fn offset(&self, id: Id) -> Option<(f64, Id)> {
+        match self.node(id) {
+            Node::Add(a, b) => match (self.constant_value(a), self.constant_value(b)) {
+                (Some(d), None) => Some((d, b)),
+                (None, Some(d)) => Some((d, a)),
+                _ => None,
+            },
+            Node::Sub(a, b) => self.constant_value(b).map(|d| (-d, a)),
+            _ => None,
+        }
+    }
+
     /// (c, x) of a product c·x of a constant, (1, x) of anything else.
     fn scaled(&self, id: Id) -> Option<(f64, Id)> {
         match self.node(id) {
@@ -197,6 +210,16 @@ impl Graph {
     pub(crate) fn add(&mut self, a: Id, b: Id) -> Id {
         if self.verbatim {
             return self.push(Node::Add(a, b));
+        }
+        // c + (d + y) is (c + d) + y.
+        let (c, other) = match (self.constant_value(a), self.constant_value(b)) {
+            (Some(c), None) => (Some(c), b),
+            (None, Some(c)) => (Some(c), a),
+            _ => (None, a),
+        };
+        if let (Some(c), Some((d, y))) = (c, self.offset(other)) {
+            let sum = self.constant(c + d);
+            return self.add(sum, y);
         }
         match (self.constant_value(a), self.constant_value(b)) {
             (Some(x), Some(y)) => return self.constant(x + y),
@@ -237,6 +260,22 @@ impl Graph {
     pub(crate) fn sub(&mut self, a: Id, b: Id) -> Id {
         if self.verbatim {
             return self.push(Node::Sub(a, b));
+        }
+        // (d + y) − c is (d − c) + y; c − (d + y) is (c − d) − y.
+        match (self.constant_value(a), self.constant_value(b)) {
+            (None, Some(c)) => {
+                if let Some((d, y)) = self.offset(a) {
+                    let sum = self.constant(d - c);
+                    return self.add(sum, y);
+                }
+            }
+            (Some(c), None) => {
+                if let Some((d, y)) = self.offset(b) {
+                    let difference = self.constant(c - d);
+                    return self.sub(difference, y);
+                }
+            }
+            _ => {}
         }
         if a == b {
             return self.zero();
@@ -504,6 +543,11 @@ mod tests {
         let mut g = Graph::new();
         let x = g.input(Input::Position, 0);
         let (zero, one, two, three) = (g.zero(), g.constant(1.0), g.constant(2.0), g.constant(3.0));
+        // Constants summed across a sum: 2 + (3 + x) and (x + 3) − 1 are 5 + x and 2 + x.
+        let three_x = g.add(three, x);
+        let five = g.constant(5.0);
+        assert_eq!(g.add(two, three_x), g.add(five, x));
+        assert_eq!(g.sub(three_x, one), g.add(x, two));
         assert_eq!(g.mul(x, zero), zero);
         assert_eq!(g.mul(one, x), x);
         assert_eq!(g.add(x, zero), x);
