@@ -178,6 +178,15 @@ fn bad_input_leaves_the_folder_as_it_was() {
     assert_eq!(std::fs::read_to_string(&read_only).expect("robot.c"), "kept");
     assert_eq!(files(&dir), ["robot.c", "robot.h"]);
     assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    // A folder where a file goes, and the robot file itself as an output.
+    std::fs::create_dir(dir.join("folder.c")).expect("a folder");
+    refused(&["codegen", r, "--lang", "c", "--name", "folder", "-o", d], &["folder.c"]);
+    assert!(!dir.join("folder.h").exists());
+    let inside = dir.join("inside.c");
+    std::fs::copy(&robot, &inside).expect("the robot, named as an output");
+    refused(&["codegen", s(&inside), "--lang", "c", "--name", "inside", "-o", d], &["is the robot file"]);
+    assert_eq!(std::fs::read(&inside).expect("kept"), std::fs::read(&robot).expect("the robot"));
+    assert!(!dir.join("inside.h").exists() && leftovers(&dir).is_empty());
 }
 
 #[test]
