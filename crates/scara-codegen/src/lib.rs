@@ -131,7 +131,7 @@ pub fn generate(robot: &LoadedRobot, options: &Options) -> Result<Vec<GeneratedF
                 let live = built.graph.live(built.outputs.iter().chain(&built.positive).copied());
                 let beyond = built.graph.constants(&live).find(|v| v.is_finite() && v.abs() > f64::from(f32::MAX));
                 if let Some(value) = beyond {
-                    return Err(Error::BeyondF32 { value });
+                    return Err(Error::BeyondF32 { function: f, value });
                 }
             }
             Ok((f, emit::lower(&built.graph, &built.outputs, &built.positive, syntax)))

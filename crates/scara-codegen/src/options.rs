@@ -249,8 +249,13 @@ pub enum Error {
     },
     /// A number of the robot, or one the generator multiplied out, that
     /// f32 cannot hold.
-    #[error("the robot's numbers exceed f32: {value:e} is beyond its largest, 3.4e38 (generate f64 code)")]
+    #[error(
+        "the robot's numbers exceed f32: {} needs the constant {value:e}, beyond f32's largest, 3.4e38 (generate f64 code, or leave the function out)",
+        function.name()
+    )]
     BeyondF32 {
+        /// The function that needs it.
+        function: Function,
         /// The number.
         value: f64,
     },

@@ -199,8 +199,8 @@ fn numbers_past_the_scalar() {
         for language in [Language::C, Language::Rust] {
             let f32 = Options { scalar: Scalar::F32, ..Options::new(language, "robot") };
             let e = generate(&beyond, &f32).unwrap_err();
-            assert!(matches!(e, Error::BeyondF32 { value } if value > 3.4e38), "{e}");
-            assert!(e.to_string().contains("exceed f32"), "{e}");
+            assert!(matches!(e, Error::BeyondF32 { function: Function::Rnea, value } if value > 3.4e38), "{e}");
+            assert!(e.to_string().contains("exceed f32: rnea needs the constant"), "{e}");
             assert!(generate(&beyond, &Options::new(language, "robot")).is_ok(), "f64 holds them");
         }
     });
