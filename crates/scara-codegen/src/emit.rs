@@ -76,6 +76,7 @@ pub(crate) fn lower(g: &Graph, outputs: &[Id], positive: &[Id], syntax: &dyn Syn
             uses[operand.0 as usize] += 1;
         }
     }
+    // A value checked positive is also used after the check: never written in place.
     for id in outputs.iter().chain(positive).chain(positive) {
         uses[id.0 as usize] += 1;
     }
@@ -152,6 +153,8 @@ pub(crate) fn lower(g: &Graph, outputs: &[Id], positive: &[Id], syntax: &dyn Syn
             .operands()
             .map(|o| if inlined[o.0 as usize] { inline_size[o.0 as usize] } else { 0 })
             .sum::<usize>();
+        // Small and used once: written into its use. A Coulomb term keeps a
+        // line of its own, its selection being the one branch of the code.
         if uses[at] == 1 && size <= 4 && !matches!(node, Node::Coulomb(..)) {
             inlined[at] = true;
             inline_size[at] = size;
