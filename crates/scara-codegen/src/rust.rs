@@ -93,6 +93,7 @@ fn sin_cos_source(scalar: Scalar) -> String {
         "
 /// (sin x, cos x), within about an ulp for |x| < {range} rad, with nothing but `core`.
 #[inline]
+#[allow(clippy::all, clippy::pedantic)]
 fn sin_cos(x: {real}) -> ({real}, {real}) {{
     const HEAD: {real} = {head};
     const MIDDLE: {real} = {middle};
@@ -133,10 +134,15 @@ pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
         Scalar::F32 => "f32",
     };
     let mut out = String::new();
-    doc_lines(&mut out, "//!", &source.preamble());
-    let _ = writeln!(out, "//!\n//! A module for `#![no_std]` code: it needs nothing beyond `core`.\n");
-    // The unrolled arithmetic is written as the recursion gives it, not as a person would.
-    let _ = writeln!(out, "#![allow(clippy::all, clippy::pedantic, unused_parens)]\n");
+    // Plain comments and attributes on items, never inner ones: the file is
+    // a module (`mod NAME;`) or the body of one (`include!` from OUT_DIR).
+    doc_lines(&mut out, "//", &source.preamble());
+    let _ = writeln!(
+        out,
+        "//\n// For `#![no_std]` code: it needs nothing beyond `core`. Use it as a module\n\
+         // (`mod {name};`) or include it in one (`mod {name} {{ include!(...); }}`).\n",
+        name = source.options.name
+    );
     let _ = writeln!(
         out,
         "/// Degrees of freedom: the length of q, qd, qdd and tau.\npub const DOF: usize = {};",
@@ -167,7 +173,7 @@ pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
         let returns = if *function == Function::ForwardDynamics { " -> Result<(), NotPositiveDefinite>" } else { "" };
         let _ = writeln!(
             out,
-            "#[allow(non_snake_case)]\npub fn {}({}){returns} {{",
+            "#[allow(non_snake_case, unused_parens, clippy::all, clippy::pedantic)]\npub fn {}({}){returns} {{",
             function.name(),
             parameters.join(", ")
         );

@@ -366,7 +366,9 @@ pub fn compiled(dir: &Path, robot: &LoadedRobot, language: Language, scalar: Sca
             );
         }
         Language::Rust => {
-            std::fs::write(dir.join("lib.rs"), "#![no_std]\n#[path = \"robot.rs\"]\npub mod robot;\n").unwrap();
+            // As a firmware's build.rs output is used: included into a module of a no_std crate.
+            std::fs::write(dir.join("lib.rs"), "#![no_std]\npub mod robot {\n    include!(\"robot.rs\");\n}\n")
+                .unwrap();
             run(
                 Command::new("rustc")
                     .args(["--edition=2021", "--crate-type=lib", "-D", "warnings", "--emit=metadata", "-o"])
