@@ -141,6 +141,8 @@ fn functions_friction_and_stats_as_asked() {
     let json = ok_json(&["codegen", s(&robot), "--lang", "rust", "--stats", "-o", s(&dir)]);
     let operations = json["operations"].as_array().expect("operations");
     assert_eq!(operations.len(), 7);
+    let csv = ok(&["codegen", s(&robot), "--lang", "rust", "--name", "arm", "-f", "csv", "-o", s(&dir)]);
+    assert_eq!(csv.lines().collect::<Vec<_>>(), ["file", s(&dir.join("arm.rs"))], "{csv}");
     let totals = |o: &serde_json::Value| (o["total"].as_u64().unwrap_or(0), o["unfolded_total"].as_u64().unwrap_or(0));
     assert!(operations.iter().map(totals).all(|(total, unfolded)| 0 < total && total < unfolded), "{json}");
 }

@@ -45,42 +45,61 @@ struct CodegenReport {
     warnings: Vec<String>,
 }
 
+impl CodegenReport {
+    /// The operations of each function, as a table.
+    fn operations_table(&self) -> Option<Table> {
+        let operations = self.operations.as_ref()?;
+        let mut table = Table::new([
+            "function",
+            "additions",
+            "multiplications",
+            "divisions",
+            "negations",
+            "sin",
+            "cos",
+            "coulomb selections",
+            "total",
+            "unfolded",
+        ]);
+        for c in operations {
+            let counts = [
+                c.additions,
+                c.multiplications,
+                c.divisions,
+                c.negations,
+                c.sines,
+                c.cosines,
+                c.selections,
+                c.total,
+                c.unfolded_total,
+            ];
+            let mut row = vec![Cell::from(c.function)];
+            row.extend(counts.map(|n| Cell::Text(n.to_string())));
+            table.row(row);
+        }
+        Some(table)
+    }
+}
+
 impl Report for CodegenReport {
     fn text(&self) -> Text {
         let mut text = Text::default();
         text.line(format!("wrote {}", self.files.join(", ")));
-        if let Some(operations) = &self.operations {
-            let mut table = Table::new([
-                "function",
-                "additions",
-                "multiplications",
-                "divisions",
-                "negations",
-                "sin",
-                "cos",
-                "coulomb selections",
-                "total",
-                "unfolded",
-            ]);
-            for c in operations {
-                let counts = [
-                    c.additions,
-                    c.multiplications,
-                    c.divisions,
-                    c.negations,
-                    c.sines,
-                    c.cosines,
-                    c.selections,
-                    c.total,
-                    c.unfolded_total,
-                ];
-                let mut row = vec![Cell::from(c.function)];
-                row.extend(counts.map(|n| Cell::Text(n.to_string())));
-                table.row(row);
-            }
+        if let Some(table) = self.operations_table() {
             text.table(table);
         }
         text
+    }
+
+    /// The operations with `--stats`, else the files written.
+    fn csv(&self) -> Table {
+        self.operations_table().unwrap_or_else(|| {
+            let mut table = Table::new(["file"]);
+            for file in &self.files {
+                table.row(vec![Cell::Text(file.clone())]);
+            }
+            table
+        })
     }
 
     fn warnings(&self) -> &[String] {
