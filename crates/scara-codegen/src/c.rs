@@ -16,7 +16,8 @@ impl crate::emit::Syntax for Syntax {
         match decimal(value, self.0) {
             Some(text) => format!("{text}{suffix}"),
             // <math.h>'s names (C99): an overflow the robot's numbers carry.
-            None if value.is_nan() => "NAN".into(),
+            // NAN is a float: cast, so that f64 code promotes nothing implicitly.
+            None if value.is_nan() => if self.0 == Scalar::F32 { "NAN" } else { "((double)NAN)" }.into(),
             None => format!("{}HUGE_VAL{}", if value < 0.0 { "-" } else { "" }, suffix.to_uppercase()),
         }
     }

@@ -185,11 +185,15 @@ fn heavy(mass: f64, offset: f64) -> LoadedRobot {
 #[test]
 fn numbers_past_the_scalar() {
     with_stack(|| {
-        let huge = heavy(1e200, 1e200);
+        // Products of 10²⁰⁰ overflow to infinities, and infinities meet as NaN.
+        let text = "name = \"huge\"\n[[joints]]\na = 1.0\nalpha = 0.5\nmass = 1e200\ncom = [1e200, 1e200, 1e200]\n\
+                    [[joints]]\na = 1e200\nmass = 1e200\ncom = [1e200, 0, 1e200]\n";
+        let huge = scara_io::load_str(text, SourceFormat::Toml, None).expect("a robot");
         for language in [Language::C, Language::Rust] {
             let files = generate(&huge, &Options::new(language, "robot")).expect("code");
             let text: String = files.iter().map(|f| f.text.as_str()).collect();
             assert!(text.contains("HUGE_VAL") || text.contains("f64::INFINITY"), "{text}");
+            assert!(text.contains("((double)NAN)") || text.contains("f64::NAN"), "{text}");
             assert!(!text.contains("inf ") && !text.contains("inf;"), "{text}");
             let dir = scratch(&format!("huge-{language:?}"));
             assert!(compiled(&dir, &huge, language, Scalar::F64, true).exists());

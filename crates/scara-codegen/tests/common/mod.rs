@@ -354,13 +354,25 @@ pub fn compiled(dir: &Path, robot: &LoadedRobot, language: Language, scalar: Sca
     let program = dir.join("harness");
     match language {
         Language::C => {
+            // The generated file alone, under what firmware builds warn of too: no
+            // double in f32 code (a soft-float call on a single-precision FPU), no
+            // implicit conversion, no shadowing, every function declared.
+            run(
+                Command::new("cc")
+                    .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O1"])
+                    .args(["-Wdouble-promotion", "-Wconversion", "-Wshadow", "-Wfloat-equal", "-Wundef"])
+                    .args(["-Wmissing-prototypes", "-Wstrict-prototypes", "-Wcast-qual", "-c", "-o"])
+                    .arg(dir.join("robot.o"))
+                    .arg(dir.join("robot.c")),
+                "cc",
+            );
             std::fs::write(dir.join("main.c"), c_harness(name, scalar)).unwrap();
             run(
                 Command::new("cc")
-                    .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O1", "-o"])
+                    .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-o"])
                     .arg(&program)
                     .arg(dir.join("main.c"))
-                    .arg(dir.join("robot.c"))
+                    .arg(dir.join("robot.o"))
                     .arg("-lm"),
                 "cc",
             );
