@@ -158,7 +158,8 @@ fn bad_input_leaves_the_folder_as_it_was() {
         &["codegen", r, "--lang", "c", "--name", "robot", "--functions", "rnea,inverse", "-o", d],
         &["unknown function `inverse`", "rnea, gravity, mass_matrix, forward_dynamics, rnea_derivatives, fk, jacobian"],
     );
-    refused(&["codegen", r, "--lang", "c", "--functions", ",", "-o", d], &["no function to generate"]);
+    refused(&["codegen", r, "--lang", "c", "--functions", "", "-o", d], &["no function to generate"]);
+    refused(&["codegen", r, "--lang", "c", "--functions", "rnea,,fk", "-o", d], &["rnea,,fk", "empty entry"]);
     refused(&["codegen", r, "--lang", "c", "--name", "my-robot", "-o", d], &["`my-robot`", "C identifier"]);
     refused(&["codegen", r, "--lang", "c", "--name", "2dof", "-o", d], &["`2dof`", "not a digit"]);
     refused(&["codegen", r, "--lang", "c", "--name", "", "-o", d], &["empty"]);

@@ -82,10 +82,18 @@ impl Function {
     /// The functions of a comma-separated list, each once, in [`Function::ALL`]'s order.
     ///
     /// # Errors
-    /// [`Error::UnknownFunction`] for a name that is none; [`Error::NoFunctions`] for an empty list.
+    /// [`Error::UnknownFunction`] for a name that is none; [`Error::NoFunctions`]
+    /// for an empty list; [`Error::EmptyEntry`] for nothing between two commas
+    /// or after the last (`rnea,,fk`: a slip, as the command line's lists take it).
     pub fn parse_list(list: &str) -> Result<Vec<Self>, Error> {
+        if list.trim().is_empty() {
+            return Err(Error::NoFunctions);
+        }
         let mut functions = Vec::new();
-        for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        for name in list.split(',').map(str::trim) {
+            if name.is_empty() {
+                return Err(Error::EmptyEntry);
+            }
             let f = Function::from_name(name)?;
             if !functions.contains(&f) {
                 functions.push(f);
@@ -236,6 +244,9 @@ pub enum Error {
         /// The names there are, comma-separated.
         known: String,
     },
+    /// A list of functions with nothing between two of its commas.
+    #[error("an empty entry between commas (expected a list such as rnea,mass_matrix)")]
+    EmptyEntry,
     /// An empty list of functions.
     #[error("no function to generate (the functions are {})", Function::ALL.map(Function::name).join(", "))]
     NoFunctions,

@@ -106,7 +106,10 @@ fn unknown_functions_and_names_are_refused() {
     let e = Function::parse_list("rnea, aba").unwrap_err();
     assert_eq!(e, Error::UnknownFunction { name: "aba".into(), known: known.into() });
     assert!(e.to_string().contains(known), "{e}");
-    assert_eq!(Function::parse_list(" , "), Err(Error::NoFunctions));
+    assert_eq!(Function::parse_list("  "), Err(Error::NoFunctions));
+    for slip in [" , ", "rnea,,fk", "rnea,", ",rnea"] {
+        assert_eq!(Function::parse_list(slip), Err(Error::EmptyEntry), "{slip:?}");
+    }
     assert_eq!(
         Function::parse_list("jacobian,rnea,rnea"),
         Ok(vec![Function::Rnea, Function::Jacobian]),
