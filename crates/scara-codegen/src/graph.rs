@@ -113,15 +113,17 @@ impl Graph {
         if let Some(&id) = self.index.get(&node) {
             return id;
         }
-        self.push(node)
+        let id = self.push(node);
+        self.index.insert(node, id);
+        id
     }
 
-    /// A new node, whether or not the same was made before.
+    /// A new node, whether or not the same was made before (a verbatim
+    /// graph's operations: never looked up, so never indexed).
     fn push(&mut self, node: Node) -> Id {
         let id = Id(u32::try_from(self.nodes.len()).expect("fewer than 2³² nodes"));
         self.nodes.push(node);
         self.section_of.push(u32::try_from(self.sections.len()).expect("fewer than 2³² sections"));
-        self.index.entry(node).or_insert(id);
         id
     }
 
