@@ -95,6 +95,17 @@ enum Slot {
     Time,
     /// Quantity (index into the layout's) and joint.
     Value(usize, usize),
+    /// A column named on its own (an index into the caller's names).
+    Column(usize),
+}
+
+/// Columns named on their own rather than per joint (a pose's `x`, `y`,
+/// `z`), each taken where the header has it: the caller says which it needs,
+/// and the help its errors end with.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Columns {
+    pub names: &'static [&'static str],
+    pub help: &'static str,
 }
 
 /// One field of the current record: where it is in the raw text, and its
@@ -133,6 +144,12 @@ pub(crate) struct JointCsv<R> {
     /// The current row's numbers: quantity by quantity, joint by joint.
     values: Vec<f64>,
     time: f64,
+    /// The columns named on their own, if the caller reads any.
+    columns: Option<Columns>,
+    /// The current row's value of each of them (0 where the header has none).
+    column_values: Vec<f64>,
+    /// The header's field of each of them.
+    column_fields: Vec<Option<usize>>,
 }
 
 impl<R: BufRead> JointCsv<R> {
@@ -143,6 +160,18 @@ impl<R: BufRead> JointCsv<R> {
     /// A [`LoadError`] with the path and line: an empty file, no header, a
     /// column given twice, a needed column missing, text that cannot be read.
     pub(crate) fn new(input: R, path: Option<&Path>, joint_names: &[String], layout: Layout) -> Result<Self> {
+        Self::with_columns(input, path, joint_names, layout, None)
+    }
+
+    /// [`JointCsv::new`], reading `columns` besides.
+    pub(crate) fn with_columns(
+        input: R,
+        path: Option<&Path>,
+        joint_names: &[String],
+        layout: Layout,
+        columns: Option<Columns>,
+    ) -> Result<Self> {
+        let named = columns.map_or(0, |c| c.names.len());
         let mut reader = JointCsv {
             input,
             path: path.map(Path::to_path_buf),
@@ -159,6 +188,9 @@ impl<R: BufRead> JointCsv<R> {
             parser: csv_core::Reader::new(),
             values: vec![0.0; layout.quantities.len() * joint_names.len()],
             time: 0.0,
+            columns,
+            column_values: vec![0.0; named],
+            column_fields: vec![None; named],
         };
         if !reader.next_record(usize::MAX)? {
             return Err(reader.fault(0..0, format!("the {} is empty", layout.what)));
@@ -189,8 +221,29 @@ impl<R: BufRead> JointCsv<R> {
         self.present[quantity].then(|| &self.values[quantity * dof..(quantity + 1) * dof])
     }
 
+    /// The current row's value of column `column` (an index into the
+    /// caller's names); `None` where the header does not have it.
+    pub(crate) fn column(&self, column: usize) -> Option<f64> {
+        self.column_fields[column].map(|_| self.column_values[column])
+    }
+
+    /// An error about the header, for a caller that checks its columns
+    /// before the first row is read.
+    pub(crate) fn header_fault(&self, message: String) -> LoadError {
+        self.record_fault(message)
+    }
+
+    /// An error at the current row's field of column `column` (one the header has).
+    pub(crate) fn column_fault(&self, column: usize, message: String) -> LoadError {
+        let name = self.columns.map_or("", |c| c.names[column]);
+        self.field_fault(self.column_fields[column].unwrap_or(0), message).with_quantity(name)
+    }
+
     /// The help every error of the file ends with: which columns it needs.
     fn help(&self) -> String {
+        if let Some(columns) = self.columns {
+            return columns.help.to_string();
+        }
         let mut columns = Vec::new();
         if self.layout.time == Need::Required {
             columns.push("t".to_string());
@@ -477,6 +530,17 @@ impl<R: BufRead> JointCsv<R> {
         let mut matched: Vec<Option<(usize, usize)>> = Vec::with_capacity(self.fields.len());
         for k in 0..self.fields.len() {
             let name = self.value(k);
+            let names = self.columns.map_or(&[][..], |c| c.names);
+            // A name of the caller's as written, else without the spaces around it.
+            if let Some(c) = names.iter().position(|n| *n == name).or_else(|| names.iter().position(|n| *n == name.trim())) {
+                if let Some(first) = self.column_fields[c] {
+                    let message = format!("column {} is given twice (columns {} and {})", quote(name), first + 1, k + 1);
+                    return Err(self.field_fault(k, message));
+                }
+                self.column_fields[c] = Some(k);
+                matched.push(None);
+                continue;
+            }
             let column = self.column_of(name, &spellings, &exact, &trimmed).map_err(|m| self.field_fault(k, m))?;
             let earlier = match column {
                 None => None,
@@ -546,6 +610,11 @@ impl<R: BufRead> JointCsv<R> {
                 _ => None,
             })
             .collect();
+        for (c, k) in self.column_fields.iter().enumerate() {
+            if let Some(k) = k {
+                self.slots[*k] = Some(Slot::Column(c));
+            }
+        }
         for (i, c) in chosen.iter().enumerate() {
             self.present[i] = c.is_some();
         }
@@ -661,16 +730,39 @@ impl<R: BufRead> JointCsv<R> {
                             );
                             self.field_fault(k, message).with_joint(joint).with_quantity(prefix)
                         }
+                        Slot::Column(c) => {
+                            let name = self.columns.map_or("", |n| n.names[c]);
+                            self.field_fault(k, format!("column {name}: `{cell}` is not a finite number"))
+                                .with_quantity(name)
+                        }
                     });
                 }
             };
             match slot {
                 Slot::Time => self.time = x,
+                Slot::Column(c) => self.column_values[c] = x,
                 Slot::Value(i, j) => self.values[i * dof + j] = x,
             }
         }
         Ok(true)
     }
+}
+
+/// The file at `path`, open to be read as a CSV (`what` names it in
+/// messages: "states file"); refused when missing, a folder or unreadable.
+pub(crate) fn open_csv(path: &Path, what: &str) -> Result<std::io::BufReader<std::fs::File>> {
+    let refused = |reason: String| LoadError::new(ErrorKind::Io, reason).with_path(path);
+    if path.is_dir() {
+        return Err(refused(format!("is a directory, not a {what}")));
+    }
+    let file = std::fs::File::open(path).map_err(|e| {
+        refused(match e.kind() {
+            std::io::ErrorKind::NotFound => format!("cannot read the {what}: no such file"),
+            std::io::ErrorKind::PermissionDenied => format!("cannot read the {what}: permission denied"),
+            _ => format!("cannot read the {what}: {e}"),
+        })
+    })?;
+    Ok(std::io::BufReader::with_capacity(1 << 16, file))
 }
 
 /// The most lines an error pads its quoted line with, so that a fault deep

@@ -16,6 +16,7 @@ mod motion_spec;
 mod names;
 pub mod parameters;
 mod pose;
+mod poses;
 mod recording;
 mod robot;
 mod states;
@@ -37,7 +38,8 @@ pub use motion_spec::{
     sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
 };
 pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAMES, NAME_LENGTH};
-pub use pose::rpy;
+pub use pose::{from_xyz_rpy, quaternion, rpy};
+pub use poses::{PoseReader, TargetPose};
 pub use recording::{read_recording, Recording};
 pub use robot::{
     joint_type_name, to_capacity, AnyRobot, FrameEntry, FrameError, FrameSource, JointState, LoadOptions, LoadedRobot,

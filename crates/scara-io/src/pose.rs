@@ -4,8 +4,10 @@
 use scara_core::nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, Unit, UnitQuaternion, Vector3};
 use scara_core::{Joint, JointType};
 
+use crate::error::short_number;
+
 /// The pose of translation `xyz` and URDF roll-pitch-yaw `rpy` (R = Rz(yaw)·Ry(pitch)·Rx(roll)).
-pub(crate) fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
+pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
     Isometry3::from_parts(
         Translation3::new(xyz[0], xyz[1], xyz[2]),
         UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
@@ -65,6 +67,21 @@ pub(crate) fn unit_quaternion([w, x, y, z]: [f64; 4]) -> Option<UnitQuaternion<f
     } else {
         None
     }
+}
+
+/// The rotation of the quaternion `[w, x, y, z]` as robot files read it
+/// (see [`unit_quaternion`]: normalised when its norm is within
+/// 10⁻³ of 1), or why it is none, a sentence naming its norm.
+pub fn quaternion(numbers: [f64; 4]) -> Result<UnitQuaternion<f64>, String> {
+    unit_quaternion(numbers).ok_or_else(|| {
+        let norm = numbers.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let listed: Vec<String> = numbers.iter().map(|x| short_number(*x)).collect();
+        format!(
+            "[{}] is not a unit quaternion: its norm is {}, not 1 (within {UNIT_TOLERANCE})",
+            listed.join(", "),
+            short_number(norm)
+        )
+    })
 }
 
 /// A rotation as `[w, x, y, z]`, the numbers [`unit_quaternion`] reads back.

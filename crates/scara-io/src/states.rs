@@ -24,8 +24,8 @@
 use std::io::BufRead;
 use std::path::Path;
 
-use crate::error::{ErrorKind, LoadError, Result};
-use crate::joint_csv::{JointCsv, Layout, Need, Quantity};
+use crate::error::Result;
+use crate::joint_csv::{open_csv, JointCsv, Layout, Need, Quantity};
 use crate::robot::LoadedRobot;
 
 /// The columns of a states file: every joint's q, q̇ and q̈; `t` is ignored.
@@ -71,18 +71,7 @@ impl StateReader<std::io::BufReader<std::fs::File>> {
     /// # Errors
     /// As [`StateReader::new`]; and a file that is missing, a directory or unreadable.
     pub fn open(path: &Path, robot: &LoadedRobot) -> Result<Self> {
-        let refused = |reason: String| LoadError::new(ErrorKind::Io, reason).with_path(path);
-        if path.is_dir() {
-            return Err(refused("is a directory, not a states file".into()));
-        }
-        let file = std::fs::File::open(path).map_err(|e| {
-            refused(match e.kind() {
-                std::io::ErrorKind::NotFound => "cannot read the states file: no such file".into(),
-                std::io::ErrorKind::PermissionDenied => "cannot read the states file: permission denied".into(),
-                _ => format!("cannot read the states file: {e}"),
-            })
-        })?;
-        StateReader::new(std::io::BufReader::with_capacity(1 << 16, file), path, robot)
+        StateReader::new(open_csv(path, "states file")?, path, robot)
     }
 }
 
@@ -91,7 +80,7 @@ impl<R: BufRead> StateReader<R> {
     /// columns to the joints of `robot`.
     ///
     /// # Errors
-    /// A [`LoadError`] with the path and line: no header, a column given
+    /// A [`LoadError`](crate::LoadError) with the path and line: no header, a column given
     /// twice, a joint's q, q̇ or q̈ missing, text that cannot be read.
     pub fn new(input: R, path: impl AsRef<Path>, robot: &LoadedRobot) -> Result<Self> {
         Ok(StateReader { csv: JointCsv::new(input, Some(path.as_ref()), &robot.joint_names, STATES)? })
@@ -106,7 +95,7 @@ impl<R: BufRead> StateReader<R> {
     /// read, 0 at the end of the input.
     ///
     /// # Errors
-    /// A [`LoadError`] naming the file, line, column, joint and quantity of a
+    /// A [`LoadError`](crate::LoadError) naming the file, line, column, joint and quantity of a
     /// cell that is not a finite number, or of a row of the wrong length.
     pub fn read_chunk(&mut self, rows: usize, batch: &mut StateBatch) -> Result<usize> {
         batch.clear();
