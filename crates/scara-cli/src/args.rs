@@ -66,6 +66,10 @@ pub enum Command {
     Fk(FkArgs),
     /// The geometric Jacobian (6 × dof, linear rows then angular, world frame).
     Jacobian(JacobianArgs),
+    /// Inverse kinematics: joint positions at which a frame reaches a pose
+    /// (--xyz with --rpy or --quat, or --position-only), or a CSV of poses
+    /// (--poses); exit 1 when a pose has no solution.
+    Ik(IkArgs),
     /// The Euler-Lagrange terms: mass matrix D(q), velocity terms h(q, q̇),
     /// gravity torques g(q) and the Coriolis matrix C(q, q̇).
     Terms(TermsArgs),
@@ -243,6 +247,71 @@ pub struct JacobianArgs {
     /// Joint velocities for --dot, comma-separated (rad/s or m/s; degrees with --deg) [default: the file's [state], else zeros].
     #[arg(long, allow_hyphen_values = true, value_name = "LIST", requires = "dot")]
     pub qd: Option<String>,
+}
+
+#[derive(Args)]
+#[command(group = ArgGroup::new("in_degrees").args(["q0", "rpy"]).multiple(true))]
+pub struct IkArgs {
+    /// Robot file (.toml or .urdf); without it, the built-in seed SCARA.
+    pub robot: Option<PathBuf>,
+    /// The target position X,Y,Z, m, in the world frame.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "X,Y,Z",
+        required_unless_present = "poses",
+        conflicts_with = "poses"
+    )]
+    pub xyz: Option<String>,
+    /// The target orientation as URDF roll-pitch-yaw, fixed axes: R = Rz(Y)·Ry(P)·Rx(R), rad (degrees with --deg).
+    #[arg(long, allow_hyphen_values = true, value_name = "R,P,Y", conflicts_with_all = ["quat", "poses", "position_only"])]
+    pub rpy: Option<String>,
+    /// The target orientation as a unit quaternion, w first (normalised if its norm is within 1e-3 of 1).
+    #[arg(long, allow_hyphen_values = true, value_name = "W,X,Y,Z", conflicts_with_all = ["poses", "position_only"])]
+    pub quat: Option<String>,
+    /// Reach the frame's origin alone, in any orientation.
+    #[arg(long)]
+    pub position_only: bool,
+    /// A CSV of poses, one per row, `-` for standard input: the header names x, y, z (m) and
+    /// roll, pitch, yaw (rad) or qw, qx, qy, qz (other columns are ignored). Writes q_<joint>,
+    /// success, position_error, rotation_error, iterations and restarts of every pose, as it is solved.
+    #[arg(long, value_name = "FILE")]
+    pub poses: Option<PathBuf>,
+    /// With --poses: the poses are a path, each solved from the previous pose's solution (the first from --q0).
+    #[arg(long, requires = "poses")]
+    pub path: bool,
+    /// The frame to place: "tool", "base", a joint's name (its link frame), or a URDF link or fixed joint.
+    #[arg(long, default_value = "tool")]
+    pub frame: String,
+    /// Where the solve starts, one value per joint, comma-separated (rad or m; degrees with --deg)
+    /// [default: the middle of each joint's limits, 0 without limits]; with --all, the solutions are sorted by their distance to it.
+    #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
+    pub q0: Option<String>,
+    /// Read --rpy and the revolute joints' entries of --q0 in degrees.
+    #[arg(long, requires = "in_degrees")]
+    pub deg: bool,
+    /// Every analytic solution of the tool's pose, one row each, nearest --q0 first (a SCARA,
+    /// a 6R arm with a spherical wrist, or one with three parallel axes).
+    #[arg(long, conflicts_with_all = ["poses", "max_iterations", "restarts", "timeout", "random_seed"])]
+    pub all: bool,
+    /// The largest position error of a solution, m.
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true, value_name = "M")]
+    pub position_tolerance: f64,
+    /// The largest rotation error of a solution, rad.
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true, value_name = "RAD")]
+    pub rotation_tolerance: f64,
+    /// Steps of each attempt.
+    #[arg(long, default_value_t = 100)]
+    pub max_iterations: usize,
+    /// Attempts from random joint positions within the limits after the one from --q0.
+    #[arg(long, default_value_t = 100)]
+    pub restarts: usize,
+    /// Seconds one pose's solve may take [default: no limit].
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
+    pub timeout: Option<f64>,
+    /// Seed of the restarts' random joint positions: a solve is repeatable.
+    #[arg(long, default_value_t = 0)]
+    pub random_seed: u64,
 }
 
 /// Which algorithm makes the mass matrix D(q) of `terms`.
@@ -433,6 +502,13 @@ impl Command {
                 vec![robot(r)]
             }
             Command::Excite(a) => vec![robot(&a.robot)],
+            Command::Ik(a) => a
+                .robot
+                .as_deref()
+                .into_iter()
+                .map(robot)
+                .chain(a.poses.iter().map(|p| ("--poses file", p.as_path())))
+                .collect(),
             Command::Simulate(a) => a
                 .robot
                 .as_deref()

@@ -409,6 +409,23 @@ pub fn reader_left(e: &std::io::Error) -> bool {
     e.kind() == std::io::ErrorKind::BrokenPipe
 }
 
+/// Writes `text`, a stream's next rows, to `out` and clears it, flushing
+/// `out` too if `flush` (so that a reader sees the rows now, and an
+/// interruption keeps them); false if the reader of standard output went
+/// away (`| head`), which ends the stream without a failure.
+pub fn write_streamed(out: &mut Destination, text: &mut String, flush: bool) -> Result<bool, Failure> {
+    let mut written = out.write_all(text.as_bytes());
+    if flush && written.is_ok() {
+        written = out.flush();
+    }
+    text.clear();
+    match written {
+        Ok(()) => Ok(true),
+        Err(e) if out.target().is_none() && reader_left(&e) => Ok(false),
+        Err(e) => Err(out.failure(&e)),
+    }
+}
+
 /// Writes `text` to standard output or the file `path`, whole, and puts it
 /// in place with the command's other outputs, `others`.
 pub fn write_text(path: Option<&Path>, text: &str, others: Vec<Ready>) -> Result<(), Failure> {

@@ -53,6 +53,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Info(a) => emit(commands::info::run(&a.robot), format),
         Command::Fk(a) => emit(commands::kinematics::fk(&a), format),
         Command::Jacobian(a) => emit(commands::kinematics::jacobian(&a), format),
+        Command::Ik(a) => commands::ik::run(&a, cli.output.as_deref(), format),
         Command::Terms(a) => emit(commands::terms::run(&a), format),
         Command::Check(a) => emit(commands::check::run(&a, cli.robot_options.strict), format),
         Command::Simulate(a) => {

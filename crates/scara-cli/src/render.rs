@@ -300,6 +300,86 @@ impl Text {
     }
 }
 
+/// A value of a streamed row ([`RowPrinter`]).
+#[derive(Clone, Copy, Debug)]
+pub enum Value {
+    /// [`fixed`] in a table, [`exact`] in CSV and JSON.
+    Number(f64),
+    /// `true` or `false`.
+    Flag(bool),
+    /// A whole number.
+    Count(usize),
+}
+
+/// How a stream of rows is written, a row at a time as it is computed, in
+/// each format: CSV and the table under a header, JSON one array with an
+/// element per row. Each row is written into a `String` the caller sends on.
+pub struct RowPrinter {
+    format: OutputFormat,
+    header: Vec<String>,
+    /// The width of each column of the table format: its title's, at least the narrowest given.
+    widths: Vec<usize>,
+}
+
+impl RowPrinter {
+    /// Rows under the column titles `header`, no table column narrower than `narrowest`.
+    pub fn new(format: OutputFormat, header: Vec<String>, narrowest: usize) -> Self {
+        let widths = header.iter().map(|h| h.chars().count().max(narrowest)).collect();
+        RowPrinter { format, header, widths }
+    }
+
+    /// The header, or the opening of the JSON array.
+    pub fn begin(&self, text: &mut String) {
+        match self.format {
+            OutputFormat::Csv => text.push_str(&csv_records([&self.header])),
+            OutputFormat::Table => {
+                let titles = self.header.iter().zip(&self.widths).map(|(h, w)| format!("{h:>w$}"));
+                text.push_str(&titles.collect::<Vec<_>>().join(COLUMN_GAP));
+                text.push('\n');
+            }
+            OutputFormat::Json => text.push('['),
+        }
+    }
+
+    /// One row: a CSV row, a table row, or a JSON array of its values.
+    pub fn row(&self, text: &mut String, values: impl IntoIterator<Item = Value>, first: bool) {
+        use std::fmt::Write as _;
+        if self.format == OutputFormat::Json {
+            text.push_str(if first { "\n[" } else { ",\n[" });
+        }
+        for (i, (value, w)) in values.into_iter().zip(&self.widths).enumerate() {
+            let gap = match (i, self.format) {
+                (0, _) => "",
+                (_, OutputFormat::Table) => COLUMN_GAP,
+                _ => ",",
+            };
+            // Numbers as `exact` writes them (the shortest text that reads back), without a String per number.
+            let _ = match (value, self.format) {
+                (Value::Number(x), OutputFormat::Table) => write!(text, "{gap}{:>w$}", fixed(x)),
+                (Value::Number(x), _) => write!(text, "{gap}{x}"),
+                (Value::Flag(b), OutputFormat::Table) => write!(text, "{gap}{b:>w$}"),
+                (Value::Flag(b), _) => write!(text, "{gap}{b}"),
+                (Value::Count(n), OutputFormat::Table) => write!(text, "{gap}{n:>w$}"),
+                (Value::Count(n), _) => write!(text, "{gap}{n}"),
+            };
+        }
+        text.push_str(if self.format == OutputFormat::Json { "]" } else { "\n" });
+    }
+
+    /// One row as a JSON object, `item`'s `Serialize`, in the JSON format's array.
+    pub fn object(&self, text: &mut String, item: &impl Serialize, first: bool) {
+        text.push_str(if first { "\n" } else { ",\n" });
+        text.push_str(&serde_json::to_string(item).unwrap_or_else(|_| "null".into()));
+    }
+
+    /// The end of the JSON array.
+    pub fn end(&self, text: &mut String) {
+        if self.format == OutputFormat::Json {
+            text.push_str("\n]\n");
+        }
+    }
+}
+
 /// A matrix as rows, the shape its JSON takes.
 pub fn rows(m: &scara_core::nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
     (0..m.nrows()).map(|i| (0..m.ncols()).map(|k| m[(i, k)]).collect()).collect()

@@ -109,6 +109,21 @@ pub fn load_or_seed(path: Option<&Path>) -> Result<LoadedRobot, Failure> {
     }
 }
 
+/// A comma-separated list of `K` finite numbers given with `--flag`, whose
+/// form (`FX,FY,FZ,MX,MY,MZ (N, N·m)`) the message names.
+pub fn numbers<const K: usize>(flag: &str, text: &str, form: &str) -> Result<[f64; K], Failure> {
+    let refused = |why: String| Failure::Usage(format!("--{flag} {}: {why} (expected {form})", escape_controls(text)));
+    let mut values = Vec::with_capacity(K);
+    for item in text.split(',').map(str::trim) {
+        match item.parse::<f64>() {
+            Ok(x) if x.is_finite() => values.push(x),
+            _ => return Err(refused(format!("`{}` is not a finite number", escape_controls(item)))),
+        }
+    }
+    let count = values.len();
+    values.try_into().map_err(|_| refused(format!("{count} number{}, not {K}", if count == 1 { "" } else { "s" })))
+}
+
 /// A comma-separated list of one number per joint, revolute entries in degrees when `deg`.
 pub fn parse_list(flag: &str, text: &str, loaded: &LoadedRobot, deg: bool) -> Result<Vec<f64>, Failure> {
     // Commas between the numbers (spaces too); an empty entry, as in `1,,2`, is a slip, not nothing.

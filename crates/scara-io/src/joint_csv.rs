@@ -532,9 +532,12 @@ impl<R: BufRead> JointCsv<R> {
             let name = self.value(k);
             let names = self.columns.map_or(&[][..], |c| c.names);
             // A name of the caller's as written, else without the spaces around it.
-            if let Some(c) = names.iter().position(|n| *n == name).or_else(|| names.iter().position(|n| *n == name.trim())) {
+            if let Some(c) =
+                names.iter().position(|n| *n == name).or_else(|| names.iter().position(|n| *n == name.trim()))
+            {
                 if let Some(first) = self.column_fields[c] {
-                    let message = format!("column {} is given twice (columns {} and {})", quote(name), first + 1, k + 1);
+                    let message =
+                        format!("column {} is given twice (columns {} and {})", quote(name), first + 1, k + 1);
                     return Err(self.field_fault(k, message));
                 }
                 self.column_fields[c] = Some(k);

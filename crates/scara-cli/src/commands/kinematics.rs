@@ -120,7 +120,7 @@ pub struct JacobianReport {
 
 /// The frame `--frame` names: "tool", "base", a joint, or a named frame of
 /// the file; a name two different frames share is refused, naming both.
-fn named_frame(loaded: &LoadedRobot, name: &str) -> Result<Frame, Failure> {
+pub(crate) fn named_frame(loaded: &LoadedRobot, name: &str) -> Result<Frame, Failure> {
     loaded.frame(name).map_err(|e| match e {
         FrameError::Unknown(_) => {
             let names = loaded.frame_names();

@@ -5,6 +5,7 @@ pub mod check;
 pub mod convert;
 pub mod excite;
 pub mod identify;
+pub mod ik;
 pub mod info;
 pub mod kinematics;
 pub mod simulate;

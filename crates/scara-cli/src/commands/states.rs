@@ -4,7 +4,7 @@
 //! memory. The torques are RNEA's, four states at a time in SIMD lanes
 //! ([`scara_core::rnea_batch_into`]).
 
-use std::io::{BufRead, Write};
+use std::io::BufRead;
 use std::path::Path;
 
 use scara_core::{rnea_batch_into, BatchWorkspace, Friction, Robot, State, Workspace};
@@ -12,9 +12,9 @@ use scara_io::{LoadedRobot, StateBatch, StateReader};
 use scara_run::{on_fitting_capacity, OnRobot};
 
 use crate::args::{Method, TorquesArgs};
-use crate::destination::{reader_left, Destination};
+use crate::destination::{write_streamed, Destination};
 use crate::failure::{core_failure, printable_path, Failure};
-use crate::render::{csv_records, fixed, Output, OutputFormat, COLUMN_GAP};
+use crate::render::{Output, OutputFormat, RowPrinter, Value};
 use crate::robot_input::load_or_seed;
 
 /// States read and computed at a time.
@@ -75,7 +75,8 @@ impl Job<'_> {
         let mut out = Destination::open(self.to)?;
         let (mut ws, mut lanes) = (Workspace::<N>::new(), BatchWorkspace::<N>::new());
         let (mut batch, mut tau, mut text) = (StateBatch::default(), Vec::new(), String::new());
-        let printer = Printer::new(self.format, &self.loaded.joint_names);
+        let header = self.loaded.joint_names.iter().map(|n| format!("tau_{n}")).collect();
+        let printer = RowPrinter::new(self.format, header, TABLE_WIDTH);
         printer.begin(&mut text);
         let mut first = true;
         while reader.read_chunk(CHUNK, &mut batch)? > 0 {
@@ -92,29 +93,18 @@ impl Job<'_> {
             .map_err(core_failure(self.loaded))?;
             self.check_finite(&tau, &batch, reader.path())?;
             for row in tau.chunks_exact(robot.dof().max(1)) {
-                printer.row(&mut text, row, first);
+                printer.row(&mut text, row.iter().map(|t| Value::Number(*t)), first);
                 first = false;
             }
-            if !self.write(&mut out, &mut text)? {
+            if !write_streamed(&mut out, &mut text, false)? {
                 return Ok(());
             }
         }
         printer.end(&mut text);
-        if !self.write(&mut out, &mut text)? {
+        if !write_streamed(&mut out, &mut text, false)? {
             return Ok(());
         }
         out.commit()
-    }
-
-    /// Writes `text` and clears it; false if the reader of stdout went away.
-    fn write(&self, out: &mut Destination, text: &mut String) -> Result<bool, Failure> {
-        let written = out.write_all(text.as_bytes());
-        text.clear();
-        match written {
-            Ok(()) => Ok(true),
-            Err(e) if self.to.is_none() && reader_left(&e) => Ok(false),
-            Err(e) => Err(out.failure(&e)),
-        }
     }
 
     /// Refuses a torque that overflowed, naming the line of its state and the joint.
@@ -127,69 +117,5 @@ impl Job<'_> {
             printable_path(path),
             batch.lines[at / dof]
         )))
-    }
-}
-
-/// How rows of torques are written in each format.
-struct Printer {
-    format: OutputFormat,
-    /// The `tau_<joint>` column titles.
-    header: Vec<String>,
-    /// The width of each column of the table format: its title's, at least [`TABLE_WIDTH`].
-    widths: Vec<usize>,
-}
-
-impl Printer {
-    fn new(format: OutputFormat, names: &[String]) -> Self {
-        let header: Vec<String> = names.iter().map(|n| format!("tau_{n}")).collect();
-        let widths = header.iter().map(|h| h.chars().count().max(TABLE_WIDTH)).collect();
-        Printer { format, header, widths }
-    }
-
-    /// The header: `tau_<joint>` columns, or the opening of a JSON array.
-    fn begin(&self, text: &mut String) {
-        match self.format {
-            OutputFormat::Csv => text.push_str(&csv_records([&self.header])),
-            OutputFormat::Table => {
-                let titles = self.header.iter().zip(&self.widths).map(|(h, w)| format!("{h:>w$}"));
-                text.push_str(&titles.collect::<Vec<_>>().join(COLUMN_GAP));
-                text.push('\n');
-            }
-            OutputFormat::Json => text.push('['),
-        }
-    }
-
-    /// One state's torques: a CSV row, a table row, or a JSON array of dof numbers.
-    fn row(&self, text: &mut String, tau: &[f64], first: bool) {
-        use std::fmt::Write as _;
-        match self.format {
-            OutputFormat::Csv => {
-                for (i, t) in tau.iter().enumerate() {
-                    // `t` as render::exact writes it (the shortest text that reads back), without a String per number.
-                    let _ = write!(text, "{}{t}", if i == 0 { "" } else { "," });
-                }
-                text.push('\n');
-            }
-            OutputFormat::Table => {
-                for (i, (t, w)) in tau.iter().zip(&self.widths).enumerate() {
-                    let _ = write!(text, "{}{:>w$}", if i == 0 { "" } else { COLUMN_GAP }, fixed(*t));
-                }
-                text.push('\n');
-            }
-            OutputFormat::Json => {
-                text.push_str(if first { "\n[" } else { ",\n[" });
-                for (i, t) in tau.iter().enumerate() {
-                    let _ = write!(text, "{}{t}", if i == 0 { "" } else { "," });
-                }
-                text.push(']');
-            }
-        }
-    }
-
-    /// The end of a JSON array.
-    fn end(&self, text: &mut String) {
-        if self.format == OutputFormat::Json {
-            text.push_str("\n]\n");
-        }
     }
 }

@@ -13,7 +13,7 @@ use crate::cost::{lagrange_affordable, lagrange_left_out, lagrange_refused};
 use crate::failure::{core_failure, finite, Failure};
 use crate::joints::{effort_units, kinds, max_difference, type_names};
 use crate::render::{Named, Report, Table, Text};
-use crate::robot_input::{load_or_seed, state};
+use crate::robot_input::{load_or_seed, numbers, state};
 
 /// The torques at one state by each method.
 #[derive(Serialize)]
@@ -32,20 +32,6 @@ pub struct TorquesReport {
     max_difference: f64,
     warnings: Vec<String>,
     notes: Vec<String>,
-}
-
-/// `--wrench FX,FY,FZ,MX,MY,MZ`: six finite numbers.
-fn parse_wrench(text: &str) -> Result<[f64; 6], Failure> {
-    let values: Option<Vec<f64>> =
-        text.split(',').map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite())).collect();
-    match values.as_deref() {
-        Some(&[fx, fy, fz, mx, my, mz]) => Ok([fx, fy, fz, mx, my, mz]),
-        _ => Err(Failure::Usage(format!(
-            "--wrench {}: expected six finite numbers FX,FY,FZ,MX,MY,MZ (N, N·m; world axes, the moment about the \
-             tool frame's origin)",
-            scara_io::escape_controls(text)
-        ))),
-    }
 }
 
 pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
@@ -81,7 +67,8 @@ pub fn run(args: &TorquesArgs) -> Result<TorquesReport, Failure> {
         }
         m => vec![m],
     };
-    let wrench = args.wrench.as_deref().map(parse_wrench).transpose()?;
+    let form = "FX,FY,FZ,MX,MY,MZ in N and N·m, world axes, the moment about the tool frame's origin";
+    let wrench = args.wrench.as_deref().map(|text| numbers::<6>("wrench", text, form)).transpose()?;
     // Jᵀw at the tool, once, for the methods that do not take the wrench in their passes.
     let jt_w: Option<Vec<f64>> = match wrench {
         Some(w) => {
