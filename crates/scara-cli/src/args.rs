@@ -278,7 +278,7 @@ pub struct IkArgs {
     #[arg(long, value_name = "FILE")]
     pub poses: Option<PathBuf>,
     /// With --poses: the poses are a path, each solved from the previous pose's solution (the first from --q0).
-    #[arg(long, requires = "poses")]
+    #[arg(long, requires = "poses", conflicts_with = "xyz")]
     pub path: bool,
     /// The frame to place: "tool", "base", a joint's name (its link frame), or a URDF link or fixed joint.
     #[arg(long, default_value = "tool")]
@@ -301,16 +301,16 @@ pub struct IkArgs {
     #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true, value_name = "RAD")]
     pub rotation_tolerance: f64,
     /// Steps of each attempt.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pub max_iterations: usize,
     /// Attempts from random joint positions within the limits after the one from --q0.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pub restarts: usize,
     /// Seconds one pose's solve may take [default: no limit].
     #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub timeout: Option<f64>,
     /// Seed of the restarts' random joint positions: a solve is repeatable.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
     pub random_seed: u64,
 }
 

@@ -16,6 +16,8 @@ mod hostile_toml;
 mod hostile_urdf;
 #[path = "identify.rs"]
 mod identify;
+#[path = "ik.rs"]
+mod ik;
 #[path = "jacobian_dot.rs"]
 mod jacobian_dot;
 #[path = "joint_csv.rs"]

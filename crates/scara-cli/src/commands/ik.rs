@@ -34,10 +34,6 @@ use crate::robot_input::{load_or_seed, numbers, parse_list};
 /// The narrowest column of a streamed table: a joint position to six decimals.
 const TABLE_WIDTH: usize = 12;
 
-/// How often a stream of solutions is flushed, so that a reader sees rows as
-/// they are solved and an interruption keeps them, without a write per row.
-const FLUSH_EVERY: Duration = Duration::from_millis(50);
-
 /// What every pose of a run is solved with.
 struct Setup {
     frame: Frame,
@@ -432,7 +428,6 @@ impl Stream<'_> {
         let (mut count, mut failed) = (0, 0);
         let mut text = String::new();
         printer.begin(&mut text);
-        let mut flushed = Instant::now();
         while let Some(target) = reader.next_pose()? {
             let at = || format!("{}:{}", printable_path(reader.path()), target.line);
             let report = self
@@ -450,12 +445,11 @@ impl Stream<'_> {
             if self.path {
                 seed.copy_from_slice(&q);
             }
-            let flush = flushed.elapsed() >= FLUSH_EVERY;
-            if !write_streamed(&mut out, &mut text, flush)? {
+            // Flushed row by row: a reader sees each as it is solved (a pose
+            // from standard input may be the last for a while), an
+            // interruption keeps it, and the write costs little beside the solve.
+            if !write_streamed(&mut out, &mut text, true)? {
                 return Ok((count, failed));
-            }
-            if flush {
-                flushed = Instant::now();
             }
         }
         printer.end(&mut text);
