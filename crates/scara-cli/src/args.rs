@@ -488,34 +488,24 @@ impl Command {
         fn robot(path: &std::path::Path) -> (&'static str, &std::path::Path) {
             ("robot file", path)
         }
+        /// The robot file and another input, each if given.
+        fn robot_and<'a>(
+            path: Option<&'a std::path::Path>,
+            what: &'static str,
+            other: Option<&'a std::path::Path>,
+        ) -> Vec<(&'static str, &'a std::path::Path)> {
+            path.into_iter().map(robot).chain(other.map(|p| (what, p))).collect()
+        }
         match self {
-            Command::Torques(a) => a
-                .robot
-                .as_deref()
-                .into_iter()
-                .map(robot)
-                .chain(a.states.iter().map(|p| ("--states file", p.as_path())))
-                .collect(),
+            Command::Torques(a) => robot_and(a.robot.as_deref(), "--states file", a.states.as_deref()),
             Command::Info(RobotArg { robot: r }) | Command::Check(CheckArgs { robot: r }) => vec![robot(r)],
             Command::Fk(FkArgs { robot: r, .. }) | Command::Jacobian(JacobianArgs { robot: r, .. }) => vec![robot(r)],
             Command::Terms(TermsArgs { robot: r, .. }) | Command::Convert(ConvertArgs { robot: r, .. }) => {
                 vec![robot(r)]
             }
             Command::Excite(a) => vec![robot(&a.robot)],
-            Command::Ik(a) => a
-                .robot
-                .as_deref()
-                .into_iter()
-                .map(robot)
-                .chain(a.poses.iter().map(|p| ("--poses file", p.as_path())))
-                .collect(),
-            Command::Simulate(a) => a
-                .robot
-                .as_deref()
-                .into_iter()
-                .map(robot)
-                .chain(a.motion.iter().map(|p| ("--motion file", p.as_path())))
-                .collect(),
+            Command::Ik(a) => robot_and(a.robot.as_deref(), "--poses file", a.poses.as_deref()),
+            Command::Simulate(a) => robot_and(a.robot.as_deref(), "--motion file", a.motion.as_deref()),
             Command::Identify(a) => vec![robot(&a.robot), ("recording", a.data.as_path())],
         }
     }

@@ -6,12 +6,11 @@ use crate::common;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Stdio;
 
 use scara_core::nalgebra::{Matrix4, UnitQuaternion};
 use serde_json::Value;
 
-use common::{bin, example, floats, fresh_dir, leftovers, ok, run, s, temp_file, text};
+use common::{bin, example, floats, fresh_dir, leftovers, ok, run, run_with_stdin, s, spawn_piped, temp_file, text};
 
 /// The tool's world pose of the robot file `robot` at `q`.
 fn tool_pose(robot: &Path, q: &[f64]) -> Matrix4<f64> {
@@ -243,15 +242,8 @@ fn a_batch_of_poses_along_a_path_solves_each_pose_and_moves_the_joints_continuou
     }
     // The same poses as quaternions (and a quoted column beside), from standard input, as JSON.
     let (csv, _) = puma_path(12, true);
-    let mut child = bin()
-        .args(["ik", s(&puma()), "--poses", "-", "--path", "--q0", first, "-f", "json"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("runs");
-    child.stdin.take().expect("stdin").write_all(csv.as_bytes()).expect("write");
-    let o = child.wait_with_output().expect("waits");
+    let robot = puma();
+    let o = run_with_stdin(&["ik", s(&robot), "--poses", "-", "--path", "--q0", first, "-f", "json"], csv.as_bytes());
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let doc: Value = serde_json::from_slice(&o.stdout).expect("JSON");
     let rows_json = doc.as_array().expect("an array");
@@ -458,13 +450,7 @@ fn hostile_pose_files_exit_2_naming_the_file_line_and_column() {
 fn each_pose_of_a_stream_is_written_as_it_is_solved_and_ctrl_c_keeps_the_rows() {
     use std::io::BufRead;
     let robot = scara();
-    let mut child = bin()
-        .args(["ik", s(&robot), "--poses", "-", "--position-only", "-f", "csv"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawns");
+    let mut child = spawn_piped(&["ik", s(&robot), "--poses", "-", "--position-only", "-f", "csv"]);
     let mut input = child.stdin.take().expect("stdin");
     input.write_all(b"x,y,z\n1.2,0.5,0.3\n1.1,0.6,0.3\n").expect("poses written");
     input.flush().expect("flushed");
