@@ -478,6 +478,31 @@ fn each_pose_of_a_stream_is_written_as_it_is_solved_and_ctrl_c_keeps_the_rows() 
     assert_eq!(lines[0], "q_j1,q_j2,q_j3,success,position_error,rotation_error,iterations,restarts");
 }
 
+#[test]
+fn a_timeout_bounds_each_solve_and_a_reader_that_leaves_ends_the_stream_quietly() {
+    let robot = scara();
+    let started = std::time::Instant::now();
+    let many = ["--restarts", "100000000", "--max-iterations", "1000"];
+    let (code, doc, _) =
+        json(&[&["ik", s(&robot), "--xyz", "3,0,0", "--position-only", "--timeout", "0.05"][..], &many].concat());
+    assert_eq!(code, Some(1));
+    assert!(started.elapsed().as_secs() < 30, "{:?}", started.elapsed());
+    let restarts = doc["solutions"][0]["restarts"].as_u64().expect("a count");
+    assert!(restarts < 100_000_000, "{restarts}");
+    // `| head -2`: the rows stop once their reader has gone, without an error.
+    let rows: String =
+        (0..3000).map(|k| format!("{},{},0.3\n", 1.2 - k as f64 * 1e-4, 0.5 + k as f64 * 1e-4)).collect();
+    let file = temp_file("long.csv", format!("x,y,z\n{rows}"));
+    let mut child = spawn_piped(&["ik", s(&robot), "--poses", s(&file), "--position-only", "--path", "-f", "csv"]);
+    let mut stdout = child.stdout.take().expect("stdout");
+    let mut first = [0u8; 64];
+    std::io::Read::read_exact(&mut stdout, &mut first).expect("the first bytes");
+    drop(stdout);
+    let o = child.wait_with_output().expect("ends");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).is_empty(), "{}", text(&o.stderr));
+}
+
 /// The fenced `console` blocks of docs/ik.md: each `$ ` line's command and the lines under it.
 fn documented_runs() -> Vec<(String, String)> {
     let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/ik.md")).expect("docs");
