@@ -69,9 +69,16 @@ pub(crate) fn unit_quaternion([w, x, y, z]: [f64; 4]) -> Option<UnitQuaternion<f
     }
 }
 
-/// The rotation of the quaternion `[w, x, y, z]` as robot files read it
-/// (see [`unit_quaternion`]: normalised when its norm is within
-/// 10⁻³ of 1), or why it is none, a sentence naming its norm.
+/// The rotation of the quaternion `[w, x, y, z]` as robot files read it:
+/// kept bit for bit when of unit norm to rounding, normalised when its norm
+/// is within 10⁻³ of 1 (a quaternion written to a few digits); else why it
+/// is no rotation, a sentence naming its norm.
+///
+/// ```
+/// assert!(scara_io::quaternion([0.7071, 0.7071, 0.0, 0.0]).is_ok());
+/// let why = scara_io::quaternion([0.0; 4]).unwrap_err();
+/// assert!(why.contains("its norm is 0"), "{why}");
+/// ```
 pub fn quaternion(numbers: [f64; 4]) -> Result<UnitQuaternion<f64>, String> {
     unit_quaternion(numbers).ok_or_else(|| {
         let norm = numbers.iter().map(|x| x * x).sum::<f64>().sqrt();
