@@ -78,6 +78,17 @@ fn a_pose_of_a_known_q_solves_back_to_that_pose_on_the_seed_scara_and_the_puma()
             }
         }
     }
+    // Another frame than the tool: the elbow's link frame of the Puma, its origin alone.
+    let q = [0.3, -0.5, 0.8, 0.2, 0.6, -0.4];
+    let loaded = scara_io::load(&puma()).expect("loads");
+    let elbow = scara_core::frame_pose(&loaded.robot, &q, scara_core::Frame::Link(2)).expect("fk");
+    let (xyz, _) = xyz_rpy(&elbow);
+    let robot = puma();
+    let (code, doc, stderr) = json(&["ik", s(&robot), "--xyz", &list(&xyz), "--position-only", "--frame", "elbow"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let answer = floats(&doc["solutions"][0]["q"]);
+    let reached = scara_core::frame_pose(&loaded.robot, &answer, scara_core::Frame::Link(2)).expect("fk");
+    assert!(apart(&reached, &elbow).0 <= 1e-6, "{answer:?}");
     // Without a robot file, the built-in seed SCARA: the same robot as the example.
     let q = [0.4, 0.8, 0.1];
     let (xyz, rpy) = xyz_rpy(&tool_pose(&scara(), &q));
@@ -239,6 +250,14 @@ fn a_batch_of_poses_along_a_path_solves_each_pose_and_moves_the_joints_continuou
             assert!(step < 0.1, "a jump of {step} rad: {p:?} -> {q:?}");
         }
         previous = Some(q);
+    }
+    // Each pose after the first solved from the previous pose's answer: as a
+    // solve of that pose alone seeded there, to the bit.
+    for k in 1..4 {
+        let (xyz, rpy) = xyz_rpy(&poses[k]);
+        let seed = rows[k - 1][..6].join(",");
+        let alone = ok(&["ik", s(&puma()), "--xyz", &list(&xyz), "--rpy", &list(&rpy), "--q0", &seed, "-f", "csv"]);
+        assert_eq!(alone.lines().nth(1).map(String::from), Some(rows[k].join(",")), "pose {k}");
     }
     // The same poses as quaternions (and a quoted column beside), from standard input, as JSON.
     let (csv, _) = puma_path(12, true);
