@@ -379,6 +379,14 @@ fn hostile_command_lines_exit_2_naming_the_flag_and_the_quantity() {
         (with(&["--position-only", "--all", "--restarts", "3"]), vec!["cannot be used with"]),
         (vec!["ik".into(), r.into()], vec!["--xyz"]),
         (
+            vec!["ik".into(), r.into(), "--xyz".into(), "1e300,0,0".into(), "--position-only".into()],
+            vec!["--xyz: the distance to the target is too large"],
+        ),
+        (
+            vec!["ik".into(), r.into(), "--xyz".into(), "1e400,0,0".into(), "--position-only".into()],
+            vec!["`1e400` is not a finite number"],
+        ),
+        (
             vec![
                 "ik".into(),
                 s(&p).into(),
@@ -410,14 +418,14 @@ fn hostile_command_lines_exit_2_naming_the_flag_and_the_quantity() {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         refused(&args, needles);
     }
-    assert_eq!(cases.len(), 32);
+    assert_eq!(cases.len(), 34);
 }
 
 #[test]
 fn hostile_pose_files_exit_2_naming_the_file_line_and_column() {
     let robot = scara();
     let r = s(&robot);
-    let cases: [(&str, &str, bool, &[&str]); 11] = [
+    let cases: [(&str, &str, bool, &[&str]); 12] = [
         ("no-z.csv", "x,y,roll,pitch,yaw\n1,2,0,0,0\n", false, &["no-z.csv:1:", "no column z"]),
         ("no-orientation.csv", "x,y,z\n1,2,3\n", false, &["no-orientation.csv:1:", "gives no orientation"]),
         ("no-yaw.csv", "x,y,z,roll,pitch\n1,2,3,0,0\n", false, &[":1:", "no column yaw"]),
@@ -439,6 +447,7 @@ fn hostile_pose_files_exit_2_naming_the_file_line_and_column() {
         ("numbers.csv", "1,2,3\n", true, &["numbers.csv:1:", "no header"]),
         ("empty.csv", "", true, &["empty.csv", "is empty"]),
         ("text.csv", "x,y,z\n1,2,three\n", true, &["text.csv:2:5", "column z: `three`"]),
+        ("far.csv", "x,y,z\n1.2,0.5,0.3\n1e300,0,0\n", true, &["far.csv:3: the distance to the target is too large"]),
     ];
     for (name, csv, position_only, needles) in cases {
         let file = temp_file(name, csv);

@@ -130,14 +130,18 @@ impl Solution {
         ])
     }
 
-    /// Refuses a solution whose numbers overflowed (a robot of lengths near
-    /// f64's range), naming where it came from.
+    /// Refuses a solution whose numbers overflowed, naming where it came
+    /// from (`at`): a target so far out that its distance has no f64, or a
+    /// robot of lengths near f64's range.
     fn check_finite(&self, at: impl Fn() -> String) -> Result<(), Failure> {
-        let numbers = self.q.iter().chain([&self.position_error, &self.rotation_error]);
-        if numbers.into_iter().all(|x| x.is_finite()) {
+        let why = if !self.q.iter().all(|x| x.is_finite()) {
+            "the solution is not a finite number: the robot's lengths are too large"
+        } else if !(self.position_error.is_finite() && self.rotation_error.is_finite()) {
+            "the distance to the target is too large to be a number: the target is out of every reach"
+        } else {
             return Ok(());
-        }
-        Err(Failure::Usage(format!("{}: the solution is not a finite number: the robot's lengths are too large", at())))
+        };
+        Err(Failure::Usage(format!("{}: {why}", at())))
     }
 }
 
@@ -329,7 +333,7 @@ fn one(loaded: &LoadedRobot, setup: &Setup, args: &IkArgs) -> Result<IkOutcome, 
     let solutions =
         on_fitting_capacity(&loaded.robot, job).map_err(core_failure(loaded))?.map_err(core_failure(loaded))?;
     for s in &solutions {
-        s.check_finite(|| "ik".to_string())?;
+        s.check_finite(|| "--xyz".to_string())?;
     }
     let kinds = kinds(loaded);
     Ok(IkOutcome {
