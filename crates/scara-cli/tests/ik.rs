@@ -174,6 +174,21 @@ fn all_gives_both_elbows_of_the_seed_scara_and_the_eight_of_the_puma() {
             "twice: {qs:?}"
         );
     }
+    // A frame on the last link named by --frame: the flange's link frame.
+    let loaded = scara_io::load(&robot).expect("loads");
+    let flange = scara_core::frame_pose(&loaded.robot, &q, scara_core::Frame::Link(5)).expect("fk");
+    let (xyz, rpy) = xyz_rpy(&flange);
+    let args = ["ik", s(&robot), "--xyz", &list(&xyz), "--rpy", &list(&rpy), "--all", "--frame", "flange"];
+    let (code, doc, stderr) = json(&[&args[..], &["--q0", &list(&q)]].concat());
+    assert_eq!(code, Some(0), "{stderr}");
+    let solutions = doc["solutions"].as_array().expect("solutions");
+    assert!(solutions.len() >= 2, "{doc}");
+    for s in solutions {
+        let answer = floats(&s["q"]);
+        let reached = scara_core::frame_pose(&loaded.robot, &answer, scara_core::Frame::Link(5)).expect("fk");
+        let (position, rotation) = apart(&reached, &flange);
+        assert!(position <= 1e-8 && rotation <= 1e-8 && s["success"] == true, "{s}");
+    }
 }
 
 #[test]
@@ -375,7 +390,10 @@ fn hostile_command_lines_exit_2_naming_the_flag_and_the_quantity() {
         (with(&["--position-only", "--max-iterations", "many"]), vec!["--max-iterations"]),
         (with(&["--position-only", "--path"]), vec!["cannot be used with '--path'"]),
         (with(&["--position-only", "--deg"]), vec!["--deg"]),
-        (with(&["--position-only", "--all", "--frame", "j2"]), vec!["--all solves for the tool's pose", "--frame j2"]),
+        (
+            with(&["--position-only", "--all", "--frame", "j2"]),
+            vec!["no analytic inverse kinematics", "frame on the last link"],
+        ),
         (with(&["--position-only", "--all", "--restarts", "3"]), vec!["cannot be used with"]),
         (vec!["ik".into(), r.into()], vec!["--xyz"]),
         (

@@ -255,6 +255,20 @@ pub struct Limits {
     pub effort: Option<f64>,
 }
 
+impl Limits {
+    /// The middle of the position limits, 0 without them: where inverse
+    /// kinematics starts when no seed is given, as TRAC-IK's protocol seeds it.
+    ///
+    /// ```
+    /// use scara_core::Limits;
+    /// assert_eq!(Limits { position: Some([-1.0, 3.0]), ..Limits::default() }.middle(), 1.0);
+    /// assert_eq!(Limits::default().middle(), 0.0);
+    /// ```
+    pub fn middle(&self) -> f64 {
+        self.position.map_or(0.0, |[lower, upper]| 0.5 * (lower + upper))
+    }
+}
+
 /// One joint and the link it moves, as the user describes them.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Joint {

@@ -278,7 +278,7 @@ impl Solve<'_> {
 /// not say: the middle of each joint's limits, 0 for a joint without them.
 fn middle_of_limits(model: &LoadedRobot) -> Vec<f64> {
     let joints = model.robot.joints();
-    joints.iter().map(|j| j.limits.position.map_or(0.0, |[lo, hi]| 0.5 * (lo + hi))).collect()
+    joints.iter().map(|j| j.limits.middle()).collect()
 }
 
 /// Pose `s` of `poses` (16 values each, row-major) as a rigid transform.

@@ -68,12 +68,7 @@ impl Setup {
         let frame = named_frame(loaded, &args.frame)?;
         let seed = match &args.q0 {
             Some(text) => parse_list("q0", text, loaded, args.deg)?,
-            None => loaded
-                .robot
-                .joints()
-                .iter()
-                .map(|j| j.limits.position.map_or(0.0, |[lo, hi]| 0.5 * (lo + hi)))
-                .collect(),
+            None => loaded.robot.joints().iter().map(|j| j.limits.middle()).collect(),
         };
         Ok(Setup { frame, options, timeout, seed })
     }
@@ -316,12 +311,6 @@ pub fn run(args: &IkArgs, to: Option<&Path>, format: OutputFormat) -> Result<Out
 /// The solutions of the one pose of `--xyz`.
 fn one(loaded: &LoadedRobot, setup: &Setup, args: &IkArgs) -> Result<IkOutcome, Failure> {
     let (pose, target) = target(args)?;
-    if args.all && setup.frame != Frame::Tool {
-        return Err(Failure::Usage(format!(
-            "--all solves for the tool's pose; --frame {} is another frame (--tool {0} makes it the tool)",
-            escape_controls(&args.frame)
-        )));
-    }
     if args.all && args.position_only && loaded.robot.dof() > 3 {
         return Err(Failure::Usage(format!(
             "--all --position-only: a position alone has infinitely many solutions for an arm of {} joints; give \
@@ -368,7 +357,7 @@ impl OnRobot for One<'_> {
             return Ok(vec![Solution::new(&q, &report)]);
         }
         let mut found = [[0.0; N]; MAX_ANALYTIC_SOLUTIONS];
-        let count = analytic_ik_into(robot, &mut ws, self.target, &setup.seed, &mut found)?;
+        let count = analytic_ik_into(robot, &mut ws, setup.frame, self.target, &setup.seed, &mut found)?;
         // Each solution as a solve of no steps from it: its errors and success by the one rule.
         let measure = IkOptions { iterations: 0, restarts: 0, ..setup.options };
         let mut solutions = Vec::with_capacity(count);
@@ -376,7 +365,7 @@ impl OnRobot for One<'_> {
             let report = inverse_kinematics_into(
                 robot,
                 &mut ws,
-                Frame::Tool,
+                setup.frame,
                 self.target,
                 &candidate[..n],
                 &measure,
