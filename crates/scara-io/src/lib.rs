@@ -13,6 +13,7 @@ mod joint_csv;
 mod load;
 mod motion;
 mod motion_spec;
+mod motor;
 mod names;
 pub mod parameters;
 mod pose;
@@ -36,6 +37,7 @@ pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_w
 pub use motion_spec::{
     sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
 };
+pub use motor::{MotorEnvelope, MOTOR_KEYS};
 pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAMES, NAME_LENGTH};
 pub use pose::rpy;
 pub use recording::{read_recording, Recording};

@@ -8,6 +8,7 @@ use scara_core::{Frame, JointType};
 
 use crate::error::{core_error_message, escape_controls};
 use crate::motion_spec::LoadedMotion;
+use crate::motor::MotorEnvelope;
 use crate::pose::nearly_equal;
 
 /// The joint capacity of robots loaded from files.
@@ -83,6 +84,10 @@ pub struct LoadedRobot {
     pub format: SourceFormat,
     /// The prescribed motion of the file's `[motion]` table (TOML only).
     pub motion: Option<LoadedMotion>,
+    /// Each joint's motor envelope, in the model's order, from the file's
+    /// `motor_rated_torque`, `motor_peak_torque` and `motor_max_speed`
+    /// (TOML only); empty where no joint gives one. Read it with [`LoadedRobot::motor`].
+    pub motors: Vec<MotorEnvelope>,
 }
 
 /// A named frame welded to a link (or to frame 0).
@@ -231,7 +236,13 @@ impl LoadedRobot {
             frames: Vec::new(),
             format,
             motion: None,
+            motors: Vec::new(),
         }
+    }
+
+    /// The motor envelope of joint `i`: nothing given where the file gives none.
+    pub fn motor(&self, i: usize) -> MotorEnvelope {
+        self.motors.get(i).copied().unwrap_or_default()
     }
 
     /// The index of the joint named `name`.

@@ -19,6 +19,7 @@ use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 use crate::dh::{exact_dh_table, DhRow};
 use crate::error::escape_controls;
 use crate::motion_spec::{LoadedMotion, MotionNumbers};
+use crate::motor::MOTOR_KEYS;
 use crate::names::{printable, writable, FRAME_NAMES, NAME_LENGTH};
 use crate::parameters::{Parameter, Value, PARAMETERS};
 use crate::pose::{axis_joint, exact_rpy, quaternion_numbers, to_xyz_rpy, unit_quaternion};
@@ -280,6 +281,13 @@ pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
                 "URDF has no motors or gears: joint \"{}\"'s drive (gear_ratio, motor_inertia, motor_viscous, \
                  motor_coulomb) is not written",
                 j.name
+            ));
+        }
+        if loaded.motor(i).is_given() {
+            warnings.push(format!(
+                "URDF has no motors: joint \"{}\"'s motor envelope ({}) is not written",
+                j.name,
+                MOTOR_KEYS.join(", ")
             ));
         }
         let [forward, back] = j.friction.coulomb;
@@ -602,6 +610,11 @@ pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
             }
         }
         joint_parameters(&mut out, joint);
+        for (key, value) in MOTOR_KEYS.iter().zip(loaded.motor(i).values()) {
+            if let Some(x) = value {
+                let _ = writeln!(out, "{key} = {x:?}");
+            }
+        }
     }
     for frame in &loaded.frames {
         let _ = writeln!(out, "\n[[frames]]");

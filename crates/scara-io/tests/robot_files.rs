@@ -10,7 +10,9 @@ use std::path::Path;
 
 use scara_core::nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use scara_core::{frame_pose, rnea_into, Drive, Frame, Friction, Link, Quantity, Robot, State, Workspace};
-use scara_io::{load_str, load_str_with, to_capacity, to_toml, AnyRobot, LoadOptions, LoadedRobot, SourceFormat};
+use scara_io::{
+    load_str, load_str_with, to_capacity, to_toml, AnyRobot, LoadOptions, LoadedRobot, MotorEnvelope, SourceFormat,
+};
 
 // The loaded robots are boxed: a robot of the loader's capacity is over
 // 100 kB, and an unoptimised build keeps each value a test holds (and each
@@ -164,6 +166,60 @@ fn bad_drive_keys_are_located_at_their_line_with_the_joint() {
         let loaded = toml(&text).unwrap_or_else(|e| panic!("gear_ratio = {g}: {e}"));
         assert_eq!(loaded.robot.joints()[0].total_armature(), 0.0);
     }
+}
+
+#[test]
+fn a_motor_envelope_is_read_motor_side_beside_the_drive() {
+    let text = DRIVEN.replace(
+        "motor_coulomb = [0.395, -0.435]\n",
+        "motor_coulomb = [0.395, -0.435]\nmotor_rated_torque = 0.32\nmotor_peak_torque = 1\nmotor_max_speed = 420\n",
+    );
+    let loaded = toml(&text).unwrap();
+    let given = MotorEnvelope { rated_torque: Some(0.32), peak_torque: Some(1.0), max_speed: Some(420.0) };
+    assert_eq!([loaded.motor(0), loaded.motor(1), loaded.motor(2)], [MotorEnvelope::default(), given, MotorEnvelope::default()]);
+    // In degrees too the motor's speed is rad/s, as the drive's other motor-side keys.
+    let deg = text.replace("name = \"driven\"\n", "name = \"driven\"\nangles = \"deg\"\n");
+    assert_eq!(toml(&deg).unwrap().motor(1), given);
+    assert!(toml(DRIVEN).unwrap().motors.is_empty(), "no envelope given, none held");
+}
+
+#[test]
+fn bad_motor_envelopes_are_located_at_their_line_with_the_joint() {
+    let base = DRIVEN.replace(
+        "motor_coulomb = [0.395, -0.435]\n",
+        "motor_coulomb = [0.395, -0.435]\nmotor_rated_torque = 0.32\nmotor_peak_torque = 1\nmotor_max_speed = 420\n",
+    );
+    let cases = [
+        ("motor_rated_torque", "motor_rated_torque = -0.32", "motor_rated_torque", "must be positive"),
+        ("motor_rated_torque", "motor_rated_torque = 0", "motor_rated_torque", "must be positive"),
+        ("motor_peak_torque", "motor_peak_torque = 0.1", "motor_peak_torque", "below motor_rated_torque 0.32"),
+        ("motor_max_speed", "motor_max_speed = inf", "motor_max_speed", "not a finite number"),
+        ("motor_max_speed", "motor_max_speed = nan", "motor_max_speed", "not a finite number"),
+        ("motor_max_speed", "motor_max_speed = \"3000 rpm\"", "motor_max_speed", "string"),
+        ("motor_max_speed", "motor_max_sped = 420", "motor_max_sped", "did you mean `motor_max_speed`"),
+    ];
+    for (key, with, quantity, says) in cases {
+        let line = line_of(&base, key);
+        let text: String = base
+            .lines()
+            .enumerate()
+            .map(|(i, l)| if i + 1 == line { format!("{with}\n") } else { format!("{l}\n") })
+            .collect();
+        let e = toml(&text).unwrap_err();
+        assert_eq!(e.joint.as_deref(), Some("elbow"), "{with}: {e}");
+        assert_eq!(e.quantity.as_deref(), Some(quantity), "{with}: {e}");
+        let told = format!("{e} {}", e.help.as_deref().unwrap_or_default());
+        assert!(told.contains(says), "{with}: {told}");
+        let at = line_of(&text, quantity);
+        assert_eq!(e.line, Some(at), "{with}: {e}");
+        assert!(e.to_string().contains(&format!("arm.toml:{at}")), "{with}: {e}");
+    }
+    // A motor behind a gear ratio of 0 never turns, as a motor's inertia or friction there would not.
+    let text = DRIVEN.replace("viscous = 0.1\n", "viscous = 0.1\ngear_ratio = 0\nmotor_max_speed = 300\n");
+    let e = toml(&text).unwrap_err();
+    assert_eq!((e.joint.as_deref(), e.quantity.as_deref()), (Some("shoulder"), Some("motor_max_speed")), "{e}");
+    assert_eq!(e.line, Some(line_of(&text, "motor_max_speed")), "{e}");
+    assert!(e.to_string().contains("never turns"), "{e}");
 }
 
 #[test]

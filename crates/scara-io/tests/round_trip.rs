@@ -1,7 +1,7 @@
 //! The robot file is a robot's one serialisation: whatever robot a file or
 //! URDF describes, `to_toml` writes it so that it loads back as that very
 //! robot, bit for bit: every number, name, frame, the tool and its link, the
-//! payload, drives, gravity, DH rows, the state and the motion.
+//! payload, drives and motor envelopes, gravity, DH rows, the state and the motion.
 
 // LoadError carries its excerpt and help, as the library does (see its lib.rs).
 #![allow(clippy::result_large_err)]
@@ -59,7 +59,7 @@ fn pose_keys(separator: &'static str) -> impl Strategy<Value = String> {
 }
 
 /// A link's mass, centre of mass and inertia, and the joint's friction,
-/// drive and limits, each there or not.
+/// drive, motor envelope and limits, each there or not.
 fn dynamics() -> impl Strategy<Value = String> {
     let inertia = (0.1..1.0f64, 0.1..1.0f64, 0.1..1.0f64, -0.04..0.04f64, -0.04..0.04f64, -0.04..0.04f64)
         .prop_map(|(a, b, c, xy, xz, yz)| format!("inertia = {}\n", list(&[a + b, b + c, a + c, xy, xz, yz])));
@@ -81,15 +81,23 @@ fn dynamics() -> impl Strategy<Value = String> {
                 .boxed(),
         ),
         optional(
+            (0.01..10.0f64, 1.0..3.0f64, 1.0..1000.0f64)
+                .prop_map(|(rated, over, speed)| {
+                    let peak = rated * over;
+                    format!("motor_rated_torque = {rated:?}\nmotor_peak_torque = {peak:?}\nmotor_max_speed = {speed:?}\n")
+                })
+                .boxed(),
+        ),
+        optional(
             (-3.0..0.0f64, 0.0..3.0f64, 0.0..10.0f64, 0.0..100.0f64)
                 .prop_map(|(lo, hi, v, e)| format!("limits = [{lo:?}, {hi:?}]\nvelocity_limit = {v:?}\neffort_limit = {e:?}\n"))
                 .boxed(),
         ),
     )
-        .prop_map(|(link, inertia, viscous, coulomb, symmetric, armature, drive, limits)| {
+        .prop_map(|(link, inertia, viscous, coulomb, symmetric, armature, drive, motor, limits)| {
             // One Coulomb key at most.
             let coulomb = if coulomb.is_empty() { symmetric } else { coulomb };
-            format!("{link}{inertia}{viscous}{coulomb}{armature}{drive}{limits}")
+            format!("{link}{inertia}{viscous}{coulomb}{armature}{drive}{motor}{limits}")
         })
 }
 
@@ -257,6 +265,7 @@ fn survives(loaded: &LoadedRobot, source: &str) -> Result<(), TestCaseError> {
     prop_assert_eq!(&back.name, &loaded.name, "{}", context());
     prop_assert_eq!(&back.frames, &loaded.frames, "{}", context());
     prop_assert_eq!(&back.state, &loaded.state, "{}", context());
+    prop_assert_eq!(&back.motors, &loaded.motors, "{}", context());
     prop_assert_eq!(
         back.motion.as_ref().map(|m| (&m.spec, m.duration)),
         loaded.motion.as_ref().map(|m| (&m.spec, m.duration)),

@@ -2,6 +2,7 @@
 //! file or a motion file met it, turned into a located [`LoadError`].
 
 use crate::error::{did_you_mean, shorten, ErrorKind, LoadError};
+use crate::motor::MOTOR_KEYS;
 use crate::parameters::PARAMETERS;
 
 mod lines;
@@ -44,9 +45,9 @@ pub(crate) const PLACEMENT_KEYS: [&str; 16] = [
     "inertia",
 ];
 
-/// Every key of a joint table: [`PLACEMENT_KEYS`], then the parameters'.
-pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len()] = {
-    let mut keys = [""; PLACEMENT_KEYS.len() + PARAMETERS.len()];
+/// Every key of a joint table: [`PLACEMENT_KEYS`], the parameters', then the motor's.
+pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len() + MOTOR_KEYS.len()] = {
+    let mut keys = [""; PLACEMENT_KEYS.len() + PARAMETERS.len() + MOTOR_KEYS.len()];
     let mut i = 0;
     while i < PLACEMENT_KEYS.len() {
         keys[i] = PLACEMENT_KEYS[i];
@@ -56,6 +57,11 @@ pub(crate) const JOINT_KEYS: [&str; PLACEMENT_KEYS.len() + PARAMETERS.len()] = {
     while k < PARAMETERS.len() {
         keys[i + k] = PARAMETERS[k].key;
         k += 1;
+    }
+    let mut m = 0;
+    while m < MOTOR_KEYS.len() {
+        keys[i + k + m] = MOTOR_KEYS[m];
+        m += 1;
     }
     keys
 };

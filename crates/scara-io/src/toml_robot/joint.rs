@@ -9,6 +9,7 @@ use toml::Spanned;
 use crate::dh::{DhConvention, DhRow};
 
 use crate::error::{quote, ErrorKind, LoadError, Result};
+use crate::motor::{MotorEnvelope, MOTOR_KEYS};
 use crate::pose::axis_joint;
 
 use super::joint_named;
@@ -143,3 +144,36 @@ pub(super) fn read_joint(
     };
     Ok(joint)
 }
+
+/// A joint table's motor envelope (`motor_rated_torque`, `motor_peak_torque`,
+/// `motor_max_speed`): each positive, the peak torque not below the rated
+/// one, and a gear ratio that turns the motor (not 0).
+pub(super) fn read_motor(j: &JointToml, name: &str, joint: &Joint, js: &mut JointSpans) -> Result<MotorEnvelope> {
+    let whole = js.whole.clone();
+    let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
+    let help = |key: &str| match key {
+        "motor_max_speed" => format!("{key}: the motor's largest speed, rad/s at the motor shaft, positive"),
+        _ => format!("{key}: N·m at the motor shaft, positive; motor_peak_torque ≥ motor_rated_torque"),
+    };
+    let mut values = [None; MOTOR_KEYS.len()];
+    for ((key, value), out) in MOTOR_KEYS.iter().zip(&j.motor).zip(&mut values) {
+        if value.is_some() {
+            *out = Some(r.number(key, value, 0.0, &help(key))?);
+        }
+    }
+    let envelope = MotorEnvelope::from_values(values);
+    let span_of = |key: &str| {
+        let i = MOTOR_KEYS.iter().position(|k| *k == key).unwrap_or(0);
+        j.motor[i].as_ref().map_or(whole.clone(), |v| v.span())
+    };
+    if let Some((key, message)) = envelope.fault() {
+        return Err(r.fault(key, span_of(key), message, &help(key)));
+    }
+    if envelope.is_given() && joint.drive.gear_ratio == 0.0 {
+        let key = MOTOR_KEYS.iter().zip(&j.motor).find(|(_, v)| v.is_some()).map_or(MOTOR_KEYS[0], |(k, _)| *k);
+        let message = format!("{key} beside gear_ratio = 0: a motor behind a gear ratio of 0 never turns");
+        return Err(r.fault(key, span_of(key), message, "gear_ratio: motor speed over joint speed, not 0 for a motor"));
+    }
+    Ok(envelope)
+}
+

@@ -13,6 +13,7 @@ use scara_core::{JointType, Link};
 use crate::build::{build_robot, Built, RobotBuild};
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
+use crate::motor::MotorEnvelope;
 use crate::names::{name_fault, NameFault, NameRole};
 use crate::robot::{JointState, NamedFrame, SourceFormat, CAPACITY, DEFAULT_GRAVITY};
 use crate::toml_messages::{default_name, parse_error, plural};
@@ -23,7 +24,7 @@ mod schema;
 mod shapes;
 mod spans;
 
-use joint::read_joint;
+use joint::{read_joint, read_motor};
 use reader::Reader;
 use schema::{AngleUnit, Convention, FileToml, FrameToml, Joints, PayloadToml, StateToml};
 use shapes::inertia;
@@ -75,6 +76,7 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
         check_name(n.get_ref(), n.span(), "the robot's name", None)?;
     }
     let mut joints = Vec::new();
+    let mut motors = Vec::new();
     let mut names: Vec<String> = Vec::new();
     // Each name so far, with the joint that has it.
     let mut taken: HashMap<String, usize> = HashMap::new();
@@ -91,6 +93,7 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
             return Err(duplicate(text, listed, i, k, &name, js.whole.clone()));
         }
         let joint = read_joint(i, j, &name, &names, convention, angle, &mut js)?;
+        motors.push(read_motor(j, &name, &joint, &mut js)?);
         warnings.extend(weightless(&joint.link, &format!("joint {}: the link", quote(&name))));
         taken.insert(name.clone(), i);
         names.push(name);
@@ -124,6 +127,9 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     let mut built = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
     built.loaded.state = state;
     built.loaded.motion = motion;
+    if motors.iter().any(MotorEnvelope::is_given) {
+        built.loaded.motors = motors;
+    }
     built.loaded.warnings = warnings;
     built.strict = strict;
     Ok(built)

@@ -21,7 +21,7 @@ pub(super) struct Reader<'a> {
 }
 
 impl Reader<'_> {
-    fn fault(&self, key: &str, span: Range<usize>, message: String, help: &str) -> LoadError {
+    pub(super) fn fault(&self, key: &str, span: Range<usize>, message: String, help: &str) -> LoadError {
         let mut e = LoadError::new(ErrorKind::Format, message).with_span(span).with_quantity(key).with_help(help);
         e.joint = self.joint.clone();
         e

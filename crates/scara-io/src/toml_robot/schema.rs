@@ -7,6 +7,7 @@ use serde::de::{Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 use toml::Spanned;
 
+use crate::motor::MOTOR_KEYS;
 use crate::parameters::{parameter, Parameter};
 use crate::robot::CAPACITY;
 use crate::toml_messages::{JOINT_KEYS, PLACEMENT_KEYS};
@@ -160,12 +161,15 @@ pub(super) struct JointToml {
     pub(super) com: Option<Spanned<Vec<f64>>>,
     pub(super) inertia: Option<Spanned<toml::Value>>,
     pub(super) parameters: Vec<(&'static Parameter, Spanned<toml::Value>)>,
+    /// The motor's envelope, in the order of [`MOTOR_KEYS`].
+    pub(super) motor: [Option<Spanned<f64>>; MOTOR_KEYS.len()],
 }
 
-/// A key of a joint table: the index of a placement key, or a parameter.
+/// A key of a joint table: the index of a placement key, a parameter, or the index of a motor key.
 enum JointKey {
     Placement(usize),
     Parameter(&'static Parameter),
+    Motor(usize),
 }
 
 impl<'de> Deserialize<'de> for JointKey {
@@ -179,6 +183,9 @@ impl<'de> Deserialize<'de> for JointKey {
             fn visit_str<E: serde::de::Error>(self, key: &str) -> Result<JointKey, E> {
                 if let Some(i) = PLACEMENT_KEYS.iter().position(|k| *k == key) {
                     return Ok(JointKey::Placement(i));
+                }
+                if let Some(i) = MOTOR_KEYS.iter().position(|k| *k == key) {
+                    return Ok(JointKey::Motor(i));
                 }
                 parameter(key).map(JointKey::Parameter).ok_or_else(|| E::unknown_field(key, &JOINT_KEYS))
             }
@@ -201,6 +208,7 @@ impl<'de> Deserialize<'de> for JointToml {
                 while let Some(key) = map.next_key::<JointKey>()? {
                     match key {
                         JointKey::Parameter(p) => j.parameters.push((p, map.next_value()?)),
+                        JointKey::Motor(i) => j.motor[i] = Some(map.next_value()?),
                         JointKey::Placement(i) => match PLACEMENT_KEYS[i] {
                             "name" => j.name = Some(map.next_value()?),
                             "type" => j.kind = Some(map.next_value()?),
