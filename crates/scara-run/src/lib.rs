@@ -33,5 +33,5 @@ mod torque;
 
 pub use capacity::{on_fitting_capacity, small_model, Fitted, OnRobot, SMALL_CAPACITY};
 pub use integrator::{integrator, integrator_name, IntegratorError, INTEGRATOR_NAMES};
-pub use summary::{JointSummary, RunSummary};
+pub use summary::{JointSummary, RobotTotal, RunSummary, SizedJoint};
 pub use torque::{TorqueRun, TorqueSpec};

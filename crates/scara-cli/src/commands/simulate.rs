@@ -12,10 +12,10 @@ use scara_core::motion::Motion;
 use scara_core::simulate::{
     forward_by, prescribed_with, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput,
 };
-use scara_core::{Friction, JointType, Limits, Quantity, Robot, State, Workspace};
+use scara_core::{Friction, JointType, Quantity, Robot, State, Workspace};
 use scara_io::{JointState, LoadedMotion, LoadedRobot, MotionSpec};
 use scara_run::builtin::SEED_DURATION;
-use scara_run::{on_fitting_capacity, OnRobot, RunSummary, TorqueSpec};
+use scara_run::{on_fitting_capacity, OnRobot, RunSummary, SizedJoint, TorqueSpec};
 
 use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;
@@ -278,8 +278,9 @@ pub struct SimulateReport {
     notes: Vec<String>,
     #[serde(skip)]
     kinds: Vec<JointType>,
+    /// Each joint's limits, drive and motor, for the report.
     #[serde(skip)]
-    limits: Vec<Limits>,
+    sized: Vec<SizedJoint>,
 }
 
 impl SimulateReport {
@@ -287,8 +288,7 @@ impl SimulateReport {
     /// the torques that drive it (the applied ones, else RNEA's) and its velocities.
     pub fn sizing(self) -> SizingReport {
         let record = &self.samples;
-        let summary =
-            RunSummary::new(&self.joints, &self.limits, record.block(record.torque_block()), record.block("qd"));
+        let summary = RunSummary::new(&self.sized, &record.t, record.block(record.torque_block()), record.block("qd"));
         let run = format!(
             "{} run, {} samples, dt = {} s, {}",
             self.mode,
@@ -450,6 +450,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
         let max_difference = max_difference(&methods.iter().map(|m| record.block(m)).collect::<Vec<_>>());
         Agreement { methods, max_difference }
     });
+    let sized = SizedJoint::of(&loaded);
     let report = SimulateReport {
         robot: loaded.name,
         mode: if args.forward { "forward" } else { "prescribed" },
@@ -468,7 +469,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
         warnings,
         notes,
         kinds,
-        limits: loaded.robot.joints().iter().map(|j| j.limits).collect(),
+        sized,
     };
     Ok((report, plotted))
 }

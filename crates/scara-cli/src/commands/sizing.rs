@@ -1,6 +1,7 @@
 //! `scara-cli simulate --report`: what each joint's motor must deliver over
-//! a run (peak and RMS torque, peak speed and power) against the joint's
-//! limits, computed by [`scara_run::RunSummary`] and presented here.
+//! a run (peak and RMS torque, peak speed, power and energy), the motor side
+//! through the gear ratio, against the joint's limits and the motor's
+//! envelope, computed by [`scara_run::RunSummary`] and presented here.
 
 use serde::Serialize;
 
@@ -42,54 +43,145 @@ impl SizingReport {
         SizingReport { robot, run, units, velocity_units, exceeded: summary.exceeded(), summary, warnings, notes }
     }
 
-    /// The table: one row per joint; shares in percent for people, as fractions for programs.
-    fn table(&self, percent: bool) -> Table {
-        let mut table = Table::new([
-            "joint",
-            "peak |tau|",
-            "rms tau",
-            "unit",
-            "peak |qd|",
-            "unit",
-            "peak power (W)",
-            "effort limit",
-            "effort share",
-            "velocity limit",
-            "velocity share",
-            "exceeded",
-        ]);
-        let share = |s: Option<f64>| -> Cell {
-            match s {
-                Some(s) if percent => percent_of(s, 1).into(),
-                Some(s) => s.into(),
-                None => "".into(),
-            }
-        };
-        let limit = |l: Option<f64>| l.map_or(Cell::from(""), Cell::from);
+    /// The joint side, one row per joint (and in text the robot's total);
+    /// shares in percent for people, as fractions for programs.
+    fn joint_table(&self, percent: bool) -> Table {
+        let mut table = Table::new(JOINT_COLUMNS);
         for ((j, unit), velocity_unit) in self.summary.joints.iter().zip(&self.units).zip(&self.velocity_units) {
-            let exceeded = match (j.effort_exceeded, j.velocity_exceeded) {
-                (true, true) => "effort, velocity",
-                (true, false) => "effort",
-                (false, true) => "velocity",
-                (false, false) => "",
-            };
-            table.row(vec![
-                j.joint.as_str().into(),
-                j.peak_effort.into(),
-                j.rms_effort.into(),
-                (*unit).into(),
-                j.peak_velocity.into(),
-                (*velocity_unit).into(),
-                j.peak_power.into(),
-                limit(j.effort_limit),
-                share(j.effort_share),
-                limit(j.velocity_limit),
-                share(j.velocity_share),
-                exceeded.into(),
-            ]);
+            table.row(joint_cells(j, unit, velocity_unit, percent));
+        }
+        if percent {
+            let t = &self.summary.total;
+            let mut cells: Vec<Cell> = vec!["(robot)".into()];
+            cells.extend(std::iter::repeat_with(|| Cell::from("")).take(5));
+            cells.extend([t.peak_power, t.mean_power, t.rms_power, t.energy, t.regenerated_energy].map(Cell::from));
+            table.row(cells);
         }
         table
     }
+
+    /// The motor side of the joints with a drive, one row each.
+    fn motor_table(&self) -> Table {
+        let mut table = Table::new(MOTOR_COLUMNS);
+        for j in self.summary.joints.iter().filter(|j| j.gear_ratio.is_some()) {
+            let mut cells: Vec<Cell> = vec![j.joint.as_str().into()];
+            cells.extend(motor_cells(j, true));
+            table.row(cells);
+        }
+        table
+    }
+
+    /// Every column of both sides, one row per joint (the motor side empty without a drive).
+    fn csv_table(&self) -> Table {
+        let mut table = Table::new(JOINT_COLUMNS.iter().chain(&MOTOR_COLUMNS[1..]).copied());
+        for ((j, unit), velocity_unit) in self.summary.joints.iter().zip(&self.units).zip(&self.velocity_units) {
+            let mut cells = joint_cells(j, unit, velocity_unit, false);
+            cells.extend(motor_cells(j, false));
+            table.row(cells);
+        }
+        table
+    }
+}
+
+/// The joint side's columns.
+const JOINT_COLUMNS: [&str; 16] = [
+    "joint",
+    "peak |tau|",
+    "rms tau",
+    "unit",
+    "peak |qd|",
+    "unit",
+    "peak power (W)",
+    "mean power (W)",
+    "rms power (W)",
+    "energy (J)",
+    "regenerated (J)",
+    "effort limit",
+    "effort share",
+    "velocity limit",
+    "velocity share",
+    "exceeded",
+];
+
+/// The motor side's columns, the joint first.
+const MOTOR_COLUMNS: [&str; 13] = [
+    "joint",
+    "gear ratio",
+    "peak |tau_m| (N·m)",
+    "rms tau_m (N·m)",
+    "peak |w_m| (rad/s)",
+    "rms w_m (rad/s)",
+    "rated torque",
+    "rated share",
+    "peak torque",
+    "peak share",
+    "max speed",
+    "speed share",
+    "motor exceeded",
+];
+
+/// A share as a cell: in percent for people, a fraction for programs, empty for none.
+fn share(s: Option<f64>, percent: bool) -> Cell {
+    match s {
+        Some(s) if percent => percent_of(s, 1).into(),
+        Some(s) => s.into(),
+        None => "".into(),
+    }
+}
+
+/// A value as a cell, empty for none.
+fn optional(x: Option<f64>) -> Cell {
+    x.map_or(Cell::from(""), Cell::from)
+}
+
+/// The names of the flags that are set, comma-separated.
+fn flagged(flags: &[(bool, &str)]) -> Cell {
+    flags.iter().filter(|(set, _)| *set).map(|(_, name)| *name).collect::<Vec<_>>().join(", ").into()
+}
+
+/// A joint's row of [`JOINT_COLUMNS`].
+fn joint_cells(j: &JointSummary, unit: &str, velocity_unit: &str, percent: bool) -> Vec<Cell> {
+    vec![
+        j.joint.as_str().into(),
+        j.peak_effort.into(),
+        j.rms_effort.into(),
+        unit.into(),
+        j.peak_velocity.into(),
+        velocity_unit.into(),
+        j.peak_power.into(),
+        j.mean_power.into(),
+        j.rms_power.into(),
+        j.energy.into(),
+        j.regenerated_energy.into(),
+        optional(j.effort_limit),
+        share(j.effort_share, percent),
+        optional(j.velocity_limit),
+        share(j.velocity_share, percent),
+        flagged(&[(j.effort_exceeded, "effort"), (j.velocity_exceeded, "velocity")]),
+    ]
+}
+
+/// A joint's row of [`MOTOR_COLUMNS`] past the joint's name: empty cells without a drive.
+fn motor_cells(j: &JointSummary, percent: bool) -> Vec<Cell> {
+    let exceeded = [
+        (j.rated_torque_exceeded, "rated torque"),
+        (j.peak_torque_exceeded, "peak torque"),
+        (j.max_speed_exceeded, "max speed"),
+    ];
+    vec![
+        optional(j.gear_ratio),
+        optional(j.peak_motor_torque),
+        optional(j.rms_motor_torque),
+        optional(j.peak_motor_speed),
+        optional(j.rms_motor_speed),
+        optional(j.motor_rated_torque),
+        share(j.rated_torque_share, percent),
+        optional(j.motor_peak_torque),
+        share(j.peak_torque_share, percent),
+        optional(j.motor_max_speed),
+        share(j.max_speed_share, percent),
+        flagged(&exceeded),
+    ]
 }
 
 fn velocity_unit(kind: JointType) -> &'static str {
@@ -132,6 +224,21 @@ fn exceeded_warnings(j: &JointSummary, unit: &str) -> Vec<String> {
             short(limit)
         ));
     }
+    let motor = [
+        (j.rated_torque_exceeded, "RMS motor torque", j.rms_motor_torque, j.motor_rated_torque, "rated torque", "N·m"),
+        (j.peak_torque_exceeded, "peak motor torque", j.peak_motor_torque, j.motor_peak_torque, "peak torque", "N·m"),
+        (j.max_speed_exceeded, "peak motor speed", j.peak_motor_speed, j.motor_max_speed, "maximum speed", "rad/s"),
+    ];
+    for (exceeded, what, value, limit, of, unit) in motor {
+        if let (true, Some(value), Some(limit)) = (exceeded, value, limit) {
+            out.push(format!(
+                "joint \"{name}\": {what} {} {unit} is {} of its motor's {of} {} {unit}",
+                short(value),
+                percent_of(value / limit, 0),
+                short(limit)
+            ));
+        }
+    }
     out
 }
 
@@ -139,7 +246,11 @@ impl Report for SizingReport {
     fn text(&self) -> Text {
         let mut text = Text::default();
         text.line(format!("robot: {} — {}", self.robot, self.run));
-        text.table(self.table(true));
+        text.table(self.joint_table(true));
+        if self.summary.joints.iter().any(|j| j.gear_ratio.is_some()) {
+            text.line("motor side (tau_m = tau / G, w_m = G · qd):");
+            text.table(self.motor_table());
+        }
         if self.exceeded {
             text.line("limits exceeded: see the warnings");
         }
@@ -147,7 +258,7 @@ impl Report for SizingReport {
     }
 
     fn csv(&self) -> Table {
-        self.table(false)
+        self.csv_table()
     }
 
     fn warnings(&self) -> &[String] {
