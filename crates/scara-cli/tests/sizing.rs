@@ -75,3 +75,82 @@ fn the_report_equals_the_figures_of_the_samples() {
     );
     assert!(err.contains("joint \"shoulder\": peak |τ|") && err.contains("of its effort limit 2 N·m"), "{err}");
 }
+
+/// One link turning about z, no gravity and no friction, a point mass of
+/// 2 kg at 0.5 m (I = 0.5 kg·m²), behind a 10:1 gearbox with a rotor of
+/// 1e-3 kg·m² (G²·Jm = 0.1 kg·m² at the joint): braked from 2 rad/s to rest
+/// in 0.5 s.
+const BRAKED: &str = r#"
+name = "flywheel"
+gravity = [0, 0, 0]
+[[joints]]
+name = "hub"
+mass = 2.0
+com = [0.5, 0, 0]
+gear_ratio = 10
+motor_inertia = 1e-3
+motor_rated_torque = 0.05
+motor_peak_torque = 0.5
+motor_max_speed = 15
+[state]
+q = [0]
+qd = [2]
+qdd = [-4]
+"#;
+
+#[test]
+fn a_braked_link_returns_its_kinetic_energy_and_the_motor_side_is_through_the_gear() {
+    let robot = temp_file("braked.toml", BRAKED);
+    let args = ["simulate", s(&robot), "--duration", "0.5", "--report"];
+    let doc = ok_json(&args);
+    let hub = &doc["joints"][0];
+    let number = |key: &str| hub[key].as_f64().unwrap_or_else(|| panic!("{key}: {hub}"));
+    // ½ I ω² with I = m r² + G² Jm = 0.5 + 0.1 kg·m²: 1.2 J, all of it returned, none supplied.
+    let kinetic = 0.5 * (2.0 * 0.25 + 100.0 * 1e-3) * 4.0;
+    assert!((number("regenerated_energy") - kinetic).abs() < 1e-9, "{hub}");
+    assert_eq!(number("energy"), 0.0, "{hub}");
+    // τ = I q̈ = −2.4 N·m throughout; q̇ falls linearly: the mean power is −E/T.
+    assert!((number("mean_power") + kinetic / 0.5).abs() < 1e-9, "{hub}");
+    assert!((number("peak_effort") - 2.4).abs() < 1e-12, "{hub}");
+    // The motor: τ/G = 0.24 N·m and G·q̇ up to 20 rad/s.
+    assert_eq!(number("gear_ratio"), 10.0);
+    assert!((number("peak_motor_torque") - 0.24).abs() < 1e-12 && (number("rms_motor_torque") - 0.24).abs() < 1e-12);
+    assert!((number("peak_motor_speed") - 20.0).abs() < 1e-12, "{hub}");
+    // Against the envelope: RMS 0.24 of a rated 0.05, peak 0.24 of 0.5, 20 of 15 rad/s.
+    assert_eq!((hub["rated_torque_exceeded"].clone(), hub["peak_torque_exceeded"].clone()), (true.into(), false.into()));
+    assert_eq!(hub["max_speed_exceeded"], true);
+    assert!((number("rated_torque_share") - 4.8).abs() < 1e-12 && (number("max_speed_share") - 20.0 / 15.0).abs() < 1e-12);
+    assert_eq!(doc["exceeded"], true);
+    assert!((doc["total"]["regenerated_energy"].as_f64().unwrap() - kinetic).abs() < 1e-9, "{doc}");
+    // The text: the motor side in a table of its own, each exceeded figure a warning.
+    let o = run(&[&args[..4], &["--report"]].concat());
+    assert_eq!(o.status.code(), Some(0));
+    let (out, err) = (text(&o.stdout), text(&o.stderr));
+    assert!(out.contains("motor side") && out.contains("rated share") && out.contains("(robot)"), "{out}");
+    assert!(out.lines().any(|l| l.starts_with("hub") && l.ends_with("rated torque, max speed")), "{out}");
+    assert!(err.contains("joint \"hub\": RMS motor torque 0.24"), "{err}");
+    assert!(err.contains("N·m is 480 % of its motor's rated torque 0.05 N·m"), "{err}");
+    assert!(err.contains("joint \"hub\": peak motor speed 20 rad/s is 133 % of its motor's maximum speed 15 rad/s"), "{err}");
+    assert!(!err.contains("peak motor torque"), "{err}");
+}
+
+#[test]
+fn the_csv_report_has_both_sides_in_one_row_per_joint() {
+    let robot = temp_file("limited-csv.toml", LIMITED.replace("velocity_limit = 10.0\n", "velocity_limit = 10.0\ngear_ratio = -4\n"));
+    let csv = ok(&["simulate", s(&robot), "--duration", "0.5", "--report", "-f", "csv"]);
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 2, "one row per joint, no total: {csv}");
+    let at = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}: {csv}"));
+    let value = |row: usize, name: &str| rows[row][at(name)].parse::<f64>().unwrap_or_else(|_| panic!("{name}: {csv}"));
+    for name in ["energy (J)", "regenerated (J)", "mean power (W)", "rms power (W)"] {
+        assert!(value(0, name).is_finite() && value(1, name).is_finite(), "{name}: {csv}");
+    }
+    // The shoulder's motor through G = −4: a quarter of the torque, four times the speed; the elbow has no drive.
+    assert_eq!(value(0, "gear ratio"), -4.0);
+    assert_eq!(value(0, "peak |tau_m| (N·m)"), value(0, "peak |tau|") / 4.0);
+    assert_eq!(value(0, "peak |w_m| (rad/s)"), value(0, "peak |qd|") * 4.0);
+    assert_eq!(rows[1][at("gear ratio")], "", "{csv}");
+    assert_eq!(rows[1][at("peak |tau_m| (N·m)")], "", "{csv}");
+}
