@@ -391,10 +391,16 @@ pub struct SimulateArgs {
     /// [default: all for the seed's own run (no ROBOT), else rnea].
     #[arg(long, value_enum)]
     pub method: Option<RunMethods>,
-    /// Print, instead of the samples, per joint the peak |τ|, RMS τ, peak |q̇|, peak power |τ·q̇|
-    /// and the share of the joint's effort and velocity limits, flagged when exceeded.
+    /// Print, instead of the samples, per joint the peak |τ|, RMS τ, peak |q̇|, the power τ·q̇
+    /// (peak, mean, RMS), the energy supplied and regenerated, and the share of the joint's effort
+    /// and velocity limits; for joints with a drive the motor side (τ/G, G·q̇) against the motor's
+    /// rated torque, peak torque and maximum speed; each exceeded figure flagged.
     #[arg(long)]
     pub report: bool,
+    /// With --report: also draw each motor's torque against its speed over the run, within its
+    /// envelope (rated torque, peak torque, maximum speed), into this file (.svg or .png).
+    #[arg(long, value_name = "FILE", requires = "report")]
+    pub plot_envelope: Option<PathBuf>,
     /// Also draw the joint torques against time into this file (.svg or .png).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,

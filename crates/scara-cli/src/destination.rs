@@ -344,14 +344,21 @@ pub fn is_stdout(path: &Path) -> bool {
     path == Path::new("-")
 }
 
-/// Refuses two outputs of one command that name the same file, `-o` and
-/// `--plot`: the one written last would replace the other.
-pub fn distinct(output: Option<&Path>, plot: Option<&Path>) -> Result<(), Failure> {
-    let (Some(output), Some(plot)) = (output, plot) else { return Ok(()) };
-    if is_stdout(output) || !same_file(output, plot) {
-        return Ok(());
+/// Refuses two outputs (each with its flag: `-o`, `--plot`, `--plot-envelope`)
+/// that name one file: the second would replace the first. Standard output
+/// (`-o -`) is no file.
+pub fn distinct(outputs: &[(&str, &Path)]) -> Result<(), Failure> {
+    for (k, (flag, path)) in outputs.iter().enumerate() {
+        if let Some((other, _)) =
+            outputs[..k].iter().find(|(_, earlier)| !is_stdout(earlier) && !is_stdout(path) && same_file(earlier, path))
+        {
+            return Err(Failure::Usage(format!(
+                "{other} and {flag} name the same file, {}: give each its own file",
+                printable_path(path)
+            )));
+        }
     }
-    Err(Failure::Usage(format!("-o and --plot name the same file, {}: give each its own file", printable_path(plot))))
+    Ok(())
 }
 
 /// Refuses an output (`flag`, `-o` or `--plot`) that names one of the

@@ -29,11 +29,11 @@ use render::{emit, Output};
 /// Runs the command: its output, or why it failed (with the output of a check that ran).
 fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
     let format = cli.format.unwrap_or_default();
-    let plot = match &cli.command {
-        Command::Simulate(a) => a.plot.clone(),
-        _ => None,
+    let (plot, envelope) = match &cli.command {
+        Command::Simulate(a) => (a.plot.clone(), a.plot_envelope.clone()),
+        _ => (None, None),
     };
-    let outputs = [("-o", cli.output.clone()), ("--plot", plot)];
+    let outputs = [("-o", cli.output.clone()), ("--plot", plot), ("--plot-envelope", envelope)];
     let written = outputs.iter().filter_map(|(flag, path)| Some((*flag, path.clone()?))).collect();
     robot_input::configure(&cli.robot_options, written).map_err(|f| (f, None))?;
     if let (Command::Convert(_), Some(_)) = (&cli.command, cli.format) {
@@ -44,7 +44,9 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
     for (flag, path) in &outputs {
         destination::not_an_input(flag, path.as_deref(), &inputs).map_err(|f| (f, None))?;
     }
-    destination::distinct(outputs[0].1.as_deref(), outputs[1].1.as_deref()).map_err(|f| (f, None))?;
+    let named: Vec<(&str, &std::path::Path)> =
+        outputs.iter().filter_map(|(flag, path)| Some((*flag, path.as_deref()?))).collect();
+    destination::distinct(&named).map_err(|f| (f, None))?;
     match cli.command {
         Command::Torques(a) if a.states.is_some() => {
             commands::states::run(&a, cli.output.as_deref(), format).map_err(|f| (f, None))
@@ -56,9 +58,9 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Terms(a) => emit(commands::terms::run(&a), format),
         Command::Check(a) => emit(commands::check::run(&a, cli.robot_options.strict), format),
         Command::Simulate(a) => {
-            let (report, plot) = commands::simulate::run(&a).map_err(|f| (f, None))?;
+            let (report, plots) = commands::simulate::run(&a).map_err(|f| (f, None))?;
             let output = if a.report { emit(Ok(report.sizing()), format) } else { emit(Ok(report), format) }?;
-            Ok(Output { plot: plot.map(Box::new), ..output })
+            Ok(Output { plots, ..output })
         }
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
         Command::Excite(a) => commands::excite::run(&a, cli.format).map_err(|f| (f, None)),

@@ -1,6 +1,9 @@
 //! `--plot`: joint torques and forces against time, as SVG or PNG
 //! (plotters): one curve per joint on one panel, the legend beside it, or
 //! one panel per joint (`--layout joints`); titled with the robot and the motion.
+//! `--plot-envelope`: each motor's torque against its speed over the run,
+//! one panel per motor, within the lines of its rated torque, peak torque
+//! and maximum speed.
 //!
 //! plotters draws bitmaps without antialiasing, so a PNG is drawn at
 //! [`SUPERSAMPLE`] times its size and averaged down, which smooths curves
@@ -20,6 +23,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{register_font, FontStyle};
 
 use scara_core::JointType;
+use scara_io::MotorEnvelope;
 
 use crate::destination::{Ready, Staged};
 use crate::failure::{io_reason, printable_path, Failure};
@@ -90,12 +94,29 @@ fn y_label(kinds: &[JointType]) -> &'static str {
     }
 }
 
-/// The format a plot is written in, by the path's extension: `svg` or `png`.
-pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
+/// The format a plot is written in, by the path's extension: `svg` or `png`;
+/// `flag` (`--plot`, `--plot-envelope`) names the path in the error.
+pub fn plot_format(flag: &str, path: &Path) -> Result<&'static str, Failure> {
     match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("svg") => Ok("svg"),
         Some("png") => Ok("png"),
-        _ => Err(Failure::Usage(format!("--plot {}: the file must end in .svg or .png", printable_path(path)))),
+        _ => Err(Failure::Usage(format!("{flag} {}: the file must end in .svg or .png", printable_path(path)))),
+    }
+}
+
+/// What a plot shows: torques against time, or motors against their envelopes.
+#[derive(Clone, Copy)]
+enum Figure<'a> {
+    Torques(&'a PlotRequest<'a>),
+    Envelopes(&'a EnvelopeRequest<'a>),
+}
+
+impl Figure<'_> {
+    fn title(&self) -> &str {
+        match self {
+            Figure::Torques(r) => r.title,
+            Figure::Envelopes(r) => r.title,
+        }
     }
 }
 
@@ -103,16 +124,25 @@ pub fn plot_format(path: &Path) -> Result<&'static str, Failure> {
 /// `-o` writes ([`Staged`]), to be put in place with the command's other
 /// outputs: a plot that cannot be written leaves an earlier one as it was.
 pub fn plot(request: &PlotRequest<'_>) -> Result<Ready, Failure> {
+    write_figure("--plot", request.path, Figure::Torques(request))
+}
+
+/// Draws the motors' torque–speed points and envelopes into a file, as [`plot`] does.
+pub fn plot_envelopes(request: &EnvelopeRequest<'_>) -> Result<Ready, Failure> {
+    write_figure("--plot-envelope", request.path, Figure::Envelopes(request))
+}
+
+/// Writes `figure` to `path`, the file of `flag`.
+fn write_figure(flag: &str, path: &Path, figure: Figure<'_>) -> Result<Ready, Failure> {
     register();
-    let path = request.path;
-    let format = plot_format(path)?;
+    let format = plot_format(flag, path)?;
     let failed =
-        |reason: String| Failure::Usage(format!("--plot {}: cannot write the plot: {reason}", printable_path(path)));
+        |reason: String| Failure::Usage(format!("{flag} {}: cannot write the plot: {reason}", printable_path(path)));
     let (staged, file) = Staged::open(path, Some(format)).map_err(|e| failed(io_reason(&e)))?;
     let to = staged.path();
     let drawn = match format {
-        "svg" => draw(SVGBackend::new(to, SIZE).into_drawing_area(), request, 1),
-        _ => png(request, to),
+        "svg" => draw(SVGBackend::new(to, SIZE).into_drawing_area(), figure, 1),
+        _ => png(figure, to),
     };
     drawn.map_err(failed)?;
     staged.ready(&file).map_err(|e| failed(io_reason(&e)))
@@ -136,11 +166,11 @@ fn bitmap_reason(e: impl std::fmt::Display) -> String {
 }
 
 /// A PNG into the file `to`, drawn large and averaged down to [`SIZE`].
-fn png(request: &PlotRequest<'_>, to: &Path) -> Result<(), String> {
+fn png(figure: Figure<'_>, to: &Path) -> Result<(), String> {
     let (w, h) = SIZE;
     let k = SUPERSAMPLE;
     let mut large = vec![0u8; (w * k * h * k * 3) as usize];
-    draw(BitMapBackend::with_buffer(&mut large, (w * k, h * k)).into_drawing_area(), request, k)?;
+    draw(BitMapBackend::with_buffer(&mut large, (w * k, h * k)).into_drawing_area(), figure, k)?;
     let small = downsample(&large, w as usize, h as usize, k as usize);
     let mut file = BitMapBackend::new(to, SIZE);
     file.blit_bitmap((0, 0), SIZE, &small).map_err(bitmap_reason)?;
@@ -169,17 +199,18 @@ fn downsample(large: &[u8], w: usize, h: usize, k: usize) -> Vec<u8> {
 }
 
 /// Draws the plot on `root`, every length `k` times the size of the written picture's.
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, r: &PlotRequest<'_>, k: u32) -> Result<(), String>
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, figure: Figure<'_>, k: u32) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| reason(e);
     root.fill(&WHITE).map_err(err)?;
     let px = |n: u32| (n * k) as i32;
-    let body = root.margin(px(12), 0, 0, 0).titled(r.title, (FAMILY, px(24))).map_err(err)?;
-    match r.layout {
-        Layout::Together => together(&body, r, k).map_err(err)?,
-        Layout::Joints => per_joint(&body, r, k).map_err(err)?,
+    let body = root.margin(px(12), 0, 0, 0).titled(figure.title(), (FAMILY, px(24))).map_err(err)?;
+    match figure {
+        Figure::Torques(r) if r.layout == Layout::Together => together(&body, r, k).map_err(err)?,
+        Figure::Torques(r) => per_joint(&body, r, k).map_err(err)?,
+        Figure::Envelopes(r) => envelopes(&body, r, k).map_err(err)?,
     }
     root.present().map_err(err)
 }
@@ -323,7 +354,7 @@ fn together<DB: DrawingBackend>(body: &Area<'_, DB>, r: &PlotRequest<'_>, k: u32
         .x_label_area_size(px(56))
         .y_label_area_size(px(90))
         .build_cartesian_2d(time.lo..time.hi, value.lo..value.hi)?;
-    mesh(&mut chart, &time, &value, &value.titled(y_label(r.kinds)), true, k)?;
+    mesh(&mut chart, &time, &value, &value.titled(y_label(r.kinds)), Some(TIME_TITLE), k)?;
     for i in 0..n {
         let color = COLORS[i % COLORS.len()].to_rgba();
         let points = r.t.iter().enumerate().map(|(s, &t)| (time.at(t), value.at(r.values[s * n + i])));
@@ -357,7 +388,7 @@ fn per_joint<DB: DrawingBackend>(body: &Area<'_, DB>, r: &PlotRequest<'_>, k: u3
             .x_label_area_size(if last { px(56) } else { px(8) })
             .y_label_area_size(px(90))
             .build_cartesian_2d(time.lo..time.hi, value.lo..value.hi)?;
-        mesh(&mut chart, &time, &value, &value.titled(""), last, k)?;
+        mesh(&mut chart, &time, &value, &value.titled(""), last.then_some(TIME_TITLE), k)?;
         let color = COLORS[i % COLORS.len()].to_rgba();
         let points = r.t.iter().enumerate().map(|(s, &t)| (time.at(t), value.at(r.values[s * n + i])));
         chart.draw_series(LineSeries::new(points, color.stroke_width(px(2))))?;
@@ -365,34 +396,34 @@ fn per_joint<DB: DrawingBackend>(body: &Area<'_, DB>, r: &PlotRequest<'_>, k: u3
     Ok(())
 }
 
-/// The grid and axes of a panel, its y axis titled `y`; the time axis
-/// titled and labelled where `time_shown` is true.
+/// The grid and axes of a panel, its y axis titled `y`; the x axis
+/// titled `x_title` and labelled where one is given.
 fn mesh<DB: DrawingBackend>(
     chart: &mut ChartContext<
         '_,
         DB,
         Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
     >,
-    time: &Axis,
+    x: &Axis,
     value: &Axis,
     y: &str,
-    time_shown: bool,
+    x_title: Option<&str>,
     k: u32,
 ) -> Drawn<DB> {
     let px = |n: u32| (n * k) as i32;
     // A panel of many labels has light lines between them; one of few, a light line each.
     let light = if value.labels > 4 { 5 } else { 1 };
     let mut mesh = chart.configure_mesh();
-    // The time axis's numbers on the lowest panel only; a few numbers on each value axis.
+    // The x axis's numbers where it is titled (the lowest panel of a stack); a few numbers on each value axis.
     let blank = |_: &f64| String::new();
-    let time_label = |x: &f64| time.label(*x);
-    let value_label = |x: &f64| value.label(*x);
-    if time_shown {
-        mesh.x_label_formatter(&time_label);
+    let x_label = |v: &f64| x.label(*v);
+    let value_label = |v: &f64| value.label(*v);
+    if x_title.is_some() {
+        mesh.x_label_formatter(&x_label);
     } else {
         mesh.x_label_formatter(&blank);
     }
-    mesh.x_labels(time.labels)
+    mesh.x_labels(x.labels)
         .y_labels(value.labels)
         .y_label_formatter(&value_label)
         .max_light_lines(light)
@@ -402,9 +433,100 @@ fn mesh<DB: DrawingBackend>(
         .bold_line_style(BLACK.mix(0.15).stroke_width(k))
         .light_line_style(BLACK.mix(0.05).stroke_width(k))
         .axis_style(BLACK.stroke_width(k));
-    let x_title = time.titled("time t (s)");
-    if time_shown {
-        mesh.x_desc(x_title);
+    if let Some(title) = x_title {
+        mesh.x_desc(x.titled(title));
     }
     mesh.draw()
+}
+
+/// The time axis's title.
+const TIME_TITLE: &str = "time t (s)";
+
+/// A motor to draw against its envelope: joint `index` of the run, seen through `gear_ratio`.
+pub struct EnvelopeJoint<'a> {
+    pub name: &'a str,
+    pub index: usize,
+    pub gear_ratio: f64,
+    pub motor: MotorEnvelope,
+}
+
+/// The motors of a run, and where to draw them.
+pub struct EnvelopeRequest<'a> {
+    /// `.svg` or `.png`.
+    pub path: &'a Path,
+    /// The robot and the motion.
+    pub title: &'a str,
+    pub motors: &'a [EnvelopeJoint<'a>],
+    /// The run's joints.
+    pub dof: usize,
+    /// One row of dof joint torques per sample.
+    pub tau: &'a [f64],
+    /// One row of dof joint velocities per sample.
+    pub qd: &'a [f64],
+}
+
+/// The most samples drawn as marks on a torque–speed panel (the line through them is drawn whole).
+const MARKS: usize = 400;
+/// The colours of the run and of the envelope's lines.
+const RUN: RGBColor = COLORS[0];
+const RATED: RGBColor = COLORS[2];
+const PEAK: RGBColor = COLORS[3];
+const SPEED: RGBColor = COLORS[7];
+
+/// One panel per motor, in a grid: the run's (ω_m, τ_m) = (G·q̇, τ/G) as a
+/// line with marks, the rated torque ±T_r and the peak torque ±T_p as
+/// horizontal lines (out to the maximum speed where it is given), the
+/// maximum speed ±ω_max as vertical lines.
+fn envelopes<DB: DrawingBackend>(body: &Area<'_, DB>, r: &EnvelopeRequest<'_>, k: u32) -> Drawn<DB> {
+    let px = |n: u32| n * k;
+    let n = r.motors.len();
+    let columns = (1..=n.max(1)).find(|c| c * c >= n).unwrap_or(1);
+    let rows = n.max(1).div_ceil(columns);
+    let (legend, grid) = body.split_vertically(px(28));
+    for (m, panel) in r.motors.iter().zip(grid.split_evenly((rows, columns)).iter()) {
+        let points: Vec<(f64, f64)> = r
+            .tau
+            .chunks(r.dof.max(1))
+            .zip(r.qd.chunks(r.dof.max(1)))
+            .map(|(tau, qd)| (m.gear_ratio * qd[m.index], tau[m.index] / m.gear_ratio))
+            .collect();
+        let e = m.motor;
+        let symmetric = |x: Option<f64>| x.into_iter().flat_map(|x| [x, -x]);
+        let (lo, hi) = value_span(points.iter().map(|p| p.0).chain(symmetric(e.max_speed)));
+        let speed = Axis::new(lo, hi, 6);
+        let (lo, hi) = value_span(points.iter().map(|p| p.1).chain(symmetric(e.rated_torque)).chain(symmetric(e.peak_torque)));
+        let torque = Axis::new(lo, hi, 6);
+        let mut chart = ChartBuilder::on(panel)
+            .caption(format!("{} (G = {})", m.name, crate::render::short(m.gear_ratio)), (FAMILY, px(16) as i32))
+            .margin(px(12))
+            .x_label_area_size(px(48))
+            .y_label_area_size(px(80))
+            .build_cartesian_2d(speed.lo..speed.hi, torque.lo..torque.hi)?;
+        mesh(&mut chart, &speed, &torque, &torque.titled("motor torque (N·m)"), Some("motor speed (rad/s)"), k)?;
+        // The torque lines reach the maximum speed, or across the panel without one.
+        let reach = e.max_speed.map_or((speed.lo, speed.hi), |w| (speed.at(-w), speed.at(w)));
+        for (limit, color) in [(e.peak_torque, PEAK), (e.rated_torque, RATED)] {
+            for y in symmetric(limit) {
+                let line = vec![(reach.0, torque.at(y)), (reach.1, torque.at(y))];
+                chart.draw_series(std::iter::once(PathElement::new(line, color.stroke_width(px(2)))))?;
+            }
+        }
+        for x in symmetric(e.max_speed) {
+            let line = vec![(speed.at(x), torque.lo), (speed.at(x), torque.hi)];
+            chart.draw_series(std::iter::once(PathElement::new(line, SPEED.stroke_width(px(2)))))?;
+        }
+        let drawn: Vec<(f64, f64)> = points.iter().map(|(w, t)| (speed.at(*w), torque.at(*t))).collect();
+        chart.draw_series(LineSeries::new(drawn.iter().copied(), RUN.mix(0.5).stroke_width(k)))?;
+        let every = drawn.len().div_ceil(MARKS).max(1);
+        chart.draw_series(drawn.iter().step_by(every).map(|p| Circle::new(*p, px(2), RUN.filled())))?;
+    }
+    // What the lines are, once for every panel.
+    let style = TextStyle::from((FAMILY, px(14) as i32).into_font()).pos(Pos::new(HPos::Left, VPos::Top));
+    let lines = [(RUN, "the run's samples"), (RATED, "rated torque"), (PEAK, "peak torque"), (SPEED, "maximum speed")];
+    for (i, (color, label)) in lines.iter().enumerate() {
+        let x = px(16) as i32 + i as i32 * px(230) as i32;
+        let style = style.clone().color(color);
+        legend.draw(&Text::new(format!("— {label}"), (x, px(4) as i32), style))?;
+    }
+    Ok(())
 }

@@ -54,15 +54,14 @@ pub struct Output {
     pub notes: Vec<String>,
     /// Whether the data was written already, as it was made (`torques --states`).
     pub streamed: bool,
-    /// The plot of `--plot`, written, and put in place once this output is
-    /// (boxed: an output travels in every command's error, kept small).
-    pub plot: Option<Box<crate::destination::Ready>>,
+    /// The plots of `--plot` and `--plot-envelope`, written, and put in place once this output is.
+    pub plots: Vec<crate::destination::Ready>,
 }
 
 impl Output {
     /// Output of `stdout`, with the warnings and notes to tell on stderr.
     pub fn new(stdout: String, warnings: Vec<String>, notes: Vec<String>) -> Self {
-        Output { stdout, warnings, notes, streamed: false, plot: None }
+        Output { stdout, warnings, notes, streamed: false, plots: Vec::new() }
     }
 
     /// Writes the warnings to `stderr` and the text to stdout, or to the
@@ -80,7 +79,7 @@ impl Output {
         if self.streamed {
             return true;
         }
-        match crate::destination::write_text(to, &self.stdout, self.plot.map(|p| *p).into_iter().collect()) {
+        match crate::destination::write_text(to, &self.stdout, self.plots) {
             Ok(()) => true,
             Err(failure) => {
                 failure.print(stderr);

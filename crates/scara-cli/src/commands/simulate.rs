@@ -23,7 +23,7 @@ use crate::cost::{lagrange_affordable, lagrange_left_out};
 use crate::destination::Ready;
 use crate::failure::{core_failure, Failure};
 use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
-use crate::plot::{plot, plot_format, PlotRequest};
+use crate::plot::{plot, plot_envelopes, plot_format, EnvelopeJoint, EnvelopeRequest, PlotRequest};
 use crate::render::{short, Cell, Named, Report, Table, Text};
 use crate::robot_input::{load_or_seed, parse_list, state, vector};
 
@@ -336,13 +336,26 @@ struct Agreement {
     max_difference: f64,
 }
 
-/// The run's report, and its plot with `--plot`, written and waiting to be
-/// put in place with the report's output (a run whose output fails leaves no plot).
-pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failure> {
+/// The run's report, and its plots with `--plot` and `--plot-envelope`,
+/// written and waiting to be put in place with the report's output (a run
+/// whose output fails leaves no plot).
+pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Vec<Ready>), Failure> {
     let loaded = load_or_seed(args.robot.as_deref())?;
     // A plot that cannot be written is refused before the run, not after it.
     if let Some(path) = &args.plot {
-        plot_format(path)?;
+        plot_format("--plot", path)?;
+    }
+    let sized = SizedJoint::of(&loaded);
+    if let Some(path) = &args.plot_envelope {
+        plot_format("--plot-envelope", path)?;
+        if sized.iter().all(|j| j.motor_ratio().is_none()) {
+            return Err(Failure::Usage(format!(
+                "--plot-envelope {}: no joint of {} has a drive or a motor envelope (gear_ratio, motor_inertia, \
+                 motor_rated_torque, …), so there is no motor side to draw",
+                crate::failure::printable_path(path),
+                scara_io::escape_controls(&loaded.name)
+            )));
+        }
     }
     let mut warnings = loaded.warnings.clone();
     let (motion, source) = choose_motion(&loaded, args, &mut warnings)?;
@@ -425,7 +438,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
     });
     bar.finish_and_clear();
     let kinds = kinds(&loaded);
-    let mut plotted = None;
+    let mut plotted = Vec::new();
     if let Some(path) = &args.plot {
         let motion_name = format!("{} from {source}", motion_title(&motion.spec));
         let title = match &forward_run {
@@ -435,7 +448,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
             Some(f) => format!("{}: forward run under {} torque, by {}", loaded.name, f.torque, f.integrator),
             None => format!("{}: torques of the prescribed {motion_name}", loaded.name),
         };
-        plotted = Some(plot(&PlotRequest {
+        plotted.push(plot(&PlotRequest {
             path,
             title: &title,
             layout: args.layout.unwrap_or_default(),
@@ -445,12 +458,29 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
             values: record.block(record.torque_block()),
         })?);
     }
+    if let Some(path) = &args.plot_envelope {
+        let motors: Vec<EnvelopeJoint<'_>> = sized
+            .iter()
+            .enumerate()
+            .filter_map(|(index, j)| {
+                Some(EnvelopeJoint { name: &j.name, index, gear_ratio: j.motor_ratio()?, motor: j.motor })
+            })
+            .collect();
+        let title = format!("{}: motor torque against speed, {}", loaded.name, motion_title(&motion.spec));
+        plotted.push(plot_envelopes(&EnvelopeRequest {
+            path,
+            title: &title,
+            motors: &motors,
+            dof,
+            tau: record.block(record.torque_block()),
+            qd: record.block("qd"),
+        })?);
+    }
     let agreement = forward_run.is_none().then(|| {
         let methods = record.methods();
         let max_difference = max_difference(&methods.iter().map(|m| record.block(m)).collect::<Vec<_>>());
         Agreement { methods, max_difference }
     });
-    let sized = SizedJoint::of(&loaded);
     let report = SimulateReport {
         robot: loaded.name,
         mode: if args.forward { "forward" } else { "prescribed" },
