@@ -154,3 +154,77 @@ fn the_csv_report_has_both_sides_in_one_row_per_joint() {
     assert_eq!(rows[1][at("gear ratio")], "", "{csv}");
     assert_eq!(rows[1][at("peak |tau_m| (N·m)")], "", "{csv}");
 }
+
+/// The points of the SVG polylines drawn in `color` (`#RRGGBB`), each as (x, y).
+fn polylines(svg: &str, color: &str) -> Vec<Vec<(f64, f64)>> {
+    svg.split("<polyline")
+        .skip(1)
+        .filter(|p| p.split('>').next().is_some_and(|tag| tag.contains(&format!("stroke=\"{color}\""))))
+        .map(|p| {
+            let points = p.split("points=\"").nth(1).expect("points").split('"').next().expect("points");
+            points
+                .split_whitespace()
+                .map(|xy| {
+                    let (x, y) = xy.split_once(',').expect("x,y");
+                    (x.parse().expect("x"), y.parse().expect("y"))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn the_envelope_plot_draws_the_run_within_the_motor_lines() {
+    let dir = common::fresh_dir("envelope-plot");
+    let robot = temp_file("braked-plot.toml", BRAKED);
+    let path = dir.join("hub.svg");
+    ok(&["simulate", s(&robot), "--duration", "0.5", "--report", "--plot-envelope", s(&path)]);
+    let svg = std::fs::read_to_string(&path).expect("an SVG file");
+    for label in ["flywheel: motor torque against speed", "hub (G = 10)", "motor speed (rad/s)", "motor torque (N·m)"] {
+        assert!(svg.contains(label), "the SVG lacks {label}");
+    }
+    // The run: 501 samples at τ/G = −0.24 N·m, from 20 rad/s down to 0, one line and a mark every other sample.
+    let run = polylines(&svg, "#1F77B4");
+    let samples = run.iter().find(|p| p.len() == 501).expect("the run's line");
+    assert!(samples.windows(2).all(|w| w[1].0 <= w[0].0 && w[1].1 == w[0].1), "{samples:?}");
+    assert_eq!(svg.matches("<circle").count(), 251);
+    // Its torque lies between the rated (±0.05) and the peak (±0.5) lines, below zero (SVG's y grows downwards).
+    let level = |lines: Vec<Vec<(f64, f64)>>| -> Vec<f64> { lines.iter().map(|l| l[0].1).collect() };
+    let (rated, peak) = (level(polylines(&svg, "#2CA02C")), level(polylines(&svg, "#D62728")));
+    assert_eq!((rated.len(), peak.len()), (2, 2), "two lines each");
+    let y = samples[0].1;
+    assert!(rated.iter().all(|r| *r < y) && peak.iter().any(|p| *p > y) && peak.iter().any(|p| *p < y));
+    // The maximum speed's lines at ±15 rad/s: the run starts past the one at +15.
+    let speed: Vec<f64> = polylines(&svg, "#7F7F7F").iter().map(|l| l[0].0).collect();
+    assert_eq!(speed.len(), 2);
+    assert!(samples[0].0 > speed.iter().cloned().fold(f64::MIN, f64::max));
+    assert!(common::leftovers(&dir).is_empty(), "{:?}", common::leftovers(&dir));
+}
+
+#[test]
+fn a_bad_envelope_plot_is_refused_before_the_run_and_leaves_no_file() {
+    let dir = common::fresh_dir("envelope-refused");
+    let braked = temp_file("braked-refused.toml", BRAKED);
+    let limited = temp_file("limited-refused.toml", LIMITED);
+    let svg = dir.join("e.svg");
+    let cases: [(Vec<&str>, &str); 6] = [
+        (vec![s(&limited), "--report", "--plot-envelope", s(&svg)], "no joint of two-link has a drive or a motor envelope"),
+        (vec![s(&braked), "--plot-envelope", s(&svg)], "--report"),
+        (vec![s(&braked), "--report", "--plot-envelope", "e.pdf"], "--plot-envelope e.pdf: the file must end in .svg or .png"),
+        (vec![s(&braked), "--report", "--plot-envelope", s(&svg), "--plot", s(&svg)], "--plot and --plot-envelope name the same file"),
+        (vec![s(&braked), "--report", "--plot-envelope", s(&svg), "-o", s(&svg)], "-o and --plot-envelope name the same file"),
+        (vec![s(&braked), "--report", "--plot-envelope", s(&braked)], "--plot-envelope"),
+    ];
+    for (args, says) in cases {
+        let o = run(&[&["simulate"][..], &args[..]].concat());
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!svg.exists() && common::leftovers(&dir).is_empty(), "{args:?}: {:?}", common::leftovers(&dir));
+    }
+    assert_eq!(std::fs::read_to_string(&braked).expect("the robot"), BRAKED, "the input is never replaced");
+    // A folder that does not exist: an error naming the flag, nothing written.
+    let o = run(&["simulate", s(&braked), "--report", "--plot-envelope", s(&dir.join("none").join("e.png"))]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("--plot-envelope") && text(&o.stderr).contains("cannot write the plot"), "{}", text(&o.stderr));
+}
