@@ -51,7 +51,9 @@ def test_simulate_report_equals_the_summary():
     # The same run in Python: the file's [motion], or its [state] as a constant acceleration.
     motion = robot.motion if robot.motion is not None else scara.ConstantAcceleration(*robot.state)
     summary = robot.prescribed(motion, 0.25, 1e-3).summary()
-    for key in ("peak_effort", "rms_effort", "peak_velocity", "peak_power"):
+    for key in ("peak_effort", "rms_effort", "peak_velocity", "peak_power", "mean_power", "rms_power", "energy",
+                "regenerated_energy"):
         np.testing.assert_allclose([j[key] for j in doc["joints"]], getattr(summary, key), rtol=1e-12, err_msg=key)
     shares = [np.nan if j["effort_share"] is None else j["effort_share"] for j in doc["joints"]]
     np.testing.assert_allclose(shares, summary.effort_share, rtol=1e-12)
+    np.testing.assert_allclose(doc["total"]["energy"], summary.total_energy, rtol=1e-12)

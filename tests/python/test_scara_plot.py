@@ -110,3 +110,44 @@ def test_one_panel_per_joint(pyplot):
         scara.plot.plot_torques(run, layout="grid")
     with pytest.raises(ValueError, match="2 joints"):
         scara.plot.plot_torques(run, [given[0]], joints=[0, 2], layout="joints")
+
+
+DRIVEN = """
+name = "driven"
+gravity = [0, 0, 0]
+[[joints]]
+name = "hub"
+mass = 2.0
+com = [0.5, 0, 0]
+gear_ratio = 10
+motor_rated_torque = 0.05
+motor_peak_torque = 0.5
+motor_max_speed = 15
+[[joints]]
+name = "free"
+a = 0.3
+mass = 1.0
+"""
+
+
+def test_plot_envelope_draws_each_motor_at_tau_over_g_and_g_qd(pyplot):
+    robot = scara.Robot.from_toml_str(DRIVEN)
+    run = robot.prescribed(scara.ConstantAcceleration([0, 0], [2, 1], [-4, 1]), 0.5, 1e-3)
+    axes = scara.plot.plot_envelope(run)
+    assert len(axes) == 1, "the joint without a drive has no motor side"
+    (ax,) = axes
+    points = ax.collections[0].get_offsets()
+    np.testing.assert_allclose(points[:, 0], 10 * run.qd[:, 0], rtol=1e-15)
+    np.testing.assert_allclose(points[:, 1], run.tau[:, 0] / 10, rtol=1e-15)
+    assert ax.get_title() == "hub (G = 10)" and ax.get_xlabel() == "motor speed G·q̇ (rad/s)"
+    labels = {t.get_text() for t in ax.get_legend().get_texts()}
+    assert labels == {"the run", "rated torque", "peak torque", "maximum speed"}
+    # A summary given draws its envelope: no maximum speed, rated torque lines across the panel.
+    s = run.summary(motor_max_speed=[np.nan, np.nan])
+    (ax,) = scara.plot.plot_envelope(run, s, pyplot.subplots()[1])
+    assert "maximum speed" not in {t.get_text() for t in ax.get_legend().get_texts()}
+    with pytest.raises(ValueError, match="no joint has a drive"):
+        scara.plot.plot_envelope(scara.Robot.from_toml_str(DRIVEN.split("gear_ratio")[0]).prescribed(
+            scara.ConstantAcceleration([0], [1], [0]), 0.1, 1e-2))
+    with pytest.raises(ValueError, match="draws 1 motors, but ax holds 2"):
+        scara.plot.plot_envelope(run, ax=list(pyplot.subplots(2)[1]))

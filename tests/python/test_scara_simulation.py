@@ -548,6 +548,94 @@ def test_the_summary_equals_numpy_on_the_run_arrays(kind):
     assert ("!" in text) == bool(s.effort_exceeded.any() or s.velocity_exceeded.any())
 
 
+@pytest.mark.parametrize("kind", ["prescribed", "simulate"])
+def test_the_summary_power_and_energy_equal_numpy_on_the_run_arrays(kind):
+    robot = scara.Robot.from_toml_str(LIMITED)
+    if kind == "prescribed":
+        run = robot.prescribed(scara.ConstantAcceleration([0, 0], [1, -2], [3, 1]), 0.5, 1e-3)
+    else:
+        run = robot.simulate([0.3, 0], [1, 0.2], 0.5, 1e-3, torque=[1.0, 20.0])
+    s = run.summary()
+    p = run.tau * run.qd
+    duration = run.t[-1] - run.t[0]
+    trapezoid = getattr(np, "trapezoid", None) or np.trapz
+    np.testing.assert_allclose(s.mean_power, trapezoid(p, run.t, axis=0) / duration, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(s.rms_power, np.sqrt(trapezoid(p**2, run.t, axis=0) / duration), rtol=1e-12)
+    np.testing.assert_allclose(s.energy - s.regenerated_energy, trapezoid(p, run.t, axis=0), rtol=1e-12, atol=1e-12)
+    assert (s.energy >= 0).all() and (s.regenerated_energy >= 0).all()
+    np.testing.assert_allclose(s.rms_velocity, np.sqrt(np.mean(run.qd**2, axis=0)), rtol=1e-14)
+    net = p.sum(axis=1)
+    assert s.total_peak_power == np.abs(net).max()
+    np.testing.assert_allclose(s.total_energy, s.energy.sum(), rtol=1e-15)
+    np.testing.assert_allclose(s.total_mean_power, trapezoid(net, run.t) / duration, rtol=1e-12, atol=1e-12)
+    # No drives: no motor side.
+    assert np.isnan(s.gear_ratio).all() and np.isnan(s.peak_motor_torque).all()
+    assert not s.rated_torque_exceeded.any()
+
+
+FLYWHEEL = """
+name = "flywheel"
+gravity = [0, 0, 0]
+[[joints]]
+name = "hub"
+mass = 2.0
+com = [0.5, 0, 0]
+gear_ratio = -10
+motor_inertia = 1e-3
+motor_rated_torque = 0.05
+motor_peak_torque = 0.5
+motor_max_speed = 15
+"""
+
+
+def test_a_braked_flywheel_returns_its_kinetic_energy_through_its_motor():
+    robot = scara.Robot.from_toml_str(FLYWHEEL)
+    # From 2 rad/s to rest in 0.5 s; I = m r² + G² Jm = 0.5 + 0.1 kg·m².
+    run = robot.prescribed(scara.ConstantAcceleration([0], [2], [-4]), 0.5, 1e-3)
+    s = run.summary()
+    inertia = 2.0 * 0.25 + 100 * 1e-3
+    np.testing.assert_allclose(s.regenerated_energy, [0.5 * inertia * 4.0], rtol=1e-12)
+    np.testing.assert_array_equal(s.energy, [0.0])
+    np.testing.assert_allclose(s.total_regenerated_energy, 0.5 * inertia * 4.0, rtol=1e-12)
+    # The motor side: |τ|/|G| = 2.4/10 N·m, |G|·q̇ up to 20 rad/s.
+    assert s.gear_ratio[0] == -10
+    np.testing.assert_allclose([s.peak_motor_torque[0], s.rms_motor_torque[0]], [0.24, 0.24], rtol=1e-12)
+    np.testing.assert_allclose(s.peak_motor_speed, [20.0], rtol=1e-15)
+    np.testing.assert_array_equal(s.motor_rated_torque, [0.05])
+    np.testing.assert_allclose(s.rated_torque_share, [4.8], rtol=1e-12)
+    assert s.rated_torque_exceeded.tolist() == [True] and s.peak_torque_exceeded.tolist() == [False]
+    assert s.max_speed_exceeded.tolist() == [True]
+    assert "480%!" in repr(s) and "regenerated 1.2" in repr(s)
+    # Keywords replace the file's envelope: a larger motor is within it.
+    larger = run.summary(motor_rated_torque=[0.3], motor_peak_torque=[1.0], motor_max_speed=[30.0])
+    assert not (larger.rated_torque_exceeded.any() or larger.peak_torque_exceeded.any() or larger.max_speed_exceeded.any())
+    none = run.summary(motor_rated_torque=[np.nan], motor_peak_torque=[np.nan], motor_max_speed=[np.nan])
+    assert np.isnan(none.rated_torque_share).all() and none.gear_ratio[0] == -10, "the drive stays"
+    for bad, match in [
+        ({"motor_rated_torque": [0.1, 0.2]}, "motor_rated_torque has 2 numbers, expected 1"),
+        ({"motor_rated_torque": [-0.1]}, "must be positive"),
+        ({"motor_max_speed": [np.inf]}, "not a finite number"),
+        ({"motor_peak_torque": [0.01]}, "below motor_rated_torque"),
+    ]:
+        with pytest.raises(ValueError, match=match):
+            run.summary(**bad)
+    with pytest.raises(TypeError):
+        run.summary([0.1])
+    import pickle
+
+    again = pickle.loads(pickle.dumps(run)).summary()
+    np.testing.assert_array_equal(again.rated_torque_share, s.rated_torque_share)
+    np.testing.assert_array_equal(again.gear_ratio, s.gear_ratio)
+
+
+def test_a_motor_given_to_a_joint_without_a_drive_is_a_direct_drive():
+    run = scara.Robot.from_toml_str(LIMITED).prescribed(scara.ConstantAcceleration([0, 0], [1, -2], [3, 1]), 0.5, 1e-3)
+    s = run.summary(motor_peak_torque=[1.0, np.nan])
+    assert s.gear_ratio[0] == 1.0 and np.isnan(s.gear_ratio[1])
+    assert s.peak_motor_torque[0] == s.peak_effort[0] and s.peak_motor_speed[0] == s.peak_velocity[0]
+    assert s.peak_torque_exceeded[0] == (s.peak_effort[0] > 1.0)
+
+
 def test_a_pickled_run_keeps_its_summary_and_title(seed):
     import pickle
 

@@ -112,3 +112,14 @@ def test_stubtest():
         [sys.executable, "-m", "mypy.stubtest", "scara._core"], capture_output=True, text=True
     )
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_the_stub_gives_the_summary_its_attributes_and_summary_its_keywords():
+    summary_stub = next(n for n in stub_tree().body if isinstance(n, ast.ClassDef) and n.name == "Summary")
+    in_stub = {node.name for node in summary_stub.body if isinstance(node, ast.FunctionDef)}
+    assert in_stub == public(n for n in dir(core.Summary) if not n.startswith("__"))
+    trajectory = next(n for n in stub_tree().body if isinstance(n, ast.ClassDef) and n.name == "Trajectory")
+    method = next(n for n in trajectory.body if isinstance(n, ast.FunctionDef) and n.name == "summary")
+    keywords = [a.arg for a in method.args.kwonlyargs]
+    runtime = inspect.signature(core.Trajectory.summary).parameters
+    assert keywords == [name for name, p in runtime.items() if p.kind is inspect.Parameter.KEYWORD_ONLY]

@@ -40,10 +40,11 @@ impl MotorEnvelope {
         self.values().iter().any(Option::is_some)
     }
 
-    /// Why the envelope is not one a motor has, naming the key at fault: a
-    /// value that is not a positive finite number, or a peak torque below the
-    /// rated one (a datasheet's peak is at least its continuous torque).
-    pub fn fault(&self) -> Option<(&'static str, String)> {
+    /// Why the envelope is not one a motor behind `gear_ratio` has, naming
+    /// the key at fault: a value that is not a positive finite number, a peak
+    /// torque below the rated one (a datasheet's peak is at least its
+    /// continuous torque), or a gear ratio of 0 (a motor that never turns).
+    pub fn fault(&self, gear_ratio: f64) -> Option<(&'static str, String)> {
         for (key, value) in MOTOR_KEYS.iter().zip(self.values()) {
             match value {
                 Some(x) if !x.is_finite() => return Some((key, format!("{key} is {x}, not a finite number"))),
@@ -56,6 +57,10 @@ impl MotorEnvelope {
                 "motor_peak_torque",
                 format!("motor_peak_torque {peak} is below motor_rated_torque {rated}: a motor's peak torque is at least its continuous one"),
             )),
+            _ if gear_ratio == 0.0 => {
+                let (key, _) = MOTOR_KEYS.iter().zip(self.values()).find(|(_, v)| v.is_some())?;
+                Some((key, format!("{key} beside gear_ratio = 0: a motor behind a gear ratio of 0 never turns")))
+            }
             _ => None,
         }
     }

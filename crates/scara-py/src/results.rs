@@ -6,7 +6,8 @@ use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use scara_core::{JointType, Limits, Quantity};
 use scara_io::LoadedRobot;
-use scara_run::{JointSummary, RunSummary};
+use scara_io::{MotorEnvelope, MOTOR_KEYS};
+use scara_run::{JointSummary, RunSummary, SizedJoint};
 
 use crate::model::joint_types;
 use crate::pickle::not_pickled;
@@ -75,8 +76,8 @@ pub struct Trajectory {
     /// What the run was: the motion and how it was made, in words.
     #[pyo3(get)]
     motion: String,
-    /// Each joint's effort and velocity limits, for ``summary()``.
-    limits: Vec<Limits>,
+    /// Each joint's limits, drive and motor envelope, for ``summary()``.
+    sized: Vec<SizedJoint>,
 }
 
 impl Trajectory {
@@ -98,7 +99,7 @@ impl Trajectory {
             joint_types: joint_types(robot),
             robot_name: robot.name.clone(),
             motion,
-            limits: robot.robot.joints().iter().map(|j| j.limits).collect(),
+            sized: SizedJoint::of(robot),
         })
     }
 
@@ -148,7 +149,7 @@ impl PrescribedResult {
 
 /// The Python objects of a trajectory's samples, for pickling: t, q, qd,
 /// qdd, tau, joint_names, joint_types, robot_name, motion, and each joint's
-/// (effort, velocity) limits.
+/// [`Sizing`].
 type TrajectoryState = (
     Py<PyAny>,
     Py<PyAny>,
@@ -159,8 +160,12 @@ type TrajectoryState = (
     Vec<String>,
     String,
     String,
-    Vec<(Option<f64>, Option<f64>)>,
+    Vec<Sizing>,
 );
+
+/// A joint's pickled sizing: effort and velocity limits, gear ratio, whether
+/// it has a drive, and its motor's rated torque, peak torque and maximum speed.
+type Sizing = (Option<f64>, Option<f64>, f64, bool, [Option<f64>; 3]);
 
 impl Trajectory {
     fn pickled(&self, py: Python<'_>) -> TrajectoryState {
@@ -174,17 +179,17 @@ impl Trajectory {
             self.joint_types.iter().map(|t| t.to_string()).collect(),
             self.robot_name.clone(),
             self.motion.clone(),
-            self.limits.iter().map(|l| (l.effort, l.velocity)).collect(),
+            self.sized.iter().map(|j| (j.limits.effort, j.limits.velocity, j.gear_ratio, j.drive, j.motor.values())).collect(),
         )
     }
 
     fn unpickled(py: Python<'_>, state: TrajectoryState) -> PyResult<Self> {
-        let (t, q, qd, qdd, tau, joint_names, types, robot_name, motion, limits) = state;
+        let (t, q, qd, qdd, tau, joint_names, types, robot_name, motion, sizing) = state;
         let dof = joint_names.len();
-        if types.len() != dof || limits.len() != dof {
+        if types.len() != dof || sizing.len() != dof {
             return Err(not_pickled(
                 RUN,
-                format!("{dof} joint names, {} types and {} limits", types.len(), limits.len()),
+                format!("{dof} joint names, {} types and {} limits", types.len(), sizing.len()),
             ));
         }
         let samples = finite_samples(py, &t, None, "t")?;
@@ -199,8 +204,19 @@ impl Trajectory {
                 other => Err(pyo3::exceptions::PyValueError::new_err(format!("not a joint type: {other:?}"))),
             })
             .collect::<PyResult<_>>()?;
-        let limits = limits.into_iter().map(|(effort, velocity)| Limits { effort, velocity, position: None }).collect();
-        Ok(Trajectory { t, q, qd, qdd, tau, joint_names, joint_types, robot_name, motion, limits })
+        let sized = joint_names
+            .iter()
+            .zip(sizing)
+            .map(|(name, (effort, velocity, gear_ratio, drive, motor))| {
+                let motor = MotorEnvelope::from_values(motor);
+                if let Some((_, why)) = motor.fault(gear_ratio) {
+                    return Err(not_pickled(RUN, format!("joint {name:?}: {why}")));
+                }
+                let limits = Limits { effort, velocity, position: None };
+                Ok(SizedJoint { gear_ratio, drive, motor, ..SizedJoint::new(name, limits) })
+            })
+            .collect::<PyResult<_>>()?;
+        Ok(Trajectory { t, q, qd, qdd, tau, joint_names, joint_types, robot_name, motion, sized })
     }
 }
 
@@ -238,40 +254,99 @@ fn finite_samples(py: Python<'_>, array: &Py<PyAny>, shape: Option<(usize, usize
 #[pymethods]
 impl Trajectory {
     /// What each joint's motor must deliver over the run, for sizing it:
-    /// per joint the peak |τ|, the RMS τ, the peak |q̇|, the peak mechanical
-    /// power |τ·q̇| and the share of the joint's effort and velocity limits,
-    /// flagged where exceeded. The torques are ``tau`` (RNEA's for a
-    /// prescribed run, the applied ones for a simulation).
+    /// per joint the peak |τ|, the RMS τ, the peak |q̇|, the mechanical
+    /// power τ·q̇ (peak, mean, RMS), the energy the drive supplies and the
+    /// energy it takes back, and the share of the joint's effort and velocity
+    /// limits; for a joint with a drive the motor side (τ/G, G·q̇) against the
+    /// motor's envelope; each exceeded figure flagged. The torques are ``tau``
+    /// (RNEA's for a prescribed run, the applied ones for a simulation).
+    ///
+    /// Args:
+    ///     motor_rated_torque, motor_peak_torque, motor_max_speed: the
+    ///         motors' envelope, motor side (N·m, N·m, rad/s), one number per
+    ///         joint, NaN for none; each given replaces the robot file's keys
+    ///         of that name for every joint. A joint given a motor and no
+    ///         drive is a direct drive (G = 1).
     ///
     /// Returns:
     ///     a ``Summary`` of arrays of shape (dof,); ``print`` it for a table.
-    fn summary(&self, py: Python<'_>) -> PyResult<Summary> {
+    #[pyo3(signature = (*, motor_rated_torque=None, motor_peak_torque=None, motor_max_speed=None))]
+    fn summary(
+        &self,
+        py: Python<'_>,
+        motor_rated_torque: Option<Vec<f64>>,
+        motor_peak_torque: Option<Vec<f64>>,
+        motor_max_speed: Option<Vec<f64>>,
+    ) -> PyResult<Summary> {
         let tau: PyReadonlyArray2<'_, f64> = self.tau.bind(py).extract()?;
         let qd: PyReadonlyArray2<'_, f64> = self.qd.bind(py).extract()?;
+        let t: PyReadonlyArray1<'_, f64> = self.t.bind(py).extract()?;
         let (tau, qd) = (tau.as_array(), qd.as_array());
         let (tau, qd) = (tau.iter().copied().collect::<Vec<_>>(), qd.iter().copied().collect::<Vec<_>>());
-        let summary = RunSummary::new(&self.joint_names, &self.limits, &tau, &qd);
+        let t = t.as_array().to_vec();
+        let mut sized = self.sized.clone();
+        let given = [motor_rated_torque, motor_peak_torque, motor_max_speed];
+        for (k, (key, values)) in MOTOR_KEYS.iter().zip(given).enumerate() {
+            let Some(values) = values else { continue };
+            if values.len() != sized.len() {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "{key} has {} numbers, expected {} (one per joint: {}; NaN for none)",
+                    values.len(),
+                    sized.len(),
+                    self.joint_names.join(", ")
+                )));
+            }
+            for (joint, x) in sized.iter_mut().zip(values) {
+                let mut motor = joint.motor.values();
+                motor[k] = (!x.is_nan()).then_some(x);
+                joint.motor = MotorEnvelope::from_values(motor);
+            }
+        }
+        for joint in &sized {
+            if let Some((_, why)) = joint.motor.fault(joint.gear_ratio) {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!("joint {:?}: {why}", joint.name)));
+            }
+        }
+        let summary = RunSummary::new(&sized, &t, &tau, &qd);
         Ok(Summary::new(py, &summary, &self.joint_types))
     }
 }
 
 /// The per-joint figures of a run for sizing motors (``Trajectory.summary``),
-/// each an array of shape (dof,) in the order of ``joint_names``.
+/// each an array of shape (dof,) in the order of ``joint_names``, and the
+/// robot's totals.
 ///
 /// Units are the joint's: N·m, rad/s for revolute joints, N, m/s for
-/// prismatic ones; power in W. Limits and shares are NaN where the joint has
-/// no such limit (a limit of zero, as URDF files write for none, counts as
-/// none); a share is the peak over the limit, 1 for the whole of it.
+/// prismatic ones; power in W, energy in J; the motor side in N·m and rad/s.
+/// Limits and shares are NaN where the joint has no such limit (a limit of
+/// zero, as URDF files write for none, counts as none); a share is the value
+/// over the limit, 1 for the whole of it. The motor side is NaN for joints
+/// without a drive (neither a gear ratio other than 1, a motor's inertia or
+/// friction, nor a motor envelope). Mean and RMS power and the energies are
+/// integrals over the run's times by the trapezoid rule.
 ///
 /// Attributes:
 ///     joint_names, joint_types: of the robot.
 ///     peak_effort, rms_effort: the largest |τ| and the RMS τ over the samples.
-///     peak_velocity: the largest |q̇|.
+///     peak_velocity, rms_velocity: the largest |q̇| and the RMS q̇.
 ///     peak_power: the largest |τ·q̇|, W.
+///     mean_power, rms_power: the mean (signed) and RMS of τ·q̇, W.
+///     energy: the work the drive supplies, ∫(τ·q̇)⁺ dt, J.
+///     regenerated_energy: the work the joint returns, ∫(τ·q̇)⁻ dt as a positive number, J.
 ///     effort_limit, velocity_limit: the joint's limits (NaN for none).
 ///     effort_share, velocity_share: peak over limit (NaN for no limit).
 ///     effort_exceeded, velocity_exceeded: bool arrays, True where the peak
 ///         is above the limit.
+///     gear_ratio: G, motor speed over joint speed (NaN without a drive).
+///     peak_motor_torque, rms_motor_torque: |τ/G| at its peak and its RMS, N·m.
+///     peak_motor_speed, rms_motor_speed: |G·q̇| at its peak and its RMS, rad/s.
+///     motor_rated_torque, motor_peak_torque, motor_max_speed: the motor's envelope (NaN for none).
+///     rated_torque_share, peak_torque_share, max_speed_share: RMS motor torque
+///         over the rated torque, peak over peak, peak speed over the maximum.
+///     rated_torque_exceeded, peak_torque_exceeded, max_speed_exceeded: bool arrays.
+///     total_peak_power, total_mean_power, total_rms_power: of the robot's
+///         net power Σ τ·q̇ at each time, W (floats).
+///     total_energy, total_regenerated_energy: the sums of the joints', J (floats).
 #[pyclass(module = "scara", frozen, get_all)]
 pub struct Summary {
     joint_names: Vec<String>,
@@ -279,13 +354,37 @@ pub struct Summary {
     peak_effort: Py<PyAny>,
     rms_effort: Py<PyAny>,
     peak_velocity: Py<PyAny>,
+    rms_velocity: Py<PyAny>,
     peak_power: Py<PyAny>,
+    mean_power: Py<PyAny>,
+    rms_power: Py<PyAny>,
+    energy: Py<PyAny>,
+    regenerated_energy: Py<PyAny>,
     effort_limit: Py<PyAny>,
     velocity_limit: Py<PyAny>,
     effort_share: Py<PyAny>,
     velocity_share: Py<PyAny>,
     effort_exceeded: Py<PyAny>,
     velocity_exceeded: Py<PyAny>,
+    gear_ratio: Py<PyAny>,
+    peak_motor_torque: Py<PyAny>,
+    rms_motor_torque: Py<PyAny>,
+    peak_motor_speed: Py<PyAny>,
+    rms_motor_speed: Py<PyAny>,
+    motor_rated_torque: Py<PyAny>,
+    motor_peak_torque: Py<PyAny>,
+    motor_max_speed: Py<PyAny>,
+    rated_torque_share: Py<PyAny>,
+    peak_torque_share: Py<PyAny>,
+    max_speed_share: Py<PyAny>,
+    rated_torque_exceeded: Py<PyAny>,
+    peak_torque_exceeded: Py<PyAny>,
+    max_speed_exceeded: Py<PyAny>,
+    total_peak_power: f64,
+    total_mean_power: f64,
+    total_rms_power: f64,
+    total_energy: f64,
+    total_regenerated_energy: f64,
 }
 
 impl Summary {
@@ -293,30 +392,55 @@ impl Summary {
         let floats = |f: &dyn Fn(&JointSummary) -> f64| {
             Array1::from_iter(s.joints.iter().map(f)).into_pyarray(py).into_any().unbind()
         };
+        let optional = |f: &dyn Fn(&JointSummary) -> Option<f64>| floats(&|j| f(j).unwrap_or(f64::NAN));
         let flags = |f: &dyn Fn(&JointSummary) -> bool| {
             Array1::from_iter(s.joints.iter().map(f)).into_pyarray(py).into_any().unbind()
         };
-        let nan = |x: Option<f64>| x.unwrap_or(f64::NAN);
         Summary {
             joint_names: s.joints.iter().map(|j| j.joint.clone()).collect(),
             joint_types: joint_types.to_vec(),
             peak_effort: floats(&|j| j.peak_effort),
             rms_effort: floats(&|j| j.rms_effort),
             peak_velocity: floats(&|j| j.peak_velocity),
+            rms_velocity: floats(&|j| j.rms_velocity),
             peak_power: floats(&|j| j.peak_power),
-            effort_limit: floats(&|j| nan(j.effort_limit)),
-            velocity_limit: floats(&|j| nan(j.velocity_limit)),
-            effort_share: floats(&|j| nan(j.effort_share)),
-            velocity_share: floats(&|j| nan(j.velocity_share)),
+            mean_power: floats(&|j| j.mean_power),
+            rms_power: floats(&|j| j.rms_power),
+            energy: floats(&|j| j.energy),
+            regenerated_energy: floats(&|j| j.regenerated_energy),
+            effort_limit: optional(&|j| j.effort_limit),
+            velocity_limit: optional(&|j| j.velocity_limit),
+            effort_share: optional(&|j| j.effort_share),
+            velocity_share: optional(&|j| j.velocity_share),
             effort_exceeded: flags(&|j| j.effort_exceeded),
             velocity_exceeded: flags(&|j| j.velocity_exceeded),
+            gear_ratio: optional(&|j| j.gear_ratio),
+            peak_motor_torque: optional(&|j| j.peak_motor_torque),
+            rms_motor_torque: optional(&|j| j.rms_motor_torque),
+            peak_motor_speed: optional(&|j| j.peak_motor_speed),
+            rms_motor_speed: optional(&|j| j.rms_motor_speed),
+            motor_rated_torque: optional(&|j| j.motor_rated_torque),
+            motor_peak_torque: optional(&|j| j.motor_peak_torque),
+            motor_max_speed: optional(&|j| j.motor_max_speed),
+            rated_torque_share: optional(&|j| j.rated_torque_share),
+            peak_torque_share: optional(&|j| j.peak_torque_share),
+            max_speed_share: optional(&|j| j.max_speed_share),
+            rated_torque_exceeded: flags(&|j| j.rated_torque_exceeded),
+            peak_torque_exceeded: flags(&|j| j.peak_torque_exceeded),
+            max_speed_exceeded: flags(&|j| j.max_speed_exceeded),
+            total_peak_power: s.total.peak_power,
+            total_mean_power: s.total.mean_power,
+            total_rms_power: s.total.rms_power,
+            total_energy: s.total.energy,
+            total_regenerated_energy: s.total.regenerated_energy,
         }
     }
 }
 
 #[pymethods]
 impl Summary {
-    /// A table: one row per joint, shares in percent, exceeded limits flagged.
+    /// A table: one row per joint, shares in percent, exceeded limits and
+    /// envelopes flagged; then the robot's totals.
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         let column = |a: &Py<PyAny>| -> PyResult<Vec<f64>> {
             let a: PyReadonlyArray1<'_, f64> = a.bind(py).extract()?;
@@ -329,12 +453,30 @@ impl Summary {
             column(&self.peak_velocity)?,
             column(&self.peak_power)?,
         );
-        let (effort_share, velocity_share) = (column(&self.effort_share)?, column(&self.velocity_share)?);
-        let (effort_over, velocity_over) = (flags(&self.effort_exceeded)?, flags(&self.velocity_exceeded)?);
+        let (energy, regenerated) = (column(&self.energy)?, column(&self.regenerated_energy)?);
+        let shares = [
+            (column(&self.effort_share)?, flags(&self.effort_exceeded)?),
+            (column(&self.velocity_share)?, flags(&self.velocity_exceeded)?),
+            (column(&self.rated_torque_share)?, flags(&self.rated_torque_exceeded)?),
+            (column(&self.peak_torque_share)?, flags(&self.peak_torque_exceeded)?),
+            (column(&self.max_speed_share)?, flags(&self.max_speed_exceeded)?),
+        ];
         let width = self.joint_names.iter().map(|n| n.chars().count()).max().unwrap_or(5).max(5);
         let mut out = format!(
-            "<scara.Summary\n{:<width$} {:>12} {:>12} {:>5} {:>12} {:>12} {:>8} {:>8}\n",
-            "joint", "peak |tau|", "rms tau", "unit", "peak |qd|", "peak W", "effort", "speed"
+            "<scara.Summary\n{:<width$} {:>12} {:>12} {:>5} {:>12} {:>12} {:>12} {:>12} {:>8} {:>8} {:>8} {:>8} {:>8}\n",
+            "joint",
+            "peak |tau|",
+            "rms tau",
+            "unit",
+            "peak |qd|",
+            "peak W",
+            "energy J",
+            "regen J",
+            "effort",
+            "speed",
+            "rated",
+            "peak",
+            "motor w"
         );
         let share = |s: f64, over: bool| {
             if s.is_nan() {
@@ -346,17 +488,26 @@ impl Summary {
         for (i, name) in self.joint_names.iter().enumerate() {
             let kind = if self.joint_types[i] == "prismatic" { JointType::Prismatic } else { JointType::Revolute };
             let unit = scara_io::parameters::unit(Quantity::Torque, kind).unwrap_or_default();
+            let shares: Vec<String> = shares.iter().map(|(s, over)| format!(" {:>8}", share(s[i], over[i]))).collect();
             out.push_str(&format!(
-                "{name:<width$} {:>12.6} {:>12.6} {unit:>5} {:>12.6} {:>12.6} {:>8} {:>8}\n",
+                "{name:<width$} {:>12.6} {:>12.6} {unit:>5} {:>12.6} {:>12.6} {:>12.6} {:>12.6}{}\n",
                 peak[i],
                 rms[i],
                 speed[i],
                 power[i],
-                share(effort_share[i], effort_over[i]),
-                share(velocity_share[i], velocity_over[i]),
+                energy[i],
+                regenerated[i],
+                shares.concat(),
             ));
         }
-        out.push('>');
+        out.push_str(&format!(
+            "robot: peak {:.6} W, mean {:.6} W, rms {:.6} W, energy {:.6} J, regenerated {:.6} J\n>",
+            self.total_peak_power,
+            self.total_mean_power,
+            self.total_rms_power,
+            self.total_energy,
+            self.total_regenerated_energy
+        ));
         Ok(out)
     }
 }

@@ -152,8 +152,8 @@ pub(super) fn read_motor(j: &JointToml, name: &str, joint: &Joint, js: &mut Join
     let whole = js.whole.clone();
     let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
     let help = |key: &str| match key {
-        "motor_max_speed" => format!("{key}: the motor's largest speed, rad/s at the motor shaft, positive"),
-        _ => format!("{key}: N·m at the motor shaft, positive; motor_peak_torque ≥ motor_rated_torque"),
+        "motor_max_speed" => format!("{key}: the motor's largest speed, rad/s at the motor shaft, positive; gear_ratio not 0"),
+        _ => format!("{key}: N·m at the motor shaft, positive; motor_peak_torque ≥ motor_rated_torque; gear_ratio not 0"),
     };
     let mut values = [None; MOTOR_KEYS.len()];
     for ((key, value), out) in MOTOR_KEYS.iter().zip(&j.motor).zip(&mut values) {
@@ -166,14 +166,9 @@ pub(super) fn read_motor(j: &JointToml, name: &str, joint: &Joint, js: &mut Join
         let i = MOTOR_KEYS.iter().position(|k| *k == key).unwrap_or(0);
         j.motor[i].as_ref().map_or(whole.clone(), |v| v.span())
     };
-    if let Some((key, message)) = envelope.fault() {
-        return Err(r.fault(key, span_of(key), message, &help(key)));
+    match envelope.fault(joint.drive.gear_ratio) {
+        Some((key, message)) => Err(r.fault(key, span_of(key), message, &help(key))),
+        None => Ok(envelope),
     }
-    if envelope.is_given() && joint.drive.gear_ratio == 0.0 {
-        let key = MOTOR_KEYS.iter().zip(&j.motor).find(|(_, v)| v.is_some()).map_or(MOTOR_KEYS[0], |(k, _)| *k);
-        let message = format!("{key} beside gear_ratio = 0: a motor behind a gear ratio of 0 never turns");
-        return Err(r.fault(key, span_of(key), message, "gear_ratio: motor speed over joint speed, not 0 for a motor"));
-    }
-    Ok(envelope)
 }
 

@@ -9,6 +9,10 @@ module) never imports it, each function does when called.
 >>> ax = scara.plot.plot_torques(run)        # the seed's torque-time picture, titled with robot and motion
 >>> ax.figure.savefig("torques.svg")         # doctest: +SKIP
 >>> axes = scara.plot.plot_torques(run, layout="joints")   # one panel per joint
+
+``plot_envelope(run)`` draws each motor's torque against its speed over the
+run within its rated torque, peak torque and maximum speed (a robot with
+drives: ``gear_ratio``, ``motor_rated_torque``, … in its file).
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ if TYPE_CHECKING:
 
     from scara._core import Trajectory as _Result
 
-__all__ = ["plot_torques", "plot_joints"]
+__all__ = ["plot_torques", "plot_joints", "plot_envelope"]
 
 # The units the native module gives every front end, by joint type.
 _TORQUE_UNITS = _core.UNITS["tau"]
@@ -202,6 +206,86 @@ def plot_joints(
     ax.grid(True, alpha=0.3)
     _legend_beside(ax)
     return ax
+
+
+def plot_envelope(
+    result: _Result,
+    summary: Any = None,
+    ax: Union[None, Axes, Sequence[Axes]] = None,
+    *,
+    title: Optional[str] = None,
+    **marker_options: Any,
+) -> List[Axes]:
+    """Each motor's torque τ/G against its speed G·q̇ at every sample of the
+    run, one Axes per joint with a drive, within the motor's envelope: its
+    rated torque and peak torque (±, out to the maximum speed where it is
+    given) and its maximum speed (±).
+
+    Args:
+        result: what ``Robot.prescribed`` or ``Robot.simulate`` returned.
+        summary: the run's ``Summary`` (``result.summary(...)``, with its
+            motors' envelope); None for ``result.summary()``.
+        ax: the Axes to draw on, one per joint with a drive; None for a new figure.
+        title: the figure's (or first Axes') title; None for the robot and the run.
+        **marker_options: passed to every ``Axes.scatter`` call of the samples.
+
+    Returns:
+        the Axes drawn on, one per joint with a drive, in the robot's order.
+
+    Raises:
+        ImportError: matplotlib is not installed (``pip install scara[plot]``).
+        ValueError: no joint has a drive, or ``ax`` holds another number of Axes.
+    """
+    import numpy as np
+
+    s = result.summary() if summary is None else summary
+    chosen = [i for i, g in enumerate(s.gear_ratio) if not np.isnan(g)]
+    if not chosen:
+        raise ValueError(
+            "no joint has a drive or a motor envelope (gear_ratio, motor_inertia, motor_rated_torque, …): "
+            "there is no motor side to draw"
+        )
+    if title is None:
+        title = f"{result.robot_name}: motor torque against speed, {result.motion}"
+    if ax is None:
+        columns = int(np.ceil(np.sqrt(len(chosen))))
+        rows = int(np.ceil(len(chosen) / columns))
+        figure, grid = _pyplot().subplots(rows, columns, squeeze=False, layout="constrained",
+                                          figsize=(4.8 * columns, 3.6 * rows))
+        axes = list(grid.ravel())
+        for extra in axes[len(chosen):]:
+            extra.set_visible(False)
+        axes = axes[: len(chosen)]
+        figure.suptitle(title)
+    else:
+        axes = [ax] if not isinstance(ax, Sequence) else list(ax)
+        if len(axes) != len(chosen):
+            raise ValueError(f"plot_envelope draws {len(chosen)} motors, but ax holds {len(axes)} Axes")
+        axes[0].set_title(title)
+    options = {"s": 4, **marker_options}
+    for axis, i in zip(axes, chosen):
+        g = s.gear_ratio[i]
+        speed, torque = g * result.qd[:, i], result.tau[:, i] / g
+        axis.scatter(speed, torque, label="the run", **options)
+        rated, peak, top = s.motor_rated_torque[i], s.motor_peak_torque[i], s.motor_max_speed[i]
+        reach = (-top, top) if not np.isnan(top) else None
+        for value, label, color in ((rated, "rated torque", "tab:green"), (peak, "peak torque", "tab:red")):
+            if np.isnan(value):
+                continue
+            if reach is None:
+                axis.axhline(value, color=color, label=label)
+                axis.axhline(-value, color=color)
+            else:
+                axis.hlines([value, -value], *reach, colors=color, label=label)
+        if reach is not None:
+            axis.axvline(top, color="tab:gray", label="maximum speed")
+            axis.axvline(-top, color="tab:gray")
+        axis.set_title(f"{result.joint_names[i]} (G = {g:g})")
+        axis.set_xlabel("motor speed G·q̇ (rad/s)")
+        axis.set_ylabel("motor torque τ/G (N·m)")
+        axis.grid(True, alpha=0.3)
+        axis.legend(fontsize="small")
+    return axes
 
 
 def _chosen(result: _Result, joints: Optional[Sequence[Union[int, str]]]) -> list[int]:
