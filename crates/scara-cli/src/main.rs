@@ -24,7 +24,7 @@ use clap::Parser;
 
 use args::{Cli, Command};
 use failure::Failure;
-use render::{emit, Output};
+use render::{emit, Output, Plots};
 
 /// Runs the command: its output, or why it failed (with the output of a check that ran).
 fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
@@ -60,7 +60,7 @@ fn run(cli: Cli) -> Result<Output, (Failure, Option<Output>)> {
         Command::Simulate(a) => {
             let (report, plots) = commands::simulate::run(&a).map_err(|f| (f, None))?;
             let output = if a.report { emit(Ok(report.sizing()), format) } else { emit(Ok(report), format) }?;
-            Ok(Output { plots, ..output })
+            Ok(Output { plots: Some(Box::new(Plots(plots))), ..output })
         }
         Command::Convert(a) => commands::convert::run(&a).map_err(|f| (f, None)),
         Command::Excite(a) => commands::excite::run(&a, cli.format).map_err(|f| (f, None)),

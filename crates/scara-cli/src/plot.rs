@@ -494,7 +494,8 @@ fn envelopes<DB: DrawingBackend>(body: &Area<'_, DB>, r: &EnvelopeRequest<'_>, k
         let symmetric = |x: Option<f64>| x.into_iter().flat_map(|x| [x, -x]);
         let (lo, hi) = value_span(points.iter().map(|p| p.0).chain(symmetric(e.max_speed)));
         let speed = Axis::new(lo, hi, 6);
-        let (lo, hi) = value_span(points.iter().map(|p| p.1).chain(symmetric(e.rated_torque)).chain(symmetric(e.peak_torque)));
+        let (lo, hi) =
+            value_span(points.iter().map(|p| p.1).chain(symmetric(e.rated_torque)).chain(symmetric(e.peak_torque)));
         let torque = Axis::new(lo, hi, 6);
         let mut chart = ChartBuilder::on(panel)
             .caption(format!("{} (G = {})", m.name, crate::render::short(m.gear_ratio)), (FAMILY, px(16) as i32))

@@ -46,6 +46,9 @@ pub trait Report: Serialize {
     }
 }
 
+/// Plots written beside their targets, to be put in place with a command's text.
+pub struct Plots(pub Vec<crate::destination::Ready>);
+
 /// What a command prints: the text for stdout (or the file of `-o`) and the
 /// warnings and notes for stderr.
 pub struct Output {
@@ -54,14 +57,16 @@ pub struct Output {
     pub notes: Vec<String>,
     /// Whether the data was written already, as it was made (`torques --states`).
     pub streamed: bool,
-    /// The plots of `--plot` and `--plot-envelope`, written, and put in place once this output is.
-    pub plots: Vec<crate::destination::Ready>,
+    /// The plots of `--plot` and `--plot-envelope`, written, and put in place
+    /// once this output is (boxed: an output travels in every command's
+    /// error, kept small).
+    pub plots: Option<Box<Plots>>,
 }
 
 impl Output {
     /// Output of `stdout`, with the warnings and notes to tell on stderr.
     pub fn new(stdout: String, warnings: Vec<String>, notes: Vec<String>) -> Self {
-        Output { stdout, warnings, notes, streamed: false, plots: Vec::new() }
+        Output { stdout, warnings, notes, streamed: false, plots: None }
     }
 
     /// Writes the warnings to `stderr` and the text to stdout, or to the
@@ -79,7 +84,7 @@ impl Output {
         if self.streamed {
             return true;
         }
-        match crate::destination::write_text(to, &self.stdout, self.plots) {
+        match crate::destination::write_text(to, &self.stdout, self.plots.map_or_else(Vec::new, |p| p.0)) {
             Ok(()) => true,
             Err(failure) => {
                 failure.print(stderr);

@@ -117,9 +117,14 @@ fn a_braked_link_returns_its_kinetic_energy_and_the_motor_side_is_through_the_ge
     assert!((number("peak_motor_torque") - 0.24).abs() < 1e-12 && (number("rms_motor_torque") - 0.24).abs() < 1e-12);
     assert!((number("peak_motor_speed") - 20.0).abs() < 1e-12, "{hub}");
     // Against the envelope: RMS 0.24 of a rated 0.05, peak 0.24 of 0.5, 20 of 15 rad/s.
-    assert_eq!((hub["rated_torque_exceeded"].clone(), hub["peak_torque_exceeded"].clone()), (true.into(), false.into()));
+    assert_eq!(
+        (hub["rated_torque_exceeded"].clone(), hub["peak_torque_exceeded"].clone()),
+        (true.into(), false.into())
+    );
     assert_eq!(hub["max_speed_exceeded"], true);
-    assert!((number("rated_torque_share") - 4.8).abs() < 1e-12 && (number("max_speed_share") - 20.0 / 15.0).abs() < 1e-12);
+    assert!(
+        (number("rated_torque_share") - 4.8).abs() < 1e-12 && (number("max_speed_share") - 20.0 / 15.0).abs() < 1e-12
+    );
     assert_eq!(doc["exceeded"], true);
     assert!((doc["total"]["regenerated_energy"].as_f64().unwrap() - kinetic).abs() < 1e-9, "{doc}");
     // The text: the motor side in a table of its own, each exceeded figure a warning.
@@ -130,13 +135,19 @@ fn a_braked_link_returns_its_kinetic_energy_and_the_motor_side_is_through_the_ge
     assert!(out.lines().any(|l| l.starts_with("hub") && l.ends_with("rated torque, max speed")), "{out}");
     assert!(err.contains("joint \"hub\": RMS motor torque 0.24"), "{err}");
     assert!(err.contains("N·m is 480 % of its motor's rated torque 0.05 N·m"), "{err}");
-    assert!(err.contains("joint \"hub\": peak motor speed 20 rad/s is 133 % of its motor's maximum speed 15 rad/s"), "{err}");
+    assert!(
+        err.contains("joint \"hub\": peak motor speed 20 rad/s is 133 % of its motor's maximum speed 15 rad/s"),
+        "{err}"
+    );
     assert!(!err.contains("peak motor torque"), "{err}");
 }
 
 #[test]
 fn the_csv_report_has_both_sides_in_one_row_per_joint() {
-    let robot = temp_file("limited-csv.toml", LIMITED.replace("velocity_limit = 10.0\n", "velocity_limit = 10.0\ngear_ratio = -4\n"));
+    let robot = temp_file(
+        "limited-csv.toml",
+        LIMITED.replace("velocity_limit = 10.0\n", "velocity_limit = 10.0\ngear_ratio = -4\n"),
+    );
     let csv = ok(&["simulate", s(&robot), "--duration", "0.5", "--report", "-f", "csv"]);
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().expect("header").split(',').collect();
@@ -180,7 +191,8 @@ fn the_envelope_plot_draws_the_run_within_the_motor_lines() {
     let path = dir.join("hub.svg");
     ok(&["simulate", s(&robot), "--duration", "0.5", "--report", "--plot-envelope", s(&path)]);
     let svg = std::fs::read_to_string(&path).expect("an SVG file");
-    for label in ["flywheel: motor torque against speed", "hub (G = 10)", "motor speed (rad/s)", "motor torque (N·m)"] {
+    for label in ["flywheel: motor torque against speed", "hub (G = 10)", "motor speed (rad/s)", "motor torque (N·m)"]
+    {
         assert!(svg.contains(label), "the SVG lacks {label}");
     }
     // The run: 501 samples at τ/G = −0.24 N·m, from 20 rad/s down to 0, one line and a mark every other sample.
@@ -208,11 +220,23 @@ fn a_bad_envelope_plot_is_refused_before_the_run_and_leaves_no_file() {
     let limited = temp_file("limited-refused.toml", LIMITED);
     let svg = dir.join("e.svg");
     let cases: [(Vec<&str>, &str); 6] = [
-        (vec![s(&limited), "--report", "--plot-envelope", s(&svg)], "no joint of two-link has a drive or a motor envelope"),
+        (
+            vec![s(&limited), "--report", "--plot-envelope", s(&svg)],
+            "no joint of two-link has a drive or a motor envelope",
+        ),
         (vec![s(&braked), "--plot-envelope", s(&svg)], "--report"),
-        (vec![s(&braked), "--report", "--plot-envelope", "e.pdf"], "--plot-envelope e.pdf: the file must end in .svg or .png"),
-        (vec![s(&braked), "--report", "--plot-envelope", s(&svg), "--plot", s(&svg)], "--plot and --plot-envelope name the same file"),
-        (vec![s(&braked), "--report", "--plot-envelope", s(&svg), "-o", s(&svg)], "-o and --plot-envelope name the same file"),
+        (
+            vec![s(&braked), "--report", "--plot-envelope", "e.pdf"],
+            "--plot-envelope e.pdf: the file must end in .svg or .png",
+        ),
+        (
+            vec![s(&braked), "--report", "--plot-envelope", s(&svg), "--plot", s(&svg)],
+            "--plot and --plot-envelope name the same file",
+        ),
+        (
+            vec![s(&braked), "--report", "--plot-envelope", s(&svg), "-o", s(&svg)],
+            "-o and --plot-envelope name the same file",
+        ),
         (vec![s(&braked), "--report", "--plot-envelope", s(&braked)], "--plot-envelope"),
     ];
     for (args, says) in cases {
@@ -226,5 +250,9 @@ fn a_bad_envelope_plot_is_refused_before_the_run_and_leaves_no_file() {
     // A folder that does not exist: an error naming the flag, nothing written.
     let o = run(&["simulate", s(&braked), "--report", "--plot-envelope", s(&dir.join("none").join("e.png"))]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("--plot-envelope") && text(&o.stderr).contains("cannot write the plot"), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("--plot-envelope") && text(&o.stderr).contains("cannot write the plot"),
+        "{}",
+        text(&o.stderr)
+    );
 }

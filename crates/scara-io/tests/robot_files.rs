@@ -176,11 +176,18 @@ fn a_motor_envelope_is_read_motor_side_beside_the_drive() {
     );
     let loaded = toml(&text).unwrap();
     let given = MotorEnvelope { rated_torque: Some(0.32), peak_torque: Some(1.0), max_speed: Some(420.0) };
-    assert_eq!([loaded.motor(0), loaded.motor(1), loaded.motor(2)], [MotorEnvelope::default(), given, MotorEnvelope::default()]);
+    assert_eq!(
+        [loaded.motor(0), loaded.motor(1), loaded.motor(2)],
+        [MotorEnvelope::default(), given, MotorEnvelope::default()]
+    );
     // In degrees too the motor's speed is rad/s, as the drive's other motor-side keys.
     let deg = text.replace("name = \"driven\"\n", "name = \"driven\"\nangles = \"deg\"\n");
     assert_eq!(toml(&deg).unwrap().motor(1), given);
     assert!(toml(DRIVEN).unwrap().motors.is_empty(), "no envelope given, none held");
+    // URDF has no place for it: said, not silently dropped.
+    let (_, warnings) = scara_io::to_urdf(&loaded, "scara-io tests");
+    assert!(warnings.iter().any(|w| w.contains("joint \"elbow\"'s motor envelope")), "{warnings:?}");
+    assert!(!warnings.iter().any(|w| w.contains("\"wrist\"'s motor envelope")), "{warnings:?}");
 }
 
 #[test]

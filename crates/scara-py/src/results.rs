@@ -150,18 +150,8 @@ impl PrescribedResult {
 /// The Python objects of a trajectory's samples, for pickling: t, q, qd,
 /// qdd, tau, joint_names, joint_types, robot_name, motion, and each joint's
 /// [`Sizing`].
-type TrajectoryState = (
-    Py<PyAny>,
-    Py<PyAny>,
-    Py<PyAny>,
-    Py<PyAny>,
-    Py<PyAny>,
-    Vec<String>,
-    Vec<String>,
-    String,
-    String,
-    Vec<Sizing>,
-);
+type TrajectoryState =
+    (Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Py<PyAny>, Vec<String>, Vec<String>, String, String, Vec<Sizing>);
 
 /// A joint's pickled sizing: effort and velocity limits, gear ratio, whether
 /// it has a drive, and its motor's rated torque, peak torque and maximum speed.
@@ -179,7 +169,10 @@ impl Trajectory {
             self.joint_types.iter().map(|t| t.to_string()).collect(),
             self.robot_name.clone(),
             self.motion.clone(),
-            self.sized.iter().map(|j| (j.limits.effort, j.limits.velocity, j.gear_ratio, j.drive, j.motor.values())).collect(),
+            self.sized
+                .iter()
+                .map(|j| (j.limits.effort, j.limits.velocity, j.gear_ratio, j.drive, j.motor.values()))
+                .collect(),
         )
     }
 

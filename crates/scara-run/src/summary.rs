@@ -444,7 +444,15 @@ mod tests {
     fn the_robot_total_sums_energies_and_nets_power() {
         // Joint a supplies 2 W while b returns 2 W: the net power is zero.
         let joints = joints(&["a", "b"], &[Limits::default(); 2]);
-        let s = RunSummary::new(&joints, &[0.0, 1.0, 2.0], &[1.0, 1.0, 1.0, 1.0, 1.0, 1.0], &[2.0, -2.0, 2.0, -2.0, 2.0, -2.0]);
-        assert_eq!(s.total, RobotTotal { peak_power: 0.0, mean_power: 0.0, rms_power: 0.0, energy: 4.0, regenerated_energy: 4.0 });
+        let s = RunSummary::new(
+            &joints,
+            &[0.0, 1.0, 2.0],
+            &[1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+            &[2.0, -2.0, 2.0, -2.0, 2.0, -2.0],
+        );
+        assert_eq!(
+            s.total,
+            RobotTotal { peak_power: 0.0, mean_power: 0.0, rms_power: 0.0, energy: 4.0, regenerated_energy: 4.0 }
+        );
     }
 }

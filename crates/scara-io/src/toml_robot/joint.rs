@@ -152,8 +152,12 @@ pub(super) fn read_motor(j: &JointToml, name: &str, joint: &Joint, js: &mut Join
     let whole = js.whole.clone();
     let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
     let help = |key: &str| match key {
-        "motor_max_speed" => format!("{key}: the motor's largest speed, rad/s at the motor shaft, positive; gear_ratio not 0"),
-        _ => format!("{key}: N·m at the motor shaft, positive; motor_peak_torque ≥ motor_rated_torque; gear_ratio not 0"),
+        "motor_max_speed" => {
+            format!("{key}: the motor's largest speed, rad/s at the motor shaft, positive; gear_ratio not 0")
+        }
+        _ => {
+            format!("{key}: N·m at the motor shaft, positive; motor_peak_torque ≥ motor_rated_torque; gear_ratio not 0")
+        }
     };
     let mut values = [None; MOTOR_KEYS.len()];
     for ((key, value), out) in MOTOR_KEYS.iter().zip(&j.motor).zip(&mut values) {
@@ -171,4 +175,3 @@ pub(super) fn read_motor(j: &JointToml, name: &str, joint: &Joint, js: &mut Join
         None => Ok(envelope),
     }
 }
-
