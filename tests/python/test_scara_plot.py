@@ -1,6 +1,7 @@
 """scara.plot: figures of runs on matplotlib, an optional dependency that
 importing scara never pulls in."""
 
+import pathlib
 import subprocess
 import sys
 
@@ -9,6 +10,8 @@ import pytest
 
 import scara
 import scara.plot
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
 
 
 def seed_run():
@@ -112,42 +115,25 @@ def test_one_panel_per_joint(pyplot):
         scara.plot.plot_torques(run, [given[0]], joints=[0, 2], layout="joints")
 
 
-DRIVEN = """
-name = "driven"
-gravity = [0, 0, 0]
-[[joints]]
-name = "hub"
-mass = 2.0
-com = [0.5, 0, 0]
-gear_ratio = 10
-motor_rated_torque = 0.05
-motor_peak_torque = 0.5
-motor_max_speed = 15
-[[joints]]
-name = "free"
-a = 0.3
-mass = 1.0
-"""
-
-
 def test_plot_envelope_draws_each_motor_at_tau_over_g_and_g_qd(pyplot):
-    robot = scara.Robot.from_toml_str(DRIVEN)
-    run = robot.prescribed(scara.ConstantAcceleration([0, 0], [2, 1], [-4, 1]), 0.5, 1e-3)
-    axes = scara.plot.plot_envelope(run)
-    assert len(axes) == 1, "the joint without a drive has no motor side"
-    (ax,) = axes
+    robot = scara.Robot.from_toml(EXAMPLES / "flywheel.toml")
+    run = robot.prescribed(scara.ConstantAcceleration([0], [2], [-4]), 0.5, 1e-3)
+    (ax,) = scara.plot.plot_envelope(run)
     points = ax.collections[0].get_offsets()
     np.testing.assert_allclose(points[:, 0], 10 * run.qd[:, 0], rtol=1e-15)
     np.testing.assert_allclose(points[:, 1], run.tau[:, 0] / 10, rtol=1e-15)
     assert ax.get_title() == "hub (G = 10)" and ax.get_xlabel() == "motor speed G·q̇ (rad/s)"
     labels = {t.get_text() for t in ax.get_legend().get_texts()}
     assert labels == {"the run", "rated torque", "peak torque", "maximum speed"}
-    # A summary given draws its envelope: no maximum speed, rated torque lines across the panel.
-    s = run.summary(motor_max_speed=[np.nan, np.nan])
+    # A summary given draws its envelope: no maximum speed, the torque lines across the panel.
+    s = run.summary(motor_max_speed=[np.nan])
     (ax,) = scara.plot.plot_envelope(run, s, pyplot.subplots()[1])
     assert "maximum speed" not in {t.get_text() for t in ax.get_legend().get_texts()}
+    # Only the joints with a drive or a motor have a panel: here the one given a motor.
+    seed = seed_run()
     with pytest.raises(ValueError, match="no joint has a drive"):
-        scara.plot.plot_envelope(scara.Robot.from_toml_str(DRIVEN.split("gear_ratio")[0]).prescribed(
-            scara.ConstantAcceleration([0], [1], [0]), 0.1, 1e-2))
+        scara.plot.plot_envelope(seed)
+    (ax,) = scara.plot.plot_envelope(seed, seed.summary(motor_peak_torque=[np.nan, 5.0, np.nan]))
+    assert ax.get_title() == "j2 (G = 1)"
     with pytest.raises(ValueError, match="draws 1 motors, but ax holds 2"):
         scara.plot.plot_envelope(run, ax=list(pyplot.subplots(2)[1]))

@@ -546,16 +546,7 @@ def test_the_summary_equals_numpy_on_the_run_arrays(kind):
     text = repr(s)
     assert text.startswith("<scara.Summary") and "shoulder" in text and "slide" in text
     assert ("!" in text) == bool(s.effort_exceeded.any() or s.velocity_exceeded.any())
-
-
-@pytest.mark.parametrize("kind", ["prescribed", "simulate"])
-def test_the_summary_power_and_energy_equal_numpy_on_the_run_arrays(kind):
-    robot = scara.Robot.from_toml_str(LIMITED)
-    if kind == "prescribed":
-        run = robot.prescribed(scara.ConstantAcceleration([0, 0], [1, -2], [3, 1]), 0.5, 1e-3)
-    else:
-        run = robot.simulate([0.3, 0], [1, 0.2], 0.5, 1e-3, torque=[1.0, 20.0])
-    s = run.summary()
+    # Power and energy: the trapezoid rule over the run's times.
     p = run.tau * run.qd
     duration = run.t[-1] - run.t[0]
     trapezoid = getattr(np, "trapezoid", None) or np.trapz
@@ -573,24 +564,11 @@ def test_the_summary_power_and_energy_equal_numpy_on_the_run_arrays(kind):
     assert not s.rated_torque_exceeded.any()
 
 
-FLYWHEEL = """
-name = "flywheel"
-gravity = [0, 0, 0]
-[[joints]]
-name = "hub"
-mass = 2.0
-com = [0.5, 0, 0]
-gear_ratio = -10
-motor_inertia = 1e-3
-motor_rated_torque = 0.05
-motor_peak_torque = 0.5
-motor_max_speed = 15
-"""
-
-
 def test_a_braked_flywheel_returns_its_kinetic_energy_through_its_motor():
-    robot = scara.Robot.from_toml_str(FLYWHEEL)
-    # From 2 rad/s to rest in 0.5 s; I = m r² + G² Jm = 0.5 + 0.1 kg·m².
+    # A point mass of 2 kg at 0.5 m behind a 10:1 gearbox and a rotor of 1e-3 kg·m², no gravity:
+    # from 2 rad/s to rest in 0.5 s, I = m r² + G² Jm = 0.5 + 0.1 kg·m².
+    robot = scara.Robot.from_toml(EXAMPLES / "flywheel.toml")
+    robot = robot.replace_joint("hub", gear_ratio=-10.0)
     run = robot.prescribed(scara.ConstantAcceleration([0], [2], [-4]), 0.5, 1e-3)
     s = run.summary()
     inertia = 2.0 * 0.25 + 100 * 1e-3

@@ -76,31 +76,17 @@ fn the_report_equals_the_figures_of_the_samples() {
     assert!(err.contains("joint \"shoulder\": peak |τ|") && err.contains("of its effort limit 2 N·m"), "{err}");
 }
 
-/// One link turning about z, no gravity and no friction, a point mass of
-/// 2 kg at 0.5 m (I = 0.5 kg·m²), behind a 10:1 gearbox with a rotor of
-/// 1e-3 kg·m² (G²·Jm = 0.1 kg·m² at the joint): braked from 2 rad/s to rest
-/// in 0.5 s.
-const BRAKED: &str = r#"
-name = "flywheel"
-gravity = [0, 0, 0]
-[[joints]]
-name = "hub"
-mass = 2.0
-com = [0.5, 0, 0]
-gear_ratio = 10
-motor_inertia = 1e-3
-motor_rated_torque = 0.05
-motor_peak_torque = 0.5
-motor_max_speed = 15
-[state]
-q = [0]
-qd = [2]
-qdd = [-4]
-"#;
+/// examples/flywheel.toml: one link turning about z, no gravity and no
+/// friction, a point mass of 2 kg at 0.5 m (I = 0.5 kg·m²), behind a 10:1
+/// gearbox with a rotor of 1e-3 kg·m² (G²·Jm = 0.1 kg·m² at the joint):
+/// braked from 2 rad/s to rest in 0.5 s by its `[state]`.
+fn flywheel() -> std::path::PathBuf {
+    common::example("flywheel.toml")
+}
 
 #[test]
 fn a_braked_link_returns_its_kinetic_energy_and_the_motor_side_is_through_the_gear() {
-    let robot = temp_file("braked.toml", BRAKED);
+    let robot = flywheel();
     let args = ["simulate", s(&robot), "--duration", "0.5", "--report"];
     let doc = ok_json(&args);
     let hub = &doc["joints"][0];
@@ -187,7 +173,7 @@ fn polylines(svg: &str, color: &str) -> Vec<Vec<(f64, f64)>> {
 #[test]
 fn the_envelope_plot_draws_the_run_within_the_motor_lines() {
     let dir = common::fresh_dir("envelope-plot");
-    let robot = temp_file("braked-plot.toml", BRAKED);
+    let robot = flywheel();
     let path = dir.join("hub.svg");
     ok(&["simulate", s(&robot), "--duration", "0.5", "--report", "--plot-envelope", s(&path)]);
     let svg = std::fs::read_to_string(&path).expect("an SVG file");
@@ -216,7 +202,7 @@ fn the_envelope_plot_draws_the_run_within_the_motor_lines() {
 #[test]
 fn a_bad_envelope_plot_is_refused_before_the_run_and_leaves_no_file() {
     let dir = common::fresh_dir("envelope-refused");
-    let braked = temp_file("braked-refused.toml", BRAKED);
+    let braked = temp_file("braked-refused.toml", std::fs::read_to_string(flywheel()).expect("the example"));
     let limited = temp_file("limited-refused.toml", LIMITED);
     let svg = dir.join("e.svg");
     let cases: [(Vec<&str>, &str); 6] = [
@@ -246,7 +232,8 @@ fn a_bad_envelope_plot_is_refused_before_the_run_and_leaves_no_file() {
         assert!(err.contains(says), "{args:?}: {err}");
         assert!(!svg.exists() && common::leftovers(&dir).is_empty(), "{args:?}: {:?}", common::leftovers(&dir));
     }
-    assert_eq!(std::fs::read_to_string(&braked).expect("the robot"), BRAKED, "the input is never replaced");
+    let example = std::fs::read_to_string(flywheel()).expect("the example");
+    assert_eq!(std::fs::read_to_string(&braked).expect("the robot"), example, "the input is never replaced");
     // A folder that does not exist: an error naming the flag, nothing written.
     let o = run(&["simulate", s(&braked), "--report", "--plot-envelope", s(&dir.join("none").join("e.png"))]);
     assert_eq!(o.status.code(), Some(2));
