@@ -606,6 +606,21 @@ def test_a_braked_flywheel_returns_its_kinetic_energy_through_its_motor():
     np.testing.assert_array_equal(again.gear_ratio, s.gear_ratio)
 
 
+def test_a_motor_envelope_keeps_a_gear_ratio_that_turns_it():
+    import pickle
+
+    # The flywheel without its rotor: its envelope is all that makes it a motor.
+    text = (EXAMPLES / "flywheel.toml").read_text().replace("motor_inertia = 1e-3\n", "")
+    robot = scara.Robot.from_toml_str(text)
+    with pytest.raises(scara.RobotError, match="never turns") as e:
+        robot.replace_joint("hub", gear_ratio=0.0)
+    assert (e.value.joint, e.value.joint_name, e.value.quantity) == (0, "hub", "motor_rated_torque")
+    # Any other gear ratio keeps the envelope, which pickles with the robot.
+    geared = pickle.loads(pickle.dumps(robot.replace_joint("hub", gear_ratio=5.0)))
+    run = geared.prescribed(scara.ConstantAcceleration([0], [2], [-4]), 0.5, 1e-2)
+    assert run.summary().gear_ratio[0] == 5.0 and run.summary().motor_rated_torque[0] == 0.05
+
+
 def test_a_motor_given_to_a_joint_without_a_drive_is_a_direct_drive():
     run = scara.Robot.from_toml_str(LIMITED).prescribed(scara.ConstantAcceleration([0, 0], [1, -2], [3, 1]), 0.5, 1e-3)
     s = run.summary(motor_peak_torque=[1.0, np.nan])

@@ -85,6 +85,20 @@ pub fn rebuilt(py: Python<'_>, loaded: &LoadedRobot, joints: &[Joint]) -> PyResu
         .and_then(|r| r.with_tool_on(old.tool_parent(), old.tool()))
         .and_then(|r| r.with_payload(old.payload()))
         .map_err(|e| core_error(py, &e, &loaded.joint_names))?;
+    // A motor envelope the file gave must still have a motor that turns.
+    for (i, joint) in joints.iter().enumerate() {
+        if let Some((key, why)) = loaded.motor(i).fault(joint.drive.gear_ratio) {
+            let name = loaded.joint_names.get(i).cloned().unwrap_or_default();
+            let message = format!("joint \"{}\": {why}", scara_io::escape_controls(&name));
+            let attributes = [
+                ("joint", i.into_pyobject(py).map(|o| o.into_any().unbind())),
+                ("joint_name", name.into_pyobject(py).map(|o| o.into_any().unbind())),
+                ("quantity", key.into_pyobject(py).map(|o| o.into_any().unbind())),
+            ];
+            let attributes: Vec<_> = attributes.into_iter().filter_map(|(k, v)| Some((k, v.ok()?))).collect();
+            return Err(crate::errors::error(py, crate::errors::Kind::Robot, message, &attributes));
+        }
+    }
     Ok(LoadedRobot { robot, ..loaded.clone() })
 }
 
