@@ -282,6 +282,12 @@ mod sampled {
             Ok(SampledMotion { dof, times, q, qd, qdd })
         }
 
+        /// The samples' times, then q, q̇ and q̈ (those given, else fitted),
+        /// one row of dof values per time: what a caller keeps or writes.
+        pub fn into_parts(self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+            (self.times, self.q, self.qd, self.qdd)
+        }
+
         fn waypoints(&self) -> Waypoints<'_> {
             Waypoints {
                 interpolation: Interpolation::Quintic,

@@ -35,6 +35,7 @@ pub use load::from_urdf_rs;
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{
     sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
+    PayloadEvent,
 };
 pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAMES, NAME_LENGTH};
 pub use pose::rpy;

@@ -17,9 +17,13 @@ use scara_core::{JointType, Seconds};
 use crate::error::{name_list, quote, ErrorKind, LoadError, Result};
 use crate::file::{confined, read_text, Refused, MAX_CSV_BYTES};
 use crate::joint_csv::{JointCsv, Layout, Need, Quantity};
-use crate::motion_spec::{LoadedMotion, MotionFault, MotionSpec, Overflow};
+use crate::motion_spec::{LoadedMotion, MotionFault, MotionSpec, Overflow, PayloadEvent};
 use crate::robot::{JointState, LoadedRobot};
 use crate::toml_messages::plural;
+
+mod cartesian;
+
+use cartesian::{ProfileToml, WaypointToml};
 
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
@@ -28,6 +32,7 @@ enum KindToml {
     Cubic,
     Quintic,
     Samples,
+    Cartesian,
 }
 
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -41,7 +46,7 @@ enum AnglesToml {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct MotionToml {
-    #[serde(rename = "type")]
+    #[serde(rename = "type", alias = "kind")]
     kind: Option<Spanned<KindToml>>,
     duration: Option<Spanned<f64>>,
     angles: Option<Spanned<AnglesToml>>,
@@ -52,6 +57,29 @@ pub(crate) struct MotionToml {
     q: Option<Spanned<toml::Value>>,
     qd: Option<Spanned<toml::Value>>,
     file: Option<Spanned<String>>,
+    frame: Option<Spanned<String>>,
+    profile: Option<Spanned<ProfileToml>>,
+    speed: Option<Spanned<f64>>,
+    acceleration: Option<Spanned<f64>>,
+    angular_speed: Option<Spanned<f64>>,
+    angular_acceleration: Option<Spanned<f64>>,
+    dt: Option<Spanned<f64>>,
+    position_only: Option<Spanned<bool>>,
+    min_manipulability: Option<Spanned<f64>>,
+    waypoints: Option<Vec<Spanned<WaypointToml>>>,
+    payload: Option<Vec<Spanned<PayloadEventToml>>>,
+}
+
+/// One `[[motion.payload]]` table of a joint motion: a load held from
+/// `from` to `to` (s; to the end where `to` is left out).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct PayloadEventToml {
+    from: Option<Spanned<f64>>,
+    to: Option<Spanned<f64>>,
+    mass: Option<Spanned<f64>>,
+    com: Option<Spanned<Vec<f64>>>,
+    inertia: Option<Spanned<toml::Value>>,
 }
 
 /// What a motion table needs from the robot it drives.
@@ -66,10 +94,18 @@ pub(crate) struct Context<'a> {
     pub state: Option<&'a JointState>,
     /// The directory a `file` is relative to.
     pub dir: Option<PathBuf>,
+    /// The robot, built: a Cartesian motion is carried out on it.
+    pub robot: &'a LoadedRobot,
 }
 
 fn fault(key: &str, span: Range<usize>, message: String, help: impl Into<String>) -> LoadError {
     LoadError::new(ErrorKind::Format, message).with_span(span).with_quantity(key).with_help(help)
+}
+
+/// `e`, its message said of `what` (a waypoint, a payload event of the motion).
+fn prefixed(mut e: LoadError, what: &str) -> LoadError {
+    e.message = format!("{what}: {}", e.message);
+    e
 }
 
 /// A motion the core refused although the reader checked it (it should not happen).
@@ -100,6 +136,11 @@ fn motion_fault(fault: MotionFault, span: Range<usize>, times: &[f64], names: &[
         .with_span(span)
         .with_quantity("t")
         .with_help(format!("{knots} farther apart in time, or smaller numbers"))
+}
+
+/// The span of the first table of a list of tables, if any.
+fn first_span<T>(tables: &Option<Vec<Spanned<T>>>) -> Option<Range<usize>> {
+    tables.as_ref().and_then(|w| w.first()).map(Spanned::span)
 }
 
 fn number(v: &toml::Value) -> Option<f64> {
@@ -210,7 +251,7 @@ fn check_times(key: &str, span: Range<usize>, times: &[f64]) -> Result<()> {
 impl MotionToml {
     /// Reads the table against the robot, `whole` being the table's span (for what is missing).
     pub(crate) fn read(&self, whole: Range<usize>, cx: &Context<'_>) -> Result<LoadedMotion> {
-        let kinds_help = "type = \"constant-acceleration\", \"cubic\", \"quintic\" or \"samples\"";
+        let kinds_help = "type = \"constant-acceleration\", \"cubic\", \"quintic\", \"samples\" or \"cartesian\"";
         let Some(kind) = &self.kind else {
             return Err(fault("type", whole, "the motion has no `type`".into(), kinds_help));
         };
@@ -239,14 +280,28 @@ impl MotionToml {
             KindToml::Cubic => "cubic",
             KindToml::Quintic => "quintic",
             KindToml::Samples => "samples",
+            KindToml::Cartesian => "cartesian",
         };
         let allowed: &[&str] = match kind.get_ref() {
-            KindToml::ConstantAcceleration => &["q0", "qd0", "qdd"],
-            KindToml::Cubic => &["times", "q", "qd"],
-            KindToml::Quintic => &["times", "q", "qd", "qdd"],
-            KindToml::Samples => &["file", "times", "q", "qd", "qdd"],
+            KindToml::ConstantAcceleration => &["q0", "qd0", "qdd", "payload"],
+            KindToml::Cubic => &["times", "q", "qd", "payload"],
+            KindToml::Quintic => &["times", "q", "qd", "qdd", "payload"],
+            KindToml::Samples => &["file", "times", "q", "qd", "qdd", "payload"],
+            KindToml::Cartesian => &[
+                "waypoints",
+                "speed",
+                "acceleration",
+                "angular_speed",
+                "angular_acceleration",
+                "profile",
+                "frame",
+                "dt",
+                "q0",
+                "position_only",
+                "min_manipulability",
+            ],
         };
-        let present: [(&str, Option<Range<usize>>); 7] = [
+        let present: [(&str, Option<Range<usize>>); 18] = [
             ("q0", self.q0.as_ref().map(Spanned::span)),
             ("qd0", self.qd0.as_ref().map(Spanned::span)),
             ("qdd", self.qdd.as_ref().map(Spanned::span)),
@@ -254,6 +309,17 @@ impl MotionToml {
             ("q", self.q.as_ref().map(Spanned::span)),
             ("qd", self.qd.as_ref().map(Spanned::span)),
             ("file", self.file.as_ref().map(Spanned::span)),
+            ("frame", self.frame.as_ref().map(Spanned::span)),
+            ("profile", self.profile.as_ref().map(Spanned::span)),
+            ("speed", self.speed.as_ref().map(Spanned::span)),
+            ("acceleration", self.acceleration.as_ref().map(Spanned::span)),
+            ("angular_speed", self.angular_speed.as_ref().map(Spanned::span)),
+            ("angular_acceleration", self.angular_acceleration.as_ref().map(Spanned::span)),
+            ("dt", self.dt.as_ref().map(Spanned::span)),
+            ("position_only", self.position_only.as_ref().map(Spanned::span)),
+            ("min_manipulability", self.min_manipulability.as_ref().map(Spanned::span)),
+            ("waypoints", first_span(&self.waypoints)),
+            ("payload", first_span(&self.payload)),
         ];
         for (key, span) in present {
             if let Some(span) = span {
@@ -301,6 +367,7 @@ impl MotionToml {
                     motion_fault(e, span, &times, cx.names, "samples")
                 })?
             }
+            KindToml::Cartesian => self.read_cartesian(whole.clone(), cx, angle)?,
             KindToml::Samples => {
                 let Some(file) = &self.file else {
                     return Err(fault(
@@ -359,7 +426,51 @@ impl MotionToml {
                 spec
             }
         };
+        let spec = match &self.payload {
+            Some(events) => self.payload_events(spec, events, cx)?,
+            None => spec,
+        };
         Ok(LoadedMotion { spec, duration, samples_file })
+    }
+
+    /// `spec` carrying the loads of the `[[motion.payload]]` tables, each
+    /// checked on the robot, their times in order.
+    fn payload_events(
+        &self,
+        spec: MotionSpec,
+        tables: &[Spanned<PayloadEventToml>],
+        cx: &Context<'_>,
+    ) -> Result<MotionSpec> {
+        let help = "[[motion.payload]] from = t0, to = t1 (s; to the end if left out), mass = …, com = [x, y, z], \
+                    inertia = […]: one table per load, in time order";
+        let mut events = Vec::with_capacity(tables.len());
+        for (k, table) in tables.iter().enumerate() {
+            let t = table.get_ref();
+            let located = |e| prefixed(e, &format!("motion payload {}", k + 1));
+            let Some(from) = &t.from else {
+                let message = format!("motion payload {} has no `from`: the time it is picked up", k + 1);
+                return Err(fault("from", table.span(), message, help));
+            };
+            let to = t.to.as_ref().map_or(f64::INFINITY, |v| *v.get_ref());
+            let payload = crate::toml_robot::payload_link(&t.mass, &t.com, &t.inertia).map_err(located)?;
+            let event = PayloadEvent { from: *from.get_ref(), to, payload };
+            event.holder(&cx.robot.robot).map_err(|e| {
+                fault("payload", table.span(), format!("motion payload {}: {}", k + 1, cx.robot.describe(&e)), help)
+            })?;
+            events.push(event);
+        }
+        spec.with_payloads(events).map_err(|e| {
+            let (k, message) = match e {
+                scara_core::Error::TimesNotIncreasing { index } => (
+                    index / 2,
+                    "its times are out of order: each load is picked up (from) before it is put down (to), and put \
+                     down no later than the next is picked up"
+                        .to_string(),
+                ),
+                e => (0, cx.robot.describe(&e)),
+            };
+            fault("payload", tables[k].span(), format!("motion payload {}: {message}", k + 1), help)
+        })
     }
 }
 
@@ -481,5 +592,5 @@ fn line_span(text: &str, line: usize) -> Range<usize> {
 }
 
 pub(crate) fn context<'a>(robot: &'a LoadedRobot, kinds: &'a [JointType], dir: Option<PathBuf>) -> Context<'a> {
-    Context { kinds, names: &robot.joint_names, angle: 1.0, state: robot.state.as_ref(), dir }
+    Context { kinds, names: &robot.joint_names, angle: 1.0, state: robot.state.as_ref(), dir, robot }
 }

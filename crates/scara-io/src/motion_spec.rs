@@ -4,9 +4,10 @@
 //!
 //! A [`MotionSpec`] is checked when made, by the core's own rules, so every
 //! one in hand is valid; a sampled motion's spline is fitted then, once.
+//! It may carry payload events: a load picked up and put down at given times.
 
 use scara_core::motion::{ConstantAcceleration, Interpolation, Motion, SampledMotion, Waypoints};
-use scara_core::{check_finite_output, Error, Quantity, Result};
+use scara_core::{check_finite_output, Error, Link, Quantity, Result};
 
 /// A prescribed motion of every joint, in SI units, valid by construction.
 ///
@@ -20,6 +21,24 @@ use scara_core::{check_finite_output, Error, Quantity, Result};
 #[derive(Clone, Debug, PartialEq)]
 pub struct MotionSpec {
     kind: Kind,
+    /// The loads carried, in time order, none overlapping.
+    payloads: Vec<PayloadEvent>,
+}
+
+/// A load the robot carries over part of a motion: picked up at `from` and
+/// put down at `to` (s). It is held from the sample at `from` on, and no
+/// longer at `to`: an event's time belongs to the stretch after it. While
+/// held it is fixed to the tool frame, beside the robot's own payload (a
+/// gripper): the robot runs as [`Robot::with_payload`](scara_core::Robot::with_payload)
+/// of the two [combined](Link::combined).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PayloadEvent {
+    /// When the load is picked up, s.
+    pub from: f64,
+    /// When it is put down, s; `f64::INFINITY` when it is held to the end.
+    pub to: f64,
+    /// The load: mass, centre of mass in the tool frame, inertia about it.
+    pub payload: Link,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -67,6 +86,17 @@ pub struct Overflow {
     pub joint: usize,
     /// What overflows: q, q̇ or q̈.
     pub quantity: Quantity,
+}
+
+impl PayloadEvent {
+    /// `robot` while it holds the load: fixed to the tool frame beside the
+    /// robot's own payload (a gripper), the two combined.
+    ///
+    /// # Errors
+    /// [`Error::InvalidPayload`] for a load no body has.
+    pub fn holder<const N: usize>(&self, robot: &scara_core::Robot<N>) -> Result<scara_core::Robot<N>> {
+        robot.with_payload(robot.payload().combined(&self.payload))
+    }
 }
 
 impl From<Error> for MotionFault {
@@ -172,7 +202,7 @@ impl MotionSpec {
     /// [`Error::NonFinite`] when a number is not finite.
     pub fn constant_acceleration(q0: Vec<f64>, qd0: Vec<f64>, qdd: Vec<f64>) -> Result<Self> {
         ConstantAcceleration::new(&q0, &qd0, &qdd)?;
-        Ok(MotionSpec { kind: Kind::ConstantAcceleration { q0, qd0, qdd } })
+        Ok(MotionSpec { kind: Kind::ConstantAcceleration { q0, qd0, qdd }, payloads: Vec::new() })
     }
 
     /// Polynomials between waypoints: `q`, and `qd` and `qdd` where given,
@@ -196,7 +226,8 @@ impl MotionSpec {
         let qd = qd.unwrap_or_else(|| vec![0.0; rows]);
         let qdd = qdd.unwrap_or_else(|| vec![0.0; rows]);
         Waypoints::new(interpolation, dof, &times, &q, &qd, &qdd)?;
-        MotionSpec { kind: Kind::Waypoints { interpolation, dof, times, q, qd, qdd } }.finite_between_knots()
+        MotionSpec { kind: Kind::Waypoints { interpolation, dof, times, q, qd, qdd }, payloads: Vec::new() }
+            .finite_between_knots()
     }
 
     /// A sampled trajectory of `dof` joints; the derivatives not given come
@@ -213,7 +244,47 @@ impl MotionSpec {
         qdd: Option<Vec<f64>>,
     ) -> Result<Self, MotionFault> {
         let fitted = SampledMotion::new(dof, times.clone(), q.clone(), qd.clone(), qdd.clone())?;
-        MotionSpec { kind: Kind::Samples { times, q, qd, qdd, fitted } }.finite_between_knots()
+        MotionSpec { kind: Kind::Samples { times, q, qd, qdd, fitted }, payloads: Vec::new() }.finite_between_knots()
+    }
+
+    /// A sampled motion of the core's, its samples kept as they are (a
+    /// Cartesian path's joint motion, whose q̇ and q̈ come from the path).
+    ///
+    /// # Errors
+    /// As [`MotionSpec::samples`].
+    pub fn from_sampled(motion: SampledMotion) -> Result<Self, MotionFault> {
+        let dof = motion.dof();
+        let (times, q, qd, qdd) = motion.into_parts();
+        MotionSpec::samples(dof, times, q, Some(qd), Some(qdd))
+    }
+
+    /// The same motion carrying `events`, in time order: each picked up
+    /// before it is put down, and put down no later than the next is picked
+    /// up (the same time swaps one load for the next).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] (of [`Quantity::Time`]) for a time that is NaN or
+    /// a pick-up at infinity; [`Error::TimesNotIncreasing`] with the index,
+    /// in the list of every event's `from` then `to`, of the first time out
+    /// of order. The loads themselves are checked where the robot takes
+    /// them on ([`Robot::with_payload`](scara_core::Robot::with_payload)).
+    pub fn with_payloads(mut self, events: Vec<PayloadEvent>) -> Result<Self> {
+        if events.iter().any(|e| !e.from.is_finite() || e.to.is_nan()) {
+            return Err(Error::NonFinite { joint: None, quantity: Quantity::Time });
+        }
+        let times: Vec<f64> = events.iter().flat_map(|e| [e.from, e.to]).collect();
+        if let Some(k) =
+            times.windows(2).enumerate().position(|(k, w)| if k % 2 == 0 { w[1] <= w[0] } else { w[1] < w[0] })
+        {
+            return Err(Error::TimesNotIncreasing { index: k + 1 });
+        }
+        self.payloads = events;
+        Ok(self)
+    }
+
+    /// The loads the motion carries, in time order.
+    pub fn payloads(&self) -> &[PayloadEvent] {
+        &self.payloads
     }
 
     /// The motion, if its polynomials stay finite: checked at every knot and

@@ -28,10 +28,12 @@ macro_rules! on_fitted {
 pub mod builtin;
 mod capacity;
 mod integrator;
+mod prescribed;
 mod summary;
 mod torque;
 
 pub use capacity::{on_fitting_capacity, small_model, Fitted, OnRobot, SMALL_CAPACITY};
 pub use integrator::{integrator, integrator_name, IntegratorError, INTEGRATOR_NAMES};
+pub use prescribed::prescribed_carrying;
 pub use summary::{JointSummary, RunSummary};
 pub use torque::{TorqueRun, TorqueSpec};

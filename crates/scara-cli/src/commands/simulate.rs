@@ -9,13 +9,11 @@ use serde::ser::{SerializeMap, SerializeSeq};
 use serde::{Serialize, Serializer};
 
 use scara_core::motion::Motion;
-use scara_core::simulate::{
-    forward_by, prescribed_with, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput,
-};
+use scara_core::simulate::{forward_by, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput};
 use scara_core::{Friction, JointType, Limits, Quantity, Robot, State, Workspace};
 use scara_io::{JointState, LoadedMotion, LoadedRobot, MotionSpec};
 use scara_run::builtin::SEED_DURATION;
-use scara_run::{on_fitting_capacity, OnRobot, RunSummary, TorqueSpec};
+use scara_run::{on_fitting_capacity, prescribed_carrying, OnRobot, RunSummary, TorqueSpec};
 
 use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;
@@ -353,6 +351,12 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
     let bar = progress(grid.samples());
     let mut setup = None;
     if args.forward {
+        if !motion.spec.payloads().is_empty() {
+            return Err(Failure::Usage(format!(
+                "the motion of {source} picks up and puts down loads, which a forward run does not model (its robot \
+                 is one body throughout): run it prescribed, without --forward"
+            )));
+        }
         if args.state.qdd.is_some() {
             return Err(Failure::Usage(
                 "--qdd does not apply with --forward: the initial state is --q and --qd, and forward dynamics gives q̈"
@@ -399,7 +403,8 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
         ForwardDynamicsName::Crba => ForwardDynamics::Crba,
         ForwardDynamicsName::Aba => ForwardDynamics::Aba,
     };
-    let plan = Plan { grid, friction, dynamics, motion: &view, torque: setup.as_ref() };
+    let payloads = motion.spec.payloads();
+    let plan = Plan { grid, friction, dynamics, motion: &view, payloads, torque: setup.as_ref() };
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
     let stats = on_fitting_capacity(&loaded.robot, Planned { plan: &plan, record: &mut record, bar: &bar })
         .and_then(|stats| stats)
@@ -504,6 +509,8 @@ struct Plan<'m> {
     /// How a forward run computes q̈.
     dynamics: ForwardDynamics,
     motion: &'m dyn Motion,
+    /// The loads the motion carries, each on its span of time.
+    payloads: &'m [scara_io::PayloadEvent],
     torque: Option<&'m (TorqueSpec, Integrator, JointState)>,
 }
 
@@ -518,7 +525,8 @@ impl Plan<'_> {
         let mut ws: Workspace<N> = Workspace::new();
         let Some((input, integrator, initial)) = self.torque else {
             let lagrange = record.blocks.iter().any(|(n, _)| *n == "lagrange");
-            prescribed_with(robot, &mut ws, &self.motion, self.grid, self.friction, lagrange, |s| {
+            let events = self.payloads;
+            prescribed_carrying(robot, &mut ws, &self.motion, events, self.grid, self.friction, lagrange, |s| {
                 record.t.push(s.t);
                 for (name, block) in &mut record.blocks {
                     let values = match *name {

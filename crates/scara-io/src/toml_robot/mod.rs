@@ -24,8 +24,9 @@ mod shapes;
 mod spans;
 
 use joint::read_joint;
-use reader::Reader;
-use schema::{AngleUnit, Convention, FileToml, FrameToml, Joints, PayloadToml, StateToml};
+pub(crate) use reader::Reader;
+pub(crate) use schema::PayloadToml;
+use schema::{AngleUnit, Convention, FileToml, FrameToml, Joints, StateToml};
 use shapes::inertia;
 use spans::{FileSpans, JointSpans};
 
@@ -100,14 +101,6 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     spans.top = top;
     let kinds: Vec<JointType> = joints.iter().map(|j| j.kind).collect();
     let state = file.state.as_ref().map(|s| read_state(s, &kinds, &names, angle)).transpose()?;
-    let motion = match &file.motion {
-        None => None,
-        Some(m) => {
-            let cx =
-                Context { kinds: &kinds, names: &names, angle, state: state.as_ref(), dir: dir.map(Path::to_path_buf) };
-            Some(m.get_ref().read(m.span(), &cx)?)
-        }
-    };
     let name = file.name.as_ref().map_or_else(|| "robot".to_string(), |n| n.get_ref().clone());
     let tool_parent = tool_link(&file, &names)?;
     let frames = file.frames.as_deref().unwrap_or_default();
@@ -123,7 +116,14 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     };
     let mut built = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
     built.loaded.state = state;
-    built.loaded.motion = motion;
+    // A Cartesian motion becomes joint motion on the robot built: the motion is read last.
+    if let Some(m) = &file.motion {
+        let loaded = &built.loaded;
+        let (names, state) = (&loaded.joint_names, loaded.state.as_ref());
+        let cx = Context { kinds: &kinds, names, angle, state, dir: dir.map(Path::to_path_buf), robot: loaded };
+        let motion = m.get_ref().read(m.span(), &cx)?;
+        built.loaded.motion = Some(motion);
+    }
     built.loaded.warnings = warnings;
     built.strict = strict;
     Ok(built)
@@ -211,11 +211,22 @@ pub(super) fn joint_named(wanted: &str, names: &[String], what: &str) -> std::re
 fn read_payload(p: &Spanned<PayloadToml>, reader: &mut Reader<'_>) -> Result<Link> {
     reader.spans.push(("payload", p.span()));
     let t = p.get_ref();
+    payload_link(&t.mass, &t.com, &t.inertia)
+}
+
+/// A payload's body from its `mass`, `com` and `inertia` keys (as the
+/// `[payload]` table and a motion's payload events write them); whether it
+/// is a body the core accepts is the core's to say.
+pub(crate) fn payload_link(
+    mass: &Option<Spanned<f64>>,
+    com: &Option<Spanned<Vec<f64>>>,
+    inertia_value: &Option<Spanned<toml::Value>>,
+) -> Result<Link> {
     let mut inner = Vec::new();
     let mut r = Reader { joint: None, spans: &mut inner };
-    let mass = r.number("mass", &t.mass, 0.0, "payload mass: kg, zero or positive")?;
-    let com = Vector3::from(r.vector("com", &t.com, [0.0; 3], "payload com = [x, y, z] in m, in the tool frame")?);
-    match &t.inertia {
+    let mass = r.number("mass", mass, 0.0, "payload mass: kg, zero or positive")?;
+    let com = Vector3::from(r.vector("com", com, [0.0; 3], "payload com = [x, y, z] in m, in the tool frame")?);
+    match inertia_value {
         None => Ok(Link::point_mass(mass, com)),
         Some(v) => inertia(v, mass, com, None),
     }

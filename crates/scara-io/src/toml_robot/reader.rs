@@ -15,9 +15,9 @@ use super::schema::PoseToml;
 
 /// Reads numbers out of the file's structure, checking lengths and finiteness,
 /// recording where each quantity was written.
-pub(super) struct Reader<'a> {
-    pub(super) joint: Option<String>,
-    pub(super) spans: &'a mut Vec<(&'static str, Range<usize>)>,
+pub(crate) struct Reader<'a> {
+    pub(crate) joint: Option<String>,
+    pub(crate) spans: &'a mut Vec<(&'static str, Range<usize>)>,
 }
 
 impl Reader<'_> {
@@ -27,7 +27,7 @@ impl Reader<'_> {
         e
     }
 
-    pub(super) fn number(
+    pub(crate) fn number(
         &mut self,
         key: &'static str,
         value: &Option<Spanned<f64>>,
@@ -43,7 +43,7 @@ impl Reader<'_> {
         Ok(x)
     }
 
-    pub(super) fn vector<const L: usize>(
+    pub(crate) fn vector<const L: usize>(
         &mut self,
         key: &'static str,
         value: &Option<Spanned<Vec<f64>>>,
@@ -156,7 +156,7 @@ impl Reader<'_> {
     }
 
     /// The pose of `xyz` and a rotation given by `rpy` or `quat` (at most one).
-    pub(super) fn placed(
+    pub(crate) fn placed(
         &mut self,
         xyz: &Option<Spanned<Vec<f64>>>,
         rpy: &Option<Spanned<Vec<f64>>>,

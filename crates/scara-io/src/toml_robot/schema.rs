@@ -132,10 +132,10 @@ pub(super) struct FrameToml {
 /// The `[payload]` table: a body fixed to the tool frame.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(super) struct PayloadToml {
-    pub(super) mass: Option<Spanned<f64>>,
-    pub(super) com: Option<Spanned<Vec<f64>>>,
-    pub(super) inertia: Option<Spanned<toml::Value>>,
+pub(crate) struct PayloadToml {
+    pub(crate) mass: Option<Spanned<f64>>,
+    pub(crate) com: Option<Spanned<Vec<f64>>>,
+    pub(crate) inertia: Option<Spanned<toml::Value>>,
 }
 
 /// One `[[joints]]` table: its name, type, parent, placement and link by
