@@ -49,6 +49,9 @@ pub(crate) struct WaypointToml {
 /// model of this capacity, whose scratch is a sixteenth of the loader's.
 const SMALL: usize = 8;
 
+/// How near each sample's pose the joint motion puts the frame, m and rad.
+const PATH_TOLERANCE: f64 = 1e-10;
+
 /// The help of a waypoint table.
 const WAYPOINT_HELP: &str = "[[motion.waypoints]] xyz = [x, y, z] in m, rpy = [roll, pitch, yaw] (or quat = [w, x, \
                              y, z]), optionally via = [x, y, z] (an arc from the waypoint before), pick = { mass = …, \
@@ -162,7 +165,13 @@ impl MotionToml {
             }
             e => fault("waypoints", whole.clone(), format!("motion: {}", cx.robot.describe(&e)), WAYPOINT_HELP),
         })?;
-        let options = if position_only { IkOptions::position_only() } else { IkOptions::default() };
+        // A path is followed far closer than a lone pose is solved by default:
+        // Newton's steps from the sample before converge in a few iterations.
+        let options = IkOptions {
+            position_tolerance: PATH_TOLERANCE,
+            rotation_tolerance: PATH_TOLERANCE,
+            ..if position_only { IkOptions::position_only() } else { IkOptions::default() }
+        };
         let carried = carry(&cx.robot.robot, frame, &path, dt, &seed, &options, min_manipulability);
         let joint_motion =
             carried.map_err(|e| self.path_fault(&e, waypoints, &path, &segments, limits, profile, cx))?;
