@@ -6,6 +6,8 @@ mod common;
 
 #[path = "boundary.rs"]
 mod boundary;
+#[path = "cartesian.rs"]
+mod cartesian;
 #[path = "cli.rs"]
 mod cli;
 #[path = "convert.rs"]

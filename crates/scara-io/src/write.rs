@@ -676,6 +676,16 @@ fn toml_motion(out: &mut String, motion: &LoadedMotion) {
             }
         }
     }
+    // The loads it carries, each on its span of time (a Cartesian motion's pick and place as times).
+    for event in spec.payloads() {
+        let _ = writeln!(out, "\n[[motion.payload]]\nfrom = {:?}", event.from);
+        if event.to.is_finite() {
+            let _ = writeln!(out, "to = {:?}", event.to);
+        }
+        let _ = writeln!(out, "mass = {:?}", event.payload.mass);
+        let _ = writeln!(out, "com = {}", toml_list(event.payload.com.as_slice()));
+        let _ = writeln!(out, "inertia = {}", toml_inertia(&event.payload));
+    }
 }
 
 #[cfg(test)]

@@ -188,6 +188,9 @@ fn a_pick_and_place_carries_its_load_from_the_pick_to_the_place() {
     // Between two samples 1 ms apart, where the acceleration of the path changes sign.
     assert!(picked.norm() < 1e-7 && placed.norm() < 1e-9, "{picked}, {placed}");
     assert!((event.to - spec.end_time().unwrap()).abs() < 1e-9 && event.from > 0.5 && event.from < event.to);
+    // A robot file written from it keeps the joint motion and the load's times.
+    let written = toml(&scara_io::to_toml(&robot, "a test")).unwrap();
+    assert_eq!(written.motion.as_ref().map(|m| &m.spec), Some(spec));
     // The robot with it: the load on the tool.
     let holder = event.holder(&robot.robot).unwrap();
     assert_eq!(holder.payload().mass, robot.robot.payload().mass + 2.0);
