@@ -6,6 +6,7 @@
 #![allow(clippy::result_large_err)]
 
 mod build;
+mod cartesian_spec;
 mod dh;
 mod error;
 mod file;
@@ -24,6 +25,7 @@ mod toml_robot;
 mod urdf;
 mod write;
 
+pub use cartesian_spec::{CartesianFault, CartesianSpec, WaypointLoad, PATH_TOLERANCE};
 pub use dh::{dh_row, dh_table, DhConvention, DhRow};
 pub use error::{
     core_error_message, escape_controls, quote, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,

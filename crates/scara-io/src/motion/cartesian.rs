@@ -1,27 +1,24 @@
 //! A Cartesian motion in a file: waypoints as poses of a frame, joined by
 //! straight lines (or an arc through a `via` point), timed within speed and
-//! acceleration limits, and carried out on the robot the file builds by
-//! inverse kinematics along the path (scara-core's `cartesian_motion`). The
-//! result is a sampled joint motion like any other, with the payload events
-//! its waypoints' `pick` and `place` give; what cannot be carried out is
-//! refused at the waypoint's line, naming the waypoint and the time.
+//! acceleration limits, with the loads its waypoints `pick` and `place`: read
+//! into a [`CartesianSpec`], carried out on the robot the file builds, and
+//! refused at the waypoint's line, naming the waypoint and the time, where
+//! it cannot be.
 
 use std::ops::Range;
 
 use serde::Deserialize;
 use toml::Spanned;
 
-use scara_core::cartesian::{
-    cartesian_motion, CartesianLimits, CartesianPath, Profile, Segment, DEFAULT_MIN_MANIPULABILITY,
-};
+use scara_core::cartesian::{CartesianLimits, Profile, DEFAULT_MIN_MANIPULABILITY};
 use scara_core::nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use scara_core::simulate::TimeGrid;
-use scara_core::{Error, Frame, IkOptions, Robot, Seconds, Workspace};
+use scara_core::{Error, Frame};
 
 use super::{fault, prefixed, Context, MotionToml};
-use crate::error::{quote, ErrorKind, LoadError, Result};
-use crate::motion_spec::{MotionSpec, PayloadEvent};
-use crate::robot::{to_capacity, CAPACITY};
+use crate::cartesian_spec::{CartesianFault, CartesianSpec, WaypointLoad};
+use crate::error::{ErrorKind, LoadError, Result};
+use crate::motion_spec::MotionSpec;
 use crate::toml_robot::{payload_link, PayloadToml, Reader};
 
 /// How the path parameter runs over each segment: `profile = "trapezoidal"` or `"quintic"`.
@@ -45,17 +42,14 @@ pub(crate) struct WaypointToml {
     place: Option<Spanned<bool>>,
 }
 
-/// The robots of up to this many joints are carried along the path in a
-/// model of this capacity, whose scratch is a sixteenth of the loader's.
-const SMALL: usize = 8;
-
-/// How near each sample's pose the joint motion puts the frame, m and rad.
-const PATH_TOLERANCE: f64 = 1e-10;
-
 /// The help of a waypoint table.
 const WAYPOINT_HELP: &str = "[[motion.waypoints]] xyz = [x, y, z] in m, rpy = [roll, pitch, yaw] (or quat = [w, x, \
                              y, z]), optionally via = [x, y, z] (an arc from the waypoint before), pick = { mass = …, \
                              com = […], inertia = […] } or place = true";
+
+/// The help of a pick or place.
+const LOAD_HELP: &str =
+    "pick = { mass = …, com = [x, y, z], inertia = […] } at one waypoint, place = true at a later one";
 
 /// A positive, finite number of the motion table, scaled by `per`; `default` where left out.
 fn positive(key: &str, value: &Option<Spanned<f64>>, per: f64, default: Option<f64>, help: &str) -> Result<f64> {
@@ -73,24 +67,6 @@ fn positive(key: &str, value: &Option<Spanned<f64>>, per: f64, default: Option<f
             .with_quantity(key)
             .with_help(help)),
     }
-}
-
-/// The seed of the path's inverse kinematics where the file gives no `q0`:
-/// the robot file's `[state]` q, else the middle of each joint's limits (0
-/// where a side is unlimited).
-fn default_seed(cx: &Context<'_>) -> Vec<f64> {
-    if let Some(state) = cx.state {
-        return state.q.clone();
-    }
-    cx.robot
-        .robot
-        .joints()
-        .iter()
-        .map(|j| match j.limits.position {
-            Some([lo, hi]) if lo.is_finite() && hi.is_finite() => 0.5 * (lo + hi),
-            _ => 0.0,
-        })
-        .collect()
 }
 
 /// A waypoint's fault, naming it (1-based) and pointing at `span`.
@@ -142,72 +118,42 @@ impl MotionToml {
         };
         let seed = match &self.q0 {
             Some(v) => cx.vector("q0", v, angle, None)?,
-            None => default_seed(cx),
+            None => CartesianSpec::default_seed(&cx.robot.robot, cx.state),
         };
-        let waypoints = self.waypoints.as_deref().unwrap_or_default();
-        if waypoints.len() < 2 {
+        let tables = self.waypoints.as_deref().unwrap_or_default();
+        if tables.len() < 2 {
             let span = self.waypoints.as_ref().and_then(|w| w.first()).map_or(whole.clone(), Spanned::span);
-            let message = format!("a cartesian motion has {} waypoint(s), expected at least 2", waypoints.len());
+            let message = format!("a cartesian motion has {} waypoint(s), expected at least 2", tables.len());
             return Err(fault("waypoints", span, message, WAYPOINT_HELP));
         }
-        let (poses, segments) = self.poses(waypoints, cx, &seed, frame, angle, position_only)?;
-        let path = CartesianPath::new(poses[0], &segments, limits, profile).map_err(|e| match e {
-            Error::DegenerateArc { segment } => {
-                let via =
-                    waypoints[segment + 1].get_ref().via.as_ref().map_or(waypoints[segment + 1].span(), Spanned::span);
-                at_waypoint(
-                    segment + 1,
-                    "via",
-                    via,
-                    "its via point lies on the line from the waypoint before: no arc passes through the three".into(),
-                    "a via point off that line, or no via (a straight line)",
-                )
-            }
-            e => fault("waypoints", whole.clone(), format!("motion: {}", cx.robot.describe(&e)), WAYPOINT_HELP),
-        })?;
-        // A path is followed far closer than a lone pose is solved by default:
-        // Newton's steps from the sample before converge in a few iterations.
-        let options = IkOptions {
-            position_tolerance: PATH_TOLERANCE,
-            rotation_tolerance: PATH_TOLERANCE,
-            ..if position_only { IkOptions::position_only() } else { IkOptions::default() }
-        };
-        let carried = carry(&cx.robot.robot, frame, &path, dt, &seed, &options, min_manipulability);
-        let joint_motion =
-            carried.map_err(|e| self.path_fault(&e, waypoints, &path, &segments, limits, profile, cx))?;
-        let spec = MotionSpec::from_sampled(joint_motion).map_err(|e| {
-            fault("waypoints", whole.clone(), format!("motion: {}", cx.robot.describe(&e.into())), WAYPOINT_HELP)
-        })?;
-        let events = self.waypoint_payloads(waypoints, &path, &segments, limits, profile, cx)?;
-        spec.with_payloads(events)
-            .map_err(|e| fault("waypoints", whole, format!("motion: {}", cx.robot.describe(&e)), WAYPOINT_HELP))
+        let spec = CartesianSpec::new(Vec::new(), limits, seed);
+        let mut spec = CartesianSpec { profile, frame, dt, position_only, min_manipulability, ..spec };
+        self.waypoint_tables(tables, cx, angle, &mut spec)?;
+        spec.joint_motion(&cx.robot.robot).map_err(|e| self.cartesian_fault(e, tables, &whole, cx))
     }
 
-    /// Each waypoint's pose and the segments between them. A waypoint that
-    /// gives no rotation keeps the one before it (the first, the frame's at
-    /// the seed); with `position_only` none may give one.
-    fn poses(
+    /// The waypoints' poses, via points and loads into `spec`. A waypoint
+    /// that gives no rotation keeps the one before it (the first, the
+    /// frame's at the seed); with `position_only` none may give one.
+    fn waypoint_tables(
         &self,
-        waypoints: &[Spanned<WaypointToml>],
+        tables: &[Spanned<WaypointToml>],
         cx: &Context<'_>,
-        seed: &[f64],
-        frame: Frame,
         angle: f64,
-        position_only: bool,
-    ) -> Result<(Vec<Isometry3<f64>>, Vec<Segment>)> {
-        let start = scara_core::frame_pose(&cx.robot.robot, seed, frame)
+        spec: &mut CartesianSpec,
+    ) -> Result<()> {
+        let seeded = scara_core::frame_pose(&cx.robot.robot, &spec.seed, spec.frame)
             .ok()
-            .and_then(|m| scara_core::nalgebra::try_convert::<_, Isometry3<f64>>(m))
-            .map_or_else(UnitQuaternion::identity, |p| p.rotation);
-        let mut rotation = start;
-        let (mut poses, mut segments) = (Vec::new(), Vec::new());
-        for (k, table) in waypoints.iter().enumerate() {
+            .and_then(scara_core::nalgebra::try_convert::<_, Isometry3<f64>>);
+        let mut rotation = seeded.map_or_else(UnitQuaternion::identity, |p| p.rotation);
+        let mut held: Option<usize> = None;
+        for (k, table) in tables.iter().enumerate() {
             let w = table.get_ref();
             let located = |e| prefixed(e, &format!("motion waypoint {}", k + 1));
             let Some(xyz) = &w.xyz else {
                 return Err(at_waypoint(k, "xyz", table.span(), "it has no `xyz`".into(), WAYPOINT_HELP));
             };
-            if let Some(r) = w.rpy.as_ref().or(w.quat.as_ref()).filter(|_| position_only) {
+            if let Some(r) = w.rpy.as_ref().or(w.quat.as_ref()).filter(|_| spec.position_only) {
                 let message =
                     "a rotation is given, but the motion is position_only: the frame's rotation is free".into();
                 return Err(at_waypoint(k, "rpy", r.span(), message, "leave out rpy and quat, or position_only"));
@@ -219,150 +165,86 @@ impl MotionToml {
                 pose.rotation = rotation;
             }
             rotation = pose.rotation;
-            match &w.via {
+            let via = match &w.via {
                 Some(v) if k == 0 => {
                     let message = "the first waypoint is where the path starts: a via point belongs to the arc that \
                                    arrives at a later waypoint"
                         .into();
                     return Err(at_waypoint(k, "via", v.span(), message, "via on a later waypoint"));
                 }
-                Some(v) => {
-                    let via =
-                        reader.vector("via", &Some(v.clone()), [0.0; 3], "via = [x, y, z] in m").map_err(located)?;
-                    segments.push(Segment::Arc { via: Vector3::from(via), to: pose });
-                }
-                None if k > 0 => segments.push(Segment::Line(pose)),
-                None => {}
-            }
-            poses.push(pose);
-        }
-        Ok((poses, segments))
-    }
-
-    /// The loads of the waypoints' `pick` and `place`: each held from the
-    /// time the frame reaches the waypoint that picks it to the time it
-    /// reaches the one that places it (or to the end), each checked on the robot.
-    fn waypoint_payloads(
-        &self,
-        waypoints: &[Spanned<WaypointToml>],
-        path: &CartesianPath<'_>,
-        segments: &[Segment],
-        limits: CartesianLimits,
-        profile: Profile,
-        cx: &Context<'_>,
-    ) -> Result<Vec<PayloadEvent>> {
-        let mut events: Vec<PayloadEvent> = Vec::new();
-        let mut held: Option<usize> = None;
-        let help = "pick = { mass = …, com = [x, y, z], inertia = […] } at one waypoint, place = true at a later one";
-        for (k, table) in waypoints.iter().enumerate() {
-            let w = table.get_ref();
-            let time = arrival(path.waypoint(0), segments, k, limits, profile);
+                Some(v) => Some(Vector3::from(
+                    reader.vector("via", &Some(v.clone()), [0.0; 3], "via = [x, y, z] in m").map_err(located)?,
+                )),
+                None => None,
+            };
+            spec.waypoints.push(pose);
+            spec.via.push(via);
             if let Some(place) = w.place.as_ref().filter(|p| *p.get_ref()) {
-                match (held.take(), events.last_mut()) {
-                    (Some(_), Some(last)) => last.to = time,
+                match (held.take(), spec.loads.last_mut()) {
+                    (Some(_), Some(last)) => last.place = Some(k),
                     _ => {
                         let message = "place = true, but no load is held".into();
-                        return Err(at_waypoint(k, "place", place.span(), message, help));
+                        return Err(at_waypoint(k, "place", place.span(), message, LOAD_HELP));
                     }
                 }
             }
             if let Some(pick) = &w.pick {
                 if let Some(from) = held {
                     let message = format!("it picks a load while the one of waypoint {} is still held", from + 1);
-                    return Err(at_waypoint(k, "pick", pick.span(), message, help));
+                    return Err(at_waypoint(k, "pick", pick.span(), message, LOAD_HELP));
                 }
                 let p = pick.get_ref();
-                let link = payload_link(&p.mass, &p.com, &p.inertia)
+                let payload = payload_link(&p.mass, &p.com, &p.inertia)
                     .map_err(|e| prefixed(e, &format!("motion waypoint {} pick", k + 1)))?;
-                let event = PayloadEvent { from: time, to: f64::INFINITY, payload: link };
-                event.holder(&cx.robot.robot).map_err(|e| {
-                    at_waypoint(k, "pick", pick.span(), format!("pick: {}", cx.robot.describe(&e)), help)
-                })?;
                 held = Some(k);
-                events.push(event);
+                spec.loads.push(WaypointLoad { pick: k, place: None, payload });
             }
         }
-        Ok(events)
+        Ok(())
     }
 
-    /// The path's fault in the file's terms: at the waypoint where it
-    /// happens (the segment's start, if at it; else the waypoint it heads for).
-    #[allow(clippy::too_many_arguments)]
-    fn path_fault(
+    /// The fault of the motion in the file's terms, at the waypoint's line.
+    fn cartesian_fault(
         &self,
-        e: &Error,
-        waypoints: &[Spanned<WaypointToml>],
-        path: &CartesianPath<'_>,
-        segments: &[Segment],
-        limits: CartesianLimits,
-        profile: Profile,
+        e: CartesianFault,
+        tables: &[Spanned<WaypointToml>],
+        whole: &Range<usize>,
         cx: &Context<'_>,
     ) -> LoadError {
-        let (segment, time) = match *e {
-            Error::PathUnreachable { segment, time, .. }
-            | Error::PathJointLimit { segment, time, .. }
-            | Error::PathSingular { segment, time, .. } => (segment, time),
-            _ => {
-                let whole = waypoints[0].span().start..waypoints[waypoints.len() - 1].span().end;
-                return fault("waypoints", whole, format!("motion: {}", cx.robot.describe(e)), WAYPOINT_HELP);
-            }
-        };
-        let begins = arrival(path.waypoint(0), segments, segment, limits, profile);
-        let at_start = time <= begins + 1e-12 * (1.0 + begins);
-        let k = if at_start { segment } else { segment + 1 };
-        let (key, span) = match &waypoints[k].get_ref().xyz {
+        let line_of = |k: usize| match &tables[k].get_ref().xyz {
             Some(xyz) => ("xyz", xyz.span()),
-            None => ("waypoints", waypoints[k].span()),
+            None => ("waypoints", tables[k].span()),
         };
-        let place = if at_start {
-            format!("at t = {} s", Seconds(time))
-        } else {
-            format!("at t = {} s, on the way from waypoint {} to {}", Seconds(time), segment + 1, segment + 2)
-        };
-        let (what, help) = match *e {
-            Error::PathUnreachable { distance, angle, .. } => (
-                format!("{place}, the pose is out of reach: the nearest the frame gets is {distance:.3e} m and {angle:.3e} rad from it"),
-                "a waypoint within reach (or q0, the seed of the first pose, nearer the path)".to_string(),
-            ),
-            Error::PathJointLimit { joint, .. } => (
-                format!(
-                    "{place}, the path needs joint {} past its limit, or a jump of it",
-                    cx.names.get(joint).map_or_else(|| (joint + 1).to_string(), |n| quote(n))
-                ),
-                "a path within the joint's limits, or q0 on another branch (elbow, wrist) that can follow it".to_string(),
-            ),
-            Error::PathSingular { manipulability, threshold, .. } => (
-                format!("{place}, the pose is too near a singularity: manipulability {manipulability:.3e}, below {threshold:.3e}"),
-                "a path that stays away from the singularity, or a lower min_manipulability (1e-4 by default)".to_string(),
-            ),
-            _ => unreachable!("matched above"),
-        };
-        at_waypoint(k, key, span, what, help)
-    }
-}
-
-/// The time the frame reaches waypoint `k` (0-based): the duration of the
-/// path up to it, timed as the whole path is.
-fn arrival(start: &Isometry3<f64>, segments: &[Segment], k: usize, limits: CartesianLimits, profile: Profile) -> f64 {
-    CartesianPath::new(*start, &segments[..k.min(segments.len())], limits, profile).map_or(0.0, |p| p.duration())
-}
-
-/// The joint motion that carries `frame` along `path`, in the smallest model that holds the robot.
-fn carry(
-    robot: &Robot<CAPACITY>,
-    frame: Frame,
-    path: &CartesianPath<'_>,
-    dt: f64,
-    seed: &[f64],
-    options: &IkOptions,
-    min_manipulability: f64,
-) -> scara_core::Result<scara_core::motion::SampledMotion> {
-    if robot.dof() <= SMALL {
-        let small: Box<Robot<SMALL>> = Box::new(to_capacity(robot)?);
-        let mut ws: Box<Workspace<SMALL>> = Box::new(Workspace::new());
-        cartesian_motion(&small, &mut ws, frame, path, dt, seed, options, min_manipulability)
-    } else {
-        let mut ws: Box<Workspace<CAPACITY>> = Box::new(Workspace::new());
-        cartesian_motion(robot, &mut ws, frame, path, dt, seed, options, min_manipulability)
+        match e {
+            CartesianFault::Path(Error::DegenerateArc { segment }) => {
+                let table = &tables[segment + 1];
+                let via = table.get_ref().via.as_ref().map_or(table.span(), Spanned::span);
+                at_waypoint(
+                    segment + 1,
+                    "via",
+                    via,
+                    "its via point lies on the line from the waypoint before: no arc passes through the three".into(),
+                    "a via point off that line, or no via (a straight line)",
+                )
+            }
+            CartesianFault::Path(e) => {
+                fault("waypoints", whole.clone(), format!("motion: {}", cx.robot.describe(&e)), WAYPOINT_HELP)
+            }
+            CartesianFault::Load { load, error } => {
+                let k = tables
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, t)| t.get_ref().pick.is_some())
+                    .nth(load)
+                    .map_or(0, |(k, _)| k);
+                let span = tables[k].get_ref().pick.as_ref().map_or(tables[k].span(), Spanned::span);
+                at_waypoint(k, "pick", span, format!("pick: {}", cx.robot.describe(&error)), LOAD_HELP)
+            }
+            CartesianFault::Carried { waypoint, at_waypoint: at_it, error } => {
+                let (key, span) = line_of(waypoint);
+                let (message, help) = CartesianFault::carried(&error, at_it, cx.names);
+                at_waypoint(waypoint, key, span, message, help)
+            }
+        }
     }
 }
