@@ -41,6 +41,7 @@ use pyo3::types::PyTuple;
 
 mod batch;
 mod builder;
+mod cartesian;
 mod compute;
 mod derivatives;
 mod display;
@@ -95,6 +96,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<motion::ConstantAcceleration>()?;
     m.add_class::<motion::Waypoints>()?;
     m.add_class::<motion::Samples>()?;
+    m.add_class::<cartesian::CartesianPath>()?;
     m.add_class::<torque::RecordedTorque>()?;
     m.add_class::<torque::ComputedTorque>()?;
     m.add_class::<ik::IkResult>()?;

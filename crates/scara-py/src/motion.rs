@@ -23,7 +23,7 @@ pub fn motion_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Arc<MotionSpec>
         return Ok(m.get().spec.clone());
     }
     Err(pyo3::exceptions::PyTypeError::new_err(format!(
-        "{name} must be a scara.ConstantAcceleration, scara.Waypoints or scara.Samples, not {}",
+        "{name} must be a scara.ConstantAcceleration, scara.Waypoints, scara.Samples or scara.CartesianPath, not {}",
         a_type(ob)
     )))
 }
@@ -120,8 +120,13 @@ impl Motion {
         })
     }
 
+    /// The motion it holds.
+    pub(crate) fn spec(&self) -> &MotionSpec {
+        &self.spec
+    }
+
     /// The initializer of subclass `T`'s object that holds `spec`.
-    fn init<T: pyo3::PyClass<BaseType = Motion>>(spec: MotionSpec, motion: T) -> PyClassInitializer<T> {
+    pub(crate) fn init<T: pyo3::PyClass<BaseType = Motion>>(spec: MotionSpec, motion: T) -> PyClassInitializer<T> {
         PyClassInitializer::from(Motion { spec: Arc::new(spec) }).add_subclass(motion)
     }
 }

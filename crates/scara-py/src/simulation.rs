@@ -6,10 +6,10 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use pyo3::prelude::*;
-use scara_core::simulate::{forward_by, prescribed_with, Integrator, TimeGrid, TorqueInput};
+use scara_core::simulate::{forward_by, Integrator, TimeGrid, TorqueInput};
 use scara_core::{Error as CoreError, Quantity, Result as CoreResult, State, Workspace};
 use scara_io::{quote, short_number, LoadedRobot, MotionSpec};
-use scara_run::{on_fitted, TorqueSpec};
+use scara_run::{on_fitted, prescribed_carrying, TorqueSpec};
 
 use crate::batch::with_scratch;
 use crate::errors::{core_error, dimension_error, input_error, internal_error, joint_count_error, motion_error};
@@ -91,7 +91,7 @@ impl PyRobot {
             let mut closed_form = all.then(|| Series::new(dof, samples));
             on_fitted!(fitted, |robot| with_scratch(|s| {
                 motion.with(|m| {
-                    prescribed_with(robot, &mut s.ws, &m, grid, friction, all, |sample| {
+                    prescribed_carrying(robot, &mut s.ws, &m, motion.payloads(), grid, friction, all, |sample| {
                         stop.look()?;
                         t.push(sample.t);
                         let [q, qd, qdd, rnea, lagrange] = &mut series;
@@ -348,6 +348,12 @@ fn torque_arg(py: Python<'_>, torque: Option<&Bound<'_, PyAny>>, dof: usize) -> 
         let spec = &computed.get().spec;
         if let Some(motion) = spec.tracked_motion() {
             check_motion_dof(py, motion, dof, "torque.motion")?;
+            if !motion.payloads().is_empty() {
+                let message = "torque.motion picks up and puts down loads, which a forward run does not model (its \
+                               robot is one body throughout): run it with robot.prescribed"
+                    .to_string();
+                return Err(motion_error(py, "torque.motion", message));
+            }
         }
         if let Some(model) = spec.model().filter(|m| m.dof() != dof) {
             return Err(core_error(py, &scara_core::Error::ModelJoints { model: model.dof(), joints: dof }, &[]));
