@@ -10,6 +10,7 @@ from typing_extensions import disjoint_base
 __all__ = [
     "BaseParameters",
     "CAPACITY",
+    "CartesianPath",
     "ComputedTorque",
     "ConstantAcceleration",
     "DHRow",
@@ -130,6 +131,35 @@ class Samples(Motion):
     def __new__(
         cls, t: ArrayLike, q: ArrayLike, qd: Optional[ArrayLike] = None, qdd: Optional[ArrayLike] = None
     ) -> Samples: ...
+
+@final
+class CartesianPath(Motion):
+    def __new__(
+        cls,
+        robot: Robot,
+        waypoints: ArrayLike,
+        *,
+        speed: float,
+        acceleration: float,
+        angular_speed: Optional[float] = None,
+        angular_acceleration: Optional[float] = None,
+        via: Optional[Iterable[Optional[ArrayLike]]] = None,
+        profile: Literal["trapezoidal", "quintic"] = "trapezoidal",
+        frame: _Frame = None,
+        q0: Optional[ArrayLike] = None,
+        dt: float = 0.001,
+        position_only: bool = False,
+        min_manipulability: float = 0.0001,
+        payloads: Optional[Iterable[tuple[Any, ...]]] = None,
+    ) -> CartesianPath: ...
+    @property
+    def duration(self) -> float: ...
+    @property
+    def payload_events(self) -> list[tuple[float, float, float]]: ...
+    def joint_samples(
+        self,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+    def cartesian(self, t: ArrayLike) -> _Sampled: ...
 
 @final
 class RecordedTorque:
