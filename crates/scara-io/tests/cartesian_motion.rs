@@ -91,21 +91,12 @@ fn at(robot: &LoadedRobot, t: f64) -> (Vec<f64>, Vec<f64>) {
 
 #[test]
 fn a_line_carries_the_tool_along_it_within_the_speed_limit() {
-    let motion = r#"
-[motion]
-type = "cartesian"
-position_only = true
-speed = 0.4
-acceleration = 1.5
-q0 = [0.5, 1.2, 0.3]
-
-[[motion.waypoints]]
-xyz = [1.642425, -0.164792, -0.3]
-
-[[motion.waypoints]]
-xyz = [1.0, 0.6, -0.45]
-"#;
-    let robot = with_motion(SCARA, motion).unwrap();
+    // The pick-and-place's first segment, to another end, slower.
+    let first = PICK_AND_PLACE.split("pick =").next().unwrap();
+    let motion =
+        first.replace("xyz = [1.2, 0.5, -0.4]", "xyz = [1.0, 0.6, -0.45]").replace("speed = 0.5", "speed = 0.4");
+    let motion = motion.replace("acceleration = 2.0", "acceleration = 1.5").replace("kind =", "type =");
+    let robot = with_motion(SCARA, &motion).unwrap();
     let spec = &robot.motion.as_ref().unwrap().spec;
     assert_eq!(spec.kind_name(), "samples");
     let (a, b) = (Vector3::new(1.642425, -0.164792, -0.3), Vector3::new(1.0, 0.6, -0.45));
@@ -280,23 +271,27 @@ fn the_motion_tables_keys_are_checked() {
         let text = PICK_AND_PLACE.replacen(from, to, 1);
         refusal(&format!("{SCARA}\n{text}"))
     };
-    let e = refused("speed = 0.5\n", "");
-    assert!(e.message.contains("needs `speed`"), "{e}");
+    // Each edit of the table, and what its refusal says.
+    let cases = [
+        ("speed = 0.5\n", "", "needs `speed`"),
+        ("speed = 0.5", "speed = -0.5", "motion speed is -0.5"),
+        ("position_only = true\n", "position_only = false\nangular_speed = 1.0\n", "needs `angular_acceleration`"),
+        ("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2]", "motion q0 has 2 numbers, expected 3"),
+        ("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2, 0.3]\nframe = \"gripper\"", "no frame named \"gripper\""),
+        (
+            "q0 = [0.5, 1.2, 0.3]",
+            "q0 = [0.5, 1.2, 0.3]\ntimes = [0, 1]",
+            "key `times` does not belong to a motion of type = \"cartesian\"",
+        ),
+        ("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2, 0.3]\nprofile = \"cubic\"", "unknown value \"cubic\""),
+        ("kind = \"cartesian\"", "kind = \"cartesian\"\ntype = \"cartesian\"", "duplicate"),
+    ];
+    for (from, to, says) in cases {
+        let e = refused(from, to);
+        assert!(e.message.contains(says), "{to}: {e}");
+    }
     let e = refused("speed = 0.5", "speed = -0.5");
-    assert!(e.message.contains("motion speed is -0.5"), "{e}");
     assert_eq!(e.line, Some(line_in(&format!("{SCARA}\n{PICK_AND_PLACE}"), "speed", 0)), "{e}");
-    let e = refused("position_only = true\n", "position_only = false\nangular_speed = 1.0\n");
-    assert!(e.message.contains("needs `angular_acceleration`"), "{e}");
-    let e = refused("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2]");
-    assert!(e.message.contains("motion q0 has 2 numbers, expected 3"), "{e}");
-    let e = refused("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2, 0.3]\nframe = \"gripper\"");
-    assert!(e.message.contains("no frame named \"gripper\""), "{e}");
-    let e = refused("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2, 0.3]\ntimes = [0, 1]");
-    assert!(e.message.contains("key `times` does not belong to a motion of type = \"cartesian\""), "{e}");
-    let e = refused("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2, 0.3]\nprofile = \"cubic\"");
-    assert!(e.message.contains("unknown value \"cubic\""), "{e}");
-    let e = refused("kind = \"cartesian\"", "kind = \"cartesian\"\ntype = \"cartesian\"");
-    assert!(e.message.contains("duplicate"), "{e}");
     let one = PICK_AND_PLACE.split("\n[[motion.waypoints]]\nxyz = [1.2, 0.5, -0.4]").next().unwrap();
     let e = refusal(&format!("{SCARA}\n{one}"));
     assert!(e.message.contains("1 waypoint(s), expected at least 2"), "{e}");
