@@ -23,6 +23,15 @@ use crate::robot::{to_capacity, AnyRobot, JointState, CAPACITY};
 /// the sample before converge in a few iterations.
 pub const PATH_TOLERANCE: f64 = 1e-10;
 
+/// The most joint samples a Cartesian motion may make: each is a solve of
+/// inverse kinematics, and the motion is held whole (1000 s at 1 ms).
+pub const MAX_PATH_SAMPLES: usize = 1_000_000;
+
+/// The most work a Cartesian motion may ask for, samples times the larger
+/// of its joints and its segments (each sample finds its segment, and
+/// holds a row of every joint).
+const MAX_PATH_WORK: f64 = 1e8;
+
 /// Robots of up to this many joints are carried along the path in a model
 /// of this capacity, whose scratch is a sixteenth of the loader's.
 const SMALL: usize = 8;
@@ -199,6 +208,13 @@ impl CartesianSpec {
             let event = PayloadEvent { from, to, payload: load.payload };
             event.holder(robot).map_err(fault)?;
             events.push(event);
+        }
+        // Refused before the work starts: a path of very many samples or segments.
+        let (duration, width) = (self.with_path(|p| p.duration())?, robot.dof().max(segments.len()).max(1));
+        let samples = (duration / self.dt).ceil() + 2.0;
+        let limit = MAX_PATH_SAMPLES.min((MAX_PATH_WORK / width as f64) as usize);
+        if self.dt > 0.0 && self.dt.is_finite() && !(samples <= limit as f64) {
+            return Err(CartesianFault::Path(Error::TooManySamples { samples, limit }));
         }
         let joint = self.with_path(|path| self.carry(robot, path))?.map_err(|error| {
             let (segment, time) = match error {

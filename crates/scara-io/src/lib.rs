@@ -25,7 +25,7 @@ mod toml_robot;
 mod urdf;
 mod write;
 
-pub use cartesian_spec::{CartesianFault, CartesianSpec, WaypointLoad, PATH_TOLERANCE};
+pub use cartesian_spec::{CartesianFault, CartesianSpec, WaypointLoad, MAX_PATH_SAMPLES, PATH_TOLERANCE};
 pub use dh::{dh_row, dh_table, DhConvention, DhRow};
 pub use error::{
     core_error_message, escape_controls, quote, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,

@@ -227,6 +227,14 @@ impl MotionToml {
                     "a via point off that line, or no via (a straight line)",
                 )
             }
+            CartesianFault::Path(Error::TooManySamples { samples, limit }) => {
+                let span = self.dt.as_ref().map_or_else(|| whole.clone(), Spanned::span);
+                let message = format!(
+                    "motion: the path makes {samples:.3e} joint samples at dt, more than the {limit} a cartesian motion \
+                     may make (each a solve of inverse kinematics)"
+                );
+                fault("dt", span, message, "a larger dt = … s, or a shorter path")
+            }
             CartesianFault::Path(e) => {
                 fault("waypoints", whole.clone(), format!("motion: {}", cx.robot.describe(&e)), WAYPOINT_HELP)
             }
