@@ -127,6 +127,10 @@ def test_bad_paths_are_refused_naming_the_waypoint(seed):
     line = dict(speed=0.5, acceleration=2.0, position_only=True, q0=[0.5, 1.2, 0.3])
     with pytest.raises(scara.MotionError, match=r"waypoint 2 of 2: at t = .*out of reach"):
         scara.CartesianPath(seed, np.array([a, pose([2.5, 0.5, -0.4])]), **line)
+    with pytest.raises(scara.MotionError, match="the path takes no time"):
+        scara.CartesianPath(seed, np.array([a, a]), **line)
+    with pytest.raises(scara.MotionError, match="more than the 1000000"):
+        scara.CartesianPath(seed, np.array([a, b]), **{**line, "dt": 1e-9})
     with pytest.raises(scara.MotionError, match="via point on the line|no circle passes"):
         scara.CartesianPath(seed, np.array([a, b]), via=[None, (a[:3, 3] + b[:3, 3]) / 2], **line)
     with pytest.raises(scara.MotionError, match="via\\[0\\] is given"):

@@ -78,7 +78,10 @@ pub struct CartesianSpec {
 pub enum CartesianFault {
     /// The path itself: a limit not positive or not finite, a pose not
     /// finite, an arc whose via point is on its chord (`DegenerateArc`, its
-    /// segment arriving at waypoint `segment + 1`), fewer than two waypoints.
+    /// segment arriving at waypoint `segment + 1`), fewer than two waypoints,
+    /// every waypoint at one pose (`NotPositive` of [`Quantity::Time`](scara_core::Quantity::Time):
+    /// the path takes no time), or more samples than [`MAX_PATH_SAMPLES`]
+    /// or work than a path may take (`TooManySamples`).
     Path(Error),
     /// Carrying it out, at waypoint `waypoint` (0-based): a pose out of
     /// reach, a joint past its limit, a singularity (the core's error, with
@@ -211,7 +214,14 @@ impl CartesianSpec {
         }
         // Refused before the work starts: a path of very many samples or segments.
         let (duration, width) = (self.with_path(|p| p.duration())?, robot.dof().max(segments.len()).max(1));
-        let samples = (duration / self.dt).ceil() + 2.0;
+        if duration == 0.0 {
+            // Every waypoint at one pose: no motion to sample.
+            return Err(CartesianFault::Path(Error::NotPositive { quantity: scara_core::Quantity::Time, value: 0.0 }));
+        }
+        let samples = match (duration / self.dt).ceil() + 2.0 {
+            s if s.is_nan() => f64::INFINITY,
+            s => s,
+        };
         let limit = MAX_PATH_SAMPLES.min((MAX_PATH_WORK / width as f64) as usize);
         if self.dt > 0.0 && self.dt.is_finite() && !(samples <= limit as f64) {
             return Err(CartesianFault::Path(Error::TooManySamples { samples, limit }));

@@ -239,7 +239,7 @@ mass = 0.5
 /// the line it points at (and which of the lines so starting), and what the message says.
 #[test]
 fn faults_are_refused_at_the_waypoints_line() {
-    let cases: [(&str, &str, &str, usize, &str); 13] = [
+    let cases: [(&str, &str, &str, usize, &str); 15] = [
         // Out of the arm's 2 m reach.
         ("xyz = [0.8, 0.9, -0.4]", "xyz = [2.8, 0.9, -0.4]", "xyz", 2, "motion waypoint 3: at t = "),
         ("xyz = [1.2, 0.5, -0.4]", "xyz = [1.2, 0.5, -0.4]\nrpy = [0, 0]", "rpy", 0, "motion waypoint 2: a rotation is given"),
@@ -255,6 +255,9 @@ fn faults_are_refused_at_the_waypoints_line() {
         ("pick = { mass = 2.0, com = [0.0, 0.0, 0.05] }", "pick = { mass = 2.0, com = [0.0, 0.05] }", "pick", 0, "motion waypoint 2 pick: com has 2 numbers"),
         ("via = [1.1, 0.9, -0.4]", "via = [1.1, 0.9, -0.4, 0]", "via", 0, "motion waypoint 3: via has 4 numbers, expected 3"),
         ("xyz = [1.2, 0.5, -0.3]", "xyz = [2.2, 0.5, -0.3]", "xyz", 3, "motion waypoint 4: at t = "),
+        // A path that goes nowhere, and one too far to time.
+        ("xyz = [1.2, 0.5, -0.4]\npick = { mass = 2.0, com = [0.0, 0.0, 0.05] }\n\n[[motion.waypoints]]\nxyz = [0.8, 0.9, -0.4]\nvia = [1.1, 0.9, -0.4]\n\n[[motion.waypoints]]\nxyz = [1.2, 0.5, -0.3]\nplace = true", "xyz = [1.642425, -0.164792, -0.3]", "xyz", 1, "every waypoint is at the first one's pose"),
+        ("xyz = [1.2, 0.5, -0.3]", "xyz = [1e308, 0.5, -0.3]", "speed", 0, "the path makes inf joint samples"),
         // 5 s of path at 0.1 µs: refused before any of the work.
         ("q0 = [0.5, 1.2, 0.3]", "q0 = [0.5, 1.2, 0.3]\ndt = 1e-7", "dt", 0, "more than the 1000000 a cartesian motion may make"),
     ];

@@ -190,6 +190,13 @@ impl CartesianPath {
         spec.min_manipulability = min_manipulability;
         let names = &model.joint_names;
         let joint = py.detach(|| spec.joint_motion(&model.robot)).map_err(|fault| match fault {
+            CartesianFault::Path(scara_core::Error::NotPositive { quantity: scara_core::Quantity::Time, .. }) => {
+                motion_error(
+                    py,
+                    "waypoints",
+                    "every waypoint is at the first one's pose: the path takes no time".into(),
+                )
+            }
             CartesianFault::Path(e) => made::<()>(py, Err(e)).unwrap_err(),
             CartesianFault::Carried { waypoint, at_waypoint, error } => {
                 let (message, help) = CartesianFault::carried(&error, at_waypoint, names);

@@ -227,13 +227,21 @@ impl MotionToml {
                     "a via point off that line, or no via (a straight line)",
                 )
             }
+            CartesianFault::Path(Error::NotPositive { quantity: scara_core::Quantity::Time, .. }) => at_waypoint(
+                1,
+                "xyz",
+                line_of(1).1,
+                "every waypoint is at the first one's pose: the path takes no time".into(),
+                WAYPOINT_HELP,
+            ),
             CartesianFault::Path(Error::TooManySamples { samples, limit }) => {
-                let span = self.dt.as_ref().map_or_else(|| whole.clone(), Spanned::span);
+                let key = if self.dt.is_some() { "dt" } else { "speed" };
+                let span = self.dt.as_ref().or(self.speed.as_ref()).map_or_else(|| whole.clone(), Spanned::span);
                 let message = format!(
                     "motion: the path makes {samples:.3e} joint samples at dt, more than the {limit} a cartesian motion \
                      may make (each a solve of inverse kinematics)"
                 );
-                fault("dt", span, message, "a larger dt = … s, or a shorter path")
+                fault(key, span, message, "a larger dt = … s, or a shorter or faster path")
             }
             CartesianFault::Path(e) => {
                 fault("waypoints", whole.clone(), format!("motion: {}", cx.robot.describe(&e)), WAYPOINT_HELP)
