@@ -223,7 +223,7 @@ impl CartesianSpec {
             s => s,
         };
         let limit = MAX_PATH_SAMPLES.min((MAX_PATH_WORK / width as f64) as usize);
-        if self.dt > 0.0 && self.dt.is_finite() && !(samples <= limit as f64) {
+        if self.dt > 0.0 && self.dt.is_finite() && samples > limit as f64 {
             return Err(CartesianFault::Path(Error::TooManySamples { samples, limit }));
         }
         let joint = self.with_path(|path| self.carry(robot, path))?.map_err(|error| {
