@@ -6,6 +6,7 @@
 #![allow(clippy::result_large_err)]
 
 mod build;
+mod cartesian_spec;
 mod dh;
 mod error;
 mod file;
@@ -26,6 +27,7 @@ mod toml_robot;
 mod urdf;
 mod write;
 
+pub use cartesian_spec::{CartesianFault, CartesianSpec, WaypointLoad, MAX_PATH_SAMPLES, PATH_TOLERANCE};
 pub use dh::{dh_row, dh_table, DhConvention, DhRow};
 pub use error::{
     core_error_message, escape_controls, quote, short_number, ErrorKind, Excerpt, LoadError, Result, QUOTE_WIDTH,
@@ -37,6 +39,7 @@ pub use load::from_urdf_rs;
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
 pub use motion_spec::{
     sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
+    PayloadEvent,
 };
 pub use motor::{MotorEnvelope, MOTOR_KEYS};
 pub use names::{name_fault, printable, writable, NameFault, NameRole, FRAME_NAMES, NAME_LENGTH};
