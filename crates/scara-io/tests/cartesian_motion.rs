@@ -14,6 +14,12 @@ use scara_core::nalgebra::{DVector, Matrix4, Vector3};
 use scara_core::{frame_pose, jacobian, Frame};
 use scara_io::{load_motion_str, load_str, LoadedRobot, SourceFormat};
 
+/// [`PICK_AND_PLACE`] sampled every 10 ms rather than every 1 ms, for the
+/// tests of what a path is, not of how finely it is sampled.
+fn coarse(motion: &str) -> String {
+    motion.replacen("q0 = [0.5, 1.2, 0.3]\n", "q0 = [0.5, 1.2, 0.3]\ndt = 0.01\n", 1)
+}
+
 /// The seed's SCARA, as its example file describes it.
 const SCARA: &str = include_str!("../../../examples/scara.toml");
 const PUMA_FILE: &str = include_str!("../../../examples/puma560.toml");
@@ -140,6 +146,7 @@ angular_speed = 30
 angular_acceleration = 90
 profile = "quintic"
 q0 = [11.5, -34.4, 22.9, 17.2, 40.1, -11.5]
+dt = 0.005
 
 [[motion.waypoints]]
 xyz = [0.48, -0.05, 0.18]
@@ -190,9 +197,9 @@ fn a_pick_and_place_carries_its_load_from_the_pick_to_the_place() {
 #[test]
 fn a_motion_file_holds_the_same_cartesian_motion() {
     let robot = toml(SCARA).unwrap();
-    let text = PICK_AND_PLACE.replace("[motion]\n", "").replace("motion.waypoints", "waypoints");
+    let text = coarse(PICK_AND_PLACE).replace("[motion]\n", "").replace("motion.waypoints", "waypoints");
     let motion = load_motion_str(&text, false, &robot, None).unwrap();
-    let in_robot = with_motion(SCARA, PICK_AND_PLACE).unwrap();
+    let in_robot = with_motion(SCARA, &coarse(PICK_AND_PLACE)).unwrap();
     assert_eq!(Some(&motion.spec), in_robot.motion.as_ref().map(|m| &m.spec));
     // Its errors point into the motion file.
     let far = text.replacen("xyz = [1.2, 0.5, -0.4]", "xyz = [2.5, 0.5, -0.4]", 1);
@@ -263,7 +270,9 @@ fn faults_are_refused_at_the_waypoints_line() {
     ];
     for (from, to, start, nth, says) in cases {
         assert!(PICK_AND_PLACE.contains(from), "{from}");
+        // The faults of the sampling itself are found at the table's keys, without a `dt` given.
         let text = PICK_AND_PLACE.replacen(from, to, 1);
+        let text = if to.contains("dt =") || says.contains("samples") { text } else { coarse(&text) };
         let e = refusal(&format!("{SCARA}\n{text}"));
         assert!(e.message.contains(says), "{to}: {e}");
         assert_eq!(e.line, Some(line_in(&format!("{SCARA}\n{text}"), start, nth)), "{to}: {e}");
@@ -273,7 +282,7 @@ fn faults_are_refused_at_the_waypoints_line() {
 #[test]
 fn the_motion_tables_keys_are_checked() {
     let refused = |from: &str, to: &str| {
-        let text = PICK_AND_PLACE.replacen(from, to, 1);
+        let text = coarse(&PICK_AND_PLACE.replacen(from, to, 1));
         refusal(&format!("{SCARA}\n{text}"))
     };
     // Each edit of the table, and what its refusal says.
