@@ -147,9 +147,9 @@ class CartesianPath(Motion):
         profile: Literal["trapezoidal", "quintic"] = "trapezoidal",
         frame: _Frame = None,
         q0: Optional[ArrayLike] = None,
-        dt: float = 0.001,
+        dt: float = ...,
         position_only: bool = False,
-        min_manipulability: float = 0.0001,
+        min_manipulability: float = ...,
         payloads: Optional[Iterable[tuple[Any, ...]]] = None,
     ) -> CartesianPath: ...
     @property
