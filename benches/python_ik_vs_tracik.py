@@ -9,8 +9,10 @@ targets, every solver seeded at the middle of the limits, full pose to
 1e-5 m and 1e-5 rad, TRAC-IK with its 5 ms budget and scara with the same
 ``timeout``. Every answer is checked by Pinocchio's forward kinematics on
 the same URDF: a solve counts when the pose is met to 1e-5 with q within
-the limits, whatever the solver says. A solver that says success where the
-check fails has made a false success; so has one that says success for one
+the limits, whatever the solver says (beside it, the share each solver
+said it solved). A solver that says success where the check fails has made
+a false success (TRAC-IK bounds each component of the error by its
+tolerance, so its successes reach √3 times it by norm); so has one that says success for one
 of the unreachable targets (the same orientations, twice as far from the
 base as the farthest target).
 
@@ -124,7 +126,7 @@ def rtb_solver(method):
 
 def run(arm, solvers, targets, unreachable):
     """Per solver: verified solves, false successes and seconds per solve."""
-    tally = {name: [0, 0, 0.0, 0] for name in solvers}
+    tally = {name: [0, 0, 0.0, 0, 0] for name in solvers}
     for start in range(0, len(targets), BLOCK):
         block = targets[start : start + BLOCK]
         for name, (solve, limit) in solvers.items():
@@ -139,6 +141,7 @@ def run(arm, solvers, targets, unreachable):
                 ok = arm.verified(t, q)
                 tally[name][0] += ok
                 tally[name][1] += said and not ok
+                tally[name][4] += said
     for name, (solve, _) in solvers.items():
         tally[name][1] += sum(solve(arm, t)[0] for t in unreachable)
     return tally
@@ -181,10 +184,10 @@ def main():
         batch_time = (time.perf_counter() - began) / len(targets)
         batch_solved = sum(arm.verified(t, q) for t, q in zip(targets, batch.q))
         print(f"\n{name} ({len(arm.chain)} axes)")
-        for solver, (solved, false, seconds, n) in tally.items():
+        for solver, (solved, false, seconds, n, said) in tally.items():
             print(
-                f"  {solver:13s} {100 * solved / n:7.2f} % of {n} solved, {false} false successes, "
-                f"{1e3 * seconds / n:.4f} ms a solve"
+                f"  {solver:13s} {100 * solved / n:7.2f} % of {n} solved ({100 * said / n:.2f} % said), "
+                f"{false} false successes, {1e3 * seconds / n:.4f} ms a solve"
             )
         per_solve = {s: t[2] / t[3] for s, t in tally.items()}
         print(f"  scara batch   {100 * batch_solved / len(targets):7.2f} % solved, {1e3 * batch_time:.4f} ms a pose")

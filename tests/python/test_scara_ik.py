@@ -365,3 +365,17 @@ def test_the_readmes_example_of_inverse_kinematics_runs():
     code = section[section.index("```python") + len("```python") : section.index("```", section.index("```python") + 9)]
     path = repr(example_robot_data_urdf(UR5_URDF))
     exec(compile(code.replace('"ur5_robot.urdf"', path), "README.md", "exec"), {})
+
+
+def test_the_side_by_side_benchmark_runs_and_finds_scara_honest():
+    import pathlib
+    import subprocess
+    import sys
+
+    script = pathlib.Path(__file__).resolve().parents[2] / "benches" / "python_ik_vs_tracik.py"
+    args = ["--poses", "20", "--ikine-poses", "2", "--unreachable", "5", "--arms", "ur5"]
+    done = subprocess.run([sys.executable, str(script), *args], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    scara_line = next(line for line in done.stdout.splitlines() if line.strip().startswith("scara "))
+    assert "100.00 % of 20 solved" in scara_line and " 0 false successes" in scara_line, done.stdout
+    assert "TRAC-IK" in done.stdout and "RTB ik_LM" in done.stdout and "loop / batch" in done.stdout
