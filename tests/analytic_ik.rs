@@ -284,6 +284,14 @@ fn random_spherical_shoulder(rng: &mut StdRng) -> Robot<CAP> {
     urdf_chain(rng, &[R; 6], &placements)
 }
 
+/// A random 6R arm with a spherical wrist and its first three joints in
+/// general position (Pieper's quartic).
+fn random_spherical_general(rng: &mut StdRng) -> Robot<CAP> {
+    let placements =
+        [pose(rng, 0.5), pose(rng, 0.5), pose(rng, 0.6), pose(rng, 0.5), meeting(rng, 0.4), meeting(rng, 0.0)];
+    urdf_chain(rng, &[R; 6], &placements)
+}
+
 /// A random 6R arm with joints 1, 2, 3 parallel and joints 4 and 5 meeting.
 fn random_three_parallel(rng: &mut StdRng) -> Robot<CAP> {
     let placements =
@@ -348,6 +356,17 @@ fn random_robots_of_each_family() {
         round_trips(&robot, &mut rng, 5, Count::Branches);
         let robot = random_three_parallel(&mut rng);
         round_trips(&robot, &mut rng, 5, Count::Branches);
+        let robot = random_spherical_general(&mut rng);
+        round_trips(&robot, &mut rng, 5, Count::Branches);
+    }
+}
+
+#[test]
+fn spherical_wrist_arms_in_general_position_have_up_to_eight_solutions_and_no_other() {
+    let mut rng = rng(12);
+    for _ in 0..5 {
+        let robot = random_spherical_general(&mut rng);
+        round_trips(&robot, &mut rng, 20, Count::Branches);
     }
 }
 
@@ -553,9 +572,8 @@ fn refusals_name_the_joints_as_the_front_ends_do() {
         "no analytic inverse kinematics fits the robot: a SCARA needs every axis parallel to that of joint \
          \"shoulder\", but joint \"quill\" is 1e-6 rad from parallel"
     );
-    let six = Error::NoAnalyticIk {
-        mismatch: AnalyticMismatch::SixAxis { wrist: 1.2e-3, base: 0.1, shoulder: 0.5, parallel: 0.5, forearm: 0.02 },
-    };
+    let six =
+        Error::NoAnalyticIk { mismatch: AnalyticMismatch::SixAxis { wrist: 1.2e-3, parallel: 0.5, forearm: 0.02 } };
     let names = ["a", "b", "c", "d", "e", "f"];
     let message = six.display_with(&names).to_string();
     assert!(message.contains("joint d, joint e and joint f are 0.0012 m from one point"), "{message}");

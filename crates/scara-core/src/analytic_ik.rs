@@ -32,9 +32,12 @@
 //!   looked at). An RRPR arm reaches the full pose where the target's z
 //!   axis is the tool's at q = 0 turned about the joints' axes.
 //! - Six revolute joints with a spherical wrist (joints 3, 4, 5 meeting in
-//!   one point, 0-based) and joints 1 and 2 parallel (the Puma 560 and most
-//!   industrial arms) or joints 0 and 1 meeting: 8. These are the cases of
-//!   Pieper's that need no polynomial of degree four.
+//!   one point, 0-based): 8. With joints 1 and 2 parallel (the Puma 560 and
+//!   most industrial arms) or joints 0 and 1 meeting, the subproblems above
+//!   suffice; with the first three joints in any other position (Pieper's
+//!   general case) the wrist centre's two conditions on joint 1 leave a
+//!   polynomial of degree four, whose real roots are the companion matrix's
+//!   eigenvalues, each polished by Newton's method.
 //! - Six revolute joints with joints 1, 2, 3 parallel and joints 4 and 5
 //!   meeting (the Universal Robots UR3/5/10 and their kin): 8.
 //!
@@ -45,7 +48,7 @@
 
 use core::f64::consts::{PI, TAU};
 
-use nalgebra::{Isometry3, Matrix3, Matrix4, Vector3};
+use nalgebra::{Isometry3, Matrix2, Matrix2x3, Matrix3, Matrix4, Vector2, Vector3};
 
 use crate::error::{AnalyticMismatch, Error, Quantity, Result};
 use crate::ik::limits;
@@ -80,6 +83,8 @@ enum Family {
     Spherical,
     /// Spherical wrist, joints 0 and 1 meeting at `shoulder`.
     SphericalShoulder,
+    /// Spherical wrist, the first three joints in any other geometry.
+    SphericalGeneral,
     /// Joints 1, 2, 3 parallel, joints 4 and 5 meeting.
     ThreeParallel,
 }
@@ -282,6 +287,8 @@ fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, frame: Fram
         if shoulder <= GEOMETRY {
             return Err(Error::NoAnalyticIk { mismatch: AnalyticMismatch::FirstAxisParallel });
         }
+        geometry.family = Family::SphericalGeneral;
+        return Ok(geometry);
     }
     if let Some((_, c)) = forearm.filter(|&(d, _)| d <= GEOMETRY && parallel <= GEOMETRY) {
         if first <= GEOMETRY || angle(&axis[4], &axis[1]) <= GEOMETRY {
@@ -293,8 +300,6 @@ fn geometry<const N: usize>(robot: &Robot<N>, ws: &mut Workspace<N>, frame: Fram
     Err(Error::NoAnalyticIk {
         mismatch: AnalyticMismatch::SixAxis {
             wrist: wrist.map_or(f64::INFINITY, |(d, _)| d),
-            base: base.map_or(f64::INFINITY, |(d, _)| d),
-            shoulder: libm::asin(shoulder.min(1.0)),
             parallel: libm::asin(parallel.min(1.0)),
             forearm: forearm.map_or(f64::INFINITY, |(d, _)| d),
         },
@@ -357,6 +362,13 @@ fn candidates<const N: usize>(g: &Geometry<N>, target: &Matrix4<f64>, mut found:
                 }
             }
         }
+        Family::SphericalGeneral => {
+            for [theta0, theta1, theta2] in pieper(h, p, &g.centre, &x).into_iter().flatten() {
+                let wrist = (rotation(&h[0], theta0) * rotation(&h[1], theta1) * rotation(&h[2], theta2)).transpose()
+                    * rotation_g;
+                solve_wrist(h, &wrist, [theta0, theta1, theta2], &mut found);
+            }
+        }
         Family::ThreeParallel => {
             let axis = &h[1];
             // Rotations about joints 1–3 keep the component along them, and
@@ -387,6 +399,134 @@ fn candidates<const N: usize>(g: &Geometry<N>, target: &Matrix4<f64>, mut found:
             }
         }
     }
+}
+
+/// The first three joints of a spherical-wrist arm in general position
+/// (Pieper's case): (θ₀, θ₁, θ₂) that carry the wrist centre c to x, at most
+/// four. With y(θ₀) = p₀ + R(h₀, −θ₀)(x − p₀) and z(θ₂) = p₂ + R(h₂, θ₂)(c − p₂),
+/// joint 1 turns z into y, so both have the same height along h₁ and the
+/// same distance from p₁: two equations linear in (cos θ₀, sin θ₀) and in
+/// (cos θ₂, sin θ₂). Solved for one pair, the other's cos² + sin² = 1 is a
+/// trigonometric polynomial of degree 2 (a quartic in tan(θ/2)).
+fn pieper<const N: usize>(
+    h: &[Vector3<f64>; N],
+    p: &[Vector3<f64>; N],
+    c: &Vector3<f64>,
+    x: &Vector3<f64>,
+) -> [Option<[f64; 3]>; 4] {
+    // y − p₁ = d₀ + cos θ₀ u⊥ − sin θ₀ w₀ and z − p₁ = d₂ + cos θ₂ v⊥ + sin θ₂ w₂.
+    let circle = |k: &Vector3<f64>, centre: &Vector3<f64>, r: Vector3<f64>, sign: f64| {
+        let along = k * k.dot(&r);
+        (centre + along - p[1], r - along, k.cross(&r) * sign)
+    };
+    let (d0, u, w0) = circle(&h[0], &p[0], x - p[0], -1.0);
+    let (d2, v, w2) = circle(&h[2], &p[2], c - p[2], 1.0);
+    // Rows: height along h₁, squared distance from p₁; columns: cos, sin, 1.
+    let row = |d: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>| {
+        Matrix2x3::new(
+            h[1].dot(a),
+            h[1].dot(b),
+            h[1].dot(d),
+            2.0 * d.dot(a),
+            2.0 * d.dot(b),
+            d.norm_squared() + a.norm_squared(),
+        )
+    };
+    let (first, third) = (row(&d0, &u, &w0), row(&d2, &v, &w2));
+    // first·(cos θ₀, sin θ₀, 1) = third·(cos θ₂, sin θ₂, 1): solved for the
+    // pair whose 2×2 block is the better conditioned (joints 0 and 1
+    // parallel leave first's singular).
+    let conditioning = |m: &Matrix2x3<f64>| {
+        let block = m.fixed_columns::<2>(0);
+        block.determinant().abs() / block.norm_squared().max(f64::MIN_POSITIVE)
+    };
+    let swapped = conditioning(&third) > conditioning(&first);
+    let (solved, other) = if swapped { (third, first) } else { (first, third) };
+    let mut out = [None; 4];
+    let Some(inverse) = solved.fixed_columns::<2>(0).into_owned().try_inverse() else { return out };
+    // (cos α, sin α) = G (cos β, sin β) + g, α the solved joint, β the other.
+    let gains = inverse * other.fixed_columns::<2>(0);
+    let offset = inverse * (other.column(2) - solved.column(2));
+    for (slot, beta) in out.iter_mut().zip(unit_circle_roots(&gains, &offset)) {
+        let Some(beta) = beta else { continue };
+        let cs = gains * Vector2::new(libm::cos(beta), libm::sin(beta)) + offset;
+        let alpha = libm::atan2(cs.y, cs.x);
+        let (theta0, theta2) = if swapped { (beta, alpha) } else { (alpha, beta) };
+        let y = p[0] + rotation(&h[0], -theta0) * (x - p[0]);
+        let z = p[2] + rotation(&h[2], theta2) * (c - p[2]);
+        *slot = Some([theta0, subproblem1(&h[1], &(z - p[1]), &(y - p[1])), theta2]);
+    }
+    out
+}
+
+/// The angles β with ‖G (cos β, sin β) + g‖ = 1, at most four: the real roots
+/// of the quartic in t = tan((β − φ)/2), φ a quarter turn chosen so that no
+/// root lies near t = ∞, each polished by Newton's method on β.
+fn unit_circle_roots(gains: &Matrix2<f64>, offset: &Vector2<f64>) -> [Option<f64>; 4] {
+    let f = |beta: f64| (gains * Vector2::new(libm::cos(beta), libm::sin(beta)) + offset).norm_squared() - 1.0;
+    // The quartic's leading coefficient is f(φ + π): take the quarter turn where it is largest.
+    let phi = [0.0, 0.5 * PI, PI, 1.5 * PI]
+        .into_iter()
+        .max_by(|a, b| f(a + PI).abs().total_cmp(&f(b + PI).abs()))
+        .unwrap_or(0.0);
+    let (sp, cp) = (libm::sin(phi), libm::cos(phi));
+    // (cos β, sin β) = R(φ) (cos γ, sin γ).
+    let turned = gains * Matrix2::new(cp, -sp, sp, cp);
+    let q = turned.transpose() * turned;
+    let l = turned.transpose() * offset;
+    let k = offset.norm_squared() - 1.0;
+    let a = [
+        q[(0, 0)] + 2.0 * l.x + k,
+        4.0 * q[(0, 1)] + 4.0 * l.y,
+        -2.0 * q[(0, 0)] + 4.0 * q[(1, 1)] + 2.0 * k,
+        -4.0 * q[(0, 1)] + 4.0 * l.y,
+        q[(0, 0)] - 2.0 * l.x + k,
+    ];
+    let mut out = [None; 4];
+    let scale = a.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    // Every quarter turn a root (the polynomial vanishes), or no numbers: nothing to find.
+    if a.iter().any(|c| !c.is_finite()) || a[4].abs() <= 1e-12 * scale {
+        return out;
+    }
+    // The companion matrix of t⁴ + (a₃/a₄)t³ + … : its eigenvalues are the roots.
+    let companion = Matrix4::new(
+        -a[3] / a[4],
+        -a[2] / a[4],
+        -a[1] / a[4],
+        -a[0] / a[4],
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+    );
+    let derivative = |beta: f64| {
+        let (s, c) = (libm::sin(beta), libm::cos(beta));
+        2.0 * (gains * Vector2::new(c, s) + offset).dot(&(gains * Vector2::new(-s, c)))
+    };
+    for (slot, root) in out.iter_mut().zip(companion.complex_eigenvalues().iter()) {
+        // Near-real roots too: a double root splits into a pair a rounding apart.
+        if root.im.abs() > 1e-6 * (1.0 + root.re.abs()) {
+            continue;
+        }
+        let mut beta = phi + 2.0 * libm::atan(root.re);
+        for _ in 0..4 {
+            let slope = derivative(beta);
+            if slope == 0.0 {
+                break;
+            }
+            beta -= f(beta) / slope;
+        }
+        *slot = Some(beta);
+    }
+    out
 }
 
 /// The spherical wrist: R(h₃, θ₃) R(h₄, θ₄) R(h₅, θ₅) = `wrist`.
@@ -557,8 +697,8 @@ impl<'a, const N: usize> AnalyticIk<'a, N> {
 /// sorted by their distance to `reference` (the Euclidean norm of
 /// q − reference), nearest first. Returns how many it wrote.
 ///
-/// The family (SCARA, a 6R arm with a spherical wrist and two parallel or
-/// meeting joints before it, a 6R arm with three parallel joints; see
+/// The family (SCARA, a 6R arm with a spherical wrist, a 6R arm with three
+/// parallel joints; see
 /// [the module](mod@crate::analytic_ik)) is read off the robot at every
 /// call; [`AnalyticIk`] reads it once for many poses. Each solution reaches
 /// the target to 1e-9 m and rad by forward kinematics (an RRP SCARA its

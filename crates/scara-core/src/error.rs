@@ -466,17 +466,13 @@ pub enum AnalyticMismatch {
     /// A 6R arm's joint 0 is parallel to joint 1 (or, with joints 1–3
     /// parallel, joint 4 is too): it cannot turn out of their plane.
     FirstAxisParallel,
-    /// A 6R arm that has neither a spherical wrist with joints 1 and 2
-    /// parallel or joints 0 and 1 meeting, nor joints 1, 2, 3 parallel with
-    /// joints 4 and 5 meeting.
+    /// A 6R arm that has neither a spherical wrist (joints 3, 4 and 5
+    /// meeting in one point) nor joints 1, 2, 3 parallel with joints 4 and
+    /// 5 meeting.
     SixAxis {
         /// How far joints 3, 4 and 5 are from meeting in one point, m
         /// (infinite where joints 3 and 4 are parallel).
         wrist: f64,
-        /// The distance between joints 0 and 1, m (infinite where they are parallel).
-        base: f64,
-        /// The angle between joints 1 and 2, rad.
-        shoulder: f64,
         /// The largest angle between joint 1 and joints 2 and 3, rad.
         parallel: f64,
         /// The distance between joints 4 and 5, m (infinite where they are parallel).
@@ -839,18 +835,14 @@ fn analytic_mismatch<J: fmt::Display>(
             joint(0),
             joint(1)
         ),
-        AnalyticMismatch::SixAxis { wrist, base, shoulder, parallel, forearm } => write!(
+        AnalyticMismatch::SixAxis { wrist, parallel, forearm } => write!(
             f,
-            "a 6R arm needs {j3}, {j4} and {j5} to meet in one point with {j1} and {j2} parallel or {j0} and {j1} \
-             meeting, or {j1}, {j2} and {j3} parallel with {j4} and {j5} meeting; {j3}, {j4} and {j5} are {} m \
-             from one point, {j0} and {j1} {} m apart, {j1} and {j2} {} rad from parallel, {j1}, {j2} and {j3} {} \
-             rad from parallel, {j4} and {j5} {} m apart",
+            "a 6R arm needs {j3}, {j4} and {j5} to meet in one point (a spherical wrist), or {j1}, {j2} and {j3} \
+             parallel with {j4} and {j5} meeting; {j3}, {j4} and {j5} are {} m from one point, {j1}, {j2} and {j3} \
+             {} rad from parallel, {j4} and {j5} {} m apart",
             Number(wrist),
-            Number(base),
-            Number(shoulder),
             Number(parallel),
             Number(forearm),
-            j0 = joint(0),
             j1 = joint(1),
             j2 = joint(2),
             j3 = joint(3),

@@ -24,6 +24,7 @@ mod robot;
 mod states;
 mod toml_messages;
 mod toml_robot;
+mod toml_values;
 mod urdf;
 mod write;
 

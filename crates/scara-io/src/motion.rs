@@ -452,7 +452,7 @@ impl MotionToml {
                 return Err(fault("from", table.span(), message, help));
             };
             let to = t.to.as_ref().map_or(f64::INFINITY, |v| *v.get_ref());
-            let payload = crate::toml_robot::payload_link(&t.mass, &t.com, &t.inertia).map_err(located)?;
+            let payload = crate::toml_values::payload_link(&t.mass, &t.com, &t.inertia).map_err(located)?;
             let event = PayloadEvent { from: *from.get_ref(), to, payload };
             event.holder(&cx.robot.robot).map_err(|e| {
                 fault("payload", table.span(), format!("motion payload {}: {}", k + 1, cx.robot.describe(&e)), help)

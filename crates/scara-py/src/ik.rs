@@ -445,8 +445,8 @@ impl PyRobot {
     /// Every analytic solution: all joint positions at which ``frame``
     /// reaches ``pose``, in closed form, for the arms that have one: SCARA
     /// arms (RRP and RRPR, both elbows), six revolute joints with a
-    /// spherical wrist and joints 1 and 2 parallel or joints 0 and 1 meeting
-    /// (the Puma 560), and six revolute joints with joints 1, 2, 3 parallel
+    /// spherical wrist (the Puma 560; Pieper's quartic where the first three
+    /// joints are in general position), and six revolute joints with joints 1, 2, 3 parallel
     /// (Universal Robots' arms). The family is read off the robot's axes to
     /// 1e-9. Each solution reaches the pose to 1e-9 m and rad by forward
     /// kinematics (an RRP SCARA its position alone) and is within the joint

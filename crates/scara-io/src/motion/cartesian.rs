@@ -19,7 +19,7 @@ use super::{fault, prefixed, Context, MotionToml};
 use crate::cartesian_spec::{CartesianFault, CartesianSpec, WaypointLoad};
 use crate::error::{ErrorKind, LoadError, Result};
 use crate::motion_spec::MotionSpec;
-use crate::toml_robot::{payload_link, PayloadToml, Reader};
+use crate::toml_values::{payload_link, PayloadToml, Reader};
 
 /// How the path parameter runs over each segment: `profile = "trapezoidal"` or `"quintic"`.
 #[derive(Deserialize, Clone, Copy, PartialEq, Eq)]

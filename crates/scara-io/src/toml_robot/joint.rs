@@ -13,10 +13,10 @@ use crate::motor::{MotorEnvelope, MOTOR_KEYS};
 use crate::pose::axis_joint;
 
 use super::joint_named;
-use super::reader::Reader;
 use super::schema::{Convention, JointToml, KindToml};
-use super::shapes::inertia;
 use super::spans::JointSpans;
+use crate::toml_values::inertia;
+use crate::toml_values::Reader;
 
 #[allow(clippy::too_many_arguments)]
 pub(super) fn read_joint(

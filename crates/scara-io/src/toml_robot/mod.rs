@@ -19,16 +19,12 @@ use crate::robot::{JointState, NamedFrame, SourceFormat, CAPACITY, DEFAULT_GRAVI
 use crate::toml_messages::{default_name, parse_error, plural};
 
 mod joint;
-mod reader;
 mod schema;
-mod shapes;
 mod spans;
 
+use crate::toml_values::{payload_link, PayloadToml, Reader};
 use joint::{read_joint, read_motor};
-pub(crate) use reader::Reader;
-pub(crate) use schema::PayloadToml;
 use schema::{AngleUnit, Convention, FileToml, FrameToml, Joints, StateToml};
-use shapes::inertia;
 use spans::{FileSpans, JointSpans};
 
 /// Loads a robot from the text of a TOML robot file.
@@ -218,24 +214,6 @@ fn read_payload(p: &Spanned<PayloadToml>, reader: &mut Reader<'_>) -> Result<Lin
     reader.spans.push(("payload", p.span()));
     let t = p.get_ref();
     payload_link(&t.mass, &t.com, &t.inertia)
-}
-
-/// A payload's body from its `mass`, `com` and `inertia` keys (as the
-/// `[payload]` table and a motion's payload events write them); whether it
-/// is a body the core accepts is the core's to say.
-pub(crate) fn payload_link(
-    mass: &Option<Spanned<f64>>,
-    com: &Option<Spanned<Vec<f64>>>,
-    inertia_value: &Option<Spanned<toml::Value>>,
-) -> Result<Link> {
-    let mut inner = Vec::new();
-    let mut r = Reader { joint: None, spans: &mut inner };
-    let mass = r.number("mass", mass, 0.0, "payload mass: kg, zero or positive")?;
-    let com = Vector3::from(r.vector("com", com, [0.0; 3], "payload com = [x, y, z] in m, in the tool frame")?);
-    match inertia_value {
-        None => Ok(Link::point_mass(mass, com)),
-        Some(v) => inertia(v, mass, com, None),
-    }
 }
 
 /// Refuses a name that the one rule of names refuses (see

@@ -13,6 +13,7 @@ use crate::robot::CAPACITY;
 use crate::toml_messages::{JOINT_KEYS, PLACEMENT_KEYS};
 
 use crate::motion::MotionToml;
+use crate::toml_values::{PayloadToml, PoseToml};
 
 /// The whole file.
 #[derive(Deserialize)]
@@ -105,19 +106,6 @@ pub(super) enum KindToml {
     Prismatic,
 }
 
-/// `base`, `tool`, and a joint's `placement` and `link_frame`: `{ xyz = [x,
-/// y, z], rpy = [roll, pitch, yaw] }` or `{ xyz = …, quat = [w, x, y, z] }`;
-/// the tool may name the joint whose link carries it (`link = "elbow"`; the
-/// last joint's by default).
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(super) struct PoseToml {
-    pub(super) xyz: Option<Spanned<Vec<f64>>>,
-    pub(super) rpy: Option<Spanned<Vec<f64>>>,
-    pub(super) quat: Option<Spanned<Vec<f64>>>,
-    pub(super) link: Option<Spanned<String>>,
-}
-
 /// A `[[frames]]` table: a named frame welded to a joint's link (or to
 /// frame 0, `link = "base"`), at a pose in that link's frame.
 #[derive(Deserialize)]
@@ -128,15 +116,6 @@ pub(super) struct FrameToml {
     pub(super) xyz: Option<Spanned<Vec<f64>>>,
     pub(super) rpy: Option<Spanned<Vec<f64>>>,
     pub(super) quat: Option<Spanned<Vec<f64>>>,
-}
-
-/// The `[payload]` table: a body fixed to the tool frame.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct PayloadToml {
-    pub(crate) mass: Option<Spanned<f64>>,
-    pub(crate) com: Option<Spanned<Vec<f64>>>,
-    pub(crate) inertia: Option<Spanned<toml::Value>>,
 }
 
 /// One `[[joints]]` table: its name, type, parent, placement and link by

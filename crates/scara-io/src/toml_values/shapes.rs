@@ -13,7 +13,7 @@ const INERTIA_HELP: &str = "inertia = [ixx, iyy, izz, ixy, ixz, iyz] in kg·m² 
 
 /// The link's inertia about its centre of mass, from components or a shape.
 /// The payload's (`joint` is `None`) or a joint's link's.
-pub(super) fn inertia(value: &Spanned<toml::Value>, mass: f64, com: Vector3<f64>, joint: Option<&str>) -> Result<Link> {
+pub(crate) fn inertia(value: &Spanned<toml::Value>, mass: f64, com: Vector3<f64>, joint: Option<&str>) -> Result<Link> {
     let fault = |message: String| {
         let mut e = LoadError::new(ErrorKind::Format, message)
             .with_span(value.span())

@@ -11,7 +11,7 @@ use crate::parameters::{Access, Parameter};
 use crate::pose::{unit_quaternion, UNIT_TOLERANCE};
 use crate::toml_messages::plural;
 
-use super::schema::PoseToml;
+use super::PoseToml;
 
 /// Reads numbers out of the file's structure, checking lengths and finiteness,
 /// recording where each quantity was written.
@@ -21,7 +21,7 @@ pub(crate) struct Reader<'a> {
 }
 
 impl Reader<'_> {
-    pub(super) fn fault(&self, key: &str, span: Range<usize>, message: String, help: &str) -> LoadError {
+    pub(crate) fn fault(&self, key: &str, span: Range<usize>, message: String, help: &str) -> LoadError {
         let mut e = LoadError::new(ErrorKind::Format, message).with_span(span).with_quantity(key).with_help(help);
         e.joint = self.joint.clone();
         e
@@ -57,7 +57,7 @@ impl Reader<'_> {
     /// `joint`; `angle` is the file's angle unit in radians. Only the form
     /// and finiteness are checked here: the core checks signs and ranges,
     /// and its errors point back at the key.
-    pub(super) fn parameter(
+    pub(crate) fn parameter(
         &mut self,
         p: &'static Parameter,
         value: &Spanned<toml::Value>,
@@ -141,7 +141,7 @@ impl Reader<'_> {
 
     /// The pose table `key` (`base`, `tool`, a joint's `placement` or
     /// `link_frame`, a frame): identity where the file gives none.
-    pub(super) fn pose(
+    pub(crate) fn pose(
         &mut self,
         key: &'static str,
         value: &Option<Spanned<PoseToml>>,
