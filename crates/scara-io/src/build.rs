@@ -71,6 +71,20 @@ fn accepted(quantity: Quantity, format: SourceFormat) -> Option<&'static str> {
             "<limit velocity=\"…\" effort=\"…\"/>, zero or positive"
         }
         (SourceFormat::Urdf, _) => return None,
+        (SourceFormat::Mjcf, Quantity::Mass) => "<inertial mass=\"…\"/> or geoms' mass or density, zero or positive",
+        (SourceFormat::Mjcf, Quantity::CenterOfMass) => "<inertial pos=\"x y z\"/> in m, finite",
+        (SourceFormat::Mjcf, Quantity::Inertia) => {
+            "<inertial diaginertia=\"…\"/> or fullinertia=\"ixx iyy izz ixy ixz iyz\" in kg·m² about the centre of \
+             mass: principal moments each at most the sum of the other two (<compiler balanceinertia=\"true\"/> \
+             balances them)"
+        }
+        (SourceFormat::Mjcf, Quantity::Viscous | Quantity::Coulomb) => {
+            "<joint damping=\"…\" frictionloss=\"…\"/>, zero or positive"
+        }
+        (SourceFormat::Mjcf, Quantity::Armature) => "<joint armature=\"…\"/>, zero or positive",
+        (SourceFormat::Mjcf, Quantity::PositionLimits) => "<joint range=\"lower upper\"/> with lower < upper",
+        (SourceFormat::Mjcf, Quantity::EffortLimit) => "<motor forcerange=\"…\" ctrlrange=\"…\"/> symmetric about 0",
+        (SourceFormat::Mjcf, _) => return None,
         (_, Quantity::Mass) => "a mass in kg, zero or positive",
         (_, Quantity::CenterOfMass) => "com = [x, y, z] in m, finite",
         (_, Quantity::Inertia) => {

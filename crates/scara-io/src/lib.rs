@@ -11,6 +11,7 @@ mod error;
 mod file;
 mod joint_csv;
 mod load;
+mod mjcf;
 mod motion;
 mod motion_spec;
 mod names;

@@ -1,4 +1,4 @@
-//! The loading entry points: robot files (TOML or URDF) and motion files.
+//! The loading entry points: robot files (TOML, URDF or MJCF) and motion files.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -11,7 +11,8 @@ use crate::file::{check_length, read_text, MAX_CSV_BYTES, MAX_FILE_BYTES};
 use crate::motion::{context, csv_samples, MotionToml};
 use crate::motion_spec::LoadedMotion;
 use crate::robot::{FrameError, LoadOptions, LoadedRobot, SourceFormat};
-use crate::{toml_robot, urdf};
+use crate::urdf::document::{parse, Dialect};
+use crate::{mjcf, toml_robot, urdf};
 
 /// Loads a robot file, TOML or URDF by its extension (`.urdf` or `.xml` is URDF).
 ///
@@ -115,10 +116,25 @@ pub fn load_str_with(
     }
     let built = match format {
         SourceFormat::Toml => toml_robot::load(&text, path.and_then(Path::parent)),
-        SourceFormat::Urdf => urdf::load(&text),
+        SourceFormat::Urdf | SourceFormat::Mjcf => xml(&text, format, path),
     }
     .map_err(&located)?;
     finish(built, options, located, path)
+}
+
+/// A robot from an XML file's text, parsed once: MJCF when its root is
+/// `<mujoco>` (whether the file is `.xml` or was given as URDF), else URDF;
+/// a file given as MJCF must be one.
+fn xml(text: &Arc<str>, format: SourceFormat, path: Option<&Path>) -> Result<Built> {
+    let dialect = if format == SourceFormat::Mjcf { Dialect::Mjcf } else { Dialect::of(text) };
+    let doc = parse(text, dialect)?;
+    if mjcf::is_model(&doc) {
+        mjcf::load(&doc, text, path)
+    } else if format == SourceFormat::Mjcf {
+        Err(mjcf::not_a_model(&doc))
+    } else {
+        urdf::load(&doc, text)
+    }
 }
 
 #[cfg(feature = "urdf-rs")]

@@ -27,10 +27,14 @@ pub enum SourceFormat {
     Toml,
     /// URDF (XML).
     Urdf,
+    /// MuJoCo's MJCF (XML, root `<mujoco>`).
+    Mjcf,
 }
 
 impl SourceFormat {
-    /// The format a path's extension names: `.urdf` (and `.xml`) is URDF, anything else TOML.
+    /// The format a path's extension names: `.urdf` (and `.xml`) is URDF,
+    /// anything else TOML. The loader reads an XML file whose root is
+    /// `<mujoco>` as MJCF, whichever of the two XML formats it is given.
     pub fn from_path(path: &Path) -> Self {
         match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
             Some("urdf") | Some("xml") => SourceFormat::Urdf,
@@ -38,11 +42,12 @@ impl SourceFormat {
         }
     }
 
-    /// `"toml"` or `"urdf"`.
+    /// `"toml"`, `"urdf"` or `"mjcf"`.
     pub const fn name(self) -> &'static str {
         match self {
             SourceFormat::Toml => "toml",
             SourceFormat::Urdf => "urdf",
+            SourceFormat::Mjcf => "mjcf",
         }
     }
 }

@@ -542,7 +542,7 @@ fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
 pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
     let robot = &loaded.robot;
     let dh = match exact_dh_table(robot) {
-        Some(table) if loaded.format != SourceFormat::Urdf => Some(table),
+        Some(table) if loaded.format == SourceFormat::Toml => Some(table),
         _ => None,
     };
     let (names, renamed) = writable_names(&loaded.joint_names);

@@ -46,7 +46,8 @@ pub fn loaded_from_state(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<L
     let format = match format.as_str() {
         "toml" => SourceFormat::Toml,
         "urdf" => SourceFormat::Urdf,
-        other => return Err(not_pickled(ROBOT, format!("format {other:?}, not \"toml\" or \"urdf\""))),
+        "mjcf" => SourceFormat::Mjcf,
+        other => return Err(not_pickled(ROBOT, format!("format {other:?}, not \"toml\", \"urdf\" or \"mjcf\""))),
     };
     let mut loaded = guarded(py, || {
         scara_io::load_str(&text, SourceFormat::Toml, None)

@@ -60,12 +60,14 @@ fn wrong_loader(py: Python<'_>, path: Option<&Path>, text: Option<&str>, wanted:
     let xml = text.map(|t| t.trim_start_matches('\u{feff}').trim_start().starts_with('<'));
     let is = match (wanted, extension.as_deref(), xml) {
         (SourceFormat::Toml, Some("urdf" | "xml"), _) | (SourceFormat::Toml, _, Some(true)) => SourceFormat::Urdf,
-        (SourceFormat::Urdf, Some("toml"), _) | (SourceFormat::Urdf, _, Some(false)) => SourceFormat::Toml,
+        (SourceFormat::Urdf | SourceFormat::Mjcf, Some("toml"), _) | (SourceFormat::Urdf, _, Some(false)) => {
+            SourceFormat::Toml
+        }
         _ => return Ok(()),
     };
     let (what, loader) = match (is, path.is_some()) {
-        (SourceFormat::Urdf, true) => ("a URDF file", "Robot.from_urdf(path)"),
-        (SourceFormat::Urdf, false) => ("URDF (XML) text", "Robot.from_urdf_str(text)"),
+        (SourceFormat::Urdf | SourceFormat::Mjcf, true) => ("a URDF file", "Robot.from_urdf(path)"),
+        (SourceFormat::Urdf | SourceFormat::Mjcf, false) => ("URDF (XML) text", "Robot.from_urdf_str(text)"),
         (SourceFormat::Toml, true) => ("a TOML robot file", "Robot.from_toml(path)"),
         (SourceFormat::Toml, false) => {
             ("not URDF: it does not begin with '<'", "Robot.from_toml_str(text) for a TOML robot")
@@ -74,6 +76,7 @@ fn wrong_loader(py: Python<'_>, path: Option<&Path>, text: Option<&str>, wanted:
     let called = match wanted {
         SourceFormat::Toml => "the TOML loader",
         SourceFormat::Urdf => "the URDF loader",
+        SourceFormat::Mjcf => "the MJCF loader",
     };
     let message = format!("this is {what}, given to {called}: load it with {loader}");
     let help = "Robot.from_toml reads scara's TOML robot files, Robot.from_urdf URDF (and the _str forms their text)";
@@ -179,6 +182,31 @@ impl PyRobot {
     fn from_urdf_str(py: Python<'_>, text: &str, strict: bool, tool: Option<String>) -> PyResult<Self> {
         wrong_loader(py, None, Some(text), SourceFormat::Urdf)?;
         load(py, Source::Text(text), SourceFormat::Urdf, &LoadOptions { strict, tool }).map(PyRobot::new)
+    }
+
+    /// Loads a robot from a MuJoCo model (MJCF, root ``<mujoco>``), as
+    /// MuJoCo's compiler reads it: ``<compiler>`` angles (degrees unless
+    /// ``angle="radian"``), Euler sequences, limits and inertias from geoms;
+    /// ``<default>`` classes; every orientation form; hinge and slide joints
+    /// with ``range``, ``armature``, ``damping`` (viscous friction) and
+    /// ``frictionloss`` (Coulomb friction); ``<motor gear>`` and its ranges
+    /// as the drive's gear ratio and effort limit; ``<site>`` elements as
+    /// named frames; ``<include>`` files from the model's folder. q is
+    /// MuJoCo's ``qpos``, in its order. A body with several joints moves
+    /// through a massless link per joint but the last. Free and ball joints,
+    /// ``<equality>`` constraints and tendons are refused; what scara cannot
+    /// model (springs, other actuators) is a ``UserWarning``.
+    ///
+    /// ``from_urdf`` reads MJCF too: the root element decides.
+    ///
+    /// Raises:
+    ///     RobotFileError: the model cannot be read or is not one scara
+    ///         models (file, line, joint and quantity in the message).
+    #[staticmethod]
+    #[pyo3(signature = (path, *, strict = false, tool = None))]
+    fn from_mjcf(py: Python<'_>, path: PathBuf, strict: bool, tool: Option<String>) -> PyResult<Self> {
+        wrong_loader(py, Some(&path), None, SourceFormat::Mjcf)?;
+        load(py, Source::Path(&path), SourceFormat::Mjcf, &LoadOptions { strict, tool }).map(PyRobot::new)
     }
 
     /// The Unimation Puma 560 in standard DH, with the rigid-body parameters

@@ -20,8 +20,66 @@ use crate::names::{name_fault, NameRole};
 /// the memory a hostile file can make the parser take (about 100 bytes a node).
 pub(crate) const MAX_NODES: u32 = 1_000_000;
 
-/// The help of syntax errors.
-pub(crate) const HELP: &str = "a URDF file: <robot name=\"…\"> with <link> and <joint> elements";
+/// The XML formats of robots scara reads, one parse and one set of limits
+/// for both: their names and roots in messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Dialect {
+    Urdf,
+    Mjcf,
+}
+
+impl Dialect {
+    /// The dialect of an XML text by the name of its first element (before
+    /// it is parsed, so that a parse error names the right format): MJCF
+    /// for `<mujoco`, URDF otherwise. Comments, the XML declaration and a
+    /// DTD before the root are passed over.
+    pub(crate) fn of(text: &str) -> Dialect {
+        let mut rest = text;
+        loop {
+            rest = rest.trim_start();
+            let skip = if rest.starts_with("<!--") {
+                rest.find("-->").map(|e| e + 3)
+            } else if rest.starts_with("<?") || rest.starts_with("<!") {
+                rest.find('>').map(|e| e + 1)
+            } else {
+                break;
+            };
+            let Some(skip) = skip else { break };
+            rest = &rest[skip..];
+        }
+        let root = rest.strip_prefix('<').unwrap_or("");
+        let name = root.split(|c: char| c.is_whitespace() || c == '>' || c == '/').next().unwrap_or("");
+        if name == "mujoco" {
+            Dialect::Mjcf
+        } else {
+            Dialect::Urdf
+        }
+    }
+
+    /// `URDF` or `MJCF`.
+    pub(crate) const fn name(self) -> &'static str {
+        match self {
+            Dialect::Urdf => "URDF",
+            Dialect::Mjcf => "MJCF",
+        }
+    }
+
+    /// The root element's name.
+    pub(crate) const fn root(self) -> &'static str {
+        match self {
+            Dialect::Urdf => "robot",
+            Dialect::Mjcf => "mujoco",
+        }
+    }
+
+    /// The help of syntax errors.
+    pub(crate) const fn help(self) -> &'static str {
+        match self {
+            Dialect::Urdf => "a URDF file: <robot name=\"…\"> with <link> and <joint> elements",
+            Dialect::Mjcf => "a MuJoCo model: <mujoco model=\"…\"> with a <worldbody> of <body> elements",
+        }
+    }
+}
 
 /// Messages quote at most this many characters of a value or a name.
 const QUOTED: usize = 64;
@@ -33,10 +91,10 @@ fn options<'input>() -> ParsingOptions<'input> {
 /// The most bytes a file's text may grow to when its entities are expanded.
 const MAX_EXPANDED: usize = 64 << 20;
 
-/// Parses the text as XML, once.
-pub(crate) fn parse(text: &str) -> Result<Document<'_>> {
-    check_entities(text)?;
-    Document::parse_with_options(text, options()).map_err(|e| xml_error(text, &e))
+/// Parses the text as XML, once; `dialect` names the format in messages.
+pub(crate) fn parse(text: &str, dialect: Dialect) -> Result<Document<'_>> {
+    check_entities(text, dialect)?;
+    Document::parse_with_options(text, options()).map_err(|e| xml_error(text, &e, dialect))
 }
 
 /// Bounds what the internal entities can expand to before the parser expands
@@ -47,13 +105,15 @@ pub(crate) fn parse(text: &str) -> Result<Document<'_>> {
 /// entity's text, and the file's references together to at most
 /// [`MAX_EXPANDED`] bytes. Every `<!ENTITY` in the text is looked at, even
 /// one in a comment, so none can hide.
-fn check_entities(text: &str) -> Result<()> {
+fn check_entities(text: &str, dialect: Dialect) -> Result<()> {
+    let format = dialect.name();
+    let help = format!("entities with plain text, or none: a{} {format} file needs no DTD", if format == "MJCF" { "n" } else { "" });
     let mut longest = 0;
     for (start, _) in text.match_indices("<!ENTITY") {
         let refused = |what: &str| {
             let end = text[start..].find('>').map_or(text.len(), |e| start + e + 1);
-            Err(LoadError::new(ErrorKind::Format, format!("not a valid URDF: {what}"))
-                .with_help("entities with plain text, or none: a URDF needs no DTD")
+            Err(LoadError::new(ErrorKind::Format, format!("not a valid {format}: {what}"))
+                .with_help(help.clone())
                 .with_span(start..end))
         };
         // <!ENTITY [%] name "value"> or 'value'; anything else declares no text (SYSTEM, PUBLIC).
@@ -71,23 +131,24 @@ fn check_entities(text: &str) -> Result<()> {
         return Err(LoadError::new(
             ErrorKind::Format,
             format!(
-                "not a valid URDF: its {references} entity references could expand it past {} MiB",
+                "not a valid {format}: its {references} entity references could expand it past {} MiB",
                 MAX_EXPANDED >> 20
             ),
         )
-        .with_help("entities with plain text, or none: a URDF needs no DTD"));
+        .with_help(help));
     }
     Ok(())
 }
 
 /// A parser's error, at the line and column where it stopped.
-fn xml_error(text: &str, e: &roxmltree::Error) -> LoadError {
+fn xml_error(text: &str, e: &roxmltree::Error, dialect: Dialect) -> LoadError {
+    let (format, root) = (dialect.name(), dialect.root());
     if matches!(e, roxmltree::Error::NodesLimitReached) {
         return LoadError::new(
             ErrorKind::Format,
             format!("the file holds more than {MAX_NODES} XML elements, texts and comments: too many for a robot"),
         )
-        .with_help(HELP);
+        .with_help(dialect.help());
     }
     let pos = e.pos();
     let start = offset_of(text, pos.row as usize, pos.col as usize);
@@ -98,22 +159,22 @@ fn xml_error(text: &str, e: &roxmltree::Error) -> LoadError {
         && start > 0
         && Document::parse_with_options(&text[..start], options()).is_ok()
     {
-        let message = if text[start..].starts_with("<robot") {
-            "a second <robot> element: a URDF file holds one robot"
+        let message = if text[start..].starts_with(&format!("<{root}")) {
+            format!("a second <{root}> element: a{} {format} file holds one robot", if format == "MJCF" { "n" } else { "" })
         } else {
-            "content after the end of the <robot> element"
+            format!("content after the end of the <{root}> element")
         };
-        return LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: {message}"))
-            .with_help("one <robot> element, with nothing but comments after it")
+        return LoadError::new(ErrorKind::Syntax, format!("not a valid {format}: {message}"))
+            .with_help(format!("one <{root}> element, with nothing but comments after it"))
             .with_span(span);
     }
     let message = e.to_string();
     let message = message.strip_suffix(&format!(" at {pos}")).unwrap_or(&message);
-    let err = LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: malformed XML: {}", cut(message)))
-        .with_help(HELP)
+    let err = LoadError::new(ErrorKind::Syntax, format!("not a valid {format}: malformed XML: {}", cut(message)))
+        .with_help(dialect.help())
         .with_span(span);
     match e {
-        roxmltree::Error::UnknownNamespace(..) => {
+        roxmltree::Error::UnknownNamespace(..) if dialect == Dialect::Urdf => {
             err.with_help("a URDF file, not a xacro file: expand it first (`xacro robot.urdf.xacro > robot.urdf`)")
         }
         _ => err,
@@ -188,17 +249,30 @@ pub(crate) enum Site<'a> {
     Link(&'a str),
     /// A `<joint>` and what it holds.
     Joint(&'a str),
+    /// An MJCF `<mujoco>` element and what it holds outside bodies.
+    Model,
+    /// An MJCF `<body>` and what it holds.
+    Body(&'a str),
+    /// An MJCF `<joint>`.
+    MjcfJoint(&'a str),
 }
 
 impl Site<'_> {
     /// An error about something in this site: a joint's name goes in the
     /// error's joint, a link's into the message.
     pub(crate) fn error(self, kind: ErrorKind, message: impl std::fmt::Display) -> LoadError {
-        let syntax = if kind == ErrorKind::Syntax { "not a valid URDF: " } else { "" };
+        let format = match self {
+            Site::Robot | Site::Link(_) | Site::Joint(_) => "URDF",
+            Site::Model | Site::Body(_) | Site::MjcfJoint(_) => "MJCF",
+        };
+        let syntax = if kind == ErrorKind::Syntax { format!("not a valid {format}: ") } else { String::new() };
         match self {
-            Site::Robot => LoadError::new(kind, format!("{syntax}{message}")),
+            Site::Robot | Site::Model => LoadError::new(kind, format!("{syntax}{message}")),
             Site::Link(name) => LoadError::new(kind, format!("{syntax}link {}: {message}", quoted(name))),
-            Site::Joint(name) => LoadError::new(kind, format!("{syntax}{message}")).with_joint(name),
+            Site::Body(name) => LoadError::new(kind, format!("{syntax}body {}: {message}", quoted(name))),
+            Site::Joint(name) | Site::MjcfJoint(name) => {
+                LoadError::new(kind, format!("{syntax}{message}")).with_joint(name)
+            }
         }
     }
 
@@ -207,13 +281,15 @@ impl Site<'_> {
         match self {
             Site::Robot => "<robot>".to_string(),
             Site::Link(name) => format!("<link name={}>", quoted(name)),
-            Site::Joint(name) => format!("<joint name={}>", quoted(name)),
+            Site::Joint(name) | Site::MjcfJoint(name) => format!("<joint name={}>", quoted(name)),
+            Site::Model => "<mujoco>".to_string(),
+            Site::Body(name) => format!("<body name={}>", quoted(name)),
         }
     }
 }
 
 /// An attribute without a namespace.
-fn attribute<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Attribute<'a, 'input>> {
+pub(crate) fn attribute<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Attribute<'a, 'input>> {
     node.attributes().find(|a| a.name() == name && a.namespace().is_none())
 }
 
@@ -279,6 +355,17 @@ pub(crate) fn required_name<'a>(node: Node<'a, '_>, attr: &str, site: Site<'_>) 
 
 /// An attribute read as `K` finite numbers, if it is there.
 pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site<'_>) -> Result<Option<[f64; K]>> {
+    Ok(numbers_between::<K>(node, attr, site, K)?.map(|(v, _)| v))
+}
+
+/// An attribute read as `fewest` to `K` finite numbers, if it is there: the
+/// numbers given (the rest zero) and how many there are.
+pub(crate) fn numbers_between<const K: usize>(
+    node: Node<'_, '_>,
+    attr: &str,
+    site: Site<'_>,
+    fewest: usize,
+) -> Result<Option<([f64; K], usize)>> {
     let Some(a) = attribute(node, attr) else { return Ok(None) };
     let value = a.value();
     let tag = node.tag_name().name();
@@ -299,11 +386,13 @@ pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site
         }
         count += 1;
     }
+    let count_of = |n: usize| if n == 1 { "one number".to_string() } else { format!("{n} numbers") };
     match count {
         0 => Err(fail(ErrorKind::Syntax, "is empty, but must hold numbers".to_string())),
-        n if n == K => Ok(Some(out)),
+        n if (fewest..=K).contains(&n) => Ok(Some((out, n))),
         n => {
-            let expected = if K == 1 { "one number".to_string() } else { format!("{K} numbers") };
+            let expected =
+                if fewest == K { count_of(K) } else { format!("{} to {}", count_of(fewest), count_of(K)) };
             Err(fail(ErrorKind::Format, format!("holds {n} numbers, but must hold {expected}")))
         }
     }
@@ -360,8 +449,8 @@ pub(crate) fn robot<'a, 'input>(doc: &'a Document<'input>) -> Result<Node<'a, 'i
     }
     Err(LoadError::new(
         ErrorKind::Format,
-        format!("the root element is <{}>, not <robot>", cut(root.tag_name().name())),
+        format!("the root element is <{}>, not <robot> (URDF) nor <mujoco> (MJCF)", cut(root.tag_name().name())),
     )
-    .with_help(HELP)
+    .with_help(Dialect::Urdf.help())
     .with_span(head(root)))
 }

@@ -12,7 +12,7 @@ use scara_core::Link;
 use crate::error::{ErrorKind, Result};
 use crate::pose::from_xyz_rpy;
 use crate::urdf::document::{
-    head, is, name, numbers, quoted, required, required_name, required_numbers, single, value_span, Site,
+    head, is, Dialect, name, numbers, quoted, required, required_name, required_numbers, single, value_span, Site,
 };
 
 /// What a `<robot>` holds that scara reads, in file order.
@@ -22,7 +22,21 @@ pub(crate) struct Elements<'a> {
     pub span: Range<usize>,
     pub links: Vec<LinkElement<'a>>,
     pub joints: Vec<JointElement<'a>>,
+    /// Named frames fixed to links (MJCF's sites), each after its link.
+    pub frames: Vec<FrameElement<'a>>,
     pub warnings: Vec<String>,
+    /// The format read: URDF orders siblings by name, as Pinocchio does;
+    /// MJCF keeps the file's order, as MuJoCo numbers its joints.
+    pub dialect: Dialect,
+}
+
+/// A named frame on a link.
+pub(crate) struct FrameElement<'a> {
+    pub name: &'a str,
+    /// The link it is fixed to, by name.
+    pub link: &'a str,
+    /// Its pose in the link frame.
+    pub pose: Isometry3<f64>,
 }
 
 /// A `<link>`.
@@ -32,6 +46,9 @@ pub(crate) struct LinkElement<'a> {
     pub span: Range<usize>,
     /// Its mass properties in the link frame; `None` without `<inertial>`.
     pub inertial: Option<Link>,
+    /// A link the file does not have, between two joints of one MJCF body:
+    /// massless by construction, so no warning says it is.
+    pub between_joints: bool,
 }
 
 /// A joint's `type`.
@@ -59,8 +76,12 @@ pub(crate) struct JointElement<'a> {
     pub kind: Kind,
     pub parent: &'a str,
     pub child: &'a str,
-    /// The child link frame in the parent link frame.
+    /// The child link frame in the parent link frame, as the joint moves it
+    /// (at its `<origin>` in URDF; at MJCF's joint anchor).
     pub origin: Isometry3<f64>,
+    /// The child link's frame in the moved frame of `origin`: identity in
+    /// URDF, MJCF's body frame seen from the joint's anchor.
+    pub child_offset: Isometry3<f64>,
     pub origin_span: Option<Range<usize>>,
     /// The axis as written (x by default), for moving joints.
     pub axis: Vector3<f64>,
@@ -101,7 +122,15 @@ pub(crate) fn read<'a>(robot: Node<'a, '_>) -> Result<Elements<'a>> {
             joints.push(reader.joint(node)?);
         }
     }
-    Ok(Elements { name, span: crate::urdf::document::head(robot), links, joints, warnings: reader.warnings })
+    Ok(Elements {
+        name,
+        span: crate::urdf::document::head(robot),
+        links,
+        joints,
+        frames: Vec::new(),
+        warnings: reader.warnings,
+        dialect: Dialect::Urdf,
+    })
 }
 
 /// The help for an `<inertial>` that lacks a part.
@@ -150,7 +179,7 @@ impl Reader {
             Some(inertial) => Some(self.inertial(inertial, site)?),
             None => None,
         };
-        Ok(LinkElement { name, span: head(node), inertial })
+        Ok(LinkElement { name, span: head(node), inertial, between_joints: false })
     }
 
     fn inertial(&mut self, node: Node<'_, '_>, site: Site<'_>) -> Result<Link> {
@@ -251,7 +280,21 @@ impl Reader {
                 mimic = Some((required_name(m, "joint", site)?, head(m)));
             }
         }
-        Ok(JointElement { name, span, kind, parent, child, origin, origin_span, axis, limit, dynamics, mimic })
+        let child_offset = Isometry3::identity();
+        Ok(JointElement {
+            name,
+            span,
+            kind,
+            parent,
+            child,
+            origin,
+            child_offset,
+            origin_span,
+            axis,
+            limit,
+            dynamics,
+            mimic,
+        })
     }
 }
 

@@ -12,38 +12,48 @@ use std::sync::Arc;
 
 use scara_core::Quantity;
 
-use crate::build::{build_robot, Built};
+use crate::build::{build_robot, Built, RobotBuild};
 use crate::error::Result;
 use crate::robot::SourceFormat;
 
-mod document;
-mod elements;
-mod tree;
+pub(crate) mod document;
+pub(crate) mod elements;
+pub(crate) mod tree;
 #[cfg(feature = "urdf-rs")]
 mod values;
 
 #[cfg(test)]
 mod tests;
 
-/// Loads a robot from URDF text.
-pub(crate) fn load(text: &Arc<str>) -> Result<Built> {
-    let doc = document::parse(text)?;
-    let robot = document::robot(&doc)?;
-    build(elements::read(robot)?, Some(text))
+/// Loads a robot from a URDF file's text, parsed once as `doc`.
+pub(crate) fn load(doc: &roxmltree::Document<'_>, text: &Arc<str>) -> Result<Built> {
+    let robot = document::robot(doc)?;
+    build(elements::read(robot)?, Some(text), |_| Ok(()))
 }
 
 /// The robot of `robot`'s values, built as [`load`] builds a file's.
 #[cfg(feature = "urdf-rs")]
 pub(crate) fn from_values(robot: &urdf_rs::Robot) -> Result<Built> {
-    build(values::elements(robot)?, None)
+    build(values::elements(robot)?, None, |_| Ok(()))
 }
 
 /// The robot of a URDF's links and joints, read from `text` (which their
 /// spans point into) or, without it, given as values: the one path of
-/// tree, validation and warnings every URDF robot takes.
-fn build(elements: elements::Elements<'_>, text: Option<&str>) -> Result<Built> {
+/// tree, validation and warnings every URDF robot takes, MJCF's too, which
+/// `complete` gives what URDF cannot say (armature, drives, gravity)
+/// before the core validates it.
+pub(crate) fn build(
+    elements: elements::Elements<'_>,
+    text: Option<&str>,
+    complete: impl FnOnce(&mut RobotBuild) -> Result<()>,
+) -> Result<Built> {
+    let format = match elements.dialect {
+        document::Dialect::Urdf => SourceFormat::Urdf,
+        document::Dialect::Mjcf => SourceFormat::Mjcf,
+    };
     let name = elements.name.to_string();
-    let tree::Model { build, spans, warnings } = tree::model(text, elements)?;
+    let tree::Model { mut build, spans, warnings } = tree::model(text, elements)?;
+    complete(&mut build)?;
     let locate = |joint: Option<usize>, quantity: Option<Quantity>| {
         text?;
         let spans = spans.get(joint?)?;
@@ -60,7 +70,7 @@ fn build(elements: elements::Elements<'_>, text: Option<&str>) -> Result<Built> 
             _ => spans.joint.clone(),
         })
     };
-    let mut built = build_robot(build, name, SourceFormat::Urdf, locate)?;
+    let mut built = build_robot(build, name, format, locate)?;
     built.loaded.warnings = warnings;
     Ok(built)
 }

@@ -28,7 +28,7 @@ fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
 /// stack: the number of moving joints, or its error.
 fn read_on_small_stack(text: String) -> Result<usize, String> {
     on_stack(256, move || {
-        let doc = super::document::parse(&text).map_err(|e| e.to_string())?;
+        let doc = super::document::parse(&text, super::document::Dialect::Urdf).map_err(|e| e.to_string())?;
         let robot = super::document::robot(&doc).map_err(|e| e.to_string())?;
         let elements = super::elements::read(robot).map_err(|e| e.to_string())?;
         let model = super::tree::model(Some(&text), elements).map_err(|e| e.to_string())?;

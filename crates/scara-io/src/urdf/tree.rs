@@ -14,8 +14,8 @@ use crate::build::{build_robot, RobotBuild};
 use crate::error::{did_you_mean, ErrorKind, LoadError, Result};
 use crate::pose::axis_joint;
 use crate::robot::{NamedFrame, SourceFormat, CAPACITY};
-use crate::urdf::document::{line_at, quoted};
-use crate::urdf::elements::{Elements, JointElement, Kind, LinkElement};
+use crate::urdf::document::{line_at, quoted, Dialect};
+use crate::urdf::elements::{Elements, FrameElement, JointElement, Kind, LinkElement};
 
 /// Where each model joint's parts are in the file, for the core's errors.
 pub(crate) struct Spans {
@@ -78,7 +78,7 @@ fn and_here(text: Option<&str>, first: &Range<usize>) -> String {
 /// Builds the model of a robot's links and joints, read from `text` (which
 /// their spans point into) or, without it, given as values.
 pub(crate) fn model(text: Option<&str>, elements: Elements<'_>) -> Result<Model> {
-    let Elements { links, joints, mut warnings, span, .. } = elements;
+    let Elements { links, joints, frames, mut warnings, span, dialect, .. } = elements;
     if links.is_empty() {
         return Err(LoadError::new(ErrorKind::Format, "the robot has no <link> elements").with_span(span).with_help(
             "a URDF robot: <robot name=\"…\"> with <link> and <joint> elements (expand xacro files first)",
@@ -107,7 +107,7 @@ pub(crate) fn model(text: Option<&str>, elements: Elements<'_>) -> Result<Model>
             .with_span(joint.span.clone()));
         }
     }
-    let topology = Topology::of(text, &links, &joints, &link_index)?;
+    let topology = Topology::of(text, &links, &joints, &link_index, dialect)?;
     for (i, link) in links.iter().enumerate() {
         check_link(link, topology.parent_of[i].map(|j| &joints[j]))?;
     }
@@ -119,7 +119,14 @@ pub(crate) fn model(text: Option<&str>, elements: Elements<'_>) -> Result<Model>
             joints.iter().filter(|j| j.kind != Kind::Fixed).nth(CAPACITY).map_or(span.clone(), |j| j.span.clone());
         return Err(LoadError::new(ErrorKind::Format, e.to_string()).with_span(past));
     }
-    let mut walk = Walk::run(&links, &joints, &topology, &joint_index)?;
+    let mut on_link: Vec<Vec<&FrameElement<'_>>> = links.iter().map(|_| Vec::new()).collect();
+    for frame in &frames {
+        // The reader names only links it read.
+        if let Some(&i) = link_index.get(frame.link) {
+            on_link[i].push(frame);
+        }
+    }
+    let mut walk = Walk::run(&links, &joints, &topology, &joint_index, &on_link, dialect)?;
     if let Some(unreached) = (0..joints.len()).find(|&j| !walk.reached[j]) {
         return Err(topology.loop_error(&joints, unreached));
     }
@@ -130,14 +137,22 @@ pub(crate) fn model(text: Option<&str>, elements: Elements<'_>) -> Result<Model>
     }
     warnings.extend(std::mem::take(&mut walk.warnings));
     for (b, source) in walk.sources.iter().enumerate() {
-        if !walk.massive[b] {
-            let joint = &joints[*source];
-            warnings.push(format!(
-                "link {} has no mass or inertia (no <inertial>, or one of zeros): it is loaded as massless \
-                 (moved by joint {})",
-                quoted(joint.child),
-                quoted(joint.name)
-            ));
+        let joint = &joints[*source];
+        if !walk.massive[b] && !links[topology.child[*source]].between_joints {
+            warnings.push(match dialect {
+                Dialect::Urdf => format!(
+                    "link {} has no mass or inertia (no <inertial>, or one of zeros): it is loaded as massless \
+                     (moved by joint {})",
+                    quoted(joint.child),
+                    quoted(joint.name)
+                ),
+                Dialect::Mjcf => format!(
+                    "body {} has no mass or inertia (no <inertial> nor geoms of mass): it is loaded as massless \
+                     (moved by joint {})",
+                    quoted(joint.child),
+                    quoted(joint.name)
+                ),
+            });
         }
     }
     let spans = walk
@@ -203,6 +218,7 @@ impl Topology {
         links: &[LinkElement<'_>],
         joints: &[JointElement<'_>],
         link_index: &HashMap<&str, usize>,
+        dialect: Dialect,
     ) -> Result<Topology> {
         let mut parent_of = vec![None; links.len()];
         let mut parent = Vec::with_capacity(joints.len());
@@ -262,8 +278,11 @@ impl Topology {
         // Pinocchio's order: depth-first, and siblings by joint name, as urdfdom
         // (whose joint map is sorted by name) hands them over. File order would
         // differ from Pinocchio's wherever siblings are not written in name order.
-        for siblings in &mut children {
-            siblings.sort_by(|&a, &b| joints[a].name.as_bytes().cmp(joints[b].name.as_bytes()));
+        // MJCF's order is the file's, which MuJoCo numbers its joints in.
+        if dialect == Dialect::Urdf {
+            for siblings in &mut children {
+                siblings.sort_by(|&a, &b| joints[a].name.as_bytes().cmp(joints[b].name.as_bytes()));
+            }
         }
         let roots: Vec<usize> = (0..links.len()).filter(|&i| parent_of[i].is_none()).collect();
         let root = match roots.as_slice() {
@@ -357,6 +376,8 @@ impl Walk {
         joints: &[JointElement<'_>],
         topology: &Topology,
         joint_index: &HashMap<&str, usize>,
+        on_link: &[Vec<&FrameElement<'_>>],
+        dialect: Dialect,
     ) -> Result<Walk> {
         let mut walk = Walk {
             joints: Vec::new(),
@@ -380,7 +401,13 @@ impl Walk {
             link,
             offset,
         };
-        walk.frames.push((named(links[topology.root].name, None, Isometry3::identity()), 0));
+        let link_frames = |walk: &mut Walk, link: usize, owner: Option<usize>, frame: Isometry3<f64>, depth: usize| {
+            walk.frames.push((named(links[link].name, owner, frame), depth));
+            for site in &on_link[link] {
+                walk.frames.push((named(site.name, owner, frame * site.pose), depth));
+            }
+        };
+        link_frames(&mut walk, topology.root, None, Isometry3::identity(), 0);
         // Children go on the stack last first, so that they come off in order:
         // the preorder of the recursive walk, without its recursion.
         let mut stack: Vec<Visit> = below(topology.root, None, Isometry3::identity(), 0).collect();
@@ -433,8 +460,9 @@ impl Walk {
                     (Some(walk.joints.len() - 1), Isometry3::identity())
                 }
             };
-            walk.frames.push((named(links[child].name, owner, frame), depth));
-            if joint.kind == Kind::Fixed {
+            link_frames(&mut walk, child, owner, frame, depth);
+            // MJCF's welds are no elements of the file: their bodies are the frames.
+            if joint.kind == Kind::Fixed && dialect == Dialect::Urdf {
                 walk.frames.push((named(joint.name, owner, frame), depth));
             }
             stack.extend(below(child, owner, frame, depth));
@@ -488,6 +516,7 @@ impl Walk {
             .with_help("<axis xyz=\"x y z\"/> with x, y, z not all zero")
             .with_span(joint.span.clone()));
         };
+        model.link_frame *= joint.child_offset;
         model.link = body.unwrap_or_default();
         model.parent = owner;
         // A limit of zero is read as none: exporters write effort="0" velocity="0" for "not given".

@@ -25,7 +25,7 @@ use urdf_rs::{JointLimit, JointType};
 
 use crate::error::Result;
 use crate::pose::from_xyz_rpy;
-use crate::urdf::document::{checked_name, finite, Site};
+use crate::urdf::document::{checked_name, finite, Dialect, Site};
 use crate::urdf::elements::{
     inertial_link, kind_of, not_negative, version, Elements, JointElement, Kind, Limit, LinkElement, INERTIA,
     RATE_LIMITS,
@@ -41,7 +41,7 @@ pub(super) fn elements(robot: &urdf_rs::Robot) -> Result<Elements<'_>> {
     let unbounded_zeros = version(robot.version.as_deref()) < (1, 2);
     let links = robot.links.iter().map(link).collect::<Result<_>>()?;
     let joints = robot.joints.iter().map(|j| joint(j, unbounded_zeros)).collect::<Result<_>>()?;
-    Ok(Elements { name, span: 0..0, links, joints, warnings: Vec::new() })
+    Ok(Elements { name, span: 0..0, links, joints, frames: Vec::new(), warnings: Vec::new(), dialect: Dialect::Urdf })
 }
 
 /// An `<origin>`.
@@ -64,7 +64,7 @@ fn link(link: &urdf_rs::Link) -> Result<LinkElement<'_>> {
     }
     // urdf-rs gives a link without <inertial> one of zeros, which the tree
     // takes as it takes no <inertial>: a massless frame.
-    Ok(LinkElement { name, span: 0..0, inertial: Some(inertial_link(mass, components, &at)) })
+    Ok(LinkElement { name, span: 0..0, inertial: Some(inertial_link(mass, components, &at)), between_joints: false })
 }
 
 fn joint(joint: &urdf_rs::Joint, unbounded_zeros: bool) -> Result<JointElement<'_>> {
@@ -92,6 +92,7 @@ fn joint(joint: &urdf_rs::Joint, unbounded_zeros: bool) -> Result<JointElement<'
         parent,
         child,
         origin,
+        child_offset: Isometry3::identity(),
         origin_span: None,
         axis: Vector3::x(),
         limit: None,

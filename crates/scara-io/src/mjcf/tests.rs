@@ -1,0 +1,301 @@
+//! The MJCF reader on hand-written and hostile models: each fault a clear
+//! error at its file, line, joint and quantity, never a panic, a hang or a
+//! silently different robot. (Its agreement with MuJoCo's own compiler and
+//! inverse dynamics is checked in Python, against MuJoCo itself.)
+
+use std::path::{Path, PathBuf};
+
+use crate::error::{ErrorKind, LoadError};
+use crate::robot::{LoadOptions, LoadedRobot, SourceFormat};
+use crate::{load_str_with, load_with};
+
+fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
+    load_str_with(text, SourceFormat::Urdf, Some(Path::new("arm.xml")), &LoadOptions::default()).map(Box::new)
+}
+
+fn loads(text: &str) -> Box<LoadedRobot> {
+    load(text).unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]))
+}
+
+/// The error of a model that must be refused: one readable line, located in `arm.xml`.
+fn refused(text: &str) -> LoadError {
+    let e = match load(text) {
+        Ok(r) => panic!("accepted ({} joints): {}", r.robot.dof(), &text[..text.len().min(2000)]),
+        Err(e) => e,
+    };
+    let shown = e.to_string();
+    assert!(shown.len() < 600, "{} bytes: {}", shown.len(), &shown[..600]);
+    assert!(!shown.chars().any(char::is_control), "{shown:?}");
+    e
+}
+
+fn line_of(text: &str, needle: &str) -> usize {
+    let at = text.find(needle).unwrap_or_else(|| panic!("{needle} not in the text"));
+    text[..at].matches('\n').count() + 1
+}
+
+const MASS: &str = "<inertial pos=\"0 0 0.1\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>";
+
+/// A model of two hinges, the second body's joint and anything else given.
+fn model(compiler: &str, elbow: &str, extra_body: &str, after: &str) -> String {
+    format!(
+        "<mujoco model=\"arm\">\n{compiler}\n<worldbody>\n<body name=\"upper\" pos=\"0 0 0.5\">\n\
+         <joint name=\"shoulder\" axis=\"0 1 0\"/>\n{MASS}\n\
+         <body name=\"fore\" pos=\"0 0 0.4\">\n<joint name=\"elbow\" {elbow}/>\n{MASS}\n{extra_body}\n</body>\n\
+         </body>\n</worldbody>\n{after}\n</mujoco>\n"
+    )
+}
+
+#[test]
+fn joints_come_in_the_files_order_with_degrees_read_as_mjcf_says() {
+    // Siblings in the file's order (zeta before alpha), as MuJoCo numbers them, not by name.
+    let text = "<mujoco><worldbody>\
+        <body name=\"a\"><joint name=\"zeta\" range=\"-90 90\"/>"
+        .to_string()
+        + MASS
+        + "</body><body name=\"b\"><joint name=\"alpha\" type=\"slide\" range=\"-0.5 0.5\"/>"
+        + MASS
+        + "</body></worldbody></mujoco>";
+    let loaded = loads(&text);
+    assert_eq!(loaded.format, SourceFormat::Mjcf);
+    assert_eq!(loaded.joint_names, ["zeta", "alpha"]);
+    let joints = loaded.robot.joints();
+    let half = std::f64::consts::FRAC_PI_2;
+    assert_eq!(joints[0].limits.position, Some([-90.0 / 180.0 * std::f64::consts::PI, half]));
+    // A slide's range is a length: never converted.
+    assert_eq!(joints[1].limits.position, Some([-0.5, 0.5]));
+    // MuJoCo's gravity, not scara's standard one.
+    assert_eq!(loaded.robot.gravity().z, -9.81);
+    assert_eq!(loaded.name, "robot");
+}
+
+#[test]
+fn a_body_with_two_joints_turns_through_a_massless_link_of_the_first() {
+    let text = model("", "axis=\"1 0 0\"/><joint name=\"wrist\" axis=\"0 0 1\" pos=\"0.1 0 0\"", "", "");
+    let loaded = loads(&text);
+    assert_eq!(loaded.joint_names, ["shoulder", "elbow", "wrist"]);
+    let joints = loaded.robot.joints();
+    assert_eq!((joints[1].link.mass, joints[2].link.mass), (0.0, 1.0));
+    assert_eq!((joints[1].parent, joints[2].parent), (Some(0), Some(1)));
+    // No warning that the link between them is massless: the file has no such link.
+    assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
+    // The body's frame is a named frame, on the last joint's link.
+    let fore = loaded.frame("fore");
+    assert!(matches!(fore, Ok(scara_core::Frame::Fixed { link: Some(2), .. } | scara_core::Frame::Link(2))), "{fore:?}");
+}
+
+#[test]
+fn sites_are_named_frames_and_can_be_the_tool() {
+    let text = model("", "axis=\"1 0 0\"", "<site name=\"tip\" pos=\"0.3 0 0\"/>", "");
+    let tool = LoadOptions { tool: Some("tip".into()), ..LoadOptions::default() };
+    let loaded =
+        load_str_with(&text, SourceFormat::Mjcf, None, &tool).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.robot.tool_parent(), 1);
+    assert_eq!(loaded.robot.tool().translation.vector.x, 0.3);
+}
+
+#[test]
+fn free_and_ball_joints_equality_and_tendons_are_refused_by_name() {
+    for (elbow, extra, after, what) in [
+        ("type=\"free\"", "", "", "a free joint"),
+        ("type=\"ball\"", "", "", "a ball joint"),
+        ("axis=\"1 0 0\"", "<freejoint/>", "", "<freejoint>"),
+        ("axis=\"1 0 0\"", "", "<equality><weld body1=\"upper\" body2=\"fore\"/></equality>", "<equality><weld>"),
+        ("axis=\"1 0 0\"", "", "<tendon><fixed name=\"t\"/></tendon>", "<tendon><fixed>"),
+        ("axis=\"1 0 0\"", "<composite type=\"grid\"/>", "", "<composite>"),
+    ] {
+        let text = model("", elbow, extra, after);
+        let e = refused(&text);
+        assert_eq!(e.kind, ErrorKind::Unsupported, "{e}");
+        assert!(e.message.contains(what), "{e}");
+        assert!(e.line.is_some(), "{e}");
+    }
+}
+
+#[test]
+fn a_mesh_needed_for_an_inertia_is_an_error_naming_it() {
+    let geom = "<geom name=\"shell\" type=\"mesh\" mesh=\"forearm\"/>";
+    let text = model("", "axis=\"1 0 0\"", "", "").replace(&format!("{MASS}\n\n</body>"), &format!("{geom}\n\n</body>"));
+    let e = refused(&text);
+    assert_eq!((e.kind, e.line), (ErrorKind::Unsupported, Some(line_of(&text, geom))), "{e}");
+    assert!(e.message.contains("geom \"shell\"") && e.message.contains("body \"fore\""), "{e}");
+    // Beside an <inertial>, or of no mass, the mesh is not needed.
+    assert_eq!(loads(&model("", "axis=\"1 0 0\"", geom, "")).robot.dof(), 2);
+    let massless = text.replace("mesh=\"forearm\"", "mesh=\"forearm\" mass=\"0\"");
+    assert!(loads(&massless).warnings.iter().any(|w| w.contains("body \"fore\" has no mass")));
+}
+
+#[test]
+fn numbers_that_are_no_numbers_are_located() {
+    for (bad, quantity) in [
+        ("pos=\"0 nan 0\"", "pos"),
+        ("pos=\"0 0\"", "pos"),
+        ("axis=\"1 0 inf\"", "axis"),
+        ("axis=\"0 0 0\"", "axis"),
+        ("range=\"-1e999 1\"", "range"),
+        ("damping=\"x\"", "damping"),
+    ] {
+        let text = model("", bad, "", "");
+        let e = refused(&text);
+        assert_eq!((e.line, e.quantity.as_deref()), (Some(line_of(&text, bad)), Some(quantity)), "{bad}: {e}");
+        assert_eq!(e.joint.as_deref(), Some("elbow"), "{e}");
+    }
+    let text = model("", "axis=\"1 0 0\"", "", "").replace("pos=\"0 0 0.4\"", "pos=\"0 0 0.4\" quat=\"0 0 0 0\"");
+    let e = refused(&text);
+    assert_eq!((e.quantity.as_deref(), e.line), (Some("quat"), Some(line_of(&text, "quat"))), "{e}");
+    let e = refused(&model("", "axis=\"1 0 0\"", "", "").replace("pos=\"0 0 0.4\"", "euler=\"0 0 1\" quat=\"1 0 0 0\""));
+    assert!(e.message.contains("orientation twice"), "{e}");
+}
+
+#[test]
+fn degrees_where_radians_were_meant_warn() {
+    let radian = "<compiler angle=\"radian\"/>";
+    let loaded = loads(&model(radian, "axis=\"1 0 0\" range=\"-170 170\"", "", ""));
+    assert!(loaded.warnings.iter().any(|w| w.contains("elbow") && w.contains("past a full turn")), "{:?}", loaded.warnings);
+    let loaded = loads(&model("", "axis=\"1 0 0\" range=\"-3.14 3.14\"", "", ""));
+    assert!(loaded.warnings.iter().any(|w| w.contains("elbow") && w.contains("in degrees")), "{:?}", loaded.warnings);
+    // Neither for a range plausible in its unit.
+    assert!(loads(&model(radian, "axis=\"1 0 0\" range=\"-3.14 3.14\"", "", "")).warnings.is_empty());
+    assert!(loads(&model("", "axis=\"1 0 0\" range=\"-170 170\"", "", "")).warnings.is_empty());
+}
+
+#[test]
+fn the_compilers_limits_rules_are_mujocos() {
+    let e = refused(&model("<compiler autolimits=\"false\"/>", "axis=\"1 0 0\" range=\"-10 10\"", "", ""));
+    assert_eq!(e.quantity.as_deref(), Some("range"), "{e}");
+    assert!(e.message.contains("autolimits"), "{e}");
+    let loaded = loads(&model("<compiler autolimits=\"false\"/>", "axis=\"1 0 0\" limited=\"true\" range=\"-10 10\"", "", ""));
+    assert!(loaded.robot.joints()[1].limits.position.is_some());
+    let e = refused(&model("", "axis=\"1 0 0\" limited=\"true\" range=\"10 -10\"", "", ""));
+    assert_eq!((e.kind, e.quantity.as_deref()), (ErrorKind::Physics, Some("range")), "{e}");
+    let e = refused(&model("<compiler angle=\"gradian\"/>", "axis=\"1 0 0\"", "", ""));
+    assert_eq!(e.quantity.as_deref(), Some("angle"), "{e}");
+}
+
+#[test]
+fn classes_must_exist_and_be_named_once() {
+    let defaults = "<default><default class=\"a\"><joint damping=\"2\"/></default></default>";
+    let e = refused(&model(defaults, "class=\"b\" axis=\"1 0 0\"", "", ""));
+    assert_eq!(e.quantity.as_deref(), Some("class"), "{e}");
+    assert!(e.message.contains("\"b\""), "{e}");
+    let twice = "<default><default class=\"a\"/><default class=\"a\"/></default>";
+    assert!(refused(&model(twice, "axis=\"1 0 0\"", "", "")).message.contains("two default classes"));
+    let loaded = loads(&model(defaults, "class=\"a\" axis=\"1 0 0\"", "", ""));
+    assert_eq!(loaded.robot.joints()[1].friction.viscous, 2.0);
+    // A bad value in a class is shown where the class holds it, for the joint that takes it.
+    let bad = "<default><default class=\"a\"><joint damping=\"two\"/></default></default>";
+    let text = model(bad, "class=\"a\" axis=\"1 0 0\"", "", "");
+    let e = refused(&text);
+    assert_eq!((e.line, e.joint.as_deref()), (Some(line_of(&text, "damping=\"two\"")), Some("elbow")), "{e}");
+}
+
+#[test]
+fn motors_with_asymmetric_ranges_warn_and_set_no_limit() {
+    let motor = "<actuator><motor joint=\"elbow\" gear=\"10\" ctrlrange=\"-1 2\"/>\
+                 <position joint=\"shoulder\" kp=\"10\"/></actuator>";
+    let loaded = loads(&model("", "axis=\"1 0 0\"", "", motor));
+    let joints = loaded.robot.joints();
+    assert_eq!((joints[1].drive.gear_ratio, joints[1].limits.effort), (10.0, None));
+    assert!(loaded.warnings.iter().any(|w| w.contains("not symmetric")), "{:?}", loaded.warnings);
+    assert!(loaded.warnings.iter().any(|w| w.contains("<position>")), "{:?}", loaded.warnings);
+    let e = refused(&model("", "axis=\"1 0 0\"", "", "<actuator><motor joint=\"wrist\"/></actuator>"));
+    assert!(e.message.contains("\"wrist\""), "{e}");
+}
+
+#[test]
+fn entities_deep_nesting_and_size_are_bounded_as_for_urdf() {
+    let laughs = format!(
+        "<!DOCTYPE mujoco [<!ENTITY a \"{}\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;\">]>\n{}",
+        "ha".repeat(10),
+        model("", "axis=\"1 0 0\"", "&b;", "")
+    );
+    let e = refused(&laughs);
+    assert!(e.message.starts_with("not a valid MJCF: an entity whose text holds `&`"), "{e}");
+    // Bodies nested far deeper than any robot: neither recursion nor quadratic time.
+    let n = 20_000;
+    let deep = format!("{}{}", "<body><geom size=\"0.1\"/>".repeat(n), "</body>".repeat(n));
+    let start = std::time::Instant::now();
+    let text = model("", "axis=\"1 0 0\"", &deep, "");
+    let loaded = std::thread::Builder::new()
+        .stack_size(1 << 20)
+        .spawn(move || load(&text).map(|r| r.robot.dof()))
+        .expect("a thread")
+        .join()
+        .expect("no stack overflow");
+    assert_eq!(loaded.map_err(|e| e.to_string()), Ok(2));
+    assert!(start.elapsed() < std::time::Duration::from_secs(20), "{:?}", start.elapsed());
+    let big = format!("<mujoco><!--{}--></mujoco>", "x".repeat(crate::MAX_FILE_BYTES as usize));
+    assert_eq!(refused(&big).kind, ErrorKind::Io);
+}
+
+/// A folder of files for a test, removed when dropped.
+struct Folder(PathBuf);
+
+impl Folder {
+    fn new(name: &str) -> Folder {
+        let dir = std::env::temp_dir().join(format!("scara-mjcf-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("parts")).expect("a folder");
+        Folder(dir)
+    }
+
+    fn write(&self, name: &str, text: &str) -> PathBuf {
+        let path = self.0.join(name);
+        std::fs::write(&path, text).expect("written");
+        path
+    }
+}
+
+impl Drop for Folder {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+#[test]
+fn includes_are_spliced_in_from_the_models_folder_only() {
+    let folder = Folder::new("include");
+    folder.write("parts/defaults.xml", "<mujoco><default><joint damping=\"3\"/></default></mujoco>");
+    folder.write(
+        "parts/hand.xml",
+        &format!("<mujoco><body name=\"hand\" pos=\"0.2 0 0\"><joint name=\"wrist\"/>{MASS}</body></mujoco>"),
+    );
+    let main = model("<include file=\"parts/defaults.xml\"/>", "axis=\"1 0 0\"", "<include file=\"parts/hand.xml\"/>", "");
+    let path = folder.write("arm.xml", &main);
+    let loaded = load_with(&path, SourceFormat::Urdf, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.joint_names, ["shoulder", "elbow", "wrist"]);
+    assert!(loaded.robot.joints().iter().all(|j| j.friction.viscous == 3.0));
+
+    // A fault in an included file is shown in that file, at its line.
+    folder.write("parts/hand.xml", "<mujoco>\n<body name=\"hand\">\n<joint name=\"wrist\" axis=\"0 0 nan\"/></body></mujoco>");
+    let e = load_with(&path, SourceFormat::Urdf, &LoadOptions::default()).unwrap_err();
+    assert_eq!((e.line, e.joint.as_deref()), (Some(3), Some("wrist")), "{e}");
+    assert!(e.to_string().contains("hand.xml:3:"), "{e}");
+
+    for (file, what) in [
+        ("../outside.xml", "outside the model's folder"),
+        ("/etc/passwd", "outside the model's folder"),
+        ("parts/none.xml", "no such file"),
+        ("arm.xml", "a second time"),
+    ] {
+        let text = main.replace("parts/hand.xml", file);
+        let path = folder.write("arm.xml", &text);
+        let e = load_with(&path, SourceFormat::Urdf, &LoadOptions::default()).unwrap_err();
+        assert!(e.message.contains(what), "{file}: {e}");
+        assert_eq!((e.quantity.as_deref(), e.line), (Some("include"), Some(line_of(&text, file))), "{e}");
+    }
+    // A file that includes itself loops no further.
+    folder.write("parts/loop.xml", "<mujoco><include file=\"parts/loop.xml\"/></mujoco>");
+    let path = folder.write("arm.xml", &main.replace("parts/hand.xml", "parts/loop.xml"));
+    let e = load_with(&path, SourceFormat::Urdf, &LoadOptions::default()).unwrap_err();
+    assert!(e.message.contains("a second time"), "{e}");
+}
+
+#[test]
+fn a_model_given_as_mjcf_must_be_one() {
+    let e = load_str_with("<robot name=\"r\"/>", SourceFormat::Mjcf, None, &LoadOptions::default()).unwrap_err();
+    assert!(e.message.contains("not <mujoco>"), "{e}");
+    let e = refused("<mujoco><worldbody><body name=\"a\"><joint/>");
+    assert!(e.message.starts_with("not a valid MJCF: malformed XML"), "{e}");
+    let e = refused("<mujoco/>");
+    assert!(e.message.contains("no <worldbody>"), "{e}");
+}
