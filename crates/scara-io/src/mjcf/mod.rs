@@ -66,8 +66,7 @@ pub(crate) fn not_a_model(doc: &Document<'_>) -> LoadError {
 /// Loads a robot from an MJCF model's text, parsed once as `doc`; its
 /// `<include>`s are read from the folder of `path`.
 pub(crate) fn load(doc: &Document<'_>, text: &Arc<str>, path: Option<&Path>) -> Result<Built> {
-    let dir = path.and_then(Path::parent);
-    let files = Included::collect(doc, dir)?;
+    let files = Included::collect(doc, path)?;
     let docs: Vec<Document<'_>> = files
         .iter()
         .map(|f| {
@@ -97,7 +96,9 @@ impl Included {
     /// read once: confined to the model's folder, of the robot file's size
     /// limit together, each once (a second include of a file is an error, as
     /// in MuJoCo, and so no include can loop).
-    fn collect(doc: &Document<'_>, dir: Option<&Path>) -> Result<Vec<Included>> {
+    fn collect(doc: &Document<'_>, path: Option<&Path>) -> Result<Vec<Included>> {
+        let dir = path.and_then(Path::parent);
+        let own = path.and_then(|p| std::fs::canonicalize(p).ok());
         let mut files: Vec<Included> = Vec::new();
         let mut seen: HashMap<PathBuf, usize> = HashMap::new();
         let mut total = doc.input_text().len();
@@ -129,6 +130,9 @@ impl Included {
                     refuse(format!("cannot read the included file {}: no such file", quoted(&p.display().to_string())))
                 }
             })?;
+            if own.as_ref() == Some(&real) {
+                return Err(refuse(format!("<include file={}> includes the model's own file", quoted(&name))));
+            }
             if let Some(&first) = seen.get(&real) {
                 return Err(refuse(format!(
                     "<include file={}> includes {} a second time: a model includes each file once",

@@ -275,13 +275,16 @@ fn includes_are_spliced_in_from_the_models_folder_only() {
         ("../outside.xml", "outside the model's folder"),
         ("/etc/passwd", "outside the model's folder"),
         ("parts/none.xml", "no such file"),
-        ("arm.xml", "a second time"),
+        ("arm.xml", "the model's own file"),
+        ("parts/defaults.xml", "a second time"),
     ] {
         let text = main.replace("parts/hand.xml", file);
         let path = folder.write("arm.xml", &text);
         let e = load_with(&path, SourceFormat::Urdf, &LoadOptions::default()).unwrap_err();
         assert!(e.message.contains(what), "{file}: {e}");
-        assert_eq!((e.quantity.as_deref(), e.line), (Some("include"), Some(line_of(&text, file))), "{e}");
+        // At the include that names it again: the last one.
+        let line = text[..text.rfind(file).expect("named")].matches('\n').count() + 1;
+        assert_eq!((e.quantity.as_deref(), e.line), (Some("include"), Some(line)), "{e}");
     }
     // A file that includes itself loops no further.
     folder.write("parts/loop.xml", "<mujoco><include file=\"parts/loop.xml\"/></mujoco>");

@@ -37,6 +37,11 @@ impl Dialect {
         let mut rest = text;
         loop {
             rest = rest.trim_start();
+            // A DTD names the root, and may hold `>` in its declarations.
+            if let Some(doctype) = rest.strip_prefix("<!DOCTYPE") {
+                rest = doctype.trim_start();
+                break;
+            }
             let skip = if rest.starts_with("<!--") {
                 rest.find("-->").map(|e| e + 3)
             } else if rest.starts_with("<?") || rest.starts_with("<!") {
@@ -47,8 +52,8 @@ impl Dialect {
             let Some(skip) = skip else { break };
             rest = &rest[skip..];
         }
-        let root = rest.strip_prefix('<').unwrap_or("");
-        let name = root.split(|c: char| c.is_whitespace() || c == '>' || c == '/').next().unwrap_or("");
+        let root = rest.strip_prefix('<').unwrap_or(rest);
+        let name = root.split(|c: char| c.is_whitespace() || matches!(c, '>' | '/' | '[')).next().unwrap_or("");
         if name == "mujoco" {
             Dialect::Mjcf
         } else {

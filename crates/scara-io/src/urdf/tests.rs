@@ -21,7 +21,8 @@ fn on_stack<T: Send + 'static>(kb: usize, f: impl FnOnce() -> T + Send + 'static
 fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
     // As `load_str` does: the text attached, for the line and column.
     let text: Arc<str> = Arc::from(text);
-    super::load(&text).map(|b| b.loaded).map_err(|e| e.with_source(&text))
+    let doc = super::document::parse(&text, super::document::Dialect::Urdf).map_err(|e| e.with_source(&text))?;
+    super::load(&doc, &text).map(|b| b.loaded).map_err(|e| e.with_source(&text))
 }
 
 /// The reader alone (XML, elements, tree: no core validation) on a small

@@ -35,6 +35,7 @@ pub fn robot(text: &str, format: SourceFormat) -> Result<(), String> {
     let ext = match format {
         SourceFormat::Toml => "toml",
         SourceFormat::Urdf => "urdf",
+        SourceFormat::Mjcf => "xml",
     };
     let path = fixture_dir().join(format!("robot.{ext}"));
     // Boxed: a robot of the loader's capacity is over 100 kB, too much to keep
