@@ -240,6 +240,17 @@ MODELS = {
     ),
     "two joints in a body": arm(elbow='axis="1 0 0" pos="0 0 0.1"/><joint name="wrist" axis="0 1 0.5" pos="0.1 0 0" ref="10"'),
     "armature, damping, frictionloss": arm(shoulder='axis="0 1 0" armature="0.05" damping="1.5" frictionloss="0.4"'),
+    "frames": arm(
+        elbow='axis="1 0 0"/><frame pos="0 0.1 0" zaxis="1 0 1"><joint name="wrist" axis="0 1 1" pos="0.1 0 0"/>'
+        '</frame><site name="mid"',
+        fore_mass='<frame pos="0.1 0 0" euler="0 30 0"><geom type="box" size="0.1 0.02 0.03"/>'
+        '<frame euler="20 0 0"><geom type="capsule" size="0.02 0.1"/></frame></frame>',
+    ),
+    "geom pose from defaults": arm(
+        defaults='<default><default class="offset">'
+        '<geom pos="0.1 0 0" euler="0 45 0" type="box" size="0.1 0.02 0.05"/></default></default>',
+        fore_mass='<geom class="offset"/><geom class="offset" pos="0 0.1 0"/><geom class="offset" quat="1 1 0 0"/>',
+    ),
     "option gravity": arm(compiler='<option gravity="0.5 -1 -3.7"/>'),
     "a welded body": arm(
         fore_mass=GEOMS + '<body name="hand" pos="0.3 0 0" euler="0 90 0"><geom type="sphere" size="0.05" pos="0.05 0 0"/></body>'

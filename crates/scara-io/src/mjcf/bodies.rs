@@ -260,7 +260,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 match child.tag_name().name() {
                     "body" => stack.push((child, 0, class, frame)),
                     "site" => {
-                        if let Some(s) = self.site(child, frame, site)? {
+                        if let Some(s) = self.site(child, frame, class, site)? {
                             world.sites.push(s);
                         }
                     }
@@ -290,9 +290,13 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 Some(a) => Some(model.class_named(node, a, site)?),
                 None => inherited,
             };
-            let position = numbers::<3>(node, "pos", site).map_err(|e| model.at(node, e))?.unwrap_or([0.0; 3]);
-            let rotation = model.compiler.angles.of(node, site).map_err(|e| model.at(node, e))?;
-            let pose = framed * Isometry3::from_parts(Translation3::from(Vector3::from(position)), rotation);
+            let pose = framed * model.pose(node, None, site)?;
+            if numbers::<1>(node, "gravcomp", site).map_err(|e| model.at(node, e))?.is_some_and(|[g]| g != 0.0) {
+                self.warnings.push(format!(
+                    "body {}: its gravity compensation (gravcomp) is not modelled: it is loaded without it",
+                    quoted(&body_name)
+                ));
+            }
             let mut body =
                 Body { name: body_name.clone(), node, parent, pose, joints: Vec::new(), link: None, sites: Vec::new() };
             let mut geoms = Vec::new();
@@ -306,7 +310,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                     "freejoint" => return Err(self.free(child, &body_name, "a <freejoint>")),
                     "geom" => geoms.push((child, frame, class)),
                     "site" => {
-                        if let Some(s) = self.site(child, frame, site)? {
+                        if let Some(s) = self.site(child, frame, class, site)? {
                             body.sites.push(s);
                         }
                     }
@@ -342,9 +346,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 out.push((node, frame, class));
                 continue;
             }
-            let position = numbers::<3>(node, "pos", site).map_err(|e| model.at(node, e))?.unwrap_or([0.0; 3]);
-            let rotation = model.compiler.angles.of(node, site).map_err(|e| model.at(node, e))?;
-            let inner = frame * Isometry3::from_parts(Translation3::from(Vector3::from(position)), rotation);
+            let inner = frame * model.pose(node, None, site)?;
             let class = match attribute(node, "childclass") {
                 Some(a) => Some(model.class_named(node, a, site)?),
                 None => class,
@@ -379,13 +381,17 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
     }
 
     /// A named `<site>` as a frame in its body; an unnamed one names no frame.
-    fn site(&self, node: Node<'a, 'i>, frame: Isometry3<f64>, site: Site<'_>) -> Result<Option<(String, Isometry3<f64>)>> {
+    fn site(
+        &self,
+        node: Node<'a, 'i>,
+        frame: Isometry3<f64>,
+        class: Option<usize>,
+        site: Site<'_>,
+    ) -> Result<Option<(String, Isometry3<f64>)>> {
         let model = self.model;
         let Some(site_name) = name(node, "name", site).map_err(|e| model.at(node, e))? else { return Ok(None) };
-        let position = numbers::<3>(node, "pos", site).map_err(|e| model.at(node, e))?.unwrap_or([0.0; 3]);
-        let rotation = model.compiler.angles.of(node, site).map_err(|e| model.at(node, e))?;
-        let pose = frame * Isometry3::from_parts(Translation3::from(Vector3::from(position)), rotation);
-        Ok(Some((site_name.to_string(), pose)))
+        let class = model.class_of(node, class, site)?;
+        Ok(Some((site_name.to_string(), frame * model.pose(node, class, site)?)))
     }
 
     /// Whether a `limited` attribute (with its range) makes a limit, as
@@ -673,12 +679,12 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             return Err(fault(ErrorKind::Unsupported, "shellinertia is not supported".into(), "a solid geom, or an <inertial>"));
         }
         let mut size = model.numbers::<3>(node, class, "size", site, 1)?.map_or([0.0; 3], |(s, _)| s);
-        let (position, rotation) = match model.numbers::<6>(node, class, "fromto", site, 6)? {
+        let pose = match model.numbers::<6>(node, class, "fromto", site, 6)? {
             Some((ends, _)) => {
                 if !matches!(shape, "capsule" | "cylinder" | "box" | "ellipsoid") {
                     return Err(fault(ErrorKind::Format, format!("a {shape} has no fromto"), "fromto on a capsule, cylinder, box or ellipsoid"));
                 }
-                if node.has_attribute("pos") {
+                if model.holder(node, class, "pos").is_some() {
                     return Err(fault(ErrorKind::Format, "it has both pos and fromto".into(), "one of pos and fromto"));
                 }
                 let (from, to) = (Vector3::new(ends[0], ends[1], ends[2]), Vector3::new(ends[3], ends[4], ends[5]));
@@ -691,12 +697,9 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                     size[2] = size[1];
                     size[1] = size[0];
                 }
-                ((from + to) / 2.0, z_to(&(along / along.norm())))
+                Isometry3::from_parts(Translation3::from((from + to) / 2.0), z_to(&(along / along.norm())))
             }
-            None => {
-                let position = numbers::<3>(node, "pos", site).map_err(|e| model.at(node, e))?.unwrap_or([0.0; 3]);
-                (Vector3::from(position), model.compiler.angles.of(node, site).map_err(|e| model.at(node, e))?)
-            }
+            None => model.pose(node, class, site)?,
         };
         let needed = match shape {
             "sphere" => 1,
@@ -741,7 +744,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             }
             _ => capsule(mass, a, b),
         };
-        Ok(Some(shaped.transformed(&(frame * Isometry3::from_parts(Translation3::from(position), rotation)))))
+        Ok(Some(shaped.transformed(&(frame * pose))))
     }
 
     /// The `<motor>` of each joint: its gear and the effort limit its

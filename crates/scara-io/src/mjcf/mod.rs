@@ -29,6 +29,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use roxmltree::{Document, Node};
+use scara_core::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use crate::build::Built;
 use crate::error::{ErrorKind, LoadError, Result};
@@ -439,6 +440,21 @@ impl<'a, 'i> Model<'a, 'i> {
     ) -> Result<Option<([f64; K], usize)>> {
         let Some(holder) = self.holder(node, class, attr) else { return Ok(None) };
         crate::urdf::document::numbers_between::<K>(holder, attr, site, fewest).map_err(|e| self.at(holder, e))
+    }
+
+    /// The pose `pos` and an orientation give `node`, from itself or its
+    /// class (`None` for elements without defaults: bodies, frames).
+    pub(super) fn pose(&self, node: Node<'a, 'i>, class: Option<usize>, site: Site<'_>) -> Result<Isometry3<f64>> {
+        let position = self.numbers::<3>(node, class, "pos", site, 3)?.map_or([0.0; 3], |(p, _)| p);
+        // The first of the element and its classes to give an orientation gives it.
+        let oriented = std::iter::once(node)
+            .chain(orientation::FORMS.iter().filter_map(|form| self.holder(node, class, form)))
+            .find(|n| orientation::FORMS.iter().any(|form| n.has_attribute(*form)));
+        let rotation = match oriented {
+            Some(holder) => self.compiler.angles.of(holder, site).map_err(|e| self.at(holder, e))?,
+            None => UnitQuaternion::identity(),
+        };
+        Ok(Isometry3::from_parts(Translation3::from(Vector3::from(position)), rotation))
     }
 
     /// `attr` of `node` or its class as one number.
