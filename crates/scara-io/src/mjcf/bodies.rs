@@ -32,6 +32,8 @@ struct Body<'a, 'i> {
     /// Mass properties in the body frame; `None`: none at all.
     link: Option<Link>,
     sites: Vec<(String, Isometry3<f64>)>,
+    /// The name of the fixed joint that welds it to its parent, if it has no joints.
+    weld: String,
 }
 
 /// A hinge or slide joint as read, in its body's frame.
@@ -96,6 +98,14 @@ pub(super) fn build(model: &Model<'_, '_>, text: &Arc<str>) -> Result<Built> {
                 if let Some((g, _)) = model.numbers::<3>(node, None, "gravity", Site::Model, 3)? {
                     gravity = Vector3::from(g);
                 }
+                for medium in ["density", "viscosity"] {
+                    if model.number(node, None, medium, Site::Model)?.is_some_and(|v| v != 0.0) {
+                        warnings.push(format!(
+                            "<option {medium}>: the medium's forces on the bodies are not modelled: the robot is \
+                             loaded as in vacuum"
+                        ));
+                    }
+                }
                 for flag in model.children(node).into_iter().filter(|n| is(*n, "flag")) {
                     if model.word(flag, None, "gravity", &["enable", "disable"], Site::Model)? == Some("disable") {
                         gravity = Vector3::zeros();
@@ -129,6 +139,7 @@ pub(super) fn build(model: &Model<'_, '_>, text: &Arc<str>) -> Result<Built> {
     let motors = reader.motors(&actuators, &bodies)?;
     let robot_name = name(root, "model", Site::Model)?.unwrap_or("robot");
     name_links(&mut bodies);
+    name_welds(&mut bodies);
     let elements = elements(model, robot_name, first_world, &bodies, warnings);
     let joints: HashMap<&str, (&JointRead, Option<&Motor>)> = bodies
         .iter()
@@ -162,6 +173,24 @@ fn name_links(bodies: &mut [Body<'_, '_>]) {
                 joint.name.clone()
             };
         }
+    }
+}
+
+/// The name of the fixed joint that welds each body without joints to its
+/// parent: the body's, or the body's with a number where a joint has it
+/// (MuJoCo names bodies and joints apart; the tree's joints need names of
+/// their own).
+fn name_welds(bodies: &mut [Body<'_, '_>]) {
+    let mut taken: HashSet<String> = bodies.iter().flat_map(|b| b.joints.iter().map(|j| j.name.clone())).collect();
+    for body in bodies.iter_mut().filter(|b| b.joints.is_empty()) {
+        let mut name = body.name.clone();
+        let mut k = 1;
+        while taken.contains(&name) {
+            k += 1;
+            name = format!("{} ({k})", body.name);
+        }
+        taken.insert(name.clone());
+        body.weld = name;
     }
 }
 
@@ -200,7 +229,7 @@ fn elements<'b>(
             mimic: None,
         };
         if body.joints.is_empty() {
-            joints.push(joint(&body.name, Kind::Fixed, parent, &body.name, body.pose, Isometry3::identity(), span));
+            joints.push(joint(&body.weld, Kind::Fixed, parent, &body.name, body.pose, Isometry3::identity(), span));
             continue;
         }
         let last = body.joints.len() - 1;
@@ -249,6 +278,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             joints: Vec::new(),
             link: None,
             sites: Vec::new(),
+            weld: String::new(),
         };
         let main = model.class_index.get("main").copied();
         // (body element, parent body, the class its elements take by default,
@@ -298,7 +328,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 ));
             }
             let mut body =
-                Body { name: body_name.clone(), node, parent, pose, joints: Vec::new(), link: None, sites: Vec::new() };
+                Body { name: body_name.clone(), node, parent, pose, joints: Vec::new(), link: None, sites: Vec::new(), weld: String::new() };
             let mut geoms = Vec::new();
             let mut children = Vec::new();
             for (child, frame, class) in self.contents(node, class, site)? {
@@ -667,6 +697,14 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
         let fault = |kind: ErrorKind, message: String, help: &str| {
             model.at(node, site.error(kind, format!("{called}: {message}")).with_quantity("inertia").with_help(help).with_span(head(node)))
         };
+        let fitted = model.holder(node, class, "mesh").is_some();
+        if fitted && !matches!(shape, "mesh" | "sdf") {
+            return Err(fault(
+                ErrorKind::Unsupported,
+                format!("a {shape} fitted to a mesh is needed for the body's inertia, and scara reads no meshes"),
+                "an <inertial> in the body, a size=\"…\" of its own, or mass=\"0\" on the geom",
+            ));
+        }
         if matches!(shape, "mesh" | "plane" | "hfield" | "sdf") {
             return Err(fault(
                 ErrorKind::Unsupported,

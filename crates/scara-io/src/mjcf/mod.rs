@@ -202,9 +202,11 @@ struct Compiler {
     settotalmass: f64,
 }
 
-/// A `<default>` class: its element, and the class it is nested in.
+/// A `<default>` class: its elements (the top class, `main`, may be given
+/// by several top-level `<default>`s, later ones overriding), and the class
+/// it is nested in.
 struct Class<'a, 'i> {
-    node: Node<'a, 'i>,
+    nodes: Vec<Node<'a, 'i>>,
     parent: Option<usize>,
 }
 
@@ -363,6 +365,13 @@ impl<'a, 'i> Model<'a, 'i> {
                 }
             };
             let k = self.classes.len();
+            if parent.is_none() && name == "main" {
+                if let Some(&main) = self.class_index.get(name) {
+                    self.classes[main].nodes.push(node);
+                    stack.extend(self.children(node).into_iter().rev().filter(|c| is(*c, "default")).map(|c| (c, Some(main))));
+                    continue;
+                }
+            }
             if self.class_index.insert(name, k).is_some() {
                 return Err(self.at(
                     node,
@@ -373,7 +382,7 @@ impl<'a, 'i> Model<'a, 'i> {
                         .with_span(head(node)),
                 ));
             }
-            self.classes.push(Class { node, parent });
+            self.classes.push(Class { nodes: vec![node], parent });
             for child in self.children(node).into_iter().rev() {
                 if is(child, "default") {
                     stack.push((child, Some(k)));
@@ -418,8 +427,8 @@ impl<'a, 'i> Model<'a, 'i> {
         let tags: &[&str] = if ACTUATORS.contains(&tag) { &ACTUATORS } else { std::slice::from_ref(&tag) };
         let mut class = class;
         while let Some(c) = class {
-            let found = self.children(self.classes[c].node).into_iter().find(|d| {
-                tags.iter().any(|t| is(*d, t)) && attribute(*d, attr).is_some()
+            let found = self.classes[c].nodes.iter().rev().find_map(|node| {
+                self.children(*node).into_iter().find(|d| tags.iter().any(|t| is(*d, t)) && attribute(*d, attr).is_some())
             });
             if found.is_some() {
                 return found;

@@ -302,3 +302,29 @@ fn a_model_given_as_mjcf_must_be_one() {
     let e = refused("<mujoco/>");
     assert!(e.message.contains("no <worldbody>"), "{e}");
 }
+
+#[test]
+fn top_level_defaults_are_one_main_class_and_bodies_may_share_a_joints_name() {
+    // Two top-level <default>s (one from an include, say) set the one class
+    // "main"; a body without joints named as a joint is welded all the same.
+    let defaults = "<default><joint damping=\"1\"/></default><default><joint armature=\"0.5\"/></default>";
+    let text = model(defaults, "axis=\"1 0 0\"", "<body name=\"elbow\" pos=\"0.1 0 0\"><geom size=\"0.1\"/></body>", "");
+    let loaded = loads(&text);
+    let elbow = &loaded.robot.joints()[1];
+    assert_eq!((elbow.friction.viscous, elbow.armature), (1.0, 0.5));
+    // The sphere of 1000 kg/m³ welded to the forearm.
+    let sphere = 4.0 / 3.0 * std::f64::consts::PI * 1e-3 * 1000.0;
+    assert!((elbow.link.mass - (1.0 + sphere)).abs() < 1e-12, "{}", elbow.link.mass);
+}
+
+#[test]
+fn a_primitive_fitted_to_a_mesh_and_a_medium_are_named() {
+    let fitted = model("", "axis=\"1 0 0\"", "", "").replace(
+        &format!("{MASS}\n\n</body>"),
+        "<geom name=\"case\" type=\"box\" mesh=\"cube\"/>\n\n</body>",
+    );
+    let e = refused(&fitted);
+    assert!(e.message.contains("geom \"case\"") && e.message.contains("fitted to a mesh"), "{e}");
+    let loaded = loads(&model("<option density=\"1.2\"/>", "axis=\"1 0 0\"", "", ""));
+    assert!(loaded.warnings.iter().any(|w| w.contains("<option density>")), "{:?}", loaded.warnings);
+}
