@@ -287,3 +287,53 @@ def test_motor_gear_and_ranges_are_the_drive_and_effort_limit(mujoco, tmp_path):
     assert [j.gear_ratio for j in robot.joints] == [model.actuator_gear[0, 0], model.actuator_gear[1, 0]]
     # 50 × min(1, 0.5) = 25 N·m below the joint's own 40; 20 × 2 = 40 N·m.
     assert [j.effort_limit for j in robot.joints] == [25.0, 40.0]
+
+
+HOSTILE = {
+    "NaN": (arm(fore_mass='<geom size="0.1" pos="0 nan 0"/>'), r"`nan` is not a finite number", "pos"),
+    "entities": (
+        '<!DOCTYPE mujoco [<!ENTITY a "ha"><!ENTITY b "&a;&a;&a;&a;">]>' + arm(name="&b;"),
+        r"an entity within an entity",
+        None,
+    ),
+    "include out of the folder": (
+        arm(compiler='<include file="../elsewhere.xml"/>'),
+        r"lies outside the model's folder",
+        "include",
+    ),
+    "include by an absolute path": (arm(compiler='<include file="/etc/passwd"/>'), r"outside the model's folder", "include"),
+    "a ball joint": (arm(elbow='type="ball"'), r"a ball joint is not supported", "type"),
+    "a tendon": (arm(actuators='<tendon><fixed><joint joint="elbow" coef="1"/></fixed></tendon>'), r"tendons", "tendon"),
+}
+
+
+@pytest.mark.parametrize("name", HOSTILE)
+def test_hostile_models_are_errors_at_their_line(tmp_path, name):
+    text, message, quantity = HOSTILE[name]
+    path = tmp_path / "models" / "arm.xml"
+    path.parent.mkdir()
+    path.write_text(text)
+    (tmp_path / "elsewhere.xml").write_text("<mujoco/>")
+    with pytest.raises(scara.RobotFileError, match=message) as error:
+        scara.Robot.from_mjcf(path)
+    assert error.value.file == str(path)
+    assert error.value.line is not None
+    assert error.value.quantity == quantity
+
+
+def test_deep_and_huge_models_are_refused_or_read_without_recursion(tmp_path):
+    path = tmp_path / "arm.xml"
+    deep = 30000
+    path.write_text(arm(fore_mass=GEOMS + '<body><geom size="0.1"/>' * deep + "</body>" * deep))
+    assert scara.Robot.from_mjcf(path).dof == 2
+    path.write_text(arm(fore_mass=GEOMS + "<!--" + "x" * (4 << 20) + "-->"))
+    with pytest.raises(scara.RobotFileError, match="too large"):
+        scara.Robot.from_mjcf(path)
+
+
+def test_degrees_where_radians_were_meant_warn(tmp_path):
+    path = tmp_path / "arm.xml"
+    path.write_text(arm(compiler='<compiler angle="radian"/>', shoulder='axis="0 1 0" range="-170 170"'))
+    with pytest.warns(UserWarning, match=r'joint "shoulder": its range -170 170 is past a full turn in radians'):
+        robot = scara.Robot.from_mjcf(path)
+    assert robot.joints[0].qlim == (-170.0, 170.0)
