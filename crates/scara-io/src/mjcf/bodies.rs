@@ -55,6 +55,10 @@ struct JointRead {
     link: String,
 }
 
+/// An element of a body: its pose of the `<frame>`s around it, in the
+/// body's frame, and the class it takes by default.
+type Placed<'a, 'i> = (Node<'a, 'i>, Isometry3<f64>, Option<usize>);
+
 /// A `<motor>` on a joint.
 struct Motor {
     gear: f64,
@@ -167,11 +171,8 @@ fn name_links(bodies: &mut [Body<'_, '_>]) {
     let taken: HashSet<String> = bodies.iter().map(|b| b.name.clone()).collect();
     for body in bodies.iter_mut() {
         for joint in &mut body.joints {
-            joint.link = if taken.contains(&joint.name) {
-                format!("{}/{}", body.name, joint.name)
-            } else {
-                joint.name.clone()
-            };
+            joint.link =
+                if taken.contains(&joint.name) { format!("{}/{}", body.name, joint.name) } else { joint.name.clone() };
         }
     }
 }
@@ -242,7 +243,8 @@ fn elements<'b>(
             let before = if k == 0 { body.pose } else { Isometry3::identity() };
             let anchor = Translation3::from(j.anchor);
             let origin = before * anchor * j.at_zero;
-            let mut element = joint(&j.name, j.kind, from, to, origin, Isometry3::from(anchor.inverse()), j.span.clone());
+            let mut element =
+                joint(&j.name, j.kind, from, to, origin, Isometry3::from(anchor.inverse()), j.span.clone());
             element.axis = j.axis;
             element.limit = Some(Limit {
                 lower: j.range.map(|r| r[0]),
@@ -297,10 +299,13 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                     tag @ ("joint" | "freejoint") => {
                         return Err(model.at(
                             child,
-                            site.error(ErrorKind::Format, format!("<worldbody> holds a <{tag}>: the world does not move"))
-                                .with_quantity("joint")
-                                .with_help("joints in the <body> elements they move")
-                                .with_span(head(child)),
+                            site.error(
+                                ErrorKind::Format,
+                                format!("<worldbody> holds a <{tag}>: the world does not move"),
+                            )
+                            .with_quantity("joint")
+                            .with_help("joints in the <body> elements they move")
+                            .with_span(head(child)),
                         ))
                     }
                     tag if REFUSED_IN_BODY.contains(&tag) => return Err(self.refused(child, site)),
@@ -327,8 +332,16 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                     quoted(&body_name)
                 ));
             }
-            let mut body =
-                Body { name: body_name.clone(), node, parent, pose, joints: Vec::new(), link: None, sites: Vec::new(), weld: String::new() };
+            let mut body = Body {
+                name: body_name.clone(),
+                node,
+                parent,
+                pose,
+                joints: Vec::new(),
+                link: None,
+                sites: Vec::new(),
+                weld: String::new(),
+            };
             let mut geoms = Vec::new();
             let mut children = Vec::new();
             for (child, frame, class) in self.contents(node, class, site)? {
@@ -360,16 +373,10 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
     /// The elements of a body (or the world), each `<frame>` in it opened:
     /// each element with the pose of the frames around it in the body's
     /// frame and the class it takes by default (a frame's `childclass`).
-    #[allow(clippy::type_complexity)]
-    fn contents(
-        &self,
-        body: Node<'a, 'i>,
-        class: Option<usize>,
-        site: Site<'_>,
-    ) -> Result<Vec<(Node<'a, 'i>, Isometry3<f64>, Option<usize>)>> {
+    fn contents(&self, body: Node<'a, 'i>, class: Option<usize>, site: Site<'_>) -> Result<Vec<Placed<'a, 'i>>> {
         let model = self.model;
         let mut out = Vec::new();
-        let mut stack: Vec<(Node<'a, 'i>, Isometry3<f64>, Option<usize>)> =
+        let mut stack: Vec<Placed<'a, 'i>> =
             model.children(body).into_iter().rev().map(|n| (n, Isometry3::identity(), class)).collect();
         while let Some((node, frame, class)) = stack.pop() {
             if !is(node, "frame") {
@@ -444,10 +451,15 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             return Err(site
                 .error(
                     ErrorKind::Format,
-                    format!("<{}> has {range_attr} but not {attr}, and <compiler autolimits=\"false\">", node.tag_name().name()),
+                    format!(
+                        "<{}> has {range_attr} but not {attr}, and <compiler autolimits=\"false\">",
+                        node.tag_name().name()
+                    ),
                 )
                 .with_quantity(range_attr)
-                .with_help(format!("{attr}=\"true\" or \"false\", or <compiler autolimits=\"true\"> (MuJoCo's default)"))
+                .with_help(format!(
+                    "{attr}=\"true\" or \"false\", or <compiler autolimits=\"true\"> (MuJoCo's default)"
+                ))
                 .with_span(at()));
         }
         let range = range.unwrap_or([0.0; 2]);
@@ -459,7 +471,12 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             return Err(site
                 .error(
                     ErrorKind::Physics,
-                    format!("<{} {range_attr}=\"{} {}\">: the lower bound is not below the upper", node.tag_name().name(), range[0], range[1]),
+                    format!(
+                        "<{} {range_attr}=\"{} {}\">: the lower bound is not below the upper",
+                        node.tag_name().name(),
+                        range[0],
+                        range[1]
+                    ),
                 )
                 .with_quantity(range_attr)
                 .with_help(format!("{range_attr}=\"lower upper\" with lower < upper"))
@@ -468,7 +485,13 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
         Ok(Some(range))
     }
 
-    fn joint(&mut self, node: Node<'a, 'i>, class: Option<usize>, frame: Isometry3<f64>, body: &str) -> Result<JointRead> {
+    fn joint(
+        &mut self,
+        node: Node<'a, 'i>,
+        class: Option<usize>,
+        frame: Isometry3<f64>,
+        body: &str,
+    ) -> Result<JointRead> {
         let model = self.model;
         let id = self.joint_count;
         self.joint_count += 1;
@@ -477,7 +500,8 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
         let joint_name = name(node, "name", Site::Body(body)).map_err(|e| model.at(node, e))?;
         let joint_name = joint_name.map_or(generated, str::to_string);
         let site = Site::MjcfJoint(&joint_name);
-        let hinge = match model.word(node, class, "type", &["hinge", "slide", "ball", "free"], site)?.unwrap_or("hinge") {
+        let hinge = match model.word(node, class, "type", &["hinge", "slide", "ball", "free"], site)?.unwrap_or("hinge")
+        {
             "hinge" => true,
             "slide" => false,
             other => return Err(self.free(node, body, &format!("a {other} joint")).with_joint(&joint_name)),
@@ -508,7 +532,10 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 *r = r.map(|x| angles.radians(x));
             }
             let kind = if range.is_some() { Kind::Revolute } else { Kind::Continuous };
-            let turn = UnitQuaternion::from_axis_angle(&scara_core::nalgebra::Unit::new_unchecked(axis), -angles.radians(reference));
+            let turn = UnitQuaternion::from_axis_angle(
+                &scara_core::nalgebra::Unit::new_unchecked(axis),
+                -angles.radians(reference),
+            );
             (kind, Isometry3::from_parts(Translation3::identity(), turn))
         } else {
             (Kind::Prismatic, Isometry3::from(Translation3::from(-reference * axis)))
@@ -585,7 +612,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
     fn inertia(
         &self,
         inertial: Option<Node<'a, 'i>>,
-        geoms: &[(Node<'a, 'i>, Isometry3<f64>, Option<usize>)],
+        geoms: &[Placed<'a, 'i>],
         site: Site<'_>,
     ) -> Result<Option<Link>> {
         let model = self.model;
@@ -594,7 +621,8 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             Some(node) => Some(self.inertial(node, site).map_err(|e| model.at(node, e))?),
             None => None,
         };
-        let from_geoms = compiler.from_geoms == FromGeoms::Always || (compiler.from_geoms == FromGeoms::Auto && given.is_none());
+        let from_geoms =
+            compiler.from_geoms == FromGeoms::Always || (compiler.from_geoms == FromGeoms::Auto && given.is_none());
         let mut link = given;
         if from_geoms {
             let mut parts = Vec::new();
@@ -648,7 +676,10 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             (None, Some(full)) => {
                 if rotation != UnitQuaternion::identity() {
                     return Err(site
-                        .error(ErrorKind::Format, "<inertial> has fullinertia and an orientation: fullinertia is in the body's axes")
+                        .error(
+                            ErrorKind::Format,
+                            "<inertial> has fullinertia and an orientation: fullinertia is in the body's axes",
+                        )
                         .with_quantity("fullinertia")
                         .with_span(head(node)));
                 }
@@ -695,7 +726,13 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             None => format!("geom {} of the body (unnamed)", k + 1),
         };
         let fault = |kind: ErrorKind, message: String, help: &str| {
-            model.at(node, site.error(kind, format!("{called}: {message}")).with_quantity("inertia").with_help(help).with_span(head(node)))
+            model.at(
+                node,
+                site.error(kind, format!("{called}: {message}"))
+                    .with_quantity("inertia")
+                    .with_help(help)
+                    .with_span(head(node)),
+            )
         };
         let fitted = model.holder(node, class, "mesh").is_some();
         if fitted && !matches!(shape, "mesh" | "sdf") {
@@ -708,19 +745,29 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
         if matches!(shape, "mesh" | "plane" | "hfield" | "sdf") {
             return Err(fault(
                 ErrorKind::Unsupported,
-                format!("a {shape} geom's mass properties are needed for the body's inertia, and scara reads no meshes"),
+                format!(
+                    "a {shape} geom's mass properties are needed for the body's inertia, and scara reads no meshes"
+                ),
                 "an <inertial> in the body (MuJoCo's mj_saveLastXML writes the compiled ones with \
                  <compiler saveinertial=\"true\">), or mass=\"0\" on the geom",
             ));
         }
         if model.word(node, class, "shellinertia", &["true", "false"], site)? == Some("true") {
-            return Err(fault(ErrorKind::Unsupported, "shellinertia is not supported".into(), "a solid geom, or an <inertial>"));
+            return Err(fault(
+                ErrorKind::Unsupported,
+                "shellinertia is not supported".into(),
+                "a solid geom, or an <inertial>",
+            ));
         }
         let mut size = model.numbers::<3>(node, class, "size", site, 1)?.map_or([0.0; 3], |(s, _)| s);
         let pose = match model.numbers::<6>(node, class, "fromto", site, 6)? {
             Some((ends, _)) => {
                 if !matches!(shape, "capsule" | "cylinder" | "box" | "ellipsoid") {
-                    return Err(fault(ErrorKind::Format, format!("a {shape} has no fromto"), "fromto on a capsule, cylinder, box or ellipsoid"));
+                    return Err(fault(
+                        ErrorKind::Format,
+                        format!("a {shape} has no fromto"),
+                        "fromto on a capsule, cylinder, box or ellipsoid",
+                    ));
                 }
                 if model.holder(node, class, "pos").is_some() {
                     return Err(fault(ErrorKind::Format, "it has both pos and fromto".into(), "one of pos and fromto"));
@@ -729,7 +776,11 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 let along = from - to;
                 size[1] = along.norm() / 2.0;
                 if size[1] < EPS {
-                    return Err(fault(ErrorKind::Format, "its fromto ends are the same point".into(), "two distinct points"));
+                    return Err(fault(
+                        ErrorKind::Format,
+                        "its fromto ends are the same point".into(),
+                        "two distinct points",
+                    ));
                 }
                 if matches!(shape, "box" | "ellipsoid") {
                     size[2] = size[1];
@@ -766,7 +817,11 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             None => density * volume,
         };
         if mass < 0.0 || density < 0.0 {
-            return Err(fault(ErrorKind::Physics, "its mass or density is negative".into(), "mass=\"…\" or density=\"…\", zero or positive"));
+            return Err(fault(
+                ErrorKind::Physics,
+                "its mass or density is negative".into(),
+                "mass=\"…\" or density=\"…\", zero or positive",
+            ));
         }
         if mass <= EPS {
             return Ok(None);
@@ -778,7 +833,11 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             "box" => Link::cuboid(mass, Vector3::new(2.0 * a, 2.0 * b, 2.0 * c), centred),
             "ellipsoid" => {
                 let (a2, b2, c2) = (a * a, b * b, c * c);
-                Link::new(mass, centred, Matrix3::from_diagonal(&Vector3::new(b2 + c2, a2 + c2, a2 + b2)) * (mass / 5.0))
+                Link::new(
+                    mass,
+                    centred,
+                    Matrix3::from_diagonal(&Vector3::new(b2 + c2, a2 + c2, a2 + b2)) * (mass / 5.0),
+                )
             }
             _ => capsule(mass, a, b),
         };
@@ -795,14 +854,18 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             let tag = node.tag_name().name();
             let site = Site::Model;
             let class = model.class_of(node, None, site)?;
-            let called = attribute(node, "name").map_or_else(|| format!("a <{tag}>"), |a| format!("<{tag} name={}>", quoted(a.value())));
+            let called = attribute(node, "name")
+                .map_or_else(|| format!("a <{tag}>"), |a| format!("<{tag} name={}>", quoted(a.value())));
             let Some(target) = attribute(node, "joint").or_else(|| attribute(node, "jointinparent")) else {
                 if node.has_attribute("tendon") {
                     return Err(model.at(
                         node,
-                        site.error(ErrorKind::Unsupported, format!("{called} drives a tendon, which scara does not model"))
-                            .with_quantity("tendon")
-                            .with_span(head(node)),
+                        site.error(
+                            ErrorKind::Unsupported,
+                            format!("{called} drives a tendon, which scara does not model"),
+                        )
+                        .with_quantity("tendon")
+                        .with_span(head(node)),
                     ));
                 }
                 self.warnings.push(format!("{called} drives no joint: it is not read"));
@@ -812,9 +875,12 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             if !names.contains(joint) {
                 return Err(model.at(
                     node,
-                    site.error(ErrorKind::Format, format!("{called} drives joint {}, which the model does not have", quoted(joint)))
-                        .with_quantity("joint")
-                        .with_span(target.range_value()),
+                    site.error(
+                        ErrorKind::Format,
+                        format!("{called} drives joint {}, which the model does not have", quoted(joint)),
+                    )
+                    .with_quantity("joint")
+                    .with_span(target.range_value()),
                 ));
             }
             if tag != "motor" {
@@ -825,7 +891,8 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 continue;
             }
             if motors.contains_key(joint) {
-                self.warnings.push(format!("joint {}: a second <motor> drives it; only the first is read", quoted(joint)));
+                self.warnings
+                    .push(format!("joint {}: a second <motor> drives it; only the first is read", quoted(joint)));
                 continue;
             }
             let site = Site::MjcfJoint(joint);
@@ -856,7 +923,8 @@ fn capsule(mass: f64, r: f64, h: f64) -> Link {
     let sphere = mass * 4.0 * r / (4.0 * r + 3.0 * height);
     let cylinder = mass - sphere;
     let caps = 2.0 * sphere * r * r / 5.0;
-    let across = cylinder * (3.0 * r * r + height * height) / 12.0 + caps + sphere * height * (3.0 * r + 2.0 * height) / 8.0;
+    let across =
+        cylinder * (3.0 * r * r + height * height) / 12.0 + caps + sphere * height * (3.0 * r + 2.0 * height) / 8.0;
     let along = cylinder * r * r / 2.0 + caps;
     Link::new(mass, Vector3::zeros(), Matrix3::from_diagonal(&Vector3::new(across, across, along)))
 }

@@ -70,9 +70,7 @@ pub(crate) fn load(doc: &Document<'_>, text: &Arc<str>, path: Option<&Path>) -> 
     let files = Included::collect(doc, path)?;
     let docs: Vec<Document<'_>> = files
         .iter()
-        .map(|f| {
-            parse(&f.text, Dialect::Mjcf).map_err(|e| e.with_source(&f.text).with_path(&f.shown))
-        })
+        .map(|f| parse(&f.text, Dialect::Mjcf).map_err(|e| e.with_source(&f.text).with_path(&f.shown)))
         .collect::<Result<_>>()?;
     let model = Model::new(doc, &docs, &files)?;
     bodies::build(&model, text)
@@ -103,13 +101,12 @@ impl Included {
         let mut files: Vec<Included> = Vec::new();
         let mut seen: HashMap<PathBuf, usize> = HashMap::new();
         let mut total = doc.input_text().len();
-        // (file index, include element's file name, its span in that file, span in the model's file)
-        let mut pending: Vec<(Option<usize>, String, Range<usize>, Range<usize>)> = includes(doc)
+        let mut pending: Vec<Pending> = includes(doc)
             .into_iter()
-            .map(|(name, span)| (None, name, span.clone(), span))
+            .map(|(name, span)| Pending { from: None, name, in_model: span.clone(), span })
             .rev()
             .collect();
-        while let Some((from, name, span, in_model)) = pending.pop() {
+        while let Some(Pending { from, name, span, in_model }) = pending.pop() {
             let refuse = |message: String| {
                 let e = LoadError::new(ErrorKind::Format, message).with_quantity("include").with_span(span.clone());
                 match from {
@@ -121,11 +118,11 @@ impl Included {
                 return Err(refuse(format!("the model includes more than {MAX_INCLUDES} files")));
             }
             let real = confined(dir, &name).map_err(|refused| match refused {
-                Refused::Outside(p) => refuse(format!(
+                Refused::Outside(_) => refuse(format!(
                     "<include file={}> lies outside the model's folder {}: files a model names are read from its \
                      folder and below only",
                     quoted(&name),
-                    quoted(&p.parent().unwrap_or(Path::new(".")).display().to_string())
+                    quoted(&dir.filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new(".")).display().to_string())
                 )),
                 Refused::Missing(p) => {
                     refuse(format!("cannot read the included file {}: no such file", quoted(&p.display().to_string())))
@@ -142,11 +139,8 @@ impl Included {
                 )));
             }
             let shown = dir.map_or_else(|| PathBuf::from(&name), |d| d.join(&name));
-            let text = read_text(&real, "robot file", MAX_FILE_BYTES).map_err(|e| refuse(format!(
-                "included file {}: {}",
-                quoted(&name),
-                e.message
-            )))?;
+            let text = read_text(&real, "robot file", MAX_FILE_BYTES)
+                .map_err(|e| refuse(format!("included file {}: {}", quoted(&name), e.message)))?;
             total += text.len();
             if total as u64 > MAX_FILE_BYTES {
                 return Err(refuse(format!(
@@ -163,10 +157,27 @@ impl Included {
             let k = files.len();
             seen.insert(real, k);
             files.push(Included { shown, text, span: in_model.clone(), from, at: span.start });
-            pending.extend(nested.into_iter().rev().map(|(name, span)| (Some(k), name, span, in_model.clone())));
+            pending.extend(nested.into_iter().rev().map(|(name, span)| Pending {
+                from: Some(k),
+                name,
+                span,
+                in_model: in_model.clone(),
+            }));
         }
         Ok(files)
     }
+}
+
+/// An `<include>` met, its file not yet read.
+struct Pending {
+    /// The included file that holds it; `None`: the model's own.
+    from: Option<usize>,
+    /// The file it names.
+    name: String,
+    /// The element's span in the file that holds it.
+    span: Range<usize>,
+    /// The span of the `<include>` in the model's own file that led to it.
+    in_model: Range<usize>,
 }
 
 /// The `file` of each `<include>` in the document, with the element's span.
@@ -268,7 +279,9 @@ impl<'a, 'i> Model<'a, 'i> {
                 continue;
             }
             if let Some(doc) = self.included(n) {
-                stack.extend(doc.root_element().children().filter(Node::is_element).collect::<Vec<_>>().into_iter().rev());
+                stack.extend(
+                    doc.root_element().children().filter(Node::is_element).collect::<Vec<_>>().into_iter().rev(),
+                );
             }
         }
         out
@@ -368,7 +381,9 @@ impl<'a, 'i> Model<'a, 'i> {
             if parent.is_none() && name == "main" {
                 if let Some(&main) = self.class_index.get(name) {
                     self.classes[main].nodes.push(node);
-                    stack.extend(self.children(node).into_iter().rev().filter(|c| is(*c, "default")).map(|c| (c, Some(main))));
+                    stack.extend(
+                        self.children(node).into_iter().rev().filter(|c| is(*c, "default")).map(|c| (c, Some(main))),
+                    );
                     continue;
                 }
             }
@@ -394,7 +409,12 @@ impl<'a, 'i> Model<'a, 'i> {
 
     /// The class an element takes: its own `class`, else the `childclass`
     /// of the bodies around it (`inherited`), else `main`.
-    pub(super) fn class_of(&self, node: Node<'a, 'i>, inherited: Option<usize>, site: Site<'_>) -> Result<Option<usize>> {
+    pub(super) fn class_of(
+        &self,
+        node: Node<'a, 'i>,
+        inherited: Option<usize>,
+        site: Site<'_>,
+    ) -> Result<Option<usize>> {
         match attribute(node, "class") {
             Some(a) => self.class_named(node, a, site).map(Some),
             None => Ok(inherited.or_else(|| self.class_index.get("main").copied())),
@@ -402,7 +422,12 @@ impl<'a, 'i> Model<'a, 'i> {
     }
 
     /// The class an attribute (`class` or `childclass`) names.
-    pub(super) fn class_named(&self, node: Node<'a, 'i>, a: roxmltree::Attribute<'a, 'i>, site: Site<'_>) -> Result<usize> {
+    pub(super) fn class_named(
+        &self,
+        node: Node<'a, 'i>,
+        a: roxmltree::Attribute<'a, 'i>,
+        site: Site<'_>,
+    ) -> Result<usize> {
         self.class_index.get(a.value()).copied().ok_or_else(|| {
             self.at(
                 node,
@@ -428,7 +453,9 @@ impl<'a, 'i> Model<'a, 'i> {
         let mut class = class;
         while let Some(c) = class {
             let found = self.classes[c].nodes.iter().rev().find_map(|node| {
-                self.children(*node).into_iter().find(|d| tags.iter().any(|t| is(*d, t)) && attribute(*d, attr).is_some())
+                self.children(*node)
+                    .into_iter()
+                    .find(|d| tags.iter().any(|t| is(*d, t)) && attribute(*d, attr).is_some())
             });
             if found.is_some() {
                 return found;
@@ -467,7 +494,13 @@ impl<'a, 'i> Model<'a, 'i> {
     }
 
     /// `attr` of `node` or its class as one number.
-    pub(super) fn number(&self, node: Node<'a, 'i>, class: Option<usize>, attr: &str, site: Site<'_>) -> Result<Option<f64>> {
+    pub(super) fn number(
+        &self,
+        node: Node<'a, 'i>,
+        class: Option<usize>,
+        attr: &str,
+        site: Site<'_>,
+    ) -> Result<Option<f64>> {
         Ok(self.numbers::<1>(node, class, attr, site, 1)?.map(|([v], _)| v))
     }
 
@@ -483,7 +516,6 @@ impl<'a, 'i> Model<'a, 'i> {
         let Some(holder) = self.holder(node, class, attr) else { return Ok(None) };
         word(holder, attr, allowed, site).map_err(|e| self.at(holder, e))
     }
-
 }
 
 /// `attr` of `node`, one of `allowed`.
@@ -494,7 +526,10 @@ fn word<'a>(node: Node<'a, '_>, attr: &str, allowed: &[&str], site: Site<'_>) ->
     }
     let listed: Vec<String> = allowed.iter().map(|w| format!("\"{w}\"")).collect();
     Err(site
-        .error(ErrorKind::Format, format!("<{} {attr}={}> is not one of {}", node.tag_name().name(), quoted(a.value()), listed.join(", ")))
+        .error(
+            ErrorKind::Format,
+            format!("<{} {attr}={}> is not one of {}", node.tag_name().name(), quoted(a.value()), listed.join(", ")),
+        )
         .with_quantity(attr)
         .with_help(format!("{attr}={}", listed.join(" or ")))
         .with_span(a.range_value()))

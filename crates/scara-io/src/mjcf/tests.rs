@@ -81,15 +81,17 @@ fn a_body_with_two_joints_turns_through_a_massless_link_of_the_first() {
     assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
     // The body's frame is a named frame, on the last joint's link.
     let fore = loaded.frame("fore");
-    assert!(matches!(fore, Ok(scara_core::Frame::Fixed { link: Some(2), .. } | scara_core::Frame::Link(2))), "{fore:?}");
+    assert!(
+        matches!(fore, Ok(scara_core::Frame::Fixed { link: Some(2), .. } | scara_core::Frame::Link(2))),
+        "{fore:?}"
+    );
 }
 
 #[test]
 fn sites_are_named_frames_and_can_be_the_tool() {
     let text = model("", "axis=\"1 0 0\"", "<site name=\"tip\" pos=\"0.3 0 0\"/>", "");
     let tool = LoadOptions { tool: Some("tip".into()), ..LoadOptions::default() };
-    let loaded =
-        load_str_with(&text, SourceFormat::Mjcf, None, &tool).unwrap_or_else(|e| panic!("{e}"));
+    let loaded = load_str_with(&text, SourceFormat::Mjcf, None, &tool).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(loaded.robot.tool_parent(), 1);
     assert_eq!(loaded.robot.tool().translation.vector.x, 0.3);
 }
@@ -115,7 +117,8 @@ fn free_and_ball_joints_equality_and_tendons_are_refused_by_name() {
 #[test]
 fn a_mesh_needed_for_an_inertia_is_an_error_naming_it() {
     let geom = "<geom name=\"shell\" type=\"mesh\" mesh=\"forearm\"/>";
-    let text = model("", "axis=\"1 0 0\"", "", "").replace(&format!("{MASS}\n\n</body>"), &format!("{geom}\n\n</body>"));
+    let text =
+        model("", "axis=\"1 0 0\"", "", "").replace(&format!("{MASS}\n\n</body>"), &format!("{geom}\n\n</body>"));
     let e = refused(&text);
     assert_eq!((e.kind, e.line), (ErrorKind::Unsupported, Some(line_of(&text, geom))), "{e}");
     assert!(e.message.contains("geom \"shell\"") && e.message.contains("body \"fore\""), "{e}");
@@ -143,7 +146,8 @@ fn numbers_that_are_no_numbers_are_located() {
     let text = model("", "axis=\"1 0 0\"", "", "").replace("pos=\"0 0 0.4\"", "pos=\"0 0 0.4\" quat=\"0 0 0 0\"");
     let e = refused(&text);
     assert_eq!((e.quantity.as_deref(), e.line), (Some("quat"), Some(line_of(&text, "quat"))), "{e}");
-    let e = refused(&model("", "axis=\"1 0 0\"", "", "").replace("pos=\"0 0 0.4\"", "euler=\"0 0 1\" quat=\"1 0 0 0\""));
+    let e =
+        refused(&model("", "axis=\"1 0 0\"", "", "").replace("pos=\"0 0 0.4\"", "euler=\"0 0 1\" quat=\"1 0 0 0\""));
     assert!(e.message.contains("orientation twice"), "{e}");
 }
 
@@ -151,7 +155,11 @@ fn numbers_that_are_no_numbers_are_located() {
 fn degrees_where_radians_were_meant_warn() {
     let radian = "<compiler angle=\"radian\"/>";
     let loaded = loads(&model(radian, "axis=\"1 0 0\" range=\"-170 170\"", "", ""));
-    assert!(loaded.warnings.iter().any(|w| w.contains("elbow") && w.contains("past a full turn")), "{:?}", loaded.warnings);
+    assert!(
+        loaded.warnings.iter().any(|w| w.contains("elbow") && w.contains("past a full turn")),
+        "{:?}",
+        loaded.warnings
+    );
     let loaded = loads(&model("", "axis=\"1 0 0\" range=\"-3.14 3.14\"", "", ""));
     assert!(loaded.warnings.iter().any(|w| w.contains("elbow") && w.contains("in degrees")), "{:?}", loaded.warnings);
     // Neither for a range plausible in its unit.
@@ -164,7 +172,8 @@ fn the_compilers_limits_rules_are_mujocos() {
     let e = refused(&model("<compiler autolimits=\"false\"/>", "axis=\"1 0 0\" range=\"-10 10\"", "", ""));
     assert_eq!(e.quantity.as_deref(), Some("range"), "{e}");
     assert!(e.message.contains("autolimits"), "{e}");
-    let loaded = loads(&model("<compiler autolimits=\"false\"/>", "axis=\"1 0 0\" limited=\"true\" range=\"-10 10\"", "", ""));
+    let loaded =
+        loads(&model("<compiler autolimits=\"false\"/>", "axis=\"1 0 0\" limited=\"true\" range=\"-10 10\"", "", ""));
     assert!(loaded.robot.joints()[1].limits.position.is_some());
     let e = refused(&model("", "axis=\"1 0 0\" limited=\"true\" range=\"10 -10\"", "", ""));
     assert_eq!((e.kind, e.quantity.as_deref()), (ErrorKind::Physics, Some("range")), "{e}");
@@ -259,14 +268,18 @@ fn includes_are_spliced_in_from_the_models_folder_only() {
         "parts/hand.xml",
         &format!("<mujoco><body name=\"hand\" pos=\"0.2 0 0\"><joint name=\"wrist\"/>{MASS}</body></mujoco>"),
     );
-    let main = model("<include file=\"parts/defaults.xml\"/>", "axis=\"1 0 0\"", "<include file=\"parts/hand.xml\"/>", "");
+    let main =
+        model("<include file=\"parts/defaults.xml\"/>", "axis=\"1 0 0\"", "<include file=\"parts/hand.xml\"/>", "");
     let path = folder.write("arm.xml", &main);
     let loaded = load_with(&path, SourceFormat::Urdf, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(loaded.joint_names, ["shoulder", "elbow", "wrist"]);
     assert!(loaded.robot.joints().iter().all(|j| j.friction.viscous == 3.0));
 
     // A fault in an included file is shown in that file, at its line.
-    folder.write("parts/hand.xml", "<mujoco>\n<body name=\"hand\">\n<joint name=\"wrist\" axis=\"0 0 nan\"/></body></mujoco>");
+    folder.write(
+        "parts/hand.xml",
+        "<mujoco>\n<body name=\"hand\">\n<joint name=\"wrist\" axis=\"0 0 nan\"/></body></mujoco>",
+    );
     let e = load_with(&path, SourceFormat::Urdf, &LoadOptions::default()).unwrap_err();
     assert_eq!((e.line, e.joint.as_deref()), (Some(3), Some("wrist")), "{e}");
     assert!(e.to_string().contains("hand.xml:3:"), "{e}");
@@ -308,7 +321,8 @@ fn top_level_defaults_are_one_main_class_and_bodies_may_share_a_joints_name() {
     // Two top-level <default>s (one from an include, say) set the one class
     // "main"; a body without joints named as a joint is welded all the same.
     let defaults = "<default><joint damping=\"1\"/></default><default><joint armature=\"0.5\"/></default>";
-    let text = model(defaults, "axis=\"1 0 0\"", "<body name=\"elbow\" pos=\"0.1 0 0\"><geom size=\"0.1\"/></body>", "");
+    let text =
+        model(defaults, "axis=\"1 0 0\"", "<body name=\"elbow\" pos=\"0.1 0 0\"><geom size=\"0.1\"/></body>", "");
     let loaded = loads(&text);
     let elbow = &loaded.robot.joints()[1];
     assert_eq!((elbow.friction.viscous, elbow.armature), (1.0, 0.5));
@@ -319,10 +333,8 @@ fn top_level_defaults_are_one_main_class_and_bodies_may_share_a_joints_name() {
 
 #[test]
 fn a_primitive_fitted_to_a_mesh_and_a_medium_are_named() {
-    let fitted = model("", "axis=\"1 0 0\"", "", "").replace(
-        &format!("{MASS}\n\n</body>"),
-        "<geom name=\"case\" type=\"box\" mesh=\"cube\"/>\n\n</body>",
-    );
+    let fitted = model("", "axis=\"1 0 0\"", "", "")
+        .replace(&format!("{MASS}\n\n</body>"), "<geom name=\"case\" type=\"box\" mesh=\"cube\"/>\n\n</body>");
     let e = refused(&fitted);
     assert!(e.message.contains("geom \"case\"") && e.message.contains("fitted to a mesh"), "{e}");
     let loaded = loads(&model("<option density=\"1.2\"/>", "axis=\"1 0 0\"", "", ""));

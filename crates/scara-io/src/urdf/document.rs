@@ -112,7 +112,10 @@ pub(crate) fn parse(text: &str, dialect: Dialect) -> Result<Document<'_>> {
 /// one in a comment, so none can hide.
 fn check_entities(text: &str, dialect: Dialect) -> Result<()> {
     let format = dialect.name();
-    let help = format!("entities with plain text, or none: a{} {format} file needs no DTD", if format == "MJCF" { "n" } else { "" });
+    let help = format!(
+        "entities with plain text, or none: a{} {format} file needs no DTD",
+        if format == "MJCF" { "n" } else { "" }
+    );
     let mut longest = 0;
     for (start, _) in text.match_indices("<!ENTITY") {
         let refused = |what: &str| {
@@ -165,7 +168,10 @@ fn xml_error(text: &str, e: &roxmltree::Error, dialect: Dialect) -> LoadError {
         && Document::parse_with_options(&text[..start], options()).is_ok()
     {
         let message = if text[start..].starts_with(&format!("<{root}")) {
-            format!("a second <{root}> element: a{} {format} file holds one robot", if format == "MJCF" { "n" } else { "" })
+            format!(
+                "a second <{root}> element: a{} {format} file holds one robot",
+                if format == "MJCF" { "n" } else { "" }
+            )
         } else {
             format!("content after the end of the <{root}> element")
         };
@@ -396,8 +402,7 @@ pub(crate) fn numbers_between<const K: usize>(
         0 => Err(fail(ErrorKind::Syntax, "is empty, but must hold numbers".to_string())),
         n if (fewest..=K).contains(&n) => Ok(Some((out, n))),
         n => {
-            let expected =
-                if fewest == K { count_of(K) } else { format!("{} to {}", count_of(fewest), count_of(K)) };
+            let expected = if fewest == K { count_of(K) } else { format!("{} to {}", count_of(fewest), count_of(K)) };
             Err(fail(ErrorKind::Format, format!("holds {n} numbers, but must hold {expected}")))
         }
     }

@@ -12,7 +12,7 @@ use scara_core::Link;
 use crate::error::{ErrorKind, Result};
 use crate::pose::from_xyz_rpy;
 use crate::urdf::document::{
-    head, is, Dialect, name, numbers, quoted, required, required_name, required_numbers, single, value_span, Site,
+    head, is, name, numbers, quoted, required, required_name, required_numbers, single, value_span, Dialect, Site,
 };
 
 /// What a `<robot>` holds that scara reads, in file order.
