@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{ErrorKind, LoadError};
 use crate::robot::{LoadOptions, LoadedRobot, SourceFormat};
+use crate::urdf::tests::{line_of, loaded, refusal};
 use crate::{load_str_with, load_with};
 
 fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
@@ -14,24 +15,11 @@ fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
 }
 
 fn loads(text: &str) -> Box<LoadedRobot> {
-    load(text).unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]))
+    loaded(load(text), text)
 }
 
-/// The error of a model that must be refused: one readable line, located in `arm.xml`.
 fn refused(text: &str) -> LoadError {
-    let e = match load(text) {
-        Ok(r) => panic!("accepted ({} joints): {}", r.robot.dof(), &text[..text.len().min(2000)]),
-        Err(e) => e,
-    };
-    let shown = e.to_string();
-    assert!(shown.len() < 600, "{} bytes: {}", shown.len(), &shown[..600]);
-    assert!(!shown.chars().any(char::is_control), "{shown:?}");
-    e
-}
-
-fn line_of(text: &str, needle: &str) -> usize {
-    let at = text.find(needle).unwrap_or_else(|| panic!("{needle} not in the text"));
-    text[..at].matches('\n').count() + 1
+    refusal(load(text), text)
 }
 
 const MASS: &str = "<inertial pos=\"0 0 0.1\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>";

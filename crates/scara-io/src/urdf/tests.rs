@@ -38,13 +38,22 @@ fn read_on_small_stack(text: String) -> Result<usize, String> {
 }
 
 fn loads(text: &str) -> Box<LoadedRobot> {
-    load(text).unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]))
+    loaded(load(text), text)
+}
+
+/// The robot of a text that must load.
+pub(crate) fn loaded(result: Result<Box<LoadedRobot>, LoadError>, text: &str) -> Box<LoadedRobot> {
+    result.unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]))
+}
+
+fn refused(text: &str) -> LoadError {
+    refusal(load(text), text)
 }
 
 /// The error of a file that must be refused, checked to be one readable,
 /// harmless line: no control characters, no megabytes of echoed input.
-fn refused(text: &str) -> LoadError {
-    let e = match load(text) {
+pub(crate) fn refusal(result: Result<Box<LoadedRobot>, LoadError>, text: &str) -> LoadError {
+    let e = match result {
         Ok(r) => panic!("accepted ({} joints): {}", r.robot.dof(), &text[..text.len().min(2000)]),
         Err(e) => e,
     };
@@ -58,7 +67,7 @@ fn refused(text: &str) -> LoadError {
 }
 
 /// The 1-based line of the first occurrence of `needle`.
-fn line_of(text: &str, needle: &str) -> usize {
+pub(crate) fn line_of(text: &str, needle: &str) -> usize {
     let at = text.find(needle).unwrap_or_else(|| panic!("{needle} not in the text"));
     text[..at].matches('\n').count() + 1
 }
