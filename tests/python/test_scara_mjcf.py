@@ -8,6 +8,7 @@ with the constraints disabled and damping and friction zero it is scara's
 rigid RNEA (armature included); with damping on, the difference is MuJoCo's
 passive force ``qfrc_passive`` = −b·q̇, scara's viscous friction."""
 
+import pickle
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -114,6 +115,7 @@ def test_example_robot_data_compiled_by_mujoco_has_mujocos_inverse_dynamics(mujo
     robot, _ = check_against_mujoco(mujoco, path, rng)
     # The same file through the loader's detection by its root element.
     assert scara.Robot.from_urdf(path).joint_names == robot.joint_names
+    assert pickle.loads(pickle.dumps(robot)) == robot
 
 
 def test_an_equality_constraint_mujoco_makes_of_a_mimic_joint_is_refused(mujoco, tmp_path):
