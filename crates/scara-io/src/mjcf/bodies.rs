@@ -197,11 +197,11 @@ fn name_welds(bodies: &mut [Body<'_, '_>]) {
 
 /// The links and joints of the URDF reader's tree: a link per body (and per
 /// joint but a body's last), a fixed joint for each body without joints.
-fn elements<'b>(
-    model: &Model<'_, '_>,
+fn elements<'b, 'a, 'i>(
+    model: &Model<'a, 'i>,
     robot_name: &'b str,
-    world: Node<'_, '_>,
-    bodies: &'b [Body<'_, '_>],
+    world: Node<'a, 'i>,
+    bodies: &'b [Body<'a, 'i>],
     warnings: Vec<String>,
 ) -> Elements<'b> {
     let mut links = Vec::new();

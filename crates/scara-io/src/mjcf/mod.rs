@@ -23,6 +23,7 @@
 //! - `<site>`s are named frames on their bodies, and `<option gravity>` the
 //!   gravity (MuJoCo's 9.81 m/s² without one).
 
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -213,13 +214,32 @@ struct Compiler {
     settotalmass: f64,
 }
 
-/// A `<default>` class: its elements (the top class, `main`, may be given
-/// by several top-level `<default>`s, later ones overriding), and the class
-/// it is nested in.
+/// A `<default>` class: the default elements it holds by tag, in file order
+/// (the top class, `main`, may be given by several top-level `<default>`s,
+/// later ones overriding), and the class it is nested in.
 struct Class<'a, 'i> {
-    nodes: Vec<Node<'a, 'i>>,
+    elements: HashMap<&'a str, Vec<Node<'a, 'i>>>,
     parent: Option<usize>,
 }
+
+/// The deepest nesting of `<default>` classes, and the most classes (models
+/// have tens): bounds on the work of looking attributes up in them.
+const MAX_CLASS_DEPTH: usize = 64;
+const MAX_CLASSES: usize = 10_000;
+
+/// The key of a default element's tag: every actuator element of a class
+/// sets the one actuator default.
+fn default_key(tag: &str) -> &str {
+    if ACTUATORS.contains(&tag) {
+        "general"
+    } else {
+        tag
+    }
+}
+
+/// An attribute looked up in a class: the class, the element's key (see
+/// [`default_key`]) and the attribute.
+type Lookup<'a> = (usize, &'a str, String);
 
 /// An MJCF model, its includes spliced in where they stand: the compiler,
 /// the default classes, and what the bodies are read with.
@@ -230,6 +250,9 @@ pub(super) struct Model<'a, 'i> {
     compiler: Compiler,
     classes: Vec<Class<'a, 'i>>,
     class_index: HashMap<&'a str, usize>,
+    /// The default element that gives each (class, element key, attribute)
+    /// looked up so far, so that each is looked for up the classes once.
+    found: RefCell<HashMap<Lookup<'a>, Option<Node<'a, 'i>>>>,
 }
 
 /// The tags of `<default>`'s actuator elements, each setting the one
@@ -256,6 +279,7 @@ impl<'a, 'i> Model<'a, 'i> {
             },
             classes: Vec::new(),
             class_index: HashMap::new(),
+            found: RefCell::new(HashMap::new()),
         };
         // MuJoCo reads every <compiler> before the rest, later ones overriding.
         for node in model.children(root).into_iter().filter(|n| is(*n, "compiler")) {
@@ -362,47 +386,43 @@ impl<'a, 'i> Model<'a, 'i> {
 
     /// Reads a top-level `<default>` and the classes nested in it, without recursion.
     fn defaults(&mut self, top: Node<'a, 'i>) -> Result<()> {
-        let mut stack = vec![(top, None)];
-        while let Some((node, parent)) = stack.pop() {
+        let mut stack = vec![(top, None, 1)];
+        while let Some((node, parent, depth)) = stack.pop() {
+            let fault = |message: String| {
+                Site::Model.error(ErrorKind::Format, message).with_quantity("class").with_span(head(node))
+            };
+            if depth > MAX_CLASS_DEPTH {
+                return Err(self.at(node, fault(format!("<default> classes nest more than {MAX_CLASS_DEPTH} deep"))));
+            }
             let name = match (attribute(node, "class"), parent) {
                 (Some(a), _) => a.value(),
                 (None, None) => "main",
-                (None, Some(_)) => {
-                    return Err(self.at(
-                        node,
-                        Site::Model
-                            .error(ErrorKind::Format, "a nested <default> has no class attribute")
-                            .with_quantity("class")
-                            .with_span(head(node)),
-                    ))
+                (None, Some(_)) => return Err(self.at(node, fault("a nested <default> has no class attribute".into()))),
+            };
+            let k = match self.class_index.get(name) {
+                // Top-level <default>s all set the class "main".
+                Some(&main) if parent.is_none() && name == "main" => main,
+                Some(_) => {
+                    let e = fault(format!("two default classes are named {}", quoted(name)))
+                        .with_help("every <default class> has a name of its own; the top one is \"main\"");
+                    return Err(self.at(node, e));
+                }
+                None if self.classes.len() == MAX_CLASSES => {
+                    return Err(self.at(node, fault(format!("the model has more than {MAX_CLASSES} default classes"))))
+                }
+                None => {
+                    self.class_index.insert(name, self.classes.len());
+                    self.classes.push(Class { elements: HashMap::new(), parent });
+                    self.classes.len() - 1
                 }
             };
-            let k = self.classes.len();
-            if parent.is_none() && name == "main" {
-                if let Some(&main) = self.class_index.get(name) {
-                    self.classes[main].nodes.push(node);
-                    stack.extend(
-                        self.children(node).into_iter().rev().filter(|c| is(*c, "default")).map(|c| (c, Some(main))),
-                    );
-                    continue;
+            let children = self.children(node);
+            for child in &children {
+                if !is(*child, "default") {
+                    self.classes[k].elements.entry(default_key(child.tag_name().name())).or_default().push(*child);
                 }
             }
-            if self.class_index.insert(name, k).is_some() {
-                return Err(self.at(
-                    node,
-                    Site::Model
-                        .error(ErrorKind::Format, format!("two default classes are named {}", quoted(name)))
-                        .with_quantity("class")
-                        .with_help("every <default class> has a name of its own; the top one is \"main\"")
-                        .with_span(head(node)),
-                ));
-            }
-            self.classes.push(Class { nodes: vec![node], parent });
-            for child in self.children(node).into_iter().rev() {
-                if is(child, "default") {
-                    stack.push((child, Some(k)));
-                }
-            }
+            stack.extend(children.into_iter().rev().filter(|c| is(*c, "default")).map(|c| (c, Some(k), depth + 1)));
         }
         Ok(())
     }
@@ -448,21 +468,19 @@ impl<'a, 'i> Model<'a, 'i> {
         if attribute(node, attr).is_some() {
             return Some(node);
         }
-        let tag = node.tag_name().name();
-        let tags: &[&str] = if ACTUATORS.contains(&tag) { &ACTUATORS } else { std::slice::from_ref(&tag) };
-        let mut class = class;
-        while let Some(c) = class {
-            let found = self.classes[c].nodes.iter().rev().find_map(|node| {
-                self.children(*node)
-                    .into_iter()
-                    .find(|d| tags.iter().any(|t| is(*d, t)) && attribute(*d, attr).is_some())
-            });
-            if found.is_some() {
-                return found;
-            }
-            class = self.classes[c].parent;
+        let key = default_key(node.tag_name().name());
+        let class = class?;
+        if let Some(found) = self.found.borrow().get(&(class, key, attr.to_string())) {
+            return *found;
         }
-        None
+        let elements = self.classes[class].elements.get(key).into_iter().flatten();
+        // A later default element of a class overrides an earlier one.
+        let found = match elements.rev().find(|d| attribute(**d, attr).is_some()) {
+            Some(own) => Some(*own),
+            None => self.classes[class].parent.and_then(|parent| self.holder(node, Some(parent), attr)),
+        };
+        self.found.borrow_mut().insert((class, key, attr.to_string()), found);
+        found
     }
 
     /// `attr` of `node` or its class, as `fewest` to `K` numbers.

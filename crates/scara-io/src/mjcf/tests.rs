@@ -328,3 +328,24 @@ fn a_primitive_fitted_to_a_mesh_and_a_medium_are_named() {
     let loaded = loads(&model("<option density=\"1.2\"/>", "axis=\"1 0 0\"", "", ""));
     assert!(loaded.warnings.iter().any(|w| w.contains("<option density>")), "{:?}", loaded.warnings);
 }
+
+#[test]
+fn classes_nest_boundedly_and_are_looked_up_in_time() {
+    let nested = |depth: usize| {
+        let opens: String = (0..depth).map(|k| format!("<default class=\"c{k}\"><geom density=\"{k}\"/>")).collect();
+        format!("<default>{opens}{}</default>", "</default>".repeat(depth))
+    };
+    let e = refused(&model(&nested(100), "axis=\"1 0 0\"", "", ""));
+    assert!(e.message.contains("nest more than 64 deep"), "{e}");
+    // Many geoms of the deepest class allowed, each attribute looked for up its classes.
+    let geoms = "<geom class=\"c62\" size=\"0.01 0.01 0.01\" type=\"box\"/>".repeat(20_000);
+    let start = std::time::Instant::now();
+    let loaded = loads(&model(&nested(63), "axis=\"1 0 0\"", &format!("<body name=\"many\">{geoms}</body>"), ""));
+    assert!(start.elapsed() < std::time::Duration::from_secs(20), "{:?}", start.elapsed());
+    let boxes = 20_000.0 * 8e-6 * 62.0;
+    assert!(
+        (loaded.robot.joints()[1].link.mass - (1.0 + boxes)).abs() < 1e-9,
+        "{}",
+        loaded.robot.joints()[1].link.mass
+    );
+}
