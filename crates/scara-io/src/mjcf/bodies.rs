@@ -183,8 +183,14 @@ fn name_links(bodies: &mut [Body<'_, '_>]) {
 /// their own).
 fn name_welds(bodies: &mut [Body<'_, '_>]) {
     let mut taken: HashSet<String> = bodies.iter().flat_map(|b| b.joints.iter().map(|j| j.name.clone())).collect();
+    let mut bodies_seen = HashSet::new();
     for body in bodies.iter_mut().filter(|b| b.joints.is_empty()) {
         let mut name = body.name.clone();
+        // Two bodies of one name are the tree's error: no numbering of them.
+        if !bodies_seen.insert(body.name.clone()) {
+            body.weld = name;
+            continue;
+        }
         let mut k = 1;
         while taken.contains(&name) {
             k += 1;

@@ -349,3 +349,13 @@ fn classes_nest_boundedly_and_are_looked_up_in_time() {
         loaded.robot.joints()[1].link.mass
     );
 }
+
+#[test]
+fn bodies_of_one_name_are_refused_at_once() {
+    let n = 20_000;
+    let twins = "<body name=\"twin\"><geom size=\"0.1\"/></body>".repeat(n);
+    let start = std::time::Instant::now();
+    let e = refused(&model("", "axis=\"1 0 0\"", &format!("{twins}<joint name=\"twin (2)\"/>"), ""));
+    assert!(e.message.contains("two bodies are named \"twin\""), "{e}");
+    assert!(start.elapsed() < std::time::Duration::from_secs(10), "{:?}", start.elapsed());
+}

@@ -85,13 +85,17 @@ pub(crate) fn model(text: Option<&str>, elements: Elements<'_>) -> Result<Model>
         ));
     }
     let mut link_index: HashMap<&str, usize> = HashMap::with_capacity(links.len());
+    let (links_are, each) = match dialect {
+        Dialect::Urdf => ("links", "every link"),
+        Dialect::Mjcf => ("bodies", "every body"),
+    };
     for (i, link) in links.iter().enumerate() {
         if let Some(first) = link_index.insert(link.name, i) {
             return Err(LoadError::new(
                 ErrorKind::Format,
-                format!("two links are named {}{}", quoted(link.name), and_here(text, &links[first].span)),
+                format!("two {links_are} are named {}{}", quoted(link.name), and_here(text, &links[first].span)),
             )
-            .with_help("every link has a name of its own")
+            .with_help(format!("{each} has a name of its own"))
             .with_span(link.span.clone()));
         }
     }
