@@ -418,7 +418,10 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             Site::Body(body)
                 .error(ErrorKind::Unsupported, format!("{what} is not supported"))
                 .with_quantity("type")
-                .with_help("scara models fixed-base robots of hinge and slide joints (a free base is a fixed one here)")
+                .with_help(
+                    "scara models fixed-base robots of hinge and slide joints: without the free joint a body is \
+                     fixed to its parent",
+                )
                 .with_span(head(node)),
         )
     }
