@@ -20,6 +20,8 @@ mod identify;
 mod jacobian_dot;
 #[path = "joint_csv.rs"]
 mod joint_csv;
+#[path = "mjcf.rs"]
+mod mjcf;
 #[path = "outputs.rs"]
 mod outputs;
 #[path = "progress.rs"]
