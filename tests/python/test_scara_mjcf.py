@@ -248,6 +248,7 @@ MODELS = {
         fore_mass='<frame pos="0.1 0 0" euler="0 30 0"><geom type="box" size="0.1 0.02 0.03"/>'
         '<frame euler="20 0 0"><geom type="capsule" size="0.02 0.1"/></frame></frame>',
     ),
+    "a site along a segment": arm(fore_mass=GEOMS + '<site name="along" type="capsule" size="0.01" fromto="0 0.1 0 0.2 0 0.3"/>'),
     "geom pose from defaults": arm(
         defaults='<default><default class="offset">'
         '<geom pos="0.1 0 0" euler="0 45 0" type="box" size="0.1 0.02 0.05"/></default></default>',
@@ -265,14 +266,17 @@ def test_hand_written_models_are_mujocos(mujoco, rng, tmp_path, name):
     path = tmp_path / "arm.xml"
     path.write_text(MODELS[name])
     robot, model = check_against_mujoco(mujoco, path, rng)
-    # The site is a named frame where MuJoCo puts it.
+    # Each site is a named frame where MuJoCo puts it, each body's frame too.
     q = rng.uniform(-1, 1, robot.dof)
     data = mujoco.MjData(model)
     data.qpos[:] = q
     mujoco.mj_kinematics(model, data)
-    pose = robot.forward_kinematics(q, "tip")
-    assert_close(pose[:3, 3], data.site("tip").xpos)
-    assert_close(pose[:3, :3], data.site("tip").xmat.reshape(3, 3))
+    sites = [data.site(k) for k in range(model.nsite)]
+    bodies = [data.body(k) for k in range(1, model.nbody)]
+    for placed in sites + bodies:
+        pose = robot.forward_kinematics(q, placed.name)
+        assert_close(pose[:3, 3], placed.xpos)
+        assert_close(pose[:3, :3], placed.xmat.reshape(3, 3))
 
 
 def test_motor_gear_and_ranges_are_the_drive_and_effort_limit(mujoco, tmp_path):

@@ -437,7 +437,12 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
         let model = self.model;
         let Some(site_name) = name(node, "name", site).map_err(|e| model.at(node, e))? else { return Ok(None) };
         let class = model.class_of(node, class, site)?;
-        Ok(Some((site_name.to_string(), frame * model.pose(node, class, site)?)))
+        let segment = model.numbers::<6>(node, class, "fromto", site, 6)?.and_then(|(ends, _)| segment(ends));
+        let pose = match segment {
+            Some((pose, _)) => pose,
+            None => model.pose(node, class, site)?,
+        };
+        Ok(Some((site_name.to_string(), frame * pose)))
     }
 
     /// Whether a `limited` attribute (with its range) makes a limit, as
@@ -781,21 +786,19 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                 if model.holder(node, class, "pos").is_some() {
                     return Err(fault(ErrorKind::Format, "it has both pos and fromto".into(), "one of pos and fromto"));
                 }
-                let (from, to) = (Vector3::new(ends[0], ends[1], ends[2]), Vector3::new(ends[3], ends[4], ends[5]));
-                let along = from - to;
-                size[1] = along.norm() / 2.0;
-                if size[1] < EPS {
+                let Some((pose, half)) = segment(ends) else {
                     return Err(fault(
                         ErrorKind::Format,
                         "its fromto ends are the same point".into(),
                         "two distinct points",
                     ));
-                }
+                };
+                size[1] = half;
                 if matches!(shape, "box" | "ellipsoid") {
                     size[2] = size[1];
                     size[1] = size[0];
                 }
-                Isometry3::from_parts(Translation3::from((from + to) / 2.0), z_to(&(along / along.norm())))
+                pose
             }
             None => model.pose(node, class, site)?,
         };
@@ -923,6 +926,19 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
         }
         Ok(motors)
     }
+}
+
+/// The frame of a `fromto` segment, as MuJoCo places a geom or site on one:
+/// at its midpoint, z along it (from the second point to the first), and
+/// its half-length; `None` for two points too close.
+fn segment(ends: [f64; 6]) -> Option<(Isometry3<f64>, f64)> {
+    let (from, to) = (Vector3::new(ends[0], ends[1], ends[2]), Vector3::new(ends[3], ends[4], ends[5]));
+    let along = from - to;
+    let length = along.norm();
+    if length / 2.0 < EPS {
+        return None;
+    }
+    Some((Isometry3::from_parts(Translation3::from((from + to) / 2.0), z_to(&(along / length))), length / 2.0))
 }
 
 /// A solid capsule of radius `r` and half-length `h` along z, as MuJoCo
