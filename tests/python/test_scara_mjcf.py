@@ -299,7 +299,7 @@ HOSTILE = {
     "NaN": (arm(fore_mass='<geom size="0.1" pos="0 nan 0"/>'), r"`nan` is not a finite number", "pos"),
     "entities": (
         '<!DOCTYPE mujoco [<!ENTITY a "ha"><!ENTITY b "&a;&a;&a;&a;">]>' + arm(name="&b;"),
-        r"an entity within an entity",
+        r"it has a DTD",
         None,
     ),
     "include out of the folder": (

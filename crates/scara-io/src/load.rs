@@ -128,7 +128,10 @@ pub fn load_str_with(
 fn xml(text: &Arc<str>, format: SourceFormat, path: Option<&Path>) -> Result<Built> {
     let dialect = if format == SourceFormat::Mjcf { Dialect::Mjcf } else { Dialect::of(text) };
     let doc = parse(text, dialect)?;
-    if mjcf::is_model(&doc) {
+    if mjcf::is_model(&doc) && dialect != Dialect::Mjcf {
+        // A DTD that names another root: parsed again as the MJCF it is.
+        mjcf::load(&parse(text, Dialect::Mjcf)?, text, path)
+    } else if mjcf::is_model(&doc) {
         mjcf::load(&doc, text, path)
     } else if format == SourceFormat::Mjcf {
         Err(mjcf::not_a_model(&doc))

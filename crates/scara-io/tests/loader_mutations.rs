@@ -453,6 +453,7 @@ fn harness(
             .map(|(_, what)| {
                 let what = what.rsplit(".toml:").next().unwrap_or(what);
                 let what = what.rsplit(".urdf:").next().unwrap_or(what);
+                let what = what.rsplit(".xml:").next().unwrap_or(what);
                 what.chars().filter(|c| !c.is_ascii_digit()).take(90).collect()
             })
             .collect();
@@ -471,6 +472,10 @@ fn check_toml(text: &str) -> Result<(), String> {
 
 fn check_urdf(text: &str) -> Result<(), String> {
     invariants::robot(text, SourceFormat::Urdf)
+}
+
+fn check_mjcf(text: &str) -> Result<(), String> {
+    invariants::robot(text, SourceFormat::Mjcf)
 }
 
 /// The robots motion files are read for, loaded once: the examples' 3-axis
@@ -509,6 +514,11 @@ fn mutated_toml_robot_files_keep_the_loader_invariants() {
 #[test]
 fn mutated_urdf_files_keep_the_loader_invariants() {
     harness("mutated_urdf_files_keep_the_loader_invariants", "urdf_robot", Syntax::Xml, Some("urdf"), 1000, check_urdf);
+}
+
+#[test]
+fn mutated_mjcf_files_keep_the_loader_invariants() {
+    harness("mutated_mjcf_files_keep_the_loader_invariants", "mjcf_robot", Syntax::Xml, Some("xml"), 1000, check_mjcf);
 }
 
 #[test]

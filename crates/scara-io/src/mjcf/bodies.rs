@@ -897,8 +897,9 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             }
             if tag != "motor" {
                 self.warnings.push(format!(
-                    "joint {}: its {called} is not read: scara's drives are torque sources, as a <motor> is",
-                    quoted(joint)
+                    "joint {}: the {} on it is not read: scara's drives are torque sources, as a <motor> is",
+                    quoted(joint),
+                    called.trim_start_matches("a ")
                 ));
                 continue;
             }

@@ -40,9 +40,6 @@ use crate::urdf::document::{attribute, head, is, numbers, parse, quoted, Dialect
 mod bodies;
 mod orientation;
 
-#[cfg(test)]
-mod tests;
-
 use orientation::Angles;
 
 /// The most files a model may include, its own included files' included

@@ -89,8 +89,10 @@ impl Dialect {
 /// Messages quote at most this many characters of a value or a name.
 const QUOTED: usize = 64;
 
-fn options<'input>() -> ParsingOptions<'input> {
-    ParsingOptions { allow_dtd: true, nodes_limit: MAX_NODES, ..ParsingOptions::default() }
+/// URDF files may hold a DTD; MJCF files may not, as MuJoCo's parser
+/// expands no entities (a model with them would not be the model MuJoCo reads).
+fn options<'input>(dialect: Dialect) -> ParsingOptions<'input> {
+    ParsingOptions { allow_dtd: dialect == Dialect::Urdf, nodes_limit: MAX_NODES, ..ParsingOptions::default() }
 }
 
 /// The most bytes a file's text may grow to when its entities are expanded.
@@ -98,8 +100,10 @@ const MAX_EXPANDED: usize = 64 << 20;
 
 /// Parses the text as XML, once; `dialect` names the format in messages.
 pub(crate) fn parse(text: &str, dialect: Dialect) -> Result<Document<'_>> {
-    check_entities(text, dialect)?;
-    Document::parse_with_options(text, options()).map_err(|e| xml_error(text, &e, dialect))
+    if dialect == Dialect::Urdf {
+        check_entities(text)?;
+    }
+    Document::parse_with_options(text, options(dialect)).map_err(|e| xml_error(text, &e, dialect))
 }
 
 /// Bounds what the internal entities can expand to before the parser expands
@@ -110,18 +114,13 @@ pub(crate) fn parse(text: &str, dialect: Dialect) -> Result<Document<'_>> {
 /// entity's text, and the file's references together to at most
 /// [`MAX_EXPANDED`] bytes. Every `<!ENTITY` in the text is looked at, even
 /// one in a comment, so none can hide.
-fn check_entities(text: &str, dialect: Dialect) -> Result<()> {
-    let format = dialect.name();
-    let help = format!(
-        "entities with plain text, or none: a{} {format} file needs no DTD",
-        if format == "MJCF" { "n" } else { "" }
-    );
+fn check_entities(text: &str) -> Result<()> {
     let mut longest = 0;
     for (start, _) in text.match_indices("<!ENTITY") {
         let refused = |what: &str| {
             let end = text[start..].find('>').map_or(text.len(), |e| start + e + 1);
-            Err(LoadError::new(ErrorKind::Format, format!("not a valid {format}: {what}"))
-                .with_help(help.clone())
+            Err(LoadError::new(ErrorKind::Format, format!("not a valid URDF: {what}"))
+                .with_help("entities with plain text, or none: a URDF needs no DTD")
                 .with_span(start..end))
         };
         // <!ENTITY [%] name "value"> or 'value'; anything else declares no text (SYSTEM, PUBLIC).
@@ -139,11 +138,11 @@ fn check_entities(text: &str, dialect: Dialect) -> Result<()> {
         return Err(LoadError::new(
             ErrorKind::Format,
             format!(
-                "not a valid {format}: its {references} entity references could expand it past {} MiB",
+                "not a valid URDF: its {references} entity references could expand it past {} MiB",
                 MAX_EXPANDED >> 20
             ),
         )
-        .with_help(help));
+        .with_help("entities with plain text, or none: a URDF needs no DTD"));
     }
     Ok(())
 }
@@ -165,7 +164,7 @@ fn xml_error(text: &str, e: &roxmltree::Error, dialect: Dialect) -> LoadError {
     // follows the end of the root element.
     if matches!(e, roxmltree::Error::UnknownToken(_))
         && start > 0
-        && Document::parse_with_options(&text[..start], options()).is_ok()
+        && Document::parse_with_options(&text[..start], options(dialect)).is_ok()
     {
         let message = if text[start..].starts_with(&format!("<{root}")) {
             format!(
@@ -178,6 +177,15 @@ fn xml_error(text: &str, e: &roxmltree::Error, dialect: Dialect) -> LoadError {
         return LoadError::new(ErrorKind::Syntax, format!("not a valid {format}: {message}"))
             .with_help(format!("one <{root}> element, with nothing but comments after it"))
             .with_span(span);
+    }
+    if matches!(e, roxmltree::Error::DtdDetected) {
+        return LoadError::new(
+            ErrorKind::Format,
+            "not a valid MJCF: it has a DTD (<!DOCTYPE …>), which MuJoCo does not read: its entities would make \
+             another model than MuJoCo's",
+        )
+        .with_help("the model without its DTD, each entity written out")
+        .with_span(span);
     }
     let message = e.to_string();
     let message = message.strip_suffix(&format!(" at {pos}")).unwrap_or(&message);

@@ -23,7 +23,7 @@ pub(crate) mod tree;
 mod values;
 
 #[cfg(test)]
-pub(crate) mod tests;
+mod tests;
 
 /// Loads a robot from a URDF file's text, parsed once as `doc`.
 pub(crate) fn load(doc: &roxmltree::Document<'_>, text: &Arc<str>) -> Result<Built> {

@@ -38,22 +38,13 @@ fn read_on_small_stack(text: String) -> Result<usize, String> {
 }
 
 fn loads(text: &str) -> Box<LoadedRobot> {
-    loaded(load(text), text)
-}
-
-/// The robot of a text that must load.
-pub(crate) fn loaded(result: Result<Box<LoadedRobot>, LoadError>, text: &str) -> Box<LoadedRobot> {
-    result.unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]))
-}
-
-fn refused(text: &str) -> LoadError {
-    refusal(load(text), text)
+    load(text).unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]))
 }
 
 /// The error of a file that must be refused, checked to be one readable,
 /// harmless line: no control characters, no megabytes of echoed input.
-pub(crate) fn refusal(result: Result<Box<LoadedRobot>, LoadError>, text: &str) -> LoadError {
-    let e = match result {
+fn refused(text: &str) -> LoadError {
+    let e = match load(text) {
         Ok(r) => panic!("accepted ({} joints): {}", r.robot.dof(), &text[..text.len().min(2000)]),
         Err(e) => e,
     };
@@ -67,7 +58,7 @@ pub(crate) fn refusal(result: Result<Box<LoadedRobot>, LoadError>, text: &str) -
 }
 
 /// The 1-based line of the first occurrence of `needle`.
-pub(crate) fn line_of(text: &str, needle: &str) -> usize {
+fn line_of(text: &str, needle: &str) -> usize {
     let at = text.find(needle).unwrap_or_else(|| panic!("{needle} not in the text"));
     text[..at].matches('\n').count() + 1
 }

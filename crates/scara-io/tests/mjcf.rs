@@ -3,23 +3,46 @@
 //! silently different robot. (Its agreement with MuJoCo's own compiler and
 //! inverse dynamics is checked in Python, against MuJoCo itself.)
 
+// LoadError is large by design (see the crate root); tests return it as the loader does.
+#![allow(clippy::result_large_err)]
+
+// The mutation harness's invariants, of which these tests check errors' and robots'.
+#[allow(dead_code)]
+mod common;
+
 use std::path::{Path, PathBuf};
 
-use crate::error::{ErrorKind, LoadError};
-use crate::robot::{LoadOptions, LoadedRobot, SourceFormat};
-use crate::urdf::tests::{line_of, loaded, refusal};
-use crate::{load_str_with, load_with};
+use scara_io::{load_str_with, load_with, ErrorKind, LoadError, LoadOptions, LoadedRobot, SourceFormat};
+
+use common::invariants;
+
+const PATH: &str = "arm.xml";
 
 fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
-    load_str_with(text, SourceFormat::Urdf, Some(Path::new("arm.xml")), &LoadOptions::default()).map(Box::new)
+    load_str_with(text, SourceFormat::Urdf, Some(Path::new(PATH)), &LoadOptions::default()).map(Box::new)
 }
 
 fn loads(text: &str) -> Box<LoadedRobot> {
-    loaded(load(text), text)
+    let loaded = load(text).unwrap_or_else(|e| panic!("{e}\n{}", &text[..text.len().min(2000)]));
+    invariants::loaded_robot(&loaded).unwrap_or_else(|broken| panic!("{broken}"));
+    loaded
 }
 
+/// The error of a model that must be refused, one that keeps the loader's
+/// invariants (a line, short, printable).
 fn refused(text: &str) -> LoadError {
-    refusal(load(text), text)
+    let e = match load(text) {
+        Ok(r) => panic!("accepted ({} joints): {}", r.robot.dof(), &text[..text.len().min(2000)]),
+        Err(e) => e,
+    };
+    invariants::error(&e, text, Some(Path::new(PATH))).unwrap_or_else(|broken| panic!("{broken}"));
+    e
+}
+
+/// The 1-based line of the first occurrence of `needle`.
+fn line_of(text: &str, needle: &str) -> usize {
+    let at = text.find(needle).unwrap_or_else(|| panic!("{needle} not in the text"));
+    text[..at].matches('\n').count() + 1
 }
 
 const MASS: &str = "<inertial pos=\"0 0 0.1\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>";
@@ -201,13 +224,18 @@ fn motors_with_asymmetric_ranges_warn_and_set_no_limit() {
 
 #[test]
 fn entities_deep_nesting_and_size_are_bounded_as_for_urdf() {
+    // MuJoCo's parser expands no entities: a DTD would make another model,
+    // whatever root it names.
     let laughs = format!(
         "<!DOCTYPE mujoco [<!ENTITY a \"{}\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;\">]>\n{}",
         "ha".repeat(10),
         model("", "axis=\"1 0 0\"", "&b;", "")
     );
-    let e = refused(&laughs);
-    assert!(e.message.starts_with("not a valid MJCF: an entity whose text holds `&`"), "{e}");
+    let plain = format!("<!DOCTYPE robot [<!ENTITY m '{MASS}'>]>\n{}", model("", "axis=\"1 0 0\"", "&m;", ""));
+    for text in [laughs, plain] {
+        let e = refused(&text);
+        assert!(e.message.starts_with("not a valid MJCF: it has a DTD"), "{e}");
+    }
     // Bodies nested far deeper than any robot: neither recursion nor quadratic time.
     let n = 20_000;
     let deep = format!("{}{}", "<body><geom size=\"0.1\"/>".repeat(n), "</body>".repeat(n));
@@ -221,7 +249,7 @@ fn entities_deep_nesting_and_size_are_bounded_as_for_urdf() {
         .expect("no stack overflow");
     assert_eq!(loaded.map_err(|e| e.to_string()), Ok(2));
     assert!(start.elapsed() < std::time::Duration::from_secs(20), "{:?}", start.elapsed());
-    let big = format!("<mujoco><!--{}--></mujoco>", "x".repeat(crate::MAX_FILE_BYTES as usize));
+    let big = format!("<mujoco><!--{}--></mujoco>", "x".repeat(scara_io::MAX_FILE_BYTES as usize));
     assert_eq!(refused(&big).kind, ErrorKind::Io);
 }
 
