@@ -8,6 +8,7 @@ with the constraints disabled and damping and friction zero it is scara's
 rigid RNEA (armature included); with damping on, the difference is MuJoCo's
 passive force ``qfrc_passive`` = −b·q̇, scara's viscous friction."""
 
+import pathlib
 import pickle
 import xml.etree.ElementTree as ET
 
@@ -259,6 +260,12 @@ MODELS = {
         fore_mass=GEOMS + '<body name="hand" pos="0.3 0 0" euler="0 90 0"><geom type="sphere" size="0.05" pos="0.05 0 0"/></body>'
     ),
 }
+
+
+def test_the_example_model_is_mujocos(mujoco, rng):
+    example = pathlib.Path(__file__).resolve().parents[2] / "examples" / "arm.xml"
+    robot, model = check_against_mujoco(mujoco, example, rng)
+    assert [j.gear_ratio for j in robot.joints][:3] == list(model.actuator_gear[:, 0])
 
 
 @pytest.mark.parametrize("name", MODELS)

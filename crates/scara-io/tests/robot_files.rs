@@ -463,11 +463,11 @@ fn every_example_robot_loads_on_a_test_threads_stack() {
     let mut loaded = 0;
     for entry in std::fs::read_dir(&examples).unwrap() {
         let path = entry.unwrap().path();
-        if matches!(path.extension().and_then(|e| e.to_str()), Some("toml" | "urdf")) {
+        if matches!(path.extension().and_then(|e| e.to_str()), Some("toml" | "urdf" | "xml")) {
             let robot = scara_io::load(&path).map(Box::new).unwrap_or_else(|e| panic!("{e}"));
             assert!(robot.robot.dof() > 0, "{}", path.display());
             loaded += 1;
         }
     }
-    assert!(loaded >= 4, "{loaded} example robots");
+    assert!(loaded >= 5, "{loaded} example robots");
 }
