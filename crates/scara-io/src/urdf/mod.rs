@@ -18,7 +18,7 @@ use crate::robot::SourceFormat;
 
 pub(crate) mod document;
 pub(crate) mod elements;
-pub(crate) mod tree;
+mod tree;
 #[cfg(feature = "urdf-rs")]
 mod values;
 
