@@ -190,6 +190,8 @@ fn the_compilers_limits_rules_are_mujocos() {
     assert_eq!((e.kind, e.quantity.as_deref()), (ErrorKind::Physics, Some("range")), "{e}");
     let e = refused(&model("<compiler angle=\"gradian\"/>", "axis=\"1 0 0\"", "", ""));
     assert_eq!(e.quantity.as_deref(), Some("angle"), "{e}");
+    let e = refused(&model("<compiler eulerseq=\"xyw\"/>", "axis=\"1 0 0\"", "", ""));
+    assert!(e.message.contains("not three of x, y, z"), "{e}");
 }
 
 #[test]
@@ -218,6 +220,9 @@ fn motors_with_asymmetric_ranges_warn_and_set_no_limit() {
     assert_eq!((joints[1].drive.gear_ratio, joints[1].limits.effort), (10.0, None));
     assert!(loaded.warnings.iter().any(|w| w.contains("not symmetric")), "{:?}", loaded.warnings);
     assert!(loaded.warnings.iter().any(|w| w.contains("<position>")), "{:?}", loaded.warnings);
+    // A range past any torque limits nothing.
+    let unbounded = "<actuator><motor joint=\"elbow\" gear=\"100\" ctrlrange=\"-1e308 1e308\"/></actuator>";
+    assert_eq!(loads(&model("", "axis=\"1 0 0\"", "", unbounded)).robot.joints()[1].limits.effort, None);
     let e = refused(&model("", "axis=\"1 0 0\"", "", "<actuator><motor joint=\"wrist\"/></actuator>"));
     assert!(e.message.contains("\"wrist\""), "{e}");
 }

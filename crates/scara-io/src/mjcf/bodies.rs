@@ -918,8 +918,11 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             for (limited, range) in [("ctrllimited", "ctrlrange"), ("forcelimited", "forcerange")] {
                 if let Some(r) = self.limited(node, class, limited, range, site)? {
                     if let Some(bound) = self.symmetric(joint, &format!("motor's {range}"), r) {
+                        // A bound past any torque (ctrlrange="-1e308 1e308") is none.
                         let at_joint = bound * gear.abs();
-                        effort = Some(effort.map_or(at_joint, |e| e.min(at_joint)));
+                        if at_joint.is_finite() {
+                            effort = Some(effort.map_or(at_joint, |e| e.min(at_joint)));
+                        }
                     }
                 }
             }

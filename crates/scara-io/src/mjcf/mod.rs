@@ -347,7 +347,10 @@ impl<'a, 'i> Model<'a, 'i> {
             let seq = a.value().as_bytes();
             if seq.len() != 3 || !seq.iter().all(|b| b"xyzXYZ".contains(b)) {
                 return Err(site
-                    .error(ErrorKind::Format, format!("<compiler eulerseq={}>", quoted(a.value())))
+                    .error(
+                        ErrorKind::Format,
+                        format!("<compiler eulerseq={}>: not three of x, y, z, X, Y, Z", quoted(a.value())),
+                    )
                     .with_quantity("eulerseq")
                     .with_help("three of x, y, z (about the moving axes) or X, Y, Z (about the fixed ones)")
                     .with_span(a.range_value()));
