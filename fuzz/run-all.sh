@@ -5,10 +5,10 @@
 set -u
 secs=${1:-600}
 [ $# -gt 0 ] && shift
-targets=${*:-toml_robot urdf_robot motion_toml motion_csv}
+targets=${*:-toml_robot urdf_robot mjcf_robot motion_toml motion_csv}
 for t in $targets; do
     case $t in
-        urdf_robot) dict=fuzz/dict/urdf.dict ;;
+        urdf_robot | mjcf_robot) dict=fuzz/dict/urdf.dict ;;
         motion_csv) dict=fuzz/dict/csv.dict ;;
         *) dict=fuzz/dict/toml.dict ;;
     esac
