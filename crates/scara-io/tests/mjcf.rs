@@ -358,8 +358,9 @@ fn a_primitive_fitted_to_a_mesh_and_a_medium_are_named() {
         .replace(&format!("{MASS}\n\n</body>"), "<geom name=\"case\" type=\"box\" mesh=\"cube\"/>\n\n</body>");
     let e = refused(&fitted);
     assert!(e.message.contains("geom \"case\"") && e.message.contains("fitted to a mesh"), "{e}");
-    let loaded = loads(&model("<option density=\"1.2\"/>", "axis=\"1 0 0\"", "", ""));
+    let loaded = loads(&model("<option density=\"1.2\"/>", "axis=\"1 0 0\" springdamper=\"0.1 1\"", "", ""));
     assert!(loaded.warnings.iter().any(|w| w.contains("<option density>")), "{:?}", loaded.warnings);
+    assert!(loaded.warnings.iter().any(|w| w.contains("\"elbow\": its springdamper")), "{:?}", loaded.warnings);
 }
 
 #[test]

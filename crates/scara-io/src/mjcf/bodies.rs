@@ -558,6 +558,14 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             Some(r) => self.symmetric(&joint_name, "actuatorfrcrange", r),
             None => None,
         };
+        if model.numbers::<2>(node, class, "springdamper", site, 2)?.is_some_and(|(v, _)| v != [0.0; 2]) {
+            // MuJoCo computes a stiffness and damping from it and the mass matrix at qpos0.
+            self.warnings.push(format!(
+                "joint {}: its springdamper (the spring and damping MuJoCo computes from it) is not modelled: it \
+                 is loaded without them",
+                quoted(&joint_name)
+            ));
+        }
         let stiffness = number("stiffness")?;
         if stiffness != 0.0 {
             self.warnings.push(format!(
