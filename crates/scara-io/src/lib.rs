@@ -12,6 +12,7 @@ mod error;
 mod file;
 mod joint_csv;
 mod load;
+mod mjcf;
 mod motion;
 mod motion_spec;
 mod motor;

@@ -20,23 +20,90 @@ use crate::names::{name_fault, NameRole};
 /// the memory a hostile file can make the parser take (about 100 bytes a node).
 pub(crate) const MAX_NODES: u32 = 1_000_000;
 
-/// The help of syntax errors.
-pub(crate) const HELP: &str = "a URDF file: <robot name=\"…\"> with <link> and <joint> elements";
+/// The XML formats of robots scara reads, one parse and one set of limits
+/// for both: their names and roots in messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Dialect {
+    Urdf,
+    Mjcf,
+}
+
+impl Dialect {
+    /// The dialect of an XML text by the name of its first element (before
+    /// it is parsed, so that a parse error names the right format): MJCF
+    /// for `<mujoco`, URDF otherwise. Comments, the XML declaration and a
+    /// DTD before the root are passed over.
+    pub(crate) fn of(text: &str) -> Dialect {
+        let mut rest = text;
+        loop {
+            rest = rest.trim_start();
+            // A DTD names the root, and may hold `>` in its declarations.
+            if let Some(doctype) = rest.strip_prefix("<!DOCTYPE") {
+                rest = doctype.trim_start();
+                break;
+            }
+            let skip = if rest.starts_with("<!--") {
+                rest.find("-->").map(|e| e + 3)
+            } else if rest.starts_with("<?") || rest.starts_with("<!") {
+                rest.find('>').map(|e| e + 1)
+            } else {
+                break;
+            };
+            let Some(skip) = skip else { break };
+            rest = &rest[skip..];
+        }
+        let root = rest.strip_prefix('<').unwrap_or(rest);
+        let name = root.split(|c: char| c.is_whitespace() || matches!(c, '>' | '/' | '[')).next().unwrap_or("");
+        if name == "mujoco" {
+            Dialect::Mjcf
+        } else {
+            Dialect::Urdf
+        }
+    }
+
+    /// `URDF` or `MJCF`.
+    pub(crate) const fn name(self) -> &'static str {
+        match self {
+            Dialect::Urdf => "URDF",
+            Dialect::Mjcf => "MJCF",
+        }
+    }
+
+    /// The root element's name.
+    pub(crate) const fn root(self) -> &'static str {
+        match self {
+            Dialect::Urdf => "robot",
+            Dialect::Mjcf => "mujoco",
+        }
+    }
+
+    /// The help of syntax errors.
+    pub(crate) const fn help(self) -> &'static str {
+        match self {
+            Dialect::Urdf => "a URDF file: <robot name=\"…\"> with <link> and <joint> elements",
+            Dialect::Mjcf => "a MuJoCo model: <mujoco model=\"…\"> with a <worldbody> of <body> elements",
+        }
+    }
+}
 
 /// Messages quote at most this many characters of a value or a name.
 const QUOTED: usize = 64;
 
-fn options<'input>() -> ParsingOptions<'input> {
-    ParsingOptions { allow_dtd: true, nodes_limit: MAX_NODES, ..ParsingOptions::default() }
+/// URDF files may hold a DTD; MJCF files may not, as MuJoCo's parser
+/// expands no entities (a model with them would not be the model MuJoCo reads).
+fn options<'input>(dialect: Dialect) -> ParsingOptions<'input> {
+    ParsingOptions { allow_dtd: dialect == Dialect::Urdf, nodes_limit: MAX_NODES, ..ParsingOptions::default() }
 }
 
 /// The most bytes a file's text may grow to when its entities are expanded.
 const MAX_EXPANDED: usize = 64 << 20;
 
-/// Parses the text as XML, once.
-pub(crate) fn parse(text: &str) -> Result<Document<'_>> {
-    check_entities(text)?;
-    Document::parse_with_options(text, options()).map_err(|e| xml_error(text, &e))
+/// Parses the text as XML, once; `dialect` names the format in messages.
+pub(crate) fn parse(text: &str, dialect: Dialect) -> Result<Document<'_>> {
+    if dialect == Dialect::Urdf {
+        check_entities(text)?;
+    }
+    Document::parse_with_options(text, options(dialect)).map_err(|e| xml_error(text, &e, dialect))
 }
 
 /// Bounds what the internal entities can expand to before the parser expands
@@ -81,13 +148,14 @@ fn check_entities(text: &str) -> Result<()> {
 }
 
 /// A parser's error, at the line and column where it stopped.
-fn xml_error(text: &str, e: &roxmltree::Error) -> LoadError {
+fn xml_error(text: &str, e: &roxmltree::Error, dialect: Dialect) -> LoadError {
+    let (format, root) = (dialect.name(), dialect.root());
     if matches!(e, roxmltree::Error::NodesLimitReached) {
         return LoadError::new(
             ErrorKind::Format,
             format!("the file holds more than {MAX_NODES} XML elements, texts and comments: too many for a robot"),
         )
-        .with_help(HELP);
+        .with_help(dialect.help());
     }
     let pos = e.pos();
     let start = offset_of(text, pos.row as usize, pos.col as usize);
@@ -96,24 +164,36 @@ fn xml_error(text: &str, e: &roxmltree::Error) -> LoadError {
     // follows the end of the root element.
     if matches!(e, roxmltree::Error::UnknownToken(_))
         && start > 0
-        && Document::parse_with_options(&text[..start], options()).is_ok()
+        && Document::parse_with_options(&text[..start], options(dialect)).is_ok()
     {
-        let message = if text[start..].starts_with("<robot") {
-            "a second <robot> element: a URDF file holds one robot"
+        let message = if text[start..].starts_with(&format!("<{root}")) {
+            format!(
+                "a second <{root}> element: a{} {format} file holds one robot",
+                if format == "MJCF" { "n" } else { "" }
+            )
         } else {
-            "content after the end of the <robot> element"
+            format!("content after the end of the <{root}> element")
         };
-        return LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: {message}"))
-            .with_help("one <robot> element, with nothing but comments after it")
+        return LoadError::new(ErrorKind::Syntax, format!("not a valid {format}: {message}"))
+            .with_help(format!("one <{root}> element, with nothing but comments after it"))
             .with_span(span);
+    }
+    if matches!(e, roxmltree::Error::DtdDetected) {
+        return LoadError::new(
+            ErrorKind::Format,
+            "not a valid MJCF: it has a DTD (<!DOCTYPE …>), which MuJoCo does not read: its entities would make \
+             another model than MuJoCo's",
+        )
+        .with_help("the model without its DTD, each entity written out")
+        .with_span(span);
     }
     let message = e.to_string();
     let message = message.strip_suffix(&format!(" at {pos}")).unwrap_or(&message);
-    let err = LoadError::new(ErrorKind::Syntax, format!("not a valid URDF: malformed XML: {}", cut(message)))
-        .with_help(HELP)
+    let err = LoadError::new(ErrorKind::Syntax, format!("not a valid {format}: malformed XML: {}", cut(message)))
+        .with_help(dialect.help())
         .with_span(span);
     match e {
-        roxmltree::Error::UnknownNamespace(..) => {
+        roxmltree::Error::UnknownNamespace(..) if dialect == Dialect::Urdf => {
             err.with_help("a URDF file, not a xacro file: expand it first (`xacro robot.urdf.xacro > robot.urdf`)")
         }
         _ => err,
@@ -188,17 +268,30 @@ pub(crate) enum Site<'a> {
     Link(&'a str),
     /// A `<joint>` and what it holds.
     Joint(&'a str),
+    /// An MJCF `<mujoco>` element and what it holds outside bodies.
+    Model,
+    /// An MJCF `<body>` and what it holds.
+    Body(&'a str),
+    /// An MJCF `<joint>`.
+    MjcfJoint(&'a str),
 }
 
 impl Site<'_> {
     /// An error about something in this site: a joint's name goes in the
     /// error's joint, a link's into the message.
     pub(crate) fn error(self, kind: ErrorKind, message: impl std::fmt::Display) -> LoadError {
-        let syntax = if kind == ErrorKind::Syntax { "not a valid URDF: " } else { "" };
+        let format = match self {
+            Site::Robot | Site::Link(_) | Site::Joint(_) => "URDF",
+            Site::Model | Site::Body(_) | Site::MjcfJoint(_) => "MJCF",
+        };
+        let syntax = if kind == ErrorKind::Syntax { format!("not a valid {format}: ") } else { String::new() };
         match self {
-            Site::Robot => LoadError::new(kind, format!("{syntax}{message}")),
+            Site::Robot | Site::Model => LoadError::new(kind, format!("{syntax}{message}")),
             Site::Link(name) => LoadError::new(kind, format!("{syntax}link {}: {message}", quoted(name))),
-            Site::Joint(name) => LoadError::new(kind, format!("{syntax}{message}")).with_joint(name),
+            Site::Body(name) => LoadError::new(kind, format!("{syntax}body {}: {message}", quoted(name))),
+            Site::Joint(name) | Site::MjcfJoint(name) => {
+                LoadError::new(kind, format!("{syntax}{message}")).with_joint(name)
+            }
         }
     }
 
@@ -207,13 +300,15 @@ impl Site<'_> {
         match self {
             Site::Robot => "<robot>".to_string(),
             Site::Link(name) => format!("<link name={}>", quoted(name)),
-            Site::Joint(name) => format!("<joint name={}>", quoted(name)),
+            Site::Joint(name) | Site::MjcfJoint(name) => format!("<joint name={}>", quoted(name)),
+            Site::Model => "<mujoco>".to_string(),
+            Site::Body(name) => format!("<body name={}>", quoted(name)),
         }
     }
 }
 
 /// An attribute without a namespace.
-fn attribute<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Attribute<'a, 'input>> {
+pub(crate) fn attribute<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Attribute<'a, 'input>> {
     node.attributes().find(|a| a.name() == name && a.namespace().is_none())
 }
 
@@ -279,6 +374,17 @@ pub(crate) fn required_name<'a>(node: Node<'a, '_>, attr: &str, site: Site<'_>) 
 
 /// An attribute read as `K` finite numbers, if it is there.
 pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site<'_>) -> Result<Option<[f64; K]>> {
+    Ok(numbers_between::<K>(node, attr, site, K)?.map(|(v, _)| v))
+}
+
+/// An attribute read as `fewest` to `K` finite numbers, if it is there: the
+/// numbers given (the rest zero) and how many there are.
+pub(crate) fn numbers_between<const K: usize>(
+    node: Node<'_, '_>,
+    attr: &str,
+    site: Site<'_>,
+    fewest: usize,
+) -> Result<Option<([f64; K], usize)>> {
     let Some(a) = attribute(node, attr) else { return Ok(None) };
     let value = a.value();
     let tag = node.tag_name().name();
@@ -299,11 +405,12 @@ pub(crate) fn numbers<const K: usize>(node: Node<'_, '_>, attr: &str, site: Site
         }
         count += 1;
     }
+    let count_of = |n: usize| if n == 1 { "one number".to_string() } else { format!("{n} numbers") };
     match count {
         0 => Err(fail(ErrorKind::Syntax, "is empty, but must hold numbers".to_string())),
-        n if n == K => Ok(Some(out)),
+        n if (fewest..=K).contains(&n) => Ok(Some((out, n))),
         n => {
-            let expected = if K == 1 { "one number".to_string() } else { format!("{K} numbers") };
+            let expected = if fewest == K { count_of(K) } else { format!("{} to {}", count_of(fewest), count_of(K)) };
             Err(fail(ErrorKind::Format, format!("holds {n} numbers, but must hold {expected}")))
         }
     }
@@ -360,8 +467,8 @@ pub(crate) fn robot<'a, 'input>(doc: &'a Document<'input>) -> Result<Node<'a, 'i
     }
     Err(LoadError::new(
         ErrorKind::Format,
-        format!("the root element is <{}>, not <robot>", cut(root.tag_name().name())),
+        format!("the root element is <{}>, not <robot> (URDF) nor <mujoco> (MJCF)", cut(root.tag_name().name())),
     )
-    .with_help(HELP)
+    .with_help(Dialect::Urdf.help())
     .with_span(head(root)))
 }

@@ -21,14 +21,15 @@ fn on_stack<T: Send + 'static>(kb: usize, f: impl FnOnce() -> T + Send + 'static
 fn load(text: &str) -> Result<Box<LoadedRobot>, LoadError> {
     // As `load_str` does: the text attached, for the line and column.
     let text: Arc<str> = Arc::from(text);
-    super::load(&text).map(|b| b.loaded).map_err(|e| e.with_source(&text))
+    let doc = super::document::parse(&text, super::document::Dialect::Urdf).map_err(|e| e.with_source(&text))?;
+    super::load(&doc, &text).map(|b| b.loaded).map_err(|e| e.with_source(&text))
 }
 
 /// The reader alone (XML, elements, tree: no core validation) on a small
 /// stack: the number of moving joints, or its error.
 fn read_on_small_stack(text: String) -> Result<usize, String> {
     on_stack(256, move || {
-        let doc = super::document::parse(&text).map_err(|e| e.to_string())?;
+        let doc = super::document::parse(&text, super::document::Dialect::Urdf).map_err(|e| e.to_string())?;
         let robot = super::document::robot(&doc).map_err(|e| e.to_string())?;
         let elements = super::elements::read(robot).map_err(|e| e.to_string())?;
         let model = super::tree::model(Some(&text), elements).map_err(|e| e.to_string())?;
