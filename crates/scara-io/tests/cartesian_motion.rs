@@ -5,7 +5,6 @@
 //! waypoint's line, naming it.
 
 // LoadError carries its excerpt and help, as the library does (see its lib.rs).
-#![allow(clippy::result_large_err)]
 
 use std::path::Path;
 

@@ -10,7 +10,7 @@
 //! seed, so a failure names a case that reproduces; the shortest failing
 //! input of each invariant is printed.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -402,8 +402,10 @@ fn harness(
     let mut failures: Vec<(usize, String)> = Vec::new();
     let mut from = 0;
     while from < all.len() {
+        // The test's full name in the binary: this module's path without the crate's name.
+        let name = format!("{}::{test}", module_path!().split_once("::").map_or("", |(_, m)| m));
         let out = std::process::Command::new(std::env::current_exe().expect("the test binary"))
-            .args([test, "--exact", "--nocapture", "--test-threads=1"])
+            .args([name.as_str(), "--exact", "--nocapture", "--test-threads=1"])
             .env(CHILD, from.to_string())
             .stderr(std::process::Stdio::null())
             .output()

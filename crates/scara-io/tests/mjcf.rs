@@ -4,11 +4,10 @@
 //! inverse dynamics is checked in Python, against MuJoCo itself.)
 
 // LoadError is large by design (see the crate root); tests return it as the loader does.
-#![allow(clippy::result_large_err)]
 
 // The mutation harness's invariants, of which these tests check errors' and robots'.
 #[allow(dead_code)]
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

@@ -4,7 +4,6 @@
 //! line and name the joint.
 
 // LoadError carries its excerpt and help, as the library does (see its lib.rs).
-#![allow(clippy::result_large_err)]
 
 use std::path::Path;
 

@@ -4,7 +4,6 @@
 //! payload, drives and motor envelopes, gravity, DH rows, the state and the motion.
 
 // LoadError carries its excerpt and help, as the library does (see its lib.rs).
-#![allow(clippy::result_large_err)]
 
 use std::fmt::Write as _;
 
