@@ -48,7 +48,7 @@
 
 use core::f64::consts::{PI, TAU};
 
-use nalgebra::{Isometry3, Matrix2, Matrix2x3, Matrix3, Matrix4, Vector2, Vector3};
+use nalgebra::{Isometry3, Matrix2, Matrix2x3, Matrix3, Matrix4, Schur, Vector2, Vector3};
 
 use crate::error::{AnalyticMismatch, Error, Quantity, Result};
 use crate::ik::limits;
@@ -414,7 +414,7 @@ fn pieper<const N: usize>(
     c: &Vector3<f64>,
     x: &Vector3<f64>,
 ) -> [Option<[f64; 3]>; 4] {
-    // y − p₁ = d₀ + cos θ₀ u⊥ − sin θ₀ w₀ and z − p₁ = d₂ + cos θ₂ v⊥ + sin θ₂ w₂.
+    // y − p₁ = d₀ + cos θ₀ u⊥ + sin θ₀ w₀ (w₀ = −h₀ × u) and z − p₁ = d₂ + cos θ₂ v⊥ + sin θ₂ w₂.
     let circle = |k: &Vector3<f64>, centre: &Vector3<f64>, r: Vector3<f64>, sign: f64| {
         let along = k * k.dot(&r);
         (centre + along - p[1], r - along, k.cross(&r) * sign)
@@ -460,13 +460,15 @@ fn pieper<const N: usize>(
 }
 
 /// The angles β with ‖G (cos β, sin β) + g‖ = 1, at most four: the real roots
-/// of the quartic in t = tan((β − φ)/2), φ a quarter turn chosen so that no
-/// root lies near t = ∞, each polished by Newton's method on β.
+/// of the quartic in t = tan((β − φ)/2), φ an eighth of a turn chosen so
+/// that no root lies near t = ∞, each polished by Newton's method on β.
 fn unit_circle_roots(gains: &Matrix2<f64>, offset: &Vector2<f64>) -> [Option<f64>; 4] {
     let f = |beta: f64| (gains * Vector2::new(libm::cos(beta), libm::sin(beta)) + offset).norm_squared() - 1.0;
-    // The quartic's leading coefficient is f(φ + π): take the quarter turn where it is largest.
-    let phi = [0.0, 0.5 * PI, PI, 1.5 * PI]
-        .into_iter()
+    // The quartic's leading coefficient is f(φ + π): take the eighth of a
+    // turn where it is largest. f, unless it vanishes everywhere, has at
+    // most four roots, so most of the eight are none.
+    let phi = (0..8)
+        .map(|k| f64::from(k) * 0.25 * PI)
         .max_by(|a, b| f(a + PI).abs().total_cmp(&f(b + PI).abs()))
         .unwrap_or(0.0);
     let (sp, cp) = (libm::sin(phi), libm::cos(phi));
@@ -484,7 +486,8 @@ fn unit_circle_roots(gains: &Matrix2<f64>, offset: &Vector2<f64>) -> [Option<f64
     ];
     let mut out = [None; 4];
     let scale = a.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    // Every quarter turn a root (the polynomial vanishes), or no numbers: nothing to find.
+    // Every eighth of a turn a root (f vanishes everywhere: the joint is
+    // free, a continuum of solutions), or no numbers: none to list.
     if a.iter().any(|c| !c.is_finite()) || a[4].abs() <= 1e-12 * scale {
         return out;
     }
@@ -511,7 +514,9 @@ fn unit_circle_roots(gains: &Matrix2<f64>, offset: &Vector2<f64>) -> [Option<f64
         let (s, c) = (libm::sin(beta), libm::cos(beta));
         2.0 * (gains * Vector2::new(c, s) + offset).dot(&(gains * Vector2::new(-s, c)))
     };
-    for (slot, root) in out.iter_mut().zip(companion.complex_eigenvalues().iter()) {
+    // The QR iteration's budget is bounded: a matrix it cannot settle has no roots listed.
+    let Some(schur) = Schur::try_new(companion, f64::EPSILON, 500) else { return out };
+    for (slot, root) in out.iter_mut().zip(schur.complex_eigenvalues().iter()) {
         // Near-real roots too: a double root splits into a pair a rounding apart.
         if root.im.abs() > 1e-6 * (1.0 + root.re.abs()) {
             continue;
@@ -759,4 +764,27 @@ pub fn analytic_ik<const N: usize>(
     let mut solutions = [[0.0; N]; MAX_ANALYTIC_SOLUTIONS];
     let count = analytic_ik_into(robot, &mut Workspace::new(), frame, target, reference, &mut solutions)?;
     Ok(solutions[..count].iter().map(|q| q[..robot.dof()].to_vec()).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// f(β) = E sin 2β vanishes at every quarter turn, and only there: its
+    /// four roots are found even though no quarter turn can be the shift.
+    #[test]
+    fn roots_at_every_quarter_turn_are_found() {
+        let e = 0.5;
+        // GᵀG = [[1, E], [E, 1]], so ‖G (cos β, sin β)‖² − 1 = E sin 2β.
+        let gains = Matrix2::new(1.0, e, 0.0, libm::sqrt(1.0 - e * e));
+        let mut roots: [f64; 4] = unit_circle_roots(&gains, &Vector2::zeros()).map(|r| {
+            let r = r.expect("four roots");
+            r - TAU * libm::floor(r / TAU)
+        });
+        roots.sort_by(f64::total_cmp);
+        for (root, quarter) in roots.iter().zip([0.0, 0.5 * PI, PI, 1.5 * PI]) {
+            let apart = libm::fabs(root - quarter);
+            assert!(apart < 1e-12 || libm::fabs(apart - TAU) < 1e-12, "{roots:?}");
+        }
+    }
 }

@@ -463,8 +463,9 @@ pub enum AnalyticMismatch {
     },
     /// A SCARA's joints 0 and 1 turn about one line: it has no arm between them.
     CoincidentAxes,
-    /// A 6R arm's joint 0 is parallel to joint 1 (or, with joints 1–3
-    /// parallel, joint 4 is too): it cannot turn out of their plane.
+    /// A 6R arm's joints 0, 1 and 2 are all parallel (with a spherical
+    /// wrist), or joint 0 or joint 4 is parallel to joints 1–3 (with them
+    /// parallel): it cannot turn out of their plane.
     FirstAxisParallel,
     /// A 6R arm that has neither a spherical wrist (joints 3, 4 and 5
     /// meeting in one point) nor joints 1, 2, 3 parallel with joints 4 and

@@ -256,16 +256,21 @@ pub struct Limits {
 }
 
 impl Limits {
-    /// The middle of the position limits, 0 without them: where inverse
-    /// kinematics starts when no seed is given, as TRAC-IK's protocol seeds it.
+    /// The middle of the position limits, 0 without them or where a side
+    /// is unlimited: where inverse kinematics starts when no seed is given,
+    /// as TRAC-IK's protocol seeds it.
     ///
     /// ```
     /// use scara_core::Limits;
     /// assert_eq!(Limits { position: Some([-1.0, 3.0]), ..Limits::default() }.middle(), 1.0);
+    /// assert_eq!(Limits { position: Some([f64::NEG_INFINITY, 1.0]), ..Limits::default() }.middle(), 0.0);
     /// assert_eq!(Limits::default().middle(), 0.0);
     /// ```
     pub fn middle(&self) -> f64 {
-        self.position.map_or(0.0, |[lower, upper]| 0.5 * (lower + upper))
+        match self.position {
+            Some([lower, upper]) if lower.is_finite() && upper.is_finite() => 0.5 * (lower + upper),
+            _ => 0.0,
+        }
     }
 }
 

@@ -112,11 +112,7 @@ impl CartesianSpec {
         if let Some(state) = state {
             return state.q.clone();
         }
-        let middle = |j: &scara_core::Joint| match j.limits.position {
-            Some([lo, hi]) if lo.is_finite() && hi.is_finite() => 0.5 * (lo + hi),
-            _ => 0.0,
-        };
-        robot.joints().iter().map(middle).collect()
+        robot.joints().iter().map(|j| j.limits.middle()).collect()
     }
 
     /// The defaults of what a caller leaves out: the tool, a trapezoid,
