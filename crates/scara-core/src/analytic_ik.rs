@@ -50,8 +50,8 @@ use core::f64::consts::{PI, TAU};
 
 use nalgebra::{Isometry3, Matrix2, Matrix2x3, Matrix3, Matrix4, Schur, Vector2, Vector3};
 
-use crate::error::{AnalyticMismatch, Error, Quantity, Result};
-use crate::ik::limits;
+use crate::error::{check_finite_output, AnalyticMismatch, Error, Quantity, Result};
+use crate::ik::{finite_target, limits};
 use crate::kinematics::{frame_pose_into, joint_transform, update_poses, Frame, Placement};
 use crate::model::{JointType, Robot};
 use crate::trig::sin_cos;
@@ -656,16 +656,8 @@ impl<'a, const N: usize> AnalyticIk<'a, N> {
         let robot = self.robot;
         let n = robot.dof();
         robot.check_len(Quantity::Position, reference.len())?;
-        if reference.iter().any(|x| !x.is_finite()) {
-            return Err(Error::NonFinite {
-                joint: reference.iter().position(|x| !x.is_finite()),
-                quantity: Quantity::Position,
-            });
-        }
-        let target = target.to_homogeneous();
-        if target.iter().any(|x| !x.is_finite()) {
-            return Err(Error::NonFinite { joint: None, quantity: Quantity::Target });
-        }
+        check_finite_output(Quantity::Position, reference, n)?;
+        let target = finite_target(target)?;
         let mut kept = [([0.0; N], 0.0); MAX_ANALYTIC_SOLUTIONS];
         let mut count = 0;
         candidates(&self.geometry, &target, |candidate| {

@@ -125,6 +125,15 @@ pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
     v * (2.0 * libm::atan2(s, w) / s)
 }
 
+/// A target pose as the 4×4 the solvers compare with, refused if not finite.
+pub(crate) fn finite_target(target: &Isometry3<f64>) -> Result<Matrix4<f64>> {
+    let target = target.to_homogeneous();
+    if target.iter().any(|x| !x.is_finite()) {
+        return Err(Error::NonFinite { joint: None, quantity: Quantity::Target });
+    }
+    Ok(target)
+}
+
 /// The masked pose error e of `pose` against `target`: ᵗp − p, then the rotation vector of ᵗR Rᵀ.
 pub(crate) fn pose_error(target: &Matrix4<f64>, pose: &Matrix4<f64>, mask: &[bool; 6]) -> Vector6<f64> {
     let position = target.fixed_view::<3, 1>(0, 3) - pose.fixed_view::<3, 1>(0, 3);
@@ -212,10 +221,7 @@ pub fn inverse_kinematics_into<const N: usize>(
     robot.check_len(Quantity::Position, seed.len())?;
     robot.check_len(Quantity::Output, q.len())?;
     check_finite_output(Quantity::Position, seed, n)?;
-    let target = target.to_homogeneous();
-    if target.iter().any(|x| !x.is_finite()) {
-        return Err(Error::NonFinite { joint: None, quantity: Quantity::Target });
-    }
+    let target = finite_target(target)?;
     options.check()?;
     let placement = Placement::new(robot, frame)?;
     let error_at = |ws: &mut Workspace<N>, q: &[f64]| {
