@@ -46,6 +46,9 @@ pub trait Report: Serialize {
     }
 }
 
+/// Plots written beside their targets, to be put in place with a command's text.
+pub struct Plots(pub Vec<crate::destination::Ready>);
+
 /// What a command prints: the text for stdout (or the file of `-o`) and the
 /// warnings and notes for stderr.
 pub struct Output {
@@ -54,15 +57,16 @@ pub struct Output {
     pub notes: Vec<String>,
     /// Whether the data was written already, as it was made (`torques --states`).
     pub streamed: bool,
-    /// The plot of `--plot`, written, and put in place once this output is
-    /// (boxed: an output travels in every command's error, kept small).
-    pub plot: Option<Box<crate::destination::Ready>>,
+    /// The plots of `--plot` and `--plot-envelope`, written, and put in place
+    /// once this output is (boxed: an output travels in every command's
+    /// error, kept small).
+    pub plots: Option<Box<Plots>>,
 }
 
 impl Output {
     /// Output of `stdout`, with the warnings and notes to tell on stderr.
     pub fn new(stdout: String, warnings: Vec<String>, notes: Vec<String>) -> Self {
-        Output { stdout, warnings, notes, streamed: false, plot: None }
+        Output { stdout, warnings, notes, streamed: false, plots: None }
     }
 
     /// Writes the warnings to `stderr` and the text to stdout, or to the
@@ -80,7 +84,7 @@ impl Output {
         if self.streamed {
             return true;
         }
-        match crate::destination::write_text(to, &self.stdout, self.plot.map(|p| *p).into_iter().collect()) {
+        match crate::destination::write_text(to, &self.stdout, self.plots.map_or_else(Vec::new, |p| p.0)) {
             Ok(()) => true,
             Err(failure) => {
                 failure.print(stderr);
@@ -297,6 +301,86 @@ impl Text {
                 Block::Line(_) => None,
             })
             .unwrap_or_default()
+    }
+}
+
+/// A value of a streamed row ([`RowPrinter`]).
+#[derive(Clone, Copy, Debug)]
+pub enum Value {
+    /// [`fixed`] in a table, [`exact`] in CSV and JSON.
+    Number(f64),
+    /// `true` or `false`.
+    Flag(bool),
+    /// A whole number.
+    Count(usize),
+}
+
+/// How a stream of rows is written, a row at a time as it is computed, in
+/// each format: CSV and the table under a header, JSON one array with an
+/// element per row. Each row is written into a `String` the caller sends on.
+pub struct RowPrinter {
+    format: OutputFormat,
+    header: Vec<String>,
+    /// The width of each column of the table format: its title's, at least the narrowest given.
+    widths: Vec<usize>,
+}
+
+impl RowPrinter {
+    /// Rows under the column titles `header`, no table column narrower than `narrowest`.
+    pub fn new(format: OutputFormat, header: Vec<String>, narrowest: usize) -> Self {
+        let widths = header.iter().map(|h| h.chars().count().max(narrowest)).collect();
+        RowPrinter { format, header, widths }
+    }
+
+    /// The header, or the opening of the JSON array.
+    pub fn begin(&self, text: &mut String) {
+        match self.format {
+            OutputFormat::Csv => text.push_str(&csv_records([&self.header])),
+            OutputFormat::Table => {
+                let titles = self.header.iter().zip(&self.widths).map(|(h, w)| format!("{h:>w$}"));
+                text.push_str(&titles.collect::<Vec<_>>().join(COLUMN_GAP));
+                text.push('\n');
+            }
+            OutputFormat::Json => text.push('['),
+        }
+    }
+
+    /// One row: a CSV row, a table row, or a JSON array of its values.
+    pub fn row(&self, text: &mut String, values: impl IntoIterator<Item = Value>, first: bool) {
+        use std::fmt::Write as _;
+        if self.format == OutputFormat::Json {
+            text.push_str(if first { "\n[" } else { ",\n[" });
+        }
+        for (i, (value, w)) in values.into_iter().zip(&self.widths).enumerate() {
+            let gap = match (i, self.format) {
+                (0, _) => "",
+                (_, OutputFormat::Table) => COLUMN_GAP,
+                _ => ",",
+            };
+            // Numbers as `exact` writes them (the shortest text that reads back), without a String per number.
+            let _ = match (value, self.format) {
+                (Value::Number(x), OutputFormat::Table) => write!(text, "{gap}{:>w$}", fixed(x)),
+                (Value::Number(x), _) => write!(text, "{gap}{x}"),
+                (Value::Flag(b), OutputFormat::Table) => write!(text, "{gap}{b:>w$}"),
+                (Value::Flag(b), _) => write!(text, "{gap}{b}"),
+                (Value::Count(n), OutputFormat::Table) => write!(text, "{gap}{n:>w$}"),
+                (Value::Count(n), _) => write!(text, "{gap}{n}"),
+            };
+        }
+        text.push_str(if self.format == OutputFormat::Json { "]" } else { "\n" });
+    }
+
+    /// One row as a JSON object, `item`'s `Serialize`, in the JSON format's array.
+    pub fn object(&self, text: &mut String, item: &impl Serialize, first: bool) {
+        text.push_str(if first { "\n" } else { ",\n" });
+        text.push_str(&serde_json::to_string(item).unwrap_or_else(|_| "null".into()));
+    }
+
+    /// The end of the JSON array.
+    pub fn end(&self, text: &mut String) {
+        if self.format == OutputFormat::Json {
+            text.push_str("\n]\n");
+        }
     }
 }
 

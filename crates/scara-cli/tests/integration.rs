@@ -6,6 +6,8 @@ mod common;
 
 #[path = "boundary.rs"]
 mod boundary;
+#[path = "cartesian.rs"]
+mod cartesian;
 #[path = "cli.rs"]
 mod cli;
 #[path = "codegen.rs"]
@@ -18,10 +20,14 @@ mod hostile_toml;
 mod hostile_urdf;
 #[path = "identify.rs"]
 mod identify;
+#[path = "ik.rs"]
+mod ik;
 #[path = "jacobian_dot.rs"]
 mod jacobian_dot;
 #[path = "joint_csv.rs"]
 mod joint_csv;
+#[path = "mjcf.rs"]
+mod mjcf;
 #[path = "outputs.rs"]
 mod outputs;
 #[path = "progress.rs"]

@@ -19,6 +19,7 @@ use scara_core::{Drive, Joint, JointFriction, JointType, Limits, Link};
 use crate::dh::{exact_dh_table, DhRow};
 use crate::error::escape_controls;
 use crate::motion_spec::{LoadedMotion, MotionNumbers};
+use crate::motor::MOTOR_KEYS;
 use crate::names::{printable, writable, FRAME_NAMES, NAME_LENGTH};
 use crate::parameters::{Parameter, Value, PARAMETERS};
 use crate::pose::{axis_joint, exact_rpy, quaternion_numbers, to_xyz_rpy, unit_quaternion};
@@ -282,6 +283,13 @@ pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
                 j.name
             ));
         }
+        if loaded.motor(i).is_given() {
+            warnings.push(format!(
+                "URDF has no motors: joint \"{}\"'s motor envelope ({}) is not written",
+                j.name,
+                MOTOR_KEYS.join(", ")
+            ));
+        }
         let [forward, back] = j.friction.coulomb;
         if forward != -back {
             warnings.push(format!(
@@ -542,7 +550,7 @@ fn toml_parameter(p: &Parameter, joint: &Joint) -> Option<String> {
 pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
     let robot = &loaded.robot;
     let dh = match exact_dh_table(robot) {
-        Some(table) if loaded.format != SourceFormat::Urdf => Some(table),
+        Some(table) if loaded.format == SourceFormat::Toml => Some(table),
         _ => None,
     };
     let (names, renamed) = writable_names(&loaded.joint_names);
@@ -602,6 +610,11 @@ pub fn to_toml(loaded: &LoadedRobot, writer: &str) -> String {
             }
         }
         joint_parameters(&mut out, joint);
+        for (key, value) in MOTOR_KEYS.iter().zip(loaded.motor(i).values()) {
+            if let Some(x) = value {
+                let _ = writeln!(out, "{key} = {x:?}");
+            }
+        }
     }
     for frame in &loaded.frames {
         let _ = writeln!(out, "\n[[frames]]");
@@ -675,6 +688,16 @@ fn toml_motion(out: &mut String, motion: &LoadedMotion) {
                 }
             }
         }
+    }
+    // The loads it carries, each on its span of time (a Cartesian motion's pick and place as times).
+    for event in spec.payloads() {
+        let _ = writeln!(out, "\n[[motion.payload]]\nfrom = {:?}", event.from);
+        if event.to.is_finite() {
+            let _ = writeln!(out, "to = {:?}", event.to);
+        }
+        let _ = writeln!(out, "mass = {:?}", event.payload.mass);
+        let _ = writeln!(out, "com = {}", toml_list(event.payload.com.as_slice()));
+        let _ = writeln!(out, "inertia = {}", toml_inertia(&event.payload));
     }
 }
 

@@ -10,7 +10,7 @@
 //! seed, so a failure names a case that reproduces; the shortest failing
 //! input of each invariant is printed.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -402,8 +402,10 @@ fn harness(
     let mut failures: Vec<(usize, String)> = Vec::new();
     let mut from = 0;
     while from < all.len() {
+        // The test's full name in the binary: this module's path without the crate's name.
+        let name = format!("{}::{test}", module_path!().split_once("::").map_or("", |(_, m)| m));
         let out = std::process::Command::new(std::env::current_exe().expect("the test binary"))
-            .args([test, "--exact", "--nocapture", "--test-threads=1"])
+            .args([name.as_str(), "--exact", "--nocapture", "--test-threads=1"])
             .env(CHILD, from.to_string())
             .stderr(std::process::Stdio::null())
             .output()
@@ -453,6 +455,7 @@ fn harness(
             .map(|(_, what)| {
                 let what = what.rsplit(".toml:").next().unwrap_or(what);
                 let what = what.rsplit(".urdf:").next().unwrap_or(what);
+                let what = what.rsplit(".xml:").next().unwrap_or(what);
                 what.chars().filter(|c| !c.is_ascii_digit()).take(90).collect()
             })
             .collect();
@@ -471,6 +474,10 @@ fn check_toml(text: &str) -> Result<(), String> {
 
 fn check_urdf(text: &str) -> Result<(), String> {
     invariants::robot(text, SourceFormat::Urdf)
+}
+
+fn check_mjcf(text: &str) -> Result<(), String> {
+    invariants::robot(text, SourceFormat::Mjcf)
 }
 
 /// The robots motion files are read for, loaded once: the examples' 3-axis
@@ -509,6 +516,11 @@ fn mutated_toml_robot_files_keep_the_loader_invariants() {
 #[test]
 fn mutated_urdf_files_keep_the_loader_invariants() {
     harness("mutated_urdf_files_keep_the_loader_invariants", "urdf_robot", Syntax::Xml, Some("urdf"), 1000, check_urdf);
+}
+
+#[test]
+fn mutated_mjcf_files_keep_the_loader_invariants() {
+    harness("mutated_mjcf_files_keep_the_loader_invariants", "mjcf_robot", Syntax::Xml, Some("xml"), 1000, check_mjcf);
 }
 
 #[test]

@@ -6,6 +6,7 @@ pub mod codegen;
 pub mod convert;
 pub mod excite;
 pub mod identify;
+pub mod ik;
 pub mod info;
 pub mod kinematics;
 pub mod simulate;

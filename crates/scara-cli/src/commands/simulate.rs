@@ -9,13 +9,11 @@ use serde::ser::{SerializeMap, SerializeSeq};
 use serde::{Serialize, Serializer};
 
 use scara_core::motion::Motion;
-use scara_core::simulate::{
-    forward_by, prescribed_with, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput,
-};
-use scara_core::{Friction, JointType, Limits, Quantity, Robot, State, Workspace};
+use scara_core::simulate::{forward_by, ForwardDynamics, ForwardStats, Integrator, TimeGrid, TorqueInput};
+use scara_core::{Friction, JointType, Quantity, Robot, State, Workspace};
 use scara_io::{JointState, LoadedMotion, LoadedRobot, MotionSpec};
 use scara_run::builtin::SEED_DURATION;
-use scara_run::{on_fitting_capacity, OnRobot, RunSummary, TorqueSpec};
+use scara_run::{on_fitting_capacity, prescribed_carrying, OnRobot, RunSummary, SizedJoint, TorqueSpec};
 
 use crate::args::{ForwardDynamicsName, IntegratorName, RunMethods, SimulateArgs};
 use crate::commands::sizing::SizingReport;
@@ -23,7 +21,7 @@ use crate::cost::{lagrange_affordable, lagrange_left_out};
 use crate::destination::Ready;
 use crate::failure::{core_failure, Failure};
 use crate::joints::{effort_unit, effort_units, kinds, max_difference, position_unit, type_names};
-use crate::plot::{plot, plot_format, PlotRequest};
+use crate::plot::{plot, plot_envelopes, plot_format, EnvelopeJoint, EnvelopeRequest, PlotRequest};
 use crate::render::{short, Cell, Named, Report, Table, Text};
 use crate::robot_input::{load_or_seed, parse_list, state, vector};
 
@@ -278,8 +276,9 @@ pub struct SimulateReport {
     notes: Vec<String>,
     #[serde(skip)]
     kinds: Vec<JointType>,
+    /// Each joint's limits, drive and motor, for the report.
     #[serde(skip)]
-    limits: Vec<Limits>,
+    sized: Vec<SizedJoint>,
 }
 
 impl SimulateReport {
@@ -287,8 +286,7 @@ impl SimulateReport {
     /// the torques that drive it (the applied ones, else RNEA's) and its velocities.
     pub fn sizing(self) -> SizingReport {
         let record = &self.samples;
-        let summary =
-            RunSummary::new(&self.joints, &self.limits, record.block(record.torque_block()), record.block("qd"));
+        let summary = RunSummary::new(&self.sized, &record.t, record.block(record.torque_block()), record.block("qd"));
         let run = format!(
             "{} run, {} samples, dt = {} s, {}",
             self.mode,
@@ -336,13 +334,26 @@ struct Agreement {
     max_difference: f64,
 }
 
-/// The run's report, and its plot with `--plot`, written and waiting to be
-/// put in place with the report's output (a run whose output fails leaves no plot).
-pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failure> {
+/// The run's report, and its plots with `--plot` and `--plot-envelope`,
+/// written and waiting to be put in place with the report's output (a run
+/// whose output fails leaves no plot).
+pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Vec<Ready>), Failure> {
     let loaded = load_or_seed(args.robot.as_deref())?;
     // A plot that cannot be written is refused before the run, not after it.
     if let Some(path) = &args.plot {
-        plot_format(path)?;
+        plot_format("--plot", path)?;
+    }
+    let sized = SizedJoint::of(&loaded);
+    if let Some(path) = &args.plot_envelope {
+        plot_format("--plot-envelope", path)?;
+        if sized.iter().all(|j| j.motor_ratio().is_none()) {
+            return Err(Failure::Usage(format!(
+                "--plot-envelope {}: no joint of {} has a drive or a motor envelope (gear_ratio, motor_inertia, \
+                 motor_rated_torque, …), so there is no motor side to draw",
+                crate::failure::printable_path(path),
+                scara_io::escape_controls(&loaded.name)
+            )));
+        }
     }
     let mut warnings = loaded.warnings.clone();
     let (motion, source) = choose_motion(&loaded, args, &mut warnings)?;
@@ -353,6 +364,12 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
     let bar = progress(grid.samples());
     let mut setup = None;
     if args.forward {
+        if !motion.spec.payloads().is_empty() {
+            return Err(Failure::Usage(format!(
+                "the motion of {source} picks up and puts down loads, which a forward run does not model (its robot \
+                 is one body throughout): run it prescribed, without --forward"
+            )));
+        }
         if args.state.qdd.is_some() {
             return Err(Failure::Usage(
                 "--qdd does not apply with --forward: the initial state is --q and --qd, and forward dynamics gives q̈"
@@ -399,7 +416,8 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
         ForwardDynamicsName::Crba => ForwardDynamics::Crba,
         ForwardDynamicsName::Aba => ForwardDynamics::Aba,
     };
-    let plan = Plan { grid, friction, dynamics, motion: &view, torque: setup.as_ref() };
+    let payloads = motion.spec.payloads();
+    let plan = Plan { grid, friction, dynamics, motion: &view, payloads, torque: setup.as_ref() };
     // The integrator's scratch is sized by the robot's capacity: small robots run in a small one.
     let stats = on_fitting_capacity(&loaded.robot, Planned { plan: &plan, record: &mut record, bar: &bar })
         .and_then(|stats| stats)
@@ -425,7 +443,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
     });
     bar.finish_and_clear();
     let kinds = kinds(&loaded);
-    let mut plotted = None;
+    let mut plotted = Vec::new();
     if let Some(path) = &args.plot {
         let motion_name = format!("{} from {source}", motion_title(&motion.spec));
         let title = match &forward_run {
@@ -435,7 +453,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
             Some(f) => format!("{}: forward run under {} torque, by {}", loaded.name, f.torque, f.integrator),
             None => format!("{}: torques of the prescribed {motion_name}", loaded.name),
         };
-        plotted = Some(plot(&PlotRequest {
+        plotted.push(plot(&PlotRequest {
             path,
             title: &title,
             layout: args.layout.unwrap_or_default(),
@@ -443,6 +461,24 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
             kinds: &kinds,
             t: &record.t,
             values: record.block(record.torque_block()),
+        })?);
+    }
+    if let Some(path) = &args.plot_envelope {
+        let motors: Vec<EnvelopeJoint<'_>> = sized
+            .iter()
+            .enumerate()
+            .filter_map(|(index, j)| {
+                Some(EnvelopeJoint { name: &j.name, index, gear_ratio: j.motor_ratio()?, motor: j.motor })
+            })
+            .collect();
+        let title = format!("{}: motor torque against speed, {}", loaded.name, motion_title(&motion.spec));
+        plotted.push(plot_envelopes(&EnvelopeRequest {
+            path,
+            title: &title,
+            motors: &motors,
+            dof,
+            tau: record.block(record.torque_block()),
+            qd: record.block("qd"),
         })?);
     }
     let agreement = forward_run.is_none().then(|| {
@@ -468,7 +504,7 @@ pub fn run(args: &SimulateArgs) -> Result<(SimulateReport, Option<Ready>), Failu
         warnings,
         notes,
         kinds,
-        limits: loaded.robot.joints().iter().map(|j| j.limits).collect(),
+        sized,
     };
     Ok((report, plotted))
 }
@@ -504,6 +540,8 @@ struct Plan<'m> {
     /// How a forward run computes q̈.
     dynamics: ForwardDynamics,
     motion: &'m dyn Motion,
+    /// The loads the motion carries, each on its span of time.
+    payloads: &'m [scara_io::PayloadEvent],
     torque: Option<&'m (TorqueSpec, Integrator, JointState)>,
 }
 
@@ -518,7 +556,8 @@ impl Plan<'_> {
         let mut ws: Workspace<N> = Workspace::new();
         let Some((input, integrator, initial)) = self.torque else {
             let lagrange = record.blocks.iter().any(|(n, _)| *n == "lagrange");
-            prescribed_with(robot, &mut ws, &self.motion, self.grid, self.friction, lagrange, |s| {
+            let events = self.payloads;
+            prescribed_carrying(robot, &mut ws, &self.motion, events, self.grid, self.friction, lagrange, |s| {
                 record.t.push(s.t);
                 for (name, block) in &mut record.blocks {
                     let values = match *name {

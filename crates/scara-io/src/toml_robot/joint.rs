@@ -9,13 +9,14 @@ use toml::Spanned;
 use crate::dh::{DhConvention, DhRow};
 
 use crate::error::{quote, ErrorKind, LoadError, Result};
+use crate::motor::{MotorEnvelope, MOTOR_KEYS};
 use crate::pose::axis_joint;
 
 use super::joint_named;
-use super::reader::Reader;
 use super::schema::{Convention, JointToml, KindToml};
-use super::shapes::inertia;
 use super::spans::JointSpans;
+use crate::toml_values::inertia;
+use crate::toml_values::Reader;
 
 #[allow(clippy::too_many_arguments)]
 pub(super) fn read_joint(
@@ -142,4 +143,35 @@ pub(super) fn read_joint(
         }
     };
     Ok(joint)
+}
+
+/// A joint table's motor envelope (`motor_rated_torque`, `motor_peak_torque`,
+/// `motor_max_speed`): each positive, the peak torque not below the rated
+/// one, and a gear ratio that turns the motor (not 0).
+pub(super) fn read_motor(j: &JointToml, name: &str, joint: &Joint, js: &mut JointSpans) -> Result<MotorEnvelope> {
+    let whole = js.whole.clone();
+    let mut r = Reader { joint: Some(name.to_string()), spans: &mut js.spans };
+    let help = |key: &str| match key {
+        "motor_max_speed" => {
+            format!("{key}: the motor's largest speed, rad/s at the motor shaft, positive; gear_ratio not 0")
+        }
+        _ => {
+            format!("{key}: N·m at the motor shaft, positive; motor_peak_torque ≥ motor_rated_torque; gear_ratio not 0")
+        }
+    };
+    let mut values = [None; MOTOR_KEYS.len()];
+    for ((key, value), out) in MOTOR_KEYS.iter().zip(&j.motor).zip(&mut values) {
+        if value.is_some() {
+            *out = Some(r.number(key, value, 0.0, &help(key))?);
+        }
+    }
+    let envelope = MotorEnvelope::from_values(values);
+    let span_of = |key: &str| {
+        let i = MOTOR_KEYS.iter().position(|k| *k == key).unwrap_or(0);
+        j.motor[i].as_ref().map_or(whole.clone(), |v| v.span())
+    };
+    match envelope.fault(joint.drive.gear_ratio) {
+        Some((key, message)) => Err(r.fault(key, span_of(key), message, &help(key))),
+        None => Ok(envelope),
+    }
 }

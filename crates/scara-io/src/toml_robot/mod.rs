@@ -13,20 +13,18 @@ use scara_core::{JointType, Link};
 use crate::build::{build_robot, Built, RobotBuild};
 use crate::error::{did_you_mean, name_list, quote, ErrorKind, LoadError, Result};
 use crate::motion::Context;
+use crate::motor::MotorEnvelope;
 use crate::names::{name_fault, NameFault, NameRole};
 use crate::robot::{JointState, NamedFrame, SourceFormat, CAPACITY, DEFAULT_GRAVITY};
 use crate::toml_messages::{default_name, parse_error, plural};
 
 mod joint;
-mod reader;
 mod schema;
-mod shapes;
 mod spans;
 
-use joint::read_joint;
-use reader::Reader;
-use schema::{AngleUnit, Convention, FileToml, FrameToml, Joints, PayloadToml, StateToml};
-use shapes::inertia;
+use crate::toml_values::{payload_link, PayloadToml, Reader};
+use joint::{read_joint, read_motor};
+use schema::{AngleUnit, Convention, FileToml, FrameToml, Joints, StateToml};
 use spans::{FileSpans, JointSpans};
 
 /// Loads a robot from the text of a TOML robot file.
@@ -75,6 +73,7 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
         check_name(n.get_ref(), n.span(), "the robot's name", None)?;
     }
     let mut joints = Vec::new();
+    let mut motors = Vec::new();
     let mut names: Vec<String> = Vec::new();
     // Each name so far, with the joint that has it.
     let mut taken: HashMap<String, usize> = HashMap::new();
@@ -91,6 +90,7 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
             return Err(duplicate(text, listed, i, k, &name, js.whole.clone()));
         }
         let joint = read_joint(i, j, &name, &names, convention, angle, &mut js)?;
+        motors.push(read_motor(j, &name, &joint, &mut js)?);
         warnings.extend(weightless(&joint.link, &format!("joint {}: the link", quote(&name))));
         taken.insert(name.clone(), i);
         names.push(name);
@@ -100,14 +100,6 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     spans.top = top;
     let kinds: Vec<JointType> = joints.iter().map(|j| j.kind).collect();
     let state = file.state.as_ref().map(|s| read_state(s, &kinds, &names, angle)).transpose()?;
-    let motion = match &file.motion {
-        None => None,
-        Some(m) => {
-            let cx =
-                Context { kinds: &kinds, names: &names, angle, state: state.as_ref(), dir: dir.map(Path::to_path_buf) };
-            Some(m.get_ref().read(m.span(), &cx)?)
-        }
-    };
     let name = file.name.as_ref().map_or_else(|| "robot".to_string(), |n| n.get_ref().clone());
     let tool_parent = tool_link(&file, &names)?;
     let frames = file.frames.as_deref().unwrap_or_default();
@@ -123,7 +115,17 @@ pub(crate) fn load(text: &Arc<str>, dir: Option<&Path>) -> Result<Built> {
     };
     let mut built = build_robot(build, name, SourceFormat::Toml, |joint, quantity| spans.locate(joint, quantity))?;
     built.loaded.state = state;
-    built.loaded.motion = motion;
+    if motors.iter().any(MotorEnvelope::is_given) {
+        built.loaded.motors = motors;
+    }
+    // A Cartesian motion becomes joint motion on the robot built: the motion is read last.
+    if let Some(m) = &file.motion {
+        let loaded = &built.loaded;
+        let (names, state) = (&loaded.joint_names, loaded.state.as_ref());
+        let cx = Context { kinds: &kinds, names, angle, state, dir: dir.map(Path::to_path_buf), robot: loaded };
+        let motion = m.get_ref().read(m.span(), &cx)?;
+        built.loaded.motion = Some(motion);
+    }
     built.loaded.warnings = warnings;
     built.strict = strict;
     Ok(built)
@@ -211,14 +213,7 @@ pub(super) fn joint_named(wanted: &str, names: &[String], what: &str) -> std::re
 fn read_payload(p: &Spanned<PayloadToml>, reader: &mut Reader<'_>) -> Result<Link> {
     reader.spans.push(("payload", p.span()));
     let t = p.get_ref();
-    let mut inner = Vec::new();
-    let mut r = Reader { joint: None, spans: &mut inner };
-    let mass = r.number("mass", &t.mass, 0.0, "payload mass: kg, zero or positive")?;
-    let com = Vector3::from(r.vector("com", &t.com, [0.0; 3], "payload com = [x, y, z] in m, in the tool frame")?);
-    match &t.inertia {
-        None => Ok(Link::point_mass(mass, com)),
-        Some(v) => inertia(v, mass, com, None),
-    }
+    payload_link(&t.mass, &t.com, &t.inertia)
 }
 
 /// Refuses a name that the one rule of names refuses (see
