@@ -68,10 +68,47 @@ def random_states(rng, robot, n):
     return q, rng.uniform(-2, 2, (n, dof)), rng.uniform(-3, 3, (n, dof))
 
 
+# Tests that time work need the machine to themselves: scripts/test runs the
+# others on both cores first, then these one at a time (`-m alone`). A test
+# is marked by what it calls; the timing helpers refuse to run in a test
+# that is not, so a helper added here is added to TIMED as well.
+TIMED = {"assert_releases_the_gil", "interrupted_after"}
+_running = None
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "alone: times work, so runs with no other test beside it")
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        code = getattr(getattr(item, "function", None), "__code__", None)
+        if code is not None and TIMED & set(code.co_names):
+            item.add_marker(pytest.mark.alone)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_call(item):
+    global _running
+    _running = item
+    try:
+        yield
+    finally:
+        _running = None
+
+
+def _timed(helper):
+    assert _running is None or _running.get_closest_marker("alone"), (
+        f"{_running.nodeid} calls {helper}, which times work, through another function: "
+        "mark it @pytest.mark.alone"
+    )
+
+
 def assert_releases_the_gil(work, shortest):
     """While work() runs in another thread, this thread keeps running Python:
     the longest pause it sees is far shorter than the work, which takes at
     least `shortest` seconds (else it is too short to tell)."""
+    _timed("assert_releases_the_gil")
     import threading
     import time
 
@@ -131,6 +168,7 @@ def interrupted_after(seconds, work):
     process (as a terminal's Ctrl-C comes: a thread of this one would wait for
     the GIL that the work may hold): the time from the signal to
     KeyboardInterrupt."""
+    _timed("interrupted_after")
     killer = subprocess.Popen(["sh", "-c", f"sleep {seconds}; kill -INT {os.getpid()}"])
     started = time.monotonic()
     try:
