@@ -3,19 +3,13 @@
 //! parameters, the robot file written, and bad recordings refused (exit 2)
 //! naming the file, line, column and joint.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
 fn cli(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_scara-cli")).args(args).current_dir(dir).output().expect("scara-cli runs")
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("scara-identify-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 fn seed_file() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/scara.toml").display().to_string()
@@ -27,7 +21,7 @@ fn text(o: &Output) -> (String, String) {
 
 #[test]
 fn excite_simulate_identify_round_trip() {
-    let dir = scratch("round-trip");
+    let dir = crate::common::fresh_dir("round-trip");
     let robot = seed_file();
     let o =
         cli(&["excite", &robot, "--period", "4", "--harmonics", "3", "--evaluations", "30", "-o", "motion.toml"], &dir);
@@ -69,7 +63,7 @@ fn excite_simulate_identify_round_trip() {
 
 #[test]
 fn bad_recordings_exit_2_naming_what_is_wrong() {
-    let dir = scratch("bad");
+    let dir = crate::common::fresh_dir("bad");
     let robot = seed_file();
     let cases: [(&str, &str); 4] = [
         ("t,q_j1,q_j2,q_j3,tau_j1,tau_j2\n0,0,0,0,0,0\n", "no column tau_j3 for joint \"j3\""),
@@ -149,7 +143,7 @@ fn recorded(dir: &Path, second: bool) {
 /// weighted least squares falls back to equal weights, not 1/0 and NaN.
 #[test]
 fn zero_residuals_fit_with_weighted_least_squares() {
-    let dir = scratch("zero-residuals");
+    let dir = crate::common::fresh_dir("zero-residuals");
     recorded(&dir, false);
     let csv = std::fs::read_to_string(dir.join("run.csv")).unwrap();
     let zeroed: String = csv
@@ -176,7 +170,7 @@ fn zero_residuals_fit_with_weighted_least_squares() {
 /// and no file is left.
 #[test]
 fn the_identified_robot_file_is_written_in_the_format_its_name_says() {
-    let dir = scratch("formats");
+    let dir = crate::common::fresh_dir("formats");
     recorded(&dir, false);
     let robot = seed_file();
     let o = cli(&["identify", &robot, "run.csv", "-o", "identified.urdf"], &dir);
@@ -203,7 +197,7 @@ fn the_identified_robot_file_is_written_in_the_format_its_name_says() {
 /// not determine are listed and warned of.
 #[test]
 fn a_second_recording_validates_the_fit() {
-    let dir = scratch("validate");
+    let dir = crate::common::fresh_dir("validate");
     recorded(&dir, true);
     let robot = seed_file();
     let o = cli(&["identify", &robot, "run.csv", "--validate", "other.csv", "-f", "json"], &dir);
