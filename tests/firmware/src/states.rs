@@ -13,3 +13,9 @@ pub const STATES: [JointState<3>; 5] = [
     JointState { q: [1.0e-3, 3.1, 0.0], qd: [0.0, 0.0, 0.0], qdd: [0.0, 0.0, 0.0] },
     JointState { q: [12.5, -7.25, 0.75], qd: [10.0, -20.0, 1.5], qdd: [100.0, -50.0, 9.81] },
 ];
+
+/// The joint torques (N·m, N·m, N) at which forward dynamics is asked for
+/// q̈ at each of `STATES`' (q, q̇): near those of its q̈, and at the fourth
+/// those that hold the robot still (q̈ = 0).
+pub const TORQUES: [[f64; 3]; 5] =
+    [[2.8, -1.0, -4.4], [1.5, 0.25, -3.0], [-20.0, 12.0, -6.0], [0.0, 0.0, -4.905], [150.0, -40.0, 2.5]];
