@@ -312,10 +312,18 @@ fn check_generic(board: &Board, run: &Run) {
     assert_eq!(compared, 2 * STATES.len(), "{}: every state, by both algorithms:\n{}", board.name, run.output);
 }
 
+/// How close one board's generated code of one scalar came to the host's f64.
+struct Accuracy {
+    /// The worst relative error of each output, over the states.
+    worst: Vec<(&'static str, f64)>,
+    /// How many entries equal the host's bits, of how many.
+    equal: usize,
+    entries: usize,
+}
+
 /// Every generated output in `scalar` within `bound` of the host library's
-/// f64 at every state (forward dynamics' status equal); returns the worst
-/// relative error of each output and how many entries equal the host's bits.
-fn check_generated(board: &Board, run: &Run, scalar: &str, bound: f64) -> (Vec<(&'static str, f64)>, usize, usize) {
+/// f64 at every state (forward dynamics' status equal).
+fn check_generated(board: &Board, run: &Run, scalar: &str, bound: f64) -> Accuracy {
     let robot = scara_io::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/scara.toml"))
         .unwrap_or_else(|e| panic!("{e}"));
     let (mut worst, mut equal, mut entries) = (OUTPUTS.map(|o| (o, 0.0f64)).to_vec(), 0, 0);
@@ -336,7 +344,7 @@ fn check_generated(board: &Board, run: &Run, scalar: &str, bound: f64) -> (Vec<(
             entries += want.len();
         }
     }
-    (worst, equal, entries)
+    Accuracy { worst, equal, entries }
 }
 
 /// The generated outputs of both scalars are the same bits on both boards.
@@ -390,7 +398,7 @@ fn the_boards_compute_what_the_host_does() {
 }
 
 /// The figures, side by side for the two boards.
-fn print_figures(boards: &[Board; 2], runs: &[Run], images: &[Vec<u8>], accuracy: &[(Vec<(&str, f64)>, usize, usize)]) {
+fn print_figures(boards: &[Board; 2], runs: &[Run], images: &[Vec<u8>], accuracy: &[Accuracy]) {
     eprintln!("the seed SCARA on emulated boards (QEMU, -icount shift=0), checked against the host:");
     eprintln!("{:<34}{:>26}{:>26}", "instructions per call", boards[0].name, boards[1].name);
     let row = |label: &str, path: &str, function: &str| {
@@ -432,7 +440,7 @@ fn print_figures(boards: &[Board; 2], runs: &[Run], images: &[Vec<u8>], accuracy
         format!("{ram_b} + {stack_b}")
     );
     eprintln!("  Robot<3> {} B, Workspace<3> {} B", runs[0].figure("size robot"), runs[0].figure("size workspace"));
-    for (k, (worst, equal, entries)) in accuracy.iter().enumerate() {
+    for (k, Accuracy { worst, equal, entries }) in accuracy.iter().enumerate() {
         let scalar = if k % 2 == 0 { "f32" } else { "f64" };
         let worst: Vec<String> = worst.iter().map(|(output, e)| format!("{output} {e:.1e}")).collect();
         eprintln!(
