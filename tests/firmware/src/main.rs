@@ -137,18 +137,22 @@ macro_rules! generated_paths {
                 tau
             }
 
+            /// A function of q alone, into a fresh array.
+            #[inline(always)]
+            fn of_q<const N: usize>(x: &Inputs, f: fn(&[$real; 3], &mut [$real; N])) -> [$real; N] {
+                let mut out = [0.0; N];
+                f(&x.q, &mut out);
+                out
+            }
+
             #[inline(never)]
             fn gravity(x: &Inputs) -> [$real; 3] {
-                let mut g = [0.0; 3];
-                generated::gravity(&x.q, &mut g);
-                g
+                of_q(x, generated::gravity)
             }
 
             #[inline(never)]
             fn mass_matrix(x: &Inputs) -> [$real; 9] {
-                let mut m = [0.0; 9];
-                generated::mass_matrix(&x.q, &mut m);
-                m
+                of_q(x, generated::mass_matrix)
             }
 
             /// q̈, and whether the mass matrix was refused.
@@ -168,16 +172,12 @@ macro_rules! generated_paths {
 
             #[inline(never)]
             fn fk(x: &Inputs) -> [$real; 16] {
-                let mut t = [0.0; 16];
-                generated::fk(&x.q, &mut t);
-                t
+                of_q(x, generated::fk)
             }
 
             #[inline(never)]
             fn jacobian(x: &Inputs) -> [$real; 18] {
-                let mut j = [0.0; 18];
-                generated::jacobian(&x.q, &mut j);
-                j
+                of_q(x, generated::jacobian)
             }
 
             /// Every output at `STATES[i]`.
