@@ -10,6 +10,7 @@ passive force ``qfrc_passive`` = −b·q̇, scara's viscous friction."""
 
 import pathlib
 import pickle
+import warnings
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -350,3 +351,182 @@ def test_degrees_where_radians_were_meant_warn(tmp_path):
     with pytest.warns(UserWarning, match=r'joint "shoulder": its range -170 170 is past a full turn in radians'):
         robot = scara.Robot.from_mjcf(path)
     assert robot.joints[0].qlim == (-170.0, 170.0)
+
+
+# scara's export: `Robot.to_mjcf()`, checked in MuJoCo's compiled model.
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
+
+
+def exported(robot, path):
+    """robot.to_mjcf() written to path, with the warnings it raised."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        text = robot.to_mjcf()
+    path.write_text(text)
+    return text, [str(w.message) for w in caught]
+
+
+def source(name):
+    """A robot of examples/ or example-robot-data, by name."""
+    if name in ("ur5", "panda"):
+        return scara.Robot.from_urdf(example_robot_data_urdf(UR5_URDF if name == "ur5" else PANDA_URDF))
+    path = EXAMPLES / name
+    return scara.Robot.from_mjcf(path) if path.suffix == ".xml" else scara.Robot.from_toml(path)
+
+
+def assert_rnea_is_mujocos(mujoco, robot, model, rng, n=40):
+    """scara's rigid RNEA of robot is MuJoCo's mj_inverse of model at random states."""
+    q, qd, qdd = states(rng, n, robot.dof)
+    assert_close(robot.rnea(q, qd, qdd, friction=False), mujoco_inverse(mujoco, rigid(mujoco, model), q, qd, qdd))
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "scara.toml", "puma560.toml", "arm_mdh.toml", "arm.xml"])
+def test_an_export_loads_in_mujoco_with_scaras_inverse_dynamics(mujoco, rng, tmp_path, name):
+    robot = source(name)
+    path = tmp_path / "exported.xml"
+    _, said = exported(robot, path)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    assert [model.joint(i).name for i in range(model.njnt)] == robot.joint_names
+    assert_close(model.opt.gravity, robot.gravity, rtol=1e-15)
+    back = scara.Robot.from_mjcf(path)
+    # The file is the model MuJoCo compiles, whatever MuJoCo had to change.
+    assert_rnea_is_mujocos(mujoco, back, model, rng)
+    balanced = [w for w in said if "balanceinertia" in w]
+    if name == "puma560.toml":
+        # Two of the published inertias are no rigid body's: MuJoCo refuses
+        # them, and the model says to balance them, which changes the robot.
+        assert len(balanced) == 1 and '"waist"' in balanced[0] and '"elbow"' in balanced[0], said
+        return
+    assert not balanced, said
+    assert_rnea_is_mujocos(mujoco, robot, model, rng)
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "arm_mdh.toml"])
+def test_an_exports_damping_is_mujocos_passive_force(mujoco, rng, tmp_path, name):
+    robot = source(name)
+    for k in range(robot.dof):
+        robot = robot.replace_joint(k, viscous=0.25 * (k + 1), coulomb=0.0)
+    path = tmp_path / "damped.xml"
+    exported(robot, path)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    assert list(model.dof_damping) == [0.25 * (k + 1) for k in range(robot.dof)]
+    q, qd, qdd = states(rng, 30, robot.dof)
+    friction = robot.rnea(q, qd, qdd) - robot.rnea(q, qd, qdd, friction=False)
+    assert_close(friction, -mujoco_inverse(mujoco, model, q, qd, qdd, passive=True))
+    assert np.abs(friction).max() > 0.1
+
+
+def saved_by_mujoco(mujoco, name, tmp_path):
+    """A model as MuJoCo writes one: example-robot-data's compiled and saved, or examples/arm.xml."""
+    if name == "arm.xml":
+        return EXAMPLES / name
+    return compiled_urdf(mujoco, example_robot_data_urdf(UR5_URDF if name == "ur5" else PANDA_URDF), tmp_path)
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "arm.xml"])
+def test_mjcf_through_scara_and_back_is_the_same_robot_bit_for_bit(mujoco, tmp_path, name):
+    first = scara.Robot.from_mjcf(saved_by_mujoco(mujoco, name, tmp_path))
+    text, _ = exported(first, tmp_path / "first.xml")
+    second = scara.Robot.from_mjcf(tmp_path / "first.xml")
+    again, _ = exported(second, tmp_path / "second.xml")
+    assert again == text
+    # Every number: the joints' frames, links, limits, friction, drives, the frames and names.
+    assert second == first
+    assert second.to_toml() == first.to_toml()
+
+
+DRIVEN = """
+name = "driven"
+angles = "rad"
+gravity = [0.5, -0.2, -9.7]
+base = { xyz = [0.1, -0.2, 0.3], rpy = [0.2, -0.1, 0.4] }
+tool = { xyz = [0.05, 0, 0.12], rpy = [0, 0.3, 0] }
+
+[[joints]]
+name = "slew"
+d = 0.4
+a = 0.1
+alpha = 1.5707963267948966
+mass = 3.0
+com = [-0.05, 0.0, 0.02]
+inertia = [0.02, 0.03, 0.025, 0.001, -0.002, 0.0005]
+limits = [-2.5, 2.0]
+effort_limit = 120.0
+armature = 0.01
+viscous = 0.3
+coulomb = [0.4, -0.2]
+gear_ratio = 50.0
+motor_inertia = 2e-5
+motor_viscous = 1e-4
+
+[[joints]]
+name = "lift"
+type = "prismatic"
+theta = 0.3
+a = 0.25
+mass = 1.5
+com = [-0.1, 0.0, 0.0]
+inertia = [0.004, 0.006, 0.005, 0.0, 0.0, 0.0]
+limits = [0.0, 0.4]
+effort_limit = 300.0
+velocity_limit = 0.5
+gear_ratio = -7.0
+"""
+
+
+def test_armature_limits_motors_and_sites_are_in_mujocos_model(mujoco, rng, tmp_path):
+    robot = scara.Robot.from_toml_str(DRIVEN)
+    path = tmp_path / "driven.xml"
+    _, said = exported(robot, path)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    joints = robot.joints
+    # The armature scara's mass matrix counts: the joint's own and the drive's G²·Jm.
+    assert list(model.dof_armature) == [0.01 + 50.0**2 * 2e-5, 0.0]
+    assert list(model.dof_damping) == [0.3 + 50.0**2 * 1e-4, 0.0]
+    # Asymmetric Coulomb friction: its symmetric part, and a warning.
+    assert list(model.dof_frictionloss) == [0.3, 0.0]
+    assert any("[0.4, -0.2]" in w and "symmetric part" in w for w in said), said
+    assert any("velocity limits" in w and '"lift"' in w for w in said), said
+    assert any("folded into the joint's" in w and '"slew"' in w for w in said), said
+    assert [tuple(r) for r in model.jnt_range] == [joint.qlim for joint in joints]
+    assert list(model.jnt_limited) == [1, 1]
+    # The effort limit at the joint, and through the gear at the motor.
+    assert [tuple(r) for r in model.jnt_actfrcrange] == [(-120.0, 120.0), (-300.0, 300.0)]
+    assert list(model.actuator_gear[:, 0]) == [50.0, -7.0]
+    bound = model.actuator_forcerange[:, 1] * np.abs(model.actuator_gear[:, 0])
+    assert_close(bound, [120.0, 300.0], rtol=1e-15)
+    assert np.all(bound >= [120.0, 300.0])
+    assert list(model.actuator_ctrlrange[:, 1]) == list(model.actuator_forcerange[:, 1])
+    # The tool as a site where scara puts it, the base folded into the bodies.
+    data = mujoco.MjData(model)
+    for q in rng.uniform(-0.4, 0.4, (5, 2)) + [0, 0.2]:
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        tool = robot.tool_pose(q)
+        assert_close(data.site("tool").xpos, tool[:3, 3], rtol=1e-12)
+        assert_close(data.site("tool").xmat.reshape(3, 3), tool[:3, :3], rtol=1e-12)
+    # And the robot it reads back as does what the robot does.
+    back = scara.Robot.from_mjcf(path)
+    q, qd, qdd = states(rng, 20, 2)
+    assert_close(back.rnea(q, qd, qdd, friction=False), robot.rnea(q, qd, qdd, friction=False), rtol=1e-12)
+    assert_rnea_is_mujocos(mujoco, robot, model, rng)
+
+
+def test_sites_of_a_model_are_sites_of_its_export(mujoco, rng, tmp_path):
+    path = tmp_path / "arm.xml"
+    path.write_text(MODELS[next(iter(MODELS))])
+    robot = scara.Robot.from_mjcf(path)
+    exported(robot, tmp_path / "exported.xml")
+    original = mujoco.MjModel.from_xml_path(str(path))
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "exported.xml"))
+    names = {original.site(k).name for k in range(original.nsite)}
+    assert names <= {model.site(k).name for k in range(model.nsite)}
+    a, b = mujoco.MjData(original), mujoco.MjData(model)
+    for q in rng.uniform(-1, 1, (5, robot.dof)):
+        for model_, data in ((original, a), (model, b)):
+            data.qpos[:] = q
+            mujoco.mj_kinematics(model_, data)
+        for name in names:
+            assert_close(b.site(name).xpos, a.site(name).xpos, rtol=1e-12)
+            assert_close(b.site(name).xmat, a.site(name).xmat, rtol=1e-12)

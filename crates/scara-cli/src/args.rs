@@ -391,6 +391,8 @@ pub enum Target {
     Urdf,
     /// The TOML robot format (convention = "urdf").
     Toml,
+    /// MuJoCo's MJCF (XML): a body per link, a motor per joint, frames as sites.
+    Mjcf,
 }
 
 #[derive(Args)]

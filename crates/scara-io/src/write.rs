@@ -47,7 +47,7 @@ fn rotation_part(pose: &Isometry3<f64>) -> Isometry3<f64> {
 /// becomes `_`), a longer one than a robot file allows, `base` or `tool`
 /// (the robot's frames, and the written link `base_link` and joint `tool`),
 /// and a repeated one get a name of their own; with each (old, new) pair renamed.
-fn writable_names(names: &[String]) -> (Vec<String>, Vec<(String, String)>) {
+pub(crate) fn writable_names(names: &[String]) -> (Vec<String>, Vec<(String, String)>) {
     let mut used: HashSet<String> = HashSet::new();
     let mut out = Vec::with_capacity(names.len());
     let mut renamed = Vec::new();
@@ -77,7 +77,7 @@ fn writable_names(names: &[String]) -> (Vec<String>, Vec<(String, String)>) {
 
 /// `base`, or else `base_2`, `base_3`, … (cut to stay within a name's
 /// length): the first that is not `taken`.
-fn fresh(base: &str, taken: impl Fn(&str) -> bool) -> String {
+pub(crate) fn fresh(base: &str, taken: impl Fn(&str) -> bool) -> String {
     if !taken(base) {
         return base.to_string();
     }
@@ -86,7 +86,7 @@ fn fresh(base: &str, taken: impl Fn(&str) -> bool) -> String {
 }
 
 /// The robot's name as written: [`writable`], and `robot` for an empty one.
-fn robot_name(name: &str) -> String {
+pub(crate) fn robot_name(name: &str) -> String {
     match writable(name) {
         n if n.is_empty() => "robot".to_string(),
         n => n,
@@ -94,10 +94,10 @@ fn robot_name(name: &str) -> String {
 }
 
 /// Why the robot's name is written otherwise.
-const NAME_WHY: &str = "a robot file's names are 1 to 256 characters, each printing as itself";
+pub(crate) const NAME_WHY: &str = "a robot file's names are 1 to 256 characters, each printing as itself";
 
 /// A name quoted for a warning or a comment: control characters escaped.
-fn shown(name: &str) -> String {
+pub(crate) fn shown(name: &str) -> String {
     format!("\"{}\"", escape_controls(name))
 }
 
@@ -139,7 +139,7 @@ fn tree(loaded: &LoadedRobot) -> (Vec<TreeJoint>, Isometry3<f64>, Vec<(String, S
 /// whitespace other than spaces as character references (attribute values
 /// turn them into spaces otherwise), and the characters XML 1.0 cannot hold
 /// at all (the other C0 controls, U+FFFE, U+FFFF) as U+FFFD.
-fn escape(s: &str) -> String {
+pub(crate) fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {
@@ -203,12 +203,12 @@ fn inertial_xml(out: &mut String, link: &Link) {
 }
 
 /// Why a joint is written under another name.
-const RENAMED_WHY: &str = "a robot file's joint names are unique, 1 to 256 characters each printing as itself, \
+pub(crate) const RENAMED_WHY: &str = "a robot file's joint names are unique, 1 to 256 characters each printing as itself, \
 and not \"base\" or \"tool\"";
 
 /// The effort (N·m or N) and velocity (rad/s or m/s) limit written to URDF
 /// for a joint that has none: URDF requires both, and 0 would forbid motion.
-const NO_LIMIT: f64 = 1e6;
+pub(crate) const NO_LIMIT: f64 = 1e6;
 
 /// The robot as URDF, for ROS, MuJoCo and Pinocchio, with the warnings of
 /// what URDF cannot say (gravity other than (0, 0, −9.81), armature, a
@@ -399,7 +399,7 @@ fn link_names(joints: &[TreeJoint]) -> (String, Vec<String>, String) {
 
 /// Text for an XML comment, which may not hold `--`: runs of `-` as one,
 /// and characters that do not print as themselves left out.
-fn comment_text(s: &str) -> String {
+pub(crate) fn comment_text(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars().filter(|&c| printable(c)) {
         if !(c == '-' && out.ends_with('-')) {

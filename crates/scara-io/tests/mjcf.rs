@@ -392,3 +392,193 @@ fn bodies_of_one_name_are_refused_at_once() {
     assert!(e.message.contains("two bodies are named \"twin\""), "{e}");
     assert!(start.elapsed() < std::time::Duration::from_secs(10), "{:?}", start.elapsed());
 }
+
+// The writer: `to_mjcf`, read back by the reader. (MuJoCo's own reading of
+// what it writes is checked in Python, against MuJoCo itself.)
+
+/// `loaded` written as MJCF, read back, and written again.
+fn exported(loaded: &LoadedRobot) -> (String, Vec<String>, Box<LoadedRobot>) {
+    let (text, warnings) = scara_io::to_mjcf(loaded, "scara-io tests");
+    let back = Box::new(
+        scara_io::load_str(&text, SourceFormat::Mjcf, None).unwrap_or_else(|e| panic!("{}\n{text}", e.report())),
+    );
+    (text, warnings, back)
+}
+
+fn torques(loaded: &LoadedRobot, q: &[f64]) -> Vec<f64> {
+    let qd: Vec<f64> = q.iter().map(|x| 0.7 - x).collect();
+    let qdd: Vec<f64> = q.iter().map(|x| 2.0 * x + 0.3).collect();
+    scara_core::rnea(&loaded.robot, &scara_core::State::new(q, &qd), &qdd).expect("torques")
+}
+
+fn example(name: &str) -> Box<LoadedRobot> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
+    Box::new(load_with(&path, SourceFormat::from_path(&path), &LoadOptions::default()).expect("an example"))
+}
+
+#[test]
+fn an_export_reads_back_as_the_robot_and_writes_again_as_the_same_text() {
+    for name in ["scara.toml", "arm_mdh.toml", "flywheel.toml", "gripper.urdf", "arm.xml"] {
+        let loaded = example(name);
+        let (text, _, back) = exported(&loaded);
+        assert!(text.contains("<compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\""), "{text}");
+        assert_eq!(back.joint_names, loaded.joint_names, "{name}");
+        for k in 0..5 {
+            let q: Vec<f64> = (0..loaded.robot.dof()).map(|i| 0.3 * k as f64 - 0.17 * i as f64).collect();
+            let (a, b) = (torques(&loaded, &q), torques(&back, &q));
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x - y).abs() <= 1e-10 * (1.0 + y.abs()), "{name}: {a:?} vs {b:?}\n{text}");
+            }
+        }
+        // A model scara wrote is one it reads back exactly, and writes again as it was.
+        let (again, _, twice) = exported(&back);
+        assert_eq!(again, text, "{name}");
+        assert_eq!(twice.robot, back.robot, "{name}");
+        assert_eq!(twice.frames, back.frames, "{name}");
+    }
+    // A model read from MJCF comes back with the same joints, frames and
+    // names, its body of two joints one body again; its inertias from geoms
+    // but for their entries below 1e-15 kg·m² (rounding dust, which the
+    // reader reads as 0).
+    let arm = example("arm.xml");
+    let (text, _, back) = exported(&arm);
+    assert_eq!((&back.frames, &back.joint_names), (&arm.frames, &arm.joint_names));
+    for (a, b) in arm.robot.joints().iter().zip(back.robot.joints()) {
+        assert_eq!((a.placement, a.link_frame, a.limits, a.friction, a.drive), (b.placement, b.link_frame, b.limits, b.friction, b.drive));
+        assert_eq!((a.link.mass, a.link.com), (b.link.mass, b.link.com));
+        assert!((a.link.inertia - b.link.inertia).amax() < 1e-15, "{:?} {:?}", a.link, b.link);
+    }
+    assert_eq!(text.matches("<body ").count(), 4, "{text}");
+    // One of inertials, quaternions and several joints to a body, bit for bit.
+    let given = model(
+        "<compiler angle=\"radian\"/>",
+        "axis=\"0 0.6 0.8\" pos=\"0.01 0 0.02\" range=\"-1 2\" damping=\"0.3\" armature=\"0.01\"/>\
+         <joint name=\"roll\" axis=\"1 0 0\" pos=\"0 0.05 0\"",
+        "<site name=\"tip\" pos=\"0.1 0.2 0.3\" quat=\"0.8 0.2 -0.4 0.3\"/>",
+        "<actuator><motor joint=\"elbow\" gear=\"30\" forcerange=\"-2 2\"/></actuator>",
+    )
+    .replacen("<body name=\"fore\" pos=\"0 0 0.4\"", "<body name=\"fore\" pos=\"0 0 0.4\" quat=\"0.9 0.1 0.3 0.2\"", 1)
+    .replacen(MASS, "<inertial pos=\"0.05 0.02 0.1\" mass=\"2.5\" fullinertia=\"0.03 0.02 0.015 0.001 -0.002 0.0005\"/>", 1);
+    let first = loads(&given);
+    let (text, _, back) = exported(&first);
+    assert_eq!(back.robot.joints(), first.robot.joints(), "{given}\n{text}");
+    assert_eq!(back.frames, first.frames, "{given}\n{text}");
+    assert_eq!(back.robot, first.robot, "{given}\n{text}");
+    assert_eq!(back.joint_names, first.joint_names);
+}
+
+/// A link of mass and inertia.
+const LINK: &str = "mass = 1.0\ncom = [-0.2, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]";
+
+/// A robot file of two joints, `extra` after the first joint's keys.
+fn two_joints(top: &str, extra: &str) -> Box<LoadedRobot> {
+    two_joints_with(top, LINK, extra)
+}
+
+/// A robot file of two joints, the first joint's link `link`.
+fn two_joints_with(top: &str, link: &str, extra: &str) -> Box<LoadedRobot> {
+    let text = format!(
+        "name = \"two\"\nangles = \"rad\"\n{top}\n[[joints]]\nname = \"a\"\na = 0.5\n{link}\n{extra}\n[[joints]]\nname = \"b\"\na = 0.4\nmass = 1.0\n\
+         com = [-0.2, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n"
+    );
+    Box::new(
+        scara_io::load_str(&text, SourceFormat::Toml, None).unwrap_or_else(|e| panic!("{}\n{text}", e.report())),
+    )
+}
+
+#[test]
+fn what_mjcf_cannot_say_warns_and_is_written_as_near_as_it_can_be() {
+    let cases: [(&str, &str, &[&str], &str); 6] = [
+        ("", "coulomb = [0.4, -0.2]", &["symmetric part", "\"a\" [0.4, -0.2]"], "frictionloss=\"0.30000000000000004\""),
+        ("", "velocity_limit = 2.0", &["no velocity limits", "\"a\""], "name=\"a\""),
+        ("", "motor_rated_torque = 1.5", &["no envelope", "motor_rated_torque", "\"a\""], "name=\"a\""),
+        ("", "limits = [-inf, 1.0]", &["open side", "1e6"], "range=\"-1000000 1\""),
+        ("", "gear_ratio = 10.0\nmotor_inertia = 0.001", &["folded into", "\"a\""], "armature=\"0.1\""),
+        ("[state]\nq = [0.1, 0.2]\nqd = [0, 0]\nqdd = [0, 0]", "", &["no [state] or [motion]"], "name=\"b\""),
+    ];
+    for (top, extra, fragments, written) in cases {
+        let loaded = two_joints(top, extra);
+        let (text, warnings, back) = exported(&loaded);
+        for f in fragments {
+            assert!(warnings.iter().any(|w| w.contains(f)), "{f:?} not in {warnings:?}");
+        }
+        assert!(text.contains(written), "{written:?} not in\n{text}");
+        assert_eq!(back.joint_names, loaded.joint_names);
+    }
+    // Moments no rigid body has: MuJoCo refuses them, and the model holds their mean, as MuJoCo's
+    // balanceinertia makes it; a massless link gets the least mass MuJoCo takes.
+    let loaded = two_joints_with("", "mass = 0.0\ninertia = [0.0, 0.3, 0.0, 0.0, 0.0, 0.0]", "");
+    let (_, warnings, back) = exported(&loaded);
+    for f in ["triangle inequality", "without mass or inertia"] {
+        assert!(warnings.iter().any(|w| w.contains(f) && w.contains("joint \"a\"")), "{f:?} not in {warnings:?}");
+    }
+    let link = &back.robot.joints()[0].link;
+    assert_eq!(link.mass, 1e-14);
+    assert!(link.inertia == scara_core::nalgebra::Matrix3::from_diagonal_element(link.inertia[(0, 0)]), "{link:?}");
+    assert!((link.inertia.trace() - 0.3).abs() < 1e-12, "{link:?}");
+    // Nothing to say of a robot MJCF holds whole.
+    let (_, warnings, _) = exported(&two_joints("", "effort_limit = 3.0\nviscous = 0.2\ncoulomb = 0.1\narmature = 0.01"));
+    assert!(warnings.is_empty(), "{warnings:?}");
+}
+
+#[test]
+fn point_masses_and_massless_links_get_the_least_mujoco_takes() {
+    // A point mass (no inertia) and a massless link between two joints with an offset between them.
+    let text = "[[joints]]\nname = \"a\"\na = 0.5\nmass = 1.0\ncom = [-0.2, 0, 0]\n\
+                [[joints]]\nname = \"b\"\nd = 0.1\na = 0.2\n\
+                [[joints]]\nname = \"c\"\na = 0.4\nmass = 1.0\ncom = [-0.2, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n";
+    let loaded = Box::new(scara_io::load_str(text, SourceFormat::Toml, None).expect("loads"));
+    let (model, warnings, back) = exported(&loaded);
+    assert!(model.contains("mass=\"1\" diaginertia=\"1e-14 1e-14 1e-14\""), "{model}");
+    assert!(warnings.iter().any(|w| w.contains("\"a\", \"b\"") && w.contains("1e-14")), "{warnings:?}");
+    let b = &back.robot.joints()[1].link;
+    assert_eq!((b.mass, b.inertia.trace()), (1e-14, 3e-14));
+    assert_eq!(back.robot.joints()[2].link, loaded.robot.joints()[2].link);
+}
+
+#[test]
+fn names_mjcf_cannot_hold_as_they_are_are_written_otherwise_and_said() {
+    let mut loaded = two_joints("", "");
+    loaded.name = "a <robot> & \"more\"\u{7}".into();
+    loaded.joint_names = vec!["tool".into(), "x<y>&'z\"\t".into()];
+    loaded.frames.push(scara_io::NamedFrame {
+        name: "tool".into(),
+        link: Some(0),
+        offset: scara_core::nalgebra::Isometry3::translation(0.0, 0.0, 1.0),
+    });
+    let (model, warnings, back) = exported(&loaded);
+    assert_eq!(back.name, "a <robot> & \"more\"_");
+    assert_eq!(back.joint_names, ["tool_joint", "x<y>&'z\"_"]);
+    assert!(warnings.iter().any(|w| w.contains("\"tool\" is written as \"tool_joint\"")), "{warnings:?}");
+    // The file's frame "tool" leaves the name to the robot's tool, which the reader takes by it.
+    assert!(warnings.iter().any(|w| w.contains("\"tool\" as \"tool_2\"")), "{warnings:?}");
+    assert_eq!(back.robot.tool(), loaded.robot.tool());
+    assert_eq!(back.robot.tool_parent(), loaded.robot.tool_parent());
+    assert!(model.contains("x&lt;y&gt;&amp;&apos;z&quot;_"), "{model}");
+    assert!(!model.chars().any(|c| c.is_control() && c != '\n'), "{model}");
+}
+
+#[test]
+fn a_tree_is_written_in_mujocos_order_and_said_so() {
+    let text = "[[joints]]\nname = \"a\"\na = 0.5\nmass = 1.0\ncom = [-0.2, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n\
+                [[joints]]\nname = \"b\"\nparent = \"base\"\na = 0.4\nmass = 1.0\ncom = [-0.2, 0, 0]\n\
+                inertia = [0.01, 0.02, 0.02, 0, 0, 0]\n[[joints]]\nname = \"c\"\nparent = \"a\"\na = 0.3\nmass = 1.0\n\
+                com = [-0.1, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n";
+    let loaded = Box::new(scara_io::load_str(text, SourceFormat::Toml, None).expect("loads"));
+    let (_, warnings, back) = exported(&loaded);
+    assert_eq!(back.joint_names, ["a", "c", "b"]);
+    assert!(warnings.iter().any(|w| w.contains("depth first") && w.contains("\"a\", \"c\", \"b\"")), "{warnings:?}");
+}
+
+#[test]
+fn a_payload_is_a_body_welded_where_the_tool_is() {
+    let loaded = two_joints("tool = { xyz = [0, 0, 0.1] }\n[payload]\nmass = 2.0\ncom = [0, 0, 0.05]", "");
+    let (model, _, back) = exported(&loaded);
+    assert!(model.contains("<body name=\"tool\" pos=\"0 0 0.1\""), "{model}");
+    for k in 0..4 {
+        let q = [0.4 * k as f64, -0.3];
+        let (a, b) = (torques(&loaded, &q), torques(&back, &q));
+        assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-10), "{a:?} vs {b:?}");
+    }
+    assert_eq!(back.robot.tool(), loaded.robot.tool());
+}

@@ -216,12 +216,25 @@ impl PyRobot {
     /// it. What URDF cannot say (gravity other than (0, 0, −9.81), armature,
     /// missing effort or velocity limits) is reported as a ``UserWarning``.
     fn to_urdf(&self, py: Python<'_>) -> PyResult<String> {
-        let (text, warnings) = scara_io::to_urdf(&self.model(), "scara Python to_urdf");
-        let category = py.get_type::<PyUserWarning>();
-        for warning in warnings {
-            let message = CString::new(warning.replace('\0', " ")).unwrap_or_default();
-            PyErr::warn(py, &category, &message, 1)?;
-        }
-        Ok(text)
+        warned(py, scara_io::to_urdf(&self.model(), "scara Python to_urdf"))
     }
+
+    /// The robot as the text of an MJCF model for MuJoCo, as ``scara-cli
+    /// convert --to mjcf`` writes it: a body per link, a motor per joint, the
+    /// named frames as sites. What MJCF cannot say (asymmetric Coulomb
+    /// friction, velocity limits, links MuJoCo refuses) is reported as a
+    /// ``UserWarning``.
+    fn to_mjcf(&self, py: Python<'_>) -> PyResult<String> {
+        warned(py, scara_io::to_mjcf(&self.model(), "scara Python to_mjcf"))
+    }
+}
+
+/// A written file's text, each of its warnings raised as a ``UserWarning``.
+fn warned(py: Python<'_>, (text, warnings): (String, Vec<String>)) -> PyResult<String> {
+    let category = py.get_type::<PyUserWarning>();
+    for warning in warnings {
+        let message = CString::new(warning.replace('\0', " ")).unwrap_or_default();
+        PyErr::warn(py, &category, &message, 1)?;
+    }
+    Ok(text)
 }

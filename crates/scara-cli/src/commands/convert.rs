@@ -1,4 +1,4 @@
-//! `scara-cli convert`: writes a robot as URDF or as TOML, to stdout or the file of `-o`.
+//! `scara-cli convert`: writes a robot as URDF, TOML or MJCF, to stdout or the file of `-o`.
 
 use crate::args::{ConvertArgs, Target};
 use crate::failure::Failure;
@@ -18,6 +18,11 @@ pub fn run(args: &ConvertArgs) -> Result<Output, Failure> {
             text
         }
         Target::Toml => scara_io::to_toml(&loaded, WRITER),
+        Target::Mjcf => {
+            let (text, w) = scara_io::to_mjcf(&loaded, WRITER);
+            warnings.extend(w);
+            text
+        }
     };
     Ok(Output::new(text, warnings, Vec::new()))
 }

@@ -13,7 +13,7 @@ use roxmltree::Node;
 use scara_core::nalgebra::{Isometry3, Matrix3, SymmetricEigen, Translation3, UnitQuaternion, Vector3};
 use scara_core::{Axis, Link};
 
-use super::orientation::{z_to, EPS};
+use super::orientation::{direction, z_to, EPS};
 use super::{FromGeoms, Model};
 use crate::build::{Built, RobotBuild};
 use crate::error::{ErrorKind, LoadError, Result};
@@ -165,6 +165,21 @@ pub(super) fn build(model: &Model<'_, '_>, text: &Arc<str>) -> Result<Built> {
     })
 }
 
+/// A joint's origin in the frame it hangs from, turned about its `anchor`
+/// by `at_zero` (its `ref`), and the offset of the body frame from the
+/// joint frame: `before` is the body's pose for a body's first joint, the
+/// identity for the joints after it (each in the frame the ones before it
+/// moved). The reader builds its joints so, and the writer checks by it that
+/// the numbers it writes read back as the joint it writes.
+pub(super) fn joint_origin(
+    before: Isometry3<f64>,
+    anchor: Vector3<f64>,
+    at_zero: Isometry3<f64>,
+) -> (Isometry3<f64>, Isometry3<f64>) {
+    let anchor = Translation3::from(anchor);
+    (before * anchor * at_zero, Isometry3::from(anchor.inverse()))
+}
+
 /// Names each joint's massless link (every joint of a body but the last
 /// moves one): the joint's name, or `body/joint` where a body has it.
 fn name_links(bodies: &mut [Body<'_, '_>]) {
@@ -247,10 +262,8 @@ fn elements<'b, 'a, 'i>(
                 links.push(LinkElement { name: &j.link, span: j.span.clone(), inertial: None, between_joints: true });
             }
             let before = if k == 0 { body.pose } else { Isometry3::identity() };
-            let anchor = Translation3::from(j.anchor);
-            let origin = before * anchor * j.at_zero;
-            let mut element =
-                joint(&j.name, j.kind, from, to, origin, Isometry3::from(anchor.inverse()), j.span.clone());
+            let (origin, child_offset) = joint_origin(before, j.anchor, j.at_zero);
+            let mut element = joint(&j.name, j.kind, from, to, origin, child_offset, j.span.clone());
             element.axis = j.axis;
             element.limit = Some(Limit {
                 lower: j.range.map(|r| r[0]),
@@ -525,9 +538,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
             Ok(Vector3::from(model.numbers::<3>(node, class, attr, site, 3)?.map_or(default, |(v, _)| v)))
         };
         let anchor = frame.transform_point(&vector("pos", [0.0; 3])?.into()).coords;
-        let axis = frame.rotation * vector("axis", [0.0, 0.0, 1.0])?;
-        let length = axis.norm();
-        if length < EPS {
+        let Some(axis) = direction(frame.rotation * vector("axis", [0.0, 0.0, 1.0])?) else {
             return Err(model.at(
                 node,
                 site.error(ErrorKind::Format, "<joint axis>: the axis has no direction")
@@ -535,8 +546,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                     .with_help("axis=\"x y z\" with x, y, z not all zero")
                     .with_span(model.span(model.holder(node, class, "axis").unwrap_or(node))),
             ));
-        }
-        let axis = axis / length;
+        };
         let number = |attr: &str| -> Result<f64> { Ok(model.number(node, class, attr, site)?.unwrap_or(0.0)) };
         let mut range = self.limited(node, class, "limited", "range", site)?;
         let reference = number("ref")?;

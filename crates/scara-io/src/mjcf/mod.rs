@@ -39,6 +39,9 @@ use crate::urdf::document::{attribute, head, is, numbers, parse, quoted, Dialect
 
 mod bodies;
 mod orientation;
+mod write;
+
+pub use write::to_mjcf;
 
 use orientation::Angles;
 

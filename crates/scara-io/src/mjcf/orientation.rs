@@ -65,13 +65,8 @@ impl Angles {
         };
         match form {
             "quat" => {
-                let Some([w, x, y, z]) = numbers::<4>(node, form, site)? else { unreachable!("given") };
-                let q = Quaternion::new(w, x, y, z);
-                let scale = q.coords.amax();
-                if scale == 0.0 {
-                    return Err(degenerate("a rotation needs a nonzero quaternion"));
-                }
-                Ok(UnitQuaternion::from_quaternion(q / scale))
+                let Some(q) = numbers::<4>(node, form, site)? else { unreachable!("given") };
+                normalised(q).ok_or_else(|| degenerate("a rotation needs a nonzero quaternion"))
             }
             "axisangle" => {
                 let Some([x, y, z, angle]) = numbers::<4>(node, form, site)? else { unreachable!("given") };
@@ -109,6 +104,21 @@ impl Angles {
             }
         }
     }
+}
+
+/// The rotation of a `quat` (w x y z) as MuJoCo normalises it: scaled by
+/// its largest entry first, so that no length overflows; `None` for zero.
+pub(super) fn normalised([w, x, y, z]: [f64; 4]) -> Option<UnitQuaternion<f64>> {
+    let q = Quaternion::new(w, x, y, z);
+    let scale = q.coords.amax();
+    (scale != 0.0).then(|| UnitQuaternion::from_quaternion(q / scale))
+}
+
+/// A joint's `axis` as MuJoCo reads it, of unit length; `None` for one of
+/// no direction.
+pub(super) fn direction(axis: Vector3<f64>) -> Option<Vector3<f64>> {
+    let length = axis.norm();
+    (length >= EPS).then(|| axis / length)
 }
 
 /// The smallest rotation taking z to the unit vector `v`, as MuJoCo makes it
