@@ -68,3 +68,65 @@ fn a_faulty_model_exits_2_at_its_file_and_line() {
         assert!(!err.contains("panicked"), "{name}: {err}");
     }
 }
+
+/// The rigid torques of `robot` at a fixed state.
+fn rigid_torques(robot: &str, dof: usize) -> Vec<f64> {
+    let list = |f: fn(usize) -> f64| (0..dof).map(|i| f(i).to_string()).collect::<Vec<_>>().join(",");
+    let (q, qd, qdd) = (list(|i| 0.3 - 0.2 * i as f64), list(|i| 0.5 + 0.1 * i as f64), list(|i| 1.0 - 0.4 * i as f64));
+    let args = ["torques", robot, "--method", "rnea", "--no-friction", "--q", &q, "--qd", &qd, "--qdd", &qdd];
+    floats(&ok_json(&args)["torques"]["rnea"])
+}
+
+#[test]
+fn convert_to_mjcf_writes_a_model_every_command_reads_as_the_robot() {
+    let model = temp_file("arm_to_export.xml", ARM);
+    for (robot, dof) in [(common::example("scara.toml"), 3), (common::example("gripper.urdf"), 4), (model, 3)] {
+        let out = temp_file(&format!("exported_{dof}_{}.xml", robot.file_stem().and_then(|n| n.to_str()).unwrap_or("")), "");
+        let o = run(&["convert", s(&robot), "--to", "mjcf", "-o", s(&out)]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        assert!(o.stdout.is_empty());
+        let written = std::fs::read_to_string(&out).expect("written");
+        assert!(written.starts_with("<?xml") && written.trim_end().ends_with("</mujoco>"), "{written}");
+        assert!(written.contains("<!-- written by scara-cli convert -->"), "{written}");
+        let (a, b) = (rigid_torques(s(&robot), dof), rigid_torques(s(&out), dof));
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).abs() < 1e-10 * (1.0 + x.abs()), "{a:?} vs {b:?}\n{written}");
+        }
+        // To stdout, the same text.
+        assert_eq!(ok(&["convert", s(&robot), "--to", "mjcf"]), written);
+    }
+}
+
+#[test]
+fn convert_to_mjcf_warns_and_never_leaves_a_half_written_model() {
+    // What MJCF cannot say is said on stderr, and the model is written all the same.
+    let puma = common::example("puma560.toml");
+    let out = temp_file("puma_exported.xml", "");
+    let o = run(&["convert", s(&puma), "--to", "mjcf", "-o", s(&out)]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(err.contains("warning: MuJoCo refuses inertias that break the triangle inequality"), "{err}");
+    assert!(std::fs::read_to_string(&out).expect("written").contains("<mujoco model=\"puma560\">"));
+    // A faulty robot: exit 2, and the file of -o as it was.
+    let faulty = temp_file("faulty_to_export.xml", ARM.replace("pos=\"0.4 0 0\"", "pos=\"0.4 nan 0\""));
+    let kept = temp_file("kept.xml", "<!-- a model of mine -->");
+    let o = run(&["convert", s(&faulty), "--to", "mjcf", "-o", s(&kept)]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("nan"), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&kept).expect("kept"), "<!-- a model of mine -->");
+    let folder = kept.parent().expect("a folder");
+    assert!(common::leftovers(folder).is_empty(), "{:?}", common::leftovers(folder));
+    // The output may not be the robot it is read from.
+    let model = temp_file("self_export.xml", ARM);
+    let o = run(&["convert", s(&model), "--to", "mjcf", "-o", s(&model)]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("the robot file"), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&model).expect("kept"), ARM);
+    // A full disk: exit 2, told.
+    #[cfg(unix)]
+    {
+        let o = run(&["convert", s(&puma), "--to", "mjcf", "-o", "/dev/full"]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(text(&o.stderr).contains("cannot write the output to /dev/full"), "{}", text(&o.stderr));
+    }
+}

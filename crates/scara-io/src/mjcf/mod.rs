@@ -22,6 +22,9 @@
 //!   they are symmetric;
 //! - `<site>`s are named frames on their bodies, and `<option gravity>` the
 //!   gravity (MuJoCo's 9.81 m/s² without one).
+//!
+//! The writer ([`to_mjcf`]) maps scara's robots back the same way, and
+//! checks what it writes by the reader's own steps.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
