@@ -81,7 +81,8 @@ fn rigid_torques(robot: &str, dof: usize) -> Vec<f64> {
 fn convert_to_mjcf_writes_a_model_every_command_reads_as_the_robot() {
     let model = temp_file("arm_to_export.xml", ARM);
     for (robot, dof) in [(common::example("scara.toml"), 3), (common::example("gripper.urdf"), 4), (model, 3)] {
-        let out = temp_file(&format!("exported_{dof}_{}.xml", robot.file_stem().and_then(|n| n.to_str()).unwrap_or("")), "");
+        let out =
+            temp_file(&format!("exported_{dof}_{}.xml", robot.file_stem().and_then(|n| n.to_str()).unwrap_or("")), "");
         let o = run(&["convert", s(&robot), "--to", "mjcf", "-o", s(&out)]);
         assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
         assert!(o.stdout.is_empty());

@@ -38,8 +38,8 @@ pub use file::{MAX_CSV_BYTES, MAX_FILE_BYTES, MAX_RECORDING_BYTES};
 pub use joint_csv::MAX_CSV_LINE_BYTES;
 #[cfg(feature = "urdf-rs")]
 pub use load::from_urdf_rs;
-pub use mjcf::to_mjcf;
 pub use load::{load, load_as, load_motion, load_motion_str, load_str, load_str_with, load_with};
+pub use mjcf::to_mjcf;
 pub use motion_spec::{
     sample_rows, sample_rows_into, LoadedMotion, MotionFault, MotionNumbers, MotionSpec, MotionView, Overflow,
     PayloadEvent,

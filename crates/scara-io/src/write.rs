@@ -93,6 +93,26 @@ pub(crate) fn robot_name(name: &str) -> String {
     }
 }
 
+/// The robot's name as an XML writer writes it, and the warnings of the
+/// names it changes: the robot's and each of the joints `renamed` (see
+/// [`writable_names`]).
+pub(crate) fn renamings(loaded: &LoadedRobot, renamed: &[(String, String)]) -> (String, Vec<String>) {
+    let mut warnings: Vec<String> = renamed
+        .iter()
+        .map(|(old, new)| format!("joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY))
+        .collect();
+    let written_name = robot_name(&loaded.name);
+    if written_name != loaded.name {
+        warnings.push(format!(
+            "the robot's name {} is written as {}: {}",
+            shown(&loaded.name),
+            shown(&written_name),
+            NAME_WHY
+        ));
+    }
+    (written_name, warnings)
+}
+
 /// Why the robot's name is written otherwise.
 pub(crate) const NAME_WHY: &str = "a robot file's names are 1 to 256 characters, each printing as itself";
 
@@ -203,7 +223,8 @@ fn inertial_xml(out: &mut String, link: &Link) {
 }
 
 /// Why a joint is written under another name.
-pub(crate) const RENAMED_WHY: &str = "a robot file's joint names are unique, 1 to 256 characters each printing as itself, \
+pub(crate) const RENAMED_WHY: &str =
+    "a robot file's joint names are unique, 1 to 256 characters each printing as itself, \
 and not \"base\" or \"tool\"";
 
 /// The effort (N·m or N) and velocity (rad/s or m/s) limit written to URDF
@@ -237,19 +258,7 @@ pub(crate) const NO_LIMIT: f64 = 1e6;
 pub fn to_urdf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let (joints, tool, renamed) = tree(loaded);
     let (base_link, links, tool_link) = link_names(&joints);
-    let mut warnings: Vec<String> = renamed
-        .iter()
-        .map(|(old, new)| format!("joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY))
-        .collect();
-    let written_name = robot_name(&loaded.name);
-    if written_name != loaded.name {
-        warnings.push(format!(
-            "the robot's name {} is written as {}: {}",
-            shown(&loaded.name),
-            shown(&written_name),
-            NAME_WHY
-        ));
-    }
+    let (written_name, mut warnings) = renamings(loaded, &renamed);
     let g = loaded.robot.gravity();
     if (g - Vector3::from(DEFAULT_GRAVITY)).norm() > 1e-12 {
         let [x, y, z] = DEFAULT_GRAVITY;

@@ -444,7 +444,10 @@ fn an_export_reads_back_as_the_robot_and_writes_again_as_the_same_text() {
     let (text, _, back) = exported(&arm);
     assert_eq!((&back.frames, &back.joint_names), (&arm.frames, &arm.joint_names));
     for (a, b) in arm.robot.joints().iter().zip(back.robot.joints()) {
-        assert_eq!((a.placement, a.link_frame, a.limits, a.friction, a.drive), (b.placement, b.link_frame, b.limits, b.friction, b.drive));
+        assert_eq!(
+            (a.placement, a.link_frame, a.limits, a.friction, a.drive),
+            (b.placement, b.link_frame, b.limits, b.friction, b.drive)
+        );
         assert_eq!((a.link.mass, a.link.com), (b.link.mass, b.link.com));
         assert!((a.link.inertia - b.link.inertia).amax() < 1e-15, "{:?} {:?}", a.link, b.link);
     }
@@ -458,7 +461,11 @@ fn an_export_reads_back_as_the_robot_and_writes_again_as_the_same_text() {
         "<actuator><motor joint=\"elbow\" gear=\"30\" forcerange=\"-2 2\"/></actuator>",
     )
     .replacen("<body name=\"fore\" pos=\"0 0 0.4\"", "<body name=\"fore\" pos=\"0 0 0.4\" quat=\"0.9 0.1 0.3 0.2\"", 1)
-    .replacen(MASS, "<inertial pos=\"0.05 0.02 0.1\" mass=\"2.5\" fullinertia=\"0.03 0.02 0.015 0.001 -0.002 0.0005\"/>", 1);
+    .replacen(
+        MASS,
+        "<inertial pos=\"0.05 0.02 0.1\" mass=\"2.5\" fullinertia=\"0.03 0.02 0.015 0.001 -0.002 0.0005\"/>",
+        1,
+    );
     let first = loads(&given);
     let (text, _, back) = exported(&first);
     assert_eq!(back.robot.joints(), first.robot.joints(), "{given}\n{text}");
@@ -481,14 +488,24 @@ fn two_joints_with(top: &str, link: &str, extra: &str) -> Box<LoadedRobot> {
         "name = \"two\"\nangles = \"rad\"\n{top}\n[[joints]]\nname = \"a\"\na = 0.5\n{link}\n{extra}\n[[joints]]\nname = \"b\"\na = 0.4\nmass = 1.0\n\
          com = [-0.2, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n"
     );
-    Box::new(
-        scara_io::load_str(&text, SourceFormat::Toml, None).unwrap_or_else(|e| panic!("{}\n{text}", e.report())),
-    )
+    Box::new(scara_io::load_str(&text, SourceFormat::Toml, None).unwrap_or_else(|e| panic!("{}\n{text}", e.report())))
 }
 
 #[test]
 fn what_mjcf_cannot_say_warns_and_is_written_as_near_as_it_can_be() {
-    let cases: [(&str, &str, &[&str], &str); 6] = [
+    let cases: [(&str, &str, &[&str], &str); 8] = [
+        (
+            "",
+            "limits = [0.5, 0.5]",
+            &["range of one point", "\"a\"'s limits is not written"],
+            "name=\"a\" type=\"hinge\" pos=\"-0.5 0 0\" axis=\"0 0 1\" armature",
+        ),
+        (
+            "",
+            "effort_limit = 0.0",
+            &["range of one point", "\"a\"'s effort limit"],
+            "<motor name=\"a\" joint=\"a\" gear=\"1\"/>",
+        ),
         ("", "coulomb = [0.4, -0.2]", &["symmetric part", "\"a\" [0.4, -0.2]"], "frictionloss=\"0.30000000000000004\""),
         ("", "velocity_limit = 2.0", &["no velocity limits", "\"a\""], "name=\"a\""),
         ("", "motor_rated_torque = 1.5", &["no envelope", "motor_rated_torque", "\"a\""], "name=\"a\""),
@@ -517,7 +534,8 @@ fn what_mjcf_cannot_say_warns_and_is_written_as_near_as_it_can_be() {
     assert!(link.inertia == scara_core::nalgebra::Matrix3::from_diagonal_element(link.inertia[(0, 0)]), "{link:?}");
     assert!((link.inertia.trace() - 0.3).abs() < 1e-12, "{link:?}");
     // Nothing to say of a robot MJCF holds whole.
-    let (_, warnings, _) = exported(&two_joints("", "effort_limit = 3.0\nviscous = 0.2\ncoulomb = 0.1\narmature = 0.01"));
+    let (_, warnings, _) =
+        exported(&two_joints("", "effort_limit = 3.0\nviscous = 0.2\ncoulomb = 0.1\narmature = 0.01"));
     assert!(warnings.is_empty(), "{warnings:?}");
 }
 
@@ -560,7 +578,8 @@ fn names_mjcf_cannot_hold_as_they_are_are_written_otherwise_and_said() {
 
 #[test]
 fn a_tree_is_written_in_mujocos_order_and_said_so() {
-    let text = "[[joints]]\nname = \"a\"\na = 0.5\nmass = 1.0\ncom = [-0.2, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n\
+    let text =
+        "[[joints]]\nname = \"a\"\na = 0.5\nmass = 1.0\ncom = [-0.2, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n\
                 [[joints]]\nname = \"b\"\nparent = \"base\"\na = 0.4\nmass = 1.0\ncom = [-0.2, 0, 0]\n\
                 inertia = [0.01, 0.02, 0.02, 0, 0, 0]\n[[joints]]\nname = \"c\"\nparent = \"a\"\na = 0.3\nmass = 1.0\n\
                 com = [-0.1, 0, 0]\ninertia = [0.01, 0.02, 0.02, 0, 0, 0]\n";

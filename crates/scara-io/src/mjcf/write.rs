@@ -18,7 +18,7 @@ use super::orientation::{direction, normalised};
 use crate::motor::MOTOR_KEYS;
 use crate::pose::axis_joint;
 use crate::robot::LoadedRobot;
-use crate::write::{comment_text, escape, fresh, robot_name, shown, writable_names, NAME_WHY, NO_LIMIT, RENAMED_WHY};
+use crate::write::{comment_text, escape, fresh, renamings, shown, writable_names, NO_LIMIT};
 
 /// The least mass (kg) and principal moment (kg·m²) of a moving body in a
 /// written model: MuJoCo refuses moving bodies below its `mjMINVAL`
@@ -134,7 +134,12 @@ fn axis_numbers(joint: &Joint) -> (AxisNumbers, Isometry3<f64>) {
 /// The pose numbers of the body whose first joint is `joint`, placed at
 /// `placement` (the base's included at the root), at `axis` that reads back
 /// as `link_frame`.
-fn body_pose(joint: &Joint, placement: &Isometry3<f64>, axis: &AxisNumbers, link_frame: &Isometry3<f64>) -> PoseNumbers {
+fn body_pose(
+    joint: &Joint,
+    placement: &Isometry3<f64>,
+    axis: &AxisNumbers,
+    link_frame: &Isometry3<f64>,
+) -> PoseNumbers {
     let of = |placement: &Isometry3<f64>| pose_numbers(&(placement * link_frame));
     written(placement, of, |n| rebuilt(joint.kind, n, axis).map(|(placement, _)| placement))
 }
@@ -219,18 +224,15 @@ fn inertial(link: &Link, moving: bool) -> (Option<String>, bool, bool) {
     (Some(text), bounded, balanced)
 }
 
-/// Names joints as a list for a warning: `"a", "b"`.
-fn listed(names: &[String]) -> String {
-    names.iter().map(|n| shown(n)).collect::<Vec<_>>().join(", ")
+/// The start of an element placed in its body: `<tag name="…" pos="…" quat="…"`.
+fn placed(tag: &str, name: &str, pose: &PoseNumbers) -> String {
+    format!("<{tag} name=\"{}\" pos=\"{}\" quat=\"{}\"", escape(name), numbers(&pose[..3]), numbers(&pose[3..]))
 }
 
-/// "joint" or "joints" before a list of `n`.
-fn joints_word(n: usize) -> &'static str {
-    if n == 1 {
-        "joint"
-    } else {
-        "joints"
-    }
+/// Joints as a warning names them: `joint "a"`, `joints "a", "b"`.
+fn of_joints(names: &[String]) -> String {
+    let listed: Vec<String> = names.iter().map(|n| shown(n)).collect();
+    format!("{} {}", if names.len() == 1 { "joint" } else { "joints" }, listed.join(", "))
 }
 
 /// One body of the written model: the joints it holds (a massless link
@@ -260,8 +262,9 @@ struct Body {
 ///
 /// What MJCF cannot say is written as near as it can be, with a warning
 /// each: asymmetric Coulomb friction as its symmetric part, one-sided
-/// position limits with the placeholder 1e6 for the open side, velocity
-/// limits and motor envelopes not at all, and a link MuJoCo refuses as
+/// position limits with the placeholder 1e6 for the open side, limits of
+/// one point (which MuJoCo reads as none), velocity limits and motor
+/// envelopes not at all, and a link MuJoCo refuses as
 /// MuJoCo's compiler would mend it: a mass or principal moment below 1e-14
 /// raised to it (`boundmass`, `boundinertia`), moments breaking the
 /// triangle inequality set to their mean (`balanceinertia`).
@@ -281,22 +284,9 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let robot = &loaded.robot;
     let joints = robot.joints();
     let (names, renamed) = writable_names(&loaded.joint_names);
-    let mut warnings: Vec<String> = renamed
-        .iter()
-        .map(|(old, new)| format!("joint {} is written as {}: {}", shown(old), shown(new), RENAMED_WHY))
-        .collect();
-    let written_name = robot_name(&loaded.name);
-    if written_name != loaded.name {
-        warnings.push(format!(
-            "the robot's name {} is written as {}: {}",
-            shown(&loaded.name),
-            shown(&written_name),
-            NAME_WHY
-        ));
-    }
-    let children: Vec<Vec<usize>> = (0..joints.len())
-        .map(|i| (0..joints.len()).filter(|&k| joints[k].parent == Some(i)).collect())
-        .collect();
+    let (written_name, mut warnings) = renamings(loaded, &renamed);
+    let children: Vec<Vec<usize>> =
+        (0..joints.len()).map(|i| (0..joints.len()).filter(|&k| joints[k].parent == Some(i)).collect()).collect();
     let on_link = |i: Option<usize>| loaded.frames.iter().filter(move |f| f.link == i);
     let tool_parent = robot.tool_parent();
     // A massless link between two joints, with no frame of its own, is
@@ -370,7 +360,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
         let shown_order: Vec<String> = order.iter().map(|&i| names[i].clone()).collect();
         warnings.push(format!(
             "MuJoCo numbers joints depth first, as the bodies nest: the joints are written in the order {}",
-            listed(&shown_order)
+            of_joints(&shown_order).trim_start_matches("joints ")
         ));
     }
     let payload = robot.payload();
@@ -379,23 +369,6 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let _ = writeln!(out, "<!-- written by {} -->", comment_text(writer));
     let _ = writeln!(out, "<mujoco model=\"{}\">", escape(&written_name));
     let _ = writeln!(out, "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\"/>");
-    if !light.is_empty() {
-        warnings.push(format!(
-            "MuJoCo refuses moving bodies without mass or inertia: the links of {} {} are written with at least {} \
-             kg and kg·m² about each principal axis",
-            joints_word(light.len()),
-            listed(&light),
-            number(LEAST)
-        ));
-    }
-    if !unbalanced.is_empty() {
-        warnings.push(format!(
-            "MuJoCo refuses inertias that break the triangle inequality: the principal moments of the links of {} \
-             {} are written as their mean, as MuJoCo's balanceinertia sets them",
-            joints_word(unbalanced.len()),
-            listed(&unbalanced)
-        ));
-    }
     let g = robot.gravity();
     let _ = writeln!(out, "  <option gravity=\"{}\"/>", numbers(&[g.x, g.y, g.z]));
     let _ = writeln!(out, "  <worldbody>");
@@ -424,14 +397,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
             renamed_sites.push(format!("{} as {}", shown(name), shown(&written)));
         }
         site_names.insert(written.clone());
-        let n = site_pose(offset);
-        let _ = writeln!(
-            out,
-            "{indent}<site name=\"{}\" pos=\"{}\" quat=\"{}\"/>",
-            escape(&written),
-            numbers(&n[..3]),
-            numbers(&n[3..])
-        );
+        let _ = writeln!(out, "{indent}{}/>", placed("site", &written, &site_pose(offset)));
     };
     let base = robot.base();
     for frame in on_link(None) {
@@ -449,6 +415,8 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let mut one_sided = Vec::new();
     let mut asymmetric = Vec::new();
     let mut folded = Vec::new();
+    // Limits of one point (a range from x to x, an effort limit of 0), which MuJoCo reads as none.
+    let mut points = Vec::new();
     while let Some(step) = steps.pop() {
         let (k, depth) = match step {
             Step::Close(depth) => {
@@ -460,13 +428,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
         let body = &bodies[k];
         let pad = "  ".repeat(depth);
         let inner = "  ".repeat(depth + 1);
-        let _ = writeln!(
-            out,
-            "{pad}<body name=\"{}\" pos=\"{}\" quat=\"{}\">",
-            escape(&body.name),
-            numbers(&body.pose[..3]),
-            numbers(&body.pose[3..])
-        );
+        let _ = writeln!(out, "{pad}{}>", placed("body", &body.name, &body.pose));
         let last = *body.joints.last().expect("a joint");
         if let Some(text) = &body.inertial {
             let _ = writeln!(out, "{inner}{text}");
@@ -489,7 +451,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
                 numbers(&axis[..3]),
                 numbers(&axis[3..])
             );
-            if let Some([lower, upper]) = j.limits.position {
+            if let Some([lower, upper]) = j.limits.position.filter(|[lower, upper]| lower < upper) {
                 if !lower.is_finite() || !upper.is_finite() {
                     one_sided.push(names[i].clone());
                 }
@@ -503,8 +465,15 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
                 number(friction.viscous),
                 number((forward - back) / 2.0)
             );
-            if let Some(effort) = j.limits.effort {
-                let _ = write!(attributes, " actuatorfrcrange=\"{}\"", numbers(&[-effort, effort]));
+            if j.limits.position.is_some_and(|[lower, upper]| lower >= upper) {
+                points.push(format!("{}'s limits", shown(&names[i])));
+            }
+            match j.limits.effort {
+                Some(effort) if effort > 0.0 => {
+                    let _ = write!(attributes, " actuatorfrcrange=\"{}\"", numbers(&[-effort, effort]));
+                }
+                Some(_) => points.push(format!("{}'s effort limit", shown(&names[i]))),
+                None => {}
             }
             let _ = writeln!(out, "{inner}<joint {attributes}/>");
         }
@@ -519,15 +488,8 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
                 site(&mut out, "tool", &tool, &inner, true);
             } else if with_payload {
                 // A payload is a body welded to the tool's link, named for the reader to take as the tool.
-                let n = site_pose(&tool);
                 let name = fresh("tool", |c| body_names.contains(c));
-                let _ = writeln!(
-                    out,
-                    "{inner}<body name=\"{}\" pos=\"{}\" quat=\"{}\">",
-                    escape(&name),
-                    numbers(&n[..3]),
-                    numbers(&n[3..])
-                );
+                let _ = writeln!(out, "{inner}{}>", placed("body", &name, &site_pose(&tool)));
                 if let (Some(text), ..) = inertial(&payload, false) {
                     let _ = writeln!(out, "{inner}  {text}");
                 }
@@ -544,7 +506,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
         let gear = j.drive.gear_ratio;
         let mut attributes =
             format!("name=\"{}\" joint=\"{}\" gear=\"{}\"", escape(&names[i]), escape(&names[i]), number(gear));
-        let motor = j.limits.effort.filter(|_| gear != 0.0).map(|effort| motor_bound(effort, gear.abs()));
+        let motor = j.limits.effort.filter(|e| *e > 0.0 && gear != 0.0).map(|effort| motor_bound(effort, gear.abs()));
         if let Some(motor) = motor.filter(|m| m.is_finite()) {
             let range = numbers(&[-motor, motor]);
             let _ = write!(attributes, " forcerange=\"{range}\" ctrlrange=\"{range}\"");
@@ -555,49 +517,59 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let _ = writeln!(out, "</mujoco>");
     if !asymmetric.is_empty() {
         warnings.push(format!(
-            "MuJoCo's frictionloss is the same both ways: the Coulomb friction of {} {} is written as its \
-             symmetric part, half their difference",
-            joints_word(asymmetric.len()),
+            "MuJoCo's frictionloss is the same both ways: the Coulomb friction of {} is written as its symmetric \
+             part, half their difference",
             asymmetric.join(", ")
         ));
     }
-    if !folded.is_empty() {
+    if !points.is_empty() {
         warnings.push(format!(
-            "MJCF has no motor inertia or friction: the drive of {} {} is written folded into the joint's \
-             armature, damping and frictionloss (G²·Jm, G²·B, |G|·Tc), its gear as the motor's",
-            joints_word(folded.len()),
-            listed(&folded)
+            "MuJoCo reads a range of one point as no limit: {} {} not written",
+            points.join(", "),
+            if points.len() == 1 { "is" } else { "are" }
         ));
     }
-    if !one_sided.is_empty() {
-        warnings.push(format!(
-            "MJCF ranges have two sides: the open side of {} {}'s limits is written as the placeholder {NO_LIMIT:e}",
-            joints_word(one_sided.len()),
-            listed(&one_sided)
-        ));
-    }
-    let fast: Vec<String> = (0..joints.len()).filter(|&i| joints[i].limits.velocity.is_some()).map(|i| names[i].clone()).collect();
-    if !fast.is_empty() {
-        warnings.push(format!(
-            "MJCF has no velocity limits: those of {} {} are not written",
-            joints_word(fast.len()),
-            listed(&fast)
-        ));
-    }
-    let enveloped: Vec<String> = (0..joints.len()).filter(|&i| loaded.motor(i).is_given()).map(|i| names[i].clone()).collect();
-    if !enveloped.is_empty() {
-        warnings.push(format!(
-            "MJCF motors have no envelope: the {} of {} {} are not written",
-            MOTOR_KEYS.join(", "),
-            joints_word(enveloped.len()),
-            listed(&enveloped)
-        ));
+    let fast: Vec<String> =
+        (0..joints.len()).filter(|&i| joints[i].limits.velocity.is_some()).map(|i| names[i].clone()).collect();
+    let enveloped: Vec<String> =
+        (0..joints.len()).filter(|&i| loaded.motor(i).is_given()).map(|i| names[i].clone()).collect();
+    let envelope = MOTOR_KEYS.join(", ");
+    let least = number(LEAST);
+    let per_joint: [(&[String], String); 6] = [
+        (
+            &light,
+            format!(
+                "MuJoCo refuses moving bodies without mass or inertia: the links of {{}} are written with at least \
+                 {least} kg and kg·m² about each principal axis"
+            ),
+        ),
+        (
+            &unbalanced,
+            "MuJoCo refuses inertias that break the triangle inequality: the principal moments of the links of {} \
+             are written as their mean, as MuJoCo's balanceinertia sets them"
+                .to_string(),
+        ),
+        (
+            &folded,
+            "MJCF has no motor inertia or friction: the drive of {} is written folded into the joint's armature, \
+             damping and frictionloss (G²·Jm, G²·B, |G|·Tc), its gear as the motor's"
+                .to_string(),
+        ),
+        (
+            &one_sided,
+            format!("MJCF ranges have two sides: the open side of the limits of {{}} is written as the placeholder {NO_LIMIT:e}"),
+        ),
+        (&fast, "MJCF has no velocity limits: those of {} are not written".to_string()),
+        (&enveloped, format!("MJCF motors have no envelope: the {envelope} of {{}} are not written")),
+    ];
+    for (listed, message) in per_joint {
+        if !listed.is_empty() {
+            warnings.push(message.replacen("{}", &of_joints(listed), 1));
+        }
     }
     if !renamed_sites.is_empty() {
-        warnings.push(format!(
-            "MuJoCo's sites have names of their own: frames are written {}",
-            renamed_sites.join(", ")
-        ));
+        warnings
+            .push(format!("MuJoCo's sites have names of their own: frames are written {}", renamed_sites.join(", ")));
     }
     if loaded.state.is_some() || loaded.motion.is_some() {
         warnings.push("MJCF robots have no [state] or [motion]: the file's are not written".to_string());
