@@ -110,13 +110,14 @@ fn convert_to_mjcf_warns_and_never_leaves_a_half_written_model() {
     assert!(std::fs::read_to_string(&out).expect("written").contains("<mujoco model=\"puma560\">"));
     // A faulty robot: exit 2, and the file of -o as it was.
     let faulty = temp_file("faulty_to_export.xml", ARM.replace("pos=\"0.4 0 0\"", "pos=\"0.4 nan 0\""));
-    let kept = temp_file("kept.xml", "<!-- a model of mine -->");
+    let folder = common::fresh_dir("half_written");
+    let kept = folder.join("kept.xml");
+    std::fs::write(&kept, "<!-- a model of mine -->").expect("a model");
     let o = run(&["convert", s(&faulty), "--to", "mjcf", "-o", s(&kept)]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
     assert!(text(&o.stderr).contains("nan"), "{}", text(&o.stderr));
     assert_eq!(std::fs::read_to_string(&kept).expect("kept"), "<!-- a model of mine -->");
-    let folder = kept.parent().expect("a folder");
-    assert!(common::leftovers(folder).is_empty(), "{:?}", common::leftovers(folder));
+    assert!(common::leftovers(&folder).is_empty(), "{:?}", common::leftovers(&folder));
     // The output may not be the robot it is read from.
     let model = temp_file("self_export.xml", ARM);
     let o = run(&["convert", s(&model), "--to", "mjcf", "-o", s(&model)]);
