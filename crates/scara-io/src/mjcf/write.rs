@@ -294,7 +294,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     // child's body where the child's joint is in the body's frame exactly.
     let joins_child = |i: usize| -> Option<(usize, AxisNumbers)> {
         let &[child] = children[i].as_slice() else { return None };
-        let own = |f: &&crate::NamedFrame| {
+        let own = |f: &&crate::robot::NamedFrame| {
             f.offset == Isometry3::identity()
                 && (f.name == loaded.joint_names[i] || f.name.ends_with(&format!("/{}", loaded.joint_names[i])))
         };
