@@ -1,6 +1,9 @@
 """A batch gives what single calls give; any memory order and dtype goes in,
 float64 of the matching shape comes out."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -155,3 +158,124 @@ def test_derivatives_batch_and_friction(puma, rng):
     with pytest.raises(ValueError, match="method"):
         puma.forward_dynamics(q[0], qd[0], qdd[0], method="euler")
     assert puma.jacobian_dot(q, qd).shape == (5, 6, 6)
+
+
+def every_batch_method(robot, q, qd, qdd):
+    """`calls` and the methods of dynamics and derivatives beside it."""
+    tau = qdd * 5.0
+    return {
+        **calls(robot, q, qd, qdd),
+        "forward_dynamics": lambda: robot.forward_dynamics(q, qd, tau),
+        "forward_dynamics_aba": lambda: robot.forward_dynamics(q, qd, tau, method="aba"),
+        **{f"rnea_derivatives_{i}": (lambda i=i: robot.rnea_derivatives(q, qd, qdd)[i]) for i in range(3)},
+        **{
+            f"forward_dynamics_derivatives_{i}": (lambda i=i: robot.forward_dynamics_derivatives(q, qd, tau)[i])
+            for i in range(3)
+        },
+        "forward_dynamics_derivatives_qdd": lambda: robot.forward_dynamics_derivatives(q, qd, tau, return_qdd=True)[2],
+        "jacobian_dot": lambda: robot.jacobian_dot(q, qd),
+    }
+
+
+def column_slice(a):
+    """A view of columns 2.. of a wider array: rows contiguous, a row stride past the row."""
+    wide = np.zeros((len(a), a.shape[1] + 5))
+    wide[:, 2 : 2 + a.shape[1]] = a
+    return wide[:, 2 : 2 + a.shape[1]]
+
+
+def reversed_rows(a):
+    """A view whose row stride is negative, holding a's rows in a's order."""
+    return np.ascontiguousarray(a[::-1])[::-1]
+
+
+def reversed_columns(a):
+    """A view whose column stride is negative."""
+    return np.ascontiguousarray(a[:, ::-1])[:, ::-1]
+
+
+def every_third_row(a):
+    return np.repeat(a, 3, axis=0)[1::3]
+
+
+def fortran_column_slice(a):
+    """Columns of a wider Fortran-ordered array: neither stride is the row's."""
+    wide = np.asfortranarray(np.zeros((len(a), a.shape[1] + 3)))
+    wide[:, 1 : 1 + a.shape[1]] = a
+    return wide[:, 1 : 1 + a.shape[1]]
+
+
+LAYOUTS = [np.asfortranarray, column_slice, reversed_rows, reversed_columns, every_third_row, fortran_column_slice]
+
+
+@pytest.mark.parametrize("layout", LAYOUTS)
+@pytest.mark.parametrize("make", ROBOTS)
+def test_strided_batches_give_the_contiguous_results(make, layout, rng):
+    """Views are read in place, a few rows at a time: the same digits as a
+    C-ordered copy, across pieces and chunks (a length that is a multiple of
+    neither) and on several cores (past the batch length that splits the O(dof) methods)."""
+    robot = make()
+    q, qd, qdd = random_states(rng, robot, 2500)
+    views = [layout(a) for a in (q, qd, qdd)]
+    assert not views[0].flags.c_contiguous
+    for a, b in zip(views, (q, qd, qdd)):
+        np.testing.assert_array_equal(a, b)
+    expected = every_batch_method(robot, q, qd, qdd)
+    for name, call in every_batch_method(robot, *views).items():
+        np.testing.assert_array_equal(call(), expected[name](), err_msg=name)
+
+
+@pytest.mark.parametrize("layout", LAYOUTS)
+def test_a_strided_batch_beside_contiguous_and_single_states(puma, layout, rng):
+    q, qd, qdd = random_states(rng, puma, 300)
+    expected = puma.rnea(q, qd, qdd[7])
+    assert_close(puma.rnea(layout(q), qd, qdd[7]), expected, rtol=0)
+    assert_close(puma.rnea(q, layout(qd), qdd[7]), expected, rtol=0)
+    column = np.asfortranarray(np.tile(qdd[7], (2, 1)))[0]
+    assert not column.flags.c_contiguous
+    assert_close(puma.rnea(layout(q), layout(qd), column), expected, rtol=0)
+
+
+@pytest.mark.parametrize("layout", LAYOUTS)
+def test_a_value_not_finite_in_a_strided_batch_is_named_as_in_a_contiguous_one(puma, layout, rng):
+    q, qd, qdd = random_states(rng, puma, 200)
+    qd[137, 4] = np.nan
+    with pytest.raises(scara.NumericalError) as contiguous:
+        puma.forward_dynamics_derivatives(q, qd, qdd)
+    with pytest.raises(scara.NumericalError) as strided:
+        puma.forward_dynamics_derivatives(layout(q), layout(qd), layout(qdd))
+    assert str(strided.value) == str(contiguous.value)
+    assert "qd[137, 4]" in str(strided.value)
+
+
+def test_out_sharing_memory_with_a_strided_batch(puma, rng):
+    q, qd, qdd = random_states(rng, puma, 150)
+    expected = puma.rnea(q, qd, qdd)
+    memory = np.zeros(q.size)
+    q_fortran = np.ndarray(q.shape, buffer=memory, order="F")
+    q_fortran[:] = q
+    out = np.ndarray(q.shape, buffer=memory)
+    result = puma.rnea(q_fortran, qd, qdd, out=out)
+    assert result is out
+    np.testing.assert_array_equal(out, expected)
+
+
+def test_a_strided_batch_is_not_copied_whole():
+    """A Fortran-ordered batch of 48 MB needs no second 48 MB beside its
+    result: the peak memory of the process (in a fresh one, so that the peak
+    is this call's) grows by the result and little more."""
+    script = """
+import resource, numpy as np, scara
+robot = scara.Robot.puma560()
+q = np.asfortranarray(np.random.default_rng(1).uniform(-1, 1, (1_000_000, 6)))
+robot.gravity_torques(q[:10])
+before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+result = robot.gravity_torques(q)
+grown = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) * 1024
+zero = np.zeros(6)
+np.testing.assert_array_equal(result[::99_999], robot.rnea(np.ascontiguousarray(q[::99_999]), zero, zero))
+print(grown / result.nbytes)
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert float(done.stdout) < 1.3

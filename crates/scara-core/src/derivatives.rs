@@ -247,14 +247,39 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     state: &State<'_>,
     tau: &[f64],
     friction: Friction,
+    dqdd_dq: DMatrixViewMut<'_, f64>,
+    dqdd_dqd: DMatrixViewMut<'_, f64>,
+    minv: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
+    let mut qdd = [0.0; N];
+    let qdd = qdd.get_mut(..robot.dof()).unwrap_or_default();
+    forward_dynamics_and_derivatives_into(robot, ws, state, tau, friction, qdd, dqdd_dq, dqdd_dqd, minv)
+}
+
+/// [`forward_dynamics_derivatives_into`] that also gives the q̈ it
+/// differentiates at, into `qdd` (dof long): what a model-predictive
+/// controller's linearisation needs from one call.
+///
+/// # Errors
+/// As [`forward_dynamics_derivatives_into`], and
+/// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if `qdd`
+/// is not dof long.
+#[allow(clippy::too_many_arguments)]
+pub fn forward_dynamics_and_derivatives_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    state: &State<'_>,
+    tau: &[f64],
+    friction: Friction,
+    qdd: &mut [f64],
     mut dqdd_dq: DMatrixViewMut<'_, f64>,
     mut dqdd_dqd: DMatrixViewMut<'_, f64>,
     mut minv: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     let n = robot.dof();
     robot.check_len(Quantity::Torque, tau.len())?;
-    let mut qdd = [0.0; N];
-    aba_into(robot, ws, state, tau, friction, &mut qdd[..n])?;
+    robot.check_len(Quantity::Acceleration, qdd.len())?;
+    aba_into(robot, ws, state, tau, friction, qdd)?;
     let State { q, qd } = *state;
     for out in [&dqdd_dq, &dqdd_dqd, &minv] {
         robot.check_square(out)?;
@@ -262,7 +287,7 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     // ABA takes each link about its own joint; the derivatives, all about one point.
     world_velocities(robot, &mut ws.links, &mut ws.poses, &mut ws.spatial, q, qd, About::Reference);
     let s = &mut ws.spatial;
-    derivative_passes(robot, s, qd, &qdd[..n], friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
+    derivative_passes(robot, s, qd, qdd, friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
     for (i, row) in ws.mass[..n].iter_mut().enumerate() {
         for (k, value) in row[..=i].iter_mut().enumerate() {
             *value = minv[(i, k)];

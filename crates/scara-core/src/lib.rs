@@ -17,7 +17,8 @@
 //!   (numerical, any robot) and [`analytic_ik_into`] (every solution in
 //!   closed form for SCARA, spherical-wrist and UR-type 6R arms; the
 //!   method in [`mod@analytic_ik`]).
-//! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`].
+//! - Derivatives: [`rnea_derivatives_into`], [`forward_dynamics_derivatives_into`]
+//!   (and [`forward_dynamics_and_derivatives_into`], with q̈).
 //! - Identification: [`regressor_into`], τ = Y(q, q̇, q̈) π.
 //! - Cartesian motion: [`cartesian`] (lines and arcs through waypoints,
 //!   time-scaled to speed and acceleration limits; with `alloc`, the joint
@@ -94,7 +95,7 @@ pub use aba::aba_into;
 pub use analytic_ik::{analytic_ik_into, AnalyticIk, MAX_ANALYTIC_SOLUTIONS};
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
-pub use derivatives::{forward_dynamics_derivatives_into, rnea_derivatives_into};
+pub use derivatives::{forward_dynamics_and_derivatives_into, forward_dynamics_derivatives_into, rnea_derivatives_into};
 pub use error::{
     check_finite_output, AnalyticMismatch, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch,
     Seconds,

@@ -22,6 +22,8 @@ pub struct Scratch<const N: usize> {
     pub matrix: [[f64; 6]; N],
     /// The core's scratch for RNEA on four states at once.
     pub batch: BatchWorkspace<N>,
+    /// A dof × dof matrix the caller does not get back (M⁻¹ when only q̈ is asked for).
+    pub square: Vec<f64>,
 }
 
 thread_local! {
@@ -37,6 +39,7 @@ fn new_scratch<const N: usize>() -> Box<Scratch<N>> {
         frames: [Matrix4::zeros(); N],
         matrix: [[0.0; 6]; N],
         batch: BatchWorkspace::new(),
+        square: Vec::new(),
     })
 }
 
@@ -57,7 +60,8 @@ pub fn with_scratch<const N: usize, R>(f: impl FnOnce(&mut Scratch<N>) -> R) -> 
 }
 
 /// Inputs of a computation: `K` arrays of joint vectors of length `dof`, each
-/// one state (used for every state of the batch) or `n` states.
+/// one state (used for every state of the batch) or `n` states, of which
+/// these are the rows from state `first` on.
 pub struct Inputs<'a, const K: usize> {
     /// The values of each input, in C order.
     pub values: [&'a [f64]; K],
@@ -65,6 +69,8 @@ pub struct Inputs<'a, const K: usize> {
     pub batched: [bool; K],
     /// Length of one state of each input.
     pub dof: usize,
+    /// The state of the batch that the first row of each batched input is.
+    pub first: usize,
 }
 
 impl<'a, const K: usize> Inputs<'a, K> {
@@ -74,13 +80,26 @@ impl<'a, const K: usize> Inputs<'a, K> {
         if !self.batched.iter().all(|&b| b) {
             return None;
         }
-        Some(self.values.map(|v| &v[first * self.dof..(first + count) * self.dof]))
+        let start = first - self.first;
+        Some(self.values.map(|v| &v[start * self.dof..(start + count) * self.dof]))
+    }
+
+    /// The same inputs with the rows of the `count` states from `first` only.
+    pub fn from(&self, first: usize, count: usize) -> Self {
+        let start = first - self.first;
+        let mut values = self.values;
+        for (values, batched) in values.iter_mut().zip(self.batched) {
+            if batched {
+                *values = &values[start * self.dof..(start + count) * self.dof];
+            }
+        }
+        Inputs { values, first, ..*self }
     }
 
     pub fn state(&self, s: usize) -> [&'a [f64]; K] {
         let mut out = self.values;
         for (k, slot) in out.iter_mut().enumerate() {
-            let start = if self.batched[k] { s * self.dof } else { 0 };
+            let start = if self.batched[k] { (s - self.first) * self.dof } else { 0 };
             *slot = &self.values[k][start..start + self.dof];
         }
         out
@@ -296,7 +315,7 @@ mod tests {
         let robot: AnyRobot = robots::puma560();
         let (n, dof) = (5000, 6);
         let (q, qd, qdd) = (states(n, dof), states(n, dof), states(n, dof));
-        let inputs = Inputs { values: [&q[..], &qd[..], &qdd[..]], batched: [true, true, true], dof };
+        let inputs = Inputs { values: [&q[..], &qd[..], &qdd[..]], batched: [true, true, true], dof, first: 0 };
         let mut out = vec![0.0; n * dof];
         run(&inputs, n, &mut out, dof, 64, |s, [q, qd, qdd], out| {
             rnea_into(&robot, &mut s.ws, &State::new(q, qd), qdd, Friction::Included, out)
@@ -324,7 +343,7 @@ mod tests {
         let robot: AnyRobot = robots::seed_scara();
         let q = states(10, 3);
         let zero = [0.0; 3];
-        let inputs = Inputs { values: [&q[..], &zero[..], &zero[..]], batched: [true, false, false], dof: 3 };
+        let inputs = Inputs { values: [&q[..], &zero[..], &zero[..]], batched: [true, false, false], dof: 3, first: 0 };
         let mut out = vec![0.0; 30];
         run(&inputs, 10, &mut out, 3, 1, |s, [q, qd, qdd], out| {
             rnea_into(&robot, &mut s.ws, &State::new(q, qd), qdd, Friction::Excluded, out)
@@ -336,7 +355,7 @@ mod tests {
     #[test]
     fn the_first_error_of_a_batch_is_returned() {
         let q = states(4000, 2);
-        let inputs = Inputs { values: [&q[..]], batched: [true], dof: 2 };
+        let inputs = Inputs { values: [&q[..]], batched: [true], dof: 2, first: 0 };
         let mut out = vec![0.0; 8000];
         let result = run::<{ scara_run::SMALL_CAPACITY }, 1, _>(&inputs, 4000, &mut out, 2, 16, |_, [q], _| {
             if q[0] > 0.99 {

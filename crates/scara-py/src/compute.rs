@@ -14,7 +14,7 @@
 use std::ops::Range;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use numpy::ndarray::IxDyn;
+use numpy::ndarray::{s, ArrayView2, Axis, IxDyn};
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple};
@@ -25,7 +25,7 @@ use crate::batch::{run_chunks, warn_thread_cap, with_scratch, Inputs, Scratch};
 use crate::errors::{core_error, error, internal_error, non_finite_sentence, numerical_error, shape_text, Kind};
 use crate::limits::{self, SignalClock};
 use crate::out::OutArg;
-use crate::states::{common_batch, plain_state, state_arg, StateArg, PLAIN_DOF};
+use crate::states::{batch_arg, common_batch, plain_state, StateArg, PLAIN_DOF};
 
 type CoreResult<T> = Result<T, CoreError>;
 
@@ -211,7 +211,7 @@ impl<'py, const K: usize> Call<'py, K> {
         let dof = model.robot.dof();
         let parsed = args
             .iter()
-            .map(|(ob, name)| state_arg(ob, name, &[dof])?.apart_from(py, name, out_bounds))
+            .map(|(ob, name)| batch_arg(ob, name, dof)?.apart_from(py, name, out_bounds))
             .collect::<PyResult<Vec<_>>>()?;
         let named: Vec<(&StateArg<'_>, &str)> = parsed.iter().zip(args.iter().map(|(_, name)| *name)).collect();
         let batch = common_batch(py, &named, dof)?;
@@ -228,7 +228,7 @@ impl<'py, const K: usize> Call<'py, K> {
     fn check_finite(&self, py: Python<'_>, model: &LoadedRobot, which: impl Fn(&StateArg<'_>) -> bool) -> PyResult<()> {
         let names = self.names.iter();
         for (arg, name) in self.args.iter().zip(names).filter(|(arg, _)| which(arg)) {
-            check_finite_argument(py, arg.values(), name, self.dof, arg.batch.is_some(), &model.joint_names)?;
+            check_finite_argument(py, &arg.contiguous(), name, self.dof, arg.batch.is_some(), &model.joint_names)?;
         }
         Ok(())
     }
@@ -256,29 +256,58 @@ impl<'py, const K: usize> Call<'py, K> {
         F: Fn(&Robot<N>, &mut Scratch<N>, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
     {
         let stride: usize = parts.iter().map(|(_, size)| size).sum();
+        let strided: [_; K] = std::array::from_fn(|k| self.args[k].strided());
+        let batched = std::array::from_fn(|k| self.args[k].batch.is_some());
+        // The inputs read in place: a batch read through its strides stands
+        // in as if it were one state (it is never read from here).
         let inputs = Inputs {
             values: std::array::from_fn(|k| self.args[k].values()),
-            batched: std::array::from_fn(|k| self.args[k].batch.is_some()),
+            batched: std::array::from_fn(|k| batched[k] && strided[k].is_none()),
             dof: self.dof,
+            first: 0,
         };
         let (n, dof) = (self.batch.unwrap_or(1), self.dof);
+        // States `first..` into `out`, their inputs' rows in `inputs`.
+        let piece = |scratch: &mut Scratch<N>, inputs: &Inputs<'_, K>, first: usize, out: &mut [f64]| {
+            let batched = inputs.values.iter().zip(inputs.batched).filter(|(_, batched)| *batched);
+            if batched.into_iter().any(|(values, _)| first_not_finite(values).is_some()) {
+                return Err(Stop::Argument);
+            }
+            kernel(robot, scratch, inputs, first, out)?;
+            match first_not_finite(out) {
+                Some(at) => Err(Stop::NonFinite { state: first + at / stride.max(1), index: at % stride.max(1) }),
+                None => Ok(()),
+            }
+        };
         let mut all = || {
             let mut clock = SignalClock::new();
             catch_unwind(AssertUnwindSafe(|| {
                 let between = || clock.check().map_err(Stop::Signal);
                 run_chunks(n, out, stride, parallel_from, between, |scratch, first, out| {
-                    let rows = first * dof..(first + out.len() / stride.max(1)) * dof;
-                    let batched = inputs.values.iter().zip(inputs.batched).filter(|(_, batched)| *batched);
-                    if batched.into_iter().any(|(values, _)| first_not_finite(&values[rows.clone()]).is_some()) {
-                        return Err(Stop::Argument);
+                    let count = out.len() / stride.max(1);
+                    if strided.iter().all(Option::is_none) {
+                        return piece(scratch, &inputs.from(first, count), first, out);
                     }
-                    kernel(robot, scratch, &inputs, first, out)?;
-                    match first_not_finite(out) {
-                        Some(at) => {
-                            Err(Stop::NonFinite { state: first + at / stride.max(1), index: at % stride.max(1) })
+                    // Rows read through strides are gathered a few states at a
+                    // time, into a buffer that stays in cache.
+                    let mut gathered = vec![0.0; K * STRIDED_PIECE * dof];
+                    for (p, out) in out.chunks_mut(STRIDED_PIECE * stride.max(1)).enumerate() {
+                        let (start, len) = (first + p * STRIDED_PIECE, out.len() / stride.max(1));
+                        let mut buffers = gathered.chunks_exact_mut(STRIDED_PIECE * dof.max(1));
+                        for (rows, buffer) in strided.iter().zip(buffers.by_ref()) {
+                            if let Some(rows) = rows {
+                                gather(rows, start, len, &mut buffer[..len * dof]);
+                            }
                         }
-                        None => Ok(()),
+                        let local = inputs.from(start, len);
+                        let mut buffers = gathered.chunks_exact(STRIDED_PIECE * dof.max(1));
+                        let values = std::array::from_fn(|k| match (&strided[k], buffers.next()) {
+                            (Some(_), Some(buffer)) => &buffer[..len * dof],
+                            _ => local.values[k],
+                        });
+                        piece(scratch, &Inputs { values, batched, ..local }, start, out)?;
                     }
+                    Ok(())
                 })
             }))
         };
@@ -306,6 +335,31 @@ impl<'py, const K: usize> Call<'py, K> {
                 Err(error(py, Kind::Internal, "internal error in scara: an argument was not finite".to_string(), &[]))
             }
             Err(payload) => Err(internal_error(py, payload)),
+        }
+    }
+}
+
+/// States gathered at a time from rows read through their strides.
+const STRIDED_PIECE: usize = 64;
+
+/// Rows `start..start + len` of `rows` into `into`, in C order: along the
+/// smaller of the two strides, so that the reads go through memory in order
+/// (a Fortran-ordered batch column by column).
+fn gather(rows: &ArrayView2<'_, f64>, start: usize, len: usize, into: &mut [f64]) {
+    let dof = rows.ncols();
+    let piece = rows.slice(s![start..start + len, ..]);
+    let [along_rows, along_columns] = [0, 1].map(|axis| piece.stride_of(Axis(axis)).unsigned_abs());
+    if along_rows < along_columns {
+        for (j, column) in piece.columns().into_iter().enumerate() {
+            for (i, &value) in column.iter().enumerate() {
+                into[i * dof + j] = value;
+            }
+        }
+    } else {
+        for (row, into) in piece.rows().into_iter().zip(into.chunks_exact_mut(dof.max(1))) {
+            for (into, &value) in into.iter_mut().zip(row) {
+                *into = value;
+            }
         }
     }
 }
@@ -407,16 +461,50 @@ where
 }
 
 /// One state's results of at most this many values are computed by
-/// [`one_plain_state`] into `out`.
+/// [`one_plain_state`] into `out`, and by [`compute_parts`] on its short way.
 const PLAIN_RESULT: usize = 256;
 
+/// The values of the arguments if they are all one plain state each (see
+/// [`plain_state`]) of a robot of at most [`PLAIN_DOF`] joints, copied to the stack.
+fn plain_values<const K: usize>(
+    model: &LoadedRobot,
+    args: &[(&Bound<'_, PyAny>, &str); K],
+) -> Option<[[f64; PLAIN_DOF]; K]> {
+    let dof = model.robot.dof();
+    if dof > PLAIN_DOF {
+        return None;
+    }
+    let mut values = [[0.0; PLAIN_DOF]; K];
+    args.iter().zip(&mut values).all(|((ob, _), values)| plain_state(ob, &mut values[..dof])).then_some(values)
+}
+
+/// Runs `kernel` on this thread on the one state of `values` into `result`:
+/// whether it succeeded with every value finite (a failure, a panic or a
+/// value that is not finite is left for the general path to raise).
+fn run_plain<const N: usize, const K: usize, F>(
+    robot: &Robot<N>,
+    values: &[[f64; PLAIN_DOF]; K],
+    dof: usize,
+    kernel: &F,
+    result: &mut [f64],
+) -> bool
+where
+    F: Fn(&Robot<N>, &mut Scratch<N>, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
+{
+    let inputs = Inputs { values: values.each_ref().map(|v| &v[..dof]), batched: [false; K], dof, first: 0 };
+    let ran = catch_unwind(AssertUnwindSafe(|| {
+        with_scratch(|scratch| kernel(robot, scratch, &inputs, 0, &mut *result).is_ok())
+    }));
+    ran.unwrap_or(false) && result.iter().all(|v| v.is_finite())
+}
+
 /// The short way of one state, for arguments that are all plain arrays (see
-/// [`plain_state`]) of a robot of at most [`PLAIN_DOF`] joints: the values
-/// copied to the stack and `kernel` run on this thread into a new array (or
-/// into a buffer on the stack, then copied to `out`). `None` if the
-/// arguments are not all plain, or the kernel fails, panics or gives a value
-/// that is not finite: the general path of [`compute_chunks`] then reads
-/// the arguments (`out` untouched) and raises what it finds.
+/// [`plain_values`]): the values copied to the stack and `kernel` run on this
+/// thread into a new array (or into a buffer on the stack, then copied to
+/// `out`). `None` if the arguments are not all plain, or the kernel fails,
+/// panics or gives a value that is not finite: the general path of
+/// [`compute_chunks`] then reads the arguments (`out` untouched) and raises
+/// what it finds.
 #[allow(clippy::too_many_arguments)]
 fn one_plain_state<'py, const N: usize, const K: usize, F>(
     py: Python<'py>,
@@ -431,20 +519,7 @@ where
     F: Fn(&Robot<N>, &mut Scratch<N>, &Inputs<'_, K>, usize, &mut [f64]) -> CoreResult<()> + Sync,
 {
     let dof = model.robot.dof();
-    if dof > PLAIN_DOF {
-        return Ok(None);
-    }
-    let mut values = [[0.0; PLAIN_DOF]; K];
-    if !args.iter().zip(&mut values).all(|((ob, _), values)| plain_state(ob, &mut values[..dof])) {
-        return Ok(None);
-    }
-    let inputs = Inputs { values: values.each_ref().map(|v| &v[..dof]), batched: [false; K], dof };
-    let run = |result: &mut [f64]| {
-        let ran = catch_unwind(AssertUnwindSafe(|| {
-            with_scratch(|scratch| kernel(robot, scratch, &inputs, 0, result).is_ok())
-        }));
-        ran.unwrap_or(false) && result.iter().all(|v| v.is_finite())
-    };
+    let Some(values) = plain_values(model, args) else { return Ok(None) };
     let mut destination = Destination::new(py, None, per_state, out)?;
     let computed = match &mut destination {
         // `out` may be an argument too: it is written only once the result is
@@ -452,13 +527,13 @@ where
         Destination::Out(out) => {
             let mut buffer = [0.0; PLAIN_RESULT];
             let Some(result) = buffer.get_mut(..per_state.iter().product::<usize>()) else { return Ok(None) };
-            let computed = run(result);
+            let computed = run_plain(robot, &values, dof, kernel, result);
             if computed {
                 out.values()?.copy_from_slice(result);
             }
             computed
         }
-        fresh => run(fresh.values(py)?),
+        fresh => run_plain(robot, &values, dof, kernel, fresh.values(py)?),
     };
     Ok(computed.then(|| destination.finish(py)))
 }
@@ -574,10 +649,31 @@ pub fn compute_parts<'py, const N: usize, const K: usize, const P: usize, F>(
 where
     F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; K], &mut [f64]) -> CoreResult<()> + Sync,
 {
-    check_result_size(py, &args, &[parts.iter().map(|(shape, _)| shape.iter().product::<usize>()).sum(), 2])?;
-    let call = Call::new(py, model, args, None)?;
     let sizes = parts.map(|(shape, _)| shape.iter().product::<usize>());
     let stride: usize = sizes.iter().sum();
+    let kernel = each_state(stride, kernel);
+    // The short way of one plain state, as `one_plain_state`'s.
+    if let Some(values) = plain_values(model, &args).filter(|_| stride <= PLAIN_RESULT) {
+        let mut buffer = [0.0; PLAIN_RESULT];
+        let result = &mut buffer[..stride];
+        if run_plain(robot, &values, model.robot.dof(), &kernel, result) {
+            let mut results = Vec::with_capacity(P);
+            let mut rest = &result[..];
+            for (shape, _) in &parts {
+                let (part, after) = rest.split_at(shape.iter().product());
+                let array = new_array(py, shape)?;
+                // SAFETY: the array was just made and no other reference to it exists.
+                unsafe { array.as_slice_mut() }
+                    .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[]))?
+                    .copy_from_slice(part);
+                results.push(array.into_any());
+                rest = after;
+            }
+            return one_array_a_part(py, results);
+        }
+    }
+    check_result_size(py, &args, &[stride, 2])?;
+    let call = Call::new(py, model, args, None)?;
     let n = call.batch.unwrap_or(1);
     // The results and their gathered copies, twice the values.
     let what = || format!("the results of {n} states of {stride} values");
@@ -585,7 +681,7 @@ where
     let mut out = limits::vec_with_capacity(py, what, n * stride)?;
     out.resize(n * stride, 0.0);
     let described: Vec<(Output, usize)> = parts.iter().zip(sizes).map(|((_, output), size)| (*output, size)).collect();
-    call.run(py, model, robot, &mut out, &described, parallel_from, each_state(stride, kernel))?;
+    call.run(py, model, robot, &mut out, &described, parallel_from, kernel)?;
     let mut offset = 0;
     let mut results = Vec::with_capacity(P);
     for ((shape, _), size) in parts.iter().zip(sizes) {
@@ -598,6 +694,14 @@ where
             .map_err(|e| error(py, Kind::Internal, format!("internal error in scara: {e}"), &[]))?;
         results.push(numpy::IntoPyArray::into_pyarray(array, py).into_any());
     }
+    one_array_a_part(py, results)
+}
+
+/// The results of [`compute_parts`], one array a part.
+fn one_array_a_part<'py, const P: usize>(
+    py: Python<'py>,
+    results: Vec<Bound<'py, PyAny>>,
+) -> PyResult<[Bound<'py, PyAny>; P]> {
     results.try_into().map_err(|_| error(py, Kind::Internal, "internal error in scara: parts".to_string(), &[]))
 }
 

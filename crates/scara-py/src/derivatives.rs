@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
-    forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult, Robot,
+    forward_dynamics_and_derivatives_into, forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult, Robot,
     State,
 };
 use scara_io::LoadedRobot;
@@ -19,29 +19,36 @@ use crate::layout::transpose_square;
 use crate::model::friction_switch;
 use crate::robot::PyRobot;
 
-/// Runs `kernel` on each state of `args`, into three dof × dof matrices of
-/// `quantities`, and returns them as a tuple of arrays, (dof, dof) or (N,
-/// dof, dof) each, row-major (the core fills them column-major).
-fn three_matrices<'py, const N: usize, F>(
+/// Runs `kernel` on each state of `args`, into two dof × dof matrices and
+/// a third result of shape `third` (dof × dof, or dof for q̈), of
+/// `quantities`, and returns them as a tuple of arrays, with the batch
+/// dimension first, row-major (the core fills the matrices column-major).
+fn three_results<'py, const N: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
     robot: &Robot<N>,
     args: [(&Bound<'py, PyAny>, &str); 3],
     quantities: [Quantity; 3],
+    third: &[usize],
     kernel: F,
 ) -> PyResult<Bound<'py, PyTuple>>
 where
-    F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; 3], [DMatrixViewMut<'_, f64>; 3]) -> CoreResult<()> + Sync,
+    F: Fn(&Robot<N>, &mut Scratch<N>, [&[f64]; 3], [DMatrixViewMut<'_, f64>; 2], &mut [f64]) -> CoreResult<()> + Sync,
 {
     let dof = model.robot.dof();
     let square = [dof, dof];
-    let parts = quantities.map(|quantity| (&square[..], Output::blocks(quantity, dof)));
+    let shapes = [&square[..], &square[..], third];
+    let per_joint = |shape: &[usize]| shape.iter().product::<usize>() / dof.max(1);
+    let parts: [_; 3] = std::array::from_fn(|k| (shapes[k], Output::blocks(quantities[k], per_joint(shapes[k]))));
     let results = compute_parts(py, model, robot, args, parts, PARALLEL_FROM_SLOW, |r, s, state, out| {
         let (a, rest) = out.split_at_mut(dof * dof);
         let (b, c) = rest.split_at_mut(dof * dof);
-        kernel(r, s, state, [&mut *a, &mut *b, &mut *c].map(|m| DMatrixViewMut::from_slice(m, dof, dof)))?;
-        for m in [a, b, c] {
+        kernel(r, s, state, [&mut *a, &mut *b].map(|m| DMatrixViewMut::from_slice(m, dof, dof)), &mut *c)?;
+        for m in [a, b] {
             transpose_square(m, dof);
+        }
+        if c.len() == dof * dof {
+            transpose_square(c, dof);
         }
         Ok(())
     })?;
@@ -77,9 +84,11 @@ impl PyRobot {
         let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         let quantities = [Quantity::Torque, Quantity::Torque, Quantity::MassMatrix];
         let model = self.model();
+        let dof = model.robot.dof();
         on_fitted!(model.fitted(), |robot| {
-            three_matrices(py, &model, robot, args, quantities, |r, s, [q, qd, qdd], [a, b, c]| {
-                rnea_derivatives_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, a, b, c)
+            three_results(py, &model, robot, args, quantities, &[dof, dof], |r, s, [q, qd, qdd], [a, b], m| {
+                let m = DMatrixViewMut::from_slice(m, dof, dof);
+                rnea_derivatives_into(r, &mut s.ws, &State::new(q, qd), qdd, friction, a, b, m)
             })
         })
     }
@@ -92,14 +101,18 @@ impl PyRobot {
     /// Args:
     ///     q, qd, tau: the state and the applied τ, shape (dof,) or (N, dof) each.
     ///     friction: include friction, as in ``rnea_derivatives``.
+    ///     return_qdd: return q̈ in place of M⁻¹, from the same call (what a
+    ///         model-predictive controller's linearisation needs).
     ///
     /// Returns:
     ///     the tuple ``(dqdd_dq, dqdd_dqd, Minv)``, float64, each of shape
-    ///     (dof, dof) or (N, dof, dof) (Pinocchio's ``computeABADerivatives``).
+    ///     (dof, dof) or (N, dof, dof) (Pinocchio's ``computeABADerivatives``);
+    ///     with ``return_qdd``, ``(dqdd_dq, dqdd_dqd, qdd)``, q̈ of shape
+    ///     (dof,) or (N, dof).
     ///
     /// Raises:
     ///     RobotError: the mass matrix is singular.
-    #[pyo3(signature = (q, qd, tau, friction = true))]
+    #[pyo3(signature = (q, qd, tau, friction = true, return_qdd = false))]
     fn forward_dynamics_derivatives<'py>(
         &self,
         py: Python<'py>,
@@ -107,14 +120,27 @@ impl PyRobot {
         qd: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
         friction: bool,
+        return_qdd: bool,
     ) -> PyResult<Bound<'py, PyTuple>> {
         let friction = friction_switch(friction);
         let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
-        let quantities = [Quantity::Acceleration, Quantity::Acceleration, Quantity::MassMatrix];
         let model = self.model();
+        let dof = model.robot.dof();
+        let (third, quantity) = match return_qdd {
+            true => (&[dof][..], Quantity::Acceleration),
+            false => (&[dof, dof][..], Quantity::MassMatrix),
+        };
+        let quantities = [Quantity::Acceleration, Quantity::Acceleration, quantity];
         on_fitted!(model.fitted(), |robot| {
-            three_matrices(py, &model, robot, args, quantities, |r, s, [q, qd, tau], [a, b, c]| {
-                forward_dynamics_derivatives_into(r, &mut s.ws, &State::new(q, qd), tau, friction, a, b, c)
+            three_results(py, &model, robot, args, quantities, third, |r, s, [q, qd, tau], [a, b], c| {
+                let state = State::new(q, qd);
+                if !return_qdd {
+                    let minv = DMatrixViewMut::from_slice(c, dof, dof);
+                    return forward_dynamics_derivatives_into(r, &mut s.ws, &state, tau, friction, a, b, minv);
+                }
+                s.square.resize(dof * dof, 0.0);
+                let minv = DMatrixViewMut::from_slice(&mut s.square, dof, dof);
+                forward_dynamics_and_derivatives_into(r, &mut s.ws, &state, tau, friction, c, a, b, minv)
             })
         })
     }

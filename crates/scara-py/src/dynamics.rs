@@ -21,7 +21,7 @@ use crate::layout::transpose_square;
 use crate::model::{forward_method, friction_switch};
 use crate::out::bounds_of;
 use crate::robot::PyRobot;
-use crate::states::{common_batch, state_arg};
+use crate::states::{batch_arg, common_batch};
 
 #[pymethods]
 impl PyRobot {
@@ -76,7 +76,7 @@ impl PyRobot {
             // `out` may be one of them, as in every call.
             let batch = {
                 let parsed =
-                    states.iter().map(|(ob, name)| state_arg(ob, name, &[dof])).collect::<PyResult<Vec<_>>>()?;
+                    states.iter().map(|(ob, name)| batch_arg(ob, name, dof)).collect::<PyResult<Vec<_>>>()?;
                 common_batch(py, &parsed.iter().zip(["q", "qd", "qdd"]).collect::<Vec<_>>(), dof)?
             };
             let args = WrenchArgs::new(

@@ -26,6 +26,7 @@
 //! | `motion`        | motions as Python objects                                    |
 //! | `torque`        | torque inputs as Python objects                              |
 //! | `results`       | the results of a run over time                               |
+//! | `codegen`       | `Robot.codegen`: code specialised to the robot, as texts     |
 //! | `compute`       | one method call over one state or a batch                    |
 //! | `batch`         | a batch split across cores, one workspace per thread         |
 //! | `states`        | joint-state and array arguments                              |
@@ -42,6 +43,7 @@ use pyo3::types::PyTuple;
 mod batch;
 mod builder;
 mod cartesian;
+mod codegen;
 mod compute;
 mod derivatives;
 mod display;

@@ -1,11 +1,14 @@
 //! Joint-state arguments: one state `(dof,)` or a batch `(N, dof)`, from a
 //! NumPy array of any dtype and memory order or anything `numpy.asarray`
-//! takes, seen as contiguous float64 rows.
+//! takes, seen as contiguous float64 rows; a batch that is a float64 view of
+//! another memory order (a column slice, a reversed or Fortran-ordered array)
+//! may be read in place instead ([`batch_arg`]), a few rows at a time.
 
+use std::borrow::Cow;
 use std::ffi::c_int;
 use std::ops::Range;
 
-use numpy::ndarray::ArrayViewD;
+use numpy::ndarray::{ArrayView2, ArrayViewD, Ix2};
 use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_TYPES};
 use numpy::{
     AllowTypeChange, PyArrayDescrMethods, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyReadonlyArrayDyn,
@@ -20,6 +23,9 @@ use crate::limits;
 enum Data<'py> {
     /// A C-contiguous float64 array, read in place.
     Borrowed(PyReadonlyArrayDyn<'py, f64>),
+    /// An aligned float64 array of two dimensions in another memory order,
+    /// read in place through its strides ([`batch_arg`] only).
+    Strided(PyReadonlyArrayDyn<'py, f64>),
     /// A copy in C order.
     Owned(Vec<f64>),
 }
@@ -53,12 +59,32 @@ pub struct StateArg<'py> {
 }
 
 impl StateArg<'_> {
-    /// The values, row after row.
+    /// The values, row after row; empty for a batch read through its strides
+    /// (only [`batch_arg`] makes one: see [`StateArg::strided`] and
+    /// [`StateArg::contiguous`]).
     pub fn values(&self) -> &[f64] {
         match &self.data {
             // Checked C-contiguous when made, so `as_slice` cannot fail here.
             Data::Borrowed(array) => array.as_slice().unwrap_or(&[]),
+            Data::Strided(_) => &[],
             Data::Owned(values) => values,
+        }
+    }
+
+    /// The rows of a batch read through its strides, `None` for an
+    /// argument whose values are contiguous.
+    pub fn strided(&self) -> Option<ArrayView2<'_, f64>> {
+        match &self.data {
+            Data::Strided(array) => array.as_array().into_dimensionality::<Ix2>().ok(),
+            _ => None,
+        }
+    }
+
+    /// The values, row after row, copied only for a batch read through its strides.
+    pub fn contiguous(&self) -> Cow<'_, [f64]> {
+        match self.strided() {
+            Some(rows) => Cow::Owned(rows.iter().copied().collect()),
+            None => Cow::Borrowed(self.values()),
         }
     }
 
@@ -68,7 +94,7 @@ impl StateArg<'_> {
     /// object; two arrays over one buffer (`numpy.frombuffer`, a view of a
     /// view's base) are compared here by the bytes they span.
     pub fn apart_from(self, py: Python<'_>, name: &str, bounds: Option<&Range<usize>>) -> PyResult<Self> {
-        let Data::Borrowed(array) = &self.data else { return Ok(self) };
+        let (Data::Borrowed(array) | Data::Strided(array)) = &self.data else { return Ok(self) };
         let overlaps = |b: &Range<usize>| {
             memory_bounds(array.as_untyped()).is_some_and(|mine| mine.start < b.end && b.start < mine.end)
         };
@@ -133,8 +159,10 @@ fn is_aligned(array: &Bound<'_, PyUntypedArray>) -> bool {
     array_flags(array) & NPY_ARRAY_ALIGNED != 0
 }
 
-/// The argument as float64 values in C order, and its shape.
-fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>, Data<'py>)> {
+/// The argument as float64 values in C order, and its shape; an aligned
+/// float64 array of two dimensions in another order is kept as it is if
+/// `strided` (read through its strides), else copied.
+fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str, strided: bool) -> PyResult<(Vec<usize>, Data<'py>)> {
     let py = ob.py();
     let mut array = match ob.cast::<PyUntypedArray>() {
         Ok(array) => array.clone(),
@@ -166,6 +194,8 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>,
     let shape = readonly.shape().to_vec();
     if readonly.is_c_contiguous() {
         Ok((shape, Data::Borrowed(readonly)))
+    } else if strided && shape.len() == 2 {
+        Ok((shape, Data::Strided(readonly)))
     } else {
         let values = copied(py, name, readonly.as_array())?;
         Ok((shape, Data::Owned(values)))
@@ -175,6 +205,23 @@ fn float_array<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<(Vec<usize>,
 /// Reads argument `name`, which must have `per_state` as its trailing shape
 /// (`[dof]` for a joint vector) with at most one batch dimension before it.
 pub fn state_arg<'py>(ob: &Bound<'py, PyAny>, name: &str, per_state: &[usize]) -> PyResult<StateArg<'py>> {
+    read_state_arg(ob, name, per_state, false)
+}
+
+/// [`state_arg`] of a joint vector, `per_state` `[dof]`, that reads a batch
+/// of float64 in any memory order in place: a batch of a column slice, a
+/// reversed or a Fortran-ordered array is not copied whole, its rows are
+/// read a few at a time through [`StateArg::strided`].
+pub fn batch_arg<'py>(ob: &Bound<'py, PyAny>, name: &str, dof: usize) -> PyResult<StateArg<'py>> {
+    read_state_arg(ob, name, &[dof], true)
+}
+
+fn read_state_arg<'py>(
+    ob: &Bound<'py, PyAny>,
+    name: &str,
+    per_state: &[usize],
+    strided: bool,
+) -> PyResult<StateArg<'py>> {
     let py = ob.py();
     let batch_of = |shape: &[usize]| -> PyResult<Option<usize>> {
         if shape == per_state {
@@ -193,7 +240,7 @@ pub fn state_arg<'py>(ob: &Bound<'py, PyAny>, name: &str, per_state: &[usize]) -
     if let Ok(array) = ob.cast::<PyUntypedArray>() {
         batch_of(array.shape())?;
     }
-    let (shape, data) = float_array(ob, name)?;
+    let (shape, data) = float_array(ob, name, strided && per_state.len() == 1)?;
     let batch = batch_of(&shape)?;
     Ok(StateArg { data, batch })
 }
@@ -272,9 +319,11 @@ pub fn array_arg(
     if let Ok(array) = ob.cast::<PyUntypedArray>() {
         fits(array.shape())?;
     }
-    let (found, data) = float_array(ob, name)?;
+    let (found, data) = float_array(ob, name, false)?;
     fits(&found)?;
     let values = match data {
+        // Not made here (`strided` false), copied were it.
+        Data::Strided(array) => copied(ob.py(), name, array.as_array())?,
         Data::Borrowed(array) => {
             let mut values = limits::vec_with_capacity(ob.py(), || format!("a copy of {name}"), array.len())?;
             values.extend_from_slice(array.as_slice().unwrap_or_default());
