@@ -327,16 +327,20 @@ fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     }
 }
 
-/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv` (so
-/// that its row i is its column i).
+/// X ← −M⁻¹ X, column by column: each new column is the sum of M⁻¹'s
+/// columns weighted by the old column's entries, a sum of whole columns that
+/// runs in SIMD lanes (a dot product per entry would add one term at a time).
 fn negated_product<const N: usize>(minv: &DMatrixViewMut<'_, f64>, x: &mut DMatrixViewMut<'_, f64>, n: usize) {
     let mut column = [0.0; N];
     for j in 0..n {
         let (column, mut x_j) = (&mut column[..n], x.column_mut(j));
         let x_j = x_j.as_mut_slice();
         column.copy_from_slice(x_j);
-        for (i, x_ij) in x_j.iter_mut().enumerate() {
-            *x_ij = -minv.column(i).iter().zip(column.iter()).map(|(a, b)| a * b).sum::<f64>();
+        x_j.fill(0.0);
+        for (l, &weight) in column.iter().enumerate() {
+            for (x_ij, minv_il) in x_j.iter_mut().zip(minv.column(l).as_slice()) {
+                *x_ij -= minv_il * weight;
+            }
         }
     }
 }

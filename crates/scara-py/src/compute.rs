@@ -653,9 +653,15 @@ where
     let stride: usize = sizes.iter().sum();
     let kernel = each_state(stride, kernel);
     // The short way of one plain state, as `one_plain_state`'s.
-    if let Some(values) = plain_values(model, &args).filter(|_| stride <= PLAIN_RESULT) {
-        let mut buffer = [0.0; PLAIN_RESULT];
-        let result = &mut buffer[..stride];
+    if let Some(values) = plain_values(model, &args) {
+        let (mut on_stack, mut on_heap) = ([0.0; PLAIN_RESULT], Vec::new());
+        let result = match on_stack.get_mut(..stride) {
+            Some(result) => result,
+            None => {
+                on_heap.resize(stride, 0.0);
+                &mut on_heap[..]
+            }
+        };
         if run_plain(robot, &values, model.robot.dof(), &kernel, result) {
             let mut results = Vec::with_capacity(P);
             let mut rest = &result[..];
