@@ -9,8 +9,9 @@ use crate::common;
 use common::{assert_close, pose, random_robot, rng, state, CAP};
 use scara_core::nalgebra::{DMatrix, Translation3, Vector3};
 use scara_core::{
-    aba_into, crba_into, forward_dynamics_derivatives_into, forward_dynamics_into, jacobian_dot_into, jacobian_into,
-    rnea_derivatives_into, rnea_into, Frame, Friction, Joint, Robot, State, Workspace,
+    aba_into, crba_into, forward_dynamics_and_derivatives_into, forward_dynamics_derivatives_into,
+    forward_dynamics_into, jacobian_dot_into, jacobian_into, rnea_derivatives_into, rnea_into, Error, Frame, Friction,
+    Joint, Robot, State, Workspace,
 };
 
 const H: f64 = 1e-6;
@@ -147,6 +148,32 @@ fn forward_dynamics_derivatives_equal_finite_differences() {
         let mut m = DMatrix::zeros(n, n);
         crba_into(robot, &mut ws2, &q, m.as_view_mut()).unwrap();
         close(&(&m * &minv), &DMatrix::identity(n, n), 1e-10, &format!("robot {k}: M Minv"));
+        // With q̈: the same matrices, and ABA's q̈.
+        let (mut qdd, mut by_aba) = (vec![0.0; n], vec![0.0; n]);
+        let mut same = [dq.clone(), dqd.clone(), minv.clone()].map(|m| m * 0.0);
+        let [a, b, c] = &mut same;
+        let state = State::new(&q, &qd);
+        let views = (a.as_view_mut(), b.as_view_mut(), c.as_view_mut());
+        forward_dynamics_and_derivatives_into(
+            robot, &mut ws, &state, &tau, friction, &mut qdd, views.0, views.1, views.2,
+        )
+        .unwrap();
+        assert_eq!(same, [dq, dqd, minv], "robot {k}");
+        aba_into(robot, &mut ws2, &state, &tau, friction, &mut by_aba).unwrap();
+        assert_eq!(qdd, by_aba, "robot {k}: qdd");
+        let [a, b, c] = &mut same;
+        let short = forward_dynamics_and_derivatives_into(
+            robot,
+            &mut ws,
+            &state,
+            &tau,
+            friction,
+            &mut qdd[..n - 1],
+            a.as_view_mut(),
+            b.as_view_mut(),
+            c.as_view_mut(),
+        );
+        assert!(matches!(short, Err(Error::DimensionMismatch { .. })), "robot {k}: {short:?}");
     }
 }
 

@@ -282,3 +282,23 @@ print(grown / result.nbytes)
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     assert float(done.stdout) < 1.3
+
+
+def test_a_strided_batch_takes_about_the_time_of_a_contiguous_one(puma, rng):
+    """The quickest batch method, where reading the rows weighs most: a
+    column view and a Fortran-ordered batch against the C-ordered one, the
+    best of rounds that take turns (the benchmark's goal is 1.2; the bound
+    here leaves room for a machine shared with other work)."""
+    import time
+
+    q, qd, qdd = random_states(rng, puma, 20_000)
+    forms = {"C": (q, qd, qdd), "view": [column_slice(a) for a in (q, qd, qdd)]}
+    forms["Fortran"] = [np.asfortranarray(a) for a in (q, qd, qdd)]
+    best = dict.fromkeys(forms, float("inf"))
+    for _ in range(15):
+        for name, args in forms.items():
+            started = time.perf_counter()
+            puma.rnea(*args)
+            best[name] = min(best[name], time.perf_counter() - started)
+    assert best["view"] < 1.6 * best["C"], best
+    assert best["Fortran"] < 1.6 * best["C"], best

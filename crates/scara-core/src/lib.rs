@@ -95,7 +95,9 @@ pub use aba::aba_into;
 pub use analytic_ik::{analytic_ik_into, AnalyticIk, MAX_ANALYTIC_SOLUTIONS};
 pub use closed_form::{closed_form_into, ScaraParameters};
 pub use crba::crba_into;
-pub use derivatives::{forward_dynamics_and_derivatives_into, forward_dynamics_derivatives_into, rnea_derivatives_into};
+pub use derivatives::{
+    forward_dynamics_and_derivatives_into, forward_dynamics_derivatives_into, rnea_derivatives_into,
+};
 pub use error::{
     check_finite_output, AnalyticMismatch, Category, Error, Named, PayloadFault, Quantity, Result, ScaraMismatch,
     Seconds,

@@ -339,26 +339,32 @@ impl<'py, const K: usize> Call<'py, K> {
     }
 }
 
-/// States gathered at a time from rows read through their strides.
-const STRIDED_PIECE: usize = 64;
+/// States gathered at a time from rows read through their strides: the
+/// buffer of a piece stays in a core's cache (18 KB for three arguments
+/// of 6 joints).
+const STRIDED_PIECE: usize = 128;
 
 /// Rows `start..start + len` of `rows` into `into`, in C order: along the
 /// smaller of the two strides, so that the reads go through memory in order
-/// (a Fortran-ordered batch column by column).
+/// (a Fortran-ordered batch column by column), a contiguous row or column
+/// copied as a slice.
 fn gather(rows: &ArrayView2<'_, f64>, start: usize, len: usize, into: &mut [f64]) {
     let dof = rows.ncols();
     let piece = rows.slice(s![start..start + len, ..]);
     let [along_rows, along_columns] = [0, 1].map(|axis| piece.stride_of(Axis(axis)).unsigned_abs());
     if along_rows < along_columns {
         for (j, column) in piece.columns().into_iter().enumerate() {
-            for (i, &value) in column.iter().enumerate() {
-                into[i * dof + j] = value;
+            let into = into[j..].iter_mut().step_by(dof.max(1));
+            match column.as_slice() {
+                Some(column) => into.zip(column).for_each(|(into, &value)| *into = value),
+                None => into.zip(column).for_each(|(into, &value)| *into = value),
             }
         }
     } else {
         for (row, into) in piece.rows().into_iter().zip(into.chunks_exact_mut(dof.max(1))) {
-            for (into, &value) in into.iter_mut().zip(row) {
-                *into = value;
+            match row.as_slice() {
+                Some(row) => into.copy_from_slice(row),
+                None => into.iter_mut().zip(row).for_each(|(into, &value)| *into = value),
             }
         }
     }

@@ -5,8 +5,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use scara_core::nalgebra::DMatrixViewMut;
 use scara_core::{
-    forward_dynamics_and_derivatives_into, forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into, Quantity, Result as CoreResult, Robot,
-    State,
+    forward_dynamics_and_derivatives_into, forward_dynamics_derivatives_into, jacobian_dot_into, rnea_derivatives_into,
+    Quantity, Result as CoreResult, Robot, State,
 };
 use scara_io::LoadedRobot;
 use scara_run::on_fitted;

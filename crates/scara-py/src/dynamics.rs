@@ -75,8 +75,7 @@ impl PyRobot {
             // The batch size alone: the parsed states are let go here, so that
             // `out` may be one of them, as in every call.
             let batch = {
-                let parsed =
-                    states.iter().map(|(ob, name)| batch_arg(ob, name, dof)).collect::<PyResult<Vec<_>>>()?;
+                let parsed = states.iter().map(|(ob, name)| batch_arg(ob, name, dof)).collect::<PyResult<Vec<_>>>()?;
                 common_batch(py, &parsed.iter().zip(["q", "qd", "qdd"]).collect::<Vec<_>>(), dof)?
             };
             let args = WrenchArgs::new(
