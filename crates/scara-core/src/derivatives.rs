@@ -303,8 +303,14 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
             (minv[(i, k)], minv[(k, i)]) = (value, value);
         }
     }
-    negated_product::<N>(&minv, &mut dqdd_dq, n);
-    negated_product::<N>(&minv, &mut dqdd_dqd, n);
+    // L⁻¹ is spent: M⁻¹'s rows (its columns) go where it was, as plain arrays.
+    for (i, row) in ws.mass[..n].iter_mut().enumerate() {
+        for (k, value) in row[..n].iter_mut().enumerate() {
+            *value = minv[(i, k)];
+        }
+    }
+    negated_product(&ws.mass, &mut dqdd_dq, n);
+    negated_product(&ws.mass, &mut dqdd_dqd, n);
     // Finite inputs can still overflow.
     for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
         if let Some(at) = matrix.iter().position(|v: &f64| !v.is_finite()) {
@@ -327,18 +333,18 @@ fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     }
 }
 
-/// X ← −M⁻¹ X, column by column: each new column is the sum of M⁻¹'s
+/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv` (so
+/// that its row l is its column l): each new column is the sum of M⁻¹'s
 /// columns weighted by the old column's entries, a sum of whole columns that
 /// runs in SIMD lanes (a dot product per entry would add one term at a time).
-fn negated_product<const N: usize>(minv: &DMatrixViewMut<'_, f64>, x: &mut DMatrixViewMut<'_, f64>, n: usize) {
+fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
     let mut column = [0.0; N];
-    for j in 0..n {
-        let (column, mut x_j) = (&mut column[..n], x.column_mut(j));
-        let x_j = x_j.as_mut_slice();
+    for mut x_j in x.column_iter_mut() {
+        let (column, x_j) = (&mut column[..n], x_j.as_mut_slice());
         column.copy_from_slice(x_j);
         x_j.fill(0.0);
-        for (l, &weight) in column.iter().enumerate() {
-            for (x_ij, minv_il) in x_j.iter_mut().zip(minv.column(l).as_slice()) {
+        for (minv_l, &weight) in minv.iter().zip(column.iter()) {
+            for (x_ij, minv_il) in x_j.iter_mut().zip(&minv_l[..n]) {
                 *x_ij -= minv_il * weight;
             }
         }
