@@ -159,20 +159,21 @@ def derivative_calls(robot, model, calls, repeat, rng):
     for ours, theirs in ((by_q, ref_q), (by_qd, ref_qd), (accel, data.ddq)):
         np.testing.assert_allclose(ours, theirs, rtol=1e-7, atol=1e-7 * np.abs(theirs).max())
     aba_derivatives = pin.computeABADerivatives
+    one_call = {
+        "scara": lambda: derivatives(q, qd, tau, friction=False),
+        "scara return_qdd": lambda: derivatives(q, qd, tau, friction=False, return_qdd=True),
+        "pinocchio": lambda: aba_derivatives(model, data, q, qd, tau),
+    }
 
-    def scara_plain():
-        for _ in range(calls):
-            derivatives(q, qd, tau, friction=False)
+    def loop(call):
+        # A lambda's call on each side alike: a few tens of ns against microseconds.
+        def run():
+            for _ in range(calls):
+                call()
 
-    def scara_qdd():
-        for _ in range(calls):
-            derivatives(q, qd, tau, friction=False, return_qdd=True)
+        return run
 
-    def pinocchio():
-        for _ in range(calls):
-            aba_derivatives(model, data, q, qd, tau)
-
-    timed = {"scara": scara_plain, "scara return_qdd": scara_qdd, "pinocchio": pinocchio}
+    timed = {name: loop(call) for name, call in one_call.items()}
     return {name: t / calls * 1e6 for name, t in best_of(repeat, timed).items()}
 
 

@@ -144,12 +144,28 @@ pub fn check_finite_argument(
     batched: bool,
     joint_names: &[String],
 ) -> PyResult<()> {
-    let Some(at) = first_not_finite(values) else { return Ok(()) };
+    match first_not_finite(values) {
+        Some(at) => Err(not_finite_argument(py, at, values[at], name, dof, batched, joint_names)),
+        None => Ok(()),
+    }
+}
+
+/// The `NumericalError` of value `at` (rows of `dof` values) of argument
+/// `name`, `value`, which is NaN or infinite.
+fn not_finite_argument(
+    py: Python<'_>,
+    at: usize,
+    value: f64,
+    name: &str,
+    dof: usize,
+    batched: bool,
+    joint_names: &[String],
+) -> PyErr {
     let (state, joint) = (at / dof.max(1), at % dof.max(1));
     let sentence = non_finite_sentence(Some(joint), argument_quantity(name), name, joint_names);
     let place = if batched { format!("{name}[{state}, {joint}]") } else { format!("{name}[{joint}]") };
-    let message = format!("{sentence} ({place} is {}): every argument must be finite", values[at]);
-    Err(numerical_error(py, Some(joint), name, joint_names, message))
+    let message = format!("{sentence} ({place} is {value}): every argument must be finite");
+    numerical_error(py, Some(joint), name, joint_names, message)
 }
 
 /// The `NumericalError` of a result that is not finite although the
@@ -228,7 +244,15 @@ impl<'py, const K: usize> Call<'py, K> {
     fn check_finite(&self, py: Python<'_>, model: &LoadedRobot, which: impl Fn(&StateArg<'_>) -> bool) -> PyResult<()> {
         let names = self.names.iter();
         for (arg, name) in self.args.iter().zip(names).filter(|(arg, _)| which(arg)) {
-            check_finite_argument(py, &arg.contiguous(), name, self.dof, arg.batch.is_some(), &model.joint_names)?;
+            // A batch read through its strides is searched in place, row after row.
+            let found = match arg.strided() {
+                Some(rows) => rows.iter().enumerate().find(|(_, v)| !v.is_finite()).map(|(at, &v)| (at, v)),
+                None => first_not_finite(arg.values()).map(|at| (at, arg.values()[at])),
+            };
+            if let Some((at, value)) = found {
+                let batched = arg.batch.is_some();
+                return Err(not_finite_argument(py, at, value, name, self.dof, batched, &model.joint_names));
+            }
         }
         Ok(())
     }
@@ -319,9 +343,10 @@ impl<'py, const K: usize> Call<'py, K> {
             warn_thread_cap(py)?;
         }
         let outcome = if self.batch.is_some() { py.detach(all) } else { all() };
-        if matches!(outcome, Ok(Err(_))) {
+        if matches!(outcome, Ok(Err(ref stop)) if !matches!(stop, Stop::Signal(_))) {
             // A batched argument that is not finite is reported first, as if
-            // it had been checked before anything ran.
+            // it had been checked before anything ran (not after Ctrl-C,
+            // which is answered at once).
             self.check_finite(py, model, |_| true)?;
         }
         match outcome {

@@ -4,7 +4,6 @@
 //! another memory order (a column slice, a reversed or Fortran-ordered array)
 //! may be read in place instead ([`batch_arg`]), a few rows at a time.
 
-use std::borrow::Cow;
 use std::ffi::c_int;
 use std::ops::Range;
 
@@ -60,8 +59,7 @@ pub struct StateArg<'py> {
 
 impl StateArg<'_> {
     /// The values, row after row; empty for a batch read through its strides
-    /// (only [`batch_arg`] makes one: see [`StateArg::strided`] and
-    /// [`StateArg::contiguous`]).
+    /// (only [`batch_arg`] makes one: see [`StateArg::strided`]).
     pub fn values(&self) -> &[f64] {
         match &self.data {
             // Checked C-contiguous when made, so `as_slice` cannot fail here.
@@ -77,14 +75,6 @@ impl StateArg<'_> {
         match &self.data {
             Data::Strided(array) => array.as_array().into_dimensionality::<Ix2>().ok(),
             _ => None,
-        }
-    }
-
-    /// The values, row after row, copied only for a batch read through its strides.
-    pub fn contiguous(&self) -> Cow<'_, [f64]> {
-        match self.strided() {
-            Some(rows) => Cow::Owned(rows.iter().copied().collect()),
-            None => Cow::Borrowed(self.values()),
         }
     }
 
