@@ -78,3 +78,38 @@ def test_urdf_robots_against_pinocchio(suffix, frame, rng):
     q, qd, qdd = random_states(rng, robot, STATES)
     frames = {frame: model.getFrameId(frame), 2: model.getFrameId(model.names[3])}
     check(robot, model, frames, q, qd, qdd)
+
+
+@pytest.mark.parametrize("friction", [True, False])
+def test_return_qdd_gives_the_acceleration_the_derivatives_are_taken_at(puma, rng, friction):
+    """(∂q̈/∂q, ∂q̈/∂q̇, q̈) from one call: the matrices of the plain call and
+    the articulated-body algorithm's q̈, for one state (the short way) and a
+    batch, and Pinocchio's q̈ on the UR5 friction off."""
+    q, qd, qdd = random_states(rng, puma, 6)
+    tau = puma.rnea(q, qd, qdd, friction=friction)
+    by_q, by_qd, accel = puma.forward_dynamics_derivatives(q, qd, tau, friction=friction, return_qdd=True)
+    plain = puma.forward_dynamics_derivatives(q, qd, tau, friction=friction)
+    assert accel.shape == (6, 6) and by_q.shape == (6, 6, 6)
+    np.testing.assert_array_equal(by_q, plain[0])
+    np.testing.assert_array_equal(by_qd, plain[1])
+    np.testing.assert_array_equal(accel, puma.forward_dynamics(q, qd, tau, friction=friction, method="aba"))
+    assert_close(accel, qdd)
+    for k in range(len(q)):
+        one = puma.forward_dynamics_derivatives(q[k], qd[k], tau[k], friction=friction, return_qdd=True)
+        assert one[2].shape == (6,)
+        for a, b in zip(one, (by_q[k], by_qd[k], accel[k])):
+            np.testing.assert_array_equal(a, b)
+    ur5 = scara.Robot.from_urdf(example_robot_data_urdf("ur_description/urdf/ur5_robot.urdf"))
+    model = pin.buildModelFromUrdf(example_robot_data_urdf("ur_description/urdf/ur5_robot.urdf"))
+    data = model.createData()
+    q, qd, tau = random_states(rng, ur5, 1)
+    _, _, accel = ur5.forward_dynamics_derivatives(q[0], qd[0], tau[0], friction=False, return_qdd=True)
+    pin.computeABADerivatives(model, data, q[0], qd[0], tau[0])
+    assert_close(accel, data.ddq)
+
+
+def test_return_qdd_names_a_result_that_overflows(puma):
+    """An overflow of q̈ is named as q̈ (the quantity of the third result)."""
+    huge = np.full(6, 1e308)
+    with pytest.raises(scara.NumericalError, match="overflowed"):
+        puma.forward_dynamics_derivatives(np.zeros(6), huge, huge, return_qdd=True)
