@@ -83,7 +83,7 @@ def test_generated_c_equals_the_generic_algorithms(tmp_path, rng, label, make, f
         assert_relative(m, robot.mass_matrix(qk))
         accel = np.zeros(n)
         assert call(lib, "gen_forward_dynamics", qk, qdk, tau, accel) == 0
-        assert_relative(accel, robot.forward_dynamics(qk, qdk, tau, friction=friction), rtol=1e-10)
+        assert_relative(accel, robot.forward_dynamics(qk, qdk, tau, friction=friction))
         dq, dqd = np.zeros((n, n)), np.zeros((n, n))
         call(lib, "gen_rnea_derivatives", qk, qdk, qddk, dq, dqd)
         ref_dq, ref_dqd, _ = robot.rnea_derivatives(qk, qdk, qddk, friction=friction)
