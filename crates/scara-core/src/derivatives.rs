@@ -247,14 +247,39 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     state: &State<'_>,
     tau: &[f64],
     friction: Friction,
+    dqdd_dq: DMatrixViewMut<'_, f64>,
+    dqdd_dqd: DMatrixViewMut<'_, f64>,
+    minv: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
+    let mut qdd = [0.0; N];
+    let qdd = qdd.get_mut(..robot.dof()).unwrap_or_default();
+    forward_dynamics_and_derivatives_into(robot, ws, state, tau, friction, qdd, dqdd_dq, dqdd_dqd, minv)
+}
+
+/// [`forward_dynamics_derivatives_into`] that also gives the q̈ it
+/// differentiates at, into `qdd` (dof long): what a model-predictive
+/// controller's linearisation needs from one call.
+///
+/// # Errors
+/// As [`forward_dynamics_derivatives_into`], and
+/// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) if `qdd`
+/// is not dof long.
+#[allow(clippy::too_many_arguments)]
+pub fn forward_dynamics_and_derivatives_into<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    state: &State<'_>,
+    tau: &[f64],
+    friction: Friction,
+    qdd: &mut [f64],
     mut dqdd_dq: DMatrixViewMut<'_, f64>,
     mut dqdd_dqd: DMatrixViewMut<'_, f64>,
     mut minv: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     let n = robot.dof();
     robot.check_len(Quantity::Torque, tau.len())?;
-    let mut qdd = [0.0; N];
-    aba_into(robot, ws, state, tau, friction, &mut qdd[..n])?;
+    robot.check_len(Quantity::Acceleration, qdd.len())?;
+    aba_into(robot, ws, state, tau, friction, qdd)?;
     let State { q, qd } = *state;
     for out in [&dqdd_dq, &dqdd_dqd, &minv] {
         robot.check_square(out)?;
@@ -262,7 +287,7 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     // ABA takes each link about its own joint; the derivatives, all about one point.
     world_velocities(robot, &mut ws.links, &mut ws.poses, &mut ws.spatial, q, qd, About::Reference);
     let s = &mut ws.spatial;
-    derivative_passes(robot, s, qd, &qdd[..n], friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
+    derivative_passes(robot, s, qd, qdd, friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
     for (i, row) in ws.mass[..n].iter_mut().enumerate() {
         for (k, value) in row[..=i].iter_mut().enumerate() {
             *value = minv[(i, k)];
@@ -278,8 +303,14 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
             (minv[(i, k)], minv[(k, i)]) = (value, value);
         }
     }
-    negated_product::<N>(&minv, &mut dqdd_dq, n);
-    negated_product::<N>(&minv, &mut dqdd_dqd, n);
+    // L⁻¹ is spent: M⁻¹'s rows (its columns) go where it was, as plain arrays.
+    for (i, row) in ws.mass[..n].iter_mut().enumerate() {
+        for (k, value) in row[..n].iter_mut().enumerate() {
+            *value = minv[(i, k)];
+        }
+    }
+    negated_product(&ws.mass, &mut dqdd_dq, n);
+    negated_product(&ws.mass, &mut dqdd_dqd, n);
     // Finite inputs can still overflow.
     for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
         if let Some(at) = matrix.iter().position(|v: &f64| !v.is_finite()) {
@@ -303,15 +334,19 @@ fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
 }
 
 /// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv` (so
-/// that its row i is its column i).
-fn negated_product<const N: usize>(minv: &DMatrixViewMut<'_, f64>, x: &mut DMatrixViewMut<'_, f64>, n: usize) {
+/// that its row l is its column l): each new column is the sum of M⁻¹'s
+/// columns weighted by the old column's entries, a sum of whole columns that
+/// runs in SIMD lanes (a dot product per entry would add one term at a time).
+fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
     let mut column = [0.0; N];
-    for j in 0..n {
-        let (column, mut x_j) = (&mut column[..n], x.column_mut(j));
-        let x_j = x_j.as_mut_slice();
+    for mut x_j in x.column_iter_mut() {
+        let (column, x_j) = (&mut column[..n], x_j.as_mut_slice());
         column.copy_from_slice(x_j);
-        for (i, x_ij) in x_j.iter_mut().enumerate() {
-            *x_ij = -minv.column(i).iter().zip(column.iter()).map(|(a, b)| a * b).sum::<f64>();
+        x_j.fill(0.0);
+        for (minv_l, &weight) in minv.iter().zip(column.iter()) {
+            for (x_ij, minv_il) in x_j.iter_mut().zip(&minv_l[..n]) {
+                *x_ij -= minv_il * weight;
+            }
         }
     }
 }
