@@ -30,10 +30,8 @@ fn robot_data(workspace: &Path) -> Option<PathBuf> {
 
 fn main() {
     let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut robots = vec![
-        ("scara", workspace.join("examples/scara.toml")),
-        ("puma560", workspace.join("examples/puma560.toml")),
-    ];
+    let mut robots =
+        vec![("scara", workspace.join("examples/scara.toml")), ("puma560", workspace.join("examples/puma560.toml"))];
     match robot_data(&workspace) {
         Some(data) => robots.extend([
             ("ur10", data.join("ur_description/urdf/ur10_robot.urdf")),
@@ -63,6 +61,8 @@ fn main() {
             path = path.display().to_string()
         );
     }
-    let text = format!("{modules}\n/// Each robot's generated and generic code.\nfn robots(c: &mut Criterion) {{\n{calls}}}\n");
+    let text = format!(
+        "{modules}\n/// Each robot's generated and generic code.\nfn robots(c: &mut Criterion) {{\n{calls}}}\n"
+    );
     std::fs::write(out.join("robots.rs"), text).expect("OUT_DIR is writable");
 }
