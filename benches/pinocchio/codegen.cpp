@@ -175,6 +175,14 @@ static bool bench(const char* name, const char* label, const std::string& dir, c
                                            relative_error(dv.data(), row_major(data.dtau_dv).data(), n * n)));
   }
 
+  if (*std::max_element(worst, worst + 4) > 1e-9) {
+    std::fprintf(stderr,
+                 "%s: the generated code and Pinocchio differ beyond 1e-9 (rnea %.1e, crba %.1e, aba %.1e, "
+                 "derivatives %.1e): not the same robot, not timed\n",
+                 label, worst[0], worst[1], worst[2], worst[3]);
+    return false;
+  }
+
   Timing t[4];
   t[0] = race([&](int s) { return rnea(model, data, qs[s], vs[s], as[s])[0]; },
               [&](int s) {
@@ -210,16 +218,13 @@ static bool bench(const char* name, const char* label, const std::string& dir, c
                                {"mass_matrix", "crba", 0.2},
                                {"forward_dynamics", "aba", 0.2},
                                {"rnea_derivatives", "computeRNEADerivatives", 0.25}};
-  bool same = true;
   for (int f = 0; f < 4; ++f) {
     const double ratio = t[f].generated / t[f].pinocchio;
     std::printf("%-12s %3d  %-17s %-23s %9.1f %9.1f %7.3f  %5.2f %-4s %8.1e\n", label, n, measures[f].function,
                 measures[f].anchor, t[f].pinocchio, t[f].generated, ratio, measures[f].goal,
                 ratio <= measures[f].goal ? "met" : "", worst[f]);
-    same = same && worst[f] <= 1e-9;
   }
-  if (!same) std::fprintf(stderr, "%s: the generated code and Pinocchio differ beyond 1e-9: not the same robot\n", label);
-  return same;
+  return true;
 }
 
 int main(int argc, char** argv) {
