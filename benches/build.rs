@@ -1,9 +1,10 @@
 //! Generates the Rust of `scara_codegen` for the robots `benches/codegen.rs`
 //! times: the seed SCARA and the Puma 560 from examples/, and the UR10,
-//! xArm 7 and Panda from example-robot-data where it is installed (in
-//! `$EXAMPLE_ROBOT_DATA`, the folder of its `robots`, or the workspace's
-//! `.venv`); without it those three are left out, with a warning, so that the
-//! benches build and run on any machine.
+//! xArm 7 and Panda from example-robot-data where `$EXAMPLE_ROBOT_DATA`
+//! names its `robots` folder; without it those three are left out, with a
+//! warning, so that the benches build and run on any machine. (Not the
+//! `SCARA_ROBOT_DATA` that scara-io's urdf-rs test reads as it runs:
+//! scripts/test sets that after the build, which would then be made again.)
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -14,32 +15,24 @@ use scara_codegen::{generate, Function, Language, Options};
 const FUNCTIONS: [Function; 4] =
     [Function::Rnea, Function::MassMatrix, Function::ForwardDynamics, Function::RneaDerivatives];
 
-/// example-robot-data's `robots` folder, if there is one.
-fn robot_data(workspace: &Path) -> Option<PathBuf> {
+/// example-robot-data's `robots` folder, if one is named.
+fn robot_data() -> Option<PathBuf> {
     println!("cargo::rerun-if-env-changed=EXAMPLE_ROBOT_DATA");
-    if let Some(dir) = std::env::var_os("EXAMPLE_ROBOT_DATA") {
-        return Some(PathBuf::from(dir));
-    }
-    let lib = workspace.join(".venv/lib");
-    let pythons = std::fs::read_dir(&lib).ok()?;
-    pythons
-        .filter_map(Result::ok)
-        .map(|python| python.path().join("site-packages/cmeel.prefix/share/example-robot-data/robots"))
-        .find(|robots| robots.is_dir())
+    std::env::var_os("EXAMPLE_ROBOT_DATA").filter(|dir| !dir.is_empty()).map(PathBuf::from)
 }
 
 fn main() {
     let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let mut robots =
         vec![("scara", workspace.join("examples/scara.toml")), ("puma560", workspace.join("examples/puma560.toml"))];
-    match robot_data(&workspace) {
+    match robot_data() {
         Some(data) => robots.extend([
             ("ur10", data.join("ur_description/urdf/ur10_robot.urdf")),
             ("xarm7", data.join("xarm_description/urdf/xarm7.urdf")),
             ("panda", data.join("panda_description/urdf/panda.urdf")),
         ]),
         None => println!(
-            "cargo::warning=example-robot-data not found (set EXAMPLE_ROBOT_DATA to its robots folder): \
+            "cargo::warning=EXAMPLE_ROBOT_DATA is not set (to example-robot-data's robots folder): \
              the UR10, xArm 7 and Panda are left out of the codegen bench"
         ),
     }
