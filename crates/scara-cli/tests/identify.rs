@@ -10,7 +10,6 @@ fn cli(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_scara-cli")).args(args).current_dir(dir).output().expect("scara-cli runs")
 }
 
-
 fn seed_file() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/scara.toml").display().to_string()
 }

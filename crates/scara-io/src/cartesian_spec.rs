@@ -252,10 +252,10 @@ impl CartesianSpec {
         let (frame, dt, seed, least) = (self.frame, self.dt, &self.seed[..], self.min_manipulability);
         if robot.dof() <= SMALL {
             let small: Box<Robot<SMALL>> = Box::new(to_capacity::<CAPACITY, SMALL>(robot)?);
-            let mut ws: Box<Workspace<SMALL>> = Box::new(Workspace::new());
+            let mut ws: Box<Workspace<SMALL>> = Box::default();
             cartesian_motion(&small, &mut ws, frame, path, dt, seed, &options, least)
         } else {
-            let mut ws: Box<Workspace<CAPACITY>> = Box::new(Workspace::new());
+            let mut ws: Box<Workspace<CAPACITY>> = Box::default();
             cartesian_motion(robot, &mut ws, frame, path, dt, seed, &options, least)
         }
     }
