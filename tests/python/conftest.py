@@ -70,8 +70,9 @@ def random_states(rng, robot, n):
 
 # Tests that time work need the machine to themselves: scripts/test runs the
 # others on both cores first, then these one at a time (`-m alone`). A test
-# is marked by what it calls; the timing helpers refuse to run in a test
-# that is not, so a helper added here is added to TIMED as well.
+# is marked by what it calls, or by hand (`@pytest.mark.alone`) where it
+# times work itself; the timing helpers refuse to run in a test that is not
+# marked, so a helper added here is added to TIMED as well.
 TIMED = {"assert_releases_the_gil", "interrupted_after"}
 _running = None
 
@@ -80,6 +81,7 @@ def pytest_configure(config):
     config.addinivalue_line("markers", "alone: times work, so runs with no other test beside it")
 
 
+@pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(items):
     for item in items:
         code = getattr(getattr(item, "function", None), "__code__", None)

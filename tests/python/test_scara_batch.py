@@ -284,6 +284,7 @@ print(grown / result.nbytes)
     assert float(done.stdout) < 1.3
 
 
+@pytest.mark.alone
 def test_a_strided_batch_takes_about_the_time_of_a_contiguous_one(puma, rng):
     """The quickest batch method, where reading the rows weighs most: a
     column view and a Fortran-ordered batch against the C-ordered one, the

@@ -601,3 +601,67 @@ fn a_payload_is_a_body_welded_where_the_tool_is() {
     }
     assert_eq!(back.robot.tool(), loaded.robot.tool());
 }
+
+/// A frame named `tool` beside a payload's body of that name is renamed, so
+/// that the model read back has its tool where the robot has it.
+#[test]
+fn a_frame_named_tool_beside_a_payload_is_renamed() {
+    let mut loaded = two_joints("tool = { xyz = [0, 0, 0.1] }\n[payload]\nmass = 2.0", "");
+    loaded.frames.push(scara_io::NamedFrame {
+        name: "tool".into(),
+        link: Some(0),
+        offset: scara_core::nalgebra::Isometry3::translation(0.0, 0.0, 1.0),
+    });
+    let (model, warnings, back) = exported(&loaded);
+    assert!(warnings.iter().any(|w| w.contains("sites have names of their own")), "{warnings:?}\n{model}");
+    assert_eq!(back.robot.tool_parent(), loaded.robot.tool_parent(), "{model}");
+    assert_eq!(back.robot.tool(), loaded.robot.tool());
+}
+
+/// The open side of a one-sided limit is written past the finite side, even
+/// where that is beyond the placeholder: MuJoCo refuses a reversed range.
+#[test]
+fn one_sided_limits_beyond_the_placeholder_stay_ordered() {
+    for (limits, range) in [
+        ("[2e6, inf]", "range=\"2000000 1.7976931348623157e308\""),
+        ("[1e6, inf]", "range=\"1000000 1.7976931348623157e308\""),
+        ("[-inf, -3e6]", "range=\"-1.7976931348623157e308 -3000000\""),
+        ("[-inf, inf]", "range=\"-1000000 1000000\""),
+        ("[0.5, inf]", "range=\"0.5 1000000\""),
+    ] {
+        let loaded = two_joints("", &format!("limits = {limits}"));
+        let (model, warnings, back) = exported(&loaded);
+        assert!(model.contains(range), "{limits}: {range} not in\n{model}");
+        assert!(warnings.iter().any(|w| w.contains("open side")), "{limits}: {warnings:?}");
+        let [lower, upper] = back.robot.joints()[0].limits.position.expect("limits read back");
+        assert!(lower < upper, "{limits}: read back as {lower}, {upper}");
+    }
+}
+
+/// Principal moments a rounding short of the triangle inequality, which
+/// MuJoCo checks exactly, are written meeting it, diagonal or turned.
+#[test]
+fn moments_within_rounding_of_the_triangle_inequality_are_written_meeting_it() {
+    for inertia in ["[1.0, 1.0, 2.000000001, 0, 0, 0]", "[2.000000001, 1.0, 1.0, 0, 0, 0]"] {
+        let loaded = two_joints_with("", &format!("mass = 1.0\ninertia = {inertia}"), "");
+        let (model, warnings, _) = exported(&loaded);
+        assert!(!warnings.iter().any(|w| w.contains("triangle")), "{inertia}: {warnings:?}");
+        let line = model.lines().find(|l| l.contains("diaginertia")).expect("an inertial");
+        let moments: Vec<f64> = line
+            .split("diaginertia=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .split(' ')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let largest = moments.iter().copied().fold(0.0, f64::max);
+        assert!(moments.iter().sum::<f64>() - largest >= largest, "{inertia}: {line}");
+    }
+    // A payload's moments that break it are balanced and said so.
+    let loaded = two_joints("[payload]\nmass = 2.0\ninertia = [0.0, 0.3, 0.0, 0.0, 0.0, 0.0]", "");
+    let (_, warnings, _) = exported(&loaded);
+    assert!(warnings.iter().any(|w| w.contains("payload's principal moments")), "{warnings:?}");
+}

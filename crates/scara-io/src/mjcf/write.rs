@@ -192,12 +192,21 @@ fn inertial(link: &Link, moving: bool) -> (Option<String>, bool, bool) {
         let (moments, axes) = principal(&i);
         (moments, Some(axes))
     };
+    // A moment a hair below zero (rounding, which the core accepts) is zero to MuJoCo.
+    let moments = moments.map(|m| m.max(0.0));
     let bounded = light(link.mass, moments.min());
     let mass = if bounded { link.mass.max(LEAST) } else { link.mass };
     let mut moments = if bounded { moments.map(|m| m.max(LEAST)) } else { moments };
     let balanced = breaks_triangle(&[moments[0], moments[1], moments[2]]);
     if balanced {
         moments = Vector3::repeat(moments.sum() / 3.0);
+    }
+    // Within rounding of the inequality, which MuJoCo checks exactly: the
+    // largest moment is made the sum of the other two.
+    let largest = moments.imax();
+    let others = moments[(largest + 1) % 3] + moments[(largest + 2) % 3];
+    if others < moments[largest] {
+        moments[largest] = others;
     }
     let mass = number(mass);
     let Some(axes) = axes else {
@@ -210,10 +219,6 @@ fn inertial(link: &Link, moving: bool) -> (Option<String>, bool, bool) {
         let text = format!("<inertial pos=\"{pos}\" mass=\"{mass}\" fullinertia=\"{}\"/>", numbers(&full));
         return (Some(text), false, false);
     }
-    if triangle < 0.0 {
-        // Within rounding of the inequality, which MuJoCo checks exactly.
-        moments[2] = moments[0] + moments[1];
-    }
     let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(axes));
     let q = rotation.quaternion();
     let text = format!(
@@ -222,6 +227,22 @@ fn inertial(link: &Link, moving: bool) -> (Option<String>, bool, bool) {
         numbers(moments.as_slice())
     );
     (Some(text), bounded, balanced)
+}
+
+/// Limits with an open side as MJCF's two-sided range: the open side at the
+/// placeholder [`NO_LIMIT`], or past the finite side where that is beyond it.
+fn two_sided(lower: f64, upper: f64) -> [f64; 2] {
+    let open = |finite: f64, sign: f64| {
+        if finite.is_finite() && finite * sign >= NO_LIMIT {
+            f64::MAX.copysign(sign)
+        } else {
+            NO_LIMIT.copysign(sign)
+        }
+    };
+    [
+        if lower.is_finite() { lower } else { open(upper, -1.0) },
+        if upper.is_finite() { upper } else { open(lower, 1.0) },
+    ]
 }
 
 /// The start of an element placed in its body: `<tag name="…" pos="…" quat="…"`.
@@ -310,7 +331,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let mut named_bodies: HashSet<(usize, String)> = HashSet::new();
     let mut bodies: Vec<Body> = Vec::new();
     // The joints whose links MuJoCo would refuse as they are.
-    let (mut light, mut unbalanced) = (Vec::new(), Vec::new());
+    let (mut light, mut unbalanced, mut payload_balanced) = (Vec::new(), Vec::new(), false);
     // The bodies in MuJoCo's order (depth first), each with its children's indices.
     let mut tree: Vec<(usize, Vec<usize>)> = Vec::new();
     let mut roots = Vec::new();
@@ -389,9 +410,10 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     let tool_site = !tool_named && !with_payload && !by_default;
     let mut site_names: HashSet<String> = HashSet::new();
     let mut renamed_sites = Vec::new();
-    // The tool's site is `tool`, the name the reader takes the tool by: another frame of that name is renamed.
+    // The tool's site (or a payload's body) is `tool`, the name the reader
+    // takes the tool by: another frame of that name is renamed.
     let mut site = |out: &mut String, name: &str, offset: &Isometry3<f64>, indent: &str, is_tool: bool| {
-        let taken = |c: &str| site_names.contains(c) || (tool_site && !is_tool && c == "tool");
+        let taken = |c: &str| site_names.contains(c) || ((tool_site || with_payload) && !is_tool && c == "tool");
         let written = fresh(&crate::names::writable(name), taken);
         if written != name {
             renamed_sites.push(format!("{} as {}", shown(name), shown(&written)));
@@ -455,8 +477,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
                 if !lower.is_finite() || !upper.is_finite() {
                     one_sided.push(names[i].clone());
                 }
-                let bound = |x: f64| if x.is_finite() { x } else { NO_LIMIT.copysign(x) };
-                let _ = write!(attributes, " range=\"{}\"", numbers(&[bound(lower), bound(upper)]));
+                let _ = write!(attributes, " range=\"{}\"", numbers(&two_sided(lower, upper)));
             }
             let _ = write!(
                 attributes,
@@ -490,7 +511,9 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
                 // A payload is a body welded to the tool's link, named for the reader to take as the tool.
                 let name = fresh("tool", |c| body_names.contains(c));
                 let _ = writeln!(out, "{inner}{}>", placed("body", &name, &site_pose(&tool)));
-                if let (Some(text), ..) = inertial(&payload, false) {
+                let (text, _, balanced) = inertial(&payload, false);
+                payload_balanced |= balanced;
+                if let Some(text) = text {
                     let _ = writeln!(out, "{inner}  {text}");
                 }
                 let _ = writeln!(out, "{inner}</body>");
@@ -557,7 +580,10 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
         ),
         (
             &one_sided,
-            format!("MJCF ranges have two sides: the open side of the limits of {{}} is written as the placeholder {NO_LIMIT:e}"),
+            format!(
+                "MJCF ranges have two sides: the open side of the limits of {{}} is written as the placeholder \
+                 {NO_LIMIT:e} (the largest number where the other side is beyond it)"
+            ),
         ),
         (&fast, "MJCF has no velocity limits: those of {} are not written".to_string()),
         (&enveloped, format!("MJCF motors have no envelope: the {envelope} of {{}} are not written")),
@@ -566,6 +592,13 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
         if !listed.is_empty() {
             warnings.push(message.replacen("{}", &of_joints(listed), 1));
         }
+    }
+    if payload_balanced {
+        warnings.push(
+            "MuJoCo refuses inertias that break the triangle inequality: the payload's principal moments are \
+             written as their mean, as MuJoCo's balanceinertia sets them"
+                .to_string(),
+        );
     }
     if !renamed_sites.is_empty() {
         warnings
