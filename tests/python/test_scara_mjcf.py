@@ -433,13 +433,7 @@ def test_mjcf_through_scara_and_back_is_the_same_robot_bit_for_bit(mujoco, rng, 
     # A model scara wrote writes again as the same text, and reads as the same robot.
     assert again == text
     assert scara.Robot.from_mjcf(tmp_path / "second.xml") == second
-    if name == "arm.xml":
-        # Its inertias from geoms hold rounding dust below 1e-15 kg·m², which the reader reads as 0.
-        q, qd, qdd = states(rng, 20, first.dof)
-        assert_close(second.rnea(q, qd, qdd), first.rnea(q, qd, qdd), rtol=1e-13)
-        assert second.frames == first.frames and second.joint_names == first.joint_names
-        return
-    # MuJoCo's own model: every number, the joints' frames, links, limits, friction, drives, the frames and names.
+    # Every number, the joints' frames, links, limits, friction, drives, the frames and names.
     assert second == first
     assert second.to_toml() == first.to_toml()
 

@@ -436,21 +436,13 @@ fn an_export_reads_back_as_the_robot_and_writes_again_as_the_same_text() {
         assert_eq!(twice.robot, back.robot, "{name}");
         assert_eq!(twice.frames, back.frames, "{name}");
     }
-    // A model read from MJCF comes back with the same joints, frames and
-    // names, its body of two joints one body again; its inertias from geoms
-    // but for their entries below 1e-15 kg·m² (rounding dust, which the
-    // reader reads as 0).
+    // A model read from MJCF comes back bit for bit, inertias from geoms
+    // included, with the same frames and names, its body of two joints one
+    // body again.
     let arm = example("arm.xml");
     let (text, _, back) = exported(&arm);
     assert_eq!((&back.frames, &back.joint_names), (&arm.frames, &arm.joint_names));
-    for (a, b) in arm.robot.joints().iter().zip(back.robot.joints()) {
-        assert_eq!(
-            (a.placement, a.link_frame, a.limits, a.friction, a.drive),
-            (b.placement, b.link_frame, b.limits, b.friction, b.drive)
-        );
-        assert_eq!((a.link.mass, a.link.com), (b.link.mass, b.link.com));
-        assert!((a.link.inertia - b.link.inertia).amax() < 1e-15, "{:?} {:?}", a.link, b.link);
-    }
+    assert_eq!(back.robot, arm.robot, "{text}");
     assert_eq!(text.matches("<body ").count(), 4, "{text}");
     // One of inertials, quaternions and several joints to a body, bit for bit.
     let given = model(

@@ -18,7 +18,9 @@ use super::{FromGeoms, Model};
 use crate::build::{Built, RobotBuild};
 use crate::error::{ErrorKind, LoadError, Result};
 use crate::urdf::document::{attribute, head, is, name, numbers, quoted, single, Dialect, Site};
-use crate::urdf::elements::{inertial_link, Elements, FrameElement, JointElement, Kind, Limit, LinkElement};
+use crate::urdf::elements::{
+    inertial_link, without_dust, Elements, FrameElement, JointElement, Kind, Limit, LinkElement,
+};
 
 /// A body as read: its place in the tree, its joints, mass properties and sites.
 struct Body<'a, 'i> {
@@ -663,7 +665,9 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
                     parts.push(part);
                 }
             }
-            if let Some(combined) = parts.into_iter().reduce(|a, b| a.combined(&b)) {
+            if let Some(mut combined) = parts.into_iter().reduce(|a, b| a.combined(&b)) {
+                // As an <inertial>'s entries are read, so that a body reads the same as its export.
+                combined.inertia = combined.inertia.map(without_dust);
                 link = Some(combined);
             }
         }

@@ -143,10 +143,19 @@ pub(crate) const INERTIA: [&str; 6] = ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"]
 /// The link of an `<inertial>`: its mass, its inertia's components in the
 /// order of [`INERTIA`] about the centre of mass, and its `<origin>`.
 pub(crate) fn inertial_link(mass: f64, components: [f64; 6], origin: &Isometry3<f64>) -> Link {
-    // Exporters write rounding dust such as -5.4e-20 for a point mass's moments;
-    // below 1e-15 kg·m² (a gram at a micrometre) an entry is read as zero.
-    let dust = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
-    Link::from_components(mass, Vector3::zeros(), components.map(dust)).transformed(origin)
+    Link::from_components(mass, Vector3::zeros(), components.map(without_dust)).transformed(origin)
+}
+
+/// An inertia entry as read: exporters write rounding dust such as -5.4e-20
+/// for a point mass's moments, and turning a shape's inertia into its
+/// body's frame leaves such dust too; below 1e-15 kg·m² (a gram at a
+/// micrometre) an entry is zero.
+pub(crate) fn without_dust(x: f64) -> f64 {
+    if x.abs() < 1e-15 {
+        0.0
+    } else {
+        x
+    }
 }
 
 /// The help of a joint type that is not URDF's.
