@@ -24,6 +24,7 @@ use crate::names::{printable, writable, FRAME_NAMES, NAME_LENGTH};
 use crate::parameters::{Parameter, Value, PARAMETERS};
 use crate::pose::{axis_joint, exact_rpy, quaternion_numbers, to_xyz_rpy, unit_quaternion};
 use crate::robot::{joint_type_name, LoadedRobot, SourceFormat, DEFAULT_GRAVITY};
+use crate::urdf::elements::without_dust;
 
 struct TreeJoint {
     name: String,
@@ -182,17 +183,7 @@ pub(crate) fn escape(s: &str) -> String {
 }
 
 fn triple(v: [f64; 3]) -> String {
-    format!("{} {} {}", clean(v[0]), clean(v[1]), clean(v[2]))
-}
-
-/// A number as URDF is written: no "-0", and exact zeros for rounding dust
-/// far below the other entries.
-fn clean(x: f64) -> f64 {
-    if x.abs() < 1e-15 {
-        0.0
-    } else {
-        x
-    }
+    format!("{} {} {}", without_dust(v[0]), without_dust(v[1]), without_dust(v[2]))
 }
 
 fn origin_xml(pose: &Isometry3<f64>) -> String {
@@ -212,12 +203,12 @@ fn inertial_xml(out: &mut String, link: &Link) {
     let _ = writeln!(
         out,
         "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>",
-        clean(i[(0, 0)]),
-        clean(i[(0, 1)]),
-        clean(i[(0, 2)]),
-        clean(i[(1, 1)]),
-        clean(i[(1, 2)]),
-        clean(i[(2, 2)])
+        without_dust(i[(0, 0)]),
+        without_dust(i[(0, 1)]),
+        without_dust(i[(0, 2)]),
+        without_dust(i[(1, 1)]),
+        without_dust(i[(1, 2)]),
+        without_dust(i[(2, 2)])
     );
     let _ = writeln!(out, "    </inertial>");
 }

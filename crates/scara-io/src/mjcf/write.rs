@@ -18,6 +18,7 @@ use super::orientation::{direction, normalised};
 use crate::motor::MOTOR_KEYS;
 use crate::pose::axis_joint;
 use crate::robot::LoadedRobot;
+use crate::urdf::elements::without_dust;
 use crate::write::{comment_text, escape, fresh, renamings, shown, writable_names, NO_LIMIT};
 
 /// The least mass (kg) and principal moment (kg·m²) of a moving body in a
@@ -57,7 +58,7 @@ fn fewest_digits<const N: usize>(values: [f64; N], fits: impl Fn(&[f64; N]) -> b
 }
 
 fn rounded<const N: usize>(values: [f64; N], digits: usize) -> [f64; N] {
-    values.map(|x| if x.abs() < 1e-15 { 0.0 } else { format!("{:.*e}", digits - 1, x).parse().unwrap_or(x) })
+    values.map(|x| if without_dust(x) == 0.0 { 0.0 } else { format!("{:.*e}", digits - 1, x).parse().unwrap_or(x) })
 }
 
 /// The most times [`written`] reads its numbers back looking for a value
@@ -179,7 +180,7 @@ fn breaks_triangle(moments: &[f64; 3]) -> bool {
 /// (`diaginertia`) in their axes (`quat`). Entries below 1e-15 kg·m² are
 /// written as 0, as the reader reads them.
 fn inertial(link: &Link, moving: bool) -> (Option<String>, bool, bool) {
-    let i = link.inertia.map(|x| if x.abs() < 1e-15 { 0.0 } else { x });
+    let i = link.inertia.map(without_dust);
     let light = |mass: f64, least_moment: f64| moving && (mass < LEAST || least_moment < LEAST);
     if !moving && link.mass == 0.0 && i.iter().all(|x| *x == 0.0) {
         return (None, false, false);
