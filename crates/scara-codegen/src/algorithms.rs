@@ -194,12 +194,15 @@ fn link_title(i: usize, b: &Body, quantity: &str) -> String {
 pub(crate) fn joint_frames(g: &mut Graph, s: &Structure, q: &[Id]) -> JointFrames {
     let mut rotation = Vec::with_capacity(s.dof());
     let mut origin = Vec::with_capacity(s.dof());
+    // All at once, ahead of the links: they depend on q alone.
+    g.section("sin and cos of each revolute joint's q");
+    let revolute = |b: &Body| b.kind == JointType::Revolute;
+    let cos_sin: Vec<Option<(Id, Id)>> =
+        s.bodies.iter().enumerate().map(|(i, b)| revolute(b).then(|| (g.cos(i), g.sin(i)))).collect();
     for (i, b) in s.bodies.iter().enumerate() {
         match b.kind {
             JointType::Revolute => {
-                g.section(link_title(i, b, "sin and cos of q"));
-                let cos_sin = Some((g.cos(i), g.sin(i)));
-                rotation.push(JointRotation { fixed: b.rotation, cos_sin });
+                rotation.push(JointRotation { fixed: b.rotation, cos_sin: cos_sin[i] });
                 origin.push(g.vector(&b.translation));
             }
             JointType::Prismatic => {

@@ -4,13 +4,15 @@
 
 use std::fmt::Write;
 
-use crate::emit::{decimal, input_name};
+use crate::emit::{decimal, input_name, SinCos, Syntax as _};
 use crate::options::{Function, GeneratedFile, Scalar};
-use crate::source::{body, Source};
+use crate::source::{body, uses_trigonometry, Source};
+use crate::trig;
 
-pub(crate) struct Syntax(pub Scalar);
+/// The scalar type, and the name that prefixes the file's own functions.
+pub(crate) struct Syntax<'a>(pub Scalar, pub &'a str);
 
-impl crate::emit::Syntax for Syntax {
+impl crate::emit::Syntax for Syntax<'_> {
     fn literal(&self, value: f64) -> String {
         let suffix = if self.0 == Scalar::F32 { "f" } else { "" };
         match decimal(value, self.0) {
@@ -39,14 +41,16 @@ impl crate::emit::Syntax for Syntax {
         format!("const {} {name} = {expression};", scalar_type(self.0))
     }
 
-    fn sin_cos(&self, joint: usize, sin: Option<&str>, cos: Option<&str>) -> String {
-        let (real, suffix) = (scalar_type(self.0), if self.0 == Scalar::F32 { "f" } else { "" });
-        let mut lines = Vec::new();
-        if let Some(s) = sin {
-            lines.push(format!("const {real} {s} = sin{suffix}(q[{joint}]);"));
-        }
-        if let Some(c) = cos {
-            lines.push(format!("const {real} {c} = cos{suffix}(q[{joint}]);"));
+    fn sin_cos(&self, joints: &[SinCos]) -> String {
+        let (real, n) = (scalar_type(self.0), joints.len());
+        let angles: Vec<String> = joints.iter().map(|j| format!("q[{}]", j.joint)).collect();
+        let mut lines = vec![
+            format!("{real} angle[{n}] = {{{}}}, sine[{n}], cosine[{n}];", angles.join(", ")),
+            format!("{}_sin_cos({n}, angle, sine, cosine);", self.1),
+        ];
+        for (k, j) in joints.iter().enumerate() {
+            lines.extend(j.sin.iter().map(|s| format!("const {real} {s} = sine[{k}];")));
+            lines.extend(j.cos.iter().map(|c| format!("const {real} {c} = cosine[{k}];")));
         }
         lines.join("\n")
     }
@@ -128,12 +132,60 @@ fn source_file(source: &Source<'_>) -> String {
     let mut out = String::new();
     block_comment(&mut out, "", &source.preamble());
     let _ = writeln!(out, "#include <math.h>\n\n#include \"{name}.h\"");
+    if uses_trigonometry(source) {
+        out.push_str(&sin_cos_source(name, scalar));
+    }
     for (function, lowered) in &source.functions {
         let _ = writeln!(out, "\n{}\n{{", prototype(source, *function));
-        out.push_str(&body(*function, source.joints.len(), lowered, &Syntax(scalar)));
+        out.push_str(&body(*function, source.joints.len(), lowered, &Syntax(scalar, name)));
         let _ = writeln!(out, "}}");
     }
     out
+}
+
+/// The file's sine and cosine of n angles at once (see [`crate::trig`]),
+/// a loop with no branch inside that the compiler runs in SIMD lanes;
+/// if any angle is beyond the range, infinite or NaN, all go to
+/// `<math.h>`'s instead, so that every conversion to `int` is defined.
+fn sin_cos_source(name: &str, scalar: Scalar) -> String {
+    let syntax = Syntax(scalar, name);
+    let real = scalar_type(scalar);
+    let f = if scalar == Scalar::F32 { "f" } else { "" };
+    let range = syntax.literal(trig::Reduction::of(scalar).range);
+    let two_over_pi = syntax.literal(std::f64::consts::FRAC_2_PI);
+    let remainder: String =
+        trig::remainder_sin_cos(scalar, &syntax).iter().map(|line| format!("        {line}\n")).collect();
+    let [half, one] = [0.5, 1.0].map(|v| syntax.literal(v));
+    format!(
+        "
+/* sin and cos of n angles, within about an ulp for |x| < {range} rad; beyond, <math.h>'s. */
+static void {name}_sin_cos(int n, const {real} x[], {real} sine[], {real} cosine[])
+{{
+    int i, within = 1;
+    for (i = 0; i < n; ++i) {{
+        within &= fabs{f}(x[i]) < {range};
+    }}
+    if (!within) {{
+        for (i = 0; i < n; ++i) {{
+            sine[i] = sin{f}(x[i]);
+            cosine[i] = cos{f}(x[i]);
+        }}
+        return;
+    }}
+    for (i = 0; i < n; ++i) {{
+        const {real} y = x[i];
+        const {real} t = y * {two_over_pi};
+        const int whole = (int)(t + copysign{f}({half}, t));
+        const unsigned quarter = (unsigned)whole;
+        const {real} k = ({real})whole;
+{remainder}        const {real} swap = ({real})(quarter & 1u);
+        const {real} keep = {one} - swap;
+        sine[i] = ({one} - ({real})(quarter & 2u)) * (s * keep + c * swap);
+        cosine[i] = ({one} - ({real})((quarter + 1u) & 2u)) * (c * keep + s * swap);
+    }}
+}}
+"
+    )
 }
 
 /// `NAME.h` and `NAME.c`.

@@ -18,8 +18,8 @@ pub(crate) trait Syntax {
     fn comment(&self, text: &str) -> String;
     /// The statement that names `expression`.
     fn value(&self, name: &str, expression: &str) -> String;
-    /// The statements that name sin and cos of `q[joint]`, each if wanted.
-    fn sin_cos(&self, joint: usize, sin: Option<&str>, cos: Option<&str>) -> String;
+    /// The statements that name sin and cos of each `q[joint]` listed, each if wanted.
+    fn sin_cos(&self, joints: &[SinCos]) -> String;
     /// The statement that returns failure when `condition` holds.
     fn fail_if(&self, condition: &str) -> String;
     /// The statement that returns success, for a function that can fail.
@@ -42,8 +42,15 @@ pub(crate) enum Statement {
     Section(String),
     /// `name = expression`.
     Value { name: String, expression: String },
-    /// sin and cos of joint `joint`'s q, under the names given (`None`: not needed).
-    SinCos { joint: usize, sin: Option<String>, cos: Option<String> },
+    /// sin and cos of the joints' q, all at once: they depend on q alone.
+    SinCos(Vec<SinCos>),
+}
+
+/// sin and cos of joint `joint`'s q, under the names given (`None`: not needed).
+pub(crate) struct SinCos {
+    pub joint: usize,
+    pub sin: Option<String>,
+    pub cos: Option<String>,
 }
 
 /// The body of a generated function, in the terms of one language.
@@ -126,15 +133,24 @@ pub(crate) fn lower(g: &Graph, outputs: &[Id], positive: &[Id], syntax: &dyn Syn
                 if !reads.contains(&Input::Position) {
                     reads.push(Input::Position);
                 }
-                // Both made from the one call, at the first of them needed.
+                // Every joint's pair made at once, where the first of them is needed.
                 let (sin, cos) = (g.find(Node::Sin(joint)), g.find(Node::Cos(joint)));
                 let first = [sin, cos].into_iter().flatten().filter(|s| live[s.0 as usize]).min();
                 if first == Some(id) {
-                    mark_section(g, id, &mut section, &mut statements);
                     let name = |n: Option<Id>, prefix: &str| {
                         n.filter(|s| live[s.0 as usize]).map(|_| format!("{prefix}{joint}"))
                     };
-                    statements.push(Statement::SinCos { joint, sin: name(sin, "s"), cos: name(cos, "c") });
+                    let pair = SinCos { joint, sin: name(sin, "s"), cos: name(cos, "c") };
+                    match statements.iter_mut().find_map(|s| match s {
+                        Statement::SinCos(pairs) => Some(pairs),
+                        _ => None,
+                    }) {
+                        Some(pairs) => pairs.push(pair),
+                        None => {
+                            mark_section(g, id, &mut section, &mut statements);
+                            statements.push(Statement::SinCos(vec![pair]));
+                        }
+                    }
                 }
                 continue;
             }

@@ -9,6 +9,7 @@ mod options;
 mod rust;
 mod source;
 mod structure;
+mod trig;
 
 use scara_io::LoadedRobot;
 
@@ -117,7 +118,7 @@ pub fn generate(robot: &LoadedRobot, options: &Options) -> Result<Vec<GeneratedF
     }
     let s = Structure::of(robot, options.friction);
     let syntax: &dyn emit::Syntax = match options.language {
-        Language::C => &c::Syntax(options.scalar),
+        Language::C => &c::Syntax(options.scalar, &options.name),
         Language::Rust => &rust::Syntax(options.scalar),
     };
     let mut functions = options.functions.clone();

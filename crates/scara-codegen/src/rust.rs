@@ -4,9 +4,10 @@
 
 use std::fmt::Write;
 
-use crate::emit::{decimal, input_name};
+use crate::emit::{decimal, input_name, SinCos};
 use crate::options::{Function, GeneratedFile, Scalar};
 use crate::source::{body, uses_trigonometry, Source};
+use crate::trig;
 
 pub(crate) struct Syntax(pub Scalar);
 
@@ -36,8 +37,16 @@ impl crate::emit::Syntax for Syntax {
         format!("let {name} = {expression};")
     }
 
-    fn sin_cos(&self, joint: usize, sin: Option<&str>, cos: Option<&str>) -> String {
-        format!("let ({}, {}) = sin_cos(q[{joint}]);", sin.unwrap_or("_"), cos.unwrap_or("_"))
+    fn sin_cos(&self, joints: &[SinCos]) -> String {
+        let pair = |j: &SinCos| {
+            format!(
+                "let ({}, {}) = sin_cos(q[{}]);",
+                j.sin.as_deref().unwrap_or("_"),
+                j.cos.as_deref().unwrap_or("_"),
+                j.joint
+            )
+        };
+        joints.iter().map(pair).collect::<Vec<_>>().join("\n")
     }
 
     fn fail_if(&self, condition: &str) -> String {
@@ -49,69 +58,32 @@ impl crate::emit::Syntax for Syntax {
     }
 }
 
-/// (c₀ + r2 (c₁ + r2 (…))), the coefficients as written.
-fn horner(coefficients: &[String]) -> String {
-    match coefficients {
-        [] => String::new(),
-        [last] => last.clone(),
-        [first, rest @ ..] => format!("{first} + r2 * ({})", horner(rest)),
-    }
-}
-
-/// ±1/n! for n from `first` in steps of 2, `count` of them, the sign alternating from −.
-fn inverse_factorials(first: u32, count: u32) -> Vec<String> {
-    (0..count)
-        .map(|k| {
-            let n = first + 2 * k;
-            let factorial: u64 = (1..=u64::from(n)).product();
-            format!("{}1.0 / {factorial}.0", if k % 2 == 0 { "-" } else { "" })
-        })
-        .collect()
-}
-
-/// sin and cos for the module, as `core` has none: the angle less the
-/// nearest multiple k of π/2 (π/2 in three parts, the first two short
-/// enough that k times them is exact while |k| < 2¹⁹ in f64, 2¹³ in f32),
-/// then the Taylor series of the remainder |r| ≤ π/4 to the term whose
-/// successor is below half an ulp (r¹⁷ and r¹⁶ in f64, r⁹ and r¹⁰ in f32),
-/// and the quadrant k mod 4.
+/// sin and cos for the module, as `core` has none (see [`crate::trig`]).
+/// The conversion to i32 saturates, so that an angle beyond the range
+/// (or NaN) still gives a number (or NaN), never a panic.
 fn sin_cos_source(scalar: Scalar) -> String {
-    let (real, int, range, [head, middle, tail], terms) = match scalar {
-        Scalar::F64 => {
-            ("f64", "i64", "8e5", ["1.5707963267341256", "6.077100506303966e-11", "2.0222662487959506e-21"], 8)
-        }
-        Scalar::F32 => ("f32", "i32", "1e4", ["1.5703125", "4.837512969970703125e-4", "7.54978995489188216e-8"], 4),
+    let real = match scalar {
+        Scalar::F64 => "f64",
+        Scalar::F32 => "f32",
     };
-    let odd = horner(&inverse_factorials(3, terms));
-    // cos: 1 − r²/2 + r⁴ (1/4! − r²/6! + …), the bracket of one term fewer in f64.
-    let even: Vec<String> = inverse_factorials(4, if scalar == Scalar::F64 { terms - 1 } else { terms })
-        .into_iter()
-        .map(|c| c.strip_prefix('-').map_or_else(|| format!("-{c}"), str::to_string))
-        .collect();
-    let even = horner(&even);
+    let range = trig::Reduction::of(scalar).range;
+    let remainder: String =
+        trig::remainder_sin_cos(scalar, &Syntax(scalar)).iter().map(|line| format!("    {line}\n")).collect();
     format!(
         "
-/// (sin x, cos x), within about an ulp for |x| < {range} rad, with nothing but `core`.
+/// (sin x, cos x), within about an ulp for |x| < {range:e} rad, with nothing but `core`.
 #[inline]
 #[allow(clippy::all, clippy::pedantic)]
 fn sin_cos(x: {real}) -> ({real}, {real}) {{
-    const HEAD: {real} = {head};
-    const MIDDLE: {real} = {middle};
-    const TAIL: {real} = {tail};
-    let quarter = (x * core::{real}::consts::FRAC_2_PI + if x < 0.0 {{ -0.5 }} else {{ 0.5 }}) as {int};
+    let y = x;
+    let t = y * core::{real}::consts::FRAC_2_PI;
+    let quarter = (t + if t < 0.0 {{ -0.5 }} else {{ 0.5 }}) as i32;
     let k = quarter as {real};
-    let r = ((x - k * HEAD) - k * MIDDLE) - k * TAIL;
-    let r2 = r * r;
-    let odd = {odd};
-    let even = {even};
-    let s = r + r * r2 * odd;
-    let c = 1.0 - (0.5 * r2 - r2 * r2 * even);
-    match quarter & 3 {{
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }}
+{remainder}    let swap = (quarter & 1) as {real};
+    let keep = 1.0 - swap;
+    let sin_sign = 1.0 - (quarter & 2) as {real};
+    let cos_sign = 1.0 - (quarter.wrapping_add(1) & 2) as {real};
+    (sin_sign * (s * keep + c * swap), cos_sign * (c * keep + s * swap))
 }}
 "
     )

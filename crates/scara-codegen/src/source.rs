@@ -77,7 +77,7 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
         lines.push(match statement {
             Statement::Section(title) => syntax.comment(title),
             Statement::Value { name, expression } => syntax.value(name, expression),
-            Statement::SinCos { joint, sin, cos } => syntax.sin_cos(*joint, sin.as_deref(), cos.as_deref()),
+            Statement::SinCos(pairs) => syntax.sin_cos(pairs),
         });
     }
     if !lowered.positive.is_empty() {
@@ -105,5 +105,5 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
 
 /// Whether any function calls sin or cos.
 pub(crate) fn uses_trigonometry(source: &Source<'_>) -> bool {
-    source.functions.iter().any(|(_, l)| l.statements.iter().any(|s| matches!(s, Statement::SinCos { .. })))
+    source.functions.iter().any(|(_, l)| l.statements.iter().any(|s| matches!(s, Statement::SinCos(_))))
 }

@@ -158,42 +158,54 @@ fn many_random_robots() {
     });
 }
 
-/// The Rust module's own sine and cosine, seen through the pose of a
-/// single revolute joint (T = Rz(q)), over the range its documentation
-/// gives, against the standard library's: within about an ulp.
+/// The generated files' own sine and cosine, seen through the pose of a
+/// single revolute joint (T = Rz(q)), over the range their documentation
+/// gives, against the standard library's: within about an ulp. Beyond it,
+/// C hands the angle to `<math.h>` (infinities and NaN too, which must
+/// give NaN).
 #[test]
-fn the_rust_sine_and_cosine() {
+fn the_generated_sine_and_cosine() {
     with_stack(|| {
         use scara_core::nalgebra::Vector3;
         use scara_core::{Joint, JointType, Link};
         let joints =
             [Joint::dh(JointType::Revolute, 0.0, 0.0, 0.0, 0.0).with_link(Link::point_mass(1.0, Vector3::x()))];
         let robot = common::named(scara_core::Robot::chain(&joints).expect("a valid robot"), "turntable");
-        for (scalar, range, tolerance) in [(Scalar::F64, 8e5, 3e-16), (Scalar::F32, 1e4, 1.5e-7)] {
-            let mut angles: Vec<f64> = (-2000..=2000).map(|k| k as f64 * range / 2000.0).collect();
-            // Quadrant boundaries and their neighbours, where the reduction changes branch.
-            for k in -40..=40 {
-                let x = k as f64 * std::f64::consts::FRAC_PI_4;
-                angles.extend([x, x + 1e-9, x - 1e-9]);
+        for language in [Language::Rust, Language::C] {
+            for (scalar, range, tolerance) in [(Scalar::F64, 8e5, 3e-16), (Scalar::F32, 1e4, 1.5e-7)] {
+                let mut angles: Vec<f64> = (-2000..=2000).map(|k| k as f64 * range / 2000.0).collect();
+                // Quadrant boundaries and their neighbours, where the reduction changes quadrant.
+                for k in -40..=40 {
+                    let x = k as f64 * std::f64::consts::FRAC_PI_4;
+                    angles.extend([x, x + 1e-9, x - 1e-9]);
+                }
+                angles.extend([0.0, -0.0, 1e-300, -1e-20]);
+                if language == Language::C {
+                    angles.extend([range * 1.5, -range * 40.0, 1e30, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+                }
+                let states: Vec<[Vec<f64>; 4]> =
+                    angles.iter().map(|&q| [vec![q], vec![0.0], vec![0.0], vec![0.0]]).collect();
+                let label = format!("trig-{language:?}-{scalar:?}");
+                let got = compiled_outputs(&label, &robot, language, scalar, true, &states);
+                let mut worst = 0.0f64;
+                for (&q, got) in angles.iter().zip(&got) {
+                    // In f32 the angle itself is rounded first.
+                    let q = if scalar == Scalar::F32 { q as f32 as f64 } else { q };
+                    if !q.is_finite() {
+                        assert!(got.fk[0].is_nan() && got.fk[4].is_nan(), "{label} at q = {q}: {:?}", &got.fk[..5]);
+                        continue;
+                    }
+                    let error = (got.fk[0] - q.cos()).abs().max((got.fk[4] - q.sin()).abs());
+                    worst = worst.max(error);
+                    assert!(
+                        error <= tolerance,
+                        "{label} at q = {q:e}: cos {:e}, sin {:e}, {error:e} off",
+                        got.fk[0],
+                        got.fk[4]
+                    );
+                }
+                eprintln!("{label}: worst {worst:e}");
             }
-            angles.extend([0.0, -0.0, 1e-300, -1e-20]);
-            let states: Vec<[Vec<f64>; 4]> =
-                angles.iter().map(|&q| [vec![q], vec![0.0], vec![0.0], vec![0.0]]).collect();
-            let got = compiled_outputs(&format!("trig-{scalar:?}"), &robot, Language::Rust, scalar, true, &states);
-            let mut worst = 0.0f64;
-            for (&q, got) in angles.iter().zip(&got) {
-                // In f32 the angle itself is rounded first.
-                let q = if scalar == Scalar::F32 { q as f32 as f64 } else { q };
-                let error = (got.fk[0] - q.cos()).abs().max((got.fk[4] - q.sin()).abs());
-                worst = worst.max(error);
-                assert!(
-                    error <= tolerance,
-                    "{scalar:?} at q = {q:e}: cos {:e}, sin {:e}, {error:e} off",
-                    got.fk[0],
-                    got.fk[4]
-                );
-            }
-            eprintln!("{scalar:?}: worst {worst:e}");
         }
     });
 }

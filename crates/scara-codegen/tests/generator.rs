@@ -77,10 +77,14 @@ fn each_sin_and_cos_is_made_once() {
                 assert!(generated.total() < unfolded.total(), "{} {function:?}: {counts:?}", robot.name);
             }
             let text = &generate(&robot, &Options::new(Language::C, "r")).expect("code")[1].text;
-            for function in text.split("\n}\n") {
-                for i in 0..robot.robot.dof() {
-                    assert!(function.matches(&format!(" = sin(q[{i}]);")).count() <= 1, "{function}");
-                }
+            // One call for all the joints' sines and cosines in each function, each angle in it once.
+            let calls: Vec<Vec<&str>> = text
+                .split("\n}\n")
+                .map(|function| function.lines().filter(|l| l.contains("double angle[")).collect())
+                .collect();
+            assert!(calls.iter().all(|c| c.len() <= 1) && calls.iter().any(|c| c.len() == 1), "{text}");
+            for i in 0..robot.robot.dof() {
+                assert!(calls.iter().flatten().all(|c| c.matches(&format!("q[{i}]")).count() <= 1), "{text}");
             }
         }
     });
@@ -94,7 +98,10 @@ fn comments_name_each_link_and_quantity() {
     assert!(header.contains("q in rad, qd in rad/s, qdd in rad/s^2, tau in N*m"), "{header}");
     assert!(c.contains("/* link 1 \"shoulder_pitch\": angular velocity omega"), "{c}");
     assert!(c.contains("/* link 3 \"wrist_roll\": joint torque tau */"), "{c}");
-    assert!(!c.contains("malloc") && !c.contains("static ") && c.contains("#include <math.h>"), "{c}");
+    // No heap and no globals: the one static thing is a function.
+    let statics: Vec<&str> = c.lines().filter(|l| l.contains("static ")).collect();
+    assert_eq!(statics, ["static void arm_sin_cos(int n, const double x[], double sine[], double cosine[])"], "{c}");
+    assert!(!c.contains("malloc") && c.contains("#include <math.h>"), "{c}");
     let rust = &generate(&example("arm_mdh.toml"), &Options::new(Language::Rust, "arm")).expect("code")[0].text;
     assert!(rust.contains("pub const DOF: usize = 4;") && rust.contains("// link 1 \"shoulder_pitch\""), "{rust}");
     assert!(!rust.contains("std::") && !rust.contains("extern crate"), "{rust}");

@@ -115,6 +115,7 @@ pub use model::{Axis, Drive, Joint, JointFriction, JointType, Limits, Link, Robo
 pub use nalgebra;
 pub use regressor::{parameter_count, parameters_into, regressor_into};
 pub use state::State;
+pub use trig::{SinCosSeries, SIN_COS_SERIES};
 pub use workspace::Workspace;
 
 #[cfg(feature = "alloc")]

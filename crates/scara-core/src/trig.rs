@@ -14,40 +14,57 @@ use nalgebra::SimdBool;
 
 use crate::workspace::Lanes;
 
-/// π/2 = P1 + P2 + P3, P1 and P2 of 33 significant bits, so that k·P1 and
-/// k·P2 are exact for |k| ≤ 2¹⁹.
-const P1: f64 = 1.5707963267341256;
-const P2: f64 = 6.077100506303966e-11;
-const P3: f64 = 2.0222662487959506e-21;
-/// The largest |q| reduced here.
-const LIMIT: f64 = 524288.0 * core::f64::consts::FRAC_PI_2;
+/// The numbers of scara's sine and cosine, for code that must compute them
+/// as the library does (the files `scara-codegen` writes): π/2 in three
+/// parts, the largest |q| reduced, and the series' coefficients in z = r²,
+/// summed by Estrin's scheme.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SinCosSeries {
+    /// π/2 = P1 + P2 + P3, P1 and P2 of 33 significant bits, so that k·P1
+    /// and k·P2 are exact for |k| ≤ 2¹⁹.
+    pub half_pi: [f64; 3],
+    /// The largest |q| reduced; beyond it (and for infinities and NaN), libm.
+    pub limit: f64,
+    /// sin r = r + r z (c₀ + c₁z + …): 1/n! for the odd n from 3 to 17, signs alternating.
+    pub sin: [f64; 8],
+    /// cos r = 1 − (z/2 − z² (c₀ + c₁z + …)): 1/n! for the even n from 4 to
+    /// 16, signs alternating, the last coefficient zero.
+    pub cos: [f64; 8],
+}
+
+/// The one set of numbers the library's and the generated sine and cosine use.
+pub const SIN_COS_SERIES: SinCosSeries = SinCosSeries {
+    half_pi: [1.5707963267341256, 6.077100506303966e-11, 2.0222662487959506e-21],
+    limit: 524288.0 * core::f64::consts::FRAC_PI_2,
+    sin: [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+        -1.0 / 1307674368000.0,
+        1.0 / 355687428096000.0,
+    ],
+    cos: [
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+        1.0 / 20922789888000.0,
+        0.0,
+    ],
+};
+
+const P1: f64 = SIN_COS_SERIES.half_pi[0];
+const P2: f64 = SIN_COS_SERIES.half_pi[1];
+const P3: f64 = SIN_COS_SERIES.half_pi[2];
+const LIMIT: f64 = SIN_COS_SERIES.limit;
 /// Adding and subtracting 1.5·2⁵² rounds a float of magnitude below 2⁵¹ to
 /// the nearest integer.
 const ROUND: f64 = 6755399441055744.0;
-
-/// 1/n! for the odd n from 3 to 17 (sin) and the even n from 4 to 16 (cos,
-/// its last coefficient zero).
-const SIN: [f64; 8] = [
-    -1.0 / 6.0,
-    1.0 / 120.0,
-    -1.0 / 5040.0,
-    1.0 / 362880.0,
-    -1.0 / 39916800.0,
-    1.0 / 6227020800.0,
-    -1.0 / 1307674368000.0,
-    1.0 / 355687428096000.0,
-];
-const COS: [f64; 8] = [
-    1.0 / 24.0,
-    -1.0 / 720.0,
-    1.0 / 40320.0,
-    -1.0 / 3628800.0,
-    1.0 / 479001600.0,
-    -1.0 / 87178291200.0,
-    1.0 / 20922789888000.0,
-    0.0,
-];
-
 /// c₀ + c₁z + … + c₇z⁷ by Estrin's scheme, (c₀ + c₁z) + z²(c₂ + c₃z) +
 /// z⁴((c₄ + c₅z) + z²(c₆ + c₇z)): its chain of dependent operations is
 /// half as long as Horner's rule's, and the sin and cos of the joint angles
@@ -79,8 +96,8 @@ pub(crate) fn sin_cos<T: Lanes>(q: T) -> (T, T) {
     let k = round(q * T::splat(core::f64::consts::FRAC_2_PI));
     let r = ((q - k * T::splat(P1)) - k * T::splat(P2)) - k * T::splat(P3);
     let z = r * r;
-    let s = r + r * z * polynomial(z, &SIN);
-    let c = T::one() - (T::splat(0.5) * z - z * z * polynomial(z, &COS));
+    let s = r + r * z * polynomial(z, &SIN_COS_SERIES.sin);
+    let c = T::one() - (T::splat(0.5) * z - z * z * polynomial(z, &SIN_COS_SERIES.cos));
     // m = k mod 4, in {−2, −1, 0, 1, 2} (±2 alike): q is m quarter turns past r.
     let m = k - T::splat(4.0) * round(k * T::splat(0.25));
     let odd = m.simd_abs().simd_eq(T::one());
