@@ -143,6 +143,7 @@ def test_generating_twice_gives_the_same_texts():
         ({"lang": "c", "scalar": "f16"}, "scalar", '"f64" or "f32"'),
         ({"lang": "c", "functions": ["rnea", "inverse_kinematics"]}, "functions", "unknown function"),
         ({"lang": "c", "functions": "rnea,,fk"}, "functions", "empty entry"),
+        ({"lang": "c", "functions": ["rnea", " "]}, "functions", "empty entry"),
         ({"lang": "c", "functions": []}, "functions", "no function"),
         ({"lang": "c", "functions": ""}, "functions", "no function"),
         ({"lang": "c", "functions": [1, 2]}, "functions", "list of function names"),
@@ -158,6 +159,10 @@ def test_bad_arguments_raise_a_value_error_naming_them(seed, keywords, argument,
     with pytest.raises(ValueError, match=f"^{argument}: ") as raised:
         seed.codegen(**keywords)
     assert words in str(raised.value)
+
+
+def test_a_list_of_functions_reads_as_the_same_names_in_a_string(seed):
+    assert seed.codegen("c", functions=[" fk", "rnea ", "fk"]) == seed.codegen("c", functions="rnea, fk")
 
 
 def test_arguments_after_lang_are_keywords(seed):

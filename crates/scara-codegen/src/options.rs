@@ -89,8 +89,18 @@ impl Function {
         if list.trim().is_empty() {
             return Err(Error::NoFunctions);
         }
+        Function::from_names(list.split(','))
+    }
+
+    /// The functions of some names, each once, in [`Function::ALL`]'s order,
+    /// each name read without the spaces around it.
+    ///
+    /// # Errors
+    /// [`Error::UnknownFunction`] for a name that is none; [`Error::NoFunctions`]
+    /// for no names; [`Error::EmptyEntry`] for an empty one.
+    pub fn from_names<'a>(names: impl IntoIterator<Item = &'a str>) -> Result<Vec<Self>, Error> {
         let mut functions = Vec::new();
-        for name in list.split(',').map(str::trim) {
+        for name in names.into_iter().map(str::trim) {
             if name.is_empty() {
                 return Err(Error::EmptyEntry);
             }

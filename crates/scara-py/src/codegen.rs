@@ -23,17 +23,7 @@ fn functions(ob: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<Function>> {
     let names: Vec<String> = ob.extract().map_err(|_| {
         refused("functions", "expected a list of function names such as [\"rnea\", \"mass_matrix\"], or None for all")
     })?;
-    let mut chosen = names
-        .iter()
-        .map(|name| Function::from_name(name))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| refused("functions", e))?;
-    if chosen.is_empty() {
-        return Err(refused("functions", scara_codegen::Error::NoFunctions));
-    }
-    chosen.sort();
-    chosen.dedup();
-    Ok(chosen)
+    Function::from_names(names.iter().map(String::as_str)).map_err(|e| refused("functions", e))
 }
 
 #[pymethods]
