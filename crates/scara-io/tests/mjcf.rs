@@ -485,7 +485,7 @@ fn two_joints_with(top: &str, link: &str, extra: &str) -> Box<LoadedRobot> {
 
 #[test]
 fn what_mjcf_cannot_say_warns_and_is_written_as_near_as_it_can_be() {
-    let cases: [(&str, &str, &[&str], &str); 8] = [
+    let cases: [(&str, &str, &[&str], &str); 9] = [
         (
             "",
             "limits = [0.5, 0.5]",
@@ -500,6 +500,12 @@ fn what_mjcf_cannot_say_warns_and_is_written_as_near_as_it_can_be() {
         ),
         ("", "coulomb = [0.4, -0.2]", &["symmetric part", "\"a\" [0.4, -0.2]"], "frictionloss=\"0.30000000000000004\""),
         ("", "velocity_limit = 2.0", &["no velocity limits", "\"a\""], "name=\"a\""),
+        (
+            "",
+            "effort_limit = 1e300\ngear_ratio = 1e-10",
+            &["joint \"a\": its effort limit over its gear ratio is beyond"],
+            "<motor name=\"a\" joint=\"a\" gear=\"1e-10\"/>",
+        ),
         ("", "motor_rated_torque = 1.5", &["no envelope", "motor_rated_torque", "\"a\""], "name=\"a\""),
         ("", "limits = [-inf, 1.0]", &["open side", "1e6"], "range=\"-1000000 1\""),
         ("", "gear_ratio = 10.0\nmotor_inertia = 0.001", &["folded into", "\"a\""], "armature=\"0.1\""),

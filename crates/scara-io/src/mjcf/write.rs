@@ -525,15 +525,21 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
     }
     let _ = writeln!(out, "  </worldbody>");
     let _ = writeln!(out, "  <actuator>");
+    // Motors whose effort limit over the gear ratio is beyond f64: written without a force range.
+    let mut overflowing = Vec::new();
     for &i in &order {
         let j = &joints[i];
         let gear = j.drive.gear_ratio;
         let mut attributes =
             format!("name=\"{}\" joint=\"{}\" gear=\"{}\"", escape(&names[i]), escape(&names[i]), number(gear));
         let motor = j.limits.effort.filter(|e| *e > 0.0 && gear != 0.0).map(|effort| motor_bound(effort, gear.abs()));
-        if let Some(motor) = motor.filter(|m| m.is_finite()) {
-            let range = numbers(&[-motor, motor]);
-            let _ = write!(attributes, " forcerange=\"{range}\" ctrlrange=\"{range}\"");
+        match motor {
+            Some(motor) if motor.is_finite() => {
+                let range = numbers(&[-motor, motor]);
+                let _ = write!(attributes, " forcerange=\"{range}\" ctrlrange=\"{range}\"");
+            }
+            Some(_) => overflowing.push(names[i].clone()),
+            None => {}
         }
         let _ = writeln!(out, "    <motor {attributes}/>");
     }
@@ -559,7 +565,7 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
         (0..joints.len()).filter(|&i| loaded.motor(i).is_given()).map(|i| names[i].clone()).collect();
     let envelope = MOTOR_KEYS.join(", ");
     let least = number(LEAST);
-    let per_joint: [(&[String], String); 6] = [
+    let per_joint: [(&[String], String); 7] = [
         (
             &light,
             format!(
@@ -587,6 +593,12 @@ pub fn to_mjcf(loaded: &LoadedRobot, writer: &str) -> (String, Vec<String>) {
             ),
         ),
         (&fast, "MJCF has no velocity limits: those of {} are not written".to_string()),
+        (
+            &overflowing,
+            "the motor of {}: its effort limit over its gear ratio is beyond f64's range, so the motor is written \
+             without a force range"
+                .to_string(),
+        ),
         (&enveloped, format!("MJCF motors have no envelope: the {envelope} of {{}} are not written")),
     ];
     for (listed, message) in per_joint {
