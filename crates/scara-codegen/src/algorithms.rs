@@ -27,7 +27,7 @@ impl Graph {
         [self.constant(v.x), self.constant(v.y), self.constant(v.z)]
     }
 
-    fn matrix(&mut self, m: &Matrix3<f64>) -> M3 {
+    pub(crate) fn matrix(&mut self, m: &Matrix3<f64>) -> M3 {
         [0, 1, 2].map(|r| [0, 1, 2].map(|c| self.constant(m[(r, c)])))
     }
 
@@ -79,7 +79,7 @@ impl Graph {
     }
 
     /// R S Rᵀ of a symmetric S, its upper triangle computed and mirrored.
-    fn conjugate(&mut self, r: &M3, s: &M3) -> M3 {
+    pub(crate) fn conjugate(&mut self, r: &M3, s: &M3) -> M3 {
         let rs = self.mat_mul(r, s);
         let mut out = [[self.zero(); 3]; 3];
         for i in 0..3 {
@@ -185,7 +185,7 @@ pub(crate) struct JointFrames {
     pub origin: Vec<V3>,
 }
 
-fn link_title(i: usize, b: &Body, quantity: &str) -> String {
+pub(crate) fn link_title(i: usize, b: &Body, quantity: &str) -> String {
     format!("link {i} \"{}\": {quantity}", scara_io::escape_controls(&b.name))
 }
 
@@ -409,13 +409,28 @@ pub(crate) fn mass_matrix(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
 fn world_poses(g: &mut Graph, s: &Structure, frames: &JointFrames, last: usize) -> Vec<Option<(M3, V3)>> {
     let base_rotation = g.matrix(&s.base.fixed_view::<3, 3>(0, 0).into_owned());
     let base_origin = g.vector(&s.base.fixed_view::<3, 1>(0, 3).into_owned());
-    let mut poses: Vec<Option<(M3, V3)>> = vec![None; s.dof()];
-    for i in s.path_to(last) {
+    let unposed = vec![None; s.dof()];
+    poses(g, s, frames, &s.path_to(last), unposed, (base_rotation, base_origin), "world pose of the joint frame")
+}
+
+/// `poses` with the pose of each of `joints` (every parent before its
+/// child) added, each from its parent's, a root joint's from `root`, in
+/// the frame those are given in; `quantity` names it.
+pub(crate) fn poses(
+    g: &mut Graph,
+    s: &Structure,
+    frames: &JointFrames,
+    joints: &[usize],
+    mut poses: Vec<Option<(M3, V3)>>,
+    root: (M3, V3),
+    quantity: &str,
+) -> Vec<Option<(M3, V3)>> {
+    for &i in joints {
         let b = &s.bodies[i];
-        g.section(link_title(i, b, "world pose of the joint frame"));
+        g.section(link_title(i, b, quantity));
         let (r, p) = match b.parent {
             Some(parent) => poses[parent].expect("the parent's pose comes first"),
-            None => (base_rotation, base_origin),
+            None => root,
         };
         let moved = g.mat_vec(&r, frames.origin[i]);
         let origin = g.vadd(p, moved);

@@ -402,55 +402,6 @@ impl Graph {
         sum.unwrap_or_else(|| self.zero())
     }
 
-    /// ∂y/∂x of each of `ys` by forward differentiation through the graph:
-    /// the derivative of every node in the order they were made, folded as
-    /// it is made, so that what does not depend on `x` costs nothing.
-    /// Coulomb friction, a step at zero speed, has derivative zero.
-    pub(crate) fn derivative(&mut self, ys: &[Id], x: Id) -> Vec<Id> {
-        let made = self.nodes.len();
-        let zero = self.zero();
-        let mut tangent = vec![zero; made];
-        // Only what the ys read: not the nodes of other derivatives made before.
-        let needed = self.live(ys.iter().copied());
-        for at in (0..made).filter(|&at| needed[at]) {
-            let id = Id(at as u32);
-            let node = self.nodes[at];
-            let d = |t: &[Id], o: Id| t[o.0 as usize];
-            tangent[at] = match node {
-                _ if id == x => self.constant(1.0),
-                Node::Constant(_) | Node::Input(..) | Node::Coulomb(..) => zero,
-                Node::Sin(joint) | Node::Cos(joint) => {
-                    if self.find(Node::Input(Input::Position, joint)) == Some(x) {
-                        match node {
-                            Node::Sin(_) => self.cos(joint),
-                            _ => {
-                                let s = self.sin(joint);
-                                self.neg(s)
-                            }
-                        }
-                    } else {
-                        zero
-                    }
-                }
-                Node::Add(a, b) => self.add(d(&tangent, a), d(&tangent, b)),
-                Node::Sub(a, b) => self.sub(d(&tangent, a), d(&tangent, b)),
-                Node::Neg(a) => self.neg(d(&tangent, a)),
-                Node::Mul(a, b) => {
-                    let (da_b, a_db) = (self.mul(d(&tangent, a), b), self.mul(a, d(&tangent, b)));
-                    self.add(da_b, a_db)
-                }
-                Node::Div(a, b) => {
-                    // (a/b)' = (a' − (a/b) b') / b
-                    let quotient = self.div(a, b);
-                    let q_db = self.mul(quotient, d(&tangent, b));
-                    let numerator = self.sub(d(&tangent, a), q_db);
-                    self.div(numerator, b)
-                }
-            };
-        }
-        ys.iter().map(|y| tangent[y.0 as usize]).collect()
-    }
-
     /// Which nodes the outputs need, by number: dead code is what is not.
     pub(crate) fn live(&self, outputs: impl IntoIterator<Item = Id>) -> Vec<bool> {
         let mut live = vec![false; self.nodes.len()];

@@ -3,6 +3,7 @@
 
 mod algorithms;
 mod c;
+mod derivatives;
 mod emit;
 mod graph;
 mod options;
@@ -56,20 +57,7 @@ fn build(function: Function, s: &Structure, verbatim: bool) -> Built {
         Function::RneaDerivatives => {
             let qd = algorithms::inputs(&mut g, Input::Velocity, dof);
             let qdd = algorithms::inputs(&mut g, Input::Acceleration, dof);
-            let tau = algorithms::rnea(&mut g, s, &q, &qd, &qdd);
-            let mut by_q = vec![g.zero(); dof * dof];
-            let mut by_qd = vec![g.zero(); dof * dof];
-            for (variables, out, what) in [(&q, &mut by_q, "q"), (&qd, &mut by_qd, "qd")] {
-                for (j, &x) in variables.iter().enumerate() {
-                    g.section(format!("derivatives with respect to {what}[{j}]"));
-                    let column = g.derivative(&tau, x);
-                    for (i, d) in column.into_iter().enumerate() {
-                        out[i * dof + j] = d;
-                    }
-                }
-            }
-            by_q.extend(by_qd);
-            by_q
+            derivatives::rnea_derivatives(&mut g, s, &q, &qd, &qdd)
         }
         Function::Fk => algorithms::forward_kinematics(&mut g, s, &q),
         Function::Jacobian => algorithms::jacobian(&mut g, s, &q),

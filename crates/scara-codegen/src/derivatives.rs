@@ -1,0 +1,306 @@
+//! ∂τ/∂q and ∂τ/∂q̇ by the library's analytical passes unrolled: the
+//! core's `rnea_derivatives_into` (Carpentier and Mansard's O(n²) passes in
+//! frame 0, about the first joint's origin at q = 0), each spatial quantity
+//! six nodes, so that the structure's zeros fold as they do in the other
+//! functions (S of a revolute joint at the reference point has no linear
+//! part, the first joint's ψ is zero, gravity along its axis leaves its c
+//! zero). Symbols as in the core's `spatial` and `derivatives` modules:
+//!
+//! | symbol | meaning, frame 0 coordinates, about the reference point |
+//! |--------|------------------------------------------------------|
+//! | Sᵢ, vᵢ, aᵢ | joint i's motion subspace, link i's velocity and acceleration (a of the base (0, −g)) |
+//! | ψᵢ, cᵢ | v_λ(i) × Sᵢ, and a_λ(i) × Sᵢ + v_λ(i) × ψᵢ |
+//! | Iᵢ, hᵢ, fᵢ, Bᵢ | spatial inertia, momentum, net force, inertia rate |
+//! | Iᶜ, Bᶜ, Hᶜ, F | their sums over link i and all it carries |
+//! | Pᵢ, Qᵢ | Iᶜᵢ Sᵢ, and Bᶜᵢ Sᵢ − Sᵢ ×* Hᶜᵢ |
+//!
+//! For j at or below i on i's path to the base, ∂τᵢ/∂qⱼ = Pᵢ·cⱼ + Qᵢ·ψⱼ and
+//! ∂τᵢ/∂q̇ⱼ = Qᵢ·Sⱼ + 2 Pᵢ·ψⱼ; for i strictly below j, ∂τᵢ/∂qⱼ =
+//! Sᵢ·(Sⱼ ×* Fⱼ + Iᶜⱼ cⱼ + Bᶜⱼ ψⱼ + ψⱼ ×* Hᶜⱼ) and ∂τᵢ/∂q̇ⱼ = Sᵢ·(Bᶜⱼ Sⱼ +
+//! 2 Iᶜⱼ ψⱼ + Sⱼ ×* Hᶜⱼ); zero across branches of a tree. Viscous friction
+//! adds to ∂τᵢ/∂q̇ᵢ; Coulomb friction, constant on either side of q̇ = 0,
+//! and armature (it multiplies q̈ alone) add nothing.
+
+use scara_core::nalgebra::{Matrix3, Vector3};
+use scara_core::JointType;
+
+use crate::algorithms::{joint_frames, link_title, poses, M3, V3};
+use crate::graph::{Graph, Id};
+use crate::structure::Structure;
+
+/// A spatial motion vector (ω, v), v the velocity at the reference point.
+#[derive(Clone, Copy)]
+struct Motion {
+    w: V3,
+    v: V3,
+}
+
+/// A spatial force vector (n, f), n the moment about the reference point.
+#[derive(Clone, Copy)]
+struct Force {
+    n: V3,
+    f: V3,
+}
+
+/// A (composite) body's spatial inertia about the reference point: mass,
+/// first moment h and the symmetric rotational inertia A.
+#[derive(Clone, Copy)]
+struct Inertia {
+    mass: Id,
+    h: V3,
+    a: M3,
+}
+
+/// An inertia's rate B = [[rotational, W×], [−W×, 0]], `rotational` symmetric.
+#[derive(Clone, Copy)]
+struct Rate {
+    rotational: M3,
+    w: V3,
+}
+
+/// The upper triangle of a symmetric matrix made by `entry`, mirrored.
+fn symmetric(g: &mut Graph, mut entry: impl FnMut(&mut Graph, usize, usize) -> Id) -> M3 {
+    let mut out = [[g.zero(); 3]; 3];
+    for r in 0..3 {
+        for c in r..3 {
+            out[r][c] = entry(g, r, c);
+            out[c][r] = out[r][c];
+        }
+    }
+    out
+}
+
+impl Motion {
+    fn zero(g: &mut Graph) -> Motion {
+        Motion { w: g.zeros(), v: g.zeros() }
+    }
+
+    fn add(self, g: &mut Graph, x: Motion) -> Motion {
+        Motion { w: g.vadd(self.w, x.w), v: g.vadd(self.v, x.v) }
+    }
+
+    fn scale(self, g: &mut Graph, s: Id) -> Motion {
+        Motion { w: g.scale(s, self.w), v: g.scale(s, self.v) }
+    }
+
+    /// self × x.
+    fn cross(self, g: &mut Graph, x: Motion) -> Motion {
+        let w = g.cross(self.w, x.w);
+        let (wv, vw) = (g.cross(self.w, x.v), g.cross(self.v, x.w));
+        Motion { w, v: g.vadd(wv, vw) }
+    }
+
+    /// self ×* x.
+    fn cross_force(self, g: &mut Graph, x: Force) -> Force {
+        let (wn, vf) = (g.cross(self.w, x.n), g.cross(self.v, x.f));
+        Force { n: g.vadd(wn, vf), f: g.cross(self.w, x.f) }
+    }
+
+    /// self·x, the power of x on self.
+    fn dot(self, g: &mut Graph, x: Force) -> Id {
+        let (n, f) = (g.dot(&self.w, &x.n), g.dot(&self.v, &x.f));
+        g.add(n, f)
+    }
+}
+
+impl Force {
+    fn add(self, g: &mut Graph, x: Force) -> Force {
+        Force { n: g.vadd(self.n, x.n), f: g.vadd(self.f, x.f) }
+    }
+
+    fn sub(self, g: &mut Graph, x: Force) -> Force {
+        Force { n: g.vsub(self.n, x.n), f: g.vsub(self.f, x.f) }
+    }
+}
+
+impl Inertia {
+    /// I x = (A ω + h × v, m v − h × ω).
+    fn apply(&self, g: &mut Graph, x: Motion) -> Force {
+        let (aw, hv) = (g.mat_vec(&self.a, x.w), g.cross(self.h, x.v));
+        let (mv, hw) = (g.scale(self.mass, x.v), g.cross(self.h, x.w));
+        Force { n: g.vadd(aw, hv), f: g.vsub(mv, hw) }
+    }
+
+    /// B = v ×* I − I v× at v = (ω, u): X + Xᵀ + 2 (u·h) 1 with X = ω×A −
+    /// h uᵀ, and W = m u + ω × h, as the core's `Inertia::rate` (each
+    /// diagonal entry's u·h over the two other axes, the own axis's share
+    /// cancelling against X's).
+    fn rate(&self, g: &mut Graph, v: Motion) -> Rate {
+        let columns = [0, 1, 2].map(|c| g.cross(v.w, [self.a[0][c], self.a[1][c], self.a[2][c]]));
+        let hu: [[Id; 3]; 3] = [0, 1, 2].map(|r| [0, 1, 2].map(|c| g.mul(self.h[r], v.v[c])));
+        let rotational = symmetric(g, |g, r, c| {
+            if r == c {
+                let (j, k) = ((r + 1) % 3, (r + 2) % 3);
+                let others = g.add(hu[j][j], hu[k][k]);
+                let x = g.add(columns[r][r], others);
+                g.add(x, x)
+            } else {
+                let x_rc = g.sub(columns[c][r], hu[r][c]);
+                let x_cr = g.sub(columns[r][c], hu[c][r]);
+                g.add(x_rc, x_cr)
+            }
+        });
+        let (mu, wh) = (g.scale(self.mass, v.v), g.cross(v.w, self.h));
+        Rate { rotational, w: g.vadd(mu, wh) }
+    }
+
+    fn add(&self, g: &mut Graph, x: &Inertia) -> Inertia {
+        Inertia {
+            mass: g.add(self.mass, x.mass),
+            h: g.vadd(self.h, x.h),
+            a: symmetric(g, |g, r, c| g.add(self.a[r][c], x.a[r][c])),
+        }
+    }
+}
+
+impl Rate {
+    /// B x = (rotational ω + W × v, ω × W).
+    fn apply(&self, g: &mut Graph, x: Motion) -> Force {
+        let (rw, wv) = (g.mat_vec(&self.rotational, x.w), g.cross(self.w, x.v));
+        Force { n: g.vadd(rw, wv), f: g.cross(x.w, self.w) }
+    }
+
+    fn add(&self, g: &mut Graph, x: &Rate) -> Rate {
+        Rate {
+            rotational: symmetric(g, |g, r, c| g.add(self.rotational[r][c], x.rotational[r][c])),
+            w: g.vadd(self.w, x.w),
+        }
+    }
+}
+
+/// Link i's spatial inertia about the reference point, its joint frame at
+/// `rotation` and `origin`: centre c = R·Pc + o, h = m c, A = R I Rᵀ + the
+/// point mass's share (each diagonal entry over the two other axes, as the
+/// core's parallel-axis term).
+fn link_inertia(
+    g: &mut Graph,
+    mass: f64,
+    com: &Vector3<f64>,
+    inertia: &Matrix3<f64>,
+    rotation: &M3,
+    origin: V3,
+) -> Inertia {
+    let local = g.vector(com);
+    let turned = g.mat_vec(rotation, local);
+    let centre = g.vadd(turned, origin);
+    let mass = g.constant(mass);
+    let h = g.scale(mass, centre);
+    let about_centre = g.matrix(inertia);
+    let turned = g.conjugate(rotation, &about_centre);
+    let a = symmetric(g, |g, r, c| {
+        let shift = if r == c {
+            let (j, k) = ((r + 1) % 3, (r + 2) % 3);
+            let (jj, kk) = (g.mul(centre[j], h[j]), g.mul(centre[k], h[k]));
+            g.add(jj, kk)
+        } else {
+            let product = g.mul(centre[r], h[c]);
+            g.neg(product)
+        };
+        g.add(turned[r][c], shift)
+    });
+    Inertia { mass, h, a }
+}
+
+/// ∂τ/∂q then ∂τ/∂q̇, each dof × dof row-major (entry i·dof + j is ∂τᵢ/∂xⱼ),
+/// at (q, q̇, q̈), the structure's friction and gravity as `rnea` takes them.
+pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    let n = s.dof();
+    let frames = joint_frames(g, s, q);
+    // The passes hold in any fixed frame: the one the first joint's frame
+    // is in at this q, about its origin, makes its S and its link's
+    // quantities constants and takes a turn off every rotation after it
+    // (where gravity is along its axis, its angle enters nothing).
+    let Some(first) = frames.rotation.first().copied() else {
+        return Vec::new();
+    };
+    let identity = g.matrix(&Matrix3::identity());
+    let turned = first.after(g, &identity);
+    let into_first = [0, 1, 2].map(|r| [0, 1, 2].map(|c| turned[c][r]));
+    let first_origin = first.apply_transposed(g, frames.origin[0]);
+    let root = (into_first, first_origin.map(|x| g.neg(x)));
+    let mut posed = vec![None; n];
+    posed[0] = Some((identity, g.zeros()));
+    let others: Vec<usize> = (1..n).collect();
+    let poses = poses(g, s, &frames, &others, posed, root, "pose of the joint frame in the first joint's");
+    let zero = Motion::zero(g);
+    let up = g.vector(&-s.gravity);
+    let gravity = Motion { w: g.zeros(), v: first.apply_transposed(g, up) };
+    let (mut axis, mut v, mut a, mut psi, mut c) =
+        (vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n]);
+    let mut inertia = Vec::with_capacity(n);
+    let mut rate = Vec::with_capacity(n);
+    let mut momentum = Vec::with_capacity(n);
+    let mut force = Vec::with_capacity(n);
+    // Outward: each link's motion, then its inertia, momentum, force and inertia rate.
+    for (i, b) in s.bodies.iter().enumerate() {
+        let (r, o) = poses[i].expect("every joint is posed");
+        g.section(link_title(i, b, "motion subspace S, velocity v, acceleration a, psi and c"));
+        let z = [r[0][2], r[1][2], r[2][2]];
+        axis[i] = match b.kind {
+            JointType::Revolute => Motion { w: z, v: g.cross(o, z) },
+            JointType::Prismatic => Motion { w: g.zeros(), v: z },
+        };
+        let (v_parent, a_parent) = b.parent.map_or((zero, gravity), |p| (v[p], a[p]));
+        let moving = axis[i].scale(g, qd[i]);
+        v[i] = v_parent.add(g, moving);
+        psi[i] = v_parent.cross(g, axis[i]);
+        let (driven, turning) = (axis[i].scale(g, qdd[i]), psi[i].scale(g, qd[i]));
+        let sum = a_parent.add(g, driven);
+        a[i] = sum.add(g, turning);
+        let (a_s, v_psi) = (a_parent.cross(g, axis[i]), v_parent.cross(g, psi[i]));
+        c[i] = a_s.add(g, v_psi);
+        g.section(link_title(i, b, "spatial inertia I, momentum h, force f and inertia rate B"));
+        let link = link_inertia(g, b.mass, &b.com, &b.inertia, &r, o);
+        let h = link.apply(g, v[i]);
+        let (ia, vh) = (link.apply(g, a[i]), v[i].cross_force(g, h));
+        force.push(ia.add(g, vh));
+        rate.push(link.rate(g, v[i]));
+        momentum.push(h);
+        inertia.push(link);
+    }
+    // Inward: once link i's composite is whole, row and column i against
+    // every joint below it, then the composite joins its parent's.
+    let mut by_q = vec![g.zero(); n * n];
+    let mut by_qd = vec![g.zero(); n * n];
+    for (i, b) in s.bodies.iter().enumerate().rev() {
+        g.section(link_title(i, b, "derivatives of tau by the joints it rides on, and theirs by this joint"));
+        let (s_i, psi_i, c_i) = (axis[i], psi[i], c[i]);
+        let (composite, composite_rate, h, f) = (inertia[i], rate[i], momentum[i], force[i]);
+        let p = composite.apply(g, s_i);
+        let rate_axis = composite_rate.apply(g, s_i);
+        let axis_momentum = s_i.cross_force(g, h);
+        let q_i = rate_axis.sub(g, axis_momentum);
+        // Sᵢ ×* F + Iᶜ c + Bᶜ ψ + ψ ×* Hᶜ and Bᶜ S + 2 Iᶜ ψ + S ×* Hᶜ: τ below i moved by qᵢ and q̇ᵢ.
+        let (s_f, i_c, b_psi, psi_h) =
+            (s_i.cross_force(g, f), composite.apply(g, c_i), composite_rate.apply(g, psi_i), psi_i.cross_force(g, h));
+        let (first, second) = (s_f.add(g, i_c), b_psi.add(g, psi_h));
+        let moved_by_q = first.add(g, second);
+        let i_psi = composite.apply(g, psi_i);
+        let twice = i_psi.add(g, i_psi);
+        let sum = rate_axis.add(g, twice);
+        let moved_by_qd = sum.add(g, axis_momentum);
+        let mut k = Some(i);
+        while let Some(j) = k {
+            let (c_p, psi_q) = (c[j].dot(g, p), psi[j].dot(g, q_i));
+            by_q[i * n + j] = g.add(c_p, psi_q);
+            let (s_q, psi_p) = (axis[j].dot(g, q_i), psi[j].dot(g, p));
+            let twice = g.add(psi_p, psi_p);
+            by_qd[i * n + j] = g.add(s_q, twice);
+            if j != i {
+                by_q[j * n + i] = axis[j].dot(g, moved_by_q);
+                by_qd[j * n + i] = axis[j].dot(g, moved_by_qd);
+            }
+            k = s.bodies[j].parent;
+        }
+        let viscous = g.constant(b.friction.viscous);
+        by_qd[i * n + i] = g.add(by_qd[i * n + i], viscous);
+        if let Some(parent) = b.parent {
+            inertia[parent] = inertia[parent].add(g, &composite);
+            rate[parent] = rate[parent].add(g, &composite_rate);
+            momentum[parent] = momentum[parent].add(g, h);
+            force[parent] = force[parent].add(g, f);
+        }
+    }
+    by_q.extend(by_qd);
+    by_q
+}
