@@ -51,13 +51,6 @@ struct Inertia {
     a: M3,
 }
 
-/// An inertia's rate B = [[rotational, W×], [−W×, 0]], `rotational` symmetric.
-#[derive(Clone, Copy)]
-struct Rate {
-    rotational: M3,
-    w: V3,
-}
-
 /// The upper triangle of a symmetric matrix made by `entry`, mirrored.
 fn symmetric(g: &mut Graph, mut entry: impl FnMut(&mut Graph, usize, usize) -> Id) -> M3 {
     let mut out = [[g.zero(); 3]; 3];
@@ -107,10 +100,6 @@ impl Force {
     fn add(self, g: &mut Graph, x: Force) -> Force {
         Force { n: g.vadd(self.n, x.n), f: g.vadd(self.f, x.f) }
     }
-
-    fn sub(self, g: &mut Graph, x: Force) -> Force {
-        Force { n: g.vsub(self.n, x.n), f: g.vsub(self.f, x.f) }
-    }
 }
 
 impl Inertia {
@@ -121,14 +110,15 @@ impl Inertia {
         Force { n: g.vadd(aw, hv), f: g.vsub(mv, hw) }
     }
 
-    /// B = v ×* I − I v× at v = (ω, u): X + Xᵀ + 2 (u·h) 1 with X = ω×A −
-    /// h uᵀ, and W = m u + ω × h, as the core's `Inertia::rate` (each
+    /// The rotational block of B = v ×* I − I v× at v = (ω, u): X + Xᵀ +
+    /// 2 (u·h) 1 with X = ω×A − h uᵀ, as the core's `Inertia::rate` (each
     /// diagonal entry's u·h over the two other axes, the own axis's share
-    /// cancelling against X's).
-    fn rate(&self, g: &mut Graph, v: Motion) -> Rate {
+    /// cancelling against X's). B's other blocks are ±W× with W = m u + ω ×
+    /// h, the momentum's linear part: the passes read them from the momentum.
+    fn rate(&self, g: &mut Graph, v: Motion) -> M3 {
         let columns = [0, 1, 2].map(|c| g.cross(v.w, [self.a[0][c], self.a[1][c], self.a[2][c]]));
         let hu: [[Id; 3]; 3] = [0, 1, 2].map(|r| [0, 1, 2].map(|c| g.mul(self.h[r], v.v[c])));
-        let rotational = symmetric(g, |g, r, c| {
+        symmetric(g, |g, r, c| {
             if r == c {
                 let (j, k) = ((r + 1) % 3, (r + 2) % 3);
                 let others = g.add(hu[j][j], hu[k][k]);
@@ -139,9 +129,7 @@ impl Inertia {
                 let x_cr = g.sub(columns[r][c], hu[c][r]);
                 g.add(x_rc, x_cr)
             }
-        });
-        let (mu, wh) = (g.scale(self.mass, v.v), g.cross(v.w, self.h));
-        Rate { rotational, w: g.vadd(mu, wh) }
+        })
     }
 
     fn add(&self, g: &mut Graph, x: &Inertia) -> Inertia {
@@ -149,21 +137,6 @@ impl Inertia {
             mass: g.add(self.mass, x.mass),
             h: g.vadd(self.h, x.h),
             a: symmetric(g, |g, r, c| g.add(self.a[r][c], x.a[r][c])),
-        }
-    }
-}
-
-impl Rate {
-    /// B x = (rotational ω + W × v, ω × W).
-    fn apply(&self, g: &mut Graph, x: Motion) -> Force {
-        let (rw, wv) = (g.mat_vec(&self.rotational, x.w), g.cross(self.w, x.v));
-        Force { n: g.vadd(rw, wv), f: g.cross(x.w, self.w) }
-    }
-
-    fn add(&self, g: &mut Graph, x: &Rate) -> Rate {
-        Rate {
-            rotational: symmetric(g, |g, r, c| g.add(self.rotational[r][c], x.rotational[r][c])),
-            w: g.vadd(self.w, x.w),
         }
     }
 }
@@ -267,23 +240,33 @@ pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id]
         let (s_i, psi_i, c_i) = (axis[i], psi[i], c[i]);
         let (composite, composite_rate, h, f) = (inertia[i], rate[i], momentum[i], force[i]);
         let p = composite.apply(g, s_i);
-        let rate_axis = composite_rate.apply(g, s_i);
-        let axis_momentum = s_i.cross_force(g, h);
-        let q_i = rate_axis.sub(g, axis_momentum);
-        // Sᵢ ×* F + Iᶜ c + Bᶜ ψ + ψ ×* Hᶜ and Bᶜ S + 2 Iᶜ ψ + S ×* Hᶜ: τ below i moved by qᵢ and q̇ᵢ.
-        let (s_f, i_c, b_psi, psi_h) =
-            (s_i.cross_force(g, f), composite.apply(g, c_i), composite_rate.apply(g, psi_i), psi_i.cross_force(g, h));
-        let (first, second) = (s_f.add(g, i_c), b_psi.add(g, psi_h));
-        let moved_by_q = first.add(g, second);
+        // Bᶜ x ± x ×* Hᶜ, Bᶜ's off-diagonal blocks ±W× being Hᶜ's linear
+        // part's: (R ω + ω × n, 2 ω × f) with the plus, a pure moment
+        // R ω − ω × n + 2 f × v with the minus (R the rotational block, (n,
+        // f) = Hᶜ), so that Qᵢ has no force part.
+        let twice_f = g.vadd(h.f, h.f);
+        let plus = |g: &mut Graph, x: Motion| {
+            let (rw, wn) = (g.mat_vec(&composite_rate, x.w), g.cross(x.w, h.n));
+            Force { n: g.vadd(rw, wn), f: g.cross(x.w, twice_f) }
+        };
+        let rate_axis = g.mat_vec(&composite_rate, s_i.w);
+        let axis_n = g.cross(s_i.w, h.n);
+        let fv = g.cross(twice_f, s_i.v);
+        let minus = g.vsub(rate_axis, axis_n);
+        let q_i = g.vadd(minus, fv);
+        // Sᵢ ×* F + Iᶜ c + Bᶜ ψ + ψ ×* Hᶜ and Bᶜ S + S ×* Hᶜ + 2 Iᶜ ψ: τ below i moved by qᵢ and q̇ᵢ.
+        let (s_f, i_c, b_psi) = (s_i.cross_force(g, f), composite.apply(g, c_i), plus(g, psi_i));
+        let first = s_f.add(g, i_c);
+        let moved_by_q = first.add(g, b_psi);
         let i_psi = composite.apply(g, psi_i);
         let twice = i_psi.add(g, i_psi);
-        let sum = rate_axis.add(g, twice);
-        let moved_by_qd = sum.add(g, axis_momentum);
+        let on_axis = Force { n: g.vadd(rate_axis, axis_n), f: g.cross(s_i.w, twice_f) };
+        let moved_by_qd = on_axis.add(g, twice);
         let mut k = Some(i);
         while let Some(j) = k {
-            let (c_p, psi_q) = (c[j].dot(g, p), psi[j].dot(g, q_i));
+            let (c_p, psi_q) = (c[j].dot(g, p), g.dot(&psi[j].w, &q_i));
             by_q[i * n + j] = g.add(c_p, psi_q);
-            let (s_q, psi_p) = (axis[j].dot(g, q_i), psi[j].dot(g, p));
+            let (s_q, psi_p) = (g.dot(&axis[j].w, &q_i), psi[j].dot(g, p));
             let twice = g.add(psi_p, psi_p);
             by_qd[i * n + j] = g.add(s_q, twice);
             if j != i {
@@ -296,7 +279,7 @@ pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id]
         by_qd[i * n + i] = g.add(by_qd[i * n + i], viscous);
         if let Some(parent) = b.parent {
             inertia[parent] = inertia[parent].add(g, &composite);
-            rate[parent] = rate[parent].add(g, &composite_rate);
+            rate[parent] = symmetric(g, |g, r, c| g.add(rate[parent][r][c], composite_rate[r][c]));
             momentum[parent] = momentum[parent].add(g, h);
             force[parent] = force[parent].add(g, f);
         }
