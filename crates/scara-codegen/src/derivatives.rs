@@ -24,8 +24,8 @@
 use scara_core::nalgebra::{Matrix3, Vector3};
 use scara_core::JointType;
 
-use crate::algorithms::{joint_frames, link_title, poses, M3, V3};
-use crate::graph::{Graph, Id};
+use crate::algorithms::{inputs, joint_frames, link_title, poses, M3, V3};
+use crate::graph::{Graph, Id, Input};
 use crate::structure::Structure;
 
 /// A spatial motion vector (ω, v), v the velocity at the reference point.
@@ -176,28 +176,66 @@ fn link_inertia(
 
 /// ∂τ/∂q then ∂τ/∂q̇, each dof × dof row-major (entry i·dof + j is ∂τᵢ/∂xⱼ),
 /// at (q, q̇, q̈), the structure's friction and gravity as `rnea` takes them.
+///
+/// The passes hold in any fixed frame. The one a joint's frame is in at
+/// this q, about its origin, makes that joint's S and its link's inertia
+/// constants and every rotation from it one turn shorter (the rotations
+/// before it walked back from it); which joint leaves the fewest operations
+/// depends on the robot, so the first few from the base are tried. Where
+/// gravity is along the first joint's axis, that joint's angle enters nothing.
 pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
-    let n = s.dof();
-    let frames = joint_frames(g, s, q);
-    // The passes hold in any fixed frame: the one the first joint's frame
-    // is in at this q, about its origin, makes its S and its link's
-    // quantities constants and takes a turn off every rotation after it
-    // (where gravity is along its axis, its angle enters nothing).
-    let Some(first) = frames.rotation.first().copied() else {
-        return Vec::new();
+    let near_base = (0..s.dof()).filter(|&i| s.path_to(i).len() <= FRAMES_TRIED).take(FRAMES_TRIED);
+    let centre = if g.is_verbatim() {
+        0
+    } else {
+        near_base
+            .min_by_key(|&centre| {
+                let mut trial = Graph::new();
+                let [q, qd, qdd] =
+                    [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
+                let out = in_frame_of(&mut trial, s, centre, &q, &qd, &qdd);
+                trial.counts(&trial.live(out)).total()
+            })
+            .unwrap_or(0)
     };
+    in_frame_of(g, s, centre, q, qd, qdd)
+}
+
+/// How many joints from the base (and how far out) [`rnea_derivatives`] tries the frame of.
+const FRAMES_TRIED: usize = 3;
+
+/// [`rnea_derivatives`] in the frame of joint `centre`.
+fn in_frame_of(g: &mut Graph, s: &Structure, centre: usize, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+    let n = s.dof();
+    if n == 0 {
+        return Vec::new();
+    }
+    let frames = joint_frames(g, s, q);
     let identity = g.matrix(&Matrix3::identity());
-    let turned = first.after(g, &identity);
-    let into_first = [0, 1, 2].map(|r| [0, 1, 2].map(|c| turned[c][r]));
-    let first_origin = first.apply_transposed(g, frames.origin[0]);
-    let root = (into_first, first_origin.map(|x| g.neg(x)));
     let mut posed = vec![None; n];
-    posed[0] = Some((identity, g.zeros()));
-    let others: Vec<usize> = (1..n).collect();
-    let poses = poses(g, s, &frames, &others, posed, root, "pose of the joint frame in the first joint's");
+    posed[centre] = Some((identity, g.zeros()));
+    let path = s.path_to(centre);
+    let title = "pose of the joint frame in the frame of joint";
+    for pair in path.windows(2).rev() {
+        let (k, j) = (pair[0], pair[1]);
+        g.section(link_title(k, &s.bodies[k], title));
+        let (r, o) = posed[j].expect("posed from the centre down");
+        // Rₖ = Rⱼ Lⱼᵀ row by row (row r of A Lᵀ is L applied to row r of A), oₖ = oⱼ − Rₖ tⱼ.
+        let rotation = r.map(|row| frames.rotation[j].apply(g, row));
+        let moved = g.mat_vec(&rotation, frames.origin[j]);
+        posed[k] = Some((rotation, g.vsub(o, moved)));
+    }
+    // Frame 0, the root joints' parent, from the root on the path.
+    let first = path[0];
+    let (r, o) = posed[first].expect("the root of the path is posed");
+    let rotation = r.map(|row| frames.rotation[first].apply(g, row));
+    let moved = g.mat_vec(&rotation, frames.origin[first]);
+    let root = (rotation, g.vsub(o, moved));
+    let others: Vec<usize> = (0..n).filter(|&i| posed[i].is_none()).collect();
+    let poses = poses(g, s, &frames, &others, posed, root, title);
     let zero = Motion::zero(g);
     let up = g.vector(&-s.gravity);
-    let gravity = Motion { w: g.zeros(), v: first.apply_transposed(g, up) };
+    let gravity = Motion { w: g.zeros(), v: g.mat_vec(&root.0, up) };
     let (mut axis, mut v, mut a, mut psi, mut c) =
         (vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n]);
     let mut inertia = Vec::with_capacity(n);

@@ -84,6 +84,11 @@ impl Graph {
         Graph { verbatim: true, ..Graph::default() }
     }
 
+    /// Whether the graph folds and shares nothing.
+    pub(crate) fn is_verbatim(&self) -> bool {
+        self.verbatim
+    }
+
     /// Nodes made from now on belong to `title`, until the next section.
     pub(crate) fn section(&mut self, title: impl Into<String>) {
         self.sections.push(title.into());
