@@ -325,3 +325,133 @@ fn in_frame_of(g: &mut Graph, s: &Structure, centre: usize, q: &[Id], qd: &[Id],
     by_q.extend(by_qd);
     by_q
 }
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use rand::rngs::StdRng;
+    use rand::{Rng, SeedableRng};
+    use scara_core::nalgebra::{DMatrixViewMut, Isometry3, Vector3};
+    use scara_core::{rnea_derivatives_into, Friction, Joint, JointType, Link, Robot, State, Workspace};
+    use scara_io::{LoadedRobot, SourceFormat, CAPACITY};
+
+    use super::in_frame_of;
+    use crate::algorithms::inputs;
+    use crate::graph::{Graph, Input, Node};
+    use crate::structure::Structure;
+
+    /// Every node's value at (q, q̇, q̈), in the order they were made.
+    fn evaluate(g: &Graph, [q, qd, qdd]: [&[f64]; 3]) -> Vec<f64> {
+        let mut value: Vec<f64> = Vec::with_capacity(g.len());
+        for at in 0..g.len() {
+            let x = |id: crate::graph::Id| value[id.0 as usize];
+            let v = match g.node(crate::graph::Id(at as u32)) {
+                Node::Constant(bits) => f64::from_bits(bits),
+                Node::Input(Input::Position, i) => q[i],
+                Node::Input(Input::Velocity, i) => qd[i],
+                Node::Input(Input::Acceleration, i) => qdd[i],
+                Node::Input(Input::Torque, _) => unreachable!("the derivatives read no torque"),
+                Node::Sin(i) => q[i].sin(),
+                Node::Cos(i) => q[i].cos(),
+                Node::Add(a, b) => x(a) + x(b),
+                Node::Sub(a, b) => x(a) - x(b),
+                Node::Mul(a, b) => x(a) * x(b),
+                Node::Div(a, b) => x(a) / x(b),
+                Node::Neg(a) => -x(a),
+                Node::Coulomb(..) => unreachable!("Coulomb friction has no derivative"),
+            };
+            value.push(v);
+        }
+        value
+    }
+
+    fn example(name: &str) -> LoadedRobot {
+        scara_io::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)).expect("an example")
+    }
+
+    /// Two chains on one base, the second's root placed apart and turned,
+    /// its first joint prismatic: frame 0 reached from either root.
+    fn two_roots() -> LoadedRobot {
+        let link =
+            |m: f64| Link::from_components(m, Vector3::new(0.1, -0.05, 0.2), [0.02, 0.03, 0.01, 0.001, -0.002, 0.003]);
+        let placed = |x: f64, roll: f64| Isometry3::new(Vector3::new(x, 0.2, 0.3), Vector3::new(roll, 0.4, -0.2));
+        let mut rubbing = Joint::new(JointType::Revolute, placed(0.2, -0.7)).with_link(link(1.5)).with_parent(Some(0));
+        rubbing.friction.viscous = 0.7;
+        let joints = [
+            Joint::new(JointType::Revolute, placed(0.3, 0.5)).with_link(link(2.0)),
+            rubbing,
+            Joint::new(JointType::Prismatic, placed(-0.4, 1.1)).with_link(link(1.0)).with_coulomb([0.5, -0.3]),
+            Joint::new(JointType::Revolute, placed(0.1, 0.9)).with_link(link(0.5)).with_parent(Some(2)),
+            Joint::new(JointType::Revolute, placed(0.0, 0.3)).with_link(link(0.7)).with_parent(Some(1)),
+        ];
+        let robot: scara_io::AnyRobot = Robot::tree(&joints)
+            .and_then(|r| r.with_gravity(Vector3::new(1.0, -2.0, -9.0)))
+            .and_then(|r| r.with_base(Isometry3::new(Vector3::new(0.5, 0.0, 1.0), Vector3::new(0.3, 0.0, 0.2))))
+            .expect("a tree");
+        LoadedRobot::new(
+            robot,
+            "two roots".into(),
+            (0..joints.len()).map(|i| format!("j{i}")).collect(),
+            SourceFormat::Toml,
+        )
+    }
+
+    /// The analytical passes in the frame of every joint, not only the
+    /// one the generator keeps, give the library's derivatives.
+    #[test]
+    fn every_frame_gives_the_library_derivatives() {
+        // The loader's capacity takes more stack than a test thread has, unoptimised.
+        std::thread::Builder::new().stack_size(256 << 20).spawn(every_frame).expect("a thread").join().expect("passed");
+    }
+
+    fn every_frame() {
+        let mut rng = StdRng::seed_from_u64(22);
+        let mut ws: Box<Workspace<CAPACITY>> = Box::new(Workspace::new());
+        for robot in [
+            example("scara.toml"),
+            example("puma560.toml"),
+            example("gripper.urdf"),
+            example("arm_mdh.toml"),
+            two_roots(),
+        ] {
+            let s = Structure::of(&robot, true);
+            let n = s.dof();
+            for centre in 0..n {
+                let mut g = Graph::new();
+                let [q, qd, qdd] =
+                    [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut g, x, n));
+                let out = in_frame_of(&mut g, &s, centre, &q, &qd, &qdd);
+                for _ in 0..20 {
+                    let mut draw = || (0..n).map(|_| rng.random_range(-3.0..3.0)).collect::<Vec<f64>>();
+                    let (q, qd, qdd) = (draw(), draw(), draw());
+                    let value = evaluate(&g, [&q, &qd, &qdd]);
+                    let (mut by_q, mut by_qd, mut m) = (vec![0.0; n * n], vec![0.0; n * n], vec![0.0; n * n]);
+                    rnea_derivatives_into(
+                        &robot.robot,
+                        &mut ws,
+                        &State::new(&q, &qd),
+                        &qdd,
+                        Friction::Included,
+                        DMatrixViewMut::from_slice(&mut by_q, n, n),
+                        DMatrixViewMut::from_slice(&mut by_qd, n, n),
+                        DMatrixViewMut::from_slice(&mut m, n, n),
+                    )
+                    .expect("derivatives");
+                    // The library's matrices by column, the generated ones by row.
+                    let want: Vec<f64> =
+                        [&by_q, &by_qd].iter().flat_map(|w| (0..n * n).map(|k| w[k / n + n * (k % n)])).collect();
+                    let scale = want.iter().fold(1e-3f64, |m, w| m.max(w.abs()));
+                    for (k, (&id, want)) in out.iter().zip(&want).enumerate() {
+                        let error = (value[id.0 as usize] - want).abs() / scale;
+                        assert!(
+                            error <= 1e-12,
+                            "{} in the frame of joint {centre}: entry {k} {error:e} off",
+                            robot.name
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
