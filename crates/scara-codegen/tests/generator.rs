@@ -86,6 +86,23 @@ fn each_sin_and_cos_is_made_once() {
     });
 }
 
+/// The derivatives are the library's O(n²) passes unrolled: a few RNEAs'
+/// operations per joint and a few dozen per pair of joints, not an RNEA's
+/// tangent per joint variable, which grows as fast but twice as steeply.
+#[test]
+fn the_derivatives_cost_a_few_rneas() {
+    with_stack(|| {
+        for (robot, bound) in
+            [(random_robot(7, 7, false, false), 5.0), (random_robot(41, 12, false, false), 6.5), (puma560(), 6.0)]
+        {
+            let counts = operation_counts(&robot, &[Function::Rnea, Function::RneaDerivatives], true).expect("counts");
+            let ratio = counts[1].generated.total() as f64 / counts[0].generated.total() as f64;
+            eprintln!("{} ({} joints): derivatives {:?}, {ratio:.2} RNEAs", robot.name, robot.robot.dof(), counts[1]);
+            assert!(ratio <= bound, "{}: {counts:?}, {ratio:.2} RNEAs", robot.name);
+        }
+    });
+}
+
 #[test]
 fn comments_name_each_link_and_quantity() {
     let files = generate(&example("arm_mdh.toml"), &Options::new(Language::C, "arm")).expect("code");
