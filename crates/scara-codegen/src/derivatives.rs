@@ -53,14 +53,8 @@ struct Inertia {
 
 /// The upper triangle of a symmetric matrix made by `entry`, mirrored.
 fn symmetric(g: &mut Graph, mut entry: impl FnMut(&mut Graph, usize, usize) -> Id) -> M3 {
-    let mut out = [[g.zero(); 3]; 3];
-    for r in 0..3 {
-        for c in r..3 {
-            out[r][c] = entry(g, r, c);
-            out[c][r] = out[r][c];
-        }
-    }
-    out
+    let [xx, xy, xz, yy, yz, zz] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)].map(|(r, c)| entry(g, r, c));
+    [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]]
 }
 
 impl Motion {
