@@ -26,7 +26,7 @@ use scara_core::JointType;
 
 use crate::algorithms::{inputs, joint_frames, link_title, poses, M3, V3};
 use crate::graph::{Graph, Id, Input};
-use crate::structure::Structure;
+use crate::structure::{snap_rotation, Structure, DUST};
 
 /// A spatial motion vector (ω, v), v the velocity at the reference point.
 #[derive(Clone, Copy)]
@@ -135,6 +135,42 @@ impl Inertia {
     }
 }
 
+/// R I Rᵀ of a constant inertia I = λ 1 + Σ dₖ wₖ wₖᵀ, λ its middle
+/// principal moment and wₖ the axes of the others (dₖ their excess over
+/// λ): λ 1 + Σ dₖ (R wₖ)(R wₖ)ᵀ, two rank-one terms where a product of
+/// three matrices would be, one for a symmetric top, none for a sphere.
+/// An axis within rounding of a joint axis is that axis, a moment within
+/// rounding of the middle one is it, as the structure's other numbers are.
+fn turned_inertia(g: &mut Graph, inertia: &Matrix3<f64>, rotation: &M3) -> M3 {
+    let eigen = scara_core::nalgebra::SymmetricEigen::new(*inertia);
+    let axes = snap_rotation(&eigen.eigenvectors);
+    let mut order = [0, 1, 2];
+    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+    let middle = eigen.eigenvalues[order[1]];
+    let scale = eigen.eigenvalues.amax();
+    let terms: Vec<(V3, V3)> = [order[0], order[2]]
+        .into_iter()
+        .filter_map(|k| {
+            let excess = eigen.eigenvalues[k] - middle;
+            (excess.abs() > DUST * scale).then(|| {
+                let axis = g.vector(&axes.column(k).into_owned());
+                let turned = g.mat_vec(rotation, axis);
+                let excess = g.constant(excess);
+                (g.scale(excess, turned), turned)
+            })
+        })
+        .collect();
+    let middle = g.constant(middle);
+    symmetric(g, |g, r, c| {
+        let mut sum = if r == c { middle } else { g.zero() };
+        for &(scaled, turned) in &terms {
+            let product = g.mul(scaled[r], turned[c]);
+            sum = g.add(sum, product);
+        }
+        sum
+    })
+}
+
 /// Link i's spatial inertia about the reference point, its joint frame at
 /// `rotation` and `origin`: centre c = R·Pc + o, h = m c, A = R I Rᵀ + the
 /// point mass's share (each diagonal entry over the two other axes, as the
@@ -152,8 +188,7 @@ fn link_inertia(
     let centre = g.vadd(turned, origin);
     let mass = g.constant(mass);
     let h = g.scale(mass, centre);
-    let about_centre = g.matrix(inertia);
-    let turned = g.conjugate(rotation, &about_centre);
+    let turned = turned_inertia(g, inertia, rotation);
     let a = symmetric(g, |g, r, c| {
         let shift = if r == c {
             let (j, k) = ((r + 1) % 3, (r + 2) % 3);

@@ -15,10 +15,10 @@ use scara_core::{JointFriction, JointType};
 use scara_io::LoadedRobot;
 
 /// How many units of rounding an entry may be from the value it stands for.
-const DUST: f64 = 16.0 * f64::EPSILON;
+pub(crate) const DUST: f64 = 16.0 * f64::EPSILON;
 
 /// Snaps the entries of a unitless rotation near 0 or ±1 to it.
-fn snap_rotation(r: &Matrix3<f64>) -> Matrix3<f64> {
+pub(crate) fn snap_rotation(r: &Matrix3<f64>) -> Matrix3<f64> {
     r.map(|x| {
         if x.abs() <= DUST {
             0.0
