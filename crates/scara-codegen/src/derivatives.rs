@@ -2,11 +2,12 @@
 //! core's `rnea_derivatives_into` (Carpentier and Mansard's O(n²) passes in
 //! frame 0, about the first joint's origin at q = 0), each spatial quantity
 //! six nodes, so that the structure's zeros fold as they do in the other
-//! functions (S of a revolute joint at the reference point has no linear
-//! part, the first joint's ψ is zero, gravity along its axis leaves its c
-//! zero). Symbols as in the core's `spatial` and `derivatives` modules:
+//! functions (S of the revolute joint whose origin the passes are taken
+//! about has no linear part, the first joint's ψ is zero, gravity along its
+//! axis leaves its c zero). Symbols as in the core's `spatial` and
+//! `derivatives` modules:
 //!
-//! | symbol | meaning, frame 0 coordinates, about the reference point |
+//! | symbol | meaning, in the fixed frame of the passes, about the reference point |
 //! |--------|------------------------------------------------------|
 //! | Sᵢ, vᵢ, aᵢ | joint i's motion subspace, link i's velocity and acceleration (a of the base (0, −g)) |
 //! | ψᵢ, cᵢ | v_λ(i) × Sᵢ, and a_λ(i) × Sᵢ + v_λ(i) × ψᵢ |
