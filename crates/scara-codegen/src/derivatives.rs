@@ -215,27 +215,54 @@ fn link_inertia(
 /// gravity is along the first joint's axis, that joint's angle enters nothing.
 pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
     let near_base = (0..s.dof()).filter(|&i| s.path_to(i).len() <= FRAMES_TRIED).take(FRAMES_TRIED);
-    let centre = if g.is_verbatim() {
-        0
+    let frame = if g.is_verbatim() {
+        (0, false)
     } else {
         near_base
-            .min_by_key(|&centre| {
+            .flat_map(|centre| [(centre, false), (centre, true)])
+            .min_by_key(|&frame| {
                 let mut trial = Graph::new();
                 let [q, qd, qdd] =
                     [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
-                let out = in_frame_of(&mut trial, s, centre, &q, &qd, &qdd);
+                let out = in_frame_of(&mut trial, s, frame, &q, &qd, &qdd);
                 trial.counts(&trial.live(out)).total()
             })
-            .unwrap_or(0)
+            .unwrap_or((0, false))
     };
-    in_frame_of(g, s, centre, q, qd, qdd)
+    in_frame_of(g, s, frame, q, qd, qdd)
+}
+
+/// The poses about the origin the most joints share (the centre of a
+/// spherical wrist, a shoulder's two axes), if two or more share one: the
+/// joints there have motion subspaces with no linear part.
+fn about_shared_origin(g: &mut Graph, poses: Vec<(M3, V3)>) -> Vec<(M3, V3)> {
+    let sharing = |o: &V3| poses.iter().filter(|(_, other)| other == o).count();
+    let Some((_, at)) = poses.iter().copied().fold(None, |best: Option<(usize, V3)>, (_, o)| {
+        let count = sharing(&o);
+        match best {
+            Some((most, _)) if most >= count => best,
+            _ if count >= 2 => Some((count, o)),
+            _ => best,
+        }
+    }) else {
+        return poses;
+    };
+    poses.into_iter().map(|(r, o)| (r, g.vsub(o, at))).collect()
 }
 
 /// How many joints from the base (and how far out) [`rnea_derivatives`] tries the frame of.
 const FRAMES_TRIED: usize = 3;
 
-/// [`rnea_derivatives`] in the frame of joint `centre`.
-fn in_frame_of(g: &mut Graph, s: &Structure, centre: usize, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
+/// [`rnea_derivatives`] in the frame of joint `centre`, about its origin or,
+/// `about_shared`, the one the most joints share.
+fn in_frame_of(
+    g: &mut Graph,
+    s: &Structure,
+    (centre, about_shared): (usize, bool),
+    q: &[Id],
+    qd: &[Id],
+    qdd: &[Id],
+) -> Vec<Id> {
     let n = s.dof();
     if n == 0 {
         return Vec::new();
@@ -263,6 +290,8 @@ fn in_frame_of(g: &mut Graph, s: &Structure, centre: usize, q: &[Id], qd: &[Id],
     let root = (rotation, g.vsub(o, moved));
     let others: Vec<usize> = (0..n).filter(|&i| posed[i].is_none()).collect();
     let poses = poses(g, s, &frames, &others, posed, root, title);
+    let poses: Vec<(M3, V3)> = poses.into_iter().map(|p| p.expect("every joint is posed")).collect();
+    let poses = if about_shared { about_shared_origin(g, poses) } else { poses };
     let zero = Motion::zero(g);
     let up = g.vector(&-s.gravity);
     let gravity = Motion { w: g.zeros(), v: g.mat_vec(&root.0, up) };
@@ -274,7 +303,7 @@ fn in_frame_of(g: &mut Graph, s: &Structure, centre: usize, q: &[Id], qd: &[Id],
     let mut force = Vec::with_capacity(n);
     // Outward: each link's motion, then its inertia, momentum, force and inertia rate.
     for (i, b) in s.bodies.iter().enumerate() {
-        let (r, o) = poses[i].expect("every joint is posed");
+        let (r, o) = poses[i];
         g.section(link_title(i, b, "motion subspace S, velocity v, acceleration a, psi and c"));
         let z = [r[0][2], r[1][2], r[2][2]];
         axis[i] = match b.kind {
@@ -447,11 +476,11 @@ mod tests {
         ] {
             let s = Structure::of(&robot, true);
             let n = s.dof();
-            for centre in 0..n {
+            for (centre, shared) in (0..n).flat_map(|c| [(c, false), (c, true)]) {
                 let mut g = Graph::new();
                 let [q, qd, qdd] =
                     [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut g, x, n));
-                let out = in_frame_of(&mut g, &s, centre, &q, &qd, &qdd);
+                let out = in_frame_of(&mut g, &s, (centre, shared), &q, &qd, &qdd);
                 for _ in 0..20 {
                     let mut draw = || (0..n).map(|_| rng.random_range(-3.0..3.0)).collect::<Vec<f64>>();
                     let (q, qd, qdd) = (draw(), draw(), draw());
@@ -476,7 +505,7 @@ mod tests {
                         let error = (value[id.0 as usize] - want).abs() / scale;
                         assert!(
                             error <= 1e-12,
-                            "{} in the frame of joint {centre}: entry {k} {error:e} off",
+                            "{} in the frame of joint {centre} (about a shared origin: {shared}): entry {k} {error:e} off",
                             robot.name
                         );
                     }
