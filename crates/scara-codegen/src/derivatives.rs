@@ -272,7 +272,8 @@ fn in_frame_of(
     let mut posed = vec![None; n];
     posed[centre] = Some((identity, g.zeros()));
     let path = s.path_to(centre);
-    let title = "pose of the joint frame in the frame of joint";
+    let title = format!("pose of the joint frame in joint {centre}'s frame");
+    let title = title.as_str();
     for pair in path.windows(2).rev() {
         let (k, j) = (pair[0], pair[1]);
         g.section(link_title(k, &s.bodies[k], title));
