@@ -79,7 +79,7 @@ impl Graph {
     }
 
     /// R S Rᵀ of a symmetric S, its upper triangle computed and mirrored.
-    pub(crate) fn conjugate(&mut self, r: &M3, s: &M3) -> M3 {
+    fn conjugate(&mut self, r: &M3, s: &M3) -> M3 {
         let rs = self.mat_mul(r, s);
         let mut out = [[self.zero(); 3]; 3];
         for i in 0..3 {
