@@ -14,6 +14,7 @@ use scara_core::{
     aba_into, forward_dynamics_derivatives_into, forward_dynamics_into, rnea_derivatives_into, robots, Friction, Joint,
     JointType, Link, Robot, State, Workspace,
 };
+use scara_io::CAPACITY;
 
 /// A 7-axis arm with the Franka Panda's modified DH table and round-number
 /// links (mass 3 − 0.3 i kg, centre (0.01, −0.02, 0.05) m, inertia
@@ -50,7 +51,8 @@ fn states<const D: usize>() -> Vec<[[f64; D]; 3]> {
     (0..1024).map(|_| [v(), v(), v()]).collect()
 }
 
-fn on<const D: usize>(c: &mut Criterion, name: &str, robot: &Robot<D>) {
+/// The benchmarks of a robot of `D` joints held in a model of capacity `N`.
+fn on<const D: usize, const N: usize>(c: &mut Criterion, name: &str, robot: &Robot<N>) {
     let states = states::<D>();
     let mut ws = Workspace::new();
     let mut qdd = [0.0; D];
@@ -103,9 +105,12 @@ fn on<const D: usize>(c: &mut Criterion, name: &str, robot: &Robot<D>) {
 }
 
 fn derivatives(c: &mut Criterion) {
-    on::<3>(c, "scara", &robots::seed_scara());
-    on::<6>(c, "puma560", &robots::puma560());
-    on::<7>(c, "arm7", &arm7());
+    on::<3, 3>(c, "scara", &robots::seed_scara());
+    on::<6, 6>(c, "puma560", &robots::puma560());
+    on::<7, 7>(c, "arm7", &arm7());
+    // As the loader holds it, and so as Python computes on a robot of more
+    // joints than the small capacity (the 9-joint Panda).
+    on::<7, CAPACITY>(c, "arm7_loaded", &arm7());
 }
 
 criterion_group!(benches, derivatives);

@@ -148,8 +148,9 @@ fn forward_dynamics_derivatives_equal_finite_differences() {
         let mut m = DMatrix::zeros(n, n);
         crba_into(robot, &mut ws2, &q, m.as_view_mut()).unwrap();
         close(&(&m * &minv), &DMatrix::identity(n, n), 1e-10, &format!("robot {k}: M Minv"));
-        // With q̈: the same matrices, and ABA's q̈.
-        let (mut qdd, mut by_aba) = (vec![0.0; n], vec![0.0; n]);
+        // With q̈: the same matrices, and the q̈ that τ gives: RNEA's τ at it,
+        // ABA's to rounding.
+        let (mut qdd, mut by_aba, mut tau_back) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let mut same = [dq.clone(), dqd.clone(), minv.clone()].map(|m| m * 0.0);
         let [a, b, c] = &mut same;
         let state = State::new(&q, &qd);
@@ -160,7 +161,9 @@ fn forward_dynamics_derivatives_equal_finite_differences() {
         .unwrap();
         assert_eq!(same, [dq, dqd, minv], "robot {k}");
         aba_into(robot, &mut ws2, &state, &tau, friction, &mut by_aba).unwrap();
-        assert_eq!(qdd, by_aba, "robot {k}: qdd");
+        assert_close(&qdd, &by_aba, 1e-10, &format!("robot {k}: qdd"));
+        rnea_into(robot, &mut ws2, &state, &qdd, friction, &mut tau_back).unwrap();
+        assert_close(&tau_back, &tau, 1e-10, &format!("robot {k}: tau at qdd"));
         let [a, b, c] = &mut same;
         let short = forward_dynamics_and_derivatives_into(
             robot,

@@ -31,102 +31,108 @@
 
 use nalgebra::DMatrixViewMut;
 
-use crate::aba::aba_into;
-use crate::error::{Error, Quantity, Result};
-use crate::forward::cholesky_factor;
-use crate::friction::Friction;
-use crate::model::Robot;
+use crate::error::{check_finite_output, Error, Quantity, Result};
+use crate::forward::{check_forward_state, cholesky_factor, cholesky_substitute};
+use crate::friction::{add_friction, Friction};
+use crate::model::{Body, Robot};
 use crate::spatial::{Motion, SpatialQuantities};
 use crate::spatial_pass::{gravity_acceleration, world_velocities, About};
 use crate::state::State;
 use crate::workspace::Workspace;
 
-/// Outward pass: aᵢ, cᵢ, and each link's hᵢ, fᵢ and Bᵢ, which start the
-/// composites of the inward pass.
-fn outward<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, qd: &[f64], qdd: &[f64]) {
+/// The joints strictly below joint i on its path to the base, nearest first.
+fn below(bodies: &[Body], i: usize) -> impl Iterator<Item = usize> + '_ {
+    core::iter::successors(bodies[i].parent, |&k| bodies[k].parent)
+}
+
+/// Each link's hᵢ and Bᵢ, which its velocity alone gives.
+fn momenta<const N: usize>(s: &mut SpatialQuantities<N>, n: usize) {
+    for i in 0..n {
+        let (v, inertia) = (s.v[i], s.inertia[i]);
+        s.momentum[i] = inertia.apply(&v);
+        s.rate[i] = inertia.rate(&v);
+    }
+}
+
+/// Outward pass at q̈: aᵢ, cᵢ and each link's fᵢ.
+fn accelerations<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, qd: &[f64], qdd: &[f64]) {
     let gravity = gravity_acceleration(robot);
     for (i, b) in robot.bodies().iter().enumerate() {
         let (a_parent, v_parent) = match b.parent {
             Some(p) => (s.a[p], s.v[p]),
             None => (gravity, Motion::ZERO),
         };
-        let (axis, psi, v, inertia) = (s.s[i], s.psi[i], s.v[i], s.inertia[i]);
+        let (axis, psi, v) = (s.s[i], s.psi[i], s.v[i]);
         let a = a_parent + axis * qdd[i] + psi * qd[i];
         s.a[i] = a;
         s.c[i] = a_parent.cross(&axis) + v_parent.cross(&psi);
-        let h = inertia.apply(&v);
-        s.momentum[i] = h;
-        s.force[i] = inertia.apply(&a) + v.cross_force(&h);
-        s.rate[i] = inertia.rate(&v);
+        s.force[i] = s.inertia[i].apply(&a) + v.cross_force(&s.momentum[i]);
     }
 }
 
-/// Inward pass: the composites from the leaves in, and the three matrices:
-/// once link i's composite is whole, its diagonal entries, then for each k
-/// strictly below i on its path, entry (i, k) (j = k ⪯ i) and entry (k, i)
-/// (k ≺ j = i), M's two being the same Sₖ·Pᵢ.
-fn inward<const N: usize>(
-    robot: &Robot<N>,
-    s: &mut SpatialQuantities<N>,
-    dtau_dq: &mut DMatrixViewMut<'_, f64>,
-    dtau_dqd: &mut DMatrixViewMut<'_, f64>,
-    m: &mut DMatrixViewMut<'_, f64>,
-) {
-    let bodies = robot.bodies();
+/// Inward pass of what q̈ does not change: Iᶜ, Bᶜ and Hᶜ from the leaves in,
+/// and once link i's composite is whole, the mass matrix's entries
+/// Mᵢₖ = Mₖᵢ = Sₖ·Pᵢ for k ⪯ i (armature on the diagonal), each given to
+/// `mass(i, k, Mᵢₖ)`.
+fn composites<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, mut mass: impl FnMut(usize, usize, f64)) {
+    let (bodies, n) = (robot.bodies(), robot.dof());
+    s.composite[..n].copy_from_slice(&s.inertia[..n]);
+    s.composite_momentum[..n].copy_from_slice(&s.momentum[..n]);
     for (i, b) in bodies.iter().enumerate().rev() {
-        let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
-        let (inertia, rate, momentum, force) = (s.inertia[i], s.rate[i], s.momentum[i], s.force[i]);
+        let (axis, inertia) = (s.s[i], s.composite[i]);
         let p = inertia.apply(&axis);
-        let (rate_axis, axis_momentum) = (rate.apply(&axis), axis.cross_force(&momentum));
-        let q = rate_axis - axis_momentum;
-        let by_q = axis.cross_force(&force) + inertia.apply(&c) + rate.apply(&psi) + psi.cross_force(&momentum);
-        let by_qd = rate_axis + inertia.apply(&psi) * 2.0 + axis_momentum;
-        dtau_dq[(i, i)] = c.dot(&p) + psi.dot(&q);
-        dtau_dqd[(i, i)] = axis.dot(&q) + psi.dot(&p) * 2.0;
-        m[(i, i)] = axis.dot(&p);
-        let mut j = b.parent;
-        while let Some(k) = j {
-            let (s_k, psi_k) = (s.s[k], s.psi[k]);
-            dtau_dq[(i, k)] = s.c[k].dot(&p) + psi_k.dot(&q);
-            dtau_dqd[(i, k)] = s_k.dot(&q) + psi_k.dot(&p) * 2.0;
-            dtau_dq[(k, i)] = s_k.dot(&by_q);
-            dtau_dqd[(k, i)] = s_k.dot(&by_qd);
-            let m_ik = s_k.dot(&p);
-            m[(i, k)] = m_ik;
-            m[(k, i)] = m_ik;
-            j = bodies[k].parent;
+        mass(i, i, axis.dot(&p) + b.armature);
+        for k in below(bodies, i) {
+            mass(i, k, s.s[k].dot(&p));
         }
         if let Some(parent) = b.parent {
-            s.inertia[parent] += inertia;
+            let (rate, momentum) = (s.rate[i], s.composite_momentum[i]);
+            s.composite[parent] += inertia;
             s.rate[parent] += rate;
-            s.momentum[parent] += momentum;
+            s.composite_momentum[parent] += momentum;
+        }
+    }
+}
+
+/// Inward pass of the forces: each fᵢ becomes Fᵢ, the force on link i from its parent.
+fn composite_forces<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>) {
+    for (i, b) in robot.bodies().iter().enumerate().rev() {
+        if let Some(parent) = b.parent {
+            let force = s.force[i];
             s.force[parent] += force;
         }
     }
 }
 
-/// The three matrices of [`rnea_derivatives_into`] at (q̇, q̈), once
-/// [`world_velocities`] has left the frame-0 pass at (q, q̇) in `s`.
-#[allow(clippy::too_many_arguments)]
-fn derivative_passes<const N: usize>(
+/// ∂τ/∂q and ∂τ/∂q̇ from the composites, into matrices the caller zeroed:
+/// for each link i its diagonal entries, then for each k strictly below i
+/// on its path, entry (i, k) (j = k ⪯ i) and entry (k, i) (k ≺ j = i).
+/// With `friction` included, the viscous b adds to ∂τᵢ/∂q̇ᵢ.
+fn entries<const N: usize>(
     robot: &Robot<N>,
-    s: &mut SpatialQuantities<N>,
-    qd: &[f64],
-    qdd: &[f64],
+    s: &SpatialQuantities<N>,
     friction: Friction,
     dtau_dq: &mut DMatrixViewMut<'_, f64>,
     dtau_dqd: &mut DMatrixViewMut<'_, f64>,
-    m: &mut DMatrixViewMut<'_, f64>,
 ) {
-    dtau_dq.fill(0.0);
-    dtau_dqd.fill(0.0);
-    m.fill(0.0);
-    outward(robot, s, qd, qdd);
-    inward(robot, s, dtau_dq, dtau_dqd, m);
-    for (i, b) in robot.bodies().iter().enumerate() {
-        m[(i, i)] += b.armature;
-        if friction == Friction::Included {
-            dtau_dqd[(i, i)] += b.friction.viscous;
+    let bodies = robot.bodies();
+    for (i, b) in bodies.iter().enumerate() {
+        let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
+        let (inertia, rate, momentum, force) = (s.composite[i], s.rate[i], s.composite_momentum[i], s.force[i]);
+        let p = inertia.apply(&axis);
+        let (rate_axis, axis_momentum) = (rate.apply(&axis), axis.cross_force(&momentum));
+        let q = rate_axis - axis_momentum;
+        let by_q = axis.cross_force(&force) + inertia.apply(&c) + rate.apply(&psi) + psi.cross_force(&momentum);
+        let by_qd = rate_axis + inertia.apply(&psi) * 2.0 + axis_momentum;
+        let viscous = if friction == Friction::Included { b.friction.viscous } else { 0.0 };
+        dtau_dq[(i, i)] = c.dot(&p) + psi.dot(&q);
+        dtau_dqd[(i, i)] = axis.dot(&q) + psi.dot(&p) * 2.0 + viscous;
+        for k in below(bodies, i) {
+            let (s_k, psi_k) = (s.s[k], s.psi[k]);
+            dtau_dq[(i, k)] = s.c[k].dot(&p) + psi_k.dot(&q);
+            dtau_dqd[(i, k)] = s_k.dot(&q) + psi_k.dot(&p) * 2.0;
+            dtau_dq[(k, i)] = s_k.dot(&by_q);
+            dtau_dqd[(k, i)] = s_k.dot(&by_qd);
         }
     }
 }
@@ -195,17 +201,32 @@ pub fn rnea_derivatives_into<const N: usize>(
         robot.check_square(out)?;
     }
     world_velocities(robot, &mut ws.links, &mut ws.poses, &mut ws.spatial, q, qd, About::Reference);
-    derivative_passes(robot, &mut ws.spatial, qd, qdd, friction, &mut dtau_dq, &mut dtau_dqd, &mut m);
+    let s = &mut ws.spatial;
+    momenta(s, robot.dof());
+    accelerations(robot, s, qd, qdd);
+    zero(&mut m);
+    composites(robot, s, |i, k, value| (m[(i, k)], m[(k, i)]) = (value, value));
+    composite_forces(robot, s);
+    zero(&mut dtau_dq);
+    zero(&mut dtau_dqd);
+    entries(robot, s, friction, &mut dtau_dq, &mut dtau_dqd);
     Ok(())
 }
 
 /// The derivatives of forward dynamics at (q, q̇, τ), without allocation,
-/// each into a dof × dof matrix: with q̈ = FD(q, q̇, τ) (by
-/// [`aba_into`](crate::aba_into)), `dqdd_dq` = ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
-/// `dqdd_dqd` = ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (the derivatives of inverse dynamics at
-/// that q̈, see [`rnea_derivatives_into`]), and `minv` = M⁻¹ = ∂q̈/∂τ.
-/// M⁻¹ = L⁻ᵀ L⁻¹ from M's Cholesky factor L, then multiplies.
-/// O(dof³).
+/// each into a dof × dof matrix: with q̈ = FD(q, q̇, τ), `dqdd_dq` = ∂q̈/∂q
+/// = −M⁻¹ ∂τ/∂q and `dqdd_dqd` = ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ (the derivatives of
+/// inverse dynamics at that q̈, see [`rnea_derivatives_into`]), and `minv` =
+/// M⁻¹ = ∂q̈/∂τ. O(dof³).
+///
+/// q̈ comes from the derivatives' own passes, without a pass of its own:
+/// their composites give M (the composite-rigid-body algorithm in frame 0)
+/// and their forces at q̈ = 0 the bias b (τᵢ = Sᵢ·Fᵢ), and q̈ = M⁻¹ (τ − b −
+/// friction) by M's Cholesky factor L, the q̈ of
+/// [`aba_into`](crate::aba_into) and
+/// [`forward_dynamics_into`](crate::forward_dynamics_into) to rounding. The
+/// forces are then taken again at that q̈, and the same factor gives M⁻¹ =
+/// L⁻ᵀ L⁻¹ for the two products.
 ///
 /// # Errors
 /// As [`forward_dynamics_into`](crate::forward_dynamics_into).
@@ -277,47 +298,81 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
     mut minv: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     let n = robot.dof();
-    robot.check_len(Quantity::Torque, tau.len())?;
-    robot.check_len(Quantity::Acceleration, qdd.len())?;
-    aba_into(robot, ws, state, tau, friction, qdd)?;
-    let State { q, qd } = *state;
+    check_forward_state(robot, state, tau, qdd)?;
     for out in [&dqdd_dq, &dqdd_dqd, &minv] {
         robot.check_square(out)?;
     }
-    // ABA takes each link about its own joint; the derivatives, all about one point.
+    let State { q, qd } = *state;
     world_velocities(robot, &mut ws.links, &mut ws.poses, &mut ws.spatial, q, qd, About::Reference);
-    let s = &mut ws.spatial;
-    derivative_passes(robot, s, qd, qdd, friction, &mut dqdd_dq, &mut dqdd_dqd, &mut minv);
-    for (i, row) in ws.mass[..n].iter_mut().enumerate() {
-        for (k, value) in row[..=i].iter_mut().enumerate() {
-            *value = minv[(i, k)];
-        }
+    let (s, mass) = (&mut ws.spatial, &mut ws.mass);
+    momenta(s, n);
+    // q̈ = M⁻¹ (τ − b − friction), the bias b = S·F the forces at q̈ = 0 give.
+    qdd.fill(0.0);
+    accelerations(robot, s, qd, qdd);
+    for row in &mut mass[..n] {
+        row[..n].fill(0.0);
     }
-    cholesky_factor(&mut ws.mass, n)?;
-    invert_lower(&mut ws.mass, n);
-    // M⁻¹ = L⁻ᵀ L⁻¹, symmetric: row i is also column i.
-    let y = &ws.mass;
-    for i in 0..n {
-        for k in 0..=i {
-            let value = (i..n).map(|l| y[l][i] * y[l][k]).sum::<f64>();
-            (minv[(i, k)], minv[(k, i)]) = (value, value);
-        }
+    composites(robot, s, |i, k, value| mass[i][k] = value);
+    composite_forces(robot, s);
+    add_friction(robot, friction, qd, qdd);
+    for (i, accel) in qdd.iter_mut().enumerate() {
+        *accel = tau[i] - s.s[i].dot(&s.force[i]) - *accel;
     }
-    // L⁻¹ is spent: M⁻¹'s rows (its columns) go where it was, as plain arrays.
-    for (i, row) in ws.mass[..n].iter_mut().enumerate() {
-        for (k, value) in row[..n].iter_mut().enumerate() {
-            *value = minv[(i, k)];
-        }
+    cholesky_factor(mass, n)?;
+    cholesky_substitute(mass, qdd, n);
+    check_finite_output(Quantity::Acceleration, qdd, n)?;
+    // The forces at that q̈, and the derivatives of τ there.
+    accelerations(robot, s, qd, qdd);
+    composite_forces(robot, s);
+    zero(&mut dqdd_dq);
+    zero(&mut dqdd_dqd);
+    entries(robot, s, friction, &mut dqdd_dq, &mut dqdd_dqd);
+    invert_from_factor(mass, n);
+    for (k, mut column) in minv.column_iter_mut().enumerate() {
+        column.as_mut_slice().copy_from_slice(&mass[k][..n]);
     }
-    negated_product(&ws.mass, &mut dqdd_dq, n);
-    negated_product(&ws.mass, &mut dqdd_dqd, n);
+    negated_product(mass, &mut dqdd_dq, n);
+    negated_product(mass, &mut dqdd_dqd, n);
     // Finite inputs can still overflow.
     for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
-        if let Some(at) = matrix.iter().position(|v: &f64| !v.is_finite()) {
-            return Err(Error::NonFinite { joint: Some(at / n), quantity: Quantity::Acceleration });
+        if let Some(joint) = column_not_finite(matrix) {
+            return Err(Error::NonFinite { joint: Some(joint), quantity: Quantity::Acceleration });
         }
     }
     Ok(())
+}
+
+/// Zeroes `m` a column at a time (nalgebra's element iterator steps a
+/// stride for each element).
+fn zero(m: &mut DMatrixViewMut<'_, f64>) {
+    for mut column in m.column_iter_mut() {
+        column.as_mut_slice().fill(0.0);
+    }
+}
+
+/// The first column of `m` that holds a value that is not finite, each
+/// column checked without a branch per value.
+fn column_not_finite(m: &DMatrixViewMut<'_, f64>) -> Option<usize> {
+    m.column_iter().position(|column| !column.as_slice().iter().fold(true, |finite, v| finite & v.is_finite()))
+}
+
+/// Overwrites M's Cholesky factor L in `a[..n][..n]` with M⁻¹ = L⁻ᵀ L⁻¹:
+/// L⁻¹ in place ([`invert_lower`]), then (M⁻¹)ᵢₖ = Σₗ₌ᵢ..ₙ (L⁻¹)ₗᵢ (L⁻¹)ₗₖ
+/// for k ≤ i, row by row from the first, into the upper triangle L⁻¹ leaves
+/// free and the diagonal last (the sums read L⁻¹ at and below row i alone),
+/// and mirrored into the lower: row i is then also column i.
+fn invert_from_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
+    invert_lower(a, n);
+    for i in 0..n {
+        for k in 0..=i {
+            a[k][i] = (i..n).map(|l| a[l][i] * a[l][k]).sum::<f64>();
+        }
+    }
+    for i in 0..n {
+        for k in 0..i {
+            a[i][k] = a[k][i];
+        }
+    }
 }
 
 /// Overwrites the lower-triangular L in `a[..n][..n]` with L⁻¹, row by row

@@ -214,12 +214,14 @@ pub(crate) struct SpatialQuantities<const N: usize> {
     /// ∂aₖ/∂qⱼ's part common to every link k that joint j carries:
     /// a_λ(j) × Sⱼ + v_λ(j) × ψⱼ (derivatives); the bias acceleration ψᵢq̇ᵢ (ABA).
     pub c: [Motion; N],
-    /// Iᵢ, then the composite inertia of link i and all it carries.
+    /// Iᵢ, and the composite inertia Iᶜᵢ of link i and all it carries.
     pub inertia: [Inertia; N],
-    /// Bᵢ, then the composite.
+    pub composite: [Inertia; N],
+    /// Bᵢ, then the composite Bᶜᵢ.
     pub rate: [InertiaRate; N],
-    /// hᵢ, then the composite momentum.
+    /// hᵢ, and the composite momentum Hᶜᵢ.
     pub momentum: [Force; N],
+    pub composite_momentum: [Force; N],
     /// fᵢ, then the composite force Fᵢ (the force on link i from its parent).
     pub force: [Force; N],
     /// Articulated-body inertia Iᴬᵢ and bias force pᴬᵢ.
@@ -240,8 +242,10 @@ impl<const N: usize> SpatialQuantities<N> {
             psi: [Motion::ZERO; N],
             c: [Motion::ZERO; N],
             inertia: [Inertia::default(); N],
+            composite: [Inertia::default(); N],
             rate: [InertiaRate::default(); N],
             momentum: [Force::default(); N],
+            composite_momentum: [Force::default(); N],
             force: [Force::default(); N],
             articulated: [Matrix6::zeros(); N],
             bias: [Vector6::zeros(); N],
