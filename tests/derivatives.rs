@@ -259,3 +259,62 @@ fn a_robot_far_from_frame_0_has_the_same_forward_dynamics_and_derivatives() {
         close(&far_dqd, &dqd, 1e-11, &format!("robot {k}: dtau/dqd far out"));
     }
 }
+
+/// The same robot in a model of capacity `M`: its joints, base, gravity and tool.
+fn in_capacity<const M: usize>(robot: &Robot<CAP>) -> Robot<M> {
+    Robot::tree(robot.joints())
+        .unwrap()
+        .with_base(robot.base())
+        .unwrap()
+        .with_gravity(robot.gravity())
+        .unwrap()
+        .with_tool_on(robot.tool_parent(), robot.tool())
+        .unwrap()
+}
+
+/// The forward-dynamics derivatives of `robot` held in capacity `M`, at (q, q̇, τ).
+fn derivatives_in<const M: usize>(robot: &Robot<CAP>, q: &[f64], qd: &[f64], tau: &[f64]) -> [DMatrix<f64>; 3] {
+    let n = robot.dof();
+    let mut out = [(); 3].map(|_| DMatrix::zeros(n, n));
+    let [a, b, c] = &mut out;
+    let views = (a.as_view_mut(), b.as_view_mut(), c.as_view_mut());
+    let state = State::new(q, qd);
+    let robot = in_capacity::<M>(robot);
+    forward_dynamics_derivatives_into(
+        &robot,
+        &mut Workspace::new(),
+        &state,
+        tau,
+        Friction::Included,
+        views.0,
+        views.1,
+        views.2,
+    )
+    .unwrap();
+    out
+}
+
+/// The products with M⁻¹ take its rows four entries at a time where the
+/// workspace's rows have four left, and entry by entry in the last rows of
+/// a robot of the workspace's full capacity: both give the same matrices.
+#[test]
+fn forward_dynamics_derivatives_do_not_depend_on_the_capacity() {
+    let mut r = rng(6);
+    let mut tried = 0;
+    for (k, robot) in robots().iter().enumerate() {
+        let n = robot.dof();
+        let (q, qd, tau) = state(&mut r, n);
+        let roomy = derivatives_in::<CAP>(robot, &q, &qd, &tau);
+        let full = match n {
+            5 => derivatives_in::<5>(robot, &q, &qd, &tau),
+            6 => derivatives_in::<6>(robot, &q, &qd, &tau),
+            7 => derivatives_in::<7>(robot, &q, &qd, &tau),
+            _ => continue,
+        };
+        tried += 1;
+        for (full, roomy) in full.iter().zip(&roomy) {
+            close(full, roomy, 1e-12, &format!("robot {k} ({n} joints)"));
+        }
+    }
+    assert!(tried >= 3, "only {tried} robots of 5 to 7 joints");
+}

@@ -32,7 +32,7 @@
 use nalgebra::DMatrixViewMut;
 
 use crate::error::{check_finite_output, Error, Quantity, Result};
-use crate::forward::{check_forward_state, cholesky_factor, cholesky_substitute};
+use crate::forward::{check_forward_state, cholesky_factor};
 use crate::friction::{add_friction, Friction};
 use crate::model::{Body, Robot};
 use crate::spatial::{Motion, SpatialQuantities};
@@ -319,7 +319,13 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
         *accel = tau[i] - s.s[i].dot(&s.force[i]) - *accel;
     }
     cholesky_factor(mass, n)?;
-    cholesky_substitute(mass, qdd, n);
+    invert_from_factor(mass, n);
+    let mut column = [0.0; N];
+    let bias_free = &mut column[..n];
+    bias_free.copy_from_slice(qdd);
+    for (accel, minv_i) in qdd.iter_mut().zip(mass.iter()) {
+        *accel = dot(&minv_i[..n], bias_free);
+    }
     check_finite_output(Quantity::Acceleration, qdd, n)?;
     // The forces at that q̈, and the derivatives of τ there.
     accelerations(robot, s, qd, qdd);
@@ -327,12 +333,11 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
     zero(&mut dqdd_dq);
     zero(&mut dqdd_dqd);
     entries(robot, s, friction, &mut dqdd_dq, &mut dqdd_dqd);
-    invert_from_factor(mass, n);
     for (k, mut column) in minv.column_iter_mut().enumerate() {
         column.as_mut_slice().copy_from_slice(&mass[k][..n]);
     }
-    negated_product(mass, &mut dqdd_dq, n);
-    negated_product(mass, &mut dqdd_dqd, n);
+    negated_product(mass, &mut dqdd_dq, &mut column[..n]);
+    negated_product(mass, &mut dqdd_dqd, &mut column[..n]);
     // Finite inputs can still overflow.
     for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
         if let Some(joint) = column_not_finite(matrix) {
@@ -375,33 +380,65 @@ fn invert_from_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     }
 }
 
-/// Overwrites the lower-triangular L in `a[..n][..n]` with L⁻¹, row by row
-/// from the last: from L⁻¹ L = 1, (L⁻¹)ᵢⱼ = −Σₖ₌ⱼ₊₁..ᵢ (L⁻¹)ᵢₖ Lₖⱼ / Lⱼⱼ,
-/// which reads only row i's new entries and earlier rows' old ones.
+/// Overwrites the lower-triangular L in `a[..n][..n]` with L⁻¹: the
+/// diagonal first, (L⁻¹)ᵢᵢ = 1 / Lᵢᵢ, then row by row from the last, from
+/// L⁻¹ L = 1, (L⁻¹)ᵢⱼ = −Σₖ₌ⱼ₊₁..ᵢ (L⁻¹)ᵢₖ Lₖⱼ (L⁻¹)ⱼⱼ, which reads only row
+/// i's new entries and earlier rows' old ones below the diagonal.
 fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
+    for (i, row) in a[..n].iter_mut().enumerate() {
+        row[i] = 1.0 / row[i];
+    }
     for i in (0..n).rev() {
-        a[i][i] = 1.0 / a[i][i];
         for j in (0..i).rev() {
             let sum = (j + 1..=i).map(|k| a[i][k] * a[k][j]).sum::<f64>();
-            a[i][j] = -sum / a[j][j];
+            a[i][j] = -sum * a[j][j];
         }
     }
 }
 
 /// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv` (so
-/// that its row l is its column l): each new column is the sum of M⁻¹'s
-/// columns weighted by the old column's entries, a sum of whole columns that
-/// runs in SIMD lanes (a dot product per entry would add one term at a time).
-fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, n: usize) {
-    let mut column = [0.0; N];
+/// that its row l is its column l), each old column copied to `column` (dof
+/// long) first. Rows go four at a time: their new entries are sums of M⁻¹'s
+/// columns weighted by the old column's entries, kept in registers and in
+/// SIMD lanes until all are added. Where M⁻¹'s rows have fewer than four
+/// entries left (a robot of its workspace's full capacity), an entry is
+/// row i of M⁻¹ dotted with the old column.
+fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, column: &mut [f64]) {
+    let n = column.len();
     for mut x_j in x.column_iter_mut() {
-        let (column, x_j) = (&mut column[..n], x_j.as_mut_slice());
+        let x_j = x_j.as_mut_slice();
         column.copy_from_slice(x_j);
-        x_j.fill(0.0);
-        for (minv_l, &weight) in minv.iter().zip(column.iter()) {
-            for (x_ij, minv_il) in x_j.iter_mut().zip(&minv_l[..n]) {
-                *x_ij -= minv_il * weight;
+        for (block, out) in x_j.chunks_mut(4).enumerate() {
+            let start = 4 * block;
+            if start + 4 > N {
+                for (i, x_ij) in (start..).zip(out) {
+                    *x_ij = -dot(&minv[i][..n], column);
+                }
+                continue;
+            }
+            let mut sums = [0.0; 4];
+            for (minv_l, &weight) in minv.iter().zip(&*column) {
+                for (sum, m) in sums.iter_mut().zip(&minv_l[start..start + 4]) {
+                    *sum += m * weight;
+                }
+            }
+            for (x_ij, sum) in out.iter_mut().zip(sums) {
+                *x_ij = -sum;
             }
         }
     }
+}
+
+/// a·b in four partial sums, which run in SIMD lanes and side by side (a
+/// single sum adds one term at a time, each waiting for the last).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a4.remainder().iter().zip(b4.remainder()).map(|(x, y)| x * y).sum();
+    let sums = a4.zip(b4).fold([0.0; 4], |mut sums, (x, y)| {
+        for k in 0..4 {
+            sums[k] += x[k] * y[k];
+        }
+        sums
+    });
+    (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
 }
