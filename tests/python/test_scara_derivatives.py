@@ -83,8 +83,9 @@ def test_urdf_robots_against_pinocchio(suffix, frame, rng):
 @pytest.mark.parametrize("friction", [True, False])
 def test_return_qdd_gives_the_acceleration_the_derivatives_are_taken_at(puma, rng, friction):
     """(∂q̈/∂q, ∂q̈/∂q̇, q̈) from one call: the matrices of the plain call and
-    the articulated-body algorithm's q̈, for one state (the short way) and a
-    batch, and Pinocchio's q̈ on the UR5 friction off."""
+    the q̈ τ gives (the articulated-body algorithm's to rounding), for one
+    state (the short way) and a batch, and Pinocchio's q̈ on the UR5 friction
+    off."""
     q, qd, qdd = random_states(rng, puma, 6)
     tau = puma.rnea(q, qd, qdd, friction=friction)
     by_q, by_qd, accel = puma.forward_dynamics_derivatives(q, qd, tau, friction=friction, return_qdd=True)
@@ -92,7 +93,7 @@ def test_return_qdd_gives_the_acceleration_the_derivatives_are_taken_at(puma, rn
     assert accel.shape == (6, 6) and by_q.shape == (6, 6, 6)
     np.testing.assert_array_equal(by_q, plain[0])
     np.testing.assert_array_equal(by_qd, plain[1])
-    np.testing.assert_array_equal(accel, puma.forward_dynamics(q, qd, tau, friction=friction, method="aba"))
+    assert_close(accel, puma.forward_dynamics(q, qd, tau, friction=friction, method="aba"), rtol=1e-11)
     assert_close(accel, qdd)
     for k in range(len(q)):
         one = puma.forward_dynamics_derivatives(q[k], qd[k], tau[k], friction=friction, return_qdd=True)

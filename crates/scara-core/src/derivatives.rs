@@ -41,6 +41,7 @@ use crate::state::State;
 use crate::workspace::Workspace;
 
 /// The joints strictly below joint i on its path to the base, nearest first.
+#[inline]
 fn below(bodies: &[Body], i: usize) -> impl Iterator<Item = usize> + '_ {
     core::iter::successors(bodies[i].parent, |&k| bodies[k].parent)
 }
@@ -349,6 +350,7 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
 
 /// Zeroes `m` a column at a time (nalgebra's element iterator steps a
 /// stride for each element).
+#[inline]
 fn zero(m: &mut DMatrixViewMut<'_, f64>) {
     for mut column in m.column_iter_mut() {
         column.as_mut_slice().fill(0.0);
@@ -357,6 +359,7 @@ fn zero(m: &mut DMatrixViewMut<'_, f64>) {
 
 /// The first column of `m` that holds a value that is not finite, each
 /// column checked without a branch per value.
+#[inline]
 fn column_not_finite(m: &DMatrixViewMut<'_, f64>) -> Option<usize> {
     m.column_iter().position(|column| !column.as_slice().iter().fold(true, |finite, v| finite & v.is_finite()))
 }
@@ -431,6 +434,7 @@ fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<
 
 /// a·b in four partial sums, which run in SIMD lanes and side by side (a
 /// single sum adds one term at a time, each waiting for the last).
+#[inline]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
     let tail: f64 = a4.remainder().iter().zip(b4.remainder()).map(|(x, y)| x * y).sum();

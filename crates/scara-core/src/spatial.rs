@@ -39,31 +39,37 @@ impl Motion {
     pub const ZERO: Motion = Motion { w: Vector3::new(0.0, 0.0, 0.0), v: Vector3::new(0.0, 0.0, 0.0) };
 
     /// m × x, the motion cross product.
+    #[inline]
     pub fn cross(&self, x: &Motion) -> Motion {
         Motion { w: self.w.cross(&x.w), v: self.w.cross(&x.v) + self.v.cross(&x.w) }
     }
 
     /// m ×* f, the force cross product.
+    #[inline]
     pub fn cross_force(&self, x: &Force) -> Force {
         Force { n: self.w.cross(&x.n) + self.v.cross(&x.f), f: self.w.cross(&x.f) }
     }
 
     /// The same motion about a point `r` further on: (ω, v + ω × r).
+    #[inline]
     pub fn shifted(&self, r: &Vector3<f64>) -> Motion {
         Motion { w: self.w, v: self.v + self.w.cross(r) }
     }
 
     /// m·f, the power of f on m.
+    #[inline]
     pub fn dot(&self, x: &Force) -> f64 {
         self.w.dot(&x.n) + self.v.dot(&x.f)
     }
 
+    #[inline]
     pub fn to_vector(self) -> Vector6<f64> {
         Vector6::new(self.w.x, self.w.y, self.w.z, self.v.x, self.v.y, self.v.z)
     }
 }
 
 impl Force {
+    #[inline]
     pub fn to_vector(self) -> Vector6<f64> {
         Vector6::new(self.n.x, self.n.y, self.n.z, self.f.x, self.f.y, self.f.z)
     }
@@ -73,17 +79,20 @@ macro_rules! linear {
     ($t:ident, $a:ident, $b:ident) => {
         impl Add for $t {
             type Output = $t;
+            #[inline]
             fn add(self, x: $t) -> $t {
                 $t { $a: self.$a + x.$a, $b: self.$b + x.$b }
             }
         }
         impl Sub for $t {
             type Output = $t;
+            #[inline]
             fn sub(self, x: $t) -> $t {
                 $t { $a: self.$a - x.$a, $b: self.$b - x.$b }
             }
         }
         impl AddAssign for $t {
+            #[inline]
             fn add_assign(&mut self, x: $t) {
                 self.$a += x.$a;
                 self.$b += x.$b;
@@ -91,12 +100,14 @@ macro_rules! linear {
         }
         impl Neg for $t {
             type Output = $t;
+            #[inline]
             fn neg(self) -> $t {
                 $t { $a: -self.$a, $b: -self.$b }
             }
         }
         impl Mul<f64> for $t {
             type Output = $t;
+            #[inline]
             fn mul(self, s: f64) -> $t {
                 $t { $a: self.$a * s, $b: self.$b * s }
             }
@@ -108,6 +119,7 @@ linear!(Force, n, f);
 
 /// Force `f` = (n, f) about a point `r` further on, taken about the nearer
 /// point: (n + r × f, f).
+#[inline]
 pub fn force_back(f: &Vector6<f64>, r: &Vector3<f64>) -> Vector6<f64> {
     let (n, force) = (f.fixed_rows::<3>(0) + r.cross(&f.fixed_rows::<3>(3)), f.fixed_rows::<3>(3));
     Vector6::new(n.x, n.y, n.z, force.x, force.y, force.z)
@@ -118,6 +130,7 @@ pub fn force_back(f: &Vector6<f64>, r: &Vector3<f64>) -> Vector6<f64> {
 /// [−r×, 1]] the motion transform between them. For I = [[A, B], [Bᵀ, C]]
 /// (A and C symmetric) that is [[A + (r× Bᵀ)ᵀ + r× Uᵀ, U], [Uᵀ, C]] with U
 /// = B + r× C, each product by r× three cross products.
+#[inline]
 pub fn add_inertia_back(total: &mut Matrix6<f64>, i: &Matrix6<f64>, r: &Vector3<f64>) {
     let crossed =
         |m: Matrix3<f64>| Matrix3::from_columns(&[r.cross(&m.column(0)), r.cross(&m.column(1)), r.cross(&m.column(2))]);
@@ -141,12 +154,14 @@ pub(crate) struct Inertia {
 }
 
 impl Inertia {
+    #[inline]
     pub fn apply(&self, x: &Motion) -> Force {
         let h = &self.first_moment;
         Force { n: self.about_origin * x.w + h.cross(&x.v), f: x.v * self.mass - h.cross(&x.w) }
     }
 
     /// The 6 × 6 matrix, for the articulated-body algorithm.
+    #[inline]
     pub fn to_matrix(self) -> Matrix6<f64> {
         let c = self.first_moment.cross_matrix();
         let mut m = Matrix6::zeros();
@@ -162,6 +177,7 @@ impl Inertia {
     /// W = m u + ω × h (m times the velocity of the centre of mass). As A is
     /// symmetric, Aω× = −(ω×A)ᵀ, and u×h× = h uᵀ − (u·h) 1, so the
     /// rotational block is X + Xᵀ + 2 (u·h) 1 with X = ω×A − h uᵀ.
+    #[inline]
     pub fn rate(&self, v: &Motion) -> InertiaRate {
         let (a, h) = (&self.about_origin, &self.first_moment);
         let x = Matrix3::from_columns(&[v.w.cross(&a.column(0)), v.w.cross(&a.column(1)), v.w.cross(&a.column(2))])
@@ -174,6 +190,7 @@ impl Inertia {
 }
 
 impl AddAssign for Inertia {
+    #[inline]
     fn add_assign(&mut self, x: Inertia) {
         self.mass += x.mass;
         self.first_moment += x.first_moment;
@@ -189,6 +206,7 @@ pub(crate) struct InertiaRate {
 }
 
 impl InertiaRate {
+    #[inline]
     pub fn apply(&self, x: &Motion) -> Force {
         let w = &self.momentum;
         Force { n: self.rotational * x.w + w.cross(&x.v), f: -w.cross(&x.w) }
@@ -196,6 +214,7 @@ impl InertiaRate {
 }
 
 impl AddAssign for InertiaRate {
+    #[inline]
     fn add_assign(&mut self, x: InertiaRate) {
         self.rotational += x.rotational;
         self.momentum += x.momentum;

@@ -11,6 +11,7 @@ use crate::workspace::{JointPoses, LinkQuantities};
 
 /// Sᵢ of a joint of `kind` whose frame sits at `origin` (from the point it
 /// is taken about) with z axis `z`.
+#[inline]
 fn motion_subspace(kind: JointType, origin: &Vector3<f64>, z: Vector3<f64>) -> Motion {
     match kind {
         JointType::Revolute => Motion { w: z, v: origin.cross(&z) },
