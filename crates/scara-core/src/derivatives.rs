@@ -337,15 +337,15 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
     for (k, mut column) in minv.column_iter_mut().enumerate() {
         column.as_mut_slice().copy_from_slice(&mass[k][..n]);
     }
-    negated_product(mass, &mut dqdd_dq, &mut column[..n]);
-    negated_product(mass, &mut dqdd_dqd, &mut column[..n]);
     // Finite inputs can still overflow.
-    for matrix in [&dqdd_dq, &dqdd_dqd, &minv] {
-        if let Some(joint) = column_not_finite(matrix) {
-            return Err(Error::NonFinite { joint: Some(joint), quantity: Quantity::Acceleration });
-        }
+    let overflowed = mass[..n].iter().position(|row| !finite(&row[..n]));
+    let overflowed = overflowed
+        .or_else(|| negated_product(mass, &mut dqdd_dq, &mut column[..n]))
+        .or_else(|| negated_product(mass, &mut dqdd_dqd, &mut column[..n]));
+    match overflowed {
+        Some(joint) => Err(Error::NonFinite { joint: Some(joint), quantity: Quantity::Acceleration }),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// Zeroes `m` a column at a time (nalgebra's element iterator steps a
@@ -357,11 +357,10 @@ fn zero(m: &mut DMatrixViewMut<'_, f64>) {
     }
 }
 
-/// The first column of `m` that holds a value that is not finite, each
-/// column checked without a branch per value.
+/// Whether every value is finite, checked without a branch per value.
 #[inline]
-fn column_not_finite(m: &DMatrixViewMut<'_, f64>) -> Option<usize> {
-    m.column_iter().position(|column| !column.as_slice().iter().fold(true, |finite, v| finite & v.is_finite()))
+fn finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |finite, v| finite & v.is_finite())
 }
 
 /// Overwrites M's Cholesky factor L in `a[..n][..n]` with M⁻¹ = L⁻ᵀ L⁻¹:
@@ -405,10 +404,16 @@ fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
 /// columns weighted by the old column's entries, kept in registers and in
 /// SIMD lanes until all are added. Where M⁻¹'s rows have fewer than four
 /// entries left (a robot of its workspace's full capacity), an entry is
-/// row i of M⁻¹ dotted with the old column.
-fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<'_, f64>, column: &mut [f64]) {
+/// row i of M⁻¹ dotted with the old column. Returns the first new column
+/// with a value that is not finite (an overflow), the others left as they
+/// were.
+fn negated_product<const N: usize>(
+    minv: &[[f64; N]; N],
+    x: &mut DMatrixViewMut<'_, f64>,
+    column: &mut [f64],
+) -> Option<usize> {
     let n = column.len();
-    for mut x_j in x.column_iter_mut() {
+    for (j, mut x_j) in x.column_iter_mut().enumerate() {
         let x_j = x_j.as_mut_slice();
         column.copy_from_slice(x_j);
         for (block, out) in x_j.chunks_mut(4).enumerate() {
@@ -429,7 +434,11 @@ fn negated_product<const N: usize>(minv: &[[f64; N]; N], x: &mut DMatrixViewMut<
                 *x_ij = -sum;
             }
         }
+        if !finite(x_j) {
+            return Some(j);
+        }
     }
+    None
 }
 
 /// a·b in four partial sums, which run in SIMD lanes and side by side (a
