@@ -273,9 +273,7 @@ pub fn forward_dynamics_derivatives_into<const N: usize>(
     dqdd_dqd: DMatrixViewMut<'_, f64>,
     minv: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
-    let mut qdd = [0.0; N];
-    let qdd = qdd.get_mut(..robot.dof()).unwrap_or_default();
-    forward_dynamics_and_derivatives_into(robot, ws, state, tau, friction, qdd, dqdd_dq, dqdd_dqd, minv)
+    derivatives_at_forward_dynamics(robot, ws, state, tau, friction, None, dqdd_dq, dqdd_dqd, minv)
 }
 
 /// [`forward_dynamics_derivatives_into`] that also gives the q̈ it
@@ -294,11 +292,29 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
     tau: &[f64],
     friction: Friction,
     qdd: &mut [f64],
+    dqdd_dq: DMatrixViewMut<'_, f64>,
+    dqdd_dqd: DMatrixViewMut<'_, f64>,
+    minv: DMatrixViewMut<'_, f64>,
+) -> Result<()> {
+    derivatives_at_forward_dynamics(robot, ws, state, tau, friction, Some(qdd), dqdd_dq, dqdd_dqd, minv)
+}
+
+/// [`forward_dynamics_and_derivatives_into`], q̈ into `qdd` if given, else
+/// into the workspace.
+#[allow(clippy::too_many_arguments)]
+fn derivatives_at_forward_dynamics<const N: usize>(
+    robot: &Robot<N>,
+    ws: &mut Workspace<N>,
+    state: &State<'_>,
+    tau: &[f64],
+    friction: Friction,
+    qdd: Option<&mut [f64]>,
     mut dqdd_dq: DMatrixViewMut<'_, f64>,
     mut dqdd_dqd: DMatrixViewMut<'_, f64>,
     mut minv: DMatrixViewMut<'_, f64>,
 ) -> Result<()> {
     let n = robot.dof();
+    let qdd = qdd.unwrap_or(ws.qdd.get_mut(..n).unwrap_or_default());
     check_forward_state(robot, state, tau, qdd)?;
     for out in [&dqdd_dq, &dqdd_dqd, &minv] {
         robot.check_square(out)?;
@@ -321,8 +337,8 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
     }
     cholesky_factor(mass, n)?;
     invert_from_factor(mass, n);
-    let mut column = [0.0; N];
-    let bias_free = &mut column[..n];
+    let column = &mut ws.column[..n];
+    let bias_free = &mut *column;
     bias_free.copy_from_slice(qdd);
     for (accel, minv_i) in qdd.iter_mut().zip(mass.iter()) {
         *accel = dot(&minv_i[..n], bias_free);
@@ -340,8 +356,8 @@ pub fn forward_dynamics_and_derivatives_into<const N: usize>(
     // Finite inputs can still overflow.
     let overflowed = mass[..n].iter().position(|row| !finite(&row[..n]));
     let overflowed = overflowed
-        .or_else(|| negated_product(mass, &mut dqdd_dq, &mut column[..n]))
-        .or_else(|| negated_product(mass, &mut dqdd_dqd, &mut column[..n]));
+        .or_else(|| negated_product(mass, &mut dqdd_dq, column))
+        .or_else(|| negated_product(mass, &mut dqdd_dqd, column));
     match overflowed {
         Some(joint) => Err(Error::NonFinite { joint: Some(joint), quantity: Quantity::Acceleration }),
         None => Ok(()),

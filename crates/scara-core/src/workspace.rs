@@ -28,6 +28,12 @@ pub struct Workspace<const N: usize> {
     pub(crate) composite: [Composite; N],
     /// The mass matrix, factored in place by forward dynamics.
     pub(crate) mass: [[f64; N]; N],
+    /// q̈ where the caller does not ask for it back: the acceleration
+    /// forward dynamics' derivatives are taken at.
+    pub(crate) qdd: [f64; N],
+    /// One column of a dof × dof matrix, kept aside while the matrix is
+    /// overwritten.
+    pub(crate) column: [f64; N],
     /// Spatial quantities in frame 0: the articulated-body algorithm, the
     /// derivatives of the dynamics and J̇.
     pub(crate) spatial: crate::spatial::SpatialQuantities<N>,
@@ -114,6 +120,8 @@ impl<const N: usize> Workspace<N> {
             delta: [Matrix4::zeros(); N],
             composite: [Composite::default(); N],
             mass: [[0.0; N]; N],
+            qdd: [0.0; N],
+            column: [0.0; N],
             spatial: crate::spatial::SpatialQuantities::new(),
         }
     }

@@ -526,7 +526,7 @@ where
     let ran = catch_unwind(AssertUnwindSafe(|| {
         with_scratch(|scratch| kernel(robot, scratch, &inputs, 0, &mut *result).is_ok())
     }));
-    ran.unwrap_or(false) && result.iter().all(|v| v.is_finite())
+    ran.unwrap_or(false) && first_not_finite(result).is_none()
 }
 
 /// The short way of one state, for arguments that are all plain arrays (see
