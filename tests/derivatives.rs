@@ -89,6 +89,8 @@ fn rnea_derivatives_equal_finite_differences_and_their_mass_matrix_crba() {
             let mut crba = DMatrix::zeros(n, n);
             crba_into(robot, &mut ws2, &q, crba.as_view_mut()).unwrap();
             close(&m, &crba, 1e-12, &format!("robot {k}: M vs CRBA"));
+            // Symmetric to the bit: Python returns it as it is, in either order.
+            assert_eq!(m, m.transpose(), "robot {k}: M");
         }
     }
 }
@@ -148,6 +150,7 @@ fn forward_dynamics_derivatives_equal_finite_differences() {
         let mut m = DMatrix::zeros(n, n);
         crba_into(robot, &mut ws2, &q, m.as_view_mut()).unwrap();
         close(&(&m * &minv), &DMatrix::identity(n, n), 1e-10, &format!("robot {k}: M Minv"));
+        assert_eq!(minv, minv.transpose(), "robot {k}: Minv symmetric to the bit");
         // With q̈: the same matrices, and the q̈ that τ gives: RNEA's τ at it,
         // ABA's to rounding.
         let (mut qdd, mut by_aba, mut tau_back) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);

@@ -2,7 +2,8 @@
 //! in O(n²) by differentiating the Newton-Euler passes written in frame 0
 //! (after Carpentier and Mansard, RSS 2018), and from them the derivatives of
 //! forward dynamics, in O(n³) (M⁻¹, and its products with the two n × n
-//! derivatives). Symbols as in [`spatial`](crate::spatial), plus
+//! derivatives), at the q̈ the same passes give (their M and, at q̈ = 0, their
+//! bias). Symbols as in [`spatial`](crate::spatial), plus
 //!
 //! | symbol   | meaning                                                     |
 //! |----------|-------------------------------------------------------------|

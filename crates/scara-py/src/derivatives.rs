@@ -23,6 +23,8 @@ use crate::robot::PyRobot;
 /// a third result of shape `third` (dof × dof, or dof for q̈), of
 /// `quantities`, and returns them as a tuple of arrays, with the batch
 /// dimension first, row-major (the core fills the matrices column-major).
+/// A third matrix is M or M⁻¹, which the core writes symmetric to the bit:
+/// row-major already.
 fn three_results<'py, const N: usize, F>(
     py: Python<'py>,
     model: &LoadedRobot,
@@ -43,12 +45,9 @@ where
     let results = compute_parts(py, model, robot, args, parts, PARALLEL_FROM_SLOW, |r, s, state, out| {
         let (a, rest) = out.split_at_mut(dof * dof);
         let (b, c) = rest.split_at_mut(dof * dof);
-        kernel(r, s, state, [&mut *a, &mut *b].map(|m| DMatrixViewMut::from_slice(m, dof, dof)), &mut *c)?;
+        kernel(r, s, state, [&mut *a, &mut *b].map(|m| DMatrixViewMut::from_slice(m, dof, dof)), c)?;
         for m in [a, b] {
             transpose_square(m, dof);
-        }
-        if c.len() == dof * dof {
-            transpose_square(c, dof);
         }
         Ok(())
     })?;
