@@ -392,9 +392,10 @@ fn invert_from_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
             a[k][i] = (i..n).map(|l| a[l][i] * a[l][k]).sum::<f64>();
         }
     }
-    for i in 0..n {
-        for k in 0..i {
-            a[i][k] = a[k][i];
+    for i in 1..n {
+        let (above, below) = a.split_at_mut(i);
+        for (k, row_k) in above.iter().enumerate() {
+            below[0][k] = row_k[i];
         }
     }
 }
