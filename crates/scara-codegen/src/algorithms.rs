@@ -235,6 +235,25 @@ fn inertia_times(g: &mut Graph, inertia: &Matrix3<f64>, v: V3) -> V3 {
     g.mat_vec(&i, v)
 }
 
+/// U = ω̇× + ω×ω× of a link (Khalil and Kleinfinger's), so that U r = ω̇ ×
+/// r + ω × (ω × r) is the acceleration of a point r of the link relative
+/// to its origin: made once for its centre of mass and its children's
+/// origins, each entry a product or two, where each point's two cross
+/// products would cost four times its components.
+fn point_acceleration(g: &mut Graph, w: V3, wd: V3) -> M3 {
+    let squares = [0, 1, 2].map(|k| g.mul(w[k], w[k]));
+    let mut u = [[g.zero(); 3]; 3];
+    for k in 0..3 {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let others = g.add(squares[i], squares[j]);
+        u[k][k] = g.neg(others);
+        // ω ωᵀ off the diagonal, and ω̇× whose (i, j) entry is −ω̇ₖ.
+        let product = g.mul(w[i], w[j]);
+        (u[i][j], u[j][i]) = (g.sub(product, wd[k]), g.add(product, wd[k]));
+    }
+    u
+}
+
 /// τ of the Newton-Euler recursion at (q, q̇, q̈), armature and friction as
 /// the structure gives them, under the structure's gravity.
 pub(crate) fn rnea(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
@@ -242,18 +261,17 @@ pub(crate) fn rnea(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]
     let n = s.dof();
     let (mut omega, mut omega_dot, mut v_dot) = (vec![g.zeros(); n], vec![g.zeros(); n], vec![g.zeros(); n]);
     let (mut f, mut moment) = (vec![g.zeros(); n], vec![g.zeros(); n]);
+    let zero = g.zero();
+    let mut rate = vec![[[zero; 3]; 3]; n];
     // Outward: ω, ω̇, v̇ of every link from the base out, then its F and N.
     for (i, b) in s.bodies.iter().enumerate() {
         let rotation = frames.rotation[i];
         g.section(link_title(i, b, "angular velocity omega and acceleration omega_dot"));
         let (omega_in, omega_dot_in, parent_v_dot) = match b.parent {
             Some(p) => {
-                let position = frames.origin[i];
                 let (w, wd) = (omega[p], omega_dot[p]);
-                let (wd_x_p, w_x_p) = (g.cross(wd, position), g.cross(w, position));
-                let w_x_w_x_p = g.cross(w, w_x_p);
-                let sum = g.vadd(wd_x_p, w_x_w_x_p);
-                let at_origin = g.vadd(sum, v_dot[p]);
+                let relative = g.mat_vec(&rate[p], frames.origin[i]);
+                let at_origin = g.vadd(relative, v_dot[p]);
                 (rotation.apply_transposed(g, w), rotation.apply_transposed(g, wd), at_origin)
             }
             // The base is still, and accelerates up at −g to stand in for gravity.
@@ -285,10 +303,9 @@ pub(crate) fn rnea(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]
         };
         g.section(link_title(i, b, "force F and moment N of the link"));
         let pc = g.vector(&b.com);
-        let (wd_x_pc, w_x_pc) = (g.cross(wd, pc), g.cross(w, pc));
-        let w_x_w_x_pc = g.cross(w, w_x_pc);
-        let sum = g.vadd(wd_x_pc, w_x_w_x_pc);
-        let vd_c = g.vadd(sum, vd);
+        rate[i] = point_acceleration(g, w, wd);
+        let relative = g.mat_vec(&rate[i], pc);
+        let vd_c = g.vadd(relative, vd);
         let mass = g.constant(b.mass);
         let force = g.scale(mass, vd_c);
         let (i_wd, i_w) = (inertia_times(g, &b.inertia, wd), inertia_times(g, &b.inertia, w));
