@@ -144,7 +144,8 @@ fn source_file(source: &Source<'_>) -> String {
 }
 
 /// The file's sine and cosine of n angles at once (see [`crate::trig`]),
-/// a loop with no branch inside that the compiler runs in SIMD lanes;
+/// a loop with no branch inside that the compiler runs in SIMD lanes (its
+/// arrays `restrict`, so that it needs no check that they overlap);
 /// if any angle is beyond the range, infinite or NaN, all go to
 /// `<math.h>`'s instead, so that every conversion to `int` is defined.
 fn sin_cos_source(name: &str, scalar: Scalar) -> String {
@@ -159,7 +160,7 @@ fn sin_cos_source(name: &str, scalar: Scalar) -> String {
     format!(
         "
 /* sin and cos of n angles, within about an ulp for |x| < {range} rad; beyond, <math.h>'s. */
-static void {name}_sin_cos(int n, const {real} x[], {real} sine[], {real} cosine[])
+static void {name}_sin_cos(int n, const {real} *restrict x, {real} *restrict sine, {real} *restrict cosine)
 {{
     int i, within = 1;
     for (i = 0; i < n; ++i) {{

@@ -117,7 +117,11 @@ fn comments_name_each_link_and_quantity() {
     assert!(c.contains("/* link 3 \"wrist_roll\": joint torque tau */"), "{c}");
     // No heap and no globals: the one static thing is a function.
     let statics: Vec<&str> = c.lines().filter(|l| l.contains("static ")).collect();
-    assert_eq!(statics, ["static void arm_sin_cos(int n, const double x[], double sine[], double cosine[])"], "{c}");
+    assert_eq!(
+        statics,
+        ["static void arm_sin_cos(int n, const double *restrict x, double *restrict sine, double *restrict cosine)"],
+        "{c}"
+    );
     assert!(!c.contains("malloc") && c.contains("#include <math.h>"), "{c}");
     let rust = &generate(&example("arm_mdh.toml"), &Options::new(Language::Rust, "arm")).expect("code")[0].text;
     assert!(rust.contains("pub const DOF: usize = 4;") && rust.contains("// link 1 \"shoulder_pitch\""), "{rust}");
