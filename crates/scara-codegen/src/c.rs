@@ -143,24 +143,36 @@ fn source_file(source: &Source<'_>) -> String {
     out
 }
 
+/// |x| below which the C reduction's quotient fits the 16 bits of the
+/// narrowest `int` C allows: |x|·2/π + ½ < 32,767.
+const NARROWEST_INT_RANGE: f64 = 5e4;
+
 /// The file's sine and cosine of n angles at once (see [`crate::trig`]),
 /// a loop with no branch inside that the compiler runs in SIMD lanes (its
-/// arrays `restrict`, so that it needs no check that they overlap);
-/// if any angle is beyond the range, infinite or NaN, all go to
-/// `<math.h>`'s instead, so that every conversion to `int` is defined.
+/// arrays `restrict` in C99, so that it needs no check that they overlap;
+/// nothing for a C++ compiler, which has no `restrict`); if any angle is
+/// beyond the range, infinite or NaN, all go to `<math.h>`'s instead, so
+/// that every conversion to `int` is defined on any C99 target.
 fn sin_cos_source(name: &str, scalar: Scalar) -> String {
     let syntax = Syntax(scalar, name);
     let real = scalar_type(scalar);
     let f = if scalar == Scalar::F32 { "f" } else { "" };
-    let range = syntax.literal(trig::Reduction::of(scalar).range);
+    let range = syntax.literal(trig::Reduction::of(scalar).range.min(NARROWEST_INT_RANGE));
+    let restrict = format!("{}_RESTRICT", name.to_ascii_uppercase());
     let two_over_pi = syntax.literal(std::f64::consts::FRAC_2_PI);
     let remainder: String =
         trig::remainder_sin_cos(scalar, &syntax).iter().map(|line| format!("        {line}\n")).collect();
     let [half, one] = [0.5, 1.0].map(|v| syntax.literal(v));
     format!(
         "
+#if defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
+#define {restrict} restrict
+#else
+#define {restrict}
+#endif
+
 /* sin and cos of n angles, within about an ulp for |x| < {range} rad; beyond, <math.h>'s. */
-static void {name}_sin_cos(int n, const {real} *restrict x, {real} *restrict sine, {real} *restrict cosine)
+static void {name}_sin_cos(int n, const {real} *{restrict} x, {real} *{restrict} sine, {real} *{restrict} cosine)
 {{
     int i, within = 1;
     for (i = 0; i < n; ++i) {{

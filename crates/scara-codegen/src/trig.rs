@@ -2,7 +2,9 @@
 //! costs a few dozen operations inline instead of a library call each (a
 //! `sincos` call is about as long as a 6-axis arm's mass matrix): the
 //! library's own series ([`scara_core::SIN_COS_SERIES`]), so that f64 code
-//! computes the bits the library does. The angle x less the nearest
+//! computes the library's bits (but where x·2/π is a half-integer, which
+//! the library rounds to even and these away from zero: an ulp at most).
+//! The angle x less the nearest
 //! multiple k of π/2 (π/2 in three parts, the first two short enough that
 //! k times them is exact while |k| < 2¹⁹ in f64, 2¹³ in f32), then the
 //! Taylor series of the remainder |r| ≤ π/4 to the term whose successor is

@@ -119,7 +119,7 @@ fn comments_name_each_link_and_quantity() {
     let statics: Vec<&str> = c.lines().filter(|l| l.contains("static ")).collect();
     assert_eq!(
         statics,
-        ["static void arm_sin_cos(int n, const double *restrict x, double *restrict sine, double *restrict cosine)"],
+        ["static void arm_sin_cos(int n, const double *ARM_RESTRICT x, double *ARM_RESTRICT sine, double *ARM_RESTRICT cosine)"],
         "{c}"
     );
     assert!(!c.contains("malloc") && c.contains("#include <math.h>"), "{c}");
