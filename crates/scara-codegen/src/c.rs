@@ -157,7 +157,8 @@ fn sin_cos_source(name: &str, scalar: Scalar) -> String {
     let syntax = Syntax(scalar, name);
     let real = scalar_type(scalar);
     let f = if scalar == Scalar::F32 { "f" } else { "" };
-    let range = syntax.literal(trig::Reduction::of(scalar).range.min(NARROWEST_INT_RANGE));
+    let range = trig::Reduction::of(scalar).range.min(NARROWEST_INT_RANGE);
+    let (shown, range) = (format!("{range:e}"), syntax.literal(range));
     let restrict = format!("{}_RESTRICT", name.to_ascii_uppercase());
     let two_over_pi = syntax.literal(std::f64::consts::FRAC_2_PI);
     let remainder: String =
@@ -171,7 +172,7 @@ fn sin_cos_source(name: &str, scalar: Scalar) -> String {
 #define {restrict}
 #endif
 
-/* sin and cos of n angles, within about an ulp for |x| < {range} rad; beyond, <math.h>'s. */
+/* sin and cos of n angles, within about an ulp for |x| < {shown} rad; beyond, <math.h>'s. */
 static void {name}_sin_cos(int n, const {real} *{restrict} x, {real} *{restrict} sine, {real} *{restrict} cosine)
 {{
     int i, within = 1;
