@@ -13,7 +13,7 @@ pub(crate) struct Syntax(pub Scalar);
 
 impl crate::emit::Syntax for Syntax {
     fn literal(&self, value: f64) -> String {
-        let real = if self.0 == Scalar::F32 { "f32" } else { "f64" };
+        let real = scalar_type(self.0);
         match decimal(value, self.0) {
             Some(text) => text,
             None if value.is_nan() => format!("{real}::NAN"),
@@ -58,14 +58,19 @@ impl crate::emit::Syntax for Syntax {
     }
 }
 
+/// The Rust type of `scalar`.
+fn scalar_type(scalar: Scalar) -> &'static str {
+    match scalar {
+        Scalar::F64 => "f64",
+        Scalar::F32 => "f32",
+    }
+}
+
 /// sin and cos for the module, as `core` has none (see [`crate::trig`]).
 /// The conversion to i32 saturates, so that an angle beyond the range
 /// (or NaN) still gives a number (or NaN), never a panic.
 fn sin_cos_source(scalar: Scalar) -> String {
-    let real = match scalar {
-        Scalar::F64 => "f64",
-        Scalar::F32 => "f32",
-    };
+    let real = scalar_type(scalar);
     let range = trig::Reduction::of(scalar).range;
     let remainder: String =
         trig::remainder_sin_cos(scalar, &Syntax(scalar)).iter().map(|line| format!("    {line}\n")).collect();
@@ -101,10 +106,7 @@ fn doc_lines(out: &mut String, prefix: &str, lines: &[String]) {
 
 /// `NAME.rs`.
 pub(crate) fn file(source: &Source<'_>) -> GeneratedFile {
-    let real = match source.options.scalar {
-        Scalar::F64 => "f64",
-        Scalar::F32 => "f32",
-    };
+    let real = scalar_type(source.options.scalar);
     let mut out = String::new();
     // Plain comments and attributes on items, never inner ones: the file is
     // a module (`mod NAME;`) or the body of one (`include!` from OUT_DIR).
