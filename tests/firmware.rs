@@ -64,9 +64,15 @@ struct Board {
     /// The firmware's cargo features and the flags for the board's CPU.
     features: &'static str,
     rustflags: &'static str,
-    /// Its build's folder under the test's target directory.
-    target_dir: &'static str,
+    /// Its ELF's name under the test's target directory.
+    elf: &'static str,
 }
+
+/// The firmware's build folder under the test's target directory, where
+/// scripts/test's bare-metal build puts the Cortex-M4F's, so that this one is
+/// fresh. Both boards build there: the build scripts and their host
+/// dependencies (scara-codegen, scara-io) are built once for both.
+const FIRMWARE_TARGET_DIR: &str = "firmware";
 
 const CORTEX_M4F: Board = Board {
     name: "Cortex-M4F (mps2-an386)",
@@ -74,8 +80,7 @@ const CORTEX_M4F: Board = Board {
     cpu: "cortex-m4",
     features: "",
     rustflags: "",
-    // Where scripts/test's bare-metal build puts it, so that this one is fresh.
-    target_dir: "firmware",
+    elf: "scara-firmware-m4f.elf",
 };
 
 const CORTEX_M7: Board = Board {
@@ -84,7 +89,7 @@ const CORTEX_M7: Board = Board {
     cpu: "cortex-m7",
     features: "mps2-an500",
     rustflags: "-C target-cpu=cortex-m7",
-    target_dir: "firmware-m7",
+    elf: "scara-firmware-m7.elf",
 };
 
 fn qemu_is_installed() -> bool {
@@ -109,11 +114,13 @@ fn target_is_installed() -> bool {
             .is_ok_and(|entries| entries.flatten().any(|e| e.file_name().to_string_lossy().starts_with("libcore-")))
 }
 
-/// Builds the firmware for `board` in its own target directory (the outer
-/// build's is locked while the tests run) and returns the ELF's path.
+/// Builds the firmware for `board` in [`FIRMWARE_TARGET_DIR`] (the outer
+/// build's is locked while the tests run) and returns the path of a copy of
+/// its ELF: the next board's build puts its own at the same place.
 fn build_firmware(board: &Board) -> PathBuf {
     let manifest_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("firmware");
-    let target_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(board.target_dir);
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let target_dir = tmp.join(FIRMWARE_TARGET_DIR);
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
         .current_dir(&manifest_dir)
@@ -127,7 +134,9 @@ fn build_firmware(board: &Board) -> PathBuf {
         .status()
         .expect("cargo runs");
     assert!(status.success(), "the firmware for the {} did not build", board.name);
-    target_dir.join(TARGET).join("release").join("scara-firmware")
+    let elf = tmp.join(board.elf);
+    std::fs::copy(target_dir.join(TARGET).join("release").join("scara-firmware"), &elf).expect("the ELF is copied");
+    elf
 }
 
 /// Runs the ELF on the emulated board and returns what it printed.
