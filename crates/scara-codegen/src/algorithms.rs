@@ -170,12 +170,87 @@ impl JointRotation {
         g.mat_mul(&a_fixed, &turn)
     }
 
-    /// R S Rᵀ of a symmetric S, as R₀ (Rz S Rzᵀ) R₀ᵀ.
-    fn conjugate(&self, g: &mut Graph, s: &M3) -> M3 {
-        let turn = self.turn(g);
-        let turned = g.conjugate(&turn, s);
-        let fixed = g.matrix(&self.fixed);
-        g.conjugate(&fixed, &turned)
+    /// R S Rᵀ of a symmetric S, as R₀ (Rz S Rzᵀ) R₀ᵀ, each factor either a
+    /// product of matrices or, as `turns` says, a turn in one plane.
+    fn conjugate(&self, g: &mut Graph, s: &M3, turns: Turns) -> M3 {
+        let turned = match self.cos_sin {
+            Some((c, sin)) if turns.joint_in_plane => g.conjugate_in_plane(s, 2, c, sin),
+            _ => {
+                let turn = self.turn(g);
+                g.conjugate(&turn, s)
+            }
+        };
+        match plane_turn(&self.fixed).filter(|_| turns.fixed_in_plane) {
+            Some((axis, c, sin)) => {
+                let (c, sin) = (g.constant(c), g.constant(sin));
+                g.conjugate_in_plane(&turned, axis, c, sin)
+            }
+            None => {
+                let fixed = g.matrix(&self.fixed);
+                g.conjugate(&fixed, &turned)
+            }
+        }
+    }
+}
+
+/// How the composite-rigid-body algorithm turns a composite inertia into
+/// its parent's frame. A turn in one plane takes 15 operations where the
+/// product of matrices takes 27 (a turn about z), but the product's R S
+/// also turns the inertia's column that the mass matrix's column carries
+/// up the tree, which the plane's turn leaves to be computed again: which
+/// costs less depends on the robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Turns {
+    /// The joint's own turn Rz(q) in the plane.
+    joint_in_plane: bool,
+    /// A fixed rotation about one coordinate axis in its plane.
+    fixed_in_plane: bool,
+}
+
+/// The axis, cosine and sine of a constant rotation about one coordinate
+/// axis that is not a signed permutation (whose product with a matrix
+/// folds to nothing): a twist of α about x as DH frames and URDF origins
+/// give them.
+fn plane_turn(r: &Matrix3<f64>) -> Option<(usize, f64, f64)> {
+    let signed_permutation = r.iter().all(|&x| x == 0.0 || x.abs() == 1.0);
+    if signed_permutation {
+        return None;
+    }
+    (0..3).find_map(|k| {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let about_k = r[(k, k)] == 1.0 && [r[(k, i)], r[(k, j)], r[(i, k)], r[(j, k)]] == [0.0; 4];
+        about_k.then(|| (k, r[(i, i)], r[(j, i)]))
+    })
+}
+
+impl Graph {
+    /// R S Rᵀ of a symmetric S and a turn R by an angle with cosine `c`
+    /// and sine `s` about coordinate axis `k`, in the plane (i, j) after it:
+    /// the entries along k turned as a vector, the trace of the plane's
+    /// block kept, and that block's difference of diagonal entries and its
+    /// off-diagonal entry turned by the double angle (c² − s², 2cs).
+    fn conjugate_in_plane(&mut self, m: &M3, k: usize, c: Id, s: Id) -> M3 {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let mut out = *m;
+        let (ci, sj) = (self.mul(c, m[i][k]), self.mul(s, m[j][k]));
+        let (si, cj) = (self.mul(s, m[i][k]), self.mul(c, m[j][k]));
+        out[i][k] = self.sub(ci, sj);
+        out[j][k] = self.add(si, cj);
+        let (cc, ss, cs) = (self.mul(c, c), self.mul(s, s), self.mul(c, s));
+        let two_cs = self.add(cs, cs);
+        // S'ᵢᵢ = Sᵢᵢ − Δ, S'ⱼⱼ = Sⱼⱼ + Δ, Δ = s² (Sᵢᵢ − Sⱼⱼ) + 2cs Sᵢⱼ.
+        let difference = self.sub(m[i][i], m[j][j]);
+        let (a, b) = (self.mul(ss, difference), self.mul(two_cs, m[i][j]));
+        let delta = self.add(a, b);
+        out[i][i] = self.sub(m[i][i], delta);
+        out[j][j] = self.add(m[j][j], delta);
+        let cos_twice = self.sub(cc, ss);
+        let (a, b) = (self.mul(cs, difference), self.mul(cos_twice, m[i][j]));
+        out[i][j] = self.add(a, b);
+        for (row, column) in [(i, k), (j, k), (i, j)] {
+            out[column][row] = out[row][column];
+        }
+        out
     }
 }
 
@@ -229,10 +304,28 @@ fn cross_z(g: &mut Graph, v: V3, s: Id) -> V3 {
     [x, g.neg(y), g.zero()]
 }
 
-/// I v of a constant inertia.
-fn inertia_times(g: &mut Graph, inertia: &Matrix3<f64>, v: V3) -> V3 {
-    let i = g.matrix(inertia);
-    g.mat_vec(&i, v)
+/// K = ∫ r rᵀ dm of a link about its joint origin, from its inertia about
+/// the centre of mass: ½ tr(I) 1 − I + m c cᵀ.
+fn second_moment(b: &Body) -> Matrix3<f64> {
+    let about_com = Matrix3::identity() * (0.5 * b.inertia.trace()) - b.inertia;
+    about_com + b.com * b.com.transpose() * b.mass
+}
+
+/// ∫ r × (U r) dm = I ω̇ + ω × I ω of a link of second moment `k`, as the
+/// axial vector of (U K)ᵀ − U K: two products of U by K a component, where
+/// I ω̇, I ω and their cross product take more. U's diagonal enters by the
+/// differences of its entries, ωⱼ² − ωᵢ², its common −|ω|² being a multiple
+/// of K, whose part drops out.
+fn turning_moment(g: &mut Graph, u: &M3, w: V3, k: &Matrix3<f64>) -> V3 {
+    let k = g.matrix(k);
+    [0, 1, 2].map(|axis| {
+        let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+        let (wi, wj) = (g.mul(w[i], w[i]), g.mul(w[j], w[j]));
+        let spread = g.sub(wj, wi);
+        let plus = g.dot(&[u[j][axis], u[j][i], spread], &[k[axis][i], k[i][i], k[i][j]]);
+        let minus = g.dot(&[u[i][axis], u[i][j]], &[k[axis][j], k[j][j]]);
+        g.sub(plus, minus)
+    })
 }
 
 /// U = ω̇× + ω×ω× of a link (Khalil and Kleinfinger's), so that U r = ω̇ ×
@@ -301,20 +394,18 @@ pub(crate) fn rnea(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]
                 vd
             }
         };
-        g.section(link_title(i, b, "force F and moment N of the link"));
-        let pc = g.vector(&b.com);
+        g.section(link_title(i, b, "force f and moment n of the link about its origin"));
         rate[i] = point_acceleration(g, w, wd);
-        let relative = g.mat_vec(&rate[i], pc);
-        let vd_c = g.vadd(relative, vd);
+        // f = m v̇ + U h and n = h × v̇ + ∫ r × (U r) dm, of the first and
+        // second moments h and K about the origin.
+        let h = g.vector(&(b.com * b.mass));
         let mass = g.constant(b.mass);
-        let force = g.scale(mass, vd_c);
-        let (i_wd, i_w) = (inertia_times(g, &b.inertia, wd), inertia_times(g, &b.inertia, w));
-        let w_x_i_w = g.cross(w, i_w);
-        let net = g.vadd(i_wd, w_x_i_w);
-        let pc_x_f = g.cross(pc, force);
+        let (m_vd, u_h) = (g.scale(mass, vd), g.mat_vec(&rate[i], h));
+        let h_x_vd = g.cross(h, vd);
+        let turning = turning_moment(g, &rate[i], w, &second_moment(b));
         (omega[i], omega_dot[i], v_dot[i]) = (w, wd, vd);
-        f[i] = force;
-        moment[i] = g.vadd(net, pc_x_f);
+        f[i] = g.vadd(m_vd, u_h);
+        moment[i] = g.vadd(turning, h_x_vd);
     }
     // Inward: τ from the leaves in, each link passing R f and R n + P × R f to its parent.
     let mut tau = vec![g.zero(); n];
@@ -347,8 +438,26 @@ pub(crate) fn rnea(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]
 }
 
 /// The mass matrix by the composite-rigid-body algorithm, armature on the
-/// diagonal, row-major (dof × dof).
+/// diagonal, row-major (dof × dof), its composite inertias turned whichever
+/// way leaves the fewest operations.
 pub(crate) fn mass_matrix(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
+    let products = Turns { joint_in_plane: false, fixed_in_plane: false };
+    let turns = if g.is_verbatim() {
+        products
+    } else {
+        let choices = [false, true].map(|joint_in_plane| [false, true].map(|fixed_in_plane| Turns { joint_in_plane, fixed_in_plane }));
+        choices.into_iter().flatten().min_by_key(|&turns| {
+            let mut trial = Graph::new();
+            let q = inputs(&mut trial, Input::Position, s.dof());
+            let out = mass_matrix_turned(&mut trial, s, &q, turns);
+            trial.counts(&trial.live(out)).total()
+        }).unwrap_or(products)
+    };
+    mass_matrix_turned(g, s, q, turns)
+}
+
+/// The mass matrix, composite inertias turned as `turns` says.
+fn mass_matrix_turned(g: &mut Graph, s: &Structure, q: &[Id], turns: Turns) -> Vec<Id> {
     let frames = joint_frames(g, s, q);
     let n = s.dof();
     // Each link alone, about its origin: m, h = m c, I + m parallel(c, c).
@@ -374,7 +483,7 @@ pub(crate) fn mass_matrix(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
         let h = rotation.apply(g, first_moment[i]);
         let moved = g.scale(m, origin);
         let h_parent = g.vadd(h, moved);
-        let turned = rotation.conjugate(g, &inertia[i]);
+        let turned = rotation.conjugate(g, &inertia[i], turns);
         let own = g.parallel(origin, origin);
         let shift = own.map(|row| row.map(|x| g.mul(m, x)));
         let cross_terms = g.parallel(origin, h);
