@@ -445,13 +445,18 @@ pub(crate) fn mass_matrix(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
     let turns = if g.is_verbatim() {
         products
     } else {
-        let choices = [false, true].map(|joint_in_plane| [false, true].map(|fixed_in_plane| Turns { joint_in_plane, fixed_in_plane }));
-        choices.into_iter().flatten().min_by_key(|&turns| {
-            let mut trial = Graph::new();
-            let q = inputs(&mut trial, Input::Position, s.dof());
-            let out = mass_matrix_turned(&mut trial, s, &q, turns);
-            trial.counts(&trial.live(out)).total()
-        }).unwrap_or(products)
+        let choices = [false, true]
+            .map(|joint_in_plane| [false, true].map(|fixed_in_plane| Turns { joint_in_plane, fixed_in_plane }));
+        choices
+            .into_iter()
+            .flatten()
+            .min_by_key(|&turns| {
+                let mut trial = Graph::new();
+                let q = inputs(&mut trial, Input::Position, s.dof());
+                let out = mass_matrix_turned(&mut trial, s, &q, turns);
+                trial.counts(&trial.live(out)).total()
+            })
+            .unwrap_or(products)
     };
     mass_matrix_turned(g, s, q, turns)
 }
@@ -474,34 +479,16 @@ fn mass_matrix_turned(g: &mut Graph, s: &Structure, q: &[Id], turns: Turns) -> V
         first_moment.push(g.scale(m, c));
         inertia.push(g.madd(&about_com, &shift));
     }
-    for (i, b) in s.bodies.iter().enumerate().rev() {
-        let Some(p) = b.parent else { continue };
-        g.section(link_title(i, b, "composite body seen from the parent"));
-        let rotation = frames.rotation[i];
-        let origin = frames.origin[i];
-        let m = g.constant(mass[i]);
-        let h = rotation.apply(g, first_moment[i]);
-        let moved = g.scale(m, origin);
-        let h_parent = g.vadd(h, moved);
-        let turned = rotation.conjugate(g, &inertia[i], turns);
-        let own = g.parallel(origin, origin);
-        let shift = own.map(|row| row.map(|x| g.mul(m, x)));
-        let cross_terms = g.parallel(origin, h);
-        let two = g.constant(2.0);
-        let cross_terms = cross_terms.map(|row| row.map(|x| g.mul(two, x)));
-        let sum = g.madd(&turned, &shift);
-        let seen = g.madd(&sum, &cross_terms);
-        mass[p] += mass[i];
-        first_moment[p] = g.vadd(first_moment[p], h_parent);
-        inertia[p] = g.madd(&inertia[p], &seen);
-    }
     let zero = g.zero();
     let mut out = vec![zero; n * n];
     let along = |kind: JointType, f: &V3, n: &V3| match kind {
         JointType::Revolute => n[2],
         JointType::Prismatic => f[2],
     };
-    for (i, b) in s.bodies.iter().enumerate() {
+    // From the leaves in, each composite complete once its children are in
+    // it: its column of M carried up to the base, then the composite added
+    // to its parent's, so that each is used as soon as it is made.
+    for (i, b) in s.bodies.iter().enumerate().rev() {
         g.section(link_title(i, b, "mass matrix column"));
         let h = first_moment[i];
         let (mut f, mut moment) = match b.kind {
@@ -529,6 +516,26 @@ fn mass_matrix_turned(g: &mut Graph, s: &Structure, q: &[Id], turns: Turns) -> V
             out[j * n + i] = entry;
             out[i * n + j] = entry;
         }
+        let Some(p) = b.parent else { continue };
+        g.section(link_title(i, b, "composite body seen from the parent"));
+        let rotation = frames.rotation[i];
+        let origin = frames.origin[i];
+        let m = g.constant(mass[i]);
+        let h = rotation.apply(g, first_moment[i]);
+        let moved = g.scale(m, origin);
+        let turned = rotation.conjugate(g, &inertia[i], turns);
+        let own = g.parallel(origin, origin);
+        let shift = own.map(|row| row.map(|x| g.mul(m, x)));
+        let cross_terms = g.parallel(origin, h);
+        let two = g.constant(2.0);
+        let cross_terms = cross_terms.map(|row| row.map(|x| g.mul(two, x)));
+        // The parts known ahead summed first, where they fold into one constant.
+        mass[p] += mass[i];
+        let known = g.vadd(first_moment[p], moved);
+        first_moment[p] = g.vadd(known, h);
+        let known = g.madd(&inertia[p], &shift);
+        let sum = g.madd(&known, &turned);
+        inertia[p] = g.madd(&sum, &cross_terms);
     }
     out
 }

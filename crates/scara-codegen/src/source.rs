@@ -73,12 +73,34 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
             lines.push(syntax.unused(input_name(*input)));
         }
     }
-    for statement in &lowered.statements {
+    // An output that is a named value is written where it is named, once
+    // every input has been read (an output array passed as an input too
+    // reads as it did), so that the value is not held to the end; the rest,
+    // and all of forward dynamics' (written only once its check passes), at
+    // the end.
+    let entries: Vec<_> = output_entries(function, dof, &lowered.outputs).collect();
+    let reads_input = |text: &str| function.inputs().iter().any(|&input| reads(text, input_name(input)));
+    let last_read = lowered.statements.iter().rposition(|statement| match statement {
+        Statement::Value { expression, .. } => reads_input(expression),
+        Statement::SinCos(_) => true,
+        Statement::Section(_) => false,
+    });
+    let mut written = vec![false; entries.len()];
+    for (at, statement) in lowered.statements.iter().enumerate() {
         lines.push(match statement {
             Statement::Section(title) => syntax.comment(title),
             Statement::Value { name, expression } => syntax.value(name, expression),
             Statement::SinCos(pairs) => syntax.sin_cos(pairs),
         });
+        let Statement::Value { name, .. } = statement else { continue };
+        if lowered.positive.is_empty() && last_read.is_none_or(|last| at > last) {
+            for (k, (output, i, expression)) in entries.iter().enumerate() {
+                if !written[k] && expression == name {
+                    lines.push(format!("{output}[{i}] = {expression};"));
+                    written[k] = true;
+                }
+            }
+        }
     }
     if !lowered.positive.is_empty() {
         let zero = syntax.literal(0.0);
@@ -86,7 +108,7 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
         lines.push(syntax.comment("not positive definite (or not a number)"));
         lines.push(syntax.fail_if(&failed.join(" || ")));
     }
-    for (output, i, expression) in output_entries(function, dof, &lowered.outputs) {
+    for ((output, i, expression), _) in entries.iter().zip(&written).filter(|(_, &w)| !w) {
         lines.push(format!("{output}[{i}] = {expression};"));
     }
     if function == Function::ForwardDynamics {
@@ -101,6 +123,12 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
         }
     }
     out
+}
+
+/// Whether `text` reads array `name` (as `name[`, not as the end of a longer name).
+fn reads(text: &str, name: &str) -> bool {
+    let indexed = format!("{name}[");
+    text.match_indices(&indexed).any(|(at, _)| !text[..at].ends_with(|c: char| c.is_ascii_alphanumeric() || c == '_'))
 }
 
 /// Whether any function calls sin or cos.
