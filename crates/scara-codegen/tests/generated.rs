@@ -3,7 +3,9 @@
 
 mod common;
 
-use common::{compiled_outputs, example, generic, puma560, random_robot, relative_error, states, with_stack};
+use common::{
+    compiled_outputs, example, generic, puma560, random_robot, relative_error, states, twisted_urdf, with_stack,
+};
 use scara_codegen::{Language, Scalar};
 use scara_io::LoadedRobot;
 
@@ -14,6 +16,7 @@ fn robots() -> Vec<(&'static str, LoadedRobot)> {
         ("puma", puma560()),
         ("mdh", example("arm_mdh.toml")),
         ("urdf", example("gripper.urdf")),
+        ("twisted", twisted_urdf()),
         ("chain", random_robot(7, 7, false, false)),
         ("everything", random_robot(11, 6, false, true)),
         ("tree", random_robot(23, 8, true, true)),

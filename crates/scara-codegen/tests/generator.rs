@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{compiled, example, named, puma560, random_robot, scratch, with_stack};
+use common::{compiled, example, named, puma560, random_robot, scratch, twisted_urdf, with_stack};
 use scara_codegen::{
     check_name, default_name, generate, operation_counts, Error, Function, Language, Options, Scalar, MAX_DOF,
 };
@@ -239,4 +239,77 @@ fn numbers_past_the_scalar() {
             assert!(generate(&beyond, &Options::new(language, "robot")).is_ok(), "f64 holds them");
         }
     });
+}
+
+/// M(q) of the Puma 560 depends on neither the first angle (about gravity,
+/// as every joint's axis turns with it) nor the last (its flange is
+/// symmetric about that axis, its centre of mass on it): the composite
+/// inertias turned in each joint's plane leave both out.
+#[test]
+fn the_mass_matrix_reads_only_the_angles_it_depends_on() {
+    let counts = operation_counts(&puma560(), &[Function::MassMatrix], true).expect("counts")[0].generated;
+    assert_eq!((counts.sines, counts.cosines), (4, 4), "{counts:?}");
+}
+
+/// Each output is written where its value is named, but never before the
+/// last read of an input (a caller may pass one array as both), and forward
+/// dynamics' only after its check.
+#[test]
+fn outputs_are_written_early_but_after_every_input_is_read() {
+    with_stack(|| {
+        for robot in [twisted_urdf(), example("arm_mdh.toml")] {
+            for language in [Language::C, Language::Rust] {
+                let files = generate(&robot, &Options::new(language, "robot")).expect("code");
+                let text = &files.last().expect("a source file").text;
+                let mut early = 0;
+                for function in Function::ALL {
+                    let (inputs, outputs) = arrays(function);
+                    let body = function_body(text, function.name());
+                    let lines: Vec<&str> = body.lines().collect();
+                    let is_output = |l: &str| outputs.iter().any(|o| l.trim_start().starts_with(&format!("{o}[")));
+                    let reads = |l: &str| {
+                        let right = l.split_once('=').map_or(l, |(_, r)| r);
+                        inputs.iter().any(|i| {
+                            let indexed = format!("{i}[");
+                            right.match_indices(&indexed).any(|(at, _)| {
+                                !right[..at].ends_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
+                            })
+                        })
+                    };
+                    let first_output = lines.iter().position(|l| is_output(l)).expect("an output");
+                    let last_read = lines.iter().rposition(|l| reads(l)).unwrap_or(0);
+                    assert!(first_output > last_read, "{language:?} {}: an output before an input is read", function.name());
+                    let last_value = lines.iter().rposition(|l| l.contains(" t") && l.contains(" = ") && !is_output(l));
+                    if last_value.is_some_and(|v| first_output < v) {
+                        early += 1;
+                    }
+                    if function == Function::ForwardDynamics {
+                        let check = lines.iter().position(|l| l.contains("not positive definite")).expect("the check");
+                        assert!(first_output > check, "{language:?}: q̈ written before the check");
+                    }
+                }
+                assert!(early > 0, "{language:?}: no output written before the end");
+            }
+        }
+    });
+}
+
+/// The text of function `name` in a generated file, from its signature to its closing brace.
+fn function_body<'a>(text: &'a str, name: &str) -> &'a str {
+    let start = text.find(&format!("robot_{name}(")).or_else(|| text.find(&format!("fn {name}("))).expect("the function");
+    let end = text[start..].find("\n}").expect("its end");
+    &text[start..start + end]
+}
+
+/// The arrays `function` reads and writes, by their names in the generated code.
+fn arrays(function: Function) -> (&'static [&'static str], &'static [&'static str]) {
+    match function {
+        Function::Rnea => (&["q", "qd", "qdd"], &["tau"]),
+        Function::Gravity => (&["q"], &["g"]),
+        Function::MassMatrix => (&["q"], &["M"]),
+        Function::ForwardDynamics => (&["q", "qd", "tau"], &["qdd"]),
+        Function::RneaDerivatives => (&["q", "qd", "qdd"], &["dtau_dq", "dtau_dqd"]),
+        Function::Fk => (&["q"], &["T"]),
+        Function::Jacobian => (&["q"], &["J"]),
+    }
 }

@@ -454,3 +454,38 @@ pub fn relative_error(got: &[f64], want: &[f64]) -> f64 {
 pub fn with_stack(f: impl FnOnce() + Send + 'static) {
     std::thread::Builder::new().stack_size(256 << 20).spawn(f).expect("a thread").join().expect("the test passed");
 }
+
+/// A URDF chain whose joint origins turn by 1.5708 rad about x (not π/2,
+/// so that no entry of the rotations folds), by 0.4 rad about y and by a
+/// general rotation, with full inertia tensors off the centres of mass and
+/// a prismatic joint: what a robot's own URDF gives.
+pub fn twisted_urdf() -> LoadedRobot {
+    let origins = ["0 0 0", "1.5708 0 0", "-1.5708 0 0", "0 0.4 0", "1.5708 0 0", "0.3 -0.5 1.1"];
+    let offsets = ["0 0 0.3", "0 0 0", "0 -0.29 0", "0.05 0 0.1", "0.08 -0.34 0", "0 0.02 0.1"];
+    let mut text = String::from("<robot name=\"twisted\">\n<link name=\"l0\"/>\n");
+    for (i, (rpy, xyz)) in origins.iter().zip(offsets).enumerate() {
+        let k = i as f64;
+        let kind = if i == 3 { "prismatic" } else { "revolute" };
+        text += &format!(
+            "<link name=\"l{}\"><inertial><origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/><mass value=\"{}\"/>\
+             <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/></inertial></link>\n\
+             <joint name=\"j{i}\" type=\"{kind}\"><parent link=\"l{i}\"/><child link=\"l{}\"/>\
+             <origin rpy=\"{rpy}\" xyz=\"{xyz}\"/><axis xyz=\"0 0 1\"/>\
+             <limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"5\"/></joint>\n",
+            i + 1,
+            0.01 * (k + 1.0),
+            -0.03 + 0.02 * k,
+            0.05 - 0.01 * k,
+            2.5 - 0.3 * k,
+            0.012 + 0.001 * k,
+            -2e-4 * (k + 1.0),
+            3e-4,
+            0.011 - 0.001 * k,
+            -1.5e-3,
+            0.008 + 0.0005 * k,
+            i + 1,
+        );
+    }
+    text += "</robot>\n";
+    scara_io::load_str(&text, SourceFormat::Urdf, None).unwrap_or_else(|e| panic!("{e}"))
+}
