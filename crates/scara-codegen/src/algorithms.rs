@@ -95,19 +95,22 @@ impl Graph {
         [0, 1, 2].map(|r| [0, 1, 2].map(|c| self.add(a[r][c], b[r][c])))
     }
 
-    /// (a·b) 1 − ½(a bᵀ + b aᵀ), as the core's parallel-axis term, each
-    /// diagonal entry the sum over the two other axes.
-    fn parallel(&mut self, a: V3, b: V3) -> M3 {
-        let products: [[Id; 3]; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|j| self.mul(a[i], b[j])));
-        let half = self.constant(0.5);
+    /// k [(a·b) 1 − ½(a bᵀ + b aᵀ)], the core's parallel-axis term times
+    /// k, each diagonal entry the sum over the two other axes; k and ½k are
+    /// multiplied into a, so that for constant a (a joint's origin) the
+    /// factor costs nothing.
+    fn parallel(&mut self, a: V3, b: V3, k: f64) -> M3 {
+        let (whole, half) = (self.constant(k), self.constant(0.5 * k));
+        let (ka, half_ka) = (self.scale(whole, a), self.scale(half, a));
         let mut out = [[self.zero(); 3]; 3];
         for i in 0..3 {
-            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-            out[i][i] = self.add(products[j][j], products[k][k]);
+            let (j, l) = ((i + 1) % 3, (i + 2) % 3);
+            let (along_j, along_l) = (self.mul(ka[j], b[j]), self.mul(ka[l], b[l]));
+            out[i][i] = self.add(along_j, along_l);
             for j in i + 1..3 {
-                let sum = self.add(products[i][j], products[j][i]);
-                let half_sum = self.mul(half, sum);
-                out[i][j] = self.neg(half_sum);
+                let (ab, ba) = (self.mul(half_ka[i], b[j]), self.mul(half_ka[j], b[i]));
+                let sum = self.add(ab, ba);
+                out[i][j] = self.neg(sum);
                 out[j][i] = out[i][j];
             }
         }
@@ -474,8 +477,7 @@ fn mass_matrix_turned(g: &mut Graph, s: &Structure, q: &[Id], turns: Turns) -> V
         let about_com = g.matrix(&b.inertia);
         let m = g.constant(b.mass);
         let c = g.vector(&b.com);
-        let offset = g.parallel(c, c);
-        let shift = offset.map(|row| row.map(|x| g.mul(m, x)));
+        let shift = g.parallel(c, c, b.mass);
         first_moment.push(g.scale(m, c));
         inertia.push(g.madd(&about_com, &shift));
     }
@@ -524,11 +526,8 @@ fn mass_matrix_turned(g: &mut Graph, s: &Structure, q: &[Id], turns: Turns) -> V
         let h = rotation.apply(g, first_moment[i]);
         let moved = g.scale(m, origin);
         let turned = rotation.conjugate(g, &inertia[i], turns);
-        let own = g.parallel(origin, origin);
-        let shift = own.map(|row| row.map(|x| g.mul(m, x)));
-        let cross_terms = g.parallel(origin, h);
-        let two = g.constant(2.0);
-        let cross_terms = cross_terms.map(|row| row.map(|x| g.mul(two, x)));
+        let shift = g.parallel(origin, origin, mass[i]);
+        let cross_terms = g.parallel(origin, h, 2.0);
         // The parts known ahead summed first, where they fold into one constant.
         mass[p] += mass[i];
         let known = g.vadd(first_moment[p], moved);
