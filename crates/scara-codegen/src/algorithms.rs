@@ -7,7 +7,7 @@
 //! |--------|-----------------------------------------------------------|
 //! | ω, ω̇   | angular velocity and acceleration                         |
 //! | v̇      | linear acceleration of the frame origin, with −g           |
-//! | F, N   | net force and moment about the centre of mass              |
+//! | h, K   | first and second moments of the link about the origin: m c, ∫ r rᵀ dm |
 //! | f, n   | force and moment on link i from its parent (n about the origin) |
 //! | R, P   | ⁱ⁻¹Rᵢ = R₀ Rz(qᵢ) and ⁱ⁻¹Pᵢ, frame i in its parent's frame   |
 //! | mᶜ, hᶜ, Iᶜ | the composite body's mass, first moment and inertia about the origin |
@@ -314,11 +314,11 @@ fn second_moment(b: &Body) -> Matrix3<f64> {
     about_com + b.com * b.com.transpose() * b.mass
 }
 
-/// ∫ r × (U r) dm = I ω̇ + ω × I ω of a link of second moment `k`, as the
-/// axial vector of (U K)ᵀ − U K: two products of U by K a component, where
-/// I ω̇, I ω and their cross product take more. U's diagonal enters by the
-/// differences of its entries, ωⱼ² − ωᵢ², its common −|ω|² being a multiple
-/// of K, whose part drops out.
+/// ∫ r × (U r) dm = I ω̇ + ω × I ω of a link of second moment `k` about
+/// its origin, as the axial vector of (U K)ᵀ − U K: five products and five
+/// sums a component, where I ω̇, I ω and their cross product take fourteen.
+/// U's diagonal enters only by the differences of its entries, ωⱼ² − ωᵢ²:
+/// its common part −|ω|² times K is symmetric, and drops out.
 fn turning_moment(g: &mut Graph, u: &M3, w: V3, k: &Matrix3<f64>) -> V3 {
     let k = g.matrix(k);
     [0, 1, 2].map(|axis| {
