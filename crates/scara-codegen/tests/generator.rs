@@ -271,14 +271,18 @@ fn outputs_are_written_early_but_after_every_input_is_read() {
                         let right = l.split_once('=').map_or(l, |(_, r)| r);
                         inputs.iter().any(|i| {
                             let indexed = format!("{i}[");
-                            right.match_indices(&indexed).any(|(at, _)| {
-                                !right[..at].ends_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
-                            })
+                            right
+                                .match_indices(&indexed)
+                                .any(|(at, _)| !right[..at].ends_with(|c: char| c.is_ascii_alphanumeric() || c == '_'))
                         })
                     };
                     let first_output = lines.iter().position(|l| is_output(l)).expect("an output");
                     let last_read = lines.iter().rposition(|l| reads(l)).unwrap_or(0);
-                    assert!(first_output > last_read, "{language:?} {}: an output before an input is read", function.name());
+                    assert!(
+                        first_output > last_read,
+                        "{language:?} {}: an output before an input is read",
+                        function.name()
+                    );
                     let last_value = lines.iter().rposition(|l| l.contains(" t") && l.contains(" = ") && !is_output(l));
                     if last_value.is_some_and(|v| first_output < v) {
                         early += 1;
@@ -296,7 +300,8 @@ fn outputs_are_written_early_but_after_every_input_is_read() {
 
 /// The text of function `name` in a generated file, from its signature to its closing brace.
 fn function_body<'a>(text: &'a str, name: &str) -> &'a str {
-    let start = text.find(&format!("robot_{name}(")).or_else(|| text.find(&format!("fn {name}("))).expect("the function");
+    let start =
+        text.find(&format!("robot_{name}(")).or_else(|| text.find(&format!("fn {name}("))).expect("the function");
     let end = text[start..].find("\n}").expect("its end");
     &text[start..start + end]
 }
