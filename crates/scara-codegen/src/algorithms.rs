@@ -678,3 +678,59 @@ pub(crate) fn forward_dynamics(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id]
     }
     (y, d)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two links whose joint frames turn by 1.5708 rad about x, as a
+    /// robot's URDF gives them (not π/2: no entry of the rotation folds).
+    fn twisted() -> Structure {
+        let link = |i: usize| {
+            format!(
+                "<link name=\"l{i}\"><inertial><origin xyz=\"0.02 -0.1 0.03\"/><mass value=\"1.5\"/>\
+                 <inertia ixx=\"0.01\" ixy=\"-2e-4\" ixz=\"3e-4\" iyy=\"0.012\" iyz=\"-1e-3\" izz=\"0.008\"/></inertial></link>"
+            )
+        };
+        let joint = |i: usize| {
+            format!(
+                "<joint name=\"j{i}\" type=\"revolute\"><parent link=\"l{i}\"/><child link=\"l{}\"/>\
+                 <origin rpy=\"1.5708 0 0\" xyz=\"0.05 -0.3 0\"/><axis xyz=\"0 0 1\"/>\
+                 <limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"5\"/></joint>",
+                i + 1
+            )
+        };
+        let urdf = format!(
+            "<robot name=\"twisted\"><link name=\"l0\"/>{}{}{}{}</robot>",
+            link(1),
+            joint(0),
+            link(2),
+            joint(1)
+        );
+        let loaded = scara_io::load_str(&urdf, scara_io::SourceFormat::Urdf, None).expect("a robot");
+        Structure::of(&loaded, false)
+    }
+
+    fn mass_matrix_operations(s: &Structure, turns: Option<Turns>) -> usize {
+        let mut g = Graph::new();
+        let q = inputs(&mut g, Input::Position, s.dof());
+        let out = match turns {
+            Some(turns) => mass_matrix_turned(&mut g, s, &q, turns),
+            None => mass_matrix(&mut g, s, &q),
+        };
+        g.counts(&g.live(out)).total()
+    }
+
+    /// Each turn about one axis, the joint's and the frame's, costs less in
+    /// its plane than as products of matrices, and the mass matrix takes it.
+    #[test]
+    fn a_turn_about_one_axis_is_turned_in_its_plane() {
+        let s = twisted();
+        assert_eq!(plane_turn(&s.bodies[1].rotation).map(|(axis, ..)| axis), Some(0));
+        let turns = |joint_in_plane, fixed_in_plane| Some(Turns { joint_in_plane, fixed_in_plane });
+        let products = mass_matrix_operations(&s, turns(false, false));
+        assert!(mass_matrix_operations(&s, turns(true, false)) < products);
+        assert!(mass_matrix_operations(&s, turns(false, true)) < products);
+        assert!(mass_matrix_operations(&s, None) < products);
+    }
+}
