@@ -75,11 +75,13 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
     }
     // An output that is a named value is written where it is named, once
     // every input has been read (an output array passed as an input too
-    // reads as it did), so that the value is not held to the end; the rest,
-    // and all of forward dynamics' (written only once its check passes), at
-    // the end.
+    // reads as it did), so that the value is not held to the end; the rest
+    // at the end. Everything at the end where an output read at the end
+    // reads an input, and for forward dynamics, written only once its check
+    // passes.
     let entries: Vec<_> = output_entries(function, dof, &lowered.outputs).collect();
     let reads_input = |text: &str| function.inputs().iter().any(|&input| reads(text, input_name(input)));
+    let early = lowered.positive.is_empty() && !entries.iter().any(|(_, _, expression)| reads_input(expression));
     let last_read = lowered.statements.iter().rposition(|statement| match statement {
         Statement::Value { expression, .. } => reads_input(expression),
         Statement::SinCos(_) => true,
@@ -93,7 +95,7 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
             Statement::SinCos(pairs) => syntax.sin_cos(pairs),
         });
         let Statement::Value { name, .. } = statement else { continue };
-        if lowered.positive.is_empty() && last_read.is_none_or(|last| at > last) {
+        if early && last_read.is_none_or(|last| at > last) {
             for (k, (output, i, expression)) in entries.iter().enumerate() {
                 if !written[k] && expression == name {
                     lines.push(format!("{output}[{i}] = {expression};"));

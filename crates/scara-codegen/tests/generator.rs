@@ -277,15 +277,14 @@ fn outputs_are_written_early_but_after_every_input_is_read() {
                         })
                     };
                     let first_output = lines.iter().position(|l| is_output(l)).expect("an output");
-                    let last_read = lines.iter().rposition(|l| reads(l)).unwrap_or(0);
-                    assert!(
-                        first_output > last_read,
-                        "{language:?} {}: an output before an input is read",
-                        function.name()
-                    );
                     let last_value = lines.iter().rposition(|l| l.contains(" t") && l.contains(" = ") && !is_output(l));
                     if last_value.is_some_and(|v| first_output < v) {
                         early += 1;
+                        assert!(
+                            !lines[first_output..].iter().any(|l| reads(l)),
+                            "{language:?} {}: an input read after an output is written",
+                            function.name()
+                        );
                     }
                     if function == Function::ForwardDynamics {
                         let check = lines.iter().position(|l| l.contains("not positive definite")).expect("the check");
