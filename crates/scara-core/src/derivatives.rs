@@ -338,8 +338,8 @@ fn derivatives_at_forward_dynamics<const N: usize>(
     }
     cholesky_factor(mass, n)?;
     invert_from_factor(mass, n);
-    let column = &mut ws.column[..n];
-    let bias_free = &mut *column;
+    let [bias_free, kept] = &mut ws.columns;
+    let bias_free = &mut bias_free[..n];
     bias_free.copy_from_slice(qdd);
     for (accel, minv_i) in qdd.iter_mut().zip(mass.iter()) {
         *accel = dot(&minv_i[..n], bias_free);
@@ -356,9 +356,11 @@ fn derivatives_at_forward_dynamics<const N: usize>(
     }
     // Finite inputs can still overflow.
     let overflowed = mass[..n].iter().position(|row| !finite(&row[..n]));
-    let overflowed = overflowed
-        .or_else(|| negated_product(mass, &mut dqdd_dq, column))
-        .or_else(|| negated_product(mass, &mut dqdd_dqd, column));
+    if overflowed.is_none() {
+        negated_products(mass, &mut dqdd_dq, &mut dqdd_dqd, [bias_free, &mut kept[..n]]);
+    }
+    let overflowed =
+        overflowed.or_else(|| first_column_not_finite(&dqdd_dq)).or_else(|| first_column_not_finite(&dqdd_dqd));
     match overflowed {
         Some(joint) => Err(Error::NonFinite { joint: Some(joint), quantity: Quantity::Acceleration }),
         None => Ok(()),
@@ -416,47 +418,54 @@ fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     }
 }
 
-/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv` (so
-/// that its row l is its column l), each old column copied to `column` (dof
-/// long) first. Rows go four at a time: their new entries are sums of M⁻¹'s
-/// columns weighted by the old column's entries, kept in registers and in
-/// SIMD lanes until all are added. Where M⁻¹'s rows have fewer than four
-/// entries left (a robot of its workspace's full capacity), an entry is
-/// row i of M⁻¹ dotted with the old column. Returns the first new column
-/// with a value that is not finite (an overflow), the others left as they
-/// were.
-fn negated_product<const N: usize>(
+/// X ← −M⁻¹ X and Y ← −M⁻¹ Y, column j of the one beside column j of the
+/// other, with the symmetric M⁻¹ in `minv` (so that its row l is its
+/// column l), the two old columns copied to `columns` (dof long each)
+/// first. Rows go four at a time: their new entries are sums of M⁻¹'s
+/// columns weighted by the old columns' entries, kept in registers and in
+/// SIMD lanes until all are added, the two matrices' sums side by side (so
+/// that each addition waits on no other, and each load of M⁻¹ serves
+/// both). The rows after the last four (dof not a multiple of four) are
+/// rows of M⁻¹ dotted with the old columns.
+fn negated_products<const N: usize>(
     minv: &[[f64; N]; N],
     x: &mut DMatrixViewMut<'_, f64>,
-    column: &mut [f64],
-) -> Option<usize> {
-    let n = column.len();
-    for (j, mut x_j) in x.column_iter_mut().enumerate() {
-        let x_j = x_j.as_mut_slice();
-        column.copy_from_slice(x_j);
-        for (block, out) in x_j.chunks_mut(4).enumerate() {
-            let start = 4 * block;
-            if start + 4 > N {
-                for (i, x_ij) in (start..).zip(out) {
-                    *x_ij = -dot(&minv[i][..n], column);
+    y: &mut DMatrixViewMut<'_, f64>,
+    columns: [&mut [f64]; 2],
+) {
+    let [old_x, old_y] = columns;
+    let n = old_x.len();
+    let blocks = n / 4;
+    for (mut x_j, mut y_j) in x.column_iter_mut().zip(y.column_iter_mut()) {
+        let (x_j, y_j) = (x_j.as_mut_slice(), y_j.as_mut_slice());
+        old_x.copy_from_slice(x_j);
+        old_y.copy_from_slice(y_j);
+        let out = x_j.chunks_exact_mut(4).zip(y_j.chunks_exact_mut(4));
+        for (block, (out_x, out_y)) in out.enumerate() {
+            let rows = 4 * block..4 * block + 4;
+            let (mut sums_x, mut sums_y) = ([0.0; 4], [0.0; 4]);
+            for ((minv_l, &weight_x), &weight_y) in minv.iter().zip(&*old_x).zip(&*old_y) {
+                for ((sum_x, sum_y), m) in sums_x.iter_mut().zip(&mut sums_y).zip(&minv_l[rows.clone()]) {
+                    *sum_x += m * weight_x;
+                    *sum_y += m * weight_y;
                 }
-                continue;
             }
-            let mut sums = [0.0; 4];
-            for (minv_l, &weight) in minv.iter().zip(&*column) {
-                for (sum, m) in sums.iter_mut().zip(&minv_l[start..start + 4]) {
-                    *sum += m * weight;
+            for (out, sums) in [(out_x, sums_x), (out_y, sums_y)] {
+                for (x_ij, sum) in out.iter_mut().zip(sums) {
+                    *x_ij = -sum;
                 }
-            }
-            for (x_ij, sum) in out.iter_mut().zip(sums) {
-                *x_ij = -sum;
             }
         }
-        if !finite(x_j) {
-            return Some(j);
+        for i in 4 * blocks..n {
+            x_j[i] = -dot(&minv[i][..n], old_x);
+            y_j[i] = -dot(&minv[i][..n], old_y);
         }
     }
-    None
+}
+
+/// The first column of `x` with a value that is not finite.
+fn first_column_not_finite(x: &DMatrixViewMut<'_, f64>) -> Option<usize> {
+    x.column_iter().position(|column| !finite(column.as_slice()))
 }
 
 /// a·b in four partial sums, which run in SIMD lanes and side by side (a

@@ -31,9 +31,9 @@ pub struct Workspace<const N: usize> {
     /// q̈ where the caller does not ask for it back: the acceleration
     /// forward dynamics' derivatives are taken at.
     pub(crate) qdd: [f64; N],
-    /// One column of a dof × dof matrix, kept aside while the matrix is
-    /// overwritten.
-    pub(crate) column: [f64; N],
+    /// Two columns of dof × dof matrices, kept aside while the matrices
+    /// are overwritten.
+    pub(crate) columns: [[f64; N]; 2],
     /// Spatial quantities in frame 0: the articulated-body algorithm, the
     /// derivatives of the dynamics and J̇.
     pub(crate) spatial: crate::spatial::SpatialQuantities<N>,
@@ -121,7 +121,7 @@ impl<const N: usize> Workspace<N> {
             composite: [Composite::default(); N],
             mass: [[0.0; N]; N],
             qdd: [0.0; N],
-            column: [0.0; N],
+            columns: [[0.0; N]; 2],
             spatial: crate::spatial::SpatialQuantities::new(),
         }
     }
