@@ -383,37 +383,40 @@ fn finite(values: &[f64]) -> bool {
 }
 
 /// Overwrites M's Cholesky factor L in `a[..n][..n]` with M⁻¹ = L⁻ᵀ L⁻¹:
-/// L⁻¹ in place ([`invert_lower`]), then (M⁻¹)ᵢₖ = Σₗ₌ᵢ..ₙ (L⁻¹)ₗᵢ (L⁻¹)ₗₖ
-/// for k ≤ i, row by row from the first, into the upper triangle L⁻¹ leaves
-/// free and the diagonal last (the sums read L⁻¹ at and below row i alone),
-/// and mirrored into the lower: row i is then also column i.
+/// U = L⁻¹ beside L ([`invert_lower`]: Uᵀ in the upper triangle), then
+/// (M⁻¹)ᵢₖ = Σₗ₌ᵢ..ₙ Uₗᵢ Uₗₖ for k ≤ i, rows i and k of Uᵀ from column i on
+/// dotted (both contiguous), row by row from the first, into the lower
+/// triangle L no longer needs and the diagonal last (the sums read Uᵀ at
+/// and right of column i alone), and mirrored into the upper: row i is
+/// then also column i.
 fn invert_from_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     invert_lower(a, n);
     for i in 0..n {
         for k in 0..=i {
-            a[k][i] = (i..n).map(|l| a[l][i] * a[l][k]).sum::<f64>();
+            a[i][k] = dot(&a[i][i..n], &a[k][i..n]);
         }
     }
     for i in 1..n {
         let (above, below) = a.split_at_mut(i);
-        for (k, row_k) in above.iter().enumerate() {
-            below[0][k] = row_k[i];
+        for (k, row_k) in above.iter_mut().enumerate() {
+            row_k[i] = below[0][k];
         }
     }
 }
 
-/// Overwrites the lower-triangular L in `a[..n][..n]` with L⁻¹: the
-/// diagonal first, (L⁻¹)ᵢᵢ = 1 / Lᵢᵢ, then row by row from the last, from
-/// L⁻¹ L = 1, (L⁻¹)ᵢⱼ = −Σₖ₌ⱼ₊₁..ᵢ (L⁻¹)ᵢₖ Lₖⱼ (L⁻¹)ⱼⱼ, which reads only row
-/// i's new entries and earlier rows' old ones below the diagonal.
+/// Writes the inverse U = L⁻¹ of the lower-triangular L in `a[..n][..n]`
+/// beside it: Uᵢᵢ = 1 / Lᵢᵢ on the diagonal first, then Uᵢⱼ (i > j)
+/// transposed into the upper triangle, at `a[j][i]`, L's strict lower
+/// triangle left as it was. From L U = 1, going down each column j of U,
+/// Uᵢⱼ = −(Σₖ₌ⱼ..ᵢ Lᵢₖ Uₖⱼ) Uᵢᵢ: row i of L dotted with row j of Uᵀ
+/// (both contiguous), whose entries up to column i are already written.
 fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     for (i, row) in a[..n].iter_mut().enumerate() {
         row[i] = 1.0 / row[i];
     }
-    for i in (0..n).rev() {
-        for j in (0..i).rev() {
-            let sum = (j + 1..=i).map(|k| a[i][k] * a[k][j]).sum::<f64>();
-            a[i][j] = -sum * a[j][j];
+    for j in 0..n {
+        for i in j + 1..n {
+            a[j][i] = -dot(&a[i][j..i], &a[j][j..i]) * a[i][i];
         }
     }
 }
