@@ -297,9 +297,9 @@ fn derivatives_in<const M: usize>(robot: &Robot<CAP>, q: &[f64], qd: &[f64], tau
     out
 }
 
-/// The products with M⁻¹ take its rows four entries at a time where the
-/// workspace's rows have four left, and entry by entry in the last rows of
-/// a robot of the workspace's full capacity: both give the same matrices.
+/// The products with M⁻¹ take its rows four entries at a time and the last
+/// dof mod 4 entry by entry, whatever the workspace's capacity: a robot of
+/// the workspace's full capacity gives the same matrices as a roomy one.
 #[test]
 fn forward_dynamics_derivatives_do_not_depend_on_the_capacity() {
     let mut r = rng(6);

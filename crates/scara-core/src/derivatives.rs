@@ -56,19 +56,24 @@ fn momenta<const N: usize>(s: &mut SpatialQuantities<N>, n: usize) {
     }
 }
 
-/// Outward pass at q̈: aᵢ, cᵢ and each link's fᵢ.
+/// a_λ(i) and v_λ(i), link i's parent's acceleration and velocity: the
+/// base's are `gravity` and zero.
+#[inline]
+fn parent_motion<const N: usize>(s: &SpatialQuantities<N>, parent: Option<usize>, gravity: Motion) -> (Motion, Motion) {
+    match parent {
+        Some(p) => (s.a[p], s.v[p]),
+        None => (gravity, Motion::ZERO),
+    }
+}
+
+/// Outward pass at q̈: aᵢ and each link's fᵢ.
 fn accelerations<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, qd: &[f64], qdd: &[f64]) {
     let gravity = gravity_acceleration(robot);
     for (i, b) in robot.bodies().iter().enumerate() {
-        let (a_parent, v_parent) = match b.parent {
-            Some(p) => (s.a[p], s.v[p]),
-            None => (gravity, Motion::ZERO),
-        };
-        let (axis, psi, v) = (s.s[i], s.psi[i], s.v[i]);
-        let a = a_parent + axis * qdd[i] + psi * qd[i];
+        let (a_parent, _) = parent_motion(s, b.parent, gravity);
+        let a = a_parent + s.s[i] * qdd[i] + s.psi[i] * qd[i];
         s.a[i] = a;
-        s.c[i] = a_parent.cross(&axis) + v_parent.cross(&psi);
-        s.force[i] = s.inertia[i].apply(&a) + v.cross_force(&s.momentum[i]);
+        s.force[i] = s.inertia[i].apply(&a) + s.v[i].cross_force(&s.momentum[i]);
     }
 }
 
@@ -106,20 +111,25 @@ fn composite_forces<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<
     }
 }
 
-/// ∂τ/∂q and ∂τ/∂q̇ from the composites, into matrices the caller zeroed:
-/// for each link i its diagonal entries, then for each k strictly below i
-/// on its path, entry (i, k) (j = k ⪯ i) and entry (k, i) (k ≺ j = i).
-/// With `friction` included, the viscous b adds to ∂τᵢ/∂q̇ᵢ.
+/// ∂τ/∂q and ∂τ/∂q̇ from the composites and the accelerations, into
+/// matrices the caller zeroed: for each link i, from the base out, its cᵢ
+/// (kept for the links further out), its diagonal entries, then for each
+/// k strictly below i on its path, entry (i, k) (j = k ⪯ i) and entry
+/// (k, i) (k ≺ j = i). With `friction` included, the viscous b adds to
+/// ∂τᵢ/∂q̇ᵢ.
 fn entries<const N: usize>(
     robot: &Robot<N>,
-    s: &SpatialQuantities<N>,
+    s: &mut SpatialQuantities<N>,
     friction: Friction,
     dtau_dq: &mut DMatrixViewMut<'_, f64>,
     dtau_dqd: &mut DMatrixViewMut<'_, f64>,
 ) {
-    let bodies = robot.bodies();
+    let (bodies, gravity) = (robot.bodies(), gravity_acceleration(robot));
     for (i, b) in bodies.iter().enumerate() {
-        let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
+        let (axis, psi) = (s.s[i], s.psi[i]);
+        let (a_parent, v_parent) = parent_motion(s, b.parent, gravity);
+        let c = a_parent.cross(&axis) + v_parent.cross(&psi);
+        s.c[i] = c;
         let (inertia, rate, momentum, force) = (s.composite[i], s.rate[i], s.composite_momentum[i], s.force[i]);
         let p = inertia.apply(&axis);
         let (rate_axis, axis_momentum) = (rate.apply(&axis), axis.cross_force(&momentum));
