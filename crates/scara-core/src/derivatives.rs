@@ -495,3 +495,68 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     });
     (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::forward::cholesky_factor;
+
+    /// Capacity of the test matrices: every dof up to it leaves each
+    /// remainder of dof mod 4 for the products' last rows.
+    const CAP: usize = 9;
+
+    /// A symmetric positive definite n × n matrix (Gᵀ G + 1 for a G of
+    /// numbers from a fixed sequence) and two other n × n matrices, column-major.
+    fn matrices(n: usize) -> ([[f64; CAP]; CAP], [[f64; CAP * CAP]; 2]) {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let g: [[f64; CAP]; CAP] = core::array::from_fn(|_| core::array::from_fn(|_| next()));
+        let mut m = [[0.0; CAP]; CAP];
+        for i in 0..n {
+            for k in 0..n {
+                m[i][k] = (0..n).map(|l| g[l][i] * g[l][k]).sum::<f64>() + if i == k { 1.0 } else { 0.0 };
+            }
+        }
+        let others = core::array::from_fn(|_| core::array::from_fn(|_| next() * 10.0));
+        (m, others)
+    }
+
+    /// M⁻¹ from the factor is M's inverse, symmetric to the bit, and the
+    /// products with it are −M⁻¹ X and −M⁻¹ Y summed plainly, for every dof
+    /// up to the capacity.
+    #[test]
+    fn the_inverse_and_its_products_for_every_remainder_of_four() {
+        for n in 1..=CAP {
+            let (m, [mut x, mut y]) = matrices(n);
+            let (x0, y0) = (x, y);
+            let mut minv = m;
+            cholesky_factor(&mut minv, n).unwrap();
+            invert_from_factor(&mut minv, n);
+            for i in 0..n {
+                for k in 0..n {
+                    assert_eq!(minv[i][k].to_bits(), minv[k][i].to_bits(), "dof {n}: ({i}, {k})");
+                    let identity: f64 = (0..n).map(|l| minv[i][l] * m[l][k]).sum();
+                    let expected = if i == k { 1.0 } else { 0.0 };
+                    assert!((identity - expected).abs() < 1e-12, "dof {n}: (M⁻¹ M)[{i}, {k}] = {identity}");
+                }
+            }
+            let mut columns = [[0.0; CAP]; 2];
+            let [first, second] = &mut columns;
+            let (mut x_view, mut y_view) =
+                (DMatrixViewMut::from_slice(&mut x, n, n), DMatrixViewMut::from_slice(&mut y, n, n));
+            negated_products(&minv, &mut x_view, &mut y_view, [&mut first[..n], &mut second[..n]]);
+            for (product, before) in [(&x, &x0), (&y, &y0)] {
+                for j in 0..n {
+                    for i in 0..n {
+                        let plain: f64 = -(0..n).map(|l| minv[i][l] * before[l + n * j]).sum::<f64>();
+                        let scale = (0..n).map(|l| (minv[i][l] * before[l + n * j]).abs()).sum::<f64>();
+                        assert!((product[i + n * j] - plain).abs() <= 1e-14 * scale, "dof {n}: ({i}, {j})");
+                    }
+                }
+            }
+        }
+    }
+}
