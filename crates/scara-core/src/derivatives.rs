@@ -535,10 +535,10 @@ mod tests {
             let mut minv = m;
             cholesky_factor(&mut minv, n).unwrap();
             invert_from_factor(&mut minv, n);
-            for i in 0..n {
+            for (i, row) in minv[..n].iter().enumerate() {
                 for k in 0..n {
-                    assert_eq!(minv[i][k].to_bits(), minv[k][i].to_bits(), "dof {n}: ({i}, {k})");
-                    let identity: f64 = (0..n).map(|l| minv[i][l] * m[l][k]).sum();
+                    assert_eq!(row[k].to_bits(), minv[k][i].to_bits(), "dof {n}: ({i}, {k})");
+                    let identity: f64 = (0..n).map(|l| row[l] * m[l][k]).sum();
                     let expected = if i == k { 1.0 } else { 0.0 };
                     assert!((identity - expected).abs() < 1e-12, "dof {n}: (M⁻¹ M)[{i}, {k}] = {identity}");
                 }
