@@ -418,7 +418,7 @@ fn invert_from_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
 /// beside it: Uᵢᵢ = 1 / Lᵢᵢ on the diagonal first, then Uᵢⱼ (i > j)
 /// transposed into the upper triangle, at `a[j][i]`, L's strict lower
 /// triangle left as it was. From L U = 1, going down each column j of U,
-/// Uᵢⱼ = −(Σₖ₌ⱼ..ᵢ Lᵢₖ Uₖⱼ) Uᵢᵢ: row i of L dotted with row j of Uᵀ
+/// Uᵢⱼ = −(Σₖ₌ⱼ..ᵢ₋₁ Lᵢₖ Uₖⱼ) Uᵢᵢ: row i of L dotted with row j of Uᵀ
 /// (both contiguous), whose entries up to column i are already written.
 fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     for (i, row) in a[..n].iter_mut().enumerate() {
