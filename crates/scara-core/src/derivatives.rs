@@ -56,19 +56,24 @@ fn momenta<const N: usize>(s: &mut SpatialQuantities<N>, n: usize) {
     }
 }
 
-/// Outward pass at q̈: aᵢ, cᵢ and each link's fᵢ.
+/// a_λ(i) and v_λ(i), link i's parent's acceleration and velocity: the
+/// base's are `gravity` and zero.
+#[inline]
+fn parent_motion<const N: usize>(s: &SpatialQuantities<N>, parent: Option<usize>, gravity: Motion) -> (Motion, Motion) {
+    match parent {
+        Some(p) => (s.a[p], s.v[p]),
+        None => (gravity, Motion::ZERO),
+    }
+}
+
+/// Outward pass at q̈: aᵢ and each link's fᵢ.
 fn accelerations<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, qd: &[f64], qdd: &[f64]) {
     let gravity = gravity_acceleration(robot);
     for (i, b) in robot.bodies().iter().enumerate() {
-        let (a_parent, v_parent) = match b.parent {
-            Some(p) => (s.a[p], s.v[p]),
-            None => (gravity, Motion::ZERO),
-        };
-        let (axis, psi, v) = (s.s[i], s.psi[i], s.v[i]);
-        let a = a_parent + axis * qdd[i] + psi * qd[i];
+        let (a_parent, _) = parent_motion(s, b.parent, gravity);
+        let a = a_parent + s.s[i] * qdd[i] + s.psi[i] * qd[i];
         s.a[i] = a;
-        s.c[i] = a_parent.cross(&axis) + v_parent.cross(&psi);
-        s.force[i] = s.inertia[i].apply(&a) + v.cross_force(&s.momentum[i]);
+        s.force[i] = s.inertia[i].apply(&a) + s.v[i].cross_force(&s.momentum[i]);
     }
 }
 
@@ -106,20 +111,25 @@ fn composite_forces<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<
     }
 }
 
-/// ∂τ/∂q and ∂τ/∂q̇ from the composites, into matrices the caller zeroed:
-/// for each link i its diagonal entries, then for each k strictly below i
-/// on its path, entry (i, k) (j = k ⪯ i) and entry (k, i) (k ≺ j = i).
-/// With `friction` included, the viscous b adds to ∂τᵢ/∂q̇ᵢ.
+/// ∂τ/∂q and ∂τ/∂q̇ from the composites and the accelerations, into
+/// matrices the caller zeroed: for each link i, from the base out, its cᵢ
+/// (kept for the links further out), its diagonal entries, then for each
+/// k strictly below i on its path, entry (i, k) (j = k ⪯ i) and entry
+/// (k, i) (k ≺ j = i). With `friction` included, the viscous b adds to
+/// ∂τᵢ/∂q̇ᵢ.
 fn entries<const N: usize>(
     robot: &Robot<N>,
-    s: &SpatialQuantities<N>,
+    s: &mut SpatialQuantities<N>,
     friction: Friction,
     dtau_dq: &mut DMatrixViewMut<'_, f64>,
     dtau_dqd: &mut DMatrixViewMut<'_, f64>,
 ) {
-    let bodies = robot.bodies();
+    let (bodies, gravity) = (robot.bodies(), gravity_acceleration(robot));
     for (i, b) in bodies.iter().enumerate() {
-        let (axis, psi, c) = (s.s[i], s.psi[i], s.c[i]);
+        let (axis, psi) = (s.s[i], s.psi[i]);
+        let (a_parent, v_parent) = parent_motion(s, b.parent, gravity);
+        let c = a_parent.cross(&axis) + v_parent.cross(&psi);
+        s.c[i] = c;
         let (inertia, rate, momentum, force) = (s.composite[i], s.rate[i], s.composite_momentum[i], s.force[i]);
         let p = inertia.apply(&axis);
         let (rate_axis, axis_momentum) = (rate.apply(&axis), axis.cross_force(&momentum));
@@ -338,8 +348,8 @@ fn derivatives_at_forward_dynamics<const N: usize>(
     }
     cholesky_factor(mass, n)?;
     invert_from_factor(mass, n);
-    let column = &mut ws.column[..n];
-    let bias_free = &mut *column;
+    let [bias_free, kept] = &mut ws.columns;
+    let bias_free = &mut bias_free[..n];
     bias_free.copy_from_slice(qdd);
     for (accel, minv_i) in qdd.iter_mut().zip(mass.iter()) {
         *accel = dot(&minv_i[..n], bias_free);
@@ -356,9 +366,11 @@ fn derivatives_at_forward_dynamics<const N: usize>(
     }
     // Finite inputs can still overflow.
     let overflowed = mass[..n].iter().position(|row| !finite(&row[..n]));
-    let overflowed = overflowed
-        .or_else(|| negated_product(mass, &mut dqdd_dq, column))
-        .or_else(|| negated_product(mass, &mut dqdd_dqd, column));
+    if overflowed.is_none() {
+        negated_products(mass, &mut dqdd_dq, &mut dqdd_dqd, [bias_free, &mut kept[..n]]);
+    }
+    let overflowed =
+        overflowed.or_else(|| first_column_not_finite(&dqdd_dq)).or_else(|| first_column_not_finite(&dqdd_dqd));
     match overflowed {
         Some(joint) => Err(Error::NonFinite { joint: Some(joint), quantity: Quantity::Acceleration }),
         None => Ok(()),
@@ -381,82 +393,92 @@ fn finite(values: &[f64]) -> bool {
 }
 
 /// Overwrites M's Cholesky factor L in `a[..n][..n]` with M⁻¹ = L⁻ᵀ L⁻¹:
-/// L⁻¹ in place ([`invert_lower`]), then (M⁻¹)ᵢₖ = Σₗ₌ᵢ..ₙ (L⁻¹)ₗᵢ (L⁻¹)ₗₖ
-/// for k ≤ i, row by row from the first, into the upper triangle L⁻¹ leaves
-/// free and the diagonal last (the sums read L⁻¹ at and below row i alone),
-/// and mirrored into the lower: row i is then also column i.
+/// U = L⁻¹ beside L ([`invert_lower`]: Uᵀ in the upper triangle), then
+/// (M⁻¹)ᵢₖ = Σₗ₌ᵢ..ₙ Uₗᵢ Uₗₖ for k ≤ i, rows i and k of Uᵀ from column i on
+/// dotted (both contiguous), row by row from the first, into the lower
+/// triangle L no longer needs and the diagonal last (the sums read Uᵀ at
+/// and right of column i alone), and mirrored into the upper: row i is
+/// then also column i.
 fn invert_from_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     invert_lower(a, n);
     for i in 0..n {
         for k in 0..=i {
-            a[k][i] = (i..n).map(|l| a[l][i] * a[l][k]).sum::<f64>();
+            a[i][k] = dot(&a[i][i..n], &a[k][i..n]);
         }
     }
     for i in 1..n {
         let (above, below) = a.split_at_mut(i);
-        for (k, row_k) in above.iter().enumerate() {
-            below[0][k] = row_k[i];
+        for (k, row_k) in above.iter_mut().enumerate() {
+            row_k[i] = below[0][k];
         }
     }
 }
 
-/// Overwrites the lower-triangular L in `a[..n][..n]` with L⁻¹: the
-/// diagonal first, (L⁻¹)ᵢᵢ = 1 / Lᵢᵢ, then row by row from the last, from
-/// L⁻¹ L = 1, (L⁻¹)ᵢⱼ = −Σₖ₌ⱼ₊₁..ᵢ (L⁻¹)ᵢₖ Lₖⱼ (L⁻¹)ⱼⱼ, which reads only row
-/// i's new entries and earlier rows' old ones below the diagonal.
+/// Writes the inverse U = L⁻¹ of the lower-triangular L in `a[..n][..n]`
+/// beside it: Uᵢᵢ = 1 / Lᵢᵢ on the diagonal first, then Uᵢⱼ (i > j)
+/// transposed into the upper triangle, at `a[j][i]`, L's strict lower
+/// triangle left as it was. From L U = 1, going down each column j of U,
+/// Uᵢⱼ = −(Σₖ₌ⱼ..ᵢ₋₁ Lᵢₖ Uₖⱼ) Uᵢᵢ: row i of L dotted with row j of Uᵀ
+/// (both contiguous), whose entries up to column i are already written.
 fn invert_lower<const N: usize>(a: &mut [[f64; N]; N], n: usize) {
     for (i, row) in a[..n].iter_mut().enumerate() {
         row[i] = 1.0 / row[i];
     }
-    for i in (0..n).rev() {
-        for j in (0..i).rev() {
-            let sum = (j + 1..=i).map(|k| a[i][k] * a[k][j]).sum::<f64>();
-            a[i][j] = -sum * a[j][j];
+    for j in 0..n {
+        for i in j + 1..n {
+            a[j][i] = -dot(&a[i][j..i], &a[j][j..i]) * a[i][i];
         }
     }
 }
 
-/// X ← −M⁻¹ X, column by column, with the symmetric M⁻¹ in `minv` (so
-/// that its row l is its column l), each old column copied to `column` (dof
-/// long) first. Rows go four at a time: their new entries are sums of M⁻¹'s
-/// columns weighted by the old column's entries, kept in registers and in
-/// SIMD lanes until all are added. Where M⁻¹'s rows have fewer than four
-/// entries left (a robot of its workspace's full capacity), an entry is
-/// row i of M⁻¹ dotted with the old column. Returns the first new column
-/// with a value that is not finite (an overflow), the others left as they
-/// were.
-fn negated_product<const N: usize>(
+/// X ← −M⁻¹ X and Y ← −M⁻¹ Y, column j of the one beside column j of the
+/// other, with the symmetric M⁻¹ in `minv` (so that its row l is its
+/// column l), the two old columns copied to `columns` (dof long each)
+/// first. Rows go four at a time: their new entries are sums of M⁻¹'s
+/// columns weighted by the old columns' entries, kept in registers and in
+/// SIMD lanes until all are added, the two matrices' sums side by side (so
+/// that each addition waits on no other, and each load of M⁻¹ serves
+/// both). The rows after the last four (dof not a multiple of four) are
+/// rows of M⁻¹ dotted with the old columns.
+fn negated_products<const N: usize>(
     minv: &[[f64; N]; N],
     x: &mut DMatrixViewMut<'_, f64>,
-    column: &mut [f64],
-) -> Option<usize> {
-    let n = column.len();
-    for (j, mut x_j) in x.column_iter_mut().enumerate() {
-        let x_j = x_j.as_mut_slice();
-        column.copy_from_slice(x_j);
-        for (block, out) in x_j.chunks_mut(4).enumerate() {
-            let start = 4 * block;
-            if start + 4 > N {
-                for (i, x_ij) in (start..).zip(out) {
-                    *x_ij = -dot(&minv[i][..n], column);
+    y: &mut DMatrixViewMut<'_, f64>,
+    columns: [&mut [f64]; 2],
+) {
+    let [old_x, old_y] = columns;
+    let n = old_x.len();
+    let blocks = n / 4;
+    for (mut x_j, mut y_j) in x.column_iter_mut().zip(y.column_iter_mut()) {
+        let (x_j, y_j) = (x_j.as_mut_slice(), y_j.as_mut_slice());
+        old_x.copy_from_slice(x_j);
+        old_y.copy_from_slice(y_j);
+        let out = x_j.chunks_exact_mut(4).zip(y_j.chunks_exact_mut(4));
+        for (block, (out_x, out_y)) in out.enumerate() {
+            let rows = 4 * block..4 * block + 4;
+            let (mut sums_x, mut sums_y) = ([0.0; 4], [0.0; 4]);
+            for ((minv_l, &weight_x), &weight_y) in minv.iter().zip(&*old_x).zip(&*old_y) {
+                for ((sum_x, sum_y), m) in sums_x.iter_mut().zip(&mut sums_y).zip(&minv_l[rows.clone()]) {
+                    *sum_x += m * weight_x;
+                    *sum_y += m * weight_y;
                 }
-                continue;
             }
-            let mut sums = [0.0; 4];
-            for (minv_l, &weight) in minv.iter().zip(&*column) {
-                for (sum, m) in sums.iter_mut().zip(&minv_l[start..start + 4]) {
-                    *sum += m * weight;
+            for (out, sums) in [(out_x, sums_x), (out_y, sums_y)] {
+                for (x_ij, sum) in out.iter_mut().zip(sums) {
+                    *x_ij = -sum;
                 }
-            }
-            for (x_ij, sum) in out.iter_mut().zip(sums) {
-                *x_ij = -sum;
             }
         }
-        if !finite(x_j) {
-            return Some(j);
+        for i in 4 * blocks..n {
+            x_j[i] = -dot(&minv[i][..n], old_x);
+            y_j[i] = -dot(&minv[i][..n], old_y);
         }
     }
-    None
+}
+
+/// The first column of `x` with a value that is not finite.
+fn first_column_not_finite(x: &DMatrixViewMut<'_, f64>) -> Option<usize> {
+    x.column_iter().position(|column| !finite(column.as_slice()))
 }
 
 /// a·b in four partial sums, which run in SIMD lanes and side by side (a
@@ -472,4 +494,69 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
         sums
     });
     (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::forward::cholesky_factor;
+
+    /// Capacity of the test matrices: every dof up to it leaves each
+    /// remainder of dof mod 4 for the products' last rows.
+    const CAP: usize = 9;
+
+    /// A symmetric positive definite n × n matrix (Gᵀ G + 1 for a G of
+    /// numbers from a fixed sequence) and two other n × n matrices, column-major.
+    fn matrices(n: usize) -> ([[f64; CAP]; CAP], [[f64; CAP * CAP]; 2]) {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let g: [[f64; CAP]; CAP] = core::array::from_fn(|_| core::array::from_fn(|_| next()));
+        let mut m = [[0.0; CAP]; CAP];
+        for i in 0..n {
+            for k in 0..n {
+                m[i][k] = (0..n).map(|l| g[l][i] * g[l][k]).sum::<f64>() + if i == k { 1.0 } else { 0.0 };
+            }
+        }
+        let others = core::array::from_fn(|_| core::array::from_fn(|_| next() * 10.0));
+        (m, others)
+    }
+
+    /// M⁻¹ from the factor is M's inverse, symmetric to the bit, and the
+    /// products with it are −M⁻¹ X and −M⁻¹ Y summed plainly, for every dof
+    /// up to the capacity.
+    #[test]
+    fn the_inverse_and_its_products_for_every_remainder_of_four() {
+        for n in 1..=CAP {
+            let (m, [mut x, mut y]) = matrices(n);
+            let (x0, y0) = (x, y);
+            let mut minv = m;
+            cholesky_factor(&mut minv, n).unwrap();
+            invert_from_factor(&mut minv, n);
+            for (i, row) in minv[..n].iter().enumerate() {
+                for k in 0..n {
+                    assert_eq!(row[k].to_bits(), minv[k][i].to_bits(), "dof {n}: ({i}, {k})");
+                    let identity: f64 = (0..n).map(|l| row[l] * m[l][k]).sum();
+                    let expected = if i == k { 1.0 } else { 0.0 };
+                    assert!((identity - expected).abs() < 1e-12, "dof {n}: (M⁻¹ M)[{i}, {k}] = {identity}");
+                }
+            }
+            let mut columns = [[0.0; CAP]; 2];
+            let [first, second] = &mut columns;
+            let (mut x_view, mut y_view) =
+                (DMatrixViewMut::from_slice(&mut x, n, n), DMatrixViewMut::from_slice(&mut y, n, n));
+            negated_products(&minv, &mut x_view, &mut y_view, [&mut first[..n], &mut second[..n]]);
+            for (product, before) in [(&x, &x0), (&y, &y0)] {
+                for j in 0..n {
+                    for i in 0..n {
+                        let plain: f64 = -(0..n).map(|l| minv[i][l] * before[l + n * j]).sum::<f64>();
+                        let scale = (0..n).map(|l| (minv[i][l] * before[l + n * j]).abs()).sum::<f64>();
+                        assert!((product[i + n * j] - plain).abs() <= 1e-14 * scale, "dof {n}: ({i}, {j})");
+                    }
+                }
+            }
+        }
+    }
 }
