@@ -136,6 +136,27 @@ impl Inertia {
     }
 }
 
+/// What the passes sum over a link and all it carries: Iᶜ, the rotational
+/// block of Bᶜ, Hᶜ and F.
+#[derive(Clone, Copy)]
+struct Composite {
+    inertia: Inertia,
+    rate: M3,
+    momentum: Force,
+    force: Force,
+}
+
+impl Composite {
+    fn add(&self, g: &mut Graph, x: &Composite) -> Composite {
+        Composite {
+            inertia: self.inertia.add(g, &x.inertia),
+            rate: symmetric(g, |g, r, c| g.add(self.rate[r][c], x.rate[r][c])),
+            momentum: self.momentum.add(g, x.momentum),
+            force: self.force.add(g, x.force),
+        }
+    }
+}
+
 /// R I Rᵀ of a constant inertia I = λ 1 + Σ dₖ wₖ wₖᵀ, λ its middle
 /// principal moment and wₖ the axes of the others (dₖ their excess over
 /// λ): λ 1 + Σ dₖ (R wₖ)(R wₖ)ᵀ, two rank-one terms where a product of
@@ -214,51 +235,67 @@ fn link_inertia(
 /// depends on the robot, so the first few from the base are tried. Where
 /// gravity is along the first joint's axis, that joint's angle enters nothing.
 pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
-    let near_base = (0..s.dof()).filter(|&i| s.path_to(i).len() <= FRAMES_TRIED).take(FRAMES_TRIED);
     let frame = if g.is_verbatim() {
-        (0, false)
+        (0, Point::Own)
     } else {
-        near_base
-            .flat_map(|centre| [(centre, false), (centre, true)])
-            .min_by_key(|&frame| {
-                let mut trial = Graph::new();
-                let [q, qd, qdd] =
-                    [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
-                let out = in_frame_of(&mut trial, s, frame, &q, &qd, &qdd);
-                trial.counts(&trial.live(out)).total()
-            })
-            .unwrap_or((0, false))
+        let operations = |&frame: &(usize, Point)| {
+            let mut trial = Graph::new();
+            let [q, qd, qdd] =
+                [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
+            let out = in_frame_of(&mut trial, s, frame, &q, &qd, &qdd);
+            trial.counts(&trial.live(out)).total()
+        };
+        let near_base = (0..s.dof()).filter(|&i| s.path_to(i).len() <= FRAMES_TRIED).take(FRAMES_TRIED);
+        let best = near_base
+            .flat_map(|centre| [(centre, Point::Own), (centre, Point::Shared)])
+            .min_by_key(operations)
+            .unwrap_or((0, Point::Own));
+        // Then, in that frame, about the origin of each of the first joints:
+        // a wrist's, whose S have no linear part there, can beat a shared one.
+        let origins = (0..s.dof().min(POINTS_TRIED)).map(|k| (best.0, Point::Origin(k)));
+        std::iter::once(best).chain(origins).min_by_key(operations).unwrap_or(best)
     };
     in_frame_of(g, s, frame, q, qd, qdd)
 }
 
-/// The poses about the origin the most joints share (the centre of a
-/// spherical wrist, a shoulder's two axes), if two or more share one: the
-/// joints there have motion subspaces with no linear part.
-fn about_shared_origin(g: &mut Graph, poses: Vec<(M3, V3)>) -> Vec<(M3, V3)> {
+/// The point the passes are taken about.
+#[derive(Clone, Copy, Debug)]
+enum Point {
+    /// The origin of the joint whose frame they are in.
+    Own,
+    /// The origin the most joints share, if two or more share one.
+    Shared,
+    /// The origin of joint k.
+    Origin(usize),
+}
+
+/// The origin the most joints share (the centre of a spherical wrist, a
+/// shoulder's two axes), if two or more share one: the joints there have
+/// motion subspaces with no linear part.
+fn shared_origin(poses: &[(M3, V3)]) -> Option<V3> {
     let sharing = |o: &V3| poses.iter().filter(|(_, other)| other == o).count();
-    let Some((_, at)) = poses.iter().copied().fold(None, |best: Option<(usize, V3)>, (_, o)| {
+    let (_, at) = poses.iter().copied().fold(None, |best: Option<(usize, V3)>, (_, o)| {
         let count = sharing(&o);
         match best {
             Some((most, _)) if most >= count => best,
             _ if count >= 2 => Some((count, o)),
             _ => best,
         }
-    }) else {
-        return poses;
-    };
-    poses.into_iter().map(|(r, o)| (r, g.vsub(o, at))).collect()
+    })?;
+    Some(at)
 }
 
 /// How many joints from the base (and how far out) [`rnea_derivatives`] tries the frame of.
 const FRAMES_TRIED: usize = 3;
 
-/// [`rnea_derivatives`] in the frame of joint `centre`, about its origin or,
-/// `about_shared`, the one the most joints share.
+/// How many joints, from the first, [`rnea_derivatives`] tries the origin of as the point.
+const POINTS_TRIED: usize = 8;
+
+/// [`rnea_derivatives`] in the frame of joint `centre`, about `point`.
 fn in_frame_of(
     g: &mut Graph,
     s: &Structure,
-    (centre, about_shared): (usize, bool),
+    (centre, point): (usize, Point),
     q: &[Id],
     qd: &[Id],
     qdd: &[Id],
@@ -292,17 +329,21 @@ fn in_frame_of(
     let others: Vec<usize> = (0..n).filter(|&i| posed[i].is_none()).collect();
     let poses = poses(g, s, &frames, &others, posed, root, title);
     let poses: Vec<(M3, V3)> = poses.into_iter().map(|p| p.expect("every joint is posed")).collect();
-    let poses = if about_shared { about_shared_origin(g, poses) } else { poses };
+    let at = match point {
+        Point::Own => None,
+        Point::Shared => shared_origin(&poses),
+        Point::Origin(k) => Some(poses[k].1),
+    };
+    let poses = match at {
+        Some(at) => poses.into_iter().map(|(r, o)| (r, g.vsub(o, at))).collect(),
+        None => poses,
+    };
     let zero = Motion::zero(g);
     let up = g.vector(&-s.gravity);
     let gravity = Motion { w: g.zeros(), v: g.mat_vec(&root.0, up) };
     let (mut axis, mut v, mut a, mut psi, mut c) =
         (vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n]);
-    let mut inertia = Vec::with_capacity(n);
-    let mut rate = Vec::with_capacity(n);
-    let mut momentum = Vec::with_capacity(n);
-    let mut force = Vec::with_capacity(n);
-    // Outward: each link's motion, then its inertia, momentum, force and inertia rate.
+    // Outward: each link's motion.
     for (i, b) in s.bodies.iter().enumerate() {
         let (r, o) = poses[i];
         g.section(link_title(i, b, "motion subspace S, velocity v, acceleration a, psi and c"));
@@ -320,23 +361,29 @@ fn in_frame_of(
         a[i] = sum.add(g, turning);
         let (a_s, v_psi) = (a_parent.cross(g, axis[i]), v_parent.cross(g, psi[i]));
         c[i] = a_s.add(g, v_psi);
-        g.section(link_title(i, b, "spatial inertia I, momentum h, force f and inertia rate B"));
-        let link = link_inertia(g, b.mass, &b.com, &b.inertia, &r, o);
-        let h = link.apply(g, v[i]);
-        let (ia, vh) = (link.apply(g, a[i]), v[i].cross_force(g, h));
-        force.push(ia.add(g, vh));
-        rate.push(link.rate(g, v[i]));
-        momentum.push(h);
-        inertia.push(link);
     }
-    // Inward: once link i's composite is whole, row and column i against
-    // every joint below it, then the composite joins its parent's.
+    // Inward: link i's inertia, momentum, force and inertia rate, made
+    // where its composite is (so that they are not held from the outward
+    // pass to here), joined to its children's; then row and column i
+    // against every joint below it, and the composite joins its parent's.
+    let mut carried: Vec<Option<Composite>> = vec![None; n];
     let mut by_q = vec![g.zero(); n * n];
     let mut by_qd = vec![g.zero(); n * n];
     for (i, b) in s.bodies.iter().enumerate().rev() {
         g.section(link_title(i, b, "derivatives of tau by the joints it rides on, and theirs by this joint"));
         let (s_i, psi_i, c_i) = (axis[i], psi[i], c[i]);
-        let (composite, composite_rate, h, f) = (inertia[i], rate[i], momentum[i], force[i]);
+        g.section(link_title(i, b, "spatial inertia I, momentum h, force f and inertia rate B"));
+        let (r, o) = poses[i];
+        let link = link_inertia(g, b.mass, &b.com, &b.inertia, &r, o);
+        let h = link.apply(g, v[i]);
+        let (ia, vh) = (link.apply(g, a[i]), v[i].cross_force(g, h));
+        let own = Composite { inertia: link, rate: link.rate(g, v[i]), momentum: h, force: ia.add(g, vh) };
+        let whole = match carried[i] {
+            Some(children) => children.add(g, &own),
+            None => own,
+        };
+        g.section(link_title(i, b, "derivatives of tau by the joints it rides on, and theirs by this joint"));
+        let Composite { inertia: composite, rate: composite_rate, momentum: h, force: f } = whole;
         let p = composite.apply(g, s_i);
         // Bᶜ x ± x ×* Hᶜ, Bᶜ's off-diagonal blocks ±W× being Hᶜ's linear
         // part's: (R ω + ω × n, 2 ω × f) with the plus, a pure moment
@@ -376,10 +423,10 @@ fn in_frame_of(
         let viscous = g.constant(b.friction.viscous);
         by_qd[i * n + i] = g.add(by_qd[i * n + i], viscous);
         if let Some(parent) = b.parent {
-            inertia[parent] = inertia[parent].add(g, &composite);
-            rate[parent] = symmetric(g, |g, r, c| g.add(rate[parent][r][c], composite_rate[r][c]));
-            momentum[parent] = momentum[parent].add(g, h);
-            force[parent] = force[parent].add(g, f);
+            carried[parent] = Some(match carried[parent] {
+                Some(others) => others.add(g, &whole),
+                None => whole,
+            });
         }
     }
     by_q.extend(by_qd);
@@ -396,7 +443,7 @@ mod tests {
     use scara_core::{rnea_derivatives_into, Friction, Joint, JointType, Link, Robot, State, Workspace};
     use scara_io::{LoadedRobot, SourceFormat, CAPACITY};
 
-    use super::in_frame_of;
+    use super::{in_frame_of, Point};
     use crate::algorithms::inputs;
     use crate::graph::{Graph, Input, Node};
     use crate::structure::Structure;
@@ -477,11 +524,12 @@ mod tests {
         ] {
             let s = Structure::of(&robot, true);
             let n = s.dof();
-            for (centre, shared) in (0..n).flat_map(|c| [(c, false), (c, true)]) {
+            let points = [Point::Own, Point::Shared].into_iter().chain((0..n).map(Point::Origin));
+            for (centre, point) in (0..n).flat_map(|c| points.clone().map(move |p| (c, p))) {
                 let mut g = Graph::new();
                 let [q, qd, qdd] =
                     [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut g, x, n));
-                let out = in_frame_of(&mut g, &s, (centre, shared), &q, &qd, &qdd);
+                let out = in_frame_of(&mut g, &s, (centre, point), &q, &qd, &qdd);
                 for _ in 0..20 {
                     let mut draw = || (0..n).map(|_| rng.random_range(-3.0..3.0)).collect::<Vec<f64>>();
                     let (q, qd, qdd) = (draw(), draw(), draw());
@@ -506,7 +554,7 @@ mod tests {
                         let error = (value[id.0 as usize] - want).abs() / scale;
                         assert!(
                             error <= 1e-12,
-                            "{} in the frame of joint {centre} (about a shared origin: {shared}): entry {k} {error:e} off",
+                            "{} in the frame of joint {centre} (about {point:?}): entry {k} {error:e} off",
                             robot.name
                         );
                     }
