@@ -504,6 +504,57 @@ mod tests {
         )
     }
 
+    /// A UR-style arm as its URDF places it: joint frames at the links'
+    /// ends, the wrist's three axes apart, so that the last joint's origin
+    /// is on two axes and shared by no other joint's.
+    fn ur_arm() -> LoadedRobot {
+        // Origin and axis of each joint in its parent link, the link's mass, centre height and moments.
+        let joints: [(&str, &str, &str, f64, f64, [f64; 3]); 6] = [
+            ("0 0 0.1273", "0 0 0", "0 0 1", 7.8, 0.0, [0.031, 0.031, 0.022]),
+            ("0 0.22 0", "0 1.5707963267948966 0", "0 1 0", 12.9, 0.306, [0.42, 0.42, 0.036]),
+            ("0 -0.17 0.612", "0 0 0", "0 1 0", 3.9, 0.286, [0.11, 0.11, 0.011]),
+            ("0 0 0.5723", "0 1.5707963267948966 0", "0 1 0", 2.0, 0.0, [0.0051, 0.0051, 0.0055]),
+            ("0 0.115 0", "0 0 0", "0 0 1", 2.0, 0.0, [0.0051, 0.0051, 0.0055]),
+            ("0 0 0.1157", "0 0 0", "0 1 0", 0.2, 0.0, [0.00053, 0.00053, 0.00057]),
+        ];
+        let mut urdf = String::from("<robot name=\"ur\"><link name=\"l0\"/>");
+        for (i, (xyz, rpy, axis, mass, centre, [ixx, iyy, izz])) in joints.iter().enumerate() {
+            let k = i + 1;
+            urdf += &format!(
+                "<link name=\"l{k}\"><inertial><mass value=\"{mass}\"/><origin xyz=\"0 0 {centre}\"/>\
+                 <inertia ixx=\"{ixx}\" ixy=\"0\" ixz=\"0\" iyy=\"{iyy}\" iyz=\"0\" izz=\"{izz}\"/></inertial></link>\
+                 <joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{i}\"/><child link=\"l{k}\"/>\
+                 <origin xyz=\"{xyz}\" rpy=\"{rpy}\"/><axis xyz=\"{axis}\"/>\
+                 <limit lower=\"-6\" upper=\"6\" effort=\"100\" velocity=\"3\"/></joint>"
+            );
+        }
+        urdf += "</robot>";
+        scara_io::load_str(&urdf, SourceFormat::Urdf, None).expect("a UR-style arm")
+    }
+
+    /// About the origin of a joint past the shared ones (the UR's last),
+    /// the passes take fewer operations than about any joint's own origin
+    /// or a shared one in the frames near the base: the generator finds it.
+    #[test]
+    fn a_wrist_origin_is_tried_as_the_point() {
+        let robot = ur_arm();
+        let s = Structure::of(&robot, true);
+        let n = s.dof();
+        let operations = |frame: Option<(usize, Point)>| {
+            let mut g = Graph::new();
+            let [q, qd, qdd] = [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut g, x, n));
+            let out = match frame {
+                Some(frame) => in_frame_of(&mut g, &s, frame, &q, &qd, &qdd),
+                None => super::rnea_derivatives(&mut g, &s, &q, &qd, &qdd),
+            };
+            g.counts(&g.live(out)).total()
+        };
+        let kept = operations(None);
+        let near_base =
+            (0..3).flat_map(|c| [Point::Own, Point::Shared].map(|p| (c, p))).map(|f| operations(Some(f))).min();
+        assert!(kept < near_base.expect("frames"), "{kept} operations, against {near_base:?} about a joint near the base");
+    }
+
     /// The analytical passes in the frame of every joint, not only the
     /// one the generator keeps, give the library's derivatives.
     #[test]
@@ -521,6 +572,7 @@ mod tests {
             example("gripper.urdf"),
             example("arm_mdh.toml"),
             two_roots(),
+            ur_arm(),
         ] {
             let s = Structure::of(&robot, true);
             let n = s.dof();
