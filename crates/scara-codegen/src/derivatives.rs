@@ -509,7 +509,8 @@ mod tests {
     /// is on two axes and shared by no other joint's.
     fn ur_arm() -> LoadedRobot {
         // Origin and axis of each joint in its parent link, the link's mass, centre height and moments.
-        let joints: [(&str, &str, &str, f64, f64, [f64; 3]); 6] = [
+        type Joint = (&'static str, &'static str, &'static str, f64, f64, [f64; 3]);
+        let joints: [Joint; 6] = [
             ("0 0 0.1273", "0 0 0", "0 0 1", 7.8, 0.0, [0.031, 0.031, 0.022]),
             ("0 0.22 0", "0 1.5707963267948966 0", "0 1 0", 12.9, 0.306, [0.42, 0.42, 0.036]),
             ("0 -0.17 0.612", "0 0 0", "0 1 0", 3.9, 0.286, [0.11, 0.11, 0.011]),
@@ -552,7 +553,10 @@ mod tests {
         let kept = operations(None);
         let near_base =
             (0..3).flat_map(|c| [Point::Own, Point::Shared].map(|p| (c, p))).map(|f| operations(Some(f))).min();
-        assert!(kept < near_base.expect("frames"), "{kept} operations, against {near_base:?} about a joint near the base");
+        assert!(
+            kept < near_base.expect("frames"),
+            "{kept} operations, against {near_base:?} about a joint near the base"
+        );
     }
 
     /// The analytical passes in the frame of every joint, not only the
