@@ -27,7 +27,7 @@ use scara_core::JointType;
 
 use crate::algorithms::{inputs, joint_frames, link_title, poses, M3, V3};
 use crate::graph::{Graph, Id, Input};
-use crate::structure::{snap_rotation, Structure, DUST};
+use crate::structure::{snap_rotation, Body, Structure, DUST};
 
 /// A spatial motion vector (ω, v), v the velocity at the reference point.
 #[derive(Clone, Copy)]
@@ -155,6 +155,14 @@ impl Composite {
             force: self.force.add(g, x.force),
         }
     }
+}
+
+/// One link alone, posed at (r, o): its inertia, momentum, force and inertia rate.
+fn link_composite(g: &mut Graph, b: &Body, (r, o): (M3, V3), v: Motion, a: Motion) -> Composite {
+    let link = link_inertia(g, b.mass, &b.com, &b.inertia, &r, o);
+    let h = link.apply(g, v);
+    let (ia, vh) = (link.apply(g, a), v.cross_force(g, h));
+    Composite { inertia: link, rate: link.rate(g, v), momentum: h, force: ia.add(g, vh) }
 }
 
 /// R I Rᵀ of a constant inertia I = λ 1 + Σ dₖ wₖ wₖᵀ, λ its middle
@@ -370,14 +378,9 @@ fn in_frame_of(
     let mut by_q = vec![g.zero(); n * n];
     let mut by_qd = vec![g.zero(); n * n];
     for (i, b) in s.bodies.iter().enumerate().rev() {
-        g.section(link_title(i, b, "derivatives of tau by the joints it rides on, and theirs by this joint"));
         let (s_i, psi_i, c_i) = (axis[i], psi[i], c[i]);
         g.section(link_title(i, b, "spatial inertia I, momentum h, force f and inertia rate B"));
-        let (r, o) = poses[i];
-        let link = link_inertia(g, b.mass, &b.com, &b.inertia, &r, o);
-        let h = link.apply(g, v[i]);
-        let (ia, vh) = (link.apply(g, a[i]), v[i].cross_force(g, h));
-        let own = Composite { inertia: link, rate: link.rate(g, v[i]), momentum: h, force: ia.add(g, vh) };
+        let own = link_composite(g, b, poses[i], v[i], a[i]);
         let whole = match carried[i] {
             Some(children) => children.add(g, &own),
             None => own,
