@@ -240,8 +240,11 @@ fn link_inertia(
 /// this q, about its origin, makes that joint's S and its link's inertia
 /// constants and every rotation from it one turn shorter (the rotations
 /// before it walked back from it); which joint leaves the fewest operations
-/// depends on the robot, so the first few from the base are tried. Where
-/// gravity is along the first joint's axis, that joint's angle enters nothing.
+/// depends on the robot, so the first few from the base are tried, and
+/// about any fixed point: a joint's own origin, one several share, or that
+/// of one of the first joints (a point on several axes makes their S pure
+/// rotations). Where gravity is along the first joint's axis, that joint's
+/// angle enters nothing.
 pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
     let frame = if g.is_verbatim() {
         (0, Point::Own)
