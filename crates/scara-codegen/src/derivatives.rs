@@ -27,7 +27,7 @@ use scara_core::JointType;
 
 use crate::algorithms::{inputs, joint_frames, link_title, poses, M3, V3};
 use crate::graph::{Graph, Id, Input};
-use crate::structure::{snap_rotation, Structure, DUST};
+use crate::structure::{snap_rotation, Body, Structure, DUST};
 
 /// A spatial motion vector (ω, v), v the velocity at the reference point.
 #[derive(Clone, Copy)]
@@ -136,6 +136,35 @@ impl Inertia {
     }
 }
 
+/// What the passes sum over a link and all it carries: Iᶜ, the rotational
+/// block of Bᶜ, Hᶜ and F.
+#[derive(Clone, Copy)]
+struct Composite {
+    inertia: Inertia,
+    rate: M3,
+    momentum: Force,
+    force: Force,
+}
+
+impl Composite {
+    fn add(&self, g: &mut Graph, x: &Composite) -> Composite {
+        Composite {
+            inertia: self.inertia.add(g, &x.inertia),
+            rate: symmetric(g, |g, r, c| g.add(self.rate[r][c], x.rate[r][c])),
+            momentum: self.momentum.add(g, x.momentum),
+            force: self.force.add(g, x.force),
+        }
+    }
+}
+
+/// One link alone, posed at (r, o): its inertia, momentum, force and inertia rate.
+fn link_composite(g: &mut Graph, b: &Body, (r, o): (M3, V3), v: Motion, a: Motion) -> Composite {
+    let link = link_inertia(g, b.mass, &b.com, &b.inertia, &r, o);
+    let h = link.apply(g, v);
+    let (ia, vh) = (link.apply(g, a), v.cross_force(g, h));
+    Composite { inertia: link, rate: link.rate(g, v), momentum: h, force: ia.add(g, vh) }
+}
+
 /// R I Rᵀ of a constant inertia I = λ 1 + Σ dₖ wₖ wₖᵀ, λ its middle
 /// principal moment and wₖ the axes of the others (dₖ their excess over
 /// λ): λ 1 + Σ dₖ (R wₖ)(R wₖ)ᵀ, two rank-one terms where a product of
@@ -211,54 +240,73 @@ fn link_inertia(
 /// this q, about its origin, makes that joint's S and its link's inertia
 /// constants and every rotation from it one turn shorter (the rotations
 /// before it walked back from it); which joint leaves the fewest operations
-/// depends on the robot, so the first few from the base are tried. Where
-/// gravity is along the first joint's axis, that joint's angle enters nothing.
+/// depends on the robot, so the first few from the base are tried, and
+/// about any fixed point: a joint's own origin, one several share, or that
+/// of one of the first joints (a point on several axes makes their S pure
+/// rotations). Where gravity is along the first joint's axis, that joint's
+/// angle enters nothing.
 pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id], qdd: &[Id]) -> Vec<Id> {
-    let near_base = (0..s.dof()).filter(|&i| s.path_to(i).len() <= FRAMES_TRIED).take(FRAMES_TRIED);
     let frame = if g.is_verbatim() {
-        (0, false)
+        (0, Point::Own)
     } else {
-        near_base
-            .flat_map(|centre| [(centre, false), (centre, true)])
-            .min_by_key(|&frame| {
-                let mut trial = Graph::new();
-                let [q, qd, qdd] =
-                    [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
-                let out = in_frame_of(&mut trial, s, frame, &q, &qd, &qdd);
-                trial.counts(&trial.live(out)).total()
-            })
-            .unwrap_or((0, false))
+        let operations = |&frame: &(usize, Point)| {
+            let mut trial = Graph::new();
+            let [q, qd, qdd] =
+                [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
+            let out = in_frame_of(&mut trial, s, frame, &q, &qd, &qdd);
+            trial.counts(&trial.live(out)).total()
+        };
+        let near_base = (0..s.dof()).filter(|&i| s.path_to(i).len() <= FRAMES_TRIED).take(FRAMES_TRIED);
+        let best = near_base
+            .flat_map(|centre| [(centre, Point::Own), (centre, Point::Shared)])
+            .min_by_key(operations)
+            .unwrap_or((0, Point::Own));
+        // Then, in that frame, about the origin of each of the first joints:
+        // a wrist's, whose S have no linear part there, can beat a shared one.
+        let origins = (0..s.dof().min(POINTS_TRIED)).map(|k| (best.0, Point::Origin(k)));
+        std::iter::once(best).chain(origins).min_by_key(operations).unwrap_or(best)
     };
     in_frame_of(g, s, frame, q, qd, qdd)
 }
 
-/// The poses about the origin the most joints share (the centre of a
-/// spherical wrist, a shoulder's two axes), if two or more share one: the
-/// joints there have motion subspaces with no linear part.
-fn about_shared_origin(g: &mut Graph, poses: Vec<(M3, V3)>) -> Vec<(M3, V3)> {
+/// The point the passes are taken about.
+#[derive(Clone, Copy, Debug)]
+enum Point {
+    /// The origin of the joint whose frame they are in.
+    Own,
+    /// The origin the most joints share, if two or more share one.
+    Shared,
+    /// The origin of joint k.
+    Origin(usize),
+}
+
+/// The origin the most joints share (the centre of a spherical wrist, a
+/// shoulder's two axes), if two or more share one: the joints there have
+/// motion subspaces with no linear part.
+fn shared_origin(poses: &[(M3, V3)]) -> Option<V3> {
     let sharing = |o: &V3| poses.iter().filter(|(_, other)| other == o).count();
-    let Some((_, at)) = poses.iter().copied().fold(None, |best: Option<(usize, V3)>, (_, o)| {
+    let (_, at) = poses.iter().copied().fold(None, |best: Option<(usize, V3)>, (_, o)| {
         let count = sharing(&o);
         match best {
             Some((most, _)) if most >= count => best,
             _ if count >= 2 => Some((count, o)),
             _ => best,
         }
-    }) else {
-        return poses;
-    };
-    poses.into_iter().map(|(r, o)| (r, g.vsub(o, at))).collect()
+    })?;
+    Some(at)
 }
 
 /// How many joints from the base (and how far out) [`rnea_derivatives`] tries the frame of.
 const FRAMES_TRIED: usize = 3;
 
-/// [`rnea_derivatives`] in the frame of joint `centre`, about its origin or,
-/// `about_shared`, the one the most joints share.
+/// How many joints, from the first, [`rnea_derivatives`] tries the origin of as the point.
+const POINTS_TRIED: usize = 8;
+
+/// [`rnea_derivatives`] in the frame of joint `centre`, about `point`.
 fn in_frame_of(
     g: &mut Graph,
     s: &Structure,
-    (centre, about_shared): (usize, bool),
+    (centre, point): (usize, Point),
     q: &[Id],
     qd: &[Id],
     qdd: &[Id],
@@ -292,17 +340,21 @@ fn in_frame_of(
     let others: Vec<usize> = (0..n).filter(|&i| posed[i].is_none()).collect();
     let poses = poses(g, s, &frames, &others, posed, root, title);
     let poses: Vec<(M3, V3)> = poses.into_iter().map(|p| p.expect("every joint is posed")).collect();
-    let poses = if about_shared { about_shared_origin(g, poses) } else { poses };
+    let at = match point {
+        Point::Own => None,
+        Point::Shared => shared_origin(&poses),
+        Point::Origin(k) => Some(poses[k].1),
+    };
+    let poses = match at {
+        Some(at) => poses.into_iter().map(|(r, o)| (r, g.vsub(o, at))).collect(),
+        None => poses,
+    };
     let zero = Motion::zero(g);
     let up = g.vector(&-s.gravity);
     let gravity = Motion { w: g.zeros(), v: g.mat_vec(&root.0, up) };
     let (mut axis, mut v, mut a, mut psi, mut c) =
         (vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n], vec![zero; n]);
-    let mut inertia = Vec::with_capacity(n);
-    let mut rate = Vec::with_capacity(n);
-    let mut momentum = Vec::with_capacity(n);
-    let mut force = Vec::with_capacity(n);
-    // Outward: each link's motion, then its inertia, momentum, force and inertia rate.
+    // Outward: each link's motion.
     for (i, b) in s.bodies.iter().enumerate() {
         let (r, o) = poses[i];
         g.section(link_title(i, b, "motion subspace S, velocity v, acceleration a, psi and c"));
@@ -320,23 +372,24 @@ fn in_frame_of(
         a[i] = sum.add(g, turning);
         let (a_s, v_psi) = (a_parent.cross(g, axis[i]), v_parent.cross(g, psi[i]));
         c[i] = a_s.add(g, v_psi);
-        g.section(link_title(i, b, "spatial inertia I, momentum h, force f and inertia rate B"));
-        let link = link_inertia(g, b.mass, &b.com, &b.inertia, &r, o);
-        let h = link.apply(g, v[i]);
-        let (ia, vh) = (link.apply(g, a[i]), v[i].cross_force(g, h));
-        force.push(ia.add(g, vh));
-        rate.push(link.rate(g, v[i]));
-        momentum.push(h);
-        inertia.push(link);
     }
-    // Inward: once link i's composite is whole, row and column i against
-    // every joint below it, then the composite joins its parent's.
+    // Inward: link i's inertia, momentum, force and inertia rate, made
+    // where its composite is (so that they are not held from the outward
+    // pass to here), joined to its children's; then row and column i
+    // against every joint below it, and the composite joins its parent's.
+    let mut carried: Vec<Option<Composite>> = vec![None; n];
     let mut by_q = vec![g.zero(); n * n];
     let mut by_qd = vec![g.zero(); n * n];
     for (i, b) in s.bodies.iter().enumerate().rev() {
-        g.section(link_title(i, b, "derivatives of tau by the joints it rides on, and theirs by this joint"));
         let (s_i, psi_i, c_i) = (axis[i], psi[i], c[i]);
-        let (composite, composite_rate, h, f) = (inertia[i], rate[i], momentum[i], force[i]);
+        g.section(link_title(i, b, "spatial inertia I, momentum h, force f and inertia rate B"));
+        let own = link_composite(g, b, poses[i], v[i], a[i]);
+        let whole = match carried[i] {
+            Some(children) => children.add(g, &own),
+            None => own,
+        };
+        g.section(link_title(i, b, "derivatives of tau by the joints it rides on, and theirs by this joint"));
+        let Composite { inertia: composite, rate: composite_rate, momentum: h, force: f } = whole;
         let p = composite.apply(g, s_i);
         // Bᶜ x ± x ×* Hᶜ, Bᶜ's off-diagonal blocks ±W× being Hᶜ's linear
         // part's: (R ω + ω × n, 2 ω × f) with the plus, a pure moment
@@ -376,10 +429,10 @@ fn in_frame_of(
         let viscous = g.constant(b.friction.viscous);
         by_qd[i * n + i] = g.add(by_qd[i * n + i], viscous);
         if let Some(parent) = b.parent {
-            inertia[parent] = inertia[parent].add(g, &composite);
-            rate[parent] = symmetric(g, |g, r, c| g.add(rate[parent][r][c], composite_rate[r][c]));
-            momentum[parent] = momentum[parent].add(g, h);
-            force[parent] = force[parent].add(g, f);
+            carried[parent] = Some(match carried[parent] {
+                Some(others) => others.add(g, &whole),
+                None => whole,
+            });
         }
     }
     by_q.extend(by_qd);
@@ -396,7 +449,7 @@ mod tests {
     use scara_core::{rnea_derivatives_into, Friction, Joint, JointType, Link, Robot, State, Workspace};
     use scara_io::{LoadedRobot, SourceFormat, CAPACITY};
 
-    use super::in_frame_of;
+    use super::{in_frame_of, Point};
     use crate::algorithms::inputs;
     use crate::graph::{Graph, Input, Node};
     use crate::structure::Structure;
@@ -457,6 +510,61 @@ mod tests {
         )
     }
 
+    /// A UR-style arm as its URDF places it: joint frames at the links'
+    /// ends, the wrist's three axes apart, so that the last joint's origin
+    /// is on two axes and shared by no other joint's.
+    fn ur_arm() -> LoadedRobot {
+        // Origin and axis of each joint in its parent link, the link's mass, centre height and moments.
+        type Joint = (&'static str, &'static str, &'static str, f64, f64, [f64; 3]);
+        let joints: [Joint; 6] = [
+            ("0 0 0.1273", "0 0 0", "0 0 1", 7.8, 0.0, [0.031, 0.031, 0.022]),
+            ("0 0.22 0", "0 1.5707963267948966 0", "0 1 0", 12.9, 0.306, [0.42, 0.42, 0.036]),
+            ("0 -0.17 0.612", "0 0 0", "0 1 0", 3.9, 0.286, [0.11, 0.11, 0.011]),
+            ("0 0 0.5723", "0 1.5707963267948966 0", "0 1 0", 2.0, 0.0, [0.0051, 0.0051, 0.0055]),
+            ("0 0.115 0", "0 0 0", "0 0 1", 2.0, 0.0, [0.0051, 0.0051, 0.0055]),
+            ("0 0 0.1157", "0 0 0", "0 1 0", 0.2, 0.0, [0.00053, 0.00053, 0.00057]),
+        ];
+        let mut urdf = String::from("<robot name=\"ur\"><link name=\"l0\"/>");
+        for (i, (xyz, rpy, axis, mass, centre, [ixx, iyy, izz])) in joints.iter().enumerate() {
+            let k = i + 1;
+            urdf += &format!(
+                "<link name=\"l{k}\"><inertial><mass value=\"{mass}\"/><origin xyz=\"0 0 {centre}\"/>\
+                 <inertia ixx=\"{ixx}\" ixy=\"0\" ixz=\"0\" iyy=\"{iyy}\" iyz=\"0\" izz=\"{izz}\"/></inertial></link>\
+                 <joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{i}\"/><child link=\"l{k}\"/>\
+                 <origin xyz=\"{xyz}\" rpy=\"{rpy}\"/><axis xyz=\"{axis}\"/>\
+                 <limit lower=\"-6\" upper=\"6\" effort=\"100\" velocity=\"3\"/></joint>"
+            );
+        }
+        urdf += "</robot>";
+        scara_io::load_str(&urdf, SourceFormat::Urdf, None).expect("a UR-style arm")
+    }
+
+    /// About the origin of a joint past the shared ones (the UR's last),
+    /// the passes take fewer operations than about any joint's own origin
+    /// or a shared one in the frames near the base: the generator finds it.
+    #[test]
+    fn a_wrist_origin_is_tried_as_the_point() {
+        let robot = ur_arm();
+        let s = Structure::of(&robot, true);
+        let n = s.dof();
+        let operations = |frame: Option<(usize, Point)>| {
+            let mut g = Graph::new();
+            let [q, qd, qdd] = [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut g, x, n));
+            let out = match frame {
+                Some(frame) => in_frame_of(&mut g, &s, frame, &q, &qd, &qdd),
+                None => super::rnea_derivatives(&mut g, &s, &q, &qd, &qdd),
+            };
+            g.counts(&g.live(out)).total()
+        };
+        let kept = operations(None);
+        let near_base =
+            (0..3).flat_map(|c| [Point::Own, Point::Shared].map(|p| (c, p))).map(|f| operations(Some(f))).min();
+        assert!(
+            kept < near_base.expect("frames"),
+            "{kept} operations, against {near_base:?} about a joint near the base"
+        );
+    }
+
     /// The analytical passes in the frame of every joint, not only the
     /// one the generator keeps, give the library's derivatives.
     #[test]
@@ -474,14 +582,16 @@ mod tests {
             example("gripper.urdf"),
             example("arm_mdh.toml"),
             two_roots(),
+            ur_arm(),
         ] {
             let s = Structure::of(&robot, true);
             let n = s.dof();
-            for (centre, shared) in (0..n).flat_map(|c| [(c, false), (c, true)]) {
+            let points = [Point::Own, Point::Shared].into_iter().chain((0..n).map(Point::Origin));
+            for (centre, point) in (0..n).flat_map(|c| points.clone().map(move |p| (c, p))) {
                 let mut g = Graph::new();
                 let [q, qd, qdd] =
                     [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut g, x, n));
-                let out = in_frame_of(&mut g, &s, (centre, shared), &q, &qd, &qdd);
+                let out = in_frame_of(&mut g, &s, (centre, point), &q, &qd, &qdd);
                 for _ in 0..20 {
                     let mut draw = || (0..n).map(|_| rng.random_range(-3.0..3.0)).collect::<Vec<f64>>();
                     let (q, qd, qdd) = (draw(), draw(), draw());
@@ -506,7 +616,7 @@ mod tests {
                         let error = (value[id.0 as usize] - want).abs() / scale;
                         assert!(
                             error <= 1e-12,
-                            "{} in the frame of joint {centre} (about a shared origin: {shared}): entry {k} {error:e} off",
+                            "{} in the frame of joint {centre} (about {point:?}): entry {k} {error:e} off",
                             robot.name
                         );
                     }
