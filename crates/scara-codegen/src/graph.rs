@@ -303,7 +303,16 @@ impl Graph {
                 let sum = self.add(x, b);
                 self.neg(sum)
             }
-            (None, None) => self.intern(Node::Sub(a, b)),
+            (None, None) => {
+                // c·x − d·x is (c − d)·x.
+                if let (Some((c, x)), Some((d, y))) = (self.scaled(a), self.scaled(b)) {
+                    if x == y {
+                        let difference = self.constant(c - d);
+                        return self.mul(difference, x);
+                    }
+                }
+                self.intern(Node::Sub(a, b))
+            }
         }
     }
 
@@ -520,6 +529,13 @@ mod tests {
         // −2·x is the negation of 2·x, one product.
         let minus_two = g.constant(-2.0);
         assert_eq!(g.mul(minus_two, x), g.neg(two_x));
+        // 6·x + 2·x and 6·x − 2·x are one product each, 2·x − 6·x a negated one.
+        let (eight, four) = (g.constant(8.0), g.constant(4.0));
+        assert_eq!(g.add(six_x, two_x), g.mul(eight, x));
+        assert_eq!(g.sub(six_x, two_x), g.mul(four, x));
+        let four_x = g.mul(four, x);
+        assert_eq!(g.sub(two_x, six_x), g.neg(four_x));
+        assert_eq!(g.sub(two_x, x), x);
         // a + b and b + a are one node.
         let y = g.input(Input::Velocity, 1);
         assert_eq!(g.add(x, y), g.add(y, x));
