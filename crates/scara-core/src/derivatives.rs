@@ -80,7 +80,7 @@ fn accelerations<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>,
 /// Inward pass of what q̈ does not change: Iᶜ, Bᶜ and Hᶜ from the leaves in,
 /// and once link i's composite is whole, the mass matrix's entries
 /// Mᵢₖ = Mₖᵢ = Sₖ·Pᵢ for k ⪯ i (armature on the diagonal), each given to
-/// `mass(i, k, Mᵢₖ)`.
+/// `mass(i, k, Mᵢₖ)`; Pᵢ kept for [`entries`].
 fn composites<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, mut mass: impl FnMut(usize, usize, f64)) {
     let (bodies, n) = (robot.bodies(), robot.dof());
     s.composite[..n].copy_from_slice(&s.inertia[..n]);
@@ -88,6 +88,7 @@ fn composites<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, mu
     for (i, b) in bodies.iter().enumerate().rev() {
         let (axis, inertia) = (s.s[i], s.composite[i]);
         let p = inertia.apply(&axis);
+        s.composite_axis[i] = p;
         mass(i, i, axis.dot(&p) + b.armature);
         for k in below(bodies, i) {
             mass(i, k, s.s[k].dot(&p));
@@ -111,7 +112,7 @@ fn composite_forces<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<
     }
 }
 
-/// ∂τ/∂q and ∂τ/∂q̇ from the composites and the accelerations, into
+/// ∂τ/∂q and ∂τ/∂q̇ from the composites (with their Pᵢ) and the accelerations, into
 /// matrices the caller zeroed: for each link i, from the base out, its cᵢ
 /// (kept for the links further out), its diagonal entries, then for each
 /// k strictly below i on its path, entry (i, k) (j = k ⪯ i) and entry
@@ -131,7 +132,7 @@ fn entries<const N: usize>(
         let c = a_parent.cross(&axis) + v_parent.cross(&psi);
         s.c[i] = c;
         let (inertia, rate, momentum, force) = (s.composite[i], s.rate[i], s.composite_momentum[i], s.force[i]);
-        let p = inertia.apply(&axis);
+        let p = s.composite_axis[i];
         let (rate_axis, axis_momentum) = (rate.apply(&axis), axis.cross_force(&momentum));
         let q = rate_axis - axis_momentum;
         let by_q = axis.cross_force(&force) + inertia.apply(&c) + rate.apply(&psi) + psi.cross_force(&momentum);

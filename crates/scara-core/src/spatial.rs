@@ -236,6 +236,8 @@ pub(crate) struct SpatialQuantities<const N: usize> {
     /// Iᵢ, and the composite inertia Iᶜᵢ of link i and all it carries.
     pub inertia: [Inertia; N],
     pub composite: [Inertia; N],
+    /// Pᵢ = Iᶜᵢ Sᵢ, kept from the composites for the derivatives' entries.
+    pub composite_axis: [Force; N],
     /// Bᵢ, then the composite Bᶜᵢ.
     pub rate: [InertiaRate; N],
     /// hᵢ, and the composite momentum Hᶜᵢ.
@@ -262,6 +264,7 @@ impl<const N: usize> SpatialQuantities<N> {
             c: [Motion::ZERO; N],
             inertia: [Inertia::default(); N],
             composite: [Inertia::default(); N],
+            composite_axis: [Force::default(); N],
             rate: [InertiaRate::default(); N],
             momentum: [Force::default(); N],
             composite_momentum: [Force::default(); N],
