@@ -47,11 +47,15 @@ fn below(bodies: &[Body], i: usize) -> impl Iterator<Item = usize> + '_ {
     core::iter::successors(bodies[i].parent, |&k| bodies[k].parent)
 }
 
-/// Each link's hᵢ and Bᵢ, which its velocity alone gives.
+/// Each link's hᵢ and Bᵢ, which its velocity alone gives, and the start of
+/// [`composites`]' sums, Iᶜᵢ = Iᵢ and Hᶜᵢ = hᵢ (Bᶜᵢ grows from Bᵢ in place).
 fn momenta<const N: usize>(s: &mut SpatialQuantities<N>, n: usize) {
     for i in 0..n {
         let (v, inertia) = (s.v[i], s.inertia[i]);
-        s.momentum[i] = inertia.apply(&v);
+        let momentum = inertia.apply(&v);
+        s.momentum[i] = momentum;
+        s.composite_momentum[i] = momentum;
+        s.composite[i] = inertia;
         s.rate[i] = inertia.rate(&v);
     }
 }
@@ -80,11 +84,10 @@ fn accelerations<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>,
 /// Inward pass of what q̈ does not change: Iᶜ, Bᶜ and Hᶜ from the leaves in,
 /// and once link i's composite is whole, the mass matrix's entries
 /// Mᵢₖ = Mₖᵢ = Sₖ·Pᵢ for k ⪯ i (armature on the diagonal), each given to
-/// `mass(i, k, Mᵢₖ)`; Pᵢ kept for [`entries`].
+/// `mass(i, k, Mᵢₖ)`; Pᵢ kept for [`entries`]. The sums start from
+/// [`momenta`]'s.
 fn composites<const N: usize>(robot: &Robot<N>, s: &mut SpatialQuantities<N>, mut mass: impl FnMut(usize, usize, f64)) {
-    let (bodies, n) = (robot.bodies(), robot.dof());
-    s.composite[..n].copy_from_slice(&s.inertia[..n]);
-    s.composite_momentum[..n].copy_from_slice(&s.momentum[..n]);
+    let bodies = robot.bodies();
     for (i, b) in bodies.iter().enumerate().rev() {
         let (axis, inertia) = (s.s[i], s.composite[i]);
         let p = inertia.apply(&axis);
