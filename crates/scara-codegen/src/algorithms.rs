@@ -315,7 +315,7 @@ fn second_moment(b: &Body) -> Matrix3<f64> {
 }
 
 /// ∫ r × (U r) dm = I ω̇ + ω × I ω of a link of second moment `k` about
-/// its origin, as the axial vector of (U K)ᵀ − U K: five products and five
+/// its origin, as the axial vector of U K − (U K)ᵀ: five products and five
 /// sums a component, where I ω̇, I ω and their cross product take fourteen.
 /// U's diagonal enters only by the differences of its entries, ωⱼ² − ωᵢ²:
 /// its common part −|ω|² times K is symmetric, and drops out.

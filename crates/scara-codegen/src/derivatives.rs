@@ -261,9 +261,10 @@ pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id]
             .flat_map(|centre| [(centre, Point::Own), (centre, Point::Shared)])
             .min_by_key(operations)
             .unwrap_or((0, Point::Own));
-        // Then, in that frame, about the origin of each of the first joints:
-        // a wrist's, whose S have no linear part there, can beat a shared one.
-        let origins = (0..s.dof().min(POINTS_TRIED)).map(|k| (best.0, Point::Origin(k)));
+        // Then, in that frame, about the origin of each of the first joints
+        // (but the frame's own, tried already): a wrist's, whose S have no
+        // linear part there, can beat a shared one.
+        let origins = (0..s.dof().min(POINTS_TRIED)).filter(|&k| k != best.0).map(|k| (best.0, Point::Origin(k)));
         std::iter::once(best).chain(origins).min_by_key(operations).unwrap_or(best)
     };
     in_frame_of(g, s, frame, q, qd, qdd)

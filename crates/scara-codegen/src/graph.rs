@@ -193,6 +193,16 @@ impl Graph {
         }
     }
 
+    /// c·x ± d·x as (c ± d)·x (`sign` ±1), if a and b are multiples of one x.
+    fn combined(&mut self, a: Id, b: Id, sign: f64) -> Option<Id> {
+        let ((c, x), (d, y)) = (self.scaled(a)?, self.scaled(b)?);
+        if x != y {
+            return None;
+        }
+        let factor = self.constant(c + sign * d);
+        Some(self.mul(factor, x))
+    }
+
     fn negated(&self, id: Id) -> Option<Id> {
         match self.node(id) {
             Node::Neg(a) => Some(a),
@@ -251,12 +261,8 @@ impl Graph {
             (None, Some(y)) => self.sub(a, y),
             (Some(x), None) => self.sub(b, x),
             (None, None) => {
-                // c·x + d·x is (c + d)·x.
-                if let (Some((c, x)), Some((d, y))) = (self.scaled(a), self.scaled(b)) {
-                    if x == y {
-                        let sum = self.constant(c + d);
-                        return self.mul(sum, x);
-                    }
+                if let Some(sum) = self.combined(a, b, 1.0) {
+                    return sum;
                 }
                 let (a, b) = if a <= b { (a, b) } else { (b, a) };
                 self.intern(Node::Add(a, b))
@@ -303,16 +309,7 @@ impl Graph {
                 let sum = self.add(x, b);
                 self.neg(sum)
             }
-            (None, None) => {
-                // c·x − d·x is (c − d)·x.
-                if let (Some((c, x)), Some((d, y))) = (self.scaled(a), self.scaled(b)) {
-                    if x == y {
-                        let difference = self.constant(c - d);
-                        return self.mul(difference, x);
-                    }
-                }
-                self.intern(Node::Sub(a, b))
-            }
+            (None, None) => self.combined(a, b, -1.0).unwrap_or_else(|| self.intern(Node::Sub(a, b))),
         }
     }
 

@@ -63,9 +63,11 @@ impl Source<'_> {
     }
 }
 
-/// The body of `function` in a language: its statements, then (forward
-/// dynamics) the check that the mass matrix was positive definite, then the
-/// outputs, each line indented by four spaces and ending in a newline.
+/// The body of `function` in a language: its statements, with the outputs
+/// that are named values written among them once the inputs are read, then
+/// (forward dynamics) the check that the mass matrix was positive definite,
+/// then the other outputs, each line indented by four spaces and ending in a
+/// newline.
 pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &dyn Syntax) -> String {
     let mut lines = Vec::new();
     for input in function.inputs() {
@@ -73,12 +75,12 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
             lines.push(syntax.unused(input_name(*input)));
         }
     }
-    // An output that is a named value is written where it is named, once
-    // every input has been read (an output array passed as an input too
-    // reads as it did), so that the value is not held to the end; the rest
-    // at the end. Everything at the end where an output read at the end
-    // reads an input, and for forward dynamics, written only once its check
-    // passes.
+    // No output is written before the last read of an input, so that an
+    // output array passed as an input too reads as it did. An output that is
+    // a named value is written where it is named, once every input has been
+    // read, so that the value is not held to the end; the rest at the end.
+    // Everything at the end where an output read at the end reads an input,
+    // and for forward dynamics, written only once its check passes.
     let entries: Vec<_> = output_entries(function, dof, &lowered.outputs).collect();
     let reads_input = |text: &str| function.inputs().iter().any(|&input| reads(text, input_name(input)));
     let early = lowered.positive.is_empty() && !entries.iter().any(|(_, _, expression)| reads_input(expression));
@@ -110,8 +112,21 @@ pub(crate) fn body(function: Function, dof: usize, lowered: &Lowered, syntax: &d
         lines.push(syntax.comment("not positive definite (or not a number)"));
         lines.push(syntax.fail_if(&failed.join(" || ")));
     }
-    for ((output, i, expression), _) in entries.iter().zip(&written).filter(|(_, &w)| !w) {
-        lines.push(format!("{output}[{i}] = {expression};"));
+    // The outputs left to the end, those that read an input first named, so
+    // that every read comes before the first write.
+    let left: Vec<_> = entries.iter().zip(&written).filter(|(_, &w)| !w).map(|(entry, _)| *entry).collect();
+    let mut values = Vec::with_capacity(left.len());
+    for &(output, i, expression) in &left {
+        if reads_input(expression) {
+            let name = format!("out_{}_{i}", output.to_ascii_lowercase());
+            lines.push(syntax.value(&name, expression));
+            values.push(name);
+        } else {
+            values.push(expression.to_string());
+        }
+    }
+    for ((output, i, _), value) in left.iter().zip(values) {
+        lines.push(format!("{output}[{i}] = {value};"));
     }
     if function == Function::ForwardDynamics {
         lines.push(syntax.succeed().to_string());

@@ -257,11 +257,14 @@ fn the_mass_matrix_reads_only_the_angles_it_depends_on() {
 #[test]
 fn outputs_are_written_early_but_after_every_input_is_read() {
     with_stack(|| {
-        for robot in [twisted_urdf(), example("arm_mdh.toml")] {
-            for language in [Language::C, Language::Rust] {
-                let files = generate(&robot, &Options::new(language, "robot")).expect("code");
+        // The seed SCARA's pose reads q in T[11], its forward dynamics τ in
+        // q̈; the MDH arm's derivatives read q̇ in ∂τ/∂q̇.
+        let robots = [("twisted", twisted_urdf()), ("mdh", example("arm_mdh.toml")), ("seed", example("scara.toml"))];
+        for language in [Language::C, Language::Rust] {
+            let mut early = 0;
+            for (label, robot) in &robots {
+                let files = generate(robot, &Options::new(language, "robot")).expect("code");
                 let text = &files.last().expect("a source file").text;
-                let mut early = 0;
                 for function in Function::ALL {
                     let (inputs, outputs) = arrays(function);
                     let body = function_body(text, function.name());
@@ -280,19 +283,19 @@ fn outputs_are_written_early_but_after_every_input_is_read() {
                     let last_value = lines.iter().rposition(|l| l.contains(" t") && l.contains(" = ") && !is_output(l));
                     if last_value.is_some_and(|v| first_output < v) {
                         early += 1;
-                        assert!(
-                            !lines[first_output..].iter().any(|l| reads(l)),
-                            "{language:?} {}: an input read after an output is written",
-                            function.name()
-                        );
                     }
+                    assert!(
+                        !lines[first_output..].iter().any(|l| reads(l)),
+                        "{label} {language:?} {}: an input read after an output is written",
+                        function.name()
+                    );
                     if function == Function::ForwardDynamics {
                         let check = lines.iter().position(|l| l.contains("not positive definite")).expect("the check");
                         assert!(first_output > check, "{language:?}: q̈ written before the check");
                     }
                 }
-                assert!(early > 0, "{language:?}: no output written before the end");
             }
+            assert!(early > 0, "{language:?}: no output written before the end");
         }
     });
 }
