@@ -249,13 +249,7 @@ pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id]
     let frame = if g.is_verbatim() {
         (0, Point::Own)
     } else {
-        let operations = |&frame: &(usize, Point)| {
-            let mut trial = Graph::new();
-            let [q, qd, qdd] =
-                [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
-            let out = in_frame_of(&mut trial, s, frame, &q, &qd, &qdd);
-            trial.counts(&trial.live(out)).total()
-        };
+        let operations = |&frame: &(usize, Point)| operations_in_frame_of(s, frame);
         let near_base = (0..s.dof()).filter(|&i| s.path_to(i).len() <= FRAMES_TRIED).take(FRAMES_TRIED);
         let best = near_base
             .flat_map(|centre| [(centre, Point::Own), (centre, Point::Shared)])
@@ -268,6 +262,14 @@ pub(crate) fn rnea_derivatives(g: &mut Graph, s: &Structure, q: &[Id], qd: &[Id]
         std::iter::once(best).chain(origins).min_by_key(operations).unwrap_or(best)
     };
     in_frame_of(g, s, frame, q, qd, qdd)
+}
+
+/// How many operations [`in_frame_of`] leaves for `frame`, in a graph of its own.
+fn operations_in_frame_of(s: &Structure, frame: (usize, Point)) -> usize {
+    let mut trial = Graph::new();
+    let [q, qd, qdd] = [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut trial, x, s.dof()));
+    let out = in_frame_of(&mut trial, s, frame, &q, &qd, &qdd);
+    trial.counts(&trial.live(out)).total()
 }
 
 /// The point the passes are taken about.
@@ -548,18 +550,16 @@ mod tests {
         let robot = ur_arm();
         let s = Structure::of(&robot, true);
         let n = s.dof();
-        let operations = |frame: Option<(usize, Point)>| {
+        let kept = {
             let mut g = Graph::new();
             let [q, qd, qdd] = [Input::Position, Input::Velocity, Input::Acceleration].map(|x| inputs(&mut g, x, n));
-            let out = match frame {
-                Some(frame) => in_frame_of(&mut g, &s, frame, &q, &qd, &qdd),
-                None => super::rnea_derivatives(&mut g, &s, &q, &qd, &qdd),
-            };
+            let out = super::rnea_derivatives(&mut g, &s, &q, &qd, &qdd);
             g.counts(&g.live(out)).total()
         };
-        let kept = operations(None);
-        let near_base =
-            (0..3).flat_map(|c| [Point::Own, Point::Shared].map(|p| (c, p))).map(|f| operations(Some(f))).min();
+        let near_base = (0..super::FRAMES_TRIED)
+            .flat_map(|c| [Point::Own, Point::Shared].map(|p| (c, p)))
+            .map(|frame| super::operations_in_frame_of(&s, frame))
+            .min();
         assert!(
             kept < near_base.expect("frames"),
             "{kept} operations, against {near_base:?} about a joint near the base"
