@@ -450,18 +450,17 @@ pub(crate) fn mass_matrix(g: &mut Graph, s: &Structure, q: &[Id]) -> Vec<Id> {
     } else {
         let choices = [false, true]
             .map(|joint_in_plane| [false, true].map(|fixed_in_plane| Turns { joint_in_plane, fixed_in_plane }));
-        choices
-            .into_iter()
-            .flatten()
-            .min_by_key(|&turns| {
-                let mut trial = Graph::new();
-                let q = inputs(&mut trial, Input::Position, s.dof());
-                let out = mass_matrix_turned(&mut trial, s, &q, turns);
-                trial.counts(&trial.live(out)).total()
-            })
-            .unwrap_or(products)
+        choices.into_iter().flatten().min_by_key(|&turns| operations_turned(s, turns)).unwrap_or(products)
     };
     mass_matrix_turned(g, s, q, turns)
+}
+
+/// How many operations [`mass_matrix_turned`] leaves for `turns`, in a graph of its own.
+fn operations_turned(s: &Structure, turns: Turns) -> usize {
+    let mut trial = Graph::new();
+    let q = inputs(&mut trial, Input::Position, s.dof());
+    let out = mass_matrix_turned(&mut trial, s, &q, turns);
+    trial.counts(&trial.live(out)).total()
 }
 
 /// The mass matrix, composite inertias turned as `turns` says.
@@ -711,13 +710,11 @@ mod tests {
         Structure::of(&loaded, false)
     }
 
-    fn mass_matrix_operations(s: &Structure, turns: Option<Turns>) -> usize {
+    /// The operations [`mass_matrix`] leaves, with the turns it chooses.
+    fn chosen_operations(s: &Structure) -> usize {
         let mut g = Graph::new();
         let q = inputs(&mut g, Input::Position, s.dof());
-        let out = match turns {
-            Some(turns) => mass_matrix_turned(&mut g, s, &q, turns),
-            None => mass_matrix(&mut g, s, &q),
-        };
+        let out = mass_matrix(&mut g, s, &q);
         g.counts(&g.live(out)).total()
     }
 
@@ -727,10 +724,11 @@ mod tests {
     fn a_turn_about_one_axis_is_turned_in_its_plane() {
         let s = twisted();
         assert_eq!(plane_turn(&s.bodies[1].rotation).map(|(axis, ..)| axis), Some(0));
-        let turns = |joint_in_plane, fixed_in_plane| Some(Turns { joint_in_plane, fixed_in_plane });
-        let products = mass_matrix_operations(&s, turns(false, false));
-        assert!(mass_matrix_operations(&s, turns(true, false)) < products);
-        assert!(mass_matrix_operations(&s, turns(false, true)) < products);
-        assert!(mass_matrix_operations(&s, None) < products);
+        let operations =
+            |joint_in_plane, fixed_in_plane| operations_turned(&s, Turns { joint_in_plane, fixed_in_plane });
+        let products = operations(false, false);
+        assert!(operations(true, false) < products);
+        assert!(operations(false, true) < products);
+        assert!(chosen_operations(&s) < products);
     }
 }
