@@ -293,20 +293,33 @@ pub enum Error {
 /// passes, and at 64 joints their C is already 3 MB and 17 MB.
 pub const MAX_DOF: usize = 64;
 
-/// Rust's keywords, which cannot name a module (`mod type;`).
-const RUST_KEYWORDS: [&str; 51] = [
+/// Rust's keywords, which cannot name a module (`mod type;`), with `gen`,
+/// reserved from the 2024 edition.
+const RUST_KEYWORDS: [&str; 52] = [
     "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
     "for", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self", "Self",
     "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where", "while", "abstract", "become",
-    "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try",
+    "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
 ];
+
+/// The names Windows keeps for devices, with or without an extension
+/// (`con.h` is the console): no file can have them there.
+fn windows_device(name: &str) -> bool {
+    let numbered = |prefix: &str| {
+        name.len() == 4 && name[..3].eq_ignore_ascii_case(prefix) && name[3..].chars().all(|c| matches!(c, '1'..='9'))
+    };
+    ["con", "prn", "aux", "nul"].iter().any(|device| name.eq_ignore_ascii_case(device))
+        || numbered("com")
+        || numbered("lpt")
+}
 
 /// The longest name taken: C99 keeps 63 significant characters of an internal name.
 pub const NAME_LENGTH: usize = 40;
 
 /// Checks that `name` can name generated code in `language`: a C
 /// identifier (ASCII letters, digits and `_`, not starting with a digit),
-/// at most [`NAME_LENGTH`] characters, and for Rust no keyword.
+/// at most [`NAME_LENGTH`] characters, no name Windows keeps for a device
+/// (`con`, `nul`, `com1`, …), and for Rust no keyword and not `_` alone.
 ///
 /// # Errors
 /// [`Error::InvalidName`] saying why not.
@@ -322,14 +335,22 @@ pub fn check_name(name: &str, language: Language) -> Result<(), Error> {
     if name.len() > NAME_LENGTH {
         return invalid("a name has at most 40 characters");
     }
+    if windows_device(name) {
+        return invalid("Windows keeps it for a device, so no file there can have it");
+    }
     if language == Language::Rust && RUST_KEYWORDS.contains(&name) {
         return invalid("it is a Rust keyword, which cannot name a module");
+    }
+    if language == Language::Rust && name == "_" {
+        return invalid("`_` alone is no Rust identifier, so it cannot name a module");
     }
     Ok(())
 }
 
 /// A name for the code of the robot named `robot_name`: its letters and
-/// digits in lower case, other characters as `_`, `robot` if nothing is left.
+/// digits in lower case, other characters as `_`, `robot` if nothing is left,
+/// and `robot_` before one that would start with a digit, be a Rust keyword
+/// or a Windows device.
 pub fn default_name(robot_name: &str) -> String {
     let mut name = String::new();
     for c in robot_name.chars() {
@@ -345,7 +366,7 @@ pub fn default_name(robot_name: &str) -> String {
     if name.is_empty() {
         return "robot".into();
     }
-    if name.starts_with(|c: char| c.is_ascii_digit()) || RUST_KEYWORDS.contains(&name) {
+    if name.starts_with(|c: char| c.is_ascii_digit()) || RUST_KEYWORDS.contains(&name) || windows_device(name) {
         return format!("robot_{name}").chars().take(NAME_LENGTH).collect();
     }
     name.to_string()

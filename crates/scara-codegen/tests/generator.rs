@@ -154,6 +154,12 @@ fn unknown_functions_and_names_are_refused() {
         ("a-b", Language::Rust, "C identifier"),
         ("fn", Language::Rust, "keyword"),
         ("self", Language::Rust, "keyword"),
+        ("gen", Language::Rust, "keyword"),
+        ("_", Language::Rust, "Rust identifier"),
+        ("con", Language::C, "Windows"),
+        ("NUL", Language::Rust, "Windows"),
+        ("Com7", Language::C, "Windows"),
+        ("lpt1", Language::C, "Windows"),
         ("x\u{7}", Language::C, "C identifier"),
     ] {
         let e = check_name(name, language).unwrap_err();
@@ -164,6 +170,9 @@ fn unknown_functions_and_names_are_refused() {
     assert!(check_name(&"a".repeat(41), Language::C).is_err());
     // A C keyword only prefixes C names (fn_rnea), but cannot name a Rust module.
     assert!(check_name("fn", Language::C).is_ok() && check_name("_arm2", Language::Rust).is_ok());
+    // `_` is a C identifier; a device name needs the whole name.
+    assert!(check_name("_", Language::C).is_ok() && check_name("console", Language::C).is_ok());
+    assert!(check_name("com0", Language::C).is_ok() && check_name("lpt10", Language::C).is_ok());
 }
 
 #[test]
@@ -176,6 +185,8 @@ fn default_names_are_identifiers() {
         ("", "robot"),
         ("ロボット", "robot"),
         ("type", "robot_type"),
+        ("gen", "robot_gen"),
+        ("CON", "robot_con"),
     ] {
         assert_eq!(default_name(robot), name);
         check_name(&default_name(robot), Language::Rust).expect("an identifier");
