@@ -366,7 +366,9 @@ pub fn default_name(robot_name: &str) -> String {
     if name.is_empty() {
         return "robot".into();
     }
-    if name.starts_with(|c: char| c.is_ascii_digit()) || RUST_KEYWORDS.contains(&name) || windows_device(name) {
+    // Letters, digits and `_` at most 40 long: what `check_name` can still
+    // refuse is a leading digit, a keyword or a device's name.
+    if check_name(name, Language::Rust).is_err() {
         return format!("robot_{name}").chars().take(NAME_LENGTH).collect();
     }
     name.to_string()
