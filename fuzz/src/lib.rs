@@ -1,9 +1,15 @@
 //! The fuzz targets' checks: the same invariants as the stable mutation
-//! harness of scara-io (`crates/scara-io/tests/common/invariants.rs`), so a
-//! crash here and a failure there mean the same thing.
+//! harness of scara-io (`crates/scara-io/tests/common/invariants.rs`) and
+//! the generator's test of hostile robot files
+//! (`crates/scara-codegen/tests/common/invariants.rs`), so a crash here and
+//! a failure there mean the same thing.
 
 #[path = "../../crates/scara-io/tests/common/invariants.rs"]
 pub mod invariants;
+
+/// The generator's, shared with `crates/scara-codegen/tests/generator.rs`.
+#[path = "../../crates/scara-codegen/tests/common/invariants.rs"]
+pub mod codegen_invariants;
 
 /// Runs `check` on `data` when it is UTF-8 text (the loaders read text;
 /// `load` refuses other bytes before parsing), panicking with the violated

@@ -74,7 +74,12 @@ fn scalar_type(scalar: Scalar) -> &'static str {
 /// Text that cannot end the comment it is in nor open one inside it (which
 /// `-Wall` warns of), nor form a trigraph: names are the user's.
 fn in_comment(text: &str) -> String {
-    text.replace("*/", "* /").replace("/*", "/ *").replace("??", "? ?")
+    let mut text = text.replace("*/", "* /").replace("/*", "/ *");
+    // "???" leaves a "??" after one pass.
+    while text.contains("??") {
+        text = text.replace("??", "? ?");
+    }
+    text
 }
 
 /// `/* … */` of some lines, each indented by `indent`.

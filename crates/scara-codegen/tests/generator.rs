@@ -252,6 +252,44 @@ fn numbers_past_the_scalar() {
     });
 }
 
+/// Every robot file the loaders' fuzz targets start from or found a fault
+/// with (`fuzz/seeds`, `fuzz/regressions`: hostile names, huge and tiny
+/// numbers, deep trees, odd frames) and every example that loads keeps
+/// `common/invariants.rs`, which the fuzz target `codegen_robot` checks on
+/// what libFuzzer makes of them.
+#[test]
+fn hostile_robot_files_generate_or_are_refused_clearly() {
+    with_stack(|| {
+        let repo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let mut files: Vec<_> = ["toml_robot", "urdf_robot", "mjcf_robot"]
+            .iter()
+            .flat_map(|target| [repo.join("fuzz/seeds").join(target), repo.join("fuzz/regressions").join(target)])
+            .chain([repo.join("examples")])
+            .filter_map(|dir| std::fs::read_dir(dir).ok())
+            .flatten()
+            .map(|entry| entry.expect("a directory entry").path())
+            .collect();
+        files.sort();
+        let mut generated = 0;
+        for path in &files {
+            let format = match path.extension().and_then(|e| e.to_str()) {
+                Some("toml") => SourceFormat::Toml,
+                Some("urdf") => SourceFormat::Urdf,
+                Some("xml") => SourceFormat::Mjcf,
+                _ => continue,
+            };
+            let Ok(text) = std::fs::read_to_string(path) else { continue };
+            let Ok(robot) = scara_io::load_str(&text, format, Some(path)) else { continue };
+            if robot.robot.dof() > common::invariants::MOST_JOINTS {
+                continue;
+            }
+            common::invariants::generated(&robot).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            generated += 1;
+        }
+        assert!(generated >= 20, "only {generated} of {} files loaded", files.len());
+    });
+}
+
 /// M(q) of the Puma 560 depends on neither the first angle (about gravity,
 /// as every joint's axis turns with it) nor the last (its flange is
 /// symmetric about that axis, its centre of mass on it): the composite
