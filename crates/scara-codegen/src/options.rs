@@ -254,8 +254,9 @@ pub enum Error {
         /// The names there are, comma-separated.
         known: String,
     },
-    /// A list of functions with nothing between two of its commas.
-    #[error("an empty entry between commas (expected a list such as rnea,mass_matrix)")]
+    /// A list of functions with an empty name in it (nothing between two
+    /// commas of a comma-separated one).
+    #[error("an empty entry where a function's name should be (expected names such as rnea, mass_matrix)")]
     EmptyEntry,
     /// An empty list of functions.
     #[error("no function to generate (the functions are {})", Function::ALL.map(Function::name).join(", "))]
