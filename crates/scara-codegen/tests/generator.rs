@@ -4,6 +4,7 @@
 
 mod common;
 
+use common::invariants::all_options;
 use common::{compiled, example, named, puma560, random_robot, scratch, twisted_urdf, with_stack};
 use scara_codegen::{
     check_name, default_name, generate, operation_counts, Error, Function, Language, Options, Scalar, MAX_DOF,
@@ -11,18 +12,6 @@ use scara_codegen::{
 use scara_core::nalgebra::Vector3;
 use scara_core::{Joint, JointType, Link};
 use scara_io::{AnyRobot, LoadedRobot, SourceFormat};
-
-fn all_options() -> Vec<Options> {
-    let mut all = Vec::new();
-    for language in [Language::C, Language::Rust] {
-        for scalar in [Scalar::F64, Scalar::F32] {
-            for friction in [true, false] {
-                all.push(Options { scalar, friction, ..Options::new(language, "robot") });
-            }
-        }
-    }
-    all
-}
 
 #[test]
 fn the_same_robot_gives_the_same_bytes() {
@@ -272,14 +261,8 @@ fn hostile_robot_files_generate_or_are_refused_clearly() {
         files.sort();
         let mut generated = 0;
         for path in &files {
-            let format = match path.extension().and_then(|e| e.to_str()) {
-                Some("toml") => SourceFormat::Toml,
-                Some("urdf") => SourceFormat::Urdf,
-                Some("xml") => SourceFormat::Mjcf,
-                _ => continue,
-            };
-            let Ok(text) = std::fs::read_to_string(path) else { continue };
-            let Ok(robot) = scara_io::load_str(&text, format, Some(path)) else { continue };
+            // The format by the file's extension (and an XML file's root), as scara-cli reads it.
+            let Ok(robot) = scara_io::load(path) else { continue };
             if robot.robot.dof() > common::invariants::MOST_JOINTS {
                 continue;
             }

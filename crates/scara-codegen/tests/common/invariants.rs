@@ -24,28 +24,36 @@ use scara_io::LoadedRobot;
 /// eight ways, and a 64-joint robot's derivatives alone are 17 MB of C.
 pub const MOST_JOINTS: usize = 16;
 
-/// The invariants above, for a robot a loader accepted.
-pub fn generated(loaded: &LoadedRobot) -> Result<(), String> {
-    let dof = loaded.robot.dof();
+/// Every function named `robot`, in each language and scalar, with friction and without.
+pub fn all_options() -> Vec<Options> {
+    let mut all = Vec::new();
     for language in [Language::C, Language::Rust] {
         for scalar in [Scalar::F64, Scalar::F32] {
             for friction in [true, false] {
-                let options = Options { scalar, friction, ..Options::new(language, "robot") };
-                let context = format!("{language:?}, {scalar:?}, friction {friction}");
-                let first = generate(loaded, &options);
-                let files = match &first {
-                    Ok(files) => files,
-                    Err(Error::TooManyJoints { .. }) if dof > MAX_DOF => continue,
-                    Err(Error::BeyondF32 { .. }) if scalar == Scalar::F32 => continue,
-                    Err(e) => return Err(format!("generate-refused: {context}: {e}")),
-                };
-                if generate(loaded, &options) != first {
-                    return Err(format!("generate-deterministic: {context}: a second run wrote other bytes"));
-                }
-                for file in files {
-                    text(file, language, dof).map_err(|e| format!("{e} ({context}, {})", file.name))?;
-                }
+                all.push(Options { scalar, friction, ..Options::new(language, "robot") });
             }
+        }
+    }
+    all
+}
+
+/// The invariants above, for a robot a loader accepted.
+pub fn generated(loaded: &LoadedRobot) -> Result<(), String> {
+    let dof = loaded.robot.dof();
+    for options in all_options() {
+        let context = format!("{:?}, {:?}, friction {}", options.language, options.scalar, options.friction);
+        let first = generate(loaded, &options);
+        let files = match &first {
+            Ok(files) => files,
+            Err(Error::TooManyJoints { .. }) if dof > MAX_DOF => continue,
+            Err(Error::BeyondF32 { .. }) if options.scalar == Scalar::F32 => continue,
+            Err(e) => return Err(format!("generate-refused: {context}: {e}")),
+        };
+        if generate(loaded, &options) != first {
+            return Err(format!("generate-deterministic: {context}: a second run wrote other bytes"));
+        }
+        for file in files {
+            text(file, options.language, dof).map_err(|e| format!("{e} ({context}, {})", file.name))?;
         }
     }
     match operation_counts(loaded, &Function::ALL, true) {
