@@ -11,6 +11,7 @@ import os
 import pathlib
 import shutil
 import subprocess
+import warnings
 
 import numpy as np
 import pytest
@@ -65,6 +66,7 @@ def robots():
 
 @pytest.mark.parametrize("friction", [True, False])
 @pytest.mark.parametrize("label, make", list(robots()), ids=[label for label, _ in robots()])
+@pytest.mark.filterwarnings("ignore:the origins of joints .* within")
 def test_generated_c_equals_the_generic_algorithms(tmp_path, rng, label, make, friction):
     robot = make()
     lib = compiled(tmp_path, robot.codegen("c", name="gen", friction=friction), "gen")
@@ -181,6 +183,32 @@ def test_a_robot_past_the_generators_joints_is_refused():
     robot = scara.Robot.dh([scara.Revolute(a=0.1, mass=1.0) for _ in range(65)])
     with pytest.raises(ValueError, match="65 joints: code is generated for robots of at most 64"):
         robot.codegen("rust")
+
+
+def test_rounded_quarter_turns_warn_as_the_cli_does(tmp_path):
+    """The UR5's URDF turns two joints' frames by 1.570796327 rad, 4.9e-12
+    from π/2: the code computes with it as given, and says what exact turns
+    would save, in the words `scara-cli codegen` prints."""
+    path = example_robot_data_urdf(UR5_URDF)
+    ur5 = scara.Robot.from_urdf(path)
+    with pytest.warns(UserWarning, match=r"joints \"shoulder_lift_joint\", \"wrist_1_joint\" turn within 4\.9e-12 rad"):
+        files = ur5.codegen("c", name="ur5", functions=["mass_matrix"])
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ur5.codegen("c", name="ur5", functions=["mass_matrix"])
+    (message,) = [str(w.message) for w in caught]
+    assert "mass_matrix " in message and " instead of " in message
+    out = tmp_path / "out"
+    options = ["--lang", "c", "--name", "ur5", "--functions", "mass_matrix", "-o", str(out)]
+    done = subprocess.run([str(cli_path()), "codegen", str(path), *options], capture_output=True)
+    assert done.returncode == 0, done.stderr
+    assert f"warning: {message}\n" in done.stderr.decode("utf-8")
+    assert (out / "ur5.c").read_text(encoding="utf-8") == files["ur5.c"]
+    exact = [scara.Robot.seed_scara(), scara.Robot.puma560()]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for robot in exact:
+            robot.codegen("rust")
 
 
 def test_the_docstring_example_runs():

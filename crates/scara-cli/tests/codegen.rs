@@ -248,3 +248,43 @@ fn f32_beyond_its_range_is_refused() {
     assert!(files(&dir).is_empty());
     ok(&["codegen", s(&robot), "--lang", "c", "-o", s(&dir)]);
 }
+
+/// A URDF's rounded quarter turn (1.5708 for π/2) is told on stderr with
+/// what exact turns would save, the code still written; a robot whose
+/// turns are exact is told nothing.
+#[test]
+fn rounded_quarter_turns_are_told() {
+    let urdf = |quarter: &str| {
+        format!(
+            "<robot name=\"bent\"><link name=\"base\"/>\
+             <link name=\"upper\"><inertial><origin xyz=\"0.1 0.02 0\"/><mass value=\"2\"/>\
+             <inertia ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.03\" iyz=\"0\" izz=\"0.01\"/></inertial></link>\
+             <link name=\"fore\"><inertial><origin xyz=\"0.2 0 0.01\"/><mass value=\"1\"/>\
+             <inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.01\"/></inertial></link>\
+             <joint name=\"shoulder\" type=\"revolute\"><parent link=\"base\"/><child link=\"upper\"/>\
+             <axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"2\"/></joint>\
+             <joint name=\"elbow\" type=\"revolute\"><parent link=\"upper\"/><child link=\"fore\"/>\
+             <origin xyz=\"0.3 0 0\" rpy=\"{quarter} 0 0\"/>\
+             <axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"2\"/></joint></robot>"
+        )
+    };
+    let dir = fresh_dir("quarter");
+    let rounded = common::temp_file("rounded.urdf", urdf("1.5708"));
+    let o = run(&["codegen", s(&rounded), "--lang", "c", "--functions", "mass_matrix", "-o", s(&dir)]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert_eq!(files(&dir), ["bent.c", "bent.h"]);
+    let exact = common::temp_file("exact.urdf", urdf(&std::f64::consts::FRAC_PI_2.to_string()));
+    let o = run(&["codegen", s(&exact), "--lang", "rust", "-o", s(&dir)]);
+    assert_eq!((o.status.code(), text(&o.stderr)), (Some(0), String::new()));
+    // The figures are those --stats gives each file.
+    let total = |robot: &Path| {
+        let stats =
+            ok_json(&["codegen", s(robot), "--lang", "c", "--functions", "mass_matrix", "--stats", "-o", s(&dir)]);
+        stats["operations"][0]["total"].as_u64().expect("a total")
+    };
+    let saving = format!("mass_matrix {} instead of {}", total(&exact), total(&rounded));
+    for said in ["warning: the origin of joint \"elbow\" turns within 3.7e-6 rad of a multiple of 90°", &saving] {
+        assert!(err.contains(said), "{said:?} not in:\n{err}");
+    }
+}

@@ -172,3 +172,83 @@ pub fn operation_counts(robot: &LoadedRobot, functions: &[Function], friction: b
         })
         .collect())
 }
+
+/// Joints whose constant placement turns by a rounded multiple of 90°
+/// (1.5708 for π/2): within a milliradian of quarter turns about the
+/// axes, but not within rounding, so that the generated code multiplies by
+/// their sines and cosines (for 1.5708, 3.7·10⁻⁶ and 0.99999999999) where
+/// exact quarter turns would fold to nothing. The code computes the robot
+/// as given; if quarter turns are meant, the file can say so in full
+/// (1.5707963267948966), and the figures here say what that saves.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NearQuarterTurns {
+    /// Each such joint's name, and the angle (rad) between its rotation and the quarter turns.
+    pub joints: Vec<(String, f64)>,
+    /// Each function asked for: its operations as given, and with those turns exact.
+    pub operations: Vec<(Function, usize, usize)>,
+}
+
+impl NearQuarterTurns {
+    /// The advice, in one sentence, naming the joints and what exact turns save.
+    pub fn message(&self) -> String {
+        let names: Vec<String> =
+            self.joints.iter().map(|(name, _)| format!("\"{}\"", scara_io::escape_controls(name))).collect();
+        let largest = self.joints.iter().map(|&(_, angle)| angle).fold(0.0, f64::max);
+        let (origins, turn) = match names.len() {
+            1 => ("origin of joint", "turns"),
+            _ => ("origins of joints", "turn"),
+        };
+        let saved: Vec<String> = self
+            .operations
+            .iter()
+            .filter(|&&(_, given, exact)| exact < given)
+            .map(|&(function, given, exact)| format!("{} {exact} instead of {given}", function.name()))
+            .collect();
+        let fold = if saved.is_empty() {
+            String::new()
+        } else {
+            format!(", and the functions would take {} operations", saved.join(", "))
+        };
+        format!(
+            "the {origins} {} {turn} within {largest:.1e} rad of a multiple of 90° but not to \
+             rounding: the generated code computes with the turns as given; if quarter turns are \
+             meant, write them in full (π/2 is 1.5707963267948966){fold}",
+            names.join(", ")
+        )
+    }
+}
+
+/// The joints whose placement turns by rounded quarter turns (see
+/// [`NearQuarterTurns`]), with the operations of `functions` as given and
+/// with the turns exact (`friction` as [`Options::friction`]); None where
+/// no joint's does, or past [`MAX_DOF`] joints.
+///
+/// # Example
+///
+/// ```
+/// use std::path::Path;
+/// use scara_codegen::{near_quarter_turns, Function};
+///
+/// // The seed SCARA's twist of 180° is exact.
+/// let robot = scara_io::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/scara.toml")))?;
+/// assert_eq!(near_quarter_turns(&robot, &[Function::MassMatrix], true), None);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn near_quarter_turns(robot: &LoadedRobot, functions: &[Function], friction: bool) -> Option<NearQuarterTurns> {
+    if robot.robot.dof() > MAX_DOF {
+        return None;
+    }
+    let s = Structure::of(robot, friction);
+    let (exact, near) = s.with_exact_quarter_turns();
+    if near.is_empty() {
+        return None;
+    }
+    let total = |function: Function, s: &Structure| build(function, s, false).counts().total();
+    let mut functions = functions.to_vec();
+    functions.sort();
+    functions.dedup();
+    Some(NearQuarterTurns {
+        joints: near.into_iter().map(|(i, angle)| (s.bodies[i].name.clone(), angle)).collect(),
+        operations: functions.into_iter().map(|f| (f, total(f, &s), total(f, &exact))).collect(),
+    })
+}

@@ -30,6 +30,37 @@ pub(crate) fn snap_rotation(r: &Matrix3<f64>) -> Matrix3<f64> {
     })
 }
 
+/// How far (rad) a constant rotation may be from a multiple of 90° about
+/// each axis for [`quarter_turns_near`] to take it for a rounded one: 1.5708
+/// for π/2 is 3.7·10⁻⁶ rad off, 1.57 is 8·10⁻⁴.
+pub(crate) const NEAR_QUARTER_TURN: f64 = 1e-3;
+
+/// The quarter turns a rotation is within [`NEAR_QUARTER_TURN`] of, but
+/// not within rounding (a signed permutation, whose products fold), and the
+/// angle between the two: None for a rotation that is one, or far from any.
+pub(crate) fn quarter_turns_near(r: &Matrix3<f64>) -> Option<(Matrix3<f64>, f64)> {
+    // Each row's largest entry, rounded to ±1, the rest to 0.
+    let mut turns = Matrix3::zeros();
+    for row in 0..3 {
+        let column = (0..3).max_by(|&a, &b| r[(row, a)].abs().total_cmp(&r[(row, b)].abs()))?;
+        turns[(row, column)] = r[(row, column)].signum();
+    }
+    // A rotation's rows are orthonormal: distinct columns, the right hand.
+    let permutes = (0..3).all(|column| turns.column(column).iter().filter(|x| **x != 0.0).count() == 1);
+    if !permutes || turns.determinant() != 1.0 || turns == *r {
+        return None;
+    }
+    // The angle of the rotation between them, from its sine and cosine.
+    let between = turns.transpose() * r;
+    let skew = Vector3::new(
+        between[(2, 1)] - between[(1, 2)],
+        between[(0, 2)] - between[(2, 0)],
+        between[(1, 0)] - between[(0, 1)],
+    );
+    let angle = (0.5 * skew.norm()).atan2(0.5 * (between.trace() - 1.0));
+    (angle <= NEAR_QUARTER_TURN).then_some((turns, angle))
+}
+
 /// Snaps the entries far smaller than the largest one to zero.
 fn snap_small<const R: usize, const C: usize>(
     m: &scara_core::nalgebra::SMatrix<f64, R, C>,
@@ -124,6 +155,21 @@ impl Structure {
         }
     }
 
+    /// The structure with every joint rotation near quarter turns (see
+    /// [`quarter_turns_near`]) made them, and those joints with the angle
+    /// each was off.
+    pub(crate) fn with_exact_quarter_turns(&self) -> (Structure, Vec<(usize, f64)>) {
+        let mut exact = self.clone();
+        let mut near = Vec::new();
+        for (i, body) in exact.bodies.iter_mut().enumerate() {
+            if let Some((turns, angle)) = quarter_turns_near(&body.rotation) {
+                body.rotation = turns;
+                near.push((i, angle));
+            }
+        }
+        (exact, near)
+    }
+
     pub(crate) fn dof(&self) -> usize {
         self.bodies.len()
     }
@@ -141,5 +187,45 @@ impl Structure {
     /// Whether no joint has a parent that is not the joint before it.
     pub(crate) fn is_chain(&self) -> bool {
         self.bodies.iter().enumerate().all(|(i, b)| b.parent == i.checked_sub(1))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::FRAC_PI_2;
+
+    use scara_core::nalgebra::{Matrix3, Rotation3, Vector3};
+
+    use super::{quarter_turns_near, NEAR_QUARTER_TURN};
+
+    fn turn(roll: f64, pitch: f64, yaw: f64) -> Matrix3<f64> {
+        Rotation3::from_euler_angles(roll, pitch, yaw).into_inner()
+    }
+
+    #[test]
+    #[allow(clippy::approx_constant)] // 1.5708 and 3.1416: the rounded turns under test
+    fn rounded_quarter_turns_are_found_with_their_angle() {
+        for (roll, pitch, yaw) in [(1.5708, 0.0, 0.0), (-1.5708, 0.0, 3.1416), (0.0, 1.5708, -1.5708), (1e-5, 0.0, 0.0)]
+        {
+            let (turns, angle) = quarter_turns_near(&turn(roll, pitch, yaw)).expect("near quarter turns");
+            let exact = |x: f64| (x / FRAC_PI_2).round() * FRAC_PI_2;
+            let want = turn(exact(roll), exact(pitch), exact(yaw)).map(|x| x.round());
+            assert_eq!(turns, want, "{roll} {pitch} {yaw}");
+            // The angle of the rotation between them, by nalgebra's own measure.
+            let between = Rotation3::from_matrix_unchecked(turns.transpose() * turn(roll, pitch, yaw)).angle();
+            assert!((angle - between).abs() <= 1e-3 * between, "{angle} against {between}");
+        }
+        let (_, angle) = quarter_turns_near(&turn(1.5708, 0.0, 0.0)).expect("near");
+        assert!((angle - (1.5708 - FRAC_PI_2)).abs() < 1e-12, "{angle}");
+    }
+
+    #[test]
+    fn exact_and_far_turns_are_not_near() {
+        let exact = Matrix3::from_columns(&[Vector3::x(), Vector3::z(), -Vector3::y()]);
+        assert_eq!(quarter_turns_near(&exact), None);
+        assert_eq!(quarter_turns_near(&Matrix3::identity()), None);
+        for far in [0.3, FRAC_PI_2 + 2.0 * NEAR_QUARTER_TURN, std::f64::consts::FRAC_PI_4] {
+            assert_eq!(quarter_turns_near(&turn(far, 0.0, 0.0)), None, "{far}");
+        }
     }
 }

@@ -5,9 +5,10 @@
 mod common;
 
 use common::invariants::all_options;
-use common::{compiled, example, named, puma560, random_robot, scratch, twisted_urdf, with_stack};
+use common::{compiled, example, named, puma560, random_robot, scratch, twisted_urdf, twisted_urdf_with, with_stack};
 use scara_codegen::{
-    check_name, default_name, generate, operation_counts, Error, Function, Language, Options, Scalar, MAX_DOF,
+    check_name, default_name, generate, near_quarter_turns, operation_counts, Error, Function, Language, Options,
+    Scalar, MAX_DOF,
 };
 use scara_core::nalgebra::Vector3;
 use scara_core::{Joint, JointType, Link};
@@ -200,6 +201,41 @@ fn trees_are_taken_and_too_many_joints_refused() {
         assert_eq!(e, Error::TooManyJoints { dof: MAX_DOF + 1 });
         assert!(e.to_string().contains("65 joints") && e.to_string().contains("at most 64"), "{e}");
         assert_eq!(operation_counts(&big, &[Function::Rnea], true), Err(Error::TooManyJoints { dof: MAX_DOF + 1 }));
+    });
+}
+
+/// A URDF's 1.5708 for π/2 is 3.7·10⁻⁶ rad off: the joints it places are
+/// named with that angle, and what exact turns would cost is what the same
+/// file takes with π/2 written in full, which is named nowhere.
+#[test]
+#[allow(clippy::approx_constant)] // 1.5708: the rounded π/2 under test
+fn rounded_quarter_turns_are_named_with_what_exact_ones_cost() {
+    with_stack(|| {
+        let near = near_quarter_turns(&twisted_urdf(), &Function::ALL, true).expect("rounded quarter turns");
+        let names: Vec<&str> = near.joints.iter().map(|(name, _)| name.as_str()).collect();
+        assert_eq!(names, ["j1", "j2", "j4"], "the joints turned by ±1.5708 about x");
+        let off = 1.5708 - std::f64::consts::FRAC_PI_2;
+        for (name, angle) in &near.joints {
+            assert!((angle - off).abs() <= 1e-6 * off, "{name}: {angle} rad off, not {off}");
+        }
+        let full = twisted_urdf_with(&std::f64::consts::FRAC_PI_2.to_string());
+        assert_eq!(near_quarter_turns(&full, &Function::ALL, true), None);
+        let as_written = operation_counts(&full, &Function::ALL, true).expect("counts");
+        for (&(function, given, exact), written) in near.operations.iter().zip(&as_written) {
+            assert_eq!((function, exact), (written.function, written.generated.total()));
+            assert!(exact <= given, "{function:?}: {exact} exact against {given}");
+        }
+        let message = near.message();
+        let (_, given, exact) = near.operations[2];
+        assert_eq!(near.operations[2].0, Function::MassMatrix);
+        assert!(exact < given, "the mass matrix folds the exact turns: {exact} against {given}");
+        for said in ["\"j1\", \"j2\", \"j4\"", "3.7e-6 rad", &format!("mass_matrix {exact} instead of {given}")] {
+            assert!(message.contains(said), "{said} in: {message}");
+        }
+        // Exact turns and turns far from any quarter are named nowhere.
+        for robot in [example("scara.toml"), puma560(), example("arm_mdh.toml")] {
+            assert_eq!(near_quarter_turns(&robot, &[Function::Rnea], true), None, "{}", robot.name);
+        }
     });
 }
 

@@ -4,8 +4,9 @@
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
-use scara_codegen::{check_name, default_name, generate, Function, Language, Options, Scalar};
+use scara_codegen::{check_name, default_name, generate, near_quarter_turns, Function, Language, Options, Scalar};
 
+use crate::display::user_warning;
 use crate::robot::PyRobot;
 
 /// A `ValueError` naming argument `name`.
@@ -51,6 +52,11 @@ impl PyRobot {
     ///     ValueError: an argument the generator refuses (naming it), or a
     ///         robot past its limits (too many joints; numbers beyond f32).
     ///
+    /// Warns:
+    ///     UserWarning: joints placed by rounded quarter turns (1.5708 rad
+    ///         for π/2), which the code computes with as given, and what
+    ///         the functions would save with them written in full.
+    ///
     /// Example:
     ///     >>> files = scara.Robot.seed_scara().codegen("c", name="arm", functions=["rnea"])
     ///     >>> sorted(files)
@@ -84,7 +90,15 @@ impl PyRobot {
         let model = self.model();
         let name = name.unwrap_or_else(|| default_name(&model.name));
         let options = Options { scalar, functions, friction, ..Options::new(language, name) };
-        let files = py.detach(|| generate(&model, &options)).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let (files, near) = py
+            .detach(|| {
+                let files = generate(&model, &options)?;
+                Ok::<_, scara_codegen::Error>((files, near_quarter_turns(&model, &options.functions, friction)))
+            })
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        if let Some(near) = near {
+            user_warning(py, &near.message())?;
+        }
         let dict = PyDict::new(py);
         for file in files {
             dict.set_item(file.name, file.text)?;

@@ -231,10 +231,14 @@ impl PyRobot {
 
 /// A written file's text, each of its warnings raised as a ``UserWarning``.
 fn warned(py: Python<'_>, (text, warnings): (String, Vec<String>)) -> PyResult<String> {
-    let category = py.get_type::<PyUserWarning>();
     for warning in warnings {
-        let message = CString::new(warning.replace('\0', " ")).unwrap_or_default();
-        PyErr::warn(py, &category, &message, 1)?;
+        user_warning(py, &warning)?;
     }
     Ok(text)
+}
+
+/// `message` raised as a ``UserWarning`` at the caller's line.
+pub(crate) fn user_warning(py: Python<'_>, message: &str) -> PyResult<()> {
+    let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+    PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)
 }

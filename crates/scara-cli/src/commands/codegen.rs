@@ -4,7 +4,9 @@
 use std::io::Write;
 use std::path::Path;
 
-use scara_codegen::{check_name, default_name, generate, operation_counts, Function, Language, Options, Scalar};
+use scara_codegen::{
+    check_name, default_name, generate, near_quarter_turns, operation_counts, Function, Language, Options, Scalar,
+};
 use serde::Serialize;
 
 use crate::args::{CodegenArgs, CodegenLanguage, CodegenScalar};
@@ -188,6 +190,9 @@ fn write(args: &CodegenArgs, to: Option<&Path>) -> Result<CodegenReport, Failure
         written.push(printable_path(&path));
     }
     commit_all(ready)?;
+    let near = near_quarter_turns(&loaded, &functions, options.friction);
+    let mut warnings = loaded.warnings;
+    warnings.extend(near.map(|near| near.message()));
     Ok(CodegenReport {
         robot: loaded.name.clone(),
         name: options.name,
@@ -202,6 +207,6 @@ fn write(args: &CodegenArgs, to: Option<&Path>) -> Result<CodegenReport, Failure
         friction: options.friction,
         files: written,
         operations,
-        warnings: loaded.warnings,
+        warnings,
     })
 }

@@ -16,8 +16,13 @@
 //! - `generate-literal`: no number is written as a word C or Rust does not
 //!   know (`inf`, `nan`): non-finite values are `<math.h>`'s and `core`'s names.
 //! - `operation-counts`: the operation counts are given for the same robot.
+//! - `quarter-turns`: joints placed by rounded quarter turns are named, each
+//!   off by more than nothing and at most a milliradian, and their exact
+//!   turns cost no more operations than the rounded ones.
 
-use scara_codegen::{generate, operation_counts, Error, Function, GeneratedFile, Language, Options, Scalar, MAX_DOF};
+use scara_codegen::{
+    generate, near_quarter_turns, operation_counts, Error, Function, GeneratedFile, Language, Options, Scalar, MAX_DOF,
+};
 use scara_io::LoadedRobot;
 
 /// The most joints the checks generate code for: each robot is generated
@@ -57,10 +62,26 @@ pub fn generated(loaded: &LoadedRobot) -> Result<(), String> {
         }
     }
     match operation_counts(loaded, &Function::ALL, true) {
-        Ok(counts) if counts.len() == Function::ALL.len() => Ok(()),
-        Err(Error::TooManyJoints { .. }) if dof > MAX_DOF => Ok(()),
-        other => Err(format!("operation-counts: {other:?}")),
+        Ok(counts) if counts.len() == Function::ALL.len() => {}
+        Err(Error::TooManyJoints { .. }) if dof > MAX_DOF => {}
+        other => return Err(format!("operation-counts: {other:?}")),
     }
+    quarter_turns(loaded)
+}
+
+fn quarter_turns(loaded: &LoadedRobot) -> Result<(), String> {
+    let Some(near) = near_quarter_turns(loaded, &Function::ALL, true) else { return Ok(()) };
+    let off = |angle: f64| !(angle > 0.0 && angle <= 1e-3);
+    if near.joints.is_empty() || near.joints.iter().any(|&(_, angle)| off(angle)) {
+        return Err(format!("quarter-turns: joints and angles {:?}", near.joints));
+    }
+    if let Some(more) = near.operations.iter().find(|&&(_, given, exact)| exact > given) {
+        return Err(format!("quarter-turns: exact turns cost more: {more:?}"));
+    }
+    if near.operations.len() != Function::ALL.len() || near.message().contains(['\n', '\r']) {
+        return Err(format!("quarter-turns: {near:?} said as {:?}", near.message()));
+    }
+    Ok(())
 }
 
 fn text(file: &GeneratedFile, language: Language, dof: usize) -> Result<(), String> {

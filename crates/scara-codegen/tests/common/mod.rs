@@ -462,7 +462,13 @@ pub fn with_stack(f: impl FnOnce() + Send + 'static) {
 /// general rotation, with full inertia tensors off the centres of mass and
 /// a prismatic joint: what a robot's own URDF gives.
 pub fn twisted_urdf() -> LoadedRobot {
-    let origins = ["0 0 0", "1.5708 0 0", "-1.5708 0 0", "0 0.4 0", "1.5708 0 0", "0.3 -0.5 1.1"];
+    twisted_urdf_with("1.5708")
+}
+
+/// [`twisted_urdf`] with `quarter` written for its turns of ±1.5708 rad.
+pub fn twisted_urdf_with(quarter: &str) -> LoadedRobot {
+    let (plus, minus) = (format!("{quarter} 0 0"), format!("-{quarter} 0 0"));
+    let origins = ["0 0 0", &plus, &minus, "0 0.4 0", &plus, "0.3 -0.5 1.1"];
     let offsets = ["0 0 0.3", "0 0 0", "0 -0.29 0", "0.05 0 0.1", "0.08 -0.34 0", "0 0.02 0.1"];
     let mut text = String::from("<robot name=\"twisted\">\n<link name=\"l0\"/>\n");
     for (i, (rpy, xyz)) in origins.iter().zip(offsets).enumerate() {
