@@ -186,7 +186,7 @@ def test_a_robot_past_the_generators_joints_is_refused():
 
 
 def test_rounded_quarter_turns_warn_as_the_cli_does(tmp_path):
-    """The UR5's URDF turns two joints' frames by 1.570796327 rad, 4.9e-12
+    """The UR5's URDF turns two joints' frames by 1.57079632679 rad, 4.9e-12
     from π/2: the code computes with it as given, and says what exact turns
     would save, in the words `scara-cli codegen` prints."""
     path = example_robot_data_urdf(UR5_URDF)
